@@ -1,0 +1,182 @@
+// Wrightwood core: compiled levels (docs/compiled-level.md) and spatial queries.
+//
+// A level is loaded from the flat binary blob packed by web/src/level/pack.ts. Every
+// byte is validated before anything is built; a bad blob yields a wwLoadError with a
+// message naming the byte offset. Levels are referred to by wwLevelId handles.
+//
+// Sector membership (exact semantics):
+//  - a sector contains point p when the even-odd rule over ALL of its loops says
+//    inside (the number of loop crossings of a ray from p is odd);
+//  - when several sectors contain p (overlapping or broken maps), the answer is the
+//    one with the smallest absolute area |sum of signed loop areas|, ties going to
+//    the lowest sector index; -1 when no sector contains p;
+//  - the answer is exact for points off every edge; a point exactly on an edge may
+//    be reported in either adjacent sector (or none). Integer and dyadic query points
+//    are exact; general doubles are exact except within ~1e-9 map units of an edge.
+#pragma once
+
+#include "ww/base.h"
+#include "ww/math.h"
+
+/// Maximum number of simultaneously loaded levels per context.
+#define WW_MAX_LEVELS 64
+/// Upper bound on grid cells of a level's spatial index.
+#define WW_MAX_GRID_CELLS (1u << 20)
+/// Length of wwLoadResult.message including the terminating NUL.
+#define WW_MAX_ERROR_MESSAGE 160
+/// Edge flag bit (Doom linedef ML_BLOCKING) that turns a portal into a wall.
+#define WW_EDGE_FLAG_BLOCKING 1u
+
+/// Load error codes; values are fixed by docs/compiled-level.md.
+typedef enum wwLoadError
+{
+	WW_LOAD_OK = 0,
+	WW_LOAD_TRUNCATED = 1,          ///< blob shorter than the header or than totalSize
+	WW_LOAD_BAD_MAGIC = 2,          ///< first 4 bytes are not "WWLV"
+	WW_LOAD_BAD_VERSION = 3,        ///< version != 1 or headerSize != 32
+	WW_LOAD_SIZE_MISMATCH = 4,      ///< totalSize disagrees with the length or the counts
+	WW_LOAD_COUNT_OVER_LIMIT = 5,   ///< V, S, L or E over its limit
+	WW_LOAD_VALUE_OUT_OF_RANGE = 6, ///< coordinate, height or light out of range
+	WW_LOAD_BAD_SECTOR_LOOPS = 7,   ///< sector loop range not contiguous / empty / not ending at L
+	WW_LOAD_BAD_LOOP_EDGES = 8,     ///< loop edge range not contiguous / < 3 edges / not ending at E
+	WW_LOAD_BAD_VERTEX_INDEX = 9,   ///< edge vertex >= V
+	WW_LOAD_BAD_NEIGHBOR = 10,      ///< neighbor outside -1..S-1
+	WW_LOAD_ZERO_LENGTH_EDGE = 11,  ///< edge starts and ends at the same vertex
+	WW_LOAD_RESERVED_NOT_ZERO = 12, ///< reserved header field or sector flags not 0
+	WW_LOAD_OUT_OF_MEMORY = 13,     ///< allocation failed (or level pool full)
+} wwLoadError;
+
+/// Handle of a loaded level. Zero is null; a stale handle (destroyed level) is
+/// detected by its generation and every query on it fails gracefully.
+typedef struct wwLevelId
+{
+	uint16_t index1;     ///< pool slot + 1 (0 = null)
+	uint16_t generation; ///< bumped when the slot is reused (1..0x7fff)
+} wwLevelId;
+
+static const wwLevelId wwNullLevelId = { 0, 0 };
+
+/// Pack a level id into one u32 (generation << 16 | index1) for JavaScript.
+static inline uint32_t wwStoreLevelId(wwLevelId id)
+{
+	return ((uint32_t)id.generation << 16) | id.index1;
+}
+
+static inline wwLevelId wwLoadLevelId(uint32_t x)
+{
+	wwLevelId id = { (uint16_t)(x & 0xffff), (uint16_t)(x >> 16) };
+	return id;
+}
+
+/// Definition of a level to load.
+typedef struct wwLevelDef
+{
+	const void* blob; ///< compiled level bytes; any alignment; only read during the call
+	size_t size;      ///< blob length in bytes
+	/// Target ratio of grid cells to edges (default 3). Clamped so the grid has at
+	/// most WW_MAX_GRID_CELLS cells.
+	double cellsPerEdge;
+} wwLevelDef;
+
+/// Outcome of a load: code, the byte offset of the first bad field, and a message.
+typedef struct wwLoadResult
+{
+	wwLoadError code;
+	uint32_t byteOffset;
+	char message[WW_MAX_ERROR_MESSAGE]; ///< NUL-terminated UTF-8
+} wwLoadResult;
+
+/// Sector-location methods (for benchmarks and cross-checking).
+typedef enum wwLocateMethod
+{
+	WW_LOCATE_INDEXED = 0,          ///< grid index (default, fast)
+	WW_LOCATE_BRUTE_CROSSING = 1,   ///< every sector, ray-crossing test (Graphics Gems IV)
+	WW_LOCATE_BRUTE_QUADRANT = 2,   ///< every sector, quadrant winding count
+} wwLocateMethod;
+
+/// Index statistics.
+typedef struct wwLevelStats
+{
+	uint32_t sectorCount;
+	uint32_t loopCount;
+	uint32_t edgeCount;
+	uint32_t gridWidth;       ///< cells along x
+	uint32_t gridHeight;      ///< cells along y
+	uint32_t cellSize;        ///< cell side in map units (an integer)
+	uint32_t mixedCells;      ///< cells crossed by at least one edge
+	uint32_t cellEdgeEntries; ///< total (cell, edge) pairs stored
+	uint32_t candidateEntries;///< total (mixed cell, sector) pairs stored
+	size_t heapBytes;         ///< bytes held by this level
+	int32_t boundsMinX, boundsMinY, boundsMaxX, boundsMaxY; ///< vertex bounds, map units
+} wwLevelStats;
+
+/// Nearest wall query result.
+typedef struct wwWallHit
+{
+	double distance;   ///< map units from the query point to `point`
+	wwVec2 point;      ///< nearest point on the wall, map units
+	int32_t edgeIndex; ///< global edge index in blob order
+	int32_t sector;    ///< sector owning that edge
+} wwWallHit;
+
+/// Slide query result.
+typedef struct wwSlideResult
+{
+	wwVec2 position;   ///< final circle center, map units
+	int32_t sector;    ///< sector at the final position (-1 if none)
+	int32_t contacts;  ///< number of wall push-outs performed
+} wwSlideResult;
+
+wwLevelDef wwDefaultLevelDef(void);
+
+/// Validate and load a blob. On failure returns wwNullLevelId and fills `result`
+/// (which may be NULL). On success result->code is WW_LOAD_OK.
+wwLevelId wwCreateLevel(wwContext* context, const wwLevelDef* def, wwLoadResult* result);
+
+/// Validate a blob without building anything (no allocation).
+wwLoadError wwValidateLevelBlob(const void* blob, size_t size, wwLoadResult* result);
+
+/// Destroy a level; null or stale ids are ignored.
+void wwDestroyLevel(wwContext* context, wwLevelId id);
+
+bool wwLevel_IsValid(const wwContext* context, wwLevelId id);
+
+/// Number of sectors (0 for an invalid id).
+int32_t wwLevel_GetSectorCount(const wwContext* context, wwLevelId id);
+
+/// Sector containing `point` (see semantics above), -1 if none or invalid id.
+int32_t wwLevel_SectorAt(const wwContext* context, wwLevelId id, wwVec2 point);
+
+/// Same answer computed by a chosen method; -1 for an unknown method.
+int32_t wwLevel_SectorAtMethod(const wwContext* context, wwLevelId id, wwVec2 point, wwLocateMethod method);
+
+/// Batch query: xy holds count (x, y) pairs, out receives count sector indices.
+/// Returns the number written (0 for an invalid id).
+uint32_t wwLevel_SectorAtBatch(const wwContext* context, wwLevelId id, const double* xy, uint32_t count, int32_t* out);
+
+/// Even-odd containment of `point` in one sector by a brute-force method.
+bool wwLevel_SectorContains(const wwContext* context, wwLevelId id, int32_t sector, wwVec2 point, wwLocateMethod method);
+
+/// Nearest wall to `point`. Walls are edges with neighbor -1 or the blocking flag.
+/// `sector` >= 0 restricts the search to that sector's walls; -1 uses the sector at
+/// `point`, or every wall of the level when the point is in no sector.
+/// Returns false when there is no wall to find (or the id is invalid).
+bool wwLevel_NearestWall(const wwContext* context, wwLevelId id, wwVec2 point, int32_t sector, wwWallHit* hit);
+
+/// Move a circle of `radius` map units from `start` by `delta`, keeping its center
+/// at least `radius` from every wall of the level and sliding along walls.
+/// The motion is split into steps no longer than radius/2 (so it cannot tunnel),
+/// at most WW_MAX_SLIDE_STEPS; deterministic. Returns false for an invalid id.
+#define WW_MAX_SLIDE_STEPS 256
+bool wwLevel_Slide(const wwContext* context, wwLevelId id, wwVec2 start, wwVec2 delta, double radius, wwSlideResult* result);
+
+/// Index statistics; zeroed for an invalid id.
+wwLevelStats wwLevel_GetStats(const wwContext* context, wwLevelId id);
+
+/// The reference point r of the grid cell containing `point` when that cell is
+/// crossed by edges (for tests that aim segments p->r through vertices).
+/// Returns false for uniform cells, points outside the grid or invalid ids.
+bool wwLevel_GetCellReference(const wwContext* context, wwLevelId id, wwVec2 point, wwVec2* reference);
+
+/// |sum of signed loop areas| of a sector times two (exact), -1 for a bad index.
+int64_t wwLevel_GetSectorDoubleArea(const wwContext* context, wwLevelId id, int32_t sector);

@@ -1,0 +1,201 @@
+// The wrightwood command line: import WADs, check levels, locate points with the wasm core.
+import { mkdirSync, readFileSync, writeFileSync, existsSync, statSync } from "node:fs";
+import { basename, extname, join } from "node:path";
+import { createInterface } from "node:readline";
+import { importMap, listMaps, WadError } from "../../web/src/import/index";
+import { loadLevel, packLevel, type LevelDocument, type Problem } from "../../web/src/level/index";
+import { loadCoreNode } from "../../web/src/core/node";
+import { CoreLoadError } from "../../web/src/core/core";
+
+const USAGE = `usage:
+  wrightwood import FILE.wad [--map MAP01 | --all] [-o OUT.json|DIR]
+      write level documents from a Doom WAD (vanilla, Hexen or UDMF maps)
+  wrightwood check LEVEL.json
+      print validation problems; exit 1 if there are errors
+  wrightwood locate LEVEL.json < points
+      for each stdin line "x y", print the index of the sector containing it, or -1
+`;
+
+class UsageError extends Error {}
+
+function out(text: string): void {
+  process.stdout.write(text);
+}
+
+function err(text: string): void {
+  process.stderr.write(text);
+}
+
+function formatProblem(file: string, p: Problem): string {
+  const at = p.at ? ` at (${p.at.x}, ${p.at.y})` : "";
+  return `${file}: ${p.severity} ${p.code} ${p.path}${at}: ${p.message}\n`;
+}
+
+function readFileOrThrow(path: string): Buffer {
+  if (!existsSync(path)) throw new UsageError(`${path}: no such file`);
+  if (statSync(path).isDirectory()) throw new UsageError(`${path}: is a directory, expected a file`);
+  return readFileSync(path);
+}
+
+function parseOptions(args: string[], flags: Record<string, "value" | "bool">) {
+  const options: Record<string, string | boolean> = {};
+  const positional: string[] = [];
+  for (let i = 0; i < args.length; i++) {
+    const arg = args[i];
+    if (arg.startsWith("-")) {
+      const kind = flags[arg];
+      if (!kind) throw new UsageError(`unknown option ${arg}`);
+      if (kind === "value") {
+        const value = args[++i];
+        if (value === undefined) throw new UsageError(`option ${arg} needs a value`);
+        options[arg] = value;
+      } else options[arg] = true;
+    } else positional.push(arg);
+  }
+  return { options, positional };
+}
+
+/** Loads and validates a level file; prints problems; returns undefined on errors. */
+function readLevel(path: string, printWarnings: boolean): LevelDocument | undefined {
+  const text = readFileOrThrow(path).toString("utf8");
+  const { document, problems } = loadLevel(text);
+  for (const p of problems) if (p.severity === "error" || printWarnings) err(formatProblem(path, p));
+  if (!document || problems.some((p) => p.severity === "error")) return undefined;
+  return document;
+}
+
+function commandImport(args: string[]): number {
+  const { options, positional } = parseOptions(args, { "--map": "value", "--all": "bool", "-o": "value", "--output": "value" });
+  if (positional.length !== 1) throw new UsageError("import needs exactly one WAD file");
+  const file = positional[0];
+  const bytes = new Uint8Array(readFileOrThrow(file));
+  const maps = listMaps(bytes);
+  if (maps.length === 0) {
+    err(`${file}: this WAD contains no maps\n`);
+    return 1;
+  }
+  const output = (options["-o"] ?? options["--output"]) as string | undefined;
+  let selected: string[];
+  if (options["--all"]) selected = maps.map((m) => m.name);
+  else if (options["--map"]) {
+    const wanted = String(options["--map"]).toUpperCase();
+    const found = maps.find((m) => m.name.toUpperCase() === wanted);
+    if (!found) {
+      err(`${file}: no map ${wanted}; the maps are: ${maps.map((m) => m.name).join(" ")}\n`);
+      return 1;
+    }
+    selected = [found.name];
+  } else if (maps.length === 1) selected = [maps[0].name];
+  else {
+    err(`${file} has ${maps.length} maps; choose one with --map NAME or use --all:\n  ${maps.map((m) => m.name).join(" ")}\n`);
+    return 1;
+  }
+
+  const many = selected.length > 1;
+  const outDir = many ? (output ?? ".") : undefined;
+  if (outDir) mkdirSync(outDir, { recursive: true });
+  for (const name of selected) {
+    const { document, warnings } = importMap(bytes, name);
+    for (const w of warnings) err(`${file} ${name}: warning: ${w.message}\n`);
+    const json = JSON.stringify(document);
+    if (outDir) {
+      const target = join(outDir, `${basename(file, extname(file))}-${name}.json`);
+      writeFileSync(target, json + "\n");
+      err(`${name}: ${document.sectors.length} sectors, ${document.edges.length} edges, ${document.things.length} things -> ${target}\n`);
+    } else if (output) {
+      writeFileSync(output, json + "\n");
+      err(`${name}: ${document.sectors.length} sectors, ${document.edges.length} edges, ${document.things.length} things -> ${output}\n`);
+    } else out(json + "\n");
+  }
+  return 0;
+}
+
+function commandCheck(args: string[]): number {
+  const { positional } = parseOptions(args, {});
+  if (positional.length !== 1) throw new UsageError("check needs exactly one level file");
+  const path = positional[0];
+  const text = readFileOrThrow(path).toString("utf8");
+  const { problems } = loadLevel(text);
+  for (const p of problems) out(formatProblem(path, p));
+  const errors = problems.filter((p) => p.severity === "error").length;
+  const warnings = problems.length - errors;
+  out(`${path}: ${errors} error${errors === 1 ? "" : "s"}, ${warnings} warning${warnings === 1 ? "" : "s"}\n`);
+  return errors > 0 ? 1 : 0;
+}
+
+async function commandLocate(args: string[]): Promise<number> {
+  const { positional } = parseOptions(args, {});
+  if (positional.length !== 1) throw new UsageError("locate needs exactly one level file");
+  const document = readLevel(positional[0], false);
+  if (!document) {
+    err(`${positional[0]}: the level has errors; fix them first (see "wrightwood check")\n`);
+    return 1;
+  }
+  const core = await loadCoreNode();
+  let level;
+  try {
+    level = core.loadLevel(packLevel(document));
+  } catch (error) {
+    if (error instanceof CoreLoadError) {
+      err(`${positional[0]}: the core refused the level: ${error.message}\n`);
+      return 1;
+    }
+    throw error;
+  }
+  const lines = createInterface({ input: process.stdin, crlfDelay: Infinity });
+  let lineNumber = 0;
+  let buffer = "";
+  for await (const line of lines) {
+    lineNumber++;
+    const trimmed = line.trim();
+    if (trimmed === "" || trimmed.startsWith("#")) continue;
+    const parts = trimmed.split(/[\s,]+/);
+    const x = Number(parts[0]);
+    const y = Number(parts[1]);
+    if (parts.length !== 2 || !Number.isFinite(x) || !Number.isFinite(y)) {
+      out(buffer);
+      err(`stdin line ${lineNumber}: expected two numbers "x y", got "${trimmed}"\n`);
+      return 1;
+    }
+    buffer += `${level.sectorAt(x, y)}\n`;
+    if (buffer.length > 1 << 16) {
+      out(buffer);
+      buffer = "";
+    }
+  }
+  out(buffer);
+  level.destroy();
+  return 0;
+}
+
+export async function main(argv: string[]): Promise<number> {
+  const [command, ...rest] = argv;
+  try {
+    switch (command) {
+      case "import":
+        return commandImport(rest);
+      case "check":
+        return commandCheck(rest);
+      case "locate":
+        return await commandLocate(rest);
+      case undefined:
+      case "help":
+      case "--help":
+      case "-h":
+        out(USAGE);
+        return command === undefined ? 2 : 0;
+      default:
+        throw new UsageError(`unknown command "${command}"`);
+    }
+  } catch (error) {
+    if (error instanceof UsageError) {
+      err(`wrightwood: ${error.message}\n\n${USAGE}`);
+      return 2;
+    }
+    if (error instanceof WadError) {
+      err(`wrightwood: ${error.message}\n`);
+      return 1;
+    }
+    throw error;
+  }
+}

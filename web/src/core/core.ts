@@ -1,0 +1,244 @@
+// Typed wrapper over the wasm core. The same code runs in a browser Web Worker
+// and in Node (CLI, tests, bench): the caller supplies the module bytes.
+// Export names and signatures are the contract of core-wasm/src/wasm_api.c.
+
+interface CoreExports {
+  memory: WebAssembly.Memory;
+  ww_alloc(size: number): number;
+  ww_free(ptr: number): void;
+  ww_build_id(): number;
+  ww_level_load(ptr: number, size: number): number;
+  ww_last_error_code(): number;
+  ww_last_error_message(): number;
+  ww_level_destroy(handle: number): void;
+  ww_level_sector_count(handle: number): number;
+  ww_level_sector_at(handle: number, x: number, y: number): number;
+  ww_level_sector_at_batch(handle: number, xyPtr: number, count: number, outPtr: number): number;
+  ww_level_sector_at_method(handle: number, x: number, y: number, method: number): number;
+  ww_level_nearest_wall(handle: number, x: number, y: number, sector: number, outPtr: number): number;
+  ww_level_slide(handle: number, x: number, y: number, dx: number, dy: number, radius: number, outPtr: number): number;
+  ww_level_stats(handle: number, outPtr: number): void;
+  ww_memory_peak(): number;
+  ww_memory_in_use(): number;
+  ww_debug_trap(): void;
+}
+
+/** How `sectorAtMethod` answers: the indexed default, or one whole-sector test over every sector. */
+export const LocateMethod = { Indexed: 0, BruteCrossing: 1, BruteQuadrant: 2 } as const;
+export type LocateMethod = (typeof LocateMethod)[keyof typeof LocateMethod];
+
+/** The core refused a blob; `code` is a wwLoadError (docs/compiled-level.md). */
+export class CoreLoadError extends Error {
+  constructor(
+    readonly code: number,
+    message: string,
+  ) {
+    super(message);
+    this.name = "CoreLoadError";
+  }
+}
+
+/** The core called its abort hook: a bug in the core, reported with its message. */
+export class CoreAbortError extends Error {
+  constructor(message: string) {
+    super(message);
+    this.name = "CoreAbortError";
+  }
+}
+
+export interface NearestWall {
+  distance: number;
+  x: number;
+  y: number;
+  edge: number;
+}
+
+export interface LevelStats {
+  gridWidth: number;
+  gridHeight: number;
+  cellSize: number;
+  mixedCells: number;
+  cellEdgeEntries: number;
+  heapBytes: number;
+}
+
+const decoder = new TextDecoder();
+
+export class Core {
+  private scratchPtr = 0;
+  private scratchSize = 0;
+  /** Host log lines from the core, newest last (bounded). */
+  readonly log: string[] = [];
+
+  private constructor(private readonly exports: CoreExports) {}
+
+  /** Instantiates the core once from wasm bytes or a compiled module. */
+  static async create(source: BufferSource | WebAssembly.Module): Promise<Core> {
+    let core: Core | undefined;
+    const readString = (ptr: number, len: number) =>
+      decoder.decode(new Uint8Array(core!.exports.memory.buffer, ptr, len));
+    const imports = {
+      env: {
+        ww_host_log(ptr: number, len: number) {
+          const line = readString(ptr, len);
+          core!.log.push(line);
+          if (core!.log.length > 200) core!.log.shift();
+        },
+        ww_host_abort(ptr: number, len: number) {
+          throw new CoreAbortError(readString(ptr, len));
+        },
+      },
+    };
+    const instance =
+      source instanceof WebAssembly.Module
+        ? await WebAssembly.instantiate(source, imports)
+        : (await WebAssembly.instantiate(source, imports)).instance;
+    core = new Core(instance.exports as unknown as CoreExports);
+    return core;
+  }
+
+  buildId(): string {
+    return this.cString(this.exports.ww_build_id());
+  }
+
+  /** Loads a compiled level blob (from packLevel). Throws CoreLoadError on a bad blob. */
+  loadLevel(blob: Uint8Array): CoreLevel {
+    const e = this.exports;
+    const ptr = e.ww_alloc(Math.max(1, blob.byteLength));
+    if (ptr === 0) throw new CoreLoadError(13, `out of memory copying a ${blob.byteLength}-byte level into the core`);
+    new Uint8Array(e.memory.buffer, ptr, blob.byteLength).set(blob);
+    const handle = e.ww_level_load(ptr, blob.byteLength);
+    e.ww_free(ptr);
+    if (handle === 0) {
+      throw new CoreLoadError(e.ww_last_error_code(), this.cString(e.ww_last_error_message()));
+    }
+    return new CoreLevel(this, handle);
+  }
+
+  /** Highest number of heap bytes the core has held at once. */
+  memoryPeak(): number {
+    return this.exports.ww_memory_peak() >>> 0;
+  }
+
+  memoryInUse(): number {
+    return this.exports.ww_memory_in_use() >>> 0;
+  }
+
+  /** Size of the core's whole linear memory (heap, stack and data), bytes. */
+  linearMemoryBytes(): number {
+    return this.exports.memory.buffer.byteLength;
+  }
+
+  /** Executes a trap inside the core; only for testing crash capture. */
+  debugTrap(): void {
+    this.exports.ww_debug_trap();
+  }
+
+  /** @internal */
+  raw(): CoreExports {
+    return this.exports;
+  }
+
+  /** @internal A scratch area in wasm memory of at least `bytes` bytes (8-aligned). */
+  scratch(bytes: number): number {
+    if (bytes > this.scratchSize) {
+      if (this.scratchPtr) this.exports.ww_free(this.scratchPtr);
+      const size = Math.max(bytes, 4096);
+      this.scratchPtr = this.exports.ww_alloc(size);
+      if (this.scratchPtr === 0) {
+        this.scratchSize = 0;
+        throw new CoreAbortError(`the core could not allocate ${size} bytes of scratch memory`);
+      }
+      this.scratchSize = size;
+    }
+    return this.scratchPtr;
+  }
+
+  private cString(ptr: number): string {
+    const bytes = new Uint8Array(this.exports.memory.buffer);
+    let end = ptr;
+    while (end < bytes.length && bytes[end] !== 0) end++;
+    return decoder.decode(bytes.subarray(ptr, end));
+  }
+}
+
+/** A level loaded into the core. Views over wasm memory are re-created per call, since memory may grow. */
+export class CoreLevel {
+  private destroyed = false;
+
+  constructor(
+    private readonly core: Core,
+    readonly handle: number,
+  ) {}
+
+  get sectorCount(): number {
+    return this.core.raw().ww_level_sector_count(this.handle);
+  }
+
+  /** Index of the sector containing (x, y), or -1. */
+  sectorAt(x: number, y: number): number {
+    return this.core.raw().ww_level_sector_at(this.handle, x, y);
+  }
+
+  sectorAtMethod(x: number, y: number, method: LocateMethod): number {
+    return this.core.raw().ww_level_sector_at_method(this.handle, x, y, method);
+  }
+
+  /**
+   * Locates many points at once: `xy` holds x0, y0, x1, y1, ... Answers go to
+   * `out` (allocated if absent). Points are copied in chunks through scratch memory.
+   */
+  sectorAtBatch(xy: Float64Array, out: Int32Array = new Int32Array(xy.length >> 1)): Int32Array {
+    const e = this.core.raw();
+    const count = xy.length >> 1;
+    const chunk = 1 << 16;
+    const ptr = this.core.scratch(chunk * 16 + chunk * 4);
+    for (let start = 0; start < count; start += chunk) {
+      const n = Math.min(chunk, count - start);
+      new Float64Array(e.memory.buffer, ptr, n * 2).set(xy.subarray(start * 2, start * 2 + n * 2));
+      const outPtr = ptr + chunk * 16;
+      e.ww_level_sector_at_batch(this.handle, ptr, n, outPtr);
+      out.set(new Int32Array(e.memory.buffer, outPtr, n), start);
+    }
+    return out;
+  }
+
+  /** Nearest wall of `sector` to (x, y), or undefined when the sector has no walls. */
+  nearestWall(x: number, y: number, sector: number): NearestWall | undefined {
+    const e = this.core.raw();
+    const ptr = this.core.scratch(32);
+    if (!e.ww_level_nearest_wall(this.handle, x, y, sector, ptr)) return undefined;
+    const v = new Float64Array(e.memory.buffer, ptr, 4);
+    return { distance: v[0], x: v[1], y: v[2], edge: v[3] };
+  }
+
+  /** Moves a circle of `radius` from (x, y) by (dx, dy), kept at arm's length from walls, sliding along them. */
+  slide(x: number, y: number, dx: number, dy: number, radius: number): { x: number; y: number; sector: number } {
+    const e = this.core.raw();
+    const ptr = this.core.scratch(24);
+    e.ww_level_slide(this.handle, x, y, dx, dy, radius, ptr);
+    const v = new Float64Array(e.memory.buffer, ptr, 3);
+    return { x: v[0], y: v[1], sector: v[2] };
+  }
+
+  stats(): LevelStats {
+    const e = this.core.raw();
+    const ptr = this.core.scratch(32);
+    e.ww_level_stats(this.handle, ptr);
+    const v = new Uint32Array(e.memory.buffer, ptr, 8);
+    return {
+      gridWidth: v[0],
+      gridHeight: v[1],
+      cellSize: v[2],
+      mixedCells: v[3],
+      cellEdgeEntries: v[4],
+      heapBytes: v[5],
+    };
+  }
+
+  destroy(): void {
+    if (this.destroyed) return;
+    this.destroyed = true;
+    this.core.raw().ww_level_destroy(this.handle);
+  }
+}

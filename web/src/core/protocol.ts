@@ -1,0 +1,33 @@
+// Messages between the UI thread and the core worker: {id, type, ...} answered
+// by {id, result} or {id, error}. A trap inside the core is answered with
+// {id, error, crash} and the worker is then considered dead.
+
+import type { LevelStats, NearestWall } from "./core";
+
+export interface RequestMap {
+  init: { request: Record<string, never>; result: { buildId: string } };
+  loadLevel: { request: { blob: ArrayBuffer }; result: { sectorCount: number; stats: LevelStats; memoryPeak: number; linearMemory: number } };
+  sectorAt: { request: { x: number; y: number }; result: number };
+  nearestWall: { request: { x: number; y: number; sector: number }; result: NearestWall | null };
+  slide: { request: { x: number; y: number; dx: number; dy: number; radius: number }; result: { x: number; y: number; sector: number } };
+  debugTrap: { request: Record<string, never>; result: never };
+}
+
+export type RequestType = keyof RequestMap;
+
+export type WorkerRequest = { [K in RequestType]: { id: number; type: K } & RequestMap[K]["request"] }[RequestType];
+
+export interface CrashReport {
+  /** Build id of the core that trapped. */
+  buildId: string;
+  /** The trap message, e.g. "unreachable" or "memory access out of bounds". */
+  message: string;
+  stack: string;
+  /** The last messages the UI sent to the worker, oldest first (large payloads summarised). */
+  lastMessages: string[];
+  time: string;
+}
+
+export type WorkerResponse =
+  | { id: number; result: unknown }
+  | { id: number; error: { message: string; code?: number }; crash?: CrashReport };

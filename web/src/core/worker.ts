@@ -1,0 +1,83 @@
+// The core worker: owns one wasm core instance, answers {id, type, ...} requests.
+// A trap in the core (WebAssembly.RuntimeError or a CoreAbortError) is reported
+// as a crash; the UI then restarts the worker and reloads the level it holds.
+
+import wasmUrl from "../../../core-wasm/build/core.wasm?url";
+import { Core, CoreAbortError, CoreLevel, CoreLoadError } from "./core";
+import type { CrashReport, WorkerRequest, WorkerResponse } from "./protocol";
+
+let core: Core | undefined;
+let level: CoreLevel | undefined;
+let buildId = "unknown";
+let dead = false;
+
+async function ensureCore(): Promise<Core> {
+  if (!core) {
+    const response = await fetch(wasmUrl);
+    if (!response.ok) throw new Error(`could not fetch the core (${wasmUrl}): HTTP ${response.status}`);
+    const module = await WebAssembly.compileStreaming(response);
+    core = await Core.create(module);
+    buildId = core.buildId();
+  }
+  return core;
+}
+
+async function handle(request: WorkerRequest): Promise<unknown> {
+  const c = await ensureCore();
+  switch (request.type) {
+    case "init":
+      return { buildId };
+    case "loadLevel": {
+      const next = c.loadLevel(new Uint8Array(request.blob));
+      level?.destroy();
+      level = next;
+      return { sectorCount: next.sectorCount, stats: next.stats(), memoryPeak: c.memoryPeak(), linearMemory: c.linearMemoryBytes() };
+    }
+    case "sectorAt":
+      return level ? level.sectorAt(request.x, request.y) : -1;
+    case "nearestWall": {
+      return level?.nearestWall(request.x, request.y, request.sector) ?? null;
+    }
+    case "slide":
+      if (!level) throw new Error("no level is loaded");
+      return level.slide(request.x, request.y, request.dx, request.dy, request.radius);
+    case "debugTrap":
+      c.debugTrap();
+      throw new Error("the debug trap returned");
+  }
+}
+
+function isTrap(error: unknown): boolean {
+  return error instanceof WebAssembly.RuntimeError || error instanceof CoreAbortError;
+}
+
+self.onmessage = async (event: MessageEvent<WorkerRequest>) => {
+  const request = event.data;
+  let response: WorkerResponse;
+  if (dead) {
+    response = { id: request.id, error: { message: "the core has crashed; the worker is restarting" } };
+  } else {
+    try {
+      response = { id: request.id, result: await handle(request) };
+    } catch (error) {
+      const err = error instanceof Error ? error : new Error(String(error));
+      if (isTrap(error)) {
+        dead = true;
+        const crash: CrashReport = {
+          buildId,
+          message: err.message,
+          stack: err.stack ?? "",
+          lastMessages: [],
+          time: new Date().toISOString(),
+        };
+        response = { id: request.id, error: { message: `the core crashed: ${err.message}` }, crash };
+      } else {
+        response = {
+          id: request.id,
+          error: { message: err.message, code: error instanceof CoreLoadError ? error.code : undefined },
+        };
+      }
+    }
+  }
+  (self as unknown as Worker).postMessage(response);
+};

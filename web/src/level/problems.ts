@@ -1,0 +1,77 @@
+// Validation problems: the severity of every code, and a collector that caps
+// how many problems of one code are kept, so a badly broken map yields a
+// readable report instead of a million entries.
+
+import type { Problem, ProblemCode, Severity } from "./types";
+
+/** The severity of each problem code. Errors block loading; warnings do not. */
+export const PROBLEM_SEVERITY: Readonly<Record<ProblemCode, Severity>> = {
+  "invalid-json": "error",
+  "not-an-object": "error",
+  "wrong-format": "error",
+  "unsupported-version": "error",
+  "missing-field": "error",
+  "wrong-type": "error",
+  "not-integer": "error",
+  "out-of-range": "error",
+  "dangling-index": "error",
+  "loop-too-short": "error",
+  "unclosed-loop": "warning",
+  "zero-length-edge": "error",
+  "self-intersecting-loop": "error",
+  "duplicate-vertex": "warning",
+  "edge-overused": "error",
+  "edge-same-direction": "error",
+  "hole-outside-outer": "error",
+  "overlapping-sectors": "error",
+  "floor-above-ceiling": "warning",
+  "wrong-winding": "warning",
+  "unused-vertex": "warning",
+  "unused-edge-record": "warning",
+  "duplicate-edge-record": "error",
+};
+
+/** How many problems of one code are reported before a summary replaces the rest. */
+export const PROBLEMS_PER_CODE = 200;
+
+export function hasErrors(problems: readonly Problem[]): boolean {
+  return problems.some((problem) => problem.severity === "error");
+}
+
+/** Collects problems, keeping at most PROBLEMS_PER_CODE of each code. */
+export class ProblemReport {
+  private readonly kept: Problem[] = [];
+  private readonly counts = new Map<ProblemCode, number>();
+  private errors = 0;
+
+  add(code: ProblemCode, path: string, message: string, at?: { x: number; y: number }): void {
+    const count = (this.counts.get(code) ?? 0) + 1;
+    this.counts.set(code, count);
+    const severity = PROBLEM_SEVERITY[code];
+    if (severity === "error") this.errors++;
+    if (count > PROBLEMS_PER_CODE) return;
+    const problem: Problem = { code, severity, path, message };
+    if (at) problem.at = { x: at.x, y: at.y };
+    this.kept.push(problem);
+  }
+
+  get errorCount(): number {
+    return this.errors;
+  }
+
+  /** The kept problems, plus one summary per code that went over the cap. */
+  finish(): Problem[] {
+    const problems = this.kept.slice();
+    for (const [code, count] of this.counts) {
+      if (count <= PROBLEMS_PER_CODE) continue;
+      const more = count - PROBLEMS_PER_CODE;
+      problems.push({
+        code,
+        severity: PROBLEM_SEVERITY[code],
+        path: "$",
+        message: `${more} more "${code}" problem${more === 1 ? "" : "s"} not listed (${count} in all); fix the ones above and validate again.`,
+      });
+    }
+    return problems;
+  }
+}

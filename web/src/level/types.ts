@@ -1,0 +1,156 @@
+// The level document, format v1: the only source of truth for a level.
+// Editor, CLI and server all read and write this shape; `validate.ts` checks it.
+// All geometry is in integer map units (as Doom and Build do). The y axis points
+// up (Doom convention): a loop whose interior lies on its left runs counter-clockwise.
+
+export const LEVEL_FORMAT = "wrightwood-level";
+export const LEVEL_VERSION = 1;
+
+/** Largest absolute coordinate or height accepted, in map units. */
+export const MAX_COORDINATE = 1 << 20;
+
+export interface Vertex {
+  x: number;
+  y: number;
+}
+
+/**
+ * A closed loop of vertex indices. The loop is implicitly closed (last vertex
+ * joins the first). The sector's interior lies on the left of every edge:
+ * outer loops run counter-clockwise, hole loops clockwise.
+ */
+export type Loop = number[];
+
+/** One connected piece of a sector: an outer boundary and the holes cut in it. */
+export interface Polygon {
+  outer: Loop;
+  holes: Loop[];
+}
+
+/** A colour "#rrggbb" or a texture name (e.g. "FLOOR4_8"). */
+export type Material = string;
+
+export interface Sector {
+  /** Usually one polygon; imported Doom sectors may have several disjoint pieces. */
+  polygons: Polygon[];
+  /** Floor height, map units. */
+  floor: number;
+  /** Ceiling height, map units. */
+  ceiling: number;
+  /** Light level, 0 (dark) to 255 (full). */
+  light: number;
+  floorMaterial: Material;
+  ceilingMaterial: Material;
+  name?: string;
+  /** Numeric tag, for specials and scripts (0 = none). */
+  tag?: number;
+  /** Doom sector special, kept from imports (0 = none). */
+  special?: number;
+}
+
+/** Texture slots of one side of an edge (a Doom sidedef). */
+export interface Side {
+  upper?: Material;
+  middle?: Material;
+  lower?: Material;
+  offsetX?: number;
+  offsetY?: number;
+}
+
+/** Edge flags (Doom linedef flag bits, kept as they are). */
+export const EdgeFlag = {
+  Blocking: 1 << 0,
+  BlockMonsters: 1 << 1,
+  TwoSided: 1 << 2,
+  UpperUnpegged: 1 << 3,
+  LowerUnpegged: 1 << 4,
+  Secret: 1 << 5,
+  BlockSound: 1 << 6,
+  NotOnMap: 1 << 7,
+  AlreadyOnMap: 1 << 8,
+} as const;
+
+/**
+ * Properties of the segment between vertices `a` and `b` (a Doom linedef).
+ * Edges without a record have default properties. The record is keyed by the
+ * unordered pair {a, b}; its direction a→b says which side is `front`:
+ * the front side is on the right of a→b (Doom convention), so the front
+ * sector is the one whose loop runs b→a.
+ */
+export interface Edge {
+  a: number;
+  b: number;
+  flags: number;
+  special: number;
+  tag: number;
+  front?: Side;
+  back?: Side;
+  /** Hexen/UDMF special arguments, when imported. */
+  args?: number[];
+}
+
+export interface Thing {
+  x: number;
+  y: number;
+  /** Facing, degrees counter-clockwise from +x. */
+  angle: number;
+  /** "player-start", "unit", "prop", or "doom:<number>" for imported Doom things. */
+  type: string;
+  /** Doom thing flags (skill levels, ambush, ...), kept from imports. */
+  flags?: number;
+}
+
+export interface LevelDocument {
+  format: typeof LEVEL_FORMAT;
+  version: typeof LEVEL_VERSION;
+  name: string;
+  /** Where the level came from (e.g. "freedoom2.wad MAP12"); informational. */
+  source?: string;
+  vertices: Vertex[];
+  edges: Edge[];
+  sectors: Sector[];
+  things: Thing[];
+  /** Filled by the scripting issue. */
+  scripts: unknown[];
+  /** Filled by the move editor issue. */
+  moves: unknown[];
+}
+
+export type Severity = "error" | "warning";
+
+/** One validation problem. Errors block loading; warnings do not. */
+export interface Problem {
+  code: ProblemCode;
+  severity: Severity;
+  /** JSON path into the document, e.g. "$.sectors[3].polygons[0].outer[2]". */
+  path: string;
+  /** A human sentence: what is wrong and what to do. */
+  message: string;
+  /** Where on the map, in map units, when the problem has a place. */
+  at?: { x: number; y: number };
+}
+
+export type ProblemCode =
+  | "invalid-json"
+  | "not-an-object"
+  | "wrong-format"
+  | "unsupported-version"
+  | "missing-field"
+  | "wrong-type"
+  | "not-integer"
+  | "out-of-range"
+  | "dangling-index"
+  | "loop-too-short"
+  | "unclosed-loop"
+  | "zero-length-edge"
+  | "self-intersecting-loop"
+  | "duplicate-vertex"
+  | "edge-overused"
+  | "edge-same-direction"
+  | "hole-outside-outer"
+  | "overlapping-sectors"
+  | "floor-above-ceiling"
+  | "wrong-winding"
+  | "unused-vertex"
+  | "unused-edge-record"
+  | "duplicate-edge-record";

@@ -1,0 +1,359 @@
+// Validation of untrusted level JSON: first its structure (types, integers,
+// ranges, required fields, indices), then, once it has the document's shape,
+// its geometry (see validate-geometry.ts).
+
+import {
+  LEVEL_FORMAT,
+  LEVEL_VERSION,
+  MAX_COORDINATE,
+  type Edge,
+  type LevelDocument,
+  type Loop,
+  type Polygon,
+  type Problem,
+  type Sector,
+  type Side,
+  type Thing,
+  type Vertex,
+} from "./types";
+import { ProblemReport, hasErrors } from "./problems";
+import { checkGeometry } from "./validate-geometry";
+
+export { hasErrors } from "./problems";
+export { derivePortals } from "./topology";
+
+export interface ValidationResult {
+  /** The typed document; present only when there are no errors. */
+  document?: LevelDocument;
+  problems: Problem[];
+}
+
+/**
+ * Validates untrusted JSON as a level document. The document is returned only
+ * when no problem is an error; warnings are returned alongside it.
+ */
+export function validateLevel(input: unknown): ValidationResult {
+  const report = new ProblemReport();
+  const document = readDocument(input, report);
+  if (document && report.errorCount === 0) checkGeometry(document, report);
+  const problems = report.finish();
+  return hasErrors(problems) ? { problems } : { document, problems };
+}
+
+/** Geometric validation of a document that is already typed (e.g. after an edit). */
+export function validateGeometry(doc: LevelDocument): Problem[] {
+  const report = new ProblemReport();
+  checkGeometry(doc, report);
+  return report.finish();
+}
+
+type JsonObject = Record<string, unknown>;
+
+function isObject(value: unknown): value is JsonObject {
+  return typeof value === "object" && value !== null && !Array.isArray(value);
+}
+
+function describe(value: unknown): string {
+  if (value === null) return "null";
+  if (Array.isArray(value)) return "an array";
+  if (typeof value === "string") return `the string ${JSON.stringify(value.length > 40 ? value.slice(0, 40) + "…" : value)}`;
+  if (typeof value === "object") return "an object";
+  return `${typeof value} ${String(value)}`;
+}
+
+const INT32_MIN = -(2 ** 31);
+const INT32_MAX = 2 ** 31 - 1;
+const UINT32_MAX = 2 ** 32 - 1;
+
+/** Reads the fields of one JSON object, reporting problems against its path and label. */
+class FieldReader {
+  constructor(
+    private readonly report: ProblemReport,
+    readonly object: JsonObject,
+    readonly path: string,
+    /** Human name of the object, e.g. "Vertex 12", "Sector 3's polygon 0". */
+    readonly label: string,
+  ) {}
+
+  private present(key: string, required: boolean, expected: string): unknown {
+    const value = this.object[key];
+    if (value === undefined && required) {
+      this.report.add("missing-field", `${this.path}.${key}`, `${this.label} has no "${key}" field; add ${expected}.`);
+    }
+    return value;
+  }
+
+  private wrongType(key: string, expected: string, value: unknown): void {
+    this.report.add("wrong-type", `${this.path}.${key}`, `${this.label}'s "${key}" is ${describe(value)}; it must be ${expected}.`);
+  }
+
+  /** An integer in [min, max]; `unit` words the range, e.g. "map units". */
+  integer(key: string, min: number, max: number, required: boolean, fallback = 0): number {
+    const value = this.present(key, required, `an integer from ${min} to ${max}`);
+    if (value === undefined) return fallback;
+    if (typeof value !== "number" || !Number.isFinite(value)) {
+      this.wrongType(key, `an integer from ${min} to ${max}`, value);
+      return fallback;
+    }
+    if (!Number.isInteger(value)) {
+      this.report.add("not-integer", `${this.path}.${key}`, `${this.label}'s "${key}" is ${value}; it must be a whole number. Round it to ${Math.round(value)}.`);
+      return fallback;
+    }
+    if (value < min || value > max) {
+      this.report.add("out-of-range", `${this.path}.${key}`, `${this.label}'s "${key}" is ${value}, outside ${min}..${max}; bring it into that range.`);
+      return fallback;
+    }
+    return value;
+  }
+
+  coordinate(key: string, required: boolean): number {
+    return this.integer(key, -MAX_COORDINATE, MAX_COORDINATE, required);
+  }
+
+  finite(key: string, required: boolean): number {
+    const value = this.present(key, required, "a number");
+    if (value === undefined) return 0;
+    if (typeof value !== "number" || !Number.isFinite(value)) {
+      this.wrongType(key, "a finite number", value);
+      return 0;
+    }
+    return value;
+  }
+
+  string(key: string, required: boolean): string | undefined {
+    const value = this.present(key, required, "a string");
+    if (value === undefined) return undefined;
+    if (typeof value !== "string") {
+      this.wrongType(key, "a string", value);
+      return undefined;
+    }
+    return value;
+  }
+
+  array(key: string, required: boolean): unknown[] | undefined {
+    const value = this.present(key, required, "an array");
+    if (value === undefined) return undefined;
+    if (!Array.isArray(value)) {
+      this.wrongType(key, "an array", value);
+      return undefined;
+    }
+    return value;
+  }
+
+  object_(key: string, required: boolean): JsonObject | undefined {
+    const value = this.present(key, required, "an object");
+    if (value === undefined) return undefined;
+    if (!isObject(value)) {
+      this.wrongType(key, "an object", value);
+      return undefined;
+    }
+    return value;
+  }
+}
+
+/** Checks the document's structure; returns it typed (a fresh copy with only known fields). */
+function readDocument(input: unknown, report: ProblemReport): LevelDocument | undefined {
+  if (!isObject(input)) {
+    report.add("not-an-object", "$", `The level is ${describe(input)}, not a JSON object; a level file holds one object with "format": "${LEVEL_FORMAT}".`);
+    return undefined;
+  }
+  const root = new FieldReader(report, input, "$", "The level");
+  if (input.format === undefined) {
+    report.add("missing-field", "$.format", `The level has no "format" field; add "format": "${LEVEL_FORMAT}".`);
+  } else if (input.format !== LEVEL_FORMAT) {
+    report.add("wrong-format", "$.format", `The file's format is ${describe(input.format)}, not "${LEVEL_FORMAT}"; this is not a Wrightwood level (import Doom WADs with the importer instead).`);
+  }
+  if (input.version === undefined) {
+    report.add("missing-field", "$.version", `The level has no "version" field; add "version": ${LEVEL_VERSION}.`);
+  } else if (input.version !== LEVEL_VERSION) {
+    const newer = typeof input.version === "number" && input.version > LEVEL_VERSION;
+    report.add(
+      "unsupported-version",
+      "$.version",
+      newer
+        ? `The level has format version ${input.version}, newer than this Wrightwood supports (${LEVEL_VERSION}); update Wrightwood to open it.`
+        : `The level's version is ${describe(input.version)}; this Wrightwood reads version ${LEVEL_VERSION} (older versions are migrated on load).`,
+    );
+  }
+  const name = root.string("name", true) ?? "";
+  const source = root.string("source", false);
+  const vertices = readVertices(root.array("vertices", true) ?? [], report);
+  const vertexCount = vertices.length;
+  const edges = readEdges(root.array("edges", true) ?? [], vertexCount, report);
+  const sectors = readSectors(root.array("sectors", true) ?? [], vertexCount, report);
+  const things = readThings(root.array("things", true) ?? [], report);
+  const scripts = root.array("scripts", true) ?? [];
+  const moves = root.array("moves", true) ?? [];
+  if (vertexCount > MAX_COORDINATE) {
+    report.add("out-of-range", "$.vertices", `The level has ${vertexCount} vertices, more than the ${MAX_COORDINATE} allowed; split it into several levels.`);
+  }
+  const document: LevelDocument = {
+    format: LEVEL_FORMAT,
+    version: LEVEL_VERSION,
+    name,
+    vertices,
+    edges,
+    sectors,
+    things,
+    scripts,
+    moves,
+  };
+  if (source !== undefined) document.source = source;
+  return document;
+}
+
+/** Applies `read` to each element that is an object; reports the others. */
+function readEach<T>(
+  items: unknown[],
+  path: string,
+  label: (index: number) => string,
+  report: ProblemReport,
+  read: (fields: FieldReader, index: number) => T,
+): T[] {
+  const result: T[] = [];
+  for (let i = 0; i < items.length; i++) {
+    const item = items[i];
+    const itemPath = `${path}[${i}]`;
+    if (!isObject(item)) {
+      report.add("wrong-type", itemPath, `${label(i)} is ${describe(item)}; it must be an object.`);
+      continue;
+    }
+    result.push(read(new FieldReader(report, item, itemPath, label(i)), i));
+  }
+  return result;
+}
+
+function readVertices(items: unknown[], report: ProblemReport): Vertex[] {
+  return readEach(items, "$.vertices", (i) => `Vertex ${i}`, report, (fields) => ({
+    x: fields.coordinate("x", true),
+    y: fields.coordinate("y", true),
+  }));
+}
+
+function readSide(fields: FieldReader, key: "front" | "back"): Side | undefined {
+  const object = fields.object_(key, false);
+  if (!object) return undefined;
+  const side = new FieldReader(fields["report" as never], object, `${fields.path}.${key}`, `${fields.label}'s ${key} side`);
+  const result: Side = {};
+  for (const slot of ["upper", "middle", "lower"] as const) {
+    const material = side.string(slot, false);
+    if (material !== undefined) result[slot] = material;
+  }
+  if (object.offsetX !== undefined) result.offsetX = side.coordinate("offsetX", false);
+  if (object.offsetY !== undefined) result.offsetY = side.coordinate("offsetY", false);
+  return result;
+}
+
+function readEdges(items: unknown[], vertexCount: number, report: ProblemReport): Edge[] {
+  return readEach(items, "$.edges", (i) => `Edge ${i}`, report, (fields) => {
+    const edge: Edge = {
+      a: readVertexIndex(fields, "a", vertexCount, report),
+      b: readVertexIndex(fields, "b", vertexCount, report),
+      flags: fields.integer("flags", 0, UINT32_MAX, true),
+      special: fields.integer("special", INT32_MIN, INT32_MAX, true),
+      tag: fields.integer("tag", INT32_MIN, INT32_MAX, true),
+    };
+    const front = readSide(fields, "front");
+    if (front) edge.front = front;
+    const back = readSide(fields, "back");
+    if (back) edge.back = back;
+    const args = fields.array("args", false);
+    if (args) edge.args = readIntegerList(args, `${fields.path}.args`, `${fields.label}'s args`, report);
+    return edge;
+  });
+}
+
+function readVertexIndex(fields: FieldReader, key: string, vertexCount: number, report: ProblemReport): number {
+  const value = fields.object[key];
+  if (typeof value === "number" && Number.isInteger(value) && (value < 0 || value >= vertexCount)) {
+    report.add("dangling-index", `${fields.path}.${key}`, `${fields.label}'s "${key}" refers to vertex ${value}, but the level has ${vertexCount} vertices (0..${vertexCount - 1}); point it at an existing vertex.`);
+    return 0;
+  }
+  return fields.integer(key, 0, Math.max(vertexCount - 1, 0), true);
+}
+
+function readIntegerList(items: unknown[], path: string, label: string, report: ProblemReport): number[] {
+  const result: number[] = [];
+  for (let i = 0; i < items.length; i++) {
+    const value = items[i];
+    if (typeof value !== "number" || !Number.isInteger(value) || value < INT32_MIN || value > INT32_MAX) {
+      report.add(typeof value === "number" ? "not-integer" : "wrong-type", `${path}[${i}]`, `${label}[${i}] is ${describe(value)}; it must be a 32-bit integer.`);
+      result.push(0);
+    } else {
+      result.push(value);
+    }
+  }
+  return result;
+}
+
+function readLoop(value: unknown, path: string, label: string, vertexCount: number, report: ProblemReport): Loop {
+  if (!Array.isArray(value)) {
+    report.add("wrong-type", path, `${label} is ${describe(value)}; it must be an array of vertex indices.`);
+    return [];
+  }
+  const loop: Loop = new Array(value.length);
+  for (let i = 0; i < value.length; i++) {
+    const index = value[i];
+    loop[i] = 0;
+    if (typeof index !== "number" || !Number.isFinite(index)) {
+      report.add("wrong-type", `${path}[${i}]`, `${label}'s position ${i} is ${describe(index)}; it must be a vertex index.`);
+    } else if (!Number.isInteger(index)) {
+      report.add("not-integer", `${path}[${i}]`, `${label}'s position ${i} is ${index}; vertex indices are whole numbers.`);
+    } else if (index < 0 || index >= vertexCount) {
+      report.add("dangling-index", `${path}[${i}]`, `${label} refers at position ${i} to vertex ${index}, but the level has ${vertexCount} vertices (0..${vertexCount - 1}); point it at an existing vertex.`);
+    } else {
+      loop[i] = index;
+    }
+  }
+  return loop;
+}
+
+function readSectors(items: unknown[], vertexCount: number, report: ProblemReport): Sector[] {
+  return readEach(items, "$.sectors", (i) => `Sector ${i}`, report, (fields, sectorIndex) => {
+    const polygonItems = fields.array("polygons", true) ?? [];
+    if (fields.object.polygons !== undefined && Array.isArray(fields.object.polygons) && polygonItems.length === 0) {
+      report.add("out-of-range", `${fields.path}.polygons`, `Sector ${sectorIndex} has no polygons; give it an outer loop or delete the sector.`);
+    }
+    const polygons = readEach(polygonItems, `${fields.path}.polygons`, (p) => `Sector ${sectorIndex}'s polygon ${p}`, report, (polygonFields): Polygon => {
+      const outerValue = polygonFields.object.outer;
+      const outer = outerValue === undefined
+        ? (polygonFields.array("outer", true), [])
+        : readLoop(outerValue, `${polygonFields.path}.outer`, `${polygonFields.label}'s outer loop`, vertexCount, report);
+      const holeItems = polygonFields.array("holes", true) ?? [];
+      const holes = holeItems.map((hole, h) =>
+        readLoop(hole, `${polygonFields.path}.holes[${h}]`, `${polygonFields.label}'s hole ${h}`, vertexCount, report),
+      );
+      return { outer, holes };
+    });
+    const sector: Sector = {
+      polygons,
+      floor: fields.coordinate("floor", true),
+      ceiling: fields.coordinate("ceiling", true),
+      light: fields.integer("light", 0, 255, true),
+      floorMaterial: fields.string("floorMaterial", true) ?? "",
+      ceilingMaterial: fields.string("ceilingMaterial", true) ?? "",
+    };
+    const name = fields.string("name", false);
+    if (name !== undefined) sector.name = name;
+    if (fields.object.tag !== undefined) sector.tag = fields.integer("tag", INT32_MIN, INT32_MAX, false);
+    if (fields.object.special !== undefined) sector.special = fields.integer("special", INT32_MIN, INT32_MAX, false);
+    return sector;
+  });
+}
+
+function readThings(items: unknown[], report: ProblemReport): Thing[] {
+  return readEach(items, "$.things", (i) => `Thing ${i}`, report, (fields) => {
+    const type = fields.string("type", true) ?? "";
+    if (fields.object.type !== undefined && typeof fields.object.type === "string" && type.length === 0) {
+      report.add("out-of-range", `${fields.path}.type`, `${fields.label}'s type is empty; use "player-start", "unit", "prop" or "doom:<number>".`);
+    }
+    const thing: Thing = {
+      x: fields.coordinate("x", true),
+      y: fields.coordinate("y", true),
+      angle: fields.finite("angle", true),
+      type,
+    };
+    if (fields.object.flags !== undefined) thing.flags = fields.integer("flags", 0, UINT32_MAX, false);
+    return thing;
+  });
+}
