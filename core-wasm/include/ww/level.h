@@ -10,6 +10,8 @@
 //  - when several sectors contain p (overlapping or broken maps), the answer is the
 //    one with the smallest absolute area |sum of signed loop areas|, ties going to
 //    the lowest sector index; -1 when no sector contains p;
+//  - a sector's area is |sum of signed loop areas|, so holes must wind opposite
+//    to their outer loop for the area to subtract (Doom-derived data does);
 //  - the answer is exact for points off every edge; a point exactly on an edge may
 //    be reported in either adjacent sector (or none). Integer and dyadic query points
 //    are exact; general doubles are exact except within ~1e-9 map units of an edge.
@@ -22,8 +24,14 @@
 #define WW_MAX_LEVELS 64
 /// Upper bound on grid cells of a level's spatial index.
 #define WW_MAX_GRID_CELLS (1u << 20)
+/// Default grid cells per edge: on a 1681-sector / 17k-edge level this gives ~5 MB
+/// and about twice the query rate of 3 cells per edge (bench_locate --synthetic).
+#define WW_DEFAULT_CELLS_PER_EDGE 12.0
 /// Length of wwLoadResult.message including the terminating NUL.
 #define WW_MAX_ERROR_MESSAGE 160
+/// Special `sector` arguments of wwLevel_NearestWall.
+#define WW_SECTOR_AT_POINT (-1)
+#define WW_ALL_SECTORS (-2)
 /// Edge flag bit (Doom linedef ML_BLOCKING) that turns a portal into a wall.
 #define WW_EDGE_FLAG_BLOCKING 1u
 
@@ -73,8 +81,9 @@ typedef struct wwLevelDef
 {
 	const void* blob; ///< compiled level bytes; any alignment; only read during the call
 	size_t size;      ///< blob length in bytes
-	/// Target ratio of grid cells to edges (default 3). Clamped so the grid has at
-	/// most WW_MAX_GRID_CELLS cells.
+	/// Target ratio of grid cells to edges (default WW_DEFAULT_CELLS_PER_EDGE). More
+	/// cells mean more O(1) uniform cells and faster queries but more memory. Clamped
+	/// so the grid has at most WW_MAX_GRID_CELLS cells.
 	double cellsPerEdge;
 } wwLevelDef;
 
@@ -86,12 +95,18 @@ typedef struct wwLoadResult
 	char message[WW_MAX_ERROR_MESSAGE]; ///< NUL-terminated UTF-8
 } wwLoadResult;
 
-/// Sector-location methods (for benchmarks and cross-checking).
+/// Sector-location methods (for benchmarks and cross-checking). All three give the
+/// same answer for points off the edges (tested). The ray-crossing test is the
+/// default whole-sector test (wwLevel_SectorContains, grid build): it measured
+/// 2.2-2.9x faster than the quadrant count in bench_locate.
 typedef enum wwLocateMethod
 {
 	WW_LOCATE_INDEXED = 0,          ///< grid index (default, fast)
-	WW_LOCATE_BRUTE_CROSSING = 1,   ///< every sector, ray-crossing test (Graphics Gems IV)
-	WW_LOCATE_BRUTE_QUADRANT = 2,   ///< every sector, quadrant winding count
+	WW_LOCATE_BRUTE_CROSSING = 1,   ///< every sector, ray-crossing test (Graphics Gems IV divide-free)
+	/// every sector, quadrant winding count; even-odd over loops = the sum of the
+	/// loop windings is odd (equals "an odd number of loops wind around p" for
+	/// simple loops, and agrees with the crossing parity for any loops)
+	WW_LOCATE_BRUTE_QUADRANT = 2,
 } wwLocateMethod;
 
 /// Index statistics.
@@ -109,6 +124,16 @@ typedef struct wwLevelStats
 	size_t heapBytes;         ///< bytes held by this level
 	int32_t boundsMinX, boundsMinY, boundsMaxX, boundsMaxY; ///< vertex bounds, map units
 } wwLevelStats;
+
+/// One sector's data as loaded.
+typedef struct wwSectorInfo
+{
+	int32_t floor, ceiling; ///< heights, map units
+	uint32_t light;         ///< 0..255
+	uint32_t loopCount;     ///< loops (outer boundaries and holes)
+	uint32_t edgeCount;     ///< edges over all loops
+	int64_t doubleArea;     ///< |sum of signed loop areas| * 2, square map units
+} wwSectorInfo;
 
 /// Nearest wall query result.
 typedef struct wwWallHit
@@ -158,8 +183,9 @@ uint32_t wwLevel_SectorAtBatch(const wwContext* context, wwLevelId id, const dou
 bool wwLevel_SectorContains(const wwContext* context, wwLevelId id, int32_t sector, wwVec2 point, wwLocateMethod method);
 
 /// Nearest wall to `point`. Walls are edges with neighbor -1 or the blocking flag.
-/// `sector` >= 0 restricts the search to that sector's walls; -1 uses the sector at
-/// `point`, or every wall of the level when the point is in no sector.
+/// `sector` >= 0 restricts the search to that sector's walls; -1 (WW_SECTOR_AT_POINT)
+/// uses the sector at `point`, or every wall of the level when the point is in no
+/// sector; -2 (WW_ALL_SECTORS) searches every wall of the level.
 /// Returns false when there is no wall to find (or the id is invalid).
 bool wwLevel_NearestWall(const wwContext* context, wwLevelId id, wwVec2 point, int32_t sector, wwWallHit* hit);
 
@@ -177,6 +203,9 @@ wwLevelStats wwLevel_GetStats(const wwContext* context, wwLevelId id);
 /// crossed by edges (for tests that aim segments p->r through vertices).
 /// Returns false for uniform cells, points outside the grid or invalid ids.
 bool wwLevel_GetCellReference(const wwContext* context, wwLevelId id, wwVec2 point, wwVec2* reference);
+
+/// Sector data; false for a bad index or invalid id.
+bool wwLevel_GetSector(const wwContext* context, wwLevelId id, int32_t sector, wwSectorInfo* info);
 
 /// |sum of signed loop areas| of a sector times two (exact), -1 for a bad index.
 int64_t wwLevel_GetSectorDoubleArea(const wwContext* context, wwLevelId id, int32_t sector);

@@ -44,9 +44,15 @@ export class CoreClient {
   ): Promise<RequestMap[K]["result"]> {
     const id = this.nextId++;
     this.remember(type, payload);
-    if (type === "loadLevel") this.lastBlob = (payload as { blob: ArrayBuffer }).blob.slice(0);
+    // Keep a copy of a level blob (the original may be transferred), and remember it
+    // for restarts only once the core has accepted it: a refused level is not reloaded.
+    const blob = type === "loadLevel" ? (payload as { blob: ArrayBuffer }).blob.slice(0) : undefined;
     return new Promise((resolve, reject) => {
-      this.pending.set(id, { resolve: resolve as (value: unknown) => void, reject });
+      const accept = (value: unknown) => {
+        if (blob) this.lastBlob = blob;
+        resolve(value as RequestMap[K]["result"]);
+      };
+      this.pending.set(id, { resolve: accept, reject });
       this.worker.postMessage({ id, type, ...payload }, transfer);
     });
   }

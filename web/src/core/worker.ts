@@ -6,20 +6,24 @@ import wasmUrl from "../../../core-wasm/build/core.wasm?url";
 import { Core, CoreAbortError, CoreLevel, CoreLoadError } from "./core";
 import type { CrashReport, WorkerRequest, WorkerResponse } from "./protocol";
 
-let core: Core | undefined;
+let corePromise: Promise<Core> | undefined;
 let level: CoreLevel | undefined;
 let buildId = "unknown";
 let dead = false;
 
-async function ensureCore(): Promise<Core> {
-  if (!core) {
+/** Instantiates the core once; requests that arrive meanwhile wait for the same instance, in order. */
+function ensureCore(): Promise<Core> {
+  corePromise ??= (async () => {
     const response = await fetch(wasmUrl);
     if (!response.ok) throw new Error(`could not fetch the core (${wasmUrl}): HTTP ${response.status}`);
     const module = await WebAssembly.compileStreaming(response);
-    core = await Core.create(module);
+    const core = await Core.create(module);
     buildId = core.buildId();
-  }
-  return core;
+    return core;
+  })();
+  // A failed start (e.g. the network) may be retried by the next request.
+  corePromise.catch(() => (corePromise = undefined));
+  return corePromise;
 }
 
 async function handle(request: WorkerRequest): Promise<unknown> {

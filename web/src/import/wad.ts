@@ -27,9 +27,11 @@ export type ImportWarningCode =
   | "duplicate-linedef"
   | "duplicate-half-edge"
   | "self-referencing-linedef"
+  | "self-referencing-sector"
   | "cancelled-overlapping-linedefs"
   | "merged-duplicate-vertex"
   | "unclosed-loop"
+  | "light-out-of-range"
   | "degenerate-loop"
   | "hole-without-outer"
   | "sector-without-sides"
@@ -272,24 +274,50 @@ export interface RawMap {
   warnings: ImportWarning[];
 }
 
-/** Decodes 8-byte texture names with a cache, so a map's few hundred names are built once. */
-class NameCache {
-  private readonly cache = new Map<number, Map<number, string>>();
+/**
+ * Decodes 8-byte texture names through a small open-addressing table keyed by the raw
+ * bytes (as two int32s), so each of a map's few hundred distinct names is built once.
+ */
+class NameTable {
+  private mask = 1023;
+  private lo = new Int32Array(1024);
+  private hi = new Int32Array(1024);
+  private names: Array<string | undefined> = new Array(1024);
+  private size = 0;
 
   read(bytes: Uint8Array, offset: number): string {
-    const lo = (bytes[offset] | (bytes[offset + 1] << 8) | (bytes[offset + 2] << 16)) + bytes[offset + 3] * 0x1000000;
-    const hi = (bytes[offset + 4] | (bytes[offset + 5] << 8) | (bytes[offset + 6] << 16)) + bytes[offset + 7] * 0x1000000;
-    let inner = this.cache.get(lo);
-    if (!inner) {
-      inner = new Map();
-      this.cache.set(lo, inner);
+    const lo = bytes[offset] | (bytes[offset + 1] << 8) | (bytes[offset + 2] << 16) | (bytes[offset + 3] << 24);
+    const hi = bytes[offset + 4] | (bytes[offset + 5] << 8) | (bytes[offset + 6] << 16) | (bytes[offset + 7] << 24);
+    let slot = (Math.imul(lo, 0x9e3779b1) ^ Math.imul(hi, 0x85ebca6b)) & this.mask;
+    for (;;) {
+      const name = this.names[slot];
+      if (name === undefined) break;
+      if (this.lo[slot] === lo && this.hi[slot] === hi) return name;
+      slot = (slot + 1) & this.mask;
     }
-    let name = inner.get(hi);
-    if (name === undefined) {
-      name = readName(bytes, offset);
-      inner.set(hi, name);
-    }
+    const name = readName(bytes, offset);
+    this.lo[slot] = lo;
+    this.hi[slot] = hi;
+    this.names[slot] = name;
+    if (++this.size * 2 > this.mask) this.grow();
     return name;
+  }
+
+  private grow(): void {
+    const { lo, hi, names } = this;
+    this.mask = this.mask * 2 + 1;
+    this.lo = new Int32Array(this.mask + 1);
+    this.hi = new Int32Array(this.mask + 1);
+    this.names = new Array(this.mask + 1);
+    for (let i = 0; i < names.length; i++) {
+      const name = names[i];
+      if (name === undefined) continue;
+      let slot = (Math.imul(lo[i], 0x9e3779b1) ^ Math.imul(hi[i], 0x85ebca6b)) & this.mask;
+      while (this.names[slot] !== undefined) slot = (slot + 1) & this.mask;
+      this.lo[slot] = lo[i];
+      this.hi[slot] = hi[i];
+      this.names[slot] = name;
+    }
   }
 }
 
@@ -326,7 +354,7 @@ export function parseBinaryMap(bytes: Uint8Array, map: MapEntry): RawMap {
       offset: lump.offset,
     };
   }
-  const names = new NameCache();
+  const names = new NameTable();
 
   const vertexes = lumpData.VERTEXES;
   const vertexX = new Float64Array(vertexes.count);

@@ -2,6 +2,7 @@
 // Portals are never stored: an edge walked by two sectors in opposite
 // directions is a portal between them.
 
+import { loopArea2 } from "./geometry";
 import type { LevelDocument, Loop } from "./types";
 
 /** One loop of a sector, as laid out in the compiled level. */
@@ -50,46 +51,135 @@ export function edgeKey(a: number, b: number): number {
 }
 
 /**
+ * Entries (vertex pairs) findable by unordered pair without hashing: they are
+ * bucketed by their smaller vertex (a counting sort), and a vertex touches only
+ * a few edges, so a lookup scans a handful of entries and allocates nothing.
+ */
+export class PairIndex {
+  private readonly start: Int32Array;
+  private readonly larger: Int32Array;
+  private readonly entries: Int32Array;
+
+  /** Entry i is the pair {from[i], to[i]}; every vertex index is < vertexCount. */
+  constructor(vertexCount: number, from: ArrayLike<number>, to: ArrayLike<number>) {
+    const count = from.length;
+    const start = (this.start = new Int32Array(vertexCount + 1));
+    for (let i = 0; i < count; i++) start[Math.min(from[i], to[i]) + 1]++;
+    for (let v = 0; v < vertexCount; v++) start[v + 1] += start[v];
+    const fill = start.slice(0, vertexCount);
+    const larger = (this.larger = new Int32Array(count));
+    const entries = (this.entries = new Int32Array(count));
+    for (let i = 0; i < count; i++) {
+      const a = from[i], b = to[i];
+      const slot = fill[a < b ? a : b]++;
+      larger[slot] = a < b ? b : a;
+      entries[slot] = i;
+    }
+  }
+
+  /** The smallest entry greater than `after` with the pair {a, b}, or -1. */
+  find(a: number, b: number, after = -1): number {
+    const low = a < b ? a : b, high = a < b ? b : a;
+    for (let slot = this.start[low], end = this.start[low + 1]; slot < end; slot++) {
+      if (this.larger[slot] === high && this.entries[slot] > after) return this.entries[slot];
+    }
+    return -1;
+  }
+}
+
+/** Every loop edge of a level as flat arrays, in compiled order (see sectorLoops). */
+export interface LoopEdges {
+  count: number;
+  /** Start vertex of each loop edge. */
+  from: Int32Array;
+  /** End vertex of each loop edge. */
+  to: Int32Array;
+  /** Index into sectorLoops() of the edge's loop. */
+  loop: Int32Array;
+  sector: Int32Array;
+}
+
+export function loopEdges(loops: readonly LoopRef[]): LoopEdges {
+  const last = loops[loops.length - 1];
+  const count = last ? last.firstEdge + last.loop.length : 0;
+  const edges: LoopEdges = {
+    count,
+    from: new Int32Array(count),
+    to: new Int32Array(count),
+    loop: new Int32Array(count),
+    sector: new Int32Array(count),
+  };
+  for (let l = 0; l < loops.length; l++) {
+    const ref = loops[l];
+    const loop = ref.loop;
+    const n = loop.length;
+    for (let k = 0, e = ref.firstEdge; k < n; k++, e++) {
+      edges.from[e] = loop[k];
+      edges.to[e] = loop[k + 1 === n ? 0 : k + 1];
+      edges.loop[e] = l;
+      edges.sector[e] = ref.sector;
+    }
+  }
+  return edges;
+}
+
+/** An index of loop edges by vertex pair. */
+export function loopEdgeIndex(doc: LevelDocument, edges: LoopEdges): PairIndex {
+  return new PairIndex(doc.vertices.length, edges.from, edges.to);
+}
+
+/** An index of the document's edge records by vertex pair. */
+export function edgeRecordIndex(doc: LevelDocument): PairIndex {
+  const count = doc.edges.length;
+  const from = new Int32Array(count), to = new Int32Array(count);
+  for (let i = 0; i < count; i++) {
+    from[i] = doc.edges[i].a;
+    to[i] = doc.edges[i].b;
+  }
+  return new PairIndex(doc.vertices.length, from, to);
+}
+
+/**
+ * Per loop, 1 when it is wound against the convention (an outer loop
+ * clockwise or a hole counter-clockwise), so its interior is on the right.
+ * Checks that compare edge directions use the corrected, "effective" direction,
+ * which keeps a wrongly wound loop a warning rather than a cascade of errors.
+ */
+export function reversedLoops(doc: LevelDocument, loops: readonly LoopRef[]): Uint8Array {
+  const reversed = new Uint8Array(loops.length);
+  for (let l = 0; l < loops.length; l++) {
+    const area = loopArea2(doc.vertices, loops[l].loop);
+    reversed[l] = (loops[l].hole < 0 ? area < 0 : area > 0) ? 1 : 0;
+  }
+  return reversed;
+}
+
+/**
  * For every loop edge, in compiled order (see sectorLoops), the sector on the
  * other side, or -1 for a solid wall. An edge is a portal only when exactly
- * two loop edges use its vertex pair, in opposite directions.
+ * two loop edges use its vertex pair, with their interiors on opposite sides
+ * (opposite directions, for loops wound by the convention).
  */
 export function derivePortals(doc: LevelDocument): Int32Array {
   const loops = sectorLoops(doc);
-  const last = loops[loops.length - 1];
-  const edgeCount = last ? last.firstEdge + last.loop.length : 0;
-  const neighbor = new Int32Array(edgeCount).fill(-1);
-  // First user of each vertex pair; the partner array links the second user.
-  const firstUse = new Map<number, number>();
-  const partner = new Int32Array(edgeCount).fill(-1);
-  const sectorOf = new Int32Array(edgeCount);
-  const forward = new Uint8Array(edgeCount);
-  for (const ref of loops) {
-    const loop = ref.loop;
-    const n = loop.length;
-    for (let k = 0; k < n; k++) {
-      const index = ref.firstEdge + k;
-      const a = loop[k];
-      const b = loop[k + 1 === n ? 0 : k + 1];
-      sectorOf[index] = ref.sector;
-      forward[index] = a < b ? 1 : 0;
-      const key = edgeKey(a, b);
-      const first = firstUse.get(key);
-      if (first === undefined) {
-        firstUse.set(key, index);
-      } else if (first >= 0 && partner[first] < 0) {
-        partner[first] = index;
-        if (forward[first] !== forward[index]) {
-          neighbor[first] = ref.sector;
-          neighbor[index] = sectorOf[first];
-        }
-      } else if (first >= 0) {
-        // A third user: the edge is invalid and no portal at all.
-        neighbor[first] = -1;
-        neighbor[partner[first]] = -1;
-        firstUse.set(key, -1);
-      }
+  const edges = loopEdges(loops);
+  const reversed = reversedLoops(doc, loops);
+  const index = loopEdgeIndex(doc, edges);
+  const neighbor = new Int32Array(edges.count).fill(-1);
+  const { from, to } = edges;
+  for (let e = 0; e < edges.count; e++) {
+    const a = from[e], b = to[e];
+    if (a === b) continue;
+    let other = -1;
+    let users = 0;
+    for (let m = index.find(a, b); m >= 0; m = index.find(a, b, m)) {
+      users++;
+      if (m !== e) other = m;
     }
+    if (users !== 2) continue;
+    const sameDirection = from[other] === a;
+    const sameWinding = reversed[edges.loop[e]] === reversed[edges.loop[other]];
+    if (sameDirection !== sameWinding) neighbor[e] = edges.sector[other];
   }
   return neighbor;
 }

@@ -68,7 +68,7 @@ const UINT32_MAX = 2 ** 32 - 1;
 /** Reads the fields of one JSON object, reporting problems against its path and label. */
 class FieldReader {
   constructor(
-    private readonly report: ProblemReport,
+    readonly report: ProblemReport,
     readonly object: JsonObject,
     readonly path: string,
     /** Human name of the object, e.g. "Vertex 12", "Sector 3's polygon 0". */
@@ -87,7 +87,7 @@ class FieldReader {
     this.report.add("wrong-type", `${this.path}.${key}`, `${this.label}'s "${key}" is ${describe(value)}; it must be ${expected}.`);
   }
 
-  /** An integer in [min, max]; `unit` words the range, e.g. "map units". */
+  /** An integer in [min, max]; a missing optional field gives `fallback`. */
   integer(key: string, min: number, max: number, required: boolean, fallback = 0): number {
     const value = this.present(key, required, `an integer from ${min} to ${max}`);
     if (value === undefined) return fallback;
@@ -140,7 +140,13 @@ class FieldReader {
     return value;
   }
 
-  object_(key: string, required: boolean): JsonObject | undefined {
+  /** A required loop of vertex indices. */
+  loop(key: string, label: string, vertexCount: number): Loop {
+    const value = this.present(key, true, "an array of vertex indices");
+    return value === undefined ? [] : readLoop(value, `${this.path}.${key}`, label, vertexCount, this.report);
+  }
+
+  record(key: string, required: boolean): JsonObject | undefined {
     const value = this.present(key, required, "an object");
     if (value === undefined) return undefined;
     if (!isObject(value)) {
@@ -177,16 +183,16 @@ function readDocument(input: unknown, report: ProblemReport): LevelDocument | un
   }
   const name = root.string("name", true) ?? "";
   const source = root.string("source", false);
-  const vertices = readVertices(root.array("vertices", true) ?? [], report);
-  const vertexCount = vertices.length;
+  const vertexItems = root.array("vertices", true) ?? [];
+  const vertices = readVertices(vertexItems, report);
+  // Count the raw entries, so a malformed vertex does not shift later indices.
+  const vertexCount = vertexItems.length;
   const edges = readEdges(root.array("edges", true) ?? [], vertexCount, report);
   const sectors = readSectors(root.array("sectors", true) ?? [], vertexCount, report);
   const things = readThings(root.array("things", true) ?? [], report);
   const scripts = root.array("scripts", true) ?? [];
   const moves = root.array("moves", true) ?? [];
-  if (vertexCount > MAX_COORDINATE) {
-    report.add("out-of-range", "$.vertices", `The level has ${vertexCount} vertices, more than the ${MAX_COORDINATE} allowed; split it into several levels.`);
-  }
+  checkCounts(vertexCount, sectors, report);
   const document: LevelDocument = {
     format: LEVEL_FORMAT,
     version: LEVEL_VERSION,
@@ -202,38 +208,78 @@ function readDocument(input: unknown, report: ProblemReport): LevelDocument | un
   return document;
 }
 
-/** Applies `read` to each element that is an object; reports the others. */
+/** Limits of the compiled form (docs/compiled-level.md). */
+const MAX_VERTICES = 2 ** 20;
+const MAX_SECTORS = 2 ** 20;
+const MAX_LOOPS = 2 ** 22;
+const MAX_LOOP_EDGES = 2 ** 23;
+
+function checkCounts(vertexCount: number, sectors: Sector[], report: ProblemReport): void {
+  let loops = 0;
+  let edges = 0;
+  for (const sector of sectors) {
+    for (const polygon of sector.polygons) {
+      loops += 1 + polygon.holes.length;
+      edges += polygon.outer.length;
+      for (const hole of polygon.holes) edges += hole.length;
+    }
+  }
+  const limits: [number, number, string, string][] = [
+    [vertexCount, MAX_VERTICES, "$.vertices", "vertices"],
+    [sectors.length, MAX_SECTORS, "$.sectors", "sectors"],
+    [loops, MAX_LOOPS, "$.sectors", "loops"],
+    [edges, MAX_LOOP_EDGES, "$.sectors", "loop edges"],
+  ];
+  for (const [count, limit, path, what] of limits) {
+    if (count > limit) report.add("out-of-range", path, `The level has ${count} ${what}, more than the ${limit} allowed; split it into several levels.`);
+  }
+}
+
+/**
+ * Applies `read` to each element that is an object; reports the others and
+ * leaves them out (an error, so the document is not returned anyway).
+ */
 function readEach<T>(
   items: unknown[],
   path: string,
   label: (index: number) => string,
   report: ProblemReport,
   read: (fields: FieldReader, index: number) => T,
+  /** Optional fast path: the value when the item is plainly valid, else undefined. */
+  fast?: (item: JsonObject) => T | undefined,
 ): T[] {
   const result: T[] = [];
   for (let i = 0; i < items.length; i++) {
     const item = items[i];
-    const itemPath = `${path}[${i}]`;
     if (!isObject(item)) {
-      report.add("wrong-type", itemPath, `${label(i)} is ${describe(item)}; it must be an object.`);
+      report.add("wrong-type", `${path}[${i}]`, `${label(i)} is ${describe(item)}; it must be an object.`);
       continue;
     }
-    result.push(read(new FieldReader(report, item, itemPath, label(i)), i));
+    const quick = fast?.(item);
+    result.push(quick ?? read(new FieldReader(report, item, `${path}[${i}]`, label(i)), i));
   }
   return result;
 }
 
+function isCoordinate(value: unknown): value is number {
+  return typeof value === "number" && Number.isInteger(value) && value >= -MAX_COORDINATE && value <= MAX_COORDINATE;
+}
+
 function readVertices(items: unknown[], report: ProblemReport): Vertex[] {
-  return readEach(items, "$.vertices", (i) => `Vertex ${i}`, report, (fields) => ({
-    x: fields.coordinate("x", true),
-    y: fields.coordinate("y", true),
-  }));
+  return readEach(
+    items,
+    "$.vertices",
+    (i) => `Vertex ${i}`,
+    report,
+    (fields) => ({ x: fields.coordinate("x", true), y: fields.coordinate("y", true) }),
+    (item) => (isCoordinate(item.x) && isCoordinate(item.y) ? { x: item.x, y: item.y } : undefined),
+  );
 }
 
 function readSide(fields: FieldReader, key: "front" | "back"): Side | undefined {
-  const object = fields.object_(key, false);
+  const object = fields.record(key, false);
   if (!object) return undefined;
-  const side = new FieldReader(fields["report" as never], object, `${fields.path}.${key}`, `${fields.label}'s ${key} side`);
+  const side = new FieldReader(fields.report, object, `${fields.path}.${key}`, `${fields.label}'s ${key} side`);
   const result: Side = {};
   for (const slot of ["upper", "middle", "lower"] as const) {
     const material = side.string(slot, false);
@@ -242,6 +288,65 @@ function readSide(fields: FieldReader, key: "front" | "back"): Side | undefined 
   if (object.offsetX !== undefined) result.offsetX = side.coordinate("offsetX", false);
   if (object.offsetY !== undefined) result.offsetY = side.coordinate("offsetY", false);
   return result;
+}
+
+function isIndex(value: unknown, count: number): value is number {
+  return typeof value === "number" && Number.isInteger(value) && value >= 0 && value < count;
+}
+
+function isInteger(value: unknown, min: number, max: number): value is number {
+  return typeof value === "number" && Number.isInteger(value) && value >= min && value <= max;
+}
+
+/** A side whose fields are all valid, copied, or undefined (then the field reader words the problems). */
+function plainSide(value: unknown): Side | undefined {
+  if (!isObject(value)) return undefined;
+  const side: Side = {};
+  const { upper, middle, lower, offsetX, offsetY } = value;
+  if (upper !== undefined) {
+    if (typeof upper !== "string") return undefined;
+    side.upper = upper;
+  }
+  if (middle !== undefined) {
+    if (typeof middle !== "string") return undefined;
+    side.middle = middle;
+  }
+  if (lower !== undefined) {
+    if (typeof lower !== "string") return undefined;
+    side.lower = lower;
+  }
+  if (offsetX !== undefined) {
+    if (!isCoordinate(offsetX)) return undefined;
+    side.offsetX = offsetX;
+  }
+  if (offsetY !== undefined) {
+    if (!isCoordinate(offsetY)) return undefined;
+    side.offsetY = offsetY;
+  }
+  return side;
+}
+
+/** An edge record whose fields are all valid, copied, or undefined. */
+function plainEdge(item: JsonObject, vertexCount: number): Edge | undefined {
+  const { a, b, flags, special, tag, front, back, args } = item;
+  if (!isIndex(a, vertexCount) || !isIndex(b, vertexCount)) return undefined;
+  if (!isInteger(flags, 0, UINT32_MAX) || !isInteger(special, INT32_MIN, INT32_MAX) || !isInteger(tag, INT32_MIN, INT32_MAX)) return undefined;
+  const edge: Edge = { a, b, flags, special, tag };
+  if (front !== undefined) {
+    const side = plainSide(front);
+    if (!side) return undefined;
+    edge.front = side;
+  }
+  if (back !== undefined) {
+    const side = plainSide(back);
+    if (!side) return undefined;
+    edge.back = side;
+  }
+  if (args !== undefined) {
+    if (!Array.isArray(args) || !args.every((arg) => isInteger(arg, INT32_MIN, INT32_MAX))) return undefined;
+    edge.args = args.slice();
+  }
+  return edge;
 }
 
 function readEdges(items: unknown[], vertexCount: number, report: ProblemReport): Edge[] {
@@ -260,7 +365,7 @@ function readEdges(items: unknown[], vertexCount: number, report: ProblemReport)
     const args = fields.array("args", false);
     if (args) edge.args = readIntegerList(args, `${fields.path}.args`, `${fields.label}'s args`, report);
     return edge;
-  });
+  }, (item) => plainEdge(item, vertexCount));
 }
 
 function readVertexIndex(fields: FieldReader, key: string, vertexCount: number, report: ProblemReport): number {
@@ -311,14 +416,11 @@ function readLoop(value: unknown, path: string, label: string, vertexCount: numb
 function readSectors(items: unknown[], vertexCount: number, report: ProblemReport): Sector[] {
   return readEach(items, "$.sectors", (i) => `Sector ${i}`, report, (fields, sectorIndex) => {
     const polygonItems = fields.array("polygons", true) ?? [];
-    if (fields.object.polygons !== undefined && Array.isArray(fields.object.polygons) && polygonItems.length === 0) {
+    if (Array.isArray(fields.object.polygons) && polygonItems.length === 0) {
       report.add("out-of-range", `${fields.path}.polygons`, `Sector ${sectorIndex} has no polygons; give it an outer loop or delete the sector.`);
     }
     const polygons = readEach(polygonItems, `${fields.path}.polygons`, (p) => `Sector ${sectorIndex}'s polygon ${p}`, report, (polygonFields): Polygon => {
-      const outerValue = polygonFields.object.outer;
-      const outer = outerValue === undefined
-        ? (polygonFields.array("outer", true), [])
-        : readLoop(outerValue, `${polygonFields.path}.outer`, `${polygonFields.label}'s outer loop`, vertexCount, report);
+      const outer = polygonFields.loop("outer", `${polygonFields.label}'s outer loop`, vertexCount);
       const holeItems = polygonFields.array("holes", true) ?? [];
       const holes = holeItems.map((hole, h) =>
         readLoop(hole, `${polygonFields.path}.holes[${h}]`, `${polygonFields.label}'s hole ${h}`, vertexCount, report),

@@ -1,0 +1,71 @@
+# Wrightwood C core. Outputs go to build/ (gitignored).
+#   make wasm        build/core.wasm (+ import/export check)
+#   make test        native unit tests, then the same under ASan/UBSan
+#   make bench       build/bench_locate
+#   make fuzz        build/fuzz_level (libFuzzer); make fuzz-smoke runs it ~20 s
+#   make check-determinism   native vs wasm checksum on the synthetic level
+CLANG := clang-19
+BUILD := build
+SRC := src/base.c src/level.c src/grid.c src/locate.c src/geometry.c src/collide.c
+WASM_SRC := $(SRC) src/wasm_api.c
+TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_collide.c test/scenes.c
+HEADERS := $(wildcard include/ww/*.h) src/core.h test/scenes.h test/test_macros.h
+STAMP := $(shell cat $(SRC) src/wasm_api.c include/ww/*.h | sha256sum | cut -c1-12)
+
+COMMON := -std=c11 -Iinclude -ffp-contract=off -DWW_BUILD_STAMP='"$(STAMP)"'
+WARN := -Wall -Wextra -Werror
+WASM_FLAGS := --target=wasm32-wasi --sysroot=/usr -O3 -flto -nostartfiles -Wl,--no-entry -Wl,-z,stack-size=1048576 \
+	-Wl,--strip-debug $(COMMON) $(WARN)
+
+.PHONY: all wasm test bench fuzz fuzz-smoke clean check-wasm check-determinism
+
+all: wasm test bench
+
+$(BUILD):
+	mkdir -p $(BUILD)
+
+wasm: $(BUILD)/core.wasm check-wasm
+
+$(BUILD)/core.wasm: $(WASM_SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) $(WASM_FLAGS) $(WASM_SRC) -o $@
+
+# Fails unless the imports are exactly env.ww_host_log and env.ww_host_abort.
+check-wasm: $(BUILD)/core.wasm
+	node scripts/check-wasm.mjs $(BUILD)/core.wasm
+	node scripts/smoke-wasm.mjs $(BUILD)/core.wasm
+
+$(BUILD)/test_native: $(SRC) $(TEST_SRC) $(HEADERS) | $(BUILD)
+	gcc -O1 -g $(COMMON) $(WARN) -Itest $(SRC) $(TEST_SRC) -lm -o $@
+
+$(BUILD)/test_sanitize: $(SRC) $(TEST_SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer $(COMMON) $(WARN) -Itest \
+		$(SRC) $(TEST_SRC) -lm -o $@
+
+test: $(BUILD)/test_native $(BUILD)/test_sanitize
+	mkdir -p $(BUILD)/fuzz_corpus
+	WW_FUZZ_SEED_DIR=$(BUILD)/fuzz_corpus ./$(BUILD)/test_native
+	./$(BUILD)/test_sanitize
+
+bench: $(BUILD)/bench_locate
+
+$(BUILD)/bench_locate: bench/bench_locate.c test/scenes.c $(SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) -O3 $(COMMON) $(WARN) -Itest bench/bench_locate.c test/scenes.c $(SRC) -lm -o $@
+
+fuzz: $(BUILD)/fuzz_level
+
+$(BUILD)/fuzz_level: fuzz/fuzz_level.c $(SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(COMMON) $(WARN) fuzz/fuzz_level.c $(SRC) -lm -o $@
+
+fuzz-smoke: $(BUILD)/fuzz_level $(BUILD)/test_native
+	mkdir -p $(BUILD)/fuzz_corpus $(BUILD)/fuzz_work
+	WW_FUZZ_SEED_DIR=$(BUILD)/fuzz_corpus ./$(BUILD)/test_native > /dev/null
+	./$(BUILD)/fuzz_level -max_total_time=20 -max_len=8192 -print_final_stats=1 $(BUILD)/fuzz_work $(BUILD)/fuzz_corpus
+
+clean:
+	rm -rf $(BUILD)
+
+# Native and wasm must give the same sector for every point (checksums compared).
+check-determinism: $(BUILD)/bench_locate $(BUILD)/core.wasm
+	./$(BUILD)/bench_locate --synthetic 400000 1 --write $(BUILD)/synthetic.wwlv $(BUILD)/synthetic_points.f64 | head -1 > $(BUILD)/native.json
+	node scripts/bench-wasm.mjs $(BUILD)/synthetic.wwlv $(BUILD)/synthetic_points.f64 1 > $(BUILD)/wasm.json
+	node -e 'const f=require("fs");const a=JSON.parse(f.readFileSync("$(BUILD)/native.json"));const b=JSON.parse(f.readFileSync("$(BUILD)/wasm.json"));console.log("native", a.checksum, "wasm", b.checksum);process.exit(a.checksum===b.checksum?0:1)'

@@ -1,0 +1,154 @@
+// Private core declarations: context, allocation helpers, level representation.
+#pragma once
+
+#include "ww/base.h"
+#include "ww/level.h"
+
+#include <string.h>
+
+// ---- context and memory (base.c) ----
+
+typedef struct wwLevel wwLevel;
+
+typedef struct wwLevelSlot
+{
+	wwLevel* level;      // NULL when free
+	uint16_t generation; // current generation of this slot (1..0x7fff)
+} wwLevelSlot;
+
+struct wwContext
+{
+	wwHooks hooks;
+	size_t memoryLimit;
+	size_t bytesInUse;
+	size_t bytesPeak;
+	uint32_t allocationCount;
+	wwLevelSlot slots[WW_MAX_LEVELS];
+};
+
+// Allocate through the host hook with a size header so the context can count bytes.
+void* ww_Alloc(wwContext* context, size_t size);
+void ww_Free(wwContext* context, void* memory);
+void ww_Log(const wwContext* context, const char* message);
+void ww_Abort(const wwContext* context, const char* message);
+
+#define WW_ASSERT(context, condition) \
+	do { if (!(condition)) ww_Abort((context), "assertion failed: " #condition); } while (0)
+
+// Tiny string builder (the core links no stdio: printf would pull WASI imports).
+typedef struct wwStr
+{
+	char* buffer;
+	size_t capacity;
+	size_t length;
+} wwStr;
+
+void ww_StrAppend(wwStr* s, const char* text);
+void ww_StrAppendInt(wwStr* s, int64_t value);
+
+// ---- little-endian reads from unaligned bytes ----
+
+static inline uint32_t ww_ReadU32(const uint8_t* p)
+{
+	return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
+}
+
+static inline int32_t ww_ReadI32(const uint8_t* p)
+{
+	uint32_t u = ww_ReadU32(p);
+	int32_t v;
+	memcpy(&v, &u, 4);
+	return v;
+}
+
+static inline uint16_t ww_ReadU16(const uint8_t* p)
+{
+	return (uint16_t)(p[0] | (p[1] << 8));
+}
+
+// ---- level representation ----
+
+typedef struct wwEdge
+{
+	int32_t ax, ay, bx, by; // segment, map units
+	int32_t sector;         // owning sector
+	int32_t neighbor;       // -1 solid
+	uint32_t flags;
+	uint32_t isWall;        // neighbor == -1 or blocking flag
+} wwEdge;
+
+typedef struct wwSector
+{
+	int32_t floor, ceiling;
+	uint32_t light;
+	uint32_t firstLoop, loopCount;
+	uint32_t firstEdge, edgeCount; // edges of all loops are contiguous
+	uint32_t rank;                 // position in (|area|, index) order: lower rank wins
+	int64_t doubleArea;            // |sum of signed loop areas| * 2, exact
+} wwSector;
+
+typedef struct wwLoop
+{
+	uint32_t firstEdge, edgeCount;
+} wwLoop;
+
+// Mixed cells live in one u32 stream so a query reads one contiguous record:
+//
+//   header (4 words): refX256, refY256 (reference point r in 1/256 map units, i32),
+//                     background sector (i32, -1 none), candidateCount | before << 16
+//   per candidate (3 words): sector, segCount | insideAtRef << 16, first index into segEdge
+//     then segCount segments (4 words each): a - r and b - r in 1/256 map units (i32),
+//     oriented so r lies to the left of a->b.
+//
+// Candidates are sorted by sector rank (best first); `before` of them outrank the
+// background sector. r lies inside the cell and on no edge; coordinates relative to
+// r scaled by 256 are exact integers (r has 8 fractional bits, |a - r| < 2^22).
+#define WW_MIXED_HEADER_WORDS 4
+#define WW_CANDIDATE_WORDS 3
+#define WW_SEG_WORDS 4
+
+// cell word: WW_CELL_MIXED bit set -> offset of a mixed record in `stream`;
+// otherwise sector + 1 (0 = none)
+#define WW_CELL_MIXED 0x80000000u
+
+typedef struct wwGrid
+{
+	double originX, originY; // lower-left corner of cell (0, 0), map units
+	double invCellSize;
+	int32_t cellSize;        // map units
+	int32_t width, height;   // cells
+	uint32_t* cells;
+	uint32_t* stream;        // mixed cell records
+	uint32_t streamLength;   // words
+	uint32_t* segEdge;       // global edge index of each stored segment
+	uint32_t mixedCount;
+	uint32_t candidateCount;
+	uint32_t segCount;
+} wwGrid;
+
+struct wwLevel
+{
+	uint32_t vertexCount, sectorCount, loopCount, edgeCount;
+	wwSector* sectors;
+	wwLoop* loops;
+	wwEdge* edges;
+	int32_t minX, minY, maxX, maxY; // vertex bounds of all edges (map units)
+	wwGrid grid;
+	size_t heapBytes;
+};
+
+// level.c
+const wwLevel* ww_GetLevel(const wwContext* context, wwLevelId id);
+
+// grid.c: build the index; returns false on allocation failure.
+bool ww_BuildGrid(wwContext* context, wwLevel* level, double cellsPerEdge);
+void ww_DestroyGrid(wwContext* context, wwLevel* level);
+void* ww_LevelAlloc(wwContext* context, wwLevel* level, size_t size);
+
+// locate.c
+int32_t ww_LocateIndexed(const wwLevel* level, double x, double y);
+int32_t ww_LocateBrute(const wwLevel* level, double x, double y, wwLocateMethod method);
+bool ww_CrossingContains(const wwLevel* level, int32_t sector, double x, double y);
+bool ww_QuadrantContains(const wwLevel* level, int32_t sector, double x, double y);
+// Offset of the mixed record of the cell containing (x, y), or -1 (uniform / outside).
+int64_t ww_MixedRecordAt(const wwLevel* level, double x, double y);

@@ -1,0 +1,193 @@
+// Arm's length: nearest point on a segment, nearest wall through the grid, and a
+// circle that slides along walls.
+#include "core.h"
+
+#include <math.h>
+
+wwVec2 wwNearestPointOnSegment(wwVec2 a, wwVec2 b, wwVec2 point)
+{
+	// Dot of (point - a) with the segment: <= 0 means the angle at a is obtuse, so a
+	// is nearest; likewise at b. Otherwise the two dots split the segment in the ratio
+	// of the projections (no square root, one divide).
+	double dotA = (point.x - a.x) * (b.x - a.x) + (point.y - a.y) * (b.y - a.y);
+	if (dotA <= 0.0)
+		return a;
+	double dotB = (point.x - b.x) * (a.x - b.x) + (point.y - b.y) * (a.y - b.y);
+	if (dotB <= 0.0)
+		return b;
+	double t = dotA / (dotA + dotB);
+	return wwMakeVec2(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t);
+}
+
+typedef struct wwWallSearch
+{
+	double bestD2;
+	int32_t bestEdge;
+	wwVec2 bestPoint;
+} wwWallSearch;
+
+static void ww_ScanCell(const wwLevel* level, uint32_t word, wwVec2 p, int32_t sector, wwWallSearch* ws)
+{
+	if ((word & WW_CELL_MIXED) == 0)
+		return; // uniform cells hold no edges
+	const wwGrid* g = &level->grid;
+	const uint32_t* h = g->stream + (word & ~WW_CELL_MIXED);
+	uint32_t count = h[3] & 0xffff;
+	const uint32_t* c = h + WW_MIXED_HEADER_WORDS;
+	for (uint32_t k = 0; k < count; ++k)
+	{
+		uint32_t segCount = c[1] & 0xffff;
+		if (sector < 0 || (int32_t)c[0] == sector)
+		{
+			for (uint32_t q = 0; q < segCount; ++q)
+			{
+				uint32_t ei = g->segEdge[c[2] + q];
+				const wwEdge* e = level->edges + ei;
+				if (!e->isWall)
+					continue;
+				wwVec2 n = wwNearestPointOnSegment(wwMakeVec2(e->ax, e->ay), wwMakeVec2(e->bx, e->by), p);
+				double d2 = (n.x - p.x) * (n.x - p.x) + (n.y - p.y) * (n.y - p.y);
+				// Ties go to the lower edge index so the answer never depends on scan order.
+				if (d2 < ws->bestD2 || (d2 == ws->bestD2 && (int32_t)ei < ws->bestEdge))
+				{
+					ws->bestD2 = d2;
+					ws->bestEdge = (int32_t)ei;
+					ws->bestPoint = n;
+				}
+			}
+		}
+		c += WW_CANDIDATE_WORDS + WW_SEG_WORDS * segCount;
+	}
+}
+
+static int32_t ww_ClampIndex(double v, int32_t n)
+{
+	if (!(v >= 0.0))
+		return 0;
+	return v >= (double)n ? n - 1 : (int32_t)v;
+}
+
+// Ring search: scan cells at Chebyshev distance k from p's cell; any unseen edge lies
+// outside the scanned rectangle, hence farther than the distance from p to the
+// nearest rectangle side that is not the grid border.
+static bool ww_FindNearestWall(const wwLevel* level, wwVec2 p, int32_t sector, wwWallHit* hit)
+{
+	const wwGrid* g = &level->grid;
+	if (level->edgeCount == 0 || !isfinite(p.x) || !isfinite(p.y))
+		return false;
+	int32_t cx = ww_ClampIndex((p.x - g->originX) * g->invCellSize, g->width);
+	int32_t cy = ww_ClampIndex((p.y - g->originY) * g->invCellSize, g->height);
+	wwWallSearch ws = { INFINITY, -1, { 0.0, 0.0 } };
+	int32_t maxRing = g->width > g->height ? g->width : g->height;
+	for (int32_t k = 0; k <= maxRing; ++k)
+	{
+		int32_t i0 = cx - k, i1 = cx + k, j0 = cy - k, j1 = cy + k;
+		for (int32_t j = j0; j <= j1; ++j)
+		{
+			if (j < 0 || j >= g->height)
+				continue;
+			bool edgeRow = j == j0 || j == j1;
+			for (int32_t i = i0; i <= i1; i += (edgeRow ? 1 : i1 - i0))
+			{
+				if (i >= 0 && i < g->width)
+					ww_ScanCell(level, g->cells[j * g->width + i], p, sector, &ws);
+				if (i1 == i0)
+					break;
+			}
+		}
+		double bound = INFINITY;
+		double s = g->cellSize;
+		if (i0 > 0)
+			bound = fmin(bound, p.x - (g->originX + i0 * s));
+		if (i1 < g->width - 1)
+			bound = fmin(bound, g->originX + (i1 + 1) * s - p.x);
+		if (j0 > 0)
+			bound = fmin(bound, p.y - (g->originY + j0 * s));
+		if (j1 < g->height - 1)
+			bound = fmin(bound, g->originY + (j1 + 1) * s - p.y);
+		if (bound == INFINITY || (ws.bestEdge >= 0 && ws.bestD2 <= bound * bound))
+			break;
+	}
+	if (ws.bestEdge < 0)
+		return false;
+	hit->distance = sqrt(ws.bestD2);
+	hit->point = ws.bestPoint;
+	hit->edgeIndex = ws.bestEdge;
+	hit->sector = level->edges[ws.bestEdge].sector;
+	return true;
+}
+
+bool wwLevel_NearestWall(const wwContext* context, wwLevelId id, wwVec2 point, int32_t sector, wwWallHit* hit)
+{
+	const wwLevel* level = ww_GetLevel(context, id);
+	if (level == NULL || hit == NULL || sector < WW_ALL_SECTORS || (sector >= 0 && (uint32_t)sector >= level->sectorCount))
+		return false;
+	if (sector == WW_SECTOR_AT_POINT)
+		sector = ww_LocateIndexed(level, point.x, point.y); // -1 outside: all walls
+	return ww_FindNearestWall(level, point, sector < 0 ? -1 : sector, hit);
+}
+
+// Push the circle out of every wall closer than radius (nearest first, a few rounds),
+// removing the into-wall part of the remaining motion so it slides.
+static wwVec2 ww_Resolve(const wwLevel* level, wwVec2 pos, wwVec2 previous, double radius, wwVec2* remaining, int32_t* contacts)
+{
+	for (int iter = 0; iter < 8; ++iter)
+	{
+		wwWallHit hit;
+		if (!ww_FindNearestWall(level, pos, -1, &hit) || hit.distance >= radius)
+			break;
+		wwVec2 away = wwSub2(pos, hit.point);
+		double len = sqrt(wwDot2(away, away));
+		if (len == 0.0)
+		{
+			away = wwSub2(previous, hit.point); // exactly on the wall: back out the way we came
+			len = sqrt(wwDot2(away, away));
+			if (len == 0.0)
+				break;
+		}
+		wwVec2 normal = wwScale2(1.0 / len, away);
+		pos = wwAdd2(hit.point, wwScale2(radius, normal));
+		double into = wwDot2(*remaining, normal);
+		if (into < 0.0)
+			*remaining = wwSub2(*remaining, wwScale2(into, normal));
+		*contacts += 1;
+	}
+	return pos;
+}
+
+bool wwLevel_Slide(const wwContext* context, wwLevelId id, wwVec2 start, wwVec2 delta, double radius, wwSlideResult* result)
+{
+	const wwLevel* level = ww_GetLevel(context, id);
+	if (level == NULL || result == NULL || !isfinite(start.x) || !isfinite(start.y) || !isfinite(delta.x) ||
+		!isfinite(delta.y) || !isfinite(radius))
+		return false;
+	radius = radius > 0.0 ? radius : 0.0;
+	// Steps no longer than radius/2 keep the center from crossing a wall between two
+	// resolves; the floor keeps the step count finite for tiny radii.
+	double stepLength = fmax(radius * 0.5, 1.0 / 64.0);
+	double length = sqrt(wwDot2(delta, delta));
+	double stepCount = ceil(length / stepLength);
+	if (stepCount > WW_MAX_SLIDE_STEPS)
+	{
+		// Longer moves are truncated rather than allowed to tunnel.
+		delta = wwScale2(WW_MAX_SLIDE_STEPS * stepLength / length, delta);
+		stepCount = WW_MAX_SLIDE_STEPS;
+	}
+	int32_t steps = stepCount < 1.0 ? 1 : (int32_t)stepCount;
+	int32_t contacts = 0;
+	wwVec2 remaining = delta;
+	wwVec2 pos = radius > 0.0 ? ww_Resolve(level, start, start, radius, &remaining, &contacts) : start;
+	for (int32_t i = 0; i < steps; ++i)
+	{
+		wwVec2 move = wwScale2(1.0 / (double)(steps - i), remaining);
+		wwVec2 previous = pos;
+		pos = wwAdd2(pos, move);
+		remaining = wwSub2(remaining, move);
+		if (radius > 0.0)
+			pos = ww_Resolve(level, pos, previous, radius, &remaining, &contacts);
+	}
+	result->position = pos;
+	result->sector = ww_LocateIndexed(level, pos.x, pos.y);
+	result->contacts = contacts;
+	return true;
+}

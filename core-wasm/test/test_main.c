@@ -1,0 +1,17 @@
+// Test runner: one suite per module; exits non-zero on the first failure.
+#include "test_macros.h"
+
+int test_level(void);
+int test_locate(void);
+int test_geometry(void);
+int test_collide(void);
+
+int main(void)
+{
+	RUN_TEST(test_level);
+	RUN_TEST(test_locate);
+	RUN_TEST(test_geometry);
+	RUN_TEST(test_collide);
+	printf("all tests passed\n");
+	return 0;
+}

@@ -1,0 +1,44 @@
+// Crash capture: a trap in the core shows a report; the document is kept and
+// hover works again after the worker restarts.
+
+import { expect, test } from "@playwright/test";
+import { getDocument, hoverAndCheck, interiorPoint, openApp } from "./helpers";
+
+test("a core crash shows a report that can be copied, and the editor keeps working", async ({ page, context }) => {
+  await context.grantPermissions(["clipboard-read", "clipboard-write"]);
+  await openApp(page);
+  const before = await getDocument(page);
+  const buildId = (await page.locator('#level-panel [data-field="core-build"]').textContent())!.trim();
+  expect(buildId).not.toBe("");
+  expect(buildId).not.toBe("…");
+  await hoverAndCheck(page, before, interiorPoint(before, 0));
+
+  await page.evaluate(() => window.wrightwood.coreCrashTest());
+  const dialog = page.locator("#crash-dialog");
+  await expect(dialog).toBeVisible();
+  await expect(dialog).toContainText("The simulation core crashed");
+  await expect(dialog.locator('[data-field="crash-build"]')).toHaveText(buildId);
+  const trap = (await dialog.locator('[data-field="crash-message"]').textContent())!.trim();
+  expect(trap.length).toBeGreaterThan(0);
+  const report = await dialog.locator("textarea").inputValue();
+  expect(report).toContain(buildId);
+  expect(report).toContain(trap);
+  expect(report).toContain("debugTrap");
+  expect(report).toContain("loadLevel blob=<");
+  expect(report).toContain("sectorAt");
+  expect(await page.evaluate(() => window.wrightwood.crashCount())).toBe(1);
+
+  await dialog.getByRole("button", { name: "Copy report" }).click();
+  await expect(dialog.locator(".copy-status")).toHaveText("Copied to the clipboard.");
+  const clipboard = await page.evaluate(() => navigator.clipboard.readText());
+  expect(clipboard).toBe(report);
+
+  await dialog.getByRole("button", { name: "Close" }).click();
+  await expect(dialog).toHaveCount(0);
+  expect(await getDocument(page)).toEqual(before);
+
+  // The restarted core has the level again: hover answers the right sectors.
+  expect(await hoverAndCheck(page, before, interiorPoint(before, 1))).toBe(1);
+  expect(await hoverAndCheck(page, before, interiorPoint(before, 0))).toBe(0);
+  expect(await page.evaluate(() => window.wrightwood.ready())).toBe(true);
+});

@@ -1,0 +1,136 @@
+// Shared helpers for the end-to-end tests: the page's test API, and an
+// independent even-odd point-in-polygon over the document (so expected
+// answers come from the document, not from the code under test).
+
+import { expect, type Page } from "@playwright/test";
+import type { LevelDocument } from "../../web/src/level/types";
+import type { WrightwoodTestApi } from "../../web/src/ui/testApi";
+
+declare global {
+  interface Window {
+    wrightwood: WrightwoodTestApi;
+  }
+}
+
+export interface Pt {
+  x: number;
+  y: number;
+}
+
+/** Every loop of sector `s` as arrays of points. */
+function sectorLoops(doc: LevelDocument, s: number): Pt[][] {
+  const v = doc.vertices;
+  return doc.sectors[s].polygons.flatMap((p) => [p.outer, ...p.holes]).map((loop) => loop.map((i) => v[i]));
+}
+
+/** Even-odd rule over all loops of the sector. */
+export function pointInSector(doc: LevelDocument, s: number, x: number, y: number): boolean {
+  let inside = false;
+  for (const loop of sectorLoops(doc, s)) {
+    for (let i = 0, j = loop.length - 1; i < loop.length; j = i++) {
+      const a = loop[i];
+      const b = loop[j];
+      if (a.y > y !== b.y > y && x < ((b.x - a.x) * (y - a.y)) / (b.y - a.y) + a.x) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+/** The sector containing (x, y) by the test's own point-in-polygon, or -1. */
+export function expectedSector(doc: LevelDocument, x: number, y: number): number {
+  for (let s = 0; s < doc.sectors.length; s++) if (pointInSector(doc, s, x, y)) return s;
+  return -1;
+}
+
+function segmentDistance(p: Pt, a: Pt, b: Pt): number {
+  const dx = b.x - a.x;
+  const dy = b.y - a.y;
+  const len2 = dx * dx + dy * dy;
+  const t = len2 === 0 ? 0 : Math.max(0, Math.min(1, ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2));
+  return Math.hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
+
+/** Distance from (x, y) to the nearest loop edge of any sector. */
+export function distanceToEdges(doc: LevelDocument, x: number, y: number): number {
+  let best = Infinity;
+  for (let s = 0; s < doc.sectors.length; s++) {
+    for (const loop of sectorLoops(doc, s)) {
+      for (let i = 0; i < loop.length; i++) best = Math.min(best, segmentDistance({ x, y }, loop[i], loop[(i + 1) % loop.length]));
+    }
+  }
+  return best;
+}
+
+export function sectorBounds(doc: LevelDocument, s: number) {
+  const points = sectorLoops(doc, s).flat();
+  const xs = points.map((p) => p.x);
+  const ys = points.map((p) => p.y);
+  return { minX: Math.min(...xs), minY: Math.min(...ys), maxX: Math.max(...xs), maxY: Math.max(...ys) };
+}
+
+/** A point inside sector `s` as far as a coarse grid search finds from any edge. */
+export function interiorPoint(doc: LevelDocument, s: number): Pt {
+  const box = sectorBounds(doc, s);
+  let best: Pt | null = null;
+  let bestDistance = -1;
+  const n = 24;
+  for (let i = 1; i < n; i++) {
+    for (let j = 1; j < n; j++) {
+      const x = box.minX + ((box.maxX - box.minX) * i) / n;
+      const y = box.minY + ((box.maxY - box.minY) * j) / n;
+      if (!pointInSector(doc, s, x, y)) continue;
+      const d = distanceToEdges(doc, x, y);
+      if (d > bestDistance) {
+        bestDistance = d;
+        best = { x, y };
+      }
+    }
+  }
+  if (!best) throw new Error(`no interior point found for sector ${s}`);
+  return best;
+}
+
+export async function openApp(page: Page, query = ""): Promise<void> {
+  await page.goto(`/${query}`);
+  await waitReady(page);
+}
+
+export async function waitReady(page: Page): Promise<void> {
+  await expect.poll(() => page.evaluate(() => window.wrightwood?.ready() ?? false), { timeout: 30_000 }).toBe(true);
+}
+
+export function getDocument(page: Page): Promise<LevelDocument> {
+  return page.evaluate(() => window.wrightwood.document()!);
+}
+
+/** Page coordinates of a world point, rounded to whole pixels (what a real mouse reports). */
+export async function pageOf(page: Page, p: Pt): Promise<Pt> {
+  const screen = await page.evaluate(([x, y]) => window.wrightwood.worldToScreen(x, y), [p.x, p.y] as const);
+  return { x: Math.round(screen.x), y: Math.round(screen.y) };
+}
+
+export async function worldAt(page: Page, p: Pt): Promise<Pt> {
+  return page.evaluate(([x, y]) => window.wrightwood.screenToWorld(x, y), [p.x, p.y] as const);
+}
+
+/**
+ * Moves the mouse over world point `p` and waits until the side panel shows the
+ * sector the test expects there (computed from the document). Returns it.
+ */
+export async function hoverAndCheck(page: Page, doc: LevelDocument, p: Pt): Promise<number> {
+  const screen = await pageOf(page, p);
+  // Move from a neighbouring pixel first so a move to the same spot still fires an event.
+  await page.mouse.move(screen.x + 1, screen.y);
+  await page.mouse.move(screen.x, screen.y);
+  const world = await worldAt(page, screen);
+  const expected = expectedSector(doc, world.x, world.y);
+  await expect.poll(() => page.evaluate(() => window.wrightwood.hoveredSector())).toBe(expected);
+  const index = page.locator('#sector-panel [data-field="sector-index"]');
+  if (expected >= 0) {
+    await expect(index).toHaveText(String(expected));
+    await expect(page.locator('#sector-panel [data-field="sector-floor"]')).toHaveText(String(doc.sectors[expected].floor));
+  } else {
+    await expect(page.locator("#sector-panel .empty")).toBeVisible();
+  }
+  return expected;
+}

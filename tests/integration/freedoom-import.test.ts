@@ -1,0 +1,164 @@
+// Imports every map of the Debian freedoom package's freedoom1.wad and freedoom2.wad
+// and checks the documents against the WAD's own records, read here independently.
+
+import { existsSync, readFileSync } from "node:fs";
+import { afterAll, describe, expect, it } from "vitest";
+import { importMap, listMaps, type ImportWarning, type MapEntry } from "../../web/src/import/index";
+import { validateLevel } from "../../web/src/level/validate";
+import type { LevelDocument, Problem } from "../../web/src/level/types";
+
+const WAD_DIR = "/usr/share/games/doom";
+const WADS = ["freedoom1.wad", "freedoom2.wad"];
+
+/**
+ * Sectors the importer keeps with no polygons although sidedefs refer to them, because
+ * their lines enclose no area. Each one must come with an importer warning, and it is
+ * the only validation error allowed (validate.ts rejects sectors with no polygons).
+ */
+const KNOWN_EMPTY_SECTORS = ["freedoom1.wad E3M6 sector 110"];
+
+interface WadRecords {
+  vertices: Array<[number, number]>;
+  linedefs: Array<{ v1: number; v2: number; flags: number; special: number; tag: number; front: number; back: number }>;
+  sidedefSectors: number[];
+  sectorCount: number;
+}
+
+/** Reads the map's records straight from the lumps, without the importer. */
+function readRecords(bytes: Uint8Array, map: MapEntry): WadRecords {
+  const view = (name: string) => {
+    const lump = map.lumps.get(name)!;
+    return { view: new DataView(bytes.buffer, bytes.byteOffset + lump.offset, lump.size), size: lump.size };
+  };
+  const v = view("VERTEXES");
+  const vertices: Array<[number, number]> = [];
+  for (let at = 0; at < v.size; at += 4) vertices.push([v.view.getInt16(at, true), v.view.getInt16(at + 2, true)]);
+  const l = view("LINEDEFS");
+  const linedefs: WadRecords["linedefs"] = [];
+  for (let at = 0; at < l.size; at += 14) {
+    const side = (o: number) => (l.view.getUint16(at + o, true) === 0xffff ? -1 : l.view.getUint16(at + o, true));
+    linedefs.push({
+      v1: l.view.getUint16(at, true), v2: l.view.getUint16(at + 2, true), flags: l.view.getUint16(at + 4, true),
+      special: l.view.getUint16(at + 6, true), tag: l.view.getUint16(at + 8, true), front: side(10), back: side(12),
+    });
+  }
+  const s = view("SIDEDEFS");
+  const sidedefSectors: number[] = [];
+  for (let at = 0; at < s.size; at += 30) sidedefSectors.push(s.view.getUint16(at + 28, true));
+  return { vertices, linedefs, sidedefSectors, sectorCount: map.lumps.get("SECTORS")!.size / 26 };
+}
+
+const warningTotals = new Map<string, number>();
+const problemTotals = new Map<string, number>();
+let mapCount = 0;
+
+function count(totals: Map<string, number>, key: string): void {
+  totals.set(key, (totals.get(key) ?? 0) + 1);
+}
+
+afterAll(() => {
+  if (mapCount === 0) return;
+  const show = (totals: Map<string, number>) =>
+    [...totals].sort((a, b) => b[1] - a[1]).map(([k, n]) => `  ${k}: ${n}`).join("\n");
+  console.log(`freedoom import over ${mapCount} maps\nimporter warnings:\n${show(warningTotals)}\nvalidation problems:\n${show(problemTotals)}`);
+});
+
+const available = WADS.every((wad) => existsSync(`${WAD_DIR}/${wad}`));
+
+describe.skipIf(!available)("freedoom import", () => {
+  const wads = WADS.map((name) => ({ name, bytes: new Uint8Array(readFileSync(`${WAD_DIR}/${name}`)) }));
+
+  it("lists the 68 maps", () => {
+    const maps = wads.flatMap((wad) => listMaps(wad.bytes).map((m) => `${wad.name} ${m.name} ${m.format}`));
+    expect(maps).toHaveLength(68);
+    expect(maps.filter((m) => m.endsWith(" doom"))).toHaveLength(68);
+  });
+
+  for (const wad of wads) {
+    for (const map of listMaps(wad.bytes)) {
+      it(`${wad.name} ${map.name}`, () => {
+        mapCount++;
+        const { document, warnings } = importMap(wad.bytes, map.name);
+        for (const w of warnings) count(warningTotals, w.code);
+        const records = readRecords(wad.bytes, map);
+        checkAgainstWad(`${wad.name} ${map.name}`, document, warnings, records);
+
+        if (wad.name === "freedoom2.wad" && map.name === "MAP12") {
+          expect(document.sectors).toHaveLength(1692);
+          expect(document.edges).toHaveLength(10884);
+        }
+
+        // Validation (web/src/level/validate.ts): no errors, except the known empty sectors.
+        const { problems } = validateLevel(JSON.parse(JSON.stringify(document)));
+        for (const p of problems) count(problemTotals, `${p.severity}:${p.code}`);
+        const errors = problems.filter((p: Problem) => p.severity === "error");
+        const allowed = errors.filter((p) => {
+          const match = /^\$\.sectors\[(\d+)\]\.polygons$/.exec(p.path);
+          return match !== null && KNOWN_EMPTY_SECTORS.includes(`${wad.name} ${map.name} sector ${match[1]}`);
+        });
+        expect(errors.filter((p) => !allowed.includes(p)).map((p) => `${p.path}: ${p.message}`)).toEqual([]);
+
+        // ---- LEAD: pack the validated document and load it into the wasm core here. ----
+      });
+    }
+  }
+});
+
+function checkAgainstWad(label: string, document: LevelDocument, warnings: ImportWarning[], records: WadRecords): void {
+  // Sectors: one per SECTORS record, in order.
+  expect(document.sectors).toHaveLength(records.sectorCount);
+
+  // Vertices: every WAD vertex, coordinates exactly as stored.
+  expect(document.vertices).toHaveLength(records.vertices.length);
+  records.vertices.forEach(([x, y], i) => {
+    if (document.vertices[i].x !== x || document.vertices[i].y !== y) {
+      throw new Error(`${label}: vertex ${i} is (${document.vertices[i].x}, ${document.vertices[i].y}), WAD says (${x}, ${y})`);
+    }
+  });
+
+  // Edges: each record matches the next usable linedef, in order (skipped ones are warned about).
+  const skipped = new Set(
+    warnings
+      .filter((w) => w.code === "zero-length-linedef" || w.code === "bad-vertex-index" || w.code === "duplicate-linedef")
+      .map((w) => w.index),
+  );
+  const usable = records.linedefs.filter((_, i) => !skipped.has(i));
+  expect(document.edges).toHaveLength(usable.length);
+  const position = (v: number) => `${records.vertices[v][0]},${records.vertices[v][1]}`;
+  document.edges.forEach((edge, i) => {
+    const line = usable[i];
+    const same =
+      position(edge.a) === position(line.v1) && position(edge.b) === position(line.v2) &&
+      edge.flags === line.flags && edge.special === line.special && edge.tag === line.tag &&
+      (edge.front !== undefined) === (line.front >= 0) && (edge.back !== undefined) === (line.back >= 0);
+    if (!same) throw new Error(`${label}: edge record ${i} ${JSON.stringify(edge)} does not match linedef ${JSON.stringify(line)}`);
+  });
+
+  // Every sector that sidedefs refer to has a polygon, unless the importer says why not.
+  const referenced = new Set(records.sidedefSectors);
+  const emptyExplained = new Set(
+    warnings.filter((w) => w.code === "self-referencing-sector" && /enclose no area/.test(w.message))
+      .map((w) => Number(/sector (\d+)/.exec(w.message)![1])),
+  );
+  for (const s of referenced) {
+    if (document.sectors[s].polygons.length > 0) continue;
+    const [wadName, mapName] = label.split(" ");
+    expect(emptyExplained.has(s) && KNOWN_EMPTY_SECTORS.includes(`${wadName} ${mapName} sector ${s}`),
+      `${label}: sector ${s} has sidedefs but no polygon`).toBe(true);
+  }
+
+  // Loops never use a half-edge twice (within and across sectors).
+  const used = new Set<number>();
+  const n = document.vertices.length;
+  document.sectors.forEach((sector, s) => {
+    for (const polygon of sector.polygons) {
+      for (const loop of [polygon.outer, ...polygon.holes]) {
+        for (let k = 0; k < loop.length; k++) {
+          const key = loop[k] * n + loop[(k + 1) % loop.length];
+          if (used.has(key)) throw new Error(`${label}: sector ${s} reuses edge ${loop[k]} → ${loop[(k + 1) % loop.length]}`);
+          used.add(key);
+        }
+      }
+    }
+  });
+}

@@ -1,0 +1,21 @@
+// The level document module: types, validation, migration, loading, packing.
+
+export * from "./types";
+export { validateLevel, validateGeometry, type ValidationResult } from "./validate";
+export { hasErrors, PROBLEM_SEVERITY, PROBLEMS_PER_CODE } from "./problems";
+export {
+  derivePortals,
+  sectorLoops,
+  loopPath,
+  loopEdges,
+  edgeKey,
+  edgeRecordIndex,
+  PairIndex,
+  type LoopRef,
+  type LoopEdges,
+} from "./topology";
+export { migrateLevel, MIGRATIONS, LevelMigrationError, type MigrationStep } from "./migrate";
+export { loadLevel, lineColumn } from "./load";
+export { packLevel, packedSize, packedCounts, type PackedCounts } from "./pack";
+export * from "./geometry";
+export { createEmptyLevel, createRoomLevel, createGridLevel } from "./create";

@@ -1,0 +1,128 @@
+// Modal dialogs: the WAD map picker and the core crash report.
+
+import type { CrashReport } from "../core/protocol";
+import { el } from "./dom";
+import type { MapSummary } from "./importProtocol";
+
+/** Opens a modal and returns a function that closes it. Escape closes it too, calling `onCancel`. */
+function modal(content: HTMLElement, id: string, onCancel: () => void): () => void {
+  const backdrop = el("div", { class: "modal-backdrop", id }, content);
+  let open = true;
+  const close = () => {
+    if (!open) return;
+    open = false;
+    window.removeEventListener("keydown", onKey, true);
+    backdrop.remove();
+  };
+  const onKey = (event: KeyboardEvent) => {
+    if (event.key === "Escape") {
+      event.stopPropagation();
+      close();
+      onCancel();
+    }
+  };
+  window.addEventListener("keydown", onKey, true);
+  document.body.append(backdrop);
+  return close;
+}
+
+/** Lets the user choose one map of a WAD. Resolves with its name, or null when cancelled. */
+export function pickMap(fileName: string, maps: readonly MapSummary[]): Promise<string | null> {
+  return new Promise((resolve) => {
+    const list = el("ul", { class: "map-list", role: "listbox", "aria-label": "Maps" });
+    const cancel = el("button", { type: "button", text: "Cancel" });
+    const dialog = el(
+      "div",
+      { class: "modal", role: "dialog", "aria-modal": "true", "aria-labelledby": "map-picker-title" },
+      el("h2", { id: "map-picker-title", text: `Choose a map from ${fileName}` }),
+      el("p", { class: "muted", text: `${maps.length} map${maps.length === 1 ? "" : "s"} in this WAD.` }),
+      list,
+      el("div", { class: "modal-actions" }, cancel),
+    );
+    const close = modal(dialog, "map-picker", () => resolve(null));
+    for (const map of maps) {
+      const button = el(
+        "button",
+        { type: "button", class: "map-item", role: "option", "data-map": map.name },
+        el("span", { class: "map-name", text: map.name }),
+        el("span", { class: "map-detail", text: map.sectors !== undefined ? `${map.sectors} sectors` : (map.format ?? "") }),
+      );
+      button.addEventListener("click", () => {
+        close();
+        resolve(map.name);
+      });
+      list.append(el("li", {}, button));
+    }
+    cancel.addEventListener("click", () => {
+      close();
+      resolve(null);
+    });
+    (list.querySelector("button") ?? cancel).focus();
+  });
+}
+
+export function crashReportText(report: CrashReport): string {
+  return [
+    "Wrightwood core crash report",
+    `Time: ${report.time}`,
+    `Core build: ${report.buildId}`,
+    `Trap: ${report.message}`,
+    "",
+    "Stack:",
+    report.stack || "(none)",
+    "",
+    "Last messages sent to the core worker (oldest first):",
+    ...(report.lastMessages.length ? report.lastMessages.map((m) => `  ${m}`) : ["  (none)"]),
+    "",
+    `Page: ${location.href}`,
+    `Browser: ${navigator.userAgent}`,
+  ].join("\n");
+}
+
+/** Shows the crash report with Copy and Close buttons. */
+export function showCrash(report: CrashReport): void {
+  document.getElementById("crash-dialog")?.remove();
+  const text = crashReportText(report);
+  const area = el("textarea", { class: "crash-report mono", readonly: true, rows: 14, spellcheck: "false", "aria-label": "Crash report" });
+  area.value = text;
+  const copy = el("button", { type: "button", class: "primary", text: "Copy report" });
+  const closeButton = el("button", { type: "button", text: "Close" });
+  const copied = el("span", { class: "muted copy-status", role: "status" });
+  const dialog = el(
+    "div",
+    { class: "modal crash", role: "alertdialog", "aria-modal": "true", "aria-labelledby": "crash-title" },
+    el("h2", { id: "crash-title", text: "The simulation core crashed" }),
+    el(
+      "p",
+      {},
+      "The core was restarted and your level was loaded into it again; nothing in your document was lost. ",
+      "Please send this report to the developers.",
+    ),
+    el(
+      "dl",
+      { class: "crash-summary" },
+      el("dt", { text: "Core build" }),
+      el("dd", { class: "mono", "data-field": "crash-build", text: report.buildId }),
+      el("dt", { text: "Trap" }),
+      el("dd", { class: "mono", "data-field": "crash-message", text: report.message }),
+      el("dt", { text: "Time" }),
+      el("dd", { class: "mono", text: report.time }),
+    ),
+    area,
+    el("div", { class: "modal-actions" }, copied, copy, closeButton),
+  );
+  const close = modal(dialog, "crash-dialog", () => {});
+  copy.addEventListener("click", async () => {
+    try {
+      await navigator.clipboard.writeText(text);
+      copied.textContent = "Copied to the clipboard.";
+    } catch {
+      area.focus();
+      area.select();
+      const ok = document.execCommand("copy");
+      copied.textContent = ok ? "Copied to the clipboard." : "Select the text and copy it (Ctrl+C).";
+    }
+  });
+  closeButton.addEventListener("click", close);
+  closeButton.focus();
+}

@@ -1,0 +1,347 @@
+// The plan view: a 2D canvas showing the level from above (y up), with pan,
+// zoom, a grid, sector fills by light level, walls, portals and things.
+// Paths are built once per document and redrawn under the camera transform;
+// a frame is drawn on requestAnimationFrame only when something changed.
+
+import type { LevelDocument } from "../level/types";
+import { Camera, type Point } from "./camera";
+import type { LevelFacts } from "./levelFacts";
+
+/** Sector fills are grouped by light level into this many buckets (one fill call each). */
+const LIGHT_BUCKETS = 32;
+const ZOOM_PER_WHEEL_PIXEL = 0.0015;
+
+const COLORS = {
+  background: "#14161b",
+  gridMinor: "#1c2028",
+  gridMajor: "#262b35",
+  axis: "#323947",
+  wall: "#e8ebf1",
+  portal: "#5f6a7e",
+  hoverFill: "rgba(86, 180, 255, 0.28)",
+  hoverOutline: "#5ec8ff",
+  playerStart: "#5ad38c",
+  thing: "#f0a64a",
+};
+
+interface LevelPaths {
+  sectors: Path2D[];
+  lightBuckets: { path: Path2D; light: number }[];
+  walls: Path2D;
+  portals: Path2D;
+}
+
+function lightFill(light: number): string {
+  const t = Math.min(255, Math.max(0, light)) / 255;
+  return `hsl(222 18% ${10 + t * 20}%)`;
+}
+
+function buildPaths(doc: LevelDocument, facts: LevelFacts): LevelPaths {
+  const v = doc.vertices;
+  const buckets = new Map<number, Path2D>();
+  const sectors = doc.sectors.map((sector) => {
+    const path = new Path2D();
+    for (const polygon of sector.polygons) {
+      for (const loop of [polygon.outer, ...polygon.holes]) {
+        if (loop.length === 0) continue;
+        path.moveTo(v[loop[0]].x, v[loop[0]].y);
+        for (let i = 1; i < loop.length; i++) path.lineTo(v[loop[i]].x, v[loop[i]].y);
+        path.closePath();
+      }
+    }
+    const bucket = Math.min(LIGHT_BUCKETS - 1, Math.floor((Math.max(0, sector.light) / 256) * LIGHT_BUCKETS));
+    let combined = buckets.get(bucket);
+    if (!combined) buckets.set(bucket, (combined = new Path2D()));
+    combined.addPath(path);
+    return path;
+  });
+  const segments = (list: Float64Array) => {
+    const path = new Path2D();
+    for (let i = 0; i < list.length; i += 4) {
+      path.moveTo(list[i], list[i + 1]);
+      path.lineTo(list[i + 2], list[i + 3]);
+    }
+    return path;
+  };
+  return {
+    sectors,
+    lightBuckets: [...buckets].map(([bucket, path]) => ({ path, light: ((bucket + 0.5) * 256) / LIGHT_BUCKETS })),
+    walls: segments(facts.walls),
+    portals: segments(facts.portals),
+  };
+}
+
+export class PlanView {
+  readonly camera = new Camera();
+  /** Called with the world point under the pointer, or null when it leaves the view. */
+  onHover: (world: Point | null) => void = () => {};
+  /** Called after every drawn frame. */
+  onDrawn: () => void = () => {};
+  /** Whether a left-button drag starting at this world point should pan (nothing to grab there). */
+  isEmptyAt: (world: Point) => boolean = () => true;
+
+  private readonly ctx: CanvasRenderingContext2D;
+  private doc: LevelDocument | null = null;
+  private facts: LevelFacts | null = null;
+  private paths: LevelPaths | null = null;
+  private hovered = -1;
+  private dpr = 1;
+  private frameRequested = false;
+  private pointer: Point | null = null;
+  private drag: { id: number; x: number; y: number } | null = null;
+  private spaceHeld = false;
+  /** True while the camera shows the fitted level (no pan or zoom since): a resize then refits. */
+  private fitted = false;
+
+  constructor(private readonly canvas: HTMLCanvasElement) {
+    const ctx = canvas.getContext("2d", { alpha: false });
+    if (!ctx) throw new Error("this browser cannot draw a 2D canvas");
+    this.ctx = ctx;
+    new ResizeObserver(() => this.resize()).observe(canvas);
+    this.resize();
+    this.listen();
+  }
+
+  setLevel(doc: LevelDocument | null, facts: LevelFacts | null): void {
+    this.doc = doc;
+    this.facts = facts;
+    this.paths = doc && facts ? buildPaths(doc, facts) : null;
+    this.hovered = -1;
+    this.fit();
+  }
+
+  setHovered(index: number): void {
+    if (index === this.hovered) return;
+    this.hovered = index;
+    this.invalidate();
+  }
+
+  fit(): void {
+    if (this.facts) this.camera.fit(this.facts.bounds);
+    this.fitted = true;
+    this.invalidate();
+    this.emitHover();
+  }
+
+  /** Page coordinates (as MouseEvent.pageX/pageY) of a world point. */
+  worldToPage(x: number, y: number): Point {
+    const rect = this.canvas.getBoundingClientRect();
+    const view = this.camera.worldToView(x, y);
+    return { x: view.x + rect.left + window.scrollX, y: view.y + rect.top + window.scrollY };
+  }
+
+  pageToWorld(x: number, y: number): Point {
+    const rect = this.canvas.getBoundingClientRect();
+    return this.camera.viewToWorld(x - rect.left - window.scrollX, y - rect.top - window.scrollY);
+  }
+
+  invalidate(): void {
+    if (this.frameRequested) return;
+    this.frameRequested = true;
+    requestAnimationFrame(() => {
+      this.frameRequested = false;
+      this.draw();
+      this.onDrawn();
+    });
+  }
+
+  private resize(): void {
+    const rect = this.canvas.getBoundingClientRect();
+    this.dpr = window.devicePixelRatio || 1;
+    this.canvas.width = Math.max(1, Math.round(rect.width * this.dpr));
+    this.canvas.height = Math.max(1, Math.round(rect.height * this.dpr));
+    this.camera.resize(rect.width, rect.height);
+    if (this.fitted && this.facts) this.camera.fit(this.facts.bounds);
+    this.invalidate();
+  }
+
+  private viewPoint(event: MouseEvent): Point {
+    const rect = this.canvas.getBoundingClientRect();
+    return { x: event.clientX - rect.left, y: event.clientY - rect.top };
+  }
+
+  private emitHover(): void {
+    this.onHover(this.pointer ? this.camera.viewToWorld(this.pointer.x, this.pointer.y) : null);
+  }
+
+  private listen(): void {
+    const canvas = this.canvas;
+    canvas.addEventListener("contextmenu", (event) => event.preventDefault());
+    canvas.addEventListener("pointerdown", (event) => {
+      const at = this.viewPoint(event);
+      const pan =
+        event.button === 1 ||
+        event.button === 2 ||
+        (event.button === 0 && (this.spaceHeld || this.isEmptyAt(this.camera.viewToWorld(at.x, at.y))));
+      if (!pan) return;
+      event.preventDefault();
+      this.drag = { id: event.pointerId, x: at.x, y: at.y };
+      canvas.setPointerCapture(event.pointerId);
+      canvas.classList.add("panning");
+    });
+    canvas.addEventListener("pointermove", (event) => {
+      const at = this.viewPoint(event);
+      this.pointer = at;
+      if (this.drag && this.drag.id === event.pointerId) {
+        this.camera.panBy(at.x - this.drag.x, at.y - this.drag.y);
+        this.fitted = false;
+        this.drag.x = at.x;
+        this.drag.y = at.y;
+        this.invalidate();
+      }
+      this.emitHover();
+    });
+    const endDrag = (event: PointerEvent) => {
+      if (!this.drag || this.drag.id !== event.pointerId) return;
+      this.drag = null;
+      canvas.classList.remove("panning");
+      if (canvas.hasPointerCapture(event.pointerId)) canvas.releasePointerCapture(event.pointerId);
+    };
+    canvas.addEventListener("pointerup", endDrag);
+    canvas.addEventListener("pointercancel", endDrag);
+    canvas.addEventListener("pointerleave", () => {
+      if (this.drag) return;
+      this.pointer = null;
+      this.emitHover();
+    });
+    canvas.addEventListener(
+      "wheel",
+      (event) => {
+        event.preventDefault();
+        const at = this.viewPoint(event);
+        const pixels = event.deltaMode === 1 ? event.deltaY * 16 : event.deltaMode === 2 ? event.deltaY * 400 : event.deltaY;
+        this.camera.zoomAt(at.x, at.y, Math.exp(-pixels * ZOOM_PER_WHEEL_PIXEL));
+        this.fitted = false;
+        this.pointer = at;
+        this.invalidate();
+        this.emitHover();
+      },
+      { passive: false },
+    );
+    window.addEventListener("keydown", (event) => {
+      if (isTyping(event.target)) return;
+      if (event.code === "Space") {
+        this.spaceHeld = true;
+        canvas.classList.add("grab");
+        event.preventDefault();
+      } else if ((event.key === "f" || event.key === "F") && !event.ctrlKey && !event.metaKey && !event.altKey) {
+        this.fit();
+      }
+    });
+    window.addEventListener("keyup", (event) => {
+      if (event.code === "Space") {
+        this.spaceHeld = false;
+        canvas.classList.remove("grab");
+      }
+    });
+    window.addEventListener("blur", () => {
+      this.spaceHeld = false;
+      canvas.classList.remove("grab");
+    });
+  }
+
+  private draw(): void {
+    const { ctx, camera, dpr } = this;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.fillStyle = COLORS.background;
+    ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
+    this.drawGrid();
+    const paths = this.paths;
+    if (!paths || !this.doc) return;
+
+    ctx.setTransform(...camera.worldTransform(dpr));
+    const pixel = 1 / camera.scale;
+    for (const bucket of paths.lightBuckets) {
+      ctx.fillStyle = lightFill(bucket.light);
+      ctx.fill(bucket.path, "evenodd");
+    }
+    const hovered = this.hovered >= 0 ? paths.sectors[this.hovered] : undefined;
+    if (hovered) {
+      ctx.fillStyle = COLORS.hoverFill;
+      ctx.fill(hovered, "evenodd");
+    }
+    ctx.strokeStyle = COLORS.portal;
+    ctx.lineWidth = pixel;
+    ctx.stroke(paths.portals);
+    ctx.strokeStyle = COLORS.wall;
+    ctx.lineWidth = 1.5 * pixel;
+    ctx.stroke(paths.walls);
+    if (hovered) {
+      ctx.strokeStyle = COLORS.hoverOutline;
+      ctx.lineWidth = 2 * pixel;
+      ctx.stroke(hovered);
+    }
+    this.drawThings();
+  }
+
+  private drawGrid(): void {
+    const { ctx, camera, dpr } = this;
+    // Smallest power-of-two spacing at least 12 px apart on screen; every 8th line is major.
+    let step = 1;
+    while (step * camera.scale < 12) step *= 2;
+    while (step > 1 && (step / 2) * camera.scale >= 12) step /= 2;
+    const topLeft = camera.viewToWorld(0, 0);
+    const bottomRight = camera.viewToWorld(camera.width, camera.height);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.lineWidth = 1;
+    const lines = (major: boolean) => {
+      ctx.beginPath();
+      for (let x = Math.ceil(topLeft.x / step) * step; x <= bottomRight.x; x += step) {
+        if ((Math.round(x / step) % 8 === 0) !== major) continue;
+        const sx = Math.round(camera.worldToView(x, 0).x) + 0.5;
+        ctx.moveTo(sx, 0);
+        ctx.lineTo(sx, camera.height);
+      }
+      for (let y = Math.ceil(bottomRight.y / step) * step; y <= topLeft.y; y += step) {
+        if ((Math.round(y / step) % 8 === 0) !== major) continue;
+        const sy = Math.round(camera.worldToView(0, y).y) + 0.5;
+        ctx.moveTo(0, sy);
+        ctx.lineTo(camera.width, sy);
+      }
+      ctx.strokeStyle = major ? COLORS.gridMajor : COLORS.gridMinor;
+      ctx.stroke();
+    };
+    lines(false);
+    lines(true);
+    const origin = camera.worldToView(0, 0);
+    ctx.beginPath();
+    ctx.moveTo(Math.round(origin.x) + 0.5, 0);
+    ctx.lineTo(Math.round(origin.x) + 0.5, camera.height);
+    ctx.moveTo(0, Math.round(origin.y) + 0.5);
+    ctx.lineTo(camera.width, Math.round(origin.y) + 0.5);
+    ctx.strokeStyle = COLORS.axis;
+    ctx.stroke();
+  }
+
+  private drawThings(): void {
+    const doc = this.doc;
+    if (!doc || doc.things.length === 0) return;
+    const { ctx, camera, dpr } = this;
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const radius = Math.max(2, Math.min(6, 16 * camera.scale));
+    const groups: [string, (type: string) => boolean][] = [
+      [COLORS.playerStart, (type) => type === "player-start" || type === "doom:1"],
+      [COLORS.thing, (type) => !(type === "player-start" || type === "doom:1")],
+    ];
+    for (const [color, member] of groups) {
+      ctx.beginPath();
+      for (const thing of doc.things) {
+        if (!member(thing.type)) continue;
+        const p = camera.worldToView(thing.x, thing.y);
+        if (p.x < -10 || p.y < -10 || p.x > camera.width + 10 || p.y > camera.height + 10) continue;
+        ctx.moveTo(p.x + radius, p.y);
+        ctx.arc(p.x, p.y, radius, 0, Math.PI * 2);
+        const angle = (thing.angle * Math.PI) / 180;
+        ctx.moveTo(p.x, p.y);
+        ctx.lineTo(p.x + Math.cos(angle) * radius * 1.8, p.y - Math.sin(angle) * radius * 1.8);
+      }
+      ctx.strokeStyle = color;
+      ctx.lineWidth = 1.5;
+      ctx.stroke();
+    }
+  }
+}
+
+function isTyping(target: EventTarget | null): boolean {
+  return target instanceof HTMLInputElement || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement;
+}
