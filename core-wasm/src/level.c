@@ -174,7 +174,7 @@ static wwLoadError ww_ValidateSectors(const uint8_t* b, const wwCounts* c, wwLoa
 						   nextLoop);
 		}
 		uint32_t loopCount = ww_ReadU32(b + at + 16);
-		if (loopCount == 0 || loopCount > c->l - nextLoop)
+		if (loopCount > c->l - nextLoop)
 		{
 			return ww_Fail(r, WW_LOAD_BAD_SECTOR_LOOPS, at + 16, "sector loopCount ", "", loopCount, " invalid (loops left ",
 						   c->l - nextLoop);
@@ -382,6 +382,14 @@ static void ww_ReadLevel(const uint8_t* b, const wwCounts* c, wwLevel* level)
 		s->light = ww_ReadU32(p + 8);
 		s->firstLoop = ww_ReadU32(p + 12);
 		s->loopCount = ww_ReadU32(p + 16);
+		if (s->loopCount == 0)
+		{
+			// An empty sector (e.g. a Doom sector whose lines enclose no area) keeps its index but holds nothing.
+			s->firstEdge = 0;
+			s->edgeCount = 0;
+			s->doubleArea = 0;
+			continue;
+		}
 		s->firstEdge = ww_ReadU32(b + c->loopOffset + WW_LOOP_SIZE * s->firstLoop);
 		uint32_t lastLoop = s->firstLoop + s->loopCount - 1;
 		const uint8_t* lp = b + c->loopOffset + WW_LOOP_SIZE * lastLoop;

@@ -326,8 +326,43 @@ static int writeSeeds(void)
 	return 0;
 }
 
+// A sector with no loops (a Doom sector whose lines enclose no area) loads and
+// keeps its index; it contains no point, and its neighbours are unaffected.
+static int emptySector(void)
+{
+	wwSceneBuilder b;
+	wwScene_Init(&b);
+	wwScene_BeginSector(&b, 0, 128, 160);
+	wwScene_AddRect(&b, 0, 0, 100, 100, 0);
+	wwScene_BeginSector(&b, 0, 0, 0); // empty, in the middle
+	wwScene_BeginSector(&b, 8, 128, 160);
+	wwScene_AddRect(&b, 200, 0, 300, 100, 0);
+	wwScene_BeginSector(&b, 0, 0, 0); // empty, last: firstLoop == loopCount total
+	size_t size;
+	uint8_t* blob = wwScene_Finish(&b, &size);
+	wwContextDef cdef = wwDefaultContextDef();
+	wwContext* context = wwCreateContext(&cdef);
+	wwLevelDef def = wwDefaultLevelDef();
+	def.blob = blob;
+	def.size = size;
+	wwLoadResult r;
+	wwLevelId id = wwCreateLevel(context, &def, &r);
+	ENSURE_EQ_INT(r.code, WW_LOAD_OK);
+	ENSURE_EQ_INT(wwLevel_GetSectorCount(context, id), 4);
+	ENSURE_EQ_INT(wwLevel_SectorAt(context, id, wwMakeVec2(50, 50)), 0);
+	ENSURE_EQ_INT(wwLevel_SectorAt(context, id, wwMakeVec2(250, 50)), 2);
+	ENSURE_EQ_INT(wwLevel_SectorAt(context, id, wwMakeVec2(150, 50)), -1);
+	ENSURE_EQ_INT(wwLevel_SectorAtMethod(context, id, wwMakeVec2(250, 50), WW_LOCATE_BRUTE_QUADRANT), 2);
+	wwDestroyLevel(context, id);
+	wwDestroyContext(context);
+	free(blob);
+	wwScene_Free(&b);
+	return 0;
+}
+
 int test_level(void)
 {
+	RUN_TEST(emptySector);
 	RUN_TEST(errorCodes);
 	RUN_TEST(truncationEverywhere);
 	RUN_TEST(randomCorruption);

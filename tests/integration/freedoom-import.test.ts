@@ -88,17 +88,15 @@ describe.skipIf(!available)("freedoom import", () => {
           expect(document.edges).toHaveLength(10884);
         }
 
-        // Validation (web/src/level/validate.ts): no errors, except the known empty sectors.
+        // Validation (web/src/level/validate.ts): no errors; the known empty sectors are warnings.
         const { problems } = validateLevel(JSON.parse(JSON.stringify(document)));
         for (const p of problems) count(problemTotals, `${p.severity}:${p.code}`);
         const errors = problems.filter((p: Problem) => p.severity === "error");
-        const allowed = errors.filter((p) => {
-          const match = /^\$\.sectors\[(\d+)\]\.polygons$/.exec(p.path);
-          return match !== null && KNOWN_EMPTY_SECTORS.includes(`${wad.name} ${map.name} sector ${match[1]}`);
-        });
-        expect(errors.filter((p) => !allowed.includes(p)).map((p) => `${p.path}: ${p.message}`)).toEqual([]);
+        expect(errors.map((p) => `${p.path}: ${p.message}`)).toEqual([]);
+        const empty = problems.filter((p) => p.code === "empty-sector").map((p) => /^\$\.sectors\[(\d+)\]/.exec(p.path)![1]);
+        expect(empty.map((s) => `${wad.name} ${map.name} sector ${s}`).filter((s) => !KNOWN_EMPTY_SECTORS.includes(s))).toEqual([]);
 
-        // ---- LEAD: pack the validated document and load it into the wasm core here. ----
+        // Packing and loading into the wasm core: tests/integration/freedoom-core.test.ts.
       });
     }
   }

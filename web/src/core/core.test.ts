@@ -93,8 +93,9 @@ describe("core wrapper", () => {
     expect(() => core.debugTrap()).toThrow(WebAssembly.RuntimeError);
   });
 
-  it("tracks its heap: memory in use returns to the baseline after destroy", async () => {
+  it("tracks its heap: loading and destroying a level leaks nothing", async () => {
     const core = await loadCoreNode();
+    core.loadLevel(packLevel(twoRooms())).destroy(); // the first load may set up the level pool
     const before = core.memoryInUse();
     const level = core.loadLevel(packLevel(twoRooms()));
     expect(core.memoryInUse()).toBeGreaterThan(before);

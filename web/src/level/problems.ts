@@ -27,6 +27,7 @@ export const PROBLEM_SEVERITY: Readonly<Record<ProblemCode, Severity>> = {
   "floor-above-ceiling": "warning",
   "wrong-winding": "warning",
   "unused-vertex": "warning",
+  "empty-sector": "warning",
   "unused-edge-record": "warning",
   "duplicate-edge-record": "error",
 };

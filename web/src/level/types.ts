@@ -152,5 +152,6 @@ export type ProblemCode =
   | "floor-above-ceiling"
   | "wrong-winding"
   | "unused-vertex"
+  | "empty-sector"
   | "unused-edge-record"
   | "duplicate-edge-record";

@@ -417,7 +417,7 @@ function readSectors(items: unknown[], vertexCount: number, report: ProblemRepor
   return readEach(items, "$.sectors", (i) => `Sector ${i}`, report, (fields, sectorIndex) => {
     const polygonItems = fields.array("polygons", true) ?? [];
     if (Array.isArray(fields.object.polygons) && polygonItems.length === 0) {
-      report.add("out-of-range", `${fields.path}.polygons`, `Sector ${sectorIndex} has no polygons; give it an outer loop or delete the sector.`);
+      report.add("empty-sector", `${fields.path}.polygons`, `Sector ${sectorIndex} has no polygons, so it covers no area; draw an outer loop for it or delete it.`);
     }
     const polygons = readEach(polygonItems, `${fields.path}.polygons`, (p) => `Sector ${sectorIndex}'s polygon ${p}`, report, (polygonFields): Polygon => {
       const outer = polygonFields.loop("outer", `${polygonFields.label}'s outer loop`, vertexCount);
