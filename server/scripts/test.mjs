@@ -12,7 +12,8 @@ const root = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
 const bin = (name) => join(root, "node_modules", ".bin", name);
 
 const suites = [
-  { name: "C core unit tests (native + ASan/UBSan)", command: "make", args: ["-s", "-C", "core-wasm", "test"] },
+  { name: "C core unit tests (native + ASan/UBSan), native = wasm answers", command: "make", args: ["-s", "-C", "core-wasm", "test", "check-determinism"] },
+  { name: "TypeScript type check (strict)", command: bin("tsc"), args: ["-p", "tests"] },
   { name: "C core blob-loader fuzz (20 s)", command: "make", args: ["-s", "-C", "core-wasm", "fuzz-smoke"] },
   { name: "TypeScript unit + integration tests (vitest)", command: bin("vitest"), args: ["run", "-c", "tests/vitest.config.ts"] },
   { name: "end-to-end tests (Playwright, Chromium)", command: bin("playwright"), args: ["test", "-c", "tests/playwright.config.ts"] },

@@ -129,6 +129,13 @@ async function main(): Promise<void> {
   }
   const importMs = median(importTimes);
   rows.push({
+    measure: `import ${MAP}, first run in a fresh process (code not yet optimised by V8)`,
+    value: `${importTimes[0].toFixed(1)} ms`,
+    anchor: "target 150 ms",
+    ratio: `${(importTimes[0] / 150).toFixed(2)}x of target`,
+    pass: undefined,
+  });
+  rows.push({
     measure: `import ${MAP} (${doc.sectors.length} sectors, ${doc.edges.length} edges): WAD bytes → loaded core, median of 12`,
     value: `${importMs.toFixed(1)} ms`,
     anchor: "target 150 ms",
@@ -153,18 +160,33 @@ async function main(): Promise<void> {
 
   // 2. Sector at point.
   const xy = randomPoints(doc, QUERIES);
-  const out = new Int32Array(QUERIES);
-  level.sectorAtBatch(xy, out); // warm up
-  const wasmMs = time(() => level.sectorAtBatch(xy, out), 7);
+  // Points live in wasm memory (PointBatch), as the worker keeps them: the query, not a copy, is timed.
+  const batch = freshCore.createPointBatch(QUERIES);
+  batch.points().set(xy);
+  batch.locate(level); // warm up
+  const wasmMs = time(() => batch.locate(level), 9);
   const wasmQps = QUERIES / (wasmMs / 1000);
+  const out = batch.results().slice();
+  batch.free();
   let checksum = 0;
   for (let i = 0; i < QUERIES; i++) checksum += out[i];
   rows.push({
-    measure: `sector at point, wasm in Node (${(QUERIES / 1e6).toFixed(0)} M random points, batch)`,
+    measure: `sector at point, wasm in Node (${(QUERIES / 1e6).toFixed(0)} M random points in the map's bounds, batch)`,
     value: `${(wasmQps / 1e6).toFixed(1)} M/s`,
     anchor: "target 20 M/s",
     ratio: `${(wasmQps / 20e6).toFixed(2)}x of target`,
     pass: wasmQps >= 20e6,
+  });
+  const single = 200_000;
+  const singleMs = time(() => {
+    for (let i = 0; i < single; i++) level.sectorAt(xy[2 * i], xy[2 * i + 1]);
+  }, 5);
+  rows.push({
+    measure: "sector at point, wasm, one JS call per point",
+    value: `${(single / (singleMs / 1000) / 1e6).toFixed(1)} M/s`,
+    anchor: "target 20 M/s",
+    ratio: `${(single / (singleMs / 1000) / 20e6).toFixed(2)}x of target`,
+    pass: undefined,
   });
 
   // Native build of the same C, same blob and points.
@@ -175,7 +197,7 @@ async function main(): Promise<void> {
     writeFileSync(blobFile, blob);
     writeFileSync(pointsFile, new Uint8Array(xy.buffer));
     execFileSync("make", ["-s", "-C", join(root, "core-wasm"), "bench"], { stdio: "inherit" });
-    const output = execFileSync(join(root, "core-wasm", "build", "bench_locate"), [blobFile, pointsFile, "7"], { encoding: "utf8" });
+    const output = execFileSync(join(root, "core-wasm", "build", "bench_locate"), [blobFile, pointsFile, "9"], { encoding: "utf8" });
     const native = output
       .split("\n")
       .filter((line) => line.startsWith("{"))

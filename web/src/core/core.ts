@@ -115,6 +115,11 @@ export class Core {
     return new CoreLevel(this, handle);
   }
 
+  /** A reusable batch of points living in wasm memory, so large queries copy nothing. */
+  createPointBatch(capacity: number): PointBatch {
+    return new PointBatch(this, capacity);
+  }
+
   /** Highest number of heap bytes the core has held at once. */
   memoryPeak(): number {
     return this.exports.ww_memory_peak() >>> 0;
@@ -159,6 +164,53 @@ export class Core {
     let end = ptr;
     while (end < bytes.length && bytes[end] !== 0) end++;
     return decoder.decode(bytes.subarray(ptr, end));
+  }
+}
+
+/**
+ * Points and answers in wasm memory: fill `points()` (x0, y0, x1, y1, ...), call
+ * `locate`, read `results()`. The views are re-created when wasm memory grows.
+ */
+export class PointBatch {
+  private readonly ptr: number;
+  private buffer: ArrayBuffer | undefined;
+  private pointsView!: Float64Array;
+  private resultsView!: Int32Array;
+
+  constructor(
+    private readonly core: Core,
+    readonly capacity: number,
+  ) {
+    this.ptr = core.raw().ww_alloc(capacity * 20);
+    if (this.ptr === 0) throw new CoreAbortError(`the core could not allocate a batch of ${capacity} points`);
+  }
+
+  private views(): void {
+    const buffer = this.core.raw().memory.buffer;
+    if (buffer === this.buffer) return;
+    this.buffer = buffer;
+    this.pointsView = new Float64Array(buffer, this.ptr, this.capacity * 2);
+    this.resultsView = new Int32Array(buffer, this.ptr + this.capacity * 16, this.capacity);
+  }
+
+  points(): Float64Array {
+    this.views();
+    return this.pointsView;
+  }
+
+  results(): Int32Array {
+    this.views();
+    return this.resultsView;
+  }
+
+  /** Locates the first `count` points in `level`; answers land in `results()`. */
+  locate(level: CoreLevel, count = this.capacity): void {
+    const n = Math.min(count, this.capacity);
+    this.core.raw().ww_level_sector_at_batch(level.handle, this.ptr, n, this.ptr + this.capacity * 16);
+  }
+
+  free(): void {
+    this.core.raw().ww_free(this.ptr);
   }
 }
 
