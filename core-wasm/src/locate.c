@@ -25,30 +25,35 @@ static uint32_t ww_CrossingParity(const int32_t* seg, uint32_t count, double px,
 	return parity;
 }
 
-int64_t ww_MixedRecordAt(const wwLevel* level, double x, double y)
+// The grid word of the cell holding (x, y); false outside the vertex bounds, where
+// no sector can contain the point (the comparisons also reject NaN).
+static inline bool ww_CellWord(const wwLevel* level, double x, double y, uint32_t* word)
 {
-	// Outside the vertex bounds no sector can contain the point (also rejects NaN).
 	if (!(x >= level->minX && x <= level->maxX && y >= level->minY && y <= level->maxY))
-		return -1;
+		return false;
 	const wwGrid* g = &level->grid;
 	int32_t cx = (int32_t)((x - g->originX) * g->invCellSize);
 	int32_t cy = (int32_t)((y - g->originY) * g->invCellSize);
 	cx = cx < g->width ? cx : g->width - 1;
 	cy = cy < g->height ? cy : g->height - 1;
-	uint32_t word = g->cells[cy * g->width + cx];
+	*word = g->cells[cy * g->width + cx];
+	return true;
+}
+
+int64_t ww_MixedRecordAt(const wwLevel* level, double x, double y)
+{
+	uint32_t word;
+	if (!ww_CellWord(level, x, y, &word))
+		return -1;
 	return (word & WW_CELL_MIXED) ? (int64_t)(word & ~WW_CELL_MIXED) : -1;
 }
 
 int32_t ww_LocateIndexed(const wwLevel* level, double x, double y)
 {
-	if (!(x >= level->minX && x <= level->maxX && y >= level->minY && y <= level->maxY))
+	uint32_t word;
+	if (!ww_CellWord(level, x, y, &word))
 		return -1;
 	const wwGrid* g = &level->grid;
-	int32_t cx = (int32_t)((x - g->originX) * g->invCellSize);
-	int32_t cy = (int32_t)((y - g->originY) * g->invCellSize);
-	cx = cx < g->width ? cx : g->width - 1;
-	cy = cy < g->height ? cy : g->height - 1;
-	uint32_t word = g->cells[cy * g->width + cx];
 	if ((word & WW_CELL_MIXED) == 0)
 		return (int32_t)word - 1;
 
