@@ -1,0 +1,147 @@
+import { readFileSync } from "node:fs";
+import { describe, expect, it } from "vitest";
+import type { LevelDocument } from "../level/types";
+import { LevelMeshes } from "./levelMeshes";
+import { materialColor, type SectorMesh, type SurfaceKind } from "./sectorMesh";
+
+/** Room 0 (0..128 square, floor 0, ceiling 128) with a 32x32 pillar hole; room 1 east of it, raised floor 16, lower ceiling 96. */
+function rooms(): LevelDocument {
+  return {
+    format: "wrightwood-level",
+    version: 1,
+    name: "rooms",
+    vertices: [
+      { x: 0, y: 0 }, { x: 128, y: 0 }, { x: 128, y: 128 }, { x: 0, y: 128 },
+      { x: 256, y: 0 }, { x: 256, y: 128 },
+      { x: 48, y: 48 }, { x: 48, y: 80 }, { x: 80, y: 80 }, { x: 80, y: 48 },
+    ],
+    edges: [],
+    sectors: [
+      { polygons: [{ outer: [0, 1, 2, 3], holes: [[6, 7, 8, 9]] }], floor: 0, ceiling: 128, light: 255, floorMaterial: "#808080", ceilingMaterial: "#404040" },
+      { polygons: [{ outer: [1, 4, 5, 2], holes: [] }], floor: 16, ceiling: 96, light: 128, floorMaterial: "FLOOR4_8", ceilingMaterial: "CEIL3_5" },
+    ],
+    things: [],
+    scripts: [],
+    moves: [],
+  };
+}
+
+interface Triangle {
+  kind: SurfaceKind;
+  normal: [number, number, number];
+  area: number;
+  centroid: [number, number, number];
+}
+
+function triangles(mesh: SectorMesh): Triangle[] {
+  const out: Triangle[] = [];
+  for (const surface of mesh.surfaces) {
+    for (let t = surface.firstTriangle; t < surface.firstTriangle + surface.triangleCount; t++) {
+      const p = [0, 1, 2].map((k) => {
+        const i = mesh.indices[3 * t + k];
+        return [mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]];
+      });
+      const u = p[1].map((v, i) => v - p[0][i]), w = p[2].map((v, i) => v - p[0][i]);
+      const n: [number, number, number] = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
+      const len = Math.hypot(...n);
+      out.push({
+        kind: surface.kind,
+        normal: [n[0] / len, n[1] / len, n[2] / len],
+        area: len / 2,
+        centroid: [0, 1, 2].map((i) => (p[0][i] + p[1][i] + p[2][i]) / 3) as [number, number, number],
+      });
+    }
+  }
+  return out;
+}
+
+const sum = (values: number[]) => values.reduce((a, b) => a + b, 0);
+
+describe("sector meshes", () => {
+  const meshes = new LevelMeshes();
+  meshes.update(rooms());
+  const [room0, room1] = meshes.all.map(triangles);
+
+  it("triangulates floors and ceilings with the holes cut out, facing up and down", () => {
+    const floor = room0.filter((t) => t.kind === "floor");
+    const ceiling = room0.filter((t) => t.kind === "ceiling");
+    expect(sum(floor.map((t) => t.area))).toBeCloseTo(128 * 128 - 32 * 32, 6);
+    expect(sum(ceiling.map((t) => t.area))).toBeCloseTo(128 * 128 - 32 * 32, 6);
+    for (const t of floor) expect(t.normal[1]).toBeCloseTo(1, 9);
+    for (const t of ceiling) expect(t.normal[1]).toBeCloseTo(-1, 9);
+    for (const t of floor) expect(t.centroid[1]).toBe(0);
+    for (const t of ceiling) expect(t.centroid[1]).toBe(128);
+  });
+
+  it("builds solid walls floor to ceiling, facing into the sector (pillar walls face out of the pillar)", () => {
+    const walls = room0.filter((t) => t.kind === "wall");
+    // Outer walls: three sides of 128 (the east side is the portal), pillar: four sides of 32; all 128 high.
+    expect(sum(walls.map((t) => t.area))).toBeCloseTo((3 * 128 + 4 * 32) * 128, 6);
+    for (const t of walls) {
+      expect(t.normal[1]).toBeCloseTo(0, 9);
+      // A small step along the normal from the wall stays inside room 0's floor space (map y = -z).
+      const x = t.centroid[0] + t.normal[0], y = -(t.centroid[2] + t.normal[2]);
+      const inPillar = x > 48 && x < 80 && y > 48 && y < 80;
+      expect(x > 0 && x < 128 && y > 0 && y < 128 && !inPillar, `wall at ${x}, ${y}`).toBe(true);
+    }
+  });
+
+  it("builds the lower and upper parts of a portal where the neighbour's heights differ, from each side", () => {
+    const lower0 = room0.filter((t) => t.kind === "lower");
+    const upper0 = room0.filter((t) => t.kind === "upper");
+    expect(sum(lower0.map((t) => t.area))).toBeCloseTo(128 * 16, 6); // step up 0 → 16
+    expect(sum(upper0.map((t) => t.area))).toBeCloseTo(128 * 32, 6); // ceiling 128 → 96
+    for (const t of [...lower0, ...upper0]) expect(t.normal[0]).toBeCloseTo(-1, 9); // the portal at x = 128 faces room 0 (west)
+    // From room 1 the neighbour is lower and taller: no lower or upper parts.
+    expect(room1.filter((t) => t.kind === "lower" || t.kind === "upper")).toEqual([]);
+    expect(room1.filter((t) => t.kind === "wall").length).toBe(6);
+  });
+
+  it("lights by the sector's light level and colours texture names stably", () => {
+    const bright = meshes.all[0].colors, dim = meshes.all[1].colors;
+    expect(Math.max(...bright)).toBeGreaterThan(Math.max(...dim));
+    expect(materialColor("FLOOR4_8")).toEqual(materialColor("FLOOR4_8"));
+    expect(materialColor("FLOOR4_8")).not.toEqual(materialColor("CEIL3_5"));
+    expect(materialColor("#ff0000")).toEqual([1, 0, 0]);
+  });
+
+  it("rebuilds only the touched sectors and their neighbours", () => {
+    const level = new LevelMeshes();
+    const doc = rooms();
+    level.update(doc);
+    const before = level.all[0];
+    const edited: LevelDocument = { ...doc, sectors: doc.sectors.map((s, i) => (i === 1 ? { ...s, floor: 200 } : s)) };
+    expect(level.update(edited, [1])).toEqual([0, 1]);
+    expect(level.all[0]).not.toBe(before); // room 0's lower wall depends on room 1's floor
+    const lower = triangles(level.all[0]).filter((t) => t.kind === "lower");
+    expect(sum(lower.map((t) => t.area))).toBeCloseTo(128 * 128, 6); // clamped to room 0's ceiling
+  });
+
+  it("builds every sector of freedoom2 MAP12, floors covering each sector's area", async () => {
+    const { importMap } = await import("../import/index");
+    const wad = new Uint8Array(readFileSync("/usr/share/games/doom/freedoom2.wad"));
+    const doc = importMap(wad, "MAP12").document;
+    const level = new LevelMeshes();
+    level.update(doc);
+    expect(level.all.length).toBe(1692);
+    let mismatched = 0;
+    for (const mesh of level.all) {
+      const sector = doc.sectors[mesh.sector];
+      let expected = 0;
+      for (const p of sector.polygons) {
+        for (const [l, loop] of [p.outer, ...p.holes].entries()) {
+          let a2 = 0;
+          for (let i = 0; i < loop.length; i++) {
+            const u = doc.vertices[loop[i]], v = doc.vertices[loop[(i + 1) % loop.length]];
+            a2 += u.x * v.y - v.x * u.y;
+          }
+          expected += (l === 0 ? 1 : -1) * Math.abs(a2 / 2);
+        }
+      }
+      const got = sum(triangles(mesh).filter((t) => t.kind === "floor").map((t) => t.area));
+      if (Math.abs(got - expected) > 1e-6 * Math.max(1, expected) + 0.5) mismatched++;
+    }
+    // Earcut may fail on a handful of degenerate Doom sectors (touching holes); never on most.
+    expect(mismatched).toBeLessThan(level.all.length * 0.01);
+  });
+});

@@ -1,0 +1,220 @@
+// Sector meshes for the 3D view, as plain typed arrays (no three.js, no DOM), so
+// they are built and tested anywhere and handed to the GPU by scene.ts.
+//
+// World axes: map x → x, map height → y (up), map y → -z. Floors and ceilings are
+// the sector's polygons triangulated with earcut; walls are the solid edges from
+// floor to ceiling, and the lower and upper parts of portals where the neighbour's
+// floor is higher or its ceiling lower. Each sector builds the faces that look
+// into it, so the two sides of a portal come from the two sectors.
+
+import earcut from "earcut";
+import type { LevelDocument, Material } from "../level/types";
+
+export type SurfaceKind = "floor" | "ceiling" | "wall" | "lower" | "upper";
+
+/** A run of triangles in a sector mesh, for picking: which surface they belong to. */
+export interface SurfaceRange {
+  kind: SurfaceKind;
+  /** First triangle of the run. */
+  firstTriangle: number;
+  triangleCount: number;
+  /** For walls: the loop edge's vertex pair (a → b, the sector on the left). */
+  edge?: { a: number; b: number };
+}
+
+export interface SectorMesh {
+  sector: number;
+  /** x, y, z per vertex. */
+  positions: Float32Array;
+  /** r, g, b per vertex, already lit by the sector's light level. */
+  colors: Float32Array;
+  /** Three vertex indices per triangle, counter-clockwise seen from the front. */
+  indices: Uint32Array;
+  surfaces: SurfaceRange[];
+}
+
+/** A colour for a material: "#rrggbb" as it is, a texture name as a stable muted hue. */
+export function materialColor(material: Material): [number, number, number] {
+  const hex = /^#([0-9a-f]{6})$/i.exec(material);
+  if (hex) {
+    const n = parseInt(hex[1], 16);
+    return [((n >> 16) & 255) / 255, ((n >> 8) & 255) / 255, (n & 255) / 255];
+  }
+  let hash = 2166136261;
+  for (let i = 0; i < material.length; i++) hash = Math.imul(hash ^ material.charCodeAt(i), 16777619);
+  const hue = ((hash >>> 0) % 360) / 360;
+  return hslToRgb(hue, 0.28, 0.5);
+}
+
+function hslToRgb(h: number, s: number, l: number): [number, number, number] {
+  const q = l < 0.5 ? l * (1 + s) : l + s - l * s;
+  const p = 2 * l - q;
+  const channel = (t: number) => {
+    const u = t < 0 ? t + 1 : t > 1 ? t - 1 : t;
+    if (u < 1 / 6) return p + (q - p) * 6 * u;
+    if (u < 1 / 2) return q;
+    if (u < 2 / 3) return p + (q - p) * (2 / 3 - u) * 6;
+    return p;
+  };
+  return [channel(h + 1 / 3), channel(h), channel(h - 1 / 3)];
+}
+
+/** Growable output buffers for one sector. */
+class MeshBuilder {
+  positions: number[] = [];
+  colors: number[] = [];
+  indices: number[] = [];
+  surfaces: SurfaceRange[] = [];
+
+  get vertexCount(): number {
+    return this.positions.length / 3;
+  }
+
+  get triangleCount(): number {
+    return this.indices.length / 3;
+  }
+
+  vertex(x: number, height: number, y: number, rgb: readonly number[]): number {
+    this.positions.push(x, height, -y);
+    this.colors.push(rgb[0], rgb[1], rgb[2]);
+    return this.vertexCount - 1;
+  }
+
+  surface(kind: SurfaceKind, firstTriangle: number, edge?: { a: number; b: number }): void {
+    const triangleCount = this.triangleCount - firstTriangle;
+    if (triangleCount > 0) this.surfaces.push({ kind, firstTriangle, triangleCount, edge });
+  }
+
+  finish(sector: number): SectorMesh {
+    return {
+      sector,
+      positions: new Float32Array(this.positions),
+      colors: new Float32Array(this.colors),
+      indices: new Uint32Array(this.indices),
+      surfaces: this.surfaces,
+    };
+  }
+}
+
+function lit(rgb: readonly number[], light: number, shade = 1): number[] {
+  const k = (0.15 + 0.85 * (Math.max(0, Math.min(255, light)) / 255)) * shade;
+  return [rgb[0] * k, rgb[1] * k, rgb[2] * k];
+}
+
+/**
+ * Floor and ceiling of one polygon. Earcut works in the map plane; a triangle
+ * counter-clockwise in the map (y up) faces up once map y becomes -z, so floors
+ * keep map-CCW triangles and ceilings reverse them.
+ */
+function addFlats(out: MeshBuilder, doc: LevelDocument, sectorIndex: number): void {
+  const sector = doc.sectors[sectorIndex];
+  const floorColor = lit(materialColor(sector.floorMaterial), sector.light);
+  const ceilingColor = lit(materialColor(sector.ceilingMaterial), sector.light, 0.85);
+  for (const kind of ["floor", "ceiling"] as const) {
+    const firstTriangle = out.triangleCount;
+    for (const polygon of sector.polygons) {
+      const loops = [polygon.outer, ...polygon.holes];
+      const flat: number[] = [];
+      const holeStarts: number[] = [];
+      for (let l = 0; l < loops.length; l++) {
+        if (l > 0) holeStarts.push(flat.length / 2);
+        for (const v of loops[l]) flat.push(doc.vertices[v].x, doc.vertices[v].y);
+      }
+      const triangles = earcut(flat, holeStarts, 2);
+      const height = kind === "floor" ? sector.floor : sector.ceiling;
+      const base = out.vertexCount;
+      for (let i = 0; i < flat.length; i += 2) out.vertex(flat[i], height, flat[i + 1], kind === "floor" ? floorColor : ceilingColor);
+      for (let t = 0; t < triangles.length; t += 3) {
+        let [i, j, k] = [triangles[t], triangles[t + 1], triangles[t + 2]];
+        const area2 = (flat[2 * j] - flat[2 * i]) * (flat[2 * k + 1] - flat[2 * i + 1]) - (flat[2 * k] - flat[2 * i]) * (flat[2 * j + 1] - flat[2 * i + 1]);
+        const counterClockwise = area2 > 0;
+        if (counterClockwise !== (kind === "floor")) [j, k] = [k, j];
+        out.indices.push(base + i, base + j, base + k);
+      }
+    }
+    out.surface(kind, firstTriangle);
+  }
+}
+
+/** A vertical quad along a → b between two heights, facing the left of a → b (into the sector). */
+function addQuad(out: MeshBuilder, ax: number, ay: number, bx: number, by: number, bottom: number, top: number, rgb: number[]): void {
+  if (top <= bottom) return;
+  const i0 = out.vertex(ax, bottom, ay, rgb);
+  const i1 = out.vertex(bx, bottom, by, rgb);
+  const i2 = out.vertex(bx, top, by, rgb);
+  const i3 = out.vertex(ax, top, ay, rgb);
+  // Seen from inside (the left of a → b), a is on the viewer's right and b on the
+  // left, so bottom-a → top-b → bottom-b runs counter-clockwise: the front face.
+  out.indices.push(i0, i2, i1, i0, i3, i2);
+}
+
+/**
+ * Walls of one sector. `neighbors[k]` is the sector across its k-th loop edge (in
+ * the order of derivePortals: polygons, outer then holes), or -1 for a solid wall.
+ */
+function addWalls(out: MeshBuilder, doc: LevelDocument, sectorIndex: number, neighbors: ArrayLike<number>, firstEdge: number): void {
+  const sector = doc.sectors[sectorIndex];
+  let k = firstEdge;
+  for (const polygon of sector.polygons) {
+    for (const loop of [polygon.outer, ...polygon.holes]) {
+      for (let i = 0; i < loop.length; i++, k++) {
+        const a = loop[i], b = loop[(i + 1) % loop.length];
+        const va = doc.vertices[a], vb = doc.vertices[b];
+        const record = edgeRecordFor(doc, a, b);
+        // The side facing this sector: front is the right of record.a → record.b.
+        const side = record ? (record.a === a ? record.back : record.front) : undefined;
+        // Walls shade by direction, so corners read in the flat colouring.
+        const shade = 0.75 + 0.25 * Math.abs((vb.x - va.x) / (Math.hypot(vb.x - va.x, vb.y - va.y) || 1));
+        const neighbor = neighbors[k];
+        const first = out.triangleCount;
+        if (neighbor < 0) {
+          addQuad(out, va.x, va.y, vb.x, vb.y, sector.floor, sector.ceiling, lit(materialColor(side?.middle ?? "#8a8f98"), sector.light, shade));
+          out.surface("wall", first, { a, b });
+        } else {
+          const other = doc.sectors[neighbor];
+          addQuad(out, va.x, va.y, vb.x, vb.y, sector.floor, Math.min(other.floor, sector.ceiling), lit(materialColor(side?.lower ?? "#7a7468"), sector.light, shade));
+          out.surface("lower", first, { a, b });
+          const upperFirst = out.triangleCount;
+          addQuad(out, va.x, va.y, vb.x, vb.y, Math.max(other.ceiling, sector.floor), sector.ceiling, lit(materialColor(side?.upper ?? "#6d7480"), sector.light, shade));
+          out.surface("upper", upperFirst, { a, b });
+        }
+      }
+    }
+  }
+}
+
+const recordIndexCache = new WeakMap<LevelDocument, Map<number, number>>();
+
+function edgeRecordFor(doc: LevelDocument, a: number, b: number) {
+  let index = recordIndexCache.get(doc);
+  if (!index) {
+    index = new Map();
+    const stride = doc.vertices.length + 1;
+    doc.edges.forEach((e, i) => index!.set(Math.min(e.a, e.b) * stride + Math.max(e.a, e.b), i));
+    recordIndexCache.set(doc, index);
+  }
+  const i = index.get(Math.min(a, b) * (doc.vertices.length + 1) + Math.max(a, b));
+  return i === undefined ? undefined : doc.edges[i];
+}
+
+/** Index of each sector's first loop edge in the derivePortals order. */
+export function sectorEdgeOffsets(doc: LevelDocument): Uint32Array {
+  const offsets = new Uint32Array(doc.sectors.length + 1);
+  for (let s = 0; s < doc.sectors.length; s++) {
+    let count = 0;
+    for (const polygon of doc.sectors[s].polygons) {
+      count += polygon.outer.length;
+      for (const hole of polygon.holes) count += hole.length;
+    }
+    offsets[s + 1] = offsets[s] + count;
+  }
+  return offsets;
+}
+
+/** Builds the mesh of one sector. */
+export function buildSectorMesh(doc: LevelDocument, sector: number, neighbors: ArrayLike<number>, offsets: Uint32Array): SectorMesh {
+  const out = new MeshBuilder();
+  addFlats(out, doc, sector);
+  addWalls(out, doc, sector, neighbors, offsets[sector]);
+  return out.finish(sector);
+}
