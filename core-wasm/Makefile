@@ -8,7 +8,7 @@ CLANG := clang-19
 BUILD := build
 SRC := src/base.c src/level.c src/grid.c src/locate.c src/geometry.c src/collide.c
 WASM_SRC := $(SRC) src/wasm_api.c
-TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_collide.c test/scenes.c
+TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_collide.c test/test_walk.c test/scenes.c
 HEADERS := $(wildcard include/ww/*.h) src/core.h test/scenes.h test/test_macros.h
 STAMP := $(shell cat $(SRC) src/wasm_api.c include/ww/*.h | sha256sum | cut -c1-12)
 

@@ -19,6 +19,28 @@ wwVec2 wwNearestPointOnSegment(wwVec2 a, wwVec2 b, wwVec2 point)
 	return wwMakeVec2(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t);
 }
 
+// A body whose size decides which portals are walls for it (NULL: only solid edges).
+typedef struct wwBody
+{
+	double feet;       // height of the feet, map units
+	double height;     // map units
+	double stepHeight; // highest step it climbs, map units
+} wwBody;
+
+// A portal is a wall for a body that cannot stand in the neighbour: its floor is
+// above the step, or the space from the body's feet (or that floor) to its
+// ceiling is lower than the body.
+static bool ww_BlocksBody(const wwLevel* level, const wwEdge* e, const wwBody* body)
+{
+	if (e->isWall)
+		return true;
+	if (body == NULL)
+		return false;
+	const wwSector* n = level->sectors + e->neighbor;
+	double standOn = fmax((double)n->floor, body->feet);
+	return (double)n->floor > body->feet + body->stepHeight || (double)n->ceiling - standOn < body->height;
+}
+
 typedef struct wwWallSearch
 {
 	double bestD2;
@@ -26,7 +48,7 @@ typedef struct wwWallSearch
 	wwVec2 bestPoint;
 } wwWallSearch;
 
-static void ww_ScanCell(const wwLevel* level, uint32_t word, wwVec2 p, int32_t sector, wwWallSearch* ws)
+static void ww_ScanCell(const wwLevel* level, uint32_t word, wwVec2 p, int32_t sector, const wwBody* body, wwWallSearch* ws)
 {
 	if ((word & WW_CELL_MIXED) == 0)
 		return; // uniform cells hold no edges
@@ -43,7 +65,7 @@ static void ww_ScanCell(const wwLevel* level, uint32_t word, wwVec2 p, int32_t s
 			{
 				uint32_t ei = g->segEdge[c[2] + q];
 				const wwEdge* e = level->edges + ei;
-				if (!e->isWall)
+				if (!ww_BlocksBody(level, e, body))
 					continue;
 				wwVec2 n = wwNearestPointOnSegment(wwMakeVec2(e->ax, e->ay), wwMakeVec2(e->bx, e->by), p);
 				double d2 = (n.x - p.x) * (n.x - p.x) + (n.y - p.y) * (n.y - p.y);
@@ -70,7 +92,7 @@ static int32_t ww_ClampIndex(double v, int32_t n)
 // Ring search: scan cells at Chebyshev distance k from p's cell; any unseen edge lies
 // outside the scanned rectangle, hence farther than the distance from p to the
 // nearest rectangle side that is not the grid border.
-static bool ww_FindNearestWall(const wwLevel* level, wwVec2 p, int32_t sector, wwWallHit* hit)
+static bool ww_FindNearestWall(const wwLevel* level, wwVec2 p, int32_t sector, const wwBody* body, wwWallHit* hit)
 {
 	const wwGrid* g = &level->grid;
 	if (level->edgeCount == 0 || !isfinite(p.x) || !isfinite(p.y))
@@ -90,7 +112,7 @@ static bool ww_FindNearestWall(const wwLevel* level, wwVec2 p, int32_t sector, w
 			for (int32_t i = i0; i <= i1; i += (edgeRow ? 1 : i1 - i0))
 			{
 				if (i >= 0 && i < g->width)
-					ww_ScanCell(level, g->cells[j * g->width + i], p, sector, &ws);
+					ww_ScanCell(level, g->cells[j * g->width + i], p, sector, body, &ws);
 				if (i1 == i0)
 					break;
 			}
@@ -124,17 +146,18 @@ bool wwLevel_NearestWall(const wwContext* context, wwLevelId id, wwVec2 point, i
 		return false;
 	if (sector == WW_SECTOR_AT_POINT)
 		sector = ww_LocateIndexed(level, point.x, point.y); // -1 outside: all walls
-	return ww_FindNearestWall(level, point, sector < 0 ? -1 : sector, hit);
+	return ww_FindNearestWall(level, point, sector < 0 ? -1 : sector, NULL, hit);
 }
 
 // Push the circle out of every wall closer than radius (nearest first, a few rounds),
 // removing the into-wall part of the remaining motion so it slides.
-static wwVec2 ww_Resolve(const wwLevel* level, wwVec2 pos, wwVec2 previous, double radius, wwVec2* remaining, int32_t* contacts)
+static wwVec2 ww_Resolve(const wwLevel* level, const wwBody* body, wwVec2 pos, wwVec2 previous, double radius, wwVec2* remaining,
+						 int32_t* contacts)
 {
 	for (int iter = 0; iter < 8; ++iter)
 	{
 		wwWallHit hit;
-		if (!ww_FindNearestWall(level, pos, -1, &hit) || hit.distance >= radius)
+		if (!ww_FindNearestWall(level, pos, -1, body, &hit) || hit.distance >= radius)
 			break;
 		wwVec2 away = wwSub2(pos, hit.point);
 		double len = sqrt(wwDot2(away, away));
@@ -155,28 +178,23 @@ static wwVec2 ww_Resolve(const wwLevel* level, wwVec2 pos, wwVec2 previous, doub
 	return pos;
 }
 
-bool wwLevel_Slide(const wwContext* context, wwLevelId id, wwVec2 start, wwVec2 delta, double radius, wwSlideResult* result)
+// Moves a circle by delta in steps no longer than radius/2, which keeps the center
+// from crossing a wall between two resolves; the floor keeps the step count finite
+// for tiny radii, and longer moves are truncated rather than allowed to tunnel.
+static wwVec2 ww_SlideBody(const wwLevel* level, const wwBody* body, wwVec2 start, wwVec2 delta, double radius, int32_t* contacts)
 {
-	const wwLevel* level = ww_GetLevel(context, id);
-	if (level == NULL || result == NULL || !isfinite(start.x) || !isfinite(start.y) || !isfinite(delta.x) ||
-		!isfinite(delta.y) || !isfinite(radius))
-		return false;
 	radius = radius > 0.0 ? radius : 0.0;
-	// Steps no longer than radius/2 keep the center from crossing a wall between two
-	// resolves; the floor keeps the step count finite for tiny radii.
 	double stepLength = fmax(radius * 0.5, 1.0 / 64.0);
 	double length = sqrt(wwDot2(delta, delta));
 	double stepCount = ceil(length / stepLength);
 	if (stepCount > WW_MAX_SLIDE_STEPS)
 	{
-		// Longer moves are truncated rather than allowed to tunnel.
 		delta = wwScale2(WW_MAX_SLIDE_STEPS * stepLength / length, delta);
 		stepCount = WW_MAX_SLIDE_STEPS;
 	}
 	int32_t steps = stepCount < 1.0 ? 1 : (int32_t)stepCount;
-	int32_t contacts = 0;
 	wwVec2 remaining = delta;
-	wwVec2 pos = radius > 0.0 ? ww_Resolve(level, start, start, radius, &remaining, &contacts) : start;
+	wwVec2 pos = radius > 0.0 ? ww_Resolve(level, body, start, start, radius, &remaining, contacts) : start;
 	for (int32_t i = 0; i < steps; ++i)
 	{
 		wwVec2 move = wwScale2(1.0 / (double)(steps - i), remaining);
@@ -184,10 +202,94 @@ bool wwLevel_Slide(const wwContext* context, wwLevelId id, wwVec2 start, wwVec2 
 		pos = wwAdd2(pos, move);
 		remaining = wwSub2(remaining, move);
 		if (radius > 0.0)
-			pos = ww_Resolve(level, pos, previous, radius, &remaining, &contacts);
+			pos = ww_Resolve(level, body, pos, previous, radius, &remaining, contacts);
 	}
+	return pos;
+}
+
+bool wwLevel_Slide(const wwContext* context, wwLevelId id, wwVec2 start, wwVec2 delta, double radius, wwSlideResult* result)
+{
+	const wwLevel* level = ww_GetLevel(context, id);
+	if (level == NULL || result == NULL || !isfinite(start.x) || !isfinite(start.y) || !isfinite(delta.x) ||
+		!isfinite(delta.y) || !isfinite(radius))
+		return false;
+	int32_t contacts = 0;
+	wwVec2 pos = ww_SlideBody(level, NULL, start, delta, radius, &contacts);
 	result->position = pos;
 	result->sector = ww_LocateIndexed(level, pos.x, pos.y);
 	result->contacts = contacts;
+	return true;
+}
+
+wwWalkerDef wwDefaultWalkerDef(void)
+{
+	wwWalkerDef def;
+	def.radius = 16.0;
+	def.height = 56.0;
+	def.stepHeight = 24.0;
+	def.gravity = 1225.0;
+	return def;
+}
+
+static bool ww_WalkerDefValid(const wwWalkerDef* def)
+{
+	return def != NULL && isfinite(def->radius) && def->radius >= 0.0 && isfinite(def->height) && def->height > 0.0 &&
+		   isfinite(def->stepHeight) && def->stepHeight >= 0.0 && isfinite(def->gravity) && def->gravity >= 0.0;
+}
+
+bool wwLevel_Walk(const wwContext* context, wwLevelId id, const wwWalkerDef* def, wwWalkerState* state, wwVec2 move, double dt)
+{
+	const wwLevel* level = ww_GetLevel(context, id);
+	if (level == NULL || state == NULL || !ww_WalkerDefValid(def) || !isfinite(move.x) || !isfinite(move.y) ||
+		!isfinite(dt) || dt < 0.0 || !isfinite(state->position.x) || !isfinite(state->position.y) ||
+		!isfinite(state->feet) || !isfinite(state->verticalSpeed))
+		return false;
+	int32_t here = ww_LocateIndexed(level, state->position.x, state->position.y);
+	if (here < 0)
+	{
+		// Outside every sector (dropped in the void, or the level was edited under
+		// it): nothing to stand on or collide with, so the walker does not move.
+		state->sector = -1;
+		state->onGround = false;
+		return true;
+	}
+	wwBody body = { state->feet, def->height, def->stepHeight };
+	int32_t contacts = 0;
+	wwVec2 next = ww_SlideBody(level, &body, state->position, move, def->radius, &contacts);
+	int32_t there = ww_LocateIndexed(level, next.x, next.y);
+	if (there < 0)
+	{
+		next = state->position; // the walls should prevent this; never step into the void
+		there = here;
+	}
+	const wwSector* s = level->sectors + there;
+	double floor = (double)s->floor, ceiling = (double)s->ceiling;
+	double feet = state->feet, speed = state->verticalSpeed;
+	if (feet <= floor)
+	{
+		feet = floor; // stepped up (at most stepHeight: higher floors were walls)
+		speed = 0.0;
+	}
+	else
+	{
+		speed -= def->gravity * dt;
+		feet += speed * dt;
+		if (feet <= floor)
+		{
+			feet = floor;
+			speed = 0.0;
+		}
+	}
+	if (feet + def->height > ceiling)
+	{
+		feet = fmax(floor, ceiling - def->height); // a lowered ceiling pushes the walker down
+		speed = fmin(speed, 0.0);
+	}
+	state->position = next;
+	state->feet = feet;
+	state->verticalSpeed = speed;
+	state->sector = there;
+	state->onGround = feet <= floor;
+	state->contacts = contacts;
 	return true;
 }

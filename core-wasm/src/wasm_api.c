@@ -19,6 +19,7 @@
 // | ww_level_sector_at_method  | (handle, x f64, y f64, method i32) -> i32           | 0 indexed, 1 crossing, 2 quadrant |
 // | ww_level_nearest_wall      | (handle, x, y, sector i32, outPtr f64[4]) -> i32    | sector -1: at point, -2: all; out: distance, nx, ny, edgeIndex; 1 found |
 // | ww_level_slide             | (handle, x, y, dx, dy, radius, outPtr f64[3]) -> i32| out: x, y, sector; 1 ok |
+// | ww_level_walk              | (handle, statePtr f64[6], defPtr f64[4], dx, dy, dt) -> i32 | state in/out: x, y, feet, verticalSpeed, sector, onGround; def: radius, height, stepHeight, gravity; 1 ok |
 // | ww_level_stats             | (handle, outPtr u32[8])                             | gridW, gridH, cellSize, mixedCells, cellEdgeEntries, heapBytes, 0, 0 |
 // | ww_memory_peak             | () -> u32                                           | peak bytes of the core's own heap (not ww_alloc buffers) |
 // | ww_memory_in_use           | () -> u32                                           | current core bytes |
@@ -158,6 +159,24 @@ int32_t ww_level_slide(uint32_t handle, double x, double y, double dx, double dy
 		return 0;
 	double out[3] = { r.position.x, r.position.y, (double)r.sector };
 	memcpy((void*)(uintptr_t)outPtr, out, sizeof(out));
+	return 1;
+}
+
+WW_EXPORT("ww_level_walk")
+int32_t ww_level_walk(uint32_t handle, uint32_t statePtr, uint32_t defPtr, double dx, double dy, double dt)
+{
+	if (statePtr == 0 || defPtr == 0)
+		return 0;
+	double io[6], d[4];
+	memcpy(io, (const void*)(uintptr_t)statePtr, sizeof(io));
+	memcpy(d, (const void*)(uintptr_t)defPtr, sizeof(d));
+	wwWalkerDef def = { d[0], d[1], d[2], d[3] };
+	wwWalkerState state = { { io[0], io[1] }, io[2], io[3], (int32_t)io[4], io[5] != 0.0, 0 };
+	if (!wwLevel_Walk(g_context, wwLoadLevelId(handle), &def, &state, wwMakeVec2(dx, dy), dt))
+		return 0;
+	double out[6] = { state.position.x, state.position.y, state.feet, state.verticalSpeed, (double)state.sector,
+					  state.onGround ? 1.0 : 0.0 };
+	memcpy((void*)(uintptr_t)statePtr, out, sizeof(out));
 	return 1;
 }
 

@@ -5,6 +5,7 @@ int test_level(void);
 int test_locate(void);
 int test_geometry(void);
 int test_collide(void);
+int test_walk(void);
 
 int main(void)
 {
@@ -12,6 +13,7 @@ int main(void)
 	RUN_TEST(test_locate);
 	RUN_TEST(test_geometry);
 	RUN_TEST(test_collide);
+	RUN_TEST(test_walk);
 	printf("all tests passed\n");
 	return 0;
 }

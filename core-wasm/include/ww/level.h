@@ -196,6 +196,35 @@ bool wwLevel_NearestWall(const wwContext* context, wwLevelId id, wwVec2 point, i
 #define WW_MAX_SLIDE_STEPS 256
 bool wwLevel_Slide(const wwContext* context, wwLevelId id, wwVec2 start, wwVec2 delta, double radius, wwSlideResult* result);
 
+/// A first-person walker (walk mode): its size and how it falls.
+typedef struct wwWalkerDef
+{
+	double radius;     ///< kept this far from walls, map units (default 16)
+	double height;     ///< cannot enter a space lower than this, map units (default 56)
+	double stepHeight; ///< highest floor step it climbs, map units (default 24)
+	double gravity;    ///< downward acceleration, map units per second squared (default 1225, Doom's)
+} wwWalkerDef;
+
+wwWalkerDef wwDefaultWalkerDef(void);
+
+/// The walker's state, kept by the caller between steps (so edits to the level apply at once).
+typedef struct wwWalkerState
+{
+	wwVec2 position;      ///< map units
+	double feet;          ///< height of the feet, map units
+	double verticalSpeed; ///< map units per second, up positive
+	int32_t sector;       ///< sector at position after the step, -1 outside every sector
+	bool onGround;        ///< feet on the sector floor after the step
+	int32_t contacts;     ///< wall contacts resolved during the step
+} wwWalkerState;
+
+/// Moves the walker by `move` (map units) over `dt` seconds: it slides along walls at
+/// arm's length, treats as walls the portals into sectors whose floor is more than a
+/// step up or whose ceiling leaves less than its height, steps up onto lower steps,
+/// falls with gravity off ledges and is pushed down by low ceilings. A walker outside
+/// every sector does not move. Returns false for an invalid id or non-finite input.
+bool wwLevel_Walk(const wwContext* context, wwLevelId id, const wwWalkerDef* def, wwWalkerState* state, wwVec2 move, double dt);
+
 /// Index statistics; zeroed for an invalid id.
 wwLevelStats wwLevel_GetStats(const wwContext* context, wwLevelId id);
 

@@ -65,6 +65,18 @@ describe("core wrapper", () => {
     level.destroy();
   });
 
+  it("walks a first-person walker: steps up into room 1 across the portal, held off the walls", async () => {
+    const core = await loadCoreNode();
+    const level = core.loadLevel(packLevel(twoRooms()));
+    let state = { x: 64, y: 64, feet: 0, verticalSpeed: 0, sector: 0, onGround: true };
+    for (let tick = 0; tick < 40; tick++) state = level.walk(state, 4, 0, 1 / 60);
+    expect(state.sector).toBe(1);
+    expect(state.feet).toBe(16);
+    expect(state.x).toBeCloseTo(176 - 16, 6); // stopped at arm's length from the pillar hole's west wall
+    expect(() => level.walk(state, Number.NaN, 0, 1 / 60)).toThrow(RangeError);
+    level.destroy();
+  });
+
   it("refuses a bad blob with a code and a message naming the byte offset", async () => {
     const core = await loadCoreNode();
     const blob = packLevel(twoRooms());

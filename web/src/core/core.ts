@@ -17,6 +17,7 @@ interface CoreExports {
   ww_level_sector_at_method(handle: number, x: number, y: number, method: number): number;
   ww_level_nearest_wall(handle: number, x: number, y: number, sector: number, outPtr: number): number;
   ww_level_slide(handle: number, x: number, y: number, dx: number, dy: number, radius: number, outPtr: number): number;
+  ww_level_walk(handle: number, statePtr: number, defPtr: number, dx: number, dy: number, dt: number): number;
   ww_level_stats(handle: number, outPtr: number): void;
   ww_memory_peak(): number;
   ww_memory_in_use(): number;
@@ -51,6 +52,33 @@ export interface NearestWall {
   x: number;
   y: number;
   edge: number;
+}
+
+/** A first-person walker's size and gravity (walk mode). */
+export interface WalkerDef {
+  /** Kept this far from walls, map units. */
+  radius: number;
+  /** Cannot enter a space lower than this, map units. */
+  height: number;
+  /** Highest step it climbs, map units. */
+  stepHeight: number;
+  /** Map units per second squared. */
+  gravity: number;
+}
+
+export const DEFAULT_WALKER: WalkerDef = { radius: 16, height: 56, stepHeight: 24, gravity: 1225 };
+
+/** The walker's state, kept by the caller between steps so level edits apply at once. */
+export interface WalkerState {
+  x: number;
+  y: number;
+  /** Height of the feet, map units. */
+  feet: number;
+  /** Map units per second, up positive. */
+  verticalSpeed: number;
+  /** Sector under the walker after the step, -1 outside every sector. */
+  sector: number;
+  onGround: boolean;
 }
 
 export interface LevelStats {
@@ -271,6 +299,17 @@ export class CoreLevel {
     e.ww_level_slide(this.handle, x, y, dx, dy, radius, ptr);
     const v = new Float64Array(e.memory.buffer, ptr, 3);
     return { x: v[0], y: v[1], sector: v[2] };
+  }
+
+  /** Moves a walker by (dx, dy) map units over dt seconds; the core decides walls, steps, falls. */
+  walk(state: WalkerState, dx: number, dy: number, dt: number, def: WalkerDef = DEFAULT_WALKER): WalkerState {
+    const e = this.core.raw();
+    const ptr = this.core.scratch(80);
+    const io = new Float64Array(e.memory.buffer, ptr, 10);
+    io.set([state.x, state.y, state.feet, state.verticalSpeed, state.sector, state.onGround ? 1 : 0, def.radius, def.height, def.stepHeight, def.gravity]);
+    if (!e.ww_level_walk(this.handle, ptr, ptr + 48, dx, dy, dt)) throw new RangeError("walk: invalid walker, move or time step");
+    const v = new Float64Array(e.memory.buffer, ptr, 6);
+    return { x: v[0], y: v[1], feet: v[2], verticalSpeed: v[3], sector: v[4], onGround: v[5] !== 0 };
   }
 
   stats(): LevelStats {

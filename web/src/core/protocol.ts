@@ -2,7 +2,7 @@
 // by {id, result} or {id, error}. A trap inside the core is answered with
 // {id, error, crash} and the worker is then considered dead.
 
-import type { LevelStats, NearestWall } from "./core";
+import type { LevelStats, NearestWall, WalkerDef, WalkerState } from "./core";
 
 export interface RequestMap {
   init: { request: Record<string, never>; result: { buildId: string } };
@@ -10,6 +10,7 @@ export interface RequestMap {
   sectorAt: { request: { x: number; y: number }; result: number };
   nearestWall: { request: { x: number; y: number; sector: number }; result: NearestWall | null };
   slide: { request: { x: number; y: number; dx: number; dy: number; radius: number }; result: { x: number; y: number; sector: number } };
+  walk: { request: { state: WalkerState; dx: number; dy: number; dt: number; def?: WalkerDef }; result: WalkerState };
   debugTrap: { request: Record<string, never>; result: never };
 }
 

@@ -45,6 +45,9 @@ async function handle(request: WorkerRequest): Promise<unknown> {
     case "slide":
       if (!level) throw new Error("no level is loaded");
       return level.slide(request.x, request.y, request.dx, request.dy, request.radius);
+    case "walk":
+      if (!level) throw new Error("no level is loaded");
+      return level.walk(request.state, request.dx, request.dy, request.dt, request.def);
     case "debugTrap":
       c.debugTrap();
       throw new Error("the debug trap returned");
