@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // One-command set-up: installs what is missing, then builds.
 //   node scripts/setup.mjs              packages for building, npm packages, build
-//   node scripts/setup.mjs --for-tests  also the packages the tests need (chromium, freedoom, sanitizer runtimes)
+//   node scripts/setup.mjs --for-tests  also the packages the tests need (chromium, freedoom, sanitizer runtimes, postgresql)
 // As root, missing Debian packages are installed with apt-get; otherwise this
 // stops and prints the exact command to run. Uses only Node built-ins, since it
 // runs before node_modules exists.
@@ -16,7 +16,7 @@ const args = new Set(process.argv.slice(2));
 const forTests = args.has("--for-tests");
 
 const BUILD_PACKAGES = ["clang-19", "lld-19", "wasi-libc", "libclang-rt-19-dev-wasm32", "make"];
-const TEST_PACKAGES = ["libclang-rt-19-dev", "chromium", "freedoom"];
+const TEST_PACKAGES = ["libclang-rt-19-dev", "chromium", "freedoom", "postgresql"];
 
 function log(message) {
   process.stdout.write(`[setup] ${message}\n`);

@@ -1,10 +1,48 @@
-// The Wrightwood server: serves the built web app and the sample levels.
-// Minimal for now; the sharing issue adds the level API and storage.
-import Fastify from "fastify";
-import fastifyStatic from "@fastify/static";
+// The Wrightwood server: the built web app and the level-sharing API
+// (docs/api.md), with levels stored in SQLite (default) or PostgreSQL.
+//   PORT (8080), HOST (localhost), DATA_DIR (./data), DATABASE_URL, PUBLIC_URL,
+//   RATE_LIMIT_WRITES (60), RATE_LIMIT_READS (1200) per client IP per minute.
+import Fastify, { type FastifyInstance } from "fastify";
+import helmet from "@fastify/helmet";
+import rateLimit from "@fastify/rate-limit";
 import { existsSync } from "node:fs";
+import type { AddressInfo } from "node:net";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
+import { registerLevelApi } from "./api";
+import { ApiError, errorBody, handleError } from "./errors";
+import { parseJsonBody } from "./upload";
+import { registerWebApp, checkRequestPath } from "./web";
+import { openStore, type StoreOptions } from "./store/open";
+import type { LevelStore } from "./store/store";
+
+/** The largest body accepted (a level document or an encrypted envelope). */
+export const BODY_LIMIT = 8 * 1024 * 1024;
+
+export interface ServerOptions extends StoreOptions {
+  webRoot?: string;
+  logger?: boolean;
+  /** An already open store (tests); otherwise one is opened from databaseUrl / dataDir. */
+  store?: LevelStore;
+  publicUrl?: string;
+  /** Requests per client IP per minute. */
+  rateLimits?: { writes?: number; reads?: number };
+  /** Trust X-Forwarded-For (behind a reverse proxy) for the client IP. */
+  trustProxy?: boolean;
+}
+
+/** The app's content-security policy: same-origin everything, WebAssembly allowed, no framing. */
+const CSP_DIRECTIVES = {
+  defaultSrc: ["'self'"],
+  scriptSrc: ["'self'", "'wasm-unsafe-eval'"],
+  workerSrc: ["'self'", "blob:"],
+  styleSrc: ["'self'", "'unsafe-inline'"],
+  imgSrc: ["'self'", "data:", "blob:"],
+  connectSrc: ["'self'"],
+  objectSrc: ["'none'"],
+  baseUri: ["'none'"],
+  frameAncestors: ["'none'"],
+};
 
 function findRoot(): string {
   let dir = dirname(fileURLToPath(import.meta.url));
@@ -16,23 +54,88 @@ function findRoot(): string {
   return dir;
 }
 
-export async function createServer(options: { webRoot?: string; logger?: boolean } = {}) {
-  const root = findRoot();
-  const webRoot = options.webRoot ?? join(root, "web", "dist");
+export async function createServer(options: ServerOptions = {}): Promise<FastifyInstance> {
+  const webRoot = options.webRoot ?? join(findRoot(), "web", "dist");
   if (!existsSync(join(webRoot, "index.html"))) {
     throw new Error(`the web app is not built (${webRoot}/index.html is missing); run "npm run build"`);
   }
-  const app = Fastify({ logger: options.logger ?? false, bodyLimit: 8 * 1024 * 1024 });
-  await app.register(fastifyStatic, { root: webRoot, index: ["index.html"], wildcard: true });
-  app.get("/api/health", async () => ({ ok: true }));
+  const store = options.store ?? (await openStore(options));
+  const app = Fastify({ logger: options.logger ?? false, bodyLimit: BODY_LIMIT, trustProxy: options.trustProxy ?? false });
+  app.addHook("onClose", async () => store.close());
+
+  app.setErrorHandler(handleError);
+  app.setNotFoundHandler((request, reply) => {
+    reply.code(404).type("application/json; charset=utf-8").send(errorBody(new ApiError(404, "not-found", "There is nothing at this address.")));
+  });
+
+  // JSON only; any other content type is answered 415 by Fastify. The raw bytes are kept: they are what is stored.
+  app.removeAllContentTypeParsers();
+  app.addContentTypeParser("application/json", { parseAs: "buffer" }, (_request, body, done) => {
+    try {
+      done(null, parseJsonBody(body as Buffer));
+    } catch (error) {
+      done(error as Error, undefined);
+    }
+  });
+
+  await app.register(helmet, { contentSecurityPolicy: { useDefaults: false, directives: CSP_DIRECTIVES } });
+
+  // One bucket for all writes and one for all reads, per client IP.
+  await app.register(rateLimit, {
+    global: false,
+    errorResponseBuilder: (_request, context) =>
+      new ApiError(context.statusCode, "rate-limited", `Too many requests from this address; try again in ${context.after}.`),
+  });
+  const minute = 60_000;
+  const writes = app.rateLimit({ max: options.rateLimits?.writes ?? 60, timeWindow: minute });
+  const reads = app.rateLimit({ max: options.rateLimits?.reads ?? 1200, timeWindow: minute });
+  app.addHook("onRequest", async (request, reply) => {
+    checkRequestPath(request);
+    await (request.method === "POST" ? writes : reads).call(app, request, reply);
+  });
+
+  app.get("/api/health", async () => ({ ok: true, backend: store.backend }));
+  registerLevelApi(app, { store, publicUrl: options.publicUrl });
+  await registerWebApp(app, webRoot);
   return app;
+}
+
+function envInteger(name: string): number | undefined {
+  const text = process.env[name];
+  if (text === undefined || text === "") return undefined;
+  const value = Number(text);
+  if (!Number.isInteger(value) || value < 0) throw new Error(`${name} must be a non-negative integer, not "${text}"`);
+  return value;
+}
+
+async function main(): Promise<void> {
+  const port = envInteger("PORT") ?? 8080;
+  const host = process.env.HOST ?? "localhost";
+  const synchronous = process.env.SQLITE_SYNCHRONOUS?.toUpperCase();
+  const app = await createServer({
+    logger: !process.env.CI,
+    dataDir: process.env.DATA_DIR || "./data",
+    databaseUrl: process.env.DATABASE_URL || undefined,
+    sqliteSynchronous: synchronous === "FULL" ? "FULL" : "NORMAL",
+    publicUrl: process.env.PUBLIC_URL || undefined,
+    rateLimits: { writes: envInteger("RATE_LIMIT_WRITES"), reads: envInteger("RATE_LIMIT_READS") },
+    trustProxy: process.env.TRUST_PROXY === "1" || process.env.TRUST_PROXY === "true",
+  });
+  await app.listen({ port, host });
+  const address = app.server.address() as AddressInfo;
+  const shown = host === "0.0.0.0" || host === "::" ? "localhost" : host.includes(":") ? `[${host}]` : host;
+  process.stdout.write(`Wrightwood is running at http://${shown}:${address.port}/ (levels in ${process.env.DATABASE_URL ? "PostgreSQL" : `SQLite, ${resolve(process.env.DATA_DIR || "./data")}`})\n`);
+  for (const signal of ["SIGINT", "SIGTERM"] as const) {
+    process.once(signal, () => {
+      app.close().then(() => process.exit(0), () => process.exit(1));
+    });
+  }
 }
 
 const isMain = process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url);
 if (isMain) {
-  const port = Number(process.env.PORT ?? 8080);
-  const host = process.env.HOST ?? "localhost";
-  const app = await createServer({ logger: process.env.CI ? false : true });
-  await app.listen({ port, host });
-  process.stdout.write(`Wrightwood is running at http://localhost:${port}/\n`);
+  main().catch((error: unknown) => {
+    process.stderr.write(`Wrightwood could not start: ${error instanceof Error ? error.message : String(error)}\n`);
+    process.exit(1);
+  });
 }

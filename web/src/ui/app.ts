@@ -13,7 +13,8 @@ import { ImportSession } from "./importSession";
 import { computeLevelFacts, type LevelFacts } from "./levelFacts";
 import { Banner, ProblemList, ProgressBar } from "./notices";
 import { PlanView } from "./planView";
-import { prepareLevel, prepareLevelText, type PreparedLevel } from "./prepareLevel";
+import { pack, prepareLevel, prepareLevelText, type PreparedLevel } from "./prepareLevel";
+import { SharingUi } from "./sharing";
 import { SidePanel, type CoreInfo } from "./sidePanel";
 import { installTestApi } from "./testApi";
 
@@ -29,6 +30,7 @@ export class App {
   private readonly view: PlanView;
   private readonly panel: SidePanel;
   private readonly hover: HoverQuery;
+  private readonly sharing: SharingUi;
   private readonly banner = new Banner(byId("banner"));
   private readonly problems = new ProblemList(byId("problems"));
   private readonly progress = new ProgressBar(byId("progress"));
@@ -63,11 +65,19 @@ export class App {
     this.view.onDrawn = () => {
       if (this.doc) this.drawnToken = this.loadToken;
     };
+    this.sharing = new SharingUi({
+      document: () => this.doc,
+      load: (result, label) => this.load(pack(result), label),
+      banner: this.banner,
+      setStatus: (message) => this.setStatus(message),
+    });
     this.listen();
     this.renderPanel();
     installTestApi({
       document: () => (this.doc ? (JSON.parse(JSON.stringify(this.doc)) as LevelDocument) : null),
-      mode: () => "view",
+      mode: () => (this.sharing.readOnly() ? "read-only" : "view"),
+      readOnly: () => this.sharing.readOnly(),
+      shareLink: (kind) => this.sharing.shareLink(kind),
       worldToScreen: (x, y) => this.view.worldToPage(x, y),
       screenToWorld: (x, y) => this.view.pageToWorld(x, y),
       hoveredSector: () => this.hover.sector,
@@ -93,6 +103,11 @@ export class App {
       (error: Error) => this.banner.show(`The simulation core could not start: ${error.message}. Try reloading the page.`),
     );
     await Promise.all([init, this.loadSampleList()]);
+    if (this.sharing.hasLink()) {
+      this.sampleSelect.value = "";
+      if (await this.sharing.openFromLocation()) return;
+      // The banner says why; a sample gives the page something to show.
+    }
     const wanted = new URLSearchParams(location.search).get("level");
     const sample = wanted
       ? this.samples.find((s) => s.file === wanted || s.file === `${wanted}.json` || s.name === wanted)
@@ -107,7 +122,7 @@ export class App {
 
   private async loadSampleList(): Promise<void> {
     try {
-      const response = await fetch("levels/index.json");
+      const response = await fetch("/levels/index.json");
       if (!response.ok) throw new Error(`HTTP ${response.status}`);
       const list = (await response.json()) as unknown;
       if (!Array.isArray(list)) throw new Error("it is not a list");
@@ -115,7 +130,7 @@ export class App {
         (entry): entry is SampleEntry => typeof entry?.file === "string" && typeof entry?.name === "string",
       );
     } catch (error) {
-      this.banner.show(`Could not read the list of sample levels (levels/index.json): ${(error as Error).message}.`);
+      this.banner.show(`Could not read the list of sample levels (/levels/index.json): ${(error as Error).message}.`);
     }
     this.sampleSelect.replaceChildren(
       el("option", { value: "", disabled: true, text: "—" }),
@@ -127,9 +142,9 @@ export class App {
     this.sampleSelect.value = sample.file;
     this.setStatus(`Opening ${sample.name}…`);
     try {
-      const response = await fetch(`levels/${encodeURIComponent(sample.file)}`);
+      const response = await fetch(`/levels/${encodeURIComponent(sample.file)}`);
       if (!response.ok) throw new Error(`HTTP ${response.status}`);
-      await this.load(prepareLevelText(await response.text()), `the sample "${sample.name}"`);
+      if (await this.load(prepareLevelText(await response.text()), `the sample "${sample.name}"`)) this.sharing.detach();
     } catch (error) {
       this.banner.show(`Could not open the sample "${sample.name}": ${(error as Error).message}.`);
     }
@@ -153,7 +168,10 @@ export class App {
     }
     this.progress.hide();
     const text = new TextDecoder().decode(buffer);
-    if (await this.load(prepareLevelText(text), file.name)) this.sampleSelect.value = "";
+    if (await this.load(prepareLevelText(text), file.name)) {
+      this.sampleSelect.value = "";
+      this.sharing.detach();
+    }
   }
 
   /** Reads a file with a progress bar. */
@@ -194,6 +212,7 @@ export class App {
       const loaded = await this.load({ document: result.document, problems: result.problems, blob: result.blob }, label);
       if (loaded) {
         this.sampleSelect.value = "";
+        this.sharing.detach();
         const notes = result.warnings.length;
         this.setStatus(
           `Imported ${map} from ${fileName}: ${result.sectorCount} sectors` +

@@ -1,11 +1,12 @@
-// Modal dialogs: the WAD map picker and the core crash report.
+// Modal dialogs: the WAD map picker and the core crash report (and the modal
+// helper the share dialog uses).
 
 import type { CrashReport } from "../core/protocol";
 import { el } from "./dom";
 import type { MapSummary } from "./importProtocol";
 
 /** Opens a modal and returns a function that closes it. Escape closes it too, calling `onCancel`. */
-function modal(content: HTMLElement, id: string, onCancel: () => void): () => void {
+export function modal(content: HTMLElement, id: string, onCancel: () => void): () => void {
   const backdrop = el("div", { class: "modal-backdrop", id }, content);
   let open = true;
   const close = () => {

@@ -13,7 +13,8 @@ export interface PreparedLevel {
   blob?: ArrayBuffer;
 }
 
-function pack(result: { document?: LevelDocument; problems: Problem[] }): PreparedLevel {
+/** Packs an already validated level (e.g. one opened from a link); errors leave it unpacked. */
+export function pack(result: { document?: LevelDocument; problems: Problem[] }): PreparedLevel {
   const { document, problems } = result;
   if (!document || problems.some((problem) => problem.severity === "error")) return { problems };
   const packed = packLevel(document);

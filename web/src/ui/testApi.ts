@@ -8,8 +8,16 @@ import type { Point } from "./camera";
 export interface WrightwoodTestApi {
   /** A plain JSON-compatible deep copy of the current document, or null. */
   document(): LevelDocument | null;
-  /** The editor mode; "view" for now. */
+  /** The editor mode: "view", or "read-only" while a shared level is shown read-only. */
   mode(): string;
+  /** Whether the level shown is a shared level the editor must not modify. */
+  readOnly(): boolean;
+  /**
+   * Makes a link to the current level as the Share dialog does (uploading it
+   * for "public" and "private"; the page then shows that shared level) and
+   * copies it; resolves with the URL. Rejects with the dialog's message.
+   */
+  shareLink(kind: "public" | "private" | "fragment"): Promise<string>;
   /** Page coordinates (as Playwright's page.mouse uses) of a world point. */
   worldToScreen(x: number, y: number): Point;
   /** World coordinates of a page point. */

@@ -1,7 +1,7 @@
 // The 3D view: a three.js renderer over LevelScene with an orbit camera (drag to
-// orbit, right/middle drag to pan, wheel to dolly), a fly camera (WASD + mouse
-// look while the right button is held) and a first-person walk camera driven by a
-// walker state from the core. Clicking a surface reports it to `onPick`.
+// orbit, right/middle drag to pan, wheel to dolly) and a first-person walk camera
+// driven by a walker state from the core. Clicking a surface reports it to `onPick`.
+// (A free-fly camera is not built yet.)
 
 import * as THREE from "three";
 import type { LevelDocument } from "../level/types";
