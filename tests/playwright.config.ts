@@ -1,6 +1,11 @@
 import { defineConfig } from "@playwright/test";
+import { mkdtempSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
 
 const port = Number(process.env.E2E_PORT ?? 8187);
+// Each run stores shared levels in a fresh SQLite data directory, outside the checkout.
+const dataDir = process.env.E2E_DATA_DIR ?? mkdtempSync(join(tmpdir(), "ww-e2e-"));
 
 export default defineConfig({
   testDir: "e2e",
@@ -29,7 +34,7 @@ export default defineConfig({
   webServer: {
     command: "node ../server/dist/server.mjs",
     url: `http://localhost:${port}/api/health`,
-    env: { PORT: String(port), CI: "true" },
+    env: { PORT: String(port), CI: "true", DATA_DIR: dataDir },
     reuseExistingServer: false,
     timeout: 30_000,
   },
