@@ -1,0 +1,54 @@
+// Commands: each operation wrapped with a history label, ready for
+// `store.run(...)`. The ops themselves are pure functions of the document.
+
+import type { LevelDocument, Thing } from "../level";
+import type { Point } from "./doc";
+import { copySelection, cutSelection, duplicateSelection, paste } from "./ops/clipboard";
+import { deleteSectors, deleteThings, deleteVertices, joinSectors, mergeSectors } from "./ops/delete";
+import { drawCircle, drawRectangle, drawSector, type SectorProperties } from "./ops/draw";
+import { moveEdges, moveSectors, moveThings, moveVertices } from "./ops/move";
+import { addThing, setEdgeFlag, setEdgeProperties, setSectorProperties, setThingProperties, type EdgePatch, type SectorPatch, type ThingPatch } from "./ops/properties";
+import { splitEdge, splitSectorByLine } from "./ops/split";
+import { flipSelection, rotateSelection } from "./ops/transform";
+import type { OpResult } from "./result";
+import type { EdgePair, Selection } from "./selection";
+import type { Command } from "./store";
+
+const command = (label: string, apply: (doc: LevelDocument) => OpResult): Command => ({ label, apply });
+const plural = (n: number, word: string) => `${n} ${word}${n === 1 ? "" : "s"}`;
+
+export const commands = {
+  drawSector: (points: readonly Point[], properties?: Partial<SectorProperties>) => command("Draw sector", (d) => drawSector(d, points, properties)),
+  drawRectangle: (corner: Point, opposite: Point, properties?: Partial<SectorProperties>) => command("Draw rectangle", (d) => drawRectangle(d, corner, opposite, properties)),
+  drawCircle: (center: Point, radius: number, segments?: number, properties?: Partial<SectorProperties>) =>
+    command("Draw circle", (d) => drawCircle(d, center, radius, segments, properties)),
+  splitSectorByLine: (points: readonly Point[]) => command("Split sector", (d) => splitSectorByLine(d, points)),
+  splitEdge: (a: number, b: number, point: Point) => command("Split edge", (d) => splitEdge(d, a, b, point)),
+  moveVertices: (vertices: readonly number[], dx: number, dy: number) => command(`Move ${plural(vertices.length, "vertex")}`, (d) => moveVertices(d, vertices, dx, dy)),
+  moveEdges: (edges: readonly EdgePair[], dx: number, dy: number) => command(`Move ${plural(edges.length, "edge")}`, (d) => moveEdges(d, edges, dx, dy)),
+  moveSectors: (sectors: readonly number[], dx: number, dy: number) => command(`Move ${plural(sectors.length, "sector")}`, (d) => moveSectors(d, sectors, dx, dy)),
+  moveThings: (things: readonly number[], dx: number, dy: number) => command(`Move ${plural(things.length, "thing")}`, (d) => moveThings(d, things, dx, dy)),
+  deleteSectors: (sectors: readonly number[]) => command(`Delete ${plural(sectors.length, "sector")}`, (d) => deleteSectors(d, sectors)),
+  deleteVertices: (vertices: readonly number[]) => command(`Delete ${plural(vertices.length, "vertex")}`, (d) => deleteVertices(d, vertices)),
+  deleteThings: (things: readonly number[]) => command(`Delete ${plural(things.length, "thing")}`, (d) => deleteThings(d, things)),
+  mergeSectors: (sectors: readonly number[]) => command("Merge sectors", (d) => mergeSectors(d, sectors)),
+  joinSectors: (sectors: readonly number[]) => command("Join sectors", (d) => joinSectors(d, sectors)),
+  flip: (selection: Selection, direction: "horizontal" | "vertical") => command(`Flip ${direction}ly`, (d) => flipSelection(d, selection, direction)),
+  rotate: (selection: Selection, degrees: number) => command(`Rotate ${degrees}°`, (d) => rotateSelection(d, selection, degrees)),
+  setSectorProperties: (sectors: readonly number[], patch: SectorPatch) => command(`Edit ${plural(sectors.length, "sector")}`, (d) => setSectorProperties(d, sectors, patch)),
+  setEdgeProperties: (edges: readonly EdgePair[], patch: EdgePatch) => command(`Edit ${plural(edges.length, "edge")}`, (d) => setEdgeProperties(d, edges, patch)),
+  setEdgeFlag: (edges: readonly EdgePair[], flag: number, on: boolean) => command(`${on ? "Set" : "Clear"} edge flag`, (d) => setEdgeFlag(d, edges, flag, on)),
+  setThingProperties: (things: readonly number[], patch: ThingPatch) => command(`Edit ${plural(things.length, "thing")}`, (d) => setThingProperties(d, things, patch)),
+  addThing: (thing: Thing) => command("Add thing", (d) => addThing(d, thing)),
+  paste: (text: string, at: Point) => command("Paste", (d) => paste(d, text, at)),
+  duplicate: (selection: Selection, dx: number, dy: number) => command("Duplicate", (d) => duplicateSelection(d, selection, dx, dy)),
+  /** Cut: the text goes to the caller's clipboard when the command runs. */
+  cut: (selection: Selection, onText: (text: string) => void) =>
+    command("Cut", (d) => {
+      const { text, result } = cutSelection(d, selection);
+      if (result.ok) onText(text);
+      return result;
+    }),
+};
+
+export { copySelection };

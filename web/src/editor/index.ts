@@ -1,0 +1,22 @@
+// The headless editor core: document store, commands, history, selection,
+// snapping, hit testing, geometry operations and tools. No DOM, no three.js.
+
+export { Editor } from "./editor";
+export { EditorStore, newProblems, summarize, type ChangeSummary, type Command, type Listener, type RunResult } from "./store";
+export { History, applyPatch, diffDocuments, type DocPatch, type HistoryEntry, type HistoryJSON } from "./history";
+export { commands, copySelection } from "./commands";
+export * from "./selection";
+export * from "./snap";
+export * from "./hit";
+export { type OpResult, type OpRefusal, type OpSuccess } from "./result";
+export { DEFAULT_SECTOR, type Point } from "./doc";
+export { drawSector, drawRectangle, drawCircle, rectanglePoints, circlePoints, type SectorProperties } from "./ops/draw";
+export { splitEdge, splitSectorByLine } from "./ops/split";
+export { moveVertices, moveEdges, moveSectors, moveThings } from "./ops/move";
+export { deleteSectors, deleteVertices, deleteThings, mergeSectors, joinSectors } from "./ops/delete";
+export { flipSelection, rotateSelection, selectionVertices } from "./ops/transform";
+export { setSectorProperties, setEdgeProperties, setEdgeFlag, setThingProperties, addThing, type SectorPatch, type EdgePatch, type ThingPatch } from "./ops/properties";
+export { CLIPBOARD_FORMAT, paste, readClipboard, cutSelection, duplicateSelection, type ClipboardData } from "./ops/clipboard";
+export { DrawTool, type DrawShape } from "./tools/draw";
+export { SelectTool } from "./tools/select";
+export type { Tool, ToolContext, ToolKeyEvent, ToolOverlay, ToolPointerEvent } from "./tools/tool";

@@ -1,0 +1,53 @@
+// What tools receive and share. Tools are small state machines driven by
+// plain event objects in world coordinates, so tests drive them without a DOM.
+
+import type { Point } from "../doc";
+import type { SnapSettings } from "../snap";
+import type { EditorStore } from "../store";
+
+export interface ToolPointerEvent {
+  /** World position, map units (y up). */
+  x: number;
+  y: number;
+  shift?: boolean;
+  /** 0 primary, 2 secondary. */
+  button?: number;
+}
+
+export interface ToolKeyEvent {
+  /** As KeyboardEvent.key: "Enter", "Escape", "Backspace", "Delete", "v", ... */
+  key: string;
+  shift?: boolean;
+  ctrl?: boolean;
+}
+
+export interface ToolContext {
+  store: EditorStore;
+  snap: SnapSettings;
+  /** Shows a message to the user (a refusal, a hint). */
+  notify(message: string): void;
+}
+
+/** What the view draws for the tool on top of the document. */
+export interface ToolOverlay {
+  /** The outline or line being drawn, snapped. */
+  points?: Point[];
+  /** The snapped pointer position. */
+  cursor?: Point;
+  /** The selection box being dragged. */
+  box?: { from: Point; to: Point };
+}
+
+export interface Tool {
+  readonly name: string;
+  /** Current state, for tests and the status bar. */
+  readonly state: string;
+  down(event: ToolPointerEvent): void;
+  move(event: ToolPointerEvent): void;
+  up(event: ToolPointerEvent): void;
+  /** Returns whether the tool handled the key. */
+  key(event: ToolKeyEvent): boolean;
+  overlay(): ToolOverlay;
+  /** Abandons whatever is in progress (switching tools). */
+  cancel(): void;
+}
