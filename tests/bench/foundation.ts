@@ -1,4 +1,4 @@
-// npm run bench: the foundation's performance figures, measured in one run,
+// The foundation's performance figures (npm run bench runs it), measured in one run,
 // printed as a table with ratios against the anchors named by the issue.
 //   1. freedoom2 MAP12, WAD bytes → imported → packed → loaded core (target < 150 ms)
 //   2. sector at point on MAP12, random points in the map's bounds:

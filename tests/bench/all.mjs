@@ -1,0 +1,31 @@
+#!/usr/bin/env node
+// npm run bench: every benchmark, one after another, each printing its table of
+// measures with ratios against the anchors it names, measured in the same run.
+// `npm run bench -- foundation server` runs only those.
+import { spawnSync } from "node:child_process";
+import { existsSync } from "node:fs";
+import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = join(here, "..", "..");
+const benches = [
+  { name: "foundation", file: "foundation.ts", about: "import, sector at point, core memory (freedoom2 MAP12)" },
+  { name: "server", file: "server.ts", about: "sharing server under load (autocannon, SQLite)" },
+  { name: "units", file: "units.ts", about: "unit movement vs dtCrowd and native" },
+  { name: "editor", file: "editor.ts", about: "editor frame and edit latency in Chromium" },
+];
+const wanted = process.argv.slice(2);
+let failed = 0;
+for (const bench of benches) {
+  if (wanted.length && !wanted.includes(bench.name)) continue;
+  const file = join(here, bench.file);
+  if (!existsSync(file)) continue;
+  process.stdout.write(`\n##### ${bench.name}: ${bench.about}\n`);
+  const result = spawnSync(process.execPath, ["--import", "tsx", file], { stdio: "inherit", cwd: root });
+  if (result.status !== 0) {
+    failed++;
+    process.stdout.write(`(${bench.name}: an anchor was missed or the bench failed, exit ${result.status})\n`);
+  }
+}
+process.exit(failed ? 1 : 0);
