@@ -1,6 +1,6 @@
 // The Wrightwood server: the built web app and the level-sharing API
 // (docs/api.md), with levels stored in SQLite (default) or PostgreSQL.
-//   PORT (8080), HOST (localhost), DATA_DIR (./data), DATABASE_URL, PUBLIC_URL,
+//   PORT (8080), HOST (localhost), DATA_DIR (data/ in the checkout), DATABASE_URL, PUBLIC_URL,
 //   RATE_LIMIT_WRITES (60), RATE_LIMIT_READS (1200) per client IP per minute.
 import Fastify, { type FastifyInstance } from "fastify";
 import helmet from "@fastify/helmet";
@@ -55,11 +55,13 @@ function findRoot(): string {
 }
 
 export async function createServer(options: ServerOptions = {}): Promise<FastifyInstance> {
-  const webRoot = options.webRoot ?? join(findRoot(), "web", "dist");
+  const root = findRoot();
+  const webRoot = options.webRoot ?? join(root, "web", "dist");
   if (!existsSync(join(webRoot, "index.html"))) {
     throw new Error(`the web app is not built (${webRoot}/index.html is missing); run "npm run build"`);
   }
-  const store = options.store ?? (await openStore(options));
+  // SQLite's default place is the checkout's data/ (git-ignored), wherever the server is started from.
+  const store = options.store ?? (await openStore({ ...options, dataDir: options.dataDir ?? join(root, "data") }));
   const app = Fastify({ logger: options.logger ?? false, bodyLimit: BODY_LIMIT, trustProxy: options.trustProxy ?? false });
   app.addHook("onClose", async () => store.close());
 
@@ -90,8 +92,8 @@ export async function createServer(options: ServerOptions = {}): Promise<Fastify
   const writes = app.rateLimit({ max: options.rateLimits?.writes ?? 60, timeWindow: minute });
   const reads = app.rateLimit({ max: options.rateLimits?.reads ?? 1200, timeWindow: minute });
   app.addHook("onRequest", async (request, reply) => {
-    checkRequestPath(request);
     await (request.method === "POST" ? writes : reads).call(app, request, reply);
+    checkRequestPath(request);
   });
 
   app.get("/api/health", async () => ({ ok: true, backend: store.backend }));
@@ -112,10 +114,12 @@ async function main(): Promise<void> {
   const port = envInteger("PORT") ?? 8080;
   const host = process.env.HOST ?? "localhost";
   const synchronous = process.env.SQLITE_SYNCHRONOUS?.toUpperCase();
+  const databaseUrl = process.env.DATABASE_URL || undefined;
+  const dataDir = resolve(process.env.DATA_DIR || join(findRoot(), "data"));
   const app = await createServer({
     logger: !process.env.CI,
-    dataDir: process.env.DATA_DIR || "./data",
-    databaseUrl: process.env.DATABASE_URL || undefined,
+    dataDir,
+    databaseUrl,
     sqliteSynchronous: synchronous === "FULL" ? "FULL" : "NORMAL",
     publicUrl: process.env.PUBLIC_URL || undefined,
     rateLimits: { writes: envInteger("RATE_LIMIT_WRITES"), reads: envInteger("RATE_LIMIT_READS") },
@@ -124,7 +128,7 @@ async function main(): Promise<void> {
   await app.listen({ port, host });
   const address = app.server.address() as AddressInfo;
   const shown = host === "0.0.0.0" || host === "::" ? "localhost" : host.includes(":") ? `[${host}]` : host;
-  process.stdout.write(`Wrightwood is running at http://${shown}:${address.port}/ (levels in ${process.env.DATABASE_URL ? "PostgreSQL" : `SQLite, ${resolve(process.env.DATA_DIR || "./data")}`})\n`);
+  process.stdout.write(`Wrightwood is running at http://${shown}:${address.port}/ (levels in ${databaseUrl ? "PostgreSQL" : join(dataDir, "wrightwood.sqlite")})\n`);
   for (const signal of ["SIGINT", "SIGTERM"] as const) {
     process.once(signal, () => {
       app.close().then(() => process.exit(0), () => process.exit(1));
