@@ -64,14 +64,14 @@ test("wheel zoom keeps the point under the cursor; drags pan; F fits", async ({ 
   await page.keyboard.up("Space");
   await expectUnder(page, startWorld, { x: start.x - 50, y: start.y + 30 });
 
-  // Left drag on empty space pans too.
+  // A drag from empty space pans too (with the right button: a left drag there box-selects).
   const empty = { x: Math.round(box.x + 6), y: Math.round(box.y + 6) };
   const emptyWorld = await worldAt(page, empty);
   await page.mouse.move(empty.x, empty.y);
   await expect.poll(() => page.evaluate(() => window.wrightwood.hoveredSector())).toBe(-1);
-  await page.mouse.down();
+  await page.mouse.down({ button: "right" });
   await page.mouse.move(empty.x + 70, empty.y + 50, { steps: 5 });
-  await page.mouse.up();
+  await page.mouse.up({ button: "right" });
   await expectUnder(page, emptyWorld, { x: empty.x + 70, y: empty.y + 50 });
 
   // F fits the level again: back to the view after loading.

@@ -11,7 +11,7 @@ test("opens the first sample and hovering shows the sector under the mouse", asy
   const doc = await getDocument(page);
   expect(doc.name).toBe("Two rooms");
   await expect(page.locator("#sample-select")).toHaveValue("two-rooms.json");
-  expect(await page.evaluate(() => window.wrightwood.mode())).toBe("view");
+  expect(await page.evaluate(() => window.wrightwood.mode())).toBe("sectors");
 
   const inRoom0 = interiorPoint(doc, 0);
   const inRoom1 = interiorPoint(doc, 1);

@@ -78,7 +78,7 @@ async function forkIn(page: Page, parentId: string, parentRevision: number, doc:
   await expect(page.locator("#share-publish")).toBeHidden();
   await page.locator("#share-edit").click();
   expect(await page.evaluate(() => window.wrightwood.readOnly())).toBe(false);
-  expect(await page.evaluate(() => window.wrightwood.mode())).toBe("view");
+  expect(await page.evaluate(() => window.wrightwood.mode())).toBe("sectors");
   await expect(page.locator("#share-publish")).toBeVisible();
   return forkId;
 }

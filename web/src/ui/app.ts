@@ -1,10 +1,16 @@
-// The application shell: wires the core worker, the plan view, the side panel,
-// file opening (samples, JSON, WAD import) and crash capture together.
-// The current level document lives here and only here; views render from it.
+// The application shell: wires the core worker, the editor, the plan and 3D
+// views, the side panels, file opening (samples, JSON, WAD import), autosave,
+// walk mode and crash capture together. The current level document lives in
+// the editor's store and only there; views render from it, and every change is
+// packed and sent to the core so hover and walking use the edited level.
 
 import { CoreClient } from "../core/client";
+import type { WalkerState } from "../core/core";
 import type { CrashReport } from "../core/protocol";
+import { Editor, History, snapToGrid, type ChangeSummary, type Command, type EditMode, type HistoryJSON } from "../editor";
+import { createEmptyLevel, packLevel } from "../level";
 import type { LevelDocument } from "../level/types";
+import { Autosave } from "./autosave";
 import type { Point } from "./camera";
 import { pickMap, showCrash } from "./dialogs";
 import { byId, el } from "./dom";
@@ -16,7 +22,12 @@ import { PlanView } from "./planView";
 import { pack, prepareLevel, prepareLevelText, type PreparedLevel } from "./prepareLevel";
 import { SharingUi } from "./sharing";
 import { SidePanel, type CoreInfo } from "./sidePanel";
+import { IssuePanel } from "./issuePanel";
+import { scriptClock } from "./perf";
+import { PropertiesPanel } from "./propertiesPanel";
 import { installTestApi } from "./testApi";
+import { View3DPane } from "./view3dPane";
+import { WalkMode } from "./walkMode";
 
 interface SampleEntry {
   file: string;
@@ -24,6 +35,9 @@ interface SampleEntry {
 }
 
 const WAD_MAGIC = ["IWAD", "PWAD"];
+/** Picking and geometry snapping reach this many CSS pixels from the pointer. */
+const PICK_PIXELS = 8;
+const MODE_NAMES: EditMode[] = ["vertices", "edges", "sectors", "things", "draw"];
 
 export class App {
   private readonly client: CoreClient;
@@ -38,8 +52,21 @@ export class App {
   private readonly statusMessage = byId("status-message");
   private readonly statusCursor = byId("status-cursor");
 
-  private doc: LevelDocument | null = null;
+  private readonly editor = new Editor(createEmptyLevel("Untitled"));
+  private readonly autosave = new Autosave();
+  private readonly properties: PropertiesPanel;
+  private readonly issues: IssuePanel;
+  private readonly pane3d: View3DPane;
+  private readonly walk: WalkMode;
+  private readonly statusEditor = byId("status-editor");
+  /** Whether a level has been opened (the store starts with an empty placeholder). */
+  private hasLevel = false;
   private facts: LevelFacts | null = null;
+  /** Edited documents waiting to be sent to the core: one loadLevel in flight at a time. */
+  private corePending: { doc: LevelDocument; at: number } | null = null;
+  private coreBusy = false;
+  /** Milliseconds from an edit to the core having loaded it (for the benchmark). */
+  private readonly coreLatencies: number[] = [];
   private readonly core: CoreInfo = { buildId: "…" };
   private loadToken = 0;
   /** The load token whose level has been drawn at least once. */
@@ -51,7 +78,51 @@ export class App {
     this.client = new CoreClient(() => new Worker(new URL("../core/worker.ts", import.meta.url), { type: "module" }));
     this.client.onCrash = (report) => this.crashed(report);
     this.view = new PlanView(byId<HTMLCanvasElement>("plan-canvas"));
-    this.panel = new SidePanel(byId("side-panel"));
+    this.panel = new SidePanel(byId("info-panel"));
+    const editable = () => this.editable();
+    this.properties = new PropertiesPanel(byId("properties-panel"), { run: (command) => this.run(command), editable });
+    this.issues = new IssuePanel(byId("issues-panel"), {
+      zoomTo: (point) => this.view.zoomTo(point),
+      fix: (fix) => this.run(fix.command),
+      editable,
+    });
+    this.pane3d = new View3DPane(byId("view3d"), byId<HTMLCanvasElement>("view3d-canvas"), byId("view3d-full"));
+    this.pane3d.onPick = (pick) => {
+      if (!pick || !this.editable()) return;
+      const edge = pick.surface.edge;
+      if (edge && pick.surface.kind !== "floor" && pick.surface.kind !== "ceiling") {
+        this.setMode("edges");
+        this.store.setSelection({ vertices: [], sectors: [], things: [], edges: [[edge.a, edge.b]] });
+      } else {
+        if (this.editor.mode !== "sectors") this.setMode("sectors");
+        this.store.setSelection({ vertices: [], edges: [], things: [], sectors: [pick.sector] });
+      }
+      this.setStatus(`Selected ${edge && pick.surface.kind !== "floor" && pick.surface.kind !== "ceiling" ? `the edge ${edge.a}–${edge.b}` : `sector ${pick.sector}`} in the 3D view.`);
+    };
+    this.pane3d.onToggle = () => {
+      byId("split-button").setAttribute("aria-pressed", String(this.pane3d.visible));
+      this.view.invalidate();
+    };
+    this.walk = new WalkMode(
+      {
+        walk: (state, dx, dy, dt) => this.client.request("walk", { state, dx, dy, dt }),
+        view: () => this.pane3d.view,
+        ended: (reason) => this.stopWalk(reason),
+      },
+      byId<HTMLCanvasElement>("view3d-canvas"),
+    );
+    this.autosave.onError = (error) => this.banner.show(`Autosave failed: ${error.message}. Save the level to a file (Ctrl+S) to keep your work.`);
+    this.store.subscribe((doc, change) => scriptClock.time(() => this.changed(doc, change)));
+    this.store.subscribeSelection(() => {
+      this.renderProperties();
+      this.view.invalidate();
+    });
+    this.view.editing = () => this.editable() && this.hasLevel;
+    this.view.onEditorPointer = (kind, event) => this.editorPointer(kind, event);
+    this.view.decorations = () =>
+      this.hasLevel
+        ? { mode: this.editor.mode, selection: this.store.selection, overlay: this.editor.tool.overlay(), grid: this.editor.snap.grid }
+        : null;
     this.hover = new HoverQuery((point) => this.client.request("sectorAt", point));
     this.hover.onChange = (sector) => {
       this.view.setHovered(sector);
@@ -63,10 +134,10 @@ export class App {
     };
     this.view.isEmptyAt = () => this.hover.sector < 0;
     this.view.onDrawn = () => {
-      if (this.doc) this.drawnToken = this.loadToken;
+      if (this.hasLevel) this.drawnToken = this.loadToken;
     };
     this.sharing = new SharingUi({
-      document: () => this.doc,
+      document: () => (this.hasLevel ? this.store.doc : null),
       load: (result, label) => this.load(pack(result), label),
       banner: this.banner,
       setStatus: (message) => this.setStatus(message),
@@ -74,14 +145,25 @@ export class App {
     this.listen();
     this.renderPanel();
     installTestApi({
-      document: () => (this.doc ? (JSON.parse(JSON.stringify(this.doc)) as LevelDocument) : null),
-      mode: () => (this.sharing.readOnly() ? "read-only" : "view"),
+      document: () => (this.hasLevel ? (JSON.parse(JSON.stringify(this.store.doc)) as LevelDocument) : null),
+      mode: () => (this.sharing.readOnly() ? "read-only" : this.walk.active ? "walk" : this.editor.mode),
       readOnly: () => this.sharing.readOnly(),
       shareLink: (kind) => this.sharing.shareLink(kind),
       worldToScreen: (x, y) => this.view.worldToPage(x, y),
       screenToWorld: (x, y) => this.view.pageToWorld(x, y),
       hoveredSector: () => this.hover.sector,
-      ready: () => this.doc !== null && this.drawnToken === this.loadToken,
+      ready: () => this.hasLevel && this.drawnToken === this.loadToken,
+      selection: () => JSON.parse(JSON.stringify(this.store.selection)),
+      walker: () => {
+        const state = this.walk.state;
+        return state ? { x: state.x, y: state.y, feet: state.feet, sector: state.sector } : null;
+      },
+      view3d: () => ({ visible: this.pane3d.visible, full: this.pane3d.full, lastBuildMs: this.pane3d.view?.lastBuildMs ?? -1 }),
+      message: () => this.editor.message,
+      autosaveIdle: () => this.autosave.idle(),
+      coreIdle: () => !this.coreBusy && !this.corePending,
+      coreLatencies: () => this.coreLatencies.splice(0),
+      frameTimes: () => scriptClock.take(),
       loadDocument: async (doc) => {
         const loaded = await this.load(prepareLevel(doc), "the document");
         if (!loaded) throw new Error("the document was not loaded (see the problem list on the page)");
@@ -109,6 +191,8 @@ export class App {
       // The banner says why; a sample gives the page something to show.
     }
     const wanted = new URLSearchParams(location.search).get("level");
+    // A link that failed to open keeps its message on screen and opens a sample, not the last session.
+    if (!wanted && !this.sharing.hasLink() && (await this.restoreSession())) return;
     const sample = wanted
       ? this.samples.find((s) => s.file === wanted || s.file === `${wanted}.json` || s.name === wanted)
       : this.samples[0];
@@ -116,6 +200,27 @@ export class App {
     const first = sample ?? this.samples[0];
     if (first) await this.openSample(first);
     else this.setStatus("No sample levels; open a file.");
+  }
+
+  /** Restores the autosaved document and undo history, if there is one; returns whether it did. */
+  private async restoreSession(): Promise<boolean> {
+    const saved = await this.autosave.load();
+    if (!saved) return false;
+    const prepared = prepareLevel(saved.document);
+    if (!(await this.load(prepared, "your last session", saved.history))) {
+      this.banner.show("Your last session could not be restored (see the problem list); a sample is open instead.");
+      return false;
+    }
+    this.sampleSelect.value = "";
+    const when = new Date(saved.savedAt).toLocaleString();
+    this.banner.show(`Restored your last session (saved ${when}).`, "info", {
+      label: "Open a sample instead",
+      run: () => {
+        const first = this.samples[0];
+        if (first) void this.openSample(first);
+      },
+    });
+    return true;
   }
 
   // ---- Opening levels -------------------------------------------------------
@@ -223,7 +328,7 @@ export class App {
     } catch (error) {
       const err = error as Error;
       const what = err.name === "WadError" ? "it is not a readable WAD" : "the import failed";
-      const kept = this.doc ? " The current level is still open." : "";
+      const kept = this.hasLevel ? " The current level is still open." : "";
       this.banner.show(`Could not open ${fileName}: ${what}. ${err.message}${kept}`);
       this.setStatus(`Could not open ${fileName}.`);
     } finally {
@@ -237,7 +342,7 @@ export class App {
    * it, makes it the current document. Returns false when it was not loaded;
    * the current level then stays.
    */
-  private async load(prepared: PreparedLevel, label: string): Promise<boolean> {
+  private async load(prepared: PreparedLevel, label: string, history?: HistoryJSON): Promise<boolean> {
     const { document, problems, blob } = prepared;
     if (!document || !blob) {
       const errors = problems.filter((p) => p.severity === "error").length;
@@ -254,24 +359,255 @@ export class App {
       if (token !== this.loadToken) return false;
       this.loadToken++;
       this.drawnToken = this.loadToken;
-      const kept = this.doc ? " The current level is still open." : "";
+      const kept = this.hasLevel ? " The current level is still open." : "";
       this.banner.show(`The core refused ${label}: ${(error as Error).message}.${kept}`);
       this.setStatus(`The core refused ${label}.`);
       return false;
     }
     if (token !== this.loadToken) return false;
-    this.doc = document;
-    this.facts = computeLevelFacts(document);
+    if (this.walk.active) this.stopWalk("");
+    this.corePending = null;
+    this.hasLevel = true;
+    this.store.load(document);
+    if (history) {
+      try {
+        this.store.history = History.fromJSON(history);
+      } catch (error) {
+        this.banner.show(`The undo history of ${label} could not be restored: ${(error as Error).message} The level itself is open.`);
+      }
+    }
     this.core.stats = result.stats;
     this.core.memoryPeak = result.memoryPeak;
     if (problems.length > 0) this.problems.show(`${capitalise(label)} loaded with warnings.`, problems);
     else this.problems.hide();
-    this.view.setLevel(this.doc, this.facts);
+    this.view.setLevel(this.store.doc, this.facts);
     this.hover.reset();
     this.renderPanel();
     this.setStatus(`Opened ${document.name || label}: ${document.sectors.length} sectors.`);
     delete this.statusMessage.dataset.importSectors;
     return true;
+  }
+
+  // ---- Editing --------------------------------------------------------------
+
+  private get store() {
+    return this.editor.store;
+  }
+
+  /** Whether the user may edit now (a level is open and it is not a read-only shared level). */
+  private editable(): boolean {
+    return this.hasLevel && !this.sharing.readOnly();
+  }
+
+  /** Runs an edit through the store; a refusal shows its message. */
+  private run(command: Command): boolean {
+    if (!this.editable()) {
+      this.setStatus("This shared level is read-only; press Edit or Fork to change it.");
+      return false;
+    }
+    const result = this.store.run(command);
+    if (!result.ok) this.setStatus(result.message);
+    return result.ok;
+  }
+
+  /** Every document change: views, panels, the core and autosave follow. */
+  private changed(doc: LevelDocument, change: ChangeSummary): void {
+    this.facts = computeLevelFacts(doc);
+    // A load fits the plan view itself; an edit keeps the camera.
+    if (change.reason !== "Load") {
+      this.view.setDocument(doc, this.facts);
+      this.sendToCore(doc);
+    }
+    this.pane3d.update(doc, change);
+    // While dragging, only the views follow; panels, issues and autosave catch up when the drag ends.
+    if (change.reason.startsWith("Preview ")) return;
+    this.renderPanel();
+    this.renderProperties();
+    this.issues.render(this.hasLevel ? doc : null, this.store.problems);
+    this.scheduleAutosave();
+    this.showEditorState();
+  }
+
+  private scheduleAutosave(): void {
+    if (!this.hasLevel || this.sharing.readOnly()) return;
+    this.autosave.schedule(() =>
+      this.hasLevel ? { document: this.store.doc, history: this.store.history.toJSON(), savedAt: Date.now() } : null,
+    );
+  }
+
+  /** Packs the edited document and loads it into the core, one request in flight; only the newest waits. */
+  private sendToCore(doc: LevelDocument): void {
+    this.corePending = { doc, at: this.corePending?.at ?? performance.now() };
+    this.pumpCore();
+  }
+
+  private pumpCore(): void {
+    if (this.coreBusy || !this.corePending) return;
+    const { doc, at } = this.corePending;
+    this.corePending = null;
+    this.coreBusy = true;
+    const packed = packLevel(doc);
+    const blob = packed.slice().buffer as ArrayBuffer;
+    this.client.request("loadLevel", { blob }, [blob]).then(
+      (result) => {
+        this.coreLatencies.push(performance.now() - at);
+        if (this.coreLatencies.length > 1000) this.coreLatencies.shift();
+        this.core.stats = result.stats;
+        this.core.memoryPeak = result.memoryPeak;
+        this.hover.reset();
+      },
+      (error: Error) => this.banner.show(`The core refused the edited level: ${error.message}. Undo the last change (Ctrl+Z).`),
+    ).finally(() => {
+      this.coreBusy = false;
+      this.pumpCore();
+    });
+  }
+
+  private editorPointer(kind: "down" | "move" | "up", event: { x: number; y: number; shift: boolean; button: number }): void {
+    this.editor.snap.radius = PICK_PIXELS / this.view.camera.scale;
+    if (kind === "down") this.editor.pointerDown(event);
+    else if (kind === "move") this.editor.pointerMove(event);
+    else {
+      this.editor.pointerUp(event);
+      if (this.editor.message) this.setStatus(this.editor.message);
+    }
+  }
+
+  private setMode(mode: EditMode): void {
+    this.editor.setMode(mode);
+    this.showEditorState();
+    this.renderProperties();
+    this.view.invalidate();
+  }
+
+  private showEditorState(): void {
+    const snap = this.editor.snap;
+    const mode = this.sharing.readOnly() ? "read-only" : this.walk.active ? "walk" : this.editor.mode;
+    this.statusEditor.textContent = `${mode} · grid ${snap.grid} · snap ${snap.snapToGeometry ? "geometry+grid" : "grid"}`;
+    this.statusEditor.dataset.mode = mode;
+    this.statusEditor.dataset.grid = String(snap.grid);
+    for (const button of document.querySelectorAll<HTMLButtonElement>("#mode-buttons button")) {
+      button.setAttribute("aria-pressed", String(button.dataset.mode === this.editor.mode));
+    }
+    const snapButton = byId("snap-toggle");
+    snapButton.textContent = snap.snapToGeometry ? "Snap: geometry" : "Snap: grid only";
+    snapButton.setAttribute("aria-pressed", String(snap.snapToGeometry));
+  }
+
+  private renderProperties(): void {
+    this.properties.render(this.hasLevel ? this.store.doc : null, this.store.selection);
+  }
+
+  /** Where a paste goes: the grid point under the mouse, else the middle of the view. */
+  private pastePoint(): Point {
+    const camera = this.view.camera;
+    const at = this.view.pointerWorld() ?? camera.viewToWorld(camera.width / 2, camera.height / 2);
+    return snapToGrid(at, this.editor.snap.grid);
+  }
+
+  private copy(cut: boolean): void {
+    if (cut) {
+      if (!this.editable()) return;
+      this.editor.key({ key: "x", ctrl: true });
+      if (this.editor.message) return this.setStatus(this.editor.message);
+    } else {
+      this.editor.copy();
+    }
+    const text = this.editor.clipboard;
+    void navigator.clipboard?.writeText(text).catch(() => {});
+    const data = JSON.parse(text) as { sectors: unknown[]; things: unknown[] };
+    this.setStatus(`${cut ? "Cut" : "Copied"} ${data.sectors.length} sector${data.sectors.length === 1 ? "" : "s"} and ${data.things.length} thing${data.things.length === 1 ? "" : "s"}.`);
+  }
+
+  private async paste(): Promise<void> {
+    if (!this.editable()) return;
+    const at = this.pastePoint();
+    let text = this.editor.clipboard;
+    try {
+      const system = await navigator.clipboard.readText();
+      if (system.includes("wrightwood-clipboard")) text = system;
+    } catch {
+      // No permission or no clipboard: the in-page copy is used.
+    }
+    if (!text) return this.setStatus("Nothing to paste: copy a selection first (Ctrl+C).");
+    const result = this.editor.paste(at, text);
+    this.setStatus(result.ok ? `Pasted at (${at.x}, ${at.y}).` : result.message);
+  }
+
+  private save(): void {
+    if (!this.hasLevel) return;
+    const doc = this.store.doc;
+    const blob = new Blob([JSON.stringify(doc, null, 1)], { type: "application/json" });
+    const link = el("a", { href: URL.createObjectURL(blob), download: `${(doc.name || "level").replace(/[^\w.-]+/g, "_")}.json` });
+    document.body.append(link);
+    link.click();
+    link.remove();
+    setTimeout(() => URL.revokeObjectURL(link.href), 10_000);
+    this.setStatus(`Saved ${link.download}.`);
+  }
+
+  private toggleSplit(): void {
+    try {
+      this.pane3d.setVisible(!this.pane3d.visible, this.hasLevel ? this.store.doc : null);
+    } catch (error) {
+      this.pane3d.setVisible(false, null);
+      this.banner.show(`The 3D view could not start: ${(error as Error).message}. This browser may not support WebGL.`);
+    }
+  }
+
+  /** Drops a walker at the mouse (feet on that sector's floor) and walks in the 3D view. */
+  private async startWalk(): Promise<void> {
+    const at = this.view.pointerWorld();
+    if (!at) return this.setStatus("Point at a sector in the plan view, then press P to walk there.");
+    const sector = await this.client.request("sectorAt", at);
+    if (sector < 0 || !this.store.doc.sectors[sector]) return this.setStatus("There is no sector under the mouse to walk in.");
+    if (!this.pane3d.visible) this.toggleSplit();
+    if (!this.pane3d.visible) return;
+    const state: WalkerState = { x: at.x, y: at.y, feet: this.store.doc.sectors[sector].floor, verticalSpeed: 0, sector, onGround: true };
+    byId("workspace").classList.add("walking");
+    byId("walk-hint").hidden = false;
+    this.walk.start(state, 0);
+    this.showEditorState();
+    this.setStatus(`Walking in sector ${sector}. Esc stops.`);
+  }
+
+  private stopWalk(reason: string): void {
+    this.walk.stop();
+    byId("workspace").classList.remove("walking");
+    byId("walk-hint").hidden = true;
+    this.showEditorState();
+    if (reason) this.setStatus(reason);
+  }
+
+  private keyDown(event: KeyboardEvent): void {
+    if (isTyping(event.target)) return;
+    const ctrl = event.ctrlKey || event.metaKey;
+    const key = event.key.length === 1 ? event.key.toLowerCase() : event.key;
+    if (this.walk.active) {
+      if (key === "Escape") {
+        event.preventDefault();
+        return this.stopWalk("Stopped walking.");
+      }
+      if (!ctrl && this.walk.key(event.key, true)) return event.preventDefault();
+    }
+    if (ctrl && key === "s") return event.preventDefault(), this.save();
+    if (ctrl && key === "o") return event.preventDefault(), byId<HTMLInputElement>("file-input").click();
+    if (ctrl && key === "c") return event.preventDefault(), this.copy(false);
+    if (ctrl && key === "x") return event.preventDefault(), this.copy(true);
+    if (ctrl && key === "v") return event.preventDefault(), void this.paste();
+    if (!ctrl && !event.altKey) {
+      if (key === "p") return event.preventDefault(), void this.startWalk();
+      if (key === "3") return event.preventDefault(), this.toggleSplit();
+      if (key === "#") return event.preventDefault(), this.pane3d.toggleFull();
+    }
+    if (!this.editable() || event.altKey) return;
+    const handled = scriptClock.time(() => this.editor.key({ key: event.key, shift: event.shiftKey, ctrl }));
+    if (!handled) return;
+    event.preventDefault();
+    if (this.editor.message) this.setStatus(this.editor.message);
+    this.showEditorState();
+    this.renderProperties();
+    this.view.invalidate();
   }
 
   // ---- Events ---------------------------------------------------------------
@@ -285,6 +621,29 @@ export class App {
       if (file) void this.openFile(file);
     });
     byId("fit-button").addEventListener("click", () => this.view.fit());
+    byId("save-file").addEventListener("click", () => this.save());
+    byId("split-button").addEventListener("click", () => this.toggleSplit());
+    byId("snap-toggle").addEventListener("click", () => {
+      this.editor.snap.snapToGeometry = !this.editor.snap.snapToGeometry;
+      this.showEditorState();
+    });
+    for (const button of document.querySelectorAll<HTMLButtonElement>("#mode-buttons button")) {
+      button.addEventListener("click", () => {
+        const mode = button.dataset.mode as EditMode;
+        if (MODE_NAMES.includes(mode)) this.setMode(mode);
+        button.blur();
+      });
+    }
+    const shape = byId<HTMLSelectElement>("draw-shape");
+    shape.addEventListener("change", () => {
+      this.editor.draw.shape = shape.value as typeof this.editor.draw.shape;
+      this.setMode("draw");
+      shape.blur();
+    });
+    window.addEventListener("keydown", (event) => this.keyDown(event));
+    window.addEventListener("keyup", (event) => {
+      if (this.walk.active) this.walk.key(event.key, false);
+    });
     this.sampleSelect.addEventListener("change", () => {
       const sample = this.samples.find((s) => s.file === this.sampleSelect.value);
       if (sample) void this.openSample(sample);
@@ -327,7 +686,7 @@ export class App {
   // ---- Rendering ------------------------------------------------------------
 
   private renderPanel(): void {
-    this.panel.render(this.doc, this.facts, this.hover.sector, this.core);
+    this.panel.render(this.hasLevel ? this.store.doc : null, this.facts, this.hover.sector, this.core);
   }
 
   private setStatus(message: string): void {
@@ -338,6 +697,10 @@ export class App {
     const zoom = `${Math.round(this.view.camera.scale * 100)}%`;
     this.statusCursor.textContent = world ? `x ${Math.round(world.x)}  y ${Math.round(world.y)}  ·  ${zoom}` : zoom;
   }
+}
+
+function isTyping(target: EventTarget | null): boolean {
+  return target instanceof HTMLInputElement || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement;
 }
 
 function capitalise(text: string): string {

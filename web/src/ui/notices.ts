@@ -12,14 +12,25 @@ export class Banner {
     root.querySelector(".banner-close")!.addEventListener("click", () => this.hide());
   }
 
-  show(message: string, kind: "error" | "info" = "error"): void {
+  /** Shows a message, optionally with one action button (which also dismisses the banner). */
+  show(message: string, kind: "error" | "info" = "error", action?: { label: string; run: () => void }): void {
     this.text.textContent = message;
     this.root.dataset.kind = kind;
+    this.root.querySelector(".banner-action")?.remove();
+    if (action) {
+      const button = el("button", { type: "button", class: "banner-action", text: action.label });
+      button.addEventListener("click", () => {
+        this.hide();
+        action.run();
+      });
+      this.text.after(button);
+    }
     this.root.hidden = false;
   }
 
   hide(): void {
     this.root.hidden = true;
+    this.root.querySelector(".banner-action")?.remove();
   }
 }
 

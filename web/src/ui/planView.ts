@@ -1,11 +1,33 @@
 // The plan view: a 2D canvas showing the level from above (y up), with pan,
-// zoom, a grid, sector fills by light level, walls, portals and things.
+// zoom, a grid, sector fills by light level, walls, portals and things, and
+// the editor's decorations on top (selection, vertex handles, the tool's
+// preview). Left-button pointer events go to the editor in world coordinates;
+// right/middle drag and space+drag pan, the wheel zooms.
 // Paths are built once per document and redrawn under the camera transform;
 // a frame is drawn on requestAnimationFrame only when something changed.
 
+import type { Selection, ToolOverlay } from "../editor";
 import type { LevelDocument } from "../level/types";
 import { Camera, type Point } from "./camera";
 import type { LevelFacts } from "./levelFacts";
+import { scriptClock } from "./perf";
+
+/** What the editor wants drawn over the level. */
+export interface PlanDecorations {
+  mode: string;
+  selection: Selection;
+  overlay: ToolOverlay;
+  /** Grid spacing in map units, drawn when it is at least a few pixels wide. */
+  grid: number;
+}
+
+/** A pointer event for the editor: world position and buttons. */
+export interface PlanPointer {
+  x: number;
+  y: number;
+  shift: boolean;
+  button: number;
+}
 
 /** Sector fills are grouped by light level into this many buckets (one fill call each). */
 const LIGHT_BUCKETS = 32;
@@ -20,6 +42,11 @@ const COLORS = {
   portal: "#5f6a7e",
   hoverFill: "rgba(86, 180, 255, 0.28)",
   hoverOutline: "#5ec8ff",
+  selectFill: "rgba(255, 196, 64, 0.25)",
+  select: "#ffc440",
+  handle: "#b8c4d8",
+  draw: "#7cf0a8",
+  box: "rgba(94, 200, 255, 0.8)",
   playerStart: "#5ad38c",
   thing: "#f0a64a",
 };
@@ -77,8 +104,14 @@ export class PlanView {
   onHover: (world: Point | null) => void = () => {};
   /** Called after every drawn frame. */
   onDrawn: () => void = () => {};
-  /** Whether a left-button drag starting at this world point should pan (nothing to grab there). */
+  /** Whether a left-button drag starting at this world point should pan (only asked when editing is off). */
   isEmptyAt: (world: Point) => boolean = () => true;
+  /** Whether left-button events go to the editor (false while read-only). */
+  editing: () => boolean = () => false;
+  /** Left-button events for the editor, in world coordinates. */
+  onEditorPointer: (kind: "down" | "move" | "up", event: PlanPointer) => void = () => {};
+  /** The editor's decorations, read on every frame. */
+  decorations: () => PlanDecorations | null = () => null;
 
   private readonly ctx: CanvasRenderingContext2D;
   private doc: LevelDocument | null = null;
@@ -89,6 +122,7 @@ export class PlanView {
   private frameRequested = false;
   private pointer: Point | null = null;
   private drag: { id: number; x: number; y: number } | null = null;
+  private editorPointer: number | null = null;
   private spaceHeld = false;
   /** True while the camera shows the fitted level (no pan or zoom since): a resize then refits. */
   private fitted = false;
@@ -102,12 +136,35 @@ export class PlanView {
     this.listen();
   }
 
+  /** Shows a newly opened level, fitted in the view. */
   setLevel(doc: LevelDocument | null, facts: LevelFacts | null): void {
+    this.setDocument(doc, facts);
+    this.hovered = -1;
+    this.fit();
+  }
+
+  /** Shows an edited version of the level, keeping the camera. */
+  setDocument(doc: LevelDocument | null, facts: LevelFacts | null): void {
     this.doc = doc;
     this.facts = facts;
     this.paths = doc && facts ? buildPaths(doc, facts) : null;
-    this.hovered = -1;
-    this.fit();
+    this.invalidate();
+  }
+
+  /** Centres the view on a world point, zooming in so that `span` map units fill about a third of it. */
+  zoomTo(point: Point, span = 256): void {
+    const scale = Math.min(this.camera.width, this.camera.height) / 3 / Math.max(16, span);
+    this.camera.zoomAt(this.camera.width / 2, this.camera.height / 2, scale / this.camera.scale);
+    this.camera.centerX = point.x;
+    this.camera.centerY = point.y;
+    this.fitted = false;
+    this.invalidate();
+    this.emitHover();
+  }
+
+  /** The world point under the pointer, or null when it is outside the view. */
+  pointerWorld(): Point | null {
+    return this.pointer ? this.camera.viewToWorld(this.pointer.x, this.pointer.y) : null;
   }
 
   setHovered(index: number): void {
@@ -140,7 +197,7 @@ export class PlanView {
     this.frameRequested = true;
     requestAnimationFrame(() => {
       this.frameRequested = false;
-      this.draw();
+      scriptClock.time(() => this.draw());
       this.onDrawn();
     });
   }
@@ -167,13 +224,27 @@ export class PlanView {
   private listen(): void {
     const canvas = this.canvas;
     canvas.addEventListener("contextmenu", (event) => event.preventDefault());
+    const toEditor = (kind: "down" | "move" | "up", event: PointerEvent) => {
+      const at = this.viewPoint(event);
+      const world = this.camera.viewToWorld(at.x, at.y);
+      scriptClock.time(() => this.onEditorPointer(kind, { x: world.x, y: world.y, shift: event.shiftKey, button: event.button }));
+      this.invalidate();
+    };
     canvas.addEventListener("pointerdown", (event) => {
       const at = this.viewPoint(event);
+      this.pointer = at;
+      const editing = this.editing();
       const pan =
         event.button === 1 ||
         event.button === 2 ||
-        (event.button === 0 && (this.spaceHeld || this.isEmptyAt(this.camera.viewToWorld(at.x, at.y))));
-      if (!pan) return;
+        (event.button === 0 && (this.spaceHeld || (!editing && this.isEmptyAt(this.camera.viewToWorld(at.x, at.y)))));
+      if (!pan) {
+        if (event.button !== 0 || !editing) return;
+        this.editorPointer = event.pointerId;
+        canvas.setPointerCapture(event.pointerId);
+        toEditor("down", event);
+        return;
+      }
       event.preventDefault();
       this.drag = { id: event.pointerId, x: at.x, y: at.y };
       canvas.setPointerCapture(event.pointerId);
@@ -183,15 +254,25 @@ export class PlanView {
       const at = this.viewPoint(event);
       this.pointer = at;
       if (this.drag && this.drag.id === event.pointerId) {
-        this.camera.panBy(at.x - this.drag.x, at.y - this.drag.y);
-        this.fitted = false;
-        this.drag.x = at.x;
-        this.drag.y = at.y;
+        scriptClock.time(() => {
+          this.camera.panBy(at.x - this.drag!.x, at.y - this.drag!.y);
+          this.fitted = false;
+          this.drag!.x = at.x;
+          this.drag!.y = at.y;
+        });
         this.invalidate();
+      } else if (this.editing()) {
+        toEditor("move", event);
       }
       this.emitHover();
     });
     const endDrag = (event: PointerEvent) => {
+      if (this.editorPointer === event.pointerId) {
+        this.editorPointer = null;
+        if (canvas.hasPointerCapture(event.pointerId)) canvas.releasePointerCapture(event.pointerId);
+        toEditor("up", event);
+        return;
+      }
       if (!this.drag || this.drag.id !== event.pointerId) return;
       this.drag = null;
       canvas.classList.remove("panning");
@@ -200,7 +281,7 @@ export class PlanView {
     canvas.addEventListener("pointerup", endDrag);
     canvas.addEventListener("pointercancel", endDrag);
     canvas.addEventListener("pointerleave", () => {
-      if (this.drag) return;
+      if (this.drag || this.editorPointer !== null) return;
       this.pointer = null;
       this.emitHover();
     });
@@ -210,7 +291,7 @@ export class PlanView {
         event.preventDefault();
         const at = this.viewPoint(event);
         const pixels = event.deltaMode === 1 ? event.deltaY * 16 : event.deltaMode === 2 ? event.deltaY * 400 : event.deltaY;
-        this.camera.zoomAt(at.x, at.y, Math.exp(-pixels * ZOOM_PER_WHEEL_PIXEL));
+        scriptClock.time(() => this.camera.zoomAt(at.x, at.y, Math.exp(-pixels * ZOOM_PER_WHEEL_PIXEL)));
         this.fitted = false;
         this.pointer = at;
         this.invalidate();
@@ -272,14 +353,125 @@ export class PlanView {
       ctx.stroke(hovered);
     }
     this.drawThings();
+    const decorations = this.decorations();
+    if (decorations) this.drawDecorations(decorations);
+  }
+
+  /** Selection, vertex handles and the tool's preview, in view pixels. */
+  private drawDecorations(decorations: PlanDecorations): void {
+    const doc = this.doc;
+    const paths = this.paths;
+    if (!doc || !paths) return;
+    const { ctx, camera, dpr } = this;
+    const { selection, overlay, mode } = decorations;
+    ctx.setTransform(...camera.worldTransform(dpr));
+    const pixel = 1 / camera.scale;
+    for (const s of selection.sectors) {
+      const path = paths.sectors[s];
+      if (!path) continue;
+      ctx.fillStyle = COLORS.selectFill;
+      ctx.fill(path, "evenodd");
+      ctx.strokeStyle = COLORS.select;
+      ctx.lineWidth = 2 * pixel;
+      ctx.stroke(path);
+    }
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const view = (p: Point) => camera.worldToView(p.x, p.y);
+    if (selection.edges.length) {
+      ctx.beginPath();
+      for (const [a, b] of selection.edges) {
+        const p = doc.vertices[a], q = doc.vertices[b];
+        if (!p || !q) continue;
+        const vp = view(p), vq = view(q);
+        ctx.moveTo(vp.x, vp.y);
+        ctx.lineTo(vq.x, vq.y);
+      }
+      ctx.strokeStyle = COLORS.select;
+      ctx.lineWidth = 3;
+      ctx.stroke();
+    }
+    if (mode === "vertices" && doc.vertices.length < 50000) {
+      ctx.beginPath();
+      for (const v of doc.vertices) {
+        const p = view(v);
+        if (p.x < -4 || p.y < -4 || p.x > camera.width + 4 || p.y > camera.height + 4) continue;
+        ctx.rect(p.x - 2.5, p.y - 2.5, 5, 5);
+      }
+      ctx.fillStyle = COLORS.handle;
+      ctx.fill();
+    }
+    if (selection.vertices.length) {
+      ctx.beginPath();
+      for (const i of selection.vertices) {
+        const v = doc.vertices[i];
+        if (!v) continue;
+        const p = view(v);
+        ctx.rect(p.x - 4, p.y - 4, 8, 8);
+      }
+      ctx.fillStyle = COLORS.select;
+      ctx.fill();
+    }
+    if (selection.things.length) {
+      ctx.beginPath();
+      for (const i of selection.things) {
+        const t = doc.things[i];
+        if (!t) continue;
+        const p = view(t);
+        ctx.moveTo(p.x + 9, p.y);
+        ctx.arc(p.x, p.y, 9, 0, Math.PI * 2);
+      }
+      ctx.strokeStyle = COLORS.select;
+      ctx.lineWidth = 2;
+      ctx.stroke();
+    }
+    const points = overlay.points ?? [];
+    if (points.length) {
+      ctx.beginPath();
+      const first = view(points[0]);
+      ctx.moveTo(first.x, first.y);
+      for (const point of points.slice(1)) ctx.lineTo(view(point).x, view(point).y);
+      if (overlay.cursor) ctx.lineTo(view(overlay.cursor).x, view(overlay.cursor).y);
+      ctx.strokeStyle = COLORS.draw;
+      ctx.lineWidth = 1.5;
+      ctx.stroke();
+      ctx.beginPath();
+      for (const point of points) {
+        const p = view(point);
+        ctx.rect(p.x - 3, p.y - 3, 6, 6);
+      }
+      ctx.fillStyle = COLORS.draw;
+      ctx.fill();
+    }
+    if (overlay.cursor && mode === "draw") {
+      const p = view(overlay.cursor);
+      ctx.beginPath();
+      ctx.moveTo(p.x - 6, p.y);
+      ctx.lineTo(p.x + 6, p.y);
+      ctx.moveTo(p.x, p.y - 6);
+      ctx.lineTo(p.x, p.y + 6);
+      ctx.strokeStyle = COLORS.draw;
+      ctx.lineWidth = 1;
+      ctx.stroke();
+    }
+    if (overlay.box) {
+      const a = view(overlay.box.from), b = view(overlay.box.to);
+      ctx.strokeStyle = COLORS.box;
+      ctx.lineWidth = 1;
+      ctx.setLineDash([4, 3]);
+      ctx.strokeRect(Math.min(a.x, b.x), Math.min(a.y, b.y), Math.abs(a.x - b.x), Math.abs(a.y - b.y));
+      ctx.setLineDash([]);
+    }
   }
 
   private drawGrid(): void {
     const { ctx, camera, dpr } = this;
     // Smallest power-of-two spacing at least 12 px apart on screen; every 8th line is major.
+    // The editor's snapping grid when it is at least 6 px wide, so what snaps is what shows.
     let step = 1;
     while (step * camera.scale < 12) step *= 2;
     while (step > 1 && (step / 2) * camera.scale >= 12) step /= 2;
+    const grid = this.decorations()?.grid;
+    if (grid && grid * camera.scale >= 6) step = grid;
     const topLeft = camera.viewToWorld(0, 0);
     const bottomRight = camera.viewToWorld(camera.width, camera.height);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);

@@ -2,13 +2,17 @@
 // world to page coordinates, while they act on the page with mouse and keyboard.
 // Keep these names stable; tests rely on them.
 
+import type { Selection } from "../editor";
 import type { LevelDocument } from "../level/types";
 import type { Point } from "./camera";
 
 export interface WrightwoodTestApi {
   /** A plain JSON-compatible deep copy of the current document, or null. */
   document(): LevelDocument | null;
-  /** The editor mode: "view", or "read-only" while a shared level is shown read-only. */
+  /**
+   * The editor mode: "vertices" | "edges" | "sectors" | "things" | "draw";
+   * "read-only" while a shared level is shown read-only, "walk" in walk mode.
+   */
   mode(): string;
   /** Whether the level shown is a shared level the editor must not modify. */
   readOnly(): boolean;
@@ -28,6 +32,22 @@ export interface WrightwoodTestApi {
   ready(): boolean;
   /** Validates and loads a document; rejects when it has errors or the core refuses it. */
   loadDocument(doc: unknown): Promise<void>;
+  /** The editor's selection (not part of the document). */
+  selection(): Selection;
+  /** The walk-mode player, or null when not walking. */
+  walker(): { x: number; y: number; feet: number; sector: number } | null;
+  /** The 3D pane: shown, filling the window, and how long its last (full or partial) rebuild took. */
+  view3d(): { visible: boolean; full: boolean; lastBuildMs: number };
+  /** The editor's last message (a refusal or a hint), "" when none. */
+  message(): string;
+  /** Whether autosave has written every change so far. */
+  autosaveIdle(): boolean;
+  /** Whether every edit has been loaded into the core. */
+  coreIdle(): boolean;
+  /** Milliseconds from each edit to the core having loaded it, since the last call (for benchmarks). */
+  coreLatencies(): number[];
+  /** Measured main-thread script milliseconds per frame, since the last call (for benchmarks). */
+  frameTimes(): number[];
   /** Makes the core trap, to prove crash capture. */
   coreCrashTest(): Promise<void>;
   /** How many core crashes were captured. */

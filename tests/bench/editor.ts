@@ -1,0 +1,233 @@
+// Editor benchmark in Chromium, driven like a user (mouse and keyboard):
+//   freedoom2 MAP12 imported through the page, and a generated 20,000-sector grid.
+// Measures main-thread script time per frame while panning/zooming and while
+// dragging a vertex (handlers and drawing timed with performance.now by the
+// page's script clock), edit → core-in-worker latency (edit until the core has
+// loaded the re-packed level, p95), the 3D view's full build and a one-sector rebuild.
+// Anchors: < 8 ms script per frame, < 16 ms edit → worker p95, < 300 ms 3D build.
+// Run: node --import tsx tests/bench/editor.ts (after node server/scripts/setup.mjs).
+
+import { chromium, type Page } from "@playwright/test";
+import { spawn, type ChildProcess } from "node:child_process";
+import { mkdtempSync, rmSync } from "node:fs";
+import { createServer } from "node:net";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { fileURLToPath } from "node:url";
+import { createGridLevel } from "../../web/src/level/create";
+import type { WrightwoodTestApi } from "../../web/src/ui/testApi";
+
+declare global {
+  interface Window {
+    wrightwood: WrightwoodTestApi;
+  }
+}
+
+const WAD = "/usr/share/games/doom/freedoom2.wad";
+const root = fileURLToPath(new URL("../..", import.meta.url));
+const ARGS = [
+  "--no-sandbox", "--disable-background-networking", "--disable-component-update", "--disable-sync",
+  "--no-first-run", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+];
+
+interface Row {
+  measure: string;
+  value: number;
+  unit: string;
+  anchor: number;
+}
+
+function freePort(): Promise<number> {
+  return new Promise((resolve, reject) => {
+    const server = createServer();
+    server.listen(0, () => {
+      const address = server.address();
+      server.close(() => (typeof address === "object" && address ? resolve(address.port) : reject(new Error("no port"))));
+    });
+  });
+}
+
+async function startServer(port: number, dataDir: string): Promise<ChildProcess> {
+  const child = spawn(process.execPath, [join(root, "server/dist/server.mjs")], {
+    env: { ...process.env, PORT: String(port), CI: "true", DATA_DIR: dataDir },
+    stdio: "ignore",
+  });
+  for (let i = 0; i < 100; i++) {
+    try {
+      if ((await fetch(`http://localhost:${port}/api/health`)).ok) return child;
+    } catch {
+      // not up yet
+    }
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  child.kill();
+  throw new Error("the server did not start (run node server/scripts/setup.mjs first)");
+}
+
+function percentile(values: number[], p: number): number {
+  if (!values.length) return NaN;
+  const sorted = [...values].sort((a, b) => a - b);
+  return sorted[Math.min(sorted.length - 1, Math.floor((p / 100) * sorted.length))];
+}
+
+/** Calls `fn` with the page's window.wrightwood (the function's source is evaluated in the page). */
+const api = <T>(page: Page, fn: (w: WrightwoodTestApi) => T) => page.evaluate(`(${fn.toString()})(window.wrightwood)`) as Promise<Awaited<T>>;
+
+async function waitFor(page: Page, predicate: () => boolean, timeout = 60_000): Promise<void> {
+  await page.waitForFunction(predicate, undefined, { timeout, polling: 50 });
+}
+
+async function settle(page: Page): Promise<void> {
+  await waitFor(page, () => window.wrightwood.coreIdle());
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 30)))));
+}
+
+async function screenOf(page: Page, x: number, y: number) {
+  return page.evaluate(([x, y]) => window.wrightwood.worldToScreen(x, y), [x, y] as const);
+}
+
+/** Measures one level: pan/zoom, a vertex drag, edits → core, 3D build and rebuild. */
+async function measureLevel(page: Page, label: string): Promise<Row[]> {
+  const rows: Row[] = [];
+  const canvas = (await page.locator("#plan-canvas").boundingBox())!;
+  const cx = canvas.x + canvas.width / 2, cy = canvas.y + canvas.height / 2;
+  await settle(page);
+  await api(page, (w) => (w.frameTimes(), w.coreLatencies()));
+
+  // Pan (right drag) and zoom (wheel).
+  await page.mouse.move(cx, cy);
+  await page.mouse.down({ button: "right" });
+  for (let i = 0; i < 60; i++) await page.mouse.move(cx + Math.sin(i / 6) * 200, cy + Math.cos(i / 6) * 120);
+  await page.mouse.up({ button: "right" });
+  for (let i = 0; i < 20; i++) {
+    await page.mouse.wheel(0, i < 10 ? -120 : 120);
+    await page.waitForTimeout(16);
+  }
+  await settle(page);
+  const pan = await api(page, (w) => w.frameTimes());
+  rows.push({ measure: `${label}: script per frame, pan/zoom (p95 of ${pan.length} frames)`, value: percentile(pan, 95), unit: "ms", anchor: 8 });
+
+  // A vertex drag in vertex mode: the vertex of sector 0's first loop nearest the view centre.
+  await page.keyboard.press("f");
+  const target = await page.evaluate(([cx, cy]) => {
+    const doc = window.wrightwood.document()!;
+    const centre = window.wrightwood.screenToWorld(cx, cy);
+    let best = 0, bestD = Infinity;
+    for (const sector of doc.sectors) {
+      for (const v of sector.polygons[0].outer) {
+        const p = doc.vertices[v];
+        const d = Math.hypot(p.x - centre.x, p.y - centre.y);
+        if (d < bestD) (best = v), (bestD = d);
+      }
+    }
+    return doc.vertices[best];
+  }, [cx, cy] as const);
+  let at = await screenOf(page, target.x, target.y);
+  await page.mouse.move(at.x, at.y);
+  for (let i = 0; i < 12; i++) await page.mouse.wheel(0, -200);
+  await settle(page);
+  at = await screenOf(page, target.x, target.y);
+  await page.keyboard.press("v");
+  await api(page, (w) => (w.frameTimes(), w.coreLatencies()));
+  await page.mouse.move(at.x, at.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 40; i++) {
+    await page.mouse.move(at.x + (i % 20) * 2, at.y + (i % 20) * 1.5);
+    await page.waitForTimeout(16);
+  }
+  await page.mouse.up();
+  await settle(page);
+  const drag = await api(page, (w) => w.frameTimes());
+  const dragLatency = await api(page, (w) => w.coreLatencies());
+  rows.push({ measure: `${label}: script per frame, vertex drag (p95 of ${drag.length} frames)`, value: percentile(drag, 95), unit: "ms", anchor: 8 });
+
+  // Discrete edits: the floor of a selected sector through the properties panel.
+  await page.keyboard.press("s");
+  await page.mouse.click(at.x + 10, at.y + 10);
+  rows.push({ measure: `${label}: drag preview → core in worker (p95 of ${dragLatency.length})`, value: percentile(dragLatency, 95), unit: "ms", anchor: 16 });
+  const latencies: number[] = [];
+  const input = page.locator('[data-prop="sector-floor"]');
+  if (await input.count()) {
+    for (let i = 0; i < 20; i++) {
+      await input.fill(String(i % 2 ? 8 : 0));
+      await input.press("Enter");
+      await settle(page);
+      latencies.push(...(await api(page, (w) => w.coreLatencies())));
+    }
+  }
+  rows.push({ measure: `${label}: edit → core in worker (p95 of ${latencies.length} edits)`, value: percentile(latencies, 95), unit: "ms", anchor: 16 });
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+
+  // 3D: the first full build when the split view opens, then a one-sector edit.
+  await page.keyboard.press("3");
+  await waitFor(page, () => window.wrightwood.view3d().lastBuildMs >= 0);
+  const build = await api(page, (w) => w.view3d().lastBuildMs);
+  rows.push({ measure: `${label}: 3D view full build`, value: build, unit: "ms", anchor: 300 });
+  const rebuilds: number[] = [];
+  if (await input.count()) {
+    for (let i = 0; i < 5; i++) {
+      await input.fill(String(i % 2 ? 16 : 0));
+      await input.press("Enter");
+      await settle(page);
+      rebuilds.push(await api(page, (w) => w.view3d().lastBuildMs));
+    }
+  }
+  rows.push({ measure: `${label}: 3D one-sector rebuild (median of ${rebuilds.length})`, value: percentile(rebuilds, 50), unit: "ms", anchor: 16 });
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  await page.keyboard.press("3");
+  return rows;
+}
+
+export async function main(): Promise<boolean> {
+  const port = await freePort();
+  const dataDir = mkdtempSync(join(tmpdir(), "ww-bench-"));
+  const server = await startServer(port, dataDir);
+  const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: ARGS });
+  const rows: Row[] = [];
+  try {
+    const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+    await page.goto(`http://localhost:${port}/`);
+    await waitFor(page, () => window.wrightwood?.ready() ?? false);
+
+    // freedoom2 MAP12 through the page's WAD import.
+    await page.locator("#file-input").setInputFiles(WAD);
+    await page.locator('#map-picker .map-item[data-map="MAP12"]').click({ timeout: 30_000 });
+    await waitFor(page, () => (window.wrightwood.document()?.source ?? "").includes("MAP12") && window.wrightwood.ready());
+    const sectors = await api(page, (w) => w.document()!.sectors.length);
+    rows.push(...(await measureLevel(page, `MAP12 (${sectors} sectors)`)));
+
+    // A generated 20,000-sector grid.
+    const grid = createGridLevel(142, 141, 1);
+    await page.evaluate((doc) => window.wrightwood.loadDocument(doc), grid as unknown as object);
+    await waitFor(page, () => window.wrightwood.ready());
+    rows.push(...(await measureLevel(page, `grid (${grid.sectors.length} sectors)`)));
+  } finally {
+    await browser.close();
+    server.kill();
+    rmSync(dataDir, { recursive: true, force: true });
+  }
+
+  const table = rows.map((r) => ({
+    measure: r.measure,
+    value: `${r.value.toFixed(2)} ${r.unit}`,
+    anchor: `< ${r.anchor} ${r.unit}`,
+    ratio: `${(r.value / r.anchor).toFixed(2)}x`,
+    ok: r.value < r.anchor ? "yes" : "NO",
+  }));
+  const widths = ["measure", "value", "anchor", "ratio", "ok"].map((k) => Math.max(k.length, ...table.map((t) => t[k as keyof typeof t].length)));
+  const line = (cells: string[]) => cells.map((c, i) => c.padEnd(widths[i])).join(" | ");
+  console.log(line(["measure", "value", "anchor", "ratio", "ok"]));
+  console.log(widths.map((w) => "-".repeat(w)).join("-|-"));
+  for (const t of table) console.log(line([t.measure, t.value, t.anchor, t.ratio, t.ok]));
+  return rows.every((r) => r.value < r.anchor);
+}
+
+if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
+  main().then(
+    (ok) => process.exit(ok ? 0 : 1),
+    (error) => {
+      console.error(error);
+      process.exit(2);
+    },
+  );
+}
