@@ -3,10 +3,9 @@
 // forked there, published to with the creator's edit token, and refused
 // without it.
 //
-// The editor cannot draw yet, so "drawing" a level here means: open the
-// two-rooms sample and change it through window.wrightwood.loadDocument (a
-// new name, a raised floor, a moved vertex), so the shared level is not just
-// the sample file.
+// "Drawing" a level: open the two-rooms sample, draw a third room against its
+// east wall with the mouse in draw mode (a portal joins it), then rename it and
+// raise a floor through the test API, so the shared level is not the sample.
 
 import { expect, test, type Browser, type BrowserContext, type Page } from "@playwright/test";
 import { createGridLevel } from "../../web/src/level/create";
@@ -15,7 +14,28 @@ import { getDocument, openApp, waitReady } from "./helpers";
 
 const LEVEL_URL = /\/l\/([A-Za-z0-9_-]+)(?:\/(\d+))?$/;
 
-async function drawLevel(page: Page, name: string, floor: number): Promise<LevelDocument> {
+async function clickAt(page: Page, p: { x: number; y: number }): Promise<void> {
+  const at = await page.evaluate(([x, y]) => window.wrightwood.worldToScreen(x, y), [p.x, p.y] as const);
+  await page.mouse.move(at.x, at.y);
+  await page.mouse.down();
+  await page.mouse.up();
+}
+
+/**
+ * Draws a room in the two-rooms sample's empty south-east corner (512..1024 x 0..128):
+ * it shares room 0's east wall and room 1's south wall, which become portals.
+ */
+async function drawRoom(page: Page): Promise<void> {
+  const before = await getDocument(page);
+  const corners = [{ x: 512, y: 0 }, { x: 1024, y: 0 }, { x: 1024, y: 128 }, { x: 512, y: 128 }];
+  await page.keyboard.press("d");
+  for (const p of corners) await clickAt(page, p);
+  await clickAt(page, corners[0]);
+  await expect.poll(async () => (await getDocument(page)).sectors.length).toBe(before.sectors.length + 1);
+}
+
+async function drawLevel(page: Page, name: string, floor: number, draw = true): Promise<LevelDocument> {
+  if (draw) await drawRoom(page);
   const doc = await getDocument(page);
   doc.name = name;
   doc.sectors[0].floor = floor;
@@ -97,7 +117,7 @@ async function expectReadOnlyView(page: Page, id: string, revision: number): Pro
 /** The creator publishes a changed level with the Publish button: revision 2. */
 async function publishRevision2(creator: Page, id: string): Promise<LevelDocument> {
   await expect(creator.locator("#share-publish")).toBeVisible();
-  const doc2 = await drawLevel(creator, "Shared rooms, second take", 40);
+  const doc2 = await drawLevel(creator, "Shared rooms, second take", 40, false);
   await creator.locator("#share-publish").click();
   await expect(creator.locator("#share-status")).toHaveText("Published revision 2");
   await expect(creator.locator("#share-state")).toContainText(`level ${id}, revision 2`);
@@ -168,7 +188,7 @@ test.describe("sharing", () => {
     // The fork's token works for the fork and not for the original.
     const forkToken = (await storedToken(viewer.page, forkId))!;
     expect(await publishStatus(viewer.page, id, doc, `Bearer ${forkToken}`)).toBe(403);
-    const forkDoc = await drawLevel(viewer.page, "My fork", 8);
+    const forkDoc = await drawLevel(viewer.page, "My fork", 8, false);
     await viewer.page.locator("#share-publish").click();
     await expect(viewer.page.locator("#share-status")).toHaveText("Published revision 2");
 
