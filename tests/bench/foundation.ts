@@ -8,7 +8,7 @@
 //   3. the core's peak memory for MAP12 (target < 16 MiB)
 import { execFileSync } from "node:child_process";
 import { mkdtempSync, readFileSync, rmSync, writeFileSync, existsSync } from "node:fs";
-import { tmpdir, cpus } from "node:os";
+import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { fileURLToPath } from "node:url";
 import pointInPolygon from "point-in-polygon";
@@ -16,6 +16,7 @@ import { importMap } from "../../web/src/import/index";
 import { packLevel, type LevelDocument } from "../../web/src/level/index";
 import { loadCoreNode } from "../../web/src/core/node";
 import { LocateMethod } from "../../web/src/core/core";
+import { allPassed, printTable, type BenchRow } from "./table";
 
 const WAD = "/usr/share/games/doom/freedoom2.wad";
 const MAP = "MAP12";
@@ -23,14 +24,7 @@ const root = fileURLToPath(new URL("../..", import.meta.url));
 const QUERIES = 2_000_000;
 const BRUTE_QUERIES = 4_000;
 
-interface Row {
-  measure: string;
-  value: string;
-  anchor: string;
-  ratio: string;
-  pass: boolean | undefined;
-}
-const rows: Row[] = [];
+const rows: BenchRow[] = [];
 
 function median(values: number[]): number {
   const sorted = [...values].sort((a, b) => a - b);
@@ -253,14 +247,8 @@ async function main(): Promise<void> {
   }
   level.destroy();
 
-  const header = ["measure", "value", "anchor", "ratio", "ok"];
-  const table = rows.map((r) => [r.measure, r.value, r.anchor, r.ratio, r.pass === undefined ? "" : r.pass ? "PASS" : "FAIL"]);
-  const widths = header.map((h, i) => Math.max(h.length, ...table.map((t) => t[i].length)));
-  const line = (cells: string[]) => `| ${cells.map((c, i) => c.padEnd(widths[i])).join(" | ")} |`;
-  process.stdout.write(`\nWrightwood bench — ${cpus().length} cores (${cpus()[0]?.model ?? "?"}), Node ${process.version}, core ${core.buildId()}\n\n`);
-  process.stdout.write(`${line(header)}\n|${widths.map((w) => "-".repeat(w + 2)).join("|")}|\n`);
-  for (const t of table) process.stdout.write(`${line(t)}\n`);
-  process.exitCode = rows.every((r) => r.pass !== false) ? 0 : 1;
+  printTable(`Wrightwood foundation bench (core ${core.buildId()})`, rows);
+  process.exitCode = allPassed(rows) ? 0 : 1;
 }
 
 await main();

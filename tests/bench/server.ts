@@ -16,11 +16,12 @@
 import { spawn, type ChildProcess } from "node:child_process";
 import { mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { createRequire } from "node:module";
-import { cpus, tmpdir } from "node:os";
+import { tmpdir } from "node:os";
 import { join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { createGridLevel } from "../../web/src/level/index";
 import { startTestPostgres } from "../../server/src/testing/postgres";
+import { printTable, type BenchRow } from "./table";
 
 const root = fileURLToPath(new URL("../..", import.meta.url));
 
@@ -43,13 +44,7 @@ interface AutocannonOptions {
 // autocannon ships no types; its programmatic API returns a promise when given no callback.
 const autocannon = createRequire(import.meta.url)("autocannon") as (options: AutocannonOptions) => Promise<AutocannonResult>;
 
-interface Row {
-  measure: string;
-  value: string;
-  anchor: string;
-  ratio: string;
-  pass: boolean | undefined;
-}
+type Row = BenchRow;
 
 interface Server {
   child: ChildProcess;
@@ -112,16 +107,6 @@ function rowsFor(label: string, result: AutocannonResult, minRate: number | unde
       pass: failures === 0,
     },
   ];
-}
-
-function printTable(rows: Row[]): void {
-  const header = ["measure", "value", "anchor", "ratio", "ok"];
-  const table = rows.map((r) => [r.measure, r.value, r.anchor, r.ratio, r.pass === undefined ? "" : r.pass ? "PASS" : "FAIL"]);
-  const widths = header.map((h, i) => Math.max(h.length, ...table.map((t) => t[i].length)));
-  const line = (cells: string[]) => `| ${cells.map((c, i) => c.padEnd(widths[i])).join(" | ")} |`;
-  process.stdout.write(`\nWrightwood server bench — ${cpus().length} cores (${cpus()[0]?.model ?? "?"}), Node ${process.version}, loopback\n\n`);
-  process.stdout.write(`${line(header)}\n|${widths.map((w) => "-".repeat(w + 2)).join("|")}|\n`);
-  for (const t of table) process.stdout.write(`${line(t)}\n`);
 }
 
 export async function main(args: string[] = process.argv.slice(2)): Promise<boolean> {
@@ -199,7 +184,7 @@ export async function main(args: string[] = process.argv.slice(2)): Promise<bool
     }
   }
 
-  printTable(rows);
+  printTable("Wrightwood server bench (loopback)", rows);
   return rows.every((r) => r.pass !== false);
 }
 
