@@ -3,13 +3,14 @@
 #   make test        native unit tests, then the same under ASan/UBSan
 #   make bench       build/bench_locate
 #   make fuzz        build/fuzz_level (libFuzzer); make fuzz-smoke runs it ~20 s
-#   make check-determinism   native vs wasm checksum on the synthetic level
+#   make check-determinism   native vs wasm checksum on the synthetic level, and the unit world hash
+#   make bench       also build/bench_units (unit movement scenarios, JSON lines)
 CLANG := clang-19
 BUILD := build
-SRC := src/base.c src/level.c src/grid.c src/locate.c src/geometry.c src/collide.c
+SRC := src/base.c src/level.c src/grid.c src/locate.c src/geometry.c src/collide.c src/world.c src/unit_move.c src/path.c src/group.c
 WASM_SRC := $(SRC) src/wasm_api.c
-TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_collide.c test/test_walk.c test/scenes.c
-HEADERS := $(wildcard include/ww/*.h) src/core.h test/scenes.h test/test_macros.h
+TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_collide.c test/test_walk.c test/test_units.c test/test_path.c test/test_world.c test/scenes.c test/unit_scenes.c test/world_scenario.c
+HEADERS := $(wildcard include/ww/*.h) src/core.h src/world_core.h test/scenes.h test/test_macros.h test/unit_scenes.h test/unit_fixture.h test/world_scenario.h
 STAMP := $(shell cat $(SRC) src/wasm_api.c include/ww/*.h | sha256sum | cut -c1-12)
 
 COMMON := -std=c11 -Iinclude -ffp-contract=off -DWW_BUILD_STAMP='"$(STAMP)"'
@@ -46,7 +47,10 @@ test: $(BUILD)/test_native $(BUILD)/test_sanitize
 	WW_FUZZ_SEED_DIR=$(BUILD)/fuzz_corpus ./$(BUILD)/test_native
 	./$(BUILD)/test_sanitize
 
-bench: $(BUILD)/bench_locate
+bench: $(BUILD)/bench_locate $(BUILD)/bench_units
+
+$(BUILD)/bench_units: bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) -O3 $(COMMON) $(WARN) -Itest bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) -lm -o $@
 
 $(BUILD)/bench_locate: bench/bench_locate.c test/scenes.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O3 $(COMMON) $(WARN) -Itest bench/bench_locate.c test/scenes.c $(SRC) -lm -o $@
@@ -65,7 +69,9 @@ clean:
 	rm -rf $(BUILD)
 
 # Native and wasm must give the same sector for every point (checksums compared).
-check-determinism: $(BUILD)/bench_locate $(BUILD)/core.wasm
+check-determinism: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/core.wasm
 	./$(BUILD)/bench_locate --synthetic 400000 1 --write $(BUILD)/synthetic.wwlv $(BUILD)/synthetic_points.f64 | head -1 > $(BUILD)/native.json
 	node scripts/bench-wasm.mjs $(BUILD)/synthetic.wwlv $(BUILD)/synthetic_points.f64 1 > $(BUILD)/wasm.json
 	node -e 'const f=require("fs");const a=JSON.parse(f.readFileSync("$(BUILD)/native.json"));const b=JSON.parse(f.readFileSync("$(BUILD)/wasm.json"));console.log("native", a.checksum, "wasm", b.checksum);process.exit(a.checksum===b.checksum?0:1)'
+	./$(BUILD)/bench_units --determinism $(BUILD) > $(BUILD)/world_native.json
+	node scripts/check-world-determinism.mjs $(BUILD)/core.wasm $(BUILD)/world_determinism.wwlv $(BUILD)/world_native.json

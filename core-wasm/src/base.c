@@ -141,6 +141,10 @@ wwContext* wwCreateContext(const wwContextDef* def)
 	{
 		context->slots[i].generation = 1;
 	}
+	for (int i = 0; i < 16; ++i)
+	{
+		context->worldGenerations[i] = 1;
+	}
 	return context;
 }
 
@@ -150,6 +154,7 @@ void wwDestroyContext(wwContext* context)
 	{
 		return;
 	}
+	ww_DestroyAllWorlds(context);
 	for (int i = 0; i < WW_MAX_LEVELS; ++i)
 	{
 		if (context->slots[i].level != NULL)

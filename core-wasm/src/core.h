@@ -24,7 +24,12 @@ struct wwContext
 	size_t bytesPeak;
 	uint32_t allocationCount;
 	wwLevelSlot slots[WW_MAX_LEVELS];
+	struct wwWorld* worlds[16];   // WW_MAX_WORLDS (include/ww/world.h); NULL when free
+	uint16_t worldGenerations[16];
 };
+
+// world.c: destroy every world of a context (wwDestroyContext).
+void ww_DestroyAllWorlds(wwContext* context);
 
 // Allocate through the host hook with a size header so the context can count bytes.
 void* ww_Alloc(wwContext* context, size_t size);
@@ -144,6 +149,18 @@ const wwLevel* ww_GetLevel(const wwContext* context, wwLevelId id);
 bool ww_BuildGrid(wwContext* context, wwLevel* level, double cellsPerEdge);
 void ww_DestroyGrid(wwContext* context, wwLevel* level);
 void* ww_LevelAlloc(wwContext* context, wwLevel* level, size_t size);
+
+// geometry.c: a body whose size decides which portals are walls for it (NULL: only solid edges).
+typedef struct wwBody
+{
+	double feet;       // height of the feet, map units
+	double height;     // map units
+	double stepHeight; // highest step it climbs, map units
+} wwBody;
+bool ww_BlocksBody(const wwLevel* level, const wwEdge* e, const wwBody* body);
+// Nearest wall (for `body`) closer than maxDistance to p, scanning only the grid cells
+// that the disc touches; false when there is none.
+bool ww_NearestWallWithin(const wwLevel* level, wwVec2 p, double maxDistance, const wwBody* body, wwWallHit* hit);
 
 // locate.c
 int32_t ww_LocateIndexed(const wwLevel* level, double x, double y);

@@ -19,18 +19,10 @@ wwVec2 wwNearestPointOnSegment(wwVec2 a, wwVec2 b, wwVec2 point)
 	return wwMakeVec2(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t);
 }
 
-// A body whose size decides which portals are walls for it (NULL: only solid edges).
-typedef struct wwBody
-{
-	double feet;       // height of the feet, map units
-	double height;     // map units
-	double stepHeight; // highest step it climbs, map units
-} wwBody;
-
 // A portal is a wall for a body that cannot stand in the neighbour: its floor is
 // above the step, or the space from the body's feet (or that floor) to its
 // ceiling is lower than the body.
-static bool ww_BlocksBody(const wwLevel* level, const wwEdge* e, const wwBody* body)
+bool ww_BlocksBody(const wwLevel* level, const wwEdge* e, const wwBody* body)
 {
 	if (e->isWall)
 		return true;
@@ -129,6 +121,30 @@ static bool ww_FindNearestWall(const wwLevel* level, wwVec2 p, int32_t sector, c
 			bound = fmin(bound, g->originY + (j1 + 1) * s - p.y);
 		if (bound == INFINITY || (ws.bestEdge >= 0 && ws.bestD2 <= bound * bound))
 			break;
+	}
+	if (ws.bestEdge < 0)
+		return false;
+	hit->distance = sqrt(ws.bestD2);
+	hit->point = ws.bestPoint;
+	hit->edgeIndex = ws.bestEdge;
+	hit->sector = level->edges[ws.bestEdge].sector;
+	return true;
+}
+
+bool ww_NearestWallWithin(const wwLevel* level, wwVec2 p, double maxDistance, const wwBody* body, wwWallHit* hit)
+{
+	const wwGrid* g = &level->grid;
+	if (level->edgeCount == 0)
+		return false;
+	int32_t i0 = ww_ClampIndex((p.x - maxDistance - g->originX) * g->invCellSize, g->width);
+	int32_t i1 = ww_ClampIndex((p.x + maxDistance - g->originX) * g->invCellSize, g->width);
+	int32_t j0 = ww_ClampIndex((p.y - maxDistance - g->originY) * g->invCellSize, g->height);
+	int32_t j1 = ww_ClampIndex((p.y + maxDistance - g->originY) * g->invCellSize, g->height);
+	wwWallSearch ws = { maxDistance * maxDistance, -1, { 0.0, 0.0 } };
+	for (int32_t j = j0; j <= j1; ++j)
+	{
+		for (int32_t i = i0; i <= i1; ++i)
+			ww_ScanCell(level, g->cells[j * g->width + i], p, -1, body, &ws);
 	}
 	if (ws.bestEdge < 0)
 		return false;

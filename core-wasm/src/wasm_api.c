@@ -24,9 +24,34 @@
 // | ww_memory_peak             | () -> u32                                           | peak bytes of the core's own heap (not ww_alloc buffers) |
 // | ww_memory_in_use           | () -> u32                                           | current core bytes |
 // | ww_debug_trap              | ()                                                  | __builtin_trap (crash-capture test) |
+// | ww_world_create            | (level u32, dt f64, pathBudget u32) -> world u32    | 0 on failure; dt <= 0: 1/60 s; budget 0: 4096 |
+// | ww_world_destroy           | (world u32)                                         | stale/0 ignored |
+// | ww_world_set_level         | (world, level) -> i32                               | geometry edit: 1 ok; affected units repath |
+// | ww_world_create_unit       | (world, defPtr f64[16]) -> unit u32                 | def: x, y, heading, hardRadius, softRadius, height, stepHeight, maxSpeed, acceleration, deceleration, turnRate, turnRadius, arriveDistance, priority, group (u32 handle, 0 none), userTag; 0 on failure |
+// | ww_world_destroy_unit      | (world, unit)                                       | |
+// | ww_unit_move_to            | (world, unit, x f64, y f64) -> i32                  | 1 ok |
+// | ww_unit_follow_waypoints   | (world, unit, xyPtr f64[2n], n u32) -> i32          | n <= 16 |
+// | ww_unit_patrol             | (world, unit, xyPtr f64[2n], n u32, mode i32) -> i32| mode 0 loop, 1 ping-pong |
+// | ww_unit_stop / ww_unit_hold| (world, unit) -> i32                                | |
+// | ww_world_create_group      | (world, shape i32, spacing f64, turnRate f64, facing f64) -> group u32 | shape 0 none, 1 line, 2 box, 3 wedge |
+// | ww_group_add_unit          | (world, group, unit) -> i32                         | |
+// | ww_group_move_to           | (world, group, x f64, y f64) -> i32                 | |
+// | ww_world_step              | (world, ticks u32)                                  | ticks fixed steps |
+// | ww_world_unit_count        | (world) -> u32                                      | live units |
+// | ww_world_get_states        | (world, outPtr f64[8 cap], cap u32) -> u32          | per unit: x, y, heading, speed, state, sector, flags, unit handle; creation order |
+// | ww_world_get_collisions    | (world, outPtr i32[6 cap], cap u32) -> u32          | per record: unit a, unit b, state, cooperation, immediate, ticksAhead |
+// | ww_world_counters          | (world, outPtr f64[8])                              | tick, units, pathsSolved, pathsQueued, collisions, blockedMoves, repaths, worstOverlap |
+// | ww_world_hash_lo / _hi     | (world) -> u32                                      | the 64-bit state hash in two halves |
+// | ww_world_snapshot_size     | (world) -> u32                                      | bytes |
+// | ww_world_snapshot          | (world, ptr u32, capacity u32) -> u32               | bytes written, 0 if too small |
+// | ww_world_restore           | (world, ptr u32, size u32) -> i32                   | wwRestoreError: 0 ok, 1 truncated, 2 magic, 3 version, 4 bad value, 5 memory, 6 bad world |
+//
+// World, unit and group handles are u32: generation << 16 | slot + 1 (units and groups
+// belong to the world handle passed with them).
 //
 // Imports (module "env"): ww_host_log(ptr u32, len u32), ww_host_abort(ptr u32, len u32).
 #include "ww/level.h"
+#include "ww/world.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -202,4 +227,237 @@ WW_EXPORT("ww_memory_in_use") uint32_t ww_memory_in_use(void)
 WW_EXPORT("ww_debug_trap") void ww_debug_trap(void)
 {
 	__builtin_trap();
+}
+
+// ---- unit movement (include/ww/world.h) ----
+
+static wwWorldId ww_WorldOf(uint32_t handle)
+{
+	wwWorldId id = { (uint16_t)(handle & 0xffff), (uint16_t)(handle >> 16) };
+	return id;
+}
+
+static wwUnitId ww_UnitOf(uint32_t world, uint32_t handle)
+{
+	wwUnitId id = { (uint16_t)(handle & 0xffff), (uint16_t)(world & 0xffff), (uint16_t)(handle >> 16) };
+	return id;
+}
+
+static wwGroupId ww_GroupOf(uint32_t world, uint32_t handle)
+{
+	wwGroupId id = { (uint16_t)(handle & 0xffff), (uint16_t)(world & 0xffff), (uint16_t)(handle >> 16) };
+	return id;
+}
+
+WW_EXPORT("ww_world_create") uint32_t ww_world_create(uint32_t level, double dt, uint32_t pathBudget)
+{
+	wwContext* context = ww_GetContext();
+	if (context == NULL)
+		return 0;
+	wwWorldDef def = wwDefaultWorldDef();
+	def.level = wwLoadLevelId(level);
+	if (dt > 0.0)
+		def.timeStep = dt;
+	if (pathBudget > 0)
+		def.pathBudget = pathBudget;
+	wwWorldId id = wwCreateWorld(context, &def);
+	return ((uint32_t)id.generation << 16) | id.index1;
+}
+
+WW_EXPORT("ww_world_destroy") void ww_world_destroy(uint32_t world)
+{
+	if (g_context != NULL)
+		wwDestroyWorld(g_context, ww_WorldOf(world));
+}
+
+WW_EXPORT("ww_world_set_level") int32_t ww_world_set_level(uint32_t world, uint32_t level)
+{
+	return wwWorld_SetLevel(g_context, ww_WorldOf(world), wwLoadLevelId(level));
+}
+
+WW_EXPORT("ww_world_create_unit") uint32_t ww_world_create_unit(uint32_t world, uint32_t defPtr)
+{
+	if (defPtr == 0 || g_context == NULL)
+		return 0;
+	double d[16];
+	memcpy(d, (const void*)(uintptr_t)defPtr, sizeof(d));
+	wwUnitDef def = wwDefaultUnitDef();
+	def.position = wwMakeVec2(d[0], d[1]);
+	def.heading = d[2];
+	def.hardRadius = d[3];
+	def.softRadius = d[4];
+	def.height = d[5];
+	def.stepHeight = d[6];
+	def.maxSpeed = d[7];
+	def.acceleration = d[8];
+	def.deceleration = d[9];
+	def.turnRate = d[10];
+	def.turnRadius = d[11];
+	def.arriveDistance = d[12];
+	if (!(d[13] >= -2147483648.0 && d[13] <= 2147483647.0) || !(d[14] >= 0.0 && d[14] <= 4294967295.0) ||
+		!(d[15] >= 0.0 && d[15] <= 4294967295.0))
+		return 0;
+	def.priority = (int32_t)d[13];
+	def.group = ww_GroupOf(world, (uint32_t)d[14]);
+	def.userTag = (uint32_t)d[15];
+	wwUnitId id = wwWorld_CreateUnit(g_context, ww_WorldOf(world), &def);
+	return ((uint32_t)id.generation << 16) | id.index1;
+}
+
+WW_EXPORT("ww_world_destroy_unit") void ww_world_destroy_unit(uint32_t world, uint32_t unit)
+{
+	wwWorld_DestroyUnit(g_context, ww_UnitOf(world, unit));
+}
+
+WW_EXPORT("ww_unit_move_to") int32_t ww_unit_move_to(uint32_t world, uint32_t unit, double x, double y)
+{
+	return wwUnit_MoveTo(g_context, ww_UnitOf(world, unit), wwMakeVec2(x, y));
+}
+
+// Copies n points (n <= WW_MAX_ORDER_POINTS) out of linear memory; false for bad input.
+static bool ww_ReadPoints(uint32_t ptr, uint32_t n, wwVec2* out)
+{
+	if (ptr == 0 || n == 0 || n > WW_MAX_ORDER_POINTS)
+		return false;
+	memcpy(out, (const void*)(uintptr_t)ptr, sizeof(wwVec2) * n);
+	return true;
+}
+
+WW_EXPORT("ww_unit_follow_waypoints") int32_t ww_unit_follow_waypoints(uint32_t world, uint32_t unit, uint32_t xyPtr, uint32_t n)
+{
+	wwVec2 p[WW_MAX_ORDER_POINTS];
+	return ww_ReadPoints(xyPtr, n, p) && wwUnit_FollowWaypoints(g_context, ww_UnitOf(world, unit), p, n);
+}
+
+WW_EXPORT("ww_unit_patrol") int32_t ww_unit_patrol(uint32_t world, uint32_t unit, uint32_t xyPtr, uint32_t n, int32_t mode)
+{
+	wwVec2 p[WW_MAX_ORDER_POINTS];
+	return ww_ReadPoints(xyPtr, n, p) && wwUnit_Patrol(g_context, ww_UnitOf(world, unit), p, n, (wwPatrolMode)mode);
+}
+
+WW_EXPORT("ww_unit_stop") int32_t ww_unit_stop(uint32_t world, uint32_t unit)
+{
+	return wwUnit_Stop(g_context, ww_UnitOf(world, unit));
+}
+
+WW_EXPORT("ww_unit_hold") int32_t ww_unit_hold(uint32_t world, uint32_t unit)
+{
+	return wwUnit_Hold(g_context, ww_UnitOf(world, unit));
+}
+
+WW_EXPORT("ww_world_create_group")
+uint32_t ww_world_create_group(uint32_t world, int32_t shape, double spacing, double turnRate, double facing)
+{
+	wwGroupDef def = wwDefaultGroupDef();
+	if (shape < 0 || shape > WW_FORMATION_WEDGE)
+		return 0;
+	def.shape = (wwFormationShape)shape;
+	def.spacing = spacing;
+	def.turnRate = turnRate;
+	def.facing = facing;
+	wwGroupId id = wwWorld_CreateGroup(g_context, ww_WorldOf(world), &def);
+	return ((uint32_t)id.generation << 16) | id.index1;
+}
+
+WW_EXPORT("ww_group_add_unit") int32_t ww_group_add_unit(uint32_t world, uint32_t group, uint32_t unit)
+{
+	return wwGroup_AddUnit(g_context, ww_GroupOf(world, group), ww_UnitOf(world, unit));
+}
+
+WW_EXPORT("ww_group_move_to") int32_t ww_group_move_to(uint32_t world, uint32_t group, double x, double y)
+{
+	return wwGroup_MoveTo(g_context, ww_GroupOf(world, group), wwMakeVec2(x, y));
+}
+
+WW_EXPORT("ww_world_step") void ww_world_step(uint32_t world, uint32_t ticks)
+{
+	for (uint32_t i = 0; i < ticks; ++i)
+		wwWorld_Step(g_context, ww_WorldOf(world));
+}
+
+WW_EXPORT("ww_world_unit_count") uint32_t ww_world_unit_count(uint32_t world)
+{
+	return wwWorld_GetUnitCount(g_context, ww_WorldOf(world));
+}
+
+WW_EXPORT("ww_world_get_states") uint32_t ww_world_get_states(uint32_t world, uint32_t outPtr, uint32_t capacity)
+{
+	if (outPtr == 0)
+		return 0;
+	uint32_t written = 0, total = wwWorld_GetUnitCount(g_context, ww_WorldOf(world));
+	if (capacity > total)
+		capacity = total;
+	// The core writes records; JavaScript reads 8 f64 per unit.
+	wwUnitStateRecord* all = malloc(sizeof(wwUnitStateRecord) * (capacity ? capacity : 1));
+	if (all == NULL)
+		return 0;
+	uint32_t n = wwWorld_GetUnitStates(g_context, ww_WorldOf(world), all, capacity);
+	for (uint32_t i = 0; i < n; ++i, ++written)
+	{
+		const wwUnitStateRecord* s = all + i;
+		double out[8] = { s->position.x, s->position.y, s->heading, s->speed, (double)s->state, (double)s->sector,
+						  (double)s->flags, (double)(((uint32_t)s->id.generation << 16) | s->id.index1) };
+		memcpy((uint8_t*)(uintptr_t)outPtr + sizeof(out) * i, out, sizeof(out));
+	}
+	free(all);
+	return written;
+}
+
+WW_EXPORT("ww_world_get_collisions") uint32_t ww_world_get_collisions(uint32_t world, uint32_t outPtr, uint32_t capacity)
+{
+	if (outPtr == 0 || capacity == 0)
+		return 0;
+	wwCollisionRecord* all = malloc(sizeof(wwCollisionRecord) * capacity);
+	if (all == NULL)
+		return 0;
+	uint32_t n = wwWorld_GetCollisions(g_context, ww_WorldOf(world), all, capacity);
+	for (uint32_t i = 0; i < n; ++i)
+	{
+		const wwCollisionRecord* c = all + i;
+		int32_t out[6] = { (int32_t)(((uint32_t)c->a.generation << 16) | c->a.index1),
+						   (int32_t)(((uint32_t)c->b.generation << 16) | c->b.index1),
+						   (int32_t)c->state, (int32_t)c->cooperation, c->immediate ? 1 : 0, c->ticksAhead };
+		memcpy((uint8_t*)(uintptr_t)outPtr + sizeof(out) * i, out, sizeof(out));
+	}
+	free(all);
+	return n;
+}
+
+WW_EXPORT("ww_world_counters") void ww_world_counters(uint32_t world, uint32_t outPtr)
+{
+	if (outPtr == 0)
+		return;
+	wwWorldCounters c = wwWorld_GetCounters(g_context, ww_WorldOf(world));
+	double out[8] = { (double)c.tick, c.unitCount, c.pathsSolved, c.pathsQueued, c.collisionCount, c.blockedMoves,
+					  (double)c.repaths, c.worstOverlap };
+	memcpy((void*)(uintptr_t)outPtr, out, sizeof(out));
+}
+
+WW_EXPORT("ww_world_hash_lo") uint32_t ww_world_hash_lo(uint32_t world)
+{
+	return (uint32_t)wwWorld_Hash(g_context, ww_WorldOf(world));
+}
+
+WW_EXPORT("ww_world_hash_hi") uint32_t ww_world_hash_hi(uint32_t world)
+{
+	return (uint32_t)(wwWorld_Hash(g_context, ww_WorldOf(world)) >> 32);
+}
+
+WW_EXPORT("ww_world_snapshot_size") uint32_t ww_world_snapshot_size(uint32_t world)
+{
+	return (uint32_t)wwWorld_GetSnapshotSize(g_context, ww_WorldOf(world));
+}
+
+WW_EXPORT("ww_world_snapshot") uint32_t ww_world_snapshot(uint32_t world, uint32_t ptr, uint32_t capacity)
+{
+	if (ptr == 0)
+		return 0;
+	return (uint32_t)wwWorld_Snapshot(g_context, ww_WorldOf(world), (void*)(uintptr_t)ptr, capacity);
+}
+
+WW_EXPORT("ww_world_restore") int32_t ww_world_restore(uint32_t world, uint32_t ptr, uint32_t size)
+{
+	if (ptr == 0)
+		return WW_RESTORE_TRUNCATED;
+	return (int32_t)wwWorld_Restore(g_context, ww_WorldOf(world), (const void*)(uintptr_t)ptr, size);
 }

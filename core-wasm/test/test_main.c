@@ -6,6 +6,9 @@ int test_locate(void);
 int test_geometry(void);
 int test_collide(void);
 int test_walk(void);
+int test_units(void);
+int test_path(void);
+int test_world(void);
 
 int main(void)
 {
@@ -14,6 +17,9 @@ int main(void)
 	RUN_TEST(test_geometry);
 	RUN_TEST(test_collide);
 	RUN_TEST(test_walk);
+	RUN_TEST(test_units);
+	RUN_TEST(test_path);
+	RUN_TEST(test_world);
 	printf("all tests passed\n");
 	return 0;
 }

@@ -1,0 +1,553 @@
+// Groups and formations. A group has an anchor that follows the group's path at the
+// pace of its slowest (and most lagging) member; each member steers to its slot,
+// anchor + offset rotated by the facing. The facing turns at a limited rate, so the
+// formation wheels around its anchor. A portal narrower than the formation breaks
+// it: members path on their own to their slots beyond the gap, then it re-forms.
+#include "world_core.h"
+
+#include <math.h>
+
+#define WW_PI 3.14159265358979323846
+
+static double ww_WrapAngle(double a)
+{
+	while (a > WW_PI)
+		a -= 2.0 * WW_PI;
+	while (a <= -WW_PI)
+		a += 2.0 * WW_PI;
+	return a;
+}
+
+static wwGroupId ww_MakeGroupId(const wwWorld* w, uint32_t slot)
+{
+	wwGroupId id = { (uint16_t)(slot + 1), ww_WorldIndex1(w), w->groups[slot].generation };
+	return id;
+}
+
+wwGroupId wwWorld_CreateGroup(wwContext* context, wwWorldId id, const wwGroupDef* def)
+{
+	wwWorld* w = ww_GetWorld(context, id);
+	if (w == NULL || def == NULL || def->shape > WW_FORMATION_CUSTOM || !(def->spacing > 0.0) || !isfinite(def->spacing) ||
+		!(def->turnRate > 0.0) || !isfinite(def->turnRate) || !isfinite(def->facing) || def->slotCount > WW_MAX_FORMATION_SLOTS ||
+		(def->shape == WW_FORMATION_CUSTOM && (def->slots == NULL || def->slotCount == 0)))
+		return wwNullGroupId;
+	if (def->shape == WW_FORMATION_CUSTOM)
+	{
+		for (uint32_t i = 0; i < def->slotCount; ++i)
+		{
+			if (!isfinite(def->slots[i].x) || !isfinite(def->slots[i].y))
+				return wwNullGroupId;
+		}
+	}
+	uint32_t slot = WW_NO_INDEX;
+	for (uint32_t i = 0; i < w->s.groupCount && slot == WW_NO_INDEX; ++i)
+	{
+		if (!w->groups[i].alive)
+			slot = i;
+	}
+	if (slot == WW_NO_INDEX)
+	{
+		if (w->s.groupCount >= WW_MAX_GROUPS ||
+			!ww_GrowArray(context, (void**)&w->groups, &w->groupCapacity, w->s.groupCount + 1, sizeof(wwGroup)))
+			return wwNullGroupId;
+		slot = w->s.groupCount++;
+		w->groups[slot].generation = 1;
+	}
+	uint32_t first = w->s.slotOffsetCount;
+	uint32_t custom = def->shape == WW_FORMATION_CUSTOM ? def->slotCount : 0;
+	if (custom > 0)
+	{
+		if (!ww_GrowArray(context, (void**)&w->slotOffsets, &w->slotOffsetCapacity, first + custom, sizeof(wwVec2)))
+			return wwNullGroupId;
+		memcpy(w->slotOffsets + first, def->slots, sizeof(wwVec2) * custom);
+		w->s.slotOffsetCount += custom;
+	}
+	wwGroup* g = w->groups + slot;
+	uint16_t generation = g->generation;
+	memset(g, 0, sizeof(*g));
+	g->generation = generation;
+	g->alive = 1;
+	g->shape = (uint32_t)def->shape;
+	g->spacing = def->spacing;
+	g->turnRate = def->turnRate;
+	g->facing = def->facing;
+	g->targetFacing = def->facing;
+	g->firstSlot = first;
+	g->slotCount = custom;
+	g->narrowCorner = WW_NO_INDEX;
+	g->mode = WW_GROUP_IDLE;
+	return ww_MakeGroupId(w, slot);
+}
+
+void wwWorld_DestroyGroup(wwContext* context, wwGroupId id)
+{
+	wwWorld* w;
+	wwGroup* g = ww_GetGroup(context, id, &w);
+	if (g == NULL)
+		return;
+	uint32_t slot = id.index1 - 1;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		wwUnit* u = w->units + i;
+		if (u->alive && u->group == slot)
+		{
+			u->group = WW_NO_INDEX;
+			if (u->order == WW_ORDER_FORMATION)
+			{
+				u->order = WW_ORDER_NONE;
+				u->state = WW_UNIT_IDLE;
+			}
+		}
+	}
+	uint16_t generation = (uint16_t)(g->generation + 1);
+	memset(g, 0, sizeof(*g));
+	g->generation = generation > 0x7fff ? 1 : generation;
+	g->narrowCorner = WW_NO_INDEX;
+}
+
+bool wwGroup_AddUnit(wwContext* context, wwGroupId gid, wwUnitId uid)
+{
+	wwWorld* w;
+	wwWorld* wu;
+	wwGroup* g = ww_GetGroup(context, gid, &w);
+	wwUnit* u = ww_GetUnit(context, uid, &wu);
+	if (g == NULL || u == NULL || w != wu)
+		return false;
+	u->group = gid.index1 - 1;
+	u->groupIndex = g->memberCount++;
+	return true;
+}
+
+// Offset of member rank i of n (x forward, y left of the facing).
+static wwVec2 ww_SlotOffset(const wwWorld* w, const wwGroup* g, uint32_t i, uint32_t n)
+{
+	double s = g->spacing;
+	switch (g->shape)
+	{
+		case WW_FORMATION_LINE:
+			return wwMakeVec2(0.0, (0.5 * (double)(n - 1) - (double)i) * s);
+		case WW_FORMATION_WEDGE:
+		{
+			if (i == 0)
+				return wwMakeVec2(0.0, 0.0);
+			double k = (double)((i + 1) / 2);
+			return wwMakeVec2(-k * s, (i & 1) ? k * s : -k * s);
+		}
+		case WW_FORMATION_CUSTOM:
+			if (i < g->slotCount)
+				return w->slotOffsets[g->firstSlot + i];
+			__attribute__((fallthrough)); // extra members stand in a box
+		default:
+		{
+			uint32_t cols = 1;
+			while (cols * cols < n)
+				cols++;
+			uint32_t rows = (n + cols - 1) / cols;
+			uint32_t row = i / cols, col = i % cols;
+			return wwMakeVec2((0.5 * (double)(rows - 1) - (double)row) * s, (0.5 * (double)(cols - 1) - (double)col) * s);
+		}
+	}
+}
+
+static wwVec2 ww_SlotPosition(double ax, double ay, double facing, double ox, double oy)
+{
+	double c = wwCos(facing), s = wwSin(facing);
+	return wwMakeVec2(ax + c * ox - s * oy, ay + s * ox + c * oy);
+}
+
+bool wwGroup_MoveTo(wwContext* context, wwGroupId gid, wwVec2 goal)
+{
+	wwWorld* w;
+	wwGroup* g = ww_GetGroup(context, gid, &w);
+	if (g == NULL || !isfinite(goal.x) || !isfinite(goal.y))
+		return false;
+	uint32_t slot = gid.index1 - 1;
+	uint32_t n = 0;
+	double cx = 0.0, cy = 0.0;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		const wwUnit* u = w->units + i;
+		if (u->alive && u->group == slot)
+		{
+			cx += u->x;
+			cy += u->y;
+			n++;
+		}
+	}
+	if (n == 0)
+		return false;
+	cx /= n;
+	cy /= n;
+	g->anchorX = cx;
+	g->anchorY = cy;
+	g->goalX = goal.x;
+	g->goalY = goal.y;
+	double toGoal = wwAtan2(goal.y - cy, goal.x - cx);
+	if (g->mode == WW_GROUP_IDLE && g->breakCount == 0 && g->shape == WW_FORMATION_NONE)
+		g->facing = toGoal;
+	// Offsets: the shape's slots in rank order, or (loose groups) where members stand now.
+	uint32_t rank = 0;
+	double minY = INFINITY, maxY = -INFINITY, maxHard = 0.0;
+	double c = wwCos(g->facing), s = wwSin(g->facing);
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		wwUnit* u = w->units + i;
+		if (!u->alive || u->group != slot)
+			continue;
+		wwVec2 off;
+		if (g->shape == WW_FORMATION_NONE)
+		{
+			double rx = u->x - cx, ry = u->y - cy;
+			off = wwMakeVec2(c * rx + s * ry, -s * rx + c * ry);
+		}
+		else
+			off = ww_SlotOffset(w, g, rank, n);
+		u->offX = off.x;
+		u->offY = off.y;
+		minY = fmin(minY, off.y);
+		maxY = fmax(maxY, off.y);
+		maxHard = fmax(maxHard, u->hard);
+		rank++;
+		u->order = WW_ORDER_FORMATION;
+		u->orderSerial += 1;
+		u->moveOut = 0;
+		u->avoiding = 0;
+		u->state = WW_UNIT_WAITING_FOR_PATH;
+		u->predDirty = 1;
+		w->paths[i].orderCount = 0;
+		w->paths[i].cornerCount = 0;
+	}
+	g->width = maxY - minY + 2.0 * maxHard;
+	g->memberCount = g->memberCount > rank ? g->memberCount : rank;
+	g->mode = WW_GROUP_WAITING_FOR_PATH;
+	g->pathPending = 1;
+	ww_RequestPath(w, slot | 0x80000000u);
+	return true;
+}
+
+// Largest radius, tallest height and lowest step among the members: the group's path body.
+static void ww_GroupBody(const wwWorld* w, uint32_t slot, double* radius, double* height, double* step)
+{
+	*radius = 0.0;
+	*height = 0.0;
+	*step = INFINITY;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		const wwUnit* u = w->units + i;
+		if (u->alive && u->group == slot)
+		{
+			*radius = fmax(*radius, u->hard);
+			*height = fmax(*height, u->height);
+			*step = fmin(*step, u->stepHeight);
+		}
+	}
+	if (*step == INFINITY)
+		*step = 0.0;
+}
+
+static void ww_SetMembers(wwWorld* w, uint32_t slot, uint8_t state)
+{
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		wwUnit* u = w->units + i;
+		if (u->alive && u->group == slot && u->order == WW_ORDER_FORMATION)
+		{
+			u->state = state;
+			u->predDirty = 1;
+		}
+	}
+}
+
+void ww_GroupPathReady(wwWorld* w, uint32_t slot, const wwLevel* level, uint32_t* expanded)
+{
+	wwGroup* g = w->groups + slot;
+	g->pathPending = 0;
+	double radius, height, step;
+	ww_GroupBody(w, slot, &radius, &height, &step);
+	bool partial;
+	uint64_t mask;
+	uint32_t narrow;
+	bool ok = ww_FindPath(w, level, wwMakeVec2(g->anchorX, g->anchorY), wwMakeVec2(g->goalX, g->goalY), radius, height, step,
+						  g->cornerX, g->cornerY, &g->cornerCount, &partial, &mask, expanded, g->width, &narrow);
+	g->cornerIndex = 0;
+	g->narrowCorner = narrow;
+	g->mode = ok ? WW_GROUP_FORMED : WW_GROUP_FAILED;
+	ww_SetMembers(w, slot, ok ? WW_UNIT_MOVING : WW_UNIT_PATH_FAILED);
+}
+
+typedef struct wwGroupTally
+{
+	double lag;        // worst member distance from its slot
+	double minSpeed;   // slowest member's top speed
+	double minDecel;
+	uint32_t alive, done;
+} wwGroupTally;
+
+// Break before a narrow portal: members go on their own to their slots beyond it.
+static void ww_BreakFormation(wwWorld* w, const wwLevel* level, uint32_t slot)
+{
+	wwGroup* g = w->groups + slot;
+	uint32_t k = g->narrowCorner;
+	double mx = g->cornerX[k], my = g->cornerY[k];
+	double nx = k + 1 < g->cornerCount ? g->cornerX[k + 1] : g->goalX, ny = k + 1 < g->cornerCount ? g->cornerY[k + 1] : g->goalY;
+	double dx = nx - mx, dy = ny - my, len = sqrt(dx * dx + dy * dy);
+	if (len < 1e-9)
+	{
+		dx = wwCos(g->facing);
+		dy = wwSin(g->facing);
+		len = 1.0;
+	}
+	dx /= len;
+	dy /= len;
+	// Depth of the formation decides how far past the gap it re-forms.
+	double minX = 0.0, maxX = 0.0, maxHard = 0.0;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		const wwUnit* u = w->units + i;
+		if (u->alive && u->group == slot)
+		{
+			minX = fmin(minX, u->offX);
+			maxX = fmax(maxX, u->offX);
+			maxHard = fmax(maxHard, u->hard);
+		}
+	}
+	double ahead = (maxX - minX) * 0.5 + g->spacing + 2.0 * maxHard;
+	if (ahead > len && k + 1 >= g->cornerCount)
+		ahead = len; // the goal is just past the gap
+	double rx = mx + dx * ahead, ry = my + dy * ahead;
+	if (ww_LocateIndexed(level, rx, ry) < 0)
+	{
+		rx = nx;
+		ry = ny;
+	}
+	g->reformX = rx;
+	g->reformY = ry;
+	g->reformFacing = wwAtan2(dy, dx);
+	g->mode = WW_GROUP_BROKEN;
+	g->breakCount += 1;
+	g->brokenTick = w->s.tick;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		wwUnit* u = w->units + i;
+		if (!u->alive || u->group != slot || u->order != WW_ORDER_FORMATION)
+			continue;
+		wwVec2 p = ww_SlotPosition(rx, ry, g->reformFacing, u->offX, u->offY);
+		if (ww_LocateIndexed(level, p.x, p.y) < 0)
+			p = wwMakeVec2(rx, ry);
+		wwUnitPath* path = w->paths + i;
+		path->orderX[0] = p.x;
+		path->orderY[0] = p.y;
+		path->orderCount = 1;
+		path->orderIndex = 0;
+		u->order = WW_ORDER_MOVE;
+		u->orderSerial += 1;
+		ww_SetUnitPathToPoint(w, i);
+	}
+}
+
+static void ww_Reform(wwWorld* w, uint32_t slot)
+{
+	wwGroup* g = w->groups + slot;
+	g->anchorX = g->reformX;
+	g->anchorY = g->reformY;
+	g->facing = g->reformFacing;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		wwUnit* u = w->units + i;
+		if (u->alive && u->group == slot && u->order == WW_ORDER_MOVE)
+		{
+			u->order = WW_ORDER_FORMATION;
+			u->orderSerial += 1;
+			u->state = WW_UNIT_WAITING_FOR_PATH;
+			u->predDirty = 1;
+		}
+	}
+	g->mode = WW_GROUP_WAITING_FOR_PATH;
+	g->pathPending = 1;
+	ww_RequestPath(w, slot | 0x80000000u);
+}
+
+static void ww_AdvanceAnchor(wwWorld* w, uint32_t slot, const wwGroupTally* t)
+{
+	wwGroup* g = w->groups + slot;
+	double dt = w->dt;
+	if (g->cornerIndex >= g->cornerCount)
+	{
+		g->mode = WW_GROUP_ARRIVED;
+		g->speed = 0.0;
+		return;
+	}
+	double tx = g->cornerX[g->cornerIndex], ty = g->cornerY[g->cornerIndex];
+	double dx = tx - g->anchorX, dy = ty - g->anchorY, dist = sqrt(dx * dx + dy * dy);
+	// Wheel: the facing turns toward the heading at a rate the outer slots can keep up with.
+	double maxRadius = 0.0;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		const wwUnit* u = w->units + i;
+		if (u->alive && u->group == slot)
+			maxRadius = fmax(maxRadius, sqrt(u->offX * u->offX + u->offY * u->offY));
+	}
+	if (dist > 1e-6)
+		g->targetFacing = wwAtan2(dy, dx);
+	double rate = g->turnRate;
+	if (maxRadius > 0.0 && 0.7 * t->minSpeed / maxRadius < rate)
+		rate = 0.7 * t->minSpeed / maxRadius;
+	double diff = ww_WrapAngle(g->targetFacing - g->facing);
+	double turn = rate * dt;
+	g->facing = ww_WrapAngle(g->facing + (diff > turn ? turn : (diff < -turn ? -turn : diff)));
+	double speed = 0.8 * t->minSpeed;
+	double align = wwCos(diff);
+	speed *= align > 0.15 ? align : 0.15; // slow while wheeling through a large turn
+	double slack = g->spacing * 0.5;
+	if (t->lag > slack)
+		speed *= ww_Clamp(1.0 - (t->lag - slack) / (2.0 * g->spacing), 0.1, 1.0); // wait for stragglers
+	bool last = g->cornerIndex + 1 == g->cornerCount;
+	if (last)
+	{
+		double brake = sqrt(2.0 * t->minDecel * 0.5 * dist);
+		if (brake < speed)
+			speed = brake;
+	}
+	double step = speed * dt;
+	if (step >= dist)
+	{
+		g->anchorX = tx;
+		g->anchorY = ty;
+		g->cornerIndex += 1;
+		if (g->cornerIndex >= g->cornerCount)
+		{
+			g->mode = WW_GROUP_ARRIVED;
+			speed = 0.0;
+		}
+	}
+	else
+	{
+		g->anchorX += dx / dist * step;
+		g->anchorY += dy / dist * step;
+	}
+	g->speed = speed;
+}
+
+void ww_UpdateGroups(wwWorld* w, const wwLevel* level)
+{
+	if (w->s.groupCount == 0)
+		return;
+	wwGroupTally* tally = ww_Alloc(w->context, sizeof(wwGroupTally) * w->s.groupCount);
+	if (tally == NULL)
+		return;
+	for (uint32_t g = 0; g < w->s.groupCount; ++g)
+	{
+		tally[g].lag = 0.0;
+		tally[g].minSpeed = INFINITY;
+		tally[g].minDecel = INFINITY;
+		tally[g].alive = tally[g].done = 0;
+	}
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		const wwUnit* u = w->units + i;
+		if (!u->alive || u->group == WW_NO_INDEX)
+			continue;
+		wwGroupTally* t = tally + u->group;
+		t->alive++;
+		t->minSpeed = fmin(t->minSpeed, u->maxSpeed);
+		t->minDecel = fmin(t->minDecel, u->decel);
+		if (u->order == WW_ORDER_FORMATION)
+		{
+			double dx = u->slotX - u->x, dy = u->slotY - u->y;
+			t->lag = fmax(t->lag, sqrt(dx * dx + dy * dy));
+		}
+		if (u->state == WW_UNIT_REACHED_GOAL || u->state == WW_UNIT_PATH_FAILED || u->state == WW_UNIT_IDLE)
+			t->done++;
+	}
+	for (uint32_t gi = 0; gi < w->s.groupCount; ++gi)
+	{
+		wwGroup* g = w->groups + gi;
+		if (!g->alive)
+			continue;
+		if (tally[gi].alive == 0)
+		{
+			g->mode = WW_GROUP_IDLE;
+			continue;
+		}
+		if (g->mode == WW_GROUP_FORMED)
+		{
+			if (g->narrowCorner != WW_NO_INDEX && g->cornerIndex == g->narrowCorner)
+			{
+				double dx = g->cornerX[g->cornerIndex] - g->anchorX, dy = g->cornerY[g->cornerIndex] - g->anchorY;
+				double reach = 0.5 * g->width + g->spacing;
+				if (dx * dx + dy * dy <= reach * reach)
+				{
+					ww_BreakFormation(w, level, gi);
+					continue;
+				}
+			}
+			ww_AdvanceAnchor(w, gi, tally + gi);
+		}
+		else if (g->mode == WW_GROUP_BROKEN)
+		{
+			bool timeout = (double)(w->s.tick - g->brokenTick) * w->dt > 30.0;
+			if (tally[gi].done >= tally[gi].alive || timeout)
+				ww_Reform(w, gi);
+			continue;
+		}
+		if (g->mode != WW_GROUP_FORMED && g->mode != WW_GROUP_ARRIVED)
+			continue;
+		// Slots follow the anchor and the facing.
+		double c = wwCos(g->facing), s = wwSin(g->facing);
+		for (uint32_t i = 0; i < w->s.unitCount; ++i)
+		{
+			wwUnit* u = w->units + i;
+			if (!u->alive || u->group != gi || u->order != WW_ORDER_FORMATION)
+				continue;
+			u->slotX = g->anchorX + c * u->offX - s * u->offY;
+			u->slotY = g->anchorY + s * u->offX + c * u->offY;
+			u->slotSpeed = g->mode == WW_GROUP_FORMED ? g->speed : 0.0;
+			if (g->mode == WW_GROUP_ARRIVED && u->state == WW_UNIT_MOVING)
+			{
+				double dx = u->slotX - u->x, dy = u->slotY - u->y;
+				if (dx * dx + dy * dy <= u->arrive * u->arrive || (u->blockedTicks > 30 && dx * dx + dy * dy < 9.0 * u->soft * u->soft))
+				{
+					u->state = WW_UNIT_REACHED_GOAL;
+					u->predDirty = 1;
+				}
+			}
+		}
+	}
+	ww_Free(w->context, tally);
+}
+
+bool wwGroup_GetState(const wwContext* context, wwGroupId id, wwGroupState* out)
+{
+	wwWorld* w;
+	const wwGroup* g = ww_GetGroup(context, id, &w);
+	if (g == NULL || out == NULL)
+		return false;
+	out->anchor = wwMakeVec2(g->anchorX, g->anchorY);
+	out->facing = g->facing;
+	out->mode = (wwGroupMode)g->mode;
+	out->breakCount = g->breakCount;
+	uint32_t n = 0;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+		n += w->units[i].alive && w->units[i].group == (uint32_t)(id.index1 - 1);
+	out->memberCount = n;
+	return true;
+}
+
+bool wwGroup_GetSlot(const wwContext* context, wwGroupId id, uint32_t index, wwVec2* out)
+{
+	wwWorld* w;
+	const wwGroup* g = ww_GetGroup(context, id, &w);
+	if (g == NULL || out == NULL)
+		return false;
+	uint32_t slot = id.index1 - 1;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		const wwUnit* u = w->units + i;
+		if (u->alive && u->group == slot && u->groupIndex == index)
+		{
+			*out = ww_SlotPosition(g->anchorX, g->anchorY, g->facing, u->offX, u->offY);
+			return true;
+		}
+	}
+	return false;
+}

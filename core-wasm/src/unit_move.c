@@ -1,0 +1,1325 @@
+// Unit movement: the integrator (shared by the move and the predictions), the state
+// loop of Listing 1, sub-stepped moves that never let hard radii overlap, walls at
+// arm's length, the grid broad phase, collision determination from predicted
+// positions and the cooperation rules (cases 1-4) with remembered resolutions.
+#include "world_core.h"
+
+#include <math.h>
+
+// ---- the integrator ----
+
+typedef struct wwKin
+{
+	double x, y, dx, dy, speed;
+} wwKin;
+
+// Where the unit steers this tick. `corner` is the path corner to use (the real
+// cornerIndex for the move, the frontier's for predictions).
+typedef struct wwSteer
+{
+	double tx, ty;
+	double speed;  // wanted speed, map units per second
+	bool active;   // false: no target, decelerate
+	bool arrive;   // decelerate to stop at the target
+} wwSteer;
+
+// One tick of motion toward a target: turn limited by the turn rate (or the turn
+// radius at speed), slow for sharp turns, brake to arrive, accelerate/decelerate.
+static void ww_Integrate(const wwUnit* u, wwKin* k, const wwSteer* st, double dt)
+{
+	double desired = 0.0;
+	if (st->active)
+	{
+		double ex = st->tx - k->x, ey = st->ty - k->y;
+		double dist = sqrt(ex * ex + ey * ey);
+		if (dist > 1e-9)
+		{
+			ex /= dist;
+			ey /= dist;
+			double rate = u->turnRate;
+			if (u->turnRadius > 0.0 && k->speed > 0.0 && k->speed / u->turnRadius < rate)
+				rate = k->speed / u->turnRadius;
+			double maxTurn = rate * dt;
+			double c = k->dx * ex + k->dy * ey;
+			double s = k->dx * ey - k->dy * ex;
+			double cm = wwCos(maxTurn);
+			if (c >= cm)
+			{
+				k->dx = ex;
+				k->dy = ey;
+			}
+			else
+			{
+				double sm = s >= 0.0 ? wwSin(maxTurn) : -wwSin(maxTurn);
+				double nx = k->dx * cm - k->dy * sm, ny = k->dx * sm + k->dy * cm;
+				double len = sqrt(nx * nx + ny * ny);
+				k->dx = nx / len;
+				k->dy = ny / len;
+			}
+			double align = k->dx * ex + k->dy * ey;
+			desired = st->speed * (align > 0.0 ? align : 0.0);
+			if (st->arrive)
+			{
+				double brake = sqrt(2.0 * u->decel * dist);
+				if (brake < desired)
+					desired = brake;
+				if (dist / dt < desired)
+					desired = dist / dt;
+			}
+		}
+	}
+	double dv = desired - k->speed;
+	if (dv > 0.0)
+		k->speed += dv < u->accel * dt ? dv : u->accel * dt;
+	else
+		k->speed += dv > -u->decel * dt ? dv : -u->decel * dt;
+	k->x += k->dx * k->speed * dt;
+	k->y += k->dy * k->speed * dt;
+}
+
+// Path-following target for a corner index; advances *corner past reached corners
+// (within arrive distance, or to be jumped over by this tick's move).
+static void ww_PathSteer(const wwUnit* u, const wwUnitPath* p, double x, double y, double speed, double dt, uint32_t* corner,
+						 wwSteer* st)
+{
+	while (*corner < p->cornerCount)
+	{
+		double ex = p->cornerX[*corner] - x, ey = p->cornerY[*corner] - y;
+		bool last = *corner + 1 == p->cornerCount;
+		double reach = u->arrive;
+		if (!(last && u->finalPoint) && speed * dt > reach)
+			reach = speed * dt; // would jump over it this tick
+		if (ex * ex + ey * ey > reach * reach)
+			break;
+		if (last && u->finalPoint && speed > 2.0 * u->decel * dt)
+			break; // the goal: brake to a stop on it first
+		*corner += 1;
+	}
+	if (*corner >= p->cornerCount)
+	{
+		st->active = false;
+		return;
+	}
+	st->active = true;
+	st->tx = p->cornerX[*corner];
+	st->ty = p->cornerY[*corner];
+	st->speed = u->maxSpeed * u->speedScale;
+	st->arrive = u->finalPoint && *corner + 1 == p->cornerCount && !u->pathPartial;
+}
+
+// The target that does not depend on the path: move-out, avoidance, formation slot.
+static bool ww_FixedSteer(const wwUnit* u, double x, double y, wwSteer* st)
+{
+	if (u->state == WW_UNIT_HOLDING)
+	{
+		st->active = false;
+		return true;
+	}
+	if (u->moveOut)
+	{
+		st->active = true;
+		st->tx = u->moveOut == 2 ? u->homeX : u->outX;
+		st->ty = u->moveOut == 2 ? u->homeY : u->outY;
+		st->speed = u->maxSpeed;
+		st->arrive = true;
+		return true;
+	}
+	if (u->avoiding)
+	{
+		st->active = true;
+		st->tx = u->avoidX;
+		st->ty = u->avoidY;
+		st->speed = u->maxSpeed * u->speedScale;
+		st->arrive = false;
+		return true;
+	}
+	if (u->order == WW_ORDER_FORMATION && u->state == WW_UNIT_MOVING)
+	{
+		double ex = u->slotX - x, ey = u->slotY - y;
+		double dist = sqrt(ex * ex + ey * ey);
+		st->active = true;
+		st->tx = u->slotX;
+		st->ty = u->slotY;
+		double want = u->slotSpeed + 2.0 * dist; // catch up with a moving slot
+		st->speed = (want < u->maxSpeed ? want : u->maxSpeed) * u->speedScale;
+		st->arrive = u->slotSpeed < 1e-9;
+		return true;
+	}
+	return false;
+}
+
+// ---- predicted positions: a rolling list computed by the same integrator ----
+
+static void ww_PredictTick(const wwWorld* w, uint32_t slot, wwKin* k, uint32_t* corner)
+{
+	const wwUnit* u = w->units + slot;
+	wwSteer st;
+	if (!ww_FixedSteer(u, k->x, k->y, &st))
+	{
+		if (u->state == WW_UNIT_MOVING)
+			ww_PathSteer(u, w->paths + slot, k->x, k->y, k->speed, w->dt, corner, &st);
+		else
+			st.active = false;
+	}
+	if (!st.active && k->speed == 0.0)
+		return;
+	ww_Integrate(u, k, &st, w->dt);
+}
+
+static void ww_PredictionBounds(wwUnit* u)
+{
+	double x0 = u->x, y0 = u->y, x1 = u->x, y1 = u->y;
+	for (int k = 0; k < WW_PREDICTION_COUNT; ++k)
+	{
+		x0 = fmin(x0, u->predX[k]);
+		y0 = fmin(y0, u->predY[k]);
+		x1 = fmax(x1, u->predX[k]);
+		y1 = fmax(y1, u->predY[k]);
+	}
+	u->predMinX = x0;
+	u->predMinY = y0;
+	u->predMaxX = x1;
+	u->predMaxY = y1;
+}
+
+static void ww_AdvanceFrontier(const wwWorld* w, uint32_t slot, uint32_t ticks)
+{
+	wwUnit* u = w->units + slot;
+	wwKin k = { u->fx, u->fy, u->fdirX, u->fdirY, u->fspeed };
+	for (uint32_t t = 0; t < ticks; ++t)
+		ww_PredictTick(w, slot, &k, &u->fcorner);
+	u->fx = k.x;
+	u->fy = k.y;
+	u->fdirX = k.dx;
+	u->fdirY = k.dy;
+	u->fspeed = k.speed;
+}
+
+void ww_ResetPredictions(wwWorld* w, uint32_t slot)
+{
+	wwUnit* u = w->units + slot;
+	uint64_t now = w->s.tick;
+	u->predTick = (now / WW_PREDICTION_INTERVAL + 1) * WW_PREDICTION_INTERVAL;
+	u->predHead = 0;
+	u->predAdjusts = 0;
+	u->predDirty = 0;
+	u->fx = u->x;
+	u->fy = u->y;
+	u->fdirX = u->dirX;
+	u->fdirY = u->dirY;
+	u->fspeed = u->speed;
+	u->fcorner = w->paths[slot].cornerIndex;
+	bool still = u->speed == 0.0 && !ww_UnitIsMoving(u);
+	uint32_t ticks = (uint32_t)(u->predTick - now);
+	for (int k = 0; k < WW_PREDICTION_COUNT; ++k)
+	{
+		if (!still)
+			ww_AdvanceFrontier(w, slot, ticks);
+		u->predX[k] = u->fx;
+		u->predY[k] = u->fy;
+		ticks = WW_PREDICTION_INTERVAL;
+	}
+	ww_PredictionBounds(u);
+}
+
+// Roll off samples now in the past; a small error shifts the list (cheap), a large
+// one or too many corrections in a row recompute it.
+static void ww_RollPredictions(wwWorld* w, uint32_t slot)
+{
+	wwUnit* u = w->units + slot;
+	if (u->predDirty)
+	{
+		ww_ResetPredictions(w, slot);
+		return;
+	}
+	uint64_t now = w->s.tick;
+	bool rolled = false;
+	while (u->predTick <= now)
+	{
+		uint32_t h = u->predHead;
+		if (u->predTick == now)
+		{
+			double ex = u->x - u->predX[h], ey = u->y - u->predY[h];
+			double e2 = ex * ex + ey * ey;
+			double tolerance = 0.5 * u->hard;
+			if (e2 > tolerance * tolerance || (e2 > 1e-12 && ++u->predAdjusts > 8))
+			{
+				ww_ResetPredictions(w, slot);
+				return;
+			}
+			if (e2 > 1e-12)
+			{
+				for (int k = 0; k < WW_PREDICTION_COUNT; ++k)
+				{
+					u->predX[k] += ex;
+					u->predY[k] += ey;
+				}
+				u->fx += ex;
+				u->fy += ey;
+			}
+			else
+				u->predAdjusts = 0;
+		}
+		ww_AdvanceFrontier(w, slot, WW_PREDICTION_INTERVAL);
+		u->predX[h] = u->fx;
+		u->predY[h] = u->fy;
+		u->predHead = (h + 1) % WW_PREDICTION_COUNT;
+		u->predTick += WW_PREDICTION_INTERVAL;
+		rolled = true;
+	}
+	if (rolled)
+		ww_PredictionBounds(u);
+}
+
+// ---- broad phase: a uniform grid, rebuilt every tick by counting sort (slot order) ----
+
+void ww_BuildBroadPhase(wwWorld* w)
+{
+	double minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY, maxSoft = 0.0, maxMove = 0.0;
+	uint32_t alive = 0;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		const wwUnit* u = w->units + i;
+		if (!u->alive)
+			continue;
+		alive++;
+		minX = fmin(minX, u->x);
+		minY = fmin(minY, u->y);
+		maxX = fmax(maxX, u->x);
+		maxY = fmax(maxY, u->y);
+		maxSoft = fmax(maxSoft, u->soft);
+		maxMove = fmax(maxMove, u->maxSpeed * w->dt);
+	}
+	if (alive == 0)
+	{
+		w->gridW = w->gridH = 0;
+		return;
+	}
+	double cell = w->gridCellFixed > 0.0 ? w->gridCellFixed : 2.0 * maxSoft + 2.0 * maxMove;
+	double extentX = maxX - minX, extentY = maxY - minY;
+	// Keep the cell count near the unit count (memory and clearing time).
+	while ((extentX / cell + 1.0) * (extentY / cell + 1.0) > 4.0 * alive + 64.0)
+		cell *= 1.5;
+	w->gridCell = cell;
+	w->gridInv = 1.0 / cell;
+	w->gridOriginX = minX;
+	w->gridOriginY = minY;
+	w->gridW = (int32_t)(extentX * w->gridInv) + 1;
+	w->gridH = (int32_t)(extentY * w->gridInv) + 1;
+	uint32_t cells = (uint32_t)w->gridW * (uint32_t)w->gridH;
+	if (cells + 1 > w->cellCapacity || w->s.unitCount > w->cellCapacity)
+	{
+		uint32_t c = cells + 1 > w->s.unitCount ? cells + 1 : w->s.unitCount;
+		c = c * 2;
+		ww_Free(w->context, w->cellStart);
+		ww_Free(w->context, w->cellUnits);
+		w->cellStart = ww_Alloc(w->context, sizeof(uint32_t) * c);
+		w->cellUnits = ww_Alloc(w->context, sizeof(uint32_t) * c);
+		w->cellCapacity = w->cellStart && w->cellUnits ? c : 0;
+		if (w->cellCapacity == 0)
+		{
+			w->gridW = w->gridH = 0;
+			return;
+		}
+	}
+	memset(w->cellStart, 0, sizeof(uint32_t) * (cells + 1));
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		const wwUnit* u = w->units + i;
+		if (!u->alive)
+			continue;
+		int32_t cx = (int32_t)((u->x - minX) * w->gridInv), cy = (int32_t)((u->y - minY) * w->gridInv);
+		w->cellStart[(uint32_t)cy * (uint32_t)w->gridW + (uint32_t)cx + 1] += 1;
+	}
+	for (uint32_t c = 0; c < cells; ++c)
+		w->cellStart[c + 1] += w->cellStart[c];
+	// Fill using a running cursor per cell: reuse cellStart shifted by one.
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		const wwUnit* u = w->units + i;
+		if (!u->alive)
+			continue;
+		int32_t cx = (int32_t)((u->x - minX) * w->gridInv), cy = (int32_t)((u->y - minY) * w->gridInv);
+		uint32_t c = (uint32_t)cy * (uint32_t)w->gridW + (uint32_t)cx;
+		w->cellUnits[w->cellStart[c]++] = i;
+	}
+	// cellStart[c] now holds the end of cell c = the start of cell c + 1: shift back.
+	for (uint32_t c = cells; c > 0; --c)
+		w->cellStart[c] = w->cellStart[c - 1];
+	w->cellStart[0] = 0;
+}
+
+typedef struct wwCellRange
+{
+	int32_t i0, i1, j0, j1;
+} wwCellRange;
+
+static wwCellRange ww_CellsAround(const wwWorld* w, double x0, double y0, double x1, double y1)
+{
+	wwCellRange r;
+	r.i0 = (int32_t)fmax(0.0, floor((x0 - w->gridOriginX) * w->gridInv));
+	r.j0 = (int32_t)fmax(0.0, floor((y0 - w->gridOriginY) * w->gridInv));
+	r.i1 = (int32_t)fmin((double)(w->gridW - 1), floor((x1 - w->gridOriginX) * w->gridInv));
+	r.j1 = (int32_t)fmin((double)(w->gridH - 1), floor((y1 - w->gridOriginY) * w->gridInv));
+	return r;
+}
+
+// A spot is free for a unit of `radius` when it lies in a sector, at arm's length
+// from every wall and clear of every other unit's hard radius.
+bool ww_SpotIsFree(const wwWorld* w, const wwLevel* level, uint32_t self, double x, double y, double radius)
+{
+	if (ww_LocateIndexed(level, x, y) < 0)
+		return false;
+	wwWallHit hit;
+	if (ww_NearestWallWithin(level, wwMakeVec2(x, y), radius, NULL, &hit))
+		return false;
+	if (w->gridW == 0)
+		return true;
+	double reach = radius + w->gridCell;
+	wwCellRange r = ww_CellsAround(w, x - reach, y - reach, x + reach, y + reach);
+	for (int32_t j = r.j0; j <= r.j1; ++j)
+	{
+		for (int32_t i = r.i0; i <= r.i1; ++i)
+		{
+			uint32_t c = (uint32_t)j * (uint32_t)w->gridW + (uint32_t)i;
+			for (uint32_t k = w->cellStart[c]; k < w->cellStart[c + 1]; ++k)
+			{
+				uint32_t o = w->cellUnits[k];
+				if (o == self)
+					continue;
+				const wwUnit* v = w->units + o;
+				double dx = v->x - x, dy = v->y - y, m = v->hard + radius;
+				if (dx * dx + dy * dy < m * m)
+					return false;
+			}
+		}
+	}
+	return true;
+}
+
+// ---- collision records: a dense array in first-seen order plus a pair index ----
+
+static uint32_t ww_PairHash(uint32_t a, uint32_t b)
+{
+	uint32_t h = a * 0x9e3779b1u ^ (b + 0x7f4a7c15u) * 0x85ebca77u;
+	return h ^ (h >> 15);
+}
+
+static void ww_RebuildIndex(wwWorld* w)
+{
+	uint32_t need = 64;
+	while (need < 2 * w->s.collisionCount + 2)
+		need *= 2;
+	if (need != w->collisionIndexCapacity)
+	{
+		ww_Free(w->context, w->collisionIndex);
+		w->collisionIndex = ww_Alloc(w->context, sizeof(uint32_t) * need);
+		w->collisionIndexCapacity = w->collisionIndex ? need : 0;
+	}
+	if (w->collisionIndex == NULL)
+		return;
+	memset(w->collisionIndex, 0, sizeof(uint32_t) * need);
+	uint32_t mask = need - 1;
+	for (uint32_t i = 0; i < w->s.collisionCount; ++i)
+	{
+		uint32_t at = ww_PairHash(w->collisions[i].a, w->collisions[i].b) & mask;
+		while (w->collisionIndex[at] != 0)
+			at = (at + 1) & mask;
+		w->collisionIndex[at] = i + 1;
+	}
+}
+
+wwCollision* ww_FindCollision(wwWorld* w, uint32_t a, uint32_t b)
+{
+	if (w->collisionIndexCapacity == 0)
+		return NULL;
+	uint32_t mask = w->collisionIndexCapacity - 1;
+	uint32_t at = ww_PairHash(a, b) & mask;
+	while (w->collisionIndex[at] != 0)
+	{
+		wwCollision* c = w->collisions + (w->collisionIndex[at] - 1);
+		if (c->a == a && c->b == b)
+			return c;
+		at = (at + 1) & mask;
+	}
+	return NULL;
+}
+
+// Removes records marked 0xff (stable) and rebuilds the pair index.
+void ww_CompactCollisions(wwWorld* w)
+{
+	uint32_t n = 0;
+	for (uint32_t i = 0; i < w->s.collisionCount; ++i)
+	{
+		if (w->collisions[i].state != 0xff)
+			w->collisions[n++] = w->collisions[i];
+	}
+	w->s.collisionCount = n;
+	ww_RebuildIndex(w);
+}
+
+static wwCollision* ww_AddCollision(wwWorld* w, uint32_t a, uint32_t b)
+{
+	if (w->s.collisionCount + 1 > w->collisionCapacity)
+	{
+		uint32_t c = w->collisionCapacity ? w->collisionCapacity * 2 : 256;
+		wwCollision* p = ww_Alloc(w->context, sizeof(wwCollision) * c);
+		if (p == NULL)
+			return NULL;
+		if (w->collisions)
+		{
+			memcpy(p, w->collisions, sizeof(wwCollision) * w->s.collisionCount);
+			ww_Free(w->context, w->collisions);
+		}
+		w->collisions = p;
+		w->collisionCapacity = c;
+	}
+	if (2 * (w->s.collisionCount + 1) + 2 > w->collisionIndexCapacity)
+	{
+		ww_RebuildIndex(w); // sized for the current count; grow ahead
+		uint32_t need = w->collisionIndexCapacity * 2;
+		ww_Free(w->context, w->collisionIndex);
+		w->collisionIndex = NULL;
+		w->collisionIndexCapacity = 0;
+		w->collisionIndex = ww_Alloc(w->context, sizeof(uint32_t) * need);
+		if (w->collisionIndex == NULL)
+			return NULL;
+		w->collisionIndexCapacity = need;
+		memset(w->collisionIndex, 0, sizeof(uint32_t) * need);
+		uint32_t mask = need - 1;
+		for (uint32_t i = 0; i < w->s.collisionCount; ++i)
+		{
+			uint32_t at = ww_PairHash(w->collisions[i].a, w->collisions[i].b) & mask;
+			while (w->collisionIndex[at] != 0)
+				at = (at + 1) & mask;
+			w->collisionIndex[at] = i + 1;
+		}
+	}
+	uint32_t i = w->s.collisionCount++;
+	wwCollision* c = w->collisions + i;
+	memset(c, 0, sizeof(*c));
+	c->a = a;
+	c->b = b;
+	c->orderA = w->units[a].orderSerial;
+	c->orderB = w->units[b].orderSerial;
+	uint32_t mask = w->collisionIndexCapacity - 1;
+	uint32_t at = ww_PairHash(a, b) & mask;
+	while (w->collisionIndex[at] != 0)
+		at = (at + 1) & mask;
+	w->collisionIndex[at] = i + 1;
+	return c;
+}
+
+// Record (or refresh) a collision between slots a < b. A resolved record that is still
+// remembered and whose orders have not changed is left alone: the plan stands.
+static void ww_NoteCollision(wwWorld* w, uint32_t a, uint32_t b, bool immediate, int32_t ticksAhead, bool hard)
+{
+	wwCollision* c = ww_FindCollision(w, a, b);
+	if (c != NULL)
+	{
+		bool sameOrders = c->orderA == w->units[a].orderSerial && c->orderB == w->units[b].orderSerial;
+		if (c->state == WW_COLLISION_RESOLVED && sameOrders)
+			return;
+		if (!sameOrders && c->state != WW_COLLISION_RESOLVING)
+		{
+			c->state = WW_COLLISION_UNRESOLVED;
+			c->coop = WW_COOP_NONE;
+			c->orderA = w->units[a].orderSerial;
+			c->orderB = w->units[b].orderSerial;
+		}
+	}
+	else
+	{
+		c = ww_AddCollision(w, a, b);
+		if (c == NULL)
+			return;
+	}
+	c->seen = 1;
+	// Immediate collisions outrank future ones.
+	if (immediate || !c->immediate)
+	{
+		c->immediate = immediate;
+		c->ticksAhead = ticksAhead;
+	}
+	c->hardInevitable = (uint8_t)(c->hardInevitable | hard);
+}
+
+static bool ww_SameFormation(const wwWorld* w, const wwUnit* a, const wwUnit* b)
+{
+	return a->group != WW_NO_INDEX && a->group == b->group && a->order == WW_ORDER_FORMATION && b->order == WW_ORDER_FORMATION &&
+		   w->groups[a->group].mode == WW_GROUP_FORMED;
+}
+
+// Future collision of two prediction lists: the first sample closer than the soft
+// radii while approaching. The lists share sample times (aligned to the interval).
+static void ww_ComparePredictions(wwWorld* w, uint32_t a, uint32_t b)
+{
+	const wwUnit* u = w->units + a;
+	const wwUnit* v = w->units + b;
+	double soft = u->soft + v->soft, hard = u->hard + v->hard;
+	if (u->predMinX - soft > v->predMaxX || v->predMinX - soft > u->predMaxX || u->predMinY - soft > v->predMaxY ||
+		v->predMinY - soft > u->predMaxY)
+		return;
+	if (u->predTick != v->predTick)
+		return;
+	double nx = u->x - v->x, ny = u->y - v->y;
+	double now2 = nx * nx + ny * ny;
+	int32_t first = -1;
+	bool hardHit = false;
+	for (int k = 0; k < WW_PREDICTION_COUNT; ++k)
+	{
+		uint32_t ra = (u->predHead + k) % WW_PREDICTION_COUNT, rb = (v->predHead + k) % WW_PREDICTION_COUNT;
+		double dx = u->predX[ra] - v->predX[rb], dy = u->predY[ra] - v->predY[rb];
+		double d2 = dx * dx + dy * dy;
+		if (d2 < soft * soft && d2 < now2 - 1e-9)
+		{
+			if (first < 0)
+				first = k;
+			if (d2 < hard * hard)
+			{
+				hardHit = true;
+				break;
+			}
+		}
+	}
+	if (first < 0)
+		return;
+	int32_t ahead = (int32_t)(u->predTick - w->s.tick) + first * WW_PREDICTION_INTERVAL;
+	ww_NoteCollision(w, a, b, false, ahead, hardHit);
+}
+
+void ww_DetectCollisions(wwWorld* w, const wwLevel* level)
+{
+	(void)level;
+	for (uint32_t i = 0; i < w->s.collisionCount; ++i)
+		w->collisions[i].seen = 0;
+	if (w->gridW == 0)
+		return;
+	double maxSoft = 0.0, maxTravel = 0.0;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		const wwUnit* u = w->units + i;
+		if (u->alive)
+		{
+			maxSoft = fmax(maxSoft, u->soft);
+			maxTravel = fmax(maxTravel, fmax(fabs(u->predMaxX - u->predMinX), fabs(u->predMaxY - u->predMinY)));
+		}
+	}
+	for (uint32_t a = 0; a < w->s.unitCount; ++a)
+	{
+		wwUnit* u = w->units + a;
+		if (!u->alive)
+			continue;
+		if (u->blockedBy != WW_NO_INDEX && w->units[u->blockedBy].alive)
+		{
+			uint32_t b = u->blockedBy;
+			if (!ww_SameFormation(w, u, w->units + b))
+				ww_NoteCollision(w, a < b ? a : b, a < b ? b : a, true, 0, true);
+		}
+		// Future collisions: each unit checks its pairs every WW_PREDICTION_INTERVAL ticks, staggered.
+		if ((a + w->s.tick) % WW_PREDICTION_INTERVAL != 0)
+			continue;
+		bool moving = ww_UnitIsMoving(u) || u->speed > 0.0;
+		double reach = u->soft + maxSoft + maxTravel;
+		wwCellRange r = ww_CellsAround(w, u->predMinX - reach, u->predMinY - reach, u->predMaxX + reach, u->predMaxY + reach);
+		for (int32_t j = r.j0; j <= r.j1; ++j)
+		{
+			for (int32_t i = r.i0; i <= r.i1; ++i)
+			{
+				uint32_t c = (uint32_t)j * (uint32_t)w->gridW + (uint32_t)i;
+				for (uint32_t k = w->cellStart[c]; k < w->cellStart[c + 1]; ++k)
+				{
+					uint32_t b = w->cellUnits[k];
+					if (b == a)
+						continue;
+					const wwUnit* v = w->units + b;
+					bool otherMoving = ww_UnitIsMoving(v) || v->speed > 0.0;
+					if (!moving && !otherMoving)
+					{
+						// Case 1 needs a hard overlap now (spawned or pushed together).
+						double dx = u->x - v->x, dy = u->y - v->y, m = u->hard + v->hard - 1e-9;
+						if (b > a && dx * dx + dy * dy < m * m)
+							ww_NoteCollision(w, a, b, true, 0, true);
+						continue;
+					}
+					// Each pair once: the lower slot checks, unless only the higher slot is due this tick.
+					if (b < a && (b + w->s.tick) % WW_PREDICTION_INTERVAL == 0)
+						continue;
+					if (ww_SameFormation(w, u, v))
+						continue;
+					if (a < b)
+						ww_ComparePredictions(w, a, b);
+					else
+						ww_ComparePredictions(w, b, a);
+				}
+			}
+		}
+	}
+}
+
+// ---- cooperation (Pottinger's cases, from the acting unit's frame) ----
+
+typedef struct wwMoverFrame
+{
+	double dx, dy;      // mover's direction
+	double along, side; // other unit relative to the mover: ahead, left (+) / right (-)
+} wwMoverFrame;
+
+static wwMoverFrame ww_Frame(const wwUnit* m, const wwUnit* o)
+{
+	wwMoverFrame f;
+	f.dx = m->dirX;
+	f.dy = m->dirY;
+	double rx = o->x - m->x, ry = o->y - m->y;
+	f.along = rx * f.dx + ry * f.dy;
+	f.side = f.dx * ry - f.dy * rx;
+	return f;
+}
+
+static void ww_SetGetTo(wwCollision* c, const wwUnit* m, const wwUnit* o, const wwMoverFrame* f)
+{
+	double past = f->along + m->hard + o->hard + m->soft;
+	c->getToX = m->x + f->dx * past;
+	c->getToY = m->y + f->dy * past;
+	c->dirX = f->dx;
+	c->dirY = f->dy;
+}
+
+static bool ww_PassedGetTo(const wwCollision* c, const wwUnit* m)
+{
+	return (m->x - c->getToX) * c->dirX + (m->y - c->getToY) * c->dirY >= 0.0 || !ww_UnitIsMoving(m);
+}
+
+// Case 3.1: a point beside the mover's line where `o` is out of the way.
+static bool ww_GetOutOfWay(const wwWorld* w, const wwLevel* level, uint32_t oSlot, const wwUnit* m, const wwMoverFrame* f,
+						   double* tx, double* ty)
+{
+	const wwUnit* o = w->units + oSlot;
+	double need = m->hard + o->hard + (m->soft - m->hard) + 0.25 * o->hard;
+	double lx = -f->dy, ly = f->dx;
+	double sideSign = f->side >= 0.0 ? 1.0 : -1.0;
+	double options[2][2] = { { sideSign, need - fabs(f->side) }, { -sideSign, need + fabs(f->side) } };
+	for (int k = 0; k < 2; ++k)
+	{
+		double shift = options[k][1] > 0.0 ? options[k][1] : 0.0;
+		double x = o->x + lx * options[k][0] * shift, y = o->y + ly * options[k][0] * shift;
+		if (ww_SpotIsFree(w, level, oSlot, x, y, o->hard))
+		{
+			*tx = x;
+			*ty = y;
+			return true;
+		}
+	}
+	return false;
+}
+
+// Case 3.2: a detour point beside `o` on the mover's side.
+static bool ww_AvoidPoint(const wwWorld* w, const wwLevel* level, uint32_t mSlot, const wwUnit* o, const wwMoverFrame* f,
+						  double* tx, double* ty)
+{
+	const wwUnit* m = w->units + mSlot;
+	double need = m->hard + o->hard + 0.5 * (m->soft - m->hard) + 0.1 * m->hard;
+	double lx = -f->dy, ly = f->dx;
+	double pass = f->side >= 0.0 ? -1.0 : 1.0; // pass on the side away from it
+	for (int k = 0; k < 2; ++k, pass = -pass)
+	{
+		double x = o->x + lx * pass * need, y = o->y + ly * pass * need;
+		if (ww_SpotIsFree(w, level, mSlot, x, y, m->hard))
+		{
+			*tx = x;
+			*ty = y;
+			return true;
+		}
+	}
+	return false;
+}
+
+static void ww_Resolved(const wwWorld* w, wwCollision* c)
+{
+	c->state = WW_COLLISION_RESOLVED;
+	c->expireTick = w->s.tick + (uint64_t)(w->rememberTime / w->dt + 0.5);
+}
+
+static void ww_StartResolving(const wwWorld* w, wwCollision* c, wwCooperation coop)
+{
+	c->state = WW_COLLISION_RESOLVING;
+	c->coop = (uint8_t)coop;
+	c->expireTick = w->s.tick + (uint64_t)(6.0 / w->dt); // give up after 6 s
+}
+
+static void ww_MoveOut(wwUnit* o, double x, double y)
+{
+	if (o->moveOut == 0)
+	{
+		o->homeX = o->x;
+		o->homeY = o->y;
+	}
+	o->moveOut = 1;
+	o->outX = x;
+	o->outY = y;
+	o->predDirty = 1;
+}
+
+// Case 3 from the mover's frame: ask, avoid, push, else repath.
+static void ww_CaseMovingVsStopped(wwWorld* w, const wwLevel* level, wwCollision* c, uint32_t ms, uint32_t ss)
+{
+	wwUnit* m = w->units + ms;
+	wwUnit* s = w->units + ss;
+	wwMoverFrame f = ww_Frame(m, s);
+	c->actorIsB = (uint8_t)(ms == c->b);
+	ww_SetGetTo(c, m, s, &f);
+	bool higher = ww_UnitIsHigher(w, ms, ss);
+	bool canYield = s->state != WW_UNIT_HOLDING && s->moveOut == 0;
+	double tx, ty;
+	if (higher && canYield && ww_GetOutOfWay(w, level, ss, m, &f, &tx, &ty))
+	{
+		ww_MoveOut(s, tx, ty);
+		ww_StartResolving(w, c, WW_COOP_ASK_MOVE);
+		return;
+	}
+	if (!m->avoiding && ww_AvoidPoint(w, level, ms, s, &f, &tx, &ty))
+	{
+		m->avoiding = 1;
+		m->avoidX = tx;
+		m->avoidY = ty;
+		m->predDirty = 1;
+		c->coop = WW_COOP_AVOID;
+		ww_Resolved(w, c);
+		return;
+	}
+	if (higher && s->state != WW_UNIT_HOLDING)
+	{
+		double push = m->hard + s->hard + m->soft;
+		double px = s->x + f.dx * push, py = s->y + f.dy * push;
+		if (ww_SpotIsFree(w, level, ss, px, py, s->hard))
+		{
+			ww_MoveOut(s, px, py);
+			ww_StartResolving(w, c, WW_COOP_PUSH);
+			return;
+		}
+	}
+	c->coop = WW_COOP_REPATH;
+	ww_Resolved(w, c);
+	m->speed = 0.0; // stop, then repath
+	if (m->order == WW_ORDER_MOVE || m->order == WW_ORDER_PATROL)
+	{
+		ww_SetUnitPathToPoint(w, ms);
+		w->s.repaths += 1;
+	}
+}
+
+static void ww_HandleUnresolved(wwWorld* w, const wwLevel* level, wwCollision* c)
+{
+	uint32_t a = c->a, b = c->b;
+	wwUnit* ua = w->units + a;
+	wwUnit* ub = w->units + b;
+	bool ma = ww_UnitIsMoving(ua), mb = ww_UnitIsMoving(ub);
+	uint32_t hi = ww_UnitIsHigher(w, a, b) ? a : b, lo = hi == a ? b : a;
+	wwUnit* uh = w->units + hi;
+	wwUnit* ul = w->units + lo;
+	if (!ma && !mb)
+	{
+		// Case 1: the higher-priority unit decides; the lower one makes the shortest move out.
+		double dx = ua->x - ub->x, dy = ua->y - ub->y;
+		double d = sqrt(dx * dx + dy * dy), overlap = ua->hard + ub->hard - d;
+		if (overlap <= 0.0)
+		{
+			c->state = 0xff;
+			return;
+		}
+		uint32_t mover = ul->state != WW_UNIT_HOLDING ? lo : (uh->state != WW_UNIT_HOLDING ? hi : WW_NO_INDEX);
+		if (mover == WW_NO_INDEX)
+		{
+			c->coop = WW_COOP_BOTH_STOPPED;
+			ww_Resolved(w, c);
+			return;
+		}
+		wwUnit* mu = w->units + mover;
+		const wwUnit* other = mover == a ? ub : ua;
+		double ax = mu->x - other->x, ay = mu->y - other->y;
+		if (d < 1e-9)
+		{
+			ax = 1.0; // coincident: a fixed direction keeps it deterministic
+			ay = 0.0;
+			d = 1.0;
+		}
+		else
+			d = sqrt(ax * ax + ay * ay);
+		double shift = overlap + 0.05 * mu->hard;
+		mu->moveOut = 3;
+		mu->homeX = mu->x;
+		mu->homeY = mu->y;
+		mu->outX = mu->x + ax / d * shift;
+		mu->outY = mu->y + ay / d * shift;
+		mu->predDirty = 1;
+		c->actorIsB = (uint8_t)(hi == b);
+		ww_StartResolving(w, c, WW_COOP_BOTH_STOPPED);
+		return;
+	}
+	if (ma != mb)
+	{
+		// Case 2 (we are stopped, the other moves: nothing) seen from the mover is case 3.
+		ww_CaseMovingVsStopped(w, level, c, ma ? a : b, ma ? b : a);
+		return;
+	}
+	// Case 4: both moving; the lower-priority unit does nothing of its own volition.
+	wwMoverFrame f = ww_Frame(uh, ul);
+	c->actorIsB = (uint8_t)(hi == b);
+	ww_SetGetTo(c, uh, ul, &f);
+	double stopTicks = ul->speed / ul->decel / w->dt + 1.0;
+	double tx, ty;
+	bool inLine = fabs(f.side) < uh->hard + ul->hard && f.along > 0.0;
+	if (inLine && !uh->avoiding && ww_AvoidPoint(w, level, hi, ul, &f, &tx, &ty))
+	{
+		// Head-on: the higher-priority unit also steers around (case 3.2 applied to a mover).
+		uh->avoiding = 1;
+		uh->avoidX = tx;
+		uh->avoidY = ty;
+		uh->predDirty = 1;
+	}
+	if (f.along > 0.0 && uh->dirX * ul->dirX + uh->dirY * ul->dirY < 0.3)
+	{
+		// Coming at each other: both keep to the right, which untangles crossings and swaps.
+		uh->veerTicks = 24;
+		ul->veerTicks = 24;
+	}
+	bool actorFree = (uh->flags & (WW_UNIT_FLAG_PAUSED | WW_UNIT_FLAG_WAITING)) == 0;
+	if (c->hardInevitable && actorFree && (double)c->ticksAhead <= stopTicks + WW_PREDICTION_INTERVAL &&
+		ul->state != WW_UNIT_HOLDING)
+	{
+		// 4.2: pause it, then treat it as stopped (case 3): ask it out of our line if it is in it.
+		ww_StartResolving(w, c, WW_COOP_PAUSE);
+		c->expireTick = w->s.tick + (uint64_t)(1.0 / w->dt); // a pause is short: never a gridlock
+		if (fabs(f.side) < uh->hard + ul->hard && f.along > 0.0 && ul->moveOut == 0 && ww_GetOutOfWay(w, level, lo, uh, &f, &tx, &ty))
+			ww_MoveOut(ul, tx, ty);
+		return;
+	}
+	ww_StartResolving(w, c, WW_COOP_SLOW); // 4.3
+	c->expireTick = w->s.tick + (uint64_t)(1.5 / w->dt);
+}
+
+static void ww_ApplyPause(wwUnit* u, double scale, uint32_t flag)
+{
+	if (scale < u->speedScale)
+		u->speedScale = scale;
+	u->flags |= flag;
+	u->predDirty = 1;
+}
+
+static void ww_HandleResolving(wwWorld* w, const wwLevel* level, wwCollision* c)
+{
+	uint32_t actor = c->actorIsB ? c->b : c->a, other = c->actorIsB ? c->a : c->b;
+	wwUnit* m = w->units + actor;
+	wwUnit* o = w->units + other;
+	switch (c->coop)
+	{
+		case WW_COOP_BOTH_STOPPED:
+		{
+			wwUnit* mover = o->moveOut ? o : m;
+			if (mover->moveOut == 0)
+				ww_Resolved(w, c);
+			break;
+		}
+		case WW_COOP_ASK_MOVE:
+		case WW_COOP_PUSH:
+		{
+			if (ww_PassedGetTo(c, m))
+			{
+				if (o->moveOut == 1)
+				{
+					o->moveOut = c->coop == WW_COOP_ASK_MOVE ? 2 : 0; // 3.1: return to where it was
+					o->predDirty = 1;
+				}
+				ww_Resolved(w, c);
+				break;
+			}
+			wwMoverFrame f = ww_Frame(m, o);
+			bool inTheWay = f.along > -(m->hard + o->hard) && fabs(f.side) < m->hard + o->hard;
+			if (c->coop == WW_COOP_PUSH)
+			{
+				double tx, ty;
+				o->moveOut = 0;
+				if (ww_GetOutOfWay(w, level, other, m, &f, &tx, &ty))
+				{
+					ww_MoveOut(o, tx, ty); // 3.3 -> 3.1: it can get out of the way now
+					c->coop = WW_COOP_ASK_MOVE;
+				}
+				else
+				{
+					double push = m->hard + o->hard + m->soft;
+					ww_MoveOut(o, o->x + f.dx * push, o->y + f.dy * push);
+				}
+			}
+			else if (inTheWay)
+				ww_ApplyPause(m, 0.0, WW_UNIT_FLAG_WAITING); // 3.1: wait until it is out of the way
+			break;
+		}
+		case WW_COOP_PAUSE:
+		case WW_COOP_SLOW:
+			if (ww_PassedGetTo(c, m) || (m->flags & (WW_UNIT_FLAG_PAUSED | WW_UNIT_FLAG_WAITING)) != 0 ||
+				(m->x - o->x) * m->dirX + (m->y - o->y) * m->dirY > 0.0)
+			{
+				if (o->moveOut == 1 && c->coop == WW_COOP_PAUSE)
+				{
+					o->moveOut = 0;
+					o->predDirty = 1;
+				}
+				ww_Resolved(w, c);
+			}
+			else if (c->coop == WW_COOP_PAUSE)
+				ww_ApplyPause(o, 0.0, WW_UNIT_FLAG_PAUSED);
+			else
+				ww_ApplyPause(o, 0.35, WW_UNIT_FLAG_SLOWED);
+			break;
+		default:
+			ww_Resolved(w, c);
+	}
+}
+
+void ww_ResolveCollisions(wwWorld* w, const wwLevel* level)
+{
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		wwUnit* u = w->units + i;
+		u->speedScale = 1.0;
+		u->flags &= ~(WW_UNIT_FLAG_PAUSED | WW_UNIT_FLAG_SLOWED | WW_UNIT_FLAG_WAITING);
+	}
+	for (uint32_t i = 0; i < w->s.collisionCount; ++i)
+	{
+		wwCollision* c = w->collisions + i;
+		if (!w->units[c->a].alive || !w->units[c->b].alive)
+		{
+			c->state = 0xff;
+			continue;
+		}
+		if (c->state == WW_COLLISION_RESOLVED)
+		{
+			if (w->s.tick >= c->expireTick)
+				c->state = 0xff;
+			continue;
+		}
+		if (c->state == WW_COLLISION_RESOLVING && w->s.tick >= c->expireTick)
+		{
+			wwUnit* o = w->units[c->actorIsB ? c->a : c->b].moveOut ? w->units + (c->actorIsB ? c->a : c->b) : NULL;
+			if (o != NULL)
+				o->moveOut = 2; // gave up: go back
+			ww_Resolved(w, c);
+			continue;
+		}
+		if (c->state == WW_COLLISION_UNRESOLVED)
+		{
+			if (!c->seen)
+			{
+				c->state = 0xff; // the predicted collision went away on its own
+				continue;
+			}
+			ww_HandleUnresolved(w, level, c);
+		}
+		else
+			ww_HandleResolving(w, level, c);
+	}
+	ww_CompactCollisions(w);
+}
+
+// ---- moving ----
+
+// Push a circle out of walls closer than its radius (nearest first, a few rounds).
+static void ww_PushFromWalls(const wwLevel* level, const wwBody* body, double* px, double* py, double prevX, double prevY,
+							 double radius)
+{
+	for (int iter = 0; iter < 4; ++iter)
+	{
+		wwWallHit hit;
+		if (!ww_NearestWallWithin(level, wwMakeVec2(*px, *py), radius, body, &hit))
+			return;
+		double ax = *px - hit.point.x, ay = *py - hit.point.y;
+		double len = sqrt(ax * ax + ay * ay);
+		if (len == 0.0)
+		{
+			ax = prevX - hit.point.x;
+			ay = prevY - hit.point.y;
+			len = sqrt(ax * ax + ay * ay);
+			if (len == 0.0)
+				return;
+		}
+		*px = hit.point.x + ax / len * radius;
+		*py = hit.point.y + ay / len * radius;
+	}
+}
+
+#define WW_MAX_NEAR 96
+
+// The state loop of Listing 1 (IncrementWaypoint, ReachedGoal, WaitingForPath) and
+// the steering target for this tick.
+static void ww_StateLoop(wwWorld* w, uint32_t slot, wwSteer* st)
+{
+	wwUnit* u = w->units + slot;
+	wwUnitPath* p = w->paths + slot;
+	st->active = false;
+	if (u->moveOut)
+	{
+		double tx = u->moveOut == 2 ? u->homeX : u->outX, ty = u->moveOut == 2 ? u->homeY : u->outY;
+		double ex = tx - u->x, ey = ty - u->y;
+		// Returning home (2) and the case-1 shortest move (3) end on arrival; a unit that
+		// stepped aside (1) waits there until its collision record sends it back.
+		if (ex * ex + ey * ey <= u->arrive * u->arrive * 0.25 && u->moveOut != 1)
+		{
+			u->moveOut = 0;
+			u->predDirty = 1;
+		}
+	}
+	if (u->avoiding)
+	{
+		double ex = u->avoidX - u->x, ey = u->avoidY - u->y;
+		double ahead = ex * u->dirX + ey * u->dirY;
+		if (ex * ex + ey * ey <= u->arrive * u->arrive * 4.0 || ahead < 0.0)
+		{
+			u->avoiding = 0;
+			u->predDirty = 1;
+		}
+	}
+	if (u->moveOut == 2 && u->blockedTicks > 60)
+		u->moveOut = 0; // home is taken: stay here
+	if (!u->avoiding && !u->moveOut && u->blockedTicks > 15 && u->blockedBy != WW_NO_INDEX && ww_UnitIsMoving(u))
+	{
+		// Stuck behind a unit (no rule freed us): steer around it.
+		const wwUnit* b = w->units + u->blockedBy;
+		wwMoverFrame f = ww_Frame(u, b);
+		double tx, ty;
+		if (ww_AvoidPoint(w, w->stuckLevel, slot, b, &f, &tx, &ty))
+		{
+			u->avoiding = 1;
+			u->avoidX = tx;
+			u->avoidY = ty;
+			u->predDirty = 1;
+			u->blockedTicks = 0;
+		}
+	}
+	if (ww_FixedSteer(u, u->x, u->y, st))
+		return;
+	for (int loop = 0; loop < 4; ++loop)
+	{
+		if (u->state == WW_UNIT_INCREMENT_WAYPOINT)
+		{
+			if (u->order == WW_ORDER_PATROL && p->orderCount > 1)
+			{
+				if (u->patrolMode == WW_PATROL_LOOP)
+					p->orderIndex = (p->orderIndex + 1) % p->orderCount;
+				else
+				{
+					int32_t next = (int32_t)p->orderIndex + u->patrolStep;
+					if (next < 0 || next >= (int32_t)p->orderCount)
+					{
+						u->patrolStep = (int8_t)-u->patrolStep;
+						next = (int32_t)p->orderIndex + u->patrolStep;
+					}
+					p->orderIndex = (uint32_t)next;
+				}
+				ww_SetUnitPathToPoint(w, slot);
+			}
+			else if (p->orderIndex + 1 >= p->orderCount)
+				u->state = WW_UNIT_REACHED_GOAL;
+			else
+			{
+				p->orderIndex += 1;
+				ww_SetUnitPathToPoint(w, slot);
+			}
+		}
+		if (u->state != WW_UNIT_MOVING)
+			return; // ReachedGoal / WaitingForPath / idle: no target, decelerate
+		ww_PathSteer(u, p, u->x, u->y, u->speed, w->dt, &p->cornerIndex, st);
+		if (st->active)
+		{
+			// A crowded goal: close to the final point but blocked for a while counts as arrived.
+			if (u->finalPoint && p->cornerIndex + 1 == p->cornerCount && u->blockedTicks > 20)
+			{
+				double ex = st->tx - u->x, ey = st->ty - u->y, near = 3.0 * u->soft;
+				if (ex * ex + ey * ey < near * near)
+				{
+					u->state = WW_UNIT_REACHED_GOAL;
+					st->active = false;
+				}
+			}
+			return;
+		}
+		if (u->pathPartial)
+		{
+			ww_SetUnitPathToPoint(w, slot); // the stored path was a piece of a longer one
+			return;
+		}
+		u->state = WW_UNIT_INCREMENT_WAYPOINT;
+	}
+}
+
+static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
+{
+	wwUnit* u = w->units + slot;
+	wwSteer st;
+	uint8_t before = u->state;
+	ww_StateLoop(w, slot, &st);
+	if (u->state != before && u->state != WW_UNIT_INCREMENT_WAYPOINT)
+		u->predDirty = 1;
+	if (!st.active && u->speed == 0.0)
+	{
+		u->blockedBy = WW_NO_INDEX;
+		u->blockedTicks = 0;
+		return;
+	}
+	if (u->veerTicks > 0 && st.active)
+	{
+		// Pass on the right: turn the target 30 degrees clockwise around the unit.
+		const double c = 0.86602540378443864676, s = -0.5;
+		double ex = st.tx - u->x, ey = st.ty - u->y;
+		st.tx = u->x + c * ex - s * ey;
+		st.ty = u->y + s * ex + c * ey;
+		st.arrive = false;
+		u->veerTicks -= 1;
+	}
+	wwKin k = { u->x, u->y, u->dirX, u->dirY, u->speed };
+	ww_Integrate(u, &k, &st, w->dt);
+	double mx = k.x - u->x, my = k.y - u->y;
+	double length = sqrt(mx * mx + my * my);
+	u->dirX = k.dx;
+	u->dirY = k.dy;
+	u->speed = k.speed;
+	u->blockedBy = WW_NO_INDEX;
+	if (length == 0.0)
+		return;
+	// Neighbours that can be reached this tick.
+	uint32_t near[WW_MAX_NEAR];
+	uint32_t nearCount = 0;
+	double reach = length + 2.0 * u->hard + w->gridCell * 0.5;
+	wwCellRange r = ww_CellsAround(w, u->x - reach, u->y - reach, u->x + reach, u->y + reach);
+	for (int32_t j = r.j0; j <= r.j1; ++j)
+	{
+		for (int32_t i = r.i0; i <= r.i1; ++i)
+		{
+			uint32_t c = (uint32_t)j * (uint32_t)w->gridW + (uint32_t)i;
+			for (uint32_t q = w->cellStart[c]; q < w->cellStart[c + 1] && nearCount < WW_MAX_NEAR; ++q)
+			{
+				uint32_t o = w->cellUnits[q];
+				if (o == slot)
+					continue;
+				const wwUnit* v = w->units + o;
+				double dx = v->x - u->x, dy = v->y - u->y, m = reach + v->hard;
+				if (dx * dx + dy * dy < m * m)
+					near[nearCount++] = o;
+			}
+		}
+	}
+	const wwSector* sec = u->sector >= 0 ? level->sectors + u->sector : NULL;
+	wwBody body = { sec ? (double)sec->floor : 0.0, u->height, u->stepHeight };
+	const wwBody* bodyPtr = sec ? &body : NULL;
+	// Sub-steps no longer than half the hard radius: no unit or wall fits between two samples.
+	double stepMax = 0.5 * u->hard;
+	uint32_t steps = length <= stepMax ? 1u : (uint32_t)ceil(length / stepMax);
+	if (steps > 64)
+		steps = 64;
+	double sx = mx / steps, sy = my / steps;
+	double px = u->x, py = u->y;
+	double startX = u->x, startY = u->y;
+	for (uint32_t s = 0; s < steps; ++s)
+	{
+		double tryX[2] = { px + sx, 0.0 }, tryY[2] = { py + sy, 0.0 };
+		int attempts = 1;
+		bool moved = false;
+		for (int t = 0; t < attempts && !moved; ++t)
+		{
+			double nx = tryX[t], ny = tryY[t];
+			ww_PushFromWalls(level, bodyPtr, &nx, &ny, px, py, u->hard);
+			uint32_t blocker = WW_NO_INDEX;
+			for (uint32_t q = 0; q < nearCount; ++q)
+			{
+				const wwUnit* v = w->units + near[q];
+				double dx = nx - v->x, dy = ny - v->y, m = u->hard + v->hard;
+				double d2 = dx * dx + dy * dy;
+				if (d2 < m * m)
+				{
+					double ox = px - v->x, oy = py - v->y;
+					if (d2 < ox * ox + oy * oy) // closer than before: refused (a pre-existing overlap may only grow apart)
+					{
+						blocker = near[q];
+						break;
+					}
+				}
+			}
+			if (blocker == WW_NO_INDEX)
+			{
+				px = nx;
+				py = ny;
+				moved = true;
+				break;
+			}
+			u->blockedBy = blocker;
+			if (t == 0)
+			{
+				// Slide along the blocker: keep only the tangential part of the step.
+				const wwUnit* v = w->units + blocker;
+				double cx = v->x - px, cy = v->y - py;
+				double cl = sqrt(cx * cx + cy * cy);
+				if (cl > 0.0)
+				{
+					cx /= cl;
+					cy /= cl;
+					double into = sx * cx + sy * cy;
+					tryX[1] = px + sx - cx * into;
+					tryY[1] = py + sy - cy * into;
+					attempts = 2;
+				}
+			}
+		}
+		if (!moved)
+		{
+			w->counters.blockedMoves += 1;
+			if (u->veerTicks < 12)
+				u->veerTicks = 12;
+			break;
+		}
+	}
+	int32_t sector = ww_LocateIndexed(level, px, py);
+	if (sector < 0)
+	{
+		px = startX; // never step into the void
+		py = startY;
+		sector = u->sector;
+	}
+	double moved = sqrt((px - startX) * (px - startX) + (py - startY) * (py - startY));
+	if (moved < length * 0.999)
+	{
+		double actual = moved / w->dt;
+		if (actual < u->speed)
+			u->speed = actual;
+	}
+	u->blockedTicks = u->blockedBy != WW_NO_INDEX ? u->blockedTicks + 1 : 0;
+	u->x = px;
+	u->y = py;
+	u->sector = sector;
+	// Worst hard overlap after this move (a quality figure: overlaps can only come from
+	// moves, or from units created overlapping, which case 1 separates).
+	for (uint32_t q = 0; q < nearCount; ++q)
+	{
+		const wwUnit* v = w->units + near[q];
+		double dx = px - v->x, dy = py - v->y, m = u->hard + v->hard;
+		double d2 = dx * dx + dy * dy;
+		if (d2 < m * m && m - sqrt(d2) > w->counters.worstOverlap)
+			w->counters.worstOverlap = m - sqrt(d2);
+	}
+}
+
+void ww_MoveUnits(wwWorld* w, const wwLevel* level)
+{
+	w->stuckLevel = level;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		if (!w->units[i].alive)
+			continue;
+		if (w->gridW > 0)
+			ww_MoveUnit(w, level, i);
+		wwUnit* u = w->units + i;
+		uint32_t keep = u->flags & (WW_UNIT_FLAG_PAUSED | WW_UNIT_FLAG_SLOWED | WW_UNIT_FLAG_WAITING);
+		u->flags = keep | (u->moveOut == 1 || u->moveOut == 3 ? WW_UNIT_FLAG_MOVING_OUT : 0) | (u->moveOut == 2 ? WW_UNIT_FLAG_RETURNING : 0) |
+				   (u->avoiding ? WW_UNIT_FLAG_AVOIDING : 0) |
+				   (u->order == WW_ORDER_FORMATION && u->state == WW_UNIT_MOVING ? WW_UNIT_FLAG_IN_FORMATION : 0);
+		ww_RollPredictions(w, i);
+	}
+}

@@ -1,0 +1,238 @@
+// Private world declarations: the unit, group, collision and path-request records.
+//
+// Every record is plain data with fixed-size fields and explicit padding, stored in
+// flat arrays indexed by slot: the snapshot is those arrays' bytes, the hash runs
+// over the same bytes, and iteration is always in slot order (deterministic).
+#pragma once
+
+#include "core.h"
+#include "ww/world.h"
+
+#define WW_NO_INDEX 0xffffffffu
+
+typedef enum wwOrderKind
+{
+	WW_ORDER_NONE = 0,
+	WW_ORDER_MOVE = 1,     // MoveTo and FollowWaypoints
+	WW_ORDER_PATROL = 2,
+	WW_ORDER_FORMATION = 3, // following a group slot (no own path while formed)
+} wwOrderKind;
+
+// One unit. Hot kinematics first.
+typedef struct wwUnit
+{
+	double x, y;          // position, map units
+	double dirX, dirY;    // heading as a unit vector (no trig in the hot path)
+	double speed;         // map units per second along the heading
+	double hard, soft, height, stepHeight;
+	double maxSpeed, accel, decel, turnRate, turnRadius, arrive;
+	double speedScale;    // cooperation limit for this tick (1 = free, 0 = paused)
+	double outX, outY;    // move-out target (cases 1, 3.1, 3.3)
+	double homeX, homeY;  // where it stood before moving out
+	double avoidX, avoidY;// detour point (case 3.2)
+	double slotX, slotY;  // formation slot target
+	double slotSpeed;     // formation anchor speed (members match it)
+	double offX, offY;    // offset in the formation frame (x forward, y left), map units
+	// Rolling list of predicted positions: sample k is at tick predTick + k * WW_PREDICTION_INTERVAL.
+	double predX[WW_PREDICTION_COUNT], predY[WW_PREDICTION_COUNT];
+	double predMinX, predMinY, predMaxX, predMaxY; // bounds of the samples
+	// Prediction frontier: the integrator state at the last sample.
+	double fx, fy, fdirX, fdirY, fspeed;
+	uint64_t predTick;    // tick of the first sample
+	uint32_t fcorner;     // path corner the frontier steers to
+	uint32_t predHead;    // ring index of the first sample
+	uint32_t predAdjusts; // consecutive small corrections (too many: rebuild)
+	int32_t priority;
+	int32_t sector;
+	uint32_t userTag;
+	uint32_t group;       // group slot or WW_NO_INDEX
+	uint32_t groupIndex;  // member index in the group
+	uint32_t orderSerial; // bumped by every new order (invalidates remembered collisions)
+	uint32_t blockedBy;   // unit slot that refused our last sub-step, or WW_NO_INDEX
+	uint32_t blockedTicks;// consecutive ticks with a refused sub-step
+	uint32_t flags;       // WW_UNIT_FLAG_*
+	uint32_t veerTicks;   // ticks left of passing on the right (head-on and blocked movers)
+	uint16_t generation;
+	uint8_t alive;
+	uint8_t state;        // wwUnitState
+	uint8_t order;        // wwOrderKind
+	uint8_t patrolMode;
+	int8_t patrolStep;    // +1 or -1 (ping-pong direction)
+	uint8_t moveOut;      // 1 stepped aside (waits), 2 returning home, 3 case-1 shortest move
+	uint8_t avoiding;
+	uint8_t predDirty;
+	uint8_t pathPartial;  // the stored path stops short of the order point
+	uint8_t finalPoint;   // the current order point is the last (decelerate to stop)
+} wwUnit;
+
+// The unit's order points and its path to the current one.
+typedef struct wwUnitPath
+{
+	double orderX[WW_MAX_ORDER_POINTS], orderY[WW_MAX_ORDER_POINTS];
+	double cornerX[WW_MAX_PATH_POINTS], cornerY[WW_MAX_PATH_POINTS];
+	uint64_t sectorMask;  // bit (sector & 63) of every sector the path crosses (repath on edits)
+	uint32_t orderCount, orderIndex;
+	uint32_t cornerCount, cornerIndex;
+} wwUnitPath;
+
+typedef struct wwCollision
+{
+	double getToX, getToY;  // the mover's get-to point
+	double dirX, dirY;      // the mover's direction when the collision was handled
+	uint64_t expireTick;    // resolved: forget after; resolving: give up after
+	uint32_t a, b;          // unit slots, a < b
+	uint32_t orderA, orderB;// order serials when recorded
+	int32_t ticksAhead;
+	uint8_t state;          // wwCollisionState
+	uint8_t coop;           // wwCooperation
+	uint8_t immediate;
+	uint8_t actorIsB;       // the unit that acts (higher priority / the mover) is b
+	uint8_t hardInevitable;
+	uint8_t seen;           // detected again this tick
+	uint8_t pad[6];
+} wwCollision;
+
+typedef struct wwGroup
+{
+	double anchorX, anchorY, facing, targetFacing;
+	double goalX, goalY;
+	double speed;           // anchor speed this tick
+	double spacing, turnRate;
+	double reformX, reformY, reformFacing;
+	double cornerX[WW_MAX_PATH_POINTS], cornerY[WW_MAX_PATH_POINTS];
+	double width;           // formation extent across the facing, map units
+	uint64_t brokenTick;
+	uint32_t cornerCount, cornerIndex;
+	uint32_t narrowCorner;  // corner index just past the first too-narrow portal, or WW_NO_INDEX
+	uint32_t memberCount;   // members joined (indices are never reused)
+	uint32_t firstSlot;     // custom slots: offset into the world's slotOffsets
+	uint32_t slotCount;     // custom slots given at creation
+	uint32_t breakCount;
+	uint32_t shape;
+	uint16_t generation;
+	uint8_t alive;
+	uint8_t mode;           // wwGroupMode
+	uint8_t pathPending;
+	uint8_t pad[3];
+} wwGroup;
+
+typedef struct wwPathRequest
+{
+	uint32_t unit;          // unit slot, or group slot | 0x80000000
+	uint32_t serial;        // orderSerial at request time (stale requests are dropped)
+} wwPathRequest;
+
+typedef struct wwNavPortal
+{
+	double ax, ay, bx, by;  // endpoints; sector s0 lies on the left of a->b
+	double mx, my, width;
+	int32_t s0, s1;
+	uint32_t blocking;
+} wwNavPortal;
+
+typedef struct wwNavGraph
+{
+	uint32_t sectorCount, portalCount;
+	wwNavPortal* portals;
+	uint32_t* sectorFirst;  // portals of sector s: sectorPortals[sectorFirst[s] .. sectorFirst[s + 1])
+	uint32_t* sectorPortals;
+	// A* scratch
+	double* g;
+	uint32_t* parent;
+	uint32_t* heap;
+	uint32_t* heapPos;
+	uint32_t* visit;        // search stamp per portal
+	uint32_t stamp;
+} wwNavGraph;
+
+// The fields that the hash and the snapshot cover are the arrays below plus `scalars`.
+typedef struct wwWorldScalars
+{
+	uint64_t tick;
+	uint64_t repaths;
+	uint32_t unitCount;      // slots in use (high-water mark)
+	uint32_t groupCount;     // group slots in use (high-water mark)
+	uint32_t collisionCount;
+	uint32_t requestHead, requestCount;
+	uint32_t slotOffsetCount;
+	uint32_t freeUnit;       // head of the free list of unit slots (WW_NO_INDEX none)
+	uint32_t pad;
+} wwWorldScalars;
+
+typedef struct wwWorld
+{
+	wwContext* context;
+	wwLevelId level;
+	double dt;
+	uint32_t pathBudget;
+	double rememberTime;
+	double gridCellFixed;
+	wwWorldScalars s;
+	uint32_t unitCapacity;
+	wwUnit* units;
+	wwUnitPath* paths;
+	uint32_t* nextFree;      // free-list links per unit slot
+	wwGroup* groups;
+	uint32_t groupCapacity;
+	wwVec2* slotOffsets;     // custom formation slot offsets of every group
+	uint32_t slotOffsetCapacity;
+	wwCollision* collisions;
+	uint32_t collisionCapacity;
+	uint32_t* collisionIndex; // open addressing: record index + 1
+	uint32_t collisionIndexCapacity;
+	wwPathRequest* requests; // ring buffer
+	uint32_t requestCapacity;
+	wwNavGraph nav;
+	// Broad phase (rebuilt each tick, not part of the state).
+	double gridOriginX, gridOriginY, gridCell, gridInv;
+	int32_t gridW, gridH;
+	uint32_t* cellStart;
+	uint32_t* cellUnits;
+	uint32_t cellCapacity;
+	const wwLevel* stuckLevel; // the level during ww_MoveUnits (not state)
+	// Last-step counters.
+	wwWorldCounters counters;
+} wwWorld;
+
+// world.c
+wwWorld* ww_GetWorld(const wwContext* context, wwWorldId id);
+wwUnit* ww_GetUnit(const wwContext* context, wwUnitId id, wwWorld** world);
+wwGroup* ww_GetGroup(const wwContext* context, wwGroupId id, wwWorld** world);
+wwUnitId ww_MakeUnitId(const wwWorld* w, uint32_t slot);
+uint16_t ww_WorldIndex1(const wwWorld* w);
+bool ww_GrowArray(wwContext* context, void** array, uint32_t* capacity, uint32_t needed, size_t size);
+void ww_RequestPath(wwWorld* w, uint32_t who);
+bool ww_UnitIsHigher(const wwWorld* w, uint32_t a, uint32_t b);
+bool ww_UnitIsMoving(const wwUnit* u);
+void ww_SetUnitPathToPoint(wwWorld* w, uint32_t slot);
+
+// unit_move.c
+void ww_BuildBroadPhase(wwWorld* w);
+void ww_DetectCollisions(wwWorld* w, const wwLevel* level);
+void ww_ResolveCollisions(wwWorld* w, const wwLevel* level);
+void ww_MoveUnits(wwWorld* w, const wwLevel* level);
+void ww_ResetPredictions(wwWorld* w, uint32_t slot);
+bool ww_SpotIsFree(const wwWorld* w, const wwLevel* level, uint32_t self, double x, double y, double radius);
+void ww_CompactCollisions(wwWorld* w);
+wwCollision* ww_FindCollision(wwWorld* w, uint32_t a, uint32_t b);
+
+// path.c
+bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level);
+void ww_DestroyNavGraph(wwWorld* w);
+// Find a smoothed path for a body of radius/height/step from start to goal. Writes at
+// most WW_MAX_PATH_POINTS corners (the last is the goal unless *partial). Returns
+// false when no path exists. *expanded receives the A* expansions spent.
+bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, double radius, double height, double step,
+				 double* cornerX, double* cornerY, uint32_t* cornerCount, bool* partial, uint64_t* sectorMask,
+				 uint32_t* expanded, double minPortalWidth, uint32_t* narrowCorner);
+void ww_ServicePaths(wwWorld* w, const wwLevel* level);
+
+// group.c
+void ww_UpdateGroups(wwWorld* w, const wwLevel* level);
+void ww_GroupPathReady(wwWorld* w, uint32_t group, const wwLevel* level, uint32_t* expanded);
+
+// Fast deterministic helpers.
+static inline double ww_Clamp(double v, double lo, double hi)
+{
+	return v < lo ? lo : (v > hi ? hi : v);
+}

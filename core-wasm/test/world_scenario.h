@@ -1,0 +1,14 @@
+// The determinism scenario, built identically by test_world.c / bench_units (native)
+// and scripts/check-world-determinism.mjs (wasm): the two-rooms-and-door level, 32
+// units crossing to the other room and a 16-unit box formation ordered through the door.
+#pragma once
+
+#include "ww/world.h"
+
+#define WW_DETERMINISM_TICKS 1200
+#define WW_DETERMINISM_HASH 0x845f0d6546903b52ull
+
+// Adds the units to a world (level: wwRectsTwoRoomsDoor(4)); `variant` 0 = full scenario.
+void wwWorld_SetupDeterminism(wwContext* context, wwWorldId world, int variant);
+// Builds the level and the world, runs `ticks`, returns the hash.
+uint64_t wwWorld_RunDeterminism(int ticks);

@@ -1,0 +1,215 @@
+// Unit movement benchmark (npm run bench runs it): the issue's scenarios (circle swap,
+// crowds on an open area and through 41 pillars, the RTS storm, 10,000 units) run
+//   1. in build/core.wasm through its exports,
+//   2. natively (core-wasm/build/bench_units, the same C),
+//   3. in @recast-navigation/core's Crowd (dtCrowd) on a navmesh of the same rectangles,
+//      with the same agent counts, radius, speed and acceleration,
+// printed as one table with ratios against the targets of the issue:
+//   ≤ 2 µs per unit per tick in wasm at 1,000 dense units (circle swap), ≥ 3x faster than
+//   dtCrowd there, a 10,000-unit tick under 8 ms in wasm, wasm/native ≤ 1.3.
+// Quality beside speed: share of units within 1 map unit of their goal at the end, the
+// worst hard-radius overlap, and (storm) the time until both door groups are through.
+import { execFileSync } from "node:child_process";
+import { mkdtempSync, readFileSync, readdirSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { fileURLToPath } from "node:url";
+import { performance } from "node:perf_hooks";
+import { init, Crowd, type CrowdAgent } from "@recast-navigation/core";
+import { generateSoloNavMesh } from "@recast-navigation/generators";
+
+const root = fileURLToPath(new URL("../..", import.meta.url));
+const core = join(root, "core-wasm");
+execFileSync("make", ["-C", core, "--no-print-directory", "build/bench_units", "build/core.wasm"], { stdio: "inherit" });
+
+interface Scenario {
+  scenario: string;
+  units: number;
+  ticks: number;
+  hardRadius: number;
+  softRadius: number;
+  maxSpeed: number;
+  acceleration: number;
+  deceleration: number;
+  height: number;
+  spacing: number;
+  rects: [number, number, number, number][];
+  start: number[];
+  goal: number[];
+  group: number[];
+  groupGoal: number[];
+  doorGroup: number[];
+}
+interface Result {
+  usPerUnitTick: number;
+  tickMs: number;
+  reached: number;
+  worstOverlap: number;
+  doorClearSeconds: number;
+}
+
+const dir = mkdtempSync(join(tmpdir(), "ww-units-"));
+execFileSync(join(core, "build/bench_units"), ["--write", dir]);
+const names = readdirSync(dir).filter((f) => f.endsWith(".json"));
+const order = ["circle-250", "circle-1000", "circle-4000", "crowd-25", "crowd-250", "crowd-1000", "pillars-25", "pillars-250", "pillars-1000", "storm-1024", "stress-10000"];
+const scenarios: Scenario[] = order.filter((n) => names.includes(`${n}.json`)).map((n) => JSON.parse(readFileSync(join(dir, `${n}.json`), "utf8")));
+
+// ---- native ----
+const nativeLines = execFileSync(join(core, "build/bench_units"), { encoding: "utf8" }).trim().split("\n").map((l) => JSON.parse(l));
+const native = new Map<string, Result>(nativeLines.map((r) => [`${r.scenario}-${r.units}`, r]));
+
+// ---- wasm ----
+const { instance } = await WebAssembly.instantiate(readFileSync(join(core, "build/core.wasm")), {
+  env: { ww_host_log: () => {}, ww_host_abort: () => { throw new Error("ww abort"); } },
+});
+const ww = instance.exports as Record<string, (...a: number[]) => number> & { memory: WebAssembly.Memory };
+const memory = ww.memory;
+
+function doorClear(s: Scenario, x: (i: number) => number): boolean {
+  for (let i = 0; i < s.units; i++) if (s.group[i] >= 0 && s.doorGroup[s.group[i]] && x(i) <= 124) return false;
+  return true;
+}
+
+function worstOverlap(s: Scenario, xs: Float64Array, ys: Float64Array): number {
+  // Grid of 2r cells: each pair within 2r is in neighbouring cells.
+  const cell = 2 * s.hardRadius, buckets = new Map<string, number[]>();
+  for (let i = 0; i < s.units; i++) {
+    const k = `${Math.floor(xs[i] / cell)},${Math.floor(ys[i] / cell)}`;
+    (buckets.get(k) ?? buckets.set(k, []).get(k)!).push(i);
+  }
+  let worst = 0;
+  for (let i = 0; i < s.units; i++) {
+    const cx = Math.floor(xs[i] / cell), cy = Math.floor(ys[i] / cell);
+    for (let dx = -1; dx <= 1; dx++) for (let dy = -1; dy <= 1; dy++) {
+      for (const j of buckets.get(`${cx + dx},${cy + dy}`) ?? []) {
+        if (j <= i) continue;
+        const d = Math.hypot(xs[i] - xs[j], ys[i] - ys[j]);
+        worst = Math.max(worst, 2 * s.hardRadius - d);
+      }
+    }
+  }
+  return worst;
+}
+
+function runWasm(s: Scenario): Result {
+  const blob = readFileSync(join(dir, `${s.scenario}-${s.units}.wwlv`));
+  const bp = ww.ww_alloc(blob.length);
+  new Uint8Array(memory.buffer, bp, blob.length).set(blob);
+  const level = ww.ww_level_load(bp, blob.length) >>> 0;
+  ww.ww_free(bp);
+  const world = ww.ww_world_create(level, 1 / 60, 4096) >>> 0;
+  const groupCount = s.groupGoal.length / 2;
+  const groups: number[] = [];
+  for (let g = 0; g < groupCount; g++) groups.push(ww.ww_world_create_group(world, 2, s.spacing, 1.0, 0) >>> 0);
+  const def = ww.ww_alloc(128);
+  const units: number[] = [];
+  for (let i = 0; i < s.units; i++) {
+    new Float64Array(memory.buffer, def, 16).set([s.start[2 * i], s.start[2 * i + 1], 0, s.hardRadius, s.softRadius, s.height, 24,
+      s.maxSpeed, s.acceleration, s.deceleration, 12, 0, 0, 0, s.group[i] >= 0 ? groups[s.group[i]] : 0, 0]);
+    units.push(ww.ww_world_create_unit(world, def) >>> 0);
+  }
+  for (let i = 0; i < s.units; i++) if (s.group[i] < 0) ww.ww_unit_move_to(world, units[i], s.goal[2 * i], s.goal[2 * i + 1]);
+  for (let g = 0; g < groupCount; g++) ww.ww_group_move_to(world, groups[g], s.groupGoal[2 * g], s.groupGoal[2 * g + 1]);
+  const out = ww.ww_alloc(64 * s.units), counters = ww.ww_alloc(64);
+  let elapsed = 0, worst = 0, clear = -1;
+  const read = () => { ww.ww_world_get_states(world, out, s.units); return new Float64Array(memory.buffer, out, 8 * s.units); };
+  for (let t = 0; t < s.ticks; t++) {
+    const t0 = performance.now();
+    ww.ww_world_step(world, 1);
+    elapsed += performance.now() - t0;
+    ww.ww_world_counters(world, counters);
+    worst = Math.max(worst, new Float64Array(memory.buffer, counters, 8)[7]);
+    if (s.scenario === "storm" && clear < 0 && t % 10 === 9) {
+      const st = read();
+      if (doorClear(s, (i) => st[8 * i])) clear = (t + 1) / 60;
+    }
+  }
+  const st = read();
+  let reached = 0;
+  for (let i = 0; i < s.units; i++) reached += Math.hypot(st[8 * i] - s.goal[2 * i], st[8 * i + 1] - s.goal[2 * i + 1]) <= 1 ? 1 : 0;
+  ww.ww_world_destroy(world);
+  ww.ww_level_destroy(level);
+  ww.ww_free(def); ww.ww_free(out); ww.ww_free(counters);
+  return { usPerUnitTick: (elapsed * 1000) / s.ticks / s.units, tickMs: elapsed / s.ticks, reached: reached / s.units, worstOverlap: worst, doorClearSeconds: clear };
+}
+
+// ---- dtCrowd ----
+await init();
+function runCrowd(s: Scenario): Result | undefined {
+  const positions: number[] = [], indices: number[] = [];
+  for (const [x0, y0, x1, y1] of s.rects) {
+    const b = positions.length / 3;
+    positions.push(x0, 0, y0, x1, 0, y0, x1, 0, y1, x0, 0, y1);
+    indices.push(b, b + 2, b + 1, b, b + 3, b + 2); // counter-clockwise seen from +y (up)
+  }
+  const { success, navMesh } = generateSoloNavMesh(positions, indices, {
+    cs: 0.2, ch: 0.2, walkableRadius: Math.ceil(s.hardRadius / 0.2), walkableHeight: Math.ceil(s.height / 0.2), walkableClimb: 2,
+  });
+  if (!success || !navMesh) return undefined;
+  const crowd = new Crowd(navMesh, { maxAgents: s.units, maxAgentRadius: s.hardRadius + 0.1 });
+  const agents: CrowdAgent[] = [];
+  for (let i = 0; i < s.units; i++) {
+    const a = crowd.addAgent({ x: s.start[2 * i], y: 0, z: s.start[2 * i + 1] },
+      { radius: s.hardRadius, height: s.height, maxSpeed: s.maxSpeed, maxAcceleration: s.acceleration });
+    a.requestMoveTarget({ x: s.goal[2 * i], y: 0, z: s.goal[2 * i + 1] });
+    agents.push(a);
+  }
+  let elapsed = 0, worst = 0, clear = -1;
+  const xs = new Float64Array(s.units), ys = new Float64Array(s.units);
+  const read = () => { for (let i = 0; i < s.units; i++) { const p = agents[i].position(); xs[i] = p.x; ys[i] = p.z; } };
+  for (let t = 0; t < s.ticks; t++) {
+    const t0 = performance.now();
+    crowd.update(1 / 60);
+    elapsed += performance.now() - t0;
+    if (t % 30 === 29 || (s.scenario === "storm" && clear < 0 && t % 10 === 9)) {
+      read();
+      if (t % 30 === 29) worst = Math.max(worst, worstOverlap(s, xs, ys));
+      if (s.scenario === "storm" && clear < 0 && doorClear(s, (i) => xs[i])) clear = (t + 1) / 60;
+    }
+  }
+  read();
+  let reached = 0;
+  for (let i = 0; i < s.units; i++) reached += Math.hypot(xs[i] - s.goal[2 * i], ys[i] - s.goal[2 * i + 1]) <= 1 ? 1 : 0;
+  crowd.destroy();
+  navMesh.destroy();
+  return { usPerUnitTick: (elapsed * 1000) / s.ticks / s.units, tickMs: elapsed / s.ticks, reached: reached / s.units, worstOverlap: worst, doorClearSeconds: clear };
+}
+
+// ---- table ----
+const f = (x: number, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : "-");
+const rows: string[][] = [["scenario", "units", "ticks", "wasm µs/u/t", "native µs/u/t", "dtCrowd µs/u/t", "dtCrowd/wasm", "wasm/native", "wasm tick ms",
+  "reached wasm|dtCrowd", "worst overlap wasm|dtCrowd", "door clear s wasm|dtCrowd"]];
+let ok = true;
+const checks: string[] = [];
+let worstRatio = 0;
+for (const s of scenarios) {
+  const key = `${s.scenario}-${s.units}`;
+  const w = runWasm(s);
+  const n = native.get(key)!;
+  const c = s.units <= 4096 ? runCrowd(s) : undefined;
+  const ratioNative = w.usPerUnitTick / n.usPerUnitTick;
+  worstRatio = Math.max(worstRatio, ratioNative);
+  rows.push([s.scenario, String(s.units), String(s.ticks), f(w.usPerUnitTick, 3), f(n.usPerUnitTick, 3), c ? f(c.usPerUnitTick, 3) : "-",
+    c ? f(c.usPerUnitTick / w.usPerUnitTick) : "-", f(ratioNative), f(w.tickMs, 3),
+    `${f(w.reached)}|${c ? f(c.reached) : "-"}`, `${f(w.worstOverlap, 3)}|${c ? f(c.worstOverlap, 3) : "-"}`,
+    s.scenario === "storm" ? `${w.doorClearSeconds < 0 ? "not in run" : f(w.doorClearSeconds, 1)}|${c ? (c.doorClearSeconds < 0 ? "not in run" : f(c.doorClearSeconds, 1)) : "-"}` : ""]);
+  if (key === "circle-1000") {
+    const a = w.usPerUnitTick <= 2, b = c !== undefined && c.usPerUnitTick / w.usPerUnitTick >= 3;
+    checks.push(`1,000 dense units (circle swap): wasm ${f(w.usPerUnitTick, 3)} µs/unit/tick (target ≤ 2) ${a ? "PASS" : "MISS"}; dtCrowd/wasm ${c ? f(c.usPerUnitTick / w.usPerUnitTick) : "-"} (target ≥ 3) ${b ? "PASS" : "MISS"}`);
+    ok &&= a && b;
+  }
+  if (key === "stress-10000") {
+    const a = w.tickMs < 8;
+    checks.push(`10,000 units: wasm tick ${f(w.tickMs, 3)} ms (target < 8) ${a ? "PASS" : "MISS"}`);
+    ok &&= a;
+  }
+}
+checks.push(`wasm/native worst over scenarios: ${f(worstRatio)} (target ≤ 1.3) ${worstRatio <= 1.3 ? "PASS" : "MISS"}`);
+ok &&= worstRatio <= 1.3;
+const widths = rows[0].map((_, i) => Math.max(...rows.map((r) => r[i].length)));
+for (const r of rows) console.log(r.map((c, i) => c.padEnd(widths[i])).join("  "));
+console.log("");
+for (const c of checks) console.log(c);
+console.log("reached: within 1 map unit of the goal (storm: of the final formation slot, facing the straight start-goal line) after the run's ticks.");
+rmSync(dir, { recursive: true, force: true });
+process.exit(ok ? 0 : 1);
