@@ -1,4 +1,4 @@
-// The wrightwood command line: import WADs, check levels, locate points with the wasm core.
+// The wrightwood command line: import WADs, check levels, locate points and run units with the wasm core.
 import { mkdirSync, readFileSync, writeFileSync, existsSync, statSync } from "node:fs";
 import { basename, extname, join } from "node:path";
 import { createInterface } from "node:readline";
@@ -6,6 +6,7 @@ import { importMap, listMaps, WadError } from "../../web/src/import/index";
 import { loadLevel, packLevel, type LevelDocument, type Problem } from "../../web/src/level/index";
 import { loadCoreNode } from "../../web/src/core/node";
 import { CoreLoadError } from "../../web/src/core/core";
+import { Simulation, StateField, STATE_STRIDE, UnitState } from "../../web/src/sim/index";
 
 const USAGE = `usage:
   wrightwood import FILE.wad [--map MAP01 | --all] [-o OUT.json|DIR]
@@ -14,6 +15,10 @@ const USAGE = `usage:
       print validation problems; exit 1 if there are errors
   wrightwood locate LEVEL.json < points
       for each stdin line "x y", print the index of the sector containing it, or -1
+  wrightwood sim LEVEL.json [--ticks N] [--seed S] [--hash] [--stats]
+      run the level's units headless in the wasm core for N ticks of 1/60 s
+      (default 600) and print the state hash; --hash prints only "hash <hex>",
+      --stats adds a line every 60 ticks; exit 1 if the level has errors
 `;
 
 class UsageError extends Error {}
@@ -168,6 +173,67 @@ async function commandLocate(args: string[]): Promise<number> {
   return 0;
 }
 
+const DEFAULT_TICKS = 600;
+const STATS_INTERVAL = 60;
+const MAX_TICKS = 10_000_000;
+
+function parseWhole(option: string, text: string, max: number): number {
+  if (!/^\d+$/.test(text) || Number(text) > max) throw new UsageError(`${option} needs a whole number from 0 to ${max}, got "${text}"`);
+  return Number(text);
+}
+
+/** One stats line: units by movement state and the core's live collision records. */
+function statsLine(simulation: Simulation, states: Float64Array): string {
+  let moving = 0, reached = 0, holding = 0, failed = 0;
+  for (let i = 0; i < simulation.unitCount; i++) {
+    const state = states[i * STATE_STRIDE + StateField.State];
+    if (state === UnitState.Moving || state === UnitState.WaitingForPath || state === UnitState.IncrementWaypoint) moving++;
+    else if (state === UnitState.ReachedGoal) reached++;
+    else if (state === UnitState.Holding) holding++;
+    else if (state === UnitState.PathFailed) failed++;
+  }
+  const c = simulation.counters();
+  return `tick ${c.tick} moving ${moving} reached ${reached} holding ${holding} failed ${failed} collisions ${c.collisions} blocked ${c.blockedMoves}\n`;
+}
+
+async function commandSim(args: string[]): Promise<number> {
+  const { options, positional } = parseOptions(args, { "--ticks": "value", "--seed": "value", "--hash": "bool", "--stats": "bool" });
+  if (positional.length !== 1) throw new UsageError("sim needs exactly one level file");
+  const ticks = options["--ticks"] === undefined ? DEFAULT_TICKS : parseWhole("--ticks", String(options["--ticks"]), MAX_TICKS);
+  const seed = options["--seed"] === undefined ? 0 : parseWhole("--seed", String(options["--seed"]), 0xffffffff);
+  const path = positional[0];
+  const document = readLevel(path, false);
+  if (!document) {
+    err(`${path}: the level has errors; fix them first (see "wrightwood check")\n`);
+    return 1;
+  }
+  const core = await loadCoreNode();
+  let simulation: Simulation;
+  try {
+    simulation = Simulation.create(core, document, { seed });
+  } catch (error) {
+    if (error instanceof CoreLoadError) {
+      err(`${path}: the core refused the level: ${error.message}\n`);
+      return 1;
+    }
+    throw error;
+  }
+  const groups = document.groups?.length ?? 0;
+  if (!options["--hash"]) out(`${path}: ${simulation.unitCount} unit${simulation.unitCount === 1 ? "" : "s"}, ${groups} group${groups === 1 ? "" : "s"}, ${ticks} ticks, seed ${seed}\n`);
+  const states = new Float64Array(simulation.unitCount * STATE_STRIDE);
+  let text = "";
+  for (let done = 0; done < ticks; ) {
+    const n = options["--stats"] ? Math.min(STATS_INTERVAL, ticks - done) : ticks - done;
+    simulation.step(n);
+    done += n;
+    if (options["--stats"]) text += statsLine(simulation, simulation.states(states));
+  }
+  if (!options["--hash"] && !options["--stats"]) text += statsLine(simulation, simulation.states(states));
+  out(`${text}hash ${simulation.hash()}\n`);
+  simulation.destroy();
+  return 0;
+}
+
 export async function main(argv: string[]): Promise<number> {
   const [command, ...rest] = argv;
   try {
@@ -178,6 +244,8 @@ export async function main(argv: string[]): Promise<number> {
         return commandCheck(rest);
       case "locate":
         return await commandLocate(rest);
+      case "sim":
+        return await commandSim(rest);
       case undefined:
       case "help":
       case "--help":

@@ -2,7 +2,7 @@
 // and in Node (CLI, tests, bench): the caller supplies the module bytes.
 // Export names and signatures are the contract of core-wasm/src/wasm_api.c.
 
-interface CoreExports {
+export interface CoreExports {
   memory: WebAssembly.Memory;
   ww_alloc(size: number): number;
   ww_free(ptr: number): void;
@@ -22,6 +22,30 @@ interface CoreExports {
   ww_memory_peak(): number;
   ww_memory_in_use(): number;
   ww_debug_trap(): void;
+  // Unit movement (include/ww/world.h); world, unit and group handles are u32.
+  ww_world_create(level: number, dt: number, pathBudget: number): number;
+  ww_world_destroy(world: number): void;
+  ww_world_set_level(world: number, level: number): number;
+  ww_world_create_unit(world: number, defPtr: number): number;
+  ww_world_destroy_unit(world: number, unit: number): void;
+  ww_unit_move_to(world: number, unit: number, x: number, y: number): number;
+  ww_unit_follow_waypoints(world: number, unit: number, xyPtr: number, count: number): number;
+  ww_unit_patrol(world: number, unit: number, xyPtr: number, count: number, mode: number): number;
+  ww_unit_stop(world: number, unit: number): number;
+  ww_unit_hold(world: number, unit: number): number;
+  ww_world_create_group(world: number, shape: number, spacing: number, turnRate: number, facing: number): number;
+  ww_group_add_unit(world: number, group: number, unit: number): number;
+  ww_group_move_to(world: number, group: number, x: number, y: number): number;
+  ww_world_step(world: number, ticks: number): void;
+  ww_world_unit_count(world: number): number;
+  ww_world_get_states(world: number, outPtr: number, capacity: number): number;
+  ww_world_get_collisions(world: number, outPtr: number, capacity: number): number;
+  ww_world_counters(world: number, outPtr: number): void;
+  ww_world_hash_lo(world: number): number;
+  ww_world_hash_hi(world: number): number;
+  ww_world_snapshot_size(world: number): number;
+  ww_world_snapshot(world: number, ptr: number, capacity: number): number;
+  ww_world_restore(world: number, ptr: number, size: number): number;
 }
 
 /** How `sectorAtMethod` answers: the indexed default, or one whole-sector test over every sector. */

@@ -16,6 +16,6 @@ export {
 } from "./topology";
 export { migrateLevel, MIGRATIONS, LevelMigrationError, type MigrationStep } from "./migrate";
 export { loadLevel, lineColumn } from "./load";
-export { packLevel, packedSize, packedCounts, type PackedCounts } from "./pack";
+export { packLevel, packedSize, packedCounts, LevelPacker, type PackedCounts } from "./pack";
 export * from "./geometry";
 export { createEmptyLevel, createRoomLevel, createGridLevel } from "./create";

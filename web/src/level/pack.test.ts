@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import { createGridLevel, createRoomLevel } from "./create";
-import { packLevel, packedSize } from "./pack";
+import { LevelPacker, packLevel, packedSize } from "./pack";
 import { EdgeFlag } from "./types";
 
 describe("packLevel", () => {
@@ -70,5 +70,40 @@ describe("packLevel", () => {
     }
     // Each room side of 3 segments; every segment is a portal (interior walls to rooms, border to the surround).
     expect(portals).toBe(edgeCount - 4);
+  });
+});
+
+describe("LevelPacker", () => {
+  it("patches moved vertices and sector heights into the cached blob, byte for byte as a fresh pack", () => {
+    let doc = createGridLevel(6, 5, 2, true);
+    const packer = new LevelPacker();
+    expect(packer.pack(doc)).toEqual(packLevel(doc));
+    let seed = 12345;
+    const next = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
+    for (let step = 0; step < 200; step++) {
+      const kind = next();
+      if (kind < 0.6) {
+        // Move a few vertices (far enough, sometimes, to turn loops inside out: winding changes portals).
+        const vertices = doc.vertices.slice();
+        for (let i = 0; i < 1 + Math.floor(next() * 3); i++) {
+          const v = Math.floor(next() * vertices.length);
+          vertices[v] = { x: vertices[v].x + Math.round((next() - 0.5) * 400), y: vertices[v].y + Math.round((next() - 0.5) * 400) };
+        }
+        doc = { ...doc, vertices };
+      } else if (kind < 0.9) {
+        const sectors = doc.sectors.slice();
+        const s = Math.floor(next() * sectors.length);
+        sectors[s] = { ...sectors[s], floor: Math.round(next() * 64), ceiling: 128 + Math.round(next() * 64), light: Math.floor(next() * 256) };
+        doc = { ...doc, sectors };
+      } else {
+        // A topology change: one loop loses a vertex (packed in full).
+        const sectors = doc.sectors.slice();
+        const s = Math.floor(next() * sectors.length);
+        const polygon = sectors[s].polygons[0];
+        if (polygon.outer.length > 3) sectors[s] = { ...sectors[s], polygons: [{ ...polygon, outer: polygon.outer.slice(1) }] };
+        doc = { ...doc, sectors };
+      }
+      expect(packer.pack(doc), `step ${step}`).toEqual(packLevel(doc));
+    }
   });
 });

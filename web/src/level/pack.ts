@@ -3,7 +3,8 @@
 // only writer. Pack only documents that validated without errors.
 
 import type { LevelDocument } from "./types";
-import { derivePortals, edgeRecordIndex } from "./topology";
+import { loopArea2 } from "./geometry";
+import { derivePortals, edgeRecordIndex, reversedLoops, sectorLoops, type LoopRef } from "./topology";
 
 export const PACKED_MAGIC = "WWLV";
 export const PACKED_VERSION = 1;
@@ -116,4 +117,94 @@ export function packLevel(doc: LevelDocument): Uint8Array {
     }
   }
   return bytes;
+}
+
+/**
+ * Packs successive versions of one level, re-packing only what changed when
+ * that is a fixed-offset field: moved vertices (8 bytes each) and sector
+ * heights and light (12 bytes each) when the sectors' loops, the edge records
+ * and every loop's winding are unchanged (winding decides portals). Anything
+ * else is packed in full. Each call returns a fresh copy, safe to transfer.
+ */
+export class LevelPacker {
+  private last: PackedState | undefined;
+
+  pack(doc: LevelDocument): Uint8Array {
+    const last = this.last;
+    if (last && patchPacked(last, doc)) last.doc = doc;
+    else this.last = packedState(doc);
+    return this.last!.bytes.slice();
+  }
+}
+
+interface PackedState {
+  doc: LevelDocument;
+  bytes: Uint8Array;
+  loops: LoopRef[];
+  /** Per loop, whether it is wound against the convention (see reversedLoops). */
+  reversed: Uint8Array;
+  /** The loops using vertex v: loopsOfVertex[loopStart[v] .. loopStart[v + 1]). */
+  loopStart: Int32Array;
+  loopsOfVertex: Int32Array;
+}
+
+function packedState(doc: LevelDocument): PackedState {
+  const loops = sectorLoops(doc);
+  const vertexCount = doc.vertices.length;
+  const loopStart = new Int32Array(vertexCount + 1);
+  for (const ref of loops) for (const v of ref.loop) loopStart[v + 1]++;
+  for (let v = 0; v < vertexCount; v++) loopStart[v + 1] += loopStart[v];
+  const fill = loopStart.slice(0, vertexCount);
+  const loopsOfVertex = new Int32Array(loopStart[vertexCount]);
+  loops.forEach((ref, l) => {
+    for (const v of ref.loop) loopsOfVertex[fill[v]++] = l;
+  });
+  return { doc, bytes: packLevel(doc), loops, reversed: reversedLoops(doc, loops), loopStart, loopsOfVertex };
+}
+
+/** Updates `state.bytes` (the blob of `state.doc`) in place to the blob of `doc`; false when that needs a full pack. */
+function patchPacked(state: PackedState, doc: LevelDocument): boolean {
+  const before = state.doc;
+  if (before.vertices.length !== doc.vertices.length || before.sectors.length !== doc.sectors.length) return false;
+  if (before.edges !== doc.edges) {
+    if (before.edges.length !== doc.edges.length) return false;
+    for (let e = 0; e < doc.edges.length; e++) if (before.edges[e] !== doc.edges[e]) return false;
+  }
+  const changed: number[] = [];
+  for (let s = 0; s < doc.sectors.length; s++) {
+    if (before.sectors[s] === doc.sectors[s]) continue;
+    if (before.sectors[s].polygons !== doc.sectors[s].polygons) return false;
+    changed.push(s);
+  }
+  const moved: number[] = [];
+  for (let v = 0; v < doc.vertices.length; v++) if (doc.vertices[v] !== before.vertices[v]) moved.push(v);
+  // A loop turned inside out changes portals: pack in full.
+  const windings = new Map<number, number>();
+  for (const v of moved) {
+    for (let m = state.loopStart[v]; m < state.loopStart[v + 1]; m++) {
+      const l = state.loopsOfVertex[m];
+      if (windings.has(l)) continue;
+      const ref = state.loops[l];
+      const area = loopArea2(doc.vertices, ref.loop);
+      const reversed = (ref.hole < 0 ? area < 0 : area > 0) ? 1 : 0;
+      if (reversed !== state.reversed[l]) return false;
+      windings.set(l, reversed);
+    }
+  }
+  const view = new DataView(state.bytes.buffer, state.bytes.byteOffset, state.bytes.byteLength);
+  for (const v of moved) {
+    const p = doc.vertices[v];
+    const offset = PACKED_HEADER_SIZE + PACKED_VERTEX_SIZE * v;
+    view.setInt32(offset, p.x, true);
+    view.setInt32(offset + 4, p.y, true);
+  }
+  const sectorsAt = PACKED_HEADER_SIZE + PACKED_VERTEX_SIZE * doc.vertices.length;
+  for (const s of changed) {
+    const sector = doc.sectors[s];
+    const offset = sectorsAt + PACKED_SECTOR_SIZE * s;
+    view.setInt32(offset, sector.floor, true);
+    view.setInt32(offset + 4, sector.ceiling, true);
+    view.setUint32(offset + 8, sector.light, true);
+  }
+  return true;
 }

@@ -30,6 +30,8 @@ export const PROBLEM_SEVERITY: Readonly<Record<ProblemCode, Severity>> = {
   "empty-sector": "warning",
   "unused-edge-record": "warning",
   "duplicate-edge-record": "error",
+  "duplicate-group-id": "error",
+  "unit-field-ignored": "warning",
 };
 
 /** How many problems of one code are reported before a summary replaces the rest. */

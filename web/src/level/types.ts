@@ -98,7 +98,105 @@ export interface Thing {
   type: string;
   /** Doom thing flags (skill levels, ambush, ...), kept from imports. */
   flags?: number;
+  /** Only for type "unit": its movement definition; missing fields take UNIT_DEFAULTS. */
+  unit?: UnitFields;
+  /** Only for type "unit": the order it starts with (none: it stands idle). */
+  order?: UnitOrder;
 }
+
+/**
+ * A unit's movement definition (docs/units.md, wwUnitDef). Every field is
+ * optional; a missing field takes its value from UNIT_DEFAULTS.
+ */
+export interface UnitFields {
+  /** Never overlapped by another unit's hard radius; kept from walls. Map units, > 0. */
+  hardRadius?: number;
+  /** Preferred spacing, for predicted collisions. Map units, >= hardRadius. */
+  softRadius?: number;
+  /** Ceiling clearance it needs. Map units, > 0. */
+  height?: number;
+  /** Highest floor step it climbs. Map units, >= 0. */
+  stepHeight?: number;
+  /** Map units per second, > 0. */
+  maxSpeed?: number;
+  /** Map units per second squared, > 0. */
+  acceleration?: number;
+  /** Map units per second squared, > 0. */
+  deceleration?: number;
+  /** Radians per second, > 0. */
+  turnRate?: number;
+  /** Tightest turn circle at speed, map units; 0 = turnRate only. */
+  turnRadius?: number;
+  /** A waypoint counts as reached within this, map units; 0 = hardRadius / 2. */
+  arriveDistance?: number;
+  /** Higher wins cooperation; ties go to the unit listed first. Integer. */
+  priority?: number;
+  /** The id of a group in the document's `groups`. */
+  group?: GroupId;
+}
+
+/** The defaults of UnitFields: exactly wwDefaultUnitDef() of the core. */
+export const UNIT_DEFAULTS: Readonly<Required<Omit<UnitFields, "group">>> = {
+  hardRadius: 16,
+  softRadius: 24,
+  height: 56,
+  stepHeight: 24,
+  maxSpeed: 160,
+  acceleration: 640,
+  deceleration: 960,
+  turnRate: 2 * Math.PI,
+  turnRadius: 0,
+  arriveDistance: 0,
+  priority: 0,
+};
+
+/** A point of an order, map units (need not be whole). */
+export interface OrderPoint {
+  x: number;
+  y: number;
+}
+
+/** Most points one waypoints or patrol order holds (WW_MAX_ORDER_POINTS). */
+export const MAX_ORDER_POINTS = 16;
+
+/** A unit's standing order (docs/units.md, "Movement state machine"). */
+export type UnitOrder =
+  | { kind: "move"; to: OrderPoint }
+  | { kind: "waypoints"; points: OrderPoint[] }
+  | { kind: "patrol"; points: OrderPoint[]; mode: PatrolMode }
+  | { kind: "stop" }
+  | { kind: "hold" };
+
+export type PatrolMode = "loop" | "pingpong";
+
+/** A group id: a string or an integer, unique within the document. */
+export type GroupId = string | number;
+
+export type FormationShape = "line" | "box" | "wedge";
+
+export interface Formation {
+  shape: FormationShape;
+  /** Distance between neighbouring slots, map units, > 0. */
+  spacing: number;
+  /** Initial facing, degrees counter-clockwise from +x (like Thing.angle); default 0. */
+  facing?: number;
+  /** How fast the formation wheels, radians per second, > 0; default pi / 2. */
+  turnRate?: number;
+}
+
+/** A group of units; with a formation, its members keep formation slots. */
+export interface UnitGroup {
+  id: GroupId;
+  /** Absent: a loose group (members keep their offsets from the group centre). */
+  formation?: Formation;
+  /** The order the whole group starts with; groups take move orders only. */
+  order?: { kind: "move"; to: OrderPoint };
+}
+
+/** Most groups in one level (WW_MAX_GROUPS). */
+export const MAX_GROUPS = 1024;
+/** Most units in one level (WW_MAX_UNITS). */
+export const MAX_UNITS = 65535;
 
 export interface LevelDocument {
   format: typeof LEVEL_FORMAT;
@@ -110,6 +208,8 @@ export interface LevelDocument {
   edges: Edge[];
   sectors: Sector[];
   things: Thing[];
+  /** Unit groups and formations; absent means none (documents before units had none). */
+  groups?: UnitGroup[];
   /** Filled by the scripting issue. */
   scripts: unknown[];
   /** Filled by the move editor issue. */
@@ -154,4 +254,6 @@ export type ProblemCode =
   | "unused-vertex"
   | "empty-sector"
   | "unused-edge-record"
-  | "duplicate-edge-record";
+  | "duplicate-edge-record"
+  | "duplicate-group-id"
+  | "unit-field-ignored";

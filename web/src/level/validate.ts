@@ -6,6 +6,7 @@ import {
   LEVEL_FORMAT,
   LEVEL_VERSION,
   MAX_COORDINATE,
+  MAX_UNITS,
   type Edge,
   type LevelDocument,
   type Loop,
@@ -14,9 +15,12 @@ import {
   type Sector,
   type Side,
   type Thing,
+  type UnitGroup,
   type Vertex,
 } from "./types";
 import { ProblemReport, hasErrors } from "./problems";
+import { FieldReader, INT32_MAX, INT32_MIN, UINT32_MAX, describe, isObject, readEach, type JsonObject } from "./fields";
+import { GroupIndex, readGroups, readUnitFields } from "./validate-units";
 import { checkGeometry } from "./validate-geometry";
 
 export { hasErrors } from "./problems";
@@ -45,116 +49,6 @@ export function validateGeometry(doc: LevelDocument): Problem[] {
   const report = new ProblemReport();
   checkGeometry(doc, report);
   return report.finish();
-}
-
-type JsonObject = Record<string, unknown>;
-
-function isObject(value: unknown): value is JsonObject {
-  return typeof value === "object" && value !== null && !Array.isArray(value);
-}
-
-function describe(value: unknown): string {
-  if (value === null) return "null";
-  if (Array.isArray(value)) return "an array";
-  if (typeof value === "string") return `the string ${JSON.stringify(value.length > 40 ? value.slice(0, 40) + "…" : value)}`;
-  if (typeof value === "object") return "an object";
-  return `${typeof value} ${String(value)}`;
-}
-
-const INT32_MIN = -(2 ** 31);
-const INT32_MAX = 2 ** 31 - 1;
-const UINT32_MAX = 2 ** 32 - 1;
-
-/** Reads the fields of one JSON object, reporting problems against its path and label. */
-class FieldReader {
-  constructor(
-    readonly report: ProblemReport,
-    readonly object: JsonObject,
-    readonly path: string,
-    /** Human name of the object, e.g. "Vertex 12", "Sector 3's polygon 0". */
-    readonly label: string,
-  ) {}
-
-  private present(key: string, required: boolean, expected: string): unknown {
-    const value = this.object[key];
-    if (value === undefined && required) {
-      this.report.add("missing-field", `${this.path}.${key}`, `${this.label} has no "${key}" field; add ${expected}.`);
-    }
-    return value;
-  }
-
-  private wrongType(key: string, expected: string, value: unknown): void {
-    this.report.add("wrong-type", `${this.path}.${key}`, `${this.label}'s "${key}" is ${describe(value)}; it must be ${expected}.`);
-  }
-
-  /** An integer in [min, max]; a missing optional field gives `fallback`. */
-  integer(key: string, min: number, max: number, required: boolean, fallback = 0): number {
-    const value = this.present(key, required, `an integer from ${min} to ${max}`);
-    if (value === undefined) return fallback;
-    if (typeof value !== "number" || !Number.isFinite(value)) {
-      this.wrongType(key, `an integer from ${min} to ${max}`, value);
-      return fallback;
-    }
-    if (!Number.isInteger(value)) {
-      this.report.add("not-integer", `${this.path}.${key}`, `${this.label}'s "${key}" is ${value}; it must be a whole number. Round it to ${Math.round(value)}.`);
-      return fallback;
-    }
-    if (value < min || value > max) {
-      this.report.add("out-of-range", `${this.path}.${key}`, `${this.label}'s "${key}" is ${value}, outside ${min}..${max}; bring it into that range.`);
-      return fallback;
-    }
-    return value;
-  }
-
-  coordinate(key: string, required: boolean): number {
-    return this.integer(key, -MAX_COORDINATE, MAX_COORDINATE, required);
-  }
-
-  finite(key: string, required: boolean): number {
-    const value = this.present(key, required, "a number");
-    if (value === undefined) return 0;
-    if (typeof value !== "number" || !Number.isFinite(value)) {
-      this.wrongType(key, "a finite number", value);
-      return 0;
-    }
-    return value;
-  }
-
-  string(key: string, required: boolean): string | undefined {
-    const value = this.present(key, required, "a string");
-    if (value === undefined) return undefined;
-    if (typeof value !== "string") {
-      this.wrongType(key, "a string", value);
-      return undefined;
-    }
-    return value;
-  }
-
-  array(key: string, required: boolean): unknown[] | undefined {
-    const value = this.present(key, required, "an array");
-    if (value === undefined) return undefined;
-    if (!Array.isArray(value)) {
-      this.wrongType(key, "an array", value);
-      return undefined;
-    }
-    return value;
-  }
-
-  /** A required loop of vertex indices. */
-  loop(key: string, label: string, vertexCount: number): Loop {
-    const value = this.present(key, true, "an array of vertex indices");
-    return value === undefined ? [] : readLoop(value, `${this.path}.${key}`, label, vertexCount, this.report);
-  }
-
-  record(key: string, required: boolean): JsonObject | undefined {
-    const value = this.present(key, required, "an object");
-    if (value === undefined) return undefined;
-    if (!isObject(value)) {
-      this.wrongType(key, "an object", value);
-      return undefined;
-    }
-    return value;
-  }
 }
 
 /** Checks the document's structure; returns it typed (a fresh copy with only known fields). */
@@ -189,7 +83,11 @@ function readDocument(input: unknown, report: ProblemReport): LevelDocument | un
   const vertexCount = vertexItems.length;
   const edges = readEdges(root.array("edges", true) ?? [], vertexCount, report);
   const sectors = readSectors(root.array("sectors", true) ?? [], vertexCount, report);
-  const things = readThings(root.array("things", true) ?? [], report);
+  const groupItems = root.array("groups", false);
+  const groupIndex = new GroupIndex();
+  const groups = groupItems && readGroups(groupItems, groupIndex, report);
+  const things = readThings(root.array("things", true) ?? [], groupIndex, report);
+  if (groups) checkGroupMembers(groups, things, report);
   const scripts = root.array("scripts", true) ?? [];
   const moves = root.array("moves", true) ?? [];
   checkCounts(vertexCount, sectors, report);
@@ -205,7 +103,21 @@ function readDocument(input: unknown, report: ProblemReport): LevelDocument | un
     moves,
   };
   if (source !== undefined) document.source = source;
+  if (groups) document.groups = groups;
   return document;
+}
+
+/** A group order with no unit in the group does nothing: say so. */
+function checkGroupMembers(groups: UnitGroup[], things: Thing[], report: ProblemReport): void {
+  const joined = new Set<string>();
+  for (const thing of things) {
+    if (thing.type === "unit" && thing.unit?.group !== undefined) joined.add(GroupIndex.key(thing.unit.group));
+  }
+  groups.forEach((group, i) => {
+    if (group.order && !joined.has(GroupIndex.key(group.id))) {
+      report.add("unit-field-ignored", `$.groups[${i}].order`, `No unit joins group ${JSON.stringify(group.id)}, so its order does nothing; set "unit": {"group": ${JSON.stringify(group.id)}} on some units or remove the order.`);
+    }
+  });
 }
 
 /** Limits of the compiled form (docs/compiled-level.md). */
@@ -233,32 +145,6 @@ function checkCounts(vertexCount: number, sectors: Sector[], report: ProblemRepo
   for (const [count, limit, path, what] of limits) {
     if (count > limit) report.add("out-of-range", path, `The level has ${count} ${what}, more than the ${limit} allowed; split it into several levels.`);
   }
-}
-
-/**
- * Applies `read` to each element that is an object; reports the others and
- * leaves them out (an error, so the document is not returned anyway).
- */
-function readEach<T>(
-  items: unknown[],
-  path: string,
-  label: (index: number) => string,
-  report: ProblemReport,
-  read: (fields: FieldReader, index: number) => T,
-  /** Optional fast path: the value when the item is plainly valid, else undefined. */
-  fast?: (item: JsonObject) => T | undefined,
-): T[] {
-  const result: T[] = [];
-  for (let i = 0; i < items.length; i++) {
-    const item = items[i];
-    if (!isObject(item)) {
-      report.add("wrong-type", `${path}[${i}]`, `${label(i)} is ${describe(item)}; it must be an object.`);
-      continue;
-    }
-    const quick = fast?.(item);
-    result.push(quick ?? read(new FieldReader(report, item, `${path}[${i}]`, label(i)), i));
-  }
-  return result;
 }
 
 function isCoordinate(value: unknown): value is number {
@@ -391,6 +277,12 @@ function readIntegerList(items: unknown[], path: string, label: string, report: 
   return result;
 }
 
+/** A required loop of vertex indices. */
+function readRequiredLoop(fields: FieldReader, key: string, label: string, vertexCount: number): Loop {
+  const value = fields.present(key, true, "an array of vertex indices");
+  return value === undefined ? [] : readLoop(value, `${fields.path}.${key}`, label, vertexCount, fields.report);
+}
+
 function readLoop(value: unknown, path: string, label: string, vertexCount: number, report: ProblemReport): Loop {
   if (!Array.isArray(value)) {
     report.add("wrong-type", path, `${label} is ${describe(value)}; it must be an array of vertex indices.`);
@@ -420,7 +312,7 @@ function readSectors(items: unknown[], vertexCount: number, report: ProblemRepor
       report.add("empty-sector", `${fields.path}.polygons`, `Sector ${sectorIndex} has no polygons, so it covers no area; draw an outer loop for it or delete it.`);
     }
     const polygons = readEach(polygonItems, `${fields.path}.polygons`, (p) => `Sector ${sectorIndex}'s polygon ${p}`, report, (polygonFields): Polygon => {
-      const outer = polygonFields.loop("outer", `${polygonFields.label}'s outer loop`, vertexCount);
+      const outer = readRequiredLoop(polygonFields, "outer", `${polygonFields.label}'s outer loop`, vertexCount);
       const holeItems = polygonFields.array("holes", true) ?? [];
       const holes = holeItems.map((hole, h) =>
         readLoop(hole, `${polygonFields.path}.holes[${h}]`, `${polygonFields.label}'s hole ${h}`, vertexCount, report),
@@ -443,8 +335,8 @@ function readSectors(items: unknown[], vertexCount: number, report: ProblemRepor
   });
 }
 
-function readThings(items: unknown[], report: ProblemReport): Thing[] {
-  return readEach(items, "$.things", (i) => `Thing ${i}`, report, (fields) => {
+function readThings(items: unknown[], groups: GroupIndex, report: ProblemReport): Thing[] {
+  const things = readEach(items, "$.things", (i) => `Thing ${i}`, report, (fields) => {
     const type = fields.string("type", true) ?? "";
     if (fields.object.type !== undefined && typeof fields.object.type === "string" && type.length === 0) {
       report.add("out-of-range", `${fields.path}.type`, `${fields.label}'s type is empty; use "player-start", "unit", "prop" or "doom:<number>".`);
@@ -456,6 +348,12 @@ function readThings(items: unknown[], report: ProblemReport): Thing[] {
       type,
     };
     if (fields.object.flags !== undefined) thing.flags = fields.integer("flags", 0, UINT32_MAX, false);
+    const { unit, order } = readUnitFields(fields, type, groups);
+    if (unit) thing.unit = unit;
+    if (order) thing.order = order;
     return thing;
   });
+  const units = things.reduce((count, thing) => count + (thing.type === "unit" ? 1 : 0), 0);
+  if (units > MAX_UNITS) report.add("out-of-range", "$.things", `The level has ${units} units, more than the ${MAX_UNITS} the core holds; remove some.`);
+  return things;
 }
