@@ -3,9 +3,11 @@
 // Measures main-thread script time per frame while panning/zooming and while
 // dragging a vertex (handlers and drawing timed with performance.now by the
 // page's script clock), edit → core-in-worker latency (edit until the core has
-// loaded the re-packed level, p95), the 3D view's full build and a one-sector rebuild.
+// loaded the re-packed level, p95) and the worker's own part of it (the core's
+// loadLevel, p95), the 3D view's full build and a one-sector rebuild.
 // Anchors: < 8 ms script per frame, < 16 ms edit → worker p95, < 300 ms 3D build.
-// Run: node --import tsx tests/bench/editor.ts (after node server/scripts/setup.mjs).
+// Run: node --import tsx tests/bench/editor.ts (after node server/scripts/setup.mjs);
+// BENCH_RAW=1 also prints the raw frame times and latencies.
 
 import { chromium, type Page } from "@playwright/test";
 import { spawn, type ChildProcess } from "node:child_process";
@@ -92,7 +94,7 @@ async function measureLevel(page: Page, label: string): Promise<Row[]> {
   const canvas = (await page.locator("#plan-canvas").boundingBox())!;
   const cx = canvas.x + canvas.width / 2, cy = canvas.y + canvas.height / 2;
   await settle(page);
-  await api(page, (w) => (w.frameTimes(), w.coreLatencies()));
+  await api(page, (w) => (w.frameTimes(), w.coreLatencies(), w.coreLoadTimes()));
 
   // Pan (right drag) and zoom (wheel).
   await page.mouse.move(cx, cy);
@@ -128,7 +130,7 @@ async function measureLevel(page: Page, label: string): Promise<Row[]> {
   await settle(page);
   at = await screenOf(page, target.x, target.y);
   await page.keyboard.press("v");
-  await api(page, (w) => (w.frameTimes(), w.coreLatencies()));
+  await api(page, (w) => (w.frameTimes(), w.coreLatencies(), w.coreLoadTimes()));
   await page.mouse.move(at.x, at.y);
   await page.mouse.down();
   for (let i = 1; i <= 40; i++) {
@@ -139,13 +141,18 @@ async function measureLevel(page: Page, label: string): Promise<Row[]> {
   await settle(page);
   const drag = await api(page, (w) => w.frameTimes());
   const dragLatency = await api(page, (w) => w.coreLatencies());
+  const dragLoads = await api(page, (w) => w.coreLoadTimes());
+  if (process.env.BENCH_RAW) console.log(label, "drag frames", drag.map(Math.round).join(" "), "latencies", dragLatency.map(Math.round).join(" "), "loads", dragLoads.map(Math.round).join(" "));
   rows.push({ measure: `${label}: script per frame, vertex drag (p95 of ${drag.length} frames)`, value: percentile(drag, 95), unit: "ms", anchor: 8 });
 
   // Discrete edits: the floor of a selected sector through the properties panel.
   await page.keyboard.press("s");
   await page.mouse.click(at.x + 10, at.y + 10);
   rows.push({ measure: `${label}: drag preview → core in worker (p95 of ${dragLatency.length})`, value: percentile(dragLatency, 95), unit: "ms", anchor: 16 });
+  rows.push({ measure: `${label}:   of which the worker's loadLevel (p95)`, value: percentile(dragLoads, 95), unit: "ms", anchor: 16 });
+  await api(page, (w) => (w.coreLatencies(), w.coreLoadTimes()));
   const latencies: number[] = [];
+  const loads: number[] = [];
   const input = page.locator('[data-prop="sector-floor"]');
   if (await input.count()) {
     for (let i = 0; i < 20; i++) {
@@ -153,9 +160,12 @@ async function measureLevel(page: Page, label: string): Promise<Row[]> {
       await input.press("Enter");
       await settle(page);
       latencies.push(...(await api(page, (w) => w.coreLatencies())));
+      loads.push(...(await api(page, (w) => w.coreLoadTimes())));
     }
   }
+  if (process.env.BENCH_RAW) console.log(label, "edit latencies", latencies.map(Math.round).join(" "), "loads", loads.map(Math.round).join(" "));
   rows.push({ measure: `${label}: edit → core in worker (p95 of ${latencies.length} edits)`, value: percentile(latencies, 95), unit: "ms", anchor: 16 });
+  rows.push({ measure: `${label}:   of which the worker's loadLevel (p95)`, value: percentile(loads, 95), unit: "ms", anchor: 16 });
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
 
   // 3D: the first full build when the split view opens, then a one-sector edit.

@@ -32,10 +32,12 @@ async function handle(request: WorkerRequest): Promise<unknown> {
     case "init":
       return { buildId };
     case "loadLevel": {
+      const started = performance.now();
       const next = c.loadLevel(new Uint8Array(request.blob));
       level?.destroy();
       level = next;
-      return { sectorCount: next.sectorCount, stats: next.stats(), memoryPeak: c.memoryPeak(), linearMemory: c.linearMemoryBytes() };
+      const loadMs = performance.now() - started;
+      return { sectorCount: next.sectorCount, stats: next.stats(), memoryPeak: c.memoryPeak(), linearMemory: c.linearMemoryBytes(), loadMs };
     }
     case "sectorAt":
       return level ? level.sectorAt(request.x, request.y) : -1;

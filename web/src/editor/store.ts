@@ -4,7 +4,9 @@
 // result and refuses a command that would introduce geometry errors.
 
 import { validateGeometry, type LevelDocument, type Problem } from "../level";
+import { edgeIndexOf, movedVertices, onlyVerticesMoved, type EdgeIndex } from "./edgeIndex";
 import { applyPatch, diffDocuments, History, type DocPatch } from "./history";
+import { checkMove, LOCAL_CHECK_MAX_POLYGONS, touchedPolygonCount } from "./moveCheck";
 import type { OpResult } from "./result";
 import { clampSelection, emptySelection, type Selection, type SelectionPatch } from "./selection";
 
@@ -69,9 +71,11 @@ interface Transaction {
 
 export class EditorStore {
   private current: LevelDocument;
-  private currentProblems: Problem[];
+  /** Problems of `current`; undefined while a preview's full validation is deferred (computed on demand). */
+  private currentProblems: Problem[] | undefined;
   private currentSelection: Selection;
   private transaction: Transaction | undefined;
+  private lastPreviewProblems: Problem[] = [];
   private readonly listeners = new Set<Listener>();
   private readonly selectionListeners = new Set<(selection: Selection) => void>();
   history: History;
@@ -89,15 +93,28 @@ export class EditorStore {
 
   /** Validation problems of the current document (kept up to date). */
   get problems(): Problem[] {
-    return this.currentProblems;
+    return (this.currentProblems ??= validateGeometry(this.current));
   }
 
   get selection(): Selection {
     return this.currentSelection;
   }
 
+  /** The blocking problems the current preview introduced (empty outside a transaction): views draw the drag as invalid. */
+  get previewProblems(): Problem[] {
+    return this.transaction ? this.lastPreviewProblems : [];
+  }
+
   get inTransaction(): boolean {
     return this.transaction !== undefined;
+  }
+
+  /**
+   * Builds the current document's spatial index now (an idle moment after a
+   * change), so the first frame of the next drag does not pay for it.
+   */
+  prepareForDrag(): void {
+    edgeIndexOf(this.current);
   }
 
   /** Called with the new document after every change; returns an unsubscribe function. */
@@ -151,7 +168,8 @@ export class EditorStore {
   /** Starts a transaction (a drag): previews are shown but not recorded until commit. */
   begin(label: string): void {
     if (this.transaction) this.cancel();
-    this.transaction = { label, start: this.current, startProblems: this.currentProblems };
+    this.transaction = { label, start: this.current, startProblems: this.problems };
+    this.lastPreviewProblems = [];
   }
 
   /** The document the running transaction started from. */
@@ -164,6 +182,10 @@ export class EditorStore {
    * as the current document, outside the history. Returns the blocking
    * problems it has that the start did not, so a view can warn while dragging;
    * a refused op result leaves the last preview in place.
+   *
+   * A pure vertex move (same sectors and edge records as the start) is checked
+   * only around the moved vertices (see moveCheck.ts); the full validation is
+   * deferred to `problems` or `commit`. Anything else is validated in full.
    */
   preview(next: LevelDocument | OpResult): RunResult {
     const transaction = this.transaction;
@@ -174,9 +196,18 @@ export class EditorStore {
     else doc = next.doc;
     const before = this.current;
     this.current = doc;
-    this.currentProblems = validateGeometry(doc);
+    const start = transaction.start;
+    let fresh: Problem[];
+    const moved = onlyVerticesMoved(start, doc) ? movedVertices(start, doc) : undefined;
+    if (moved && touchedPolygonCount(start, moved) <= LOCAL_CHECK_MAX_POLYGONS) {
+      this.currentProblems = moved.length ? undefined : transaction.startProblems;
+      fresh = moved.length ? newProblems(checkMove(start, start, moved), checkMove(start, doc, moved)) : [];
+    } else {
+      this.currentProblems = validateGeometry(doc);
+      fresh = newProblems(transaction.startProblems, this.currentProblems);
+    }
+    this.lastPreviewProblems = fresh;
     this.emit(before, `Preview ${transaction.label}`);
-    const fresh = newProblems(transaction.startProblems, this.currentProblems);
     return fresh.length ? { ok: false, message: fresh[0].message, problems: fresh } : { ok: true, doc };
   }
 
@@ -191,9 +222,9 @@ export class EditorStore {
     this.transaction = undefined;
     const final = this.current;
     if (final === transaction.start) return { ok: true, doc: final };
-    const fresh = newProblems(transaction.startProblems, this.currentProblems);
+    const fresh = newProblems(transaction.startProblems, this.problems);
     if (fresh.length) {
-      this.restore(transaction.start, `Refuse ${transaction.label}`);
+      this.restore(transaction.start, `Refuse ${transaction.label}`, transaction.startProblems);
       return { ok: false, message: `Not applied: ${fresh[0].message}`, problems: fresh };
     }
     this.history.push({ label: transaction.label, patch: diffDocuments(transaction.start, final) });
@@ -206,7 +237,7 @@ export class EditorStore {
     const transaction = this.transaction;
     if (!transaction) return;
     this.transaction = undefined;
-    this.restore(transaction.start, `Cancel ${transaction.label}`);
+    this.restore(transaction.start, `Cancel ${transaction.label}`, transaction.startProblems);
   }
 
   undo(): boolean {
@@ -227,7 +258,7 @@ export class EditorStore {
 
   private check(doc: LevelDocument): { ok: true; problems: Problem[] } | { ok: false; message: string; problems: Problem[] } {
     const problems = validateGeometry(doc);
-    const fresh = newProblems(this.currentProblems, problems);
+    const fresh = newProblems(this.problems, problems);
     if (fresh.length) return { ok: false, message: `Not applied: ${fresh[0].message}`, problems: fresh };
     return { ok: true, problems };
   }
@@ -241,20 +272,32 @@ export class EditorStore {
     this.emit(before, label);
   }
 
-  private restore(doc: LevelDocument, reason: string): void {
+  private restore(doc: LevelDocument, reason: string, problems?: Problem[]): void {
     if (doc === this.current) return;
     const before = this.current;
     this.current = doc;
-    this.currentProblems = validateGeometry(doc);
+    this.currentProblems = problems ?? validateGeometry(doc);
     this.currentSelection = clampSelection(this.currentSelection, doc);
     this.emit(before, reason);
   }
 
   private emit(before: LevelDocument, reason: string): void {
     if (!this.listeners.size) return;
-    const change = summarize(before, this.current, reason);
+    // Within a drag of vertices, the start's index says which sectors the moved vertices belong to.
+    const start = this.transaction?.start;
+    const change =
+      start && onlyVerticesMoved(start, before) && onlyVerticesMoved(start, this.current)
+        ? summarizeMove(edgeIndexOf(start), before, this.current, reason)
+        : summarize(before, this.current, reason);
     for (const listener of this.listeners) listener(this.current, change);
   }
+}
+
+/** Which sectors changed between two documents that differ only in vertex positions (same loops as `index`'s document). */
+function summarizeMove(index: EdgeIndex, before: LevelDocument, after: LevelDocument, reason: string): ChangeSummary {
+  const touched = new Set<number>();
+  for (const v of movedVertices(before, after)) for (const e of index.incident(v)) touched.add(index.loops[index.loop[e]].sector);
+  return { reason, sectors: [...touched].sort((a, b) => a - b), all: false, things: before.things !== after.things };
 }
 
 /** Which sectors changed between two documents. */

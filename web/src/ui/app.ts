@@ -8,7 +8,7 @@ import { CoreClient } from "../core/client";
 import type { WalkerState } from "../core/core";
 import type { CrashReport } from "../core/protocol";
 import { Editor, History, snapToGrid, type ChangeSummary, type Command, type EditMode, type HistoryJSON } from "../editor";
-import { createEmptyLevel, packLevel } from "../level";
+import { createEmptyLevel, LevelPacker } from "../level";
 import type { LevelDocument } from "../level/types";
 import { Autosave } from "./autosave";
 import type { Point } from "./camera";
@@ -67,6 +67,10 @@ export class App {
   private coreBusy = false;
   /** Milliseconds from an edit to the core having loaded it (for the benchmark). */
   private readonly coreLatencies: number[] = [];
+  /** Milliseconds the worker spent in loadLevel for each edit (the core's own load, for the benchmark). */
+  private readonly coreLoadTimes: number[] = [];
+  /** Packs edits, patching the previous blob when only positions or sector heights changed. */
+  private packer = new LevelPacker();
   private readonly core: CoreInfo = { buildId: "…" };
   private loadToken = 0;
   /** The load token whose level has been drawn at least once. */
@@ -121,7 +125,13 @@ export class App {
     this.view.onEditorPointer = (kind, event) => this.editorPointer(kind, event);
     this.view.decorations = () =>
       this.hasLevel
-        ? { mode: this.editor.mode, selection: this.store.selection, overlay: this.editor.tool.overlay(), grid: this.editor.snap.grid }
+        ? {
+            mode: this.editor.mode,
+            selection: this.store.selection,
+            overlay: this.editor.tool.overlay(),
+            grid: this.editor.snap.grid,
+            invalid: this.store.previewProblems.length > 0,
+          }
         : null;
     this.hover = new HoverQuery((point) => this.client.request("sectorAt", point));
     this.hover.onChange = (sector) => {
@@ -163,6 +173,7 @@ export class App {
       autosaveIdle: () => this.autosave.idle(),
       coreIdle: () => !this.coreBusy && !this.corePending,
       coreLatencies: () => this.coreLatencies.splice(0),
+      coreLoadTimes: () => this.coreLoadTimes.splice(0),
       frameTimes: () => scriptClock.take(),
       loadDocument: async (doc) => {
         const loaded = await this.load(prepareLevel(doc), "the document");
@@ -367,6 +378,7 @@ export class App {
     if (token !== this.loadToken) return false;
     if (this.walk.active) this.stopWalk("");
     this.corePending = null;
+    this.packer = new LevelPacker();
     this.hasLevel = true;
     this.store.load(document);
     if (history) {
@@ -380,7 +392,7 @@ export class App {
     this.core.memoryPeak = result.memoryPeak;
     if (problems.length > 0) this.problems.show(`${capitalise(label)} loaded with warnings.`, problems);
     else this.problems.hide();
-    this.view.setLevel(this.store.doc, this.facts);
+    this.view.setLevel(this.store.doc);
     this.hover.reset();
     this.renderPanel();
     this.setStatus(`Opened ${document.name || label}: ${document.sectors.length} sectors.`);
@@ -410,22 +422,36 @@ export class App {
     return result.ok;
   }
 
-  /** Every document change: views, panels, the core and autosave follow. */
+  /**
+   * Every document change: the core first (so the worker loads while the page
+   * draws), then the views; panels, facts, issues and autosave only for
+   * changes that are not drag previews (they catch up when the drag ends).
+   */
   private changed(doc: LevelDocument, change: ChangeSummary): void {
-    this.facts = computeLevelFacts(doc);
-    // A load fits the plan view itself; an edit keeps the camera.
+    // A load fits the plan view itself and is already in the core; an edit keeps the camera.
     if (change.reason !== "Load") {
-      this.view.setDocument(doc, this.facts);
       this.sendToCore(doc);
+      this.view.setDocument(doc, change);
     }
     this.pane3d.update(doc, change);
-    // While dragging, only the views follow; panels, issues and autosave catch up when the drag ends.
     if (change.reason.startsWith("Preview ")) return;
+    this.facts = computeLevelFacts(doc);
     this.renderPanel();
     this.renderProperties();
     this.issues.render(this.hasLevel ? doc : null, this.store.problems);
     this.scheduleAutosave();
     this.showEditorState();
+    this.prepareForDrag();
+  }
+
+  /** When the page is idle, index the document for the next drag's previews. */
+  private prepareForDrag(): void {
+    const doc = this.store.doc;
+    const run = () => {
+      if (this.store.doc === doc && !this.store.inTransaction) this.store.prepareForDrag();
+    };
+    if (window.requestIdleCallback) window.requestIdleCallback(run, { timeout: 300 });
+    else setTimeout(run, 50);
   }
 
   private scheduleAutosave(): void {
@@ -446,12 +472,13 @@ export class App {
     const { doc, at } = this.corePending;
     this.corePending = null;
     this.coreBusy = true;
-    const packed = packLevel(doc);
-    const blob = packed.slice().buffer as ArrayBuffer;
+    const blob = this.packer.pack(doc).buffer as ArrayBuffer;
     this.client.request("loadLevel", { blob }, [blob]).then(
       (result) => {
         this.coreLatencies.push(performance.now() - at);
+        this.coreLoadTimes.push(result.loadMs);
         if (this.coreLatencies.length > 1000) this.coreLatencies.shift();
+        if (this.coreLoadTimes.length > 1000) this.coreLoadTimes.shift();
         this.core.stats = result.stats;
         this.core.memoryPeak = result.memoryPeak;
         this.hover.reset();

@@ -1,5 +1,6 @@
-// Facts derived once per document for the views: which loop edges are walls
-// (one-sided) and which are portals (two-sided), sector areas and bounds.
+// Facts derived from a document for the panels and views: which loop edges
+// are walls (one-sided) and which are portals (two-sided), sector areas and
+// bounds. The page computes them per committed change, not per drag preview.
 // Pure functions of the document; no DOM.
 
 import { loopArea2, loopBounds, vertexBounds, type Box } from "../level/geometry";
@@ -24,9 +25,19 @@ export interface LevelFacts {
 
 const EMPTY_BOX: Box = { minX: -512, minY: -512, maxX: 512, maxY: 512 };
 
-export function computeLevelFacts(doc: LevelDocument): LevelFacts {
-  const v = doc.vertices;
-  const vertexCount = v.length;
+/**
+ * Per sector, the loop edges it draws, as vertex pairs [a0, b0, a1, b1, ...]:
+ * its walls (edges no other sector walks the other way) and the portals it
+ * owns (each two-sided edge once, by the sector walking it from the lower
+ * vertex index to the higher). Depends only on the loops, not on positions.
+ */
+export interface SectorSegments {
+  walls: Int32Array[];
+  portals: Int32Array[];
+}
+
+export function sectorSegments(doc: LevelDocument): SectorSegments {
+  const vertexCount = doc.vertices.length;
   // Directed loop edges a→b, keyed a * V + b, valued by the sector that owns them.
   const owner = new Map<number, number>();
   doc.sectors.forEach((sector, s) => {
@@ -36,18 +47,47 @@ export function computeLevelFacts(doc: LevelDocument): LevelFacts {
       }
     }
   });
-  const walls: number[] = [];
-  const portals: number[] = [];
-  for (const [key, sector] of owner) {
-    const a = Math.floor(key / vertexCount);
-    const b = key - a * vertexCount;
-    const twin = owner.get(b * vertexCount + a);
-    if (twin === undefined || twin === sector) {
-      walls.push(v[a].x, v[a].y, v[b].x, v[b].y);
-    } else if (a < b) {
-      portals.push(v[a].x, v[a].y, v[b].x, v[b].y);
+  const walls: Int32Array[] = [];
+  const portals: Int32Array[] = [];
+  doc.sectors.forEach((sector, s) => {
+    const wall: number[] = [];
+    const portal: number[] = [];
+    for (const polygon of sector.polygons) {
+      for (const loop of [polygon.outer, ...polygon.holes]) {
+        for (let i = 0; i < loop.length; i++) {
+          const a = loop[i], b = loop[(i + 1) % loop.length];
+          const twin = owner.get(b * vertexCount + a);
+          if (twin === undefined || twin === s) wall.push(a, b);
+          else if (a < b) portal.push(a, b);
+        }
+      }
+    }
+    walls.push(Int32Array.from(wall));
+    portals.push(Int32Array.from(portal));
+  });
+  return { walls, portals };
+}
+
+/** Segments as x0, y0, x1, y1, ... for vertex pairs of every sector. */
+function coordinates(doc: LevelDocument, pairs: Int32Array[]): Float64Array {
+  let count = 0;
+  for (const list of pairs) count += list.length;
+  const out = new Float64Array(2 * count);
+  let o = 0;
+  for (const list of pairs) {
+    for (let i = 0; i < list.length; i++, o += 2) {
+      const p = doc.vertices[list[i]];
+      out[o] = p.x;
+      out[o + 1] = p.y;
     }
   }
+  return out;
+}
+
+export function computeLevelFacts(doc: LevelDocument): LevelFacts {
+  const v = doc.vertices;
+  const vertexCount = v.length;
+  const segments = sectorSegments(doc);
   const sectors = doc.sectors.map((sector): SectorFacts => {
     let area2 = 0;
     let holes = 0;
@@ -69,7 +109,7 @@ export function computeLevelFacts(doc: LevelDocument): LevelFacts {
   return {
     bounds: vertexCount > 0 ? vertexBounds(v) : EMPTY_BOX,
     sectors,
-    walls: Float64Array.from(walls),
-    portals: Float64Array.from(portals),
+    walls: coordinates(doc, segments.walls),
+    portals: coordinates(doc, segments.portals),
   };
 }

@@ -3,13 +3,16 @@
 // the editor's decorations on top (selection, vertex handles, the tool's
 // preview). Left-button pointer events go to the editor in world coordinates;
 // right/middle drag and space+drag pan, the wheel zooms.
-// Paths are built once per document and redrawn under the camera transform;
-// a frame is drawn on requestAnimationFrame only when something changed.
+// Paths are built per spatial tile of sectors and redrawn under the camera
+// transform; an edit that keeps the topology (a vertex drag, a property
+// change) rebuilds only the tiles of the sectors it touched. A frame is drawn
+// on requestAnimationFrame only when something changed.
 
-import type { Selection, ToolOverlay } from "../editor";
+import type { ChangeSummary, Selection, ToolOverlay } from "../editor";
+import { vertexBounds, type Box } from "../level/geometry";
 import type { LevelDocument } from "../level/types";
 import { Camera, type Point } from "./camera";
-import type { LevelFacts } from "./levelFacts";
+import { sectorSegments, type SectorSegments } from "./levelFacts";
 import { scriptClock } from "./perf";
 
 /** What the editor wants drawn over the level. */
@@ -19,6 +22,8 @@ export interface PlanDecorations {
   overlay: ToolOverlay;
   /** Grid spacing in map units, drawn when it is at least a few pixels wide. */
   grid: number;
+  /** The drag being previewed would be refused: the selection is drawn in the warning colour. */
+  invalid?: boolean;
 }
 
 /** A pointer event for the editor: world position and buttons. */
@@ -44,6 +49,8 @@ const COLORS = {
   hoverOutline: "#5ec8ff",
   selectFill: "rgba(255, 196, 64, 0.25)",
   select: "#ffc440",
+  selectInvalid: "#ff4d4d",
+  selectInvalidFill: "rgba(255, 77, 77, 0.25)",
   handle: "#b8c4d8",
   draw: "#7cf0a8",
   box: "rgba(94, 200, 255, 0.8)",
@@ -51,11 +58,22 @@ const COLORS = {
   thing: "#f0a64a",
 };
 
-interface LevelPaths {
-  sectors: Path2D[];
-  lightBuckets: { path: Path2D; light: number }[];
+/** About this many sectors share one tile (one set of paths rebuilt together). */
+const SECTORS_PER_TILE = 96;
+const EMPTY_BOX: Box = { minX: -512, minY: -512, maxX: 512, maxY: 512 };
+
+interface Tile {
+  sectors: number[];
+  /** One fill path per light bucket present in the tile. */
+  fills: Map<number, Path2D>;
   walls: Path2D;
   portals: Path2D;
+  /** World bounds of the tile's sectors, for skipping tiles off screen. */
+  box: Box;
+}
+
+function lightBucket(light: number): number {
+  return Math.min(LIGHT_BUCKETS - 1, Math.floor((Math.max(0, light) / 256) * LIGHT_BUCKETS));
 }
 
 function lightFill(light: number): string {
@@ -63,12 +81,83 @@ function lightFill(light: number): string {
   return `hsl(222 18% ${10 + t * 20}%)`;
 }
 
-function buildPaths(doc: LevelDocument, facts: LevelFacts): LevelPaths {
-  const v = doc.vertices;
-  const buckets = new Map<number, Path2D>();
-  const sectors = doc.sectors.map((sector) => {
-    const path = new Path2D();
-    for (const polygon of sector.polygons) {
+const BUCKET_FILLS = Array.from({ length: LIGHT_BUCKETS }, (_, bucket) => lightFill(((bucket + 0.5) * 256) / LIGHT_BUCKETS));
+
+/** Whether `after` has the same loops as `before` (only positions or sector properties may differ). */
+function sameTopology(before: LevelDocument, after: LevelDocument): boolean {
+  if (before.vertices.length !== after.vertices.length || before.sectors.length !== after.sectors.length) return false;
+  for (let s = 0; s < after.sectors.length; s++) {
+    if (before.sectors[s] !== after.sectors[s] && before.sectors[s].polygons !== after.sectors[s].polygons) return false;
+  }
+  return true;
+}
+
+/** The level's paths: sectors grouped into spatial tiles, each tile's fills, walls and portals. */
+class LevelPaths {
+  private doc: LevelDocument;
+  private readonly segments: SectorSegments;
+  private readonly tileOf: Int32Array;
+  readonly tiles: Tile[] = [];
+  /** Per-sector outlines for hover and selection, built on first use. */
+  private readonly sectorPaths: (Path2D | undefined)[] = [];
+
+  constructor(doc: LevelDocument) {
+    this.doc = doc;
+    this.segments = sectorSegments(doc);
+    const count = doc.sectors.length;
+    this.tileOf = new Int32Array(count);
+    // Tiles: a square grid over the sectors' first vertices, sized so a tile holds about SECTORS_PER_TILE.
+    const bounds = doc.vertices.length ? vertexBounds(doc.vertices) : EMPTY_BOX;
+    const across = Math.max(1, Math.ceil(Math.sqrt(count / SECTORS_PER_TILE)));
+    const width = bounds.maxX - bounds.minX + 1, height = bounds.maxY - bounds.minY + 1;
+    const byCell = new Map<number, number>();
+    doc.sectors.forEach((sector, s) => {
+      const first = sector.polygons[0]?.outer[0];
+      const p = first === undefined ? { x: bounds.minX, y: bounds.minY } : doc.vertices[first];
+      const cx = Math.min(across - 1, Math.floor(((p.x - bounds.minX) / width) * across));
+      const cy = Math.min(across - 1, Math.floor(((p.y - bounds.minY) / height) * across));
+      let tile = byCell.get(cy * across + cx);
+      if (tile === undefined) {
+        tile = this.tiles.length;
+        byCell.set(cy * across + cx, tile);
+        this.tiles.push({ sectors: [], fills: new Map(), walls: new Path2D(), portals: new Path2D(), box: EMPTY_BOX });
+      }
+      this.tileOf[s] = tile;
+      this.tiles[tile].sectors.push(s);
+    });
+    for (let t = 0; t < this.tiles.length; t++) this.buildTile(t);
+  }
+
+  /**
+   * Takes an edited document; returns false when its loops differ (build new
+   * paths instead). Rebuilds only the tiles holding the changed sectors.
+   */
+  update(doc: LevelDocument, sectors: readonly number[]): boolean {
+    if (!sameTopology(this.doc, doc)) return false;
+    this.doc = doc;
+    const tiles = new Set<number>();
+    for (const s of sectors) {
+      tiles.add(this.tileOf[s]);
+      this.sectorPaths[s] = undefined;
+    }
+    for (const t of tiles) this.buildTile(t);
+    return true;
+  }
+
+  sectorPath(s: number): Path2D | undefined {
+    if (s < 0 || s >= this.doc.sectors.length) return undefined;
+    let path = this.sectorPaths[s];
+    if (!path) {
+      path = new Path2D();
+      this.traceSector(path, s);
+      this.sectorPaths[s] = path;
+    }
+    return path;
+  }
+
+  private traceSector(path: Path2D, s: number): void {
+    const v = this.doc.vertices;
+    for (const polygon of this.doc.sectors[s].polygons) {
       for (const loop of [polygon.outer, ...polygon.holes]) {
         if (loop.length === 0) continue;
         path.moveTo(v[loop[0]].x, v[loop[0]].y);
@@ -76,26 +165,41 @@ function buildPaths(doc: LevelDocument, facts: LevelFacts): LevelPaths {
         path.closePath();
       }
     }
-    const bucket = Math.min(LIGHT_BUCKETS - 1, Math.floor((Math.max(0, sector.light) / 256) * LIGHT_BUCKETS));
-    let combined = buckets.get(bucket);
-    if (!combined) buckets.set(bucket, (combined = new Path2D()));
-    combined.addPath(path);
-    return path;
-  });
-  const segments = (list: Float64Array) => {
-    const path = new Path2D();
-    for (let i = 0; i < list.length; i += 4) {
-      path.moveTo(list[i], list[i + 1]);
-      path.lineTo(list[i + 2], list[i + 3]);
+  }
+
+  private buildTile(t: number): void {
+    const tile = this.tiles[t];
+    const v = this.doc.vertices;
+    const fills = new Map<number, Path2D>();
+    const walls = new Path2D(), portals = new Path2D();
+    const box = { minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity };
+    const segments = (path: Path2D, pairs: Int32Array) => {
+      for (let i = 0; i < pairs.length; i += 2) {
+        const a = v[pairs[i]], b = v[pairs[i + 1]];
+        path.moveTo(a.x, a.y);
+        path.lineTo(b.x, b.y);
+      }
+    };
+    for (const s of tile.sectors) {
+      const sector = this.doc.sectors[s];
+      const bucket = lightBucket(sector.light);
+      let fill = fills.get(bucket);
+      if (!fill) fills.set(bucket, (fill = new Path2D()));
+      this.traceSector(fill, s);
+      for (const polygon of sector.polygons) {
+        for (const index of polygon.outer) {
+          const p = v[index];
+          if (p.x < box.minX) box.minX = p.x;
+          if (p.x > box.maxX) box.maxX = p.x;
+          if (p.y < box.minY) box.minY = p.y;
+          if (p.y > box.maxY) box.maxY = p.y;
+        }
+      }
+      segments(walls, this.segments.walls[s]);
+      segments(portals, this.segments.portals[s]);
     }
-    return path;
-  };
-  return {
-    sectors,
-    lightBuckets: [...buckets].map(([bucket, path]) => ({ path, light: ((bucket + 0.5) * 256) / LIGHT_BUCKETS })),
-    walls: segments(facts.walls),
-    portals: segments(facts.portals),
-  };
+    this.tiles[t] = { sectors: tile.sectors, fills, walls, portals, box };
+  }
 }
 
 export class PlanView {
@@ -115,7 +219,6 @@ export class PlanView {
 
   private readonly ctx: CanvasRenderingContext2D;
   private doc: LevelDocument | null = null;
-  private facts: LevelFacts | null = null;
   private paths: LevelPaths | null = null;
   private hovered = -1;
   private dpr = 1;
@@ -137,18 +240,26 @@ export class PlanView {
   }
 
   /** Shows a newly opened level, fitted in the view. */
-  setLevel(doc: LevelDocument | null, facts: LevelFacts | null): void {
-    this.setDocument(doc, facts);
+  setLevel(doc: LevelDocument | null): void {
+    this.setDocument(doc);
     this.hovered = -1;
     this.fit();
   }
 
-  /** Shows an edited version of the level, keeping the camera. */
-  setDocument(doc: LevelDocument | null, facts: LevelFacts | null): void {
+  /**
+   * Shows an edited version of the level, keeping the camera. With the
+   * store's change summary, an edit that keeps the loops rebuilds only the
+   * touched sectors' tiles.
+   */
+  setDocument(doc: LevelDocument | null, change?: ChangeSummary): void {
+    const kept = doc && this.paths && this.doc && change && !change.all && this.paths.update(doc, change.sectors);
     this.doc = doc;
-    this.facts = facts;
-    this.paths = doc && facts ? buildPaths(doc, facts) : null;
+    if (!kept) this.paths = doc ? new LevelPaths(doc) : null;
     this.invalidate();
+  }
+
+  private bounds(): Box {
+    return this.doc && this.doc.vertices.length ? vertexBounds(this.doc.vertices) : EMPTY_BOX;
   }
 
   /** Centres the view on a world point, zooming in so that `span` map units fill about a third of it. */
@@ -174,7 +285,7 @@ export class PlanView {
   }
 
   fit(): void {
-    if (this.facts) this.camera.fit(this.facts.bounds);
+    if (this.doc) this.camera.fit(this.bounds());
     this.fitted = true;
     this.invalidate();
     this.emitHover();
@@ -208,7 +319,7 @@ export class PlanView {
     this.canvas.width = Math.max(1, Math.round(rect.width * this.dpr));
     this.canvas.height = Math.max(1, Math.round(rect.height * this.dpr));
     this.camera.resize(rect.width, rect.height);
-    if (this.fitted && this.facts) this.camera.fit(this.facts.bounds);
+    if (this.fitted && this.doc) this.camera.fit(this.bounds());
     this.invalidate();
   }
 
@@ -332,21 +443,30 @@ export class PlanView {
 
     ctx.setTransform(...camera.worldTransform(dpr));
     const pixel = 1 / camera.scale;
-    for (const bucket of paths.lightBuckets) {
-      ctx.fillStyle = lightFill(bucket.light);
-      ctx.fill(bucket.path, "evenodd");
+    const topLeft = camera.viewToWorld(0, 0), bottomRight = camera.viewToWorld(camera.width, camera.height);
+    const tiles = paths.tiles.filter(
+      (t) => t.box.maxX >= topLeft.x && t.box.minX <= bottomRight.x && t.box.maxY >= bottomRight.y && t.box.minY <= topLeft.y,
+    );
+    for (let bucket = 0; bucket < LIGHT_BUCKETS; bucket++) {
+      let styled = false;
+      for (const tile of tiles) {
+        const fill = tile.fills.get(bucket);
+        if (!fill) continue;
+        if (!styled) (ctx.fillStyle = BUCKET_FILLS[bucket]), (styled = true);
+        ctx.fill(fill, "evenodd");
+      }
     }
-    const hovered = this.hovered >= 0 ? paths.sectors[this.hovered] : undefined;
+    const hovered = this.hovered >= 0 ? paths.sectorPath(this.hovered) : undefined;
     if (hovered) {
       ctx.fillStyle = COLORS.hoverFill;
       ctx.fill(hovered, "evenodd");
     }
     ctx.strokeStyle = COLORS.portal;
     ctx.lineWidth = pixel;
-    ctx.stroke(paths.portals);
+    for (const tile of tiles) ctx.stroke(tile.portals);
     ctx.strokeStyle = COLORS.wall;
     ctx.lineWidth = 1.5 * pixel;
-    ctx.stroke(paths.walls);
+    for (const tile of tiles) ctx.stroke(tile.walls);
     if (hovered) {
       ctx.strokeStyle = COLORS.hoverOutline;
       ctx.lineWidth = 2 * pixel;
@@ -364,14 +484,15 @@ export class PlanView {
     if (!doc || !paths) return;
     const { ctx, camera, dpr } = this;
     const { selection, overlay, mode } = decorations;
+    const selectColor = decorations.invalid ? COLORS.selectInvalid : COLORS.select;
     ctx.setTransform(...camera.worldTransform(dpr));
     const pixel = 1 / camera.scale;
     for (const s of selection.sectors) {
-      const path = paths.sectors[s];
+      const path = paths.sectorPath(s);
       if (!path) continue;
-      ctx.fillStyle = COLORS.selectFill;
+      ctx.fillStyle = (decorations.invalid ? COLORS.selectInvalidFill : COLORS.selectFill);
       ctx.fill(path, "evenodd");
-      ctx.strokeStyle = COLORS.select;
+      ctx.strokeStyle = selectColor;
       ctx.lineWidth = 2 * pixel;
       ctx.stroke(path);
     }
@@ -386,7 +507,7 @@ export class PlanView {
         ctx.moveTo(vp.x, vp.y);
         ctx.lineTo(vq.x, vq.y);
       }
-      ctx.strokeStyle = COLORS.select;
+      ctx.strokeStyle = selectColor;
       ctx.lineWidth = 3;
       ctx.stroke();
     }
@@ -408,7 +529,7 @@ export class PlanView {
         const p = view(v);
         ctx.rect(p.x - 4, p.y - 4, 8, 8);
       }
-      ctx.fillStyle = COLORS.select;
+      ctx.fillStyle = selectColor;
       ctx.fill();
     }
     if (selection.things.length) {
@@ -420,7 +541,7 @@ export class PlanView {
         ctx.moveTo(p.x + 9, p.y);
         ctx.arc(p.x, p.y, 9, 0, Math.PI * 2);
       }
-      ctx.strokeStyle = COLORS.select;
+      ctx.strokeStyle = selectColor;
       ctx.lineWidth = 2;
       ctx.stroke();
     }

@@ -46,6 +46,8 @@ export interface WrightwoodTestApi {
   coreIdle(): boolean;
   /** Milliseconds from each edit to the core having loaded it, since the last call (for benchmarks). */
   coreLatencies(): number[];
+  /** Milliseconds the worker spent loading each of those edits into the core (its part of the latency). */
+  coreLoadTimes(): number[];
   /** Measured main-thread script milliseconds per frame, since the last call (for benchmarks). */
   frameTimes(): number[];
   /** Makes the core trap, to prove crash capture. */
