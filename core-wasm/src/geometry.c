@@ -74,6 +74,18 @@ static void ww_ScanCell(const wwLevel* level, uint32_t word, wwVec2 p, int32_t s
 	}
 }
 
+// The search's best wall as a hit; false when it found none.
+static bool ww_FillHit(const wwLevel* level, const wwWallSearch* ws, wwWallHit* hit)
+{
+	if (ws->bestEdge < 0)
+		return false;
+	hit->distance = sqrt(ws->bestD2);
+	hit->point = ws->bestPoint;
+	hit->edgeIndex = ws->bestEdge;
+	hit->sector = level->edges[ws->bestEdge].sector;
+	return true;
+}
+
 static int32_t ww_ClampIndex(double v, int32_t n)
 {
 	if (!(v >= 0.0))
@@ -122,13 +134,7 @@ static bool ww_FindNearestWall(const wwLevel* level, wwVec2 p, int32_t sector, c
 		if (bound == INFINITY || (ws.bestEdge >= 0 && ws.bestD2 <= bound * bound))
 			break;
 	}
-	if (ws.bestEdge < 0)
-		return false;
-	hit->distance = sqrt(ws.bestD2);
-	hit->point = ws.bestPoint;
-	hit->edgeIndex = ws.bestEdge;
-	hit->sector = level->edges[ws.bestEdge].sector;
-	return true;
+	return ww_FillHit(level, &ws, hit);
 }
 
 bool ww_NearestWallWithin(const wwLevel* level, wwVec2 p, double maxDistance, const wwBody* body, wwWallHit* hit)
@@ -146,13 +152,7 @@ bool ww_NearestWallWithin(const wwLevel* level, wwVec2 p, double maxDistance, co
 		for (int32_t i = i0; i <= i1; ++i)
 			ww_ScanCell(level, g->cells[j * g->width + i], p, -1, body, &ws);
 	}
-	if (ws.bestEdge < 0)
-		return false;
-	hit->distance = sqrt(ws.bestD2);
-	hit->point = ws.bestPoint;
-	hit->edgeIndex = ws.bestEdge;
-	hit->sector = level->edges[ws.bestEdge].sector;
-	return true;
+	return ww_FillHit(level, &ws, hit);
 }
 
 bool wwLevel_NearestWall(const wwContext* context, wwLevelId id, wwVec2 point, int32_t sector, wwWallHit* hit)

@@ -5,7 +5,8 @@
 // consecutive numbers; UNIQUE (level_id, revision) backs that up.
 
 import pg from "pg";
-import type { LevelKind, LevelRecord, LevelStore, NewLevel, RevisionMeta, RevisionRecord, StoredBody } from "./store";
+import type { LevelRecord, LevelStore, NewLevel, RevisionMeta, RevisionRecord, StoredBody } from "./store";
+import { levelFromRow, type LevelRow, type RevisionRow as SqlRevisionRow } from "./rows";
 
 const SCHEMA_LOCK = 0x77726768; // "wrgh": any constant shared by every server
 
@@ -30,22 +31,8 @@ CREATE TABLE IF NOT EXISTS revisions (
 );
 `;
 
-interface LevelRow {
-  id: string;
-  kind: LevelKind;
-  token_hash: Buffer;
-  parent_id: string | null;
-  parent_revision: number | null;
-  latest: number;
-}
 
-interface RevisionRow {
-  revision: number;
-  created_at: Date;
-  size: number;
-  sha256: string;
-  body?: Buffer;
-}
+type RevisionRow = SqlRevisionRow<Date>;
 
 export class PostgresLevelStore implements LevelStore {
   readonly backend = "postgres";
@@ -107,13 +94,7 @@ export class PostgresLevelStore implements LevelStore {
     );
     const row = rows[0];
     if (!row) return undefined;
-    return {
-      id: row.id,
-      kind: row.kind,
-      tokenHash: row.token_hash,
-      parent: row.parent_id === null ? null : { id: row.parent_id, revision: row.parent_revision ?? 1 },
-      latest: row.latest,
-    };
+    return levelFromRow(row);
   }
 
   async getRevision(id: string, revision: number): Promise<RevisionRecord | undefined> {

@@ -11,7 +11,8 @@
 import Database from "better-sqlite3";
 import { mkdirSync } from "node:fs";
 import { join } from "node:path";
-import type { LevelKind, LevelRecord, LevelStore, NewLevel, RevisionMeta, RevisionRecord, StoredBody } from "./store";
+import type { LevelRecord, LevelStore, NewLevel, RevisionMeta, RevisionRecord, StoredBody } from "./store";
+import { levelFromRow, type LevelRow, type RevisionRow as SqlRevisionRow } from "./rows";
 
 const SCHEMA = `
 CREATE TABLE IF NOT EXISTS levels (
@@ -34,22 +35,8 @@ CREATE TABLE IF NOT EXISTS revisions (
 );
 `;
 
-interface LevelRow {
-  id: string;
-  kind: LevelKind;
-  token_hash: Buffer;
-  parent_id: string | null;
-  parent_revision: number | null;
-  latest: number;
-}
 
-interface RevisionRow {
-  revision: number;
-  created_at: string;
-  size: number;
-  sha256: string;
-  body?: Buffer;
-}
+type RevisionRow = SqlRevisionRow<string>;
 
 export type SqliteSynchronous = "NORMAL" | "FULL";
 
@@ -111,13 +98,7 @@ export class SqliteLevelStore implements LevelStore {
   async getLevel(id: string): Promise<LevelRecord | undefined> {
     const row = this.selectLevel.get(id);
     if (!row) return undefined;
-    return {
-      id: row.id,
-      kind: row.kind,
-      tokenHash: row.token_hash,
-      parent: row.parent_id === null ? null : { id: row.parent_id, revision: row.parent_revision ?? 1 },
-      latest: row.latest,
-    };
+    return levelFromRow(row);
   }
 
   async getRevision(id: string, revision: number): Promise<RevisionRecord | undefined> {
