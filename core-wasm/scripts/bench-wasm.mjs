@@ -24,7 +24,7 @@ const count = points.byteLength / 16;
 const blobPtr = ww.ww_alloc(blob.byteLength);
 new Uint8Array(memory.buffer, blobPtr, blob.byteLength).set(blob);
 const loadStart = performance.now();
-const handle = ww.ww_level_load(blobPtr, blob.byteLength);
+const handle = ww.ww_level_load(blobPtr, blob.byteLength, 0);
 const loadSeconds = (performance.now() - loadStart) / 1000;
 if (handle === 0) throw new Error(`load failed ${ww.ww_last_error_code()}: ${cString(ww.ww_last_error_message())}`);
 ww.ww_free(blobPtr);

@@ -17,7 +17,7 @@ const native = JSON.parse(readFileSync(nativeFile, "utf8"));
 const blob = readFileSync(blobFile);
 const blobPtr = ww.ww_alloc(blob.length);
 new Uint8Array(memory.buffer, blobPtr, blob.length).set(blob);
-const level = ww.ww_level_load(blobPtr, blob.length) >>> 0;
+const level = ww.ww_level_load(blobPtr, blob.length, 0) >>> 0;
 ww.ww_free(blobPtr);
 if (level === 0) throw new Error("level load failed");
 const world = ww.ww_world_create(level, 1 / 60, 4096) >>> 0;

@@ -27,7 +27,7 @@ const neighbors = [-1, 1, -1, -1, -1, -1, -1, 0];
 for (let e = 0; e < E; e++) { dv.setUint32(o, e, true); dv.setInt32(o + 4, neighbors[e], true); dv.setUint32(o + 8, 0, true); o += 12; }
 const blob = new Uint8Array(dv.buffer);
 
-const load = (bytes) => { const p = ww.ww_alloc(bytes.length); new Uint8Array(memory.buffer, p, bytes.length).set(bytes); const h = ww.ww_level_load(p, bytes.length); ww.ww_free(p); return h >>> 0; };
+const load = (bytes) => { const p = ww.ww_alloc(bytes.length); new Uint8Array(memory.buffer, p, bytes.length).set(bytes); const h = ww.ww_level_load(p, bytes.length, 0); ww.ww_free(p); return h >>> 0; };
 assert.match(cString(ww.ww_build_id()), /^ww-core 0\.1\.0 \S+ wasm32$/);
 const bad = blob.slice(); bad[160 + 12 * 3] = 0x29; bad[160 + 12 * 3 + 1] = 0x23; // vertex 9001
 assert.equal(load(bad), 0);

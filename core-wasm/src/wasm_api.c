@@ -9,7 +9,7 @@
 // | ww_alloc                   | (size u32) -> ptr u32                               | 0 on failure |
 // | ww_free                    | (ptr u32)                                           | ptr from ww_alloc, 0 ignored |
 // | ww_build_id                | () -> ptr u32                                       | NUL-terminated "ww-core 0.1.0 <hash> wasm32" |
-// | ww_level_load              | (blobPtr u32, size u32) -> handle u32               | 0 on failure, see ww_last_error_* |
+// | ww_level_load              | (blobPtr u32, size u32, cellsPerEdge f64) -> handle u32 | 0 on failure, see ww_last_error_*; cellsPerEdge <= 0 or NaN: default |
 // | ww_last_error_code         | () -> i32                                           | wwLoadError of the last load (0 ok) |
 // | ww_last_error_message      | () -> ptr u32                                       | NUL-terminated UTF-8 |
 // | ww_level_destroy           | (handle u32)                                        | stale/0 ignored |
@@ -107,7 +107,9 @@ WW_EXPORT("ww_build_id") uint32_t ww_build_id(void)
 	return (uint32_t)(uintptr_t)wwGetBuildId();
 }
 
-WW_EXPORT("ww_level_load") uint32_t ww_level_load(uint32_t blobPtr, uint32_t size)
+// cellsPerEdge trades the grid's query speed for build time: the editor loads
+// every edit with a coarser grid so an edit reaches the core sooner.
+WW_EXPORT("ww_level_load") uint32_t ww_level_load(uint32_t blobPtr, uint32_t size, double cellsPerEdge)
 {
 	wwContext* context = ww_GetContext();
 	if (context == NULL)
@@ -119,6 +121,8 @@ WW_EXPORT("ww_level_load") uint32_t ww_level_load(uint32_t blobPtr, uint32_t siz
 	wwLevelDef def = wwDefaultLevelDef();
 	def.blob = (const void*)(uintptr_t)blobPtr;
 	def.size = size;
+	if (cellsPerEdge > 0.0 && cellsPerEdge <= 64.0)
+		def.cellsPerEdge = cellsPerEdge;
 	wwLevelId id = wwCreateLevel(context, &def, &g_lastError);
 	return wwStoreLevelId(id);
 }

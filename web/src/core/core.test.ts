@@ -50,6 +50,18 @@ describe("core wrapper", () => {
     level.destroy();
   });
 
+  it("a coarser grid (as the editor uses for edits) builds fewer cells and answers the same", async () => {
+    const core = await loadCoreNode();
+    const blob = packLevel(twoRooms());
+    const fine = core.loadLevel(blob);
+    const coarse = core.loadLevel(blob, { cellsPerEdge: 1 });
+    const f = fine.stats(), c = coarse.stats();
+    expect(c.gridWidth * c.gridHeight).toBeLessThan(f.gridWidth * f.gridHeight);
+    for (let x = -8; x <= 264; x += 7) for (let y = -8; y <= 136; y += 7) expect(coarse.sectorAt(x + 0.5, y + 0.5)).toBe(fine.sectorAt(x + 0.5, y + 0.5));
+    fine.destroy();
+    coarse.destroy();
+  });
+
   it("keeps a body at arm's length: nearest wall and sliding", async () => {
     const core = await loadCoreNode();
     const level = core.loadLevel(packLevel(twoRooms()));

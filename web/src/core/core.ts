@@ -7,7 +7,7 @@ export interface CoreExports {
   ww_alloc(size: number): number;
   ww_free(ptr: number): void;
   ww_build_id(): number;
-  ww_level_load(ptr: number, size: number): number;
+  ww_level_load(ptr: number, size: number, cellsPerEdge: number): number;
   ww_last_error_code(): number;
   ww_last_error_message(): number;
   ww_level_destroy(handle: number): void;
@@ -153,13 +153,17 @@ export class Core {
     return this.cString(this.exports.ww_build_id());
   }
 
-  /** Loads a compiled level blob (from packLevel). Throws CoreLoadError on a bad blob. */
-  loadLevel(blob: Uint8Array): CoreLevel {
+  /**
+   * Loads a compiled level blob (from packLevel). Throws CoreLoadError on a bad blob.
+   * `cellsPerEdge` sizes the point-location grid (default 12): fewer cells build
+   * faster and answer slower, which suits a level reloaded on every edit.
+   */
+  loadLevel(blob: Uint8Array, options: { cellsPerEdge?: number } = {}): CoreLevel {
     const e = this.exports;
     const ptr = e.ww_alloc(Math.max(1, blob.byteLength));
     if (ptr === 0) throw new CoreLoadError(13, `out of memory copying a ${blob.byteLength}-byte level into the core`);
     new Uint8Array(e.memory.buffer, ptr, blob.byteLength).set(blob);
-    const handle = e.ww_level_load(ptr, blob.byteLength);
+    const handle = e.ww_level_load(ptr, blob.byteLength, options.cellsPerEdge ?? 0);
     e.ww_free(ptr);
     if (handle === 0) {
       throw new CoreLoadError(e.ww_last_error_code(), this.cString(e.ww_last_error_message()));

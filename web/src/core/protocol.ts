@@ -6,7 +6,7 @@ import type { LevelStats, NearestWall, WalkerDef, WalkerState } from "./core";
 
 export interface RequestMap {
   init: { request: Record<string, never>; result: { buildId: string } };
-  loadLevel: { request: { blob: ArrayBuffer }; result: { sectorCount: number; stats: LevelStats; memoryPeak: number; linearMemory: number; loadMs: number } };
+  loadLevel: { request: { blob: ArrayBuffer; cellsPerEdge?: number }; result: { sectorCount: number; stats: LevelStats; memoryPeak: number; linearMemory: number; loadMs: number } };
   sectorAt: { request: { x: number; y: number }; result: number };
   nearestWall: { request: { x: number; y: number; sector: number }; result: NearestWall | null };
   slide: { request: { x: number; y: number; dx: number; dy: number; radius: number }; result: { x: number; y: number; sector: number } };

@@ -33,7 +33,7 @@ async function handle(request: WorkerRequest): Promise<unknown> {
       return { buildId };
     case "loadLevel": {
       const started = performance.now();
-      const next = c.loadLevel(new Uint8Array(request.blob));
+      const next = c.loadLevel(new Uint8Array(request.blob), { cellsPerEdge: request.cellsPerEdge });
       level?.destroy();
       level = next;
       const loadMs = performance.now() - started;
