@@ -3,7 +3,8 @@
 //   PORT (8080), HOST (localhost), DATA_DIR (data/ in the checkout), DATABASE_URL, PUBLIC_URL,
 //   RATE_LIMIT_WRITES (60), RATE_LIMIT_READS (1200) per client IP per minute.
 import Fastify, { type FastifyInstance } from "fastify";
-import helmet from "@fastify/helmet";
+import helmet from "helmet";
+import type { IncomingMessage, ServerResponse } from "node:http";
 import rateLimit from "@fastify/rate-limit";
 import { existsSync } from "node:fs";
 import type { AddressInfo } from "node:net";
@@ -54,6 +55,30 @@ function findRoot(): string {
   return dir;
 }
 
+/** Runs helmet's middleware once against a recording response and returns the headers it sets. */
+function staticSecurityHeaders(): Record<string, string> {
+  const headers: Record<string, string> = {};
+  const recorder = {
+    setHeader(name: string, value: unknown) {
+      headers[name.toLowerCase()] = String(value);
+    },
+    removeHeader(name: string) {
+      delete headers[name.toLowerCase()];
+    },
+  };
+  let failure: unknown;
+  helmet({ contentSecurityPolicy: { useDefaults: false, directives: CSP_DIRECTIVES } })(
+    {} as IncomingMessage,
+    recorder as unknown as ServerResponse,
+    (error?: unknown) => {
+      failure = error;
+    },
+  );
+  if (failure) throw failure;
+  if (!headers["content-security-policy"]) throw new Error("helmet set no content-security-policy header");
+  return headers;
+}
+
 export async function createServer(options: ServerOptions = {}): Promise<FastifyInstance> {
   const root = findRoot();
   const webRoot = options.webRoot ?? join(root, "web", "dist");
@@ -80,7 +105,13 @@ export async function createServer(options: ServerOptions = {}): Promise<Fastify
     }
   });
 
-  await app.register(helmet, { contentSecurityPolicy: { useDefaults: false, directives: CSP_DIRECTIVES } });
+  // Security headers from helmet, computed once: with static directives they are the
+  // same for every response, and building them per request cost about 30% of the
+  // throughput of a large GET (measured with wrk on a 258 KiB level).
+  const securityHeaders = staticSecurityHeaders();
+  app.addHook("onRequest", async (_request, reply) => {
+    reply.headers(securityHeaders);
+  });
 
   // One bucket for all writes and one for all reads, per client IP.
   await app.register(rateLimit, {
