@@ -1,6 +1,7 @@
 // The UI side of the core worker: typed requests, crash capture, restart.
 // The UI thread keeps the level document; after a crash the worker is restarted
-// and the last loaded blob is loaded again, so the user's work is untouched.
+// and `onCrash` lets the page load its document into the new core, so the user's
+// work is untouched. The client holds no copy of the level itself.
 
 import type { CrashReport, RequestMap, RequestType, WorkerResponse } from "./protocol";
 
@@ -13,8 +14,7 @@ export class CoreClient {
   private nextId = 1;
   private readonly pending = new Map<number, Pending>();
   private readonly history: string[] = [];
-  private lastBlob: ArrayBuffer | undefined;
-  /** Called after a crash, once the worker has been restarted. */
+  /** Called after a crash, once a fresh worker is running: load the level into it again. */
   onCrash: (report: CrashReport) => void = () => {};
   restarts = 0;
 
@@ -44,15 +44,8 @@ export class CoreClient {
   ): Promise<RequestMap[K]["result"]> {
     const id = this.nextId++;
     this.remember(type, payload);
-    // Keep a copy of a level blob (the original may be transferred), and remember it
-    // for restarts only once the core has accepted it: a refused level is not reloaded.
-    const blob = type === "loadLevel" ? (payload as { blob: ArrayBuffer }).blob.slice(0) : undefined;
     return new Promise((resolve, reject) => {
-      const accept = (value: unknown) => {
-        if (blob) this.lastBlob = blob;
-        resolve(value as RequestMap[K]["result"]);
-      };
-      this.pending.set(id, { resolve: accept, reject });
+      this.pending.set(id, { resolve: resolve as (value: unknown) => void, reject });
       this.worker.postMessage({ id, type, ...payload }, transfer);
     });
   }
@@ -83,8 +76,6 @@ export class CoreClient {
     this.pending.clear();
     this.restarts++;
     this.start();
-    const blob = this.lastBlob;
-    if (blob) void this.request("loadLevel", { blob: blob.slice(0) }).catch(() => {});
     this.onCrash(full);
   }
 }

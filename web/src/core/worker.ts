@@ -1,6 +1,6 @@
 // The core worker: owns one wasm core instance, answers {id, type, ...} requests.
 // A trap in the core (WebAssembly.RuntimeError or a CoreAbortError) is reported
-// as a crash; the UI then restarts the worker and reloads the level it holds.
+// as a crash; the UI then restarts the worker and loads its document into it again.
 
 import wasmUrl from "../../../core-wasm/build/core.wasm?url";
 import { Core, CoreAbortError, CoreLevel, CoreLoadError } from "./core";

@@ -713,6 +713,8 @@ export class App {
 
   private crashed(report: CrashReport): void {
     this.crashes++;
+    // The restarted core is empty: load the document, the one source of truth, into it.
+    if (this.hasLevel) this.sendToCore(this.store.doc);
     showCrash(report);
     this.setStatus("The core crashed and was restarted; your level was reloaded into it.");
   }

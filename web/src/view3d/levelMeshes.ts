@@ -6,7 +6,8 @@ import type { LevelDocument } from "../level/types";
 import { buildSectorMesh, sectorEdgeOffsets, type SectorMesh } from "./sectorMesh";
 
 export class LevelMeshes {
-  private doc: LevelDocument | undefined;
+  /** The document the meshes show, with its portals: the "before" side of the next edit. */
+  private shown: Topology | undefined;
   private meshes: SectorMesh[] = [];
   /** Sectors rebuilt by the last update (for views and for the benchmark). */
   lastRebuilt: number[] = [];
@@ -20,16 +21,14 @@ export class LevelMeshes {
    * edit, sector count unchanged), only those and their neighbours are rebuilt.
    */
   update(doc: LevelDocument, touched?: readonly number[]): number[] {
-    const neighbors = derivePortals(doc);
-    const offsets = sectorEdgeOffsets(doc);
+    const after: Topology = { doc, neighbors: derivePortals(doc), offsets: sectorEdgeOffsets(doc) };
+    const before = this.shown;
     let rebuild: number[];
-    if (!touched || !this.doc || this.doc.sectors.length !== doc.sectors.length) {
+    if (!touched || !before || before.doc.sectors.length !== doc.sectors.length) {
       rebuild = doc.sectors.map((_, i) => i);
       this.meshes = new Array(doc.sectors.length);
     } else {
       const set = new Set<number>();
-      const before = { doc: this.doc, neighbors: derivePortals(this.doc), offsets: sectorEdgeOffsets(this.doc) };
-      const after = { doc, neighbors, offsets };
       for (const s of touched) {
         if (s < 0 || s >= doc.sectors.length) continue;
         set.add(s);
@@ -39,8 +38,8 @@ export class LevelMeshes {
       }
       rebuild = [...set].sort((a, b) => a - b);
     }
-    for (const s of rebuild) this.meshes[s] = buildSectorMesh(doc, s, neighbors, offsets);
-    this.doc = doc;
+    for (const s of rebuild) this.meshes[s] = buildSectorMesh(doc, s, after.neighbors, after.offsets);
+    this.shown = after;
     this.lastRebuilt = rebuild;
     return rebuild;
   }
