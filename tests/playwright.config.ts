@@ -34,7 +34,7 @@ export default defineConfig({
   webServer: {
     command: "node ../server/dist/server.mjs",
     url: `http://localhost:${port}/api/health`,
-    env: { PORT: String(port), CI: "true", DATA_DIR: dataDir },
+    env: { PORT: String(port), CI: "true", DATA_DIR: dataDir, ...(process.env.WEB_ROOT ? { WEB_ROOT: process.env.WEB_ROOT } : {}) },
     reuseExistingServer: false,
     timeout: 30_000,
   },

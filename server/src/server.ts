@@ -155,6 +155,8 @@ async function main(): Promise<void> {
     publicUrl: process.env.PUBLIC_URL || undefined,
     rateLimits: { writes: envInteger("RATE_LIMIT_WRITES"), reads: envInteger("RATE_LIMIT_READS") },
     trustProxy: process.env.TRUST_PROXY === "1" || process.env.TRUST_PROXY === "true",
+    // Another build of the web app (default web/dist), e.g. one per working copy.
+    webRoot: process.env.WEB_ROOT ? resolve(process.env.WEB_ROOT) : undefined,
   });
   await app.listen({ port, host });
   const address = app.server.address() as AddressInfo;
