@@ -9,7 +9,8 @@ import { drawCircle, drawRectangle, drawSector, type SectorProperties } from "./
 import { moveEdges, moveSectors, moveThings, moveVertices } from "./ops/move";
 import { addThing, setEdgeFlag, setEdgeProperties, setSectorProperties, setThingProperties, type EdgePatch, type SectorPatch, type ThingPatch } from "./ops/properties";
 import { splitEdge, splitSectorByLine } from "./ops/split";
-import { flipSelection, rotateSelection } from "./ops/transform";
+import { mergeVertices, moveAndMerge } from "./ops/merge";
+import { flipSelection, rotateSelection, scaleSelection } from "./ops/transform";
 import type { OpResult } from "./result";
 import type { EdgePair, Selection } from "./selection";
 import type { Command } from "./store";
@@ -25,6 +26,9 @@ export const commands = {
   splitSectorByLine: (points: readonly Point[]) => command("Split sector", (d) => splitSectorByLine(d, points)),
   splitEdge: (a: number, b: number, point: Point) => command("Split edge", (d) => splitEdge(d, a, b, point)),
   moveVertices: (vertices: readonly number[], dx: number, dy: number) => command(`Move ${plural(vertices.length, "vertex")}`, (d) => moveVertices(d, vertices, dx, dy)),
+  /** A move that merges every moved vertex landing on another vertex into it (a drag dropped on a vertex). */
+  moveAndMerge: (vertices: readonly number[], dx: number, dy: number) => command(`Move ${plural(vertices.length, "vertex")}`, (d) => moveAndMerge(d, vertices, dx, dy)),
+  mergeVertices: (merges: ReadonlyMap<number, number>) => command("Merge vertices", (d) => mergeVertices(d, merges)),
   moveEdges: (edges: readonly EdgePair[], dx: number, dy: number) => command(`Move ${plural(edges.length, "edge")}`, (d) => moveEdges(d, edges, dx, dy)),
   moveSectors: (sectors: readonly number[], dx: number, dy: number) => command(`Move ${plural(sectors.length, "sector")}`, (d) => moveSectors(d, sectors, dx, dy)),
   moveThings: (things: readonly number[], dx: number, dy: number) => command(`Move ${plural(things.length, "thing")}`, (d) => moveThings(d, things, dx, dy)),
@@ -35,6 +39,7 @@ export const commands = {
   joinSectors: (sectors: readonly number[]) => command("Join sectors", (d) => joinSectors(d, sectors)),
   flip: (selection: Selection, direction: "horizontal" | "vertical") => command(`Flip ${direction}ly`, (d) => flipSelection(d, selection, direction)),
   rotate: (selection: Selection, degrees: number) => command(`Rotate ${degrees}°`, (d) => rotateSelection(d, selection, degrees)),
+  scale: (selection: Selection, sx: number, sy = sx) => command(sx === sy ? `Scale ×${sx}` : `Scale ×${sx} × ${sy}`, (d) => scaleSelection(d, selection, sx, sy)),
   setSectorProperties: (sectors: readonly number[], patch: SectorPatch) => command(`Edit ${plural(sectors.length, "sector")}`, (d) => setSectorProperties(d, sectors, patch)),
   setEdgeProperties: (edges: readonly EdgePair[], patch: EdgePatch) => command(`Edit ${plural(edges.length, "edge")}`, (d) => setEdgeProperties(d, edges, patch)),
   setEdgeFlag: (edges: readonly EdgePair[], flag: number, on: boolean) => command(`${on ? "Set" : "Clear"} edge flag`, (d) => setEdgeFlag(d, edges, flag, on)),

@@ -103,17 +103,6 @@ describe("drawSector", () => {
     expect(blockingProblems(doc)).toEqual([]);
   });
 
-  it("refuses a room overlapping another partly", () => {
-    const result = drawSector(room(), rect(128, 128, 384, 384));
-    expect(result.ok).toBe(false);
-  });
-
-  it("refuses a room enclosing another", () => {
-    const result = drawSector(room(), rect(-64, -64, 320, 320));
-    expect(result.ok).toBe(false);
-    if (!result.ok) expect(result.message).toMatch(/enclose/);
-  });
-
   it("refuses redrawing an existing sector's outline", () => {
     expect(drawSector(room(), rect(0, 0, 256, 256)).ok).toBe(false);
   });
@@ -259,10 +248,12 @@ describe("drawSector, more nasty cases", () => {
     expect(blockingProblems(doc)).toEqual([]);
   });
 
-  it("refuses a drawing whose edge crosses an existing wall", () => {
-    const result = drawSector(room(), [{ x: 200, y: 100 }, { x: 300, y: 100 }, { x: 300, y: 200 }]);
-    expect(result.ok).toBe(false);
-    if (!result.ok) expect(result.message).toMatch(/crosses/);
+  it("a drawing whose edges cross an existing wall gets vertices there and splits per sector (more in drawOverlap.test.ts)", () => {
+    const doc = expectOk(drawSector(room(), [{ x: 200, y: 100 }, { x: 300, y: 100 }, { x: 300, y: 200 }]));
+    expect(doc.vertices.some((v) => v.x === 256 && v.y === 100)).toBe(true);
+    expect(doc.vertices.some((v) => v.x === 256 && v.y === 156)).toBe(true);
+    expect(doc.sectors).toHaveLength(3);
+    expect(blockingProblems(doc)).toEqual([]);
   });
 
   it("a pillar inside a split room: draw platform touching two walls splits into three pieces", () => {

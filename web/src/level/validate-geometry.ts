@@ -1,11 +1,12 @@
 // Geometric validation of a typed level document. Everything is exact integer
 // arithmetic (see geometry.ts). Segment crossings are found with a uniform
-// grid, and sector containment with a sweep over polygon bounding boxes, so a
-// Doom-sized map (thousands of sectors, tens of thousands of edges) checks in
-// milliseconds.
+// grid (boxGrid.ts, shared with the editor's EdgeIndex), and sector
+// containment with a sweep over polygon bounding boxes, so a Doom-sized map
+// (thousands of sectors, tens of thousands of edges) checks in milliseconds.
 
 import { MAX_COORDINATE, type LevelDocument, type Polygon } from "./types";
 import { type Box, cross, loopArea2, loopBounds, pointInLoop, pointInPolygon, segmentContact } from "./geometry";
+import { BoxGrid, GridLayout } from "./boxGrid";
 import type { ProblemReport } from "./problems";
 import { type LoopEdges, type LoopRef, PairIndex, edgeRecordIndex, loopEdgeIndex, loopEdges, loopPath, reversedLoops, sectorLoops } from "./topology";
 
@@ -142,7 +143,8 @@ function checkUnusedVertices(doc: LevelDocument, loops: LoopRef[], report: Probl
   });
 }
 
-function checkHeights(doc: LevelDocument, report: ProblemReport): void {
+/** Floors above ceilings: the only geometric check that reads sector properties. */
+export function checkHeights(doc: LevelDocument, report: ProblemReport): void {
   doc.sectors.forEach((sector, index) => {
     if (sector.floor <= sector.ceiling) return;
     const at = sector.polygons[0]?.outer[0];
@@ -317,7 +319,6 @@ function checkCrossings(
   if (count === 0) return crossed;
   const ax = new Int32Array(count), ay = new Int32Array(count), bx = new Int32Array(count), by = new Int32Array(count);
   const segLoop = new Int32Array(count), segPos = new Int32Array(count);
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity, length = 0;
   let s = 0;
   loops.forEach((ref, loopIndex) => {
     if (!sound[loopIndex]) return;
@@ -328,92 +329,55 @@ function checkCrossings(
       const q = doc.vertices[loop[k + 1 === n ? 0 : k + 1]];
       ax[s] = p.x; ay[s] = p.y; bx[s] = q.x; by[s] = q.y;
       segLoop[s] = loopIndex; segPos[s] = k;
-      if (p.x < minX) minX = p.x;
-      if (p.x > maxX) maxX = p.x;
-      if (p.y < minY) minY = p.y;
-      if (p.y > maxY) maxY = p.y;
-      length += Math.abs(q.x - p.x) + Math.abs(q.y - p.y);
     }
   });
   // Cells about half an average edge (measured fastest on Freedoom maps),
   // and never many more cells than edges.
-  const width = maxX - minX + 1, height = maxY - minY + 1;
-  const cell = Math.max(1, 0.5 * Math.max(length / count, Math.sqrt((width * height) / count)));
-  const columns = Math.min(4096, Math.ceil(width / cell));
-  const rows = Math.min(4096, Math.ceil(height / cell));
-  const scaleX = columns / width, scaleY = rows / height;
-  const cx0 = new Int32Array(count), cy0 = new Int32Array(count), cx1 = new Int32Array(count), cy1 = new Int32Array(count);
-  const cellStart = new Int32Array(columns * rows + 1);
-  for (let i = 0; i < count; i++) {
-    cx0[i] = Math.floor((Math.min(ax[i], bx[i]) - minX) * scaleX);
-    cx1[i] = Math.floor((Math.max(ax[i], bx[i]) - minX) * scaleX);
-    cy0[i] = Math.floor((Math.min(ay[i], by[i]) - minY) * scaleY);
-    cy1[i] = Math.floor((Math.max(ay[i], by[i]) - minY) * scaleY);
-    for (let y = cy0[i]; y <= cy1[i]; y++) for (let x = cx0[i]; x <= cx1[i]; x++) cellStart[y * columns + x + 1]++;
-  }
-  for (let c = 0; c < columns * rows; c++) cellStart[c + 1] += cellStart[c];
-  const fill = cellStart.slice(0, columns * rows);
-  const cellItems = new Int32Array(cellStart[columns * rows]);
-  for (let i = 0; i < count; i++) {
-    for (let y = cy0[i]; y <= cy1[i]; y++) for (let x = cx0[i]; x <= cx1[i]; x++) cellItems[fill[y * columns + x]++] = i;
-  }
+  const grid = BoxGrid.ofSegments(GridLayout.forSegments(ax, ay, bx, by, count, 0.5, 4096), ax, ay, bx, by, count);
 
   const reportedLoopPairs = new Set<number>();
   const approximate = (i: number, j: number, contact: string): Point => contactPoint(ax[i], ay[i], bx[i], by[i], ax[j], ay[j], bx[j], by[j], contact);
 
-  for (let y = 0; y < rows; y++) {
-    for (let x = 0; x < columns; x++) {
-      const c = y * columns + x;
-      const end = cellStart[c + 1];
-      for (let m = cellStart[c]; m < end; m++) {
-        const i = cellItems[m];
-        for (let o = m + 1; o < end; o++) {
-          const j = cellItems[o];
-          // Test each pair once: in the first cell where both boxes meet.
-          if (Math.max(cx0[i], cx0[j]) !== x || Math.max(cy0[i], cy0[j]) !== y) continue;
-          if (Math.max(ax[i], bx[i]) < Math.min(ax[j], bx[j]) || Math.max(ax[j], bx[j]) < Math.min(ax[i], bx[i])) continue;
-          if (Math.max(ay[i], by[i]) < Math.min(ay[j], by[j]) || Math.max(ay[j], by[j]) < Math.min(ay[i], by[i])) continue;
-          const li = segLoop[i], lj = segLoop[j];
-          if (li === lj) {
-            if (crossed[li]) continue;
-            const n = loops[li].loop.length;
-            const gap = (segPos[j] - segPos[i] + n) % n;
-            let bad: Point | undefined;
-            if (gap === 1 || gap === n - 1) {
-              // Adjacent edges share a vertex; they are bad only if they fold back over each other.
-              const [first, second] = gap === 1 ? [i, j] : [j, i];
-              const ux = ax[first], uy = ay[first], vx = bx[first], vy = by[first], wx = bx[second], wy = by[second];
-              if (cross(ux, uy, vx, vy, wx, wy) === 0 && (ux - vx) * (wx - vx) + (uy - vy) * (wy - vy) > 0) bad = { x: vx, y: vy };
-            } else {
-              const contact = segmentContact(ax[i], ay[i], bx[i], by[i], ax[j], ay[j], bx[j], by[j]);
-              if (contact !== "none") bad = approximate(i, j, contact);
-            }
-            if (bad) {
-              crossed[li] = 1;
-              const ref = loops[li];
-              report.add(
-                "self-intersecting-loop",
-                loopPath(ref),
-                `${label(ref)} touches or crosses itself at about ${place(bad)} (its edges at positions ${segPos[i]} and ${segPos[j]}); a loop must be simple. Reorder its vertices or split it into separate loops.`,
-                bad,
-              );
-            }
-            continue;
-          }
-          if (segmentContact(ax[i], ay[i], bx[i], by[i], ax[j], ay[j], bx[j], by[j]) !== "proper") continue;
-          const [low, high] = li < lj ? [i, j] : [j, i];
-          reportCrossing(
-            { ref: loops[segLoop[low]], loop: segLoop[low], position: segPos[low] },
-            { ref: loops[segLoop[high]], loop: segLoop[high], position: segPos[high] },
-            approximate(low, high, "proper"),
-            { overlapping, loopPairs: reportedLoopPairs, crossed },
-            label,
-            report,
-          );
-        }
+  // Each pair of edges whose boxes meet, once.
+  grid.forEachPair((i, j) => {
+    const li = segLoop[i], lj = segLoop[j];
+    if (li === lj) {
+      if (crossed[li]) return;
+      const n = loops[li].loop.length;
+      const gap = (segPos[j] - segPos[i] + n) % n;
+      let bad: Point | undefined;
+      if (gap === 1 || gap === n - 1) {
+        // Adjacent edges share a vertex; they are bad only if they fold back over each other.
+        const [first, second] = gap === 1 ? [i, j] : [j, i];
+        const ux = ax[first], uy = ay[first], vx = bx[first], vy = by[first], wx = bx[second], wy = by[second];
+        if (cross(ux, uy, vx, vy, wx, wy) === 0 && (ux - vx) * (wx - vx) + (uy - vy) * (wy - vy) > 0) bad = { x: vx, y: vy };
+      } else {
+        const contact = segmentContact(ax[i], ay[i], bx[i], by[i], ax[j], ay[j], bx[j], by[j]);
+        if (contact !== "none") bad = approximate(i, j, contact);
       }
+      if (bad) {
+        crossed[li] = 1;
+        const ref = loops[li];
+        report.add(
+          "self-intersecting-loop",
+          loopPath(ref),
+          `${label(ref)} touches or crosses itself at about ${place(bad)} (its edges at positions ${segPos[i]} and ${segPos[j]}); a loop must be simple. Reorder its vertices or split it into separate loops.`,
+          bad,
+        );
+      }
+      return;
     }
-  }
+    if (segmentContact(ax[i], ay[i], bx[i], by[i], ax[j], ay[j], bx[j], by[j]) !== "proper") return;
+    const [low, high] = li < lj ? [i, j] : [j, i];
+    reportCrossing(
+      { ref: loops[segLoop[low]], loop: segLoop[low], position: segPos[low] },
+      { ref: loops[segLoop[high]], loop: segLoop[high], position: segPos[high] },
+      approximate(low, high, "proper"),
+      { overlapping, loopPairs: reportedLoopPairs, crossed },
+      label,
+      report,
+    );
+  });
   return crossed;
 }
 

@@ -3,7 +3,7 @@
 // loop with an edge record, drop unused vertices and stray edge records.
 // Each fix is a command, so it runs through the store (validated, undoable).
 
-import type { Command } from "../editor";
+import { mergeVertices, type Command } from "../editor";
 import { compact, workingCopy } from "../editor/doc";
 import type { Loop, LevelDocument, Polygon, Problem } from "../level";
 
@@ -48,12 +48,8 @@ function mergeVertex(doc: LevelDocument, duplicate: number): ReturnType<Command[
   if (!vertex) return refuse(`There is no vertex ${duplicate}.`);
   const keep = doc.vertices.findIndex((v) => v.x === vertex.x && v.y === vertex.y);
   if (keep === duplicate) return refuse(`Vertex ${duplicate} has no earlier vertex at the same place.`);
-  const renamed = mapLoops(doc, (loop) => loop.map((i) => (i === duplicate ? keep : i)));
-  const cleaned = mapLoops(renamed, (loop) => withoutRepeats(renamed, loop));
-  cleaned.edges = cleaned.edges
-    .map((e) => (e.a === duplicate || e.b === duplicate ? { ...e, a: e.a === duplicate ? keep : e.a, b: e.b === duplicate ? keep : e.b } : e))
-    .filter((e) => e.a !== e.b);
-  return success(compact(cleaned));
+  // The editor's merge: collapsed edges and loops go, records for one pair become one.
+  return mergeVertices(doc, new Map([[duplicate, keep]]));
 }
 
 /** The fix for a problem, when there is an obvious one. */

@@ -1,13 +1,14 @@
 // The 3D view: a three.js renderer over LevelScene with an orbit camera (drag to
-// orbit, right/middle drag to pan, wheel to dolly) and a first-person walk camera
+// orbit, right/middle drag to pan, wheel to dolly), a free-fly camera (F toggles
+// it while the view has focus; see flyCamera.ts) and a first-person walk camera
 // driven by a walker state from the core. Clicking a surface reports it to `onPick`.
-// (A free-fly camera is not built yet.)
 
 import * as THREE from "three";
 import type { LevelDocument } from "../level/types";
+import { FlyCamera } from "./flyCamera";
 import { LevelScene, type Pick } from "./levelScene";
 
-export type CameraMode = "orbit" | "walk";
+export type CameraMode = "orbit" | "fly" | "walk";
 
 export interface WalkView {
   x: number;
@@ -30,6 +31,8 @@ export class View3D {
   private azimuth = -Math.PI / 2;
   private elevation = 0.9;
   private mode: CameraMode = "orbit";
+  private readonly fly = new FlyCamera();
+  private lastFrameTime = 0;
   private dirty = true;
   private frame = 0;
   /** Called when the user clicks a surface (sector floor, ceiling or wall). */
@@ -72,8 +75,33 @@ export class View3D {
   }
 
   setMode(mode: CameraMode): void {
+    if (mode === "fly" && this.mode === "orbit") {
+      // Take off from where the orbit camera is, looking where it looked.
+      this.updateCamera();
+      const p = this.camera.position;
+      this.fly.lookFrom({ x: p.x, y: -p.z, z: p.y }, { x: this.target.x, y: -this.target.z, z: this.target.y });
+    } else if (mode === "orbit" && this.mode === "fly") {
+      // Orbit from where the fly camera is, about a point ahead of it (looking down at least a little).
+      const { x, y, z, yaw, pitch } = this.fly.pose;
+      this.azimuth = Math.PI - yaw;
+      this.elevation = Math.max(0.05, Math.min(1.55, -pitch));
+      const e = this.elevation, a = this.azimuth;
+      this.target.set(x - this.distance * Math.cos(e) * Math.cos(a), z - this.distance * Math.sin(e), -y - this.distance * Math.cos(e) * Math.sin(a));
+    }
+    if (mode !== "fly") this.fly.release();
     this.mode = mode;
     this.invalidate();
+  }
+
+  get cameraMode(): CameraMode {
+    return this.mode;
+  }
+
+  /** The camera's position in map coordinates (z is the height). */
+  cameraPosition(): { x: number; y: number; z: number } {
+    this.updateCamera();
+    const p = this.camera.position;
+    return { x: p.x, y: -p.z, z: p.y };
   }
 
   /** First-person camera for walk mode. */
@@ -107,6 +135,13 @@ export class View3D {
   }
 
   private updateCamera(): void {
+    if (this.mode === "fly") {
+      const { x, y, z } = this.fly.pose;
+      const d = this.fly.direction();
+      this.camera.position.set(x, z, -y);
+      this.camera.lookAt(x + d.x, z + d.z, -(y + d.y));
+      return;
+    }
     if (this.mode !== "orbit") return;
     const e = this.elevation, a = this.azimuth;
     this.camera.position.set(
@@ -119,6 +154,14 @@ export class View3D {
 
   private render(): void {
     this.frame = 0;
+    const now = performance.now();
+    if (this.mode === "fly" && this.fly.moving) {
+      this.fly.step(this.lastFrameTime ? (now - this.lastFrameTime) / 1000 : 1 / 60);
+      this.lastFrameTime = now;
+      this.invalidate();
+    } else {
+      this.lastFrameTime = 0;
+    }
     if (!this.dirty) return;
     this.dirty = false;
     this.updateCamera();
@@ -136,17 +179,36 @@ export class View3D {
   private installInput(): void {
     let drag: { x: number; y: number; button: number; moved: boolean } | undefined;
     this.canvas.addEventListener("contextmenu", (event) => event.preventDefault());
+    // Keys reach the view when it has focus (a click gives it); the fly keys stop there, so the editor's letter keys do not fire.
+    if (!this.canvas.hasAttribute("tabindex")) this.canvas.tabIndex = 0;
+    const onKey = (event: KeyboardEvent, down: boolean) => {
+      if (event.ctrlKey || event.metaKey || event.altKey) return;
+      if (down && (event.key === "f" || event.key === "F") && this.mode !== "walk") {
+        this.setMode(this.mode === "fly" ? "orbit" : "fly");
+      } else if (this.mode !== "fly" || !this.fly.key(event.key, down, event.shiftKey)) {
+        return;
+      }
+      event.preventDefault();
+      event.stopPropagation();
+      this.invalidate();
+    };
+    this.canvas.addEventListener("keydown", (event) => onKey(event, true));
+    this.canvas.addEventListener("keyup", (event) => onKey(event, false));
+    this.canvas.addEventListener("blur", () => this.fly.release());
     this.canvas.addEventListener("pointerdown", (event) => {
       drag = { x: event.clientX, y: event.clientY, button: event.button, moved: false };
       this.canvas.setPointerCapture(event.pointerId);
+      this.canvas.focus({ preventScroll: true });
     });
     this.canvas.addEventListener("pointermove", (event) => {
-      if (!drag || this.mode !== "orbit") return;
+      if (!drag || this.mode === "walk") return;
       const dx = event.clientX - drag.x, dy = event.clientY - drag.y;
       if (Math.abs(dx) + Math.abs(dy) > 2) drag.moved = true;
       drag.x = event.clientX;
       drag.y = event.clientY;
-      if (drag.button === 0) {
+      if (this.mode === "fly") {
+        this.fly.look(dx, dy);
+      } else if (drag.button === 0) {
         this.azimuth += dx * 0.008;
         this.elevation = Math.max(0.05, Math.min(1.55, this.elevation + dy * 0.008));
       } else {
@@ -166,6 +228,7 @@ export class View3D {
       "wheel",
       (event) => {
         event.preventDefault();
+        if (this.mode === "fly") return this.fly.wheel(event.deltaY);
         if (this.mode !== "orbit") return;
         this.distance = Math.max(32, Math.min(60000, this.distance * Math.exp(event.deltaY * 0.0015)));
         this.invalidate();

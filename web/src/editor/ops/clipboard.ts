@@ -2,16 +2,18 @@
 // selection travels between tabs (or editors) as text. The clipboard holds
 // the selected sectors (re-indexed over their own vertices), the edge records
 // on their loops, and the selected things, with positions relative to the
-// selection's lower-left corner.
+// selection's lower-left corner (units' order points too), and the unit
+// groups the copied units join.
 
-import { LEVEL_FORMAT, LEVEL_VERSION, edgeKey, loopArea2, validateLevel, vertexBounds, type Edge, type LevelDocument, type Sector, type Thing, type Vertex } from "../../level";
+import { LEVEL_FORMAT, LEVEL_VERSION, edgeKey, loopArea2, validateLevel, vertexBounds, type Edge, type GroupId, type LevelDocument, type Sector, type Thing, type UnitGroup, type Vertex } from "../../level";
 import { mapSectorLoops, polygonLoops, vertexAt, workingCopy, type Point } from "../doc";
 import { attempt, Refusal, success, type OpResult } from "../result";
 import type { Selection } from "../selection";
 import { carveOrAdd } from "./draw";
 import { deleteSectors, deleteThings } from "./delete";
 import { checkNoTouching } from "./move";
-import { checkSimple, cleanPoints, joinPath } from "./path";
+import { checkSimple, cleanPoints, insertCrossings, joinPath } from "./path";
+import { mapOrder } from "./transform";
 
 export const CLIPBOARD_FORMAT = "wrightwood-clipboard";
 
@@ -22,6 +24,8 @@ export interface ClipboardData {
   edges: Edge[];
   sectors: Sector[];
   things: Thing[];
+  /** The unit groups the copied units join (absent when none). */
+  groups?: UnitGroup[];
 }
 
 /** The selection's sectors and things as clipboard JSON text (vertices and edges select their sectors' geometry only through sectors). */
@@ -51,13 +55,16 @@ export function copySelection(doc: LevelDocument, selection: Pick<Selection, "se
   const things = [...new Set(selection.things)].sort((a, b) => a - b).map((t) => doc.things[t]);
   const box = vertexBounds([...vertices, ...things]);
   const ox = Number.isFinite(box.minX) ? box.minX : 0, oy = Number.isFinite(box.minY) ? box.minY : 0;
+  const joined = new Set(things.flatMap((t) => (t.unit?.group !== undefined ? [groupKey(t.unit.group)] : [])));
+  const groups = (doc.groups ?? []).filter((g) => joined.has(groupKey(g.id)));
   const data: ClipboardData = {
     format: CLIPBOARD_FORMAT,
     version: 1,
     vertices: vertices.map((v) => ({ x: v.x - ox, y: v.y - oy })),
     edges,
     sectors,
-    things: things.map((t) => ({ ...t, x: t.x - ox, y: t.y - oy })),
+    things: things.map((t) => shiftThing(t, -ox, -oy)),
+    ...(groups.length ? { groups: groups.map((g) => (g.order ? { ...g, order: mapOrder(g.order, (p) => ({ x: p.x - ox, y: p.y - oy })) as UnitGroup["order"] } : g)) } : {}),
   };
   return JSON.stringify(data);
 }
@@ -73,10 +80,10 @@ export function readClipboard(text: string): ClipboardData {
   const data = json as Partial<ClipboardData> | null;
   if (!data || typeof data !== "object" || data.format !== CLIPBOARD_FORMAT) throw new Refusal(`The clipboard does not hold Wrightwood geometry (no "format": "${CLIPBOARD_FORMAT}").`);
   if (data.version !== 1) throw new Refusal(`The clipboard holds version ${String(data.version)} geometry; this editor reads version 1. Update the editor that pasted it.`);
-  const level = { format: LEVEL_FORMAT, version: LEVEL_VERSION, name: "clipboard", vertices: data.vertices, edges: data.edges, sectors: data.sectors, things: data.things, scripts: [], moves: [] };
+  const level = { format: LEVEL_FORMAT, version: LEVEL_VERSION, name: "clipboard", vertices: data.vertices, edges: data.edges, sectors: data.sectors, things: data.things, ...(data.groups ? { groups: data.groups } : {}), scripts: [], moves: [] };
   const { document, problems } = validateLevel(level);
   if (!document) throw new Refusal(`The clipboard geometry is broken: ${problems.find((p) => p.severity === "error")?.message ?? "unknown problem"}`);
-  return { format: CLIPBOARD_FORMAT, version: 1, vertices: document.vertices, edges: document.edges, sectors: document.sectors, things: document.things };
+  return { format: CLIPBOARD_FORMAT, version: 1, vertices: document.vertices, edges: document.edges, sectors: document.sectors, things: document.things, ...(document.groups?.length ? { groups: document.groups } : {}) };
 }
 
 /**
@@ -91,7 +98,7 @@ export function paste(doc: LevelDocument, text: string, at: Point): OpResult {
     const data = readClipboard(text);
     if (!Number.isInteger(at.x) || !Number.isInteger(at.y)) throw new Refusal("Paste at a whole map unit position; snap it first.");
     const moved = data.vertices.map((v) => ({ x: v.x + at.x, y: v.y + at.y }));
-    const things = data.things.map((t) => ({ ...t, x: t.x + at.x, y: t.y + at.y }));
+    const things = data.things.map((t) => shiftThing(t, at.x, at.y));
     let work = workingCopy(doc);
     const firstSector = work.sectors.length;
     const single = data.sectors.length === 1 && data.sectors[0].polygons.length === 1 && data.sectors[0].polygons[0].holes.length === 0;
@@ -117,6 +124,10 @@ export function paste(doc: LevelDocument, text: string, at: Point): OpResult {
     }
     const firstThing = work.things.length;
     work.things.push(...things);
+    // Groups the pasted units join: ones the document lacks come along; an existing group with the same id is joined.
+    const have = new Set((work.groups ?? []).map((g) => groupKey(g.id)));
+    const missing = (data.groups ?? []).filter((g) => !have.has(groupKey(g.id)));
+    if (missing.length) work.groups = [...(work.groups ?? []), ...missing.map((g) => (g.order ? { ...g, order: mapOrder(g.order, (p) => ({ x: p.x + at.x, y: p.y + at.y })) as UnitGroup["order"] } : g))];
     return success(work, {
       sectors: Array.from({ length: work.sectors.length - firstSector }, (_, i) => firstSector + i),
       things: things.map((_, i) => firstThing + i),
@@ -124,12 +135,24 @@ export function paste(doc: LevelDocument, text: string, at: Point): OpResult {
   });
 }
 
+/** A group id as a map key (1 and "1" are different ids). */
+function groupKey(id: GroupId): string {
+  return typeof id === "number" ? `n${id}` : `s${id}`;
+}
+
+/** A thing moved by (dx, dy), its unit's order points with it. */
+function shiftThing(thing: Thing, dx: number, dy: number): Thing {
+  const moved: Thing = { ...thing, x: thing.x + dx, y: thing.y + dy };
+  if (thing.order) moved.order = mapOrder(thing.order, (p) => ({ x: p.x + dx, y: p.y + dy }));
+  return moved;
+}
+
 /** Adds a pasted outline as drawing would, on the working copy. */
 function drawOnto(work: LevelDocument, points: Point[], properties: Omit<Sector, "polygons">): OpResult {
   let outline = cleanPoints(points, true);
   checkSimple(outline, true);
   if (loopArea2(outline, outline.map((_, i) => i)) < 0) outline = outline.reverse();
-  return carveOrAdd(work, joinPath(work, outline, true), properties);
+  return carveOrAdd(work, joinPath(work, insertCrossings(work, outline, true), true), properties);
 }
 
 /** Copies the selection and deletes it: the text for the clipboard and the op result. */

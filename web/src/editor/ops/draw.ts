@@ -1,14 +1,16 @@
 // Drawing sectors: a clicked outline (any winding, concave allowed) joins the
-// existing geometry. Outside every sector it becomes a new sector, sharing
-// (as portals) the edges it draws along; inside one sector it is carved out
-// of it: a hole with the new sector filling it when it floats free (a pillar,
-// a platform), or a split when it touches the sector's walls.
+// existing geometry, getting vertices where it crosses existing edges. Its
+// part outside every sector becomes a new sector, sharing (as portals) the
+// edges it draws along and holding the sectors it encloses as islands; its
+// part inside each sector is carved out of that sector: a hole with the new
+// sector filling it when it floats free (a pillar, a platform), or a split
+// when it touches the sector's walls.
 
-import { edgeKey, loopArea2, pointInLoop, type LevelDocument, type Loop, type Polygon, type Sector } from "../../level";
-import { DEFAULT_SECTOR, loopEdgesByPair, place, sectorProperties, usedVertices, workingCopy, type Point } from "../doc";
-import { assemblePolygons, polygonHalfEdges, traceFaces, type HalfEdge } from "../faces";
+import { edgeKey, loopArea2, loopBounds, pointInLoop, type LevelDocument, type Loop, type Polygon, type Sector } from "../../level";
+import { DEFAULT_SECTOR, loopEdgesByPair, sectorProperties, workingCopy, type LoopEdgeRef, type Point } from "../doc";
+import { assemblePolygons, polygonHalfEdges, sameCycle, traceFaces, type HalfEdge } from "../faces";
 import { attempt, Refusal, success, type OpResult } from "../result";
-import { checkPoints, checkSimple, cleanPoints, joinPath, polygonContaining } from "./path";
+import { checkPoints, checkSimple, cleanPoints, insertCrossings, joinPath, polygonContaining } from "./path";
 
 export type SectorProperties = Omit<Sector, "polygons">;
 
@@ -27,7 +29,7 @@ export function drawSector(doc: LevelDocument, points: readonly Point[], propert
     if (area === 0) throw new Refusal("The drawn points are all on one line, so they enclose no floor; draw an outline with some area.");
     if (area < 0) outline = outline.reverse();
     const work = workingCopy(doc);
-    const loop = joinPath(work, outline, true);
+    const loop = joinPath(work, insertCrossings(work, outline, true), true);
     return carveOrAdd(work, loop, properties);
   });
 }
@@ -71,65 +73,103 @@ function signedArea(points: readonly Point[]): number {
 }
 
 /**
- * Adds the counter-clockwise vertex loop `loop` (already joined into `work`)
- * as a sector: free-standing, or carved out of the one sector polygon it lies in.
+ * Adds the counter-clockwise vertex loop `loop` (already joined into `work`,
+ * crossings split) as sectors, the way Build and Doom Builder draw:
+ * - the part inside each existing sector polygon it runs through is carved
+ *   out of it as a new sector with that sector's properties (a pillar when it
+ *   floats free, a split when it meets the walls);
+ * - the part outside every sector becomes one new sector, with the sectors it
+ *   encloses as islands (their outer boundaries become its holes) and every
+ *   edge it shares with a sector a portal.
+ * Only void reached from the drawn edges is filled: a void hole inside an
+ * enclosed sector stays void. Selects the new sectors.
  */
 export function carveOrAdd(work: LevelDocument, loop: Loop, properties?: Partial<SectorProperties>): OpResult {
   const pairs = loopEdgesByPair(work);
-  const hosts = new Map<string, { sector: number; polygon: number }>();
-  let outside: Point | undefined;
-  const cuts: HalfEdge[] = [];
+  const cuts = new Map<string, { sector: number; polygon: number; halfEdges: HalfEdge[] }>();
+  const voidEdges: HalfEdge[] = [];
+  const followed = new Set<number>();
   const n = loop.length;
   for (let k = 0; k < n; k++) {
     const u = loop[k], v = loop[(k + 1) % n];
     const users = pairs.get(edgeKey(u, v));
     if (users) {
-      for (const user of users) {
-        if (user.from === u) hosts.set(`${user.sector}:${user.polygon}`, { sector: user.sector, polygon: user.polygon });
-      }
+      // A sector walking u→v lies inside the loop along it; one walking v→u only is outside, so the new floor meets it there (a portal).
+      const inside = users.find((user) => user.from === u);
+      if (inside) followed.add(inside.sector);
+      else voidEdges.push([u, v]);
       continue;
     }
-    cuts.push([u, v], [v, u]);
     const a = work.vertices[u], b = work.vertices[v];
-    const mx = (a.x + b.x) / 2, my = (a.y + b.y) / 2;
-    const host = polygonContaining(work, mx, my);
-    if (host) hosts.set(`${host.sector}:${host.polygon}`, host);
-    else outside ??= { x: Math.round(mx), y: Math.round(my) };
-  }
-  const list = [...hosts.values()];
-  if (list.length === 0) {
-    const used = usedVertices(work);
-    const enclosed = work.vertices.findIndex((p, i) => used[i] && !loop.includes(i) && pointInLoop(p.x, p.y, work.vertices, loop) === "inside");
-    if (enclosed >= 0) {
-      throw new Refusal(
-        `The new sector would enclose existing geometry (vertex ${enclosed} at ${place(work.vertices[enclosed])}); ` +
-          `draw around the outside of existing sectors by following their edges, or draw inside a sector to carve it.`,
-      );
+    const host = polygonContaining(work, (a.x + b.x) / 2, (a.y + b.y) / 2);
+    if (!host) {
+      voidEdges.push([u, v]);
+      continue;
     }
-    work.sectors.push({ ...DEFAULT_SECTOR, ...properties, polygons: [{ outer: loop, holes: [] }] });
-    return success(work, { sectors: [work.sectors.length - 1] });
+    const key = `${host.sector}:${host.polygon}`;
+    let group = cuts.get(key);
+    if (!group) cuts.set(key, (group = { ...host, halfEdges: [] }));
+    group.halfEdges.push([u, v], [v, u]);
   }
-  const sectors = [...new Set(list.map((h) => h.sector))];
-  if (list.length > 1 || outside) {
-    const names = sectors.length === 1 ? `sector ${sectors[0]}` : `sectors ${sectors.join(", ")}`;
+  const loopPairs = new Set(loop.map((v, k) => edgeKey(v, loop[(k + 1) % n])));
+  const voidPolygons = voidEdges.length ? fillVoid(work, loop, loopPairs, pairs, voidEdges) : [];
+  if (!cuts.size && !voidPolygons.length) {
+    const only = followed.size === 1 ? [...followed][0] : -1;
     throw new Refusal(
-      outside
-        ? `The new sector lies partly inside ${names} and partly outside (near ${place(outside)}); draw it entirely inside one sector or entirely outside.`
-        : `The new sector would overlap ${names}; draw it inside one sector, or split the sectors with lines instead.`,
+      only >= 0 && work.sectors[only].polygons.some((polygon) => sameCycle(polygon.outer, loop))
+        ? `Sector ${only} already has exactly this outline; select it and change its properties instead.`
+        : "The outline runs only along existing sectors' edges and encloses no new floor; select those sectors instead.",
     );
   }
-  const { sector: s, polygon: p } = list[0];
-  const host = work.sectors[s];
-  const pieces = assemblePolygons(work.vertices, traceFaces(work.vertices, [...polygonHalfEdges(host.polygons[p]), ...cuts]));
-  const loopPairs = new Set(loop.map((v, k) => edgeKey(v, loop[(k + 1) % n])));
-  const inside: Polygon[] = [], rest: Polygon[] = [];
-  for (const piece of pieces) (pieceInsideLoop(work, piece, loop, loopPairs) ? inside : rest).push(piece);
-  if (rest.length === 0) throw new Refusal(`Sector ${s} already has exactly this outline; select it and change its properties instead.`);
-  const polygons = host.polygons.slice();
-  polygons.splice(p, 1, ...rest);
-  work.sectors[s] = { ...host, polygons };
-  work.sectors.push({ ...sectorProperties(host), ...properties, polygons: inside });
-  return success(work, { sectors: [work.sectors.length - 1] });
+  // Carve each host polygon: its pieces inside the loop go to a new sector per host sector.
+  const carved = new Map<number, Polygon[]>();
+  const replaced = new Map<string, Polygon[]>();
+  for (const group of cuts.values()) {
+    const host = work.sectors[group.sector];
+    const pieces = assemblePolygons(work.vertices, traceFaces(work.vertices, [...polygonHalfEdges(host.polygons[group.polygon]), ...group.halfEdges]));
+    const inside: Polygon[] = [], rest: Polygon[] = [];
+    for (const piece of pieces) (pieceInsideLoop(work, piece, loop, loopPairs) ? inside : rest).push(piece);
+    if (rest.length === 0) throw new Refusal(`The outline covers all of sector ${group.sector}'s polygon ${group.polygon} yet cuts through it; draw it again without lines inside that sector.`);
+    replaced.set(`${group.sector}:${group.polygon}`, rest);
+    carved.set(group.sector, [...(carved.get(group.sector) ?? []), ...inside]);
+  }
+  const created: number[] = [];
+  const hostSectors = [...carved.keys()].sort((p, q) => p - q);
+  const originals = work.sectors.slice();
+  for (const s of hostSectors) {
+    const host = originals[s];
+    work.sectors[s] = { ...host, polygons: host.polygons.flatMap((polygon, p) => replaced.get(`${s}:${p}`) ?? [polygon]) };
+    created.push(work.sectors.length);
+    work.sectors.push({ ...sectorProperties(host), ...properties, polygons: carved.get(s)! });
+  }
+  if (voidPolygons.length) {
+    created.push(work.sectors.length);
+    work.sectors.push({ ...DEFAULT_SECTOR, ...properties, polygons: voidPolygons });
+  }
+  return success(work, { sectors: created });
+}
+
+/**
+ * The polygons of the void inside the loop that the drawn edges reach: traced
+ * from the loop's edges over empty space (`voidEdges`) and, reversed, every
+ * wall (a loop edge with floor on one side only) strictly inside the loop.
+ */
+function fillVoid(work: LevelDocument, loop: Loop, loopPairs: Set<number>, pairs: Map<number, LoopEdgeRef[]>, voidEdges: HalfEdge[]): Polygon[] {
+  const halfEdges: HalfEdge[] = voidEdges.slice();
+  const box = loopBounds(work.vertices, loop);
+  for (const [key, users] of pairs) {
+    if (loopPairs.has(key)) continue;
+    for (const user of users) {
+      if (users.some((other) => other.from === user.to && other.to === user.from)) continue; // a portal: floor on both sides
+      const a = work.vertices[user.from], b = work.vertices[user.to];
+      const mx = (a.x + b.x) / 2, my = (a.y + b.y) / 2;
+      if (mx <= box.minX || mx >= box.maxX || my <= box.minY || my >= box.maxY) continue;
+      if (pointInLoop(mx, my, work.vertices, loop) === "inside") halfEdges.push([user.to, user.from]);
+    }
+  }
+  const drawn = new Set(voidEdges.map(([u, v]) => `${u}>${v}`));
+  const polygons = assemblePolygons(work.vertices, traceFaces(work.vertices, halfEdges));
+  return polygons.filter((polygon) => polygon.outer.some((v, k) => drawn.has(`${v}>${polygon.outer[(k + 1) % polygon.outer.length]}`)));
 }
 
 /** Whether a traced piece lies inside the drawn loop (its edges off the loop decide). */

@@ -1,10 +1,11 @@
 // Turning clicked points into a path of vertex indices that joins the
 // existing geometry: points on vertices reuse them, points on edges split
-// them, existing vertices the path runs through are inserted, and a path that
-// crosses an existing edge away from a vertex is refused.
+// them, existing vertices the path runs through are inserted, and crossings
+// with existing edges get vertices first (insertCrossings); joinPath refuses
+// a path that still crosses an edge away from a vertex.
 
 import { MAX_COORDINATE, cross, edgeKey, pointInPolygon, segmentContact, type LevelDocument } from "../../level";
-import { allLoopEdges, dedupeClosed, place, samePoint, usedVertices, vertexFor, verticesAlong, type Point } from "../doc";
+import { allLoopEdges, dedupeClosed, place, samePoint, splitEdgeAt, usedVertices, vertexAt, vertexFor, verticesAlong, type Point } from "../doc";
 import { Refusal } from "../result";
 
 /** Refuses points that are not integers within the coordinate limit. */
@@ -76,46 +77,60 @@ export function joinPath(work: LevelDocument, points: readonly Point[], closed: 
 }
 
 /**
- * The points with every point where a segment properly crosses an existing
- * loop edge inserted, when that point is on whole map units (a split line
- * may run across walls and portals); a crossing between map units is refused.
+ * The points with a vertex added to `work` wherever a segment properly
+ * crosses an existing loop edge, and that edge split there (in every loop
+ * using it), so the drawing can join the geometry it runs across. The exact
+ * crossing (a rational point) is used when it falls on whole map units, else
+ * it is rounded to the nearest: the crossed edge then bends by under a unit,
+ * and the store's validation refuses the result if that breaks anything.
+ * `closed` also treats the segment from the last point back to the first.
  */
-export function withCrossings(doc: LevelDocument, points: readonly Point[]): Point[] {
-  const existing = allLoopEdges(doc);
+export function insertCrossings(work: LevelDocument, points: readonly Point[], closed: boolean): Point[] {
   const result: Point[] = [];
-  for (let i = 0; i < points.length; i++) {
+  const n = points.length;
+  for (let i = 0; i < n; i++) {
     const a = points[i];
     result.push(a);
-    if (i + 1 === points.length) break;
-    const b = points[i + 1];
-    const found: { p: Point; t: number }[] = [];
-    for (const e of existing) {
-      const c = doc.vertices[e.from], d = doc.vertices[e.to];
+    if (i + 1 === n && !closed) break;
+    const b = points[(i + 1) % n];
+    const found: { p: Point; t: number; from: number; to: number }[] = [];
+    const seen = new Set<number>();
+    for (const e of allLoopEdges(work)) {
+      const key = edgeKey(e.from, e.to);
+      if (seen.has(key)) continue;
+      const c = work.vertices[e.from], d = work.vertices[e.to];
       if (segmentContact(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y) !== "proper") continue;
-      const p = integerCrossing(a, b, c, d);
-      if (!p) {
-        throw new Refusal(
-          `The line ${place(a)}–${place(b)} crosses the edge ${place(c)}–${place(d)} between whole map units; ` +
-            `move the line so it crosses at a grid point, or end it on the edge.`,
-        );
-      }
-      if (!found.some((f) => samePoint(f.p, p))) found.push({ p, t: Math.abs(p.x - a.x) + Math.abs(p.y - a.y) });
+      seen.add(key);
+      found.push({ ...roundedCrossing(a, b, c, d), from: e.from, to: e.to });
     }
     found.sort((p, q) => p.t - q.t);
-    for (const f of found) result.push(f.p);
+    for (const f of found) {
+      if (samePoint(f.p, a) || samePoint(f.p, b)) continue;
+      if (vertexAt(work, f.p.x, f.p.y) < 0) {
+        work.vertices.push({ x: f.p.x, y: f.p.y });
+        splitEdgeAt(work, f.from, f.to, work.vertices.length - 1);
+      }
+      if (!samePoint(result[result.length - 1], f.p)) result.push(f.p);
+    }
   }
   return result;
 }
 
-/** Where segments a–b and c–d cross (known to cross properly), if on whole map units; exact with BigInt. */
-function integerCrossing(a: Point, b: Point, c: Point, d: Point): Point | undefined {
+/** Where segments a–b and c–d cross (known to cross properly), rounded to map units, and how far along a–b (0..1). Exact with BigInt. */
+function roundedCrossing(a: Point, b: Point, c: Point, d: Point): { p: Point; t: number } {
   const d1 = BigInt(cross(c.x, c.y, d.x, d.y, a.x, a.y));
   const d2 = BigInt(cross(c.x, c.y, d.x, d.y, b.x, b.y));
   const denominator = d1 - d2;
   const nx = BigInt(a.x) * denominator + d1 * BigInt(b.x - a.x);
   const ny = BigInt(a.y) * denominator + d1 * BigInt(b.y - a.y);
-  if (nx % denominator !== 0n || ny % denominator !== 0n) return undefined;
-  return { x: Number(nx / denominator), y: Number(ny / denominator) };
+  return { p: { x: roundQuotient(nx, denominator), y: roundQuotient(ny, denominator) }, t: Number(d1) / Number(denominator) };
+}
+
+/** n / d rounded to the nearest integer (halves away from zero), exactly. */
+function roundQuotient(n: bigint, d: bigint): number {
+  if (d < 0n) (n = -n), (d = -d);
+  const q = n >= 0n ? (2n * n + d) / (2n * d) : -((-2n * n + d) / (2n * d));
+  return Number(q);
 }
 
 /** The sector polygon whose interior strictly contains p, or undefined. */

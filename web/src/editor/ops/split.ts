@@ -5,7 +5,7 @@ import { edgeKey, loopArea2, pointOnSegment, type LevelDocument, type Polygon } 
 import { compact, loopEdgesByPair, place, sectorProperties, vertexAt, workingCopy, splitEdgeAt, type Point } from "../doc";
 import { assemblePolygons, polygonHalfEdges, traceFaces, type HalfEdge } from "../faces";
 import { attempt, Refusal, success, type OpResult } from "../result";
-import { checkPoints, checkSimple, cleanPoints, joinPath, polygonContaining, withCrossings } from "./path";
+import { checkPoints, checkSimple, cleanPoints, joinPath, polygonContaining, insertCrossings } from "./path";
 
 /**
  * Inserts a vertex at `point` on the edge a–b, in every loop that uses it
@@ -34,8 +34,8 @@ export function splitEdge(doc: LevelDocument, a: number, b: number, point: Point
 /**
  * Splits sectors along a polyline. The line may start and end on vertices or
  * on edges (which are split there), may pass through existing vertices, and
- * may run along existing edges for part of its way, and may cross walls at
- * grid points (they are split there): each stretch of it that crosses a
+ * may run along existing edges for part of its way, and may cross walls
+ * (they are split there, see insertCrossings): each stretch of it that crosses a
  * sector's interior from boundary to boundary cuts that sector; stretches
  * outside every sector are ignored.
  * The larger piece keeps the sector's index; the others become new sectors
@@ -50,7 +50,7 @@ export function splitSectorByLine(doc: LevelDocument, points: readonly Point[]):
     checkPoints(line);
     checkSimple(line, false);
     const work = workingCopy(doc);
-    const path = joinPath(work, withCrossings(doc, line), false);
+    const path = joinPath(work, insertCrossings(work, line, false), false);
     const pairs = loopEdgesByPair(work);
     const cuts = new Map<string, { sector: number; polygon: number; halfEdges: HalfEdge[] }>();
     for (let i = 0; i + 1 < path.length; i++) {

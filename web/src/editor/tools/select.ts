@@ -1,20 +1,31 @@
 // The select tool for the vertices, edges, sectors and things modes: click to
 // select (shift adds or removes), drag on empty space for a box (shift adds),
 // drag a selected item to move the selection — one transaction, so one undo
-// step, snapped to the grid by the grabbed point.
+// step, snapped to the grid by the grabbed point. When a dragged vertex comes
+// within the snap radius of a vertex the drag does not move, the drag snaps
+// it onto that vertex instead, and every moved vertex that lands on another
+// vertex is merged into it on release (Doom Builder style).
+// Alt+drag on a selected item rotates the selection about its centre
+// instead, in 15° steps (shift: 1°).
 //
 // States: idle → pointing (pressed, not yet moved) → dragging | boxing → idle.
 
 import type { LevelDocument } from "../../level";
 import type { Point } from "../doc";
 import { boxFrom, edgesInBox, pickEdge, pickSector, pickThing, pickVertex, sectorsInBox, thingsInBox, verticesInBox } from "../hit";
-import { moveEdges, moveSectors, moveThings, moveVertices } from "../ops/move";
+import { edgeIndexOf } from "../edgeIndex";
+import { moveAndMerge } from "../ops/merge";
+import { moveThings } from "../ops/move";
+import { rotateSelection, selectionCentre, selectionVertices } from "../ops/transform";
 import type { OpResult } from "../result";
 import { combine, combineEdges, sameEdge, type EditMode, type EdgePair, type Selection } from "../selection";
 import { snapToGrid } from "../snap";
 import type { Tool, ToolContext, ToolKeyEvent, ToolOverlay, ToolPointerEvent } from "./tool";
 
 type SelectMode = Exclude<EditMode, "draw">;
+
+/** A drag snaps onto nearby vertices by looking at this many of its vertices at most (a huge selection snaps to the grid only). */
+const VERTEX_SNAP_LIMIT = 1024;
 
 type Hit = { kind: "vertex"; index: number } | { kind: "edge"; pair: EdgePair } | { kind: "sector"; index: number } | { kind: "thing"; index: number };
 
@@ -26,6 +37,8 @@ export class SelectTool implements Tool {
   private cursor: Point | undefined;
   private pressedOnSelected = false;
   private pressedHit: Hit | undefined;
+  /** Whether the drag rotates (Alt held at the press) rather than moves. */
+  private rotating = false;
 
   constructor(private readonly context: ToolContext, public mode: SelectMode) {}
 
@@ -104,6 +117,7 @@ export class SelectTool implements Tool {
     this.pressedOnSelected = hit ? this.isSelected(hit, this.store.selection) : false;
     if (hit && !this.pressedOnSelected) this.select(hit, !!event.shift);
     this.grab = hit ? this.grabPoint(hit, event) : undefined;
+    this.rotating = !!event.alt;
     this.phase = "pointing";
   }
 
@@ -114,7 +128,7 @@ export class SelectTool implements Tool {
       if (!moved) return;
       if (this.grab && this.pressedHit && this.isSelected(this.pressedHit, this.store.selection)) {
         this.phase = "dragging";
-        this.store.begin(this.dragLabel());
+        this.store.begin(this.rotating ? "Rotate selection" : this.dragLabel());
       } else {
         this.phase = "boxing";
       }
@@ -131,24 +145,91 @@ export class SelectTool implements Tool {
   private offset(event: ToolPointerEvent): { dx: number; dy: number } {
     const grab = this.grab!, press = this.pressAt!;
     const raw = { x: grab.x + event.x - press.x, y: grab.y + event.y - press.y };
+    if (this.mode !== "things" && this.context.snap.snapToGeometry) {
+      const onto = this.vertexSnap(raw.x - grab.x, raw.y - grab.y);
+      if (onto) return onto;
+    }
     const target = this.context.snap.snapToGrid ? snapToGrid(raw, this.context.snap.grid) : { x: Math.round(raw.x), y: Math.round(raw.y) };
     return { dx: target.x - grab.x, dy: target.y - grab.y };
   }
 
-  private moveOp(doc: LevelDocument, dx: number, dy: number): OpResult {
-    const s = this.store.selection;
-    switch (this.mode) {
-      case "vertices": return moveVertices(doc, s.vertices, dx, dy);
-      case "edges": return moveEdges(doc, s.edges, dx, dy);
-      case "sectors": return moveSectors(doc, s.sectors, dx, dy);
-      case "things": return moveThings(doc, s.things, dx, dy);
+  /**
+   * The offset that puts a dragged vertex exactly on a vertex the drag does
+   * not move, when one comes within the snap radius at the unsnapped offset
+   * (dx, dy) — the closest such pair wins; undefined when none does. Looks at
+   * up to VERTEX_SNAP_LIMIT dragged vertices (the grabbed one first).
+   */
+  private vertexSnap(dx: number, dy: number): { dx: number; dy: number } | undefined {
+    const start = this.store.transactionStart ?? this.store.doc;
+    const radius = this.context.snap.radius;
+    const index = edgeIndexOf(start);
+    const moving = this.draggedVertices(start);
+    const grabbed = this.pressedHit?.kind === "vertex" ? this.pressedHit.index : -1;
+    let best: { dx: number; dy: number } | undefined, bestDistance = radius;
+    const tryVertex = (v: number) => {
+      const p = start.vertices[v], x = p.x + dx, y = p.y + dy;
+      index.query({ minX: x - radius, minY: y - radius, maxX: x + radius, maxY: y + radius }, (e) => {
+        for (const w of [index.from[e], index.to[e]]) {
+          if (moving.has(w)) continue;
+          const q = start.vertices[w];
+          const d = Math.hypot(q.x - x, q.y - y);
+          if (d < bestDistance || (d === bestDistance && !best)) (bestDistance = d), (best = { dx: q.x - p.x, dy: q.y - p.y });
+        }
+      });
+    };
+    if (grabbed >= 0) tryVertex(grabbed);
+    let looked = 0;
+    for (const v of moving) {
+      if (v === grabbed || !index.incident(v).length) continue;
+      if (++looked > VERTEX_SNAP_LIMIT) break;
+      tryVertex(v);
     }
+    return best;
+  }
+
+  private draggedCache: { doc: LevelDocument; selection: Selection; vertices: Set<number> } | undefined;
+
+  /** The vertices the drag moves (cached per start document and selection). */
+  private draggedVertices(doc: LevelDocument): Set<number> {
+    const s = this.store.selection;
+    if (this.draggedCache?.doc === doc && this.draggedCache.selection === s) return this.draggedCache.vertices;
+    const vertices = this.mode === "things" ? new Set<number>() : selectionVertices(doc, { vertices: this.mode === "vertices" ? s.vertices : [], edges: this.mode === "edges" ? s.edges : [], sectors: this.mode === "sectors" ? s.sectors : [] });
+    this.draggedCache = { doc, selection: s, vertices };
+    return vertices;
+  }
+
+  /** The selection of the current mode only (what a drag carries). */
+  private modeSelection(): Selection {
+    const s = this.store.selection;
+    const only = (kind: SelectMode) => this.mode === kind;
+    return { mode: s.mode, vertices: only("vertices") ? s.vertices : [], edges: only("edges") ? s.edges : [], sectors: only("sectors") ? s.sectors : [], things: only("things") ? s.things : [] };
+  }
+
+  /** The rotation a drag from the press point to `event` makes about the selection's centre, in whole steps (15°, or 1° with shift), within ±180°. */
+  private dragAngle(start: LevelDocument, event: ToolPointerEvent): number {
+    const selection = this.modeSelection();
+    const c = selectionCentre(start, selectionVertices(start, selection), selection.things);
+    const press = this.pressAt!;
+    const turn = Math.atan2(event.y - c.y, event.x - c.x) - Math.atan2(press.y - c.y, press.x - c.x);
+    const step = event.shift ? 1 : 15;
+    const degrees = Math.round((turn * 180) / Math.PI / step) * step;
+    return (((degrees % 360) + 540) % 360) - 180 + 0;
+  }
+
+  private moveOp(doc: LevelDocument, dx: number, dy: number): OpResult {
+    if (this.mode === "things") return moveThings(doc, this.store.selection.things, dx, dy);
+    return moveAndMerge(doc, this.draggedVertices(doc), dx, dy);
   }
 
   /** Shows the move for this pointer position; a refused move leaves the last good preview. */
   private preview(event: ToolPointerEvent): OpResult | undefined {
     const start = this.store.transactionStart;
     if (!start) return undefined;
+    if (this.rotating) {
+      const result = rotateSelection(start, this.modeSelection(), this.dragAngle(start, event));
+      this.store.preview(result);
+      return result;
+    }
     const { dx, dy } = this.offset(event);
     const result = this.moveOp(start, dx, dy);
     this.store.preview(result);
@@ -160,6 +241,8 @@ export class SelectTool implements Tool {
     this.phase = "idle";
     if (phase === "dragging") {
       // Released where the move is refused: nothing moves (not the last good preview).
+      const start = this.store.transactionStart;
+      const offset = this.offset(event);
       const last = this.preview(event);
       if (last && !last.ok) {
         this.store.cancel();
@@ -167,6 +250,7 @@ export class SelectTool implements Tool {
       } else {
         const result = this.store.commit();
         if (!result.ok) this.context.notify(result.message);
+        else if (start && !this.rotating && result.doc.vertices.length !== start.vertices.length) this.reselectAfterMerge(start, result.doc, offset);
       }
     } else if (phase === "boxing" && this.pressAt) {
       this.selectBox(boxFrom(this.pressAt, event), !!event.shift);
@@ -177,6 +261,25 @@ export class SelectTool implements Tool {
     }
     this.pressAt = undefined;
     this.pressedHit = undefined;
+  }
+
+  /**
+   * A merge renumbered the vertices (and may have removed sectors): the
+   * selection follows its vertices by where they ended up.
+   */
+  private reselectAfterMerge(start: LevelDocument, doc: LevelDocument, offset: { dx: number; dy: number }): void {
+    const moving = this.draggedVertices(start);
+    const at = new Map<string, number>();
+    doc.vertices.forEach((p, v) => at.set(`${p.x},${p.y}`, v));
+    const follow = (v: number) => {
+      const p = start.vertices[v];
+      return moving.has(v) ? at.get(`${p.x + offset.dx},${p.y + offset.dy}`) : at.get(`${p.x},${p.y}`);
+    };
+    const s = this.store.selection;
+    const vertices = [...new Set(s.vertices.map(follow).filter((v): v is number => v !== undefined))];
+    const edges = s.edges.map(([a, b]) => [follow(a), follow(b)] as const).filter((e): e is readonly [number, number] => e[0] !== undefined && e[1] !== undefined && e[0] !== e[1]);
+    const sectors = doc.sectors.length === start.sectors.length ? s.sectors : [];
+    this.store.setSelection({ vertices, edges, sectors });
   }
 
   private selectBox(box: ReturnType<typeof boxFrom>, add: boolean): void {

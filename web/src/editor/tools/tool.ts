@@ -10,6 +10,8 @@ export interface ToolPointerEvent {
   x: number;
   y: number;
   shift?: boolean;
+  /** Alt (Option) held: a drag of the selection rotates it instead of moving it. */
+  alt?: boolean;
   /** 0 primary, 2 secondary. */
   button?: number;
 }
