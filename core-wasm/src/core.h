@@ -129,7 +129,25 @@ typedef struct wwGrid
 	uint32_t mixedCount;
 	uint32_t candidateCount;
 	uint32_t segCount;
+	// A row is rebuilt on its own by a patch (patch.c), written at the end of the
+	// stream and segEdge, and its old place left unused; so rows need not be in
+	// order, and streamLength / segCount are write cursors, not totals. A fresh build
+	// lays the rows out in order with no gaps and no spare capacity.
+	struct wwGridRow* rows;  // per row: where its records and segments are
+	uint32_t streamCapacity; // words allocated for stream
+	uint32_t segCapacity;    // entries allocated for segEdge
+	uint32_t streamUsed;     // words of stream in rows (the rest is gaps)
+	uint32_t entryCount;     // segments in rows (the (cell, edge) entries)
+	double cellsPerEdge;     // as loaded, so a patch sizes the grid as a fresh load would
+	size_t bytes;            // heap bytes of the arrays above (part of the level's heapBytes)
 } wwGrid;
+
+typedef struct wwGridRow
+{
+	uint32_t streamStart, streamLength; // the row's mixed records: stream[start .. start + length)
+	uint32_t segStart, segLength;       // their segments' edges: segEdge[start .. start + length)
+	uint32_t streamRoom, segRoom;       // space the row may grow into in place (>= lengths)
+} wwGridRow;
 
 struct wwLevel
 {
@@ -137,18 +155,49 @@ struct wwLevel
 	wwSector* sectors;
 	wwLoop* loops;
 	wwEdge* edges;
+	// The edge ends at each vertex, for vertex moves (patch.c):
+	// vertexEnds[vertexEndStart[v] .. vertexEndStart[v + 1]) holds edge << 1 | end,
+	// end 0 for the edge's a, 1 for its b.
+	uint32_t* vertexEndStart;
+	uint32_t* vertexEnds;
 	int32_t minX, minY, maxX, maxY; // vertex bounds of all edges (map units)
 	wwGrid grid;
 	size_t heapBytes;
+	uint32_t patchRows;         // grid rows rebuilt by the last patch
+	uint32_t patchFullRebuilds; // patches that rebuilt the whole grid
 };
 
 // level.c
 const wwLevel* ww_GetLevel(const wwContext* context, wwLevelId id);
+// The same level, for the patch functions that change it in place.
+wwLevel* ww_GetMutableLevel(wwContext* context, wwLevelId id);
+// |sum of signed loop areas| * 2 of a sector from its edges.
+int64_t ww_SectorDoubleArea(const wwLevel* level, const wwSector* s);
+// Edge bounds of the level into minX .. maxY (all 0 without edges).
+void ww_ComputeBounds(const wwLevel* level, int32_t* minX, int32_t* minY, int32_t* maxX, int32_t* maxY);
 
 // grid.c: build the index; returns false on allocation failure.
 bool ww_BuildGrid(wwContext* context, wwLevel* level, double cellsPerEdge);
 void ww_DestroyGrid(wwContext* context, wwLevel* level);
 void* ww_LevelAlloc(wwContext* context, wwLevel* level, size_t size);
+// Rows of cells touched by edge e (expanded by the cell margin), clamped to the grid.
+void ww_EdgeRowRange(const wwGrid* g, const wwEdge* e, int32_t* j0, int32_t* j1);
+// Rebuild the whole grid for the level's current edges (same cellsPerEdge); on
+// failure the old grid stays and false is returned.
+bool ww_RebuildGrid(wwContext* context, wwLevel* level);
+typedef enum wwGridPatchResult
+{
+	WW_GRID_PATCHED = 0,    // the marked rows were rebuilt
+	WW_GRID_NEEDS_FULL = 1, // a fresh load would size the grid differently: rebuild it all
+	WW_GRID_FAILED = 2,     // out of memory or geometry a fresh build rejects too; grid unchanged
+} wwGridPatchResult;
+// Rebuild the rows j with rowMark[j] != 0 for the level's current edges and ranks,
+// given the level bounds (so the grid's size and origin) did not change. The result
+// is the grid a fresh load would build, byte for byte.
+wwGridPatchResult ww_PatchGrid(wwContext* context, wwLevel* level, const uint8_t* rowMark);
+// Feeds the grid to `words` (a hash step) row by row, with offsets relative to each
+// row, so a patched grid (rows moved, gaps) hashes like the fresh one.
+void ww_HashGrid(const wwGrid* g, uint64_t* h, uint64_t (*words)(uint64_t, const uint32_t*, size_t));
 
 // geometry.c: a body whose size decides which portals are walls for it (NULL: only solid edges).
 typedef struct wwBody

@@ -304,12 +304,14 @@ static void ww_FreeLevel(wwContext* context, wwLevel* level)
 	ww_Free(context, level->sectors);
 	ww_Free(context, level->loops);
 	ww_Free(context, level->edges);
+	ww_Free(context, level->vertexEndStart);
+	ww_Free(context, level->vertexEnds);
 	ww_Free(context, level);
 }
 
 // Sum of signed loop areas, doubled, exact in 64 bits for any sane map; wraps (no UB)
 // for adversarial self-overlapping loops.
-static int64_t ww_SectorDoubleArea(const wwLevel* level, const wwSector* s)
+int64_t ww_SectorDoubleArea(const wwLevel* level, const wwSector* s)
 {
 	uint64_t sum = 0;
 	for (uint32_t i = 0; i < s->edgeCount; ++i)
@@ -430,6 +432,70 @@ static void ww_ReadLevel(const uint8_t* b, const wwCounts* c, wwLevel* level)
 	}
 }
 
+void ww_ComputeBounds(const wwLevel* level, int32_t* minX, int32_t* minY, int32_t* maxX, int32_t* maxY)
+{
+	int32_t x0 = INT32_MAX, y0 = INT32_MAX, x1 = INT32_MIN, y1 = INT32_MIN;
+	for (uint32_t i = 0; i < level->edgeCount; ++i)
+	{
+		const wwEdge* e = level->edges + i;
+		x0 = e->ax < x0 ? e->ax : x0;
+		y0 = e->ay < y0 ? e->ay : y0;
+		x1 = e->ax > x1 ? e->ax : x1;
+		y1 = e->ay > y1 ? e->ay : y1;
+	}
+	if (level->edgeCount == 0)
+		x0 = y0 = x1 = y1 = 0;
+	*minX = x0, *minY = y0, *maxX = x1, *maxY = y1;
+}
+
+// The vertex -> edge ends index (see wwLevel.vertexEnds), from the blob's edge records.
+static bool ww_IndexVertexEnds(wwContext* context, const uint8_t* b, const wwCounts* c, wwLevel* level)
+{
+	level->vertexEndStart = ww_LevelAlloc(context, level, sizeof(uint32_t) * ((size_t)c->v + 1));
+	level->vertexEnds = ww_LevelAlloc(context, level, sizeof(uint32_t) * 2 * (size_t)c->e);
+	if (level->vertexEndStart == NULL || level->vertexEnds == NULL)
+		return false;
+	uint32_t* start = level->vertexEndStart;
+	memset(start, 0, sizeof(uint32_t) * ((size_t)c->v + 1));
+	for (int pass = 0; pass < 2; ++pass)
+	{
+		for (uint32_t li = 0; li < c->l; ++li)
+		{
+			uint32_t first = ww_ReadU32(b + c->loopOffset + WW_LOOP_SIZE * li);
+			uint32_t count = ww_ReadU32(b + c->loopOffset + WW_LOOP_SIZE * li + 4);
+			for (uint32_t k = 0; k < count; ++k)
+			{
+				uint32_t ei = first + k, ni = first + (k + 1 == count ? 0 : k + 1);
+				uint32_t va = ww_ReadU32(b + c->edgeOffset + WW_EDGE_SIZE * ei);
+				uint32_t vb = ww_ReadU32(b + c->edgeOffset + WW_EDGE_SIZE * ni);
+				if (pass == 0)
+				{
+					start[va + 1] += 1;
+					start[vb + 1] += 1;
+				}
+				else
+				{
+					level->vertexEnds[start[va]++] = ei << 1;
+					level->vertexEnds[start[vb]++] = ei << 1 | 1u;
+				}
+			}
+		}
+		if (pass == 0)
+		{
+			for (uint32_t v = 0; v < c->v; ++v)
+				start[v + 1] += start[v];
+		}
+		else
+		{
+			// The fill advanced each start to the next vertex's: shift back.
+			for (uint32_t v = c->v; v > 0; --v)
+				start[v] = start[v - 1];
+			start[0] = 0;
+		}
+	}
+	return true;
+}
+
 static void ww_LogLoaded(const wwContext* context, const wwLevel* level)
 {
 	char text[160];
@@ -499,6 +565,11 @@ wwLevelId wwCreateLevel(wwContext* context, const wwLevelDef* def, wwLoadResult*
 		return ww_OutOfMemory(result, "out of memory allocating level arrays");
 	}
 	ww_ReadLevel(b, &c, level);
+	if (!ww_IndexVertexEnds(context, b, &c, level))
+	{
+		ww_FreeLevel(context, level);
+		return ww_OutOfMemory(result, "out of memory allocating level arrays");
+	}
 	double cellsPerEdge = def->cellsPerEdge > 0.0 ? def->cellsPerEdge : WW_DEFAULT_CELLS_PER_EDGE;
 	if (!ww_RankSectors(context, level) || !ww_BuildGrid(context, level, cellsPerEdge))
 	{
@@ -523,6 +594,11 @@ const wwLevel* ww_GetLevel(const wwContext* context, wwLevelId id)
 		return NULL;
 	}
 	return slot->level;
+}
+
+wwLevel* ww_GetMutableLevel(wwContext* context, wwLevelId id)
+{
+	return ww_GetLevel(context, id) != NULL ? context->slots[id.index1 - 1].level : NULL;
 }
 
 void wwDestroyLevel(wwContext* context, wwLevelId id)
@@ -590,12 +666,14 @@ wwLevelStats wwLevel_GetStats(const wwContext* context, wwLevelId id)
 	s.gridHeight = (uint32_t)level->grid.height;
 	s.cellSize = (uint32_t)level->grid.cellSize;
 	s.mixedCells = level->grid.mixedCount;
-	s.cellEdgeEntries = level->grid.segCount;
+	s.cellEdgeEntries = level->grid.entryCount;
 	s.candidateEntries = level->grid.candidateCount;
 	s.heapBytes = level->heapBytes;
 	s.boundsMinX = level->minX;
 	s.boundsMinY = level->minY;
 	s.boundsMaxX = level->maxX;
 	s.boundsMaxY = level->maxY;
+	s.patchRows = level->patchRows;
+	s.patchFullRebuilds = level->patchFullRebuilds;
 	return s;
 }

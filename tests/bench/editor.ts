@@ -94,7 +94,7 @@ async function measureLevel(page: Page, label: string): Promise<Row[]> {
   const canvas = (await page.locator("#plan-canvas").boundingBox())!;
   const cx = canvas.x + canvas.width / 2, cy = canvas.y + canvas.height / 2;
   await settle(page);
-  await api(page, (w) => (w.frameTimes(), w.coreLatencies(), w.coreLoadTimes()));
+  await api(page, (w) => (w.frameTimes(), w.coreLatencies(), w.coreLoadTimes(), w.coreReachTimes()));
 
   // Pan (right drag) and zoom (wheel).
   await page.mouse.move(cx, cy);
@@ -130,7 +130,7 @@ async function measureLevel(page: Page, label: string): Promise<Row[]> {
   await settle(page);
   at = await screenOf(page, target.x, target.y);
   await page.keyboard.press("v");
-  await api(page, (w) => (w.frameTimes(), w.coreLatencies(), w.coreLoadTimes()));
+  await api(page, (w) => (w.frameTimes(), w.coreLatencies(), w.coreLoadTimes(), w.coreReachTimes()));
   await page.mouse.move(at.x, at.y);
   await page.mouse.down();
   for (let i = 1; i <= 40; i++) {
@@ -142,6 +142,7 @@ async function measureLevel(page: Page, label: string): Promise<Row[]> {
   const drag = await api(page, (w) => w.frameTimes());
   const dragLatency = await api(page, (w) => w.coreLatencies());
   const dragLoads = await api(page, (w) => w.coreLoadTimes());
+  const dragReach = await api(page, (w) => w.coreReachTimes());
   if (process.env.BENCH_RAW) console.log(label, "drag frames", drag.map(Math.round).join(" "), "latencies", dragLatency.map(Math.round).join(" "), "loads", dragLoads.map(Math.round).join(" "));
   rows.push({ measure: `${label}: script per frame, vertex drag (p95 of ${drag.length} frames)`, value: percentile(drag, 95), unit: "ms", anchor: 8 });
 
@@ -149,10 +150,12 @@ async function measureLevel(page: Page, label: string): Promise<Row[]> {
   await page.keyboard.press("s");
   await page.mouse.click(at.x + 10, at.y + 10);
   rows.push({ measure: `${label}: drag preview → core in worker (p95 of ${dragLatency.length})`, value: percentile(dragLatency, 95), unit: "ms", anchor: 16 });
-  rows.push({ measure: `${label}:   of which the worker's loadLevel (p95)`, value: percentile(dragLoads, 95), unit: "ms", anchor: 16 });
-  await api(page, (w) => (w.coreLatencies(), w.coreLoadTimes()));
+  rows.push({ measure: `${label}:   applied in the worker (p95, worker's clock)`, value: percentile(dragReach, 95), unit: "ms", anchor: 16 });
+  rows.push({ measure: `${label}:   of which the worker's update (p95)`, value: percentile(dragLoads, 95), unit: "ms", anchor: 16 });
+  await api(page, (w) => (w.coreLatencies(), w.coreLoadTimes(), w.coreReachTimes()));
   const latencies: number[] = [];
   const loads: number[] = [];
+  const reached: number[] = [];
   const input = page.locator('[data-prop="sector-floor"]');
   if (await input.count()) {
     for (let i = 0; i < 20; i++) {
@@ -161,11 +164,13 @@ async function measureLevel(page: Page, label: string): Promise<Row[]> {
       await settle(page);
       latencies.push(...(await api(page, (w) => w.coreLatencies())));
       loads.push(...(await api(page, (w) => w.coreLoadTimes())));
+      reached.push(...(await api(page, (w) => w.coreReachTimes())));
     }
   }
   if (process.env.BENCH_RAW) console.log(label, "edit latencies", latencies.map(Math.round).join(" "), "loads", loads.map(Math.round).join(" "));
   rows.push({ measure: `${label}: edit → core in worker (p95 of ${latencies.length} edits)`, value: percentile(latencies, 95), unit: "ms", anchor: 16 });
-  rows.push({ measure: `${label}:   of which the worker's loadLevel (p95)`, value: percentile(loads, 95), unit: "ms", anchor: 16 });
+  rows.push({ measure: `${label}:   applied in the worker (p95, worker's clock)`, value: percentile(reached, 95), unit: "ms", anchor: 16 });
+  rows.push({ measure: `${label}:   of which the worker's update (p95)`, value: percentile(loads, 95), unit: "ms", anchor: 16 });
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
 
   // 3D: the first full build when the split view opens, then a one-sector edit.

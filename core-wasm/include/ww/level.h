@@ -52,6 +52,8 @@ typedef enum wwLoadError
 	WW_LOAD_ZERO_LENGTH_EDGE = 11,  ///< edge starts and ends at the same vertex
 	WW_LOAD_RESERVED_NOT_ZERO = 12, ///< reserved header field or sector flags not 0
 	WW_LOAD_OUT_OF_MEMORY = 13,     ///< allocation failed (or level pool full)
+	WW_LOAD_INVALID_LEVEL = 14,     ///< wwLevel_Patch: the level handle is null or stale
+	WW_LOAD_BAD_PATCH_INDEX = 15,   ///< wwLevel_Patch: a record names a sector, edge or vertex that does not exist
 } wwLoadError;
 
 /// Handle of a loaded level. Zero is null; a stale handle (destroyed level) is
@@ -123,6 +125,8 @@ typedef struct wwLevelStats
 	uint32_t candidateEntries;///< total (mixed cell, sector) pairs stored
 	size_t heapBytes;         ///< bytes held by this level
 	int32_t boundsMinX, boundsMinY, boundsMaxX, boundsMaxY; ///< vertex bounds, map units
+	uint32_t patchRows;         ///< grid rows the last wwLevel_Patch rebuilt (gridHeight when it rebuilt all)
+	uint32_t patchFullRebuilds; ///< patches since the load that rebuilt the whole grid
 } wwLevelStats;
 
 /// One sector's data as loaded.
@@ -238,3 +242,62 @@ bool wwLevel_GetSector(const wwContext* context, wwLevelId id, int32_t sector, w
 
 /// |sum of signed loop areas| of a sector times two (exact), -1 for a bad index.
 int64_t wwLevel_GetSectorDoubleArea(const wwContext* context, wwLevelId id, int32_t sector);
+
+/// New heights and light of one sector (wwLevel_Patch); the blob's sector fields.
+typedef struct wwSectorPatch
+{
+	uint32_t sector;         ///< sector index, < S
+	int32_t floor, ceiling;  ///< map units, |value| <= 2^20
+	uint32_t light;          ///< 0..255
+} wwSectorPatch;
+
+/// New flags of one edge (Doom linedef bits; WW_EDGE_FLAG_BLOCKING makes a portal a wall).
+typedef struct wwEdgePatch
+{
+	uint32_t edge;  ///< global edge index in blob order, < E
+	uint32_t flags;
+} wwEdgePatch;
+
+/// A new position of one vertex; every edge end at that vertex moves with it.
+typedef struct wwVertexMove
+{
+	uint32_t vertex; ///< vertex index, < V
+	int32_t x, y;    ///< map units, |value| <= 2^20
+} wwVertexMove;
+
+/// An in-place update of a loaded level: the blob fields that change without
+/// changing its topology (docs/compiled-level.md, "Patches"). Records apply in
+/// order (a later record for the same index wins). Any array may be NULL when its
+/// count is 0.
+typedef struct wwLevelPatch
+{
+	const wwSectorPatch* sectors;
+	uint32_t sectorCount;
+	const wwEdgePatch* edges;
+	uint32_t edgeCount;
+	const wwVertexMove* vertices;
+	uint32_t vertexCount;
+} wwLevelPatch;
+
+/// Apply `patch` to the level in place, as if the blob with those fields changed had
+/// been loaded fresh with the same cellsPerEdge: every query and statistic (but
+/// heapBytes, see below) then answers exactly as that fresh level would. Values are validated as the loader
+/// does (same codes and messages, the byte offset being the field's offset in the
+/// blob); an index out of range is WW_LOAD_BAD_PATCH_INDEX with byteOffset = the
+/// record's position in its array. On any error (including out of memory, or
+/// geometry a fresh load would reject) the level is left unchanged. Vertex moves
+/// rebuild only the grid rows their edges cross, old and new positions, unless the
+/// bounds change or many rows are touched (then the whole grid). The level handle
+/// stays the same. A patched grid may keep spare room (its arrays up to half as large
+/// again as a fresh load's; heapBytes counts it) so later patches write rows in place.
+/// A world using the level must be told with
+/// wwWorld_SetLevel(world, sameLevel), which rebuilds its portal graph and repaths
+/// its moving units. Costs O(records + E) plus the rebuilt rows.
+wwLoadError wwLevel_Patch(wwContext* context, wwLevelId id, const wwLevelPatch* patch, wwLoadResult* result);
+
+/// A 64-bit FNV-1a hash of everything a level holds: sectors, loops, edges, bounds and
+/// the grid's every cell, record and segment (offsets taken relative to their row, so
+/// where a patch put a row does not count; spare capacity does not either). Two levels
+/// with the same hash answer every query alike; tests use it to prove a patched level
+/// equals a fresh load. 0 for an invalid id.
+uint64_t wwLevel_Hash(const wwContext* context, wwLevelId id);

@@ -52,7 +52,9 @@ export class CoreClient {
 
   private remember(type: string, payload: object): void {
     const summary = Object.entries(payload)
-      .map(([key, value]) => (value instanceof ArrayBuffer ? `${key}=<${value.byteLength} bytes>` : `${key}=${JSON.stringify(value)}`))
+      .map(([key, value]) =>
+        value instanceof ArrayBuffer || ArrayBuffer.isView(value) ? `${key}=<${value.byteLength} bytes>` : `${key}=${JSON.stringify(value)}`,
+      )
       .join(" ");
     this.history.push(`${new Date().toISOString()} ${type} ${summary}`.trim());
     if (this.history.length > HISTORY) this.history.shift();

@@ -2,6 +2,8 @@
 // and in Node (CLI, tests, bench): the caller supplies the module bytes.
 // Export names and signatures are the contract of core-wasm/src/wasm_api.c.
 
+import type { LevelPatch } from "../level/pack";
+
 export interface CoreExports {
   memory: WebAssembly.Memory;
   ww_alloc(size: number): number;
@@ -19,6 +21,9 @@ export interface CoreExports {
   ww_level_slide(handle: number, x: number, y: number, dx: number, dy: number, radius: number, outPtr: number): number;
   ww_level_walk(handle: number, statePtr: number, defPtr: number, dx: number, dy: number, dt: number): number;
   ww_level_stats(handle: number, outPtr: number): void;
+  ww_level_patch(handle: number, sectorsPtr: number, sectorCount: number, edgesPtr: number, edgeCount: number, verticesPtr: number, vertexCount: number): number;
+  ww_level_hash_lo(handle: number): number;
+  ww_level_hash_hi(handle: number): number;
   ww_memory_peak(): number;
   ww_memory_in_use(): number;
   ww_debug_trap(): void;
@@ -112,6 +117,10 @@ export interface LevelStats {
   mixedCells: number;
   cellEdgeEntries: number;
   heapBytes: number;
+  /** Grid rows the last patch rebuilt (gridHeight when it rebuilt the whole grid). */
+  patchRows: number;
+  /** Patches since the load that rebuilt the whole grid. */
+  patchFullRebuilds: number;
 }
 
 const decoder = new TextDecoder();
@@ -213,6 +222,11 @@ export class Core {
       this.scratchSize = size;
     }
     return this.scratchPtr;
+  }
+
+  /** @internal The message of the last refused load or patch. */
+  lastErrorMessage(): string {
+    return this.cString(this.exports.ww_last_error_message());
   }
 
   private cString(ptr: number): string {
@@ -352,7 +366,47 @@ export class CoreLevel {
       mixedCells: v[3],
       cellEdgeEntries: v[4],
       heapBytes: v[5],
+      patchRows: v[6],
+      patchFullRebuilds: v[7],
     };
+  }
+
+  /**
+   * Applies a patch from LevelPacker in place (wwLevel_Patch): afterwards the level
+   * answers exactly as a fresh load of the patched blob at the same cellsPerEdge.
+   * Throws CoreLoadError (the loader's codes and messages) and leaves the level
+   * unchanged when a record is bad.
+   */
+  patch(patch: LevelPatch): void {
+    if (patch.sectors.length % 4 || patch.edges.length % 2 || patch.vertices.length % 3) {
+      throw new RangeError("a level patch holds whole records: 4 numbers per sector, 2 per edge, 3 per vertex");
+    }
+    const e = this.core.raw();
+    const bytes = 4 * (patch.sectors.length + patch.edges.length + patch.vertices.length);
+    const ptr = this.core.scratch(bytes + 8);
+    const sectorsPtr = ptr;
+    const edgesPtr = sectorsPtr + 4 * patch.sectors.length;
+    const verticesPtr = edgesPtr + 4 * patch.edges.length;
+    new Int32Array(e.memory.buffer, sectorsPtr, patch.sectors.length).set(patch.sectors);
+    new Uint32Array(e.memory.buffer, edgesPtr, patch.edges.length).set(patch.edges);
+    new Int32Array(e.memory.buffer, verticesPtr, patch.vertices.length).set(patch.vertices);
+    const code = e.ww_level_patch(
+      this.handle,
+      sectorsPtr,
+      patch.sectors.length / 4,
+      edgesPtr,
+      patch.edges.length / 2,
+      verticesPtr,
+      patch.vertices.length / 3,
+    );
+    if (code !== 0) throw new CoreLoadError(code, this.core.lastErrorMessage());
+  }
+
+  /** wwLevel_Hash as 16 hex digits: equal for a patched level and a fresh load of the same blob. */
+  hash(): string {
+    const e = this.core.raw();
+    const hex = (n: number) => (n >>> 0).toString(16).padStart(8, "0");
+    return hex(e.ww_level_hash_hi(this.handle)) + hex(e.ww_level_hash_lo(this.handle));
   }
 
   destroy(): void {

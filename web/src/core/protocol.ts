@@ -2,11 +2,29 @@
 // by {id, result} or {id, error}. A trap inside the core is answered with
 // {id, error, crash} and the worker is then considered dead.
 
+import type { LevelPatch } from "../level/pack";
 import type { LevelStats, NearestWall, WalkerDef, WalkerState } from "./core";
+
+/** The worker's level after a load or a patch; `workerMs` is the time the worker spent on it. */
+export interface LevelUpdated {
+  sectorCount: number;
+  stats: LevelStats;
+  memoryPeak: number;
+  linearMemory: number;
+  workerMs: number;
+  /** When the worker had applied it: performance.timeOrigin + performance.now() there (epoch ms, for benchmarks). */
+  doneAt: number;
+}
 
 export interface RequestMap {
   init: { request: Record<string, never>; result: { buildId: string } };
-  loadLevel: { request: { blob: ArrayBuffer; cellsPerEdge?: number }; result: { sectorCount: number; stats: LevelStats; memoryPeak: number; linearMemory: number; loadMs: number } };
+  loadLevel: { request: { blob: ArrayBuffer; cellsPerEdge?: number }; result: LevelUpdated };
+  /**
+   * Patches the loaded level in place (LevelPacker's patch: the records of
+   * wwLevel_Patch) instead of loading a new blob; fails, changing nothing, when no
+   * level is loaded or a record is bad: the UI then sends the whole blob.
+   */
+  patchLevel: { request: LevelPatch; result: LevelUpdated };
   sectorAt: { request: { x: number; y: number }; result: number };
   nearestWall: { request: { x: number; y: number; sector: number }; result: NearestWall | null };
   slide: { request: { x: number; y: number; dx: number; dy: number; radius: number }; result: { x: number; y: number; sector: number } };

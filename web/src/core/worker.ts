@@ -4,7 +4,7 @@
 
 import wasmUrl from "../../../core-wasm/build/core.wasm?url";
 import { Core, CoreAbortError, CoreLevel, CoreLoadError } from "./core";
-import type { CrashReport, WorkerRequest, WorkerResponse } from "./protocol";
+import type { CrashReport, LevelUpdated, WorkerRequest, WorkerResponse } from "./protocol";
 
 let corePromise: Promise<Core> | undefined;
 let level: CoreLevel | undefined;
@@ -36,8 +36,13 @@ async function handle(request: WorkerRequest): Promise<unknown> {
       const next = c.loadLevel(new Uint8Array(request.blob), { cellsPerEdge: request.cellsPerEdge });
       level?.destroy();
       level = next;
-      const loadMs = performance.now() - started;
-      return { sectorCount: next.sectorCount, stats: next.stats(), memoryPeak: c.memoryPeak(), linearMemory: c.linearMemoryBytes(), loadMs };
+      return updated(c, next, performance.now() - started);
+    }
+    case "patchLevel": {
+      if (!level) throw new Error("no level is loaded to patch; send the whole level");
+      const started = performance.now();
+      level.patch({ sectors: request.sectors, edges: request.edges, vertices: request.vertices });
+      return updated(c, level, performance.now() - started);
     }
     case "sectorAt":
       return level ? level.sectorAt(request.x, request.y) : -1;
@@ -54,6 +59,11 @@ async function handle(request: WorkerRequest): Promise<unknown> {
       c.debugTrap();
       throw new Error("the debug trap returned");
   }
+}
+
+function updated(c: Core, next: CoreLevel, workerMs: number): LevelUpdated {
+  const doneAt = performance.timeOrigin + performance.now();
+  return { sectorCount: next.sectorCount, stats: next.stats(), memoryPeak: c.memoryPeak(), linearMemory: c.linearMemoryBytes(), workerMs, doneAt };
 }
 
 function isTrap(error: unknown): boolean {

@@ -120,20 +120,55 @@ export function packLevel(doc: LevelDocument): Uint8Array {
 }
 
 /**
+ * The fields that changed between two packs of one level, as the records of the
+ * core's in-place patch (wwLevel_Patch, docs/compiled-level.md "Patches").
+ * Typed arrays, so they transfer to the worker without a copy.
+ */
+export interface LevelPatch {
+  /** Per changed sector: index, floor, ceiling, light. */
+  sectors: Int32Array;
+  /** Per compiled edge whose flags changed: edge index (blob order), flags. */
+  edges: Uint32Array;
+  /** Per moved vertex: index, x, y. */
+  vertices: Int32Array;
+}
+
+/** One pack: the whole blob, and how it differs from the previous pack when only fixed-offset fields changed. */
+export interface PackedLevel {
+  blob: Uint8Array;
+  /** Null when the blob was packed in full (first pack, or a change of topology or winding). */
+  patch: LevelPatch | null;
+}
+
+/** The typed arrays a patch holds (for transferring it). */
+export function patchBuffers(patch: LevelPatch): ArrayBuffer[] {
+  return [patch.sectors.buffer as ArrayBuffer, patch.edges.buffer as ArrayBuffer, patch.vertices.buffer as ArrayBuffer];
+}
+
+/**
  * Packs successive versions of one level, re-packing only what changed when
- * that is a fixed-offset field: moved vertices (8 bytes each) and sector
- * heights and light (12 bytes each) when the sectors' loops, the edge records
- * and every loop's winding are unchanged (winding decides portals). Anything
- * else is packed in full. Each call returns a fresh copy, safe to transfer.
+ * that is a fixed-offset field: moved vertices (8 bytes each), sector heights
+ * and light (12 bytes each) and edge flags (4 bytes per compiled edge) when the
+ * sectors' loops, the edge records' ends and every loop's winding are unchanged
+ * (winding decides portals). Anything else is packed in full. Each call returns
+ * a fresh copy of the blob, safe to transfer, and the patch from the previous call.
  */
 export class LevelPacker {
   private last: PackedState | undefined;
 
-  pack(doc: LevelDocument): Uint8Array {
+  /** A packer whose previous pack is `bytes`, the blob of `doc` (e.g. the one just loaded), so the next edit can patch. */
+  static startingFrom(doc: LevelDocument, bytes: Uint8Array): LevelPacker {
+    const packer = new LevelPacker();
+    packer.last = packedState(doc, bytes);
+    return packer;
+  }
+
+  pack(doc: LevelDocument): PackedLevel {
     const last = this.last;
-    if (last && patchPacked(last, doc)) last.doc = doc;
+    const patch = last ? patchPacked(last, doc) : null;
+    if (patch) last!.doc = doc;
     else this.last = packedState(doc);
-    return this.last!.bytes.slice();
+    return { blob: this.last!.bytes.slice(), patch };
   }
 }
 
@@ -146,9 +181,33 @@ interface PackedState {
   /** The loops using vertex v: loopsOfVertex[loopStart[v] .. loopStart[v + 1]). */
   loopStart: Int32Array;
   loopsOfVertex: Int32Array;
+  /** The compiled edges using edge record r: edgesOfRecord[recordStart[r] .. recordStart[r + 1]); built on first use. */
+  recordStart?: Int32Array;
+  edgesOfRecord?: Int32Array;
 }
 
-function packedState(doc: LevelDocument): PackedState {
+/** Which compiled edges take their flags from each edge record (as packLevel assigns them). */
+function indexRecordEdges(state: PackedState): void {
+  const doc = state.doc;
+  const records = edgeRecordIndex(doc);
+  const recordOf: number[] = [];
+  for (const ref of state.loops) {
+    const n = ref.loop.length;
+    for (let k = 0; k < n; k++) recordOf.push(records.find(ref.loop[k], ref.loop[k + 1 === n ? 0 : k + 1]));
+  }
+  const recordStart = new Int32Array(doc.edges.length + 1);
+  for (const r of recordOf) if (r >= 0) recordStart[r + 1]++;
+  for (let r = 0; r < doc.edges.length; r++) recordStart[r + 1] += recordStart[r];
+  const fill = recordStart.slice(0, doc.edges.length);
+  const edgesOfRecord = new Int32Array(recordStart[doc.edges.length]);
+  recordOf.forEach((r, e) => {
+    if (r >= 0) edgesOfRecord[fill[r]++] = e;
+  });
+  state.recordStart = recordStart;
+  state.edgesOfRecord = edgesOfRecord;
+}
+
+function packedState(doc: LevelDocument, bytes = packLevel(doc)): PackedState {
   const loops = sectorLoops(doc);
   const vertexCount = doc.vertices.length;
   const loopStart = new Int32Array(vertexCount + 1);
@@ -159,22 +218,33 @@ function packedState(doc: LevelDocument): PackedState {
   loops.forEach((ref, l) => {
     for (const v of ref.loop) loopsOfVertex[fill[v]++] = l;
   });
-  return { doc, bytes: packLevel(doc), loops, reversed: reversedLoops(doc, loops), loopStart, loopsOfVertex };
+  return { doc, bytes, loops, reversed: reversedLoops(doc, loops), loopStart, loopsOfVertex };
 }
 
-/** Updates `state.bytes` (the blob of `state.doc`) in place to the blob of `doc`; false when that needs a full pack. */
-function patchPacked(state: PackedState, doc: LevelDocument): boolean {
+/**
+ * Updates `state.bytes` (the blob of `state.doc`) in place to the blob of `doc`
+ * and returns what changed; null when that needs a full pack.
+ */
+function patchPacked(state: PackedState, doc: LevelDocument): LevelPatch | null {
   const before = state.doc;
-  if (before.vertices.length !== doc.vertices.length || before.sectors.length !== doc.sectors.length) return false;
+  if (before.vertices.length !== doc.vertices.length || before.sectors.length !== doc.sectors.length) return null;
+  const flagged: number[] = [];
   if (before.edges !== doc.edges) {
-    if (before.edges.length !== doc.edges.length) return false;
-    for (let e = 0; e < doc.edges.length; e++) if (before.edges[e] !== doc.edges[e]) return false;
+    if (before.edges.length !== doc.edges.length) return null;
+    for (let r = 0; r < doc.edges.length; r++) {
+      const a = before.edges[r], b = doc.edges[r];
+      if (a === b) continue;
+      // Which compiled edges use a record depends on its ends; its flags are the only other packed field.
+      if (a.a !== b.a || a.b !== b.b) return null;
+      if (a.flags !== b.flags) flagged.push(r);
+    }
   }
   const changed: number[] = [];
   for (let s = 0; s < doc.sectors.length; s++) {
     if (before.sectors[s] === doc.sectors[s]) continue;
-    if (before.sectors[s].polygons !== doc.sectors[s].polygons) return false;
-    changed.push(s);
+    if (before.sectors[s].polygons !== doc.sectors[s].polygons) return null;
+    const a = before.sectors[s], b = doc.sectors[s];
+    if (a.floor !== b.floor || a.ceiling !== b.ceiling || a.light !== b.light) changed.push(s);
   }
   const moved: number[] = [];
   for (let v = 0; v < doc.vertices.length; v++) if (doc.vertices[v] !== before.vertices[v]) moved.push(v);
@@ -187,24 +257,39 @@ function patchPacked(state: PackedState, doc: LevelDocument): boolean {
       const ref = state.loops[l];
       const area = loopArea2(doc.vertices, ref.loop);
       const reversed = (ref.hole < 0 ? area < 0 : area > 0) ? 1 : 0;
-      if (reversed !== state.reversed[l]) return false;
+      if (reversed !== state.reversed[l]) return null;
       windings.set(l, reversed);
     }
   }
   const view = new DataView(state.bytes.buffer, state.bytes.byteOffset, state.bytes.byteLength);
-  for (const v of moved) {
+  const vertices = new Int32Array(3 * moved.length);
+  moved.forEach((v, k) => {
     const p = doc.vertices[v];
     const offset = PACKED_HEADER_SIZE + PACKED_VERTEX_SIZE * v;
     view.setInt32(offset, p.x, true);
     view.setInt32(offset + 4, p.y, true);
-  }
+    vertices.set([v, p.x, p.y], 3 * k);
+  });
   const sectorsAt = PACKED_HEADER_SIZE + PACKED_VERTEX_SIZE * doc.vertices.length;
-  for (const s of changed) {
+  const sectors = new Int32Array(4 * changed.length);
+  changed.forEach((s, k) => {
     const sector = doc.sectors[s];
     const offset = sectorsAt + PACKED_SECTOR_SIZE * s;
     view.setInt32(offset, sector.floor, true);
     view.setInt32(offset + 4, sector.ceiling, true);
     view.setUint32(offset + 8, sector.light, true);
+    sectors.set([s, sector.floor, sector.ceiling, sector.light], 4 * k);
+  });
+  if (flagged.length > 0 && !state.recordStart) indexRecordEdges(state);
+  const edgeRecords: number[] = [];
+  const edgeCount = view.getUint32(24, true);
+  const edgesAt = state.bytes.byteLength - PACKED_EDGE_SIZE * edgeCount;
+  for (const r of flagged) {
+    for (let m = state.recordStart![r]; m < state.recordStart![r + 1]; m++) {
+      const e = state.edgesOfRecord![m];
+      view.setUint32(edgesAt + PACKED_EDGE_SIZE * e + 8, doc.edges[r].flags, true);
+      edgeRecords.push(e, doc.edges[r].flags);
+    }
   }
-  return true;
+  return { sectors, edges: Uint32Array.from(edgeRecords), vertices };
 }
