@@ -3,7 +3,7 @@
 // one door every edit goes through: `run(command)`, which validates the
 // result and refuses a command that would introduce geometry errors.
 
-import { validateGeometry, type LevelDocument, type Problem } from "../level";
+import { revalidateProperties, validateGeometry, type LevelDocument, type Problem } from "../level";
 import { edgeIndexOf, movedVertices, onlyVerticesMoved, type EdgeIndex } from "./edgeIndex";
 import { applyPatch, diffDocuments, History, type DocPatch } from "./history";
 import { checkMove, LOCAL_CHECK_MAX_POLYGONS, touchedPolygonCount } from "./moveCheck";
@@ -257,10 +257,15 @@ export class EditorStore {
   }
 
   private check(doc: LevelDocument): { ok: true; problems: Problem[] } | { ok: false; message: string; problems: Problem[] } {
-    const problems = validateGeometry(doc);
+    const problems = this.problemsOf(doc);
     const fresh = newProblems(this.problems, problems);
     if (fresh.length) return { ok: false, message: `Not applied: ${fresh[0].message}`, problems: fresh };
     return { ok: true, problems };
+  }
+
+  /** The problems of `doc`, a successor of the current document: only its heights are checked again when nothing else geometric changed. */
+  private problemsOf(doc: LevelDocument): Problem[] {
+    return revalidateProperties(this.current, this.problems, doc) ?? validateGeometry(doc);
   }
 
   private commitDocument(label: string, doc: LevelDocument, problems: Problem[]): void {
@@ -275,8 +280,8 @@ export class EditorStore {
   private restore(doc: LevelDocument, reason: string, problems?: Problem[]): void {
     if (doc === this.current) return;
     const before = this.current;
+    this.currentProblems = problems ?? this.problemsOf(doc);
     this.current = doc;
-    this.currentProblems = problems ?? validateGeometry(doc);
     this.currentSelection = clampSelection(this.currentSelection, doc);
     this.emit(before, reason);
   }

@@ -1,7 +1,7 @@
 // The level document module: types, validation, migration, loading, packing.
 
 export * from "./types";
-export { validateLevel, validateGeometry, type ValidationResult } from "./validate";
+export { revalidateProperties, validateLevel, validateGeometry, type ValidationResult } from "./validate";
 export { hasErrors, PROBLEM_SEVERITY, PROBLEMS_PER_CODE } from "./problems";
 export {
   derivePortals,
@@ -16,6 +16,6 @@ export {
 } from "./topology";
 export { migrateLevel, MIGRATIONS, LevelMigrationError, type MigrationStep } from "./migrate";
 export { loadLevel, lineColumn } from "./load";
-export { packLevel, packedSize, packedCounts, LevelPacker, type PackedCounts } from "./pack";
+export { packLevel, packedSize, packedCounts, patchBuffers, LevelPacker, type LevelPatch, type PackedCounts, type PackedLevel } from "./pack";
 export * from "./geometry";
 export { createEmptyLevel, createRoomLevel, createGridLevel } from "./create";

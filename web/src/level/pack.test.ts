@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import { createGridLevel, createRoomLevel } from "./create";
-import { LevelPacker, packLevel, packedSize } from "./pack";
+import { LevelPacker, packLevel, packedSize, type LevelPatch } from "./pack";
 import { EdgeFlag } from "./types";
 
 describe("packLevel", () => {
@@ -73,11 +73,37 @@ describe("packLevel", () => {
   });
 });
 
+/** The previous blob with a patch's records written in (what the core's wwLevel_Patch does to its copy). */
+function applyPatch(previous: Uint8Array, patch: LevelPatch): Uint8Array {
+  const bytes = previous.slice();
+  const view = new DataView(bytes.buffer);
+  const vertexCount = view.getUint32(12, true);
+  const edgeCount = view.getUint32(24, true);
+  const sectorsAt = 32 + 8 * vertexCount;
+  const edgesAt = bytes.length - 12 * edgeCount;
+  for (let k = 0; k < patch.vertices.length; k += 3) {
+    view.setInt32(32 + 8 * patch.vertices[k], patch.vertices[k + 1], true);
+    view.setInt32(36 + 8 * patch.vertices[k], patch.vertices[k + 2], true);
+  }
+  for (let k = 0; k < patch.sectors.length; k += 4) {
+    const at = sectorsAt + 24 * patch.sectors[k];
+    view.setInt32(at, patch.sectors[k + 1], true);
+    view.setInt32(at + 4, patch.sectors[k + 2], true);
+    view.setUint32(at + 8, patch.sectors[k + 3], true);
+  }
+  for (let k = 0; k < patch.edges.length; k += 2) view.setUint32(edgesAt + 12 * patch.edges[k] + 8, patch.edges[k + 1], true);
+  return bytes;
+}
+
 describe("LevelPacker", () => {
-  it("patches moved vertices and sector heights into the cached blob, byte for byte as a fresh pack", () => {
+  it("patches moved vertices, sector heights and edge flags into the cached blob, byte for byte as a fresh pack, and says what changed", () => {
     let doc = createGridLevel(6, 5, 2, true);
     const packer = new LevelPacker();
-    expect(packer.pack(doc)).toEqual(packLevel(doc));
+    const first = packer.pack(doc);
+    expect(first.blob).toEqual(packLevel(doc));
+    expect(first.patch).toBeNull();
+    let previous = first.blob;
+    const patched = { vertices: 0, sectors: 0, edges: 0, full: 0 };
     let seed = 12345;
     const next = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
     for (let step = 0; step < 200; step++) {
@@ -90,11 +116,17 @@ describe("LevelPacker", () => {
           vertices[v] = { x: vertices[v].x + Math.round((next() - 0.5) * 400), y: vertices[v].y + Math.round((next() - 0.5) * 400) };
         }
         doc = { ...doc, vertices };
-      } else if (kind < 0.9) {
+      } else if (kind < 0.75) {
         const sectors = doc.sectors.slice();
         const s = Math.floor(next() * sectors.length);
         sectors[s] = { ...sectors[s], floor: Math.round(next() * 64), ceiling: 128 + Math.round(next() * 64), light: Math.floor(next() * 256) };
         doc = { ...doc, sectors };
+      } else if (kind < 0.9) {
+        // Edge records: new flags (packed), or only a texture (nothing packed changes).
+        const edges = doc.edges.slice();
+        const r = Math.floor(next() * edges.length);
+        edges[r] = next() < 0.7 ? { ...edges[r], flags: edges[r].flags ^ (1 << Math.floor(next() * 3)) } : { ...edges[r], front: { middle: "STARTAN3" } };
+        doc = { ...doc, edges };
       } else {
         // A topology change: one loop loses a vertex (packed in full).
         const sectors = doc.sectors.slice();
@@ -103,7 +135,35 @@ describe("LevelPacker", () => {
         if (polygon.outer.length > 3) sectors[s] = { ...sectors[s], polygons: [{ ...polygon, outer: polygon.outer.slice(1) }] };
         doc = { ...doc, sectors };
       }
-      expect(packer.pack(doc), `step ${step}`).toEqual(packLevel(doc));
+      const packed = packer.pack(doc);
+      const fresh = packLevel(doc);
+      expect(packed.blob, `step ${step}`).toEqual(fresh);
+      if (packed.patch) {
+        // The patch alone turns the previous blob into this one.
+        expect(applyPatch(previous, packed.patch), `patch of step ${step}`).toEqual(fresh);
+        patched.vertices += packed.patch.vertices.length / 3;
+        patched.sectors += packed.patch.sectors.length / 4;
+        patched.edges += packed.patch.edges.length / 2;
+      } else {
+        patched.full++;
+      }
+      previous = packed.blob;
     }
+    // Every kind of change took the patch path at least sometimes, and topology changes did not.
+    expect(patched.vertices).toBeGreaterThan(20);
+    expect(patched.sectors).toBeGreaterThan(10);
+    expect(patched.edges).toBeGreaterThan(5);
+    expect(patched.full).toBeGreaterThan(5);
+  });
+
+  it("starts from a blob already loaded, so the first edit after opening a level is a patch", () => {
+    const doc = createGridLevel(4, 3, 1);
+    const loaded = packLevel(doc);
+    const packer = LevelPacker.startingFrom(doc, loaded.slice());
+    const moved = { ...doc, vertices: doc.vertices.map((v, i) => (i === 5 ? { x: v.x + 8, y: v.y - 8 } : v)) };
+    const packed = packer.pack(moved);
+    expect(packed.patch).not.toBeNull();
+    expect(Array.from(packed.patch!.vertices)).toEqual([5, moved.vertices[5].x, moved.vertices[5].y]);
+    expect(applyPatch(loaded, packed.patch!)).toEqual(packLevel(moved));
   });
 });

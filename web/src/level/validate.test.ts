@@ -2,7 +2,7 @@ import { describe, expect, it } from "vitest";
 import { createGridLevel, createRoomLevel } from "./create";
 import { PROBLEMS_PER_CODE, PROBLEM_SEVERITY } from "./problems";
 import type { LevelDocument, Problem, ProblemCode } from "./types";
-import { derivePortals, hasErrors, validateGeometry, validateLevel } from "./validate";
+import { derivePortals, hasErrors, revalidateProperties, validateGeometry, validateLevel } from "./validate";
 
 /** A fresh copy of the two-room sample as plain JSON (untrusted input). */
 function rooms(): LevelDocument {
@@ -406,3 +406,45 @@ describe("coverage of problem codes", () => {
     for (const severity of Object.values(PROBLEM_SEVERITY)) expect(["error", "warning"]).toContain(severity);
   });
 });
+
+describe("revalidateProperties", () => {
+  /** Problems as a sorted list of code and path, for comparing regardless of order. */
+  const keys = (problems: readonly Problem[]) => problems.map((p) => `${p.code} ${p.path} ${p.message}`).sort();
+
+  it("gives the full validation's problems after property edits, checking only the heights again", () => {
+    let doc = createGridLevel(5, 4, 1);
+    let problems = validateGeometry(doc);
+    let seed = 7;
+    const next = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
+    for (let step = 0; step < 60; step++) {
+      const sectors = doc.sectors.slice();
+      const s = Math.floor(next() * sectors.length);
+      // Sometimes a floor above the ceiling (an error the fast path must find), sometimes a fix of one.
+      sectors[s] = { ...sectors[s], floor: Math.round(next() * 160), ceiling: 64 + Math.round(next() * 96), light: Math.floor(next() * 256), tag: step };
+      const edges = doc.edges.slice();
+      const e = Math.floor(next() * edges.length);
+      edges[e] = { ...edges[e], flags: edges[e].flags ^ 1 };
+      // The arrays are copies, as the editor's operations make them; the records in them are shared.
+      const after: LevelDocument = { ...doc, vertices: doc.vertices.slice(), sectors, edges, things: [...doc.things, { x: 16, y: 16, angle: 0, type: "prop" }] };
+      const fast = revalidateProperties(doc, problems, after);
+      expect(fast, `step ${step}`).toBeDefined();
+      expect(keys(fast!), `step ${step}`).toEqual(keys(validateGeometry(after)));
+      doc = after;
+      problems = fast!;
+    }
+    expect(problems.some((p) => p.code === "floor-above-ceiling")).toBe(true);
+  });
+
+  it("declines edits that can change the geometry", () => {
+    const doc = createGridLevel(3, 3, 1);
+    const problems = validateGeometry(doc);
+    const moved: LevelDocument = { ...doc, vertices: doc.vertices.map((v, i) => (i === 0 ? { x: v.x - 8, y: v.y } : v)) };
+    expect(revalidateProperties(doc, problems, moved)).toBeUndefined();
+    const reshaped: LevelDocument = { ...doc, sectors: doc.sectors.map((s, i) => (i === 0 ? { ...s, polygons: [{ outer: s.polygons[0].outer.slice(1), holes: [] }] } : s)) };
+    expect(revalidateProperties(doc, problems, reshaped)).toBeUndefined();
+    const rewired: LevelDocument = { ...doc, edges: doc.edges.map((e, i) => (i === 0 ? { ...e, b: e.a } : e)) };
+    expect(revalidateProperties(doc, problems, rewired)).toBeUndefined();
+    expect(revalidateProperties(doc, problems, { ...doc, sectors: doc.sectors.slice(1) })).toBeUndefined();
+  });
+});
+

@@ -21,7 +21,7 @@ import {
 import { ProblemReport, hasErrors } from "./problems";
 import { FieldReader, INT32_MAX, INT32_MIN, UINT32_MAX, describe, isObject, readEach, type JsonObject } from "./fields";
 import { GroupIndex, readGroups, readUnitFields } from "./validate-units";
-import { checkGeometry } from "./validate-geometry";
+import { checkGeometry, checkHeights } from "./validate-geometry";
 
 export { hasErrors } from "./problems";
 export { derivePortals } from "./topology";
@@ -49,6 +49,38 @@ export function validateGeometry(doc: LevelDocument): Problem[] {
   const report = new ProblemReport();
   checkGeometry(doc, report);
   return report.finish();
+}
+
+/**
+ * The geometric problems of `after` from those of `before` (`problems`), when
+ * `after` differs from it only in properties no loop, crossing or containment
+ * check reads: sector light, materials, heights, names and tags; edge flags,
+ * specials and sides; things. Only the heights are checked again, so an edit
+ * of a sector's properties on a large map costs O(sectors) instead of a full
+ * validation. Returns undefined when the geometry may differ (validate it in
+ * full). The floor-above-ceiling problems come last.
+ */
+export function revalidateProperties(before: LevelDocument, problems: readonly Problem[], after: LevelDocument): Problem[] | undefined {
+  if (before.vertices.length !== after.vertices.length || before.sectors.length !== after.sectors.length) return undefined;
+  // Edits copy the arrays they may change: compare the records, by reference.
+  if (before.vertices !== after.vertices) {
+    for (let v = 0; v < after.vertices.length; v++) if (before.vertices[v] !== after.vertices[v]) return undefined;
+  }
+  let heights = before.sectors !== after.sectors;
+  for (let s = 0; heights && s < after.sectors.length; s++) {
+    if (before.sectors[s] !== after.sectors[s] && before.sectors[s].polygons !== after.sectors[s].polygons) return undefined;
+  }
+  if (before.edges !== after.edges) {
+    if (before.edges.length !== after.edges.length) return undefined;
+    for (let e = 0; e < after.edges.length; e++) {
+      const a = before.edges[e], b = after.edges[e];
+      if (a !== b && (a.a !== b.a || a.b !== b.b)) return undefined;
+    }
+  }
+  if (!heights) return problems.slice();
+  const report = new ProblemReport();
+  checkHeights(after, report);
+  return [...problems.filter((p) => p.code !== "floor-above-ceiling"), ...report.finish()];
 }
 
 /** Checks the document's structure; returns it typed (a fresh copy with only known fields). */

@@ -1,7 +1,6 @@
 // Facts derived from a document for the panels and views: which loop edges
 // are walls (one-sided) and which are portals (two-sided), sector areas and
-// bounds. The page computes them per committed change, not per drag preview.
-// Pure functions of the document; no DOM.
+// bounds. Computed when first read (see LevelFacts); no DOM.
 
 import { loopArea2, loopBounds, vertexBounds, type Box } from "../level/geometry";
 import type { LevelDocument } from "../level/types";
@@ -12,15 +11,6 @@ export interface SectorFacts {
   /** Area in square map units (outer loops minus holes). */
   area: number;
   bounds: Box;
-}
-
-export interface LevelFacts {
-  bounds: Box;
-  sectors: SectorFacts[];
-  /** Wall segments as x0, y0, x1, y1, ... (one entry per one-sided loop edge). */
-  walls: Float64Array;
-  /** Portal segments as x0, y0, x1, y1, ... (each two-sided edge once). */
-  portals: Float64Array;
 }
 
 const EMPTY_BOX: Box = { minX: -512, minY: -512, maxX: 512, maxY: 512 };
@@ -68,48 +58,84 @@ export function sectorSegments(doc: LevelDocument): SectorSegments {
   return { walls, portals };
 }
 
-/** Segments as x0, y0, x1, y1, ... for vertex pairs of every sector. */
-function coordinates(doc: LevelDocument, pairs: Int32Array[]): Float64Array {
-  let count = 0;
-  for (const list of pairs) count += list.length;
-  const out = new Float64Array(2 * count);
-  let o = 0;
-  for (const list of pairs) {
-    for (let i = 0; i < list.length; i++, o += 2) {
-      const p = doc.vertices[list[i]];
-      out[o] = p.x;
-      out[o + 1] = p.y;
+function sectorFacts(doc: LevelDocument, s: number): SectorFacts {
+  const v = doc.vertices;
+  let area2 = 0;
+  let holes = 0;
+  const bounds: Box = { minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity };
+  for (const polygon of doc.sectors[s].polygons) {
+    area2 += Math.abs(loopArea2(v, polygon.outer));
+    const box = loopBounds(v, polygon.outer);
+    bounds.minX = Math.min(bounds.minX, box.minX);
+    bounds.minY = Math.min(bounds.minY, box.minY);
+    bounds.maxX = Math.max(bounds.maxX, box.maxX);
+    bounds.maxY = Math.max(bounds.maxY, box.maxY);
+    for (const hole of polygon.holes) {
+      area2 -= Math.abs(loopArea2(v, hole));
+      holes++;
     }
   }
-  return out;
+  return { polygons: doc.sectors[s].polygons.length, holes, area: area2 / 2, bounds };
 }
 
-export function computeLevelFacts(doc: LevelDocument): LevelFacts {
-  const v = doc.vertices;
-  const vertexCount = v.length;
-  const segments = sectorSegments(doc);
-  const sectors = doc.sectors.map((sector): SectorFacts => {
-    let area2 = 0;
-    let holes = 0;
-    const bounds: Box = { minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity };
-    for (const polygon of sector.polygons) {
-      area2 += Math.abs(loopArea2(v, polygon.outer));
-      const box = loopBounds(v, polygon.outer);
-      bounds.minX = Math.min(bounds.minX, box.minX);
-      bounds.minY = Math.min(bounds.minY, box.minY);
-      bounds.maxX = Math.max(bounds.maxX, box.maxX);
-      bounds.maxY = Math.max(bounds.maxY, box.maxY);
-      for (const hole of polygon.holes) {
-        area2 -= Math.abs(loopArea2(v, hole));
-        holes++;
-      }
+/** Whether `after` has the loops of `before` (positions and sector properties may differ). */
+function sameLoops(before: LevelDocument, after: LevelDocument): boolean {
+  if (before.vertices.length !== after.vertices.length || before.sectors.length !== after.sectors.length) return false;
+  for (let s = 0; s < after.sectors.length; s++) if (before.sectors[s].polygons !== after.sectors[s].polygons) return false;
+  return true;
+}
+
+/**
+ * The facts of one document, computed when first asked for: the side panel
+ * reads one sector's facts and the level's counts, so an edit costs nothing
+ * until then, and the wall and portal counts (which depend only on the
+ * loops) are carried over from the previous document's facts when its loops
+ * are the same.
+ */
+export class LevelFacts {
+  private readonly sectorCache: (SectorFacts | undefined)[] = [];
+  private boundsValue: Box | undefined;
+  /** Wall and portal vertex pairs: they depend only on the loops, so they survive moves and property edits. */
+  private pairsValue: SectorSegments | undefined;
+
+  private constructor(readonly doc: LevelDocument) {}
+
+  /** The facts of `doc`, reusing what `previous` (the facts of the document before an edit) computed that still holds. */
+  static of(doc: LevelDocument, previous?: LevelFacts | null): LevelFacts {
+    const facts = new LevelFacts(doc);
+    if (previous?.pairsValue && sameLoops(previous.doc, doc)) {
+      facts.pairsValue = previous.pairsValue;
     }
-    return { polygons: sector.polygons.length, holes, area: area2 / 2, bounds };
-  });
-  return {
-    bounds: vertexCount > 0 ? vertexBounds(v) : EMPTY_BOX,
-    sectors,
-    walls: coordinates(doc, segments.walls),
-    portals: coordinates(doc, segments.portals),
-  };
+    return facts;
+  }
+
+  get bounds(): Box {
+    return (this.boundsValue ??= this.doc.vertices.length > 0 ? vertexBounds(this.doc.vertices) : EMPTY_BOX);
+  }
+
+  /** Facts of sector `s`, undefined for an index out of range. */
+  sector(s: number): SectorFacts | undefined {
+    if (!Number.isInteger(s) || s < 0 || s >= this.doc.sectors.length) return undefined;
+    return (this.sectorCache[s] ??= sectorFacts(this.doc, s));
+  }
+
+  /** Number of wall segments (one-sided loop edges). */
+  get wallCount(): number {
+    return countPairs(this.pairs().walls);
+  }
+
+  /** Number of portals (two-sided edges, each once). */
+  get portalCount(): number {
+    return countPairs(this.pairs().portals);
+  }
+
+  private pairs(): SectorSegments {
+    return (this.pairsValue ??= sectorSegments(this.doc));
+  }
+}
+
+function countPairs(lists: readonly Int32Array[]): number {
+  let count = 0;
+  for (const list of lists) count += list.length / 2;
+  return count;
 }

@@ -43,7 +43,7 @@ export class SidePanel {
   private sectorSection(doc: LevelDocument | null, facts: LevelFacts | null, hovered: number): HTMLElement {
     const section = el("section", { id: "sector-panel", class: "panel-section" }, el("h2", { text: "Sector under the mouse" }));
     const sector = doc && hovered >= 0 ? doc.sectors[hovered] : undefined;
-    const sectorFacts = facts && hovered >= 0 ? facts.sectors[hovered] : undefined;
+    const sectorFacts = facts && hovered >= 0 ? facts.sector(hovered) : undefined;
     if (!sector || !sectorFacts) {
       section.append(
         el("p", { class: "empty" }, "Move the mouse over a sector to see its properties."),
@@ -84,8 +84,8 @@ export class SidePanel {
       doc.source ? row("Source", "level-source", doc.source) : null,
       row("Vertices", "level-vertices", numberFormat.format(doc.vertices.length)),
       row("Sectors", "level-sectors", numberFormat.format(doc.sectors.length)),
-      row("Walls", "level-walls", numberFormat.format(facts.walls.length / 4)),
-      row("Portals", "level-portals", numberFormat.format(facts.portals.length / 4)),
+      row("Walls", "level-walls", numberFormat.format(facts.wallCount)),
+      row("Portals", "level-portals", numberFormat.format(facts.portalCount)),
       row("Edge records", "level-edges", numberFormat.format(doc.edges.length)),
       row("Things", "level-things", numberFormat.format(doc.things.length)),
       row("Size", "level-size", `${facts.bounds.maxX - facts.bounds.minX} × ${facts.bounds.maxY - facts.bounds.minY} u`),
