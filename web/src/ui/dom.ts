@@ -23,3 +23,46 @@ export function byId<T extends HTMLElement>(id: string): T {
   if (!element) throw new Error(`the page has no element #${id}`);
   return element as T;
 }
+
+const VALUE_ATTRIBUTE = / value="[^"]*"/g;
+
+/**
+ * Shows `next` as the content of `root`, touching the live page as little as
+ * possible, since replacing a panel costs a style and layout pass of the page
+ * on the next read (an edit re-renders the panels on every change):
+ *  - the same markup: nothing changes (the old nodes stay, with listeners
+ *    built from the same inputs, so the panel must put everything its
+ *    listeners depend on into its markup, e.g. the selection as a data attribute);
+ *  - the same markup but for input values: only those values are set, so the
+ *    focus and the caret stay;
+ *  - anything else: the content is replaced.
+ * Returns whether the content was replaced.
+ */
+export function showContent(root: HTMLElement, ...next: HTMLElement[]): boolean {
+  const old = Array.from(root.children) as HTMLElement[];
+  if (old.length === next.length) {
+    let same = true;
+    let valuesOnly = true;
+    for (let i = 0; i < old.length && (same || valuesOnly); i++) {
+      const a = old[i].outerHTML, b = next[i].outerHTML;
+      if (a === b) continue;
+      same = false;
+      if (a.replace(VALUE_ATTRIBUTE, "") !== b.replace(VALUE_ATTRIBUTE, "")) valuesOnly = false;
+    }
+    if (same) return false;
+    if (valuesOnly) {
+      const before = old.flatMap((node) => Array.from(node.querySelectorAll("input")));
+      const after = next.flatMap((node) => Array.from(node.querySelectorAll("input")));
+      before.forEach((input, i) => {
+        const value = after[i].getAttribute("value");
+        if (value === null) input.removeAttribute("value");
+        else input.setAttribute("value", value);
+        if (input.value !== after[i].value) input.value = after[i].value;
+      });
+      return false;
+    }
+  }
+  root.replaceChildren(...next);
+  return true;
+}
+

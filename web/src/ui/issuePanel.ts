@@ -3,12 +3,14 @@
 // and a quick fix button appears where the repair is obvious.
 
 import type { LevelDocument, Problem } from "../level";
-import { el } from "./dom";
+import { el, showContent } from "./dom";
 import { quickFix, type QuickFix } from "./quickFixes";
 
 const SHOWN = 200;
 
 export interface IssueHost {
+  /** The current document (a quick fix is worked out again from it when clicked). */
+  document(): LevelDocument | null;
   zoomTo(point: { x: number; y: number }): void;
   fix(fix: QuickFix): void;
   editable(): boolean;
@@ -23,7 +25,7 @@ export class IssuePanel {
     const section = el("section", { class: "panel-section", id: "issues", "data-count": problems.length, "data-errors": errors }, heading);
     if (!doc || problems.length === 0) {
       section.append(el("p", { class: "empty" }, doc ? "No problems: the level is valid." : "No level loaded."));
-      this.root.replaceChildren(section);
+      showContent(this.root, section);
       return;
     }
     const list = el("ul", { class: "issue-list" });
@@ -43,7 +45,10 @@ export class IssuePanel {
         const button = el("button", { type: "button", class: "issue-fix", text: fix.label });
         button.addEventListener("click", (event) => {
           event.stopPropagation();
-          this.host.fix(fix);
+          // The panel may be kept across edits that leave the problems as they were: fix the document as it is now.
+          const current = this.host.document();
+          const now = current && quickFix(current, problem);
+          if (now) this.host.fix(now);
         });
         item.append(button);
       }
@@ -51,6 +56,8 @@ export class IssuePanel {
     }
     section.append(list);
     if (problems.length > SHOWN) section.append(el("p", { class: "muted", text: `…and ${problems.length - SHOWN} more.` }));
-    this.root.replaceChildren(section);
+    // Listeners depend on each problem's place and fix, which the markup shows, and on editability.
+    section.dataset.editable = String(this.host.editable());
+    showContent(this.root, section);
   }
 }

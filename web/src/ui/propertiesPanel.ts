@@ -5,7 +5,7 @@
 
 import { commands, type Command, type EdgePair, type Selection } from "../editor";
 import { edgeKey, EdgeFlag, type Edge, type LevelDocument } from "../level";
-import { el } from "./dom";
+import { el, showContent } from "./dom";
 
 export interface PropertiesHost {
   /** Runs an edit through the store; false when it was refused (the host says why). */
@@ -38,6 +38,11 @@ const FLAGS: [string, number][] = [
   ["Not on map", EdgeFlag.NotOnMap],
 ];
 
+function selectionKey(selection: Selection): string {
+  const edges = selection.edges.map(([a, b]) => `${a}-${b}`);
+  return `${selection.mode}|${selection.sectors.join(",")}|${edges.join(",")}|${selection.vertices.join(",")}|${selection.things.join(",")}`;
+}
+
 function common(values: unknown[]): unknown {
   if (values.length === 0) return undefined;
   return values.every((v) => v === values[0]) ? values[0] : undefined;
@@ -58,8 +63,9 @@ export class PropertiesPanel {
     const body = doc ? this.fields(doc, selection) : [];
     if (body.length === 0) section.append(el("p", { class: "empty" }, "Select sectors (S), edges (L) or things (T) to edit their properties."));
     else section.append(...body);
-    this.root.replaceChildren(section);
-    if (focused) this.root.querySelector<HTMLElement>(`[data-prop="${focused}"]`)?.focus();
+    // The listeners act on the selection: make it part of the markup, so a panel for another selection is never kept.
+    section.dataset.selection = selectionKey(selection);
+    if (showContent(this.root, section) && focused) this.root.querySelector<HTMLElement>(`[data-prop="${focused}"]`)?.focus();
   }
 
   private fields(doc: LevelDocument, selection: Selection): HTMLElement[] {
@@ -122,6 +128,8 @@ export class PropertiesPanel {
         "aria-label": spec.label,
         placeholder: spec.values.length > 1 && value === undefined ? "mixed" : "",
         disabled: !editable,
+        // In the markup as well as the property: showContent compares markup.
+        value: value === undefined ? "" : String(value),
       });
       input.value = value === undefined ? "" : String(value);
       input.addEventListener("change", () => {
@@ -150,7 +158,13 @@ export class PropertiesPanel {
     const editable = this.host.editable();
     const boxes = FLAGS.map(([label, bit]) => {
       const on = records.filter((e) => (e.flags & bit) !== 0).length;
-      const box = el("input", { type: "checkbox", "data-prop": `edge-flag-${bit}`, disabled: !editable });
+      const box = el("input", {
+        type: "checkbox",
+        "data-prop": `edge-flag-${bit}`,
+        disabled: !editable,
+        checked: on === records.length,
+        "data-mixed": on > 0 && on < records.length,
+      });
       box.checked = on === records.length;
       box.indeterminate = on > 0 && on < records.length;
       box.addEventListener("change", () => this.host.run(commands.setEdgeFlag(edges, bit, box.checked)));

@@ -3,7 +3,7 @@
 
 import type { LevelStats } from "../core/core";
 import type { LevelDocument } from "../level/types";
-import { el } from "./dom";
+import { el, showContent } from "./dom";
 import type { LevelFacts } from "./levelFacts";
 
 export interface CoreInfo {
@@ -37,7 +37,7 @@ export class SidePanel {
   constructor(private readonly root: HTMLElement) {}
 
   render(doc: LevelDocument | null, facts: LevelFacts | null, hovered: number, core: CoreInfo): void {
-    this.root.replaceChildren(this.sectorSection(doc, facts, hovered), this.levelSection(doc, facts, core));
+    showContent(this.root, this.sectorSection(doc, facts, hovered), this.levelSection(doc, facts, core));
   }
 
   private sectorSection(doc: LevelDocument | null, facts: LevelFacts | null, hovered: number): HTMLElement {
