@@ -1,8 +1,11 @@
 // Unit movement benchmark (native). Prints one JSON line per scenario:
-//   {"scenario", "units", "ticks", "usPerUnitTick", "tickMs", "reached", "worstOverlap", "doorClearSeconds"}
-// Usage: bench_units [--quick]           run every scenario
+//   {"scenario", "units", "ticks", "runs", "usPerUnitTick", "tickMs", "reached" (strict: within 1 map unit of
+//    the own goal), "arrived" (ReachedGoal: the core's crowded-goal rule), "worstOverlap", "doorClearSeconds",
+//    "doorThrough" (storm: share of the door groups past the door at the end), "hash"}
+// Usage: bench_units [--quick]           run every scenario (--quick: up to 1,024 units)
 //        bench_units --write DIR         write each scenario (level blob + JSON) for tests/bench/units.ts
-//        bench_units --determinism DIR   write the determinism level and print the native hash
+//        bench_units --determinism DIR   write the determinism level and print the native hashes (seed 0 and 7)
+//        bench_units --trace KIND UNITS  one scenario with a state tally every second on stderr (WWMAP=1: a map)
 #define _POSIX_C_SOURCE 199309L
 #include "unit_scenes.h"
 #include "world_scenario.h"
@@ -37,6 +40,60 @@ static const BenchCase g_cases[] = {
 	{ "pillars", WW_SCENARIO_PILLARS, 1000, 0 }, { "storm", WW_SCENARIO_STORM, 1024, 0 },
 	{ "stress", WW_SCENARIO_CIRCLE, 10000, 120 },
 };
+
+static int g_trace; // --trace: a state tally every second on stderr
+
+static void ww_Trace(wwContext* c, wwWorldId w, const wwScenario* s, wwUnitStateRecord* st, uint32_t tick)
+{
+	wwWorld_GetUnitStates(c, w, st, s->unitCount);
+	uint32_t states[8] = { 0 }, flags[8] = { 0 }, reached = 0, still = 0, behind = 0;
+	double speed = 0.0;
+	for (uint32_t i = 0; i < s->unitCount; ++i)
+	{
+		states[st[i].state & 7] += 1;
+		for (int b = 0; b < 8; ++b)
+			flags[b] += (st[i].flags >> b) & 1u;
+		double dx = st[i].position.x - s->goal[2 * i], dy = st[i].position.y - s->goal[2 * i + 1];
+		reached += dx * dx + dy * dy <= 1.0;
+		still += st[i].speed < 0.05 && st[i].state != WW_UNIT_REACHED_GOAL;
+		speed += st[i].speed;
+		behind += s->group[i] >= 0 && s->doorGroup[s->group[i]] && st[i].position.x <= 124.0;
+	}
+	if (g_trace > 1 && tick % 300 == 0)
+	{
+		// A map: '#' stuck unit, 'o' moving, '.' arrived (the densest wins per cell).
+		double x0 = s->rects[0].x0, y0 = s->rects[0].y0, x1 = s->rects[0].x1, y1 = s->rects[0].y1;
+		for (uint32_t r = 1; r < s->rectCount; ++r)
+		{
+			x0 = fmin(x0, s->rects[r].x0);
+			y0 = fmin(y0, s->rects[r].y0);
+			x1 = fmax(x1, s->rects[r].x1);
+			y1 = fmax(y1, s->rects[r].y1);
+		}
+		enum { W = 100, H = 50 };
+		static char map[H][W + 1];
+		for (int y = 0; y < H; ++y)
+		{
+			memset(map[y], ' ', W);
+			map[y][W] = 0;
+		}
+		for (uint32_t i = 0; i < s->unitCount; ++i)
+		{
+			int cx = (int)((st[i].position.x - x0) / (x1 - x0) * W), cy = (int)((st[i].position.y - y0) / (y1 - y0) * H);
+			if (cx < 0 || cx >= W || cy < 0 || cy >= H)
+				continue;
+			char ch = st[i].state == WW_UNIT_REACHED_GOAL ? '.' : (st[i].speed < 0.05 ? '#' : 'o');
+			if (map[H - 1 - cy][cx] != '#')
+				map[H - 1 - cy][cx] = ch;
+		}
+		for (int y = 0; y < H; ++y)
+			fprintf(stderr, "|%s|\n", map[y]);
+	}
+	wwWorldCounters k = wwWorld_GetCounters(c, w);
+	fprintf(stderr, "t %5u reached %4u still %4u v %.2f | idle %u wait %u move %u goal %u failed %u | out %u pause %u slow %u avoid %u waiting %u form %u ret %u esc %u | coll %u blocked %u | door behind %u\n",
+			tick, reached, still, speed / s->unitCount, states[0], states[1], states[2], states[4], states[6], flags[0], flags[1], flags[2],
+			flags[3], flags[4], flags[5], flags[6], flags[7], k.collisionCount, k.blockedMoves, behind);
+}
 
 static void ww_WriteFile(const char* path, const void* data, size_t size)
 {
@@ -86,11 +143,10 @@ static void ww_WriteScenario(const char* dir, const BenchCase* bc, const wwScena
 	fclose(f);
 }
 
-// Runs one scenario; the same order of calls as tests/bench/units.ts makes through wasm.
-static void ww_RunScenario(const BenchCase* bc, const wwScenario* s)
+// Builds the scenario's world: the same order of calls as tests/bench/units.ts makes
+// through wasm. Returns the context (the caller destroys it).
+static wwContext* ww_BuildScenario(const wwScenario* s, const uint8_t* blob, size_t size, wwWorldId* world)
 {
-	size_t size;
-	uint8_t* blob = wwSceneFromRects(s->rects, s->rectCount, &size);
 	wwContextDef cd = wwDefaultContextDef();
 	wwContext* c = wwCreateContext(&cd);
 	wwLevelDef ld = wwDefaultLevelDef();
@@ -132,14 +188,52 @@ static void ww_RunScenario(const BenchCase* bc, const wwScenario* s)
 	}
 	for (uint32_t g = 0; g < s->groupCount; ++g)
 		wwGroup_MoveTo(c, groups[g], wwMakeVec2(s->groupGoal[2 * g], s->groupGoal[2 * g + 1]));
+	free(ids);
+	*world = w;
+	return c;
+}
+
+// Timing: whole runs with one clock read around all the ticks (no per-tick timer
+// overhead), repeated until WW_TIMED_SECONDS have been spent (at least once, at most
+// WW_TIMED_RUNS), the fastest run reported; tests/bench/units.ts does the same in wasm.
+#define WW_TIMED_SECONDS 0.3
+#define WW_TIMED_RUNS 15
+
+static double ww_TimedRuns(const wwScenario* s, const uint8_t* blob, size_t size, uint32_t ticks, uint32_t* runs)
+{
+	double best = INFINITY, spent = 0.0;
+	*runs = 0;
+	while (*runs == 0 || (spent < WW_TIMED_SECONDS && *runs < WW_TIMED_RUNS))
+	{
+		wwWorldId w;
+		wwContext* c = ww_BuildScenario(s, blob, size, &w);
+		double t0 = ww_Now();
+		for (uint32_t t = 0; t < ticks; ++t)
+			wwWorld_Step(c, w);
+		double t1 = ww_Now() - t0;
+		wwDestroyContext(c);
+		best = t1 < best ? t1 : best;
+		spent += t1;
+		*runs += 1;
+	}
+	return best;
+}
+
+// Quality pass (every tick: worst overlap, door, reached) then the timed runs.
+static void ww_RunScenario(const BenchCase* bc, const wwScenario* s)
+{
+	size_t size;
+	uint8_t* blob = wwSceneFromRects(s->rects, s->rectCount, &size);
+	wwWorldId w;
+	wwContext* c = ww_BuildScenario(s, blob, size, &w);
 	uint32_t ticks = bc->ticks ? bc->ticks : s->ticks;
 	wwUnitStateRecord* st = malloc(sizeof(wwUnitStateRecord) * s->unitCount);
-	double worst = 0.0, elapsed = 0.0, doorClear = -1.0;
+	double worst = 0.0, doorClear = -1.0;
 	for (uint32_t t = 0; t < ticks; ++t)
 	{
-		double t0 = ww_Now();
 		wwWorld_Step(c, w);
-		elapsed += ww_Now() - t0;
+		if (g_trace && t % 60 == 59)
+			ww_Trace(c, w, s, st, t + 1);
 		wwWorldCounters k = wwWorld_GetCounters(c, w);
 		worst = k.worstOverlap > worst ? k.worstOverlap : worst;
 		if (s->kind == WW_SCENARIO_STORM && doorClear < 0.0 && t % 10 == 9)
@@ -153,20 +247,27 @@ static void ww_RunScenario(const BenchCase* bc, const wwScenario* s)
 		}
 	}
 	wwWorld_GetUnitStates(c, w, st, s->unitCount);
-	uint32_t reached = 0;
+	uint32_t reached = 0, arrived = 0, doorUnits = 0, doorThrough = 0;
 	for (uint32_t i = 0; i < s->unitCount; ++i)
 	{
 		double dx = st[i].position.x - s->goal[2 * i], dy = st[i].position.y - s->goal[2 * i + 1];
-		reached += dx * dx + dy * dy <= 1.0; // the same test as the dtCrowd runs in units.ts
+		reached += dx * dx + dy * dy <= 1.0; // strict: the same test as the dtCrowd runs in units.ts
+		arrived += st[i].state == WW_UNIT_REACHED_GOAL; // the core's rule (crowded goals count near the goal)
+		bool door = s->group[i] >= 0 && s->doorGroup[s->group[i]];
+		doorUnits += door;
+		doorThrough += door && st[i].position.x > 124.0;
 	}
-	printf("{\"scenario\":\"%s\",\"units\":%u,\"ticks\":%u,\"usPerUnitTick\":%.4f,\"tickMs\":%.4f,\"reached\":%.4f,"
-		   "\"worstOverlap\":%.6f,\"doorClearSeconds\":%.3f,\"hash\":\"%016llx\"}\n",
-		   bc->name, s->unitCount, ticks, elapsed * 1e6 / ticks / s->unitCount, elapsed * 1e3 / ticks,
-		   (double)reached / s->unitCount, worst, doorClear, (unsigned long long)wwWorld_Hash(c, w));
+	uint64_t hash = wwWorld_Hash(c, w);
+	wwDestroyContext(c);
+	uint32_t runs;
+	double elapsed = ww_TimedRuns(s, blob, size, ticks, &runs);
+	printf("{\"scenario\":\"%s\",\"units\":%u,\"ticks\":%u,\"runs\":%u,\"usPerUnitTick\":%.4f,\"tickMs\":%.4f,\"reached\":%.4f,"
+		   "\"arrived\":%.4f,\"worstOverlap\":%.6f,\"doorClearSeconds\":%.3f,\"doorThrough\":%.4f,\"hash\":\"%016llx\"}\n",
+		   bc->name, s->unitCount, ticks, runs, elapsed * 1e6 / ticks / s->unitCount, elapsed * 1e3 / ticks,
+		   (double)reached / s->unitCount, (double)arrived / s->unitCount, worst, doorClear,
+		   doorUnits ? (double)doorThrough / doorUnits : -1.0, (unsigned long long)hash);
 	fflush(stdout);
 	free(st);
-	free(ids);
-	wwDestroyContext(c);
 	free(blob);
 }
 
@@ -183,9 +284,29 @@ int main(int argc, char** argv)
 		ww_WriteFile(path, blob, size);
 		free(blob);
 		free(rects);
-		printf("{\"ticks\":%d,\"hash\":\"%016llx\"}\n", WW_DETERMINISM_TICKS,
-			   (unsigned long long)wwWorld_RunDeterminism(WW_DETERMINISM_TICKS));
+		printf("{\"ticks\":%d,\"hash\":\"%016llx\",\"seed\":%u,\"seedHash\":\"%016llx\"}\n", WW_DETERMINISM_TICKS,
+			   (unsigned long long)wwWorld_RunDeterminism(WW_DETERMINISM_TICKS, 0), WW_DETERMINISM_SEED,
+			   (unsigned long long)wwWorld_RunDeterminism(WW_DETERMINISM_TICKS, WW_DETERMINISM_SEED));
 		return 0;
+	}
+	if (argc == 4 && strcmp(argv[1], "--trace") == 0)
+	{
+		// --trace KIND UNITS: one scenario with a tally every second (kind: circle crowd pillars storm)
+		static const char* kinds[] = { "circle", "crowd", "pillars", "storm" };
+		for (int k = 0; k < 4; ++k)
+		{
+			if (strcmp(argv[2], kinds[k]) == 0)
+			{
+				g_trace = getenv("WWMAP") ? 2 : 1;
+				BenchCase bc = { kinds[k], (wwScenarioKind)k, (uint32_t)atoi(argv[3]), 0 };
+				wwScenario s;
+				wwScenario_Make(&s, bc.kind, bc.units);
+				ww_RunScenario(&bc, &s);
+				wwScenario_Free(&s);
+				return 0;
+			}
+		}
+		return 2;
 	}
 	bool write = argc == 3 && strcmp(argv[1], "--write") == 0;
 	bool quick = argc == 2 && strcmp(argv[1], "--quick") == 0;

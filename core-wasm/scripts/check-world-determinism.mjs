@@ -1,4 +1,5 @@
-// Runs the determinism scenario of test/world_scenario.c in build/core.wasm and
+// Runs the determinism scenario of test/world_scenario.c in build/core.wasm (seed 0 and
+// WW_DETERMINISM_SEED) and
 // compares the world hash with the native one (bench_units --determinism), then checks
 // that a snapshot restores to the same hash and continues identically.
 // Usage: node scripts/check-world-determinism.mjs WASM LEVEL_BLOB NATIVE_JSON
@@ -20,27 +21,37 @@ new Uint8Array(memory.buffer, blobPtr, blob.length).set(blob);
 const level = ww.ww_level_load(blobPtr, blob.length, 0) >>> 0;
 ww.ww_free(blobPtr);
 if (level === 0) throw new Error("level load failed");
-const world = ww.ww_world_create(level, 1 / 60, 4096) >>> 0;
-if (world === 0) throw new Error("world create failed");
+// The same calls as wwWorld_RunDeterminism / wwWorld_SetupDeterminism, with a seed.
+function setup(seed) {
+  const world = ww.ww_world_create(level, 1 / 60, 4096) >>> 0;
+  if (world === 0) throw new Error("world create failed");
+  if (seed !== 0 && ww.ww_world_set_seed(world, seed) !== 1) throw new Error("set seed failed");
 
-// The same calls as wwWorld_SetupDeterminism.
-const group = ww.ww_world_create_group(world, 2, 1.5, Math.PI / 2, 0) >>> 0;
-const def = ww.ww_alloc(16 * 8);
-const pts = ww.ww_alloc(16 * 16);
-for (let i = 0; i < 48; i++) {
-  const d = [10 + (i % 8) * 2, 40 + Math.floor(i / 8) * 2, 0, 0.5, 0.75, 2.0, 24, 3.0, 10.0, 12.0, 12.0, 0, 0, i % 3, i >= 32 ? group : 0, 0];
-  new Float64Array(memory.buffer, def, 16).set(d);
-  const unit = ww.ww_world_create_unit(world, def) >>> 0;
-  if (unit === 0) throw new Error(`unit ${i} create failed`);
-  if (i === 0) {
-    new Float64Array(memory.buffer, pts, 6).set([30, 30, 60, 30, 60, 90]);
-    ww.ww_unit_patrol(world, unit, pts, 3, 1);
-  } else if (i < 32) {
-    ww.ww_unit_move_to(world, unit, 200 - (i % 8) * 2, 80 - Math.floor(i / 8) * 2);
-  }
+  const group = ww.ww_world_create_group(world, 2, 1.5, Math.PI / 2, 0) >>> 0;
+  const def = ww.ww_alloc(16 * 8);
+  const pts = ww.ww_alloc(16 * 16);
+  for (let i = 0; i < 48; i++) {
+    const d = [10 + (i % 8) * 2, 40 + Math.floor(i / 8) * 2, 0, 0.5, 0.75, 2.0, 24, 3.0, 10.0, 12.0, 12.0, 0, 0, i % 3, i >= 32 ? group : 0, 0];
+    new Float64Array(memory.buffer, def, 16).set(d);
+    const unit = ww.ww_world_create_unit(world, def) >>> 0;
+    if (unit === 0) throw new Error(`unit ${i} create failed`);
+    if (i === 0) {
+      new Float64Array(memory.buffer, pts, 6).set([30, 30, 60, 30, 60, 90]);
+      ww.ww_unit_patrol(world, unit, pts, 3, 1);
+    } else if (i < 32) {
+      ww.ww_unit_move_to(world, unit, 200 - (i % 8) * 2, 80 - Math.floor(i / 8) * 2);
+    }
 }
 ww.ww_group_move_to(world, group, 180, 30);
-const hash = () => (ww.ww_world_hash_hi(world) >>> 0).toString(16).padStart(8, "0") + (ww.ww_world_hash_lo(world) >>> 0).toString(16).padStart(8, "0");
+return world;
+}
+const hashOf = (world) => (ww.ww_world_hash_hi(world) >>> 0).toString(16).padStart(8, "0") + (ww.ww_world_hash_lo(world) >>> 0).toString(16).padStart(8, "0");
+const seeded = setup(native.seed);
+ww.ww_world_step(seeded, native.ticks);
+const seedHash = hashOf(seeded);
+ww.ww_world_destroy(seeded);
+const world = setup(0);
+const hash = () => hashOf(world);
 
 ww.ww_world_step(world, 600);
 const size = ww.ww_world_snapshot_size(world);
@@ -55,5 +66,5 @@ const replayHash = hash();
 const bad = new Uint8Array(memory.buffer, snap, size);
 bad[40] ^= 0xff;
 const rejected = ww.ww_world_restore(world, snap, size);
-console.log(`world hash native ${native.hash} wasm ${wasmHash} replay ${replayHash} (bad snapshot -> error ${rejected})`);
-process.exit(native.hash === wasmHash && replayHash === wasmHash && rejected !== 0 && hash() === wasmHash ? 0 : 1);
+console.log(`world hash native ${native.hash} wasm ${wasmHash} replay ${replayHash} (bad snapshot -> error ${rejected}); seed ${native.seed}: native ${native.seedHash} wasm ${seedHash}`);
+process.exit(native.hash === wasmHash && replayHash === wasmHash && rejected !== 0 && hash() === wasmHash && native.seedHash === seedHash ? 0 : 1);

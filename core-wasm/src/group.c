@@ -204,9 +204,9 @@ bool wwGroup_MoveTo(wwContext* context, wwGroupId gid, wwVec2 goal)
 			off = ww_SlotOffset(w, g, rank, n);
 		u->offX = off.x;
 		u->offY = off.y;
-		minY = fmin(minY, off.y);
-		maxY = fmax(maxY, off.y);
-		maxHard = fmax(maxHard, u->hard);
+		minY = ww_Min(minY, off.y);
+		maxY = ww_Max(maxY, off.y);
+		maxHard = ww_Max(maxHard, u->hard);
 		rank++;
 		u->order = WW_ORDER_FORMATION;
 		u->orderSerial += 1;
@@ -236,9 +236,9 @@ static void ww_GroupBody(const wwWorld* w, uint32_t slot, double* radius, double
 		const wwUnit* u = w->units + i;
 		if (u->alive && u->group == slot)
 		{
-			*radius = fmax(*radius, u->hard);
-			*height = fmax(*height, u->height);
-			*step = fmin(*step, u->stepHeight);
+			*radius = ww_Max(*radius, u->hard);
+			*height = ww_Max(*height, u->height);
+			*step = ww_Min(*step, u->stepHeight);
 		}
 	}
 	if (*step == INFINITY)
@@ -280,8 +280,59 @@ typedef struct wwGroupTally
 	double lag;        // worst member distance from its slot
 	double minSpeed;   // slowest member's top speed
 	double minDecel;
+	double maxHard;    // largest member hard radius
 	uint32_t alive, done;
 } wwGroupTally;
+
+// Break: members go on their own to their slots around (rx, ry) facing `facing`; when
+// all are there the formation re-forms (ww_Reform).
+static void ww_BreakTo(wwWorld* w, const wwLevel* level, uint32_t slot, double rx, double ry, double facing)
+{
+	wwGroup* g = w->groups + slot;
+	g->reformX = rx;
+	g->reformY = ry;
+	g->reformFacing = facing;
+	g->mode = WW_GROUP_BROKEN;
+	g->breakCount += 1;
+	g->brokenTick = w->s.tick;
+	g->jamTicks = 0;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		wwUnit* u = w->units + i;
+		if (!u->alive || u->group != slot || u->order != WW_ORDER_FORMATION)
+			continue;
+		wwVec2 p = ww_SlotPosition(rx, ry, facing, u->offX, u->offY);
+		if (ww_LocateIndexed(level, p.x, p.y) < 0)
+			p = wwMakeVec2(rx, ry);
+		wwUnitPath* path = w->paths + i;
+		path->orderX[0] = p.x;
+		path->orderY[0] = p.y;
+		path->orderCount = 1;
+		path->orderIndex = 0;
+		u->order = WW_ORDER_MOVE;
+		u->orderSerial += 1;
+		ww_SetUnitPathToPoint(w, i);
+	}
+}
+
+// A jammed formation (members held far from their slots for WW_JAM_TICKS, e.g. two
+// formations crossing each other) breaks and re-forms at its goal: its members then
+// thread through the crowd one by one, as at a narrow door.
+#define WW_JAM_TICKS 90
+
+static void ww_BreakForJam(wwWorld* w, const wwLevel* level, uint32_t slot)
+{
+	wwGroup* g = w->groups + slot;
+	double fx = g->anchorX, fy = g->anchorY;
+	if (g->cornerCount >= 2)
+	{
+		fx = g->cornerX[g->cornerCount - 2];
+		fy = g->cornerY[g->cornerCount - 2];
+	}
+	double dx = g->goalX - fx, dy = g->goalY - fy;
+	double facing = dx * dx + dy * dy > 1e-12 ? wwAtan2(dy, dx) : g->facing;
+	ww_BreakTo(w, level, slot, g->goalX, g->goalY, facing);
+}
 
 // Break before a narrow portal: members go on their own to their slots beyond it.
 static void ww_BreakFormation(wwWorld* w, const wwLevel* level, uint32_t slot)
@@ -306,12 +357,14 @@ static void ww_BreakFormation(wwWorld* w, const wwLevel* level, uint32_t slot)
 		const wwUnit* u = w->units + i;
 		if (u->alive && u->group == slot)
 		{
-			minX = fmin(minX, u->offX);
-			maxX = fmax(maxX, u->offX);
-			maxHard = fmax(maxHard, u->hard);
+			minX = ww_Min(minX, u->offX);
+			maxX = ww_Max(maxX, u->offX);
+			maxHard = ww_Max(maxHard, u->hard);
 		}
 	}
-	double ahead = (maxX - minX) * 0.5 + g->spacing + 2.0 * maxHard;
+	// The whole depth past the corner, so the rear slots are clear of the gap too (with
+	// half of it the rear rank re-formed inside a deep door and blocked it).
+	double ahead = (maxX - minX) + g->spacing + 2.0 * maxHard;
 	if (ahead > len && k + 1 >= g->cornerCount)
 		ahead = len; // the goal is just past the gap
 	double rx = mx + dx * ahead, ry = my + dy * ahead;
@@ -320,29 +373,7 @@ static void ww_BreakFormation(wwWorld* w, const wwLevel* level, uint32_t slot)
 		rx = nx;
 		ry = ny;
 	}
-	g->reformX = rx;
-	g->reformY = ry;
-	g->reformFacing = wwAtan2(dy, dx);
-	g->mode = WW_GROUP_BROKEN;
-	g->breakCount += 1;
-	g->brokenTick = w->s.tick;
-	for (uint32_t i = 0; i < w->s.unitCount; ++i)
-	{
-		wwUnit* u = w->units + i;
-		if (!u->alive || u->group != slot || u->order != WW_ORDER_FORMATION)
-			continue;
-		wwVec2 p = ww_SlotPosition(rx, ry, g->reformFacing, u->offX, u->offY);
-		if (ww_LocateIndexed(level, p.x, p.y) < 0)
-			p = wwMakeVec2(rx, ry);
-		wwUnitPath* path = w->paths + i;
-		path->orderX[0] = p.x;
-		path->orderY[0] = p.y;
-		path->orderCount = 1;
-		path->orderIndex = 0;
-		u->order = WW_ORDER_MOVE;
-		u->orderSerial += 1;
-		ww_SetUnitPathToPoint(w, i);
-	}
+	ww_BreakTo(w, level, slot, rx, ry, wwAtan2(dy, dx));
 }
 
 static void ww_Reform(wwWorld* w, uint32_t slot)
@@ -385,7 +416,7 @@ static void ww_AdvanceAnchor(wwWorld* w, uint32_t slot, const wwGroupTally* t)
 	{
 		const wwUnit* u = w->units + i;
 		if (u->alive && u->group == slot)
-			maxRadius = fmax(maxRadius, sqrt(u->offX * u->offX + u->offY * u->offY));
+			maxRadius = ww_Max(maxRadius, sqrt(u->offX * u->offX + u->offY * u->offY));
 	}
 	if (dist > 1e-6)
 		g->targetFacing = wwAtan2(dy, dx);
@@ -440,6 +471,7 @@ void ww_UpdateGroups(wwWorld* w, const wwLevel* level)
 		tally[g].lag = 0.0;
 		tally[g].minSpeed = INFINITY;
 		tally[g].minDecel = INFINITY;
+		tally[g].maxHard = 0.0;
 		tally[g].alive = tally[g].done = 0;
 	}
 	for (uint32_t i = 0; i < w->s.unitCount; ++i)
@@ -449,12 +481,13 @@ void ww_UpdateGroups(wwWorld* w, const wwLevel* level)
 			continue;
 		wwGroupTally* t = tally + u->group;
 		t->alive++;
-		t->minSpeed = fmin(t->minSpeed, u->maxSpeed);
-		t->minDecel = fmin(t->minDecel, u->decel);
+		t->minSpeed = ww_Min(t->minSpeed, u->maxSpeed);
+		t->minDecel = ww_Min(t->minDecel, u->decel);
+		t->maxHard = ww_Max(t->maxHard, u->hard);
 		if (u->order == WW_ORDER_FORMATION)
 		{
 			double dx = u->slotX - u->x, dy = u->slotY - u->y;
-			t->lag = fmax(t->lag, sqrt(dx * dx + dy * dy));
+			t->lag = ww_Max(t->lag, sqrt(dx * dx + dy * dy));
 		}
 		if (u->state == WW_UNIT_REACHED_GOAL || u->state == WW_UNIT_PATH_FAILED || u->state == WW_UNIT_IDLE)
 			t->done++;
@@ -482,6 +515,12 @@ void ww_UpdateGroups(wwWorld* w, const wwLevel* level)
 				}
 			}
 			ww_AdvanceAnchor(w, gi, tally + gi);
+			g->jamTicks = tally[gi].lag > 2.0 * g->spacing + 2.0 * tally[gi].maxHard ? g->jamTicks + 1 : 0;
+			if (g->mode == WW_GROUP_FORMED && g->jamTicks >= WW_JAM_TICKS)
+			{
+				ww_BreakForJam(w, level, gi);
+				continue;
+			}
 		}
 		else if (g->mode == WW_GROUP_BROKEN)
 		{

@@ -127,7 +127,7 @@ static bool ww_Passable(const wwLevel* level, const wwNavPortal* p, int32_t from
 	double floorA = a->floor, floorB = b->floor;
 	if (floorB - floorA > step || floorA - floorB > step)
 		return false;
-	double top = fmin((double)a->ceiling, (double)b->ceiling), bottom = fmax(floorA, floorB);
+	double top = ww_Min((double)a->ceiling, (double)b->ceiling), bottom = ww_Max(floorA, floorB);
 	return top - bottom >= height && (double)b->ceiling - floorB >= height;
 }
 

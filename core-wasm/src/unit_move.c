@@ -1,10 +1,20 @@
 // Unit movement: the integrator (shared by the move and the predictions), the state
 // loop of Listing 1, sub-stepped moves that never let hard radii overlap, walls at
 // arm's length, the grid broad phase, collision determination from predicted
-// positions and the cooperation rules (cases 1-4) with remembered resolutions.
+// positions and the cooperation rules (cases 1-4) with remembered resolutions; for
+// crowds: gap steering (sampled headings against the neighbours' velocities, keep
+// right), and deadlock escapes drawn from the world's random source.
 #include "world_core.h"
 
 #include <math.h>
+
+// A unit that saw WW_CROWD or more others within its gap-steering sight is in a crowd.
+// There the rules that stop or slow one unit for another (3.1 wait, 4.2 pause, 4.3
+// slow) are not applied: in a dense crowd nearly every unit is somebody's
+// lower-priority unit, and stopping them all stalls the crowd (measured: the circle
+// swap and crossing crowds jam). Gap steering, which shares the avoidance between
+// movers, resolves those collisions instead; the records keep their case.
+#define WW_CROWD 2
 
 // ---- the integrator ----
 
@@ -124,6 +134,15 @@ static bool ww_FixedSteer(const wwUnit* u, double x, double y, wwSteer* st)
 		st->arrive = true;
 		return true;
 	}
+	if (u->escapeTicks > 0)
+	{
+		st->active = true;
+		st->tx = u->escapeX;
+		st->ty = u->escapeY;
+		st->speed = u->maxSpeed * u->speedScale;
+		st->arrive = false;
+		return true;
+	}
 	if (u->avoiding)
 	{
 		st->active = true;
@@ -171,10 +190,10 @@ static void ww_PredictionBounds(wwUnit* u)
 	double x0 = u->x, y0 = u->y, x1 = u->x, y1 = u->y;
 	for (int k = 0; k < WW_PREDICTION_COUNT; ++k)
 	{
-		x0 = fmin(x0, u->predX[k]);
-		y0 = fmin(y0, u->predY[k]);
-		x1 = fmax(x1, u->predX[k]);
-		y1 = fmax(y1, u->predY[k]);
+		x0 = ww_Min(x0, u->predX[k]);
+		y0 = ww_Min(y0, u->predY[k]);
+		x1 = ww_Max(x1, u->predX[k]);
+		y1 = ww_Max(y1, u->predY[k]);
 	}
 	u->predMinX = x0;
 	u->predMinY = y0;
@@ -283,12 +302,12 @@ void ww_BuildBroadPhase(wwWorld* w)
 		if (!u->alive)
 			continue;
 		alive++;
-		minX = fmin(minX, u->x);
-		minY = fmin(minY, u->y);
-		maxX = fmax(maxX, u->x);
-		maxY = fmax(maxY, u->y);
-		maxSoft = fmax(maxSoft, u->soft);
-		maxMove = fmax(maxMove, u->maxSpeed * w->dt);
+		minX = ww_Min(minX, u->x);
+		minY = ww_Min(minY, u->y);
+		maxX = ww_Max(maxX, u->x);
+		maxY = ww_Max(maxY, u->y);
+		maxSoft = ww_Max(maxSoft, u->soft);
+		maxMove = ww_Max(maxMove, u->maxSpeed * w->dt);
 	}
 	if (alive == 0)
 	{
@@ -302,6 +321,7 @@ void ww_BuildBroadPhase(wwWorld* w)
 		cell *= 1.5;
 	w->gridCell = cell;
 	w->gridInv = 1.0 / cell;
+	w->gridMaxMove = maxMove;
 	w->gridOriginX = minX;
 	w->gridOriginY = minY;
 	w->gridW = (int32_t)(extentX * w->gridInv) + 1;
@@ -314,7 +334,7 @@ void ww_BuildBroadPhase(wwWorld* w)
 		ww_Free(w->context, w->cellStart);
 		ww_Free(w->context, w->cellUnits);
 		w->cellStart = ww_Alloc(w->context, sizeof(uint32_t) * c);
-		w->cellUnits = ww_Alloc(w->context, sizeof(uint32_t) * c);
+		w->cellUnits = ww_Alloc(w->context, sizeof(wwCellEntry) * c);
 		w->cellCapacity = w->cellStart && w->cellUnits ? c : 0;
 		if (w->cellCapacity == 0)
 		{
@@ -341,7 +361,15 @@ void ww_BuildBroadPhase(wwWorld* w)
 			continue;
 		int32_t cx = (int32_t)((u->x - minX) * w->gridInv), cy = (int32_t)((u->y - minY) * w->gridInv);
 		uint32_t c = (uint32_t)cy * (uint32_t)w->gridW + (uint32_t)cx;
-		w->cellUnits[w->cellStart[c]++] = i;
+		wwCellEntry* e = w->cellUnits + w->cellStart[c]++;
+		e->x = u->x;
+		e->y = u->y;
+		e->vx = u->dirX * u->speed;
+		e->vy = u->dirY * u->speed;
+		e->hard = u->hard;
+		e->unit = i;
+		e->shared = ww_UnitIsMoving(u) && u->state != WW_UNIT_HOLDING;
+		e->yields = u->moveOut != 0 ? 2 : (u->state != WW_UNIT_HOLDING && !e->shared);
 	}
 	// cellStart[c] now holds the end of cell c = the start of cell c + 1: shift back.
 	for (uint32_t c = cells; c > 0; --c)
@@ -357,10 +385,10 @@ typedef struct wwCellRange
 static wwCellRange ww_CellsAround(const wwWorld* w, double x0, double y0, double x1, double y1)
 {
 	wwCellRange r;
-	r.i0 = (int32_t)fmax(0.0, floor((x0 - w->gridOriginX) * w->gridInv));
-	r.j0 = (int32_t)fmax(0.0, floor((y0 - w->gridOriginY) * w->gridInv));
-	r.i1 = (int32_t)fmin((double)(w->gridW - 1), floor((x1 - w->gridOriginX) * w->gridInv));
-	r.j1 = (int32_t)fmin((double)(w->gridH - 1), floor((y1 - w->gridOriginY) * w->gridInv));
+	r.i0 = (int32_t)ww_Max(0.0, floor((x0 - w->gridOriginX) * w->gridInv));
+	r.j0 = (int32_t)ww_Max(0.0, floor((y0 - w->gridOriginY) * w->gridInv));
+	r.i1 = (int32_t)ww_Min((double)(w->gridW - 1), floor((x1 - w->gridOriginX) * w->gridInv));
+	r.j1 = (int32_t)ww_Min((double)(w->gridH - 1), floor((y1 - w->gridOriginY) * w->gridInv));
 	return r;
 }
 
@@ -384,7 +412,7 @@ bool ww_SpotIsFree(const wwWorld* w, const wwLevel* level, uint32_t self, double
 			uint32_t c = (uint32_t)j * (uint32_t)w->gridW + (uint32_t)i;
 			for (uint32_t k = w->cellStart[c]; k < w->cellStart[c + 1]; ++k)
 			{
-				uint32_t o = w->cellUnits[k];
+				uint32_t o = w->cellUnits[k].unit;
 				if (o == self)
 					continue;
 				const wwUnit* v = w->units + o;
@@ -601,8 +629,8 @@ void ww_DetectCollisions(wwWorld* w, const wwLevel* level)
 		const wwUnit* u = w->units + i;
 		if (u->alive)
 		{
-			maxSoft = fmax(maxSoft, u->soft);
-			maxTravel = fmax(maxTravel, fmax(fabs(u->predMaxX - u->predMinX), fabs(u->predMaxY - u->predMinY)));
+			maxSoft = ww_Max(maxSoft, u->soft);
+			maxTravel = ww_Max(maxTravel, ww_Max(fabs(u->predMaxX - u->predMinX), fabs(u->predMaxY - u->predMinY)));
 		}
 	}
 	for (uint32_t a = 0; a < w->s.unitCount; ++a)
@@ -629,7 +657,7 @@ void ww_DetectCollisions(wwWorld* w, const wwLevel* level)
 				uint32_t c = (uint32_t)j * (uint32_t)w->gridW + (uint32_t)i;
 				for (uint32_t k = w->cellStart[c]; k < w->cellStart[c + 1]; ++k)
 				{
-					uint32_t b = w->cellUnits[k];
+					uint32_t b = w->cellUnits[k].unit;
 					if (b == a)
 						continue;
 					const wwUnit* v = w->units + b;
@@ -869,7 +897,7 @@ static void ww_HandleUnresolved(wwWorld* w, const wwLevel* level, wwCollision* c
 	double stopTicks = ul->speed / ul->decel / w->dt + 1.0;
 	double tx, ty;
 	bool inLine = fabs(f.side) < uh->hard + ul->hard && f.along > 0.0;
-	if (inLine && !uh->avoiding && ww_AvoidPoint(w, level, hi, ul, &f, &tx, &ty))
+	if (inLine && !uh->avoiding && uh->crowd < WW_CROWD && ww_AvoidPoint(w, level, hi, ul, &f, &tx, &ty))
 	{
 		// Head-on: the higher-priority unit also steers around (case 3.2 applied to a mover).
 		uh->avoiding = 1;
@@ -877,7 +905,8 @@ static void ww_HandleUnresolved(wwWorld* w, const wwLevel* level, wwCollision* c
 		uh->avoidY = ty;
 		uh->predDirty = 1;
 	}
-	if (f.along > 0.0 && uh->dirX * ul->dirX + uh->dirY * ul->dirY < 0.3)
+	double facing = uh->dirX * ul->dirX + uh->dirY * ul->dirY;
+	if (f.along > 0.0 && facing < 0.3)
 	{
 		// Coming at each other: both keep to the right, which untangles crossings and swaps.
 		uh->veerTicks = 24;
@@ -900,6 +929,8 @@ static void ww_HandleUnresolved(wwWorld* w, const wwLevel* level, wwCollision* c
 
 static void ww_ApplyPause(wwUnit* u, double scale, uint32_t flag)
 {
+	if (u->crowd >= WW_CROWD)
+		return;
 	if (scale < u->speedScale)
 		u->speedScale = scale;
 	u->flags |= flag;
@@ -1049,6 +1080,32 @@ static void ww_PushFromWalls(const wwLevel* level, const wwBody* body, double* p
 
 #define WW_MAX_NEAR 96
 
+// True when a stopped unit (arrived, idle or holding) covers the point for `self`.
+static bool ww_GoalTaken(const wwWorld* w, uint32_t self, double x, double y)
+{
+	if (w->gridW == 0)
+		return false;
+	const wwUnit* u = w->units + self;
+	double reach = u->hard + w->gridCell;
+	wwCellRange r = ww_CellsAround(w, x - reach, y - reach, x + reach, y + reach);
+	for (int32_t j = r.j0; j <= r.j1; ++j)
+	{
+		for (int32_t i = r.i0; i <= r.i1; ++i)
+		{
+			uint32_t c = (uint32_t)j * (uint32_t)w->gridW + (uint32_t)i;
+			for (uint32_t k = w->cellStart[c]; k < w->cellStart[c + 1]; ++k)
+			{
+				const wwCellEntry* e = w->cellUnits + k;
+				const wwUnit* v = w->units + e->unit;
+				double dx = v->x - x, dy = v->y - y, m = u->hard + v->hard;
+				if (e->unit != self && dx * dx + dy * dy < m * m && !ww_UnitIsMoving(v))
+					return true;
+			}
+		}
+	}
+	return false;
+}
+
 // The state loop of Listing 1 (IncrementWaypoint, ReachedGoal, WaitingForPath) and
 // the steering target for this tick.
 static void ww_StateLoop(wwWorld* w, uint32_t slot, wwSteer* st)
@@ -1078,11 +1135,21 @@ static void ww_StateLoop(wwWorld* w, uint32_t slot, wwSteer* st)
 			u->predDirty = 1;
 		}
 	}
+	if (u->escapeTicks > 0)
+	{
+		double ex = u->escapeX - u->x, ey = u->escapeY - u->y;
+		u->escapeTicks -= 1;
+		if (ex * ex + ey * ey <= u->hard * u->hard)
+			u->escapeTicks = 0;
+		if (u->escapeTicks == 0)
+			u->predDirty = 1;
+	}
 	if (u->moveOut == 2 && u->blockedTicks > 60)
 		u->moveOut = 0; // home is taken: stay here
-	if (!u->avoiding && !u->moveOut && u->blockedTicks > 15 && u->blockedBy != WW_NO_INDEX && ww_UnitIsMoving(u))
+	if (!u->avoiding && !u->moveOut && u->blockedTicks > 15 && u->blockedBy != WW_NO_INDEX && ww_UnitIsMoving(u) &&
+		u->crowd < WW_CROWD)
 	{
-		// Stuck behind a unit (no rule freed us): steer around it.
+		// Stuck behind a unit (no rule freed us): steer around it (in a crowd the deadlock escape does).
 		const wwUnit* b = w->units + u->blockedBy;
 		wwMoverFrame f = ww_Frame(u, b);
 		double tx, ty;
@@ -1130,11 +1197,12 @@ static void ww_StateLoop(wwWorld* w, uint32_t slot, wwSteer* st)
 		ww_PathSteer(u, p, u->x, u->y, u->speed, w->dt, &p->cornerIndex, st);
 		if (st->active)
 		{
-			// A crowded goal: close to the final point but blocked for a while counts as arrived.
+			// A crowded goal: close to the final point, blocked for a while, and the point
+			// itself taken by a unit that has stopped there: counts as arrived (near it).
 			if (u->finalPoint && p->cornerIndex + 1 == p->cornerCount && u->blockedTicks > 20)
 			{
 				double ex = st->tx - u->x, ey = st->ty - u->y, near = 3.0 * u->soft;
-				if (ex * ex + ey * ey < near * near)
+				if (ex * ex + ey * ey < near * near && ww_GoalTaken(w, slot, st->tx, st->ty))
 				{
 					u->state = WW_UNIT_REACHED_GOAL;
 					st->active = false;
@@ -1151,6 +1219,202 @@ static void ww_StateLoop(wwWorld* w, uint32_t slot, wwSteer* st)
 	}
 }
 
+// ---- gap steering: pick the velocity that keeps clear of the neighbours ----
+//
+// Before it moves, a unit with a target samples a fan of headings and two speeds
+// around the way it wants to go and takes the cheapest: far from the wanted velocity
+// is dear, a contact soon (with a neighbour going on at its present velocity, the
+// first stretch of its prediction) is dearer, turning left costs a little more than
+// turning right. So two units meeting head-on both veer right, a crowd flows round a
+// crossing instead of pressing into it, and a unit heads for the gap between two
+// others rather than into either. Movers share the avoidance (each takes half, the
+// reciprocal velocity obstacle); a unit that is not moving is avoided in full. The
+// sub-stepped move below still refuses any hard overlap: this only picks directions.
+
+#define WW_AVOID_MAX 10        // nearest neighbours considered
+#define WW_AVOID_HORIZON 1.5   // seconds looked ahead
+#define WW_AVOID_SIGHT 0.75    // neighbours gathered within 2 hard radii + this many seconds at top speed
+#define WW_AVOID_CANDIDATES 11 // headings: straight, then right/left pairs, widening
+
+// cos/sin of 0, -0.3, 0.3, -0.65, 0.65, -1.0, 1.0, -1.4, 1.4, -1.85, 1.85 rad (right first).
+static const double g_avoidCos[WW_AVOID_CANDIDATES] = { 1, 0.95533648912560598, 0.95533648912560598, 0.79608379854905587,
+														0.79608379854905587, 0.54030230586813977, 0.54030230586813977,
+														0.16996714290024104, 0.16996714290024104, -0.27559024682451294,
+														-0.27559024682451294 };
+static const double g_avoidSin[WW_AVOID_CANDIDATES] = { 0, -0.29552020666133955, 0.29552020666133955, -0.60518640573603955,
+														0.60518640573603955, -0.8414709848078965, 0.8414709848078965,
+														-0.98544972998846014, 0.98544972998846014, -0.96127520297529989,
+														0.96127520297529989 };
+
+typedef struct wwAvoidNeighbour
+{
+	double px, py;  // position relative to the unit
+	double bx, by;  // relative velocity = scale * candidate - (bx, by)
+	double scale;   // 2: a mover, the avoidance is shared (each takes half, 2c - v - vo); 1: avoided in full (c - vo)
+	double gap;     // squared distance minus squared contact distance (< 0: inside it)
+	double d2;      // squared distance (the nearest are kept)
+} wwAvoidNeighbour;
+
+// Earliest contact (seconds, at most the horizon) for a candidate velocity (cx, cy):
+// for each neighbour the first time t with |p - r t| = contact distance, r being the
+// relative velocity; already inside the contact distance and closing: 0. Stops as
+// soon as the time falls to `enough` (the candidate has lost already).
+static double ww_EarliestContact(const wwAvoidNeighbour* nb, uint32_t n, double cx, double cy, double enough)
+{
+	double t = WW_AVOID_HORIZON;
+	for (uint32_t i = 0; i < n; ++i)
+	{
+		const wwAvoidNeighbour* o = nb + i;
+		double rx = o->scale * cx - o->bx, ry = o->scale * cy - o->by;
+		double b = o->px * rx + o->py * ry;
+		if (b <= 0.0)
+			continue; // opening
+		if (o->gap <= 0.0)
+			return 0.0;
+		double a = rx * rx + ry * ry;
+		double disc = b * b - a * o->gap;
+		if (disc <= 0.0)
+			continue; // passes clear
+		double tc = (b - sqrt(disc)) / a;
+		if (tc < t)
+		{
+			t = tc;
+			if (t <= enough)
+				return t;
+		}
+	}
+	return t;
+}
+
+// Turns the steering target to candidate `pick` (1 + speed * WW_AVOID_CANDIDATES + heading).
+static void ww_ApplyPick(const wwUnit* u, wwSteer* st, double ex, double ey, double dist, double pref, uint32_t pick)
+{
+	static const double speeds[2] = { 1.0, 0.5 };
+	uint32_t k = (pick - 1) % WW_AVOID_CANDIDATES, s = (pick - 1) / WW_AVOID_CANDIDATES;
+	double dx = ex * g_avoidCos[k] - ey * g_avoidSin[k], dy = ex * g_avoidSin[k] + ey * g_avoidCos[k];
+	double look = dist > 2.0 * u->hard ? dist : 2.0 * u->hard;
+	st->tx = u->x + dx * look;
+	st->ty = u->y + dy * look;
+	st->speed = pref * speeds[s];
+	st->arrive = false;
+}
+
+// Rewrites the steering target when the straight way runs into a neighbour soon.
+// Samples on every other tick (staggered by slot); between, the last choice stands.
+static void ww_AvoidSteer(wwUnit* u, const wwAvoidNeighbour* nb, uint32_t n, wwSteer* st, bool sample)
+{
+	double ex = st->tx - u->x, ey = st->ty - u->y;
+	double dist = sqrt(ex * ex + ey * ey);
+	if (dist < 1e-9)
+		return;
+	ex /= dist;
+	ey /= dist;
+	double pref = st->speed;
+	if (st->arrive && sqrt(2.0 * u->decel * dist) < pref)
+		pref = sqrt(2.0 * u->decel * dist);
+	if (pref <= 1e-9)
+		return;
+	if (u->veerTicks > 0)
+	{
+		// Keeping right: the wanted way itself turns a little clockwise.
+		const double c = 0.95533648912560598, s = -0.29552020666133955; // -0.3 rad
+		double rx = ex * c - ey * s, ry = ex * s + ey * c;
+		ex = rx;
+		ey = ry;
+	}
+	if (!sample)
+	{
+		if (u->avoidPick > 0)
+			ww_ApplyPick(u, st, ex, ey, dist, pref, u->avoidPick);
+		return;
+	}
+	u->avoidPick = 0;
+	if (n == 0 || ww_EarliestContact(nb, n, ex * pref, ey * pref, WW_AVOID_HORIZON) >= WW_AVOID_HORIZON)
+		return; // the straight way is clear
+	const double wantWeight = 2.0, keepWeight = 0.5, contactWeight = 2.5, leftWeight = u->veerTicks > 0 ? 0.6 : 0.15;
+	double inv = 1.0 / u->maxSpeed;
+	double vx = u->dirX * u->speed, vy = u->dirY * u->speed;
+	double best = INFINITY;
+	uint32_t bestPick = 0;
+	for (uint32_t pick = 1; pick <= WW_AVOID_CANDIDATES; ++pick)
+	{
+		uint32_t k = (pick - 1) % WW_AVOID_CANDIDATES;
+		double sp = pick > WW_AVOID_CANDIDATES ? 0.5 * pref : pref;
+		double dx = ex * g_avoidCos[k] - ey * g_avoidSin[k], dy = ex * g_avoidSin[k] + ey * g_avoidCos[k];
+		double cx = dx * sp, cy = dy * sp;
+		double want = sqrt((cx - ex * pref) * (cx - ex * pref) + (cy - ey * pref) * (cy - ey * pref)) * inv;
+		double keep = sqrt((cx - vx) * (cx - vx) + (cy - vy) * (cy - vy)) * inv;
+		double cost = wantWeight * want + keepWeight * keep + (g_avoidSin[k] > 0.0 ? leftWeight * g_avoidSin[k] : 0.0);
+		if (cost + contactWeight / 1.1 >= best)
+			continue; // cannot win even without a contact
+		// It wins only if contactWeight / (0.1 + t / H) < best - cost: stop scanning below that t.
+		double enough = best == INFINITY ? -1.0 : WW_AVOID_HORIZON * (contactWeight / (best - cost) - 0.1);
+		double t = ww_EarliestContact(nb, n, cx, cy, enough);
+		cost += contactWeight / (0.1 + t / WW_AVOID_HORIZON);
+		if (cost < best)
+		{
+			best = cost;
+			bestPick = pick;
+		}
+	}
+	u->avoidPick = (uint8_t)(bestPick == 1 ? 0 : bestPick); // 1: straight at full speed
+	if (u->avoidPick > 0)
+		ww_ApplyPick(u, st, ex, ey, dist, pref, u->avoidPick);
+	else if (u->veerTicks > 0)
+		ww_ApplyPick(u, st, ex, ey, dist, pref, 1);
+}
+
+// Deadlock detection and escape. A unit in a crowd that has a target but has made
+// (almost) no progress for WW_STUCK_TICKS ticks, not because it was told to wait, is in a jam
+// that steering alone does not untie (a crowd pressing into one spot from all sides).
+// It heads for a free escape point beside its way for a moment: to the right mostly, to
+// the left sometimes, at an angle and distance drawn from the world's random source,
+// so neighbours stuck together do not all make the same move. (Outside a crowd the
+// cooperation rules handle a blocked unit: ask, avoid, push, repath.)
+#define WW_STUCK_TICKS 30
+
+static void ww_NoteProgress(wwWorld* w, uint32_t slot, const wwSteer* wanted, double moved)
+{
+	wwUnit* u = w->units + slot;
+	bool told = u->speedScale < 0.5 || u->moveOut != 0 || u->state == WW_UNIT_HOLDING;
+	if (!wanted->active || told || moved >= 0.2 * u->maxSpeed * w->dt || u->crowd < WW_CROWD)
+	{
+		u->stuckTicks = 0;
+		return;
+	}
+	if (++u->stuckTicks < WW_STUCK_TICKS || u->escapeTicks > 0)
+		return;
+	if (u->order == WW_ORDER_FORMATION && u->group != WW_NO_INDEX && w->groups[u->group].mode == WW_GROUP_FORMED)
+		return; // a formed member keeps its slot; the formation itself breaks or waits
+	double ex = wanted->tx - u->x, ey = wanted->ty - u->y;
+	double len = sqrt(ex * ex + ey * ey);
+	if (len < 1e-9)
+		return;
+	ex /= len;
+	ey /= len;
+	// Right (clockwise) three times in four; 60..120 degrees off the way; 2..4 hard radii out.
+	double side = ww_Random(w) % 4u == 3u ? 1.0 : -1.0;
+	double angle = side * (1.0471975511965976 + 1.0471975511965976 * ww_RandomUnit(w));
+	double dist = u->hard * (2.0 + 2.0 * ww_RandomUnit(w));
+	double c = wwCos(angle), s = wwSin(angle);
+	double x = u->x + (ex * c - ey * s) * dist, y = u->y + (ex * s + ey * c) * dist;
+	if (!ww_SpotIsFree(w, w->stuckLevel, slot, x, y, u->hard))
+	{
+		x = u->x + (ex * c + ey * s) * dist; // the mirror side
+		y = u->y + (-ex * s + ey * c) * dist;
+		if (!ww_SpotIsFree(w, w->stuckLevel, slot, x, y, u->hard))
+		{
+			u->stuckTicks = WW_STUCK_TICKS / 2; // no room beside the way (a door, a packed crowd): try again later
+			return;
+		}
+	}
+	u->escapeX = x;
+	u->escapeY = y;
+	u->escapeTicks = (uint16_t)(40 + ww_Random(w) % 40u);
+	u->stuckTicks = 0;
+	u->predDirty = 1;
+}
+
 static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 {
 	wwUnit* u = w->units + slot;
@@ -1163,18 +1427,84 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 	{
 		u->blockedBy = WW_NO_INDEX;
 		u->blockedTicks = 0;
+		u->stuckTicks = 0;
 		return;
 	}
-	if (u->veerTicks > 0 && st.active)
-	{
-		// Pass on the right: turn the target 30 degrees clockwise around the unit.
-		const double c = 0.86602540378443864676, s = -0.5;
-		double ex = st.tx - u->x, ey = st.ty - u->y;
-		st.tx = u->x + c * ex - s * ey;
-		st.ty = u->y + s * ex + c * ey;
-		st.arrive = false;
+	if (u->veerTicks > 0)
 		u->veerTicks -= 1;
+	// Neighbours: those reachable this tick (`near`, for the sub-steps) and the nearest
+	// within the avoidance horizon (gap steering).
+	uint32_t near[WW_MAX_NEAR];
+	uint32_t nearCount = 0;
+	wwAvoidNeighbour avoid[WW_AVOID_MAX];
+	uint32_t avoidCount = 0, farthest = 0;
+	bool oncoming = false;
+	// >= this tick's move, plus a wall push (up to the hard radius), plus contact.
+	double reach = (u->speed + u->accel * w->dt) * w->dt + 3.0 * u->hard;
+	bool sample = ((slot + (uint32_t)w->s.tick) & 1u) == 0;
+	double sight = st.active && sample ? 2.0 * u->hard + u->maxSpeed * WW_AVOID_SIGHT : 0.0;
+	double range = reach > sight ? reach : sight;
+	wwCellRange r = ww_CellsAround(w, u->x - range, u->y - range, u->x + range, u->y + range);
+	bool formed = u->group != WW_NO_INDEX && u->order == WW_ORDER_FORMATION;
+	double ux = u->dirX * u->speed, uy = u->dirY * u->speed;
+	for (int32_t j = r.j0; j <= r.j1; ++j)
+	{
+		for (int32_t i = r.i0; i <= r.i1; ++i)
+		{
+			uint32_t c = (uint32_t)j * (uint32_t)w->gridW + (uint32_t)i;
+			for (uint32_t q = w->cellStart[c]; q < w->cellStart[c + 1]; ++q)
+			{
+				const wwCellEntry* e = w->cellUnits + q;
+				if (e->unit == slot)
+					continue;
+				double dx = e->x - u->x, dy = e->y - u->y, d2 = dx * dx + dy * dy;
+				double m = reach + w->gridMaxMove + e->hard; // the entry may have moved this tick already
+				if (d2 < m * m && nearCount < WW_MAX_NEAR)
+					near[nearCount++] = e->unit;
+				double ms = sight + e->hard;
+				// Not avoided: members of our formed formation, and lower-priority units that are
+				// stopped or making way (cases 3.1 and 3.3: we ask or push them instead).
+				if (d2 < ms * ms && !(formed && ww_SameFormation(w, u, w->units + e->unit)) &&
+					!(e->yields && ww_UnitIsHigher(w, slot, e->unit)))
+				{
+					// Up to WW_AVOID_MAX: when full, the new one replaces the farthest if nearer.
+					uint32_t at = avoidCount;
+					if (at == WW_AVOID_MAX)
+					{
+						if (d2 >= avoid[farthest].d2)
+							continue;
+						at = farthest;
+					}
+					else
+						avoidCount++;
+					wwAvoidNeighbour* n = avoid + at;
+					double contact = 1.1 * (u->hard + e->hard);
+					n->px = dx;
+					n->py = dy;
+					n->scale = e->shared ? 2.0 : 1.0;
+					n->bx = e->shared ? ux + e->vx : e->vx;
+					n->by = e->shared ? uy + e->vy : e->vy;
+					n->gap = d2 - contact * contact;
+					n->d2 = d2;
+					if (dx * u->dirX + dy * u->dirY > 0.0 && e->vx * u->dirX + e->vy * u->dirY < -0.3 * u->maxSpeed)
+						oncoming = true;
+					if (avoidCount == WW_AVOID_MAX)
+					{
+						farthest = 0;
+						for (uint32_t z = 1; z < WW_AVOID_MAX; ++z)
+							farthest = avoid[z].d2 > avoid[farthest].d2 ? z : farthest;
+					}
+				}
+			}
+		}
 	}
+	if (sample)
+		u->crowd = (uint8_t)avoidCount;
+	if (oncoming && u->veerTicks < 12)
+		u->veerTicks = 12; // oncoming traffic in sight: keep right
+	wwSteer wanted = st;
+	if (st.active && u->moveOut == 0) // a unit making way goes to its chosen free spot as planned
+		ww_AvoidSteer(u, avoid, avoidCount, &st, sample);
 	wwKin k = { u->x, u->y, u->dirX, u->dirY, u->speed };
 	ww_Integrate(u, &k, &st, w->dt);
 	double mx = k.x - u->x, my = k.y - u->y;
@@ -1184,28 +1514,9 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 	u->speed = k.speed;
 	u->blockedBy = WW_NO_INDEX;
 	if (length == 0.0)
-		return;
-	// Neighbours that can be reached this tick.
-	uint32_t near[WW_MAX_NEAR];
-	uint32_t nearCount = 0;
-	double reach = length + 2.0 * u->hard + w->gridCell * 0.5;
-	wwCellRange r = ww_CellsAround(w, u->x - reach, u->y - reach, u->x + reach, u->y + reach);
-	for (int32_t j = r.j0; j <= r.j1; ++j)
 	{
-		for (int32_t i = r.i0; i <= r.i1; ++i)
-		{
-			uint32_t c = (uint32_t)j * (uint32_t)w->gridW + (uint32_t)i;
-			for (uint32_t q = w->cellStart[c]; q < w->cellStart[c + 1] && nearCount < WW_MAX_NEAR; ++q)
-			{
-				uint32_t o = w->cellUnits[q];
-				if (o == slot)
-					continue;
-				const wwUnit* v = w->units + o;
-				double dx = v->x - u->x, dy = v->y - u->y, m = reach + v->hard;
-				if (dx * dx + dy * dy < m * m)
-					near[nearCount++] = o;
-			}
-		}
+		ww_NoteProgress(w, slot, &wanted, 0.0);
+		return;
 	}
 	const wwSector* sec = u->sector >= 0 ? level->sectors + u->sector : NULL;
 	wwBody body = { sec ? (double)sec->floor : 0.0, u->height, u->stepHeight };
@@ -1272,7 +1583,7 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 		{
 			w->counters.blockedMoves += 1;
 			if (u->veerTicks < 12)
-				u->veerTicks = 12;
+				u->veerTicks = 12; // blocked: keep right harder for a while
 			break;
 		}
 	}
@@ -1294,6 +1605,7 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 	u->x = px;
 	u->y = py;
 	u->sector = sector;
+	ww_NoteProgress(w, slot, &wanted, moved);
 	// Worst hard overlap after this move (a quality figure: overlaps can only come from
 	// moves, or from units created overlapping, which case 1 separates).
 	for (uint32_t q = 0; q < nearCount; ++q)
@@ -1318,7 +1630,7 @@ void ww_MoveUnits(wwWorld* w, const wwLevel* level)
 		wwUnit* u = w->units + i;
 		uint32_t keep = u->flags & (WW_UNIT_FLAG_PAUSED | WW_UNIT_FLAG_SLOWED | WW_UNIT_FLAG_WAITING);
 		u->flags = keep | (u->moveOut == 1 || u->moveOut == 3 ? WW_UNIT_FLAG_MOVING_OUT : 0) | (u->moveOut == 2 ? WW_UNIT_FLAG_RETURNING : 0) |
-				   (u->avoiding ? WW_UNIT_FLAG_AVOIDING : 0) |
+				   (u->avoiding ? WW_UNIT_FLAG_AVOIDING : 0) | (u->escapeTicks > 0 ? WW_UNIT_FLAG_ESCAPING : 0) |
 				   (u->order == WW_ORDER_FORMATION && u->state == WW_UNIT_MOVING ? WW_UNIT_FLAG_IN_FORMATION : 0);
 		ww_RollPredictions(w, i);
 	}

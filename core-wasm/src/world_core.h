@@ -33,6 +33,7 @@ typedef struct wwUnit
 	double slotX, slotY;  // formation slot target
 	double slotSpeed;     // formation anchor speed (members match it)
 	double offX, offY;    // offset in the formation frame (x forward, y left), map units
+	double escapeX, escapeY; // deadlock escape point (escapeTicks > 0)
 	// Rolling list of predicted positions: sample k is at tick predTick + k * WW_PREDICTION_INTERVAL.
 	double predX[WW_PREDICTION_COUNT], predY[WW_PREDICTION_COUNT];
 	double predMinX, predMinY, predMaxX, predMaxY; // bounds of the samples
@@ -51,7 +52,11 @@ typedef struct wwUnit
 	uint32_t blockedBy;   // unit slot that refused our last sub-step, or WW_NO_INDEX
 	uint32_t blockedTicks;// consecutive ticks with a refused sub-step
 	uint32_t flags;       // WW_UNIT_FLAG_*
-	uint32_t veerTicks;   // ticks left of passing on the right (head-on and blocked movers)
+	uint32_t veerTicks;   // ticks left of keeping right harder (head-on and blocked movers)
+	uint32_t stuckTicks;  // consecutive ticks with a target but (almost) no progress
+	uint16_t escapeTicks; // ticks left of the deadlock escape
+	uint8_t crowd;        // neighbours within the gap-steering sight at the last sampling (a density measure)
+	uint8_t avoidPick;    // gap steering's last choice: 0 straight, else 1 + candidate (kept on the off tick)
 	uint16_t generation;
 	uint8_t alive;
 	uint8_t state;        // wwUnitState
@@ -109,6 +114,8 @@ typedef struct wwGroup
 	uint32_t slotCount;     // custom slots given at creation
 	uint32_t breakCount;
 	uint32_t shape;
+	uint32_t jamTicks;      // consecutive ticks with members far behind their slots (formed)
+	uint32_t pad2;
 	uint16_t generation;
 	uint8_t alive;
 	uint8_t mode;           // wwGroupMode
@@ -150,6 +157,7 @@ typedef struct wwWorldScalars
 {
 	uint64_t tick;
 	uint64_t repaths;
+	uint64_t random;         // the random source (splitmix64 state), seeded by wwWorldDef.seed / wwWorld_SetSeed
 	uint32_t unitCount;      // slots in use (high-water mark)
 	uint32_t groupCount;     // group slots in use (high-water mark)
 	uint32_t collisionCount;
@@ -158,6 +166,16 @@ typedef struct wwWorldScalars
 	uint32_t freeUnit;       // head of the free list of unit slots (WW_NO_INDEX none)
 	uint32_t pad;
 } wwWorldScalars;
+
+// One unit in the broad-phase grid: where it was at the start of the tick (packed,
+// so neighbour scans read contiguous memory rather than whole unit records).
+typedef struct wwCellEntry
+{
+	double x, y, vx, vy, hard;
+	uint32_t unit;
+	uint16_t shared; // a mover that shares avoidance (not holding, has an order or moves out)
+	uint16_t yields; // 1 stopped and not holding (can be asked to make way), 2 making way now; 0 else
+} wwCellEntry;
 
 typedef struct wwWorld
 {
@@ -187,7 +205,8 @@ typedef struct wwWorld
 	double gridOriginX, gridOriginY, gridCell, gridInv;
 	int32_t gridW, gridH;
 	uint32_t* cellStart;
-	uint32_t* cellUnits;
+	wwCellEntry* cellUnits;  // units by cell, slot order within a cell
+	double gridMaxMove;      // the farthest any unit moves in one tick (stale-entry margin)
 	uint32_t cellCapacity;
 	const wwLevel* stuckLevel; // the level during ww_MoveUnits (not state)
 	// Last-step counters.
@@ -230,6 +249,39 @@ void ww_ServicePaths(wwWorld* w, const wwLevel* level);
 // group.c
 void ww_UpdateGroups(wwWorld* w, const wwLevel* level);
 void ww_GroupPathReady(wwWorld* w, uint32_t group, const wwLevel* level, uint32_t* expanded);
+
+// The world's random source: splitmix64 (integer-only, so identical natively and in
+// wasm). Drawn only in slot order during the tick, so the draws are deterministic.
+static inline uint64_t ww_SeedRandom(uint32_t seed)
+{
+	return 0x2545f4914f6cdd1dull ^ ((uint64_t)seed * 0x9e3779b97f4a7c15ull);
+}
+
+static inline uint32_t ww_Random(wwWorld* w)
+{
+	uint64_t z = (w->s.random += 0x9e3779b97f4a7c15ull);
+	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+	z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+	return (uint32_t)((z ^ (z >> 31)) >> 32);
+}
+
+// Uniform in [0, 1).
+static inline double ww_RandomUnit(wwWorld* w)
+{
+	return (double)ww_Random(w) * (1.0 / 4294967296.0);
+}
+
+// Fast deterministic helpers. ww_Min / ww_Max instead of fmin / fmax: in wasm those are
+// libc calls (their NaN rule differs from f64.min), and the hot loops ran 20 % slower.
+static inline double ww_Min(double a, double b)
+{
+	return a < b ? a : b;
+}
+
+static inline double ww_Max(double a, double b)
+{
+	return a > b ? a : b;
+}
 
 // Fast deterministic helpers.
 static inline double ww_Clamp(double v, double lo, double hi)

@@ -360,6 +360,61 @@ static int testCircleSwapNoOverlap(void)
 	return 0;
 }
 
+// Dense crowds flow: a 200-unit circle swap (every unit heads through the centre) clears
+// by gap steering, keeping right and deadlock escapes; strict arrival (within one map
+// unit of the own goal), never a hard overlap. (Before gap steering: none arrived.)
+static int testCrowdFlows(void)
+{
+	wwScenario sc;
+	wwScenario_Make(&sc, WW_SCENARIO_CIRCLE, 200);
+	UnitFixture f = openFixture(sc.rects, sc.rectCount);
+	wwUnitId ids[200];
+	for (uint32_t i = 0; i < 200; ++i)
+	{
+		wwUnitDef d = smallUnit(sc.start[2 * i], sc.start[2 * i + 1]);
+		ids[i] = wwWorld_CreateUnit(f.context, f.world, &d);
+		wwUnit_MoveTo(f.context, ids[i], wwMakeVec2(sc.goal[2 * i], sc.goal[2 * i + 1]));
+	}
+	for (int t = 0; t < 1500; ++t)
+	{
+		stepN(&f, 1);
+		ENSURE(wwWorld_GetCounters(f.context, f.world).worstOverlap == 0.0);
+	}
+	int reached = 0;
+	for (uint32_t i = 0; i < 200; ++i)
+		reached += distanceTo(&f, ids[i], sc.goal[2 * i], sc.goal[2 * i + 1]) <= 1.0;
+	ENSURE(reached >= 180);
+	wwScenario_Free(&sc);
+	closeFixture(&f);
+	return 0;
+}
+
+// Head-on, both keep right: the +x mover passes on the -y side, the -x mover on the +y side.
+static int testHeadOnKeepsRight(void)
+{
+	UnitFixture f = openRoom(60, 60);
+	wwUnitDef a = smallUnit(10, 30), b = smallUnit(50, 30);
+	wwUnitId east = wwWorld_CreateUnit(f.context, f.world, &a);
+	wwUnitId west = wwWorld_CreateUnit(f.context, f.world, &b);
+	wwUnit_MoveTo(f.context, east, wwMakeVec2(50, 30));
+	wwUnit_MoveTo(f.context, west, wwMakeVec2(10, 30));
+	bool passed = false;
+	for (int t = 0; t < 900; ++t)
+	{
+		stepN(&f, 1);
+		wwUnitStateRecord e = unitState(&f, east), w = unitState(&f, west);
+		if (!passed && fabs(e.position.x - w.position.x) < 0.3)
+		{
+			passed = true;
+			ENSURE(e.position.y < 30.0 && w.position.y > 30.0);
+		}
+	}
+	ENSURE(passed);
+	ENSURE(distanceTo(&f, east, 50, 30) < 0.5 && distanceTo(&f, west, 10, 30) < 0.5);
+	closeFixture(&f);
+	return 0;
+}
+
 // A fast unit cannot hop over a thin one or through a wall (sub-stepped moves).
 static int testContinuous(void)
 {
@@ -395,5 +450,7 @@ int test_units(void)
 	RUN_TEST(testRemembered);
 	RUN_TEST(testCircleSwapNoOverlap);
 	RUN_TEST(testContinuous);
+	RUN_TEST(testCrowdFlows);
+	RUN_TEST(testHeadOnKeepsRight);
 	return 0;
 }

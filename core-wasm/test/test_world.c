@@ -227,16 +227,76 @@ static int testStaleIds(void)
 // The pinned hash: scripts/check-world-determinism.mjs runs the same scenario in wasm.
 static int testDeterminism(void)
 {
-	uint64_t a = wwWorld_RunDeterminism(WW_DETERMINISM_TICKS);
-	uint64_t b = wwWorld_RunDeterminism(WW_DETERMINISM_TICKS);
+	uint64_t a = wwWorld_RunDeterminism(WW_DETERMINISM_TICKS, 0);
+	uint64_t b = wwWorld_RunDeterminism(WW_DETERMINISM_TICKS, 0);
 	printf("determinism hash %016llx\n", (unsigned long long)a);
 	ENSURE(a == b);
 	ENSURE(a == WW_DETERMINISM_HASH);
 	return 0;
 }
 
+// Runs the 250-unit circle swap (a jam: deadlock escapes draw from the random source)
+// with a seed; returns the hash after `ticks`.
+static uint64_t seededCircle(uint32_t seed, int ticks, bool reseedLater, double* xs)
+{
+	wwScenario sc;
+	wwScenario_Make(&sc, WW_SCENARIO_CIRCLE, 250);
+	size_t size;
+	uint8_t* blob = wwSceneFromRects(sc.rects, sc.rectCount, &size);
+	wwContextDef cd = wwDefaultContextDef();
+	wwContext* c = wwCreateContext(&cd);
+	wwLevelDef ld = wwDefaultLevelDef();
+	ld.blob = blob;
+	ld.size = size;
+	wwLoadResult r;
+	wwWorldDef wd = wwDefaultWorldDef();
+	wd.level = wwCreateLevel(c, &ld, &r);
+	wd.seed = reseedLater ? 0 : seed;
+	wwWorldId w = wwCreateWorld(c, &wd);
+	if (reseedLater)
+		wwWorld_SetSeed(c, w, seed); // before the first tick: the same as the def's seed
+	for (uint32_t i = 0; i < sc.unitCount; ++i)
+	{
+		wwUnitDef d = smallUnit(sc.start[2 * i], sc.start[2 * i + 1]);
+		wwUnitId u = wwWorld_CreateUnit(c, w, &d);
+		wwUnit_MoveTo(c, u, wwMakeVec2(sc.goal[2 * i], sc.goal[2 * i + 1]));
+	}
+	for (int t = 0; t < ticks; ++t)
+		wwWorld_Step(c, w);
+	uint64_t h = wwWorld_Hash(c, w);
+	wwUnitStateRecord st[250];
+	uint32_t n = wwWorld_GetUnitStates(c, w, st, 250);
+	for (uint32_t i = 0; i < n; ++i)
+		xs[i] = st[i].position.x;
+	wwDestroyContext(c);
+	free(blob);
+	wwScenario_Free(&sc);
+	return h;
+}
+
+// The seed drives the random source: the same seed always gives the same run, another
+// seed (in a jam, where escapes draw from it) a different one; the state (and so the
+// hash and snapshots) includes the source.
+static int testSeed(void)
+{
+	static double x1[250], x1b[250], x2[250];
+	uint64_t a = seededCircle(1, 600, false, x1);
+	ENSURE(a == seededCircle(1, 600, false, x1b));
+	ENSURE(memcmp(x1, x1b, sizeof(x1)) == 0);
+	ENSURE(a == seededCircle(1, 600, true, x1b)); // wwWorld_SetSeed == wwWorldDef.seed
+	ENSURE(a != seededCircle(2, 600, false, x2));
+	// Not only the source's state: the units moved differently (escapes drew other values).
+	int moved = 0;
+	for (int i = 0; i < 250; ++i)
+		moved += x1[i] != x2[i];
+	ENSURE(moved > 0);
+	ENSURE(!wwWorld_SetSeed(NULL, (wwWorldId){ 1, 1 }, 3));
+	return 0;
+}
+
 int test_world(void)
 {
+	RUN_TEST(testSeed);
 	RUN_TEST(testFormationKeepsSlots);
 	RUN_TEST(testFormationWheels);
 	RUN_TEST(testFormationBreaksAtDoor);

@@ -327,7 +327,9 @@ void wwScenario_Make(wwScenario* s, wwScenarioKind kind, uint32_t units)
 			break;
 		case WW_SCENARIO_STORM:
 			ww_Storm(s);
-			s->ticks = 2400;
+			// 80 s: a door group's last unit has ~105 map units to the door at 3 per second,
+			// then 64 units file through a door 4 units wide; 40 s could never clear it.
+			s->ticks = 4800;
 			break;
 	}
 }

@@ -37,7 +37,7 @@ void wwWorld_SetupDeterminism(wwContext* context, wwWorldId world, int variant)
 	wwGroup_MoveTo(context, g, wwMakeVec2(180, 30));
 }
 
-uint64_t wwWorld_RunDeterminism(int ticks)
+uint64_t wwWorld_RunDeterminism(int ticks, uint32_t seed)
 {
 	uint32_t n;
 	wwRect* rects = wwRectsTwoRoomsDoor(4, &n);
@@ -52,6 +52,7 @@ uint64_t wwWorld_RunDeterminism(int ticks)
 	wwLoadResult r;
 	wwWorldDef wd = wwDefaultWorldDef();
 	wd.level = wwCreateLevel(c, &ld, &r);
+	wd.seed = seed;
 	wwWorldId w = wwCreateWorld(c, &wd);
 	wwWorld_SetupDeterminism(c, w, 0);
 	for (int t = 0; t < ticks; ++t)

@@ -6,9 +6,11 @@
 #include "ww/world.h"
 
 #define WW_DETERMINISM_TICKS 1200
-#define WW_DETERMINISM_HASH 0x845f0d6546903b52ull
+#define WW_DETERMINISM_HASH 0x5527e72f8d4c8121ull
 
 // Adds the units to a world (level: wwRectsTwoRoomsDoor(4)); `variant` 0 = full scenario.
 void wwWorld_SetupDeterminism(wwContext* context, wwWorldId world, int variant);
-// Builds the level and the world, runs `ticks`, returns the hash.
-uint64_t wwWorld_RunDeterminism(int ticks);
+// Builds the level and the world (random source seeded with `seed`), runs `ticks`, returns the hash.
+uint64_t wwWorld_RunDeterminism(int ticks, uint32_t seed);
+// The seed bench_units --determinism also runs (scripts/check-world-determinism.mjs compares it in wasm).
+#define WW_DETERMINISM_SEED 7u

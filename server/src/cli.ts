@@ -7,6 +7,7 @@ import { loadLevel, packLevel, type LevelDocument, type Problem } from "../../we
 import { loadCoreNode } from "../../web/src/core/node";
 import { CoreLoadError } from "../../web/src/core/core";
 import { Simulation, StateField, STATE_STRIDE, UnitState } from "../../web/src/sim/index";
+import { ScenarioRecorder } from "./scenario";
 
 const USAGE = `usage:
   wrightwood import FILE.wad [--map MAP01 | --all] [-o OUT.json|DIR]
@@ -15,10 +16,14 @@ const USAGE = `usage:
       print validation problems; exit 1 if there are errors
   wrightwood locate LEVEL.json < points
       for each stdin line "x y", print the index of the sector containing it, or -1
-  wrightwood sim LEVEL.json [--ticks N] [--seed S] [--hash] [--stats]
+  wrightwood sim LEVEL.json [--ticks N] [--seed S] [--hash] [--stats] [--scenario OUT]
       run the level's units headless in the wasm core for N ticks of 1/60 s
-      (default 600) and print the state hash; --hash prints only "hash <hex>",
-      --stats adds a line every 60 ticks; exit 1 if the level has errors
+      (default 600) and print the state hash; --seed seeds the core's random
+      source (0 to 4294967295, default 0: jammed units draw their escape from
+      it, so seeds can change the run; the same seed always gives the same);
+      --hash prints only "hash <hex>", --stats adds a line every 60 ticks;
+      --scenario writes the core calls made (core-wasm/bench/run_scenario
+      replays them natively to the same hash); exit 1 if the level has errors
 `;
 
 class UsageError extends Error {}
@@ -197,7 +202,7 @@ function statsLine(simulation: Simulation, states: Float64Array): string {
 }
 
 async function commandSim(args: string[]): Promise<number> {
-  const { options, positional } = parseOptions(args, { "--ticks": "value", "--seed": "value", "--hash": "bool", "--stats": "bool" });
+  const { options, positional } = parseOptions(args, { "--ticks": "value", "--seed": "value", "--hash": "bool", "--stats": "bool", "--scenario": "value" });
   if (positional.length !== 1) throw new UsageError("sim needs exactly one level file");
   const ticks = options["--ticks"] === undefined ? DEFAULT_TICKS : parseWhole("--ticks", String(options["--ticks"]), MAX_TICKS);
   const seed = options["--seed"] === undefined ? 0 : parseWhole("--seed", String(options["--seed"]), 0xffffffff);
@@ -208,9 +213,10 @@ async function commandSim(args: string[]): Promise<number> {
     return 1;
   }
   const core = await loadCoreNode();
+  const recorder = options["--scenario"] === undefined ? undefined : new ScenarioRecorder(core);
   let simulation: Simulation;
   try {
-    simulation = Simulation.create(core, document, { seed });
+    simulation = Simulation.create(recorder ? recorder.core : core, document, { seed });
   } catch (error) {
     if (error instanceof CoreLoadError) {
       err(`${path}: the core refused the level: ${error.message}\n`);
@@ -230,6 +236,7 @@ async function commandSim(args: string[]): Promise<number> {
   }
   if (!options["--hash"] && !options["--stats"]) text += statsLine(simulation, simulation.states(states));
   out(`${text}hash ${simulation.hash()}\n`);
+  if (recorder) writeFileSync(String(options["--scenario"]), recorder.text());
   simulation.destroy();
   return 0;
 }

@@ -7,8 +7,13 @@
 // printed as one table with ratios against the targets of the issue:
 //   ≤ 2 µs per unit per tick in wasm at 1,000 dense units (circle swap), ≥ 3x faster than
 //   dtCrowd there, a 10,000-unit tick under 8 ms in wasm, wasm/native ≤ 1.3.
-// Quality beside speed: share of units within 1 map unit of their goal at the end, the
-// worst hard-radius overlap, and (storm) the time until both door groups are through.
+// Quality beside speed: share of units within 1 map unit of their goal at the end (strict,
+// the same test for both engines), the share the core counts as arrived (its crowded-goal
+// rule, docs/units.md), the worst hard-radius overlap, and (storm) the time until both
+// door groups are through and the share of them through at the end.
+// Timing: native and wasm time whole runs (best of 1..15 runs within 0.3 s, after an
+// untimed quality pass that also lets V8 tier the wasm up); dtCrowd times its one run tick
+// by tick (its ticks are long enough for the timer).
 import { execFileSync } from "node:child_process";
 import { mkdtempSync, readFileSync, readdirSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
@@ -20,7 +25,8 @@ import { generateSoloNavMesh } from "@recast-navigation/generators";
 
 const root = fileURLToPath(new URL("../..", import.meta.url));
 const core = join(root, "core-wasm");
-execFileSync("make", ["-C", core, "--no-print-directory", "build/bench_units", "build/core.wasm"], { stdio: "inherit" });
+const buildDir = process.env.WW_BUILD ?? "build"; // e.g. WW_BUILD=build-units for a private build
+execFileSync("make", ["-C", core, "--no-print-directory", `BUILD=${buildDir}`, `${buildDir}/bench_units`, `${buildDir}/core.wasm`], { stdio: "inherit" });
 
 interface Scenario {
   scenario: string;
@@ -41,6 +47,9 @@ interface Scenario {
   doorGroup: number[];
 }
 interface Result {
+  runs?: number;
+  arrived?: number;
+  doorThrough?: number;
   usPerUnitTick: number;
   tickMs: number;
   reached: number;
@@ -49,17 +58,18 @@ interface Result {
 }
 
 const dir = mkdtempSync(join(tmpdir(), "ww-units-"));
-execFileSync(join(core, "build/bench_units"), ["--write", dir]);
+execFileSync(join(core, buildDir, "bench_units"), ["--write", dir]);
 const names = readdirSync(dir).filter((f) => f.endsWith(".json"));
 const order = ["circle-250", "circle-1000", "circle-4000", "crowd-25", "crowd-250", "crowd-1000", "pillars-25", "pillars-250", "pillars-1000", "storm-1024", "stress-10000"];
-const scenarios: Scenario[] = order.filter((n) => names.includes(`${n}.json`)).map((n) => JSON.parse(readFileSync(join(dir, `${n}.json`), "utf8")));
+const only = process.env.WW_BENCH_ONLY?.split(","); // e.g. WW_BENCH_ONLY=crowd-25,circle-1000 (iteration; the full run has none)
+const scenarios: Scenario[] = order.filter((n) => names.includes(`${n}.json`) && (!only || only.includes(n))).map((n) => JSON.parse(readFileSync(join(dir, `${n}.json`), "utf8")));
 
 // ---- native ----
-const nativeLines = execFileSync(join(core, "build/bench_units"), { encoding: "utf8" }).trim().split("\n").map((l) => JSON.parse(l));
+const nativeLines = execFileSync(join(core, buildDir, "bench_units"), { encoding: "utf8" }).trim().split("\n").map((l) => JSON.parse(l));
 const native = new Map<string, Result>(nativeLines.map((r) => [`${r.scenario}-${r.units}`, r]));
 
 // ---- wasm ----
-const { instance } = await WebAssembly.instantiate(readFileSync(join(core, "build/core.wasm")), {
+const { instance } = await WebAssembly.instantiate(readFileSync(join(core, buildDir, "core.wasm")), {
   env: { ww_host_log: () => {}, ww_host_abort: () => { throw new Error("ww abort"); } },
 });
 const ww = instance.exports as Record<string, (...a: number[]) => number> & { memory: WebAssembly.Memory };
@@ -91,7 +101,8 @@ function worstOverlap(s: Scenario, xs: Float64Array, ys: Float64Array): number {
   return worst;
 }
 
-function runWasm(s: Scenario): Result {
+/** Builds the scenario's world in the wasm core (the calls bench_units.c makes natively). */
+function buildWasm(s: Scenario): { world: number; level: number; groupCount: number } {
   const blob = readFileSync(join(dir, `${s.scenario}-${s.units}.wwlv`));
   const bp = ww.ww_alloc(blob.length);
   new Uint8Array(memory.buffer, bp, blob.length).set(blob);
@@ -108,15 +119,25 @@ function runWasm(s: Scenario): Result {
       s.maxSpeed, s.acceleration, s.deceleration, 12, 0, 0, 0, s.group[i] >= 0 ? groups[s.group[i]] : 0, 0]);
     units.push(ww.ww_world_create_unit(world, def) >>> 0);
   }
+  ww.ww_free(def);
   for (let i = 0; i < s.units; i++) if (s.group[i] < 0) ww.ww_unit_move_to(world, units[i], s.goal[2 * i], s.goal[2 * i + 1]);
   for (let g = 0; g < groupCount; g++) ww.ww_group_move_to(world, groups[g], s.groupGoal[2 * g], s.groupGoal[2 * g + 1]);
+  return { world, level, groupCount };
+}
+
+// Timing as in bench_units.c: whole runs, one clock read around all the ticks, repeated
+// until 0.3 s are spent (1 to 15 runs), the fastest reported. The quality pass before
+// them also warms the module up (V8 starts wasm in its baseline compiler and tiers up
+// hot functions later), so the timed runs measure the optimised code, as natively.
+const TIMED_SECONDS = 0.3, TIMED_RUNS = 15;
+
+function runWasm(s: Scenario): Result & { runs: number; arrived: number; doorThrough: number } {
+  const { world, level } = buildWasm(s);
   const out = ww.ww_alloc(64 * s.units), counters = ww.ww_alloc(64);
-  let elapsed = 0, worst = 0, clear = -1;
+  let worst = 0, clear = -1;
   const read = () => { ww.ww_world_get_states(world, out, s.units); return new Float64Array(memory.buffer, out, 8 * s.units); };
   for (let t = 0; t < s.ticks; t++) {
-    const t0 = performance.now();
     ww.ww_world_step(world, 1);
-    elapsed += performance.now() - t0;
     ww.ww_world_counters(world, counters);
     worst = Math.max(worst, new Float64Array(memory.buffer, counters, 8)[7]);
     if (s.scenario === "storm" && clear < 0 && t % 10 === 9) {
@@ -125,12 +146,31 @@ function runWasm(s: Scenario): Result {
     }
   }
   const st = read();
-  let reached = 0;
-  for (let i = 0; i < s.units; i++) reached += Math.hypot(st[8 * i] - s.goal[2 * i], st[8 * i + 1] - s.goal[2 * i + 1]) <= 1 ? 1 : 0;
+  let reached = 0, arrived = 0, doorUnits = 0, doorThrough = 0;
+  for (let i = 0; i < s.units; i++) {
+    reached += Math.hypot(st[8 * i] - s.goal[2 * i], st[8 * i + 1] - s.goal[2 * i + 1]) <= 1 ? 1 : 0;
+    arrived += st[8 * i + 4] === 4 ? 1 : 0; // ReachedGoal: the core's rule (a crowded goal counts near it)
+    const door = s.group[i] >= 0 && s.doorGroup[s.group[i]] === 1;
+    doorUnits += door ? 1 : 0;
+    doorThrough += door && st[8 * i] > 124 ? 1 : 0;
+  }
   ww.ww_world_destroy(world);
   ww.ww_level_destroy(level);
-  ww.ww_free(def); ww.ww_free(out); ww.ww_free(counters);
-  return { usPerUnitTick: (elapsed * 1000) / s.ticks / s.units, tickMs: elapsed / s.ticks, reached: reached / s.units, worstOverlap: worst, doorClearSeconds: clear };
+  ww.ww_free(out); ww.ww_free(counters);
+  let best = Infinity, spent = 0, runs = 0;
+  while (runs === 0 || (spent < TIMED_SECONDS * 1000 && runs < TIMED_RUNS)) {
+    const b = buildWasm(s);
+    const t0 = performance.now();
+    ww.ww_world_step(b.world, s.ticks);
+    const ms = performance.now() - t0;
+    ww.ww_world_destroy(b.world);
+    ww.ww_level_destroy(b.level);
+    best = Math.min(best, ms);
+    spent += ms;
+    runs++;
+  }
+  return { usPerUnitTick: (best * 1000) / s.ticks / s.units, tickMs: best / s.ticks, reached: reached / s.units, worstOverlap: worst,
+    doorClearSeconds: clear, runs, arrived: arrived / s.units, doorThrough: doorUnits ? doorThrough / doorUnits : -1 };
 }
 
 // ---- dtCrowd ----
@@ -168,17 +208,23 @@ function runCrowd(s: Scenario): Result | undefined {
     }
   }
   read();
-  let reached = 0;
-  for (let i = 0; i < s.units; i++) reached += Math.hypot(xs[i] - s.goal[2 * i], ys[i] - s.goal[2 * i + 1]) <= 1 ? 1 : 0;
+  let reached = 0, doorUnits = 0, doorThrough = 0;
+  for (let i = 0; i < s.units; i++) {
+    reached += Math.hypot(xs[i] - s.goal[2 * i], ys[i] - s.goal[2 * i + 1]) <= 1 ? 1 : 0;
+    const door = s.group[i] >= 0 && s.doorGroup[s.group[i]] === 1;
+    doorUnits += door ? 1 : 0;
+    doorThrough += door && xs[i] > 124 ? 1 : 0;
+  }
   crowd.destroy();
   navMesh.destroy();
-  return { usPerUnitTick: (elapsed * 1000) / s.ticks / s.units, tickMs: elapsed / s.ticks, reached: reached / s.units, worstOverlap: worst, doorClearSeconds: clear };
+  return { usPerUnitTick: (elapsed * 1000) / s.ticks / s.units, tickMs: elapsed / s.ticks, reached: reached / s.units, worstOverlap: worst,
+    doorClearSeconds: clear, doorThrough: doorUnits ? doorThrough / doorUnits : -1 };
 }
 
 // ---- table ----
 const f = (x: number, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : "-");
-const rows: string[][] = [["scenario", "units", "ticks", "wasm µs/u/t", "native µs/u/t", "dtCrowd µs/u/t", "dtCrowd/wasm", "wasm/native", "wasm tick ms",
-  "reached wasm|dtCrowd", "worst overlap wasm|dtCrowd", "door clear s wasm|dtCrowd"]];
+const rows: string[][] = [["scenario", "units", "ticks", "runs w|n", "wasm µs/u/t", "native µs/u/t", "dtCrowd µs/u/t", "dtCrowd/wasm", "wasm/native", "wasm tick ms",
+  "reached wasm|dtCrowd", "arrived wasm", "worst overlap wasm|dtCrowd", "door clear s wasm|dtCrowd", "door through wasm|dtCrowd"]];
 let ok = true;
 const checks: string[] = [];
 let worstRatio = 0;
@@ -189,10 +235,11 @@ for (const s of scenarios) {
   const c = s.units <= 4096 ? runCrowd(s) : undefined;
   const ratioNative = w.usPerUnitTick / n.usPerUnitTick;
   worstRatio = Math.max(worstRatio, ratioNative);
-  rows.push([s.scenario, String(s.units), String(s.ticks), f(w.usPerUnitTick, 3), f(n.usPerUnitTick, 3), c ? f(c.usPerUnitTick, 3) : "-",
+  rows.push([s.scenario, String(s.units), String(s.ticks), `${w.runs}|${n.runs}`, f(w.usPerUnitTick, 3), f(n.usPerUnitTick, 3), c ? f(c.usPerUnitTick, 3) : "-",
     c ? f(c.usPerUnitTick / w.usPerUnitTick) : "-", f(ratioNative), f(w.tickMs, 3),
-    `${f(w.reached)}|${c ? f(c.reached) : "-"}`, `${f(w.worstOverlap, 3)}|${c ? f(c.worstOverlap, 3) : "-"}`,
-    s.scenario === "storm" ? `${w.doorClearSeconds < 0 ? "not in run" : f(w.doorClearSeconds, 1)}|${c ? (c.doorClearSeconds < 0 ? "not in run" : f(c.doorClearSeconds, 1)) : "-"}` : ""]);
+    `${f(w.reached)}|${c ? f(c.reached) : "-"}`, f(w.arrived ?? NaN), `${f(w.worstOverlap, 3)}|${c ? f(c.worstOverlap, 3) : "-"}`,
+    s.scenario === "storm" ? `${w.doorClearSeconds < 0 ? "not in run" : f(w.doorClearSeconds, 1)}|${c ? (c.doorClearSeconds < 0 ? "not in run" : f(c.doorClearSeconds, 1)) : "-"}` : "",
+    s.scenario === "storm" ? `${f(w.doorThrough ?? NaN)}|${c ? f(c.doorThrough ?? NaN) : "-"}` : ""]);
   if (key === "circle-1000") {
     const a = w.usPerUnitTick <= 2, b = c !== undefined && c.usPerUnitTick / w.usPerUnitTick >= 3;
     checks.push(`1,000 dense units (circle swap): wasm ${f(w.usPerUnitTick, 3)} µs/unit/tick (target ≤ 2) ${a ? "PASS" : "MISS"}; dtCrowd/wasm ${c ? f(c.usPerUnitTick / w.usPerUnitTick) : "-"} (target ≥ 3) ${b ? "PASS" : "MISS"}`);
@@ -211,5 +258,6 @@ for (const r of rows) console.log(r.map((c, i) => c.padEnd(widths[i])).join("  "
 console.log("");
 for (const c of checks) console.log(c);
 console.log("reached: within 1 map unit of the goal (storm: of the final formation slot, facing the straight start-goal line) after the run's ticks.");
+console.log("arrived: in the core's ReachedGoal state (counts units stopped near a goal taken by arrived units, docs/units.md).");
 rmSync(dir, { recursive: true, force: true });
 process.exit(ok ? 0 : 1);

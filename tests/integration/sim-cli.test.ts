@@ -45,10 +45,13 @@ describe("wrightwood sim", () => {
     });
   }
 
-  it("more ticks change the hash; the seed does not (the core has no random source)", () => {
+  it("more ticks change the hash; so does the seed (the core's random source is state), the same seed never", async () => {
     const at600 = cli(["sim", level("patrols.json"), "--hash"]).stdout;
     expect(cli(["sim", level("patrols.json"), "--ticks", "601", "--hash"]).stdout).not.toBe(at600);
-    expect(cli(["sim", level("patrols.json"), "--ticks", "600", "--seed", "99", "--hash"]).stdout).toBe(at600);
+    const seeded = cli(["sim", level("patrols.json"), "--ticks", "600", "--seed", "99", "--hash"]).stdout;
+    expect(seeded).not.toBe(at600);
+    expect(cli(["sim", level("patrols.json"), "--ticks", "600", "--seed", "99", "--hash"]).stdout).toBe(seeded);
+    expect(seeded).toBe(`hash ${await hashInProcess(level("patrols.json"), 600, 99)}\n`);
   });
 
   it("prints a summary, deterministic stats every 60 ticks, and the hash", () => {

@@ -1,0 +1,93 @@
+// Hash parity for documents: every sample level, run by Simulation in the wasm core,
+// and the same core calls replayed natively (core-wasm/bench/run_scenario.c) give the
+// same state hash; so does the scenario `wrightwood sim --scenario` writes.
+import { spawnSync } from "node:child_process";
+import { existsSync, mkdtempSync, readdirSync, readFileSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { fileURLToPath } from "node:url";
+import { beforeAll, describe, expect, it } from "vitest";
+import { ScenarioRecorder } from "../../server/src/scenario";
+import { loadCoreNode } from "../../web/src/core/node";
+import { loadLevel } from "../../web/src/level/load";
+import { Simulation } from "../../web/src/sim/simulation";
+
+const root = fileURLToPath(new URL("../..", import.meta.url));
+const runner = join(root, "core-wasm", "build", "run_scenario");
+const levelsDir = join(root, "public", "levels");
+const levels = readdirSync(levelsDir).filter((f) => f.endsWith(".json") && f !== "index.json").sort();
+const TICKS = 600;
+
+function native(file: string, extraTicks = 0): string {
+  const args = extraTicks ? [file, "--ticks", String(extraTicks)] : [file];
+  const r = spawnSync(runner, args, { encoding: "utf8" });
+  if (r.status !== 0) throw new Error(`run_scenario ${args.join(" ")} failed (${r.status}): ${r.stderr}`);
+  return r.stdout.trim();
+}
+
+/** Runs a sample level in wasm through the recorder; returns the wasm hash and the scenario file. */
+async function record(name: string, ticks: number, seed: number): Promise<{ hash: string; file: string }> {
+  const { document } = loadLevel(readFileSync(join(levelsDir, name), "utf8"));
+  const recorder = new ScenarioRecorder(await loadCoreNode());
+  const simulation = Simulation.create(recorder.core, document!, { seed });
+  simulation.step(ticks);
+  const hash = simulation.hash();
+  const file = join(work, `${name}-${ticks}-${seed}.scenario`);
+  writeFileSync(file, recorder.text()); // before destroy(), which would be recorded too
+  simulation.destroy();
+  return { hash, file };
+}
+
+let work: string;
+beforeAll(() => {
+  // The runner is built from the same sources as build/core.wasm (make wasm): rebuild both
+  // if the C changed, or the hashes differ for that reason alone.
+  const make = spawnSync("make", ["-s", "-C", join(root, "core-wasm"), "build/run_scenario"], { encoding: "utf8" });
+  if (make.status !== 0 || !existsSync(runner)) throw new Error(`could not build core-wasm/build/run_scenario: ${make.stderr}`);
+  work = mkdtempSync(join(tmpdir(), "ww-native-"));
+});
+
+describe("native scenario runner", () => {
+  it("finds the sample levels", () => {
+    expect(levels).toEqual(expect.arrayContaining(["courtyard.json", "doorway.json", "patrols.json", "two-rooms.json"]));
+  });
+
+  for (const name of levels) {
+    it(`${name}: the native replay gives the wasm hash (seeds 0 and 5)`, async () => {
+      for (const seed of [0, 5]) {
+        const { hash, file } = await record(name, TICKS, seed);
+        expect(hash).toMatch(/^[0-9a-f]{16}$/);
+        expect(native(file)).toBe(`hash ${hash}`);
+      }
+    });
+  }
+
+  it("extra native ticks match extra wasm ticks", async () => {
+    const short = await record("doorway.json", 300, 0);
+    const long = await record("doorway.json", 420, 0);
+    expect(native(short.file, 120)).toBe(`hash ${long.hash}`);
+    expect(native(short.file)).not.toBe(`hash ${long.hash}`);
+  });
+
+  it("refuses a damaged scenario with the line and the reason", async () => {
+    const { file } = await record("doorway.json", 10, 0);
+    const lines = readFileSync(file, "utf8").split("\n");
+    const unit = lines.findIndex((l) => l.startsWith("call ww_world_create_unit"));
+    lines[unit] = lines[unit].replace(/\[[^\]]*\]/, "[1,2,3]");
+    const bad = join(work, "bad.scenario");
+    writeFileSync(bad, lines.join("\n"));
+    const r = spawnSync(runner, [bad], { encoding: "utf8" });
+    expect(r.status).toBe(1);
+    expect(r.stderr).toMatch(new RegExp(`line ${unit + 1}: a unit def has 16 numbers`));
+    writeFileSync(bad, "hello\n");
+    expect(spawnSync(runner, [bad], { encoding: "utf8" }).stderr).toMatch(/not a scenario/);
+  });
+
+  it("the CLI's --scenario file replays to the hash the CLI printed", () => {
+    const bin = join(root, "server", "bin", "wrightwood.mjs");
+    const file = join(work, "cli.scenario");
+    const r = spawnSync(process.execPath, [bin, "sim", join(levelsDir, "patrols.json"), "--ticks", "600", "--seed", "3", "--hash", "--scenario", file], { encoding: "utf8", cwd: root });
+    expect(r.status).toBe(0);
+    expect(native(file)).toBe(r.stdout.trim());
+  });
+});
