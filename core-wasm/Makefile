@@ -7,9 +7,9 @@
 #   make bench       also build/bench_units (unit movement scenarios, JSON lines)
 CLANG := clang-19
 BUILD := build
-SRC := src/base.c src/level.c src/grid.c src/locate.c src/geometry.c src/collide.c src/world.c src/unit_move.c src/path.c src/group.c
+SRC := src/base.c src/level.c src/grid.c src/patch.c src/locate.c src/geometry.c src/collide.c src/world.c src/unit_move.c src/path.c src/group.c
 WASM_SRC := $(SRC) src/wasm_api.c
-TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_collide.c test/test_walk.c test/test_units.c test/test_path.c test/test_world.c test/scenes.c test/unit_scenes.c test/world_scenario.c
+TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_collide.c test/test_walk.c test/test_units.c test/test_path.c test/test_world.c test/test_preview.c test/test_patch.c test/scenes.c test/unit_scenes.c test/world_scenario.c
 HEADERS := $(wildcard include/ww/*.h) src/core.h src/world_core.h test/scenes.h test/test_macros.h test/unit_scenes.h test/unit_fixture.h test/world_scenario.h
 STAMP := $(shell cat $(SRC) src/wasm_api.c include/ww/*.h | sha256sum | cut -c1-12)
 
@@ -47,10 +47,14 @@ test: $(BUILD)/test_native $(BUILD)/test_sanitize
 	WW_FUZZ_SEED_DIR=$(BUILD)/fuzz_corpus ./$(BUILD)/test_native
 	./$(BUILD)/test_sanitize
 
-bench: $(BUILD)/bench_locate $(BUILD)/bench_units
+bench: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/run_scenario
 
 $(BUILD)/bench_units: bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O3 $(COMMON) $(WARN) -Itest bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) -lm -o $@
+
+# Replays a scenario (the core calls a Simulation made in wasm) natively and prints the hash.
+$(BUILD)/run_scenario: bench/run_scenario.c $(SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) -O2 $(COMMON) $(WARN) bench/run_scenario.c $(SRC) -lm -o $@
 
 $(BUILD)/bench_locate: bench/bench_locate.c test/scenes.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O3 $(COMMON) $(WARN) -Itest bench/bench_locate.c test/scenes.c $(SRC) -lm -o $@

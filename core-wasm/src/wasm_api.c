@@ -20,7 +20,9 @@
 // | ww_level_nearest_wall      | (handle, x, y, sector i32, outPtr f64[4]) -> i32    | sector -1: at point, -2: all; out: distance, nx, ny, edgeIndex; 1 found |
 // | ww_level_slide             | (handle, x, y, dx, dy, radius, outPtr f64[3]) -> i32| out: x, y, sector; 1 ok |
 // | ww_level_walk              | (handle, statePtr f64[6], defPtr f64[4], dx, dy, dt) -> i32 | state in/out: x, y, feet, verticalSpeed, sector, onGround; def: radius, height, stepHeight, gravity; 1 ok |
-// | ww_level_stats             | (handle, outPtr u32[8])                             | gridW, gridH, cellSize, mixedCells, cellEdgeEntries, heapBytes, 0, 0 |
+// | ww_level_stats             | (handle, outPtr u32[8])                             | gridW, gridH, cellSize, mixedCells, cellEdgeEntries, heapBytes, patchRows, patchFullRebuilds |
+// | ww_level_patch             | (handle, sectorsPtr i32[4n], n u32, edgesPtr u32[2m], m u32, verticesPtr i32[3k], k u32) -> i32 | in place (wwLevel_Patch): sector, floor, ceiling, light / edge, flags / vertex, x, y; wwLoadError (0 ok, level unchanged otherwise), see ww_last_error_* |
+// | ww_level_hash_lo / _hi     | (handle) -> u32                                     | wwLevel_Hash in two halves (patched level == fresh load) |
 // | ww_memory_peak             | () -> u32                                           | peak bytes of the core's own heap (not ww_alloc buffers) |
 // | ww_memory_in_use           | () -> u32                                           | current core bytes |
 // | ww_debug_trap              | ()                                                  | __builtin_trap (crash-capture test) |
@@ -45,6 +47,11 @@
 // | ww_world_snapshot_size     | (world) -> u32                                      | bytes |
 // | ww_world_snapshot          | (world, ptr u32, capacity u32) -> u32               | bytes written, 0 if too small |
 // | ww_world_restore           | (world, ptr u32, size u32) -> i32                   | wwRestoreError: 0 ok, 1 truncated, 2 magic, 3 version, 4 bad value, 5 memory, 6 bad world |
+// | ww_unit_set_def            | (world, unit, defPtr f64[16]) -> i32                | live edit, def as create_unit (x, y, heading, group, userTag ignored); 1 ok |
+// | ww_unit_get_path           | (world, unit, outPtr f64[2 cap], cap u32) -> u32    | path corners not yet reached (x, y), next first |
+// | ww_unit_get_predictions    | (world, unit, outPtr f64[2 cap], cap u32) -> u32    | predicted positions (x, y), oldest first, <= 8 |
+// | ww_unit_get_info           | (world, unit, outPtr f64[8]) -> i32                 | orderKind (0 none, 1 move, 2 patrol, 3 formation), orderIndex, orderCount, cornersLeft, group handle (0 none), groupIndex, slotX, slotY (NaN no slot); 1 ok |
+// | ww_world_set_seed          | (world, seed u32) -> i32                            | reseed the world's random source (deadlock escapes); 1 ok |
 //
 // World, unit and group handles are u32: generation << 16 | slot + 1 (units and groups
 // belong to the world handle passed with them).
@@ -214,8 +221,35 @@ WW_EXPORT("ww_level_stats") void ww_level_stats(uint32_t handle, uint32_t outPtr
 	if (outPtr == 0)
 		return;
 	wwLevelStats s = wwLevel_GetStats(g_context, wwLoadLevelId(handle));
-	uint32_t out[8] = { s.gridWidth, s.gridHeight, s.cellSize, s.mixedCells, s.cellEdgeEntries, (uint32_t)s.heapBytes, 0, 0 };
+	uint32_t out[8] = { s.gridWidth, s.gridHeight, s.cellSize, s.mixedCells, s.cellEdgeEntries, (uint32_t)s.heapBytes,
+						s.patchRows, s.patchFullRebuilds };
 	memcpy((void*)(uintptr_t)outPtr, out, sizeof(out));
+}
+
+// ---- in-place level patches (docs/compiled-level.md, "Patches") ----
+
+// The records are flat 4-byte fields, exactly the wwSectorPatch / wwEdgePatch /
+// wwVertexMove layouts, so typed arrays from JavaScript are read in place.
+WW_EXPORT("ww_level_patch")
+int32_t ww_level_patch(uint32_t handle, uint32_t sectorsPtr, uint32_t sectorCount, uint32_t edgesPtr, uint32_t edgeCount,
+					   uint32_t verticesPtr, uint32_t vertexCount)
+{
+	_Static_assert(sizeof(wwSectorPatch) == 16 && sizeof(wwEdgePatch) == 8 && sizeof(wwVertexMove) == 12, "patch records");
+	wwLevelPatch patch = {
+		(const wwSectorPatch*)(uintptr_t)sectorsPtr, sectorCount, (const wwEdgePatch*)(uintptr_t)edgesPtr, edgeCount,
+		(const wwVertexMove*)(uintptr_t)verticesPtr, vertexCount,
+	};
+	return (int32_t)wwLevel_Patch(ww_GetContext(), wwLoadLevelId(handle), &patch, &g_lastError);
+}
+
+WW_EXPORT("ww_level_hash_lo") uint32_t ww_level_hash_lo(uint32_t handle)
+{
+	return (uint32_t)wwLevel_Hash(g_context, wwLoadLevelId(handle));
+}
+
+WW_EXPORT("ww_level_hash_hi") uint32_t ww_level_hash_hi(uint32_t handle)
+{
+	return (uint32_t)(wwLevel_Hash(g_context, wwLoadLevelId(handle)) >> 32);
 }
 
 WW_EXPORT("ww_memory_peak") uint32_t ww_memory_peak(void)
@@ -279,31 +313,39 @@ WW_EXPORT("ww_world_set_level") int32_t ww_world_set_level(uint32_t world, uint3
 	return wwWorld_SetLevel(g_context, ww_WorldOf(world), wwLoadLevelId(level));
 }
 
-WW_EXPORT("ww_world_create_unit") uint32_t ww_world_create_unit(uint32_t world, uint32_t defPtr)
+// Reads the 16 f64 of a unit def (table above) out of linear memory; false for
+// priority, group or userTag out of their integer ranges.
+static bool ww_ReadUnitDef(uint32_t world, uint32_t defPtr, wwUnitDef* def)
 {
-	if (defPtr == 0 || g_context == NULL)
-		return 0;
 	double d[16];
 	memcpy(d, (const void*)(uintptr_t)defPtr, sizeof(d));
-	wwUnitDef def = wwDefaultUnitDef();
-	def.position = wwMakeVec2(d[0], d[1]);
-	def.heading = d[2];
-	def.hardRadius = d[3];
-	def.softRadius = d[4];
-	def.height = d[5];
-	def.stepHeight = d[6];
-	def.maxSpeed = d[7];
-	def.acceleration = d[8];
-	def.deceleration = d[9];
-	def.turnRate = d[10];
-	def.turnRadius = d[11];
-	def.arriveDistance = d[12];
+	*def = wwDefaultUnitDef();
+	def->position = wwMakeVec2(d[0], d[1]);
+	def->heading = d[2];
+	def->hardRadius = d[3];
+	def->softRadius = d[4];
+	def->height = d[5];
+	def->stepHeight = d[6];
+	def->maxSpeed = d[7];
+	def->acceleration = d[8];
+	def->deceleration = d[9];
+	def->turnRate = d[10];
+	def->turnRadius = d[11];
+	def->arriveDistance = d[12];
 	if (!(d[13] >= -2147483648.0 && d[13] <= 2147483647.0) || !(d[14] >= 0.0 && d[14] <= 4294967295.0) ||
 		!(d[15] >= 0.0 && d[15] <= 4294967295.0))
+		return false;
+	def->priority = (int32_t)d[13];
+	def->group = ww_GroupOf(world, (uint32_t)d[14]);
+	def->userTag = (uint32_t)d[15];
+	return true;
+}
+
+WW_EXPORT("ww_world_create_unit") uint32_t ww_world_create_unit(uint32_t world, uint32_t defPtr)
+{
+	wwUnitDef def;
+	if (defPtr == 0 || g_context == NULL || !ww_ReadUnitDef(world, defPtr, &def))
 		return 0;
-	def.priority = (int32_t)d[13];
-	def.group = ww_GroupOf(world, (uint32_t)d[14]);
-	def.userTag = (uint32_t)d[15];
 	wwUnitId id = wwWorld_CreateUnit(g_context, ww_WorldOf(world), &def);
 	return ((uint32_t)id.generation << 16) | id.index1;
 }
@@ -464,4 +506,64 @@ WW_EXPORT("ww_world_restore") int32_t ww_world_restore(uint32_t world, uint32_t 
 	if (ptr == 0)
 		return WW_RESTORE_TRUNCATED;
 	return (int32_t)wwWorld_Restore(g_context, ww_WorldOf(world), (const void*)(uintptr_t)ptr, size);
+}
+
+// ---- preview: live unit edits and debug reads (the editor's simulation worker) ----
+
+WW_EXPORT("ww_unit_set_def") int32_t ww_unit_set_def(uint32_t world, uint32_t unit, uint32_t defPtr)
+{
+	wwUnitDef def;
+	if (defPtr == 0 || g_context == NULL || !ww_ReadUnitDef(world, defPtr, &def))
+		return 0;
+	return wwUnit_SetDef(g_context, ww_UnitOf(world, unit), &def);
+}
+
+// Writes up to capacity points as f64 pairs; outPtr need not be 8-aligned.
+static uint32_t ww_WritePoints(uint32_t outPtr, const wwVec2* points, uint32_t n)
+{
+	for (uint32_t i = 0; i < n; ++i)
+	{
+		double xy[2] = { points[i].x, points[i].y };
+		memcpy((uint8_t*)(uintptr_t)outPtr + sizeof(xy) * i, xy, sizeof(xy));
+	}
+	return n;
+}
+
+WW_EXPORT("ww_unit_get_path") uint32_t ww_unit_get_path(uint32_t world, uint32_t unit, uint32_t outPtr, uint32_t capacity)
+{
+	wwVec2 p[WW_MAX_PATH_POINTS];
+	if (outPtr == 0)
+		return 0;
+	uint32_t n = wwUnit_GetPath(g_context, ww_UnitOf(world, unit), p, capacity < WW_MAX_PATH_POINTS ? capacity : WW_MAX_PATH_POINTS);
+	return ww_WritePoints(outPtr, p, n);
+}
+
+WW_EXPORT("ww_unit_get_predictions")
+uint32_t ww_unit_get_predictions(uint32_t world, uint32_t unit, uint32_t outPtr, uint32_t capacity)
+{
+	wwVec2 p[WW_PREDICTION_COUNT];
+	if (outPtr == 0)
+		return 0;
+	uint32_t n = wwUnit_GetPredictions(g_context, ww_UnitOf(world, unit), p, capacity < WW_PREDICTION_COUNT ? capacity : WW_PREDICTION_COUNT);
+	return ww_WritePoints(outPtr, p, n);
+}
+
+WW_EXPORT("ww_unit_get_info") int32_t ww_unit_get_info(uint32_t world, uint32_t unit, uint32_t outPtr)
+{
+	wwUnitInfo info;
+	if (outPtr == 0 || !wwUnit_GetInfo(g_context, ww_UnitOf(world, unit), &info))
+		return 0;
+	double nan = __builtin_nan("");
+	double out[8] = { info.orderKind, info.orderIndex, info.orderCount, info.cornersLeft,
+					  (double)(((uint32_t)info.group.generation << 16) | info.group.index1), info.groupIndex,
+					  info.hasSlot ? info.slot.x : nan, info.hasSlot ? info.slot.y : nan };
+	memcpy((void*)(uintptr_t)outPtr, out, sizeof(out));
+	return 1;
+}
+
+// ---- the world's random source (seed) ----
+
+WW_EXPORT("ww_world_set_seed") int32_t ww_world_set_seed(uint32_t world, uint32_t seed)
+{
+	return wwWorld_SetSeed(g_context, ww_WorldOf(world), seed);
 }

@@ -256,6 +256,7 @@ wwWorldId wwCreateWorld(wwContext* context, const wwWorldDef* def)
 	w->rememberTime = def->rememberTime;
 	w->gridCellFixed = def->gridCellSize;
 	w->s.freeUnit = WW_NO_INDEX;
+	w->s.random = ww_SeedRandom(def->seed);
 	uint32_t capacity = def->unitCapacity ? def->unitCapacity : 16;
 	if (capacity > WW_MAX_UNITS)
 		capacity = WW_MAX_UNITS;
@@ -337,7 +338,9 @@ bool wwWorld_SetLevel(wwContext* context, wwWorldId id, wwLevelId levelId)
 	if (w == NULL || next == NULL)
 		return false;
 	const wwLevel* previous = ww_GetLevel(context, w->level);
-	uint64_t changed = previous ? ww_ChangedSectors(previous, next) : ~0ull;
+	// The same level again means it was patched in place (wwLevel_Patch): nothing is
+	// left to compare with, so every moving unit repaths.
+	uint64_t changed = previous != NULL && previous != next ? ww_ChangedSectors(previous, next) : ~0ull;
 	ww_DestroyNavGraph(w);
 	w->level = levelId;
 	if (!ww_BuildNavGraph(w, next))
@@ -477,6 +480,83 @@ bool wwUnit_IsValid(const wwContext* context, wwUnitId unit)
 	return ww_GetUnit(context, unit, NULL) != NULL;
 }
 
+// ---- live edits and inspection (the editor's preview) ----
+
+bool wwUnit_SetDef(wwContext* context, wwUnitId id, const wwUnitDef* def)
+{
+	wwWorld* w;
+	wwUnit* u = ww_GetUnit(context, id, &w);
+	if (u == NULL || def == NULL)
+		return false;
+	// Validate against the unit's own position: the def's position is ignored.
+	wwUnitDef check = *def;
+	check.position = wwMakeVec2(u->x, u->y);
+	check.heading = 0.0;
+	if (!ww_UnitDefValid(&check))
+		return false;
+	bool resized = u->hard != def->hardRadius || u->height != def->height || u->stepHeight != def->stepHeight;
+	u->hard = def->hardRadius;
+	u->soft = def->softRadius;
+	u->height = def->height;
+	u->stepHeight = def->stepHeight;
+	u->maxSpeed = def->maxSpeed;
+	u->accel = def->acceleration;
+	u->decel = def->deceleration;
+	u->turnRate = def->turnRate;
+	u->turnRadius = def->turnRadius;
+	u->arrive = def->arriveDistance > 0.0 ? def->arriveDistance : 0.5 * def->hardRadius;
+	u->priority = def->priority;
+	if (u->speed > u->maxSpeed)
+		u->speed = u->maxSpeed;
+	u->predDirty = 1; // predictions were made with the old speed and size
+	uint32_t slot = id.index1 - 1;
+	bool pathing = u->state == WW_UNIT_MOVING || u->state == WW_UNIT_PATH_FAILED;
+	if (resized && pathing && (u->order == WW_ORDER_MOVE || u->order == WW_ORDER_PATROL))
+	{
+		w->s.repaths += 1;
+		ww_SetUnitPathToPoint(w, slot);
+	}
+	return true;
+}
+
+uint32_t wwUnit_GetPath(const wwContext* context, wwUnitId id, wwVec2* out, uint32_t capacity)
+{
+	wwWorld* w;
+	const wwUnit* u = ww_GetUnit(context, id, &w);
+	// A formation member steers to its slot: a path left from an earlier order is not followed.
+	if (out == NULL || u == NULL || (u->order != WW_ORDER_MOVE && u->order != WW_ORDER_PATROL))
+		return 0;
+	const wwUnitPath* p = w->paths + (id.index1 - 1);
+	uint32_t n = 0;
+	for (uint32_t k = p->cornerIndex; k < p->cornerCount && n < capacity; ++k)
+		out[n++] = wwMakeVec2(p->cornerX[k], p->cornerY[k]);
+	return n;
+}
+
+bool wwUnit_GetInfo(const wwContext* context, wwUnitId id, wwUnitInfo* out)
+{
+	wwWorld* w;
+	const wwUnit* u = ww_GetUnit(context, id, &w);
+	if (u == NULL || out == NULL)
+		return false;
+	const wwUnitPath* p = w->paths + (id.index1 - 1);
+	memset(out, 0, sizeof(*out));
+	out->orderKind = u->order;
+	out->orderIndex = p->orderIndex;
+	out->orderCount = p->orderCount;
+	bool following = u->order == WW_ORDER_MOVE || u->order == WW_ORDER_PATROL;
+	out->cornersLeft = following && p->cornerCount > p->cornerIndex ? p->cornerCount - p->cornerIndex : 0;
+	out->group = wwNullGroupId;
+	if (u->group != WW_NO_INDEX && w->groups[u->group].alive)
+	{
+		wwGroupId g = { (uint16_t)(u->group + 1), ww_WorldIndex1(w), w->groups[u->group].generation };
+		out->group = g;
+		out->groupIndex = u->groupIndex;
+		out->hasSlot = wwGroup_GetSlot(context, g, u->groupIndex, &out->slot);
+	}
+	return true;
+}
+
 void ww_RequestPath(wwWorld* w, uint32_t who)
 {
 	if (w->s.requestCount == w->requestCapacity)
@@ -534,6 +614,8 @@ static void ww_BeginOrder(wwUnit* u, wwOrderKind kind)
 	u->flags = 0;
 	u->patrolStep = 1;
 	u->blockedTicks = 0;
+	u->stuckTicks = 0;
+	u->escapeTicks = 0;
 	u->predDirty = 1;
 }
 
@@ -711,6 +793,15 @@ wwWorldCounters wwWorld_GetCounters(const wwContext* context, wwWorldId id)
 }
 
 // ---- the tick ----
+
+bool wwWorld_SetSeed(wwContext* context, wwWorldId id, uint32_t seed)
+{
+	wwWorld* w = ww_GetWorld(context, id);
+	if (w == NULL)
+		return false;
+	w->s.random = ww_SeedRandom(seed);
+	return true;
+}
 
 void wwWorld_Step(wwContext* context, wwWorldId id)
 {
@@ -891,7 +982,7 @@ static bool ww_CheckUnits(const wwWorldScalars* s, const wwUnit* units, const ww
 			  u.height > 0.0 && u.speed >= 0.0 && u.speedScale >= 0.0 && u.speedScale <= 1.0))
 			return false;
 		if (u.state > WW_UNIT_PATH_FAILED || u.order > WW_ORDER_FORMATION || u.patrolMode > 1 ||
-			(u.patrolStep != 1 && u.patrolStep != -1) || u.moveOut > 3 || u.avoiding > 1 || u.predHead >= WW_PREDICTION_COUNT ||
+			(u.patrolStep != 1 && u.patrolStep != -1) || u.moveOut > 3 || u.avoiding > 1 || u.escapeTicks > 600 || u.predHead >= WW_PREDICTION_COUNT ||
 			u.fcorner > WW_MAX_PATH_POINTS)
 			return false;
 		if (u.group != WW_NO_INDEX && (u.group >= s->groupCount || !groups[u.group].alive))

@@ -9,6 +9,8 @@ int test_walk(void);
 int test_units(void);
 int test_path(void);
 int test_world(void);
+int test_preview(void);
+int test_patch(void);
 
 int main(void)
 {
@@ -20,6 +22,8 @@ int main(void)
 	RUN_TEST(test_units);
 	RUN_TEST(test_path);
 	RUN_TEST(test_world);
+	RUN_TEST(test_preview);
+	RUN_TEST(test_patch);
 	printf("all tests passed\n");
 	return 0;
 }

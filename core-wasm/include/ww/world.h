@@ -77,6 +77,7 @@ typedef enum wwUnitState
 #define WW_UNIT_FLAG_WAITING 16u    ///< waiting for a unit to get out of the way (case 3.1)
 #define WW_UNIT_FLAG_IN_FORMATION 32u ///< following a formation slot
 #define WW_UNIT_FLAG_RETURNING 64u  ///< returning to where it was before moving out
+#define WW_UNIT_FLAG_ESCAPING 128u  ///< stuck in a jam: heading for an escape point beside its way
 
 typedef enum wwPatrolMode
 {
@@ -113,6 +114,7 @@ typedef struct wwWorldDef
 	uint32_t unitCapacity;    ///< initial unit storage; grows as needed (default 256)
 	double rememberTime;      ///< seconds a resolved collision is remembered (default 1.5)
 	double gridCellSize;      ///< broad-phase cell side in map units; 0 = from the largest soft radius (default 0)
+	uint32_t seed;            ///< seeds the world's random source (deadlock escapes); same seed, same run (default 0)
 } wwWorldDef;
 
 /// Definition of a unit. All lengths in map units, times in seconds.
@@ -219,6 +221,9 @@ bool wwWorld_SetLevel(wwContext* context, wwWorldId world, wwLevelId level);
 /// Advance one fixed tick of wwWorldDef.timeStep seconds.
 void wwWorld_Step(wwContext* context, wwWorldId world);
 
+/// Reseed the world's random source (as wwWorldDef.seed); false for an invalid id.
+bool wwWorld_SetSeed(wwContext* context, wwWorldId world, uint32_t seed);
+
 /// Create a unit; null if the def is invalid (non-finite, radii <= 0) or the world is full.
 wwUnitId wwWorld_CreateUnit(wwContext* context, wwWorldId world, const wwUnitDef* def);
 void wwWorld_DestroyUnit(wwContext* context, wwUnitId unit);
@@ -235,6 +240,32 @@ bool wwUnit_Hold(wwContext* context, wwUnitId unit);
 bool wwUnit_GetState(const wwContext* context, wwUnitId unit, wwUnitStateRecord* out);
 /// The unit's predicted positions (count <= WW_PREDICTION_COUNT written), oldest first.
 uint32_t wwUnit_GetPredictions(const wwContext* context, wwUnitId unit, wwVec2* out, uint32_t capacity);
+
+/// Change a live unit's body and movement parameters in place (an edit while the
+/// simulation runs). Kept: position, heading, speed, state, order, path progress,
+/// group and slot; def->position, heading, group and userTag are ignored. A moving
+/// unit whose hard radius, height or step height changed repaths (its old path may
+/// no longer fit). False for a stale id or an invalid def (same rules as CreateUnit).
+bool wwUnit_SetDef(wwContext* context, wwUnitId unit, const wwUnitDef* def);
+
+/// The corners of the unit's stored path not yet reached, the one it steers to
+/// first; returns the number written (<= WW_MAX_PATH_POINTS). 0 when it has no
+/// path or follows a formation slot.
+uint32_t wwUnit_GetPath(const wwContext* context, wwUnitId unit, wwVec2* out, uint32_t capacity);
+
+/// What a unit is doing, for inspection and debug overlays.
+typedef struct wwUnitInfo
+{
+	uint32_t orderKind;   ///< 0 none (idle, stopped or holding), 1 move / waypoints, 2 patrol, 3 formation slot
+	uint32_t orderIndex;  ///< order point it heads for (0-based)
+	uint32_t orderCount;  ///< points of the order
+	uint32_t cornersLeft; ///< path corners not yet reached
+	wwGroupId group;      ///< null when not in a group
+	uint32_t groupIndex;  ///< member index in the group (join order)
+	bool hasSlot;         ///< slot holds the member's formation slot now
+	wwVec2 slot;          ///< map units
+} wwUnitInfo;
+bool wwUnit_GetInfo(const wwContext* context, wwUnitId unit, wwUnitInfo* out);
 
 /// Groups and formations. A unit belongs to at most one group.
 wwGroupId wwWorld_CreateGroup(wwContext* context, wwWorldId world, const wwGroupDef* def);

@@ -86,9 +86,12 @@ describe("Simulation", () => {
     }
   });
 
-  it("the seed does not change the state: the core has no random source", async () => {
+  it("the seed seeds the core's random source: part of the state, so of the hash", async () => {
     const level = valid(createPatrolsLevel());
-    expect(await hashAfter(level, 200, 1)).toBe(await hashAfter(level, 200, 2));
+    expect(await hashAfter(level, 200, 1)).toBe(await hashAfter(level, 200, 1));
+    expect(await hashAfter(level, 200, 1)).not.toBe(await hashAfter(level, 200, 2));
+    expect(await hashAfter(level, 200, 0)).toBe(await hashAfter(level, 200));
+    await expect(hashAfter(level, 1, -1)).rejects.toThrow(/seed must be a whole number/);
   });
 
   it("snapshot, step, restore, step gives the same hash", async () => {

@@ -25,6 +25,42 @@ export type UnitState = (typeof UnitState)[keyof typeof UnitState];
 export const STATE_STRIDE = 8;
 export const StateField = { X: 0, Y: 1, Heading: 2, Speed: 3, State: 4, Sector: 5, Flags: 6, Handle: 7 } as const;
 
+/** Numbers per record in `collisions()`. */
+export const COLLISION_STRIDE = 6;
+export const CollisionField = { A: 0, B: 1, State: 2, Cooperation: 3, Immediate: 4, TicksAhead: 5 } as const;
+/** wwCollisionState. */
+export const CollisionState = { Unresolved: 0, Resolving: 1, Resolved: 2 } as const;
+const PATH_CAPACITY = 24; // WW_MAX_PATH_POINTS
+const PREDICTION_CAPACITY = 8; // WW_PREDICTION_COUNT
+const ORDER_KINDS = ["none", "move", "patrol", "formation"] as const;
+
+/** ww_unit_get_info: what a unit is doing beyond its state record. */
+export interface UnitInfo {
+  orderKind: (typeof ORDER_KINDS)[number];
+  /** Order point it heads for (0-based) and the points of its order. */
+  orderIndex: number;
+  orderCount: number;
+  cornersLeft: number;
+  /** Group handle, 0 when in no group. */
+  group: number;
+  groupIndex: number;
+  /** Its formation slot now, map units; null when in no group. */
+  slot: { x: number; y: number } | null;
+}
+
+/** The seed export (core-wasm/src/wasm_api.c, "random source" block), beside CoreExports. */
+interface SeedExports {
+  ww_world_set_seed(world: number, seed: number): number;
+}
+
+/** The preview's exports (core-wasm/src/wasm_api.c, "preview" block), beside CoreExports. */
+interface PreviewExports {
+  ww_unit_set_def(world: number, unit: number, defPtr: number): number;
+  ww_unit_get_path(world: number, unit: number, outPtr: number, capacity: number): number;
+  ww_unit_get_predictions(world: number, unit: number, outPtr: number, capacity: number): number;
+  ww_unit_get_info(world: number, unit: number, outPtr: number): number;
+}
+
 const FORMATION_SHAPES = { none: 0, line: 1, box: 2, wedge: 3 } as const;
 /** wwDefaultGroupDef(): spacing in map units, turn rate in radians per second. */
 const GROUP_DEFAULTS = { spacing: 48, turnRate: Math.PI / 2 } as const;
@@ -41,8 +77,9 @@ const RESTORE_ERRORS: Record<number, string> = {
 
 export interface SimulationOptions {
   /**
-   * Recorded with the run. The core has no random source, so the seed does
-   * not change the state today; it is kept so runs and reports name one.
+   * Seeds the core's random source (ww_world_set_seed; a whole number from 0 to
+   * 2^32 - 1, default 0). Units stuck in a jam draw their escape from it, so two
+   * seeds can give different runs; the same seed always gives the same run.
    */
   seed?: number;
 }
@@ -73,14 +110,17 @@ export class SimulationError extends Error {
 export class Simulation {
   private destroyed = false;
 
+  /** Group handles by document group id (see groupKey), for units added by live edits. */
+  private groupHandles = new Map<string, number>();
+
   private constructor(
     private readonly core: Core,
-    private readonly level: CoreLevel,
+    private level: CoreLevel,
     private readonly world: number,
-    /** Unit handles in creation order (= the document's unit things in order). */
-    private readonly units: readonly number[],
+    /** Unit handles in document order (creation order until a live edit adds or removes units). */
+    private readonly units: number[],
     /** For unit i, the index of its thing in `document.things`. */
-    readonly unitThings: readonly number[],
+    readonly unitThings: number[],
     readonly seed: number,
   ) {}
 
@@ -99,6 +139,9 @@ export class Simulation {
     }
     let simulation: Simulation | undefined;
     try {
+      const seed = options.seed ?? 0;
+      if (!Number.isInteger(seed) || seed < 0 || seed > 0xffffffff) throw new RangeError(`seed must be a whole number from 0 to 4294967295, got ${seed}`);
+      if (seed !== 0 && !(e as CoreExports & SeedExports).ww_world_set_seed(world, seed)) throw new SimulationError("the core refused the seed");
       const groups = new Map<string, number>();
       for (const group of document.groups ?? []) groups.set(groupKey(group.id), createGroup(e, world, group));
       const units: number[] = [];
@@ -109,6 +152,7 @@ export class Simulation {
         unitThings.push(index);
       });
       simulation = new Simulation(core, level, world, units, unitThings, options.seed ?? 0);
+      simulation.groupHandles = groups;
       units.forEach((unit, i) => {
         const order = document.things[unitThings[i]].order;
         if (order) simulation!.order(unit, order, `$.things[${unitThings[i]}].order`);
@@ -159,6 +203,8 @@ export class Simulation {
   /**
    * A copy of every unit's state, STATE_STRIDE numbers per unit in creation
    * order (x, y, heading, speed, state, sector, flags, handle: see StateField).
+   * After live edits (removeUnit, insertUnit) this is the core's slot order;
+   * match records to units by handle (see handles()).
    */
   states(out: Float64Array = new Float64Array(this.units.length * STATE_STRIDE)): Float64Array {
     this.check();
@@ -200,6 +246,117 @@ export class Simulation {
     new Uint8Array(e.memory.buffer, ptr, bytes.byteLength).set(bytes);
     const code = e.ww_world_restore(this.world, ptr, bytes.byteLength);
     if (code !== 0) throw new SimulationError(`restore failed: ${RESTORE_ERRORS[code] ?? `error ${code}`}`);
+  }
+
+  // ---- Live edits and debug reads (the editor's preview, sim/preview.ts) ----
+  // Unit i below is the i-th unit thing of the document, whatever core slot it has.
+
+  /** Unit handles in document order. */
+  handles(): readonly number[] {
+    return this.units;
+  }
+
+  /** Swaps in the level of an edited document (ww_world_set_level): units keep their state, affected ones repath. */
+  setLevel(document: LevelDocument): void {
+    this.check();
+    const next = this.core.loadLevel(packLevel(document));
+    if (!this.raw().ww_world_set_level(this.world, next.handle)) {
+      next.destroy();
+      throw new SimulationError("the core refused the edited level for the running simulation");
+    }
+    this.level.destroy();
+    this.level = next;
+  }
+
+  /** Creates a unit for `thing` (at `document.things[thingIndex]`) as unit number `at`, with its order. */
+  insertUnit(at: number, thing: Thing, thingIndex: number): void {
+    this.check();
+    const handle = createUnit(this.core, this.world, thing, thingIndex, this.groupHandles);
+    this.units.splice(at, 0, handle);
+    this.unitThings.splice(at, 0, thingIndex);
+    if (thing.order) this.order(handle, thing.order, `$.things[${thingIndex}].order`);
+  }
+
+  removeUnit(at: number): void {
+    this.check();
+    this.raw().ww_world_destroy_unit(this.world, this.units[at]);
+    this.units.splice(at, 1);
+    this.unitThings.splice(at, 1);
+  }
+
+  /** Renumbers unit i's thing after things were inserted or removed before it. */
+  setThingIndex(unit: number, thingIndex: number): void {
+    this.unitThings[unit] = thingIndex;
+  }
+
+  /** Changes unit i's movement definition in place (ww_unit_set_def); throws SimulationError when refused. */
+  setUnitFields(unit: number, thing: Thing): void {
+    this.check();
+    const e = this.raw();
+    writeUnitDef(this.core, thing, this.unitThings[unit], 0);
+    if (!e.ww_unit_set_def(this.world, this.units[unit], this.core.scratch(16 * 8))) {
+      throw new SimulationError(`the core refused the edited unit at $.things[${this.unitThings[unit]}] (check its radii and speeds)`);
+    }
+  }
+
+  /** Gives unit i an order now; no order means stop. */
+  giveOrder(unit: number, order: UnitOrder | undefined): void {
+    this.check();
+    this.order(this.units[unit], order ?? { kind: "stop" }, `unit ${unit}`);
+  }
+
+  /** Orders a document group to move (formed, ww_group_move_to); throws when the group is unknown or refused. */
+  giveGroupOrder(group: GroupId, to: OrderPoint): void {
+    this.check();
+    const handle = this.groupHandles.get(groupKey(group));
+    if (handle === undefined || !this.raw().ww_group_move_to(this.world, handle, to.x, to.y)) {
+      throw new SimulationError(`the core refused a move order for group ${JSON.stringify(group)}`);
+    }
+  }
+
+  /** Unit i's path corners not yet reached, x y pairs, the next one first. */
+  unitPath(unit: number): Float64Array {
+    return this.readPoints((ptr) => this.raw().ww_unit_get_path(this.world, this.units[unit], ptr, PATH_CAPACITY), PATH_CAPACITY);
+  }
+
+  /** Unit i's predicted positions, x y pairs, oldest first. */
+  unitPredictions(unit: number): Float64Array {
+    return this.readPoints((ptr) => this.raw().ww_unit_get_predictions(this.world, this.units[unit], ptr, PREDICTION_CAPACITY), PREDICTION_CAPACITY);
+  }
+
+  /** What unit i is doing beyond its state record (ww_unit_get_info). */
+  unitInfo(unit: number): UnitInfo {
+    this.check();
+    const e = this.raw();
+    const ptr = this.core.scratch(64);
+    if (!e.ww_unit_get_info(this.world, this.units[unit], ptr)) throw new SimulationError(`unit ${unit} is not alive in the core`);
+    const v = new Float64Array(e.memory.buffer, ptr, 8);
+    return {
+      orderKind: ORDER_KINDS[v[0]] ?? "none",
+      orderIndex: v[1],
+      orderCount: v[2],
+      cornersLeft: v[3],
+      group: v[4],
+      groupIndex: v[5],
+      slot: Number.isNaN(v[6]) ? null : { x: v[6], y: v[7] },
+    };
+  }
+
+  /** Live collision records, COLLISION_STRIDE numbers each: unit handle a, unit handle b, state, cooperation, immediate, ticksAhead. */
+  collisions(): Int32Array {
+    this.check();
+    const e = this.raw();
+    const capacity = Math.max(1, this.counters().collisions);
+    const ptr = this.core.scratch(capacity * COLLISION_STRIDE * 4);
+    const n = e.ww_world_get_collisions(this.world, ptr, capacity);
+    return new Int32Array(e.memory.buffer, ptr, n * COLLISION_STRIDE).slice();
+  }
+
+  private readPoints(read: (ptr: number) => number, capacity: number): Float64Array {
+    this.check();
+    const ptr = this.core.scratch(capacity * 16);
+    const n = read(ptr);
+    return new Float64Array(this.raw().memory.buffer, ptr, n * 2).slice();
   }
 
   /** Frees the world and the level in the core. Safe to call twice. */
@@ -245,8 +402,8 @@ export class Simulation {
     return ptr;
   }
 
-  private raw(): CoreExports {
-    return this.core.raw();
+  private raw(): CoreExports & PreviewExports {
+    return this.core.raw() as CoreExports & PreviewExports;
   }
 
   private check(): void {
@@ -274,16 +431,22 @@ function createGroup(e: CoreExports, world: number, group: UnitGroup): number {
 /** The 16 numbers of ww_world_create_unit's def, in its order (wasm_api.c). */
 function createUnit(core: Core, world: number, thing: Thing, index: number, groups: Map<string, number>): number {
   const e = core.raw();
-  const u = { ...UNIT_DEFAULTS, ...thing.unit };
   const group = thing.unit?.group === undefined ? 0 : (groups.get(groupKey(thing.unit.group)) ?? 0);
+  const ptr = writeUnitDef(core, thing, index, group);
+  const handle = e.ww_world_create_unit(world, ptr);
+  if (handle === 0) throw new SimulationError(`the core refused the unit at $.things[${index}]`);
+  return handle;
+}
+
+/** Writes a unit's 16-number def (ww_world_create_unit's layout) to scratch memory; returns the pointer. */
+function writeUnitDef(core: Core, thing: Thing, index: number, group: number): number {
+  const u = { ...UNIT_DEFAULTS, ...thing.unit };
   const ptr = core.scratch(16 * 8);
-  new Float64Array(e.memory.buffer, ptr, 16).set([
+  new Float64Array(core.raw().memory.buffer, ptr, 16).set([
     thing.x, thing.y, thing.angle * DEGREES,
     u.hardRadius, u.softRadius, u.height, u.stepHeight,
     u.maxSpeed, u.acceleration, u.deceleration, u.turnRate, u.turnRadius, u.arriveDistance,
     u.priority, group, index,
   ]);
-  const handle = e.ww_world_create_unit(world, ptr);
-  if (handle === 0) throw new SimulationError(`the core refused the unit at $.things[${index}]`);
-  return handle;
+  return ptr;
 }

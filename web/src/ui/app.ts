@@ -8,7 +8,7 @@ import { CoreClient } from "../core/client";
 import type { WalkerState } from "../core/core";
 import type { CrashReport } from "../core/protocol";
 import { Editor, History, snapToGrid, type ChangeSummary, type Command, type EditMode, type HistoryJSON } from "../editor";
-import { createEmptyLevel, LevelPacker } from "../level";
+import { createEmptyLevel, LevelPacker, patchBuffers } from "../level";
 import type { LevelDocument } from "../level/types";
 import { Autosave } from "./autosave";
 import type { Point } from "./camera";
@@ -16,7 +16,7 @@ import { pickMap, showCrash } from "./dialogs";
 import { byId, el } from "./dom";
 import { HoverQuery } from "./hoverQuery";
 import { ImportSession } from "./importSession";
-import { computeLevelFacts, type LevelFacts } from "./levelFacts";
+import { LevelFacts } from "./levelFacts";
 import { Banner, ProblemList, ProgressBar } from "./notices";
 import { PlanView } from "./planView";
 import { pack, prepareLevel, prepareLevelText, type PreparedLevel } from "./prepareLevel";
@@ -26,6 +26,8 @@ import { IssuePanel } from "./issuePanel";
 import { scriptClock } from "./perf";
 import { PropertiesPanel } from "./propertiesPanel";
 import { installTestApi } from "./testApi";
+import { UnitPreview } from "./unitPreview";
+import { transformSelectionDialog } from "./transformDialog";
 import { View3DPane } from "./view3dPane";
 import { WalkMode } from "./walkMode";
 
@@ -40,9 +42,10 @@ const PICK_PIXELS = 8;
 const MODE_NAMES: EditMode[] = ["vertices", "edges", "sectors", "things", "draw"];
 
 /**
- * Grid density for levels reloaded on every edit: a quarter of the core's
- * default builds about twice as fast (MAP12 native: 4.7 ms instead of 9 ms) and
- * still answers tens of millions of point queries a second.
+ * Grid density of the page's level in the core, from the first load on (so
+ * edits patch the level the page opened): a quarter of the core's default
+ * builds about twice as fast (MAP12 native: 4.7 ms instead of 9 ms) and still
+ * answers tens of millions of point queries a second.
  */
 const EDIT_CELLS_PER_EDGE = 3;
 
@@ -65,18 +68,26 @@ export class App {
   private readonly issues: IssuePanel;
   private readonly pane3d: View3DPane;
   private readonly walk: WalkMode;
+  /** The units panel: placing units, drawing their orders, and the live preview. */
+  private readonly units: UnitPreview;
   private readonly statusEditor = byId("status-editor");
   /** Whether a level has been opened (the store starts with an empty placeholder). */
   private hasLevel = false;
   private facts: LevelFacts | null = null;
-  /** Edited documents waiting to be sent to the core: one loadLevel in flight at a time. */
+  /** Edited documents waiting to be sent to the core: one update (patch or load) in flight at a time. */
   private corePending: { doc: LevelDocument; at: number } | null = null;
   private coreBusy = false;
-  /** Milliseconds from an edit to the core having loaded it (for the benchmark). */
+  /** Milliseconds from an edit to the core having it (for the benchmark). */
   private readonly coreLatencies: number[] = [];
-  /** Milliseconds the worker spent in loadLevel for each edit (the core's own load, for the benchmark). */
+  /** Milliseconds the worker spent updating its level for each edit (patch or load, for the benchmark). */
   private readonly coreLoadTimes: number[] = [];
-  /** Packs edits, patching the previous blob when only positions or sector heights changed. */
+  /** Milliseconds from an edit to the worker having applied it, by the worker's clock (for the benchmark). */
+  private readonly coreReachTimes: number[] = [];
+  /**
+   * Packs edits and says what changed since the last pack, which the worker's level
+   * then holds: a fresh packer (after a load, a crash or a refused update) makes the
+   * next update a whole blob.
+   */
   private packer = new LevelPacker();
   private readonly core: CoreInfo = { buildId: "…" };
   private loadToken = 0;
@@ -93,6 +104,7 @@ export class App {
     const editable = () => this.editable();
     this.properties = new PropertiesPanel(byId("properties-panel"), { run: (command) => this.run(command), editable });
     this.issues = new IssuePanel(byId("issues-panel"), {
+      document: () => (this.hasLevel ? this.store.doc : null),
       zoomTo: (point) => this.view.zoomTo(point),
       fix: (fix) => this.run(fix.command),
       editable,
@@ -140,6 +152,30 @@ export class App {
             invalid: this.store.previewProblems.length > 0,
           }
         : null;
+    this.units = new UnitPreview(byId("units-panel"), {
+      document: () => (this.hasLevel ? this.store.doc : null),
+      selection: () => this.store.selection,
+      selectThings: (things) => {
+        if (this.editor.mode !== "things") this.setMode("things");
+        this.store.setSelection({ vertices: [], edges: [], sectors: [], things });
+      },
+      mode: () => this.editor.mode,
+      run: (command) => this.run(command),
+      editable: () => this.editable(),
+      snap: (point) => snapToGrid(point, this.editor.snap.grid),
+      pointerWorld: () => this.view.pointerWorld(),
+      camera: () => this.view.camera,
+      invalidate: () => this.view.invalidate(),
+      setStatus: (message) => this.setStatus(message),
+      showError: (message) => this.banner.show(message),
+    });
+    this.store.subscribe((doc, change) => this.units.documentChanged(doc, change.reason));
+    this.store.subscribeSelection(() => this.units.selectionChanged());
+    this.view.drawLayer = (ctx) => this.units.draw(ctx);
+    this.view.onPrimaryDown = (world, shift) => this.hasLevel && this.units.primaryDown(world, shift);
+    this.view.onClaimedPointer = (kind, world) => this.units.claimedPointer(kind, world);
+    this.view.onSecondaryClick = (world, shift) => this.hasLevel && this.units.secondaryClick(world, shift);
+    this.view.onDoubleClick = (world) => this.hasLevel && this.units.doubleClick(world);
     this.hover = new HoverQuery((point) => this.client.request("sectorAt", point));
     this.hover.onChange = (sector) => {
       this.view.setHovered(sector);
@@ -175,12 +211,19 @@ export class App {
         const state = this.walk.state;
         return state ? { x: state.x, y: state.y, feet: state.feet, sector: state.sector } : null;
       },
-      view3d: () => ({ visible: this.pane3d.visible, full: this.pane3d.full, lastBuildMs: this.pane3d.view?.lastBuildMs ?? -1 }),
+      view3d: () => ({
+        visible: this.pane3d.visible,
+        full: this.pane3d.full,
+        lastBuildMs: this.pane3d.view?.lastBuildMs ?? -1,
+        cameraMode: this.pane3d.view?.cameraMode ?? "orbit",
+        camera: this.pane3d.view?.cameraPosition() ?? null,
+      }),
       message: () => this.editor.message,
       autosaveIdle: () => this.autosave.idle(),
       coreIdle: () => !this.coreBusy && !this.corePending,
       coreLatencies: () => this.coreLatencies.splice(0),
       coreLoadTimes: () => this.coreLoadTimes.splice(0),
+      coreReachTimes: () => this.coreReachTimes.splice(0),
       frameTimes: () => scriptClock.take(),
       loadDocument: async (doc) => {
         const loaded = await this.load(prepareLevel(doc), "the document");
@@ -190,6 +233,7 @@ export class App {
         await this.client.request("debugTrap", {}).catch(() => {});
       },
       crashCount: () => this.crashes,
+      preview: () => this.units.snapshot(),
     });
   }
 
@@ -371,8 +415,12 @@ export class App {
     const token = ++this.loadToken;
     this.setStatus(`Loading ${label} into the core…`);
     let result;
+    // Edits sent while this loads must not patch the level that replaces theirs.
+    this.packer = new LevelPacker();
+    // The blob goes to the worker; a copy starts the packer, so the first edit patches it.
+    const loaded = new Uint8Array(blob.slice(0));
     try {
-      result = await this.client.request("loadLevel", { blob }, [blob]);
+      result = await this.client.request("loadLevel", { blob, cellsPerEdge: EDIT_CELLS_PER_EDGE }, [blob]);
     } catch (error) {
       if (token !== this.loadToken) return false;
       this.loadToken++;
@@ -385,7 +433,7 @@ export class App {
     if (token !== this.loadToken) return false;
     if (this.walk.active) this.stopWalk("");
     this.corePending = null;
-    this.packer = new LevelPacker();
+    this.packer = LevelPacker.startingFrom(document, loaded);
     this.hasLevel = true;
     this.store.load(document);
     if (history) {
@@ -442,7 +490,7 @@ export class App {
     }
     this.pane3d.update(doc, change);
     if (change.reason.startsWith("Preview ")) return;
-    this.facts = computeLevelFacts(doc);
+    this.facts = LevelFacts.of(doc, this.facts);
     this.renderPanel();
     this.renderProperties();
     this.issues.render(this.hasLevel ? doc : null, this.store.problems);
@@ -468,7 +516,7 @@ export class App {
     );
   }
 
-  /** Packs the edited document and loads it into the core, one request in flight; only the newest waits. */
+  /** Packs the edited document and sends it to the core, one request in flight; only the newest waits. */
   private sendToCore(doc: LevelDocument): void {
     this.corePending = { doc, at: this.corePending?.at ?? performance.now() };
     this.pumpCore();
@@ -479,25 +527,35 @@ export class App {
     const { doc, at } = this.corePending;
     this.corePending = null;
     this.coreBusy = true;
-    const blob = this.packer.pack(doc).buffer as ArrayBuffer;
-    this.client.request("loadLevel", { blob, cellsPerEdge: EDIT_CELLS_PER_EDGE }, [blob]).then(
+    // Only fixed-offset fields changed: patch the worker's level in place; else load the blob.
+    const { blob, patch } = this.packer.pack(doc);
+    const buffer = blob.buffer as ArrayBuffer;
+    const update = patch
+      ? this.client.request("patchLevel", patch, patchBuffers(patch))
+      : this.client.request("loadLevel", { blob: buffer, cellsPerEdge: EDIT_CELLS_PER_EDGE }, [buffer]);
+    update.then(
       (result) => {
         this.coreLatencies.push(performance.now() - at);
-        this.coreLoadTimes.push(result.loadMs);
-        if (this.coreLatencies.length > 1000) this.coreLatencies.shift();
-        if (this.coreLoadTimes.length > 1000) this.coreLoadTimes.shift();
+        this.coreLoadTimes.push(result.workerMs);
+        this.coreReachTimes.push(result.doneAt - (performance.timeOrigin + at));
+        for (const times of [this.coreLatencies, this.coreLoadTimes, this.coreReachTimes]) if (times.length > 1000) times.shift();
         this.core.stats = result.stats;
         this.core.memoryPeak = result.memoryPeak;
         this.hover.reset();
       },
-      (error: Error) => this.banner.show(`The core refused the edited level: ${error.message}. Undo the last change (Ctrl+Z).`),
+      (error: Error) => {
+        // The worker's level is no longer the last pack: start over from the whole document.
+        this.packer = new LevelPacker();
+        if (patch) this.corePending ??= { doc, at };
+        else this.banner.show(`The core refused the edited level: ${error.message}. Undo the last change (Ctrl+Z).`);
+      },
     ).finally(() => {
       this.coreBusy = false;
       this.pumpCore();
     });
   }
 
-  private editorPointer(kind: "down" | "move" | "up", event: { x: number; y: number; shift: boolean; button: number }): void {
+  private editorPointer(kind: "down" | "move" | "up", event: { x: number; y: number; shift: boolean; alt: boolean; button: number }): void {
     this.editor.snap.radius = PICK_PIXELS / this.view.camera.scale;
     if (kind === "down") this.editor.pointerDown(event);
     else if (kind === "move") this.editor.pointerMove(event);
@@ -551,6 +609,15 @@ export class App {
     void navigator.clipboard?.writeText(text).catch(() => {});
     const data = JSON.parse(text) as { sectors: unknown[]; things: unknown[] };
     this.setStatus(`${cut ? "Cut" : "Copied"} ${data.sectors.length} sector${data.sectors.length === 1 ? "" : "s"} and ${data.things.length} thing${data.things.length === 1 ? "" : "s"}.`);
+  }
+
+  /** Ctrl+R: rotate and scale the selection by typed amounts. */
+  private async transformSelection(): Promise<void> {
+    const status = await transformSelectionDialog(this.editor);
+    if (status) this.setStatus(status);
+    this.showEditorState();
+    this.renderProperties();
+    this.view.invalidate();
   }
 
   private async paste(): Promise<void> {
@@ -635,6 +702,7 @@ export class App {
       if (key === "#") return event.preventDefault(), this.pane3d.toggleFull();
     }
     if (!this.editable() || event.altKey) return;
+    if (ctrl && key === "r") return event.preventDefault(), void this.transformSelection();
     const handled = scriptClock.time(() => this.editor.key({ key: event.key, shift: event.shiftKey, ctrl }));
     if (!handled) return;
     event.preventDefault();
@@ -714,6 +782,7 @@ export class App {
   private crashed(report: CrashReport): void {
     this.crashes++;
     // The restarted core is empty: load the document, the one source of truth, into it.
+    this.packer = new LevelPacker();
     if (this.hasLevel) this.sendToCore(this.store.doc);
     showCrash(report);
     this.setStatus("The core crashed and was restarted; your level was reloaded into it.");

@@ -31,12 +31,16 @@ export interface PlanPointer {
   x: number;
   y: number;
   shift: boolean;
+  /** Alt held (the select tool rotates the selection while it is). */
+  alt: boolean;
   button: number;
 }
 
 /** Sector fills are grouped by light level into this many buckets (one fill call each). */
 const LIGHT_BUCKETS = 32;
 const ZOOM_PER_WHEEL_PIXEL = 0.0015;
+/** A right-button press that moves less than this many CSS pixels is a click, not a pan. */
+const PAN_CLICK_SLOP = 4;
 
 const COLORS = {
   background: "#14161b",
@@ -216,6 +220,19 @@ export class PlanView {
   onEditorPointer: (kind: "down" | "move" | "up", event: PlanPointer) => void = () => {};
   /** The editor's decorations, read on every frame. */
   decorations: () => PlanDecorations | null = () => null;
+  /** Drawn last, over the decorations, in view pixels (the units layer: orders and the preview). */
+  drawLayer: (ctx: CanvasRenderingContext2D) => void = () => {};
+  /**
+   * A left-button press, before the editor sees it; true claims the press from
+   * the editor (preview unit picks and box selection, route points): its moves
+   * and release then go to onClaimedPointer.
+   */
+  onPrimaryDown: (world: Point, shift: boolean) => boolean = () => false;
+  onClaimedPointer: (kind: "move" | "up", world: Point, shift: boolean) => void = () => {};
+  /** A right-button click that did not pan (moved under PAN_CLICK_SLOP pixels); true when used. */
+  onSecondaryClick: (world: Point, shift: boolean) => boolean = () => false;
+  /** A left-button double-click; true when used. */
+  onDoubleClick: (world: Point) => boolean = () => false;
 
   private readonly ctx: CanvasRenderingContext2D;
   private doc: LevelDocument | null = null;
@@ -224,8 +241,9 @@ export class PlanView {
   private dpr = 1;
   private frameRequested = false;
   private pointer: Point | null = null;
-  private drag: { id: number; x: number; y: number } | null = null;
+  private drag: { id: number; x: number; y: number; button: number; startX: number; startY: number } | null = null;
   private editorPointer: number | null = null;
+  private claimedPointer: number | null = null;
   private spaceHeld = false;
   /** True while the camera shows the fitted level (no pan or zoom since): a resize then refits. */
   private fitted = false;
@@ -338,7 +356,7 @@ export class PlanView {
     const toEditor = (kind: "down" | "move" | "up", event: PointerEvent) => {
       const at = this.viewPoint(event);
       const world = this.camera.viewToWorld(at.x, at.y);
-      scriptClock.time(() => this.onEditorPointer(kind, { x: world.x, y: world.y, shift: event.shiftKey, button: event.button }));
+      scriptClock.time(() => this.onEditorPointer(kind, { x: world.x, y: world.y, shift: event.shiftKey, alt: event.altKey, button: event.button }));
       this.invalidate();
     };
     canvas.addEventListener("pointerdown", (event) => {
@@ -349,6 +367,12 @@ export class PlanView {
         event.button === 1 ||
         event.button === 2 ||
         (event.button === 0 && (this.spaceHeld || (!editing && this.isEmptyAt(this.camera.viewToWorld(at.x, at.y)))));
+      if (event.button === 0 && !this.spaceHeld && this.onPrimaryDown(this.camera.viewToWorld(at.x, at.y), event.shiftKey)) {
+        this.claimedPointer = event.pointerId;
+        canvas.setPointerCapture(event.pointerId);
+        this.invalidate();
+        return;
+      }
       if (!pan) {
         if (event.button !== 0 || !editing) return;
         this.editorPointer = event.pointerId;
@@ -357,7 +381,7 @@ export class PlanView {
         return;
       }
       event.preventDefault();
-      this.drag = { id: event.pointerId, x: at.x, y: at.y };
+      this.drag = { id: event.pointerId, x: at.x, y: at.y, button: event.button, startX: at.x, startY: at.y };
       canvas.setPointerCapture(event.pointerId);
       canvas.classList.add("panning");
     });
@@ -372,12 +396,23 @@ export class PlanView {
           this.drag!.y = at.y;
         });
         this.invalidate();
+      } else if (this.claimedPointer === event.pointerId) {
+        this.onClaimedPointer("move", this.camera.viewToWorld(at.x, at.y), event.shiftKey);
+        this.invalidate();
       } else if (this.editing()) {
         toEditor("move", event);
       }
       this.emitHover();
     });
     const endDrag = (event: PointerEvent) => {
+      if (this.claimedPointer === event.pointerId) {
+        this.claimedPointer = null;
+        if (canvas.hasPointerCapture(event.pointerId)) canvas.releasePointerCapture(event.pointerId);
+        const at = this.viewPoint(event);
+        this.onClaimedPointer("up", this.camera.viewToWorld(at.x, at.y), event.shiftKey);
+        this.invalidate();
+        return;
+      }
       if (this.editorPointer === event.pointerId) {
         this.editorPointer = null;
         if (canvas.hasPointerCapture(event.pointerId)) canvas.releasePointerCapture(event.pointerId);
@@ -385,14 +420,24 @@ export class PlanView {
         return;
       }
       if (!this.drag || this.drag.id !== event.pointerId) return;
+      const { button, startX, startY } = this.drag;
       this.drag = null;
+      const at = this.viewPoint(event);
+      if (event.type === "pointerup" && button === 2 && Math.hypot(at.x - startX, at.y - startY) < PAN_CLICK_SLOP) {
+        this.onSecondaryClick(this.camera.viewToWorld(at.x, at.y), event.shiftKey);
+        this.invalidate();
+      }
       canvas.classList.remove("panning");
       if (canvas.hasPointerCapture(event.pointerId)) canvas.releasePointerCapture(event.pointerId);
     };
+    canvas.addEventListener("dblclick", (event) => {
+      const at = this.viewPoint(event);
+      if (this.onDoubleClick(this.camera.viewToWorld(at.x, at.y))) this.invalidate();
+    });
     canvas.addEventListener("pointerup", endDrag);
     canvas.addEventListener("pointercancel", endDrag);
     canvas.addEventListener("pointerleave", () => {
-      if (this.drag || this.editorPointer !== null) return;
+      if (this.drag || this.editorPointer !== null || this.claimedPointer !== null) return;
       this.pointer = null;
       this.emitHover();
     });
@@ -475,6 +520,8 @@ export class PlanView {
     this.drawThings();
     const decorations = this.decorations();
     if (decorations) this.drawDecorations(decorations);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    this.drawLayer(ctx);
   }
 
   /** Selection, vertex handles and the tool's preview, in view pixels. */

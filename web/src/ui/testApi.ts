@@ -5,6 +5,20 @@
 import type { Selection } from "../editor";
 import type { LevelDocument } from "../level/types";
 import type { Point } from "./camera";
+import type { LiveEditReport } from "../sim/preview";
+
+export interface PreviewSnapshot {
+  tick: number;
+  oldest: number;
+  latest: number;
+  playing: boolean;
+  speed: number;
+  /** pathCorners: corners left on the unit's path (the paths overlay), null while no overlay is on. */
+  units: { thing: number; x: number; y: number; speed: number; heading: number; state: string; sector: number; pathCorners: number | null }[];
+  inspected: Record<string, string> | null;
+  lastEdit: LiveEditReport | null;
+  errors: string[];
+}
 
 export interface WrightwoodTestApi {
   /** A plain JSON-compatible deep copy of the current document, or null. */
@@ -36,8 +50,12 @@ export interface WrightwoodTestApi {
   selection(): Selection;
   /** The walk-mode player, or null when not walking. */
   walker(): { x: number; y: number; feet: number; sector: number } | null;
-  /** The 3D pane: shown, filling the window, and how long its last (full or partial) rebuild took. */
-  view3d(): { visible: boolean; full: boolean; lastBuildMs: number };
+  /**
+   * The 3D pane: shown, filling the window, how long its last (full or partial)
+   * rebuild took, its camera mode ("orbit" | "fly" | "walk") and the camera's
+   * position in map coordinates (z is the height; null before the view exists).
+   */
+  view3d(): { visible: boolean; full: boolean; lastBuildMs: number; cameraMode: string; camera: { x: number; y: number; z: number } | null };
   /** The editor's last message (a refusal or a hint), "" when none. */
   message(): string;
   /** Whether autosave has written every change so far. */
@@ -46,14 +64,23 @@ export interface WrightwoodTestApi {
   coreIdle(): boolean;
   /** Milliseconds from each edit to the core having loaded it, since the last call (for benchmarks). */
   coreLatencies(): number[];
-  /** Milliseconds the worker spent loading each of those edits into the core (its part of the latency). */
+  /** Milliseconds the worker spent updating its level for each of those edits (patch or load: its part of the latency). */
   coreLoadTimes(): number[];
+  /** Milliseconds from each edit to the worker having applied it (before the page hears back), since the last call. */
+  coreReachTimes(): number[];
   /** Measured main-thread script milliseconds per frame, since the last call (for benchmarks). */
   frameTimes(): number[];
   /** Makes the core trap, to prove crash capture. */
   coreCrashTest(): Promise<void>;
   /** How many core crashes were captured. */
   crashCount(): number;
+  /**
+   * The units preview (web/src/ui/unitPreview.ts): its tick, recorded history,
+   * play state, and every unit's state in document order (`thing` is its index
+   * in the document); the inspector's rows; the last live edit's report.
+   * null when the preview is not running.
+   */
+  preview(): PreviewSnapshot | null;
 }
 
 declare global {

@@ -1,0 +1,215 @@
+// Units in the editor, as a designer uses them: place units with the mouse,
+// draw a route stored in the level, start the live preview, order a unit by
+// right-click (preview only), play, and see them arrive; then edit a unit's
+// speed, and a room's floor, while it plays and see them apply without a restart.
+
+import { expect, test, type Page } from "@playwright/test";
+import type { LevelDocument } from "../../web/src/level/types";
+import { getDocument, openApp, pageOf, type Pt } from "./helpers";
+
+/** Two rooms (west 0..256, east 256..512 with a pillar at 352..416 × 96..160) and no units. */
+function twoRooms(things: unknown[] = []) {
+  const room = (outer: number[], holes: number[][], floor: number) => ({
+    polygons: [{ outer, holes }], floor, ceiling: 128, light: 160, floorMaterial: "FLAT1", ceilingMaterial: "CEIL1",
+  });
+  return {
+    format: "wrightwood-level", version: 1, name: "Two rooms",
+    vertices: [
+      { x: 0, y: 0 }, { x: 256, y: 0 }, { x: 256, y: 256 }, { x: 0, y: 256 }, { x: 512, y: 0 }, { x: 512, y: 256 },
+      { x: 352, y: 96 }, { x: 352, y: 160 }, { x: 416, y: 160 }, { x: 416, y: 96 },
+    ],
+    edges: [{ a: 1, b: 2, flags: 4, special: 0, tag: 0 }],
+    sectors: [room([0, 1, 2, 3], [], 0), room([1, 4, 5, 2], [[6, 7, 8, 9]], 16)],
+    things: [{ x: 128, y: 128, angle: 0, type: "player-start" }, ...things],
+    scripts: [], moves: [],
+  };
+}
+
+async function openLevel(page: Page, doc: unknown): Promise<void> {
+  await openApp(page);
+  await page.evaluate((d) => window.wrightwood.loadDocument(d), doc);
+  await expect.poll(() => page.evaluate(() => window.wrightwood.document()!.name)).toBe("Two rooms");
+  await expect.poll(() => page.evaluate(() => window.wrightwood.ready())).toBe(true);
+}
+
+async function moveTo(page: Page, p: Pt): Promise<void> {
+  const at = await pageOf(page, p);
+  await page.mouse.move(at.x + 1, at.y);
+  await page.mouse.move(at.x, at.y);
+}
+
+async function click(page: Page, p: Pt, options: { button?: "left" | "right"; shift?: boolean } = {}): Promise<void> {
+  await moveTo(page, p);
+  if (options.shift) await page.keyboard.down("Shift");
+  await page.mouse.down({ button: options.button ?? "left" });
+  await page.mouse.up({ button: options.button ?? "left" });
+  if (options.shift) await page.keyboard.up("Shift");
+}
+
+const units = (doc: LevelDocument) => doc.things.map((t, index) => ({ ...t, index })).filter((t) => t.type === "unit");
+const preview = (page: Page) => page.evaluate(() => window.wrightwood.preview());
+
+/** Arrive distance of a default unit: hardRadius 16 / 2. */
+const ARRIVE = 8;
+
+test("places units with the mouse, orders them (a stored route and a right-click in preview), plays, and they arrive", async ({ page }) => {
+  await openLevel(page, twoRooms());
+  await page.keyboard.press("t");
+  expect(await page.evaluate(() => window.wrightwood.mode())).toBe("things");
+
+  // Place: a double-click on empty ground, then Insert at the pointer.
+  const first = { x: 64, y: 64 }, second = { x: 64, y: 192 };
+  const at = await pageOf(page, first);
+  await page.mouse.dblclick(at.x, at.y);
+  await moveTo(page, second);
+  await page.keyboard.press("Insert");
+  let doc = await getDocument(page);
+  expect(units(doc).map((u) => ({ x: u.x, y: u.y }))).toEqual([first, second]);
+  const [a, b] = units(doc);
+
+  // Undo removes the last placement as one step; redo brings it back.
+  await page.keyboard.press("Control+z");
+  await expect.poll(async () => units(await getDocument(page)).length).toBe(1);
+  await page.keyboard.press("Control+y");
+  await expect.poll(async () => units(await getDocument(page)).length).toBe(2);
+
+  // Select the first unit and draw its route, stored in the level.
+  await click(page, first);
+  await expect.poll(() => page.evaluate(() => window.wrightwood.selection().things)).toEqual([a.index]);
+  await page.locator('[data-order="route"]').click();
+  const routeGoal = { x: 448, y: 192 }; // on the default 64-unit grid
+  await click(page, { x: 192, y: 64 });
+  await click(page, routeGoal);
+  await page.keyboard.press("Enter");
+  doc = await getDocument(page);
+  expect(doc.things[a.index].order).toEqual({ kind: "waypoints", points: [{ x: 192, y: 64 }, routeGoal] });
+
+  // Preview: select the second unit where it stands and right-click a goal (simulation only).
+  await page.locator("#preview-start").click();
+  await expect.poll(async () => (await preview(page))?.units.length).toBe(2);
+  // An RTS box around the second unit selects it (where it is in the preview).
+  const boxFrom = await pageOf(page, { x: 24, y: 152 }), boxTo = await pageOf(page, { x: 104, y: 232 });
+  await page.mouse.move(boxFrom.x, boxFrom.y);
+  await page.mouse.down();
+  await page.mouse.move(boxTo.x, boxTo.y, { steps: 4 });
+  await page.mouse.up();
+  await expect.poll(() => page.evaluate(() => window.wrightwood.selection().things)).toEqual([b.index]);
+  const clickGoal = { x: 464, y: 40 };
+  await click(page, clickGoal, { button: "right" });
+  await expect.poll(async () => (await preview(page))?.inspected?.order).toMatch(/move to \(464, 40\) \(preview\)/);
+
+  await page.locator('[data-overlay="paths"]').click();
+  await page.locator("#preview-play").click();
+  // While the first unit walks its route the paths overlay has corners for it.
+  await expect.poll(async () => (await preview(page))?.units.find((u) => u.thing === a.index)?.pathCorners ?? 0).toBeGreaterThan(0);
+  await expect.poll(async () => (await preview(page))?.units.map((u) => u.state), { timeout: 30_000 }).toEqual(["ReachedGoal", "ReachedGoal"]);
+  const end = (await preview(page))!;
+  const byThing = new Map(end.units.map((u) => [u.thing, u]));
+  const ua = byThing.get(a.index)!, ub = byThing.get(b.index)!;
+  expect(Math.hypot(ua.x - routeGoal.x, ua.y - routeGoal.y)).toBeLessThanOrEqual(ARRIVE);
+  expect(Math.hypot(ub.x - clickGoal.x, ub.y - clickGoal.y)).toBeLessThanOrEqual(ARRIVE);
+  expect(end.tick).toBeGreaterThan(60);
+
+  // Clicking a unit where it now stands selects and inspects it.
+  await click(page, { x: Math.round(ua.x), y: Math.round(ua.y) });
+  await expect.poll(() => page.evaluate(() => window.wrightwood.selection().things)).toEqual([a.index]);
+  await expect.poll(async () => (await preview(page))?.inspected?.state).toBe("ReachedGoal");
+  await expect(page.locator('#preview-inspect [data-inspect="state"]')).toHaveText("ReachedGoal");
+
+  // The preview order never reached the document: the second unit still has none, and nothing moved.
+  doc = await getDocument(page);
+  expect(doc.things[b.index].order).toBeUndefined();
+  expect(units(doc).map((u) => ({ x: u.x, y: u.y }))).toEqual([first, second]);
+
+  // Reset goes back to the level's start (tick 0, units where the level puts them).
+  await page.locator("#preview-reset").click();
+  await expect.poll(async () => (await preview(page))?.tick).toBe(0);
+  const reset = (await preview(page))!;
+  expect(reset.units.map((u) => ({ x: u.x, y: u.y }))).toEqual([first, second]);
+});
+
+test("editing a unit's speed while the preview plays applies at once, without resetting the tick; scrubbing goes back", async ({ page }) => {
+  const start = { x: 32, y: 40 };
+  await openLevel(page, twoRooms([{ ...start, angle: 0, type: "unit", unit: { maxSpeed: 40 }, order: { kind: "move", to: { x: 490, y: 40 } } }]));
+  await page.keyboard.press("t");
+  await page.locator("#preview-start").click();
+  await expect.poll(async () => (await preview(page))?.units.length).toBe(1);
+  await page.locator("#preview-play").click();
+  await expect.poll(async () => (await preview(page))?.tick ?? 0).toBeGreaterThan(90);
+  expect((await preview(page))!.units[0].speed).toBeCloseTo(40, 3);
+
+  // Select the unit by its start marker (the editor's thing) and type a new speed.
+  await click(page, start);
+  await expect.poll(() => page.evaluate(() => window.wrightwood.selection().things)).toEqual([1]);
+  const before = (await preview(page))!.tick;
+  const field = page.locator('[data-unit-field="maxSpeed"]');
+  await field.fill("120");
+  await field.press("Enter");
+  expect((await getDocument(page)).things[1].unit).toEqual({ maxSpeed: 120 });
+
+  const ticks: number[] = [];
+  await expect
+    .poll(async () => {
+      const p = (await preview(page))!;
+      ticks.push(p.tick);
+      return p.units[0].speed;
+    })
+    .toBeCloseTo(120, 3);
+  const report = (await preview(page))!.lastEdit!;
+  expect(report).toMatchObject({ updated: 1, added: 0, removed: 0, restarted: false, errors: [] });
+  expect(Math.min(...ticks)).toBeGreaterThanOrEqual(before); // the tick never went back: no restart
+  expect((await preview(page))!.units[0].x).toBeGreaterThan(start.x + 40);
+
+  // Pause and scrub back along the timeline; the history starts at the edit.
+  await page.locator("#preview-play").click();
+  await expect.poll(async () => (await preview(page))?.playing).toBe(false);
+  const paused = (await preview(page))!;
+  expect(paused.oldest).toBeGreaterThanOrEqual(before);
+  const target = paused.oldest + 10;
+  await page.locator("#preview-timeline").fill(String(target));
+  await expect.poll(async () => (await preview(page))?.tick).toBe(target);
+  expect((await preview(page))!.units[0].x).toBeLessThan(paused.units[0].x);
+
+  // Single step, then play at 4×: ticks come about four times as fast as real time.
+  await page.locator("#preview-step").click();
+  await expect.poll(async () => (await preview(page))?.tick).toBe(target + 1);
+  await page.locator("#preview-speed").selectOption("4");
+  await page.locator("#preview-play").click();
+  await expect.poll(async () => (await preview(page))?.speed).toBe(4);
+  const fast0 = (await preview(page))!.tick;
+  const wall0 = Date.now();
+  await page.waitForTimeout(1500);
+  const fast1 = (await preview(page))!.tick;
+  expect(fast1 - fast0).toBeGreaterThan(((Date.now() - wall0) / 1000) * 60 * 1.5); // well above 1× even on a loaded machine
+});
+
+test("a geometry edit while the preview plays applies at once: a raised floor stops the unit, lowering it lets it arrive", async ({ page }) => {
+  const goal = { x: 460, y: 200 };
+  await openLevel(page, twoRooms([{ x: 64, y: 64, angle: 0, type: "unit", unit: { maxSpeed: 60 }, order: { kind: "move", to: goal } }]));
+  await page.locator("#preview-start").click();
+  await expect.poll(async () => (await preview(page))?.units.length).toBe(1);
+  await page.locator("#preview-play").click();
+  await expect.poll(async () => (await preview(page))?.tick ?? 0).toBeGreaterThan(20);
+
+  // Raise the east room's floor out of step height (24) while the unit is still in the west room.
+  await page.keyboard.press("s");
+  await click(page, { x: 460, y: 40 });
+  await expect.poll(() => page.evaluate(() => window.wrightwood.selection().sectors)).toEqual([1]);
+  const before = (await preview(page))!.tick;
+  const floor = page.locator('[data-prop="sector-floor"]');
+  await floor.fill("100");
+  await floor.press("Enter");
+  await expect.poll(async () => (await preview(page))?.lastEdit?.geometry).toBe(true);
+  await expect.poll(async () => (await preview(page))?.units[0].state, { timeout: 20_000 }).toBe("PathFailed");
+  const stuck = (await preview(page))!;
+  expect(stuck.tick).toBeGreaterThan(before); // no restart
+  expect(stuck.units[0].x).toBeLessThan(256); // it never entered the raised room
+
+  // Lower it again: the unit repaths and arrives.
+  await floor.fill("16");
+  await floor.press("Enter");
+  await expect.poll(async () => (await preview(page))?.units[0].state, { timeout: 30_000 }).toBe("ReachedGoal");
+  const end = (await preview(page))!;
+  expect(Math.hypot(end.units[0].x - goal.x, end.units[0].y - goal.y)).toBeLessThanOrEqual(ARRIVE);
+  expect(end.tick).toBeGreaterThan(stuck.tick);
+});

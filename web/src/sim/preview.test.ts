@@ -1,0 +1,216 @@
+// The editor preview's worker-free logic over the real wasm core, in Node:
+// history scrubbing is exact, live edits apply without a restart.
+import { describe, expect, it } from "vitest";
+import { loadCoreNode } from "../core/node";
+import { createRoomLevel } from "../level/create";
+import type { LevelDocument, Thing } from "../level/types";
+import { PreviewSession, SNAPSHOT_INTERVAL } from "./preview";
+import { STATE_STRIDE, StateField, UnitState } from "./simulation";
+
+/** The two-room level (west 0..256, east 256..512 with a pillar) with `units` added. */
+function roomsWith(...units: Thing[]): LevelDocument {
+  const level = createRoomLevel();
+  level.things.push(...units);
+  return level;
+}
+
+const unit = (x: number, y: number, extra: Partial<Thing> = {}): Thing => ({ x, y, angle: 0, type: "unit", ...extra });
+
+function stateOf(session: PreviewSession, i: number) {
+  const s = session.states();
+  return { x: s[i * STATE_STRIDE + StateField.X], y: s[i * STATE_STRIDE + StateField.Y], speed: s[i * STATE_STRIDE + StateField.Speed], state: s[i * STATE_STRIDE + StateField.State] };
+}
+
+describe("PreviewSession history", () => {
+  it("scrubbing back then forward reaches the same hash at every tick, preview orders included", async () => {
+    const level = roomsWith(
+      unit(64, 64, { order: { kind: "move", to: { x: 460, y: 200 } } }),
+      unit(64, 192, { order: { kind: "patrol", points: [{ x: 200, y: 192 }, { x: 200, y: 40 }], mode: "pingpong" } }),
+      unit(180, 128),
+    );
+    const session = new PreviewSession(await loadCoreNode(), level);
+    const hashes = new Map<number, string>();
+    for (let t = 0; t < 400; t++) {
+      if (t === 123) expect(session.order([2], { kind: "move", to: { x: 470, y: 40 } })).toEqual([]);
+      session.advance(1);
+      hashes.set(session.tick, session.hash());
+    }
+    expect(session.latestTick).toBe(400);
+    // Back to ticks that are not snapshot ticks, before and after the preview order, and forward again.
+    for (const target of [7, 122, 124, 301, 60, 399, 400]) {
+      expect(session.scrubTo(target)).toBe(target);
+      expect(session.tick).toBe(target);
+      expect(session.hash()).toBe(hashes.get(target));
+    }
+    // An order at a snapshot tick after scrubbing back there (that snapshot predates it) replays exactly.
+    session.scrubTo(60);
+    session.order([0, 1], { kind: "move", to: { x: 128, y: 200 } });
+    session.advance(140);
+    const branched = session.hash();
+    session.scrubTo(61);
+    session.scrubTo(59);
+    expect(session.scrubTo(200)).toBe(200);
+    expect(session.hash()).toBe(branched);
+    expect(branched).not.toBe(hashes.get(200));
+    session.destroy();
+  });
+
+  it("an order before the first step is kept when scrubbing back to tick 0", async () => {
+    const session = new PreviewSession(await loadCoreNode(), roomsWith(unit(64, 64)));
+    session.order([0], { kind: "move", to: { x: 460, y: 200 } });
+    session.advance(100);
+    const hash = session.hash();
+    session.scrubTo(0);
+    expect(session.scrubTo(100)).toBe(100);
+    expect(session.hash()).toBe(hash);
+    expect(stateOf(session, 0).x).toBeGreaterThan(64);
+    session.destroy();
+  });
+
+  it("clamps scrub targets to the recorded history", async () => {
+    const session = new PreviewSession(await loadCoreNode(), roomsWith(unit(64, 64)));
+    session.advance(400);
+    // Targets beyond the recorded history are clamped to it.
+    expect(session.scrubTo(10_000)).toBe(400);
+    expect(session.scrubTo(-5)).toBe(session.oldestTick);
+    session.destroy();
+  });
+
+  it("playing from a scrubbed-back tick replaces the recorded future; reset returns to tick 0", async () => {
+    const level = roomsWith(unit(64, 64, { order: { kind: "move", to: { x: 460, y: 200 } } }));
+    const session = new PreviewSession(await loadCoreNode(), level);
+    session.advance(300);
+    const original = session.hash();
+    session.scrubTo(100);
+    session.order([0], { kind: "hold" });
+    expect(session.latestTick).toBe(100);
+    session.advance(200);
+    expect(session.tick).toBe(300);
+    expect(session.hash()).not.toBe(original); // it held instead of walking on
+    expect(stateOf(session, 0).state).toBe(UnitState.Holding);
+    session.reset();
+    expect(session.tick).toBe(0);
+    session.advance(300);
+    expect(session.hash()).toBe(original); // the document order again, the preview order forgotten
+    session.destroy();
+  });
+
+  it("keeps about a minute of history", async () => {
+    const session = new PreviewSession(await loadCoreNode(), roomsWith(unit(64, 64)));
+    session.advance(60 * 90);
+    expect(session.latestTick - session.oldestTick).toBeGreaterThanOrEqual(60 * 59);
+    expect(session.latestTick - session.oldestTick).toBeLessThanOrEqual(60 * 60 + SNAPSHOT_INTERVAL);
+    session.destroy();
+  });
+});
+
+describe("PreviewSession group orders", () => {
+  it("a move for a whole group goes to the group (formed) and replays when scrubbing", async () => {
+    const level = roomsWith(
+      unit(48, 96, { unit: { group: "g" } }),
+      unit(48, 144, { unit: { group: "g" } }),
+      unit(96, 96, { unit: { group: "g" } }),
+      unit(200, 200),
+    );
+    level.groups = [{ id: "g", formation: { shape: "line", spacing: 40 } }];
+    const session = new PreviewSession(await loadCoreNode(), level);
+    session.advance(10);
+    expect(session.order([0, 1, 2], { kind: "move", to: { x: 440, y: 200 } })).toEqual([]);
+    expect(session.inspect(0)!.info.orderKind).toBe("formation");
+    // Part of a group is ordered unit by unit.
+    expect(session.order([3], { kind: "move", to: { x: 300, y: 40 } })).toEqual([]);
+    expect(session.inspect(3)!.info.orderKind).toBe("move");
+    session.advance(300);
+    const hash = session.hash();
+    session.scrubTo(5);
+    session.scrubTo(310);
+    expect(session.hash()).toBe(hash);
+    session.destroy();
+  });
+});
+
+describe("PreviewSession live edits", () => {
+  it("a unit parameter edit applies in place: the tick and the position are kept, the new speed is used", async () => {
+    const level = roomsWith(unit(32, 40, { unit: { maxSpeed: 60 }, order: { kind: "move", to: { x: 490, y: 40 } } }));
+    const session = new PreviewSession(await loadCoreNode(), level);
+    session.advance(60);
+    const before = stateOf(session, 0);
+    expect(before.speed).toBeCloseTo(60, 6);
+    const edited = structuredClone(level);
+    edited.things[1].unit = { maxSpeed: 150 };
+    const report = session.applyDocument(edited);
+    expect(report).toMatchObject({ updated: 1, added: 0, removed: 0, restarted: false, geometry: false, errors: [] });
+    expect(session.tick).toBe(60);
+    expect(stateOf(session, 0).x).toBe(before.x);
+    session.advance(45);
+    expect(stateOf(session, 0).speed).toBeCloseTo(150, 6);
+  });
+
+  it("a geometry edit swaps the level under the running units; added, removed and re-ordered units apply", async () => {
+    const level = roomsWith(unit(64, 64, { order: { kind: "move", to: { x: 460, y: 200 } } }), unit(64, 200));
+    const session = new PreviewSession(await loadCoreNode(), level);
+    session.advance(90);
+    const walker = stateOf(session, 0);
+
+    // Widen the east room (geometry), add a unit, give the idle one an order.
+    const edited = structuredClone(level);
+    edited.vertices[4] = { x: 600, y: 0 };
+    edited.vertices[5] = { x: 600, y: 256 };
+    edited.things[2].order = { kind: "move", to: { x: 560, y: 220 } };
+    edited.things.push(unit(120, 120, { order: { kind: "move", to: { x: 580, y: 40 } } }));
+    const report = session.applyDocument(edited);
+    expect(report).toMatchObject({ geometry: true, reordered: 1, added: 1, removed: 0, restarted: false, errors: [] });
+    expect(session.tick).toBe(90);
+    expect(session.unitCount).toBe(3);
+    expect(stateOf(session, 0).x).toBe(walker.x); // kept its place
+
+    session.advance(60 * 12);
+    for (const [i, goal] of [[0, { x: 460, y: 200 }], [1, { x: 560, y: 220 }], [2, { x: 580, y: 40 }]] as const) {
+      const s = stateOf(session, i);
+      expect(s.state).toBe(UnitState.ReachedGoal);
+      expect(Math.hypot(s.x - goal.x, s.y - goal.y)).toBeLessThanOrEqual(8 + 1e-9); // arrive distance: hardRadius / 2
+    }
+
+    // Delete the first unit: the others keep going, numbered as in the document.
+    const fewer = structuredClone(edited);
+    fewer.things.splice(1, 1);
+    const second = stateOf(session, 1);
+    expect(session.applyDocument(fewer)).toMatchObject({ removed: 1, added: 0 });
+    expect(session.unitCount).toBe(2);
+    expect(stateOf(session, 0).x).toBe(second.x);
+    expect(session.thingIndex(0)).toBe(1);
+  });
+
+  it("a refused unit edit is reported and the unit keeps its previous values", async () => {
+    const level = roomsWith(unit(64, 64, { order: { kind: "move", to: { x: 200, y: 64 } } }));
+    const session = new PreviewSession(await loadCoreNode(), level);
+    session.advance(10);
+    const edited = structuredClone(level);
+    edited.things[1].unit = { hardRadius: 30, softRadius: 10 };
+    const report = session.applyDocument(edited);
+    expect(report.errors.join(" ")).toMatch(/refused the edited unit at \$\.things\[1\]/);
+    expect(session.tick).toBe(10);
+    session.advance(400);
+    expect(stateOf(session, 0).state).toBe(UnitState.ReachedGoal);
+  });
+
+  it("inspect and overlays describe the moving unit", async () => {
+    const level = roomsWith(unit(64, 64, { order: { kind: "waypoints", points: [{ x: 460, y: 200 }, { x: 460, y: 40 }] } }));
+    const session = new PreviewSession(await loadCoreNode(), level);
+    session.advance(30);
+    const info = session.inspect(0)!;
+    expect(info.state).toBe(UnitState.Moving);
+    expect(info.info).toMatchObject({ orderKind: "move", orderIndex: 0, orderCount: 2 });
+    expect(info.info.cornersLeft).toBeGreaterThanOrEqual(1);
+    const overlays = session.overlays();
+    const corners = overlays.pathStart[1] - overlays.pathStart[0];
+    expect(corners).toBe(info.info.cornersLeft);
+    expect(overlays.pathPoints[2 * (corners - 1)]).toBe(460); // ends at the first waypoint
+    expect(Number.isFinite(overlays.predictions[14])).toBe(true);
+    expect(Number.isNaN(overlays.slots[0])).toBe(true);
+    // Shift+right-click: the waypoint goes after what is left of the route.
+    session.order([0], { kind: "move", to: { x: 100, y: 40 } }, true);
+    expect(session.inspect(0)!.order).toEqual({ kind: "waypoints", points: [{ x: 460, y: 200 }, { x: 460, y: 40 }, { x: 100, y: 40 }] });
+    expect(session.inspect(0)!.previewOrder).toBe(true);
+  });
+});

@@ -1,0 +1,552 @@
+// The editor's live preview of a level's units, without a clock or a DOM: the
+// simulation worker (previewWorker.ts) drives it at 60 Hz, tests drive it
+// directly. It keeps a ring of snapshots to scrub back through recent history
+// (restore the nearest snapshot, re-step to the exact tick: the core is
+// deterministic), a log of the orders given in preview (replayed when scrubbing
+// forward), and applies document edits to the running simulation without a
+// restart (docs/units.md, "Preview").
+
+import type { Core } from "../core/core";
+import { packLevel } from "../level/pack";
+import type { GroupId, LevelDocument, OrderPoint, Thing, UnitOrder } from "../level/types";
+import { Simulation, SimulationError, STATE_STRIDE, StateField, type UnitInfo } from "./simulation";
+
+/** Ticks between two snapshots of the history ring. */
+export const SNAPSHOT_INTERVAL = 15;
+/** Snapshots kept: 240 x 15 ticks = the last 60 s at 60 Hz. */
+export const SNAPSHOT_COUNT = 240;
+/**
+ * Bytes the ring may hold (a snapshot is about 1.2 kB per unit): a big crowd
+ * keeps fewer snapshots, so a shorter history, rather than the page's memory.
+ */
+export const SNAPSHOT_BUDGET_BYTES = 64 * 1024 * 1024;
+/** Points one order may hold (WW_MAX_ORDER_POINTS). */
+const MAX_ORDER_POINTS = 16;
+
+interface HistorySnapshot {
+  tick: number;
+  bytes: Uint8Array;
+  /** Each unit's current order when the snapshot was taken (for Shift+right-click appends). */
+  orders: (UnitOrder | undefined)[];
+}
+
+/** An order given in preview at `tick` (after that many steps, before the next): to a unit, or a move to a whole group. */
+type LoggedOrder = { tick: number; unit: number; order: UnitOrder } | { tick: number; group: GroupId; members: number[]; to: OrderPoint };
+
+/** What applying an edited document did. */
+export interface LiveEditReport {
+  /** The level was swapped under the running units. */
+  geometry: boolean;
+  /** Units whose parameters changed in place. */
+  updated: number;
+  /** Units created, removed, or re-created at a moved position. */
+  added: number;
+  removed: number;
+  /** Units given their edited document order. */
+  reordered: number;
+  /** The preview had to start again (groups changed); the tick went back to 0. */
+  restarted: boolean;
+  /** Edits the core refused; the preview keeps the previous values for those. */
+  errors: string[];
+}
+
+/** Everything the inspector shows about one unit. */
+export interface UnitInspection {
+  unit: number;
+  thingIndex: number;
+  state: number;
+  x: number;
+  y: number;
+  speed: number;
+  /** Radians, 0 = +x, counter-clockwise. */
+  heading: number;
+  sector: number;
+  flags: number;
+  order: UnitOrder | null;
+  /** Whether that order was given in preview (not stored in the document). */
+  previewOrder: boolean;
+  info: UnitInfo;
+  /** Collision records naming this unit: the other unit (index), state, cooperation. */
+  collisions: { other: number; state: number; cooperation: number; immediate: boolean }[];
+}
+
+/** The debug overlays' data, per unit in document order. */
+export interface OverlayData {
+  /** Path corners left: unit i's points are pathPoints[2*pathStart[i] .. 2*pathStart[i+1]). */
+  pathPoints: Float64Array;
+  pathStart: Uint32Array;
+  /** 8 predicted positions per unit (x y pairs); NaN when a unit has fewer. */
+  predictions: Float64Array;
+  /** Formation slot per unit (x y), NaN when in no group. */
+  slots: Float64Array;
+  /** Per record: unit index a, unit index b, state, cooperation, immediate. */
+  collisions: Int32Array;
+}
+
+export const COLLISION_OVERLAY_STRIDE = 5;
+
+export class PreviewSession {
+  private simulation: Simulation;
+  private document: LevelDocument;
+  private levelBytes: Uint8Array;
+  private ring: HistorySnapshot[] = [];
+  private ringBytes = 0;
+  private log: LoggedOrder[] = [];
+  /** Each unit's current order (document or preview), for appends and the inspector. */
+  private orders: (UnitOrder | undefined)[] = [];
+  private previewOrdered = new Set<number>();
+  /** The furthest tick reached since the history began (scrubbing goes up to it). */
+  private headTick = 0;
+
+  constructor(
+    private readonly core: Core,
+    document: LevelDocument,
+  ) {
+    this.document = document;
+    this.levelBytes = packLevel(document);
+    this.simulation = Simulation.create(core, document);
+    this.orders = this.documentOrders(document);
+  }
+
+  get tick(): number {
+    return this.simulation.tick;
+  }
+
+  /** The furthest tick recorded; scrub targets are between `oldestTick` and this. */
+  get latestTick(): number {
+    return this.headTick;
+  }
+
+  get oldestTick(): number {
+    return this.ring.length ? this.ring[0].tick : this.tick;
+  }
+
+  get unitCount(): number {
+    return this.simulation.unitCount;
+  }
+
+  hash(): string {
+    return this.simulation.hash();
+  }
+
+  /** Back to the document's initial state at tick 0; preview orders and history are dropped. */
+  reset(): void {
+    const next = Simulation.create(this.core, this.document);
+    this.simulation.destroy();
+    this.simulation = next;
+    this.orders = this.documentOrders(this.document);
+    this.previewOrdered.clear();
+    this.clearHistory();
+    this.headTick = 0;
+  }
+
+  /** Steps `ticks` ticks forward from the current tick; a scrubbed-back past is replaced by this new future. */
+  advance(ticks: number): void {
+    if (ticks <= 0) return;
+    this.truncateFuture();
+    for (let i = 0; i < ticks; i++) this.stepOne();
+    this.headTick = this.tick;
+  }
+
+  /**
+   * Moves to `target` (clamped to the recorded history): restores the nearest
+   * snapshot at or before it and re-steps, replaying logged preview orders.
+   * Returns the tick reached.
+   */
+  scrubTo(target: number): number {
+    const tick = Math.round(Math.min(Math.max(target, this.oldestTick), this.headTick));
+    if (tick === this.tick) return tick;
+    let base: HistorySnapshot | undefined;
+    for (const snapshot of this.ring) if (snapshot.tick <= tick) base = snapshot;
+    if (!base) throw new SimulationError(`no snapshot at or before tick ${tick}`);
+    if (!(base.tick <= this.tick && this.tick < tick)) {
+      // Forward from here when that is nearer than the snapshot.
+      this.simulation.restore(base.bytes);
+      this.orders = base.orders.slice();
+    }
+    while (this.tick < tick) this.replayStep();
+    return tick;
+  }
+
+  /**
+   * Orders units in preview only (the document is not changed). `append` adds
+   * the point to a move/waypoint route. A move for exactly the members of one
+   * group goes to the group, which moves formed.
+   */
+  order(units: readonly number[], order: UnitOrder, append = false): string[] {
+    const errors: string[] = [];
+    this.truncateFuture(true);
+    const group = !append && order.kind === "move" ? this.wholeGroup(units) : undefined;
+    if (group !== undefined && order.kind === "move") {
+      try {
+        this.giveGroupMove(group, [...units], order.to);
+        this.log.push({ tick: this.tick, group, members: [...units], to: order.to });
+      } catch (error) {
+        errors.push((error as Error).message);
+      }
+      units = [];
+    }
+    for (const unit of units) {
+      if (unit < 0 || unit >= this.unitCount) {
+        errors.push(`there is no unit ${unit}`);
+        continue;
+      }
+      const given = append ? this.appended(unit, order) : order;
+      try {
+        this.simulation.giveOrder(unit, given);
+      } catch (error) {
+        errors.push((error as Error).message);
+        continue;
+      }
+      this.orders[unit] = given;
+      this.previewOrdered.add(unit);
+      this.log.push({ tick: this.tick, unit, order: given });
+    }
+    // With no snapshot left to replay from, this tick's state (orders given) starts the history.
+    if (this.ring.length === 0) this.setRing([{ tick: this.tick, bytes: this.simulation.snapshot(), orders: this.orders.slice() }]);
+    return errors;
+  }
+
+  /**
+   * Applies an edited document to the running simulation (see docs/units.md):
+   * new geometry is swapped in under the units, changed unit parameters are set
+   * in place, added/removed units are created/destroyed, changed orders are
+   * given. Only a change to the groups starts the preview again.
+   */
+  applyDocument(next: LevelDocument): LiveEditReport {
+    const report: LiveEditReport = { geometry: false, updated: 0, added: 0, removed: 0, reordered: 0, restarted: false, errors: [] };
+    const previous = this.document;
+    if (JSON.stringify(previous.groups ?? []) !== JSON.stringify(next.groups ?? [])) {
+      this.restartWith(next, previous, report);
+      return report;
+    }
+    const bytes = packLevel(next);
+    if (!sameBytes(bytes, this.levelBytes)) {
+      try {
+        this.simulation.setLevel(next);
+        this.levelBytes = bytes;
+        report.geometry = true;
+      } catch (error) {
+        report.errors.push(`the edited level could not be loaded into the preview: ${(error as Error).message}; the units keep moving on the previous level`);
+      }
+    }
+    try {
+      this.applyUnitEdits(unitThings(previous), unitThings(next), report);
+      this.document = next;
+    } catch (error) {
+      // A unit the core refuses cannot be left out (units are numbered as in
+      // the document): run the edited document from the start, else keep the
+      // previous one running.
+      report.errors.push(`${(error as Error).message}`);
+      this.restartWith(next, previous, report);
+      return report;
+    }
+    const changed = report.geometry || report.updated + report.added + report.removed + report.reordered > 0;
+    if (changed) this.clearHistory();
+    return report;
+  }
+
+  private restartWith(next: LevelDocument, previous: LevelDocument, report: LiveEditReport): void {
+    try {
+      this.document = next;
+      this.reset();
+      this.levelBytes = packLevel(next);
+      report.restarted = true;
+    } catch (error) {
+      report.errors.push(`the edited level cannot run (${(error as Error).message}); the preview runs the last level that could`);
+      this.document = previous;
+      this.reset();
+    }
+  }
+
+  /** Unit states in document order, STATE_STRIDE numbers each (see StateField). */
+  states(out?: Float64Array): Float64Array {
+    const raw = this.simulation.states();
+    const n = this.unitCount;
+    const result = out && out.length >= n * STATE_STRIDE ? out : new Float64Array(n * STATE_STRIDE);
+    const position = this.slotPositions();
+    for (let r = 0; r < n; r++) {
+      const unit = position.get(raw[r * STATE_STRIDE + StateField.Handle]);
+      if (unit !== undefined) result.set(raw.subarray(r * STATE_STRIDE, (r + 1) * STATE_STRIDE), unit * STATE_STRIDE);
+    }
+    return result;
+  }
+
+  overlays(): OverlayData {
+    const n = this.unitCount;
+    const paths: Float64Array[] = [];
+    const pathStart = new Uint32Array(n + 1);
+    const predictions = new Float64Array(n * 16).fill(NaN);
+    const slots = new Float64Array(n * 2).fill(NaN);
+    let corners = 0;
+    for (let i = 0; i < n; i++) {
+      const path = this.simulation.unitPath(i);
+      paths.push(path);
+      pathStart[i] = corners;
+      corners += path.length / 2;
+      predictions.set(this.simulation.unitPredictions(i), i * 16);
+      const slot = this.simulation.unitInfo(i).slot;
+      if (slot) (slots[2 * i] = slot.x), (slots[2 * i + 1] = slot.y);
+    }
+    pathStart[n] = corners;
+    const pathPoints = new Float64Array(corners * 2);
+    paths.forEach((path, i) => pathPoints.set(path, pathStart[i] * 2));
+    const records = this.simulation.collisions();
+    const position = this.slotPositions();
+    const collisions = new Int32Array((records.length / 6) * COLLISION_OVERLAY_STRIDE);
+    for (let r = 0; r < records.length / 6; r++) {
+      collisions.set(
+        [position.get(records[6 * r]) ?? -1, position.get(records[6 * r + 1]) ?? -1, records[6 * r + 2], records[6 * r + 3], records[6 * r + 4]],
+        r * COLLISION_OVERLAY_STRIDE,
+      );
+    }
+    return { pathPoints, pathStart, predictions, slots, collisions };
+  }
+
+  inspect(unit: number): UnitInspection | null {
+    if (unit < 0 || unit >= this.unitCount) return null;
+    const s = this.states().subarray(unit * STATE_STRIDE, (unit + 1) * STATE_STRIDE);
+    const handle = this.simulation.handles()[unit];
+    const position = this.slotPositions();
+    const records = this.simulation.collisions();
+    const collisions: UnitInspection["collisions"] = [];
+    for (let r = 0; r < records.length / 6; r++) {
+      const [a, b, state, cooperation, immediate] = records.subarray(6 * r, 6 * r + 5);
+      if (a !== handle && b !== handle) continue;
+      collisions.push({ other: position.get(a === handle ? b : a) ?? -1, state, cooperation, immediate: immediate !== 0 });
+    }
+    return {
+      unit,
+      thingIndex: this.simulation.unitThings[unit],
+      state: s[StateField.State],
+      x: s[StateField.X],
+      y: s[StateField.Y],
+      speed: s[StateField.Speed],
+      heading: s[StateField.Heading],
+      sector: s[StateField.Sector],
+      flags: s[StateField.Flags],
+      order: this.orders[unit] ?? null,
+      previewOrder: this.previewOrdered.has(unit),
+      info: this.simulation.unitInfo(unit),
+      collisions,
+    };
+  }
+
+  /** The document index of unit i's thing. */
+  thingIndex(unit: number): number {
+    return this.simulation.unitThings[unit];
+  }
+
+  destroy(): void {
+    this.simulation.destroy();
+  }
+
+  // ---- history ----
+
+  /** One tick forward while recording: a snapshot every SNAPSHOT_INTERVAL ticks, taken before stepping. */
+  private stepOne(): void {
+    const tick = this.tick;
+    const last = this.ring[this.ring.length - 1];
+    if (tick % SNAPSHOT_INTERVAL === 0 && (!last || last.tick < tick)) {
+      const bytes = this.simulation.snapshot();
+      this.ring.push({ tick, bytes, orders: this.orders.slice() });
+      this.ringBytes += bytes.byteLength;
+      if (this.ring.length > SNAPSHOT_COUNT || (this.ringBytes > SNAPSHOT_BUDGET_BYTES && this.ring.length > 2)) {
+        this.ringBytes -= this.ring.shift()!.bytes.byteLength;
+        const oldest = this.ring[0].tick;
+        this.log = this.log.filter((entry) => entry.tick >= oldest);
+      }
+    }
+    this.simulation.step(1);
+  }
+
+  /** One tick forward through recorded history: the logged orders of the new tick are given again. */
+  private replayStep(): void {
+    this.simulation.step(1);
+    const tick = this.tick;
+    for (const entry of this.log) {
+      if (entry.tick !== tick) continue;
+      if ("group" in entry) {
+        this.giveGroupMove(entry.group, entry.members, entry.to);
+      } else {
+        this.simulation.giveOrder(entry.unit, entry.order);
+        this.orders[entry.unit] = entry.order;
+      }
+    }
+  }
+
+  /**
+   * Forgets the recorded future beyond the current tick (after scrubbing back,
+   * playing or ordering makes a new future). An order at this very tick also
+   * drops this tick's snapshot, which was taken before it.
+   */
+  private truncateFuture(orderingNow = false): void {
+    const tick = this.tick;
+    if (tick >= this.headTick && !orderingNow) return;
+    this.setRing(this.ring.filter((s) => (orderingNow ? s.tick < tick : s.tick <= tick)));
+    this.log = this.log.filter((entry) => entry.tick <= tick);
+    this.headTick = tick;
+  }
+
+  private setRing(ring: HistorySnapshot[]): void {
+    this.ring = ring;
+    this.ringBytes = ring.reduce((sum, s) => sum + s.bytes.byteLength, 0);
+  }
+
+  /** History starts again from now (after a live edit: older snapshots hold the old units and level). */
+  private clearHistory(): void {
+    this.log = [];
+    this.headTick = this.tick;
+    this.setRing([{ tick: this.tick, bytes: this.simulation.snapshot(), orders: this.orders.slice() }]);
+  }
+
+  // ---- live edits ----
+
+  private applyUnitEdits(before: UnitThing[], after: UnitThing[], report: LiveEditReport): void {
+    // Match units in order by where they stand (position, facing, group): a
+    // common prefix and suffix, then the middle pairwise when the counts agree
+    // (moved units), else the middle is removed and added (units inserted or
+    // deleted). Matched units then get their parameter and order edits.
+    const same = (a: UnitThing, b: UnitThing) => placeKey(a.thing) === placeKey(b.thing);
+    let prefix = 0;
+    while (prefix < before.length && prefix < after.length && same(before[prefix], after[prefix])) prefix++;
+    let suffix = 0;
+    while (
+      suffix < before.length - prefix &&
+      suffix < after.length - prefix &&
+      same(before[before.length - 1 - suffix], after[after.length - 1 - suffix])
+    ) suffix++;
+    const oldMiddle = before.length - prefix - suffix;
+    const newMiddle = after.length - prefix - suffix;
+    for (let k = 0; k < prefix; k++) this.editUnit(k, before[k].thing, after[k], report);
+    if (oldMiddle === newMiddle) {
+      for (let k = prefix; k < prefix + oldMiddle; k++) this.editUnit(k, before[k].thing, after[k], report);
+    } else {
+      for (let k = oldMiddle - 1; k >= 0; k--) this.remove(prefix + k, report);
+      for (let k = 0; k < newMiddle; k++) this.add(prefix + k, after[prefix + k], report);
+    }
+    for (let k = 0; k < suffix; k++) {
+      this.editUnit(after.length - 1 - k, before[before.length - 1 - k].thing, after[after.length - 1 - k], report);
+    }
+    // Thing indices shift when other things are added or removed.
+    after.forEach((entry, unit) => this.simulation.setThingIndex(unit, entry.index));
+  }
+
+  private editUnit(unit: number, old: Thing, next: UnitThing, report: LiveEditReport): void {
+    const thing = next.thing;
+    const moved = old.x !== thing.x || old.y !== thing.y || old.angle !== thing.angle || old.unit?.group !== thing.unit?.group;
+    if (moved) {
+      // A unit dragged to a new place (or into another group) starts again from there.
+      this.remove(unit, report);
+      this.add(unit, next, report);
+      return;
+    }
+    if (JSON.stringify(old.unit ?? {}) !== JSON.stringify(thing.unit ?? {})) {
+      try {
+        this.simulation.setUnitFields(unit, thing);
+        report.updated++;
+      } catch (error) {
+        report.errors.push((error as Error).message);
+      }
+    }
+    if (JSON.stringify(old.order ?? null) !== JSON.stringify(thing.order ?? null)) {
+      try {
+        this.simulation.giveOrder(unit, thing.order);
+        this.orders[unit] = thing.order;
+        this.previewOrdered.delete(unit);
+        report.reordered++;
+      } catch (error) {
+        report.errors.push((error as Error).message);
+      }
+    }
+  }
+
+  private remove(unit: number, report: LiveEditReport): void {
+    this.simulation.removeUnit(unit);
+    this.orders.splice(unit, 1);
+    this.previewOrdered = shiftIndices(this.previewOrdered, unit, -1);
+    report.removed++;
+  }
+
+  private add(unit: number, entry: UnitThing, report: LiveEditReport): void {
+    // A refusal throws: applyDocument then starts the preview again (see there).
+    this.simulation.insertUnit(unit, entry.thing, entry.index);
+    this.orders.splice(unit, 0, entry.thing.order);
+    this.previewOrdered = shiftIndices(this.previewOrdered, unit - 1, 1);
+    report.added++;
+  }
+
+  private appended(unit: number, order: UnitOrder): UnitOrder {
+    const point = order.kind === "move" ? order.to : null;
+    const current = this.orders[unit];
+    if (!point || !current || (current.kind !== "move" && current.kind !== "waypoints")) return order;
+    const points: OrderPoint[] = current.kind === "move" ? [current.to] : current.points;
+    const info = this.simulation.unitInfo(unit);
+    const left = info.orderKind === "move" ? points.slice(Math.min(info.orderIndex, points.length - 1)) : [];
+    const route = [...left, point].slice(-MAX_ORDER_POINTS);
+    return route.length === 1 ? { kind: "move", to: route[0] } : { kind: "waypoints", points: route };
+  }
+
+  private giveGroupMove(group: GroupId, members: readonly number[], to: OrderPoint): void {
+    this.simulation.giveGroupOrder(group, to);
+    for (const unit of members) {
+      this.orders[unit] = { kind: "move", to };
+      this.previewOrdered.add(unit);
+    }
+  }
+
+  /** The group whose members are exactly these units, if there is one. */
+  private wholeGroup(units: readonly number[]): GroupId | undefined {
+    const list = unitThings(this.document);
+    const first = list[units[0]]?.thing.unit?.group;
+    if (first === undefined) return undefined;
+    const members = list.flatMap((entry, i) => (entry.thing.unit?.group === first ? [i] : []));
+    const chosen = new Set(units);
+    return members.length === chosen.size && members.every((i) => chosen.has(i)) ? first : undefined;
+  }
+
+  private documentOrders(document: LevelDocument): (UnitOrder | undefined)[] {
+    return unitThings(document).map((entry) => entry.thing.order);
+  }
+
+  /** Core slot handle -> unit index in document order. */
+  private slotPositions(): Map<number, number> {
+    const map = new Map<number, number>();
+    this.simulation.handles().forEach((handle, i) => map.set(handle, i));
+    return map;
+  }
+}
+
+interface UnitThing {
+  thing: Thing;
+  index: number;
+}
+
+function unitThings(document: LevelDocument): UnitThing[] {
+  const list: UnitThing[] = [];
+  document.things.forEach((thing, index) => {
+    if (thing.type === "unit") list.push({ thing, index });
+  });
+  return list;
+}
+
+/** Where a unit starts: moving it (or changing its group) re-creates it. */
+function placeKey(thing: Thing): string {
+  return JSON.stringify([thing.x, thing.y, thing.angle, thing.unit?.group ?? null]);
+}
+
+function sameBytes(a: Uint8Array, b: Uint8Array): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
+
+/** Indices above `after` move by `by` (removal: the index itself goes). */
+function shiftIndices(set: Set<number>, after: number, by: number): Set<number> {
+  const next = new Set<number>();
+  for (const i of set) {
+    if (by < 0 && i === after) continue;
+    next.add(i > after ? i + by : i);
+  }
+  return next;
+}

@@ -1,0 +1,300 @@
+// Drawing for units in the plan view: the orders stored in the document (as
+// lines from each unit through its points), a route being drawn, and the live
+// preview (units at positions interpolated between the last two ticks, and the
+// debug overlays). Pure drawing from the data it is given; it keeps nothing.
+
+import type { LevelDocument, Thing, UnitOrder } from "../level/types";
+import { COLLISION_OVERLAY_STRIDE, type OverlayData } from "../sim/preview";
+import type { PreviewFrame } from "../sim/previewProtocol";
+import { STATE_STRIDE, StateField, UnitState } from "../sim/simulation";
+import { UNIT_DEFAULTS } from "../level/types";
+import type { Camera, Point } from "./camera";
+
+export interface OverlayToggles {
+  paths: boolean;
+  predictions: boolean;
+  radii: boolean;
+  collisions: boolean;
+  slots: boolean;
+}
+
+export const OVERLAY_LABELS: Record<keyof OverlayToggles, string> = {
+  paths: "Paths",
+  predictions: "Predicted",
+  radii: "Radii",
+  collisions: "Collisions",
+  slots: "Slots",
+};
+
+const COLORS = {
+  order: "rgba(124, 240, 168, 0.55)",
+  orderSelected: "#7cf0a8",
+  draft: "#ffc440",
+  unit: "#8fd3ff",
+  unitSelected: "#ffc440",
+  unitFailed: "#ff6b6b",
+  unitArrived: "#7cf0a8",
+  start: "rgba(143, 211, 255, 0.35)",
+  path: "rgba(94, 200, 255, 0.9)",
+  prediction: "rgba(255, 255, 255, 0.55)",
+  hard: "rgba(143, 211, 255, 0.9)",
+  soft: "rgba(143, 211, 255, 0.35)",
+  slot: "#d79bff",
+  /** By wwCollisionState: unresolved, resolving, resolved. */
+  collision: ["#ff4d4d", "#ffb020", "#7cf0a8"],
+};
+
+function orderPoints(order: UnitOrder): Point[] {
+  if (order.kind === "move") return [order.to];
+  if (order.kind === "waypoints" || order.kind === "patrol") return order.points;
+  return [];
+}
+
+/** A unit's order as a polyline from where it stands; a loop patrol closes back to its first point. */
+function strokeOrder(ctx: CanvasRenderingContext2D, camera: Camera, from: Point, order: UnitOrder): void {
+  const points = orderPoints(order);
+  if (!points.length) return;
+  const start = camera.worldToView(from.x, from.y);
+  ctx.moveTo(start.x, start.y);
+  for (const p of points) {
+    const v = camera.worldToView(p.x, p.y);
+    ctx.lineTo(v.x, v.y);
+  }
+  if (order.kind === "patrol" && order.mode === "loop") {
+    const first = camera.worldToView(points[0].x, points[0].y);
+    ctx.lineTo(first.x, first.y);
+  }
+  for (const p of points) {
+    const v = camera.worldToView(p.x, p.y);
+    ctx.moveTo(v.x + 3, v.y);
+    ctx.arc(v.x, v.y, 3, 0, Math.PI * 2);
+  }
+}
+
+/** Orders stored in the document, and the route being drawn (in view pixels, after setTransform(dpr)). */
+export function drawDocumentOrders(
+  ctx: CanvasRenderingContext2D,
+  camera: Camera,
+  doc: LevelDocument,
+  selected: ReadonlySet<number>,
+  draft: { from: Point[]; points: Point[]; cursor: Point | null; closed: boolean } | null,
+): void {
+  ctx.lineWidth = 1.5;
+  for (const pass of [false, true]) {
+    ctx.beginPath();
+    doc.things.forEach((thing: Thing, index) => {
+      if (thing.type !== "unit" || !thing.order || selected.has(index) !== pass) return;
+      strokeOrder(ctx, camera, thing, thing.order);
+    });
+    ctx.setLineDash(pass ? [] : [6, 4]);
+    ctx.strokeStyle = pass ? COLORS.orderSelected : COLORS.order;
+    ctx.stroke();
+  }
+  ctx.setLineDash([]);
+  if (!draft) return;
+  const points = draft.cursor ? [...draft.points, draft.cursor] : draft.points;
+  if (!points.length) return;
+  ctx.beginPath();
+  for (const from of draft.from) {
+    const a = camera.worldToView(from.x, from.y);
+    ctx.moveTo(a.x, a.y);
+    for (const p of points) {
+      const v = camera.worldToView(p.x, p.y);
+      ctx.lineTo(v.x, v.y);
+    }
+    if (draft.closed && points.length > 1) {
+      const first = camera.worldToView(points[0].x, points[0].y);
+      ctx.lineTo(first.x, first.y);
+    }
+  }
+  for (const p of draft.points) {
+    const v = camera.worldToView(p.x, p.y);
+    ctx.moveTo(v.x + 4, v.y);
+    ctx.arc(v.x, v.y, 4, 0, Math.PI * 2);
+  }
+  ctx.strokeStyle = COLORS.draft;
+  ctx.lineWidth = 2;
+  ctx.stroke();
+}
+
+/** Unit i's position between the previous tick and the current one. */
+export function interpolated(frame: PreviewFrame, i: number, alpha: number): Point {
+  const s = frame.states, p = frame.previous;
+  const at = i * STATE_STRIDE;
+  if (p.length < s.length) return { x: s[at + StateField.X], y: s[at + StateField.Y] };
+  return {
+    x: p[at + StateField.X] + (s[at + StateField.X] - p[at + StateField.X]) * alpha,
+    y: p[at + StateField.Y] + (s[at + StateField.Y] - p[at + StateField.Y]) * alpha,
+  };
+}
+
+/** The live preview over the level: units, then the overlays switched on. */
+export function drawPreview(
+  ctx: CanvasRenderingContext2D,
+  camera: Camera,
+  doc: LevelDocument,
+  frame: PreviewFrame,
+  alpha: number,
+  selected: ReadonlySet<number>,
+  toggles: OverlayToggles,
+): void {
+  const n = frame.things.length;
+  const overlays = frame.overlays;
+  const px = (p: Point) => camera.worldToView(p.x, p.y);
+  const positions: Point[] = [];
+  for (let i = 0; i < n; i++) positions.push(interpolated(frame, i, alpha));
+  if (overlays) drawOverlays(ctx, camera, doc, frame, overlays, positions, toggles);
+
+  // One path per fill colour, one for the heading ticks, one for selection rings: a few draw calls for any crowd.
+  const fills = new Map<string, Path2D>();
+  const ticks = new Path2D();
+  const rings = new Path2D();
+  for (let i = 0; i < n; i++) {
+    const hard = doc.things[frame.things[i]]?.unit?.hardRadius ?? UNIT_DEFAULTS.hardRadius;
+    const r = Math.max(3, hard * camera.scale);
+    const v = px(positions[i]);
+    if (v.x < -r || v.y < -r || v.x > camera.width + r || v.y > camera.height + r) continue;
+    const state = frame.states[i * STATE_STRIDE + StateField.State];
+    const heading = frame.states[i * STATE_STRIDE + StateField.Heading];
+    const color = state === UnitState.PathFailed ? COLORS.unitFailed : state === UnitState.ReachedGoal ? COLORS.unitArrived : COLORS.unit;
+    let fill = fills.get(color);
+    if (!fill) fills.set(color, (fill = new Path2D()));
+    fill.moveTo(v.x + r, v.y);
+    fill.arc(v.x, v.y, r, 0, Math.PI * 2);
+    ticks.moveTo(v.x, v.y);
+    ticks.lineTo(v.x + Math.cos(heading) * r * 1.6, v.y - Math.sin(heading) * r * 1.6);
+    if (selected.has(i)) {
+      rings.moveTo(v.x + r + 4, v.y);
+      rings.arc(v.x, v.y, r + 4, 0, Math.PI * 2);
+    }
+  }
+  ctx.globalAlpha = 0.85;
+  for (const [color, path] of fills) {
+    ctx.fillStyle = color;
+    ctx.fill(path);
+  }
+  ctx.globalAlpha = 1;
+  ctx.strokeStyle = "#0b0d12";
+  ctx.lineWidth = 1.5;
+  ctx.stroke(ticks);
+  ctx.strokeStyle = COLORS.unitSelected;
+  ctx.stroke(rings);
+}
+
+function drawOverlays(
+  ctx: CanvasRenderingContext2D,
+  camera: Camera,
+  doc: LevelDocument,
+  frame: PreviewFrame,
+  overlays: OverlayData,
+  positions: Point[],
+  toggles: OverlayToggles,
+): void {
+  const n = positions.length;
+  const px = (x: number, y: number) => camera.worldToView(x, y);
+  if (toggles.radii) {
+    const soft = new Path2D(), hard = new Path2D();
+    for (let i = 0; i < n; i++) {
+      const u = { ...UNIT_DEFAULTS, ...doc.things[frame.things[i]]?.unit };
+      const v = px(positions[i].x, positions[i].y);
+      soft.moveTo(v.x + u.softRadius * camera.scale, v.y);
+      soft.arc(v.x, v.y, u.softRadius * camera.scale, 0, Math.PI * 2);
+      hard.moveTo(v.x + u.hardRadius * camera.scale, v.y);
+      hard.arc(v.x, v.y, u.hardRadius * camera.scale, 0, Math.PI * 2);
+    }
+    ctx.lineWidth = 1;
+    ctx.setLineDash([4, 4]);
+    ctx.strokeStyle = COLORS.soft;
+    ctx.stroke(soft);
+    ctx.setLineDash([]);
+    ctx.strokeStyle = COLORS.hard;
+    ctx.stroke(hard);
+  }
+  if (toggles.paths) {
+    ctx.beginPath();
+    for (let i = 0; i < n; i++) {
+      const from = overlays.pathStart[i], to = overlays.pathStart[i + 1];
+      if (from === to) continue;
+      const start = px(positions[i].x, positions[i].y);
+      ctx.moveTo(start.x, start.y);
+      for (let k = from; k < to; k++) {
+        const v = px(overlays.pathPoints[2 * k], overlays.pathPoints[2 * k + 1]);
+        ctx.lineTo(v.x, v.y);
+      }
+    }
+    ctx.strokeStyle = COLORS.path;
+    ctx.lineWidth = 1.5;
+    ctx.stroke();
+  }
+  if (toggles.predictions) {
+    ctx.beginPath();
+    for (let k = 0; k < overlays.predictions.length / 2; k++) {
+      const x = overlays.predictions[2 * k], y = overlays.predictions[2 * k + 1];
+      if (Number.isNaN(x)) continue;
+      const v = px(x, y);
+      ctx.moveTo(v.x + 2, v.y);
+      ctx.arc(v.x, v.y, 2, 0, Math.PI * 2);
+    }
+    ctx.fillStyle = COLORS.prediction;
+    ctx.fill();
+  }
+  if (toggles.slots) {
+    ctx.beginPath();
+    for (let i = 0; i < n; i++) {
+      const x = overlays.slots[2 * i], y = overlays.slots[2 * i + 1];
+      if (Number.isNaN(x)) continue;
+      const v = px(x, y), u = px(positions[i].x, positions[i].y);
+      ctx.rect(v.x - 4, v.y - 4, 8, 8);
+      ctx.moveTo(u.x, u.y);
+      ctx.lineTo(v.x, v.y);
+    }
+    ctx.strokeStyle = COLORS.slot;
+    ctx.lineWidth = 1.5;
+    ctx.stroke();
+  }
+  if (toggles.collisions) {
+    // One path per (state, in contact now or predicted).
+    const c = overlays.collisions;
+    const lines = new Map<number, Path2D>();
+    for (let r = 0; r < c.length / COLLISION_OVERLAY_STRIDE; r++) {
+      const a = c[r * COLLISION_OVERLAY_STRIDE], b = c[r * COLLISION_OVERLAY_STRIDE + 1];
+      const state = Math.min(2, Math.max(0, c[r * COLLISION_OVERLAY_STRIDE + 2])), immediate = c[r * COLLISION_OVERLAY_STRIDE + 4] ? 1 : 0;
+      if (a < 0 || b < 0 || a >= n || b >= n) continue;
+      const key = state * 2 + immediate;
+      let path = lines.get(key);
+      if (!path) lines.set(key, (path = new Path2D()));
+      const va = px(positions[a].x, positions[a].y), vb = px(positions[b].x, positions[b].y);
+      path.moveTo(va.x, va.y);
+      path.lineTo(vb.x, vb.y);
+    }
+    for (const [key, path] of lines) {
+      const immediate = key % 2 === 1;
+      ctx.strokeStyle = COLORS.collision[key >> 1];
+      ctx.lineWidth = immediate ? 3 : 1.5;
+      ctx.setLineDash(immediate ? [] : [5, 4]);
+      ctx.stroke(path);
+    }
+    ctx.setLineDash([]);
+  }
+}
+
+/** The preview's RTS selection box. */
+export function drawSelectionBox(ctx: CanvasRenderingContext2D, camera: Camera, from: Point, to: Point): void {
+  const a = camera.worldToView(from.x, from.y), b = camera.worldToView(to.x, to.y);
+  ctx.fillStyle = "rgba(255, 196, 64, 0.12)";
+  ctx.fillRect(Math.min(a.x, b.x), Math.min(a.y, b.y), Math.abs(b.x - a.x), Math.abs(b.y - a.y));
+  ctx.strokeStyle = COLORS.unitSelected;
+  ctx.lineWidth = 1;
+  ctx.strokeRect(Math.min(a.x, b.x) + 0.5, Math.min(a.y, b.y) + 0.5, Math.abs(b.x - a.x), Math.abs(b.y - a.y));
+}
+
+/** "Preview" in the view's corner, so simulated units are not taken for the level's things. */
+export function drawPreviewBadge(ctx: CanvasRenderingContext2D, frame: PreviewFrame): void {
+  const text = `Preview · ${frame.playing ? "playing" : "paused"} · tick ${frame.tick} · ${frame.speed}×`;
+  ctx.font = "12px system-ui, sans-serif";
+  const width = ctx.measureText(text).width + 16;
+  ctx.fillStyle = "rgba(11, 13, 18, 0.8)";
+  ctx.fillRect(10, 10, width, 22);
+  ctx.fillStyle = frame.playing ? COLORS.unitArrived : COLORS.unitSelected;
+  ctx.fillText(text, 18, 25);
+}

@@ -1,0 +1,660 @@
+// The units panel and the live preview in the plan view: start/stop the
+// simulation worker, play, pause, step, speed, reset and scrub; debug overlay
+// toggles; the inspector; thing placement (Insert / double-click in things
+// mode); order drawing stored in the document (routes, patrols, stop, hold);
+// and preview-only orders by right-click (RTS style). It reads the document
+// and the editor's selection and the worker's frames; the one selection is the
+// editor's (units are things), so the properties panel and the preview agree.
+
+import { thingCommands, PLACEABLE_THINGS, routeOrder, type PlaceableThing, type UnitFieldKey } from "../editor/thingOps";
+import type { Command, EditMode, Selection } from "../editor";
+import { UNIT_DEFAULTS, type LevelDocument, type OrderPoint, type UnitOrder } from "../level/types";
+import type { LiveEditReport } from "../sim/preview";
+import { PreviewClient } from "../sim/previewClient";
+import { PREVIEW_SPEEDS, TICK_RATE, type PreviewFrame } from "../sim/previewProtocol";
+import { STATE_STRIDE, StateField } from "../sim/simulation";
+import type { Camera, Point } from "./camera";
+import { el } from "./dom";
+import { describeOrder, inspectionRows, STATE_NAMES } from "./unitInspect";
+import { drawDocumentOrders, drawPreview, drawPreviewBadge, drawSelectionBox, interpolated, OVERLAY_LABELS, type OverlayToggles } from "./unitLayer";
+
+export interface UnitPreviewHost {
+  document(): LevelDocument | null;
+  selection(): Selection;
+  /** Selects these things (switching to things mode). */
+  selectThings(things: number[]): void;
+  mode(): EditMode;
+  run(command: Command): boolean;
+  editable(): boolean;
+  /** The point snapped to the editor's grid. */
+  snap(point: Point): Point;
+  pointerWorld(): Point | null;
+  camera(): Camera;
+  invalidate(): void;
+  setStatus(message: string): void;
+  showError(message: string): void;
+}
+
+type RouteKind = "route" | "loop" | "pingpong";
+
+const ROUTE_LABELS: Record<RouteKind, string> = { route: "Route", loop: "Patrol loop", pingpong: "Patrol back-and-forth" };
+const UNIT_FIELDS: [UnitFieldKey, string][] = [
+  ["maxSpeed", "Max speed"],
+  ["hardRadius", "Hard radius"],
+  ["softRadius", "Soft radius"],
+  ["arriveDistance", "Arrive distance"],
+  ["priority", "Priority"],
+];
+
+export class UnitPreview {
+  private client: PreviewClient | null = null;
+  private active = false;
+  private frame: PreviewFrame | null = null;
+  private frameAt = 0;
+  private pendingDocument: LevelDocument | null = null;
+  private sendScheduled = false;
+  private lastEdit: LiveEditReport | null = null;
+  private errors: string[] = [];
+  private inspected = -1;
+  private overlays: OverlayToggles = { paths: false, predictions: false, radii: false, collisions: false, slots: false };
+  private placeType: PlaceableThing = "unit";
+  private draft: { kind: RouteKind; points: OrderPoint[]; units: number[] } | null = null;
+  /** The preview's selection box being dragged (world points). */
+  private box: { from: Point; to: Point; shift: boolean } | null = null;
+  private animating = false;
+  /** The panel's per-frame elements (while the preview runs). */
+  private live: { tick: HTMLElement; timeline: HTMLInputElement; play: HTMLButtonElement; inspect: HTMLElement } | null = null;
+
+  constructor(
+    private readonly root: HTMLElement,
+    private readonly host: UnitPreviewHost,
+  ) {
+    window.addEventListener("keydown", (event) => this.keyDown(event), { capture: true });
+    this.render();
+  }
+
+  get running(): boolean {
+    return this.active;
+  }
+
+  // ---- page events ----
+
+  /** Every document change: a new level restarts the preview, an edit is applied live (one per frame). */
+  documentChanged(doc: LevelDocument, reason: string): void {
+    // Drag previews update the simulation but not the panel (it catches up when the drag ends).
+    if (!reason.startsWith("Preview ")) this.render();
+    if (!this.active) return;
+    if (reason === "Load") {
+      void this.start();
+      return;
+    }
+    this.pendingDocument = doc;
+    if (!this.sendScheduled) {
+      this.sendScheduled = true;
+      requestAnimationFrame(() => this.sendDocument());
+    }
+  }
+
+  selectionChanged(): void {
+    if (this.active) this.syncOptions();
+    this.render();
+  }
+
+  /** Left button down in the plan view; true when the preview used it (the editor then does not see it). */
+  primaryDown(world: Point, shift: boolean): boolean {
+    if (this.draft) {
+      if (this.draft.points.length >= 16) {
+        this.host.setStatus("A route holds at most 16 points; press Enter to finish it.");
+        return true;
+      }
+      this.draft.points.push(this.host.snap(world));
+      this.host.invalidate();
+      this.renderDraftHint();
+      return true;
+    }
+    if (!this.active || !this.frame) return false;
+    const hit = this.unitAt(world);
+    if (hit < 0) {
+      // Empty ground in things mode starts an RTS box around the units where they are now;
+      // on a thing's start marker the editor keeps its click (select, drag to move).
+      if (this.host.mode() !== "things" || this.docThingAt(world) >= 0) return false;
+      this.box = { from: world, to: world, shift };
+      return true;
+    }
+    const thing = this.frame.things[hit];
+    const current = this.host.mode() === "things" ? this.host.selection().things : [];
+    const things = shift ? (current.includes(thing) ? current.filter((t) => t !== thing) : [...current, thing]) : [thing];
+    this.inspected = hit;
+    this.host.selectThings(things);
+    this.host.setStatus(`Unit ${hit} (thing ${thing}) selected: right-click to order it in the preview.`);
+    return true;
+  }
+
+  /** Moves and the release of a press primaryDown claimed (the selection box). */
+  claimedPointer(kind: "move" | "up", world: Point): void {
+    const box = this.box;
+    if (!box) return;
+    box.to = world;
+    if (kind === "move") return;
+    this.box = null;
+    const frame = this.frame;
+    if (!frame) return;
+    const camera = this.host.camera();
+    const tiny = Math.hypot(box.to.x - box.from.x, box.to.y - box.from.y) * camera.scale < 3;
+    const current = this.host.mode() === "things" ? this.host.selection().things : [];
+    if (tiny) {
+      // A click on empty ground: deselect (shift keeps the selection).
+      if (!box.shift) this.host.selectThings([]);
+      return;
+    }
+    const minX = Math.min(box.from.x, box.to.x), maxX = Math.max(box.from.x, box.to.x);
+    const minY = Math.min(box.from.y, box.to.y), maxY = Math.max(box.from.y, box.to.y);
+    const alpha = this.alpha();
+    const inside: number[] = [];
+    for (let i = 0; i < frame.things.length; i++) {
+      const p = interpolated(frame, i, alpha);
+      if (p.x >= minX && p.x <= maxX && p.y >= minY && p.y <= maxY) inside.push(frame.things[i]);
+    }
+    const things = box.shift ? [...new Set([...current, ...inside])] : inside;
+    this.host.selectThings(things);
+    this.host.setStatus(`${inside.length} unit${inside.length === 1 ? "" : "s"} selected in the preview: right-click to order them.`);
+  }
+
+  /** A right-button click (not a pan drag); true when used. */
+  secondaryClick(world: Point, shift: boolean): boolean {
+    if (this.draft) return this.finishDraft(), true;
+    if (!this.active || !this.frame) return false;
+    const units = this.selectedUnits();
+    if (units.length === 0) {
+      this.host.setStatus("Select units first (click them in the preview), then right-click where they should go.");
+      return true;
+    }
+    const to = { x: Math.round(world.x), y: Math.round(world.y) };
+    void this.client!.request("order", { units, order: { kind: "move", to }, append: shift }).then(({ errors }) => {
+      if (errors.length) this.host.showError(`The preview refused the order: ${errors.join("; ")}.`);
+    });
+    this.host.setStatus(
+      `Preview order: ${units.length} unit${units.length === 1 ? "" : "s"} ${shift ? "add a waypoint at" : "move to"} (${to.x}, ${to.y}). Preview orders go to the simulation only; the level is not changed.`,
+    );
+    return true;
+  }
+
+  /** Double-click: finishes a route being drawn, else in things mode places a thing on empty ground. */
+  doubleClick(world: Point): boolean {
+    if (this.draft) {
+      // The double-click's two presses each added the same point.
+      const p = this.draft.points;
+      while (p.length >= 2 && p[p.length - 1].x === p[p.length - 2].x && p[p.length - 1].y === p[p.length - 2].y) p.pop();
+      this.finishDraft();
+      return true;
+    }
+    if (this.host.mode() !== "things" || !this.host.editable()) return false;
+    if (this.docThingAt(world) >= 0) return false;
+    this.place(world);
+    return true;
+  }
+
+  /** Draws the units layer over the level (view pixels: the context is at setTransform(dpr)). */
+  draw(ctx: CanvasRenderingContext2D): void {
+    const doc = this.host.document();
+    if (!doc) return;
+    const camera = this.host.camera();
+    const selectedThings = new Set(this.host.mode() === "things" ? this.host.selection().things : []);
+    const draft = this.draft
+      ? {
+          from: this.draft.units.map((t) => doc.things[t]).filter(Boolean),
+          points: this.draft.points,
+          cursor: this.host.pointerWorld() ? this.host.snap(this.host.pointerWorld()!) : null,
+          closed: this.draft.kind === "loop",
+        }
+      : null;
+    drawDocumentOrders(ctx, camera, doc, selectedThings, draft);
+    if (this.active && this.frame) {
+      const selected = new Set(this.selectedUnits());
+      drawPreview(ctx, camera, doc, this.frame, this.alpha(), selected, this.overlays);
+    }
+    if (this.box) drawSelectionBox(ctx, camera, this.box.from, this.box.to);
+    if (this.active && this.frame) drawPreviewBadge(ctx, this.frame);
+  }
+
+  /** For the test API: the preview's tick and unit states, or null when it is not running. */
+  snapshot() {
+    const frame = this.frame;
+    if (!this.active || !frame) return null;
+    const units = [];
+    for (let i = 0; i < frame.things.length; i++) {
+      const s = frame.states.subarray(i * STATE_STRIDE, (i + 1) * STATE_STRIDE);
+      units.push({
+        thing: frame.things[i],
+        x: s[StateField.X],
+        y: s[StateField.Y],
+        speed: s[StateField.Speed],
+        heading: s[StateField.Heading],
+        state: STATE_NAMES[s[StateField.State]] ?? String(s[StateField.State]),
+        sector: s[StateField.Sector],
+        pathCorners: frame.overlays ? frame.overlays.pathStart[i + 1] - frame.overlays.pathStart[i] : null,
+      });
+    }
+    return {
+      tick: frame.tick,
+      oldest: frame.oldest,
+      latest: frame.latest,
+      playing: frame.playing,
+      speed: frame.speed,
+      units,
+      inspected: frame.inspection ? inspectionRows(frame.inspection) : null,
+      lastEdit: this.lastEdit,
+      errors: this.errors.slice(),
+    };
+  }
+
+  // ---- preview control ----
+
+  async start(): Promise<void> {
+    const doc = this.host.document();
+    if (!doc) return this.host.setStatus("Open a level first.");
+    this.client ??= this.createClient();
+    this.active = true;
+    this.frame = null;
+    this.errors = [];
+    this.lastEdit = null;
+    this.inspected = -1;
+    this.render();
+    try {
+      const { units } = await this.client.request("start", { document: doc });
+      this.syncOptions();
+      this.host.setStatus(`Preview ready: ${units} unit${units === 1 ? "" : "s"}, paused at tick 0. Press Play (K).`);
+    } catch (error) {
+      this.active = false;
+      this.host.showError(`The preview could not start: ${(error as Error).message}. Fix the units (see the issues panel) and try again.`);
+    }
+    this.render();
+  }
+
+  stop(): void {
+    if (!this.active) return;
+    void this.client?.request("stop", {});
+    this.active = false;
+    this.frame = null;
+    this.host.setStatus("Preview stopped; the level is as you left it.");
+    this.render();
+    this.host.invalidate();
+  }
+
+  private control(playing: boolean): void {
+    void this.client?.request("control", { playing });
+    this.host.setStatus(playing ? `Playing at ${this.frame?.speed ?? 1}×. K pauses, "." steps, Home resets.` : "Paused. Drag the timeline to scrub back.");
+  }
+
+  private createClient(): PreviewClient {
+    const client = new PreviewClient(() => new Worker(new URL("../sim/previewWorker.ts", import.meta.url), { type: "module" }));
+    client.onFrame = (frame) => this.received(frame);
+    client.onFailed = (message) => {
+      this.host.showError(`The preview stopped: ${message}. Your level is unchanged; press Reset or start the preview again.`);
+      this.errors.push(message);
+      this.render();
+    };
+    return client;
+  }
+
+  private received(frame: PreviewFrame): void {
+    if (!this.active) return;
+    const wasPlaying = this.frame?.playing;
+    const units = this.frame?.things.length;
+    this.frame = frame;
+    this.frameAt = performance.now();
+    if (wasPlaying !== frame.playing || units !== frame.things.length) this.render();
+    this.updateLive();
+    this.host.invalidate();
+    if (frame.playing && !this.animating) this.animate();
+  }
+
+  /** Redraw every animation frame while playing, so positions glide between ticks. */
+  private animate(): void {
+    this.animating = true;
+    requestAnimationFrame(() => {
+      this.animating = false;
+      if (!this.active || !this.frame?.playing) return;
+      this.host.invalidate();
+      this.animate();
+    });
+  }
+
+  /** How far between the previous frame and this one to draw (0..1), by wall time. */
+  private alpha(): number {
+    const frame = this.frame;
+    if (!frame || !frame.playing || frame.stepped === 0) return 1;
+    const span = (frame.stepped * 1000) / (TICK_RATE * frame.speed);
+    return Math.min(1, Math.max(0, (performance.now() - this.frameAt) / span));
+  }
+
+  private sendDocument(): void {
+    this.sendScheduled = false;
+    const doc = this.pendingDocument;
+    this.pendingDocument = null;
+    if (!doc || !this.active || !this.client) return;
+    this.client.request("document", { document: doc }).then(
+      (report) => {
+        this.lastEdit = report;
+        if (report.errors.length) {
+          this.errors.push(...report.errors);
+          this.host.showError(`Preview: ${report.errors.join("; ")}.`);
+        } else if (report.restarted) {
+          this.host.setStatus("The groups changed, so the preview started again at tick 0.");
+        }
+        this.syncOptions();
+      },
+      (error: Error) => this.host.showError(`The preview could not apply the edit: ${error.message}.`),
+    );
+  }
+
+  private syncOptions(): void {
+    const inspect = this.inspectTarget();
+    void this.client?.request("options", { overlays: Object.values(this.overlays).some(Boolean), inspect });
+  }
+
+  /** The unit the inspector follows: the last one clicked, else the first selected. */
+  private inspectTarget(): number {
+    const selected = this.selectedUnits();
+    if (selected.includes(this.inspected)) return this.inspected;
+    return selected[0] ?? -1;
+  }
+
+  /** Preview unit indices of the selected unit things. */
+  private selectedUnits(): number[] {
+    if (!this.frame || this.host.mode() !== "things") return [];
+    const things = new Set(this.host.selection().things);
+    const units: number[] = [];
+    this.frame.things.forEach((thing, i) => things.has(thing) && units.push(i));
+    return units;
+  }
+
+  /** The document thing drawn under a world point (within a few pixels), or -1. */
+  private docThingAt(world: Point): number {
+    const reach = 10 / this.host.camera().scale;
+    return this.host.document()?.things.findIndex((t) => Math.hypot(t.x - world.x, t.y - world.y) <= reach) ?? -1;
+  }
+
+  private unitAt(world: Point): number {
+    const frame = this.frame!;
+    const doc = this.host.document();
+    const alpha = this.alpha();
+    let best = -1;
+    let bestDistance = Infinity;
+    for (let i = 0; i < frame.things.length; i++) {
+      const p = interpolated(frame, i, alpha);
+      const hard = doc?.things[frame.things[i]]?.unit?.hardRadius ?? UNIT_DEFAULTS.hardRadius;
+      const reach = Math.max(hard, 8 / this.host.camera().scale);
+      const d = Math.hypot(p.x - world.x, p.y - world.y);
+      if (d <= reach && d < bestDistance) (best = i), (bestDistance = d);
+    }
+    return best;
+  }
+
+  // ---- placing things and drawing orders (stored in the document) ----
+
+  private place(world: Point): void {
+    const at = this.host.snap(world);
+    if (this.host.run(thingCommands.placeThing(this.placeType, { x: Math.round(at.x), y: Math.round(at.y) }))) {
+      this.host.setStatus(`Placed a ${this.placeType} at (${Math.round(at.x)}, ${Math.round(at.y)}). Ctrl+Z undoes it.`);
+    }
+  }
+
+  private selectedUnitThings(): number[] {
+    const doc = this.host.document();
+    if (!doc || this.host.mode() !== "things") return [];
+    return this.host.selection().things.filter((t) => doc.things[t]?.type === "unit");
+  }
+
+  private beginDraft(kind: RouteKind): void {
+    const units = this.selectedUnitThings();
+    if (!units.length) return this.host.setStatus("Select units first (things mode, T), then draw their route.");
+    this.draft = { kind, points: [], units };
+    this.host.setStatus(`${ROUTE_LABELS[kind]}: click points in the plan view; Enter or double-click finishes, Backspace removes the last point, Esc cancels.`);
+    this.render();
+  }
+
+  private finishDraft(): void {
+    const draft = this.draft;
+    if (!draft) return;
+    const order = routeOrder(draft.points, draft.kind);
+    if (typeof order === "string") {
+      this.host.setStatus(order);
+      return;
+    }
+    this.draft = null;
+    if (this.host.run(thingCommands.setUnitOrders(draft.units, order))) {
+      this.host.setStatus(`${ROUTE_LABELS[draft.kind]} of ${draft.points.length} point${draft.points.length === 1 ? "" : "s"} stored for ${draft.units.length} unit${draft.units.length === 1 ? "" : "s"}.`);
+    }
+    this.render();
+    this.host.invalidate();
+  }
+
+  private cancelDraft(): void {
+    this.draft = null;
+    this.host.setStatus("Route cancelled.");
+    this.render();
+    this.host.invalidate();
+  }
+
+  private setOrder(order: UnitOrder | undefined): void {
+    const units = this.selectedUnitThings();
+    if (!units.length) return this.host.setStatus("Select units first (things mode, T).");
+    this.host.run(thingCommands.setUnitOrders(units, order));
+  }
+
+  // ---- keys ----
+
+  private keyDown(event: KeyboardEvent): void {
+    const target = event.target;
+    if (target instanceof HTMLInputElement || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement) return;
+    if (event.ctrlKey || event.metaKey || event.altKey) return;
+    const used = this.key(event.key);
+    if (used) {
+      event.preventDefault();
+      event.stopImmediatePropagation();
+    }
+  }
+
+  private key(key: string): boolean {
+    if (this.draft) {
+      if (key === "Enter") return this.finishDraft(), true;
+      if (key === "Escape") return this.cancelDraft(), true;
+      if (key === "Backspace" || key === "Delete") {
+        this.draft.points.pop();
+        this.host.invalidate();
+        this.renderDraftHint();
+        return true;
+      }
+      return false;
+    }
+    if (key === "Insert" && this.host.mode() === "things" && this.host.editable()) {
+      const at = this.host.pointerWorld();
+      if (!at) return this.host.setStatus("Point at the plan view, then press Insert to place a thing there."), true;
+      this.place(at);
+      return true;
+    }
+    if (!this.active || !this.frame) return false;
+    if (key === "k" || key === "K") return this.control(!this.frame.playing), true;
+    if (key === ".") return void this.client?.request("step", { ticks: 1 }), true;
+    if (key === ",") return void this.client?.request("scrub", { tick: this.frame.tick - 1 }), true;
+    if (key === "Home") return void this.client?.request("reset", {}), true;
+    return false;
+  }
+
+  // ---- panel ----
+
+  private render(): void {
+    const active = document.activeElement;
+    const focused = active instanceof HTMLElement && this.root.contains(active) ? active.dataset.unitField : undefined;
+    this.build();
+    if (focused) this.root.querySelector<HTMLElement>(`[data-unit-field="${focused}"]`)?.focus();
+  }
+
+  private build(): void {
+    const doc = this.host.document();
+    const section = el("section", { class: "panel-section units-panel", id: "units" }, el("h2", { text: "Units" }));
+    this.live = null;
+    if (!doc) {
+      section.append(el("p", { class: "empty", text: "Open a level to place and preview units." }));
+      this.root.replaceChildren(section);
+      return;
+    }
+    section.append(this.previewControls(), this.placeControls(), this.orderControls(doc));
+    const fields = this.unitFields(doc);
+    if (fields) section.append(fields);
+    if (this.active) section.append(el("h3", { text: "Inspect" }), this.inspectBox());
+    this.root.replaceChildren(section);
+    this.updateLive();
+  }
+
+  private button(label: string, title: string, action: () => void, attributes: Record<string, string | boolean> = {}): HTMLButtonElement {
+    const button = el("button", { type: "button", title, ...attributes }, label);
+    button.addEventListener("click", () => {
+      action();
+      button.blur();
+    });
+    return button;
+  }
+
+  private previewControls(): HTMLElement {
+    const box = el("div", { class: "units-preview" });
+    if (!this.active) {
+      box.append(
+        this.button("Start preview", "Run the level's units in the plan view (edits apply live)", () => void this.start(), { id: "preview-start", class: "primary" }),
+      );
+      return box;
+    }
+    const playing = this.frame?.playing ?? false;
+    const play = this.button(playing ? "Pause" : "Play", "Play or pause (K)", () => this.control(!(this.frame?.playing ?? false)), { id: "preview-play" });
+    const speed = el("select", { id: "preview-speed", "aria-label": "Preview speed", title: "Simulation speed" });
+    for (const s of PREVIEW_SPEEDS) speed.append(el("option", { value: String(s), text: `${s}×`, selected: s === (this.frame?.speed ?? 1) }));
+    speed.addEventListener("change", () => {
+      void this.client?.request("control", { speed: Number(speed.value) });
+      speed.blur();
+    });
+    const timeline = el("input", { id: "preview-timeline", type: "range", min: 0, max: 0, step: 1, "aria-label": "Preview timeline", title: "Scrub back through the last minute" });
+    timeline.addEventListener("input", () => void this.client?.request("scrub", { tick: Number(timeline.value) }));
+    const tick = el("span", { id: "preview-tick", class: "units-tick" });
+    const toggles = el("div", { class: "units-toggles", role: "group", "aria-label": "Debug overlays" });
+    for (const key of Object.keys(this.overlays) as (keyof OverlayToggles)[]) {
+      const toggle = this.button(OVERLAY_LABELS[key], `Show ${OVERLAY_LABELS[key].toLowerCase()}`, () => {
+        this.overlays[key] = !this.overlays[key];
+        toggle.setAttribute("aria-pressed", String(this.overlays[key]));
+        this.syncOptions();
+        this.host.invalidate();
+      }, { "data-overlay": key, "aria-pressed": String(this.overlays[key]) });
+      toggles.append(toggle);
+    }
+    box.append(
+      el("div", { class: "units-row units-wrap" },
+        play,
+        this.button("Step", "One tick (.)", () => void this.client?.request("step", { ticks: 1 }), { id: "preview-step" }),
+        this.button("Reset", "Back to the level's start (Home)", () => void this.client?.request("reset", {}), { id: "preview-reset" }),
+        speed,
+        this.button("Stop", "Leave the preview", () => this.stop(), { id: "preview-stop" }),
+      ),
+      el("div", { class: "units-row" }, timeline, tick),
+      toggles,
+      el("p", { class: "units-note", text: "Click units to select them; right-click moves them, Shift+right-click adds a waypoint. Preview orders go to the simulation only: the level is not changed." }),
+    );
+    this.live = { tick, timeline, play, inspect: el("div") };
+    return box;
+  }
+
+  private placeControls(): HTMLElement {
+    const type = el("select", { id: "place-type", "aria-label": "Thing to place" });
+    for (const t of PLACEABLE_THINGS) type.append(el("option", { value: t, text: t, selected: t === this.placeType }));
+    type.addEventListener("change", () => {
+      this.placeType = type.value as PlaceableThing;
+      type.blur();
+    });
+    return el(
+      "div",
+      { class: "units-place" },
+      el("div", { class: "units-row" }, el("span", { class: "muted", text: "Place" }), type),
+      el("p", { class: "units-hint", text: "Insert, or double-click empty ground, in things mode (T)." }),
+    );
+  }
+
+  private orderControls(doc: LevelDocument): HTMLElement {
+    const units = this.selectedUnitThings();
+    const box = el("div", { class: "units-orders" }, el("h3", { text: units.length ? `Orders for ${units.length} unit${units.length === 1 ? "" : "s"} (stored in the level)` : "Orders (select units in things mode)" }));
+    const disabled = !units.length || !this.host.editable();
+    const row = el("div", { class: "units-row units-wrap" });
+    for (const kind of ["route", "loop", "pingpong"] as RouteKind[]) {
+      row.append(this.button(ROUTE_LABELS[kind], `Draw a ${ROUTE_LABELS[kind].toLowerCase()} by clicking points`, () => this.beginDraft(kind), {
+        "data-order": kind,
+        disabled,
+        "aria-pressed": String(this.draft?.kind === kind),
+      }));
+    }
+    row.append(
+      this.button("Stop", "Order: stop (may still step aside)", () => this.setOrder({ kind: "stop" }), { "data-order": "stop", disabled }),
+      this.button("Hold", "Order: hold (never moves)", () => this.setOrder({ kind: "hold" }), { "data-order": "hold", disabled }),
+      this.button("Clear", "Remove the order", () => this.setOrder(undefined), { "data-order": "clear", disabled }),
+    );
+    box.append(row);
+    if (this.draft) box.append(el("p", { class: "units-note", id: "route-hint" }));
+    if (units.length === 1) {
+      const order = doc.things[units[0]].order;
+      box.append(el("p", { class: "muted", text: `Order: ${order ? describeOrder(order) : "none"}` }));
+    }
+    return box;
+  }
+
+  private renderDraftHint(): void {
+    const hint = this.root.querySelector("#route-hint");
+    if (hint && this.draft) hint.textContent = `${this.draft.points.length} point${this.draft.points.length === 1 ? "" : "s"}: Enter or double-click finishes, Backspace removes the last, Esc cancels.`;
+  }
+
+  private unitFields(doc: LevelDocument): HTMLElement | null {
+    const units = this.selectedUnitThings();
+    if (!units.length) return null;
+    const form = el("div", { class: "prop-form" });
+    for (const [key, label] of UNIT_FIELDS) {
+      const values = units.map((t) => doc.things[t].unit?.[key]);
+      const same = values.every((v) => v === values[0]) ? values[0] : undefined;
+      const input = el("input", {
+        type: "number",
+        "data-unit-field": key,
+        "aria-label": label,
+        placeholder: values.length > 1 && same === undefined && !values.every((v) => v === undefined) ? "mixed" : `default ${UNIT_DEFAULTS[key]}`,
+        disabled: !this.host.editable(),
+      });
+      input.value = same === undefined ? "" : String(same);
+      input.addEventListener("change", () => {
+        const text = input.value.trim();
+        const value = text === "" ? undefined : Number(text);
+        if (value !== undefined && !Number.isFinite(value)) return this.host.setStatus(`${label} must be a number.`);
+        this.host.run(thingCommands.setUnitField(units, key, value));
+      });
+      form.append(el("label", { class: "prop-row" }, label, input));
+    }
+    return el("div", {}, el("h3", { text: this.active ? "Unit parameters (apply live)" : "Unit parameters" }), form);
+  }
+
+  private inspectBox(): HTMLElement {
+    const box = el("dl", { id: "preview-inspect", class: "units-inspect" });
+    if (this.live) this.live.inspect = box;
+    return box;
+  }
+
+  /** The per-frame parts of the panel: tick, timeline, play button, inspector. */
+  private updateLive(): void {
+    const live = this.live;
+    const frame = this.frame;
+    if (!live || !frame) return;
+    live.tick.textContent = `tick ${frame.tick} · ${(frame.tick / TICK_RATE).toFixed(2)} s`;
+    live.timeline.min = String(frame.oldest);
+    live.timeline.max = String(frame.latest);
+    live.timeline.value = String(frame.tick);
+    live.play.textContent = frame.playing ? "Pause" : "Play";
+    const rows = frame.inspection ? inspectionRows(frame.inspection) : null;
+    live.inspect.replaceChildren(
+      ...(rows
+        ? Object.entries(rows).map(([name, value]) => el("div", { class: "row" }, el("dt", { text: name }), el("dd", { text: value, "data-inspect": name })))
+        : [el("p", { class: "empty", text: "Click a unit to inspect it." })]),
+    );
+  }
+}
