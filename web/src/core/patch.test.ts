@@ -72,7 +72,7 @@ describe.skipIf(!existsSync(WAD))("level patches on freedoom2 MAP12", () => {
     doc = importMap(new Uint8Array(readFileSync(WAD)), "MAP12").document;
     expect(doc.sectors.length).toBe(1692);
     const packer = new LevelPacker();
-    let level = core.loadLevel(packer.pack(doc).blob, { cellsPerEdge: CELLS_PER_EDGE });
+    let level = core.loadLevel(packer.pack(doc).blob!, { cellsPerEdge: CELLS_PER_EDGE });
     const next = random(2026);
     const patchMs: number[] = [], loadMs: number[] = [];
     let patches = 0, rowPatches = 0, fullPacks = 0;
@@ -106,11 +106,11 @@ describe.skipIf(!existsSync(WAD))("level patches on freedoom2 MAP12", () => {
         if (patch.vertices.length > 0 && stats.patchRows < stats.gridHeight) rowPatches++;
       } else {
         level.destroy();
-        level = core.loadLevel(blob, { cellsPerEdge: CELLS_PER_EDGE });
+        level = core.loadLevel(blob!, { cellsPerEdge: CELLS_PER_EDGE });
         loadMs.push(performance.now() - started);
         fullPacks++;
       }
-      const fresh = core.loadLevel(blob, { cellsPerEdge: CELLS_PER_EDGE });
+      const fresh = core.loadLevel(packer.current(), { cellsPerEdge: CELLS_PER_EDGE });
       try {
         expectSameAnswers(level, fresh, doc, next, `step ${step}`);
       } finally {
@@ -118,7 +118,7 @@ describe.skipIf(!existsSync(WAD))("level patches on freedoom2 MAP12", () => {
       }
       if (loadMs.length < 10) {
         const again = performance.now();
-        core.loadLevel(blob, { cellsPerEdge: CELLS_PER_EDGE }).destroy();
+        core.loadLevel(packer.current(), { cellsPerEdge: CELLS_PER_EDGE }).destroy();
         loadMs.push(performance.now() - again);
       }
     }
@@ -134,7 +134,7 @@ describe.skipIf(!existsSync(WAD))("level patches on freedoom2 MAP12", () => {
 
   it("refuses a bad patch with the loader's error and changes nothing", async () => {
     core ??= await loadCoreNode();
-    const level = core.loadLevel(new LevelPacker().pack(doc).blob, { cellsPerEdge: CELLS_PER_EDGE });
+    const level = core.loadLevel(new LevelPacker().pack(doc).blob!, { cellsPerEdge: CELLS_PER_EDGE });
     try {
       const before = level.hash();
       const inUse = core.memoryInUse();

@@ -102,7 +102,7 @@ describe("LevelPacker", () => {
     const first = packer.pack(doc);
     expect(first.blob).toEqual(packLevel(doc));
     expect(first.patch).toBeNull();
-    let previous = first.blob;
+    let previous = packer.current();
     const patched = { vertices: 0, sectors: 0, edges: 0, full: 0 };
     let seed = 12345;
     const next = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
@@ -137,7 +137,9 @@ describe("LevelPacker", () => {
       }
       const packed = packer.pack(doc);
       const fresh = packLevel(doc);
-      expect(packed.blob, `step ${step}`).toEqual(fresh);
+      expect(packer.current(), `step ${step}`).toEqual(fresh);
+      // A patch comes alone; a full pack brings the blob.
+      expect(packed.blob === null, `step ${step}`).toBe(packed.patch !== null);
       if (packed.patch) {
         // The patch alone turns the previous blob into this one.
         expect(applyPatch(previous, packed.patch), `patch of step ${step}`).toEqual(fresh);
@@ -147,7 +149,7 @@ describe("LevelPacker", () => {
       } else {
         patched.full++;
       }
-      previous = packed.blob;
+      previous = packer.current();
     }
     // Every kind of change took the patch path at least sometimes, and topology changes did not.
     expect(patched.vertices).toBeGreaterThan(20);

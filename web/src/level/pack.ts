@@ -133,12 +133,13 @@ export interface LevelPatch {
   vertices: Int32Array;
 }
 
-/** One pack: the whole blob, and how it differs from the previous pack when only fixed-offset fields changed. */
-export interface PackedLevel {
-  blob: Uint8Array;
-  /** Null when the blob was packed in full (first pack, or a change of topology or winding). */
-  patch: LevelPatch | null;
-}
+/**
+ * One pack: how it differs from the previous pack when only fixed-offset
+ * fields changed, else (first pack, a change of topology or winding) the
+ * whole blob. A patch comes without a copy of the blob: a drag would copy the
+ * whole level on every preview for nothing (LevelPacker.current gives it).
+ */
+export type PackedLevel = { patch: LevelPatch; blob: null } | { patch: null; blob: Uint8Array };
 
 /** The typed arrays a patch holds (for transferring it). */
 export function patchBuffers(patch: LevelPatch): ArrayBuffer[] {
@@ -151,7 +152,8 @@ export function patchBuffers(patch: LevelPatch): ArrayBuffer[] {
  * and light (12 bytes each) and edge flags (4 bytes per compiled edge) when the
  * sectors' loops, the edge records' ends and every loop's winding are unchanged
  * (winding decides portals). Anything else is packed in full. Each call returns
- * a fresh copy of the blob, safe to transfer, and the patch from the previous call.
+ * the patch from the previous call or, packed in full, a fresh copy of the blob,
+ * safe to transfer.
  */
 export class LevelPacker {
   private last: PackedState | undefined;
@@ -166,9 +168,17 @@ export class LevelPacker {
   pack(doc: LevelDocument): PackedLevel {
     const last = this.last;
     const patch = last ? patchPacked(last, doc) : null;
-    if (patch) last!.doc = doc;
-    else this.last = packedState(doc);
-    return { blob: this.last!.bytes.slice(), patch };
+    if (patch) {
+      last!.doc = doc;
+      return { patch, blob: null };
+    }
+    this.last = packedState(doc);
+    return { patch: null, blob: this.last.bytes.slice() };
+  }
+
+  /** A copy of the blob of the last pack (empty before the first). */
+  current(): Uint8Array {
+    return this.last ? this.last.bytes.slice() : new Uint8Array(0);
   }
 }
 

@@ -528,11 +528,11 @@ export class App {
     this.corePending = null;
     this.coreBusy = true;
     // Only fixed-offset fields changed: patch the worker's level in place; else load the blob.
-    const { blob, patch } = this.packer.pack(doc);
-    const buffer = blob.buffer as ArrayBuffer;
-    const update = patch
-      ? this.client.request("patchLevel", patch, patchBuffers(patch))
-      : this.client.request("loadLevel", { blob: buffer, cellsPerEdge: EDIT_CELLS_PER_EDGE }, [buffer]);
+    const packed = this.packer.pack(doc);
+    const patch = packed.patch;
+    const update = packed.patch
+      ? this.client.request("patchLevel", packed.patch, patchBuffers(packed.patch))
+      : this.client.request("loadLevel", { blob: packed.blob.buffer as ArrayBuffer, cellsPerEdge: EDIT_CELLS_PER_EDGE }, [packed.blob.buffer as ArrayBuffer]);
     update.then(
       (result) => {
         this.coreLatencies.push(performance.now() - at);
