@@ -179,7 +179,8 @@ export class App {
     this.hover = new HoverQuery((point) => this.client.request("sectorAt", point));
     this.hover.onChange = (sector) => {
       this.view.setHovered(sector);
-      this.renderPanel();
+      // During a drag the panel would be rebuilt every frame (each preview changes the hovered sector's area); the commit renders it.
+      if (!this.store.inTransaction) this.renderPanel();
     };
     this.view.onHover = (world) => {
       this.hover.update(world);

@@ -560,9 +560,14 @@ export class PlanView {
     }
     if (mode === "vertices" && doc.vertices.length < 50000) {
       ctx.beginPath();
+      // Cull in world units first: only the handles on screen are transformed.
+      const margin = 4 / camera.scale;
+      const topLeft = camera.viewToWorld(0, 0), bottomRight = camera.viewToWorld(camera.width, camera.height);
+      const minX = Math.min(topLeft.x, bottomRight.x) - margin, maxX = Math.max(topLeft.x, bottomRight.x) + margin;
+      const minY = Math.min(topLeft.y, bottomRight.y) - margin, maxY = Math.max(topLeft.y, bottomRight.y) + margin;
       for (const v of doc.vertices) {
+        if (v.x < minX || v.x > maxX || v.y < minY || v.y > maxY) continue;
         const p = view(v);
-        if (p.x < -4 || p.y < -4 || p.x > camera.width + 4 || p.y > camera.height + 4) continue;
         ctx.rect(p.x - 2.5, p.y - 2.5, 5, 5);
       }
       ctx.fillStyle = COLORS.handle;
