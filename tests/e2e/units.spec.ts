@@ -213,3 +213,56 @@ test("a geometry edit while the preview plays applies at once: a raised floor st
   expect(Math.hypot(end.units[0].x - goal.x, end.units[0].y - goal.y)).toBeLessThanOrEqual(ARRIVE);
   expect(end.tick).toBeGreaterThan(stuck.tick);
 });
+
+test("groups selected units into a box formation, gives the group a one-point route, and the formation arrives together", async ({ page }) => {
+  const starts = [{ x: 48, y: 96 }, { x: 96, y: 96 }, { x: 48, y: 160 }, { x: 96, y: 160 }];
+  await openLevel(page, twoRooms(starts.map((p) => ({ ...p, angle: 0, type: "unit" }))));
+  await page.keyboard.press("t");
+  // Box-select the four units in the editor.
+  const boxFrom = await pageOf(page, { x: 16, y: 72 }), boxTo = await pageOf(page, { x: 116, y: 184 }); // not the player start at (128, 128)
+  await page.mouse.move(boxFrom.x, boxFrom.y);
+  await page.mouse.down();
+  await page.mouse.move(boxTo.x, boxTo.y, { steps: 4 });
+  await page.mouse.up();
+  let doc = await getDocument(page);
+  const members = units(doc).map((u) => u.index);
+  await expect.poll(() => page.evaluate(() => window.wrightwood.selection().things)).toEqual(members);
+
+  await page.locator("#group-shape").selectOption("box");
+  await page.locator("#group-spacing").fill("40");
+  await page.locator("#group-spacing").press("Tab");
+  await page.locator('[data-group="make"]').click();
+  doc = await getDocument(page);
+  expect(doc.groups).toEqual([{ id: 1, formation: { shape: "box", spacing: 40 } }]);
+  expect(members.map((t) => doc.things[t].unit?.group)).toEqual([1, 1, 1, 1]);
+
+  // A one-point route for the whole group is the group's move order. (Away from the pillar: a formation
+  // whose slots fall against a wall takes much longer to settle, see docs/units.md.)
+  const goal = { x: 320, y: 64 };
+  await page.locator('[data-order="route"]').click();
+  await click(page, goal);
+  await page.keyboard.press("Enter");
+  doc = await getDocument(page);
+  expect(doc.groups![0].order).toEqual({ kind: "move", to: goal });
+  expect(members.map((t) => doc.things[t].order)).toEqual([undefined, undefined, undefined, undefined]);
+
+  await page.locator("#preview-start").click();
+  await expect.poll(async () => (await preview(page))?.units.length).toBe(4);
+  await page.locator('[data-overlay="slots"]').click();
+  await page.locator("#preview-play").click();
+  await expect.poll(async () => (await preview(page))?.units.map((u) => u.state), { timeout: 40_000 }).toEqual(["ReachedGoal", "ReachedGoal", "ReachedGoal", "ReachedGoal"]);
+  const end = (await preview(page))!;
+  // In formation: every unit near the goal, and no two on the same slot.
+  for (const u of end.units) expect(Math.hypot(u.x - goal.x, u.y - goal.y)).toBeLessThan(80);
+  for (let i = 0; i < end.units.length; i++) {
+    for (let j = i + 1; j < end.units.length; j++) {
+      expect(Math.hypot(end.units[i].x - end.units[j].x, end.units[i].y - end.units[j].y)).toBeGreaterThan(24);
+    }
+  }
+
+  // Undo takes the group order back out of the level, then the group itself.
+  await page.keyboard.press("Escape");
+  await page.keyboard.press("Control+z");
+  await page.keyboard.press("Control+z");
+  await expect.poll(async () => (await getDocument(page)).groups).toBeUndefined();
+});

@@ -38,6 +38,11 @@ export interface CoreExports {
   ww_unit_patrol(world: number, unit: number, xyPtr: number, count: number, mode: number): number;
   ww_unit_stop(world: number, unit: number): number;
   ww_unit_hold(world: number, unit: number): number;
+  ww_unit_set_def(world: number, unit: number, defPtr: number): number;
+  ww_unit_get_path(world: number, unit: number, outPtr: number, capacity: number): number;
+  ww_unit_get_predictions(world: number, unit: number, outPtr: number, capacity: number): number;
+  ww_unit_get_info(world: number, unit: number, outPtr: number): number;
+  ww_world_set_seed(world: number, seed: number): number;
   ww_world_create_group(world: number, shape: number, spacing: number, turnRate: number, facing: number): number;
   ww_group_add_unit(world: number, group: number, unit: number): number;
   ww_group_move_to(world: number, group: number, x: number, y: number): number;

@@ -2,7 +2,8 @@
 import { describe, expect, it } from "vitest";
 import { createRoomLevel } from "../level/create";
 import { EditorStore } from "./store";
-import { placeThing, routeOrder, setUnitField, setUnitOrders, thingCommands } from "./thingOps";
+import { validateLevel } from "../level/validate";
+import { placeThing, routeOrder, setUnitField, setUnitOrders, thingCommands, wholeGroupOf } from "./thingOps";
 
 describe("thing ops", () => {
   it("places a thing at a whole-unit point, selects it, and undoes in one step", () => {
@@ -39,5 +40,40 @@ describe("thing ops", () => {
     expect(result.ok && result.doc.things.slice(1).map((t) => t.unit)).toEqual([{ hardRadius: 20, softRadius: 30, maxSpeed: 90 }, { maxSpeed: 90 }]);
     const reset = result.ok ? setUnitField(result.doc, [2], "maxSpeed", undefined) : result;
     expect(reset.ok && reset.doc.things[2].unit).toBeUndefined();
+  });
+
+  it("groups units with a formation, regroups, orders the group and ungroups, each one valid undo step", () => {
+    const doc = createRoomLevel();
+    const first = doc.things.length;
+    for (let i = 0; i < 4; i++) doc.things.push({ x: 64 + 32 * i, y: 64, angle: 0, type: "unit", order: { kind: "hold" } });
+    const store = new EditorStore(doc);
+    const units = [first, first + 1, first + 2, first + 3];
+    expect(store.run(thingCommands.groupUnits(units.slice(0, 3), { shape: "box", spacing: 40 })).ok).toBe(true);
+    expect(store.doc.groups).toEqual([{ id: 1, formation: { shape: "box", spacing: 40 } }]);
+    expect(wholeGroupOf(store.doc, units.slice(0, 3))).toBe(1);
+    expect(wholeGroupOf(store.doc, units.slice(0, 2))).toBeUndefined();
+    // Two of them into a second group: the first keeps its last member; a group left empty goes.
+    expect(store.run(thingCommands.groupUnits(units.slice(1, 4), { shape: "line", spacing: 32 })).ok).toBe(true);
+    expect(store.doc.groups!.map((g) => g.id)).toEqual([1, 2]);
+    expect(store.run(thingCommands.groupUnits([first], undefined)).ok).toBe(true);
+    expect(store.doc.groups!.map((g) => g.id)).toEqual([2, 1]);
+    expect(store.doc.groups!.find((g) => g.id === 1)).toEqual({ id: 1 });
+    // A group order replaces its members' own orders (the validator warns about both).
+    expect(store.run(thingCommands.setGroupOrder(2, { x: 200, y: 100 })).ok).toBe(true);
+    expect(units.slice(1).map((t) => store.doc.things[t].order)).toEqual([undefined, undefined, undefined]);
+    expect(store.doc.things[first].order).toEqual({ kind: "hold" });
+    expect(store.run(thingCommands.setGroupFormation(2, { shape: "wedge", spacing: 50 })).ok).toBe(true);
+    const check = validateLevel(JSON.parse(JSON.stringify(store.doc)));
+    expect(check.problems.filter((p) => p.code === "unit-field-ignored" || p.severity === "error")).toEqual([]);
+    expect(store.run(thingCommands.ungroupUnits(units)).ok).toBe(true);
+    expect(store.doc.groups).toBeUndefined();
+    expect(units.map((t) => store.doc.things[t].unit)).toEqual([undefined, undefined, undefined, undefined]);
+    // Every step undoes back to the start.
+    for (let i = 0; i < 6; i++) store.undo();
+    expect(store.doc.groups).toBeUndefined();
+    expect(units.map((t) => store.doc.things[t].order)).toEqual(units.map(() => ({ kind: "hold" })));
+    expect(store.run(thingCommands.groupUnits([0], undefined))).toMatchObject({ ok: false });
+    expect(store.run(thingCommands.groupUnits(units, { shape: "box", spacing: 0 }))).toMatchObject({ ok: false, message: expect.stringMatching(/spacing/) });
+    expect(store.run(thingCommands.setGroupOrder(9, { x: 0, y: 0 }))).toMatchObject({ ok: false, message: expect.stringMatching(/no group 9/) });
   });
 });

@@ -1,7 +1,7 @@
 // Thing placement and unit orders: pure operations of the document, and their
 // commands for `store.run(...)` (each one undoable history entry).
 
-import { MAX_ORDER_POINTS, type LevelDocument, type OrderPoint, type Thing, type UnitOrder } from "../level/types";
+import { MAX_GROUPS, MAX_ORDER_POINTS, type Formation, type GroupId, type LevelDocument, type OrderPoint, type Thing, type UnitGroup, type UnitOrder } from "../level/types";
 import type { Point } from "./doc";
 import { refuse, success, type OpResult } from "./result";
 import type { Command } from "./store";
@@ -74,6 +74,115 @@ export function setUnitField(doc: LevelDocument, things: readonly number[], key:
   return success({ ...doc, things: next });
 }
 
+/** The group a unit belongs to, compared as the validator does (a string and a number are different ids). */
+function sameGroup(a: GroupId | undefined, b: GroupId): boolean {
+  return a !== undefined && typeof a === typeof b && a === b;
+}
+
+/** The level's groups without those no unit of `things` belongs to any more. */
+function liveGroups(groups: readonly UnitGroup[], things: readonly Thing[]): UnitGroup[] {
+  return groups.filter((group) => things.some((t) => t.type === "unit" && sameGroup(t.unit?.group, group.id)));
+}
+
+function withGroups(doc: LevelDocument, things: Thing[], groups: UnitGroup[]): LevelDocument {
+  const next: LevelDocument = { ...doc, things };
+  if (groups.length) next.groups = groups;
+  else delete next.groups;
+  return next;
+}
+
+/**
+ * Makes the given units one new group (taking them out of the groups they were
+ * in; groups left without units are removed), with `formation` or loose.
+ * The new group's id is the smallest whole number the remaining groups do not use.
+ */
+export function groupUnits(doc: LevelDocument, things: readonly number[], formation?: Formation): OpResult {
+  const members = [...new Set(things)];
+  if (members.length === 0) return refuse("Select the units to group first (things mode, T).");
+  if (members.some((t) => doc.things[t]?.type !== "unit")) return refuse("Only units join groups; select units only.");
+  if (formation && !(Number.isFinite(formation.spacing) && formation.spacing > 0)) return refuse("A formation's spacing must be a number of map units above 0.");
+  const nextThings = doc.things.slice();
+  for (const t of members) {
+    const unit = { ...nextThings[t].unit };
+    delete unit.group;
+    nextThings[t] = { ...nextThings[t], unit };
+  }
+  // The groups still holding units once these leave; the new id is the smallest whole number none of them uses.
+  const kept = liveGroups(doc.groups ?? [], nextThings);
+  if (kept.length >= MAX_GROUPS) return refuse(`A level holds at most ${MAX_GROUPS} groups.`);
+  const used = new Set(kept.map((g) => g.id).filter((id): id is number => typeof id === "number"));
+  let id = 1;
+  while (used.has(id)) id++;
+  for (const t of members) nextThings[t] = { ...nextThings[t], unit: { ...nextThings[t].unit, group: id } };
+  const group: UnitGroup = formation ? { id, formation: { ...formation } } : { id };
+  return success(withGroups(doc, nextThings, [...kept, group]), { things: members });
+}
+
+/** Takes the given units out of their groups; groups left without units are removed. */
+export function ungroupUnits(doc: LevelDocument, things: readonly number[]): OpResult {
+  const members = [...new Set(things)].filter((t) => doc.things[t]?.unit?.group !== undefined);
+  if (members.length === 0) return refuse("None of the selected things is in a group.");
+  const nextThings = doc.things.slice();
+  for (const t of members) {
+    const unit = { ...nextThings[t].unit };
+    delete unit.group;
+    const thing: Thing = { ...nextThings[t], unit };
+    if (Object.keys(unit).length === 0) delete thing.unit;
+    nextThings[t] = thing;
+  }
+  return success(withGroups(doc, nextThings, liveGroups(doc.groups ?? [], nextThings)));
+}
+
+/** Sets the formation of group `id` (undefined: a loose group). */
+export function setGroupFormation(doc: LevelDocument, id: GroupId, formation: Formation | undefined): OpResult {
+  const groups = doc.groups ?? [];
+  const index = groups.findIndex((g) => sameGroup(g.id, id));
+  if (index < 0) return refuse(`There is no group ${JSON.stringify(id)}.`);
+  if (formation && !(Number.isFinite(formation.spacing) && formation.spacing > 0)) return refuse("A formation's spacing must be a number of map units above 0.");
+  const group: UnitGroup = { ...groups[index] };
+  if (formation) group.formation = { ...formation };
+  else delete group.formation;
+  const next = groups.slice();
+  next[index] = group;
+  return success({ ...doc, groups: next });
+}
+
+/**
+ * Sets (or with undefined clears) the move order group `id` starts with. The
+ * group's order replaces its members' own orders when the level starts, so
+ * setting one clears theirs.
+ */
+export function setGroupOrder(doc: LevelDocument, id: GroupId, to: OrderPoint | undefined): OpResult {
+  const groups = doc.groups ?? [];
+  const index = groups.findIndex((g) => sameGroup(g.id, id));
+  if (index < 0) return refuse(`There is no group ${JSON.stringify(id)}.`);
+  if (to && !(Number.isFinite(to.x) && Number.isFinite(to.y))) return refuse("The group's goal is not a finite point.");
+  const group: UnitGroup = { ...groups[index] };
+  if (to) group.order = { kind: "move", to: { x: to.x, y: to.y } };
+  else delete group.order;
+  const next = groups.slice();
+  next[index] = group;
+  let things = doc.things;
+  if (to && things.some((t) => t.order && sameGroup(t.unit?.group, id))) {
+    things = things.map((t) => {
+      if (!t.order || !sameGroup(t.unit?.group, id)) return t;
+      const copy = { ...t };
+      delete copy.order;
+      return copy;
+    });
+  }
+  return success({ ...doc, things, groups: next });
+}
+
+/** The one group all of `things` belong to, if they are exactly its members; else undefined. */
+export function wholeGroupOf(doc: LevelDocument, things: readonly number[]): GroupId | undefined {
+  if (things.length === 0) return undefined;
+  const id = doc.things[things[0]]?.unit?.group;
+  if (id === undefined || things.some((t) => !sameGroup(doc.things[t]?.unit?.group, id))) return undefined;
+  const members = doc.things.filter((t) => t.type === "unit" && sameGroup(t.unit?.group, id)).length;
+  return members === new Set(things).size ? id : undefined;
+}
+
 const ORDER_LABELS: Record<UnitOrder["kind"], string> = { move: "Order move", waypoints: "Order route", patrol: "Order patrol", stop: "Order stop", hold: "Order hold" };
 
 export const thingCommands = {
@@ -86,4 +195,8 @@ export const thingCommands = {
     label: order ? ORDER_LABELS[order.kind] : "Clear order",
     apply: (d) => setUnitOrders(d, things, order),
   }),
+  groupUnits: (things: readonly number[], formation?: Formation): Command => ({ label: "Group units", apply: (d) => groupUnits(d, things, formation) }),
+  ungroupUnits: (things: readonly number[]): Command => ({ label: "Ungroup units", apply: (d) => ungroupUnits(d, things) }),
+  setGroupFormation: (id: GroupId, formation: Formation | undefined): Command => ({ label: "Edit formation", apply: (d) => setGroupFormation(d, id, formation) }),
+  setGroupOrder: (id: GroupId, to: OrderPoint | undefined): Command => ({ label: to ? "Order group move" : "Clear group order", apply: (d) => setGroupOrder(d, id, to) }),
 };

@@ -48,19 +48,6 @@ export interface UnitInfo {
   slot: { x: number; y: number } | null;
 }
 
-/** The seed export (core-wasm/src/wasm_api.c, "random source" block), beside CoreExports. */
-interface SeedExports {
-  ww_world_set_seed(world: number, seed: number): number;
-}
-
-/** The preview's exports (core-wasm/src/wasm_api.c, "preview" block), beside CoreExports. */
-interface PreviewExports {
-  ww_unit_set_def(world: number, unit: number, defPtr: number): number;
-  ww_unit_get_path(world: number, unit: number, outPtr: number, capacity: number): number;
-  ww_unit_get_predictions(world: number, unit: number, outPtr: number, capacity: number): number;
-  ww_unit_get_info(world: number, unit: number, outPtr: number): number;
-}
-
 const FORMATION_SHAPES = { none: 0, line: 1, box: 2, wedge: 3 } as const;
 /** wwDefaultGroupDef(): spacing in map units, turn rate in radians per second. */
 const GROUP_DEFAULTS = { spacing: 48, turnRate: Math.PI / 2 } as const;
@@ -141,7 +128,7 @@ export class Simulation {
     try {
       const seed = options.seed ?? 0;
       if (!Number.isInteger(seed) || seed < 0 || seed > 0xffffffff) throw new RangeError(`seed must be a whole number from 0 to 4294967295, got ${seed}`);
-      if (seed !== 0 && !(e as CoreExports & SeedExports).ww_world_set_seed(world, seed)) throw new SimulationError("the core refused the seed");
+      if (seed !== 0 && !e.ww_world_set_seed(world, seed)) throw new SimulationError("the core refused the seed");
       const groups = new Map<string, number>();
       for (const group of document.groups ?? []) groups.set(groupKey(group.id), createGroup(e, world, group));
       const units: number[] = [];
@@ -402,8 +389,8 @@ export class Simulation {
     return ptr;
   }
 
-  private raw(): CoreExports & PreviewExports {
-    return this.core.raw() as CoreExports & PreviewExports;
+  private raw(): CoreExports {
+    return this.core.raw();
   }
 
   private check(): void {

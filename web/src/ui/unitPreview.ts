@@ -6,9 +6,9 @@
 // and the editor's selection and the worker's frames; the one selection is the
 // editor's (units are things), so the properties panel and the preview agree.
 
-import { thingCommands, PLACEABLE_THINGS, routeOrder, type PlaceableThing, type UnitFieldKey } from "../editor/thingOps";
+import { thingCommands, PLACEABLE_THINGS, routeOrder, wholeGroupOf, type PlaceableThing, type UnitFieldKey } from "../editor/thingOps";
 import type { Command, EditMode, Selection } from "../editor";
-import { UNIT_DEFAULTS, type LevelDocument, type OrderPoint, type UnitOrder } from "../level/types";
+import { UNIT_DEFAULTS, type Formation, type FormationShape, type LevelDocument, type OrderPoint, type UnitOrder } from "../level/types";
 import type { LiveEditReport } from "../sim/preview";
 import { PreviewClient } from "../sim/previewClient";
 import { PREVIEW_SPEEDS, TICK_RATE, type PreviewFrame } from "../sim/previewProtocol";
@@ -37,6 +37,7 @@ export interface UnitPreviewHost {
 
 type RouteKind = "route" | "loop" | "pingpong";
 
+const FORMATION_SHAPES: readonly FormationShape[] = ["line", "box", "wedge"];
 const ROUTE_LABELS: Record<RouteKind, string> = { route: "Route", loop: "Patrol loop", pingpong: "Patrol back-and-forth" };
 const UNIT_FIELDS: [UnitFieldKey, string][] = [
   ["maxSpeed", "Max speed"],
@@ -58,6 +59,9 @@ export class UnitPreview {
   private inspected = -1;
   private overlays: OverlayToggles = { paths: false, predictions: false, radii: false, collisions: false, slots: false };
   private placeType: PlaceableThing = "unit";
+  /** The formation the Group button makes (kept between selections). */
+  private groupShape: FormationShape | "loose" = "box";
+  private groupSpacing = 48;
   private draft: { kind: RouteKind; points: OrderPoint[]; units: number[] } | null = null;
   /** The preview's selection box being dragged (world points). */
   private box: { from: Point; to: Point; shift: boolean } | null = null;
@@ -423,7 +427,12 @@ export class UnitPreview {
       return;
     }
     this.draft = null;
-    if (this.host.run(thingCommands.setUnitOrders(draft.units, order))) {
+    // A one-point route for exactly a group's members is the group's move: it keeps its formation.
+    const doc = this.host.document();
+    const group = doc && order.kind === "move" ? wholeGroupOf(doc, draft.units) : undefined;
+    if (group !== undefined && order.kind === "move") {
+      if (this.host.run(thingCommands.setGroupOrder(group, order.to))) this.host.setStatus(`Group ${JSON.stringify(group)} moves to (${order.to.x}, ${order.to.y}) in formation when the level starts.`);
+    } else if (this.host.run(thingCommands.setUnitOrders(draft.units, order))) {
       this.host.setStatus(`${ROUTE_LABELS[draft.kind]} of ${draft.points.length} point${draft.points.length === 1 ? "" : "s"} stored for ${draft.units.length} unit${draft.units.length === 1 ? "" : "s"}.`);
     }
     this.render();
@@ -500,7 +509,7 @@ export class UnitPreview {
       this.root.replaceChildren(section);
       return;
     }
-    section.append(this.previewControls(), this.placeControls(), this.orderControls(doc));
+    section.append(this.previewControls(), this.placeControls(), this.orderControls(doc), this.groupControls(doc));
     const fields = this.unitFields(doc);
     if (fields) section.append(fields);
     if (this.active) section.append(el("h3", { text: "Inspect" }), this.inspectBox());
@@ -599,6 +608,65 @@ export class UnitPreview {
     if (units.length === 1) {
       const order = doc.things[units[0]].order;
       box.append(el("p", { class: "muted", text: `Order: ${order ? describeOrder(order) : "none"}` }));
+    }
+    return box;
+  }
+
+  /** Grouping the selected units, and the formation of a selected whole group. */
+  private groupControls(doc: LevelDocument): HTMLElement {
+    const units = this.selectedUnitThings();
+    const box = el("div", { class: "units-groups" }, el("h3", { text: "Group and formation" }));
+    const disabled = !units.length || !this.host.editable();
+    const group = wholeGroupOf(doc, units);
+    const current = group === undefined ? undefined : doc.groups?.find((g) => g.id === group);
+    const shape = el("select", { id: "group-shape", "aria-label": "Formation", disabled });
+    for (const option of ["loose", ...FORMATION_SHAPES]) {
+      shape.append(el("option", { value: option, text: option, selected: option === (current?.formation?.shape ?? this.groupShape) }));
+    }
+    const spacing = el("input", {
+      type: "number",
+      id: "group-spacing",
+      "aria-label": "Formation spacing",
+      min: 1,
+      step: 1,
+      disabled,
+      value: String(current?.formation?.spacing ?? this.groupSpacing),
+    });
+    const formation = (): Formation | undefined | string => {
+      const value = Number(spacing.value);
+      if (!(Number.isFinite(value) && value > 0)) return "The spacing must be a number of map units above 0.";
+      return shape.value === "loose" ? undefined : { shape: shape.value as FormationShape, spacing: value, ...(current?.formation?.facing !== undefined ? { facing: current.formation.facing } : {}) };
+    };
+    const remember = () => {
+      this.groupShape = shape.value as FormationShape | "loose";
+      if (Number(spacing.value) > 0) this.groupSpacing = Number(spacing.value);
+    };
+    const apply = () => {
+      remember();
+      if (current === undefined) return;
+      const f = formation();
+      if (typeof f === "string") return this.host.setStatus(f);
+      this.host.run(thingCommands.setGroupFormation(current.id, f));
+    };
+    shape.addEventListener("change", apply);
+    spacing.addEventListener("change", apply);
+    const row = el("div", { class: "units-row units-wrap" }, shape, spacing);
+    row.append(
+      this.button(current ? "Regroup" : "Group", "Make the selected units one group with this formation", () => {
+        remember();
+        const f = formation();
+        if (typeof f === "string") return this.host.setStatus(f);
+        if (this.host.run(thingCommands.groupUnits(units, f))) this.host.setStatus(`${units.length} unit${units.length === 1 ? "" : "s"} grouped${f ? ` in a ${f.shape}` : ""}. A one-point route now moves the group.`);
+      }, { "data-group": "make", disabled }),
+      this.button("Ungroup", "Take the selected units out of their groups", () => this.host.run(thingCommands.ungroupUnits(units)), {
+        "data-group": "ungroup",
+        disabled: disabled || !units.some((t) => doc.things[t].unit?.group !== undefined),
+      }),
+    );
+    box.append(row);
+    if (current) {
+      const order = current.order ? `moves to (${current.order.to.x}, ${current.order.to.y})` : "no group order (draw a one-point route)";
+      box.append(el("p", { class: "muted", text: `Group ${JSON.stringify(current.id)}: ${current.formation ? `${current.formation.shape}, spacing ${current.formation.spacing}` : "loose"}; ${order}.` }));
     }
     return box;
   }
