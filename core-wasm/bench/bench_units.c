@@ -194,16 +194,20 @@ static wwContext* ww_BuildScenario(const wwScenario* s, const uint8_t* blob, siz
 }
 
 // Timing: whole runs with one clock read around all the ticks (no per-tick timer
-// overhead), repeated until WW_TIMED_SECONDS have been spent (at least once, at most
-// WW_TIMED_RUNS), the fastest run reported; tests/bench/units.ts does the same in wasm.
+// overhead), repeated until WW_TIMED_SECONDS have been spent and at least
+// WW_MIN_RUNS are done (one run over WW_LONG_RUN_SECONDS is enough), at most
+// WW_TIMED_RUNS, the fastest run reported; tests/bench/units.ts does the same in wasm.
 #define WW_TIMED_SECONDS 0.3
 #define WW_TIMED_RUNS 15
+#define WW_MIN_RUNS 3
+#define WW_LONG_RUN_SECONDS 3.0
 
 static double ww_TimedRuns(const wwScenario* s, const uint8_t* blob, size_t size, uint32_t ticks, uint32_t* runs)
 {
 	double best = INFINITY, spent = 0.0;
 	*runs = 0;
-	while (*runs == 0 || (spent < WW_TIMED_SECONDS && *runs < WW_TIMED_RUNS))
+	while (*runs == 0 ||
+		   (*runs < WW_TIMED_RUNS && (spent < WW_TIMED_SECONDS || (*runs < WW_MIN_RUNS && best < WW_LONG_RUN_SECONDS))))
 	{
 		wwWorldId w;
 		wwContext* c = ww_BuildScenario(s, blob, size, &w);

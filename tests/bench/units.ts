@@ -11,7 +11,7 @@
 // the same test for both engines), the share the core counts as arrived (its crowded-goal
 // rule, docs/units.md), the worst hard-radius overlap, and (storm) the time until both
 // door groups are through and the share of them through at the end.
-// Timing: native and wasm time whole runs (best of 1..15 runs within 0.3 s, after an
+// Timing: native and wasm time whole runs (best of 3..15 runs, at least 0.3 s; one run when it takes over 3 s, after an
 // untimed quality pass that also lets V8 tier the wasm up); dtCrowd times its one run tick
 // by tick (its ticks are long enough for the timer).
 import { execFileSync } from "node:child_process";
@@ -126,10 +126,12 @@ function buildWasm(s: Scenario): { world: number; level: number; groupCount: num
 }
 
 // Timing as in bench_units.c: whole runs, one clock read around all the ticks, repeated
-// until 0.3 s are spent (1 to 15 runs), the fastest reported. The quality pass before
+// until 0.3 s are spent and at least 3 runs are done (a single run over 3 s, the storm,
+// counts as enough), at most 15, the fastest reported: one run of a large scenario
+// moved 20-40% between runs on this shared 2-core machine. The quality pass before
 // them also warms the module up (V8 starts wasm in its baseline compiler and tiers up
 // hot functions later), so the timed runs measure the optimised code, as natively.
-const TIMED_SECONDS = 0.3, TIMED_RUNS = 15;
+const TIMED_SECONDS = 0.3, TIMED_RUNS = 15, MIN_RUNS = 3, LONG_RUN_MS = 3000;
 
 function runWasm(s: Scenario): Result & { runs: number; arrived: number; doorThrough: number } {
   const { world, level } = buildWasm(s);
@@ -158,7 +160,7 @@ function runWasm(s: Scenario): Result & { runs: number; arrived: number; doorThr
   ww.ww_level_destroy(level);
   ww.ww_free(out); ww.ww_free(counters);
   let best = Infinity, spent = 0, runs = 0;
-  while (runs === 0 || (spent < TIMED_SECONDS * 1000 && runs < TIMED_RUNS)) {
+  while (runs === 0 || (runs < TIMED_RUNS && (spent < TIMED_SECONDS * 1000 || (runs < MIN_RUNS && best < LONG_RUN_MS)))) {
     const b = buildWasm(s);
     const t0 = performance.now();
     ww.ww_world_step(b.world, s.ticks);

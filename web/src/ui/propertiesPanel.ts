@@ -63,8 +63,8 @@ export class PropertiesPanel {
     const body = doc ? this.fields(doc, selection) : [];
     if (body.length === 0) section.append(el("p", { class: "empty" }, "Select sectors (S), edges (L) or things (T) to edit their properties."));
     else section.append(...body);
-    // The listeners act on the selection: make it part of the markup, so a panel for another selection is never kept.
-    section.dataset.selection = selectionKey(selection);
+    // The fields' listeners act on the selection: make it part of the markup, so fields for another selection are never kept.
+    if (body.length > 0) section.dataset.selection = selectionKey(selection);
     if (showContent(this.root, section) && focused) this.root.querySelector<HTMLElement>(`[data-prop="${focused}"]`)?.focus();
   }
 

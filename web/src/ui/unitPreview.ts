@@ -62,6 +62,8 @@ export class UnitPreview {
   /** The formation the Group button makes (kept between selections). */
   private groupShape: FormationShape | "loose" = "box";
   private groupSpacing = 48;
+  /** The selected units the panel was last built for (see selectionChanged). */
+  private renderedUnits = "";
   private draft: { kind: RouteKind; points: OrderPoint[]; units: number[] } | null = null;
   /** The preview's selection box being dragged (world points). */
   private box: { from: Point; to: Point; shift: boolean } | null = null;
@@ -101,6 +103,9 @@ export class UnitPreview {
 
   selectionChanged(): void {
     if (this.active) this.syncOptions();
+    // Outside the preview the panel shows the selection only through its selected units:
+    // a vertex or sector selection (say the start of a drag) does not rebuild it.
+    else if (this.selectedUnitThings().join(",") === this.renderedUnits) return;
     this.render();
   }
 
@@ -502,6 +507,7 @@ export class UnitPreview {
 
   private build(): void {
     const doc = this.host.document();
+    this.renderedUnits = this.selectedUnitThings().join(",");
     const section = el("section", { class: "panel-section units-panel", id: "units" }, el("h2", { text: "Units" }));
     this.live = null;
     if (!doc) {
