@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { EdgeFlag, createRoomLevel, type LevelDocument } from "../level";
+import { EdgeFlag, createRoomLevel, validateGeometry, type LevelDocument } from "../level";
 import { commands, copySelection } from "./commands";
 import { History } from "./history";
 import { moveVertices } from "./ops/move";
@@ -93,6 +93,40 @@ describe("EditorStore", () => {
     expect(commit.ok).toBe(false);
     expect(store.doc).toBe(start);
     expect(store.history.canUndo).toBe(false);
+  });
+
+  it("decides a committed vertex drag on a clean level by the local check, leaving the full problem list for later, equal to the validator's", () => {
+    const store = new EditorStore(createRoomLevel());
+    const start = store.doc;
+    expect(blockingProblems(store.doc)).toEqual([]);
+    store.begin("Move vertex");
+    store.preview(moveVertices(start, [3], -24, 8));
+    expect(store.commit().ok).toBe(true);
+    expect(store.problemsKnown).toBe(false);
+    expect(store.problems).toEqual(validateGeometry(store.doc));
+    expect(store.problemsKnown).toBe(true);
+    // A drag that crosses walls is refused by the same local check.
+    const moved = store.doc;
+    store.begin("Move vertex");
+    store.preview(moveVertices(moved, [0], 300, 100));
+    const commit = store.commit();
+    expect(commit.ok).toBe(false);
+    expect(commit.ok ? "" : commit.message).toMatch(/^Not applied: /);
+    expect(store.doc).toBe(moved);
+  });
+
+  it("validates a committed drag in full when the start already has blocking problems", () => {
+    // Two rooms overlapping from the start: an error the local check cannot see around the moved vertex.
+    const doc = emptyDoc();
+    doc.vertices.push(...rect(0, 0, 100, 100), ...rect(50, 50, 150, 150));
+    const room = (outer: number[]) => ({ polygons: [{ outer, holes: [] }], floor: 0, ceiling: 128, light: 160, floorMaterial: "F", ceilingMaterial: "C" });
+    doc.sectors.push(room([0, 1, 2, 3]), room([4, 5, 6, 7]));
+    const store = new EditorStore(doc);
+    expect(store.problems.filter((p) => p.severity === "error").length).toBeGreaterThan(0);
+    store.begin("Move vertex");
+    store.preview(moveVertices(store.doc, [0], -10, 0));
+    expect(store.commit().ok).toBe(true);
+    expect(store.problemsKnown).toBe(true);
   });
 
   it("tells listeners which sectors changed, not counting selection", () => {

@@ -63,6 +63,22 @@ export function newProblems(before: readonly Problem[], after: readonly Problem[
   return found;
 }
 
+/**
+ * The blocking problems a committed vertex drag introduced, by the local check
+ * alone, or undefined when the full validator must decide. The local check sees
+ * every blocking problem that involves a moved edge (moveCheck.ts; its tests
+ * compare it with the validator on random moves), and a problem that involves
+ * none compares unmoved geometry, as the start had it. So when the start has
+ * no blocking problem, the local check's answer is the full validator's.
+ */
+function localCommitCheck(transaction: Transaction, final: LevelDocument): Problem[] | undefined {
+  const start = transaction.start;
+  if (blockingCounts(transaction.startProblems).size > 0 || !onlyVerticesMoved(start, final)) return undefined;
+  const moved = movedVertices(start, final);
+  if (moved.length === 0 || touchedPolygonCount(start, moved) > LOCAL_CHECK_MAX_POLYGONS) return undefined;
+  return newProblems(checkMove(start, start, moved), checkMove(start, final, moved));
+}
+
 interface Transaction {
   label: string;
   start: LevelDocument;
@@ -94,6 +110,11 @@ export class EditorStore {
   /** Validation problems of the current document (kept up to date). */
   get problems(): Problem[] {
     return (this.currentProblems ??= validateGeometry(this.current));
+  }
+
+  /** Whether `problems` is known without validating (false after a drag committed on the local check). */
+  get problemsKnown(): boolean {
+    return this.currentProblems !== undefined;
   }
 
   get selection(): Selection {
@@ -222,12 +243,15 @@ export class EditorStore {
     this.transaction = undefined;
     const final = this.current;
     if (final === transaction.start) return { ok: true, doc: final };
-    const fresh = newProblems(transaction.startProblems, this.problems);
+    const local = localCommitCheck(transaction, final);
+    const fresh = local ?? newProblems(transaction.startProblems, this.problems);
     if (fresh.length) {
       this.restore(transaction.start, `Refuse ${transaction.label}`, transaction.startProblems);
       return { ok: false, message: `Not applied: ${fresh[0].message}`, problems: fresh };
     }
     this.history.push({ label: transaction.label, patch: diffDocuments(transaction.start, final) });
+    // Decided locally: the full problem list (warnings included) is left for `problems` to work out when asked.
+    if (local) this.currentProblems = undefined;
     this.emit(transaction.start, transaction.label);
     return { ok: true, doc: final };
   }

@@ -74,6 +74,8 @@ export class App {
   /** Whether a level has been opened (the store starts with an empty placeholder). */
   private hasLevel = false;
   private facts: LevelFacts | null = null;
+  /** A pending idle render of the issue panel (see renderIssues). */
+  private issuesIdle: number | undefined;
   /** Edited documents waiting to be sent to the core: one update (patch or load) in flight at a time. */
   private corePending: { doc: LevelDocument; at: number } | null = null;
   private coreBusy = false;
@@ -494,10 +496,31 @@ export class App {
     this.facts = LevelFacts.of(doc, this.facts);
     this.renderPanel();
     this.renderProperties();
-    this.issues.render(this.hasLevel ? doc : null, this.store.problems);
+    this.renderIssues();
     this.scheduleAutosave();
     this.showEditorState();
     this.prepareForDrag();
+  }
+
+  /**
+   * The issue panel. After a drag decided by the local check the full problem
+   * list is not known yet: the validator runs when the page is idle, not in
+   * the frame that drops the vertex.
+   */
+  private renderIssues(): void {
+    if (this.issuesIdle !== undefined) window.cancelIdleCallback?.(this.issuesIdle);
+    this.issuesIdle = undefined;
+    if (!this.hasLevel || this.store.problemsKnown) {
+      this.issues.render(this.hasLevel ? this.store.doc : null, this.store.problems);
+      return;
+    }
+    const doc = this.store.doc;
+    const run = () => {
+      this.issuesIdle = undefined;
+      if (this.store.doc === doc) this.issues.render(doc, this.store.problems);
+    };
+    if (window.requestIdleCallback) this.issuesIdle = window.requestIdleCallback(run, { timeout: 200 });
+    else setTimeout(run, 30);
   }
 
   /** When the page is idle, index the document for the next drag's previews. */
