@@ -7,24 +7,17 @@
 
 import { sectorLoops, type Box, type LevelDocument, type LoopRef } from "../level";
 import { BoxGrid, GridLayout } from "../level/boxGrid";
+import { sameLoops, sameVertices } from "../level/compare";
 
 const cache = new WeakMap<LevelDocument, EdgeIndex>();
 /** The index built last: an edit of properties only (same vertices, same loops) shares it. */
 let latest: EdgeIndex | undefined;
 
-/** Whether `a` and `b` have the same vertex records and the same sector loops (properties may differ). */
-function sameGeometry(a: LevelDocument, b: LevelDocument): boolean {
-  if (a.vertices.length !== b.vertices.length || a.sectors.length !== b.sectors.length) return false;
-  if (a.vertices !== b.vertices) for (let v = 0; v < a.vertices.length; v++) if (a.vertices[v] !== b.vertices[v]) return false;
-  if (a.sectors !== b.sectors) for (let s = 0; s < a.sectors.length; s++) if (a.sectors[s].polygons !== b.sectors[s].polygons) return false;
-  return true;
-}
-
 /** The index of `doc`, built on first use (or shared with the last index built, when only properties differ). */
 export function edgeIndexOf(doc: LevelDocument): EdgeIndex {
   let index = cache.get(doc);
   if (!index) {
-    index = latest && sameGeometry(latest.doc, doc) ? latest : new EdgeIndex(doc);
+    index = latest && sameVertices(latest.doc, doc) && sameLoops(latest.doc, doc) ? latest : new EdgeIndex(doc);
     cache.set(doc, index);
     latest = index;
   }

@@ -1,6 +1,7 @@
 // The level document module: types, validation, migration, loading, packing.
 
 export * from "./types";
+export { sameLoops, sameVertices } from "./compare";
 export { revalidateProperties, validateLevel, validateGeometry, type ValidationResult } from "./validate";
 export { hasErrors, PROBLEM_SEVERITY, PROBLEMS_PER_CODE } from "./problems";
 export {

@@ -21,6 +21,7 @@ import {
 import { ProblemReport, hasErrors } from "./problems";
 import { FieldReader, INT32_MAX, INT32_MIN, UINT32_MAX, describe, isObject, readEach, type JsonObject } from "./fields";
 import { GroupIndex, readGroups, readUnitFields } from "./validate-units";
+import { sameLoops, sameVertices } from "./compare";
 import { checkGeometry, checkHeights } from "./validate-geometry";
 
 export { hasErrors } from "./problems";
@@ -61,15 +62,8 @@ export function validateGeometry(doc: LevelDocument): Problem[] {
  * full). The floor-above-ceiling problems come last.
  */
 export function revalidateProperties(before: LevelDocument, problems: readonly Problem[], after: LevelDocument): Problem[] | undefined {
-  if (before.vertices.length !== after.vertices.length || before.sectors.length !== after.sectors.length) return undefined;
-  // Edits copy the arrays they may change: compare the records, by reference.
-  if (before.vertices !== after.vertices) {
-    for (let v = 0; v < after.vertices.length; v++) if (before.vertices[v] !== after.vertices[v]) return undefined;
-  }
-  let heights = before.sectors !== after.sectors;
-  for (let s = 0; heights && s < after.sectors.length; s++) {
-    if (before.sectors[s] !== after.sectors[s] && before.sectors[s].polygons !== after.sectors[s].polygons) return undefined;
-  }
+  if (!sameVertices(before, after) || !sameLoops(before, after)) return undefined;
+  const heights = before.sectors !== after.sectors;
   if (before.edges !== after.edges) {
     if (before.edges.length !== after.edges.length) return undefined;
     for (let e = 0; e < after.edges.length; e++) {

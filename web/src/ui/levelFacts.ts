@@ -3,6 +3,7 @@
 // bounds. Computed when first read (see LevelFacts); no DOM.
 
 import { loopArea2, loopBounds, vertexBounds, type Box } from "../level/geometry";
+import { sameLoops } from "../level/compare";
 import type { LevelDocument } from "../level/types";
 
 export interface SectorFacts {
@@ -76,13 +77,6 @@ function sectorFacts(doc: LevelDocument, s: number): SectorFacts {
     }
   }
   return { polygons: doc.sectors[s].polygons.length, holes, area: area2 / 2, bounds };
-}
-
-/** Whether `after` has the loops of `before` (positions and sector properties may differ). */
-function sameLoops(before: LevelDocument, after: LevelDocument): boolean {
-  if (before.vertices.length !== after.vertices.length || before.sectors.length !== after.sectors.length) return false;
-  for (let s = 0; s < after.sectors.length; s++) if (before.sectors[s].polygons !== after.sectors[s].polygons) return false;
-  return true;
 }
 
 /**

@@ -9,6 +9,7 @@
 // on requestAnimationFrame only when something changed.
 
 import type { ChangeSummary, Selection, ToolOverlay } from "../editor";
+import { sameLoops } from "../level/compare";
 import { vertexBounds, type Box } from "../level/geometry";
 import type { LevelDocument } from "../level/types";
 import { Camera, type Point } from "./camera";
@@ -87,15 +88,6 @@ function lightFill(light: number): string {
 
 const BUCKET_FILLS = Array.from({ length: LIGHT_BUCKETS }, (_, bucket) => lightFill(((bucket + 0.5) * 256) / LIGHT_BUCKETS));
 
-/** Whether `after` has the same loops as `before` (only positions or sector properties may differ). */
-function sameTopology(before: LevelDocument, after: LevelDocument): boolean {
-  if (before.vertices.length !== after.vertices.length || before.sectors.length !== after.sectors.length) return false;
-  for (let s = 0; s < after.sectors.length; s++) {
-    if (before.sectors[s] !== after.sectors[s] && before.sectors[s].polygons !== after.sectors[s].polygons) return false;
-  }
-  return true;
-}
-
 /** The level's paths: sectors grouped into spatial tiles, each tile's fills, walls and portals. */
 class LevelPaths {
   private doc: LevelDocument;
@@ -137,7 +129,7 @@ class LevelPaths {
    * paths instead). Rebuilds only the tiles holding the changed sectors.
    */
   update(doc: LevelDocument, sectors: readonly number[]): boolean {
-    if (!sameTopology(this.doc, doc)) return false;
+    if (!sameLoops(this.doc, doc)) return false;
     this.doc = doc;
     const tiles = new Set<number>();
     for (const s of sectors) {
