@@ -377,19 +377,51 @@ void ww_BuildBroadPhase(wwWorld* w)
 	w->cellStart[0] = 0;
 }
 
-typedef struct wwCellRange
+// The broad phase's entries in the cells a box touches, row by row and cell by cell,
+// in the order the grid stores them (so the results do not depend on the walk):
+//   wwCellWalk walk = ww_WalkCells(w, x0, y0, x1, y1);
+//   for (const wwCellEntry* e; (e = ww_NextEntry(&walk)) != NULL;) ...
+typedef struct wwCellWalk
 {
-	int32_t i0, i1, j0, j1;
-} wwCellRange;
+	const wwWorld* w;
+	int32_t i0, i1, i, j, j1;
+	uint32_t k, end;
+} wwCellWalk;
 
-static wwCellRange ww_CellsAround(const wwWorld* w, double x0, double y0, double x1, double y1)
+static wwCellWalk ww_WalkCells(const wwWorld* w, double x0, double y0, double x1, double y1)
 {
-	wwCellRange r;
-	r.i0 = (int32_t)ww_Max(0.0, floor((x0 - w->gridOriginX) * w->gridInv));
-	r.j0 = (int32_t)ww_Max(0.0, floor((y0 - w->gridOriginY) * w->gridInv));
-	r.i1 = (int32_t)ww_Min((double)(w->gridW - 1), floor((x1 - w->gridOriginX) * w->gridInv));
-	r.j1 = (int32_t)ww_Min((double)(w->gridH - 1), floor((y1 - w->gridOriginY) * w->gridInv));
-	return r;
+	wwCellWalk c;
+	c.w = w;
+	c.i0 = (int32_t)ww_Max(0.0, floor((x0 - w->gridOriginX) * w->gridInv));
+	c.j = (int32_t)ww_Max(0.0, floor((y0 - w->gridOriginY) * w->gridInv));
+	c.i1 = (int32_t)ww_Min((double)(w->gridW - 1), floor((x1 - w->gridOriginX) * w->gridInv));
+	c.j1 = (int32_t)ww_Min((double)(w->gridH - 1), floor((y1 - w->gridOriginY) * w->gridInv));
+	c.i = c.i0 - 1;
+	if (c.i0 > c.i1 || c.j > c.j1)
+	{
+		// An empty box (or no grid): the first step leaves the last row.
+		c.i = c.i1;
+		c.j = c.j1;
+	}
+	c.k = c.end = 0;
+	return c;
+}
+
+static inline const wwCellEntry* ww_NextEntry(wwCellWalk* c)
+{
+	while (c->k == c->end)
+	{
+		if (++c->i > c->i1)
+		{
+			c->i = c->i0;
+			if (++c->j > c->j1)
+				return NULL;
+		}
+		uint32_t cell = (uint32_t)c->j * (uint32_t)c->w->gridW + (uint32_t)c->i;
+		c->k = c->w->cellStart[cell];
+		c->end = c->w->cellStart[cell + 1];
+	}
+	return c->w->cellUnits + c->k++;
 }
 
 // A spot is free for a unit of `radius` when it lies in a sector, at arm's length
@@ -404,23 +436,15 @@ bool ww_SpotIsFree(const wwWorld* w, const wwLevel* level, uint32_t self, double
 	if (w->gridW == 0)
 		return true;
 	double reach = radius + w->gridCell;
-	wwCellRange r = ww_CellsAround(w, x - reach, y - reach, x + reach, y + reach);
-	for (int32_t j = r.j0; j <= r.j1; ++j)
+	wwCellWalk walk = ww_WalkCells(w, x - reach, y - reach, x + reach, y + reach);
+	for (const wwCellEntry* e; (e = ww_NextEntry(&walk)) != NULL;)
 	{
-		for (int32_t i = r.i0; i <= r.i1; ++i)
-		{
-			uint32_t c = (uint32_t)j * (uint32_t)w->gridW + (uint32_t)i;
-			for (uint32_t k = w->cellStart[c]; k < w->cellStart[c + 1]; ++k)
-			{
-				uint32_t o = w->cellUnits[k].unit;
-				if (o == self)
-					continue;
-				const wwUnit* v = w->units + o;
-				double dx = v->x - x, dy = v->y - y, m = v->hard + radius;
-				if (dx * dx + dy * dy < m * m)
-					return false;
-			}
-		}
+		if (e->unit == self)
+			continue;
+		const wwUnit* v = w->units + e->unit;
+		double dx = v->x - x, dy = v->y - y, m = v->hard + radius;
+		if (dx * dx + dy * dy < m * m)
+			return false;
 	}
 	return true;
 }
@@ -649,38 +673,31 @@ void ww_DetectCollisions(wwWorld* w, const wwLevel* level)
 			continue;
 		bool moving = ww_UnitIsMoving(u) || u->speed > 0.0;
 		double reach = u->soft + maxSoft + maxTravel;
-		wwCellRange r = ww_CellsAround(w, u->predMinX - reach, u->predMinY - reach, u->predMaxX + reach, u->predMaxY + reach);
-		for (int32_t j = r.j0; j <= r.j1; ++j)
+		wwCellWalk walk = ww_WalkCells(w, u->predMinX - reach, u->predMinY - reach, u->predMaxX + reach, u->predMaxY + reach);
+		for (const wwCellEntry* e; (e = ww_NextEntry(&walk)) != NULL;)
 		{
-			for (int32_t i = r.i0; i <= r.i1; ++i)
+			uint32_t b = e->unit;
+			if (b == a)
+				continue;
+			const wwUnit* v = w->units + b;
+			bool otherMoving = ww_UnitIsMoving(v) || v->speed > 0.0;
+			if (!moving && !otherMoving)
 			{
-				uint32_t c = (uint32_t)j * (uint32_t)w->gridW + (uint32_t)i;
-				for (uint32_t k = w->cellStart[c]; k < w->cellStart[c + 1]; ++k)
-				{
-					uint32_t b = w->cellUnits[k].unit;
-					if (b == a)
-						continue;
-					const wwUnit* v = w->units + b;
-					bool otherMoving = ww_UnitIsMoving(v) || v->speed > 0.0;
-					if (!moving && !otherMoving)
-					{
-						// Case 1 needs a hard overlap now (spawned or pushed together).
-						double dx = u->x - v->x, dy = u->y - v->y, m = u->hard + v->hard - 1e-9;
-						if (b > a && dx * dx + dy * dy < m * m)
-							ww_NoteCollision(w, a, b, true, 0, true);
-						continue;
-					}
-					// Each pair once: the lower slot checks, unless only the higher slot is due this tick.
-					if (b < a && (b + w->s.tick) % WW_PREDICTION_INTERVAL == 0)
-						continue;
-					if (ww_SameFormation(w, u, v))
-						continue;
-					if (a < b)
-						ww_ComparePredictions(w, a, b);
-					else
-						ww_ComparePredictions(w, b, a);
-				}
+				// Case 1 needs a hard overlap now (spawned or pushed together).
+				double dx = u->x - v->x, dy = u->y - v->y, m = u->hard + v->hard - 1e-9;
+				if (b > a && dx * dx + dy * dy < m * m)
+					ww_NoteCollision(w, a, b, true, 0, true);
+				continue;
 			}
+			// Each pair once: the lower slot checks, unless only the higher slot is due this tick.
+			if (b < a && (b + w->s.tick) % WW_PREDICTION_INTERVAL == 0)
+				continue;
+			if (ww_SameFormation(w, u, v))
+				continue;
+			if (a < b)
+				ww_ComparePredictions(w, a, b);
+			else
+				ww_ComparePredictions(w, b, a);
 		}
 	}
 }
@@ -1087,21 +1104,13 @@ static bool ww_GoalTaken(const wwWorld* w, uint32_t self, double x, double y)
 		return false;
 	const wwUnit* u = w->units + self;
 	double reach = u->hard + w->gridCell;
-	wwCellRange r = ww_CellsAround(w, x - reach, y - reach, x + reach, y + reach);
-	for (int32_t j = r.j0; j <= r.j1; ++j)
+	wwCellWalk walk = ww_WalkCells(w, x - reach, y - reach, x + reach, y + reach);
+	for (const wwCellEntry* e; (e = ww_NextEntry(&walk)) != NULL;)
 	{
-		for (int32_t i = r.i0; i <= r.i1; ++i)
-		{
-			uint32_t c = (uint32_t)j * (uint32_t)w->gridW + (uint32_t)i;
-			for (uint32_t k = w->cellStart[c]; k < w->cellStart[c + 1]; ++k)
-			{
-				const wwCellEntry* e = w->cellUnits + k;
-				const wwUnit* v = w->units + e->unit;
-				double dx = v->x - x, dy = v->y - y, m = u->hard + v->hard;
-				if (e->unit != self && dx * dx + dy * dy < m * m && !ww_UnitIsMoving(v))
-					return true;
-			}
-		}
+		const wwUnit* v = w->units + e->unit;
+		double dx = v->x - x, dy = v->y - y, m = u->hard + v->hard;
+		if (e->unit != self && dx * dx + dy * dy < m * m && !ww_UnitIsMoving(v))
+			return true;
 	}
 	return false;
 }
@@ -1444,57 +1453,49 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 	bool sample = ((slot + (uint32_t)w->s.tick) & 1u) == 0;
 	double sight = st.active && sample ? 2.0 * u->hard + u->maxSpeed * WW_AVOID_SIGHT : 0.0;
 	double range = reach > sight ? reach : sight;
-	wwCellRange r = ww_CellsAround(w, u->x - range, u->y - range, u->x + range, u->y + range);
+	wwCellWalk walk = ww_WalkCells(w, u->x - range, u->y - range, u->x + range, u->y + range);
 	bool formed = u->group != WW_NO_INDEX && u->order == WW_ORDER_FORMATION;
 	double ux = u->dirX * u->speed, uy = u->dirY * u->speed;
-	for (int32_t j = r.j0; j <= r.j1; ++j)
+	for (const wwCellEntry* e; (e = ww_NextEntry(&walk)) != NULL;)
 	{
-		for (int32_t i = r.i0; i <= r.i1; ++i)
+		if (e->unit == slot)
+			continue;
+		double dx = e->x - u->x, dy = e->y - u->y, d2 = dx * dx + dy * dy;
+		double m = reach + w->gridMaxMove + e->hard; // the entry may have moved this tick already
+		if (d2 < m * m && nearCount < WW_MAX_NEAR)
+			near[nearCount++] = e->unit;
+		double ms = sight + e->hard;
+		// Not avoided: members of our formed formation, and lower-priority units that are
+		// stopped or making way (cases 3.1 and 3.3: we ask or push them instead).
+		if (d2 < ms * ms && !(formed && ww_SameFormation(w, u, w->units + e->unit)) &&
+			!(e->yields && ww_UnitIsHigher(w, slot, e->unit)))
 		{
-			uint32_t c = (uint32_t)j * (uint32_t)w->gridW + (uint32_t)i;
-			for (uint32_t q = w->cellStart[c]; q < w->cellStart[c + 1]; ++q)
+			// Up to WW_AVOID_MAX: when full, the new one replaces the farthest if nearer.
+			uint32_t at = avoidCount;
+			if (at == WW_AVOID_MAX)
 			{
-				const wwCellEntry* e = w->cellUnits + q;
-				if (e->unit == slot)
+				if (d2 >= avoid[farthest].d2)
 					continue;
-				double dx = e->x - u->x, dy = e->y - u->y, d2 = dx * dx + dy * dy;
-				double m = reach + w->gridMaxMove + e->hard; // the entry may have moved this tick already
-				if (d2 < m * m && nearCount < WW_MAX_NEAR)
-					near[nearCount++] = e->unit;
-				double ms = sight + e->hard;
-				// Not avoided: members of our formed formation, and lower-priority units that are
-				// stopped or making way (cases 3.1 and 3.3: we ask or push them instead).
-				if (d2 < ms * ms && !(formed && ww_SameFormation(w, u, w->units + e->unit)) &&
-					!(e->yields && ww_UnitIsHigher(w, slot, e->unit)))
-				{
-					// Up to WW_AVOID_MAX: when full, the new one replaces the farthest if nearer.
-					uint32_t at = avoidCount;
-					if (at == WW_AVOID_MAX)
-					{
-						if (d2 >= avoid[farthest].d2)
-							continue;
-						at = farthest;
-					}
-					else
-						avoidCount++;
-					wwAvoidNeighbour* n = avoid + at;
-					double contact = 1.1 * (u->hard + e->hard);
-					n->px = dx;
-					n->py = dy;
-					n->scale = e->shared ? 2.0 : 1.0;
-					n->bx = e->shared ? ux + e->vx : e->vx;
-					n->by = e->shared ? uy + e->vy : e->vy;
-					n->gap = d2 - contact * contact;
-					n->d2 = d2;
-					if (dx * u->dirX + dy * u->dirY > 0.0 && e->vx * u->dirX + e->vy * u->dirY < -0.3 * u->maxSpeed)
-						oncoming = true;
-					if (avoidCount == WW_AVOID_MAX)
-					{
-						farthest = 0;
-						for (uint32_t z = 1; z < WW_AVOID_MAX; ++z)
-							farthest = avoid[z].d2 > avoid[farthest].d2 ? z : farthest;
-					}
-				}
+				at = farthest;
+			}
+			else
+				avoidCount++;
+			wwAvoidNeighbour* n = avoid + at;
+			double contact = 1.1 * (u->hard + e->hard);
+			n->px = dx;
+			n->py = dy;
+			n->scale = e->shared ? 2.0 : 1.0;
+			n->bx = e->shared ? ux + e->vx : e->vx;
+			n->by = e->shared ? uy + e->vy : e->vy;
+			n->gap = d2 - contact * contact;
+			n->d2 = d2;
+			if (dx * u->dirX + dy * u->dirY > 0.0 && e->vx * u->dirX + e->vy * u->dirY < -0.3 * u->maxSpeed)
+				oncoming = true;
+			if (avoidCount == WW_AVOID_MAX)
+			{
+				farthest = 0;
+				for (uint32_t z = 1; z < WW_AVOID_MAX; ++z)
+					farthest = avoid[z].d2 > avoid[farthest].d2 ? z : farthest;
 			}
 		}
 	}
