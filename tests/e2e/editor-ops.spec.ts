@@ -5,7 +5,7 @@
 
 import { expect, test, type Page } from "@playwright/test";
 import type { LevelDocument } from "../../web/src/level/types";
-import { expectedSector, getDocument, openApp, pageOf, type Pt } from "./helpers";
+import { click, drawPolygon, expectedSector, getDocument, openApp, pageOf, type Pt } from "./helpers";
 
 const room = (x0: number, y0: number, x1: number, y1: number): Pt[] => [{ x: x0, y: y0 }, { x: x1, y: y0 }, { x: x1, y: y1 }, { x: x0, y: y1 }];
 
@@ -35,19 +35,7 @@ async function openRooms(page: Page, rooms: Pt[][]): Promise<LevelDocument> {
   return getDocument(page);
 }
 
-async function click(page: Page, p: Pt): Promise<void> {
-  const at = await pageOf(page, p);
-  await page.mouse.move(at.x, at.y);
-  await page.mouse.down();
-  await page.mouse.up();
-}
 
-async function drawPolygon(page: Page, points: Pt[]): Promise<void> {
-  await page.keyboard.press("d");
-  expect(await page.evaluate(() => window.wrightwood.mode())).toBe("draw");
-  for (const p of points) await click(page, p);
-  await click(page, points[0]);
-}
 
 /** Vertex pairs one sector runs a→b and another b→a (portals), from the document. */
 function sharedPairs(doc: LevelDocument, s: number, t: number): number {

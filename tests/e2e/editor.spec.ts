@@ -3,7 +3,7 @@
 
 import { expect, test, type Page } from "@playwright/test";
 import type { LevelDocument } from "../../web/src/level/types";
-import { getDocument, openApp, pageOf, type Pt } from "./helpers";
+import { click, drawPolygon, getDocument, openApp, pageOf, type Pt } from "./helpers";
 
 test.use({ permissions: ["clipboard-read", "clipboard-write"] });
 
@@ -17,19 +17,7 @@ async function openEmpty(page: Page): Promise<void> {
   await expect.poll(() => page.evaluate(() => window.wrightwood.document()!.sectors.length)).toBe(0);
 }
 
-async function click(page: Page, p: Pt): Promise<void> {
-  const at = await pageOf(page, p);
-  await page.mouse.move(at.x, at.y);
-  await page.mouse.down();
-  await page.mouse.up();
-}
 
-async function drawPolygon(page: Page, points: Pt[]): Promise<void> {
-  await page.keyboard.press("d");
-  expect(await page.evaluate(() => window.wrightwood.mode())).toBe("draw");
-  for (const p of points) await click(page, p);
-  await click(page, points[0]);
-}
 
 /** Loop edges as directed "a>b" strings, per sector. */
 function directedEdges(doc: LevelDocument, s: number): Set<string> {

@@ -134,3 +134,28 @@ export async function hoverAndCheck(page: Page, doc: LevelDocument, p: Pt): Prom
   }
   return expected;
 }
+
+/** Moves the mouse to a world point (a one-pixel wiggle first, so the page sees a move even when the mouse is there already). */
+export async function moveTo(page: Page, p: Pt): Promise<void> {
+  const at = await pageOf(page, p);
+  await page.mouse.move(at.x + 1, at.y);
+  await page.mouse.move(at.x, at.y);
+}
+
+/** Clicks at a world point like a person: move there, press, release (Shift held when asked). */
+export async function click(page: Page, p: Pt, options: { button?: "left" | "right"; shift?: boolean } = {}): Promise<void> {
+  await moveTo(page, p);
+  if (options.shift) await page.keyboard.down("Shift");
+  await page.mouse.down({ button: options.button ?? "left" });
+  await page.mouse.up({ button: options.button ?? "left" });
+  if (options.shift) await page.keyboard.up("Shift");
+}
+
+/** Draws a sector in draw mode (D) by clicking its corners, closing on the first. */
+export async function drawPolygon(page: Page, points: Pt[]): Promise<void> {
+  await page.keyboard.press("d");
+  expect(await page.evaluate(() => window.wrightwood.mode())).toBe("draw");
+  for (const p of points) await click(page, p);
+  await click(page, points[0]);
+}
+

@@ -10,16 +10,10 @@
 import { expect, test, type Browser, type BrowserContext, type Page } from "@playwright/test";
 import { createGridLevel } from "../../web/src/level/create";
 import type { LevelDocument } from "../../web/src/level/types";
-import { getDocument, openApp, waitReady } from "./helpers";
+import { click, getDocument, openApp, waitReady } from "./helpers";
 
 const LEVEL_URL = /\/l\/([A-Za-z0-9_-]+)(?:\/(\d+))?$/;
 
-async function clickAt(page: Page, p: { x: number; y: number }): Promise<void> {
-  const at = await page.evaluate(([x, y]) => window.wrightwood.worldToScreen(x, y), [p.x, p.y] as const);
-  await page.mouse.move(at.x, at.y);
-  await page.mouse.down();
-  await page.mouse.up();
-}
 
 /**
  * Draws a room in the two-rooms sample's empty south-east corner (512..1024 x 0..128):
@@ -29,8 +23,8 @@ async function drawRoom(page: Page): Promise<void> {
   const before = await getDocument(page);
   const corners = [{ x: 512, y: 0 }, { x: 1024, y: 0 }, { x: 1024, y: 128 }, { x: 512, y: 128 }];
   await page.keyboard.press("d");
-  for (const p of corners) await clickAt(page, p);
-  await clickAt(page, corners[0]);
+  for (const p of corners) await click(page, p);
+  await click(page, corners[0]);
   await expect.poll(async () => (await getDocument(page)).sectors.length).toBe(before.sectors.length + 1);
 }
 

@@ -5,7 +5,7 @@
 
 import { expect, test, type Page } from "@playwright/test";
 import type { LevelDocument } from "../../web/src/level/types";
-import { getDocument, openApp, pageOf, type Pt } from "./helpers";
+import { click, getDocument, moveTo, openApp, pageOf, type Pt } from "./helpers";
 
 /** Two rooms (west 0..256, east 256..512 with a pillar at 352..416 × 96..160) and no units. */
 function twoRooms(things: unknown[] = []) {
@@ -32,19 +32,7 @@ async function openLevel(page: Page, doc: unknown): Promise<void> {
   await expect.poll(() => page.evaluate(() => window.wrightwood.ready())).toBe(true);
 }
 
-async function moveTo(page: Page, p: Pt): Promise<void> {
-  const at = await pageOf(page, p);
-  await page.mouse.move(at.x + 1, at.y);
-  await page.mouse.move(at.x, at.y);
-}
 
-async function click(page: Page, p: Pt, options: { button?: "left" | "right"; shift?: boolean } = {}): Promise<void> {
-  await moveTo(page, p);
-  if (options.shift) await page.keyboard.down("Shift");
-  await page.mouse.down({ button: options.button ?? "left" });
-  await page.mouse.up({ button: options.button ?? "left" });
-  if (options.shift) await page.keyboard.up("Shift");
-}
 
 const units = (doc: LevelDocument) => doc.things.map((t, index) => ({ ...t, index })).filter((t) => t.type === "unit");
 const preview = (page: Page) => page.evaluate(() => window.wrightwood.preview());
