@@ -64,25 +64,39 @@ export function newProblems(before: readonly Problem[], after: readonly Problem[
 }
 
 /**
- * The blocking problems a committed vertex drag introduced, by the local check
- * alone, or undefined when the full validator must decide. The local check sees
- * every blocking problem that involves a moved edge (moveCheck.ts; its tests
- * compare it with the validator on random moves), and a problem that involves
- * none compares unmoved geometry, as the start had it. So when the start has
- * no blocking problem, the local check's answer is the full validator's.
+ * The blocking problems a pure vertex move from `start` to `doc` introduced, by
+ * the local check (moveCheck.ts), or undefined when it is not such a move or
+ * touches too many polygons for the check.
+ */
+function localMoveProblems(start: LevelDocument, doc: LevelDocument): Problem[] | undefined {
+  if (!onlyVerticesMoved(start, doc)) return undefined;
+  const moved = movedVertices(start, doc);
+  if (moved.length === 0) return [];
+  if (touchedPolygonCount(start, moved) > LOCAL_CHECK_MAX_POLYGONS) return undefined;
+  return newProblems(checkMove(start, start, moved), checkMove(start, doc, moved));
+}
+
+/**
+ * The blocking problems a committed drag introduced, by the local check alone,
+ * or undefined when the full validator must decide. The local check sees every
+ * blocking problem that involves a moved edge (its tests compare it with the
+ * validator on random moves), and a problem that involves none compares
+ * unmoved geometry, as the start had it. So when the start has no blocking
+ * problem, the local check's answer is the full validator's. The last preview
+ * usually checked this very document already.
  */
 function localCommitCheck(transaction: Transaction, final: LevelDocument): Problem[] | undefined {
-  const start = transaction.start;
-  if (blockingCounts(transaction.startProblems).size > 0 || !onlyVerticesMoved(start, final)) return undefined;
-  const moved = movedVertices(start, final);
-  if (moved.length === 0 || touchedPolygonCount(start, moved) > LOCAL_CHECK_MAX_POLYGONS) return undefined;
-  return newProblems(checkMove(start, start, moved), checkMove(start, final, moved));
+  if (blockingCounts(transaction.startProblems).size > 0) return undefined;
+  if (transaction.local?.doc === final) return transaction.local.problems;
+  return localMoveProblems(transaction.start, final);
 }
 
 interface Transaction {
   label: string;
   start: LevelDocument;
   startProblems: Problem[];
+  /** The last preview that the local check decided, and what it found. */
+  local?: { doc: LevelDocument; problems: Problem[] };
 }
 
 export class EditorStore {
@@ -218,11 +232,10 @@ export class EditorStore {
     const before = this.current;
     this.current = doc;
     const start = transaction.start;
-    let fresh: Problem[];
-    const moved = onlyVerticesMoved(start, doc) ? movedVertices(start, doc) : undefined;
-    if (moved && touchedPolygonCount(start, moved) <= LOCAL_CHECK_MAX_POLYGONS) {
-      this.currentProblems = moved.length ? undefined : transaction.startProblems;
-      fresh = moved.length ? newProblems(checkMove(start, start, moved), checkMove(start, doc, moved)) : [];
+    let fresh = localMoveProblems(start, doc);
+    if (fresh) {
+      this.currentProblems = undefined;
+      transaction.local = { doc, problems: fresh };
     } else {
       this.currentProblems = validateGeometry(doc);
       fresh = newProblems(transaction.startProblems, this.currentProblems);

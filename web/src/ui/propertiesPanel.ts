@@ -128,10 +128,9 @@ export class PropertiesPanel {
         "aria-label": spec.label,
         placeholder: spec.values.length > 1 && value === undefined ? "mixed" : "",
         disabled: !editable,
-        // In the markup as well as the property: showContent compares markup.
+        // As an attribute (a fresh input shows it): showContent compares markup.
         value: value === undefined ? "" : String(value),
       });
-      input.value = value === undefined ? "" : String(value);
       input.addEventListener("change", () => {
         const text = input.value.trim();
         let parsed: number | string | undefined;
@@ -165,7 +164,6 @@ export class PropertiesPanel {
         checked: on === records.length,
         "data-mixed": on > 0 && on < records.length,
       });
-      box.checked = on === records.length;
       box.indeterminate = on > 0 && on < records.length;
       box.addEventListener("change", () => this.host.run(commands.setEdgeFlag(edges, bit, box.checked)));
       return el("label", { class: "prop-flag" }, box, label);
