@@ -74,14 +74,9 @@ export function setUnitField(doc: LevelDocument, things: readonly number[], key:
   return success({ ...doc, things: next });
 }
 
-/** The group a unit belongs to, compared as the validator does (a string and a number are different ids). */
-function sameGroup(a: GroupId | undefined, b: GroupId): boolean {
-  return a !== undefined && typeof a === typeof b && a === b;
-}
-
 /** The level's groups without those no unit of `things` belongs to any more. */
 function liveGroups(groups: readonly UnitGroup[], things: readonly Thing[]): UnitGroup[] {
-  return groups.filter((group) => things.some((t) => t.type === "unit" && sameGroup(t.unit?.group, group.id)));
+  return groups.filter((group) => things.some((t) => t.type === "unit" && t.unit?.group === group.id));
 }
 
 function withGroups(doc: LevelDocument, things: Thing[], groups: UnitGroup[]): LevelDocument {
@@ -136,7 +131,7 @@ export function ungroupUnits(doc: LevelDocument, things: readonly number[]): OpR
 /** Sets the formation of group `id` (undefined: a loose group). */
 export function setGroupFormation(doc: LevelDocument, id: GroupId, formation: Formation | undefined): OpResult {
   const groups = doc.groups ?? [];
-  const index = groups.findIndex((g) => sameGroup(g.id, id));
+  const index = groups.findIndex((g) => g.id === id);
   if (index < 0) return refuse(`There is no group ${JSON.stringify(id)}.`);
   if (formation && !(Number.isFinite(formation.spacing) && formation.spacing > 0)) return refuse("A formation's spacing must be a number of map units above 0.");
   const group: UnitGroup = { ...groups[index] };
@@ -154,7 +149,7 @@ export function setGroupFormation(doc: LevelDocument, id: GroupId, formation: Fo
  */
 export function setGroupOrder(doc: LevelDocument, id: GroupId, to: OrderPoint | undefined): OpResult {
   const groups = doc.groups ?? [];
-  const index = groups.findIndex((g) => sameGroup(g.id, id));
+  const index = groups.findIndex((g) => g.id === id);
   if (index < 0) return refuse(`There is no group ${JSON.stringify(id)}.`);
   if (to && !(Number.isFinite(to.x) && Number.isFinite(to.y))) return refuse("The group's goal is not a finite point.");
   const group: UnitGroup = { ...groups[index] };
@@ -163,9 +158,9 @@ export function setGroupOrder(doc: LevelDocument, id: GroupId, to: OrderPoint | 
   const next = groups.slice();
   next[index] = group;
   let things = doc.things;
-  if (to && things.some((t) => t.order && sameGroup(t.unit?.group, id))) {
+  if (to && things.some((t) => t.order && t.unit?.group === id)) {
     things = things.map((t) => {
-      if (!t.order || !sameGroup(t.unit?.group, id)) return t;
+      if (!t.order || t.unit?.group !== id) return t;
       const copy = { ...t };
       delete copy.order;
       return copy;
@@ -178,8 +173,8 @@ export function setGroupOrder(doc: LevelDocument, id: GroupId, to: OrderPoint | 
 export function wholeGroupOf(doc: LevelDocument, things: readonly number[]): GroupId | undefined {
   if (things.length === 0) return undefined;
   const id = doc.things[things[0]]?.unit?.group;
-  if (id === undefined || things.some((t) => !sameGroup(doc.things[t]?.unit?.group, id))) return undefined;
-  const members = doc.things.filter((t) => t.type === "unit" && sameGroup(t.unit?.group, id)).length;
+  if (id === undefined || things.some((t) => doc.things[t]?.unit?.group !== id)) return undefined;
+  const members = doc.things.filter((t) => t.type === "unit" && t.unit?.group === id).length;
   return members === new Set(things).size ? id : undefined;
 }
 
