@@ -5,6 +5,7 @@
 // Usage: bench_units [--quick]           run every scenario (--quick: up to 1,024 units)
 //        bench_units --write DIR         write each scenario (level blob + JSON) for tests/bench/units.ts
 //        bench_units --determinism DIR   write the determinism level and print the native hashes (seed 0 and 7)
+//        bench_units --only NAME-UNITS   one case of the table, e.g. --only stress-10000 (for profiling)
 //        bench_units --trace KIND UNITS  one scenario with a state tally every second on stderr (WWMAP=1: a map)
 #define _POSIX_C_SOURCE 199309L
 #include "unit_scenes.h"
@@ -314,10 +315,15 @@ int main(int argc, char** argv)
 	}
 	bool write = argc == 3 && strcmp(argv[1], "--write") == 0;
 	bool quick = argc == 2 && strcmp(argv[1], "--quick") == 0;
+	const char* only = argc == 3 && strcmp(argv[1], "--only") == 0 ? argv[2] : NULL;
 	for (size_t i = 0; i < sizeof(g_cases) / sizeof(g_cases[0]); ++i)
 	{
 		const BenchCase* bc = g_cases + i;
 		if (quick && bc->units > 1024)
+			continue;
+		char key[64];
+		snprintf(key, sizeof(key), "%s-%u", bc->name, bc->units);
+		if (only != NULL && strcmp(only, key) != 0)
 			continue;
 		wwScenario s;
 		wwScenario_Make(&s, bc->kind, bc->units);
