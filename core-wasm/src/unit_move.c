@@ -367,9 +367,16 @@ void ww_BuildBroadPhase(wwWorld* w)
 		e->vx = u->dirX * u->speed;
 		e->vy = u->dirY * u->speed;
 		e->hard = u->hard;
+		e->soft = u->soft;
 		e->unit = i;
 		e->shared = ww_UnitIsMoving(u) && u->state != WW_UNIT_HOLDING;
 		e->yields = u->moveOut != 0 ? 2 : (u->state != WW_UNIT_HOLDING && !e->shared);
+		e->moving = ww_UnitIsMoving(u) || u->speed > 0.0;
+		e->pad = 0;
+		e->predMinX = u->predMinX;
+		e->predMinY = u->predMinY;
+		e->predMaxX = u->predMaxX;
+		e->predMaxY = u->predMaxY;
 	}
 	// cellStart[c] now holds the end of cell c = the start of cell c + 1: shift back.
 	for (uint32_t c = cells; c > 0; --c)
@@ -611,14 +618,12 @@ static bool ww_SameFormation(const wwWorld* w, const wwUnit* a, const wwUnit* b)
 
 // Future collision of two prediction lists: the first sample closer than the soft
 // radii while approaching. The lists share sample times (aligned to the interval).
+// (The caller has checked that the lists' bounds come within the soft radii.)
 static void ww_ComparePredictions(wwWorld* w, uint32_t a, uint32_t b)
 {
 	const wwUnit* u = w->units + a;
 	const wwUnit* v = w->units + b;
 	double soft = u->soft + v->soft, hard = u->hard + v->hard;
-	if (u->predMinX - soft > v->predMaxX || v->predMinX - soft > u->predMaxX || u->predMinY - soft > v->predMaxY ||
-		v->predMinY - soft > u->predMaxY)
-		return;
 	if (u->predTick != v->predTick)
 		return;
 	double nx = u->x - v->x, ny = u->y - v->y;
@@ -686,12 +691,10 @@ void ww_DetectCollisions(wwWorld* w, const wwLevel* level)
 			uint32_t b = e->unit;
 			if (b == a)
 				continue;
-			const wwUnit* v = w->units + b;
-			bool otherMoving = ww_UnitIsMoving(v) || v->speed > 0.0;
-			if (!moving && !otherMoving)
+			if (!moving && !e->moving)
 			{
 				// Case 1 needs a hard overlap now (spawned or pushed together).
-				double dx = u->x - v->x, dy = u->y - v->y, m = u->hard + v->hard - 1e-9;
+				double dx = u->x - e->x, dy = u->y - e->y, m = u->hard + e->hard - 1e-9;
 				if (b > a && dx * dx + dy * dy < m * m)
 					ww_NoteCollision(w, a, b, true, 0, true);
 				continue;
@@ -699,7 +702,12 @@ void ww_DetectCollisions(wwWorld* w, const wwLevel* level)
 			// Each pair once: the lower slot checks, unless only the higher slot is due this tick.
 			if (b < a && (b + w->s.tick) % WW_PREDICTION_INTERVAL == 0)
 				continue;
-			if (ww_SameFormation(w, u, v))
+			// The lists' bounds must come within the soft radii (the entry's copy: no read of the other record).
+			double soft = u->soft + e->soft;
+			if (u->predMinX - soft > e->predMaxX || e->predMinX - soft > u->predMaxX || u->predMinY - soft > e->predMaxY ||
+				e->predMinY - soft > u->predMaxY)
+				continue;
+			if (ww_SameFormation(w, u, w->units + b))
 				continue;
 			if (a < b)
 				ww_ComparePredictions(w, a, b);

@@ -688,13 +688,6 @@ bool ww_UnitIsHigher(const wwWorld* w, uint32_t a, uint32_t b)
 	return pa > pb || (pa == pb && a < b);
 }
 
-bool ww_UnitIsMoving(const wwUnit* u)
-{
-	if (u->moveOut != 0)
-		return true;
-	return u->state == WW_UNIT_MOVING || u->state == WW_UNIT_WAITING_FOR_PATH || u->state == WW_UNIT_INCREMENT_WAYPOINT;
-}
-
 static void ww_FillState(const wwWorld* w, uint32_t slot, wwUnitStateRecord* r)
 {
 	const wwUnit* u = w->units + slot;
@@ -889,7 +882,7 @@ uint64_t wwWorld_Hash(const wwContext* context, wwWorldId id)
 	return ww_HashRequests(w, h, NULL);
 }
 
-#define WW_SNAPSHOT_VERSION 1u
+#define WW_SNAPSHOT_VERSION 2u // 2: unit and path records reordered (same sizes)
 #define WW_SNAPSHOT_HEADER 32u
 
 size_t wwWorld_GetSnapshotSize(const wwContext* context, wwWorldId id)
@@ -976,7 +969,7 @@ static bool ww_CheckUnits(const wwWorldScalars* s, const wwUnit* units, const ww
 			return false;
 		if (!u.alive)
 			continue;
-		if (!ww_AllFinite(&u, offsetof(wwUnit, predTick)) || !ww_AllFinite(&p, offsetof(wwUnitPath, sectorMask)))
+		if (!ww_AllFinite(&u, offsetof(wwUnit, predTick)) || !ww_AllFinite(p.cornerX, sizeof(p) - offsetof(wwUnitPath, cornerX)))
 			return false;
 		if (!(u.hard > 0.0 && u.soft >= u.hard && u.maxSpeed > 0.0 && u.accel > 0.0 && u.decel > 0.0 && u.turnRate > 0.0 &&
 			  u.height > 0.0 && u.speed >= 0.0 && u.speedScale >= 0.0 && u.speedScale <= 1.0))

@@ -19,14 +19,24 @@ typedef enum wwOrderKind
 } wwOrderKind;
 
 // One unit. Hot kinematics first.
+// Field order is for the cache: what the neighbour scans read of other units comes
+// first (position, heading, speed, size), the prediction list next; every double comes
+// before the first integer (restore checks the doubles up to predTick in one sweep).
 typedef struct wwUnit
 {
 	double x, y;          // position, map units
 	double dirX, dirY;    // heading as a unit vector (no trig in the hot path)
 	double speed;         // map units per second along the heading
-	double hard, soft, height, stepHeight;
-	double maxSpeed, accel, decel, turnRate, turnRadius, arrive;
+	double hard, soft;    // hard and soft movement radii, map units
+	double maxSpeed;
+	double accel, decel, turnRate, turnRadius, arrive;
 	double speedScale;    // cooperation limit for this tick (1 = free, 0 = paused)
+	double height, stepHeight;
+	// Rolling list of predicted positions: sample k is at tick predTick + k * WW_PREDICTION_INTERVAL.
+	double predMinX, predMinY, predMaxX, predMaxY; // bounds of the samples
+	double predX[WW_PREDICTION_COUNT], predY[WW_PREDICTION_COUNT];
+	// Prediction frontier: the integrator state at the last sample.
+	double fx, fy, fdirX, fdirY, fspeed;
 	double outX, outY;    // move-out target (cases 1, 3.1, 3.3)
 	double homeX, homeY;  // where it stood before moving out
 	double avoidX, avoidY;// detour point (case 3.2)
@@ -34,50 +44,47 @@ typedef struct wwUnit
 	double slotSpeed;     // formation anchor speed (members match it)
 	double offX, offY;    // offset in the formation frame (x forward, y left), map units
 	double escapeX, escapeY; // deadlock escape point (escapeTicks > 0)
-	// Rolling list of predicted positions: sample k is at tick predTick + k * WW_PREDICTION_INTERVAL.
-	double predX[WW_PREDICTION_COUNT], predY[WW_PREDICTION_COUNT];
-	double predMinX, predMinY, predMaxX, predMaxY; // bounds of the samples
-	// Prediction frontier: the integrator state at the last sample.
-	double fx, fy, fdirX, fdirY, fspeed;
 	uint64_t predTick;    // tick of the first sample
-	uint32_t fcorner;     // path corner the frontier steers to
 	uint32_t predHead;    // ring index of the first sample
+	uint32_t fcorner;     // path corner the frontier steers to
 	uint32_t predAdjusts; // consecutive small corrections (too many: rebuild)
 	int32_t priority;
 	int32_t sector;
-	uint32_t userTag;
 	uint32_t group;       // group slot or WW_NO_INDEX
 	uint32_t groupIndex;  // member index in the group
+	uint32_t userTag;
 	uint32_t orderSerial; // bumped by every new order (invalidates remembered collisions)
 	uint32_t blockedBy;   // unit slot that refused our last sub-step, or WW_NO_INDEX
 	uint32_t blockedTicks;// consecutive ticks with a refused sub-step
 	uint32_t flags;       // WW_UNIT_FLAG_*
 	uint32_t veerTicks;   // ticks left of keeping right harder (head-on and blocked movers)
 	uint32_t stuckTicks;  // consecutive ticks with a target but (almost) no progress
-	uint16_t escapeTicks; // ticks left of the deadlock escape
-	uint8_t crowd;        // neighbours within the gap-steering sight at the last sampling (a density measure)
-	uint8_t avoidPick;    // gap steering's last choice: 0 straight, else 1 + candidate (kept on the off tick)
-	uint16_t generation;
 	uint8_t alive;
 	uint8_t state;        // wwUnitState
 	uint8_t order;        // wwOrderKind
-	uint8_t patrolMode;
-	int8_t patrolStep;    // +1 or -1 (ping-pong direction)
 	uint8_t moveOut;      // 1 stepped aside (waits), 2 returning home, 3 case-1 shortest move
 	uint8_t avoiding;
 	uint8_t predDirty;
 	uint8_t pathPartial;  // the stored path stops short of the order point
 	uint8_t finalPoint;   // the current order point is the last (decelerate to stop)
+	uint16_t escapeTicks; // ticks left of the deadlock escape
+	uint16_t generation;
+	uint8_t crowd;        // neighbours within the gap-steering sight at the last sampling (a density measure)
+	uint8_t avoidPick;    // gap steering's last choice: 0 straight, else 1 + candidate (kept on the off tick)
+	uint8_t patrolMode;
+	int8_t patrolStep;    // +1 or -1 (ping-pong direction)
 } wwUnit;
 
-// The unit's order points and its path to the current one.
+// The unit's order points and its path to the current one. The counts come first, by
+// the first corners (the path follower reads them every tick); every double is after
+// sectorMask (restore checks them in one sweep).
 typedef struct wwUnitPath
 {
-	double orderX[WW_MAX_ORDER_POINTS], orderY[WW_MAX_ORDER_POINTS];
-	double cornerX[WW_MAX_PATH_POINTS], cornerY[WW_MAX_PATH_POINTS];
-	uint64_t sectorMask;  // bit (sector & 63) of every sector the path crosses (repath on edits)
-	uint32_t orderCount, orderIndex;
 	uint32_t cornerCount, cornerIndex;
+	uint32_t orderCount, orderIndex;
+	uint64_t sectorMask;  // bit (sector & 63) of every sector the path crosses (repath on edits)
+	double cornerX[WW_MAX_PATH_POINTS], cornerY[WW_MAX_PATH_POINTS];
+	double orderX[WW_MAX_ORDER_POINTS], orderY[WW_MAX_ORDER_POINTS];
 } wwUnitPath;
 
 typedef struct wwCollision
@@ -169,12 +176,18 @@ typedef struct wwWorldScalars
 
 // One unit in the broad-phase grid: where it was at the start of the tick (packed,
 // so neighbour scans read contiguous memory rather than whole unit records).
+// A unit as the neighbour scans see it, copied when the grid is built (so a scan reads
+// its cell's entries in a row and touches another unit's record only for the few that
+// pass these tests).
 typedef struct wwCellEntry
 {
-	double x, y, vx, vy, hard;
+	double x, y, vx, vy, hard, soft;
+	double predMinX, predMinY, predMaxX, predMaxY; // bounds of the predicted positions
 	uint32_t unit;
-	uint16_t shared; // a mover that shares avoidance (not holding, has an order or moves out)
-	uint16_t yields; // 1 stopped and not holding (can be asked to make way), 2 making way now; 0 else
+	uint8_t shared; // a mover that shares avoidance (not holding, has an order or moves out)
+	uint8_t yields; // 1 stopped and not holding (can be asked to make way), 2 making way now; 0 else
+	uint8_t moving; // has an order to carry out or is not at rest (ww_UnitIsMoving or speed > 0)
+	uint8_t pad;
 } wwCellEntry;
 
 typedef struct wwWorld
@@ -222,7 +235,13 @@ uint16_t ww_WorldIndex1(const wwWorld* w);
 bool ww_GrowArray(wwContext* context, void** array, uint32_t* capacity, uint32_t needed, size_t size);
 void ww_RequestPath(wwWorld* w, uint32_t who);
 bool ww_UnitIsHigher(const wwWorld* w, uint32_t a, uint32_t b);
-bool ww_UnitIsMoving(const wwUnit* u);
+// Has an order it is carrying out (or is making way): not a stopped unit.
+static inline bool ww_UnitIsMoving(const wwUnit* u)
+{
+	if (u->moveOut != 0)
+		return true;
+	return u->state == WW_UNIT_MOVING || u->state == WW_UNIT_WAITING_FOR_PATH || u->state == WW_UNIT_INCREMENT_WAYPOINT;
+}
 void ww_SetUnitPathToPoint(wwWorld* w, uint32_t slot);
 
 // unit_move.c
