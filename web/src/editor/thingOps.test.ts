@@ -40,6 +40,8 @@ describe("thing ops", () => {
     expect(result.ok && result.doc.things.slice(1).map((t) => t.unit)).toEqual([{ hardRadius: 20, softRadius: 30, maxSpeed: 90 }, { maxSpeed: 90 }]);
     const reset = result.ok ? setUnitField(result.doc, [2], "maxSpeed", undefined) : result;
     expect(reset.ok && reset.doc.things[2].unit).toBeUndefined();
+    const turning = setUnitField(doc, [1], "turnRadius", 32);
+    expect(turning.ok && turning.doc.things[1].unit).toEqual({ hardRadius: 20, softRadius: 30, turnRadius: 32 });
   });
 
   it("groups units with a formation, regroups, orders the group and ungroups, each one valid undo step", () => {
@@ -75,5 +77,22 @@ describe("thing ops", () => {
     expect(store.run(thingCommands.groupUnits([0], undefined))).toMatchObject({ ok: false });
     expect(store.run(thingCommands.groupUnits(units, { shape: "box", spacing: 0 }))).toMatchObject({ ok: false, message: expect.stringMatching(/spacing/) });
     expect(store.run(thingCommands.setGroupOrder(9, { x: 0, y: 0 }))).toMatchObject({ ok: false, message: expect.stringMatching(/no group 9/) });
+  });
+
+  it("stores a formation's facing in degrees, as one undo step; refuses a facing that is not a number", () => {
+    const doc = createRoomLevel();
+    const first = doc.things.length;
+    doc.things.push({ x: 64, y: 64, angle: 180, type: "unit" }, { x: 64, y: 112, angle: 180, type: "unit" });
+    const store = new EditorStore(doc);
+    expect(store.run(thingCommands.groupUnits([first, first + 1], { shape: "line", spacing: 48, facing: 180 })).ok).toBe(true);
+    expect(store.doc.groups).toEqual([{ id: 1, formation: { shape: "line", spacing: 48, facing: 180 } }]);
+    expect(store.run(thingCommands.setGroupFormation(1, { shape: "line", spacing: 48, facing: 90 })).ok).toBe(true);
+    expect(store.doc.groups![0].formation).toEqual({ shape: "line", spacing: 48, facing: 90 });
+    expect(validateLevel(JSON.parse(JSON.stringify(store.doc))).problems.filter((p) => p.severity === "error")).toEqual([]);
+    store.undo();
+    expect(store.doc.groups![0].formation!.facing).toBe(180);
+    expect(store.run(thingCommands.setGroupFormation(1, { shape: "line", spacing: 48, facing: Number.NaN }))).toMatchObject({ ok: false, message: expect.stringMatching(/facing must be a number of degrees/) });
+    expect(store.run(thingCommands.groupUnits([first], { shape: "box", spacing: 48, facing: Infinity }))).toMatchObject({ ok: false, message: expect.stringMatching(/facing/) });
+    expect(store.doc.groups![0].formation!.facing).toBe(180);
   });
 });

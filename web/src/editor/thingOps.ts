@@ -56,7 +56,7 @@ function orderProblem(order: UnitOrder): string | null {
 }
 
 /** Unit movement fields the units panel edits (docs/units.md). */
-export type UnitFieldKey = "maxSpeed" | "hardRadius" | "softRadius" | "arriveDistance" | "priority";
+export type UnitFieldKey = "maxSpeed" | "hardRadius" | "softRadius" | "turnRadius" | "arriveDistance" | "priority";
 
 /** Sets one movement field on every given unit, keeping each unit's other fields; undefined clears it (default). */
 export function setUnitField(doc: LevelDocument, things: readonly number[], key: UnitFieldKey, value: number | undefined): OpResult {
@@ -72,6 +72,13 @@ export function setUnitField(doc: LevelDocument, things: readonly number[], key:
     next[t] = thing;
   }
   return success({ ...doc, things: next });
+}
+
+/** Why `formation` cannot be stored, or null: spacing above 0, facing (degrees) a finite number. */
+function formationProblem(formation: Formation): string | null {
+  if (!(Number.isFinite(formation.spacing) && formation.spacing > 0)) return "A formation's spacing must be a number of map units above 0.";
+  if (formation.facing !== undefined && !Number.isFinite(formation.facing)) return "A formation's facing must be a number of degrees (0 faces +x, 90 faces +y).";
+  return null;
 }
 
 /** The level's groups without those no unit of `things` belongs to any more. */
@@ -95,7 +102,8 @@ export function groupUnits(doc: LevelDocument, things: readonly number[], format
   const members = [...new Set(things)];
   if (members.length === 0) return refuse("Select the units to group first (things mode, T).");
   if (members.some((t) => doc.things[t]?.type !== "unit")) return refuse("Only units join groups; select units only.");
-  if (formation && !(Number.isFinite(formation.spacing) && formation.spacing > 0)) return refuse("A formation's spacing must be a number of map units above 0.");
+  const problem = formation ? formationProblem(formation) : null;
+  if (problem) return refuse(problem);
   const nextThings = doc.things.slice();
   for (const t of members) {
     const unit = { ...nextThings[t].unit };
@@ -133,7 +141,8 @@ export function setGroupFormation(doc: LevelDocument, id: GroupId, formation: Fo
   const groups = doc.groups ?? [];
   const index = groups.findIndex((g) => g.id === id);
   if (index < 0) return refuse(`There is no group ${JSON.stringify(id)}.`);
-  if (formation && !(Number.isFinite(formation.spacing) && formation.spacing > 0)) return refuse("A formation's spacing must be a number of map units above 0.");
+  const problem = formation ? formationProblem(formation) : null;
+  if (problem) return refuse(problem);
   const group: UnitGroup = { ...groups[index] };
   if (formation) group.formation = { ...formation };
   else delete group.formation;

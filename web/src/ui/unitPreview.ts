@@ -43,6 +43,7 @@ const UNIT_FIELDS: [UnitFieldKey, string][] = [
   ["maxSpeed", "Max speed"],
   ["hardRadius", "Hard radius"],
   ["softRadius", "Soft radius"],
+  ["turnRadius", "Turn radius"],
   ["arriveDistance", "Arrive distance"],
   ["priority", "Priority"],
 ];
@@ -62,6 +63,8 @@ export class UnitPreview {
   /** The formation the Group button makes (kept between selections). */
   private groupShape: FormationShape | "loose" = "box";
   private groupSpacing = 48;
+  /** Degrees; undefined: the default facing (0, along +x). */
+  private groupFacing: number | undefined = undefined;
   /** The selected units the panel was last built for (see selectionChanged). */
   private renderedUnits = "";
   private draft: { kind: RouteKind; points: OrderPoint[]; units: number[] } | null = null;
@@ -638,14 +641,30 @@ export class UnitPreview {
       disabled,
       value: String(current?.formation?.spacing ?? this.groupSpacing),
     });
+    const shownFacing = current ? current.formation?.facing : this.groupFacing;
+    const facing = el("input", {
+      type: "number",
+      id: "group-facing",
+      "aria-label": "Formation facing",
+      title: "The way the formation faces at the start, degrees counter-clockwise from +x (blank: 0)",
+      placeholder: "facing 0°",
+      step: 1,
+      disabled,
+      value: shownFacing === undefined ? "" : String(shownFacing),
+    });
+    const facingValue = (): number | undefined => (facing.value.trim() === "" ? undefined : Number(facing.value));
     const formation = (): Formation | undefined | string => {
       const value = Number(spacing.value);
       if (!(Number.isFinite(value) && value > 0)) return "The spacing must be a number of map units above 0.";
-      return shape.value === "loose" ? undefined : { shape: shape.value as FormationShape, spacing: value, ...(current?.formation?.facing !== undefined ? { facing: current.formation.facing } : {}) };
+      const degrees = facingValue();
+      if (degrees !== undefined && !Number.isFinite(degrees)) return "The facing must be a number of degrees.";
+      return shape.value === "loose" ? undefined : { shape: shape.value as FormationShape, spacing: value, ...(degrees !== undefined ? { facing: degrees } : {}) };
     };
     const remember = () => {
       this.groupShape = shape.value as FormationShape | "loose";
       if (Number(spacing.value) > 0) this.groupSpacing = Number(spacing.value);
+      const degrees = facingValue();
+      if (degrees === undefined || Number.isFinite(degrees)) this.groupFacing = degrees;
     };
     const apply = () => {
       remember();
@@ -656,7 +675,8 @@ export class UnitPreview {
     };
     shape.addEventListener("change", apply);
     spacing.addEventListener("change", apply);
-    const row = el("div", { class: "units-row units-wrap" }, shape, spacing);
+    facing.addEventListener("change", apply);
+    const row = el("div", { class: "units-row units-wrap" }, shape, spacing, facing);
     row.append(
       this.button(current ? "Regroup" : "Group", "Make the selected units one group with this formation", () => {
         remember();
@@ -672,7 +692,7 @@ export class UnitPreview {
     box.append(row);
     if (current) {
       const order = current.order ? `moves to (${current.order.to.x}, ${current.order.to.y})` : "no group order (draw a one-point route)";
-      box.append(el("p", { class: "muted", text: `Group ${JSON.stringify(current.id)}: ${current.formation ? `${current.formation.shape}, spacing ${current.formation.spacing}` : "loose"}; ${order}.` }));
+      box.append(el("p", { class: "muted", text: `Group ${JSON.stringify(current.id)}: ${current.formation ? `${current.formation.shape}, spacing ${current.formation.spacing}, facing ${current.formation.facing ?? 0}°` : "loose"}; ${order}.` }));
     }
     return box;
   }
