@@ -1,11 +1,17 @@
 // The document-driven unit simulation over the real wasm core, in Node (the worker runs the same class).
+// The unit samples are the committed public/levels/ files (made in the editor by tests/e2e/author-samples.spec.ts).
+import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
 import { loadCoreNode } from "../core/node";
 import { createEmptyLevel, createRoomLevel } from "../level/create";
 import { validateLevel } from "../level/validate";
 import type { LevelDocument, Thing } from "../level/types";
 import { Simulation, SimulationError, STATE_STRIDE, StateField, UnitState } from "./simulation";
-import { createDoorwayLevel, createPatrolsLevel } from "./samples";
+
+/** A sample level as committed in public/levels/ (validated by `valid` where a test uses it). */
+function sample(file: "doorway.json" | "patrols.json"): LevelDocument {
+  return JSON.parse(readFileSync(new URL(`../../../public/levels/${file}`, import.meta.url), "utf8"));
+}
 
 /** The two-room level (west room 0..256, east room 256..512 with a pillar at 352..416 × 96..160) with `units` added. */
 function roomsWith(...units: Thing[]): LevelDocument {
@@ -77,7 +83,7 @@ describe("Simulation", () => {
   });
 
   it("the same document and seed give the same hash in two fresh cores", async () => {
-    for (const level of [createDoorwayLevel(), createPatrolsLevel()]) {
+    for (const level of [sample("doorway.json"), sample("patrols.json")]) {
       const a = await hashAfter(valid(level), 300);
       const b = await hashAfter(valid(level), 300);
       expect(a).toMatch(/^[0-9a-f]{16}$/);
@@ -87,7 +93,7 @@ describe("Simulation", () => {
   });
 
   it("the seed seeds the core's random source: part of the state, so of the hash", async () => {
-    const level = valid(createPatrolsLevel());
+    const level = valid(sample("patrols.json"));
     expect(await hashAfter(level, 200, 1)).toBe(await hashAfter(level, 200, 1));
     expect(await hashAfter(level, 200, 1)).not.toBe(await hashAfter(level, 200, 2));
     expect(await hashAfter(level, 200, 0)).toBe(await hashAfter(level, 200));
@@ -95,7 +101,7 @@ describe("Simulation", () => {
   });
 
   it("snapshot, step, restore, step gives the same hash", async () => {
-    const simulation = Simulation.create(await loadCoreNode(), valid(createDoorwayLevel()));
+    const simulation = Simulation.create(await loadCoreNode(), valid(sample("doorway.json")));
     simulation.step(120);
     const bytes = simulation.snapshot();
     const atSnapshot = simulation.hash();
@@ -130,7 +136,7 @@ describe("Simulation", () => {
   });
 
   it("groups: a formation moves to its goal, and hold units never move", async () => {
-    const simulation = Simulation.create(await loadCoreNode(), valid(createPatrolsLevel()));
+    const simulation = Simulation.create(await loadCoreNode(), valid(sample("patrols.json")));
     const start = unitState(simulation, 8); // the holding unit
     simulation.step(900);
     for (let i = 0; i < 5; i++) expect(unitState(simulation, i).state).toBe(UnitState.ReachedGoal);
@@ -143,7 +149,7 @@ describe("Simulation", () => {
 
   it("many simulations in one core are created and destroyed cleanly", async () => {
     const core = await loadCoreNode();
-    const level = valid(createDoorwayLevel());
+    const level = valid(sample("doorway.json"));
     for (let i = 0; i < 40; i++) Simulation.create(core, level).destroy(); // more than the core's 16 worlds
     const a = Simulation.create(core, level);
     const b = Simulation.create(core, level);
