@@ -1,9 +1,9 @@
 // The unit sample levels (public/levels/doorway.json and patrols.json) are
 // made here, in the editor, as a designer makes them: sectors drawn with the
-// draw tool in the plan view, heights, light and names typed in the
-// properties panel, units placed with Insert in things mode, grouped with a
-// formation, given routes, patrols and orders in the units panel. The
-// document is read only through the test API.
+// draw tool in the plan view; the level's name, heights, light and sector
+// names typed in the properties panel; units placed with Insert in things
+// mode, grouped with a formation, given routes, patrols and orders in the
+// units panel. The document is read only through the test API.
 //
 // `npm test` runs this spec to prove that the committed files are what the
 // editor makes (the authored document must equal the file). To change a
@@ -39,12 +39,18 @@ function writeOrCompare(file: string, doc: LevelDocument): void {
   expect(doc, `public/levels/${file} is not what the editor makes; run npm run samples to write it again`).toEqual(committed);
 }
 
-/** Starts from an empty level of that name (the only step not done in the editor's panels: the editor has no level-name field). */
+/**
+ * Starts from an empty level (loaded through the test API, as the editor has
+ * no "new level" command yet) and names it in the properties panel.
+ */
 async function openEmpty(page: Page, name: string): Promise<void> {
   await openApp(page);
-  const empty = { format: "wrightwood-level", version: 1, name, vertices: [], edges: [], sectors: [], things: [], scripts: [], moves: [] };
+  const empty = { format: "wrightwood-level", version: 1, name: "Untitled", vertices: [], edges: [], sectors: [], things: [], scripts: [], moves: [] };
   await page.evaluate((doc) => window.wrightwood.loadDocument(doc), empty);
+  await expect.poll(() => page.evaluate(() => window.wrightwood.document()!.name)).toBe("Untitled");
+  await type(page, '[data-prop="level-name"]', name);
   await expect.poll(() => page.evaluate(() => window.wrightwood.document()!.name)).toBe(name);
+  await leaveField(page);
 }
 
 /** Pans (middle-button drag) and zooms (wheel) the plan view until the world box min..max fills most of it. */

@@ -7,7 +7,7 @@ import { copySelection, cutSelection, duplicateSelection, paste } from "./ops/cl
 import { deleteSectors, deleteThings, deleteVertices, joinSectors, mergeSectors } from "./ops/delete";
 import { drawCircle, drawRectangle, drawSector, type SectorProperties } from "./ops/draw";
 import { moveEdges, moveSectors, moveThings, moveVertices } from "./ops/move";
-import { addThing, setEdgeFlag, setEdgeProperties, setSectorProperties, setThingProperties, type EdgePatch, type SectorPatch, type ThingPatch } from "./ops/properties";
+import { addThing, setEdgeFlag, setEdgeProperties, setLevelName, setSectorProperties, setThingProperties, type EdgePatch, type SectorPatch, type ThingPatch } from "./ops/properties";
 import { splitEdge, splitSectorByLine } from "./ops/split";
 import { mergeVertices, moveAndMerge } from "./ops/merge";
 import { flipSelection, rotateSelection, scaleSelection } from "./ops/transform";
@@ -45,6 +45,7 @@ export const commands = {
   setEdgeFlag: (edges: readonly EdgePair[], flag: number, on: boolean) => command(`${on ? "Set" : "Clear"} edge flag`, (d) => setEdgeFlag(d, edges, flag, on)),
   setThingProperties: (things: readonly number[], patch: ThingPatch) => command(`Edit ${plural(things.length, "thing")}`, (d) => setThingProperties(d, things, patch)),
   addThing: (thing: Thing) => command("Add thing", (d) => addThing(d, thing)),
+  setLevelName: (name: string) => command("Rename level", (d) => setLevelName(d, name)),
   paste: (text: string, at: Point) => command("Paste", (d) => paste(d, text, at)),
   duplicate: (selection: Selection, dx: number, dy: number) => command("Duplicate", (d) => duplicateSelection(d, selection, dx, dy)),
   /** Cut: the text goes to the caller's clipboard when the command runs. */

@@ -5,7 +5,7 @@ import { copySelection, paste, readClipboard } from "./ops/clipboard";
 import { deleteSectors, deleteVertices, joinSectors, mergeSectors } from "./ops/delete";
 import { drawSector } from "./ops/draw";
 import { moveSectors, moveThings, moveVertices } from "./ops/move";
-import { setEdgeFlag, setEdgeProperties, setSectorProperties, setThingProperties } from "./ops/properties";
+import { setEdgeFlag, setEdgeProperties, setLevelName, setSectorProperties, setThingProperties } from "./ops/properties";
 import { splitSectorByLine } from "./ops/split";
 import { flipSelection, rotateSelection } from "./ops/transform";
 import { emptySelection } from "./selection";
@@ -178,6 +178,17 @@ describe("properties", () => {
     doc = expectOk(setThingProperties(doc, [0, 1], { type: "unit", angle: 90 }));
     expect(doc.things.every((t) => t.type === "unit" && t.angle === 90)).toBe(true);
     expect(blockingProblems(doc)).toEqual([]);
+  });
+
+  it("renames the level as one undo step; refuses a blank name", () => {
+    const store = new EditorStore(twoRooms());
+    const before = store.doc.name;
+    expect(store.run(commands.setLevelName("  Doorway ")).ok).toBe(true);
+    expect(store.doc.name).toBe("Doorway");
+    expect(store.doc.sectors).toEqual(twoRooms().sectors);
+    store.undo();
+    expect(store.doc.name).toBe(before);
+    expect(setLevelName(store.doc, "   ")).toMatchObject({ ok: false, message: expect.stringMatching(/needs a name/) });
   });
 });
 

@@ -1,7 +1,8 @@
 // The properties panel: fields for what is selected. With several items
 // selected a field edits all of them at once (one command, so one undo step);
-// a field whose values differ shows blank ("mixed"). It renders from the
-// document and the selection and keeps nothing of its own.
+// a field whose values differ shows blank ("mixed"). With nothing selected it
+// shows the level's own name. It renders from the document and the selection
+// and keeps nothing of its own.
 
 import { commands, type Command, type EdgePair, type Selection } from "../editor";
 import { edgeKey, EdgeFlag, type Edge, type LevelDocument } from "../level";
@@ -61,8 +62,15 @@ export class PropertiesPanel {
     const focused = document.activeElement instanceof HTMLElement && this.root.contains(document.activeElement) ? document.activeElement.dataset.prop : undefined;
     const section = el("section", { class: "panel-section", id: "properties" }, el("h2", { text: "Properties" }));
     const body = doc ? this.fields(doc, selection) : [];
-    if (body.length === 0) section.append(el("p", { class: "empty" }, "Select sectors (S), edges (L) or things (T) to edit their properties."));
-    else section.append(...body);
+    if (body.length === 0) {
+      section.append(el("p", { class: "empty" }, "Select sectors (S), edges (L) or things (T) to edit their properties."));
+      if (doc) {
+        section.append(
+          el("h3", { text: "Level" }),
+          this.form("level", [{ key: "name", label: "Name", kind: "text", values: [doc.name], apply: (value) => commands.setLevelName(String(value ?? "")) }]),
+        );
+      }
+    } else section.append(...body);
     // The fields' listeners act on the selection: make it part of the markup, so fields for another selection are never kept.
     if (body.length > 0) section.dataset.selection = selectionKey(selection);
     if (showContent(this.root, section) && focused) this.root.querySelector<HTMLElement>(`[data-prop="${focused}"]`)?.focus();

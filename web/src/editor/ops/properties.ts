@@ -72,6 +72,13 @@ export function setThingProperties(doc: LevelDocument, things: readonly number[]
   });
 }
 
+/** Renames the level (the document's `name`, shown in titles and used for the saved file's name); surrounding spaces are dropped. */
+export function setLevelName(doc: LevelDocument, name: string): OpResult {
+  const trimmed = name.trim();
+  if (!trimmed) return { ok: false, message: "A level needs a name; type one (it also names the saved file)." };
+  return success({ ...doc, name: trimmed });
+}
+
 export function addThing(doc: LevelDocument, thing: Thing): OpResult {
   if (!Number.isInteger(thing.x) || !Number.isInteger(thing.y)) return { ok: false, message: "A thing's position must be in whole map units; snap it first." };
   return success({ ...doc, things: [...doc.things, { ...thing }] }, { things: [doc.things.length] });
