@@ -507,8 +507,11 @@ void ww_ServicePaths(wwWorld* w, const wwLevel* level)
 			{
 				bool partial;
 				wwVec2 goal = wwMakeVec2(p->orderX[p->orderIndex], p->orderY[p->orderIndex]);
-				bool ok = ww_FindPath(w, level, wwMakeVec2(u->x, u->y), goal, u->hard, u->height, u->stepHeight, p->cornerX,
-									  p->cornerY, &p->cornerCount, &partial, &p->sectorMask, &expanded, 0.0, NULL);
+				double cx[WW_MAX_PATH_POINTS], cy[WW_MAX_PATH_POINTS];
+				bool ok = ww_FindPath(w, level, wwMakeVec2(u->x, u->y), goal, u->hard, u->height, u->stepHeight, cx, cy,
+									  &p->cornerCount, &partial, &p->sectorMask, &expanded, 0.0, NULL);
+				for (uint32_t k = 0; k < p->cornerCount; ++k)
+					p->corners[k] = wwMakeVec2(cx[k], cy[k]);
 				p->cornerIndex = 0;
 				u->pathPartial = (uint8_t)partial;
 				u->state = ok ? WW_UNIT_MOVING : WW_UNIT_PATH_FAILED;

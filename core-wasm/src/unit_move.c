@@ -94,7 +94,7 @@ static void ww_PathSteer(const wwUnit* u, const wwUnitPath* p, double x, double 
 {
 	while (*corner < p->cornerCount)
 	{
-		double ex = p->cornerX[*corner] - x, ey = p->cornerY[*corner] - y;
+		double ex = p->corners[*corner].x - x, ey = p->corners[*corner].y - y;
 		bool last = *corner + 1 == p->cornerCount;
 		double reach = u->arrive;
 		if (!(last && u->finalPoint) && speed * dt > reach)
@@ -111,8 +111,8 @@ static void ww_PathSteer(const wwUnit* u, const wwUnitPath* p, double x, double 
 		return;
 	}
 	st->active = true;
-	st->tx = p->cornerX[*corner];
-	st->ty = p->cornerY[*corner];
+	st->tx = p->corners[*corner].x;
+	st->ty = p->corners[*corner].y;
 	st->speed = u->maxSpeed * u->speedScale;
 	st->arrive = u->finalPoint && *corner + 1 == p->cornerCount && !u->pathPartial;
 }

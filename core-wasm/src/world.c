@@ -529,7 +529,7 @@ uint32_t wwUnit_GetPath(const wwContext* context, wwUnitId id, wwVec2* out, uint
 	const wwUnitPath* p = w->paths + (id.index1 - 1);
 	uint32_t n = 0;
 	for (uint32_t k = p->cornerIndex; k < p->cornerCount && n < capacity; ++k)
-		out[n++] = wwMakeVec2(p->cornerX[k], p->cornerY[k]);
+		out[n++] = p->corners[k];
 	return n;
 }
 
@@ -882,7 +882,7 @@ uint64_t wwWorld_Hash(const wwContext* context, wwWorldId id)
 	return ww_HashRequests(w, h, NULL);
 }
 
-#define WW_SNAPSHOT_VERSION 2u // 2: unit and path records reordered (same sizes)
+#define WW_SNAPSHOT_VERSION 2u // 2: unit and path records reordered, path corners as (x, y) pairs
 #define WW_SNAPSHOT_HEADER 32u
 
 size_t wwWorld_GetSnapshotSize(const wwContext* context, wwWorldId id)
@@ -969,7 +969,7 @@ static bool ww_CheckUnits(const wwWorldScalars* s, const wwUnit* units, const ww
 			return false;
 		if (!u.alive)
 			continue;
-		if (!ww_AllFinite(&u, offsetof(wwUnit, predTick)) || !ww_AllFinite(p.cornerX, sizeof(p) - offsetof(wwUnitPath, cornerX)))
+		if (!ww_AllFinite(&u, offsetof(wwUnit, predTick)) || !ww_AllFinite(p.corners, sizeof(p) - offsetof(wwUnitPath, corners)))
 			return false;
 		if (!(u.hard > 0.0 && u.soft >= u.hard && u.maxSpeed > 0.0 && u.accel > 0.0 && u.decel > 0.0 && u.turnRate > 0.0 &&
 			  u.height > 0.0 && u.speed >= 0.0 && u.speedScale >= 0.0 && u.speedScale <= 1.0))

@@ -83,7 +83,7 @@ typedef struct wwUnitPath
 	uint32_t cornerCount, cornerIndex;
 	uint32_t orderCount, orderIndex;
 	uint64_t sectorMask;  // bit (sector & 63) of every sector the path crosses (repath on edits)
-	double cornerX[WW_MAX_PATH_POINTS], cornerY[WW_MAX_PATH_POINTS];
+	wwVec2 corners[WW_MAX_PATH_POINTS]; // x and y side by side: one cache line per corner read
 	double orderX[WW_MAX_ORDER_POINTS], orderY[WW_MAX_ORDER_POINTS];
 } wwUnitPath;
 
