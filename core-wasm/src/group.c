@@ -459,6 +459,107 @@ static void ww_AdvanceAnchor(wwWorld* w, uint32_t slot, const wwGroupTally* t)
 	g->speed = speed;
 }
 
+// A final slot a member of `hard` radius can stand on: in a sector, at arm's length
+// from the walls, clear of the `placed` slots so far and of units standing there that
+// are not ours.
+static bool ww_SlotIsFree(const wwWorld* w, const wwLevel* level, uint32_t gi, double hard, const wwVec2* placed,
+						  uint32_t placedCount, double x, double y)
+{
+	wwWallHit hit;
+	if (ww_LocateIndexed(level, x, y) < 0 || ww_NearestWallWithin(level, wwMakeVec2(x, y), hard, NULL, &hit))
+		return false;
+	for (uint32_t i = 0; i < placedCount; ++i)
+	{
+		double dx = placed[i].x - x, dy = placed[i].y - y, m = 2.0 * hard;
+		if (dx * dx + dy * dy < m * m)
+			return false;
+	}
+	if (w->gridW == 0)
+		return true;
+	// The grid is last tick's: good enough for units that stand still.
+	double reach = hard + w->gridCell;
+	double x0 = floor((x - reach - w->gridOriginX) * w->gridInv), x1 = floor((x + reach - w->gridOriginX) * w->gridInv);
+	double y0 = floor((y - reach - w->gridOriginY) * w->gridInv), y1 = floor((y + reach - w->gridOriginY) * w->gridInv);
+	for (int32_t j = (int32_t)ww_Max(0.0, y0); j <= (int32_t)ww_Min((double)(w->gridH - 1), y1); ++j)
+	{
+		for (int32_t i = (int32_t)ww_Max(0.0, x0); i <= (int32_t)ww_Min((double)(w->gridW - 1), x1); ++i)
+		{
+			uint32_t cell = (uint32_t)j * (uint32_t)w->gridW + (uint32_t)i;
+			for (uint32_t k = w->cellStart[cell]; k < w->cellStart[cell + 1]; ++k)
+			{
+				const wwCellEntry* e = w->cellUnits + k;
+				const wwUnit* v = w->units + e->unit;
+				if (e->moving || !v->alive || v->group == gi)
+					continue;
+				double dx = e->x - x, dy = e->y - y, m = hard + e->hard;
+				if (dx * dx + dy * dy < m * m)
+					return false;
+			}
+		}
+	}
+	return true;
+}
+
+// On arrival the slots stop following the anchor and are placed once, member by
+// member: a slot against a wall or a pillar, inside one, or on a unit standing there
+// moves to the nearest free spot (rings of half a hard radius, up to two spacings
+// out), so every member has a spot it can stand on and no two spots overlap.
+static void ww_SettleSlots(wwWorld* w, const wwLevel* level, uint32_t gi)
+{
+	wwGroup* g = w->groups + gi;
+	g->settled = 1;
+	uint32_t n = 0;
+	double hard = 0.0;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		const wwUnit* u = w->units + i;
+		if (u->alive && u->group == gi && u->order == WW_ORDER_FORMATION)
+		{
+			n++;
+			hard = ww_Max(hard, u->hard);
+		}
+	}
+	wwVec2* placed = n > 0 ? ww_Alloc(w->context, sizeof(wwVec2) * n) : NULL;
+	if (placed == NULL)
+		return; // nobody to place, or out of memory: the slots stay where the formation puts them
+	n = 0;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		wwUnit* u = w->units + i;
+		if (!u->alive || u->group != gi || u->order != WW_ORDER_FORMATION)
+			continue;
+		wwVec2 spot = ww_SlotPosition(g->anchorX, g->anchorY, g->facing, u->offX, u->offY);
+		if (!ww_SlotIsFree(w, level, gi, hard, placed, n, spot.x, spot.y))
+		{
+			double step = 0.5 * hard;
+			uint32_t rings = (uint32_t)ceil(2.0 * g->spacing / step);
+			bool found = false;
+			for (uint32_t r = 1; r <= rings && !found; ++r)
+			{
+				uint32_t around = 6u * r; // about one spot per step of arc
+				for (uint32_t k = 0; k < around && !found; ++k)
+				{
+					double a = 6.283185307179586 * (double)k / (double)around;
+					double x = spot.x + wwCos(a) * step * r, y = spot.y + wwSin(a) * step * r;
+					if (ww_SlotIsFree(w, level, gi, hard, placed, n, x, y))
+					{
+						spot = wwMakeVec2(x, y);
+						found = true;
+					}
+				}
+			}
+		}
+		placed[n++] = spot;
+		u->slotX = spot.x;
+		u->slotY = spot.y;
+	}
+	ww_Free(w->context, placed);
+}
+
+// Ticks after a group's arrival when a member still short of its slot may count as
+// arrived within two soft radii of it (it cannot get closer: it would jitter for ever).
+#define WW_LATE_ARRIVAL_TICKS 300
+
 void ww_UpdateGroups(wwWorld* w, const wwLevel* level)
 {
 	if (w->s.groupCount == 0)
@@ -529,22 +630,37 @@ void ww_UpdateGroups(wwWorld* w, const wwLevel* level)
 				ww_Reform(w, gi);
 			continue;
 		}
+		if (g->mode != WW_GROUP_ARRIVED)
+			g->settled = 0;
 		if (g->mode != WW_GROUP_FORMED && g->mode != WW_GROUP_ARRIVED)
 			continue;
-		// Slots follow the anchor and the facing.
+		if (g->mode == WW_GROUP_ARRIVED && !g->settled)
+		{
+			ww_SettleSlots(w, level, gi);
+			g->jamTicks = 0; // from here on: ticks since the group arrived
+		}
+		else if (g->mode == WW_GROUP_ARRIVED && g->jamTicks <= WW_LATE_ARRIVAL_TICKS)
+			g->jamTicks += 1;
+		// Slots follow the anchor and the facing (until they are settled on arrival).
 		double c = wwCos(g->facing), s = wwSin(g->facing);
 		for (uint32_t i = 0; i < w->s.unitCount; ++i)
 		{
 			wwUnit* u = w->units + i;
 			if (!u->alive || u->group != gi || u->order != WW_ORDER_FORMATION)
 				continue;
-			u->slotX = g->anchorX + c * u->offX - s * u->offY;
-			u->slotY = g->anchorY + s * u->offX + c * u->offY;
+			if (!g->settled)
+			{
+				u->slotX = g->anchorX + c * u->offX - s * u->offY;
+				u->slotY = g->anchorY + s * u->offX + c * u->offY;
+			}
 			u->slotSpeed = g->mode == WW_GROUP_FORMED ? g->speed : 0.0;
 			if (g->mode == WW_GROUP_ARRIVED && u->state == WW_UNIT_MOVING)
 			{
-				double dx = u->slotX - u->x, dy = u->slotY - u->y;
-				if (dx * dx + dy * dy <= u->arrive * u->arrive || (u->blockedTicks > 30 && dx * dx + dy * dy < 9.0 * u->soft * u->soft))
+				// At its slot; or held off it for a while close by (a unit that is not ours stands in
+				// the way); or, WW_LATE_ARRIVAL_TICKS after the group arrived, within two soft radii.
+				double dx = u->slotX - u->x, dy = u->slotY - u->y, d2 = dx * dx + dy * dy;
+				if (d2 <= u->arrive * u->arrive || (u->blockedTicks > 60 && d2 < u->soft * u->soft) ||
+					(g->jamTicks > WW_LATE_ARRIVAL_TICKS && d2 < 4.0 * u->soft * u->soft))
 				{
 					u->state = WW_UNIT_REACHED_GOAL;
 					u->predDirty = 1;
@@ -584,7 +700,9 @@ bool wwGroup_GetSlot(const wwContext* context, wwGroupId id, uint32_t index, wwV
 		const wwUnit* u = w->units + i;
 		if (u->alive && u->group == slot && u->groupIndex == index)
 		{
-			*out = ww_SlotPosition(g->anchorX, g->anchorY, g->facing, u->offX, u->offY);
+			// Settled on arrival: where the member really goes (moved off a wall, say).
+			*out = g->settled && u->order == WW_ORDER_FORMATION ? wwMakeVec2(u->slotX, u->slotY)
+																 : ww_SlotPosition(g->anchorX, g->anchorY, g->facing, u->offX, u->offY);
 			return true;
 		}
 	}

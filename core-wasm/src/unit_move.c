@@ -1439,6 +1439,59 @@ static void ww_NoteProgress(wwWorld* w, uint32_t slot, const wwSteer* wanted, do
 	u->predDirty = 1;
 }
 
+// ---- wall following: round an obstacle the path does not know about ----
+//
+// Paths run from portal to portal and are straight inside a sector, so a pillar (a
+// hole in the sector) or a jutting wall between a unit and its target stops it at the
+// wall, where sliding gives nothing (the way points straight into it). Such a unit
+// follows the wall for a while, keeping it on the side away from its way (the right on
+// a tie, and the same side again if it gets stuck again soon), then heads for its
+// target again; round a pillar it goes corner by corner.
+#define WW_WALL_FOLLOW_TICKS 40 // also the bound restore checks
+#define WW_WALL_MEMORY_TICKS 120
+
+static void ww_FollowWall(const wwLevel* level, wwUnit* u, wwSteer* st)
+{
+	if (u->wallMemory > 0)
+		u->wallMemory -= 1;
+	if (u->wallTicks == 0 && u->speed >= 0.3 * u->maxSpeed)
+		return; // moving freely: nothing to round
+	double ex = st->tx - u->x, ey = st->ty - u->y, dist = sqrt(ex * ex + ey * ey);
+	wwWallHit hit;
+	if (dist < u->hard || !ww_NearestWallWithin(level, wwMakeVec2(u->x, u->y), 1.25 * u->hard, NULL, &hit) || hit.distance <= 0.0)
+	{
+		u->wallTicks = 0;
+		return;
+	}
+	double nx = (u->x - hit.point.x) / hit.distance, ny = (u->y - hit.point.y) / hit.distance; // away from the wall
+	double into = -(ex * nx + ey * ny) / dist;
+	if (u->wallTicks == 0)
+	{
+		if (into < 0.7)
+			return; // the way runs along the wall or away from it: sliding does it
+		// The side nearer the way (the tangent with the larger share of it), unless we just followed one.
+		double right = ex * ny - ey * nx; // along (ny, -nx): the wall on the left
+		int8_t side = right > 0.05 * dist ? -1 : (right < -0.05 * dist ? 1 : -1);
+		u->wallSide = u->wallMemory > 0 && u->wallSide != 0 ? u->wallSide : side;
+		u->wallTicks = WW_WALL_FOLLOW_TICKS;
+	}
+	else if (into < 0.0)
+	{
+		u->wallTicks = 0; // the way leads off the wall now
+		u->wallMemory = WW_WALL_MEMORY_TICKS;
+		return;
+	}
+	u->wallTicks -= 1;
+	if (u->wallTicks == 0)
+		u->wallMemory = WW_WALL_MEMORY_TICKS;
+	// wallSide -1: the wall on our left, walk along (ny, -nx); +1: along (-ny, nx).
+	double tx = u->wallSide < 0 ? ny : -ny, ty = u->wallSide < 0 ? -nx : nx;
+	double look = dist > 2.0 * u->hard ? dist : 2.0 * u->hard;
+	st->tx = u->x + tx * look;
+	st->ty = u->y + ty * look;
+	st->arrive = false;
+}
+
 static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 {
 	wwUnit* u = w->units + slot;
@@ -1520,7 +1573,10 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 		u->veerTicks = 12; // oncoming traffic in sight: keep right
 	wwSteer wanted = st;
 	if (st.active && u->moveOut == 0) // a unit making way goes to its chosen free spot as planned
+	{
+		ww_FollowWall(level, u, &st);
 		ww_AvoidSteer(u, avoid, avoidCount, &st, sample);
+	}
 	wwKin k = { u->x, u->y, u->dirX, u->dirY, u->speed };
 	ww_Integrate(u, &k, &st, w->dt);
 	double mx = k.x - u->x, my = k.y - u->y;

@@ -975,7 +975,7 @@ static bool ww_CheckUnits(const wwWorldScalars* s, const wwUnit* units, const ww
 			  u.height > 0.0 && u.speed >= 0.0 && u.speedScale >= 0.0 && u.speedScale <= 1.0))
 			return false;
 		if (u.state > WW_UNIT_PATH_FAILED || u.order > WW_ORDER_FORMATION || u.patrolMode > 1 ||
-			(u.patrolStep != 1 && u.patrolStep != -1) || u.moveOut > 3 || u.avoiding > 1 || u.escapeTicks > 600 || u.predHead >= WW_PREDICTION_COUNT ||
+			(u.patrolStep != 1 && u.patrolStep != -1) || u.moveOut > 3 || u.avoiding > 1 || u.escapeTicks > 600 || u.wallTicks > 40 || u.wallSide < -1 || u.wallSide > 1 || u.predHead >= WW_PREDICTION_COUNT ||
 			u.fcorner > WW_MAX_PATH_POINTS)
 			return false;
 		if (u.group != WW_NO_INDEX && (u.group >= s->groupCount || !groups[u.group].alive))
@@ -1011,7 +1011,7 @@ static bool ww_CheckRest(const wwWorldScalars* s, const wwUnit* units, const wwG
 		if (!ww_AllFinite(&g, offsetof(wwGroup, brokenTick)) || g.mode > WW_GROUP_FAILED || g.cornerCount > WW_MAX_PATH_POINTS ||
 			g.cornerIndex > g.cornerCount || g.shape > WW_FORMATION_CUSTOM || g.slotCount > WW_MAX_FORMATION_SLOTS ||
 			(uint64_t)g.firstSlot + g.slotCount > s->slotOffsetCount ||
-			(g.narrowCorner != WW_NO_INDEX && g.narrowCorner > g.cornerCount) || g.pathPending > 1 || !(g.spacing > 0.0))
+			(g.narrowCorner != WW_NO_INDEX && g.narrowCorner > g.cornerCount) || g.pathPending > 1 || g.settled > 1 || !(g.spacing > 0.0))
 			return false;
 	}
 	for (uint32_t i = 0; i < s->collisionCount; ++i)

@@ -73,6 +73,10 @@ typedef struct wwUnit
 	uint8_t avoidPick;    // gap steering's last choice: 0 straight, else 1 + candidate (kept on the off tick)
 	uint8_t patrolMode;
 	int8_t patrolStep;    // +1 or -1 (ping-pong direction)
+	uint8_t wallTicks;    // ticks left of following a wall round an obstacle (WW_WALL_FOLLOW_TICKS at most)
+	uint8_t wallMemory;   // ticks left during which a new wall follow keeps the last side
+	int8_t wallSide;      // side of the last wall follow: -1 wall on the left, +1 on the right, 0 none yet
+	uint8_t pad;
 } wwUnit;
 
 // The unit's order points and its path to the current one. The counts come first, by
@@ -121,8 +125,8 @@ typedef struct wwGroup
 	uint32_t slotCount;     // custom slots given at creation
 	uint32_t breakCount;
 	uint32_t shape;
-	uint32_t jamTicks;      // consecutive ticks with members far behind their slots (formed)
-	uint32_t pad2;
+	uint32_t jamTicks;      // formed: consecutive ticks with members far behind their slots; arrived: ticks since arrival
+	uint32_t settled;       // arrived and the final slots are placed (ww_SettleSlots); 0 while moving
 	uint16_t generation;
 	uint8_t alive;
 	uint8_t mode;           // wwGroupMode
