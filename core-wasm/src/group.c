@@ -24,21 +24,30 @@ static wwGroupId ww_MakeGroupId(const wwWorld* w, uint32_t slot)
 	return id;
 }
 
-wwGroupId wwWorld_CreateGroup(wwContext* context, wwWorldId id, const wwGroupDef* def)
+// The rules of wwWorld_CreateGroup and wwGroup_SetDef: a known shape, finite positive
+// spacing and turn rate, a finite facing, and custom slots that are given and finite.
+static bool ww_GroupDefIsValid(const wwGroupDef* def)
 {
-	wwWorld* w = ww_GetWorld(context, id);
-	if (w == NULL || def == NULL || def->shape > WW_FORMATION_CUSTOM || !(def->spacing > 0.0) || !isfinite(def->spacing) ||
+	if (def == NULL || def->shape > WW_FORMATION_CUSTOM || !(def->spacing > 0.0) || !isfinite(def->spacing) ||
 		!(def->turnRate > 0.0) || !isfinite(def->turnRate) || !isfinite(def->facing) || def->slotCount > WW_MAX_FORMATION_SLOTS ||
 		(def->shape == WW_FORMATION_CUSTOM && (def->slots == NULL || def->slotCount == 0)))
-		return wwNullGroupId;
+		return false;
 	if (def->shape == WW_FORMATION_CUSTOM)
 	{
 		for (uint32_t i = 0; i < def->slotCount; ++i)
 		{
 			if (!isfinite(def->slots[i].x) || !isfinite(def->slots[i].y))
-				return wwNullGroupId;
+				return false;
 		}
 	}
+	return true;
+}
+
+wwGroupId wwWorld_CreateGroup(wwContext* context, wwWorldId id, const wwGroupDef* def)
+{
+	wwWorld* w = ww_GetWorld(context, id);
+	if (w == NULL || !ww_GroupDefIsValid(def))
+		return wwNullGroupId;
 	uint32_t slot = WW_NO_INDEX;
 	for (uint32_t i = 0; i < w->s.groupCount && slot == WW_NO_INDEX; ++i)
 	{
@@ -113,8 +122,31 @@ bool wwGroup_AddUnit(wwContext* context, wwGroupId gid, wwUnitId uid)
 	wwUnit* u = ww_GetUnit(context, uid, &wu);
 	if (g == NULL || u == NULL || w != wu)
 		return false;
-	u->group = gid.index1 - 1;
+	uint32_t slot = gid.index1 - 1;
+	if (u->group == slot)
+		return true;
+	if (u->group != WW_NO_INDEX)
+		wwGroup_RemoveUnit(context, ww_MakeGroupId(w, u->group), uid);
+	u->group = slot;
 	u->groupIndex = g->memberCount++;
+	return true;
+}
+
+bool wwGroup_RemoveUnit(wwContext* context, wwGroupId gid, wwUnitId uid)
+{
+	wwWorld* w;
+	wwWorld* wu;
+	wwGroup* g = ww_GetGroup(context, gid, &w);
+	wwUnit* u = ww_GetUnit(context, uid, &wu);
+	if (g == NULL || u == NULL || w != wu || u->group != (uint32_t)(gid.index1 - 1))
+		return false;
+	// A member the group was moving (to its slot, or to a re-form slot of a broken
+	// formation) has no order of its own left: it stops where it is.
+	bool moved = u->order == WW_ORDER_FORMATION || (g->mode == WW_GROUP_BROKEN && u->order == WW_ORDER_MOVE);
+	u->group = WW_NO_INDEX;
+	u->groupIndex = 0;
+	if (moved)
+		wwUnit_Stop(context, uid);
 	return true;
 }
 
@@ -155,6 +187,97 @@ static wwVec2 ww_SlotPosition(double ax, double ay, double facing, double ox, do
 	return wwMakeVec2(ax + c * ox - s * oy, ay + s * ox + c * oy);
 }
 
+// Gives the n members their offsets in the formation frame: the shape's slots in rank
+// (slot) order, or for a loose group where each stands now relative to (cx, cy). Sets
+// the group's width (extent across the facing plus the largest hard radius on each
+// side); returns the members laid out.
+static uint32_t ww_LayOut(wwWorld* w, uint32_t slot, double cx, double cy, uint32_t n)
+{
+	wwGroup* g = w->groups + slot;
+	uint32_t rank = 0;
+	double minY = INFINITY, maxY = -INFINITY, maxHard = 0.0;
+	double c = wwCos(g->facing), s = wwSin(g->facing);
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		wwUnit* u = w->units + i;
+		if (!u->alive || u->group != slot)
+			continue;
+		wwVec2 off;
+		if (g->shape == WW_FORMATION_NONE)
+		{
+			double rx = u->x - cx, ry = u->y - cy;
+			off = wwMakeVec2(c * rx + s * ry, -s * rx + c * ry);
+		}
+		else
+			off = ww_SlotOffset(w, g, rank, n);
+		u->offX = off.x;
+		u->offY = off.y;
+		minY = ww_Min(minY, off.y);
+		maxY = ww_Max(maxY, off.y);
+		maxHard = ww_Max(maxHard, u->hard);
+		rank++;
+	}
+	g->width = maxY - minY + 2.0 * maxHard;
+	return rank;
+}
+
+static uint32_t ww_MemberCount(const wwWorld* w, uint32_t slot)
+{
+	uint32_t n = 0;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+		n += w->units[i].alive && w->units[i].group == slot;
+	return n;
+}
+
+bool wwGroup_SetDef(wwContext* context, wwGroupId gid, const wwGroupDef* def)
+{
+	wwWorld* w;
+	wwGroup* g = ww_GetGroup(context, gid, &w);
+	if (g == NULL || !ww_GroupDefIsValid(def))
+		return false;
+	uint32_t slot = gid.index1 - 1;
+	if (def->shape == WW_FORMATION_CUSTOM && def->slotCount > g->slotCount)
+	{
+		// More custom slots than the group had: a new run at the end of the world's
+		// offsets (the old run stays unused; groups are few and edits rare).
+		uint32_t first = w->s.slotOffsetCount;
+		if (!ww_GrowArray(context, (void**)&w->slotOffsets, &w->slotOffsetCapacity, first + def->slotCount, sizeof(wwVec2)))
+			return false;
+		w->s.slotOffsetCount += def->slotCount;
+		g->firstSlot = first;
+	}
+	if (def->shape == WW_FORMATION_CUSTOM)
+	{
+		memcpy(w->slotOffsets + g->firstSlot, def->slots, sizeof(wwVec2) * def->slotCount);
+		g->slotCount = def->slotCount;
+	}
+	bool keepLoose = g->shape == WW_FORMATION_NONE && def->shape == WW_FORMATION_NONE;
+	g->shape = (uint32_t)def->shape;
+	g->spacing = def->spacing;
+	g->turnRate = def->turnRate;
+	if (g->mode == WW_GROUP_IDLE)
+	{
+		// No group order yet: the facing is still the initial one.
+		g->facing = def->facing;
+		g->targetFacing = def->facing;
+		return true;
+	}
+	if (g->mode == WW_GROUP_FAILED || keepLoose)
+		return true;
+	// A group order in progress: the members take their new slots at once.
+	ww_LayOut(w, slot, g->anchorX, g->anchorY, ww_MemberCount(w, slot));
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		wwUnit* u = w->units + i;
+		if (!u->alive || u->group != slot || u->order != WW_ORDER_FORMATION)
+			continue;
+		u->predDirty = 1;
+		if (g->mode == WW_GROUP_ARRIVED && u->state == WW_UNIT_REACHED_GOAL)
+			u->state = WW_UNIT_MOVING; // walk to the new slot
+	}
+	return true;
+}
+
 bool wwGroup_MoveTo(wwContext* context, wwGroupId gid, wwVec2 goal)
 {
 	wwWorld* w;
@@ -185,29 +308,12 @@ bool wwGroup_MoveTo(wwContext* context, wwGroupId gid, wwVec2 goal)
 	double toGoal = wwAtan2(goal.y - cy, goal.x - cx);
 	if (g->mode == WW_GROUP_IDLE && g->breakCount == 0 && g->shape == WW_FORMATION_NONE)
 		g->facing = toGoal;
-	// Offsets: the shape's slots in rank order, or (loose groups) where members stand now.
-	uint32_t rank = 0;
-	double minY = INFINITY, maxY = -INFINITY, maxHard = 0.0;
-	double c = wwCos(g->facing), s = wwSin(g->facing);
+	uint32_t rank = ww_LayOut(w, slot, cx, cy, n);
 	for (uint32_t i = 0; i < w->s.unitCount; ++i)
 	{
 		wwUnit* u = w->units + i;
 		if (!u->alive || u->group != slot)
 			continue;
-		wwVec2 off;
-		if (g->shape == WW_FORMATION_NONE)
-		{
-			double rx = u->x - cx, ry = u->y - cy;
-			off = wwMakeVec2(c * rx + s * ry, -s * rx + c * ry);
-		}
-		else
-			off = ww_SlotOffset(w, g, rank, n);
-		u->offX = off.x;
-		u->offY = off.y;
-		minY = ww_Min(minY, off.y);
-		maxY = ww_Max(maxY, off.y);
-		maxHard = ww_Max(maxHard, u->hard);
-		rank++;
 		u->order = WW_ORDER_FORMATION;
 		u->orderSerial += 1;
 		u->moveOut = 0;
@@ -217,7 +323,6 @@ bool wwGroup_MoveTo(wwContext* context, wwGroupId gid, wwVec2 goal)
 		w->paths[i].orderCount = 0;
 		w->paths[i].cornerCount = 0;
 	}
-	g->width = maxY - minY + 2.0 * maxHard;
 	g->memberCount = g->memberCount > rank ? g->memberCount : rank;
 	g->mode = WW_GROUP_WAITING_FOR_PATH;
 	g->pathPending = 1;

@@ -38,6 +38,9 @@
 // | ww_world_create_group      | (world, shape i32, spacing f64, turnRate f64, facing f64) -> group u32 | shape 0 none, 1 line, 2 box, 3 wedge |
 // | ww_group_add_unit          | (world, group, unit) -> i32                         | |
 // | ww_group_move_to           | (world, group, x f64, y f64) -> i32                 | |
+// | ww_group_remove_unit       | (world, group, unit) -> i32                         | live edit (wwGroup_RemoveUnit): 1 ok, 0 stale or not a member |
+// | ww_group_set_def           | (world, group, shape i32, spacing f64, turnRate f64, facing f64) -> i32 | live edit (wwGroup_SetDef), shapes as create_group; 1 ok |
+// | ww_world_destroy_group     | (world, group) -> i32                               | members leave (followers stop); 1 ok, 0 stale/0 |
 // | ww_world_step              | (world, ticks u32)                                  | ticks fixed steps |
 // | ww_world_unit_count        | (world) -> u32                                      | live units |
 // | ww_world_get_states        | (world, outPtr f64[8 cap], cap u32) -> u32          | per unit: x, y, heading, speed, state, sector, flags, unit handle; creation order |
@@ -413,6 +416,34 @@ WW_EXPORT("ww_group_add_unit") int32_t ww_group_add_unit(uint32_t world, uint32_
 WW_EXPORT("ww_group_move_to") int32_t ww_group_move_to(uint32_t world, uint32_t group, double x, double y)
 {
 	return wwGroup_MoveTo(g_context, ww_GroupOf(world, group), wwMakeVec2(x, y));
+}
+
+WW_EXPORT("ww_group_remove_unit") int32_t ww_group_remove_unit(uint32_t world, uint32_t group, uint32_t unit)
+{
+	return wwGroup_RemoveUnit(g_context, ww_GroupOf(world, group), ww_UnitOf(world, unit));
+}
+
+WW_EXPORT("ww_group_set_def")
+int32_t ww_group_set_def(uint32_t world, uint32_t group, int32_t shape, double spacing, double turnRate, double facing)
+{
+	wwGroupDef def = wwDefaultGroupDef();
+	if (shape < 0 || shape > WW_FORMATION_WEDGE)
+		return 0;
+	def.shape = (wwFormationShape)shape;
+	def.spacing = spacing;
+	def.turnRate = turnRate;
+	def.facing = facing;
+	return wwGroup_SetDef(g_context, ww_GroupOf(world, group), &def);
+}
+
+WW_EXPORT("ww_world_destroy_group") int32_t ww_world_destroy_group(uint32_t world, uint32_t group)
+{
+	wwGroupId id = ww_GroupOf(world, group);
+	wwGroupState state;
+	if (!wwGroup_GetState(g_context, id, &state))
+		return 0;
+	wwWorld_DestroyGroup(g_context, id);
+	return 1;
 }
 
 WW_EXPORT("ww_world_step") void ww_world_step(uint32_t world, uint32_t ticks)

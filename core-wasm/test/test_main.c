@@ -10,6 +10,7 @@ int test_units(void);
 int test_path(void);
 int test_world(void);
 int test_preview(void);
+int test_group(void);
 int test_patch(void);
 
 int main(void)
@@ -23,6 +24,7 @@ int main(void)
 	RUN_TEST(test_path);
 	RUN_TEST(test_world);
 	RUN_TEST(test_preview);
+	RUN_TEST(test_group);
 	RUN_TEST(test_patch);
 	printf("all tests passed\n");
 	return 0;

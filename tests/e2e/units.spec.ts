@@ -254,3 +254,57 @@ test("groups selected units into a box formation, gives the group a one-point ro
   await page.keyboard.press("Control+z");
   await expect.poll(async () => (await getDocument(page)).groups).toBeUndefined();
 });
+
+test("groups units while the preview plays: the tick goes on, and the group's route moves them as a formation that arrives", async ({ page }) => {
+  const starts = [{ x: 48, y: 96 }, { x: 96, y: 96 }, { x: 48, y: 160 }, { x: 96, y: 160 }];
+  await openLevel(page, twoRooms(starts.map((p) => ({ ...p, angle: 0, type: "unit" }))));
+  await page.keyboard.press("t");
+  await page.locator("#preview-start").click();
+  await expect.poll(async () => (await preview(page))?.units.length).toBe(4);
+  await page.locator("#preview-play").click();
+  await expect.poll(async () => (await preview(page))?.tick ?? 0).toBeGreaterThan(60);
+  const before = (await preview(page))!.tick;
+
+  // Box-select the four units where they stand in the preview, then group them in a box.
+  const boxFrom = await pageOf(page, { x: 16, y: 72 }), boxTo = await pageOf(page, { x: 116, y: 184 });
+  await page.mouse.move(boxFrom.x, boxFrom.y);
+  await page.mouse.down();
+  await page.mouse.move(boxTo.x, boxTo.y, { steps: 4 });
+  await page.mouse.up();
+  const members = units(await getDocument(page)).map((u) => u.index);
+  await expect.poll(() => page.evaluate(() => window.wrightwood.selection().things)).toEqual(members);
+  await page.locator("#group-shape").selectOption("box");
+  await page.locator("#group-spacing").fill("40");
+  await page.locator("#group-spacing").press("Tab");
+  await page.locator('[data-group="make"]').click();
+  expect((await getDocument(page)).groups).toEqual([{ id: 1, formation: { shape: "box", spacing: 40 } }]);
+  await expect.poll(async () => (await preview(page))?.lastEdit).toMatchObject({ groups: 1, regrouped: 4, added: 0, removed: 0, restarted: false, errors: [] });
+  expect((await preview(page))!.tick).toBeGreaterThanOrEqual(before);
+
+  // The group's one-point route, drawn while it plays, moves the four formed: they arrive together.
+  const goal = { x: 320, y: 64 };
+  await page.locator('[data-order="route"]').click();
+  await click(page, goal);
+  await page.keyboard.press("Enter");
+  expect((await getDocument(page)).groups![0].order).toEqual({ kind: "move", to: goal });
+  const ticks: number[] = [];
+  await expect
+    .poll(
+      async () => {
+        const p = (await preview(page))!;
+        ticks.push(p.tick);
+        return p.units.map((u) => u.state);
+      },
+      { timeout: 40_000 },
+    )
+    .toEqual(["ReachedGoal", "ReachedGoal", "ReachedGoal", "ReachedGoal"]);
+  expect(Math.min(...ticks)).toBeGreaterThanOrEqual(before); // never back to tick 0: no restart
+  expect((await preview(page))!.lastEdit).toMatchObject({ groups: 1, restarted: false, errors: [] });
+  const end = (await preview(page))!;
+  for (const u of end.units) expect(Math.hypot(u.x - goal.x, u.y - goal.y)).toBeLessThan(80);
+  for (let i = 0; i < end.units.length; i++) {
+    for (let j = i + 1; j < end.units.length; j++) {
+      expect(Math.hypot(end.units[i].x - end.units[j].x, end.units[i].y - end.units[j].y)).toBeGreaterThan(24);
+    }
+  }
+});

@@ -269,8 +269,23 @@ bool wwUnit_GetInfo(const wwContext* context, wwUnitId unit, wwUnitInfo* out);
 
 /// Groups and formations. A unit belongs to at most one group.
 wwGroupId wwWorld_CreateGroup(wwContext* context, wwWorldId world, const wwGroupDef* def);
+/// Destroy a group; its members leave it (those it was moving in formation stop).
+/// Stale ids are ignored.
 void wwWorld_DestroyGroup(wwContext* context, wwGroupId group);
+/// Join a group (leaving any other); the unit keeps its own order until the next
+/// wwGroup_MoveTo. False for stale ids or a unit of another world.
 bool wwGroup_AddUnit(wwContext* context, wwGroupId group, wwUnitId unit);
+/// Leave the group (a live edit: everything else about the unit is kept). A member the
+/// group was moving (following its slot, or going to a re-form slot of a broken
+/// formation) stops where it is, as wwUnit_Stop. The other members keep their slots
+/// until the next wwGroup_MoveTo. False for stale ids or a unit not in this group.
+bool wwGroup_RemoveUnit(wwContext* context, wwGroupId group, wwUnitId unit);
+/// Change a group's shape, spacing, turn rate and custom slots in place (a live edit;
+/// the same rules as wwWorld_CreateGroup). Kept: anchor, path, mode, members. A group
+/// with no order yet also takes def->facing; a group order in progress keeps its
+/// facing and its members take their new slots at once (arrived members walk to them);
+/// a loose group that stays loose keeps its offsets. False for a stale id or a bad def.
+bool wwGroup_SetDef(wwContext* context, wwGroupId group, const wwGroupDef* def);
 /// Order the whole group: formations move formed, break at gaps narrower than their
 /// width and re-form beyond; loose groups keep their members together.
 bool wwGroup_MoveTo(wwContext* context, wwGroupId group, wwVec2 goal);

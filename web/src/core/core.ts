@@ -46,6 +46,9 @@ export interface CoreExports {
   ww_world_create_group(world: number, shape: number, spacing: number, turnRate: number, facing: number): number;
   ww_group_add_unit(world: number, group: number, unit: number): number;
   ww_group_move_to(world: number, group: number, x: number, y: number): number;
+  ww_group_remove_unit(world: number, group: number, unit: number): number;
+  ww_group_set_def(world: number, group: number, shape: number, spacing: number, turnRate: number, facing: number): number;
+  ww_world_destroy_group(world: number, group: number): number;
   ww_world_step(world: number, ticks: number): void;
   ww_world_unit_count(world: number): number;
   ww_world_get_states(world: number, outPtr: number, capacity: number): number;

@@ -1,7 +1,8 @@
 // The editor preview's worker-free logic over the real wasm core, in Node:
-// history scrubbing is exact, live edits apply without a restart.
+// history scrubbing is exact, live edits (groups included) apply without a restart.
 import { describe, expect, it } from "vitest";
 import { loadCoreNode } from "../core/node";
+import { groupUnits, setGroupFormation, setGroupOrder, ungroupUnits } from "../editor/thingOps";
 import { createRoomLevel } from "../level/create";
 import type { LevelDocument, Thing } from "../level/types";
 import { PreviewSession, SNAPSHOT_INTERVAL } from "./preview";
@@ -212,5 +213,103 @@ describe("PreviewSession live edits", () => {
     session.order([0], { kind: "move", to: { x: 100, y: 40 } }, true);
     expect(session.inspect(0)!.order).toEqual({ kind: "waypoints", points: [{ x: 460, y: 200 }, { x: 460, y: 40 }, { x: 100, y: 40 }] });
     expect(session.inspect(0)!.previewOrder).toBe(true);
+  });
+});
+
+describe("PreviewSession live group edits", () => {
+  /** The slots (x y) of units 0..n-1 from the overlays. */
+  const slotsOf = (session: PreviewSession, n: number) => {
+    const slots = session.overlays().slots;
+    return Array.from({ length: n }, (_, i) => ({ x: slots[2 * i], y: slots[2 * i + 1] }));
+  };
+  const distance = (a: { x: number; y: number }, b: { x: number; y: number }) => Math.hypot(a.x - b.x, a.y - b.y);
+
+  it("grouping units while playing keeps the tick and every unit; the group's order then moves them formed", async () => {
+    const level = roomsWith(unit(48, 64), unit(48, 128), unit(48, 192), unit(200, 40, { order: { kind: "move", to: { x: 460, y: 40 } } }));
+    const session = new PreviewSession(await loadCoreNode(), level);
+    session.advance(60);
+    const walker = stateOf(session, 3);
+    const grouped = groupUnits(level, [1, 2, 3], { shape: "line", spacing: 32 });
+    if (!grouped.ok) throw new Error(grouped.message);
+    let report = session.applyDocument(grouped.doc);
+    expect(report).toMatchObject({ groups: 1, regrouped: 3, added: 0, removed: 0, restarted: false, errors: [] });
+    expect(session.tick).toBe(60);
+    expect(stateOf(session, 3).x).toBe(walker.x);
+    expect(session.inspect(0)!.info.group).not.toBe(0);
+
+    const ordered = setGroupOrder(grouped.doc, 1, { x: 320, y: 64 });
+    if (!ordered.ok) throw new Error(ordered.message);
+    report = session.applyDocument(ordered.doc);
+    expect(report).toMatchObject({ groups: 1, restarted: false, errors: [] });
+    expect(session.tick).toBe(60);
+    expect(session.inspect(0)!.info.orderKind).toBe("formation");
+    session.advance(60 * 20);
+    // A line across the way: the slots 32 apart about the goal, each member on its slot.
+    const slots = slotsOf(session, 3);
+    expect(distance(slots[0], slots[1])).toBeCloseTo(32, 6);
+    expect(distance(slots[1], { x: 320, y: 64 })).toBeLessThan(1e-6);
+    // Arrived (the crowded-goal rule lets a member stop near its slot: within its hard radius here).
+    for (let i = 0; i < 3; i++) {
+      expect(stateOf(session, i).state).toBe(UnitState.ReachedGoal);
+      expect(distance(stateOf(session, i), slots[i])).toBeLessThanOrEqual(16);
+    }
+    session.destroy();
+  });
+
+  it("a formation edit while the group moves takes effect at once; scrubbing after it is exact", async () => {
+    const level = roomsWith(
+      unit(48, 64, { unit: { group: "g" } }),
+      unit(48, 112, { unit: { group: "g" } }),
+      unit(48, 160, { unit: { group: "g" } }),
+      unit(48, 208, { unit: { group: "g" } }),
+    );
+    level.groups = [{ id: "g", formation: { shape: "line", spacing: 32 }, order: { kind: "move", to: { x: 180, y: 100 } } }];
+    const session = new PreviewSession(await loadCoreNode(), level);
+    session.advance(60);
+    const edited = setGroupFormation(level, "g", { shape: "box", spacing: 40 });
+    if (!edited.ok) throw new Error(edited.message);
+    const report = session.applyDocument(edited.doc);
+    expect(report).toMatchObject({ groups: 1, regrouped: 0, updated: 0, restarted: false, errors: [] });
+    expect(session.tick).toBe(60);
+    // A box of four: a square of side 40, diagonals 40 * sqrt 2.
+    const slots = slotsOf(session, 4);
+    expect(distance(slots[0], slots[1])).toBeCloseTo(40, 6);
+    expect(distance(slots[0], slots[2])).toBeCloseTo(40, 6);
+    expect(distance(slots[0], slots[3])).toBeCloseTo(40 * Math.SQRT2, 6);
+    session.advance(60 * 20);
+    const arrived = slotsOf(session, 4);
+    for (let i = 0; i < 4; i++) {
+      expect(stateOf(session, i).state).toBe(UnitState.ReachedGoal);
+      expect(distance(stateOf(session, i), arrived[i])).toBeLessThanOrEqual(16);
+    }
+    const hash = session.hash();
+    session.scrubTo(70);
+    expect(session.scrubTo(60 + 60 * 20)).toBe(60 + 60 * 20);
+    expect(session.hash()).toBe(hash);
+    session.destroy();
+  });
+
+  it("ungrouping a member of a moving formation stops it in place; the empty group is removed", async () => {
+    const level = roomsWith(unit(48, 96, { unit: { group: 1 } }), unit(48, 160, { unit: { group: 1 } }));
+    level.groups = [{ id: 1, formation: { shape: "line", spacing: 40 }, order: { kind: "move", to: { x: 320, y: 64 } } }];
+    const session = new PreviewSession(await loadCoreNode(), level);
+    session.advance(120);
+    const one = ungroupUnits(level, [1]);
+    if (!one.ok) throw new Error(one.message);
+    expect(session.applyDocument(one.doc)).toMatchObject({ regrouped: 1, groups: 1, restarted: false, errors: [] });
+    const leaver = stateOf(session, 0);
+    const stayer = stateOf(session, 1);
+    session.advance(60);
+    expect(stateOf(session, 0).speed).toBe(0);
+    expect(stateOf(session, 0).state).toBe(UnitState.Idle);
+    expect(distance(stateOf(session, 0), leaver)).toBeLessThan(32); // braked where it was
+    expect(distance(stateOf(session, 1), stayer)).toBeGreaterThan(32); // the rest of the group goes on
+    const both = ungroupUnits(one.doc, [2]);
+    if (!both.ok) throw new Error(both.message);
+    expect(both.doc.groups ?? []).toEqual([]);
+    expect(session.applyDocument(both.doc)).toMatchObject({ regrouped: 1, groups: 1, restarted: false, errors: [] });
+    expect(session.tick).toBe(180);
+    expect(session.inspect(1)!.info.group).toBe(0);
+    session.destroy();
   });
 });

@@ -8,7 +8,7 @@
 
 import type { Core } from "../core/core";
 import { packLevel } from "../level/pack";
-import type { GroupId, LevelDocument, OrderPoint, Thing, UnitOrder } from "../level/types";
+import type { GroupId, LevelDocument, OrderPoint, Thing, UnitGroup, UnitOrder } from "../level/types";
 import { Simulation, SimulationError, STATE_STRIDE, StateField, type UnitInfo } from "./simulation";
 
 /** Ticks between two snapshots of the history ring. */
@@ -44,7 +44,11 @@ export interface LiveEditReport {
   removed: number;
   /** Units given their edited document order. */
   reordered: number;
-  /** The preview had to start again (groups changed); the tick went back to 0. */
+  /** Groups created, removed, given a new formation or a new group order, in place. */
+  groups: number;
+  /** Units that joined, left or changed group in place. */
+  regrouped: number;
+  /** The preview had to start again (the core refused a unit); the tick went back to 0. */
   restarted: boolean;
   /** Edits the core refused; the preview keeps the previous values for those. */
   errors: string[];
@@ -214,12 +218,8 @@ export class PreviewSession {
    * given. Only a change to the groups starts the preview again.
    */
   applyDocument(next: LevelDocument): LiveEditReport {
-    const report: LiveEditReport = { geometry: false, updated: 0, added: 0, removed: 0, reordered: 0, restarted: false, errors: [] };
+    const report: LiveEditReport = { geometry: false, updated: 0, added: 0, removed: 0, reordered: 0, groups: 0, regrouped: 0, restarted: false, errors: [] };
     const previous = this.document;
-    if (JSON.stringify(previous.groups ?? []) !== JSON.stringify(next.groups ?? [])) {
-      this.restartWith(next, previous, report);
-      return report;
-    }
     const bytes = packLevel(next);
     if (!sameBytes(bytes, this.levelBytes)) {
       try {
@@ -231,8 +231,24 @@ export class PreviewSession {
       }
     }
     try {
+      // New groups first (units may join them), gone groups last (their members have left).
+      const before = groupsById(previous);
+      const after = groupsById(next);
+      for (const [key, group] of after) {
+        const old = before.get(key);
+        if (!old) this.simulation.createGroup(group);
+        else if (JSON.stringify(old.formation ?? null) !== JSON.stringify(group.formation ?? null)) this.simulation.setGroupFormation(group);
+        else continue;
+        report.groups++;
+      }
       this.applyUnitEdits(unitThings(previous), unitThings(next), report);
+      for (const [key, group] of before) {
+        if (after.has(key)) continue;
+        this.simulation.destroyGroup(group.id);
+        report.groups++;
+      }
       this.document = next;
+      this.applyGroupOrders(previous, next, report);
     } catch (error) {
       // A unit the core refuses cannot be left out (units are numbered as in
       // the document): run the edited document from the start, else keep the
@@ -241,7 +257,7 @@ export class PreviewSession {
       this.restartWith(next, previous, report);
       return report;
     }
-    const changed = report.geometry || report.updated + report.added + report.removed + report.reordered > 0;
+    const changed = report.geometry || report.updated + report.added + report.removed + report.reordered + report.groups + report.regrouped > 0;
     if (changed) this.clearHistory();
     return report;
   }
@@ -434,14 +450,23 @@ export class PreviewSession {
 
   private editUnit(unit: number, old: Thing, next: UnitThing, report: LiveEditReport): void {
     const thing = next.thing;
-    const moved = old.x !== thing.x || old.y !== thing.y || old.angle !== thing.angle || old.unit?.group !== thing.unit?.group;
+    const moved = old.x !== thing.x || old.y !== thing.y || old.angle !== thing.angle;
     if (moved) {
-      // A unit dragged to a new place (or into another group) starts again from there.
+      // A unit dragged to a new place starts again from there.
       this.remove(unit, report);
       this.add(unit, next, report);
       return;
     }
-    if (JSON.stringify(old.unit ?? {}) !== JSON.stringify(thing.unit ?? {})) {
+    if (old.unit?.group !== thing.unit?.group) {
+      // Grouped, ungrouped or regrouped: in place (a member its group moved stops).
+      try {
+        this.simulation.setUnitGroup(unit, old.unit?.group, thing.unit?.group);
+        report.regrouped++;
+      } catch (error) {
+        report.errors.push((error as Error).message);
+      }
+    }
+    if (movementKey(old) !== movementKey(thing)) {
       try {
         this.simulation.setUnitFields(unit, thing);
         report.updated++;
@@ -474,6 +499,41 @@ export class PreviewSession {
     this.orders.splice(unit, 0, entry.thing.order);
     this.previewOrdered = shiftIndices(this.previewOrdered, unit - 1, 1);
     report.added++;
+  }
+
+  /**
+   * Group orders of the edited document, given now: a new or changed order; the
+   * same order again when the group's members changed (so newcomers move formed
+   * too). A cleared order gives the members their own document orders (none: stop).
+   */
+  private applyGroupOrders(previous: LevelDocument, next: LevelDocument, report: LiveEditReport): void {
+    const before = groupsById(previous);
+    const oldMembers = groupMembers(previous);
+    const newMembers = groupMembers(next);
+    const list = unitThings(next);
+    for (const [key, group] of groupsById(next)) {
+      const old = before.get(key);
+      const members = newMembers.get(key) ?? [];
+      const orderChanged = JSON.stringify(old?.order ?? null) !== JSON.stringify(group.order ?? null);
+      const membersChanged = (oldMembers.get(key) ?? []).join() !== members.join();
+      if (group.order && members.length > 0 && (orderChanged || membersChanged)) {
+        try {
+          this.giveGroupMove(group.id, members, group.order.to);
+          for (const unit of members) this.previewOrdered.delete(unit);
+          report.groups++;
+        } catch (error) {
+          report.errors.push((error as Error).message);
+        }
+      } else if (!group.order && old?.order && orderChanged) {
+        for (const unit of members) {
+          const order = list[unit].thing.order;
+          this.simulation.giveOrder(unit, order);
+          this.orders[unit] = order;
+          this.previewOrdered.delete(unit);
+        }
+        report.groups++;
+      }
+    }
   }
 
   private appended(unit: number, order: UnitOrder): UnitOrder {
@@ -530,9 +590,37 @@ function unitThings(document: LevelDocument): UnitThing[] {
   return list;
 }
 
-/** Where a unit starts: moving it (or changing its group) re-creates it. */
+/** Where a unit starts: moving it re-creates it (changing its group does not). */
 function placeKey(thing: Thing): string {
-  return JSON.stringify([thing.x, thing.y, thing.angle, thing.unit?.group ?? null]);
+  return JSON.stringify([thing.x, thing.y, thing.angle]);
+}
+
+/** A unit's movement fields (its `unit` without the group): a change is set in place with ww_unit_set_def. */
+function movementKey(thing: Thing): string {
+  const fields = { ...thing.unit };
+  delete fields.group;
+  return JSON.stringify(fields);
+}
+
+/** The document's groups by the key the core mapping uses (1 and "1" differ). */
+function groupsById(document: LevelDocument): Map<string, UnitGroup> {
+  return new Map((document.groups ?? []).map((group) => [groupId(group.id), group]));
+}
+
+/** Unit indices (document order) of each group's members. */
+function groupMembers(document: LevelDocument): Map<string, number[]> {
+  const members = new Map<string, number[]>();
+  unitThings(document).forEach((entry, unit) => {
+    const group = entry.thing.unit?.group;
+    if (group === undefined) return;
+    const key = groupId(group);
+    members.set(key, [...(members.get(key) ?? []), unit]);
+  });
+  return members;
+}
+
+function groupId(id: GroupId): string {
+  return typeof id === "number" ? `n${id}` : `s${id}`;
 }
 
 function sameBytes(a: Uint8Array, b: Uint8Array): boolean {

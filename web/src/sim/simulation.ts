@@ -301,6 +301,45 @@ export class Simulation {
     }
   }
 
+  /** Creates a document group (no members yet) for live edits; throws when the core refuses it. */
+  createGroup(group: UnitGroup): void {
+    this.check();
+    this.groupHandles.set(groupKey(group.id), createGroup(this.raw(), this.world, group));
+  }
+
+  /** Changes a group's formation in place (ww_group_set_def): a moving formation takes its new slots at once. */
+  setGroupFormation(group: UnitGroup): void {
+    this.check();
+    const f = formationArgs(group);
+    if (!this.raw().ww_group_set_def(this.world, this.groupHandle(group.id), f.shape, f.spacing, f.turnRate, f.facing)) {
+      throw new SimulationError(`the core refused the edited formation of group ${JSON.stringify(group.id)}`);
+    }
+  }
+
+  /** Destroys a document group; its members leave it (those it moved in formation stop). */
+  destroyGroup(id: GroupId): void {
+    this.check();
+    this.raw().ww_world_destroy_group(this.world, this.groupHandle(id));
+    this.groupHandles.delete(groupKey(id));
+  }
+
+  /** Moves unit i from group `from` to group `to` (undefined: none), keeping its state. */
+  setUnitGroup(unit: number, from: GroupId | undefined, to: GroupId | undefined): void {
+    this.check();
+    const e = this.raw();
+    const handle = this.units[unit];
+    if (from !== undefined && this.groupHandles.has(groupKey(from))) e.ww_group_remove_unit(this.world, this.groupHandle(from), handle);
+    if (to !== undefined && !e.ww_group_add_unit(this.world, this.groupHandle(to), handle)) {
+      throw new SimulationError(`the core refused unit ${unit} joining group ${JSON.stringify(to)}`);
+    }
+  }
+
+  private groupHandle(id: GroupId): number {
+    const handle = this.groupHandles.get(groupKey(id));
+    if (handle === undefined) throw new SimulationError(`the preview has no group ${JSON.stringify(id)}`);
+    return handle;
+  }
+
   /** Unit i's path corners not yet reached, x y pairs, the next one first. */
   unitPath(unit: number): Float64Array {
     return this.readPoints((ptr) => this.raw().ww_unit_get_path(this.world, this.units[unit], ptr, PATH_CAPACITY), PATH_CAPACITY);
@@ -402,15 +441,20 @@ function groupKey(id: GroupId): string {
   return typeof id === "number" ? `n${id}` : `s${id}`;
 }
 
-function createGroup(e: CoreExports, world: number, group: UnitGroup): number {
+/** ww_world_create_group's and ww_group_set_def's numbers for a document group. */
+function formationArgs(group: UnitGroup): { shape: number; spacing: number; turnRate: number; facing: number } {
   const f = group.formation;
-  const handle = e.ww_world_create_group(
-    world,
-    f ? FORMATION_SHAPES[f.shape] : FORMATION_SHAPES.none,
-    f?.spacing ?? GROUP_DEFAULTS.spacing,
-    f?.turnRate ?? GROUP_DEFAULTS.turnRate,
-    (f?.facing ?? 0) * DEGREES,
-  );
+  return {
+    shape: f ? FORMATION_SHAPES[f.shape] : FORMATION_SHAPES.none,
+    spacing: f?.spacing ?? GROUP_DEFAULTS.spacing,
+    turnRate: f?.turnRate ?? GROUP_DEFAULTS.turnRate,
+    facing: (f?.facing ?? 0) * DEGREES,
+  };
+}
+
+function createGroup(e: CoreExports, world: number, group: UnitGroup): number {
+  const f = formationArgs(group);
+  const handle = e.ww_world_create_group(world, f.shape, f.spacing, f.turnRate, f.facing);
   if (handle === 0) throw new SimulationError(`the core refused group ${JSON.stringify(group.id)}`);
   return handle;
 }

@@ -348,8 +348,8 @@ export class UnitPreview {
         if (report.errors.length) {
           this.errors.push(...report.errors);
           this.host.showError(`Preview: ${report.errors.join("; ")}.`);
-        } else if (report.restarted) {
-          this.host.setStatus("The groups changed, so the preview started again at tick 0.");
+        } else if (report.groups + report.regrouped > 0) {
+          this.host.setStatus(`Preview: the group edit applied at tick ${this.frame?.tick ?? 0} (${report.groups} group change${report.groups === 1 ? "" : "s"}, ${report.regrouped} unit${report.regrouped === 1 ? "" : "s"} regrouped).`);
         }
         this.syncOptions();
       },

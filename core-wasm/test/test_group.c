@@ -1,0 +1,246 @@
+// Live group edits (the editor preview): wwGroup_SetDef, wwGroup_RemoveUnit,
+// wwGroup_AddUnit on a moving group, wwWorld_DestroyGroup, and stale ids.
+#include "unit_fixture.h"
+
+// Four units in a line formation, ordered to (goalX, 60), stepped `ticks`.
+static wwGroupId lineOfFour(UnitFixture* f, wwUnitId* units, double goalX, int ticks)
+{
+	wwGroupDef gd = wwDefaultGroupDef();
+	gd.shape = WW_FORMATION_LINE;
+	gd.spacing = 1.5;
+	gd.turnRate = 3.0;
+	wwGroupId g = wwWorld_CreateGroup(f->context, f->world, &gd);
+	for (int i = 0; i < 4; ++i)
+	{
+		wwUnitDef d = smallUnit(20 + i * 1.5, 20);
+		d.group = g;
+		units[i] = wwWorld_CreateUnit(f->context, f->world, &d);
+	}
+	wwGroup_MoveTo(f->context, g, wwMakeVec2(goalX, 60));
+	stepN(f, ticks);
+	return g;
+}
+
+// A moving line becomes a box in place: anchor, facing, tick kept; the members'
+// slots are the box's at once, and the box arrives at the goal.
+static int testSetDefReshapesMovingFormation(void)
+{
+	UnitFixture f = openRoom(120, 120);
+	wwUnitId units[4];
+	wwGroupId g = lineOfFour(&f, units, 80, 90);
+	wwGroupState before;
+	ENSURE(wwGroup_GetState(f.context, g, &before));
+	ENSURE_EQ_INT(before.mode, WW_GROUP_FORMED);
+
+	wwGroupDef box = wwDefaultGroupDef();
+	box.shape = WW_FORMATION_BOX;
+	box.spacing = 2.0;
+	box.turnRate = 3.0;
+	box.facing = 1.0; // ignored: the order in progress keeps its facing
+	ENSURE(wwGroup_SetDef(f.context, g, &box));
+	wwGroupState after;
+	ENSURE(wwGroup_GetState(f.context, g, &after));
+	ENSURE_NEAR(after.anchor.x, before.anchor.x, 0.0);
+	ENSURE_NEAR(after.anchor.y, before.anchor.y, 0.0);
+	ENSURE_NEAR(after.facing, before.facing, 0.0);
+	ENSURE_EQ_INT(after.mode, WW_GROUP_FORMED);
+	ENSURE_EQ_INT(wwWorld_GetCounters(f.context, f.world).tick, 90);
+
+	// Box of 4: 2 x 2 at spacing 2, offsets (+-1, +-1) in the formation frame.
+	double c = wwCos(after.facing), s = wwSin(after.facing);
+	for (uint32_t i = 0; i < 4; ++i)
+	{
+		double ox = (i < 2 ? 1.0 : -1.0), oy = (i % 2 == 0 ? 1.0 : -1.0);
+		wwVec2 slot;
+		ENSURE(wwGroup_GetSlot(f.context, g, i, &slot));
+		ENSURE_NEAR(slot.x, after.anchor.x + c * ox - s * oy, 1e-9);
+		ENSURE_NEAR(slot.y, after.anchor.y + s * ox + c * oy, 1e-9);
+	}
+
+	stepN(&f, 3000);
+	ENSURE(wwGroup_GetState(f.context, g, &after));
+	ENSURE_EQ_INT(after.mode, WW_GROUP_ARRIVED);
+	for (uint32_t i = 0; i < 4; ++i)
+	{
+		wwVec2 slot;
+		ENSURE(wwGroup_GetSlot(f.context, g, i, &slot));
+		ENSURE(distanceTo(&f, units[i], slot.x, slot.y) < 1.0);
+	}
+
+	// An arrived box respaced: the members walk to the wider slots.
+	box.spacing = 3.0;
+	ENSURE(wwGroup_SetDef(f.context, g, &box));
+	stepN(&f, 600);
+	for (uint32_t i = 0; i < 4; ++i)
+	{
+		wwVec2 slot;
+		ENSURE(wwGroup_GetSlot(f.context, g, i, &slot));
+		ENSURE(distanceTo(&f, units[i], slot.x, slot.y) < 1.0);
+		ENSURE_NEAR(distanceTo(&f, units[i], 80, 60), 1.5 * sqrt(2.0), 1.0);
+	}
+	closeFixture(&f);
+	return 0;
+}
+
+// A bad def is refused and changes nothing; an idle group takes the new facing.
+static int testSetDefRefusesAndSetsIdleFacing(void)
+{
+	UnitFixture f = openRoom(120, 120);
+	wwGroupDef gd = wwDefaultGroupDef();
+	wwGroupId g = wwWorld_CreateGroup(f.context, f.world, &gd);
+	wwGroupDef bad = gd;
+	bad.spacing = 0.0;
+	ENSURE(!wwGroup_SetDef(f.context, g, &bad));
+	bad = gd;
+	bad.turnRate = NAN;
+	ENSURE(!wwGroup_SetDef(f.context, g, &bad));
+	bad = gd;
+	bad.shape = WW_FORMATION_CUSTOM; // no slots
+	ENSURE(!wwGroup_SetDef(f.context, g, &bad));
+	ENSURE(!wwGroup_SetDef(f.context, g, NULL));
+	wwGroupState state;
+	ENSURE(wwGroup_GetState(f.context, g, &state));
+	ENSURE_NEAR(state.facing, 0.0, 0.0);
+
+	wwGroupDef turned = gd;
+	turned.facing = 1.25;
+	ENSURE(wwGroup_SetDef(f.context, g, &turned));
+	ENSURE(wwGroup_GetState(f.context, g, &state));
+	ENSURE_NEAR(state.facing, 1.25, 0.0);
+
+	// Custom slots: more than before grow the world's offsets; the slot is used.
+	wwVec2 slots[2] = { { 0.0, 0.0 }, { -3.0, 0.0 } };
+	wwGroupDef custom = gd;
+	custom.shape = WW_FORMATION_CUSTOM;
+	custom.slots = slots;
+	custom.slotCount = 2;
+	ENSURE(wwGroup_SetDef(f.context, g, &custom));
+	closeFixture(&f);
+	return 0;
+}
+
+// A member leaving a moving formation stops where it is; the others go on.
+static int testRemoveUnitStopsFollower(void)
+{
+	UnitFixture f = openRoom(120, 120);
+	wwUnitId units[4];
+	wwGroupId g = lineOfFour(&f, units, 100, 90);
+	ENSURE(wwGroup_RemoveUnit(f.context, g, units[3]));
+	ENSURE(!wwGroup_RemoveUnit(f.context, g, units[3])); // not a member any more
+	wwUnitInfo info;
+	ENSURE(wwUnit_GetInfo(f.context, units[3], &info));
+	ENSURE_EQ_INT(info.group.index1, 0);
+	ENSURE(!info.hasSlot);
+	wwGroupState state;
+	ENSURE(wwGroup_GetState(f.context, g, &state));
+	ENSURE_EQ_INT(state.memberCount, 3);
+
+	wwUnitStateRecord left = unitState(&f, units[3]);
+	stepN(&f, 120);
+	wwUnitStateRecord stopped = unitState(&f, units[3]);
+	ENSURE_EQ_INT(stopped.state, WW_UNIT_IDLE);
+	ENSURE_NEAR(stopped.speed, 0.0, 1e-9);
+	ENSURE(distanceTo(&f, units[3], left.position.x, left.position.y) < 2.0); // braked, did not follow
+	ENSURE_EQ_INT(unitState(&f, units[0]).state, WW_UNIT_MOVING);
+
+	// Joining again keeps its own (no) order until the next group order.
+	ENSURE(wwGroup_AddUnit(f.context, g, units[3]));
+	ENSURE(wwGroup_GetState(f.context, g, &state));
+	ENSURE_EQ_INT(state.memberCount, 4);
+	ENSURE_EQ_INT(unitState(&f, units[3]).state, WW_UNIT_IDLE);
+	ENSURE(wwGroup_MoveTo(f.context, g, wwMakeVec2(60, 100)));
+	ENSURE(wwUnit_GetInfo(f.context, units[3], &info));
+	ENSURE_EQ_INT(info.orderKind, 3);
+	closeFixture(&f);
+	return 0;
+}
+
+// Joining another group leaves the first (a follower of the first stops).
+static int testAddUnitMovesBetweenGroups(void)
+{
+	UnitFixture f = openRoom(120, 120);
+	wwUnitId units[4];
+	wwGroupId g = lineOfFour(&f, units, 100, 60);
+	wwGroupDef gd = wwDefaultGroupDef();
+	wwGroupId other = wwWorld_CreateGroup(f.context, f.world, &gd);
+	ENSURE(wwGroup_AddUnit(f.context, other, units[0]));
+	wwGroupState state;
+	ENSURE(wwGroup_GetState(f.context, g, &state));
+	ENSURE_EQ_INT(state.memberCount, 3);
+	ENSURE(wwGroup_GetState(f.context, other, &state));
+	ENSURE_EQ_INT(state.memberCount, 1);
+	wwUnitInfo info;
+	ENSURE(wwUnit_GetInfo(f.context, units[0], &info));
+	ENSURE(info.group.index1 == other.index1 && info.group.generation == other.generation);
+	ENSURE_EQ_INT(info.orderKind, 0);
+	closeFixture(&f);
+	return 0;
+}
+
+// Destroyed groups: their ids go stale and every call refuses them without a trap.
+static int testDestroyGroupAndStaleIds(void)
+{
+	UnitFixture f = openRoom(120, 120);
+	wwUnitId units[4];
+	wwGroupId g = lineOfFour(&f, units, 100, 30);
+	wwWorld_DestroyGroup(f.context, g);
+	wwGroupDef gd = wwDefaultGroupDef();
+	wwGroupState state;
+	wwVec2 slot;
+	ENSURE(!wwGroup_GetState(f.context, g, &state));
+	ENSURE(!wwGroup_SetDef(f.context, g, &gd));
+	ENSURE(!wwGroup_RemoveUnit(f.context, g, units[0]));
+	ENSURE(!wwGroup_AddUnit(f.context, g, units[0]));
+	ENSURE(!wwGroup_MoveTo(f.context, g, wwMakeVec2(10, 10)));
+	ENSURE(!wwGroup_GetSlot(f.context, g, 0, &slot));
+	wwWorld_DestroyGroup(f.context, g); // twice: ignored
+	ENSURE_EQ_INT(unitState(&f, units[0]).state, WW_UNIT_IDLE);
+
+	// The slot is reused with a new generation; the old id stays stale.
+	wwGroupId again = wwWorld_CreateGroup(f.context, f.world, &gd);
+	ENSURE_EQ_INT(again.index1, g.index1);
+	ENSURE(again.generation != g.generation);
+	ENSURE(!wwGroup_SetDef(f.context, g, &gd));
+	ENSURE(wwGroup_SetDef(f.context, again, &gd));
+	wwGroupId none = wwNullGroupId;
+	ENSURE(!wwGroup_SetDef(f.context, none, &gd));
+	ENSURE(!wwGroup_RemoveUnit(f.context, again, wwNullUnitId));
+	closeFixture(&f);
+	return 0;
+}
+
+// A snapshot taken after live group edits restores and replays to the same hash.
+static int testSnapshotAfterEdits(void)
+{
+	UnitFixture f = openRoom(120, 120);
+	wwUnitId units[4];
+	wwGroupId g = lineOfFour(&f, units, 100, 60);
+	wwGroupDef wedge = wwDefaultGroupDef();
+	wedge.shape = WW_FORMATION_WEDGE;
+	wedge.spacing = 2.0;
+	ENSURE(wwGroup_SetDef(f.context, g, &wedge));
+	ENSURE(wwGroup_RemoveUnit(f.context, g, units[1]));
+	stepN(&f, 10);
+	size_t size = wwWorld_GetSnapshotSize(f.context, f.world);
+	uint8_t* snap = malloc(size);
+	ENSURE(wwWorld_Snapshot(f.context, f.world, snap, size) == size);
+	stepN(&f, 200);
+	uint64_t first = wwWorld_Hash(f.context, f.world);
+	ENSURE_EQ_INT(wwWorld_Restore(f.context, f.world, snap, size), WW_RESTORE_OK);
+	stepN(&f, 200);
+	ENSURE(wwWorld_Hash(f.context, f.world) == first);
+	free(snap);
+	closeFixture(&f);
+	return 0;
+}
+
+int test_group(void)
+{
+	RUN_TEST(testSetDefReshapesMovingFormation);
+	RUN_TEST(testSetDefRefusesAndSetsIdleFacing);
+	RUN_TEST(testRemoveUnitStopsFollower);
+	RUN_TEST(testAddUnitMovesBetweenGroups);
+	RUN_TEST(testDestroyGroupAndStaleIds);
+	RUN_TEST(testSnapshotAfterEdits);
+	return 0;
+}
