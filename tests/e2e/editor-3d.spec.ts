@@ -1,5 +1,6 @@
 // The 3D view beside the plan: it shows the level, clicking a floor selects
-// that sector for the properties panel, and edits show in both views.
+// that sector for the properties panel, and edits show in both views; units
+// stand on their floors, and move with the units preview while it runs.
 
 import { expect, test } from "@playwright/test";
 import { getDocument, openApp } from "./helpers";
@@ -33,4 +34,58 @@ test("split view: clicking a floor in 3D selects its sector; the properties pane
   await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().full)).toBe(false);
   await page.keyboard.press("3");
   await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().visible)).toBe(false);
+});
+
+test("units in 3D: the level's units stand on their floors; while the preview plays they move with it", async ({ page }) => {
+  const room = (outer: number[], holes: number[][], floor: number) => ({
+    polygons: [{ outer, holes }], floor, ceiling: 128, light: 160, floorMaterial: "FLAT1", ceilingMaterial: "CEIL1",
+  });
+  const goal = { x: 460, y: 200 };
+  const doc = {
+    format: "wrightwood-level", version: 1, name: "Two rooms",
+    vertices: [
+      { x: 0, y: 0 }, { x: 256, y: 0 }, { x: 256, y: 256 }, { x: 0, y: 256 }, { x: 512, y: 0 }, { x: 512, y: 256 },
+      { x: 352, y: 96 }, { x: 352, y: 160 }, { x: 416, y: 160 }, { x: 416, y: 96 },
+    ],
+    edges: [{ a: 1, b: 2, flags: 4, special: 0, tag: 0 }],
+    sectors: [room([0, 1, 2, 3], [], 0), room([1, 4, 5, 2], [[6, 7, 8, 9]], 16)],
+    things: [
+      { x: 128, y: 128, angle: 0, type: "player-start" },
+      { x: 64, y: 64, angle: 0, type: "unit", order: { kind: "move", to: goal } },
+      { x: 300, y: 200, angle: 90, type: "unit", unit: { hardRadius: 20, height: 72 } },
+    ],
+    scripts: [], moves: [],
+  };
+  await openApp(page);
+  await page.evaluate((d) => window.wrightwood.loadDocument(d), doc);
+  await expect.poll(() => page.evaluate(() => window.wrightwood.ready())).toBe(true);
+  await page.keyboard.press("3");
+  await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().visible)).toBe(true);
+  const units3d = () => page.evaluate(() => window.wrightwood.view3d().units);
+
+  // Not previewing: the unit things where they start, on the floor of their room, sized and turned as set.
+  await expect.poll(async () => (await units3d()).length).toBe(2);
+  const [west, east] = await units3d();
+  expect(west).toMatchObject({ x: 64, y: 64, floor: 0, height: 56 });
+  expect(west.radius).toBeCloseTo(16, 4);
+  expect(east).toMatchObject({ x: 300, y: 200, floor: 16, height: 72 });
+  expect(east.radius).toBeCloseTo(20, 4);
+  expect(east.heading).toBeCloseTo(Math.PI / 2, 4);
+
+  // Previewing: they follow the simulation, and the walker ends on the east room's raised floor.
+  await page.locator("#preview-start").click();
+  await page.locator("#preview-play").click();
+  await expect.poll(async () => (await units3d())[0].x, { timeout: 20_000 }).toBeGreaterThan(200);
+  await expect
+    .poll(async () => {
+      const p = await page.evaluate(() => window.wrightwood.preview());
+      return p?.units[0].state;
+    }, { timeout: 30_000 })
+    .toBe("ReachedGoal");
+  await expect.poll(async () => Math.hypot((await units3d())[0].x - goal.x, (await units3d())[0].y - goal.y)).toBeLessThanOrEqual(8 + 1e-3);
+  expect((await units3d())[0].floor).toBe(16);
+
+  // Leaving the preview puts them back where the level starts them.
+  await page.locator("#preview-stop").click();
+  await expect.poll(async () => (await units3d())[0]).toMatchObject({ x: 64, y: 64, floor: 0 });
 });

@@ -173,7 +173,11 @@ export class App {
     });
     this.store.subscribe((doc, change) => this.units.documentChanged(doc, change.reason));
     this.store.subscribeSelection(() => this.units.selectionChanged());
-    this.view.drawLayer = (ctx) => this.units.draw(ctx);
+    this.view.drawLayer = (ctx) => {
+      this.units.draw(ctx);
+      // The plan view draws every animation frame while the preview plays: the 3D view's units follow.
+      this.pane3d.showUnits(this.hasLevel ? this.store.doc : null, this.units.liveUnits());
+    };
     this.view.onPrimaryDown = (world, shift) => this.hasLevel && this.units.primaryDown(world, shift);
     this.view.onClaimedPointer = (kind, world) => this.units.claimedPointer(kind, world);
     this.view.onSecondaryClick = (world, shift) => this.hasLevel && this.units.secondaryClick(world, shift);
@@ -220,6 +224,7 @@ export class App {
         lastBuildMs: this.pane3d.view?.lastBuildMs ?? -1,
         cameraMode: this.pane3d.view?.cameraMode ?? "orbit",
         camera: this.pane3d.view?.cameraPosition() ?? null,
+        units: this.pane3d.view?.units.poses() ?? [],
       }),
       message: () => this.editor.message,
       autosaveIdle: () => this.autosave.idle(),

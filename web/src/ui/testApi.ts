@@ -6,6 +6,7 @@ import type { Selection } from "../editor";
 import type { LevelDocument } from "../level/types";
 import type { Point } from "./camera";
 import type { LiveEditReport } from "../sim/preview";
+import type { UnitPose } from "../view3d/unitPlacement";
 
 export interface PreviewSnapshot {
   tick: number;
@@ -52,10 +53,20 @@ export interface WrightwoodTestApi {
   walker(): { x: number; y: number; feet: number; sector: number } | null;
   /**
    * The 3D pane: shown, filling the window, how long its last (full or partial)
-   * rebuild took, its camera mode ("orbit" | "fly" | "walk") and the camera's
-   * position in map coordinates (z is the height; null before the view exists).
+   * rebuild took, its camera mode ("orbit" | "fly" | "walk"), the camera's
+   * position in map coordinates (z is the height; null before the view exists),
+   * and the units it draws (map x, y, the floor under their feet, heading in
+   * radians, hard radius, height): the preview's while it runs, else the
+   * document's unit things; empty before the view exists.
    */
-  view3d(): { visible: boolean; full: boolean; lastBuildMs: number; cameraMode: string; camera: { x: number; y: number; z: number } | null };
+  view3d(): {
+    visible: boolean;
+    full: boolean;
+    lastBuildMs: number;
+    cameraMode: string;
+    camera: { x: number; y: number; z: number } | null;
+    units: UnitPose[];
+  };
   /** The editor's last message (a refusal or a hint), "" when none. */
   message(): string;
   /** Whether autosave has written every change so far. */

@@ -329,6 +329,11 @@ export class UnitPreview {
     });
   }
 
+  /** The latest frame and where between its ticks to draw now, while the preview runs (the 3D view's units). */
+  liveUnits(): { frame: PreviewFrame; alpha: number } | null {
+    return this.active && this.frame ? { frame: this.frame, alpha: this.alpha() } : null;
+  }
+
   /** How far between the previous frame and this one to draw (0..1), by wall time. */
   private alpha(): number {
     const frame = this.frame;

@@ -1,18 +1,30 @@
 // The 3D pane beside the plan view (split view) and its full-screen toggle.
 // The View3D (and its WebGL context) is made the first time the pane is shown;
 // while the pane is hidden, changed sectors are remembered and rebuilt when it
-// shows again, so edits in either view always show in the other.
+// shows again, so edits in either view always show in the other. Units are drawn
+// at the preview's interpolated positions while it runs, else where the
+// document's unit things start.
 
 import type { ChangeSummary } from "../editor";
 import type { LevelDocument } from "../level/types";
+import type { PreviewFrame } from "../sim/previewProtocol";
 import type { Pick } from "../view3d/levelScene";
+import { documentUnitCount, placeDocumentUnits, placePreviewUnits } from "../view3d/unitPlacement";
 import { View3D } from "../view3d/view3d";
+
+/** The preview's latest frame and how far between its two ticks to draw (0..1). */
+export interface LiveUnits {
+  frame: PreviewFrame;
+  alpha: number;
+}
 
 export class View3DPane {
   view: View3D | null = null;
   /** Sectors changed while hidden; "all" for a full rebuild. */
   private stale: Set<number> | "all" = "all";
   private refit = true;
+  /** What the units were last placed from (placing again is skipped when nothing changed). */
+  private unitsShown: { doc: LevelDocument | null; frame: PreviewFrame | null; alpha: number } = { doc: null, frame: null, alpha: -1 };
   onPick: (pick: Pick | undefined) => void = () => {};
   onToggle: () => void = () => {};
 
@@ -66,11 +78,30 @@ export class View3DPane {
     if (this.visible && this.view) this.flush(doc);
   }
 
+  /**
+   * Places the units: the preview's (`live`) or the document's. Called on every
+   * plan-view frame; cheap when nothing moved, and one pass over the units when
+   * it did (no allocation per unit).
+   */
+  showUnits(doc: LevelDocument | null, live: LiveUnits | null): void {
+    const view = this.view;
+    if (!view || !this.visible) return;
+    const shown = this.unitsShown;
+    const frame = live?.frame ?? null, alpha = live?.alpha ?? 0;
+    if (shown.doc === doc && shown.frame === frame && shown.alpha === alpha) return;
+    this.unitsShown = { doc, frame, alpha };
+    if (!doc) view.showUnits(0, () => 0);
+    else if (frame) view.showUnits(frame.things.length, (m, c) => placePreviewUnits(doc, frame, alpha, m, c));
+    else view.showUnits(documentUnitCount(doc), (m, c) => placeDocumentUnits(doc, m, c));
+  }
+
   private flush(doc: LevelDocument): void {
     const view = this.view!;
     const stale = this.stale;
     this.stale = new Set();
     view.setDocument(doc, stale === "all" ? undefined : [...stale]);
+    // Units stand on floors that may have moved: place them again.
+    this.showUnits(doc, this.unitsShown.frame ? { frame: this.unitsShown.frame, alpha: this.unitsShown.alpha } : null);
     if (this.refit) {
       view.frameLevel(doc);
       this.refit = false;

@@ -2,11 +2,13 @@
 // orbit, right/middle drag to pan, wheel to dolly), a free-fly camera (F toggles
 // it while the view has focus; see flyCamera.ts) and a first-person walk camera
 // driven by a walker state from the core. Clicking a surface reports it to `onPick`.
+// Units are one instanced mesh over the level (unitInstances.ts), placed by the owner.
 
 import * as THREE from "three";
 import type { LevelDocument } from "../level/types";
 import { FlyCamera } from "./flyCamera";
 import { LevelScene, type Pick } from "./levelScene";
+import { UnitInstances, type UnitWriter } from "./unitInstances";
 
 export type CameraMode = "orbit" | "fly" | "walk";
 
@@ -24,6 +26,7 @@ export interface WalkView {
 export class View3D {
   readonly scene = new THREE.Scene();
   readonly level = new LevelScene();
+  readonly units = new UnitInstances();
   private readonly renderer: THREE.WebGLRenderer;
   private readonly camera = new THREE.PerspectiveCamera(70, 1, 1, 65536);
   private readonly target = new THREE.Vector3();
@@ -45,6 +48,7 @@ export class View3D {
     this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
     this.scene.background = new THREE.Color(0x0f1115);
     this.scene.add(this.level.group);
+    this.scene.add(this.units.group);
     this.installInput();
     new ResizeObserver(() => this.resize()).observe(canvas);
     this.resize();
@@ -57,6 +61,12 @@ export class View3D {
     this.level.update(doc, touched);
     this.lastBuildMs = performance.now() - t0;
     if (first) this.frameLevel(doc);
+    this.invalidate();
+  }
+
+  /** Draws up to `count` units written by `write` (see unitPlacement.ts) from the next frame on. */
+  showUnits(count: number, write: UnitWriter): void {
+    this.units.show(count, write);
     this.invalidate();
   }
 
@@ -131,6 +141,7 @@ export class View3D {
   dispose(): void {
     cancelAnimationFrame(this.frame);
     this.level.dispose();
+    this.units.dispose();
     this.renderer.dispose();
   }
 
