@@ -308,3 +308,58 @@ test("groups units while the preview plays: the tick goes on, and the group's ro
     }
   }
 });
+
+test("during the preview a box selects units in any mode and a click keeps the mode's own meaning; without the preview the modes' box tools are unchanged", async ({ page }) => {
+  const starts = [{ x: 48, y: 96 }, { x: 96, y: 96 }];
+  await openLevel(page, twoRooms(starts.map((p) => ({ ...p, angle: 0, type: "unit" }))));
+  const members = units(await getDocument(page)).map((u) => u.index);
+  // The box holds the west room's corner vertex 0 at (0, 0) and both units.
+  const drag = async (from: Pt, to: Pt) => {
+    const a = await pageOf(page, from), b = await pageOf(page, to);
+    await page.mouse.move(a.x, a.y);
+    await page.mouse.down();
+    await page.mouse.move(b.x, b.y, { steps: 4 });
+    await page.mouse.up();
+  };
+  const selection = () => page.evaluate(() => window.wrightwood.selection());
+  const mode = () => page.evaluate(() => window.wrightwood.mode());
+  const corner = { x: -16, y: -16 }, across = { x: 116, y: 120 };
+
+  // No preview: vertices mode's box selects the vertex (units are things, not in it).
+  await page.keyboard.press("v");
+  await drag(corner, across);
+  await expect.poll(async () => (await selection()).vertices).toEqual([0]);
+  expect((await selection()).things).toEqual([]);
+
+  await page.locator("#preview-start").click();
+  await expect.poll(async () => (await preview(page))?.units.length).toBe(2);
+  for (const key of ["v", "s", "l", "d"]) {
+    await page.keyboard.press(key);
+    await expect.poll(mode).not.toBe("things");
+    await drag(corner, across);
+    await expect.poll(async () => (await selection()).things, { message: `box in mode ${key}` }).toEqual(members);
+    expect(await mode()).toBe("things");
+    expect((await selection()).vertices).toEqual([]);
+  }
+  // A click (no drag) in sectors mode still selects the sector under it.
+  await page.keyboard.press("s");
+  await click(page, { x: 300, y: 40 });
+  await expect.poll(async () => (await selection()).sectors).toEqual([1]);
+  expect(await mode()).toBe("sectors");
+  // The selected units take a right-click order as in things mode.
+  await drag(corner, across);
+  await expect.poll(async () => (await selection()).things).toEqual(members);
+  const to = await pageOf(page, { x: 200, y: 200 });
+  await page.mouse.click(to.x, to.y, { button: "right" });
+  await page.locator("#preview-play").click();
+  await expect
+    .poll(async () => Math.max(...(await preview(page))!.units.map((u) => Math.hypot(u.x - 200, u.y - 200))), { timeout: 20_000 })
+    .toBeLessThan(64); // both went (the second stops beside the first: the crowded-goal rule)
+
+  // After the preview the modes' own box works again.
+  await page.locator("#preview-stop").click();
+  await page.keyboard.press("v");
+  await drag(corner, across);
+  await expect.poll(async () => (await selection()).vertices).toEqual([0]);
+  expect(await mode()).toBe("vertices");
+});

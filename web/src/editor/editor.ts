@@ -53,6 +53,11 @@ export class Editor {
     this.tool.down(event);
   }
 
+  /** Whether a press at this point is the current tool's (see Tool.grabs). */
+  grabsAt(event: ToolPointerEvent): boolean {
+    return this.tool.grabs(event);
+  }
+
   pointerMove(event: ToolPointerEvent): void {
     this.tool.move(event);
   }

@@ -162,3 +162,28 @@ describe("SelectTool", () => {
     expect(blockingProblems(editor.store.doc)).toEqual([]);
   });
 });
+
+describe("Tool.grabs (which presses the units preview leaves to the tool)", () => {
+  it("select tools grab their handles and a selected sector; the draw tool grabs while an outline is drawn", () => {
+    const editor = new Editor(createRoomLevel());
+    editor.snap.radius = 8;
+    editor.setMode("vertices");
+    expect(editor.grabsAt({ x: 3, y: 2 })).toBe(true); // vertex 0
+    expect(editor.grabsAt({ x: 100, y: 100 })).toBe(false);
+    editor.setMode("edges");
+    expect(editor.grabsAt({ x: 100, y: 3 })).toBe(true);
+    expect(editor.grabsAt({ x: 100, y: 100 })).toBe(false);
+    editor.setMode("sectors");
+    expect(editor.grabsAt({ x: 100, y: 100 })).toBe(false); // a sector, but not selected: a click or a box
+    click(editor, 100, 100);
+    expect(editor.store.selection.sectors).toEqual([0]);
+    expect(editor.grabsAt({ x: 100, y: 100 })).toBe(true); // selected: a drag moves it
+    editor.setMode("things");
+    expect(editor.grabsAt({ x: 130, y: 126 })).toBe(true); // the player start at (128, 128)
+    expect(editor.grabsAt({ x: 60, y: 60 })).toBe(false);
+    editor.setMode("draw");
+    expect(editor.grabsAt({ x: 600, y: 600 })).toBe(false);
+    click(editor, 600, 600);
+    expect(editor.grabsAt({ x: 700, y: 600 })).toBe(true);
+  });
+});

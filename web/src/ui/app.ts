@@ -162,6 +162,17 @@ export class App {
         this.store.setSelection({ vertices: [], edges: [], sectors: [], things });
       },
       mode: () => this.editor.mode,
+      editorGrabs: (world) => {
+        this.editor.snap.radius = PICK_PIXELS / this.view.camera.scale;
+        return this.editable() && this.editor.grabsAt(world);
+      },
+      editorClick: (world, shift) => {
+        if (!this.editable()) return;
+        const event = { x: world.x, y: world.y, shift, alt: false, button: 0 };
+        this.editorPointer("down", event);
+        this.editorPointer("up", event);
+        this.view.invalidate();
+      },
       run: (command) => this.run(command),
       editable: () => this.editable(),
       snap: (point) => snapToGrid(point, this.editor.snap.grid),

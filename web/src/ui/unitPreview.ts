@@ -24,6 +24,10 @@ export interface UnitPreviewHost {
   /** Selects these things (switching to things mode). */
   selectThings(things: number[]): void;
   mode(): EditMode;
+  /** Whether the mode's tool would take a press here (a handle to drag, a shape being drawn). */
+  editorGrabs(world: Point): boolean;
+  /** Gives the mode's tool a click (press and release) at this point. */
+  editorClick(world: Point, shift: boolean): void;
   run(command: Command): boolean;
   editable(): boolean;
   /** The point snapped to the editor's grid. */
@@ -124,9 +128,10 @@ export class UnitPreview {
     if (!this.active || !this.frame) return false;
     const hit = this.unitAt(world);
     if (hit < 0) {
-      // Empty ground in things mode starts an RTS box around the units where they are now;
-      // on a thing's start marker the editor keeps its click (select, drag to move).
-      if (this.host.mode() !== "things" || this.docThingAt(world) >= 0) return false;
+      // In any mode, a press off the units starts an RTS box around them where they are now,
+      // unless the mode's tool would take it (a thing marker, vertex or edge, a selected sector
+      // to drag, an outline being drawn). A press that does not drag goes to the tool as a click.
+      if (this.host.editorGrabs(world)) return false;
       this.box = { from: world, to: world, shift };
       return true;
     }
@@ -152,8 +157,9 @@ export class UnitPreview {
     const tiny = Math.hypot(box.to.x - box.from.x, box.to.y - box.from.y) * camera.scale < 3;
     const current = this.host.mode() === "things" ? this.host.selection().things : [];
     if (tiny) {
-      // A click on empty ground: deselect (shift keeps the selection).
-      if (!box.shift) this.host.selectThings([]);
+      // Not a box: the mode's own click (selects a sector, starts an outline; on empty ground
+      // it deselects, shift keeps the selection).
+      this.host.editorClick(box.from, box.shift);
       return;
     }
     const minX = Math.min(box.from.x, box.to.x), maxX = Math.max(box.from.x, box.to.x);

@@ -35,6 +35,11 @@ export class DrawTool implements Tool {
     return snapPoint(this.context.store.doc, event, this.context.snap);
   }
 
+  /** While an outline is being drawn every press adds to it. */
+  grabs(): boolean {
+    return this.state !== "idle";
+  }
+
   down(event: ToolPointerEvent): void {
     if (event.button === 2) return this.cancel();
     const hit = this.snap(event);

@@ -50,6 +50,12 @@ export class SelectTool implements Tool {
     return this.context.store;
   }
 
+  /** A vertex, edge or thing under the point, or a selected sector (a press there drags it). */
+  grabs(event: ToolPointerEvent): boolean {
+    const hit = this.hitAt(event);
+    return hit !== undefined && (hit.kind !== "sector" || this.isSelected(hit, this.store.selection));
+  }
+
   private hitAt(p: Point): Hit | undefined {
     const doc = this.store.doc, radius = this.context.snap.radius;
     switch (this.mode) {

@@ -47,6 +47,12 @@ export interface Tool {
   down(event: ToolPointerEvent): void;
   move(event: ToolPointerEvent): void;
   up(event: ToolPointerEvent): void;
+  /**
+   * Whether a press at this point would be the tool's own: it picks up something
+   * to drag there, or continues a shape in progress. The units preview leaves
+   * such presses to the tool and takes the others for its selection box.
+   */
+  grabs(event: ToolPointerEvent): boolean;
   /** Returns whether the tool handled the key. */
   key(event: ToolKeyEvent): boolean;
   overlay(): ToolOverlay;
