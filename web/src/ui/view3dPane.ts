@@ -88,7 +88,7 @@ export class View3DPane {
     if (!view || !this.visible) return;
     const shown = this.unitsShown;
     const frame = live?.frame ?? null, alpha = live?.alpha ?? 0;
-    if (shown.doc === doc && shown.frame === frame && shown.alpha === alpha) return;
+    if (shown.frame === frame && shown.alpha === alpha && (shown.doc === doc || (!frame && sameUnitsAndFloors(shown.doc, doc)))) return;
     this.unitsShown = { doc, frame, alpha };
     if (!doc) view.showUnits(0, () => 0);
     else if (frame) view.showUnits(frame.things.length, (m, c) => placePreviewUnits(doc, frame, alpha, m, c));
@@ -107,4 +107,9 @@ export class View3DPane {
       this.refit = false;
     }
   }
+}
+
+/** Whether two documents place their unit things alike (the store replaces only the arrays an edit changes). */
+function sameUnitsAndFloors(a: LevelDocument | null, b: LevelDocument | null): boolean {
+  return !!a && !!b && a.things === b.things && a.vertices === b.vertices && a.sectors === b.sectors;
 }

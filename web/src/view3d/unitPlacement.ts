@@ -68,12 +68,47 @@ function writeColor(out: Float32Array, i: number, color: readonly number[]): voi
   out[i * COLOR_STRIDE + 2] = color[2];
 }
 
-/** The sector whose floor is under (x, y), or -1 (a linear search: document units are placed once per edit). */
-export function sectorUnder(doc: LevelDocument, x: number, y: number): number {
-  for (let s = 0; s < doc.sectors.length; s++) {
-    for (const polygon of doc.sectors[s].polygons) if (pointInPolygon(x, y, doc.vertices, polygon) === "inside") return s;
+/**
+ * Finds the sector under a point: each polygon's bounding box is tested before
+ * the polygon itself, so placing a crowd on a large level stays a quick pass
+ * (the document's units are placed again only when things or geometry change).
+ */
+export class SectorFinder {
+  /** minX, minY, maxX, maxY per polygon, and its sector. */
+  private readonly bounds: Float64Array;
+  private readonly sectorOf: Int32Array;
+  private readonly polygons: LevelDocument["sectors"][number]["polygons"] = [];
+
+  constructor(private readonly doc: LevelDocument) {
+    for (const sector of doc.sectors) this.polygons.push(...sector.polygons);
+    this.bounds = new Float64Array(this.polygons.length * 4);
+    this.sectorOf = new Int32Array(this.polygons.length);
+    let k = 0;
+    doc.sectors.forEach((sector, s) => {
+      for (const polygon of sector.polygons) {
+        let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+        for (const v of polygon.outer) {
+          const p = doc.vertices[v];
+          if (p.x < minX) minX = p.x;
+          if (p.x > maxX) maxX = p.x;
+          if (p.y < minY) minY = p.y;
+          if (p.y > maxY) maxY = p.y;
+        }
+        this.bounds.set([minX, minY, maxX, maxY], k * 4);
+        this.sectorOf[k++] = s;
+      }
+    });
   }
-  return -1;
+
+  /** The sector whose floor is under (x, y), or -1. */
+  at(x: number, y: number): number {
+    const b = this.bounds;
+    for (let k = 0; k < this.polygons.length; k++) {
+      if (x < b[4 * k] || y < b[4 * k + 1] || x > b[4 * k + 2] || y > b[4 * k + 3]) continue;
+      if (pointInPolygon(x, y, this.doc.vertices, this.polygons[k]) === "inside") return this.sectorOf[k];
+    }
+    return -1;
+  }
 }
 
 /** Floor height of sector s, 0 outside every sector. */
@@ -93,12 +128,13 @@ export function documentUnitCount(doc: LevelDocument): number {
  * (the arrays hold at least documentUnitCount(doc) units).
  */
 export function placeDocumentUnits(doc: LevelDocument, matrices: Float32Array, colors: Float32Array): number {
+  const sectors = new SectorFinder(doc);
   let n = 0;
   for (const thing of doc.things) {
     if (thing.type !== "unit") continue;
     const radius = thing.unit?.hardRadius ?? UNIT_DEFAULTS.hardRadius;
     const height = thing.unit?.height ?? UNIT_DEFAULTS.height;
-    const floor = floorOf(doc, sectorUnder(doc, thing.x, thing.y));
+    const floor = floorOf(doc, sectors.at(thing.x, thing.y));
     writeUnitMatrix(matrices, n, thing.x, thing.y, floor, thing.angle * DEGREES, radius, height);
     writeColor(colors, n, UNIT_COLORS.start);
     n++;
