@@ -9,7 +9,7 @@
 import type { Core } from "../core/core";
 import { packLevel } from "../level/pack";
 import type { GroupId, LevelDocument, OrderPoint, Thing, UnitGroup, UnitOrder } from "../level/types";
-import { Simulation, SimulationError, STATE_STRIDE, StateField, type UnitInfo } from "./simulation";
+import { groupKey, Simulation, SimulationError, STATE_STRIDE, StateField, type UnitInfo } from "./simulation";
 
 /** Ticks between two snapshots of the history ring. */
 export const SNAPSHOT_INTERVAL = 15;
@@ -604,7 +604,7 @@ function movementKey(thing: Thing): string {
 
 /** The document's groups by the key the core mapping uses (1 and "1" differ). */
 function groupsById(document: LevelDocument): Map<string, UnitGroup> {
-  return new Map((document.groups ?? []).map((group) => [groupId(group.id), group]));
+  return new Map((document.groups ?? []).map((group) => [groupKey(group.id), group]));
 }
 
 /** Unit indices (document order) of each group's members. */
@@ -613,15 +613,12 @@ function groupMembers(document: LevelDocument): Map<string, number[]> {
   unitThings(document).forEach((entry, unit) => {
     const group = entry.thing.unit?.group;
     if (group === undefined) return;
-    const key = groupId(group);
+    const key = groupKey(group);
     members.set(key, [...(members.get(key) ?? []), unit]);
   });
   return members;
 }
 
-function groupId(id: GroupId): string {
-  return typeof id === "number" ? `n${id}` : `s${id}`;
-}
 
 function sameBytes(a: Uint8Array, b: Uint8Array): boolean {
   if (a.length !== b.length) return false;

@@ -437,7 +437,8 @@ export class Simulation {
   }
 }
 
-function groupKey(id: GroupId): string {
+/** A document group id as a map key: 1 and "1" are two groups. */
+export function groupKey(id: GroupId): string {
   return typeof id === "number" ? `n${id}` : `s${id}`;
 }
 
