@@ -88,4 +88,11 @@ test("units in 3D: the level's units stand on their floors; while the preview pl
   // Leaving the preview puts them back where the level starts them.
   await page.locator("#preview-stop").click();
   await expect.poll(async () => (await units3d())[0]).toMatchObject({ x: 64, y: 64, floor: 0 });
+  // One draw call per sector and one for all the units, however many.
+  await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().drawCalls)).toBe(3);
+  const crowd = structuredClone(doc);
+  for (let i = 0; i < 1200; i++) crowd.things.push({ x: 12 + (i % 40) * 6, y: 12 + Math.floor(i / 40) * 7, angle: 0, type: "unit", unit: { hardRadius: 2.5, softRadius: 3 } } as never);
+  await page.evaluate((d) => window.wrightwood.loadDocument(d), crowd);
+  await expect.poll(async () => (await units3d()).length).toBe(1202);
+  await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().drawCalls)).toBe(3);
 });

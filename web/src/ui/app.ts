@@ -236,6 +236,7 @@ export class App {
         cameraMode: this.pane3d.view?.cameraMode ?? "orbit",
         camera: this.pane3d.view?.cameraPosition() ?? null,
         units: this.pane3d.view?.units.poses() ?? [],
+        drawCalls: this.pane3d.view?.lastDrawCalls ?? 0,
       }),
       message: () => this.editor.message,
       autosaveIdle: () => this.autosave.idle(),

@@ -57,7 +57,8 @@ export interface WrightwoodTestApi {
    * position in map coordinates (z is the height; null before the view exists),
    * and the units it draws (map x, y, the floor under their feet, heading in
    * radians, hard radius, height): the preview's while it runs, else the
-   * document's unit things; empty before the view exists.
+   * document's unit things; empty before the view exists; and the draw calls
+   * of its last frame.
    */
   view3d(): {
     visible: boolean;
@@ -66,6 +67,7 @@ export interface WrightwoodTestApi {
     cameraMode: string;
     camera: { x: number; y: number; z: number } | null;
     units: UnitPose[];
+    drawCalls: number;
   };
   /** The editor's last message (a refusal or a hint), "" when none. */
   message(): string;

@@ -42,6 +42,8 @@ export class View3D {
   onPick: (pick: Pick | undefined) => void = () => {};
   /** Milliseconds the last full or partial rebuild took (for the status line and benchmarks). */
   lastBuildMs = 0;
+  /** Draw calls of the last rendered frame (one per sector mesh, one for all units). */
+  lastDrawCalls = 0;
 
   constructor(private readonly canvas: HTMLCanvasElement) {
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, powerPreference: "high-performance" });
@@ -177,6 +179,7 @@ export class View3D {
     this.dirty = false;
     this.updateCamera();
     this.renderer.render(this.scene, this.camera);
+    this.lastDrawCalls = this.renderer.info.render.calls;
   }
 
   private resize(): void {
