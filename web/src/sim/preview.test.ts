@@ -253,6 +253,19 @@ describe("PreviewSession live group edits", () => {
       expect(stateOf(session, i).state).toBe(UnitState.ReachedGoal);
       expect(distance(stateOf(session, i), slots[i])).toBeLessThanOrEqual(16);
     }
+
+    // Regrouping the same units as a wedge reuses id 1 without an order: reshaped in place, its order cleared (two changes).
+    const tick = session.tick;
+    const wedge = groupUnits(ordered.doc, [1, 2, 3], { shape: "wedge", spacing: 32 });
+    if (!wedge.ok) throw new Error(wedge.message);
+    expect(wedge.doc.groups).toEqual([{ id: 1, formation: { shape: "wedge", spacing: 32 } }]);
+    expect(session.applyDocument(wedge.doc)).toMatchObject({ groups: 2, regrouped: 0, restarted: false, errors: [] });
+    // Undo back to no groups at all: the group goes, its members stay where they are.
+    const here = stateOf(session, 0);
+    expect(session.applyDocument(level)).toMatchObject({ groups: 1, regrouped: 3, restarted: false, errors: [] });
+    expect(session.tick).toBe(tick);
+    expect(stateOf(session, 0).x).toBe(here.x);
+    expect(session.inspect(0)!.info.group).toBe(0);
     session.destroy();
   });
 
