@@ -162,6 +162,17 @@ export class App {
         this.store.setSelection({ vertices: [], edges: [], sectors: [], things });
       },
       mode: () => this.editor.mode,
+      editorGrabs: (world) => {
+        this.editor.snap.radius = PICK_PIXELS / this.view.camera.scale;
+        return this.editable() && this.editor.grabsAt(world);
+      },
+      editorClick: (world, shift) => {
+        if (!this.editable()) return;
+        const event = { x: world.x, y: world.y, shift, alt: false, button: 0 };
+        this.editorPointer("down", event);
+        this.editorPointer("up", event);
+        this.view.invalidate();
+      },
       run: (command) => this.run(command),
       editable: () => this.editable(),
       snap: (point) => snapToGrid(point, this.editor.snap.grid),
@@ -173,7 +184,11 @@ export class App {
     });
     this.store.subscribe((doc, change) => this.units.documentChanged(doc, change.reason));
     this.store.subscribeSelection(() => this.units.selectionChanged());
-    this.view.drawLayer = (ctx) => this.units.draw(ctx);
+    this.view.drawLayer = (ctx) => {
+      this.units.draw(ctx);
+      // The plan view draws every animation frame while the preview plays: the 3D view's units follow.
+      this.pane3d.showUnits(this.hasLevel ? this.store.doc : null, this.units.liveUnits());
+    };
     this.view.onPrimaryDown = (world, shift) => this.hasLevel && this.units.primaryDown(world, shift);
     this.view.onClaimedPointer = (kind, world) => this.units.claimedPointer(kind, world);
     this.view.onSecondaryClick = (world, shift) => this.hasLevel && this.units.secondaryClick(world, shift);
@@ -220,6 +235,8 @@ export class App {
         lastBuildMs: this.pane3d.view?.lastBuildMs ?? -1,
         cameraMode: this.pane3d.view?.cameraMode ?? "orbit",
         camera: this.pane3d.view?.cameraPosition() ?? null,
+        units: this.pane3d.view?.units.poses() ?? [],
+        drawCalls: this.pane3d.view?.lastDrawCalls ?? 0,
       }),
       message: () => this.editor.message,
       autosaveIdle: () => this.autosave.idle(),
