@@ -194,6 +194,7 @@ static wwVec2 ww_SlotPosition(double ax, double ay, double facing, double ox, do
 static uint32_t ww_LayOut(wwWorld* w, uint32_t slot, double cx, double cy, uint32_t n)
 {
 	wwGroup* g = w->groups + slot;
+	g->settled = 0; // new offsets: an arrived group places its slots again
 	uint32_t rank = 0;
 	double minY = INFINITY, maxY = -INFINITY, maxHard = 0.0;
 	double c = wwCos(g->facing), s = wwSin(g->facing);

@@ -234,6 +234,49 @@ static int testSnapshotAfterEdits(void)
 	return 0;
 }
 
+// A box arriving with two slots past the room's wall: on arrival those slots move to
+// free spots at arm's length inside, no two overlap, and every member arrives at its
+// own slot, or within its soft radius (wwGroup_GetSlot gives the settled slot).
+static int testArrivalSettlesSlotsOffWalls(void)
+{
+	UnitFixture f = openRoom(40, 40);
+	wwGroupDef gd = wwDefaultGroupDef();
+	gd.shape = WW_FORMATION_BOX;
+	gd.spacing = 2.0;
+	wwGroupId g = wwWorld_CreateGroup(f.context, f.world, &gd);
+	wwUnitId units[4];
+	for (int i = 0; i < 4; ++i)
+	{
+		wwUnitDef d = smallUnit(10 + (i % 2) * 2.0, 30 + (i / 2) * 2.0);
+		d.group = g;
+		units[i] = wwWorld_CreateUnit(f.context, f.world, &d);
+	}
+	// Heading south to y = 0.6: the front rank's slots would stand at y = -0.4, outside.
+	ENSURE(wwGroup_MoveTo(f.context, g, wwMakeVec2(20, 0.6)));
+	int t = 0, arrived = 0;
+	while (t < 1800 && arrived < 4)
+	{
+		stepN(&f, 1);
+		t++;
+		arrived = 0;
+		for (int i = 0; i < 4; ++i)
+			arrived += unitState(&f, units[i]).state == WW_UNIT_REACHED_GOAL;
+	}
+	ENSURE_EQ_INT(arrived, 4);
+	ENSURE(t < 900);
+	wwVec2 slots[4];
+	for (uint32_t i = 0; i < 4; ++i)
+	{
+		ENSURE(wwGroup_GetSlot(f.context, g, i, &slots[i]));
+		ENSURE(slots[i].y >= 0.5 - 1e-9 && slots[i].x >= 0.5 && slots[i].x <= 39.5); // at arm's length from the walls
+		ENSURE(distanceTo(&f, units[i], slots[i].x, slots[i].y) <= 0.75); // within its soft radius (the arrival rules)
+		for (uint32_t j = 0; j < i; ++j)
+			ENSURE(hypot(slots[i].x - slots[j].x, slots[i].y - slots[j].y) >= 1.0 - 1e-9);
+	}
+	closeFixture(&f);
+	return 0;
+}
+
 int test_group(void)
 {
 	RUN_TEST(testSetDefReshapesMovingFormation);
@@ -242,5 +285,6 @@ int test_group(void)
 	RUN_TEST(testAddUnitMovesBetweenGroups);
 	RUN_TEST(testDestroyGroupAndStaleIds);
 	RUN_TEST(testSnapshotAfterEdits);
+	RUN_TEST(testArrivalSettlesSlotsOffWalls);
 	return 0;
 }

@@ -1,6 +1,7 @@
 // Unit movement rules: acceleration and arrival, turn limits, waypoints, patrols,
 // stop and hold, the four cooperation cases, remembered resolutions, hard radii.
 #include "unit_fixture.h"
+#include "scenes.h"
 
 #include <string.h>
 
@@ -436,6 +437,51 @@ static int testContinuous(void)
 	return 0;
 }
 
+// A pillar (a hole in the room's one sector) between a unit and its goal: the path is
+// one straight leg (no portal to turn at), and the unit rounds the pillar by following
+// its walls, from either side and along either axis, and arrives.
+static int testRoundsPillarHole(void)
+{
+	wwSceneBuilder b;
+	wwScene_Init(&b);
+	wwScene_BeginSector(&b, 0, 128, 160);
+	wwScene_AddRect(&b, 0, 0, 60, 40, 0);
+	wwScene_AddRect(&b, 28, 18, 32, 22, 1); // 4 x 4 pillar, clockwise: a hole
+	size_t size;
+	uint8_t* blob = wwScene_Finish(&b, &size);
+	wwScene_Free(&b);
+	static const double trips[4][4] = { { 20, 20, 40, 20 }, { 40, 20, 20, 20 }, { 30, 10, 30, 30 }, { 22, 19, 39, 21.5 } };
+	for (int k = 0; k < 4; ++k)
+	{
+		wwContextDef cdef = wwDefaultContextDef();
+		wwContext* c = wwCreateContext(&cdef);
+		wwLevelDef ld = wwDefaultLevelDef();
+		ld.blob = blob;
+		ld.size = size;
+		wwLoadResult r;
+		wwLevelId level = wwCreateLevel(c, &ld, &r);
+		ENSURE(level.index1 != 0);
+		wwWorldDef wd = wwDefaultWorldDef();
+		wd.level = level;
+		UnitFixture f = { c, level, wwCreateWorld(c, &wd), NULL };
+		wwUnitDef d = smallUnit(trips[k][0], trips[k][1]);
+		wwUnitId u = wwWorld_CreateUnit(c, f.world, &d);
+		ENSURE(wwUnit_MoveTo(c, u, wwMakeVec2(trips[k][2], trips[k][3])));
+		int t = 0;
+		while (t < 1200 && unitState(&f, u).state != WW_UNIT_REACHED_GOAL)
+		{
+			stepN(&f, 1);
+			t++;
+		}
+		ENSURE_EQ_INT(unitState(&f, u).state, WW_UNIT_REACHED_GOAL);
+		ENSURE(distanceTo(&f, u, trips[k][2], trips[k][3]) < 0.5);
+		ENSURE(t < 600); // 20 map units at 3 per second is about 400 ticks; rounding the pillar adds a little
+		wwDestroyContext(c);
+	}
+	free(blob);
+	return 0;
+}
+
 int test_units(void)
 {
 	RUN_TEST(testArrive);
@@ -452,5 +498,6 @@ int test_units(void)
 	RUN_TEST(testContinuous);
 	RUN_TEST(testCrowdFlows);
 	RUN_TEST(testHeadOnKeepsRight);
+	RUN_TEST(testRoundsPillarHole);
 	return 0;
 }
