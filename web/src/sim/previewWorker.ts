@@ -181,12 +181,20 @@ async function handle(request: PreviewRequest): Promise<unknown> {
   }
 }
 
-self.onmessage = async (event: MessageEvent<PreviewRequest>) => {
-  const request = event.data;
+async function answer(request: PreviewRequest): Promise<void> {
   try {
     post({ id: request.id, result: await handle(request) });
   } catch (error) {
     post({ id: request.id, error: { message: (error as Error).message ?? String(error) } });
     if (error instanceof WebAssembly.RuntimeError) fail(error);
   }
+}
+
+// Requests are handled one after another, in the order sent: "start" waits for the
+// core on first use, and a "play" sent right after it must not be handled (and
+// dropped, there being no session yet) while it waits.
+let queue: Promise<void> = Promise.resolve();
+self.onmessage = (event: MessageEvent<PreviewRequest>) => {
+  const request = event.data;
+  queue = queue.then(() => answer(request));
 };
