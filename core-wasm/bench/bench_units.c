@@ -198,8 +198,8 @@ static wwContext* ww_BuildScenario(const wwScenario* s, const uint8_t* blob, siz
 // overhead), repeated until WW_TIMED_SECONDS have been spent and at least
 // WW_MIN_RUNS are done (one run over WW_LONG_RUN_SECONDS is enough), at most
 // WW_TIMED_RUNS, the fastest run reported; tests/bench/units.ts does the same in wasm.
-#define WW_TIMED_SECONDS 0.3
-#define WW_TIMED_RUNS 15
+#define WW_TIMED_SECONDS 1.0
+#define WW_TIMED_RUNS 40
 #define WW_MIN_RUNS 3
 #define WW_LONG_RUN_SECONDS 3.0
 

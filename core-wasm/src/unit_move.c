@@ -1279,6 +1279,25 @@ typedef struct wwAvoidNeighbour
 	double d2;      // squared distance (the nearest are kept)
 } wwAvoidNeighbour;
 
+// The max-heap on d2 of a full neighbour list: moves entry i down to its place.
+static void ww_SiftDown(wwAvoidNeighbour* nb, uint32_t i)
+{
+	for (;;)
+	{
+		uint32_t l = 2 * i + 1, r = l + 1, top = i;
+		if (l < WW_AVOID_MAX && nb[l].d2 > nb[top].d2)
+			top = l;
+		if (r < WW_AVOID_MAX && nb[r].d2 > nb[top].d2)
+			top = r;
+		if (top == i)
+			return;
+		wwAvoidNeighbour t = nb[i];
+		nb[i] = nb[top];
+		nb[top] = t;
+		i = top;
+	}
+}
+
 // Earliest contact (seconds, at most the horizon) for a candidate velocity (cx, cy):
 // for each neighbour the first time t with |p - r t| = contact distance, r being the
 // relative velocity; already inside the contact distance and closing: 0. Stops as
@@ -1450,12 +1469,10 @@ static void ww_NoteProgress(wwWorld* w, uint32_t slot, const wwSteer* wanted, do
 #define WW_WALL_FOLLOW_TICKS 40 // also the bound restore checks
 #define WW_WALL_MEMORY_TICKS 120
 
-static void ww_FollowWall(const wwLevel* level, wwUnit* u, wwSteer* st)
+// Called for a slow unit or one following a wall (a unit moving freely has nothing to
+// round); kept out of line, as it runs for few units and ww_MoveUnit is hot.
+__attribute__((noinline)) static void ww_FollowWall(const wwLevel* level, wwUnit* u, wwSteer* st)
 {
-	if (u->wallMemory > 0)
-		u->wallMemory -= 1;
-	if (u->wallTicks == 0 && u->speed >= 0.3 * u->maxSpeed)
-		return; // moving freely: nothing to round
 	double ex = st->tx - u->x, ey = st->ty - u->y, dist = sqrt(ex * ex + ey * ey);
 	wwWallHit hit;
 	if (dist < u->hard || !ww_NearestWallWithin(level, wwMakeVec2(u->x, u->y), 1.25 * u->hard, NULL, &hit) || hit.distance <= 0.0)
@@ -1514,7 +1531,7 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 	uint32_t near[WW_MAX_NEAR];
 	uint32_t nearCount = 0;
 	wwAvoidNeighbour avoid[WW_AVOID_MAX];
-	uint32_t avoidCount = 0, farthest = 0;
+	uint32_t avoidCount = 0;
 	bool oncoming = false;
 	// >= this tick's move, plus a wall push (up to the hard radius), plus contact.
 	double reach = (u->speed + u->accel * w->dt) * w->dt + 3.0 * u->hard;
@@ -1538,13 +1555,15 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 		if (d2 < ms * ms && !(formed && ww_SameFormation(w, u, w->units + e->unit)) &&
 			!(e->yields && ww_UnitIsHigher(w, slot, e->unit)))
 		{
-			// Up to WW_AVOID_MAX: when full, the new one replaces the farthest if nearer.
+			// Up to WW_AVOID_MAX: when full (a max-heap on d2 from then on), the new one
+			// replaces the farthest if nearer. The choice of velocity does not depend on
+			// the neighbours' order (ww_EarliestContact: a minimum, or an early loss).
 			uint32_t at = avoidCount;
 			if (at == WW_AVOID_MAX)
 			{
-				if (d2 >= avoid[farthest].d2)
+				if (d2 >= avoid[0].d2)
 					continue;
-				at = farthest;
+				at = 0;
 			}
 			else
 				avoidCount++;
@@ -1561,9 +1580,11 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 				oncoming = true;
 			if (avoidCount == WW_AVOID_MAX)
 			{
-				farthest = 0;
-				for (uint32_t z = 1; z < WW_AVOID_MAX; ++z)
-					farthest = avoid[z].d2 > avoid[farthest].d2 ? z : farthest;
+				if (at == WW_AVOID_MAX - 1) // just filled: make the heap
+					for (uint32_t z = WW_AVOID_MAX / 2; z-- > 0;)
+						ww_SiftDown(avoid, z);
+				else
+					ww_SiftDown(avoid, 0); // the root was replaced
 			}
 		}
 	}
@@ -1574,7 +1595,10 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 	wwSteer wanted = st;
 	if (st.active && u->moveOut == 0) // a unit making way goes to its chosen free spot as planned
 	{
-		ww_FollowWall(level, u, &st);
+		if (u->wallMemory > 0)
+			u->wallMemory -= 1;
+		if (u->wallTicks > 0 || u->speed < 0.3 * u->maxSpeed)
+			ww_FollowWall(level, u, &st);
 		ww_AvoidSteer(u, avoid, avoidCount, &st, sample);
 	}
 	wwKin k = { u->x, u->y, u->dirX, u->dirY, u->speed };

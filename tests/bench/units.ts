@@ -11,7 +11,7 @@
 // the same test for both engines), the share the core counts as arrived (its crowded-goal
 // rule, docs/units.md), the worst hard-radius overlap, and (storm) the time until both
 // door groups are through and the share of them through at the end.
-// Timing: native and wasm time whole runs (best of 3..15 runs, at least 0.3 s; one run when it takes over 3 s, after an
+// Timing: native and wasm time whole runs (best of 3..40 runs, at least 1 s; one run when it takes over 3 s, after an
 // untimed quality pass that also lets V8 tier the wasm up); dtCrowd times its one run tick
 // by tick (its ticks are long enough for the timer).
 import { execFileSync } from "node:child_process";
@@ -126,12 +126,12 @@ function buildWasm(s: Scenario): { world: number; level: number; groupCount: num
 }
 
 // Timing as in bench_units.c: whole runs, one clock read around all the ticks, repeated
-// until 0.3 s are spent and at least 3 runs are done (a single run over 3 s, the storm,
-// counts as enough), at most 15, the fastest reported: one run of a large scenario
+// until 1 s is spent and at least 3 runs are done (a single run over 3 s, the storm,
+// counts as enough), at most 40, the fastest reported: one run of a large scenario
 // moved 20-40% between runs on this shared 2-core machine. The quality pass before
 // them also warms the module up (V8 starts wasm in its baseline compiler and tiers up
 // hot functions later), so the timed runs measure the optimised code, as natively.
-const TIMED_SECONDS = 0.3, TIMED_RUNS = 15, MIN_RUNS = 3, LONG_RUN_MS = 3000;
+const TIMED_SECONDS = 1.0, TIMED_RUNS = 40, MIN_RUNS = 3, LONG_RUN_MS = 3000;
 
 function runWasm(s: Scenario): Result & { runs: number; arrived: number; doorThrough: number } {
   const { world, level } = buildWasm(s);
