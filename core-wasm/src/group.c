@@ -691,7 +691,10 @@ void ww_UpdateGroups(wwWorld* w, const wwLevel* level)
 		t->minSpeed = ww_Min(t->minSpeed, u->maxSpeed);
 		t->minDecel = ww_Min(t->minDecel, u->decel);
 		t->maxHard = ww_Max(t->maxHard, u->hard);
-		if (u->order == WW_ORDER_FORMATION)
+		// How far the members are behind their slots (the anchor waits for them). Not
+		// counted: a member whose slot lies outside the level (a wide line along a wall),
+		// which cannot catch up until the slots are placed on arrival.
+		if (u->order == WW_ORDER_FORMATION && ww_LocateIndexed(level, u->slotX, u->slotY) >= 0)
 		{
 			double dx = u->slotX - u->x, dy = u->slotY - u->y;
 			t->lag = ww_Max(t->lag, sqrt(dx * dx + dy * dy));

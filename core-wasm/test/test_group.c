@@ -263,7 +263,7 @@ static int testArrivalSettlesSlotsOffWalls(void)
 			arrived += unitState(&f, units[i]).state == WW_UNIT_REACHED_GOAL;
 	}
 	ENSURE_EQ_INT(arrived, 4);
-	ENSURE(t < 900);
+	ENSURE(t < 1200); // the trip takes about 750 ticks at the formation's speed; the late-arrival rule 300 more
 	wwVec2 slots[4];
 	for (uint32_t i = 0; i < 4; ++i)
 	{

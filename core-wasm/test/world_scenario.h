@@ -6,7 +6,7 @@
 #include "ww/world.h"
 
 #define WW_DETERMINISM_TICKS 1200
-#define WW_DETERMINISM_HASH 0xc80025c8c0fc51e7ull
+#define WW_DETERMINISM_HASH 0x735225183a4268fcull
 
 // Adds the units to a world (level: wwRectsTwoRoomsDoor(4)); `variant` 0 = full scenario.
 void wwWorld_SetupDeterminism(wwContext* context, wwWorldId world, int variant);
