@@ -809,9 +809,14 @@ bool wwGroup_GetSlot(const wwContext* context, wwGroupId id, uint32_t index, wwV
 		const wwUnit* u = w->units + i;
 		if (u->alive && u->group == slot && u->groupIndex == index)
 		{
-			// Settled on arrival: where the member really goes (moved off a wall, say).
-			*out = g->settled && u->order == WW_ORDER_FORMATION ? wwMakeVec2(u->slotX, u->slotY)
-																 : ww_SlotPosition(g->anchorX, g->anchorY, g->facing, u->offX, u->offY);
+			// Where the member really goes: settled on arrival (moved off a wall, say); while
+			// broken, its slot round the re-form point (its own move order); else the formation's.
+			if (g->settled && u->order == WW_ORDER_FORMATION)
+				*out = wwMakeVec2(u->slotX, u->slotY);
+			else if (g->mode == WW_GROUP_BROKEN && u->order == WW_ORDER_MOVE && w->paths[i].orderCount > 0)
+				*out = wwMakeVec2(w->paths[i].orderX[0], w->paths[i].orderY[0]);
+			else
+				*out = ww_SlotPosition(g->anchorX, g->anchorY, g->facing, u->offX, u->offY);
 			return true;
 		}
 	}

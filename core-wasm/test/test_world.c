@@ -113,6 +113,16 @@ static int testFormationBreaksAtDoor(void)
 		wwGroup_GetState(f.context, g, &gs);
 		broke = broke || gs.mode == WW_GROUP_BROKEN;
 		reformed = reformed || (broke && gs.mode == WW_GROUP_FORMED);
+		if (gs.mode == WW_GROUP_BROKEN)
+		{
+			// While broken, a member's slot is its place round the re-form point, past the door.
+			for (uint32_t i = 0; i < 16; ++i)
+			{
+				wwVec2 slot;
+				ENSURE(wwGroup_GetSlot(f.context, g, i, &slot));
+				ENSURE(slot.x > 124.0);
+			}
+		}
 		ENSURE(wwWorld_GetCounters(f.context, f.world).worstOverlap == 0.0);
 	}
 	ENSURE(broke && reformed);

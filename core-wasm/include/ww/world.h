@@ -307,7 +307,8 @@ typedef struct wwGroupState
 	uint32_t breakCount; ///< times the formation broke for a gap
 } wwGroupState;
 bool wwGroup_GetState(const wwContext* context, wwGroupId group, wwGroupState* out);
-/// Where member `index` (join order) should stand now.
+/// Where member `index` (join order) should stand now: its formation slot; while the formation is
+/// broken, its slot round the re-form point; once arrived, the slot placed on arrival.
 bool wwGroup_GetSlot(const wwContext* context, wwGroupId group, uint32_t index, wwVec2* out);
 
 /// Unit states in creation (slot) order; returns the number written (<= capacity).
