@@ -882,6 +882,8 @@ uint64_t wwWorld_Hash(const wwContext* context, wwWorldId id)
 	return ww_HashRequests(w, h, NULL);
 }
 
+_Static_assert(sizeof(wwUnit) == 512, "wwUnit: keep the record a whole number of cache lines");
+
 #define WW_SNAPSHOT_VERSION 2u // 2: unit and path records reordered, path corners as (x, y) pairs
 #define WW_SNAPSHOT_HEADER 32u
 

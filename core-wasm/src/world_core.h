@@ -22,6 +22,8 @@ typedef enum wwOrderKind
 // Field order is for the cache: what the neighbour scans read of other units comes
 // first (position, heading, speed, size), the prediction list next; every double comes
 // before the first integer (restore checks the doubles up to predTick in one sweep).
+// 512 bytes: a whole number of cache lines, so the hot first fields of every record
+// sit alike in their line (a static assertion in world.c keeps it so).
 typedef struct wwUnit
 {
 	double x, y;          // position, map units
@@ -47,7 +49,6 @@ typedef struct wwUnit
 	uint64_t predTick;    // tick of the first sample
 	uint32_t predHead;    // ring index of the first sample
 	uint32_t fcorner;     // path corner the frontier steers to
-	uint32_t predAdjusts; // consecutive small corrections (too many: rebuild)
 	int32_t priority;
 	int32_t sector;
 	uint32_t group;       // group slot or WW_NO_INDEX
@@ -57,7 +58,6 @@ typedef struct wwUnit
 	uint32_t blockedBy;   // unit slot that refused our last sub-step, or WW_NO_INDEX
 	uint32_t blockedTicks;// consecutive ticks with a refused sub-step
 	uint32_t flags;       // WW_UNIT_FLAG_*
-	uint32_t veerTicks;   // ticks left of keeping right harder (head-on and blocked movers)
 	uint32_t stuckTicks;  // consecutive ticks with a target but (almost) no progress
 	uint8_t alive;
 	uint8_t state;        // wwUnitState
@@ -68,6 +68,8 @@ typedef struct wwUnit
 	uint8_t pathPartial;  // the stored path stops short of the order point
 	uint8_t finalPoint;   // the current order point is the last (decelerate to stop)
 	uint16_t escapeTicks; // ticks left of the deadlock escape
+	uint16_t predAdjusts; // consecutive small corrections (too many: rebuild)
+	uint16_t veerTicks;   // ticks left of keeping right harder (head-on and blocked movers, 12 at most)
 	uint16_t generation;
 	uint8_t crowd;        // neighbours within the gap-steering sight at the last sampling (a density measure)
 	uint8_t avoidPick;    // gap steering's last choice: 0 straight, else 1 + candidate (kept on the off tick)

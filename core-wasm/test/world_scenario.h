@@ -6,7 +6,7 @@
 #include "ww/world.h"
 
 #define WW_DETERMINISM_TICKS 1200
-#define WW_DETERMINISM_HASH 0x735225183a4268fcull
+#define WW_DETERMINISM_HASH 0xbc63e06729811068ull
 
 // Adds the units to a world (level: wwRectsTwoRoomsDoor(4)); `variant` 0 = full scenario.
 void wwWorld_SetupDeterminism(wwContext* context, wwWorldId world, int variant);

@@ -12,8 +12,10 @@
 // rule, docs/units.md), the worst hard-radius overlap, and (storm) the time until both
 // door groups are through and the share of them through at the end.
 // Timing: native and wasm time whole runs (best of 3..40 runs, at least 1 s; one run when it takes over 3 s, after an
-// untimed quality pass that also lets V8 tier the wasm up); dtCrowd times its one run tick
-// by tick (its ticks are long enough for the timer).
+// untimed quality pass that also lets V8 tier the wasm up); dtCrowd sums its update calls per
+// run (its ticks are long enough for the timer) by the same rule, its quality figures from
+// its first run. Every engine is timed in two rounds a few minutes apart (this shared machine
+// has slow spells of seconds), the faster round kept.
 import { execFileSync } from "node:child_process";
 import { mkdtempSync, readFileSync, readdirSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
@@ -65,8 +67,13 @@ const only = process.env.WW_BENCH_ONLY?.split(","); // e.g. WW_BENCH_ONLY=crowd-
 const scenarios: Scenario[] = order.filter((n) => names.includes(`${n}.json`) && (!only || only.includes(n))).map((n) => JSON.parse(readFileSync(join(dir, `${n}.json`), "utf8")));
 
 // ---- native ----
-const nativeLines = execFileSync(join(core, buildDir, "bench_units"), { encoding: "utf8" }).trim().split("\n").map((l) => JSON.parse(l));
-const native = new Map<string, Result>(nativeLines.map((r) => [`${r.scenario}-${r.units}`, r]));
+// Run twice, before and after the wasm and dtCrowd runs, the faster kept per scenario: this
+// shared machine has slow spells of seconds, and each engine gets two windows of time.
+function runNative(): Map<string, Result> {
+  const lines = execFileSync(join(core, buildDir, "bench_units"), { encoding: "utf8" }).trim().split("\n").map((l) => JSON.parse(l));
+  return new Map<string, Result>(lines.map((r) => [`${r.scenario}-${r.units}`, r]));
+}
+const native = runNative();
 
 // ---- wasm ----
 const { instance } = await WebAssembly.instantiate(readFileSync(join(core, buildDir, "core.wasm")), {
@@ -159,6 +166,13 @@ function runWasm(s: Scenario): Result & { runs: number; arrived: number; doorThr
   ww.ww_world_destroy(world);
   ww.ww_level_destroy(level);
   ww.ww_free(out); ww.ww_free(counters);
+  const { best, runs } = timeWasm(s);
+  return { usPerUnitTick: (best * 1000) / s.ticks / s.units, tickMs: best / s.ticks, reached: reached / s.units, worstOverlap: worst,
+    doorClearSeconds: clear, runs, arrived: arrived / s.units, doorThrough: doorUnits ? doorThrough / doorUnits : -1 };
+}
+
+/** The timed runs alone: the fastest whole run, in ms. */
+function timeWasm(s: Scenario): { best: number; runs: number } {
   let best = Infinity, spent = 0, runs = 0;
   while (runs === 0 || (runs < TIMED_RUNS && (spent < TIMED_SECONDS * 1000 || (runs < MIN_RUNS && best < LONG_RUN_MS)))) {
     const b = buildWasm(s);
@@ -171,13 +185,16 @@ function runWasm(s: Scenario): Result & { runs: number; arrived: number; doorThr
     spent += ms;
     runs++;
   }
-  return { usPerUnitTick: (best * 1000) / s.ticks / s.units, tickMs: best / s.ticks, reached: reached / s.units, worstOverlap: worst,
-    doorClearSeconds: clear, runs, arrived: arrived / s.units, doorThrough: doorUnits ? doorThrough / doorUnits : -1 };
+  return { best, runs };
 }
 
 // ---- dtCrowd ----
 await init();
-function runCrowd(s: Scenario): Result | undefined {
+// The same timing rule as for the core: whole runs (here the sum of the update calls),
+// repeated until TIMED_SECONDS are spent and MIN_RUNS are done (one run over
+// LONG_RUN_MS is enough), at most TIMED_RUNS, the fastest reported; the quality figures
+// come from the first run.
+function runCrowd(s: Scenario): (Result & { runs: number }) | undefined {
   const positions: number[] = [], indices: number[] = [];
   for (const [x0, y0, x1, y1] of s.rects) {
     const b = positions.length / 3;
@@ -188,56 +205,82 @@ function runCrowd(s: Scenario): Result | undefined {
     cs: 0.2, ch: 0.2, walkableRadius: Math.ceil(s.hardRadius / 0.2), walkableHeight: Math.ceil(s.height / 0.2), walkableClimb: 2,
   });
   if (!success || !navMesh) return undefined;
-  const crowd = new Crowd(navMesh, { maxAgents: s.units, maxAgentRadius: s.hardRadius + 0.1 });
-  const agents: CrowdAgent[] = [];
-  for (let i = 0; i < s.units; i++) {
-    const a = crowd.addAgent({ x: s.start[2 * i], y: 0, z: s.start[2 * i + 1] },
-      { radius: s.hardRadius, height: s.height, maxSpeed: s.maxSpeed, maxAcceleration: s.acceleration });
-    a.requestMoveTarget({ x: s.goal[2 * i], y: 0, z: s.goal[2 * i + 1] });
-    agents.push(a);
-  }
-  let elapsed = 0, worst = 0, clear = -1;
-  const xs = new Float64Array(s.units), ys = new Float64Array(s.units);
-  const read = () => { for (let i = 0; i < s.units; i++) { const p = agents[i].position(); xs[i] = p.x; ys[i] = p.z; } };
-  for (let t = 0; t < s.ticks; t++) {
-    const t0 = performance.now();
-    crowd.update(1 / 60);
-    elapsed += performance.now() - t0;
-    if (t % 30 === 29 || (s.scenario === "storm" && clear < 0 && t % 10 === 9)) {
-      read();
-      if (t % 30 === 29) worst = Math.max(worst, worstOverlap(s, xs, ys));
-      if (s.scenario === "storm" && clear < 0 && doorClear(s, (i) => xs[i])) clear = (t + 1) / 60;
+  let quality: Omit<Result, "usPerUnitTick" | "tickMs"> | undefined;
+  let best = Infinity, spent = 0, runs = 0;
+  while (runs === 0 || (runs < TIMED_RUNS && (spent < TIMED_SECONDS * 1000 || (runs < MIN_RUNS && best < LONG_RUN_MS)))) {
+    const first = runs === 0;
+    const crowd = new Crowd(navMesh, { maxAgents: s.units, maxAgentRadius: s.hardRadius + 0.1 });
+    const agents: CrowdAgent[] = [];
+    for (let i = 0; i < s.units; i++) {
+      const a = crowd.addAgent({ x: s.start[2 * i], y: 0, z: s.start[2 * i + 1] },
+        { radius: s.hardRadius, height: s.height, maxSpeed: s.maxSpeed, maxAcceleration: s.acceleration });
+      a.requestMoveTarget({ x: s.goal[2 * i], y: 0, z: s.goal[2 * i + 1] });
+      agents.push(a);
     }
+    let elapsed = 0, worst = 0, clear = -1;
+    const xs = new Float64Array(s.units), ys = new Float64Array(s.units);
+    const read = () => { for (let i = 0; i < s.units; i++) { const p = agents[i].position(); xs[i] = p.x; ys[i] = p.z; } };
+    for (let t = 0; t < s.ticks; t++) {
+      const t0 = performance.now();
+      crowd.update(1 / 60);
+      elapsed += performance.now() - t0;
+      if (first && (t % 30 === 29 || (s.scenario === "storm" && clear < 0 && t % 10 === 9))) {
+        read();
+        if (t % 30 === 29) worst = Math.max(worst, worstOverlap(s, xs, ys));
+        if (s.scenario === "storm" && clear < 0 && doorClear(s, (i) => xs[i])) clear = (t + 1) / 60;
+      }
+    }
+    if (first) {
+      read();
+      let reached = 0, doorUnits = 0, doorThrough = 0;
+      for (let i = 0; i < s.units; i++) {
+        reached += Math.hypot(xs[i] - s.goal[2 * i], ys[i] - s.goal[2 * i + 1]) <= 1 ? 1 : 0;
+        const door = s.group[i] >= 0 && s.doorGroup[s.group[i]] === 1;
+        doorUnits += door ? 1 : 0;
+        doorThrough += door && xs[i] > 124 ? 1 : 0;
+      }
+      quality = { reached: reached / s.units, worstOverlap: worst, doorClearSeconds: clear, doorThrough: doorUnits ? doorThrough / doorUnits : -1 };
+    }
+    crowd.destroy();
+    best = Math.min(best, elapsed);
+    spent += elapsed;
+    runs++;
   }
-  read();
-  let reached = 0, doorUnits = 0, doorThrough = 0;
-  for (let i = 0; i < s.units; i++) {
-    reached += Math.hypot(xs[i] - s.goal[2 * i], ys[i] - s.goal[2 * i + 1]) <= 1 ? 1 : 0;
-    const door = s.group[i] >= 0 && s.doorGroup[s.group[i]] === 1;
-    doorUnits += door ? 1 : 0;
-    doorThrough += door && xs[i] > 124 ? 1 : 0;
-  }
-  crowd.destroy();
   navMesh.destroy();
-  return { usPerUnitTick: (elapsed * 1000) / s.ticks / s.units, tickMs: elapsed / s.ticks, reached: reached / s.units, worstOverlap: worst,
-    doorClearSeconds: clear, doorThrough: doorUnits ? doorThrough / doorUnits : -1 };
+  return { usPerUnitTick: (best * 1000) / s.ticks / s.units, tickMs: best / s.ticks, runs, ...quality! };
 }
 
 // ---- table ----
 const f = (x: number, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : "-");
-const rows: string[][] = [["scenario", "units", "ticks", "runs w|n", "wasm µs/u/t", "native µs/u/t", "dtCrowd µs/u/t", "dtCrowd/wasm", "wasm/native", "wasm tick ms",
+const rows: string[][] = [["scenario", "units", "ticks", "runs w|n|dt", "wasm µs/u/t", "native µs/u/t", "dtCrowd µs/u/t", "dtCrowd/wasm", "wasm/native", "wasm tick ms",
   "reached wasm|dtCrowd", "arrived wasm", "worst overlap wasm|dtCrowd", "door clear s wasm|dtCrowd", "door through wasm|dtCrowd"]];
 let ok = true;
 const checks: string[] = [];
 let worstRatio = 0;
-for (const s of scenarios) {
+// First round: wasm (quality and timing) and dtCrowd; second round: native, wasm and dtCrowd timed again.
+const firstRound = scenarios.map((s) => ({ s, w: runWasm(s), c: s.units <= 4096 ? runCrowd(s) : undefined }));
+const nativeAgain = runNative();
+for (const { s, w, c } of firstRound) {
+  const again = timeWasm(s);
+  if (again.best / s.ticks < w.tickMs) {
+    w.tickMs = again.best / s.ticks;
+    w.usPerUnitTick = (again.best * 1000) / s.ticks / s.units;
+  }
+  w.runs += again.runs;
+  const crowdAgain = c ? runCrowd(s) : undefined;
+  if (c && crowdAgain) {
+    c.usPerUnitTick = Math.min(c.usPerUnitTick, crowdAgain.usPerUnitTick);
+    c.tickMs = Math.min(c.tickMs, crowdAgain.tickMs);
+    c.runs += crowdAgain.runs;
+  }
+}
+for (const { s, w, c } of firstRound) {
   const key = `${s.scenario}-${s.units}`;
-  const w = runWasm(s);
-  const n = native.get(key)!;
-  const c = s.units <= 4096 ? runCrowd(s) : undefined;
+  const n0 = native.get(key)!, n1 = nativeAgain.get(key)!;
+  const n = { ...(n1.usPerUnitTick < n0.usPerUnitTick ? n1 : n0), runs: (n0.runs ?? 0) + (n1.runs ?? 0) };
   const ratioNative = w.usPerUnitTick / n.usPerUnitTick;
   worstRatio = Math.max(worstRatio, ratioNative);
-  rows.push([s.scenario, String(s.units), String(s.ticks), `${w.runs}|${n.runs}`, f(w.usPerUnitTick, 3), f(n.usPerUnitTick, 3), c ? f(c.usPerUnitTick, 3) : "-",
+  rows.push([s.scenario, String(s.units), String(s.ticks), `${w.runs}|${n.runs}|${c?.runs ?? "-"}`, f(w.usPerUnitTick, 3), f(n.usPerUnitTick, 3), c ? f(c.usPerUnitTick, 3) : "-",
     c ? f(c.usPerUnitTick / w.usPerUnitTick) : "-", f(ratioNative), f(w.tickMs, 3),
     `${f(w.reached)}|${c ? f(c.reached) : "-"}`, f(w.arrived ?? NaN), `${f(w.worstOverlap, 3)}|${c ? f(c.worstOverlap, 3) : "-"}`,
     s.scenario === "storm" ? `${w.doorClearSeconds < 0 ? "not in run" : f(w.doorClearSeconds, 1)}|${c ? (c.doorClearSeconds < 0 ? "not in run" : f(c.doorClearSeconds, 1)) : "-"}` : "",
