@@ -584,24 +584,14 @@ static bool ww_SlotIsFree(const wwWorld* w, const wwLevel* level, uint32_t gi, d
 		return true;
 	// The grid is last tick's: good enough for units that stand still.
 	double reach = hard + w->gridCell;
-	double x0 = floor((x - reach - w->gridOriginX) * w->gridInv), x1 = floor((x + reach - w->gridOriginX) * w->gridInv);
-	double y0 = floor((y - reach - w->gridOriginY) * w->gridInv), y1 = floor((y + reach - w->gridOriginY) * w->gridInv);
-	for (int32_t j = (int32_t)ww_Max(0.0, y0); j <= (int32_t)ww_Min((double)(w->gridH - 1), y1); ++j)
+	wwCellWalk walk = ww_WalkCells(w, x - reach, y - reach, x + reach, y + reach);
+	for (const wwCellEntry* e; (e = ww_NextEntry(&walk)) != NULL;)
 	{
-		for (int32_t i = (int32_t)ww_Max(0.0, x0); i <= (int32_t)ww_Min((double)(w->gridW - 1), x1); ++i)
-		{
-			uint32_t cell = (uint32_t)j * (uint32_t)w->gridW + (uint32_t)i;
-			for (uint32_t k = w->cellStart[cell]; k < w->cellStart[cell + 1]; ++k)
-			{
-				const wwCellEntry* e = w->cellUnits + k;
-				const wwUnit* v = w->units + e->unit;
-				if (e->moving || !v->alive || v->group == gi)
-					continue;
-				double dx = e->x - x, dy = e->y - y, m = hard + e->hard;
-				if (dx * dx + dy * dy < m * m)
-					return false;
-			}
-		}
+		if (e->moving || w->units[e->unit].group == gi)
+			continue;
+		double dx = e->x - x, dy = e->y - y, m = hard + e->hard;
+		if (dx * dx + dy * dy < m * m)
+			return false;
 	}
 	return true;
 }

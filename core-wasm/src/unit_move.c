@@ -384,60 +384,6 @@ void ww_BuildBroadPhase(wwWorld* w)
 	w->cellStart[0] = 0;
 }
 
-// The broad phase's entries in the cells a box touches, row by row and cell by cell,
-// in the order the grid stores them (so the results do not depend on the walk):
-//   wwCellWalk walk = ww_WalkCells(w, x0, y0, x1, y1);
-//   for (const wwCellEntry* e; (e = ww_NextEntry(&walk)) != NULL;) ...
-// The grid is filled row-major, so the cells of one row of the box hold one run of
-// entries: the walk reads two cell bounds per row, not per cell.
-typedef struct wwCellWalk
-{
-	const uint32_t* cellStart;
-	const wwCellEntry* entries;
-	uint32_t row;             // cell index of the box's first column in the current row
-	uint32_t stride, span;    // grid width; box width in cells
-	int32_t j, j1;
-	uint32_t k, end;
-} wwCellWalk;
-
-static wwCellWalk ww_WalkCells(const wwWorld* w, double x0, double y0, double x1, double y1)
-{
-	wwCellWalk c;
-	int32_t i0 = (int32_t)ww_Max(0.0, floor((x0 - w->gridOriginX) * w->gridInv));
-	int32_t j0 = (int32_t)ww_Max(0.0, floor((y0 - w->gridOriginY) * w->gridInv));
-	int32_t i1 = (int32_t)ww_Min((double)(w->gridW - 1), floor((x1 - w->gridOriginX) * w->gridInv));
-	c.j1 = (int32_t)ww_Min((double)(w->gridH - 1), floor((y1 - w->gridOriginY) * w->gridInv));
-	c.cellStart = w->cellStart;
-	c.entries = w->cellUnits;
-	c.stride = (uint32_t)w->gridW;
-	c.k = c.end = 0;
-	if (i0 > i1 || j0 > c.j1)
-	{
-		// An empty box (or no grid): the first step leaves the last row.
-		c.row = 0;
-		c.span = 0;
-		c.j = c.j1;
-		return c;
-	}
-	c.span = (uint32_t)(i1 - i0) + 1u;
-	c.j = j0 - 1;
-	c.row = (uint32_t)i0 + (uint32_t)j0 * c.stride - c.stride; // one row before the first (unsigned: wraps back)
-	return c;
-}
-
-static inline const wwCellEntry* ww_NextEntry(wwCellWalk* c)
-{
-	while (c->k == c->end)
-	{
-		if (++c->j > c->j1)
-			return NULL;
-		c->row += c->stride;
-		c->k = c->cellStart[c->row];
-		c->end = c->cellStart[c->row + c->span];
-	}
-	return c->entries + c->k++;
-}
-
 // A spot is free for a unit of `radius` when it lies in a sector, at arm's length
 // from every wall and clear of every other unit's hard radius.
 bool ww_SpotIsFree(const wwWorld* w, const wwLevel* level, uint32_t self, double x, double y, double radius)
