@@ -394,16 +394,25 @@ WW_EXPORT("ww_unit_hold") int32_t ww_unit_hold(uint32_t world, uint32_t unit)
 	return wwUnit_Hold(g_context, ww_UnitOf(world, unit));
 }
 
+// A group definition from the exports' numbers (shape: 0 none .. 3 wedge; no custom slots here).
+static bool ww_GroupDefOf(int32_t shape, double spacing, double turnRate, double facing, wwGroupDef* def)
+{
+	*def = wwDefaultGroupDef();
+	if (shape < 0 || shape > WW_FORMATION_WEDGE)
+		return false;
+	def->shape = (wwFormationShape)shape;
+	def->spacing = spacing;
+	def->turnRate = turnRate;
+	def->facing = facing;
+	return true;
+}
+
 WW_EXPORT("ww_world_create_group")
 uint32_t ww_world_create_group(uint32_t world, int32_t shape, double spacing, double turnRate, double facing)
 {
-	wwGroupDef def = wwDefaultGroupDef();
-	if (shape < 0 || shape > WW_FORMATION_WEDGE)
+	wwGroupDef def;
+	if (!ww_GroupDefOf(shape, spacing, turnRate, facing, &def))
 		return 0;
-	def.shape = (wwFormationShape)shape;
-	def.spacing = spacing;
-	def.turnRate = turnRate;
-	def.facing = facing;
 	wwGroupId id = wwWorld_CreateGroup(g_context, ww_WorldOf(world), &def);
 	return ((uint32_t)id.generation << 16) | id.index1;
 }
@@ -426,13 +435,9 @@ WW_EXPORT("ww_group_remove_unit") int32_t ww_group_remove_unit(uint32_t world, u
 WW_EXPORT("ww_group_set_def")
 int32_t ww_group_set_def(uint32_t world, uint32_t group, int32_t shape, double spacing, double turnRate, double facing)
 {
-	wwGroupDef def = wwDefaultGroupDef();
-	if (shape < 0 || shape > WW_FORMATION_WEDGE)
+	wwGroupDef def;
+	if (!ww_GroupDefOf(shape, spacing, turnRate, facing, &def))
 		return 0;
-	def.shape = (wwFormationShape)shape;
-	def.spacing = spacing;
-	def.turnRate = turnRate;
-	def.facing = facing;
 	return wwGroup_SetDef(g_context, ww_GroupOf(world, group), &def);
 }
 

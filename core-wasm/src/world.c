@@ -390,6 +390,21 @@ static bool ww_UnitDefValid(const wwUnitDef* d)
 		   d->arriveDistance >= 0.0 && fabs(d->position.x) < 1e7 && fabs(d->position.y) < 1e7;
 }
 
+// The movement fields a definition sets (creation and wwUnit_SetDef share them).
+static void ww_ApplyUnitDef(wwUnit* u, const wwUnitDef* def)
+{
+	u->hard = def->hardRadius;
+	u->soft = def->softRadius;
+	u->height = def->height;
+	u->stepHeight = def->stepHeight;
+	u->maxSpeed = def->maxSpeed;
+	u->accel = def->acceleration;
+	u->decel = def->deceleration;
+	u->turnRate = def->turnRate;
+	u->turnRadius = def->turnRadius;
+	u->arrive = def->arriveDistance > 0.0 ? def->arriveDistance : 0.5 * def->hardRadius;
+}
+
 wwUnitId wwWorld_CreateUnit(wwContext* context, wwWorldId id, const wwUnitDef* def)
 {
 	wwWorld* w = ww_GetWorld(context, id);
@@ -419,16 +434,7 @@ wwUnitId wwWorld_CreateUnit(wwContext* context, wwWorldId id, const wwUnitDef* d
 	u->y = def->position.y;
 	u->dirX = wwCos(def->heading);
 	u->dirY = wwSin(def->heading);
-	u->hard = def->hardRadius;
-	u->soft = def->softRadius;
-	u->height = def->height;
-	u->stepHeight = def->stepHeight;
-	u->maxSpeed = def->maxSpeed;
-	u->accel = def->acceleration;
-	u->decel = def->deceleration;
-	u->turnRate = def->turnRate;
-	u->turnRadius = def->turnRadius;
-	u->arrive = def->arriveDistance > 0.0 ? def->arriveDistance : 0.5 * def->hardRadius;
+	ww_ApplyUnitDef(u, def);
 	u->speedScale = 1.0;
 	u->priority = def->priority;
 	u->userTag = def->userTag;
@@ -495,16 +501,7 @@ bool wwUnit_SetDef(wwContext* context, wwUnitId id, const wwUnitDef* def)
 	if (!ww_UnitDefValid(&check))
 		return false;
 	bool resized = u->hard != def->hardRadius || u->height != def->height || u->stepHeight != def->stepHeight;
-	u->hard = def->hardRadius;
-	u->soft = def->softRadius;
-	u->height = def->height;
-	u->stepHeight = def->stepHeight;
-	u->maxSpeed = def->maxSpeed;
-	u->accel = def->acceleration;
-	u->decel = def->deceleration;
-	u->turnRate = def->turnRate;
-	u->turnRadius = def->turnRadius;
-	u->arrive = def->arriveDistance > 0.0 ? def->arriveDistance : 0.5 * def->hardRadius;
+	ww_ApplyUnitDef(u, def);
 	u->priority = def->priority;
 	if (u->speed > u->maxSpeed)
 		u->speed = u->maxSpeed;
