@@ -453,20 +453,13 @@ static int testRoundsPillarHole(void)
 	static const double trips[4][4] = { { 20, 20, 40, 20 }, { 40, 20, 20, 20 }, { 30, 10, 30, 30 }, { 22, 19, 39, 21.5 } };
 	for (int k = 0; k < 4; ++k)
 	{
-		wwContextDef cdef = wwDefaultContextDef();
-		wwContext* c = wwCreateContext(&cdef);
-		wwLevelDef ld = wwDefaultLevelDef();
-		ld.blob = blob;
-		ld.size = size;
-		wwLoadResult r;
-		wwLevelId level = wwCreateLevel(c, &ld, &r);
-		ENSURE(level.index1 != 0);
-		wwWorldDef wd = wwDefaultWorldDef();
-		wd.level = level;
-		UnitFixture f = { c, level, wwCreateWorld(c, &wd), NULL };
+		uint8_t* copy = malloc(size);
+		memcpy(copy, blob, size);
+		UnitFixture f = openBlob(copy, size);
+		ENSURE(f.level.index1 != 0);
 		wwUnitDef d = smallUnit(trips[k][0], trips[k][1]);
-		wwUnitId u = wwWorld_CreateUnit(c, f.world, &d);
-		ENSURE(wwUnit_MoveTo(c, u, wwMakeVec2(trips[k][2], trips[k][3])));
+		wwUnitId u = wwWorld_CreateUnit(f.context, f.world, &d);
+		ENSURE(wwUnit_MoveTo(f.context, u, wwMakeVec2(trips[k][2], trips[k][3])));
 		int t = 0;
 		while (t < 1200 && unitState(&f, u).state != WW_UNIT_REACHED_GOAL)
 		{
@@ -476,7 +469,7 @@ static int testRoundsPillarHole(void)
 		ENSURE_EQ_INT(unitState(&f, u).state, WW_UNIT_REACHED_GOAL);
 		ENSURE(distanceTo(&f, u, trips[k][2], trips[k][3]) < 0.5);
 		ENSURE(t < 600); // 20 map units at 3 per second is about 400 ticks; rounding the pillar adds a little
-		wwDestroyContext(c);
+		closeFixture(&f);
 	}
 	free(blob);
 	return 0;

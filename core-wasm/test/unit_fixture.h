@@ -26,16 +26,29 @@ static inline wwLevelId fixtureLevel(wwContext* c, const wwRect* rects, uint32_t
 	return wwCreateLevel(c, &def, &r);
 }
 
-static inline UnitFixture openFixture(const wwRect* rects, uint32_t n)
+// A fixture on a level blob (any scene builder's); the fixture frees the blob.
+static inline UnitFixture openBlob(uint8_t* blob, size_t size)
 {
 	UnitFixture f;
 	wwContextDef cdef = wwDefaultContextDef();
 	f.context = wwCreateContext(&cdef);
-	f.level = fixtureLevel(f.context, rects, n, &f.blob);
+	f.blob = blob;
+	wwLevelDef ld = wwDefaultLevelDef();
+	ld.blob = blob;
+	ld.size = size;
+	wwLoadResult r;
+	f.level = wwCreateLevel(f.context, &ld, &r);
 	wwWorldDef wd = wwDefaultWorldDef();
 	wd.level = f.level;
 	f.world = wwCreateWorld(f.context, &wd);
 	return f;
+}
+
+static inline UnitFixture openFixture(const wwRect* rects, uint32_t n)
+{
+	size_t size;
+	uint8_t* blob = wwSceneFromRects(rects, n, &size);
+	return openBlob(blob, size);
 }
 
 static inline UnitFixture openRoom(int32_t w, int32_t h)
