@@ -3,7 +3,7 @@
 // stand on their floors, and move with the units preview while it runs.
 
 import { expect, test } from "@playwright/test";
-import { getDocument, openApp } from "./helpers";
+import { getDocument, openApp, twoRooms } from "./helpers";
 
 test("split view: clicking a floor in 3D selects its sector; the properties panel edits it", async ({ page }) => {
   await openApp(page);
@@ -37,25 +37,11 @@ test("split view: clicking a floor in 3D selects its sector; the properties pane
 });
 
 test("units in 3D: the level's units stand on their floors; while the preview plays they move with it", async ({ page }) => {
-  const room = (outer: number[], holes: number[][], floor: number) => ({
-    polygons: [{ outer, holes }], floor, ceiling: 128, light: 160, floorMaterial: "FLAT1", ceilingMaterial: "CEIL1",
-  });
   const goal = { x: 460, y: 200 };
-  const doc = {
-    format: "wrightwood-level", version: 1, name: "Two rooms",
-    vertices: [
-      { x: 0, y: 0 }, { x: 256, y: 0 }, { x: 256, y: 256 }, { x: 0, y: 256 }, { x: 512, y: 0 }, { x: 512, y: 256 },
-      { x: 352, y: 96 }, { x: 352, y: 160 }, { x: 416, y: 160 }, { x: 416, y: 96 },
-    ],
-    edges: [{ a: 1, b: 2, flags: 4, special: 0, tag: 0 }],
-    sectors: [room([0, 1, 2, 3], [], 0), room([1, 4, 5, 2], [[6, 7, 8, 9]], 16)],
-    things: [
-      { x: 128, y: 128, angle: 0, type: "player-start" },
-      { x: 64, y: 64, angle: 0, type: "unit", order: { kind: "move", to: goal } },
-      { x: 300, y: 200, angle: 90, type: "unit", unit: { hardRadius: 20, height: 72 } },
-    ],
-    scripts: [], moves: [],
-  };
+  const doc = twoRooms([
+    { x: 64, y: 64, angle: 0, type: "unit", order: { kind: "move", to: goal } },
+    { x: 300, y: 200, angle: 90, type: "unit", unit: { hardRadius: 20, height: 72 } },
+  ]);
   await openApp(page);
   await page.evaluate((d) => window.wrightwood.loadDocument(d), doc);
   await expect.poll(() => page.evaluate(() => window.wrightwood.ready())).toBe(true);
