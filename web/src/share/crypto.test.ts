@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { createRoomLevel } from "../level/index";
 import { decodeBase64url, encodeBase64url } from "./base64url";
-import { decryptEnvelope, encryptLevel, exportLinkKey, generateLinkKey, importLinkKey, isEnvelope, readEnvelope } from "./crypto";
+import { decryptEnvelope, encryptLevel, exportLinkKey, generateLinkKey, importLinkKey, isEnvelope, MAX_PLAINTEXT_BYTES, readEnvelope } from "./crypto";
 import { ShareError } from "./errors";
 import { parseLevelJson } from "./levelJson";
 
@@ -56,5 +56,14 @@ describe("private link encryption", () => {
     const key = await generateLinkKey();
     const envelope = await encryptLevel(createRoomLevel(), key);
     await expect(decryptEnvelope({ ...envelope, iv: "AAAA" }, key)).rejects.toThrow(/nonce is 3 bytes/);
+  });
+
+  it("refuses an envelope whose plaintext would pass the cap before decoding it", async () => {
+    const key = await generateLinkKey();
+    const envelope = await encryptLevel(createRoomLevel(), key);
+    const justOver = "A".repeat(Math.ceil(((MAX_PLAINTEXT_BYTES + 17) * 4) / 3));
+    expect(() => readEnvelope({ ...envelope, ciphertext: justOver })).toThrow(/larger than 64 MiB once decrypted/);
+    const atCap = "A".repeat(Math.floor(((MAX_PLAINTEXT_BYTES + 16) * 4) / 3));
+    expect(readEnvelope({ ...envelope, ciphertext: atCap }).ciphertext).toBe(atCap);
   });
 });

@@ -10,6 +10,14 @@ export const ENVELOPE_FORMAT = "wrightwood-encrypted";
 export const ENVELOPE_VERSION = 1;
 const IV_BYTES = 12;
 const KEY_BYTES = 32;
+/**
+ * Largest plaintext accepted from a private level, the same cap as a link's
+ * inflated level. The plaintext is not compressed, so it is never larger than
+ * the ciphertext: checking the ciphertext's length before decoding bounds the
+ * memory and time a hostile envelope can take.
+ */
+export const MAX_PLAINTEXT_BYTES = 64 * 1024 * 1024;
+const GCM_TAG_BYTES = 16;
 
 /** What the server stores for a private level; the plaintext is the level's UTF-8 JSON. */
 export interface EncryptedEnvelope {
@@ -64,6 +72,9 @@ export function readEnvelope(value: unknown): EncryptedEnvelope {
   const envelope = value as Record<string, unknown>;
   if (envelope.version !== ENVELOPE_VERSION) throw new ShareError(`The private level uses encryption format version ${String(envelope.version)}; this Wrightwood reads version ${ENVELOPE_VERSION}. Update Wrightwood to open it.`);
   if (typeof envelope.iv !== "string" || typeof envelope.ciphertext !== "string") throw new ShareError('The private level\'s envelope lacks "iv" or "ciphertext".');
+  if (Math.floor((envelope.ciphertext.length * 3) / 4) - GCM_TAG_BYTES > MAX_PLAINTEXT_BYTES) {
+    throw new ShareError(`The private level is larger than ${MAX_PLAINTEXT_BYTES >> 20} MiB once decrypted; Wrightwood does not open levels that large from a link.`);
+  }
   return { format: ENVELOPE_FORMAT, version: ENVELOPE_VERSION, iv: envelope.iv, ciphertext: envelope.ciphertext };
 }
 

@@ -3,7 +3,7 @@ import { describe, expect, it } from "vitest";
 import { createGridLevel, createRoomLevel } from "../level/index";
 import { decodeBase64url, encodeBase64url } from "./base64url";
 import { ShareError } from "./errors";
-import { decodeFragment, encodeFragment, FRAGMENT_LINK_LIMIT, fragmentLink } from "./fragment";
+import { decodeFragment, encodeFragment, FRAGMENT_LINK_LIMIT, fragmentLink, INFLATE_SLICE_BYTES, inflateLimited } from "./fragment";
 
 const data = (fragment: string) => fragment.slice("#z=".length);
 const deflated = (text: string) => encodeBase64url(deflateSync(new TextEncoder().encode(text)));
@@ -75,5 +75,34 @@ describe("fragment links", () => {
   it("refuses a deflate bomb without inflating all of it", () => {
     const bomb = encodeBase64url(deflateSync(new Uint8Array(80 * 1024 * 1024), { level: 9 }));
     expect(() => decodeFragment(bomb)).toThrow(/more than 64 MiB/);
+  });
+
+  it("stops inflating a bomb one slice past the cap", () => {
+    // 32 MiB of zeros in ~32 KB: the old guard inflated all of it before refusing.
+    const bomb = deflateSync(new Uint8Array(32 * 1024 * 1024), { level: 6 });
+    const cap = 1024 * 1024;
+    let produced = 0;
+    let consumed = 0;
+    expect(() =>
+      inflateLimited(bomb, cap, (inBytes, outBytes) => {
+        consumed = inBytes;
+        produced = outBytes;
+      }),
+    ).toThrow(/inflates to more than 1 MiB/);
+    // Deflate expands at most 1032:1, plus fflate's 32 KiB window carried between slices.
+    expect(produced).toBeGreaterThan(cap);
+    expect(produced).toBeLessThanOrEqual(cap + INFLATE_SLICE_BYTES * 1032 + 32 * 1024);
+    expect(consumed).toBeLessThan(bomb.length / 4);
+  });
+
+  it("inflates a level pushed slice by slice exactly", () => {
+    const json = new TextEncoder().encode(JSON.stringify(createGridLevel(16, 16, 2)));
+    const compressed = deflateSync(json, { level: 6 });
+    expect(compressed.length).toBeGreaterThan(3 * INFLATE_SLICE_BYTES);
+    expect(inflateLimited(compressed)).toEqual(json);
+  });
+
+  it("says an empty link carries no level", () => {
+    expect(() => decodeFragment("")).toThrow(/This link carries no level: there is nothing after "#z="/);
   });
 });

@@ -15,7 +15,14 @@ import { parseLevelJson } from "./levelJson";
 export const FRAGMENT_LINK_LIMIT = 32 * 1024;
 
 /** Largest inflated size accepted from a link (a deflate bomb guard). */
-const MAX_INFLATED_BYTES = 64 * 1024 * 1024;
+export const MAX_INFLATED_BYTES = 64 * 1024 * 1024;
+
+/**
+ * Compressed bytes handed to the inflater at a time. Deflate expands at most
+ * about 1032:1, so one slice inflates to at most ~4 MiB: the cap is checked
+ * after every slice, long before a bomb has been inflated.
+ */
+export const INFLATE_SLICE_BYTES = 4 * 1024;
 
 /** The fragment ("#z=...") that carries `doc`. */
 export function encodeFragment(doc: LevelDocument): string {
@@ -37,30 +44,41 @@ export function fragmentLink(doc: LevelDocument, base: string): FragmentLink {
 
 /**
  * Decodes the data of a "#z=" fragment (the text after "z=") and validates the
- * level. Throws ShareError when the data is not a level at all (bad base64,
- * bad deflate, bad UTF-8, bad JSON); level problems come back in the result.
+ * level. Throws ShareError when the data is not a level at all (empty, bad
+ * base64, bad deflate, too large, bad UTF-8, bad JSON); level problems come
+ * back in the result.
  */
 export function decodeFragment(data: string): ValidationResult {
+  if (data === "") throw new ShareError('This link carries no level: there is nothing after "#z=". The link was probably cut short when it was copied; copy it again in full.');
   const compressed = decodeBase64url(data, "The level in this link");
   return parseLevelJson(inflateLimited(compressed), "The level in this link");
 }
 
-/** Inflates, stopping at MAX_INFLATED_BYTES so a tiny hostile link cannot exhaust memory. */
-function inflateLimited(compressed: Uint8Array): Uint8Array {
+/**
+ * Inflates slice by slice and stops as soon as the output passes `cap`, so a
+ * tiny hostile link can neither exhaust memory nor hold the thread for long:
+ * at most `cap` plus one slice's output is ever produced. `progress` hears the
+ * compressed bytes consumed and the bytes produced so far after every slice.
+ */
+export function inflateLimited(compressed: Uint8Array, cap = MAX_INFLATED_BYTES, progress?: (consumed: number, produced: number) => void): Uint8Array {
   const chunks: Uint8Array[] = [];
   let total = 0;
   let done = false;
   const inflater = new Inflate((chunk, final) => {
     total += chunk.length;
-    if (total > MAX_INFLATED_BYTES) throw new ShareError(`The level in this link inflates to more than ${MAX_INFLATED_BYTES >> 20} MiB; Wrightwood does not open levels that large from a link.`);
     chunks.push(chunk);
     done = final;
   });
-  try {
-    inflater.push(compressed, true);
-  } catch (error) {
-    if (error instanceof ShareError) throw error;
-    throw damaged((error as Error).message);
+  for (let offset = 0; offset < compressed.length || offset === 0; offset += INFLATE_SLICE_BYTES) {
+    const end = Math.min(compressed.length, offset + INFLATE_SLICE_BYTES);
+    try {
+      inflater.push(compressed.subarray(offset, end), end === compressed.length);
+    } catch (error) {
+      throw damaged((error as Error).message);
+    }
+    progress?.(end, total);
+    if (total > cap) throw new ShareError(`The level in this link inflates to more than ${formatMiB(cap)}; Wrightwood does not open levels that large from a link.`);
+    if (end === compressed.length) break;
   }
   if (!done) throw damaged("it ends too early");
   const bytes = new Uint8Array(total);
@@ -70,6 +88,10 @@ function inflateLimited(compressed: Uint8Array): Uint8Array {
     offset += chunk.length;
   }
   return bytes;
+}
+
+function formatMiB(bytes: number): string {
+  return bytes >= 1 << 20 ? `${Math.round(bytes / (1 << 20))} MiB` : `${bytes} bytes`;
 }
 
 function damaged(reason: string): ShareError {
