@@ -2,7 +2,7 @@
 // hover works again after the worker restarts.
 
 import { expect, test } from "@playwright/test";
-import { getDocument, hoverAndCheck, interiorPoint, openApp } from "./helpers";
+import { getDocument, hoverAndCheck, interiorPoint, openApp, waitReady } from "./helpers";
 
 test("a core crash shows a report that can be copied, and the editor keeps working", async ({ page, context }) => {
   await context.grantPermissions(["clipboard-read", "clipboard-write"]);
@@ -41,4 +41,31 @@ test("a core crash shows a report that can be copied, and the editor keeps worki
   expect(await hoverAndCheck(page, before, interiorPoint(before, 1))).toBe(1);
   expect(await hoverAndCheck(page, before, interiorPoint(before, 0))).toBe(0);
   expect(await page.evaluate(() => window.wrightwood.ready())).toBe(true);
+});
+
+test("the crash report of a private link holds neither its key nor its # part, and says what it holds", async ({ page, context }) => {
+  await context.grantPermissions(["clipboard-read", "clipboard-write"]);
+  await openApp(page);
+  const url = await page.evaluate(() => window.wrightwood.shareLink("private"));
+  const [address, fragment] = url.split("#");
+  const key = fragment.slice("k=".length);
+  expect(key).toMatch(/^[A-Za-z0-9_-]{43}$/);
+  // Opened as a viewer would: the key is in the address bar.
+  await page.goto("about:blank");
+  await page.goto(url);
+  await waitReady(page);
+  expect(page.url()).toContain(key);
+
+  await page.evaluate(() => window.wrightwood.coreCrashTest());
+  const dialog = page.locator("#crash-dialog");
+  await expect(dialog).toBeVisible();
+  await expect(dialog.locator('[data-field="crash-contents"]')).toContainText("no private link key");
+  const report = await dialog.locator("textarea").inputValue();
+  expect(report).toContain(`Page: ${address}\n`);
+  expect(report).not.toContain(key);
+  expect(report).not.toContain("#k=");
+  await dialog.getByRole("button", { name: "Copy report" }).click();
+  await expect(dialog.locator(".copy-status")).toHaveText("Copied to the clipboard.");
+  const clipboard = await page.evaluate(() => navigator.clipboard.readText());
+  expect(clipboard).not.toContain(key);
 });

@@ -62,8 +62,19 @@ export function pickMap(fileName: string, maps: readonly MapSummary[]): Promise<
   });
 }
 
-export function crashReportText(report: CrashReport): string {
-  return [
+/** What a crash report holds, as the dialog tells the user before they send it. */
+export const CRASH_REPORT_CONTENTS =
+  "The report holds the time, the core build, the trap and its stack, the last messages sent to the core " +
+  "(their names and small values; level data only as sizes), the page address without its query and # part, " +
+  "and the browser's name. It holds no level content, no private link key and no edit token.";
+
+/**
+ * The crash report's text. Nothing secret leaves the browser in it: the page
+ * address drops its query and fragment (a private link's "#k=" key, a "#z="
+ * level), and every field is scrubbed of link fragments and bearer tokens.
+ */
+export function crashReportText(report: CrashReport, page: { origin: string; pathname: string; hash: string } = location): string {
+  const text = [
     "Wrightwood core crash report",
     `Time: ${report.time}`,
     `Core build: ${report.buildId}`,
@@ -75,9 +86,20 @@ export function crashReportText(report: CrashReport): string {
     "Last messages sent to the core worker (oldest first):",
     ...(report.lastMessages.length ? report.lastMessages.map((m) => `  ${m}`) : ["  (none)"]),
     "",
-    `Page: ${location.href}`,
+    `Page: ${page.origin}${page.pathname}`,
     `Browser: ${navigator.userAgent}`,
   ].join("\n");
+  return redactSecrets(text, page.hash);
+}
+
+/** Removes link fragments ("#k=", "#z=", and the page's own `hash`) and bearer or edit tokens from `text`. */
+export function redactSecrets(text: string, hash = ""): string {
+  let out = text;
+  const fragment = hash.replace(/^#/, "");
+  if (fragment.length >= 8) out = out.split(fragment).join("<removed>");
+  return out
+    .replace(/#[kz]=[A-Za-z0-9_=-]*/g, "#<removed>")
+    .replace(/\b(Bearer\s+|edit[-_ ]?token["'=:\s]+)[A-Za-z0-9_.~+/=-]+/gi, "$1<removed>");
 }
 
 /** Shows the crash report with Copy and Close buttons. */
@@ -99,6 +121,7 @@ export function showCrash(report: CrashReport): void {
       "The core was restarted and your level was loaded into it again; nothing in your document was lost. ",
       "Please send this report to the developers.",
     ),
+    el("p", { class: "muted", "data-field": "crash-contents", text: CRASH_REPORT_CONTENTS }),
     el(
       "dl",
       { class: "crash-summary" },
