@@ -168,12 +168,15 @@ export class EditorStore {
     for (const listener of this.selectionListeners) listener(this.currentSelection);
   }
 
-  /** Replaces the document (a load or import): clears history and selection. */
-  load(doc: LevelDocument): void {
+  /**
+   * Replaces the document (a load or import): clears history and selection.
+   * `problems` are its geometric problems when already known (validated off the page's thread).
+   */
+  load(doc: LevelDocument, problems?: Problem[]): void {
     this.cancel();
     const before = this.current;
     this.current = doc;
-    this.currentProblems = validateGeometry(doc);
+    this.currentProblems = problems ?? validateGeometry(doc);
     this.history.clear();
     this.currentSelection = emptySelection(this.currentSelection.mode);
     this.emit(before, "Load");

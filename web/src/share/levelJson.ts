@@ -30,3 +30,11 @@ export function checkLevel(json: unknown): ValidationResult {
     throw error;
   }
 }
+
+/** A level as the server hands it over: parsed JSON (a public level) or a private level's decrypted UTF-8 JSON. */
+export type LevelContent = { kind: "value"; value: unknown } | { kind: "json-bytes"; bytes: Uint8Array; what: string };
+
+/** Checks content from the server on this thread (the page hands it to its check worker instead). */
+export function checkContent(content: LevelContent): ValidationResult {
+  return content.kind === "value" ? checkLevel(content.value) : parseLevelJson(content.bytes, content.what);
+}

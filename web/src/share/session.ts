@@ -6,7 +6,7 @@ import type { LevelDocument, ValidationResult } from "../level/index";
 import { ApiError, LevelApi, type LevelBody, type RevisionList } from "./api";
 import { decryptEnvelope, encryptLevel, exportLinkKey, generateLinkKey, importLinkKey, isEnvelope, readEnvelope } from "./crypto";
 import { ShareError } from "./errors";
-import { checkLevel, parseLevelJson } from "./levelJson";
+import { checkContent, type LevelContent } from "./levelJson";
 import { sharedUrl } from "./links";
 import { EditTokens } from "./tokens";
 
@@ -21,9 +21,10 @@ export interface SharedLevel {
   key?: { text: string; crypto: CryptoKey };
 }
 
-export interface OpenedLevel {
+export interface OpenedLevel<R = ValidationResult> {
   level: SharedLevel;
-  result: ValidationResult;
+  /** What `check` made of the level's content. */
+  result: R;
 }
 
 export class ShareSession {
@@ -40,8 +41,17 @@ export class ShareSession {
     return { id: created.id, revision: created.revision, key };
   }
 
-  /** Fetches a shared level (latest, or one revision) and checks it; `keyText` is the link's "#k=". */
-  async open(id: string, revision: number | undefined, keyText: string | undefined): Promise<OpenedLevel> {
+  /**
+   * Fetches a shared level (latest, or one revision), decrypts it when private
+   * (`keyText` is the link's "#k="), and hands its content to `check` (by
+   * default validated here; the page validates in a worker).
+   */
+  async open<R = ValidationResult>(
+    id: string,
+    revision: number | undefined,
+    keyText: string | undefined,
+    check: (content: LevelContent) => R | Promise<R> = checkContent as (content: LevelContent) => R,
+  ): Promise<OpenedLevel<R>> {
     const fetched = await this.api.get(id, revision).catch((error: unknown) => {
       if (error instanceof ApiError && error.status === 404) {
         const which = revision === undefined ? `level ${id}` : `revision ${revision} of level ${id}`;
@@ -51,7 +61,7 @@ export class ShareSession {
     });
     if (!isEnvelope(fetched.body)) {
       // A public level; a "#k=" on its link has nothing to open and is dropped.
-      return { level: { id, revision: fetched.revision }, result: checkLevel(fetched.body) };
+      return { level: { id, revision: fetched.revision }, result: await check({ kind: "value", value: fetched.body }) };
     }
     if (keyText === undefined || keyText === "") {
       throw new ShareError(`Level ${id} is private: only its full link, which ends in "#k=" and the key, opens it. Ask whoever shared it for the complete link.`);
@@ -59,7 +69,8 @@ export class ShareSession {
     const envelope = readEnvelope(fetched.body);
     const crypto = await importLinkKey(keyText);
     const plaintext = await decryptEnvelope(envelope, crypto);
-    return { level: { id, revision: fetched.revision, key: { text: keyText, crypto } }, result: parseLevelJson(plaintext, `Private level ${id}`) };
+    const result = await check({ kind: "json-bytes", bytes: plaintext, what: `Private level ${id}` });
+    return { level: { id, revision: fetched.revision, key: { text: keyText, crypto } }, result };
   }
 
   canPublish(level: SharedLevel): boolean {

@@ -19,7 +19,9 @@ import { ImportSession } from "./importSession";
 import { LevelFacts } from "./levelFacts";
 import { Banner, ProblemList, ProgressBar } from "./notices";
 import { PlanView } from "./planView";
-import { pack, prepareLevel, prepareLevelText, type PreparedLevel } from "./prepareLevel";
+import type { PreparedLevel } from "./prepareLevel";
+import { CheckSuperseded, LevelChecker } from "./checkClient";
+import type { CheckSource } from "./checkProtocol";
 import { SharingUi } from "./sharing";
 import { SidePanel, type CoreInfo } from "./sidePanel";
 import { IssuePanel } from "./issuePanel";
@@ -49,6 +51,9 @@ const MODE_NAMES: EditMode[] = ["vertices", "edges", "sectors", "things", "draw"
  */
 const EDIT_CELLS_PER_EDGE = 3;
 
+/** A check that takes longer than this shows the progress bar (quicker ones would only flicker it). */
+const CHECK_PROGRESS_DELAY_MS = 150;
+
 export class App {
   private readonly client: CoreClient;
   private readonly view: PlanView;
@@ -58,6 +63,8 @@ export class App {
   private readonly banner = new Banner(byId("banner"));
   private readonly problems = new ProblemList(byId("problems"));
   private readonly progress = new ProgressBar(byId("progress"));
+  /** Validates and packs every document from outside in a worker. */
+  private readonly checker = new LevelChecker();
   private readonly sampleSelect = byId<HTMLSelectElement>("sample-select");
   private readonly statusMessage = byId("status-message");
   private readonly statusCursor = byId("status-cursor");
@@ -209,7 +216,8 @@ export class App {
     };
     this.sharing = new SharingUi({
       document: () => (this.hasLevel ? this.store.doc : null),
-      load: (result, label) => this.load(pack(result), label),
+      check: (source, label) => this.checkLevel(source, label),
+      load: (prepared, label) => this.load(prepared, label),
       banner: this.banner,
       setStatus: (message) => this.setStatus(message),
     });
@@ -246,7 +254,7 @@ export class App {
       coreReachTimes: () => this.coreReachTimes.splice(0),
       frameTimes: () => scriptClock.take(),
       loadDocument: async (doc) => {
-        const loaded = await this.load(prepareLevel(doc), "the document");
+        const loaded = await this.load(await this.checkLevel({ kind: "value", value: doc }, "the document"), "the document");
         if (!loaded) throw new Error("the document was not loaded (see the problem list on the page)");
       },
       coreCrashTest: async () => {
@@ -267,10 +275,12 @@ export class App {
       (error: Error) => this.banner.show(`The simulation core could not start: ${error.message}. Try reloading the page.`),
     );
     await Promise.all([init, this.loadSampleList()]);
+    let linkFailure: string | null = null;
     if (this.sharing.hasLink()) {
       this.sampleSelect.value = "";
       if (await this.sharing.openFromLocation()) return;
-      // The banner says why; a sample gives the page something to show.
+      // The banner says why; a sample gives the page something to show, and the banner says that too.
+      linkFailure = this.sharing.failure;
     }
     const wanted = new URLSearchParams(location.search).get("level");
     // A link that failed to open keeps its message on screen and opens a sample, not the last session.
@@ -280,15 +290,25 @@ export class App {
       : this.samples[0];
     if (wanted && !sample) this.banner.show(`There is no sample level "${wanted}"; opening the first sample instead.`, "info");
     const first = sample ?? this.samples[0];
-    if (first) await this.openSample(first);
+    if (first) await this.openSample(first, linkFailure !== null);
     else this.setStatus("No sample levels; open a file.");
+    if (linkFailure !== null) {
+      const instead = first && this.hasLevel ? ` The sample "${first.name}" is open instead; it is not the linked level.` : "";
+      this.banner.show(linkFailure + instead);
+    }
   }
 
   /** Restores the autosaved document and undo history, if there is one; returns whether it did. */
   private async restoreSession(): Promise<boolean> {
     const saved = await this.autosave.load();
     if (!saved) return false;
-    const prepared = prepareLevel(saved.document);
+    let prepared: PreparedLevel;
+    try {
+      prepared = await this.checkLevel({ kind: "value", value: saved.document }, "your last session");
+    } catch (error) {
+      if (!(error instanceof CheckSuperseded)) this.banner.show(`Your last session could not be checked: ${(error as Error).message}.`);
+      return false;
+    }
     if (!(await this.load(prepared, "your last session", saved.history))) {
       this.banner.show("Your last session could not be restored (see the problem list); a sample is open instead.");
       return false;
@@ -325,15 +345,45 @@ export class App {
     );
   }
 
-  private async openSample(sample: SampleEntry): Promise<void> {
+  /** Opens a sample; `keepNotices` leaves the banner and problem list of a link that failed on screen. */
+  private async openSample(sample: SampleEntry, keepNotices = false): Promise<void> {
     this.sampleSelect.value = sample.file;
     this.setStatus(`Opening ${sample.name}…`);
+    const label = `the sample "${sample.name}"`;
     try {
       const response = await fetch(`/levels/${encodeURIComponent(sample.file)}`);
       if (!response.ok) throw new Error(`HTTP ${response.status}`);
-      if (await this.load(prepareLevelText(await response.text()), `the sample "${sample.name}"`)) this.sharing.detach();
+      const prepared = await this.checkLevel({ kind: "file", bytes: await response.arrayBuffer() }, label);
+      if (await this.load(prepared, label, undefined, keepNotices)) this.sharing.detach();
     } catch (error) {
+      if (error instanceof CheckSuperseded) return;
       this.banner.show(`Could not open the sample "${sample.name}": ${(error as Error).message}.`);
+    }
+  }
+
+  /**
+   * Decodes, validates and packs a document in the check worker; the page stays
+   * responsive meanwhile, and a check that takes a while shows its progress.
+   * Rejects with CheckSuperseded when something else was opened meanwhile.
+   */
+  private async checkLevel(source: CheckSource, label: string): Promise<PreparedLevel> {
+    let stage = "reading";
+    let fraction = 0;
+    let shown = false;
+    const show = () => {
+      shown = true;
+      this.progress.show(`Checking ${label}: ${stage}`, fraction);
+    };
+    const timer = setTimeout(show, CHECK_PROGRESS_DELAY_MS);
+    try {
+      return await this.checker.check(source, (nextStage, nextFraction) => {
+        stage = nextStage;
+        fraction = nextFraction;
+        if (shown) show();
+      });
+    } finally {
+      clearTimeout(timer);
+      if (shown) this.progress.hide();
     }
   }
 
@@ -354,8 +404,14 @@ export class App {
       return;
     }
     this.progress.hide();
-    const text = new TextDecoder().decode(buffer);
-    if (await this.load(prepareLevelText(text), file.name)) {
+    let prepared: PreparedLevel;
+    try {
+      prepared = await this.checkLevel({ kind: "file", bytes: buffer }, file.name);
+    } catch (error) {
+      if (!(error instanceof CheckSuperseded)) this.banner.show(`Could not check ${file.name}: ${(error as Error).message}.`);
+      return;
+    }
+    if (await this.load(prepared, file.name)) {
       this.sampleSelect.value = "";
       this.sharing.detach();
     }
@@ -396,7 +452,7 @@ export class App {
       );
       this.progress.show(`${map}: loading into the core`, 0.95);
       const label = `${fileName} ${map}`;
-      const loaded = await this.load({ document: result.document, problems: result.problems, blob: result.blob }, label);
+      const loaded = await this.load({ document: result.document, problems: result.problems, geometry: result.geometry, blob: result.blob }, label);
       if (loaded) {
         this.sampleSelect.value = "";
         this.sharing.detach();
@@ -424,7 +480,7 @@ export class App {
    * it, makes it the current document. Returns false when it was not loaded;
    * the current level then stays.
    */
-  private async load(prepared: PreparedLevel, label: string, history?: HistoryJSON): Promise<boolean> {
+  private async load(prepared: PreparedLevel, label: string, history?: HistoryJSON, keepNotices = false): Promise<boolean> {
     const { document, problems, blob } = prepared;
     if (!document || !blob) {
       const errors = problems.filter((p) => p.severity === "error").length;
@@ -455,7 +511,7 @@ export class App {
     this.corePending = null;
     this.packer = LevelPacker.startingFrom(document, loaded);
     this.hasLevel = true;
-    this.store.load(document);
+    this.store.load(document, prepared.geometry);
     if (history) {
       try {
         this.store.history = History.fromJSON(history);
@@ -465,7 +521,9 @@ export class App {
     }
     this.core.stats = result.stats;
     this.core.memoryPeak = result.memoryPeak;
-    if (problems.length > 0) this.problems.show(`${capitalise(label)} loaded with warnings.`, problems);
+    if (keepNotices) {
+      // The problem list is about a link that failed; this level is the stand-in.
+    } else if (problems.length > 0) this.problems.show(`${capitalise(label)} loaded with warnings.`, problems);
     else this.problems.hide();
     this.view.setLevel(this.store.doc);
     this.hover.reset();

@@ -24,6 +24,8 @@ export type ImportResponse =
       /** Present when the imported document passed validation. */
       document?: LevelDocument;
       problems: Problem[];
+      /** The document's geometric problems (see CheckedLevel). */
+      geometry?: Problem[];
       blob?: ArrayBuffer;
       warnings: { message: string; severity?: string }[];
       sectorCount: number;

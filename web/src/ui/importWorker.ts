@@ -55,6 +55,7 @@ function importChosen(map: string): void {
       map,
       document: prepared.document,
       problems: prepared.problems,
+      geometry: prepared.geometry,
       blob: prepared.blob,
       warnings,
       sectorCount: document.sectors.length,

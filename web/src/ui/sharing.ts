@@ -2,20 +2,26 @@
 // #z= links, the read-only bar with Fork / Edit / Publish, the revision list
 // and the parent of a fork. The sharing logic itself is in ../share/.
 
-import type { LevelDocument, ValidationResult } from "../level/index";
+import type { LevelDocument, Problem } from "../level/index";
 import { ShareError } from "../share/errors";
-import { decodeFragment, FRAGMENT_LINK_LIMIT, fragmentLink } from "../share/fragment";
+import { FRAGMENT_LINK_LIMIT, fragmentLink } from "../share/fragment";
+import type { LevelContent } from "../share/levelJson";
 import { parseLocation, type ShareLocation } from "../share/links";
 import { ShareSession, type ShareKind, type SharedLevel } from "../share/session";
 import { byId, el } from "./dom";
+import { CheckSuperseded } from "./checkClient";
+import type { CheckSource } from "./checkProtocol";
 import type { Banner } from "./notices";
+import type { PreparedLevel } from "./prepareLevel";
 import { showShareDialog } from "./shareDialog";
 
 /** What the sharing UI needs from the application shell. */
 export interface ShareHost {
   document(): LevelDocument | null;
-  /** Loads a checked level; false when it was not loaded (the current level then stays). */
-  load(result: ValidationResult, label: string): Promise<boolean>;
+  /** Decodes and validates a level off the page's thread (with progress); `label` names it. */
+  check(source: CheckSource, label: string): Promise<PreparedLevel>;
+  /** Loads a checked level; false when it was not loaded (the problem list or a banner says why; the current level stays). */
+  load(prepared: PreparedLevel, label: string): Promise<boolean>;
   banner: Banner;
   setStatus(message: string): void;
 }
@@ -31,6 +37,10 @@ export class SharingUi {
   private readOnlyFlag = false;
   /** The address last opened or written by this page, to ignore our own hash changes. */
   private openedHref = "";
+  /** The address of the level shown, put back when a link fails and that level stays (null before any). */
+  private levelHref: string | null = null;
+  /** Why the last link did not open (the banner's text), or null. */
+  failure: string | null = null;
 
   private readonly bar = byId("share-bar");
   private readonly state = byId("share-state");
@@ -71,47 +81,59 @@ export class SharingUi {
    */
   async openFromLocation(): Promise<boolean> {
     this.openedHref = location.href;
+    this.failure = null;
     const link = parseLocation(location);
     if (link.kind === "none") return false;
+    const what = link.kind === "shared" ? `shared level ${link.id}` : "the level in this link";
     try {
-      return await this.openLink(link);
+      return await this.openLink(link, what);
     } catch (error) {
-      const kept = this.host.document() ? " The level you had open is still open." : "";
-      const what = link.kind === "shared" ? `shared level ${link.id}` : "the level in this link";
-      this.host.banner.show(`Could not open ${what}: ${describe(error)}${kept}`);
+      if (error instanceof CheckSuperseded) return false;
+      const kept = this.host.document() !== null;
+      this.failure = `Could not open ${what}: ${describe(error)}`;
+      this.host.banner.show(this.failure + (kept ? " The level you had open is still open." : ""));
       this.host.setStatus(`Could not open ${what}.`);
+      // The address must not name a level the page does not show: back to the one that stays.
+      if (kept) this.setAddress(this.levelHref ?? location.pathname + location.search);
       return false;
     }
   }
 
-  private async openLink(link: Exclude<ShareLocation, { kind: "none" }>): Promise<boolean> {
+  private async openLink(link: Exclude<ShareLocation, { kind: "none" }>, what: string): Promise<boolean> {
     if (link.kind === "invalid") throw new ShareError(link.message);
     if (link.kind === "fragment") {
-      const result = decodeFragment(link.data);
-      if (!(await this.host.load(result, "the level in this link"))) return false;
+      this.host.setStatus("Checking the level in this link…");
+      const prepared = await this.host.check({ kind: "fragment", data: link.data }, what);
+      if (!(await this.loadChecked(prepared, what))) return false;
       this.shown = { kind: "fragment" };
-      this.readOnlyFlag = true;
-      this.host.banner.hide();
-      this.render();
-      return true;
+    } else {
+      this.host.setStatus(`Fetching shared level ${link.id}…`);
+      const opened = await this.session.open(link.id, link.revision, link.key, (content) => this.host.check(checkSource(content), what));
+      if (!(await this.loadChecked(opened.result, what))) return false;
+      this.shown = { kind: "server", level: opened.level, latest: link.revision === undefined ? opened.level.revision : undefined };
+      void this.refreshRevisions();
     }
-    this.host.setStatus(`Fetching shared level ${link.id}…`);
-    const opened = await this.session.open(link.id, link.revision, link.key);
-    if (!(await this.host.load(opened.result, `shared level ${link.id}`))) return false;
-    this.shown = { kind: "server", level: opened.level, latest: link.revision === undefined ? opened.level.revision : undefined };
     this.readOnlyFlag = true;
+    this.levelHref = location.href;
     this.host.banner.hide();
     this.render();
-    void this.refreshRevisions();
     return true;
   }
 
-  /** The page opened another level (a sample, a file): it is no longer the shared one. */
+  /** Loads a checked level; a level with errors (listed by the host's problem list) is a failure to open the link. */
+  private async loadChecked(prepared: PreparedLevel, what: string): Promise<boolean> {
+    if (await this.host.load(prepared, what)) return true;
+    if (!prepared.document) throw new ShareError(invalidSentence(prepared.problems));
+    return false; // the core refused it; the host's banner says so
+  }
+
+  /** The page opened another level (a sample, a file, the last session): it is no longer a linked one. */
   detach(): void {
-    if (this.shown.kind === "none") return;
+    const linked = this.shown.kind !== "none" || parseLocation(location).kind !== "none";
     this.shown = { kind: "none" };
     this.readOnlyFlag = false;
-    this.setAddress("/");
+    if (linked) this.setAddress("/");
+    else this.levelHref = location.href;
     this.render();
   }
 
@@ -288,7 +310,21 @@ export class SharingUi {
   private setAddress(path: string): void {
     history.replaceState(null, "", path);
     this.openedHref = location.href;
+    this.levelHref = location.href;
   }
+}
+
+/** A link's content checked but is not a level: the banner's reason (the problem list shows the problems). */
+function invalidSentence(problems: readonly Problem[]): string {
+  const errors = problems.filter((p) => p.severity === "error").length;
+  return `it is not a valid Wrightwood level (${errors} error${errors === 1 ? "" : "s"}, listed below). Nothing from the link was opened`;
+}
+
+function checkSource(content: LevelContent): CheckSource {
+  if (content.kind === "value") return content;
+  // The plaintext goes to the worker in a buffer of its own.
+  const bytes = content.bytes.byteOffset === 0 && content.bytes.byteLength === content.bytes.buffer.byteLength ? content.bytes : content.bytes.slice();
+  return { kind: "json-bytes", bytes: bytes.buffer as ArrayBuffer, what: content.what };
 }
 
 function tooLargeSentence(length: number): string {

@@ -1,0 +1,109 @@
+// Hostile documents behind links: a deflate bomb, content that is not a level,
+// an empty link. Each gets a clear message, the page stays usable, and the
+// page never shows another level as if it were the linked one.
+
+import { expect, test, type Page } from "@playwright/test";
+import { deflateSync } from "fflate";
+import { webcrypto } from "node:crypto";
+import { encodeBase64url } from "../../web/src/share/base64url";
+import { getDocument, openApp, waitReady } from "./helpers";
+
+/** "[1,2,3]" deflated: JSON, but not a level. */
+const NOT_A_LEVEL = "izbUMdIxjgUA";
+
+/** The page answers a key press (the mode changes) within `ms`: it is not frozen. */
+async function expectResponsive(page: Page, ms = 1000): Promise<void> {
+  const before = await page.evaluate(() => window.wrightwood.mode());
+  const key = before === "edges" ? "v" : "l";
+  await page.keyboard.press(key);
+  await expect.poll(() => page.evaluate(() => window.wrightwood.mode()), { timeout: ms }).toBe(key === "v" ? "vertices" : "edges");
+}
+
+async function expectProblemList(page: Page, text: RegExp | string): Promise<void> {
+  const problems = page.locator("#problems");
+  await expect(problems).toBeVisible();
+  await expect(problems).toHaveAttribute("data-kind", "error");
+  await expect(problems.locator(".problem.error").filter({ hasText: text })).not.toHaveCount(0);
+}
+
+/** The address no longer names a link (a stand-in sample is open, or the level that was open stays). */
+function expectNoLinkInAddress(page: Page): void {
+  const url = new URL(page.url());
+  expect(url.hash).toBe("");
+  expect(url.pathname.startsWith("/l/")).toBe(false);
+}
+
+test("a deflate bomb link is refused with a clear message and the page stays usable", async ({ page }) => {
+  // 256 MiB of zeros in a 340 KB link: four times the cap.
+  const bomb = encodeBase64url(deflateSync(new Uint8Array(256 * 1024 * 1024), { level: 9 }));
+  expect(bomb.length).toBeLessThan(400_000);
+  await page.goto(`/#z=${bomb}`);
+  const banner = page.locator("#banner .banner-text");
+  await expect(banner).toContainText("inflates to more than 64 MiB");
+  await expect(banner).toContainText("is open instead; it is not the linked level");
+  await waitReady(page);
+  expectNoLinkInAddress(page);
+  await expectResponsive(page);
+});
+
+test("a link whose content is not a level shows the banner and the problems, not a level passing as it", async ({ page }) => {
+  await page.goto(`/#z=${NOT_A_LEVEL}`);
+  const banner = page.locator("#banner .banner-text");
+  await expect(banner).toContainText("Could not open the level in this link: it is not a valid Wrightwood level (1 error, listed below)");
+  await expect(banner).toContainText("is open instead; it is not the linked level");
+  await expectProblemList(page, "wrightwood-level");
+  await waitReady(page);
+  expectNoLinkInAddress(page);
+  // The problem list stays: the stand-in sample did not replace it.
+  await expect(page.locator("#problems")).toBeVisible();
+  await expectResponsive(page);
+
+  // The same link followed while a level is open: that level and its address stay.
+  const shown = await getDocument(page);
+  const address = page.url();
+  await page.evaluate((data) => (location.hash = `z=${data}`), NOT_A_LEVEL);
+  await expect(banner).toContainText("The level you had open is still open.");
+  await expectProblemList(page, "wrightwood-level");
+  await expect.poll(() => page.url()).toBe(address);
+  expect(await getDocument(page)).toEqual(shown);
+});
+
+test("an empty #z= link says it carries no level", async ({ page }) => {
+  await page.goto("/#z=");
+  await expect(page.locator("#banner .banner-text")).toContainText('This link carries no level: there is nothing after "#z="');
+  await expect(page.locator("#banner .banner-text")).not.toContainText("JSON");
+  await waitReady(page);
+  expectNoLinkInAddress(page);
+});
+
+test("a private link whose plaintext is not a level shows the banner and the problems", async ({ page }) => {
+  // Encrypted as the page would, so only the key can tell the content is not a level.
+  const key = await webcrypto.subtle.generateKey({ name: "AES-GCM", length: 256 }, true, ["encrypt"]);
+  const iv = webcrypto.getRandomValues(new Uint8Array(12));
+  const ciphertext = new Uint8Array(await webcrypto.subtle.encrypt({ name: "AES-GCM", iv }, key, new TextEncoder().encode('{"format":"wrightwood-level","version":1,"vertices":"many"}')));
+  const keyText = encodeBase64url(new Uint8Array(await webcrypto.subtle.exportKey("raw", key)));
+  const created = await page.request.post("/api/levels", {
+    data: { format: "wrightwood-encrypted", version: 1, iv: encodeBase64url(iv), ciphertext: encodeBase64url(ciphertext) },
+  });
+  expect(created.status()).toBe(201);
+  const { id } = (await created.json()) as { id: string };
+
+  await page.goto(`/l/${id}#k=${keyText}`);
+  const banner = page.locator("#banner .banner-text");
+  await expect(banner).toContainText(`Could not open shared level ${id}: it is not a valid Wrightwood level`);
+  await expect(banner).toContainText("is open instead");
+  await expectProblemList(page, "vertices");
+  await waitReady(page);
+  expectNoLinkInAddress(page);
+  expect(await page.evaluate(() => window.wrightwood.readOnly())).toBe(false);
+});
+
+test("a level opened as a file is checked off the page's thread, the same way", async ({ page }) => {
+  await openApp(page);
+  const shown = await getDocument(page);
+  await page.locator("#file-input").setInputFiles({ name: "numbers.json", mimeType: "application/json", buffer: Buffer.from("[1,2,3]") });
+  await expectProblemList(page, "wrightwood-level");
+  await expect(page.locator("#problems")).toContainText("numbers.json was not loaded", { ignoreCase: true });
+  expect(await getDocument(page)).toEqual(shown);
+  await expectResponsive(page);
+});
