@@ -7,6 +7,7 @@ import { deflateSync } from "fflate";
 import { webcrypto } from "node:crypto";
 import { encodeBase64url } from "../../web/src/share/base64url";
 import { getDocument, openApp, waitReady } from "./helpers";
+import { manyHolesLevel, manyVerticesLevel } from "./hostileLevels";
 
 /** "[1,2,3]" deflated: JSON, but not a level. */
 const NOT_A_LEVEL = "izbUMdIxjgUA";
@@ -106,4 +107,37 @@ test("a level opened as a file is checked off the page's thread, the same way", 
   await expect(page.locator("#problems")).toContainText("numbers.json was not loaded", { ignoreCase: true });
   expect(await getDocument(page)).toEqual(shown);
   await expectResponsive(page);
+});
+
+test.describe("huge sectors", () => {
+  test.setTimeout(120_000);
+
+  test("a sector with 20,000 holes loads and opens in 3D without freezing the page", async ({ page }) => {
+    await openApp(page);
+    const doc = manyHolesLevel(20_000);
+    const loading = page.evaluate((d) => window.wrightwood.loadDocument(d), doc);
+    // While the worker checks it, the page answers.
+    await expectResponsive(page);
+    await loading;
+    await waitReady(page);
+    expect((await getDocument(page)).sectors[0].polygons[0].holes).toHaveLength(20_000);
+    await page.keyboard.press("3");
+    await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().visible)).toBe(true);
+    // The sector is outlined while the mesh worker triangulates it, and the page answers meanwhile.
+    expect(await page.evaluate(() => window.wrightwood.view3d().pending)).toBe(1);
+    await expectResponsive(page);
+    await expectResponsive(page);
+  });
+
+  test("a 100,000-vertex sector is built in the mesh worker and then shown", async ({ page }) => {
+    await openApp(page);
+    await page.evaluate((d) => window.wrightwood.loadDocument(d), manyVerticesLevel(100_000));
+    await waitReady(page);
+    await page.keyboard.press("3");
+    await expectResponsive(page);
+    await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().pending), { timeout: 60_000 }).toBe(0);
+    // The built mesh replaced the outline: floor and ceiling of 99,998 triangles each, two per wall.
+    expect(await page.evaluate(() => window.wrightwood.view3d().triangles)).toBe(2 * 99_998 + 2 * 100_000);
+    await expectResponsive(page);
+  });
 });

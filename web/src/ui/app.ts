@@ -245,6 +245,8 @@ export class App {
         camera: this.pane3d.view?.cameraPosition() ?? null,
         units: this.pane3d.view?.units.poses() ?? [],
         drawCalls: this.pane3d.view?.lastDrawCalls ?? 0,
+        pending: this.pane3d.view?.level.pending ?? 0,
+        triangles: this.pane3d.view?.level.triangleCount ?? 0,
       }),
       message: () => this.editor.message,
       autosaveIdle: () => this.autosave.idle(),

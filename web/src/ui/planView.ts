@@ -158,7 +158,9 @@ class LevelPaths {
         if (loop.length === 0) continue;
         path.moveTo(v[loop[0]].x, v[loop[0]].y);
         for (let i = 1; i < loop.length; i++) path.lineTo(v[loop[i]].x, v[loop[i]].y);
-        path.closePath();
+        // Back to the start rather than closePath(), which Chromium makes cost more with every
+        // subpath already in the path (a sector with 20,000 holes: about a second per trace).
+        path.lineTo(v[loop[0]].x, v[loop[0]].y);
       }
     }
   }

@@ -68,6 +68,10 @@ export interface WrightwoodTestApi {
     camera: { x: number; y: number; z: number } | null;
     units: UnitPose[];
     drawCalls: number;
+    /** Sectors shown as outlines while the mesh worker builds them (0 when the 3D view is complete). */
+    pending: number;
+    /** Triangles in the level's sector meshes. */
+    triangles: number;
   };
   /** The editor's last message (a refusal or a hint), "" when none. */
   message(): string;

@@ -1,16 +1,43 @@
 // All sector meshes of a level, rebuilt per sector: an edit that touches some
 // sectors rebuilds those and their neighbours (whose portal walls depend on them).
+// A huge sector (earcut on 20,000 holes takes tens of seconds) is built by
+// `remote` (the mesh worker) when there is one; until it answers the sector is
+// shown as its outline, so no level holds up the page's thread.
 
 import { derivePortals } from "../level/validate";
 import type { LevelDocument } from "../level/types";
 import { buildSectorMesh, sectorEdgeOffsets, type SectorMesh } from "./sectorMesh";
+import { sectorJob, sectorSize, type SectorJob } from "./sectorJob";
+
+/** Builds one sector's mesh elsewhere (the mesh worker). */
+export type RemoteBuild = (job: SectorJob) => Promise<SectorMesh>;
+
+/**
+ * Sectors with more loop vertices or holes than this are built by `remote`:
+ * on this machine earcut takes ~5 ms for 4,000 vertices, but hole bridging is
+ * quadratic (2,000 holes: 0.6 s; 20,000: about 30 s).
+ */
+export const REMOTE_SECTOR_VERTICES = 4000;
+export const REMOTE_SECTOR_HOLES = 64;
 
 export class LevelMeshes {
   /** The document the meshes show, with its portals: the "before" side of the next edit. */
   private shown: Topology | undefined;
   private meshes: SectorMesh[] = [];
+  /** Sectors whose mesh the worker is building, with the number of that build (a newer one supersedes it). */
+  private readonly waiting = new Map<number, number>();
+  private builds = 0;
   /** Sectors rebuilt by the last update (for views and for the benchmark). */
   lastRebuilt: number[] = [];
+  /** Called when remotely built sectors' meshes arrive (their placeholders are replaced). */
+  onBuilt: (sectors: number[]) => void = () => {};
+
+  constructor(private readonly remote?: RemoteBuild) {}
+
+  /** How many sectors show their outline while the worker builds them. */
+  get pending(): number {
+    return this.waiting.size;
+  }
 
   get all(): readonly SectorMesh[] {
     return this.meshes;
@@ -27,6 +54,7 @@ export class LevelMeshes {
     if (!touched || !before || before.doc.sectors.length !== doc.sectors.length) {
       rebuild = doc.sectors.map((_, i) => i);
       this.meshes = new Array(doc.sectors.length);
+      this.waiting.clear();
     } else {
       const set = new Set<number>();
       for (const s of touched) {
@@ -38,11 +66,56 @@ export class LevelMeshes {
       }
       rebuild = [...set].sort((a, b) => a - b);
     }
-    for (const s of rebuild) this.meshes[s] = buildSectorMesh(doc, s, after.neighbors, after.offsets);
+    for (const s of rebuild) {
+      if (this.remote && isLarge(doc, s)) {
+        this.meshes[s] = this.buildRemotely(after, s);
+      } else {
+        this.waiting.delete(s);
+        this.meshes[s] = buildSectorMesh(doc, s, after.neighbors, after.offsets);
+      }
+    }
     this.shown = after;
     this.lastRebuilt = rebuild;
     return rebuild;
   }
+
+  /** Asks the worker for sector `s` and returns its outline to show meanwhile. */
+  private buildRemotely(topology: Topology, s: number): SectorMesh {
+    const build = ++this.builds;
+    this.waiting.set(s, build);
+    const arrived = (mesh: SectorMesh | null) => {
+      if (this.waiting.get(s) !== build) return; // rebuilt since, or the level was replaced
+      this.waiting.delete(s);
+      if (mesh) this.meshes[s] = mesh;
+      this.onBuilt([s]);
+    };
+    // A worker that fails leaves the outline: the sector is still seen and pickable in the plan.
+    this.remote!(sectorJob(topology.doc, s, topology.neighbors, topology.offsets)).then(arrived, () => arrived(null));
+    return outlineMesh(topology.doc, s);
+  }
+}
+
+function isLarge(doc: LevelDocument, s: number): boolean {
+  const size = sectorSize(doc, s);
+  return size.vertices > REMOTE_SECTOR_VERTICES || size.holes > REMOTE_SECTOR_HOLES;
+}
+
+/** A sector as line segments along its loops at floor height: what shows while its mesh is built. */
+function outlineMesh(doc: LevelDocument, s: number): SectorMesh {
+  const sector = doc.sectors[s];
+  const { vertices } = sectorSize(doc, s);
+  const outline = new Float32Array(vertices * 6);
+  let o = 0;
+  for (const polygon of sector.polygons) {
+    for (const loop of [polygon.outer, ...polygon.holes]) {
+      for (let i = 0; i < loop.length; i++) {
+        const a = doc.vertices[loop[i]], b = doc.vertices[loop[(i + 1) % loop.length]];
+        outline.set([a.x, sector.floor, -a.y, b.x, sector.floor, -b.y], o);
+        o += 6;
+      }
+    }
+  }
+  return { sector: s, positions: new Float32Array(0), colors: new Float32Array(0), indices: new Uint32Array(0), surfaces: [], outline };
 }
 
 interface Topology {

@@ -31,10 +31,24 @@ export interface SectorMesh {
   /** Three vertex indices per triangle, counter-clockwise seen from the front. */
   indices: Uint32Array;
   surfaces: SurfaceRange[];
+  /** Only while the sector is being built elsewhere: line segments (x, y, z pairs) along its loops. */
+  outline?: Float32Array;
 }
+
+const colorCache = new Map<Material, [number, number, number]>();
 
 /** A colour for a material: "#rrggbb" as it is, a texture name as a stable muted hue. */
 export function materialColor(material: Material): [number, number, number] {
+  let color = colorCache.get(material);
+  if (!color) {
+    color = computeMaterialColor(material);
+    if (colorCache.size > 4096) colorCache.clear();
+    colorCache.set(material, color);
+  }
+  return color;
+}
+
+function computeMaterialColor(material: Material): [number, number, number] {
   const hex = /^#([0-9a-f]{6})$/i.exec(material);
   if (hex) {
     const n = parseInt(hex[1], 16);
@@ -102,25 +116,33 @@ function lit(rgb: readonly number[], light: number, shade = 1): number[] {
 }
 
 /**
- * Floor and ceiling of one polygon. Earcut works in the map plane; a triangle
- * counter-clockwise in the map (y up) faces up once map y becomes -z, so floors
- * keep map-CCW triangles and ceilings reverse them.
+ * Floor and ceiling of one polygon, from one triangulation in the map plane; a
+ * triangle counter-clockwise in the map (y up) faces up once map y becomes -z,
+ * so floors keep map-CCW triangles and ceilings reverse them.
  */
 function addFlats(out: MeshBuilder, doc: LevelDocument, sectorIndex: number): void {
   const sector = doc.sectors[sectorIndex];
   const floorColor = lit(materialColor(sector.floorMaterial), sector.light);
   const ceilingColor = lit(materialColor(sector.ceilingMaterial), sector.light, 0.85);
+  const polygons: { flat: Float64Array; triangles: ArrayLike<number> }[] = [];
+  for (const polygon of sector.polygons) {
+    let count = polygon.outer.length;
+    for (const hole of polygon.holes) count += hole.length;
+    const flat = new Float64Array(2 * count);
+    const holeStarts: number[] = [];
+    let o = 0;
+    for (const loop of [polygon.outer, ...polygon.holes]) {
+      if (o > 0) holeStarts.push(o / 2);
+      for (const v of loop) {
+        flat[o++] = doc.vertices[v].x;
+        flat[o++] = doc.vertices[v].y;
+      }
+    }
+    polygons.push({ flat, triangles: earcut(flat as unknown as number[], holeStarts, 2) });
+  }
   for (const kind of ["floor", "ceiling"] as const) {
     const firstTriangle = out.triangleCount;
-    for (const polygon of sector.polygons) {
-      const loops = [polygon.outer, ...polygon.holes];
-      const flat: number[] = [];
-      const holeStarts: number[] = [];
-      for (let l = 0; l < loops.length; l++) {
-        if (l > 0) holeStarts.push(flat.length / 2);
-        for (const v of loops[l]) flat.push(doc.vertices[v].x, doc.vertices[v].y);
-      }
-      const triangles = earcut(flat, holeStarts, 2);
+    for (const { flat, triangles } of polygons) {
       const height = kind === "floor" ? sector.floor : sector.ceiling;
       const base = out.vertexCount;
       for (let i = 0; i < flat.length; i += 2) out.vertex(flat[i], height, flat[i + 1], kind === "floor" ? floorColor : ceilingColor);

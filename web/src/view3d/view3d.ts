@@ -8,6 +8,7 @@ import * as THREE from "three";
 import type { LevelDocument } from "../level/types";
 import { FlyCamera } from "./flyCamera";
 import { LevelScene, type Pick } from "./levelScene";
+import { MeshWorkerClient } from "./meshClient";
 import { UnitInstances, type UnitWriter } from "./unitInstances";
 
 export type CameraMode = "orbit" | "fly" | "walk";
@@ -25,7 +26,8 @@ export interface WalkView {
 
 export class View3D {
   readonly scene = new THREE.Scene();
-  readonly level = new LevelScene();
+  private readonly meshWorker = new MeshWorkerClient();
+  readonly level = new LevelScene((job) => this.meshWorker.build(job));
   readonly units = new UnitInstances();
   private readonly renderer: THREE.WebGLRenderer;
   private readonly camera = new THREE.PerspectiveCamera(70, 1, 1, 65536);
@@ -51,6 +53,7 @@ export class View3D {
     this.scene.background = new THREE.Color(0x0f1115);
     this.scene.add(this.level.group);
     this.scene.add(this.units.group);
+    this.level.onChange = () => this.invalidate();
     this.installInput();
     new ResizeObserver(() => this.resize()).observe(canvas);
     this.resize();
@@ -143,6 +146,7 @@ export class View3D {
   dispose(): void {
     cancelAnimationFrame(this.frame);
     this.level.dispose();
+    this.meshWorker.dispose();
     this.units.dispose();
     this.renderer.dispose();
   }
