@@ -14,6 +14,7 @@ const benches = [
   { name: "server", file: "server.ts", about: "sharing server under load (autocannon, SQLite)" },
   { name: "units", file: "units.ts", about: "unit movement vs dtCrowd and native" },
   { name: "editor", file: "editor.ts", about: "editor frame and edit latency in Chromium" },
+  { name: "hostile", file: "hostile.ts", about: "huge sectors in Chromium: longest main-thread task, time to 3D complete" },
 ];
 const wanted = process.argv.slice(2);
 let failed = 0;

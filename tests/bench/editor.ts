@@ -29,7 +29,7 @@ declare global {
 
 const WAD = "/usr/share/games/doom/freedoom2.wad";
 const root = fileURLToPath(new URL("../..", import.meta.url));
-const ARGS = [
+export const ARGS = [
   "--no-sandbox", "--disable-background-networking", "--disable-component-update", "--disable-sync",
   "--no-first-run", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
 ];
@@ -49,7 +49,7 @@ interface Row {
   judged: boolean;
 }
 
-function freePort(): Promise<number> {
+export function freePort(): Promise<number> {
   return new Promise((resolve, reject) => {
     const server = createServer();
     server.listen(0, () => {
@@ -59,7 +59,7 @@ function freePort(): Promise<number> {
   });
 }
 
-async function startServer(port: number, dataDir: string): Promise<ChildProcess> {
+export async function startServer(port: number, dataDir: string): Promise<ChildProcess> {
   const child = spawn(process.execPath, [join(root, "server/dist/server.mjs")], {
     env: { ...process.env, PORT: String(port), CI: "true", DATA_DIR: dataDir },
     stdio: "ignore",

@@ -87,7 +87,7 @@ export function crashReportText(report: CrashReport, page: { origin: string; pat
     ...(report.lastMessages.length ? report.lastMessages.map((m) => `  ${m}`) : ["  (none)"]),
     "",
     `Page: ${page.origin}${page.pathname}`,
-    `Browser: ${navigator.userAgent}`,
+    `Browser: ${globalThis.navigator?.userAgent ?? "unknown"}`,
   ].join("\n");
   return redactSecrets(text, page.hash);
 }
@@ -95,8 +95,10 @@ export function crashReportText(report: CrashReport, page: { origin: string; pat
 /** Removes link fragments ("#k=", "#z=", and the page's own `hash`) and bearer or edit tokens from `text`. */
 export function redactSecrets(text: string, hash = ""): string {
   let out = text;
-  const fragment = hash.replace(/^#/, "");
-  if (fragment.length >= 8) out = out.split(fragment).join("<removed>");
+  // The page's own fragment values (a key, a level), wherever they were copied to.
+  for (const value of new URLSearchParams(hash.replace(/^#/, "")).values()) {
+    if (value.length >= 8) out = out.split(value).join("<removed>");
+  }
   return out
     .replace(/#[kz]=[A-Za-z0-9_=-]*/g, "#<removed>")
     .replace(/\b(Bearer\s+|edit[-_ ]?token["'=:\s]+)[A-Za-z0-9_.~+/=-]+/gi, "$1<removed>");
