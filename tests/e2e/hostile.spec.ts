@@ -1,6 +1,6 @@
 // Hostile documents behind links: a deflate bomb, content that is not a level,
-// an empty link. Each gets a clear message, the page stays usable, and the
-// page never shows another level as if it were the linked one.
+// an empty link. Each gets a clear message, the page stays usable, and no
+// other level is shown in the linked one's place.
 
 import { expect, test, type Page } from "@playwright/test";
 import { deflateSync } from "fflate";
@@ -27,11 +27,21 @@ async function expectProblemList(page: Page, text: RegExp | string): Promise<voi
   await expect(problems.locator(".problem.error").filter({ hasText: text })).not.toHaveCount(0);
 }
 
-/** The address no longer names a link (a stand-in sample is open, or the level that was open stays). */
-function expectNoLinkInAddress(page: Page): void {
+/**
+ * After a link failed on a fresh page: no level is open (nothing passes for the
+ * linked one), and the page is usable: the banner's "Open a sample" opens one,
+ * the problem list goes with the link, and the address no longer names it.
+ */
+async function expectNothingOpenThenSample(page: Page): Promise<void> {
+  await expect(page.locator("#banner .banner-text")).toContainText("No level is open.");
+  await expect(page.locator("#status-message")).toContainText("No level is open");
+  expect(await page.evaluate(() => window.wrightwood.document())).toBeNull();
+  await page.locator("#banner .banner-action").getByText("Open a sample").click();
+  await waitReady(page);
   const url = new URL(page.url());
   expect(url.hash).toBe("");
   expect(url.pathname.startsWith("/l/")).toBe(false);
+  await expectResponsive(page);
 }
 
 test("a deflate bomb link is refused with a clear message and the page stays usable", async ({ page }) => {
@@ -41,23 +51,17 @@ test("a deflate bomb link is refused with a clear message and the page stays usa
   await page.goto(`/#z=${bomb}`);
   const banner = page.locator("#banner .banner-text");
   await expect(banner).toContainText("inflates to more than 64 MiB");
-  await expect(banner).toContainText("is open instead; it is not the linked level");
-  await waitReady(page);
-  expectNoLinkInAddress(page);
-  await expectResponsive(page);
+  await expectNothingOpenThenSample(page);
 });
 
 test("a link whose content is not a level shows the banner and the problems, not a level passing as it", async ({ page }) => {
   await page.goto(`/#z=${NOT_A_LEVEL}`);
   const banner = page.locator("#banner .banner-text");
   await expect(banner).toContainText("Could not open the level in this link: it is not a valid Wrightwood level (1 error, listed below)");
-  await expect(banner).toContainText("is open instead; it is not the linked level");
   await expectProblemList(page, "wrightwood-level");
-  await waitReady(page);
-  expectNoLinkInAddress(page);
-  // The problem list stays: the stand-in sample did not replace it.
-  await expect(page.locator("#problems")).toBeVisible();
-  await expectResponsive(page);
+  // The address still names the link, and the page shows that link's failure, not a level.
+  expect(new URL(page.url()).hash).toBe(`#z=${NOT_A_LEVEL}`);
+  await expectNothingOpenThenSample(page);
 
   // The same link followed while a level is open: that level and its address stay.
   const shown = await getDocument(page);
@@ -73,8 +77,7 @@ test("an empty #z= link says it carries no level", async ({ page }) => {
   await page.goto("/#z=");
   await expect(page.locator("#banner .banner-text")).toContainText('This link carries no level: there is nothing after "#z="');
   await expect(page.locator("#banner .banner-text")).not.toContainText("JSON");
-  await waitReady(page);
-  expectNoLinkInAddress(page);
+  await expectNothingOpenThenSample(page);
 });
 
 test("a private link whose plaintext is not a level shows the banner and the problems", async ({ page }) => {
@@ -92,10 +95,8 @@ test("a private link whose plaintext is not a level shows the banner and the pro
   await page.goto(`/l/${id}#k=${keyText}`);
   const banner = page.locator("#banner .banner-text");
   await expect(banner).toContainText(`Could not open shared level ${id}: it is not a valid Wrightwood level`);
-  await expect(banner).toContainText("is open instead");
   await expectProblemList(page, "vertices");
-  await waitReady(page);
-  expectNoLinkInAddress(page);
+  await expectNothingOpenThenSample(page);
   expect(await page.evaluate(() => window.wrightwood.readOnly())).toBe(false);
 });
 

@@ -233,8 +233,9 @@ test.describe("sharing", () => {
       const other = await viewer.context.newPage();
       await other.goto(link);
       await expect(other.locator("#banner .banner-text")).toContainText(message, { ignoreCase: true });
-      await waitReady(other); // a sample opens instead
-      expect((await getDocument(other)).name).not.toBe("Secret rooms");
+      // Nothing opens in the link's place.
+      await expect(other.locator("#banner .banner-text")).toContainText("No level is open.");
+      expect(await other.evaluate(() => window.wrightwood.document())).toBeNull();
       await other.close();
     }
 
@@ -297,7 +298,8 @@ test.describe("sharing", () => {
   test("an unknown level shows a banner", async ({ page }) => {
     await page.goto("/l/AAAAAAAAAAAAAAAAAAAAAA");
     await expect(page.locator("#banner .banner-text")).toContainText("no level AAAAAAAAAAAAAAAAAAAAAA");
-    await waitReady(page);
+    await expect(page.locator("#banner .banner-text")).toContainText("No level is open.");
+    expect(await page.evaluate(() => window.wrightwood.document())).toBeNull();
     expect(await page.evaluate(() => window.wrightwood.readOnly())).toBe(false);
   });
 });

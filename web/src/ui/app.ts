@@ -247,6 +247,7 @@ export class App {
         drawCalls: this.pane3d.view?.lastDrawCalls ?? 0,
         pending: this.pane3d.view?.level.pending ?? 0,
         triangles: this.pane3d.view?.level.triangleCount ?? 0,
+        meshArrivedAt: this.pane3d.view?.meshArrivedAt ?? 0,
       }),
       message: () => this.editor.message,
       autosaveIdle: () => this.autosave.idle(),
@@ -277,27 +278,27 @@ export class App {
       (error: Error) => this.banner.show(`The simulation core could not start: ${error.message}. Try reloading the page.`),
     );
     await Promise.all([init, this.loadSampleList()]);
-    let linkFailure: string | null = null;
     if (this.sharing.hasLink()) {
       this.sampleSelect.value = "";
       if (await this.sharing.openFromLocation()) return;
-      // The banner says why; a sample gives the page something to show, and the banner says that too.
-      linkFailure = this.sharing.failure;
+      // Nothing opens in the link's place, so nothing passes for it: the banner and problem list say why.
+      const first = this.samples[0];
+      const failure = this.sharing.failure;
+      if (failure !== null) {
+        this.banner.show(`${failure} No level is open.`, "error", first ? { label: "Open a sample", run: () => void this.openSample(first) } : undefined);
+      }
+      this.setStatus("No level is open: the link did not open. Pick a sample or open a file.");
+      return;
     }
     const wanted = new URLSearchParams(location.search).get("level");
-    // A link that failed to open keeps its message on screen and opens a sample, not the last session.
-    if (!wanted && !this.sharing.hasLink() && (await this.restoreSession())) return;
+    if (!wanted && (await this.restoreSession())) return;
     const sample = wanted
       ? this.samples.find((s) => s.file === wanted || s.file === `${wanted}.json` || s.name === wanted)
       : this.samples[0];
     if (wanted && !sample) this.banner.show(`There is no sample level "${wanted}"; opening the first sample instead.`, "info");
     const first = sample ?? this.samples[0];
-    if (first) await this.openSample(first, linkFailure !== null);
+    if (first) await this.openSample(first);
     else this.setStatus("No sample levels; open a file.");
-    if (linkFailure !== null) {
-      const instead = first && this.hasLevel ? ` The sample "${first.name}" is open instead; it is not the linked level.` : "";
-      this.banner.show(linkFailure + instead);
-    }
   }
 
   /** Restores the autosaved document and undo history, if there is one; returns whether it did. */
@@ -347,8 +348,7 @@ export class App {
     );
   }
 
-  /** Opens a sample; `keepNotices` leaves the banner and problem list of a link that failed on screen. */
-  private async openSample(sample: SampleEntry, keepNotices = false): Promise<void> {
+  private async openSample(sample: SampleEntry): Promise<void> {
     this.sampleSelect.value = sample.file;
     this.setStatus(`Opening ${sample.name}…`);
     const label = `the sample "${sample.name}"`;
@@ -356,7 +356,7 @@ export class App {
       const response = await fetch(`/levels/${encodeURIComponent(sample.file)}`);
       if (!response.ok) throw new Error(`HTTP ${response.status}`);
       const prepared = await this.checkLevel({ kind: "file", bytes: await response.arrayBuffer() }, label);
-      if (await this.load(prepared, label, undefined, keepNotices)) this.sharing.detach();
+      if (await this.load(prepared, label)) this.sharing.detach();
     } catch (error) {
       if (error instanceof CheckSuperseded) return;
       this.banner.show(`Could not open the sample "${sample.name}": ${(error as Error).message}.`);
@@ -482,7 +482,7 @@ export class App {
    * it, makes it the current document. Returns false when it was not loaded;
    * the current level then stays.
    */
-  private async load(prepared: PreparedLevel, label: string, history?: HistoryJSON, keepNotices = false): Promise<boolean> {
+  private async load(prepared: PreparedLevel, label: string, history?: HistoryJSON): Promise<boolean> {
     const { document, problems, blob } = prepared;
     if (!document || !blob) {
       const errors = problems.filter((p) => p.severity === "error").length;
@@ -523,9 +523,7 @@ export class App {
     }
     this.core.stats = result.stats;
     this.core.memoryPeak = result.memoryPeak;
-    if (keepNotices) {
-      // The problem list is about a link that failed; this level is the stand-in.
-    } else if (problems.length > 0) this.problems.show(`${capitalise(label)} loaded with warnings.`, problems);
+    if (problems.length > 0) this.problems.show(`${capitalise(label)} loaded with warnings.`, problems);
     else this.problems.hide();
     this.view.setLevel(this.store.doc);
     this.hover.reset();

@@ -72,6 +72,8 @@ export interface WrightwoodTestApi {
     pending: number;
     /** Triangles in the level's sector meshes. */
     triangles: number;
+    /** performance.now() when the mesh worker's last sector arrived, 0 before. */
+    meshArrivedAt: number;
   };
   /** The editor's last message (a refusal or a hint), "" when none. */
   message(): string;

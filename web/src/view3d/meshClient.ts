@@ -1,7 +1,7 @@
 // The page's side of the mesh worker (meshWorker.ts): builds sent one by one,
 // answered in order.
 
-import type { MeshRequest, MeshResponse } from "./meshWorker";
+import { unpackSurfaces, type MeshRequest, type MeshResponse } from "./meshProtocol";
 import type { SectorMesh } from "./sectorMesh";
 import type { SectorJob } from "./sectorJob";
 
@@ -34,7 +34,7 @@ export class MeshWorkerClient {
       const waiting = this.waiting.get(response.id);
       this.waiting.delete(response.id);
       if (!waiting) return;
-      if ("mesh" in response) waiting.resolve(response.mesh);
+      if ("mesh" in response) waiting.resolve({ ...response.mesh, surfaces: unpackSurfaces(response.surfaces) });
       else waiting.reject(new Error(response.error));
     };
     worker.onerror = (event) => {

@@ -1,21 +1,15 @@
 // The mesh worker: builds the meshes of sectors too large to build on the
 // page's thread (see LevelMeshes), one at a time, from a SectorJob.
 
-import type { SectorMesh } from "./sectorMesh";
-import { buildJob, type SectorJob } from "./sectorJob";
-
-export interface MeshRequest {
-  id: number;
-  job: SectorJob;
-}
-
-export type MeshResponse = { id: number; mesh: SectorMesh } | { id: number; error: string };
+import { packSurfaces, type MeshRequest, type MeshResponse } from "./meshProtocol";
+import { buildJob } from "./sectorJob";
 
 self.onmessage = (event: MessageEvent<MeshRequest>) => {
   const { id, job } = event.data;
   try {
-    const mesh = buildJob(job, job.sector);
-    (self as unknown as Worker).postMessage({ id, mesh } satisfies MeshResponse, [mesh.positions.buffer, mesh.colors.buffer, mesh.indices.buffer]);
+    const { surfaces: ranges, ...mesh } = buildJob(job, job.sector);
+    const surfaces = packSurfaces(ranges);
+    (self as unknown as Worker).postMessage({ id, mesh, surfaces } satisfies MeshResponse, [mesh.positions.buffer, mesh.colors.buffer, mesh.indices.buffer, surfaces.buffer]);
   } catch (error) {
     (self as unknown as Worker).postMessage({ id, error: (error as Error).message } satisfies MeshResponse);
   }

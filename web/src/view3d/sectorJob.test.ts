@@ -5,6 +5,7 @@ import type { LevelDocument } from "../level/types";
 import { LevelMeshes, REMOTE_SECTOR_HOLES } from "./levelMeshes";
 import { buildSectorMesh, sectorEdgeOffsets, type SectorMesh } from "./sectorMesh";
 import { buildJob, sectorJob, type SectorJob } from "./sectorJob";
+import { packSurfaces, unpackSurfaces } from "./meshProtocol";
 
 /** A room with `holes` pillars in a row, and a neighbour east of it with a raised floor and a lower ceiling. */
 function pillaredRoom(holes: number): LevelDocument {
@@ -45,6 +46,13 @@ describe("a sector cut out of its level", () => {
 });
 
 describe("huge sectors built elsewhere", () => {
+  it("sends surfaces packed and gets them back the same", () => {
+    const doc = pillaredRoom(3);
+    const mesh = buildSectorMesh(doc, 0, derivePortals(doc), sectorEdgeOffsets(doc));
+    expect(mesh.surfaces.some((r) => r.edge) && mesh.surfaces.some((r) => !r.edge)).toBe(true);
+    expect(unpackSurfaces(packSurfaces(mesh.surfaces))).toEqual(mesh.surfaces);
+  });
+
   /** A remote builder run by hand: the test decides when each build arrives. */
   function heldRemote() {
     const jobs: { job: SectorJob; arrive: () => void }[] = [];

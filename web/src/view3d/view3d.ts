@@ -44,6 +44,8 @@ export class View3D {
   onPick: (pick: Pick | undefined) => void = () => {};
   /** Milliseconds the last full or partial rebuild took (for the status line and benchmarks). */
   lastBuildMs = 0;
+  /** performance.now() when the mesh worker's last sector arrived (for the benchmark), 0 before. */
+  meshArrivedAt = 0;
   /** Draw calls of the last rendered frame (one per sector mesh, one for all units). */
   lastDrawCalls = 0;
 
@@ -53,7 +55,10 @@ export class View3D {
     this.scene.background = new THREE.Color(0x0f1115);
     this.scene.add(this.level.group);
     this.scene.add(this.units.group);
-    this.level.onChange = () => this.invalidate();
+    this.level.onChange = () => {
+      this.meshArrivedAt = performance.now();
+      this.invalidate();
+    };
     this.installInput();
     new ResizeObserver(() => this.resize()).observe(canvas);
     this.resize();
