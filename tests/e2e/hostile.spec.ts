@@ -110,6 +110,17 @@ test("a level opened as a file is checked off the page's thread, the same way", 
   await expectResponsive(page);
 });
 
+test("a document still being checked does not hold up the next one the user opens", async ({ page }) => {
+  await openApp(page);
+  // A big level goes to the check worker; before it is checked the user picks a sample.
+  const big = page.evaluate((d) => window.wrightwood.loadDocument(d).then(() => "loaded", (e: Error) => e.message), manyHolesLevel(20_000));
+  await page.locator("#sample-select").selectOption({ label: "Courtyard" });
+  expect(await big).toMatch(/newer level was opened/);
+  await expect.poll(async () => (await getDocument(page)).name).toBe("Courtyard");
+  await waitReady(page);
+  await expectResponsive(page);
+});
+
 test.describe("huge sectors", () => {
   test.setTimeout(120_000);
 
