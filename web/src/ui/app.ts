@@ -19,7 +19,9 @@ import { ImportSession } from "./importSession";
 import { LevelFacts } from "./levelFacts";
 import { Banner, ProblemList, ProgressBar } from "./notices";
 import { PlanView } from "./planView";
-import { pack, prepareLevel, prepareLevelText, type PreparedLevel } from "./prepareLevel";
+import type { PreparedLevel } from "./prepareLevel";
+import { CheckSuperseded, LevelChecker } from "./checkClient";
+import type { CheckSource } from "./checkProtocol";
 import { SharingUi } from "./sharing";
 import { SidePanel, type CoreInfo } from "./sidePanel";
 import { IssuePanel } from "./issuePanel";
@@ -49,6 +51,9 @@ const MODE_NAMES: EditMode[] = ["vertices", "edges", "sectors", "things", "draw"
  */
 const EDIT_CELLS_PER_EDGE = 3;
 
+/** A check that takes longer than this shows the progress bar (quicker ones would only flicker it). */
+const CHECK_PROGRESS_DELAY_MS = 150;
+
 export class App {
   private readonly client: CoreClient;
   private readonly view: PlanView;
@@ -58,6 +63,8 @@ export class App {
   private readonly banner = new Banner(byId("banner"));
   private readonly problems = new ProblemList(byId("problems"));
   private readonly progress = new ProgressBar(byId("progress"));
+  /** Validates and packs every document from outside in a worker. */
+  private readonly checker = new LevelChecker();
   private readonly sampleSelect = byId<HTMLSelectElement>("sample-select");
   private readonly statusMessage = byId("status-message");
   private readonly statusCursor = byId("status-cursor");
@@ -209,7 +216,8 @@ export class App {
     };
     this.sharing = new SharingUi({
       document: () => (this.hasLevel ? this.store.doc : null),
-      load: (result, label) => this.load(pack(result), label),
+      check: (source, label) => this.checkLevel(source, label),
+      load: (prepared, label) => this.load(prepared, label),
       banner: this.banner,
       setStatus: (message) => this.setStatus(message),
     });
@@ -237,6 +245,9 @@ export class App {
         camera: this.pane3d.view?.cameraPosition() ?? null,
         units: this.pane3d.view?.units.poses() ?? [],
         drawCalls: this.pane3d.view?.lastDrawCalls ?? 0,
+        pending: this.pane3d.view?.level.pending ?? 0,
+        triangles: this.pane3d.view?.level.triangleCount ?? 0,
+        meshArrivedAt: this.pane3d.view?.meshArrivedAt ?? 0,
       }),
       message: () => this.editor.message,
       autosaveIdle: () => this.autosave.idle(),
@@ -246,7 +257,7 @@ export class App {
       coreReachTimes: () => this.coreReachTimes.splice(0),
       frameTimes: () => scriptClock.take(),
       loadDocument: async (doc) => {
-        const loaded = await this.load(prepareLevel(doc), "the document");
+        const loaded = await this.load(await this.checkLevel({ kind: "value", value: doc }, "the document"), "the document");
         if (!loaded) throw new Error("the document was not loaded (see the problem list on the page)");
       },
       coreCrashTest: async () => {
@@ -270,11 +281,17 @@ export class App {
     if (this.sharing.hasLink()) {
       this.sampleSelect.value = "";
       if (await this.sharing.openFromLocation()) return;
-      // The banner says why; a sample gives the page something to show.
+      // Nothing opens in the link's place, so nothing passes for it: the banner and problem list say why.
+      const first = this.samples[0];
+      const failure = this.sharing.failure;
+      if (failure !== null) {
+        this.banner.show(`${failure} No level is open.`, "error", first ? { label: "Open a sample", run: () => void this.openSample(first) } : undefined);
+      }
+      this.setStatus("No level is open: the link did not open. Pick a sample or open a file.");
+      return;
     }
     const wanted = new URLSearchParams(location.search).get("level");
-    // A link that failed to open keeps its message on screen and opens a sample, not the last session.
-    if (!wanted && !this.sharing.hasLink() && (await this.restoreSession())) return;
+    if (!wanted && (await this.restoreSession())) return;
     const sample = wanted
       ? this.samples.find((s) => s.file === wanted || s.file === `${wanted}.json` || s.name === wanted)
       : this.samples[0];
@@ -288,7 +305,13 @@ export class App {
   private async restoreSession(): Promise<boolean> {
     const saved = await this.autosave.load();
     if (!saved) return false;
-    const prepared = prepareLevel(saved.document);
+    let prepared: PreparedLevel;
+    try {
+      prepared = await this.checkLevel({ kind: "value", value: saved.document }, "your last session");
+    } catch (error) {
+      if (!(error instanceof CheckSuperseded)) this.banner.show(`Your last session could not be checked: ${(error as Error).message}.`);
+      return false;
+    }
     if (!(await this.load(prepared, "your last session", saved.history))) {
       this.banner.show("Your last session could not be restored (see the problem list); a sample is open instead.");
       return false;
@@ -328,12 +351,41 @@ export class App {
   private async openSample(sample: SampleEntry): Promise<void> {
     this.sampleSelect.value = sample.file;
     this.setStatus(`Opening ${sample.name}…`);
+    const label = `the sample "${sample.name}"`;
     try {
       const response = await fetch(`/levels/${encodeURIComponent(sample.file)}`);
       if (!response.ok) throw new Error(`HTTP ${response.status}`);
-      if (await this.load(prepareLevelText(await response.text()), `the sample "${sample.name}"`)) this.sharing.detach();
+      const prepared = await this.checkLevel({ kind: "file", bytes: await response.arrayBuffer() }, label);
+      if (await this.load(prepared, label)) this.sharing.detach();
     } catch (error) {
+      if (error instanceof CheckSuperseded) return;
       this.banner.show(`Could not open the sample "${sample.name}": ${(error as Error).message}.`);
+    }
+  }
+
+  /**
+   * Decodes, validates and packs a document in the check worker; the page stays
+   * responsive meanwhile, and a check that takes a while shows its progress.
+   * Rejects with CheckSuperseded when something else was opened meanwhile.
+   */
+  private async checkLevel(source: CheckSource, label: string): Promise<PreparedLevel> {
+    let stage = "reading";
+    let fraction = 0;
+    let shown = false;
+    const show = () => {
+      shown = true;
+      this.progress.show(`Checking ${label}: ${stage}`, fraction);
+    };
+    const timer = setTimeout(show, CHECK_PROGRESS_DELAY_MS);
+    try {
+      return await this.checker.check(source, (nextStage, nextFraction) => {
+        stage = nextStage;
+        fraction = nextFraction;
+        if (shown) show();
+      });
+    } finally {
+      clearTimeout(timer);
+      if (shown) this.progress.hide();
     }
   }
 
@@ -354,8 +406,14 @@ export class App {
       return;
     }
     this.progress.hide();
-    const text = new TextDecoder().decode(buffer);
-    if (await this.load(prepareLevelText(text), file.name)) {
+    let prepared: PreparedLevel;
+    try {
+      prepared = await this.checkLevel({ kind: "file", bytes: buffer }, file.name);
+    } catch (error) {
+      if (!(error instanceof CheckSuperseded)) this.banner.show(`Could not check ${file.name}: ${(error as Error).message}.`);
+      return;
+    }
+    if (await this.load(prepared, file.name)) {
       this.sampleSelect.value = "";
       this.sharing.detach();
     }
@@ -396,7 +454,7 @@ export class App {
       );
       this.progress.show(`${map}: loading into the core`, 0.95);
       const label = `${fileName} ${map}`;
-      const loaded = await this.load({ document: result.document, problems: result.problems, blob: result.blob }, label);
+      const loaded = await this.load({ document: result.document, problems: result.problems, geometry: result.geometry, blob: result.blob }, label);
       if (loaded) {
         this.sampleSelect.value = "";
         this.sharing.detach();
@@ -455,7 +513,7 @@ export class App {
     this.corePending = null;
     this.packer = LevelPacker.startingFrom(document, loaded);
     this.hasLevel = true;
-    this.store.load(document);
+    this.store.load(document, prepared.geometry);
     if (history) {
       try {
         this.store.history = History.fromJSON(history);
