@@ -98,6 +98,7 @@ function buildServerAndCli() {
   const esbuild = join(root, "node_modules", ".bin", "esbuild");
   const common = ["--bundle", "--platform=node", "--format=esm", "--target=node20", "--packages=external", "--sourcemap"];
   run(esbuild, ["server/src/server.ts", `--outfile=${join(out, "server.mjs")}`, ...common, "--log-level=warning"]);
+  run(esbuild, ["server/src/check-worker.ts", `--outfile=${join(out, "check-worker.mjs")}`, ...common, "--log-level=warning"]);
   run(esbuild, ["server/src/cli.ts", `--outfile=${join(out, "cli.mjs")}`, ...common, "--log-level=warning"]);
 }
 

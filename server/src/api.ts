@@ -3,12 +3,15 @@ import type { FastifyInstance, FastifyReply, FastifyRequest } from "fastify";
 import { ApiError } from "./errors";
 import { LEVEL_ID, hashToken, newEditToken, newLevelId, tokenMatches } from "./ids";
 import { RevisionCache, type CachedRevision } from "./revision-cache";
-import { readUpload, type JsonBody } from "./upload";
-import type { LevelRecord, LevelStore, NewLevel } from "./store/store";
+import type { CheckPool } from "./check-pool";
+import { parseSmallJson, type JsonBody } from "./upload";
+import type { LevelKind, LevelRecord, LevelStore, NewLevel, StoredBody } from "./store/store";
 
 export interface ApiOptions {
   store: LevelStore;
-  /** Origin of the links handed out (PUBLIC_URL); default: the request's protocol and Host. */
+  /** Where uploads are parsed and validated, off the event loop. */
+  checks: CheckPool;
+  /** Origin of the links handed out (PUBLIC_URL); default: the request's protocol and a valid Host (see requestOrigin). */
   publicUrl?: string;
 }
 
@@ -18,6 +21,10 @@ type RevisionParams = { id: string; n: string };
 const REVISION_NUMBER = /^[1-9][0-9]{0,9}$/;
 const MAX_REVISION = 2 ** 31 - 1;
 const IMMUTABLE = "public, max-age=31536000, immutable";
+/** A fork request is {"revision": n}: anything longer than this is not one. */
+const FORK_BODY_LIMIT = 1024;
+/** A Host header: a DNS name or IPv4 address, or an IPv6 address in brackets, then an optional port. */
+const HOST = /^(?:[A-Za-z0-9](?:[A-Za-z0-9-]{0,61}[A-Za-z0-9])?(?:\.[A-Za-z0-9](?:[A-Za-z0-9-]{0,61}[A-Za-z0-9])?)*\.?|\[[0-9A-Fa-f:.]{2,45}\])(?::[0-9]{1,5})?$/;
 
 export function checkLevelId(id: string): string {
   if (!LEVEL_ID.test(id)) throw new ApiError(400, "bad-id", "A level id is 22 characters of A-Z, a-z, 0-9, - and _.");
@@ -30,6 +37,21 @@ export function checkRevisionNumber(text: unknown): number {
     throw new ApiError(400, "bad-revision", "A revision number is a positive integer (1, 2, 3, …).");
   }
   return n;
+}
+
+/**
+ * The origin of links when PUBLIC_URL is not set: the request's protocol and
+ * its Host header if that is hostname[:port] syntax, else the address the
+ * request arrived on. A Host header is the client's to choose, so nothing
+ * else of it is ever echoed into a link.
+ */
+export function requestOrigin(request: FastifyRequest): string {
+  const protocol = request.protocol === "https" ? "https" : "http";
+  const host = request.host;
+  if (typeof host === "string" && host.length <= 260 && HOST.test(host)) return `${protocol}://${host}`;
+  const { localAddress, localPort } = request.raw.socket;
+  const address = localAddress?.replace(/^::ffff:(?=\d+\.)/, "") ?? "localhost";
+  return `${protocol}://${address.includes(":") ? `[${address}]` : address}:${localPort ?? 80}`;
 }
 
 function notFound(id: string, revision?: number): ApiError {
@@ -90,7 +112,18 @@ export function registerLevelApi(app: FastifyInstance, options: ApiOptions): voi
   const { store } = options;
   const revisions = new RevisionCache(store);
 
-  const origin = (request: FastifyRequest) => options.publicUrl?.replace(/\/+$/, "") ?? `${request.protocol}://${request.host}`;
+  const origin = (request: FastifyRequest) => options.publicUrl?.replace(/\/+$/, "") ?? requestOrigin(request);
+
+  /** Parses, hashes and validates an upload in a check worker; throws the ApiError of any refusal. */
+  async function readUpload(request: FastifyRequest<{ Body: JsonBody | undefined }>): Promise<{ kind: LevelKind; body: StoredBody }> {
+    const bytes = request.body?.bytes;
+    if (bytes === undefined) {
+      throw new ApiError(415, "unsupported-media-type", "Send the level as JSON with the header Content-Type: application/json.");
+    }
+    if (bytes.length === 0) throw new ApiError(400, "empty-body", "The body is empty; send a level document as JSON.");
+    const checked = await options.checks.check(request.ip, bytes);
+    return { kind: checked.kind, body: { bytes: bytes.subarray(checked.start), sha256: checked.sha256 } };
+  }
 
   async function level(id: string): Promise<LevelRecord> {
     const record = await store.getLevel(checkLevelId(id));
@@ -132,7 +165,7 @@ export function registerLevelApi(app: FastifyInstance, options: ApiOptions): voi
   });
 
   app.post<{ Body: JsonBody | undefined }>("/api/levels", async (request, reply) => {
-    const upload = readUpload(request.body);
+    const upload = await readUpload(request);
     return createShare(request, reply, { kind: upload.kind, parent: null, body: upload.body });
   });
 
@@ -142,7 +175,7 @@ export function registerLevelApi(app: FastifyInstance, options: ApiOptions): voi
     if (!tokenMatches(bearerToken(request), record.tokenHash)) {
       throw new ApiError(403, "wrong-token", "This edit token does not belong to this level; fork the level to publish your own version.");
     }
-    const upload = readUpload(request.body);
+    const upload = await readUpload(request);
     if (upload.kind !== record.kind) {
       throw new ApiError(400, "wrong-kind", record.kind === "private"
         ? "This is a private (encrypted) link: publish an encrypted envelope, not a plain level."
@@ -155,11 +188,13 @@ export function registerLevelApi(app: FastifyInstance, options: ApiOptions): voi
 
   app.post<{ Params: IdParams; Body: JsonBody | undefined }>("/api/levels/:id/fork", async (request, reply) => {
     const parentLevel = await level(request.params.id);
-    const value = request.body?.value;
-    if (value !== undefined && (typeof value !== "object" || value === null || Array.isArray(value))) {
-      throw new ApiError(400, "bad-fork-request", 'A fork request body is optional; if present it is {"revision": n}.');
-    }
+    const badRequest = new ApiError(400, "bad-fork-request", 'A fork request body is optional; if present it is {"revision": n}.');
+    const value = parseSmallJson(request.body?.bytes ?? Buffer.alloc(0), FORK_BODY_LIMIT, badRequest);
+    if (value !== undefined && (typeof value !== "object" || value === null || Array.isArray(value))) throw badRequest;
     const requested = (value as { revision?: unknown } | undefined)?.revision;
+    if (requested !== undefined && typeof requested !== "number") {
+      throw new ApiError(400, "bad-revision", `The field "revision" must be an integer (a JSON number such as 2), not ${typeof requested === "string" ? "a string" : JSON.stringify(requested)}.`);
+    }
     const n = requested === undefined ? parentLevel.latest : checkRevisionNumber(requested);
     const source = (await revisions.get(parentLevel.id, n))?.record;
     if (!source) throw notFound(parentLevel.id, n);

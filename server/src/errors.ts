@@ -13,6 +13,8 @@ export class ApiError extends Error {
     readonly code: string,
     message: string,
     readonly problems?: ProblemSummary[],
+    /** Seconds for a Retry-After header (429, 503). */
+    readonly retryAfter?: number,
   ) {
     super(message);
   }
@@ -41,5 +43,6 @@ function toApiError(error: FastifyError | ApiError): ApiError {
 export function handleError(error: FastifyError | ApiError, request: FastifyRequest, reply: FastifyReply) {
   const apiError = toApiError(error);
   if (apiError.statusCode >= 500) request.log.error(error);
+  if (apiError.retryAfter !== undefined) reply.header("retry-after", String(apiError.retryAfter));
   reply.code(apiError.statusCode).type("application/json; charset=utf-8").send(errorBody(apiError));
 }

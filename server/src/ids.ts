@@ -25,6 +25,6 @@ export function tokenMatches(token: string, hash: Buffer): boolean {
   return candidate.length === hash.length && timingSafeEqual(candidate, hash);
 }
 
-export function sha256Hex(bytes: Buffer): string {
+export function sha256Hex(bytes: Uint8Array): string {
   return createHash("sha256").update(bytes).digest("hex");
 }

@@ -1,18 +1,19 @@
 // The Wrightwood server: the built web app and the level-sharing API
 // (docs/api.md), with levels stored in SQLite (default) or PostgreSQL.
 //   PORT (8080), HOST (localhost), DATA_DIR (data/ in the checkout), DATABASE_URL, PUBLIC_URL,
-//   RATE_LIMIT_WRITES (60), RATE_LIMIT_READS (1200) per client IP per minute.
+//   RATE_LIMIT_WRITES (60), RATE_LIMIT_READS (1200) per client IP per minute,
+//   CHECK_WORKERS (cores - 1), CHECK_DEADLINE_MS (3000), CHECK_BUDGET_MS (10000 per client IP per minute).
 import Fastify, { type FastifyInstance } from "fastify";
 import helmet from "helmet";
 import type { IncomingMessage, ServerResponse } from "node:http";
 import rateLimit from "@fastify/rate-limit";
 import { existsSync } from "node:fs";
-import type { AddressInfo } from "node:net";
+import type { AddressInfo, Socket } from "node:net";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { registerLevelApi } from "./api";
+import { CheckPool, type CheckPoolOptions } from "./check-pool";
 import { ApiError, errorBody, handleError } from "./errors";
-import { parseJsonBody } from "./upload";
 import { registerWebApp, checkRequestPath } from "./web";
 import { openStore, type StoreOptions } from "./store/open";
 import type { LevelStore } from "./store/store";
@@ -30,6 +31,8 @@ export interface ServerOptions extends StoreOptions {
   rateLimits?: { writes?: number; reads?: number };
   /** Trust X-Forwarded-For (behind a reverse proxy) for the client IP. */
   trustProxy?: boolean;
+  /** The upload checks' workers, deadline and per-client budget (check-pool.ts). */
+  checks?: Omit<CheckPoolOptions, "log">;
 }
 
 /** The app's content-security policy: same-origin everything, WebAssembly allowed, no framing. */
@@ -87,22 +90,40 @@ export async function createServer(options: ServerOptions = {}): Promise<Fastify
   }
   // SQLite's default place is the checkout's data/ (git-ignored), wherever the server is started from.
   const store = options.store ?? (await openStore({ ...options, dataDir: options.dataDir ?? join(root, "data") }));
-  const app = Fastify({ logger: options.logger ?? false, bodyLimit: BODY_LIMIT, trustProxy: options.trustProxy ?? false });
-  app.addHook("onClose", async () => store.close());
+  const app = Fastify({
+    logger: options.logger ?? false,
+    bodyLimit: BODY_LIMIT,
+    trustProxy: options.trustProxy ?? false,
+    // A path that is not valid percent-encoding (/%ZZ, the overlong /%C0%AE) never reaches a route.
+    frameworkErrors: (error, request, reply) => {
+      const apiError = error.code === "FST_ERR_BAD_URL" ? new ApiError(400, "bad-path", "The request path is not valid percent-encoding.") : error;
+      handleError(apiError, request, reply);
+    },
+    // Requests Node's HTTP parser refuses (headers over 16 KiB, malformed requests) get the API's error shape too.
+    clientErrorHandler: answerClientError,
+  });
+  let checks: CheckPool;
+  try {
+    checks = new CheckPool({ ...options.checks, log: (message) => app.log.error(message) });
+  } catch (error) {
+    await store.close();
+    throw error;
+  }
+  app.addHook("onClose", async () => {
+    await checks.close();
+    await store.close();
+  });
 
   app.setErrorHandler(handleError);
   app.setNotFoundHandler((request, reply) => {
     reply.code(404).type("application/json; charset=utf-8").send(errorBody(new ApiError(404, "not-found", "There is nothing at this address.")));
   });
 
-  // JSON only; any other content type is answered 415 by Fastify. The raw bytes are kept: they are what is stored.
+  // JSON only; any other content type is answered 415 by Fastify. The raw bytes are kept: they are
+  // what is stored. They are parsed later, in a check worker (uploads) or capped (fork requests).
   app.removeAllContentTypeParsers();
   app.addContentTypeParser("application/json", { parseAs: "buffer" }, (_request, body, done) => {
-    try {
-      done(null, parseJsonBody(body as Buffer));
-    } catch (error) {
-      done(error as Error, undefined);
-    }
+    done(null, { bytes: body as Buffer });
   });
 
   // Security headers from helmet, computed once: with static directives they are the
@@ -128,9 +149,30 @@ export async function createServer(options: ServerOptions = {}): Promise<Fastify
   });
 
   app.get("/api/health", async () => ({ ok: true, backend: store.backend }));
-  registerLevelApi(app, { store, publicUrl: options.publicUrl });
+  registerLevelApi(app, { store, checks, publicUrl: options.publicUrl });
   await registerWebApp(app, webRoot);
   return app;
+}
+
+/** Statuses Node's HTTP parser refuses with, and their sentences. */
+const CLIENT_ERRORS: Record<string, [number, string, string]> = {
+  HPE_HEADER_OVERFLOW: [431, "headers-too-large", "The request headers are larger than the limit of 16 KiB."],
+  HPE_CHUNK_EXTENSIONS_OVERFLOW: [413, "body-too-large", "The chunk extensions are too large."],
+  ERR_HTTP_REQUEST_TIMEOUT: [408, "request-timeout", "The request took too long to arrive."],
+};
+
+/** Answers a request the HTTP parser refused (it never reaches Fastify's routes) in the API's error shape, then closes. */
+function answerClientError(error: Error & { code?: string }, socket: Socket): void {
+  if (!socket.writable || (error.code === "ECONNRESET")) {
+    socket.destroy();
+    return;
+  }
+  const [status, code, message] = CLIENT_ERRORS[error.code ?? ""] ?? [400, "bad-request", "The request is not valid HTTP/1.1."];
+  const body = JSON.stringify(errorBody(new ApiError(status, code, message)));
+  const reason = status === 431 ? "Request Header Fields Too Large" : status === 413 ? "Payload Too Large" : status === 408 ? "Request Timeout" : "Bad Request";
+  socket.end(
+    `HTTP/1.1 ${status} ${reason}\r\nContent-Type: application/json; charset=utf-8\r\nContent-Length: ${Buffer.byteLength(body)}\r\nConnection: close\r\n\r\n${body}`,
+  );
 }
 
 function envInteger(name: string): number | undefined {
@@ -155,6 +197,7 @@ async function main(): Promise<void> {
     publicUrl: process.env.PUBLIC_URL || undefined,
     rateLimits: { writes: envInteger("RATE_LIMIT_WRITES"), reads: envInteger("RATE_LIMIT_READS") },
     trustProxy: process.env.TRUST_PROXY === "1" || process.env.TRUST_PROXY === "true",
+    checks: { workers: envInteger("CHECK_WORKERS"), deadlineMs: envInteger("CHECK_DEADLINE_MS"), budgetMs: envInteger("CHECK_BUDGET_MS") },
     // Another build of the web app (default web/dist), e.g. one per working copy.
     webRoot: process.env.WEB_ROOT ? resolve(process.env.WEB_ROOT) : undefined,
   });
