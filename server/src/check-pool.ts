@@ -248,7 +248,7 @@ export class CheckPool {
       new ApiError(
         422,
         "too-complex",
-        `The level is too complex to check within ${(this.deadlineMs / 1000).toFixed(1)} s; it has not been stored. Simplify or split it (fewer overlapping sectors or vertices).`,
+        `The level is too complex to check within ${seconds(this.deadlineMs)}; it has not been stored. Simplify or split it (fewer overlapping sectors or vertices).`,
       ),
     );
     slot.dead = true;
@@ -282,7 +282,7 @@ export class CheckPool {
     return new ApiError(
       429,
       "check-budget",
-      `Levels from this address have used their ${(this.budgetMs / 1000).toFixed(0)} s of checking time for this minute; try again in ${retry} s.`,
+      `Levels from this address have used their ${seconds(this.budgetMs)} of checking time for this minute; try again in ${retry} s.`,
       undefined,
       retry,
     );
@@ -297,6 +297,11 @@ export class CheckPool {
       }
     }
   }
+}
+
+/** "50 ms", "3 s", "2.5 s". */
+function seconds(ms: number): string {
+  return ms < 1000 ? `${ms} ms` : `${Number((ms / 1000).toFixed(1))} s`;
 }
 
 function busy(message: string, retryAfter: number): ApiError {
