@@ -1,6 +1,6 @@
 // The wrightwood command line: import WADs, check levels, locate points and run units with the wasm core.
-import { mkdirSync, readFileSync, writeFileSync, existsSync, statSync } from "node:fs";
-import { basename, extname, join } from "node:path";
+import { closeSync, mkdirSync, openSync, readFileSync, statSync, writeFileSync } from "node:fs";
+import { basename, dirname, extname, join, resolve } from "node:path";
 import { createInterface } from "node:readline";
 import { importMap, listMaps, WadError } from "../../web/src/import/index";
 import { loadLevel, packLevel, type LevelDocument, type Problem } from "../../web/src/level/index";
@@ -26,7 +26,39 @@ const USAGE = `usage:
       replays them natively to the same hash); exit 1 if the level has errors
 `;
 
+/** A mistake in the command line: printed with the usage, exit 2. */
 class UsageError extends Error {}
+/** Anything else the user can fix (a file that cannot be read or written, a level that cannot be checked): one line, exit 1. */
+class CliError extends Error {}
+
+/** Node's system-call errors (ENOENT, EACCES, …), worded for a user. */
+const REASONS: Record<string, string> = {
+  ENOENT: "no such file or directory",
+  ENOTDIR: "a part of the path is not a directory",
+  EISDIR: "is a directory",
+  EACCES: "permission denied",
+  EPERM: "operation not permitted",
+  EROFS: "read-only file system",
+  ENOSPC: "no space left on the device",
+  EDQUOT: "disk quota exceeded",
+  EEXIST: "already exists",
+  EIO: "input/output error",
+  EINVAL: "not a regular file",
+  ENAMETOOLONG: "the name is too long",
+  ELOOP: "too many symbolic links",
+  EMFILE: "too many open files",
+  EFBIG: "the file is too large",
+};
+
+function reasonOf(error: unknown): string {
+  const code = (error as NodeJS.ErrnoException)?.code;
+  if (code && REASONS[code]) return REASONS[code];
+  return error instanceof Error ? error.message : String(error);
+}
+
+function isSystemError(error: unknown): error is NodeJS.ErrnoException {
+  return error instanceof Error && typeof (error as NodeJS.ErrnoException).syscall === "string";
+}
 
 function out(text: string): void {
   process.stdout.write(text);
@@ -42,9 +74,83 @@ function formatProblem(file: string, p: Problem): string {
 }
 
 function readFileOrThrow(path: string): Buffer {
-  if (!existsSync(path)) throw new UsageError(`${path}: no such file`);
-  if (statSync(path).isDirectory()) throw new UsageError(`${path}: is a directory, expected a file`);
-  return readFileSync(path);
+  try {
+    if (statSync(path).isDirectory()) throw new CliError(`${path}: is a directory, expected a file`);
+    return readFileSync(path);
+  } catch (error) {
+    if (error instanceof CliError) throw error;
+    throw new CliError(`${path}: cannot read: ${reasonOf(error)}`);
+  }
+}
+
+const utf8 = new TextDecoder("utf-8", { fatal: true });
+
+/** A level file's text: strict UTF-8, as the server reads uploads (a leading BOM is dropped by loadLevel, as there). */
+function readLevelText(path: string): string {
+  const bytes = readFileOrThrow(path);
+  try {
+    return utf8.decode(bytes);
+  } catch {
+    throw new CliError(`${path}: is not valid UTF-8 text; save the level as UTF-8 JSON`);
+  }
+}
+
+/** loadLevel, with a validator failure (a bug, or a level too complex for it) reported as one line. */
+function loadLevelFile(path: string): ReturnType<typeof loadLevel> {
+  const text = readLevelText(path);
+  try {
+    return loadLevel(text);
+  } catch (error) {
+    const reason = error instanceof Error ? `${error.name}: ${error.message}` : String(error);
+    throw new CliError(`${path}: could not check the level (the validator failed: ${reason}); simplify the level, or report it with the file`);
+  }
+}
+
+/** Opens an output file for writing now, so a bad path is reported before any work; returns its descriptor. */
+function openOutput(path: string): number {
+  try {
+    if (statSync(path, { throwIfNoEntry: false })?.isDirectory()) throw new CliError(`${path}: is a directory; name a file to write`);
+    return openSync(path, "w");
+  } catch (error) {
+    if (error instanceof CliError) throw error;
+    throw new CliError(`${path}: cannot write: ${reasonOf(error)}`);
+  }
+}
+
+function writeOutput(fd: number, path: string, text: string): void {
+  try {
+    writeFileSync(fd, text);
+    closeSync(fd);
+  } catch (error) {
+    throw new CliError(`${path}: cannot write: ${reasonOf(error)}`);
+  }
+}
+
+/**
+ * Makes an output directory and any missing parents, one level at a time
+ * (mkdirSync's recursive mode never returns on some paths under /proc).
+ */
+function ensureDirectory(path: string): void {
+  const missing: string[] = [];
+  let dir = resolve(path);
+  for (;;) {
+    const stat = statSync(dir, { throwIfNoEntry: false });
+    if (stat) {
+      if (!stat.isDirectory()) throw new CliError(`${path}: cannot make the directory: ${dir} is not a directory`);
+      break;
+    }
+    missing.unshift(dir);
+    const parent = dirname(dir);
+    if (parent === dir) break;
+    dir = parent;
+  }
+  for (const part of missing) {
+    try {
+      mkdirSync(part);
+    } catch (error) {
+      throw new CliError(`${path}: cannot make the directory: ${reasonOf(error)}`);
+    }
+  }
 }
 
 function parseOptions(args: string[], flags: Record<string, "value" | "bool">) {
@@ -67,8 +173,7 @@ function parseOptions(args: string[], flags: Record<string, "value" | "bool">) {
 
 /** Loads and validates a level file; prints problems; returns undefined on errors. */
 function readLevel(path: string, printWarnings: boolean): LevelDocument | undefined {
-  const text = readFileOrThrow(path).toString("utf8");
-  const { document, problems } = loadLevel(text);
+  const { document, problems } = loadLevelFile(path);
   for (const p of problems) if (p.severity === "error" || printWarnings) err(formatProblem(path, p));
   if (!document || problems.some((p) => p.severity === "error")) return undefined;
   return document;
@@ -101,21 +206,22 @@ function commandImport(args: string[]): number {
     return 1;
   }
 
-  const many = selected.length > 1;
-  const outDir = many ? (output ?? ".") : undefined;
-  if (outDir) mkdirSync(outDir, { recursive: true });
+  // Several maps go into a directory; one map goes to stdout, a file, or into an existing directory (or one named with a trailing /).
+  const isDirectory = output !== undefined && (/[\\/]$/.test(output) || statSync(output, { throwIfNoEntry: false })?.isDirectory() === true);
+  const outDir = selected.length > 1 ? (output ?? ".") : isDirectory ? output : undefined;
+  if (outDir) ensureDirectory(outDir);
+  const single = output !== undefined && !outDir ? openOutput(output) : undefined;
   for (const name of selected) {
     const { document, warnings } = importMap(bytes, name);
     for (const w of warnings) err(`${file} ${name}: warning: ${w.message}\n`);
-    const json = JSON.stringify(document);
-    if (outDir) {
-      const target = join(outDir, `${basename(file, extname(file))}-${name}.json`);
-      writeFileSync(target, json + "\n");
-      err(`${name}: ${document.sectors.length} sectors, ${document.edges.length} edges, ${document.things.length} things -> ${target}\n`);
-    } else if (output) {
-      writeFileSync(output, json + "\n");
-      err(`${name}: ${document.sectors.length} sectors, ${document.edges.length} edges, ${document.things.length} things -> ${output}\n`);
-    } else out(json + "\n");
+    const json = JSON.stringify(document) + "\n";
+    const target = outDir ? join(outDir, `${basename(file, extname(file))}-${name}.json`) : output;
+    if (target === undefined) {
+      out(json);
+      continue;
+    }
+    writeOutput(single ?? openOutput(target), target, json);
+    err(`${name}: ${document.sectors.length} sectors, ${document.edges.length} edges, ${document.things.length} things -> ${target}\n`);
   }
   return 0;
 }
@@ -124,8 +230,7 @@ function commandCheck(args: string[]): number {
   const { positional } = parseOptions(args, {});
   if (positional.length !== 1) throw new UsageError("check needs exactly one level file");
   const path = positional[0];
-  const text = readFileOrThrow(path).toString("utf8");
-  const { problems } = loadLevel(text);
+  const { problems } = loadLevelFile(path);
   for (const p of problems) out(formatProblem(path, p));
   const errors = problems.filter((p) => p.severity === "error").length;
   const warnings = problems.length - errors;
@@ -212,8 +317,10 @@ async function commandSim(args: string[]): Promise<number> {
     err(`${path}: the level has errors; fix them first (see "wrightwood check")\n`);
     return 1;
   }
+  const scenarioPath = options["--scenario"] === undefined ? undefined : String(options["--scenario"]);
+  const scenarioFile = scenarioPath === undefined ? undefined : openOutput(scenarioPath);
   const core = await loadCoreNode();
-  const recorder = options["--scenario"] === undefined ? undefined : new ScenarioRecorder(core);
+  const recorder = scenarioPath === undefined ? undefined : new ScenarioRecorder(core);
   let simulation: Simulation;
   try {
     simulation = Simulation.create(recorder ? recorder.core : core, document, { seed });
@@ -236,13 +343,19 @@ async function commandSim(args: string[]): Promise<number> {
   }
   if (!options["--hash"] && !options["--stats"]) text += statsLine(simulation, simulation.states(states));
   out(`${text}hash ${simulation.hash()}\n`);
-  if (recorder) writeFileSync(String(options["--scenario"]), recorder.text());
+  if (recorder) writeOutput(scenarioFile!, scenarioPath!, recorder.text());
   simulation.destroy();
   return 0;
 }
 
 export async function main(argv: string[]): Promise<number> {
   const [command, ...rest] = argv;
+  // A closed pipe (wrightwood import … | head) ends the output, not with a stack trace.
+  process.stdout.on("error", (error: NodeJS.ErrnoException) => {
+    if (error.code === "EPIPE") process.exit(0);
+    err(`wrightwood: cannot write to stdout: ${reasonOf(error)}\n`);
+    process.exit(1);
+  });
   try {
     switch (command) {
       case "import":
@@ -267,10 +380,17 @@ export async function main(argv: string[]): Promise<number> {
       err(`wrightwood: ${error.message}\n\n${USAGE}`);
       return 2;
     }
-    if (error instanceof WadError) {
+    if (error instanceof WadError || error instanceof CliError) {
       err(`wrightwood: ${error.message}\n`);
       return 1;
     }
-    throw error;
+    if (isSystemError(error)) {
+      err(`wrightwood: ${error.path ?? error.syscall}: ${reasonOf(error)}\n`);
+      return 1;
+    }
+    // A bug, not a user error: one line, the stack only when asked for.
+    if (process.env.WRIGHTWOOD_DEBUG) throw error;
+    err(`wrightwood: internal error: ${error instanceof Error ? error.message : String(error)} (please report it; WRIGHTWOOD_DEBUG=1 prints the stack)\n`);
+    return 70;
   }
 }

@@ -1,6 +1,6 @@
 // The wrightwood CLI as a user runs it: the built bin, real WADs, real wasm core.
 import { spawnSync } from "node:child_process";
-import { existsSync, mkdtempSync, readFileSync, readdirSync, writeFileSync } from "node:fs";
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { fileURLToPath } from "node:url";
@@ -156,5 +156,73 @@ describe("wrightwood locate", () => {
     const r = cli(["locate", join(root, "public", "levels", "two-rooms.json")], "1 2\nhello world\n");
     expect(r.code).toBe(1);
     expect(r.stderr).toContain("line 2");
+  });
+});
+
+describe("errors a user can make", () => {
+  const twoRooms = join(root, "public", "levels", "two-rooms.json");
+  const doorway = join(root, "public", "levels", "doorway.json");
+  /** One line on stderr naming the file and the reason, no stack trace, exit 1. */
+  const expectOneLine = (r: ReturnType<typeof cli>, file: string, reason: RegExp) => {
+    expect(r.code, r.stderr).toBe(1);
+    const lines = r.stderr.split("\n").filter((line) => line !== "" && !line.includes(": warning: "));
+    expect(lines, r.stderr).toHaveLength(1);
+    expect(lines[0]).toContain(file);
+    expect(lines[0]).toMatch(reason);
+    expect(r.stderr).not.toMatch(/\n\s+at |node:internal|Error:/);
+  };
+
+  it("names an output file that cannot be written", () => {
+    expectOneLine(cli(["import", FREEDOOM1, "--map", "E1M1", "-o", "/proc/x.json"]), "/proc/x.json", /cannot write: no such file or directory/);
+    expectOneLine(cli(["import", FREEDOOM1, "--map", "E1M1", "-o", "/nonexistent/dir/x.json"]), "/nonexistent/dir/x.json", /cannot write: no such file or directory/);
+    const file = join(work, "plain-file");
+    writeFileSync(file, "x");
+    expectOneLine(cli(["import", FREEDOOM1, "--map", "E1M1", "-o", join(file, "x.json")]), join(file, "x.json"), /not a directory/);
+  });
+
+  it("writes one map into a directory named by -o", () => {
+    const dir = join(work, "one-map");
+    mkdirSync(dir);
+    const r = cli(["import", FREEDOOM1, "--map", "E1M2", "-o", dir]);
+    expect(r.code, r.stderr).toBe(0);
+    expect(JSON.parse(readFileSync(join(dir, "freedoom1-E1M2.json"), "utf8")).format).toBe("wrightwood-level");
+  });
+
+  it("names an output directory that cannot be made", () => {
+    expectOneLine(cli(["import", FREEDOOM1, "--all", "-o", "/proc/ww-maps"]), "/proc/ww-maps", /cannot make the directory/);
+    const file = join(work, "not-a-dir");
+    writeFileSync(file, "x");
+    expectOneLine(cli(["import", FREEDOOM1, "--all", "-o", file]), file, /not a directory/);
+  });
+
+  it("names a scenario file that cannot be written, before simulating", () => {
+    const r = cli(["sim", doorway, "--ticks", "1", "--scenario", "/proc/nope"]);
+    expectOneLine(r, "/proc/nope", /cannot write: no such file or directory/);
+    expect(r.stdout).toBe("");
+    expectOneLine(cli(["sim", doorway, "--ticks", "1", "--scenario", work]), work, /is a directory/);
+  });
+
+  it("names an input that cannot be read or is not UTF-8", () => {
+    expectOneLine(cli(["check", join(work, "missing.json")]), "missing.json", /cannot read: no such file or directory/);
+    expectOneLine(cli(["check", work]), work, /is a directory/);
+    expectOneLine(cli(["import", "/proc/self/mem"]), "/proc/self/mem", /cannot read: input\/output error/);
+    expectOneLine(cli(["locate", join(work, "missing.json")], "1 2\n"), "missing.json", /no such file/);
+    const latin1 = join(work, "latin1.json");
+    writeFileSync(latin1, Buffer.concat([Buffer.from(readFileSync(twoRooms, "utf8").replace('"name":', '"name": "caf\u00e9", "x":')), Buffer.from([0xe9])]));
+    expectOneLine(cli(["check", latin1]), latin1, /not valid UTF-8/);
+  });
+
+  it("accepts a level with a UTF-8 byte-order mark", () => {
+    const file = join(work, "bom.json");
+    writeFileSync(file, Buffer.concat([Buffer.from([0xef, 0xbb, 0xbf]), readFileSync(twoRooms)]));
+    const r = cli(["check", file]);
+    expect(r.code, r.stdout + r.stderr).toBe(0);
+    expect(r.stdout).toContain("0 errors");
+  });
+
+  it("ends quietly when its output pipe closes early", () => {
+    const result = spawnSync("sh", ["-c", `"${process.execPath}" "${bin}" import "${FREEDOOM1}" --map E1M1 2>/dev/null | head -c 10`], { encoding: "utf8" });
+    expect(result.stdout).toBe('{"format":');
+    expect(result.stderr).toBe("");
   });
 });
