@@ -12,15 +12,22 @@
 //   2. POST /api/levels (public/levels/two-rooms.json) ≥ 500 req/s, p99 < 50 ms, no errors
 //   3. POST /api/levels/:id/revisions with the token   ≥ 500 req/s, p99 < 50 ms, no errors
 //   4. the same GET and publish on PostgreSQL (informational, no anchor)
-// Run after a build: node --import tsx tests/bench/server.ts [--seconds 10] [--no-postgres]
-import { spawn, type ChildProcess } from "node:child_process";
+//   5. on each backend, GET /api/health one after another while a bounded stream
+//      of hostile uploads (strips of 0.5, 2 and 8.2 MB, 6,000 stacked triangles;
+//      issue 11) is sent from four client addresses, two at a time each, with the
+//      server's default check deadline and budget: p99 < 100 ms, no 500 ever
+// Run after a build: node --import tsx tests/bench/server.ts [--seconds 10] [--no-postgres] [--hostile-only]
 import { mkdtempSync, readFileSync, rmSync } from "node:fs";
+import { request as httpRequest } from "node:http";
 import { createRequire } from "node:module";
 import { tmpdir } from "node:os";
 import { join, resolve } from "node:path";
+import { performance } from "node:perf_hooks";
 import { fileURLToPath } from "node:url";
 import { createGridLevel } from "../../web/src/level/index";
 import { startTestPostgres } from "../../server/src/testing/postgres";
+import { stackedTrianglesLevel, stripsLevel } from "../../server/src/testing/hostile-levels";
+import { startServerProcess, type ServerProcess } from "../../server/src/testing/server-process";
 import { printTable, type BenchRow } from "./table";
 
 const root = fileURLToPath(new URL("../..", import.meta.url));
@@ -46,38 +53,116 @@ const autocannon = createRequire(import.meta.url)("autocannon") as (options: Aut
 
 type Row = BenchRow;
 
-interface Server {
-  child: ChildProcess;
-  origin: string;
+/**
+ * The built server with the request rate limits raised (one client makes every
+ * request), and for the throughput measures the budget of check time too
+ * (tens of thousands of small uploads from one address spend its 10 s a minute).
+ */
+function startServer(env: Record<string, string>, defaultChecks = false): Promise<ServerProcess> {
+  const checks: Record<string, string> = defaultChecks ? {} : { CHECK_BUDGET_MS: "1000000000" };
+  return startServerProcess({ ...env, ...checks, RATE_LIMIT_READS: "1000000000", RATE_LIMIT_WRITES: "1000000000" });
 }
 
-function startServer(env: Record<string, string>): Promise<Server> {
-  const child = spawn(process.execPath, [join(root, "server", "dist", "server.mjs")], {
-    cwd: root,
-    env: { ...process.env, ...env, PORT: "0", HOST: "127.0.0.1", CI: "true", RATE_LIMIT_READS: "1000000000", RATE_LIMIT_WRITES: "1000000000" },
-    stdio: ["ignore", "pipe", "inherit"],
-  });
-  return new Promise((resolveServer, reject) => {
-    let output = "";
-    child.stdout!.on("data", (chunk: Buffer) => {
-      output += chunk.toString();
-      const match = /running at (http:\/\/[^/\s]+)\//.exec(output);
-      if (match) resolveServer({ child, origin: match[1] });
-    });
-    child.once("exit", (code) => reject(new Error(`the server exited with ${code}: ${output}`)));
-  });
-}
-
-async function stopServer(server: Server): Promise<void> {
-  const exited = new Promise((done) => server.child.once("exit", done));
-  server.child.kill("SIGTERM");
-  await exited;
+/** The hostile-upload measure on a fresh server with the default check deadline and budget. */
+async function hostileOn(label: string, env: Record<string, string>, seconds: number): Promise<Row[]> {
+  const server = await startServer(env, true);
+  try {
+    return await hostileRows(label, server, seconds, await idleHealthP99(server.origin));
+  } finally {
+    await server.stop();
+  }
 }
 
 async function share(origin: string, body: string): Promise<{ id: string; editToken: string }> {
   const response = await fetch(`${origin}/api/levels`, { method: "POST", headers: { "content-type": "application/json" }, body });
   if (response.status !== 201) throw new Error(`creating the bench level answered ${response.status}: ${await response.text()}`);
   return (await response.json()) as { id: string; editToken: string };
+}
+
+/** One POST of `body` from the local address `from`; resolves with the status (0 for a connection error). */
+function upload(port: number, body: Buffer, from: string): Promise<number> {
+  return new Promise((resolveStatus) => {
+    const request = httpRequest(
+      { host: "127.0.0.1", port, method: "POST", path: "/api/levels", localAddress: from, headers: { "content-type": "application/json", "content-length": body.length } },
+      (response) => {
+        response.resume();
+        response.on("end", () => resolveStatus(response.statusCode ?? 0));
+      },
+    );
+    request.on("error", () => resolveStatus(0));
+    request.end(body);
+  });
+}
+
+function percentile(sorted: number[], p: number): number {
+  return sorted[Math.min(sorted.length - 1, Math.ceil((p / 100) * sorted.length) - 1)];
+}
+
+/** GET /api/health one after another (10 ms apart) until `done`; the latencies in ms. */
+async function probeHealth(origin: string, done: () => boolean): Promise<number[]> {
+  const latencies: number[] = [];
+  while (!done()) {
+    const started = performance.now();
+    const response = await fetch(`${origin}/api/health`);
+    await response.arrayBuffer();
+    latencies.push(response.status === 200 ? performance.now() - started : Infinity);
+    await new Promise((wait) => setTimeout(wait, 10));
+  }
+  return latencies;
+}
+
+const HEALTH_P99_MS = 100;
+
+/** Health latency while hostile uploads stream in for `seconds`, and how the uploads were answered. */
+async function hostileRows(label: string, server: ServerProcess, seconds: number, idleP99: number): Promise<Row[]> {
+  const bodies = [stripsLevel(2000), stripsLevel(8000), stackedTrianglesLevel(6000), stripsLevel(32_000)].map((text) => Buffer.from(text));
+  const ends = performance.now() + seconds * 1000;
+  const statuses = new Map<number, number>();
+  const senders = Array.from({ length: 8 }, async (_, i) => {
+    // Four client addresses, two uploads in flight from each, cycling through the sizes.
+    for (let k = i; performance.now() < ends; k++) {
+      const status = await upload(server.port, bodies[k % bodies.length], `127.0.0.${10 + (i % 4)}`);
+      statuses.set(status, (statuses.get(status) ?? 0) + 1);
+    }
+  });
+  let streaming = true;
+  const probe = probeHealth(server.origin, () => !streaming);
+  await Promise.all(senders);
+  streaming = false;
+  const latencies = (await probe).sort((a, b) => a - b);
+  const p99 = percentile(latencies, 99);
+  const failures = (statuses.get(500) ?? 0) + (statuses.get(0) ?? 0);
+  const answered = [...statuses].sort(([a], [b]) => a - b).map(([status, n]) => `${n}× ${status === 0 ? "connection error" : status}`);
+  return [
+    {
+      measure: `${label} health while hostile uploads stream in: p99`,
+      value: `${p99.toFixed(1)} ms`,
+      anchor: `< ${HEALTH_P99_MS} ms`,
+      ratio: `${(p99 / HEALTH_P99_MS).toFixed(2)} of limit`,
+      pass: p99 < HEALTH_P99_MS,
+    },
+    {
+      measure: `${label} health while hostile uploads stream in: max (p50)`,
+      value: `${latencies[latencies.length - 1].toFixed(1)} ms (${percentile(latencies, 50).toFixed(1)} ms), ${latencies.length} requests`,
+      anchor: "informational",
+      ratio: `idle p99 ${idleP99.toFixed(1)} ms`,
+      pass: undefined,
+    },
+    {
+      measure: `${label} hostile uploads answered (${seconds} s)`,
+      value: answered.join(", "),
+      anchor: "no 500, no connection error",
+      ratio: "",
+      pass: failures === 0,
+    },
+  ];
+}
+
+/** Health latency p99 with nothing else happening, over `count` requests. */
+async function idleHealthP99(origin: string, count = 200): Promise<number> {
+  let n = 0;
+  const latencies = await probeHealth(origin, () => n++ >= count);
+  return percentile(latencies.sort((a, b) => a - b), 99);
 }
 
 function rowsFor(label: string, result: AutocannonResult, minRate: number | undefined, maxP99: number | undefined): Row[] {
@@ -109,19 +194,18 @@ function rowsFor(label: string, result: AutocannonResult, minRate: number | unde
   ];
 }
 
-export async function main(args: string[] = process.argv.slice(2)): Promise<boolean> {
-  const secondsAt = args.indexOf("--seconds");
-  const duration = secondsAt >= 0 ? Number(args[secondsAt + 1]) : 10;
-  const withPostgres = !args.includes("--no-postgres");
-  const connections = 10;
-  const big = JSON.stringify(createGridLevel(40, 25, 1));
-  const small = readFileSync(join(root, "public", "levels", "two-rooms.json"), "utf8");
-  const json = { "content-type": "application/json" };
-  const rows: Row[] = [];
-  process.stdout.write(`bench level: 1,000 sectors (createGridLevel(40, 25, 1)), ${(big.length / 1024).toFixed(0)} KiB; ${connections} connections, ${duration} s each\n`);
+interface Throughput {
+  duration: number;
+  connections: number;
+  big: string;
+  small: string;
+}
 
-  const dataDir = mkdtempSync(join(tmpdir(), "ww-bench-"));
-  const sqlite = await startServer({ DATA_DIR: dataDir });
+/** GET, create and publish throughput on SQLite (anchored). */
+async function sqliteThroughput(env: Record<string, string>, { duration, connections, big, small }: Throughput): Promise<Row[]> {
+  const json = { "content-type": "application/json" };
+  const sqlite = await startServer(env);
+  const rows: Row[] = [];
   try {
     const level = await share(sqlite.origin, big);
     const get = { url: `${sqlite.origin}/api/levels/${level.id}`, connections };
@@ -147,38 +231,68 @@ export async function main(args: string[] = process.argv.slice(2)): Promise<bool
       ),
     );
   } finally {
-    await stopServer(sqlite);
+    await sqlite.stop();
+  }
+  return rows;
+}
+
+/** GET and publish throughput on PostgreSQL (informational). */
+async function postgresThroughput(env: Record<string, string>, { duration, connections, big, small }: Throughput): Promise<Row[]> {
+  const json = { "content-type": "application/json" };
+  const server = await startServer(env);
+  const rows: Row[] = [];
+  try {
+    const level = await share(server.origin, big);
+    const get = { url: `${server.origin}/api/levels/${level.id}`, connections };
+    await autocannon({ ...get, duration: 1 });
+    rows.push(...rowsFor("PostgreSQL GET 1,000-sector level", await autocannon({ ...get, duration }), undefined, undefined));
+    const target = await share(server.origin, small);
+    rows.push(
+      ...rowsFor(
+        "PostgreSQL POST …/revisions (publish)",
+        await autocannon({
+          url: `${server.origin}/api/levels/${target.id}/revisions`,
+          connections,
+          duration,
+          method: "POST",
+          headers: { ...json, authorization: `Bearer ${target.editToken}` },
+          body: small,
+        }),
+        undefined,
+        undefined,
+      ),
+    );
+  } finally {
+    await server.stop();
+  }
+  return rows;
+}
+
+export async function main(args: string[] = process.argv.slice(2)): Promise<boolean> {
+  const secondsAt = args.indexOf("--seconds");
+  const duration = secondsAt >= 0 ? Number(args[secondsAt + 1]) : 10;
+  const withPostgres = !args.includes("--no-postgres");
+  const connections = 10;
+  const big = JSON.stringify(createGridLevel(40, 25, 1));
+  const small = readFileSync(join(root, "public", "levels", "two-rooms.json"), "utf8");
+  const throughput = { duration, connections, big, small };
+  const hostileOnly = args.includes("--hostile-only");
+  const rows: Row[] = [];
+  process.stdout.write(`bench level: 1,000 sectors (createGridLevel(40, 25, 1)), ${(big.length / 1024).toFixed(0)} KiB; ${connections} connections, ${duration} s each\n`);
+
+  const dataDir = mkdtempSync(join(tmpdir(), "ww-bench-"));
+  try {
+    if (!hostileOnly) rows.push(...(await sqliteThroughput({ DATA_DIR: dataDir }, throughput)));
+    rows.push(...(await hostileOn("SQLite", { DATA_DIR: dataDir }, duration)));
+  } finally {
     rmSync(dataDir, { recursive: true, force: true });
   }
 
   if (withPostgres) {
     const postgres = await startTestPostgres();
     try {
-      const server = await startServer({ DATABASE_URL: await postgres.createDatabase("wrightwood_bench") });
-      try {
-        const level = await share(server.origin, big);
-        const get = { url: `${server.origin}/api/levels/${level.id}`, connections };
-        await autocannon({ ...get, duration: 1 });
-        rows.push(...rowsFor("PostgreSQL GET 1,000-sector level", await autocannon({ ...get, duration }), undefined, undefined));
-        const target = await share(server.origin, small);
-        rows.push(
-          ...rowsFor(
-            "PostgreSQL POST …/revisions (publish)",
-            await autocannon({
-              url: `${server.origin}/api/levels/${target.id}/revisions`,
-              connections,
-              duration,
-              method: "POST",
-              headers: { ...json, authorization: `Bearer ${target.editToken}` },
-              body: small,
-            }),
-            undefined,
-            undefined,
-          ),
-        );
-      } finally {
-        await stopServer(server);
-      }
+      if (!hostileOnly) rows.push(...(await postgresThroughput({ DATABASE_URL: await postgres.createDatabase("wrightwood_bench") }, throughput)));
+      rows.push(...(await hostileOn("PostgreSQL", { DATABASE_URL: await postgres.createDatabase("wrightwood_hostile") }, duration)));
     } finally {
       await postgres.stop();
     }

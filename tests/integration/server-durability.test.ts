@@ -2,56 +2,25 @@
 // killed with SIGKILL in the middle of a stream of publishes, restarted on the
 // same storage, and every acknowledged revision must be there with its exact
 // bytes, in a revision list without holes. Both backends.
-import { spawn, type ChildProcess } from "node:child_process";
 import { createHash } from "node:crypto";
-import { existsSync, readFileSync } from "node:fs";
+import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import { fileURLToPath } from "node:url";
 import { afterAll, describe, expect, it } from "vitest";
 import { BACKENDS, TestStorage } from "../../server/src/testing/storage";
 import type { StoreOptions } from "../../server/src/store/open";
+import { startServerProcess, type ServerProcess } from "../../server/src/testing/server-process";
 
 const root = fileURLToPath(new URL("../..", import.meta.url));
-const serverScript = join(root, "server", "dist", "server.mjs");
 const TWO_ROOMS = JSON.parse(readFileSync(join(root, "public", "levels", "two-rooms.json"), "utf8"));
 const sha256 = (text: string) => createHash("sha256").update(text).digest("hex");
 
 const storage = new TestStorage();
 afterAll(() => storage.cleanup());
 
-interface Running {
-  child: ChildProcess;
-  origin: string;
-  exited: Promise<void>;
-}
-
-/** Starts the built server on a free port and resolves once it prints its URL. */
-function startServer(store: StoreOptions): Promise<Running> {
-  if (!existsSync(serverScript)) throw new Error('the server is not built: run "node server/scripts/setup.mjs"');
-  const child = spawn(process.execPath, [serverScript], {
-    cwd: root,
-    env: { ...process.env, ...TestStorage.env(store), PORT: "0", HOST: "127.0.0.1", CI: "true", RATE_LIMIT_WRITES: "1000000", RATE_LIMIT_READS: "1000000" },
-    stdio: ["ignore", "pipe", "pipe"],
-  });
-  const exited = new Promise<void>((resolve) => child.once("exit", () => resolve()));
-  return new Promise((resolve, reject) => {
-    let output = "";
-    const timer = setTimeout(() => reject(new Error(`the server did not start within 20 s:\n${output}`)), 20_000);
-    const onData = (chunk: Buffer) => {
-      output += chunk.toString();
-      const match = /running at (http:\/\/[^/\s]+)\//.exec(output);
-      if (match) {
-        clearTimeout(timer);
-        resolve({ child, origin: match[1], exited });
-      }
-    };
-    child.stdout!.on("data", onData);
-    child.stderr!.on("data", onData);
-    child.once("exit", (code) => {
-      clearTimeout(timer);
-      reject(new Error(`the server exited with ${code} before starting:\n${output}`));
-    });
-  });
+/** The built server on `store`, with the request rate limits raised (one client makes every request). */
+function startServer(store: StoreOptions): Promise<ServerProcess> {
+  return startServerProcess({ ...TestStorage.env(store), RATE_LIMIT_WRITES: "1000000", RATE_LIMIT_READS: "1000000" });
 }
 
 describe.each(BACKENDS)("durability on %s", (backend) => {
