@@ -101,6 +101,8 @@ export async function createServer(options: ServerOptions = {}): Promise<Fastify
     },
     // Requests Node's HTTP parser refuses (headers over 16 KiB, malformed requests) get the API's error shape too.
     clientErrorHandler: answerClientError,
+    // Node would answer an HTTP/1.1 request without Host by itself, in no shape of ours; the onRequest hook below does.
+    http: { requireHostHeader: false },
   });
   let checks: CheckPool;
   try {
@@ -145,6 +147,9 @@ export async function createServer(options: ServerOptions = {}): Promise<Fastify
   const reads = app.rateLimit({ max: options.rateLimits?.reads ?? 1200, timeWindow: minute });
   app.addHook("onRequest", async (request, reply) => {
     await (request.method === "POST" ? writes : reads).call(app, request, reply);
+    if (request.raw.httpVersion === "1.1" && request.headers.host === undefined) {
+      throw new ApiError(400, "missing-host", "An HTTP/1.1 request needs a Host header.");
+    }
     checkRequestPath(request);
   });
 

@@ -46,10 +46,10 @@ function send(
   });
 }
 
-/** Raw bytes on a socket, for requests an HTTP client will not send; resolves with the whole answer. */
+/** Raw bytes on a socket, for requests an HTTP client will not send; resolves with the whole answer once the server closes. */
 function sendRaw(port: number, text: string): Promise<string> {
   return new Promise((resolve, reject) => {
-    const socket = connect(port, "127.0.0.1", () => socket.end(text));
+    const socket = connect(port, "127.0.0.1", () => socket.write(text));
     let answer = "";
     socket.setEncoding("utf8");
     socket.on("data", (chunk) => (answer += chunk));
@@ -119,6 +119,10 @@ describe("the server under hostile uploads (default deadline)", () => {
       expect(answer.status, bad).toBe(201);
       expect(JSON.parse(answer.body).url, bad).toMatch(new RegExp(`^http://127\\.0\\.0\\.1:${server.port}/l/`));
     }
+    // HTTP/1.0 needs no Host: the link then names the address the request arrived on.
+    const old = await sendRaw(server.port, `POST /api/levels HTTP/1.0\r\nContent-Type: application/json\r\nContent-Length: ${Buffer.byteLength(TWO_ROOMS)}\r\n\r\n${TWO_ROOMS}`);
+    expect(old).toMatch(/^HTTP\/1\.1 201 /);
+    expect(JSON.parse(old.slice(old.indexOf("\r\n\r\n") + 4)).url).toMatch(new RegExp(`^http://127\\.0\\.0\\.1:${server.port}/l/`));
     for (const good of ["levels.example", "levels.example:8443", "127.0.0.1:9", "[::1]:8080"]) {
       const answer = await create(good);
       expect(JSON.parse(answer.body).url, good).toMatch(new RegExp(`^http://${good.replace(/[.[\]]/g, "\\$&")}/l/`));
@@ -139,6 +143,9 @@ describe("the server under hostile uploads (default deadline)", () => {
     const garbage = await sendRaw(server.port, "GET / HTTP/1.1\r\nHost: x\r\nContent-Length: nope\r\n\r\n");
     expect(garbage).toMatch(/^HTTP\/1\.1 400 /);
     expectErrorShape(garbage.slice(garbage.indexOf("\r\n\r\n") + 4), "bad-request");
+    const hostless = await sendRaw(server.port, "GET /api/health HTTP/1.1\r\nConnection: close\r\n\r\n");
+    expect(hostless).toMatch(/^HTTP\/1\.1 400 /);
+    expectErrorShape(hostless.slice(hostless.indexOf("\r\n\r\n") + 4), "missing-host");
     expect((await send(server.port, { path: "/api/health" })).status).toBe(200);
   });
 
