@@ -4,6 +4,8 @@
 // {id, result: CheckedUpload} or {id, error: CheckFailure}; {type: "ready"} is
 // sent once, when the validator is loaded. The pool terminates a worker that
 // passes its deadline, so nothing here needs to be interruptible.
+import { readlinkSync } from "node:fs";
+import { setPriority } from "node:os";
 import { parentPort } from "node:worker_threads";
 import { ApiError } from "./errors";
 import { checkUpload, type CheckedUpload } from "./upload";
@@ -38,6 +40,18 @@ function failure(error: unknown): CheckFailure {
   };
 }
 
+/** Checks yield the CPU to the event loop: this thread's nice value is raised (Linux; nice is per thread there). */
+const CHECK_NICENESS = 10;
+
+function lowerThisThreadsPriority(): void {
+  try {
+    const threadId = Number(readlinkSync("/proc/thread-self").split("/").pop());
+    if (Number.isInteger(threadId) && threadId > 0) setPriority(threadId, CHECK_NICENESS);
+  } catch {
+    // Not Linux, or not allowed: the checks then share the CPU with the event loop as equals.
+  }
+}
+
 const port = parentPort;
 if (!port) throw new Error("check-worker.ts runs as a worker thread of the CheckPool");
 port.on("message", (request: CheckRequest) => {
@@ -49,4 +63,5 @@ port.on("message", (request: CheckRequest) => {
   }
   port.postMessage(answer);
 });
+lowerThisThreadsPriority();
 port.postMessage({ type: "ready" } satisfies CheckAnswer);
