@@ -161,6 +161,8 @@ export class CheckPool {
 
   private spawn(): Slot {
     const slot: Slot = { worker: this.source.start(), ready: false, dead: false, started: 0 };
+    // The HTTP server keeps the process alive; idle workers alone must not.
+    slot.worker.unref();
     slot.worker.on("message", (answer: CheckAnswer) => {
       if ("type" in answer) {
         slot.ready = true;
