@@ -1,5 +1,5 @@
 // The wrightwood command line: import WADs, check levels, locate points and run units with the wasm core.
-import { closeSync, mkdirSync, openSync, readFileSync, statSync, writeFileSync } from "node:fs";
+import { closeSync, fstatSync, mkdirSync, openSync, readFileSync, statSync, writeFileSync } from "node:fs";
 import { basename, dirname, extname, join, resolve } from "node:path";
 import { createInterface } from "node:readline";
 import { importMap, listMaps, WadError } from "../../web/src/import/index";
@@ -257,7 +257,15 @@ async function commandLocate(args: string[]): Promise<number> {
     }
     throw error;
   }
+  // Node reads a directory as stdin as an empty stream; say so instead of answering nothing.
+  if (fstatSync(0).isDirectory()) throw new CliError('stdin: cannot read: is a directory; pipe in lines of "x y"');
   const lines = createInterface({ input: process.stdin, crlfDelay: Infinity });
+  // readline ends the lines quietly when stdin fails; the failure is reported after them.
+  let inputError: unknown;
+  process.stdin.once("error", (error) => {
+    inputError = error;
+    lines.close();
+  });
   let lineNumber = 0;
   let buffer = "";
   for await (const line of lines) {
@@ -280,6 +288,7 @@ async function commandLocate(args: string[]): Promise<number> {
   }
   out(buffer);
   level.destroy();
+  if (inputError !== undefined) throw new CliError(`stdin: cannot read: ${reasonOf(inputError)}`);
   return 0;
 }
 

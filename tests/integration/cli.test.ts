@@ -1,6 +1,6 @@
 // The wrightwood CLI as a user runs it: the built bin, real WADs, real wasm core.
 import { spawnSync } from "node:child_process";
-import { existsSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, writeFileSync } from "node:fs";
+import { closeSync, existsSync, mkdirSync, mkdtempSync, openSync, readFileSync, readdirSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { fileURLToPath } from "node:url";
@@ -210,6 +210,16 @@ describe("errors a user can make", () => {
     const latin1 = join(work, "latin1.json");
     writeFileSync(latin1, Buffer.concat([Buffer.from(readFileSync(twoRooms, "utf8").replace('"name":', '"name": "caf\u00e9", "x":')), Buffer.from([0xe9])]));
     expectOneLine(cli(["check", latin1]), latin1, /not valid UTF-8/);
+  });
+
+  it("says when stdin cannot be read", () => {
+    const directory = openSync(work, "r");
+    try {
+      const result = spawnSync(process.execPath, [bin, "locate", twoRooms], { stdio: [directory, "pipe", "pipe"], encoding: "utf8" });
+      expectOneLine({ code: result.status, stdout: result.stdout, stderr: result.stderr }, "stdin", /cannot read: is a directory/);
+    } finally {
+      closeSync(directory);
+    }
   });
 
   it("accepts a level with a UTF-8 byte-order mark", () => {
