@@ -227,20 +227,21 @@ describe("the queue of checks", () => {
   afterAll(() => server?.stop());
 
   it("serves clients in turn: one client's queued uploads do not make another's wait for all of them", async () => {
-    const strips = stripsLevel(8000); // 2 MB: six of them fit in one client's 16 MiB of waiting bytes
+    // Today each of these checks runs into the 300 ms deadline; a faster validator shortens them, and the order still holds.
+    const strips = stripsLevel(8000); // 2 MB: eight of them fit in one client's 16 MiB of waiting bytes
     const order: string[] = [];
-    const many = Array.from({ length: 6 }, (_, i) =>
+    const many = Array.from({ length: 8 }, (_, i) =>
       send(server.port, { method: "POST", path: "/api/levels", body: strips, from: "127.0.0.6" }).then((answer) => {
         order.push(`many ${i}`);
         return answer;
       }),
     );
-    await new Promise((resolve) => setTimeout(resolve, 150));
+    await new Promise((resolve) => setTimeout(resolve, 50));
     const one = await send(server.port, { method: "POST", path: "/api/levels", body: TWO_ROOMS, from: "127.0.0.7" });
     order.push("one");
     expect(one.status, one.body).toBe(201);
     for (const answer of await Promise.all(many)) expect([201, 422], answer.body).toContain(answer.status);
     // First come, first served would put "one" last; in turns it waits for the running check and one of the other client's.
-    expect(order.indexOf("one"), order.join(", ")).toBeLessThan(4);
+    expect(order.indexOf("one"), order.join(", ")).toBeLessThan(5);
   });
 });
