@@ -121,7 +121,17 @@ export function registerLevelApi(app: FastifyInstance, options: ApiOptions): voi
       throw new ApiError(415, "unsupported-media-type", "Send the level as JSON with the header Content-Type: application/json.");
     }
     if (bytes.length === 0) throw new ApiError(400, "empty-body", "The body is empty; send a level document as JSON.");
-    const checked = await options.checks.check(request.ip, bytes);
+    // A client that disconnects while its upload waits for a worker does not get it checked.
+    const gone = new AbortController();
+    const socket = request.raw.socket;
+    const onClose = () => gone.abort();
+    socket?.once?.("close", onClose);
+    let checked;
+    try {
+      checked = await options.checks.check(request.ip, bytes, gone.signal);
+    } finally {
+      socket?.off?.("close", onClose);
+    }
     return { kind: checked.kind, body: { bytes: bytes.subarray(checked.start), sha256: checked.sha256 } };
   }
 

@@ -119,8 +119,11 @@ export class CheckPool {
     this.sweeper = setInterval(() => this.sweep(), WINDOW_MS).unref();
   }
 
-  /** Checks an upload (non-empty bytes) for `client` (its IP); throws an ApiError for any refusal. */
-  check(clientKey: string, bytes: Uint8Array): Promise<CheckedUpload> {
+  /**
+   * Checks an upload (non-empty bytes) for `client` (its IP); throws an ApiError for any refusal.
+   * `gone` aborts when the client has disconnected: a check still waiting is then dropped unrun.
+   */
+  check(clientKey: string, bytes: Uint8Array, gone?: AbortSignal): Promise<CheckedUpload> {
     if (this.closed) return Promise.reject(busy("The server is shutting down; try again in a moment.", 5));
     const client = this.account(clientKey);
     const overBudget = this.budgetError(client);
@@ -139,8 +142,22 @@ export class CheckPool {
       client.queue.push(job);
       client.queuedBytes += bytes.length;
       this.queuedBytes += bytes.length;
+      gone?.addEventListener("abort", () => this.drop(job), { once: true });
       this.dispatch();
     });
+  }
+
+  /** Removes a check that is still waiting (its client left); a running one runs on, as stopping it would cost a new worker. */
+  private drop(job: Job): void {
+    const { client } = job;
+    const index = client.queue.indexOf(job);
+    if (index < 0) return;
+    client.queue.splice(index, 1);
+    client.queuedBytes -= job.bytes.length;
+    this.queuedBytes -= job.bytes.length;
+    const turn = this.turns.indexOf(client);
+    if (client.queue.length === 0 && turn >= 0) this.turns.splice(turn, 1);
+    job.reject(new ApiError(400, "client-gone", "The client disconnected before its upload was checked."));
   }
 
   async close(): Promise<void> {

@@ -245,3 +245,34 @@ describe("the queue of checks", () => {
     expect(order.indexOf("one"), order.join(", ")).toBeLessThan(5);
   });
 });
+
+describe("uploads whose client has gone", () => {
+  let server: ServerProcess;
+  beforeAll(async () => {
+    server = await startServerProcess({
+      DATA_DIR: dataDir(),
+      RATE_LIMIT_WRITES: "100000",
+      RATE_LIMIT_READS: "100000",
+      CHECK_DEADLINE_MS: "300",
+      CHECK_BUDGET_MS: "700",
+    });
+  });
+  afterAll(() => server?.stop());
+
+  it("drops the waiting checks of a client that disconnected, without charging its budget", async () => {
+    const strips = Buffer.from(stripsLevel(8000));
+    // Four uploads whose client hangs up once the server has them: the first runs (up to 300 ms), the rest wait.
+    const sockets = Array.from({ length: 4 }, () => {
+      const socket = connect(server.port, "127.0.0.1");
+      socket.on("error", () => {});
+      socket.write(`POST /api/levels HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: ${strips.length}\r\n\r\n`);
+      socket.write(strips);
+      return socket;
+    });
+    await new Promise((resolve) => setTimeout(resolve, 150));
+    for (const socket of sockets) socket.destroy();
+    // Had the three waiting ones been checked, this client would have spent 1.2 s of its 0.7 s budget.
+    const after = await send(server.port, { method: "POST", path: "/api/levels", body: TWO_ROOMS });
+    expect(after.status, after.body).toBe(201);
+  });
+});
