@@ -5,34 +5,47 @@
 #   make fuzz        build/fuzz_level (libFuzzer); make fuzz-smoke runs it ~20 s
 #   make check-determinism   native vs wasm checksum on the synthetic level, and the unit world hash
 #   make bench       also build/bench_units (unit movement scenarios, JSON lines)
+#   make abi         the files generated from src/wasm_abi.def (build/abi.json, build/abi_replay.h,
+#                    ../web/src/core/abi.generated.ts); make wasm makes them too
 CLANG := clang-19
 BUILD := build
 SRC := src/base.c src/level.c src/grid.c src/patch.c src/locate.c src/geometry.c src/collide.c src/world.c src/unit_move.c src/path.c src/group.c
 WASM_SRC := $(SRC) src/wasm_api.c
 TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_collide.c test/test_walk.c test/test_units.c test/test_path.c test/test_world.c test/test_preview.c test/test_group.c test/test_patch.c test/scenes.c test/unit_scenes.c test/world_scenario.c
-HEADERS := $(wildcard include/ww/*.h) src/core.h src/world_core.h test/scenes.h test/test_macros.h test/unit_scenes.h test/unit_fixture.h test/world_scenario.h
-STAMP := $(shell cat $(SRC) src/wasm_api.c include/ww/*.h | sha256sum | cut -c1-12)
+HEADERS := $(wildcard include/ww/*.h) src/core.h src/world_core.h src/wasm_abi.def src/wasm_abi.h test/scenes.h test/test_macros.h test/unit_scenes.h test/unit_fixture.h test/world_scenario.h
+STAMP := $(shell cat $(SRC) src/wasm_api.c src/wasm_abi.def include/ww/*.h | sha256sum | cut -c1-12)
 
 COMMON := -std=c11 -Iinclude -ffp-contract=off -DWW_BUILD_STAMP='"$(STAMP)"'
 WARN := -Wall -Wextra -Werror
 WASM_FLAGS := --target=wasm32-wasi --sysroot=/usr -O3 -flto -nostartfiles -Wl,--no-entry -Wl,-z,stack-size=1048576 \
 	-Wl,--strip-debug $(COMMON) $(WARN)
 
-.PHONY: all wasm test bench fuzz fuzz-smoke clean check-wasm check-determinism
+.PHONY: all wasm abi test bench fuzz fuzz-smoke clean check-wasm check-determinism
 
 all: wasm test bench
 
 $(BUILD):
 	mkdir -p $(BUILD)
 
-wasm: $(BUILD)/core.wasm check-wasm
+wasm: $(BUILD)/core.wasm abi check-wasm
+
+abi: $(BUILD)/abi.json
+
+# The generator runs in core.wasm's target, so the struct layouts it prints are the core's.
+$(BUILD)/gen_abi.wasm: scripts/gen_abi.c $(SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) --target=wasm32-wasi --sysroot=/usr -O1 $(COMMON) $(WARN) -Isrc scripts/gen_abi.c $(SRC) -o $@
+
+# Also writes $(BUILD)/abi_replay.h and ../web/src/core/abi.generated.ts.
+$(BUILD)/abi.json: $(BUILD)/gen_abi.wasm scripts/gen-abi.mjs
+	node --no-warnings scripts/gen-abi.mjs $(BUILD)/gen_abi.wasm $(BUILD)
 
 $(BUILD)/core.wasm: $(WASM_SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) $(WASM_FLAGS) $(WASM_SRC) -o $@
 
-# Fails unless the imports are exactly env.ww_host_log and env.ww_host_abort.
-check-wasm: $(BUILD)/core.wasm
-	node scripts/check-wasm.mjs $(BUILD)/core.wasm
+# Fails unless the imports are exactly env.ww_host_log and env.ww_host_abort and the
+# exports exactly the table's (build/abi.json).
+check-wasm: $(BUILD)/core.wasm $(BUILD)/abi.json
+	node scripts/check-wasm.mjs $(BUILD)/core.wasm $(BUILD)/abi.json
 	node scripts/smoke-wasm.mjs $(BUILD)/core.wasm
 
 $(BUILD)/test_native: $(SRC) $(TEST_SRC) $(HEADERS) | $(BUILD)
@@ -52,9 +65,10 @@ bench: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/run_scenario
 $(BUILD)/bench_units: bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O3 $(COMMON) $(WARN) -Itest bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) -lm -o $@
 
-# Replays a scenario (the core calls a Simulation made in wasm) natively and prints the hash.
-$(BUILD)/run_scenario: bench/run_scenario.c $(SRC) $(HEADERS) | $(BUILD)
-	$(CLANG) -O2 $(COMMON) $(WARN) bench/run_scenario.c $(SRC) -lm -o $@
+# Replays a scenario (the core calls a Simulation made in wasm) natively through the same
+# glue (src/wasm_api.c) and prints the hash.
+$(BUILD)/run_scenario: bench/run_scenario.c src/wasm_api.c $(BUILD)/abi.json $(SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) -O2 $(COMMON) $(WARN) -Isrc -I$(BUILD) bench/run_scenario.c src/wasm_api.c $(SRC) -lm -o $@
 
 $(BUILD)/bench_locate: bench/bench_locate.c test/scenes.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O3 $(COMMON) $(WARN) -Itest bench/bench_locate.c test/scenes.c $(SRC) -lm -o $@
@@ -73,7 +87,7 @@ clean:
 	rm -rf $(BUILD)
 
 # Native and wasm must give the same sector for every point (checksums compared).
-check-determinism: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/core.wasm
+check-determinism: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/core.wasm $(BUILD)/abi.json
 	./$(BUILD)/bench_locate --synthetic 400000 1 --write $(BUILD)/synthetic.wwlv $(BUILD)/synthetic_points.f64 | head -1 > $(BUILD)/native.json
 	node scripts/bench-wasm.mjs $(BUILD)/synthetic.wwlv $(BUILD)/synthetic_points.f64 1 > $(BUILD)/wasm.json
 	node -e 'const f=require("fs");const a=JSON.parse(f.readFileSync("$(BUILD)/native.json"));const b=JSON.parse(f.readFileSync("$(BUILD)/wasm.json"));console.log("native", a.checksum, "wasm", b.checksum);process.exit(a.checksum===b.checksum?0:1)'

@@ -3,7 +3,9 @@
 // compares the world hash with the native one (bench_units --determinism), then checks
 // that a snapshot restores to the same hash and continues identically.
 // Usage: node scripts/check-world-determinism.mjs WASM LEVEL_BLOB NATIVE_JSON
+// (the unit and group defs are written at the offsets of abi.json beside WASM).
 import { readFileSync } from "node:fs";
+import { dirname, join } from "node:path";
 
 const [wasmFile, blobFile, nativeFile] = process.argv.slice(2);
 let memory;
@@ -14,6 +16,17 @@ const { instance } = await WebAssembly.instantiate(readFileSync(wasmFile), {
 const ww = instance.exports;
 memory = ww.memory;
 const native = JSON.parse(readFileSync(nativeFile, "utf8"));
+const structs = JSON.parse(readFileSync(join(dirname(wasmFile), "abi.json"), "utf8")).structs;
+const setters = { f64: "setFloat64", i32: "setInt32", u32: "setUint32", u16: "setUint16" };
+// Writes fields over the default def the core wrote at ptr (ww_*_def_default).
+function writeDef(ptr, layout, values) {
+  const view = new DataView(memory.buffer, ptr, layout.size);
+  for (const [name, value] of Object.entries(values)) {
+    const field = layout.fields.find((f) => f.name === name);
+    if (!field) throw new Error(`no field ${name}`);
+    view[setters[field.type]](field.offset, value, true);
+  }
+}
 
 const blob = readFileSync(blobFile);
 const blobPtr = ww.ww_alloc(blob.length);
@@ -27,12 +40,19 @@ function setup(seed) {
   if (world === 0) throw new Error("world create failed");
   if (seed !== 0 && ww.ww_world_set_seed(world, seed) !== 1) throw new Error("set seed failed");
 
-  const group = ww.ww_world_create_group(world, 2, 1.5, Math.PI / 2, 0) >>> 0;
-  const def = ww.ww_alloc(16 * 8);
+  const def = ww.ww_alloc(256);
+  ww.ww_group_def_default(def);
+  writeDef(def, structs.GroupDef, { shape: 2, spacing: 1.5, turnRate: Math.PI / 2, facing: 0 });
+  const group = ww.ww_world_create_group(world, def) >>> 0;
   const pts = ww.ww_alloc(16 * 16);
   for (let i = 0; i < 48; i++) {
-    const d = [10 + (i % 8) * 2, 40 + Math.floor(i / 8) * 2, 0, 0.5, 0.75, 2.0, 24, 3.0, 10.0, 12.0, 12.0, 0, 0, i % 3, i >= 32 ? group : 0, 0];
-    new Float64Array(memory.buffer, def, 16).set(d);
+    ww.ww_unit_def_default(def);
+    const g = i >= 32 ? group : 0;
+    writeDef(def, structs.UnitDef, {
+      x: 10 + (i % 8) * 2, y: 40 + Math.floor(i / 8) * 2, heading: 0, hardRadius: 0.5, softRadius: 0.75, height: 2.0, stepHeight: 24,
+      maxSpeed: 3.0, acceleration: 10.0, deceleration: 12.0, turnRate: 12.0, turnRadius: 0, arriveDistance: 0, priority: i % 3,
+      groupIndex1: g & 0xffff, groupGeneration: g >>> 16, userTag: 0,
+    });
     const unit = ww.ww_world_create_unit(world, def) >>> 0;
     if (unit === 0) throw new Error(`unit ${i} create failed`);
     if (i === 0) {

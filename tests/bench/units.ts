@@ -24,6 +24,7 @@ import { fileURLToPath } from "node:url";
 import { performance } from "node:perf_hooks";
 import { init, Crowd, type CrowdAgent } from "@recast-navigation/core";
 import { generateSoloNavMesh } from "@recast-navigation/generators";
+import { GroupDefLayout, UnitDefLayout, type StructLayout } from "../../web/src/core/abi.generated";
 
 const root = fileURLToPath(new URL("../..", import.meta.url));
 const core = join(root, "core-wasm");
@@ -108,6 +109,18 @@ function worstOverlap(s: Scenario, xs: Float64Array, ys: Float64Array): number {
   return worst;
 }
 
+/** Writes fields over the default def the core wrote at ptr (ww_*_def_default), at the generated offsets. */
+function writeDef<F extends string>(ptr: number, layout: StructLayout<F>, values: Record<F, number>): void {
+  const view = new DataView(memory.buffer, ptr, layout.size);
+  for (const name of Object.keys(values) as F[]) {
+    const { offset, type } = layout.fields[name];
+    if (type === "f64") view.setFloat64(offset, values[name], true);
+    else if (type === "i32") view.setInt32(offset, values[name], true);
+    else if (type === "u32") view.setUint32(offset, values[name], true);
+    else view.setUint16(offset, values[name], true);
+  }
+}
+
 /** Builds the scenario's world in the wasm core (the calls bench_units.c makes natively). */
 function buildWasm(s: Scenario): { world: number; level: number; groupCount: number } {
   const blob = readFileSync(join(dir, `${s.scenario}-${s.units}.wwlv`));
@@ -118,12 +131,21 @@ function buildWasm(s: Scenario): { world: number; level: number; groupCount: num
   const world = ww.ww_world_create(level, 1 / 60, 4096) >>> 0;
   const groupCount = s.groupGoal.length / 2;
   const groups: number[] = [];
-  for (let g = 0; g < groupCount; g++) groups.push(ww.ww_world_create_group(world, 2, s.spacing, 1.0, 0) >>> 0);
-  const def = ww.ww_alloc(128);
+  const def = ww.ww_alloc(Math.max(UnitDefLayout.size, GroupDefLayout.size));
+  for (let g = 0; g < groupCount; g++) {
+    ww.ww_group_def_default(def);
+    writeDef(def, GroupDefLayout, { shape: 2, spacing: s.spacing, turnRate: 1.0, facing: 0 });
+    groups.push(ww.ww_world_create_group(world, def) >>> 0);
+  }
   const units: number[] = [];
   for (let i = 0; i < s.units; i++) {
-    new Float64Array(memory.buffer, def, 16).set([s.start[2 * i], s.start[2 * i + 1], 0, s.hardRadius, s.softRadius, s.height, 24,
-      s.maxSpeed, s.acceleration, s.deceleration, 12, 0, 0, 0, s.group[i] >= 0 ? groups[s.group[i]] : 0, 0]);
+    const group = s.group[i] >= 0 ? groups[s.group[i]] : 0;
+    ww.ww_unit_def_default(def);
+    writeDef(def, UnitDefLayout, {
+      x: s.start[2 * i], y: s.start[2 * i + 1], heading: 0, hardRadius: s.hardRadius, softRadius: s.softRadius, height: s.height, stepHeight: 24,
+      maxSpeed: s.maxSpeed, acceleration: s.acceleration, deceleration: s.deceleration, turnRate: 12, turnRadius: 0, arriveDistance: 0, priority: 0,
+      groupIndex1: group & 0xffff, groupGeneration: group >>> 16, userTag: 0,
+    });
     units.push(ww.ww_world_create_unit(world, def) >>> 0);
   }
   ww.ww_free(def);

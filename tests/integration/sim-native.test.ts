@@ -72,13 +72,13 @@ describe("native scenario runner", () => {
   it("refuses a damaged scenario with the line and the reason", async () => {
     const { file } = await record("doorway.json", 10, 0);
     const lines = readFileSync(file, "utf8").split("\n");
-    const unit = lines.findIndex((l) => l.startsWith("call ww_world_create_unit"));
-    lines[unit] = lines[unit].replace(/\[[^\]]*\]/, "[1,2,3]");
+    const unit = lines.findIndex((l) => /^call \d+ ww_world_create_unit /.test(l));
+    lines[unit] = lines[unit].replace(/#[0-9a-f]+/, "#010203");
     const bad = join(work, "bad.scenario");
     writeFileSync(bad, lines.join("\n"));
     const r = spawnSync(runner, [bad], { encoding: "utf8" });
     expect(r.status).toBe(1);
-    expect(r.stderr).toMatch(new RegExp(`line ${unit + 1}: a unit def has 16 numbers`));
+    expect(r.stderr).toMatch(new RegExp(`line ${unit + 1}: argument 2 \\(UNITDEF\\) holds 3 bytes, \\d+ expected`));
     writeFileSync(bad, "hello\n");
     expect(spawnSync(runner, [bad], { encoding: "utf8" }).stderr).toMatch(/not a scenario/);
   });

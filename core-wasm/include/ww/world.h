@@ -153,9 +153,10 @@ typedef struct wwGroupDef
 	double spacing;         ///< distance between neighbouring slots, map units (default 48)
 	double turnRate;        ///< how fast the formation wheels, radians per second (default pi / 2)
 	double facing;          ///< initial facing, radians (default 0)
-	/// Custom slot offsets (x forward, y left of the facing), map units; count <= WW_MAX_FORMATION_SLOTS.
+	uint32_t slotCount;     ///< custom slots, <= WW_MAX_FORMATION_SLOTS (default 0)
+	/// Custom slot offsets (x forward, y left of the facing), map units. Last, so the other
+	/// fields sit at the same offsets in wasm32 and on 64-bit hosts (the scenario replay).
 	const wwVec2* slots;
-	uint32_t slotCount;
 } wwGroupDef;
 
 /// One unit's state after a step.

@@ -1,69 +1,32 @@
 // Typed wrapper over the wasm core. The same code runs in a browser Web Worker
 // and in Node (CLI, tests, bench): the caller supplies the module bytes.
-// Export names and signatures are the contract of core-wasm/src/wasm_api.c.
+// The exports, their signatures and the shared constants are generated from the
+// table core-wasm/src/wasm_abi.def (abi.generated.ts); only web/src/core/ uses them
+// raw: the rest of the code goes through Core, CoreLevel and CoreWorld (world.ts).
 
 import type { LevelPatch } from "../level/pack";
+import { ABI, GroupDefLayout, LocateMethod, UnitDefLayout, type AbiType, type RawExports } from "./abi.generated";
 
-export interface CoreExports {
-  memory: WebAssembly.Memory;
-  ww_alloc(size: number): number;
-  ww_free(ptr: number): void;
-  ww_build_id(): number;
-  ww_level_load(ptr: number, size: number, cellsPerEdge: number): number;
-  ww_last_error_code(): number;
-  ww_last_error_message(): number;
-  ww_level_destroy(handle: number): void;
-  ww_level_sector_count(handle: number): number;
-  ww_level_sector_at(handle: number, x: number, y: number): number;
-  ww_level_sector_at_batch(handle: number, xyPtr: number, count: number, outPtr: number): number;
-  ww_level_sector_at_method(handle: number, x: number, y: number, method: number): number;
-  ww_level_nearest_wall(handle: number, x: number, y: number, sector: number, outPtr: number): number;
-  ww_level_slide(handle: number, x: number, y: number, dx: number, dy: number, radius: number, outPtr: number): number;
-  ww_level_walk(handle: number, statePtr: number, defPtr: number, dx: number, dy: number, dt: number): number;
-  ww_level_stats(handle: number, outPtr: number): void;
-  ww_level_patch(handle: number, sectorsPtr: number, sectorCount: number, edgesPtr: number, edgeCount: number, verticesPtr: number, vertexCount: number): number;
-  ww_level_hash_lo(handle: number): number;
-  ww_level_hash_hi(handle: number): number;
-  ww_memory_peak(): number;
-  ww_memory_in_use(): number;
-  ww_debug_trap(): void;
-  // Unit movement (include/ww/world.h); world, unit and group handles are u32.
-  ww_world_create(level: number, dt: number, pathBudget: number): number;
-  ww_world_destroy(world: number): void;
-  ww_world_set_level(world: number, level: number): number;
-  ww_world_create_unit(world: number, defPtr: number): number;
-  ww_world_destroy_unit(world: number, unit: number): void;
-  ww_unit_move_to(world: number, unit: number, x: number, y: number): number;
-  ww_unit_follow_waypoints(world: number, unit: number, xyPtr: number, count: number): number;
-  ww_unit_patrol(world: number, unit: number, xyPtr: number, count: number, mode: number): number;
-  ww_unit_stop(world: number, unit: number): number;
-  ww_unit_hold(world: number, unit: number): number;
-  ww_unit_set_def(world: number, unit: number, defPtr: number): number;
-  ww_unit_get_path(world: number, unit: number, outPtr: number, capacity: number): number;
-  ww_unit_get_predictions(world: number, unit: number, outPtr: number, capacity: number): number;
-  ww_unit_get_info(world: number, unit: number, outPtr: number): number;
-  ww_world_set_seed(world: number, seed: number): number;
-  ww_world_create_group(world: number, shape: number, spacing: number, turnRate: number, facing: number): number;
-  ww_group_add_unit(world: number, group: number, unit: number): number;
-  ww_group_move_to(world: number, group: number, x: number, y: number): number;
-  ww_group_remove_unit(world: number, group: number, unit: number): number;
-  ww_group_set_def(world: number, group: number, shape: number, spacing: number, turnRate: number, facing: number): number;
-  ww_world_destroy_group(world: number, group: number): number;
-  ww_world_step(world: number, ticks: number): void;
-  ww_world_unit_count(world: number): number;
-  ww_world_get_states(world: number, outPtr: number, capacity: number): number;
-  ww_world_get_collisions(world: number, outPtr: number, capacity: number): number;
-  ww_world_counters(world: number, outPtr: number): void;
-  ww_world_hash_lo(world: number): number;
-  ww_world_hash_hi(world: number): number;
-  ww_world_snapshot_size(world: number): number;
-  ww_world_snapshot(world: number, ptr: number, capacity: number): number;
-  ww_world_restore(world: number, ptr: number, size: number): number;
+export { LocateMethod };
+
+/** One call of an export that changes state (kind STATE in the table), as `Core.recording` reports it. */
+export interface RecordedCall {
+  /** Index in the ABI table (core-wasm/src/wasm_abi.def). */
+  id: number;
+  name: string;
+  result: number;
+  /** Numbers, or for an input pointer the bytes it pointed at (null pointers stay 0). */
+  args: (number | Uint8Array)[];
 }
 
-/** How `sectorAtMethod` answers: the indexed default, or one whole-sector test over every sector. */
-export const LocateMethod = { Indexed: 0, BruteCrossing: 1, BruteQuadrant: 2 } as const;
-export type LocateMethod = (typeof LocateMethod)[keyof typeof LocateMethod];
+/** Bytes an input pointer of `type` points at, given the argument after it; undefined for other types. */
+function pointeeSize(type: AbiType, next: number | undefined): number | undefined {
+  if (type === "BYTES") return next;
+  if (type === "POINTS") return 16 * (next ?? 0);
+  if (type === "UNITDEF") return UnitDefLayout.size;
+  if (type === "GROUPDEF") return GroupDefLayout.size;
+  return undefined;
+}
 
 /** The core refused a blob; `code` is a wwLoadError (docs/compiled-level.md). */
 export class CoreLoadError extends Error {
@@ -139,7 +102,7 @@ export class Core {
   /** Host log lines from the core, newest last (bounded). */
   readonly log: string[] = [];
 
-  private constructor(private readonly exports: CoreExports) {}
+  private constructor(private readonly exports: RawExports) {}
 
   /** Instantiates the core once from wasm bytes or a compiled module. */
   static async create(source: BufferSource | WebAssembly.Module): Promise<Core> {
@@ -162,7 +125,41 @@ export class Core {
       source instanceof WebAssembly.Module
         ? await WebAssembly.instantiate(source, imports)
         : (await WebAssembly.instantiate(source, imports)).instance;
-    core = new Core(instance.exports as unknown as CoreExports);
+    core = new Core(instance.exports as unknown as RawExports);
+    return core;
+  }
+
+  /**
+   * This core's instance seen through a recorder: every STATE export it calls is
+   * reported to `onCall` after it returns, input pointers as the bytes they held
+   * (so the native runner can replay the calls by table id). The other exports pass
+   * through unrecorded.
+   */
+  recording(onCall: (call: RecordedCall) => void): Core {
+    const real = this.exports;
+    const target = real as unknown as Record<string, (...args: number[]) => number>;
+    const wrapped: Record<string, unknown> = {};
+    Object.defineProperty(wrapped, "memory", { get: () => real.memory, enumerable: true });
+    ABI.forEach((entry, id) => {
+      const fn = target[entry.name];
+      if (entry.kind !== "STATE") {
+        wrapped[entry.name] = fn;
+        return;
+      }
+      wrapped[entry.name] = (...args: number[]) => {
+        const shown = args.map((arg, i): number | Uint8Array => {
+          const type = entry.params[i].type;
+          if (type === "RECORDS") throw new CoreAbortError(`${entry.name} cannot be recorded (its records have no size in the ABI table)`);
+          const size = pointeeSize(type, args[i + 1]);
+          if (size === undefined || arg === 0) return arg;
+          return new Uint8Array(real.memory.buffer, arg, size).slice();
+        });
+        const result = fn(...args);
+        onCall({ id, name: entry.name, result: result ?? 0, args: shown });
+        return result;
+      };
+    });
+    const core = new Core(wrapped as unknown as RawExports);
     return core;
   }
 
@@ -212,8 +209,8 @@ export class Core {
     this.exports.ww_debug_trap();
   }
 
-  /** @internal */
-  raw(): CoreExports {
+  /** The raw exports, for web/src/core/ only (a test keeps every other folder off them). */
+  raw(): RawExports {
     return this.exports;
   }
 

@@ -1,0 +1,214 @@
+// Prints the ABI as JSON for scripts/gen-abi.mjs: the export table (src/wasm_abi.def),
+// the constants and enums of the public headers, and the layouts and defaults of the
+// definition structs that cross the ABI. Compiled for wasm32-wasi, the target of
+// core.wasm, so offsetof and sizeof give the layout the core reads; the defaults are
+// the core's own wwDefault...Def() values.
+#include "ww/level.h"
+#include "ww/world.h"
+
+#include <stddef.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "wasm_abi.h"
+
+typedef struct Export
+{
+	const char *name, *kind, *result, *params, *doc;
+} Export;
+
+static const Export g_exports[] = {
+#define WW_ABI(name, kind, result, params, doc) { #name, #kind, #result, #params, doc },
+#include "wasm_abi.def"
+#undef WW_ABI
+};
+
+typedef struct Named
+{
+	const char* group; // enum or constant set, as TypeScript names it
+	const char* name;
+	double value;
+} Named;
+
+static const Named g_named[] = {
+	{ "Limits", "maxWorlds", WW_MAX_WORLDS },
+	{ "Limits", "maxUnits", WW_MAX_UNITS },
+	{ "Limits", "maxGroups", WW_MAX_GROUPS },
+	{ "Limits", "maxOrderPoints", WW_MAX_ORDER_POINTS },
+	{ "Limits", "maxPathPoints", WW_MAX_PATH_POINTS },
+	{ "Limits", "maxFormationSlots", WW_MAX_FORMATION_SLOTS },
+	{ "Limits", "predictionCount", WW_PREDICTION_COUNT },
+	{ "Limits", "predictionInterval", WW_PREDICTION_INTERVAL },
+	{ "UnitState", "Idle", WW_UNIT_IDLE },
+	{ "UnitState", "WaitingForPath", WW_UNIT_WAITING_FOR_PATH },
+	{ "UnitState", "Moving", WW_UNIT_MOVING },
+	{ "UnitState", "IncrementWaypoint", WW_UNIT_INCREMENT_WAYPOINT },
+	{ "UnitState", "ReachedGoal", WW_UNIT_REACHED_GOAL },
+	{ "UnitState", "Holding", WW_UNIT_HOLDING },
+	{ "UnitState", "PathFailed", WW_UNIT_PATH_FAILED },
+	{ "UnitFlag", "MovingOut", WW_UNIT_FLAG_MOVING_OUT },
+	{ "UnitFlag", "Paused", WW_UNIT_FLAG_PAUSED },
+	{ "UnitFlag", "Slowed", WW_UNIT_FLAG_SLOWED },
+	{ "UnitFlag", "Avoiding", WW_UNIT_FLAG_AVOIDING },
+	{ "UnitFlag", "Waiting", WW_UNIT_FLAG_WAITING },
+	{ "UnitFlag", "InFormation", WW_UNIT_FLAG_IN_FORMATION },
+	{ "UnitFlag", "Returning", WW_UNIT_FLAG_RETURNING },
+	{ "UnitFlag", "Escaping", WW_UNIT_FLAG_ESCAPING },
+	{ "PatrolMode", "Loop", WW_PATROL_LOOP },
+	{ "PatrolMode", "PingPong", WW_PATROL_PING_PONG },
+	{ "CollisionState", "Unresolved", WW_COLLISION_UNRESOLVED },
+	{ "CollisionState", "Resolving", WW_COLLISION_RESOLVING },
+	{ "CollisionState", "Resolved", WW_COLLISION_RESOLVED },
+	{ "Cooperation", "None", WW_COOP_NONE },
+	{ "Cooperation", "BothStopped", WW_COOP_BOTH_STOPPED },
+	{ "Cooperation", "AskMove", WW_COOP_ASK_MOVE },
+	{ "Cooperation", "Avoid", WW_COOP_AVOID },
+	{ "Cooperation", "Push", WW_COOP_PUSH },
+	{ "Cooperation", "Repath", WW_COOP_REPATH },
+	{ "Cooperation", "Pause", WW_COOP_PAUSE },
+	{ "Cooperation", "Slow", WW_COOP_SLOW },
+	{ "FormationShape", "None", WW_FORMATION_NONE },
+	{ "FormationShape", "Line", WW_FORMATION_LINE },
+	{ "FormationShape", "Box", WW_FORMATION_BOX },
+	{ "FormationShape", "Wedge", WW_FORMATION_WEDGE },
+	{ "FormationShape", "Custom", WW_FORMATION_CUSTOM },
+	{ "GroupMode", "Idle", WW_GROUP_IDLE },
+	{ "GroupMode", "WaitingForPath", WW_GROUP_WAITING_FOR_PATH },
+	{ "GroupMode", "Formed", WW_GROUP_FORMED },
+	{ "GroupMode", "Broken", WW_GROUP_BROKEN },
+	{ "GroupMode", "Arrived", WW_GROUP_ARRIVED },
+	{ "GroupMode", "Failed", WW_GROUP_FAILED },
+	{ "RestoreError", "Ok", WW_RESTORE_OK },
+	{ "RestoreError", "Truncated", WW_RESTORE_TRUNCATED },
+	{ "RestoreError", "BadMagic", WW_RESTORE_BAD_MAGIC },
+	{ "RestoreError", "BadVersion", WW_RESTORE_BAD_VERSION },
+	{ "RestoreError", "BadValue", WW_RESTORE_BAD_VALUE },
+	{ "RestoreError", "OutOfMemory", WW_RESTORE_OUT_OF_MEMORY },
+	{ "RestoreError", "BadWorld", WW_RESTORE_BAD_WORLD },
+	{ "LocateMethod", "Indexed", WW_LOCATE_INDEXED },
+	{ "LocateMethod", "BruteCrossing", WW_LOCATE_BRUTE_CROSSING },
+	{ "LocateMethod", "BruteQuadrant", WW_LOCATE_BRUTE_QUADRANT },
+	{ "LoadError", "OutOfMemory", WW_LOAD_OUT_OF_MEMORY },
+};
+
+typedef struct Field
+{
+	const char* structName; // as TypeScript names it
+	const char* name;
+	size_t offset, size;
+	const char* type; // f64, i32, u32, u16
+} Field;
+
+#define FIELD(S, tsStruct, tsName, member, type) { tsStruct, tsName, offsetof(S, member), sizeof(((S*)0)->member), type }
+
+static const Field g_fields[] = {
+	FIELD(wwUnitDef, "UnitDef", "x", position.x, "f64"),
+	FIELD(wwUnitDef, "UnitDef", "y", position.y, "f64"),
+	FIELD(wwUnitDef, "UnitDef", "heading", heading, "f64"),
+	FIELD(wwUnitDef, "UnitDef", "hardRadius", hardRadius, "f64"),
+	FIELD(wwUnitDef, "UnitDef", "softRadius", softRadius, "f64"),
+	FIELD(wwUnitDef, "UnitDef", "height", height, "f64"),
+	FIELD(wwUnitDef, "UnitDef", "stepHeight", stepHeight, "f64"),
+	FIELD(wwUnitDef, "UnitDef", "maxSpeed", maxSpeed, "f64"),
+	FIELD(wwUnitDef, "UnitDef", "acceleration", acceleration, "f64"),
+	FIELD(wwUnitDef, "UnitDef", "deceleration", deceleration, "f64"),
+	FIELD(wwUnitDef, "UnitDef", "turnRate", turnRate, "f64"),
+	FIELD(wwUnitDef, "UnitDef", "turnRadius", turnRadius, "f64"),
+	FIELD(wwUnitDef, "UnitDef", "arriveDistance", arriveDistance, "f64"),
+	FIELD(wwUnitDef, "UnitDef", "priority", priority, "i32"),
+	FIELD(wwUnitDef, "UnitDef", "groupIndex1", group.index1, "u16"),
+	FIELD(wwUnitDef, "UnitDef", "groupGeneration", group.generation, "u16"),
+	FIELD(wwUnitDef, "UnitDef", "userTag", userTag, "u32"),
+	FIELD(wwGroupDef, "GroupDef", "shape", shape, "u32"),
+	FIELD(wwGroupDef, "GroupDef", "spacing", spacing, "f64"),
+	FIELD(wwGroupDef, "GroupDef", "turnRate", turnRate, "f64"),
+	FIELD(wwGroupDef, "GroupDef", "facing", facing, "f64"),
+	FIELD(wwGroupDef, "GroupDef", "slotCount", slotCount, "u32"),
+};
+
+static void ww_String(const char* s)
+{
+	putchar('"');
+	for (; *s; ++s)
+	{
+		if (*s == '"' || *s == '\\')
+			printf("\\%c", *s);
+		else if ((unsigned char)*s < 0x20)
+			printf("\\u%04x", *s);
+		else
+			putchar(*s);
+	}
+	putchar('"');
+}
+
+// A field's value in a default struct, as a JSON number.
+static void ww_Value(const uint8_t* record, const Field* f)
+{
+	const uint8_t* p = record + f->offset;
+	if (strcmp(f->type, "f64") == 0)
+	{
+		double v;
+		memcpy(&v, p, 8);
+		printf("%.17g", v);
+	}
+	else if (strcmp(f->type, "i32") == 0)
+	{
+		int32_t v;
+		memcpy(&v, p, 4);
+		printf("%d", (int)v);
+	}
+	else if (strcmp(f->type, "u32") == 0)
+	{
+		uint32_t v;
+		memcpy(&v, p, 4);
+		printf("%u", (unsigned)v);
+	}
+	else
+	{
+		uint16_t v;
+		memcpy(&v, p, 2);
+		printf("%u", (unsigned)v);
+	}
+}
+
+static void ww_Struct(const char* name, size_t size, const void* defaults)
+{
+	printf("\"%s\":{\"size\":%zu,\"fields\":[", name, size);
+	const char* sep = "";
+	for (size_t i = 0; i < sizeof(g_fields) / sizeof(g_fields[0]); ++i)
+	{
+		const Field* f = g_fields + i;
+		if (strcmp(f->structName, name) != 0)
+			continue;
+		printf("%s{\"name\":\"%s\",\"offset\":%zu,\"size\":%zu,\"type\":\"%s\",\"default\":", sep, f->name, f->offset, f->size, f->type);
+		ww_Value(defaults, f);
+		putchar('}');
+		sep = ",";
+	}
+	printf("]}");
+}
+
+int main(void)
+{
+	printf("{\"exports\":[");
+	for (size_t i = 0; i < sizeof(g_exports) / sizeof(g_exports[0]); ++i)
+	{
+		const Export* e = g_exports + i;
+		printf("%s{\"name\":\"%s\",\"kind\":\"%s\",\"result\":\"%s\",\"params\":", i ? "," : "", e->name, e->kind, e->result);
+		ww_String(e->params);
+		printf(",\"doc\":");
+		ww_String(e->doc);
+		putchar('}');
+	}
+	printf("],\"named\":[");
+	for (size_t i = 0; i < sizeof(g_named) / sizeof(g_named[0]); ++i)
+		printf("%s{\"group\":\"%s\",\"name\":\"%s\",\"value\":%.17g}", i ? "," : "", g_named[i].group, g_named[i].name, g_named[i].value);
+	printf("],\"structs\":{");
+	wwUnitDef unit = wwDefaultUnitDef();
+	wwGroupDef group = wwDefaultGroupDef();
+	ww_Struct("UnitDef", sizeof(unit), &unit);
+	putchar(',');
+	ww_Struct("GroupDef", sizeof(group), &group);
+	printf("}}\n");
+	return 0;
+}

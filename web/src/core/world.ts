@@ -1,0 +1,281 @@
+// Typed wrapper over the core's unit world (include/ww/world.h), beside CoreLevel:
+// handles are plain numbers, definitions cross as the C structs (wwUnitDef,
+// wwGroupDef) filled by the core's own wwDefault...Def() and edited field by field
+// at the offsets generated from the C headers (abi.generated.ts). Nothing outside
+// web/src/core/ calls the raw exports; sim/simulation.ts drives the world through this.
+
+import { GroupDefLayout, Limits, UnitDefLayout, type FieldType, type GroupDefFields, type StructLayout, type UnitDefFields } from "./abi.generated";
+import type { Core, CoreLevel } from "./core";
+
+export { CollisionState, Cooperation, FormationShape, PatrolMode, RestoreError, UnitFlag, UnitState, Limits, UnitDefDefaults, GroupDefDefaults } from "./abi.generated";
+export type { UnitDefFields, GroupDefFields } from "./abi.generated";
+
+/** Numbers per unit in `states()` (ww_world_get_states): x, y, heading, speed, state, sector, flags, handle. */
+export const STATE_STRIDE = 8;
+export const StateField = { X: 0, Y: 1, Heading: 2, Speed: 3, State: 4, Sector: 5, Flags: 6, Handle: 7 } as const;
+
+/** Numbers per record in `collisions()` (ww_world_get_collisions). */
+export const COLLISION_STRIDE = 6;
+export const CollisionField = { A: 0, B: 1, State: 2, Cooperation: 3, Immediate: 4, TicksAhead: 5 } as const;
+
+/** A unit's definition: wwUnitDef's fields (radians, map units, seconds), plus its group's handle (0 none). */
+export type UnitDef = Omit<UnitDefFields, "groupIndex1" | "groupGeneration"> & { group: number };
+/** A group's definition: wwGroupDef without custom slots. */
+export type GroupDef = Omit<GroupDefFields, "slotCount">;
+
+/** The core's counters after the last step (wwWorldCounters). */
+export interface WorldCounters {
+  tick: number;
+  units: number;
+  pathsSolved: number;
+  pathsQueued: number;
+  /** Live collision records. */
+  collisions: number;
+  /** Sub-steps refused in the last step to keep hard radii apart. */
+  blockedMoves: number;
+  repaths: number;
+  /** Largest hard-radius overlap in the last step, map units (0 when none). */
+  worstOverlap: number;
+}
+
+const ORDER_KINDS = ["none", "move", "patrol", "formation"] as const;
+
+/** ww_unit_get_info: what a unit is doing beyond its state record. */
+export interface UnitInfo {
+  orderKind: (typeof ORDER_KINDS)[number];
+  /** Order point it heads for (0-based) and the points of its order. */
+  orderIndex: number;
+  orderCount: number;
+  cornersLeft: number;
+  /** Group handle, 0 when in no group. */
+  group: number;
+  groupIndex: number;
+  /** Its formation slot now, map units; null when in no group. */
+  slot: { x: number; y: number } | null;
+}
+
+function writeField(view: DataView, offset: number, type: FieldType, value: number): void {
+  if (type === "f64") view.setFloat64(offset, value, true);
+  else if (type === "i32") view.setInt32(offset, value, true);
+  else if (type === "u32") view.setUint32(offset, value, true);
+  else view.setUint16(offset, value, true);
+}
+
+/** Writes the given fields of a struct at `ptr` by its generated layout; other fields keep their bytes. */
+function writeStruct<F extends string>(memory: WebAssembly.Memory, ptr: number, layout: StructLayout<F>, values: Partial<Record<F, number>>): void {
+  const view = new DataView(memory.buffer, ptr, layout.size);
+  for (const name of Object.keys(values) as F[]) {
+    const value = values[name];
+    if (value !== undefined) writeField(view, layout.fields[name].offset, layout.fields[name].type, value);
+  }
+}
+
+/** A world on a level in the core. Orders and edits answer false when the core refuses them. */
+export class CoreWorld {
+  private destroyed = false;
+
+  private constructor(
+    private readonly core: Core,
+    readonly handle: number,
+  ) {}
+
+  /** A world on `level`; dt in seconds (default 1/60), pathBudget A* expansions per tick (default 4096). Undefined when the core refuses. */
+  static create(core: Core, level: CoreLevel, options: { dt?: number; pathBudget?: number } = {}): CoreWorld | undefined {
+    const handle = core.raw().ww_world_create(level.handle, options.dt ?? 0, options.pathBudget ?? 0);
+    return handle === 0 ? undefined : new CoreWorld(core, handle);
+  }
+
+  private get e() {
+    return this.core.raw();
+  }
+
+  setSeed(seed: number): boolean {
+    return this.e.ww_world_set_seed(this.handle, seed) !== 0;
+  }
+
+  /** Swaps in an edited level: units keep their state, affected ones repath. */
+  setLevel(level: CoreLevel): boolean {
+    return this.e.ww_world_set_level(this.handle, level.handle) !== 0;
+  }
+
+  step(ticks = 1): void {
+    this.e.ww_world_step(this.handle, ticks);
+  }
+
+  /** wwDefaultUnitDef() with `def`'s fields written over it, in scratch memory; returns the pointer. */
+  private unitDef(def: Partial<UnitDef>): number {
+    const { group, ...fields } = def;
+    const ptr = this.core.scratch(UnitDefLayout.size);
+    this.e.ww_unit_def_default(ptr);
+    const values: Partial<UnitDefFields> = fields;
+    if (group !== undefined) Object.assign(values, { groupIndex1: group & 0xffff, groupGeneration: group >>> 16 });
+    writeStruct(this.e.memory, ptr, UnitDefLayout, values);
+    return ptr;
+  }
+
+  /** A unit from wwDefaultUnitDef() and the fields given; its handle, 0 when the core refuses the def. */
+  createUnit(def: Partial<UnitDef>): number {
+    return this.e.ww_world_create_unit(this.handle, this.unitDef(def)) >>> 0;
+  }
+
+  /** A live edit of a unit's body and movement (wwUnit_SetDef: x, y, heading, group and userTag are ignored). */
+  setUnitDef(unit: number, def: Partial<UnitDef>): boolean {
+    return this.e.ww_unit_set_def(this.handle, unit, this.unitDef(def)) !== 0;
+  }
+
+  destroyUnit(unit: number): void {
+    this.e.ww_world_destroy_unit(this.handle, unit);
+  }
+
+  moveTo(unit: number, x: number, y: number): boolean {
+    return this.e.ww_unit_move_to(this.handle, unit, x, y) !== 0;
+  }
+
+  followWaypoints(unit: number, points: readonly { x: number; y: number }[]): boolean {
+    return this.e.ww_unit_follow_waypoints(this.handle, unit, this.points(points), points.length) !== 0;
+  }
+
+  patrol(unit: number, points: readonly { x: number; y: number }[], mode: "loop" | "pingpong"): boolean {
+    return this.e.ww_unit_patrol(this.handle, unit, this.points(points), points.length, mode === "pingpong" ? 1 : 0) !== 0;
+  }
+
+  stop(unit: number): boolean {
+    return this.e.ww_unit_stop(this.handle, unit) !== 0;
+  }
+
+  hold(unit: number): boolean {
+    return this.e.ww_unit_hold(this.handle, unit) !== 0;
+  }
+
+  /** wwDefaultGroupDef() with `def`'s fields written over it, in scratch memory. */
+  private groupDef(def: Partial<GroupDef>): number {
+    const ptr = this.core.scratch(GroupDefLayout.size);
+    this.e.ww_group_def_default(ptr);
+    writeStruct(this.e.memory, ptr, GroupDefLayout, def);
+    return ptr;
+  }
+
+  /** A group from wwDefaultGroupDef() and the fields given; its handle, 0 when refused. */
+  createGroup(def: Partial<GroupDef>): number {
+    return this.e.ww_world_create_group(this.handle, this.groupDef(def)) >>> 0;
+  }
+
+  /** A live edit of a group's formation (wwGroup_SetDef). */
+  setGroupDef(group: number, def: Partial<GroupDef>): boolean {
+    return this.e.ww_group_set_def(this.handle, group, this.groupDef(def)) !== 0;
+  }
+
+  addToGroup(group: number, unit: number): boolean {
+    return this.e.ww_group_add_unit(this.handle, group, unit) !== 0;
+  }
+
+  removeFromGroup(group: number, unit: number): boolean {
+    return this.e.ww_group_remove_unit(this.handle, group, unit) !== 0;
+  }
+
+  groupMoveTo(group: number, x: number, y: number): boolean {
+    return this.e.ww_group_move_to(this.handle, group, x, y) !== 0;
+  }
+
+  destroyGroup(group: number): boolean {
+    return this.e.ww_world_destroy_group(this.handle, group) !== 0;
+  }
+
+  get unitCount(): number {
+    return this.e.ww_world_unit_count(this.handle);
+  }
+
+  /** The 64-bit state hash (wwWorld_Hash) as 16 hex digits. */
+  hash(): string {
+    const hex = (n: number) => (n >>> 0).toString(16).padStart(8, "0");
+    return hex(this.e.ww_world_hash_hi(this.handle)) + hex(this.e.ww_world_hash_lo(this.handle));
+  }
+
+  /** Up to `count` unit records (STATE_STRIDE numbers each, creation order) into `out`; returns the number written. */
+  states(out: Float64Array, count: number): number {
+    const ptr = this.core.scratch(Math.max(1, count) * STATE_STRIDE * 8);
+    const written = this.e.ww_world_get_states(this.handle, ptr, count);
+    // The call may grow memory: take the view afterwards.
+    out.set(new Float64Array(this.e.memory.buffer, ptr, written * STATE_STRIDE));
+    return written;
+  }
+
+  /** Live collision records, COLLISION_STRIDE numbers each (see CollisionField). */
+  collisions(capacity: number): Int32Array {
+    const ptr = this.core.scratch(Math.max(1, capacity) * COLLISION_STRIDE * 4);
+    const n = this.e.ww_world_get_collisions(this.handle, ptr, Math.max(1, capacity));
+    return new Int32Array(this.e.memory.buffer, ptr, n * COLLISION_STRIDE).slice();
+  }
+
+  counters(): WorldCounters {
+    const ptr = this.core.scratch(64);
+    this.e.ww_world_counters(this.handle, ptr);
+    const v = new Float64Array(this.e.memory.buffer, ptr, 8);
+    return { tick: v[0], units: v[1], pathsSolved: v[2], pathsQueued: v[3], collisions: v[4], blockedMoves: v[5], repaths: v[6], worstOverlap: v[7] };
+  }
+
+  /** The unit's path corners not yet reached, x y pairs, the next one first. */
+  unitPath(unit: number): Float64Array {
+    return this.readPoints((ptr) => this.e.ww_unit_get_path(this.handle, unit, ptr, Limits.maxPathPoints), Limits.maxPathPoints);
+  }
+
+  /** The unit's predicted positions, x y pairs, oldest first. */
+  unitPredictions(unit: number): Float64Array {
+    return this.readPoints((ptr) => this.e.ww_unit_get_predictions(this.handle, unit, ptr, Limits.predictionCount), Limits.predictionCount);
+  }
+
+  /** What the unit is doing beyond its state record; undefined when it is not alive. */
+  unitInfo(unit: number): UnitInfo | undefined {
+    const ptr = this.core.scratch(64);
+    if (!this.e.ww_unit_get_info(this.handle, unit, ptr)) return undefined;
+    const v = new Float64Array(this.e.memory.buffer, ptr, 8);
+    return {
+      orderKind: ORDER_KINDS[v[0]] ?? "none",
+      orderIndex: v[1],
+      orderCount: v[2],
+      cornersLeft: v[3],
+      group: v[4],
+      groupIndex: v[5],
+      slot: Number.isNaN(v[6]) ? null : { x: v[6], y: v[7] },
+    };
+  }
+
+  /** The whole simulation state as bytes (not the level); undefined when the core could not write it. */
+  snapshot(): Uint8Array | undefined {
+    const size = this.e.ww_world_snapshot_size(this.handle);
+    const ptr = this.core.scratch(size);
+    const written = this.e.ww_world_snapshot(this.handle, ptr, size);
+    return written === 0 ? undefined : new Uint8Array(this.e.memory.buffer, ptr, written).slice();
+  }
+
+  /** Replaces the state with a snapshot; returns the wwRestoreError (0 ok, the state unchanged otherwise). */
+  restore(bytes: Uint8Array): number {
+    const ptr = this.core.scratch(Math.max(1, bytes.byteLength));
+    new Uint8Array(this.e.memory.buffer, ptr, bytes.byteLength).set(bytes);
+    return this.e.ww_world_restore(this.handle, ptr, bytes.byteLength);
+  }
+
+  /** Frees the world (not its level). Safe to call twice. */
+  destroy(): void {
+    if (this.destroyed) return;
+    this.destroyed = true;
+    this.e.ww_world_destroy(this.handle);
+  }
+
+  private readPoints(read: (ptr: number) => number, capacity: number): Float64Array {
+    const ptr = this.core.scratch(capacity * 16);
+    const n = read(ptr);
+    return new Float64Array(this.e.memory.buffer, ptr, n * 2).slice();
+  }
+
+  /** Copies order points into scratch memory; returns the pointer. */
+  private points(points: readonly { x: number; y: number }[]): number {
+    const ptr = this.core.scratch(Math.max(1, points.length) * 16);
+    const view = new Float64Array(this.e.memory.buffer, ptr, points.length * 2);
+    points.forEach((p, i) => {
+      view[2 * i] = p.x;
+      view[2 * i + 1] = p.y;
+    });
+    return ptr;
+  }
+}
