@@ -828,7 +828,7 @@ static uint64_t ww_Fnv(uint64_t h, const void* data, size_t size)
 	return h;
 }
 
-// The snapshot sections, in order; the hash covers the same bytes.
+// The snapshot sections, in order.
 typedef struct wwSection
 {
 	const void* data;
@@ -852,16 +852,101 @@ static uint32_t ww_Sections(const wwWorld* w, wwWorldScalars* scalars, wwSection
 	return n;
 }
 
-// Requests are a ring; the snapshot and hash see them in queue order.
-static uint64_t ww_HashRequests(const wwWorld* w, uint64_t h, uint8_t* out)
+// Requests are a ring; the snapshot writes them in queue order.
+static void ww_WriteRequests(const wwWorld* w, uint8_t* out)
 {
 	for (uint32_t i = 0; i < w->s.requestCount; ++i)
 	{
 		const wwPathRequest* r = w->requests + (w->s.requestHead + i) % w->requestCapacity;
-		h = ww_Fnv(h, r, sizeof(*r));
-		if (out)
-			memcpy(out + sizeof(*r) * i, r, sizeof(*r));
+		memcpy(out + sizeof(*r) * i, r, sizeof(*r));
 	}
+}
+
+// ---- the state hash: field by field, not record bytes ----
+// Every value is fed as a little-endian 64-bit word (integers by value, sign-extended;
+// doubles by their bits), in the fixed order below, so reordering, widening or padding a
+// record keeps the hash. docs/core.md lists the fields. Each record's live part only:
+// a dead unit slot is its generation and free-list link, a path its used corners.
+
+static uint64_t ww_H(uint64_t h, uint64_t v)
+{
+	for (int i = 0; i < 8; ++i)
+	{
+		h ^= (uint8_t)(v >> (8 * i));
+		h *= WW_FNV_PRIME;
+	}
+	return h;
+}
+
+static uint64_t ww_HI(uint64_t h, int64_t v)
+{
+	return ww_H(h, (uint64_t)v);
+}
+
+static uint64_t ww_HF(uint64_t h, double v)
+{
+	uint64_t bits;
+	memcpy(&bits, &v, 8);
+	return ww_H(h, bits);
+}
+
+static uint64_t ww_HashUnit(uint64_t h, const wwUnit* u, const wwUnitPath* p)
+{
+	const double kinematics[] = {
+		u->x, u->y, u->dirX, u->dirY, u->speed, u->hard, u->soft, u->maxSpeed, u->accel, u->decel, u->turnRate,
+		u->turnRadius, u->arrive, u->speedScale, u->height, u->stepHeight, u->predMinX, u->predMinY, u->predMaxX, u->predMaxY,
+		u->fx, u->fy, u->fdirX, u->fdirY, u->fspeed, u->outX, u->outY, u->homeX, u->homeY, u->avoidX, u->avoidY,
+		u->slotX, u->slotY, u->slotSpeed, u->offX, u->offY, u->escapeX, u->escapeY,
+	};
+	for (size_t i = 0; i < sizeof(kinematics) / sizeof(kinematics[0]); ++i)
+		h = ww_HF(h, kinematics[i]);
+	for (int k = 0; k < WW_PREDICTION_COUNT; ++k)
+		h = ww_HF(ww_HF(h, u->predX[k]), u->predY[k]);
+	const int64_t scalars[] = {
+		(int64_t)u->predTick, u->predHead, u->fcorner, u->priority, u->sector, u->group, u->groupIndex, u->userTag,
+		u->orderSerial, u->blockedBy, u->blockedTicks, u->flags, u->stuckTicks, u->state, u->order, u->moveOut,
+		u->avoiding, u->predDirty, u->pathPartial, u->finalPoint, u->escapeTicks, u->predAdjusts, u->veerTicks,
+		u->crowd, u->avoidPick, u->patrolMode, u->patrolStep, u->wallTicks, u->wallMemory, u->wallSide,
+	};
+	for (size_t i = 0; i < sizeof(scalars) / sizeof(scalars[0]); ++i)
+		h = ww_HI(h, scalars[i]);
+	// Its path and order points.
+	h = ww_HI(ww_HI(ww_HI(ww_HI(ww_H(h, p->sectorMask), p->cornerCount), p->cornerIndex), p->orderCount), p->orderIndex);
+	for (uint32_t k = 0; k < p->cornerCount && k < WW_MAX_PATH_POINTS; ++k)
+		h = ww_HF(ww_HF(h, p->corners[k].x), p->corners[k].y);
+	for (uint32_t k = 0; k < p->orderCount && k < WW_MAX_ORDER_POINTS; ++k)
+		h = ww_HF(ww_HF(h, p->orderX[k]), p->orderY[k]);
+	return h;
+}
+
+static uint64_t ww_HashGroup(uint64_t h, const wwGroup* g)
+{
+	const double values[] = {
+		g->anchorX, g->anchorY, g->facing, g->targetFacing, g->goalX, g->goalY, g->speed, g->spacing,
+		g->turnRate, g->reformX, g->reformY, g->reformFacing, g->width,
+	};
+	for (size_t i = 0; i < sizeof(values) / sizeof(values[0]); ++i)
+		h = ww_HF(h, values[i]);
+	const int64_t scalars[] = {
+		(int64_t)g->brokenTick, g->cornerCount, g->cornerIndex, g->narrowCorner, g->memberCount, g->firstSlot,
+		g->slotCount, g->breakCount, g->shape, g->jamTicks, g->settled, g->mode, g->pathPending,
+	};
+	for (size_t i = 0; i < sizeof(scalars) / sizeof(scalars[0]); ++i)
+		h = ww_HI(h, scalars[i]);
+	for (uint32_t k = 0; k < g->cornerCount && k < WW_MAX_PATH_POINTS; ++k)
+		h = ww_HF(ww_HF(h, g->cornerX[k]), g->cornerY[k]);
+	return h;
+}
+
+static uint64_t ww_HashCollision(uint64_t h, const wwCollision* c)
+{
+	h = ww_HF(ww_HF(ww_HF(ww_HF(h, c->getToX), c->getToY), c->dirX), c->dirY);
+	const int64_t scalars[] = {
+		(int64_t)c->expireTick, c->a, c->b, c->orderA, c->orderB, c->ticksAhead, c->state, c->coop,
+		c->immediate, c->actorIsB, c->hardInevitable, c->seen,
+	};
+	for (size_t i = 0; i < sizeof(scalars) / sizeof(scalars[0]); ++i)
+		h = ww_HI(h, scalars[i]);
 	return h;
 }
 
@@ -870,13 +955,34 @@ uint64_t wwWorld_Hash(const wwContext* context, wwWorldId id)
 	const wwWorld* w = ww_GetWorld(context, id);
 	if (w == NULL)
 		return 0;
-	wwSection sections[8];
-	wwWorldScalars scalars;
-	uint32_t n = ww_Sections(w, &scalars, sections);
+	const wwWorldScalars* s = &w->s;
 	uint64_t h = WW_FNV_OFFSET;
-	for (uint32_t i = 0; i < n; ++i)
-		h = ww_Fnv(h, sections[i].data, sections[i].size);
-	return ww_HashRequests(w, h, NULL);
+	h = ww_H(ww_H(ww_H(h, s->tick), s->repaths), s->random);
+	h = ww_HI(ww_HI(ww_HI(ww_HI(ww_HI(ww_HI(h, s->unitCount), s->groupCount), s->collisionCount), s->requestCount), s->slotOffsetCount), s->freeUnit);
+	for (uint32_t i = 0; i < s->unitCount; ++i)
+	{
+		const wwUnit* u = w->units + i;
+		h = ww_HI(ww_HI(h, u->alive), u->generation);
+		h = u->alive ? ww_HashUnit(h, u, w->paths + i) : ww_HI(h, w->nextFree[i]);
+	}
+	for (uint32_t i = 0; i < s->groupCount; ++i)
+	{
+		const wwGroup* g = w->groups + i;
+		h = ww_HI(ww_HI(h, g->alive), g->generation);
+		if (g->alive)
+			h = ww_HashGroup(h, g);
+	}
+	for (uint32_t i = 0; i < s->slotOffsetCount; ++i)
+		h = ww_HF(ww_HF(h, w->slotOffsets[i].x), w->slotOffsets[i].y);
+	for (uint32_t i = 0; i < s->collisionCount; ++i)
+		h = ww_HashCollision(h, w->collisions + i);
+	// Requests are a ring: in queue order.
+	for (uint32_t i = 0; i < s->requestCount; ++i)
+	{
+		const wwPathRequest* r = w->requests + (s->requestHead + i) % w->requestCapacity;
+		h = ww_HI(ww_HI(h, r->unit), r->serial);
+	}
+	return h;
 }
 
 _Static_assert(sizeof(wwUnit) == 512, "wwUnit: keep the record a whole number of cache lines");
@@ -935,7 +1041,7 @@ size_t wwWorld_Snapshot(const wwContext* context, wwWorldId id, void* bytes, siz
 			memcpy(p + at, sections[i].data, sections[i].size);
 		at += sections[i].size;
 	}
-	ww_HashRequests(w, 0, p + at);
+	ww_WriteRequests(w, p + at);
 	at += sizeof(wwPathRequest) * w->s.requestCount;
 	uint64_t h = ww_Fnv(WW_FNV_OFFSET, p, at);
 	memcpy(p + at, &h, 8);

@@ -1,8 +1,9 @@
 // Private world declarations: the unit, group, collision and path-request records.
 //
 // Every record is plain data with fixed-size fields and explicit padding, stored in
-// flat arrays indexed by slot: the snapshot is those arrays' bytes, the hash runs
-// over the same bytes, and iteration is always in slot order (deterministic).
+// flat arrays indexed by slot: the snapshot is those arrays' bytes, and iteration is
+// always in slot order (deterministic). The state hash (wwWorld_Hash, world.c) reads
+// the fields one by one: a field added here must be added there and to docs/core.md.
 #pragma once
 
 #include "core.h"
@@ -167,7 +168,7 @@ typedef struct wwNavGraph
 	uint32_t stamp;
 } wwNavGraph;
 
-// The fields that the hash and the snapshot cover are the arrays below plus `scalars`.
+// The snapshot covers the arrays below plus `scalars`; the hash, their fields (world.c).
 typedef struct wwWorldScalars
 {
 	uint64_t tick;

@@ -6,7 +6,9 @@
 #include "ww/world.h"
 
 #define WW_DETERMINISM_TICKS 1200
-#define WW_DETERMINISM_HASH 0xbc63e06729811068ull
+// The state hash after WW_DETERMINISM_TICKS, field by field (wwWorld_Hash): a record layout
+// change keeps it; only a change in what the simulation does moves it.
+#define WW_DETERMINISM_HASH 0x346afba7c0591df6ull
 
 // Adds the units to a world (level: wwRectsTwoRoomsDoor(4)); `variant` 0 = full scenario.
 void wwWorld_SetupDeterminism(wwContext* context, wwWorldId world, int variant);

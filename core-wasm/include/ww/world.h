@@ -319,7 +319,8 @@ uint32_t wwWorld_GetCollisions(const wwContext* context, wwWorldId world, wwColl
 uint32_t wwWorld_GetUnitCount(const wwContext* context, wwWorldId world);
 wwWorldCounters wwWorld_GetCounters(const wwContext* context, wwWorldId world);
 
-/// 64-bit FNV-1a over the whole simulation state in creation order (0 for an invalid id).
+/// 64-bit FNV-1a over the simulation state, field by field in slot order, so a record layout
+/// change keeps it (the fields: docs/core.md); 0 for an invalid id.
 uint64_t wwWorld_Hash(const wwContext* context, wwWorldId world);
 
 /// Snapshot size in bytes (0 for an invalid id).
