@@ -110,7 +110,7 @@ for (const [group, items] of groups) {
   lines.push(`export const ${group} = {`);
   for (const n of items) lines.push(`  ${n.name}: ${n.value},`);
   lines.push("} as const;");
-  if (group !== "Limits") lines.push(`export type ${group} = (typeof ${group})[keyof typeof ${group}];`);
+  if (group !== "Limits" && group !== "Strides") lines.push(`export type ${group} = (typeof ${group})[keyof typeof ${group}];`);
   lines.push("");
 }
 lines.push('export type FieldType = "f64" | "i32" | "u32" | "u16";');

@@ -24,6 +24,30 @@ typedef uint32_t UNITDEF;
 typedef uint32_t GROUPDEF;
 typedef uint32_t RECORDS;
 
+// The glue's output records: the index of each number in a record, and the record's
+// length (scripts/gen_abi.c gives them to TypeScript as StateField, CollisionField,
+// CounterField and InfoField).
+enum wwAbiStateField // f64 per unit, ww_world_get_states
+{
+	WW_STATE_X, WW_STATE_Y, WW_STATE_HEADING, WW_STATE_SPEED, WW_STATE_STATE, WW_STATE_SECTOR, WW_STATE_FLAGS,
+	WW_STATE_HANDLE, WW_STATE_STRIDE
+};
+enum wwAbiCollisionField // i32 per record, ww_world_get_collisions
+{
+	WW_COLLISION_A, WW_COLLISION_B, WW_COLLISION_STATE, WW_COLLISION_COOPERATION, WW_COLLISION_IMMEDIATE,
+	WW_COLLISION_TICKS_AHEAD, WW_COLLISION_STRIDE
+};
+enum wwAbiCounterField // f64, ww_world_counters
+{
+	WW_COUNTER_TICK, WW_COUNTER_UNITS, WW_COUNTER_PATHS_SOLVED, WW_COUNTER_PATHS_QUEUED, WW_COUNTER_COLLISIONS,
+	WW_COUNTER_BLOCKED_MOVES, WW_COUNTER_REPATHS, WW_COUNTER_WORST_OVERLAP, WW_COUNTER_STRIDE
+};
+enum wwAbiInfoField // f64, ww_unit_get_info
+{
+	WW_INFO_ORDER_KIND, WW_INFO_ORDER_INDEX, WW_INFO_ORDER_COUNT, WW_INFO_CORNERS_LEFT, WW_INFO_GROUP,
+	WW_INFO_GROUP_INDEX, WW_INFO_SLOT_X, WW_INFO_SLOT_Y, WW_INFO_STRIDE
+};
+
 #ifdef __wasm__
 #define WW_PTR(p) ((void*)(uintptr_t)(p))
 #define WW_ABI_EXPORT(name) __attribute__((export_name(#name)))

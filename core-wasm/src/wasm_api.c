@@ -422,8 +422,15 @@ uint32_t ww_world_get_states(uint32_t world, uint32_t outPtr, uint32_t capacity)
 	for (uint32_t i = 0; i < n; ++i, ++written)
 	{
 		const wwUnitStateRecord* s = all + i;
-		double out[8] = { s->position.x, s->position.y, s->heading, s->speed, (double)s->state, (double)s->sector,
-						  (double)s->flags, (double)(((uint32_t)s->id.generation << 16) | s->id.index1) };
+		double out[WW_STATE_STRIDE];
+		out[WW_STATE_X] = s->position.x;
+		out[WW_STATE_Y] = s->position.y;
+		out[WW_STATE_HEADING] = s->heading;
+		out[WW_STATE_SPEED] = s->speed;
+		out[WW_STATE_STATE] = (double)s->state;
+		out[WW_STATE_SECTOR] = (double)s->sector;
+		out[WW_STATE_FLAGS] = (double)s->flags;
+		out[WW_STATE_HANDLE] = (double)(((uint32_t)s->id.generation << 16) | s->id.index1);
 		memcpy((uint8_t*)WW_PTR(outPtr) + sizeof(out) * i, out, sizeof(out));
 	}
 	free(all);
@@ -441,9 +448,13 @@ uint32_t ww_world_get_collisions(uint32_t world, uint32_t outPtr, uint32_t capac
 	for (uint32_t i = 0; i < n; ++i)
 	{
 		const wwCollisionRecord* c = all + i;
-		int32_t out[6] = { (int32_t)(((uint32_t)c->a.generation << 16) | c->a.index1),
-						   (int32_t)(((uint32_t)c->b.generation << 16) | c->b.index1),
-						   (int32_t)c->state, (int32_t)c->cooperation, c->immediate ? 1 : 0, c->ticksAhead };
+		int32_t out[WW_COLLISION_STRIDE];
+		out[WW_COLLISION_A] = (int32_t)(((uint32_t)c->a.generation << 16) | c->a.index1);
+		out[WW_COLLISION_B] = (int32_t)(((uint32_t)c->b.generation << 16) | c->b.index1);
+		out[WW_COLLISION_STATE] = (int32_t)c->state;
+		out[WW_COLLISION_COOPERATION] = (int32_t)c->cooperation;
+		out[WW_COLLISION_IMMEDIATE] = c->immediate ? 1 : 0;
+		out[WW_COLLISION_TICKS_AHEAD] = c->ticksAhead;
 		memcpy((uint8_t*)WW_PTR(outPtr) + sizeof(out) * i, out, sizeof(out));
 	}
 	free(all);
@@ -455,8 +466,15 @@ void ww_world_counters(uint32_t world, uint32_t outPtr)
 	if (outPtr == 0)
 		return;
 	wwWorldCounters c = wwWorld_GetCounters(g_context, ww_WorldOf(world));
-	double out[8] = { (double)c.tick, c.unitCount, c.pathsSolved, c.pathsQueued, c.collisionCount, c.blockedMoves,
-					  (double)c.repaths, c.worstOverlap };
+	double out[WW_COUNTER_STRIDE];
+	out[WW_COUNTER_TICK] = (double)c.tick;
+	out[WW_COUNTER_UNITS] = c.unitCount;
+	out[WW_COUNTER_PATHS_SOLVED] = c.pathsSolved;
+	out[WW_COUNTER_PATHS_QUEUED] = c.pathsQueued;
+	out[WW_COUNTER_COLLISIONS] = c.collisionCount;
+	out[WW_COUNTER_BLOCKED_MOVES] = c.blockedMoves;
+	out[WW_COUNTER_REPATHS] = (double)c.repaths;
+	out[WW_COUNTER_WORST_OVERLAP] = c.worstOverlap;
 	memcpy(WW_PTR(outPtr), out, sizeof(out));
 }
 
@@ -534,9 +552,15 @@ int32_t ww_unit_get_info(uint32_t world, uint32_t unit, uint32_t outPtr)
 	if (outPtr == 0 || !wwUnit_GetInfo(g_context, ww_UnitOf(world, unit), &info))
 		return 0;
 	double nan = __builtin_nan("");
-	double out[8] = { info.orderKind, info.orderIndex, info.orderCount, info.cornersLeft,
-					  (double)(((uint32_t)info.group.generation << 16) | info.group.index1), info.groupIndex,
-					  info.hasSlot ? info.slot.x : nan, info.hasSlot ? info.slot.y : nan };
+	double out[WW_INFO_STRIDE];
+	out[WW_INFO_ORDER_KIND] = info.orderKind;
+	out[WW_INFO_ORDER_INDEX] = info.orderIndex;
+	out[WW_INFO_ORDER_COUNT] = info.orderCount;
+	out[WW_INFO_CORNERS_LEFT] = info.cornersLeft;
+	out[WW_INFO_GROUP] = (double)(((uint32_t)info.group.generation << 16) | info.group.index1);
+	out[WW_INFO_GROUP_INDEX] = info.groupIndex;
+	out[WW_INFO_SLOT_X] = info.hasSlot ? info.slot.x : nan;
+	out[WW_INFO_SLOT_Y] = info.hasSlot ? info.slot.y : nan;
 	memcpy(WW_PTR(outPtr), out, sizeof(out));
 	return 1;
 }

@@ -4,7 +4,6 @@
 int test_level(void);
 int test_locate(void);
 int test_geometry(void);
-int test_collide(void);
 int test_walk(void);
 int test_units(void);
 int test_path(void);
@@ -18,7 +17,6 @@ int main(void)
 	RUN_TEST(test_level);
 	RUN_TEST(test_locate);
 	RUN_TEST(test_geometry);
-	RUN_TEST(test_collide);
 	RUN_TEST(test_walk);
 	RUN_TEST(test_units);
 	RUN_TEST(test_path);

@@ -110,14 +110,15 @@ function worstOverlap(s: Scenario, xs: Float64Array, ys: Float64Array): number {
 }
 
 /** Writes fields over the default def the core wrote at ptr (ww_*_def_default), at the generated offsets. */
-function writeDef<F extends string>(ptr: number, layout: StructLayout<F>, values: Record<F, number>): void {
+function writeDef<F extends string>(ptr: number, layout: StructLayout<F>, values: Partial<Record<F, number>>): void {
   const view = new DataView(memory.buffer, ptr, layout.size);
   for (const name of Object.keys(values) as F[]) {
     const { offset, type } = layout.fields[name];
-    if (type === "f64") view.setFloat64(offset, values[name], true);
-    else if (type === "i32") view.setInt32(offset, values[name], true);
-    else if (type === "u32") view.setUint32(offset, values[name], true);
-    else view.setUint16(offset, values[name], true);
+    const value = values[name]!;
+    if (type === "f64") view.setFloat64(offset, value, true);
+    else if (type === "i32") view.setInt32(offset, value, true);
+    else if (type === "u32") view.setUint32(offset, value, true);
+    else view.setUint16(offset, value, true);
   }
 }
 

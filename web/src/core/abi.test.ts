@@ -63,6 +63,8 @@ describe("definitions cross as the core's structs", () => {
         edges: [],
         sectors: [{ polygons: [{ outer: [0, 1, 2, 3], holes: [] }], floor: 0, ceiling: 128, light: 160, floorMaterial: "#404040", ceilingMaterial: "#202020" }],
         things: [],
+        scripts: [],
+        moves: [],
       }),
     );
     return CoreWorld.create(core, level)!;

@@ -4,19 +4,17 @@
 // at the offsets generated from the C headers (abi.generated.ts). Nothing outside
 // web/src/core/ calls the raw exports; sim/simulation.ts drives the world through this.
 
-import { GroupDefLayout, Limits, UnitDefLayout, type FieldType, type GroupDefFields, type StructLayout, type UnitDefFields } from "./abi.generated";
+import { CounterField, GroupDefLayout, InfoField, Limits, Strides, UnitDefLayout, type FieldType, type GroupDefFields, type StructLayout, type UnitDefFields } from "./abi.generated";
 import type { Core, CoreLevel } from "./core";
 
+export { CollisionField, StateField } from "./abi.generated";
 export { CollisionState, Cooperation, FormationShape, PatrolMode, RestoreError, UnitFlag, UnitState, Limits, UnitDefDefaults, GroupDefDefaults } from "./abi.generated";
 export type { UnitDefFields, GroupDefFields } from "./abi.generated";
 
-/** Numbers per unit in `states()` (ww_world_get_states): x, y, heading, speed, state, sector, flags, handle. */
-export const STATE_STRIDE = 8;
-export const StateField = { X: 0, Y: 1, Heading: 2, Speed: 3, State: 4, Sector: 5, Flags: 6, Handle: 7 } as const;
-
-/** Numbers per record in `collisions()` (ww_world_get_collisions). */
-export const COLLISION_STRIDE = 6;
-export const CollisionField = { A: 0, B: 1, State: 2, Cooperation: 3, Immediate: 4, TicksAhead: 5 } as const;
+/** Numbers per unit in `states()` (ww_world_get_states): x, y, heading, speed, state, sector, flags, handle (StateField). */
+export const STATE_STRIDE = Strides.state;
+/** Numbers per record in `collisions()` (ww_world_get_collisions; CollisionField). */
+export const COLLISION_STRIDE = Strides.collision;
 
 /** A unit's definition: wwUnitDef's fields (radians, map units, seconds), plus its group's handle (0 none). */
 export type UnitDef = Omit<UnitDefFields, "groupIndex1" | "groupGeneration"> & { group: number };
@@ -208,10 +206,20 @@ export class CoreWorld {
   }
 
   counters(): WorldCounters {
-    const ptr = this.core.scratch(64);
+    const ptr = this.core.scratch(Strides.counter * 8);
     this.e.ww_world_counters(this.handle, ptr);
-    const v = new Float64Array(this.e.memory.buffer, ptr, 8);
-    return { tick: v[0], units: v[1], pathsSolved: v[2], pathsQueued: v[3], collisions: v[4], blockedMoves: v[5], repaths: v[6], worstOverlap: v[7] };
+    const v = new Float64Array(this.e.memory.buffer, ptr, Strides.counter);
+    const F = CounterField;
+    return {
+      tick: v[F.Tick],
+      units: v[F.Units],
+      pathsSolved: v[F.PathsSolved],
+      pathsQueued: v[F.PathsQueued],
+      collisions: v[F.Collisions],
+      blockedMoves: v[F.BlockedMoves],
+      repaths: v[F.Repaths],
+      worstOverlap: v[F.WorstOverlap],
+    };
   }
 
   /** The unit's path corners not yet reached, x y pairs, the next one first. */
@@ -226,17 +234,18 @@ export class CoreWorld {
 
   /** What the unit is doing beyond its state record; undefined when it is not alive. */
   unitInfo(unit: number): UnitInfo | undefined {
-    const ptr = this.core.scratch(64);
+    const ptr = this.core.scratch(Strides.info * 8);
     if (!this.e.ww_unit_get_info(this.handle, unit, ptr)) return undefined;
-    const v = new Float64Array(this.e.memory.buffer, ptr, 8);
+    const v = new Float64Array(this.e.memory.buffer, ptr, Strides.info);
+    const F = InfoField;
     return {
-      orderKind: ORDER_KINDS[v[0]] ?? "none",
-      orderIndex: v[1],
-      orderCount: v[2],
-      cornersLeft: v[3],
-      group: v[4],
-      groupIndex: v[5],
-      slot: Number.isNaN(v[6]) ? null : { x: v[6], y: v[7] },
+      orderKind: ORDER_KINDS[v[F.OrderKind]] ?? "none",
+      orderIndex: v[F.OrderIndex],
+      orderCount: v[F.OrderCount],
+      cornersLeft: v[F.CornersLeft],
+      group: v[F.Group],
+      groupIndex: v[F.GroupIndex],
+      slot: Number.isNaN(v[F.SlotX]) ? null : { x: v[F.SlotX], y: v[F.SlotY] },
     };
   }
 
