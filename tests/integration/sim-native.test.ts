@@ -69,6 +69,31 @@ describe("native scenario runner", () => {
     expect(native(short.file)).not.toBe(`hash ${long.hash}`);
   });
 
+  it("live edits (unit fields, orders, removal, formation, an edited level) replay natively to the wasm hash", async () => {
+    const { document } = loadLevel(readFileSync(join(levelsDir, "doorway.json"), "utf8"));
+    const doc = document!;
+    const recorder = new ScenarioRecorder(await loadCoreNode());
+    const simulation = Simulation.create(recorder.core, doc, { seed: 2 });
+    simulation.step(120);
+    const units = simulation.unitCount;
+    expect(units).toBeGreaterThan(2);
+    const first = doc.things[simulation.unitThings[0]];
+    simulation.setUnitFields(0, { ...first, unit: { ...first.unit, maxSpeed: 60 } });
+    simulation.giveOrder(1, { kind: "hold" });
+    simulation.removeUnit(units - 1);
+    const group = doc.groups?.[0];
+    if (group) simulation.setGroupFormation({ ...group, formation: { shape: "line", spacing: 40 } });
+    simulation.setLevel({ ...doc, sectors: doc.sectors.map((sector) => ({ ...sector, light: Math.min(255, sector.light + 1) })) });
+    simulation.step(240);
+    const file = join(work, "live-edits.scenario");
+    writeFileSync(file, recorder.text());
+    const hash = simulation.hash();
+    simulation.destroy();
+    const text = readFileSync(file, "utf8");
+    for (const call of ["ww_unit_set_def", "ww_unit_hold", "ww_world_destroy_unit", "ww_world_set_level"]) expect(text).toContain(` ${call} `);
+    expect(native(file)).toBe(`hash ${hash}`);
+  });
+
   it("refuses a damaged scenario with the line and the reason", async () => {
     const { file } = await record("doorway.json", 10, 0);
     const lines = readFileSync(file, "utf8").split("\n");
