@@ -13,6 +13,7 @@ SRC := src/base.c src/level.c src/grid.c src/patch.c src/locate.c src/geometry.c
 WASM_SRC := $(SRC) src/wasm_api.c
 TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_walk.c test/test_units.c test/test_path.c test/test_world.c test/test_preview.c test/test_group.c test/test_patch.c test/scenes.c test/unit_scenes.c test/world_scenario.c
 HEADERS := $(wildcard include/ww/*.h) src/core.h src/world_core.h src/wasm_abi.def src/wasm_abi.h test/scenes.h test/test_macros.h test/unit_scenes.h test/unit_fixture.h test/world_scenario.h
+ABI_OUT := $(BUILD)/abi.json $(BUILD)/abi_replay.h ../web/src/core/abi.generated.ts
 STAMP := $(shell cat $(SRC) src/wasm_api.c src/wasm_abi.def include/ww/*.h | sha256sum | cut -c1-12)
 
 COMMON := -std=c11 -Iinclude -ffp-contract=off -DWW_BUILD_STAMP='"$(STAMP)"'
@@ -27,16 +28,16 @@ all: wasm test bench
 $(BUILD):
 	mkdir -p $(BUILD)
 
-wasm: $(BUILD)/core.wasm abi check-wasm
+wasm: $(BUILD)/core.wasm $(ABI_OUT) check-wasm
 
-abi: $(BUILD)/abi.json
+abi: $(ABI_OUT)
 
 # The generator runs in core.wasm's target, so the struct layouts it prints are the core's.
 $(BUILD)/gen_abi.wasm: scripts/gen_abi.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) --target=wasm32-wasi --sysroot=/usr -O1 $(COMMON) $(WARN) -Isrc scripts/gen_abi.c $(SRC) -o $@
 
-# Also writes $(BUILD)/abi_replay.h and ../web/src/core/abi.generated.ts.
-$(BUILD)/abi.json: $(BUILD)/gen_abi.wasm scripts/gen-abi.mjs
+# One run writes all three (a missing one, e.g. after a clean checkout, makes them again).
+$(ABI_OUT) &: $(BUILD)/gen_abi.wasm scripts/gen-abi.mjs
 	node --no-warnings scripts/gen-abi.mjs $(BUILD)/gen_abi.wasm $(BUILD)
 
 $(BUILD)/core.wasm: $(WASM_SRC) $(HEADERS) | $(BUILD)
@@ -67,7 +68,7 @@ $(BUILD)/bench_units: bench/bench_units.c test/scenes.c test/unit_scenes.c test/
 
 # Replays a scenario (the core calls a Simulation made in wasm) natively through the same
 # glue (src/wasm_api.c) and prints the hash.
-$(BUILD)/run_scenario: bench/run_scenario.c src/wasm_api.c $(BUILD)/abi.json $(SRC) $(HEADERS) | $(BUILD)
+$(BUILD)/run_scenario: bench/run_scenario.c src/wasm_api.c $(BUILD)/abi_replay.h $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O2 $(COMMON) $(WARN) -Isrc -I$(BUILD) bench/run_scenario.c src/wasm_api.c $(SRC) -lm -o $@
 
 $(BUILD)/bench_locate: bench/bench_locate.c test/scenes.c $(SRC) $(HEADERS) | $(BUILD)
@@ -84,7 +85,7 @@ fuzz-smoke: $(BUILD)/fuzz_level $(BUILD)/test_native
 	./$(BUILD)/fuzz_level -max_total_time=20 -max_len=8192 -print_final_stats=1 $(BUILD)/fuzz_work $(BUILD)/fuzz_corpus
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) ../web/src/core/abi.generated.ts
 
 # Native and wasm must give the same sector for every point (checksums compared).
 check-determinism: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/core.wasm $(BUILD)/abi.json
