@@ -153,9 +153,10 @@ typedef struct wwGroupDef
 	double spacing;         ///< distance between neighbouring slots, map units (default 48)
 	double turnRate;        ///< how fast the formation wheels, radians per second (default pi / 2)
 	double facing;          ///< initial facing, radians (default 0)
-	/// Custom slot offsets (x forward, y left of the facing), map units; count <= WW_MAX_FORMATION_SLOTS.
+	uint32_t slotCount;     ///< custom slots, <= WW_MAX_FORMATION_SLOTS (default 0)
+	/// Custom slot offsets (x forward, y left of the facing), map units. Last, so the other
+	/// fields sit at the same offsets in wasm32 and on 64-bit hosts (the scenario replay).
 	const wwVec2* slots;
-	uint32_t slotCount;
 } wwGroupDef;
 
 /// One unit's state after a step.
@@ -318,7 +319,8 @@ uint32_t wwWorld_GetCollisions(const wwContext* context, wwWorldId world, wwColl
 uint32_t wwWorld_GetUnitCount(const wwContext* context, wwWorldId world);
 wwWorldCounters wwWorld_GetCounters(const wwContext* context, wwWorldId world);
 
-/// 64-bit FNV-1a over the whole simulation state in creation order (0 for an invalid id).
+/// 64-bit FNV-1a over the simulation state, field by field in slot order, so a record layout
+/// change keeps it (the fields: docs/core.md); 0 for an invalid id.
 uint64_t wwWorld_Hash(const wwContext* context, wwWorldId world);
 
 /// Snapshot size in bytes (0 for an invalid id).
