@@ -2,7 +2,7 @@
 
 export * from "./types";
 export { sameLoops, sameVertices } from "./compare";
-export { revalidateProperties, validateLevel, validateGeometry, type ValidationResult } from "./validate";
+export { revalidateProperties, validateLevel, validateGeometry, VALIDATION_WORK_BUDGET, type ValidationOptions, type ValidationResult } from "./validate";
 export { hasErrors, PROBLEM_SEVERITY, PROBLEMS_PER_CODE } from "./problems";
 export {
   derivePortals,

@@ -32,6 +32,7 @@ export const PROBLEM_SEVERITY: Readonly<Record<ProblemCode, Severity>> = {
   "duplicate-edge-record": "error",
   "duplicate-group-id": "error",
   "unit-field-ignored": "warning",
+  "too-complex": "error",
 };
 
 /** How many problems of one code are reported before a summary replaces the rest. */
@@ -45,6 +46,8 @@ export function hasErrors(problems: readonly Problem[]): boolean {
 export class ProblemReport {
   private readonly kept: Problem[] = [];
   private readonly counts = new Map<ProblemCode, number>();
+  /** Codes whose collection stopped before every instance was found (see truncate). */
+  private readonly truncated = new Set<ProblemCode>();
   private errors = 0;
 
   add(code: ProblemCode, path: string, message: string, at?: { x: number; y: number }): void {
@@ -58,6 +61,15 @@ export class ProblemReport {
     this.kept.push(problem);
   }
 
+  /**
+   * Says that more problems of `code` exist than were collected: a check
+   * stopped looking once it had found PROBLEMS_PER_CODE of them, so the
+   * summary gives no total. `code` must already have at least one problem.
+   */
+  truncate(code: ProblemCode): void {
+    this.truncated.add(code);
+  }
+
   get errorCount(): number {
     return this.errors;
   }
@@ -66,6 +78,15 @@ export class ProblemReport {
   finish(): Problem[] {
     const problems = this.kept.slice();
     for (const [code, count] of this.counts) {
+      if (this.truncated.has(code)) {
+        problems.push({
+          code,
+          severity: PROBLEM_SEVERITY[code],
+          path: "$",
+          message: `More "${code}" problems not listed: the check stops collecting them after ${Math.min(count, PROBLEMS_PER_CODE)}; fix the ones above and validate again.`,
+        });
+        continue;
+      }
       if (count <= PROBLEMS_PER_CODE) continue;
       const more = count - PROBLEMS_PER_CODE;
       problems.push({

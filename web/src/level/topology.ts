@@ -50,17 +50,23 @@ export function edgeKey(a: number, b: number): number {
   return a < b ? a * KEY_SCALE + b : b * KEY_SCALE + a;
 }
 
+/** Buckets with more entries than this are sorted, so a lookup is a binary search. */
+const SORTED_BUCKET = 8;
+const ENTRY_SCALE = 2 ** 23;
+
 /**
  * Entries (vertex pairs) findable by unordered pair without hashing: they are
- * bucketed by their smaller vertex (a counting sort), and a vertex touches only
- * a few edges, so a lookup scans a handful of entries and allocates nothing.
+ * bucketed by their smaller vertex (a counting sort). Most vertices touch a
+ * few edges and a lookup scans a handful of entries; a bucket with more
+ * (a vertex shared by a fan of many sectors) is sorted by (larger vertex,
+ * entry), so a lookup is O(log degree) and nothing is quadratic in a degree.
  */
 export class PairIndex {
   private readonly start: Int32Array;
   private readonly larger: Int32Array;
   private readonly entries: Int32Array;
 
-  /** Entry i is the pair {from[i], to[i]}; every vertex index is < vertexCount. */
+  /** Entry i is the pair {from[i], to[i]}; every vertex index is < vertexCount (< 2^20), entries < 2^23. */
   constructor(vertexCount: number, from: ArrayLike<number>, to: ArrayLike<number>) {
     const count = from.length;
     const start = (this.start = new Int32Array(vertexCount + 1));
@@ -75,12 +81,38 @@ export class PairIndex {
       larger[slot] = a < b ? b : a;
       entries[slot] = i;
     }
+    for (let v = 0; v < vertexCount; v++) {
+      const low = start[v], high = start[v + 1];
+      if (high - low <= SORTED_BUCKET) continue;
+      // (larger, entry) packed exactly in a double: < 2^20 * 2^23.
+      const keys = new Float64Array(high - low);
+      for (let s = low; s < high; s++) keys[s - low] = larger[s] * ENTRY_SCALE + entries[s];
+      keys.sort();
+      for (let s = low; s < high; s++) {
+        const key = keys[s - low];
+        larger[s] = Math.floor(key / ENTRY_SCALE);
+        entries[s] = key - larger[s] * ENTRY_SCALE;
+      }
+    }
   }
 
   /** The smallest entry greater than `after` with the pair {a, b}, or -1. */
   find(a: number, b: number, after = -1): number {
     const low = a < b ? a : b, high = a < b ? b : a;
-    for (let slot = this.start[low], end = this.start[low + 1]; slot < end; slot++) {
+    let slot = this.start[low];
+    const end = this.start[low + 1];
+    if (end - slot > SORTED_BUCKET) {
+      // First slot at or past (high, after + 1).
+      let top = end;
+      while (slot < top) {
+        const mid = (slot + top) >> 1;
+        const l = this.larger[mid];
+        if (l < high || (l === high && this.entries[mid] <= after)) slot = mid + 1;
+        else top = mid;
+      }
+      return slot < end && this.larger[slot] === high ? this.entries[slot] : -1;
+    }
+    for (; slot < end; slot++) {
       if (this.larger[slot] === high && this.entries[slot] > after) return this.entries[slot];
     }
     return -1;

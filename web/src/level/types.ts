@@ -256,4 +256,5 @@ export type ProblemCode =
   | "unused-edge-record"
   | "duplicate-edge-record"
   | "duplicate-group-id"
-  | "unit-field-ignored";
+  | "unit-field-ignored"
+  | "too-complex";

@@ -313,7 +313,8 @@ describe("geometric problems", () => {
     // Sector 2 overlaps both rooms, once each.
     expect(problems).toHaveLength(2);
     expect(problems.map((p) => p.message).join(" ")).toMatch(/Sectors 0 and 2 overlap/);
-    expect(problems[0].at).toEqual({ x: 256, y: 200 });
+    // Sector 2's edges cross room 0's at (256, 200) and (200, 256); either is reported.
+    expect([JSON.stringify({ x: 256, y: 200 }), JSON.stringify({ x: 200, y: 256 })]).toContain(JSON.stringify(problems[0].at));
   });
 
   it("overlapping-sectors (one inside another, no crossing)", () => {

@@ -23,6 +23,7 @@ import { FieldReader, INT32_MAX, INT32_MIN, UINT32_MAX, describe, isObject, read
 import { GroupIndex, readGroups, readUnitFields } from "./validate-units";
 import { sameLoops, sameVertices } from "./compare";
 import { checkGeometry, checkHeights } from "./validate-geometry";
+import { WorkBudget } from "./sweep";
 
 export { hasErrors } from "./problems";
 export { derivePortals } from "./topology";
@@ -34,21 +35,36 @@ export interface ValidationResult {
 }
 
 /**
+ * The default work budget of one validation, in elementary steps of the plane
+ * sweep (tree descents, rotations, neighbour checks). The sweep takes about
+ * 40 steps per loop edge on real maps and at most about 100 on any shape, and
+ * a document under the 8 MiB cap has at most about 1.2 million distinct loop
+ * edges, so a level that runs out of it is far beyond anything the cap lets
+ * through; it is refused ("too-complex") rather than accepted unchecked.
+ */
+export const VALIDATION_WORK_BUDGET = 400_000_000;
+
+export interface ValidationOptions {
+  /** The work budget in steps (default VALIDATION_WORK_BUDGET); tests shrink it. */
+  workBudget?: number;
+}
+
+/**
  * Validates untrusted JSON as a level document. The document is returned only
  * when no problem is an error; warnings are returned alongside it.
  */
-export function validateLevel(input: unknown): ValidationResult {
+export function validateLevel(input: unknown, options: ValidationOptions = {}): ValidationResult {
   const report = new ProblemReport();
   const document = readDocument(input, report);
-  if (document && report.errorCount === 0) checkGeometry(document, report);
+  if (document && report.errorCount === 0) checkGeometry(document, report, new WorkBudget(options.workBudget ?? VALIDATION_WORK_BUDGET));
   const problems = report.finish();
   return hasErrors(problems) ? { problems } : { document, problems };
 }
 
 /** Geometric validation of a document that is already typed (e.g. after an edit). */
-export function validateGeometry(doc: LevelDocument): Problem[] {
+export function validateGeometry(doc: LevelDocument, options: ValidationOptions = {}): Problem[] {
   const report = new ProblemReport();
-  checkGeometry(doc, report);
+  checkGeometry(doc, report, new WorkBudget(options.workBudget ?? VALIDATION_WORK_BUDGET));
   return report.finish();
 }
 
