@@ -5,6 +5,10 @@ import { pointInPolygon, segmentContact } from "./geometry";
 import { packLevel } from "./pack";
 import type { LevelDocument } from "./types";
 import { derivePortals, validateLevel } from "./validate";
+import { fuzzCase, runFuzzCase } from "./validatorFuzz";
+
+/** The anchor: no input takes longer to validate (these inputs are small, so this only catches a blow-up). */
+const PER_INPUT_MS = 2000;
 
 /** A small deterministic generator (mulberry32), so failures reproduce. */
 function random(seed: number): () => number {
@@ -75,6 +79,23 @@ describe("validator robustness", () => {
       }
     }
     expect(accepted).toBeGreaterThan(20);
+  });
+});
+
+describe("validator fuzz with a time bound per input", () => {
+  // FUZZ_SEED moves the window of seeds; tests/bench/validator.ts runs more, larger ones.
+  it("validates seeded hostile and disturbed levels up to 256 KB, each within the bound", () => {
+    const first = Number(process.env.FUZZ_SEED ?? 1);
+    let valid = 0, invalid = 0;
+    for (let seed = first; seed < first + 80; seed++) {
+      const result = runFuzzCase(fuzzCase(seed, 256 * 1024));
+      expect(result.ms, `seed ${seed} (${result.label}, ${result.bytes} bytes)`).toBeLessThan(PER_INPUT_MS);
+      if (result.valid) valid++;
+      else invalid++;
+    }
+    // Both outcomes are exercised.
+    expect(valid).toBeGreaterThan(5);
+    expect(invalid).toBeGreaterThan(5);
   });
 });
 

@@ -12,7 +12,13 @@
 // vertical segment needs no special case: it runs "left to right" from its
 // lower end, and its left side counts as above it.
 
-import { cross } from "./geometry";
+/**
+ * geometry.ts's cross, repeated here: it is the sweep's inner loop, and a
+ * local function inlines where an imported one may not (module getters).
+ */
+function cross(ax: number, ay: number, bx: number, by: number, cx: number, cy: number): number {
+  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+}
 
 /** Segments a→b with a lexicographically before b, and their endpoints' event numbers. */
 export interface SweepSegments {
@@ -209,7 +215,16 @@ export function sweep(segments: SweepSegments, events: SweepEvents, budget: Work
       started[s] = e + 1;
       insert(s, px, py);
     }
-    const low = below(px, py);
+    // The segment below the block: found down the list from a segment that
+    // started here (cheaper than a descent), or by a descent when none did.
+    let low: number;
+    if (startAt[e + 1] > startAt[e]) {
+      low = prev[starts[startAt[e]]];
+      for (let through = 0; low >= 0 && (started[low] === e + 1 || cross(ax[low], ay[low], bx[low], by[low], px, py) === 0); steps++) {
+        if (started[low] !== e + 1 && ++through > MAX_THROUGH) break;
+        low = prev[low];
+      }
+    } else low = below(px, py);
     let count = 0, through = 0;
     let cur = low >= 0 ? next[low] : head;
     while (cur >= 0) {
