@@ -50,13 +50,18 @@ export class ProblemReport {
   private readonly truncated = new Set<ProblemCode>();
   private errors = 0;
 
-  add(code: ProblemCode, path: string, message: string, at?: { x: number; y: number }): void {
+  /**
+   * Adds a problem. `path` and `message` may be functions, called only when
+   * the problem is kept, so a map with a million problems of one code does
+   * not build a million messages.
+   */
+  add(code: ProblemCode, path: string | (() => string), message: string | (() => string), at?: { x: number; y: number }): void {
     const count = (this.counts.get(code) ?? 0) + 1;
     this.counts.set(code, count);
     const severity = PROBLEM_SEVERITY[code];
     if (severity === "error") this.errors++;
     if (count > PROBLEMS_PER_CODE) return;
-    const problem: Problem = { code, severity, path, message };
+    const problem: Problem = { code, severity, path: typeof path === "string" ? path : path(), message: typeof message === "string" ? message : message() };
     if (at) problem.at = { x: at.x, y: at.y };
     this.kept.push(problem);
   }

@@ -85,8 +85,8 @@ export class WorkBudget {
 /** How many status segments passing through an event point are shown to the caller. */
 const MAX_THROUGH = 64;
 
-/** Runs the sweep, calling `visit` at every event (the visit object is reused). */
-export function sweep(segments: SweepSegments, events: SweepEvents, budget: WorkBudget, visit: (v: SweepVisit) => void): void {
+/** Runs the sweep, calling `visit` at every event (the visit object is reused) until it returns false. */
+export function sweep(segments: SweepSegments, events: SweepEvents, budget: WorkBudget, visit: (v: SweepVisit) => boolean): void {
   const n = segments.count;
   const { ax, ay, bx, by, first, last, rank } = segments;
   // Starts and ends bucketed by event (counting sort).
@@ -246,8 +246,9 @@ export function sweep(segments: SweepSegments, events: SweepEvents, budget: Work
     v.blockCount = count;
     v.below = low;
     v.above = cur;
-    visit(v);
+    const more = visit(v);
     steps += v.endingEnd - v.endingStart;
+    if (!more) break;
     if (steps > 4096) {
       budget.spend(steps, "the sweep");
       steps = 0;

@@ -96,6 +96,36 @@ export class PairIndex {
     }
   }
 
+  /**
+   * For every entry, the smallest entry with the same pair (`first`) and the
+   * next larger one (`next`, -1 after the last): walking all users of every
+   * pair in O(n) instead of a lookup per entry.
+   */
+  chains(): { first: Int32Array; next: Int32Array } {
+    const count = this.entries.length, first = new Int32Array(count), next = new Int32Array(count).fill(-1);
+    const { start, larger, entries } = this;
+    for (let v = 0; v + 1 < start.length; v++) {
+      const low = start[v], high = start[v + 1];
+      for (let s = low; s < high; s++) {
+        const entry = entries[s];
+        first[entry] = entry;
+        if (high - low > SORTED_BUCKET) {
+          // Sorted by (larger, entry): the same pair's entries are adjacent.
+          if (s > low && larger[s - 1] === larger[s]) (first[entry] = first[entries[s - 1]], (next[entries[s - 1]] = entry));
+          continue;
+        }
+        // Small buckets are in entry order: link to the latest earlier entry with this pair.
+        for (let t = s - 1; t >= low; t--) {
+          if (larger[t] !== larger[s]) continue;
+          first[entry] = first[entries[t]];
+          next[entries[t]] = entry;
+          break;
+        }
+      }
+    }
+    return { first, next };
+  }
+
   /** The smallest entry greater than `after` with the pair {a, b}, or -1. */
   find(a: number, b: number, after = -1): number {
     const low = a < b ? a : b, high = a < b ? b : a;

@@ -44,7 +44,7 @@ export function checkGeometry(doc: LevelDocument, report: ProblemReport, budget:
     report.add(
       "too-complex",
       "$",
-      `This level is too complex to check: ${error.stage} took more than the ${budget.limit.toLocaleString("en-US")} steps allowed (${edges.count.toLocaleString("en-US")} loop edges); split it into several smaller levels.`,
+      () => `This level is too complex to check: ${error.stage} took more than the ${budget.limit.toLocaleString("en-US")} steps allowed (${edges.count.toLocaleString("en-US")} loop edges); split it into several smaller levels.`,
     );
     return;
   }
@@ -99,8 +99,8 @@ function checkDuplicateVertices(doc: LevelDocument, report: ProblemReport): Int3
     canonical[index] = earlier;
     report.add(
       "duplicate-vertex",
-      `$.vertices[${index}]`,
-      `Vertex ${index} is at ${place(vertex)}, the same place as vertex ${earlier}; merge the two vertices (an edge between them would have zero length).`,
+      () => `$.vertices[${index}]`,
+      () => `Vertex ${index} is at ${place(vertex)}, the same place as vertex ${earlier}; merge the two vertices (an edge between them would have zero length).`,
       vertex,
     );
   });
@@ -120,15 +120,15 @@ function checkEdgeRecords(doc: LevelDocument, records: PairIndex, report: Proble
     const a = doc.vertices[edge.a];
     const b = doc.vertices[edge.b];
     if (edge.a === edge.b) {
-      report.add("zero-length-edge", `$.edges[${index}]`, `Edge ${index} runs from vertex ${edge.a} to itself, a zero-length edge; delete the record or point "b" at another vertex.`, a);
+      report.add("zero-length-edge", () => `$.edges[${index}]`, () => `Edge ${index} runs from vertex ${edge.a} to itself, a zero-length edge; delete the record or point "b" at another vertex.`, a);
       return;
     }
     if (a.x === b.x && a.y === b.y) {
-      report.add("zero-length-edge", `$.edges[${index}]`, `Edge ${index} joins vertices ${edge.a} and ${edge.b}, which are both at ${place(a)}, a zero-length edge; merge the vertices or delete the record.`, a);
+      report.add("zero-length-edge", () => `$.edges[${index}]`, () => `Edge ${index} joins vertices ${edge.a} and ${edge.b}, which are both at ${place(a)}, a zero-length edge; merge the vertices or delete the record.`, a);
     }
     const earlier = records.find(edge.a, edge.b);
     if (earlier !== index) {
-      report.add("duplicate-edge-record", `$.edges[${index}]`, `Edges ${earlier} and ${index} both describe the edge between vertices ${edge.a} and ${edge.b}; merge them into one record.`, a);
+      report.add("duplicate-edge-record", () => `$.edges[${index}]`, () => `Edges ${earlier} and ${index} both describe the edge between vertices ${edge.a} and ${edge.b}; merge them into one record.`, a);
     }
   });
 }
@@ -138,8 +138,8 @@ function checkUnusedRecords(doc: LevelDocument, edgeIndex: PairIndex, report: Pr
     if (edge.a === edge.b || edgeIndex.find(edge.a, edge.b) >= 0) return;
     report.add(
       "unused-edge-record",
-      `$.edges[${index}]`,
-      `Edge ${index} (vertices ${edge.a}–${edge.b}) lies on no sector loop, so its properties apply to nothing; delete it or add that edge to a sector.`,
+      () => `$.edges[${index}]`,
+      () => `Edge ${index} (vertices ${edge.a}–${edge.b}) lies on no sector loop, so its properties apply to nothing; delete it or add that edge to a sector.`,
       doc.vertices[edge.a],
     );
   });
@@ -150,7 +150,7 @@ function checkUnusedVertices(doc: LevelDocument, loops: LoopRef[], report: Probl
   for (const ref of loops) for (const index of ref.loop) used[index] = 1;
   doc.vertices.forEach((vertex, index) => {
     if (used[index]) return;
-    report.add("unused-vertex", `$.vertices[${index}]`, `Vertex ${index} at ${place(vertex)} is on no sector loop; delete it or use it in a sector.`, vertex);
+    report.add("unused-vertex", () => `$.vertices[${index}]`, () => `Vertex ${index} at ${place(vertex)} is on no sector loop; delete it or use it in a sector.`, vertex);
   });
 }
 
@@ -161,8 +161,8 @@ export function checkHeights(doc: LevelDocument, report: ProblemReport): void {
     const at = sector.polygons[0]?.outer[0];
     report.add(
       "floor-above-ceiling",
-      `$.sectors[${index}].floor`,
-      `Sector ${index}'s floor (${sector.floor}) is above its ceiling (${sector.ceiling}); lower the floor or raise the ceiling (equal heights are fine: a closed door).`,
+      () => `$.sectors[${index}].floor`,
+      () => `Sector ${index}'s floor (${sector.floor}) is above its ceiling (${sector.ceiling}); lower the floor or raise the ceiling (equal heights are fine: a closed door).`,
       at === undefined ? undefined : doc.vertices[at],
     );
   });
@@ -179,8 +179,8 @@ function checkLoopEdges(doc: LevelDocument, loops: LoopRef[], label: (ref: LoopR
     if (n < 3) {
       report.add(
         "loop-too-short",
-        loopPath(ref),
-        `${label(ref)} has ${n === 0 ? "no vertices" : `only ${n} vertex${n === 1 ? "" : "es"}`}; a loop needs at least 3. Add vertices or delete the ${ref.hole < 0 ? "polygon" : "hole"}.`,
+        () => loopPath(ref),
+        () => `${label(ref)} has ${n === 0 ? "no vertices" : `only ${n} vertex${n === 1 ? "" : "es"}`}; a loop needs at least 3. Add vertices or delete the ${ref.hole < 0 ? "polygon" : "hole"}.`,
         n > 0 ? doc.vertices[loop[0]] : undefined,
       );
       return;
@@ -194,13 +194,13 @@ function checkLoopEdges(doc: LevelDocument, loops: LoopRef[], label: (ref: LoopR
       const pb = doc.vertices[b];
       if (a === b) {
         ok = 0;
-        report.add("zero-length-edge", `${loopPath(ref)}[${next}]`, `${label(ref)} repeats vertex ${a} at positions ${k} and ${next}, making a zero-length edge; remove one of them.`, pa);
+        report.add("zero-length-edge", () => `${loopPath(ref)}[${next}]`, () => `${label(ref)} repeats vertex ${a} at positions ${k} and ${next}, making a zero-length edge; remove one of them.`, pa);
       } else if (pa.x === pb.x && pa.y === pb.y) {
         ok = 0;
         report.add(
           "zero-length-edge",
-          `${loopPath(ref)}[${k}]`,
-          `${label(ref)} goes from vertex ${a} to vertex ${b} (positions ${k} and ${next}), which are both at ${place(pa)}, making a zero-length edge; merge the two vertices or remove one from the loop.`,
+          () => `${loopPath(ref)}[${k}]`,
+          () => `${label(ref)} goes from vertex ${a} to vertex ${b} (positions ${k} and ${next}), which are both at ${place(pa)}, making a zero-length edge; merge the two vertices or remove one from the loop.`,
           pa,
         );
       }
@@ -232,31 +232,32 @@ function checkEdgeUse(
     return reversed[edges.loop[e]] ? to : from;
   };
   const position = (e: number) => e - loops[edges.loop[e]].firstEdge;
+  const { first, next } = index.chains();
   for (let e = 0; e < edges.count; e++) {
     const a = canonical ? canonical[edges.from[e]] : edges.from[e];
     const b = canonical ? canonical[edges.to[e]] : edges.to[e];
     // Handle each pair once, at its first user.
-    if (a === b || index.find(a, b) !== e) continue;
-    const second = index.find(a, b, e);
+    if (a === b || first[e] !== e) continue;
+    const second = next[e];
     if (second < 0) continue;
     if (start(second) === start(e)) {
       const ref = loops[edges.loop[second]];
       const k = position(second);
       report.add(
         "edge-same-direction",
-        `${loopPath(ref)}[${k}]`,
-        `${label(ref)} (from position ${k}) and ${label(loops[edges.loop[e]]).replace(/^S/, "s")} both have their interior on the same side of the edge from vertex ${edges.from[second]} to vertex ${edges.to[second]}, so they overlap there; reverse one loop or move one sector off the other.`,
+        () => `${loopPath(ref)}[${k}]`,
+        () => `${label(ref)} (from position ${k}) and ${label(loops[edges.loop[e]]).replace(/^S/, "s")} both have their interior on the same side of the edge from vertex ${edges.from[second]} to vertex ${edges.to[second]}, so they overlap there; reverse one loop or move one sector off the other.`,
         doc.vertices[edges.from[second]],
       );
     }
-    if (index.find(a, b, second) < 0) continue;
+    if (next[second] < 0) continue;
     const sectors: number[] = [];
-    for (let m = e; m >= 0; m = index.find(a, b, m)) sectors.push(edges.sector[m]);
+    for (let m = e; m >= 0; m = next[m]) sectors.push(edges.sector[m]);
     const ref = loops[edges.loop[e]];
     report.add(
       "edge-overused",
-      `${loopPath(ref)}[${position(e)}]`,
-      `The edge between vertices ${edges.from[e]} and ${edges.to[e]} is used by ${sectors.length} sector sides (sectors ${sectors.join(", ")}); an edge separates at most two sectors. Split the edge or remove it from the extra sectors.`,
+      () => `${loopPath(ref)}[${position(e)}]`,
+      () => `The edge between vertices ${edges.from[e]} and ${edges.to[e]} is used by ${sectors.length} sector sides (sectors ${sectors.join(", ")}); an edge separates at most two sectors. Split the edge or remove it from the extra sectors.`,
       doc.vertices[edges.from[e]],
     );
   }
@@ -280,8 +281,8 @@ function checkUnclosedLoops(
     for (let k = 0; k + 1 < n; k++) if (records.find(loop[k], loop[k + 1]) < 0) return;
     report.add(
       "unclosed-loop",
-      `${loopPath(ref)}[${n - 1}]`,
-      `${label(ref)} has edge records for all its edges except the closing one, from vertex ${lastVertex} (position ${n - 1}) back to vertex ${loop[0]}: the loop was closed implicitly. Check that the boundary really runs there and add an edge record for it.`,
+      () => `${loopPath(ref)}[${n - 1}]`,
+      () => `${label(ref)} has edge records for all its edges except the closing one, from vertex ${lastVertex} (position ${n - 1}) back to vertex ${loop[0]}: the loop was closed implicitly. Check that the boundary really runs there and add an edge record for it.`,
       doc.vertices[lastVertex],
     );
   });
@@ -303,7 +304,7 @@ function checkWinding(
     if (outer === area > 0) return;
     report.add(
       "wrong-winding",
-      loopPath(ref),
+      () => loopPath(ref),
       outer
         ? `${label(ref)} runs clockwise; outer loops run counter-clockwise (interior on the left, y up). Reverse its vertex order.`
         : `${label(ref)} runs counter-clockwise; holes run clockwise (the sector's interior stays on the left, y up). Reverse its vertex order.`,

@@ -36,6 +36,13 @@ const POSITION_SCALE = 2 ** 22;
 /** Sector or loop pairs remembered for reporting once; past this many, reporting stops (with a summary). */
 const REPORTED_PAIRS = PROBLEMS_PER_CODE;
 
+/**
+ * Steps the sweep goes on for after its first problem, to list more. A valid
+ * level never gets here; an invalid one costs at most this much more than the
+ * sweep up to its first problem.
+ */
+const LISTING_STEPS = 4_000_000;
+
 function place(p: Point): string {
   return `(${p.x}, ${p.y})`;
 }
@@ -69,6 +76,8 @@ class PlaneCheck {
   private readonly reportedLoopPairs = new Set<number>();
   /** Once true, the status order may be wrong: claims are no longer compared. */
   private crossingFound = false;
+  /** The budget reading at which the sweep stops listing problems (set at the first one), or -1. */
+  private stopAt = -1;
 
   // Included loop edges ("members"), each with its loop, position and the group it belongs to.
   private memberCount = 0;
@@ -88,6 +97,9 @@ class PlaneCheck {
   private gy0!: Int32Array;
   private gx1!: Int32Array;
   private gy1!: Int32Array;
+  /** The (canonical) vertices at each group's left and right end. */
+  private gv0!: Int32Array;
+  private gv1!: Int32Array;
   private started!: Int32Array;
   private event = 0;
   /** Per loop, scratch: half-edges counted at the current event. */
@@ -129,7 +141,7 @@ class PlaneCheck {
       { count: this.groupCount, ax: this.gx0, ay: this.gy0, bx: this.gx1, by: this.gy1, first: events.first, last: events.last, rank: events.rank },
       events,
       this.budget,
-      (visit) => this.visit(visit),
+      (visit) => this.visit(visit) && (this.stopAt < 0 || this.budget.used < this.stopAt),
     );
     return this.crossed;
   }
@@ -193,13 +205,10 @@ class PlaneCheck {
       from[m] = this.vertexOf(edges.from[this.memberEdge[m]]);
       to[m] = this.vertexOf(edges.to[this.memberEdge[m]]);
     }
-    const index = new PairIndex(doc.vertices.length, from, to);
+    const { first } = new PairIndex(doc.vertices.length, from, to).chains();
     const groupOf = new Int32Array(memberCount);
     let groups = 0;
-    for (let m = 0; m < memberCount; m++) {
-      const first = index.find(from[m], to[m]);
-      groupOf[m] = first === m ? groups++ : groupOf[first];
-    }
+    for (let m = 0; m < memberCount; m++) groupOf[m] = first[m] === m ? groups++ : groupOf[first[m]];
     this.budget.spend(memberCount * 2, "grouping the loop edges");
     this.groupCount = groups;
     const start = (this.groupStart = new Int32Array(groups + 1));
@@ -214,13 +223,16 @@ class PlaneCheck {
     const below = (this.floorBelow = new Int32Array(groups).fill(-1));
     const above = (this.floorAbove = new Int32Array(groups).fill(-1));
     const side = (this.memberSide = new Int8Array(memberCount));
+    const gv0 = (this.gv0 = new Int32Array(groups)), gv1 = (this.gv1 = new Int32Array(groups));
     const v = doc.vertices;
     for (let g = 0; g < groups; g++) {
       const lead = members[start[g]];
-      const p = v[edges.from[this.memberEdge[lead]]], q = v[edges.to[this.memberEdge[lead]]];
+      const p = v[from[lead]], q = v[to[lead]];
       const leadForward = p.x < q.x || (p.x === q.x && p.y < q.y);
       const a = leadForward ? p : q, b = leadForward ? q : p;
       gx0[g] = a.x; gy0[g] = a.y; gx1[g] = b.x; gy1[g] = b.y;
+      gv0[g] = leadForward ? from[lead] : to[lead];
+      gv1[g] = leadForward ? to[lead] : from[lead];
       for (let k = start[g]; k < start[g + 1]; k++) {
         const m = members[k];
         // Same direction as the lead when it starts where the lead starts.
@@ -252,51 +264,59 @@ class PlaneCheck {
     }
   }
 
-  /** Event points (distinct places of segment ends) in lexicographic order, and each group's first and last event. */
+  /**
+   * Event points in lexicographic order: the (canonical) vertices at segment
+   * ends, one place each, and each group's first and last event.
+   */
   private buildEvents() {
-    const groups = this.groupCount;
-    const keysA = new Float64Array(groups), keysB = new Float64Array(groups);
-    for (let g = 0; g < groups; g++) {
-      keysA[g] = (this.gx0[g] + POSITION_OFFSET) * POSITION_SCALE + (this.gy0[g] + POSITION_OFFSET);
-      keysB[g] = (this.gx1[g] + POSITION_OFFSET) * POSITION_SCALE + (this.gy1[g] + POSITION_OFFSET);
-    }
-    const all = new Float64Array(2 * groups);
-    all.set(keysA);
-    all.set(keysB, groups);
-    all.sort();
+    const groups = this.groupCount, vertices = this.doc.vertices;
+    const eventOf = new Int32Array(vertices.length).fill(-1);
     let count = 0;
-    for (let i = 0; i < all.length; i++) if (i === 0 || all[i] !== all[i - 1]) all[count++] = all[i];
-    const keys = all.subarray(0, count);
-    const find = (key: number) => {
+    for (let g = 0; g < groups; g++) {
+      for (const vertex of [this.gv0[g], this.gv1[g]]) if (eventOf[vertex] < 0) eventOf[vertex] = count++;
+    }
+    // Sort the places natively; the canonical vertices have distinct places, so a key names one vertex.
+    const keys = new Float64Array(count), owner = new Int32Array(count);
+    for (let vertex = 0; vertex < vertices.length; vertex++) {
+      const e = eventOf[vertex];
+      if (e < 0) continue;
+      keys[e] = (vertices[vertex].x + POSITION_OFFSET) * POSITION_SCALE + (vertices[vertex].y + POSITION_OFFSET);
+      owner[e] = vertex;
+    }
+    const order = new Float64Array(keys).sort();
+    const x = new Float64Array(count), y = new Float64Array(count);
+    for (let e = 0; e < count; e++) {
+      const high = Math.floor(order[e] / POSITION_SCALE);
+      x[e] = high - POSITION_OFFSET;
+      y[e] = order[e] - high * POSITION_SCALE - POSITION_OFFSET;
+    }
+    // Renumber the vertices' events in sorted order (a binary search per event point).
+    for (let e = 0; e < count; e++) {
       let low = 0, high = count - 1;
       while (low < high) {
         const mid = (low + high) >> 1;
-        if (keys[mid] < key) low = mid + 1;
+        if (order[mid] < keys[e]) low = mid + 1;
         else high = mid;
       }
-      return low;
-    };
+      eventOf[owner[e]] = low;
+    }
     const first = new Int32Array(groups), last = new Int32Array(groups), rank = new Uint8Array(groups);
     for (let g = 0; g < groups; g++) {
-      first[g] = find(keysA[g]);
-      last[g] = find(keysB[g]);
+      first[g] = eventOf[this.gv0[g]];
+      last[g] = eventOf[this.gv1[g]];
       // Collinear overlapping segments: floor-below ones under floor-above ones.
       const down = this.floorBelow[g] >= 0, up = this.floorAbove[g] >= 0;
       rank[g] = down && !up ? 0 : down && up ? 1 : 2;
     }
-    const x = new Float64Array(count), y = new Float64Array(count);
-    for (let e = 0; e < count; e++) {
-      x[e] = Math.floor(keys[e] / POSITION_SCALE) - POSITION_OFFSET;
-      y[e] = keys[e] - Math.floor(keys[e] / POSITION_SCALE) * POSITION_SCALE - POSITION_OFFSET;
-    }
-    this.budget.spend(groups * 24, "sorting the event points");
+    this.budget.spend(groups + count * 24, "sorting the event points");
     return { count, x, y, first, last, rank };
   }
 
   // -------------------------------------------------------------------------
   // At each event
 
-  private visit(v: SweepVisit): void {
+  /** Checks one event; returns whether to go on. */
+  private visit(v: SweepVisit): boolean {
     this.event = v.event;
     const p = { x: v.x, y: v.y };
     // Crossings first: a crossing explains a disagreement of claims next to it.
@@ -310,6 +330,7 @@ class PlaneCheck {
       }
     }
     this.checkHalfEdges(v, p);
+    return true;
   }
 
   /** Whether neighbours g (lower) and h (upper) in the status cross; -1 is the open plane below or above everything. */
@@ -398,10 +419,17 @@ class PlaneCheck {
 
   private poisonPolygon(polygon: number): void {
     this.poisoned[polygon] = 1;
+    this.problemFound();
+  }
+
+  /** Starts the countdown of listing steps at the first problem. */
+  private problemFound(): void {
+    if (this.stopAt < 0) this.stopAt = this.budget.used + LISTING_STEPS;
   }
 
   private poisonGroup(g: number): void {
     if (g < 0) return;
+    this.problemFound();
     for (let k = this.groupStart[g]; k < this.groupStart[g + 1]; k++) this.poisoned[this.polygonOfMember(this.groupMembers[k])] = 1;
   }
 
@@ -419,8 +447,8 @@ class PlaneCheck {
     const [i, j] = first < second ? [first, second] : [second, first];
     this.report.add(
       "self-intersecting-loop",
-      loopPath(ref),
-      `${this.label(ref)} touches or crosses itself at about ${place(at)} (its edges at positions ${i} and ${j}); a loop must be simple. Reorder its vertices or split it into separate loops.`,
+      () => loopPath(ref),
+      () => `${this.label(ref)} touches or crosses itself at about ${place(at)} (its edges at positions ${i} and ${j}); a loop must be simple. Reorder its vertices or split it into separate loops.`,
       at,
     );
   }
@@ -436,8 +464,8 @@ class PlaneCheck {
     const where = vertex === undefined ? `reaches outside its outer loop at about ${place(p)}` : `has vertex ${vertex} at ${place(p)} outside its outer loop`;
     this.report.add(
       "hole-outside-outer",
-      loopPath(ref),
-      `Sector ${ref.sector}'s hole ${ref.hole} ${where}; a hole must lie inside its outer loop. Move the hole inside or make it a separate polygon.`,
+      () => loopPath(ref),
+      () => `Sector ${ref.sector}'s hole ${ref.hole} ${where}; a hole must lie inside its outer loop. Move the hole inside or make it a separate polygon.`,
       p,
     );
   }
@@ -450,7 +478,7 @@ class PlaneCheck {
       a.sector === b.sector
         ? `Sector ${a.sector}'s polygons ${a.polygon} and ${b.polygon} overlap: polygon ${a.polygon} reaches inside polygon ${b.polygon} at ${place(p)}. Merge them or move them apart.`
         : `Sectors ${a.sector} and ${b.sector} overlap: sector ${a.sector} reaches inside sector ${b.sector} at ${place(p)}. If sector ${a.sector} should sit inside sector ${b.sector}, cut a hole for it there; otherwise move it.`;
-    this.report.add("overlapping-sectors", `$.sectors[${a.sector}].polygons[${a.polygon}]`, message, p);
+    this.report.add("overlapping-sectors", () => `$.sectors[${a.sector}].polygons[${a.polygon}]`, message, p);
   }
 
   /** A polygon's boundary where the floor is not what its neighbours say (seen from one side only). */
@@ -460,8 +488,8 @@ class PlaneCheck {
     if (!this.rememberSectorPair(ref.sector, ref.sector)) return;
     this.report.add(
       "overlapping-sectors",
-      `$.sectors[${ref.sector}].polygons[${ref.polygon}]`,
-      `Sector ${ref.sector} overlaps other floor space at about ${place(p)}, where its boundary meets others without shared edges; move vertices so sectors meet only along shared edges.`,
+      () => `$.sectors[${ref.sector}].polygons[${ref.polygon}]`,
+      () => `Sector ${ref.sector} overlaps other floor space at about ${place(p)}, where its boundary meets others without shared edges; move vertices so sectors meet only along shared edges.`,
       p,
     );
   }
@@ -511,7 +539,7 @@ class PlaneCheck {
       this.report.add(
         "overlapping-sectors",
         path,
-        `Sectors ${first.sector} and ${second.sector} overlap: their edges cross ${where}. Sectors must not share floor space; move vertices so the boundaries meet at shared vertices instead.`,
+        () => `Sectors ${first.sector} and ${second.sector} overlap: their edges cross ${where}. Sectors must not share floor space; move vertices so the boundaries meet at shared vertices instead.`,
         at,
       );
       return;
@@ -530,22 +558,22 @@ class PlaneCheck {
       this.report.add(
         "overlapping-sectors",
         path,
-        `Sector ${first.sector}'s polygons ${first.polygon} and ${second.polygon} overlap: their edges cross ${where}. Merge them into one polygon or move them apart.`,
+        () => `Sector ${first.sector}'s polygons ${first.polygon} and ${second.polygon} overlap: their edges cross ${where}. Merge them into one polygon or move them apart.`,
         at,
       );
     } else if (first.hole < 0 || second.hole < 0) {
       const hole = first.hole < 0 ? second : first;
       this.report.add(
         "hole-outside-outer",
-        `${loopPath(hole)}`,
-        `Sector ${first.sector}'s hole ${hole.hole} crosses its outer loop ${where}; a hole must lie inside its outer loop. Move the hole's vertices inside.`,
+        () => `${loopPath(hole)}`,
+        () => `Sector ${first.sector}'s hole ${hole.hole} crosses its outer loop ${where}; a hole must lie inside its outer loop. Move the hole's vertices inside.`,
         at,
       );
     } else {
       this.report.add(
         "self-intersecting-loop",
         path,
-        `Sector ${first.sector}'s holes ${first.hole} and ${second.hole} cross each other ${where}; holes must not overlap. Merge them into one hole.`,
+        () => `Sector ${first.sector}'s holes ${first.hole} and ${second.hole} cross each other ${where}; holes must not overlap. Merge them into one hole.`,
         at,
       );
     }
