@@ -19,27 +19,7 @@ function segments(count: number, seed: number) {
   return { ax, ay, bx, by };
 }
 
-const boxesMeet = (s: ReturnType<typeof segments>, i: number, j: number) =>
-  Math.max(s.ax[i], s.bx[i]) >= Math.min(s.ax[j], s.bx[j]) && Math.max(s.ax[j], s.bx[j]) >= Math.min(s.ax[i], s.bx[i]) &&
-  Math.max(s.ay[i], s.by[i]) >= Math.min(s.ay[j], s.by[j]) && Math.max(s.ay[j], s.by[j]) >= Math.min(s.ay[i], s.by[i]);
-
 describe("BoxGrid", () => {
-  for (const cellScale of [0.5, 1, 4]) {
-    it(`visits every pair of meeting boxes exactly once, and no other pair (cells ×${cellScale})`, () => {
-      const s = segments(400, 7);
-      const grid = BoxGrid.ofSegments(GridLayout.forSegments(s.ax, s.ay, s.bx, s.by, 400, cellScale, 4096), s.ax, s.ay, s.bx, s.by, 400);
-      const visited = new Map<string, number>();
-      grid.forEachPair((i, j) => {
-        const key = i < j ? `${i}-${j}` : `${j}-${i}`;
-        visited.set(key, (visited.get(key) ?? 0) + 1);
-      });
-      for (const [, times] of visited) expect(times).toBe(1);
-      let meeting = 0;
-      for (let i = 0; i < 400; i++) for (let j = i + 1; j < 400; j++) if (boxesMeet(s, i, j)) (meeting++, expect(visited.has(`${i}-${j}`)).toBe(true));
-      expect(visited.size).toBe(meeting);
-    });
-  }
-
   it("a query visits each box meeting the query box once, and no other; boxes outside the grid clamp to its edge cells", () => {
     const s = segments(300, 11);
     const grid = BoxGrid.ofSegments(GridLayout.forSegments(s.ax, s.ay, s.bx, s.by, 300, 1, 2048), s.ax, s.ay, s.bx, s.by, 300);

@@ -1,9 +1,9 @@
 // A uniform grid over axis-aligned boxes (loop edges' bounding boxes, polygon
 // boxes), stored flat (counting sort into cellStart / cellItems, no maps).
-// The validator walks it for candidate pairs of crossing edges; the editor's
-// EdgeIndex queries it for the edges near a dragged vertex. One layout (the
-// cell size and extent) can serve several grids, so boxes of different kinds
-// share cells.
+// The editor's EdgeIndex queries it for the edges near a dragged vertex. One
+// layout (the cell size and extent) can serve several grids, so boxes of
+// different kinds share cells. (The validator does not use it: a grid's pair
+// walk is quadratic when many boxes share cells; see validate-planarity.ts.)
 
 import type { Box } from "./geometry";
 
@@ -165,30 +165,6 @@ export class BoxGrid {
           seen[i] = stamp;
           if (maxX[i] < box.minX || minX[i] > box.maxX || maxY[i] < box.minY || minY[i] > box.maxY) continue;
           visit(i);
-        }
-      }
-    }
-  }
-
-  /**
-   * Calls `visit(i, j)` once for each pair of boxes that meet (closed), in
-   * the first cell where both lie, so no pair repeats.
-   */
-  forEachPair(visit: (i: number, j: number) => void): void {
-    const { columns, rows } = this.layout;
-    const { x0, y0, cellStart, cellItems, minX, minY, maxX, maxY } = this;
-    for (let y = 0; y < rows; y++) {
-      for (let x = 0; x < columns; x++) {
-        const c = y * columns + x;
-        const end = cellStart[c + 1];
-        for (let m = cellStart[c]; m < end; m++) {
-          const i = cellItems[m];
-          for (let o = m + 1; o < end; o++) {
-            const j = cellItems[o];
-            if ((x0[i] > x0[j] ? x0[i] : x0[j]) !== x || (y0[i] > y0[j] ? y0[i] : y0[j]) !== y) continue;
-            if (maxX[i] < minX[j] || maxX[j] < minX[i] || maxY[i] < minY[j] || maxY[j] < minY[i]) continue;
-            visit(i, j);
-          }
         }
       }
     }

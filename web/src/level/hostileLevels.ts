@@ -169,6 +169,30 @@ export const HOSTILE_FAMILIES: readonly HostileFamily[] = [
     },
   },
   {
+    // One loop wandering at random over a few thousand vertices: the most
+    // loop edges 8 MiB can hold (short indices), crossing itself everywhere.
+    name: "one loop of random edges over 3,000 vertices",
+    expect: "invalid",
+    codes: ["self-intersecting-loop"],
+    build(n) {
+      let state = 12345;
+      const next = () => {
+        state = (Math.imul(state, 1103515245) + 12345) >>> 0;
+        return state / 2 ** 32;
+      };
+      const vertexCount = 3000;
+      const v: Vertex[] = Array.from({ length: vertexCount }, () => ({ x: Math.floor(next() * 2 * L) - L, y: Math.floor(next() * 2 * L) - L }));
+      const loop: number[] = [];
+      for (let i = 0; i < Math.max(3, n); i++) {
+        let vertex = Math.floor(next() * vertexCount);
+        if (vertex === loop[loop.length - 1]) vertex = (vertex + 1) % vertexCount;
+        loop.push(vertex);
+      }
+      if (loop[loop.length - 1] === loop[0]) loop[loop.length - 1] = (loop[0] + 1) % vertexCount;
+      return level("random loop", v, [sector(loop)]);
+    },
+  },
+  {
     // Holes of one sector all outside its outer loop.
     name: "a sector whose holes are all outside it",
     expect: "invalid",
@@ -195,13 +219,14 @@ export function levelText(doc: LevelDocument): string {
 
 /** A family's level scaled to just under `bytes` of JSON, with its count and size. */
 export function sizedFamily(family: HostileFamily, bytes: number): { doc: LevelDocument; count: number; size: number } {
-  const probe = 1000;
-  const perItem = levelText(family.build(probe)).length / probe;
-  let count = Math.floor((bytes / perItem) * 0.98);
+  // Size is about fixed + perItem * count: measure two counts, extrapolate, then step down.
+  const small = levelText(family.build(1000)).length, large = levelText(family.build(11000)).length;
+  const perItem = (large - small) / 10000, fixed = small - 1000 * perItem;
+  let count = Math.floor(((bytes - fixed) / perItem) * 0.99);
   for (;;) {
     const doc = family.build(count);
     const size = levelText(doc).length;
     if (size <= bytes) return { doc, count, size };
-    count = Math.floor(count * 0.97);
+    count = Math.floor(count * 0.99);
   }
 }

@@ -36,13 +36,14 @@ export interface ValidationResult {
 
 /**
  * The default work budget of one validation, in elementary steps of the plane
- * sweep (tree descents, rotations, neighbour checks). The sweep takes about
- * 40 steps per loop edge on real maps and at most about 100 on any shape, and
- * a document under the 8 MiB cap has at most about 1.2 million distinct loop
- * edges, so a level that runs out of it is far beyond anything the cap lets
- * through; it is refused ("too-complex") rather than accepted unchecked.
+ * sweep (tree descents, rotations, neighbour checks, events). Real maps take
+ * about 45 steps per loop edge; the most loop edges a document under the
+ * 8 MiB cap holds is about 1.8 million (one loop over a few thousand
+ * vertices), under 100 million steps, and the sweep stops soon after its
+ * first problem anyway. So no level under the cap is expected to run out;
+ * one that does is refused ("too-complex") rather than accepted unchecked.
  */
-export const VALIDATION_WORK_BUDGET = 400_000_000;
+export const VALIDATION_WORK_BUDGET = 200_000_000;
 
 export interface ValidationOptions {
   /** The work budget in steps (default VALIDATION_WORK_BUDGET); tests shrink it. */
