@@ -31,14 +31,16 @@ export function checkGeometry(doc: LevelDocument, report: ProblemReport, budget:
   // A loop is "sound" when it has at least 3 vertices and no zero-length
   // edge; only sound loops go through the plane and winding checks.
   const sound = checkLoopEdges(doc, loops, label, report);
-  checkEdgeUse(doc, loops, edges, canonical ? canonicalIndex(doc, edges, canonical) : edgeIndex, canonical, label, report);
+  // Every place-to-place segment's users, in edge order (vertices at one place count as one).
+  const users = (canonical ? canonicalIndex(doc, edges, canonical) : edgeIndex).chains();
+  checkEdgeUse(doc, loops, edges, users, canonical, label, report);
   checkUnclosedLoops(doc, loops, sound, records, label, report);
   checkUnusedRecords(doc, edgeIndex, report);
   checkUnusedVertices(doc, loops, report);
   checkHeights(doc, report);
   let crossed: Uint8Array;
   try {
-    crossed = checkPlanarity(doc, loops, edges, sound, canonical, label, report, budget);
+    crossed = checkPlanarity(doc, loops, edges, users.first, sound, canonical, label, report, budget);
   } catch (error) {
     if (!(error instanceof WorkBudgetExceeded)) throw error;
     report.add(
@@ -220,7 +222,7 @@ function checkEdgeUse(
   doc: LevelDocument,
   loops: LoopRef[],
   edges: LoopEdges,
-  index: PairIndex,
+  users: { first: Int32Array; next: Int32Array },
   canonical: Int32Array | undefined,
   label: (ref: LoopRef) => string,
   report: ProblemReport,
@@ -232,7 +234,7 @@ function checkEdgeUse(
     return reversed[edges.loop[e]] ? to : from;
   };
   const position = (e: number) => e - loops[edges.loop[e]].firstEdge;
-  const { first, next } = index.chains();
+  const { first, next } = users;
   for (let e = 0; e < edges.count; e++) {
     const a = canonical ? canonical[edges.from[e]] : edges.from[e];
     const b = canonical ? canonical[edges.to[e]] : edges.to[e];

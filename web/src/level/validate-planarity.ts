@@ -21,7 +21,7 @@
 import type { LevelDocument } from "./types";
 import { cross, segmentContact } from "./geometry";
 import { PROBLEMS_PER_CODE, type ProblemReport } from "./problems";
-import { type LoopEdges, type LoopRef, PairIndex, loopPath, reversedLoops } from "./topology";
+import { type LoopEdges, type LoopRef, loopPath, reversedLoops } from "./topology";
 import { type SweepVisit, type WorkBudget, sweep } from "./sweep";
 import { MAX_COORDINATE } from "./types";
 
@@ -56,13 +56,14 @@ export function checkPlanarity(
   doc: LevelDocument,
   loops: LoopRef[],
   edges: LoopEdges,
+  firstUser: Int32Array,
   sound: Uint8Array,
   canonical: Int32Array | undefined,
   label: (ref: LoopRef) => string,
   report: ProblemReport,
   budget: WorkBudget,
 ): Uint8Array {
-  return new PlaneCheck(doc, loops, edges, sound, canonical, label, report, budget).run();
+  return new PlaneCheck(doc, loops, edges, firstUser, sound, canonical, label, report, budget).run();
 }
 
 class PlaneCheck {
@@ -111,6 +112,8 @@ class PlaneCheck {
     private readonly doc: LevelDocument,
     private readonly loops: LoopRef[],
     private readonly edges: LoopEdges,
+    /** Per loop edge, the first loop edge between the same two places (PairIndex.chains). */
+    private readonly firstUser: Int32Array,
     private readonly sound: Uint8Array,
     private readonly canonical: Int32Array | undefined,
     private readonly label: (ref: LoopRef) => string,
@@ -205,10 +208,15 @@ class PlaneCheck {
       from[m] = this.vertexOf(edges.from[this.memberEdge[m]]);
       to[m] = this.vertexOf(edges.to[this.memberEdge[m]]);
     }
-    const { first } = new PairIndex(doc.vertices.length, from, to).chains();
+    // Members are in edge order, so a place pair's first included member leads its group.
+    const groupOfFirstUser = new Int32Array(edges.count).fill(-1);
     const groupOf = new Int32Array(memberCount);
     let groups = 0;
-    for (let m = 0; m < memberCount; m++) groupOf[m] = first[m] === m ? groups++ : groupOf[first[m]];
+    for (let m = 0; m < memberCount; m++) {
+      const root = this.firstUser[this.memberEdge[m]];
+      if (groupOfFirstUser[root] < 0) groupOfFirstUser[root] = groups++;
+      groupOf[m] = groupOfFirstUser[root];
+    }
     this.budget.spend(memberCount * 2, "grouping the loop edges");
     this.groupCount = groups;
     const start = (this.groupStart = new Int32Array(groups + 1));
