@@ -337,6 +337,30 @@ describe("geometric problems", () => {
     expect(problems.some((p) => p.message.includes("Sectors 0 and 2") || p.message.includes("Sectors 2 and 0"))).toBe(true);
   });
 
+  it("overlapping-sectors (touching only at T-junctions, no edge crossing, no shared vertex)", () => {
+    // Room 0 is 0..256 square; sector 2 starts on its bottom wall, runs up
+    // through it to its top wall and out to the right: they share floor.
+    const doc = rooms();
+    doc.sectors = [doc.sectors[0]];
+    const base = doc.vertices.length;
+    doc.vertices.push({ x: 128, y: 0 }, { x: 700, y: -100 }, { x: 700, y: 400 }, { x: 128, y: 256 });
+    doc.sectors.push({ ...doc.sectors[0], polygons: [{ outer: [base, base + 1, base + 2, base + 3], holes: [] }] });
+    const problems = only(problemsOf(doc), "overlapping-sectors");
+    expect(problems.length).toBeGreaterThan(0);
+    expect(problems[0].message).toMatch(/Sectors (0 and 1|1 and 0) overlap/);
+  });
+
+  it("hole-outside-outer (a hole on the outer loop's vertices, reaching past it)", () => {
+    // The outer loop is a notched quadrilateral; the hole is the triangle on
+    // three of its vertices, so part of the hole lies outside the outer loop.
+    const doc = rooms();
+    doc.vertices = [{ x: 32, y: 256 }, { x: 192, y: 64 }, { x: 224, y: 0 }, { x: 224, y: 128 }];
+    doc.edges = [];
+    doc.things = [];
+    doc.sectors = [{ ...doc.sectors[0], polygons: [{ outer: [0, 1, 2, 3], holes: [[2, 3, 0]] }] }];
+    expect(only(problemsOf(doc), "hole-outside-outer")).toHaveLength(1);
+  });
+
   it("floor-above-ceiling (warning)", () => {
     const doc = rooms();
     doc.sectors[1].floor = 200;
