@@ -31,10 +31,14 @@ export interface SweepSegments {
   first: Int32Array;
   last: Int32Array;
   /**
-   * Order among collinear segments that overlap (lower rank lower): the
-   * validator ranks a segment with floor below it under one with floor above.
+   * Who owns the floor just below and just above each segment (>= 0), or -1:
+   * it orders collinear segments that overlap. Of two, the one whose floor
+   * above is the other's floor below goes under (so the zero-width strip
+   * between them agrees); failing that, one with floor only below goes under
+   * one with floor on both sides, which goes under one with floor only above.
    */
-  rank: Uint8Array;
+  claimBelow: Int32Array;
+  claimAbove: Int32Array;
 }
 
 /** The event points, in lexicographic order. */
@@ -88,7 +92,8 @@ const MAX_THROUGH = 64;
 /** Runs the sweep, calling `visit` at every event (the visit object is reused) until it returns false. */
 export function sweep(segments: SweepSegments, events: SweepEvents, budget: WorkBudget, visit: (v: SweepVisit) => boolean): void {
   const n = segments.count;
-  const { ax, ay, bx, by, first, last, rank } = segments;
+  const { ax, ay, bx, by, first, last, claimBelow, claimAbove } = segments;
+  const rank = (s: number) => (claimAbove[s] < 0 ? 0 : claimBelow[s] >= 0 ? 1 : 2);
   // Starts and ends bucketed by event (counting sort).
   const startAt = new Int32Array(events.count + 1), endAt = new Int32Array(events.count + 1);
   for (let s = 0; s < n; s++) (startAt[first[s] + 1]++, endAt[last[s] + 1]++);
@@ -138,7 +143,10 @@ export function sweep(segments: SweepSegments, events: SweepEvents, budget: Work
     if (side !== 0) return side > 0;
     const turn = cross(tax, tay, tbx, tby, bx[s], by[s]);
     if (turn !== 0) return turn > 0;
-    return rank[s] !== rank[t] ? rank[s] > rank[t] : s > t;
+    if (claimAbove[t] >= 0 && claimAbove[t] === claimBelow[s]) return true;
+    if (claimAbove[s] >= 0 && claimAbove[s] === claimBelow[t]) return false;
+    const rs = rank(s), rt = rank(t);
+    return rs !== rt ? rs > rt : s > t;
   };
 
   let steps = 0;

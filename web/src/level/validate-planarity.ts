@@ -141,7 +141,7 @@ class PlaneCheck {
     const events = this.buildEvents();
     this.started = new Int32Array(this.groupCount);
     sweep(
-      { count: this.groupCount, ax: this.gx0, ay: this.gy0, bx: this.gx1, by: this.gy1, first: events.first, last: events.last, rank: events.rank },
+      { count: this.groupCount, ax: this.gx0, ay: this.gy0, bx: this.gx1, by: this.gy1, first: events.first, last: events.last, claimBelow: events.claimBelow, claimAbove: events.claimAbove },
       events,
       this.budget,
       (visit) => this.visit(visit) && (this.stopAt < 0 || this.budget.used < this.stopAt),
@@ -308,16 +308,16 @@ class PlaneCheck {
       }
       eventOf[owner[e]] = low;
     }
-    const first = new Int32Array(groups), last = new Int32Array(groups), rank = new Uint8Array(groups);
+    const first = new Int32Array(groups), last = new Int32Array(groups);
+    const claimBelow = new Int32Array(groups), claimAbove = new Int32Array(groups);
     for (let g = 0; g < groups; g++) {
       first[g] = eventOf[this.gv0[g]];
       last[g] = eventOf[this.gv1[g]];
-      // Collinear overlapping segments: floor-below ones under floor-above ones.
-      const down = this.floorBelow[g] >= 0, up = this.floorAbove[g] >= 0;
-      rank[g] = down && !up ? 0 : down && up ? 1 : 2;
+      claimBelow[g] = this.floorBelow[g] >= 0 ? this.polygonOfMember(this.floorBelow[g]) : -1;
+      claimAbove[g] = this.floorAbove[g] >= 0 ? this.polygonOfMember(this.floorAbove[g]) : -1;
     }
     this.budget.spend(groups + count * 24, "sorting the event points");
-    return { count, x, y, first, last, rank };
+    return { count, x, y, first, last, claimBelow, claimAbove };
   }
 
   // -------------------------------------------------------------------------

@@ -58,6 +58,14 @@ describe("valid levels", () => {
     expect(problemsOf(doc)).toEqual([]);
   });
 
+  it("accepts a hole touching its outer loop along part of a wall", () => {
+    const doc = rooms();
+    // The pillar's east side lies on room 1's east wall x = 512, y 96..160.
+    doc.vertices[8] = { x: 512, y: 160 };
+    doc.vertices[9] = { x: 512, y: 96 };
+    expect(problemsOf(doc)).toEqual([]);
+  });
+
   it("accepts floor equal to ceiling (a closed door)", () => {
     const doc = rooms();
     doc.sectors[1].floor = 128;
