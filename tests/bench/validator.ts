@@ -23,16 +23,18 @@ function timeValidation(input: unknown): number {
 
 const mb = (bytes: number) => `${(bytes / 2 ** 20).toFixed(2)} MiB`;
 
-// 1. Each family near the cap: the slowest of three runs (after a warm-up on a small one).
+// 1. Each family near the cap: the slowest of three runs, after a warm-up on
+// the same family at a tenth of the size (as in a server that has been
+// validating uploads; a cold process adds JIT compilation on its first one).
 let worst = { ms: 0, name: "" };
 for (const family of HOSTILE_FAMILIES) {
-  validateLevel(JSON.parse(levelText(family.build(200))));
   const { doc, size, count } = sizedFamily(family, MAX_DOCUMENT_BYTES);
+  validateLevel(JSON.parse(levelText(family.build(Math.max(10, Math.floor(count / 10))))));
   const input: unknown = JSON.parse(levelText(doc));
   const ms = Math.max(timeValidation(input), timeValidation(input), timeValidation(input));
   if (ms > worst.ms) worst = { ms, name: family.name };
   rows.push({
-    measure: `validate ${family.name} (${mb(size)}, ${count.toLocaleString("en-US")} items, ${family.expect}), slowest of 3`,
+    measure: `validate ${family.name} (${mb(size)}, ${count.toLocaleString("en-US")} items, ${family.expect}), slowest of 3 warm`,
     value: `${ms.toFixed(0)} ms`,
     anchor: `${ANCHOR_MS} ms`,
     ratio: `${(ms / ANCHOR_MS).toFixed(3)}x`,

@@ -33,14 +33,15 @@ export function checkGeometry(doc: LevelDocument, report: ProblemReport, budget:
   const sound = checkLoopEdges(doc, loops, label, report);
   // Every place-to-place segment's users, in edge order (vertices at one place count as one).
   const users = (canonical ? canonicalIndex(doc, edges, canonical) : edgeIndex).chains();
-  checkEdgeUse(doc, loops, edges, users, canonical, label, report);
+  const reversed = reversedLoops(doc, loops);
+  checkEdgeUse(loops, edges, users, reversed, canonical, label, report, doc);
   checkUnclosedLoops(doc, loops, sound, records, label, report);
   checkUnusedRecords(doc, edgeIndex, report);
   checkUnusedVertices(doc, loops, report);
   checkHeights(doc, report);
   let crossed: Uint8Array;
   try {
-    crossed = checkPlanarity(doc, loops, edges, users.first, sound, canonical, label, report, budget);
+    crossed = checkPlanarity(doc, loops, edges, users.first, reversed, sound, canonical, label, report, budget);
   } catch (error) {
     if (!(error instanceof WorkBudgetExceeded)) throw error;
     report.add(
@@ -219,15 +220,15 @@ function checkLoopEdges(doc: LevelDocument, loops: LoopRef[], label: (ref: LoopR
  * and directions are corrected for wrongly wound loops (a warning of its own).
  */
 function checkEdgeUse(
-  doc: LevelDocument,
   loops: LoopRef[],
   edges: LoopEdges,
   users: { first: Int32Array; next: Int32Array },
+  reversed: Uint8Array,
   canonical: Int32Array | undefined,
   label: (ref: LoopRef) => string,
   report: ProblemReport,
+  doc: LevelDocument,
 ): void {
-  const reversed = reversedLoops(doc, loops);
   const start = (e: number) => {
     const from = canonical ? canonical[edges.from[e]] : edges.from[e];
     const to = canonical ? canonical[edges.to[e]] : edges.to[e];

@@ -21,7 +21,7 @@
 import type { LevelDocument } from "./types";
 import { cross, segmentContact } from "./geometry";
 import { PROBLEMS_PER_CODE, type ProblemReport } from "./problems";
-import { type LoopEdges, type LoopRef, loopPath, reversedLoops } from "./topology";
+import { type LoopEdges, type LoopRef, loopPath } from "./topology";
 import { type SweepVisit, type WorkBudget, sweep } from "./sweep";
 import { MAX_COORDINATE } from "./types";
 
@@ -57,13 +57,14 @@ export function checkPlanarity(
   loops: LoopRef[],
   edges: LoopEdges,
   firstUser: Int32Array,
+  reversed: Uint8Array,
   sound: Uint8Array,
   canonical: Int32Array | undefined,
   label: (ref: LoopRef) => string,
   report: ProblemReport,
   budget: WorkBudget,
 ): Uint8Array {
-  return new PlaneCheck(doc, loops, edges, firstUser, sound, canonical, label, report, budget).run();
+  return new PlaneCheck(doc, loops, edges, firstUser, reversed, sound, canonical, label, report, budget).run();
 }
 
 class PlaneCheck {
@@ -114,6 +115,8 @@ class PlaneCheck {
     private readonly edges: LoopEdges,
     /** Per loop edge, the first loop edge between the same two places (PairIndex.chains). */
     private readonly firstUser: Int32Array,
+    /** Per loop, whether it is wound against the convention (topology.ts reversedLoops). */
+    private readonly reversed: Uint8Array,
     private readonly sound: Uint8Array,
     private readonly canonical: Int32Array | undefined,
     private readonly label: (ref: LoopRef) => string,
@@ -151,10 +154,6 @@ class PlaneCheck {
 
   // -------------------------------------------------------------------------
   // Building the segments
-
-  private vertexOf(v: number): number {
-    return this.canonical ? this.canonical[v] : v;
-  }
 
   /** The edges of sound loops whose polygon's outer loop is sound. */
   private collectMembers(): void {
@@ -202,11 +201,13 @@ class PlaneCheck {
   /** Merges identical segments (same places, either direction) into groups and gives each its floor claims. */
   private buildGroups(): void {
     const { memberCount, edges, doc } = this;
-    const reversed = reversedLoops(doc, this.loops);
+    const reversed = this.reversed;
     const from = new Int32Array(memberCount), to = new Int32Array(memberCount);
+    const canonical = this.canonical, memberEdge = this.memberEdge;
     for (let m = 0; m < memberCount; m++) {
-      from[m] = this.vertexOf(edges.from[this.memberEdge[m]]);
-      to[m] = this.vertexOf(edges.to[this.memberEdge[m]]);
+      const e = memberEdge[m];
+      from[m] = canonical ? canonical[edges.from[e]] : edges.from[e];
+      to[m] = canonical ? canonical[edges.to[e]] : edges.to[e];
     }
     // Members are in edge order, so a place pair's first included member leads its group.
     const groupOfFirstUser = new Int32Array(edges.count).fill(-1);
