@@ -32,6 +32,7 @@ export const PROBLEM_SEVERITY: Readonly<Record<ProblemCode, Severity>> = {
   "duplicate-edge-record": "error",
   "duplicate-group-id": "error",
   "unit-field-ignored": "warning",
+  "too-complex": "error",
 };
 
 /** How many problems of one code are reported before a summary replaces the rest. */
@@ -45,17 +46,33 @@ export function hasErrors(problems: readonly Problem[]): boolean {
 export class ProblemReport {
   private readonly kept: Problem[] = [];
   private readonly counts = new Map<ProblemCode, number>();
+  /** Codes whose collection stopped before every instance was found (see truncate). */
+  private readonly truncated = new Set<ProblemCode>();
   private errors = 0;
 
-  add(code: ProblemCode, path: string, message: string, at?: { x: number; y: number }): void {
+  /**
+   * Adds a problem. `path` and `message` may be functions, called only when
+   * the problem is kept, so a map with a million problems of one code does
+   * not build a million messages.
+   */
+  add(code: ProblemCode, path: string | (() => string), message: string | (() => string), at?: { x: number; y: number }): void {
     const count = (this.counts.get(code) ?? 0) + 1;
     this.counts.set(code, count);
     const severity = PROBLEM_SEVERITY[code];
     if (severity === "error") this.errors++;
     if (count > PROBLEMS_PER_CODE) return;
-    const problem: Problem = { code, severity, path, message };
+    const problem: Problem = { code, severity, path: typeof path === "string" ? path : path(), message: typeof message === "string" ? message : message() };
     if (at) problem.at = { x: at.x, y: at.y };
     this.kept.push(problem);
+  }
+
+  /**
+   * Says that more problems of `code` exist than were collected: a check
+   * stopped looking once it had found PROBLEMS_PER_CODE of them, so the
+   * summary gives no total. `code` must already have at least one problem.
+   */
+  truncate(code: ProblemCode): void {
+    this.truncated.add(code);
   }
 
   get errorCount(): number {
@@ -66,6 +83,15 @@ export class ProblemReport {
   finish(): Problem[] {
     const problems = this.kept.slice();
     for (const [code, count] of this.counts) {
+      if (this.truncated.has(code)) {
+        problems.push({
+          code,
+          severity: PROBLEM_SEVERITY[code],
+          path: "$",
+          message: `More "${code}" problems not listed: the check stops collecting them after ${Math.min(count, PROBLEMS_PER_CODE)}; fix the ones above and validate again.`,
+        });
+        continue;
+      }
       if (count <= PROBLEMS_PER_CODE) continue;
       const more = count - PROBLEMS_PER_CODE;
       problems.push({
