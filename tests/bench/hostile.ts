@@ -17,7 +17,7 @@ import { fileURLToPath } from "node:url";
 import { derivePortals } from "../../web/src/level/index";
 import type { LevelDocument } from "../../web/src/level/types";
 import type { WrightwoodTestApi } from "../../web/src/ui/testApi";
-import { buildSectorMesh, sectorEdgeOffsets } from "../../web/src/view3d/sectorMesh";
+import { buildSectorMesh, sectorEdgeOffsets } from "../../web/src/views/3d/sectorMesh";
 import { manyHolesLevel, manyVerticesLevel } from "../e2e/hostileLevels";
 import { ARGS, freePort, startServer } from "./editor";
 import { allPassed, printTable, type BenchRow } from "./table";

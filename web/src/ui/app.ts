@@ -11,26 +11,26 @@ import { Editor, History, snapToGrid, type ChangeSummary, type Command, type Edi
 import { createEmptyLevel, LevelPacker, patchBuffers } from "../level";
 import type { LevelDocument } from "../level/types";
 import { Autosave } from "./autosave";
-import type { Point } from "./camera";
+import type { Point } from "../views/plan/camera";
 import { pickMap, showCrash } from "./dialogs";
 import { byId, el } from "./dom";
 import { HoverQuery } from "./hoverQuery";
-import { ImportSession } from "./importSession";
-import { LevelFacts } from "./levelFacts";
+import { ImportSession } from "../import/importSession";
+import { LevelFacts } from "../level/facts";
 import { Banner, ProblemList, ProgressBar } from "./notices";
-import { PlanView } from "./planView";
-import type { PreparedLevel } from "./prepareLevel";
+import { PlanView } from "../views/plan/planView";
+import type { PreparedLevel } from "../level/prepare";
 import { CheckSuperseded, LevelChecker } from "./checkClient";
 import type { CheckSource } from "./checkProtocol";
 import { SharingUi } from "./sharing";
 import { SidePanel, type CoreInfo } from "./sidePanel";
 import { IssuePanel } from "./issuePanel";
-import { scriptClock } from "./perf";
+import { scriptClock } from "../views/perf";
 import { PropertiesPanel } from "./propertiesPanel";
 import { installTestApi } from "./testApi";
 import { UnitPreview } from "./unitPreview";
 import { transformSelectionDialog } from "./transformDialog";
-import { View3DPane } from "./view3dPane";
+import { View3DPane } from "../views/3d/view3dPane";
 import { WalkMode } from "./walkMode";
 
 interface SampleEntry {

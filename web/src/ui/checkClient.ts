@@ -3,7 +3,8 @@
 // document that takes long to validate never holds up the next.
 
 import { ShareError } from "../share/errors";
-import type { CheckResponse, CheckSource, CheckedLevel } from "./checkProtocol";
+import type { PreparedLevel } from "../level/prepare";
+import type { CheckResponse, CheckSource } from "./checkProtocol";
 
 /** The check was ended because a newer one started; the caller drops its result. */
 export class CheckSuperseded extends Error {
@@ -17,7 +18,7 @@ export type CheckProgress = (stage: string, fraction: number) => void;
 
 interface Running {
   id: number;
-  resolve: (level: CheckedLevel) => void;
+  resolve: (level: PreparedLevel) => void;
   reject: (error: Error) => void;
   progress: CheckProgress;
 }
@@ -28,7 +29,7 @@ export class LevelChecker {
   private nextId = 1;
 
   /** Decodes, validates and packs `source` in the worker. Rejects with ShareError for a link that is not a level. */
-  check(source: CheckSource, progress: CheckProgress = () => {}): Promise<CheckedLevel> {
+  check(source: CheckSource, progress: CheckProgress = () => {}): Promise<PreparedLevel> {
     if (this.running) this.stop(new CheckSuperseded());
     const worker = this.ensureWorker();
     const id = this.nextId++;

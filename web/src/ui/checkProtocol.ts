@@ -3,7 +3,7 @@
 // level, the last session) is decoded, validated and packed there, so the page
 // never blocks on a document however costly it is to check.
 
-import type { LevelDocument, Problem } from "../level/types";
+import type { PreparedLevel } from "../level/prepare";
 
 /** What to check. Buffers are transferred. */
 export type CheckSource =
@@ -21,19 +21,8 @@ export interface CheckRequest {
   source: CheckSource;
 }
 
-/** A checked level: `document` and `blob` only when there are no errors. */
-export interface CheckedLevel {
-  document?: LevelDocument;
-  /** Everything the validator found, warnings included. */
-  problems: Problem[];
-  /** The document's geometric problems, as the editor's store keeps them (so it need not validate again). */
-  geometry?: Problem[];
-  /** The packed blob for the core. */
-  blob?: ArrayBuffer;
-}
-
 export type CheckResponse =
   | { id: number; type: "progress"; fraction: number; stage: string }
-  | { id: number; type: "done"; level: CheckedLevel }
+  | { id: number; type: "done"; level: PreparedLevel }
   /** `name` is the error's type: "ShareError" for a link that is not a level at all. */
   | { id: number; type: "error"; name: string; message: string };

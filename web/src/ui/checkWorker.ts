@@ -5,7 +5,7 @@ import { loadLevel } from "../level/index";
 import { decodeFragment } from "../share/fragment";
 import { checkLevel, parseLevelJson } from "../share/levelJson";
 import type { CheckRequest, CheckResponse, CheckSource } from "./checkProtocol";
-import { prepare } from "./prepareLevel";
+import { prepare } from "../level/prepare";
 
 function post(response: CheckResponse, transfer: Transferable[] = []): void {
   (self as unknown as Worker).postMessage(response, transfer);

@@ -3,7 +3,7 @@
 
 import type { CrashReport } from "../core/protocol";
 import { el } from "./dom";
-import type { MapSummary } from "./importProtocol";
+import type { MapSummary } from "../import/importProtocol";
 
 /** Opens a modal and returns a function that closes it. Escape closes it too, calling `onCancel`. */
 export function modal(content: HTMLElement, id: string, onCancel: () => void): () => void {

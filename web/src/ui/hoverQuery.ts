@@ -2,7 +2,7 @@
 // flight: while one is pending only the latest position is kept, and it is
 // sent when the answer returns. Answers for an older level are dropped.
 
-import type { Point } from "./camera";
+import type { Point } from "../views/plan/camera";
 
 export class HoverQuery {
   /** Last answer from the core: the sector index, or -1. */

@@ -4,7 +4,7 @@
 
 import type { LevelDocument, Problem } from "../level";
 import { el, showContent } from "./dom";
-import { quickFix, type QuickFix } from "./quickFixes";
+import { quickFix, type QuickFix } from "../editor/quickFixes";
 
 const SHOWN = 200;
 

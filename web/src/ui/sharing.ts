@@ -12,7 +12,7 @@ import { byId, el } from "./dom";
 import { CheckSuperseded } from "./checkClient";
 import type { CheckSource } from "./checkProtocol";
 import type { Banner } from "./notices";
-import type { PreparedLevel } from "./prepareLevel";
+import type { PreparedLevel } from "../level/prepare";
 import { showShareDialog } from "./shareDialog";
 
 /** What the sharing UI needs from the application shell. */

@@ -4,7 +4,7 @@
 import type { LevelStats } from "../core/core";
 import type { LevelDocument } from "../level/types";
 import { el, showContent } from "./dom";
-import type { LevelFacts } from "./levelFacts";
+import type { LevelFacts } from "../level/facts";
 
 export interface CoreInfo {
   buildId: string;

@@ -4,9 +4,9 @@
 
 import type { Selection } from "../editor";
 import type { LevelDocument } from "../level/types";
-import type { Point } from "./camera";
+import type { Point } from "../views/plan/camera";
 import type { LiveEditReport } from "../sim/preview";
-import type { UnitPose } from "../view3d/unitPlacement";
+import type { UnitPose } from "../views/3d/unitPlacement";
 
 export interface PreviewSnapshot {
   tick: number;

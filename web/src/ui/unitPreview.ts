@@ -13,10 +13,10 @@ import type { LiveEditReport } from "../sim/preview";
 import { PreviewClient } from "../sim/previewClient";
 import { PREVIEW_SPEEDS, TICK_RATE, type PreviewFrame } from "../sim/previewProtocol";
 import { STATE_STRIDE, StateField } from "../sim/simulation";
-import type { Camera, Point } from "./camera";
+import type { Camera, Point } from "../views/plan/camera";
 import { el } from "./dom";
 import { describeOrder, inspectionRows, STATE_NAMES } from "./unitInspect";
-import { drawDocumentOrders, drawPreview, drawPreviewBadge, drawSelectionBox, interpolated, OVERLAY_LABELS, type OverlayToggles } from "./unitLayer";
+import { drawDocumentOrders, drawPreview, drawPreviewBadge, drawSelectionBox, interpolated, OVERLAY_LABELS, type OverlayToggles } from "../views/plan/unitLayer";
 
 export interface UnitPreviewHost {
   document(): LevelDocument | null;

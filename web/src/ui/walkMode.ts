@@ -7,7 +7,7 @@
 // and the next step runs in it.
 
 import type { WalkerState } from "../core/core";
-import type { View3D } from "../view3d/view3d";
+import type { View3D } from "../views/3d/view3d";
 
 /** Map units per second. */
 const SPEED = 320;

@@ -5,12 +5,12 @@
 // at the preview's interpolated positions while it runs, else where the
 // document's unit things start.
 
-import type { ChangeSummary } from "../editor";
-import type { LevelDocument } from "../level/types";
-import type { PreviewFrame } from "../sim/previewProtocol";
-import type { Pick } from "../view3d/levelScene";
-import { documentUnitCount, placeDocumentUnits, placePreviewUnits } from "../view3d/unitPlacement";
-import { View3D } from "../view3d/view3d";
+import type { ChangeSummary } from "../../editor";
+import type { LevelDocument } from "../../level/types";
+import type { PreviewFrame } from "../../sim/previewProtocol";
+import type { Pick } from "./levelScene";
+import { documentUnitCount, placeDocumentUnits, placePreviewUnits } from "./unitPlacement";
+import { View3D } from "./view3d";
 
 /** The preview's latest frame and how far between its two ticks to draw (0..1). */
 export interface LiveUnits {

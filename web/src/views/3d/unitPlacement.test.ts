@@ -3,9 +3,9 @@
 // stand on the floor of their sector, and preview units glide between ticks.
 import * as THREE from "three";
 import { describe, expect, it } from "vitest";
-import { createRoomLevel } from "../level/create";
-import type { PreviewFrame } from "../sim/previewProtocol";
-import { STATE_STRIDE, StateField, UnitState } from "../sim/simulation";
+import { createRoomLevel } from "../../level/create";
+import type { PreviewFrame } from "../../sim/previewProtocol";
+import { STATE_STRIDE, StateField, UnitState } from "../../sim/simulation";
 import { COLOR_STRIDE, MATRIX_STRIDE, UNIT_COLORS, documentUnitCount, placeDocumentUnits, placePreviewUnits, readUnitMatrix, writeUnitMatrix } from "./unitPlacement";
 
 /** Map coordinates (x, y, height) of a point of the unit cylinder under unit i's matrix. */

@@ -4,8 +4,8 @@
 // `remote` (the mesh worker) when there is one; until it answers the sector is
 // shown as its outline, so no level holds up the page's thread.
 
-import { derivePortals } from "../level/validate";
-import type { LevelDocument } from "../level/types";
+import { derivePortals } from "../../level/validate";
+import type { LevelDocument } from "../../level/types";
 import { buildSectorMesh, sectorEdgeOffsets, type SectorMesh } from "./sectorMesh";
 import { sectorJob, sectorSize, type SectorJob } from "./sectorJob";
 

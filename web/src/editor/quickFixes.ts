@@ -3,8 +3,9 @@
 // loop with an edge record, drop unused vertices and stray edge records.
 // Each fix is a command, so it runs through the store (validated, undoable).
 
-import { mergeVertices, type Command } from "../editor";
-import { compact, workingCopy } from "../editor/doc";
+import { mergeVertices } from "./ops/merge";
+import type { Command } from "./store";
+import { compact, workingCopy } from "./doc";
 import type { Loop, LevelDocument, Polygon, Problem } from "../level";
 
 export interface QuickFix {

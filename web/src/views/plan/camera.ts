@@ -2,7 +2,7 @@
 // coordinates (CSS pixels from the canvas' top-left corner, y down) and back.
 // Pure state and arithmetic, no DOM, so it can be reasoned about and tested alone.
 
-import type { Box } from "../level/geometry";
+import type { Box } from "../../level/geometry";
 
 export interface Point {
   x: number;

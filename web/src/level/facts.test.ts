@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
-import { createGridLevel } from "../level/create";
-import type { LevelDocument } from "../level/types";
-import { LevelFacts } from "./levelFacts";
+import { createGridLevel } from "./create";
+import type { LevelDocument } from "./types";
+import { LevelFacts } from "./facts";
 
 /** A 3 × 2 grid of 96-unit rooms: 6 sectors, walls round the outside, portals between. */
 const grid = () => createGridLevel(3, 2, 1);

@@ -24,7 +24,7 @@ export type ImportResponse =
       /** Present when the imported document passed validation. */
       document?: LevelDocument;
       problems: Problem[];
-      /** The document's geometric problems (see CheckedLevel). */
+      /** The document's geometric problems (see PreparedLevel in level/prepare.ts). */
       geometry?: Problem[];
       blob?: ArrayBuffer;
       warnings: { message: string; severity?: string }[];

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { EditorStore } from "../editor";
+import { EditorStore } from "./store";
 import { createRoomLevel, validateGeometry, type LevelDocument } from "../level";
 import { quickFix } from "./quickFixes";
 

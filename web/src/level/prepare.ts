@@ -3,11 +3,20 @@
 // shared levels; the import worker for WAD maps), so the page never spends
 // its thread on it.
 
-import { packLevel, validateGeometry, validateLevel, type ValidationResult } from "../level/index";
-import type { CheckedLevel } from "./checkProtocol";
+import { packLevel } from "./pack";
+import type { LevelDocument, Problem } from "./types";
+import { validateGeometry, validateLevel, type ValidationResult } from "./validate";
 
-/** A level ready for the core, or the problems that keep it out. */
-export type PreparedLevel = CheckedLevel;
+/** A level ready for the core, or the problems that keep it out: `document` and `blob` only when there are no errors. */
+export interface PreparedLevel {
+  document?: LevelDocument;
+  /** Everything the validator found, warnings included. */
+  problems: Problem[];
+  /** The document's geometric problems, as the editor's store keeps them (so it need not validate again). */
+  geometry?: Problem[];
+  /** The packed blob for the core. */
+  blob?: ArrayBuffer;
+}
 
 /** Packs a validated level and lists its geometric problems for the editor's store; errors leave it unpacked. */
 export function prepare(result: ValidationResult): PreparedLevel {

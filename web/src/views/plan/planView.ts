@@ -8,13 +8,13 @@
 // change) rebuilds only the tiles of the sectors it touched. A frame is drawn
 // on requestAnimationFrame only when something changed.
 
-import type { ChangeSummary, Selection, ToolOverlay } from "../editor";
-import { sameLoops } from "../level/compare";
-import { vertexBounds, type Box } from "../level/geometry";
-import type { LevelDocument } from "../level/types";
+import type { ChangeSummary, Selection, ToolOverlay } from "../../editor";
+import { sameLoops } from "../../level/compare";
+import { vertexBounds, type Box } from "../../level/geometry";
+import type { LevelDocument } from "../../level/types";
 import { Camera, type Point } from "./camera";
-import { sectorSegments, type SectorSegments } from "./levelFacts";
-import { scriptClock } from "./perf";
+import { sectorSegments, type SectorSegments } from "../../level/facts";
+import { scriptClock } from "../perf";
 
 /** What the editor wants drawn over the level. */
 export interface PlanDecorations {

@@ -2,7 +2,7 @@
 // else: so a huge sector (tens of thousands of holes or vertices) is built in
 // the mesh worker from a small message, not from a copy of the whole level.
 
-import type { Edge, LevelDocument, Sector } from "../level/types";
+import type { Edge, LevelDocument, Sector } from "../../level/types";
 import { buildSectorMesh, type SectorMesh } from "./sectorMesh";
 
 /** What buildJob needs to build one sector. */

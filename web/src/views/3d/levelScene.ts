@@ -3,7 +3,7 @@
 // Rendering, camera and input live in the view that owns a LevelScene.
 
 import * as THREE from "three";
-import type { LevelDocument } from "../level/types";
+import type { LevelDocument } from "../../level/types";
 import { LevelMeshes, type RemoteBuild } from "./levelMeshes";
 import type { SectorMesh, SurfaceRange } from "./sectorMesh";
 

@@ -5,7 +5,7 @@
 // Units are one instanced mesh over the level (unitInstances.ts), placed by the owner.
 
 import * as THREE from "three";
-import type { LevelDocument } from "../level/types";
+import type { LevelDocument } from "../../level/types";
 import { FlyCamera } from "./flyCamera";
 import { LevelScene, type Pick } from "./levelScene";
 import { MeshWorkerClient } from "./meshClient";

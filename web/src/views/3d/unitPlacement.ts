@@ -8,10 +8,10 @@
 // map y -> -z; a heading of angle a (counter-clockwise from +x on the map) is a
 // rotation by a about +y.
 
-import { pointInPolygon } from "../level/geometry";
-import { UNIT_DEFAULTS, type LevelDocument } from "../level/types";
-import type { PreviewFrame } from "../sim/previewProtocol";
-import { STATE_STRIDE, StateField, UnitState } from "../sim/simulation";
+import { pointInPolygon } from "../../level/geometry";
+import { UNIT_DEFAULTS, type LevelDocument } from "../../level/types";
+import type { PreviewFrame } from "../../sim/previewProtocol";
+import { STATE_STRIDE, StateField, UnitState } from "../../sim/simulation";
 
 export const MATRIX_STRIDE = 16;
 export const COLOR_STRIDE = 3;

@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
-import { createGridLevel } from "../level/create";
-import { derivePortals } from "../level/index";
-import type { LevelDocument } from "../level/types";
+import { createGridLevel } from "../../level/create";
+import { derivePortals } from "../../level/index";
+import type { LevelDocument } from "../../level/types";
 import { LevelMeshes, REMOTE_SECTOR_HOLES } from "./levelMeshes";
 import { buildSectorMesh, sectorEdgeOffsets, type SectorMesh } from "./sectorMesh";
 import { buildJob, sectorJob, type SectorJob } from "./sectorJob";

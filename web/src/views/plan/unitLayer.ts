@@ -3,11 +3,11 @@
 // preview (units at positions interpolated between the last two ticks, and the
 // debug overlays). Pure drawing from the data it is given; it keeps nothing.
 
-import type { LevelDocument, Thing, UnitOrder } from "../level/types";
-import { COLLISION_OVERLAY_STRIDE, type OverlayData } from "../sim/preview";
-import type { PreviewFrame } from "../sim/previewProtocol";
-import { STATE_STRIDE, StateField, UnitState } from "../sim/simulation";
-import { UNIT_DEFAULTS } from "../level/types";
+import type { LevelDocument, Thing, UnitOrder } from "../../level/types";
+import { COLLISION_OVERLAY_STRIDE, type OverlayData } from "../../sim/preview";
+import type { PreviewFrame } from "../../sim/previewProtocol";
+import { STATE_STRIDE, StateField, UnitState } from "../../sim/simulation";
+import { UNIT_DEFAULTS } from "../../level/types";
 import type { Camera, Point } from "./camera";
 
 export interface OverlayToggles {

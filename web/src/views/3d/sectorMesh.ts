@@ -8,7 +8,7 @@
 // into it, so the two sides of a portal come from the two sectors.
 
 import earcut from "earcut";
-import type { LevelDocument, Material } from "../level/types";
+import type { LevelDocument, Material } from "../../level/types";
 
 export type SurfaceKind = "floor" | "ceiling" | "wall" | "lower" | "upper";
 

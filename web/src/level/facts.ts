@@ -2,9 +2,9 @@
 // are walls (one-sided) and which are portals (two-sided), sector areas and
 // bounds. Computed when first read (see LevelFacts); no DOM.
 
-import { loopArea2, loopBounds, vertexBounds, type Box } from "../level/geometry";
-import { sameLoops } from "../level/compare";
-import type { LevelDocument } from "../level/types";
+import { loopArea2, loopBounds, vertexBounds, type Box } from "./geometry";
+import { sameLoops } from "./compare";
+import type { LevelDocument } from "./types";
 
 export interface SectorFacts {
   polygons: number;

@@ -1,9 +1,9 @@
 // The WAD import worker: reads a WAD off the main thread, lists its maps, and
 // imports, validates and packs the chosen one, reporting progress.
 
-import { importMap, listMaps, type MapEntry } from "../import/index";
+import { importMap, listMaps, type MapEntry } from "./index";
 import type { ImportRequest, ImportResponse, MapSummary } from "./importProtocol";
-import { prepareLevel } from "./prepareLevel";
+import { prepareLevel } from "../level/prepare";
 
 /** Bytes per record in the SECTORS lump of the Doom and Hexen binary formats. */
 const BINARY_SECTOR_SIZE = 26;

@@ -1,6 +1,6 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import type { LevelDocument } from "../level/types";
+import type { LevelDocument } from "../../level/types";
 import { LevelMeshes } from "./levelMeshes";
 import { materialColor, type SectorMesh, type SurfaceKind } from "./sectorMesh";
 
@@ -118,7 +118,7 @@ describe("sector meshes", () => {
   });
 
   it("builds every sector of freedoom2 MAP12, floors covering each sector's area", async () => {
-    const { importMap } = await import("../import/index");
+    const { importMap } = await import("../../import/index");
     const wad = new Uint8Array(readFileSync("/usr/share/games/doom/freedoom2.wad"));
     const doc = importMap(wad, "MAP12").document;
     const level = new LevelMeshes();

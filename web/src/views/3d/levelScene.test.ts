@@ -1,7 +1,7 @@
 import * as THREE from "three";
 import { describe, expect, it } from "vitest";
-import { createRoomLevel } from "../level/create";
-import type { LevelDocument } from "../level/types";
+import { createRoomLevel } from "../../level/create";
+import type { LevelDocument } from "../../level/types";
 import { LevelScene } from "./levelScene";
 
 function twoRooms(): LevelDocument {
