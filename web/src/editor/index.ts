@@ -20,4 +20,5 @@ export { setSectorProperties, setEdgeProperties, setEdgeFlag, setThingProperties
 export { CLIPBOARD_FORMAT, paste, readClipboard, cutSelection, duplicateSelection, type ClipboardData } from "./ops/clipboard";
 export { DrawTool, type DrawShape } from "./tools/draw";
 export { SelectTool } from "./tools/select";
+export { UnitOrderTool, ROUTE_LABELS, type RouteDraft, type RouteKind, type UnitOrderContext } from "./tools/unitOrders";
 export type { Tool, ToolContext, ToolKeyEvent, ToolOverlay, ToolPointerEvent } from "./tools/tool";

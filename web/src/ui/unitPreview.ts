@@ -1,14 +1,15 @@
 // The units panel and the live preview in the plan view: start/stop the
 // simulation worker, play, pause, step, speed, reset and scrub; debug overlay
 // toggles; the inspector; thing placement (Insert / double-click in things
-// mode); order drawing stored in the document (routes, patrols, stop, hold);
-// and preview-only orders by right-click (RTS style). It reads the document
+// mode) and order drawing stored in the document (routes, patrols, stop, hold),
+// both by the headless tool in editor/tools/unitOrders.ts; and preview-only
+// orders by right-click (RTS style). It reads the document
 // and the editor's selection and the worker's frames; the one selection is the
 // editor's (units are things), so the properties panel and the preview agree.
 
-import { thingCommands, PLACEABLE_THINGS, routeOrder, wholeGroupOf, type PlaceableThing, type UnitFieldKey } from "../editor/thingOps";
-import type { Command, EditMode, Selection } from "../editor";
-import { UNIT_DEFAULTS, type Formation, type FormationShape, type LevelDocument, type OrderPoint, type UnitOrder } from "../level/types";
+import { thingCommands, PLACEABLE_THINGS, wholeGroupOf, type PlaceableThing, type UnitFieldKey } from "../editor/thingOps";
+import { ROUTE_LABELS, UnitOrderTool, type Command, type EditMode, type RouteKind, type Selection } from "../editor";
+import { UNIT_DEFAULTS, type Formation, type FormationShape, type LevelDocument, type UnitOrder } from "../level/types";
 import type { LiveEditReport } from "../sim/preview";
 import { PreviewClient } from "../sim/previewClient";
 import { PREVIEW_SPEEDS, TICK_RATE, type PreviewFrame } from "../sim/previewProtocol";
@@ -39,10 +40,7 @@ export interface UnitPreviewHost {
   showError(message: string): void;
 }
 
-type RouteKind = "route" | "loop" | "pingpong";
-
 const FORMATION_SHAPES: readonly FormationShape[] = ["line", "box", "wedge"];
-const ROUTE_LABELS: Record<RouteKind, string> = { route: "Route", loop: "Patrol loop", pingpong: "Patrol back-and-forth" };
 const UNIT_FIELDS: [UnitFieldKey, string][] = [
   ["maxSpeed", "Max speed"],
   ["hardRadius", "Hard radius"],
@@ -63,7 +61,6 @@ export class UnitPreview {
   private errors: string[] = [];
   private inspected = -1;
   private overlays: OverlayToggles = { paths: false, predictions: false, radii: false, collisions: false, slots: false };
-  private placeType: PlaceableThing = "unit";
   /** The formation the Group button makes (kept between selections). */
   private groupShape: FormationShape | "loose" = "box";
   private groupSpacing = 48;
@@ -71,7 +68,17 @@ export class UnitPreview {
   private groupFacing: number | undefined = undefined;
   /** The selected units the panel was last built for (see selectionChanged). */
   private renderedUnits = "";
-  private draft: { kind: RouteKind; points: OrderPoint[]; units: number[] } | null = null;
+  /** Placing things and drawing the orders stored in the document. */
+  private readonly orders = new UnitOrderTool({
+    document: () => this.host.document(),
+    run: (command) => this.host.run(command),
+    notify: (message) => this.host.setStatus(message),
+    changed: (what) => {
+      if (what === "points") this.renderDraftHint();
+      else this.render();
+      this.host.invalidate();
+    },
+  });
   /** The preview's selection box being dragged (world points). */
   private box: { from: Point; to: Point; shift: boolean } | null = null;
   private animating = false;
@@ -118,14 +125,8 @@ export class UnitPreview {
 
   /** Left button down in the plan view; true when the preview used it (the editor then does not see it). */
   primaryDown(world: Point, shift: boolean): boolean {
-    if (this.draft) {
-      if (this.draft.points.length >= 16) {
-        this.host.setStatus("A route holds at most 16 points; press Enter to finish it.");
-        return true;
-      }
-      this.draft.points.push(this.host.snap(world));
-      this.host.invalidate();
-      this.renderDraftHint();
+    if (this.orders.draft) {
+      this.orders.addPoint(this.host.snap(world));
       return true;
     }
     if (!this.active || !this.frame) return false;
@@ -180,7 +181,7 @@ export class UnitPreview {
 
   /** A right-button click (not a pan drag); true when used. */
   secondaryClick(world: Point, shift: boolean): boolean {
-    if (this.draft) return this.finishDraft(), true;
+    if (this.orders.draft) return this.orders.finish(), true;
     if (!this.active || !this.frame) return false;
     const units = this.selectedUnits();
     if (units.length === 0) {
@@ -199,11 +200,9 @@ export class UnitPreview {
 
   /** Double-click: finishes a route being drawn, else in things mode places a thing on empty ground. */
   doubleClick(world: Point): boolean {
-    if (this.draft) {
+    if (this.orders.draft) {
       // The double-click's two presses each added the same point.
-      const p = this.draft.points;
-      while (p.length >= 2 && p[p.length - 1].x === p[p.length - 2].x && p[p.length - 1].y === p[p.length - 2].y) p.pop();
-      this.finishDraft();
+      this.orders.finish(true);
       return true;
     }
     if (this.host.mode() !== "things" || !this.host.editable()) return false;
@@ -218,12 +217,13 @@ export class UnitPreview {
     if (!doc) return;
     const camera = this.host.camera();
     const selectedThings = new Set(this.host.mode() === "things" ? this.host.selection().things : []);
-    const draft = this.draft
+    const drawing = this.orders.draft;
+    const draft = drawing
       ? {
-          from: this.draft.units.map((t) => doc.things[t]).filter(Boolean),
-          points: this.draft.points,
+          from: drawing.units.map((t) => doc.things[t]).filter(Boolean),
+          points: drawing.points,
           cursor: this.host.pointerWorld() ? this.host.snap(this.host.pointerWorld()!) : null,
-          closed: this.draft.kind === "loop",
+          closed: drawing.kind === "loop",
         }
       : null;
     drawDocumentOrders(ctx, camera, doc, selectedThings, draft);
@@ -417,10 +417,7 @@ export class UnitPreview {
   // ---- placing things and drawing orders (stored in the document) ----
 
   private place(world: Point): void {
-    const at = this.host.snap(world);
-    if (this.host.run(thingCommands.placeThing(this.placeType, { x: Math.round(at.x), y: Math.round(at.y) }))) {
-      this.host.setStatus(`Placed a ${this.placeType} at (${Math.round(at.x)}, ${Math.round(at.y)}). Ctrl+Z undoes it.`);
-    }
+    this.orders.place(this.host.snap(world));
   }
 
   private selectedUnitThings(): number[] {
@@ -429,46 +426,8 @@ export class UnitPreview {
     return this.host.selection().things.filter((t) => doc.things[t]?.type === "unit");
   }
 
-  private beginDraft(kind: RouteKind): void {
-    const units = this.selectedUnitThings();
-    if (!units.length) return this.host.setStatus("Select units first (things mode, T), then draw their route.");
-    this.draft = { kind, points: [], units };
-    this.host.setStatus(`${ROUTE_LABELS[kind]}: click points in the plan view; Enter or double-click finishes, Backspace removes the last point, Esc cancels.`);
-    this.render();
-  }
-
-  private finishDraft(): void {
-    const draft = this.draft;
-    if (!draft) return;
-    const order = routeOrder(draft.points, draft.kind);
-    if (typeof order === "string") {
-      this.host.setStatus(order);
-      return;
-    }
-    this.draft = null;
-    // A one-point route for exactly a group's members is the group's move: it keeps its formation.
-    const doc = this.host.document();
-    const group = doc && order.kind === "move" ? wholeGroupOf(doc, draft.units) : undefined;
-    if (group !== undefined && order.kind === "move") {
-      if (this.host.run(thingCommands.setGroupOrder(group, order.to))) this.host.setStatus(`Group ${JSON.stringify(group)} moves to (${order.to.x}, ${order.to.y}) in formation when the level starts.`);
-    } else if (this.host.run(thingCommands.setUnitOrders(draft.units, order))) {
-      this.host.setStatus(`${ROUTE_LABELS[draft.kind]} of ${draft.points.length} point${draft.points.length === 1 ? "" : "s"} stored for ${draft.units.length} unit${draft.units.length === 1 ? "" : "s"}.`);
-    }
-    this.render();
-    this.host.invalidate();
-  }
-
-  private cancelDraft(): void {
-    this.draft = null;
-    this.host.setStatus("Route cancelled.");
-    this.render();
-    this.host.invalidate();
-  }
-
   private setOrder(order: UnitOrder | undefined): void {
-    const units = this.selectedUnitThings();
-    if (!units.length) return this.host.setStatus("Select units first (things mode, T).");
-    this.host.run(thingCommands.setUnitOrders(units, order));
+    this.orders.setOrder(this.selectedUnitThings(), order);
   }
 
   // ---- keys ----
@@ -485,17 +444,7 @@ export class UnitPreview {
   }
 
   private key(key: string): boolean {
-    if (this.draft) {
-      if (key === "Enter") return this.finishDraft(), true;
-      if (key === "Escape") return this.cancelDraft(), true;
-      if (key === "Backspace" || key === "Delete") {
-        this.draft.points.pop();
-        this.host.invalidate();
-        this.renderDraftHint();
-        return true;
-      }
-      return false;
-    }
+    if (this.orders.draft) return this.orders.key(key);
     if (key === "Insert" && this.host.mode() === "things" && this.host.editable()) {
       const at = this.host.pointerWorld();
       if (!at) return this.host.setStatus("Point at the plan view, then press Insert to place a thing there."), true;
@@ -593,9 +542,9 @@ export class UnitPreview {
 
   private placeControls(): HTMLElement {
     const type = el("select", { id: "place-type", "aria-label": "Thing to place" });
-    for (const t of PLACEABLE_THINGS) type.append(el("option", { value: t, text: t, selected: t === this.placeType }));
+    for (const t of PLACEABLE_THINGS) type.append(el("option", { value: t, text: t, selected: t === this.orders.placeType }));
     type.addEventListener("change", () => {
-      this.placeType = type.value as PlaceableThing;
+      this.orders.placeType = type.value as PlaceableThing;
       type.blur();
     });
     return el(
@@ -612,10 +561,10 @@ export class UnitPreview {
     const disabled = !units.length || !this.host.editable();
     const row = el("div", { class: "units-row units-wrap" });
     for (const kind of ["route", "loop", "pingpong"] as RouteKind[]) {
-      row.append(this.button(ROUTE_LABELS[kind], `Draw a ${ROUTE_LABELS[kind].toLowerCase()} by clicking points`, () => this.beginDraft(kind), {
+      row.append(this.button(ROUTE_LABELS[kind], `Draw a ${ROUTE_LABELS[kind].toLowerCase()} by clicking points`, () => void this.orders.begin(kind, this.selectedUnitThings()), {
         "data-order": kind,
         disabled,
-        "aria-pressed": String(this.draft?.kind === kind),
+        "aria-pressed": String(this.orders.draft?.kind === kind),
       }));
     }
     row.append(
@@ -624,7 +573,7 @@ export class UnitPreview {
       this.button("Clear", "Remove the order", () => this.setOrder(undefined), { "data-order": "clear", disabled }),
     );
     box.append(row);
-    if (this.draft) box.append(el("p", { class: "units-note", id: "route-hint" }));
+    if (this.orders.draft) box.append(el("p", { class: "units-note", id: "route-hint" }));
     if (units.length === 1) {
       const order = doc.things[units[0]].order;
       box.append(el("p", { class: "muted", text: `Order: ${order ? describeOrder(order) : "none"}` }));
@@ -710,7 +659,8 @@ export class UnitPreview {
 
   private renderDraftHint(): void {
     const hint = this.root.querySelector("#route-hint");
-    if (hint && this.draft) hint.textContent = `${this.draft.points.length} point${this.draft.points.length === 1 ? "" : "s"}: Enter or double-click finishes, Backspace removes the last, Esc cancels.`;
+    const draft = this.orders.draft;
+    if (hint && draft) hint.textContent = `${draft.points.length} point${draft.points.length === 1 ? "" : "s"}: Enter or double-click finishes, Backspace removes the last, Esc cancels.`;
   }
 
   private unitFields(doc: LevelDocument): HTMLElement | null {

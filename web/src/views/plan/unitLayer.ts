@@ -77,7 +77,7 @@ export function drawDocumentOrders(
   camera: Camera,
   doc: LevelDocument,
   selected: ReadonlySet<number>,
-  draft: { from: Point[]; points: Point[]; cursor: Point | null; closed: boolean } | null,
+  draft: { from: Point[]; points: readonly Point[]; cursor: Point | null; closed: boolean } | null,
 ): void {
   ctx.lineWidth = 1.5;
   for (const pass of [false, true]) {
