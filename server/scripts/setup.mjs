@@ -16,7 +16,7 @@ const args = new Set(process.argv.slice(2));
 const forTests = args.has("--for-tests");
 
 const BUILD_PACKAGES = ["clang-19", "lld-19", "wasi-libc", "libclang-rt-19-dev-wasm32", "make"];
-const TEST_PACKAGES = ["libclang-rt-19-dev", "chromium", "freedoom", "postgresql"];
+const TEST_PACKAGES = ["libclang-rt-19-dev", "chromium", "freedoom", "postgresql", "clang-format-19"];
 
 function log(message) {
   process.stdout.write(`[setup] ${message}\n`);

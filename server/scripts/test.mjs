@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // Runs every test suite in order and prints a summary; exits non-zero if any failed.
-// Suites: C unit tests (native, then ASan+UBSan), a short fuzz run of the blob
+// Suites: lint and format checks, C unit tests (native, then ASan+UBSan), a short fuzz run of the blob
 // loader, TypeScript unit and integration tests (vitest, incl. the Freedoom
 // import), Playwright end-to-end tests in Debian's Chromium.
 
@@ -12,6 +12,7 @@ const root = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
 const bin = (name) => join(root, "node_modules", ".bin", name);
 
 const suites = [
+  { name: "lint and format (ESLint, Prettier, clang-format)", command: "node", args: [join(root, "server", "scripts", "lint.mjs")] },
   { name: "C core unit tests (native + ASan/UBSan), native = wasm answers", command: "make", args: ["-s", "-C", "core-wasm", "test", "check-determinism"] },
   { name: "TypeScript type check (strict)", command: bin("tsc"), args: ["-p", "tests"] },
   { name: "C core blob-loader fuzz (20 s)", command: "make", args: ["-s", "-C", "core-wasm", "fuzz-smoke"] },
