@@ -5,7 +5,7 @@ import tseslint from "typescript-eslint";
 import globals from "globals";
 
 export default tseslint.config(
-  { ignores: ["**/dist/**", "**/build/**", "**/node_modules/**", "tests/.out/**", "web/src/core/generated/**"] },
+  { ignores: ["**/dist/**", "**/build/**", "**/node_modules/**", "tests/.out/**", "**/*.generated.ts"] },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {
