@@ -13,6 +13,8 @@ export default tseslint.config(
     rules: {
       "@typescript-eslint/no-unused-vars": ["error", { argsIgnorePattern: "^_", varsIgnorePattern: "^_", caughtErrors: "none" }],
       "no-constant-condition": ["error", { checkLoops: false }],
+      // A closure may read a variable that is assigned once, after it is made (an import object calling back into the instance).
+      "prefer-const": ["error", { ignoreReadBeforeAssign: true }],
     },
   },
 );

@@ -130,7 +130,7 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
       for (const v of sector.polygons[0].outer) {
         const p = doc.vertices[v];
         const d = Math.hypot(p.x - centre.x, p.y - centre.y);
-        if (d < bestD) (best = v), (bestD = d);
+        if (d < bestD) { best = v; bestD = d; }
       }
     }
     return doc.vertices[best];

@@ -60,7 +60,7 @@ export async function startTestPostgres(): Promise<TestPostgres> {
   } catch (error) {
     rmSync(dir, { recursive: true, force: true });
     const stderr = (error as { stderr?: Buffer }).stderr?.toString() ?? "";
-    throw new Error(`could not start a test PostgreSQL server: ${stderr || String(error)}`);
+    throw new Error(`could not start a test PostgreSQL server: ${stderr || String(error)}`, { cause: error });
   }
   const url = (database: string) => `postgres://${user}@127.0.0.1:${port}/${database}`;
   return {

@@ -33,7 +33,7 @@ function expectSameAnswers(patched: CoreLevel, fresh: CoreLevel, doc: LevelDocum
   const b = bounds(doc);
   for (let q = 0; q < 300; q++) {
     let x = b.minX - 16 + next() * (b.maxX - b.minX + 32), y = b.minY - 16 + next() * (b.maxY - b.minY + 32);
-    if (q % 3 === 0) (x = Math.round(x)), (y = Math.round(y)); // integer points meet vertices and edges
+    if (q % 3 === 0) { x = Math.round(x); y = Math.round(y); } // integer points meet vertices and edges
     const sector = fresh.sectorAt(x, y);
     expect(patched.sectorAt(x, y), `${label}: sectorAt(${x}, ${y})`).toBe(sector);
     if (q % 6 === 0) expect(patched.nearestWall(x, y, -1), `${label}: nearestWall(${x}, ${y})`).toEqual(fresh.nearestWall(x, y, -1));

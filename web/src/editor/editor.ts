@@ -126,7 +126,7 @@ function portalSides(doc: LevelDocument, edges: readonly (readonly [number, numb
     ref.loop.forEach((v, k) => {
       const w = ref.loop[(k + 1) % ref.loop.length];
       const other = neighbor[ref.firstEdge + k];
-      if (other >= 0 && edges.some(([a, b]) => (a === v && b === w) || (a === w && b === v))) (sectors.add(ref.sector), sectors.add(other));
+      if (other >= 0 && edges.some(([a, b]) => (a === v && b === w) || (a === w && b === v))) { sectors.add(ref.sector); sectors.add(other); }
     });
   }
   return [...sectors];

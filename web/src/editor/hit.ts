@@ -11,7 +11,7 @@ export function pickVertex(doc: LevelDocument, p: Point, radius: number): number
   let best = -1, bestDistance = radius;
   doc.vertices.forEach((v, i) => {
     const d = Math.hypot(v.x - p.x, v.y - p.y);
-    if (used[i] && (d < bestDistance || (best < 0 && d === bestDistance))) (best = i), (bestDistance = d);
+    if (used[i] && (d < bestDistance || (best < 0 && d === bestDistance))) { best = i; bestDistance = d; }
   });
   return best;
 }
@@ -21,7 +21,7 @@ export function pickEdge(doc: LevelDocument, p: Point, radius: number): EdgePair
   for (const e of allLoopEdges(doc)) {
     const q = nearestOnSegment(doc.vertices[e.from], doc.vertices[e.to], p);
     const d = Math.hypot(q.x - p.x, q.y - p.y);
-    if (d < bestDistance || (!best && d === bestDistance)) (best = [e.from, e.to]), (bestDistance = d);
+    if (d < bestDistance || (!best && d === bestDistance)) { best = [e.from, e.to]; bestDistance = d; }
   }
   return best;
 }
@@ -35,7 +35,7 @@ export function pickThing(doc: LevelDocument, p: Point, radius: number): number 
   let best = -1, bestDistance = radius;
   doc.things.forEach((t, i) => {
     const d = Math.hypot(t.x - p.x, t.y - p.y);
-    if (d < bestDistance || (best < 0 && d === bestDistance)) (best = i), (bestDistance = d);
+    if (d < bestDistance || (best < 0 && d === bestDistance)) { best = i; bestDistance = d; }
   });
   return best;
 }

@@ -153,7 +153,7 @@ class MoveCheck {
       if (this.crossed.has(le)) return;
       const n = index.loops[le].loop.length;
       const gap = (index.pos[f] - index.pos[e] + n) % n;
-      let bad = false;
+      let bad: boolean;
       if (gap === 1 || gap === n - 1) {
         // Adjacent edges share a vertex; they are bad only if they fold back over each other.
         const [first, second] = gap === 1 ? [e, f] : [f, e];

@@ -44,7 +44,7 @@ export class GridLayout {
       if (y1 > maxY) maxY = y1;
       length += Math.abs(x1 - x0) + Math.abs(y1 - y0);
     }
-    if (count === 0) (minX = minY = 0), (maxX = maxY = 1);
+    if (count === 0) { minX = minY = 0; maxX = maxY = 1; }
     const width = maxX - minX + 1, height = maxY - minY + 1;
     const n = Math.max(1, count);
     const cell = Math.max(1, cellScale * Math.max(length / n, Math.sqrt((width * height) / n)));
@@ -152,7 +152,7 @@ export class BoxGrid {
 
   /** Calls `visit` once for each box that meets `box` (closed: touching counts). */
   query(box: Box, visit: (item: number) => void): void {
-    if (++this.stamp === 0xffffffff) (this.seen.fill(0), (this.stamp = 1));
+    if (++this.stamp === 0xffffffff) { this.seen.fill(0); this.stamp = 1; }
     const stamp = this.stamp, seen = this.seen, layout = this.layout, columns = layout.columns;
     const { minX, minY, maxX, maxY } = this;
     const xa = layout.column(box.minX), xb = layout.column(box.maxX), ya = layout.row(box.minY), yb = layout.row(box.maxY);

@@ -96,12 +96,12 @@ export function sweep(segments: SweepSegments, events: SweepEvents, budget: Work
   const rank = (s: number) => (claimAbove[s] < 0 ? 0 : claimBelow[s] >= 0 ? 1 : 2);
   // Starts and ends bucketed by event (counting sort).
   const startAt = new Int32Array(events.count + 1), endAt = new Int32Array(events.count + 1);
-  for (let s = 0; s < n; s++) (startAt[first[s] + 1]++, endAt[last[s] + 1]++);
-  for (let e = 0; e < events.count; e++) (startAt[e + 1] += startAt[e], endAt[e + 1] += endAt[e]);
+  for (let s = 0; s < n; s++) { startAt[first[s] + 1]++; endAt[last[s] + 1]++; }
+  for (let e = 0; e < events.count; e++) { startAt[e + 1] += startAt[e]; endAt[e + 1] += endAt[e]; }
   const starts = new Int32Array(n), ends = new Int32Array(n);
   {
     const fillS = startAt.slice(0, events.count), fillE = endAt.slice(0, events.count);
-    for (let s = 0; s < n; s++) (starts[fillS[first[s]]++] = s, ends[fillE[last[s]]++] = s);
+    for (let s = 0; s < n; s++) { starts[fillS[first[s]]++] = s; ends[fillE[last[s]]++] = s; }
   }
   budget.spend(n + events.count, "the sweep's events");
 
@@ -180,7 +180,7 @@ export function sweep(segments: SweepSegments, events: SweepEvents, budget: Work
     if (pred >= 0) next[pred] = s;
     else head = s;
     if (succ >= 0) prev[succ] = s;
-    while (parent[s] >= 0 && priority[s] > priority[parent[s]]) (rotateUp(s), steps++);
+    while (parent[s] >= 0 && priority[s] > priority[parent[s]]) { rotateUp(s); steps++; }
   };
 
   const remove = (s: number) => {

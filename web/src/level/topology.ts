@@ -111,7 +111,7 @@ export class PairIndex {
         first[entry] = entry;
         if (high - low > SORTED_BUCKET) {
           // Sorted by (larger, entry): the same pair's entries are adjacent.
-          if (s > low && larger[s - 1] === larger[s]) (first[entry] = first[entries[s - 1]], (next[entries[s - 1]] = entry));
+          if (s > low && larger[s - 1] === larger[s]) { first[entry] = first[entries[s - 1]]; next[entries[s - 1]] = entry; }
           continue;
         }
         // Small buckets are in entry order: link to the latest earlier entry with this pair.

@@ -302,7 +302,7 @@ export class PreviewSession {
       corners += path.length / 2;
       predictions.set(this.simulation.unitPredictions(i), i * 16);
       const slot = this.simulation.unitInfo(i).slot;
-      if (slot) (slots[2 * i] = slot.x), (slots[2 * i + 1] = slot.y);
+      if (slot) { slots[2 * i] = slot.x; slots[2 * i + 1] = slot.y; }
     }
     pathStart[n] = corners;
     const pathPoints = new Float64Array(corners * 2);

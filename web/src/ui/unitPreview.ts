@@ -409,7 +409,7 @@ export class UnitPreview {
       const hard = doc?.things[frame.things[i]]?.unit?.hardRadius ?? UNIT_DEFAULTS.hardRadius;
       const reach = Math.max(hard, 8 / this.host.camera().scale);
       const d = Math.hypot(p.x - world.x, p.y - world.y);
-      if (d <= reach && d < bestDistance) (best = i), (bestDistance = d);
+      if (d <= reach && d < bestDistance) { best = i; bestDistance = d; }
     }
     return best;
   }

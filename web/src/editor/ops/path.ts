@@ -128,7 +128,7 @@ function roundedCrossing(a: Point, b: Point, c: Point, d: Point): { p: Point; t:
 
 /** n / d rounded to the nearest integer (halves away from zero), exactly. */
 function roundQuotient(n: bigint, d: bigint): number {
-  if (d < 0n) (n = -n), (d = -d);
+  if (d < 0n) { n = -n; d = -d; }
   const q = n >= 0n ? (2n * n + d) / (2n * d) : -((-2n * n + d) / (2n * d));
   return Number(q);
 }

@@ -14,7 +14,7 @@ import type { Selection } from "../selection";
 export function selectionVertices(doc: LevelDocument, selection: Pick<Selection, "vertices" | "edges" | "sectors">): Set<number> {
   const result = sectorVertices(doc, selection.sectors);
   for (const v of selection.vertices) result.add(v);
-  for (const [a, b] of selection.edges) (result.add(a), result.add(b));
+  for (const [a, b] of selection.edges) { result.add(a); result.add(b); }
   for (const v of result) if (!doc.vertices[v]) throw new Refusal(`There is no vertex ${v}.`);
   return result;
 }

@@ -179,7 +179,7 @@ export class SelectTool implements Tool {
           if (moving.has(w)) continue;
           const q = start.vertices[w];
           const d = Math.hypot(q.x - x, q.y - y);
-          if (d < bestDistance || (d === bestDistance && !best)) (bestDistance = d), (best = { dx: q.x - p.x, dy: q.y - p.y });
+          if (d < bestDistance || (d === bestDistance && !best)) { bestDistance = d; best = { dx: q.x - p.x, dy: q.y - p.y }; }
         }
       });
     };

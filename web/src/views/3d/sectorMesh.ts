@@ -147,7 +147,8 @@ function addFlats(out: MeshBuilder, doc: LevelDocument, sectorIndex: number): vo
       const base = out.vertexCount;
       for (let i = 0; i < flat.length; i += 2) out.vertex(flat[i], height, flat[i + 1], kind === "floor" ? floorColor : ceilingColor);
       for (let t = 0; t < triangles.length; t += 3) {
-        let [i, j, k] = [triangles[t], triangles[t + 1], triangles[t + 2]];
+        const i = triangles[t];
+        let [j, k] = [triangles[t + 1], triangles[t + 2]];
         const area2 = (flat[2 * j] - flat[2 * i]) * (flat[2 * k + 1] - flat[2 * i + 1]) - (flat[2 * k] - flat[2 * i]) * (flat[2 * j + 1] - flat[2 * i + 1]);
         const counterClockwise = area2 > 0;
         if (counterClockwise !== (kind === "floor")) [j, k] = [k, j];

@@ -491,7 +491,7 @@ export class PlanView {
       for (const tile of tiles) {
         const fill = tile.fills.get(bucket);
         if (!fill) continue;
-        if (!styled) (ctx.fillStyle = BUCKET_FILLS[bucket]), (styled = true);
+        if (!styled) { ctx.fillStyle = BUCKET_FILLS[bucket]; styled = true; }
         ctx.fill(fill, "evenodd");
       }
     }
