@@ -54,8 +54,9 @@ int main(int argc, char** argv)
 {
 	if (argc < 2)
 	{
-		fprintf(stderr, "usage: bench_locate BLOB_FILE POINTS_FILE [repeat]\n"
-						"       bench_locate --synthetic [count] [repeat] [--write BLOB_OUT POINTS_OUT]\n");
+		fprintf(stderr,
+			"usage: bench_locate BLOB_FILE POINTS_FILE [repeat]\n"
+			"       bench_locate --synthetic [count] [repeat] [--write BLOB_OUT POINTS_OUT]\n");
 		return 2;
 	}
 	uint8_t* blob;
@@ -163,13 +164,13 @@ int main(int argc, char** argv)
 	}
 	printf("{\"bruteSubset\":%zu,\"crossingQps\":%.0f,\"quadrantQps\":%.0f,\"crossingOverQuadrant\":%.3f,"
 		   "\"indexedOverCrossing\":%.0f,\"agreeWithIndexed\":%s}\n",
-		   subset, subset / times[0], subset / times[1], times[1] / times[0], (count / best) / (subset / times[0]),
-		   agree ? "true" : "false");
+		subset, subset / times[0], subset / times[1], times[1] / times[0], (count / best) / (subset / times[0]),
+		agree ? "true" : "false");
 	wwMemoryStats ms = wwContext_GetMemoryStats(context);
 	printf("{\"sectors\":%u,\"edges\":%u,\"gridWidth\":%u,\"gridHeight\":%u,\"cellSize\":%u,\"mixedCells\":%u,"
 		   "\"cellEdgeEntries\":%u,\"candidates\":%u,\"levelBytes\":%zu,\"peakBytes\":%zu,\"loadSeconds\":%.4f}\n",
-		   st.sectorCount, st.edgeCount, st.gridWidth, st.gridHeight, st.cellSize, st.mixedCells, st.cellEdgeEntries,
-		   st.candidateEntries, st.heapBytes, ms.bytesPeak, loadSeconds);
+		st.sectorCount, st.edgeCount, st.gridWidth, st.gridHeight, st.cellSize, st.mixedCells, st.cellEdgeEntries,
+		st.candidateEntries, st.heapBytes, ms.bytesPeak, loadSeconds);
 	wwDestroyLevel(context, id);
 	wwDestroyContext(context);
 	free(out);

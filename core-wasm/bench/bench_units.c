@@ -34,11 +34,16 @@ typedef struct BenchCase
 } BenchCase;
 
 static const BenchCase g_cases[] = {
-	{ "circle", WW_SCENARIO_CIRCLE, 250, 0 },   { "circle", WW_SCENARIO_CIRCLE, 1000, 0 },
-	{ "circle", WW_SCENARIO_CIRCLE, 4000, 0 },  { "crowd", WW_SCENARIO_CROWD, 25, 0 },
-	{ "crowd", WW_SCENARIO_CROWD, 250, 0 },     { "crowd", WW_SCENARIO_CROWD, 1000, 0 },
-	{ "pillars", WW_SCENARIO_PILLARS, 25, 0 },  { "pillars", WW_SCENARIO_PILLARS, 250, 0 },
-	{ "pillars", WW_SCENARIO_PILLARS, 1000, 0 }, { "storm", WW_SCENARIO_STORM, 1024, 0 },
+	{ "circle", WW_SCENARIO_CIRCLE, 250, 0 },
+	{ "circle", WW_SCENARIO_CIRCLE, 1000, 0 },
+	{ "circle", WW_SCENARIO_CIRCLE, 4000, 0 },
+	{ "crowd", WW_SCENARIO_CROWD, 25, 0 },
+	{ "crowd", WW_SCENARIO_CROWD, 250, 0 },
+	{ "crowd", WW_SCENARIO_CROWD, 1000, 0 },
+	{ "pillars", WW_SCENARIO_PILLARS, 25, 0 },
+	{ "pillars", WW_SCENARIO_PILLARS, 250, 0 },
+	{ "pillars", WW_SCENARIO_PILLARS, 1000, 0 },
+	{ "storm", WW_SCENARIO_STORM, 1024, 0 },
 	{ "stress", WW_SCENARIO_CIRCLE, 10000, 120 },
 };
 
@@ -71,7 +76,11 @@ static void ww_Trace(wwContext* c, wwWorldId w, const wwScenario* s, wwUnitState
 			x1 = fmax(x1, s->rects[r].x1);
 			y1 = fmax(y1, s->rects[r].y1);
 		}
-		enum { W = 100, H = 50 };
+		enum
+		{
+			W = 100,
+			H = 50
+		};
 		static char map[H][W + 1];
 		for (int y = 0; y < H; ++y)
 		{
@@ -91,9 +100,11 @@ static void ww_Trace(wwContext* c, wwWorldId w, const wwScenario* s, wwUnitState
 			fprintf(stderr, "|%s|\n", map[y]);
 	}
 	wwWorldCounters k = wwWorld_GetCounters(c, w);
-	fprintf(stderr, "t %5u reached %4u still %4u v %.2f | idle %u wait %u move %u goal %u failed %u | out %u pause %u slow %u avoid %u waiting %u form %u ret %u esc %u | coll %u blocked %u | door behind %u\n",
-			tick, reached, still, speed / s->unitCount, states[0], states[1], states[2], states[4], states[6], flags[0], flags[1], flags[2],
-			flags[3], flags[4], flags[5], flags[6], flags[7], k.collisionCount, k.blockedMoves, behind);
+	fprintf(stderr,
+		"t %5u reached %4u still %4u v %.2f | idle %u wait %u move %u goal %u failed %u | out %u pause %u slow %u avoid %u "
+		"waiting %u form %u ret %u esc %u | coll %u blocked %u | door behind %u\n",
+		tick, reached, still, speed / s->unitCount, states[0], states[1], states[2], states[4], states[6], flags[0], flags[1],
+		flags[2], flags[3], flags[4], flags[5], flags[6], flags[7], k.collisionCount, k.blockedMoves, behind);
 }
 
 static void ww_WriteFile(const char* path, const void* data, size_t size)
@@ -119,10 +130,11 @@ static void ww_WriteScenario(const char* dir, const BenchCase* bc, const wwScena
 	FILE* f = fopen(path, "w");
 	if (f == NULL)
 		exit(1);
-	fprintf(f, "{\"scenario\":\"%s\",\"units\":%u,\"ticks\":%u,\"hardRadius\":%.17g,\"softRadius\":%.17g,\"maxSpeed\":%.17g,"
-			   "\"acceleration\":%.17g,\"deceleration\":%.17g,\"height\":%.17g,\"spacing\":%.17g,\"rects\":[",
-			bc->name, s->unitCount, bc->ticks ? bc->ticks : s->ticks, s->hardRadius, s->softRadius, s->maxSpeed,
-			s->acceleration, s->deceleration, s->height, s->spacing);
+	fprintf(f,
+		"{\"scenario\":\"%s\",\"units\":%u,\"ticks\":%u,\"hardRadius\":%.17g,\"softRadius\":%.17g,\"maxSpeed\":%.17g,"
+		"\"acceleration\":%.17g,\"deceleration\":%.17g,\"height\":%.17g,\"spacing\":%.17g,\"rects\":[",
+		bc->name, s->unitCount, bc->ticks ? bc->ticks : s->ticks, s->hardRadius, s->softRadius, s->maxSpeed, s->acceleration,
+		s->deceleration, s->height, s->spacing);
 	for (uint32_t i = 0; i < s->rectCount; ++i)
 		fprintf(f, "%s[%d,%d,%d,%d]", i ? "," : "", s->rects[i].x0, s->rects[i].y0, s->rects[i].x1, s->rects[i].y1);
 	fprintf(f, "],\"start\":[");
@@ -208,7 +220,7 @@ static double ww_TimedRuns(const wwScenario* s, const uint8_t* blob, size_t size
 	double best = INFINITY, spent = 0.0;
 	*runs = 0;
 	while (*runs == 0 ||
-		   (*runs < WW_TIMED_RUNS && (spent < WW_TIMED_SECONDS || (*runs < WW_MIN_RUNS && best < WW_LONG_RUN_SECONDS))))
+		(*runs < WW_TIMED_RUNS && (spent < WW_TIMED_SECONDS || (*runs < WW_MIN_RUNS && best < WW_LONG_RUN_SECONDS))))
 	{
 		wwWorldId w;
 		wwContext* c = ww_BuildScenario(s, blob, size, &w);
@@ -268,9 +280,9 @@ static void ww_RunScenario(const BenchCase* bc, const wwScenario* s)
 	double elapsed = ww_TimedRuns(s, blob, size, ticks, &runs);
 	printf("{\"scenario\":\"%s\",\"units\":%u,\"ticks\":%u,\"runs\":%u,\"usPerUnitTick\":%.4f,\"tickMs\":%.4f,\"reached\":%.4f,"
 		   "\"arrived\":%.4f,\"worstOverlap\":%.6f,\"doorClearSeconds\":%.3f,\"doorThrough\":%.4f,\"hash\":\"%016llx\"}\n",
-		   bc->name, s->unitCount, ticks, runs, elapsed * 1e6 / ticks / s->unitCount, elapsed * 1e3 / ticks,
-		   (double)reached / s->unitCount, (double)arrived / s->unitCount, worst, doorClear,
-		   doorUnits ? (double)doorThrough / doorUnits : -1.0, (unsigned long long)hash);
+		bc->name, s->unitCount, ticks, runs, elapsed * 1e6 / ticks / s->unitCount, elapsed * 1e3 / ticks,
+		(double)reached / s->unitCount, (double)arrived / s->unitCount, worst, doorClear,
+		doorUnits ? (double)doorThrough / doorUnits : -1.0, (unsigned long long)hash);
 	fflush(stdout);
 	free(st);
 	free(blob);
@@ -290,8 +302,8 @@ int main(int argc, char** argv)
 		free(blob);
 		free(rects);
 		printf("{\"ticks\":%d,\"hash\":\"%016llx\",\"seed\":%u,\"seedHash\":\"%016llx\"}\n", WW_DETERMINISM_TICKS,
-			   (unsigned long long)wwWorld_RunDeterminism(WW_DETERMINISM_TICKS, 0), WW_DETERMINISM_SEED,
-			   (unsigned long long)wwWorld_RunDeterminism(WW_DETERMINISM_TICKS, WW_DETERMINISM_SEED));
+			(unsigned long long)wwWorld_RunDeterminism(WW_DETERMINISM_TICKS, 0), WW_DETERMINISM_SEED,
+			(unsigned long long)wwWorld_RunDeterminism(WW_DETERMINISM_TICKS, WW_DETERMINISM_SEED));
 		return 0;
 	}
 	if (argc == 4 && strcmp(argv[1], "--trace") == 0)

@@ -80,8 +80,8 @@ static double ww_Dispatch(const Runner* r, int id, const double* a)
 	switch (id)
 	{
 		WW_REPLAY_CASES
-	default:
-		ww_Fail(r, "not a STATE call (only calls that change state are recorded)");
+		default:
+			ww_Fail(r, "not a STATE call (only calls that change state are recorded)");
 	}
 }
 
@@ -91,7 +91,8 @@ static void ww_Replay(Runner* r, char** tok, int n)
 	if (n < 4)
 		ww_Fail(r, "expected call ID NAME RESULT ARGS..");
 	double idValue = ww_Number(r, tok[1]);
-	if (!(idValue >= 0 && idValue < WW_ABI_EXPORT_COUNT) || idValue != (int)idValue || strcmp(wwReplayNames[(int)idValue], tok[2]) != 0)
+	if (!(idValue >= 0 && idValue < WW_ABI_EXPORT_COUNT) || idValue != (int)idValue ||
+		strcmp(wwReplayNames[(int)idValue], tok[2]) != 0)
 		ww_Fail(r, "the call's table id and name do not match src/wasm_abi.def (recorded by another build?)");
 	int id = (int)idValue;
 	double recorded = ww_Number(r, tok[3]);
@@ -152,7 +153,8 @@ static void ww_Replay(Runner* r, char** tok, int n)
 	if (result != recorded)
 	{
 		char why[200];
-		snprintf(why, sizeof(why), "%s returned %.17g natively, %.17g in wasm (record scenarios from a fresh core)", tok[2], result, recorded);
+		snprintf(why, sizeof(why), "%s returned %.17g natively, %.17g in wasm (record scenarios from a fresh core)", tok[2],
+			result, recorded);
 		ww_Fail(r, why);
 	}
 	if (strcmp(tok[2], "ww_world_create") == 0 && result != 0)

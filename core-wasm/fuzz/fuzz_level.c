@@ -78,7 +78,8 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 			wwWallHit hit;
 			wwLevel_NearestWall(context, id, p, -1, &hit);
 			wwSlideResult sr;
-			wwLevel_Slide(context, id, p, wwMakeVec2((double)(seed % 200) - 100, (double)((seed >> 8) % 200) - 100), 4 + (double)(seed % 16), &sr);
+			wwLevel_Slide(context, id, p, wwMakeVec2((double)(seed % 200) - 100, (double)((seed >> 8) % 200) - 100),
+				4 + (double)(seed % 16), &sr);
 		}
 		wwDestroyLevel(context, id);
 	}

@@ -11,12 +11,19 @@ const text = (ptr, len) => new TextDecoder().decode(new Uint8Array(memory.buffer
 const { instance } = await WebAssembly.instantiate(readFileSync(wasmFile), {
   env: {
     ww_host_log: (ptr, len) => console.error(text(ptr, len)),
-    ww_host_abort: (ptr, len) => { throw new Error(`ww abort: ${text(ptr, len)}`); },
+    ww_host_abort: (ptr, len) => {
+      throw new Error(`ww abort: ${text(ptr, len)}`);
+    },
   },
 });
 const ww = instance.exports;
 memory = ww.memory;
-const cString = (ptr) => { const b = new Uint8Array(memory.buffer); let e = ptr; while (b[e]) e++; return text(ptr, e - ptr); };
+const cString = (ptr) => {
+  const b = new Uint8Array(memory.buffer);
+  let e = ptr;
+  while (b[e]) e++;
+  return text(ptr, e - ptr);
+};
 
 const blob = readFileSync(blobFile);
 const points = readFileSync(pointsFile);
@@ -43,5 +50,16 @@ for (let i = 0; i < count; i++) checksum += out[i];
 const statsPtr = ww.ww_alloc(32);
 ww.ww_level_stats(handle, statsPtr);
 const stats = Array.from(new Uint32Array(memory.buffer, statsPtr, 8));
-console.log(JSON.stringify({ queries: count, seconds: Number(best.toFixed(6)), qps: Math.round(count / best), checksum,
-  loadSeconds: Number(loadSeconds.toFixed(4)), buildId: cString(ww.ww_build_id()), stats, memoryPeak: ww.ww_memory_peak(), memoryInUse: ww.ww_memory_in_use() }));
+console.log(
+  JSON.stringify({
+    queries: count,
+    seconds: Number(best.toFixed(6)),
+    qps: Math.round(count / best),
+    checksum,
+    loadSeconds: Number(loadSeconds.toFixed(4)),
+    buildId: cString(ww.ww_build_id()),
+    stats,
+    memoryPeak: ww.ww_memory_peak(),
+    memoryInUse: ww.ww_memory_in_use(),
+  }),
+);

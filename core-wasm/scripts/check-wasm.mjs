@@ -5,8 +5,12 @@ import { readFileSync } from "node:fs";
 
 const [file, abiFile] = process.argv.slice(2);
 const module = new WebAssembly.Module(readFileSync(file));
-const imports = WebAssembly.Module.imports(module).map((i) => `${i.module}.${i.name}:${i.kind}`).sort();
-const exports = WebAssembly.Module.exports(module).map((e) => `${e.name}:${e.kind}`).sort();
+const imports = WebAssembly.Module.imports(module)
+  .map((i) => `${i.module}.${i.name}:${i.kind}`)
+  .sort();
+const exports = WebAssembly.Module.exports(module)
+  .map((e) => `${e.name}:${e.kind}`)
+  .sort();
 const wantImports = ["env.ww_host_abort:function", "env.ww_host_log:function"];
 const table = JSON.parse(readFileSync(abiFile, "utf8")).exports;
 const wantExports = ["memory:memory", ...table.map((e) => `${e.name}:function`)].sort();

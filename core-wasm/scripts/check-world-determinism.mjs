@@ -11,7 +11,12 @@ const [wasmFile, blobFile, nativeFile] = process.argv.slice(2);
 let memory;
 const decode = (p, n) => new TextDecoder().decode(new Uint8Array(memory.buffer, p, n));
 const { instance } = await WebAssembly.instantiate(readFileSync(wasmFile), {
-  env: { ww_host_log: () => {}, ww_host_abort: (p, n) => { throw new Error(decode(p, n)); } },
+  env: {
+    ww_host_log: () => {},
+    ww_host_abort: (p, n) => {
+      throw new Error(decode(p, n));
+    },
+  },
 });
 const ww = instance.exports;
 memory = ww.memory;
@@ -49,9 +54,23 @@ function setup(seed) {
     ww.ww_unit_def_default(def);
     const g = i >= 32 ? group : 0;
     writeDef(def, structs.UnitDef, {
-      x: 10 + (i % 8) * 2, y: 40 + Math.floor(i / 8) * 2, heading: 0, hardRadius: 0.5, softRadius: 0.75, height: 2.0, stepHeight: 24,
-      maxSpeed: 3.0, acceleration: 10.0, deceleration: 12.0, turnRate: 12.0, turnRadius: 0, arriveDistance: 0, priority: i % 3,
-      groupIndex1: g & 0xffff, groupGeneration: g >>> 16, userTag: 0,
+      x: 10 + (i % 8) * 2,
+      y: 40 + Math.floor(i / 8) * 2,
+      heading: 0,
+      hardRadius: 0.5,
+      softRadius: 0.75,
+      height: 2.0,
+      stepHeight: 24,
+      maxSpeed: 3.0,
+      acceleration: 10.0,
+      deceleration: 12.0,
+      turnRate: 12.0,
+      turnRadius: 0,
+      arriveDistance: 0,
+      priority: i % 3,
+      groupIndex1: g & 0xffff,
+      groupGeneration: g >>> 16,
+      userTag: 0,
     });
     const unit = ww.ww_world_create_unit(world, def) >>> 0;
     if (unit === 0) throw new Error(`unit ${i} create failed`);
@@ -61,9 +80,9 @@ function setup(seed) {
     } else if (i < 32) {
       ww.ww_unit_move_to(world, unit, 200 - (i % 8) * 2, 80 - Math.floor(i / 8) * 2);
     }
-}
-ww.ww_group_move_to(world, group, 180, 30);
-return world;
+  }
+  ww.ww_group_move_to(world, group, 180, 30);
+  return world;
 }
 const hashOf = (world) => (ww.ww_world_hash_hi(world) >>> 0).toString(16).padStart(8, "0") + (ww.ww_world_hash_lo(world) >>> 0).toString(16).padStart(8, "0");
 const seeded = setup(native.seed);
@@ -86,5 +105,7 @@ const replayHash = hash();
 const bad = new Uint8Array(memory.buffer, snap, size);
 bad[40] ^= 0xff;
 const rejected = ww.ww_world_restore(world, snap, size);
-console.log(`world hash native ${native.hash} wasm ${wasmHash} replay ${replayHash} (bad snapshot -> error ${rejected}); seed ${native.seed}: native ${native.seedHash} wasm ${seedHash}`);
+console.log(
+  `world hash native ${native.hash} wasm ${wasmHash} replay ${replayHash} (bad snapshot -> error ${rejected}); seed ${native.seed}: native ${native.seedHash} wasm ${seedHash}`,
+);
 process.exit(native.hash === wasmHash && replayHash === wasmHash && rejected !== 0 && hash() === wasmHash && native.seedHash === seedHash ? 0 : 1);

@@ -37,7 +37,10 @@ const TYPES = ["U32", "I32", "F64", "LEVEL", "WORLD", "UNIT", "GROUP", "OUT", "B
 const FIELD_SIZES = { f64: 8, i32: 4, u32: 4, u16: 2 };
 
 function parseParams(exp) {
-  const inner = exp.params.trim().replace(/^\(|\)$/g, "").trim();
+  const inner = exp.params
+    .trim()
+    .replace(/^\(|\)$/g, "")
+    .trim();
   if (inner === "void") return [];
   return inner.split(",").map((p) => {
     const [type, name, ...rest] = p.trim().split(/\s+/);
@@ -51,7 +54,8 @@ for (const exp of abi.exports) {
   exp.params = parseParams(exp);
   if (exp.result !== "void" && !TYPES.includes(exp.result)) throw new Error(`${exp.name}: bad result type ${exp.result}`);
   for (const [i, p] of exp.params.entries()) {
-    if ((p.type === "BYTES" || p.type === "POINTS") && exp.params[i + 1]?.type !== "U32") throw new Error(`${exp.name}: ${p.name} (${p.type}) must be followed by its U32 count`);
+    if ((p.type === "BYTES" || p.type === "POINTS") && exp.params[i + 1]?.type !== "U32")
+      throw new Error(`${exp.name}: ${p.name} (${p.type}) must be followed by its U32 count`);
   }
 }
 for (const [name, s] of Object.entries(abi.structs)) {
@@ -78,7 +82,9 @@ replay.push("\t/* end */");
 replay.push(`#define WW_ABI_UNITDEF_SIZE ${abi.structs.UnitDef.size}`, `#define WW_ABI_GROUPDEF_SIZE ${abi.structs.GroupDef.size}`);
 replay.push(`static const char* const wwReplayNames[WW_ABI_EXPORT_COUNT] = { ${abi.exports.map((e) => JSON.stringify(e.name)).join(", ")} };`);
 replay.push("// Parameter types per table id, space-separated.");
-replay.push(`static const char* const wwReplayParams[WW_ABI_EXPORT_COUNT] = { ${abi.exports.map((e) => JSON.stringify(e.params.map((p) => p.type).join(" "))).join(", ")} };`);
+replay.push(
+  `static const char* const wwReplayParams[WW_ABI_EXPORT_COUNT] = { ${abi.exports.map((e) => JSON.stringify(e.params.map((p) => p.type).join(" "))).join(", ")} };`,
+);
 writeFileSync(join(outDir, "abi_replay.h"), replay.join("\n") + "\n");
 
 // ---- abi.generated.ts ----
@@ -99,7 +105,14 @@ for (const exp of abi.exports) {
 lines.push("}", "");
 lines.push(`export type AbiType = ${TYPES.map((t) => JSON.stringify(t)).join(" | ")};`);
 lines.push('export type AbiKind = "STATE" | "READ" | "HOST";');
-lines.push("export interface AbiExport {", "  name: Exclude<keyof RawExports, \"memory\">;", "  kind: AbiKind;", "  result: AbiType | \"void\";", "  params: readonly { type: AbiType; name: string }[];", "}");
+lines.push(
+  "export interface AbiExport {",
+  '  name: Exclude<keyof RawExports, "memory">;',
+  "  kind: AbiKind;",
+  '  result: AbiType | "void";',
+  "  params: readonly { type: AbiType; name: string }[];",
+  "}",
+);
 lines.push("/** The table of src/wasm_abi.def in its order (the index is the table id a scenario records). */");
 lines.push("export const ABI: readonly AbiExport[] = [");
 for (const { name, kind, result, params } of abi.exports) lines.push(`  ${JSON.stringify({ name, kind, result, params })},`);

@@ -18,7 +18,7 @@
 const char* wwGetBuildId(void)
 {
 	return "ww-core " WW_STR(WW_VERSION_MAJOR) "." WW_STR(WW_VERSION_MINOR) "." WW_STR(WW_VERSION_PATCH) " " WW_BUILD_STAMP
-		   " " WW_TARGET;
+																										 " " WW_TARGET;
 }
 
 static void* ww_DefaultAlloc(size_t size, void* userContext)

@@ -12,7 +12,7 @@ typedef struct wwLevel wwLevel;
 
 typedef struct wwLevelSlot
 {
-	wwLevel* level;      // NULL when free
+	wwLevel* level; // NULL when free
 	uint16_t generation; // current generation of this slot (1..0x7fff)
 } wwLevelSlot;
 
@@ -24,7 +24,7 @@ struct wwContext
 	size_t bytesPeak;
 	uint32_t allocationCount;
 	wwLevelSlot slots[WW_MAX_LEVELS];
-	struct wwWorld* worlds[16];   // WW_MAX_WORLDS (include/ww/world.h); NULL when free
+	struct wwWorld* worlds[16]; // WW_MAX_WORLDS (include/ww/world.h); NULL when free
 	uint16_t worldGenerations[16];
 };
 
@@ -37,8 +37,12 @@ void ww_Free(wwContext* context, void* memory);
 void ww_Log(const wwContext* context, const char* message);
 void ww_Abort(const wwContext* context, const char* message);
 
-#define WW_ASSERT(context, condition) \
-	do { if (!(condition)) ww_Abort((context), "assertion failed: " #condition); } while (0)
+#define WW_ASSERT(context, condition)                                                                                            \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		if (!(condition))                                                                                                        \
+			ww_Abort((context), "assertion failed: " #condition);                                                                \
+	} while (0)
 
 // Tiny string builder (the core links no stdio: printf would pull WASI imports).
 typedef struct wwStr
@@ -76,10 +80,10 @@ static inline uint16_t ww_ReadU16(const uint8_t* p)
 typedef struct wwEdge
 {
 	int32_t ax, ay, bx, by; // segment, map units
-	int32_t sector;         // owning sector
-	int32_t neighbor;       // -1 solid
+	int32_t sector; // owning sector
+	int32_t neighbor; // -1 solid
 	uint32_t flags;
-	uint32_t isWall;        // neighbor == -1 or blocking flag
+	uint32_t isWall; // neighbor == -1 or blocking flag
 } wwEdge;
 
 typedef struct wwSector
@@ -88,8 +92,8 @@ typedef struct wwSector
 	uint32_t light;
 	uint32_t firstLoop, loopCount;
 	uint32_t firstEdge, edgeCount; // edges of all loops are contiguous
-	uint32_t rank;                 // position in (|area|, index) order: lower rank wins
-	int64_t doubleArea;            // |sum of signed loop areas| * 2, exact
+	uint32_t rank; // position in (|area|, index) order: lower rank wins
+	int64_t doubleArea; // |sum of signed loop areas| * 2, exact
 } wwSector;
 
 typedef struct wwLoop
@@ -120,12 +124,12 @@ typedef struct wwGrid
 {
 	double originX, originY; // lower-left corner of cell (0, 0), map units
 	double invCellSize;
-	int32_t cellSize;        // map units
-	int32_t width, height;   // cells
+	int32_t cellSize; // map units
+	int32_t width, height; // cells
 	uint32_t* cells;
-	uint32_t* stream;        // mixed cell records
-	uint32_t streamLength;   // words
-	uint32_t* segEdge;       // global edge index of each stored segment
+	uint32_t* stream; // mixed cell records
+	uint32_t streamLength; // words
+	uint32_t* segEdge; // global edge index of each stored segment
 	uint32_t mixedCount;
 	uint32_t candidateCount;
 	uint32_t segCount;
@@ -133,20 +137,20 @@ typedef struct wwGrid
 	// stream and segEdge, and its old place left unused; so rows need not be in
 	// order, and streamLength / segCount are write cursors, not totals. A fresh build
 	// lays the rows out in order with no gaps and no spare capacity.
-	struct wwGridRow* rows;  // per row: where its records and segments are
+	struct wwGridRow* rows; // per row: where its records and segments are
 	uint32_t streamCapacity; // words allocated for stream
-	uint32_t segCapacity;    // entries allocated for segEdge
-	uint32_t streamUsed;     // words of stream in rows (the rest is gaps)
-	uint32_t entryCount;     // segments in rows (the (cell, edge) entries)
-	double cellsPerEdge;     // as loaded, so a patch sizes the grid as a fresh load would
-	size_t bytes;            // heap bytes of the arrays above (part of the level's heapBytes)
+	uint32_t segCapacity; // entries allocated for segEdge
+	uint32_t streamUsed; // words of stream in rows (the rest is gaps)
+	uint32_t entryCount; // segments in rows (the (cell, edge) entries)
+	double cellsPerEdge; // as loaded, so a patch sizes the grid as a fresh load would
+	size_t bytes; // heap bytes of the arrays above (part of the level's heapBytes)
 } wwGrid;
 
 typedef struct wwGridRow
 {
 	uint32_t streamStart, streamLength; // the row's mixed records: stream[start .. start + length)
-	uint32_t segStart, segLength;       // their segments' edges: segEdge[start .. start + length)
-	uint32_t streamRoom, segRoom;       // space the row may grow into in place (>= lengths)
+	uint32_t segStart, segLength; // their segments' edges: segEdge[start .. start + length)
+	uint32_t streamRoom, segRoom; // space the row may grow into in place (>= lengths)
 } wwGridRow;
 
 struct wwLevel
@@ -163,7 +167,7 @@ struct wwLevel
 	int32_t minX, minY, maxX, maxY; // vertex bounds of all edges (map units)
 	wwGrid grid;
 	size_t heapBytes;
-	uint32_t patchRows;         // grid rows rebuilt by the last patch
+	uint32_t patchRows; // grid rows rebuilt by the last patch
 	uint32_t patchFullRebuilds; // patches that rebuilt the whole grid
 };
 
@@ -187,9 +191,9 @@ void ww_EdgeRowRange(const wwGrid* g, const wwEdge* e, int32_t* j0, int32_t* j1)
 bool ww_RebuildGrid(wwContext* context, wwLevel* level);
 typedef enum wwGridPatchResult
 {
-	WW_GRID_PATCHED = 0,    // the marked rows were rebuilt
+	WW_GRID_PATCHED = 0, // the marked rows were rebuilt
 	WW_GRID_NEEDS_FULL = 1, // a fresh load would size the grid differently: rebuild it all
-	WW_GRID_FAILED = 2,     // out of memory or geometry a fresh build rejects too; grid unchanged
+	WW_GRID_FAILED = 2, // out of memory or geometry a fresh build rejects too; grid unchanged
 } wwGridPatchResult;
 // Rebuild the rows j with rowMark[j] != 0 for the level's current edges and ranks,
 // given the level bounds (so the grid's size and origin) did not change. The result
@@ -202,8 +206,8 @@ void ww_HashGrid(const wwGrid* g, uint64_t* h, uint64_t (*words)(uint64_t, const
 // geometry.c: a body whose size decides which portals are walls for it (NULL: only solid edges).
 typedef struct wwBody
 {
-	double feet;       // height of the feet, map units
-	double height;     // map units
+	double feet; // height of the feet, map units
+	double height; // map units
 	double stepHeight; // highest step it climbs, map units
 } wwBody;
 bool ww_BlocksBody(const wwLevel* level, const wwEdge* e, const wwBody* body);

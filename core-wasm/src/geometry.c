@@ -167,8 +167,8 @@ bool wwLevel_NearestWall(const wwContext* context, wwLevelId id, wwVec2 point, i
 
 // Push the circle out of every wall closer than radius (nearest first, a few rounds),
 // removing the into-wall part of the remaining motion so it slides.
-static wwVec2 ww_Resolve(const wwLevel* level, const wwBody* body, wwVec2 pos, wwVec2 previous, double radius, wwVec2* remaining,
-						 int32_t* contacts)
+static wwVec2 ww_Resolve(
+	const wwLevel* level, const wwBody* body, wwVec2 pos, wwVec2 previous, double radius, wwVec2* remaining, int32_t* contacts)
 {
 	for (int iter = 0; iter < 8; ++iter)
 	{
@@ -226,8 +226,8 @@ static wwVec2 ww_SlideBody(const wwLevel* level, const wwBody* body, wwVec2 star
 bool wwLevel_Slide(const wwContext* context, wwLevelId id, wwVec2 start, wwVec2 delta, double radius, wwSlideResult* result)
 {
 	const wwLevel* level = ww_GetLevel(context, id);
-	if (level == NULL || result == NULL || !isfinite(start.x) || !isfinite(start.y) || !isfinite(delta.x) ||
-		!isfinite(delta.y) || !isfinite(radius))
+	if (level == NULL || result == NULL || !isfinite(start.x) || !isfinite(start.y) || !isfinite(delta.x) || !isfinite(delta.y) ||
+		!isfinite(radius))
 		return false;
 	int32_t contacts = 0;
 	wwVec2 pos = ww_SlideBody(level, NULL, start, delta, radius, &contacts);
@@ -250,15 +250,15 @@ wwWalkerDef wwDefaultWalkerDef(void)
 static bool ww_WalkerDefValid(const wwWalkerDef* def)
 {
 	return def != NULL && isfinite(def->radius) && def->radius >= 0.0 && isfinite(def->height) && def->height > 0.0 &&
-		   isfinite(def->stepHeight) && def->stepHeight >= 0.0 && isfinite(def->gravity) && def->gravity >= 0.0;
+		isfinite(def->stepHeight) && def->stepHeight >= 0.0 && isfinite(def->gravity) && def->gravity >= 0.0;
 }
 
 bool wwLevel_Walk(const wwContext* context, wwLevelId id, const wwWalkerDef* def, wwWalkerState* state, wwVec2 move, double dt)
 {
 	const wwLevel* level = ww_GetLevel(context, id);
-	if (level == NULL || state == NULL || !ww_WalkerDefValid(def) || !isfinite(move.x) || !isfinite(move.y) ||
-		!isfinite(dt) || dt < 0.0 || !isfinite(state->position.x) || !isfinite(state->position.y) ||
-		!isfinite(state->feet) || !isfinite(state->verticalSpeed))
+	if (level == NULL || state == NULL || !ww_WalkerDefValid(def) || !isfinite(move.x) || !isfinite(move.y) || !isfinite(dt) ||
+		dt < 0.0 || !isfinite(state->position.x) || !isfinite(state->position.y) || !isfinite(state->feet) ||
+		!isfinite(state->verticalSpeed))
 		return false;
 	int32_t here = ww_LocateIndexed(level, state->position.x, state->position.y);
 	if (here < 0)

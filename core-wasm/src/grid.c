@@ -29,7 +29,7 @@ typedef struct wwGridBuild
 	wwLevel* level;
 	wwGrid* g;
 	uint32_t* cellStart; // CSR over cells: entries[cellStart[c] .. cellStart[c+1])
-	uint32_t* entries;   // edge indices, ascending (so grouped by sector)
+	uint32_t* entries; // edge indices, ascending (so grouped by sector)
 	uint32_t entryCount;
 	// Row j's cells sit at CSR rows rowSlot[j] (a patch holds only the rows it
 	// rebuilds); NULL: CSR row j is grid row j.
@@ -205,18 +205,18 @@ typedef struct wwBuildCandidate
 
 typedef struct wwRowScratch
 {
-	uint32_t* crossings;   // edges straddling the row's reference line
+	uint32_t* crossings; // edges straddling the row's reference line
 	uint32_t crossingCount;
-	uint32_t* edgeStamp;   // per edge: row + 1 when already collected
-	uint8_t* parity;       // per sector
-	uint32_t* inside;      // sectors with parity 1 (unordered set)
+	uint32_t* edgeStamp; // per edge: row + 1 when already collected
+	uint8_t* parity; // per sector
+	uint32_t* inside; // sectors with parity 1 (unordered set)
 	uint32_t insideCount;
-	uint32_t* insidePos;   // per sector: index in `inside`
-	double* refX;          // per cell of the row: reference x
-	uint32_t* threshold;   // per crossing: first cell whose r is right of the crossing
+	uint32_t* insidePos; // per sector: index in `inside`
+	double* refX; // per cell of the row: reference x
+	uint32_t* threshold; // per crossing: first cell whose r is right of the crossing
 	uint32_t* bucketStart; // crossings bucketed by threshold (width + 2)
 	uint32_t* bucket;
-	uint32_t* candStamp;   // per sector: cell + 1 when a candidate of that cell
+	uint32_t* candStamp; // per sector: cell + 1 when a candidate of that cell
 	wwBuildCandidate* candidates; // one cell's candidates
 } wwRowScratch;
 
@@ -860,7 +860,8 @@ static bool ww_BandReferencesExist(const wwGridBuild* b)
 		{
 			uint32_t c = ww_CsrCell(b, j, i);
 			double rx;
-			if (b->cellStart[c + 1] > b->cellStart[c] && !ww_ChooseRefX(b, c, b->g->originX + (double)i * b->g->cellSize, ry, &rx))
+			if (b->cellStart[c + 1] > b->cellStart[c] &&
+				!ww_ChooseRefX(b, c, b->g->originX + (double)i * b->g->cellSize, ry, &rx))
 				return false;
 		}
 	}
@@ -907,8 +908,8 @@ static bool ww_GrowGrid(wwContext* context, wwLevel* level, uint64_t words, uint
 // else at the end of the stream with room to spare (its old place becomes a gap),
 // growing the arrays when needed while they stay under half as large again as the
 // rows (`words`, `segs`) need. Returns false, changing nothing, otherwise.
-static bool ww_PatchRowsInPlace(wwGridBuild* b, wwRowScratch* rs, uint32_t oldMixed, uint32_t oldCandidates, uint64_t words,
-								uint64_t segs)
+static bool ww_PatchRowsInPlace(
+	wwGridBuild* b, wwRowScratch* rs, uint32_t oldMixed, uint32_t oldCandidates, uint64_t words, uint64_t segs)
 {
 	wwGrid* g = b->g;
 	uint64_t endWords = g->streamLength, endSegs = g->segCount;

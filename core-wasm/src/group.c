@@ -374,7 +374,7 @@ void ww_GroupPathReady(wwWorld* w, uint32_t slot, const wwLevel* level, uint32_t
 	uint64_t mask;
 	uint32_t narrow;
 	bool ok = ww_FindPath(w, level, wwMakeVec2(g->anchorX, g->anchorY), wwMakeVec2(g->goalX, g->goalY), radius, height, step,
-						  g->cornerX, g->cornerY, &g->cornerCount, &partial, &mask, expanded, g->width, &narrow);
+		g->cornerX, g->cornerY, &g->cornerCount, &partial, &mask, expanded, g->width, &narrow);
 	g->cornerIndex = 0;
 	g->narrowCorner = narrow;
 	g->mode = ok ? WW_GROUP_FORMED : WW_GROUP_FAILED;
@@ -383,10 +383,10 @@ void ww_GroupPathReady(wwWorld* w, uint32_t slot, const wwLevel* level, uint32_t
 
 typedef struct wwGroupTally
 {
-	double lag;        // worst member distance from its slot
-	double minSpeed;   // slowest member's top speed
+	double lag; // worst member distance from its slot
+	double minSpeed; // slowest member's top speed
 	double minDecel;
-	double maxHard;    // largest member hard radius
+	double maxHard; // largest member hard radius
 	uint32_t alive, done;
 } wwGroupTally;
 
@@ -569,7 +569,7 @@ static void ww_AdvanceAnchor(wwWorld* w, uint32_t slot, const wwGroupTally* t)
 // from the walls, clear of the `placed` slots so far and of units standing there that
 // are not ours.
 static bool ww_SlotIsFree(const wwWorld* w, const wwLevel* level, uint32_t gi, double hard, const wwVec2* placed,
-						  uint32_t placedCount, double x, double y)
+	uint32_t placedCount, double x, double y)
 {
 	wwWallHit hit;
 	if (ww_LocateIndexed(level, x, y) < 0 || ww_NearestWallWithin(level, wwMakeVec2(x, y), hard, NULL, &hit))

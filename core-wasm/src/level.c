@@ -23,7 +23,7 @@ wwLevelDef wwDefaultLevelDef(void)
 // Fill the result: text, then optionally n1Label n1, then optionally n2Label n2 ")",
 // then " at byte <offset>" (except for out-of-memory, which has no offset).
 static wwLoadError ww_Fail(wwLoadResult* result, wwLoadError code, uint32_t offset, const char* text, const char* n1Label,
-						   int64_t n1, const char* n2Label, int64_t n2)
+	int64_t n1, const char* n2Label, int64_t n2)
 {
 	if (result != NULL)
 	{
@@ -68,7 +68,7 @@ static wwLoadError ww_ValidateHeader(const uint8_t* b, size_t size, wwCounts* c,
 	if (size < WW_HEADER_SIZE)
 	{
 		return ww_Fail(r, WW_LOAD_TRUNCATED, (uint32_t)size, "blob too small for the header: ", "", (int64_t)size,
-					   " bytes (need ", WW_HEADER_SIZE);
+			" bytes (need ", WW_HEADER_SIZE);
 	}
 	if (b[0] != 'W' || b[1] != 'W' || b[2] != 'L' || b[3] != 'V')
 	{
@@ -87,7 +87,8 @@ static wwLoadError ww_ValidateHeader(const uint8_t* b, size_t size, wwCounts* c,
 	uint32_t totalSize = ww_ReadU32(b + 8);
 	if (totalSize > size)
 	{
-		return ww_Fail(r, WW_LOAD_TRUNCATED, 8, "blob truncated: totalSize ", "", totalSize, " exceeds blob length (", (int64_t)size);
+		return ww_Fail(
+			r, WW_LOAD_TRUNCATED, 8, "blob truncated: totalSize ", "", totalSize, " exceeds blob length (", (int64_t)size);
 	}
 	if (totalSize < size)
 	{
@@ -101,8 +102,8 @@ static wwLoadError ww_ValidateHeader(const uint8_t* b, size_t size, wwCounts* c,
 		counts[i] = ww_ReadU32(b + 12 + 4 * i);
 		if (counts[i] > limits[i])
 		{
-			return ww_Fail(r, WW_LOAD_COUNT_OVER_LIMIT, 12 + 4 * (uint32_t)i, names[i], "", counts[i], " over limit (max ",
-						   limits[i]);
+			return ww_Fail(
+				r, WW_LOAD_COUNT_OVER_LIMIT, 12 + 4 * (uint32_t)i, names[i], "", counts[i], " over limit (max ", limits[i]);
 		}
 	}
 	uint32_t reserved = ww_ReadU32(b + 28);
@@ -111,11 +112,11 @@ static wwLoadError ww_ValidateHeader(const uint8_t* b, size_t size, wwCounts* c,
 		return ww_Fail(r, WW_LOAD_RESERVED_NOT_ZERO, 28, "reserved header field is ", "", reserved, " (expected ", 0);
 	}
 	uint64_t expected = (uint64_t)WW_HEADER_SIZE + (uint64_t)WW_VERTEX_SIZE * counts[0] + (uint64_t)WW_SECTOR_SIZE * counts[1] +
-						(uint64_t)WW_LOOP_SIZE * counts[2] + (uint64_t)WW_EDGE_SIZE * counts[3];
+		(uint64_t)WW_LOOP_SIZE * counts[2] + (uint64_t)WW_EDGE_SIZE * counts[3];
 	if (expected != totalSize)
 	{
-		return ww_Fail(r, WW_LOAD_SIZE_MISMATCH, 8, "totalSize ", "", totalSize, " does not match the counts (expected ",
-					   (int64_t)expected);
+		return ww_Fail(
+			r, WW_LOAD_SIZE_MISMATCH, 8, "totalSize ", "", totalSize, " does not match the counts (expected ", (int64_t)expected);
 	}
 	c->v = counts[0];
 	c->s = counts[1];
@@ -139,7 +140,7 @@ static wwLoadError ww_ValidateVertices(const uint8_t* b, const wwCounts* c, wwLo
 			if (!ww_InRange(value))
 			{
 				return ww_Fail(r, WW_LOAD_VALUE_OUT_OF_RANGE, at + 4 * k, k == 0 ? "vertex x " : "vertex y ", "", value,
-							   " out of range (limit ", WW_COORD_LIMIT);
+					" out of range (limit ", WW_COORD_LIMIT);
 			}
 		}
 	}
@@ -155,12 +156,13 @@ static wwLoadError ww_ValidateSectors(const uint8_t* b, const wwCounts* c, wwLoa
 		int32_t floor = ww_ReadI32(b + at), ceiling = ww_ReadI32(b + at + 4);
 		if (!ww_InRange(floor))
 		{
-			return ww_Fail(r, WW_LOAD_VALUE_OUT_OF_RANGE, at, "sector floor ", "", floor, " out of range (limit ", WW_COORD_LIMIT);
+			return ww_Fail(
+				r, WW_LOAD_VALUE_OUT_OF_RANGE, at, "sector floor ", "", floor, " out of range (limit ", WW_COORD_LIMIT);
 		}
 		if (!ww_InRange(ceiling))
 		{
-			return ww_Fail(r, WW_LOAD_VALUE_OUT_OF_RANGE, at + 4, "sector ceiling ", "", ceiling, " out of range (limit ",
-						   WW_COORD_LIMIT);
+			return ww_Fail(
+				r, WW_LOAD_VALUE_OUT_OF_RANGE, at + 4, "sector ceiling ", "", ceiling, " out of range (limit ", WW_COORD_LIMIT);
 		}
 		uint32_t light = ww_ReadU32(b + at + 8);
 		if (light > 255)
@@ -170,14 +172,14 @@ static wwLoadError ww_ValidateSectors(const uint8_t* b, const wwCounts* c, wwLoa
 		uint32_t firstLoop = ww_ReadU32(b + at + 12);
 		if (firstLoop != nextLoop)
 		{
-			return ww_Fail(r, WW_LOAD_BAD_SECTOR_LOOPS, at + 12, "sector firstLoop ", "", firstLoop, " not contiguous (expected ",
-						   nextLoop);
+			return ww_Fail(
+				r, WW_LOAD_BAD_SECTOR_LOOPS, at + 12, "sector firstLoop ", "", firstLoop, " not contiguous (expected ", nextLoop);
 		}
 		uint32_t loopCount = ww_ReadU32(b + at + 16);
 		if (loopCount > c->l - nextLoop)
 		{
 			return ww_Fail(r, WW_LOAD_BAD_SECTOR_LOOPS, at + 16, "sector loopCount ", "", loopCount, " invalid (loops left ",
-						   c->l - nextLoop);
+				c->l - nextLoop);
 		}
 		nextLoop += loopCount;
 		uint32_t flags = ww_ReadU32(b + at + 20);
@@ -203,13 +205,14 @@ static wwLoadError ww_ValidateLoops(const uint8_t* b, const wwCounts* c, wwLoadR
 		uint32_t firstEdge = ww_ReadU32(b + at);
 		if (firstEdge != nextEdge)
 		{
-			return ww_Fail(r, WW_LOAD_BAD_LOOP_EDGES, at, "loop firstEdge ", "", firstEdge, " not contiguous (expected ", nextEdge);
+			return ww_Fail(
+				r, WW_LOAD_BAD_LOOP_EDGES, at, "loop firstEdge ", "", firstEdge, " not contiguous (expected ", nextEdge);
 		}
 		uint32_t edgeCount = ww_ReadU32(b + at + 4);
 		if (edgeCount < 3 || edgeCount > c->e - nextEdge)
 		{
-			return ww_Fail(r, WW_LOAD_BAD_LOOP_EDGES, at + 4, "loop edgeCount ", "", edgeCount, " invalid (edges left ",
-						   c->e - nextEdge);
+			return ww_Fail(
+				r, WW_LOAD_BAD_LOOP_EDGES, at + 4, "loop edgeCount ", "", edgeCount, " invalid (edges left ", c->e - nextEdge);
 		}
 		nextEdge += edgeCount;
 	}
@@ -249,7 +252,8 @@ static wwLoadError ww_ValidateEdges(const uint8_t* b, const wwCounts* c, wwLoadR
 			uint32_t vertex = ww_ReadU32(b + at);
 			if (vertex == ww_ReadU32(b + nextAt))
 			{
-				return ww_Fail(r, WW_LOAD_ZERO_LENGTH_EDGE, at, "zero-length edge ", "", first + k, " (both ends vertex ", vertex);
+				return ww_Fail(
+					r, WW_LOAD_ZERO_LENGTH_EDGE, at, "zero-length edge ", "", first + k, " (both ends vertex ", vertex);
 			}
 		}
 	}

@@ -17,7 +17,7 @@
 #define WW_PATCH_COORD_LIMIT (1 << 20)
 
 static wwLoadError ww_PatchFail(wwLoadResult* r, wwLoadError code, uint32_t offset, const char* text, int64_t value,
-								const char* detail, int64_t limit, const char* where)
+	const char* detail, int64_t limit, const char* where)
 {
 	if (r != NULL)
 	{
@@ -58,38 +58,38 @@ static wwLoadError ww_ValidatePatch(const wwLevel* level, const wwLevelPatch* p,
 	{
 		const wwSectorPatch* q = p->sectors + k;
 		if (q->sector >= level->sectorCount)
-			return ww_PatchFail(r, WW_LOAD_BAD_PATCH_INDEX, k, "patch sector index ", q->sector, " out of range (S = ",
-								level->sectorCount, " in sector record ");
+			return ww_PatchFail(r, WW_LOAD_BAD_PATCH_INDEX, k, "patch sector index ", q->sector,
+				" out of range (S = ", level->sectorCount, " in sector record ");
 		uint32_t at = sectorsAt + WW_PATCH_SECTOR_SIZE * q->sector;
 		if (!ww_CoordInRange(q->floor))
 			return ww_PatchFail(r, WW_LOAD_VALUE_OUT_OF_RANGE, at, "sector floor ", q->floor, " out of range (limit ",
-								WW_PATCH_COORD_LIMIT, " at byte ");
+				WW_PATCH_COORD_LIMIT, " at byte ");
 		if (!ww_CoordInRange(q->ceiling))
 			return ww_PatchFail(r, WW_LOAD_VALUE_OUT_OF_RANGE, at + 4, "sector ceiling ", q->ceiling, " out of range (limit ",
-								WW_PATCH_COORD_LIMIT, " at byte ");
+				WW_PATCH_COORD_LIMIT, " at byte ");
 		if (q->light > 255)
-			return ww_PatchFail(r, WW_LOAD_VALUE_OUT_OF_RANGE, at + 8, "sector light ", q->light, " out of range (max ", 255,
-								" at byte ");
+			return ww_PatchFail(
+				r, WW_LOAD_VALUE_OUT_OF_RANGE, at + 8, "sector light ", q->light, " out of range (max ", 255, " at byte ");
 	}
 	for (uint32_t k = 0; k < p->edgeCount; ++k)
 	{
 		if (p->edges[k].edge >= level->edgeCount)
-			return ww_PatchFail(r, WW_LOAD_BAD_PATCH_INDEX, k, "patch edge index ", p->edges[k].edge, " out of range (E = ",
-								level->edgeCount, " in edge record ");
+			return ww_PatchFail(r, WW_LOAD_BAD_PATCH_INDEX, k, "patch edge index ", p->edges[k].edge,
+				" out of range (E = ", level->edgeCount, " in edge record ");
 	}
 	for (uint32_t k = 0; k < p->vertexCount; ++k)
 	{
 		const wwVertexMove* q = p->vertices + k;
 		if (q->vertex >= level->vertexCount)
-			return ww_PatchFail(r, WW_LOAD_BAD_PATCH_INDEX, k, "patch vertex index ", q->vertex, " out of range (V = ",
-								level->vertexCount, " in vertex record ");
+			return ww_PatchFail(r, WW_LOAD_BAD_PATCH_INDEX, k, "patch vertex index ", q->vertex,
+				" out of range (V = ", level->vertexCount, " in vertex record ");
 		uint32_t at = WW_PATCH_HEADER_SIZE + WW_PATCH_VERTEX_SIZE * q->vertex;
 		if (!ww_CoordInRange(q->x))
-			return ww_PatchFail(r, WW_LOAD_VALUE_OUT_OF_RANGE, at, "vertex x ", q->x, " out of range (limit ",
-								WW_PATCH_COORD_LIMIT, " at byte ");
+			return ww_PatchFail(
+				r, WW_LOAD_VALUE_OUT_OF_RANGE, at, "vertex x ", q->x, " out of range (limit ", WW_PATCH_COORD_LIMIT, " at byte ");
 		if (!ww_CoordInRange(q->y))
 			return ww_PatchFail(r, WW_LOAD_VALUE_OUT_OF_RANGE, at + 4, "vertex y ", q->y, " out of range (limit ",
-								WW_PATCH_COORD_LIMIT, " at byte ");
+				WW_PATCH_COORD_LIMIT, " at byte ");
 	}
 	return WW_LOAD_OK;
 }
@@ -97,17 +97,17 @@ static wwLoadError ww_ValidatePatch(const wwLevel* level, const wwLevelPatch* p,
 // Scratch of one vertex patch; everything needed to undo it.
 typedef struct wwMoveScratch
 {
-	uint32_t* touched;   // edges whose coordinates changed
+	uint32_t* touched; // edges whose coordinates changed
 	uint32_t touchedCount;
-	int32_t* saved;      // their old ax, ay, bx, by
-	uint8_t* edgeMark;   // per edge: in `touched`
+	int32_t* saved; // their old ax, ay, bx, by
+	uint8_t* edgeMark; // per edge: in `touched`
 	uint8_t* sectorMark; // per sector: in `changed`
-	uint32_t* changed;   // sectors owning a touched edge
+	uint32_t* changed; // sectors owning a touched edge
 	uint32_t changedCount;
-	int64_t* oldArea;    // per changed sector
-	uint32_t* oldRank;   // per sector
-	uint8_t* rowMark;    // per grid row: rebuild it
-	int32_t bounds[4];   // old minX, minY, maxX, maxY
+	int64_t* oldArea; // per changed sector
+	uint32_t* oldRank; // per sector
+	uint8_t* rowMark; // per grid row: rebuild it
+	int32_t bounds[4]; // old minX, minY, maxX, maxY
 } wwMoveScratch;
 
 static void ww_FreeMoveScratch(wwContext* context, wwMoveScratch* m)
@@ -310,8 +310,8 @@ static uint32_t ww_MarkRows(const wwLevel* level, wwMoveScratch* m, bool ranksCh
 
 static wwLoadError ww_GridFailure(wwLoadResult* r)
 {
-	return ww_PatchFail(r, WW_LOAD_OUT_OF_MEMORY, 0, "out of memory (or degenerate geometry) building the spatial index", 0,
-						NULL, 0, NULL);
+	return ww_PatchFail(
+		r, WW_LOAD_OUT_OF_MEMORY, 0, "out of memory (or degenerate geometry) building the spatial index", 0, NULL, 0, NULL);
 }
 
 static wwLoadError ww_MoveVertices(wwContext* context, wwLevel* level, const wwLevelPatch* p, wwLoadResult* r)
@@ -382,7 +382,7 @@ wwLoadError wwLevel_Patch(wwContext* context, wwLevelId id, const wwLevelPatch* 
 	wwLevel* level = ww_GetMutableLevel(context, id);
 	if (level == NULL)
 		return ww_PatchFail(result, WW_LOAD_INVALID_LEVEL, 0, "level handle ", wwStoreLevelId(id),
-							" is null or stale (no level in slot ", id.index1, NULL);
+			" is null or stale (no level in slot ", id.index1, NULL);
 	if (patch == NULL)
 		return ww_PatchFail(result, WW_LOAD_TRUNCATED, 0, "null patch", 0, NULL, 0, NULL);
 	wwLoadError error = ww_ValidatePatch(level, patch, result);
@@ -452,15 +452,15 @@ uint64_t wwLevel_Hash(const wwContext* context, wwLevelId id)
 	if (level == NULL)
 		return 0;
 	uint64_t h = WW_HASH_OFFSET;
-	const int64_t counts[] = { level->vertexCount, level->sectorCount, level->loopCount, level->edgeCount,
-							   level->minX,        level->minY,        level->maxX,      level->maxY };
+	const int64_t counts[] = { level->vertexCount, level->sectorCount, level->loopCount, level->edgeCount, level->minX,
+		level->minY, level->maxX, level->maxY };
 	for (size_t i = 0; i < sizeof(counts) / sizeof(counts[0]); ++i)
 		h = ww_HashValue(h, counts[i]);
 	for (uint32_t i = 0; i < level->sectorCount; ++i)
 	{
 		const wwSector* s = level->sectors + i;
 		const int64_t f[] = { s->floor, s->ceiling, s->light, s->firstLoop, s->loopCount, s->firstEdge, s->edgeCount, s->rank,
-							  s->doubleArea };
+			s->doubleArea };
 		for (size_t k = 0; k < sizeof(f) / sizeof(f[0]); ++k)
 			h = ww_HashValue(h, f[k]);
 	}

@@ -117,8 +117,8 @@ bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level)
 }
 
 // Can a body cross portal p into sector `to` from sector `from`?
-static bool ww_Passable(const wwLevel* level, const wwNavPortal* p, int32_t from, int32_t to, double radius, double height,
-						double step)
+static bool ww_Passable(
+	const wwLevel* level, const wwNavPortal* p, int32_t from, int32_t to, double radius, double height, double step)
 {
 	if (p->blocking || p->width < 2.0 * radius)
 		return false;
@@ -196,7 +196,7 @@ static double ww_Cross(double ax, double ay, double bx, double by, double cx, do
 
 // Funnel (string pulling) through `count` portals given as left/right points.
 static uint32_t ww_Funnel(const double* lx, const double* ly, const double* rx, const double* ry, uint32_t count, double sx,
-						  double sy, double* outX, double* outY, uint32_t capacity)
+	double sy, double* outX, double* outY, uint32_t capacity)
 {
 	uint32_t n = 0;
 	double ax = sx, ay = sy;
@@ -257,8 +257,8 @@ static uint32_t ww_Funnel(const double* lx, const double* ly, const double* rx, 
 #define WW_MAX_FUNNEL 1024
 
 bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, double radius, double height, double step,
-				 double* cornerX, double* cornerY, uint32_t* cornerCount, bool* partial, uint64_t* sectorMask,
-				 uint32_t* expanded, double minPortalWidth, uint32_t* narrowCorner)
+	double* cornerX, double* cornerY, uint32_t* cornerCount, bool* partial, uint64_t* sectorMask, uint32_t* expanded,
+	double minPortalWidth, uint32_t* narrowCorner)
 {
 	wwNavGraph* g = &w->nav;
 	*expanded = 1;
@@ -509,7 +509,7 @@ void ww_ServicePaths(wwWorld* w, const wwLevel* level)
 				wwVec2 goal = wwMakeVec2(p->orderX[p->orderIndex], p->orderY[p->orderIndex]);
 				double cx[WW_MAX_PATH_POINTS], cy[WW_MAX_PATH_POINTS];
 				bool ok = ww_FindPath(w, level, wwMakeVec2(u->x, u->y), goal, u->hard, u->height, u->stepHeight, cx, cy,
-									  &p->cornerCount, &partial, &p->sectorMask, &expanded, 0.0, NULL);
+					&p->cornerCount, &partial, &p->sectorMask, &expanded, 0.0, NULL);
 				for (uint32_t k = 0; k < p->cornerCount; ++k)
 					p->corners[k] = wwMakeVec2(cx[k], cy[k]);
 				p->cornerIndex = 0;

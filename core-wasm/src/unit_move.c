@@ -28,9 +28,9 @@ typedef struct wwKin
 typedef struct wwSteer
 {
 	double tx, ty;
-	double speed;  // wanted speed, map units per second
-	bool active;   // false: no target, decelerate
-	bool arrive;   // decelerate to stop at the target
+	double speed; // wanted speed, map units per second
+	bool active; // false: no target, decelerate
+	bool arrive; // decelerate to stop at the target
 } wwSteer;
 
 // One tick of motion toward a target: turn limited by the turn rate (or the turn
@@ -89,8 +89,8 @@ static void ww_Integrate(const wwUnit* u, wwKin* k, const wwSteer* st, double dt
 
 // Path-following target for a corner index; advances *corner past reached corners
 // (within arrive distance, or to be jumped over by this tick's move).
-static void ww_PathSteer(const wwUnit* u, const wwUnitPath* p, double x, double y, double speed, double dt, uint32_t* corner,
-						 wwSteer* st)
+static void ww_PathSteer(
+	const wwUnit* u, const wwUnitPath* p, double x, double y, double speed, double dt, uint32_t* corner, wwSteer* st)
 {
 	while (*corner < p->cornerCount)
 	{
@@ -559,7 +559,7 @@ static void ww_NoteCollision(wwWorld* w, uint32_t a, uint32_t b, bool immediate,
 static bool ww_SameFormation(const wwWorld* w, const wwUnit* a, const wwUnit* b)
 {
 	return a->group != WW_NO_INDEX && a->group == b->group && a->order == WW_ORDER_FORMATION && b->order == WW_ORDER_FORMATION &&
-		   w->groups[a->group].mode == WW_GROUP_FORMED;
+		w->groups[a->group].mode == WW_GROUP_FORMED;
 }
 
 // Future collision of two prediction lists: the first sample closer than the soft
@@ -667,7 +667,7 @@ void ww_DetectCollisions(wwWorld* w, const wwLevel* level)
 
 typedef struct wwMoverFrame
 {
-	double dx, dy;      // mover's direction
+	double dx, dy; // mover's direction
 	double along, side; // other unit relative to the mover: ahead, left (+) / right (-)
 } wwMoverFrame;
 
@@ -697,8 +697,8 @@ static bool ww_PassedGetTo(const wwCollision* c, const wwUnit* m)
 }
 
 // Case 3.1: a point beside the mover's line where `o` is out of the way.
-static bool ww_GetOutOfWay(const wwWorld* w, const wwLevel* level, uint32_t oSlot, const wwUnit* m, const wwMoverFrame* f,
-						   double* tx, double* ty)
+static bool ww_GetOutOfWay(
+	const wwWorld* w, const wwLevel* level, uint32_t oSlot, const wwUnit* m, const wwMoverFrame* f, double* tx, double* ty)
 {
 	const wwUnit* o = w->units + oSlot;
 	double need = m->hard + o->hard + (m->soft - m->hard) + 0.25 * o->hard;
@@ -720,8 +720,8 @@ static bool ww_GetOutOfWay(const wwWorld* w, const wwLevel* level, uint32_t oSlo
 }
 
 // Case 3.2: a detour point beside `o` on the mover's side.
-static bool ww_AvoidPoint(const wwWorld* w, const wwLevel* level, uint32_t mSlot, const wwUnit* o, const wwMoverFrame* f,
-						  double* tx, double* ty)
+static bool ww_AvoidPoint(
+	const wwWorld* w, const wwLevel* level, uint32_t mSlot, const wwUnit* o, const wwMoverFrame* f, double* tx, double* ty)
 {
 	const wwUnit* m = w->units + mSlot;
 	double need = m->hard + o->hard + 0.5 * (m->soft - m->hard) + 0.1 * m->hard;
@@ -897,7 +897,8 @@ static void ww_HandleUnresolved(wwWorld* w, const wwLevel* level, wwCollision* c
 		// 4.2: pause it, then treat it as stopped (case 3): ask it out of our line if it is in it.
 		ww_StartResolving(w, c, WW_COOP_PAUSE);
 		c->expireTick = w->s.tick + (uint64_t)(1.0 / w->dt); // a pause is short: never a gridlock
-		if (fabs(f.side) < uh->hard + ul->hard && f.along > 0.0 && ul->moveOut == 0 && ww_GetOutOfWay(w, level, lo, uh, &f, &tx, &ty))
+		if (fabs(f.side) < uh->hard + ul->hard && f.along > 0.0 && ul->moveOut == 0 &&
+			ww_GetOutOfWay(w, level, lo, uh, &f, &tx, &ty))
 			ww_MoveOut(ul, tx, ty);
 		return;
 	}
@@ -1033,8 +1034,8 @@ void ww_ResolveCollisions(wwWorld* w, const wwLevel* level)
 // ---- moving ----
 
 // Push a circle out of walls closer than its radius (nearest first, a few rounds).
-static void ww_PushFromWalls(const wwLevel* level, const wwBody* body, double* px, double* py, double prevX, double prevY,
-							 double radius)
+static void ww_PushFromWalls(
+	const wwLevel* level, const wwBody* body, double* px, double* py, double prevX, double prevY, double radius)
 {
 	for (int iter = 0; iter < 4; ++iter)
 	{
@@ -1201,28 +1202,26 @@ static void ww_StateLoop(wwWorld* w, uint32_t slot, wwSteer* st)
 // reciprocal velocity obstacle); a unit that is not moving is avoided in full. The
 // sub-stepped move below still refuses any hard overlap: this only picks directions.
 
-#define WW_AVOID_MAX 10        // nearest neighbours considered
-#define WW_AVOID_HORIZON 1.5   // seconds looked ahead
-#define WW_AVOID_SIGHT 0.75    // neighbours gathered within 2 hard radii + this many seconds at top speed
+#define WW_AVOID_MAX 10 // nearest neighbours considered
+#define WW_AVOID_HORIZON 1.5 // seconds looked ahead
+#define WW_AVOID_SIGHT 0.75 // neighbours gathered within 2 hard radii + this many seconds at top speed
 #define WW_AVOID_CANDIDATES 11 // headings: straight, then right/left pairs, widening
 
 // cos/sin of 0, -0.3, 0.3, -0.65, 0.65, -1.0, 1.0, -1.4, 1.4, -1.85, 1.85 rad (right first).
 static const double g_avoidCos[WW_AVOID_CANDIDATES] = { 1, 0.95533648912560598, 0.95533648912560598, 0.79608379854905587,
-														0.79608379854905587, 0.54030230586813977, 0.54030230586813977,
-														0.16996714290024104, 0.16996714290024104, -0.27559024682451294,
-														-0.27559024682451294 };
+	0.79608379854905587, 0.54030230586813977, 0.54030230586813977, 0.16996714290024104, 0.16996714290024104, -0.27559024682451294,
+	-0.27559024682451294 };
 static const double g_avoidSin[WW_AVOID_CANDIDATES] = { 0, -0.29552020666133955, 0.29552020666133955, -0.60518640573603955,
-														0.60518640573603955, -0.8414709848078965, 0.8414709848078965,
-														-0.98544972998846014, 0.98544972998846014, -0.96127520297529989,
-														0.96127520297529989 };
+	0.60518640573603955, -0.8414709848078965, 0.8414709848078965, -0.98544972998846014, 0.98544972998846014, -0.96127520297529989,
+	0.96127520297529989 };
 
 typedef struct wwAvoidNeighbour
 {
-	double px, py;  // position relative to the unit
-	double bx, by;  // relative velocity = scale * candidate - (bx, by)
-	double scale;   // 2: a mover, the avoidance is shared (each takes half, 2c - v - vo); 1: avoided in full (c - vo)
-	double gap;     // squared distance minus squared contact distance (< 0: inside it)
-	double d2;      // squared distance (the nearest are kept)
+	double px, py; // position relative to the unit
+	double bx, by; // relative velocity = scale * candidate - (bx, by)
+	double scale; // 2: a mover, the avoidance is shared (each takes half, 2c - v - vo); 1: avoided in full (c - vo)
+	double gap; // squared distance minus squared contact distance (< 0: inside it)
+	double d2; // squared distance (the nearest are kept)
 } wwAvoidNeighbour;
 
 // The max-heap on d2 of a full neighbour list: moves entry i down to its place.
@@ -1671,9 +1670,10 @@ void ww_MoveUnits(wwWorld* w, const wwLevel* level)
 			ww_MoveUnit(w, level, i);
 		wwUnit* u = w->units + i;
 		uint32_t keep = u->flags & (WW_UNIT_FLAG_PAUSED | WW_UNIT_FLAG_SLOWED | WW_UNIT_FLAG_WAITING);
-		u->flags = keep | (u->moveOut == 1 || u->moveOut == 3 ? WW_UNIT_FLAG_MOVING_OUT : 0) | (u->moveOut == 2 ? WW_UNIT_FLAG_RETURNING : 0) |
-				   (u->avoiding ? WW_UNIT_FLAG_AVOIDING : 0) | (u->escapeTicks > 0 ? WW_UNIT_FLAG_ESCAPING : 0) |
-				   (u->order == WW_ORDER_FORMATION && u->state == WW_UNIT_MOVING ? WW_UNIT_FLAG_IN_FORMATION : 0);
+		u->flags = keep | (u->moveOut == 1 || u->moveOut == 3 ? WW_UNIT_FLAG_MOVING_OUT : 0) |
+			(u->moveOut == 2 ? WW_UNIT_FLAG_RETURNING : 0) | (u->avoiding ? WW_UNIT_FLAG_AVOIDING : 0) |
+			(u->escapeTicks > 0 ? WW_UNIT_FLAG_ESCAPING : 0) |
+			(u->order == WW_ORDER_FORMATION && u->state == WW_UNIT_MOVING ? WW_UNIT_FLAG_IN_FORMATION : 0);
 		ww_RollPredictions(w, i);
 	}
 }

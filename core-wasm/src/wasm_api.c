@@ -125,8 +125,7 @@ uint32_t ww_level_sector_at_batch(uint32_t handle, uint32_t xyPtr, uint32_t coun
 {
 	if (xyPtr == 0 || outPtr == 0)
 		return 0;
-	return wwLevel_SectorAtBatch(g_context, wwLoadLevelId(handle), (const double*)WW_PTR(xyPtr), count,
-								 (int32_t*)WW_PTR(outPtr));
+	return wwLevel_SectorAtBatch(g_context, wwLoadLevelId(handle), (const double*)WW_PTR(xyPtr), count, (int32_t*)WW_PTR(outPtr));
 }
 
 int32_t ww_level_sector_at_method(uint32_t handle, double x, double y, int32_t method)
@@ -147,8 +146,7 @@ int32_t ww_level_nearest_wall(uint32_t handle, double x, double y, int32_t secto
 int32_t ww_level_slide(uint32_t handle, double x, double y, double dx, double dy, double radius, uint32_t outPtr)
 {
 	wwSlideResult r;
-	if (outPtr == 0 ||
-		!wwLevel_Slide(g_context, wwLoadLevelId(handle), wwMakeVec2(x, y), wwMakeVec2(dx, dy), radius, &r))
+	if (outPtr == 0 || !wwLevel_Slide(g_context, wwLoadLevelId(handle), wwMakeVec2(x, y), wwMakeVec2(dx, dy), radius, &r))
 		return 0;
 	double out[3] = { r.position.x, r.position.y, (double)r.sector };
 	memcpy(WW_PTR(outPtr), out, sizeof(out));
@@ -167,7 +165,7 @@ int32_t ww_level_walk(uint32_t handle, uint32_t statePtr, uint32_t defPtr, doubl
 	if (!wwLevel_Walk(g_context, wwLoadLevelId(handle), &def, &state, wwMakeVec2(dx, dy), dt))
 		return 0;
 	double out[6] = { state.position.x, state.position.y, state.feet, state.verticalSpeed, (double)state.sector,
-					  state.onGround ? 1.0 : 0.0 };
+		state.onGround ? 1.0 : 0.0 };
 	memcpy(WW_PTR(statePtr), out, sizeof(out));
 	return 1;
 }
@@ -178,7 +176,7 @@ void ww_level_stats(uint32_t handle, uint32_t outPtr)
 		return;
 	wwLevelStats s = wwLevel_GetStats(g_context, wwLoadLevelId(handle));
 	uint32_t out[8] = { s.gridWidth, s.gridHeight, s.cellSize, s.mixedCells, s.cellEdgeEntries, (uint32_t)s.heapBytes,
-						s.patchRows, s.patchFullRebuilds };
+		s.patchRows, s.patchFullRebuilds };
 	memcpy(WW_PTR(outPtr), out, sizeof(out));
 }
 
@@ -187,12 +185,16 @@ void ww_level_stats(uint32_t handle, uint32_t outPtr)
 // The records are flat 4-byte fields, exactly the wwSectorPatch / wwEdgePatch /
 // wwVertexMove layouts, so typed arrays from JavaScript are read in place.
 int32_t ww_level_patch(uint32_t handle, uint32_t sectorsPtr, uint32_t sectorCount, uint32_t edgesPtr, uint32_t edgeCount,
-					   uint32_t verticesPtr, uint32_t vertexCount)
+	uint32_t verticesPtr, uint32_t vertexCount)
 {
 	_Static_assert(sizeof(wwSectorPatch) == 16 && sizeof(wwEdgePatch) == 8 && sizeof(wwVertexMove) == 12, "patch records");
 	wwLevelPatch patch = {
-		(const wwSectorPatch*)WW_PTR(sectorsPtr), sectorCount, (const wwEdgePatch*)WW_PTR(edgesPtr), edgeCount,
-		(const wwVertexMove*)WW_PTR(verticesPtr), vertexCount,
+		(const wwSectorPatch*)WW_PTR(sectorsPtr),
+		sectorCount,
+		(const wwEdgePatch*)WW_PTR(edgesPtr),
+		edgeCount,
+		(const wwVertexMove*)WW_PTR(verticesPtr),
+		vertexCount,
 	};
 	return (int32_t)wwLevel_Patch(ww_GetContext(), wwLoadLevelId(handle), &patch, &g_lastError);
 }
@@ -533,7 +535,8 @@ uint32_t ww_unit_get_path(uint32_t world, uint32_t unit, uint32_t outPtr, uint32
 	wwVec2 p[WW_MAX_PATH_POINTS];
 	if (outPtr == 0)
 		return 0;
-	uint32_t n = wwUnit_GetPath(g_context, ww_UnitOf(world, unit), p, capacity < WW_MAX_PATH_POINTS ? capacity : WW_MAX_PATH_POINTS);
+	uint32_t n =
+		wwUnit_GetPath(g_context, ww_UnitOf(world, unit), p, capacity < WW_MAX_PATH_POINTS ? capacity : WW_MAX_PATH_POINTS);
 	return ww_WritePoints(outPtr, p, n);
 }
 
@@ -542,7 +545,8 @@ uint32_t ww_unit_get_predictions(uint32_t world, uint32_t unit, uint32_t outPtr,
 	wwVec2 p[WW_PREDICTION_COUNT];
 	if (outPtr == 0)
 		return 0;
-	uint32_t n = wwUnit_GetPredictions(g_context, ww_UnitOf(world, unit), p, capacity < WW_PREDICTION_COUNT ? capacity : WW_PREDICTION_COUNT);
+	uint32_t n = wwUnit_GetPredictions(
+		g_context, ww_UnitOf(world, unit), p, capacity < WW_PREDICTION_COUNT ? capacity : WW_PREDICTION_COUNT);
 	return ww_WritePoints(outPtr, p, n);
 }
 

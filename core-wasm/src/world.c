@@ -322,7 +322,7 @@ static uint64_t ww_ChangedSectors(const wwLevel* a, const wwLevel* b)
 				const wwEdge* e = a->edges + x->firstEdge + k;
 				const wwEdge* f = b->edges + y->firstEdge + k;
 				changed = e->ax != f->ax || e->ay != f->ay || e->bx != f->bx || e->by != f->by || e->neighbor != f->neighbor ||
-						  e->isWall != f->isWall;
+					e->isWall != f->isWall;
 			}
 		}
 		if (changed)
@@ -379,15 +379,15 @@ bool wwWorld_SetLevel(wwContext* context, wwWorldId id, wwLevelId levelId)
 static bool ww_UnitDefValid(const wwUnitDef* d)
 {
 	const double v[] = { d->position.x, d->position.y, d->heading, d->hardRadius, d->softRadius, d->height, d->stepHeight,
-						 d->maxSpeed, d->acceleration, d->deceleration, d->turnRate, d->turnRadius, d->arriveDistance };
+		d->maxSpeed, d->acceleration, d->deceleration, d->turnRate, d->turnRadius, d->arriveDistance };
 	for (size_t i = 0; i < sizeof(v) / sizeof(v[0]); ++i)
 	{
 		if (!isfinite(v[i]))
 			return false;
 	}
 	return d->hardRadius > 0.0 && d->softRadius >= d->hardRadius && d->height > 0.0 && d->stepHeight >= 0.0 &&
-		   d->maxSpeed > 0.0 && d->acceleration > 0.0 && d->deceleration > 0.0 && d->turnRate > 0.0 && d->turnRadius >= 0.0 &&
-		   d->arriveDistance >= 0.0 && fabs(d->position.x) < 1e7 && fabs(d->position.y) < 1e7;
+		d->maxSpeed > 0.0 && d->acceleration > 0.0 && d->deceleration > 0.0 && d->turnRate > 0.0 && d->turnRadius >= 0.0 &&
+		d->arriveDistance >= 0.0 && fabs(d->position.x) < 1e7 && fabs(d->position.y) < 1e7;
 }
 
 // The movement fields a definition sets (creation and wwUnit_SetDef share them).
@@ -616,7 +616,8 @@ static void ww_BeginOrder(wwUnit* u, wwOrderKind kind)
 	u->predDirty = 1;
 }
 
-static bool ww_GiveOrder(wwContext* context, wwUnitId id, const wwVec2* points, uint32_t count, wwOrderKind kind, wwPatrolMode mode)
+static bool ww_GiveOrder(
+	wwContext* context, wwUnitId id, const wwVec2* points, uint32_t count, wwOrderKind kind, wwPatrolMode mode)
 {
 	wwWorld* w;
 	wwUnit* u = ww_GetUnit(context, id, &w);
@@ -893,20 +894,80 @@ static uint64_t ww_HF(uint64_t h, double v)
 static uint64_t ww_HashUnit(uint64_t h, const wwUnit* u, const wwUnitPath* p)
 {
 	const double kinematics[] = {
-		u->x, u->y, u->dirX, u->dirY, u->speed, u->hard, u->soft, u->maxSpeed, u->accel, u->decel, u->turnRate,
-		u->turnRadius, u->arrive, u->speedScale, u->height, u->stepHeight, u->predMinX, u->predMinY, u->predMaxX, u->predMaxY,
-		u->fx, u->fy, u->fdirX, u->fdirY, u->fspeed, u->outX, u->outY, u->homeX, u->homeY, u->avoidX, u->avoidY,
-		u->slotX, u->slotY, u->slotSpeed, u->offX, u->offY, u->escapeX, u->escapeY,
+		u->x,
+		u->y,
+		u->dirX,
+		u->dirY,
+		u->speed,
+		u->hard,
+		u->soft,
+		u->maxSpeed,
+		u->accel,
+		u->decel,
+		u->turnRate,
+		u->turnRadius,
+		u->arrive,
+		u->speedScale,
+		u->height,
+		u->stepHeight,
+		u->predMinX,
+		u->predMinY,
+		u->predMaxX,
+		u->predMaxY,
+		u->fx,
+		u->fy,
+		u->fdirX,
+		u->fdirY,
+		u->fspeed,
+		u->outX,
+		u->outY,
+		u->homeX,
+		u->homeY,
+		u->avoidX,
+		u->avoidY,
+		u->slotX,
+		u->slotY,
+		u->slotSpeed,
+		u->offX,
+		u->offY,
+		u->escapeX,
+		u->escapeY,
 	};
 	for (size_t i = 0; i < sizeof(kinematics) / sizeof(kinematics[0]); ++i)
 		h = ww_HF(h, kinematics[i]);
 	for (int k = 0; k < WW_PREDICTION_COUNT; ++k)
 		h = ww_HF(ww_HF(h, u->predX[k]), u->predY[k]);
 	const int64_t scalars[] = {
-		(int64_t)u->predTick, u->predHead, u->fcorner, u->priority, u->sector, u->group, u->groupIndex, u->userTag,
-		u->orderSerial, u->blockedBy, u->blockedTicks, u->flags, u->stuckTicks, u->state, u->order, u->moveOut,
-		u->avoiding, u->predDirty, u->pathPartial, u->finalPoint, u->escapeTicks, u->predAdjusts, u->veerTicks,
-		u->crowd, u->avoidPick, u->patrolMode, u->patrolStep, u->wallTicks, u->wallMemory, u->wallSide,
+		(int64_t)u->predTick,
+		u->predHead,
+		u->fcorner,
+		u->priority,
+		u->sector,
+		u->group,
+		u->groupIndex,
+		u->userTag,
+		u->orderSerial,
+		u->blockedBy,
+		u->blockedTicks,
+		u->flags,
+		u->stuckTicks,
+		u->state,
+		u->order,
+		u->moveOut,
+		u->avoiding,
+		u->predDirty,
+		u->pathPartial,
+		u->finalPoint,
+		u->escapeTicks,
+		u->predAdjusts,
+		u->veerTicks,
+		u->crowd,
+		u->avoidPick,
+		u->patrolMode,
+		u->patrolStep,
+		u->wallTicks,
+		u->wallMemory,
+		u->wallSide,
 	};
 	for (size_t i = 0; i < sizeof(scalars) / sizeof(scalars[0]); ++i)
 		h = ww_HI(h, scalars[i]);
@@ -922,14 +983,36 @@ static uint64_t ww_HashUnit(uint64_t h, const wwUnit* u, const wwUnitPath* p)
 static uint64_t ww_HashGroup(uint64_t h, const wwGroup* g)
 {
 	const double values[] = {
-		g->anchorX, g->anchorY, g->facing, g->targetFacing, g->goalX, g->goalY, g->speed, g->spacing,
-		g->turnRate, g->reformX, g->reformY, g->reformFacing, g->width,
+		g->anchorX,
+		g->anchorY,
+		g->facing,
+		g->targetFacing,
+		g->goalX,
+		g->goalY,
+		g->speed,
+		g->spacing,
+		g->turnRate,
+		g->reformX,
+		g->reformY,
+		g->reformFacing,
+		g->width,
 	};
 	for (size_t i = 0; i < sizeof(values) / sizeof(values[0]); ++i)
 		h = ww_HF(h, values[i]);
 	const int64_t scalars[] = {
-		(int64_t)g->brokenTick, g->cornerCount, g->cornerIndex, g->narrowCorner, g->memberCount, g->firstSlot,
-		g->slotCount, g->breakCount, g->shape, g->jamTicks, g->settled, g->mode, g->pathPending,
+		(int64_t)g->brokenTick,
+		g->cornerCount,
+		g->cornerIndex,
+		g->narrowCorner,
+		g->memberCount,
+		g->firstSlot,
+		g->slotCount,
+		g->breakCount,
+		g->shape,
+		g->jamTicks,
+		g->settled,
+		g->mode,
+		g->pathPending,
 	};
 	for (size_t i = 0; i < sizeof(scalars) / sizeof(scalars[0]); ++i)
 		h = ww_HI(h, scalars[i]);
@@ -942,8 +1025,18 @@ static uint64_t ww_HashCollision(uint64_t h, const wwCollision* c)
 {
 	h = ww_HF(ww_HF(ww_HF(ww_HF(h, c->getToX), c->getToY), c->dirX), c->dirY);
 	const int64_t scalars[] = {
-		(int64_t)c->expireTick, c->a, c->b, c->orderA, c->orderB, c->ticksAhead, c->state, c->coop,
-		c->immediate, c->actorIsB, c->hardInevitable, c->seen,
+		(int64_t)c->expireTick,
+		c->a,
+		c->b,
+		c->orderA,
+		c->orderB,
+		c->ticksAhead,
+		c->state,
+		c->coop,
+		c->immediate,
+		c->actorIsB,
+		c->hardInevitable,
+		c->seen,
 	};
 	for (size_t i = 0; i < sizeof(scalars) / sizeof(scalars[0]); ++i)
 		h = ww_HI(h, scalars[i]);
@@ -958,7 +1051,9 @@ uint64_t wwWorld_Hash(const wwContext* context, wwWorldId id)
 	const wwWorldScalars* s = &w->s;
 	uint64_t h = WW_FNV_OFFSET;
 	h = ww_H(ww_H(ww_H(h, s->tick), s->repaths), s->random);
-	h = ww_HI(ww_HI(ww_HI(ww_HI(ww_HI(ww_HI(h, s->unitCount), s->groupCount), s->collisionCount), s->requestCount), s->slotOffsetCount), s->freeUnit);
+	h = ww_HI(
+		ww_HI(ww_HI(ww_HI(ww_HI(ww_HI(h, s->unitCount), s->groupCount), s->collisionCount), s->requestCount), s->slotOffsetCount),
+		s->freeUnit);
 	for (uint32_t i = 0; i < s->unitCount; ++i)
 	{
 		const wwUnit* u = w->units + i;
@@ -1061,8 +1156,8 @@ static bool ww_AllFinite(const void* record, size_t doubleBytes)
 	return true;
 }
 
-static bool ww_CheckUnits(const wwWorldScalars* s, const wwUnit* units, const wwUnitPath* paths, const uint32_t* nextFree,
-						  const wwGroup* groups)
+static bool ww_CheckUnits(
+	const wwWorldScalars* s, const wwUnit* units, const wwUnitPath* paths, const uint32_t* nextFree, const wwGroup* groups)
 {
 	for (uint32_t i = 0; i < s->unitCount; ++i)
 	{
@@ -1077,10 +1172,11 @@ static bool ww_CheckUnits(const wwWorldScalars* s, const wwUnit* units, const ww
 		if (!ww_AllFinite(&u, offsetof(wwUnit, predTick)) || !ww_AllFinite(p.corners, sizeof(p) - offsetof(wwUnitPath, corners)))
 			return false;
 		if (!(u.hard > 0.0 && u.soft >= u.hard && u.maxSpeed > 0.0 && u.accel > 0.0 && u.decel > 0.0 && u.turnRate > 0.0 &&
-			  u.height > 0.0 && u.speed >= 0.0 && u.speedScale >= 0.0 && u.speedScale <= 1.0))
+				u.height > 0.0 && u.speed >= 0.0 && u.speedScale >= 0.0 && u.speedScale <= 1.0))
 			return false;
 		if (u.state > WW_UNIT_PATH_FAILED || u.order > WW_ORDER_FORMATION || u.patrolMode > 1 ||
-			(u.patrolStep != 1 && u.patrolStep != -1) || u.moveOut > 3 || u.avoiding > 1 || u.escapeTicks > 600 || u.wallTicks > 40 || u.wallSide < -1 || u.wallSide > 1 || u.predHead >= WW_PREDICTION_COUNT ||
+			(u.patrolStep != 1 && u.patrolStep != -1) || u.moveOut > 3 || u.avoiding > 1 || u.escapeTicks > 600 ||
+			u.wallTicks > 40 || u.wallSide < -1 || u.wallSide > 1 || u.predHead >= WW_PREDICTION_COUNT ||
 			u.fcorner > WW_MAX_PATH_POINTS)
 			return false;
 		if (u.group != WW_NO_INDEX && (u.group >= s->groupCount || !groups[u.group].alive))
@@ -1103,7 +1199,7 @@ static bool ww_CheckUnits(const wwWorldScalars* s, const wwUnit* units, const ww
 }
 
 static bool ww_CheckRest(const wwWorldScalars* s, const wwUnit* units, const wwGroup* groups, const wwCollision* collisions,
-						 const wwPathRequest* requests)
+	const wwPathRequest* requests)
 {
 	for (uint32_t i = 0; i < s->groupCount; ++i)
 	{
@@ -1116,7 +1212,8 @@ static bool ww_CheckRest(const wwWorldScalars* s, const wwUnit* units, const wwG
 		if (!ww_AllFinite(&g, offsetof(wwGroup, brokenTick)) || g.mode > WW_GROUP_FAILED || g.cornerCount > WW_MAX_PATH_POINTS ||
 			g.cornerIndex > g.cornerCount || g.shape > WW_FORMATION_CUSTOM || g.slotCount > WW_MAX_FORMATION_SLOTS ||
 			(uint64_t)g.firstSlot + g.slotCount > s->slotOffsetCount ||
-			(g.narrowCorner != WW_NO_INDEX && g.narrowCorner > g.cornerCount) || g.pathPending > 1 || g.settled > 1 || !(g.spacing > 0.0))
+			(g.narrowCorner != WW_NO_INDEX && g.narrowCorner > g.cornerCount) || g.pathPending > 1 || g.settled > 1 ||
+			!(g.spacing > 0.0))
 			return false;
 	}
 	for (uint32_t i = 0; i < s->collisionCount; ++i)
@@ -1166,8 +1263,8 @@ wwRestoreError wwWorld_Restore(wwContext* context, wwWorldId id, const void* byt
 		(s.freeUnit != WW_NO_INDEX && s.freeUnit >= s.unitCount))
 		return WW_RESTORE_BAD_VALUE;
 	uint64_t need = WW_SNAPSHOT_HEADER + sizeof(s) + (uint64_t)s.unitCount * (sizeof(wwUnit) + sizeof(wwUnitPath) + 4) +
-					(uint64_t)s.groupCount * sizeof(wwGroup) + (uint64_t)s.slotOffsetCount * sizeof(wwVec2) +
-					(uint64_t)s.collisionCount * sizeof(wwCollision) + (uint64_t)s.requestCount * sizeof(wwPathRequest) + 8;
+		(uint64_t)s.groupCount * sizeof(wwGroup) + (uint64_t)s.slotOffsetCount * sizeof(wwVec2) +
+		(uint64_t)s.collisionCount * sizeof(wwCollision) + (uint64_t)s.requestCount * sizeof(wwPathRequest) + 8;
 	if (need != size)
 		return WW_RESTORE_TRUNCATED;
 	uint64_t stored;

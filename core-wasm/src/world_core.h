@@ -16,7 +16,7 @@
 typedef enum wwOrderKind
 {
 	WW_ORDER_NONE = 0,
-	WW_ORDER_MOVE = 1,     // MoveTo and FollowWaypoints
+	WW_ORDER_MOVE = 1, // MoveTo and FollowWaypoints
 	WW_ORDER_PATROL = 2,
 	WW_ORDER_FORMATION = 3, // following a group slot (no own path while formed)
 } wwOrderKind;
@@ -29,58 +29,58 @@ typedef enum wwOrderKind
 // sit alike in their line (a static assertion in world.c keeps it so).
 typedef struct wwUnit
 {
-	double x, y;          // position, map units
-	double dirX, dirY;    // heading as a unit vector (no trig in the hot path)
-	double speed;         // map units per second along the heading
-	double hard, soft;    // hard and soft movement radii, map units
+	double x, y; // position, map units
+	double dirX, dirY; // heading as a unit vector (no trig in the hot path)
+	double speed; // map units per second along the heading
+	double hard, soft; // hard and soft movement radii, map units
 	double maxSpeed;
 	double accel, decel, turnRate, turnRadius, arrive;
-	double speedScale;    // cooperation limit for this tick (1 = free, 0 = paused)
+	double speedScale; // cooperation limit for this tick (1 = free, 0 = paused)
 	double height, stepHeight;
 	// Rolling list of predicted positions: sample k is at tick predTick + k * WW_PREDICTION_INTERVAL.
 	double predMinX, predMinY, predMaxX, predMaxY; // bounds of the samples
 	double predX[WW_PREDICTION_COUNT], predY[WW_PREDICTION_COUNT];
 	// Prediction frontier: the integrator state at the last sample.
 	double fx, fy, fdirX, fdirY, fspeed;
-	double outX, outY;    // move-out target (cases 1, 3.1, 3.3)
-	double homeX, homeY;  // where it stood before moving out
-	double avoidX, avoidY;// detour point (case 3.2)
-	double slotX, slotY;  // formation slot target
-	double slotSpeed;     // formation anchor speed (members match it)
-	double offX, offY;    // offset in the formation frame (x forward, y left), map units
+	double outX, outY; // move-out target (cases 1, 3.1, 3.3)
+	double homeX, homeY; // where it stood before moving out
+	double avoidX, avoidY; // detour point (case 3.2)
+	double slotX, slotY; // formation slot target
+	double slotSpeed; // formation anchor speed (members match it)
+	double offX, offY; // offset in the formation frame (x forward, y left), map units
 	double escapeX, escapeY; // deadlock escape point (escapeTicks > 0)
-	uint64_t predTick;    // tick of the first sample
-	uint32_t predHead;    // ring index of the first sample
-	uint32_t fcorner;     // path corner the frontier steers to
+	uint64_t predTick; // tick of the first sample
+	uint32_t predHead; // ring index of the first sample
+	uint32_t fcorner; // path corner the frontier steers to
 	int32_t priority;
 	int32_t sector;
-	uint32_t group;       // group slot or WW_NO_INDEX
-	uint32_t groupIndex;  // member index in the group
+	uint32_t group; // group slot or WW_NO_INDEX
+	uint32_t groupIndex; // member index in the group
 	uint32_t userTag;
 	uint32_t orderSerial; // bumped by every new order (invalidates remembered collisions)
-	uint32_t blockedBy;   // unit slot that refused our last sub-step, or WW_NO_INDEX
-	uint32_t blockedTicks;// consecutive ticks with a refused sub-step
-	uint32_t flags;       // WW_UNIT_FLAG_*
-	uint32_t stuckTicks;  // consecutive ticks with a target but (almost) no progress
+	uint32_t blockedBy; // unit slot that refused our last sub-step, or WW_NO_INDEX
+	uint32_t blockedTicks; // consecutive ticks with a refused sub-step
+	uint32_t flags; // WW_UNIT_FLAG_*
+	uint32_t stuckTicks; // consecutive ticks with a target but (almost) no progress
 	uint8_t alive;
-	uint8_t state;        // wwUnitState
-	uint8_t order;        // wwOrderKind
-	uint8_t moveOut;      // 1 stepped aside (waits), 2 returning home, 3 case-1 shortest move
+	uint8_t state; // wwUnitState
+	uint8_t order; // wwOrderKind
+	uint8_t moveOut; // 1 stepped aside (waits), 2 returning home, 3 case-1 shortest move
 	uint8_t avoiding;
 	uint8_t predDirty;
-	uint8_t pathPartial;  // the stored path stops short of the order point
-	uint8_t finalPoint;   // the current order point is the last (decelerate to stop)
+	uint8_t pathPartial; // the stored path stops short of the order point
+	uint8_t finalPoint; // the current order point is the last (decelerate to stop)
 	uint16_t escapeTicks; // ticks left of the deadlock escape
 	uint16_t predAdjusts; // consecutive small corrections (too many: rebuild)
-	uint16_t veerTicks;   // ticks left of keeping right harder (head-on and blocked movers, 12 at most)
+	uint16_t veerTicks; // ticks left of keeping right harder (head-on and blocked movers, 12 at most)
 	uint16_t generation;
-	uint8_t crowd;        // neighbours within the gap-steering sight at the last sampling (a density measure)
-	uint8_t avoidPick;    // gap steering's last choice: 0 straight, else 1 + candidate (kept on the off tick)
+	uint8_t crowd; // neighbours within the gap-steering sight at the last sampling (a density measure)
+	uint8_t avoidPick; // gap steering's last choice: 0 straight, else 1 + candidate (kept on the off tick)
 	uint8_t patrolMode;
-	int8_t patrolStep;    // +1 or -1 (ping-pong direction)
-	uint8_t wallTicks;    // ticks left of following a wall round an obstacle (WW_WALL_FOLLOW_TICKS at most)
-	uint8_t wallMemory;   // ticks left during which a new wall follow keeps the last side
-	int8_t wallSide;      // side of the last wall follow: -1 wall on the left, +1 on the right, 0 none yet
+	int8_t patrolStep; // +1 or -1 (ping-pong direction)
+	uint8_t wallTicks; // ticks left of following a wall round an obstacle (WW_WALL_FOLLOW_TICKS at most)
+	uint8_t wallMemory; // ticks left during which a new wall follow keeps the last side
+	int8_t wallSide; // side of the last wall follow: -1 wall on the left, +1 on the right, 0 none yet
 	uint8_t pad;
 } wwUnit;
 
@@ -91,25 +91,25 @@ typedef struct wwUnitPath
 {
 	uint32_t cornerCount, cornerIndex;
 	uint32_t orderCount, orderIndex;
-	uint64_t sectorMask;  // bit (sector & 63) of every sector the path crosses (repath on edits)
+	uint64_t sectorMask; // bit (sector & 63) of every sector the path crosses (repath on edits)
 	wwVec2 corners[WW_MAX_PATH_POINTS]; // x and y side by side: one cache line per corner read
 	double orderX[WW_MAX_ORDER_POINTS], orderY[WW_MAX_ORDER_POINTS];
 } wwUnitPath;
 
 typedef struct wwCollision
 {
-	double getToX, getToY;  // the mover's get-to point
-	double dirX, dirY;      // the mover's direction when the collision was handled
-	uint64_t expireTick;    // resolved: forget after; resolving: give up after
-	uint32_t a, b;          // unit slots, a < b
-	uint32_t orderA, orderB;// order serials when recorded
+	double getToX, getToY; // the mover's get-to point
+	double dirX, dirY; // the mover's direction when the collision was handled
+	uint64_t expireTick; // resolved: forget after; resolving: give up after
+	uint32_t a, b; // unit slots, a < b
+	uint32_t orderA, orderB; // order serials when recorded
 	int32_t ticksAhead;
-	uint8_t state;          // wwCollisionState
-	uint8_t coop;           // wwCooperation
+	uint8_t state; // wwCollisionState
+	uint8_t coop; // wwCooperation
 	uint8_t immediate;
-	uint8_t actorIsB;       // the unit that acts (higher priority / the mover) is b
+	uint8_t actorIsB; // the unit that acts (higher priority / the mover) is b
 	uint8_t hardInevitable;
-	uint8_t seen;           // detected again this tick
+	uint8_t seen; // detected again this tick
 	uint8_t pad[6];
 } wwCollision;
 
@@ -117,37 +117,37 @@ typedef struct wwGroup
 {
 	double anchorX, anchorY, facing, targetFacing;
 	double goalX, goalY;
-	double speed;           // anchor speed this tick
+	double speed; // anchor speed this tick
 	double spacing, turnRate;
 	double reformX, reformY, reformFacing;
 	double cornerX[WW_MAX_PATH_POINTS], cornerY[WW_MAX_PATH_POINTS];
-	double width;           // formation extent across the facing, map units
+	double width; // formation extent across the facing, map units
 	uint64_t brokenTick;
 	uint32_t cornerCount, cornerIndex;
-	uint32_t narrowCorner;  // corner index just past the first too-narrow portal, or WW_NO_INDEX
-	uint32_t memberCount;   // members joined (indices are never reused)
-	uint32_t firstSlot;     // custom slots: offset into the world's slotOffsets
-	uint32_t slotCount;     // custom slots given at creation
+	uint32_t narrowCorner; // corner index just past the first too-narrow portal, or WW_NO_INDEX
+	uint32_t memberCount; // members joined (indices are never reused)
+	uint32_t firstSlot; // custom slots: offset into the world's slotOffsets
+	uint32_t slotCount; // custom slots given at creation
 	uint32_t breakCount;
 	uint32_t shape;
-	uint32_t jamTicks;      // formed: consecutive ticks with members far behind their slots; arrived: ticks since arrival
-	uint32_t settled;       // arrived and the final slots are placed (ww_SettleSlots); 0 while moving
+	uint32_t jamTicks; // formed: consecutive ticks with members far behind their slots; arrived: ticks since arrival
+	uint32_t settled; // arrived and the final slots are placed (ww_SettleSlots); 0 while moving
 	uint16_t generation;
 	uint8_t alive;
-	uint8_t mode;           // wwGroupMode
+	uint8_t mode; // wwGroupMode
 	uint8_t pathPending;
 	uint8_t pad[3];
 } wwGroup;
 
 typedef struct wwPathRequest
 {
-	uint32_t unit;          // unit slot, or group slot | 0x80000000
-	uint32_t serial;        // orderSerial at request time (stale requests are dropped)
+	uint32_t unit; // unit slot, or group slot | 0x80000000
+	uint32_t serial; // orderSerial at request time (stale requests are dropped)
 } wwPathRequest;
 
 typedef struct wwNavPortal
 {
-	double ax, ay, bx, by;  // endpoints; sector s0 lies on the left of a->b
+	double ax, ay, bx, by; // endpoints; sector s0 lies on the left of a->b
 	double mx, my, width;
 	int32_t s0, s1;
 	uint32_t blocking;
@@ -157,14 +157,14 @@ typedef struct wwNavGraph
 {
 	uint32_t sectorCount, portalCount;
 	wwNavPortal* portals;
-	uint32_t* sectorFirst;  // portals of sector s: sectorPortals[sectorFirst[s] .. sectorFirst[s + 1])
+	uint32_t* sectorFirst; // portals of sector s: sectorPortals[sectorFirst[s] .. sectorFirst[s + 1])
 	uint32_t* sectorPortals;
 	// A* scratch
 	double* g;
 	uint32_t* parent;
 	uint32_t* heap;
 	uint32_t* heapPos;
-	uint32_t* visit;        // search stamp per portal
+	uint32_t* visit; // search stamp per portal
 	uint32_t stamp;
 } wwNavGraph;
 
@@ -173,13 +173,13 @@ typedef struct wwWorldScalars
 {
 	uint64_t tick;
 	uint64_t repaths;
-	uint64_t random;         // the random source (splitmix64 state), seeded by wwWorldDef.seed / wwWorld_SetSeed
-	uint32_t unitCount;      // slots in use (high-water mark)
-	uint32_t groupCount;     // group slots in use (high-water mark)
+	uint64_t random; // the random source (splitmix64 state), seeded by wwWorldDef.seed / wwWorld_SetSeed
+	uint32_t unitCount; // slots in use (high-water mark)
+	uint32_t groupCount; // group slots in use (high-water mark)
 	uint32_t collisionCount;
 	uint32_t requestHead, requestCount;
 	uint32_t slotOffsetCount;
-	uint32_t freeUnit;       // head of the free list of unit slots (WW_NO_INDEX none)
+	uint32_t freeUnit; // head of the free list of unit slots (WW_NO_INDEX none)
 	uint32_t pad;
 } wwWorldScalars;
 
@@ -211,10 +211,10 @@ typedef struct wwWorld
 	uint32_t unitCapacity;
 	wwUnit* units;
 	wwUnitPath* paths;
-	uint32_t* nextFree;      // free-list links per unit slot
+	uint32_t* nextFree; // free-list links per unit slot
 	wwGroup* groups;
 	uint32_t groupCapacity;
-	wwVec2* slotOffsets;     // custom formation slot offsets of every group
+	wwVec2* slotOffsets; // custom formation slot offsets of every group
 	uint32_t slotOffsetCapacity;
 	wwCollision* collisions;
 	uint32_t collisionCapacity;
@@ -227,8 +227,8 @@ typedef struct wwWorld
 	double gridOriginX, gridOriginY, gridCell, gridInv;
 	int32_t gridW, gridH;
 	uint32_t* cellStart;
-	wwCellEntry* cellUnits;  // units by cell, slot order within a cell
-	double gridMaxMove;      // the farthest any unit moves in one tick (stale-entry margin)
+	wwCellEntry* cellUnits; // units by cell, slot order within a cell
+	double gridMaxMove; // the farthest any unit moves in one tick (stale-entry margin)
 	uint32_t cellCapacity;
 	const wwLevel* stuckLevel; // the level during ww_MoveUnits (not state)
 	// Last-step counters.
@@ -271,8 +271,8 @@ void ww_DestroyNavGraph(wwWorld* w);
 // most WW_MAX_PATH_POINTS corners (the last is the goal unless *partial). Returns
 // false when no path exists. *expanded receives the A* expansions spent.
 bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, double radius, double height, double step,
-				 double* cornerX, double* cornerY, uint32_t* cornerCount, bool* partial, uint64_t* sectorMask,
-				 uint32_t* expanded, double minPortalWidth, uint32_t* narrowCorner);
+	double* cornerX, double* cornerY, uint32_t* cornerCount, bool* partial, uint64_t* sectorMask, uint32_t* expanded,
+	double minPortalWidth, uint32_t* narrowCorner);
 void ww_ServicePaths(wwWorld* w, const wwLevel* level);
 
 // group.c
@@ -322,8 +322,8 @@ typedef struct wwCellWalk
 {
 	const uint32_t* cellStart;
 	const wwCellEntry* entries;
-	uint32_t row;             // cell index of the box's first column in the current row
-	uint32_t stride, span;    // grid width; box width in cells
+	uint32_t row; // cell index of the box's first column in the current row
+	uint32_t stride, span; // grid width; box width in cells
 	int32_t j, j1;
 	uint32_t k, end;
 } wwCellWalk;

@@ -84,7 +84,8 @@ static void ww_Put32(uint8_t* p, uint32_t v)
 
 uint8_t* wwScene_Finish(const wwSceneBuilder* b, size_t* size)
 {
-	size_t total = 32 + 8 * (size_t)b->vertexCount + 24 * (size_t)b->sectorCount + 8 * (size_t)b->loopCount + 12 * (size_t)b->edgeCount;
+	size_t total =
+		32 + 8 * (size_t)b->vertexCount + 24 * (size_t)b->sectorCount + 8 * (size_t)b->loopCount + 12 * (size_t)b->edgeCount;
 	uint8_t* blob = calloc(1, total);
 	if (blob == NULL)
 		abort();
@@ -280,9 +281,10 @@ uint8_t* wwSceneSynthetic(int32_t cols, int32_t rows, size_t* size)
 			uint32_t n = 0;
 			// Sides: bottom (forward), right (forward), top (reversed), left (reversed).
 			int32_t neighbor[4] = { j > 0 ? self - cols : -1, i + 1 < cols ? self + 1 : -1, j + 1 < rows ? self + cols : -1,
-									i > 0 ? self - 1 : -1 };
-			uint32_t blocking[4] = { ww_Hash((uint32_t)i, (uint32_t)j, 20) % 9 == 0, ww_Hash((uint32_t)i + 1, (uint32_t)j, 21) % 9 == 0,
-									 ww_Hash((uint32_t)i, (uint32_t)j + 1, 20) % 9 == 0, ww_Hash((uint32_t)i, (uint32_t)j, 21) % 9 == 0 };
+				i > 0 ? self - 1 : -1 };
+			uint32_t blocking[4] = { ww_Hash((uint32_t)i, (uint32_t)j, 20) % 9 == 0,
+				ww_Hash((uint32_t)i + 1, (uint32_t)j, 21) % 9 == 0, ww_Hash((uint32_t)i, (uint32_t)j + 1, 20) % 9 == 0,
+				ww_Hash((uint32_t)i, (uint32_t)j, 21) % 9 == 0 };
 			for (int s = 0; s < 4; ++s)
 			{
 				uint32_t m;

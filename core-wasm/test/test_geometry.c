@@ -104,7 +104,7 @@ static int nearestWall(void)
 	for (int i = 0; i < 3000; ++i)
 	{
 		wwVec2 p = { wwRandom_Range(&rng, st.boundsMinX - 300, st.boundsMaxX + 300),
-					 wwRandom_Range(&rng, st.boundsMinY - 300, st.boundsMaxY + 300) };
+			wwRandom_Range(&rng, st.boundsMinY - 300, st.boundsMaxY + 300) };
 		int32_t sector = wwLevel_SectorAt(l.context, l.id, p);
 		bool found = wwLevel_NearestWall(l.context, l.id, p, -1, &hit);
 		double want = bruteWall(&l, p, sector);

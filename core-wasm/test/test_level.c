@@ -45,9 +45,9 @@ static int errorCodes(void)
 	ENSURE_EQ_INT(loadPatched(4, 0x00210001, &r), WW_LOAD_BAD_VERSION);
 	ENSURE_EQ_INT(r.byteOffset, 6);
 	ENSURE_EQ_INT(loadPatched(8, 255, &r), WW_LOAD_SIZE_MISMATCH); // totalSize < length
-	ENSURE_EQ_INT(loadPatched(8, 257, &r), WW_LOAD_TRUNCATED);     // totalSize > length
+	ENSURE_EQ_INT(loadPatched(8, 257, &r), WW_LOAD_TRUNCATED); // totalSize > length
 	ENSURE(strcmp(r.message, "blob truncated: totalSize 257 exceeds blob length (256) at byte 8") == 0);
-	ENSURE_EQ_INT(loadPatched(12, 9, &r), WW_LOAD_SIZE_MISMATCH);  // counts disagree with size
+	ENSURE_EQ_INT(loadPatched(12, 9, &r), WW_LOAD_SIZE_MISMATCH); // counts disagree with size
 	ENSURE_EQ_INT(loadPatched(12, (1u << 20) + 1, &r), WW_LOAD_COUNT_OVER_LIMIT);
 	ENSURE_EQ_INT(r.byteOffset, 12);
 	ENSURE_EQ_INT(loadPatched(24, (1u << 23) + 1, &r), WW_LOAD_COUNT_OVER_LIMIT);
@@ -172,7 +172,7 @@ static int randomCorruption(void)
 			for (int q = 0; q < 50; ++q)
 			{
 				wwVec2 p = { wwRandom_Range(&rng, st.boundsMinX - 10, st.boundsMaxX + 10),
-							 wwRandom_Range(&rng, st.boundsMinY - 10, st.boundsMaxY + 10) };
+					wwRandom_Range(&rng, st.boundsMinY - 10, st.boundsMaxY + 10) };
 				int32_t a = wwLevel_SectorAt(context, id, p);
 				ENSURE(a >= -1 && a < (int32_t)st.sectorCount);
 				wwWallHit hit;
@@ -222,7 +222,7 @@ static int handlesAndAlignment(void)
 	wwDestroyLevel(context, id); // double destroy is ignored
 	wwLevelId again = wwCreateLevel(context, &def, &r);
 	ENSURE(again.index1 == id.index1 && again.generation != id.generation); // same slot, new generation
-	ENSURE_EQ_INT(wwLevel_SectorAt(context, id, wwMakeVec2(150, 50)), -1);  // old id still stale
+	ENSURE_EQ_INT(wwLevel_SectorAt(context, id, wwMakeVec2(150, 50)), -1); // old id still stale
 	ENSURE_EQ_INT(wwLevel_SectorAt(context, again, wwMakeVec2(150, 50)), 1);
 	ENSURE_EQ_INT(wwLevel_SectorAt(context, wwNullLevelId, wwMakeVec2(150, 50)), -1);
 	wwLevelId bogus = { 999, 1 };
@@ -300,8 +300,8 @@ static int writeSeeds(void)
 	const char* dir = getenv("WW_FUZZ_SEED_DIR");
 	if (dir == NULL)
 		return 0;
-	uint8_t* (*scenes[])(size_t*) = { wwSceneTwoRooms, wwSceneConcaveC, wwSceneHoleIsland, wwSceneMultiPolygon, wwSceneOverlap,
-									  wwSceneVertexFan };
+	uint8_t* (*scenes[])(
+		size_t*) = { wwSceneTwoRooms, wwSceneConcaveC, wwSceneHoleIsland, wwSceneMultiPolygon, wwSceneOverlap, wwSceneVertexFan };
 	for (int i = 0; i < (int)(sizeof(scenes) / sizeof(scenes[0])); ++i)
 	{
 		size_t size;

@@ -100,18 +100,19 @@ static int sameAnswers(wwContext* context, wwLevelId patched, wwLevelId fresh, w
 	// A patched grid may keep spare room for the next patch, never more than half again.
 	ENSURE(a.heapBytes >= b.heapBytes && a.heapBytes <= b.heapBytes + b.heapBytes / 2 + 4096);
 	ENSURE(a.boundsMinX == b.boundsMinX && a.boundsMinY == b.boundsMinY && a.boundsMaxX == b.boundsMaxX &&
-		   a.boundsMaxY == b.boundsMaxY);
+		a.boundsMaxY == b.boundsMaxY);
 	for (uint32_t s = 0; s < a.sectorCount; ++s)
 	{
 		wwSectorInfo x, y;
 		ENSURE(wwLevel_GetSector(context, patched, (int32_t)s, &x) && wwLevel_GetSector(context, fresh, (int32_t)s, &y));
 		ENSURE(x.floor == y.floor && x.ceiling == y.ceiling && x.light == y.light && x.loopCount == y.loopCount &&
-			   x.edgeCount == y.edgeCount && x.doubleArea == y.doubleArea);
+			x.edgeCount == y.edgeCount && x.doubleArea == y.doubleArea);
 	}
 	wwWalkerDef walker = wwDefaultWalkerDef();
 	for (int q = 0; q < points; ++q)
 	{
-		wwVec2 p = { wwRandom_Range(rng, a.boundsMinX - 20, a.boundsMaxX + 20), wwRandom_Range(rng, a.boundsMinY - 20, a.boundsMaxY + 20) };
+		wwVec2 p = { wwRandom_Range(rng, a.boundsMinX - 20, a.boundsMaxX + 20),
+			wwRandom_Range(rng, a.boundsMinY - 20, a.boundsMaxY + 20) };
 		if (q % 4 == 0)
 			p = wwMakeVec2((double)(int32_t)p.x, (double)(int32_t)p.y); // integer points meet vertices and edges
 		int32_t sector = wwLevel_SectorAt(context, fresh, p);
@@ -119,21 +120,23 @@ static int sameAnswers(wwContext* context, wwLevelId patched, wwLevelId fresh, w
 		if (q % 5 == 0)
 		{
 			ENSURE_EQ_INT(wwLevel_SectorAtMethod(context, patched, p, WW_LOCATE_BRUTE_CROSSING),
-						  wwLevel_SectorAtMethod(context, fresh, p, WW_LOCATE_BRUTE_CROSSING));
+				wwLevel_SectorAtMethod(context, fresh, p, WW_LOCATE_BRUTE_CROSSING));
 			wwWallHit h1, h2;
 			int32_t which = q % 10 == 0 ? WW_ALL_SECTORS : WW_SECTOR_AT_POINT;
 			bool f1 = wwLevel_NearestWall(context, patched, p, which, &h1);
 			bool f2 = wwLevel_NearestWall(context, fresh, p, which, &h2);
 			ENSURE(f1 == f2);
 			if (f1)
-				ENSURE(h1.distance == h2.distance && h1.edgeIndex == h2.edgeIndex && h1.point.x == h2.point.x && h1.point.y == h2.point.y);
+				ENSURE(h1.distance == h2.distance && h1.edgeIndex == h2.edgeIndex && h1.point.x == h2.point.x &&
+					h1.point.y == h2.point.y);
 		}
 		if (q % 20 == 0)
 		{
 			wwVec2 delta = { wwRandom_Range(rng, -150, 150), wwRandom_Range(rng, -150, 150) };
 			wwSlideResult s1, s2;
 			ENSURE(wwLevel_Slide(context, patched, p, delta, 12, &s1) == wwLevel_Slide(context, fresh, p, delta, 12, &s2));
-			ENSURE(s1.position.x == s2.position.x && s1.position.y == s2.position.y && s1.sector == s2.sector && s1.contacts == s2.contacts);
+			ENSURE(s1.position.x == s2.position.x && s1.position.y == s2.position.y && s1.sector == s2.sector &&
+				s1.contacts == s2.contacts);
 			wwWalkerState w1 = { p, 0, 0, sector, true, 0 }, w2 = w1;
 			if (sector >= 0)
 			{
@@ -144,10 +147,10 @@ static int sameAnswers(wwContext* context, wwLevelId patched, wwLevelId fresh, w
 			for (int step = 0; step < 8; ++step)
 			{
 				ENSURE(wwLevel_Walk(context, patched, &walker, &w1, delta, 1.0 / 35.0) ==
-					   wwLevel_Walk(context, fresh, &walker, &w2, delta, 1.0 / 35.0));
+					wwLevel_Walk(context, fresh, &walker, &w2, delta, 1.0 / 35.0));
 				ENSURE(w1.position.x == w2.position.x && w1.position.y == w2.position.y && w1.feet == w2.feet &&
-					   w1.verticalSpeed == w2.verticalSpeed && w1.sector == w2.sector && w1.onGround == w2.onGround &&
-					   w1.contacts == w2.contacts);
+					w1.verticalSpeed == w2.verticalSpeed && w1.sector == w2.sector && w1.onGround == w2.onGround &&
+					w1.contacts == w2.contacts);
 			}
 		}
 	}
@@ -359,12 +362,14 @@ static int badPatchesChangeNothing(void)
 	// Each bad value, patched (after a good record) and written into a copy of the blob.
 	struct
 	{
-		uint32_t at;     // blob offset of the field
+		uint32_t at; // blob offset of the field
 		uint32_t value;
-		int kind;        // 0 vertex x, 1 vertex y, 2 floor, 3 ceiling, 4 light
+		int kind; // 0 vertex x, 1 vertex y, 2 floor, 3 ceiling, 4 light
 	} cases[] = {
-		{ 32 + 8 * 3, (uint32_t)((1 << 20) + 1), 0 },  { 36 + 8 * 5, (uint32_t)(-(1 << 20) - 1), 1 },
-		{ blob.sectorsAt + 24, 2000000u, 2 },          { blob.sectorsAt + 4, (uint32_t)-2000000, 3 },
+		{ 32 + 8 * 3, (uint32_t)((1 << 20) + 1), 0 },
+		{ 36 + 8 * 5, (uint32_t)(-(1 << 20) - 1), 1 },
+		{ blob.sectorsAt + 24, 2000000u, 2 },
+		{ blob.sectorsAt + 4, (uint32_t)-2000000, 3 },
 		{ blob.sectorsAt + 24 + 8, 256u, 4 },
 	};
 	for (size_t c = 0; c < sizeof(cases) / sizeof(cases[0]); ++c)
@@ -534,8 +539,8 @@ static int worldOnPatchedLevel(void)
 	// From near one corner to the other: many sectors on the way.
 	wwVec2 start = { 0, 0 }, goal = { 0, 0 };
 	wwRandom rng = { 3 };
-	for (int tries = 0; tries < 1000 && (wwLevel_SectorAt(context, level, start) < 0 || wwLevel_SectorAt(context, level, goal) < 0);
-		 ++tries)
+	for (int tries = 0;
+		tries < 1000 && (wwLevel_SectorAt(context, level, start) < 0 || wwLevel_SectorAt(context, level, goal) < 0); ++tries)
 	{
 		start = wwMakeVec2(st.boundsMinX + wwRandom_Range(&rng, 40, 300), st.boundsMinY + wwRandom_Range(&rng, 40, 300));
 		goal = wwMakeVec2(st.boundsMaxX - wwRandom_Range(&rng, 40, 300), st.boundsMaxY - wwRandom_Range(&rng, 40, 300));

@@ -34,10 +34,10 @@ static int tryCross(int32_t width, int32_t floor, int32_t ceiling, bool expectPa
 static int testPortalRules(void)
 {
 	ENSURE(tryCross(4, 0, 128, true) == 0);
-	ENSURE(tryCross(1, 0, 128, true) == 0);   // exactly the diameter
-	ENSURE(tryCross(4, 20, 128, true) == 0);  // a climbable step (24)
+	ENSURE(tryCross(1, 0, 128, true) == 0); // exactly the diameter
+	ENSURE(tryCross(4, 20, 128, true) == 0); // a climbable step (24)
 	ENSURE(tryCross(4, 30, 128, false) == 0); // too high a step
-	ENSURE(tryCross(4, 0, 50, false) == 0);   // ceiling lower than the unit (56)
+	ENSURE(tryCross(4, 0, 50, false) == 0); // ceiling lower than the unit (56)
 	// Narrower than the diameter: a unit of radius 0.5 cannot pass a 1-wide door if it is 0.6.
 	UnitFixture f = doorFixture(1, 0, 128);
 	wwUnitDef d = smallUnit(5, 10);
@@ -127,7 +127,7 @@ static int testBudget(void)
 static int testRepathAfterEdit(void)
 {
 	wwRect open[4] = { { 0, 0, 20, 40, 0, 128, 0 }, { 20, 8, 24, 12, 0, 128, 0 }, { 24, 0, 44, 40, 0, 128, 0 },
-					   { 20, 30, 24, 34, 0, 128, 0 } };
+		{ 20, 30, 24, 34, 0, 128, 0 } };
 	UnitFixture f = openFixture(open, 4);
 	wwUnitDef d = smallUnit(5, 10);
 	wwUnitId u = wwWorld_CreateUnit(f.context, f.world, &d);
@@ -148,7 +148,8 @@ static int testRepathAfterEdit(void)
 	for (int t = 0; t < 2400 && unitState(&f, u).state != WW_UNIT_REACHED_GOAL; ++t)
 	{
 		stepN(&f, 1);
-		upper = upper || (unitState(&f, u).position.y > 28.0 && unitState(&f, u).position.x > 19.0 && unitState(&f, u).position.x < 25.0);
+		upper = upper ||
+			(unitState(&f, u).position.y > 28.0 && unitState(&f, u).position.x > 19.0 && unitState(&f, u).position.x < 25.0);
 	}
 	ENSURE(upper); // went round through the other door
 	ENSURE(distanceTo(&f, u, 40, 10) < 0.5);

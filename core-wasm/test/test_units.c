@@ -177,7 +177,7 @@ static int testCaseBothStopped(void)
 	ENSURE(distanceTo(&f, hi, 20, 20) == 0.0); // the higher-priority unit stays
 	wwUnitStateRecord s = unitState(&f, lo);
 	double d = distanceTo(&f, hi, s.position.x, s.position.y);
-	ENSURE(d >= 1.0 - 1e-9 && d < 1.3);             // out, by about the overlap
+	ENSURE(d >= 1.0 - 1e-9 && d < 1.3); // out, by about the overlap
 	ENSURE(fabs(s.position.y - 20.0) < 1e-9 && s.position.x > 20.6); // straight away from it
 	closeFixture(&f);
 	return 0;
@@ -204,9 +204,9 @@ static int testCaseAskToMove(void)
 		maxAside = aside > maxAside ? aside : maxAside;
 	}
 	ENSURE(asked && movedOut);
-	ENSURE(maxAside > 1.0);                            // it got out of the line
-	ENSURE(distanceTo(&f, hi, 50, 30) < 0.5);          // the mover got through
-	ENSURE(distanceTo(&f, lo, 30, 30.1) < 0.3);        // and the other went back
+	ENSURE(maxAside > 1.0); // it got out of the line
+	ENSURE(distanceTo(&f, hi, 50, 30) < 0.5); // the mover got through
+	ENSURE(distanceTo(&f, lo, 30, 30.1) < 0.3); // and the other went back
 	closeFixture(&f);
 	return 0;
 }

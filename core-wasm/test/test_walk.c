@@ -98,7 +98,7 @@ static int highStepIsAWall(void)
 	WalkFixture f = openWalk();
 	wwWalkerState s = standAt(300, 128, 16);
 	ENSURE(walk(&f, &s, 4, 1, 60) == 0); // east, slightly north
-	ENSURE_EQ_INT(s.sector, 1);            // never entered sector 2 (32 up)
+	ENSURE_EQ_INT(s.sector, 1); // never entered sector 2 (32 up)
 	ENSURE(s.position.x <= 384 - 16 + 1e-9); // held at arm's length from the step
 	ENSURE(s.position.x >= 384 - 16 - 1e-6);
 	ENSURE(s.position.y > 128 + 40); // and slid north along it

@@ -263,8 +263,7 @@ static void ww_Storm(wwScenario* s)
 	ww_Alloc(s, groups * per, groups);
 	s->rects = wwRectsTwoRoomsDoor(4, &s->rectCount);
 	static const double centres[16][2] = { { 15, 15 }, { 15, 45 }, { 15, 75 }, { 15, 105 }, { 45, 15 }, { 45, 105 }, { 75, 15 },
-										   { 75, 105 }, { 140, 15 }, { 140, 45 }, { 140, 75 }, { 140, 105 }, { 170, 15 },
-										   { 170, 105 }, { 200, 15 }, { 200, 105 } };
+		{ 75, 105 }, { 140, 15 }, { 140, 45 }, { 140, 75 }, { 140, 105 }, { 170, 15 }, { 170, 105 }, { 200, 15 }, { 200, 105 } };
 	for (uint32_t g = 0; g < groups; ++g)
 	{
 		double cx = centres[g][0], cy = centres[g][1];

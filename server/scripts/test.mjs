@@ -16,7 +16,11 @@ const suites = [
   { name: "C core unit tests (native + ASan/UBSan), native = wasm answers", command: "make", args: ["-s", "-C", "core-wasm", "test", "check-determinism"] },
   { name: "TypeScript type check (strict)", command: bin("tsc"), args: ["-p", "tests"] },
   // The headless layers, with no DOM lib: a page global used there fails (web/tsconfig.headless.json).
-  ...["level", "editor", "sim"].map((layer) => ({ name: `TypeScript layer check (web/src/${layer}/, no DOM)`, command: bin("tsc"), args: ["-p", `web/src/${layer}`] })),
+  ...["level", "editor", "sim"].map((layer) => ({
+    name: `TypeScript layer check (web/src/${layer}/, no DOM)`,
+    command: bin("tsc"),
+    args: ["-p", `web/src/${layer}`],
+  })),
   { name: "C core blob-loader fuzz (20 s)", command: "make", args: ["-s", "-C", "core-wasm", "fuzz-smoke"] },
   { name: "TypeScript unit + integration tests (vitest)", command: bin("vitest"), args: ["run", "-c", "tests/vitest.config.ts"] },
   { name: "end-to-end tests (Playwright, Chromium)", command: bin("playwright"), args: ["test", "-c", "tests/playwright.config.ts"] },

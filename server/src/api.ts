@@ -24,7 +24,8 @@ const IMMUTABLE = "public, max-age=31536000, immutable";
 /** A fork request is {"revision": n}: anything longer than this is not one. */
 const FORK_BODY_LIMIT = 1024;
 /** A Host header: a DNS name or IPv4 address, or an IPv6 address in brackets, then an optional port. */
-const HOST = /^(?:[A-Za-z0-9](?:[A-Za-z0-9-]{0,61}[A-Za-z0-9])?(?:\.[A-Za-z0-9](?:[A-Za-z0-9-]{0,61}[A-Za-z0-9])?)*\.?|\[[0-9A-Fa-f:.]{2,45}\])(?::[0-9]{1,5})?$/;
+const HOST =
+  /^(?:[A-Za-z0-9](?:[A-Za-z0-9-]{0,61}[A-Za-z0-9])?(?:\.[A-Za-z0-9](?:[A-Za-z0-9-]{0,61}[A-Za-z0-9])?)*\.?|\[[0-9A-Fa-f:.]{2,45}\])(?::[0-9]{1,5})?$/;
 
 export function checkLevelId(id: string): string {
   if (!LEVEL_ID.test(id)) throw new ApiError(400, "bad-id", "A level id is 22 characters of A-Z, a-z, 0-9, - and _.");
@@ -147,7 +148,10 @@ export function registerLevelApi(app: FastifyInstance, options: ApiOptions): voi
     const editToken = newEditToken();
     await store.createLevel({ ...fields, id, tokenHash: hashToken(editToken) });
     const answer = { id, revision: 1, editToken, url: `${origin(request)}/l/${id}` };
-    return reply.code(201).header("cache-control", "no-store").send(fields.parent ? { ...answer, parent: fields.parent } : answer);
+    return reply
+      .code(201)
+      .header("cache-control", "no-store")
+      .send(fields.parent ? { ...answer, parent: fields.parent } : answer);
   }
 
   app.get<{ Params: IdParams }>("/api/levels/:id", async (request, reply) => {
@@ -187,9 +191,13 @@ export function registerLevelApi(app: FastifyInstance, options: ApiOptions): voi
     }
     const upload = await readUpload(request);
     if (upload.kind !== record.kind) {
-      throw new ApiError(400, "wrong-kind", record.kind === "private"
-        ? "This is a private (encrypted) link: publish an encrypted envelope, not a plain level."
-        : "This is a public link: publish a plain level document, not an encrypted envelope.");
+      throw new ApiError(
+        400,
+        "wrong-kind",
+        record.kind === "private"
+          ? "This is a private (encrypted) link: publish an encrypted envelope, not a plain level."
+          : "This is a public link: publish a plain level document, not an encrypted envelope.",
+      );
     }
     const revision = await store.addRevision(record.id, upload.body);
     if (revision === undefined) throw notFound(record.id);
@@ -203,7 +211,11 @@ export function registerLevelApi(app: FastifyInstance, options: ApiOptions): voi
     if (value !== undefined && (typeof value !== "object" || value === null || Array.isArray(value))) throw badRequest;
     const requested = (value as { revision?: unknown } | undefined)?.revision;
     if (requested !== undefined && typeof requested !== "number") {
-      throw new ApiError(400, "bad-revision", `The field "revision" must be an integer (a JSON number such as 2), not ${typeof requested === "string" ? "a string" : JSON.stringify(requested)}.`);
+      throw new ApiError(
+        400,
+        "bad-revision",
+        `The field "revision" must be an integer (a JSON number such as 2), not ${typeof requested === "string" ? "a string" : JSON.stringify(requested)}.`,
+      );
     }
     const n = requested === undefined ? parentLevel.latest : checkRevisionNumber(requested);
     const source = (await revisions.get(parentLevel.id, n))?.record;

@@ -253,7 +253,8 @@ export class CheckPool {
       client.queuedBytes -= job.bytes.length;
       this.queuedBytes -= job.bytes.length;
       if (client.queue.length > 0) this.turns.push(client);
-      const refusal = this.budgetError(client) ??
+      const refusal =
+        this.budgetError(client) ??
         (performance.now() - job.enqueued > this.maxWaitMs ? busy("The server is busy checking other levels; try again in a few seconds.", 5) : undefined);
       if (!refusal) return job;
       job.reject(refusal);

@@ -303,7 +303,10 @@ function parseWhole(option: string, text: string, max: number): number {
 
 /** One stats line: units by movement state and the core's live collision records. */
 function statsLine(simulation: Simulation, states: Float64Array): string {
-  let moving = 0, reached = 0, holding = 0, failed = 0;
+  let moving = 0,
+    reached = 0,
+    holding = 0,
+    failed = 0;
   for (let i = 0; i < simulation.unitCount; i++) {
     const state = states[i * STATE_STRIDE + StateField.State];
     if (state === UnitState.Moving || state === UnitState.WaitingForPath || state === UnitState.IncrementWaypoint) moving++;
@@ -341,10 +344,13 @@ async function commandSim(args: string[]): Promise<number> {
     throw error;
   }
   const groups = document.groups?.length ?? 0;
-  if (!options["--hash"]) out(`${path}: ${simulation.unitCount} unit${simulation.unitCount === 1 ? "" : "s"}, ${groups} group${groups === 1 ? "" : "s"}, ${ticks} ticks, seed ${seed}\n`);
+  if (!options["--hash"])
+    out(
+      `${path}: ${simulation.unitCount} unit${simulation.unitCount === 1 ? "" : "s"}, ${groups} group${groups === 1 ? "" : "s"}, ${ticks} ticks, seed ${seed}\n`,
+    );
   const states = new Float64Array(simulation.unitCount * STATE_STRIDE);
   let text = "";
-  for (let done = 0; done < ticks; ) {
+  for (let done = 0; done < ticks;) {
     const n = options["--stats"] ? Math.min(STATS_INTERVAL, ticks - done) : ticks - done;
     simulation.step(n);
     done += n;

@@ -118,7 +118,10 @@ export async function createServer(options: ServerOptions = {}): Promise<Fastify
 
   app.setErrorHandler(handleError);
   app.setNotFoundHandler((request, reply) => {
-    reply.code(404).type("application/json; charset=utf-8").send(errorBody(new ApiError(404, "not-found", "There is nothing at this address.")));
+    reply
+      .code(404)
+      .type("application/json; charset=utf-8")
+      .send(errorBody(new ApiError(404, "not-found", "There is nothing at this address.")));
   });
 
   // JSON only; any other content type is answered 415 by Fastify. The raw bytes are kept: they are
@@ -168,7 +171,7 @@ const CLIENT_ERRORS: Record<string, [number, string, string]> = {
 
 /** Answers a request the HTTP parser refused (it never reaches Fastify's routes) in the API's error shape, then closes. */
 function answerClientError(error: Error & { code?: string }, socket: Socket): void {
-  if (!socket.writable || (error.code === "ECONNRESET")) {
+  if (!socket.writable || error.code === "ECONNRESET") {
     socket.destroy();
     return;
   }
@@ -209,10 +212,15 @@ async function main(): Promise<void> {
   await app.listen({ port, host });
   const address = app.server.address() as AddressInfo;
   const shown = host === "0.0.0.0" || host === "::" ? "localhost" : host.includes(":") ? `[${host}]` : host;
-  process.stdout.write(`Wrightwood is running at http://${shown}:${address.port}/ (levels in ${databaseUrl ? "PostgreSQL" : join(dataDir, "wrightwood.sqlite")})\n`);
+  process.stdout.write(
+    `Wrightwood is running at http://${shown}:${address.port}/ (levels in ${databaseUrl ? "PostgreSQL" : join(dataDir, "wrightwood.sqlite")})\n`,
+  );
   for (const signal of ["SIGINT", "SIGTERM"] as const) {
     process.once(signal, () => {
-      app.close().then(() => process.exit(0), () => process.exit(1));
+      app.close().then(
+        () => process.exit(0),
+        () => process.exit(1),
+      );
     });
   }
 }

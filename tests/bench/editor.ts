@@ -30,8 +30,14 @@ declare global {
 const WAD = "/usr/share/games/doom/freedoom2.wad";
 const root = fileURLToPath(new URL("../..", import.meta.url));
 export const ARGS = [
-  "--no-sandbox", "--disable-background-networking", "--disable-component-update", "--disable-sync",
-  "--no-first-run", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+  "--no-sandbox",
+  "--disable-background-networking",
+  "--disable-component-update",
+  "--disable-sync",
+  "--no-first-run",
+  "--disable-gpu",
+  "--use-angle=swiftshader",
+  "--enable-unsafe-swiftshader",
 ];
 
 interface Row {
@@ -103,7 +109,8 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
   const all: Row[] = [];
   const rows = { push: (row: Omit<Row, "judged"> & { judged?: boolean }) => all.push({ ...row, judged: judged && row.judged !== false }) };
   const canvas = (await page.locator("#plan-canvas").boundingBox())!;
-  const cx = canvas.x + canvas.width / 2, cy = canvas.y + canvas.height / 2;
+  const cx = canvas.x + canvas.width / 2,
+    cy = canvas.y + canvas.height / 2;
   await settle(page);
   await api(page, (w) => (w.frameTimes(), w.coreLatencies(), w.coreLoadTimes(), w.coreReachTimes()));
 
@@ -122,19 +129,26 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
 
   // A vertex drag in vertex mode: the vertex of sector 0's first loop nearest the view centre.
   await page.keyboard.press("f");
-  const target = await page.evaluate(([cx, cy]) => {
-    const doc = window.wrightwood.document()!;
-    const centre = window.wrightwood.screenToWorld(cx, cy);
-    let best = 0, bestD = Infinity;
-    for (const sector of doc.sectors) {
-      for (const v of sector.polygons[0].outer) {
-        const p = doc.vertices[v];
-        const d = Math.hypot(p.x - centre.x, p.y - centre.y);
-        if (d < bestD) { best = v; bestD = d; }
+  const target = await page.evaluate(
+    ([cx, cy]) => {
+      const doc = window.wrightwood.document()!;
+      const centre = window.wrightwood.screenToWorld(cx, cy);
+      let best = 0,
+        bestD = Infinity;
+      for (const sector of doc.sectors) {
+        for (const v of sector.polygons[0].outer) {
+          const p = doc.vertices[v];
+          const d = Math.hypot(p.x - centre.x, p.y - centre.y);
+          if (d < bestD) {
+            best = v;
+            bestD = d;
+          }
+        }
       }
-    }
-    return doc.vertices[best];
-  }, [cx, cy] as const);
+      return doc.vertices[best];
+    },
+    [cx, cy] as const,
+  );
   let at = await screenOf(page, target.x, target.y);
   await page.mouse.move(at.x, at.y);
   for (let i = 0; i < 12; i++) await page.mouse.wheel(0, -200);
@@ -154,15 +168,35 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
   const dragLatency = await api(page, (w) => w.coreLatencies());
   const dragLoads = await api(page, (w) => w.coreLoadTimes());
   const dragReach = await api(page, (w) => w.coreReachTimes());
-  if (process.env.BENCH_RAW) console.log(label, "drag frames", drag.map(Math.round).join(" "), "latencies", dragLatency.map(Math.round).join(" "), "loads", dragLoads.map(Math.round).join(" "));
+  if (process.env.BENCH_RAW)
+    console.log(
+      label,
+      "drag frames",
+      drag.map(Math.round).join(" "),
+      "latencies",
+      dragLatency.map(Math.round).join(" "),
+      "loads",
+      dragLoads.map(Math.round).join(" "),
+    );
   rows.push({ measure: `${label}: script per frame, vertex drag (p95 of ${drag.length} frames)`, value: percentile(drag, 95), unit: "ms", anchor: 8 });
 
   // Discrete edits: the floor of a selected sector through the properties panel.
   await page.keyboard.press("s");
   await page.mouse.click(at.x + 10, at.y + 10);
-  rows.push({ measure: `${label}: drag preview applied in the worker (p95 of ${dragReach.length}, worker's clock)`, value: percentile(dragReach, 95), unit: "ms", anchor: 16 });
+  rows.push({
+    measure: `${label}: drag preview applied in the worker (p95 of ${dragReach.length}, worker's clock)`,
+    value: percentile(dragReach, 95),
+    unit: "ms",
+    anchor: 16,
+  });
   rows.push({ measure: `${label}:   of which the worker's update (p95)`, value: percentile(dragLoads, 95), unit: "ms", anchor: 16, judged: false });
-  rows.push({ measure: `${label}:   round trip until the page handles the answer (p95)`, value: percentile(dragLatency, 95), unit: "ms", anchor: 16, judged: false });
+  rows.push({
+    measure: `${label}:   round trip until the page handles the answer (p95)`,
+    value: percentile(dragLatency, 95),
+    unit: "ms",
+    anchor: 16,
+    judged: false,
+  });
   await api(page, (w) => (w.coreLatencies(), w.coreLoadTimes(), w.coreReachTimes()));
   const latencies: number[] = [];
   const loads: number[] = [];
@@ -179,9 +213,20 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
     }
   }
   if (process.env.BENCH_RAW) console.log(label, "edit latencies", latencies.map(Math.round).join(" "), "loads", loads.map(Math.round).join(" "));
-  rows.push({ measure: `${label}: property edit applied in the worker (p95 of ${reached.length}, worker's clock)`, value: percentile(reached, 95), unit: "ms", anchor: 16 });
+  rows.push({
+    measure: `${label}: property edit applied in the worker (p95 of ${reached.length}, worker's clock)`,
+    value: percentile(reached, 95),
+    unit: "ms",
+    anchor: 16,
+  });
   rows.push({ measure: `${label}:   of which the worker's update (p95)`, value: percentile(loads, 95), unit: "ms", anchor: 16, judged: false });
-  rows.push({ measure: `${label}:   round trip until the page handles the answer (p95)`, value: percentile(latencies, 95), unit: "ms", anchor: 16, judged: false });
+  rows.push({
+    measure: `${label}:   round trip until the page handles the answer (p95)`,
+    value: percentile(latencies, 95),
+    unit: "ms",
+    anchor: 16,
+    judged: false,
+  });
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
 
   // 3D: the first full build when the split view opens, then a one-sector edit.
@@ -198,7 +243,13 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
       rebuilds.push(await api(page, (w) => w.view3d().lastBuildMs));
     }
   }
-  rows.push({ measure: `${label}: 3D one-sector rebuild (median of ${rebuilds.length})`, value: percentile(rebuilds, 50), unit: "ms", anchor: 16, judged: false });
+  rows.push({
+    measure: `${label}: 3D one-sector rebuild (median of ${rebuilds.length})`,
+    value: percentile(rebuilds, 50),
+    unit: "ms",
+    anchor: 16,
+    judged: false,
+  });
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
   await page.keyboard.press("3");
   return all;
@@ -245,7 +296,9 @@ export async function main(): Promise<boolean> {
   console.log(line(["measure", "value", "anchor", "ratio", "ok"]));
   console.log(widths.map((w) => "-".repeat(w)).join("-|-"));
   for (const t of table) console.log(line([t.measure, t.value, t.anchor, t.ratio, t.ok]));
-  console.log("Rows marked \"not anchored\" are context: the grid has no anchor in the issue (its figures are stated), the round trips include the page's own work after sending, and the rebuild has no figure in the issue.");
+  console.log(
+    'Rows marked "not anchored" are context: the grid has no anchor in the issue (its figures are stated), the round trips include the page\'s own work after sending, and the rebuild has no figure in the issue.',
+  );
   return rows.every((r) => !r.judged || r.value < r.anchor);
 }
 

@@ -45,10 +45,15 @@ function rng(seed: number): () => number {
 }
 
 function bounds(doc: LevelDocument) {
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  let minX = Infinity,
+    minY = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity;
   for (const v of doc.vertices) {
-    minX = Math.min(minX, v.x); maxX = Math.max(maxX, v.x);
-    minY = Math.min(minY, v.y); maxY = Math.max(maxY, v.y);
+    minX = Math.min(minX, v.x);
+    maxX = Math.max(maxX, v.x);
+    minY = Math.min(minY, v.y);
+    maxY = Math.max(maxY, v.y);
   }
   return { minX, minY, maxX, maxY };
 }
@@ -74,7 +79,8 @@ function bruteForceLocator(doc: LevelDocument) {
     let area = 0;
     for (const ring of rings) {
       for (let i = 0; i < ring.length; i++) {
-        const a = ring[i], b = ring[(i + 1) % ring.length];
+        const a = ring[i],
+          b = ring[(i + 1) % ring.length];
         area += a[0] * b[1] - b[0] * a[1];
       }
     }

@@ -53,7 +53,10 @@ async function measure(page: Page, label: string, doc: LevelDocument): Promise<B
   const shown = Date.now() - t0;
   const t1 = Date.now();
   await page.keyboard.press("3");
-  await page.waitForFunction(() => window.wrightwood.view3d().visible && window.wrightwood.view3d().pending === 0, undefined, { timeout: 300_000, polling: 100 });
+  await page.waitForFunction(() => window.wrightwood.view3d().visible && window.wrightwood.view3d().pending === 0, undefined, {
+    timeout: 300_000,
+    polling: 100,
+  });
   const complete = Date.now() - t1;
   await page.evaluate(() => new Promise((r) => setTimeout(r, 2000)));
   // Tasks before the worker's mesh arrived: loading, checking, the outline. After: drawing the full mesh.
@@ -71,7 +74,13 @@ async function measure(page: Page, label: string, doc: LevelDocument): Promise<B
     },
     { measure: `${label}: longest frame drawing the built mesh`, value: ms(drawing), anchor: "", ratio: "", pass: undefined },
     { measure: `${label}: load until shown in the plan view`, value: ms(shown), anchor: "", ratio: "", pass: undefined },
-    { measure: `${label}: 3D opened until the worker's mesh is shown`, value: ms(complete), anchor: `mesh on one thread: ${ms(anchor)}`, ratio: `${(complete / anchor).toFixed(2)}x`, pass: undefined },
+    {
+      measure: `${label}: 3D opened until the worker's mesh is shown`,
+      value: ms(complete),
+      anchor: `mesh on one thread: ${ms(anchor)}`,
+      ratio: `${(complete / anchor).toFixed(2)}x`,
+      pass: undefined,
+    },
   ];
 }
 

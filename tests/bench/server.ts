@@ -83,7 +83,14 @@ async function share(origin: string, body: string): Promise<{ id: string; editTo
 function upload(port: number, body: Buffer, from: string): Promise<number> {
   return new Promise((resolveStatus) => {
     const request = httpRequest(
-      { host: "127.0.0.1", port, method: "POST", path: "/api/levels", localAddress: from, headers: { "content-type": "application/json", "content-length": body.length } },
+      {
+        host: "127.0.0.1",
+        port,
+        method: "POST",
+        path: "/api/levels",
+        localAddress: from,
+        headers: { "content-type": "application/json", "content-length": body.length },
+      },
       (response) => {
         response.resume();
         response.on("end", () => resolveStatus(response.statusCode ?? 0));
@@ -162,7 +169,10 @@ async function hostileRows(label: string, server: ServerProcess, seconds: number
 async function idleHealthP99(origin: string, count = 200): Promise<number> {
   let n = 0;
   const latencies = await probeHealth(origin, () => n++ >= count);
-  return percentile(latencies.sort((a, b) => a - b), 99);
+  return percentile(
+    latencies.sort((a, b) => a - b),
+    99,
+  );
 }
 
 function rowsFor(label: string, result: AutocannonResult, minRate: number | undefined, maxP99: number | undefined): Row[] {
@@ -212,7 +222,12 @@ async function sqliteThroughput(env: Record<string, string>, { duration, connect
     await autocannon({ ...get, duration: 1 }); // warm-up
     rows.push(...rowsFor("SQLite GET 1,000-sector level", await autocannon({ ...get, duration }), 5000, 20));
     rows.push(
-      ...rowsFor("SQLite POST /api/levels (create)", await autocannon({ url: `${sqlite.origin}/api/levels`, connections, duration, method: "POST", headers: json, body: small }), 500, 50),
+      ...rowsFor(
+        "SQLite POST /api/levels (create)",
+        await autocannon({ url: `${sqlite.origin}/api/levels`, connections, duration, method: "POST", headers: json, body: small }),
+        500,
+        50,
+      ),
     );
     const target = await share(sqlite.origin, small);
     rows.push(
@@ -278,7 +293,9 @@ export async function main(args: string[] = process.argv.slice(2)): Promise<bool
   const throughput = { duration, connections, big, small };
   const hostileOnly = args.includes("--hostile-only");
   const rows: Row[] = [];
-  process.stdout.write(`bench level: 1,000 sectors (createGridLevel(40, 25, 1)), ${(big.length / 1024).toFixed(0)} KiB; ${connections} connections, ${duration} s each\n`);
+  process.stdout.write(
+    `bench level: 1,000 sectors (createGridLevel(40, 25, 1)), ${(big.length / 1024).toFixed(0)} KiB; ${connections} connections, ${duration} s each\n`,
+  );
 
   const dataDir = mkdtempSync(join(tmpdir(), "ww-bench-"));
   try {

@@ -63,22 +63,44 @@ interface Result {
 const dir = mkdtempSync(join(tmpdir(), "ww-units-"));
 execFileSync(join(core, buildDir, "bench_units"), ["--write", dir]);
 const names = readdirSync(dir).filter((f) => f.endsWith(".json"));
-const order = ["circle-250", "circle-1000", "circle-4000", "crowd-25", "crowd-250", "crowd-1000", "pillars-25", "pillars-250", "pillars-1000", "storm-1024", "stress-10000"];
+const order = [
+  "circle-250",
+  "circle-1000",
+  "circle-4000",
+  "crowd-25",
+  "crowd-250",
+  "crowd-1000",
+  "pillars-25",
+  "pillars-250",
+  "pillars-1000",
+  "storm-1024",
+  "stress-10000",
+];
 const only = process.env.WW_BENCH_ONLY?.split(","); // e.g. WW_BENCH_ONLY=crowd-25,circle-1000 (iteration; the full run has none)
-const scenarios: Scenario[] = order.filter((n) => names.includes(`${n}.json`) && (!only || only.includes(n))).map((n) => JSON.parse(readFileSync(join(dir, `${n}.json`), "utf8")));
+const scenarios: Scenario[] = order
+  .filter((n) => names.includes(`${n}.json`) && (!only || only.includes(n)))
+  .map((n) => JSON.parse(readFileSync(join(dir, `${n}.json`), "utf8")));
 
 // ---- native ----
 // Run twice, before and after the wasm and dtCrowd runs, the faster kept per scenario: this
 // shared machine has slow spells of seconds, and each engine gets two windows of time.
 function runNative(): Map<string, Result> {
-  const lines = execFileSync(join(core, buildDir, "bench_units"), { encoding: "utf8" }).trim().split("\n").map((l) => JSON.parse(l));
+  const lines = execFileSync(join(core, buildDir, "bench_units"), { encoding: "utf8" })
+    .trim()
+    .split("\n")
+    .map((l) => JSON.parse(l));
   return new Map<string, Result>(lines.map((r) => [`${r.scenario}-${r.units}`, r]));
 }
 const native = runNative();
 
 // ---- wasm ----
 const { instance } = await WebAssembly.instantiate(readFileSync(join(core, buildDir, "core.wasm")), {
-  env: { ww_host_log: () => {}, ww_host_abort: () => { throw new Error("ww abort"); } },
+  env: {
+    ww_host_log: () => {},
+    ww_host_abort: () => {
+      throw new Error("ww abort");
+    },
+  },
 });
 const ww = instance.exports as Record<string, (...a: number[]) => number> & { memory: WebAssembly.Memory };
 const memory = ww.memory;
@@ -90,21 +112,24 @@ function doorClear(s: Scenario, x: (i: number) => number): boolean {
 
 function worstOverlap(s: Scenario, xs: Float64Array, ys: Float64Array): number {
   // Grid of 2r cells: each pair within 2r is in neighbouring cells.
-  const cell = 2 * s.hardRadius, buckets = new Map<string, number[]>();
+  const cell = 2 * s.hardRadius,
+    buckets = new Map<string, number[]>();
   for (let i = 0; i < s.units; i++) {
     const k = `${Math.floor(xs[i] / cell)},${Math.floor(ys[i] / cell)}`;
     (buckets.get(k) ?? buckets.set(k, []).get(k)!).push(i);
   }
   let worst = 0;
   for (let i = 0; i < s.units; i++) {
-    const cx = Math.floor(xs[i] / cell), cy = Math.floor(ys[i] / cell);
-    for (let dx = -1; dx <= 1; dx++) for (let dy = -1; dy <= 1; dy++) {
-      for (const j of buckets.get(`${cx + dx},${cy + dy}`) ?? []) {
-        if (j <= i) continue;
-        const d = Math.hypot(xs[i] - xs[j], ys[i] - ys[j]);
-        worst = Math.max(worst, 2 * s.hardRadius - d);
+    const cx = Math.floor(xs[i] / cell),
+      cy = Math.floor(ys[i] / cell);
+    for (let dx = -1; dx <= 1; dx++)
+      for (let dy = -1; dy <= 1; dy++) {
+        for (const j of buckets.get(`${cx + dx},${cy + dy}`) ?? []) {
+          if (j <= i) continue;
+          const d = Math.hypot(xs[i] - xs[j], ys[i] - ys[j]);
+          worst = Math.max(worst, 2 * s.hardRadius - d);
+        }
       }
-    }
   }
   return worst;
 }
@@ -143,9 +168,23 @@ function buildWasm(s: Scenario): { world: number; level: number; groupCount: num
     const group = s.group[i] >= 0 ? groups[s.group[i]] : 0;
     ww.ww_unit_def_default(def);
     writeDef(def, UnitDefLayout, {
-      x: s.start[2 * i], y: s.start[2 * i + 1], heading: 0, hardRadius: s.hardRadius, softRadius: s.softRadius, height: s.height, stepHeight: 24,
-      maxSpeed: s.maxSpeed, acceleration: s.acceleration, deceleration: s.deceleration, turnRate: 12, turnRadius: 0, arriveDistance: 0, priority: 0,
-      groupIndex1: group & 0xffff, groupGeneration: group >>> 16, userTag: 0,
+      x: s.start[2 * i],
+      y: s.start[2 * i + 1],
+      heading: 0,
+      hardRadius: s.hardRadius,
+      softRadius: s.softRadius,
+      height: s.height,
+      stepHeight: 24,
+      maxSpeed: s.maxSpeed,
+      acceleration: s.acceleration,
+      deceleration: s.deceleration,
+      turnRate: 12,
+      turnRadius: 0,
+      arriveDistance: 0,
+      priority: 0,
+      groupIndex1: group & 0xffff,
+      groupGeneration: group >>> 16,
+      userTag: 0,
     });
     units.push(ww.ww_world_create_unit(world, def) >>> 0);
   }
@@ -161,13 +200,21 @@ function buildWasm(s: Scenario): { world: number; level: number; groupCount: num
 // moved 20-40% between runs on this shared 2-core machine. The quality pass before
 // them also warms the module up (V8 starts wasm in its baseline compiler and tiers up
 // hot functions later), so the timed runs measure the optimised code, as natively.
-const TIMED_SECONDS = 1.0, TIMED_RUNS = 40, MIN_RUNS = 3, LONG_RUN_MS = 3000;
+const TIMED_SECONDS = 1.0,
+  TIMED_RUNS = 40,
+  MIN_RUNS = 3,
+  LONG_RUN_MS = 3000;
 
 function runWasm(s: Scenario): Result & { runs: number; arrived: number; doorThrough: number } {
   const { world, level } = buildWasm(s);
-  const out = ww.ww_alloc(64 * s.units), counters = ww.ww_alloc(64);
-  let worst = 0, clear = -1;
-  const read = () => { ww.ww_world_get_states(world, out, s.units); return new Float64Array(memory.buffer, out, 8 * s.units); };
+  const out = ww.ww_alloc(64 * s.units),
+    counters = ww.ww_alloc(64);
+  let worst = 0,
+    clear = -1;
+  const read = () => {
+    ww.ww_world_get_states(world, out, s.units);
+    return new Float64Array(memory.buffer, out, 8 * s.units);
+  };
   for (let t = 0; t < s.ticks; t++) {
     ww.ww_world_step(world, 1);
     ww.ww_world_counters(world, counters);
@@ -178,7 +225,10 @@ function runWasm(s: Scenario): Result & { runs: number; arrived: number; doorThr
     }
   }
   const st = read();
-  let reached = 0, arrived = 0, doorUnits = 0, doorThrough = 0;
+  let reached = 0,
+    arrived = 0,
+    doorUnits = 0,
+    doorThrough = 0;
   for (let i = 0; i < s.units; i++) {
     reached += Math.hypot(st[8 * i] - s.goal[2 * i], st[8 * i + 1] - s.goal[2 * i + 1]) <= 1 ? 1 : 0;
     arrived += st[8 * i + 4] === 4 ? 1 : 0; // ReachedGoal: the core's rule (a crowded goal counts near it)
@@ -188,15 +238,26 @@ function runWasm(s: Scenario): Result & { runs: number; arrived: number; doorThr
   }
   ww.ww_world_destroy(world);
   ww.ww_level_destroy(level);
-  ww.ww_free(out); ww.ww_free(counters);
+  ww.ww_free(out);
+  ww.ww_free(counters);
   const { best, runs } = timeWasm(s);
-  return { usPerUnitTick: (best * 1000) / s.ticks / s.units, tickMs: best / s.ticks, reached: reached / s.units, worstOverlap: worst,
-    doorClearSeconds: clear, runs, arrived: arrived / s.units, doorThrough: doorUnits ? doorThrough / doorUnits : -1 };
+  return {
+    usPerUnitTick: (best * 1000) / s.ticks / s.units,
+    tickMs: best / s.ticks,
+    reached: reached / s.units,
+    worstOverlap: worst,
+    doorClearSeconds: clear,
+    runs,
+    arrived: arrived / s.units,
+    doorThrough: doorUnits ? doorThrough / doorUnits : -1,
+  };
 }
 
 /** The timed runs alone: the fastest whole run, in ms. */
 function timeWasm(s: Scenario): { best: number; runs: number } {
-  let best = Infinity, spent = 0, runs = 0;
+  let best = Infinity,
+    spent = 0,
+    runs = 0;
   while (runs === 0 || (runs < TIMED_RUNS && (spent < TIMED_SECONDS * 1000 || (runs < MIN_RUNS && best < LONG_RUN_MS)))) {
     const b = buildWasm(s);
     const t0 = performance.now();
@@ -218,31 +279,49 @@ await init();
 // LONG_RUN_MS is enough), at most TIMED_RUNS, the fastest reported; the quality figures
 // come from the first run.
 function runCrowd(s: Scenario): (Result & { runs: number }) | undefined {
-  const positions: number[] = [], indices: number[] = [];
+  const positions: number[] = [],
+    indices: number[] = [];
   for (const [x0, y0, x1, y1] of s.rects) {
     const b = positions.length / 3;
     positions.push(x0, 0, y0, x1, 0, y0, x1, 0, y1, x0, 0, y1);
     indices.push(b, b + 2, b + 1, b, b + 3, b + 2); // counter-clockwise seen from +y (up)
   }
   const { success, navMesh } = generateSoloNavMesh(positions, indices, {
-    cs: 0.2, ch: 0.2, walkableRadius: Math.ceil(s.hardRadius / 0.2), walkableHeight: Math.ceil(s.height / 0.2), walkableClimb: 2,
+    cs: 0.2,
+    ch: 0.2,
+    walkableRadius: Math.ceil(s.hardRadius / 0.2),
+    walkableHeight: Math.ceil(s.height / 0.2),
+    walkableClimb: 2,
   });
   if (!success || !navMesh) return undefined;
   let quality: Omit<Result, "usPerUnitTick" | "tickMs"> | undefined;
-  let best = Infinity, spent = 0, runs = 0;
+  let best = Infinity,
+    spent = 0,
+    runs = 0;
   while (runs === 0 || (runs < TIMED_RUNS && (spent < TIMED_SECONDS * 1000 || (runs < MIN_RUNS && best < LONG_RUN_MS)))) {
     const first = runs === 0;
     const crowd = new Crowd(navMesh, { maxAgents: s.units, maxAgentRadius: s.hardRadius + 0.1 });
     const agents: CrowdAgent[] = [];
     for (let i = 0; i < s.units; i++) {
-      const a = crowd.addAgent({ x: s.start[2 * i], y: 0, z: s.start[2 * i + 1] },
-        { radius: s.hardRadius, height: s.height, maxSpeed: s.maxSpeed, maxAcceleration: s.acceleration });
+      const a = crowd.addAgent(
+        { x: s.start[2 * i], y: 0, z: s.start[2 * i + 1] },
+        { radius: s.hardRadius, height: s.height, maxSpeed: s.maxSpeed, maxAcceleration: s.acceleration },
+      );
       a.requestMoveTarget({ x: s.goal[2 * i], y: 0, z: s.goal[2 * i + 1] });
       agents.push(a);
     }
-    let elapsed = 0, worst = 0, clear = -1;
-    const xs = new Float64Array(s.units), ys = new Float64Array(s.units);
-    const read = () => { for (let i = 0; i < s.units; i++) { const p = agents[i].position(); xs[i] = p.x; ys[i] = p.z; } };
+    let elapsed = 0,
+      worst = 0,
+      clear = -1;
+    const xs = new Float64Array(s.units),
+      ys = new Float64Array(s.units);
+    const read = () => {
+      for (let i = 0; i < s.units; i++) {
+        const p = agents[i].position();
+        xs[i] = p.x;
+        ys[i] = p.z;
+      }
+    };
     for (let t = 0; t < s.ticks; t++) {
       const t0 = performance.now();
       crowd.update(1 / 60);
@@ -255,7 +334,9 @@ function runCrowd(s: Scenario): (Result & { runs: number }) | undefined {
     }
     if (first) {
       read();
-      let reached = 0, doorUnits = 0, doorThrough = 0;
+      let reached = 0,
+        doorUnits = 0,
+        doorThrough = 0;
       for (let i = 0; i < s.units; i++) {
         reached += Math.hypot(xs[i] - s.goal[2 * i], ys[i] - s.goal[2 * i + 1]) <= 1 ? 1 : 0;
         const door = s.group[i] >= 0 && s.doorGroup[s.group[i]] === 1;
@@ -275,8 +356,25 @@ function runCrowd(s: Scenario): (Result & { runs: number }) | undefined {
 
 // ---- table ----
 const f = (x: number, d = 2) => (Number.isFinite(x) ? x.toFixed(d) : "-");
-const rows: string[][] = [["scenario", "units", "ticks", "runs w|n|dt", "wasm µs/u/t", "native µs/u/t", "dtCrowd µs/u/t", "dtCrowd/wasm", "wasm/native", "wasm tick ms",
-  "reached wasm|dtCrowd", "arrived wasm", "worst overlap wasm|dtCrowd", "door clear s wasm|dtCrowd", "door through wasm|dtCrowd"]];
+const rows: string[][] = [
+  [
+    "scenario",
+    "units",
+    "ticks",
+    "runs w|n|dt",
+    "wasm µs/u/t",
+    "native µs/u/t",
+    "dtCrowd µs/u/t",
+    "dtCrowd/wasm",
+    "wasm/native",
+    "wasm tick ms",
+    "reached wasm|dtCrowd",
+    "arrived wasm",
+    "worst overlap wasm|dtCrowd",
+    "door clear s wasm|dtCrowd",
+    "door through wasm|dtCrowd",
+  ],
+];
 let ok = true;
 const checks: string[] = [];
 let worstRatio = 0;
@@ -299,18 +397,36 @@ for (const { s, w, c } of firstRound) {
 }
 for (const { s, w, c } of firstRound) {
   const key = `${s.scenario}-${s.units}`;
-  const n0 = native.get(key)!, n1 = nativeAgain.get(key)!;
+  const n0 = native.get(key)!,
+    n1 = nativeAgain.get(key)!;
   const n = { ...(n1.usPerUnitTick < n0.usPerUnitTick ? n1 : n0), runs: (n0.runs ?? 0) + (n1.runs ?? 0) };
   const ratioNative = w.usPerUnitTick / n.usPerUnitTick;
   worstRatio = Math.max(worstRatio, ratioNative);
-  rows.push([s.scenario, String(s.units), String(s.ticks), `${w.runs}|${n.runs}|${c?.runs ?? "-"}`, f(w.usPerUnitTick, 3), f(n.usPerUnitTick, 3), c ? f(c.usPerUnitTick, 3) : "-",
-    c ? f(c.usPerUnitTick / w.usPerUnitTick) : "-", f(ratioNative), f(w.tickMs, 3),
-    `${f(w.reached)}|${c ? f(c.reached) : "-"}`, f(w.arrived ?? NaN), `${f(w.worstOverlap, 3)}|${c ? f(c.worstOverlap, 3) : "-"}`,
-    s.scenario === "storm" ? `${w.doorClearSeconds < 0 ? "not in run" : f(w.doorClearSeconds, 1)}|${c ? (c.doorClearSeconds < 0 ? "not in run" : f(c.doorClearSeconds, 1)) : "-"}` : "",
-    s.scenario === "storm" ? `${f(w.doorThrough ?? NaN)}|${c ? f(c.doorThrough ?? NaN) : "-"}` : ""]);
+  rows.push([
+    s.scenario,
+    String(s.units),
+    String(s.ticks),
+    `${w.runs}|${n.runs}|${c?.runs ?? "-"}`,
+    f(w.usPerUnitTick, 3),
+    f(n.usPerUnitTick, 3),
+    c ? f(c.usPerUnitTick, 3) : "-",
+    c ? f(c.usPerUnitTick / w.usPerUnitTick) : "-",
+    f(ratioNative),
+    f(w.tickMs, 3),
+    `${f(w.reached)}|${c ? f(c.reached) : "-"}`,
+    f(w.arrived ?? NaN),
+    `${f(w.worstOverlap, 3)}|${c ? f(c.worstOverlap, 3) : "-"}`,
+    s.scenario === "storm"
+      ? `${w.doorClearSeconds < 0 ? "not in run" : f(w.doorClearSeconds, 1)}|${c ? (c.doorClearSeconds < 0 ? "not in run" : f(c.doorClearSeconds, 1)) : "-"}`
+      : "",
+    s.scenario === "storm" ? `${f(w.doorThrough ?? NaN)}|${c ? f(c.doorThrough ?? NaN) : "-"}` : "",
+  ]);
   if (key === "circle-1000") {
-    const a = w.usPerUnitTick <= 2, b = c !== undefined && c.usPerUnitTick / w.usPerUnitTick >= 3;
-    checks.push(`1,000 dense units (circle swap): wasm ${f(w.usPerUnitTick, 3)} µs/unit/tick (target ≤ 2) ${a ? "PASS" : "MISS"}; dtCrowd/wasm ${c ? f(c.usPerUnitTick / w.usPerUnitTick) : "-"} (target ≥ 3) ${b ? "PASS" : "MISS"}`);
+    const a = w.usPerUnitTick <= 2,
+      b = c !== undefined && c.usPerUnitTick / w.usPerUnitTick >= 3;
+    checks.push(
+      `1,000 dense units (circle swap): wasm ${f(w.usPerUnitTick, 3)} µs/unit/tick (target ≤ 2) ${a ? "PASS" : "MISS"}; dtCrowd/wasm ${c ? f(c.usPerUnitTick / w.usPerUnitTick) : "-"} (target ≥ 3) ${b ? "PASS" : "MISS"}`,
+    );
     ok &&= a && b;
   }
   if (key === "stress-10000") {

@@ -72,7 +72,13 @@ if (existsSync(WAD)) {
   for (let i = 0; i < 5; i++) validateLevel(input);
   let best = Infinity;
   for (let i = 0; i < 20; i++) best = Math.min(best, timeValidation(input));
-  rows.push({ measure: "validate freedoom2 MAP12 (1,692 sectors), fastest of 20 warm runs", value: `${best.toFixed(1)} ms`, anchor: `${ANCHOR_MS} ms`, ratio: `${(best / ANCHOR_MS).toFixed(4)}x`, pass: best < ANCHOR_MS });
+  rows.push({
+    measure: "validate freedoom2 MAP12 (1,692 sectors), fastest of 20 warm runs",
+    value: `${best.toFixed(1)} ms`,
+    anchor: `${ANCHOR_MS} ms`,
+    ratio: `${(best / ANCHOR_MS).toFixed(4)}x`,
+    pass: best < ANCHOR_MS,
+  });
 }
 
 printTable("Validator worst case", rows);

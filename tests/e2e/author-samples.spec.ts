@@ -65,7 +65,8 @@ async function showArea(page: Page, min: Pt, max: Pt): Promise<void> {
   await page.mouse.up({ button: "middle" });
   const margin = 40;
   const fits = async () => {
-    const a = await pageOf(page, { x: min.x, y: max.y }), b = await pageOf(page, { x: max.x, y: min.y });
+    const a = await pageOf(page, { x: min.x, y: max.y }),
+      b = await pageOf(page, { x: max.x, y: min.y });
     return a.x >= plan.x + margin && a.y >= plan.y + margin && b.x <= plan.x + plan.width - margin && b.y <= plan.y + plan.height - margin;
   };
   await page.mouse.move(middle.x, middle.y);
@@ -121,7 +122,8 @@ async function place(page: Page, kind: "unit" | "player-start", points: Pt[]): P
 
 /** Selects exactly `things` by a box dragged from `from` to `to` on empty ground (things mode). */
 async function boxSelect(page: Page, from: Pt, to: Pt, things: number[]): Promise<void> {
-  const a = await pageOf(page, from), b = await pageOf(page, to);
+  const a = await pageOf(page, from),
+    b = await pageOf(page, to);
   await page.mouse.move(a.x, a.y);
   await page.mouse.down();
   await page.mouse.move(b.x, b.y, { steps: 4 });
@@ -157,7 +159,12 @@ async function fields(page: Page, unit: Record<string, number>, angle?: number):
   await leaveField(page);
 }
 
-const rect = (x0: number, y0: number, x1: number, y1: number): Pt[] => [{ x: x0, y: y0 }, { x: x1, y: y0 }, { x: x1, y: y1 }, { x: x0, y: y1 }];
+const rect = (x0: number, y0: number, x1: number, y1: number): Pt[] => [
+  { x: x0, y: y0 },
+  { x: x1, y: y0 },
+  { x: x1, y: y1 },
+  { x: x0, y: y1 },
+];
 
 /**
  * Doorway: two 512×512 rooms joined by a doorway 128 map units wide and 32
@@ -182,14 +189,23 @@ test("the doorway sample is made in the editor", async ({ page }) => {
   await setGrid(page, 16);
   await place(page, "player-start", [{ x: 64, y: 64 }]);
   const west = await place(page, "unit", [
-    { x: 224, y: 304 }, { x: 224, y: 256 }, { x: 224, y: 208 }, { x: 176, y: 304 }, { x: 176, y: 256 }, { x: 176, y: 208 },
+    { x: 224, y: 304 },
+    { x: 224, y: 256 },
+    { x: 224, y: 208 },
+    { x: 176, y: 304 },
+    { x: 176, y: 256 },
+    { x: 176, y: 208 },
   ]);
   await boxSelect(page, { x: 144, y: 176 }, { x: 256, y: 336 }, west);
   await fields(page, { priority: 1 });
   await group(page, "box", 48);
   await route(page, "route", [{ x: 864, y: 256 }]);
 
-  const east = await place(page, "unit", [160, 208, 256, 304, 352].map((y) => ({ x: 1008, y })));
+  const east = await place(
+    page,
+    "unit",
+    [160, 208, 256, 304, 352].map((y) => ({ x: 1008, y })),
+  );
   await boxSelect(page, { x: 976, y: 128 }, { x: 1040, y: 384 }, east);
   await fields(page, {}, 180);
   await group(page, "line", 48, 180);
@@ -220,7 +236,12 @@ test("the patrols sample is made in the editor", async ({ page }) => {
   await setGrid(page, 32);
   await drawPolygon(page, rect(0, 0, 1280, 1024));
   await editSector(page, { x: 640, y: 512 }, { name: "courtyard", ceiling: "160", light: "208" });
-  const pillars: Pt[] = [{ x: 320, y: 288 }, { x: 320, y: 672 }, { x: 896, y: 288 }, { x: 896, y: 672 }];
+  const pillars: Pt[] = [
+    { x: 320, y: 288 },
+    { x: 320, y: 672 },
+    { x: 896, y: 288 },
+    { x: 896, y: 672 },
+  ];
   for (const p of pillars) {
     await drawPolygon(page, rect(p.x, p.y, p.x + 64, p.y + 64));
     await page.keyboard.press("s");
@@ -235,24 +256,46 @@ test("the patrols sample is made in the editor", async ({ page }) => {
 
   await setGrid(page, 16);
   await place(page, "player-start", [{ x: 64, y: 960 }]);
-  const squad = await place(page, "unit", [{ x: 208, y: 512 }, { x: 160, y: 560 }, { x: 160, y: 464 }, { x: 112, y: 608 }, { x: 112, y: 416 }]);
+  const squad = await place(page, "unit", [
+    { x: 208, y: 512 },
+    { x: 160, y: 560 },
+    { x: 160, y: 464 },
+    { x: 112, y: 608 },
+    { x: 112, y: 416 },
+  ]);
   await boxSelect(page, { x: 80, y: 384 }, { x: 240, y: 640 }, squad);
   await group(page, "wedge", 48);
   await route(page, "route", [{ x: 1120, y: 512 }]);
 
   const [loop, pingpong, waypoints, hold, stop] = await place(page, "unit", [
-    { x: 832, y: 224 }, { x: 160, y: 128 }, { x: 160, y: 896 }, { x: 640, y: 976 }, { x: 1184, y: 960 },
+    { x: 832, y: 224 },
+    { x: 160, y: 128 },
+    { x: 160, y: 896 },
+    { x: 640, y: 976 },
+    { x: 1184, y: 960 },
   ]);
   await pick(page, { x: 832, y: 224 }, loop);
   await fields(page, { maxSpeed: 96 });
-  await route(page, "loop", [{ x: 1024, y: 224 }, { x: 1024, y: 416 }, { x: 832, y: 416 }, { x: 832, y: 224 }]);
+  await route(page, "loop", [
+    { x: 1024, y: 224 },
+    { x: 1024, y: 416 },
+    { x: 832, y: 416 },
+    { x: 832, y: 224 },
+  ]);
 
   await pick(page, { x: 160, y: 128 }, pingpong);
   await fields(page, { priority: 2 });
-  await route(page, "pingpong", [{ x: 160, y: 128 }, { x: 640, y: 128 }, { x: 1120, y: 128 }]);
+  await route(page, "pingpong", [
+    { x: 160, y: 128 },
+    { x: 640, y: 128 },
+    { x: 1120, y: 128 },
+  ]);
 
   await pick(page, { x: 160, y: 896 }, waypoints);
-  await route(page, "route", [{ x: 640, y: 848 }, { x: 1120, y: 896 }]);
+  await route(page, "route", [
+    { x: 640, y: 848 },
+    { x: 1120, y: 896 },
+  ]);
 
   await pick(page, { x: 640, y: 976 }, hold);
   await fields(page, { priority: 5 }, 270);
@@ -266,7 +309,13 @@ test("the patrols sample is made in the editor", async ({ page }) => {
   expect(doc.groups).toEqual([{ id: 1, formation: { shape: "wedge", spacing: 48 }, order: { kind: "move", to: { x: 1120, y: 512 } } }]);
   expect(doc.things[loop]).toMatchObject({ unit: { maxSpeed: 96 }, order: { kind: "patrol", mode: "loop" } });
   expect(doc.things[pingpong]).toMatchObject({ unit: { priority: 2 }, order: { kind: "patrol", mode: "pingpong" } });
-  expect(doc.things[waypoints].order).toEqual({ kind: "waypoints", points: [{ x: 640, y: 848 }, { x: 1120, y: 896 }] });
+  expect(doc.things[waypoints].order).toEqual({
+    kind: "waypoints",
+    points: [
+      { x: 640, y: 848 },
+      { x: 1120, y: 896 },
+    ],
+  });
   expect(doc.things[hold]).toMatchObject({ angle: 270, unit: { priority: 5 }, order: { kind: "hold" } });
   expect(doc.things[stop]).toMatchObject({ angle: 180, unit: { hardRadius: 24, softRadius: 32, maxSpeed: 80, turnRadius: 32 }, order: { kind: "stop" } });
   await expect(page.locator("#issues")).toHaveAttribute("data-errors", "0");

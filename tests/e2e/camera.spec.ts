@@ -9,10 +9,12 @@ async function screenOf(page: Page, p: Pt): Promise<Pt> {
 }
 
 async function expectUnder(page: Page, world: Pt, screen: Pt): Promise<void> {
-  await expect.poll(async () => {
-    const s = await screenOf(page, world);
-    return Math.hypot(s.x - screen.x, s.y - screen.y);
-  }).toBeLessThan(0.01);
+  await expect
+    .poll(async () => {
+      const s = await screenOf(page, world);
+      return Math.hypot(s.x - screen.x, s.y - screen.y);
+    })
+    .toBeLessThan(0.01);
 }
 
 test("wheel zoom keeps the point under the cursor; drags pan; F fits", async ({ page }) => {

@@ -26,7 +26,8 @@ async function dragVertex(page: Page, doc: LevelDocument, index: number, dx: num
  * vertex, where hovering picks the vertex.
  */
 async function checkSwept(page: Page, before: LevelDocument, after: LevelDocument, index: number): Promise<void> {
-  const a = before.vertices[index], b = after.vertices[index];
+  const a = before.vertices[index],
+    b = after.vertices[index];
   for (const t of [0.2, 0.4, 0.6]) {
     const p: Pt = { x: a.x + t * (b.x - a.x) + 3, y: a.y + t * (b.y - a.y) + 2 };
     await hoverAndCheck(page, after, p);
@@ -62,7 +63,8 @@ test("a vertex drag patches the worker's level, and a crash restart loads it who
 
   // The restarted core got the whole document: the moved geometry answers at once, and the next drag patches it again.
   await checkSwept(page, start, moved, first.index);
-  const back = start.vertices[first.index], now = moved.vertices[first.index];
+  const back = start.vertices[first.index],
+    now = moved.vertices[first.index];
   const twice = await dragVertex(page, moved, first.index, back.x - now.x, back.y - now.y);
   await checkSwept(page, moved, twice, first.index);
 });

@@ -63,10 +63,13 @@ test("units in 3D: the level's units stand on their floors; while the preview pl
   await page.locator("#preview-play").click();
   await expect.poll(async () => (await units3d())[0].x, { timeout: 20_000 }).toBeGreaterThan(200);
   await expect
-    .poll(async () => {
-      const p = await page.evaluate(() => window.wrightwood.preview());
-      return p?.units[0].state;
-    }, { timeout: 30_000 })
+    .poll(
+      async () => {
+        const p = await page.evaluate(() => window.wrightwood.preview());
+        return p?.units[0].state;
+      },
+      { timeout: 30_000 },
+    )
     .toBe("ReachedGoal");
   await expect.poll(async () => Math.hypot((await units3d())[0].x - goal.x, (await units3d())[0].y - goal.y)).toBeLessThanOrEqual(8 + 1e-3);
   expect((await units3d())[0].floor).toBe(16);
@@ -77,7 +80,8 @@ test("units in 3D: the level's units stand on their floors; while the preview pl
   // One draw call per sector and one for all the units, however many.
   await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().drawCalls)).toBe(3);
   const crowd = structuredClone(doc);
-  for (let i = 0; i < 1200; i++) crowd.things.push({ x: 12 + (i % 40) * 6, y: 12 + Math.floor(i / 40) * 7, angle: 0, type: "unit", unit: { hardRadius: 2.5, softRadius: 3 } } as never);
+  for (let i = 0; i < 1200; i++)
+    crowd.things.push({ x: 12 + (i % 40) * 6, y: 12 + Math.floor(i / 40) * 7, angle: 0, type: "unit", unit: { hardRadius: 2.5, softRadius: 3 } } as never);
   await page.evaluate((d) => window.wrightwood.loadDocument(d), crowd);
   await expect.poll(async () => (await units3d()).length).toBe(1202);
   await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().drawCalls)).toBe(3);

@@ -7,7 +7,12 @@ import { expect, test, type Page } from "@playwright/test";
 import type { LevelDocument } from "../../web/src/level/types";
 import { click, drawPolygon, expectedSector, getDocument, openApp, pageOf, type Pt } from "./helpers";
 
-const room = (x0: number, y0: number, x1: number, y1: number): Pt[] => [{ x: x0, y: y0 }, { x: x1, y: y0 }, { x: x1, y: y1 }, { x: x0, y: y1 }];
+const room = (x0: number, y0: number, x1: number, y1: number): Pt[] => [
+  { x: x0, y: y0 },
+  { x: x1, y: y0 },
+  { x: x1, y: y1 },
+  { x: x0, y: y1 },
+];
 
 /** A level of rectangular rooms (counter-clockwise), loaded through the test API. */
 async function openRooms(page: Page, rooms: Pt[][]): Promise<LevelDocument> {
@@ -16,7 +21,11 @@ async function openRooms(page: Page, rooms: Pt[][]): Promise<LevelDocument> {
   let next = 0;
   const sectors = rooms.map((r) => ({
     polygons: [{ outer: r.map(() => next++), holes: [] }],
-    floor: 0, ceiling: 128, light: 192, floorMaterial: "#5a5a5a", ceilingMaterial: "#303030",
+    floor: 0,
+    ceiling: 128,
+    light: 192,
+    floorMaterial: "#5a5a5a",
+    ceilingMaterial: "#303030",
   }));
   const doc = { format: "wrightwood-level", version: 1, name: "Rooms", vertices, edges: [], sectors, things: [], scripts: [], moves: [] };
   await page.evaluate((d) => window.wrightwood.loadDocument(d), doc);
@@ -25,7 +34,8 @@ async function openRooms(page: Page, rooms: Pt[][]): Promise<LevelDocument> {
   const plan = (await page.locator("#plan-canvas").boundingBox())!;
   await page.mouse.move(plan.x + plan.width / 2, plan.y + plan.height / 2);
   for (let k = 0; k < 4; k++) await page.mouse.wheel(0, 300);
-  const corner = await pageOf(page, { x: -160, y: 400 }), other = await pageOf(page, { x: 680, y: -160 });
+  const corner = await pageOf(page, { x: -160, y: 400 }),
+    other = await pageOf(page, { x: 680, y: -160 });
   for (const p of [corner, other]) {
     expect(p.x).toBeGreaterThan(plan.x);
     expect(p.x).toBeLessThan(plan.x + plan.width);
@@ -35,11 +45,10 @@ async function openRooms(page: Page, rooms: Pt[][]): Promise<LevelDocument> {
   return getDocument(page);
 }
 
-
-
 /** Vertex pairs one sector runs a→b and another b→a (portals), from the document. */
 function sharedPairs(doc: LevelDocument, s: number, t: number): number {
-  const directed = (k: number) => doc.sectors[k].polygons.flatMap((p) => [p.outer, ...p.holes]).flatMap((loop) => loop.map((v, i) => [v, loop[(i + 1) % loop.length]]));
+  const directed = (k: number) =>
+    doc.sectors[k].polygons.flatMap((p) => [p.outer, ...p.holes]).flatMap((loop) => loop.map((v, i) => [v, loop[(i + 1) % loop.length]]));
   const theirs = new Set(directed(t).map(([a, b]) => `${a}>${b}`));
   return directed(s).filter(([a, b]) => theirs.has(`${b}>${a}`)).length;
 }
@@ -70,14 +79,16 @@ test("a wall dragged onto a neighbour's wall becomes a portal", async ({ page })
   await openRooms(page, [room(0, 0, 256, 256), room(384, 0, 640, 256)]);
   await page.keyboard.press("v");
   // Box-select the east room's west wall (both its vertices), then drag one of them onto the west room's corner.
-  const a = await pageOf(page, { x: 360, y: -40 }), b = await pageOf(page, { x: 400, y: 300 });
+  const a = await pageOf(page, { x: 360, y: -40 }),
+    b = await pageOf(page, { x: 400, y: 300 });
   await page.mouse.move(a.x, a.y);
   await page.mouse.down();
   await page.mouse.move((a.x + b.x) / 2, (a.y + b.y) / 2);
   await page.mouse.move(b.x, b.y);
   await page.mouse.up();
   expect((await page.evaluate(() => window.wrightwood.selection())).vertices).toHaveLength(2);
-  const from = await pageOf(page, { x: 384, y: 0 }), onto = await pageOf(page, { x: 256, y: 0 });
+  const from = await pageOf(page, { x: 384, y: 0 }),
+    onto = await pageOf(page, { x: 256, y: 0 });
   await page.mouse.move(from.x, from.y);
   await page.mouse.down();
   for (let k = 1; k <= 8; k++) await page.mouse.move(from.x + ((onto.x - from.x) * k) / 8, from.y + ((onto.y - from.y) * k) / 8);
@@ -105,7 +116,8 @@ test("a loop drawn across a room is split per sector", async ({ page }) => {
   await drawPolygon(page, room(128, 128, 384, 384));
   const doc = await getDocument(page);
   expect(doc.sectors).toHaveLength(3);
-  const inside = expectedSector(doc, 192, 192), outside = expectedSector(doc, 320, 320);
+  const inside = expectedSector(doc, 192, 192),
+    outside = expectedSector(doc, 320, 320);
   expect(expectedSector(doc, 64, 64)).toBe(0);
   expect(new Set([0, inside, outside]).size).toBe(3);
   expect(sharedPairs(doc, 0, inside)).toBe(2);

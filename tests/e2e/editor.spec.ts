@@ -17,8 +17,6 @@ async function openEmpty(page: Page): Promise<void> {
   await expect.poll(() => page.evaluate(() => window.wrightwood.document()!.sectors.length)).toBe(0);
 }
 
-
-
 /** Loop edges as directed "a>b" strings, per sector. */
 function directedEdges(doc: LevelDocument, s: number): Set<string> {
   const out = new Set<string>();
@@ -37,8 +35,18 @@ function sharedPairs(doc: LevelDocument, s: number, t: number): string[] {
   });
 }
 
-const ROOM_A: Pt[] = [{ x: 0, y: 0 }, { x: 256, y: 0 }, { x: 256, y: 256 }, { x: 0, y: 256 }];
-const ROOM_B: Pt[] = [{ x: 256, y: 0 }, { x: 512, y: 0 }, { x: 512, y: 256 }, { x: 256, y: 256 }];
+const ROOM_A: Pt[] = [
+  { x: 0, y: 0 },
+  { x: 256, y: 0 },
+  { x: 256, y: 256 },
+  { x: 0, y: 256 },
+];
+const ROOM_B: Pt[] = [
+  { x: 256, y: 0 },
+  { x: 512, y: 0 },
+  { x: 512, y: 256 },
+  { x: 256, y: 256 },
+];
 
 /** The empty level is fitted as the box -512..512; the rooms lie inside it, large enough to click on. */
 async function frame(page: Page): Promise<void> {
@@ -67,7 +75,12 @@ test("draw two rooms sharing a wall: the shared wall becomes a portal", async ({
 
 test("a line drawn across a sector splits it", async ({ page }) => {
   await openEmpty(page);
-  await drawPolygon(page, [{ x: 0, y: 0 }, { x: 512, y: 0 }, { x: 512, y: 256 }, { x: 0, y: 256 }]);
+  await drawPolygon(page, [
+    { x: 0, y: 0 },
+    { x: 512, y: 0 },
+    { x: 512, y: 256 },
+    { x: 0, y: 256 },
+  ]);
   expect((await getDocument(page)).sectors.length).toBe(1);
   // From the bottom edge to the top edge; a click on the last point again ends the line.
   await click(page, { x: 256, y: 0 });
@@ -191,7 +204,13 @@ test("a read-only shared level takes no edits", async ({ page, context }) => {
   await click(viewer, { x: 256, y: 256 });
   await viewer.keyboard.press("Delete");
   await viewer.keyboard.press("d");
-  for (const p of [{ x: 1200, y: 0 }, { x: 1400, y: 0 }, { x: 1400, y: 200 }, { x: 1200, y: 0 }]) await click(viewer, p);
+  for (const p of [
+    { x: 1200, y: 0 },
+    { x: 1400, y: 0 },
+    { x: 1400, y: 200 },
+    { x: 1200, y: 0 },
+  ])
+    await click(viewer, p);
   expect(await getDocument(viewer)).toEqual(before);
   expect(await viewer.evaluate(() => window.wrightwood.mode())).toBe("read-only");
   await viewer.close();

@@ -162,17 +162,33 @@ export async function drawPolygon(page: Page, points: Pt[]): Promise<void> {
 /** Two rooms (west 0..256, east 256..512 with a pillar at 352..416 × 96..160), a player start and `things`. */
 export function twoRooms(things: unknown[] = []) {
   const room = (outer: number[], holes: number[][], floor: number) => ({
-    polygons: [{ outer, holes }], floor, ceiling: 128, light: 160, floorMaterial: "FLAT1", ceilingMaterial: "CEIL1",
+    polygons: [{ outer, holes }],
+    floor,
+    ceiling: 128,
+    light: 160,
+    floorMaterial: "FLAT1",
+    ceilingMaterial: "CEIL1",
   });
   return {
-    format: "wrightwood-level", version: 1, name: "Two rooms",
+    format: "wrightwood-level",
+    version: 1,
+    name: "Two rooms",
     vertices: [
-      { x: 0, y: 0 }, { x: 256, y: 0 }, { x: 256, y: 256 }, { x: 0, y: 256 }, { x: 512, y: 0 }, { x: 512, y: 256 },
-      { x: 352, y: 96 }, { x: 352, y: 160 }, { x: 416, y: 160 }, { x: 416, y: 96 },
+      { x: 0, y: 0 },
+      { x: 256, y: 0 },
+      { x: 256, y: 256 },
+      { x: 0, y: 256 },
+      { x: 512, y: 0 },
+      { x: 512, y: 256 },
+      { x: 352, y: 96 },
+      { x: 352, y: 160 },
+      { x: 416, y: 160 },
+      { x: 416, y: 96 },
     ],
     edges: [{ a: 1, b: 2, flags: 4, special: 0, tag: 0 }],
     sectors: [room([0, 1, 2, 3], [], 0), room([1, 4, 5, 2], [[6, 7, 8, 9]], 16)],
     things: [{ x: 128, y: 128, angle: 0, type: "player-start" }, ...things],
-    scripts: [], moves: [],
+    scripts: [],
+    moves: [],
   };
 }

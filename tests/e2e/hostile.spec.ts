@@ -84,7 +84,9 @@ test("a private link whose plaintext is not a level shows the banner and the pro
   // Encrypted as the page would, so only the key can tell the content is not a level.
   const key = await webcrypto.subtle.generateKey({ name: "AES-GCM", length: 256 }, true, ["encrypt"]);
   const iv = webcrypto.getRandomValues(new Uint8Array(12));
-  const ciphertext = new Uint8Array(await webcrypto.subtle.encrypt({ name: "AES-GCM", iv }, key, new TextEncoder().encode('{"format":"wrightwood-level","version":1,"vertices":"many"}')));
+  const ciphertext = new Uint8Array(
+    await webcrypto.subtle.encrypt({ name: "AES-GCM", iv }, key, new TextEncoder().encode('{"format":"wrightwood-level","version":1,"vertices":"many"}')),
+  );
   const keyText = encodeBase64url(new Uint8Array(await webcrypto.subtle.exportKey("raw", key)));
   const created = await page.request.post("/api/levels", {
     data: { format: "wrightwood-encrypted", version: 1, iv: encodeBase64url(iv), ciphertext: encodeBase64url(ciphertext) },
@@ -113,7 +115,14 @@ test("a level opened as a file is checked off the page's thread, the same way", 
 test("a document still being checked does not hold up the next one the user opens", async ({ page }) => {
   await openApp(page);
   // A big level goes to the check worker; before it is checked the user picks a sample.
-  const big = page.evaluate((d) => window.wrightwood.loadDocument(d).then(() => "loaded", (e: Error) => e.message), manyHolesLevel(20_000));
+  const big = page.evaluate(
+    (d) =>
+      window.wrightwood.loadDocument(d).then(
+        () => "loaded",
+        (e: Error) => e.message,
+      ),
+    manyHolesLevel(20_000),
+  );
   await page.locator("#sample-select").selectOption({ label: "Courtyard" });
   expect(await big).toMatch(/newer level was opened/);
   await expect.poll(async () => (await getDocument(page)).name).toBe("Courtyard");

@@ -21,7 +21,8 @@ export function manyHolesLevel(holes: number): LevelDocument {
   doc.vertices.push({ x: 0, y: 0 }, { x: size, y: 0 }, { x: size, y: size }, { x: 0, y: size });
   const loops: number[][] = [];
   for (let i = 0; i < holes; i++) {
-    const x = 32 + (i % side) * 32, y = 32 + Math.floor(i / side) * 32;
+    const x = 32 + (i % side) * 32,
+      y = 32 + Math.floor(i / side) * 32;
     const k = doc.vertices.length;
     doc.vertices.push({ x, y }, { x, y: y + 8 }, { x: x + 8, y: y + 8 }, { x: x + 8, y });
     loops.push([k, k + 1, k + 2, k + 3]);
@@ -38,7 +39,12 @@ export function manyVerticesLevel(vertices: number): LevelDocument {
   const width = teeth * 4;
   doc.vertices.push({ x: 0, y: 0 }, { x: width, y: 0 });
   for (let i = teeth - 1; i >= 0; i--) doc.vertices.push({ x: i * 4, y: 256 + (i % 2) * 64 });
-  doc.sectors.push(sector(doc.vertices.map((_, i) => i), []) as LevelDocument["sectors"][number]);
+  doc.sectors.push(
+    sector(
+      doc.vertices.map((_, i) => i),
+      [],
+    ) as LevelDocument["sectors"][number],
+  );
   doc.things.push({ x: 8, y: 8, angle: 0, type: "player-start" } as LevelDocument["things"][number]);
   return doc;
 }

@@ -14,14 +14,18 @@ import { click, getDocument, openApp, waitReady } from "./helpers";
 
 const LEVEL_URL = /\/l\/([A-Za-z0-9_-]+)(?:\/(\d+))?$/;
 
-
 /**
  * Draws a room in the two-rooms sample's empty south-east corner (512..1024 x 0..128):
  * it shares room 0's east wall and room 1's south wall, which become portals.
  */
 async function drawRoom(page: Page): Promise<void> {
   const before = await getDocument(page);
-  const corners = [{ x: 512, y: 0 }, { x: 1024, y: 0 }, { x: 1024, y: 128 }, { x: 512, y: 128 }];
+  const corners = [
+    { x: 512, y: 0 },
+    { x: 1024, y: 0 },
+    { x: 1024, y: 128 },
+    { x: 512, y: 128 },
+  ];
   await page.keyboard.press("d");
   for (const p of corners) await click(page, p);
   await click(page, corners[0]);

@@ -14,8 +14,6 @@ async function openLevel(page: Page, doc: unknown): Promise<void> {
   await expect.poll(() => page.evaluate(() => window.wrightwood.ready())).toBe(true);
 }
 
-
-
 const units = (doc: LevelDocument) => doc.things.map((t, index) => ({ ...t, index })).filter((t) => t.type === "unit");
 const preview = (page: Page) => page.evaluate(() => window.wrightwood.preview());
 
@@ -28,7 +26,8 @@ test("places units with the mouse, orders them (a stored route and a right-click
   expect(await page.evaluate(() => window.wrightwood.mode())).toBe("things");
 
   // Place: a double-click on empty ground, then Insert at the pointer.
-  const first = { x: 64, y: 64 }, second = { x: 64, y: 192 };
+  const first = { x: 64, y: 64 },
+    second = { x: 64, y: 192 };
   const at = await pageOf(page, first);
   await page.mouse.dblclick(at.x, at.y);
   await moveTo(page, second);
@@ -58,7 +57,8 @@ test("places units with the mouse, orders them (a stored route and a right-click
   await page.locator("#preview-start").click();
   await expect.poll(async () => (await preview(page))?.units.length).toBe(2);
   // An RTS box around the second unit selects it (where it is in the preview).
-  const boxFrom = await pageOf(page, { x: 24, y: 152 }), boxTo = await pageOf(page, { x: 104, y: 232 });
+  const boxFrom = await pageOf(page, { x: 24, y: 152 }),
+    boxTo = await pageOf(page, { x: 104, y: 232 });
   await page.mouse.move(boxFrom.x, boxFrom.y);
   await page.mouse.down();
   await page.mouse.move(boxTo.x, boxTo.y, { steps: 4 });
@@ -75,7 +75,8 @@ test("places units with the mouse, orders them (a stored route and a right-click
   await expect.poll(async () => (await preview(page))?.units.map((u) => u.state), { timeout: 30_000 }).toEqual(["ReachedGoal", "ReachedGoal"]);
   const end = (await preview(page))!;
   const byThing = new Map(end.units.map((u) => [u.thing, u]));
-  const ua = byThing.get(a.index)!, ub = byThing.get(b.index)!;
+  const ua = byThing.get(a.index)!,
+    ub = byThing.get(b.index)!;
   expect(Math.hypot(ua.x - routeGoal.x, ua.y - routeGoal.y)).toBeLessThanOrEqual(ARRIVE);
   expect(Math.hypot(ub.x - clickGoal.x, ub.y - clickGoal.y)).toBeLessThanOrEqual(ARRIVE);
   expect(end.tick).toBeGreaterThan(60);
@@ -185,11 +186,17 @@ test("a geometry edit while the preview plays applies at once: a raised floor st
 });
 
 test("groups selected units into a box formation, gives the group a one-point route, and the formation arrives together", async ({ page }) => {
-  const starts = [{ x: 48, y: 96 }, { x: 96, y: 96 }, { x: 48, y: 160 }, { x: 96, y: 160 }];
+  const starts = [
+    { x: 48, y: 96 },
+    { x: 96, y: 96 },
+    { x: 48, y: 160 },
+    { x: 96, y: 160 },
+  ];
   await openLevel(page, twoRooms(starts.map((p) => ({ ...p, angle: 0, type: "unit" }))));
   await page.keyboard.press("t");
   // Box-select the four units in the editor.
-  const boxFrom = await pageOf(page, { x: 16, y: 72 }), boxTo = await pageOf(page, { x: 116, y: 184 }); // not the player start at (128, 128)
+  const boxFrom = await pageOf(page, { x: 16, y: 72 }),
+    boxTo = await pageOf(page, { x: 116, y: 184 }); // not the player start at (128, 128)
   await page.mouse.move(boxFrom.x, boxFrom.y);
   await page.mouse.down();
   await page.mouse.move(boxTo.x, boxTo.y, { steps: 4 });
@@ -220,7 +227,9 @@ test("groups selected units into a box formation, gives the group a one-point ro
   await expect.poll(async () => (await preview(page))?.units.length).toBe(4);
   await page.locator('[data-overlay="slots"]').click();
   await page.locator("#preview-play").click();
-  await expect.poll(async () => (await preview(page))?.units.map((u) => u.state), { timeout: 40_000 }).toEqual(["ReachedGoal", "ReachedGoal", "ReachedGoal", "ReachedGoal"]);
+  await expect
+    .poll(async () => (await preview(page))?.units.map((u) => u.state), { timeout: 40_000 })
+    .toEqual(["ReachedGoal", "ReachedGoal", "ReachedGoal", "ReachedGoal"]);
   const end = (await preview(page))!;
   // In formation: every unit near the goal, and no two on the same slot.
   for (const u of end.units) expect(Math.hypot(u.x - goal.x, u.y - goal.y)).toBeLessThan(80);
@@ -238,7 +247,12 @@ test("groups selected units into a box formation, gives the group a one-point ro
 });
 
 test("groups units while the preview plays: the tick goes on, and the group's route moves them as a formation that arrives", async ({ page }) => {
-  const starts = [{ x: 48, y: 96 }, { x: 96, y: 96 }, { x: 48, y: 160 }, { x: 96, y: 160 }];
+  const starts = [
+    { x: 48, y: 96 },
+    { x: 96, y: 96 },
+    { x: 48, y: 160 },
+    { x: 96, y: 160 },
+  ];
   await openLevel(page, twoRooms(starts.map((p) => ({ ...p, angle: 0, type: "unit" }))));
   await page.keyboard.press("t");
   await page.locator("#preview-start").click();
@@ -248,7 +262,8 @@ test("groups units while the preview plays: the tick goes on, and the group's ro
   const before = (await preview(page))!.tick;
 
   // Box-select the four units where they stand in the preview, then group them in a box.
-  const boxFrom = await pageOf(page, { x: 16, y: 72 }), boxTo = await pageOf(page, { x: 116, y: 184 });
+  const boxFrom = await pageOf(page, { x: 16, y: 72 }),
+    boxTo = await pageOf(page, { x: 116, y: 184 });
   await page.mouse.move(boxFrom.x, boxFrom.y);
   await page.mouse.down();
   await page.mouse.move(boxTo.x, boxTo.y, { steps: 4 });
@@ -291,13 +306,19 @@ test("groups units while the preview plays: the tick goes on, and the group's ro
   }
 });
 
-test("during the preview a box selects units in any mode and a click keeps the mode's own meaning; without the preview the modes' box tools are unchanged", async ({ page }) => {
-  const starts = [{ x: 48, y: 96 }, { x: 96, y: 96 }];
+test("during the preview a box selects units in any mode and a click keeps the mode's own meaning; without the preview the modes' box tools are unchanged", async ({
+  page,
+}) => {
+  const starts = [
+    { x: 48, y: 96 },
+    { x: 96, y: 96 },
+  ];
   await openLevel(page, twoRooms(starts.map((p) => ({ ...p, angle: 0, type: "unit" }))));
   const members = units(await getDocument(page)).map((u) => u.index);
   // The box holds the west room's corner vertex 0 at (0, 0) and both units.
   const drag = async (from: Pt, to: Pt) => {
-    const a = await pageOf(page, from), b = await pageOf(page, to);
+    const a = await pageOf(page, from),
+      b = await pageOf(page, to);
     await page.mouse.move(a.x, a.y);
     await page.mouse.down();
     await page.mouse.move(b.x, b.y, { steps: 4 });
@@ -305,7 +326,8 @@ test("during the preview a box selects units in any mode and a click keeps the m
   };
   const selection = () => page.evaluate(() => window.wrightwood.selection());
   const mode = () => page.evaluate(() => window.wrightwood.mode());
-  const corner = { x: -16, y: -16 }, across = { x: 116, y: 120 };
+  const corner = { x: -16, y: -16 },
+    across = { x: 116, y: 120 };
 
   // No preview: vertices mode's box selects the vertex (units are things, not in it).
   await page.keyboard.press("v");
@@ -334,9 +356,7 @@ test("during the preview a box selects units in any mode and a click keeps the m
   const to = await pageOf(page, { x: 200, y: 200 });
   await page.mouse.click(to.x, to.y, { button: "right" });
   await page.locator("#preview-play").click();
-  await expect
-    .poll(async () => Math.max(...(await preview(page))!.units.map((u) => Math.hypot(u.x - 200, u.y - 200))), { timeout: 20_000 })
-    .toBeLessThan(64); // both went (the second stops beside the first: the crowded-goal rule)
+  await expect.poll(async () => Math.max(...(await preview(page))!.units.map((u) => Math.hypot(u.x - 200, u.y - 200))), { timeout: 20_000 }).toBeLessThan(64); // both went (the second stops beside the first: the crowded-goal rule)
 
   // After the preview the modes' own box works again.
   await page.locator("#preview-stop").click();

@@ -1,16 +1,7 @@
 // Importing a WAD in the browser: map picker, import, render, hover; and bad files.
 
 import { expect, test } from "@playwright/test";
-import {
-  distanceToEdges,
-  expectedSector,
-  getDocument,
-  openApp,
-  pageOf,
-  sectorBounds,
-  waitReady,
-  worldAt,
-} from "./helpers";
+import { distanceToEdges, expectedSector, getDocument, openApp, pageOf, sectorBounds, waitReady, worldAt } from "./helpers";
 
 const FREEDOOM2 = "/usr/share/games/doom/freedoom2.wad";
 

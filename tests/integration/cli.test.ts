@@ -22,7 +22,8 @@ function insideSector(doc: LevelDocument, sector: number, x: number, y: number):
   for (const polygon of doc.sectors[sector].polygons) {
     for (const loop of [polygon.outer, ...polygon.holes]) {
       for (let i = 0, j = loop.length - 1; i < loop.length; j = i++) {
-        const a = doc.vertices[loop[i]], b = doc.vertices[loop[j]];
+        const a = doc.vertices[loop[i]],
+          b = doc.vertices[loop[j]];
         if (a.y > y !== b.y > y && x < ((b.x - a.x) * (y - a.y)) / (b.y - a.y) + a.x) inside = !inside;
       }
     }
@@ -31,7 +32,8 @@ function insideSector(doc: LevelDocument, sector: number, x: number, y: number):
 }
 
 function distanceToSegment(x: number, y: number, ax: number, ay: number, bx: number, by: number): number {
-  const dx = bx - ax, dy = by - ay;
+  const dx = bx - ax,
+    dy = by - ay;
   const len2 = dx * dx + dy * dy;
   const t = len2 === 0 ? 0 : Math.max(0, Math.min(1, ((x - ax) * dx + (y - ay) * dy) / len2));
   return Math.hypot(x - (ax + t * dx), y - (ay + t * dy));
@@ -119,21 +121,24 @@ describe("wrightwood locate", () => {
     const file = join(work, "e1m1-locate.json");
     expect(cli(["import", FREEDOOM1, "--map", "E1M1", "-o", file]).code).toBe(0);
     const doc = JSON.parse(readFileSync(file, "utf8")) as LevelDocument;
-    const xs = doc.vertices.map((v) => v.x), ys = doc.vertices.map((v) => v.y);
+    const xs = doc.vertices.map((v) => v.x),
+      ys = doc.vertices.map((v) => v.y);
     const [minX, maxX, minY, maxY] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
     const segments: number[][] = [];
     for (const s of doc.sectors)
       for (const p of s.polygons)
         for (const loop of [p.outer, ...p.holes])
           for (let i = 0; i < loop.length; i++) {
-            const a = doc.vertices[loop[i]], b = doc.vertices[loop[(i + 1) % loop.length]];
+            const a = doc.vertices[loop[i]],
+              b = doc.vertices[loop[(i + 1) % loop.length]];
             segments.push([a.x, a.y, b.x, b.y]);
           }
     let seed = 7;
-    const random = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+    const random = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
     const points: [number, number][] = [];
     while (points.length < 1500) {
-      const x = minX + random() * (maxX - minX), y = minY + random() * (maxY - minY);
+      const x = minX + random() * (maxX - minX),
+        y = minY + random() * (maxY - minY);
       if (segments.every((s) => distanceToSegment(x, y, s[0], s[1], s[2], s[3]) > 0.5)) points.push([x, y]);
     }
     const r = cli(["locate", file], points.map(([x, y]) => `${x} ${y}`).join("\n") + "\n");
@@ -174,7 +179,11 @@ describe("errors a user can make", () => {
 
   it("names an output file that cannot be written", () => {
     expectOneLine(cli(["import", FREEDOOM1, "--map", "E1M1", "-o", "/proc/x.json"]), "/proc/x.json", /cannot write: no such file or directory/);
-    expectOneLine(cli(["import", FREEDOOM1, "--map", "E1M1", "-o", "/nonexistent/dir/x.json"]), "/nonexistent/dir/x.json", /cannot write: no such file or directory/);
+    expectOneLine(
+      cli(["import", FREEDOOM1, "--map", "E1M1", "-o", "/nonexistent/dir/x.json"]),
+      "/nonexistent/dir/x.json",
+      /cannot write: no such file or directory/,
+    );
     const file = join(work, "plain-file");
     writeFileSync(file, "x");
     expectOneLine(cli(["import", FREEDOOM1, "--map", "E1M1", "-o", join(file, "x.json")]), join(file, "x.json"), /not a directory/);

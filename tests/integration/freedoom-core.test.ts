@@ -24,7 +24,8 @@ function sectorSegments(doc: LevelDocument): Segment[][] {
     for (const polygon of sector.polygons)
       for (const loop of [polygon.outer, ...polygon.holes])
         for (let i = 0; i < loop.length; i++) {
-          const a = doc.vertices[loop[i]], b = doc.vertices[loop[(i + 1) % loop.length]];
+          const a = doc.vertices[loop[i]],
+            b = doc.vertices[loop[(i + 1) % loop.length]];
           segments.push({ ax: a.x, ay: a.y, bx: b.x, by: b.y });
         }
     return segments;
@@ -44,7 +45,8 @@ function nearEdge(all: Segment[], x: number, y: number, margin: number): boolean
   for (const s of all) {
     if (Math.max(s.ax, s.bx) + margin < x || Math.min(s.ax, s.bx) - margin > x) continue;
     if (Math.max(s.ay, s.by) + margin < y || Math.min(s.ay, s.by) - margin > y) continue;
-    const dx = s.bx - s.ax, dy = s.by - s.ay;
+    const dx = s.bx - s.ax,
+      dy = s.by - s.ay;
     const len2 = dx * dx + dy * dy;
     const t = len2 === 0 ? 0 : Math.max(0, Math.min(1, ((x - s.ax) * dx + (y - s.ay) * dy) / len2));
     if (Math.hypot(x - (s.ax + t * dx), y - (s.ay + t * dy)) < margin) return true;
@@ -82,13 +84,19 @@ for (const wadPath of WADS) {
           const perSector = sectorSegments(document);
           const all = perSector.flat();
           const areas = perSector.map(area);
-          const xs = document.vertices.map((v) => v.x), ys = document.vertices.map((v) => v.y);
-          const minX = Math.min(...xs), maxX = Math.max(...xs), minY = Math.min(...ys), maxY = Math.max(...ys);
+          const xs = document.vertices.map((v) => v.x),
+            ys = document.vertices.map((v) => v.y);
+          const minX = Math.min(...xs),
+            maxX = Math.max(...xs),
+            minY = Math.min(...ys),
+            maxY = Math.max(...ys);
           let seed = 99 + map.name.length;
-          const random = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
-          let checked = 0, insideCount = 0;
+          const random = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
+          let checked = 0,
+            insideCount = 0;
           for (let attempt = 0; checked < POINTS_PER_MAP && attempt < POINTS_PER_MAP * 20; attempt++) {
-            const x = minX + random() * (maxX - minX), y = minY + random() * (maxY - minY);
+            const x = minX + random() * (maxX - minX),
+              y = minY + random() * (maxY - minY);
             if (nearEdge(all, x, y, 0.5)) continue;
             checked++;
             let expected = -1;

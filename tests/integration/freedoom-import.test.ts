@@ -38,8 +38,13 @@ function readRecords(bytes: Uint8Array, map: MapEntry): WadRecords {
   for (let at = 0; at < l.size; at += 14) {
     const side = (o: number) => (l.view.getUint16(at + o, true) === 0xffff ? -1 : l.view.getUint16(at + o, true));
     linedefs.push({
-      v1: l.view.getUint16(at, true), v2: l.view.getUint16(at + 2, true), flags: l.view.getUint16(at + 4, true),
-      special: l.view.getUint16(at + 6, true), tag: l.view.getUint16(at + 8, true), front: side(10), back: side(12),
+      v1: l.view.getUint16(at, true),
+      v2: l.view.getUint16(at + 2, true),
+      flags: l.view.getUint16(at + 4, true),
+      special: l.view.getUint16(at + 6, true),
+      tag: l.view.getUint16(at + 8, true),
+      front: side(10),
+      back: side(12),
     });
   }
   const s = view("SIDEDEFS");
@@ -59,7 +64,10 @@ function count(totals: Map<string, number>, key: string): void {
 afterAll(() => {
   if (mapCount === 0) return;
   const show = (totals: Map<string, number>) =>
-    [...totals].sort((a, b) => b[1] - a[1]).map(([k, n]) => `  ${k}: ${n}`).join("\n");
+    [...totals]
+      .sort((a, b) => b[1] - a[1])
+      .map(([k, n]) => `  ${k}: ${n}`)
+      .join("\n");
   console.log(`freedoom import over ${mapCount} maps\nimporter warnings:\n${show(warningTotals)}\nvalidation problems:\n${show(problemTotals)}`);
 });
 
@@ -116,9 +124,7 @@ function checkAgainstWad(label: string, document: LevelDocument, warnings: Impor
 
   // Edges: each record matches the next usable linedef, in order (skipped ones are warned about).
   const skipped = new Set(
-    warnings
-      .filter((w) => w.code === "zero-length-linedef" || w.code === "bad-vertex-index" || w.code === "duplicate-linedef")
-      .map((w) => w.index),
+    warnings.filter((w) => w.code === "zero-length-linedef" || w.code === "bad-vertex-index" || w.code === "duplicate-linedef").map((w) => w.index),
   );
   const usable = records.linedefs.filter((_, i) => !skipped.has(i));
   expect(document.edges).toHaveLength(usable.length);
@@ -126,23 +132,28 @@ function checkAgainstWad(label: string, document: LevelDocument, warnings: Impor
   document.edges.forEach((edge, i) => {
     const line = usable[i];
     const same =
-      position(edge.a) === position(line.v1) && position(edge.b) === position(line.v2) &&
-      edge.flags === line.flags && edge.special === line.special && edge.tag === line.tag &&
-      (edge.front !== undefined) === (line.front >= 0) && (edge.back !== undefined) === (line.back >= 0);
+      position(edge.a) === position(line.v1) &&
+      position(edge.b) === position(line.v2) &&
+      edge.flags === line.flags &&
+      edge.special === line.special &&
+      edge.tag === line.tag &&
+      (edge.front !== undefined) === line.front >= 0 &&
+      (edge.back !== undefined) === line.back >= 0;
     if (!same) throw new Error(`${label}: edge record ${i} ${JSON.stringify(edge)} does not match linedef ${JSON.stringify(line)}`);
   });
 
   // Every sector that sidedefs refer to has a polygon, unless the importer says why not.
   const referenced = new Set(records.sidedefSectors);
   const emptyExplained = new Set(
-    warnings.filter((w) => w.code === "self-referencing-sector" && /enclose no area/.test(w.message))
-      .map((w) => Number(/sector (\d+)/.exec(w.message)![1])),
+    warnings.filter((w) => w.code === "self-referencing-sector" && /enclose no area/.test(w.message)).map((w) => Number(/sector (\d+)/.exec(w.message)![1])),
   );
   for (const s of referenced) {
     if (document.sectors[s].polygons.length > 0) continue;
     const [wadName, mapName] = label.split(" ");
-    expect(emptyExplained.has(s) && KNOWN_EMPTY_SECTORS.includes(`${wadName} ${mapName} sector ${s}`),
-      `${label}: sector ${s} has sidedefs but no polygon`).toBe(true);
+    expect(
+      emptyExplained.has(s) && KNOWN_EMPTY_SECTORS.includes(`${wadName} ${mapName} sector ${s}`),
+      `${label}: sector ${s} has sidedefs but no polygon`,
+    ).toBe(true);
   }
 
   // Loops never use a half-edge twice (within and across sectors).

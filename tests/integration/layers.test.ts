@@ -42,17 +42,24 @@ writeFileSync(
 
 /** Type errors of the probes under a layer's project options, by probe file. */
 function check(layer: string): Map<string, string[]> {
-  const config = ts.getParsedCommandLineOfConfigFile(join(web, "src", layer, "tsconfig.json"), {}, {
-    ...ts.sys,
-    onUnRecoverableConfigFileDiagnostic: (d) => {
-      throw new Error(ts.flattenDiagnosticMessageText(d.messageText, "\n"));
+  const config = ts.getParsedCommandLineOfConfigFile(
+    join(web, "src", layer, "tsconfig.json"),
+    {},
+    {
+      ...ts.sys,
+      onUnRecoverableConfigFileDiagnostic: (d) => {
+        throw new Error(ts.flattenDiagnosticMessageText(d.messageText, "\n"));
+      },
     },
-  })!;
+  )!;
   expect(config.errors).toEqual([]);
   // The project's own ambient declarations (types/headless.d.ts) plus the probes.
   const ambient = config.fileNames.filter((f) => f.endsWith(".d.ts"));
   const program = ts.createProgram([...ambient, pageCode, headlessCode], config.options);
-  const errors = new Map<string, string[]>([[pageCode, []], [headlessCode, []]]);
+  const errors = new Map<string, string[]>([
+    [pageCode, []],
+    [headlessCode, []],
+  ]);
   for (const d of ts.getPreEmitDiagnostics(program)) {
     const file = d.file?.fileName ?? "(none)";
     const list = errors.get(file) ?? errors.set(file, []).get(file)!;

@@ -273,7 +273,14 @@ describe.each(BACKENDS)("sharing API on %s", (backend) => {
       expect(page.status, path).toBe(200);
       expect(page.headers["content-type"]).toMatch(/^text\/html/);
       const csp = String(page.headers["content-security-policy"]);
-      for (const directive of ["default-src 'self'", "script-src 'self' 'wasm-unsafe-eval'", "worker-src 'self' blob:", "object-src 'none'", "base-uri 'none'", "frame-ancestors 'none'"]) {
+      for (const directive of [
+        "default-src 'self'",
+        "script-src 'self' 'wasm-unsafe-eval'",
+        "worker-src 'self' blob:",
+        "object-src 'none'",
+        "base-uri 'none'",
+        "frame-ancestors 'none'",
+      ]) {
         expect(csp).toContain(directive);
       }
       expect(page.headers["x-content-type-options"]).toBe("nosniff");

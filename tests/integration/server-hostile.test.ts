@@ -33,7 +33,15 @@ function send(
   return new Promise((resolve, reject) => {
     const headers = { ...(options.body !== undefined ? { "content-type": "application/json" } : {}), ...options.headers };
     const request = httpRequest(
-      { host: "127.0.0.1", port, method: options.method ?? "GET", path: options.path ?? "/", headers, localAddress: options.from, setHost: !("host" in headers) },
+      {
+        host: "127.0.0.1",
+        port,
+        method: options.method ?? "GET",
+        path: options.path ?? "/",
+        headers,
+        localAddress: options.from,
+        setHost: !("host" in headers),
+      },
       (response) => {
         let body = "";
         response.setEncoding("utf8");
@@ -120,7 +128,10 @@ describe("the server under hostile uploads (default deadline)", () => {
       expect(JSON.parse(answer.body).url, bad).toMatch(new RegExp(`^http://127\\.0\\.0\\.1:${server.port}/l/`));
     }
     // HTTP/1.0 needs no Host: the link then names the address the request arrived on.
-    const old = await sendRaw(server.port, `POST /api/levels HTTP/1.0\r\nContent-Type: application/json\r\nContent-Length: ${Buffer.byteLength(TWO_ROOMS)}\r\n\r\n${TWO_ROOMS}`);
+    const old = await sendRaw(
+      server.port,
+      `POST /api/levels HTTP/1.0\r\nContent-Type: application/json\r\nContent-Length: ${Buffer.byteLength(TWO_ROOMS)}\r\n\r\n${TWO_ROOMS}`,
+    );
     expect(old).toMatch(/^HTTP\/1\.1 201 /);
     expect(JSON.parse(old.slice(old.indexOf("\r\n\r\n") + 4)).url).toMatch(new RegExp(`^http://127\\.0\\.0\\.1:${server.port}/l/`));
     for (const good of ["levels.example", "levels.example:8443", "127.0.0.1:9", "[::1]:8080"]) {

@@ -88,7 +88,13 @@ describe("wrightwood sim", () => {
   });
 
   it("exits 2 with the usage for bad arguments", () => {
-    for (const args of [["sim"], ["sim", level("doorway.json"), "--ticks", "ten"], ["sim", level("doorway.json"), "--ticks"], ["sim", level("doorway.json"), "--seed", "-1"], ["sim", level("doorway.json"), "--fast"]]) {
+    for (const args of [
+      ["sim"],
+      ["sim", level("doorway.json"), "--ticks", "ten"],
+      ["sim", level("doorway.json"), "--ticks"],
+      ["sim", level("doorway.json"), "--seed", "-1"],
+      ["sim", level("doorway.json"), "--fast"],
+    ]) {
       const r = cli(args);
       expect(r.code, args.join(" ")).toBe(2);
       expect(r.stderr).toContain("wrightwood sim LEVEL.json");

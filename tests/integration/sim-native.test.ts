@@ -15,7 +15,9 @@ import { Simulation } from "../../web/src/sim/simulation";
 const root = fileURLToPath(new URL("../..", import.meta.url));
 const runner = join(root, "core-wasm", "build", "run_scenario");
 const levelsDir = join(root, "public", "levels");
-const levels = readdirSync(levelsDir).filter((f) => f.endsWith(".json") && f !== "index.json").sort();
+const levels = readdirSync(levelsDir)
+  .filter((f) => f.endsWith(".json") && f !== "index.json")
+  .sort();
 const TICKS = 600;
 
 function native(file: string, extraTicks = 0): string {
@@ -111,7 +113,10 @@ describe("native scenario runner", () => {
   it("the CLI's --scenario file replays to the hash the CLI printed", () => {
     const bin = join(root, "server", "bin", "wrightwood.mjs");
     const file = join(work, "cli.scenario");
-    const r = spawnSync(process.execPath, [bin, "sim", join(levelsDir, "patrols.json"), "--ticks", "600", "--seed", "3", "--hash", "--scenario", file], { encoding: "utf8", cwd: root });
+    const r = spawnSync(process.execPath, [bin, "sim", join(levelsDir, "patrols.json"), "--ticks", "600", "--seed", "3", "--hash", "--scenario", file], {
+      encoding: "utf8",
+      cwd: root,
+    });
     expect(r.status).toBe(0);
     expect(native(file)).toBe(r.stdout.trim());
   });

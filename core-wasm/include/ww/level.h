@@ -39,28 +39,28 @@
 typedef enum wwLoadError
 {
 	WW_LOAD_OK = 0,
-	WW_LOAD_TRUNCATED = 1,          ///< blob shorter than the header or than totalSize
-	WW_LOAD_BAD_MAGIC = 2,          ///< first 4 bytes are not "WWLV"
-	WW_LOAD_BAD_VERSION = 3,        ///< version != 1 or headerSize != 32
-	WW_LOAD_SIZE_MISMATCH = 4,      ///< totalSize disagrees with the length or the counts
-	WW_LOAD_COUNT_OVER_LIMIT = 5,   ///< V, S, L or E over its limit
+	WW_LOAD_TRUNCATED = 1, ///< blob shorter than the header or than totalSize
+	WW_LOAD_BAD_MAGIC = 2, ///< first 4 bytes are not "WWLV"
+	WW_LOAD_BAD_VERSION = 3, ///< version != 1 or headerSize != 32
+	WW_LOAD_SIZE_MISMATCH = 4, ///< totalSize disagrees with the length or the counts
+	WW_LOAD_COUNT_OVER_LIMIT = 5, ///< V, S, L or E over its limit
 	WW_LOAD_VALUE_OUT_OF_RANGE = 6, ///< coordinate, height or light out of range
-	WW_LOAD_BAD_SECTOR_LOOPS = 7,   ///< sector loop range not contiguous / empty / not ending at L
-	WW_LOAD_BAD_LOOP_EDGES = 8,     ///< loop edge range not contiguous / < 3 edges / not ending at E
-	WW_LOAD_BAD_VERTEX_INDEX = 9,   ///< edge vertex >= V
-	WW_LOAD_BAD_NEIGHBOR = 10,      ///< neighbor outside -1..S-1
-	WW_LOAD_ZERO_LENGTH_EDGE = 11,  ///< edge starts and ends at the same vertex
+	WW_LOAD_BAD_SECTOR_LOOPS = 7, ///< sector loop range not contiguous / empty / not ending at L
+	WW_LOAD_BAD_LOOP_EDGES = 8, ///< loop edge range not contiguous / < 3 edges / not ending at E
+	WW_LOAD_BAD_VERTEX_INDEX = 9, ///< edge vertex >= V
+	WW_LOAD_BAD_NEIGHBOR = 10, ///< neighbor outside -1..S-1
+	WW_LOAD_ZERO_LENGTH_EDGE = 11, ///< edge starts and ends at the same vertex
 	WW_LOAD_RESERVED_NOT_ZERO = 12, ///< reserved header field or sector flags not 0
-	WW_LOAD_OUT_OF_MEMORY = 13,     ///< allocation failed (or level pool full)
-	WW_LOAD_INVALID_LEVEL = 14,     ///< wwLevel_Patch: the level handle is null or stale
-	WW_LOAD_BAD_PATCH_INDEX = 15,   ///< wwLevel_Patch: a record names a sector, edge or vertex that does not exist
+	WW_LOAD_OUT_OF_MEMORY = 13, ///< allocation failed (or level pool full)
+	WW_LOAD_INVALID_LEVEL = 14, ///< wwLevel_Patch: the level handle is null or stale
+	WW_LOAD_BAD_PATCH_INDEX = 15, ///< wwLevel_Patch: a record names a sector, edge or vertex that does not exist
 } wwLoadError;
 
 /// Handle of a loaded level. Zero is null; a stale handle (destroyed level) is
 /// detected by its generation and every query on it fails gracefully.
 typedef struct wwLevelId
 {
-	uint16_t index1;     ///< pool slot + 1 (0 = null)
+	uint16_t index1; ///< pool slot + 1 (0 = null)
 	uint16_t generation; ///< bumped when the slot is reused (1..0x7fff)
 } wwLevelId;
 
@@ -82,7 +82,7 @@ static inline wwLevelId wwLoadLevelId(uint32_t x)
 typedef struct wwLevelDef
 {
 	const void* blob; ///< compiled level bytes; any alignment; only read during the call
-	size_t size;      ///< blob length in bytes
+	size_t size; ///< blob length in bytes
 	/// Target ratio of grid cells to edges (default WW_DEFAULT_CELLS_PER_EDGE). More
 	/// cells mean more O(1) uniform cells and faster queries but more memory. Clamped
 	/// so the grid has at most WW_MAX_GRID_CELLS cells.
@@ -103,8 +103,8 @@ typedef struct wwLoadResult
 /// 2.2-2.9x faster than the quadrant count in bench_locate.
 typedef enum wwLocateMethod
 {
-	WW_LOCATE_INDEXED = 0,          ///< grid index (default, fast)
-	WW_LOCATE_BRUTE_CROSSING = 1,   ///< every sector, ray-crossing test (Graphics Gems IV divide-free)
+	WW_LOCATE_INDEXED = 0, ///< grid index (default, fast)
+	WW_LOCATE_BRUTE_CROSSING = 1, ///< every sector, ray-crossing test (Graphics Gems IV divide-free)
 	/// every sector, quadrant winding count; even-odd over loops = the sum of the
 	/// loop windings is odd (equals "an odd number of loops wind around p" for
 	/// simple loops, and agrees with the crossing parity for any loops)
@@ -117,15 +117,15 @@ typedef struct wwLevelStats
 	uint32_t sectorCount;
 	uint32_t loopCount;
 	uint32_t edgeCount;
-	uint32_t gridWidth;       ///< cells along x
-	uint32_t gridHeight;      ///< cells along y
-	uint32_t cellSize;        ///< cell side in map units (an integer)
-	uint32_t mixedCells;      ///< cells crossed by at least one edge
+	uint32_t gridWidth; ///< cells along x
+	uint32_t gridHeight; ///< cells along y
+	uint32_t cellSize; ///< cell side in map units (an integer)
+	uint32_t mixedCells; ///< cells crossed by at least one edge
 	uint32_t cellEdgeEntries; ///< total (cell, edge) pairs stored
-	uint32_t candidateEntries;///< total (mixed cell, sector) pairs stored
-	size_t heapBytes;         ///< bytes held by this level
+	uint32_t candidateEntries; ///< total (mixed cell, sector) pairs stored
+	size_t heapBytes; ///< bytes held by this level
 	int32_t boundsMinX, boundsMinY, boundsMaxX, boundsMaxY; ///< vertex bounds, map units
-	uint32_t patchRows;         ///< grid rows the last wwLevel_Patch rebuilt (gridHeight when it rebuilt all)
+	uint32_t patchRows; ///< grid rows the last wwLevel_Patch rebuilt (gridHeight when it rebuilt all)
 	uint32_t patchFullRebuilds; ///< patches since the load that rebuilt the whole grid
 } wwLevelStats;
 
@@ -133,27 +133,27 @@ typedef struct wwLevelStats
 typedef struct wwSectorInfo
 {
 	int32_t floor, ceiling; ///< heights, map units
-	uint32_t light;         ///< 0..255
-	uint32_t loopCount;     ///< loops (outer boundaries and holes)
-	uint32_t edgeCount;     ///< edges over all loops
-	int64_t doubleArea;     ///< |sum of signed loop areas| * 2, square map units
+	uint32_t light; ///< 0..255
+	uint32_t loopCount; ///< loops (outer boundaries and holes)
+	uint32_t edgeCount; ///< edges over all loops
+	int64_t doubleArea; ///< |sum of signed loop areas| * 2, square map units
 } wwSectorInfo;
 
 /// Nearest wall query result.
 typedef struct wwWallHit
 {
-	double distance;   ///< map units from the query point to `point`
-	wwVec2 point;      ///< nearest point on the wall, map units
+	double distance; ///< map units from the query point to `point`
+	wwVec2 point; ///< nearest point on the wall, map units
 	int32_t edgeIndex; ///< global edge index in blob order
-	int32_t sector;    ///< sector owning that edge
+	int32_t sector; ///< sector owning that edge
 } wwWallHit;
 
 /// Slide query result.
 typedef struct wwSlideResult
 {
-	wwVec2 position;   ///< final circle center, map units
-	int32_t sector;    ///< sector at the final position (-1 if none)
-	int32_t contacts;  ///< number of wall push-outs performed
+	wwVec2 position; ///< final circle center, map units
+	int32_t sector; ///< sector at the final position (-1 if none)
+	int32_t contacts; ///< number of wall push-outs performed
 } wwSlideResult;
 
 wwLevelDef wwDefaultLevelDef(void);
@@ -203,10 +203,10 @@ bool wwLevel_Slide(const wwContext* context, wwLevelId id, wwVec2 start, wwVec2 
 /// A first-person walker (walk mode): its size and how it falls.
 typedef struct wwWalkerDef
 {
-	double radius;     ///< kept this far from walls, map units (default 16)
-	double height;     ///< cannot enter a space lower than this, map units (default 56)
+	double radius; ///< kept this far from walls, map units (default 16)
+	double height; ///< cannot enter a space lower than this, map units (default 56)
 	double stepHeight; ///< highest floor step it climbs, map units (default 24)
-	double gravity;    ///< downward acceleration, map units per second squared (default 1225, Doom's)
+	double gravity; ///< downward acceleration, map units per second squared (default 1225, Doom's)
 } wwWalkerDef;
 
 wwWalkerDef wwDefaultWalkerDef(void);
@@ -214,12 +214,12 @@ wwWalkerDef wwDefaultWalkerDef(void);
 /// The walker's state, kept by the caller between steps (so edits to the level apply at once).
 typedef struct wwWalkerState
 {
-	wwVec2 position;      ///< map units
-	double feet;          ///< height of the feet, map units
+	wwVec2 position; ///< map units
+	double feet; ///< height of the feet, map units
 	double verticalSpeed; ///< map units per second, up positive
-	int32_t sector;       ///< sector at position after the step, -1 outside every sector
-	bool onGround;        ///< feet on the sector floor after the step
-	int32_t contacts;     ///< wall contacts resolved during the step
+	int32_t sector; ///< sector at position after the step, -1 outside every sector
+	bool onGround; ///< feet on the sector floor after the step
+	int32_t contacts; ///< wall contacts resolved during the step
 } wwWalkerState;
 
 /// Moves the walker by `move` (map units) over `dt` seconds: it slides along walls at
@@ -246,15 +246,15 @@ int64_t wwLevel_GetSectorDoubleArea(const wwContext* context, wwLevelId id, int3
 /// New heights and light of one sector (wwLevel_Patch); the blob's sector fields.
 typedef struct wwSectorPatch
 {
-	uint32_t sector;         ///< sector index, < S
-	int32_t floor, ceiling;  ///< map units, |value| <= 2^20
-	uint32_t light;          ///< 0..255
+	uint32_t sector; ///< sector index, < S
+	int32_t floor, ceiling; ///< map units, |value| <= 2^20
+	uint32_t light; ///< 0..255
 } wwSectorPatch;
 
 /// New flags of one edge (Doom linedef bits; WW_EDGE_FLAG_BLOCKING makes a portal a wall).
 typedef struct wwEdgePatch
 {
-	uint32_t edge;  ///< global edge index in blob order, < E
+	uint32_t edge; ///< global edge index in blob order, < E
 	uint32_t flags;
 } wwEdgePatch;
 
@@ -262,7 +262,7 @@ typedef struct wwEdgePatch
 typedef struct wwVertexMove
 {
 	uint32_t vertex; ///< vertex index, < V
-	int32_t x, y;    ///< map units, |value| <= 2^20
+	int32_t x, y; ///< map units, |value| <= 2^20
 } wwVertexMove;
 
 /// An in-place update of a loaded level: the blob fields that change without

@@ -35,20 +35,20 @@
 
 typedef struct wwWorldId
 {
-	uint16_t index1;     ///< slot + 1 (0 = null)
+	uint16_t index1; ///< slot + 1 (0 = null)
 	uint16_t generation;
 } wwWorldId;
 
 typedef struct wwUnitId
 {
-	uint16_t index1;     ///< unit slot + 1 (0 = null)
-	uint16_t world1;     ///< world slot + 1
+	uint16_t index1; ///< unit slot + 1 (0 = null)
+	uint16_t world1; ///< world slot + 1
 	uint16_t generation;
 } wwUnitId;
 
 typedef struct wwGroupId
 {
-	uint16_t index1;     ///< group slot + 1 (0 = null)
+	uint16_t index1; ///< group slot + 1 (0 = null)
 	uint16_t world1;
 	uint16_t generation;
 } wwGroupId;
@@ -60,28 +60,28 @@ static const wwGroupId wwNullGroupId = { 0, 0, 0 };
 /// Movement state of a unit (the article's Listing 1 plus idle, hold and failure).
 typedef enum wwUnitState
 {
-	WW_UNIT_IDLE = 0,               ///< no order (or stopped)
-	WW_UNIT_WAITING_FOR_PATH = 1,   ///< a path request is queued
-	WW_UNIT_MOVING = 2,             ///< following its path (or its formation slot)
+	WW_UNIT_IDLE = 0, ///< no order (or stopped)
+	WW_UNIT_WAITING_FOR_PATH = 1, ///< a path request is queued
+	WW_UNIT_MOVING = 2, ///< following its path (or its formation slot)
 	WW_UNIT_INCREMENT_WAYPOINT = 3, ///< passing a waypoint (seen only for one tick)
-	WW_UNIT_REACHED_GOAL = 4,       ///< arrived at the last point of its order
-	WW_UNIT_HOLDING = 5,            ///< hold order: never moves, never yields
-	WW_UNIT_PATH_FAILED = 6,        ///< no path for its size from here to the goal
+	WW_UNIT_REACHED_GOAL = 4, ///< arrived at the last point of its order
+	WW_UNIT_HOLDING = 5, ///< hold order: never moves, never yields
+	WW_UNIT_PATH_FAILED = 6, ///< no path for its size from here to the goal
 } wwUnitState;
 
 /// Flags of wwUnitStateRecord.flags: what cooperation is doing to the unit now.
-#define WW_UNIT_FLAG_MOVING_OUT 1u  ///< moving to a get-out-of-the-way point (cases 1, 3.1, 3.3)
-#define WW_UNIT_FLAG_PAUSED 2u      ///< paused by a higher-priority unit (case 4.2)
-#define WW_UNIT_FLAG_SLOWED 4u      ///< slowed by a higher-priority unit (case 4.3)
-#define WW_UNIT_FLAG_AVOIDING 8u    ///< steering around a unit (case 3.2)
-#define WW_UNIT_FLAG_WAITING 16u    ///< waiting for a unit to get out of the way (case 3.1)
+#define WW_UNIT_FLAG_MOVING_OUT 1u ///< moving to a get-out-of-the-way point (cases 1, 3.1, 3.3)
+#define WW_UNIT_FLAG_PAUSED 2u ///< paused by a higher-priority unit (case 4.2)
+#define WW_UNIT_FLAG_SLOWED 4u ///< slowed by a higher-priority unit (case 4.3)
+#define WW_UNIT_FLAG_AVOIDING 8u ///< steering around a unit (case 3.2)
+#define WW_UNIT_FLAG_WAITING 16u ///< waiting for a unit to get out of the way (case 3.1)
 #define WW_UNIT_FLAG_IN_FORMATION 32u ///< following a formation slot
-#define WW_UNIT_FLAG_RETURNING 64u  ///< returning to where it was before moving out
-#define WW_UNIT_FLAG_ESCAPING 128u  ///< stuck in a jam: heading for an escape point beside its way
+#define WW_UNIT_FLAG_RETURNING 64u ///< returning to where it was before moving out
+#define WW_UNIT_FLAG_ESCAPING 128u ///< stuck in a jam: heading for an escape point beside its way
 
 typedef enum wwPatrolMode
 {
-	WW_PATROL_LOOP = 0,      ///< 0, 1, .., n-1, 0, 1, ..
+	WW_PATROL_LOOP = 0, ///< 0, 1, .., n-1, 0, 1, ..
 	WW_PATROL_PING_PONG = 1, ///< 0, 1, .., n-1, n-2, .., 0, 1, ..
 } wwPatrolMode;
 
@@ -96,53 +96,53 @@ typedef enum wwCollisionState
 typedef enum wwCooperation
 {
 	WW_COOP_NONE = 0,
-	WW_COOP_BOTH_STOPPED = 10,       ///< case 1: the lower-priority unit makes the shortest move out
-	WW_COOP_ASK_MOVE = 31,           ///< case 3.1: the stopped unit moves to let us pass our get-to point
-	WW_COOP_AVOID = 32,              ///< case 3.2: we steer around it
-	WW_COOP_PUSH = 33,               ///< case 3.3: we push it along our path
-	WW_COOP_REPATH = 34,             ///< case 3.4: stop and repath
-	WW_COOP_PAUSE = 42,              ///< case 4.2: the lower-priority mover pauses (then case 3)
-	WW_COOP_SLOW = 43,               ///< case 4.3: the lower-priority mover slows down
+	WW_COOP_BOTH_STOPPED = 10, ///< case 1: the lower-priority unit makes the shortest move out
+	WW_COOP_ASK_MOVE = 31, ///< case 3.1: the stopped unit moves to let us pass our get-to point
+	WW_COOP_AVOID = 32, ///< case 3.2: we steer around it
+	WW_COOP_PUSH = 33, ///< case 3.3: we push it along our path
+	WW_COOP_REPATH = 34, ///< case 3.4: stop and repath
+	WW_COOP_PAUSE = 42, ///< case 4.2: the lower-priority mover pauses (then case 3)
+	WW_COOP_SLOW = 43, ///< case 4.3: the lower-priority mover slows down
 } wwCooperation;
 
 /// Definition of a world.
 typedef struct wwWorldDef
 {
-	wwLevelId level;          ///< the level units move on (required)
-	double timeStep;          ///< seconds per tick (default 1/60)
-	uint32_t pathBudget;      ///< A* node expansions per tick, shared by all requests in order (default 4096)
-	uint32_t unitCapacity;    ///< initial unit storage; grows as needed (default 256)
-	double rememberTime;      ///< seconds a resolved collision is remembered (default 1.5)
-	double gridCellSize;      ///< broad-phase cell side in map units; 0 = from the largest soft radius (default 0)
-	uint32_t seed;            ///< seeds the world's random source (deadlock escapes); same seed, same run (default 0)
+	wwLevelId level; ///< the level units move on (required)
+	double timeStep; ///< seconds per tick (default 1/60)
+	uint32_t pathBudget; ///< A* node expansions per tick, shared by all requests in order (default 4096)
+	uint32_t unitCapacity; ///< initial unit storage; grows as needed (default 256)
+	double rememberTime; ///< seconds a resolved collision is remembered (default 1.5)
+	double gridCellSize; ///< broad-phase cell side in map units; 0 = from the largest soft radius (default 0)
+	uint32_t seed; ///< seeds the world's random source (deadlock escapes); same seed, same run (default 0)
 } wwWorldDef;
 
 /// Definition of a unit. All lengths in map units, times in seconds.
 typedef struct wwUnitDef
 {
-	wwVec2 position;     ///< map units
-	double heading;      ///< radians, 0 = +x, counter-clockwise (default 0)
-	double hardRadius;   ///< never overlapped by another unit's hard radius, kept from walls, map units (default 16)
-	double softRadius;   ///< preferred spacing, used for future collisions, map units (default 24)
-	double height;       ///< needs this ceiling clearance, map units (default 56)
-	double stepHeight;   ///< highest floor step it climbs, map units (default 24)
-	double maxSpeed;     ///< map units per second (default 160)
+	wwVec2 position; ///< map units
+	double heading; ///< radians, 0 = +x, counter-clockwise (default 0)
+	double hardRadius; ///< never overlapped by another unit's hard radius, kept from walls, map units (default 16)
+	double softRadius; ///< preferred spacing, used for future collisions, map units (default 24)
+	double height; ///< needs this ceiling clearance, map units (default 56)
+	double stepHeight; ///< highest floor step it climbs, map units (default 24)
+	double maxSpeed; ///< map units per second (default 160)
 	double acceleration; ///< map units per second squared (default 640)
 	double deceleration; ///< map units per second squared (default 960)
-	double turnRate;     ///< radians per second (default 2 pi)
-	double turnRadius;   ///< tightest turn circle at speed, map units; 0 = turnRate only (default 0)
+	double turnRate; ///< radians per second (default 2 pi)
+	double turnRadius; ///< tightest turn circle at speed, map units; 0 = turnRate only (default 0)
 	double arriveDistance; ///< a waypoint counts as reached within this, map units (default hardRadius / 2)
-	int32_t priority;    ///< higher wins cooperation; ties go to the older unit (default 0)
-	wwGroupId group;     ///< group or formation to join (default null)
-	uint32_t userTag;    ///< free for the host (default 0)
+	int32_t priority; ///< higher wins cooperation; ties go to the older unit (default 0)
+	wwGroupId group; ///< group or formation to join (default null)
+	uint32_t userTag; ///< free for the host (default 0)
 } wwUnitDef;
 
 typedef enum wwFormationShape
 {
-	WW_FORMATION_NONE = 0,   ///< a loose group: members keep their offsets from the group centre at the order
-	WW_FORMATION_LINE = 1,   ///< one rank across the facing
-	WW_FORMATION_BOX = 2,    ///< ranks of ceil(sqrt(n)) columns
-	WW_FORMATION_WEDGE = 3,  ///< a V with the first member at the tip
+	WW_FORMATION_NONE = 0, ///< a loose group: members keep their offsets from the group centre at the order
+	WW_FORMATION_LINE = 1, ///< one rank across the facing
+	WW_FORMATION_BOX = 2, ///< ranks of ceil(sqrt(n)) columns
+	WW_FORMATION_WEDGE = 3, ///< a V with the first member at the tip
 	WW_FORMATION_CUSTOM = 4, ///< slot offsets given in the def
 } wwFormationShape;
 
@@ -150,10 +150,10 @@ typedef enum wwFormationShape
 typedef struct wwGroupDef
 {
 	wwFormationShape shape; ///< default WW_FORMATION_BOX
-	double spacing;         ///< distance between neighbouring slots, map units (default 48)
-	double turnRate;        ///< how fast the formation wheels, radians per second (default pi / 2)
-	double facing;          ///< initial facing, radians (default 0)
-	uint32_t slotCount;     ///< custom slots, <= WW_MAX_FORMATION_SLOTS (default 0)
+	double spacing; ///< distance between neighbouring slots, map units (default 48)
+	double turnRate; ///< how fast the formation wheels, radians per second (default pi / 2)
+	double facing; ///< initial facing, radians (default 0)
+	uint32_t slotCount; ///< custom slots, <= WW_MAX_FORMATION_SLOTS (default 0)
 	/// Custom slot offsets (x forward, y left of the facing), map units. Last, so the other
 	/// fields sit at the same offsets in wasm32 and on 64-bit hosts (the scenario replay).
 	const wwVec2* slots;
@@ -162,48 +162,48 @@ typedef struct wwGroupDef
 /// One unit's state after a step.
 typedef struct wwUnitStateRecord
 {
-	wwVec2 position;  ///< map units
-	double heading;   ///< radians in (-pi, pi]
-	double speed;     ///< map units per second
+	wwVec2 position; ///< map units
+	double heading; ///< radians in (-pi, pi]
+	double speed; ///< map units per second
 	wwUnitState state;
-	int32_t sector;   ///< sector under the unit, -1 none
-	uint32_t flags;   ///< WW_UNIT_FLAG_*
+	int32_t sector; ///< sector under the unit, -1 none
+	uint32_t flags; ///< WW_UNIT_FLAG_*
 	wwUnitId id;
 } wwUnitStateRecord;
 
 /// One collision record after a step (pairs in first-seen order).
 typedef struct wwCollisionRecord
 {
-	wwUnitId a, b;          ///< a is the older unit
+	wwUnitId a, b; ///< a is the older unit
 	wwCollisionState state;
 	wwCooperation cooperation;
-	bool immediate;         ///< in contact now (else a future collision from predictions)
-	int32_t ticksAhead;     ///< ticks until the predicted collision (0 immediate)
+	bool immediate; ///< in contact now (else a future collision from predictions)
+	int32_t ticksAhead; ///< ticks until the predicted collision (0 immediate)
 } wwCollisionRecord;
 
 /// Counters of the last step (and totals), for tests and benchmarks.
 typedef struct wwWorldCounters
 {
-	uint64_t tick;             ///< ticks stepped so far
+	uint64_t tick; ///< ticks stepped so far
 	uint32_t unitCount;
-	uint32_t pathsSolved;      ///< path requests completed in the last step
-	uint32_t pathsQueued;      ///< requests still waiting after the last step
-	uint32_t nodesExpanded;    ///< A* expansions in the last step
-	uint32_t collisionCount;   ///< live collision records
-	uint32_t blockedMoves;     ///< sub-steps refused to keep hard radii apart, last step
-	uint64_t repaths;          ///< total repaths (cooperation case 3.4 and geometry edits)
-	double worstOverlap;       ///< largest hard-radius overlap seen in the last step, map units
+	uint32_t pathsSolved; ///< path requests completed in the last step
+	uint32_t pathsQueued; ///< requests still waiting after the last step
+	uint32_t nodesExpanded; ///< A* expansions in the last step
+	uint32_t collisionCount; ///< live collision records
+	uint32_t blockedMoves; ///< sub-steps refused to keep hard radii apart, last step
+	uint64_t repaths; ///< total repaths (cooperation case 3.4 and geometry edits)
+	double worstOverlap; ///< largest hard-radius overlap seen in the last step, map units
 } wwWorldCounters;
 
 typedef enum wwRestoreError
 {
 	WW_RESTORE_OK = 0,
-	WW_RESTORE_TRUNCATED = 1,   ///< fewer bytes than the header or the sections say
-	WW_RESTORE_BAD_MAGIC = 2,   ///< not "WWSN"
+	WW_RESTORE_TRUNCATED = 1, ///< fewer bytes than the header or the sections say
+	WW_RESTORE_BAD_MAGIC = 2, ///< not "WWSN"
 	WW_RESTORE_BAD_VERSION = 3,
-	WW_RESTORE_BAD_VALUE = 4,   ///< a count, index, enum or number out of range
+	WW_RESTORE_BAD_VALUE = 4, ///< a count, index, enum or number out of range
 	WW_RESTORE_OUT_OF_MEMORY = 5,
-	WW_RESTORE_BAD_WORLD = 6,   ///< invalid world id
+	WW_RESTORE_BAD_WORLD = 6, ///< invalid world id
 } wwRestoreError;
 
 wwWorldDef wwDefaultWorldDef(void);
@@ -257,14 +257,14 @@ uint32_t wwUnit_GetPath(const wwContext* context, wwUnitId unit, wwVec2* out, ui
 /// What a unit is doing, for inspection and debug overlays.
 typedef struct wwUnitInfo
 {
-	uint32_t orderKind;   ///< 0 none (idle, stopped or holding), 1 move / waypoints, 2 patrol, 3 formation slot
-	uint32_t orderIndex;  ///< order point it heads for (0-based)
-	uint32_t orderCount;  ///< points of the order
+	uint32_t orderKind; ///< 0 none (idle, stopped or holding), 1 move / waypoints, 2 patrol, 3 formation slot
+	uint32_t orderIndex; ///< order point it heads for (0-based)
+	uint32_t orderCount; ///< points of the order
 	uint32_t cornersLeft; ///< path corners not yet reached
-	wwGroupId group;      ///< null when not in a group
-	uint32_t groupIndex;  ///< member index in the group (join order)
-	bool hasSlot;         ///< slot holds the member's formation slot now
-	wwVec2 slot;          ///< map units
+	wwGroupId group; ///< null when not in a group
+	uint32_t groupIndex; ///< member index in the group (join order)
+	bool hasSlot; ///< slot holds the member's formation slot now
+	wwVec2 slot; ///< map units
 } wwUnitInfo;
 bool wwUnit_GetInfo(const wwContext* context, wwUnitId unit, wwUnitInfo* out);
 
@@ -294,15 +294,15 @@ typedef enum wwGroupMode
 {
 	WW_GROUP_IDLE = 0,
 	WW_GROUP_WAITING_FOR_PATH = 1,
-	WW_GROUP_FORMED = 2,   ///< moving in formation
-	WW_GROUP_BROKEN = 3,   ///< broken to pass a narrow gap, members going to re-form slots
+	WW_GROUP_FORMED = 2, ///< moving in formation
+	WW_GROUP_BROKEN = 3, ///< broken to pass a narrow gap, members going to re-form slots
 	WW_GROUP_ARRIVED = 4,
 	WW_GROUP_FAILED = 5,
 } wwGroupMode;
 typedef struct wwGroupState
 {
-	wwVec2 anchor;     ///< formation centre, map units
-	double facing;     ///< radians
+	wwVec2 anchor; ///< formation centre, map units
+	double facing; ///< radians
 	wwGroupMode mode;
 	uint32_t memberCount;
 	uint32_t breakCount; ///< times the formation broke for a gap

@@ -31,7 +31,6 @@ CREATE TABLE IF NOT EXISTS revisions (
 );
 `;
 
-
 type RevisionRow = SqlRevisionRow<Date>;
 
 export class PostgresLevelStore implements LevelStore {
@@ -74,10 +73,13 @@ export class PostgresLevelStore implements LevelStore {
 
   async createLevel(level: NewLevel): Promise<void> {
     await this.transaction(async (client) => {
-      await client.query(
-        "INSERT INTO levels (id, kind, token_hash, parent_id, parent_revision, latest) VALUES ($1, $2, $3, $4, $5, 1)",
-        [level.id, level.kind, level.tokenHash, level.parent?.id ?? null, level.parent?.revision ?? null],
-      );
+      await client.query("INSERT INTO levels (id, kind, token_hash, parent_id, parent_revision, latest) VALUES ($1, $2, $3, $4, $5, 1)", [
+        level.id,
+        level.kind,
+        level.tokenHash,
+        level.parent?.id ?? null,
+        level.parent?.revision ?? null,
+      ]);
       await client.query("INSERT INTO revisions (level_id, revision, body, sha256, size) VALUES ($1, 1, $2, $3, $4)", [
         level.id,
         level.body.bytes,
@@ -88,10 +90,7 @@ export class PostgresLevelStore implements LevelStore {
   }
 
   async getLevel(id: string): Promise<LevelRecord | undefined> {
-    const { rows } = await this.pool.query<LevelRow>(
-      "SELECT id, kind, token_hash, parent_id, parent_revision, latest FROM levels WHERE id = $1",
-      [id],
-    );
+    const { rows } = await this.pool.query<LevelRow>("SELECT id, kind, token_hash, parent_id, parent_revision, latest FROM levels WHERE id = $1", [id]);
     const row = rows[0];
     if (!row) return undefined;
     return levelFromRow(row);
@@ -110,10 +109,7 @@ export class PostgresLevelStore implements LevelStore {
   async listRevisions(id: string): Promise<RevisionMeta[] | undefined> {
     const level = await this.pool.query("SELECT 1 FROM levels WHERE id = $1", [id]);
     if (level.rowCount === 0) return undefined;
-    const { rows } = await this.pool.query<RevisionRow>(
-      "SELECT revision, created_at, size, sha256 FROM revisions WHERE level_id = $1 ORDER BY revision",
-      [id],
-    );
+    const { rows } = await this.pool.query<RevisionRow>("SELECT revision, created_at, size, sha256 FROM revisions WHERE level_id = $1 ORDER BY revision", [id]);
     return rows.map((row) => ({ revision: row.revision, createdAt: row.created_at.toISOString(), size: row.size, sha256: row.sha256 }));
   }
 

@@ -35,7 +35,6 @@ CREATE TABLE IF NOT EXISTS revisions (
 );
 `;
 
-
 type RevisionRow = SqlRevisionRow<string>;
 
 export type SqliteSynchronous = "NORMAL" | "FULL";
@@ -75,17 +74,11 @@ export class SqliteLevelStore implements LevelStore {
     this.insertLevel = this.db.prepare(
       "INSERT INTO levels (id, kind, token_hash, parent_id, parent_revision, latest, created_at) VALUES (?, ?, ?, ?, ?, 1, ?)",
     );
-    this.insertRevision = this.db.prepare(
-      "INSERT INTO revisions (level_id, revision, body, sha256, size, created_at) VALUES (?, ?, ?, ?, ?, ?)",
-    );
+    this.insertRevision = this.db.prepare("INSERT INTO revisions (level_id, revision, body, sha256, size, created_at) VALUES (?, ?, ?, ?, ?, ?)");
     this.bumpLatest = this.db.prepare("UPDATE levels SET latest = latest + 1 WHERE id = ? RETURNING latest");
     this.selectLevel = this.db.prepare("SELECT id, kind, token_hash, parent_id, parent_revision, latest FROM levels WHERE id = ?");
-    this.selectRevision = this.db.prepare(
-      "SELECT revision, created_at, size, sha256, body FROM revisions WHERE level_id = ? AND revision = ?",
-    );
-    this.selectRevisions = this.db.prepare(
-      "SELECT revision, created_at, size, sha256 FROM revisions WHERE level_id = ? ORDER BY revision",
-    );
+    this.selectRevision = this.db.prepare("SELECT revision, created_at, size, sha256, body FROM revisions WHERE level_id = ? AND revision = ?");
+    this.selectRevisions = this.db.prepare("SELECT revision, created_at, size, sha256 FROM revisions WHERE level_id = ? ORDER BY revision");
 
     // IMMEDIATE takes the write lock at BEGIN, so two processes on one file cannot both read the same latest.
     this.create = this.db.transaction((level: NewLevel, createdAt: string) => {

@@ -30,22 +30,39 @@ describe("the ABI boundary", () => {
     for (const file of [...sources(join(root, "web", "src")), ...sources(join(root, "server", "src"))]) {
       const path = relative(root, file).split("\\").join("/");
       if (ALLOWED.some((dir) => path.startsWith(dir))) continue;
-      readFileSync(file, "utf8").split("\n").forEach((line, i) => {
-        if (/\.raw\(\)|\bRawExports\b|abi\.generated|\.ww_[a-z_]+\s*\(/.test(line)) offenders.push(`${path}:${i + 1}: ${line.trim()}`);
-      });
+      readFileSync(file, "utf8")
+        .split("\n")
+        .forEach((line, i) => {
+          if (/\.raw\(\)|\bRawExports\b|abi\.generated|\.ww_[a-z_]+\s*\(/.test(line)) offenders.push(`${path}:${i + 1}: ${line.trim()}`);
+        });
     }
     expect(offenders).toEqual([]);
   });
 
   it("the table names every export core.wasm has, and only those", async () => {
     const core = await loadCoreNode();
-    const names = Object.keys(core.raw()).filter((n) => n !== "memory").sort();
+    const names = Object.keys(core.raw())
+      .filter((n) => n !== "memory")
+      .sort();
     expect(names).toEqual(ABI.map((e) => e.name).sort());
   });
 
   it("the document's unit defaults and order limit are the core's", () => {
-    const { hardRadius, softRadius, height, stepHeight, maxSpeed, acceleration, deceleration, turnRate, turnRadius, arriveDistance, priority } = UnitDefDefaults;
-    expect(UNIT_DEFAULTS).toEqual({ hardRadius, softRadius, height, stepHeight, maxSpeed, acceleration, deceleration, turnRate, turnRadius, arriveDistance, priority });
+    const { hardRadius, softRadius, height, stepHeight, maxSpeed, acceleration, deceleration, turnRate, turnRadius, arriveDistance, priority } =
+      UnitDefDefaults;
+    expect(UNIT_DEFAULTS).toEqual({
+      hardRadius,
+      softRadius,
+      height,
+      stepHeight,
+      maxSpeed,
+      acceleration,
+      deceleration,
+      turnRate,
+      turnRadius,
+      arriveDistance,
+      priority,
+    });
     expect(MAX_ORDER_POINTS).toBe(Limits.maxOrderPoints);
   });
 });
@@ -59,7 +76,12 @@ describe("definitions cross as the core's structs", () => {
         format: "wrightwood-level",
         version: 1,
         name: "room",
-        vertices: [{ x: 0, y: 0 }, { x: 512, y: 0 }, { x: 512, y: 512 }, { x: 0, y: 512 }],
+        vertices: [
+          { x: 0, y: 0 },
+          { x: 512, y: 0 },
+          { x: 512, y: 512 },
+          { x: 0, y: 512 },
+        ],
         edges: [],
         sectors: [{ polygons: [{ outer: [0, 1, 2, 3], holes: [] }], floor: 0, ceiling: 128, light: 160, floorMaterial: "#404040", ceilingMaterial: "#202020" }],
         things: [],

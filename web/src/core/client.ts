@@ -37,11 +37,7 @@ export class CoreClient {
     };
   }
 
-  request<K extends RequestType>(
-    type: K,
-    payload: RequestMap[K]["request"],
-    transfer: Transferable[] = [],
-  ): Promise<RequestMap[K]["result"]> {
+  request<K extends RequestType>(type: K, payload: RequestMap[K]["request"], transfer: Transferable[] = []): Promise<RequestMap[K]["result"]> {
     const id = this.nextId++;
     this.remember(type, payload);
     return new Promise((resolve, reject) => {

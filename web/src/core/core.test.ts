@@ -12,9 +12,16 @@ function twoRooms(): LevelDocument {
     version: 1,
     name: "two rooms",
     vertices: [
-      { x: 0, y: 0 }, { x: 128, y: 0 }, { x: 128, y: 128 }, { x: 0, y: 128 },
-      { x: 256, y: 0 }, { x: 256, y: 128 },
-      { x: 176, y: 48 }, { x: 176, y: 80 }, { x: 208, y: 80 }, { x: 208, y: 48 },
+      { x: 0, y: 0 },
+      { x: 128, y: 0 },
+      { x: 128, y: 128 },
+      { x: 0, y: 128 },
+      { x: 256, y: 0 },
+      { x: 256, y: 128 },
+      { x: 176, y: 48 },
+      { x: 176, y: 80 },
+      { x: 208, y: 80 },
+      { x: 208, y: 48 },
     ],
     edges: [],
     sectors: [
@@ -55,7 +62,8 @@ describe("core wrapper", () => {
     const blob = packLevel(twoRooms());
     const fine = core.loadLevel(blob);
     const coarse = core.loadLevel(blob, { cellsPerEdge: 1 });
-    const f = fine.stats(), c = coarse.stats();
+    const f = fine.stats(),
+      c = coarse.stats();
     expect(c.gridWidth * c.gridHeight).toBeLessThan(f.gridWidth * f.gridHeight);
     for (let x = -8; x <= 264; x += 7) for (let y = -8; y <= 136; y += 7) expect(coarse.sectorAt(x + 0.5, y + 0.5)).toBe(fine.sectorAt(x + 0.5, y + 0.5));
     fine.destroy();

@@ -107,8 +107,7 @@ export class Core {
   /** Instantiates the core once from wasm bytes or a compiled module. */
   static async create(source: BufferSource | WebAssembly.Module): Promise<Core> {
     let core: Core | undefined;
-    const readString = (ptr: number, len: number) =>
-      decoder.decode(new Uint8Array(core!.exports.memory.buffer, ptr, len));
+    const readString = (ptr: number, len: number) => decoder.decode(new Uint8Array(core!.exports.memory.buffer, ptr, len));
     const imports = {
       env: {
         ww_host_log(ptr: number, len: number) {
@@ -122,9 +121,7 @@ export class Core {
       },
     };
     const instance =
-      source instanceof WebAssembly.Module
-        ? await WebAssembly.instantiate(source, imports)
-        : (await WebAssembly.instantiate(source, imports)).instance;
+      source instanceof WebAssembly.Module ? await WebAssembly.instantiate(source, imports) : (await WebAssembly.instantiate(source, imports)).instance;
     core = new Core(instance.exports as unknown as RawExports);
     return core;
   }
@@ -395,15 +392,7 @@ export class CoreLevel {
     new Int32Array(e.memory.buffer, sectorsPtr, patch.sectors.length).set(patch.sectors);
     new Uint32Array(e.memory.buffer, edgesPtr, patch.edges.length).set(patch.edges);
     new Int32Array(e.memory.buffer, verticesPtr, patch.vertices.length).set(patch.vertices);
-    const code = e.ww_level_patch(
-      this.handle,
-      sectorsPtr,
-      patch.sectors.length / 4,
-      edgesPtr,
-      patch.edges.length / 2,
-      verticesPtr,
-      patch.vertices.length / 3,
-    );
+    const code = e.ww_level_patch(this.handle, sectorsPtr, patch.sectors.length / 4, edgesPtr, patch.edges.length / 2, verticesPtr, patch.vertices.length / 3);
     if (code !== 0) throw new CoreLoadError(code, this.core.lastErrorMessage());
   }
 

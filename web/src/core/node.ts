@@ -18,9 +18,7 @@ export function findCoreWasm(): string {
     if (parent === dir) break;
     dir = parent;
   }
-  throw new Error(
-    `core.wasm not found (looked for ${WASM_RELATIVE} above ${fileURLToPath(import.meta.url)}); run "npm run build" first`,
-  );
+  throw new Error(`core.wasm not found (looked for ${WASM_RELATIVE} above ${fileURLToPath(import.meta.url)}); run "npm run build" first`);
 }
 
 let compiled: WebAssembly.Module | undefined;

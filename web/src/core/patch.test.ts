@@ -13,11 +13,12 @@ const WAD = "/usr/share/games/doom/freedoom2.wad";
 const CELLS_PER_EDGE = 3; // as the editor loads edits (app.ts EDIT_CELLS_PER_EDGE)
 
 function random(seed: number): () => number {
-  return () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+  return () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
 }
 
 function bounds(doc: LevelDocument) {
-  const xs = doc.vertices.map((v) => v.x), ys = doc.vertices.map((v) => v.y);
+  const xs = doc.vertices.map((v) => v.x),
+    ys = doc.vertices.map((v) => v.y);
   return { minX: Math.min(...xs), maxX: Math.max(...xs), minY: Math.min(...ys), maxY: Math.max(...ys) };
 }
 
@@ -32,13 +33,18 @@ function expectSameAnswers(patched: CoreLevel, fresh: CoreLevel, doc: LevelDocum
   expect(heapBytes, label).toBeLessThanOrEqual(freshBytes * 1.5 + 4096);
   const b = bounds(doc);
   for (let q = 0; q < 300; q++) {
-    let x = b.minX - 16 + next() * (b.maxX - b.minX + 32), y = b.minY - 16 + next() * (b.maxY - b.minY + 32);
-    if (q % 3 === 0) { x = Math.round(x); y = Math.round(y); } // integer points meet vertices and edges
+    let x = b.minX - 16 + next() * (b.maxX - b.minX + 32),
+      y = b.minY - 16 + next() * (b.maxY - b.minY + 32);
+    if (q % 3 === 0) {
+      x = Math.round(x);
+      y = Math.round(y);
+    } // integer points meet vertices and edges
     const sector = fresh.sectorAt(x, y);
     expect(patched.sectorAt(x, y), `${label}: sectorAt(${x}, ${y})`).toBe(sector);
     if (q % 6 === 0) expect(patched.nearestWall(x, y, -1), `${label}: nearestWall(${x}, ${y})`).toEqual(fresh.nearestWall(x, y, -1));
     if (q % 15 === 0) {
-      const dx = (next() - 0.5) * 300, dy = (next() - 0.5) * 300;
+      const dx = (next() - 0.5) * 300,
+        dy = (next() - 0.5) * 300;
       expect(patched.slide(x, y, dx, dy, 16), `${label}: slide`).toEqual(fresh.slide(x, y, dx, dy, 16));
       if (sector >= 0) {
         const start = { x, y, feet: doc.sectors[sector].floor, verticalSpeed: 0, sector, onGround: true };
@@ -74,14 +80,18 @@ describe.skipIf(!existsSync(WAD))("level patches on freedoom2 MAP12", () => {
     const packer = new LevelPacker();
     let level = core.loadLevel(packer.pack(doc).blob!, { cellsPerEdge: CELLS_PER_EDGE });
     const next = random(2026);
-    const patchMs: number[] = [], loadMs: number[] = [];
-    let patches = 0, rowPatches = 0, fullPacks = 0;
+    const patchMs: number[] = [],
+      loadMs: number[] = [];
+    let patches = 0,
+      rowPatches = 0,
+      fullPacks = 0;
     for (let step = 0; step < 60; step++) {
       const kind = step % 10;
       if (kind < 6) {
         // A drag: the same vertex (or selection) a few units further each step.
         const picked = near(doc, Math.floor(next() * doc.vertices.length), kind < 3 ? 1 : 96, kind < 3 ? 1 : 6);
-        const dx = Math.round((next() - 0.5) * 8), dy = Math.round((next() - 0.5) * 8);
+        const dx = Math.round((next() - 0.5) * 8),
+          dy = Math.round((next() - 0.5) * 8);
         const vertices = doc.vertices.slice();
         for (const v of picked) vertices[v] = { x: vertices[v].x + dx, y: vertices[v].y + dy };
         doc = { ...doc, vertices };
@@ -140,7 +150,11 @@ describe.skipIf(!existsSync(WAD))("level patches on freedoom2 MAP12", () => {
       const inUse = core.memoryInUse();
       const bad = (patch: { sectors?: number[]; edges?: number[]; vertices?: number[] }) => {
         try {
-          level.patch({ sectors: Int32Array.from(patch.sectors ?? []), edges: Uint32Array.from(patch.edges ?? []), vertices: Int32Array.from(patch.vertices ?? []) });
+          level.patch({
+            sectors: Int32Array.from(patch.sectors ?? []),
+            edges: Uint32Array.from(patch.edges ?? []),
+            vertices: Int32Array.from(patch.vertices ?? []),
+          });
         } catch (error) {
           expect(error).toBeInstanceOf(CoreLoadError);
           return error as CoreLoadError;

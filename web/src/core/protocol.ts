@@ -47,6 +47,4 @@ export interface CrashReport {
   time: string;
 }
 
-export type WorkerResponse =
-  | { id: number; result: unknown }
-  | { id: number; error: { message: string; code?: number }; crash?: CrashReport };
+export type WorkerResponse = { id: number; result: unknown } | { id: number; error: { message: string; code?: number }; crash?: CrashReport };

@@ -4,11 +4,33 @@
 // at the offsets generated from the C headers (abi.generated.ts). Nothing outside
 // web/src/core/ calls the raw exports; sim/simulation.ts drives the world through this.
 
-import { CounterField, GroupDefLayout, InfoField, Limits, Strides, UnitDefLayout, type FieldType, type GroupDefFields, type StructLayout, type UnitDefFields } from "./abi.generated";
+import {
+  CounterField,
+  GroupDefLayout,
+  InfoField,
+  Limits,
+  Strides,
+  UnitDefLayout,
+  type FieldType,
+  type GroupDefFields,
+  type StructLayout,
+  type UnitDefFields,
+} from "./abi.generated";
 import type { Core, CoreLevel } from "./core";
 
 export { CollisionField, StateField } from "./abi.generated";
-export { CollisionState, Cooperation, FormationShape, PatrolMode, RestoreError, UnitFlag, UnitState, Limits, UnitDefDefaults, GroupDefDefaults } from "./abi.generated";
+export {
+  CollisionState,
+  Cooperation,
+  FormationShape,
+  PatrolMode,
+  RestoreError,
+  UnitFlag,
+  UnitState,
+  Limits,
+  UnitDefDefaults,
+  GroupDefDefaults,
+} from "./abi.generated";
 export type { UnitDefFields, GroupDefFields } from "./abi.generated";
 
 /** Numbers per unit in `states()` (ww_world_get_states): x, y, heading, speed, state, sector, flags, handle (StateField). */

@@ -7,7 +7,17 @@ import { copySelection, cutSelection, duplicateSelection, paste } from "./ops/cl
 import { deleteSectors, deleteThings, deleteVertices, joinSectors, mergeSectors } from "./ops/delete";
 import { drawCircle, drawRectangle, drawSector, type SectorProperties } from "./ops/draw";
 import { moveEdges, moveSectors, moveThings, moveVertices } from "./ops/move";
-import { addThing, setEdgeFlag, setEdgeProperties, setLevelName, setSectorProperties, setThingProperties, type EdgePatch, type SectorPatch, type ThingPatch } from "./ops/properties";
+import {
+  addThing,
+  setEdgeFlag,
+  setEdgeProperties,
+  setLevelName,
+  setSectorProperties,
+  setThingProperties,
+  type EdgePatch,
+  type SectorPatch,
+  type ThingPatch,
+} from "./ops/properties";
 import { splitEdge, splitSectorByLine } from "./ops/split";
 import { mergeVertices, moveAndMerge } from "./ops/merge";
 import { flipSelection, rotateSelection, scaleSelection } from "./ops/transform";
@@ -20,17 +30,21 @@ const plural = (n: number, word: string) => `${n} ${word}${n === 1 ? "" : "s"}`;
 
 export const commands = {
   drawSector: (points: readonly Point[], properties?: Partial<SectorProperties>) => command("Draw sector", (d) => drawSector(d, points, properties)),
-  drawRectangle: (corner: Point, opposite: Point, properties?: Partial<SectorProperties>) => command("Draw rectangle", (d) => drawRectangle(d, corner, opposite, properties)),
+  drawRectangle: (corner: Point, opposite: Point, properties?: Partial<SectorProperties>) =>
+    command("Draw rectangle", (d) => drawRectangle(d, corner, opposite, properties)),
   drawCircle: (center: Point, radius: number, segments?: number, properties?: Partial<SectorProperties>) =>
     command("Draw circle", (d) => drawCircle(d, center, radius, segments, properties)),
   splitSectorByLine: (points: readonly Point[]) => command("Split sector", (d) => splitSectorByLine(d, points)),
   splitEdge: (a: number, b: number, point: Point) => command("Split edge", (d) => splitEdge(d, a, b, point)),
-  moveVertices: (vertices: readonly number[], dx: number, dy: number) => command(`Move ${plural(vertices.length, "vertex")}`, (d) => moveVertices(d, vertices, dx, dy)),
+  moveVertices: (vertices: readonly number[], dx: number, dy: number) =>
+    command(`Move ${plural(vertices.length, "vertex")}`, (d) => moveVertices(d, vertices, dx, dy)),
   /** A move that merges every moved vertex landing on another vertex into it (a drag dropped on a vertex). */
-  moveAndMerge: (vertices: readonly number[], dx: number, dy: number) => command(`Move ${plural(vertices.length, "vertex")}`, (d) => moveAndMerge(d, vertices, dx, dy)),
+  moveAndMerge: (vertices: readonly number[], dx: number, dy: number) =>
+    command(`Move ${plural(vertices.length, "vertex")}`, (d) => moveAndMerge(d, vertices, dx, dy)),
   mergeVertices: (merges: ReadonlyMap<number, number>) => command("Merge vertices", (d) => mergeVertices(d, merges)),
   moveEdges: (edges: readonly EdgePair[], dx: number, dy: number) => command(`Move ${plural(edges.length, "edge")}`, (d) => moveEdges(d, edges, dx, dy)),
-  moveSectors: (sectors: readonly number[], dx: number, dy: number) => command(`Move ${plural(sectors.length, "sector")}`, (d) => moveSectors(d, sectors, dx, dy)),
+  moveSectors: (sectors: readonly number[], dx: number, dy: number) =>
+    command(`Move ${plural(sectors.length, "sector")}`, (d) => moveSectors(d, sectors, dx, dy)),
   moveThings: (things: readonly number[], dx: number, dy: number) => command(`Move ${plural(things.length, "thing")}`, (d) => moveThings(d, things, dx, dy)),
   deleteSectors: (sectors: readonly number[]) => command(`Delete ${plural(sectors.length, "sector")}`, (d) => deleteSectors(d, sectors)),
   deleteVertices: (vertices: readonly number[]) => command(`Delete ${plural(vertices.length, "vertex")}`, (d) => deleteVertices(d, vertices)),
@@ -39,11 +53,15 @@ export const commands = {
   joinSectors: (sectors: readonly number[]) => command("Join sectors", (d) => joinSectors(d, sectors)),
   flip: (selection: Selection, direction: "horizontal" | "vertical") => command(`Flip ${direction}ly`, (d) => flipSelection(d, selection, direction)),
   rotate: (selection: Selection, degrees: number) => command(`Rotate ${degrees}°`, (d) => rotateSelection(d, selection, degrees)),
-  scale: (selection: Selection, sx: number, sy = sx) => command(sx === sy ? `Scale ×${sx}` : `Scale ×${sx} × ${sy}`, (d) => scaleSelection(d, selection, sx, sy)),
-  setSectorProperties: (sectors: readonly number[], patch: SectorPatch) => command(`Edit ${plural(sectors.length, "sector")}`, (d) => setSectorProperties(d, sectors, patch)),
-  setEdgeProperties: (edges: readonly EdgePair[], patch: EdgePatch) => command(`Edit ${plural(edges.length, "edge")}`, (d) => setEdgeProperties(d, edges, patch)),
+  scale: (selection: Selection, sx: number, sy = sx) =>
+    command(sx === sy ? `Scale ×${sx}` : `Scale ×${sx} × ${sy}`, (d) => scaleSelection(d, selection, sx, sy)),
+  setSectorProperties: (sectors: readonly number[], patch: SectorPatch) =>
+    command(`Edit ${plural(sectors.length, "sector")}`, (d) => setSectorProperties(d, sectors, patch)),
+  setEdgeProperties: (edges: readonly EdgePair[], patch: EdgePatch) =>
+    command(`Edit ${plural(edges.length, "edge")}`, (d) => setEdgeProperties(d, edges, patch)),
   setEdgeFlag: (edges: readonly EdgePair[], flag: number, on: boolean) => command(`${on ? "Set" : "Clear"} edge flag`, (d) => setEdgeFlag(d, edges, flag, on)),
-  setThingProperties: (things: readonly number[], patch: ThingPatch) => command(`Edit ${plural(things.length, "thing")}`, (d) => setThingProperties(d, things, patch)),
+  setThingProperties: (things: readonly number[], patch: ThingPatch) =>
+    command(`Edit ${plural(things.length, "thing")}`, (d) => setThingProperties(d, things, patch)),
   addThing: (thing: Thing) => command("Add thing", (d) => addThing(d, thing)),
   setLevelName: (name: string) => command("Rename level", (d) => setLevelName(d, name)),
   paste: (text: string, at: Point) => command("Paste", (d) => paste(d, text, at)),

@@ -3,16 +3,7 @@
 // that uses them, loop-edge lookup, and compaction (dropping orphaned vertices
 // and edge records, reindexing).
 
-import {
-  edgeKey,
-  pointOnSegment,
-  type Edge,
-  type LevelDocument,
-  type Loop,
-  type Polygon,
-  type Sector,
-  type Vertex,
-} from "../level";
+import { edgeKey, pointOnSegment, type Edge, type LevelDocument, type Loop, type Polygon, type Sector, type Vertex } from "../level";
 import { Refusal } from "./result";
 
 export interface Point {
@@ -108,7 +99,8 @@ export function splitEdgeAt(work: LevelDocument, a: number, b: number, v: number
     mapSectorLoops(sector, (loop) => {
       const n = loop.length;
       for (let k = 0; k < n; k++) {
-        const p = loop[k], q = loop[(k + 1) % n];
+        const p = loop[k],
+          q = loop[(k + 1) % n];
         if ((p === a && q === b) || (p === b && q === a)) {
           const next = loop.slice();
           next.splice(k + 1, 0, v);
@@ -140,7 +132,8 @@ export function vertexFor(work: LevelDocument, p: Point): number {
   for (const ref of allLoopEdges(work)) {
     const key = edgeKey(ref.from, ref.to);
     if (seen.has(key)) continue;
-    const a = work.vertices[ref.from], b = work.vertices[ref.to];
+    const a = work.vertices[ref.from],
+      b = work.vertices[ref.to];
     if (pointOnSegment(a.x, a.y, b.x, b.y, p.x, p.y)) {
       seen.add(key);
       splitEdgeAt(work, ref.from, ref.to, v);
@@ -155,7 +148,8 @@ export function vertexFor(work: LevelDocument, p: Point): number {
  * vertices). Returns the intermediate vertices only.
  */
 export function verticesAlong(work: LevelDocument, u: number, v: number, used = usedVertices(work)): number[] {
-  const a = work.vertices[u], b = work.vertices[v];
+  const a = work.vertices[u],
+    b = work.vertices[v];
   const found: { index: number; t: number }[] = [];
   work.vertices.forEach((p, index) => {
     if (!used[index] || index === u || index === v) return;

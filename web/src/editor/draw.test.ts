@@ -22,21 +22,44 @@ describe("drawSector", () => {
   });
 
   it("accepts a concave outline and ignores a closing repeat of the first point", () => {
-    const points = [{ x: 0, y: 0 }, { x: 200, y: 0 }, { x: 200, y: 200 }, { x: 100, y: 50 }, { x: 0, y: 200 }, { x: 0, y: 0 }];
+    const points = [
+      { x: 0, y: 0 },
+      { x: 200, y: 0 },
+      { x: 200, y: 200 },
+      { x: 100, y: 50 },
+      { x: 0, y: 200 },
+      { x: 0, y: 0 },
+    ];
     const doc = expectOk(drawSector(emptyDoc(), points));
     expect(doc.vertices).toHaveLength(5);
     expect(blockingProblems(doc)).toEqual([]);
   });
 
   it("refuses a self-intersecting drawing", () => {
-    const result = drawSector(emptyDoc(), [{ x: 0, y: 0 }, { x: 100, y: 100 }, { x: 100, y: 0 }, { x: 0, y: 100 }]);
+    const result = drawSector(emptyDoc(), [
+      { x: 0, y: 0 },
+      { x: 100, y: 100 },
+      { x: 100, y: 0 },
+      { x: 0, y: 100 },
+    ]);
     expect(result.ok).toBe(false);
     if (!result.ok) expect(result.message).toMatch(/crosses itself/);
   });
 
   it("refuses fewer than 3 points and collinear points", () => {
-    expect(drawSector(emptyDoc(), [{ x: 0, y: 0 }, { x: 10, y: 0 }]).ok).toBe(false);
-    expect(drawSector(emptyDoc(), [{ x: 0, y: 0 }, { x: 10, y: 0 }, { x: 20, y: 0 }]).ok).toBe(false);
+    expect(
+      drawSector(emptyDoc(), [
+        { x: 0, y: 0 },
+        { x: 10, y: 0 },
+      ]).ok,
+    ).toBe(false);
+    expect(
+      drawSector(emptyDoc(), [
+        { x: 0, y: 0 },
+        { x: 10, y: 0 },
+        { x: 20, y: 0 },
+      ]).ok,
+    ).toBe(false);
   });
 
   it("two rooms sharing a wall get a portal, both directions", () => {
@@ -127,7 +150,12 @@ describe("drawSector", () => {
 
 describe("splitSectorByLine", () => {
   it("splits a room in two along a line from wall to wall", () => {
-    const doc = expectOk(splitSectorByLine(room(), [{ x: 128, y: 0 }, { x: 128, y: 256 }]));
+    const doc = expectOk(
+      splitSectorByLine(room(), [
+        { x: 128, y: 0 },
+        { x: 128, y: 256 },
+      ]),
+    );
     expect(doc.sectors).toHaveLength(2);
     expect(doc.vertices).toHaveLength(6);
     expect(portalCount(doc, 0, 1)).toBe(1);
@@ -135,7 +163,12 @@ describe("splitSectorByLine", () => {
   });
 
   it("splits through existing vertices (corner to corner)", () => {
-    const doc = expectOk(splitSectorByLine(room(), [{ x: 0, y: 0 }, { x: 256, y: 256 }]));
+    const doc = expectOk(
+      splitSectorByLine(room(), [
+        { x: 0, y: 0 },
+        { x: 256, y: 256 },
+      ]),
+    );
     expect(doc.sectors).toHaveLength(2);
     expect(doc.vertices).toHaveLength(4);
     expect(portalPairs(doc)).toEqual(["0-1"]);
@@ -143,17 +176,36 @@ describe("splitSectorByLine", () => {
   });
 
   it("splits through a vertex in the middle of the line (an L-shaped room's inner corner)", () => {
-    const l = [{ x: 0, y: 0 }, { x: 256, y: 0 }, { x: 256, y: 128 }, { x: 128, y: 128 }, { x: 128, y: 256 }, { x: 0, y: 256 }];
+    const l = [
+      { x: 0, y: 0 },
+      { x: 256, y: 0 },
+      { x: 256, y: 128 },
+      { x: 128, y: 128 },
+      { x: 128, y: 256 },
+      { x: 0, y: 256 },
+    ];
     let doc = expectOk(drawSector(emptyDoc(), l));
     // From the west wall through the inner corner (128,128) to the east wall.
-    doc = expectOk(splitSectorByLine(doc, [{ x: 0, y: 128 }, { x: 256, y: 128 }]));
+    doc = expectOk(
+      splitSectorByLine(doc, [
+        { x: 0, y: 128 },
+        { x: 256, y: 128 },
+      ]),
+    );
     expect(doc.sectors).toHaveLength(2);
     expect(portalCount(doc, 0, 1)).toBe(1);
     expect(blockingProblems(doc)).toEqual([]);
   });
 
   it("a line whose collinear middle point and extra clicks are on one straight line", () => {
-    const doc = expectOk(splitSectorByLine(room(), [{ x: 0, y: 128 }, { x: 64, y: 128 }, { x: 128, y: 128 }, { x: 256, y: 128 }]));
+    const doc = expectOk(
+      splitSectorByLine(room(), [
+        { x: 0, y: 128 },
+        { x: 64, y: 128 },
+        { x: 128, y: 128 },
+        { x: 256, y: 128 },
+      ]),
+    );
     expect(doc.sectors).toHaveLength(2);
     expect(portalCount(doc, 0, 1)).toBe(3);
     expect(blockingProblems(doc)).toEqual([]);
@@ -161,7 +213,13 @@ describe("splitSectorByLine", () => {
 
   it("a line that runs along an existing wall first, then across", () => {
     // From (0,0) along the south wall to (128,0), then north across the room.
-    const doc = expectOk(splitSectorByLine(room(), [{ x: 0, y: 0 }, { x: 128, y: 0 }, { x: 128, y: 256 }]));
+    const doc = expectOk(
+      splitSectorByLine(room(), [
+        { x: 0, y: 0 },
+        { x: 128, y: 0 },
+        { x: 128, y: 256 },
+      ]),
+    );
     expect(doc.sectors).toHaveLength(2);
     expect(portalCount(doc, 0, 1)).toBe(1);
     expect(blockingProblems(doc)).toEqual([]);
@@ -169,7 +227,12 @@ describe("splitSectorByLine", () => {
 
   it("a line across two rooms splits both", () => {
     let doc = expectOk(drawSector(room(), rect(256, 0, 512, 256)));
-    doc = expectOk(splitSectorByLine(doc, [{ x: 0, y: 128 }, { x: 512, y: 128 }]));
+    doc = expectOk(
+      splitSectorByLine(doc, [
+        { x: 0, y: 128 },
+        { x: 512, y: 128 },
+      ]),
+    );
     expect(doc.sectors).toHaveLength(4);
     expect(blockingProblems(doc)).toEqual([]);
   });
@@ -177,8 +240,18 @@ describe("splitSectorByLine", () => {
   it("a line across a room with a pillar, through the pillar, splits it in two", () => {
     let doc = expectOk(drawSector(room(), rect(96, 96, 160, 160)));
     doc = { ...doc, sectors: [doc.sectors[0]] };
-    expect(splitSectorByLine(doc, [{ x: 0, y: 128 }, { x: 96, y: 128 }]).ok).toBe(false); // wall to pillar alone does not split
-    doc = expectOk(splitSectorByLine(doc, [{ x: 0, y: 128 }, { x: 256, y: 128 }]));
+    expect(
+      splitSectorByLine(doc, [
+        { x: 0, y: 128 },
+        { x: 96, y: 128 },
+      ]).ok,
+    ).toBe(false); // wall to pillar alone does not split
+    doc = expectOk(
+      splitSectorByLine(doc, [
+        { x: 0, y: 128 },
+        { x: 256, y: 128 },
+      ]),
+    );
     expect(doc.sectors).toHaveLength(2);
     expect(doc.sectors.every((s) => s.polygons[0].holes.length === 0)).toBe(true);
     expect(portalCount(doc, 0, 1)).toBe(2);
@@ -186,12 +259,20 @@ describe("splitSectorByLine", () => {
   });
 
   it("refuses a line that ends inside the sector", () => {
-    const result = splitSectorByLine(room(), [{ x: 0, y: 128 }, { x: 128, y: 128 }]);
+    const result = splitSectorByLine(room(), [
+      { x: 0, y: 128 },
+      { x: 128, y: 128 },
+    ]);
     expect(result.ok).toBe(false);
   });
 
   it("refuses a line that leaves the sector", () => {
-    expect(splitSectorByLine(room(), [{ x: 128, y: 0 }, { x: 128, y: -100 }]).ok).toBe(false);
+    expect(
+      splitSectorByLine(room(), [
+        { x: 128, y: 0 },
+        { x: 128, y: -100 },
+      ]).ok,
+    ).toBe(false);
   });
 });
 
@@ -219,7 +300,13 @@ describe("drawSector, more nasty cases", () => {
     // Both rooms have their south walls on y = 0; they touch at (256, 0) only... and share x = 256 up to 128.
     const doc = expectOk(drawSector(room(), rect(256, 0, 384, 128)));
     expect(portalCount(doc, 0, 1)).toBe(1);
-    const far = expectOk(drawSector(room(), [{ x: 256, y: 0 }, { x: 400, y: 0 }, { x: 400, y: -100 }]));
+    const far = expectOk(
+      drawSector(room(), [
+        { x: 256, y: 0 },
+        { x: 400, y: 0 },
+        { x: 400, y: -100 },
+      ]),
+    );
     expect(portalPairs(far)).toEqual([]);
     expect(blockingProblems(far)).toEqual([]);
   });
@@ -243,13 +330,25 @@ describe("drawSector, more nasty cases", () => {
   });
 
   it("an inner sector touching the room wall at one corner only", () => {
-    const doc = expectOk(drawSector(room(), [{ x: 0, y: 128 }, { x: 64, y: 96 }, { x: 64, y: 160 }]));
+    const doc = expectOk(
+      drawSector(room(), [
+        { x: 0, y: 128 },
+        { x: 64, y: 96 },
+        { x: 64, y: 160 },
+      ]),
+    );
     expect(doc.sectors).toHaveLength(2);
     expect(blockingProblems(doc)).toEqual([]);
   });
 
   it("a drawing whose edges cross an existing wall gets vertices there and splits per sector (more in drawOverlap.test.ts)", () => {
-    const doc = expectOk(drawSector(room(), [{ x: 200, y: 100 }, { x: 300, y: 100 }, { x: 300, y: 200 }]));
+    const doc = expectOk(
+      drawSector(room(), [
+        { x: 200, y: 100 },
+        { x: 300, y: 100 },
+        { x: 300, y: 200 },
+      ]),
+    );
     expect(doc.vertices.some((v) => v.x === 256 && v.y === 100)).toBe(true);
     expect(doc.vertices.some((v) => v.x === 256 && v.y === 156)).toBe(true);
     expect(doc.sectors).toHaveLength(3);

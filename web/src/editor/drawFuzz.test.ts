@@ -13,10 +13,11 @@ import { blockingProblems, emptyDoc, rect } from "./testing";
 
 function lcg(seed: number): () => number {
   let state = seed >>> 0;
-  return () => ((state = (Math.imul(state, 1664525) + 1013904223) >>> 0) / 2 ** 32);
+  return () => (state = (Math.imul(state, 1664525) + 1013904223) >>> 0) / 2 ** 32;
 }
 
-const STEP = 32, CELLS = 12;
+const STEP = 32,
+  CELLS = 12;
 
 function sectorsAt(doc: LevelDocument, x: number, y: number): number[] {
   return doc.sectors.flatMap((sector, s) => (sector.polygons.some((polygon) => pointInPolygon(x, y, doc.vertices, polygon) === "inside") ? [s] : []));
@@ -29,8 +30,10 @@ describe("drawing random rectangles over each other", () => {
       const store = new EditorStore(emptyDoc());
       let applied = 0;
       for (let round = 0; round < 8; round++) {
-        const x0 = Math.floor(random() * (CELLS - 1)), y0 = Math.floor(random() * (CELLS - 1));
-        const x1 = x0 + 1 + Math.floor(random() * (CELLS - x0 - 1)), y1 = y0 + 1 + Math.floor(random() * (CELLS - y0 - 1));
+        const x0 = Math.floor(random() * (CELLS - 1)),
+          y0 = Math.floor(random() * (CELLS - 1));
+        const x1 = x0 + 1 + Math.floor(random() * (CELLS - x0 - 1)),
+          y1 = y0 + 1 + Math.floor(random() * (CELLS - y0 - 1));
         const before = store.doc;
         const result = store.run(commands.drawSector(rect(x0 * STEP, y0 * STEP, x1 * STEP, y1 * STEP)));
         if (!result.ok) {
@@ -43,8 +46,10 @@ describe("drawing random rectangles over each other", () => {
         const reached = reachableVoid(before, x0, y0, x1, y1);
         for (let i = 0; i < CELLS; i++) {
           for (let j = 0; j < CELLS; j++) {
-            const x = i * STEP + STEP / 2, y = j * STEP + STEP / 2;
-            const old = sectorsAt(before, x, y), now = sectorsAt(doc, x, y);
+            const x = i * STEP + STEP / 2,
+              y = j * STEP + STEP / 2;
+            const old = sectorsAt(before, x, y),
+              now = sectorsAt(doc, x, y);
             const inRect = i >= x0 && i < x1 && j >= y0 && j < y1;
             expect(now.length).toBeLessThanOrEqual(1);
             expect(now.length === 1).toBe(old.length === 1 || (inRect && reached.has(i * CELLS + j)));
@@ -71,7 +76,13 @@ function reachableVoid(doc: LevelDocument, x0: number, y0: number, x1: number, y
     const [i, j] = queue.pop()!;
     if (reached.has(i * CELLS + j)) continue;
     reached.add(i * CELLS + j);
-    for (const [a, b] of [[i + 1, j], [i - 1, j], [i, j + 1], [i, j - 1]]) if (a >= x0 && a < x1 && b >= y0 && b < y1 && isVoid(a, b)) queue.push([a, b]);
+    for (const [a, b] of [
+      [i + 1, j],
+      [i - 1, j],
+      [i, j + 1],
+      [i, j - 1],
+    ])
+      if (a >= x0 && a < x1 && b >= y0 && b < y1 && isVoid(a, b)) queue.push([a, b]);
   }
   return reached;
 }

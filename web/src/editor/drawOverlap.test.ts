@@ -91,7 +91,14 @@ describe("drawing around existing sectors", () => {
   });
 
   it("a loop that touches the room at one corner: the island touches the new sector's outline there", () => {
-    const doc = expectOk(drawSector(room(), [{ x: 0, y: 0 }, { x: 400, y: -100 }, { x: 400, y: 400 }, { x: -100, y: 400 }]));
+    const doc = expectOk(
+      drawSector(room(), [
+        { x: 0, y: 0 },
+        { x: 400, y: -100 },
+        { x: 400, y: 400 },
+        { x: -100, y: 400 },
+      ]),
+    );
     expect(doc.sectors).toHaveLength(2);
     expect(doc.sectors[1].polygons[0].holes).toHaveLength(1);
     expect(portalCount(doc, 1, 0)).toBe(4);
@@ -107,7 +114,9 @@ describe("drawing across existing sectors", () => {
     expect(store.run(commands.drawSector(rect(128, 128, 384, 384))).ok).toBe(true);
     const doc = store.doc;
     expect(doc.sectors).toHaveLength(3);
-    const [inside] = sectorsAt(doc, 192, 192), [outside] = sectorsAt(doc, 300, 300), [rest] = sectorsAt(doc, 64, 64);
+    const [inside] = sectorsAt(doc, 192, 192),
+      [outside] = sectorsAt(doc, 300, 300),
+      [rest] = sectorsAt(doc, 64, 64);
     expect(rest).toBe(0);
     expect(doc.sectors[inside]).toMatchObject({ floor: 24, light: 100 });
     expect(doc.sectors[outside]).toMatchObject({ floor: 0 });
@@ -126,7 +135,9 @@ describe("drawing across existing sectors", () => {
     expect(doc.sectors).toHaveLength(5);
     expect(sectorsAt(doc, 25, 50)).toEqual([0]);
     expect(sectorsAt(doc, 275, 50)).toEqual([1]);
-    const [gap] = sectorsAt(doc, 150, 50), [left] = sectorsAt(doc, 75, 50), [right] = sectorsAt(doc, 225, 50);
+    const [gap] = sectorsAt(doc, 150, 50),
+      [left] = sectorsAt(doc, 75, 50),
+      [right] = sectorsAt(doc, 225, 50);
     expect(new Set([gap, left, right, 0, 1]).size).toBe(5);
     expect(portalCount(doc, gap, left)).toBe(1);
     expect(portalCount(doc, gap, right)).toBe(1);
@@ -158,7 +169,13 @@ describe("drawing across existing sectors", () => {
   });
 
   it("crossings between whole map units are rounded to the nearest unit, and validated", () => {
-    const doc = expectOk(drawSector(room(), [{ x: 200, y: 100 }, { x: 300, y: 101 }, { x: 300, y: 200 }]));
+    const doc = expectOk(
+      drawSector(room(), [
+        { x: 200, y: 100 },
+        { x: 300, y: 101 },
+        { x: 300, y: 200 },
+      ]),
+    );
     // (200,100)–(300,101) meets x = 256 at y = 100.56: a vertex at (256, 101) splits the wall.
     expect(doc.vertices.some((v) => v.x === 256 && v.y === 101)).toBe(true);
     expect(doc.sectors).toHaveLength(3);
@@ -166,9 +183,21 @@ describe("drawing across existing sectors", () => {
   });
 
   it("a split line across a slanted wall is rounded the same way", () => {
-    const diamond = expectOk(drawSector(emptyDoc(), [{ x: 0, y: -100 }, { x: 50, y: 0 }, { x: 0, y: 100 }, { x: -50, y: 0 }]));
+    const diamond = expectOk(
+      drawSector(emptyDoc(), [
+        { x: 0, y: -100 },
+        { x: 50, y: 0 },
+        { x: 0, y: 100 },
+        { x: -50, y: 0 },
+      ]),
+    );
     // The line meets the wall 2x + y = 100 at (16.67, 66.67): the wall bends through (17, 67).
-    const doc = expectOk(splitSectorByLine(diamond, [{ x: 0, y: -100 }, { x: 30, y: 200 }]));
+    const doc = expectOk(
+      splitSectorByLine(diamond, [
+        { x: 0, y: -100 },
+        { x: 30, y: 200 },
+      ]),
+    );
     expect(doc.vertices.some((v) => v.x === 17 && v.y === 67)).toBe(true);
     expect(doc.sectors).toHaveLength(2);
     expect(blockingProblems(doc)).toEqual([]);

@@ -111,10 +111,17 @@ export class EdgeIndex {
     // Grid over the edges' extent, cells about an average edge long (at most ~2 cells per edge);
     // polygon boxes go in a second grid with the same cells.
     const vs = doc.vertices;
-    const ax = new Float64Array(count), ay = new Float64Array(count), bx = new Float64Array(count), by = new Float64Array(count);
+    const ax = new Float64Array(count),
+      ay = new Float64Array(count),
+      bx = new Float64Array(count),
+      by = new Float64Array(count);
     for (let e = 0; e < count; e++) {
-      const p = vs[from[e]], q = vs[to[e]];
-      ax[e] = p.x; ay[e] = p.y; bx[e] = q.x; by[e] = q.y;
+      const p = vs[from[e]],
+        q = vs[to[e]];
+      ax[e] = p.x;
+      ay[e] = p.y;
+      bx[e] = q.x;
+      by[e] = q.y;
     }
     const layout = GridLayout.forSegments(ax, ay, bx, by, count, 1, 2048);
     this.cell = layout.cellSize;
@@ -151,7 +158,10 @@ export class EdgeIndex {
 
 /** A loop's bounding box as [minX, minY, maxX, maxY]. */
 export function loopBox(doc: LevelDocument, loop: readonly number[]): [number, number, number, number] {
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+  let minX = Infinity,
+    minY = Infinity,
+    maxX = -Infinity,
+    maxY = -Infinity;
   for (const v of loop) {
     const p = doc.vertices[v];
     if (p.x < minX) minX = p.x;
@@ -169,7 +179,8 @@ function positionKey(x: number, y: number): number {
 /** Indices of the vertices whose objects differ between two documents with the same vertex count. */
 export function movedVertices(before: LevelDocument, after: LevelDocument): number[] {
   const moved: number[] = [];
-  const a = before.vertices, b = after.vertices;
+  const a = before.vertices,
+    b = after.vertices;
   for (let v = 0; v < b.length; v++) if (a[v] !== b[v] && (a[v].x !== b[v].x || a[v].y !== b[v].y)) moved.push(v);
   return moved;
 }

@@ -73,18 +73,18 @@ export class Editor {
     if (event.ctrl) {
       if (key === "z") return event.shift ? this.store.redo() || true : this.store.undo() || true;
       if (key === "y") return this.store.redo() || true;
-      if (key === "c") return this.copy(), true;
-      if (key === "x") return this.report(this.store.run(commands.cut(this.store.selection, (text) => (this.clipboard = text)))), true;
-      if (key === "d") return this.report(this.store.run(commands.duplicate(this.store.selection, this.snap.grid, this.snap.grid))), true;
+      if (key === "c") return (this.copy(), true);
+      if (key === "x") return (this.report(this.store.run(commands.cut(this.store.selection, (text) => (this.clipboard = text)))), true);
+      if (key === "d") return (this.report(this.store.run(commands.duplicate(this.store.selection, this.snap.grid, this.snap.grid))), true);
       return false;
     }
-    if (MODE_KEYS[key]) return this.setMode(MODE_KEYS[key]), true;
-    if (key === "[" || key === "]") return (this.snap.grid = stepGrid(this.snap.grid, key === "]" ? 1 : -1)), true;
-    if (key === "g") return (this.snap.snapToGeometry = !this.snap.snapToGeometry), true;
-    if (key === "Delete" || key === "Backspace") return this.deleteSelection(), true;
-    if (key === "h") return this.report(this.store.run(commands.flip(this.store.selection, event.shift ? "vertical" : "horizontal"))), true;
-    if (key === "r") return this.report(this.store.run(commands.rotate(this.store.selection, event.shift ? -90 : 90))), true;
-    if (key === "m") return this.report(this.store.run(commands.mergeSectors(this.store.selection.sectors))), true;
+    if (MODE_KEYS[key]) return (this.setMode(MODE_KEYS[key]), true);
+    if (key === "[" || key === "]") return ((this.snap.grid = stepGrid(this.snap.grid, key === "]" ? 1 : -1)), true);
+    if (key === "g") return ((this.snap.snapToGeometry = !this.snap.snapToGeometry), true);
+    if (key === "Delete" || key === "Backspace") return (this.deleteSelection(), true);
+    if (key === "h") return (this.report(this.store.run(commands.flip(this.store.selection, event.shift ? "vertical" : "horizontal"))), true);
+    if (key === "r") return (this.report(this.store.run(commands.rotate(this.store.selection, event.shift ? -90 : 90))), true);
+    if (key === "m") return (this.report(this.store.run(commands.mergeSectors(this.store.selection.sectors))), true);
     return false;
   }
 
@@ -101,14 +101,21 @@ export class Editor {
   deleteSelection(): RunResult {
     const s = this.store.selection;
     switch (this.modeValue) {
-      case "vertices": return this.report(this.store.run(commands.deleteVertices(s.vertices)));
-      case "things": return this.report(this.store.run(commands.deleteThings(s.things)));
+      case "vertices":
+        return this.report(this.store.run(commands.deleteVertices(s.vertices)));
+      case "things":
+        return this.report(this.store.run(commands.deleteThings(s.things)));
       case "edges": {
         const sides = portalSides(this.store.doc, s.edges);
-        if (!sides.length) return this.report({ ok: false, message: "Only portals (edges between two sectors) can be deleted, which merges the sectors; delete walls by deleting their sector or vertices." });
+        if (!sides.length)
+          return this.report({
+            ok: false,
+            message: "Only portals (edges between two sectors) can be deleted, which merges the sectors; delete walls by deleting their sector or vertices.",
+          });
         return this.report(this.store.run(commands.mergeSectors(sides)));
       }
-      default: return this.report(this.store.run(commands.deleteSectors(s.sectors)));
+      default:
+        return this.report(this.store.run(commands.deleteSectors(s.sectors)));
     }
   }
 
@@ -126,7 +133,10 @@ function portalSides(doc: LevelDocument, edges: readonly (readonly [number, numb
     ref.loop.forEach((v, k) => {
       const w = ref.loop[(k + 1) % ref.loop.length];
       const other = neighbor[ref.firstEdge + k];
-      if (other >= 0 && edges.some(([a, b]) => (a === v && b === w) || (a === w && b === v))) { sectors.add(ref.sector); sectors.add(other); }
+      if (other >= 0 && edges.some(([a, b]) => (a === v && b === w) || (a === w && b === v))) {
+        sectors.add(ref.sector);
+        sectors.add(other);
+      }
     });
   }
   return [...sectors];

@@ -45,12 +45,16 @@ export function traceFaces(vertices: readonly Vertex[], halfEdges: readonly Half
 
 function nextHalfEdge(vertices: readonly Vertex[], halfEdges: readonly HalfEdge[], outgoing: Map<number, number[]>, e: number): number {
   const [u, v] = halfEdges[e];
-  const pv = vertices[v], pu = vertices[u];
-  const dx = pu.x - pv.x, dy = pu.y - pv.y;
-  let best = -1, bestAngle = Infinity;
+  const pv = vertices[v],
+    pu = vertices[u];
+  const dx = pu.x - pv.x,
+    dy = pu.y - pv.y;
+  let best = -1,
+    bestAngle = Infinity;
   for (const candidate of outgoing.get(v) ?? []) {
     const w = vertices[halfEdges[candidate][1]];
-    const wx = w.x - pv.x, wy = w.y - pv.y;
+    const wx = w.x - pv.x,
+      wy = w.y - pv.y;
     // Clockwise angle from d to w, in (0, 2π]: going straight back comes last.
     let angle = Math.atan2(wx * dy - wy * dx, wx * dx + wy * dy);
     if (angle <= 0) angle += 2 * Math.PI;
@@ -92,7 +96,9 @@ export function assemblePolygons(vertices: readonly Vertex[], loops: readonly Lo
   for (const loop of loops) {
     const area = loopArea2(vertices, loop);
     if (loop.length < 3 || area === 0) {
-      throw new Refusal(`The edges around vertex ${loop[0]} enclose no area (a line that ends inside a sector or doubles back); every line must run from boundary to boundary.`);
+      throw new Refusal(
+        `The edges around vertex ${loop[0]} enclose no area (a line that ends inside a sector or doubles back); every line must run from boundary to boundary.`,
+      );
     }
     if (area > 0) outers.push({ loop, area, holes: [] });
     else holes.push(loop);
@@ -117,8 +123,12 @@ export function assemblePolygons(vertices: readonly Vertex[], loops: readonly Lo
 export function loopInside(vertices: readonly Vertex[], inner: Loop, outer: Loop): boolean {
   const n = inner.length;
   for (let k = 0; k < n; k++) {
-    const p = vertices[inner[k]], q = vertices[inner[(k + 1) % n]];
-    for (const [x, y] of [[p.x, p.y], [(p.x + q.x) / 2, (p.y + q.y) / 2]]) {
+    const p = vertices[inner[k]],
+      q = vertices[inner[(k + 1) % n]];
+    for (const [x, y] of [
+      [p.x, p.y],
+      [(p.x + q.x) / 2, (p.y + q.y) / 2],
+    ]) {
       const place = pointInLoop(x, y, vertices, outer);
       if (place !== "boundary") return place === "inside";
     }

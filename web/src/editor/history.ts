@@ -30,7 +30,8 @@ export interface HistoryEntry {
 export function diffDocuments(before: LevelDocument, after: LevelDocument): DocPatch {
   const patch: DocPatch = { arrays: {} };
   for (const field of ARRAY_FIELDS) {
-    const p = before[field] as unknown[], q = after[field] as unknown[];
+    const p = before[field] as unknown[],
+      q = after[field] as unknown[];
     if (p === q) continue;
     let start = 0;
     while (start < p.length && start < q.length && p[start] === q[start]) start++;
@@ -41,7 +42,8 @@ export function diffDocuments(before: LevelDocument, after: LevelDocument): DocP
   }
   for (const key of new Set([...Object.keys(before), ...Object.keys(after)])) {
     if ((ARRAY_FIELDS as readonly string[]).includes(key)) continue;
-    const p = (before as unknown as Record<string, unknown>)[key], q = (after as unknown as Record<string, unknown>)[key];
+    const p = (before as unknown as Record<string, unknown>)[key],
+      q = (after as unknown as Record<string, unknown>)[key];
     if (p !== q) (patch.fields ??= {})[key] = [p, q];
   }
   return patch;
@@ -124,7 +126,8 @@ export class History {
   }
 
   static fromJSON(json: HistoryJSON): History {
-    if (json?.version !== 1 || !Array.isArray(json.undo) || !Array.isArray(json.redo)) throw new Error("Not a saved editor history (expected version 1 with undo and redo lists).");
+    if (json?.version !== 1 || !Array.isArray(json.undo) || !Array.isArray(json.redo))
+      throw new Error("Not a saved editor history (expected version 1 with undo and redo lists).");
     const history = new History();
     history.undoStack = json.undo.slice();
     history.redoStack = json.redo.slice();

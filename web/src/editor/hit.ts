@@ -8,20 +8,28 @@ import { nearestOnSegment } from "./snap";
 
 export function pickVertex(doc: LevelDocument, p: Point, radius: number): number {
   const used = usedVertices(doc);
-  let best = -1, bestDistance = radius;
+  let best = -1,
+    bestDistance = radius;
   doc.vertices.forEach((v, i) => {
     const d = Math.hypot(v.x - p.x, v.y - p.y);
-    if (used[i] && (d < bestDistance || (best < 0 && d === bestDistance))) { best = i; bestDistance = d; }
+    if (used[i] && (d < bestDistance || (best < 0 && d === bestDistance))) {
+      best = i;
+      bestDistance = d;
+    }
   });
   return best;
 }
 
 export function pickEdge(doc: LevelDocument, p: Point, radius: number): EdgePair | undefined {
-  let best: EdgePair | undefined, bestDistance = radius;
+  let best: EdgePair | undefined,
+    bestDistance = radius;
   for (const e of allLoopEdges(doc)) {
     const q = nearestOnSegment(doc.vertices[e.from], doc.vertices[e.to], p);
     const d = Math.hypot(q.x - p.x, q.y - p.y);
-    if (d < bestDistance || (!best && d === bestDistance)) { best = [e.from, e.to]; bestDistance = d; }
+    if (d < bestDistance || (!best && d === bestDistance)) {
+      best = [e.from, e.to];
+      bestDistance = d;
+    }
   }
   return best;
 }
@@ -32,10 +40,14 @@ export function pickSector(doc: LevelDocument, p: Point): number {
 }
 
 export function pickThing(doc: LevelDocument, p: Point, radius: number): number {
-  let best = -1, bestDistance = radius;
+  let best = -1,
+    bestDistance = radius;
   doc.things.forEach((t, i) => {
     const d = Math.hypot(t.x - p.x, t.y - p.y);
-    if (d < bestDistance || (best < 0 && d === bestDistance)) { best = i; bestDistance = d; }
+    if (d < bestDistance || (best < 0 && d === bestDistance)) {
+      best = i;
+      bestDistance = d;
+    }
   });
   return best;
 }

@@ -16,7 +16,17 @@ export { moveVertices, moveEdges, moveSectors, moveThings } from "./ops/move";
 export { mergeVertices, moveAndMerge, coincidentVertices } from "./ops/merge";
 export { deleteSectors, deleteVertices, deleteThings, mergeSectors, joinSectors } from "./ops/delete";
 export { flipSelection, rotateSelection, scaleSelection, selectionVertices, mapOrder } from "./ops/transform";
-export { setSectorProperties, setEdgeProperties, setEdgeFlag, setThingProperties, setLevelName, addThing, type SectorPatch, type EdgePatch, type ThingPatch } from "./ops/properties";
+export {
+  setSectorProperties,
+  setEdgeProperties,
+  setEdgeFlag,
+  setThingProperties,
+  setLevelName,
+  addThing,
+  type SectorPatch,
+  type EdgePatch,
+  type ThingPatch,
+} from "./ops/properties";
 export { CLIPBOARD_FORMAT, paste, readClipboard, cutSelection, duplicateSelection, type ClipboardData } from "./ops/clipboard";
 export { DrawTool, type DrawShape } from "./tools/draw";
 export { SelectTool } from "./tools/select";

@@ -20,7 +20,10 @@ describe("merging vertices on drop", () => {
     expect(doc.vertices).toHaveLength(6);
     expect(portalCount(doc, 0, 1)).toBe(1);
     expect(blockingProblems(doc)).toEqual([]);
-    expect(store.selection.vertices.map((v) => doc.vertices[v])).toEqual([{ x: 100, y: 0 }, { x: 100, y: 100 }]);
+    expect(store.selection.vertices.map((v) => doc.vertices[v])).toEqual([
+      { x: 100, y: 0 },
+      { x: 100, y: 100 },
+    ]);
     expect(store.history.undoLabels).toHaveLength(1);
     store.undo();
     expect(store.doc).toEqual(before);
@@ -36,15 +39,32 @@ describe("merging vertices on drop", () => {
 
   it("keeps the edge record of both walls: the first's properties, the second's side textures", () => {
     let doc = apart();
-    const a = at(doc, 100, 0), b = at(doc, 100, 100), c = at(doc, 200, 0), d = at(doc, 200, 100);
-    doc = { ...doc, edges: [{ a: b, b: a, flags: 1, special: 0, tag: 7, front: { middle: "WALL_A" } }, { a: c, b: d, flags: 1, special: 0, tag: 0, front: { middle: "WALL_B" } }] };
+    const a = at(doc, 100, 0),
+      b = at(doc, 100, 100),
+      c = at(doc, 200, 0),
+      d = at(doc, 200, 100);
+    doc = {
+      ...doc,
+      edges: [
+        { a: b, b: a, flags: 1, special: 0, tag: 7, front: { middle: "WALL_A" } },
+        { a: c, b: d, flags: 1, special: 0, tag: 0, front: { middle: "WALL_B" } },
+      ],
+    };
     const merged = expectOk(moveAndMerge(doc, [c, d], -100, 0));
     expect(merged.edges).toHaveLength(1);
     expect(merged.edges[0]).toMatchObject({ tag: 7, front: { middle: "WALL_A" }, back: { middle: "WALL_B" } });
   });
 
   it("an edge that shrinks to zero length is removed", () => {
-    const pentagon = expectOk(drawSector(emptyDoc(), [{ x: 0, y: 0 }, { x: 100, y: 0 }, { x: 150, y: 50 }, { x: 100, y: 100 }, { x: 0, y: 100 }]));
+    const pentagon = expectOk(
+      drawSector(emptyDoc(), [
+        { x: 0, y: 0 },
+        { x: 100, y: 0 },
+        { x: 150, y: 50 },
+        { x: 100, y: 100 },
+        { x: 0, y: 100 },
+      ]),
+    );
     const merged = expectOk(moveAndMerge(pentagon, [at(pentagon, 150, 50)], -50, -50));
     expect(outline(merged, 0)).toBe("0,0 100,0 100,100 0,100");
     expect(merged.vertices).toHaveLength(4);
@@ -53,7 +73,13 @@ describe("merging vertices on drop", () => {
 
   it("a loop that collapses below 3 vertices is removed, and its sector with it", () => {
     let doc = expectOk(drawSector(emptyDoc(), rect(0, 0, 100, 100)));
-    doc = expectOk(drawSector(doc, [{ x: 200, y: 0 }, { x: 300, y: 0 }, { x: 250, y: 80 }]));
+    doc = expectOk(
+      drawSector(doc, [
+        { x: 200, y: 0 },
+        { x: 300, y: 0 },
+        { x: 250, y: 80 },
+      ]),
+    );
     const merged = expectOk(moveAndMerge(doc, [at(doc, 250, 80)], 50, -80));
     expect(merged.sectors).toHaveLength(1);
     expect(merged.vertices).toHaveLength(4);
@@ -62,7 +88,13 @@ describe("merging vertices on drop", () => {
 
   it("a pillar that collapses leaves its hole and sector behind cleanly", () => {
     let doc = expectOk(drawSector(emptyDoc(), rect(0, 0, 300, 300)));
-    doc = expectOk(drawSector(doc, [{ x: 100, y: 100 }, { x: 200, y: 100 }, { x: 150, y: 180 }]));
+    doc = expectOk(
+      drawSector(doc, [
+        { x: 100, y: 100 },
+        { x: 200, y: 100 },
+        { x: 150, y: 180 },
+      ]),
+    );
     expect(doc.sectors[0].polygons[0].holes).toHaveLength(1);
     const merged = expectOk(moveAndMerge(doc, [at(doc, 150, 180)], 50, -80));
     expect(merged.sectors).toHaveLength(1);
@@ -72,9 +104,18 @@ describe("merging vertices on drop", () => {
   });
 
   it("a U whose tips are merged pinches: the notch becomes a hole touching the outer loop", () => {
-    const u = expectOk(drawSector(emptyDoc(), [
-      { x: 0, y: 0 }, { x: 300, y: 0 }, { x: 300, y: 200 }, { x: 200, y: 200 }, { x: 200, y: 100 }, { x: 100, y: 100 }, { x: 100, y: 200 }, { x: 0, y: 200 },
-    ]));
+    const u = expectOk(
+      drawSector(emptyDoc(), [
+        { x: 0, y: 0 },
+        { x: 300, y: 0 },
+        { x: 300, y: 200 },
+        { x: 200, y: 200 },
+        { x: 200, y: 100 },
+        { x: 100, y: 100 },
+        { x: 100, y: 200 },
+        { x: 0, y: 200 },
+      ]),
+    );
     const store = new EditorStore(u);
     expect(store.run(commands.moveAndMerge([at(u, 200, 200)], -100, 0)).ok).toBe(true);
     const polygon = store.doc.sectors[0].polygons[0];

@@ -21,7 +21,13 @@ function random(seed: number): () => number {
 /** Separate rooms with gaps, a room with a pillar, and a grid of rooms: moves can cross, contain and invert. */
 function islands(): LevelDocument {
   let doc = emptyDoc();
-  for (const [x, y, w, h] of [[0, 0, 64, 64], [96, 0, 32, 48], [0, 96, 160, 96], [200, 40, 16, 16], [40, 120, 24, 24]]) {
+  for (const [x, y, w, h] of [
+    [0, 0, 64, 64],
+    [96, 0, 32, 48],
+    [0, 96, 160, 96],
+    [200, 40, 16, 16],
+    [40, 120, 24, 24],
+  ]) {
     doc = expectOk(drawSector(doc, rect(x, y, x + w, y + h)));
   }
   return doc;
@@ -49,12 +55,14 @@ describe("the drag preview's local check", () => {
       const start = make();
       const next = random(name.length * 7919);
       const full = validateGeometry(start);
-      let flagged = 0, checked = 0;
+      let flagged = 0,
+        checked = 0;
       for (let trial = 0; trial < 400; trial++) {
         const count = 1 + Math.floor(next() * (trial % 5 === 0 ? 8 : 2));
         const chosen = new Set<number>();
         for (let i = 0; i < count; i++) chosen.add(Math.floor(next() * start.vertices.length));
-        const dx = Math.round((next() - 0.5) * reach), dy = Math.round((next() - 0.5) * reach);
+        const dx = Math.round((next() - 0.5) * reach),
+          dy = Math.round((next() - 0.5) * reach);
         const moved = { ...start, vertices: start.vertices.map((p, v) => (chosen.has(v) ? { x: p.x + dx, y: p.y + dy } : p)) };
         // The indexed touch check agrees with the scan of every edge.
         const near = touchRefused(() => checkNoTouching(moved, chosen, start));
@@ -67,7 +75,9 @@ describe("the drag preview's local check", () => {
         const local = newProblems(checkMove(start, start, list), checkMove(start, op.doc, list));
         const expected = newProblems(full, validateGeometry(op.doc));
         if (expected.length) flagged++;
-        expect(local.length > 0, `trial ${trial}: moving ${[...chosen]} by (${dx}, ${dy}); full: ${expected.map((p) => p.message).join(" | ")}`).toBe(expected.length > 0);
+        expect(local.length > 0, `trial ${trial}: moving ${[...chosen]} by (${dx}, ${dy}); full: ${expected.map((p) => p.message).join(" | ")}`).toBe(
+          expected.length > 0,
+        );
       }
       // The random moves exercise both outcomes.
       expect(flagged).toBeGreaterThan(3);

@@ -85,7 +85,8 @@ class MoveCheck {
       const loop = this.index.loops[l].loop;
       let ok = loop.length >= 3;
       for (let k = 0; ok && k < loop.length; k++) {
-        const p = this.point(loop[k]), q = this.point(loop[(k + 1) % loop.length]);
+        const p = this.point(loop[k]),
+          q = this.point(loop[(k + 1) % loop.length]);
         if (loop[k] === loop[(k + 1) % loop.length] || (p.x === q.x && p.y === q.y)) ok = false;
       }
       this.soundness[l] = ok ? 1 : 2;
@@ -95,9 +96,12 @@ class MoveCheck {
 
   private zeroLengthEdges(): void {
     for (const e of this.touched) {
-      const a = this.index.from[e], b = this.index.to[e];
-      const p = this.point(a), q = this.point(b);
-      if (a !== b && p.x === q.x && p.y === q.y) this.add("zero-length-edge", `The edge from vertex ${a} to vertex ${b} would have zero length at (${p.x}, ${p.y}).`, p);
+      const a = this.index.from[e],
+        b = this.index.to[e];
+      const p = this.point(a),
+        q = this.point(b);
+      if (a !== b && p.x === q.x && p.y === q.y)
+        this.add("zero-length-edge", `The edge from vertex ${a} to vertex ${b} would have zero length at (${p.x}, ${p.y}).`, p);
     }
   }
 
@@ -121,7 +125,8 @@ class MoveCheck {
     const cell = index.cell;
     const local = new Map<number, number[]>();
     for (const e of this.touched) {
-      const p = this.point(index.from[e]), q = this.point(index.to[e]);
+      const p = this.point(index.from[e]),
+        q = this.point(index.to[e]);
       const box = { minX: Math.min(p.x, q.x), minY: Math.min(p.y, q.y), maxX: Math.max(p.x, q.x), maxY: Math.max(p.y, q.y) };
       index.query(box, (f) => {
         if (!this.isTouched[f]) this.testPair(e, f);
@@ -143,10 +148,13 @@ class MoveCheck {
 
   private testPair(e: number, f: number): void {
     const index = this.index;
-    const le = index.loop[e], lf = index.loop[f];
+    const le = index.loop[e],
+      lf = index.loop[f];
     if (!this.sound(le) || !this.sound(lf)) return;
-    const p = this.point(index.from[e]), q = this.point(index.to[e]);
-    const r = this.point(index.from[f]), s = this.point(index.to[f]);
+    const p = this.point(index.from[e]),
+      q = this.point(index.to[e]);
+    const r = this.point(index.from[f]),
+      s = this.point(index.to[f]);
     if (Math.max(p.x, q.x) < Math.min(r.x, s.x) || Math.max(r.x, s.x) < Math.min(p.x, q.x)) return;
     if (Math.max(p.y, q.y) < Math.min(r.y, s.y) || Math.max(r.y, s.y) < Math.min(p.y, q.y)) return;
     if (le === lf) {
@@ -157,7 +165,9 @@ class MoveCheck {
       if (gap === 1 || gap === n - 1) {
         // Adjacent edges share a vertex; they are bad only if they fold back over each other.
         const [first, second] = gap === 1 ? [e, f] : [f, e];
-        const u = this.point(index.from[first]), v = this.point(index.to[first]), w = this.point(index.to[second]);
+        const u = this.point(index.from[first]),
+          v = this.point(index.to[first]),
+          w = this.point(index.to[second]);
         bad = cross(u.x, u.y, v.x, v.y, w.x, w.y) === 0 && (u.x - v.x) * (w.x - v.x) + (u.y - v.y) * (w.y - v.y) > 0;
       } else {
         bad = segmentContact(p.x, p.y, q.x, q.y, r.x, r.y, s.x, s.y) !== "none";
@@ -173,7 +183,8 @@ class MoveCheck {
     this.reportedPairs.add(key);
     this.crossed.add(le);
     this.crossed.add(lf);
-    const a = index.loops[le], b = index.loops[lf];
+    const a = index.loops[le],
+      b = index.loops[lf];
     const code: ProblemCode =
       a.sector !== b.sector || a.polygon !== b.polygon ? "overlapping-sectors" : a.hole < 0 || b.hole < 0 ? "hole-outside-outer" : "self-intersecting-loop";
     this.add(code, `${label(index, le)} would cross ${label(index, lf).replace(/^S/, "s")} near (${p.x}, ${p.y}).`, p);
@@ -186,10 +197,11 @@ class MoveCheck {
       let area = 0;
       const loop = ref.loop;
       for (let k = 0; k < loop.length; k++) {
-        const p = this.point(loop[k]), q = this.point(loop[(k + 1) % loop.length]);
+        const p = this.point(loop[k]),
+          q = this.point(loop[(k + 1) % loop.length]);
         area += p.x * q.y - q.x * p.y;
       }
-      if (area === 0 || (ref.hole < 0) === area > 0) continue;
+      if (area === 0 || ref.hole < 0 === area > 0) continue;
       this.add("wrong-winding", `${label(this.index, l)} would turn inside out.`, this.point(loop[0]));
     }
   }
@@ -206,7 +218,12 @@ class MoveCheck {
         if (!this.sound(l) || this.crossed.has(l)) continue;
         for (const v of index.loops[l].loop) {
           const p = this.point(v);
-          const outside = p.x < minX || p.x > maxX || p.y < minY || p.y > maxY || pointInPolygon(p.x, p.y, this.doc.vertices, { outer: shape.outer, holes: [] }) === "outside";
+          const outside =
+            p.x < minX ||
+            p.x > maxX ||
+            p.y < minY ||
+            p.y > maxY ||
+            pointInPolygon(p.x, p.y, this.doc.vertices, { outer: shape.outer, holes: [] }) === "outside";
           if (!outside) continue;
           this.add("hole-outside-outer", `${label(index, l)} would have vertex ${v} outside its outer loop.`, p);
           break;
@@ -236,7 +253,8 @@ class MoveCheck {
         if (!this.polygonSound(q) || this.polygonCrossed(p) || this.polygonCrossed(q)) return;
         const at = this.pointInside(p, q, b) ?? this.pointInside(q, p, a);
         if (!at) return;
-        const sp = index.loops[index.polygonFirstLoop[p]].sector, sq = index.loops[index.polygonFirstLoop[q]].sector;
+        const sp = index.loops[index.polygonFirstLoop[p]].sector,
+          sq = index.loops[index.polygonFirstLoop[q]].sector;
         this.add("overlapping-sectors", `Sectors ${sp} and ${sq} would overlap at (${at.x}, ${at.y}).`, at);
       };
       // Untouched polygons are where the start index has them; touched ones are compared directly.
@@ -267,9 +285,11 @@ class MoveCheck {
     for (let l = first; l < first + index.polygonLoopCount[p]; l++) {
       const { loop } = index.loops[l];
       for (let k = 0; k < loop.length; k++) {
-        const a = loop[k], b = loop[(k + 1) % loop.length];
+        const a = loop[k],
+          b = loop[(k + 1) % loop.length];
         for (const e of index.incident(a)) {
-          const f = index.from[e], t = index.to[e];
+          const f = index.from[e],
+            t = index.to[e];
           if ((f === a && t === b) || (f === b && t === a)) result.add(index.polygonOfLoop[index.loop[e]]);
         }
       }
@@ -288,9 +308,11 @@ class MoveCheck {
     for (let l = first; l < first + index.polygonLoopCount[inner]; l++) {
       const { loop } = index.loops[l];
       for (let k = 0; k < loop.length; k++) {
-        const p = vertices[loop[k]], q = vertices[loop[(k + 1) % loop.length]];
+        const p = vertices[loop[k]],
+          q = vertices[loop[(k + 1) % loop.length]];
         if (test(p.x, p.y)) return { x: p.x, y: p.y };
-        const mx = (p.x + q.x) / 2, my = (p.y + q.y) / 2;
+        const mx = (p.x + q.x) / 2,
+          my = (p.y + q.y) / 2;
         if (test(mx, my)) return { x: Math.round(mx), y: Math.round(my) };
       }
     }

@@ -61,7 +61,14 @@ describe("delete and merge", () => {
 
   it("deleting the pillar sector leaves the hole; deleting the room keeps the pillar", () => {
     const level = createRoomLevel();
-    const noPillar = expectOk(drawSector(level, [{ x: 352, y: 96 }, { x: 416, y: 96 }, { x: 416, y: 160 }, { x: 352, y: 160 }]));
+    const noPillar = expectOk(
+      drawSector(level, [
+        { x: 352, y: 96 },
+        { x: 416, y: 96 },
+        { x: 416, y: 160 },
+        { x: 352, y: 160 },
+      ]),
+    );
     expect(noPillar.sectors).toHaveLength(3);
     const withoutRoom = expectOk(deleteSectors(noPillar, [1]));
     expect(withoutRoom.sectors).toHaveLength(2);
@@ -71,19 +78,38 @@ describe("delete and merge", () => {
   it("deletes a vertex from both sides of a portal, keeping its edge record", () => {
     let doc = twoRooms();
     doc = expectOk(setEdgeProperties(doc, [[at(doc, 256, 0), at(doc, 512, 0)]], { flags: EdgeFlag.Blocking, special: 7 }));
-    doc = expectOk(splitSectorByLine(doc, [{ x: 384, y: 0 }, { x: 384, y: 256 }]));
+    doc = expectOk(
+      splitSectorByLine(doc, [
+        { x: 384, y: 0 },
+        { x: 384, y: 256 },
+      ]),
+    );
     const result = expectOk(deleteVertices(doc, [at(doc, 384, 256)]));
     expect(result.vertices).toHaveLength(doc.vertices.length - 1);
     expect(result.sectors[1].polygons[0].outer).toHaveLength(3);
     expect(result.edges.some((e) => e.special === 7)).toBe(true);
     expect(blockingProblems(result)).toEqual([]);
     // A vertex whose loss would leave a triangle with two corners is refused.
-    const tri = expectOk(drawSector(emptyDoc(), [{ x: 0, y: 0 }, { x: 10, y: 0 }, { x: 0, y: 10 }]));
+    const tri = expectOk(
+      drawSector(emptyDoc(), [
+        { x: 0, y: 0 },
+        { x: 10, y: 0 },
+        { x: 0, y: 10 },
+      ]),
+    );
     expect(deleteVertices(tri, [0]).ok).toBe(false);
   });
 
   it("deleting a collinear vertex joins its edges and keeps the record", () => {
-    let doc = expectOk(drawSector(emptyDoc(), [{ x: 0, y: 0 }, { x: 64, y: 0 }, { x: 128, y: 0 }, { x: 128, y: 128 }, { x: 0, y: 128 }]));
+    let doc = expectOk(
+      drawSector(emptyDoc(), [
+        { x: 0, y: 0 },
+        { x: 64, y: 0 },
+        { x: 128, y: 0 },
+        { x: 128, y: 128 },
+        { x: 0, y: 128 },
+      ]),
+    );
     doc = expectOk(setEdgeProperties(doc, [[0, 1]], { special: 11 }));
     const result = expectOk(deleteVertices(doc, [1]));
     expect(result.vertices).toHaveLength(4);
@@ -129,7 +155,13 @@ describe("delete and merge", () => {
 
 describe("flip and rotate", () => {
   it("flips a room with its hole, keeping windings and edge sides", () => {
-    let doc = expectOk(drawSector(emptyDoc(), [{ x: 0, y: 0 }, { x: 300, y: 0 }, { x: 0, y: 100 }]));
+    let doc = expectOk(
+      drawSector(emptyDoc(), [
+        { x: 0, y: 0 },
+        { x: 300, y: 0 },
+        { x: 0, y: 100 },
+      ]),
+    );
     doc = expectOk(setEdgeProperties(doc, [[0, 1]], { special: 1 }));
     const selection = { ...emptySelection(), sectors: [0] };
     const flipped = expectOk(flipSelection(doc, selection, "horizontal"));
@@ -167,14 +199,33 @@ describe("properties", () => {
   it("edits several sectors, edges and things at once", () => {
     let doc = twoRooms();
     doc = expectOk(setSectorProperties(doc, [0, 1], { floor: 24, light: 100, name: "hall" }));
-    expect(doc.sectors.map((s) => [s.floor, s.light, s.name])).toEqual([[24, 100, "hall"], [24, 100, "hall"]]);
+    expect(doc.sectors.map((s) => [s.floor, s.light, s.name])).toEqual([
+      [24, 100, "hall"],
+      [24, 100, "hall"],
+    ]);
     doc = expectOk(setSectorProperties(doc, [1], { name: undefined }));
     expect("name" in doc.sectors[1]).toBe(false);
-    doc = expectOk(setEdgeFlag(doc, [[0, 1], [1, 2]], EdgeFlag.Blocking, true));
+    doc = expectOk(
+      setEdgeFlag(
+        doc,
+        [
+          [0, 1],
+          [1, 2],
+        ],
+        EdgeFlag.Blocking,
+        true,
+      ),
+    );
     doc = expectOk(setEdgeFlag(doc, [[0, 1]], EdgeFlag.Secret, true));
     expect(doc.edges.map((e) => e.flags)).toEqual([EdgeFlag.Blocking | EdgeFlag.Secret, EdgeFlag.Blocking]);
     expect(setEdgeProperties(doc, [[0, 2]], { tag: 1 }).ok).toBe(false);
-    doc = { ...doc, things: [{ x: 1, y: 1, angle: 0, type: "prop" }, { x: 5, y: 5, angle: 0, type: "prop" }] };
+    doc = {
+      ...doc,
+      things: [
+        { x: 1, y: 1, angle: 0, type: "prop" },
+        { x: 5, y: 5, angle: 0, type: "prop" },
+      ],
+    };
     doc = expectOk(setThingProperties(doc, [0, 1], { type: "unit", angle: 90 }));
     expect(doc.things.every((t) => t.type === "unit" && t.angle === 90)).toBe(true);
     expect(blockingProblems(doc)).toEqual([]);
@@ -225,7 +276,12 @@ describe("clipboard", () => {
 
   it("refuses clipboard text that is not editor geometry", () => {
     expect(paste(emptyDoc(), "hello", { x: 0, y: 0 }).ok).toBe(false);
-    expect(paste(emptyDoc(), JSON.stringify({ format: "wrightwood-clipboard", version: 1, vertices: [{ x: 0.5, y: 0 }], edges: [], sectors: [], things: [] }), { x: 0, y: 0 }).ok).toBe(false);
+    expect(
+      paste(emptyDoc(), JSON.stringify({ format: "wrightwood-clipboard", version: 1, vertices: [{ x: 0.5, y: 0 }], edges: [], sectors: [], things: [] }), {
+        x: 0,
+        y: 0,
+      }).ok,
+    ).toBe(false);
   });
 
   it("cut removes what it copies; duplicate pastes beside the original", () => {

@@ -26,7 +26,9 @@ describe("quick fixes", () => {
     const doc = createRoomLevel();
     // Vertex n duplicates vertex 0's place; one loop uses the copy instead of 0.
     const copy = doc.vertices.length;
-    const sectors = doc.sectors.map((s, i) => (i === 0 ? { ...s, polygons: [{ ...s.polygons[0], outer: s.polygons[0].outer.map((v) => (v === 0 ? copy : v)) }, ...s.polygons.slice(1)] } : s));
+    const sectors = doc.sectors.map((s, i) =>
+      i === 0 ? { ...s, polygons: [{ ...s.polygons[0], outer: s.polygons[0].outer.map((v) => (v === 0 ? copy : v)) }, ...s.polygons.slice(1)] } : s,
+    );
     const broken = { ...doc, vertices: [...doc.vertices, { ...doc.vertices[0] }], sectors };
     const store = fixAll(broken, "duplicate-vertex");
     expect(validateGeometry(store.doc).filter((p) => p.code === "duplicate-vertex")).toEqual([]);
@@ -37,7 +39,9 @@ describe("quick fixes", () => {
     const doc = createRoomLevel();
     const copy = doc.vertices.length;
     const outer = doc.sectors[0].polygons[0].outer;
-    const sectors = doc.sectors.map((s, i) => (i === 0 ? { ...s, polygons: [{ ...s.polygons[0], outer: [outer[0], copy, ...outer.slice(1)] }, ...s.polygons.slice(1)] } : s));
+    const sectors = doc.sectors.map((s, i) =>
+      i === 0 ? { ...s, polygons: [{ ...s.polygons[0], outer: [outer[0], copy, ...outer.slice(1)] }, ...s.polygons.slice(1)] } : s,
+    );
     const broken = { ...doc, vertices: [...doc.vertices, { ...doc.vertices[outer[0]] }], sectors };
     const store = fixAll(broken, "zero-length-edge");
     expect(store.problems.filter((p) => p.code === "zero-length-edge")).toEqual([]);

@@ -72,7 +72,10 @@ export function quickFix(doc: LevelDocument, problem: Problem): QuickFix | undef
       }
       if (index && index[1] === "edges") {
         const at = Number(index[2]);
-        return { label: "Delete record", command: { label: "Delete zero-length edge record", apply: (d) => success({ ...d, edges: d.edges.filter((_, i) => i !== at) }) } };
+        return {
+          label: "Delete record",
+          command: { label: "Delete zero-length edge record", apply: (d) => success({ ...d, edges: d.edges.filter((_, i) => i !== at) }) },
+        };
       }
       return undefined;
     }
@@ -82,7 +85,8 @@ export function quickFix(doc: LevelDocument, problem: Problem): QuickFix | undef
       const polygon = doc.sectors[Number(s)]?.polygons[Number(p)];
       const ring = polygon ? (h === undefined ? polygon.outer : polygon.holes[Number(h)]) : undefined;
       if (!ring || ring.length < 3) return undefined;
-      const a = ring[ring.length - 1], b = ring[0];
+      const a = ring[ring.length - 1],
+        b = ring[0];
       return {
         label: "Close the loop",
         command: { label: "Close loop", apply: (d) => success({ ...d, edges: [...d.edges, { a, b, flags: 0, special: 0, tag: 0 }] }) },

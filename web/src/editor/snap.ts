@@ -32,7 +32,8 @@ export interface GeometrySnap {
 
 /** The closest point of segment a–b to p (not rounded). */
 export function nearestOnSegment(a: Point, b: Point, p: Point): Point {
-  const dx = b.x - a.x, dy = b.y - a.y;
+  const dx = b.x - a.x,
+    dy = b.y - a.y;
   const length2 = dx * dx + dy * dy;
   const t = length2 === 0 ? 0 : Math.max(0, Math.min(1, ((p.x - a.x) * dx + (p.y - a.y) * dy) / length2));
   return { x: a.x + t * dx, y: a.y + t * dy };
@@ -63,7 +64,8 @@ export function snapToGeometry(doc: LevelDocument, p: Point, radius: number): Ge
   if (best) return best;
   bestDistance = radius;
   for (const e of edges) {
-    const a = doc.vertices[e.from], b = doc.vertices[e.to];
+    const a = doc.vertices[e.from],
+      b = doc.vertices[e.to];
     const q = nearestOnSegment(a, b, p);
     const d = distance(q, p);
     if (d <= bestDistance) {

@@ -17,7 +17,10 @@ describe("EditorStore", () => {
       commands.drawSector(rect(0, 0, 256, 256)),
       commands.drawSector(rect(256, 0, 512, 256)),
       commands.drawRectangle({ x: 96, y: 96 }, { x: 160, y: 160 }),
-      commands.splitSectorByLine([{ x: 384, y: 0 }, { x: 384, y: 256 }]),
+      commands.splitSectorByLine([
+        { x: 384, y: 0 },
+        { x: 384, y: 256 },
+      ]),
       commands.setSectorProperties([2], { floor: 32, name: "pillar" }),
       commands.moveVertices([1], 0, -16),
       commands.setEdgeFlag([[0, 1]], EdgeFlag.Blocking, true),

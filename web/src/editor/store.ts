@@ -373,7 +373,11 @@ export function summarize(before: LevelDocument, after: LevelDocument, reason: s
       // Edge properties show on the sectors either side; rebuild those.
       const changed = new Set<number>();
       const old = new Set(before.edges);
-      for (const edge of after.edges) if (!old.has(edge)) { changed.add(edge.a); changed.add(edge.b); }
+      for (const edge of after.edges)
+        if (!old.has(edge)) {
+          changed.add(edge.a);
+          changed.add(edge.b);
+        }
       after.sectors.forEach((sector, s) => {
         if (sector.polygons.some((p) => [p.outer, ...p.holes].some((l) => l.some((v) => changed.has(v))))) touched.add(s);
       });

@@ -42,7 +42,12 @@ export function portalCount(doc: LevelDocument, a: number, b: number): number {
 }
 
 export function rect(x0: number, y0: number, x1: number, y1: number): Point[] {
-  return [{ x: x0, y: y0 }, { x: x1, y: y0 }, { x: x1, y: y1 }, { x: x0, y: y1 }];
+  return [
+    { x: x0, y: y0 },
+    { x: x1, y: y0 },
+    { x: x1, y: y1 },
+    { x: x0, y: y1 },
+  ];
 }
 
 export function emptyDoc(): LevelDocument {

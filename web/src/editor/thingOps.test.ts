@@ -20,8 +20,21 @@ describe("thing ops", () => {
   it("stores an order on every selected unit, refuses non-units, clears with undefined", () => {
     const doc = createRoomLevel();
     doc.things.push({ x: 64, y: 64, angle: 0, type: "unit" }, { x: 96, y: 64, angle: 0, type: "unit" });
-    const order = routeOrder([{ x: 300, y: 40 }, { x: 300, y: 200 }], "pingpong");
-    expect(order).toEqual({ kind: "patrol", points: [{ x: 300, y: 40 }, { x: 300, y: 200 }], mode: "pingpong" });
+    const order = routeOrder(
+      [
+        { x: 300, y: 40 },
+        { x: 300, y: 200 },
+      ],
+      "pingpong",
+    );
+    expect(order).toEqual({
+      kind: "patrol",
+      points: [
+        { x: 300, y: 40 },
+        { x: 300, y: 200 },
+      ],
+      mode: "pingpong",
+    });
     const result = setUnitOrders(doc, [1, 2], order as never);
     expect(result.ok && result.doc.things.slice(1).map((t) => t.order)).toEqual([order, order]);
     expect(setUnitOrders(doc, [0, 1], { kind: "hold" })).toMatchObject({ ok: false, message: expect.stringMatching(/thing 0 is not a unit/) });
@@ -91,8 +104,14 @@ describe("thing ops", () => {
     expect(validateLevel(JSON.parse(JSON.stringify(store.doc))).problems.filter((p) => p.severity === "error")).toEqual([]);
     store.undo();
     expect(store.doc.groups![0].formation!.facing).toBe(180);
-    expect(store.run(thingCommands.setGroupFormation(1, { shape: "line", spacing: 48, facing: Number.NaN }))).toMatchObject({ ok: false, message: expect.stringMatching(/facing must be a number of degrees/) });
-    expect(store.run(thingCommands.groupUnits([first], { shape: "box", spacing: 48, facing: Infinity }))).toMatchObject({ ok: false, message: expect.stringMatching(/facing/) });
+    expect(store.run(thingCommands.setGroupFormation(1, { shape: "line", spacing: 48, facing: Number.NaN }))).toMatchObject({
+      ok: false,
+      message: expect.stringMatching(/facing must be a number of degrees/),
+    });
+    expect(store.run(thingCommands.groupUnits([first], { shape: "box", spacing: 48, facing: Infinity }))).toMatchObject({
+      ok: false,
+      message: expect.stringMatching(/facing/),
+    });
     expect(store.doc.groups![0].formation!.facing).toBe(180);
   });
 });

@@ -1,7 +1,17 @@
 // Thing placement and unit orders: pure operations of the document, and their
 // commands for `store.run(...)` (each one undoable history entry).
 
-import { MAX_GROUPS, MAX_ORDER_POINTS, type Formation, type GroupId, type LevelDocument, type OrderPoint, type Thing, type UnitGroup, type UnitOrder } from "../level/types";
+import {
+  MAX_GROUPS,
+  MAX_ORDER_POINTS,
+  type Formation,
+  type GroupId,
+  type LevelDocument,
+  type OrderPoint,
+  type Thing,
+  type UnitGroup,
+  type UnitOrder,
+} from "../level/types";
 import type { Point } from "./doc";
 import { refuse, success, type OpResult } from "./result";
 import type { Command } from "./store";
@@ -23,7 +33,9 @@ export function setUnitOrders(doc: LevelDocument, things: readonly number[], ord
   if (things.length === 0) return refuse("Select one or more units first (things mode, T), then give the order.");
   const notUnits = things.filter((t) => doc.things[t]?.type !== "unit");
   if (notUnits.length) {
-    return refuse(`Only units take orders; thing${notUnits.length === 1 ? "" : "s"} ${notUnits.join(", ")} ${notUnits.length === 1 ? "is" : "are"} not a unit. Select units only.`);
+    return refuse(
+      `Only units take orders; thing${notUnits.length === 1 ? "" : "s"} ${notUnits.join(", ")} ${notUnits.length === 1 ? "is" : "are"} not a unit. Select units only.`,
+    );
   }
   const problem = order ? orderProblem(order) : null;
   if (problem) return refuse(problem);
@@ -77,7 +89,8 @@ export function setUnitField(doc: LevelDocument, things: readonly number[], key:
 /** Why `formation` cannot be stored, or null: spacing above 0, facing (degrees) a finite number. */
 function formationProblem(formation: Formation): string | null {
   if (!(Number.isFinite(formation.spacing) && formation.spacing > 0)) return "A formation's spacing must be a number of map units above 0.";
-  if (formation.facing !== undefined && !Number.isFinite(formation.facing)) return "A formation's facing must be a number of degrees (0 faces +x, 90 faces +y).";
+  if (formation.facing !== undefined && !Number.isFinite(formation.facing))
+    return "A formation's facing must be a number of degrees (0 faces +x, 90 faces +y).";
   return null;
 }
 
@@ -187,7 +200,13 @@ export function wholeGroupOf(doc: LevelDocument, things: readonly number[]): Gro
   return members === new Set(things).size ? id : undefined;
 }
 
-const ORDER_LABELS: Record<UnitOrder["kind"], string> = { move: "Order move", waypoints: "Order route", patrol: "Order patrol", stop: "Order stop", hold: "Order hold" };
+const ORDER_LABELS: Record<UnitOrder["kind"], string> = {
+  move: "Order move",
+  waypoints: "Order route",
+  patrol: "Order patrol",
+  stop: "Order stop",
+  hold: "Order hold",
+};
 
 export const thingCommands = {
   placeThing: (type: PlaceableThing, at: Point, angle = 0): Command => ({ label: `Place ${type}`, apply: (d) => placeThing(d, type, at, angle) }),
@@ -201,6 +220,12 @@ export const thingCommands = {
   }),
   groupUnits: (things: readonly number[], formation?: Formation): Command => ({ label: "Group units", apply: (d) => groupUnits(d, things, formation) }),
   ungroupUnits: (things: readonly number[]): Command => ({ label: "Ungroup units", apply: (d) => ungroupUnits(d, things) }),
-  setGroupFormation: (id: GroupId, formation: Formation | undefined): Command => ({ label: "Edit formation", apply: (d) => setGroupFormation(d, id, formation) }),
-  setGroupOrder: (id: GroupId, to: OrderPoint | undefined): Command => ({ label: to ? "Order group move" : "Clear group order", apply: (d) => setGroupOrder(d, id, to) }),
+  setGroupFormation: (id: GroupId, formation: Formation | undefined): Command => ({
+    label: "Edit formation",
+    apply: (d) => setGroupFormation(d, id, formation),
+  }),
+  setGroupOrder: (id: GroupId, to: OrderPoint | undefined): Command => ({
+    label: to ? "Order group move" : "Clear group order",
+    apply: (d) => setGroupOrder(d, id, to),
+  }),
 };

@@ -32,7 +32,13 @@ describe("DrawTool", () => {
     const editor = new Editor(emptyDoc());
     editor.key({ key: "d" });
     expect(editor.mode).toBe("draw");
-    for (const [x, y] of [[0, 0], [256, 0], [256, 256], [0, 256]]) click(editor, x + 3, y - 2);
+    for (const [x, y] of [
+      [0, 0],
+      [256, 0],
+      [256, 256],
+      [0, 256],
+    ])
+      click(editor, x + 3, y - 2);
     expect(editor.draw.state).toBe("drawing");
     expect(editor.draw.overlay().points).toHaveLength(4);
     click(editor, 2, 2); // snaps to the first point
@@ -40,7 +46,13 @@ describe("DrawTool", () => {
     expect(editor.store.doc.sectors).toHaveLength(1);
     expect(editor.store.selection.sectors).toEqual([0]);
     // A second room beside it snaps onto the shared corners: a portal.
-    for (const [x, y] of [[256, 0], [512, 0], [512, 256], [256, 256]]) click(editor, x, y);
+    for (const [x, y] of [
+      [256, 0],
+      [512, 0],
+      [512, 256],
+      [256, 256],
+    ])
+      click(editor, x, y);
     editor.key({ key: "Enter" });
     expect(editor.store.doc.sectors).toHaveLength(2);
     expect(portalCount(editor.store.doc, 0, 1)).toBe(1);
@@ -61,7 +73,13 @@ describe("DrawTool", () => {
   it("keeps the points after a refused drawing, and Escape abandons them", () => {
     const editor = new Editor(emptyDoc());
     editor.setMode("draw");
-    for (const [x, y] of [[0, 0], [128, 128], [128, 0], [0, 128]]) click(editor, x, y);
+    for (const [x, y] of [
+      [0, 0],
+      [128, 128],
+      [128, 0],
+      [0, 128],
+    ])
+      click(editor, x, y);
     click(editor, 0, 0);
     expect(editor.message).toMatch(/crosses itself/);
     expect(editor.draw.state).toBe("drawing");

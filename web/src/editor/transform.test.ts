@@ -25,7 +25,15 @@ describe("rotate by any angle", () => {
   });
 
   it("refuses (through the store) a rotation of part of a room that makes it cross itself", () => {
-    const doc = expectOk(drawSector(emptyDoc(), [{ x: 0, y: 0 }, { x: 400, y: 0 }, { x: 400, y: 100 }, { x: 200, y: 20 }, { x: 0, y: 100 }]));
+    const doc = expectOk(
+      drawSector(emptyDoc(), [
+        { x: 0, y: 0 },
+        { x: 400, y: 0 },
+        { x: 400, y: 100 },
+        { x: 200, y: 20 },
+        { x: 0, y: 100 },
+      ]),
+    );
     const store = new EditorStore(doc);
     const two = [doc.vertices.findIndex((v) => v.x === 400 && v.y === 0), doc.vertices.findIndex((v) => v.x === 400 && v.y === 100)];
     const refused = store.run(commands.rotate(select({ vertices: two }), 180));
@@ -70,7 +78,21 @@ describe("scale", () => {
 describe("units keep their order and group through edits and the clipboard", () => {
   const unitLevel = (): LevelDocument => {
     const doc = createRoomLevel();
-    const unit: Thing = { x: 64, y: 64, angle: 0, type: "unit", unit: { group: "squad", maxSpeed: 99 }, order: { kind: "patrol", points: [{ x: 64, y: 64 }, { x: 160.5, y: 64 }], mode: "pingpong" } };
+    const unit: Thing = {
+      x: 64,
+      y: 64,
+      angle: 0,
+      type: "unit",
+      unit: { group: "squad", maxSpeed: 99 },
+      order: {
+        kind: "patrol",
+        points: [
+          { x: 64, y: 64 },
+          { x: 160.5, y: 64 },
+        ],
+        mode: "pingpong",
+      },
+    };
     return { ...doc, things: [...doc.things, unit], groups: [{ id: "squad", formation: { shape: "line", spacing: 40 } }] };
   };
   const unitIndex = (doc: LevelDocument) => doc.things.findIndex((t) => t.type === "unit");
@@ -83,11 +105,28 @@ describe("units keep their order and group through edits and the clipboard", () 
     expect(moved.order).toEqual(doc.things[u].order);
     const turned = expectOk(rotateSelection(doc, select({ things: [u] }), 90)).things[u];
     expect(turned.unit?.group).toBe("squad");
-    expect(turned.order).toEqual({ kind: "patrol", mode: "pingpong", points: [{ x: 64, y: 64 }, { x: 64, y: 160.5 }] });
+    expect(turned.order).toEqual({
+      kind: "patrol",
+      mode: "pingpong",
+      points: [
+        { x: 64, y: 64 },
+        { x: 64, y: 160.5 },
+      ],
+    });
     const flipped = expectOk(flipSelection(doc, select({ things: [u] }), "horizontal")).things[u];
-    expect(flipped.order).toMatchObject({ points: [{ x: 64, y: 64 }, { x: -32.5, y: 64 }] });
+    expect(flipped.order).toMatchObject({
+      points: [
+        { x: 64, y: 64 },
+        { x: -32.5, y: 64 },
+      ],
+    });
     const scaled = expectOk(scaleSelection(doc, select({ things: [u] }), 2)).things[u];
-    expect(scaled.order).toMatchObject({ points: [{ x: 64, y: 64 }, { x: 257, y: 64 }] });
+    expect(scaled.order).toMatchObject({
+      points: [
+        { x: 64, y: 64 },
+        { x: 257, y: 64 },
+      ],
+    });
   });
 
   it("copy and paste into another document brings the unit's group along and moves its order with it", () => {
@@ -98,7 +137,14 @@ describe("units keep their order and group through edits and the clipboard", () 
     const pasted = expectOk(paste(target, text, { x: 100, y: 100 }));
     const thing = pasted.things[pasted.things.length - 1];
     expect(thing.unit).toEqual({ group: "squad", maxSpeed: 99 });
-    expect(thing.order).toEqual({ kind: "patrol", mode: "pingpong", points: [{ x: 100, y: 100 }, { x: 196.5, y: 100 }] });
+    expect(thing.order).toEqual({
+      kind: "patrol",
+      mode: "pingpong",
+      points: [
+        { x: 100, y: 100 },
+        { x: 196.5, y: 100 },
+      ],
+    });
     expect(pasted.groups).toEqual([{ id: "squad", formation: { shape: "line", spacing: 40 } }]);
     expect(validateLevel(JSON.parse(JSON.stringify(pasted))).problems.filter((p) => p.severity === "error")).toEqual([]);
   });
@@ -108,7 +154,16 @@ describe("units keep their order and group through edits and the clipboard", () 
     const u = unitIndex(doc);
     const dup = expectOk(duplicateSelection(doc, { sectors: [], things: [u] }, 32, 0));
     expect(dup.groups).toHaveLength(1);
-    expect(dup.things[dup.things.length - 1]).toMatchObject({ x: 96, unit: { group: "squad" }, order: { points: [{ x: 96, y: 64 }, { x: 192.5, y: 64 }] } });
+    expect(dup.things[dup.things.length - 1]).toMatchObject({
+      x: 96,
+      unit: { group: "squad" },
+      order: {
+        points: [
+          { x: 96, y: 64 },
+          { x: 192.5, y: 64 },
+        ],
+      },
+    });
   });
 });
 

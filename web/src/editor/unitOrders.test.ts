@@ -32,7 +32,14 @@ describe("UnitOrderTool", () => {
     expect(tool.key("Backspace")).toBe(true);
     expect(tool.key("Enter")).toBe(true);
     expect(tool.state).toBe("idle");
-    const patrol = { kind: "patrol", points: [{ x: 300, y: 40 }, { x: 300, y: 200 }], mode: "loop" };
+    const patrol = {
+      kind: "patrol",
+      points: [
+        { x: 300, y: 40 },
+        { x: 300, y: 200 },
+      ],
+      mode: "loop",
+    };
     expect(store.doc.things.slice(1).map((t) => t.order)).toEqual([patrol, patrol, undefined]);
     expect(changes).toEqual(["draft", "points", "points", "points", "points", "draft"]);
     store.undo();

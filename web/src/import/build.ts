@@ -2,16 +2,7 @@
 // Indices are kept: document vertex i is WAD vertex i, document sector i is
 // SECTORS record i. Geometric damage is repaired and reported, never thrown.
 
-import {
-  LEVEL_FORMAT,
-  LEVEL_VERSION,
-  MAX_COORDINATE,
-  type Edge,
-  type LevelDocument,
-  type Sector,
-  type Side,
-  type Thing,
-} from "../level/types";
+import { LEVEL_FORMAT, LEVEL_VERSION, MAX_COORDINATE, type Edge, type LevelDocument, type Sector, type Side, type Thing } from "../level/types";
 import { buildSectorPolygons, type HalfEdges, type LoopEvent } from "./loops";
 import { parseUdmfMap } from "./udmf";
 import {
@@ -48,11 +39,7 @@ export function listMaps(bytes: Uint8Array): MapEntry[] {
 }
 
 /** Imports one map by its marker name (case-insensitive). Throws WadError if the map cannot be read. */
-export function importMap(
-  bytes: Uint8Array,
-  mapName: string,
-  onProgress?: (fraction: number) => void,
-): ImportResult {
+export function importMap(bytes: Uint8Array, mapName: string, onProgress?: (fraction: number) => void): ImportResult {
   const maps = listMaps(bytes);
   const wanted = mapName.toUpperCase();
   const map = maps.find((m) => m.name === wanted);
@@ -111,14 +98,12 @@ export function buildDocument(raw: RawMap, onProgress?: (fraction: number) => vo
   const vertexCount = vertexX.length;
   const sectorCount = raw.sectors.length;
 
-  const warn = (
-    code: ImportWarningCode, kind: RecordKind, index: number, message: string,
-    severity: "warning" | "info" = "warning", vertex?: number,
-  ): void => {
+  const warn = (code: ImportWarningCode, kind: RecordKind, index: number, message: string, severity: "warning" | "info" = "warning", vertex?: number): void => {
     const place = raw.place(kind, index);
-    const where = place.line !== undefined
-      ? `${place.lump} (map ${mapName}) ${kind} ${index}, line ${place.line}`
-      : `${place.lump} (map ${mapName}) record ${index} at byte offset ${place.offset}`;
+    const where =
+      place.line !== undefined
+        ? `${place.lump} (map ${mapName}) ${kind} ${index}, line ${place.line}`
+        : `${place.lump} (map ${mapName}) record ${index} at byte offset ${place.offset}`;
     const warning: ImportWarning = { code, severity, message: `${where}: ${message}`, lump: place.lump, index };
     if (place.offset !== undefined) warning.offset = place.offset;
     if (place.line !== undefined) warning.line = place.line;
@@ -132,7 +117,8 @@ export function buildDocument(raw: RawMap, onProgress?: (fraction: number) => vo
   const byPosition = new Map<number, number>();
   let outOfRange = -1;
   for (let i = 0; i < vertexCount; i++) {
-    const vx = vertexX[i], vy = vertexY[i];
+    const vx = vertexX[i],
+      vy = vertexY[i];
     if (outOfRange < 0 && (Math.abs(vx) > MAX_COORDINATE || Math.abs(vy) > MAX_COORDINATE)) outOfRange = i;
     const key = positionKey(vx, vy);
     const first = byPosition.get(key);
@@ -144,9 +130,12 @@ export function buildDocument(raw: RawMap, onProgress?: (fraction: number) => vo
     }
   }
   if (outOfRange >= 0) {
-    warn("coordinate-out-of-range", "vertex", outOfRange,
-      `vertex at (${vertexX[outOfRange]}, ${vertexY[outOfRange]}) is beyond ±${MAX_COORDINATE} map units; ` +
-        `the level will not validate until it is moved.`);
+    warn(
+      "coordinate-out-of-range",
+      "vertex",
+      outOfRange,
+      `vertex at (${vertexX[outOfRange]}, ${vertexY[outOfRange]}) is beyond ±${MAX_COORDINATE} map units; ` + `the level will not validate until it is moved.`,
+    );
   }
 
   // Edges and half-edges from linedefs.
@@ -165,15 +154,18 @@ export function buildDocument(raw: RawMap, onProgress?: (fraction: number) => vo
   const sideSector = (lineIndex: number, sideIndex: number, which: "front" | "back"): number => {
     if (sideIndex < 0) return -1;
     if (sideIndex >= sidedefs.length) {
-      warn("bad-sidedef-index", "linedef", lineIndex,
-        `${which} sidedef ${sideIndex} does not exist (SIDEDEFS has ${sidedefs.length}); that side is left out.`);
+      warn("bad-sidedef-index", "linedef", lineIndex, `${which} sidedef ${sideIndex} does not exist (SIDEDEFS has ${sidedefs.length}); that side is left out.`);
       return -2;
     }
     const sectorIndex = sidedefs[sideIndex].sector;
     if (sectorIndex < 0 || sectorIndex >= sectorCount) {
-      warn("bad-sector-index", "sidedef", sideIndex,
+      warn(
+        "bad-sector-index",
+        "sidedef",
+        sideIndex,
         `sector ${sectorIndex} does not exist (SECTORS has ${sectorCount}); the ${which} side of linedef ` +
-          `${lineIndex} keeps its textures but bounds no sector.`);
+          `${lineIndex} keeps its textures but bounds no sector.`,
+      );
       return -1;
     }
     sectorHasSides[sectorIndex] = 1;
@@ -183,15 +175,18 @@ export function buildDocument(raw: RawMap, onProgress?: (fraction: number) => vo
   for (let i = 0; i < linedefs.length; i++) {
     const ld = linedefs[i];
     if (ld.v1 < 0 || ld.v1 >= vertexCount || ld.v2 < 0 || ld.v2 >= vertexCount) {
-      warn("bad-vertex-index", "linedef", i,
-        `vertex ${ld.v1 < 0 || ld.v1 >= vertexCount ? ld.v1 : ld.v2} does not exist ` +
-          `(VERTEXES has ${vertexCount}); the linedef is skipped.`);
+      warn(
+        "bad-vertex-index",
+        "linedef",
+        i,
+        `vertex ${ld.v1 < 0 || ld.v1 >= vertexCount ? ld.v1 : ld.v2} does not exist ` + `(VERTEXES has ${vertexCount}); the linedef is skipped.`,
+      );
       continue;
     }
-    const a = canonical[ld.v1], b = canonical[ld.v2];
+    const a = canonical[ld.v1],
+      b = canonical[ld.v2];
     if (a === b) {
-      warn("zero-length-linedef", "linedef", i,
-        `linedef from vertex ${ld.v1} to vertex ${ld.v2} has zero length; it is skipped.`, "warning", ld.v1);
+      warn("zero-length-linedef", "linedef", i, `linedef from vertex ${ld.v1} to vertex ${ld.v2} has zero length; it is skipped.`, "warning", ld.v1);
       continue;
     }
     usableLines++;
@@ -204,18 +199,32 @@ export function buildDocument(raw: RawMap, onProgress?: (fraction: number) => vo
       warn("no-front-sidedef", "linedef", i, `linedef has no front sidedef.`, "warning", ld.v1);
     }
     if (frontSector >= 0) {
-      heFrom[heCount] = b; heTo[heCount] = a; heLine[heCount] = i; heSector[heCount] = frontSector; heFront[heCount] = 1; heCount++;
+      heFrom[heCount] = b;
+      heTo[heCount] = a;
+      heLine[heCount] = i;
+      heSector[heCount] = frontSector;
+      heFront[heCount] = 1;
+      heCount++;
     }
     if (backSector >= 0) {
-      heFrom[heCount] = a; heTo[heCount] = b; heLine[heCount] = i; heSector[heCount] = backSector; heCount++;
+      heFrom[heCount] = a;
+      heTo[heCount] = b;
+      heLine[heCount] = i;
+      heSector[heCount] = backSector;
+      heCount++;
     }
 
     const pairKey = a < b ? a * vertexCount + b : b * vertexCount + a;
     const existing = edgeByPair.get(pairKey);
     if (existing !== undefined) {
-      warn("duplicate-linedef", "linedef", i,
-        `linedef joins the same vertices as linedef ${existing}; its sides still bound their sectors, ` +
-          `but only linedef ${existing}'s properties are kept.`, "warning", ld.v1);
+      warn(
+        "duplicate-linedef",
+        "linedef",
+        i,
+        `linedef joins the same vertices as linedef ${existing}; its sides still bound their sectors, ` + `but only linedef ${existing}'s properties are kept.`,
+        "warning",
+        ld.v1,
+      );
       continue;
     }
     edgeByPair.set(pairKey, i);
@@ -230,72 +239,122 @@ export function buildDocument(raw: RawMap, onProgress?: (fraction: number) => vo
     throw new WadError(
       `lump ${place.lump} (map ${mapName}) at byte offset ${place.offset}: none of its ${linedefs.length} ` +
         `linedefs is usable (bad vertex indices or zero length), so the map has no geometry.`,
-      place.lump, place.offset);
+      place.lump,
+      place.offset,
+    );
   }
   if (mergedVertices.size > 0) {
     const first = mergedVertices.values().next().value as number;
-    warn("merged-duplicate-vertex", "vertex", first,
+    warn(
+      "merged-duplicate-vertex",
+      "vertex",
+      first,
       `${mergedVertices.size} vertex(es) used by linedefs lie exactly on an earlier vertex ` +
         `(vertex ${first} on vertex ${canonical[first]}); edges and loops use the earlier vertex.`,
-      "info", first);
+      "info",
+      first,
+    );
   }
   onProgress?.(0.5);
 
   // Sector loops.
   const halfEdges: HalfEdges = {
-    from: heFrom.subarray(0, heCount), to: heTo.subarray(0, heCount),
-    line: heLine.subarray(0, heCount), sector: heSector.subarray(0, heCount),
-    front: heFront.subarray(0, heCount), count: heCount,
+    from: heFrom.subarray(0, heCount),
+    to: heTo.subarray(0, heCount),
+    line: heLine.subarray(0, heCount),
+    sector: heSector.subarray(0, heCount),
+    front: heFront.subarray(0, heCount),
+    count: heCount,
   };
   const report = (event: LoopEvent): void => {
     switch (event.kind) {
       case "duplicate-half-edge":
-        warn("duplicate-half-edge", "linedef", event.line,
+        warn(
+          "duplicate-half-edge",
+          "linedef",
+          event.line,
           `sector ${event.sector} is bounded twice in the same direction by this linedef and linedef ` +
             `${event.firstLine} (vertices ${event.from} → ${event.to}); the second is left out of its loop.`,
-          "warning", event.from);
+          "warning",
+          event.from,
+        );
         break;
       case "self-referencing-linedef":
-        warn("self-referencing-linedef", "linedef", event.line,
+        warn(
+          "self-referencing-linedef",
+          "linedef",
+          event.line,
           `both sides are in sector ${event.sector} (a self-referencing line); it is not part of the sector's loops.`,
-          "info", linedefs[event.line].v1);
+          "info",
+          linedefs[event.line].v1,
+        );
         break;
       case "cancelled-overlapping-linedefs":
-        warn("cancelled-overlapping-linedefs", "linedef", event.line,
-          `this linedef and linedef ${event.otherLine} overlap with sector ${event.sector} on both sides; ` +
-            `both are left out of the sector's loops.`, "info", linedefs[event.line].v1);
+        warn(
+          "cancelled-overlapping-linedefs",
+          "linedef",
+          event.line,
+          `this linedef and linedef ${event.otherLine} overlap with sector ${event.sector} on both sides; ` + `both are left out of the sector's loops.`,
+          "info",
+          linedefs[event.line].v1,
+        );
         break;
       case "self-referencing-sector":
-        warn("self-referencing-sector", "linedef", event.line,
+        warn(
+          "self-referencing-sector",
+          "linedef",
+          event.line,
           event.rebuilt
             ? `every line of sector ${event.sector} has the sector on both sides (a self-referencing sector); ` +
-              `its shape was rebuilt from the lines' front sides.`
-            : `every line of sector ${event.sector} has the sector on both sides and they enclose no area; ` +
-              `the sector is kept with no polygons.`,
-          event.rebuilt ? "info" : "warning", linedefs[event.line].v1);
+                `its shape was rebuilt from the lines' front sides.`
+            : `every line of sector ${event.sector} has the sector on both sides and they enclose no area; ` + `the sector is kept with no polygons.`,
+          event.rebuilt ? "info" : "warning",
+          linedefs[event.line].v1,
+        );
         break;
       case "cut-self-referencing-sector":
-        warn("self-referencing-sector", "sector", event.sector,
+        warn(
+          "self-referencing-sector",
+          "sector",
+          event.sector,
           `self-referencing sector ${event.sector} lies inside sector ${event.into}; it was cut out of ` +
-            `sector ${event.into} as a hole so the two do not overlap.`, "info");
+            `sector ${event.into} as a hole so the two do not overlap.`,
+          "info",
+        );
         break;
       case "unclosed-loop":
-        warn("unclosed-loop", "linedef", event.lastLine,
+        warn(
+          "unclosed-loop",
+          "linedef",
+          event.lastLine,
           `the boundary of sector ${event.sector} is not closed: it runs from vertex ${event.first} ` +
             `(linedef ${event.firstLine}) to vertex ${event.last} (linedef ${event.lastLine}); ` +
             `it was closed with an implicit edge from vertex ${event.last} to vertex ${event.first}.`,
-          "warning", event.last);
+          "warning",
+          event.last,
+        );
         break;
       case "degenerate-loop":
-        warn("degenerate-loop", "linedef", event.line,
-          `a boundary piece of sector ${event.sector} through vertices ${event.vertices.join(", ")} ` +
-            `encloses no area; it is dropped.`, "warning", event.vertices[0]);
+        warn(
+          "degenerate-loop",
+          "linedef",
+          event.line,
+          `a boundary piece of sector ${event.sector} through vertices ${event.vertices.join(", ")} ` + `encloses no area; it is dropped.`,
+          "warning",
+          event.vertices[0],
+        );
         break;
       case "hole-without-outer":
-        warn("hole-without-outer", "linedef", event.line,
+        warn(
+          "hole-without-outer",
+          "linedef",
+          event.line,
           `sector ${event.sector} has a clockwise (hole) loop through vertices ` +
             `${event.vertices.slice(0, 8).join(", ")}${event.vertices.length > 8 ? ", ..." : ""} that no outer ` +
-            `loop of the sector contains; the hole is dropped.`, "warning", event.vertices[0]);
+            `loop of the sector contains; the hole is dropped.`,
+          "warning",
+          event.vertices[0],
+        );
         break;
     }
   };
@@ -321,8 +380,7 @@ export function buildDocument(raw: RawMap, onProgress?: (fraction: number) => vo
     if (rs.special !== 0) sector.special = rs.special;
     sectors[s] = sector;
     if (!sectorHasSides[s]) {
-      warn("sector-without-sides", "sector", s,
-        `no sidedef refers to sector ${s}; it is kept with no polygons so sector numbers stay the same.`);
+      warn("sector-without-sides", "sector", s, `no sidedef refers to sector ${s}; it is kept with no polygons so sector numbers stay the same.`);
     }
   }
 

@@ -6,7 +6,8 @@ import { buildWad, mapLumps, squareRoom, udmfLumps, type TestLine, type TestMap 
 function area2(doc: LevelDocument, loop: Loop): number {
   let sum = 0;
   for (let i = 0, j = loop.length - 1; i < loop.length; j = i++) {
-    const a = doc.vertices[loop[j]], b = doc.vertices[loop[i]];
+    const a = doc.vertices[loop[j]],
+      b = doc.vertices[loop[i]];
     sum += a.x * b.y - b.x * a.y;
   }
   return sum;
@@ -37,8 +38,18 @@ function thrown(action: () => unknown): WadError {
 
 /** Two 128×128 rooms side by side, joined by the two-sided linedef 3 (1 → 2). */
 const twoRooms: TestMap = {
-  vertices: [[0, 0], [128, 0], [128, 128], [0, 128], [256, 0], [256, 128]],
-  sectors: [{ floor: 0, ceiling: 128, light: 200, tag: 7 }, { floor: 16, ceiling: 112, special: 9 }],
+  vertices: [
+    [0, 0],
+    [128, 0],
+    [128, 128],
+    [0, 128],
+    [256, 0],
+    [256, 128],
+  ],
+  sectors: [
+    { floor: 0, ceiling: 128, light: 200, tag: 7 },
+    { floor: 16, ceiling: 112, special: 9 },
+  ],
   lines: [
     { v1: 1, v2: 0, front: { sector: 0, middle: "STARTAN3" } },
     { v1: 0, v2: 3, front: { sector: 0, middle: "STARTAN3" } },
@@ -48,7 +59,11 @@ const twoRooms: TestMap = {
     { v1: 2, v2: 5, front: { sector: 1, middle: "STARTAN3" } },
     { v1: 5, v2: 4, front: { sector: 1, middle: "STARTAN3" } },
   ],
-  things: [{ x: 64, y: 64, angle: 90, type: 1 }, { x: 200, y: 64, angle: 180, type: 3004, flags: 12 }, { x: 20, y: 20, type: 2 }],
+  things: [
+    { x: 64, y: 64, angle: 90, type: 1 },
+    { x: 200, y: 64, angle: 180, type: 3004, flags: 12 },
+    { x: 20, y: 20, type: 2 },
+  ],
 };
 
 describe("two rooms with a two-sided linedef", () => {
@@ -86,7 +101,11 @@ describe("two rooms with a two-sided linedef", () => {
   it("turns linedefs into edge records keyed v1 → v2 with front and back sides", () => {
     expect(document.edges).toHaveLength(7);
     expect(document.edges[3]).toEqual({
-      a: 1, b: 2, flags: 4, special: 1, tag: 3,
+      a: 1,
+      b: 2,
+      flags: 4,
+      special: 1,
+      tag: 3,
       front: { lower: "STEP1" },
       back: { upper: "BROWN1", offsetX: 8 },
     });
@@ -111,9 +130,18 @@ describe("holes and pieces", () => {
     }
     const { document, warnings } = importOne({
       vertices: [
-        [0, 0], [512, 0], [512, 512], [0, 512],
-        [64, 64], [128, 64], [128, 128], [64, 128],
-        [256, 256], [384, 256], [384, 384], [256, 384],
+        [0, 0],
+        [512, 0],
+        [512, 512],
+        [0, 512],
+        [64, 64],
+        [128, 64],
+        [128, 128],
+        [64, 128],
+        [256, 256],
+        [384, 256],
+        [384, 384],
+        [256, 384],
       ],
       sectors: [{}, {}],
       lines,
@@ -125,7 +153,10 @@ describe("holes and pieces", () => {
     expect(room[0].holes).toHaveLength(2);
     for (const hole of room[0].holes) expect(area2(document, hole)).toBeLessThan(0);
     expect(room[0].holes.map((h) => [...h].sort((p, q) => p - q))).toEqual(
-      expect.arrayContaining([[4, 5, 6, 7], [8, 9, 10, 11]]),
+      expect.arrayContaining([
+        [4, 5, 6, 7],
+        [8, 9, 10, 11],
+      ]),
     );
     const nested = document.sectors[1].polygons;
     expect(nested).toHaveLength(1);
@@ -140,9 +171,18 @@ describe("holes and pieces", () => {
     for (let k = 0; k < 4; k++) lines.push({ v1: 8 + k, v2: 8 + ((k + 1) % 4), front: { sector: 1 }, back: { sector: 0 } });
     const { document, warnings } = importOne({
       vertices: [
-        [0, 0], [1024, 0], [1024, 1024], [0, 1024],
-        [256, 256], [768, 256], [768, 768], [256, 768],
-        [448, 448], [576, 448], [576, 576], [448, 576],
+        [0, 0],
+        [1024, 0],
+        [1024, 1024],
+        [0, 1024],
+        [256, 256],
+        [768, 256],
+        [768, 768],
+        [256, 768],
+        [448, 448],
+        [576, 448],
+        [576, 576],
+        [448, 576],
       ],
       sectors: [{}, {}],
       lines,
@@ -162,7 +202,16 @@ describe("holes and pieces", () => {
 
   it("keeps a disjoint two-piece sector as two polygons", () => {
     const { document, warnings } = importOne({
-      vertices: [[0, 0], [64, 0], [64, 64], [0, 64], [512, 0], [576, 0], [576, 64], [512, 64]],
+      vertices: [
+        [0, 0],
+        [64, 0],
+        [64, 64],
+        [0, 64],
+        [512, 0],
+        [576, 0],
+        [576, 64],
+        [512, 64],
+      ],
       sectors: [{}],
       lines: [...squareRoom(0, 0), ...squareRoom(4, 0)],
     });
@@ -177,18 +226,35 @@ describe("holes and pieces", () => {
   it("splits two pieces touching at one vertex into two simple loops", () => {
     // Squares (0,0)-(64,64) and (64,64)-(128,128) share vertex 2.
     const { document, warnings } = importOne({
-      vertices: [[0, 0], [64, 0], [64, 64], [0, 64], [128, 64], [128, 128], [64, 128]],
+      vertices: [
+        [0, 0],
+        [64, 0],
+        [64, 64],
+        [0, 64],
+        [128, 64],
+        [128, 128],
+        [64, 128],
+      ],
       sectors: [{}],
       lines: [
-        { v1: 1, v2: 0, front: { sector: 0 } }, { v1: 2, v2: 1, front: { sector: 0 } },
-        { v1: 3, v2: 2, front: { sector: 0 } }, { v1: 0, v2: 3, front: { sector: 0 } },
-        { v1: 4, v2: 2, front: { sector: 0 } }, { v1: 5, v2: 4, front: { sector: 0 } },
-        { v1: 6, v2: 5, front: { sector: 0 } }, { v1: 2, v2: 6, front: { sector: 0 } },
+        { v1: 1, v2: 0, front: { sector: 0 } },
+        { v1: 2, v2: 1, front: { sector: 0 } },
+        { v1: 3, v2: 2, front: { sector: 0 } },
+        { v1: 0, v2: 3, front: { sector: 0 } },
+        { v1: 4, v2: 2, front: { sector: 0 } },
+        { v1: 5, v2: 4, front: { sector: 0 } },
+        { v1: 6, v2: 5, front: { sector: 0 } },
+        { v1: 2, v2: 6, front: { sector: 0 } },
       ],
     });
     expect(warnings).toEqual([]);
     const loops = document.sectors[0].polygons.map((p) => [...p.outer].sort((a, b) => a - b));
-    expect(loops).toEqual(expect.arrayContaining([[0, 1, 2, 3], [2, 4, 5, 6]]));
+    expect(loops).toEqual(
+      expect.arrayContaining([
+        [0, 1, 2, 3],
+        [2, 4, 5, 6],
+      ]),
+    );
     expect(loops).toHaveLength(2);
   });
 });
@@ -196,7 +262,12 @@ describe("holes and pieces", () => {
 describe("mapping hacks", () => {
   it("closes an unclosed sector with an implicit edge and names the sector and vertices", () => {
     const { document, warnings } = importOne({
-      vertices: [[0, 0], [64, 0], [64, 64], [0, 64]],
+      vertices: [
+        [0, 0],
+        [64, 0],
+        [64, 64],
+        [0, 64],
+      ],
       sectors: [{}],
       lines: squareRoom(0, 0).slice(0, 3),
     });
@@ -212,7 +283,12 @@ describe("mapping hacks", () => {
 
   it("leaves a self-referencing linedef out of the loops", () => {
     const { document, warnings } = importOne({
-      vertices: [[0, 0], [64, 0], [64, 64], [0, 64]],
+      vertices: [
+        [0, 0],
+        [64, 0],
+        [64, 64],
+        [0, 64],
+      ],
       sectors: [{}],
       lines: [...squareRoom(0, 0), { v1: 0, v2: 2, front: { sector: 0 }, back: { sector: 0 } }],
     });
@@ -229,7 +305,16 @@ describe("mapping hacks", () => {
       lines.push({ v1: 4 + ((k + 1) % 4), v2: 4 + k, front: { sector: 1 }, back: { sector: 1 } });
     }
     const { document, warnings } = importOne({
-      vertices: [[0, 0], [512, 0], [512, 512], [0, 512], [128, 128], [256, 128], [256, 256], [128, 256]],
+      vertices: [
+        [0, 0],
+        [512, 0],
+        [512, 512],
+        [0, 512],
+        [128, 128],
+        [256, 128],
+        [256, 256],
+        [128, 256],
+      ],
       sectors: [{}, { floor: -24 }],
       lines,
     });
@@ -243,7 +328,18 @@ describe("mapping hacks", () => {
 
   it("skips zero-length linedefs and bad vertex indices, naming lump, offset and record", () => {
     const lines: TestLine[] = [...squareRoom(0, 0), { v1: 1, v2: 1, front: { sector: 0 } }, { v1: 0, v2: 99, front: { sector: 0 } }];
-    const wad = buildWad(mapLumps("MAP01", { vertices: [[0, 0], [64, 0], [64, 64], [0, 64]], sectors: [{}], lines }));
+    const wad = buildWad(
+      mapLumps("MAP01", {
+        vertices: [
+          [0, 0],
+          [64, 0],
+          [64, 64],
+          [0, 64],
+        ],
+        sectors: [{}],
+        lines,
+      }),
+    );
     const { document, warnings } = importMap(wad, "MAP01");
     expect(document.edges).toHaveLength(4);
     expect(document.sectors[0].polygons[0].outer).toHaveLength(4);
@@ -259,7 +355,17 @@ describe("mapping hacks", () => {
     const lines = squareRoom(0, 0);
     lines[3] = { ...lines[3], v2: 4 }; // ends on vertex 4, which sits where vertex 3 is
     lines[2] = { ...lines[2], v1: 3 };
-    const { document, warnings } = importOne({ vertices: [[0, 0], [64, 0], [64, 64], [0, 64], [0, 64]], sectors: [{}], lines });
+    const { document, warnings } = importOne({
+      vertices: [
+        [0, 0],
+        [64, 0],
+        [64, 64],
+        [0, 64],
+        [0, 64],
+      ],
+      sectors: [{}],
+      lines,
+    });
     expect(document.vertices).toHaveLength(5);
     expect(codes(warnings)).toEqual(["merged-duplicate-vertex"]);
     expect(document.sectors[0].polygons[0].outer).toHaveLength(4);
@@ -267,7 +373,12 @@ describe("mapping hacks", () => {
 
   it("keeps a sector that no sidedef uses with no polygons, and warns", () => {
     const { document, warnings } = importOne({
-      vertices: [[0, 0], [64, 0], [64, 64], [0, 64]],
+      vertices: [
+        [0, 0],
+        [64, 0],
+        [64, 64],
+        [0, 64],
+      ],
       sectors: [{}, { floor: 8 }],
       lines: squareRoom(0, 0),
     });
@@ -280,7 +391,16 @@ describe("mapping hacks", () => {
     const lines: TestLine[] = squareRoom(0, 0);
     lines[0] = { ...lines[0], front: undefined, frontIndex: 500 };
     lines[1] = { ...lines[1], front: { sector: 42 } };
-    const { document, warnings } = importOne({ vertices: [[0, 0], [64, 0], [64, 64], [0, 64]], sectors: [{}], lines });
+    const { document, warnings } = importOne({
+      vertices: [
+        [0, 0],
+        [64, 0],
+        [64, 64],
+        [0, 64],
+      ],
+      sectors: [{}],
+      lines,
+    });
     expect(codes(warnings)).toEqual(expect.arrayContaining(["bad-sidedef-index", "bad-sector-index", "unclosed-loop"]));
     expect(document.edges).toHaveLength(4);
     expect(document.edges[0].front).toBeUndefined();
@@ -288,7 +408,16 @@ describe("mapping hacks", () => {
   });
 
   it("clamps light levels to 0..255", () => {
-    const { document, warnings } = importOne({ vertices: [[0, 0], [64, 0], [64, 64], [0, 64]], sectors: [{ light: 256 }], lines: squareRoom(0, 0) });
+    const { document, warnings } = importOne({
+      vertices: [
+        [0, 0],
+        [64, 0],
+        [64, 64],
+        [0, 64],
+      ],
+      sectors: [{ light: 256 }],
+      lines: squareRoom(0, 0),
+    });
     expect(document.sectors[0].light).toBe(255);
     expect(codes(warnings)).toEqual(["light-out-of-range"]);
   });
@@ -296,7 +425,16 @@ describe("mapping hacks", () => {
 
 describe("listing maps", () => {
   it("finds ExMy, MAPxx, other markers followed by map lumps, and UDMF maps", () => {
-    const room: TestMap = { vertices: [[0, 0], [64, 0], [64, 64], [0, 64]], sectors: [{}], lines: squareRoom(0, 0) };
+    const room: TestMap = {
+      vertices: [
+        [0, 0],
+        [64, 0],
+        [64, 64],
+        [0, 64],
+      ],
+      sectors: [{}],
+      lines: squareRoom(0, 0),
+    };
     const wad = buildWad([
       { name: "PLAYPAL", data: new Uint8Array(16) },
       ...mapLumps("E1M1", room),
@@ -306,11 +444,17 @@ describe("listing maps", () => {
       { name: "ENDOOM", data: new Uint8Array(8) },
     ]);
     expect(listMaps(wad).map((m) => [m.name, m.format])).toEqual([
-      ["E1M1", "doom"], ["MAP07", "hexen"], ["MYLEVEL", "doom"], ["START", "udmf"],
+      ["E1M1", "doom"],
+      ["MAP07", "hexen"],
+      ["MYLEVEL", "doom"],
+      ["START", "udmf"],
     ]);
     const all = importAllMaps(wad);
     expect(all.map((m) => [m.name, m.result?.document.sectors.length, m.error])).toEqual([
-      ["E1M1", 1, undefined], ["MAP07", 1, undefined], ["MYLEVEL", 1, undefined], ["START", 0, undefined],
+      ["E1M1", 1, undefined],
+      ["MAP07", 1, undefined],
+      ["MYLEVEL", 1, undefined],
+      ["START", 0, undefined],
     ]);
   });
 
@@ -378,7 +522,14 @@ describe("WadError", () => {
 
   it("rejects a map in which no linedef is usable", () => {
     const error = thrown(() =>
-      importOne({ vertices: [[0, 0]], sectors: [{}], lines: [{ v1: 5, v2: 6, front: { sector: 0 } }, { v1: 0, v2: 0 }] }),
+      importOne({
+        vertices: [[0, 0]],
+        sectors: [{}],
+        lines: [
+          { v1: 5, v2: 6, front: { sector: 0 } },
+          { v1: 0, v2: 0 },
+        ],
+      }),
     );
     expect(error.lump).toBe("LINEDEFS");
     expect(error.message).toMatch(/none of its 2 linedefs is usable/);

@@ -2,11 +2,4 @@
 
 export { importAllMaps, importMap, listMaps, thingTypeName, type ImportResult, type MapImport } from "./build";
 export { parseUdmf, type UdmfDocument } from "./udmf";
-export {
-  WadError,
-  type ImportWarning,
-  type ImportWarningCode,
-  type MapEntry,
-  type MapFormat,
-  type WadLump,
-} from "./wad";
+export { WadError, type ImportWarning, type ImportWarningCode, type MapEntry, type MapFormat, type WadLump } from "./wad";

@@ -43,8 +43,11 @@ export function pointInLoop(px: number, py: number, loop: number[], x: Float64Ar
   let inside = false;
   const n = loop.length;
   for (let i = 0, j = n - 1; i < n; j = i++) {
-    const xi = x[loop[i]], yi = y[loop[i]], xj = x[loop[j]], yj = y[loop[j]];
-    if ((yi > py) !== (yj > py) && px < ((xj - xi) * (py - yi)) / (yj - yi) + xi) inside = !inside;
+    const xi = x[loop[i]],
+      yi = y[loop[i]],
+      xj = x[loop[j]],
+      yj = y[loop[j]];
+    if (yi > py !== yj > py && px < ((xj - xi) * (py - yi)) / (yj - yi) + xi) inside = !inside;
   }
   return inside;
 }
@@ -168,7 +171,9 @@ export function buildSectorPolygons(
   function cutIntoSurroundingSector(s: number): void {
     for (const piece of polygonsBySector[s]) {
       const [px, py] = pointBesideLoop(piece.outer);
-      let bestSector = -1, bestPolygon = -1, bestArea = Infinity;
+      let bestSector = -1,
+        bestPolygon = -1,
+        bestArea = Infinity;
       for (let other = 0; other < sectorCount; other++) {
         if (other === s) continue;
         const polygons = polygonsBySector[other];
@@ -201,7 +206,8 @@ export function buildSectorPolygons(
       hasPrev[he] = 0;
       visited[he] = 0;
       if (!alive[he]) continue;
-      const a = from[he], b = to[he];
+      const a = from[he],
+        b = to[he];
       if (stamp[a] !== pass) {
         stamp[a] = pass;
         outHead[a] = -1;
@@ -222,7 +228,8 @@ export function buildSectorPolygons(
 
     // 3. At each vertex, pair every incoming half-edge with an outgoing one.
     for (const v of touched) {
-      const firstIn = inHead[v], firstOut = outHead[v];
+      const firstIn = inHead[v],
+        firstOut = outHead[v];
       if (firstIn < 0 || firstOut < 0) continue;
       if (inNext[firstIn] < 0 && outNext[firstOut] < 0) {
         next[firstIn] = firstOut;
@@ -254,7 +261,8 @@ export function buildSectorPolygons(
    */
   function matchAtVertex(v: number, firstIn: number, firstOut: number): void {
     items.length = 0;
-    const vx = x[v], vy = y[v];
+    const vx = x[v],
+      vy = y[v];
     for (let he = firstIn; he >= 0; he = inNext[he]) {
       items.push({ he, angle: Math.atan2(y[from[he]] - vy, x[from[he]] - vx), incoming: true });
     }
@@ -305,7 +313,12 @@ export function buildSectorPolygons(
     }
     if (to[last] !== first) {
       report({
-        kind: "unclosed-loop", sector: s, first, last: to[last], firstLine: line[start], lastLine: line[last],
+        kind: "unclosed-loop",
+        sector: s,
+        first,
+        last: to[last],
+        firstLine: line[start],
+        lastLine: line[last],
       });
     }
     if (repeats) splitAtRepeatedVertices(s, vertices, lines, loops);
@@ -339,7 +352,10 @@ export function buildSectorPolygons(
       report({ kind: "degenerate-loop", sector: s, vertices, line: lineIndex });
       return;
     }
-    let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+    let minX = Infinity,
+      minY = Infinity,
+      maxX = -Infinity,
+      maxY = -Infinity;
     for (const v of vertices) {
       if (x[v] < minX) minX = x[v];
       if (x[v] > maxX) maxX = x[v];
@@ -372,14 +388,22 @@ export function buildSectorPolygons(
   /** A point just left of the loop's longest edge: inside the sector, next to the loop. */
   function pointBesideLoop(loop: number[]): [number, number] {
     let bestLength = -1;
-    let ax = 0, ay = 0, bx = 0, by = 0;
+    let ax = 0,
+      ay = 0,
+      bx = 0,
+      by = 0;
     for (let i = 0; i < loop.length; i++) {
-      const a = loop[i], b = loop[(i + 1) % loop.length];
-      const dx = x[b] - x[a], dy = y[b] - y[a];
+      const a = loop[i],
+        b = loop[(i + 1) % loop.length];
+      const dx = x[b] - x[a],
+        dy = y[b] - y[a];
       const length = dx * dx + dy * dy;
       if (length > bestLength) {
         bestLength = length;
-        ax = x[a]; ay = y[a]; bx = x[b]; by = y[b];
+        ax = x[a];
+        ay = y[a];
+        bx = x[b];
+        by = y[b];
       }
     }
     const length = Math.sqrt(bestLength);

@@ -36,7 +36,12 @@ describe("UDMF parser", () => {
     const doc = parseUdmf(room);
     expect(doc.globals.get("namespace")).toBe("doom");
     expect(doc.blocks.map((b) => b.type)).toEqual([
-      ...Array(4).fill("vertex"), ...Array(4).fill("sidedef"), ...Array(4).fill("linedef"), "sector", "thing", "thing",
+      ...Array(4).fill("vertex"),
+      ...Array(4).fill("sidedef"),
+      ...Array(4).fill("linedef"),
+      "sector",
+      "thing",
+      "thing",
     ]);
     expect(doc.blocks[1].fields.get("x")).toBe(128.4);
     expect(doc.blocks[1].line).toBe(6);
@@ -73,14 +78,27 @@ describe("UDMF maps", () => {
 
   it("imports geometry, rounding non-integral coordinates with one warning", () => {
     const { document, warnings } = importMap(wad, "MAP01");
-    expect(document.vertices).toEqual([{ x: 0, y: 0 }, { x: 128, y: 0 }, { x: 128, y: 128 }, { x: 0, y: 128 }]);
+    expect(document.vertices).toEqual([
+      { x: 0, y: 0 },
+      { x: 128, y: 0 },
+      { x: 128, y: 128 },
+      { x: 0, y: 128 },
+    ]);
     expect(warnings.map((w) => w.code)).toEqual(["non-integer-coordinate"]);
     expect(warnings[0]).toMatchObject({ lump: "TEXTMAP", line: 6 });
     expect(warnings[0].message).toMatch(/1 value\(s\) were not whole numbers/);
-    expect(document.sectors).toEqual([{
-      polygons: [{ outer: expect.any(Array), holes: [] }],
-      floor: 8, ceiling: 136, light: 192, floorMaterial: "FLOOR4_8", ceilingMaterial: "CEIL3_5", tag: 5, special: 9,
-    }]);
+    expect(document.sectors).toEqual([
+      {
+        polygons: [{ outer: expect.any(Array), holes: [] }],
+        floor: 8,
+        ceiling: 136,
+        light: 192,
+        floorMaterial: "FLOOR4_8",
+        ceilingMaterial: "CEIL3_5",
+        tag: 5,
+        special: 9,
+      },
+    ]);
     expect(document.sectors[0].polygons[0].outer).toHaveLength(4);
   });
 

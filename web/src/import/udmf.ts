@@ -32,9 +32,24 @@ export interface UdmfDocument {
 }
 
 const enum Char {
-  Tab = 9, Newline = 10, Return = 13, Space = 32, Quote = 34, Plus = 43, Minus = 45, Dot = 46,
-  Slash = 47, Star = 42, Zero = 48, Nine = 57, Semicolon = 59, Equals = 61, Backslash = 92,
-  Underscore = 95, OpenBrace = 123, CloseBrace = 125,
+  Tab = 9,
+  Newline = 10,
+  Return = 13,
+  Space = 32,
+  Quote = 34,
+  Plus = 43,
+  Minus = 45,
+  Dot = 46,
+  Slash = 47,
+  Star = 42,
+  Zero = 48,
+  Nine = 57,
+  Semicolon = 59,
+  Equals = 61,
+  Backslash = 92,
+  Underscore = 95,
+  OpenBrace = 123,
+  CloseBrace = 125,
 }
 
 function isIdentifierStart(c: number): boolean {
@@ -58,9 +73,7 @@ export function parseUdmf(text: string, describe = "TEXTMAP", baseOffset = 0): U
     let errorLine = 1;
     for (let i = 0; i < at && i < length; i++) if (text.charCodeAt(i) === Char.Newline) errorLine++;
     const found = at >= length ? "the end of the text" : JSON.stringify(text.slice(at, at + 12));
-    throw new WadError(
-      `${describe} line ${errorLine} (byte offset ${baseOffset + at}): expected ${what}, found ${found}.`,
-      "TEXTMAP", baseOffset + at);
+    throw new WadError(`${describe} line ${errorLine} (byte offset ${baseOffset + at}): expected ${what}, found ${found}.`, "TEXTMAP", baseOffset + at);
   };
 
   /** Skips whitespace and comments, counting lines. */
@@ -124,8 +137,7 @@ export function parseUdmf(text: string, describe = "TEXTMAP", baseOffset = 0): U
       pos++;
       while (pos < length) {
         const d = text.charCodeAt(pos);
-        if (isIdentifierPart(d) || d === Char.Dot || ((d === Char.Plus || d === Char.Minus) &&
-          (text.charCodeAt(pos - 1) | 32) === 101 /* e */)) pos++;
+        if (isIdentifierPart(d) || d === Char.Dot || ((d === Char.Plus || d === Char.Minus) && (text.charCodeAt(pos - 1) | 32) === 101) /* e */) pos++;
         else break;
       }
       const token = text.slice(start, pos);
@@ -138,9 +150,9 @@ export function parseUdmf(text: string, describe = "TEXTMAP", baseOffset = 0): U
       const word = identifier();
       if (word === "true") return true;
       if (word === "false") return false;
-      fail("a value (number, \"string\", true or false)", start);
+      fail('a value (number, "string", true or false)', start);
     }
-    return fail("a value (number, \"string\", true or false)");
+    return fail('a value (number, "string", true or false)');
   };
 
   const expect = (code: number, what: string): void => {
@@ -192,14 +204,26 @@ export function parseUdmf(text: string, describe = "TEXTMAP", baseOffset = 0): U
 const TRANSLATED_NAMESPACES = new Set(["doom", "heretic", "strife"]);
 
 const LINE_FLAG_FIELDS: Array<[string, number]> = [
-  ["blocking", 1], ["blockmonsters", 2], ["twosided", 4], ["dontpegtop", 8], ["dontpegbottom", 16],
-  ["secret", 32], ["blocksound", 64], ["dontdraw", 128], ["mapped", 256], ["passuse", 512],
+  ["blocking", 1],
+  ["blockmonsters", 2],
+  ["twosided", 4],
+  ["dontpegtop", 8],
+  ["dontpegbottom", 16],
+  ["secret", 32],
+  ["blocksound", 64],
+  ["dontdraw", 128],
+  ["mapped", 256],
+  ["passuse", 512],
   ["repeatspecial", 512],
 ];
 
 /** Hexen activation types (flag bits 10-12), from the UDMF booleans. */
 const LINE_ACTIVATION_FIELDS: Array<[string, number]> = [
-  ["playeruse", 1], ["monstercross", 2], ["impact", 3], ["playerpush", 4], ["missilecross", 5],
+  ["playeruse", 1],
+  ["monstercross", 2],
+  ["impact", 3],
+  ["playerpush", 4],
+  ["missilecross", 5],
 ];
 
 /** Rebuilds Doom thing flag bits from the UDMF booleans. */
@@ -235,17 +259,32 @@ export function parseUdmfMap(bytes: Uint8Array, map: MapEntry): RawMap {
   const unknown = new Map<string, UdmfBlock>();
   for (const block of parsed.blocks) {
     switch (block.type) {
-      case "vertex": vertexBlocks.push(block); break;
-      case "linedef": lineBlocks.push(block); break;
-      case "sidedef": sideBlocks.push(block); break;
-      case "sector": sectorBlocks.push(block); break;
-      case "thing": thingBlocks.push(block); break;
-      default: if (!unknown.has(block.type)) unknown.set(block.type, block);
+      case "vertex":
+        vertexBlocks.push(block);
+        break;
+      case "linedef":
+        lineBlocks.push(block);
+        break;
+      case "sidedef":
+        sideBlocks.push(block);
+        break;
+      case "sector":
+        sectorBlocks.push(block);
+        break;
+      case "thing":
+        thingBlocks.push(block);
+        break;
+      default:
+        if (!unknown.has(block.type)) unknown.set(block.type, block);
     }
   }
   for (const block of unknown.values()) {
     warnings.push({
-      code: "unknown-udmf-block", severity: "info", lump: "TEXTMAP", line: block.line, offset: block.offset,
+      code: "unknown-udmf-block",
+      severity: "info",
+      lump: "TEXTMAP",
+      line: block.line,
+      offset: block.offset,
       message: `TEXTMAP (map ${map.name}) line ${block.line}: blocks of type "${block.type}" are not imported.`,
     });
   }
@@ -257,9 +296,12 @@ export function parseUdmfMap(bytes: Uint8Array, map: MapEntry): RawMap {
     if (v === undefined) return fallback;
     if (typeof v !== "number") {
       warnings.push({
-        code: "bad-udmf-value", severity: "warning", lump: "TEXTMAP", line: block.line, offset: block.offset,
-        message: `TEXTMAP (map ${map.name}) line ${block.line}: ${block.type}.${key} should be a number, ` +
-          `found ${JSON.stringify(v)}; using ${fallback}.`,
+        code: "bad-udmf-value",
+        severity: "warning",
+        lump: "TEXTMAP",
+        line: block.line,
+        offset: block.offset,
+        message: `TEXTMAP (map ${map.name}) line ${block.line}: ${block.type}.${key} should be a number, ` + `found ${JSON.stringify(v)}; using ${fallback}.`,
       });
       return fallback;
     }
@@ -338,15 +380,23 @@ export function parseUdmfMap(bytes: Uint8Array, map: MapEntry): RawMap {
 
   if (nonIntegral > 0 && firstNonIntegral) {
     warnings.push({
-      code: "non-integer-coordinate", severity: "warning", lump: "TEXTMAP",
-      line: firstNonIntegral.line, offset: firstNonIntegral.offset,
-      message: `TEXTMAP (map ${map.name}): ${nonIntegral} value(s) were not whole numbers and were rounded ` +
+      code: "non-integer-coordinate",
+      severity: "warning",
+      lump: "TEXTMAP",
+      line: firstNonIntegral.line,
+      offset: firstNonIntegral.offset,
+      message:
+        `TEXTMAP (map ${map.name}): ${nonIntegral} value(s) were not whole numbers and were rounded ` +
         `to the nearest map unit (the first is in the ${firstNonIntegral.type} on line ${firstNonIntegral.line}).`,
     });
   }
 
   const byKind: Record<RecordKind, UdmfBlock[]> = {
-    vertex: vertexBlocks, linedef: lineBlocks, sidedef: sideBlocks, sector: sectorBlocks, thing: thingBlocks,
+    vertex: vertexBlocks,
+    linedef: lineBlocks,
+    sidedef: sideBlocks,
+    sector: sectorBlocks,
+    thing: thingBlocks,
   };
   return {
     name: map.name,

@@ -90,8 +90,18 @@ const DIRECTORY_ENTRY_SIZE = 16;
 
 /** Lumps that may follow a binary-format map marker. */
 const BINARY_MAP_LUMPS = new Set([
-  "THINGS", "LINEDEFS", "SIDEDEFS", "VERTEXES", "SEGS", "SSECTORS",
-  "NODES", "SECTORS", "REJECT", "BLOCKMAP", "BEHAVIOR", "SCRIPTS",
+  "THINGS",
+  "LINEDEFS",
+  "SIDEDEFS",
+  "VERTEXES",
+  "SEGS",
+  "SSECTORS",
+  "NODES",
+  "SECTORS",
+  "REJECT",
+  "BLOCKMAP",
+  "BEHAVIOR",
+  "SCRIPTS",
 ]);
 
 /** Lumps without which a binary map cannot be rebuilt (the rest are node-builder output). */
@@ -113,31 +123,27 @@ function readName(bytes: Uint8Array, offset: number): string {
 /** Parses the header and directory. Lump bounds are checked later, per map (see mapLump). */
 export function readWad(bytes: Uint8Array): Wad {
   if (bytes.length < HEADER_SIZE) {
-    throw new WadError(
-      `header: the file is ${bytes.length} bytes, too small for the 12-byte WAD header. Is this a WAD file?`,
-      "header", 0);
+    throw new WadError(`header: the file is ${bytes.length} bytes, too small for the 12-byte WAD header. Is this a WAD file?`, "header", 0);
   }
   const magic = String.fromCharCode(bytes[0], bytes[1], bytes[2], bytes[3]);
   if (magic !== "IWAD" && magic !== "PWAD") {
     const shown = JSON.stringify(magic);
-    throw new WadError(
-      `header: bad magic ${shown} at byte offset 0; a WAD file starts with "IWAD" or "PWAD".`,
-      "header", 0);
+    throw new WadError(`header: bad magic ${shown} at byte offset 0; a WAD file starts with "IWAD" or "PWAD".`, "header", 0);
   }
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const count = view.getInt32(4, true);
   const directoryOffset = view.getInt32(8, true);
   if (count < 0 || directoryOffset < 0) {
-    throw new WadError(
-      `header: negative lump count (${count}) or directory offset (${directoryOffset}) at byte offset 4.`,
-      "header", 4);
+    throw new WadError(`header: negative lump count (${count}) or directory offset (${directoryOffset}) at byte offset 4.`, "header", 4);
   }
   const directoryEnd = directoryOffset + count * DIRECTORY_ENTRY_SIZE;
   if (directoryEnd > bytes.length) {
     throw new WadError(
       `directory: the header says ${count} lumps at byte offset ${directoryOffset} (ending at ${directoryEnd}), ` +
         `but the file is only ${bytes.length} bytes. The file is truncated or not a WAD.`,
-      "directory", directoryOffset);
+      "directory",
+      directoryOffset,
+    );
   }
   const lumps: WadLump[] = new Array(count);
   for (let i = 0; i < count; i++) {
@@ -196,13 +202,16 @@ export function mapLumpBytes(bytes: Uint8Array, map: MapEntry, lumpName: string)
     throw new WadError(
       `lump ${lumpName} (map ${map.name}) is missing: the map marker at directory entry ${map.markerEntry} ` +
         `is followed by ${present}. The map cannot be imported without ${lumpName}.`,
-      lumpName);
+      lumpName,
+    );
   }
   if (lump.offset < 0 || lump.size < 0 || lump.offset + lump.size > bytes.length) {
     throw new WadError(
       `lump ${lumpName} (map ${map.name}) at directory entry ${lump.entry} says offset ${lump.offset} ` +
         `size ${lump.size}, but the file is only ${bytes.length} bytes. The file is truncated or damaged.`,
-      lumpName, lump.offset);
+      lumpName,
+      lump.offset,
+    );
   }
   return bytes.subarray(lump.offset, lump.offset + lump.size);
 }
@@ -327,7 +336,11 @@ const RECORD_SIZE = {
 } as const;
 
 const KIND_LUMP: Record<RecordKind, keyof typeof RECORD_SIZE.doom> = {
-  vertex: "VERTEXES", linedef: "LINEDEFS", sidedef: "SIDEDEFS", sector: "SECTORS", thing: "THINGS",
+  vertex: "VERTEXES",
+  linedef: "LINEDEFS",
+  sidedef: "SIDEDEFS",
+  sector: "SECTORS",
+  thing: "THINGS",
 };
 
 /** Parses the binary lumps of a vanilla Doom or Hexen map. */
@@ -340,12 +353,14 @@ export function parseBinaryMap(bytes: Uint8Array, map: MapEntry): RawMap {
     const size = sizes[name];
     const lump = map.lumps.get(name)!;
     if (data.length % size !== 0) {
-      const hint = format === "doom" && name === "LINEDEFS" && data.length % 16 === 0
-        ? " (it divides by 16: is this a Hexen-format map without its BEHAVIOR lump?)" : "";
+      const hint =
+        format === "doom" && name === "LINEDEFS" && data.length % 16 === 0 ? " (it divides by 16: is this a Hexen-format map without its BEHAVIOR lump?)" : "";
       throw new WadError(
         `lump ${name} (map ${map.name}) at byte offset ${lump.offset} is ${data.length} bytes, ` +
           `not a multiple of the ${size}-byte ${format === "hexen" ? "Hexen " : ""}record size${hint}.`,
-        name, lump.offset);
+        name,
+        lump.offset,
+      );
     }
     lumpData[name] = {
       data,

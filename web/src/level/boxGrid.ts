@@ -30,10 +30,25 @@ export class GridLayout {
    * `cellScale` times the larger of their mean length (|dx| + |dy|) and the
    * side of the extent's area per segment, at most `maxCellsPerAxis` a side.
    */
-  static forSegments(ax: ArrayLike<number>, ay: ArrayLike<number>, bx: ArrayLike<number>, by: ArrayLike<number>, count: number, cellScale: number, maxCellsPerAxis: number): GridLayout {
-    let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity, length = 0;
+  static forSegments(
+    ax: ArrayLike<number>,
+    ay: ArrayLike<number>,
+    bx: ArrayLike<number>,
+    by: ArrayLike<number>,
+    count: number,
+    cellScale: number,
+    maxCellsPerAxis: number,
+  ): GridLayout {
+    let minX = Infinity,
+      minY = Infinity,
+      maxX = -Infinity,
+      maxY = -Infinity,
+      length = 0;
     for (let i = 0; i < count; i++) {
-      const x0 = ax[i], y0 = ay[i], x1 = bx[i], y1 = by[i];
+      const x0 = ax[i],
+        y0 = ay[i],
+        x1 = bx[i],
+        y1 = by[i];
       if (x0 < minX) minX = x0;
       if (x0 > maxX) maxX = x0;
       if (y0 < minY) minY = y0;
@@ -44,8 +59,12 @@ export class GridLayout {
       if (y1 > maxY) maxY = y1;
       length += Math.abs(x1 - x0) + Math.abs(y1 - y0);
     }
-    if (count === 0) { minX = minY = 0; maxX = maxY = 1; }
-    const width = maxX - minX + 1, height = maxY - minY + 1;
+    if (count === 0) {
+      minX = minY = 0;
+      maxX = maxY = 1;
+    }
+    const width = maxX - minX + 1,
+      height = maxY - minY + 1;
     const n = Math.max(1, count);
     const cell = Math.max(1, cellScale * Math.max(length / n, Math.sqrt((width * height) / n)));
     return new GridLayout(minX, minY, width, height, Math.min(maxCellsPerAxis, Math.ceil(width / cell)), Math.min(maxCellsPerAxis, Math.ceil(height / cell)));
@@ -90,7 +109,14 @@ export class BoxGrid {
   private stamp = 0;
 
   /** Buckets boxes by their cell ranges (x1 < x0 for a box in no cell). */
-  private constructor(readonly layout: GridLayout, boxes: [Float64Array, Float64Array, Float64Array, Float64Array], x0: Int32Array, y0: Int32Array, x1: Int32Array, y1: Int32Array) {
+  private constructor(
+    readonly layout: GridLayout,
+    boxes: [Float64Array, Float64Array, Float64Array, Float64Array],
+    x0: Int32Array,
+    y0: Int32Array,
+    x1: Int32Array,
+    y1: Int32Array,
+  ) {
     const { columns, rows } = layout;
     const count = (this.count = x0.length);
     [this.minX, this.minY, this.maxX, this.maxY] = boxes;
@@ -113,8 +139,18 @@ export class BoxGrid {
   }
 
   /** A grid over `count` boxes; box i spans minX[i]..maxX[i] × minY[i]..maxY[i] (none when minX > maxX). */
-  static ofBoxes(layout: GridLayout, minX: ArrayLike<number>, minY: ArrayLike<number>, maxX: ArrayLike<number>, maxY: ArrayLike<number>, count: number): BoxGrid {
-    const x0 = new Int32Array(count), y0 = new Int32Array(count), x1 = new Int32Array(count), y1 = new Int32Array(count);
+  static ofBoxes(
+    layout: GridLayout,
+    minX: ArrayLike<number>,
+    minY: ArrayLike<number>,
+    maxX: ArrayLike<number>,
+    maxY: ArrayLike<number>,
+    count: number,
+  ): BoxGrid {
+    const x0 = new Int32Array(count),
+      y0 = new Int32Array(count),
+      x1 = new Int32Array(count),
+      y1 = new Int32Array(count);
     for (let i = 0; i < count; i++) {
       if (minX[i] > maxX[i]) {
         x1[i] = -1;
@@ -131,17 +167,34 @@ export class BoxGrid {
 
   /** A grid over the bounding boxes of `count` segments a→b. */
   static ofSegments(layout: GridLayout, ax: ArrayLike<number>, ay: ArrayLike<number>, bx: ArrayLike<number>, by: ArrayLike<number>, count: number): BoxGrid {
-    const x0 = new Int32Array(count), y0 = new Int32Array(count), x1 = new Int32Array(count), y1 = new Int32Array(count);
-    const minX = new Float64Array(count), minY = new Float64Array(count), maxX = new Float64Array(count), maxY = new Float64Array(count);
+    const x0 = new Int32Array(count),
+      y0 = new Int32Array(count),
+      x1 = new Int32Array(count),
+      y1 = new Int32Array(count);
+    const minX = new Float64Array(count),
+      minY = new Float64Array(count),
+      maxX = new Float64Array(count),
+      maxY = new Float64Array(count);
     // As layout.column / layout.row, inlined: this loop runs once per edge of the level.
-    const ox = layout.minX, oy = layout.minY, sx = layout.columns / layout.width, sy = layout.rows / layout.height;
-    const lastColumn = layout.columns - 1, lastRow = layout.rows - 1;
+    const ox = layout.minX,
+      oy = layout.minY,
+      sx = layout.columns / layout.width,
+      sy = layout.rows / layout.height;
+    const lastColumn = layout.columns - 1,
+      lastRow = layout.rows - 1;
     for (let i = 0; i < count; i++) {
-      const xa = ax[i], xb = bx[i], ya = ay[i], yb = by[i];
-      const left = (minX[i] = xa < xb ? xa : xb), right = (maxX[i] = xa < xb ? xb : xa);
-      const bottom = (minY[i] = ya < yb ? ya : yb), top = (maxY[i] = ya < yb ? yb : ya);
-      const c0 = Math.floor((left - ox) * sx), c1 = Math.floor((right - ox) * sx);
-      const r0 = Math.floor((bottom - oy) * sy), r1 = Math.floor((top - oy) * sy);
+      const xa = ax[i],
+        xb = bx[i],
+        ya = ay[i],
+        yb = by[i];
+      const left = (minX[i] = xa < xb ? xa : xb),
+        right = (maxX[i] = xa < xb ? xb : xa);
+      const bottom = (minY[i] = ya < yb ? ya : yb),
+        top = (maxY[i] = ya < yb ? yb : ya);
+      const c0 = Math.floor((left - ox) * sx),
+        c1 = Math.floor((right - ox) * sx);
+      const r0 = Math.floor((bottom - oy) * sy),
+        r1 = Math.floor((top - oy) * sy);
       x0[i] = c0 < 0 ? 0 : c0 > lastColumn ? lastColumn : c0;
       x1[i] = c1 < 0 ? 0 : c1 > lastColumn ? lastColumn : c1;
       y0[i] = r0 < 0 ? 0 : r0 > lastRow ? lastRow : r0;
@@ -152,10 +205,19 @@ export class BoxGrid {
 
   /** Calls `visit` once for each box that meets `box` (closed: touching counts). */
   query(box: Box, visit: (item: number) => void): void {
-    if (++this.stamp === 0xffffffff) { this.seen.fill(0); this.stamp = 1; }
-    const stamp = this.stamp, seen = this.seen, layout = this.layout, columns = layout.columns;
+    if (++this.stamp === 0xffffffff) {
+      this.seen.fill(0);
+      this.stamp = 1;
+    }
+    const stamp = this.stamp,
+      seen = this.seen,
+      layout = this.layout,
+      columns = layout.columns;
     const { minX, minY, maxX, maxY } = this;
-    const xa = layout.column(box.minX), xb = layout.column(box.maxX), ya = layout.row(box.minY), yb = layout.row(box.maxY);
+    const xa = layout.column(box.minX),
+      xb = layout.column(box.maxX),
+      ya = layout.row(box.minY),
+      yb = layout.row(box.maxY);
     for (let y = ya; y <= yb; y++) {
       for (let x = xa; x <= xb; x++) {
         const c = y * columns + x;

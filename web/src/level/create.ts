@@ -19,14 +19,18 @@ function room(outer: Loop, holes: Loop[], floor: number, ceiling: number, light:
 export function createRoomLevel(): LevelDocument {
   const level = createEmptyLevel("Two rooms");
   level.vertices = [
-    { x: 0, y: 0 }, { x: 256, y: 0 }, { x: 256, y: 256 }, { x: 0, y: 256 },
-    { x: 512, y: 0 }, { x: 512, y: 256 },
-    { x: 352, y: 96 }, { x: 352, y: 160 }, { x: 416, y: 160 }, { x: 416, y: 96 },
+    { x: 0, y: 0 },
+    { x: 256, y: 0 },
+    { x: 256, y: 256 },
+    { x: 0, y: 256 },
+    { x: 512, y: 0 },
+    { x: 512, y: 256 },
+    { x: 352, y: 96 },
+    { x: 352, y: 160 },
+    { x: 416, y: 160 },
+    { x: 416, y: 96 },
   ];
-  level.sectors = [
-    room([0, 1, 2, 3], [], 0, 128, 192),
-    room([1, 4, 5, 2], [[6, 7, 8, 9]], 16, 128, 160),
-  ];
+  level.sectors = [room([0, 1, 2, 3], [], 0, 128, 192), room([1, 4, 5, 2], [[6, 7, 8, 9]], 16, 128, 160)];
   level.edges = [{ a: 1, b: 2, flags: EdgeFlag.TwoSided, special: 0, tag: 0 }];
   level.things = [{ x: 128, y: 128, angle: 0, type: "player-start" }];
   return level;
@@ -60,7 +64,10 @@ export function createGridLevel(columns: number, rows: number, segments: number,
   };
   for (let j = 0; j < rows; j++) {
     for (let i = 0; i < columns; i++) {
-      const x0 = i * size, y0 = j * size, x1 = x0 + size, y1 = y0 + size;
+      const x0 = i * size,
+        y0 = j * size,
+        x1 = x0 + size,
+        y1 = y0 + size;
       const outer: Loop = [];
       side(outer, x0, y0, x1, y0);
       side(outer, x1, y0, x1, y1);
@@ -70,7 +77,9 @@ export function createGridLevel(columns: number, rows: number, segments: number,
     }
   }
   if (surround) {
-    const w = columns * size, h = rows * size, margin = size;
+    const w = columns * size,
+      h = rows * size,
+      margin = size;
     const hole: Loop = [];
     side(hole, 0, 0, 0, h, rows * segments);
     side(hole, 0, h, w, h, columns * segments);
@@ -84,7 +93,8 @@ export function createGridLevel(columns: number, rows: number, segments: number,
     for (const polygon of sector.polygons) {
       for (const loop of [polygon.outer, ...polygon.holes]) {
         for (let k = 0; k < loop.length; k++) {
-          const a = loop[k], b = loop[(k + 1) % loop.length];
+          const a = loop[k],
+            b = loop[(k + 1) % loop.length];
           const key = edgeKey(a, b);
           if (seen.has(key)) continue;
           seen.add(key);

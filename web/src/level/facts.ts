@@ -46,7 +46,8 @@ export function sectorSegments(doc: LevelDocument): SectorSegments {
     for (const polygon of sector.polygons) {
       for (const loop of [polygon.outer, ...polygon.holes]) {
         for (let i = 0; i < loop.length; i++) {
-          const a = loop[i], b = loop[(i + 1) % loop.length];
+          const a = loop[i],
+            b = loop[(i + 1) % loop.length];
           const twin = owner.get(b * vertexCount + a);
           if (twin === undefined || twin === s) wall.push(a, b);
           else if (a < b) portal.push(a, b);

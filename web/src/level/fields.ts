@@ -53,7 +53,11 @@ export class FieldReader {
       return fallback;
     }
     if (!Number.isInteger(value)) {
-      this.report.add("not-integer", `${this.path}.${key}`, `${this.label}'s "${key}" is ${value}; it must be a whole number. Round it to ${Math.round(value)}.`);
+      this.report.add(
+        "not-integer",
+        `${this.path}.${key}`,
+        `${this.label}'s "${key}" is ${value}; it must be a whole number. Round it to ${Math.round(value)}.`,
+      );
       return fallback;
     }
     if (value < min || value > max) {
@@ -133,4 +137,3 @@ export function readEach<T>(
   }
   return result;
 }
-

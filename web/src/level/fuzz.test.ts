@@ -86,7 +86,8 @@ describe("validator fuzz with a time bound per input", () => {
   // FUZZ_SEED moves the window of seeds; tests/bench/validator.ts runs more, larger ones.
   it("validates seeded hostile and disturbed levels up to 256 KB, each within the bound", () => {
     const first = Number(process.env.FUZZ_SEED ?? 1);
-    let valid = 0, invalid = 0;
+    let valid = 0,
+      invalid = 0;
     for (let seed = first; seed < first + 80; seed++) {
       const result = runFuzzCase(fuzzCase(seed, 256 * 1024));
       expect(result.ms, `seed ${seed} (${result.label}, ${result.bytes} bytes)`).toBeLessThan(PER_INPUT_MS);

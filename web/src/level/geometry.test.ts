@@ -2,8 +2,14 @@ import { describe, expect, it } from "vitest";
 import { boxesOverlap, boxesTouch, cross, loopArea2, loopBounds, loopOrientation, pointInLoop, pointInPolygon, segmentContact } from "./geometry";
 
 const square = [
-  { x: 0, y: 0 }, { x: 10, y: 0 }, { x: 10, y: 10 }, { x: 0, y: 10 },
-  { x: 3, y: 3 }, { x: 3, y: 6 }, { x: 6, y: 6 }, { x: 6, y: 3 },
+  { x: 0, y: 0 },
+  { x: 10, y: 0 },
+  { x: 10, y: 10 },
+  { x: 0, y: 10 },
+  { x: 3, y: 3 },
+  { x: 3, y: 6 },
+  { x: 6, y: 6 },
+  { x: 6, y: 3 },
 ];
 
 describe("geometry", () => {
@@ -18,7 +24,12 @@ describe("geometry", () => {
 
   it("is exact at the coordinate limit", () => {
     const m = 2 ** 20;
-    const big = [{ x: -m, y: -m }, { x: m, y: -m }, { x: m, y: m }, { x: -m, y: m }];
+    const big = [
+      { x: -m, y: -m },
+      { x: m, y: -m },
+      { x: m, y: m },
+      { x: -m, y: m },
+    ];
     expect(loopArea2(big, [0, 1, 2, 3])).toBe(2 * (2 * m) ** 2);
     expect(cross(-m, -m, m, m, m - 1, m)).toBe(2 * m);
   });

@@ -52,10 +52,7 @@ export function loopOrientation(vertices: readonly Vertex[], loop: Loop): 1 | -1
  */
 export type SegmentContact = "none" | "touch" | "proper";
 
-export function segmentContact(
-  ax: number, ay: number, bx: number, by: number,
-  cx: number, cy: number, dx: number, dy: number,
-): SegmentContact {
+export function segmentContact(ax: number, ay: number, bx: number, by: number, cx: number, cy: number, dx: number, dy: number): SegmentContact {
   const d1 = Math.sign(cross(cx, cy, dx, dy, ax, ay));
   const d2 = Math.sign(cross(cx, cy, dx, dy, bx, by));
   const d3 = Math.sign(cross(ax, ay, bx, by, cx, cy));
@@ -70,10 +67,7 @@ export function segmentContact(
 
 /** Whether p, known to be collinear with a and b, lies on the closed segment a–b. */
 function onSegmentIfCollinear(ax: number, ay: number, bx: number, by: number, px: number, py: number): boolean {
-  return (
-    px >= Math.min(ax, bx) && px <= Math.max(ax, bx) &&
-    py >= Math.min(ay, by) && py <= Math.max(ay, by)
-  );
+  return px >= Math.min(ax, bx) && px <= Math.max(ax, bx) && py >= Math.min(ay, by) && py <= Math.max(ay, by);
 }
 
 /** Whether point p lies on the closed segment a–b. */

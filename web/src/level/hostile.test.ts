@@ -45,7 +45,14 @@ describe("hostile levels near the 8 MiB cap", () => {
     expect(summary.path).toBe("$");
     expect(summary.message).toMatch(/^More "overlapping-sectors" problems not listed/);
     // Every listed pair names two different sectors, once.
-    const pairs = overlaps.slice(0, PROBLEMS_PER_CODE).map((p) => /Sectors (\d+) and (\d+)/.exec(p.message)!.slice(1).map(Number).sort((a, b) => a - b).join("-"));
+    const pairs = overlaps.slice(0, PROBLEMS_PER_CODE).map((p) =>
+      /Sectors (\d+) and (\d+)/
+        .exec(p.message)!
+        .slice(1)
+        .map(Number)
+        .sort((a, b) => a - b)
+        .join("-"),
+    );
     expect(new Set(pairs).size).toBe(PROBLEMS_PER_CODE);
   });
 

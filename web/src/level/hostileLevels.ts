@@ -35,9 +35,11 @@ export const HOSTILE_FAMILIES: readonly HostileFamily[] = [
     name: "thin parallel diagonal strips",
     expect: "valid",
     build(n) {
-      const v: Vertex[] = [], s: Sector[] = [];
+      const v: Vertex[] = [],
+        s: Sector[] = [];
       for (let i = 0; i < n; i++) {
-        const o = -L + 4 * i, k = v.length;
+        const o = -L + 4 * i,
+          k = v.length;
         v.push({ x: o, y: -L }, { x: o + 2, y: -L }, { x: o + 2 + 2 * L - 4 * n, y: L }, { x: o + 2 * L - 4 * n, y: L });
         s.push(sector([k, k + 1, k + 2, k + 3]));
       }
@@ -50,7 +52,8 @@ export const HOSTILE_FAMILIES: readonly HostileFamily[] = [
     expect: "invalid",
     codes: ["overlapping-sectors"],
     build(n) {
-      const v: Vertex[] = [], s: Sector[] = [];
+      const v: Vertex[] = [],
+        s: Sector[] = [];
       for (let i = 0; i < n; i++) {
         const k = v.length;
         v.push({ x: i, y: 0 }, { x: L + i, y: 1 }, { x: i, y: L - i });
@@ -64,7 +67,8 @@ export const HOSTILE_FAMILIES: readonly HostileFamily[] = [
     name: "concentric rings, each filling the last one's hole",
     expect: "valid",
     build(n) {
-      const v: Vertex[] = [], s: Sector[] = [];
+      const v: Vertex[] = [],
+        s: Sector[] = [];
       const step = Math.floor(L / (n + 1));
       const square = (r: number) => {
         const k = v.length;
@@ -87,10 +91,12 @@ export const HOSTILE_FAMILIES: readonly HostileFamily[] = [
     expect: "invalid",
     codes: ["overlapping-sectors"],
     build(n) {
-      const v: Vertex[] = [], s: Sector[] = [];
+      const v: Vertex[] = [],
+        s: Sector[] = [];
       const step = Math.floor(L / (n + 1));
       for (let i = 0; i < n; i++) {
-        const r = L - i * step, k = v.length;
+        const r = L - i * step,
+          k = v.length;
         v.push({ x: -r, y: -r }, { x: r, y: -r }, { x: r, y: r }, { x: -r, y: r });
         s.push(sector([k, k + 1, k + 2, k + 3]));
       }
@@ -104,10 +110,17 @@ export const HOSTILE_FAMILIES: readonly HostileFamily[] = [
     build(n) {
       const side = Math.max(1, Math.ceil(Math.sqrt(n)));
       const pitch = Math.floor((2 * L) / (side + 1));
-      const v: Vertex[] = [{ x: -L, y: -L }, { x: L, y: -L }, { x: L, y: L }, { x: -L, y: L }];
+      const v: Vertex[] = [
+        { x: -L, y: -L },
+        { x: L, y: -L },
+        { x: L, y: L },
+        { x: -L, y: L },
+      ];
       const holes: number[][] = [];
       for (let i = 0; i < n; i++) {
-        const x = -L + pitch * (1 + (i % side)), y = -L + pitch * (1 + Math.floor(i / side)), k = v.length;
+        const x = -L + pitch * (1 + (i % side)),
+          y = -L + pitch * (1 + Math.floor(i / side)),
+          k = v.length;
         v.push({ x, y }, { x: x + 2, y }, { x: x + 2, y: y + 2 }, { x, y: y + 2 });
         holes.push([k + 3, k + 2, k + 1, k]);
       }
@@ -155,7 +168,8 @@ export const HOSTILE_FAMILIES: readonly HostileFamily[] = [
     build(n) {
       const half = Math.max(1, n >> 1);
       const pitch = Math.floor((2 * L) / (half + 1));
-      const v: Vertex[] = [], s: Sector[] = [];
+      const v: Vertex[] = [],
+        s: Sector[] = [];
       for (let i = 0; i < half; i++) {
         const c = -L + pitch * (i + 1);
         let k = v.length;
@@ -198,12 +212,19 @@ export const HOSTILE_FAMILIES: readonly HostileFamily[] = [
     expect: "invalid",
     codes: ["hole-outside-outer"],
     build(n) {
-      const v: Vertex[] = [{ x: -L, y: -L }, { x: -L + 2, y: -L }, { x: -L + 2, y: -L + 2 }, { x: -L, y: -L + 2 }];
+      const v: Vertex[] = [
+        { x: -L, y: -L },
+        { x: -L + 2, y: -L },
+        { x: -L + 2, y: -L + 2 },
+        { x: -L, y: -L + 2 },
+      ];
       const side = Math.max(1, Math.ceil(Math.sqrt(n)));
       const pitch = Math.floor(L / (side + 1));
       const holes: number[][] = [];
       for (let i = 0; i < n; i++) {
-        const x = pitch * (1 + (i % side)), y = pitch * (1 + Math.floor(i / side)), k = v.length;
+        const x = pitch * (1 + (i % side)),
+          y = pitch * (1 + Math.floor(i / side)),
+          k = v.length;
         v.push({ x, y }, { x: x + 2, y }, { x: x + 2, y: y + 2 }, { x, y: y + 2 });
         holes.push([k + 3, k + 2, k + 1, k]);
       }
@@ -220,8 +241,10 @@ export function levelText(doc: LevelDocument): string {
 /** A family's level scaled to just under `bytes` of JSON, with its count and size. */
 export function sizedFamily(family: HostileFamily, bytes: number): { doc: LevelDocument; count: number; size: number } {
   // Size is about fixed + perItem * count: measure two counts, extrapolate, then step down.
-  const small = levelText(family.build(1000)).length, large = levelText(family.build(11000)).length;
-  const perItem = (large - small) / 10000, fixed = small - 1000 * perItem;
+  const small = levelText(family.build(1000)).length,
+    large = levelText(family.build(11000)).length;
+  const perItem = (large - small) / 10000,
+    fixed = small - 1000 * perItem;
   let count = Math.floor(((bytes - fixed) / perItem) * 0.99);
   for (;;) {
     const doc = family.build(count);

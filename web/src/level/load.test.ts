@@ -74,7 +74,7 @@ describe("loadLevel", () => {
     expect(jsonErrorOffset('{"a": 01}')).toBe(7);
     expect(jsonErrorOffset('{"a": "\\q"}')).toBe(8);
     expect(jsonErrorOffset('{"a": 1} x')).toBe(9);
-    expect(jsonErrorOffset('[1.]')).toBe(3);
+    expect(jsonErrorOffset("[1.]")).toBe(3);
     expect(lineColumn("ab\ncd", 4)).toEqual({ line: 2, column: 2 });
   });
 

@@ -82,7 +82,11 @@ export function jsonErrorOffset(text: string): number {
         i++;
         const e = text[i];
         if (e === "u") {
-          for (let k = 1; k <= 4; k++) if (!/[0-9a-fA-F]/.test(text[i + k] ?? "")) { i += k; fail(); }
+          for (let k = 1; k <= 4; k++)
+            if (!/[0-9a-fA-F]/.test(text[i + k] ?? "")) {
+              i += k;
+              fail();
+            }
           i += 5;
         } else if (e !== undefined && '"\\/bfnrt'.includes(e)) i++;
         else fail();
@@ -98,7 +102,10 @@ export function jsonErrorOffset(text: string): number {
     if (text[i] === "-") i++;
     if (text[i] === "0") i++;
     else digits();
-    if (text[i] === ".") { i++; digits(); }
+    if (text[i] === ".") {
+      i++;
+      digits();
+    }
     if (text[i] === "e" || text[i] === "E") {
       i++;
       if (text[i] === "+" || text[i] === "-") i++;
@@ -112,7 +119,10 @@ export function jsonErrorOffset(text: string): number {
     if (c === "{") {
       i++;
       space();
-      if (text[i] === "}") { i++; return; }
+      if (text[i] === "}") {
+        i++;
+        return;
+      }
       for (;;) {
         space();
         if (text[i] !== '"') fail();
@@ -122,19 +132,34 @@ export function jsonErrorOffset(text: string): number {
         i++;
         value(depth + 1);
         space();
-        if (text[i] === ",") { i++; continue; }
-        if (text[i] === "}") { i++; return; }
+        if (text[i] === ",") {
+          i++;
+          continue;
+        }
+        if (text[i] === "}") {
+          i++;
+          return;
+        }
         fail();
       }
     } else if (c === "[") {
       i++;
       space();
-      if (text[i] === "]") { i++; return; }
+      if (text[i] === "]") {
+        i++;
+        return;
+      }
       for (;;) {
         value(depth + 1);
         space();
-        if (text[i] === ",") { i++; continue; }
-        if (text[i] === "]") { i++; return; }
+        if (text[i] === ",") {
+          i++;
+          continue;
+        }
+        if (text[i] === "]") {
+          i++;
+          return;
+        }
         fail();
       }
     } else if (c === '"') string();

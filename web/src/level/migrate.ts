@@ -31,11 +31,7 @@ function unsupported(message: string): LevelMigrationError {
  * (validation reports it). Throws LevelMigrationError for versions newer than
  * supported, below 1, or with no upgrade step.
  */
-export function migrateLevel(
-  json: unknown,
-  steps: Readonly<Record<number, MigrationStep>> = MIGRATIONS,
-  currentVersion: number = LEVEL_VERSION,
-): unknown {
+export function migrateLevel(json: unknown, steps: Readonly<Record<number, MigrationStep>> = MIGRATIONS, currentVersion: number = LEVEL_VERSION): unknown {
   if (typeof json !== "object" || json === null || Array.isArray(json)) return json;
   let level = json as Record<string, unknown>;
   const version = level.version;

@@ -39,9 +39,18 @@ describe("packLevel", () => {
     const edges = Array.from({ length: 12 }, (_, e) => [u32(184 + 12 * e), i32(188 + 12 * e), u32(192 + 12 * e)]);
     const two = EdgeFlag.TwoSided;
     expect(edges).toEqual([
-      [0, -1, 0], [1, 1, two], [2, -1, 0], [3, -1, 0], // room 0: 1→2 is the portal
-      [1, -1, 0], [4, -1, 0], [5, -1, 0], [2, 0, two], // room 1: 2→1 is the portal
-      [6, -1, 0], [7, -1, 0], [8, -1, 0], [9, -1, 0], // pillar
+      [0, -1, 0],
+      [1, 1, two],
+      [2, -1, 0],
+      [3, -1, 0], // room 0: 1→2 is the portal
+      [1, -1, 0],
+      [4, -1, 0],
+      [5, -1, 0],
+      [2, 0, two], // room 1: 2→1 is the portal
+      [6, -1, 0],
+      [7, -1, 0],
+      [8, -1, 0],
+      [9, -1, 0], // pillar
     ]);
     expect(184 + 12 * 12).toBe(328);
   });
@@ -105,7 +114,7 @@ describe("LevelPacker", () => {
     let previous = packer.current();
     const patched = { vertices: 0, sectors: 0, edges: 0, full: 0 };
     let seed = 12345;
-    const next = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
+    const next = () => (seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31;
     for (let step = 0; step < 200; step++) {
       const kind = next();
       if (kind < 0.6) {

@@ -242,7 +242,8 @@ function patchPacked(state: PackedState, doc: LevelDocument): LevelPatch | null 
   if (before.edges !== doc.edges) {
     if (before.edges.length !== doc.edges.length) return null;
     for (let r = 0; r < doc.edges.length; r++) {
-      const a = before.edges[r], b = doc.edges[r];
+      const a = before.edges[r],
+        b = doc.edges[r];
       if (a === b) continue;
       // Which compiled edges use a record depends on its ends; its flags are the only other packed field.
       if (a.a !== b.a || a.b !== b.b) return null;
@@ -253,7 +254,8 @@ function patchPacked(state: PackedState, doc: LevelDocument): LevelPatch | null 
   for (let s = 0; s < doc.sectors.length; s++) {
     if (before.sectors[s] === doc.sectors[s]) continue;
     if (before.sectors[s].polygons !== doc.sectors[s].polygons) return null;
-    const a = before.sectors[s], b = doc.sectors[s];
+    const a = before.sectors[s],
+      b = doc.sectors[s];
     if (a.floor !== b.floor || a.ceiling !== b.ceiling || a.light !== b.light) changed.push(s);
   }
   const moved: number[] = [];

@@ -95,19 +95,34 @@ export function sweep(segments: SweepSegments, events: SweepEvents, budget: Work
   const { ax, ay, bx, by, first, last, claimBelow, claimAbove } = segments;
   const rank = (s: number) => (claimAbove[s] < 0 ? 0 : claimBelow[s] >= 0 ? 1 : 2);
   // Starts and ends bucketed by event (counting sort).
-  const startAt = new Int32Array(events.count + 1), endAt = new Int32Array(events.count + 1);
-  for (let s = 0; s < n; s++) { startAt[first[s] + 1]++; endAt[last[s] + 1]++; }
-  for (let e = 0; e < events.count; e++) { startAt[e + 1] += startAt[e]; endAt[e + 1] += endAt[e]; }
-  const starts = new Int32Array(n), ends = new Int32Array(n);
+  const startAt = new Int32Array(events.count + 1),
+    endAt = new Int32Array(events.count + 1);
+  for (let s = 0; s < n; s++) {
+    startAt[first[s] + 1]++;
+    endAt[last[s] + 1]++;
+  }
+  for (let e = 0; e < events.count; e++) {
+    startAt[e + 1] += startAt[e];
+    endAt[e + 1] += endAt[e];
+  }
+  const starts = new Int32Array(n),
+    ends = new Int32Array(n);
   {
-    const fillS = startAt.slice(0, events.count), fillE = endAt.slice(0, events.count);
-    for (let s = 0; s < n; s++) { starts[fillS[first[s]]++] = s; ends[fillE[last[s]]++] = s; }
+    const fillS = startAt.slice(0, events.count),
+      fillE = endAt.slice(0, events.count);
+    for (let s = 0; s < n; s++) {
+      starts[fillS[first[s]]++] = s;
+      ends[fillE[last[s]]++] = s;
+    }
   }
   budget.spend(n + events.count, "the sweep's events");
 
   // The status: a treap (random priorities, fixed seed) threaded with a list.
-  const left = new Int32Array(n).fill(-1), right = new Int32Array(n).fill(-1), parent = new Int32Array(n).fill(-1);
-  const prev = new Int32Array(n).fill(-1), next = new Int32Array(n).fill(-1);
+  const left = new Int32Array(n).fill(-1),
+    right = new Int32Array(n).fill(-1),
+    parent = new Int32Array(n).fill(-1);
+  const prev = new Int32Array(n).fill(-1),
+    next = new Int32Array(n).fill(-1);
   const priority = new Uint32Array(n);
   let seed = 0x9e3779b9;
   for (let s = 0; s < n; s++) {
@@ -116,10 +131,12 @@ export function sweep(segments: SweepSegments, events: SweepEvents, budget: Work
     seed ^= seed << 5;
     priority[s] = seed >>> 0;
   }
-  let root = -1, head = -1;
+  let root = -1,
+    head = -1;
 
   const rotateUp = (x: number) => {
-    const p = parent[x], g = parent[p];
+    const p = parent[x],
+      g = parent[p];
     if (left[p] === x) {
       left[p] = right[x];
       if (right[x] >= 0) parent[right[x]] = p;
@@ -138,20 +155,25 @@ export function sweep(segments: SweepSegments, events: SweepEvents, budget: Work
 
   /** Whether segment s, starting at (px, py), goes above status segment t. */
   const above = (s: number, t: number, px: number, py: number): boolean => {
-    const tax = ax[t], tay = ay[t], tbx = bx[t], tby = by[t];
+    const tax = ax[t],
+      tay = ay[t],
+      tbx = bx[t],
+      tby = by[t];
     const side = cross(tax, tay, tbx, tby, px, py);
     if (side !== 0) return side > 0;
     const turn = cross(tax, tay, tbx, tby, bx[s], by[s]);
     if (turn !== 0) return turn > 0;
     if (claimAbove[t] >= 0 && claimAbove[t] === claimBelow[s]) return true;
     if (claimAbove[s] >= 0 && claimAbove[s] === claimBelow[t]) return false;
-    const rs = rank(s), rt = rank(t);
+    const rs = rank(s),
+      rt = rank(t);
     return rs !== rt ? rs > rt : s > t;
   };
 
   let steps = 0;
   const insert = (s: number, px: number, py: number) => {
-    let pred = -1, succ = -1;
+    let pred = -1,
+      succ = -1;
     if (root < 0) root = s;
     else {
       let cur = root;
@@ -180,7 +202,10 @@ export function sweep(segments: SweepSegments, events: SweepEvents, budget: Work
     if (pred >= 0) next[pred] = s;
     else head = s;
     if (succ >= 0) prev[succ] = s;
-    while (parent[s] >= 0 && priority[s] > priority[parent[s]]) { rotateUp(s); steps++; }
+    while (parent[s] >= 0 && priority[s] > priority[parent[s]]) {
+      rotateUp(s);
+      steps++;
+    }
   };
 
   const remove = (s: number) => {
@@ -216,7 +241,8 @@ export function sweep(segments: SweepSegments, events: SweepEvents, budget: Work
   const started = new Int32Array(n);
   const v: SweepVisit = { event: 0, x: 0, y: 0, ending: ends, endingStart: 0, endingEnd: 0, block, blockCount: 0, started, below: -1, above: -1 };
   for (let e = 0; e < events.count; e++) {
-    const px = events.x[e], py = events.y[e];
+    const px = events.x[e],
+      py = events.y[e];
     for (let k = endAt[e]; k < endAt[e + 1]; k++) remove(ends[k]);
     for (let k = startAt[e]; k < startAt[e + 1]; k++) {
       const s = starts[k];
@@ -233,7 +259,8 @@ export function sweep(segments: SweepSegments, events: SweepEvents, budget: Work
         low = prev[low];
       }
     } else low = below(px, py);
-    let count = 0, through = 0;
+    let count = 0,
+      through = 0;
     let cur = low >= 0 ? next[low] : head;
     while (cur >= 0) {
       if (started[cur] !== e + 1) {

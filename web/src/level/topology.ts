@@ -76,13 +76,15 @@ export class PairIndex {
     const larger = (this.larger = new Int32Array(count));
     const entries = (this.entries = new Int32Array(count));
     for (let i = 0; i < count; i++) {
-      const a = from[i], b = to[i];
+      const a = from[i],
+        b = to[i];
       const slot = fill[a < b ? a : b]++;
       larger[slot] = a < b ? b : a;
       entries[slot] = i;
     }
     for (let v = 0; v < vertexCount; v++) {
-      const low = start[v], high = start[v + 1];
+      const low = start[v],
+        high = start[v + 1];
       if (high - low <= SORTED_BUCKET) continue;
       // (larger, entry) packed exactly in a double: < 2^20 * 2^23.
       const keys = new Float64Array(high - low);
@@ -102,16 +104,22 @@ export class PairIndex {
    * pair in O(n) instead of a lookup per entry.
    */
   chains(): { first: Int32Array; next: Int32Array } {
-    const count = this.entries.length, first = new Int32Array(count), next = new Int32Array(count).fill(-1);
+    const count = this.entries.length,
+      first = new Int32Array(count),
+      next = new Int32Array(count).fill(-1);
     const { start, larger, entries } = this;
     for (let v = 0; v + 1 < start.length; v++) {
-      const low = start[v], high = start[v + 1];
+      const low = start[v],
+        high = start[v + 1];
       for (let s = low; s < high; s++) {
         const entry = entries[s];
         first[entry] = entry;
         if (high - low > SORTED_BUCKET) {
           // Sorted by (larger, entry): the same pair's entries are adjacent.
-          if (s > low && larger[s - 1] === larger[s]) { first[entry] = first[entries[s - 1]]; next[entries[s - 1]] = entry; }
+          if (s > low && larger[s - 1] === larger[s]) {
+            first[entry] = first[entries[s - 1]];
+            next[entries[s - 1]] = entry;
+          }
           continue;
         }
         // Small buckets are in entry order: link to the latest earlier entry with this pair.
@@ -128,7 +136,8 @@ export class PairIndex {
 
   /** The smallest entry greater than `after` with the pair {a, b}, or -1. */
   find(a: number, b: number, after = -1): number {
-    const low = a < b ? a : b, high = a < b ? b : a;
+    const low = a < b ? a : b,
+      high = a < b ? b : a;
     let slot = this.start[low];
     const end = this.start[low + 1];
     if (end - slot > SORTED_BUCKET) {
@@ -193,7 +202,8 @@ export function loopEdgeIndex(doc: LevelDocument, edges: LoopEdges): PairIndex {
 /** An index of the document's edge records by vertex pair. */
 export function edgeRecordIndex(doc: LevelDocument): PairIndex {
   const count = doc.edges.length;
-  const from = new Int32Array(count), to = new Int32Array(count);
+  const from = new Int32Array(count),
+    to = new Int32Array(count);
   for (let i = 0; i < count; i++) {
     from[i] = doc.edges[i].a;
     to[i] = doc.edges[i].b;
@@ -230,7 +240,8 @@ export function derivePortals(doc: LevelDocument): Int32Array {
   const neighbor = new Int32Array(edges.count).fill(-1);
   const { from, to } = edges;
   for (let e = 0; e < edges.count; e++) {
-    const a = from[e], b = to[e];
+    const a = from[e],
+      b = to[e];
     if (a === b) continue;
     let other = -1;
     let users = 0;

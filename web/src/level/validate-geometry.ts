@@ -47,7 +47,8 @@ export function checkGeometry(doc: LevelDocument, report: ProblemReport, budget:
     report.add(
       "too-complex",
       "$",
-      () => `This level is too complex to check: ${error.stage} took more than the ${budget.limit.toLocaleString("en-US")} steps allowed (${edges.count.toLocaleString("en-US")} loop edges); split it into several smaller levels.`,
+      () =>
+        `This level is too complex to check: ${error.stage} took more than the ${budget.limit.toLocaleString("en-US")} steps allowed (${edges.count.toLocaleString("en-US")} loop edges); split it into several smaller levels.`,
     );
     return;
   }
@@ -103,7 +104,8 @@ function checkDuplicateVertices(doc: LevelDocument, report: ProblemReport): Int3
     report.add(
       "duplicate-vertex",
       () => `$.vertices[${index}]`,
-      () => `Vertex ${index} is at ${place(vertex)}, the same place as vertex ${earlier}; merge the two vertices (an edge between them would have zero length).`,
+      () =>
+        `Vertex ${index} is at ${place(vertex)}, the same place as vertex ${earlier}; merge the two vertices (an edge between them would have zero length).`,
       vertex,
     );
   });
@@ -123,15 +125,31 @@ function checkEdgeRecords(doc: LevelDocument, records: PairIndex, report: Proble
     const a = doc.vertices[edge.a];
     const b = doc.vertices[edge.b];
     if (edge.a === edge.b) {
-      report.add("zero-length-edge", () => `$.edges[${index}]`, () => `Edge ${index} runs from vertex ${edge.a} to itself, a zero-length edge; delete the record or point "b" at another vertex.`, a);
+      report.add(
+        "zero-length-edge",
+        () => `$.edges[${index}]`,
+        () => `Edge ${index} runs from vertex ${edge.a} to itself, a zero-length edge; delete the record or point "b" at another vertex.`,
+        a,
+      );
       return;
     }
     if (a.x === b.x && a.y === b.y) {
-      report.add("zero-length-edge", () => `$.edges[${index}]`, () => `Edge ${index} joins vertices ${edge.a} and ${edge.b}, which are both at ${place(a)}, a zero-length edge; merge the vertices or delete the record.`, a);
+      report.add(
+        "zero-length-edge",
+        () => `$.edges[${index}]`,
+        () =>
+          `Edge ${index} joins vertices ${edge.a} and ${edge.b}, which are both at ${place(a)}, a zero-length edge; merge the vertices or delete the record.`,
+        a,
+      );
     }
     const earlier = records.find(edge.a, edge.b);
     if (earlier !== index) {
-      report.add("duplicate-edge-record", () => `$.edges[${index}]`, () => `Edges ${earlier} and ${index} both describe the edge between vertices ${edge.a} and ${edge.b}; merge them into one record.`, a);
+      report.add(
+        "duplicate-edge-record",
+        () => `$.edges[${index}]`,
+        () => `Edges ${earlier} and ${index} both describe the edge between vertices ${edge.a} and ${edge.b}; merge them into one record.`,
+        a,
+      );
     }
   });
 }
@@ -153,7 +171,12 @@ function checkUnusedVertices(doc: LevelDocument, loops: LoopRef[], report: Probl
   for (const ref of loops) for (const index of ref.loop) used[index] = 1;
   doc.vertices.forEach((vertex, index) => {
     if (used[index]) return;
-    report.add("unused-vertex", () => `$.vertices[${index}]`, () => `Vertex ${index} at ${place(vertex)} is on no sector loop; delete it or use it in a sector.`, vertex);
+    report.add(
+      "unused-vertex",
+      () => `$.vertices[${index}]`,
+      () => `Vertex ${index} at ${place(vertex)} is on no sector loop; delete it or use it in a sector.`,
+      vertex,
+    );
   });
 }
 
@@ -165,7 +188,8 @@ export function checkHeights(doc: LevelDocument, report: ProblemReport): void {
     report.add(
       "floor-above-ceiling",
       () => `$.sectors[${index}].floor`,
-      () => `Sector ${index}'s floor (${sector.floor}) is above its ceiling (${sector.ceiling}); lower the floor or raise the ceiling (equal heights are fine: a closed door).`,
+      () =>
+        `Sector ${index}'s floor (${sector.floor}) is above its ceiling (${sector.ceiling}); lower the floor or raise the ceiling (equal heights are fine: a closed door).`,
       at === undefined ? undefined : doc.vertices[at],
     );
   });
@@ -183,7 +207,8 @@ function checkLoopEdges(doc: LevelDocument, loops: LoopRef[], label: (ref: LoopR
       report.add(
         "loop-too-short",
         () => loopPath(ref),
-        () => `${label(ref)} has ${n === 0 ? "no vertices" : `only ${n} vertex${n === 1 ? "" : "es"}`}; a loop needs at least 3. Add vertices or delete the ${ref.hole < 0 ? "polygon" : "hole"}.`,
+        () =>
+          `${label(ref)} has ${n === 0 ? "no vertices" : `only ${n} vertex${n === 1 ? "" : "es"}`}; a loop needs at least 3. Add vertices or delete the ${ref.hole < 0 ? "polygon" : "hole"}.`,
         n > 0 ? doc.vertices[loop[0]] : undefined,
       );
       return;
@@ -197,13 +222,19 @@ function checkLoopEdges(doc: LevelDocument, loops: LoopRef[], label: (ref: LoopR
       const pb = doc.vertices[b];
       if (a === b) {
         ok = 0;
-        report.add("zero-length-edge", () => `${loopPath(ref)}[${next}]`, () => `${label(ref)} repeats vertex ${a} at positions ${k} and ${next}, making a zero-length edge; remove one of them.`, pa);
+        report.add(
+          "zero-length-edge",
+          () => `${loopPath(ref)}[${next}]`,
+          () => `${label(ref)} repeats vertex ${a} at positions ${k} and ${next}, making a zero-length edge; remove one of them.`,
+          pa,
+        );
       } else if (pa.x === pb.x && pa.y === pb.y) {
         ok = 0;
         report.add(
           "zero-length-edge",
           () => `${loopPath(ref)}[${k}]`,
-          () => `${label(ref)} goes from vertex ${a} to vertex ${b} (positions ${k} and ${next}), which are both at ${place(pa)}, making a zero-length edge; merge the two vertices or remove one from the loop.`,
+          () =>
+            `${label(ref)} goes from vertex ${a} to vertex ${b} (positions ${k} and ${next}), which are both at ${place(pa)}, making a zero-length edge; merge the two vertices or remove one from the loop.`,
           pa,
         );
       }
@@ -249,7 +280,8 @@ function checkEdgeUse(
       report.add(
         "edge-same-direction",
         () => `${loopPath(ref)}[${k}]`,
-        () => `${label(ref)} (from position ${k}) and ${label(loops[edges.loop[e]]).replace(/^S/, "s")} both have their interior on the same side of the edge from vertex ${edges.from[second]} to vertex ${edges.to[second]}, so they overlap there; reverse one loop or move one sector off the other.`,
+        () =>
+          `${label(ref)} (from position ${k}) and ${label(loops[edges.loop[e]]).replace(/^S/, "s")} both have their interior on the same side of the edge from vertex ${edges.from[second]} to vertex ${edges.to[second]}, so they overlap there; reverse one loop or move one sector off the other.`,
         doc.vertices[edges.from[second]],
       );
     }
@@ -260,7 +292,8 @@ function checkEdgeUse(
     report.add(
       "edge-overused",
       () => `${loopPath(ref)}[${position(e)}]`,
-      () => `The edge between vertices ${edges.from[e]} and ${edges.to[e]} is used by ${sectors.length} sector sides (sectors ${sectors.join(", ")}); an edge separates at most two sectors. Split the edge or remove it from the extra sectors.`,
+      () =>
+        `The edge between vertices ${edges.from[e]} and ${edges.to[e]} is used by ${sectors.length} sector sides (sectors ${sectors.join(", ")}); an edge separates at most two sectors. Split the edge or remove it from the extra sectors.`,
       doc.vertices[edges.from[e]],
     );
   }
@@ -285,7 +318,8 @@ function checkUnclosedLoops(
     report.add(
       "unclosed-loop",
       () => `${loopPath(ref)}[${n - 1}]`,
-      () => `${label(ref)} has edge records for all its edges except the closing one, from vertex ${lastVertex} (position ${n - 1}) back to vertex ${loop[0]}: the loop was closed implicitly. Check that the boundary really runs there and add an edge record for it.`,
+      () =>
+        `${label(ref)} has edge records for all its edges except the closing one, from vertex ${lastVertex} (position ${n - 1}) back to vertex ${loop[0]}: the loop was closed implicitly. Check that the boundary really runs there and add an edge record for it.`,
       doc.vertices[lastVertex],
     );
   });

@@ -144,7 +144,17 @@ class PlaneCheck {
     const events = this.buildEvents();
     this.started = new Int32Array(this.groupCount);
     sweep(
-      { count: this.groupCount, ax: this.gx0, ay: this.gy0, bx: this.gx1, by: this.gy1, first: events.first, last: events.last, claimBelow: events.claimBelow, claimAbove: events.claimAbove },
+      {
+        count: this.groupCount,
+        ax: this.gx0,
+        ay: this.gy0,
+        bx: this.gx1,
+        by: this.gy1,
+        first: events.first,
+        last: events.last,
+        claimBelow: events.claimBelow,
+        claimAbove: events.claimAbove,
+      },
       events,
       this.budget,
       (visit) => this.visit(visit) && (this.stopAt < 0 || this.budget.used < this.stopAt),
@@ -159,7 +169,8 @@ class PlaneCheck {
   private collectMembers(): void {
     const { loops, sound, edges } = this;
     const included = new Uint8Array(loops.length);
-    let outerSound = false, count = 0;
+    let outerSound = false,
+      count = 0;
     for (let l = 0; l < loops.length; l++) {
       if (loops[l].hole < 0) outerSound = sound[l] === 1;
       if (outerSound && sound[l]) {
@@ -174,7 +185,8 @@ class PlaneCheck {
     let m = 0;
     for (let l = 0; l < loops.length; l++) {
       if (!included[l]) continue;
-      const first = loops[l].firstEdge, n = loops[l].loop.length;
+      const first = loops[l].firstEdge,
+        n = loops[l].loop.length;
       for (let k = 0; k < n; k++, m++) {
         this.memberEdge[m] = first + k;
         this.memberLoop[m] = l;
@@ -188,9 +200,13 @@ class PlaneCheck {
   private checkFoldBacks(): void {
     const v = this.doc.vertices;
     for (let m = 0; m < this.memberCount; m++) {
-      const l = this.memberLoop[m], ref = this.loops[l];
-      const n = ref.loop.length, k = this.memberPos[m];
-      const u = v[ref.loop[k]], w = v[ref.loop[(k + 1) % n]], x = v[ref.loop[(k + 2) % n]];
+      const l = this.memberLoop[m],
+        ref = this.loops[l];
+      const n = ref.loop.length,
+        k = this.memberPos[m];
+      const u = v[ref.loop[k]],
+        w = v[ref.loop[(k + 1) % n]],
+        x = v[ref.loop[(k + 2) % n]];
       if (this.crossed[l]) continue;
       if (cross(u.x, u.y, w.x, w.y, x.x, x.y) === 0 && (u.x - w.x) * (x.x - w.x) + (u.y - w.y) * (x.y - w.y) > 0) {
         this.selfTouch(l, { x: w.x, y: w.y }, k, (k + 1) % n);
@@ -202,8 +218,10 @@ class PlaneCheck {
   private buildGroups(): void {
     const { memberCount, edges, doc } = this;
     const reversed = this.reversed;
-    const from = new Int32Array(memberCount), to = new Int32Array(memberCount);
-    const canonical = this.canonical, memberEdge = this.memberEdge;
+    const from = new Int32Array(memberCount),
+      to = new Int32Array(memberCount);
+    const canonical = this.canonical,
+      memberEdge = this.memberEdge;
     for (let m = 0; m < memberCount; m++) {
       const e = memberEdge[m];
       from[m] = canonical ? canonical[edges.from[e]] : edges.from[e];
@@ -227,19 +245,27 @@ class PlaneCheck {
     const members = (this.groupMembers = new Int32Array(memberCount));
     for (let m = 0; m < memberCount; m++) members[fill[groupOf[m]]++] = m;
 
-    const gx0 = (this.gx0 = new Int32Array(groups)), gy0 = (this.gy0 = new Int32Array(groups));
-    const gx1 = (this.gx1 = new Int32Array(groups)), gy1 = (this.gy1 = new Int32Array(groups));
+    const gx0 = (this.gx0 = new Int32Array(groups)),
+      gy0 = (this.gy0 = new Int32Array(groups));
+    const gx1 = (this.gx1 = new Int32Array(groups)),
+      gy1 = (this.gy1 = new Int32Array(groups));
     const below = (this.floorBelow = new Int32Array(groups).fill(-1));
     const above = (this.floorAbove = new Int32Array(groups).fill(-1));
     const side = (this.memberSide = new Int8Array(memberCount));
-    const gv0 = (this.gv0 = new Int32Array(groups)), gv1 = (this.gv1 = new Int32Array(groups));
+    const gv0 = (this.gv0 = new Int32Array(groups)),
+      gv1 = (this.gv1 = new Int32Array(groups));
     const v = doc.vertices;
     for (let g = 0; g < groups; g++) {
       const lead = members[start[g]];
-      const p = v[from[lead]], q = v[to[lead]];
+      const p = v[from[lead]],
+        q = v[to[lead]];
       const leadForward = p.x < q.x || (p.x === q.x && p.y < q.y);
-      const a = leadForward ? p : q, b = leadForward ? q : p;
-      gx0[g] = a.x; gy0[g] = a.y; gx1[g] = b.x; gy1[g] = b.y;
+      const a = leadForward ? p : q,
+        b = leadForward ? q : p;
+      gx0[g] = a.x;
+      gy0[g] = a.y;
+      gx1[g] = b.x;
+      gy1[g] = b.y;
       gv0[g] = leadForward ? from[lead] : to[lead];
       gv1[g] = leadForward ? to[lead] : from[lead];
       for (let k = start[g]; k < start[g + 1]; k++) {
@@ -261,7 +287,8 @@ class PlaneCheck {
         this.poisonPolygon(this.polygonOfLoop[this.memberLoop[other]]);
         this.poisonPolygon(this.polygonOfLoop[this.memberLoop[m]]);
       }
-      const up = above[g], down = below[g];
+      const up = above[g],
+        down = below[g];
       if (up >= 0 && down >= 0 && this.memberLoop[up] === this.memberLoop[down]) {
         // One loop walks a segment both ways: it touches itself there.
         this.selfTouch(this.memberLoop[up], a, this.memberPos[up], this.memberPos[down]);
@@ -278,14 +305,16 @@ class PlaneCheck {
    * ends, one place each, and each group's first and last event.
    */
   private buildEvents() {
-    const groups = this.groupCount, vertices = this.doc.vertices;
+    const groups = this.groupCount,
+      vertices = this.doc.vertices;
     const eventOf = new Int32Array(vertices.length).fill(-1);
     let count = 0;
     for (let g = 0; g < groups; g++) {
       for (const vertex of [this.gv0[g], this.gv1[g]]) if (eventOf[vertex] < 0) eventOf[vertex] = count++;
     }
     // Sort the places natively; the canonical vertices have distinct places, so a key names one vertex.
-    const keys = new Float64Array(count), owner = new Int32Array(count);
+    const keys = new Float64Array(count),
+      owner = new Int32Array(count);
     for (let vertex = 0; vertex < vertices.length; vertex++) {
       const e = eventOf[vertex];
       if (e < 0) continue;
@@ -293,7 +322,8 @@ class PlaneCheck {
       owner[e] = vertex;
     }
     const order = new Float64Array(keys).sort();
-    const x = new Float64Array(count), y = new Float64Array(count);
+    const x = new Float64Array(count),
+      y = new Float64Array(count);
     for (let e = 0; e < count; e++) {
       const high = Math.floor(order[e] / POSITION_SCALE);
       x[e] = high - POSITION_OFFSET;
@@ -301,7 +331,8 @@ class PlaneCheck {
     }
     // Renumber the vertices' events in sorted order (a binary search per event point).
     for (let e = 0; e < count; e++) {
-      let low = 0, high = count - 1;
+      let low = 0,
+        high = count - 1;
       while (low < high) {
         const mid = (low + high) >> 1;
         if (order[mid] < keys[e]) low = mid + 1;
@@ -309,8 +340,10 @@ class PlaneCheck {
       }
       eventOf[owner[e]] = low;
     }
-    const first = new Int32Array(groups), last = new Int32Array(groups);
-    const claimBelow = new Int32Array(groups), claimAbove = new Int32Array(groups);
+    const first = new Int32Array(groups),
+      last = new Int32Array(groups);
+    const claimBelow = new Int32Array(groups),
+      claimAbove = new Int32Array(groups);
     for (let g = 0; g < groups; g++) {
       first[g] = eventOf[this.gv0[g]];
       last[g] = eventOf[this.gv1[g]];
@@ -375,7 +408,8 @@ class PlaneCheck {
     let inner: number, outer: number;
     if (claimAbove >= 0 && claimBelow >= 0) {
       // The segment that starts here is the one reaching into the other's floor.
-      const gNew = g >= 0 && started[g] === this.event + 1, hNew = h >= 0 && started[h] === this.event + 1;
+      const gNew = g >= 0 && started[g] === this.event + 1,
+        hNew = h >= 0 && started[h] === this.event + 1;
       [inner, outer] = gNew && !hNew ? [claimAbove, claimBelow] : [claimBelow, claimAbove];
     } else if (claimAbove >= 0) {
       // h's boundary lies inside g's floor.
@@ -409,7 +443,8 @@ class PlaneCheck {
   private countHalfEdges(g: number, times: number, p: Point): void {
     const count = this.halfEdges;
     for (let k = this.groupStart[g]; k < this.groupStart[g + 1]; k++) {
-      const m = this.groupMembers[k], l = this.memberLoop[m];
+      const m = this.groupMembers[k],
+        l = this.memberLoop[m];
       if (count[l] === 0) {
         this.touchedLoops.push(l);
         this.halfEdgePos[l] = this.memberPos[m];
@@ -457,7 +492,8 @@ class PlaneCheck {
     this.report.add(
       "self-intersecting-loop",
       () => loopPath(ref),
-      () => `${this.label(ref)} touches or crosses itself at about ${place(at)} (its edges at positions ${i} and ${j}); a loop must be simple. Reorder its vertices or split it into separate loops.`,
+      () =>
+        `${this.label(ref)} touches or crosses itself at about ${place(at)} (its edges at positions ${i} and ${j}); a loop must be simple. Reorder its vertices or split it into separate loops.`,
       at,
     );
   }
@@ -481,7 +517,8 @@ class PlaneCheck {
 
   /** `inner`'s polygon reaches into the floor of `outer`'s polygon at p, without edges crossing. */
   private reportOverlap(inner: number, outer: number, p: Point): void {
-    const a = this.loops[this.memberLoop[inner]], b = this.loops[this.memberLoop[outer]];
+    const a = this.loops[this.memberLoop[inner]],
+      b = this.loops[this.memberLoop[outer]];
     if (!this.rememberSectorPair(a.sector, b.sector)) return;
     const message =
       a.sector === b.sector
@@ -498,7 +535,8 @@ class PlaneCheck {
     this.report.add(
       "overlapping-sectors",
       () => `$.sectors[${ref.sector}].polygons[${ref.polygon}]`,
-      () => `Sector ${ref.sector} overlaps other floor space at about ${place(p)}, where its boundary meets others without shared edges; move vertices so sectors meet only along shared edges.`,
+      () =>
+        `Sector ${ref.sector} overlaps other floor space at about ${place(p)}, where its boundary meets others without shared edges; move vertices so sectors meet only along shared edges.`,
       p,
     );
   }
@@ -521,11 +559,14 @@ class PlaneCheck {
     this.poisonGroup(g);
     this.poisonGroup(h);
     const at = crossingPoint(this.gx0[g], this.gy0[g], this.gx1[g], this.gy1[g], this.gx0[h], this.gy0[h], this.gx1[h], this.gy1[h]);
-    const endG = Math.min(this.groupStart[g + 1], this.groupStart[g] + 3), endH = Math.min(this.groupStart[h + 1], this.groupStart[h] + 3);
+    const endG = Math.min(this.groupStart[g + 1], this.groupStart[g] + 3),
+      endH = Math.min(this.groupStart[h + 1], this.groupStart[h] + 3);
     for (let i = this.groupStart[g]; i < endG; i++) {
       for (let j = this.groupStart[h]; j < endH; j++) {
-        const mi = this.groupMembers[i], mj = this.groupMembers[j];
-        const li = this.memberLoop[mi], lj = this.memberLoop[mj];
+        const mi = this.groupMembers[i],
+          mj = this.groupMembers[j];
+        const li = this.memberLoop[mi],
+          lj = this.memberLoop[mj];
         if (li === lj) {
           this.selfTouch(li, at, this.memberPos[mi], this.memberPos[mj]);
           continue;
@@ -538,9 +579,12 @@ class PlaneCheck {
 
   /** One proper crossing between edges of two different loops, reported once per sector or loop pair. */
   private reportCrossing(firstMember: number, secondMember: number, at: Point): void {
-    const firstLoop = this.memberLoop[firstMember], secondLoop = this.memberLoop[secondMember];
-    const first = this.loops[firstLoop], second = this.loops[secondLoop];
-    const firstPos = this.memberPos[firstMember], secondPos = this.memberPos[secondMember];
+    const firstLoop = this.memberLoop[firstMember],
+      secondLoop = this.memberLoop[secondMember];
+    const first = this.loops[firstLoop],
+      second = this.loops[secondLoop];
+    const firstPos = this.memberPos[firstMember],
+      secondPos = this.memberPos[secondMember];
     const where = `at about ${place(at)} (${this.label(first)} position ${firstPos}, ${this.label(second).replace(/^S/, "s")} position ${secondPos})`;
     const path = `${loopPath(first)}[${firstPos}]`;
     if (first.sector !== second.sector) {
@@ -548,7 +592,8 @@ class PlaneCheck {
       this.report.add(
         "overlapping-sectors",
         path,
-        () => `Sectors ${first.sector} and ${second.sector} overlap: their edges cross ${where}. Sectors must not share floor space; move vertices so the boundaries meet at shared vertices instead.`,
+        () =>
+          `Sectors ${first.sector} and ${second.sector} overlap: their edges cross ${where}. Sectors must not share floor space; move vertices so the boundaries meet at shared vertices instead.`,
         at,
       );
       return;
@@ -567,7 +612,8 @@ class PlaneCheck {
       this.report.add(
         "overlapping-sectors",
         path,
-        () => `Sector ${first.sector}'s polygons ${first.polygon} and ${second.polygon} overlap: their edges cross ${where}. Merge them into one polygon or move them apart.`,
+        () =>
+          `Sector ${first.sector}'s polygons ${first.polygon} and ${second.polygon} overlap: their edges cross ${where}. Merge them into one polygon or move them apart.`,
         at,
       );
     } else if (first.hole < 0 || second.hole < 0) {
@@ -575,7 +621,8 @@ class PlaneCheck {
       this.report.add(
         "hole-outside-outer",
         () => `${loopPath(hole)}`,
-        () => `Sector ${first.sector}'s hole ${hole.hole} crosses its outer loop ${where}; a hole must lie inside its outer loop. Move the hole's vertices inside.`,
+        () =>
+          `Sector ${first.sector}'s hole ${hole.hole} crosses its outer loop ${where}; a hole must lie inside its outer loop. Move the hole's vertices inside.`,
         at,
       );
     } else {

@@ -11,7 +11,34 @@ function withUnits(patch: Record<string, unknown>): Record<string, unknown> {
 describe("unit fields", () => {
   it("keep every field through validation, and a v1 document without them is unchanged", () => {
     const things = [
-      { x: 64, y: 64, angle: 90, type: "unit", unit: { hardRadius: 12, softRadius: 20, height: 40, stepHeight: 8, maxSpeed: 100, acceleration: 300, deceleration: 400, turnRate: 3, turnRadius: 24, arriveDistance: 4, priority: -2, group: "b" }, order: { kind: "patrol", mode: "pingpong", points: [{ x: 10.5, y: 20 }, { x: 30, y: 40 }] } },
+      {
+        x: 64,
+        y: 64,
+        angle: 90,
+        type: "unit",
+        unit: {
+          hardRadius: 12,
+          softRadius: 20,
+          height: 40,
+          stepHeight: 8,
+          maxSpeed: 100,
+          acceleration: 300,
+          deceleration: 400,
+          turnRate: 3,
+          turnRadius: 24,
+          arriveDistance: 4,
+          priority: -2,
+          group: "b",
+        },
+        order: {
+          kind: "patrol",
+          mode: "pingpong",
+          points: [
+            { x: 10.5, y: 20 },
+            { x: 30, y: 40 },
+          ],
+        },
+      },
       { x: 96, y: 64, angle: 0, type: "unit", unit: { group: 7 } },
       { x: 96, y: 96, angle: 0, type: "unit", order: { kind: "hold" } },
       { x: 128, y: 64, angle: 0, type: "unit", order: { kind: "stop" } },
@@ -31,16 +58,18 @@ describe("unit fields", () => {
   });
 
   it("report group problems with their paths", () => {
-    const { problems } = validateLevel(withUnits({
-      groups: [
-        { id: "a" },
-        { id: "a" },
-        { id: "" },
-        { id: "c", formation: { shape: "circle" } },
-        { id: "d", formation: { shape: "line", spacing: 0 } },
-        { id: "e", order: { kind: "patrol", points: [] } },
-      ],
-    }));
+    const { problems } = validateLevel(
+      withUnits({
+        groups: [
+          { id: "a" },
+          { id: "a" },
+          { id: "" },
+          { id: "c", formation: { shape: "circle" } },
+          { id: "d", formation: { shape: "line", spacing: 0 } },
+          { id: "e", order: { kind: "patrol", points: [] } },
+        ],
+      }),
+    );
     const at = (path: string) => problems.find((p) => p.path === path)?.code;
     expect(at("$.groups[1].id")).toBe("duplicate-group-id");
     expect(at("$.groups[2].id")).toBe("wrong-type");
@@ -51,13 +80,18 @@ describe("unit fields", () => {
   });
 
   it("warn about orders that do nothing and unit fields on other things", () => {
-    const { document, problems } = validateLevel(withUnits({
-      groups: [{ id: "g", order: { kind: "move", to: { x: 1, y: 1 } } }, { id: "empty", order: { kind: "move", to: { x: 1, y: 1 } } }],
-      things: [
-        { x: 64, y: 64, angle: 0, type: "unit", unit: { group: "g" }, order: { kind: "hold" } },
-        { x: 96, y: 64, angle: 0, type: "prop", order: { kind: "hold" } },
-      ],
-    }));
+    const { document, problems } = validateLevel(
+      withUnits({
+        groups: [
+          { id: "g", order: { kind: "move", to: { x: 1, y: 1 } } },
+          { id: "empty", order: { kind: "move", to: { x: 1, y: 1 } } },
+        ],
+        things: [
+          { x: 64, y: 64, angle: 0, type: "unit", unit: { group: "g" }, order: { kind: "hold" } },
+          { x: 96, y: 64, angle: 0, type: "prop", order: { kind: "hold" } },
+        ],
+      }),
+    );
     expect(document).toBeDefined();
     expect(problems.map((p) => [p.code, p.path])).toEqual([
       ["unit-field-ignored", "$.things[0].order"],

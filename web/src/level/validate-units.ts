@@ -71,7 +71,11 @@ function readGroupId(fields: FieldReader, key: string, required: boolean): Group
   if (value === undefined) return undefined;
   if (typeof value === "string" && value.length > 0) return value;
   if (typeof value === "number" && Number.isInteger(value) && value >= INT32_MIN && value <= INT32_MAX) return value;
-  fields.report.add("wrong-type", `${fields.path}.${key}`, `${fields.label}'s "${key}" is ${describe(value)}; a group id is a non-empty string or a whole number.`);
+  fields.report.add(
+    "wrong-type",
+    `${fields.path}.${key}`,
+    `${fields.label}'s "${key}" is ${describe(value)}; a group id is a non-empty string or a whole number.`,
+  );
   return undefined;
 }
 
@@ -128,7 +132,11 @@ function readChoice<T extends string>(fields: FieldReader, key: string, choices:
   const value = fields.string(key, true);
   if (value === undefined) return undefined;
   if ((choices as readonly string[]).includes(value)) return value as T;
-  fields.report.add("out-of-range", `${fields.path}.${key}`, `${fields.label}'s "${key}" is ${describe(value)}; use one of ${choices.map((c) => `"${c}"`).join(", ")}.`);
+  fields.report.add(
+    "out-of-range",
+    `${fields.path}.${key}`,
+    `${fields.label}'s "${key}" is ${describe(value)}; use one of ${choices.map((c) => `"${c}"`).join(", ")}.`,
+  );
   return undefined;
 }
 
@@ -164,33 +172,47 @@ export function readGroups(items: unknown[], index: GroupIndex, report: ProblemR
   if (items.length > MAX_GROUPS) {
     report.add("out-of-range", "$.groups", `The level has ${items.length} groups, more than the ${MAX_GROUPS} the core holds; merge some.`);
   }
-  return readEach(items, "$.groups", (i) => `Group ${i}`, report, (fields, i) => {
-    const id = readGroupId(fields, "id", true);
-    const group: UnitGroup = { id: id ?? "" };
-    if (id !== undefined && !index.add(group)) {
-      report.add("duplicate-group-id", `${fields.path}.id`, `Group ${i}'s id ${JSON.stringify(id)} is already used by an earlier group; give every group its own id.`);
-    }
-    const formationObject = fields.record("formation", false);
-    if (formationObject) {
-      const f = new FieldReader(report, formationObject, `${fields.path}.formation`, `Group ${i}'s formation`);
-      const shape = readChoice(f, "shape", SHAPES);
-      if (formationObject.spacing === undefined) {
-        report.add("missing-field", `${f.path}.spacing`, `${f.label} has no "spacing" field; add the distance between neighbouring slots in map units (the core's default is 48).`);
+  return readEach(
+    items,
+    "$.groups",
+    (i) => `Group ${i}`,
+    report,
+    (fields, i) => {
+      const id = readGroupId(fields, "id", true);
+      const group: UnitGroup = { id: id ?? "" };
+      if (id !== undefined && !index.add(group)) {
+        report.add(
+          "duplicate-group-id",
+          `${fields.path}.id`,
+          `Group ${i}'s id ${JSON.stringify(id)} is already used by an earlier group; give every group its own id.`,
+        );
       }
-      const spacing = boundedNumber(f, "spacing", "positive", "map units");
-      const formation: Formation = { shape: shape ?? "box", spacing: spacing ?? 48 };
-      if (formationObject.facing !== undefined) formation.facing = f.finite("facing", false);
-      const turnRate = boundedNumber(f, "turnRate", "positive", "radians per second");
-      if (turnRate !== undefined) formation.turnRate = turnRate;
-      group.formation = formation;
-    }
-    const orderObject = fields.record("order", false);
-    if (orderObject) {
-      const order = readOrder(new FieldReader(report, orderObject, `${fields.path}.order`, `Group ${i}'s order`), ["move"]);
-      if (order?.kind === "move") group.order = order;
-    }
-    return group;
-  });
+      const formationObject = fields.record("formation", false);
+      if (formationObject) {
+        const f = new FieldReader(report, formationObject, `${fields.path}.formation`, `Group ${i}'s formation`);
+        const shape = readChoice(f, "shape", SHAPES);
+        if (formationObject.spacing === undefined) {
+          report.add(
+            "missing-field",
+            `${f.path}.spacing`,
+            `${f.label} has no "spacing" field; add the distance between neighbouring slots in map units (the core's default is 48).`,
+          );
+        }
+        const spacing = boundedNumber(f, "spacing", "positive", "map units");
+        const formation: Formation = { shape: shape ?? "box", spacing: spacing ?? 48 };
+        if (formationObject.facing !== undefined) formation.facing = f.finite("facing", false);
+        const turnRate = boundedNumber(f, "turnRate", "positive", "radians per second");
+        if (turnRate !== undefined) formation.turnRate = turnRate;
+        group.formation = formation;
+      }
+      const orderObject = fields.record("order", false);
+      if (orderObject) {
+        const order = readOrder(new FieldReader(report, orderObject, `${fields.path}.order`, `Group ${i}'s order`), ["move"]);
+        if (order?.kind === "move") group.order = order;
+      }
+      return group;
+    },
+  );
 }
 
 const POSITIVE_FIELDS = ["hardRadius", "softRadius", "height", "maxSpeed", "acceleration", "deceleration", "turnRate"] as const;
@@ -212,11 +234,7 @@ const FIELD_UNITS: Record<(typeof POSITIVE_FIELDS)[number] | (typeof NON_NEGATIV
  * Reads a thing's `unit` and `order`. They only mean something on a thing of
  * type "unit"; on another type they are checked, kept, and warned about.
  */
-export function readUnitFields(
-  thing: FieldReader,
-  type: string,
-  groups: GroupIndex,
-): { unit?: UnitFields; order?: UnitOrder } {
+export function readUnitFields(thing: FieldReader, type: string, groups: GroupIndex): { unit?: UnitFields; order?: UnitOrder } {
   const result: { unit?: UnitFields; order?: UnitOrder } = {};
   const report = thing.report;
   const unitObject = thing.record("unit", false);
@@ -237,13 +255,21 @@ export function readUnitFields(
     const soft = unit.softRadius ?? UNIT_DEFAULTS.softRadius;
     if (soft < hard) {
       const which = unit.softRadius === undefined ? `the default softRadius ${soft}` : `its softRadius ${soft}`;
-      report.add("out-of-range", `${fields.path}.softRadius`, `${fields.label} has ${which}, smaller than its hardRadius ${hard}; set "softRadius" to at least ${hard}.`);
+      report.add(
+        "out-of-range",
+        `${fields.path}.softRadius`,
+        `${fields.label} has ${which}, smaller than its hardRadius ${hard}; set "softRadius" to at least ${hard}.`,
+      );
     }
     const id = readGroupId(fields, "group", false);
     if (id !== undefined) {
       group = groups.get(id);
       if (!group) {
-        report.add("dangling-index", `${fields.path}.group`, `${fields.label} joins group ${JSON.stringify(id)}, but the level's groups are: ${groups.list()}; add that group to "groups" or fix the id.`);
+        report.add(
+          "dangling-index",
+          `${fields.path}.group`,
+          `${fields.label} joins group ${JSON.stringify(id)}, but the level's groups are: ${groups.list()}; add that group to "groups" or fix the id.`,
+        );
       }
       unit.group = id;
     }
@@ -254,12 +280,20 @@ export function readUnitFields(
     const order = readOrder(new FieldReader(report, orderObject, `${thing.path}.order`, `${thing.label}'s order`), ORDER_KINDS);
     if (order) result.order = order;
     if (group?.order) {
-      report.add("unit-field-ignored", `${thing.path}.order`, `${thing.label} has its own order, but its group ${JSON.stringify(group.id)} has an order too, which replaces it when the level starts; remove one of them.`);
+      report.add(
+        "unit-field-ignored",
+        `${thing.path}.order`,
+        `${thing.label} has its own order, but its group ${JSON.stringify(group.id)} has an order too, which replaces it when the level starts; remove one of them.`,
+      );
     }
   }
   if (type !== "unit" && (unitObject || orderObject)) {
     const what = unitObject && orderObject ? '"unit" and "order" fields' : unitObject ? 'a "unit" field' : 'an "order" field';
-    report.add("unit-field-ignored", thing.path, `${thing.label} has ${what} but its type is ${JSON.stringify(type)}, so the simulation ignores them; set "type" to "unit" or remove them.`);
+    report.add(
+      "unit-field-ignored",
+      thing.path,
+      `${thing.label} has ${what} but its type is ${JSON.stringify(type)}, so the simulation ignores them; set "type" to "unit" or remove them.`,
+    );
   }
   return result;
 }

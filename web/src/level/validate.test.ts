@@ -182,9 +182,7 @@ describe("geometric problems", () => {
     doc.sectors[0].polygons[0].outer = [0, 1, 1, 2, 3];
     const problem = single(doc, "zero-length-edge");
     expect(problem.path).toBe("$.sectors[0].polygons[0].outer[2]");
-    expect(problem.message).toBe(
-      "Sector 0's outer loop repeats vertex 1 at positions 1 and 2, making a zero-length edge; remove one of them.",
-    );
+    expect(problem.message).toBe("Sector 0's outer loop repeats vertex 1 at positions 1 and 2, making a zero-length edge; remove one of them.");
     expect(problem.at).toEqual({ x: 256, y: 0 });
   });
 
@@ -362,7 +360,12 @@ describe("geometric problems", () => {
     // The outer loop is a notched quadrilateral; the hole is the triangle on
     // three of its vertices, so part of the hole lies outside the outer loop.
     const doc = rooms();
-    doc.vertices = [{ x: 32, y: 256 }, { x: 192, y: 64 }, { x: 224, y: 0 }, { x: 224, y: 128 }];
+    doc.vertices = [
+      { x: 32, y: 256 },
+      { x: 192, y: 64 },
+      { x: 224, y: 0 },
+      { x: 224, y: 128 },
+    ];
     doc.edges = [];
     doc.things = [];
     doc.sectors = [{ ...doc.sectors[0], polygons: [{ outer: [0, 1, 2, 3], holes: [[2, 3, 0]] }] }];
@@ -448,7 +451,7 @@ describe("revalidateProperties", () => {
     let doc = createGridLevel(5, 4, 1);
     let problems = validateGeometry(doc);
     let seed = 7;
-    const next = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
+    const next = () => (seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31;
     for (let step = 0; step < 60; step++) {
       const sectors = doc.sectors.slice();
       const s = Math.floor(next() * sectors.length);
@@ -458,7 +461,13 @@ describe("revalidateProperties", () => {
       const e = Math.floor(next() * edges.length);
       edges[e] = { ...edges[e], flags: edges[e].flags ^ 1 };
       // The arrays are copies, as the editor's operations make them; the records in them are shared.
-      const after: LevelDocument = { ...doc, vertices: doc.vertices.slice(), sectors, edges, things: [...doc.things, { x: 16, y: 16, angle: 0, type: "prop" }] };
+      const after: LevelDocument = {
+        ...doc,
+        vertices: doc.vertices.slice(),
+        sectors,
+        edges,
+        things: [...doc.things, { x: 16, y: 16, angle: 0, type: "prop" }],
+      };
       const fast = revalidateProperties(doc, problems, after);
       expect(fast, `step ${step}`).toBeDefined();
       expect(keys(fast!), `step ${step}`).toEqual(keys(validateGeometry(after)));
@@ -473,11 +482,13 @@ describe("revalidateProperties", () => {
     const problems = validateGeometry(doc);
     const moved: LevelDocument = { ...doc, vertices: doc.vertices.map((v, i) => (i === 0 ? { x: v.x - 8, y: v.y } : v)) };
     expect(revalidateProperties(doc, problems, moved)).toBeUndefined();
-    const reshaped: LevelDocument = { ...doc, sectors: doc.sectors.map((s, i) => (i === 0 ? { ...s, polygons: [{ outer: s.polygons[0].outer.slice(1), holes: [] }] } : s)) };
+    const reshaped: LevelDocument = {
+      ...doc,
+      sectors: doc.sectors.map((s, i) => (i === 0 ? { ...s, polygons: [{ outer: s.polygons[0].outer.slice(1), holes: [] }] } : s)),
+    };
     expect(revalidateProperties(doc, problems, reshaped)).toBeUndefined();
     const rewired: LevelDocument = { ...doc, edges: doc.edges.map((e, i) => (i === 0 ? { ...e, b: e.a } : e)) };
     expect(revalidateProperties(doc, problems, rewired)).toBeUndefined();
     expect(revalidateProperties(doc, problems, { ...doc, sectors: doc.sectors.slice(1) })).toBeUndefined();
   });
 });
-

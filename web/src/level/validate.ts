@@ -84,7 +84,8 @@ export function revalidateProperties(before: LevelDocument, problems: readonly P
   if (before.edges !== after.edges) {
     if (before.edges.length !== after.edges.length) return undefined;
     for (let e = 0; e < after.edges.length; e++) {
-      const a = before.edges[e], b = after.edges[e];
+      const a = before.edges[e],
+        b = after.edges[e];
       if (a !== b && (a.a !== b.a || a.b !== b.b)) return undefined;
     }
   }
@@ -104,7 +105,11 @@ function readDocument(input: unknown, report: ProblemReport): LevelDocument | un
   if (input.format === undefined) {
     report.add("missing-field", "$.format", `The level has no "format" field; add "format": "${LEVEL_FORMAT}".`);
   } else if (input.format !== LEVEL_FORMAT) {
-    report.add("wrong-format", "$.format", `The file's format is ${describe(input.format)}, not "${LEVEL_FORMAT}"; this is not a Wrightwood level (import Doom WADs with the importer instead).`);
+    report.add(
+      "wrong-format",
+      "$.format",
+      `The file's format is ${describe(input.format)}, not "${LEVEL_FORMAT}"; this is not a Wrightwood level (import Doom WADs with the importer instead).`,
+    );
   }
   if (input.version === undefined) {
     report.add("missing-field", "$.version", `The level has no "version" field; add "version": ${LEVEL_VERSION}.`);
@@ -158,7 +163,11 @@ function checkGroupMembers(groups: UnitGroup[], things: Thing[], report: Problem
   }
   groups.forEach((group, i) => {
     if (group.order && !joined.has(GroupIndex.key(group.id))) {
-      report.add("unit-field-ignored", `$.groups[${i}].order`, `No unit joins group ${JSON.stringify(group.id)}, so its order does nothing; set "unit": {"group": ${JSON.stringify(group.id)}} on some units or remove the order.`);
+      report.add(
+        "unit-field-ignored",
+        `$.groups[${i}].order`,
+        `No unit joins group ${JSON.stringify(group.id)}, so its order does nothing; set "unit": {"group": ${JSON.stringify(group.id)}} on some units or remove the order.`,
+      );
     }
   });
 }
@@ -279,28 +288,39 @@ function plainEdge(item: JsonObject, vertexCount: number): Edge | undefined {
 }
 
 function readEdges(items: unknown[], vertexCount: number, report: ProblemReport): Edge[] {
-  return readEach(items, "$.edges", (i) => `Edge ${i}`, report, (fields) => {
-    const edge: Edge = {
-      a: readVertexIndex(fields, "a", vertexCount, report),
-      b: readVertexIndex(fields, "b", vertexCount, report),
-      flags: fields.integer("flags", 0, UINT32_MAX, true),
-      special: fields.integer("special", INT32_MIN, INT32_MAX, true),
-      tag: fields.integer("tag", INT32_MIN, INT32_MAX, true),
-    };
-    const front = readSide(fields, "front");
-    if (front) edge.front = front;
-    const back = readSide(fields, "back");
-    if (back) edge.back = back;
-    const args = fields.array("args", false);
-    if (args) edge.args = readIntegerList(args, `${fields.path}.args`, `${fields.label}'s args`, report);
-    return edge;
-  }, (item) => plainEdge(item, vertexCount));
+  return readEach(
+    items,
+    "$.edges",
+    (i) => `Edge ${i}`,
+    report,
+    (fields) => {
+      const edge: Edge = {
+        a: readVertexIndex(fields, "a", vertexCount, report),
+        b: readVertexIndex(fields, "b", vertexCount, report),
+        flags: fields.integer("flags", 0, UINT32_MAX, true),
+        special: fields.integer("special", INT32_MIN, INT32_MAX, true),
+        tag: fields.integer("tag", INT32_MIN, INT32_MAX, true),
+      };
+      const front = readSide(fields, "front");
+      if (front) edge.front = front;
+      const back = readSide(fields, "back");
+      if (back) edge.back = back;
+      const args = fields.array("args", false);
+      if (args) edge.args = readIntegerList(args, `${fields.path}.args`, `${fields.label}'s args`, report);
+      return edge;
+    },
+    (item) => plainEdge(item, vertexCount),
+  );
 }
 
 function readVertexIndex(fields: FieldReader, key: string, vertexCount: number, report: ProblemReport): number {
   const value = fields.object[key];
   if (typeof value === "number" && Number.isInteger(value) && (value < 0 || value >= vertexCount)) {
-    report.add("dangling-index", `${fields.path}.${key}`, `${fields.label}'s "${key}" refers to vertex ${value}, but the level has ${vertexCount} vertices (0..${vertexCount - 1}); point it at an existing vertex.`);
+    report.add(
+      "dangling-index",
+      `${fields.path}.${key}`,
+      `${fields.label}'s "${key}" refers to vertex ${value}, but the level has ${vertexCount} vertices (0..${vertexCount - 1}); point it at an existing vertex.`,
+    );
     return 0;
   }
   return fields.integer(key, 0, Math.max(vertexCount - 1, 0), true);
@@ -311,7 +331,11 @@ function readIntegerList(items: unknown[], path: string, label: string, report: 
   for (let i = 0; i < items.length; i++) {
     const value = items[i];
     if (typeof value !== "number" || !Number.isInteger(value) || value < INT32_MIN || value > INT32_MAX) {
-      report.add(typeof value === "number" ? "not-integer" : "wrong-type", `${path}[${i}]`, `${label}[${i}] is ${describe(value)}; it must be a 32-bit integer.`);
+      report.add(
+        typeof value === "number" ? "not-integer" : "wrong-type",
+        `${path}[${i}]`,
+        `${label}[${i}] is ${describe(value)}; it must be a 32-bit integer.`,
+      );
       result.push(0);
     } else {
       result.push(value);
@@ -340,7 +364,11 @@ function readLoop(value: unknown, path: string, label: string, vertexCount: numb
     } else if (!Number.isInteger(index)) {
       report.add("not-integer", `${path}[${i}]`, `${label}'s position ${i} is ${index}; vertex indices are whole numbers.`);
     } else if (index < 0 || index >= vertexCount) {
-      report.add("dangling-index", `${path}[${i}]`, `${label} refers at position ${i} to vertex ${index}, but the level has ${vertexCount} vertices (0..${vertexCount - 1}); point it at an existing vertex.`);
+      report.add(
+        "dangling-index",
+        `${path}[${i}]`,
+        `${label} refers at position ${i} to vertex ${index}, but the level has ${vertexCount} vertices (0..${vertexCount - 1}); point it at an existing vertex.`,
+      );
     } else {
       loop[i] = index;
     }
@@ -349,53 +377,75 @@ function readLoop(value: unknown, path: string, label: string, vertexCount: numb
 }
 
 function readSectors(items: unknown[], vertexCount: number, report: ProblemReport): Sector[] {
-  return readEach(items, "$.sectors", (i) => `Sector ${i}`, report, (fields, sectorIndex) => {
-    const polygonItems = fields.array("polygons", true) ?? [];
-    if (Array.isArray(fields.object.polygons) && polygonItems.length === 0) {
-      report.add("empty-sector", `${fields.path}.polygons`, `Sector ${sectorIndex} has no polygons, so it covers no area; draw an outer loop for it or delete it.`);
-    }
-    const polygons = readEach(polygonItems, `${fields.path}.polygons`, (p) => `Sector ${sectorIndex}'s polygon ${p}`, report, (polygonFields): Polygon => {
-      const outer = readRequiredLoop(polygonFields, "outer", `${polygonFields.label}'s outer loop`, vertexCount);
-      const holeItems = polygonFields.array("holes", true) ?? [];
-      const holes = holeItems.map((hole, h) =>
-        readLoop(hole, `${polygonFields.path}.holes[${h}]`, `${polygonFields.label}'s hole ${h}`, vertexCount, report),
+  return readEach(
+    items,
+    "$.sectors",
+    (i) => `Sector ${i}`,
+    report,
+    (fields, sectorIndex) => {
+      const polygonItems = fields.array("polygons", true) ?? [];
+      if (Array.isArray(fields.object.polygons) && polygonItems.length === 0) {
+        report.add(
+          "empty-sector",
+          `${fields.path}.polygons`,
+          `Sector ${sectorIndex} has no polygons, so it covers no area; draw an outer loop for it or delete it.`,
+        );
+      }
+      const polygons = readEach(
+        polygonItems,
+        `${fields.path}.polygons`,
+        (p) => `Sector ${sectorIndex}'s polygon ${p}`,
+        report,
+        (polygonFields): Polygon => {
+          const outer = readRequiredLoop(polygonFields, "outer", `${polygonFields.label}'s outer loop`, vertexCount);
+          const holeItems = polygonFields.array("holes", true) ?? [];
+          const holes = holeItems.map((hole, h) =>
+            readLoop(hole, `${polygonFields.path}.holes[${h}]`, `${polygonFields.label}'s hole ${h}`, vertexCount, report),
+          );
+          return { outer, holes };
+        },
       );
-      return { outer, holes };
-    });
-    const sector: Sector = {
-      polygons,
-      floor: fields.coordinate("floor", true),
-      ceiling: fields.coordinate("ceiling", true),
-      light: fields.integer("light", 0, 255, true),
-      floorMaterial: fields.string("floorMaterial", true) ?? "",
-      ceilingMaterial: fields.string("ceilingMaterial", true) ?? "",
-    };
-    const name = fields.string("name", false);
-    if (name !== undefined) sector.name = name;
-    if (fields.object.tag !== undefined) sector.tag = fields.integer("tag", INT32_MIN, INT32_MAX, false);
-    if (fields.object.special !== undefined) sector.special = fields.integer("special", INT32_MIN, INT32_MAX, false);
-    return sector;
-  });
+      const sector: Sector = {
+        polygons,
+        floor: fields.coordinate("floor", true),
+        ceiling: fields.coordinate("ceiling", true),
+        light: fields.integer("light", 0, 255, true),
+        floorMaterial: fields.string("floorMaterial", true) ?? "",
+        ceilingMaterial: fields.string("ceilingMaterial", true) ?? "",
+      };
+      const name = fields.string("name", false);
+      if (name !== undefined) sector.name = name;
+      if (fields.object.tag !== undefined) sector.tag = fields.integer("tag", INT32_MIN, INT32_MAX, false);
+      if (fields.object.special !== undefined) sector.special = fields.integer("special", INT32_MIN, INT32_MAX, false);
+      return sector;
+    },
+  );
 }
 
 function readThings(items: unknown[], groups: GroupIndex, report: ProblemReport): Thing[] {
-  const things = readEach(items, "$.things", (i) => `Thing ${i}`, report, (fields) => {
-    const type = fields.string("type", true) ?? "";
-    if (fields.object.type !== undefined && typeof fields.object.type === "string" && type.length === 0) {
-      report.add("out-of-range", `${fields.path}.type`, `${fields.label}'s type is empty; use "player-start", "unit", "prop" or "doom:<number>".`);
-    }
-    const thing: Thing = {
-      x: fields.coordinate("x", true),
-      y: fields.coordinate("y", true),
-      angle: fields.finite("angle", true),
-      type,
-    };
-    if (fields.object.flags !== undefined) thing.flags = fields.integer("flags", 0, UINT32_MAX, false);
-    const { unit, order } = readUnitFields(fields, type, groups);
-    if (unit) thing.unit = unit;
-    if (order) thing.order = order;
-    return thing;
-  });
+  const things = readEach(
+    items,
+    "$.things",
+    (i) => `Thing ${i}`,
+    report,
+    (fields) => {
+      const type = fields.string("type", true) ?? "";
+      if (fields.object.type !== undefined && typeof fields.object.type === "string" && type.length === 0) {
+        report.add("out-of-range", `${fields.path}.type`, `${fields.label}'s type is empty; use "player-start", "unit", "prop" or "doom:<number>".`);
+      }
+      const thing: Thing = {
+        x: fields.coordinate("x", true),
+        y: fields.coordinate("y", true),
+        angle: fields.finite("angle", true),
+        type,
+      };
+      if (fields.object.flags !== undefined) thing.flags = fields.integer("flags", 0, UINT32_MAX, false);
+      const { unit, order } = readUnitFields(fields, type, groups);
+      if (unit) thing.unit = unit;
+      if (order) thing.order = order;
+      return thing;
+    },
+  );
   const units = things.reduce((count, thing) => count + (thing.type === "unit" ? 1 : 0), 0);
   if (units > MAX_UNITS) report.add("out-of-range", "$.things", `The level has ${units} units, more than the ${MAX_UNITS} the core holds; remove some.`);
   return things;

@@ -83,7 +83,8 @@ function disturb(doc: LevelDocument, next: () => number): string {
   const clamp = (c: number) => Math.max(-MAX_COORDINATE, Math.min(MAX_COORDINATE, Math.round(c)));
   if (kind === 0 && doc.vertices.length) {
     // Move a few vertices, by a little or a lot.
-    const count = 1 + Math.floor(next() * 20), reach = next() < 0.5 ? 4 : MAX_COORDINATE;
+    const count = 1 + Math.floor(next() * 20),
+      reach = next() < 0.5 ? 4 : MAX_COORDINATE;
     for (let i = 0; i < count; i++) {
       const v = doc.vertices[Math.floor(next() * doc.vertices.length)];
       v.x = clamp(v.x + (next() - 0.5) * reach);
@@ -111,7 +112,8 @@ function disturb(doc: LevelDocument, next: () => number): string {
   // Snap some vertices onto others' places (twins, T-junctions, collinear runs).
   const count = 1 + Math.floor(next() * 20);
   for (let i = 0; i < count && doc.vertices.length > 1; i++) {
-    const a = doc.vertices[Math.floor(next() * doc.vertices.length)], b = doc.vertices[Math.floor(next() * doc.vertices.length)];
+    const a = doc.vertices[Math.floor(next() * doc.vertices.length)],
+      b = doc.vertices[Math.floor(next() * doc.vertices.length)];
     a.x = b.x;
     if (next() < 0.5) a.y = b.y;
   }

@@ -137,11 +137,11 @@ function apiError(status: number, value: unknown, method: string, path: string):
   const error = (value as { error?: { code?: unknown; message?: unknown; problems?: unknown } } | undefined)?.error;
   const code = typeof error?.code === "string" ? error.code : `http-${status}`;
   const problems = Array.isArray(error?.problems)
-    ? error.problems.filter((p): p is ServerProblem => typeof p?.message === "string").map((p) => ({ code: String(p.code), path: String(p.path), message: p.message }))
+    ? error.problems
+        .filter((p): p is ServerProblem => typeof p?.message === "string")
+        .map((p) => ({ code: String(p.code), path: String(p.path), message: p.message }))
     : [];
-  const message = typeof error?.message === "string" && error.message
-    ? error.message
-    : `The server answered ${method} ${path} with HTTP ${status}.`;
+  const message = typeof error?.message === "string" && error.message ? error.message : `The server answered ${method} ${path} with HTTP ${status}.`;
   return new ApiError(message, status, code, problems);
 }
 

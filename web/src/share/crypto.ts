@@ -49,7 +49,9 @@ export async function exportLinkKey(key: CryptoKey): Promise<string> {
 export async function importLinkKey(text: string): Promise<CryptoKey> {
   const raw = decodeBase64url(text, "The key in this link");
   if (raw.length !== KEY_BYTES) {
-    throw new ShareError(`The key in this link is ${raw.length} bytes long; a private link's key is ${KEY_BYTES} bytes (43 characters after "#k="). The link was probably cut short; copy it again in full.`);
+    throw new ShareError(
+      `The key in this link is ${raw.length} bytes long; a private link's key is ${KEY_BYTES} bytes (43 characters after "#k="). The link was probably cut short; copy it again in full.`,
+    );
   }
   return subtle().importKey("raw", raw as Uint8Array<ArrayBuffer>, { name: "AES-GCM" }, true, ["encrypt", "decrypt"]);
 }
@@ -70,10 +72,16 @@ export function isEnvelope(value: unknown): boolean {
 export function readEnvelope(value: unknown): EncryptedEnvelope {
   if (!isEnvelope(value)) throw new ShareError(`The private level is not an encrypted envelope (no "format": "${ENVELOPE_FORMAT}").`);
   const envelope = value as Record<string, unknown>;
-  if (envelope.version !== ENVELOPE_VERSION) throw new ShareError(`The private level uses encryption format version ${String(envelope.version)}; this Wrightwood reads version ${ENVELOPE_VERSION}. Update Wrightwood to open it.`);
-  if (typeof envelope.iv !== "string" || typeof envelope.ciphertext !== "string") throw new ShareError('The private level\'s envelope lacks "iv" or "ciphertext".');
+  if (envelope.version !== ENVELOPE_VERSION)
+    throw new ShareError(
+      `The private level uses encryption format version ${String(envelope.version)}; this Wrightwood reads version ${ENVELOPE_VERSION}. Update Wrightwood to open it.`,
+    );
+  if (typeof envelope.iv !== "string" || typeof envelope.ciphertext !== "string")
+    throw new ShareError('The private level\'s envelope lacks "iv" or "ciphertext".');
   if (Math.floor((envelope.ciphertext.length * 3) / 4) - GCM_TAG_BYTES > MAX_PLAINTEXT_BYTES) {
-    throw new ShareError(`The private level is larger than ${MAX_PLAINTEXT_BYTES >> 20} MiB once decrypted; Wrightwood does not open levels that large from a link.`);
+    throw new ShareError(
+      `The private level is larger than ${MAX_PLAINTEXT_BYTES >> 20} MiB once decrypted; Wrightwood does not open levels that large from a link.`,
+    );
   }
   return { format: ENVELOPE_FORMAT, version: ENVELOPE_VERSION, iv: envelope.iv, ciphertext: envelope.ciphertext };
 }
@@ -88,6 +96,8 @@ export async function decryptEnvelope(envelope: EncryptedEnvelope, key: CryptoKe
     return new Uint8Array(plaintext);
   } catch {
     // AES-GCM cannot tell a wrong key from altered ciphertext: both fail the tag check.
-    throw new ShareError("This link's key does not open the level: the key after \"#k=\" is not the one it was encrypted with (or the stored data was altered). Ask for the link again and copy it in full.");
+    throw new ShareError(
+      'This link\'s key does not open the level: the key after "#k=" is not the one it was encrypted with (or the stored data was altered). Ask for the link again and copy it in full.',
+    );
   }
 }

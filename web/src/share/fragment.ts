@@ -49,7 +49,10 @@ export function fragmentLink(doc: LevelDocument, base: string): FragmentLink {
  * back in the result.
  */
 export function decodeFragment(data: string): ValidationResult {
-  if (data === "") throw new ShareError('This link carries no level: there is nothing after "#z=". The link was probably cut short when it was copied; copy it again in full.');
+  if (data === "")
+    throw new ShareError(
+      'This link carries no level: there is nothing after "#z=". The link was probably cut short when it was copied; copy it again in full.',
+    );
   const compressed = decodeBase64url(data, "The level in this link");
   return parseLevelJson(inflateLimited(compressed), "The level in this link");
 }
@@ -77,7 +80,8 @@ export function inflateLimited(compressed: Uint8Array, cap = MAX_INFLATED_BYTES,
       throw damaged((error as Error).message);
     }
     progress?.(end, total);
-    if (total > cap) throw new ShareError(`The level in this link inflates to more than ${formatMiB(cap)}; Wrightwood does not open levels that large from a link.`);
+    if (total > cap)
+      throw new ShareError(`The level in this link inflates to more than ${formatMiB(cap)}; Wrightwood does not open levels that large from a link.`);
     if (end === compressed.length) break;
   }
   if (!done) throw damaged("it ends too early");
@@ -95,5 +99,7 @@ function formatMiB(bytes: number): string {
 }
 
 function damaged(reason: string): ShareError {
-  return new ShareError(`The level in this link is damaged: its compressed data does not inflate (${reason}). The link was probably cut short when it was copied; copy it again in full.`);
+  return new ShareError(
+    `The level in this link is damaged: its compressed data does not inflate (${reason}). The link was probably cut short when it was copied; copy it again in full.`,
+  );
 }

@@ -25,7 +25,12 @@ function fakeServer() {
     if (!level) return error(404, "not-found", `There is no level ${parts[0]}.`);
     if (method === "GET" && parts.length === 1) return new Response(level.bodies.at(-1), { headers: { "X-Revision": String(level.bodies.length) } });
     if (method === "GET" && parts[1] === "revisions" && parts.length === 2) {
-      return json(200, { id: parts[0], kind: "public", parent: level.parent, revisions: level.bodies.map((b, i) => ({ revision: i + 1, createdAt: "2026-01-01T00:00:00Z", size: b.length, sha256: "" })) });
+      return json(200, {
+        id: parts[0],
+        kind: "public",
+        parent: level.parent,
+        revisions: level.bodies.map((b, i) => ({ revision: i + 1, createdAt: "2026-01-01T00:00:00Z", size: b.length, sha256: "" })),
+      });
     }
     if (method === "GET" && parts[1] === "revisions") return new Response(level.bodies[Number(parts[2]) - 1]);
     if (method === "POST" && parts[1] === "revisions") {

@@ -64,7 +64,9 @@ export class ShareSession {
       return { level: { id, revision: fetched.revision }, result: await check({ kind: "value", value: fetched.body }) };
     }
     if (keyText === undefined || keyText === "") {
-      throw new ShareError(`Level ${id} is private: only its full link, which ends in "#k=" and the key, opens it. Ask whoever shared it for the complete link.`);
+      throw new ShareError(
+        `Level ${id} is private: only its full link, which ends in "#k=" and the key, opens it. Ask whoever shared it for the complete link.`,
+      );
     }
     const envelope = readEnvelope(fetched.body);
     const crypto = await importLinkKey(keyText);

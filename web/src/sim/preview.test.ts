@@ -19,14 +19,28 @@ const unit = (x: number, y: number, extra: Partial<Thing> = {}): Thing => ({ x, 
 
 function stateOf(session: PreviewSession, i: number) {
   const s = session.states();
-  return { x: s[i * STATE_STRIDE + StateField.X], y: s[i * STATE_STRIDE + StateField.Y], speed: s[i * STATE_STRIDE + StateField.Speed], state: s[i * STATE_STRIDE + StateField.State] };
+  return {
+    x: s[i * STATE_STRIDE + StateField.X],
+    y: s[i * STATE_STRIDE + StateField.Y],
+    speed: s[i * STATE_STRIDE + StateField.Speed],
+    state: s[i * STATE_STRIDE + StateField.State],
+  };
 }
 
 describe("PreviewSession history", () => {
   it("scrubbing back then forward reaches the same hash at every tick, preview orders included", async () => {
     const level = roomsWith(
       unit(64, 64, { order: { kind: "move", to: { x: 460, y: 200 } } }),
-      unit(64, 192, { order: { kind: "patrol", points: [{ x: 200, y: 192 }, { x: 200, y: 40 }], mode: "pingpong" } }),
+      unit(64, 192, {
+        order: {
+          kind: "patrol",
+          points: [
+            { x: 200, y: 192 },
+            { x: 200, y: 40 },
+          ],
+          mode: "pingpong",
+        },
+      }),
       unit(180, 128),
     );
     const session = new PreviewSession(await loadCoreNode(), level);
@@ -166,7 +180,11 @@ describe("PreviewSession live edits", () => {
     expect(stateOf(session, 0).x).toBe(walker.x); // kept its place
 
     session.advance(60 * 12);
-    for (const [i, goal] of [[0, { x: 460, y: 200 }], [1, { x: 560, y: 220 }], [2, { x: 580, y: 40 }]] as const) {
+    for (const [i, goal] of [
+      [0, { x: 460, y: 200 }],
+      [1, { x: 560, y: 220 }],
+      [2, { x: 580, y: 40 }],
+    ] as const) {
       const s = stateOf(session, i);
       expect(s.state).toBe(UnitState.ReachedGoal);
       expect(Math.hypot(s.x - goal.x, s.y - goal.y)).toBeLessThanOrEqual(8 + 1e-9); // arrive distance: hardRadius / 2
@@ -196,7 +214,17 @@ describe("PreviewSession live edits", () => {
   });
 
   it("inspect and overlays describe the moving unit", async () => {
-    const level = roomsWith(unit(64, 64, { order: { kind: "waypoints", points: [{ x: 460, y: 200 }, { x: 460, y: 40 }] } }));
+    const level = roomsWith(
+      unit(64, 64, {
+        order: {
+          kind: "waypoints",
+          points: [
+            { x: 460, y: 200 },
+            { x: 460, y: 40 },
+          ],
+        },
+      }),
+    );
     const session = new PreviewSession(await loadCoreNode(), level);
     session.advance(30);
     const info = session.inspect(0)!;
@@ -211,7 +239,14 @@ describe("PreviewSession live edits", () => {
     expect(Number.isNaN(overlays.slots[0])).toBe(true);
     // Shift+right-click: the waypoint goes after what is left of the route.
     session.order([0], { kind: "move", to: { x: 100, y: 40 } }, true);
-    expect(session.inspect(0)!.order).toEqual({ kind: "waypoints", points: [{ x: 460, y: 200 }, { x: 460, y: 40 }, { x: 100, y: 40 }] });
+    expect(session.inspect(0)!.order).toEqual({
+      kind: "waypoints",
+      points: [
+        { x: 460, y: 200 },
+        { x: 460, y: 40 },
+        { x: 100, y: 40 },
+      ],
+    });
     expect(session.inspect(0)!.previewOrder).toBe(true);
   });
 });

@@ -302,7 +302,10 @@ export class PreviewSession {
       corners += path.length / 2;
       predictions.set(this.simulation.unitPredictions(i), i * 16);
       const slot = this.simulation.unitInfo(i).slot;
-      if (slot) { slots[2 * i] = slot.x; slots[2 * i + 1] = slot.y; }
+      if (slot) {
+        slots[2 * i] = slot.x;
+        slots[2 * i + 1] = slot.y;
+      }
     }
     pathStart[n] = corners;
     const pathPoints = new Float64Array(corners * 2);
@@ -427,11 +430,8 @@ export class PreviewSession {
     let prefix = 0;
     while (prefix < before.length && prefix < after.length && same(before[prefix], after[prefix])) prefix++;
     let suffix = 0;
-    while (
-      suffix < before.length - prefix &&
-      suffix < after.length - prefix &&
-      same(before[before.length - 1 - suffix], after[after.length - 1 - suffix])
-    ) suffix++;
+    while (suffix < before.length - prefix && suffix < after.length - prefix && same(before[before.length - 1 - suffix], after[after.length - 1 - suffix]))
+      suffix++;
     const oldMiddle = before.length - prefix - suffix;
     const newMiddle = after.length - prefix - suffix;
     for (let k = 0; k < prefix; k++) this.editUnit(k, before[k].thing, after[k], report);
@@ -618,7 +618,6 @@ function groupMembers(document: LevelDocument): Map<string, number[]> {
   });
   return members;
 }
-
 
 function sameBytes(a: Uint8Array, b: Uint8Array): boolean {
   if (a.length !== b.length) return false;

@@ -55,7 +55,4 @@ export interface PreviewFrame {
 }
 
 export type PreviewMessage =
-  | { id: number; result: unknown }
-  | { id: number; error: { message: string } }
-  | { type: "frame"; frame: PreviewFrame }
-  | { type: "failed"; message: string };
+  { id: number; result: unknown } | { id: number; error: { message: string } } | { type: "frame"; frame: PreviewFrame } | { type: "failed"; message: string };

@@ -98,7 +98,10 @@ function setPlaying(next: boolean): void {
   owed = 0;
   lastClock = performance.now();
   if (playing && timer === undefined) timer = setInterval(() => tick(), 1000 / TICK_RATE);
-  if (!playing && timer !== undefined) { clearInterval(timer); timer = undefined; }
+  if (!playing && timer !== undefined) {
+    clearInterval(timer);
+    timer = undefined;
+  }
 }
 
 function tick(): void {

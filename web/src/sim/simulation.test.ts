@@ -55,11 +55,31 @@ describe("Simulation", () => {
   });
 
   it("a loop patrol keeps going round its points; a ping-pong one turns back", async () => {
-    const square = [{ x: 64, y: 64 }, { x: 192, y: 64 }, { x: 192, y: 192 }, { x: 64, y: 192 }];
-    const level = valid(roomsWith(
-      { x: 64, y: 64, angle: 0, type: "unit", order: { kind: "patrol", mode: "loop", points: square } },
-      { x: 288, y: 224, angle: 0, type: "unit", order: { kind: "patrol", mode: "pingpong", points: [{ x: 288, y: 224 }, { x: 480, y: 224 }] } },
-    ));
+    const square = [
+      { x: 64, y: 64 },
+      { x: 192, y: 64 },
+      { x: 192, y: 192 },
+      { x: 64, y: 192 },
+    ];
+    const level = valid(
+      roomsWith(
+        { x: 64, y: 64, angle: 0, type: "unit", order: { kind: "patrol", mode: "loop", points: square } },
+        {
+          x: 288,
+          y: 224,
+          angle: 0,
+          type: "unit",
+          order: {
+            kind: "patrol",
+            mode: "pingpong",
+            points: [
+              { x: 288, y: 224 },
+              { x: 480, y: 224 },
+            ],
+          },
+        },
+      ),
+    );
     const simulation = Simulation.create(await loadCoreNode(), level);
     // Sample the loop unit's position every 10 ticks for 30 s: it visits every corner's quadrant, in order, more than once.
     const visits: number[] = [];
@@ -75,7 +95,8 @@ describe("Simulation", () => {
     expect(visits.length).toBeGreaterThanOrEqual(8);
     for (let i = 1; i < visits.length; i++) expect(visits[i]).toBe((visits[i - 1] + 1) % 4);
     // The ping-pong unit reaches both ends repeatedly.
-    const atEast = xs.filter((x) => x > 460).length, atWest = xs.filter((x) => x < 308).length;
+    const atEast = xs.filter((x) => x > 460).length,
+      atWest = xs.filter((x) => x < 308).length;
     expect(atEast).toBeGreaterThan(0);
     expect(atWest).toBeGreaterThan(1);
     expect(unitState(simulation, 1).state).not.toBe(UnitState.ReachedGoal);
@@ -177,7 +198,19 @@ describe("unit fields are checked before they reach the core", () => {
     ["NaN-like goal", unitThing({ order: { kind: "waypoints", points: [{ x: 1, y: "2" }] } }), "$.things[1].order.points[0].y"],
     ["too many waypoints", unitThing({ order: { kind: "waypoints", points: Array.from({ length: 17 }, () => ({ x: 1, y: 1 })) } }), "$.things[1].order.points"],
     ["patrol of one point", unitThing({ order: { kind: "patrol", mode: "loop", points: [{ x: 1, y: 1 }] } }), "$.things[1].order.points"],
-    ["patrol without mode", unitThing({ order: { kind: "patrol", points: [{ x: 1, y: 1 }, { x: 2, y: 2 }] } }), "$.things[1].order.mode"],
+    [
+      "patrol without mode",
+      unitThing({
+        order: {
+          kind: "patrol",
+          points: [
+            { x: 1, y: 1 },
+            { x: 2, y: 2 },
+          ],
+        },
+      }),
+      "$.things[1].order.mode",
+    ],
   ];
   for (const [name, thing, path] of cases) {
     it(`${name}: an error at ${path}`, () => {

@@ -6,7 +6,17 @@
 // a refusal by the core is then a bug and throws SimulationError.
 
 import type { Core, CoreLevel } from "../core/core";
-import { CoreWorld, FormationShape, GroupDefDefaults, RestoreError, STATE_STRIDE, type GroupDef, type UnitDef, type UnitInfo, type WorldCounters } from "../core/world";
+import {
+  CoreWorld,
+  FormationShape,
+  GroupDefDefaults,
+  RestoreError,
+  STATE_STRIDE,
+  type GroupDef,
+  type UnitDef,
+  type UnitInfo,
+  type WorldCounters,
+} from "../core/world";
 import { packLevel } from "../level/pack";
 import { UNIT_DEFAULTS, type GroupId, type LevelDocument, type OrderPoint, type Thing, type UnitGroup, type UnitOrder } from "../level/types";
 

@@ -129,7 +129,9 @@ export class App {
         if (this.editor.mode !== "sectors") this.setMode("sectors");
         this.store.setSelection({ vertices: [], edges: [], things: [], sectors: [pick.sector] });
       }
-      this.setStatus(`Selected ${edge && pick.surface.kind !== "floor" && pick.surface.kind !== "ceiling" ? `the edge ${edge.a}–${edge.b}` : `sector ${pick.sector}`} in the 3D view.`);
+      this.setStatus(
+        `Selected ${edge && pick.surface.kind !== "floor" && pick.surface.kind !== "ceiling" ? `the edge ${edge.a}–${edge.b}` : `sector ${pick.sector}`} in the 3D view.`,
+      );
     };
     this.pane3d.onToggle = () => {
       byId("split-button").setAttribute("aria-pressed", String(this.pane3d.visible));
@@ -292,9 +294,7 @@ export class App {
     }
     const wanted = new URLSearchParams(location.search).get("level");
     if (!wanted && (await this.restoreSession())) return;
-    const sample = wanted
-      ? this.samples.find((s) => s.file === wanted || s.file === `${wanted}.json` || s.name === wanted)
-      : this.samples[0];
+    const sample = wanted ? this.samples.find((s) => s.file === wanted || s.file === `${wanted}.json` || s.name === wanted) : this.samples[0];
     if (wanted && !sample) this.banner.show(`There is no sample level "${wanted}"; opening the first sample instead.`, "info");
     const first = sample ?? this.samples[0];
     if (first) await this.openSample(first);
@@ -336,9 +336,7 @@ export class App {
       if (!response.ok) throw new Error(`HTTP ${response.status}`);
       const list = (await response.json()) as unknown;
       if (!Array.isArray(list)) throw new Error("it is not a list");
-      this.samples = list.filter(
-        (entry): entry is SampleEntry => typeof entry?.file === "string" && typeof entry?.name === "string",
-      );
+      this.samples = list.filter((entry): entry is SampleEntry => typeof entry?.file === "string" && typeof entry?.name === "string");
     } catch (error) {
       this.banner.show(`Could not read the list of sample levels (/levels/index.json): ${(error as Error).message}.`);
     }
@@ -449,9 +447,7 @@ export class App {
         return;
       }
       this.progress.show(`Importing ${map}`, 0);
-      const result = await session.importMap(map, (fraction, stage) =>
-        this.progress.show(`${map}: ${stage}`, fraction),
-      );
+      const result = await session.importMap(map, (fraction, stage) => this.progress.show(`${map}: ${stage}`, fraction));
       this.progress.show(`${map}: loading into the core`, 0.95);
       const label = `${fileName} ${map}`;
       const loaded = await this.load({ document: result.document, problems: result.problems, geometry: result.geometry, blob: result.blob }, label);
@@ -460,8 +456,7 @@ export class App {
         this.sharing.detach();
         const notes = result.warnings.length;
         this.setStatus(
-          `Imported ${map} from ${fileName}: ${result.sectorCount} sectors` +
-            (notes ? `, ${notes} import note${notes === 1 ? "" : "s"}` : "") + ".",
+          `Imported ${map} from ${fileName}: ${result.sectorCount} sectors` + (notes ? `, ${notes} import note${notes === 1 ? "" : "s"}` : "") + ".",
         );
         this.statusMessage.dataset.importSectors = String(result.sectorCount);
       }
@@ -610,9 +605,7 @@ export class App {
 
   private scheduleAutosave(): void {
     if (!this.hasLevel || this.sharing.readOnly()) return;
-    this.autosave.schedule(() =>
-      this.hasLevel ? { document: this.store.doc, history: this.store.history.toJSON(), savedAt: Date.now() } : null,
-    );
+    this.autosave.schedule(() => (this.hasLevel ? { document: this.store.doc, history: this.store.history.toJSON(), savedAt: Date.now() } : null));
   }
 
   /** Packs the edited document and sends it to the core, one request in flight; only the newest waits. */
@@ -632,26 +625,28 @@ export class App {
     const update = packed.patch
       ? this.client.request("patchLevel", packed.patch, patchBuffers(packed.patch))
       : this.client.request("loadLevel", { blob: packed.blob.buffer as ArrayBuffer, cellsPerEdge: EDIT_CELLS_PER_EDGE }, [packed.blob.buffer as ArrayBuffer]);
-    update.then(
-      (result) => {
-        this.coreLatencies.push(performance.now() - at);
-        this.coreLoadTimes.push(result.workerMs);
-        this.coreReachTimes.push(result.doneAt - (performance.timeOrigin + at));
-        for (const times of [this.coreLatencies, this.coreLoadTimes, this.coreReachTimes]) if (times.length > 1000) times.shift();
-        this.core.stats = result.stats;
-        this.core.memoryPeak = result.memoryPeak;
-        this.hover.reset();
-      },
-      (error: Error) => {
-        // The worker's level is no longer the last pack: start over from the whole document.
-        this.packer = new LevelPacker();
-        if (patch) this.corePending ??= { doc, at };
-        else this.banner.show(`The core refused the edited level: ${error.message}. Undo the last change (Ctrl+Z).`);
-      },
-    ).finally(() => {
-      this.coreBusy = false;
-      this.pumpCore();
-    });
+    update
+      .then(
+        (result) => {
+          this.coreLatencies.push(performance.now() - at);
+          this.coreLoadTimes.push(result.workerMs);
+          this.coreReachTimes.push(result.doneAt - (performance.timeOrigin + at));
+          for (const times of [this.coreLatencies, this.coreLoadTimes, this.coreReachTimes]) if (times.length > 1000) times.shift();
+          this.core.stats = result.stats;
+          this.core.memoryPeak = result.memoryPeak;
+          this.hover.reset();
+        },
+        (error: Error) => {
+          // The worker's level is no longer the last pack: start over from the whole document.
+          this.packer = new LevelPacker();
+          if (patch) this.corePending ??= { doc, at };
+          else this.banner.show(`The core refused the edited level: ${error.message}. Undo the last change (Ctrl+Z).`);
+        },
+      )
+      .finally(() => {
+        this.coreBusy = false;
+        this.pumpCore();
+      });
   }
 
   private editorPointer(kind: "down" | "move" | "up", event: { x: number; y: number; shift: boolean; alt: boolean; button: number }): void {
@@ -707,7 +702,9 @@ export class App {
     const text = this.editor.clipboard;
     void navigator.clipboard?.writeText(text).catch(() => {});
     const data = JSON.parse(text) as { sectors: unknown[]; things: unknown[] };
-    this.setStatus(`${cut ? "Cut" : "Copied"} ${data.sectors.length} sector${data.sectors.length === 1 ? "" : "s"} and ${data.things.length} thing${data.things.length === 1 ? "" : "s"}.`);
+    this.setStatus(
+      `${cut ? "Cut" : "Copied"} ${data.sectors.length} sector${data.sectors.length === 1 ? "" : "s"} and ${data.things.length} thing${data.things.length === 1 ? "" : "s"}.`,
+    );
   }
 
   /** Ctrl+R: rotate and scale the selection by typed amounts. */
@@ -790,18 +787,18 @@ export class App {
       }
       if (!ctrl && this.walk.key(event.key, true)) return event.preventDefault();
     }
-    if (ctrl && key === "s") return event.preventDefault(), this.save();
-    if (ctrl && key === "o") return event.preventDefault(), byId<HTMLInputElement>("file-input").click();
-    if (ctrl && key === "c") return event.preventDefault(), this.copy(false);
-    if (ctrl && key === "x") return event.preventDefault(), this.copy(true);
-    if (ctrl && key === "v") return event.preventDefault(), void this.paste();
+    if (ctrl && key === "s") return (event.preventDefault(), this.save());
+    if (ctrl && key === "o") return (event.preventDefault(), byId<HTMLInputElement>("file-input").click());
+    if (ctrl && key === "c") return (event.preventDefault(), this.copy(false));
+    if (ctrl && key === "x") return (event.preventDefault(), this.copy(true));
+    if (ctrl && key === "v") return (event.preventDefault(), void this.paste());
     if (!ctrl && !event.altKey) {
-      if (key === "p") return event.preventDefault(), void this.startWalk();
-      if (key === "3") return event.preventDefault(), this.toggleSplit();
-      if (key === "#") return event.preventDefault(), this.pane3d.toggleFull();
+      if (key === "p") return (event.preventDefault(), void this.startWalk());
+      if (key === "3") return (event.preventDefault(), this.toggleSplit());
+      if (key === "#") return (event.preventDefault(), this.pane3d.toggleFull());
     }
     if (!this.editable() || event.altKey) return;
-    if (ctrl && key === "r") return event.preventDefault(), void this.transformSelection();
+    if (ctrl && key === "r") return (event.preventDefault(), void this.transformSelection());
     const handled = scriptClock.time(() => this.editor.key({ key: event.key, shift: event.shiftKey, ctrl }));
     if (!handled) return;
     event.preventDefault();

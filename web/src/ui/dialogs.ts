@@ -99,9 +99,7 @@ export function redactSecrets(text: string, hash = ""): string {
   for (const value of new URLSearchParams(hash.replace(/^#/, "")).values()) {
     if (value.length >= 8) out = out.split(value).join("<removed>");
   }
-  return out
-    .replace(/#[kz]=[A-Za-z0-9_=-]*/g, "#<removed>")
-    .replace(/\b(Bearer\s+|edit[-_ ]?token["'=:\s]+)[A-Za-z0-9_.~+/=-]+/gi, "$1<removed>");
+  return out.replace(/#[kz]=[A-Za-z0-9_=-]*/g, "#<removed>").replace(/\b(Bearer\s+|edit[-_ ]?token["'=:\s]+)[A-Za-z0-9_.~+/=-]+/gi, "$1<removed>");
 }
 
 /** Shows the crash report with Copy and Close buttons. */

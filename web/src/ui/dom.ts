@@ -44,7 +44,8 @@ export function showContent(root: HTMLElement, ...next: HTMLElement[]): boolean 
     let same = true;
     let valuesOnly = true;
     for (let i = 0; i < old.length && (same || valuesOnly); i++) {
-      const a = old[i].outerHTML, b = next[i].outerHTML;
+      const a = old[i].outerHTML,
+        b = next[i].outerHTML;
       if (a === b) continue;
       same = false;
       if (a.replace(VALUE_ATTRIBUTE, "") !== b.replace(VALUE_ATTRIBUTE, "")) valuesOnly = false;
@@ -65,4 +66,3 @@ export function showContent(root: HTMLElement, ...next: HTMLElement[]): boolean 
   root.replaceChildren(...next);
   return true;
 }
-

@@ -17,7 +17,10 @@ export interface IssueHost {
 }
 
 export class IssuePanel {
-  constructor(private readonly root: HTMLElement, private readonly host: IssueHost) {}
+  constructor(
+    private readonly root: HTMLElement,
+    private readonly host: IssueHost,
+  ) {}
 
   render(doc: LevelDocument | null, problems: readonly Problem[]): void {
     const errors = problems.filter((p) => p.severity === "error").length;

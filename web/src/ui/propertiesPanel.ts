@@ -56,10 +56,14 @@ function edgeRecords(doc: LevelDocument, pairs: readonly EdgePair[]): Edge[] {
 }
 
 export class PropertiesPanel {
-  constructor(private readonly root: HTMLElement, private readonly host: PropertiesHost) {}
+  constructor(
+    private readonly root: HTMLElement,
+    private readonly host: PropertiesHost,
+  ) {}
 
   render(doc: LevelDocument | null, selection: Selection): void {
-    const focused = document.activeElement instanceof HTMLElement && this.root.contains(document.activeElement) ? document.activeElement.dataset.prop : undefined;
+    const focused =
+      document.activeElement instanceof HTMLElement && this.root.contains(document.activeElement) ? document.activeElement.dataset.prop : undefined;
     const section = el("section", { class: "panel-section", id: "properties" }, el("h2", { text: "Properties" }));
     const body = doc ? this.fields(doc, selection) : [];
     if (body.length === 0) {
@@ -104,8 +108,14 @@ export class PropertiesPanel {
         this.form("edge", [
           { key: "special", label: "Special", kind: "number", values: records.map((e) => e.special), apply: set("special") },
           { key: "tag", label: "Tag", kind: "number", values: records.map((e) => e.tag), apply: set("tag") },
-          { key: "middle", label: "Front middle", kind: "text", values: records.map((e) => e.front?.middle ?? ""), apply: (value) =>
-            commands.setEdgeProperties(edges, { front: value ? { middle: String(value) } : undefined }), optional: true },
+          {
+            key: "middle",
+            label: "Front middle",
+            kind: "text",
+            values: records.map((e) => e.front?.middle ?? ""),
+            apply: (value) => commands.setEdgeProperties(edges, { front: value ? { middle: String(value) } : undefined }),
+            optional: true,
+          },
         ]),
         this.flags(edges, records),
       );

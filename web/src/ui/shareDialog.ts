@@ -19,7 +19,12 @@ export interface ShareDialogOptions {
 
 const CHOICES: { kind: ShareKind; title: string; detail: string }[] = [
   { kind: "public", title: "Public link", detail: "Stored on this server; anyone with the link can open, play and fork it." },
-  { kind: "private", title: "Private link", detail: "Encrypted in this browser before upload. The key stays in the link (after the #), which never reaches the server; the server stores only ciphertext." },
+  {
+    kind: "private",
+    title: "Private link",
+    detail:
+      "Encrypted in this browser before upload. The key stays in the link (after the #), which never reaches the server; the server stores only ciphertext.",
+  },
   { kind: "fragment", title: "Link without server", detail: "The whole level travels inside the link; nothing is uploaded." },
 ];
 
@@ -56,7 +61,13 @@ export function showShareDialog(options: ShareDialogOptions): void {
   const copyButton = el("button", { type: "button", id: "share-copy", text: "Copy", disabled: true });
   const closeButton = el("button", { type: "button", text: "Close" });
   const current = options.currentLink
-    ? el("p", { class: "muted share-current" }, "This level is already shared at ", el("a", { href: options.currentLink, class: "mono", text: options.currentLink }), ". A new link makes a separate copy.")
+    ? el(
+        "p",
+        { class: "muted share-current" },
+        "This level is already shared at ",
+        el("a", { href: options.currentLink, class: "mono", text: options.currentLink }),
+        ". A new link makes a separate copy.",
+      )
     : null;
   const dialog = el(
     "div",

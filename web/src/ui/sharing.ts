@@ -26,10 +26,7 @@ export interface ShareHost {
   setStatus(message: string): void;
 }
 
-type Shown =
-  | { kind: "none" }
-  | { kind: "server"; level: SharedLevel; latest?: number }
-  | { kind: "fragment" };
+type Shown = { kind: "none" } | { kind: "server"; level: SharedLevel; latest?: number } | { kind: "fragment" };
 
 export class SharingUi {
   private readonly session = new ShareSession();

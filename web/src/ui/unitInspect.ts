@@ -35,7 +35,10 @@ export function inspectionRows(u: UnitInspection): Record<string, string> {
     speed: u.speed.toFixed(1),
     heading: `${((u.heading * 180) / Math.PI).toFixed(0)}°`,
     sector: String(u.sector),
-    cooperation: FLAG_NAMES.filter(([bit]) => u.flags & bit).map(([, name]) => name).join(", ") || "none",
+    cooperation:
+      FLAG_NAMES.filter(([bit]) => u.flags & bit)
+        .map(([, name]) => name)
+        .join(", ") || "none",
     order: u.order ? `${describeOrder(u.order)}${u.previewOrder ? " (preview)" : ""}` : u.info.orderKind === "formation" ? "group order" : "none",
     "corners left": String(u.info.cornersLeft),
     waypoint: u.info.orderCount ? `${u.info.orderIndex + 1} of ${u.info.orderCount}` : "—",
@@ -46,10 +49,15 @@ export function inspectionRows(u: UnitInspection): Record<string, string> {
 
 export function describeOrder(order: UnitOrder): string {
   switch (order.kind) {
-    case "move": return `move to (${order.to.x}, ${order.to.y})`;
-    case "waypoints": return `route of ${order.points.length} points`;
-    case "patrol": return `patrol ${order.mode === "loop" ? "loop" : "back-and-forth"} of ${order.points.length} points`;
-    case "stop": return "stop";
-    case "hold": return "hold";
+    case "move":
+      return `move to (${order.to.x}, ${order.to.y})`;
+    case "waypoints":
+      return `route of ${order.points.length} points`;
+    case "patrol":
+      return `patrol ${order.mode === "loop" ? "loop" : "back-and-forth"} of ${order.points.length} points`;
+    case "stop":
+      return "stop";
+    case "hold":
+      return "hold";
   }
 }

@@ -17,7 +17,15 @@ import { STATE_STRIDE, StateField } from "../sim/simulation";
 import type { Camera, Point } from "../views/plan/camera";
 import { el } from "./dom";
 import { describeOrder, inspectionRows, STATE_NAMES } from "./unitInspect";
-import { drawDocumentOrders, drawPreview, drawPreviewBadge, drawSelectionBox, interpolated, OVERLAY_LABELS, type OverlayToggles } from "../views/plan/unitLayer";
+import {
+  drawDocumentOrders,
+  drawPreview,
+  drawPreviewBadge,
+  drawSelectionBox,
+  interpolated,
+  OVERLAY_LABELS,
+  type OverlayToggles,
+} from "../views/plan/unitLayer";
 
 export interface UnitPreviewHost {
   document(): LevelDocument | null;
@@ -166,8 +174,10 @@ export class UnitPreview {
       this.host.editorClick(box.from, box.shift);
       return;
     }
-    const minX = Math.min(box.from.x, box.to.x), maxX = Math.max(box.from.x, box.to.x);
-    const minY = Math.min(box.from.y, box.to.y), maxY = Math.max(box.from.y, box.to.y);
+    const minX = Math.min(box.from.x, box.to.x),
+      maxX = Math.max(box.from.x, box.to.x);
+    const minY = Math.min(box.from.y, box.to.y),
+      maxY = Math.max(box.from.y, box.to.y);
     const alpha = this.alpha();
     const inside: number[] = [];
     for (let i = 0; i < frame.things.length; i++) {
@@ -181,7 +191,7 @@ export class UnitPreview {
 
   /** A right-button click (not a pan drag); true when used. */
   secondaryClick(world: Point, shift: boolean): boolean {
-    if (this.orders.draft) return this.orders.finish(), true;
+    if (this.orders.draft) return (this.orders.finish(), true);
     if (!this.active || !this.frame) return false;
     const units = this.selectedUnits();
     if (units.length === 0) {
@@ -363,7 +373,9 @@ export class UnitPreview {
           this.errors.push(...report.errors);
           this.host.showError(`Preview: ${report.errors.join("; ")}.`);
         } else if (report.groups + report.regrouped > 0) {
-          this.host.setStatus(`Preview: the group edit applied at tick ${this.frame?.tick ?? 0} (${report.groups} group change${report.groups === 1 ? "" : "s"}, ${report.regrouped} unit${report.regrouped === 1 ? "" : "s"} regrouped).`);
+          this.host.setStatus(
+            `Preview: the group edit applied at tick ${this.frame?.tick ?? 0} (${report.groups} group change${report.groups === 1 ? "" : "s"}, ${report.regrouped} unit${report.regrouped === 1 ? "" : "s"} regrouped).`,
+          );
         }
         this.syncOptions();
       },
@@ -409,7 +421,10 @@ export class UnitPreview {
       const hard = doc?.things[frame.things[i]]?.unit?.hardRadius ?? UNIT_DEFAULTS.hardRadius;
       const reach = Math.max(hard, 8 / this.host.camera().scale);
       const d = Math.hypot(p.x - world.x, p.y - world.y);
-      if (d <= reach && d < bestDistance) { best = i; bestDistance = d; }
+      if (d <= reach && d < bestDistance) {
+        best = i;
+        bestDistance = d;
+      }
     }
     return best;
   }
@@ -447,15 +462,15 @@ export class UnitPreview {
     if (this.orders.draft) return this.orders.key(key);
     if (key === "Insert" && this.host.mode() === "things" && this.host.editable()) {
       const at = this.host.pointerWorld();
-      if (!at) return this.host.setStatus("Point at the plan view, then press Insert to place a thing there."), true;
+      if (!at) return (this.host.setStatus("Point at the plan view, then press Insert to place a thing there."), true);
       this.place(at);
       return true;
     }
     if (!this.active || !this.frame) return false;
-    if (key === "k" || key === "K") return this.control(!this.frame.playing), true;
-    if (key === ".") return void this.client?.request("step", { ticks: 1 }), true;
-    if (key === ",") return void this.client?.request("scrub", { tick: this.frame.tick - 1 }), true;
-    if (key === "Home") return void this.client?.request("reset", {}), true;
+    if (key === "k" || key === "K") return (this.control(!this.frame.playing), true);
+    if (key === ".") return (void this.client?.request("step", { ticks: 1 }), true);
+    if (key === ",") return (void this.client?.request("scrub", { tick: this.frame.tick - 1 }), true);
+    if (key === "Home") return (void this.client?.request("reset", {}), true);
     return false;
   }
 
@@ -499,7 +514,10 @@ export class UnitPreview {
     const box = el("div", { class: "units-preview" });
     if (!this.active) {
       box.append(
-        this.button("Start preview", "Run the level's units in the plan view (edits apply live)", () => void this.start(), { id: "preview-start", class: "primary" }),
+        this.button("Start preview", "Run the level's units in the plan view (edits apply live)", () => void this.start(), {
+          id: "preview-start",
+          class: "primary",
+        }),
       );
       return box;
     }
@@ -511,21 +529,36 @@ export class UnitPreview {
       void this.client?.request("control", { speed: Number(speed.value) });
       speed.blur();
     });
-    const timeline = el("input", { id: "preview-timeline", type: "range", min: 0, max: 0, step: 1, "aria-label": "Preview timeline", title: "Scrub back through the last minute" });
+    const timeline = el("input", {
+      id: "preview-timeline",
+      type: "range",
+      min: 0,
+      max: 0,
+      step: 1,
+      "aria-label": "Preview timeline",
+      title: "Scrub back through the last minute",
+    });
     timeline.addEventListener("input", () => void this.client?.request("scrub", { tick: Number(timeline.value) }));
     const tick = el("span", { id: "preview-tick", class: "units-tick" });
     const toggles = el("div", { class: "units-toggles", role: "group", "aria-label": "Debug overlays" });
     for (const key of Object.keys(this.overlays) as (keyof OverlayToggles)[]) {
-      const toggle = this.button(OVERLAY_LABELS[key], `Show ${OVERLAY_LABELS[key].toLowerCase()}`, () => {
-        this.overlays[key] = !this.overlays[key];
-        toggle.setAttribute("aria-pressed", String(this.overlays[key]));
-        this.syncOptions();
-        this.host.invalidate();
-      }, { "data-overlay": key, "aria-pressed": String(this.overlays[key]) });
+      const toggle = this.button(
+        OVERLAY_LABELS[key],
+        `Show ${OVERLAY_LABELS[key].toLowerCase()}`,
+        () => {
+          this.overlays[key] = !this.overlays[key];
+          toggle.setAttribute("aria-pressed", String(this.overlays[key]));
+          this.syncOptions();
+          this.host.invalidate();
+        },
+        { "data-overlay": key, "aria-pressed": String(this.overlays[key]) },
+      );
       toggles.append(toggle);
     }
     box.append(
-      el("div", { class: "units-row units-wrap" },
+      el(
+        "div",
+        { class: "units-row units-wrap" },
         play,
         this.button("Step", "One tick (.)", () => void this.client?.request("step", { ticks: 1 }), { id: "preview-step" }),
         this.button("Reset", "Back to the level's start (Home)", () => void this.client?.request("reset", {}), { id: "preview-reset" }),
@@ -534,7 +567,10 @@ export class UnitPreview {
       ),
       el("div", { class: "units-row" }, timeline, tick),
       toggles,
-      el("p", { class: "units-note", text: "Click units to select them; right-click moves them, Shift+right-click adds a waypoint. Preview orders go to the simulation only: the level is not changed." }),
+      el("p", {
+        class: "units-note",
+        text: "Click units to select them; right-click moves them, Shift+right-click adds a waypoint. Preview orders go to the simulation only: the level is not changed.",
+      }),
     );
     this.live = { tick, timeline, play, inspect: el("div") };
     return box;
@@ -557,15 +593,28 @@ export class UnitPreview {
 
   private orderControls(doc: LevelDocument): HTMLElement {
     const units = this.selectedUnitThings();
-    const box = el("div", { class: "units-orders" }, el("h3", { text: units.length ? `Orders for ${units.length} unit${units.length === 1 ? "" : "s"} (stored in the level)` : "Orders (select units in things mode)" }));
+    const box = el(
+      "div",
+      { class: "units-orders" },
+      el("h3", {
+        text: units.length ? `Orders for ${units.length} unit${units.length === 1 ? "" : "s"} (stored in the level)` : "Orders (select units in things mode)",
+      }),
+    );
     const disabled = !units.length || !this.host.editable();
     const row = el("div", { class: "units-row units-wrap" });
     for (const kind of ["route", "loop", "pingpong"] as RouteKind[]) {
-      row.append(this.button(ROUTE_LABELS[kind], `Draw a ${ROUTE_LABELS[kind].toLowerCase()} by clicking points`, () => void this.orders.begin(kind, this.selectedUnitThings()), {
-        "data-order": kind,
-        disabled,
-        "aria-pressed": String(this.orders.draft?.kind === kind),
-      }));
+      row.append(
+        this.button(
+          ROUTE_LABELS[kind],
+          `Draw a ${ROUTE_LABELS[kind].toLowerCase()} by clicking points`,
+          () => void this.orders.begin(kind, this.selectedUnitThings()),
+          {
+            "data-order": kind,
+            disabled,
+            "aria-pressed": String(this.orders.draft?.kind === kind),
+          },
+        ),
+      );
     }
     row.append(
       this.button("Stop", "Order: stop (may still step aside)", () => this.setOrder({ kind: "stop" }), { "data-order": "stop", disabled }),
@@ -618,7 +667,9 @@ export class UnitPreview {
       if (!(Number.isFinite(value) && value > 0)) return "The spacing must be a number of map units above 0.";
       const degrees = facingValue();
       if (degrees !== undefined && !Number.isFinite(degrees)) return "The facing must be a number of degrees.";
-      return shape.value === "loose" ? undefined : { shape: shape.value as FormationShape, spacing: value, ...(degrees !== undefined ? { facing: degrees } : {}) };
+      return shape.value === "loose"
+        ? undefined
+        : { shape: shape.value as FormationShape, spacing: value, ...(degrees !== undefined ? { facing: degrees } : {}) };
     };
     const remember = () => {
       this.groupShape = shape.value as FormationShape | "loose";
@@ -638,12 +689,20 @@ export class UnitPreview {
     facing.addEventListener("change", apply);
     const row = el("div", { class: "units-row units-wrap" }, shape, spacing, facing);
     row.append(
-      this.button(current ? "Regroup" : "Group", "Make the selected units one group with this formation", () => {
-        remember();
-        const f = formation();
-        if (typeof f === "string") return this.host.setStatus(f);
-        if (this.host.run(thingCommands.groupUnits(units, f))) this.host.setStatus(`${units.length} unit${units.length === 1 ? "" : "s"} grouped${f ? ` in a ${f.shape}` : ""}. A one-point route now moves the group.`);
-      }, { "data-group": "make", disabled }),
+      this.button(
+        current ? "Regroup" : "Group",
+        "Make the selected units one group with this formation",
+        () => {
+          remember();
+          const f = formation();
+          if (typeof f === "string") return this.host.setStatus(f);
+          if (this.host.run(thingCommands.groupUnits(units, f)))
+            this.host.setStatus(
+              `${units.length} unit${units.length === 1 ? "" : "s"} grouped${f ? ` in a ${f.shape}` : ""}. A one-point route now moves the group.`,
+            );
+        },
+        { "data-group": "make", disabled },
+      ),
       this.button("Ungroup", "Take the selected units out of their groups", () => this.host.run(thingCommands.ungroupUnits(units)), {
         "data-group": "ungroup",
         disabled: disabled || !units.some((t) => doc.things[t].unit?.group !== undefined),
@@ -652,7 +711,12 @@ export class UnitPreview {
     box.append(row);
     if (current) {
       const order = current.order ? `moves to (${current.order.to.x}, ${current.order.to.y})` : "no group order (draw a one-point route)";
-      box.append(el("p", { class: "muted", text: `Group ${JSON.stringify(current.id)}: ${current.formation ? `${current.formation.shape}, spacing ${current.formation.spacing}, facing ${current.formation.facing ?? 0}°` : "loose"}; ${order}.` }));
+      box.append(
+        el("p", {
+          class: "muted",
+          text: `Group ${JSON.stringify(current.id)}: ${current.formation ? `${current.formation.shape}, spacing ${current.formation.spacing}, facing ${current.formation.facing ?? 0}°` : "loose"}; ${order}.`,
+        }),
+      );
     }
     return box;
   }
@@ -660,7 +724,8 @@ export class UnitPreview {
   private renderDraftHint(): void {
     const hint = this.root.querySelector("#route-hint");
     const draft = this.orders.draft;
-    if (hint && draft) hint.textContent = `${draft.points.length} point${draft.points.length === 1 ? "" : "s"}: Enter or double-click finishes, Backspace removes the last, Esc cancels.`;
+    if (hint && draft)
+      hint.textContent = `${draft.points.length} point${draft.points.length === 1 ? "" : "s"}: Enter or double-click finishes, Backspace removes the last, Esc cancels.`;
   }
 
   private unitFields(doc: LevelDocument): HTMLElement | null {

@@ -45,7 +45,10 @@ export class WalkMode {
   private last = 0;
   private mouseTurn = 0;
 
-  constructor(private readonly host: WalkHost, private readonly canvas: HTMLCanvasElement) {
+  constructor(
+    private readonly host: WalkHost,
+    private readonly canvas: HTMLCanvasElement,
+  ) {
     let drag: { x: number; y: number } | undefined;
     canvas.addEventListener("pointerdown", (event) => {
       if (!this.state) return;
@@ -127,7 +130,8 @@ export class WalkMode {
     const strafe = this.axis(KEYS.right, KEYS.left);
     const length = Math.hypot(forward, strafe) || 1;
     const step = (SPEED * dt) / length;
-    const cos = Math.cos(this.yaw), sin = Math.sin(this.yaw);
+    const cos = Math.cos(this.yaw),
+      sin = Math.sin(this.yaw);
     const dx = (forward * cos + strafe * sin) * step;
     const dy = (forward * sin - strafe * cos) * step;
     this.inFlight = true;

@@ -5,7 +5,21 @@
 // selection's lower-left corner (units' order points too), and the unit
 // groups the copied units join.
 
-import { LEVEL_FORMAT, LEVEL_VERSION, edgeKey, loopArea2, validateLevel, vertexBounds, type Edge, type GroupId, type LevelDocument, type Sector, type Thing, type UnitGroup, type Vertex } from "../../level";
+import {
+  LEVEL_FORMAT,
+  LEVEL_VERSION,
+  edgeKey,
+  loopArea2,
+  validateLevel,
+  vertexBounds,
+  type Edge,
+  type GroupId,
+  type LevelDocument,
+  type Sector,
+  type Thing,
+  type UnitGroup,
+  type Vertex,
+} from "../../level";
 import { mapSectorLoops, polygonLoops, vertexAt, workingCopy, type Point } from "../doc";
 import { attempt, Refusal, success, type OpResult } from "../result";
 import type { Selection } from "../selection";
@@ -32,29 +46,34 @@ export interface ClipboardData {
 export function copySelection(doc: LevelDocument, selection: Pick<Selection, "sectors" | "things">): string {
   const remap = new Map<number, number>();
   const vertices: Vertex[] = [];
-  const sectors = [...new Set(selection.sectors)].sort((a, b) => a - b).map((s) =>
-    mapSectorLoops(doc.sectors[s], (loop) =>
-      loop.map((v) => {
-        let index = remap.get(v);
-        if (index === undefined) {
-          index = vertices.length;
-          remap.set(v, index);
-          vertices.push(doc.vertices[v]);
-        }
-        return index;
-      }),
-    ),
-  );
+  const sectors = [...new Set(selection.sectors)]
+    .sort((a, b) => a - b)
+    .map((s) =>
+      mapSectorLoops(doc.sectors[s], (loop) =>
+        loop.map((v) => {
+          let index = remap.get(v);
+          if (index === undefined) {
+            index = vertices.length;
+            remap.set(v, index);
+            vertices.push(doc.vertices[v]);
+          }
+          return index;
+        }),
+      ),
+    );
   const pairs = new Set<number>();
-  for (const sector of sectors) for (const polygon of sector.polygons) for (const loop of polygonLoops(polygon)) loop.forEach((v, k) => pairs.add(edgeKey(v, loop[(k + 1) % loop.length])));
+  for (const sector of sectors)
+    for (const polygon of sector.polygons) for (const loop of polygonLoops(polygon)) loop.forEach((v, k) => pairs.add(edgeKey(v, loop[(k + 1) % loop.length])));
   const edges: Edge[] = [];
   for (const edge of doc.edges) {
-    const a = remap.get(edge.a), b = remap.get(edge.b);
+    const a = remap.get(edge.a),
+      b = remap.get(edge.b);
     if (a !== undefined && b !== undefined && pairs.has(edgeKey(a, b))) edges.push({ ...edge, a, b });
   }
   const things = [...new Set(selection.things)].sort((a, b) => a - b).map((t) => doc.things[t]);
   const box = vertexBounds([...vertices, ...things]);
-  const ox = Number.isFinite(box.minX) ? box.minX : 0, oy = Number.isFinite(box.minY) ? box.minY : 0;
+  const ox = Number.isFinite(box.minX) ? box.minX : 0,
+    oy = Number.isFinite(box.minY) ? box.minY : 0;
   const joined = new Set(things.flatMap((t) => (t.unit?.group !== undefined ? [groupKey(t.unit.group)] : [])));
   const groups = (doc.groups ?? []).filter((g) => joined.has(groupKey(g.id)));
   const data: ClipboardData = {
@@ -64,7 +83,9 @@ export function copySelection(doc: LevelDocument, selection: Pick<Selection, "se
     edges,
     sectors,
     things: things.map((t) => shiftThing(t, -ox, -oy)),
-    ...(groups.length ? { groups: groups.map((g) => (g.order ? { ...g, order: mapOrder(g.order, (p) => ({ x: p.x - ox, y: p.y - oy })) as UnitGroup["order"] } : g)) } : {}),
+    ...(groups.length
+      ? { groups: groups.map((g) => (g.order ? { ...g, order: mapOrder(g.order, (p) => ({ x: p.x - ox, y: p.y - oy })) as UnitGroup["order"] } : g)) }
+      : {}),
   };
   return JSON.stringify(data);
 }
@@ -78,12 +99,33 @@ export function readClipboard(text: string): ClipboardData {
     throw new Refusal("The clipboard does not hold Wrightwood geometry (it is not JSON); copy sectors or things in the editor first.");
   }
   const data = json as Partial<ClipboardData> | null;
-  if (!data || typeof data !== "object" || data.format !== CLIPBOARD_FORMAT) throw new Refusal(`The clipboard does not hold Wrightwood geometry (no "format": "${CLIPBOARD_FORMAT}").`);
-  if (data.version !== 1) throw new Refusal(`The clipboard holds version ${String(data.version)} geometry; this editor reads version 1. Update the editor that pasted it.`);
-  const level = { format: LEVEL_FORMAT, version: LEVEL_VERSION, name: "clipboard", vertices: data.vertices, edges: data.edges, sectors: data.sectors, things: data.things, ...(data.groups ? { groups: data.groups } : {}), scripts: [], moves: [] };
+  if (!data || typeof data !== "object" || data.format !== CLIPBOARD_FORMAT)
+    throw new Refusal(`The clipboard does not hold Wrightwood geometry (no "format": "${CLIPBOARD_FORMAT}").`);
+  if (data.version !== 1)
+    throw new Refusal(`The clipboard holds version ${String(data.version)} geometry; this editor reads version 1. Update the editor that pasted it.`);
+  const level = {
+    format: LEVEL_FORMAT,
+    version: LEVEL_VERSION,
+    name: "clipboard",
+    vertices: data.vertices,
+    edges: data.edges,
+    sectors: data.sectors,
+    things: data.things,
+    ...(data.groups ? { groups: data.groups } : {}),
+    scripts: [],
+    moves: [],
+  };
   const { document, problems } = validateLevel(level);
   if (!document) throw new Refusal(`The clipboard geometry is broken: ${problems.find((p) => p.severity === "error")?.message ?? "unknown problem"}`);
-  return { format: CLIPBOARD_FORMAT, version: 1, vertices: document.vertices, edges: document.edges, sectors: document.sectors, things: document.things, ...(document.groups?.length ? { groups: document.groups } : {}) };
+  return {
+    format: CLIPBOARD_FORMAT,
+    version: 1,
+    vertices: document.vertices,
+    edges: document.edges,
+    sectors: document.sectors,
+    things: document.things,
+    ...(document.groups?.length ? { groups: document.groups } : {}),
+  };
 }
 
 /**
@@ -104,7 +146,11 @@ export function paste(doc: LevelDocument, text: string, at: Point): OpResult {
     const single = data.sectors.length === 1 && data.sectors[0].polygons.length === 1 && data.sectors[0].polygons[0].holes.length === 0;
     if (single) {
       const { polygons, ...properties } = data.sectors[0];
-      const result = drawOnto(work, polygons[0].outer.map((v) => moved[v]), properties);
+      const result = drawOnto(
+        work,
+        polygons[0].outer.map((v) => moved[v]),
+        properties,
+      );
       if (!result.ok) throw new Refusal(result.message);
       work = result.doc;
     } else if (data.sectors.length) {
@@ -116,7 +162,8 @@ export function paste(doc: LevelDocument, text: string, at: Point): OpResult {
       });
       const records = new Set(work.edges.map((e) => edgeKey(e.a, e.b)));
       for (const edge of data.edges) {
-        const a = index[edge.a], b = index[edge.b];
+        const a = index[edge.a],
+          b = index[edge.b];
         if (!records.has(edgeKey(a, b))) work.edges.push({ ...edge, a, b });
       }
       for (const sector of data.sectors) work.sectors.push(mapSectorLoops(sector, (loop) => loop.map((v) => index[v])));
@@ -127,7 +174,11 @@ export function paste(doc: LevelDocument, text: string, at: Point): OpResult {
     // Groups the pasted units join: ones the document lacks come along; an existing group with the same id is joined.
     const have = new Set((work.groups ?? []).map((g) => groupKey(g.id)));
     const missing = (data.groups ?? []).filter((g) => !have.has(groupKey(g.id)));
-    if (missing.length) work.groups = [...(work.groups ?? []), ...missing.map((g) => (g.order ? { ...g, order: mapOrder(g.order, (p) => ({ x: p.x + at.x, y: p.y + at.y })) as UnitGroup["order"] } : g))];
+    if (missing.length)
+      work.groups = [
+        ...(work.groups ?? []),
+        ...missing.map((g) => (g.order ? { ...g, order: mapOrder(g.order, (p) => ({ x: p.x + at.x, y: p.y + at.y })) as UnitGroup["order"] } : g)),
+      ];
     return success(work, {
       sectors: Array.from({ length: work.sectors.length - firstSector }, (_, i) => firstSector + i),
       things: things.map((_, i) => firstThing + i),
@@ -151,7 +202,13 @@ function shiftThing(thing: Thing, dx: number, dy: number): Thing {
 function drawOnto(work: LevelDocument, points: Point[], properties: Omit<Sector, "polygons">): OpResult {
   let outline = cleanPoints(points, true);
   checkSimple(outline, true);
-  if (loopArea2(outline, outline.map((_, i) => i)) < 0) outline = outline.reverse();
+  if (
+    loopArea2(
+      outline,
+      outline.map((_, i) => i),
+    ) < 0
+  )
+    outline = outline.reverse();
   return carveOrAdd(work, joinPath(work, insertCrossings(work, outline, true), true), properties);
 }
 
@@ -168,7 +225,10 @@ export function duplicateSelection(doc: LevelDocument, selection: Pick<Selection
   const text = copySelection(doc, selection);
   const data = JSON.parse(text) as ClipboardData;
   if (!data.vertices.length && !data.things.length) return { ok: false, message: "Nothing is selected to duplicate; select sectors or things." };
-  const points: Point[] = [...selection.sectors.flatMap((s) => doc.sectors[s].polygons.flatMap((p) => p.outer.map((v) => doc.vertices[v]))), ...selection.things.map((t) => doc.things[t])];
+  const points: Point[] = [
+    ...selection.sectors.flatMap((s) => doc.sectors[s].polygons.flatMap((p) => p.outer.map((v) => doc.vertices[v]))),
+    ...selection.things.map((t) => doc.things[t]),
+  ];
   const box = vertexBounds(points);
   return paste(doc, text, { x: box.minX + dx, y: box.minY + dy });
 }

@@ -41,7 +41,8 @@ export function deleteVertices(doc: LevelDocument, vertices: readonly number[]):
     let problem: string | undefined;
     forEachLoop(doc, (loop, sector) => {
       const kept = loop.filter((v) => !remove.has(v));
-      if (kept.length !== loop.length && kept.length < 3) problem ??= `Deleting those vertices would leave sector ${sector} with a loop of fewer than 3 vertices; delete the sector instead.`;
+      if (kept.length !== loop.length && kept.length < 3)
+        problem ??= `Deleting those vertices would leave sector ${sector} with a loop of fewer than 3 vertices; delete the sector instead.`;
     });
     if (problem) throw new Refusal(problem);
     work.sectors = work.sectors.map((sector) =>
@@ -57,7 +58,8 @@ export function deleteVertices(doc: LevelDocument, vertices: readonly number[]):
           if (!remove.has(loop[j])) continue;
           const first = records.get(edgeKey(loop[k], loop[j]));
           while (remove.has(loop[j])) j = (j + 1) % n;
-          const a = loop[k], b = loop[j];
+          const a = loop[k],
+            b = loop[j];
           const source = first ?? records.get(edgeKey(loop[(j - 1 + n) % n], b));
           if (source && !joined.has(edgeKey(a, b)) && !records.has(edgeKey(a, b))) {
             // Keep the record's sense: its front stays on the same sector.

@@ -54,7 +54,10 @@ export function drawCircle(doc: LevelDocument, center: Point, radius: number, se
   if (!(radius > 0) || segments < 3) return { ok: false, message: "A circle needs a radius above 0 and at least 3 segments." };
   const points = circlePoints(center, radius, segments);
   if (cleanPoints(points, true).length !== points.length) {
-    return { ok: false, message: `A circle of radius ${radius} is too small for ${segments} segments on whole map units; use fewer segments or a larger radius.` };
+    return {
+      ok: false,
+      message: `A circle of radius ${radius} is too small for ${segments} segments on whole map units; use fewer segments or a larger radius.`,
+    };
   }
   return drawSector(doc, points, properties);
 }
@@ -69,7 +72,10 @@ export function circlePoints(center: Point, radius: number, segments: number): P
 }
 
 function signedArea(points: readonly Point[]): number {
-  return loopArea2(points, points.map((_, i) => i));
+  return loopArea2(
+    points,
+    points.map((_, i) => i),
+  );
 }
 
 /**
@@ -91,7 +97,8 @@ export function carveOrAdd(work: LevelDocument, loop: Loop, properties?: Partial
   const followed = new Set<number>();
   const n = loop.length;
   for (let k = 0; k < n; k++) {
-    const u = loop[k], v = loop[(k + 1) % n];
+    const u = loop[k],
+      v = loop[(k + 1) % n];
     const users = pairs.get(edgeKey(u, v));
     if (users) {
       // A sector walking u→v lies inside the loop along it; one walking v→u only is outside, so the new floor meets it there (a portal).
@@ -100,7 +107,8 @@ export function carveOrAdd(work: LevelDocument, loop: Loop, properties?: Partial
       else voidEdges.push([u, v]);
       continue;
     }
-    const a = work.vertices[u], b = work.vertices[v];
+    const a = work.vertices[u],
+      b = work.vertices[v];
     const host = polygonContaining(work, (a.x + b.x) / 2, (a.y + b.y) / 2);
     if (!host) {
       voidEdges.push([u, v]);
@@ -127,9 +135,13 @@ export function carveOrAdd(work: LevelDocument, loop: Loop, properties?: Partial
   for (const group of cuts.values()) {
     const host = work.sectors[group.sector];
     const pieces = assemblePolygons(work.vertices, traceFaces(work.vertices, [...polygonHalfEdges(host.polygons[group.polygon]), ...group.halfEdges]));
-    const inside: Polygon[] = [], rest: Polygon[] = [];
+    const inside: Polygon[] = [],
+      rest: Polygon[] = [];
     for (const piece of pieces) (pieceInsideLoop(work, piece, loop, loopPairs) ? inside : rest).push(piece);
-    if (rest.length === 0) throw new Refusal(`The outline covers all of sector ${group.sector}'s polygon ${group.polygon} yet cuts through it; draw it again without lines inside that sector.`);
+    if (rest.length === 0)
+      throw new Refusal(
+        `The outline covers all of sector ${group.sector}'s polygon ${group.polygon} yet cuts through it; draw it again without lines inside that sector.`,
+      );
     replaced.set(`${group.sector}:${group.polygon}`, rest);
     carved.set(group.sector, [...(carved.get(group.sector) ?? []), ...inside]);
   }
@@ -161,8 +173,10 @@ function fillVoid(work: LevelDocument, loop: Loop, loopPairs: Set<number>, pairs
     if (loopPairs.has(key)) continue;
     for (const user of users) {
       if (users.some((other) => other.from === user.to && other.to === user.from)) continue; // a portal: floor on both sides
-      const a = work.vertices[user.from], b = work.vertices[user.to];
-      const mx = (a.x + b.x) / 2, my = (a.y + b.y) / 2;
+      const a = work.vertices[user.from],
+        b = work.vertices[user.to];
+      const mx = (a.x + b.x) / 2,
+        my = (a.y + b.y) / 2;
       if (mx <= box.minX || mx >= box.maxX || my <= box.minY || my >= box.maxY) continue;
       if (pointInLoop(mx, my, work.vertices, loop) === "inside") halfEdges.push([user.to, user.from]);
     }
@@ -176,9 +190,11 @@ function fillVoid(work: LevelDocument, loop: Loop, loopPairs: Set<number>, pairs
 function pieceInsideLoop(work: LevelDocument, piece: Polygon, loop: Loop, loopPairs: Set<number>): boolean {
   const outer = piece.outer;
   for (let k = 0; k < outer.length; k++) {
-    const u = outer[k], v = outer[(k + 1) % outer.length];
+    const u = outer[k],
+      v = outer[(k + 1) % outer.length];
     if (loopPairs.has(edgeKey(u, v))) continue;
-    const a = work.vertices[u], b = work.vertices[v];
+    const a = work.vertices[u],
+      b = work.vertices[v];
     return pointInLoop((a.x + b.x) / 2, (a.y + b.y) / 2, work.vertices, loop) === "inside";
   }
   return true;

@@ -33,7 +33,11 @@ export function mergeVertices(doc: LevelDocument, merges: ReadonlyMap<number, nu
     const work = workingCopy(doc);
     const touches = (polygon: Polygon) => polygonLoops(polygon).some((loop) => loop.some((v) => merges.has(v)));
     work.sectors = work.sectors
-      .map((sector) => (sector.polygons.some(touches) ? { ...sector, polygons: sector.polygons.flatMap((polygon) => (touches(polygon) ? retrace(work, polygon, survivor) : [polygon])) } : sector))
+      .map((sector) =>
+        sector.polygons.some(touches)
+          ? { ...sector, polygons: sector.polygons.flatMap((polygon) => (touches(polygon) ? retrace(work, polygon, survivor) : [polygon])) }
+          : sector,
+      )
       .filter((sector) => sector.polygons.length > 0);
     work.edges = mergeEdgeRecords(work.edges, survivor);
     const survivors = [...new Set([...merges.keys()].map(survivor))].map((v) => doc.vertices[v]);
@@ -50,7 +54,8 @@ export function mergeVertices(doc: LevelDocument, merges: ReadonlyMap<number, nu
 function retrace(work: LevelDocument, polygon: Polygon, survivor: (v: number) => number): Polygon[] {
   const mapped: HalfEdge[] = [];
   for (const [a, b] of polygonHalfEdges(polygon)) {
-    const u = survivor(a), v = survivor(b);
+    const u = survivor(a),
+      v = survivor(b);
     if (u !== v) mapped.push([u, v]);
   }
   const directed = new Map<string, number>();
@@ -58,7 +63,9 @@ function retrace(work: LevelDocument, polygon: Polygon, survivor: (v: number) =>
   const kept = mapped.filter(([u, v]) => !directed.has(`${v}>${u}`));
   for (const [u, v] of kept) {
     if ((directed.get(`${u}>${v}`) ?? 0) > 1) {
-      throw new Refusal(`The merge would make one sector run twice along the edge ${place(work.vertices[u])}–${place(work.vertices[v])}; move the vertex somewhere else.`);
+      throw new Refusal(
+        `The merge would make one sector run twice along the edge ${place(work.vertices[u])}–${place(work.vertices[v])}; move the vertex somewhere else.`,
+      );
     }
   }
   if (!kept.length) return [];
@@ -76,7 +83,9 @@ function retrace(work: LevelDocument, polygon: Polygon, survivor: (v: number) =>
 
 /** Counter-clockwise loops are outer loops; each clockwise loop goes to the smallest outer loop around it (refused when none is: the merge turned a loop inside out). */
 function assemble(work: LevelDocument, loops: Loop[]): Polygon[] {
-  const outers = loops.filter((loop) => loopArea2(work.vertices, loop) > 0).map((loop) => ({ loop, area: loopArea2(work.vertices, loop), holes: [] as Loop[] }));
+  const outers = loops
+    .filter((loop) => loopArea2(work.vertices, loop) > 0)
+    .map((loop) => ({ loop, area: loopArea2(work.vertices, loop), holes: [] as Loop[] }));
   for (const hole of loops.filter((loop) => loopArea2(work.vertices, loop) < 0)) {
     let best: (typeof outers)[number] | undefined;
     for (const outer of outers) if ((!best || outer.area < best.area) && loopInside(work.vertices, hole, outer.loop)) best = outer;
@@ -128,7 +137,8 @@ function mergeEdgeRecords(edges: readonly Edge[], survivor: (v: number) => numbe
   const byPair = new Map<number, number>();
   const result: Edge[] = [];
   for (const edge of edges) {
-    const a = survivor(edge.a), b = survivor(edge.b);
+    const a = survivor(edge.a),
+      b = survivor(edge.b);
     if (a === b) continue;
     const moved = a === edge.a && b === edge.b ? edge : { ...edge, a, b };
     const key = edgeKey(a, b);

@@ -44,14 +44,20 @@ export function checkNoTouching(doc: LevelDocument, moved: Set<number>, before?:
 }
 
 function refuseTouch(doc: LevelDocument, v: number, from: number, to: number, sector: number): never {
-  const p = doc.vertices[v], a = doc.vertices[from], b = doc.vertices[to];
-  throw new Refusal(`Vertex ${v} would sit at ${place(p)} on the edge ${place(a)}–${place(b)} of sector ${sector} without being part of it; move it off the edge, or split the edge there first.`);
+  const p = doc.vertices[v],
+    a = doc.vertices[from],
+    b = doc.vertices[to];
+  throw new Refusal(
+    `Vertex ${v} would sit at ${place(p)} on the edge ${place(a)}–${place(b)} of sector ${sector} without being part of it; move it off the edge, or split the edge there first.`,
+  );
 }
 
 /** Whether vertex v lies inside the edge from–to (not at an end, not on a twin of an end). */
 function touches(doc: LevelDocument, v: number, from: number, to: number): boolean {
   if (v === from || v === to) return false;
-  const p = doc.vertices[v], a = doc.vertices[from], b = doc.vertices[to];
+  const p = doc.vertices[v],
+    a = doc.vertices[from],
+    b = doc.vertices[to];
   if ((p.x === a.x && p.y === a.y) || (p.x === b.x && p.y === b.y)) return false; // a duplicate vertex; validation reports it
   return pointOnSegment(a.x, a.y, b.x, b.y, p.x, p.y);
 }
@@ -76,7 +82,8 @@ function checkNoTouchingNear(before: LevelDocument, doc: LevelDocument, moved: S
   const movedCells = new Map<number, number[]>();
   for (const v of moved) {
     if (!index.incident(v).length) continue;
-    const p = doc.vertices[v], key = cellKey(p.x, p.y);
+    const p = doc.vertices[v],
+      key = cellKey(p.x, p.y);
     const list = movedCells.get(key);
     if (list) list.push(v);
     else movedCells.set(key, [v]);
@@ -87,7 +94,8 @@ function checkNoTouchingNear(before: LevelDocument, doc: LevelDocument, moved: S
     for (const e of index.incident(v)) {
       if (done[e]) continue;
       done[e] = 1;
-      const a = doc.vertices[from[e]], b = doc.vertices[to[e]];
+      const a = doc.vertices[from[e]],
+        b = doc.vertices[to[e]];
       const box = { minX: Math.min(a.x, b.x), minY: Math.min(a.y, b.y), maxX: Math.max(a.x, b.x), maxY: Math.max(a.y, b.y) };
       // Unmoved vertices sit where they were, inside the start box of an edge they end.
       index.query(box, (f) => {
@@ -95,7 +103,8 @@ function checkNoTouchingNear(before: LevelDocument, doc: LevelDocument, moved: S
       });
       for (let y = Math.floor(box.minY / cell); y <= Math.floor(box.maxY / cell); y++) {
         for (let x = Math.floor(box.minX / cell); x <= Math.floor(box.maxX / cell); x++) {
-          for (const w of movedCells.get((x + 2 ** 21) * 2 ** 23 + (y + 2 ** 21)) ?? []) if (touches(doc, w, from[e], to[e])) refuseTouch(doc, w, from[e], to[e], sectorOf(e));
+          for (const w of movedCells.get((x + 2 ** 21) * 2 ** 23 + (y + 2 ** 21)) ?? [])
+            if (touches(doc, w, from[e], to[e])) refuseTouch(doc, w, from[e], to[e], sectorOf(e));
         }
       }
     }
@@ -110,7 +119,12 @@ function checkNoTouchingNear(before: LevelDocument, doc: LevelDocument, moved: S
 }
 
 export function moveEdges(doc: LevelDocument, edges: readonly EdgePair[], dx: number, dy: number): OpResult {
-  return moveVertices(doc, edges.flatMap(([a, b]) => [a, b]), dx, dy);
+  return moveVertices(
+    doc,
+    edges.flatMap(([a, b]) => [a, b]),
+    dx,
+    dy,
+  );
 }
 
 export function moveSectors(doc: LevelDocument, sectors: readonly number[], dx: number, dy: number): OpResult {

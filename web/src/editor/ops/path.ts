@@ -12,7 +12,8 @@ import { Refusal } from "../result";
 export function checkPoints(points: readonly Point[]): void {
   for (const p of points) {
     if (!Number.isInteger(p.x) || !Number.isInteger(p.y)) throw new Refusal(`The point ${place(p)} is not on whole map units; snap it to the grid first.`);
-    if (Math.abs(p.x) > MAX_COORDINATE || Math.abs(p.y) > MAX_COORDINATE) throw new Refusal(`The point ${place(p)} is outside the map (coordinates up to ±${MAX_COORDINATE}).`);
+    if (Math.abs(p.x) > MAX_COORDINATE || Math.abs(p.y) > MAX_COORDINATE)
+      throw new Refusal(`The point ${place(p)} is outside the map (coordinates up to ±${MAX_COORDINATE}).`);
   }
 }
 
@@ -21,9 +22,11 @@ export function checkSimple(points: readonly Point[], closed: boolean): void {
   const n = points.length;
   const segments = closed ? n : n - 1;
   for (let i = 0; i < segments; i++) {
-    const a = points[i], b = points[(i + 1) % n];
+    const a = points[i],
+      b = points[(i + 1) % n];
     for (let j = i + 1; j < segments; j++) {
-      const c = points[j], d = points[(j + 1) % n];
+      const c = points[j],
+        d = points[(j + 1) % n];
       const adjacent = j === i + 1 || (closed && i === 0 && j === n - 1);
       if (adjacent) {
         // Adjacent segments share a point; they are bad only when folding back.
@@ -34,7 +37,9 @@ export function checkSimple(points: readonly Point[], closed: boolean): void {
         continue;
       }
       if (segmentContact(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y) !== "none") {
-        throw new Refusal(`The drawing crosses itself (segment ${place(a)}–${place(b)} meets ${place(c)}–${place(d)}); draw an outline that does not cross itself.`);
+        throw new Refusal(
+          `The drawing crosses itself (segment ${place(a)}–${place(b)} meets ${place(c)}–${place(d)}); draw an outline that does not cross itself.`,
+        );
       }
     }
   }
@@ -60,11 +65,14 @@ export function joinPath(work: LevelDocument, points: readonly Point[], closed: 
   const pairs = new Set(existing.map((e) => edgeKey(e.from, e.to)));
   const m = path.length;
   for (let i = 0; i < (closed ? m : m - 1); i++) {
-    const u = path[i], v = path[(i + 1) % m];
+    const u = path[i],
+      v = path[(i + 1) % m];
     if (pairs.has(edgeKey(u, v))) continue;
-    const a = work.vertices[u], b = work.vertices[v];
+    const a = work.vertices[u],
+      b = work.vertices[v];
     for (const e of existing) {
-      const c = work.vertices[e.from], d = work.vertices[e.to];
+      const c = work.vertices[e.from],
+        d = work.vertices[e.to];
       if (segmentContact(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y) === "proper") {
         throw new Refusal(
           `The line ${place(a)}–${place(b)} crosses the edge between vertices ${e.from} ${place(c)} and ${e.to} ${place(d)} of sector ${e.sector}; ` +
@@ -98,7 +106,8 @@ export function insertCrossings(work: LevelDocument, points: readonly Point[], c
     for (const e of allLoopEdges(work)) {
       const key = edgeKey(e.from, e.to);
       if (seen.has(key)) continue;
-      const c = work.vertices[e.from], d = work.vertices[e.to];
+      const c = work.vertices[e.from],
+        d = work.vertices[e.to];
       if (segmentContact(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y) !== "proper") continue;
       seen.add(key);
       found.push({ ...roundedCrossing(a, b, c, d), from: e.from, to: e.to });
@@ -128,7 +137,10 @@ function roundedCrossing(a: Point, b: Point, c: Point, d: Point): { p: Point; t:
 
 /** n / d rounded to the nearest integer (halves away from zero), exactly. */
 function roundQuotient(n: bigint, d: bigint): number {
-  if (d < 0n) { n = -n; d = -d; }
+  if (d < 0n) {
+    n = -n;
+    d = -d;
+  }
   const q = n >= 0n ? (2n * n + d) / (2n * d) : -((-2n * n + d) / (2n * d));
   return Number(q);
 }

@@ -15,13 +15,17 @@ import { checkPoints, checkSimple, cleanPoints, joinPath, polygonContaining, ins
 export function splitEdge(doc: LevelDocument, a: number, b: number, point: Point): OpResult {
   return attempt(() => {
     checkPoints([point]);
-    const pa = doc.vertices[a], pb = doc.vertices[b];
+    const pa = doc.vertices[a],
+      pb = doc.vertices[b];
     if (!pa || !pb) throw new Refusal(`There is no edge between vertices ${a} and ${b}.`);
     if (!loopEdgesByPair(doc).has(edgeKey(a, b))) throw new Refusal(`Vertices ${a} and ${b} are not joined by an edge of any sector.`);
     if (!pointOnSegment(pa.x, pa.y, pb.x, pb.y, point.x, point.y)) {
-      throw new Refusal(`The point ${place(point)} is not on the edge ${place(pa)}–${place(pb)}; on whole map units, only some points of a slanted edge lie exactly on it.`);
+      throw new Refusal(
+        `The point ${place(point)} is not on the edge ${place(pa)}–${place(pb)}; on whole map units, only some points of a slanted edge lie exactly on it.`,
+      );
     }
-    if ((point.x === pa.x && point.y === pa.y) || (point.x === pb.x && point.y === pb.y)) throw new Refusal("The point is an end of the edge already; split at a point between its ends.");
+    if ((point.x === pa.x && point.y === pa.y) || (point.x === pb.x && point.y === pb.y))
+      throw new Refusal("The point is an end of the edge already; split at a point between its ends.");
     if (vertexAt(doc, point.x, point.y) >= 0) throw new Refusal(`A vertex already exists at ${place(point)}.`);
     const work = workingCopy(doc);
     const v = work.vertices.length;
@@ -54,9 +58,11 @@ export function splitSectorByLine(doc: LevelDocument, points: readonly Point[]):
     const pairs = loopEdgesByPair(work);
     const cuts = new Map<string, { sector: number; polygon: number; halfEdges: HalfEdge[] }>();
     for (let i = 0; i + 1 < path.length; i++) {
-      const u = path[i], v = path[i + 1];
+      const u = path[i],
+        v = path[i + 1];
       if (pairs.has(edgeKey(u, v))) continue;
-      const a = work.vertices[u], b = work.vertices[v];
+      const a = work.vertices[u],
+        b = work.vertices[v];
       const host = polygonContaining(work, (a.x + b.x) / 2, (a.y + b.y) / 2);
       if (!host) continue; // A stretch across the void (or a pillar's hole) cuts nothing.
       const key = `${host.sector}:${host.polygon}`;
@@ -64,13 +70,16 @@ export function splitSectorByLine(doc: LevelDocument, points: readonly Point[]):
       if (!group) cuts.set(key, (group = { ...host, halfEdges: [] }));
       group.halfEdges.push([u, v], [v, u]);
     }
-    if (cuts.size === 0) throw new Refusal("The line does not cross any sector's floor (it runs along edges or outside), so it splits nothing; draw it across a sector.");
+    if (cuts.size === 0)
+      throw new Refusal("The line does not cross any sector's floor (it runs along edges or outside), so it splits nothing; draw it across a sector.");
     const created: number[] = [];
     for (const group of cuts.values()) {
       const host = work.sectors[group.sector];
       const pieces = assemblePolygons(work.vertices, traceFaces(work.vertices, [...polygonHalfEdges(host.polygons[group.polygon]), ...group.halfEdges]));
       if (pieces.length < 2) {
-        throw new Refusal(`The line does not divide sector ${group.sector} into two parts (it must run from one wall to another; a line from a wall to a pillar alone does not split).`);
+        throw new Refusal(
+          `The line does not divide sector ${group.sector} into two parts (it must run from one wall to another; a line from a wall to a pillar alone does not split).`,
+        );
       }
       const area = (polygon: Polygon) => loopArea2(work.vertices, polygon.outer);
       pieces.sort((p, q) => area(q) - area(p));

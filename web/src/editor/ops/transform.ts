@@ -14,7 +14,10 @@ import type { Selection } from "../selection";
 export function selectionVertices(doc: LevelDocument, selection: Pick<Selection, "vertices" | "edges" | "sectors">): Set<number> {
   const result = sectorVertices(doc, selection.sectors);
   for (const v of selection.vertices) result.add(v);
-  for (const [a, b] of selection.edges) { result.add(a); result.add(b); }
+  for (const [a, b] of selection.edges) {
+    result.add(a);
+    result.add(b);
+  }
   for (const v of result) if (!doc.vertices[v]) throw new Refusal(`There is no vertex ${v}.`);
   return result;
 }
@@ -65,7 +68,14 @@ export function rotateSelection(doc: LevelDocument, selection: Selection, degree
     const quarter = Number.isInteger(degrees / 90);
     const cos = quarter ? Math.round(Math.cos(radians)) : Math.cos(radians);
     const sin = quarter ? Math.round(Math.sin(radians)) : Math.sin(radians);
-    return transformSelection(doc, selection, `Rotating by ${degrees}°`, (x, y) => ({ x: x * cos - y * sin, y: x * sin + y * cos }), (angle) => angle + degrees, false);
+    return transformSelection(
+      doc,
+      selection,
+      `Rotating by ${degrees}°`,
+      (x, y) => ({ x: x * cos - y * sin, y: x * sin + y * cos }),
+      (angle) => angle + degrees,
+      false,
+    );
   });
 }
 
@@ -76,11 +86,19 @@ export function rotateSelection(doc: LevelDocument, selection: Selection, degree
  */
 export function scaleSelection(doc: LevelDocument, selection: Selection, sx: number, sy = sx): OpResult {
   return attempt(() => {
-    if (!Number.isFinite(sx) || !Number.isFinite(sy) || sx === 0 || sy === 0) throw new Refusal(`Cannot scale by ${sx} × ${sy}: a factor must be a number other than 0.`);
+    if (!Number.isFinite(sx) || !Number.isFinite(sy) || sx === 0 || sy === 0)
+      throw new Refusal(`Cannot scale by ${sx} × ${sy}: a factor must be a number other than 0.`);
     const mirrored = sx * sy < 0;
     const turn = (angle: number) => (Math.atan2(sy * Math.sin((angle * Math.PI) / 180), sx * Math.cos((angle * Math.PI) / 180)) * 180) / Math.PI;
     const label = sx === sy ? `Scaling by ${sx}` : `Scaling by ${sx} × ${sy}`;
-    return transformSelection(doc, selection, label, (x, y) => ({ x: x * sx, y: y * sy }), (angle) => Math.round(turn(angle) * 1e6) / 1e6, mirrored);
+    return transformSelection(
+      doc,
+      selection,
+      label,
+      (x, y) => ({ x: x * sx, y: y * sy }),
+      (angle) => Math.round(turn(angle) * 1e6) / 1e6,
+      mirrored,
+    );
   });
 }
 
@@ -112,10 +130,12 @@ function transformSelection(
   const at = new Map<string, number>();
   for (const v of moved) {
     const p = place(doc.vertices[v]);
-    if (Math.abs(p.x) > MAX_COORDINATE || Math.abs(p.y) > MAX_COORDINATE) throw new Refusal(`${label} would put vertex ${v} at (${p.x}, ${p.y}), outside the map (coordinates up to ±${MAX_COORDINATE}).`);
+    if (Math.abs(p.x) > MAX_COORDINATE || Math.abs(p.y) > MAX_COORDINATE)
+      throw new Refusal(`${label} would put vertex ${v} at (${p.x}, ${p.y}), outside the map (coordinates up to ±${MAX_COORDINATE}).`);
     const key = `${p.x},${p.y}`;
     const other = at.get(key);
-    if (other !== undefined) throw new Refusal(`${label} would put vertices ${other} and ${v} both at (${p.x}, ${p.y}) on whole map units; use a larger factor or a smaller step.`);
+    if (other !== undefined)
+      throw new Refusal(`${label} would put vertices ${other} and ${v} both at (${p.x}, ${p.y}) on whole map units; use a larger factor or a smaller step.`);
     at.set(key, v);
     work.vertices[v] = p;
   }
@@ -139,9 +159,13 @@ export function mapOrder(order: UnitOrder, map: (p: OrderPoint) => OrderPoint): 
     return { x: q.x + 0, y: q.y + 0 };
   };
   switch (order.kind) {
-    case "move": return { ...order, to: point(order.to) };
-    case "waypoints": return { ...order, points: order.points.map(point) };
-    case "patrol": return { ...order, points: order.points.map(point) };
-    default: return order;
+    case "move":
+      return { ...order, to: point(order.to) };
+    case "waypoints":
+      return { ...order, points: order.points.map(point) };
+    case "patrol":
+      return { ...order, points: order.points.map(point) };
+    default:
+      return order;
   }
 }

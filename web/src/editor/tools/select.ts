@@ -40,7 +40,10 @@ export class SelectTool implements Tool {
   /** Whether the drag rotates (Alt held at the press) rather than moves. */
   private rotating = false;
 
-  constructor(private readonly context: ToolContext, public mode: SelectMode) {}
+  constructor(
+    private readonly context: ToolContext,
+    public mode: SelectMode,
+  ) {}
 
   get state(): string {
     return this.phase;
@@ -57,7 +60,8 @@ export class SelectTool implements Tool {
   }
 
   private hitAt(p: Point): Hit | undefined {
-    const doc = this.store.doc, radius = this.context.snap.radius;
+    const doc = this.store.doc,
+      radius = this.context.snap.radius;
     switch (this.mode) {
       case "vertices": {
         const v = pickVertex(doc, p, radius);
@@ -80,10 +84,14 @@ export class SelectTool implements Tool {
 
   private isSelected(hit: Hit, selection: Selection): boolean {
     switch (hit.kind) {
-      case "vertex": return selection.vertices.includes(hit.index);
-      case "edge": return selection.edges.some((e) => sameEdge(e, hit.pair));
-      case "sector": return selection.sectors.includes(hit.index);
-      case "thing": return selection.things.includes(hit.index);
+      case "vertex":
+        return selection.vertices.includes(hit.index);
+      case "edge":
+        return selection.edges.some((e) => sameEdge(e, hit.pair));
+      case "sector":
+        return selection.sectors.includes(hit.index);
+      case "thing":
+        return selection.things.includes(hit.index);
     }
   }
 
@@ -99,10 +107,14 @@ export class SelectTool implements Tool {
     const eq = (p: number, q: number) => p === q;
     const only = { vertices: [], edges: [], sectors: [], things: [] };
     switch (hit.kind) {
-      case "vertex": return this.store.setSelection(shift ? { vertices: toggle(selection.vertices, hit.index, eq) } : { ...only, vertices: [hit.index] });
-      case "edge": return this.store.setSelection(shift ? { edges: toggle(selection.edges, hit.pair, sameEdge) } : { ...only, edges: [hit.pair] });
-      case "sector": return this.store.setSelection(shift ? { sectors: toggle(selection.sectors, hit.index, eq) } : { ...only, sectors: [hit.index] });
-      case "thing": return this.store.setSelection(shift ? { things: toggle(selection.things, hit.index, eq) } : { ...only, things: [hit.index] });
+      case "vertex":
+        return this.store.setSelection(shift ? { vertices: toggle(selection.vertices, hit.index, eq) } : { ...only, vertices: [hit.index] });
+      case "edge":
+        return this.store.setSelection(shift ? { edges: toggle(selection.edges, hit.pair, sameEdge) } : { ...only, edges: [hit.pair] });
+      case "sector":
+        return this.store.setSelection(shift ? { sectors: toggle(selection.sectors, hit.index, eq) } : { ...only, sectors: [hit.index] });
+      case "thing":
+        return this.store.setSelection(shift ? { things: toggle(selection.things, hit.index, eq) } : { ...only, things: [hit.index] });
     }
   }
 
@@ -149,7 +161,8 @@ export class SelectTool implements Tool {
   }
 
   private offset(event: ToolPointerEvent): { dx: number; dy: number } {
-    const grab = this.grab!, press = this.pressAt!;
+    const grab = this.grab!,
+      press = this.pressAt!;
     const raw = { x: grab.x + event.x - press.x, y: grab.y + event.y - press.y };
     if (this.mode !== "things" && this.context.snap.snapToGeometry) {
       const onto = this.vertexSnap(raw.x - grab.x, raw.y - grab.y);
@@ -171,15 +184,21 @@ export class SelectTool implements Tool {
     const index = edgeIndexOf(start);
     const moving = this.draggedVertices(start);
     const grabbed = this.pressedHit?.kind === "vertex" ? this.pressedHit.index : -1;
-    let best: { dx: number; dy: number } | undefined, bestDistance = radius;
+    let best: { dx: number; dy: number } | undefined,
+      bestDistance = radius;
     const tryVertex = (v: number) => {
-      const p = start.vertices[v], x = p.x + dx, y = p.y + dy;
+      const p = start.vertices[v],
+        x = p.x + dx,
+        y = p.y + dy;
       index.query({ minX: x - radius, minY: y - radius, maxX: x + radius, maxY: y + radius }, (e) => {
         for (const w of [index.from[e], index.to[e]]) {
           if (moving.has(w)) continue;
           const q = start.vertices[w];
           const d = Math.hypot(q.x - x, q.y - y);
-          if (d < bestDistance || (d === bestDistance && !best)) { bestDistance = d; best = { dx: q.x - p.x, dy: q.y - p.y }; }
+          if (d < bestDistance || (d === bestDistance && !best)) {
+            bestDistance = d;
+            best = { dx: q.x - p.x, dy: q.y - p.y };
+          }
         }
       });
     };
@@ -199,7 +218,14 @@ export class SelectTool implements Tool {
   private draggedVertices(doc: LevelDocument): Set<number> {
     const s = this.store.selection;
     if (this.draggedCache?.doc === doc && this.draggedCache.selection === s) return this.draggedCache.vertices;
-    const vertices = this.mode === "things" ? new Set<number>() : selectionVertices(doc, { vertices: this.mode === "vertices" ? s.vertices : [], edges: this.mode === "edges" ? s.edges : [], sectors: this.mode === "sectors" ? s.sectors : [] });
+    const vertices =
+      this.mode === "things"
+        ? new Set<number>()
+        : selectionVertices(doc, {
+            vertices: this.mode === "vertices" ? s.vertices : [],
+            edges: this.mode === "edges" ? s.edges : [],
+            sectors: this.mode === "sectors" ? s.sectors : [],
+          });
     this.draggedCache = { doc, selection: s, vertices };
     return vertices;
   }
@@ -208,7 +234,13 @@ export class SelectTool implements Tool {
   private modeSelection(): Selection {
     const s = this.store.selection;
     const only = (kind: SelectMode) => this.mode === kind;
-    return { mode: s.mode, vertices: only("vertices") ? s.vertices : [], edges: only("edges") ? s.edges : [], sectors: only("sectors") ? s.sectors : [], things: only("things") ? s.things : [] };
+    return {
+      mode: s.mode,
+      vertices: only("vertices") ? s.vertices : [],
+      edges: only("edges") ? s.edges : [],
+      sectors: only("sectors") ? s.sectors : [],
+      things: only("things") ? s.things : [],
+    };
   }
 
   /** The rotation a drag from the press point to `event` makes about the selection's centre, in whole steps (15°, or 1° with shift), within ±180°. */
@@ -283,18 +315,25 @@ export class SelectTool implements Tool {
     };
     const s = this.store.selection;
     const vertices = [...new Set(s.vertices.map(follow).filter((v): v is number => v !== undefined))];
-    const edges = s.edges.map(([a, b]) => [follow(a), follow(b)] as const).filter((e): e is readonly [number, number] => e[0] !== undefined && e[1] !== undefined && e[0] !== e[1]);
+    const edges = s.edges
+      .map(([a, b]) => [follow(a), follow(b)] as const)
+      .filter((e): e is readonly [number, number] => e[0] !== undefined && e[1] !== undefined && e[0] !== e[1]);
     const sectors = doc.sectors.length === start.sectors.length ? s.sectors : [];
     this.store.setSelection({ vertices, edges, sectors });
   }
 
   private selectBox(box: ReturnType<typeof boxFrom>, add: boolean): void {
-    const doc = this.store.doc, s = this.store.selection;
+    const doc = this.store.doc,
+      s = this.store.selection;
     switch (this.mode) {
-      case "vertices": return this.store.setSelection({ vertices: combine(s.vertices, verticesInBox(doc, box), add) });
-      case "edges": return this.store.setSelection({ edges: combineEdges(s.edges, edgesInBox(doc, box), add) });
-      case "sectors": return this.store.setSelection({ sectors: combine(s.sectors, sectorsInBox(doc, box), add) });
-      case "things": return this.store.setSelection({ things: combine(s.things, thingsInBox(doc, box), add) });
+      case "vertices":
+        return this.store.setSelection({ vertices: combine(s.vertices, verticesInBox(doc, box), add) });
+      case "edges":
+        return this.store.setSelection({ edges: combineEdges(s.edges, edgesInBox(doc, box), add) });
+      case "sectors":
+        return this.store.setSelection({ sectors: combine(s.sectors, sectorsInBox(doc, box), add) });
+      case "things":
+        return this.store.setSelection({ things: combine(s.things, thingsInBox(doc, box), add) });
     }
   }
 

@@ -56,7 +56,8 @@ export class UnitOrderTool {
 
   /** Places a thing of `placeType` at a (snapped) point, rounded to whole map units. */
   place(at: Point): boolean {
-    const x = Math.round(at.x), y = Math.round(at.y);
+    const x = Math.round(at.x),
+      y = Math.round(at.y);
     if (!this.context.run(thingCommands.placeThing(this.placeType, { x, y }))) return false;
     this.context.notify(`Placed a ${this.placeType} at (${x}, ${y}). Ctrl+Z undoes it.`);
     return true;
@@ -119,9 +120,12 @@ export class UnitOrderTool {
     const doc = this.context.document();
     const group = doc && order.kind === "move" ? wholeGroupOf(doc, draft.units) : undefined;
     if (group !== undefined && order.kind === "move") {
-      if (this.context.run(thingCommands.setGroupOrder(group, order.to))) this.context.notify(`Group ${JSON.stringify(group)} moves to (${order.to.x}, ${order.to.y}) in formation when the level starts.`);
+      if (this.context.run(thingCommands.setGroupOrder(group, order.to)))
+        this.context.notify(`Group ${JSON.stringify(group)} moves to (${order.to.x}, ${order.to.y}) in formation when the level starts.`);
     } else if (this.context.run(thingCommands.setUnitOrders(draft.units, order))) {
-      this.context.notify(`${ROUTE_LABELS[draft.kind]} of ${p.length} point${p.length === 1 ? "" : "s"} stored for ${draft.units.length} unit${draft.units.length === 1 ? "" : "s"}.`);
+      this.context.notify(
+        `${ROUTE_LABELS[draft.kind]} of ${p.length} point${p.length === 1 ? "" : "s"} stored for ${draft.units.length} unit${draft.units.length === 1 ? "" : "s"}.`,
+      );
     }
     this.context.changed("draft");
     return true;
@@ -137,9 +141,9 @@ export class UnitOrderTool {
   /** Keys while drawing: Enter finishes, Escape cancels, Backspace or Delete removes the last point. Returns whether the key was used. */
   key(key: string): boolean {
     if (!this.current) return false;
-    if (key === "Enter") return this.finish(), true;
-    if (key === "Escape") return this.cancel(), true;
-    if (key === "Backspace" || key === "Delete") return this.removeLastPoint(), true;
+    if (key === "Enter") return (this.finish(), true);
+    if (key === "Escape") return (this.cancel(), true);
+    if (key === "Backspace" || key === "Delete") return (this.removeLastPoint(), true);
     return false;
   }
 }

@@ -78,7 +78,9 @@ export class FlyCamera {
 
   /** Places the camera at `eye` looking at `target` (map coordinates). */
   lookFrom(eye: { x: number; y: number; z: number }, target: { x: number; y: number; z: number }): void {
-    const dx = target.x - eye.x, dy = target.y - eye.y, dz = target.z - eye.z;
+    const dx = target.x - eye.x,
+      dy = target.y - eye.y,
+      dz = target.z - eye.z;
     this.pose = { ...eye, yaw: Math.atan2(dy, dx), pitch: Math.max(-MAX_PITCH, Math.min(MAX_PITCH, Math.atan2(dz, Math.hypot(dx, dy)))) };
   }
 }

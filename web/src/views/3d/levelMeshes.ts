@@ -109,7 +109,8 @@ function outlineMesh(doc: LevelDocument, s: number): SectorMesh {
   for (const polygon of sector.polygons) {
     for (const loop of [polygon.outer, ...polygon.holes]) {
       for (let i = 0; i < loop.length; i++) {
-        const a = doc.vertices[loop[i]], b = doc.vertices[loop[(i + 1) % loop.length]];
+        const a = doc.vertices[loop[i]],
+          b = doc.vertices[loop[(i + 1) % loop.length]];
         outline.set([a.x, sector.floor, -a.y, b.x, sector.floor, -b.y], o);
         o += 6;
       }

@@ -9,7 +9,14 @@ function twoRooms(): LevelDocument {
     format: "wrightwood-level",
     version: 1,
     name: "two rooms",
-    vertices: [{ x: 0, y: 0 }, { x: 128, y: 0 }, { x: 128, y: 128 }, { x: 0, y: 128 }, { x: 256, y: 0 }, { x: 256, y: 128 }],
+    vertices: [
+      { x: 0, y: 0 },
+      { x: 128, y: 0 },
+      { x: 128, y: 128 },
+      { x: 0, y: 128 },
+      { x: 256, y: 0 },
+      { x: 256, y: 128 },
+    ],
     edges: [],
     sectors: [
       { polygons: [{ outer: [0, 1, 2, 3], holes: [] }], floor: 0, ceiling: 128, light: 200, floorMaterial: "#808080", ceilingMaterial: "#404040" },

@@ -64,7 +64,10 @@ export class LevelScene {
 
   /** The first surface hit by a ray (world coordinates), or undefined. */
   pick(raycaster: THREE.Raycaster): Pick | undefined {
-    const hits = raycaster.intersectObjects(this.objects.filter((o) => o instanceof THREE.Mesh), false);
+    const hits = raycaster.intersectObjects(
+      this.objects.filter((o) => o instanceof THREE.Mesh),
+      false,
+    );
     for (const hit of hits) {
       const sector = hit.object.userData.sector as number;
       const triangle = hit.faceIndex ?? -1;

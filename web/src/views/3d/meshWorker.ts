@@ -9,7 +9,12 @@ self.onmessage = (event: MessageEvent<MeshRequest>) => {
   try {
     const { surfaces: ranges, ...mesh } = buildJob(job, job.sector);
     const surfaces = packSurfaces(ranges);
-    (self as unknown as Worker).postMessage({ id, mesh, surfaces } satisfies MeshResponse, [mesh.positions.buffer, mesh.colors.buffer, mesh.indices.buffer, surfaces.buffer]);
+    (self as unknown as Worker).postMessage({ id, mesh, surfaces } satisfies MeshResponse, [
+      mesh.positions.buffer,
+      mesh.colors.buffer,
+      mesh.indices.buffer,
+      surfaces.buffer,
+    ]);
   } catch (error) {
     (self as unknown as Worker).postMessage({ id, error: (error as Error).message } satisfies MeshResponse);
   }

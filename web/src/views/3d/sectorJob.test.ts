@@ -10,21 +10,34 @@ import { packSurfaces, unpackSurfaces } from "./meshProtocol";
 /** A room with `holes` pillars in a row, and a neighbour east of it with a raised floor and a lower ceiling. */
 function pillaredRoom(holes: number): LevelDocument {
   const width = 32 * holes + 32;
-  const vertices = [{ x: 0, y: 0 }, { x: width, y: 0 }, { x: width, y: 64 }, { x: 0, y: 64 }, { x: width + 128, y: 0 }, { x: width + 128, y: 64 }];
+  const vertices = [
+    { x: 0, y: 0 },
+    { x: width, y: 0 },
+    { x: width, y: 64 },
+    { x: 0, y: 64 },
+    { x: width + 128, y: 0 },
+    { x: width + 128, y: 64 },
+  ];
   const loops: number[][] = [];
   for (let i = 0; i < holes; i++) {
-    const k = vertices.length, x = 32 + 32 * i;
+    const k = vertices.length,
+      x = 32 + 32 * i;
     vertices.push({ x, y: 24 }, { x, y: 40 }, { x: x + 16, y: 40 }, { x: x + 16, y: 24 });
     loops.push([k, k + 1, k + 2, k + 3]);
   }
   return {
-    format: "wrightwood-level", version: 1, name: "pillars", vertices,
+    format: "wrightwood-level",
+    version: 1,
+    name: "pillars",
+    vertices,
     edges: [{ a: 1, b: 2, flags: 4, special: 0, tag: 0, front: { upper: "UPPER", lower: "LOWER", middle: "MID" } }],
     sectors: [
       { polygons: [{ outer: [0, 1, 2, 3], holes: loops }], floor: 0, ceiling: 128, light: 200, floorMaterial: "FLAT1", ceilingMaterial: "CEIL1" },
       { polygons: [{ outer: [1, 4, 5, 2], holes: [] }], floor: 16, ceiling: 96, light: 128, floorMaterial: "#808080", ceilingMaterial: "#404040" },
     ],
-    things: [], scripts: [], moves: [],
+    things: [],
+    scripts: [],
+    moves: [],
   } as LevelDocument;
 }
 
@@ -56,8 +69,7 @@ describe("huge sectors built elsewhere", () => {
   /** A remote builder run by hand: the test decides when each build arrives. */
   function heldRemote() {
     const jobs: { job: SectorJob; arrive: () => void }[] = [];
-    const remote = (job: SectorJob) =>
-      new Promise<SectorMesh>((resolve) => jobs.push({ job, arrive: () => resolve(buildJob(job, job.sector)) }));
+    const remote = (job: SectorJob) => new Promise<SectorMesh>((resolve) => jobs.push({ job, arrive: () => resolve(buildJob(job, job.sector)) }));
     return { jobs, remote };
   }
 

@@ -28,7 +28,8 @@ export function buildJob(job: SectorJob, sector: number): SectorMesh {
 
 /** Loop vertices of a sector: what its mesh costs to build (earcut's hole bridging grows faster with holes). */
 export function sectorSize(doc: LevelDocument, sector: number): { vertices: number; holes: number } {
-  let vertices = 0, holes = 0;
+  let vertices = 0,
+    holes = 0;
   for (const polygon of doc.sectors[sector].polygons) {
     vertices += polygon.outer.length;
     holes += polygon.holes.length;
@@ -73,7 +74,8 @@ export function sectorJob(doc: LevelDocument, sector: number, neighbors: ArrayLi
   // The edge records of its loop edges (for wall materials), in the sector's vertex numbering.
   const edges: Edge[] = [];
   for (const e of doc.edges) {
-    const a = vertexIndex.get(e.a), b = vertexIndex.get(e.b);
+    const a = vertexIndex.get(e.a),
+      b = vertexIndex.get(e.b);
     if (a !== undefined && b !== undefined) edges.push({ ...e, a, b });
   }
   return {

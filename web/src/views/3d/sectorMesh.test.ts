@@ -11,9 +11,16 @@ function rooms(): LevelDocument {
     version: 1,
     name: "rooms",
     vertices: [
-      { x: 0, y: 0 }, { x: 128, y: 0 }, { x: 128, y: 128 }, { x: 0, y: 128 },
-      { x: 256, y: 0 }, { x: 256, y: 128 },
-      { x: 48, y: 48 }, { x: 48, y: 80 }, { x: 80, y: 80 }, { x: 80, y: 48 },
+      { x: 0, y: 0 },
+      { x: 128, y: 0 },
+      { x: 128, y: 128 },
+      { x: 0, y: 128 },
+      { x: 256, y: 0 },
+      { x: 256, y: 128 },
+      { x: 48, y: 48 },
+      { x: 48, y: 80 },
+      { x: 80, y: 80 },
+      { x: 80, y: 48 },
     ],
     edges: [],
     sectors: [
@@ -41,7 +48,8 @@ function triangles(mesh: SectorMesh): Triangle[] {
         const i = mesh.indices[3 * t + k];
         return [mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]];
       });
-      const u = p[1].map((v, i) => v - p[0][i]), w = p[2].map((v, i) => v - p[0][i]);
+      const u = p[1].map((v, i) => v - p[0][i]),
+        w = p[2].map((v, i) => v - p[0][i]);
       const n: [number, number, number] = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
       const len = Math.hypot(...n);
       out.push({
@@ -80,7 +88,8 @@ describe("sector meshes", () => {
     for (const t of walls) {
       expect(t.normal[1]).toBeCloseTo(0, 9);
       // A small step along the normal from the wall stays inside room 0's floor space (map y = -z).
-      const x = t.centroid[0] + t.normal[0], y = -(t.centroid[2] + t.normal[2]);
+      const x = t.centroid[0] + t.normal[0],
+        y = -(t.centroid[2] + t.normal[2]);
       const inPillar = x > 48 && x < 80 && y > 48 && y < 80;
       expect(x > 0 && x < 128 && y > 0 && y < 128 && !inPillar, `wall at ${x}, ${y}`).toBe(true);
     }
@@ -98,7 +107,8 @@ describe("sector meshes", () => {
   });
 
   it("lights by the sector's light level and colours texture names stably", () => {
-    const bright = meshes.all[0].colors, dim = meshes.all[1].colors;
+    const bright = meshes.all[0].colors,
+      dim = meshes.all[1].colors;
     expect(Math.max(...bright)).toBeGreaterThan(Math.max(...dim));
     expect(materialColor("FLOOR4_8")).toEqual(materialColor("FLOOR4_8"));
     expect(materialColor("FLOOR4_8")).not.toEqual(materialColor("CEIL3_5"));
@@ -132,13 +142,18 @@ describe("sector meshes", () => {
         for (const [l, loop] of [p.outer, ...p.holes].entries()) {
           let a2 = 0;
           for (let i = 0; i < loop.length; i++) {
-            const u = doc.vertices[loop[i]], v = doc.vertices[loop[(i + 1) % loop.length]];
+            const u = doc.vertices[loop[i]],
+              v = doc.vertices[loop[(i + 1) % loop.length]];
             a2 += u.x * v.y - v.x * u.y;
           }
           expected += (l === 0 ? 1 : -1) * Math.abs(a2 / 2);
         }
       }
-      const got = sum(triangles(mesh).filter((t) => t.kind === "floor").map((t) => t.area));
+      const got = sum(
+        triangles(mesh)
+          .filter((t) => t.kind === "floor")
+          .map((t) => t.area),
+      );
       if (Math.abs(got - expected) > 1e-6 * Math.max(1, expected) + 0.5) mismatched++;
     }
     // Earcut may fail on a handful of degenerate Doom sectors (touching holes); never on most.

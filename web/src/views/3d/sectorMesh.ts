@@ -181,8 +181,10 @@ function addWalls(out: MeshBuilder, doc: LevelDocument, sectorIndex: number, nei
   for (const polygon of sector.polygons) {
     for (const loop of [polygon.outer, ...polygon.holes]) {
       for (let i = 0; i < loop.length; i++, k++) {
-        const a = loop[i], b = loop[(i + 1) % loop.length];
-        const va = doc.vertices[a], vb = doc.vertices[b];
+        const a = loop[i],
+          b = loop[(i + 1) % loop.length];
+        const va = doc.vertices[a],
+          vb = doc.vertices[b];
         const record = edgeRecordFor(doc, a, b);
         // The side facing this sector: front is the right of record.a → record.b.
         const side = record ? (record.a === a ? record.back : record.front) : undefined;
@@ -195,10 +197,28 @@ function addWalls(out: MeshBuilder, doc: LevelDocument, sectorIndex: number, nei
           out.surface("wall", first, { a, b });
         } else {
           const other = doc.sectors[neighbor];
-          addQuad(out, va.x, va.y, vb.x, vb.y, sector.floor, Math.min(other.floor, sector.ceiling), lit(materialColor(side?.lower ?? "#7a7468"), sector.light, shade));
+          addQuad(
+            out,
+            va.x,
+            va.y,
+            vb.x,
+            vb.y,
+            sector.floor,
+            Math.min(other.floor, sector.ceiling),
+            lit(materialColor(side?.lower ?? "#7a7468"), sector.light, shade),
+          );
           out.surface("lower", first, { a, b });
           const upperFirst = out.triangleCount;
-          addQuad(out, va.x, va.y, vb.x, vb.y, Math.max(other.ceiling, sector.floor), sector.ceiling, lit(materialColor(side?.upper ?? "#6d7480"), sector.light, shade));
+          addQuad(
+            out,
+            va.x,
+            va.y,
+            vb.x,
+            vb.y,
+            Math.max(other.ceiling, sector.floor),
+            sector.ceiling,
+            lit(materialColor(side?.upper ?? "#6d7480"), sector.light, shade),
+          );
           out.surface("upper", upperFirst, { a, b });
         }
       }

@@ -6,7 +6,16 @@ import { describe, expect, it } from "vitest";
 import { createRoomLevel } from "../../level/create";
 import type { PreviewFrame } from "../../sim/previewProtocol";
 import { STATE_STRIDE, StateField, UnitState } from "../../sim/simulation";
-import { COLOR_STRIDE, MATRIX_STRIDE, UNIT_COLORS, documentUnitCount, placeDocumentUnits, placePreviewUnits, readUnitMatrix, writeUnitMatrix } from "./unitPlacement";
+import {
+  COLOR_STRIDE,
+  MATRIX_STRIDE,
+  UNIT_COLORS,
+  documentUnitCount,
+  placeDocumentUnits,
+  placePreviewUnits,
+  readUnitMatrix,
+  writeUnitMatrix,
+} from "./unitPlacement";
 
 /** Map coordinates (x, y, height) of a point of the unit cylinder under unit i's matrix. */
 function mapPoint(matrices: Float32Array, i: number, local: [number, number, number]) {
@@ -44,7 +53,8 @@ describe("document units", () => {
       { x: 900, y: 900, angle: 0, type: "unit" },
     );
     expect(documentUnitCount(doc)).toBe(3); // the player start is not a unit
-    const matrices = new Float32Array(3 * MATRIX_STRIDE), colors = new Float32Array(3 * COLOR_STRIDE);
+    const matrices = new Float32Array(3 * MATRIX_STRIDE),
+      colors = new Float32Array(3 * COLOR_STRIDE);
     expect(placeDocumentUnits(doc, matrices, colors)).toBe(3);
     expect(readUnitMatrix(matrices, 0)).toMatchObject({ x: 64, y: 64, floor: doc.sectors[0].floor, radius: 16, height: 56 });
     expect(readUnitMatrix(matrices, 0).heading).toBeCloseTo(Math.PI / 2, 5);
@@ -64,8 +74,18 @@ describe("preview units", () => {
       return out;
     };
     return {
-      tick: 10, oldest: 0, latest: 10, playing: true, speed: 1, stepped: 1,
-      states: pack(states), previous: pack(previous), things: new Int32Array([1, 2]), overlays: null, inspection: null, stepMs: 0,
+      tick: 10,
+      oldest: 0,
+      latest: 10,
+      playing: true,
+      speed: 1,
+      stepped: 1,
+      states: pack(states),
+      previous: pack(previous),
+      things: new Int32Array([1, 2]),
+      overlays: null,
+      inspection: null,
+      stepMs: 0,
     };
   }
 
@@ -74,10 +94,17 @@ describe("preview units", () => {
     doc.sectors[1].floor = 24;
     doc.things.push({ x: 0, y: 0, angle: 0, type: "unit" }, { x: 0, y: 0, angle: 0, type: "unit", unit: { hardRadius: 10 } });
     const f = frame(
-      [[100, 100, 3.0, 0, UnitState.Moving], [300, 40, 0, 1, UnitState.Moving]],
-      [[110, 120, -3.0, 0, UnitState.Moving], [300, 40, 0, 1, UnitState.ReachedGoal]],
+      [
+        [100, 100, 3.0, 0, UnitState.Moving],
+        [300, 40, 0, 1, UnitState.Moving],
+      ],
+      [
+        [110, 120, -3.0, 0, UnitState.Moving],
+        [300, 40, 0, 1, UnitState.ReachedGoal],
+      ],
     );
-    const matrices = new Float32Array(2 * MATRIX_STRIDE), colors = new Float32Array(2 * COLOR_STRIDE);
+    const matrices = new Float32Array(2 * MATRIX_STRIDE),
+      colors = new Float32Array(2 * COLOR_STRIDE);
     expect(placePreviewUnits(doc, f, 0.5, matrices, colors)).toBe(2);
     const a = readUnitMatrix(matrices, 0);
     expect(a.x).toBeCloseTo(105, 4);

@@ -28,13 +28,26 @@ export const UNIT_COLORS = {
 
 /** Writes unit i's matrix: at (x, y) on the map, feet at `floor`, facing `heading` radians. */
 export function writeUnitMatrix(out: Float32Array, i: number, x: number, y: number, floor: number, heading: number, radius: number, height: number): void {
-  const c = Math.cos(heading), s = Math.sin(heading);
+  const c = Math.cos(heading),
+    s = Math.sin(heading);
   const o = i * MATRIX_STRIDE;
   // Columns: the x axis (c, 0, -s) * r, the y axis (0, 1, 0) * h, the z axis (s, 0, c) * r, the translation.
-  out[o] = c * radius; out[o + 1] = 0; out[o + 2] = -s * radius; out[o + 3] = 0;
-  out[o + 4] = 0; out[o + 5] = height; out[o + 6] = 0; out[o + 7] = 0;
-  out[o + 8] = s * radius; out[o + 9] = 0; out[o + 10] = c * radius; out[o + 11] = 0;
-  out[o + 12] = x; out[o + 13] = floor; out[o + 14] = -y; out[o + 15] = 1;
+  out[o] = c * radius;
+  out[o + 1] = 0;
+  out[o + 2] = -s * radius;
+  out[o + 3] = 0;
+  out[o + 4] = 0;
+  out[o + 5] = height;
+  out[o + 6] = 0;
+  out[o + 7] = 0;
+  out[o + 8] = s * radius;
+  out[o + 9] = 0;
+  out[o + 10] = c * radius;
+  out[o + 11] = 0;
+  out[o + 12] = x;
+  out[o + 13] = floor;
+  out[o + 14] = -y;
+  out[o + 15] = 1;
 }
 
 /** A unit as drawn, read back from its matrix (the test API and tests). */
@@ -86,7 +99,10 @@ export class SectorFinder {
     let k = 0;
     doc.sectors.forEach((sector, s) => {
       for (const polygon of sector.polygons) {
-        let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
+        let minX = Infinity,
+          minY = Infinity,
+          maxX = -Infinity,
+          maxY = -Infinity;
         for (const v of polygon.outer) {
           const p = doc.vertices[v];
           if (p.x < minX) minX = p.x;
@@ -148,12 +164,15 @@ export function placeDocumentUnits(doc: LevelDocument, matrices: Float32Array, c
  * core has them in; returns how many were written (frame.things.length).
  */
 export function placePreviewUnits(doc: LevelDocument, frame: PreviewFrame, alpha: number, matrices: Float32Array, colors: Float32Array): number {
-  const s = frame.states, p = frame.previous;
+  const s = frame.states,
+    p = frame.previous;
   const blend = p.length >= s.length;
   const n = frame.things.length;
   for (let i = 0; i < n; i++) {
     const at = i * STATE_STRIDE;
-    let x = s[at + StateField.X], y = s[at + StateField.Y], heading = s[at + StateField.Heading];
+    let x = s[at + StateField.X],
+      y = s[at + StateField.Y],
+      heading = s[at + StateField.Heading];
     if (blend) {
       x = p[at + StateField.X] + (x - p[at + StateField.X]) * alpha;
       y = p[at + StateField.Y] + (y - p[at + StateField.Y]) * alpha;

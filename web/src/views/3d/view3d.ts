@@ -83,10 +83,16 @@ export class View3D {
   /** Points the orbit camera at the whole level. */
   frameLevel(doc: LevelDocument): void {
     if (doc.vertices.length === 0) return;
-    let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity, floor = 0;
+    let minX = Infinity,
+      minY = Infinity,
+      maxX = -Infinity,
+      maxY = -Infinity,
+      floor = 0;
     for (const v of doc.vertices) {
-      minX = Math.min(minX, v.x); maxX = Math.max(maxX, v.x);
-      minY = Math.min(minY, v.y); maxY = Math.max(maxY, v.y);
+      minX = Math.min(minX, v.x);
+      maxX = Math.max(maxX, v.x);
+      minY = Math.min(minY, v.y);
+      maxY = Math.max(maxY, v.y);
     }
     if (doc.sectors.length) floor = doc.sectors[0].floor;
     this.target.set((minX + maxX) / 2, floor, -(minY + maxY) / 2);
@@ -105,7 +111,8 @@ export class View3D {
       const { x, y, z, yaw, pitch } = this.fly.pose;
       this.azimuth = Math.PI - yaw;
       this.elevation = Math.max(0.05, Math.min(1.55, -pitch));
-      const e = this.elevation, a = this.azimuth;
+      const e = this.elevation,
+        a = this.azimuth;
       this.target.set(x - this.distance * Math.cos(e) * Math.cos(a), z - this.distance * Math.sin(e), -y - this.distance * Math.cos(e) * Math.sin(a));
     }
     if (mode !== "fly") this.fly.release();
@@ -165,7 +172,8 @@ export class View3D {
       return;
     }
     if (this.mode !== "orbit") return;
-    const e = this.elevation, a = this.azimuth;
+    const e = this.elevation,
+      a = this.azimuth;
     this.camera.position.set(
       this.target.x + this.distance * Math.cos(e) * Math.cos(a),
       this.target.y + this.distance * Math.sin(e),
@@ -192,7 +200,8 @@ export class View3D {
   }
 
   private resize(): void {
-    const width = Math.max(1, this.canvas.clientWidth), height = Math.max(1, this.canvas.clientHeight);
+    const width = Math.max(1, this.canvas.clientWidth),
+      height = Math.max(1, this.canvas.clientHeight);
     this.renderer.setSize(width, height, false);
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();
@@ -225,7 +234,8 @@ export class View3D {
     });
     this.canvas.addEventListener("pointermove", (event) => {
       if (!drag || this.mode === "walk") return;
-      const dx = event.clientX - drag.x, dy = event.clientY - drag.y;
+      const dx = event.clientX - drag.x,
+        dy = event.clientY - drag.y;
       if (Math.abs(dx) + Math.abs(dy) > 2) drag.moved = true;
       drag.x = event.clientX;
       drag.y = event.clientY;

@@ -28,7 +28,11 @@ export class View3DPane {
   onPick: (pick: Pick | undefined) => void = () => {};
   onToggle: () => void = () => {};
 
-  constructor(private readonly pane: HTMLElement, private readonly canvas: HTMLCanvasElement, fullButton: HTMLElement) {
+  constructor(
+    private readonly pane: HTMLElement,
+    private readonly canvas: HTMLCanvasElement,
+    fullButton: HTMLElement,
+  ) {
     fullButton.addEventListener("click", () => this.toggleFull());
     document.addEventListener("fullscreenchange", () => {
       if (!document.fullscreenElement) this.pane.classList.remove("full");
@@ -87,7 +91,8 @@ export class View3DPane {
     const view = this.view;
     if (!view || !this.visible) return;
     const shown = this.unitsShown;
-    const frame = live?.frame ?? null, alpha = live?.alpha ?? 0;
+    const frame = live?.frame ?? null,
+      alpha = live?.alpha ?? 0;
     if (shown.frame === frame && shown.alpha === alpha && (shown.doc === doc || (!frame && sameUnitsAndFloors(shown.doc, doc)))) return;
     this.unitsShown = { doc, frame, alpha };
     if (!doc) view.showUnits(0, () => 0);

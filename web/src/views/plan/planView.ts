@@ -105,7 +105,8 @@ class LevelPaths {
     // Tiles: a square grid over the sectors' first vertices, sized so a tile holds about SECTORS_PER_TILE.
     const bounds = doc.vertices.length ? vertexBounds(doc.vertices) : EMPTY_BOX;
     const across = Math.max(1, Math.ceil(Math.sqrt(count / SECTORS_PER_TILE)));
-    const width = bounds.maxX - bounds.minX + 1, height = bounds.maxY - bounds.minY + 1;
+    const width = bounds.maxX - bounds.minX + 1,
+      height = bounds.maxY - bounds.minY + 1;
     const byCell = new Map<number, number>();
     doc.sectors.forEach((sector, s) => {
       const first = sector.polygons[0]?.outer[0];
@@ -169,11 +170,13 @@ class LevelPaths {
     const tile = this.tiles[t];
     const v = this.doc.vertices;
     const fills = new Map<number, Path2D>();
-    const walls = new Path2D(), portals = new Path2D();
+    const walls = new Path2D(),
+      portals = new Path2D();
     const box = { minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity };
     const segments = (path: Path2D, pairs: Int32Array) => {
       for (let i = 0; i < pairs.length; i += 2) {
-        const a = v[pairs[i]], b = v[pairs[i + 1]];
+        const a = v[pairs[i]],
+          b = v[pairs[i + 1]];
         path.moveTo(a.x, a.y);
         path.lineTo(b.x, b.y);
       }
@@ -482,16 +485,18 @@ export class PlanView {
 
     ctx.setTransform(...camera.worldTransform(dpr));
     const pixel = 1 / camera.scale;
-    const topLeft = camera.viewToWorld(0, 0), bottomRight = camera.viewToWorld(camera.width, camera.height);
-    const tiles = paths.tiles.filter(
-      (t) => t.box.maxX >= topLeft.x && t.box.minX <= bottomRight.x && t.box.maxY >= bottomRight.y && t.box.minY <= topLeft.y,
-    );
+    const topLeft = camera.viewToWorld(0, 0),
+      bottomRight = camera.viewToWorld(camera.width, camera.height);
+    const tiles = paths.tiles.filter((t) => t.box.maxX >= topLeft.x && t.box.minX <= bottomRight.x && t.box.maxY >= bottomRight.y && t.box.minY <= topLeft.y);
     for (let bucket = 0; bucket < LIGHT_BUCKETS; bucket++) {
       let styled = false;
       for (const tile of tiles) {
         const fill = tile.fills.get(bucket);
         if (!fill) continue;
-        if (!styled) { ctx.fillStyle = BUCKET_FILLS[bucket]; styled = true; }
+        if (!styled) {
+          ctx.fillStyle = BUCKET_FILLS[bucket];
+          styled = true;
+        }
         ctx.fill(fill, "evenodd");
       }
     }
@@ -531,7 +536,7 @@ export class PlanView {
     for (const s of selection.sectors) {
       const path = paths.sectorPath(s);
       if (!path) continue;
-      ctx.fillStyle = (decorations.invalid ? COLORS.selectInvalidFill : COLORS.selectFill);
+      ctx.fillStyle = decorations.invalid ? COLORS.selectInvalidFill : COLORS.selectFill;
       ctx.fill(path, "evenodd");
       ctx.strokeStyle = selectColor;
       ctx.lineWidth = 2 * pixel;
@@ -542,9 +547,11 @@ export class PlanView {
     if (selection.edges.length) {
       ctx.beginPath();
       for (const [a, b] of selection.edges) {
-        const p = doc.vertices[a], q = doc.vertices[b];
+        const p = doc.vertices[a],
+          q = doc.vertices[b];
         if (!p || !q) continue;
-        const vp = view(p), vq = view(q);
+        const vp = view(p),
+          vq = view(q);
         ctx.moveTo(vp.x, vp.y);
         ctx.lineTo(vq.x, vq.y);
       }
@@ -556,9 +563,12 @@ export class PlanView {
       ctx.beginPath();
       // Cull in world units first: only the handles on screen are transformed.
       const margin = 4 / camera.scale;
-      const topLeft = camera.viewToWorld(0, 0), bottomRight = camera.viewToWorld(camera.width, camera.height);
-      const minX = Math.min(topLeft.x, bottomRight.x) - margin, maxX = Math.max(topLeft.x, bottomRight.x) + margin;
-      const minY = Math.min(topLeft.y, bottomRight.y) - margin, maxY = Math.max(topLeft.y, bottomRight.y) + margin;
+      const topLeft = camera.viewToWorld(0, 0),
+        bottomRight = camera.viewToWorld(camera.width, camera.height);
+      const minX = Math.min(topLeft.x, bottomRight.x) - margin,
+        maxX = Math.max(topLeft.x, bottomRight.x) + margin;
+      const minY = Math.min(topLeft.y, bottomRight.y) - margin,
+        maxY = Math.max(topLeft.y, bottomRight.y) + margin;
       for (const v of doc.vertices) {
         if (v.x < minX || v.x > maxX || v.y < minY || v.y > maxY) continue;
         const p = view(v);
@@ -621,7 +631,8 @@ export class PlanView {
       ctx.stroke();
     }
     if (overlay.box) {
-      const a = view(overlay.box.from), b = view(overlay.box.to);
+      const a = view(overlay.box.from),
+        b = view(overlay.box.to);
       ctx.strokeStyle = COLORS.box;
       ctx.lineWidth = 1;
       ctx.setLineDash([4, 3]);

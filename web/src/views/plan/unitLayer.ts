@@ -119,7 +119,8 @@ export function drawDocumentOrders(
 
 /** Unit i's position between the previous tick and the current one. */
 export function interpolated(frame: PreviewFrame, i: number, alpha: number): Point {
-  const s = frame.states, p = frame.previous;
+  const s = frame.states,
+    p = frame.previous;
   const at = i * STATE_STRIDE;
   if (p.length < s.length) return { x: s[at + StateField.X], y: s[at + StateField.Y] };
   return {
@@ -193,7 +194,8 @@ function drawOverlays(
   const n = positions.length;
   const px = (x: number, y: number) => camera.worldToView(x, y);
   if (toggles.radii) {
-    const soft = new Path2D(), hard = new Path2D();
+    const soft = new Path2D(),
+      hard = new Path2D();
     for (let i = 0; i < n; i++) {
       const u = { ...UNIT_DEFAULTS, ...doc.things[frame.things[i]]?.unit };
       const v = px(positions[i].x, positions[i].y);
@@ -213,7 +215,8 @@ function drawOverlays(
   if (toggles.paths) {
     ctx.beginPath();
     for (let i = 0; i < n; i++) {
-      const from = overlays.pathStart[i], to = overlays.pathStart[i + 1];
+      const from = overlays.pathStart[i],
+        to = overlays.pathStart[i + 1];
       if (from === to) continue;
       const start = px(positions[i].x, positions[i].y);
       ctx.moveTo(start.x, start.y);
@@ -229,7 +232,8 @@ function drawOverlays(
   if (toggles.predictions) {
     ctx.beginPath();
     for (let k = 0; k < overlays.predictions.length / 2; k++) {
-      const x = overlays.predictions[2 * k], y = overlays.predictions[2 * k + 1];
+      const x = overlays.predictions[2 * k],
+        y = overlays.predictions[2 * k + 1];
       if (Number.isNaN(x)) continue;
       const v = px(x, y);
       ctx.moveTo(v.x + 2, v.y);
@@ -241,9 +245,11 @@ function drawOverlays(
   if (toggles.slots) {
     ctx.beginPath();
     for (let i = 0; i < n; i++) {
-      const x = overlays.slots[2 * i], y = overlays.slots[2 * i + 1];
+      const x = overlays.slots[2 * i],
+        y = overlays.slots[2 * i + 1];
       if (Number.isNaN(x)) continue;
-      const v = px(x, y), u = px(positions[i].x, positions[i].y);
+      const v = px(x, y),
+        u = px(positions[i].x, positions[i].y);
       ctx.rect(v.x - 4, v.y - 4, 8, 8);
       ctx.moveTo(u.x, u.y);
       ctx.lineTo(v.x, v.y);
@@ -257,13 +263,16 @@ function drawOverlays(
     const c = overlays.collisions;
     const lines = new Map<number, Path2D>();
     for (let r = 0; r < c.length / COLLISION_OVERLAY_STRIDE; r++) {
-      const a = c[r * COLLISION_OVERLAY_STRIDE], b = c[r * COLLISION_OVERLAY_STRIDE + 1];
-      const state = Math.min(2, Math.max(0, c[r * COLLISION_OVERLAY_STRIDE + 2])), immediate = c[r * COLLISION_OVERLAY_STRIDE + 4] ? 1 : 0;
+      const a = c[r * COLLISION_OVERLAY_STRIDE],
+        b = c[r * COLLISION_OVERLAY_STRIDE + 1];
+      const state = Math.min(2, Math.max(0, c[r * COLLISION_OVERLAY_STRIDE + 2])),
+        immediate = c[r * COLLISION_OVERLAY_STRIDE + 4] ? 1 : 0;
       if (a < 0 || b < 0 || a >= n || b >= n) continue;
       const key = state * 2 + immediate;
       let path = lines.get(key);
       if (!path) lines.set(key, (path = new Path2D()));
-      const va = px(positions[a].x, positions[a].y), vb = px(positions[b].x, positions[b].y);
+      const va = px(positions[a].x, positions[a].y),
+        vb = px(positions[b].x, positions[b].y);
       path.moveTo(va.x, va.y);
       path.lineTo(vb.x, vb.y);
     }
@@ -280,7 +289,8 @@ function drawOverlays(
 
 /** The preview's RTS selection box. */
 export function drawSelectionBox(ctx: CanvasRenderingContext2D, camera: Camera, from: Point, to: Point): void {
-  const a = camera.worldToView(from.x, from.y), b = camera.worldToView(to.x, to.y);
+  const a = camera.worldToView(from.x, from.y),
+    b = camera.worldToView(to.x, to.y);
   ctx.fillStyle = "rgba(255, 196, 64, 0.12)";
   ctx.fillRect(Math.min(a.x, b.x), Math.min(a.y, b.y), Math.abs(b.x - a.x), Math.abs(b.y - a.y));
   ctx.strokeStyle = COLORS.unitSelected;
