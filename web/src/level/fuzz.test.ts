@@ -5,22 +5,10 @@ import { pointInPolygon, segmentContact } from "./geometry";
 import { packLevel } from "./pack";
 import type { LevelDocument } from "./types";
 import { derivePortals, validateLevel } from "./validate";
-import { fuzzCase, runFuzzCase } from "./validatorFuzz";
+import { fuzzCase, runFuzzCase, seededRandom as random } from "./validatorFuzz";
 
 /** The anchor: no input takes longer to validate (these inputs are small, so this only catches a blow-up). */
 const PER_INPUT_MS = 2000;
-
-/** A small deterministic generator (mulberry32), so failures reproduce. */
-function random(seed: number): () => number {
-  let state = seed >>> 0;
-  return () => {
-    state = (state + 0x6d2b79f5) >>> 0;
-    let t = state;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const oddValues: unknown[] = [null, true, -1, 0.5, 2 ** 21, "x", "", [], {}, [1, 2], { x: 1 }, 1e308, -0];
 
