@@ -29,6 +29,7 @@
 #include "abi_replay.h"
 
 _Static_assert(sizeof(wwUnitDef) == WW_ABI_UNITDEF_SIZE, "wwUnitDef has the wasm layout natively");
+_Static_assert(sizeof(wwPlayerDef) == WW_ABI_PLAYERDEF_SIZE, "wwPlayerDef has the wasm layout natively");
 _Static_assert(offsetof(wwGroupDef, slots) >= WW_ABI_GROUPDEF_SIZE - 4, "wwGroupDef's fields before slots have the wasm layout");
 
 #define WW_MAX_ARGS 12
@@ -70,6 +71,8 @@ static size_t ww_PointeeSize(const Runner* r, const char* type, double next)
 		return WW_ABI_UNITDEF_SIZE;
 	if (strcmp(type, "GROUPDEF") == 0)
 		return WW_ABI_GROUPDEF_SIZE;
+	if (strcmp(type, "PLAYERDEF") == 0)
+		return WW_ABI_PLAYERDEF_SIZE;
 	ww_Fail(r, "bytes given for a parameter that is not an input pointer");
 	return 0;
 }

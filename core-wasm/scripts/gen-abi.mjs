@@ -33,7 +33,7 @@ function runGenerator(file) {
   return JSON.parse(text);
 }
 
-const TYPES = ["U32", "I32", "F64", "LEVEL", "WORLD", "UNIT", "GROUP", "OUT", "BYTES", "POINTS", "UNITDEF", "GROUPDEF", "RECORDS"];
+const TYPES = ["U32", "I32", "F64", "LEVEL", "WORLD", "UNIT", "GROUP", "PLAYER", "OUT", "BYTES", "POINTS", "UNITDEF", "GROUPDEF", "PLAYERDEF", "RECORDS"];
 const FIELD_SIZES = { f64: 8, i32: 4, u32: 4, u16: 2 };
 
 function parseParams(exp) {
@@ -79,7 +79,11 @@ abi.exports.forEach((exp, id) => {
   replay.push(exp.result === "void" ? `\tcase ${id}: ${call}; return 0; \\` : `\tcase ${id}: return (double)${call}; \\`);
 });
 replay.push("\t/* end */");
-replay.push(`#define WW_ABI_UNITDEF_SIZE ${abi.structs.UnitDef.size}`, `#define WW_ABI_GROUPDEF_SIZE ${abi.structs.GroupDef.size}`);
+replay.push(
+  `#define WW_ABI_UNITDEF_SIZE ${abi.structs.UnitDef.size}`,
+  `#define WW_ABI_GROUPDEF_SIZE ${abi.structs.GroupDef.size}`,
+  `#define WW_ABI_PLAYERDEF_SIZE ${abi.structs.PlayerDef.size}`,
+);
 replay.push(`static const char* const wwReplayNames[WW_ABI_EXPORT_COUNT] = { ${abi.exports.map((e) => JSON.stringify(e.name)).join(", ")} };`);
 replay.push("// Parameter types per table id, space-separated.");
 replay.push(

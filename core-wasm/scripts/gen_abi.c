@@ -122,7 +122,16 @@ static const Named g_named[] = {
 	{ "Strides", "state", WW_STATE_STRIDE },
 	{ "Strides", "collision", WW_COLLISION_STRIDE },
 	{ "Strides", "counter", WW_COUNTER_STRIDE },
+	{ "PlayerField", "X", WW_PLAYER_X },
+	{ "PlayerField", "Y", WW_PLAYER_Y },
+	{ "PlayerField", "Feet", WW_PLAYER_FEET },
+	{ "PlayerField", "VerticalSpeed", WW_PLAYER_VERTICAL_SPEED },
+	{ "PlayerField", "Yaw", WW_PLAYER_YAW },
+	{ "PlayerField", "Sector", WW_PLAYER_SECTOR },
+	{ "PlayerField", "OnGround", WW_PLAYER_ON_GROUND },
+	{ "PlayerField", "Blocked", WW_PLAYER_BLOCKED },
 	{ "Strides", "info", WW_INFO_STRIDE },
+	{ "Strides", "player", WW_PLAYER_STRIDE },
 };
 
 typedef struct Field
@@ -158,6 +167,15 @@ static const Field g_fields[] = {
 	FIELD(wwGroupDef, "GroupDef", "turnRate", turnRate, "f64"),
 	FIELD(wwGroupDef, "GroupDef", "facing", facing, "f64"),
 	FIELD(wwGroupDef, "GroupDef", "slotCount", slotCount, "u32"),
+	FIELD(wwPlayerDef, "PlayerDef", "x", position.x, "f64"),
+	FIELD(wwPlayerDef, "PlayerDef", "y", position.y, "f64"),
+	FIELD(wwPlayerDef, "PlayerDef", "feet", feet, "f64"),
+	FIELD(wwPlayerDef, "PlayerDef", "yaw", yaw, "f64"),
+	FIELD(wwPlayerDef, "PlayerDef", "maxSpeed", maxSpeed, "f64"),
+	FIELD(wwPlayerDef, "PlayerDef", "radius", walker.radius, "f64"),
+	FIELD(wwPlayerDef, "PlayerDef", "height", walker.height, "f64"),
+	FIELD(wwPlayerDef, "PlayerDef", "stepHeight", walker.stepHeight, "f64"),
+	FIELD(wwPlayerDef, "PlayerDef", "gravity", walker.gravity, "f64"),
 };
 
 static void ww_String(const char* s)
@@ -243,6 +261,9 @@ int main(void)
 	ww_Struct("UnitDef", sizeof(unit), &unit);
 	putchar(',');
 	ww_Struct("GroupDef", sizeof(group), &group);
+	putchar(',');
+	wwPlayerDef player = wwDefaultPlayerDef();
+	ww_Struct("PlayerDef", sizeof(player), &player);
 	printf("}}\n");
 	return 0;
 }

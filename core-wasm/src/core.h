@@ -214,9 +214,20 @@ bool ww_BlocksBody(const wwLevel* level, const wwEdge* e, const wwBody* body);
 // Nearest wall (for `body`) closer than maxDistance to p, scanning only the grid cells
 // that the disc touches; false when there is none.
 bool ww_NearestWallWithin(const wwLevel* level, wwVec2 p, double maxDistance, const wwBody* body, wwWallHit* hit);
+// A circle other bodies keep out of (a unit's hard radius, for the player), map units.
+typedef struct wwDisc
+{
+	double x, y, radius;
+} wwDisc;
+// The walk step of wwLevel_Walk (valid input), also the world's player's (player.c): the
+// horizontal move also slides round `discs` and never ends a sub-step inside one;
+// *blocked (when given) is set when a disc cut the move short.
+void ww_Walk(const wwLevel* level, const wwWalkerDef* def, wwWalkerState* state, wwVec2 move, double dt, const wwDisc* discs,
+	uint32_t discCount, bool* blocked);
 
 // locate.c
 int32_t ww_LocateIndexed(const wwLevel* level, double x, double y);
+
 int32_t ww_LocateBrute(const wwLevel* level, double x, double y, wwLocateMethod method);
 bool ww_CrossingContains(const wwLevel* level, int32_t sector, double x, double y);
 bool ww_QuadrantContains(const wwLevel* level, int32_t sector, double x, double y);

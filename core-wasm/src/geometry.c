@@ -194,10 +194,71 @@ static wwVec2 ww_Resolve(
 	return pos;
 }
 
+// Discs a sliding circle keeps out of, and whether one cut its move short.
+typedef struct wwDiscs
+{
+	const wwDisc* discs;
+	uint32_t count;
+	bool blocked;
+} wwDiscs;
+
+// Pushes pos out of every disc it entered (to arm's length, as a wall does) and takes the
+// part of the remaining move that points into the disc away: the circle slides round it.
+// A circle already inside a disc (a unit made on top of it) may move away from it.
+static void ww_ResolveDiscs(wwDiscs* d, wwVec2* pos, wwVec2 previous, double radius, wwVec2* remaining)
+{
+	for (uint32_t i = 0; i < d->count; ++i)
+	{
+		const wwDisc* c = d->discs + i;
+		double reach = c->radius + radius;
+		wwVec2 away = { pos->x - c->x, pos->y - c->y };
+		double d2 = wwDot2(away, away);
+		if (d2 >= reach * reach)
+			continue;
+		wwVec2 before = { previous.x - c->x, previous.y - c->y };
+		if (wwDot2(before, before) < reach * reach && d2 >= wwDot2(before, before))
+			continue;
+		double len = sqrt(d2);
+		if (len == 0.0)
+		{
+			away = before;
+			len = sqrt(wwDot2(away, away));
+			if (len == 0.0)
+				continue;
+		}
+		wwVec2 normal = wwScale2(1.0 / len, away);
+		*pos = wwMakeVec2(c->x + normal.x * reach, c->y + normal.y * reach);
+		double into = wwDot2(*remaining, normal);
+		if (into < 0.0)
+			*remaining = wwSub2(*remaining, wwScale2(into, normal));
+		d->blocked = true;
+	}
+}
+
+// True when pos is inside a disc and closer to it than previous was.
+static bool ww_IntoDisc(const wwDiscs* d, wwVec2 pos, wwVec2 previous, double radius)
+{
+	for (uint32_t i = 0; i < d->count; ++i)
+	{
+		const wwDisc* c = d->discs + i;
+		double reach = c->radius + radius;
+		wwVec2 away = { pos.x - c->x, pos.y - c->y };
+		wwVec2 before = { previous.x - c->x, previous.y - c->y };
+		double d2 = wwDot2(away, away);
+		if (d2 < reach * reach * (1.0 - 1e-12) && d2 < wwDot2(before, before))
+			return true;
+	}
+	return false;
+}
+
 // Moves a circle by delta in steps no longer than radius/2, which keeps the center
 // from crossing a wall between two resolves; the floor keeps the step count finite
 // for tiny radii, and longer moves are truncated rather than allowed to tunnel.
-static wwVec2 ww_SlideBody(const wwLevel* level, const wwBody* body, wwVec2 start, wwVec2 delta, double radius, int32_t* contacts)
+// With discs (the player among units), each sub-step also slides round them; a sub-step
+// that would end closer to a disc than arm's length after the walls pushed it back
+// (caught between a unit and a wall, or two units) is not taken, and the move ends.
+static wwVec2 ww_SlideBody(
+	const wwLevel* level, const wwBody* body, wwVec2 start, wwVec2 delta, double radius, wwDiscs* discs, int32_t* contacts)
 {
 	radius = radius > 0.0 ? radius : 0.0;
 	double stepLength = fmax(radius * 0.5, 1.0 / 64.0);
@@ -217,8 +278,15 @@ static wwVec2 ww_SlideBody(const wwLevel* level, const wwBody* body, wwVec2 star
 		wwVec2 previous = pos;
 		pos = wwAdd2(pos, move);
 		remaining = wwSub2(remaining, move);
+		if (discs != NULL && discs->count > 0)
+			ww_ResolveDiscs(discs, &pos, previous, radius, &remaining);
 		if (radius > 0.0)
 			pos = ww_Resolve(level, body, pos, previous, radius, &remaining, contacts);
+		if (discs != NULL && discs->count > 0 && ww_IntoDisc(discs, pos, previous, radius))
+		{
+			discs->blocked = true;
+			return previous; // pinched: stay where the last free sub-step ended
+		}
 	}
 	return pos;
 }
@@ -230,7 +298,7 @@ bool wwLevel_Slide(const wwContext* context, wwLevelId id, wwVec2 start, wwVec2 
 		!isfinite(radius))
 		return false;
 	int32_t contacts = 0;
-	wwVec2 pos = ww_SlideBody(level, NULL, start, delta, radius, &contacts);
+	wwVec2 pos = ww_SlideBody(level, NULL, start, delta, radius, NULL, &contacts);
 	result->position = pos;
 	result->sector = ww_LocateIndexed(level, pos.x, pos.y);
 	result->contacts = contacts;
@@ -260,6 +328,13 @@ bool wwLevel_Walk(const wwContext* context, wwLevelId id, const wwWalkerDef* def
 		dt < 0.0 || !isfinite(state->position.x) || !isfinite(state->position.y) || !isfinite(state->feet) ||
 		!isfinite(state->verticalSpeed))
 		return false;
+	ww_Walk(level, def, state, move, dt, NULL, 0, NULL);
+	return true;
+}
+
+void ww_Walk(const wwLevel* level, const wwWalkerDef* def, wwWalkerState* state, wwVec2 move, double dt, const wwDisc* discs,
+	uint32_t discCount, bool* blocked)
+{
 	int32_t here = ww_LocateIndexed(level, state->position.x, state->position.y);
 	if (here < 0)
 	{
@@ -267,11 +342,14 @@ bool wwLevel_Walk(const wwContext* context, wwLevelId id, const wwWalkerDef* def
 		// it): nothing to stand on or collide with, so the walker does not move.
 		state->sector = -1;
 		state->onGround = false;
-		return true;
+		return;
 	}
 	wwBody body = { state->feet, def->height, def->stepHeight };
 	int32_t contacts = 0;
-	wwVec2 next = ww_SlideBody(level, &body, state->position, move, def->radius, &contacts);
+	wwDiscs others = { discs, discCount, false };
+	wwVec2 next = ww_SlideBody(level, &body, state->position, move, def->radius, &others, &contacts);
+	if (blocked != NULL)
+		*blocked = others.blocked;
 	int32_t there = ww_LocateIndexed(level, next.x, next.y);
 	if (there < 0)
 	{
@@ -307,5 +385,4 @@ bool wwLevel_Walk(const wwContext* context, wwLevelId id, const wwWalkerDef* def
 	state->sector = there;
 	state->onGround = feet <= floor;
 	state->contacts = contacts;
-	return true;
 }

@@ -17,16 +17,18 @@ typedef uint32_t LEVEL;
 typedef uint32_t WORLD;
 typedef uint32_t UNIT;
 typedef uint32_t GROUP;
+typedef uint32_t PLAYER;
 typedef uint32_t OUT;
 typedef uint32_t BYTES;
 typedef uint32_t POINTS;
 typedef uint32_t UNITDEF;
 typedef uint32_t GROUPDEF;
+typedef uint32_t PLAYERDEF;
 typedef uint32_t RECORDS;
 
 // The glue's output records: the index of each number in a record, and the record's
 // length (scripts/gen_abi.c gives them to TypeScript as StateField, CollisionField,
-// CounterField and InfoField).
+// CounterField, InfoField and PlayerField).
 enum wwAbiStateField // f64 per unit, ww_world_get_states
 {
 	WW_STATE_X,
@@ -72,6 +74,19 @@ enum wwAbiInfoField // f64, ww_unit_get_info
 	WW_INFO_SLOT_X,
 	WW_INFO_SLOT_Y,
 	WW_INFO_STRIDE
+};
+
+enum wwAbiPlayerField // f64, ww_player_get_state
+{
+	WW_PLAYER_X,
+	WW_PLAYER_Y,
+	WW_PLAYER_FEET,
+	WW_PLAYER_VERTICAL_SPEED,
+	WW_PLAYER_YAW,
+	WW_PLAYER_SECTOR,
+	WW_PLAYER_ON_GROUND,
+	WW_PLAYER_BLOCKED,
+	WW_PLAYER_STRIDE
 };
 
 #ifdef __wasm__

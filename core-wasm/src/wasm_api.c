@@ -575,3 +575,57 @@ int32_t ww_world_set_seed(uint32_t world, uint32_t seed)
 {
 	return wwWorld_SetSeed(g_context, ww_WorldOf(world), seed);
 }
+
+// ---- the walk-mode player ----
+
+static wwPlayerId ww_PlayerOf(uint32_t world, uint32_t handle)
+{
+	wwPlayerId id = { (uint16_t)(handle & 0xffff), (uint16_t)(world & 0xffff), (uint16_t)(handle >> 16) };
+	return id;
+}
+
+void ww_player_def_default(uint32_t defPtr)
+{
+	wwPlayerDef def = wwDefaultPlayerDef();
+	if (defPtr != 0)
+		memcpy(WW_PTR(defPtr), &def, sizeof(def)); // defPtr need not be 8-aligned
+}
+
+uint32_t ww_world_create_player(uint32_t world, uint32_t defPtr)
+{
+	wwPlayerDef def;
+	if (g_context == NULL || defPtr == 0)
+		return 0;
+	memcpy(&def, WW_PTR(defPtr), sizeof(def));
+	wwPlayerId id = wwWorld_CreatePlayer(g_context, ww_WorldOf(world), &def);
+	return ((uint32_t)id.generation << 16) | id.index1;
+}
+
+void ww_world_destroy_player(uint32_t world, uint32_t player)
+{
+	wwWorld_DestroyPlayer(g_context, ww_PlayerOf(world, player));
+}
+
+int32_t ww_player_set_input(uint32_t world, uint32_t player, double vx, double vy, double yaw)
+{
+	wwPlayerInput input = { { vx, vy }, yaw };
+	return wwPlayer_SetInput(g_context, ww_PlayerOf(world, player), input);
+}
+
+int32_t ww_player_get_state(uint32_t world, uint32_t player, uint32_t outPtr)
+{
+	wwPlayerState s;
+	if (outPtr == 0 || !wwPlayer_GetState(g_context, ww_PlayerOf(world, player), &s))
+		return 0;
+	double out[WW_PLAYER_STRIDE];
+	out[WW_PLAYER_X] = s.position.x;
+	out[WW_PLAYER_Y] = s.position.y;
+	out[WW_PLAYER_FEET] = s.feet;
+	out[WW_PLAYER_VERTICAL_SPEED] = s.verticalSpeed;
+	out[WW_PLAYER_YAW] = s.yaw;
+	out[WW_PLAYER_SECTOR] = (double)s.sector;
+	out[WW_PLAYER_ON_GROUND] = s.onGround ? 1.0 : 0.0;
+	out[WW_PLAYER_BLOCKED] = s.blocked ? 1.0 : 0.0;
+	memcpy(WW_PTR(outPtr), out, sizeof(out));
+	return 1;
+}

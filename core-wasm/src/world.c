@@ -226,6 +226,7 @@ static void ww_FreeWorld(wwWorld* w)
 	ww_Free(c, w->requests);
 	ww_Free(c, w->cellStart);
 	ww_Free(c, w->cellUnits);
+	ww_Free(c, w->playerDiscs);
 	ww_Free(c, w);
 }
 
@@ -811,6 +812,8 @@ void wwWorld_Step(wwContext* context, wwWorldId id)
 	ww_ResolveCollisions(w, level);
 	ww_MoveUnits(w, level);
 	ww_CompactCollisions(w);
+	if (w->player.alive)
+		ww_StepPlayer(w, level);
 }
 
 // ---- hash and snapshot ----
@@ -1077,13 +1080,13 @@ uint64_t wwWorld_Hash(const wwContext* context, wwWorldId id)
 		const wwPathRequest* r = w->requests + (s->requestHead + i) % w->requestCapacity;
 		h = ww_HI(ww_HI(h, r->unit), r->serial);
 	}
-	return h;
+	return ww_HashPlayer(h, &w->player, ww_H);
 }
 
 _Static_assert(sizeof(wwUnit) == 512, "wwUnit: keep the record a whole number of cache lines");
 
-#define WW_SNAPSHOT_VERSION 2u // 2: unit and path records reordered, path corners as (x, y) pairs
-#define WW_SNAPSHOT_HEADER 32u
+#define WW_SNAPSHOT_VERSION 3u // 2: unit and path records reordered, path corners as (x, y) pairs; 3: the player
+#define WW_SNAPSHOT_HEADER 40u // a multiple of 8: the records after it stay aligned
 
 size_t wwWorld_GetSnapshotSize(const wwContext* context, wwWorldId id)
 {
@@ -1096,7 +1099,7 @@ size_t wwWorld_GetSnapshotSize(const wwContext* context, wwWorldId id)
 	size_t size = WW_SNAPSHOT_HEADER + 8; // header + trailing hash
 	for (uint32_t i = 0; i < n; ++i)
 		size += sections[i].size;
-	return size + sizeof(wwPathRequest) * w->s.requestCount;
+	return size + sizeof(wwPathRequest) * w->s.requestCount + sizeof(wwPlayer);
 }
 
 static void ww_Put32(uint8_t* p, uint32_t v)
@@ -1116,6 +1119,8 @@ static void ww_SnapshotHeader(uint8_t* p)
 	ww_Put32(p + 20, (uint32_t)sizeof(wwGroup));
 	ww_Put32(p + 24, (uint32_t)sizeof(wwCollision));
 	ww_Put32(p + 28, (uint32_t)sizeof(wwPathRequest));
+	ww_Put32(p + 32, (uint32_t)sizeof(wwPlayer));
+	ww_Put32(p + 36, 0);
 }
 
 size_t wwWorld_Snapshot(const wwContext* context, wwWorldId id, void* bytes, size_t capacity)
@@ -1138,6 +1143,8 @@ size_t wwWorld_Snapshot(const wwContext* context, wwWorldId id, void* bytes, siz
 	}
 	ww_WriteRequests(w, p + at);
 	at += sizeof(wwPathRequest) * w->s.requestCount;
+	memcpy(p + at, &w->player, sizeof(wwPlayer)); // after the requests: the one record of fixed size
+	at += sizeof(wwPlayer);
 	uint64_t h = ww_Fnv(WW_FNV_OFFSET, p, at);
 	memcpy(p + at, &h, 8);
 	return at + 8;
@@ -1264,7 +1271,8 @@ wwRestoreError wwWorld_Restore(wwContext* context, wwWorldId id, const void* byt
 		return WW_RESTORE_BAD_VALUE;
 	uint64_t need = WW_SNAPSHOT_HEADER + sizeof(s) + (uint64_t)s.unitCount * (sizeof(wwUnit) + sizeof(wwUnitPath) + 4) +
 		(uint64_t)s.groupCount * sizeof(wwGroup) + (uint64_t)s.slotOffsetCount * sizeof(wwVec2) +
-		(uint64_t)s.collisionCount * sizeof(wwCollision) + (uint64_t)s.requestCount * sizeof(wwPathRequest) + 8;
+		(uint64_t)s.collisionCount * sizeof(wwCollision) + (uint64_t)s.requestCount * sizeof(wwPathRequest) + sizeof(wwPlayer) +
+		8;
 	if (need != size)
 		return WW_RESTORE_TRUNCATED;
 	uint64_t stored;
@@ -1279,6 +1287,8 @@ wwRestoreError wwWorld_Restore(wwContext* context, wwWorldId id, const void* byt
 	const uint8_t* slotsAt = groupsAt + (size_t)s.groupCount * sizeof(wwGroup);
 	const uint8_t* collAt = slotsAt + (size_t)s.slotOffsetCount * sizeof(wwVec2);
 	const uint8_t* reqAt = collAt + (size_t)s.collisionCount * sizeof(wwCollision);
+	wwPlayer player;
+	memcpy(&player, reqAt + (size_t)s.requestCount * sizeof(wwPathRequest), sizeof(player));
 	// Validate from aligned copies, then install them.
 	wwUnit* nu = ww_Alloc(context, sizeof(wwUnit) * (s.unitCount + 1));
 	wwUnitPath* np = ww_Alloc(context, sizeof(wwUnitPath) * (s.unitCount + 1));
@@ -1303,7 +1313,8 @@ wwRestoreError wwWorld_Restore(wwContext* context, wwWorldId id, const void* byt
 		memcpy(nc, collAt, sizeof(wwCollision) * s.collisionCount);
 		memcpy(nr, reqAt, sizeof(wwPathRequest) * s.requestCount);
 		if (!ww_CheckUnits(&s, nu, np, nf, ng) || !ww_CheckRest(&s, nu, ng, nc, nr) ||
-			!ww_AllFinite(ns, sizeof(wwVec2) * s.slotOffsetCount))
+			!ww_AllFinite(ns, sizeof(wwVec2) * s.slotOffsetCount) || !ww_PlayerValid(&player) ||
+			(player.alive && (player.sector < -1 || player.sector >= 0x1000000)))
 			result = WW_RESTORE_BAD_VALUE;
 	}
 	if (result != WW_RESTORE_OK)
@@ -1338,6 +1349,7 @@ wwRestoreError wwWorld_Restore(wwContext* context, wwWorldId id, const void* byt
 	w->requestCapacity = rcap;
 	s.requestHead = 0;
 	w->s = s;
+	w->player = player;
 	ww_CompactCollisions(w); // rebuilds the pair index
 	return WW_RESTORE_OK;
 }

@@ -139,6 +139,24 @@ typedef struct wwGroup
 	uint8_t pad[3];
 } wwGroup;
 
+// The walk-mode player (player.c): one per world, in the snapshot as one record whether
+// alive or not (its generation survives a destroy). Every double comes first.
+typedef struct wwPlayer
+{
+	double x, y; // position, map units
+	double feet, verticalSpeed; // map units, map units per second (up positive)
+	double yaw; // radians (the views' facing; the movement does not read it)
+	double vx, vy; // input velocity, map units per second (clamped to maxSpeed)
+	double maxSpeed;
+	double radius, height, stepHeight, gravity; // the wwWalkerDef
+	int32_t sector; // -1 outside every sector
+	uint16_t generation;
+	uint8_t alive;
+	uint8_t onGround;
+	uint8_t blocked; // a unit cut its last move short
+	uint8_t pad[7];
+} wwPlayer;
+
 typedef struct wwPathRequest
 {
 	uint32_t unit; // unit slot, or group slot | 0x80000000
@@ -231,6 +249,9 @@ typedef struct wwWorld
 	double gridMaxMove; // the farthest any unit moves in one tick (stale-entry margin)
 	uint32_t cellCapacity;
 	const wwLevel* stuckLevel; // the level during ww_MoveUnits (not state)
+	wwPlayer player; // alive = 0: no player (the world steps as before)
+	wwDisc* playerDiscs; // scratch: the units near the player this tick (not state)
+	uint32_t playerDiscCapacity;
 	// Last-step counters.
 	wwWorldCounters counters;
 } wwWorld;
@@ -274,6 +295,11 @@ bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, do
 	double* cornerX, double* cornerY, uint32_t* cornerCount, bool* partial, uint64_t* sectorMask, uint32_t* expanded,
 	double minPortalWidth, uint32_t* narrowCorner);
 void ww_ServicePaths(wwWorld* w, const wwLevel* level);
+
+// player.c
+void ww_StepPlayer(wwWorld* w, const wwLevel* level);
+uint64_t ww_HashPlayer(uint64_t h, const wwPlayer* p, uint64_t (*word)(uint64_t, uint64_t));
+bool ww_PlayerValid(const wwPlayer* p);
 
 // group.c
 void ww_UpdateGroups(wwWorld* w, const wwLevel* level);

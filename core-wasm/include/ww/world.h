@@ -53,9 +53,18 @@ typedef struct wwGroupId
 	uint16_t generation;
 } wwGroupId;
 
+/// The world's player (walk mode). One player per world: index1 is 1 while it exists.
+typedef struct wwPlayerId
+{
+	uint16_t index1; ///< 1 (0 = null)
+	uint16_t world1; ///< world slot + 1
+	uint16_t generation; ///< bumped by every wwWorld_CreatePlayer of the world
+} wwPlayerId;
+
 static const wwWorldId wwNullWorldId = { 0, 0 };
 static const wwUnitId wwNullUnitId = { 0, 0, 0 };
 static const wwGroupId wwNullGroupId = { 0, 0, 0 };
+static const wwPlayerId wwNullPlayerId = { 0, 0, 0 };
 
 /// Movement state of a unit (the article's Listing 1 plus idle, hold and failure).
 typedef enum wwUnitState
@@ -158,6 +167,37 @@ typedef struct wwGroupDef
 	/// fields sit at the same offsets in wasm32 and on 64-bit hosts (the scenario replay).
 	const wwVec2* slots;
 } wwGroupDef;
+
+/// Definition of the walk-mode player: a first-person body stepped on the world's tick by
+/// the movement and collision code of wwLevel_Walk. Lengths in map units, times in seconds.
+typedef struct wwPlayerDef
+{
+	wwVec2 position; ///< map units
+	double feet; ///< height of the feet, map units; below the floor of its sector = standing on it (default -1e9)
+	double yaw; ///< view direction, radians, 0 = +x, counter-clockwise (default 0)
+	double maxSpeed; ///< input velocities are clamped to this, map units per second (default 320)
+	wwWalkerDef walker; ///< radius, height, step height, gravity (default wwDefaultWalkerDef())
+} wwPlayerDef;
+
+/// The player's intended move, held until the next wwPlayer_SetInput: the input stream.
+typedef struct wwPlayerInput
+{
+	wwVec2 velocity; ///< horizontal move, map units per second (clamped to maxSpeed)
+	double yaw; ///< view direction, radians (not state the movement reads; kept for the views)
+} wwPlayerInput;
+
+/// The player after a step.
+typedef struct wwPlayerState
+{
+	wwVec2 position; ///< map units
+	double feet; ///< height of the feet, map units
+	double verticalSpeed; ///< map units per second, up positive
+	double yaw; ///< radians, as last set
+	int32_t sector; ///< sector under the player, -1 outside every sector
+	bool onGround; ///< feet on the sector floor
+	bool blocked; ///< its last move was cut short by a unit
+	wwPlayerId id;
+} wwPlayerState;
 
 /// One unit's state after a step.
 typedef struct wwUnitStateRecord
@@ -311,6 +351,22 @@ bool wwGroup_GetState(const wwContext* context, wwGroupId group, wwGroupState* o
 /// Where member `index` (join order) should stand now: its formation slot; while the formation is
 /// broken, its slot round the re-form point; once arrived, the slot placed on arrival.
 bool wwGroup_GetSlot(const wwContext* context, wwGroupId group, uint32_t index, wwVec2* out);
+
+/// The walk-mode player. A world has at most one: creating it again replaces it (a new
+/// generation; the old id goes stale). On each wwWorld_Step, after the units have moved,
+/// the player moves by its input velocity times the tick with wwLevel_Walk's code (walls at
+/// arm's length, sliding, steps, low ceilings, gravity, portals), its move clipped and slid
+/// against every unit's hard radius. The units see it in their broad phase as a holding unit
+/// of the player's radius: they avoid it, wait for it and never overlap it. A world without
+/// a player steps exactly as before (and keeps its hash).
+wwPlayerDef wwDefaultPlayerDef(void);
+/// Null if the def is invalid (non-finite, radius <= 0, height <= 0) or the world id is stale.
+wwPlayerId wwWorld_CreatePlayer(wwContext* context, wwWorldId world, const wwPlayerDef* def);
+void wwWorld_DestroyPlayer(wwContext* context, wwPlayerId player);
+bool wwPlayer_IsValid(const wwContext* context, wwPlayerId player);
+/// The move for the next ticks (held until changed). False for a stale id or non-finite input.
+bool wwPlayer_SetInput(wwContext* context, wwPlayerId player, wwPlayerInput input);
+bool wwPlayer_GetState(const wwContext* context, wwPlayerId player, wwPlayerState* out);
 
 /// Unit states in creation (slot) order; returns the number written (<= capacity).
 uint32_t wwWorld_GetUnitStates(const wwContext* context, wwWorldId world, wwUnitStateRecord* out, uint32_t capacity);

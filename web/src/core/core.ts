@@ -5,7 +5,7 @@
 // raw: the rest of the code goes through Core, CoreLevel and CoreWorld (world.ts).
 
 import type { LevelPatch } from "../level/pack";
-import { ABI, GroupDefLayout, LocateMethod, UnitDefLayout, type AbiType, type RawExports } from "./abi.generated";
+import { ABI, GroupDefLayout, LocateMethod, PlayerDefLayout, UnitDefLayout, type AbiType, type RawExports } from "./abi.generated";
 
 export { LocateMethod };
 
@@ -25,6 +25,7 @@ function pointeeSize(type: AbiType, next: number | undefined): number | undefine
   if (type === "POINTS") return 16 * (next ?? 0);
   if (type === "UNITDEF") return UnitDefLayout.size;
   if (type === "GROUPDEF") return GroupDefLayout.size;
+  if (type === "PLAYERDEF") return PlayerDefLayout.size;
   return undefined;
 }
 

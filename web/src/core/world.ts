@@ -9,10 +9,13 @@ import {
   GroupDefLayout,
   InfoField,
   Limits,
+  PlayerDefLayout,
+  PlayerField,
   Strides,
   UnitDefLayout,
   type FieldType,
   type GroupDefFields,
+  type PlayerDefFields,
   type StructLayout,
   type UnitDefFields,
 } from "./abi.generated";
@@ -30,8 +33,9 @@ export {
   Limits,
   UnitDefDefaults,
   GroupDefDefaults,
+  PlayerDefDefaults,
 } from "./abi.generated";
-export type { UnitDefFields, GroupDefFields } from "./abi.generated";
+export type { UnitDefFields, GroupDefFields, PlayerDefFields } from "./abi.generated";
 
 /** Numbers per unit in `states()` (ww_world_get_states): x, y, heading, speed, state, sector, flags, handle (StateField). */
 export const STATE_STRIDE = Strides.state;
@@ -42,6 +46,26 @@ export const COLLISION_STRIDE = Strides.collision;
 export type UnitDef = Omit<UnitDefFields, "groupIndex1" | "groupGeneration"> & { group: number };
 /** A group's definition: wwGroupDef without custom slots. */
 export type GroupDef = Omit<GroupDefFields, "slotCount">;
+
+/** The walk-mode player's definition: wwPlayerDef's fields (map units, seconds, radians). */
+export type PlayerDef = PlayerDefFields;
+
+/** The player after a step (ww_player_get_state, wwPlayerState). */
+export interface PlayerState {
+  x: number;
+  y: number;
+  /** Height of the feet, map units. */
+  feet: number;
+  /** Map units per second, up positive. */
+  verticalSpeed: number;
+  /** Radians, as last set by setPlayerInput. */
+  yaw: number;
+  /** Sector under the player, -1 outside every sector. */
+  sector: number;
+  onGround: boolean;
+  /** A unit cut its last move short. */
+  blocked: boolean;
+}
 
 /** The core's counters after the last step (wwWorldCounters). */
 export interface WorldCounters {
@@ -199,6 +223,48 @@ export class CoreWorld {
 
   destroyGroup(group: number): boolean {
     return this.e.ww_world_destroy_group(this.handle, group) !== 0;
+  }
+
+  /**
+   * The world's walk-mode player (one per world: a second call replaces it) from
+   * wwDefaultPlayerDef() and the fields given; its handle, 0 when the core refuses the def.
+   * ww_world_step moves it on the tick, among the units.
+   */
+  createPlayer(def: Partial<PlayerDef>): number {
+    const ptr = this.core.scratch(PlayerDefLayout.size);
+    this.e.ww_player_def_default(ptr);
+    writeStruct(this.e.memory, ptr, PlayerDefLayout, def);
+    return this.e.ww_world_create_player(this.handle, ptr) >>> 0;
+  }
+
+  destroyPlayer(player: number): void {
+    this.e.ww_world_destroy_player(this.handle, player);
+  }
+
+  /**
+   * The player's move for the next ticks, held until the next call (the input stream a
+   * scenario records): velocity in map units per second (clamped to maxSpeed), yaw in radians.
+   */
+  setPlayerInput(player: number, vx: number, vy: number, yaw: number): boolean {
+    return this.e.ww_player_set_input(this.handle, player, vx, vy, yaw) !== 0;
+  }
+
+  /** The player after the last step; undefined for a stale handle. */
+  playerState(player: number): PlayerState | undefined {
+    const ptr = this.core.scratch(Strides.player * 8);
+    if (!this.e.ww_player_get_state(this.handle, player, ptr)) return undefined;
+    const v = new Float64Array(this.e.memory.buffer, ptr, Strides.player);
+    const F = PlayerField;
+    return {
+      x: v[F.X],
+      y: v[F.Y],
+      feet: v[F.Feet],
+      verticalSpeed: v[F.VerticalSpeed],
+      yaw: v[F.Yaw],
+      sector: v[F.Sector],
+      onGround: v[F.OnGround] !== 0,
+      blocked: v[F.Blocked] !== 0,
+    };
   }
 
   get unitCount(): number {
