@@ -28,15 +28,53 @@ static bool ww_Finite(double v)
 	return isfinite(v) && fabs(v) <= 1e12;
 }
 
-bool ww_PlayerValid(const wwPlayer* p)
+// A player record from a snapshot, with the units it restores beside: its proxy must be
+// the one unit flagged as the player's.
+bool ww_PlayerValid(const wwPlayer* p, const wwUnit* units, uint32_t unitCount)
 {
+	uint32_t proxies = 0;
+	for (uint32_t i = 0; i < unitCount; ++i)
+		proxies += units[i].alive && units[i].player;
 	if (p->alive == 0)
-		return p->generation <= 0x7fff; // no player: only its generation is state
+		return p->generation <= 0x7fff && proxies == 0; // no player: only its generation is state
 	return ww_Finite(p->x) && ww_Finite(p->y) && ww_Finite(p->feet) && ww_Finite(p->verticalSpeed) && ww_Finite(p->yaw) &&
 		ww_Finite(p->vx) && ww_Finite(p->vy) && ww_Finite(p->maxSpeed) && p->maxSpeed >= 0.0 && ww_Finite(p->radius) &&
 		p->radius > 0.0 && ww_Finite(p->height) && p->height > 0.0 && ww_Finite(p->stepHeight) && p->stepHeight >= 0.0 &&
 		ww_Finite(p->gravity) && p->gravity >= 0.0 && p->onGround <= 1 && p->blocked <= 1 && p->alive == 1 &&
-		p->generation <= 0x7fff && p->generation != 0 && p->sector >= -1;
+		p->generation <= 0x7fff && p->generation != 0 && p->sector >= -1 && proxies == 1 && p->unit < unitCount &&
+		units[p->unit].alive && units[p->unit].player;
+}
+
+// The proxy stands where the player stands, still (a holding unit's predictions are its
+// position), so the next tick's broad phase and cooperation see the player there.
+static void ww_SyncProxy(wwWorld* w)
+{
+	const wwPlayer* p = &w->player;
+	wwUnit* u = w->units + p->unit;
+	u->x = p->x;
+	u->y = p->y;
+	u->sector = p->sector;
+	u->speed = 0.0;
+	ww_ResetPredictions(w, p->unit);
+}
+
+// A holding unit of the player's radius in an ordinary slot, flagged so the API skips it.
+static bool ww_CreateProxy(wwContext* context, wwWorldId world, wwWorld* w, const wwPlayer* p)
+{
+	wwUnitDef def = wwDefaultUnitDef();
+	def.position = wwMakeVec2(p->x, p->y);
+	def.hardRadius = p->radius;
+	def.softRadius = p->radius * 1.5; // the default unit's soft-to-hard ratio: units keep the same berth
+	def.height = p->height;
+	def.stepHeight = p->stepHeight;
+	wwUnitId id = wwWorld_CreateUnit(context, world, &def);
+	if (id.index1 == 0)
+		return false;
+	wwUnit* u = ww_GetUnit(context, id, NULL);
+	u->state = WW_UNIT_HOLDING; // never moves, never yields: the others go round or wait
+	u->player = 1;
+	w->player.unit = id.index1 - 1u;
+	return true;
 }
 
 static wwWorld* ww_PlayerWorld(const wwContext* context, wwPlayerId id)
@@ -67,10 +105,12 @@ wwPlayerId wwWorld_CreatePlayer(wwContext* context, wwWorldId world, const wwPla
 	p.stepHeight = def->walker.stepHeight;
 	p.gravity = def->walker.gravity;
 	p.sector = -1;
+	p.unit = WW_NO_INDEX;
 	uint16_t generation = (uint16_t)(w->player.generation + 1);
 	p.generation = generation > 0x7fff ? 1 : generation;
 	p.alive = 1;
-	if (!ww_PlayerValid(&p))
+	if (!ww_Finite(p.radius) || p.radius <= 0.0 || !ww_Finite(p.height) || p.height <= 0.0 || !ww_Finite(p.stepHeight) ||
+		p.stepHeight < 0.0 || !ww_Finite(p.gravity) || p.gravity < 0.0)
 		return wwNullPlayerId;
 	const wwLevel* level = ww_GetLevel(context, w->level);
 	if (level != NULL)
@@ -82,7 +122,18 @@ wwPlayerId wwWorld_CreatePlayer(wwContext* context, wwWorldId world, const wwPla
 			p.onGround = 1;
 		}
 	}
+	if (w->player.alive)
+		ww_DestroyUnitSlot(w, w->player.unit); // replaced: the old proxy goes
 	w->player = p;
+	if (!ww_CreateProxy(context, world, w, &p))
+	{
+		memset(&w->player, 0, sizeof(w->player));
+		w->player.generation = p.generation;
+		w->player.sector = -1;
+		w->player.unit = WW_NO_INDEX;
+		return wwNullPlayerId;
+	}
+	ww_SyncProxy(w);
 	wwPlayerId id = { 1, ww_WorldIndex1(w), p.generation };
 	return id;
 }
@@ -93,9 +144,11 @@ void wwWorld_DestroyPlayer(wwContext* context, wwPlayerId player)
 	if (w == NULL)
 		return;
 	uint16_t generation = w->player.generation;
+	ww_DestroyUnitSlot(w, w->player.unit);
 	memset(&w->player, 0, sizeof(w->player));
 	w->player.generation = generation; // the next player gets a new id
 	w->player.sector = -1;
+	w->player.unit = WW_NO_INDEX;
 }
 
 bool wwPlayer_IsValid(const wwContext* context, wwPlayerId player)
@@ -142,7 +195,7 @@ static uint32_t ww_GatherUnitDiscs(wwWorld* w, double move)
 	for (uint32_t i = 0; i < w->s.unitCount; ++i)
 	{
 		const wwUnit* u = w->units + i;
-		if (!u->alive)
+		if (!u->alive || u->player)
 			continue;
 		double reach = p->radius + u->hard + move;
 		double dx = u->x - p->x, dy = u->y - p->y;
@@ -172,6 +225,7 @@ void ww_StepPlayer(wwWorld* w, const wwLevel* level)
 	p->sector = state.sector;
 	p->onGround = state.onGround ? 1 : 0;
 	p->blocked = blocked ? 1 : 0;
+	ww_SyncProxy(w);
 }
 
 // The player's fields, in this order (docs/core.md). A world that never had a player
@@ -191,6 +245,6 @@ uint64_t ww_HashPlayer(uint64_t h, const wwPlayer* p, uint64_t (*word)(uint64_t,
 		memcpy(&bits, fields + i, 8);
 		h = word(h, bits);
 	}
-	h = word(h, (uint64_t)(int64_t)p->sector);
+	h = word(word(h, (uint64_t)(int64_t)p->sector), p->unit);
 	return word(word(h, p->onGround), p->blocked);
 }

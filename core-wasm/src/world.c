@@ -140,8 +140,8 @@ wwUnit* ww_GetUnit(const wwContext* context, wwUnitId id, wwWorld** world)
 	if (w == NULL || id.index1 == 0 || id.index1 > w->s.unitCount)
 		return NULL;
 	wwUnit* u = w->units + (id.index1 - 1);
-	if (!u->alive || u->generation != id.generation)
-		return NULL;
+	if (!u->alive || u->generation != id.generation || u->player)
+		return NULL; // dead, stale, or the player's proxy (not a unit to the API)
 	if (world)
 		*world = w;
 	return u;
@@ -258,6 +258,8 @@ wwWorldId wwCreateWorld(wwContext* context, const wwWorldDef* def)
 	w->gridCellFixed = def->gridCellSize;
 	w->s.freeUnit = WW_NO_INDEX;
 	w->s.random = ww_SeedRandom(def->seed);
+	w->player.sector = -1;
+	w->player.unit = WW_NO_INDEX; // no player
 	uint32_t capacity = def->unitCapacity ? def->unitCapacity : 16;
 	if (capacity > WW_MAX_UNITS)
 		capacity = WW_MAX_UNITS;
@@ -467,10 +469,13 @@ static void ww_ForgetCollisionsOf(wwWorld* w, uint32_t slot)
 void wwWorld_DestroyUnit(wwContext* context, wwUnitId id)
 {
 	wwWorld* w;
-	wwUnit* u = ww_GetUnit(context, id, &w);
-	if (u == NULL)
-		return;
-	uint32_t slot = id.index1 - 1;
+	if (ww_GetUnit(context, id, &w) != NULL)
+		ww_DestroyUnitSlot(w, id.index1 - 1);
+}
+
+void ww_DestroyUnitSlot(wwWorld* w, uint32_t slot)
+{
+	wwUnit* u = w->units + slot;
 	ww_ForgetCollisionsOf(w, slot);
 	if (u->group != WW_NO_INDEX && w->groups[u->group].alive)
 		w->groups[u->group].memberCount += 0; // indices stay; the group skips dead members
@@ -731,7 +736,7 @@ uint32_t wwWorld_GetUnitStates(const wwContext* context, wwWorldId id, wwUnitSta
 	uint32_t n = 0;
 	for (uint32_t i = 0; i < w->s.unitCount && n < capacity; ++i)
 	{
-		if (w->units[i].alive)
+		if (w->units[i].alive && !w->units[i].player)
 			ww_FillState(w, i, out + n++);
 	}
 	return n;
@@ -746,6 +751,8 @@ uint32_t wwWorld_GetCollisions(const wwContext* context, wwWorldId id, wwCollisi
 	for (uint32_t i = 0; i < w->s.collisionCount && n < capacity; ++i)
 	{
 		const wwCollision* c = w->collisions + i;
+		if (w->units[c->a].player || w->units[c->b].player)
+			continue; // with the player's proxy: not a pair of units
 		wwCollisionRecord* r = out + n++;
 		r->a = ww_MakeUnitId(w, c->a);
 		r->b = ww_MakeUnitId(w, c->b);
@@ -764,7 +771,7 @@ uint32_t wwWorld_GetUnitCount(const wwContext* context, wwWorldId id)
 		return 0;
 	uint32_t n = 0;
 	for (uint32_t i = 0; i < w->s.unitCount; ++i)
-		n += w->units[i].alive;
+		n += w->units[i].alive && !w->units[i].player;
 	return n;
 }
 
@@ -1172,7 +1179,7 @@ static bool ww_CheckUnits(
 		wwUnitPath p;
 		memcpy(&u, units + i, sizeof(u));
 		memcpy(&p, paths + i, sizeof(p));
-		if (u.alive > 1 || u.generation == 0 || u.generation > 0x7fff)
+		if (u.alive > 1 || u.player > 1 || u.generation == 0 || u.generation > 0x7fff)
 			return false;
 		if (!u.alive)
 			continue;
@@ -1313,8 +1320,7 @@ wwRestoreError wwWorld_Restore(wwContext* context, wwWorldId id, const void* byt
 		memcpy(nc, collAt, sizeof(wwCollision) * s.collisionCount);
 		memcpy(nr, reqAt, sizeof(wwPathRequest) * s.requestCount);
 		if (!ww_CheckUnits(&s, nu, np, nf, ng) || !ww_CheckRest(&s, nu, ng, nc, nr) ||
-			!ww_AllFinite(ns, sizeof(wwVec2) * s.slotOffsetCount) || !ww_PlayerValid(&player) ||
-			(player.alive && (player.sector < -1 || player.sector >= 0x1000000)))
+			!ww_AllFinite(ns, sizeof(wwVec2) * s.slotOffsetCount) || !ww_PlayerValid(&player, nu, s.unitCount))
 			result = WW_RESTORE_BAD_VALUE;
 	}
 	if (result != WW_RESTORE_OK)

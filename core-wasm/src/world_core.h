@@ -81,7 +81,7 @@ typedef struct wwUnit
 	uint8_t wallTicks; // ticks left of following a wall round an obstacle (WW_WALL_FOLLOW_TICKS at most)
 	uint8_t wallMemory; // ticks left during which a new wall follow keeps the last side
 	int8_t wallSide; // side of the last wall follow: -1 wall on the left, +1 on the right, 0 none yet
-	uint8_t pad;
+	uint8_t player; // 1: the player's proxy, a holding unit hidden from the API (player.c)
 } wwUnit;
 
 // The unit's order points and its path to the current one. The counts come first, by
@@ -140,7 +140,9 @@ typedef struct wwGroup
 } wwGroup;
 
 // The walk-mode player (player.c): one per world, in the snapshot as one record whether
-// alive or not (its generation survives a destroy). Every double comes first.
+// alive or not (its generation survives a destroy). Every double comes first. The units
+// meet it through a proxy: a holding unit of the player's radius in an ordinary unit slot
+// (flag wwUnit.player), hidden from the public API and moved to the player after each tick.
 typedef struct wwPlayer
 {
 	double x, y; // position, map units
@@ -150,11 +152,12 @@ typedef struct wwPlayer
 	double maxSpeed;
 	double radius, height, stepHeight, gravity; // the wwWalkerDef
 	int32_t sector; // -1 outside every sector
+	uint32_t unit; // slot of its proxy unit (the units' view of it), WW_NO_INDEX when no player
 	uint16_t generation;
 	uint8_t alive;
 	uint8_t onGround;
 	uint8_t blocked; // a unit cut its last move short
-	uint8_t pad[7];
+	uint8_t pad[3];
 } wwPlayer;
 
 typedef struct wwPathRequest
@@ -298,8 +301,9 @@ void ww_ServicePaths(wwWorld* w, const wwLevel* level);
 
 // player.c
 void ww_StepPlayer(wwWorld* w, const wwLevel* level);
+void ww_DestroyUnitSlot(wwWorld* w, uint32_t slot);
 uint64_t ww_HashPlayer(uint64_t h, const wwPlayer* p, uint64_t (*word)(uint64_t, uint64_t));
-bool ww_PlayerValid(const wwPlayer* p);
+bool ww_PlayerValid(const wwPlayer* p, const wwUnit* units, uint32_t unitCount);
 
 // group.c
 void ww_UpdateGroups(wwWorld* w, const wwLevel* level);

@@ -8,6 +8,7 @@ int test_walk(void);
 int test_units(void);
 int test_path(void);
 int test_world(void);
+int test_player(void);
 int test_preview(void);
 int test_group(void);
 int test_patch(void);
@@ -21,6 +22,7 @@ int main(void)
 	RUN_TEST(test_units);
 	RUN_TEST(test_path);
 	RUN_TEST(test_world);
+	RUN_TEST(test_player);
 	RUN_TEST(test_preview);
 	RUN_TEST(test_group);
 	RUN_TEST(test_patch);
