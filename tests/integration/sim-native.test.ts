@@ -9,7 +9,9 @@ import { fileURLToPath } from "node:url";
 import { beforeAll, describe, expect, it } from "vitest";
 import { ScenarioRecorder } from "../../server/src/scenario";
 import { loadCoreNode } from "../../web/src/core/node";
+import { CoreWorld } from "../../web/src/core/world";
 import { loadLevel } from "../../web/src/level/load";
+import { packLevel } from "../../web/src/level/pack";
 import { Simulation } from "../../web/src/sim/simulation";
 
 const root = fileURLToPath(new URL("../..", import.meta.url));
@@ -94,6 +96,43 @@ describe("native scenario runner", () => {
     const text = readFileSync(file, "utf8");
     for (const call of ["ww_unit_set_def", "ww_unit_hold", "ww_world_destroy_unit", "ww_world_set_level"]) expect(text).toContain(` ${call} `);
     expect(native(file)).toBe(`hash ${hash}`);
+  });
+
+  it("a walk-mode player among units (its input stream) replays natively to the wasm hash", async () => {
+    const { document } = loadLevel(readFileSync(join(levelsDir, "doorway.json"), "utf8"));
+    const doc = document!;
+    const recorder = new ScenarioRecorder(await loadCoreNode());
+    const level = recorder.core.loadLevel(packLevel(doc));
+    const world = CoreWorld.create(recorder.core, level)!;
+    const start = doc.things.find((t) => t.type === "player-start")!;
+    // Every unit is ordered to where the player walks, so they meet it.
+    for (const thing of doc.things.filter((t) => t.type === "unit")) world.moveTo(world.createUnit({ x: thing.x, y: thing.y }), start.x, start.y);
+    const player = world.createPlayer({ x: start.x, y: start.y });
+    expect(player).not.toBe(0);
+    let blocked = false;
+    // The input stream: a new intended move every 10 ticks, held in between (as the engine sends key changes).
+    for (let tick = 0; tick < 600; tick += 10) {
+      const yaw = tick * 0.05;
+      expect(world.setPlayerInput(player, 200 * Math.cos(yaw), 200 * Math.sin(yaw), yaw)).toBe(true);
+      world.step(10);
+      blocked ||= world.playerState(player)!.blocked;
+    }
+    const end = world.playerState(player)!;
+    expect(Math.hypot(end.x - start.x, end.y - start.y)).toBeGreaterThan(1); // it did walk
+    expect(blocked).toBe(true); // and a unit stood in its way at least once
+    const file = join(work, "player-walk.scenario");
+    writeFileSync(file, recorder.text());
+    const text = readFileSync(file, "utf8");
+    for (const call of ["ww_world_create_player", "ww_player_set_input"]) expect(text).toContain(` ${call} `);
+    expect(native(file)).toBe(`hash ${world.hash()}`);
+    // A different stream gives a different hash: the replay compares the player too.
+    const lines = text.split("\n");
+    const input = lines.findIndex((l) => / ww_player_set_input /.test(l));
+    lines[input] = lines[input].replace(/ (\S+) (\S+) (\S+)$/, " 10 0 0");
+    writeFileSync(file, lines.join("\n"));
+    expect(native(file)).not.toBe(`hash ${world.hash()}`);
+    world.destroy();
+    level.destroy();
   });
 
   it("refuses a damaged scenario with the line and the reason", async () => {

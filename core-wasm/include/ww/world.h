@@ -4,8 +4,9 @@
 // (WaitingForPath, IncrementWaypoint, ReachedGoal), pathfinding over sectors and
 // portals, hard-radius collision with a grid broad phase and sub-stepped moves,
 // predicted positions, the four cooperation cases of Pottinger's "Coordinated Unit
-// Movement" (Game Developer, 1999), groups and formations. Everything is
-// deterministic: the same calls give the same wwWorld_Hash natively and in wasm.
+// Movement" (Game Developer, 1999), groups and formations, and walk mode's player (a
+// first-person body the units avoid and cannot overlap). Everything is deterministic:
+// the same calls give the same wwWorld_Hash natively and in wasm.
 //
 // Results are read after each step as flat arrays (wwWorld_GetUnitStates,
 // wwWorld_GetCollisions); there are no callbacks. Ids are small values with a

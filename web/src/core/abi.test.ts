@@ -7,7 +7,7 @@ import { fileURLToPath } from "node:url";
 import { describe, expect, it } from "vitest";
 import { packLevel } from "../level/pack";
 import { MAX_ORDER_POINTS, UNIT_DEFAULTS } from "../level/types";
-import { ABI, Limits, UnitDefDefaults } from "./abi.generated";
+import { ABI, Limits, PlayerDefDefaults, UnitDefDefaults } from "./abi.generated";
 import { loadCoreNode } from "./node";
 import { CoreWorld } from "./world";
 
@@ -121,5 +121,26 @@ describe("definitions cross as the core's structs", () => {
     const w = await world();
     expect(w.createUnit({ x: 64, y: 64, hardRadius: -1 })).toBe(0);
     expect(w.createGroup({ shape: 9 })).toBe(0);
+    expect(w.createPlayer({ x: 64, y: 64, radius: 0 })).toBe(0);
+  });
+
+  it("the player made from a position takes wwDefaultPlayerDef(): its speed cap and its radius against a holding unit", async () => {
+    const w = await world();
+    const unit = w.createUnit({ x: 300, y: 64 });
+    w.hold(unit);
+    const player = w.createPlayer({ x: 64, y: 64, yaw: 0.25 });
+    expect(player).not.toBe(0);
+    expect(w.unitCount).toBe(1); // the player is not a unit to the API
+    expect(w.setPlayerInput(player, 10_000, 0, 0.5)).toBe(true); // clamped to maxSpeed
+    w.step(6);
+    let state = w.playerState(player)!;
+    expect(state.x - 64).toBeCloseTo((PlayerDefDefaults.maxSpeed * 6) / 60, 9);
+    expect(state).toMatchObject({ y: 64, feet: 0, onGround: true, sector: 0, yaw: 0.5, blocked: false });
+    w.step(120);
+    state = w.playerState(player)!;
+    expect(state.blocked).toBe(true);
+    expect(300 - state.x).toBeCloseTo(PlayerDefDefaults.radius + UnitDefDefaults.hardRadius, 6);
+    w.destroyPlayer(player);
+    expect(w.playerState(player)).toBeUndefined();
   });
 });
