@@ -1,7 +1,8 @@
 // Typed wrapper over the core's unit world (include/ww/world.h), beside CoreLevel:
 // units, groups and walk mode's player. Handles are plain numbers, definitions cross
-// as the C structs (wwUnitDef, wwGroupDef, wwPlayerDef) filled by the core's own wwDefault...Def() and edited field by field
-// at the offsets generated from the C headers (abi.generated.ts). Nothing outside
+// as the C structs (wwUnitDef, wwGroupDef, wwPlayerDef) filled by the core's own
+// wwDefault...Def() and edited field by field at the offsets generated from the C
+// headers (abi.generated.ts). Nothing outside
 // web/src/core/ calls the raw exports; sim/simulation.ts drives the world through this.
 
 import {
