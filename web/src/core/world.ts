@@ -2,8 +2,8 @@
 // units, groups and walk mode's player. Handles are plain numbers, definitions cross
 // as the C structs (wwUnitDef, wwGroupDef, wwPlayerDef) filled by the core's own
 // wwDefault...Def() and edited field by field at the offsets generated from the C
-// headers (abi.generated.ts). Nothing outside
-// web/src/core/ calls the raw exports; sim/simulation.ts drives the world through this.
+// headers (abi.generated.ts). Nothing outside web/src/core/ calls the raw exports;
+// sim/simulation.ts drives the world through this.
 
 import {
   CounterField,
