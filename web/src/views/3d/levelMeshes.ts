@@ -1,7 +1,7 @@
 // All sector meshes of a level, rebuilt per sector: an edit that touches some
 // sectors rebuilds those and their neighbours (whose portal walls depend on them).
-// A huge sector (earcut on 20,000 holes takes tens of seconds) is built by
-// `remote` (the mesh worker) when there is one; until it answers the sector is
+// A huge sector (a 20,000-hole one takes about a second to triangulate) is
+// built by `remote` (the mesh worker) when there is one; until it answers the sector is
 // shown as its outline, so no level holds up the page's thread.
 
 import { derivePortals } from "../../level/validate";
@@ -14,8 +14,8 @@ export type RemoteBuild = (job: SectorJob) => Promise<SectorMesh>;
 
 /**
  * Sectors with more loop vertices or holes than this are built by `remote`:
- * on this machine earcut takes ~5 ms for 4,000 vertices, but hole bridging is
- * quadratic (2,000 holes: 0.6 s; 20,000: about 30 s).
+ * on this machine a 4,000-vertex sector takes ~5 ms, and the sweep
+ * triangulation of many holes about 35 µs per hole (20,000: 0.7 s).
  */
 export const REMOTE_SECTOR_VERTICES = 4000;
 export const REMOTE_SECTOR_HOLES = 64;

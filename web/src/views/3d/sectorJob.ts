@@ -26,7 +26,7 @@ export function buildJob(job: SectorJob, sector: number): SectorMesh {
   return { ...mesh, sector };
 }
 
-/** Loop vertices of a sector: what its mesh costs to build (earcut's hole bridging grows faster with holes). */
+/** Loop vertices of a sector: what its mesh costs to build. */
 export function sectorSize(doc: LevelDocument, sector: number): { vertices: number; holes: number } {
   let vertices = 0,
     holes = 0;

@@ -2,12 +2,13 @@
 // they are built and tested anywhere and handed to the GPU by scene.ts.
 //
 // World axes: map x → x, map height → y (up), map y → -z. Floors and ceilings are
-// the sector's polygons triangulated with earcut; walls are the solid edges from
+// the sector's polygons triangulated by triangulate.ts; walls are the solid edges from
 // floor to ceiling, and the lower and upper parts of portals where the neighbour's
 // floor is higher or its ceiling lower. Each sector builds the faces that look
 // into it, so the two sides of a portal come from the two sectors.
 
 import earcut from "earcut";
+import { triangulatePolygon } from "../../level/triangulate";
 import type { LevelDocument, Material } from "../../level/types";
 
 export type SurfaceKind = "floor" | "ceiling" | "wall" | "lower" | "upper";
@@ -138,7 +139,7 @@ function addFlats(out: MeshBuilder, doc: LevelDocument, sectorIndex: number): vo
         flat[o++] = doc.vertices[v].y;
       }
     }
-    polygons.push({ flat, triangles: earcut(flat as unknown as number[], holeStarts, 2) });
+    polygons.push({ flat, triangles: triangulateFlat(flat, holeStarts) });
   }
   for (const kind of ["floor", "ceiling"] as const) {
     const firstTriangle = out.triangleCount;
@@ -157,6 +158,23 @@ function addFlats(out: MeshBuilder, doc: LevelDocument, sectorIndex: number): vo
     }
     out.surface(kind, firstTriangle);
   }
+}
+
+/**
+ * Polygons with more holes than this are triangulated by triangulate.ts's
+ * sweep, O(n log n); fewer, by earcut, which is faster on small polygons (on
+ * freedoom2 MAP12's 2,008 polygons, about 4x) but bridges holes in O(holes × n).
+ */
+export const SWEEP_TRIANGULATION_HOLES = 32;
+
+/**
+ * Triangles of one polygon (x, y pairs, outer loop then holes). Earcut also
+ * takes what the sweep refuses (loops that are not a valid polygon with
+ * holes), so a level with problems is still shown.
+ */
+export function triangulateFlat(flat: Float64Array, holeStarts: number[]): ArrayLike<number> {
+  const swept = holeStarts.length > SWEEP_TRIANGULATION_HOLES ? triangulatePolygon(flat, holeStarts) : undefined;
+  return swept ?? earcut(flat as unknown as number[], holeStarts, 2);
 }
 
 /** A vertical quad along a → b between two heights, facing the left of a → b (into the sector). */

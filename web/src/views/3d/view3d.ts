@@ -24,6 +24,21 @@ export interface WalkView {
   pitch: number;
 }
 
+/**
+ * Whether WebGL is drawn on the CPU (SwiftShader, llvmpipe: a browser without a
+ * GPU). There multisampling is not worth it: it made each frame of a
+ * 400,000-triangle sector about 4 times as long, and the page's thread waits
+ * for the frame.
+ */
+function softwareRenderer(): boolean {
+  const gl = document.createElement("canvas").getContext("webgl2");
+  if (!gl) return false;
+  const info = gl.getExtension("WEBGL_debug_renderer_info");
+  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  gl.getExtension("WEBGL_lose_context")?.loseContext();
+  return /swiftshader|llvmpipe|softpipe|software/i.test(name);
+}
+
 export class View3D {
   readonly scene = new THREE.Scene();
   private readonly meshWorker = new MeshWorkerClient();
@@ -50,7 +65,7 @@ export class View3D {
   lastDrawCalls = 0;
 
   constructor(private readonly canvas: HTMLCanvasElement) {
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, powerPreference: "high-performance" });
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !softwareRenderer(), powerPreference: "high-performance" });
     this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
     this.scene.background = new THREE.Color(0x0f1115);
     this.scene.add(this.level.group);
