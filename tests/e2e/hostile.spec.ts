@@ -147,6 +147,16 @@ test.describe("huge sectors", () => {
     // The sector is outlined while the mesh worker triangulates it, and the page answers meanwhile.
     expect(await page.evaluate(() => window.wrightwood.view3d().pending)).toBe(1);
     await expectResponsive(page);
+    await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().pending), { timeout: 60_000 }).toBe(0);
+    // The whole mesh: floor and ceiling of 80,004 loop vertices and 20,000 holes (n + 2h - 2 triangles each), two per wall.
+    expect(await page.evaluate(() => window.wrightwood.view3d().triangles)).toBe(2 * (80_004 + 2 * 20_000 - 2) + 2 * 80_004);
+    // With the mesh shown, orbiting the view and then the plan view's keys still answer.
+    const box = (await page.locator("#view3d-canvas").boundingBox())!;
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    for (let i = 1; i <= 4; i++) await page.mouse.move(box.x + box.width / 2 + 20 * i, box.y + box.height / 2);
+    await page.mouse.up();
+    await expectResponsive(page);
     await expectResponsive(page);
   });
 
