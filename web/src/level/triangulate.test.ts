@@ -272,6 +272,24 @@ describe("triangulatePolygon", () => {
     expect(triangulatePolygon(flat.coords, flat.holeStarts)).toBeUndefined();
   });
 
+  it("on random loops that may cross themselves, either refuses or gives an exact cover, and never throws", () => {
+    let refused = 0;
+    for (let seed = 1; seed <= 400; seed++) {
+      const next = random(seed);
+      const loop = (count: number, size: number, ox: number, oy: number) =>
+        Array.from({ length: count }, () => [ox + Math.floor(next() * size), oy + Math.floor(next() * size)] as [number, number]);
+      const loops = [loop(3 + Math.floor(next() * 10), 100, 0, 0)];
+      for (let k = Math.floor(next() * 3); k > 0; k--) loops.push(loop(3 + Math.floor(next() * 5), 40, 30, 30));
+      const flat = flatten(loops);
+      const triangles = triangulatePolygon(flat.coords, flat.holeStarts);
+      if (triangles) expectExactCover(flat, triangles);
+      else refused++;
+    }
+    // Most such loops cross themselves; some do not, and those are covered.
+    expect(refused).toBeGreaterThan(0);
+    expect(refused).toBeLessThan(400);
+  });
+
   it("covers every polygon of freedoom2 MAP12", async () => {
     const { importMap } = await import("../import/index");
     const doc = importMap(new Uint8Array(readFileSync("/usr/share/games/doom/freedoom2.wad")), "MAP12").document;

@@ -217,7 +217,7 @@ function sweep(
         break;
       case SPLIT: {
         const left = status.leftOf(v, wedge(v));
-        if (left < 0) return undefined;
+        if (left < 0 || helper[left] < 0) return undefined;
         connect(v, helper[left]);
         helper[left] = v;
         status.insert(v, v);
@@ -461,7 +461,7 @@ function triangulatePieces(
     face.length = 0;
     let h = h0;
     do {
-      if (used[h]) return undefined;
+      if (!(h >= 0 && h < halfEdges) || used[h]) return undefined;
       used[h] = 1;
       face.push(nodeVertex[from[h]]);
       h = nextHalfEdge(h);
