@@ -34,6 +34,23 @@ function down(x: number, y: number): THREE.Raycaster {
 }
 
 describe("3D level scene", () => {
+  it("leaves out the ceilings below the eye and the floors above it, and draws both between", () => {
+    const scene = new LevelScene();
+    scene.update(twoRooms());
+    const room0 = scene.group.children.find((o) => o.userData.sector === 0) as THREE.Mesh;
+    const indices = room0.geometry.index!.count;
+    const drawn = () => Math.min(room0.geometry.drawRange.count, indices - room0.geometry.drawRange.start);
+    // Room 0: floor 0 and ceiling 128, two triangles each.
+    scene.cullFlats(64);
+    expect(drawn()).toBe(indices);
+    scene.cullFlats(500);
+    expect(drawn()).toBe(indices - 6);
+    expect(scene.pick(down(64, 64))?.surface.kind).toBe("floor");
+    scene.cullFlats(-500);
+    expect(drawn()).toBe(indices - 6);
+    expect(room0.geometry.drawRange.start).toBe(6);
+  });
+
   it("picks the floor of the sector under a ray, at its height", () => {
     const scene = new LevelScene();
     scene.update(twoRooms());

@@ -57,9 +57,27 @@ export class LevelScene {
     const mesh = this.meshes.all[s];
     const object = mesh.outline ? new THREE.LineSegments(outlineGeometry(mesh.outline), this.outlineMaterial) : new THREE.Mesh(toGeometry(mesh), this.material);
     object.userData.sector = s;
+    if (!mesh.outline) object.userData.flats = flatsOf(mesh);
     object.matrixAutoUpdate = false;
     this.objects[s] = object;
     this.group.add(object);
+  }
+
+  /**
+   * Leaves out of the next frame the ceilings below `eyeHeight` and the floors
+   * above it: a flat faces one way, so from the other side it is all back
+   * faces (culled anyway, but only after every vertex is transformed: on a
+   * CPU-drawn frame of a 20,000-hole sector that is a quarter of the frame).
+   * A sector mesh is floor, walls, ceiling, so what is drawn is one range.
+   */
+  cullFlats(eyeHeight: number): void {
+    for (const object of this.objects) {
+      const flats = object?.userData.flats as Flats | undefined;
+      if (!flats) continue;
+      const first = flats.floorHeight > eyeHeight ? flats.floorEnd : 0;
+      const end = flats.ceilingHeight < eyeHeight ? flats.ceilingStart : flats.triangles;
+      object.geometry.setDrawRange(3 * first, 3 * Math.max(0, end - first));
+    }
   }
 
   /** The first surface hit by a ray (world coordinates), or undefined. */
@@ -89,6 +107,31 @@ export class LevelScene {
     this.group.remove(object);
     object.geometry.dispose();
   }
+}
+
+/** Where a sector mesh's floor ends and its ceiling starts (triangles), and their heights. */
+interface Flats {
+  triangles: number;
+  floorEnd: number;
+  floorHeight: number;
+  ceilingStart: number;
+  ceilingHeight: number;
+}
+
+/** A mesh's Flats (a sector mesh runs floor, walls, ceiling; a flat it has not is never left out). */
+function flatsOf(mesh: SectorMesh): Flats {
+  const triangles = mesh.indices.length / 3;
+  const height = (range: SurfaceRange) => mesh.positions[3 * mesh.indices[3 * range.firstTriangle] + 1];
+  const floor = mesh.surfaces[0]?.kind === "floor" ? mesh.surfaces[0] : undefined;
+  const last = mesh.surfaces[mesh.surfaces.length - 1];
+  const ceiling = last?.kind === "ceiling" ? last : undefined;
+  return {
+    triangles,
+    floorEnd: floor ? floor.triangleCount : 0,
+    floorHeight: floor ? height(floor) : Infinity,
+    ceilingStart: ceiling ? ceiling.firstTriangle : triangles,
+    ceilingHeight: ceiling ? height(ceiling) : -Infinity,
+  };
 }
 
 function outlineGeometry(segments: Float32Array): THREE.BufferGeometry {

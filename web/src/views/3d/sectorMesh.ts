@@ -116,17 +116,12 @@ function lit(rgb: readonly number[], light: number, shade = 1): number[] {
   return [rgb[0] * k, rgb[1] * k, rgb[2] * k];
 }
 
-/**
- * Floor and ceiling of one polygon, from one triangulation in the map plane; a
- * triangle counter-clockwise in the map (y up) faces up once map y becomes -z,
- * so floors keep map-CCW triangles and ceilings reverse them.
- */
-function addFlats(out: MeshBuilder, doc: LevelDocument, sectorIndex: number): void {
-  const sector = doc.sectors[sectorIndex];
-  const floorColor = lit(materialColor(sector.floorMaterial), sector.light);
-  const ceilingColor = lit(materialColor(sector.ceilingMaterial), sector.light, 0.85);
-  const polygons: { flat: Float64Array; triangles: ArrayLike<number> }[] = [];
-  for (const polygon of sector.polygons) {
+/** One sector's polygons triangulated in the map plane: x, y pairs and three indices per map-CCW triangle. */
+type FlatTriangles = { flat: Float64Array; triangles: ArrayLike<number> }[];
+
+function triangulateSector(doc: LevelDocument, sectorIndex: number): FlatTriangles {
+  const polygons: FlatTriangles = [];
+  for (const polygon of doc.sectors[sectorIndex].polygons) {
     let count = polygon.outer.length;
     for (const hole of polygon.holes) count += hole.length;
     const flat = new Float64Array(2 * count);
@@ -141,23 +136,32 @@ function addFlats(out: MeshBuilder, doc: LevelDocument, sectorIndex: number): vo
     }
     polygons.push({ flat, triangles: triangulateFlat(flat, holeStarts) });
   }
-  for (const kind of ["floor", "ceiling"] as const) {
-    const firstTriangle = out.triangleCount;
-    for (const { flat, triangles } of polygons) {
-      const height = kind === "floor" ? sector.floor : sector.ceiling;
-      const base = out.vertexCount;
-      for (let i = 0; i < flat.length; i += 2) out.vertex(flat[i], height, flat[i + 1], kind === "floor" ? floorColor : ceilingColor);
-      for (let t = 0; t < triangles.length; t += 3) {
-        const i = triangles[t];
-        let [j, k] = [triangles[t + 1], triangles[t + 2]];
-        const area2 = (flat[2 * j] - flat[2 * i]) * (flat[2 * k + 1] - flat[2 * i + 1]) - (flat[2 * k] - flat[2 * i]) * (flat[2 * j + 1] - flat[2 * i + 1]);
-        const counterClockwise = area2 > 0;
-        if (counterClockwise !== (kind === "floor")) [j, k] = [k, j];
-        out.indices.push(base + i, base + j, base + k);
-      }
+  return polygons;
+}
+
+/**
+ * The floor or the ceiling of a sector, from its triangulation in the map
+ * plane; a triangle counter-clockwise in the map (y up) faces up once map y
+ * becomes -z, so floors keep map-CCW triangles and ceilings reverse them.
+ */
+function addFlat(out: MeshBuilder, doc: LevelDocument, sectorIndex: number, polygons: FlatTriangles, kind: "floor" | "ceiling"): void {
+  const sector = doc.sectors[sectorIndex];
+  const color = kind === "floor" ? lit(materialColor(sector.floorMaterial), sector.light) : lit(materialColor(sector.ceilingMaterial), sector.light, 0.85);
+  const height = kind === "floor" ? sector.floor : sector.ceiling;
+  const firstTriangle = out.triangleCount;
+  for (const { flat, triangles } of polygons) {
+    const base = out.vertexCount;
+    for (let i = 0; i < flat.length; i += 2) out.vertex(flat[i], height, flat[i + 1], color);
+    for (let t = 0; t < triangles.length; t += 3) {
+      const i = triangles[t];
+      let [j, k] = [triangles[t + 1], triangles[t + 2]];
+      const area2 = (flat[2 * j] - flat[2 * i]) * (flat[2 * k + 1] - flat[2 * i + 1]) - (flat[2 * k] - flat[2 * i]) * (flat[2 * j + 1] - flat[2 * i + 1]);
+      const counterClockwise = area2 > 0;
+      if (counterClockwise !== (kind === "floor")) [j, k] = [k, j];
+      out.indices.push(base + i, base + j, base + k);
     }
-    out.surface(kind, firstTriangle);
   }
+  out.surface(kind, firstTriangle);
 }
 
 /**
@@ -275,7 +279,10 @@ export function sectorEdgeOffsets(doc: LevelDocument): Uint32Array {
 /** Builds the mesh of one sector. */
 export function buildSectorMesh(doc: LevelDocument, sector: number, neighbors: ArrayLike<number>, offsets: Uint32Array): SectorMesh {
   const out = new MeshBuilder();
-  addFlats(out, doc, sector);
+  // Floor first and ceiling last, so a view can leave out either by drawing one index range (LevelScene.cullFlats).
+  const polygons = triangulateSector(doc, sector);
+  addFlat(out, doc, sector, polygons, "floor");
   addWalls(out, doc, sector, neighbors, offsets[sector]);
+  addFlat(out, doc, sector, polygons, "ceiling");
   return out.finish(sector);
 }

@@ -210,6 +210,7 @@ export class View3D {
     if (!this.dirty) return;
     this.dirty = false;
     this.updateCamera();
+    this.level.cullFlats(this.camera.position.y);
     this.renderer.render(this.scene, this.camera);
     this.lastDrawCalls = this.renderer.info.render.calls;
   }
