@@ -48,6 +48,8 @@ export class View3D {
   private readonly camera = new THREE.PerspectiveCamera(70, 1, 1, 65536);
   private readonly target = new THREE.Vector3();
   private distance = 1024;
+  /** The orbit camera's farthest distance (see setFarthest). */
+  private farthest = 60000;
   private azimuth = -Math.PI / 2;
   private elevation = 0.9;
   private mode: CameraMode = "orbit";
@@ -112,7 +114,19 @@ export class View3D {
     if (doc.sectors.length) floor = doc.sectors[0].floor;
     this.target.set((minX + maxX) / 2, floor, -(minY + maxY) / 2);
     this.distance = Math.max(256, Math.hypot(maxX - minX, maxY - minY) * 0.8);
+    this.setFarthest(this.distance);
     this.invalidate();
+  }
+
+  /**
+   * Sets the orbit camera's farthest distance, and the far plane beyond it: a
+   * level can be 2^21 units across, and one framed from farther than the far
+   * plane would show nothing.
+   */
+  private setFarthest(distance: number): void {
+    this.farthest = Math.max(60000, distance);
+    this.camera.far = Math.max(65536, 2.5 * this.farthest);
+    this.camera.updateProjectionMatrix();
   }
 
   setMode(mode: CameraMode): void {
@@ -279,7 +293,7 @@ export class View3D {
         event.preventDefault();
         if (this.mode === "fly") return this.fly.wheel(event.deltaY);
         if (this.mode !== "orbit") return;
-        this.distance = Math.max(32, Math.min(60000, this.distance * Math.exp(event.deltaY * 0.0015)));
+        this.distance = Math.max(32, Math.min(this.farthest, this.distance * Math.exp(event.deltaY * 0.0015)));
         this.invalidate();
       },
       { passive: false },
