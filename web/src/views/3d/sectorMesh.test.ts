@@ -1,6 +1,7 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
 import type { LevelDocument } from "../../level/types";
+import { manyHolesLevel } from "../../../../tests/e2e/hostileLevels";
 import { LevelMeshes } from "./levelMeshes";
 import { materialColor, type SectorMesh, type SurfaceKind } from "./sectorMesh";
 
@@ -125,6 +126,21 @@ describe("sector meshes", () => {
     expect(level.all[0]).not.toBe(before); // room 0's lower wall depends on room 1's floor
     const lower = triangles(level.all[0]).filter((t) => t.kind === "lower");
     expect(sum(lower.map((t) => t.area))).toBeCloseTo(128 * 128, 6); // clamped to room 0's ceiling
+  });
+
+  it("builds a sector with many holes (the sweep triangulation) with its whole floor facing up and its ceiling down", () => {
+    // 400 pillars of 8 × 8 in a 672 × 672 room, more than SWEEP_TRIANGULATION_HOLES.
+    const level = new LevelMeshes();
+    level.update(manyHolesLevel(400));
+    const all = triangles(level.all[0]);
+    const floor = all.filter((t) => t.kind === "floor"),
+      ceiling = all.filter((t) => t.kind === "ceiling");
+    expect(sum(floor.map((t) => t.area))).toBeCloseTo(672 * 672 - 400 * 64, 6);
+    expect(sum(ceiling.map((t) => t.area))).toBeCloseTo(672 * 672 - 400 * 64, 6);
+    // n loop vertices and h holes: n + 2h - 2 triangles.
+    expect(floor.length).toBe(4 + 1600 + 800 - 2);
+    expect(floor.every((t) => t.normal[1] > 0.999)).toBe(true);
+    expect(ceiling.every((t) => t.normal[1] < -0.999)).toBe(true);
   });
 
   it("builds every sector of freedoom2 MAP12, floors covering each sector's area", async () => {
