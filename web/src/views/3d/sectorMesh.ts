@@ -2,12 +2,13 @@
 // they are built and tested anywhere and handed to the GPU by scene.ts.
 //
 // World axes: map x → x, map height → y (up), map y → -z. Floors and ceilings are
-// the sector's polygons triangulated with earcut; walls are the solid edges from
+// the sector's polygons triangulated by triangulate.ts; walls are the solid edges from
 // floor to ceiling, and the lower and upper parts of portals where the neighbour's
 // floor is higher or its ceiling lower. Each sector builds the faces that look
 // into it, so the two sides of a portal come from the two sectors.
 
 import earcut from "earcut";
+import { triangulatePolygon } from "../../level/triangulate";
 import type { LevelDocument, Material } from "../../level/types";
 
 export type SurfaceKind = "floor" | "ceiling" | "wall" | "lower" | "upper";
@@ -115,17 +116,12 @@ function lit(rgb: readonly number[], light: number, shade = 1): number[] {
   return [rgb[0] * k, rgb[1] * k, rgb[2] * k];
 }
 
-/**
- * Floor and ceiling of one polygon, from one triangulation in the map plane; a
- * triangle counter-clockwise in the map (y up) faces up once map y becomes -z,
- * so floors keep map-CCW triangles and ceilings reverse them.
- */
-function addFlats(out: MeshBuilder, doc: LevelDocument, sectorIndex: number): void {
-  const sector = doc.sectors[sectorIndex];
-  const floorColor = lit(materialColor(sector.floorMaterial), sector.light);
-  const ceilingColor = lit(materialColor(sector.ceilingMaterial), sector.light, 0.85);
-  const polygons: { flat: Float64Array; triangles: ArrayLike<number> }[] = [];
-  for (const polygon of sector.polygons) {
+/** One sector's polygons triangulated in the map plane: x, y pairs and three indices per map-CCW triangle. */
+type FlatTriangles = { flat: Float64Array; triangles: ArrayLike<number> }[];
+
+function triangulateSector(doc: LevelDocument, sectorIndex: number): FlatTriangles {
+  const polygons: FlatTriangles = [];
+  for (const polygon of doc.sectors[sectorIndex].polygons) {
     let count = polygon.outer.length;
     for (const hole of polygon.holes) count += hole.length;
     const flat = new Float64Array(2 * count);
@@ -138,25 +134,51 @@ function addFlats(out: MeshBuilder, doc: LevelDocument, sectorIndex: number): vo
         flat[o++] = doc.vertices[v].y;
       }
     }
-    polygons.push({ flat, triangles: earcut(flat as unknown as number[], holeStarts, 2) });
+    polygons.push({ flat, triangles: triangulateFlat(flat, holeStarts) });
   }
-  for (const kind of ["floor", "ceiling"] as const) {
-    const firstTriangle = out.triangleCount;
-    for (const { flat, triangles } of polygons) {
-      const height = kind === "floor" ? sector.floor : sector.ceiling;
-      const base = out.vertexCount;
-      for (let i = 0; i < flat.length; i += 2) out.vertex(flat[i], height, flat[i + 1], kind === "floor" ? floorColor : ceilingColor);
-      for (let t = 0; t < triangles.length; t += 3) {
-        const i = triangles[t];
-        let [j, k] = [triangles[t + 1], triangles[t + 2]];
-        const area2 = (flat[2 * j] - flat[2 * i]) * (flat[2 * k + 1] - flat[2 * i + 1]) - (flat[2 * k] - flat[2 * i]) * (flat[2 * j + 1] - flat[2 * i + 1]);
-        const counterClockwise = area2 > 0;
-        if (counterClockwise !== (kind === "floor")) [j, k] = [k, j];
-        out.indices.push(base + i, base + j, base + k);
-      }
+  return polygons;
+}
+
+/**
+ * The floor or the ceiling of a sector, from its triangulation in the map
+ * plane; a triangle counter-clockwise in the map (y up) faces up once map y
+ * becomes -z, so floors keep map-CCW triangles and ceilings reverse them.
+ */
+function addFlat(out: MeshBuilder, doc: LevelDocument, sectorIndex: number, polygons: FlatTriangles, kind: "floor" | "ceiling"): void {
+  const sector = doc.sectors[sectorIndex];
+  const color = kind === "floor" ? lit(materialColor(sector.floorMaterial), sector.light) : lit(materialColor(sector.ceilingMaterial), sector.light, 0.85);
+  const height = kind === "floor" ? sector.floor : sector.ceiling;
+  const firstTriangle = out.triangleCount;
+  for (const { flat, triangles } of polygons) {
+    const base = out.vertexCount;
+    for (let i = 0; i < flat.length; i += 2) out.vertex(flat[i], height, flat[i + 1], color);
+    for (let t = 0; t < triangles.length; t += 3) {
+      const i = triangles[t];
+      let [j, k] = [triangles[t + 1], triangles[t + 2]];
+      const area2 = (flat[2 * j] - flat[2 * i]) * (flat[2 * k + 1] - flat[2 * i + 1]) - (flat[2 * k] - flat[2 * i]) * (flat[2 * j + 1] - flat[2 * i + 1]);
+      const counterClockwise = area2 > 0;
+      if (counterClockwise !== (kind === "floor")) [j, k] = [k, j];
+      out.indices.push(base + i, base + j, base + k);
     }
-    out.surface(kind, firstTriangle);
   }
+  out.surface(kind, firstTriangle);
+}
+
+/**
+ * Polygons with more holes than this are triangulated by triangulate.ts's
+ * sweep, O(n log n); fewer, by earcut, which is faster on small polygons (on
+ * freedoom2 MAP12's 2,008 polygons, about 4x) but bridges holes in O(holes × n).
+ */
+export const SWEEP_TRIANGULATION_HOLES = 32;
+
+/**
+ * Triangles of one polygon (x, y pairs, outer loop then holes). Earcut also
+ * takes what the sweep refuses (loops that are not a valid polygon with
+ * holes), so a level with problems is still shown.
+ */
+export function triangulateFlat(flat: Float64Array, holeStarts: number[]): ArrayLike<number> {
+  const swept = holeStarts.length > SWEEP_TRIANGULATION_HOLES ? triangulatePolygon(flat, holeStarts) : undefined;
+  return swept ?? earcut(flat as unknown as number[], holeStarts, 2);
 }
 
 /** A vertical quad along a → b between two heights, facing the left of a → b (into the sector). */
@@ -257,7 +279,10 @@ export function sectorEdgeOffsets(doc: LevelDocument): Uint32Array {
 /** Builds the mesh of one sector. */
 export function buildSectorMesh(doc: LevelDocument, sector: number, neighbors: ArrayLike<number>, offsets: Uint32Array): SectorMesh {
   const out = new MeshBuilder();
-  addFlats(out, doc, sector);
+  // Floor first and ceiling last, so a view can leave out either by drawing one index range (LevelScene.cullFlats).
+  const polygons = triangulateSector(doc, sector);
+  addFlat(out, doc, sector, polygons, "floor");
   addWalls(out, doc, sector, neighbors, offsets[sector]);
+  addFlat(out, doc, sector, polygons, "ceiling");
   return out.finish(sector);
 }

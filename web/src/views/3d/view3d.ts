@@ -24,6 +24,21 @@ export interface WalkView {
   pitch: number;
 }
 
+/**
+ * Whether WebGL is drawn on the CPU (SwiftShader, llvmpipe: a browser without a
+ * GPU). There multisampling is not worth it: it made each frame of a
+ * 400,000-triangle sector about 4 times as long, and the page's thread waits
+ * for the frame.
+ */
+function softwareRenderer(): boolean {
+  const gl = document.createElement("canvas").getContext("webgl2");
+  if (!gl) return false;
+  const info = gl.getExtension("WEBGL_debug_renderer_info");
+  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  gl.getExtension("WEBGL_lose_context")?.loseContext();
+  return /swiftshader|llvmpipe|softpipe|software/i.test(name);
+}
+
 export class View3D {
   readonly scene = new THREE.Scene();
   private readonly meshWorker = new MeshWorkerClient();
@@ -33,6 +48,8 @@ export class View3D {
   private readonly camera = new THREE.PerspectiveCamera(70, 1, 1, 65536);
   private readonly target = new THREE.Vector3();
   private distance = 1024;
+  /** The orbit camera's farthest distance (see setFarthest). */
+  private farthest = 60000;
   private azimuth = -Math.PI / 2;
   private elevation = 0.9;
   private mode: CameraMode = "orbit";
@@ -50,7 +67,7 @@ export class View3D {
   lastDrawCalls = 0;
 
   constructor(private readonly canvas: HTMLCanvasElement) {
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, powerPreference: "high-performance" });
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !softwareRenderer(), powerPreference: "high-performance" });
     this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
     this.scene.background = new THREE.Color(0x0f1115);
     this.scene.add(this.level.group);
@@ -97,7 +114,19 @@ export class View3D {
     if (doc.sectors.length) floor = doc.sectors[0].floor;
     this.target.set((minX + maxX) / 2, floor, -(minY + maxY) / 2);
     this.distance = Math.max(256, Math.hypot(maxX - minX, maxY - minY) * 0.8);
+    this.setFarthest(this.distance);
     this.invalidate();
+  }
+
+  /**
+   * Sets the orbit camera's farthest distance, and the far plane beyond it: a
+   * level can be 2^21 units across, and one framed from farther than the far
+   * plane would show nothing.
+   */
+  private setFarthest(distance: number): void {
+    this.farthest = Math.max(60000, distance);
+    this.camera.far = Math.max(65536, 2.5 * this.farthest);
+    this.camera.updateProjectionMatrix();
   }
 
   setMode(mode: CameraMode): void {
@@ -195,6 +224,7 @@ export class View3D {
     if (!this.dirty) return;
     this.dirty = false;
     this.updateCamera();
+    this.level.cullFlats(this.camera.position.y);
     this.renderer.render(this.scene, this.camera);
     this.lastDrawCalls = this.renderer.info.render.calls;
   }
@@ -263,7 +293,7 @@ export class View3D {
         event.preventDefault();
         if (this.mode === "fly") return this.fly.wheel(event.deltaY);
         if (this.mode !== "orbit") return;
-        this.distance = Math.max(32, Math.min(60000, this.distance * Math.exp(event.deltaY * 0.0015)));
+        this.distance = Math.max(32, Math.min(this.farthest, this.distance * Math.exp(event.deltaY * 0.0015)));
         this.invalidate();
       },
       { passive: false },
