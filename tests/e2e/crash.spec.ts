@@ -1,8 +1,8 @@
 // Crash capture: a trap in the core shows a report; the document is kept and
-// hover works again after the worker restarts.
+// hover (and a running preview) work again after the engine worker restarts.
 
 import { expect, test } from "@playwright/test";
-import { getDocument, hoverAndCheck, interiorPoint, openApp, waitReady } from "./helpers";
+import { getDocument, hoverAndCheck, interiorPoint, openApp, twoRooms, waitReady } from "./helpers";
 
 test("a core crash shows a report that can be copied, and the editor keeps working", async ({ page, context }) => {
   await context.grantPermissions(["clipboard-read", "clipboard-write"]);
@@ -68,4 +68,41 @@ test("the crash report of a private link holds neither its key nor its # part, a
   await expect(dialog.locator(".copy-status")).toHaveText("Copied to the clipboard.");
   const clipboard = await page.evaluate(() => navigator.clipboard.readText());
   expect(clipboard).not.toContain(key);
+});
+
+test("a core crash while the units preview plays: the engine restarts and the preview resumes from its last snapshot", async ({ page }) => {
+  await openApp(page);
+  const goal = { x: 460, y: 200 };
+  await page.evaluate(
+    (d) => window.wrightwood.loadDocument(d),
+    twoRooms([{ x: 64, y: 64, angle: 0, type: "unit", unit: { maxSpeed: 40 }, order: { kind: "move", to: goal } }]),
+  );
+  await expect.poll(() => page.evaluate(() => window.wrightwood.ready())).toBe(true);
+  const preview = () => page.evaluate(() => window.wrightwood.preview());
+  await page.locator("#preview-start").click();
+  await expect.poll(async () => (await preview())?.units.length).toBe(1);
+  await page.locator("#preview-play").click();
+  // Past two seconds of play: the engine has sent a snapshot after tick 0.
+  await expect.poll(async () => (await preview())?.tick ?? 0, { timeout: 20_000 }).toBeGreaterThan(150);
+  const before = (await preview())!;
+
+  await page.evaluate(() => window.wrightwood.coreCrashTest());
+  await expect(page.locator("#crash-dialog")).toBeVisible();
+  expect(await page.evaluate(() => window.wrightwood.crashCount())).toBe(1);
+  await page.locator("#crash-dialog").getByRole("button", { name: "Close" }).click();
+
+  // Resumed, paused, at a tick after 0 and not after the crash; the unit where it was then (west of where it got).
+  await expect.poll(async () => (await preview())?.tick ?? 0).toBeGreaterThan(0);
+  const resumed = (await preview())!;
+  expect(resumed.playing).toBe(false);
+  expect(resumed.tick).toBeLessThanOrEqual(before.tick);
+  expect(resumed.units).toHaveLength(1);
+  expect(resumed.units[0].x).toBeGreaterThan(64);
+  expect(resumed.units[0].x).toBeLessThanOrEqual(before.units[0].x + 1);
+
+  // Playing on from there, the unit arrives.
+  await page.locator("#preview-play").click();
+  await expect.poll(async () => (await preview())?.units[0].state, { timeout: 30_000 }).toBe("ReachedGoal");
+  const end = (await preview())!;
+  expect(Math.hypot(end.units[0].x - goal.x, end.units[0].y - goal.y)).toBeLessThanOrEqual(8);
 });

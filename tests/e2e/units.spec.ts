@@ -170,7 +170,8 @@ test("a geometry edit while the preview plays applies at once: a raised floor st
   const floor = page.locator('[data-prop="sector-floor"]');
   await floor.fill("100");
   await floor.press("Enter");
-  await expect.poll(async () => (await preview(page))?.lastEdit?.geometry).toBe(true);
+  // The edit reaches the engine's level (a patch), which the running preview runs on.
+  await expect.poll(() => page.evaluate(() => window.wrightwood.coreIdle())).toBe(true);
   await expect.poll(async () => (await preview(page))?.units[0].state, { timeout: 20_000 }).toBe("PathFailed");
   const stuck = (await preview(page))!;
   expect(stuck.tick).toBeGreaterThan(before); // no restart

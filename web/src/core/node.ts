@@ -1,4 +1,4 @@
-// Loads the wasm core in Node (CLI, tests, bench). Browsers use worker.ts instead.
+// Loads the wasm core in Node (CLI, tests, bench). Browsers use engine/worker.ts instead.
 import { existsSync, readFileSync } from "node:fs";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";

@@ -1,12 +1,12 @@
 // The editor's live preview of a level's units, without a clock or a DOM: the
-// simulation worker (previewWorker.ts) drives it at 60 Hz, tests drive it
+// engine (web/src/engine/engine.ts) drives it at 60 Hz, tests drive it
 // directly. It keeps a ring of snapshots to scrub back through recent history
 // (restore the nearest snapshot, re-step to the exact tick: the core is
 // deterministic), a log of the orders given in preview (replayed when scrubbing
 // forward), and applies document edits to the running simulation without a
 // restart (docs/units.md, "Preview").
 
-import type { Core } from "../core/core";
+import type { Core, CoreLevel } from "../core/core";
 import { packLevel } from "../level/pack";
 import type { GroupId, LevelDocument, OrderPoint, Thing, UnitGroup, UnitOrder } from "../level/types";
 import { groupKey, Simulation, SimulationError, STATE_STRIDE, StateField, type UnitInfo } from "./simulation";
@@ -102,18 +102,30 @@ export class PreviewSession {
   /** The furthest tick reached since the history began (scrubbing goes up to it). */
   private headTick = 0;
 
+  /**
+   * Without `level` the session packs and loads the document's level itself
+   * (Node, tests) and applyDocument compares packed bytes to see geometry edits;
+   * with `level` (the engine worker's, kept in sync by patches) it runs on that
+   * level, and the owner calls levelChanged after each load or patch.
+   */
   constructor(
     private readonly core: Core,
     document: LevelDocument,
+    private sharedLevel?: CoreLevel,
   ) {
     this.document = document;
-    this.levelBytes = packLevel(document);
-    this.simulation = Simulation.create(core, document);
+    this.levelBytes = sharedLevel ? new Uint8Array(0) : packLevel(document);
+    this.simulation = Simulation.create(core, document, { level: sharedLevel });
     this.orders = this.documentOrders(document);
   }
 
   get tick(): number {
     return this.simulation.tick;
+  }
+
+  /** The document the preview runs (its geometry is stale when the level is shared: see the constructor). */
+  get currentDocument(): LevelDocument {
+    return this.document;
   }
 
   /** The furthest tick recorded; scrub targets are between `oldestTick` and this. */
@@ -135,7 +147,7 @@ export class PreviewSession {
 
   /** Back to the document's initial state at tick 0; preview orders and history are dropped. */
   reset(): void {
-    const next = Simulation.create(this.core, this.document);
+    const next = Simulation.create(this.core, this.document, { level: this.sharedLevel });
     this.simulation.destroy();
     this.simulation = next;
     this.orders = this.documentOrders(this.document);
@@ -220,7 +232,7 @@ export class PreviewSession {
   applyDocument(next: LevelDocument): LiveEditReport {
     const report: LiveEditReport = { geometry: false, updated: 0, added: 0, removed: 0, reordered: 0, groups: 0, regrouped: 0, restarted: false, errors: [] };
     const previous = this.document;
-    const bytes = packLevel(next);
+    const bytes = this.sharedLevel ? this.levelBytes : packLevel(next);
     if (!sameBytes(bytes, this.levelBytes)) {
       try {
         this.simulation.setLevel(next);
@@ -266,13 +278,50 @@ export class PreviewSession {
     try {
       this.document = next;
       this.reset();
-      this.levelBytes = packLevel(next);
+      if (!this.sharedLevel) this.levelBytes = packLevel(next);
       report.restarted = true;
     } catch (error) {
       report.errors.push(`the edited level cannot run (${(error as Error).message}); the preview runs the last level that could`);
       this.document = previous;
       this.reset();
     }
+  }
+
+  /**
+   * The shared level was loaded again or patched in place: the units keep their
+   * state and run on it (affected ones repath); the history starts again (older
+   * snapshots hold the old level). Throws SimulationError when the core refuses.
+   */
+  levelChanged(level: CoreLevel): void {
+    this.simulation.useLevel(level);
+    this.sharedLevel = level;
+    this.clearHistory();
+  }
+
+  /** The whole simulation state now (the world's snapshot bytes). */
+  snapshot(): Uint8Array {
+    return this.simulation.snapshot();
+  }
+
+  /**
+   * Continues from a snapshot of this document's simulation (after a crash the
+   * engine restarts and the page sends its last snapshot): the history starts
+   * there. Throws, leaving tick 0, when the bytes do not fit these units.
+   */
+  resume(bytes: Uint8Array): void {
+    const before = this.simulation.snapshot();
+    this.simulation.restore(bytes);
+    // A snapshot holds its own units: they must be this document's, slot for slot.
+    const handles = new Set(this.simulation.handles());
+    let fits = this.simulation.counters().units === handles.size;
+    const raw = fits ? this.simulation.states() : new Float64Array(0);
+    for (let r = 0; fits && r < handles.size; r++) fits = handles.has(raw[r * STATE_STRIDE + StateField.Handle]);
+    if (!fits) {
+      this.simulation.restore(before);
+      throw new SimulationError("the snapshot holds other units than the document");
+    }
+    this.headTick = this.tick;
+    this.clearHistory();
   }
 
   /** Unit states in document order, STATE_STRIDE numbers each (see StateField). */

@@ -41,6 +41,12 @@ export interface SimulationOptions {
    * seeds can give different runs; the same seed always gives the same run.
    */
   seed?: number;
+  /**
+   * Runs on this loaded level instead of loading the document's own (the engine
+   * worker's level, kept in sync by in-place patches). The simulation does not
+   * own it: destroy() leaves it, and the owner calls useLevel after a patch.
+   */
+  level?: CoreLevel;
 }
 
 /** The core's counters after the last step (wwWorldCounters). */
@@ -63,6 +69,8 @@ export class Simulation {
   private constructor(
     private readonly core: Core,
     private level: CoreLevel,
+    /** Whether destroy() frees the level (false for a level given in SimulationOptions.level). */
+    private ownsLevel: boolean,
     private readonly world: CoreWorld,
     /** Unit handles in document order (creation order until a live edit adds or removes units). */
     private readonly units: number[],
@@ -77,10 +85,11 @@ export class Simulation {
    * is given (unit orders first, then group orders, which replace them).
    */
   static create(core: Core, document: LevelDocument, options: SimulationOptions = {}): Simulation {
-    const level = core.loadLevel(packLevel(document));
+    const ownsLevel = !options.level;
+    const level = options.level ?? core.loadLevel(packLevel(document));
     const world = CoreWorld.create(core, level);
     if (!world) {
-      level.destroy();
+      if (ownsLevel) level.destroy();
       throw new SimulationError("the core could not create a world (more than 16 simulations alive at once?)");
     }
     let simulation: Simulation | undefined;
@@ -97,7 +106,7 @@ export class Simulation {
         units.push(createUnit(world, thing, index, groups));
         unitThings.push(index);
       });
-      simulation = new Simulation(core, level, world, units, unitThings, seed);
+      simulation = new Simulation(core, level, ownsLevel, world, units, unitThings, seed);
       simulation.groupHandles = groups;
       units.forEach((unit, i) => {
         const order = document.things[unitThings[i]].order;
@@ -116,7 +125,7 @@ export class Simulation {
       if (simulation) simulation.destroy();
       else {
         world.destroy();
-        level.destroy();
+        if (ownsLevel) level.destroy();
       }
       throw error;
     }
@@ -194,8 +203,22 @@ export class Simulation {
       next.destroy();
       throw new SimulationError("the core refused the edited level for the running simulation");
     }
-    this.level.destroy();
+    if (this.ownsLevel) this.level.destroy();
     this.level = next;
+    this.ownsLevel = true;
+  }
+
+  /**
+   * Runs on `level` from now on (not owned), or on the same level after it was
+   * patched in place (wwWorld_SetLevel with the same level rebuilds the portal
+   * graph and repaths the moving units); throws SimulationError when refused.
+   */
+  useLevel(level: CoreLevel): void {
+    this.check();
+    if (!this.world.setLevel(level)) throw new SimulationError("the core refused the edited level for the running simulation");
+    if (this.ownsLevel && level !== this.level) this.level.destroy();
+    this.level = level;
+    this.ownsLevel = false;
   }
 
   /** Creates a unit for `thing` (at `document.things[thingIndex]`) as unit number `at`, with its order. */
@@ -310,7 +333,7 @@ export class Simulation {
     if (this.destroyed) return;
     this.destroyed = true;
     this.world.destroy();
-    this.level.destroy();
+    if (this.ownsLevel) this.level.destroy();
   }
 
   private order(unit: number, order: UnitOrder, path: string): void {

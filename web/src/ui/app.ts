@@ -1,14 +1,16 @@
-// The application shell: wires the core worker, the editor, the plan and 3D
+// The application shell: wires the engine worker, the editor, the plan and 3D
 // views, the side panels, file opening (samples, JSON, WAD import), autosave,
 // walk mode and crash capture together. The current level document lives in
 // the editor's store and only there; views render from it, and every change is
-// packed and sent to the core so hover and walking use the edited level.
+// sent to the engine (engine/levelSync.ts) so hover, walking and the units
+// preview use the edited level.
 
-import { CoreClient } from "../core/client";
 import type { WalkerState } from "../core/core";
-import type { CrashReport } from "../core/protocol";
+import { EngineClient } from "../engine/client";
+import { LevelSync } from "../engine/levelSync";
+import type { CrashReport } from "../engine/protocol";
 import { Editor, History, snapToGrid, type ChangeSummary, type Command, type EditMode, type HistoryJSON } from "../editor";
-import { createEmptyLevel, LevelPacker, patchBuffers } from "../level";
+import { createEmptyLevel } from "../level";
 import type { LevelDocument } from "../level/types";
 import { Autosave } from "./autosave";
 import type { Point } from "../views/plan/camera";
@@ -43,19 +45,13 @@ const WAD_MAGIC = ["IWAD", "PWAD"];
 const PICK_PIXELS = 8;
 const MODE_NAMES: EditMode[] = ["vertices", "edges", "sectors", "things", "draw"];
 
-/**
- * Grid density of the page's level in the core, from the first load on (so
- * edits patch the level the page opened): a quarter of the core's default
- * builds about twice as fast (MAP12 native: 4.7 ms instead of 9 ms) and still
- * answers tens of millions of point queries a second.
- */
-const EDIT_CELLS_PER_EDGE = 3;
-
 /** A check that takes longer than this shows the progress bar (quicker ones would only flicker it). */
 const CHECK_PROGRESS_DELAY_MS = 150;
 
 export class App {
-  private readonly client: CoreClient;
+  private readonly client: EngineClient;
+  /** Sends each edit to the engine's level (patch or whole load). */
+  private readonly sync: LevelSync;
   private readonly view: PlanView;
   private readonly panel: SidePanel;
   private readonly hover: HoverQuery;
@@ -83,21 +79,6 @@ export class App {
   private facts: LevelFacts | null = null;
   /** A pending idle render of the issue panel (see renderIssues). */
   private issuesIdle: number | undefined;
-  /** Edited documents waiting to be sent to the core: one update (patch or load) in flight at a time. */
-  private corePending: { doc: LevelDocument; at: number } | null = null;
-  private coreBusy = false;
-  /** Milliseconds from an edit to the core having it (for the benchmark). */
-  private readonly coreLatencies: number[] = [];
-  /** Milliseconds the worker spent updating its level for each edit (patch or load, for the benchmark). */
-  private readonly coreLoadTimes: number[] = [];
-  /** Milliseconds from an edit to the worker having applied it, by the worker's clock (for the benchmark). */
-  private readonly coreReachTimes: number[] = [];
-  /**
-   * Packs edits and says what changed since the last pack, which the worker's level
-   * then holds: a fresh packer (after a load, a crash or a refused update) makes the
-   * next update a whole blob.
-   */
-  private packer = new LevelPacker();
   private readonly core: CoreInfo = { buildId: "…" };
   private loadToken = 0;
   /** The load token whose level has been drawn at least once. */
@@ -106,8 +87,15 @@ export class App {
   private samples: SampleEntry[] = [];
 
   constructor() {
-    this.client = new CoreClient(() => new Worker(new URL("../core/worker.ts", import.meta.url), { type: "module" }));
+    this.client = new EngineClient(() => new Worker(new URL("../engine/worker.ts", import.meta.url), { type: "module" }));
     this.client.onCrash = (report) => this.crashed(report);
+    this.sync = new LevelSync(this.client);
+    this.sync.onUpdated = (result) => {
+      this.core.stats = result.stats;
+      this.core.memoryPeak = result.memoryPeak;
+      this.hover.reset();
+    };
+    this.sync.onRefused = (message) => this.banner.show(`The core refused the edited level: ${message}. Undo the last change (Ctrl+Z).`);
     this.view = new PlanView(byId<HTMLCanvasElement>("plan-canvas"));
     this.panel = new SidePanel(byId("info-panel"));
     const editable = () => this.editable();
@@ -163,7 +151,7 @@ export class App {
             invalid: this.store.previewProblems.length > 0,
           }
         : null;
-    this.units = new UnitPreview(byId("units-panel"), {
+    this.units = new UnitPreview(byId("units-panel"), this.client, {
       document: () => (this.hasLevel ? this.store.doc : null),
       selection: () => this.store.selection,
       selectThings: (things) => {
@@ -253,10 +241,10 @@ export class App {
       }),
       message: () => this.editor.message,
       autosaveIdle: () => this.autosave.idle(),
-      coreIdle: () => !this.coreBusy && !this.corePending,
-      coreLatencies: () => this.coreLatencies.splice(0),
-      coreLoadTimes: () => this.coreLoadTimes.splice(0),
-      coreReachTimes: () => this.coreReachTimes.splice(0),
+      coreIdle: () => this.sync.idle,
+      coreLatencies: () => this.sync.latencies.splice(0),
+      coreLoadTimes: () => this.sync.loadTimes.splice(0),
+      coreReachTimes: () => this.sync.reachTimes.splice(0),
       frameTimes: () => scriptClock.take(),
       loadDocument: async (doc) => {
         const loaded = await this.load(await this.checkLevel({ kind: "value", value: doc }, "the document"), "the document");
@@ -488,12 +476,8 @@ export class App {
     const token = ++this.loadToken;
     this.setStatus(`Loading ${label} into the core…`);
     let result;
-    // Edits sent while this loads must not patch the level that replaces theirs.
-    this.packer = new LevelPacker();
-    // The blob goes to the worker; a copy starts the packer, so the first edit patches it.
-    const loaded = new Uint8Array(blob.slice(0));
     try {
-      result = await this.client.request("loadLevel", { blob, cellsPerEdge: EDIT_CELLS_PER_EDGE }, [blob]);
+      result = await this.sync.load(document, blob, () => token === this.loadToken);
     } catch (error) {
       if (token !== this.loadToken) return false;
       this.loadToken++;
@@ -505,8 +489,6 @@ export class App {
     }
     if (token !== this.loadToken) return false;
     if (this.walk.active) this.stopWalk("");
-    this.corePending = null;
-    this.packer = LevelPacker.startingFrom(document, loaded);
     this.hasLevel = true;
     this.store.load(document, prepared.geometry);
     if (history) {
@@ -558,7 +540,7 @@ export class App {
   private changed(doc: LevelDocument, change: ChangeSummary): void {
     // A load fits the plan view itself and is already in the core; an edit keeps the camera.
     if (change.reason !== "Load") {
-      this.sendToCore(doc);
+      this.sync.send(doc);
       this.view.setDocument(doc, change);
     }
     this.pane3d.update(doc, change);
@@ -606,47 +588,6 @@ export class App {
   private scheduleAutosave(): void {
     if (!this.hasLevel || this.sharing.readOnly()) return;
     this.autosave.schedule(() => (this.hasLevel ? { document: this.store.doc, history: this.store.history.toJSON(), savedAt: Date.now() } : null));
-  }
-
-  /** Packs the edited document and sends it to the core, one request in flight; only the newest waits. */
-  private sendToCore(doc: LevelDocument): void {
-    this.corePending = { doc, at: this.corePending?.at ?? performance.now() };
-    this.pumpCore();
-  }
-
-  private pumpCore(): void {
-    if (this.coreBusy || !this.corePending) return;
-    const { doc, at } = this.corePending;
-    this.corePending = null;
-    this.coreBusy = true;
-    // Only fixed-offset fields changed: patch the worker's level in place; else load the blob.
-    const packed = this.packer.pack(doc);
-    const patch = packed.patch;
-    const update = packed.patch
-      ? this.client.request("patchLevel", packed.patch, patchBuffers(packed.patch))
-      : this.client.request("loadLevel", { blob: packed.blob.buffer as ArrayBuffer, cellsPerEdge: EDIT_CELLS_PER_EDGE }, [packed.blob.buffer as ArrayBuffer]);
-    update
-      .then(
-        (result) => {
-          this.coreLatencies.push(performance.now() - at);
-          this.coreLoadTimes.push(result.workerMs);
-          this.coreReachTimes.push(result.doneAt - (performance.timeOrigin + at));
-          for (const times of [this.coreLatencies, this.coreLoadTimes, this.coreReachTimes]) if (times.length > 1000) times.shift();
-          this.core.stats = result.stats;
-          this.core.memoryPeak = result.memoryPeak;
-          this.hover.reset();
-        },
-        (error: Error) => {
-          // The worker's level is no longer the last pack: start over from the whole document.
-          this.packer = new LevelPacker();
-          if (patch) this.corePending ??= { doc, at };
-          else this.banner.show(`The core refused the edited level: ${error.message}. Undo the last change (Ctrl+Z).`);
-        },
-      )
-      .finally(() => {
-        this.coreBusy = false;
-        this.pumpCore();
-      });
   }
 
   private editorPointer(kind: "down" | "move" | "up", event: { x: number; y: number; shift: boolean; alt: boolean; button: number }): void {
@@ -878,8 +819,9 @@ export class App {
   private crashed(report: CrashReport): void {
     this.crashes++;
     // The restarted core is empty: load the document, the one source of truth, into it.
-    this.packer = new LevelPacker();
-    if (this.hasLevel) this.sendToCore(this.store.doc);
+    this.sync.restarted(this.hasLevel ? this.store.doc : null);
+    // Sent after the level, so the preview resumes on it.
+    this.units.engineRestarted();
     showCrash(report);
     this.setStatus("The core crashed and was restarted; your level was reloaded into it.");
   }

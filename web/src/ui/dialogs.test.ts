@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import type { CrashReport } from "../core/protocol";
+import type { CrashReport } from "../engine/protocol";
 import { crashReportText, redactSecrets } from "./dialogs";
 
 const KEY = "q8m2Zr0yV_x7JdP4k1sLw9uE3tBn6cHa5GfR0oYiTzA";

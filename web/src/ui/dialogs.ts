@@ -1,7 +1,7 @@
 // Modal dialogs: the WAD map picker and the core crash report (and the modal
 // helper the share dialog uses).
 
-import type { CrashReport } from "../core/protocol";
+import type { CrashReport } from "../engine/protocol";
 import { el } from "./dom";
 import type { MapSummary } from "../import/importProtocol";
 

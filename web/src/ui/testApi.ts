@@ -5,7 +5,7 @@
 import type { Selection } from "../editor";
 import type { LevelDocument } from "../level/types";
 import type { Point } from "../views/plan/camera";
-import type { LiveEditReport } from "../sim/preview";
+import type { LiveEditReport } from "../engine/frames";
 import type { UnitPose } from "../views/3d/unitPlacement";
 
 export interface PreviewSnapshot {

@@ -2,8 +2,7 @@
 // descriptions, the inspector's rows. Pure formatting.
 
 import type { UnitOrder } from "../level/types";
-import type { UnitInspection } from "../sim/preview";
-import { UnitState } from "../sim/simulation";
+import { UnitState, type UnitInspection } from "../engine/frames";
 
 export const STATE_NAMES: Record<number, string> = {
   [UnitState.Idle]: "Idle",

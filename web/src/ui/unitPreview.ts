@@ -1,19 +1,17 @@
 // The units panel and the live preview in the plan view: start/stop the
-// simulation worker, play, pause, step, speed, reset and scrub; debug overlay
+// preview in the engine worker, play, pause, step, speed, reset and scrub; debug overlay
 // toggles; the inspector; thing placement (Insert / double-click in things
 // mode) and order drawing stored in the document (routes, patrols, stop, hold),
 // both by the headless tool in editor/tools/unitOrders.ts; and preview-only
 // orders by right-click (RTS style). It reads the document
-// and the editor's selection and the worker's frames; the one selection is the
+// and the editor's selection and the engine's frames; the one selection is the
 // editor's (units are things), so the properties panel and the preview agree.
 
 import { thingCommands, PLACEABLE_THINGS, wholeGroupOf, type PlaceableThing, type UnitFieldKey } from "../editor/thingOps";
 import { ROUTE_LABELS, UnitOrderTool, type Command, type EditMode, type RouteKind, type Selection } from "../editor";
 import { UNIT_DEFAULTS, type Formation, type FormationShape, type LevelDocument, type UnitOrder } from "../level/types";
-import type { LiveEditReport } from "../sim/preview";
-import { PreviewClient } from "../sim/previewClient";
-import { PREVIEW_SPEEDS, TICK_RATE, type PreviewFrame } from "../sim/previewProtocol";
-import { STATE_STRIDE, StateField } from "../sim/simulation";
+import type { EngineClient } from "../engine/client";
+import { PREVIEW_SPEEDS, STATE_STRIDE, StateField, TICK_RATE, type LiveEditReport, type PreviewFrame } from "../engine/frames";
 import type { Camera, Point } from "../views/plan/camera";
 import { el } from "./dom";
 import { describeOrder, inspectionRows, STATE_NAMES } from "./unitInspect";
@@ -59,9 +57,12 @@ const UNIT_FIELDS: [UnitFieldKey, string][] = [
 ];
 
 export class UnitPreview {
-  private client: PreviewClient | null = null;
   private active = false;
   private frame: PreviewFrame | null = null;
+  /** The last snapshot the engine sent (bytes and tick): after a crash the preview resumes from it. */
+  private lastSnapshot: { bytes: Uint8Array; tick: number } | null = null;
+  /** The things and groups last sent to the engine (the store replaces an array it changes). */
+  private sentUnits: Pick<LevelDocument, "things" | "groups"> | null = null;
   private frameAt = 0;
   private pendingDocument: LevelDocument | null = null;
   private sendScheduled = false;
@@ -95,8 +96,15 @@ export class UnitPreview {
 
   constructor(
     private readonly root: HTMLElement,
+    private readonly client: EngineClient,
     private readonly host: UnitPreviewHost,
   ) {
+    client.onFrame = (frame) => this.received(frame);
+    client.onPreviewFailed = (message) => {
+      this.host.showError(`The preview stopped: ${message}. Your level is unchanged; press Reset or start the preview again.`);
+      this.errors.push(message);
+      this.render();
+    };
     window.addEventListener("keydown", (event) => this.keyDown(event), { capture: true });
     this.render();
   }
@@ -199,7 +207,7 @@ export class UnitPreview {
       return true;
     }
     const to = { x: Math.round(world.x), y: Math.round(world.y) };
-    void this.client!.request("order", { units, order: { kind: "move", to }, append: shift }).then(({ errors }) => {
+    void this.client.request("previewOrder", { units, order: { kind: "move", to }, append: shift }).then(({ errors }) => {
       if (errors.length) this.host.showError(`The preview refused the order: ${errors.join("; ")}.`);
     });
     this.host.setStatus(
@@ -281,15 +289,16 @@ export class UnitPreview {
   async start(): Promise<void> {
     const doc = this.host.document();
     if (!doc) return this.host.setStatus("Open a level first.");
-    this.client ??= this.createClient();
     this.active = true;
     this.frame = null;
+    this.lastSnapshot = null;
+    this.sentUnits = doc;
     this.errors = [];
     this.lastEdit = null;
     this.inspected = -1;
     this.render();
     try {
-      const { units } = await this.client.request("start", { document: doc });
+      const { units } = await this.client.request("previewStart", { document: doc });
       this.syncOptions();
       this.host.setStatus(`Preview ready: ${units} unit${units === 1 ? "" : "s"}, paused at tick 0. Press Play (K).`);
     } catch (error) {
@@ -299,9 +308,36 @@ export class UnitPreview {
     this.render();
   }
 
+  /**
+   * The engine crashed and restarted empty (its level is being reloaded): the
+   * preview starts again, resumed from the last snapshot when there is one, paused.
+   */
+  engineRestarted(): void {
+    const doc = this.host.document();
+    if (!this.active || !doc) return;
+    const snapshot = this.lastSnapshot;
+    this.frame = null;
+    this.sentUnits = doc;
+    this.client.request("previewStart", { document: doc, snapshot: snapshot?.bytes.slice() }).then(
+      ({ restoredTick }) => {
+        this.syncOptions();
+        this.host.setStatus(
+          restoredTick === null
+            ? "The core crashed and was restarted; the preview started again at tick 0."
+            : `The core crashed and was restarted; the preview resumed at tick ${restoredTick}, paused.`,
+        );
+      },
+      (error: Error) => {
+        this.active = false;
+        this.host.showError(`The preview could not start again after the crash: ${error.message}.`);
+        this.render();
+      },
+    );
+  }
+
   stop(): void {
     if (!this.active) return;
-    void this.client?.request("stop", {});
+    void this.client.request("previewStop", {});
     this.active = false;
     this.frame = null;
     this.host.setStatus("Preview stopped; the level is as you left it.");
@@ -310,23 +346,13 @@ export class UnitPreview {
   }
 
   private control(playing: boolean): void {
-    void this.client?.request("control", { playing });
+    void this.client.request("previewControl", { playing });
     this.host.setStatus(playing ? `Playing at ${this.frame?.speed ?? 1}×. K pauses, "." steps, Home resets.` : "Paused. Drag the timeline to scrub back.");
-  }
-
-  private createClient(): PreviewClient {
-    const client = new PreviewClient(() => new Worker(new URL("../sim/previewWorker.ts", import.meta.url), { type: "module" }));
-    client.onFrame = (frame) => this.received(frame);
-    client.onFailed = (message) => {
-      this.host.showError(`The preview stopped: ${message}. Your level is unchanged; press Reset or start the preview again.`);
-      this.errors.push(message);
-      this.render();
-    };
-    return client;
   }
 
   private received(frame: PreviewFrame): void {
     if (!this.active) return;
+    if (frame.snapshot) this.lastSnapshot = { bytes: frame.snapshot, tick: frame.tick };
     const wasPlaying = this.frame?.playing;
     const units = this.frame?.things.length;
     this.frame = frame;
@@ -365,8 +391,11 @@ export class UnitPreview {
     this.sendScheduled = false;
     const doc = this.pendingDocument;
     this.pendingDocument = null;
-    if (!doc || !this.active || !this.client) return;
-    this.client.request("document", { document: doc }).then(
+    if (!doc || !this.active) return;
+    // Geometry reaches the engine's level by the level sync; the preview needs the units and groups only.
+    if (this.sentUnits && doc.things === this.sentUnits.things && doc.groups === this.sentUnits.groups) return;
+    this.sentUnits = doc;
+    this.client.request("previewUnits", { units: { things: doc.things, groups: doc.groups } }).then(
       (report) => {
         this.lastEdit = report;
         if (report.errors.length) {
@@ -385,7 +414,7 @@ export class UnitPreview {
 
   private syncOptions(): void {
     const inspect = this.inspectTarget();
-    void this.client?.request("options", { overlays: Object.values(this.overlays).some(Boolean), inspect });
+    void this.client.request("previewOptions", { overlays: Object.values(this.overlays).some(Boolean), inspect });
   }
 
   /** The unit the inspector follows: the last one clicked, else the first selected. */
@@ -468,9 +497,9 @@ export class UnitPreview {
     }
     if (!this.active || !this.frame) return false;
     if (key === "k" || key === "K") return (this.control(!this.frame.playing), true);
-    if (key === ".") return (void this.client?.request("step", { ticks: 1 }), true);
-    if (key === ",") return (void this.client?.request("scrub", { tick: this.frame.tick - 1 }), true);
-    if (key === "Home") return (void this.client?.request("reset", {}), true);
+    if (key === ".") return (void this.client.request("previewStep", { ticks: 1 }), true);
+    if (key === ",") return (void this.client.request("previewScrub", { tick: this.frame.tick - 1 }), true);
+    if (key === "Home") return (void this.client.request("previewReset", {}), true);
     return false;
   }
 
@@ -526,7 +555,7 @@ export class UnitPreview {
     const speed = el("select", { id: "preview-speed", "aria-label": "Preview speed", title: "Simulation speed" });
     for (const s of PREVIEW_SPEEDS) speed.append(el("option", { value: String(s), text: `${s}×`, selected: s === (this.frame?.speed ?? 1) }));
     speed.addEventListener("change", () => {
-      void this.client?.request("control", { speed: Number(speed.value) });
+      void this.client.request("previewControl", { speed: Number(speed.value) });
       speed.blur();
     });
     const timeline = el("input", {
@@ -538,7 +567,7 @@ export class UnitPreview {
       "aria-label": "Preview timeline",
       title: "Scrub back through the last minute",
     });
-    timeline.addEventListener("input", () => void this.client?.request("scrub", { tick: Number(timeline.value) }));
+    timeline.addEventListener("input", () => void this.client.request("previewScrub", { tick: Number(timeline.value) }));
     const tick = el("span", { id: "preview-tick", class: "units-tick" });
     const toggles = el("div", { class: "units-toggles", role: "group", "aria-label": "Debug overlays" });
     for (const key of Object.keys(this.overlays) as (keyof OverlayToggles)[]) {
@@ -560,8 +589,8 @@ export class UnitPreview {
         "div",
         { class: "units-row units-wrap" },
         play,
-        this.button("Step", "One tick (.)", () => void this.client?.request("step", { ticks: 1 }), { id: "preview-step" }),
-        this.button("Reset", "Back to the level's start (Home)", () => void this.client?.request("reset", {}), { id: "preview-reset" }),
+        this.button("Step", "One tick (.)", () => void this.client.request("previewStep", { ticks: 1 }), { id: "preview-step" }),
+        this.button("Reset", "Back to the level's start (Home)", () => void this.client.request("previewReset", {}), { id: "preview-reset" }),
         speed,
         this.button("Stop", "Leave the preview", () => this.stop(), { id: "preview-stop" }),
       ),

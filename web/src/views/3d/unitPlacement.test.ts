@@ -4,8 +4,7 @@
 import * as THREE from "three";
 import { describe, expect, it } from "vitest";
 import { createRoomLevel } from "../../level/create";
-import type { PreviewFrame } from "../../sim/previewProtocol";
-import { STATE_STRIDE, StateField, UnitState } from "../../sim/simulation";
+import { STATE_STRIDE, StateField, UnitState, type PreviewFrame } from "../../engine/frames";
 import {
   COLOR_STRIDE,
   MATRIX_STRIDE,
@@ -86,6 +85,7 @@ describe("preview units", () => {
       overlays: null,
       inspection: null,
       stepMs: 0,
+      snapshot: null,
     };
   }
 

@@ -10,8 +10,7 @@
 
 import { pointInPolygon } from "../../level/geometry";
 import { UNIT_DEFAULTS, type LevelDocument } from "../../level/types";
-import type { PreviewFrame } from "../../sim/previewProtocol";
-import { STATE_STRIDE, StateField, UnitState } from "../../sim/simulation";
+import { STATE_STRIDE, StateField, UnitState, type PreviewFrame } from "../../engine/frames";
 
 export const MATRIX_STRIDE = 16;
 export const COLOR_STRIDE = 3;

@@ -7,7 +7,7 @@
 
 import type { ChangeSummary } from "../../editor";
 import type { LevelDocument } from "../../level/types";
-import type { PreviewFrame } from "../../sim/previewProtocol";
+import type { PreviewFrame } from "../../engine/frames";
 import type { Pick } from "./levelScene";
 import { documentUnitCount, placeDocumentUnits, placePreviewUnits } from "./unitPlacement";
 import { View3D } from "./view3d";

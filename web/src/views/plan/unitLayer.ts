@@ -4,9 +4,7 @@
 // debug overlays). Pure drawing from the data it is given; it keeps nothing.
 
 import type { LevelDocument, Thing, UnitOrder } from "../../level/types";
-import { COLLISION_OVERLAY_STRIDE, type OverlayData } from "../../sim/preview";
-import type { PreviewFrame } from "../../sim/previewProtocol";
-import { STATE_STRIDE, StateField, UnitState } from "../../sim/simulation";
+import { COLLISION_OVERLAY_STRIDE, STATE_STRIDE, StateField, UnitState, type OverlayData, type PreviewFrame } from "../../engine/frames";
 import { UNIT_DEFAULTS } from "../../level/types";
 import type { Camera, Point } from "./camera";
 

@@ -1,0 +1,126 @@
+// The engine over the real wasm core, in Node, with the page's level sync in
+// front of it (the worker only adds postMessage): the preview runs on the
+// engine's one level, so an edit patched into that level changes where the
+// units can go; and a crash restore resumes the preview from a snapshot.
+import { describe, expect, it } from "vitest";
+import type { Core } from "../core/core";
+import { loadCoreNode } from "../core/node";
+import { createRoomLevel, packLevel } from "../level";
+import type { LevelDocument, Thing } from "../level/types";
+import { Engine } from "./engine";
+import { STATE_STRIDE, StateField, type PreviewFrame } from "./frames";
+import { LevelSync } from "./levelSync";
+import type { EngineMessage, EngineRequest, EngineRequests, RequestType } from "./protocol";
+
+/** The engine behind the requests interface the page's client has: answered in order, asynchronously. */
+function engineWithSync(core: Core) {
+  const frames: PreviewFrame[] = [];
+  const pushed: EngineMessage[] = [];
+  const engine = new Engine(
+    core,
+    (message) => {
+      pushed.push(message);
+      if ("type" in message && message.type === "frame") frames.push(message.frame);
+    },
+    // Nothing here traps (crash capture is the worker's: tests/e2e/crash.spec.ts).
+    () => false,
+  );
+  const requests: string[] = [];
+  let queue = Promise.resolve<unknown>(undefined);
+  const client: EngineRequests = {
+    request: <K extends RequestType>(type: K, payload: object) => {
+      requests.push(type);
+      const answer = queue.then(() => engine.handle({ id: 0, type, ...payload } as EngineRequest));
+      queue = answer.catch(() => undefined);
+      return answer as never;
+    },
+  };
+  return { engine, client, sync: new LevelSync(client), frames, pushed, requests };
+}
+
+async function settled(sync: LevelSync): Promise<void> {
+  for (let i = 0; i < 100 && !sync.idle; i++) await new Promise((resolve) => setTimeout(resolve, 1));
+  expect(sync.idle).toBe(true);
+}
+
+const mover: Thing = { x: 64, y: 128, angle: 0, type: "unit", order: { kind: "move", to: { x: 460, y: 200 } } };
+
+function withMover(): LevelDocument {
+  const level = createRoomLevel();
+  level.things.push(mover);
+  return level;
+}
+
+function x(frame: PreviewFrame): number {
+  return frame.states[StateField.X];
+}
+
+describe("the engine's one level", () => {
+  it("runs the preview on the level the sync patched: a raised east floor keeps the unit in the west room", async () => {
+    const reached: Record<string, number> = {};
+    for (const raise of [false, true]) {
+      const { client, sync, frames, requests } = engineWithSync(await loadCoreNode());
+      const doc = withMover();
+      await sync.load(doc, packLevel(doc).buffer as ArrayBuffer, () => true);
+      await client.request("previewStart", { document: doc });
+      if (raise) {
+        // 84 units up (under a ceiling at 128): far above the unit's step height, same topology: an in-place patch.
+        const edited: LevelDocument = { ...doc, sectors: doc.sectors.map((s, i) => (i === 1 ? { ...s, floor: 100 } : s)) };
+        sync.send(edited);
+        await settled(sync);
+        expect(requests).toContain("patchLevel");
+      }
+      await client.request("previewStep", { ticks: 600 });
+      reached[String(raise)] = x(frames[frames.length - 1]);
+    }
+    expect(reached.false).toBeGreaterThan(400);
+    expect(reached.true).toBeLessThan(256);
+  });
+
+  it("answers queries while the preview runs, on the same level", async () => {
+    const { client, sync } = engineWithSync(await loadCoreNode());
+    const doc = withMover();
+    await sync.load(doc, packLevel(doc).buffer as ArrayBuffer, () => true);
+    await client.request("previewStart", { document: doc });
+    await client.request("previewStep", { ticks: 10 });
+    expect(await client.request("sectorAt", { x: 400, y: 40 })).toBe(1);
+    expect(await client.request("sectorAt", { x: 600, y: 40 })).toBe(-1);
+  });
+});
+
+describe("the preview after a crash", () => {
+  it("resumes from the last snapshot in a fresh engine: same tick, same hash, same run after it", async () => {
+    const doc = withMover();
+    const first = engineWithSync(await loadCoreNode());
+    await first.sync.load(doc, packLevel(doc).buffer as ArrayBuffer, () => true);
+    await first.client.request("previewStart", { document: doc });
+    // The first frame carries a snapshot (tick 0); take a later one from the session itself.
+    expect(first.frames[0].snapshot).not.toBeNull();
+    await first.client.request("previewStep", { ticks: 90 });
+    const snapshot = first.engine.preview!.snapshot();
+    const hashAt90 = first.engine.preview!.hash();
+    await first.client.request("previewStep", { ticks: 60 });
+    const after = first.frames[first.frames.length - 1].states.slice(0, STATE_STRIDE);
+
+    const second = engineWithSync(await loadCoreNode());
+    await second.sync.load(doc, packLevel(doc).buffer as ArrayBuffer, () => true);
+    const { restoredTick } = await second.client.request("previewStart", { document: doc, snapshot });
+    expect(restoredTick).toBe(90);
+    expect(second.engine.preview!.hash()).toBe(hashAt90);
+    await second.client.request("previewStep", { ticks: 60 });
+    expect(second.frames[second.frames.length - 1].states.slice(0, STATE_STRIDE)).toEqual(after);
+  });
+
+  it("starts at tick 0 when the snapshot does not fit the document's units", async () => {
+    const doc = withMover();
+    const first = engineWithSync(await loadCoreNode());
+    await first.client.request("previewStart", { document: doc });
+    await first.client.request("previewStep", { ticks: 30 });
+    const snapshot = first.engine.preview!.snapshot();
+    const other = { ...doc, things: [...doc.things, { ...mover, y: 200 }] };
+    const second = engineWithSync(await loadCoreNode());
+    const { restoredTick, units } = await second.client.request("previewStart", { document: other, snapshot });
+    expect(restoredTick).toBeNull();
+    expect(units).toBe(2);
+  });
+});

@@ -1,0 +1,297 @@
+// The engine: one wasm core, the loaded level (kept equal to the page's
+// document by levelSync.ts: in-place patches or a whole load), and the units
+// preview's world (PreviewSession) stepped on a fixed 60 Hz clock times the
+// speed, independent of the page's rendering. Requests are answered in the
+// order given; queries (sectorAt, nearestWall, slide, walk) at once, never
+// waiting for a tick. After each batch of ticks it publishes a frame
+// (frames.ts). Headless: worker.ts runs it in the page's worker, tests run the
+// same class in Node.
+
+import type { Core, CoreLevel } from "../core/core";
+import type { LevelDocument } from "../level/types";
+import { PreviewSession } from "../sim/preview";
+import { PREVIEW_SPEEDS, TICK_RATE, type PreviewFrame } from "./frames";
+import type { EngineMessage, EngineRequest, LevelUpdated, RequestMap } from "./protocol";
+
+/** Longest catch-up in one batch (a tab in the background must not freeze the engine when it returns). */
+const MAX_TICKS_PER_BATCH = 30;
+/** Shortest wall time between two snapshots sent with frames (for the restore after a crash). */
+const SNAPSHOT_EVERY_MS = 1000;
+
+/** Where the engine's pushed messages go (the worker posts them to the page), with the buffers to transfer. */
+export type EnginePost = (message: EngineMessage, transfer: ArrayBuffer[]) => void;
+
+/** An error the engine throws for a trap is recognised by this (worker.ts turns it into a crash report). */
+export type TrapTest = (error: unknown) => boolean;
+
+export class Engine {
+  private level: CoreLevel | undefined;
+  private session: PreviewSession | undefined;
+  private playing = false;
+  private speed = 1;
+  private overlays = false;
+  private inspect = -1;
+  /** Fractional ticks owed to the clock. */
+  private owed = 0;
+  private lastClock = 0;
+  private timer: ReturnType<typeof setInterval> | undefined;
+  /** The states of the last frame (the "previous" of the next one). */
+  private lastPublished: Float64Array | undefined;
+  private snapshotSentAt = -Infinity;
+  private snapshotTick = -1;
+  /** Called when stepping on the clock threw (the preview is paused). */
+  onClockError: (error: unknown) => void = () => {};
+
+  constructor(
+    private readonly core: Core,
+    private readonly post: EnginePost,
+    private readonly isTrap: TrapTest,
+  ) {}
+
+  /** Answers one request with its RequestMap result (the worker handles them one after another). */
+  handle(request: EngineRequest): unknown {
+    const c = this.core;
+    switch (request.type) {
+      case "init":
+        return { buildId: c.buildId() };
+      case "loadLevel": {
+        const started = performance.now();
+        const next = c.loadLevel(new Uint8Array(request.blob), { cellsPerEdge: request.cellsPerEdge });
+        // The world moves to the new level before the old one is freed.
+        this.levelChangedUnderPreview(next);
+        this.level?.destroy();
+        this.level = next;
+        return this.updated(next, performance.now() - started);
+      }
+      case "patchLevel": {
+        if (!this.level) throw new Error("no level is loaded to patch; send the whole level");
+        const started = performance.now();
+        this.level.patch({ sectors: request.sectors, edges: request.edges, vertices: request.vertices });
+        this.levelChangedUnderPreview(this.level);
+        return this.updated(this.level, performance.now() - started);
+      }
+      case "sectorAt":
+        return this.level ? this.level.sectorAt(request.x, request.y) : -1;
+      case "nearestWall":
+        return this.level?.nearestWall(request.x, request.y, request.sector) ?? null;
+      case "slide":
+        return this.requireLevel().slide(request.x, request.y, request.dx, request.dy, request.radius);
+      case "walk":
+        return this.requireLevel().walk(request.state, request.dx, request.dy, request.dt, request.def);
+      case "debugTrap":
+        c.debugTrap();
+        throw new Error("the debug trap returned");
+
+      case "previewStart":
+        return this.startPreview(request.document, request.snapshot);
+      case "previewUnits": {
+        const s = this.requireSession();
+        const report = s.applyDocument({ ...s.currentDocument, things: request.units.things, groups: request.units.groups });
+        if (report.restarted) this.inspect = -1;
+        this.pump(true);
+        return report;
+      }
+      case "previewControl":
+        if (request.speed !== undefined) {
+          if (!PREVIEW_SPEEDS.includes(request.speed as (typeof PREVIEW_SPEEDS)[number])) {
+            throw new Error(`speed ${request.speed} is not one of ${PREVIEW_SPEEDS.join(", ")}`);
+          }
+          this.speed = request.speed;
+        }
+        if (request.playing !== undefined) this.setPlaying(request.playing && !!this.session);
+        this.pump(true);
+        return null;
+      case "previewStep": {
+        this.setPlaying(false);
+        const s = this.requireSession();
+        if (request.ticks > 0) {
+          const started = performance.now();
+          s.advance(request.ticks);
+          this.publish(request.ticks, performance.now() - started);
+        }
+        return null;
+      }
+      case "previewReset":
+        this.requireSession().reset();
+        this.setPlaying(false);
+        this.pump(true);
+        return null;
+      case "previewScrub": {
+        this.setPlaying(false);
+        const tick = this.requireSession().scrubTo(request.tick);
+        this.pump(true);
+        return { tick };
+      }
+      case "previewOrder": {
+        const errors = this.requireSession().order(request.units, request.order, request.append);
+        this.pump(true);
+        return { errors };
+      }
+      case "previewOptions":
+        this.overlays = request.overlays;
+        this.inspect = request.inspect;
+        this.pump(true);
+        return null;
+      case "previewStop":
+        this.stopPreview();
+        return null;
+    }
+  }
+
+  /** The running preview (tests read its state). */
+  get preview(): PreviewSession | undefined {
+    return this.session;
+  }
+
+  /** Stops the clock (a crashed engine must not step again). */
+  halt(): void {
+    this.setPlaying(false);
+  }
+
+  private requireLevel(): CoreLevel {
+    if (!this.level) throw new Error("no level is loaded");
+    return this.level;
+  }
+
+  private requireSession(): PreviewSession {
+    if (!this.session) throw new Error("the preview is not running; start it first");
+    return this.session;
+  }
+
+  private updated(next: CoreLevel, workerMs: number): LevelUpdated {
+    const doneAt = performance.timeOrigin + performance.now();
+    return {
+      sectorCount: next.sectorCount,
+      stats: next.stats(),
+      memoryPeak: this.core.memoryPeak(),
+      linearMemory: this.core.linearMemoryBytes(),
+      workerMs,
+      doneAt,
+    };
+  }
+
+  // ---- the preview ----
+
+  private startPreview(document: LevelDocument, snapshot: Uint8Array | undefined): RequestMap["previewStart"]["result"] {
+    const next = new PreviewSession(this.core, document, this.level);
+    this.stopPreview();
+    this.session = next;
+    let restoredTick: number | null = null;
+    if (snapshot) {
+      try {
+        next.resume(snapshot);
+        restoredTick = next.tick;
+      } catch (error) {
+        if (this.isTrap(error)) throw error;
+        // The document's units changed since the snapshot: start at tick 0.
+      }
+    }
+    this.pump(true);
+    return { units: next.unitCount, buildId: this.core.buildId(), restoredTick };
+  }
+
+  private stopPreview(): void {
+    this.setPlaying(false);
+    this.session?.destroy();
+    this.session = undefined;
+    this.lastPublished = undefined;
+    this.inspect = -1;
+    this.snapshotSentAt = -Infinity;
+    this.snapshotTick = -1;
+  }
+
+  /** The engine's level was loaded again or patched: the running preview's units go on on it. */
+  private levelChangedUnderPreview(next: CoreLevel): void {
+    if (!this.session) return;
+    try {
+      this.session.levelChanged(next);
+    } catch (error) {
+      if (this.isTrap(error)) throw error;
+      // The world cannot run on the edited level: the preview stops; the level edit itself stands.
+      this.stopPreview();
+      this.post({ type: "previewFailed", message: (error as Error).message }, []);
+      return;
+    }
+    this.pump(true);
+  }
+
+  /** Steps what the clock owes (when playing) and publishes a frame; `force` publishes even without ticks. */
+  private pump(force: boolean): void {
+    if (!this.session) return;
+    const now = performance.now();
+    let ticks = 0;
+    if (this.playing) {
+      this.owed += ((now - this.lastClock) / 1000) * TICK_RATE * this.speed;
+      ticks = Math.min(MAX_TICKS_PER_BATCH, Math.floor(this.owed));
+      this.owed = Math.min(this.owed - ticks, 1);
+    }
+    this.lastClock = now;
+    if (ticks === 0 && !force) return;
+    const started = performance.now();
+    this.session.advance(ticks);
+    this.publish(ticks, performance.now() - started);
+  }
+
+  /**
+   * Publishes the state now with the previously published one (the page draws
+   * between the two over the time the stepped ticks take); without ticks
+   * (pause, scrub, edit) both are the state now.
+   */
+  private publish(stepped: number, stepMs: number): void {
+    const s = this.session!;
+    const states = s.states();
+    const previous = stepped > 0 && this.lastPublished && this.lastPublished.length === states.length ? this.lastPublished : states.slice();
+    this.lastPublished = states.slice();
+    const things = new Int32Array(s.unitCount);
+    for (let i = 0; i < things.length; i++) things[i] = s.thingIndex(i);
+    const now = performance.now();
+    const snapshot = s.tick !== this.snapshotTick && now - this.snapshotSentAt >= SNAPSHOT_EVERY_MS ? s.snapshot() : null;
+    if (snapshot) {
+      this.snapshotSentAt = now;
+      this.snapshotTick = s.tick;
+    }
+    const frame: PreviewFrame = {
+      tick: s.tick,
+      oldest: s.oldestTick,
+      latest: s.latestTick,
+      playing: this.playing,
+      speed: this.speed,
+      stepped,
+      states,
+      previous,
+      things,
+      overlays: this.overlays ? s.overlays() : null,
+      inspection: this.inspect >= 0 ? s.inspect(this.inspect) : null,
+      stepMs,
+      snapshot,
+    };
+    const transfer = [states.buffer, previous.buffer, things.buffer] as ArrayBuffer[];
+    if (snapshot) transfer.push(snapshot.buffer as ArrayBuffer);
+    if (frame.overlays) {
+      const o = frame.overlays;
+      transfer.push(...([o.pathPoints.buffer, o.pathStart.buffer, o.predictions.buffer, o.slots.buffer, o.collisions.buffer] as ArrayBuffer[]));
+    }
+    this.post({ type: "frame", frame }, transfer);
+  }
+
+  private setPlaying(next: boolean): void {
+    this.playing = next;
+    this.owed = 0;
+    this.lastClock = performance.now();
+    if (this.playing && this.timer === undefined) this.timer = setInterval(() => this.clockTick(), 1000 / TICK_RATE);
+    if (!this.playing && this.timer !== undefined) {
+      clearInterval(this.timer);
+      this.timer = undefined;
+    }
+  }
+
+  private clockTick(): void {
+    try {
+      this.pump(false);
+    } catch (error) {
+      this.setPlaying(false);
+      if (!this.isTrap(error)) this.post({ type: "previewFailed", message: (error as Error).message ?? String(error) }, []);
+      this.onClockError(error);
+    }
+  }
+}

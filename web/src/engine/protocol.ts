@@ -1,0 +1,87 @@
+// Messages between the page and the engine worker (worker.ts): requests
+// {id, type, ...} answered in order by {id, result} or {id, error}; a trap in
+// the core is answered with {id, error, crash} (or pushed as {type: "crash"}
+// when it happens on the clock) and the worker is then dead. The engine also
+// pushes {type: "frame"} after each batch of ticks (see frames.ts) and
+// {type: "previewFailed"} when the core refused to go on with the preview.
+
+import type { LevelPatch } from "../level/pack";
+import type { LevelDocument, UnitOrder } from "../level/types";
+import type { LevelStats, NearestWall, WalkerDef, WalkerState } from "../core/core";
+import type { LiveEditReport } from "../sim/preview";
+import type { PreviewFrame } from "./frames";
+
+/** The engine's level after a load or a patch; `workerMs` is the time the worker spent on it. */
+export interface LevelUpdated {
+  sectorCount: number;
+  stats: LevelStats;
+  memoryPeak: number;
+  linearMemory: number;
+  workerMs: number;
+  /** When the worker had applied it: performance.timeOrigin + performance.now() there (epoch ms, for benchmarks). */
+  doneAt: number;
+}
+
+/** The parts of a document the units preview reads; the geometry comes from the engine's level. */
+export type PreviewUnits = Pick<LevelDocument, "things" | "groups">;
+
+export interface RequestMap {
+  init: { request: Record<string, never>; result: { buildId: string } };
+  loadLevel: { request: { blob: ArrayBuffer; cellsPerEdge?: number }; result: LevelUpdated };
+  /**
+   * Patches the loaded level in place (LevelPacker's patch: the records of
+   * wwLevel_Patch) instead of loading a new blob; fails, changing nothing, when no
+   * level is loaded or a record is bad: the page then sends the whole blob.
+   */
+  patchLevel: { request: LevelPatch; result: LevelUpdated };
+  sectorAt: { request: { x: number; y: number }; result: number };
+  nearestWall: { request: { x: number; y: number; sector: number }; result: NearestWall | null };
+  slide: { request: { x: number; y: number; dx: number; dy: number; radius: number }; result: { x: number; y: number; sector: number } };
+  walk: { request: { state: WalkerState; dx: number; dy: number; dt: number; def?: WalkerDef }; result: WalkerState };
+  debugTrap: { request: Record<string, never>; result: never };
+
+  /**
+   * Starts (or starts again) a preview of this document's units at tick 0, paused,
+   * on the engine's loaded level; with `snapshot` (after a crash) it resumes from it.
+   */
+  previewStart: { request: { document: LevelDocument; snapshot?: Uint8Array }; result: { units: number; buildId: string; restoredTick: number | null } };
+  /** The edited units and groups: applied to the running simulation. */
+  previewUnits: { request: { units: PreviewUnits }; result: LiveEditReport };
+  previewControl: { request: { playing?: boolean; speed?: number }; result: null };
+  previewStep: { request: { ticks: number }; result: null };
+  previewReset: { request: Record<string, never>; result: null };
+  previewScrub: { request: { tick: number }; result: { tick: number } };
+  /** A preview-only order (never stored in the document). */
+  previewOrder: { request: { units: number[]; order: UnitOrder; append: boolean }; result: { errors: string[] } };
+  /** What each frame carries besides positions: overlay data, the inspected unit (-1 none). */
+  previewOptions: { request: { overlays: boolean; inspect: number }; result: null };
+  previewStop: { request: Record<string, never>; result: null };
+}
+
+export type RequestType = keyof RequestMap;
+
+export type EngineRequest = { [K in RequestType]: { id: number; type: K } & RequestMap[K]["request"] }[RequestType];
+
+/** The engine's requests as levelSync.ts and tests use them (EngineClient implements it). */
+export interface EngineRequests {
+  /** `transfer`: the buffers to move to the worker (Transferable[]: ArrayBuffer here). */
+  request<K extends RequestType>(type: K, payload: RequestMap[K]["request"], transfer?: ArrayBuffer[]): Promise<RequestMap[K]["result"]>;
+}
+
+export interface CrashReport {
+  /** Build id of the core that trapped. */
+  buildId: string;
+  /** The trap message, e.g. "unreachable" or "memory access out of bounds". */
+  message: string;
+  stack: string;
+  /** The last messages the page sent to the engine, oldest first (large payloads summarised). */
+  lastMessages: string[];
+  time: string;
+}
+
+export type EngineMessage =
+  | { id: number; result: unknown }
+  | { id: number; error: { message: string; code?: number }; crash?: CrashReport }
+  | { type: "frame"; frame: PreviewFrame }
+  | { type: "previewFailed"; message: string }
+  | { type: "crash"; crash: CrashReport };
