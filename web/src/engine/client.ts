@@ -4,7 +4,7 @@
 // `onCrash` lets the page load its document into the new engine (and the
 // preview resume from its last snapshot), so the user's work is untouched.
 
-import type { PreviewFrame } from "./frames";
+import type { PreviewFrame, WalkFrame } from "./frames";
 import type { CrashReport, EngineMessage, EngineRequests, RequestMap, RequestType } from "./protocol";
 
 type Pending = { resolve: (value: unknown) => void; reject: (error: Error) => void };
@@ -20,6 +20,8 @@ export class EngineClient implements EngineRequests {
   onCrash: (report: CrashReport) => void = () => {};
   /** Every frame the engine publishes. */
   onFrame: (frame: PreviewFrame) => void = () => {};
+  /** Every walk frame (the player after a batch of ticks). */
+  onWalkFrame: (frame: WalkFrame) => void = () => {};
   /** The engine stopped the preview (the core refused to go on); the message says why. */
   onPreviewFailed: (message: string) => void = () => {};
   restarts = 0;
@@ -63,6 +65,7 @@ export class EngineClient implements EngineRequests {
   private receive(message: EngineMessage): void {
     if ("type" in message) {
       if (message.type === "frame") this.onFrame(message.frame);
+      else if (message.type === "walkFrame") this.onWalkFrame(message.frame);
       else if (message.type === "previewFailed") this.onPreviewFailed(message.message);
       else this.crashed(message.crash);
       return;

@@ -8,8 +8,10 @@
 // same class in Node.
 
 import type { Core, CoreLevel } from "../core/core";
+import type { PlayerState } from "../core/world";
 import type { LevelDocument } from "../level/types";
-import { PreviewSession } from "../sim/preview";
+import { PreviewSession, type PlayerInput } from "../sim/preview";
+import { Simulation } from "../sim/simulation";
 import { PREVIEW_SPEEDS, TICK_RATE, type PreviewFrame } from "./frames";
 import type { EngineMessage, EngineRequest, LevelUpdated, RequestMap } from "./protocol";
 
@@ -39,6 +41,11 @@ export class Engine {
   private lastPublished: Float64Array | undefined;
   private snapshotSentAt = -Infinity;
   private snapshotTick = -1;
+  /**
+   * Walk mode: the player is in the preview's world when it runs, else in a
+   * world of its own (`own`, no units) on the engine's level.
+   */
+  private walk: { own: Simulation | undefined; input: PlayerInput; last: PlayerState } | undefined;
   /** Called when stepping on the clock threw (the preview is paused). */
   onClockError: (error: unknown) => void = () => {};
 
@@ -88,6 +95,7 @@ export class Engine {
         const s = this.requireSession();
         const report = s.applyDocument({ ...s.currentDocument, things: request.units.things, groups: request.units.groups });
         if (report.restarted) this.inspect = -1;
+        this.keepPlayerInPreview();
         this.pump(true);
         return report;
       }
@@ -113,6 +121,7 @@ export class Engine {
       }
       case "previewReset":
         this.requireSession().reset();
+        this.keepPlayerInPreview();
         this.setPlaying(false);
         this.pump(true);
         return null;
@@ -132,8 +141,24 @@ export class Engine {
         this.inspect = request.inspect;
         this.pump(true);
         return null;
-      case "previewStop":
+      case "previewStop": {
+        const player = this.takePlayer();
         this.stopPreview();
+        if (player) this.placePlayer(player.x, player.y, player.yaw);
+        return null;
+      }
+
+      case "walkStart":
+        this.stopWalk();
+        return this.placePlayer(request.x, request.y, request.yaw);
+      case "walkInput":
+        if (!this.walk) throw new Error("not walking; start walk mode first");
+        this.walk.input = { vx: request.vx, vy: request.vy, yaw: request.yaw };
+        if (this.walk.own) this.walk.own.setPlayerInput(request.vx, request.vy, request.yaw);
+        else this.requireSession().setPlayerInput(this.walk.input);
+        return null;
+      case "walkStop":
+        this.stopWalk();
         return null;
     }
   }
@@ -145,7 +170,69 @@ export class Engine {
 
   /** Stops the clock (a crashed engine must not step again). */
   halt(): void {
+    this.walk = undefined;
     this.setPlaying(false);
+  }
+
+  // ---- walk mode ----
+
+  /** Puts the player at (x, y) in the preview's world (playing it) or a world of its own; starts the clock. */
+  private placePlayer(x: number, y: number, yaw: number): PlayerState {
+    const input = { vx: 0, vy: 0, yaw };
+    let own: Simulation | undefined;
+    if (this.session) {
+      this.session.createPlayer(x, y, yaw);
+      this.setPlaying(true);
+    } else {
+      own = Simulation.empty(this.core, this.requireLevel());
+      try {
+        own.createPlayer(x, y, yaw);
+      } catch (error) {
+        own.destroy();
+        throw error;
+      }
+    }
+    const state = own ? own.playerState()! : this.session!.playerState()!;
+    this.walk = { own, input, last: state };
+    this.updateClock();
+    this.publishWalk(0);
+    return state;
+  }
+
+  /** The player's place when walking (for moving it to another world), after removing it. */
+  private takePlayer(): { x: number; y: number; yaw: number } | undefined {
+    const walk = this.walk;
+    if (!walk) return undefined;
+    const state = walk.own ? walk.own.playerState() : this.session?.playerState();
+    this.stopWalk();
+    return state ? { x: state.x, y: state.y, yaw: walk.input.yaw } : { x: walk.last.x, y: walk.last.y, yaw: walk.input.yaw };
+  }
+
+  private stopWalk(): void {
+    const walk = this.walk;
+    if (!walk) return;
+    this.walk = undefined;
+    if (walk.own) walk.own.destroy();
+    else if (this.session?.playerState()) this.session.destroyPlayer();
+    this.updateClock();
+  }
+
+  /** A preview reset or restart made a new world: the walking player goes into it where it was. */
+  private keepPlayerInPreview(): void {
+    const walk = this.walk;
+    if (!walk || walk.own || !this.session || this.session.playerState()) return;
+    this.session.createPlayer(walk.last.x, walk.last.y, walk.input.yaw);
+    this.session.setPlayerInput(walk.input);
+  }
+
+  private publishWalk(stepped: number): void {
+    const walk = this.walk;
+    if (!walk) return;
+    const state = walk.own ? walk.own.playerState() : this.session?.playerState();
+    if (!state) return;
+    const previous = stepped > 0 ? walk.last : state;
+    walk.last = state;
+    this.post({ type: "walkFrame", frame: { state, previous, stepped, speed: walk.own ? 1 : this.speed } }, []);
   }
 
   private requireLevel(): CoreLevel {
@@ -174,6 +261,7 @@ export class Engine {
 
   private startPreview(document: LevelDocument, snapshot: Uint8Array | undefined): RequestMap["previewStart"]["result"] {
     const next = new PreviewSession(this.core, document, this.level);
+    const player = this.takePlayer();
     this.stopPreview();
     this.session = next;
     let restoredTick: number | null = null;
@@ -186,6 +274,7 @@ export class Engine {
         // The document's units changed since the snapshot: start at tick 0.
       }
     }
+    if (player) this.placePlayer(player.x, player.y, player.yaw);
     this.pump(true);
     return { units: next.unitCount, buildId: this.core.buildId(), restoredTick };
   }
@@ -202,6 +291,7 @@ export class Engine {
 
   /** The engine's level was loaded again or patched: the running preview's units go on on it. */
   private levelChangedUnderPreview(next: CoreLevel): void {
+    this.walk?.own?.useLevel(next);
     if (!this.session) return;
     try {
       this.session.levelChanged(next);
@@ -217,19 +307,25 @@ export class Engine {
 
   /** Steps what the clock owes (when playing) and publishes a frame; `force` publishes even without ticks. */
   private pump(force: boolean): void {
-    if (!this.session) return;
+    const own = this.walk?.own;
+    if (!this.session && !own) return;
     const now = performance.now();
     let ticks = 0;
-    if (this.playing) {
-      this.owed += ((now - this.lastClock) / 1000) * TICK_RATE * this.speed;
+    if (this.playing || own) {
+      this.owed += ((now - this.lastClock) / 1000) * TICK_RATE * (own ? 1 : this.speed);
       ticks = Math.min(MAX_TICKS_PER_BATCH, Math.floor(this.owed));
       this.owed = Math.min(this.owed - ticks, 1);
     }
     this.lastClock = now;
     if (ticks === 0 && !force) return;
-    const started = performance.now();
-    this.session.advance(ticks);
-    this.publish(ticks, performance.now() - started);
+    if (own) {
+      own.step(ticks);
+    } else {
+      const started = performance.now();
+      this.session!.advance(ticks);
+      this.publish(ticks, performance.now() - started);
+    }
+    if (ticks > 0 || force) this.publishWalk(ticks);
   }
 
   /**
@@ -278,8 +374,17 @@ export class Engine {
     this.playing = next;
     this.owed = 0;
     this.lastClock = performance.now();
-    if (this.playing && this.timer === undefined) this.timer = setInterval(() => this.clockTick(), 1000 / TICK_RATE);
-    if (!this.playing && this.timer !== undefined) {
+    this.updateClock();
+  }
+
+  /** The clock runs while the preview plays or the player walks in a world of its own. */
+  private updateClock(): void {
+    const running = this.playing || !!this.walk?.own;
+    if (running && this.timer === undefined) {
+      this.lastClock = performance.now();
+      this.timer = setInterval(() => this.clockTick(), 1000 / TICK_RATE);
+    }
+    if (!running && this.timer !== undefined) {
       clearInterval(this.timer);
       this.timer = undefined;
     }

@@ -10,10 +10,13 @@
 // things            Int32Array, for unit i the index of its thing in the document.
 // overlays          debug overlays (paths, predictions, slots, collisions with
 //                   COLLISION_OVERLAY_STRIDE numbers per record), when asked for.
+// walk frames       while walking, after each batch of ticks: the player's
+//                   state and the one before (a handful of numbers, cloned).
 // snapshot          now and then (at most once a second while ticks run) the
 //                   world's snapshot bytes at `tick`: after a crash the page
 //                   restores the preview from the last one it received.
 
+import type { PlayerState } from "../core/world";
 import type { OverlayData, UnitInspection } from "../sim/preview";
 
 export { COLLISION_OVERLAY_STRIDE, type OverlayData, type UnitInspection, type LiveEditReport } from "../sim/preview";
@@ -43,4 +46,14 @@ export interface PreviewFrame {
   stepMs: number;
   /** The world's snapshot at `tick`, now and then (see above); null in most frames. */
   snapshot: Uint8Array | null;
+}
+
+/** The walk-mode player after a batch of ticks, and before it (the page draws the eye between the two). */
+export interface WalkFrame {
+  state: PlayerState;
+  previous: PlayerState;
+  /** Ticks stepped since the previous walk frame (0: nothing moved). */
+  stepped: number;
+  /** Ticks per second of wall time times this (the preview's speed; 1 without it). */
+  speed: number;
 }

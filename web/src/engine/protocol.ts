@@ -8,8 +8,9 @@
 import type { LevelPatch } from "../level/pack";
 import type { LevelDocument, UnitOrder } from "../level/types";
 import type { LevelStats, NearestWall, WalkerDef, WalkerState } from "../core/core";
-import type { LiveEditReport } from "../sim/preview";
-import type { PreviewFrame } from "./frames";
+import type { PlayerState } from "../core/world";
+import type { LiveEditReport, PlayerInput } from "../sim/preview";
+import type { PreviewFrame, WalkFrame } from "./frames";
 
 /** The engine's level after a load or a patch; `workerMs` is the time the worker spent on it. */
 export interface LevelUpdated {
@@ -56,6 +57,16 @@ export interface RequestMap {
   /** What each frame carries besides positions: overlay data, the inspected unit (-1 none). */
   previewOptions: { request: { overlays: boolean; inspect: number }; result: null };
   previewStop: { request: Record<string, never>; result: null };
+
+  /**
+   * Walk mode: puts the player body in the world (the preview's when it runs,
+   * which then plays; else a world of its own on the engine's level) and steps
+   * it on the engine's clock; walk frames follow.
+   */
+  walkStart: { request: { x: number; y: number; yaw: number }; result: PlayerState };
+  /** The held keys as the player's move from the next tick on (map units per second, yaw in radians). */
+  walkInput: { request: PlayerInput; result: null };
+  walkStop: { request: Record<string, never>; result: null };
 }
 
 export type RequestType = keyof RequestMap;
@@ -83,5 +94,6 @@ export type EngineMessage =
   | { id: number; result: unknown }
   | { id: number; error: { message: string; code?: number }; crash?: CrashReport }
   | { type: "frame"; frame: PreviewFrame }
+  | { type: "walkFrame"; frame: WalkFrame }
   | { type: "previewFailed"; message: string }
   | { type: "crash"; crash: CrashReport };

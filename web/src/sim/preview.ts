@@ -9,6 +9,7 @@
 import type { Core, CoreLevel } from "../core/core";
 import { packLevel } from "../level/pack";
 import type { GroupId, LevelDocument, OrderPoint, Thing, UnitGroup, UnitOrder } from "../level/types";
+import type { PlayerState } from "../core/world";
 import { groupKey, Simulation, SimulationError, STATE_STRIDE, StateField, type UnitInfo } from "./simulation";
 
 /** Ticks between two snapshots of the history ring. */
@@ -31,7 +32,17 @@ interface HistorySnapshot {
 }
 
 /** An order given in preview at `tick` (after that many steps, before the next): to a unit, or a move to a whole group. */
-type LoggedOrder = { tick: number; unit: number; order: UnitOrder } | { tick: number; group: GroupId; members: number[]; to: OrderPoint };
+type LoggedOrder =
+  | { tick: number; unit: number; order: UnitOrder }
+  | { tick: number; group: GroupId; members: number[]; to: OrderPoint }
+  | { tick: number; player: PlayerInput };
+
+/** The walk-mode player's input (held until the next): map units per second, yaw in radians. */
+export interface PlayerInput {
+  vx: number;
+  vy: number;
+  yaw: number;
+}
 
 /** What applying an edited document did. */
 export interface LiveEditReport {
@@ -298,6 +309,29 @@ export class PreviewSession {
     this.clearHistory();
   }
 
+  /** Puts the walk-mode player in the running world; the history starts again (older snapshots have no player). */
+  createPlayer(x: number, y: number, yaw: number): void {
+    this.simulation.createPlayer(x, y, yaw);
+    this.clearHistory();
+  }
+
+  destroyPlayer(): void {
+    this.simulation.destroyPlayer();
+    this.clearHistory();
+  }
+
+  /** The player's input from this tick on, logged so scrubbing replays the walk exactly. */
+  setPlayerInput(input: PlayerInput): void {
+    this.truncateFuture(true);
+    this.simulation.setPlayerInput(input.vx, input.vy, input.yaw);
+    this.log.push({ tick: this.tick, player: { ...input } });
+    if (this.ring.length === 0) this.setRing([{ tick: this.tick, bytes: this.simulation.snapshot(), orders: this.orders.slice() }]);
+  }
+
+  playerState(): PlayerState | undefined {
+    return this.simulation.playerState();
+  }
+
   /** The whole simulation state now (the world's snapshot bytes). */
   snapshot(): Uint8Array {
     return this.simulation.snapshot();
@@ -434,7 +468,9 @@ export class PreviewSession {
     const tick = this.tick;
     for (const entry of this.log) {
       if (entry.tick !== tick) continue;
-      if ("group" in entry) {
+      if ("player" in entry) {
+        this.simulation.setPlayerInput(entry.player.vx, entry.player.vy, entry.player.yaw);
+      } else if ("group" in entry) {
         this.giveGroupMove(entry.group, entry.members, entry.to);
       } else {
         this.simulation.giveOrder(entry.unit, entry.order);

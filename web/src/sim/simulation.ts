@@ -13,6 +13,7 @@ import {
   RestoreError,
   STATE_STRIDE,
   type GroupDef,
+  type PlayerState,
   type UnitDef,
   type UnitInfo,
   type WorldCounters,
@@ -62,6 +63,9 @@ export class SimulationError extends Error {
 
 export class Simulation {
   private destroyed = false;
+
+  /** The walk-mode player's handle, 0 when the world has none. */
+  private player = 0;
 
   /** Group handles by document group id (see groupKey), for units added by live edits. */
   private groupHandles = new Map<string, number>();
@@ -131,8 +135,43 @@ export class Simulation {
     }
   }
 
+  /** A world with no units on a loaded level it does not own (walk mode without the preview). */
+  static empty(core: Core, level: CoreLevel): Simulation {
+    const world = CoreWorld.create(core, level);
+    if (!world) throw new SimulationError("the core could not create a world (more than 16 simulations alive at once?)");
+    return new Simulation(core, level, false, world, [], [], 0);
+  }
+
   get unitCount(): number {
     return this.units.length;
+  }
+
+  // ---- The walk-mode player (docs/units.md, "The player") ----
+
+  /** Puts the player in the world at (x, y), feet on the floor there, facing `yaw`; replaces an earlier one. */
+  createPlayer(x: number, y: number, yaw: number): void {
+    this.check();
+    const handle = this.world.createPlayer({ x, y, yaw });
+    if (handle === 0) throw new SimulationError(`the core refused a player at (${x}, ${y})`);
+    this.player = handle;
+  }
+
+  destroyPlayer(): void {
+    this.check();
+    if (this.player) this.world.destroyPlayer(this.player);
+    this.player = 0;
+  }
+
+  /** The player's move for the next ticks: map units per second, yaw in radians. */
+  setPlayerInput(vx: number, vy: number, yaw: number): void {
+    this.check();
+    if (!this.player || !this.world.setPlayerInput(this.player, vx, vy, yaw)) throw new SimulationError("there is no player in the world to move");
+  }
+
+  /** The player after the last step; undefined when the world has none. */
+  playerState(): PlayerState | undefined {
+    this.check();
+    return this.player ? this.world.playerState(this.player) : undefined;
   }
 
   /** Ticks stepped so far. */

@@ -5,7 +5,6 @@
 // sent to the engine (engine/levelSync.ts) so hover, walking and the units
 // preview use the edited level.
 
-import type { WalkerState } from "../core/core";
 import { EngineClient } from "../engine/client";
 import { LevelSync } from "../engine/levelSync";
 import type { CrashReport } from "../engine/protocol";
@@ -127,12 +126,15 @@ export class App {
     };
     this.walk = new WalkMode(
       {
-        walk: (state, dx, dy, dt) => this.client.request("walk", { state, dx, dy, dt }),
+        start: (x, y, yaw) => this.client.request("walkStart", { x, y, yaw }),
+        input: (vx, vy, yaw) => this.client.request("walkInput", { vx, vy, yaw }),
+        stop: () => void this.client.request("walkStop", {}).catch(() => {}),
         view: () => this.pane3d.view,
         ended: (reason) => this.stopWalk(reason),
       },
       byId<HTMLCanvasElement>("view3d-canvas"),
     );
+    this.client.onWalkFrame = (frame) => this.walk.received(frame);
     this.autosave.onError = (error) => this.banner.show(`Autosave failed: ${error.message}. Save the level to a file (Ctrl+S) to keep your work.`);
     this.store.subscribe((doc, change) => scriptClock.time(() => this.changed(doc, change)));
     this.store.subscribeSelection(() => {
@@ -701,10 +703,9 @@ export class App {
     if (sector < 0 || !this.store.doc.sectors[sector]) return this.setStatus("There is no sector under the mouse to walk in.");
     if (!this.pane3d.visible) this.toggleSplit();
     if (!this.pane3d.visible) return;
-    const state: WalkerState = { x: at.x, y: at.y, feet: this.store.doc.sectors[sector].floor, verticalSpeed: 0, sector, onGround: true };
     byId("workspace").classList.add("walking");
     byId("walk-hint").hidden = false;
-    this.walk.start(state, 0);
+    void this.walk.start(at, 0);
     this.showEditorState();
     this.setStatus(`Walking in sector ${sector}. Esc stops.`);
   }
@@ -818,6 +819,8 @@ export class App {
 
   private crashed(report: CrashReport): void {
     this.crashes++;
+    // The player was in the crashed engine's world.
+    if (this.walk.active) this.stopWalk("");
     // The restarted core is empty: load the document, the one source of truth, into it.
     this.sync.restarted(this.hasLevel ? this.store.doc : null);
     // Sent after the level, so the preview resumes on it.

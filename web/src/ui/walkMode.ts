@@ -1,12 +1,14 @@
-// Walk mode: a first-person player dropped into the level. The page keeps the
-// walker's state and, about 60 times a second, asks the core in the worker to
-// move it (the `walk` request: walls at arm's length, sliding, steps up to 24,
-// low ceilings, gravity, portals) — one request in flight at a time, moving by
-// the keys held over the time since the last answer. The 3D view shows what
-// the walker sees. Edits apply at once: each edit reloads the core's level,
-// and the next step runs in it.
+// Walk mode: a first-person player dropped into the level. The player is a
+// body in the engine's world (docs/units.md, "The player"), stepped on the
+// engine's fixed tick with the units (walls at arm's length, sliding, steps up
+// to 24, low ceilings, gravity, portals; units avoid it, it cannot walk
+// through them). The page sends the held keys as the player's input when they
+// change (velocity and yaw, held until the next) and draws the eye between the
+// last two walk frames the engine published. Edits apply at once: the engine's
+// level is patched, and the next tick runs in it.
 
-import type { WalkerState } from "../core/core";
+import type { PlayerState } from "../core/world";
+import type { WalkFrame } from "../engine/frames";
 import type { View3D } from "../views/3d/view3d";
 
 /** Map units per second. */
@@ -16,11 +18,18 @@ const TURN_SPEED = 2.6;
 const MOUSE_TURN = 0.004;
 /** Eye height above the feet, map units. */
 export const EYE_HEIGHT = 41;
-/** Longest step sent at once, seconds (after a stall, the walker does not jump). */
+/** Longest turn applied at once, seconds (after a stall, the view does not spin). */
 const MAX_STEP = 0.1;
+/** The engine's ticks per second (walk frames arrive after batches of them). */
+const TICK_RATE = 60;
 
 export interface WalkHost {
-  walk(state: WalkerState, dx: number, dy: number, dt: number): Promise<WalkerState>;
+  /** Puts the player at (x, y) facing `yaw` in the engine's world; its first state. */
+  start(x: number, y: number, yaw: number): Promise<PlayerState>;
+  /** The player's move from the next tick on: map units per second, yaw in radians. */
+  input(vx: number, vy: number, yaw: number): Promise<unknown>;
+  /** Takes the player out of the world. */
+  stop(): void;
   view(): View3D | null;
   /** Called when the walk ends (Escape) or fails. */
   ended(reason: string): void;
@@ -36,14 +45,21 @@ const KEYS = {
 };
 
 export class WalkMode {
-  state: WalkerState | null = null;
+  /** The player in the last walk frame (null when not walking). */
+  state: PlayerState | null = null;
   yaw = 0;
   pitch = 0;
   private readonly held = new Set<string>();
   private frame = 0;
-  private inFlight = false;
   private last = 0;
   private mouseTurn = 0;
+  /** The last two walk frames' states and when the newer one arrived (the eye is drawn between them). */
+  private walkFrame: WalkFrame | null = null;
+  private frameAt = 0;
+  /** The input last sent (sent again only when it changes). */
+  private sent = "";
+  /** Bumped by each start and stop: answers of an earlier walk are ignored. */
+  private generation = 0;
 
   constructor(
     private readonly host: WalkHost,
@@ -78,19 +94,42 @@ export class WalkMode {
     return this.state !== null;
   }
 
-  start(state: WalkerState, yaw = 0): void {
-    this.state = state;
+  /** Starts walking at (x, y); resolves once the player stands in the engine's world. */
+  async start(at: { x: number; y: number }, yaw = 0): Promise<void> {
+    const generation = ++this.generation;
     this.yaw = yaw;
     this.pitch = 0;
     this.held.clear();
+    this.sent = "";
+    this.walkFrame = null;
+    cancelAnimationFrame(this.frame);
+    let state: PlayerState;
+    try {
+      state = await this.host.start(at.x, at.y, yaw);
+    } catch (error) {
+      if (generation === this.generation) this.host.ended(`Walking stopped: ${(error as Error).message}.`);
+      return;
+    }
+    if (generation !== this.generation) return;
+    this.state = state;
     this.last = performance.now();
     this.show();
-    cancelAnimationFrame(this.frame);
     this.frame = requestAnimationFrame(() => this.tick());
   }
 
+  /** A walk frame from the engine. */
+  received(frame: WalkFrame): void {
+    if (!this.state) return;
+    this.walkFrame = frame;
+    this.frameAt = performance.now();
+    this.state = frame.state;
+  }
+
   stop(): void {
+    this.generation++;
+    if (this.state) this.host.stop();
     this.state = null;
+    this.walkFrame = null;
     this.held.clear();
     cancelAnimationFrame(this.frame);
     this.frame = 0;
@@ -116,44 +155,52 @@ export class WalkMode {
     return (positive.some((k) => this.held.has(k)) ? 1 : 0) - (negative.some((k) => this.held.has(k)) ? 1 : 0);
   }
 
+  /** Each animation frame: turn, send the input when it changed, draw the eye. */
   private tick(): void {
     this.frame = requestAnimationFrame(() => this.tick());
-    const state = this.state;
-    if (!state || this.inFlight) return;
+    if (!this.state) return;
     const now = performance.now();
     const dt = Math.min(MAX_STEP, (now - this.last) / 1000);
     this.last = now;
-    if (dt <= 0) return;
     this.yaw += this.axis(KEYS.turnLeft, KEYS.turnRight) * TURN_SPEED * dt - this.mouseTurn * MOUSE_TURN;
     this.mouseTurn = 0;
     const forward = this.axis(KEYS.forward, KEYS.back);
     const strafe = this.axis(KEYS.right, KEYS.left);
     const length = Math.hypot(forward, strafe) || 1;
-    const step = (SPEED * dt) / length;
     const cos = Math.cos(this.yaw),
       sin = Math.sin(this.yaw);
-    const dx = (forward * cos + strafe * sin) * step;
-    const dy = (forward * sin - strafe * cos) * step;
-    this.inFlight = true;
-    this.host.walk(state, dx, dy, dt).then(
-      (next) => {
-        this.inFlight = false;
-        if (this.state !== state) return;
-        this.state = next;
-        this.show();
-      },
-      (error: Error) => {
-        this.inFlight = false;
-        if (this.state !== state) return;
+    const vx = ((forward * cos + strafe * sin) * SPEED) / length;
+    const vy = ((forward * sin - strafe * cos) * SPEED) / length;
+    const key = `${vx} ${vy} ${this.yaw}`;
+    if (key !== this.sent) {
+      this.sent = key;
+      const generation = this.generation;
+      this.host.input(vx, vy, this.yaw).catch((error: Error) => {
+        if (generation !== this.generation) return;
         this.stop();
         this.host.ended(`Walking stopped: ${error.message}.`);
-      },
-    );
+      });
+    }
+    this.show();
+  }
+
+  /** Where between the last two walk frames to draw now (0..1), by wall time. */
+  private alpha(): number {
+    const frame = this.walkFrame;
+    if (!frame || frame.stepped === 0) return 1;
+    const span = (frame.stepped * 1000) / (TICK_RATE * frame.speed);
+    return Math.min(1, Math.max(0, (performance.now() - this.frameAt) / span));
   }
 
   private show(): void {
     const state = this.state;
     if (!state) return;
-    this.host.view()?.setWalkView({ x: state.x, y: state.y, eye: state.feet + EYE_HEIGHT, yaw: this.yaw, pitch: this.pitch });
+    const frame = this.walkFrame;
+    const a = this.alpha();
+    const from = frame ? frame.previous : state;
+    const mix = (p: number, q: number) => p + (q - p) * a;
+    this.host
+      .view()
+      ?.setWalkView({ x: mix(from.x, state.x), y: mix(from.y, state.y), eye: mix(from.feet, state.feet) + EYE_HEIGHT, yaw: this.yaw, pitch: this.pitch });
   }
 }
