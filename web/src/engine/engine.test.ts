@@ -124,3 +124,50 @@ describe("the preview after a crash", () => {
     expect(units).toBe(2);
   });
 });
+
+describe("walk mode in the engine", () => {
+  it("steps the player on the clock in a world of its own, on the engine's level", async () => {
+    const { client, sync, pushed } = engineWithSync(await loadCoreNode());
+    const doc = createRoomLevel();
+    await sync.load(doc, packLevel(doc).buffer as ArrayBuffer, () => true);
+    const start = await client.request("walkStart", { x: 64, y: 128, yaw: 0 });
+    expect(start.sector).toBe(0);
+    await client.request("walkInput", { vx: 320, vy: 0, yaw: 0 });
+    // The engine's own clock: at 320 map units per second the player passes the portal at x = 256
+    // (the east floor is 16 up, a step) within a second and stops at the pillar's west face (x = 352).
+    const frames = () => pushed.flatMap((m) => ("type" in m && m.type === "walkFrame" ? [m.frame] : []));
+    for (let waited = 0; waited < 10_000 && (frames().at(-1)?.state.x ?? 0) < 330; waited += 20) await new Promise((resolve) => setTimeout(resolve, 20));
+    await new Promise((resolve) => setTimeout(resolve, 200));
+    await client.request("walkStop", {});
+    expect(frames().length).toBeGreaterThan(5);
+    const last = frames().at(-1)!.state;
+    expect(last.sector).toBe(1);
+    expect(last.feet).toBe(16);
+    expect(last.x).toBeGreaterThan(256);
+    expect(last.x).toBeLessThanOrEqual(352 - 16 + 0.01);
+  });
+
+  it("puts the player in the preview's world: scrubbing back and forth replays the walk to the same hash", async () => {
+    const { engine, client, sync } = engineWithSync(await loadCoreNode());
+    const doc = withMover();
+    await sync.load(doc, packLevel(doc).buffer as ArrayBuffer, () => true);
+    await client.request("previewStart", { document: doc });
+    await client.request("walkStart", { x: 200, y: 60, yaw: 0 });
+    await client.request("previewControl", { playing: false });
+    const hashes = new Map<number, string>();
+    const session = engine.preview!;
+    for (let t = 0; t < 120; t++) {
+      if (t === 10) await client.request("walkInput", { vx: 200, vy: 0, yaw: 0 });
+      if (t === 50) await client.request("walkInput", { vx: 0, vy: 150, yaw: 1.5 });
+      await client.request("previewStep", { ticks: 1 });
+      hashes.set(session.tick, session.hash());
+    }
+    const walked = session.playerState()!;
+    expect(walked.x).toBeGreaterThan(300);
+    for (const target of [5, 30, 70, session.latestTick]) {
+      expect((await client.request("previewScrub", { tick: target })).tick).toBe(target);
+      expect(session.hash()).toBe(hashes.get(target));
+    }
+    expect(session.playerState()).toEqual(walked);
+  });
+});
