@@ -82,7 +82,7 @@ $(BUILD)/fuzz_level: fuzz/fuzz_level.c $(SRC) $(HEADERS) | $(BUILD)
 fuzz-smoke: $(BUILD)/fuzz_level $(BUILD)/test_native
 	mkdir -p $(BUILD)/fuzz_corpus $(BUILD)/fuzz_work
 	WW_FUZZ_SEED_DIR=$(BUILD)/fuzz_corpus ./$(BUILD)/test_native > /dev/null
-	./$(BUILD)/fuzz_level -max_total_time=20 -max_len=8192 -print_final_stats=1 $(BUILD)/fuzz_work $(BUILD)/fuzz_corpus
+	./$(BUILD)/fuzz_level -max_total_time=20 -max_len=8192 -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz- $(BUILD)/fuzz_work $(BUILD)/fuzz_corpus
 
 clean:
 	rm -rf $(BUILD) ../web/src/core/abi.generated.ts
