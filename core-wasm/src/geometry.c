@@ -173,7 +173,9 @@ static wwVec2 ww_Resolve(
 	for (int iter = 0; iter < 8; ++iter)
 	{
 		wwWallHit hit;
-		if (!ww_FindNearestWall(level, pos, -1, body, &hit) || hit.distance >= radius)
+		// Only walls within radius matter: a search bounded by it costs the cells the circle
+		// covers, where the unbounded ring search could walk the whole grid to a far wall.
+		if (!ww_NearestWallWithin(level, pos, radius, body, &hit))
 			break;
 		wwVec2 away = wwSub2(pos, hit.point);
 		double len = sqrt(wwDot2(away, away));
