@@ -150,11 +150,16 @@ export class CoreWorld {
   /** wwDefaultUnitDef() with `def`'s fields written over it, in scratch memory; returns the pointer. */
   private unitDef(def: Partial<UnitDef>): number {
     const { group, ...fields } = def;
-    const ptr = this.core.scratch(UnitDefLayout.size);
-    this.e.ww_unit_def_default(ptr);
     const values: Partial<UnitDefFields> = fields;
     if (group !== undefined) Object.assign(values, { groupIndex1: group & 0xffff, groupGeneration: group >>> 16 });
-    writeStruct(this.e.memory, ptr, UnitDefLayout, values);
+    return this.defStruct(UnitDefLayout, this.e.ww_unit_def_default, values);
+  }
+
+  /** A definition struct in scratch memory: the core's default (`writeDefault`), then `values` written over it. */
+  private defStruct<F extends string>(layout: StructLayout<F>, writeDefault: (ptr: number) => void, values: Partial<Record<F, number>>): number {
+    const ptr = this.core.scratch(layout.size);
+    writeDefault(ptr);
+    writeStruct(this.e.memory, ptr, layout, values);
     return ptr;
   }
 
@@ -194,10 +199,7 @@ export class CoreWorld {
 
   /** wwDefaultGroupDef() with `def`'s fields written over it, in scratch memory. */
   private groupDef(def: Partial<GroupDef>): number {
-    const ptr = this.core.scratch(GroupDefLayout.size);
-    this.e.ww_group_def_default(ptr);
-    writeStruct(this.e.memory, ptr, GroupDefLayout, def);
-    return ptr;
+    return this.defStruct(GroupDefLayout, this.e.ww_group_def_default, def);
   }
 
   /** A group from wwDefaultGroupDef() and the fields given; its handle, 0 when refused. */
@@ -232,10 +234,7 @@ export class CoreWorld {
    * ww_world_step moves it on the tick, among the units.
    */
   createPlayer(def: Partial<PlayerDef>): number {
-    const ptr = this.core.scratch(PlayerDefLayout.size);
-    this.e.ww_player_def_default(ptr);
-    writeStruct(this.e.memory, ptr, PlayerDefLayout, def);
-    return this.e.ww_world_create_player(this.handle, ptr) >>> 0;
+    return this.e.ww_world_create_player(this.handle, this.defStruct(PlayerDefLayout, this.e.ww_player_def_default, def)) >>> 0;
   }
 
   destroyPlayer(player: number): void {
