@@ -20,12 +20,12 @@ export interface PreparedLevel {
 
 /** Packs a validated level and lists its geometric problems for the editor's store; errors leave it unpacked. */
 export function prepare(result: ValidationResult): PreparedLevel {
-  const { document, problems } = result;
+  const { document, problems, geometry } = result;
   if (!document || problems.some((problem) => problem.severity === "error")) return { problems };
   const packed = packLevel(document);
   const ownsBuffer = packed.byteOffset === 0 && packed.byteLength === packed.buffer.byteLength && packed.buffer instanceof ArrayBuffer;
   const blob = ownsBuffer ? (packed.buffer as ArrayBuffer) : (packed.slice().buffer as ArrayBuffer);
-  return { document, problems, geometry: validateGeometry(document), blob };
+  return { document, problems, geometry: geometry ?? validateGeometry(document), blob };
 }
 
 /** Validates a parsed value (e.g. a document built by the importer) and packs it. */

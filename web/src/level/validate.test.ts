@@ -443,6 +443,17 @@ describe("coverage of problem codes", () => {
   });
 });
 
+describe("the geometric problems validateLevel hands to the store", () => {
+  it("are what validateGeometry finds in the returned document, warnings included", () => {
+    const level = createRoomLevel();
+    level.vertices.push({ x: 9000, y: 9000 }); // an unused vertex: a geometric warning
+    const result = validateLevel(JSON.parse(JSON.stringify(level)));
+    expect(result.document).toBeDefined();
+    expect(result.geometry).toEqual(validateGeometry(result.document!));
+    expect(result.geometry!.some((p) => p.code === "unused-vertex")).toBe(true);
+  });
+});
+
 describe("revalidateProperties", () => {
   /** Problems as a sorted list of code and path, for comparing regardless of order. */
   const keys = (problems: readonly Problem[]) => problems.map((p) => `${p.code} ${p.path} ${p.message}`).sort();

@@ -32,6 +32,8 @@ export interface ValidationResult {
   /** The typed document; present only when there are no errors. */
   document?: LevelDocument;
   problems: Problem[];
+  /** With the document: the geometric problems among `problems` (what validateGeometry gives), for the editor's store. */
+  geometry?: Problem[];
 }
 
 /**
@@ -57,9 +59,10 @@ export interface ValidationOptions {
 export function validateLevel(input: unknown, options: ValidationOptions = {}): ValidationResult {
   const report = new ProblemReport();
   const document = readDocument(input, report);
-  if (document && report.errorCount === 0) checkGeometry(document, report, new WorkBudget(options.workBudget ?? VALIDATION_WORK_BUDGET));
-  const problems = report.finish();
-  return hasErrors(problems) ? { problems } : { document, problems };
+  if (!document || report.errorCount > 0) return { problems: report.finish() };
+  const geometry = validateGeometry(document, options);
+  const problems = [...report.finish(), ...geometry];
+  return hasErrors(problems) ? { problems } : { document, problems, geometry };
 }
 
 /** Geometric validation of a document that is already typed (e.g. after an edit). */
