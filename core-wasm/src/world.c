@@ -2,6 +2,7 @@
 // hash and snapshots. Movement and collision are in unit_move.c, paths in path.c,
 // groups and formations in group.c.
 #include "world_core.h"
+#include "world_part.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -212,9 +213,21 @@ static bool ww_ReserveUnits(wwWorld* w, uint32_t needed)
 	return true;
 }
 
+// The parts, in tick order (world_part.h); NULL: not built yet.
+const wwWorldPart* const ww_worldParts[WW_PART_COUNT] = {
+	[WW_PART_MOVERS] = NULL,
+	[WW_PART_BODIES] = NULL,
+	[WW_PART_SCRIPTS] = NULL,
+};
+
 static void ww_FreeWorld(wwWorld* w)
 {
 	wwContext* c = w->context;
+	for (int i = 0; i < WW_PART_COUNT; ++i)
+	{
+		if (ww_worldParts[i] != NULL)
+			ww_worldParts[i]->free(c, w->parts[i]);
+	}
 	ww_DestroyNavGraph(w);
 	ww_Free(c, w->units);
 	ww_Free(c, w->paths);
@@ -812,6 +825,11 @@ void wwWorld_Step(wwContext* context, wwWorldId id)
 	memset(&w->counters, 0, sizeof(w->counters));
 	if (level == NULL)
 		return; // the level was destroyed: nothing can move until wwWorld_SetLevel
+	for (int i = 0; i < WW_PART_COUNT; ++i)
+	{
+		if (ww_worldParts[i] != NULL && ww_worldParts[i]->beforeUnits != NULL)
+			ww_worldParts[i]->beforeUnits(w, level);
+	}
 	ww_ServicePaths(w, level);
 	ww_UpdateGroups(w, level);
 	ww_BuildBroadPhase(w);
@@ -821,12 +839,14 @@ void wwWorld_Step(wwContext* context, wwWorldId id)
 	ww_CompactCollisions(w);
 	if (w->player.alive)
 		ww_StepPlayer(w, level);
+	for (int i = 0; i < WW_PART_COUNT; ++i)
+	{
+		if (ww_worldParts[i] != NULL && ww_worldParts[i]->afterUnits != NULL)
+			ww_worldParts[i]->afterUnits(w, level);
+	}
 }
 
 // ---- hash and snapshot ----
-
-#define WW_FNV_OFFSET 0xcbf29ce484222325ull
-#define WW_FNV_PRIME 0x100000001b3ull
 
 static uint64_t ww_Fnv(uint64_t h, const void* data, size_t size)
 {
@@ -878,28 +898,6 @@ static void ww_WriteRequests(const wwWorld* w, uint8_t* out)
 // doubles by their bits), in the fixed order below, so reordering, widening or padding a
 // record keeps the hash. docs/core.md lists the fields. Each record's live part only:
 // a dead unit slot is its generation and free-list link, a path its used corners.
-
-static uint64_t ww_H(uint64_t h, uint64_t v)
-{
-	for (int i = 0; i < 8; ++i)
-	{
-		h ^= (uint8_t)(v >> (8 * i));
-		h *= WW_FNV_PRIME;
-	}
-	return h;
-}
-
-static uint64_t ww_HI(uint64_t h, int64_t v)
-{
-	return ww_H(h, (uint64_t)v);
-}
-
-static uint64_t ww_HF(uint64_t h, double v)
-{
-	uint64_t bits;
-	memcpy(&bits, &v, 8);
-	return ww_H(h, bits);
-}
 
 static uint64_t ww_HashUnit(uint64_t h, const wwUnit* u, const wwUnitPath* p)
 {
@@ -1087,13 +1085,55 @@ uint64_t wwWorld_Hash(const wwContext* context, wwWorldId id)
 		const wwPathRequest* r = w->requests + (s->requestHead + i) % w->requestCapacity;
 		h = ww_HI(ww_HI(h, r->unit), r->serial);
 	}
-	return ww_HashPlayer(h, &w->player, ww_H);
+	h = ww_HashPlayer(h, &w->player, ww_H);
+	for (int i = 0; i < WW_PART_COUNT; ++i)
+	{
+		if (ww_worldParts[i] != NULL)
+			h = ww_worldParts[i]->hash(w, h);
+	}
+	return h;
 }
 
 _Static_assert(sizeof(wwUnit) == 512, "wwUnit: keep the record a whole number of cache lines");
 
-#define WW_SNAPSHOT_VERSION 3u // 2: unit and path records reordered, path corners as (x, y) pairs; 3: the player
+#define WW_SNAPSHOT_VERSION 4u // 2: unit and path records reordered, path corners as (x, y) pairs; 3: the player; 4: parts
 #define WW_SNAPSHOT_HEADER 40u // a multiple of 8: the records after it stay aligned
+
+static size_t ww_Align8(size_t n)
+{
+	return (n + 7) & ~(size_t)7;
+}
+
+// The parts' sections after the core records (from an 8-byte boundary): each a u32 tag, a
+// u32 size and the part's bytes padded to 8; parts with nothing to save write none.
+static size_t ww_PartsSize(const wwWorld* w)
+{
+	size_t size = 0;
+	for (int i = 0; i < WW_PART_COUNT; ++i)
+	{
+		size_t part = ww_worldParts[i] != NULL ? ww_worldParts[i]->snapshotSize(w) : 0;
+		if (part > 0)
+			size += 8 + ww_Align8(part);
+	}
+	return size;
+}
+
+static size_t ww_WriteParts(const wwWorld* w, uint8_t* p, size_t at)
+{
+	for (int i = 0; i < WW_PART_COUNT; ++i)
+	{
+		size_t part = ww_worldParts[i] != NULL ? ww_worldParts[i]->snapshotSize(w) : 0;
+		if (part == 0)
+			continue;
+		memcpy(p + at, &ww_worldParts[i]->tag, 4);
+		uint32_t size32 = (uint32_t)part;
+		memcpy(p + at + 4, &size32, 4);
+		ww_worldParts[i]->snapshotWrite(w, p + at + 8);
+		memset(p + at + 8 + part, 0, ww_Align8(part) - part);
+		at += 8 + ww_Align8(part);
+	}
+	return at;
+}
 
 size_t wwWorld_GetSnapshotSize(const wwContext* context, wwWorldId id)
 {
@@ -1103,10 +1143,11 @@ size_t wwWorld_GetSnapshotSize(const wwContext* context, wwWorldId id)
 	wwSection sections[8];
 	wwWorldScalars scalars;
 	uint32_t n = ww_Sections(w, &scalars, sections);
-	size_t size = WW_SNAPSHOT_HEADER + 8; // header + trailing hash
+	size_t size = WW_SNAPSHOT_HEADER; // + the trailing hash, added below
 	for (uint32_t i = 0; i < n; ++i)
 		size += sections[i].size;
-	return size + sizeof(wwPathRequest) * w->s.requestCount + sizeof(wwPlayer);
+	size += sizeof(wwPathRequest) * w->s.requestCount + sizeof(wwPlayer);
+	return ww_Align8(size) + ww_PartsSize(w) + 8;
 }
 
 static void ww_Put32(uint8_t* p, uint32_t v)
@@ -1152,6 +1193,8 @@ size_t wwWorld_Snapshot(const wwContext* context, wwWorldId id, void* bytes, siz
 	at += sizeof(wwPathRequest) * w->s.requestCount;
 	memcpy(p + at, &w->player, sizeof(wwPlayer)); // after the requests: the one record of fixed size
 	at += sizeof(wwPlayer);
+	memset(p + at, 0, ww_Align8(at) - at);
+	at = ww_WriteParts(w, p, ww_Align8(at));
 	uint64_t h = ww_Fnv(WW_FNV_OFFSET, p, at);
 	memcpy(p + at, &h, 8);
 	return at + 8;
@@ -1278,14 +1321,37 @@ wwRestoreError wwWorld_Restore(wwContext* context, wwWorldId id, const void* byt
 		return WW_RESTORE_BAD_VALUE;
 	uint64_t need = WW_SNAPSHOT_HEADER + sizeof(s) + (uint64_t)s.unitCount * (sizeof(wwUnit) + sizeof(wwUnitPath) + 4) +
 		(uint64_t)s.groupCount * sizeof(wwGroup) + (uint64_t)s.slotOffsetCount * sizeof(wwVec2) +
-		(uint64_t)s.collisionCount * sizeof(wwCollision) + (uint64_t)s.requestCount * sizeof(wwPathRequest) + sizeof(wwPlayer) +
-		8;
-	if (need != size)
+		(uint64_t)s.collisionCount * sizeof(wwCollision) + (uint64_t)s.requestCount * sizeof(wwPathRequest) + sizeof(wwPlayer);
+	if (ww_Align8((size_t)need) + 8 > size || need > size)
 		return WW_RESTORE_TRUNCATED;
 	uint64_t stored;
 	memcpy(&stored, p + size - 8, 8);
 	if (stored != ww_Fnv(WW_FNV_OFFSET, p, size - 8))
 		return WW_RESTORE_BAD_VALUE;
+	// The parts' sections, between the core records and the hash.
+	const uint8_t* partAt[WW_PART_COUNT] = { 0 };
+	size_t partSize[WW_PART_COUNT] = { 0 };
+	for (size_t at = ww_Align8((size_t)need); at < size - 8;)
+	{
+		if (size - 8 - at < 8)
+			return WW_RESTORE_TRUNCATED;
+		uint32_t tag, length;
+		memcpy(&tag, p + at, 4);
+		memcpy(&length, p + at + 4, 4);
+		int part = -1;
+		for (int i = 0; i < WW_PART_COUNT && part < 0; ++i)
+		{
+			if (ww_worldParts[i] != NULL && ww_worldParts[i]->tag == tag)
+				part = i;
+		}
+		if (part < 0 || partAt[part] != NULL || length == 0)
+			return WW_RESTORE_BAD_VALUE; // an unknown or repeated part
+		if (ww_Align8(length) > size - 8 - at - 8)
+			return WW_RESTORE_TRUNCATED;
+		partAt[part] = p + at + 8;
+		partSize[part] = length;
+		at += 8 + ww_Align8(length);
+	}
 	const uint8_t* at = p + WW_SNAPSHOT_HEADER + sizeof(s);
 	const wwUnit* units = (const wwUnit*)at; // read through memcpy below (alignment)
 	const uint8_t* pathsAt = at + (size_t)s.unitCount * sizeof(wwUnit);
@@ -1323,8 +1389,19 @@ wwRestoreError wwWorld_Restore(wwContext* context, wwWorldId id, const void* byt
 			!ww_AllFinite(ns, sizeof(wwVec2) * s.slotOffsetCount) || !ww_PlayerValid(&player, nu, s.unitCount))
 			result = WW_RESTORE_BAD_VALUE;
 	}
+	void* parts[WW_PART_COUNT] = { 0 };
+	for (int i = 0; i < WW_PART_COUNT && result == WW_RESTORE_OK; ++i)
+	{
+		if (ww_worldParts[i] != NULL)
+			parts[i] = ww_worldParts[i]->snapshotLoad(w, &s, partAt[i], partSize[i], &result);
+	}
 	if (result != WW_RESTORE_OK)
 	{
+		for (int i = 0; i < WW_PART_COUNT; ++i)
+		{
+			if (ww_worldParts[i] != NULL)
+				ww_worldParts[i]->free(context, parts[i]);
+		}
 		ww_Free(context, nu);
 		ww_Free(context, np);
 		ww_Free(context, nf);
@@ -1356,6 +1433,14 @@ wwRestoreError wwWorld_Restore(wwContext* context, wwWorldId id, const void* byt
 	s.requestHead = 0;
 	w->s = s;
 	w->player = player;
+	for (int i = 0; i < WW_PART_COUNT; ++i)
+	{
+		if (ww_worldParts[i] != NULL)
+		{
+			ww_worldParts[i]->free(context, w->parts[i]);
+			w->parts[i] = parts[i];
+		}
+	}
 	ww_CompactCollisions(w); // rebuilds the pair index
 	return WW_RESTORE_OK;
 }

@@ -220,6 +220,15 @@ typedef struct wwCellEntry
 	uint8_t pad;
 } wwCellEntry;
 
+// The world's parts (src/world_part.h), in tick order.
+typedef enum wwPartId
+{
+	WW_PART_MOVERS,
+	WW_PART_BODIES,
+	WW_PART_SCRIPTS,
+	WW_PART_COUNT
+} wwPartId;
+
 typedef struct wwWorld
 {
 	wwContext* context;
@@ -255,6 +264,7 @@ typedef struct wwWorld
 	wwPlayer player; // alive = 0: no player (the world steps as before)
 	wwDisc* playerDiscs; // scratch: the units near the player this tick (not state)
 	uint32_t playerDiscCapacity;
+	void* parts[WW_PART_COUNT]; // each part's state (world_part.h); NULL: not in use
 	// Last-step counters.
 	wwWorldCounters counters;
 } wwWorld;

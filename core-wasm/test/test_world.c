@@ -194,6 +194,18 @@ static int testSnapshotRoundTrip(void)
 		wwRestoreError e = wwWorld_Restore(f.context, f.world, bad, size);
 		ENSURE(e != WW_RESTORE_OK);
 	}
+	// A part's section this build does not know (a tag no part has), with a valid trailing
+	// hash, is refused too: a snapshot from a build with other parts is not half-restored.
+	size_t longer = size + 16;
+	uint8_t* extra = malloc(longer);
+	memcpy(extra, snap, size - 8);
+	memcpy(extra + size - 8, "ZZZZ\x08\0\0\0\1\2\3\4\5\6\7\x08", 16);
+	uint64_t h = 0xcbf29ce484222325ull; // the snapshot's FNV-1a over all but its last 8 bytes
+	for (size_t i = 0; i < longer - 8; ++i)
+		h = (h ^ extra[i]) * 0x100000001b3ull;
+	memcpy(extra + longer - 8, &h, 8);
+	ENSURE_EQ_INT(wwWorld_Restore(f.context, f.world, extra, longer), WW_RESTORE_BAD_VALUE);
+	free(extra);
 	ENSURE(wwWorld_Hash(f.context, f.world) == keep);
 	ENSURE_EQ_INT(wwWorld_Restore(f.context, (wwWorldId){ 9, 9 }, snap, size), WW_RESTORE_BAD_WORLD);
 	free(bad);
