@@ -27,6 +27,30 @@ function openDatabase(): Promise<IDBDatabase> {
   });
 }
 
+/**
+ * What IndexedDB keeps: the session as JSON text. IndexedDB structured-clones
+ * what it is given on the page's thread, and a text is one copy, while a
+ * document is a graph of thousands of small objects (freedoom2 MAP12: about
+ * 50 ms to clone, 10 ms to stringify in Chromium), which would stall typing.
+ */
+interface SavedRecord {
+  json: string;
+  savedAt: number;
+}
+
+function toRecord(session: SavedSession): SavedRecord {
+  return { json: JSON.stringify({ document: session.document, history: session.history }), savedAt: session.savedAt };
+}
+
+/** A stored record; sessions saved before records were text are the session itself. */
+function fromRecord(stored: unknown): SavedSession | null {
+  if (!stored || typeof stored !== "object") return null;
+  const record = stored as Partial<SavedRecord>;
+  if (typeof record.json !== "string") return stored as SavedSession;
+  const { document, history } = JSON.parse(record.json) as Pick<SavedSession, "document" | "history">;
+  return { document, history, savedAt: record.savedAt ?? 0 };
+}
+
 export class Autosave {
   private database: Promise<IDBDatabase> | undefined;
   private timer: ReturnType<typeof setTimeout> | undefined;
@@ -54,7 +78,13 @@ export class Autosave {
       const db = await this.db();
       return await new Promise<SavedSession | null>((resolve, reject) => {
         const request = db.transaction(STORE, "readonly").objectStore(STORE).get(KEY);
-        request.onsuccess = () => resolve((request.result as SavedSession | undefined) ?? null);
+        request.onsuccess = () => {
+          try {
+            resolve(fromRecord(request.result));
+          } catch (error) {
+            reject(error as Error); // unreadable text: as if nothing was saved
+          }
+        };
         request.onerror = () => reject(request.error);
       });
     } catch {
@@ -85,7 +115,7 @@ export class Autosave {
       const db = await this.db();
       await new Promise<void>((resolve, reject) => {
         const transaction = db.transaction(STORE, "readwrite");
-        transaction.objectStore(STORE).put(session, KEY);
+        transaction.objectStore(STORE).put(toRecord(session), KEY);
         transaction.oncomplete = () => resolve();
         transaction.onerror = () => reject(transaction.error ?? new Error("the autosave transaction failed"));
         transaction.onabort = () => reject(transaction.error ?? new Error("the autosave transaction was aborted"));
