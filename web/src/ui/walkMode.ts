@@ -3,8 +3,9 @@
 // engine's fixed tick with the units (walls at arm's length, sliding, steps up
 // to 24, low ceilings, gravity, portals; units avoid it, it cannot walk
 // through them). The page sends the held keys as the player's input when they
-// change (velocity and yaw, held until the next) and draws the eye between the
-// last two walk frames the engine published. Edits apply at once: the engine's
+// change (velocity and yaw, held until the next: a key at once, a turn each
+// animation frame) and draws the eye between the last two walk frames the
+// engine published. Edits apply at once: the engine's
 // level is patched, and the next tick runs in it.
 
 import type { PlayerState } from "../core/world";
@@ -137,12 +138,17 @@ export class WalkMode {
     this.host.view()?.setMode("orbit");
   }
 
-  /** A key went down or up; returns whether walk mode used it. */
+  /**
+   * A key went down or up; returns whether walk mode used it. A change of the
+   * move keys goes to the engine at once, not at the next animation frame, so
+   * the next tick already moves the player.
+   */
   key(key: string, down: boolean): boolean {
     const name = key.toLowerCase();
     if (!Object.values(KEYS).some((list) => list.includes(name))) return false;
     if (down) this.held.add(name);
     else this.held.delete(name);
+    if (this.state) this.sendInput();
     return true;
   }
 
@@ -164,6 +170,12 @@ export class WalkMode {
     this.last = now;
     this.yaw += this.axis(KEYS.turnLeft, KEYS.turnRight) * TURN_SPEED * dt - this.mouseTurn * MOUSE_TURN;
     this.mouseTurn = 0;
+    this.sendInput();
+    this.show();
+  }
+
+  /** Sends the held keys and the yaw as the player's input, when they changed since the last send. */
+  private sendInput(): void {
     const forward = this.axis(KEYS.forward, KEYS.back);
     const strafe = this.axis(KEYS.right, KEYS.left);
     const length = Math.hypot(forward, strafe) || 1;
@@ -172,16 +184,14 @@ export class WalkMode {
     const vx = ((forward * cos + strafe * sin) * SPEED) / length;
     const vy = ((forward * sin - strafe * cos) * SPEED) / length;
     const key = `${vx} ${vy} ${this.yaw}`;
-    if (key !== this.sent) {
-      this.sent = key;
-      const generation = this.generation;
-      this.host.input(vx, vy, this.yaw).catch((error: Error) => {
-        if (generation !== this.generation) return;
-        this.stop();
-        this.host.ended(`Walking stopped: ${error.message}.`);
-      });
-    }
-    this.show();
+    if (key === this.sent) return;
+    this.sent = key;
+    const generation = this.generation;
+    this.host.input(vx, vy, this.yaw).catch((error: Error) => {
+      if (generation !== this.generation) return;
+      this.stop();
+      this.host.ended(`Walking stopped: ${error.message}.`);
+    });
   }
 
   /** Where between the last two walk frames to draw now (0..1), by wall time. */
