@@ -14,6 +14,7 @@ const benches = [
   { name: "server", file: "server.ts", about: "sharing server under load (autocannon, SQLite)" },
   { name: "units", file: "units.ts", about: "unit movement vs dtCrowd and native" },
   { name: "editor", file: "editor.ts", about: "editor frame and edit latency in Chromium" },
+  { name: "engine", file: "engine.ts", about: "frame delivery with 10,000 units and walk-mode key latency in Chromium" },
   { name: "hostile", file: "hostile.ts", about: "huge sectors in Chromium: longest main-thread task, time to 3D complete" },
   { name: "validator", file: "validator.ts", about: "validation worst case: hostile levels and fuzz up to the 8 MiB cap" },
 ];

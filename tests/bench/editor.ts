@@ -5,9 +5,11 @@
 // page's script clock); for drag previews and property edits, the time from the
 // edit until the core in the worker has applied it (p95, epoch clocks of page
 // and worker), the worker's own share, and the round trip until the page has
-// handled the answer; the 3D view's full build and a one-sector rebuild.
+// handled the answer; for property edits, the time from the key press until
+// the page has painted the edit with the engine's answer in hand; the 3D
+// view's full build and a one-sector rebuild.
 // Anchors (MAP12): < 8 ms script per frame, < 16 ms edit → applied in the
-// worker (p95), < 300 ms 3D build.
+// worker (p95), < 16 ms property edit → painted (p95), < 300 ms 3D build.
 // Run: node --import tsx tests/bench/editor.ts (after node server/scripts/setup.mjs);
 // BENCH_RAW=1 also prints the raw frame times and latencies.
 
@@ -102,6 +104,36 @@ async function settle(page: Page): Promise<void> {
 
 async function screenOf(page: Page, x: number, y: number) {
   return page.evaluate(([x, y]) => window.wrightwood.worldToScreen(x, y), [x, y] as const);
+}
+
+/**
+ * Arms `window.editVisible`: a promise of the milliseconds from the next Enter
+ * key press in `selector` (the event's own time stamp) to the end of the first
+ * painted frame after which the plan view has drawn the edited document and
+ * the page has the engine's answer (checked in a task queued from each
+ * animation frame, which runs after that frame's rendering). One frame is the
+ * resolution.
+ */
+async function watchEditVisible(page: Page, selector: string): Promise<void> {
+  // A string, not a function: the bench runs under tsx, whose helpers a serialised function would reference.
+  await page.evaluate(`(() => {
+    const w = window.wrightwood;
+    const field = document.querySelector(${JSON.stringify(selector)});
+    window.editVisible = new Promise((resolve) => {
+      let pressed = -1;
+      let before = null;
+      field.addEventListener("keydown", (event) => { pressed = event.timeStamp; before = w.document(); }, { capture: true, once: true });
+      const afterPaint = () => requestAnimationFrame(() => {
+        const channel = new MessageChannel();
+        channel.port1.onmessage = () => {
+          if (pressed >= 0 && w.document() !== before && w.planDrawn() && w.coreIdle()) resolve(performance.now() - pressed);
+          else afterPaint();
+        };
+        channel.port2.postMessage(null);
+      });
+      afterPaint();
+    });
+  })()`);
 }
 
 /** Measures one level: pan/zoom, a vertex drag, edits → core, 3D build and rebuild. */
@@ -201,11 +233,14 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
   const latencies: number[] = [];
   const loads: number[] = [];
   const reached: number[] = [];
+  const visible: number[] = [];
   const input = page.locator('[data-prop="sector-floor"]');
   if (await input.count()) {
     for (let i = 0; i < 20; i++) {
       await input.fill(String(i % 2 ? 8 : 0));
+      await watchEditVisible(page, '[data-prop="sector-floor"]');
       await input.press("Enter");
+      visible.push((await page.evaluate("window.editVisible")) as number);
       await settle(page);
       latencies.push(...(await api(page, (w) => w.coreLatencies())));
       loads.push(...(await api(page, (w) => w.coreLoadTimes())));
@@ -226,6 +261,12 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
     unit: "ms",
     anchor: 16,
     judged: false,
+  });
+  rows.push({
+    measure: `${label}: property edit visible: Enter → painted with the engine's answer (p95 of ${visible.length})`,
+    value: percentile(visible, 95),
+    unit: "ms",
+    anchor: 16,
   });
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
 

@@ -14,7 +14,7 @@ import type { LevelDocument } from "../level/types";
 import { Autosave } from "./autosave";
 import type { Point } from "../views/plan/camera";
 import { pickMap, showCrash } from "./dialogs";
-import { byId, el } from "./dom";
+import { afterNextPaint, byId, el } from "./dom";
 import { HoverQuery } from "./hoverQuery";
 import { ImportSession } from "../import/importSession";
 import { LevelFacts } from "../level/facts";
@@ -76,6 +76,8 @@ export class App {
   /** Whether a level has been opened (the store starts with an empty placeholder). */
   private hasLevel = false;
   private facts: LevelFacts | null = null;
+  /** The panels' render after an edit waits for the next paint (see changed). */
+  private afterEditPending = false;
   /** A pending idle render of the issue panel (see renderIssues). */
   private issuesIdle: number | undefined;
   private readonly core: CoreInfo = { buildId: "…" };
@@ -134,7 +136,7 @@ export class App {
       },
       byId<HTMLCanvasElement>("view3d-canvas"),
     );
-    this.client.onWalkFrame = (frame) => this.walk.received(frame);
+    this.client.onWalkFrame = (frame) => scriptClock.time(() => this.walk.received(frame));
     this.autosave.onError = (error) => this.banner.show(`Autosave failed: ${error.message}. Save the level to a file (Ctrl+S) to keep your work.`);
     this.store.subscribe((doc, change) => scriptClock.time(() => this.changed(doc, change)));
     this.store.subscribeSelection(() => {
@@ -244,6 +246,7 @@ export class App {
       message: () => this.editor.message,
       autosaveIdle: () => this.autosave.idle(),
       coreIdle: () => this.sync.idle,
+      planDrawn: () => this.hasLevel && this.view.drawnDocument === this.store.doc,
       coreLatencies: () => this.sync.latencies.splice(0),
       coreLoadTimes: () => this.sync.loadTimes.splice(0),
       coreReachTimes: () => this.sync.reachTimes.splice(0),
@@ -536,8 +539,11 @@ export class App {
 
   /**
    * Every document change: the core first (so the worker loads while the page
-   * draws), then the views; panels, facts, issues and autosave only for
-   * changes that are not drag previews (they catch up when the drag ends).
+   * draws), then the views; the properties and the editor state for changes
+   * that are not drag previews (they catch up when the drag ends). The info
+   * and issue panels and autosave wait until the frame that draws the edit
+   * has been painted: the edit is seen a frame sooner, and the engine's answer
+   * is not queued behind them.
    */
   private changed(doc: LevelDocument, change: ChangeSummary): void {
     // A load fits the plan view itself and is already in the core; an edit keeps the camera.
@@ -548,11 +554,20 @@ export class App {
     this.pane3d.update(doc, change);
     if (change.reason.startsWith("Preview ")) return;
     this.facts = LevelFacts.of(doc, this.facts);
-    this.renderPanel();
     this.renderProperties();
+    this.showEditorState();
+    if (change.reason === "Load") this.renderAfterEdit();
+    else if (!this.afterEditPending) {
+      this.afterEditPending = true;
+      afterNextPaint(() => this.renderAfterEdit());
+    }
+  }
+
+  private renderAfterEdit(): void {
+    this.afterEditPending = false;
+    this.renderPanel();
     this.renderIssues();
     this.scheduleAutosave();
-    this.showEditorState();
     this.prepareForDrag();
   }
 

@@ -66,3 +66,24 @@ export function showContent(root: HTMLElement, ...next: HTMLElement[]): boolean 
   root.replaceChildren(...next);
   return true;
 }
+
+/**
+ * Runs `fn` once the next frame has been painted (a task queued from an
+ * animation frame runs after that frame's rendering), or after `fallbackMs`
+ * when no frame comes (a hidden tab draws none), whichever is first.
+ */
+export function afterNextPaint(fn: () => void, fallbackMs = 100): void {
+  let done = false;
+  const once = () => {
+    if (done) return;
+    done = true;
+    clearTimeout(timer);
+    fn();
+  };
+  const timer = setTimeout(once, fallbackMs);
+  requestAnimationFrame(() => {
+    const channel = new MessageChannel();
+    channel.port1.onmessage = once;
+    channel.port2.postMessage(null);
+  });
+}

@@ -81,6 +81,8 @@ export interface WrightwoodTestApi {
   autosaveIdle(): boolean;
   /** Whether every edit has been loaded into the core. */
   coreIdle(): boolean;
+  /** Whether the plan view's last frame drew the current document. */
+  planDrawn(): boolean;
   /** Milliseconds from each edit to the core having loaded it, since the last call (for benchmarks). */
   coreLatencies(): number[];
   /** Milliseconds the worker spent updating its level for each of those edits (patch or load: its part of the latency). */

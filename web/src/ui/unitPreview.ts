@@ -12,6 +12,7 @@ import { ROUTE_LABELS, UnitOrderTool, type Command, type EditMode, type RouteKin
 import { UNIT_DEFAULTS, type Formation, type FormationShape, type LevelDocument, type UnitOrder } from "../level/types";
 import type { EngineClient } from "../engine/client";
 import { PREVIEW_SPEEDS, STATE_STRIDE, StateField, TICK_RATE, type LiveEditReport, type PreviewFrame } from "../engine/frames";
+import { scriptClock } from "../views/perf";
 import type { Camera, Point } from "../views/plan/camera";
 import { el } from "./dom";
 import { describeOrder, inspectionRows, STATE_NAMES } from "./unitInspect";
@@ -99,7 +100,7 @@ export class UnitPreview {
     private readonly client: EngineClient,
     private readonly host: UnitPreviewHost,
   ) {
-    client.onFrame = (frame) => this.received(frame);
+    client.onFrame = (frame) => scriptClock.time(() => this.received(frame));
     client.onPreviewFailed = (message) => {
       this.host.showError(`The preview stopped: ${message}. Your level is unchanged; press Reset or start the preview again.`);
       this.errors.push(message);

@@ -10,6 +10,7 @@ import { FlyCamera } from "./flyCamera";
 import { LevelScene, type Pick } from "./levelScene";
 import { MeshWorkerClient } from "./meshClient";
 import { UnitInstances, type UnitWriter } from "./unitInstances";
+import { scriptClock } from "../perf";
 
 export type CameraMode = "orbit" | "fly" | "walk";
 
@@ -181,7 +182,7 @@ export class View3D {
 
   invalidate(): void {
     this.dirty = true;
-    if (!this.frame) this.frame = requestAnimationFrame(() => this.render());
+    if (!this.frame) this.frame = requestAnimationFrame(() => scriptClock.time(() => this.render()));
   }
 
   dispose(): void {

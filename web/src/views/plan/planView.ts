@@ -233,6 +233,8 @@ export class PlanView {
 
   private readonly ctx: CanvasRenderingContext2D;
   private doc: LevelDocument | null = null;
+  /** The document the last frame drew (benchmarks: has an edit been drawn yet). */
+  drawnDocument: LevelDocument | null = null;
   private paths: LevelPaths | null = null;
   private hovered = -1;
   private dpr = 1;
@@ -476,6 +478,7 @@ export class PlanView {
 
   private draw(): void {
     const { ctx, camera, dpr } = this;
+    this.drawnDocument = this.doc;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.fillStyle = COLORS.background;
     ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
