@@ -848,14 +848,23 @@ void wwWorld_Step(wwContext* context, wwWorldId id)
 
 // ---- hash and snapshot ----
 
-static uint64_t ww_Fnv(uint64_t h, const void* data, size_t size)
+// The snapshot's checksum: FNV-1a's step over little-endian 64-bit words (the bytes
+// that do not fill a last word one by one). It catches damaged bytes before the
+// field checks run; a word a step keeps it cheap for a crowd (10,000 units: a 12 MB
+// snapshot, 8 times fewer steps than byte by byte).
+static uint64_t ww_Checksum(uint64_t h, const void* data, size_t size)
 {
 	const uint8_t* p = data;
-	for (size_t i = 0; i < size; ++i)
+	size_t i = 0;
+	for (; i + 8 <= size; i += 8)
 	{
-		h ^= p[i];
-		h *= WW_FNV_PRIME;
+		uint64_t word = 0;
+		for (int k = 0; k < 8; ++k)
+			word |= (uint64_t)p[i + k] << (8 * k);
+		h = (h ^ word) * WW_FNV_PRIME;
 	}
+	for (; i < size; ++i)
+		h = (h ^ p[i]) * WW_FNV_PRIME;
 	return h;
 }
 
@@ -1195,7 +1204,7 @@ size_t wwWorld_Snapshot(const wwContext* context, wwWorldId id, void* bytes, siz
 	at += sizeof(wwPlayer);
 	memset(p + at, 0, ww_Align8(at) - at);
 	at = ww_WriteParts(w, p, ww_Align8(at));
-	uint64_t h = ww_Fnv(WW_FNV_OFFSET, p, at);
+	uint64_t h = ww_Checksum(WW_FNV_OFFSET, p, at);
 	memcpy(p + at, &h, 8);
 	return at + 8;
 }
@@ -1326,7 +1335,7 @@ wwRestoreError wwWorld_Restore(wwContext* context, wwWorldId id, const void* byt
 		return WW_RESTORE_TRUNCATED;
 	uint64_t stored;
 	memcpy(&stored, p + size - 8, 8);
-	if (stored != ww_Fnv(WW_FNV_OFFSET, p, size - 8))
+	if (stored != ww_Checksum(WW_FNV_OFFSET, p, size - 8))
 		return WW_RESTORE_BAD_VALUE;
 	// The parts' sections, between the core records and the hash.
 	const uint8_t* partAt[WW_PART_COUNT] = { 0 };

@@ -200,9 +200,13 @@ static int testSnapshotRoundTrip(void)
 	uint8_t* extra = malloc(longer);
 	memcpy(extra, snap, size - 8);
 	memcpy(extra + size - 8, "ZZZZ\x08\0\0\0\1\2\3\4\5\6\7\x08", 16);
-	uint64_t h = 0xcbf29ce484222325ull; // the snapshot's FNV-1a over all but its last 8 bytes
-	for (size_t i = 0; i < longer - 8; ++i)
-		h = (h ^ extra[i]) * 0x100000001b3ull;
+	uint64_t h = 0xcbf29ce484222325ull; // the snapshot's checksum over all but its last 8 bytes (a multiple of 8)
+	for (size_t i = 0; i < longer - 8; i += 8)
+	{
+		uint64_t word;
+		memcpy(&word, extra + i, 8); // little-endian hosts only, as the test runs
+		h = (h ^ word) * 0x100000001b3ull;
+	}
 	memcpy(extra + longer - 8, &h, 8);
 	ENSURE_EQ_INT(wwWorld_Restore(f.context, f.world, extra, longer), WW_RESTORE_BAD_VALUE);
 	free(extra);
