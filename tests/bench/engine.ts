@@ -47,7 +47,7 @@ const TICK_MS = 1000 / 60;
 const FRAME_MS = 1000 / 60;
 
 /** One square room with `count` units on a grid, each patrolling 48 units north and back. */
-function crowdLevel(count: number): LevelDocument {
+export function crowdLevel(count: number): LevelDocument {
   const level = createEmptyLevel(`${count} units`);
   const columns = Math.ceil(Math.sqrt(count));
   const spacing = 64;

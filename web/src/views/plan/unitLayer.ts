@@ -8,6 +8,12 @@ import { COLLISION_OVERLAY_STRIDE, STATE_STRIDE, StateField, UnitState, type Ove
 import { UNIT_DEFAULTS } from "../../level/types";
 import type { Camera, Point } from "./camera";
 
+/** With more units carrying stored orders than this, only the selected units' routes are drawn. */
+const MAX_UNSELECTED_ROUTES = 1000;
+
+/** Units drawn smaller than this radius, in view pixels, are squares without a heading tick. */
+const SMALL_UNIT_PIXELS = 4;
+
 export interface OverlayToggles {
   paths: boolean;
   predictions: boolean;
@@ -78,7 +84,11 @@ export function drawDocumentOrders(
   draft: { from: Point[]; points: readonly Point[]; cursor: Point | null; closed: boolean } | null,
 ): void {
   ctx.lineWidth = 1.5;
+  // A crowd's routes would cover the plan (and cost a dashed stroke each per frame): then only the selection's are drawn.
+  let withOrders = 0;
+  for (const thing of doc.things) if (thing.type === "unit" && thing.order) withOrders++;
   for (const pass of [false, true]) {
+    if (!pass && withOrders > MAX_UNSELECTED_ROUTES) continue;
     ctx.beginPath();
     doc.things.forEach((thing: Thing, index) => {
       if (thing.type !== "unit" || !thing.order || selected.has(index) !== pass) return;
@@ -158,10 +168,15 @@ export function drawPreview(
     const color = state === UnitState.PathFailed ? COLORS.unitFailed : state === UnitState.ReachedGoal ? COLORS.unitArrived : COLORS.unit;
     let fill = fills.get(color);
     if (!fill) fills.set(color, (fill = new Path2D()));
-    fill.moveTo(v.x + r, v.y);
-    fill.arc(v.x, v.y, r, 0, Math.PI * 2);
-    ticks.moveTo(v.x, v.y);
-    ticks.lineTo(v.x + Math.cos(heading) * r * 1.6, v.y - Math.sin(heading) * r * 1.6);
+    if (r < SMALL_UNIT_PIXELS) {
+      // A crowd seen from afar: squares without heading ticks rasterise far faster than circles, and look the same at this size.
+      fill.rect(v.x - r, v.y - r, 2 * r, 2 * r);
+    } else {
+      fill.moveTo(v.x + r, v.y);
+      fill.arc(v.x, v.y, r, 0, Math.PI * 2);
+      ticks.moveTo(v.x, v.y);
+      ticks.lineTo(v.x + Math.cos(heading) * r * 1.6, v.y - Math.sin(heading) * r * 1.6);
+    }
     if (selected.has(i)) {
       rings.moveTo(v.x + r + 4, v.y);
       rings.arc(v.x, v.y, r + 4, 0, Math.PI * 2);
