@@ -2,7 +2,8 @@
 //  - frame delivery: 10,000 units patrolling in one large room, the preview
 //    playing at 1×; the page's main-thread script per animation frame (engine
 //    frames received, the plan view and its units layer drawn; then with the
-//    3D view open too), and the ticks the engine stepped per second;
+//    3D view open too), the frames the page drew and the ticks the engine
+//    stepped per second;
 //  - walk mode: from a key press (the event's time stamp) to the end of the
 //    first painted frame whose 3D eye has moved, on the two-room sample.
 // Anchors (issue 10): < 4 ms script per frame (p95) with 10,000 units playing;
@@ -29,6 +30,8 @@ interface TableRow {
   anchorLabel: string;
   /** A quality figure: at least the anchor passes. */
   higherIsBetter?: boolean;
+  /** false: context, reported against its anchor but not judged. */
+  judged?: boolean;
 }
 
 function toBenchRow(r: TableRow): BenchRow {
@@ -38,7 +41,7 @@ function toBenchRow(r: TableRow): BenchRow {
     value: `${r.value.toFixed(1)} ${r.unit}`,
     anchor: `${r.higherIsBetter ? ">=" : "<="} ${r.anchor.toFixed(1)} ${r.unit} (${r.anchorLabel})`,
     ratio: `${(r.value / r.anchor).toFixed(2)}x`,
-    pass,
+    pass: r.judged === false ? undefined : pass,
   };
 }
 
@@ -98,13 +101,19 @@ async function until(page: Page, expression: string, timeout = 60_000): Promise<
 }
 
 /** Plays the crowd for `seconds` and returns the frames' script times and the ticks stepped. */
-async function playFor(page: Page, seconds: number): Promise<{ frames: number[]; ticksPerSecond: number }> {
+async function playFor(page: Page, seconds: number): Promise<{ frames: number[]; ticksPerSecond: number; framesPerSecond: number }> {
   await page.evaluate("window.wrightwood.frameTimes()");
-  const t0 = (await page.evaluate("[performance.now(), window.wrightwood.preview().tick]")) as [number, number];
+  // Counts the animation frames the page gets (its frame rate), beside the script time of each.
+  await page.evaluate(
+    "window.benchFrames = 0; window.benchCounting = true; (function count() { if (!window.benchCounting) return; window.benchFrames++; requestAnimationFrame(count); })()",
+  );
+  const t0 = (await page.evaluate("[performance.now(), window.wrightwood.preview().tick, window.benchFrames]")) as number[];
   await page.waitForTimeout(seconds * 1000);
-  const t1 = (await page.evaluate("[performance.now(), window.wrightwood.preview().tick]")) as [number, number];
+  const t1 = (await page.evaluate("[performance.now(), window.wrightwood.preview().tick, window.benchFrames]")) as number[];
+  await page.evaluate("window.benchCounting = false");
   const frames = (await page.evaluate("window.wrightwood.frameTimes()")) as number[];
-  return { frames, ticksPerSecond: ((t1[1] - t0[1]) * 1000) / (t1[0] - t0[0]) };
+  const span = (t1[0] - t0[0]) / 1000;
+  return { frames, ticksPerSecond: (t1[1] - t0[1]) / span, framesPerSecond: (t1[2] - t0[2]) / span };
 }
 
 async function frameDelivery(page: Page): Promise<TableRow[]> {
@@ -134,6 +143,15 @@ async function frameDelivery(page: Page): Promise<TableRow[]> {
       unit: "ms",
       anchor: 4,
       anchorLabel: "issue: < 4 ms",
+    });
+    rows.push({
+      measure: `${UNITS.toLocaleString("en")} units playing, ${label}: frames the page drew per second (context)`,
+      value: run.framesPerSecond,
+      unit: "fps",
+      anchor: 60,
+      anchorLabel: "the display's 60 Hz",
+      higherIsBetter: true,
+      judged: false,
     });
     rows.push({
       measure: `${UNITS.toLocaleString("en")} units playing, ${label}: ticks stepped per second (quality: 60 = keeps up at 1x)`,
