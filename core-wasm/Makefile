@@ -9,9 +9,9 @@
 #                    ../web/src/core/abi.generated.ts); make wasm makes them too
 CLANG := clang-19
 BUILD := build
-SRC := src/base.c src/level.c src/grid.c src/patch.c src/locate.c src/geometry.c src/world.c src/unit_move.c src/path.c src/group.c src/player.c
+SRC := src/base.c src/level.c src/grid.c src/patch.c src/locate.c src/geometry.c src/world.c src/unit_move.c src/path.c src/group.c src/player.c src/nodes.c
 WASM_SRC := $(SRC) src/wasm_api.c
-TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_walk.c test/test_units.c test/test_path.c test/test_world.c test/test_player.c test/test_preview.c test/test_group.c test/test_patch.c test/scenes.c test/unit_scenes.c test/world_scenario.c
+TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_walk.c test/test_units.c test/test_path.c test/test_world.c test/test_player.c test/test_preview.c test/test_group.c test/test_patch.c test/test_nodes.c test/scenes.c test/unit_scenes.c test/world_scenario.c
 HEADERS := $(wildcard include/ww/*.h) src/core.h src/world_core.h src/wasm_abi.def src/wasm_abi.h test/scenes.h test/test_macros.h test/unit_scenes.h test/unit_fixture.h test/world_scenario.h
 ABI_OUT := $(BUILD)/abi.json $(BUILD)/abi_replay.h ../web/src/core/abi.generated.ts
 STAMP := $(shell cat $(SRC) src/wasm_api.c src/wasm_abi.def include/ww/*.h | sha256sum | cut -c1-12)
@@ -61,7 +61,7 @@ test: $(BUILD)/test_native $(BUILD)/test_sanitize
 	WW_FUZZ_SEED_DIR=$(BUILD)/fuzz_corpus ./$(BUILD)/test_native
 	./$(BUILD)/test_sanitize
 
-bench: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/run_scenario
+bench: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/run_scenario $(BUILD)/bench_nodes
 
 $(BUILD)/bench_units: bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O3 $(COMMON) $(WARN) -Itest bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) -lm -o $@
@@ -70,6 +70,9 @@ $(BUILD)/bench_units: bench/bench_units.c test/scenes.c test/unit_scenes.c test/
 # glue (src/wasm_api.c) and prints the hash.
 $(BUILD)/run_scenario: bench/run_scenario.c src/wasm_api.c $(BUILD)/abi_replay.h $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O2 $(COMMON) $(WARN) -Isrc -I$(BUILD) bench/run_scenario.c src/wasm_api.c $(SRC) -lm -o $@
+
+$(BUILD)/bench_nodes: bench/bench_nodes.c $(SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) -O3 $(COMMON) $(WARN) bench/bench_nodes.c $(SRC) -lm -o $@
 
 $(BUILD)/bench_locate: bench/bench_locate.c test/scenes.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O3 $(COMMON) $(WARN) -Itest bench/bench_locate.c test/scenes.c $(SRC) -lm -o $@

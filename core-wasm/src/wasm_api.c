@@ -8,6 +8,7 @@
 //
 // Imports (module "env"): ww_host_log(ptr u32, len u32), ww_host_abort(ptr u32, len u32).
 #include "ww/level.h"
+#include "ww/nodes.h"
 #include "ww/world.h"
 
 #include <stdlib.h>
@@ -629,3 +630,100 @@ int32_t ww_player_get_state(uint32_t world, uint32_t player, uint32_t outPtr)
 	memcpy(WW_PTR(outPtr), out, sizeof(out));
 	return 1;
 }
+
+// ---- Doom node builder ----
+#ifdef __wasm__ // the answer is a host buffer, which a native replay has no memory for
+static uint32_t ww_ReadU32Bytes(const uint8_t* p)
+{
+	uint32_t value;
+	memcpy(&value, p, 4);
+	return value;
+}
+
+static uint8_t* ww_PutU32(uint8_t* p, uint32_t value)
+{
+	memcpy(p, &value, 4); // wasm is little-endian
+	return p + 4;
+}
+
+static uint32_t ww_NodesAnswer(uint32_t code, const char* message, const wwNodeBuild* build)
+{
+	uint32_t size = 8;
+	if (build != NULL)
+	{
+		size += 9 * 4;
+		for (int lump = 0; lump < 5; lump++)
+			size += wwNodeBuild_LumpSize(build, lump);
+	}
+	else
+		size += (uint32_t)strlen(message) + 1;
+	uint8_t* answer = malloc(size);
+	if (answer == NULL)
+		return 0;
+	uint8_t* p = ww_PutU32(ww_PutU32(answer, code), size);
+	if (build == NULL)
+	{
+		memcpy(p, message, strlen(message) + 1);
+		return (uint32_t)(uintptr_t)answer;
+	}
+	uint32_t fields[9] = {
+		build->vertexCount,
+		build->inputVertexCount,
+		build->segCount,
+		build->subsectorCount,
+		build->nodeCount,
+		build->blockmapWords,
+		build->rejectBytes,
+		build->splits,
+		build->work > 0xffffffffu ? 0xffffffffu : (uint32_t)build->work,
+	};
+	for (int i = 0; i < 9; i++)
+		p = ww_PutU32(p, fields[i]);
+	for (int lump = 0; lump < 5; lump++)
+	{
+		wwNodeBuild_WriteLump(build, lump, p);
+		p += wwNodeBuild_LumpSize(build, lump);
+	}
+	return (uint32_t)(uintptr_t)answer;
+}
+
+uint32_t ww_nodes_build(uint32_t inputPtr, uint32_t size)
+{
+	const uint8_t* input = WW_PTR(inputPtr);
+	if (input == NULL || size < 20)
+		return ww_NodesAnswer(WW_NODES_BAD_INPUT, "node builder input: shorter than its 20-byte header", NULL);
+	uint32_t vertexCount = ww_ReadU32Bytes(input), lineCount = ww_ReadU32Bytes(input + 4);
+	if (vertexCount > WW_NODES_MAX_INDEX || lineCount > WW_NODES_MAX_INDEX ||
+		(uint64_t)size != 20 + (uint64_t)vertexCount * 8 + (uint64_t)lineCount * 16)
+		return ww_NodesAnswer(WW_NODES_BAD_INPUT, "node builder input: its size does not match its vertex and line counts", NULL);
+	wwContext* context = ww_GetContext();
+	wwNodeVertex* vertices = malloc((size_t)vertexCount * sizeof *vertices + 1);
+	wwNodeLine* lines = malloc((size_t)lineCount * sizeof *lines + 1);
+	if (context == NULL || vertices == NULL || lines == NULL)
+	{
+		free(vertices);
+		free(lines);
+		return 0;
+	}
+	memcpy(vertices, input + 20, (size_t)vertexCount * 8);
+	memcpy(lines, input + 20 + (size_t)vertexCount * 8, (size_t)lineCount * 16);
+	wwNodesDef def = wwDefaultNodesDef();
+	def.vertices = vertices;
+	def.vertexCount = vertexCount;
+	def.lines = lines;
+	def.lineCount = lineCount;
+	def.sectorCount = ww_ReadU32Bytes(input + 8);
+	uint32_t candidates = ww_ReadU32Bytes(input + 12), splitCost = ww_ReadU32Bytes(input + 16);
+	if (candidates != 0)
+		def.candidates = candidates;
+	if (splitCost != 0)
+		def.splitCost = splitCost;
+	wwNodesResult result;
+	wwNodeBuild* build = wwBuildNodes(context, &def, &result);
+	free(vertices);
+	free(lines);
+	uint32_t answer = ww_NodesAnswer(build != NULL ? 0 : (uint32_t)result.code, result.message, build);
+	wwDestroyNodeBuild(context, build);
+	return answer;
+}
+#endif
