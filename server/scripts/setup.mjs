@@ -16,7 +16,18 @@ const args = new Set(process.argv.slice(2));
 const forTests = args.has("--for-tests");
 
 const BUILD_PACKAGES = ["clang-19", "lld-19", "wasi-libc", "libclang-rt-19-dev-wasm32", "make"];
-const TEST_PACKAGES = ["libclang-rt-19-dev", "chromium", "freedoom", "postgresql", "clang-format-19"];
+const TEST_PACKAGES = [
+  "libclang-rt-19-dev",
+  "chromium",
+  "freedoom",
+  "postgresql",
+  "clang-format-19",
+  "prboom-plus",
+  "chocolate-doom",
+  "zdbsp",
+  "xvfb",
+  "xauth",
+];
 
 function log(message) {
   process.stdout.write(`[setup] ${message}\n`);

@@ -8,10 +8,15 @@ import { loadCoreNode } from "../../web/src/core/node";
 import { CoreLoadError } from "../../web/src/core/core";
 import { Simulation, StateField, STATE_STRIDE, UnitState } from "../../web/src/sim/index";
 import { ScenarioRecorder } from "./scenario";
+import { exportWad, ExportError, type WadFormat } from "../../web/src/doom/index";
 
 const USAGE = `usage:
   wrightwood import FILE.wad [--map MAP01 | --all] [-o OUT.json|DIR]
       write level documents from a Doom WAD (vanilla, Hexen or UDMF maps)
+  wrightwood export LEVEL.json -o OUT.wad [--format doom|udmf] [--map MAP01]
+      write the level as a Doom map in a PWAD: the binary Doom format (nodes,
+      blockmap and reject built by the core) or UDMF (TEXTMAP; the engine
+      builds nodes); prints what does not travel; exit 1 if it does not fit
   wrightwood check LEVEL.json
       print validation problems; exit 1 if there are errors
   wrightwood locate LEVEL.json < points
@@ -117,7 +122,7 @@ function openOutput(path: string): number {
   }
 }
 
-function writeOutput(fd: number, path: string, text: string): void {
+function writeOutput(fd: number, path: string, text: string | Uint8Array): void {
   try {
     writeFileSync(fd, text);
     closeSync(fd);
@@ -363,6 +368,41 @@ async function commandSim(args: string[]): Promise<number> {
   return 0;
 }
 
+async function commandExport(args: string[]): Promise<number> {
+  const { options, positional } = parseOptions(args, { "-o": "value", "--output": "value", "--format": "value", "--map": "value" });
+  if (positional.length !== 1) throw new UsageError("export needs exactly one level file");
+  const output = (options["-o"] ?? options["--output"]) as string | undefined;
+  if (output === undefined) throw new UsageError("export needs -o OUT.wad");
+  const format = String(options["--format"] ?? "doom");
+  if (format !== "doom" && format !== "udmf") throw new UsageError(`--format is doom or udmf, not "${format}"`);
+  const path = positional[0];
+  const document = readLevel(path, false);
+  if (!document) {
+    err(`${path}: the level has errors; fix them first (see "wrightwood check")\n`);
+    return 1;
+  }
+  const fd = openOutput(output);
+  let result;
+  try {
+    const core = format === "doom" ? await loadCoreNode() : undefined;
+    result = exportWad(document, core, { format: format as WadFormat, map: options["--map"] as string | undefined });
+  } catch (error) {
+    closeSync(fd);
+    if (!(error instanceof ExportError)) throw error;
+    err(`${path}: cannot export: ${error.message}\n`);
+    for (const p of error.problems.slice(1)) err(`  ${p.message}\n`);
+    return 1;
+  }
+  writeOutput(fd, output, result.bytes);
+  const { report } = result;
+  for (const line of report.notExported) err(`${path}: not exported: ${line}\n`);
+  for (const line of report.changed) err(`${path}: changed: ${line}\n`);
+  const c = report.counts;
+  const nodes = report.nodes ? `, ${report.nodes.nodes} nodes, ${report.nodes.subsectors} subsectors, ${report.nodes.segs} segs` : "";
+  err(`${report.map} (${report.format}): ${c.sectors} sectors, ${c.linedefs} linedefs, ${c.sidedefs} sidedefs, ${c.things} things${nodes} -> ${output}\n`);
+  return 0;
+}
+
 export async function main(argv: string[]): Promise<number> {
   const [command, ...rest] = argv;
   // A closed pipe (wrightwood import … | head) ends the output, not with a stack trace.
@@ -375,6 +415,8 @@ export async function main(argv: string[]): Promise<number> {
     switch (command) {
       case "import":
         return commandImport(rest);
+      case "export":
+        return await commandExport(rest);
       case "check":
         return commandCheck(rest);
       case "locate":
