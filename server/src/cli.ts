@@ -14,7 +14,8 @@ const USAGE = `usage:
   wrightwood import FILE.wad [--map MAP01 | --all] [-o OUT.json|DIR]
       write level documents from a Doom WAD (vanilla, Hexen or UDMF maps)
   wrightwood export LEVEL.json -o OUT.wad [--format doom|udmf] [--map MAP01]
-      write the level as a Doom map in a PWAD: the binary Doom format (nodes,
+      write the level as a Doom map in a PWAD (the map named in its source,
+      else MAP01): the binary Doom format (nodes,
       blockmap and reject built by the core) or UDMF (TEXTMAP; the engine
       builds nodes); prints what does not travel; exit 1 if it does not fit
   wrightwood check LEVEL.json

@@ -14,7 +14,7 @@ export type WadFormat = "doom" | "udmf";
 export interface ExportOptions {
   /** "doom" (binary, the default) or "udmf". */
   format?: WadFormat;
-  /** The map's marker name, default MAP01 (ExMy for Doom 1 maps). */
+  /** The map's marker name (MAPxx, or ExMy for Doom 1 maps); default mapNameFor(doc). */
   map?: string;
   /**
    * Textures for sides that show a wall but name none. "auto" (the default): only
@@ -85,7 +85,7 @@ interface DoomMap {
 /** Exports a document as a WAD. The Doom format needs the core (nodes); UDMF does not. */
 export function exportWad(doc: LevelDocument, core: Core | undefined, options: ExportOptions = {}): ExportResult {
   const format = options.format ?? "doom";
-  const mapName = (options.map ?? "MAP01").toUpperCase();
+  const mapName = (options.map ?? mapNameFor(doc)).toUpperCase();
   if (!/^[A-Z0-9_]{1,8}$/.test(mapName)) {
     throw new ExportError(`map name "${options.map}" is not a WAD lump name (1 to 8 letters, digits or _, e.g. MAP01 or E1M1)`, []);
   }
@@ -150,6 +150,12 @@ export function exportWad(doc: LevelDocument, core: Core | undefined, options: E
     { name: "BLOCKMAP", data: nodes.BLOCKMAP },
   ];
   return { bytes: writeWad(lumps), report };
+}
+
+/** The map name a document suggests: the one in its source or name ("freedoom2.wad MAP12"), else MAP01. */
+export function mapNameFor(document: LevelDocument): string {
+  const found = /\b(MAP\d\d|E\dM\d)\b/i.exec(`${document.source ?? ""} ${document.name}`);
+  return found ? found[1].toUpperCase() : "MAP01";
 }
 
 function notExported(doc: LevelDocument): string[] {

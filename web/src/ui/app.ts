@@ -17,6 +17,8 @@ import { pickMap, showCrash } from "./dialogs";
 import { byId, el } from "./dom";
 import { HoverQuery } from "./hoverQuery";
 import { ImportSession } from "../import/importSession";
+import { ExportError, type WadFormat } from "../doom/index";
+import { WadExporter } from "../doom/exportClient";
 import { LevelFacts } from "../level/facts";
 import { Banner, ProblemList, ProgressBar } from "./notices";
 import { PlanView } from "../views/plan/planView";
@@ -75,6 +77,7 @@ export class App {
   private readonly statusEditor = byId("status-editor");
   /** Whether a level has been opened (the store starts with an empty placeholder). */
   private hasLevel = false;
+  private readonly wadExporter = new WadExporter();
   private facts: LevelFacts | null = null;
   /** A pending idle render of the issue panel (see renderIssues). */
   private issuesIdle: number | undefined;
@@ -686,6 +689,32 @@ export class App {
     this.setStatus(`Saved ${link.download}.`);
   }
 
+  /** Builds the WAD in the export worker (nodes by the core) and downloads it. */
+  private async saveWad(format: WadFormat = "doom"): Promise<void> {
+    if (!this.hasLevel) return;
+    const doc = this.store.doc;
+    this.setStatus(`Building the ${format === "udmf" ? "UDMF" : "Doom-format"} WAD…`);
+    try {
+      const { bytes, report } = await this.wadExporter.export(doc, { format });
+      const name = `${(doc.name || "level").replace(/[^\w.-]+/g, "_")}.wad`;
+      const link = el("a", { href: URL.createObjectURL(new Blob([bytes as BlobPart], { type: "application/x-doom" })), download: name });
+      document.body.append(link);
+      link.click();
+      link.remove();
+      setTimeout(() => URL.revokeObjectURL(link.href), 10_000);
+      const nodes = report.nodes ? `, ${report.nodes.nodes} nodes` : "";
+      this.setStatus(`Saved ${name}: ${report.map} (${format}), ${report.counts.linedefs} linedefs${nodes}.`);
+      const notes = [...report.notExported.map((line) => `Not in the WAD: ${line}`), ...report.changed];
+      if (notes.length > 0) this.banner.show(`Saved ${name}. ${notes.join(" ")}`, "info");
+    } catch (error) {
+      const message = error instanceof Error ? error.message : String(error);
+      this.setStatus("The WAD was not saved.");
+      if (error instanceof ExportError && format === "doom") {
+        this.banner.show(`Cannot save as a Doom-format WAD: ${message}`, "error", { label: "Save as UDMF", run: () => void this.saveWad("udmf") });
+      } else this.banner.show(`Cannot save as WAD: ${message}`);
+    }
+  }
+
   private toggleSplit(): void {
     try {
       this.pane3d.setVisible(!this.pane3d.visible, this.hasLevel ? this.store.doc : null);
@@ -762,6 +791,7 @@ export class App {
     });
     byId("fit-button").addEventListener("click", () => this.view.fit());
     byId("save-file").addEventListener("click", () => this.save());
+    byId("save-wad").addEventListener("click", () => void this.saveWad());
     byId("split-button").addEventListener("click", () => this.toggleSplit());
     byId("snap-toggle").addEventListener("click", () => {
       this.editor.snap.snapToGeometry = !this.editor.snap.snapToGeometry;
