@@ -10,6 +10,7 @@ import { loadCoreNode } from "../../web/src/core/node";
 import { exportWad, ExportError, type ExportOptions } from "../../web/src/doom/index";
 import { importMap } from "../../web/src/import/index";
 import { loadLevel, type LevelDocument, type Side } from "../../web/src/level/index";
+import { triangulatePolygon } from "../../web/src/level/triangulate";
 
 const FREEDOOM2 = "/usr/share/games/doom/freedoom2.wad";
 
@@ -188,5 +189,67 @@ describe.skipIf(!existsSync(FREEDOOM2))("freedoom2 maps", () => {
     const doc = importMap(wad, "MAP01").document;
     const { back } = roundTrip(doc, { map: "MAP01", format: "udmf" });
     expectSameLevel(doc, back);
+  });
+});
+
+/** Walks the exported NODES from the root (the last node) as Doom does; returns the sector of the subsector found. */
+function sectorByTree(wad: Uint8Array, x: number, y: number): number {
+  const view = new DataView(wad.buffer, wad.byteOffset, wad.byteLength);
+  const lumps = new Map<string, { offset: number; size: number }>();
+  const count = view.getInt32(4, true),
+    directory = view.getInt32(8, true);
+  for (let i = 0; i < count; i++) {
+    const entry = directory + 16 * i;
+    const name = String.fromCharCode(...wad.subarray(entry + 8, entry + 16)).replace(/\0.*$/, "");
+    lumps.set(name, { offset: view.getInt32(entry, true), size: view.getInt32(entry + 4, true) });
+  }
+  const at = (lump: string, record: number, size: number, field: number) => lumps.get(lump)!.offset + record * size + field;
+  const nodeCount = lumps.get("NODES")!.size / 28;
+  let child = nodeCount - 1;
+  for (let steps = 0; steps <= nodeCount; steps++) {
+    const nx = view.getInt16(at("NODES", child, 28, 0), true),
+      ny = view.getInt16(at("NODES", child, 28, 2), true);
+    const dx = view.getInt16(at("NODES", child, 28, 4), true),
+      dy = view.getInt16(at("NODES", child, 28, 6), true);
+    const front = dy * (x - nx) - dx * (y - ny) > 0;
+    const next = view.getUint16(at("NODES", child, 28, front ? 24 : 26), true);
+    if (next & 0x8000) {
+      const firstSeg = view.getInt16(at("SSECTORS", next & 0x7fff, 4, 2), true);
+      const line = view.getInt16(at("SEGS", firstSeg, 12, 6), true);
+      const side = view.getInt16(at("SEGS", firstSeg, 12, 8), true);
+      const sidedef = view.getInt16(at("LINEDEFS", line, 14, side === 0 ? 10 : 12), true);
+      return view.getInt16(at("SIDEDEFS", sidedef, 30, 28), true);
+    }
+    child = next;
+  }
+  throw new Error("the tree has a cycle");
+}
+
+describe.skipIf(!existsSync(FREEDOOM2))("the core's BSP tree on freedoom2 MAP12", () => {
+  it("finds a point inside every sector in a subsector of that sector", () => {
+    const doc = importMap(new Uint8Array(readFileSync(FREEDOOM2)), "MAP12").document;
+    const wad = exportWad(doc, core, { map: "MAP12" }).bytes;
+    let checked = 0;
+    doc.sectors.forEach((sector, s) => {
+      for (const polygon of sector.polygons) {
+        // The centroid of the polygon's largest triangle lies inside the sector, off every wall.
+        const loops = [polygon.outer, ...polygon.holes];
+        const coords = loops.flatMap((loop) => loop.flatMap((v) => [doc.vertices[v].x, doc.vertices[v].y]));
+        const starts: number[] = [];
+        let n = 0;
+        for (const loop of loops.slice(0, -1)) starts.push((n += loop.length));
+        const triangles = triangulatePolygon(coords, starts) ?? [];
+        let best = { area: 0, x: 0, y: 0 };
+        for (let t = 0; t < triangles.length; t += 3) {
+          const [a, b, c] = [triangles[t], triangles[t + 1], triangles[t + 2]].map((i) => ({ x: coords[2 * i], y: coords[2 * i + 1] }));
+          const area = Math.abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)) / 2;
+          if (area > best.area) best = { area, x: (a.x + b.x + c.x) / 3, y: (a.y + b.y + c.y) / 3 };
+        }
+        if (best.area < 64) continue; // a sliver: its centroid may be within rounding of a wall
+        expect(sectorByTree(wad, best.x, best.y), `sector ${s} at (${best.x}, ${best.y})`).toBe(s);
+        checked++;
+      }
+    });
+    expect(checked).toBeGreaterThan(1500);
   });
 });
