@@ -4,6 +4,7 @@
 // core.wasm, so offsetof and sizeof give the layout the core reads; the defaults are
 // the core's own wwDefault...Def() values.
 #include "ww/level.h"
+#include "ww/mover.h"
 #include "ww/world.h"
 
 #include <stddef.h>
@@ -132,6 +133,29 @@ static const Named g_named[] = {
 	{ "PlayerField", "Blocked", WW_PLAYER_BLOCKED },
 	{ "Strides", "info", WW_INFO_STRIDE },
 	{ "Strides", "player", WW_PLAYER_STRIDE },
+	{ "MoverMode", "Reverse", WW_MOVER_REVERSE },
+	{ "MoverMode", "Wait", WW_MOVER_WAIT },
+	{ "MoverMode", "Crush", WW_MOVER_CRUSH },
+	{ "Surface", "Floor", WW_SURFACE_FLOOR },
+	{ "Surface", "Ceiling", WW_SURFACE_CEILING },
+	{ "MoverEventKind", "Reached", WW_MOVER_EVENT_REACHED },
+	{ "MoverEventKind", "Stopped", WW_MOVER_EVENT_STOPPED },
+	{ "MoverEventKind", "Reversed", WW_MOVER_EVENT_REVERSED },
+	{ "MoverEventKind", "Blocked", WW_MOVER_EVENT_BLOCKED },
+	{ "MoverEventKind", "Crushed", WW_MOVER_EVENT_CRUSHED },
+	{ "MoverEventField", "Sector", WW_MOVER_FIELD_SECTOR },
+	{ "MoverEventField", "Surface", WW_MOVER_FIELD_SURFACE },
+	{ "MoverEventField", "Kind", WW_MOVER_FIELD_KIND },
+	{ "MoverEventField", "Height", WW_MOVER_FIELD_HEIGHT },
+	{ "MoverEventField", "Unit", WW_MOVER_FIELD_UNIT },
+	{ "MoverEventField", "Player", WW_MOVER_FIELD_PLAYER },
+	{ "MovedSurfaceField", "Sector", WW_MOVED_SECTOR },
+	{ "MovedSurfaceField", "Surface", WW_MOVED_SURFACE },
+	{ "MovedSurfaceField", "Height", WW_MOVED_HEIGHT },
+	{ "MovedSurfaceField", "Moving", WW_MOVED_MOVING },
+	{ "Strides", "moverEvent", WW_MOVER_FIELD_STRIDE },
+	{ "Strides", "movedSurface", WW_MOVED_STRIDE },
+	{ "Limits", "maxMoverSpeed", WW_MAX_MOVER_SPEED },
 };
 
 typedef struct Field

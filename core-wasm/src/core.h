@@ -203,12 +203,32 @@ wwGridPatchResult ww_PatchGrid(wwContext* context, wwLevel* level, const uint8_t
 // row, so a patched grid (rows moved, gaps) hashes like the fresh one.
 void ww_HashGrid(const wwGrid* g, uint64_t* h, uint64_t (*words)(uint64_t, const uint32_t*, size_t));
 
+// Sector heights as a world sees them (sector movers, mover.c): floor of sector s at
+// v[2s], ceiling at v[2s + 1], for s < count; a NULL wwHeights (or a sector past count)
+// means the level's own heights.
+typedef struct wwHeights
+{
+	const double* v;
+	uint32_t count;
+} wwHeights;
+
+static inline double ww_FloorOf(const wwLevel* level, const wwHeights* heights, int32_t s)
+{
+	return heights != NULL && (uint32_t)s < heights->count ? heights->v[2 * s] : (double)level->sectors[s].floor;
+}
+
+static inline double ww_CeilingOf(const wwLevel* level, const wwHeights* heights, int32_t s)
+{
+	return heights != NULL && (uint32_t)s < heights->count ? heights->v[2 * s + 1] : (double)level->sectors[s].ceiling;
+}
+
 // geometry.c: a body whose size decides which portals are walls for it (NULL: only solid edges).
 typedef struct wwBody
 {
 	double feet; // height of the feet, map units
 	double height; // map units
 	double stepHeight; // highest step it climbs, map units
+	const wwHeights* heights; // the world's sector heights (NULL: the level's)
 } wwBody;
 bool ww_BlocksBody(const wwLevel* level, const wwEdge* e, const wwBody* body);
 // Nearest wall (for `body`) closer than maxDistance to p, scanning only the grid cells
@@ -222,8 +242,9 @@ typedef struct wwDisc
 // The walk step of wwLevel_Walk (valid input), also the world's player's (player.c): the
 // horizontal move also slides round `discs` and never ends a sub-step inside one;
 // *blocked (when given) is set when a disc cut the move short.
-void ww_Walk(const wwLevel* level, const wwWalkerDef* def, wwWalkerState* state, wwVec2 move, double dt, const wwDisc* discs,
-	uint32_t discCount, bool* blocked);
+// Heights: the world's sector heights (NULL: the level's).
+void ww_Walk(const wwLevel* level, const wwHeights* heights, const wwWalkerDef* def, wwWalkerState* state, wwVec2 move, double dt,
+	const wwDisc* discs, uint32_t discCount, bool* blocked);
 
 // locate.c
 int32_t ww_LocateIndexed(const wwLevel* level, double x, double y);

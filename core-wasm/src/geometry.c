@@ -28,9 +28,9 @@ bool ww_BlocksBody(const wwLevel* level, const wwEdge* e, const wwBody* body)
 		return true;
 	if (body == NULL)
 		return false;
-	const wwSector* n = level->sectors + e->neighbor;
-	double standOn = fmax((double)n->floor, body->feet);
-	return (double)n->floor > body->feet + body->stepHeight || (double)n->ceiling - standOn < body->height;
+	double floor = ww_FloorOf(level, body->heights, e->neighbor), ceiling = ww_CeilingOf(level, body->heights, e->neighbor);
+	double standOn = fmax(floor, body->feet);
+	return floor > body->feet + body->stepHeight || ceiling - standOn < body->height;
 }
 
 typedef struct wwWallSearch
@@ -330,12 +330,12 @@ bool wwLevel_Walk(const wwContext* context, wwLevelId id, const wwWalkerDef* def
 		dt < 0.0 || !isfinite(state->position.x) || !isfinite(state->position.y) || !isfinite(state->feet) ||
 		!isfinite(state->verticalSpeed))
 		return false;
-	ww_Walk(level, def, state, move, dt, NULL, 0, NULL);
+	ww_Walk(level, NULL, def, state, move, dt, NULL, 0, NULL);
 	return true;
 }
 
-void ww_Walk(const wwLevel* level, const wwWalkerDef* def, wwWalkerState* state, wwVec2 move, double dt, const wwDisc* discs,
-	uint32_t discCount, bool* blocked)
+void ww_Walk(const wwLevel* level, const wwHeights* heights, const wwWalkerDef* def, wwWalkerState* state, wwVec2 move, double dt,
+	const wwDisc* discs, uint32_t discCount, bool* blocked)
 {
 	int32_t here = ww_LocateIndexed(level, state->position.x, state->position.y);
 	if (here < 0)
@@ -346,7 +346,7 @@ void ww_Walk(const wwLevel* level, const wwWalkerDef* def, wwWalkerState* state,
 		state->onGround = false;
 		return;
 	}
-	wwBody body = { state->feet, def->height, def->stepHeight };
+	wwBody body = { state->feet, def->height, def->stepHeight, heights };
 	int32_t contacts = 0;
 	wwDiscs others = { discs, discCount, false };
 	wwVec2 next = ww_SlideBody(level, &body, state->position, move, def->radius, &others, &contacts);
@@ -358,8 +358,7 @@ void ww_Walk(const wwLevel* level, const wwWalkerDef* def, wwWalkerState* state,
 		next = state->position; // the walls should prevent this; never step into the void
 		there = here;
 	}
-	const wwSector* s = level->sectors + there;
-	double floor = (double)s->floor, ceiling = (double)s->ceiling;
+	double floor = ww_FloorOf(level, heights, there), ceiling = ww_CeilingOf(level, heights, there);
 	double feet = state->feet, speed = state->verticalSpeed;
 	if (feet <= floor)
 	{

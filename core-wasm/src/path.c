@@ -117,18 +117,38 @@ bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level)
 }
 
 // Can a body cross portal p into sector `to` from sector `from`?
-static bool ww_Passable(
-	const wwLevel* level, const wwNavPortal* p, int32_t from, int32_t to, double radius, double height, double step)
+// The heights are the world's (a closed door closes its portals, a raised lift opens or
+// closes its steps).
+static bool ww_Passable(const wwLevel* level, const wwHeights* heights, const wwNavPortal* p, int32_t from, int32_t to,
+	double radius, double height, double step)
 {
 	if (p->blocking || p->width < 2.0 * radius)
 		return false;
-	const wwSector* a = level->sectors + from;
-	const wwSector* b = level->sectors + to;
-	double floorA = a->floor, floorB = b->floor;
+	double floorA = ww_FloorOf(level, heights, from), floorB = ww_FloorOf(level, heights, to);
 	if (floorB - floorA > step || floorA - floorB > step)
 		return false;
-	double top = ww_Min((double)a->ceiling, (double)b->ceiling), bottom = ww_Max(floorA, floorB);
-	return top - bottom >= height && (double)b->ceiling - floorB >= height;
+	double ceilingA = ww_CeilingOf(level, heights, from), ceilingB = ww_CeilingOf(level, heights, to);
+	double top = ww_Min(ceilingA, ceilingB), bottom = ww_Max(floorA, floorB);
+	return top - bottom >= height && ceilingB - floorB >= height;
+}
+
+uint64_t ww_SectorPassSignature(const wwWorld* w, const wwLevel* level, int32_t sector, double height, double step)
+{
+	const wwNavGraph* g = &w->nav;
+	if (sector < 0 || (uint32_t)sector >= g->sectorCount)
+		return 0;
+	uint64_t signature = 0, bit = 0;
+	for (uint32_t k = g->sectorFirst[sector]; k < g->sectorFirst[sector + 1]; ++k)
+	{
+		const wwNavPortal* p = g->portals + g->sectorPortals[k];
+		int32_t other = p->s0 == sector ? p->s1 : p->s0;
+		bool out = ww_Passable(level, w->heights, p, sector, other, 0.0, height, step);
+		bool in = ww_Passable(level, w->heights, p, other, sector, 0.0, height, step);
+		// Past 32 portals the bits fold over: a flip there may go unnoticed only if another flips with it.
+		signature ^= ((uint64_t)out << (bit & 63)) ^ ((uint64_t)in << ((bit + 1) & 63));
+		bit += 2;
+	}
+	return signature;
 }
 
 // ---- A* over portals (binary heap keyed by f, ties by portal index) ----
@@ -301,7 +321,7 @@ bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, do
 		uint32_t p = g->sectorPortals[k];
 		const wwNavPortal* np = g->portals + p;
 		int32_t to = np->s0 == ss ? np->s1 : np->s0;
-		if (!ww_Passable(level, np, ss, to, radius, height, step))
+		if (!ww_Passable(level, w->heights, np, ss, to, radius, height, step))
 			continue;
 		if (g->visit[p] == g->stamp)
 			continue;
@@ -352,7 +372,7 @@ bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, do
 				continue;
 			const wwNavPortal* nq = g->portals + q;
 			int32_t to = nq->s0 == t ? nq->s1 : nq->s0;
-			if (!ww_Passable(level, nq, t, to, radius, height, step))
+			if (!ww_Passable(level, w->heights, nq, t, to, radius, height, step))
 				continue;
 			double cost = g->g[p] + ww_Dist(np->mx, np->my, nq->mx, nq->my);
 			if (g->visit[q] == g->stamp)

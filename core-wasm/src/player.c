@@ -116,9 +116,9 @@ wwPlayerId wwWorld_CreatePlayer(wwContext* context, wwWorldId world, const wwPla
 	if (level != NULL)
 	{
 		p.sector = ww_LocateIndexed(level, p.x, p.y);
-		if (p.sector >= 0 && p.feet <= (double)level->sectors[p.sector].floor)
+		if (p.sector >= 0 && p.feet <= ww_FloorOf(level, w->heights, p.sector))
 		{
-			p.feet = (double)level->sectors[p.sector].floor;
+			p.feet = ww_FloorOf(level, w->heights, p.sector); // a moved floor: where the world has it
 			p.onGround = 1;
 		}
 	}
@@ -217,7 +217,7 @@ void ww_StepPlayer(wwWorld* w, const wwLevel* level)
 	wwWalkerDef def = { p->radius, p->height, p->stepHeight, p->gravity };
 	wwWalkerState state = { { p->x, p->y }, p->feet, p->verticalSpeed, p->sector, p->onGround != 0, 0 };
 	bool blocked = false;
-	ww_Walk(level, &def, &state, move, w->dt, w->playerDiscs, n, &blocked);
+	ww_Walk(level, w->heights, &def, &state, move, w->dt, w->playerDiscs, n, &blocked);
 	p->x = state.position.x;
 	p->y = state.position.y;
 	p->feet = state.feet;

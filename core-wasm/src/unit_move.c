@@ -1559,9 +1559,9 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 		ww_NoteProgress(w, slot, &wanted, 0.0);
 		return;
 	}
-	const wwSector* sec = u->sector >= 0 ? level->sectors + u->sector : NULL;
-	wwBody body = { sec ? (double)sec->floor : 0.0, u->height, u->stepHeight };
-	const wwBody* bodyPtr = sec ? &body : NULL;
+	bool inside = u->sector >= 0;
+	wwBody body = { inside ? ww_FloorOf(level, w->heights, u->sector) : 0.0, u->height, u->stepHeight, w->heights };
+	const wwBody* bodyPtr = inside ? &body : NULL;
 	// Sub-steps no longer than half the hard radius: no unit or wall fits between two samples.
 	double stepMax = 0.5 * u->hard;
 	uint32_t steps = length <= stepMax ? 1u : (uint32_t)ceil(length / stepMax);

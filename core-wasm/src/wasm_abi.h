@@ -89,6 +89,26 @@ enum wwAbiPlayerField // f64, ww_player_get_state
 	WW_PLAYER_STRIDE
 };
 
+enum wwAbiMoverEventField // f64, ww_world_mover_events
+{
+	WW_MOVER_FIELD_SECTOR,
+	WW_MOVER_FIELD_SURFACE,
+	WW_MOVER_FIELD_KIND,
+	WW_MOVER_FIELD_HEIGHT,
+	WW_MOVER_FIELD_UNIT,
+	WW_MOVER_FIELD_PLAYER,
+	WW_MOVER_FIELD_STRIDE
+};
+
+enum wwAbiMovedSurfaceField // f64, ww_world_moved_surfaces
+{
+	WW_MOVED_SECTOR,
+	WW_MOVED_SURFACE,
+	WW_MOVED_HEIGHT,
+	WW_MOVED_MOVING,
+	WW_MOVED_STRIDE
+};
+
 #ifdef __wasm__
 #define WW_PTR(p) ((void*)(uintptr_t)(p))
 #define WW_ABI_EXPORT(name) __attribute__((export_name(#name)))

@@ -8,6 +8,7 @@
 //
 // Imports (module "env"): ww_host_log(ptr u32, len u32), ww_host_abort(ptr u32, len u32).
 #include "ww/level.h"
+#include "ww/mover.h"
 #include "ww/world.h"
 
 #include <stdlib.h>
@@ -628,4 +629,72 @@ int32_t ww_player_get_state(uint32_t world, uint32_t player, uint32_t outPtr)
 	out[WW_PLAYER_BLOCKED] = s.blocked ? 1.0 : 0.0;
 	memcpy(WW_PTR(outPtr), out, sizeof(out));
 	return 1;
+}
+
+// ---- sector movers (include/ww/mover.h) ----
+
+int32_t ww_world_move_surface(uint32_t world, uint32_t sector, uint32_t surface, double target, double speed, int32_t mode)
+{
+	return wwWorld_MoveSurface(g_context, ww_WorldOf(world), sector, surface, target, speed, (wwMoverMode)mode);
+}
+
+int32_t ww_world_stop_surface(uint32_t world, uint32_t sector, uint32_t surface)
+{
+	return wwWorld_StopSurface(g_context, ww_WorldOf(world), sector, surface);
+}
+
+double ww_world_surface_height(uint32_t world, uint32_t sector, uint32_t surface)
+{
+	return wwWorld_SurfaceHeight(g_context, ww_WorldOf(world), sector, surface);
+}
+
+int32_t ww_world_surface_moving(uint32_t world, uint32_t sector, uint32_t surface)
+{
+	return wwWorld_SurfaceMoving(g_context, ww_WorldOf(world), sector, surface);
+}
+
+uint32_t ww_world_mover_events(uint32_t world, uint32_t outPtr, uint32_t capacity)
+{
+	wwWorldId id = ww_WorldOf(world);
+	uint32_t total = wwWorld_GetMoverEventCount(g_context, id);
+	uint32_t n = total < capacity ? total : capacity;
+	wwMoverEvent* events = outPtr != 0 && n > 0 ? malloc(sizeof(wwMoverEvent) * n) : NULL;
+	if (events == NULL)
+		return 0;
+	n = wwWorld_GetMoverEvents(g_context, id, events, n);
+	for (uint32_t i = 0; i < n; ++i)
+	{
+		const wwMoverEvent* e = events + i;
+		double out[WW_MOVER_FIELD_STRIDE];
+		out[WW_MOVER_FIELD_SECTOR] = (double)e->sector;
+		out[WW_MOVER_FIELD_SURFACE] = (double)e->surface;
+		out[WW_MOVER_FIELD_KIND] = (double)e->kind;
+		out[WW_MOVER_FIELD_HEIGHT] = e->height;
+		out[WW_MOVER_FIELD_UNIT] = e->unit.index1 ? (double)((uint32_t)e->unit.generation << 16 | e->unit.index1) : 0.0;
+		out[WW_MOVER_FIELD_PLAYER] = e->player ? 1.0 : 0.0;
+		memcpy((uint8_t*)WW_PTR(outPtr) + sizeof(out) * i, out, sizeof(out));
+	}
+	free(events);
+	return n;
+}
+
+uint32_t ww_world_moved_surfaces(uint32_t world, uint32_t outPtr, uint32_t capacity)
+{
+	if (capacity > 0x20000u)
+		capacity = 0x20000u; // two surfaces of WW_MAX_SECTORS-sized levels; a bigger ask is a host bug
+	wwMovedSurface* moved = outPtr != 0 && capacity > 0 ? malloc(sizeof(wwMovedSurface) * capacity) : NULL;
+	if (moved == NULL)
+		return 0;
+	uint32_t n = wwWorld_GetMovedSurfaces(g_context, ww_WorldOf(world), moved, capacity);
+	for (uint32_t i = 0; i < n; ++i)
+	{
+		double out[WW_MOVED_STRIDE];
+		out[WW_MOVED_SECTOR] = (double)moved[i].sector;
+		out[WW_MOVED_SURFACE] = (double)moved[i].surface;
+		out[WW_MOVED_HEIGHT] = moved[i].height;
+		out[WW_MOVED_MOVING] = moved[i].moving ? 1.0 : 0.0;
+		memcpy((uint8_t*)WW_PTR(outPtr) + sizeof(out) * i, out, sizeof(out));
+	}
+	free(moved);
+	return n;
 }

@@ -216,6 +216,7 @@ static void ww_FreeWorld(wwWorld* w)
 {
 	wwContext* c = w->context;
 	ww_DestroyNavGraph(w);
+	ww_DestroyMovers(w);
 	ww_Free(c, w->units);
 	ww_Free(c, w->paths);
 	ww_Free(c, w->nextFree);
@@ -334,6 +335,37 @@ static uint64_t ww_ChangedSectors(const wwLevel* a, const wwLevel* b)
 	return mask;
 }
 
+// Units with a path through a changed sector (or none found, or with `partial` a partial
+// one) plan again; so do groups in `groupMode` and failed ones.
+static void ww_Repath(wwWorld* w, uint64_t changed, bool partial, uint8_t groupMode)
+{
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		wwUnit* u = w->units + i;
+		if (!u->alive)
+			continue;
+		bool pathing = u->state == WW_UNIT_MOVING || u->state == WW_UNIT_PATH_FAILED;
+		if (u->order != WW_ORDER_NONE && u->order != WW_ORDER_FORMATION && pathing &&
+			((w->paths[i].sectorMask & changed) != 0 || u->state == WW_UNIT_PATH_FAILED || (partial && u->pathPartial)))
+		{
+			u->state = WW_UNIT_WAITING_FOR_PATH;
+			w->paths[i].cornerCount = 0;
+			w->s.repaths += 1;
+			ww_RequestPath(w, i);
+		}
+	}
+	for (uint32_t g = 0; g < w->s.groupCount; ++g)
+	{
+		wwGroup* gr = w->groups + g;
+		if (gr->alive && (gr->mode == groupMode || gr->mode == WW_GROUP_FAILED))
+		{
+			gr->mode = WW_GROUP_WAITING_FOR_PATH;
+			gr->pathPending = 1;
+			ww_RequestPath(w, g | 0x80000000u);
+		}
+	}
+}
+
 bool wwWorld_SetLevel(wwContext* context, wwWorldId id, wwLevelId levelId)
 {
 	wwWorld* w = ww_GetWorld(context, id);
@@ -348,33 +380,22 @@ bool wwWorld_SetLevel(wwContext* context, wwWorldId id, wwLevelId levelId)
 	w->level = levelId;
 	if (!ww_BuildNavGraph(w, next))
 		return false;
+	ww_MoversLevelChanged(w, next);
 	for (uint32_t i = 0; i < w->s.unitCount; ++i)
 	{
 		wwUnit* u = w->units + i;
-		if (!u->alive)
-			continue;
-		u->sector = ww_LocateIndexed(next, u->x, u->y);
-		bool pathing = u->state == WW_UNIT_MOVING || u->state == WW_UNIT_PATH_FAILED;
-		if (u->order != WW_ORDER_NONE && u->order != WW_ORDER_FORMATION && pathing &&
-			((w->paths[i].sectorMask & changed) != 0 || u->state == WW_UNIT_PATH_FAILED))
-		{
-			u->state = WW_UNIT_WAITING_FOR_PATH;
-			w->paths[i].cornerCount = 0;
-			w->s.repaths += 1;
-			ww_RequestPath(w, i);
-		}
+		if (u->alive)
+			u->sector = ww_LocateIndexed(next, u->x, u->y);
 	}
-	for (uint32_t g = 0; g < w->s.groupCount; ++g)
-	{
-		wwGroup* gr = w->groups + g;
-		if (gr->alive && (gr->mode == WW_GROUP_FORMED || gr->mode == WW_GROUP_FAILED))
-		{
-			gr->mode = WW_GROUP_WAITING_FOR_PATH;
-			gr->pathPending = 1;
-			ww_RequestPath(w, g | 0x80000000u);
-		}
-	}
+	ww_Repath(w, changed, false, WW_GROUP_FORMED);
 	return true;
+}
+
+void ww_RepathSectors(wwWorld* w, uint64_t changed)
+{
+	// A partial path may end before the sector that changed (its mask has only the sectors
+	// it crosses): it plans again too. Formed groups keep going; failed ones try again.
+	ww_Repath(w, changed, true, WW_GROUP_FAILED);
 }
 
 // ---- units ----
@@ -812,6 +833,7 @@ void wwWorld_Step(wwContext* context, wwWorldId id)
 	memset(&w->counters, 0, sizeof(w->counters));
 	if (level == NULL)
 		return; // the level was destroyed: nothing can move until wwWorld_SetLevel
+	ww_StepMovers(w, level); // first: this tick's paths and moves see the surfaces where they now are
 	ww_ServicePaths(w, level);
 	ww_UpdateGroups(w, level);
 	ww_BuildBroadPhase(w);
@@ -1087,7 +1109,8 @@ uint64_t wwWorld_Hash(const wwContext* context, wwWorldId id)
 		const wwPathRequest* r = w->requests + (s->requestHead + i) % w->requestCapacity;
 		h = ww_HI(ww_HI(h, r->unit), r->serial);
 	}
-	return ww_HashPlayer(h, &w->player, ww_H);
+	h = ww_HashPlayer(h, &w->player, ww_H);
+	return ww_HashMovers(h, w, ww_H);
 }
 
 _Static_assert(sizeof(wwUnit) == 512, "wwUnit: keep the record a whole number of cache lines");

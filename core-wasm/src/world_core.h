@@ -252,6 +252,8 @@ typedef struct wwWorld
 	double gridMaxMove; // the farthest any unit moves in one tick (stale-entry margin)
 	uint32_t cellCapacity;
 	const wwLevel* stuckLevel; // the level during ww_MoveUnits (not state)
+	struct wwMovers* movers; // sector movers (mover.c), NULL until the first wwWorld_MoveSurface
+	const wwHeights* heights; // the sector heights movers keep (NULL: the level's, as before any mover)
 	wwPlayer player; // alive = 0: no player (the world steps as before)
 	wwDisc* playerDiscs; // scratch: the units near the player this tick (not state)
 	uint32_t playerDiscCapacity;
@@ -304,6 +306,19 @@ void ww_StepPlayer(wwWorld* w, const wwLevel* level);
 void ww_DestroyUnitSlot(wwWorld* w, uint32_t slot);
 uint64_t ww_HashPlayer(uint64_t h, const wwPlayer* p, uint64_t (*word)(uint64_t, uint64_t));
 bool ww_PlayerValid(const wwPlayer* p, const wwUnit* units, uint32_t unitCount);
+
+// path.c: passability of the portals of one sector (both ways) for a body, as bits, so a
+// mover can tell when a surface's move opened or closed a way.
+uint64_t ww_SectorPassSignature(const wwWorld* w, const wwLevel* level, int32_t sector, double height, double step);
+
+// world.c: units (and failed groups) whose way may cross a sector in the mask plan again.
+void ww_RepathSectors(wwWorld* w, uint64_t changed);
+
+// mover.c
+void ww_StepMovers(wwWorld* w, const wwLevel* level); // before the units move
+void ww_MoversLevelChanged(wwWorld* w, const wwLevel* level); // wwWorld_SetLevel: resync the heights
+void ww_DestroyMovers(wwWorld* w);
+uint64_t ww_HashMovers(uint64_t h, const wwWorld* w, uint64_t (*word)(uint64_t, uint64_t));
 
 // group.c
 void ww_UpdateGroups(wwWorld* w, const wwLevel* level);
