@@ -105,7 +105,49 @@ const replayHash = hash();
 const bad = new Uint8Array(memory.buffer, snap, size);
 bad[40] ^= 0xff;
 const rejected = ww.ww_world_restore(world, snap, size);
+// The movers variant (wwWorld_MoverSchedule in test/world_scenario.c): the same calls, with a
+// snapshot in the middle of the door's reopening restored and run again.
+const REOPEN_TICK = 500;
+const CLOSE_TICK = 800;
+function moverSchedule(w, tick) {
+  if (tick === 0) {
+    ww.ww_world_move_surface(w, 1, 1, 1, 120, 0);
+    ww.ww_world_move_surface(w, 0, 0, 6, 2, 1);
+  } else if (tick === REOPEN_TICK) ww.ww_world_move_surface(w, 1, 1, 128, 16, 0);
+  else if (tick === CLOSE_TICK) ww.ww_world_move_surface(w, 1, 1, 1, 60, 0);
+}
+const movers = setup(0);
+let moverSnapshot = 0;
+let moverSnapshotSize = 0;
+const midMove = REOPEN_TICK + 100; // the door half way up
+for (let t = 0; t < native.ticks; t++) {
+  if (t === midMove) {
+    moverSnapshotSize = ww.ww_world_snapshot_size(movers);
+    moverSnapshot = ww.ww_alloc(moverSnapshotSize);
+    ww.ww_world_snapshot(movers, moverSnapshot, moverSnapshotSize);
+  }
+  moverSchedule(movers, t);
+  ww.ww_world_step(movers, 1);
+}
+const moverHash = hashOf(movers);
+const midMoving = ww.ww_world_restore(movers, moverSnapshot, moverSnapshotSize) === 0 && ww.ww_world_surface_moving(movers, 1, 1) === 1;
+for (let t = midMove; t < native.ticks; t++) {
+  moverSchedule(movers, t);
+  ww.ww_world_step(movers, 1);
+}
+const moverReplay = hashOf(movers);
 console.log(
-  `world hash native ${native.hash} wasm ${wasmHash} replay ${replayHash} (bad snapshot -> error ${rejected}); seed ${native.seed}: native ${native.seedHash} wasm ${seedHash}`,
+  `world hash native ${native.hash} wasm ${wasmHash} replay ${replayHash} (bad snapshot -> error ${rejected}); seed ${native.seed}: native ${native.seedHash} wasm ${seedHash}; movers: native ${native.moverHash} wasm ${moverHash} replay from mid-move ${moverReplay}`,
 );
-process.exit(native.hash === wasmHash && replayHash === wasmHash && rejected !== 0 && hash() === wasmHash && native.seedHash === seedHash ? 0 : 1);
+process.exit(
+  native.hash === wasmHash &&
+    replayHash === wasmHash &&
+    rejected !== 0 &&
+    hash() === wasmHash &&
+    native.seedHash === seedHash &&
+    native.moverHash === moverHash &&
+    moverReplay === moverHash &&
+    midMoving
+    ? 0
+    : 1,
+);

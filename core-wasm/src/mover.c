@@ -4,7 +4,7 @@
 //
 // State: one record per surface ever moved, in the order they were first moved, never
 // removed (a stopped mover is the surface's moved height). Everything else here is
-// derived from it and the level: the heights every reader sees (wwWorld.heights), the
+// derived from it and the level: the heights every reader sees (ww_WorldHeights), the
 // surface -> mover index, and per-tick scratch (the tick's events, units by sector).
 //
 // Paths: a closed door closes its portals (path.c reads these heights), and a unit that
@@ -14,7 +14,7 @@
 // size among the units), not on every tick it moves.
 #include "ww/mover.h"
 
-#include "world_core.h"
+#include "world_part.h"
 
 #include <math.h>
 #include <string.h>
@@ -38,15 +38,16 @@ typedef struct wwMover
 #define WW_MOVER_REPLAN_TICKS 15
 #define WW_MOVER_HEIGHT_LIMIT 1048576.0 // 2^20, the level's coordinate limit
 
+// The part's state (w->parts[WW_PART_MOVERS]).
 typedef struct wwMovers
 {
+	wwHeights heights; // first: ww_WorldHeights (world_core.h) reads it; v NULL: the level's
 	wwMover* movers;
 	uint32_t count, capacity;
 	// Derived from the movers and the level (rebuilt by ww_SyncHeights).
-	double* values; // floor, ceiling per sector: what wwWorld.heights shows
+	double* values; // floor, ceiling per sector: what heights shows
 	uint32_t* bySurface; // mover index + 1 per sector surface, 0: none
 	uint32_t valueCapacity; // sectors allocated
-	wwHeights heights;
 	// The last tick's events.
 	wwMoverEvent* events;
 	uint32_t eventCount, eventCapacity;
@@ -59,12 +60,16 @@ typedef struct wwMovers
 	bool classOverflow;
 } wwMovers;
 
-void ww_DestroyMovers(wwWorld* w)
+static wwMovers* ww_Movers(const wwWorld* w)
 {
-	wwMovers* m = w->movers;
+	return (wwMovers*)w->parts[WW_PART_MOVERS];
+}
+
+static void ww_FreeMovers(wwContext* c, void* state)
+{
+	wwMovers* m = state;
 	if (m == NULL)
 		return;
-	wwContext* c = w->context;
 	ww_Free(c, m->movers);
 	ww_Free(c, m->values);
 	ww_Free(c, m->bySurface);
@@ -72,28 +77,27 @@ void ww_DestroyMovers(wwWorld* w)
 	ww_Free(c, m->sectorStart);
 	ww_Free(c, m->sectorUnits);
 	ww_Free(c, m);
-	w->movers = NULL;
-	w->heights = NULL;
 }
 
 // Rebuild the heights from the level and the movers; movers of sectors the level no
 // longer has are dropped. False (nothing changed) when out of memory.
-static bool ww_SyncHeights(wwWorld* w, const wwLevel* level)
+static bool ww_SyncHeights(wwContext* context, wwMovers* m, const wwLevel* level)
 {
-	wwMovers* m = w->movers;
 	uint32_t n = level->sectorCount;
+	m->heights.v = NULL;
+	m->heights.count = 0;
 	if (n > m->valueCapacity)
 	{
-		double* values = ww_Alloc(w->context, sizeof(double) * 2 * n);
-		uint32_t* bySurface = ww_Alloc(w->context, sizeof(uint32_t) * 2 * n);
+		double* values = ww_Alloc(context, sizeof(double) * 2 * n);
+		uint32_t* bySurface = ww_Alloc(context, sizeof(uint32_t) * 2 * n);
 		if (values == NULL || bySurface == NULL)
 		{
-			ww_Free(w->context, values);
-			ww_Free(w->context, bySurface);
-			return false;
+			ww_Free(context, values);
+			ww_Free(context, bySurface);
+			return false; // the level's heights until the next sync (better than stale ones)
 		}
-		ww_Free(w->context, m->values);
-		ww_Free(w->context, m->bySurface);
+		ww_Free(context, m->values);
+		ww_Free(context, m->bySurface);
 		m->values = values;
 		m->bySurface = bySurface;
 		m->valueCapacity = n;
@@ -118,30 +122,30 @@ static bool ww_SyncHeights(wwWorld* w, const wwLevel* level)
 	m->count = kept;
 	m->heights.v = m->values;
 	m->heights.count = n;
-	w->heights = &m->heights;
 	return true;
 }
 
 void ww_MoversLevelChanged(wwWorld* w, const wwLevel* level)
 {
-	if (w->movers != NULL && !ww_SyncHeights(w, level))
-		w->heights = NULL; // out of memory: the level's heights until the next sync (better than stale ones)
+	if (ww_Movers(w) != NULL)
+		ww_SyncHeights(w->context, ww_Movers(w), level);
 }
 
 static wwMovers* ww_EnsureMovers(wwWorld* w, const wwLevel* level)
 {
-	if (w->movers != NULL)
-		return w->heights != NULL || ww_SyncHeights(w, level) ? w->movers : NULL;
-	wwMovers* m = ww_Alloc(w->context, sizeof(wwMovers));
+	wwMovers* m = ww_Movers(w);
+	if (m != NULL)
+		return m->heights.v != NULL || ww_SyncHeights(w->context, m, level) ? m : NULL;
+	m = ww_Alloc(w->context, sizeof(wwMovers));
 	if (m == NULL)
 		return NULL;
 	memset(m, 0, sizeof(*m));
-	w->movers = m;
-	if (!ww_SyncHeights(w, level))
+	if (!ww_SyncHeights(w->context, m, level))
 	{
-		ww_DestroyMovers(w);
+		ww_FreeMovers(w->context, m);
 		return NULL;
 	}
+	w->parts[WW_PART_MOVERS] = m;
 	return m;
 }
 
@@ -155,8 +159,8 @@ static bool ww_SurfaceArgs(
 
 static wwMover* ww_MoverOf(const wwWorld* w, uint32_t sector, uint32_t surface)
 {
-	const wwMovers* m = w->movers;
-	if (m == NULL || w->heights == NULL || sector >= m->heights.count)
+	const wwMovers* m = ww_Movers(w);
+	if (m == NULL || m->heights.v == NULL || sector >= m->heights.count)
 		return NULL;
 	uint32_t k = m->bySurface[2 * sector + surface];
 	return k ? m->movers + (k - 1) : NULL;
@@ -197,7 +201,7 @@ bool wwWorld_MoveSurface(
 
 static void ww_AddEvent(wwWorld* w, const wwMover* v, wwMoverEventKind kind, uint32_t unit)
 {
-	wwMovers* m = w->movers;
+	wwMovers* m = ww_Movers(w);
 	if (m->eventCount == m->eventCapacity &&
 		!ww_GrowArray(w->context, (void**)&m->events, &m->eventCapacity, m->eventCount + 1, sizeof(wwMoverEvent)))
 		return; // out of memory: the event is lost, the move is not
@@ -238,8 +242,9 @@ double wwWorld_SurfaceHeight(const wwContext* context, wwWorldId world, uint32_t
 	const wwLevel* level;
 	if (!ww_SurfaceArgs(context, world, sector, surface, &w, &level))
 		return NAN;
-	return surface == WW_SURFACE_FLOOR ? ww_FloorOf(level, w->heights, (int32_t)sector)
-									   : ww_CeilingOf(level, w->heights, (int32_t)sector);
+	const wwHeights* heights = ww_WorldHeights(w);
+	return surface == WW_SURFACE_FLOOR ? ww_FloorOf(level, heights, (int32_t)sector)
+									   : ww_CeilingOf(level, heights, (int32_t)sector);
 }
 
 bool wwWorld_SurfaceMoving(const wwContext* context, wwWorldId world, uint32_t sector, uint32_t surface)
@@ -255,26 +260,27 @@ bool wwWorld_SurfaceMoving(const wwContext* context, wwWorldId world, uint32_t s
 uint32_t wwWorld_GetMoverEvents(const wwContext* context, wwWorldId world, wwMoverEvent* out, uint32_t capacity)
 {
 	const wwWorld* w = ww_GetWorld(context, world);
-	if (w == NULL || w->movers == NULL || out == NULL)
+	const wwMovers* m = w != NULL ? ww_Movers(w) : NULL;
+	if (m == NULL || out == NULL)
 		return 0;
-	uint32_t n = w->movers->eventCount < capacity ? w->movers->eventCount : capacity;
+	uint32_t n = m->eventCount < capacity ? m->eventCount : capacity;
 	if (n > 0)
-		memcpy(out, w->movers->events, sizeof(wwMoverEvent) * n);
+		memcpy(out, m->events, sizeof(wwMoverEvent) * n);
 	return n;
 }
 
 uint32_t wwWorld_GetMoverEventCount(const wwContext* context, wwWorldId world)
 {
 	const wwWorld* w = ww_GetWorld(context, world);
-	return w != NULL && w->movers != NULL ? w->movers->eventCount : 0;
+	return w != NULL && ww_Movers(w) != NULL ? ww_Movers(w)->eventCount : 0;
 }
 
 uint32_t wwWorld_GetMovedSurfaces(const wwContext* context, wwWorldId world, wwMovedSurface* out, uint32_t capacity)
 {
 	const wwWorld* w = ww_GetWorld(context, world);
-	if (w == NULL || w->movers == NULL || out == NULL)
+	const wwMovers* m = w != NULL ? ww_Movers(w) : NULL;
+	if (m == NULL || out == NULL)
 		return 0;
-	const wwMovers* m = w->movers;
 	uint32_t n = m->count < capacity ? m->count : capacity;
 	for (uint32_t i = 0; i < n; ++i)
 	{
@@ -289,7 +295,7 @@ uint32_t wwWorld_GetMovedSurfaces(const wwContext* context, wwWorldId world, wwM
 // The distinct body sizes among the live units (the player's proxy is one), for the pass bits.
 static void ww_GatherBodyClasses(wwWorld* w)
 {
-	wwMovers* m = w->movers;
+	wwMovers* m = ww_Movers(w);
 	m->classCount = 0;
 	m->classOverflow = false;
 	for (uint32_t i = 0; i < w->s.unitCount; ++i)
@@ -316,7 +322,7 @@ static void ww_GatherBodyClasses(wwWorld* w)
 // The portals' pass bits of a sector for every body class, folded into one word.
 static uint64_t ww_PassBits(const wwWorld* w, const wwLevel* level, uint32_t sector)
 {
-	const wwMovers* m = w->movers;
+	const wwMovers* m = ww_Movers(w);
 	uint64_t bits = 0;
 	for (uint32_t k = 0; k < m->classCount; ++k)
 		bits = bits * 0x100000001b3ull ^ ww_SectorPassSignature(w, level, (int32_t)sector, m->classHeight[k], m->classStep[k]);
@@ -326,7 +332,7 @@ static uint64_t ww_PassBits(const wwWorld* w, const wwLevel* level, uint32_t sec
 // Unit slots by sector, slot order within a sector (a counting sort of this tick's sectors).
 static bool ww_BuildSectorUnits(wwWorld* w, uint32_t sectorCount)
 {
-	wwMovers* m = w->movers;
+	wwMovers* m = ww_Movers(w);
 	if (!ww_GrowArray(w->context, (void**)&m->sectorStart, &m->sectorStartCapacity, sectorCount + 1, sizeof(uint32_t)) ||
 		!ww_GrowArray(w->context, (void**)&m->sectorUnits, &m->sectorUnitCapacity, w->s.unitCount + 1, sizeof(uint32_t)))
 		return false;
@@ -363,7 +369,7 @@ static double ww_BodyHeight(const wwWorld* w, uint32_t slot)
 // the tallest height among them; WW_NO_INDEX when none.
 static uint32_t ww_BodiesUnder(const wwWorld* w, uint32_t sector, double gap, double* tallest)
 {
-	const wwMovers* m = w->movers;
+	const wwMovers* m = ww_Movers(w);
 	uint32_t first = WW_NO_INDEX;
 	*tallest = 0.0;
 	for (uint32_t k = m->sectorStart[sector]; k < m->sectorStart[sector + 1]; ++k)
@@ -383,7 +389,7 @@ static uint32_t ww_BodiesUnder(const wwWorld* w, uint32_t sector, double gap, do
 // the floor by its walk (the ceiling it reads is below its head); each is reported.
 static void ww_Crush(wwWorld* w, const wwMover* v, double gap)
 {
-	const wwMovers* m = w->movers;
+	const wwMovers* m = ww_Movers(w);
 	for (uint32_t k = m->sectorStart[v->sector]; k < m->sectorStart[v->sector + 1]; ++k)
 	{
 		uint32_t slot = m->sectorUnits[k];
@@ -399,7 +405,7 @@ static void ww_Crush(wwWorld* w, const wwMover* v, double gap)
 // Where the mover goes this tick, given what is under it. `bodies` is built on demand.
 static double ww_NextHeight(wwWorld* w, const wwLevel* level, wwMover* v, bool* bodies)
 {
-	wwMovers* m = w->movers;
+	wwMovers* m = ww_Movers(w);
 	double step = v->speed * w->dt;
 	double next = fabs(v->target - v->height) <= step ? v->target : v->height + (v->target > v->height ? step : -step);
 	bool up = next > v->height;
@@ -444,13 +450,14 @@ static double ww_NextHeight(wwWorld* w, const wwLevel* level, wwMover* v, bool* 
 	return next;
 }
 
-void ww_StepMovers(wwWorld* w, const wwLevel* level)
+// The part's beforeUnits: this tick's paths and moves see the surfaces where they now are.
+static void ww_StepMovers(wwWorld* w, const wwLevel* level)
 {
-	wwMovers* m = w->movers;
+	wwMovers* m = ww_Movers(w);
 	if (m == NULL)
 		return;
 	m->eventCount = 0;
-	if (w->heights == NULL && !ww_SyncHeights(w, level))
+	if (m->heights.v == NULL && !ww_SyncHeights(w->context, m, level))
 		return; // out of memory since the last level change: the surfaces wait
 	bool any = false;
 	for (uint32_t i = 0; i < m->count && !any; ++i)
@@ -487,24 +494,109 @@ void ww_StepMovers(wwWorld* w, const wwLevel* level)
 
 // The movers in creation order, only in a world where one ever ran (any other world hashes
 // as it did before movers existed). docs/core.md lists the fields.
-uint64_t ww_HashMovers(uint64_t h, const wwWorld* w, uint64_t (*word)(uint64_t, uint64_t))
+static uint64_t ww_HashMovers(const wwWorld* w, uint64_t h)
 {
-	const wwMovers* m = w->movers;
+	const wwMovers* m = ww_Movers(w);
 	if (m == NULL || m->count == 0)
 		return h;
-	h = word(h, m->count);
+	h = ww_HI(h, m->count);
 	for (uint32_t i = 0; i < m->count; ++i)
 	{
 		const wwMover* v = m->movers + i;
-		const double fields[] = { v->height, v->target, v->speed, v->origin };
-		h = word(word(h, v->sector), v->surface);
-		for (size_t k = 0; k < sizeof(fields) / sizeof(fields[0]); ++k)
-		{
-			uint64_t bits;
-			memcpy(&bits, fields + k, 8);
-			h = word(h, bits);
-		}
-		h = word(word(word(h, v->mode), v->moving), v->holding);
+		h = ww_HI(ww_HI(h, v->sector), v->surface);
+		h = ww_HF(ww_HF(ww_HF(ww_HF(h, v->height), v->target), v->speed), v->origin);
+		h = ww_HI(ww_HI(ww_HI(h, v->mode), v->moving), v->holding);
 	}
 	return h;
 }
+
+// ---- snapshot section: u32 count, u32 0, then the mover records (plain data, 40 bytes) ----
+
+_Static_assert(sizeof(wwMover) == 40, "wwMover: the snapshot's record (no hidden padding)");
+
+static size_t ww_MoversSnapshotSize(const wwWorld* w)
+{
+	const wwMovers* m = ww_Movers(w);
+	return m == NULL || m->count == 0 ? 0 : 8 + sizeof(wwMover) * m->count;
+}
+
+static void ww_MoversSnapshotWrite(const wwWorld* w, uint8_t* out)
+{
+	const wwMovers* m = ww_Movers(w);
+	uint32_t head[2] = { m->count, 0 };
+	memcpy(out, head, 8);
+	memcpy(out + 8, m->movers, sizeof(wwMover) * m->count);
+}
+
+static bool ww_MoverValid(const wwMover* v, uint32_t sectorCount)
+{
+	const double heights[] = { v->height, v->target, v->origin };
+	for (size_t k = 0; k < 3; ++k)
+	{
+		if (!isfinite(heights[k]) || fabs(heights[k]) > WW_MOVER_HEIGHT_LIMIT)
+			return false;
+	}
+	return v->speed > 0.0 && v->speed <= WW_MAX_MOVER_SPEED && v->sector < sectorCount && v->surface <= WW_SURFACE_CEILING &&
+		v->mode <= WW_MOVER_CRUSH && v->moving <= 1 && v->holding <= 1;
+}
+
+static void* ww_MoversSnapshotLoad(
+	const wwWorld* w, const wwWorldScalars* restored, const uint8_t* bytes, size_t size, wwRestoreError* error)
+{
+	(void)restored;
+	*error = WW_RESTORE_OK;
+	if (size == 0)
+		return NULL;
+	*error = WW_RESTORE_BAD_VALUE;
+	const wwLevel* level = ww_GetLevel(w->context, w->level);
+	uint32_t head[2];
+	if (level == NULL || size < 8)
+		return NULL;
+	memcpy(head, bytes, 8);
+	// At most one mover per surface: two per sector.
+	if (head[1] != 0 || head[0] == 0 || head[0] > 2u * level->sectorCount || size != 8 + sizeof(wwMover) * (size_t)head[0])
+		return NULL;
+	wwMovers* m = ww_Alloc(w->context, sizeof(wwMovers));
+	wwMover* movers = ww_Alloc(w->context, sizeof(wwMover) * head[0]);
+	if (m == NULL || movers == NULL)
+	{
+		ww_Free(w->context, m);
+		ww_Free(w->context, movers);
+		*error = WW_RESTORE_OUT_OF_MEMORY;
+		return NULL;
+	}
+	memset(m, 0, sizeof(*m));
+	memcpy(movers, bytes + 8, sizeof(wwMover) * head[0]);
+	m->movers = movers;
+	m->count = m->capacity = head[0];
+	bool valid = true;
+	for (uint32_t i = 0; i < head[0] && valid; ++i)
+		valid = ww_MoverValid(movers + i, level->sectorCount);
+	if (valid && ww_SyncHeights(w->context, m, level))
+	{
+		// A surface listed twice would leave one record behind its index.
+		uint32_t indexed = 0;
+		for (uint32_t k = 0; k < 2 * level->sectorCount; ++k)
+			indexed += m->bySurface[k] != 0;
+		if (indexed == head[0] && m->count == head[0])
+		{
+			*error = WW_RESTORE_OK;
+			return m;
+		}
+	}
+	else if (valid)
+		*error = WW_RESTORE_OUT_OF_MEMORY;
+	ww_FreeMovers(w->context, m);
+	return NULL;
+}
+
+const wwWorldPart ww_moverPart = {
+	.tag = WW_TAG('M', 'O', 'V', 'R'),
+	.snapshotSize = ww_MoversSnapshotSize,
+	.snapshotWrite = ww_MoversSnapshotWrite,
+	.snapshotLoad = ww_MoversSnapshotLoad,
+	.hash = ww_HashMovers,
+	.beforeUnits = ww_StepMovers,
+	.afterUnits = NULL,
+	.free = ww_FreeMovers,
+};

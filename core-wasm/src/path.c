@@ -142,8 +142,8 @@ uint64_t ww_SectorPassSignature(const wwWorld* w, const wwLevel* level, int32_t 
 	{
 		const wwNavPortal* p = g->portals + g->sectorPortals[k];
 		int32_t other = p->s0 == sector ? p->s1 : p->s0;
-		bool out = ww_Passable(level, w->heights, p, sector, other, 0.0, height, step);
-		bool in = ww_Passable(level, w->heights, p, other, sector, 0.0, height, step);
+		bool out = ww_Passable(level, ww_WorldHeights(w), p, sector, other, 0.0, height, step);
+		bool in = ww_Passable(level, ww_WorldHeights(w), p, other, sector, 0.0, height, step);
 		// Past 32 portals the bits fold over: a flip there may go unnoticed only if another flips with it.
 		signature ^= ((uint64_t)out << (bit & 63)) ^ ((uint64_t)in << ((bit + 1) & 63));
 		bit += 2;
@@ -321,7 +321,7 @@ bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, do
 		uint32_t p = g->sectorPortals[k];
 		const wwNavPortal* np = g->portals + p;
 		int32_t to = np->s0 == ss ? np->s1 : np->s0;
-		if (!ww_Passable(level, w->heights, np, ss, to, radius, height, step))
+		if (!ww_Passable(level, ww_WorldHeights(w), np, ss, to, radius, height, step))
 			continue;
 		if (g->visit[p] == g->stamp)
 			continue;
@@ -372,7 +372,7 @@ bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, do
 				continue;
 			const wwNavPortal* nq = g->portals + q;
 			int32_t to = nq->s0 == t ? nq->s1 : nq->s0;
-			if (!ww_Passable(level, w->heights, nq, t, to, radius, height, step))
+			if (!ww_Passable(level, ww_WorldHeights(w), nq, t, to, radius, height, step))
 				continue;
 			double cost = g->g[p] + ww_Dist(np->mx, np->my, nq->mx, nq->my);
 			if (g->visit[q] == g->stamp)

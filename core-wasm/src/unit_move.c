@@ -1560,7 +1560,8 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 		return;
 	}
 	bool inside = u->sector >= 0;
-	wwBody body = { inside ? ww_FloorOf(level, w->heights, u->sector) : 0.0, u->height, u->stepHeight, w->heights };
+	wwBody body = { inside ? ww_FloorOf(level, ww_WorldHeights(w), u->sector) : 0.0, u->height, u->stepHeight,
+		ww_WorldHeights(w) };
 	const wwBody* bodyPtr = inside ? &body : NULL;
 	// Sub-steps no longer than half the hard radius: no unit or wall fits between two samples.
 	double stepMax = 0.5 * u->hard;

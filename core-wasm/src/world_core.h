@@ -220,6 +220,15 @@ typedef struct wwCellEntry
 	uint8_t pad;
 } wwCellEntry;
 
+// The world's parts (src/world_part.h), in tick order.
+typedef enum wwPartId
+{
+	WW_PART_MOVERS,
+	WW_PART_BODIES,
+	WW_PART_SCRIPTS,
+	WW_PART_COUNT
+} wwPartId;
+
 typedef struct wwWorld
 {
 	wwContext* context;
@@ -252,11 +261,10 @@ typedef struct wwWorld
 	double gridMaxMove; // the farthest any unit moves in one tick (stale-entry margin)
 	uint32_t cellCapacity;
 	const wwLevel* stuckLevel; // the level during ww_MoveUnits (not state)
-	struct wwMovers* movers; // sector movers (mover.c), NULL until the first wwWorld_MoveSurface
-	const wwHeights* heights; // the sector heights movers keep (NULL: the level's, as before any mover)
 	wwPlayer player; // alive = 0: no player (the world steps as before)
 	wwDisc* playerDiscs; // scratch: the units near the player this tick (not state)
 	uint32_t playerDiscCapacity;
+	void* parts[WW_PART_COUNT]; // each part's state (world_part.h); NULL: not in use
 	// Last-step counters.
 	wwWorldCounters counters;
 } wwWorld;
@@ -314,11 +322,18 @@ uint64_t ww_SectorPassSignature(const wwWorld* w, const wwLevel* level, int32_t 
 // world.c: units (and failed groups) whose way may cross a sector in the mask plan again.
 void ww_RepathSectors(wwWorld* w, uint64_t changed);
 
-// mover.c
-void ww_StepMovers(wwWorld* w, const wwLevel* level); // before the units move
-void ww_MoversLevelChanged(wwWorld* w, const wwLevel* level); // wwWorld_SetLevel: resync the heights
-void ww_DestroyMovers(wwWorld* w);
-uint64_t ww_HashMovers(uint64_t h, const wwWorld* w, uint64_t (*word)(uint64_t, uint64_t));
+// mover.c: the movers part (WW_PART_MOVERS), and its heights for wwWorld_SetLevel's new level.
+extern const struct wwWorldPart ww_moverPart;
+void ww_MoversLevelChanged(wwWorld* w, const wwLevel* level);
+
+// The sector heights as this world has them, for every reader of a floor or ceiling
+// (ww_FloorOf / ww_CeilingOf): the movers part's state begins with them. NULL (the level's
+// heights) in a world where no mover ever ran, so such a world moves exactly as before.
+static inline const wwHeights* ww_WorldHeights(const wwWorld* w)
+{
+	const wwHeights* h = (const wwHeights*)w->parts[WW_PART_MOVERS];
+	return h != NULL && h->v != NULL ? h : NULL;
+}
 
 // group.c
 void ww_UpdateGroups(wwWorld* w, const wwLevel* level);

@@ -2,6 +2,7 @@
 // a closed door and pass once it opens, a closing door reverses on a unit while a crusher
 // stops it, a lift carries the player, and the movers are in the snapshot and the hash.
 #include "unit_fixture.h"
+#include "world_scenario.h"
 #include "ww/mover.h"
 
 #include <stdlib.h>
@@ -310,6 +311,89 @@ static int moversOnlyHashWhenUsed(void)
 	return 0;
 }
 
+static uint64_t fnv(const uint8_t* p, size_t n)
+{
+	uint64_t h = 0xcbf29ce484222325ull;
+	for (size_t i = 0; i < n; ++i)
+		h = (h ^ p[i]) * 0x100000001b3ull;
+	return h;
+}
+
+// A door closing on a unit and a lift under the player, snapshot mid-move: the restored world
+// goes on exactly as the uninterrupted one; a snapshot from before any mover takes them away.
+static int snapshotMidMove(void)
+{
+	UnitFixture f = doorFixture(128);
+	wwUnitDef def = wwDefaultUnitDef();
+	def.position = wwMakeVec2(200, 136);
+	wwUnitId u = wwWorld_CreateUnit(f.context, f.world, &def);
+	ENSURE(wwUnit_MoveTo(f.context, u, wwMakeVec2(480, 136)));
+	wwPlayerDef pd = wwDefaultPlayerDef();
+	pd.position = wwMakeVec2(400, 60);
+	ENSURE(wwPlayer_IsValid(f.context, wwWorld_CreatePlayer(f.context, f.world, &pd)));
+	for (int t = 0; t < 20; ++t)
+		wwWorld_Step(f.context, f.world);
+	uint64_t beforeMovers = wwWorld_Hash(f.context, f.world);
+	size_t plainSize = wwWorld_GetSnapshotSize(f.context, f.world);
+	uint8_t* plain = malloc(plainSize);
+	ENSURE(wwWorld_Snapshot(f.context, f.world, plain, plainSize) == plainSize);
+	ENSURE(wwWorld_MoveSurface(f.context, f.world, 1, WW_SURFACE_CEILING, 0, 60, WW_MOVER_REVERSE));
+	ENSURE(wwWorld_MoveSurface(f.context, f.world, 2, WW_SURFACE_FLOOR, 40, 30, WW_MOVER_WAIT));
+	for (int t = 0; t < 45; ++t)
+		wwWorld_Step(f.context, f.world);
+	ENSURE(wwWorld_SurfaceMoving(f.context, f.world, 1, WW_SURFACE_CEILING));
+	ENSURE(wwWorld_SurfaceMoving(f.context, f.world, 2, WW_SURFACE_FLOOR));
+	size_t size = wwWorld_GetSnapshotSize(f.context, f.world);
+	ENSURE(size > plainSize); // the movers' section
+	uint8_t* snap = malloc(size);
+	ENSURE(wwWorld_Snapshot(f.context, f.world, snap, size) == size);
+	uint64_t atSnapshot = wwWorld_Hash(f.context, f.world);
+	for (int t = 0; t < 150; ++t)
+		wwWorld_Step(f.context, f.world);
+	uint64_t uninterrupted = wwWorld_Hash(f.context, f.world);
+	ENSURE(wwWorld_SurfaceHeight(f.context, f.world, 2, WW_SURFACE_FLOOR) == 40.0);
+	ENSURE_EQ_INT(wwWorld_Restore(f.context, f.world, snap, size), WW_RESTORE_OK);
+	ENSURE(wwWorld_Hash(f.context, f.world) == atSnapshot);
+	for (int t = 0; t < 150; ++t)
+		wwWorld_Step(f.context, f.world);
+	ENSURE(wwWorld_Hash(f.context, f.world) == uninterrupted);
+	// A section naming a sector the level does not have is refused; the world is unchanged.
+	size_t at = 0;
+	while (at + 4 <= size && memcmp(snap + at, "MOVR", 4) != 0)
+		at += 8; // sections start 8-aligned
+	ENSURE(at + 4 <= size);
+	uint8_t* bad = malloc(size);
+	memcpy(bad, snap, size);
+	uint32_t sector = 99;
+	memcpy(bad + at + 8 + 8 + 32, &sector, 4); // tag, size; count, 0; four doubles; the sector
+	uint64_t h = fnv(bad, size - 8);
+	memcpy(bad + size - 8, &h, 8);
+	ENSURE_EQ_INT(wwWorld_Restore(f.context, f.world, bad, size), WW_RESTORE_BAD_VALUE);
+	ENSURE(wwWorld_Hash(f.context, f.world) == uninterrupted);
+	// Back to before the first mover: the level's heights and the hash of then.
+	ENSURE_EQ_INT(wwWorld_Restore(f.context, f.world, plain, plainSize), WW_RESTORE_OK);
+	ENSURE(wwWorld_Hash(f.context, f.world) == beforeMovers);
+	ENSURE(wwWorld_SurfaceHeight(f.context, f.world, 2, WW_SURFACE_FLOOR) == 0.0);
+	wwMovedSurface moved[2];
+	ENSURE_EQ_INT(wwWorld_GetMovedSurfaces(f.context, f.world, moved, 2), 0);
+	free(bad);
+	free(snap);
+	free(plain);
+	closeFixture(&f);
+	return 0;
+}
+
+// The determinism scenario with movers (world_scenario.h), pinned natively; make
+// check-determinism compares it with wasm.
+static int moverDeterminism(void)
+{
+	uint64_t h = wwWorld_RunMoverDeterminism(WW_DETERMINISM_TICKS);
+	printf("  mover determinism hash %016llx\n", (unsigned long long)h);
+	ENSURE(h != WW_DETERMINISM_HASH);
+	ENSURE(h == WW_MOVER_DETERMINISM_HASH);
+	return 0;
+}
+
 int test_mover(void)
 {
 	RUN_TEST(doorOpensAtItsSpeed);
@@ -319,5 +403,7 @@ int test_mover(void)
 	RUN_TEST(liftCarriesPlayer);
 	RUN_TEST(doorReversesOnPlayer);
 	RUN_TEST(moversOnlyHashWhenUsed);
+	RUN_TEST(snapshotMidMove);
+	RUN_TEST(moverDeterminism);
 	return 0;
 }
