@@ -10,6 +10,7 @@ import {
   GroupDefLayout,
   InfoField,
   Limits,
+  MoverEventField,
   PlayerDefLayout,
   PlayerField,
   Strides,
@@ -22,8 +23,11 @@ import {
 } from "./abi.generated";
 import type { Core, CoreLevel } from "./core";
 
-export { CollisionField, StateField } from "./abi.generated";
+export { CollisionField, MovedSurfaceField, StateField } from "./abi.generated";
 export {
+  MoverEventKind,
+  MoverMode,
+  Surface,
   CollisionState,
   Cooperation,
   FormationShape,
@@ -42,6 +46,23 @@ export type { UnitDefFields, GroupDefFields, PlayerDefFields } from "./abi.gener
 export const STATE_STRIDE = Strides.state;
 /** Numbers per record in `collisions()` (ww_world_get_collisions; CollisionField). */
 export const COLLISION_STRIDE = Strides.collision;
+
+/** Numbers per moved surface in `movedSurfaces()` (ww_world_moved_surfaces): sector, surface, height, moving (MovedSurfaceField). */
+export const MOVED_SURFACE_STRIDE = Strides.movedSurface;
+
+/** What a sector mover did in the last step (wwMoverEvent, include/ww/mover.h). */
+export interface MoverEvent {
+  sector: number;
+  /** Surface.Floor or Surface.Ceiling. */
+  surface: number;
+  /** MoverEventKind. */
+  kind: number;
+  /** The surface's height after the step, map units. */
+  height: number;
+  /** The unit in the way (REVERSED, BLOCKED, CRUSHED), 0 none or the player. */
+  unit: number;
+  player: boolean;
+}
 
 /** A unit's definition: wwUnitDef's fields (radians, map units, seconds), plus its group's handle (0 none). */
 export type UnitDef = Omit<UnitDefFields, "groupIndex1" | "groupGeneration"> & { group: number };
@@ -265,6 +286,65 @@ export class CoreWorld {
       onGround: v[F.OnGround] !== 0,
       blocked: v[F.Blocked] !== 0,
     };
+  }
+
+  // ---- sector movers (include/ww/mover.h, docs/units.md "Sector movers") ----
+
+  /**
+   * Moves a sector's floor (Surface.Floor) or ceiling (Surface.Ceiling) to `height` at `speed`
+   * map units per second from the next step on; `mode` (MoverMode) says what it does when it
+   * would close on a body. False when the core refuses (bad sector, surface, height or speed).
+   */
+  moveSurface(sector: number, surface: number, height: number, speed: number, mode: number): boolean {
+    return this.e.ww_world_move_surface(this.handle, sector, surface, height, speed, mode) !== 0;
+  }
+
+  /** Stops a moving surface where it is; false when it was not moving. */
+  stopSurface(sector: number, surface: number): boolean {
+    return this.e.ww_world_stop_surface(this.handle, sector, surface) !== 0;
+  }
+
+  /** The surface's height as the world has it (moved, else the level's); NaN for a bad sector or surface. */
+  surfaceHeight(sector: number, surface: number): number {
+    return this.e.ww_world_surface_height(this.handle, sector, surface);
+  }
+
+  surfaceMoving(sector: number, surface: number): boolean {
+    return this.e.ww_world_surface_moving(this.handle, sector, surface) !== 0;
+  }
+
+  /**
+   * Every surface a mover has moved (first moved first), MOVED_SURFACE_STRIDE numbers each
+   * (MovedSurfaceField: sector, surface, height, moving); empty in a world where none ran.
+   * `capacity`: the most to read (two per sector is all there can be).
+   */
+  movedSurfaces(capacity: number): Float64Array {
+    const n = Math.max(1, capacity);
+    const ptr = this.core.scratch(n * MOVED_SURFACE_STRIDE * 8);
+    const written = this.e.ww_world_moved_surfaces(this.handle, ptr, n);
+    return new Float64Array(this.e.memory.buffer, ptr, written * MOVED_SURFACE_STRIDE).slice();
+  }
+
+  /** What the movers did in the last step (the core keeps one step's list), at most `capacity`. */
+  moverEvents(capacity = 64): MoverEvent[] {
+    const n = Math.max(1, capacity);
+    const ptr = this.core.scratch(n * Strides.moverEvent * 8);
+    const written = this.e.ww_world_mover_events(this.handle, ptr, n);
+    const v = new Float64Array(this.e.memory.buffer, ptr, written * Strides.moverEvent);
+    const F = MoverEventField;
+    const events: MoverEvent[] = [];
+    for (let i = 0; i < written; i++) {
+      const at = i * Strides.moverEvent;
+      events.push({
+        sector: v[at + F.Sector],
+        surface: v[at + F.Surface],
+        kind: v[at + F.Kind],
+        height: v[at + F.Height],
+        unit: v[at + F.Unit],
+        player: v[at + F.Player] !== 0,
+      });
+    }
+    return events;
   }
 
   get unitCount(): number {

@@ -8,7 +8,7 @@ import { loadCoreNode } from "../core/node";
 import { createRoomLevel, packLevel } from "../level";
 import type { LevelDocument, Thing } from "../level/types";
 import { Engine } from "./engine";
-import { STATE_STRIDE, StateField, type PreviewFrame } from "./frames";
+import { MOVED_SURFACE_STRIDE, MovedSurfaceField, STATE_STRIDE, StateField, type PreviewFrame } from "./frames";
 import { LevelSync } from "./levelSync";
 import type { EngineMessage, EngineRequest, EngineRequests, RequestType } from "./protocol";
 
@@ -169,5 +169,39 @@ describe("walk mode in the engine", () => {
       expect(session.hash()).toBe(hashes.get(target));
     }
     expect(session.playerState()).toEqual(walked);
+  });
+});
+
+describe("sector movers in the engine", () => {
+  it("moves a surface in the preview's world: frames carry the moved height, scrubbing replays the move", async () => {
+    const { engine, client, sync, frames } = engineWithSync(await loadCoreNode());
+    const doc = withMover();
+    await sync.load(doc, packLevel(doc).buffer as ArrayBuffer, () => true);
+    await expect(client.request("moveSurface", { sector: 1, surface: "floor", height: 64, speed: 120 })).rejects.toThrow(/no world is running/);
+    await client.request("previewStart", { document: doc });
+    const session = engine.preview!;
+    const hashes = new Map<number, string>();
+    for (let t = 0; t < 60; t++) {
+      if (t === 10) await client.request("moveSurface", { sector: 1, surface: "floor", height: 64, speed: 120 });
+      await client.request("previewStep", { ticks: 1 });
+      hashes.set(session.tick, session.hash());
+    }
+    // The east floor (16) rose 2 a tick from tick 10 and stopped at 64 after 24 ticks.
+    const surfaces = frames.at(-1)!.surfaces;
+    expect(surfaces.length).toBe(MOVED_SURFACE_STRIDE);
+    expect(surfaces[MovedSurfaceField.Sector]).toBe(1);
+    expect(surfaces[MovedSurfaceField.Surface]).toBe(0);
+    expect(surfaces[MovedSurfaceField.Height]).toBe(64);
+    expect(surfaces[MovedSurfaceField.Moving]).toBe(0);
+    const moving = frames.find((f) => f.tick === 20 && f.stepped === 1)!;
+    expect(moving.surfaces[MovedSurfaceField.Moving]).toBe(1);
+    expect(moving.surfaces[MovedSurfaceField.Height]).toBe(16 + 2 * 10);
+    await client.request("previewScrub", { tick: 5 });
+    expect(frames.at(-1)!.surfaces.length).toBe(0); // before the move: the document's heights
+    for (const target of [20, 59]) {
+      await client.request("previewScrub", { tick: target });
+      expect(session.hash()).toBe(hashes.get(target));
+    }
+    await expect(client.request("moveSurface", { sector: 99, surface: "floor", height: 0, speed: 10 })).rejects.toThrow(/sector 99/);
   });
 });

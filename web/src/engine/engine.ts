@@ -160,6 +160,15 @@ export class Engine {
       case "walkStop":
         this.stopWalk();
         return null;
+
+      case "moveSurface": {
+        const move = { sector: request.sector, surface: request.surface, height: request.height, speed: request.speed, mode: request.mode };
+        if (this.session) this.session.moveSurface(move);
+        else if (this.walk?.own) this.walk.own.moveSurface(move);
+        else throw new Error("no world is running to move a surface in; start the preview or walk mode first");
+        this.pump(true);
+        return null;
+      }
     }
   }
 
@@ -232,7 +241,8 @@ export class Engine {
     if (!state) return;
     const previous = stepped > 0 ? walk.last : state;
     walk.last = state;
-    this.post({ type: "walkFrame", frame: { state, previous, stepped, speed: walk.own ? 1 : this.speed } }, []);
+    const surfaces = walk.own ? walk.own.movedSurfaces() : this.session!.movedSurfaces();
+    this.post({ type: "walkFrame", frame: { state, previous, stepped, speed: walk.own ? 1 : this.speed, surfaces } }, [surfaces.buffer as ArrayBuffer]);
   }
 
   private requireLevel(): CoreLevel {
@@ -360,8 +370,9 @@ export class Engine {
       inspection: this.inspect >= 0 ? s.inspect(this.inspect) : null,
       stepMs,
       snapshot,
+      surfaces: s.movedSurfaces(),
     };
-    const transfer = [states.buffer, previous.buffer, things.buffer] as ArrayBuffer[];
+    const transfer = [states.buffer, previous.buffer, things.buffer, frame.surfaces.buffer] as ArrayBuffer[];
     if (snapshot) transfer.push(snapshot.buffer as ArrayBuffer);
     if (frame.overlays) {
       const o = frame.overlays;

@@ -10,8 +10,15 @@
 // things            Int32Array, for unit i the index of its thing in the document.
 // overlays          debug overlays (paths, predictions, slots, collisions with
 //                   COLLISION_OVERLAY_STRIDE numbers per record), when asked for.
+// surfaces          Float64Array, MOVED_SURFACE_STRIDE numbers per surface a
+//                   sector mover has moved (first moved first; fields
+//                   MovedSurfaceField: sector, surface 0 floor / 1 ceiling,
+//                   height in map units, moving 0/1). Empty until a mover runs;
+//                   the other surfaces are the document's. Views draw those
+//                   sectors at these heights (a handful of numbers per frame).
 // walk frames       while walking, after each batch of ticks: the player's
-//                   state and the one before (a handful of numbers, cloned).
+//                   state and the one before (a handful of numbers, cloned),
+//                   and the moved surfaces of the world it walks in.
 // snapshot          now and then (at most once a second while ticks run) the
 //                   world's snapshot bytes at `tick`: after a crash the page
 //                   restores the preview from the last one it received.
@@ -20,7 +27,7 @@ import type { PlayerState } from "../core/world";
 import type { OverlayData, UnitInspection } from "../sim/preview";
 
 export { COLLISION_OVERLAY_STRIDE, type OverlayData, type UnitInspection, type LiveEditReport } from "../sim/preview";
-export { STATE_STRIDE, StateField, UnitState } from "../sim/simulation";
+export { STATE_STRIDE, StateField, UnitState, MOVED_SURFACE_STRIDE, MovedSurfaceField } from "../sim/simulation";
 
 /** Simulation ticks per second (the core's fixed step). */
 export const TICK_RATE = 60;
@@ -46,6 +53,8 @@ export interface PreviewFrame {
   stepMs: number;
   /** The world's snapshot at `tick`, now and then (see above); null in most frames. */
   snapshot: Uint8Array | null;
+  /** The moved sector surfaces now (see above). */
+  surfaces: Float64Array;
 }
 
 /** The walk-mode player after a batch of ticks, and before it (the page draws the eye between the two). */
@@ -56,4 +65,6 @@ export interface WalkFrame {
   stepped: number;
   /** Ticks per second of wall time times this (the preview's speed; 1 without it). */
   speed: number;
+  /** The moved sector surfaces of the player's world now (as PreviewFrame.surfaces). */
+  surfaces: Float64Array;
 }

@@ -10,6 +10,7 @@ import type { LevelDocument, UnitOrder } from "../level/types";
 import type { LevelStats, NearestWall, WalkerDef, WalkerState } from "../core/core";
 import type { PlayerState } from "../core/world";
 import type { LiveEditReport, PlayerInput } from "../sim/preview";
+import type { SurfaceMove } from "../sim/simulation";
 import type { PreviewFrame, WalkFrame } from "./frames";
 
 /** The engine's level after a load or a patch; `workerMs` is the time the worker spent on it. */
@@ -67,6 +68,13 @@ export interface RequestMap {
   /** The held keys as the player's move from the next tick on (map units per second, yaw in radians). */
   walkInput: { request: PlayerInput; result: null };
   walkStop: { request: Record<string, never>; result: null };
+
+  /**
+   * A debug command (before scripts drive movers): starts a sector mover in the world that
+   * runs (the preview's, else walk mode's own); the next frames carry the moved heights.
+   * Fails when no world runs or the core refuses the move.
+   */
+  moveSurface: { request: SurfaceMove; result: null };
 }
 
 export type RequestType = keyof RequestMap;

@@ -10,7 +10,7 @@ import type { Core, CoreLevel } from "../core/core";
 import { packLevel } from "../level/pack";
 import type { GroupId, LevelDocument, OrderPoint, Thing, UnitGroup, UnitOrder } from "../level/types";
 import type { PlayerState } from "../core/world";
-import { groupKey, Simulation, SimulationError, STATE_STRIDE, StateField, type UnitInfo } from "./simulation";
+import { groupKey, Simulation, SimulationError, STATE_STRIDE, StateField, type SurfaceMove, type UnitInfo } from "./simulation";
 
 /** Ticks between two snapshots of the history ring. */
 export const SNAPSHOT_INTERVAL = 15;
@@ -35,7 +35,8 @@ interface HistorySnapshot {
 type LoggedOrder =
   | { tick: number; unit: number; order: UnitOrder }
   | { tick: number; group: GroupId; members: number[]; to: OrderPoint }
-  | { tick: number; player: PlayerInput };
+  | { tick: number; player: PlayerInput }
+  | { tick: number; surface: SurfaceMove };
 
 /** The walk-mode player's input (held until the next): map units per second, yaw in radians. */
 export interface PlayerInput {
@@ -332,6 +333,19 @@ export class PreviewSession {
     return this.simulation.playerState();
   }
 
+  /** Starts a sector mover from this tick on, logged so scrubbing replays it (throws when the core refuses). */
+  moveSurface(move: SurfaceMove): void {
+    this.truncateFuture(true);
+    this.simulation.moveSurface(move);
+    this.log.push({ tick: this.tick, surface: { ...move } });
+    if (this.ring.length === 0) this.setRing([{ tick: this.tick, bytes: this.simulation.snapshot(), orders: this.orders.slice() }]);
+  }
+
+  /** The moved surfaces now (Simulation.movedSurfaces). */
+  movedSurfaces(): Float64Array {
+    return this.simulation.movedSurfaces();
+  }
+
   /** The whole simulation state now (the world's snapshot bytes). */
   snapshot(): Uint8Array {
     return this.simulation.snapshot();
@@ -470,6 +484,8 @@ export class PreviewSession {
       if (entry.tick !== tick) continue;
       if ("player" in entry) {
         this.simulation.setPlayerInput(entry.player.vx, entry.player.vy, entry.player.yaw);
+      } else if ("surface" in entry) {
+        this.simulation.moveSurface(entry.surface);
       } else if ("group" in entry) {
         this.giveGroupMove(entry.group, entry.members, entry.to);
       } else {

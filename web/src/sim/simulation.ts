@@ -10,8 +10,10 @@ import {
   CoreWorld,
   FormationShape,
   GroupDefDefaults,
+  MoverMode,
   RestoreError,
   STATE_STRIDE,
+  Surface,
   type GroupDef,
   type PlayerState,
   type UnitDef,
@@ -22,6 +24,22 @@ import { packLevel } from "../level/pack";
 import { UNIT_DEFAULTS, type GroupId, type LevelDocument, type OrderPoint, type Thing, type UnitGroup, type UnitOrder } from "../level/types";
 
 export { CollisionField, CollisionState, COLLISION_STRIDE, StateField, STATE_STRIDE, UnitState, type UnitInfo } from "../core/world";
+export { MOVED_SURFACE_STRIDE, MovedSurfaceField } from "../core/world";
+
+/**
+ * A sector mover started by hand (the engine's moveSurface, before scripts drive them):
+ * the sector's floor or ceiling goes to `height` at `speed` map units per second; `mode`
+ * (default "reverse", a Doom door) says what it does when it would close on a body.
+ */
+export interface SurfaceMove {
+  sector: number;
+  surface: "floor" | "ceiling";
+  height: number;
+  speed: number;
+  mode?: "reverse" | "wait" | "crush";
+}
+
+const MOVER_MODES = { reverse: MoverMode.Reverse, wait: MoverMode.Wait, crush: MoverMode.Crush } as const;
 
 const FORMATION_SHAPES = { none: FormationShape.None, line: FormationShape.Line, box: FormationShape.Box, wedge: FormationShape.Wedge } as const;
 const DEGREES = Math.PI / 180;
@@ -172,6 +190,33 @@ export class Simulation {
   playerState(): PlayerState | undefined {
     this.check();
     return this.player ? this.world.playerState(this.player) : undefined;
+  }
+
+  // ---- Sector movers (docs/units.md, "Sector movers") ----
+
+  /** Starts a surface moving from the next tick on; throws SimulationError when the core refuses it. */
+  moveSurface(move: SurfaceMove): void {
+    this.check();
+    const surface = move.surface === "floor" ? Surface.Floor : Surface.Ceiling;
+    const mode = MOVER_MODES[move.mode ?? "reverse"];
+    if (mode === undefined || !this.world.moveSurface(move.sector, surface, move.height, move.speed, mode)) {
+      throw new SimulationError(
+        `the core refused to move the ${move.surface} of sector ${move.sector} to ${move.height} at ${move.speed} map units per second` +
+          ` (mode ${move.mode ?? "reverse"}): the sector must exist, the height be within ±2^20 and the speed above 0`,
+      );
+    }
+  }
+
+  /** Every moved surface now, MOVED_SURFACE_STRIDE numbers each (sector, surface, height, moving); empty when none moved. */
+  movedSurfaces(): Float64Array {
+    this.check();
+    return this.world.movedSurfaces(2 * this.level.sectorCount);
+  }
+
+  /** The surface's height in this world (moved, or the level's). */
+  surfaceHeight(sector: number, surface: "floor" | "ceiling"): number {
+    this.check();
+    return this.world.surfaceHeight(sector, surface === "floor" ? Surface.Floor : Surface.Ceiling);
   }
 
   /** Ticks stepped so far. */

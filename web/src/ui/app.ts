@@ -134,7 +134,12 @@ export class App {
       },
       byId<HTMLCanvasElement>("view3d-canvas"),
     );
-    this.client.onWalkFrame = (frame) => this.walk.received(frame);
+    this.client.onWalkFrame = (frame) => {
+      this.walk.received(frame);
+      // Doors and lifts of the walker's world move in the 3D view.
+      this.pane3d.walkSurfaces = frame.surfaces;
+      this.pane3d.showUnits(this.hasLevel ? this.store.doc : null, this.units.liveUnits());
+    };
     this.autosave.onError = (error) => this.banner.show(`Autosave failed: ${error.message}. Save the level to a file (Ctrl+S) to keep your work.`);
     this.store.subscribe((doc, change) => scriptClock.time(() => this.changed(doc, change)));
     this.store.subscribeSelection(() => {
@@ -257,6 +262,9 @@ export class App {
       },
       crashCount: () => this.crashes,
       preview: () => this.units.snapshot(),
+      moveSurface: async (move) => {
+        await this.client.request("moveSurface", move);
+      },
     });
   }
 
@@ -712,6 +720,7 @@ export class App {
 
   private stopWalk(reason: string): void {
     this.walk.stop();
+    this.pane3d.walkSurfaces = null;
     byId("workspace").classList.remove("walking");
     byId("walk-hint").hidden = true;
     this.showEditorState();

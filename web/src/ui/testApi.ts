@@ -7,6 +7,7 @@ import type { LevelDocument } from "../level/types";
 import type { Point } from "../views/plan/camera";
 import type { LiveEditReport } from "../engine/frames";
 import type { UnitPose } from "../views/3d/unitPlacement";
+import type { SurfaceMove } from "../sim/simulation";
 
 export interface PreviewSnapshot {
   tick: number;
@@ -49,6 +50,11 @@ export interface WrightwoodTestApi {
   loadDocument(doc: unknown): Promise<void>;
   /** The editor's selection (not part of the document). */
   selection(): Selection;
+  /**
+   * Starts a sector mover in the running world (the engine's debug command moveSurface:
+   * the preview's world, else walk mode's); rejects when none runs or the core refuses.
+   */
+  moveSurface(move: SurfaceMove): Promise<void>;
   /** The walk-mode player, or null when not walking. */
   walker(): { x: number; y: number; feet: number; sector: number } | null;
   /**

@@ -36,6 +36,11 @@ export class LevelScene {
     return this.meshes.pending;
   }
 
+  /** The sector meshes shown (by sector index). */
+  get all(): readonly SectorMesh[] {
+    return this.meshes.all;
+  }
+
   /** Triangles in the sector meshes built so far (outlines have none). */
   get triangleCount(): number {
     let count = 0;

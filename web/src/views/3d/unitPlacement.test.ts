@@ -86,6 +86,7 @@ describe("preview units", () => {
       inspection: null,
       stepMs: 0,
       snapshot: null,
+      surfaces: new Float64Array(0),
     };
   }
 

@@ -4,6 +4,7 @@
 // driven by a walker state from the core. Clicking a surface reports it to `onPick`.
 // Units are one instanced mesh over the level (unitInstances.ts), placed by the owner.
 
+import { changedSectors, movedHeights, withMovedHeights, type MovedHeights } from "./movedSurfaces";
 import * as THREE from "three";
 import type { LevelDocument } from "../../level/types";
 import { FlyCamera } from "./flyCamera";
@@ -65,6 +66,11 @@ export class View3D {
   meshArrivedAt = 0;
   /** Draw calls of the last rendered frame (one per sector mesh, one for all units). */
   lastDrawCalls = 0;
+  /** The document shown, the moved surfaces of the running world and their heights by sector. */
+  private doc: LevelDocument | null = null;
+  private drawn: LevelDocument | null = null;
+  private surfaces = new Float64Array(0);
+  private moved: MovedHeights = new Map();
 
   constructor(private readonly canvas: HTMLCanvasElement) {
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !softwareRenderer(), powerPreference: "high-performance" });
@@ -85,10 +91,38 @@ export class View3D {
   setDocument(doc: LevelDocument, touched?: readonly number[]): void {
     const first = this.level.group.children.length === 0;
     const t0 = performance.now();
-    this.level.update(doc, touched);
+    this.doc = doc;
+    this.moved = movedHeights(this.surfaces, doc.sectors.length);
+    this.drawn = withMovedHeights(doc, this.moved);
+    this.level.update(this.drawn, touched);
     this.lastBuildMs = performance.now() - t0;
     if (first) this.frameLevel(doc);
     this.invalidate();
+  }
+
+  /**
+   * The surfaces a running world's sector movers have moved (a frame's `surfaces`):
+   * from now on those sectors are drawn at those heights; the sectors whose heights
+   * changed since the last call, and their neighbours (their portal walls), are rebuilt.
+   * Cheap when nothing moved (the frames of a world without movers are all empty).
+   */
+  setMovedSurfaces(surfaces: Float64Array): void {
+    if (sameNumbers(surfaces, this.surfaces)) return;
+    this.surfaces = surfaces.slice();
+    const doc = this.doc;
+    if (!doc) return;
+    const next = movedHeights(this.surfaces, doc.sectors.length);
+    const changed = changedSectors(this.moved, next);
+    this.moved = next;
+    if (changed.length === 0) return;
+    this.drawn = withMovedHeights(doc, next);
+    this.level.update(this.drawn, changed);
+    this.invalidate();
+  }
+
+  /** The document as drawn: its sectors at the heights the running world has moved them to. */
+  get drawnDocument(): LevelDocument | null {
+    return this.drawn;
   }
 
   /** Draws up to `count` units written by `write` (see unitPlacement.ts) from the next frame on. */
@@ -299,4 +333,10 @@ export class View3D {
       { passive: false },
     );
   }
+}
+
+function sameNumbers(a: Float64Array, b: Float64Array): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
 }

@@ -18,8 +18,12 @@ export interface LiveUnits {
   alpha: number;
 }
 
+const NO_SURFACES = new Float64Array(0);
+
 export class View3DPane {
   view: View3D | null = null;
+  /** The moved surfaces of walk mode's own world (no preview running), null when not walking there. */
+  walkSurfaces: Float64Array | null = null;
   /** Sectors changed while hidden; "all" for a full rebuild. */
   private stale: Set<number> | "all" = "all";
   private refit = true;
@@ -93,6 +97,11 @@ export class View3DPane {
     const shown = this.unitsShown;
     const frame = live?.frame ?? null,
       alpha = live?.alpha ?? 0;
+    // The preview's moved floors and ceilings (doors, lifts) while it runs, else the walker's world's.
+    if (frame) view.setMovedSurfaces(frame.surfaces);
+    else if (this.walkSurfaces) view.setMovedSurfaces(this.walkSurfaces);
+    else view.setMovedSurfaces(NO_SURFACES);
+    if (doc && view.drawnDocument && view.drawnDocument.sectors !== doc.sectors) doc = view.drawnDocument; // units stand on moved floors
     if (shown.frame === frame && shown.alpha === alpha && (shown.doc === doc || (!frame && sameUnitsAndFloors(shown.doc, doc)))) return;
     this.unitsShown = { doc, frame, alpha };
     if (!doc) view.showUnits(0, () => 0);
