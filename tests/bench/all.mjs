@@ -13,6 +13,7 @@ const benches = [
   { name: "foundation", file: "foundation.ts", about: "import, sector at point, core memory (freedoom2 MAP12)" },
   { name: "server", file: "server.ts", about: "sharing server under load (autocannon, SQLite)" },
   { name: "units", file: "units.ts", about: "unit movement vs dtCrowd and native" },
+  { name: "movers", file: "movers.ts", about: "a 1,000-unit tick with 64 sector movers against the same tick without, wasm" },
   { name: "editor", file: "editor.ts", about: "editor frame and edit latency in Chromium" },
   { name: "hostile", file: "hostile.ts", about: "huge sectors in Chromium: longest main-thread task, time to 3D complete" },
   { name: "validator", file: "validator.ts", about: "validation worst case: hostile levels and fuzz up to the 8 MiB cap" },
