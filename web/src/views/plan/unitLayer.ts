@@ -4,7 +4,16 @@
 // debug overlays). Pure drawing from the data it is given; it keeps nothing.
 
 import type { LevelDocument, Thing, UnitOrder } from "../../level/types";
-import { COLLISION_OVERLAY_STRIDE, STATE_STRIDE, StateField, UnitState, type OverlayData, type PreviewFrame } from "../../engine/frames";
+import {
+  COLLISION_OVERLAY_STRIDE,
+  MOVED_SURFACE_STRIDE,
+  MovedSurfaceField,
+  STATE_STRIDE,
+  StateField,
+  UnitState,
+  type OverlayData,
+  type PreviewFrame,
+} from "../../engine/frames";
 import { UNIT_DEFAULTS } from "../../level/types";
 import type { Camera, Point } from "./camera";
 
@@ -38,6 +47,8 @@ const COLORS = {
   hard: "rgba(143, 211, 255, 0.9)",
   soft: "rgba(143, 211, 255, 0.35)",
   slot: "#d79bff",
+  /** Outline of a sector whose floor or ceiling a mover is moving. */
+  mover: "rgba(255, 176, 32, 0.9)",
   /** By wwCollisionState: unresolved, resolving, resolved. */
   collision: ["#ff4d4d", "#ffb020", "#7cf0a8"],
 };
@@ -142,6 +153,7 @@ export function drawPreview(
   const px = (p: Point) => camera.worldToView(p.x, p.y);
   const positions: Point[] = [];
   for (let i = 0; i < n; i++) positions.push(interpolated(frame, i, alpha));
+  drawMovingSectors(ctx, camera, doc, frame.surfaces);
   if (overlays) drawOverlays(ctx, camera, doc, frame, overlays, positions, toggles);
 
   // One path per fill colour, one for the heading ticks, one for selection rings: a few draw calls for any crowd.
@@ -297,6 +309,34 @@ export function drawSelectionBox(ctx: CanvasRenderingContext2D, camera: Camera, 
 }
 
 /** "Preview" in the view's corner, so simulated units are not taken for the level's things. */
+/** A dashed outline round every sector whose floor or ceiling is moving (a frame's `surfaces`). */
+export function drawMovingSectors(ctx: CanvasRenderingContext2D, camera: Camera, doc: LevelDocument, surfaces: Float64Array): void {
+  const path = new Path2D();
+  let any = false;
+  for (let at = 0; at + MOVED_SURFACE_STRIDE <= surfaces.length; at += MOVED_SURFACE_STRIDE) {
+    const sector = doc.sectors[surfaces[at + MovedSurfaceField.Sector]];
+    if (!sector || surfaces[at + MovedSurfaceField.Moving] !== 1) continue;
+    any = true;
+    for (const polygon of sector.polygons) {
+      for (const loop of [polygon.outer, ...polygon.holes]) {
+        loop.forEach((v, i) => {
+          const p = camera.worldToView(doc.vertices[v].x, doc.vertices[v].y);
+          if (i === 0) path.moveTo(p.x, p.y);
+          else path.lineTo(p.x, p.y);
+        });
+        path.closePath();
+      }
+    }
+  }
+  if (!any) return;
+  ctx.save();
+  ctx.setLineDash([6, 4]);
+  ctx.lineWidth = 2;
+  ctx.strokeStyle = COLORS.mover;
+  ctx.stroke(path);
+  ctx.restore();
+}
+
 export function drawPreviewBadge(ctx: CanvasRenderingContext2D, frame: PreviewFrame): void {
   const text = `Preview · ${frame.playing ? "playing" : "paused"} · tick ${frame.tick} · ${frame.speed}×`;
   ctx.font = "12px system-ui, sans-serif";
