@@ -13,6 +13,7 @@ int test_preview(void);
 int test_group(void);
 int test_patch(void);
 int test_nodes(void);
+int test_mover(void);
 
 int main(void)
 {
@@ -28,6 +29,7 @@ int main(void)
 	RUN_TEST(test_group);
 	RUN_TEST(test_patch);
 	RUN_TEST(test_nodes);
+	RUN_TEST(test_mover);
 	printf("all tests passed\n");
 	return 0;
 }
