@@ -1,0 +1,137 @@
+// Wrightwood core: the swordsman, an articulated humanoid in a physics world
+// (docs/physics.md). Motion targets (where a hand or the sword tip should be, in the
+// pelvis frame) become an intended pose by two-bone IK; each joint's drive pulls
+// toward it with a finite torque budget, so fast or unreachable targets are not met.
+// A balance controller keeps the centre of mass over the feet through the ankles and
+// keeps the pelvis upright through the hips, within their budgets.
+//
+// Units: metres, kilograms, seconds, radians. The character stands with its feet on
+// z = floorHeight, facing its `facing` direction (0 = +x), its left toward +y.
+#pragma once
+
+#include "ww/physics.h"
+
+/// Bodies of a character, in creation order (body id = first body + part). The sword is
+/// attached to the right hand (wwPhysWorld_AttachBody): one rigid body with the hand's
+/// joints and the sword's shape.
+typedef enum wwCharacterPart
+{
+	WW_CHAR_PELVIS = 0,
+	WW_CHAR_SPINE,
+	WW_CHAR_CHEST,
+	WW_CHAR_HEAD,
+	WW_CHAR_UPPER_ARM_R,
+	WW_CHAR_FOREARM_R,
+	WW_CHAR_HAND_R,
+	WW_CHAR_UPPER_ARM_L,
+	WW_CHAR_FOREARM_L,
+	WW_CHAR_HAND_L,
+	WW_CHAR_THIGH_R,
+	WW_CHAR_SHIN_R,
+	WW_CHAR_FOOT_R,
+	WW_CHAR_THIGH_L,
+	WW_CHAR_SHIN_L,
+	WW_CHAR_FOOT_L,
+	WW_CHAR_SWORD,
+	WW_CHARACTER_BODY_COUNT
+} wwCharacterPart;
+
+/// Joints of a character, in creation order (each joint's B is the part it names).
+typedef enum wwCharacterJoint
+{
+	WW_CHARJ_SPINE = 0, ///< pelvis-spine, ball
+	WW_CHARJ_CHEST, ///< spine-chest, ball
+	WW_CHARJ_NECK, ///< chest-head, ball
+	WW_CHARJ_SHOULDER_R, ///< chest-upper arm, ball
+	WW_CHARJ_ELBOW_R, ///< hinge
+	WW_CHARJ_WRIST_R, ///< ball
+	WW_CHARJ_SHOULDER_L,
+	WW_CHARJ_ELBOW_L,
+	WW_CHARJ_WRIST_L,
+	WW_CHARJ_HIP_R, ///< pelvis-thigh, ball
+	WW_CHARJ_KNEE_R, ///< hinge
+	WW_CHARJ_ANKLE_R, ///< ball
+	WW_CHARJ_HIP_L,
+	WW_CHARJ_KNEE_L,
+	WW_CHARJ_ANKLE_L,
+	WW_CHARACTER_JOINT_COUNT,
+	/// The off hand on the pommel (two-handed only): a ball joint whose force is the grip's.
+	WW_CHARJ_GRIP_L = WW_CHARACTER_JOINT_COUNT,
+} wwCharacterJoint;
+
+/// Motion targets.
+typedef enum wwCharacterTarget
+{
+	WW_TARGET_RIGHT_HAND = 0, ///< the sword hand's grip point
+	WW_TARGET_LEFT_HAND, ///< ignored when two-handed (the off hand follows the pommel)
+	/// The sword tip. With the right-hand target it aims the blade from the grip; alone,
+	/// the grip goes on the line from the shoulder to the tip, a sword length short of it.
+	WW_TARGET_SWORD_TIP,
+	WW_TARGET_COUNT
+} wwCharacterTarget;
+
+typedef struct wwCharacterDef
+{
+	wwVec3 position; ///< the point between the feet on the floor, m
+	double facing; ///< rad about z (0 = facing +x)
+	double height; ///< standing height, m (1.8); every length scales with it
+	double mass; ///< body mass without the sword, kg (75)
+	/// Multiplier of every joint's torque budget (1 = an ordinary adult; the budgets also
+	/// scale with mass * height so a large unit is as able as a small one).
+	double strength;
+	double swordMass; ///< kg (1.4)
+	double swordLength; ///< pommel to tip, m (1.0)
+	bool twoHanded; ///< the left hand also holds the sword, at the pommel
+	double floorHeight; ///< m
+	double driveHertz; ///< joint drive stiffness, Hz (6)
+	double driveDampingRatio; ///< (1)
+	double friction; ///< feet and body against the floor (0.9)
+	bool balance; ///< run the balance controller (true); false leaves the legs to their pose
+	uint32_t group; ///< contact group of its bodies (0 = one of its own, given on creation)
+} wwCharacterDef;
+
+wwCharacterDef wwDefaultCharacterDef(void);
+
+/// Add a character (its bodies and joints) to a physics world, standing in the bind pose:
+/// upright, arms hanging, the sword held forward. Returns its index, or -1 when the
+/// world cannot hold it or the definition is bad (non-positive height, mass, strength).
+int32_t wwCreateCharacter(wwPhysWorld* world, const wwCharacterDef* def);
+
+int32_t wwPhysWorld_GetCharacterCount(const wwPhysWorld* world);
+/// The body id of a part (-1 for an unknown character).
+int32_t wwCharacter_GetBody(const wwPhysWorld* world, int32_t character, wwCharacterPart part);
+/// The joint id of a character joint (-1 when it has none, e.g. GRIP_L one-handed).
+int32_t wwCharacter_GetJoint(const wwPhysWorld* world, int32_t character, wwCharacterJoint joint);
+
+/// Set a target, a point in the pelvis frame (x forward, y left, z up, m from the pelvis
+/// body's centre), or clear it (`active` false: the limb returns to its rest pose).
+void wwCharacter_SetTarget(wwPhysWorld* world, int32_t character, wwCharacterTarget target, wwVec3 point, bool active);
+/// The floor under the character (the level's sector floor at its feet), m.
+void wwCharacter_SetFloorHeight(wwPhysWorld* world, int32_t character, double height);
+/// Change strength (every drive's budget follows).
+void wwCharacter_SetStrength(wwPhysWorld* world, int32_t character, double strength);
+
+/// World positions of points the move editor shows.
+wwVec3 wwCharacter_GetSwordTip(const wwPhysWorld* world, int32_t character);
+wwVec3 wwCharacter_GetSwordGrip(const wwPhysWorld* world, int32_t character);
+wwVec3 wwCharacter_GetCenterOfMass(const wwPhysWorld* world, int32_t character);
+/// The pelvis frame targets are given in.
+wwBodyState wwCharacter_GetPelvis(const wwPhysWorld* world, int32_t character);
+/// Torque used / available of a joint's drive over the last tick (0..1).
+double wwCharacter_GetJointEffort(const wwPhysWorld* world, int32_t character, wwCharacterJoint joint);
+
+/// A hit: a character's sword touched another character's body (or sword: a block).
+typedef struct wwCharacterHit
+{
+	int32_t attacker; ///< the sword's character
+	int32_t victim; ///< the touched character
+	wwCharacterPart part; ///< the touched part (WW_CHAR_SWORD: blocked)
+	wwVec3 point; ///< world, m
+	double relativeSpeed; ///< |relative velocity| of the touching points at the start of the tick, m/s
+	/// Impulse on the victim's part over the tick (N s), summed exactly over substeps; the
+	/// sword received its negative.
+	wwVec3 impulse;
+} wwCharacterHit;
+
+/// The hits of the last tick, in the order the contacts were found.
+const wwCharacterHit* wwPhysWorld_GetHits(const wwPhysWorld* world, int32_t* count);
