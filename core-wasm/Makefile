@@ -21,7 +21,7 @@ WARN := -Wall -Wextra -Werror
 WASM_FLAGS := --target=wasm32-wasi --sysroot=/usr -O3 -flto -nostartfiles -Wl,--no-entry -Wl,-z,stack-size=1048576 \
 	-Wl,--strip-debug $(COMMON) $(WARN)
 
-.PHONY: all wasm abi test bench fuzz fuzz-smoke clean check-wasm check-determinism
+.PHONY: all wasm abi test bench fuzz fuzz-smoke clean check-wasm check-determinism check-physics-determinism
 
 all: wasm test bench
 
@@ -61,7 +61,7 @@ test: $(BUILD)/test_native $(BUILD)/test_sanitize
 	WW_FUZZ_SEED_DIR=$(BUILD)/fuzz_corpus ./$(BUILD)/test_native
 	./$(BUILD)/test_sanitize
 
-bench: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/run_scenario
+bench: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/run_scenario $(BUILD)/bench_physics
 
 $(BUILD)/bench_units: bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O3 $(COMMON) $(WARN) -Itest bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) -lm -o $@
@@ -88,9 +88,25 @@ clean:
 	rm -rf $(BUILD) ../web/src/core/abi.generated.ts
 
 # Native and wasm must give the same sector for every point (checksums compared).
-check-determinism: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/core.wasm $(BUILD)/abi.json
+check-determinism: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/core.wasm $(BUILD)/abi.json check-physics-determinism
 	./$(BUILD)/bench_locate --synthetic 400000 1 --write $(BUILD)/synthetic.wwlv $(BUILD)/synthetic_points.f64 | head -1 > $(BUILD)/native.json
 	node scripts/bench-wasm.mjs $(BUILD)/synthetic.wwlv $(BUILD)/synthetic_points.f64 1 > $(BUILD)/wasm.json
 	node -e 'const f=require("fs");const a=JSON.parse(f.readFileSync("$(BUILD)/native.json"));const b=JSON.parse(f.readFileSync("$(BUILD)/wasm.json"));console.log("native", a.checksum, "wasm", b.checksum);process.exit(a.checksum===b.checksum?0:1)'
 	./$(BUILD)/bench_units --determinism $(BUILD) > $(BUILD)/world_native.json
 	node scripts/check-world-determinism.mjs $(BUILD)/core.wasm $(BUILD)/world_determinism.wwlv $(BUILD)/world_native.json
+
+# The physics bench, natively and as a wasm32-wasi program of the same C (tests/bench/physics.ts
+# runs both under the same clock); --hash prints the determinism scenario's hash.
+PHYS_BENCH_SRC := bench/bench_physics.c test/phys_scenes.c $(SRC)
+
+$(BUILD)/bench_physics: $(PHYS_BENCH_SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) -O3 -flto $(COMMON) $(WARN) -Itest $(PHYS_BENCH_SRC) -lm -o $@
+
+$(BUILD)/bench_physics.wasm: $(PHYS_BENCH_SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) --target=wasm32-wasi --sysroot=/usr -O3 -flto -Wl,-z,stack-size=1048576 $(COMMON) $(WARN) -Itest $(PHYS_BENCH_SRC) -o $@
+
+# Native and wasm must simulate the swinging crowd to the same physics hash.
+check-physics-determinism: $(BUILD)/bench_physics $(BUILD)/bench_physics.wasm
+	./$(BUILD)/bench_physics --hash > $(BUILD)/physics_native.txt
+	node scripts/run-wasi.mjs $(BUILD)/bench_physics.wasm --hash > $(BUILD)/physics_wasm.txt
+	node -e 'const f=require("fs");const a=f.readFileSync("$(BUILD)/physics_native.txt","utf8").trim(),b=f.readFileSync("$(BUILD)/physics_wasm.txt","utf8").trim();console.log("physics native",a,"wasm",b);process.exit(a===b&&a.length===16?0:1)'

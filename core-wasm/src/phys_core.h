@@ -64,6 +64,46 @@ static inline double ww_Clamp(double x, double lo, double hi)
 	return x < lo ? lo : (x > hi ? hi : x);
 }
 
+// Quaternion helpers inline (the public wwQuat* functions wrap them).
+static inline wwQuat ww_QMul(wwQuat a, wwQuat b)
+{
+	wwQuat q = {
+		a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+		a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+		a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
+		a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+	};
+	return q;
+}
+static inline wwQuat ww_QConj(wwQuat q)
+{
+	wwQuat c = { -q.x, -q.y, -q.z, q.w };
+	return c;
+}
+static inline wwVec3 ww_QRotate(wwQuat q, wwVec3 v)
+{
+	// v + 2 w (u x v) + 2 u x (u x v), u the vector part.
+	wwVec3 u = { q.x, q.y, q.z };
+	wwVec3 t = ww_Cross3(u, v);
+	t = ww_V3(2.0 * t.x, 2.0 * t.y, 2.0 * t.z);
+	wwVec3 ut = ww_Cross3(u, t);
+	return ww_V3(v.x + q.w * t.x + ut.x, v.y + q.w * t.y + ut.y, v.z + q.w * t.z + ut.z);
+}
+static inline wwQuat ww_QNormalize(wwQuat q)
+{
+	double n = sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+	if (!(n > 1e-300))
+		return wwQuatIdentity();
+	double s = 1.0 / n;
+	wwQuat r = { q.x * s, q.y * s, q.z * s, q.w * s };
+	return r;
+}
+
+#define wwQuatMul ww_QMul
+#define wwQuatConj ww_QConj
+#define wwQuatRotate ww_QRotate
+#define wwQuatNormalize ww_QNormalize
+
 // Inverse of a symmetric 3x3 matrix (zero matrix when singular).
 wwMat3 ww_Mat3InverseSym(const wwMat3* a);
 // R diag(d) R^T for the rotation q: a body's inverse inertia in the world frame.
@@ -220,6 +260,7 @@ struct wwPhysWorld
 
 // phys_joint.c
 void ww_PrepareJoints(wwPhysWorld* w);
+void ww_RefreshJointAngles(wwPhysWorld* w);
 void ww_WarmStartJoints(wwPhysWorld* w);
 void ww_SolveJoints(wwPhysWorld* w, bool useBias);
 void ww_ProjectJoints(wwPhysWorld* w);

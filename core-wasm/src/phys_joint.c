@@ -175,6 +175,43 @@ void ww_PrepareJoints(wwPhysWorld* w)
 	}
 }
 
+// Before the relax pass: the limits' angles and the drives' errors where the joints now are (a speculative
+// limit measured before the move would let the joint close the old gap a second time).
+// Axes and masses stay the substep's.
+void ww_RefreshJointAngles(wwPhysWorld* w)
+{
+	for (int32_t i = 0; i < w->jointCount; ++i)
+	{
+		const wwPhysJoint* j = w->joints + i;
+		if (j->type == WW_JOINT_WELD || (!j->enableLimits && !j->enableDrive))
+			continue;
+		wwJointSolve* s = w->solve + i;
+		const wwPhysBody* a = w->bodies + j->a;
+		const wwPhysBody* b = w->bodies + j->b;
+		wwQuat fa = wwQuatMul(a->q, j->frameA), fb = wwQuatMul(b->q, j->frameB);
+		wwQuat rel = wwQuatMul(wwQuatConj(fa), fb);
+		s->twist = ww_TwistAngle(rel);
+		if (j->enableDrive)
+		{
+			if (j->type == WW_JOINT_HINGE)
+				s->driveError = ww_V3(ww_WrapAngle(s->twist - ww_TwistAngle(j->target)), 0.0, 0.0);
+			else
+				s->driveError = wwQuatRotate(fa, wwQuatToRotationVector(wwQuatMul(wwQuatNormalize(rel), wwQuatConj(j->target))));
+		}
+		s->axisA = wwQuatRotate(fa, ww_V3(1, 0, 0));
+		s->axisB = wwQuatRotate(fb, ww_V3(1, 0, 0));
+		if (j->type == WW_JOINT_BALL)
+		{
+			wwVec3 c = ww_Cross3(s->axisA, s->axisB), mid = ww_Add3(s->axisA, s->axisB);
+			s->swing = wwAtan2(ww_Length3(c), ww_Dot3(s->axisA, s->axisB));
+			s->coneAxis = ww_Normalize3(c);
+			s->twistAxis = ww_Length3(mid) > 1e-6 ? ww_Normalize3(mid) : s->axisB;
+		}
+		else
+			s->twistAxis = s->axisA;
+	}
+}
+
 void ww_WarmStartJoints(wwPhysWorld* w)
 {
 	for (int32_t i = 0; i < w->jointCount; ++i)

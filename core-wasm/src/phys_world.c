@@ -7,40 +7,35 @@
 
 // ---- quaternions and 3x3 matrices ----
 
+#undef wwQuatMul
+#undef wwQuatConj
+#undef wwQuatRotate
+#undef wwQuatNormalize
+
 wwQuat wwQuatMul(wwQuat a, wwQuat b)
 {
-	wwQuat q = {
-		a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-		a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
-		a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w,
-		a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
-	};
-	return q;
+	return ww_QMul(a, b);
 }
 
 wwQuat wwQuatConj(wwQuat q)
 {
-	wwQuat c = { -q.x, -q.y, -q.z, q.w };
-	return c;
+	return ww_QConj(q);
 }
 
 wwQuat wwQuatNormalize(wwQuat q)
 {
-	double n = sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
-	if (!(n > 1e-300))
-		return wwQuatIdentity();
-	double s = 1.0 / n;
-	wwQuat r = { q.x * s, q.y * s, q.z * s, q.w * s };
-	return r;
+	return ww_QNormalize(q);
 }
 
 wwVec3 wwQuatRotate(wwQuat q, wwVec3 v)
 {
-	// v + 2 w (u x v) + 2 u x (u x v), u the vector part.
-	wwVec3 u = { q.x, q.y, q.z };
-	wwVec3 t = ww_Scale3(2.0, ww_Cross3(u, v));
-	return ww_Add3(ww_MulAdd3(v, q.w, t), ww_Cross3(u, t));
+	return ww_QRotate(q, v);
 }
+
+#define wwQuatMul ww_QMul
+#define wwQuatConj ww_QConj
+#define wwQuatRotate ww_QRotate
+#define wwQuatNormalize ww_QNormalize
 
 wwQuat wwQuatFromAxisAngle(wwVec3 axis, double angle)
 {
@@ -589,7 +584,6 @@ void wwPhysWorld_Step(wwPhysWorld* w)
 	ww_FindContacts(w);
 	for (int32_t s = 0; s < w->def.substeps; ++s)
 	{
-		ww_RefreshInertia(w);
 		ww_PrepareJoints(w);
 		ww_IntegrateVelocities(w);
 		ww_WarmStartJoints(w);
@@ -600,8 +594,7 @@ void wwPhysWorld_Step(wwPhysWorld* w)
 		ww_UpdateAttached(w);
 		// Relax sees the joints where they now are (a speculative limit measured before
 		// the move would let the joint close the old gap a second time).
-		ww_RefreshInertia(w);
-		ww_PrepareJoints(w);
+		ww_RefreshJointAngles(w);
 		ww_SolveJoints(w, false);
 		ww_SolveContacts(w, false);
 		ww_RefreshInertia(w);

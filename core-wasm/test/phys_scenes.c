@@ -40,7 +40,13 @@ void wwPhysScene_SetSwing(wwPhysWorld* world, int32_t character, double t, doubl
 
 wwPhysWorld* wwPhysScene_Crowd(wwContext* context, int32_t count, const wwCharacterDef* base)
 {
+	return wwPhysScene_CrowdSubsteps(context, count, base, 4);
+}
+
+wwPhysWorld* wwPhysScene_CrowdSubsteps(wwContext* context, int32_t count, const wwCharacterDef* base, int32_t substeps)
+{
 	wwPhysWorldDef def = wwDefaultPhysWorldDef();
+	def.substeps = substeps;
 	def.bodyCapacity = count * WW_CHARACTER_BODY_COUNT;
 	def.jointCapacity = count * (WW_CHARACTER_JOINT_COUNT + 1);
 	def.contactCapacity = 64 * count;
@@ -80,7 +86,6 @@ wwPhysWorld* wwPhysScene_Duel(wwContext* context, bool gravity)
 	{
 		a.balance = b.balance = false;
 		a.floorHeight = b.floorHeight = -100.0;
-		a.position.z = b.position.z = -100.0;
 	}
 	if (wwCreateCharacter(world, &a) < 0 || wwCreateCharacter(world, &b) < 0)
 	{

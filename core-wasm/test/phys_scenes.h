@@ -21,6 +21,8 @@ double wwPhysScene_SwingPeriod(void);
 /// A world holding `count` characters on a floor at z = 0 in a grid 3 m apart (far
 /// enough not to touch), each facing +x. NULL when memory runs out.
 wwPhysWorld* wwPhysScene_Crowd(wwContext* context, int32_t count, const wwCharacterDef* base);
+/// The same with `substeps` per tick instead of the default 4.
+wwPhysWorld* wwPhysScene_CrowdSubsteps(wwContext* context, int32_t count, const wwCharacterDef* base, int32_t substeps);
 
 /// Two characters 1.5 m apart facing each other: 0 at the origin facing +x, 1 facing -x.
 /// `gravity` false: no gravity and the floor far below (they float).
