@@ -418,12 +418,12 @@ static void ww_TwoBone(wwVec3 s, wwVec3 t, double l1, double l2, wwVec3 pole, ww
 	wwVec3 d = ww_Sub3(t, s);
 	double dist = ww_Length3(d);
 	wwVec3 u = dist > 1e-9 ? ww_Scale3(1.0 / dist, d) : ww_V3(0, 0, -1);
-	dist = ww_Clamp(dist, fabs(l1 - l2) + 1e-4, (l1 + l2) * (1.0 - 1e-6));
+	dist = ww_ClampD(dist, fabs(l1 - l2) + 1e-4, (l1 + l2) * (1.0 - 1e-6));
 	wwVec3 v = ww_Sub3(pole, ww_Scale3(ww_Dot3(pole, u), u));
 	if (ww_Length3(v) < 1e-6)
 		v = ww_Cross3(u, fabs(u.y) < 0.9 ? ww_V3(0, 1, 0) : ww_V3(1, 0, 0));
 	v = ww_Normalize3(v);
-	double cosA = ww_Clamp((l1 * l1 + dist * dist - l2 * l2) / (2.0 * l1 * dist), -1.0, 1.0);
+	double cosA = ww_ClampD((l1 * l1 + dist * dist - l2 * l2) / (2.0 * l1 * dist), -1.0, 1.0);
 	double sinA = sqrt(1.0 - cosA * cosA);
 	wwVec3 elbow = ww_Add3(s, ww_Scale3(l1, ww_Add3(ww_Scale3(cosA, u), ww_Scale3(sinA, v))));
 	wwVec3 wrist = ww_MulAdd3(s, dist, u);
@@ -574,7 +574,7 @@ void ww_CharactersBeforeStep(wwPhysWorld* w)
 				// The grip on the line to the tip, a blade short of it, but between 40% and
 				// 95% of the arm's reach from the shoulder (a tip nearer than that is not met).
 				double blade = 0.9 * c->def.swordLength, arm = c->upperArm + c->foreArm;
-				grip = ww_MulAdd3(from, ww_Clamp(len - blade, 0.4 * arm, 0.95 * arm), dir);
+				grip = ww_MulAdd3(from, ww_ClampD(len - blade, 0.4 * arm, 0.95 * arm), dir);
 			}
 		}
 		ww_PoseArm(w, c, 0, hand || tip, grip, tip, dir);

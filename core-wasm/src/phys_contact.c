@@ -61,7 +61,7 @@ static void ww_SolveFloor(wwPhysWorld* w, wwPhysBody* b, bool useBias, bool warm
 			bias = s * w->invH;
 		else if (useBias)
 		{
-			bias = ww_Clamp(w->contactSoft.biasRate * s, -w->def.contactPushSpeed, 0.0);
+			bias = ww_ClampD(w->contactSoft.biasRate * s, -w->def.contactPushSpeed, 0.0);
 			massScale = w->contactSoft.massScale;
 			impulseScale = w->contactSoft.impulseScale;
 		}
@@ -145,26 +145,26 @@ static void ww_ClosestSegments(wwVec3 p1, wwVec3 q1, wwVec3 p2, wwVec3 q2, doubl
 	if (a <= eps && e <= eps)
 		;
 	else if (a <= eps)
-		t = ww_Clamp(f / e, 0.0, 1.0);
+		t = ww_ClampD(f / e, 0.0, 1.0);
 	else
 	{
 		double c = ww_Dot3(d1, r);
 		if (e <= eps)
-			s = ww_Clamp(-c / a, 0.0, 1.0);
+			s = ww_ClampD(-c / a, 0.0, 1.0);
 		else
 		{
 			double b = ww_Dot3(d1, d2), denom = a * e - b * b;
-			s = denom > eps * a * e ? ww_Clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+			s = denom > eps * a * e ? ww_ClampD((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
 			t = (b * s + f) / e;
 			if (t < 0.0)
 			{
 				t = 0.0;
-				s = ww_Clamp(-c / a, 0.0, 1.0);
+				s = ww_ClampD(-c / a, 0.0, 1.0);
 			}
 			else if (t > 1.0)
 			{
 				t = 1.0;
-				s = ww_Clamp((b - c) / a, 0.0, 1.0);
+				s = ww_ClampD((b - c) / a, 0.0, 1.0);
 			}
 		}
 	}
@@ -352,7 +352,7 @@ void ww_SolveContacts(wwPhysWorld* w, bool useBias)
 			bias = s * w->invH;
 		else if (useBias)
 		{
-			bias = ww_Clamp(w->contactSoft.biasRate * s, -w->def.contactPushSpeed, 0.0);
+			bias = ww_ClampD(w->contactSoft.biasRate * s, -w->def.contactPushSpeed, 0.0);
 			massScale = w->contactSoft.massScale;
 			impulseScale = w->contactSoft.impulseScale;
 		}

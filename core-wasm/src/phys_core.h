@@ -59,7 +59,7 @@ static inline wwVec3 ww_Mat3MulV(const wwMat3* a, wwVec3 v)
 	return ww_V3(
 		m[0] * v.x + m[1] * v.y + m[2] * v.z, m[3] * v.x + m[4] * v.y + m[5] * v.z, m[6] * v.x + m[7] * v.y + m[8] * v.z);
 }
-static inline double ww_Clamp(double x, double lo, double hi)
+static inline double ww_ClampD(double x, double lo, double hi)
 {
 	return x < lo ? lo : (x > hi ? hi : x);
 }

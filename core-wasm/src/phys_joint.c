@@ -319,7 +319,7 @@ static void ww_SolveDrive(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSol
 			impulse =
 				-soft.massScale * s->twistMass * (cdot + soft.biasRate * s->driveError.x) - soft.impulseScale * j->driveImpulse.x;
 		}
-		double next = ww_Clamp(j->driveImpulse.x + impulse, -budget, budget);
+		double next = ww_ClampD(j->driveImpulse.x + impulse, -budget, budget);
 		impulse = next - j->driveImpulse.x;
 		j->driveImpulse.x = next;
 		ww_ApplyAngular(a, b, ww_Scale3(impulse, s->twistAxis));

@@ -213,10 +213,12 @@ static bool ww_ReserveUnits(wwWorld* w, uint32_t needed)
 	return true;
 }
 
+extern const wwWorldPart ww_bodiesPart; // phys_part.c
+
 // The parts, in tick order (world_part.h); NULL: not built yet.
 const wwWorldPart* const ww_worldParts[WW_PART_COUNT] = {
 	[WW_PART_MOVERS] = NULL,
-	[WW_PART_BODIES] = NULL,
+	[WW_PART_BODIES] = &ww_bodiesPart,
 	[WW_PART_SCRIPTS] = NULL,
 };
 

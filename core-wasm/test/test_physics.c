@@ -1,6 +1,7 @@
 // Physics tests measured against physics (analytic periods, conservation laws, torque
 // budgets), not against the solver's own earlier output.
 #include "phys_scenes.h"
+#include "scenes.h"
 #include "test_macros.h"
 
 #include "ww/character.h"
@@ -532,6 +533,67 @@ static int test_bad_definitions(void)
 	return 0;
 }
 
+// A world's characters step with its tick and ride in its snapshot: a world snapshot
+// taken mid-move, restored, replays to the same world hash; a world that never had a
+// character hashes as one without the part (no section, no words).
+static int test_world_part(void)
+{
+	wwContext* context = ww_TestContext();
+	size_t size;
+	uint8_t* blob = wwSceneTwoRooms(&size);
+	wwLevelDef ld = wwDefaultLevelDef();
+	ld.blob = blob;
+	ld.size = size;
+	wwLoadResult r;
+	wwWorldDef wd = wwDefaultWorldDef();
+	wd.level = wwCreateLevel(context, &ld, &r);
+	wwWorldId plain = wwCreateWorld(context, &wd), world = wwCreateWorld(context, &wd);
+	ENSURE(wwWorld_GetPhysics(context, world) == NULL);
+	for (int t = 0; t < 5; ++t)
+	{
+		wwWorld_Step(context, plain);
+		wwWorld_Step(context, world);
+	}
+	ENSURE(wwWorld_Hash(context, plain) == wwWorld_Hash(context, world));
+	ENSURE(wwWorld_GetSnapshotSize(context, plain) == wwWorld_GetSnapshotSize(context, world));
+	wwCharacterDef cd = wwDefaultCharacterDef();
+	ENSURE(wwWorld_CreateCharacter(context, world, &cd) == 0);
+	cd.position.x = 1.5;
+	cd.facing = PI;
+	ENSURE(wwWorld_CreateCharacter(context, world, &cd) == 1);
+	wwPhysWorld* phys = wwWorld_GetPhysics(context, world);
+	ENSURE(phys && wwPhysWorld_GetCharacterCount(phys) == 2);
+	ENSURE(wwWorld_Hash(context, plain) != wwWorld_Hash(context, world));
+	uint8_t* snap = NULL;
+	size_t snapSize = 0;
+	uint64_t first = 0;
+	for (int t = 0; t < 60; ++t)
+	{
+		if (t == 30)
+		{
+			snapSize = wwWorld_GetSnapshotSize(context, world);
+			snap = malloc(snapSize);
+			ENSURE(snap && wwWorld_Snapshot(context, world, snap, snapSize) == snapSize);
+		}
+		wwPhysScene_SetSwing(wwWorld_GetPhysics(context, world), 0, t / 60.0, 1.0);
+		wwWorld_Step(context, world);
+	}
+	first = wwWorld_Hash(context, world);
+	ENSURE(wwPhysWorld_GetTick(wwWorld_GetPhysics(context, world)) == 60);
+	ENSURE_EQ_INT(wwWorld_Restore(context, world, snap, snapSize), WW_RESTORE_OK);
+	ENSURE(wwPhysWorld_GetTick(wwWorld_GetPhysics(context, world)) == 30);
+	for (int t = 30; t < 60; ++t)
+	{
+		wwPhysScene_SetSwing(wwWorld_GetPhysics(context, world), 0, t / 60.0, 1.0);
+		wwWorld_Step(context, world);
+	}
+	ENSURE(wwWorld_Hash(context, world) == first);
+	free(snap);
+	free(blob);
+	wwDestroyContext(context);
+	return 0;
+}
+
 int test_physics(void)
 {
 	RUN_TEST(test_pendulum_period);
@@ -544,5 +606,6 @@ int test_physics(void)
 	RUN_TEST(test_hit_impulse);
 	RUN_TEST(test_snapshot_replay);
 	RUN_TEST(test_bad_definitions);
+	RUN_TEST(test_world_part);
 	return 0;
 }

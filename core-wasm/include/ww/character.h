@@ -10,6 +10,7 @@
 #pragma once
 
 #include "ww/physics.h"
+#include "ww/world.h"
 
 /// Bodies of a character, in creation order (body id = first body + part). The sword is
 /// attached to the right hand (wwPhysWorld_AttachBody): one rigid body with the hand's
@@ -135,3 +136,11 @@ typedef struct wwCharacterHit
 
 /// The hits of the last tick, in the order the contacts were found.
 const wwCharacterHit* wwPhysWorld_GetHits(const wwPhysWorld* world, int32_t* count);
+
+/// Add a character to a world (of units and a level): the world's bodies part keeps its
+/// characters in one physics world that steps after the units every tick and enters
+/// the world's snapshot and hash (only once it has a character). Returns the
+/// character's index, or -1 for a bad world or definition, or past 64 characters.
+int32_t wwWorld_CreateCharacter(wwContext* context, wwWorldId world, const wwCharacterDef* def);
+/// The physics world of a world's characters, for targets and outputs (NULL: none yet).
+wwPhysWorld* wwWorld_GetPhysics(wwContext* context, wwWorldId world);
