@@ -14,6 +14,7 @@ int test_group(void);
 int test_patch(void);
 int test_nodes(void);
 int test_mover(void);
+int test_physics(void);
 
 int main(void)
 {
@@ -30,6 +31,7 @@ int main(void)
 	RUN_TEST(test_patch);
 	RUN_TEST(test_nodes);
 	RUN_TEST(test_mover);
+	RUN_TEST(test_physics);
 	printf("all tests passed\n");
 	return 0;
 }

@@ -19,6 +19,7 @@ const benches = [
   { name: "hostile", file: "hostile.ts", about: "huge sectors in Chromium: longest main-thread task, time to 3D complete" },
   { name: "validator", file: "validator.ts", about: "validation worst case: hostile levels and fuzz up to the 8 MiB cap" },
   { name: "doom", file: "doom.ts", about: "Doom node builder: MAP12 in the core (wasm, native) vs zdbsp" },
+  { name: "physics", file: "physics.ts", about: "the swordsman's physics: character tick, crowd, re-simulation, in wasm and native" },
 ];
 const wanted = process.argv.slice(2);
 let failed = 0;
