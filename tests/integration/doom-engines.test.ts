@@ -150,4 +150,32 @@ describe("exported WADs in real Doom engines", () => {
     }
     console.log(ratios.join("\n"));
   });
+
+  it("zdbsp reads the UDMF export, builds its nodes and writes a TEXTMAP that imports the same", { timeout: 60_000 }, () => {
+    const { document } = importMap(new Uint8Array(readFileSync(IWAD)), "MAP01");
+    const level = join(work, "udmf-MAP01.json");
+    const wad = join(work, "udmf-MAP01.wad");
+    writeFileSync(level, JSON.stringify(document));
+    const exported = spawnSync(process.execPath, [bin, "export", level, "-o", wad, "--format", "udmf"], { encoding: "utf8", cwd: root });
+    expect(exported.status, exported.stderr).toBe(0);
+    const rebuilt = join(work, "udmf-MAP01-zdbsp.wad");
+    const result = spawnSync("/usr/bin/zdbsp", ["-t", "-o", rebuilt, wad], { encoding: "utf8" });
+    expect(result.status, result.stdout + result.stderr).toBe(0);
+    expect(lumpSizes(rebuilt).get("ZNODES") ?? 0).toBeGreaterThan(0);
+    const back = importMap(new Uint8Array(readFileSync(rebuilt)), "MAP01").document;
+    expect(back.sectors.length).toBe(document.sectors.length);
+    expect(back.things).toEqual(document.things);
+    // zdbsp drops unused vertices and we write linedefs in loop order: compare by end positions.
+    const specials = (doc: typeof document) =>
+      doc.edges
+        .map(
+          (e) =>
+            [e.a, e.b]
+              .map((v) => `${doc.vertices[v].x},${doc.vertices[v].y}`)
+              .sort()
+              .join(" ") + `:${e.special}:${e.tag}:${e.flags}`,
+        )
+        .sort();
+    expect(specials(back)).toEqual(specials(document));
+  });
 });
