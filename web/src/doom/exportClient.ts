@@ -27,7 +27,7 @@ export class WadExporter {
         this.worker = undefined;
         reject(new Error(`the export worker failed: ${event.message || "unknown error"}`));
       };
-      const request: ExportRequest = { type: "export", document, options };
+      const request: ExportRequest = { type: "export", documentJson: JSON.stringify(document), options };
       worker.postMessage(request);
     }).finally(() => (this.busy = false));
   }

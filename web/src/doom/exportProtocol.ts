@@ -1,12 +1,15 @@
 // Messages between the page and the WAD export worker (exportWorker.ts).
 
-import type { LevelDocument } from "../level/types";
 import type { ExportOptions, ExportReport, FitProblem } from "./export";
 
-/** Exports one document; answered by "wad" or "error". */
+/**
+ * Exports one document; answered by "wad" or "error". The document travels as JSON
+ * text: copying a string is a flat copy, while structured-cloning MAP12's object
+ * graph costs the page several times more than stringifying it.
+ */
 export interface ExportRequest {
   type: "export";
-  document: LevelDocument;
+  documentJson: string;
   options: ExportOptions;
 }
 

@@ -6,6 +6,7 @@ import wasmUrl from "../../../core-wasm/build/core.wasm?url";
 import { Core } from "../core/core";
 import { exportWad, ExportError } from "./export";
 import type { ExportRequest, ExportResponse } from "./exportProtocol";
+import type { LevelDocument } from "../level/types";
 
 let corePromise: Promise<Core> | undefined;
 
@@ -24,8 +25,9 @@ function ensureCore(): Promise<Core> {
 }
 
 self.onmessage = async (event: MessageEvent<ExportRequest>) => {
-  const { document, options } = event.data;
+  const { documentJson, options } = event.data;
   try {
+    const document = JSON.parse(documentJson) as LevelDocument;
     const core = options.format === "udmf" ? undefined : await ensureCore();
     const { bytes, report } = exportWad(document, core, options);
     const buffer = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer;
