@@ -197,6 +197,7 @@ async function armWalkWatch(page: Page, key: string): Promise<void> {
 async function walkLatency(page: Page, base: string): Promise<TableRow[]> {
   await page.goto(base);
   await until(page, "window.wrightwood?.ready() ?? false");
+  if (!((await page.evaluate("window.wrightwood.document()?.name")) as string).startsWith("Two rooms")) throw new Error("the walk needs the two-room sample");
   const plan = (await page.locator("#plan-canvas").boundingBox())!;
   const west = (await page.evaluate("window.wrightwood.worldToScreen(256, 256)")) as { x: number; y: number };
   await page.mouse.move(west.x, west.y);
@@ -242,12 +243,14 @@ export async function main(): Promise<boolean> {
   const browser = await chromium.launch({ executablePath: "/usr/bin/chromium", args: ARGS });
   const rows: TableRow[] = [];
   try {
-    const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
     const base = `http://localhost:${port}/`;
+    const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
     await page.goto(base);
     await until(page, "window.wrightwood?.ready() ?? false");
     rows.push(...(await frameDelivery(page)));
-    rows.push(...(await walkLatency(page, base)));
+    // A fresh context: its own IndexedDB, so the page opens the two-room sample, not the crowd autosaved above.
+    const walker = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+    rows.push(...(await walkLatency(walker, base)));
   } finally {
     await browser.close();
     server.kill();

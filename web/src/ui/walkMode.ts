@@ -172,6 +172,8 @@ export class WalkMode {
     this.mouseTurn = 0;
     this.sendInput();
     this.show();
+    // In this frame, not the next: an invalidate from inside an animation frame draws a frame later.
+    this.host.view()?.renderNow();
   }
 
   /** Sends the held keys and the yaw as the player's input, when they changed since the last send. */

@@ -214,6 +214,17 @@ export class View3D {
     return this.level.pick(raycaster);
   }
 
+  /**
+   * Draws now what changed, instead of at the next animation frame: for a
+   * caller that runs in an animation frame itself (walk mode's eye), whose
+   * invalidate would otherwise land a frame later, every other frame.
+   */
+  renderNow(): void {
+    if (!this.dirty) return;
+    cancelAnimationFrame(this.frame);
+    scriptClock.time(() => this.render());
+  }
+
   invalidate(): void {
     this.dirty = true;
     if (!this.frame) this.frame = requestAnimationFrame(() => scriptClock.time(() => this.render()));
