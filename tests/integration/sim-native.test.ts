@@ -9,7 +9,7 @@ import { fileURLToPath } from "node:url";
 import { beforeAll, describe, expect, it } from "vitest";
 import { ScenarioRecorder } from "../../server/src/scenario";
 import { loadCoreNode } from "../../web/src/core/node";
-import { CoreWorld } from "../../web/src/core/world";
+import { CoreWorld, MoverEventKind } from "../../web/src/core/world";
 import { loadLevel } from "../../web/src/level/load";
 import { packLevel } from "../../web/src/level/pack";
 import { Simulation } from "../../web/src/sim/simulation";
@@ -133,6 +133,33 @@ describe("native scenario runner", () => {
     expect(native(file)).not.toBe(`hash ${world.hash()}`);
     world.destroy();
     level.destroy();
+  });
+
+  it("sector movers driven by their events (a door that shuts and opens again) replay natively to the wasm hash", async () => {
+    const { document } = loadLevel(readFileSync(join(levelsDir, "doorway.json"), "utf8"));
+    const recorder = new ScenarioRecorder(await loadCoreNode());
+    const simulation = Simulation.create(recorder.core, document!);
+    // Sector 1 is the doorway (ceiling 96): it shuts on the units passing and opens again,
+    // each move started on the tick the last one's REACHED event came, as a script would.
+    simulation.moveSurface({ sector: 1, surface: "ceiling", height: 0, speed: 120 });
+    let reversed = 0,
+      reached = 0;
+    for (let tick = 0; tick < 900; tick++) {
+      simulation.step(1);
+      for (const e of simulation.moverEvents()) {
+        if (e.kind === MoverEventKind.Reversed) reversed++;
+        if (e.kind !== MoverEventKind.Reached) continue;
+        reached++;
+        simulation.moveSurface({ sector: 1, surface: "ceiling", height: e.height === 0 ? 96 : 0, speed: 120 });
+      }
+    }
+    expect(reached).toBeGreaterThan(2);
+    expect(reversed).toBeGreaterThan(0); // it closed on a unit at least once
+    const file = join(work, "movers.scenario");
+    writeFileSync(file, recorder.text());
+    expect(readFileSync(file, "utf8")).toContain(" ww_world_move_surface ");
+    expect(native(file)).toBe(`hash ${simulation.hash()}`);
+    simulation.destroy();
   });
 
   it("refuses a damaged scenario with the line and the reason", async () => {

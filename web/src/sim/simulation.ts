@@ -15,6 +15,7 @@ import {
   STATE_STRIDE,
   Surface,
   type GroupDef,
+  type MoverEvent,
   type PlayerState,
   type UnitDef,
   type UnitInfo,
@@ -211,6 +212,12 @@ export class Simulation {
   movedSurfaces(): Float64Array {
     this.check();
     return this.world.movedSurfaces(2 * this.level.sectorCount);
+  }
+
+  /** What the movers did in the last step (REACHED, STOPPED, REVERSED, BLOCKED, CRUSHED: MoverEventKind). */
+  moverEvents(): MoverEvent[] {
+    this.check();
+    return this.world.moverEvents(256);
   }
 
   /** The surface's height in this world (moved, or the level's). */
