@@ -15,7 +15,16 @@
 // them (the anchor), in the same run, each the best of two timed rounds of 600 ticks after
 // 120 untimed ones; also the re-plans the movers caused. This machine is shared: figures
 // vary from run to run, the ratio less so.
+//
+// Then the 3D view's side on freedoom2 MAP12 (when the WAD is installed): a frame that
+// moves door-sized sectors' ceilings (LevelScene.updateHeights: those sectors and their
+// neighbours rebuilt on the portals already derived) against the same frame done as an
+// edit (LevelScene.update with the touched sectors, which derives the portals again).
+import { existsSync, readFileSync } from "node:fs";
 import { performance } from "node:perf_hooks";
+import { importMap } from "../../web/src/import/index";
+import { LevelScene } from "../../web/src/views/3d/levelScene";
+import { changedSectors, movedHeights, withMovedHeights } from "../../web/src/views/3d/movedSurfaces";
 import { loadCoreNode } from "../../web/src/core/node";
 import { CoreWorld, MoverEventKind, MoverMode, Surface } from "../../web/src/core/world";
 import { createGridLevel, packLevel } from "../../web/src/level";
@@ -137,3 +146,41 @@ console.log("|--------------------------------------|----------|--------|-------
 console.log(row("without movers (anchor)", a, "1.00"));
 console.log(row(`with ${MOVERS} movers (${DOORS} doors that shut)`, b, (b.msPerTick / a.msPerTick).toFixed(2)));
 level.destroy();
+
+// ---- the 3D view: moved heights on MAP12 ----
+const WAD = "/usr/share/games/doom/freedoom2.wad";
+if (existsSync(WAD)) {
+  const map = importMap(new Uint8Array(readFileSync(WAD)), "MAP12").document;
+  const scene = new LevelScene();
+  scene.update(map);
+  const loopVertices = (s: number) => map.sectors[s].polygons.reduce((n, p) => n + p.outer.length + p.holes.reduce((m, h) => m + h.length, 0), 0);
+  const small = map.sectors.map((_, i) => i).filter((s) => loopVertices(s) <= 8);
+  /** Median ms of 120 frames moving the ceilings of `doors` one unit further each frame. */
+  const frames = (doors: number[], heightsOnly: boolean) => {
+    let shown = movedHeights(new Float64Array(0), map.sectors.length);
+    const times: number[] = [];
+    for (let frame = 1; frame <= 120; frame++) {
+      const records = doors.flatMap((s) => [s, 1, map.sectors[s].ceiling - (frame % 60), 1]);
+      const next = movedHeights(new Float64Array(records), map.sectors.length);
+      const changed = changedSectors(shown, next);
+      const t0 = performance.now();
+      if (heightsOnly) scene.updateHeights(withMovedHeights(map, next), changed);
+      else scene.update(withMovedHeights(map, next), changed);
+      times.push(performance.now() - t0);
+      shown = next;
+    }
+    scene.update(map, changedSectors(shown, new Map()));
+    return times.sort((a, b) => a - b)[60];
+  };
+  console.log(`\nThe 3D view on freedoom2 MAP12 (${map.sectors.length} sectors), Node, median of 120 frames (shared machine: noisy)`);
+  console.log("| frame                                   | as an edit (anchor) | heights only | ratio |");
+  console.log("|-----------------------------------------|---------------------|--------------|-------|");
+  for (const count of [1, 8]) {
+    const doors = small.filter((_, i) => i % Math.floor(small.length / count) === 0).slice(0, count);
+    const edit = frames(doors, false),
+      heights = frames(doors, true);
+    console.log(
+      `| ${`${count} door${count > 1 ? "s" : ""} moving`.padEnd(39)} | ${`${edit.toFixed(2)} ms`.padStart(19)} | ${`${heights.toFixed(2)} ms`.padStart(12)} | ${(heights / edit).toFixed(2).padStart(5)} |`,
+    );
+  }
+} else console.log(`\n(${WAD} not installed: the 3D rows are left out)`);

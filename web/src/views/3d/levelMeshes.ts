@@ -79,6 +79,37 @@ export class LevelMeshes {
     return rebuild;
   }
 
+  /**
+   * Heights only changed (a running world's sector movers): `doc` has the shown document's
+   * topology, with some sectors' floors or ceilings moved. Rebuilds those sectors and their
+   * neighbours on the portals already derived (no pass over the whole level), so a moving
+   * door costs the meshes of the door and the rooms beside it. Falls back to update() when
+   * nothing is shown yet or the sector count differs.
+   */
+  updateHeights(doc: LevelDocument, moved: readonly number[]): number[] {
+    const shown = this.shown;
+    if (!shown || shown.doc.sectors.length !== doc.sectors.length) return this.update(doc, moved);
+    const topology: Topology = { doc, neighbors: shown.neighbors, offsets: shown.offsets };
+    const set = new Set<number>();
+    for (const s of moved) {
+      if (s < 0 || s >= doc.sectors.length) continue;
+      set.add(s);
+      addNeighbors(topology, s, set);
+    }
+    const rebuild = [...set].sort((a, b) => a - b);
+    for (const s of rebuild) {
+      if (this.remote && isLarge(doc, s)) {
+        this.meshes[s] = this.buildRemotely(topology, s);
+      } else {
+        this.waiting.delete(s);
+        this.meshes[s] = buildSectorMesh(doc, s, topology.neighbors, topology.offsets);
+      }
+    }
+    this.shown = topology;
+    this.lastRebuilt = rebuild;
+    return rebuild;
+  }
+
   /** Asks the worker for sector `s` and returns its outline to show meanwhile. */
   private buildRemotely(topology: Topology, s: number): SectorMesh {
     const build = ++this.builds;

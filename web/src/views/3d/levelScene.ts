@@ -57,6 +57,13 @@ export class LevelScene {
     return rebuilt;
   }
 
+  /** Only heights changed (sector movers): rebuilds `moved` and their neighbours on the portals already known. */
+  updateHeights(doc: LevelDocument, moved: readonly number[]): number[] {
+    const rebuilt = this.meshes.updateHeights(doc, moved);
+    for (const s of rebuilt) this.place(s);
+    return rebuilt;
+  }
+
   private place(s: number): void {
     this.remove(s);
     const mesh = this.meshes.all[s];

@@ -22,7 +22,7 @@ describe("moved surfaces in the 3D view", () => {
     expect(drawn.sectors[1].ceiling).toBe(40);
     expect(doc.sectors[1].ceiling).toBe(128); // the document is not touched
     expect(changedSectors(new Map(), moved)).toEqual([1]);
-    const rebuilt = scene.update(drawn, changedSectors(new Map(), moved));
+    const rebuilt = scene.updateHeights(drawn, changedSectors(new Map(), moved));
     expect(rebuilt).toEqual([0, 1]);
     // The west room now shows the wall from the east ceiling (40) up to its own (128).
     const upper = scene.all[0].surfaces.find((r) => r.kind === "upper")!;
@@ -42,7 +42,7 @@ describe("moved surfaces in the 3D view", () => {
     // Back to the document's heights when the world's movers are gone (a preview reset).
     const none = movedHeights(new Float64Array(0), doc.sectors.length);
     expect(changedSectors(moved, none)).toEqual([1]);
-    scene.update(withMovedHeights(doc, none), changedSectors(moved, none));
+    scene.updateHeights(withMovedHeights(doc, none), changedSectors(moved, none));
     expect(scene.all[0].surfaces.some((r) => r.kind === "upper")).toBe(false);
   });
 

@@ -116,7 +116,7 @@ export class View3D {
     this.moved = next;
     if (changed.length === 0) return;
     this.drawn = withMovedHeights(doc, next);
-    this.level.update(this.drawn, changed);
+    this.level.updateHeights(this.drawn, changed);
     this.invalidate();
   }
 
