@@ -21,9 +21,12 @@ test("a door shut by the engine stops the walker; opened, it lets the walker thr
   await expect.poll(() => page.evaluate(() => window.wrightwood.mode())).toBe("walk");
   await expect.poll(async () => (await walker(page))?.sector).toBe(0);
 
-  // Shut: the east ceiling comes down to the floor in a few ticks.
+  // Shut: the east ceiling comes down to the floor in a few ticks. The 3D view (open while
+  // walking) draws it there: its walls shrink to nothing, the west side gains an upper wall.
+  const triangles = () => page.evaluate(() => window.wrightwood.view3d().triangles);
+  const open = await triangles();
   await page.evaluate((floor) => window.wrightwood.moveSurface({ sector: 1, surface: "ceiling", height: floor, speed: 4096 }), east.floor);
-  await page.waitForTimeout(300);
+  await expect.poll(triangles).not.toBe(open);
   await page.keyboard.down("w");
   await expect.poll(async () => (await walker(page))!.x, { timeout: 10_000 }).toBeGreaterThan(450);
   await page.waitForTimeout(700);
@@ -39,6 +42,7 @@ test("a door shut by the engine stops the walker; opened, it lets the walker thr
   await expect.poll(async () => (await walker(page))!.sector, { timeout: 10_000 }).toBe(1);
   await page.keyboard.up("w");
   expect((await walker(page))!.x).toBeGreaterThan(512);
+  expect(await triangles()).toBe(open); // drawn open again, as the document has it
 
   // A bad command is refused with a message saying what is wrong.
   const refused = await page.evaluate(() =>
