@@ -21,6 +21,7 @@ import {
 import { splitEdge, splitSectorByLine } from "./ops/split";
 import { mergeVertices, moveAndMerge } from "./ops/merge";
 import { flipSelection, rotateSelection, scaleSelection } from "./ops/transform";
+import { replaceValues, type FindField } from "./ops/findReplace";
 import type { OpResult } from "./result";
 import type { EdgePair, Selection } from "./selection";
 import type { Command } from "./store";
@@ -65,6 +66,8 @@ export const commands = {
   addThing: (thing: Thing) => command("Add thing", (d) => addThing(d, thing)),
   setLevelName: (name: string) => command("Rename level", (d) => setLevelName(d, name)),
   paste: (text: string, at: Point) => command("Paste", (d) => paste(d, text, at)),
+  replaceValues: (field: FindField, find: string, replace: string) =>
+    command(`Replace ${field} "${find}" with "${replace}"`, (d) => replaceValues(d, field, find, replace)),
   duplicate: (selection: Selection, dx: number, dy: number) => command("Duplicate", (d) => duplicateSelection(d, selection, dx, dy)),
   /** Cut: the text goes to the caller's clipboard when the command runs. */
   cut: (selection: Selection, onText: (text: string) => void) =>

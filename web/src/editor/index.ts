@@ -1,7 +1,8 @@
 // The headless editor core: document store, commands, history, selection,
 // snapping, hit testing, geometry operations and tools. No DOM, no three.js.
 
-export { Editor } from "./editor";
+export { Editor, pastTense } from "./editor";
+export { describeSelection, sectorLabel } from "./names";
 export { EditorStore, newProblems, summarize, type ChangeSummary, type Command, type Listener, type RunResult } from "./store";
 export { History, applyPatch, diffDocuments, type DocPatch, type HistoryEntry, type HistoryJSON } from "./history";
 export { commands, copySelection } from "./commands";
@@ -12,6 +13,7 @@ export { type OpResult, type OpRefusal, type OpSuccess } from "./result";
 export { DEFAULT_SECTOR, type Point } from "./doc";
 export { drawSector, drawRectangle, drawCircle, rectanglePoints, circlePoints, type SectorProperties } from "./ops/draw";
 export { splitEdge, splitSectorByLine } from "./ops/split";
+export { checkFindValue, findValues, FIND_FIELDS, replaceValues, type FindField, type FindResult } from "./ops/findReplace";
 export { moveVertices, moveEdges, moveSectors, moveThings } from "./ops/move";
 export { mergeVertices, moveAndMerge, coincidentVertices } from "./ops/merge";
 export { deleteSectors, deleteVertices, deleteThings, mergeSectors, joinSectors } from "./ops/delete";

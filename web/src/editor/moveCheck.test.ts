@@ -102,3 +102,24 @@ describe("the drag preview's local check", () => {
     expect(store.commit().ok).toBe(true);
   });
 });
+
+describe("where the local check says a crossing is", () => {
+  it("names the crossing point, not the start of the crossed edge", () => {
+    // A long room along y = 0..100 and a room above it whose corner is dragged down into it.
+    let start = expectOk(drawSector(emptyDoc(), rect(0, 0, 1000, 100)));
+    start = expectOk(drawSector(start, rect(500, 200, 640, 300)));
+    const corner = start.vertices.findIndex((v) => v.x === 500 && v.y === 200);
+    const moved = expectOk(moveVertices(start, [corner], 70, -150)); // to (570, 50), inside the long room
+    const list = movedVertices(start, moved);
+    const problems = newProblems(checkMove(start, start, list), checkMove(start, moved, list));
+    expect(problems.length).toBeGreaterThan(0);
+    for (const problem of problems) {
+      const near = /near \((-?\d+), (-?\d+)\)/.exec(problem.message);
+      expect(near, problem.message).not.toBeNull();
+      const [x, y] = [Number(near![1]), Number(near![2])];
+      // The moved walls meet the long room's top (y = 100) at x = 556 and x ≈ 593.
+      expect(y, problem.message).toBe(100);
+      expect([556, 593], problem.message).toContain(x);
+    }
+  });
+});

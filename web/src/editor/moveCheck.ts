@@ -174,7 +174,8 @@ class MoveCheck {
       }
       if (!bad) return;
       this.crossed.add(le);
-      this.add("self-intersecting-loop", `${label(index, le)} would touch or cross itself near (${p.x}, ${p.y}).`, p);
+      const at = contactPoint(p, q, r, s);
+      this.add("self-intersecting-loop", `${label(index, le)} would touch or cross itself near (${at.x}, ${at.y}).`, at);
       return;
     }
     if (segmentContact(p.x, p.y, q.x, q.y, r.x, r.y, s.x, s.y) !== "proper") return;
@@ -187,7 +188,8 @@ class MoveCheck {
       b = index.loops[lf];
     const code: ProblemCode =
       a.sector !== b.sector || a.polygon !== b.polygon ? "overlapping-sectors" : a.hole < 0 || b.hole < 0 ? "hole-outside-outer" : "self-intersecting-loop";
-    this.add(code, `${label(index, le)} would cross ${label(index, lf).replace(/^S/, "s")} near (${p.x}, ${p.y}).`, p);
+    const at = contactPoint(p, q, r, s);
+    this.add(code, `${label(index, le)} would cross ${label(index, lf).replace(/^S/, "s")} near (${at.x}, ${at.y}).`, at);
   }
 
   private winding(): void {
@@ -318,6 +320,27 @@ class MoveCheck {
     }
     return undefined;
   }
+}
+
+type XY = { x: number; y: number };
+
+/**
+ * Where segments p–q and r–s meet, rounded to whole units: their crossing,
+ * or for segments along one line, the first end of r–s that lies on p–q.
+ * (Naming the start of p–q instead once put a crossing at x ≈ 570 "near (0, 0)".)
+ */
+export function contactPoint(p: XY, q: XY, r: XY, s: XY): XY {
+  const dx = q.x - p.x,
+    dy = q.y - p.y,
+    ex = s.x - r.x,
+    ey = s.y - r.y;
+  const denominator = dx * ey - dy * ex;
+  if (denominator !== 0) {
+    const t = Math.min(1, Math.max(0, ((r.x - p.x) * ey - (r.y - p.y) * ex) / denominator));
+    return { x: Math.round(p.x + t * dx), y: Math.round(p.y + t * dy) };
+  }
+  const onPq = (v: XY) => cross(p.x, p.y, q.x, q.y, v.x, v.y) === 0 && (v.x - p.x) * (v.x - q.x) + (v.y - p.y) * (v.y - q.y) <= 0;
+  return onPq(r) ? { x: r.x, y: r.y } : onPq(s) ? { x: s.x, y: s.y } : { x: p.x, y: p.y };
 }
 
 function label(index: EdgeIndex, l: number): string {

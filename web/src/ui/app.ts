@@ -8,12 +8,25 @@
 import { EngineClient } from "../engine/client";
 import { LevelSync } from "../engine/levelSync";
 import type { CrashReport } from "../engine/protocol";
-import { Editor, History, snapToGrid, type ChangeSummary, type Command, type EditMode, type HistoryJSON } from "../editor";
+import {
+  describeSelection,
+  Editor,
+  History,
+  pastTense,
+  sectorLabel,
+  snapToGrid,
+  type ChangeSummary,
+  type Command,
+  type EditMode,
+  type HistoryJSON,
+} from "../editor";
 import { createEmptyLevel } from "../level";
 import type { LevelDocument } from "../level/types";
 import { Autosave } from "./autosave";
 import type { Point } from "../views/plan/camera";
-import { pickMap, showCrash } from "./dialogs";
+import { confirmReplace, pickMap, showCrash } from "./dialogs";
+import { RecentLevels, type RecentLevel } from "./recent";
+import { showAnalysis, showFindReplace, showKeyReference } from "./toolDialogs";
 import { byId, el } from "./dom";
 import { HoverQuery } from "./hoverQuery";
 import { ImportSession } from "../import/importSession";
@@ -33,6 +46,8 @@ import { UnitPreview } from "./unitPreview";
 import { transformSelectionDialog } from "./transformDialog";
 import { View3DPane } from "../views/3d/view3dPane";
 import { WalkMode } from "./walkMode";
+import { FocusReturn } from "./focus";
+import { controlTakesKey } from "../views/plan/keyTarget";
 
 interface SampleEntry {
   file: string;
@@ -43,6 +58,11 @@ const WAD_MAGIC = ["IWAD", "PWAD"];
 /** Picking and geometry snapping reach this many CSS pixels from the pointer. */
 const PICK_PIXELS = 8;
 const MODE_NAMES: EditMode[] = ["vertices", "edges", "sectors", "things", "draw"];
+/** What an editing key or control says on a read-only shared level. */
+const READ_ONLY_HINT = "This shared level is read-only: Fork or Edit to change this level.";
+/** Keys the editor uses (with Ctrl: z y x d a r): on a read-only level they say why nothing happens. */
+const EDITOR_KEYS = new Set(["v", "l", "s", "t", "d", "g", "h", "r", "m", "j", "i", "[", "]", "Delete", "Backspace", "Insert"]);
+const EDITOR_CTRL_KEYS = new Set(["z", "y", "x", "d", "a", "r"]);
 
 /** A check that takes longer than this shows the progress bar (quicker ones would only flicker it). */
 const CHECK_PROGRESS_DELAY_MS = 150;
@@ -84,6 +104,15 @@ export class App {
   private drawnToken = -1;
   private crashes = 0;
   private samples: SampleEntry[] = [];
+  /** Levels this page replaced, kept in the browser (the Recent list). */
+  private readonly recent = new RecentLevels();
+  private readonly recentSelect = byId<HTMLSelectElement>("recent-select");
+  /** The document as last opened or saved: anything else is a change that would be lost. */
+  private savedDoc: LevelDocument | null = null;
+  /** The sample file shown in the sample list ("" when the level is not a sample). */
+  private openedSample = "";
+  /** Gives the keyboard back to the plan after a field, slider or button is done with it. */
+  private readonly focus = new FocusReturn(() => byId("plan-canvas"));
 
   constructor() {
     this.client = new EngineClient(() => new Worker(new URL("../engine/worker.ts", import.meta.url), { type: "module" }));
@@ -117,7 +146,7 @@ export class App {
         this.store.setSelection({ vertices: [], edges: [], things: [], sectors: [pick.sector] });
       }
       this.setStatus(
-        `Selected ${edge && pick.surface.kind !== "floor" && pick.surface.kind !== "ceiling" ? `the edge ${edge.a}–${edge.b}` : `sector ${pick.sector}`} in the 3D view.`,
+        `Selected ${edge && pick.surface.kind !== "floor" && pick.surface.kind !== "ceiling" ? `the edge ${edge.a}–${edge.b}` : sectorLabel(this.store.doc, pick.sector)} in the 3D view.`,
       );
     };
     this.pane3d.onToggle = () => {
@@ -191,7 +220,7 @@ export class App {
     this.view.onPrimaryDown = (world, shift) => this.hasLevel && this.units.primaryDown(world, shift);
     this.view.onClaimedPointer = (kind, world) => this.units.claimedPointer(kind, world);
     this.view.onSecondaryClick = (world, shift) => this.hasLevel && this.units.secondaryClick(world, shift);
-    this.view.onDoubleClick = (world) => this.hasLevel && this.units.doubleClick(world);
+    this.view.onDoubleClick = (world) => this.hasLevel && (this.units.doubleClick(world) || this.doubleClickEdge(world));
     this.hover = new HoverQuery((point) => this.client.request("sectorAt", point));
     this.hover.onChange = (sector) => {
       this.view.setHovered(sector);
@@ -212,6 +241,13 @@ export class App {
       load: (prepared, label) => this.load(prepared, label),
       banner: this.banner,
       setStatus: (message) => this.setStatus(message),
+      published: (doc) => (this.savedDoc = doc),
+      readOnlyChanged: (readOnly) => {
+        byId("app").classList.toggle("read-only", readOnly);
+        for (const control of document.querySelectorAll("#mode-buttons button, #draw-shape, #snap-toggle"))
+          control.setAttribute("aria-disabled", String(readOnly));
+        this.showEditorState();
+      },
     });
     this.listen();
     this.renderPanel();
@@ -306,7 +342,6 @@ export class App {
       this.banner.show("Your last session could not be restored (see the problem list); a sample is open instead.");
       return false;
     }
-    this.sampleSelect.value = "";
     const when = new Date(saved.savedAt).toLocaleString();
     this.banner.show(`Restored your last session (saved ${when}).`, "info", {
       label: "Open a sample instead",
@@ -337,6 +372,10 @@ export class App {
   }
 
   private async openSample(sample: SampleEntry): Promise<void> {
+    if (!(await this.mayReplace(`the sample "${sample.name}"`))) {
+      this.sampleSelect.value = this.openedSample;
+      return;
+    }
     this.sampleSelect.value = sample.file;
     this.setStatus(`Opening ${sample.name}…`);
     const label = `the sample "${sample.name}"`;
@@ -344,7 +383,11 @@ export class App {
       const response = await fetch(`/levels/${encodeURIComponent(sample.file)}`);
       if (!response.ok) throw new Error(`HTTP ${response.status}`);
       const prepared = await this.checkLevel({ kind: "file", bytes: await response.arrayBuffer() }, label);
-      if (await this.load(prepared, label)) this.sharing.detach();
+      if (await this.load(prepared, label)) {
+        this.sharing.detach();
+        this.openedSample = sample.file;
+        this.sampleSelect.value = sample.file;
+      } else this.sampleSelect.value = this.openedSample;
     } catch (error) {
       if (error instanceof CheckSuperseded) return;
       this.banner.show(`Could not open the sample "${sample.name}": ${(error as Error).message}.`);
@@ -378,6 +421,7 @@ export class App {
   }
 
   private async openFile(file: File): Promise<void> {
+    if (!(await this.mayReplace(file.name))) return this.setStatus(`Did not open ${file.name}; the current level is unchanged.`);
     this.banner.hide();
     let buffer: ArrayBuffer;
     try {
@@ -401,10 +445,7 @@ export class App {
       if (!(error instanceof CheckSuperseded)) this.banner.show(`Could not check ${file.name}: ${(error as Error).message}.`);
       return;
     }
-    if (await this.load(prepared, file.name)) {
-      this.sampleSelect.value = "";
-      this.sharing.detach();
-    }
+    if (await this.load(prepared, file.name)) this.sharing.detach();
   }
 
   /** Reads a file with a progress bar. */
@@ -442,7 +483,6 @@ export class App {
       const label = `${fileName} ${map}`;
       const loaded = await this.load({ document: result.document, problems: result.problems, geometry: result.geometry, blob: result.blob }, label);
       if (loaded) {
-        this.sampleSelect.value = "";
         this.sharing.detach();
         const notes = result.warnings.length;
         this.setStatus(
@@ -491,8 +531,12 @@ export class App {
     }
     if (token !== this.loadToken) return false;
     if (this.walk.active) this.stopWalk("");
+    if (this.hasLevel) this.keepInRecent(this.store.doc);
     this.hasLevel = true;
+    this.openedSample = "";
+    this.sampleSelect.value = "";
     this.store.load(document, prepared.geometry);
+    this.savedDoc = this.store.doc;
     if (history) {
       try {
         this.store.history = History.fromJSON(history);
@@ -512,6 +556,78 @@ export class App {
     return true;
   }
 
+  // ---- Never losing a level -------------------------------------------------
+
+  /** Whether the level has changes since it was opened or saved. */
+  private unsaved(): boolean {
+    if (!this.hasLevel || this.sharing.readOnly() || this.store.doc === this.savedDoc) return false;
+    // Undoing back to the opened level gives an equal document, not the same object.
+    return JSON.stringify(this.store.doc) !== JSON.stringify(this.savedDoc);
+  }
+
+  /** Asks before `next` replaces a level with changes; true when it may go ahead. */
+  private async mayReplace(next: string): Promise<boolean> {
+    if (!this.unsaved()) return true;
+    return confirmReplace(this.store.doc.name || "Untitled", next);
+  }
+
+  /** Keeps a level the page is about to replace in the Recent list. */
+  private keepInRecent(doc: LevelDocument): void {
+    const entry = { name: doc.name || "Untitled", sectors: doc.sectors.length, json: JSON.stringify(doc) };
+    void this.recent.add(entry).then(
+      () => this.renderRecent(),
+      (error: Error) => this.banner.show(`The level you replaced could not be kept in the Recent list: ${error.message}.`),
+    );
+  }
+
+  private async renderRecent(): Promise<void> {
+    const entries = await this.recent.list();
+    this.recentSelect.replaceChildren(
+      el("option", { value: "", text: entries.length ? "Recent…" : "Recent (none yet)" }),
+      ...entries.map((entry) =>
+        el("option", {
+          value: String(entry.id),
+          text: `${entry.name} · ${entry.sectors} sector${entry.sectors === 1 ? "" : "s"} · ${new Date(entry.savedAt).toLocaleTimeString()}`,
+        }),
+      ),
+    );
+    this.recentSelect.value = "";
+  }
+
+  /** Opens a level from the Recent list (the current one goes into the list in its place). */
+  private async openRecent(id: number): Promise<void> {
+    const entry: RecentLevel | undefined = (await this.recent.list()).find((e) => e.id === id);
+    this.recentSelect.value = "";
+    if (!entry) return this.setStatus("That recent level is no longer kept.");
+    const label = `the recent level "${entry.name}"`;
+    if (!(await this.mayReplace(label))) return;
+    try {
+      const prepared = await this.checkLevel({ kind: "value", value: JSON.parse(entry.json) as unknown }, label);
+      if (await this.load(prepared, label)) {
+        this.sharing.detach();
+        this.setStatus(`Opened ${entry.name} from the Recent list: ${prepared.document?.sectors.length ?? 0} sectors.`);
+      }
+    } catch (error) {
+      if (!(error instanceof CheckSuperseded)) this.banner.show(`Could not open ${label}: ${(error as Error).message}.`);
+    }
+  }
+
+  /** New level: an empty document (the current one stays in Recent). */
+  private async newLevel(): Promise<void> {
+    if (!(await this.mayReplace("a new level"))) return;
+    const label = "the new level";
+    try {
+      const prepared = await this.checkLevel({ kind: "value", value: createEmptyLevel("Untitled") }, label);
+      if (await this.load(prepared, label)) {
+        this.sharing.detach();
+        this.setMode("draw");
+        this.setStatus("New level. Draw its first sector: click its corners (D), or drag a rectangle after choosing it in the shape list.");
+      }
+    } catch (error) {
+      if (!(error instanceof CheckSuperseded)) this.banner.show(`Could not make a new level: ${(error as Error).message}.`);
+    }
+  }
+
   // ---- Editing --------------------------------------------------------------
 
   private get store() {
@@ -526,11 +642,11 @@ export class App {
   /** Runs an edit through the store; a refusal shows its message. */
   private run(command: Command): boolean {
     if (!this.editable()) {
-      this.setStatus("This shared level is read-only; press Edit or Fork to change it.");
+      this.setStatus(READ_ONLY_HINT);
       return false;
     }
     const result = this.store.run(command);
-    if (!result.ok) this.setStatus(result.message);
+    this.setStatus(result.ok ? `${pastTense(command.label)}. Ctrl+Z undoes it.` : result.message);
     return result.ok;
   }
 
@@ -597,8 +713,13 @@ export class App {
     if (kind === "down") this.editor.pointerDown(event);
     else if (kind === "move") this.editor.pointerMove(event);
     else {
+      const entries = this.store.history.undoLabels;
       this.editor.pointerUp(event);
+      const after = this.store.history.undoLabels;
+      // The status line says what the click or drag did: a refusal, the edit made, or what is selected now.
       if (this.editor.message) this.setStatus(this.editor.message);
+      else if (after.length > entries.length) this.setStatus(`${pastTense(after[after.length - 1])}. Ctrl+Z undoes it.`);
+      else if (this.editor.mode !== "draw") this.setStatus(describeSelection(this.store.doc, this.store.selection));
     }
   }
 
@@ -683,7 +804,55 @@ export class App {
     link.click();
     link.remove();
     setTimeout(() => URL.revokeObjectURL(link.href), 10_000);
+    this.savedDoc = doc;
     this.setStatus(`Saved ${link.download}.`);
+  }
+
+  /** A double-click on an edge in vertices or edges mode inserts a vertex there (as I does). */
+  private doubleClickEdge(world: Point): boolean {
+    if (!this.editable() || (this.editor.mode !== "vertices" && this.editor.mode !== "edges")) return false;
+    this.editor.snap.radius = PICK_PIXELS / this.view.camera.scale;
+    this.editor.insertVertex(world);
+    this.setStatus(this.editor.message);
+    this.showEditorState();
+    this.renderProperties();
+    return true;
+  }
+
+  /** F4: the map analysis dialog (the issue panel's problems, complete). */
+  private showAnalysis(): void {
+    const host = {
+      document: () => this.store.doc,
+      zoomTo: (point: Point) => this.view.zoomTo(point),
+      fix: (fix: { command: Command }) => void this.run(fix.command),
+      editable: () => this.editable(),
+    };
+    const problems = this.store.problems;
+    showAnalysis(this.store.doc, problems, host, () => this.focus.focusMap());
+    this.setStatus(problems.length ? `Map analysis: ${problems.length} problem${problems.length === 1 ? "" : "s"}.` : "Map analysis: no problems found.");
+  }
+
+  /** Ctrl+F / F3: find and replace. */
+  private findReplace(): void {
+    showFindReplace(
+      {
+        document: () => this.store.doc,
+        select: (found) => {
+          if (this.editor.mode === "sectors" && found.sectors.length) this.store.setSelection({ vertices: [], edges: [], things: [], sectors: found.sectors });
+          else if (found.edges.length) {
+            this.setMode("edges");
+            this.store.setSelection({ vertices: [], sectors: [], things: [], edges: found.edges });
+          } else {
+            this.setMode("sectors");
+            this.store.setSelection({ vertices: [], edges: [], things: [], sectors: found.sectors });
+          }
+          this.view.invalidate();
+        },
+        run: (command) => this.run(command),
+        editable: () => this.editable(),
+      },
+      () => this.focus.focusMap(),
+    );
   }
 
   private toggleSplit(): void {
@@ -707,7 +876,7 @@ export class App {
     byId("walk-hint").hidden = false;
     void this.walk.start(at, 0);
     this.showEditorState();
-    this.setStatus(`Walking in sector ${sector}. Esc stops.`);
+    this.setStatus(`Walking in ${sectorLabel(this.store.doc, sector)}. Esc stops.`);
   }
 
   private stopWalk(reason: string): void {
@@ -719,7 +888,7 @@ export class App {
   }
 
   private keyDown(event: KeyboardEvent): void {
-    if (isTyping(event.target)) return;
+    if (controlTakesKey(event.target, event.key)) return;
     const ctrl = event.ctrlKey || event.metaKey;
     const key = event.key.length === 1 ? event.key.toLowerCase() : event.key;
     if (this.walk.active) {
@@ -734,17 +903,32 @@ export class App {
     if (ctrl && key === "c") return (event.preventDefault(), this.copy(false));
     if (ctrl && key === "x") return (event.preventDefault(), this.copy(true));
     if (ctrl && key === "v") return (event.preventDefault(), void this.paste());
+    if (this.hasLevel && !event.altKey) {
+      if (key === "F4") return (event.preventDefault(), this.showAnalysis());
+      if (key === "?") return (event.preventDefault(), showKeyReference(() => this.focus.focusMap()));
+      if ((ctrl && key === "f") || key === "F3") return (event.preventDefault(), this.findReplace());
+    }
     if (!ctrl && !event.altKey) {
       if (key === "p") return (event.preventDefault(), void this.startWalk());
       if (key === "3") return (event.preventDefault(), this.toggleSplit());
       if (key === "#") return (event.preventDefault(), this.pane3d.toggleFull());
     }
-    if (!this.editable() || event.altKey) return;
+    if (event.altKey || !this.hasLevel) return;
+    if (!this.editable()) {
+      if (ctrl ? EDITOR_CTRL_KEYS.has(key) : EDITOR_KEYS.has(key)) {
+        event.preventDefault();
+        this.setStatus(READ_ONLY_HINT);
+      }
+      return;
+    }
     if (ctrl && key === "r") return (event.preventDefault(), void this.transformSelection());
-    const handled = scriptClock.time(() => this.editor.key({ key: event.key, shift: event.shiftKey, ctrl }));
+    this.editor.snap.radius = PICK_PIXELS / this.view.camera.scale;
+    const at = this.view.pointerWorld() ?? undefined;
+    const handled = scriptClock.time(() => this.editor.key({ key: event.key, shift: event.shiftKey, ctrl, at }));
     if (!handled) return;
     event.preventDefault();
-    if (this.editor.message) this.setStatus(this.editor.message);
+    // Every key the editor used says what it did, so the status line never keeps a stale message.
+    this.setStatus(this.editor.message);
     this.showEditorState();
     this.renderProperties();
     this.view.invalidate();
@@ -761,6 +945,12 @@ export class App {
       if (file) void this.openFile(file);
     });
     byId("fit-button").addEventListener("click", () => this.view.fit());
+    byId("new-level").addEventListener("click", () => void this.newLevel());
+    this.recentSelect.addEventListener("change", () => {
+      const id = Number(this.recentSelect.value);
+      if (id > 0) void this.openRecent(id);
+    });
+    void this.renderRecent();
     byId("save-file").addEventListener("click", () => this.save());
     byId("split-button").addEventListener("click", () => this.toggleSplit());
     byId("snap-toggle").addEventListener("click", () => {
@@ -770,15 +960,16 @@ export class App {
     for (const button of document.querySelectorAll<HTMLButtonElement>("#mode-buttons button")) {
       button.addEventListener("click", () => {
         const mode = button.dataset.mode as EditMode;
-        if (MODE_NAMES.includes(mode)) this.setMode(mode);
-        button.blur();
+        if (!this.editable()) this.setStatus(READ_ONLY_HINT);
+        else if (MODE_NAMES.includes(mode)) this.setMode(mode);
+        this.focus.focusMap();
       });
     }
     const shape = byId<HTMLSelectElement>("draw-shape");
     shape.addEventListener("change", () => {
       this.editor.draw.shape = shape.value as typeof this.editor.draw.shape;
       this.setMode("draw");
-      shape.blur();
+      this.focus.focusMap();
     });
     window.addEventListener("keydown", (event) => this.keyDown(event));
     window.addEventListener("keyup", (event) => {
@@ -787,7 +978,6 @@ export class App {
     this.sampleSelect.addEventListener("change", () => {
       const sample = this.samples.find((s) => s.file === this.sampleSelect.value);
       if (sample) void this.openSample(sample);
-      this.sampleSelect.blur();
     });
 
     const overlay = byId("drop-overlay");
@@ -843,10 +1033,6 @@ export class App {
     const zoom = `${Math.round(this.view.camera.scale * 100)}%`;
     this.statusCursor.textContent = world ? `x ${Math.round(world.x)}  y ${Math.round(world.y)}  ·  ${zoom}` : zoom;
   }
-}
-
-function isTyping(target: EventTarget | null): boolean {
-  return target instanceof HTMLInputElement || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement;
 }
 
 function capitalise(text: string): string {

@@ -150,3 +150,33 @@ export function showCrash(report: CrashReport): void {
   closeButton.addEventListener("click", close);
   closeButton.focus();
 }
+
+/**
+ * Asks before something replaces a level with changes. Resolves true when the
+ * user goes ahead, false on Cancel or Escape (then nothing changes).
+ */
+export function confirmReplace(current: string, next: string): Promise<boolean> {
+  return new Promise((resolve) => {
+    const go = el("button", { type: "button", class: "primary", "data-answer": "replace", text: `Open ${next}` });
+    const cancel = el("button", { type: "button", "data-answer": "cancel", text: "Cancel" });
+    const dialog = el(
+      "div",
+      { class: "modal", role: "dialog", "aria-modal": "true", "aria-labelledby": "replace-title" },
+      el("h2", { id: "replace-title", text: `"${current}" has changes that are not saved` }),
+      el("p", {
+        text: `Opening ${next} replaces it. It stays in the Recent list of this browser, where you can open it again; Save (Ctrl+S) downloads it as a file.`,
+      }),
+      el("div", { class: "modal-actions" }, cancel, go),
+    );
+    const close = modal(dialog, "replace-dialog", () => resolve(false));
+    go.addEventListener("click", () => {
+      close();
+      resolve(true);
+    });
+    cancel.addEventListener("click", () => {
+      close();
+      resolve(false);
+    });
+    cancel.focus();
+  });
+}

@@ -24,6 +24,10 @@ export interface ShareHost {
   load(prepared: PreparedLevel, label: string): Promise<boolean>;
   banner: Banner;
   setStatus(message: string): void;
+  /** The level shown was published as it is now (nothing unpublished is left). */
+  published(doc: LevelDocument): void;
+  /** Read-only mode started or ended (the shell greys or restores its editing controls). */
+  readOnlyChanged(readOnly: boolean): void;
 }
 
 type Shown = { kind: "none" } | { kind: "server"; level: SharedLevel; latest?: number } | { kind: "fragment" };
@@ -188,6 +192,7 @@ export class SharingUi {
     this.busy(true, "Publishing…");
     try {
       const revision = await this.session.publish(shown.level, doc);
+      this.host.published(doc);
       shown.level.revision = revision;
       shown.latest = revision;
       this.setAddress(this.session.url("", shown.level));
@@ -263,6 +268,7 @@ export class SharingUi {
     const shown = this.shown;
     this.bar.hidden = shown.kind === "none";
     this.bar.dataset.readOnly = String(this.readOnlyFlag);
+    this.host.readOnlyChanged(this.readOnlyFlag);
     if (shown.kind === "none") {
       this.status.textContent = "";
       this.parent.replaceChildren();

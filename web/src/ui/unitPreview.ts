@@ -14,6 +14,7 @@ import type { EngineClient } from "../engine/client";
 import { PREVIEW_SPEEDS, STATE_STRIDE, StateField, TICK_RATE, type LiveEditReport, type PreviewFrame } from "../engine/frames";
 import type { Camera, Point } from "../views/plan/camera";
 import { el } from "./dom";
+import { controlTakesKey } from "../views/plan/keyTarget";
 import { describeOrder, inspectionRows, STATE_NAMES } from "./unitInspect";
 import {
   drawDocumentOrders,
@@ -477,8 +478,7 @@ export class UnitPreview {
   // ---- keys ----
 
   private keyDown(event: KeyboardEvent): void {
-    const target = event.target;
-    if (target instanceof HTMLInputElement || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement) return;
+    if (controlTakesKey(event.target, event.key)) return;
     if (event.ctrlKey || event.metaKey || event.altKey) return;
     const used = this.key(event.key);
     if (used) {
@@ -770,8 +770,9 @@ export class UnitPreview {
         "aria-label": label,
         placeholder: values.length > 1 && same === undefined && !values.every((v) => v === undefined) ? "mixed" : `default ${UNIT_DEFAULTS[key]}`,
         disabled: !this.host.editable(),
+        // As an attribute, so Escape (ui/focus.ts) can put the shown value back.
+        value: same === undefined ? "" : String(same),
       });
-      input.value = same === undefined ? "" : String(same);
       input.addEventListener("change", () => {
         const text = input.value.trim();
         const value = text === "" ? undefined : Number(text);

@@ -21,6 +21,8 @@ export interface ToolKeyEvent {
   key: string;
   shift?: boolean;
   ctrl?: boolean;
+  /** Where the pointer is in the plan (world coordinates), for keys that act there (I inserts a vertex). */
+  at?: { x: number; y: number };
 }
 
 export interface ToolContext {

@@ -15,6 +15,7 @@ import type { LevelDocument } from "../../level/types";
 import { Camera, type Point } from "./camera";
 import { sectorSegments, type SectorSegments } from "../../level/facts";
 import { scriptClock } from "../perf";
+import { controlTakesKey } from "./keyTarget";
 
 /** What the editor wants drawn over the level. */
 export interface PlanDecorations {
@@ -453,7 +454,7 @@ export class PlanView {
       { passive: false },
     );
     window.addEventListener("keydown", (event) => {
-      if (isTyping(event.target)) return;
+      if (controlTakesKey(event.target, event.key)) return;
       if (event.code === "Space") {
         this.spaceHeld = true;
         canvas.classList.add("grab");
@@ -710,8 +711,4 @@ export class PlanView {
       ctx.stroke();
     }
   }
-}
-
-function isTyping(target: EventTarget | null): boolean {
-  return target instanceof HTMLInputElement || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement;
 }
