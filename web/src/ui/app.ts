@@ -278,6 +278,7 @@ export class App {
         meshArrivedAt: this.pane3d.view?.meshArrivedAt ?? 0,
       }),
       message: () => this.editor.message,
+      toolOverlay: () => JSON.parse(JSON.stringify(this.editor.tool.overlay())) as ReturnType<typeof this.editor.tool.overlay>,
       autosaveIdle: () => this.autosave.idle(),
       coreIdle: () => this.sync.idle,
       coreLatencies: () => this.sync.latencies.splice(0),
@@ -967,8 +968,13 @@ export class App {
     }
     const shape = byId<HTMLSelectElement>("draw-shape");
     shape.addEventListener("change", () => {
+      // Choosing a shape only chooses it: the mode changes with D, so the next click never becomes a stray point.
       this.editor.draw.shape = shape.value as typeof this.editor.draw.shape;
-      this.setMode("draw");
+      this.setStatus(
+        this.editor.mode === "draw"
+          ? `Drawing ${shape.value === "polygon" ? "polygons: click corners" : `${shape.value}s: drag them out`}.`
+          : `The draw tool makes ${shape.value}s now; press D (or the D button) to draw.`,
+      );
       this.focus.focusMap();
     });
     window.addEventListener("keydown", (event) => this.keyDown(event));

@@ -2,7 +2,7 @@
 // world to page coordinates, while they act on the page with mouse and keyboard.
 // Keep these names stable; tests rely on them.
 
-import type { Selection } from "../editor";
+import type { Selection, ToolOverlay } from "../editor";
 import type { LevelDocument } from "../level/types";
 import type { Point } from "../views/plan/camera";
 import type { LiveEditReport } from "../engine/frames";
@@ -77,6 +77,8 @@ export interface WrightwoodTestApi {
   };
   /** The editor's last message (a refusal or a hint), "" when none. */
   message(): string;
+  /** What the current tool draws over the plan: points, the cursor, a dragged shape's outline, measurement labels. */
+  toolOverlay(): ToolOverlay;
   /** Whether autosave has written every change so far. */
   autosaveIdle(): boolean;
   /** Whether every edit has been loaded into the core. */

@@ -5,9 +5,11 @@
 //
 // States: idle → drawing (points) → idle; idle → dragging (shape) → idle.
 
+import { pointInPolygon, pointOnSegment, type LevelDocument } from "../../level";
 import { commands } from "../commands";
 import type { Point } from "../doc";
-import { samePoint } from "../doc";
+import { polygonLoops, samePoint } from "../doc";
+import { circlePoints, rectanglePoints, type SectorProperties } from "../ops/draw";
 import { snapPoint } from "../snap";
 import type { Tool, ToolContext, ToolKeyEvent, ToolOverlay, ToolPointerEvent } from "./tool";
 
@@ -65,10 +67,13 @@ export class DrawTool implements Tool {
     const to = this.snap(event).point;
     this.dragFrom = undefined;
     if (samePoint(from, to)) return;
+    const store = this.context.store;
+    const outline = this.shapeOutline(from, to);
+    const properties = inheritedProperties(store.doc, outline);
     const result =
       this.shape === "rectangle"
-        ? this.context.store.run(commands.drawRectangle(from, to))
-        : this.context.store.run(commands.drawCircle(from, Math.round(Math.hypot(to.x - from.x, to.y - from.y)), this.circleSegments));
+        ? store.run(commands.drawRectangle(from, to, properties))
+        : store.run(commands.drawCircle(from, Math.round(Math.hypot(to.x - from.x, to.y - from.y)), this.circleSegments, properties));
     if (!result.ok) this.context.notify(result.message);
   }
 
@@ -109,7 +114,7 @@ export class DrawTool implements Tool {
       if (split.ok || this.points.length < 3) return this.done(split);
     }
     if (this.points.length < 3) return this.context.notify("A sector needs at least 3 points; a split line must start and end on existing vertices or edges.");
-    this.done(store.run(commands.drawSector(this.points)));
+    this.done(store.run(commands.drawSector(this.points, inheritedProperties(store.doc, this.points))));
   }
 
   private done(result: { ok: true } | { ok: false; message: string }): void {
@@ -124,12 +129,32 @@ export class DrawTool implements Tool {
   /** A click on the first point closes the outline; a click on the last point ends an open line (as Enter). */
   private finish(closed: boolean): void {
     if (!closed) return this.finishOpen();
-    this.done(this.context.store.run(commands.drawSector(this.points)));
+    const store = this.context.store;
+    this.done(store.run(commands.drawSector(this.points, inheritedProperties(store.doc, this.points))));
+  }
+
+  /** The outline a rectangle or circle dragged from `from` to `to` makes. */
+  private shapeOutline(from: Point, to: Point): Point[] {
+    if (this.shape === "rectangle") return rectanglePoints(from, to);
+    return circlePoints(from, Math.round(Math.hypot(to.x - from.x, to.y - from.y)), this.circleSegments);
   }
 
   overlay(): ToolOverlay {
-    if (this.dragFrom && this.cursor) return { points: [this.dragFrom], cursor: this.cursor };
-    return { points: this.points.slice(), cursor: this.cursor };
+    const cursor = this.cursor;
+    if (this.dragFrom && cursor) {
+      const from = this.dragFrom;
+      const outline = samePoint(from, cursor) ? undefined : this.shapeOutline(from, cursor);
+      const text =
+        this.shape === "rectangle"
+          ? `${Math.abs(cursor.x - from.x)} × ${Math.abs(cursor.y - from.y)}`
+          : `radius ${Math.round(Math.hypot(cursor.x - from.x, cursor.y - from.y))}`;
+      return { points: [from], cursor, outline, labels: [{ at: cursor, text }] };
+    }
+    const points = this.points.slice();
+    const labels: { at: Point; text: string }[] = [];
+    const last = points[points.length - 1];
+    if (last && cursor && !samePoint(last, cursor)) labels.push({ at: midpoint(last, cursor), text: measure(last, cursor) });
+    return { points, cursor, labels };
   }
 
   cancel(): void {
@@ -137,4 +162,55 @@ export class DrawTool implements Tool {
     this.onGeometry = [];
     this.dragFrom = undefined;
   }
+}
+
+function midpoint(a: Point, b: Point): Point {
+  return { x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 };
+}
+
+/** A segment's length and direction as Doom Builder shows them: "128 · 90°" (degrees counter-clockwise from east). */
+export function measure(a: Point, b: Point): string {
+  const length = Math.hypot(b.x - a.x, b.y - a.y);
+  const degrees = (Math.round((Math.atan2(b.y - a.y, b.x - a.x) * 180) / Math.PI) + 360) % 360;
+  return `${Number.isInteger(length) ? length : length.toFixed(1)} · ${degrees}°`;
+}
+
+/**
+ * The heights, light and materials a new sector takes, as Doom Builder
+ * does: from the sector it is drawn against (one whose wall a point of the
+ * outline lies on), else the sector it is drawn inside. Undefined (the
+ * defaults) when it touches none. The part of a drawing inside a sector
+ * takes that sector's properties anyway (drawSector carves it).
+ */
+export function inheritedProperties(doc: LevelDocument, outline: readonly Point[]): SectorProperties | undefined {
+  const source = sectorAgainst(doc, outline) ?? sectorAround(doc, outline);
+  if (source === undefined) return undefined;
+  const { polygons: _polygons, name: _name, tag: _tag, ...properties } = doc.sectors[source];
+  return properties;
+}
+
+function sectorAgainst(doc: LevelDocument, outline: readonly Point[]): number | undefined {
+  const v = doc.vertices;
+  for (const p of outline) {
+    for (let s = 0; s < doc.sectors.length; s++) {
+      for (const polygon of doc.sectors[s].polygons) {
+        for (const loop of polygonLoops(polygon)) {
+          for (let k = 0; k < loop.length; k++) {
+            const a = v[loop[k]],
+              b = v[loop[(k + 1) % loop.length]];
+            if (pointOnSegment(a.x, a.y, b.x, b.y, p.x, p.y)) return s;
+          }
+        }
+      }
+    }
+  }
+  return undefined;
+}
+
+function sectorAround(doc: LevelDocument, outline: readonly Point[]): number | undefined {
+  for (const p of outline) {
+    const s = doc.sectors.findIndex((sector) => sector.polygons.some((polygon) => pointInPolygon(p.x, p.y, doc.vertices, polygon) === "inside"));
+    if (s >= 0) return s;
+  }
+  return undefined;
 }

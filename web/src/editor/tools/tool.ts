@@ -40,6 +40,10 @@ export interface ToolOverlay {
   cursor?: Point;
   /** The selection box being dragged. */
   box?: { from: Point; to: Point };
+  /** The closed outline a rectangle or circle drag would make. */
+  outline?: Point[];
+  /** Measurements to show while drawing (lengths, angles, sizes), in world coordinates. */
+  labels?: { at: Point; text: string }[];
 }
 
 export interface Tool {

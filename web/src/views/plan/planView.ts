@@ -59,6 +59,8 @@ const COLORS = {
   selectInvalidFill: "rgba(255, 77, 77, 0.25)",
   handle: "#b8c4d8",
   draw: "#7cf0a8",
+  drawFill: "rgba(124, 240, 168, 0.12)",
+  labelBackground: "rgba(16, 18, 23, 0.85)",
   box: "rgba(94, 200, 255, 0.8)",
   playerStart: "#5ad38c",
   thing: "#f0a64a",
@@ -619,6 +621,29 @@ export class PlanView {
       }
       ctx.fillStyle = COLORS.draw;
       ctx.fill();
+    }
+    if (overlay.outline?.length) {
+      // A rectangle or circle being dragged: the sector it would make.
+      ctx.beginPath();
+      overlay.outline.forEach((point, k) => (k === 0 ? ctx.moveTo(view(point).x, view(point).y) : ctx.lineTo(view(point).x, view(point).y)));
+      ctx.closePath();
+      ctx.fillStyle = COLORS.drawFill;
+      ctx.fill();
+      ctx.strokeStyle = COLORS.draw;
+      ctx.lineWidth = 1.5;
+      ctx.stroke();
+    }
+    if (overlay.labels?.length) {
+      ctx.font = "12px ui-monospace, monospace";
+      ctx.textBaseline = "bottom";
+      for (const label of overlay.labels) {
+        const p = view(label.at);
+        const width = ctx.measureText(label.text).width;
+        ctx.fillStyle = COLORS.labelBackground;
+        ctx.fillRect(p.x + 8, p.y - 22, width + 8, 17);
+        ctx.fillStyle = COLORS.draw;
+        ctx.fillText(label.text, p.x + 12, p.y - 7);
+      }
     }
     if (overlay.cursor && mode === "draw") {
       const p = view(overlay.cursor);
