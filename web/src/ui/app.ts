@@ -46,6 +46,7 @@ import { UnitPreview } from "./unitPreview";
 import { transformSelectionDialog } from "./transformDialog";
 import { View3DPane } from "../views/3d/view3dPane";
 import { WalkMode } from "./walkMode";
+import { drawWalker } from "../views/plan/walkerLayer";
 import { FocusReturn } from "./focus";
 import { controlTakesKey } from "../views/plan/keyTarget";
 
@@ -105,6 +106,8 @@ export class App {
   /** The load token whose level has been drawn at least once. */
   private drawnToken = -1;
   private crashes = 0;
+  /** The sector the walker was last reported in (the status line names each new one). */
+  private walkSector = -1;
   private samples: SampleEntry[] = [];
   /** Levels this page replaced, kept in the browser (the Recent list). */
   private readonly recent = new RecentLevels();
@@ -165,7 +168,11 @@ export class App {
       },
       byId<HTMLCanvasElement>("view3d-canvas"),
     );
-    this.client.onWalkFrame = (frame) => scriptClock.time(() => this.walk.received(frame));
+    this.client.onWalkFrame = (frame) =>
+      scriptClock.time(() => {
+        this.walk.received(frame);
+        this.walkMoved();
+      });
     this.autosave.onError = (error) => this.banner.show(`Autosave failed: ${error.message}. Save the level to a file (Ctrl+S) to keep your work.`);
     this.store.subscribe((doc, change) => scriptClock.time(() => this.changed(doc, change)));
     this.store.subscribeSelection(() => {
@@ -216,6 +223,8 @@ export class App {
     this.store.subscribeSelection(() => this.units.selectionChanged());
     this.view.drawLayer = (ctx) => {
       this.units.draw(ctx);
+      const walker = this.walk.state;
+      if (walker) drawWalker(ctx, this.view.camera, { x: walker.x, y: walker.y, yaw: this.walk.yaw });
       // The plan view draws every animation frame while the preview plays: the 3D view's units follow.
       this.pane3d.showUnits(this.hasLevel ? this.store.doc : null, this.units.liveUnits());
     };
@@ -872,6 +881,8 @@ export class App {
   }
 
   private toggleSplit(): void {
+    // The plan gets narrower or wider: the level is centred in it again, so it does not slide off-screen.
+    this.view.recentreAfterResize();
     try {
       this.pane3d.setVisible(!this.pane3d.visible, this.hasLevel ? this.store.doc : null);
     } catch (error) {
@@ -892,7 +903,20 @@ export class App {
     byId("walk-hint").hidden = false;
     void this.walk.start(at, 0);
     this.showEditorState();
+    this.walkSector = sector;
     this.setStatus(`Walking in ${sectorLabel(this.store.doc, sector)}. Esc stops.`);
+  }
+
+  /** A walk frame: the plan draws the walker and follows it; the status line names a new sector. */
+  private walkMoved(): void {
+    const state = this.walk.state;
+    if (!state) return;
+    this.view.follow(state);
+    this.view.invalidate();
+    if (state.sector !== this.walkSector) {
+      this.walkSector = state.sector;
+      this.setStatus(state.sector >= 0 ? `Walking in ${sectorLabel(this.store.doc, state.sector)}. Esc stops.` : "Walking outside every sector. Esc stops.");
+    }
   }
 
   private stopWalk(reason: string): void {

@@ -249,6 +249,8 @@ export class PlanView {
   private spaceHeld = false;
   /** True while the camera shows the fitted level (no pan or zoom since): a resize then refits. */
   private fitted = false;
+  /** Set when the split view toggles: the next resize centres the level (see recentre). */
+  private recentreOnResize = false;
 
   constructor(private readonly canvas: HTMLCanvasElement) {
     const ctx = canvas.getContext("2d", { alpha: false });
@@ -289,6 +291,39 @@ export class PlanView {
     this.camera.centerX = point.x;
     this.camera.centerY = point.y;
     this.fitted = false;
+    this.invalidate();
+    this.emitHover();
+  }
+
+  /**
+   * Keeps a moving world point (the walker) in view: when it leaves the
+   * middle of the view the camera centres on it, keeping the zoom.
+   */
+  follow(point: Point): void {
+    const view = this.camera.worldToView(point.x, point.y);
+    const marginX = this.camera.width * 0.2,
+      marginY = this.camera.height * 0.2;
+    if (view.x > marginX && view.x < this.camera.width - marginX && view.y > marginY && view.y < this.camera.height - marginY) return;
+    this.camera.centerX = point.x;
+    this.camera.centerY = point.y;
+    this.fitted = false;
+    this.invalidate();
+  }
+
+  /** The plan is about to change size (the split view opens or closes): centre the level when it has. */
+  recentreAfterResize(): void {
+    this.recentreOnResize = true;
+  }
+
+  /** Centres the view on the level, keeping the zoom when it shows the level whole, else fitting it. */
+  recentre(): void {
+    if (!this.doc || !this.doc.vertices.length) return;
+    const box = this.bounds();
+    const a = this.camera.worldToView(box.minX, box.maxY),
+      b = this.camera.worldToView(box.maxX, box.minY);
+    if (b.x - a.x > this.camera.width || b.y - a.y > this.camera.height) return this.fit();
+    this.camera.centerX = (box.minX + box.maxX) / 2;
+    this.camera.centerY = (box.minY + box.maxY) / 2;
     this.invalidate();
     this.emitHover();
   }
@@ -340,6 +375,8 @@ export class PlanView {
     this.canvas.height = Math.max(1, Math.round(rect.height * this.dpr));
     this.camera.resize(rect.width, rect.height);
     if (this.fitted && this.doc) this.camera.fit(this.bounds());
+    else if (this.recentreOnResize) this.recentre();
+    this.recentreOnResize = false;
     this.invalidate();
   }
 
