@@ -178,6 +178,8 @@ export class App {
     this.store.subscribeSelection(() => {
       this.renderProperties();
       this.view.invalidate();
+      const selection = this.store.selection;
+      this.pane3d.showSelection(selection.mode === "sectors" ? selection.sectors : []);
     });
     this.view.editing = () => this.editable() && this.hasLevel;
     this.view.onEditorPointer = (kind, event) => this.editorPointer(kind, event);
@@ -284,6 +286,7 @@ export class App {
         camera: this.pane3d.view?.cameraPosition() ?? null,
         units: this.pane3d.view?.units.poses() ?? [],
         drawCalls: this.pane3d.view?.lastDrawCalls ?? 0,
+        highlighted: this.pane3d.view?.level.highlighted ?? [],
         pending: this.pane3d.view?.level.pending ?? 0,
         triangles: this.pane3d.view?.level.triangleCount ?? 0,
         meshArrivedAt: this.pane3d.view?.meshArrivedAt ?? 0,

@@ -68,6 +68,8 @@ export interface WrightwoodTestApi {
     camera: { x: number; y: number; z: number } | null;
     units: UnitPose[];
     drawCalls: number;
+    /** The sectors tinted as selected. */
+    highlighted: number[];
     /** Sectors shown as outlines while the mesh worker builds them (0 when the 3D view is complete). */
     pending: number;
     /** Triangles in the level's sector meshes. */

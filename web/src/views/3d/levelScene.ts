@@ -19,6 +19,9 @@ export class LevelScene {
   private readonly objects: (THREE.Mesh | THREE.LineSegments)[] = [];
   private readonly material = new THREE.MeshBasicMaterial({ vertexColors: true, side: THREE.FrontSide });
   private readonly outlineMaterial = new THREE.LineBasicMaterial({ color: 0x8a8f98 });
+  /** The selected sectors' material: their colours tinted towards the plan's selection blue. */
+  private readonly selectedMaterial = new THREE.MeshBasicMaterial({ vertexColors: true, side: THREE.FrontSide, color: 0x7fc8ff });
+  private selected = new Set<number>();
   /** Called when sectors built in the worker replace their outlines (the view draws again). */
   onChange: () => void = () => {};
 
@@ -55,7 +58,9 @@ export class LevelScene {
   private place(s: number): void {
     this.remove(s);
     const mesh = this.meshes.all[s];
-    const object = mesh.outline ? new THREE.LineSegments(outlineGeometry(mesh.outline), this.outlineMaterial) : new THREE.Mesh(toGeometry(mesh), this.material);
+    const object = mesh.outline
+      ? new THREE.LineSegments(outlineGeometry(mesh.outline), this.outlineMaterial)
+      : new THREE.Mesh(toGeometry(mesh), this.selected.has(s) ? this.selectedMaterial : this.material);
     object.userData.sector = s;
     if (!mesh.outline) object.userData.flats = flatsOf(mesh);
     object.matrixAutoUpdate = false;
@@ -80,6 +85,21 @@ export class LevelScene {
     }
   }
 
+  /** Shows these sectors as selected (tinted); the others as they are. */
+  highlight(sectors: readonly number[]): void {
+    const next = new Set(sectors);
+    for (const s of new Set([...this.selected, ...next])) {
+      const object = this.objects[s];
+      if (object instanceof THREE.Mesh) object.material = next.has(s) ? this.selectedMaterial : this.material;
+    }
+    this.selected = next;
+  }
+
+  /** The sectors shown as selected. */
+  get highlighted(): number[] {
+    return [...this.selected].sort((a, b) => a - b);
+  }
+
   /** The first surface hit by a ray (world coordinates), or undefined. */
   pick(raycaster: THREE.Raycaster): Pick | undefined {
     const hits = raycaster.intersectObjects(
@@ -98,6 +118,7 @@ export class LevelScene {
   dispose(): void {
     for (let s = 0; s < this.objects.length; s++) this.remove(s);
     this.material.dispose();
+    this.selectedMaterial.dispose();
     this.outlineMaterial.dispose();
   }
 

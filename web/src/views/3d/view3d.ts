@@ -51,7 +51,8 @@ export class View3D {
   private distance = 1024;
   /** The orbit camera's farthest distance (see setFarthest). */
   private farthest = 60000;
-  private azimuth = -Math.PI / 2;
+  /** From the south (map y below the target), looking north: the same way up as the plan, west on the left. */
+  private azimuth = Math.PI / 2;
   private elevation = 0.9;
   private mode: CameraMode = "orbit";
   private readonly fly = new FlyCamera();
@@ -89,6 +90,12 @@ export class View3D {
     this.level.update(doc, touched);
     this.lastBuildMs = performance.now() - t0;
     if (first) this.frameLevel(doc);
+    this.invalidate();
+  }
+
+  /** Tints the selected sectors (the plan's selection) from the next frame on. */
+  highlight(sectors: readonly number[]): void {
+    this.level.highlight(sectors);
     this.invalidate();
   }
 

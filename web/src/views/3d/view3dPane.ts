@@ -25,6 +25,8 @@ export class View3DPane {
   private refit = true;
   /** What the units were last placed from (placing again is skipped when nothing changed). */
   private unitsShown: { doc: LevelDocument | null; frame: PreviewFrame | null; alpha: number } = { doc: null, frame: null, alpha: -1 };
+  /** The plan's selected sectors, tinted in 3D (kept while the view does not exist yet). */
+  private selectedSectors: readonly number[] = [];
   onPick: (pick: Pick | undefined) => void = () => {};
   onToggle: () => void = () => {};
 
@@ -55,6 +57,7 @@ export class View3DPane {
       if (!this.view) {
         this.view = new View3D(this.canvas);
         this.view.onPick = (pick) => this.onPick(pick);
+        this.view.highlight(this.selectedSectors);
       }
       if (doc) this.flush(doc);
     }
@@ -62,12 +65,20 @@ export class View3DPane {
     return visible;
   }
 
+  /** Highlights the selected sectors in 3D, as the plan does. */
+  showSelection(sectors: readonly number[]): void {
+    this.selectedSectors = sectors;
+    this.view?.highlight(sectors);
+  }
+
   /** Fills the window with the 3D view (the browser's full screen when allowed), or back. */
   toggleFull(): void {
     if (!this.visible) return;
     const full = !this.full;
     this.pane.classList.toggle("full", full);
-    if (full) this.pane.requestFullscreen?.().catch(() => {});
+    // The whole workspace goes full screen, so the properties panel stays beside the 3D view.
+    const screen = this.pane.parentElement ?? this.pane;
+    if (full) screen.requestFullscreen?.().catch(() => {});
     else if (document.fullscreenElement) void document.exitFullscreen().catch(() => {});
     this.view?.invalidate();
   }
