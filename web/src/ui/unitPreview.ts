@@ -58,6 +58,16 @@ const UNIT_FIELDS: [UnitFieldKey, string][] = [
   ["priority", "Priority"],
 ];
 
+/**
+ * What a blank unit field means. An arrive distance of 0 (the default) is
+ * half the hard radius (docs/units.md): shown as that distance, not as 0.
+ */
+function defaultText(doc: LevelDocument, units: readonly number[], key: UnitFieldKey): string {
+  if (key !== "arriveDistance") return `default ${UNIT_DEFAULTS[key]}`;
+  const halves = new Set(units.map((t) => (doc.things[t].unit?.hardRadius ?? UNIT_DEFAULTS.hardRadius) / 2));
+  return halves.size === 1 ? `default ${[...halves][0]} (half the hard radius)` : "default: half the hard radius";
+}
+
 export class UnitPreview {
   private active = false;
   private frame: PreviewFrame | null = null;
@@ -769,7 +779,7 @@ export class UnitPreview {
         type: "number",
         "data-unit-field": key,
         "aria-label": label,
-        placeholder: values.length > 1 && same === undefined && !values.every((v) => v === undefined) ? "mixed" : `default ${UNIT_DEFAULTS[key]}`,
+        placeholder: values.length > 1 && same === undefined && !values.every((v) => v === undefined) ? "mixed" : defaultText(doc, units, key),
         disabled: !this.host.editable(),
         // As an attribute, so Escape (ui/focus.ts) can put the shown value back.
         value: same === undefined ? "" : String(same),
