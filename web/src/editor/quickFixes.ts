@@ -5,7 +5,7 @@
 
 import { mergeVertices } from "./ops/merge";
 import type { Command } from "./store";
-import { compact, workingCopy } from "./doc";
+import { compact, usedVertices, workingCopy } from "./doc";
 import type { Loop, LevelDocument, Polygon, Problem } from "../level";
 
 export interface QuickFix {
@@ -103,4 +103,28 @@ export function quickFix(doc: LevelDocument, problem: Problem): QuickFix | undef
     default:
       return undefined;
   }
+}
+
+/**
+ * The problem list as a user reads it: the "vertex on no sector loop"
+ * warnings, one per vertex (a WAD's node builder leaves dozens), become one
+ * warning that counts them and names the fix; the others stay as they are.
+ */
+export function summariseProblems(doc: LevelDocument, problems: readonly Problem[]): Problem[] {
+  const unused = problems.filter((p) => p.code === "unused-vertex");
+  if (unused.length < 2) return problems.slice();
+  const used = usedVertices(doc);
+  let count = 0;
+  for (const flag of used) if (!flag) count++;
+  const summary: Problem = {
+    code: "unused-vertex",
+    severity: unused[0].severity,
+    path: "$.vertices",
+    message: `${count} vertices are on no sector loop (a WAD's node builder leaves such vertices; they change nothing in the map). "Delete unused vertices" removes them all.`,
+    ...(unused[0].at ? { at: unused[0].at } : {}),
+  };
+  const first = problems.indexOf(unused[0]);
+  const rest = problems.filter((p) => p.code !== "unused-vertex");
+  rest.splice(Math.min(first, rest.length), 0, summary);
+  return rest;
 }

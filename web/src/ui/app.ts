@@ -8,6 +8,7 @@
 import { EngineClient } from "../engine/client";
 import { LevelSync } from "../engine/levelSync";
 import type { CrashReport } from "../engine/protocol";
+import { summariseProblems } from "../editor/quickFixes";
 import {
   describeSelection,
   Editor,
@@ -501,6 +502,15 @@ export class App {
       if (loaded) {
         this.sharing.detach();
         const notes = result.warnings.length;
+        // The notes were only counted in the status line before: they are listed with the warnings.
+        if (notes) {
+          const warnings = summariseProblems(this.store.doc, result.problems);
+          this.problems.show(
+            `${map} from ${fileName}: what the import changed or left out.`,
+            warnings,
+            result.warnings.map((w) => w.message),
+          );
+        }
         this.setStatus(
           `Imported ${map} from ${fileName}: ${result.sectorCount} sectors` + (notes ? `, ${notes} import note${notes === 1 ? "" : "s"}` : "") + ".",
         );
@@ -562,7 +572,7 @@ export class App {
     }
     this.core.stats = result.stats;
     this.core.memoryPeak = result.memoryPeak;
-    if (problems.length > 0) this.problems.show(`${capitalise(label)} loaded with warnings.`, problems);
+    if (problems.length > 0) this.problems.show(`${capitalise(label)} loaded with warnings.`, summariseProblems(this.store.doc, problems));
     else this.problems.hide();
     this.view.setLevel(this.store.doc);
     this.hover.reset();
@@ -709,13 +719,13 @@ export class App {
     if (this.issuesIdle !== undefined) window.cancelIdleCallback?.(this.issuesIdle);
     this.issuesIdle = undefined;
     if (!this.hasLevel || this.store.problemsKnown) {
-      this.issues.render(this.hasLevel ? this.store.doc : null, this.store.problems);
+      this.issues.render(this.hasLevel ? this.store.doc : null, this.hasLevel ? summariseProblems(this.store.doc, this.store.problems) : []);
       return;
     }
     const doc = this.store.doc;
     const run = () => {
       this.issuesIdle = undefined;
-      if (this.store.doc === doc) this.issues.render(doc, this.store.problems);
+      if (this.store.doc === doc) this.issues.render(doc, summariseProblems(doc, this.store.problems));
     };
     if (window.requestIdleCallback) this.issuesIdle = window.requestIdleCallback(run, { timeout: 200 });
     else setTimeout(run, 30);

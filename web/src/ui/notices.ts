@@ -48,10 +48,11 @@ function problemItem(problem: Problem): HTMLElement {
 export class ProblemList {
   constructor(private readonly root: HTMLElement) {}
 
-  show(title: string, problems: readonly Problem[]): void {
+  /** Shows problems, and with `notes` what an import changed or left out (each a sentence). */
+  show(title: string, problems: readonly Problem[], notes: readonly string[] = []): void {
     const errors = problems.filter((p) => p.severity === "error");
     const warnings = problems.filter((p) => p.severity !== "error");
-    if (errors.length === 0 && warnings.length === 0) {
+    if (errors.length === 0 && warnings.length === 0 && notes.length === 0) {
       this.hide();
       return;
     }
@@ -67,6 +68,16 @@ export class ProblemList {
           { class: "problem-warnings" },
           el("summary", { text: `${warnings.length} warning${warnings.length === 1 ? "" : "s"}` }),
           el("ul", {}, ...warnings.slice(0, 500).map(problemItem)),
+        ),
+      );
+    }
+    if (notes.length > 0) {
+      body.push(
+        el(
+          "details",
+          { class: "problem-notes", id: "import-notes" },
+          el("summary", { text: `${notes.length} import note${notes.length === 1 ? "" : "s"}` }),
+          el("ul", {}, ...notes.slice(0, 500).map((note) => el("li", { class: "problem note", text: note }))),
         ),
       );
     }
