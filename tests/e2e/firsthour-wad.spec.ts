@@ -3,7 +3,7 @@
 // import notes the status line counts are listed on the page.
 
 import { expect, test } from "@playwright/test";
-import { getDocument, openApp, waitReady } from "./helpers";
+import { getDocument, openApp, pageOf, twoRooms, waitReady } from "./helpers";
 
 const FREEDOOM2 = "/usr/share/games/doom/freedoom2.wad";
 
@@ -40,4 +40,51 @@ test("freedoom2 MAP01: unused vertices are one counted warning and the import no
   await issues.locator(".issue-fix").click();
   await expect.poll(async () => (await getDocument(page)).vertices.length).toBe(used.size);
   await expect(issues).toHaveCount(0);
+});
+
+test("things are drawn by kind, with a legend of what the level has", async ({ page }) => {
+  await openApp(page);
+  const imp = { x: 96, y: 192, angle: 0, type: "doom:3001" };
+  const stimpack = { x: 192, y: 64, angle: 0, type: "doom:2011" };
+  const barrel = { x: 300, y: 200, angle: 0, type: "doom:2035" };
+  await page.evaluate((d) => window.wrightwood.loadDocument(d), twoRooms([imp, stimpack, barrel]));
+  await expect.poll(() => page.evaluate(() => window.wrightwood.document()?.name)).toBe("Two rooms");
+  const legend = page.locator("#thing-legend");
+  await expect(legend).toBeVisible();
+  const count = (kind: string) => legend.locator(`li[data-kind="${kind}"]`).getAttribute("data-count");
+  expect([await count("player"), await count("monster"), await count("item"), await count("decoration")]).toEqual(["1", "1", "1", "1"]);
+  await expect(legend.locator('li[data-kind="monster"]')).toHaveText("Monsters 1");
+
+  // The imp is drawn red and the stimpack blue, as the legend says.
+  const colourNear = async (p: { x: number; y: number }) => {
+    const at = await pageOf(page, p);
+    return page.evaluate(
+      ([x, y]) => {
+        const canvas = document.getElementById("plan-canvas") as HTMLCanvasElement;
+        const rect = canvas.getBoundingClientRect();
+        const scale = canvas.width / rect.width;
+        const r = Math.ceil(8 * scale);
+        const data = canvas
+          .getContext("2d")!
+          .getImageData(Math.round((x - rect.left) * scale) - r, Math.round((y - rect.top) * scale) - r, 2 * r + 1, 2 * r + 1).data;
+        let red = 0,
+          blue = 0;
+        for (let i = 0; i < data.length; i += 4) {
+          if (data[i] > 230 && data[i + 1] < 130 && data[i + 2] < 130) red++;
+          if (data[i] < 120 && data[i + 1] > 170 && data[i + 2] > 230) blue++;
+        }
+        return { red, blue };
+      },
+      [at.x, at.y] as const,
+    );
+  };
+  await expect.poll(async () => (await colourNear(imp)).red).toBeGreaterThan(3);
+  expect((await colourNear(imp)).blue).toBe(0);
+  expect((await colourNear(stimpack)).blue).toBeGreaterThan(3);
+
+  // A level without things shows no legend.
+  const empty = twoRooms();
+  empty.things = [];
+  await page.evaluate((d) => window.wrightwood.loadDocument(d), empty);
+  await expect(legend).toBeHidden();
 });

@@ -48,6 +48,7 @@ import { transformSelectionDialog } from "./transformDialog";
 import { View3DPane } from "../views/3d/view3dPane";
 import { WalkMode } from "./walkMode";
 import { drawWalker } from "../views/plan/walkerLayer";
+import { renderThingLegend } from "./thingLegend";
 import { FocusReturn } from "./focus";
 import { controlTakesKey } from "../views/plan/keyTarget";
 
@@ -693,6 +694,7 @@ export class App {
     this.pane3d.update(doc, change);
     if (change.reason.startsWith("Preview ")) return;
     this.facts = LevelFacts.of(doc, this.facts);
+    if (change.things || change.reason === "Load") renderThingLegend(byId("thing-legend"), doc);
     this.renderProperties();
     this.showEditorState();
     if (change.reason === "Load") this.renderAfterEdit();

@@ -16,6 +16,7 @@ import { Camera, type Point } from "./camera";
 import { sectorSegments, type SectorSegments } from "../../level/facts";
 import { scriptClock } from "../perf";
 import { controlTakesKey } from "./keyTarget";
+import { THING_KIND_COLORS, thingKind, type ThingKind } from "./thingKinds";
 
 /** What the editor wants drawn over the level. */
 export interface PlanDecorations {
@@ -62,8 +63,6 @@ const COLORS = {
   drawFill: "rgba(124, 240, 168, 0.12)",
   labelBackground: "rgba(16, 18, 23, 0.85)",
   box: "rgba(94, 200, 255, 0.8)",
-  playerStart: "#5ad38c",
-  thing: "#f0a64a",
 };
 
 /** About this many sectors share one tile (one set of paths rebuilt together). */
@@ -755,14 +754,12 @@ export class PlanView {
     const { ctx, camera, dpr } = this;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const radius = Math.max(2, Math.min(6, 16 * camera.scale));
-    const groups: [string, (type: string) => boolean][] = [
-      [COLORS.playerStart, (type) => type === "player-start" || type === "doom:1"],
-      [COLORS.thing, (type) => !(type === "player-start" || type === "doom:1")],
-    ];
-    for (const [color, member] of groups) {
+    // One path per kind (player starts, monsters, items, decorations, Wrightwood's own), each in its legend colour.
+    for (const kind of Object.keys(THING_KIND_COLORS) as ThingKind[]) {
+      const color = THING_KIND_COLORS[kind];
       ctx.beginPath();
       for (const thing of doc.things) {
-        if (!member(thing.type)) continue;
+        if (thingKind(thing.type) !== kind) continue;
         const p = camera.worldToView(thing.x, thing.y);
         if (p.x < -10 || p.y < -10 || p.x > camera.width + 10 || p.y > camera.height + 10) continue;
         ctx.moveTo(p.x + radius, p.y);
