@@ -213,10 +213,12 @@ static bool ww_ReserveUnits(wwWorld* w, uint32_t needed)
 	return true;
 }
 
+extern const wwWorldPart ww_bodiesPart; // phys_part.c
+
 // The parts, in tick order (world_part.h); NULL: not built yet.
 const wwWorldPart* const ww_worldParts[WW_PART_COUNT] = {
-	[WW_PART_MOVERS] = NULL,
-	[WW_PART_BODIES] = NULL,
+	[WW_PART_MOVERS] = &ww_moverPart,
+	[WW_PART_BODIES] = &ww_bodiesPart,
 	[WW_PART_SCRIPTS] = NULL,
 };
 
@@ -347,6 +349,37 @@ static uint64_t ww_ChangedSectors(const wwLevel* a, const wwLevel* b)
 	return mask;
 }
 
+// Units with a path through a changed sector (or none found, or with `partial` a partial
+// one) plan again; so do groups in `groupMode` and failed ones.
+static void ww_Repath(wwWorld* w, uint64_t changed, bool partial, uint8_t groupMode)
+{
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		wwUnit* u = w->units + i;
+		if (!u->alive)
+			continue;
+		bool pathing = u->state == WW_UNIT_MOVING || u->state == WW_UNIT_PATH_FAILED;
+		if (u->order != WW_ORDER_NONE && u->order != WW_ORDER_FORMATION && pathing &&
+			((w->paths[i].sectorMask & changed) != 0 || u->state == WW_UNIT_PATH_FAILED || (partial && u->pathPartial)))
+		{
+			u->state = WW_UNIT_WAITING_FOR_PATH;
+			w->paths[i].cornerCount = 0;
+			w->s.repaths += 1;
+			ww_RequestPath(w, i);
+		}
+	}
+	for (uint32_t g = 0; g < w->s.groupCount; ++g)
+	{
+		wwGroup* gr = w->groups + g;
+		if (gr->alive && (gr->mode == groupMode || gr->mode == WW_GROUP_FAILED))
+		{
+			gr->mode = WW_GROUP_WAITING_FOR_PATH;
+			gr->pathPending = 1;
+			ww_RequestPath(w, g | 0x80000000u);
+		}
+	}
+}
+
 bool wwWorld_SetLevel(wwContext* context, wwWorldId id, wwLevelId levelId)
 {
 	wwWorld* w = ww_GetWorld(context, id);
@@ -361,33 +394,22 @@ bool wwWorld_SetLevel(wwContext* context, wwWorldId id, wwLevelId levelId)
 	w->level = levelId;
 	if (!ww_BuildNavGraph(w, next))
 		return false;
+	ww_MoversLevelChanged(w, next);
 	for (uint32_t i = 0; i < w->s.unitCount; ++i)
 	{
 		wwUnit* u = w->units + i;
-		if (!u->alive)
-			continue;
-		u->sector = ww_LocateIndexed(next, u->x, u->y);
-		bool pathing = u->state == WW_UNIT_MOVING || u->state == WW_UNIT_PATH_FAILED;
-		if (u->order != WW_ORDER_NONE && u->order != WW_ORDER_FORMATION && pathing &&
-			((w->paths[i].sectorMask & changed) != 0 || u->state == WW_UNIT_PATH_FAILED))
-		{
-			u->state = WW_UNIT_WAITING_FOR_PATH;
-			w->paths[i].cornerCount = 0;
-			w->s.repaths += 1;
-			ww_RequestPath(w, i);
-		}
+		if (u->alive)
+			u->sector = ww_LocateIndexed(next, u->x, u->y);
 	}
-	for (uint32_t g = 0; g < w->s.groupCount; ++g)
-	{
-		wwGroup* gr = w->groups + g;
-		if (gr->alive && (gr->mode == WW_GROUP_FORMED || gr->mode == WW_GROUP_FAILED))
-		{
-			gr->mode = WW_GROUP_WAITING_FOR_PATH;
-			gr->pathPending = 1;
-			ww_RequestPath(w, g | 0x80000000u);
-		}
-	}
+	ww_Repath(w, changed, false, WW_GROUP_FORMED);
 	return true;
+}
+
+void ww_RepathSectors(wwWorld* w, uint64_t changed)
+{
+	// A partial path may end before the sector that changed (its mask has only the sectors
+	// it crosses): it plans again too. Formed groups keep going; failed ones try again.
+	ww_Repath(w, changed, true, WW_GROUP_FAILED);
 }
 
 // ---- units ----

@@ -2,6 +2,7 @@
 // repeats these exact calls through the wasm exports.
 #include "world_scenario.h"
 #include "unit_scenes.h"
+#include "ww/mover.h"
 
 #include <stdlib.h>
 
@@ -37,7 +38,20 @@ void wwWorld_SetupDeterminism(wwContext* context, wwWorldId world, int variant)
 	wwGroup_MoveTo(context, g, wwMakeVec2(180, 30));
 }
 
-uint64_t wwWorld_RunDeterminism(int ticks, uint32_t seed)
+void wwWorld_MoverSchedule(wwContext* context, wwWorldId world, int tick)
+{
+	if (tick == 0)
+	{
+		wwWorld_MoveSurface(context, world, 1, WW_SURFACE_CEILING, 1, 120, WW_MOVER_REVERSE);
+		wwWorld_MoveSurface(context, world, 0, WW_SURFACE_FLOOR, 6, 2, WW_MOVER_WAIT);
+	}
+	else if (tick == WW_MOVER_REOPEN_TICK)
+		wwWorld_MoveSurface(context, world, 1, WW_SURFACE_CEILING, 128, 16, WW_MOVER_REVERSE);
+	else if (tick == WW_MOVER_CLOSE_TICK)
+		wwWorld_MoveSurface(context, world, 1, WW_SURFACE_CEILING, 1, 60, WW_MOVER_REVERSE);
+}
+
+static uint64_t ww_Run(int ticks, uint32_t seed, bool movers)
 {
 	uint32_t n;
 	wwRect* rects = wwRectsTwoRoomsDoor(4, &n);
@@ -56,9 +70,23 @@ uint64_t wwWorld_RunDeterminism(int ticks, uint32_t seed)
 	wwWorldId w = wwCreateWorld(c, &wd);
 	wwWorld_SetupDeterminism(c, w, 0);
 	for (int t = 0; t < ticks; ++t)
+	{
+		if (movers)
+			wwWorld_MoverSchedule(c, w, t);
 		wwWorld_Step(c, w);
+	}
 	uint64_t h = wwWorld_Hash(c, w);
 	wwDestroyContext(c);
 	free(blob);
 	return h;
+}
+
+uint64_t wwWorld_RunDeterminism(int ticks, uint32_t seed)
+{
+	return ww_Run(ticks, seed, false);
+}
+
+uint64_t wwWorld_RunMoverDeterminism(int ticks)
+{
+	return ww_Run(ticks, 0, true);
 }

@@ -16,3 +16,17 @@ void wwWorld_SetupDeterminism(wwContext* context, wwWorldId world, int variant);
 uint64_t wwWorld_RunDeterminism(int ticks, uint32_t seed);
 // The seed bench_units --determinism also runs (scripts/check-world-determinism.mjs compares it in wasm).
 #define WW_DETERMINISM_SEED 7u
+
+// The movers variant (seed 0): the same world, and the schedule below applied before the
+// step of the tick it names, so a snapshot mid-move and the wasm build can be compared.
+// Tick 0: the door's ceiling (sector 1, ceiling 128) shuts to 1 at 120 map units a second
+// (the units' paths fail) and the west room's floor (sector 0) rises to 6 at 2 a second
+// (WAIT); WW_MOVER_REOPEN_TICK: the door goes back up to 128 at 16 a second (they plan again
+// and cross); WW_MOVER_CLOSE_TICK: it shuts again at 60 a second (REVERSE: it turns back on the
+// first unit under it, 2 high).
+#define WW_MOVER_REOPEN_TICK 500
+#define WW_MOVER_CLOSE_TICK 800
+void wwWorld_MoverSchedule(wwContext* context, wwWorldId world, int tick);
+uint64_t wwWorld_RunMoverDeterminism(int ticks);
+// Its hash after WW_DETERMINISM_TICKS.
+#define WW_MOVER_DETERMINISM_HASH 0x3fa6cbbd981618cdull
