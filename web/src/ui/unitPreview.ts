@@ -15,6 +15,7 @@ import { PREVIEW_SPEEDS, STATE_STRIDE, StateField, TICK_RATE, type LiveEditRepor
 import { scriptClock } from "../views/perf";
 import type { Camera, Point } from "../views/plan/camera";
 import { el } from "./dom";
+import { controlTakesKey } from "../views/plan/keyTarget";
 import { describeOrder, inspectionRows, STATE_NAMES } from "./unitInspect";
 import {
   drawDocumentOrders,
@@ -56,6 +57,16 @@ const UNIT_FIELDS: [UnitFieldKey, string][] = [
   ["arriveDistance", "Arrive distance"],
   ["priority", "Priority"],
 ];
+
+/**
+ * What a blank unit field means. An arrive distance of 0 (the default) is
+ * half the hard radius (docs/units.md): shown as that distance, not as 0.
+ */
+function defaultText(doc: LevelDocument, units: readonly number[], key: UnitFieldKey): string {
+  if (key !== "arriveDistance") return `default ${UNIT_DEFAULTS[key]}`;
+  const halves = new Set(units.map((t) => (doc.things[t].unit?.hardRadius ?? UNIT_DEFAULTS.hardRadius) / 2));
+  return halves.size === 1 ? `default ${[...halves][0]} (half the hard radius)` : "default: half the hard radius";
+}
 
 export class UnitPreview {
   private active = false;
@@ -478,8 +489,7 @@ export class UnitPreview {
   // ---- keys ----
 
   private keyDown(event: KeyboardEvent): void {
-    const target = event.target;
-    if (target instanceof HTMLInputElement || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement) return;
+    if (controlTakesKey(event.target, event.key)) return;
     if (event.ctrlKey || event.metaKey || event.altKey) return;
     const used = this.key(event.key);
     if (used) {
@@ -769,10 +779,11 @@ export class UnitPreview {
         type: "number",
         "data-unit-field": key,
         "aria-label": label,
-        placeholder: values.length > 1 && same === undefined && !values.every((v) => v === undefined) ? "mixed" : `default ${UNIT_DEFAULTS[key]}`,
+        placeholder: values.length > 1 && same === undefined && !values.every((v) => v === undefined) ? "mixed" : defaultText(doc, units, key),
         disabled: !this.host.editable(),
+        // As an attribute, so Escape (ui/focus.ts) can put the shown value back.
+        value: same === undefined ? "" : String(same),
       });
-      input.value = same === undefined ? "" : String(same);
       input.addEventListener("change", () => {
         const text = input.value.trim();
         const value = text === "" ? undefined : Number(text);

@@ -21,6 +21,8 @@ export interface ToolKeyEvent {
   key: string;
   shift?: boolean;
   ctrl?: boolean;
+  /** Where the pointer is in the plan (world coordinates), for keys that act there (I inserts a vertex). */
+  at?: { x: number; y: number };
 }
 
 export interface ToolContext {
@@ -38,6 +40,10 @@ export interface ToolOverlay {
   cursor?: Point;
   /** The selection box being dragged. */
   box?: { from: Point; to: Point };
+  /** The closed outline a rectangle or circle drag would make. */
+  outline?: Point[];
+  /** Measurements to show while drawing (lengths, angles, sizes), in world coordinates. */
+  labels?: { at: Point; text: string }[];
 }
 
 export interface Tool {

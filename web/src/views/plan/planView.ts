@@ -15,6 +15,8 @@ import type { LevelDocument } from "../../level/types";
 import { Camera, type Point } from "./camera";
 import { sectorSegments, type SectorSegments } from "../../level/facts";
 import { scriptClock } from "../perf";
+import { controlTakesKey } from "./keyTarget";
+import { THING_KIND_COLORS, thingKind, type ThingKind } from "./thingKinds";
 
 /** What the editor wants drawn over the level. */
 export interface PlanDecorations {
@@ -58,9 +60,9 @@ const COLORS = {
   selectInvalidFill: "rgba(255, 77, 77, 0.25)",
   handle: "#b8c4d8",
   draw: "#7cf0a8",
+  drawFill: "rgba(124, 240, 168, 0.12)",
+  labelBackground: "rgba(16, 18, 23, 0.85)",
   box: "rgba(94, 200, 255, 0.8)",
-  playerStart: "#5ad38c",
-  thing: "#f0a64a",
 };
 
 /** About this many sectors share one tile (one set of paths rebuilt together). */
@@ -246,6 +248,8 @@ export class PlanView {
   private spaceHeld = false;
   /** True while the camera shows the fitted level (no pan or zoom since): a resize then refits. */
   private fitted = false;
+  /** Set when the split view toggles: the next resize centres the level (see recentre). */
+  private recentreOnResize = false;
 
   constructor(private readonly canvas: HTMLCanvasElement) {
     const ctx = canvas.getContext("2d", { alpha: false });
@@ -286,6 +290,39 @@ export class PlanView {
     this.camera.centerX = point.x;
     this.camera.centerY = point.y;
     this.fitted = false;
+    this.invalidate();
+    this.emitHover();
+  }
+
+  /**
+   * Keeps a moving world point (the walker) in view: when it leaves the
+   * middle of the view the camera centres on it, keeping the zoom.
+   */
+  follow(point: Point): void {
+    const view = this.camera.worldToView(point.x, point.y);
+    const marginX = this.camera.width * 0.2,
+      marginY = this.camera.height * 0.2;
+    if (view.x > marginX && view.x < this.camera.width - marginX && view.y > marginY && view.y < this.camera.height - marginY) return;
+    this.camera.centerX = point.x;
+    this.camera.centerY = point.y;
+    this.fitted = false;
+    this.invalidate();
+  }
+
+  /** The plan is about to change size (the split view opens or closes): centre the level when it has. */
+  recentreAfterResize(): void {
+    this.recentreOnResize = true;
+  }
+
+  /** Centres the view on the level, keeping the zoom when it shows the level whole, else fitting it. */
+  recentre(): void {
+    if (!this.doc || !this.doc.vertices.length) return;
+    const box = this.bounds();
+    const a = this.camera.worldToView(box.minX, box.maxY),
+      b = this.camera.worldToView(box.maxX, box.minY);
+    if (b.x - a.x > this.camera.width || b.y - a.y > this.camera.height) return this.fit();
+    this.camera.centerX = (box.minX + box.maxX) / 2;
+    this.camera.centerY = (box.minY + box.maxY) / 2;
     this.invalidate();
     this.emitHover();
   }
@@ -337,6 +374,8 @@ export class PlanView {
     this.canvas.height = Math.max(1, Math.round(rect.height * this.dpr));
     this.camera.resize(rect.width, rect.height);
     if (this.fitted && this.doc) this.camera.fit(this.bounds());
+    else if (this.recentreOnResize) this.recentre();
+    this.recentreOnResize = false;
     this.invalidate();
   }
 
@@ -455,7 +494,7 @@ export class PlanView {
       { passive: false },
     );
     window.addEventListener("keydown", (event) => {
-      if (isTyping(event.target)) return;
+      if (controlTakesKey(event.target, event.key)) return;
       if (event.code === "Space") {
         this.spaceHeld = true;
         canvas.classList.add("grab");
@@ -622,6 +661,29 @@ export class PlanView {
       ctx.fillStyle = COLORS.draw;
       ctx.fill();
     }
+    if (overlay.outline?.length) {
+      // A rectangle or circle being dragged: the sector it would make.
+      ctx.beginPath();
+      overlay.outline.forEach((point, k) => (k === 0 ? ctx.moveTo(view(point).x, view(point).y) : ctx.lineTo(view(point).x, view(point).y)));
+      ctx.closePath();
+      ctx.fillStyle = COLORS.drawFill;
+      ctx.fill();
+      ctx.strokeStyle = COLORS.draw;
+      ctx.lineWidth = 1.5;
+      ctx.stroke();
+    }
+    if (overlay.labels?.length) {
+      ctx.font = "12px ui-monospace, monospace";
+      ctx.textBaseline = "bottom";
+      for (const label of overlay.labels) {
+        const p = view(label.at);
+        const width = ctx.measureText(label.text).width;
+        ctx.fillStyle = COLORS.labelBackground;
+        ctx.fillRect(p.x + 8, p.y - 22, width + 8, 17);
+        ctx.fillStyle = COLORS.draw;
+        ctx.fillText(label.text, p.x + 12, p.y - 7);
+      }
+    }
     if (overlay.cursor && mode === "draw") {
       const p = view(overlay.cursor);
       ctx.beginPath();
@@ -692,14 +754,12 @@ export class PlanView {
     const { ctx, camera, dpr } = this;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const radius = Math.max(2, Math.min(6, 16 * camera.scale));
-    const groups: [string, (type: string) => boolean][] = [
-      [COLORS.playerStart, (type) => type === "player-start" || type === "doom:1"],
-      [COLORS.thing, (type) => !(type === "player-start" || type === "doom:1")],
-    ];
-    for (const [color, member] of groups) {
+    // One path per kind (player starts, monsters, items, decorations, Wrightwood's own), each in its legend colour.
+    for (const kind of Object.keys(THING_KIND_COLORS) as ThingKind[]) {
+      const color = THING_KIND_COLORS[kind];
       ctx.beginPath();
       for (const thing of doc.things) {
-        if (!member(thing.type)) continue;
+        if (thingKind(thing.type) !== kind) continue;
         const p = camera.worldToView(thing.x, thing.y);
         if (p.x < -10 || p.y < -10 || p.x > camera.width + 10 || p.y > camera.height + 10) continue;
         ctx.moveTo(p.x + radius, p.y);
@@ -713,8 +773,4 @@ export class PlanView {
       ctx.stroke();
     }
   }
-}
-
-function isTyping(target: EventTarget | null): boolean {
-  return target instanceof HTMLInputElement || target instanceof HTMLTextAreaElement || target instanceof HTMLSelectElement;
 }
