@@ -11,7 +11,7 @@
 import type { ChangeSummary, Selection, ToolOverlay } from "../../editor";
 import { sameLoops } from "../../level/compare";
 import { vertexBounds, type Box } from "../../level/geometry";
-import type { LevelDocument } from "../../level/types";
+import type { LevelDocument, Thing } from "../../level/types";
 import { Camera, type Point } from "./camera";
 import { sectorSegments, type SectorSegments } from "../../level/facts";
 import { scriptClock } from "../perf";
@@ -44,6 +44,8 @@ const LIGHT_BUCKETS = 32;
 const ZOOM_PER_WHEEL_PIXEL = 0.0015;
 /** A right-button press that moves less than this many CSS pixels is a click, not a pan. */
 const PAN_CLICK_SLOP = 4;
+/** With more things on screen than this, they are drawn as filled squares (see drawThings). */
+const MAX_OUTLINED_THINGS = 2000;
 
 const COLORS = {
   background: "#14161b",
@@ -755,22 +757,41 @@ export class PlanView {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const radius = Math.max(2, Math.min(6, 16 * camera.scale));
     // One path per kind (player starts, monsters, items, decorations, Wrightwood's own), each in its legend colour.
-    for (const kind of Object.keys(THING_KIND_COLORS) as ThingKind[]) {
-      const color = THING_KIND_COLORS[kind];
-      ctx.beginPath();
-      for (const thing of doc.things) {
-        if (thingKind(thing.type) !== kind) continue;
-        const p = camera.worldToView(thing.x, thing.y);
-        if (p.x < -10 || p.y < -10 || p.x > camera.width + 10 || p.y > camera.height + 10) continue;
-        ctx.moveTo(p.x + radius, p.y);
-        ctx.arc(p.x, p.y, radius, 0, Math.PI * 2);
-        const angle = (thing.angle * Math.PI) / 180;
-        ctx.moveTo(p.x, p.y);
-        ctx.lineTo(p.x + Math.cos(angle) * radius * 1.8, p.y - Math.sin(angle) * radius * 1.8);
+    const paths = new Map<ThingKind, Path2D>();
+    const visible: { thing: Thing; x: number; y: number; kind: ThingKind }[] = [];
+    for (const thing of doc.things) {
+      const p = camera.worldToView(thing.x, thing.y);
+      if (p.x < -10 || p.y < -10 || p.x > camera.width + 10 || p.y > camera.height + 10) continue;
+      visible.push({ thing, x: p.x, y: p.y, kind: thingKind(thing.type) });
+    }
+    // Far out or in a crowd, things are filled squares: stroking thousands of small circles is slow to rasterise
+    // (10,000 took hundreds of milliseconds a frame on a software canvas), and at this size they look the same.
+    const dots = radius < 3 || visible.length > MAX_OUTLINED_THINGS;
+    for (const { thing, x, y, kind } of visible) {
+      let path = paths.get(kind);
+      if (!path) paths.set(kind, (path = new Path2D()));
+      if (dots) {
+        path.rect(x - radius, y - radius, 2 * radius, 2 * radius);
+        continue;
       }
-      ctx.strokeStyle = color;
-      ctx.lineWidth = 1.5;
-      ctx.stroke();
+      path.moveTo(x + radius, y);
+      path.arc(x, y, radius, 0, Math.PI * 2);
+      const angle = (thing.angle * Math.PI) / 180;
+      path.moveTo(x, y);
+      path.lineTo(x + Math.cos(angle) * radius * 1.8, y - Math.sin(angle) * radius * 1.8);
+    }
+    ctx.lineWidth = 1.5;
+    for (const kind of Object.keys(THING_KIND_COLORS) as ThingKind[]) {
+      const path = paths.get(kind);
+      if (!path) continue;
+      if (dots) {
+        ctx.fillStyle = THING_KIND_COLORS[kind];
+        ctx.fill(path);
+      } else {
+        ctx.strokeStyle = THING_KIND_COLORS[kind];
+        ctx.stroke(path);
+      }
     }
   }
+
 }
