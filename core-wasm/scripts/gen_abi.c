@@ -4,6 +4,7 @@
 // core.wasm, so offsetof and sizeof give the layout the core reads; the defaults are
 // the core's own wwDefault...Def() values.
 #include "ww/level.h"
+#include "ww/script.h"
 #include "ww/world.h"
 
 #include <stddef.h>
@@ -240,6 +241,30 @@ static void ww_Struct(const char* name, size_t size, const void* defaults)
 	printf("]}");
 }
 
+// The bytecode's table (include/ww/script.h) for web/src/script/opcodes.generated.ts.
+static void ww_ScriptOps(void)
+{
+	const char* sep = "";
+#define WW_X(name, operand, pops, pushes, doc)                                                                            \
+	printf("%s{\"name\":\"%s\",\"value\":%d,\"operand\":\"%s\",\"pops\":%d,\"pushes\":%d}", sep, #name, WW_OP_##name, #operand, pops,   \
+		   pushes);                                                                                                      \
+	sep = ",";
+	WW_SCRIPT_OPS(WW_X)
+#undef WW_X
+}
+
+static void ww_ScriptBuiltins(void)
+{
+	const char* sep = "";
+#define WW_X(name, id, minArgs, maxArgs, doc)                                                                             \
+	printf("%s{\"name\":\"%s\",\"id\":%d,\"minArgs\":%d,\"maxArgs\":%d,\"doc\":", sep, #name, id, minArgs, maxArgs);        \
+	ww_String(doc);                                                                                                       \
+	putchar('}');                                                                                                         \
+	sep = ",";
+	WW_SCRIPT_BUILTINS(WW_X)
+#undef WW_X
+}
+
 int main(void)
 {
 	printf("{\"exports\":[");
@@ -255,7 +280,13 @@ int main(void)
 	printf("],\"named\":[");
 	for (size_t i = 0; i < sizeof(g_named) / sizeof(g_named[0]); ++i)
 		printf("%s{\"group\":\"%s\",\"name\":\"%s\",\"value\":%.17g}", i ? "," : "", g_named[i].group, g_named[i].name, g_named[i].value);
-	printf("],\"structs\":{");
+	printf("],\"script\":{\"ops\":[");
+	ww_ScriptOps();
+	printf("],\"builtins\":[");
+	ww_ScriptBuiltins();
+	printf("],\"limits\":{\"maxLocals\":%d,\"maxFunctionCode\":%d,\"maxArgs\":%d,\"maxConstants\":%d,\"version\":%d}}",
+		   WW_SCRIPT_MAX_LOCALS, WW_SCRIPT_MAX_FUNCTION_CODE, WW_SCRIPT_MAX_ARGS, WW_SCRIPT_MAX_CONSTANTS, WW_SCRIPT_VERSION);
+	printf(",\"structs\":{");
 	wwUnitDef unit = wwDefaultUnitDef();
 	wwGroupDef group = wwDefaultGroupDef();
 	ww_Struct("UnitDef", sizeof(unit), &unit);

@@ -16,7 +16,7 @@ const suites = [
   { name: "C core unit tests (native + ASan/UBSan), native = wasm answers", command: "make", args: ["-s", "-C", "core-wasm", "test", "check-determinism"] },
   { name: "TypeScript type check (strict)", command: bin("tsc"), args: ["-p", "tests"] },
   // The headless layers (engine/: all but its worker and client), with no DOM lib: a page global used there fails (web/tsconfig.headless.json).
-  ...["level", "editor", "sim", "engine"].map((layer) => ({
+  ...["level", "editor", "sim", "engine", "script"].map((layer) => ({
     name: `TypeScript layer check (web/src/${layer}/, no DOM)`,
     command: bin("tsc"),
     args: ["-p", `web/src/${layer}`],

@@ -1,4 +1,4 @@
-// The headless layers (web/src/level, editor, sim) are type-checked with no
+// The headless layers (web/src/level, editor, sim, script) are type-checked with no
 // DOM: their tsconfig.json must reject a file that touches the page, and
 // accept what headless code legitimately uses (WebAssembly, TextDecoder,
 // structuredClone, performance). Each layer's own project options are used,
@@ -69,7 +69,7 @@ function check(layer: string): Map<string, string[]> {
 }
 
 describe("headless layer projects", () => {
-  for (const layer of ["level", "editor", "sim"]) {
+  for (const layer of ["level", "editor", "sim", "script"]) {
     it(`${layer}/ rejects DOM and worker globals and accepts the headless ones`, () => {
       const errors = check(layer);
       const page = errors.get(pageCode)!.join("\n");

@@ -1,0 +1,184 @@
+// Wrightwood core: level scripts (docs/scripting.md). The compiler is TypeScript
+// (web/src/script/); it writes bytecode into the compiled level blob's script
+// section (docs/compiled-level.md), which the loader validates (script_load.c) and
+// the world's script part runs (script_vm.c).
+//
+// This header is the one table of the bytecode: opcodes and built-ins. The TypeScript
+// code generator gets their numbers from it (scripts/gen_abi.c prints them into
+// web/src/script/opcodes.generated.ts), so the two never drift.
+#pragma once
+
+#include "ww/base.h"
+
+/// Section magic "WWSC" and version of the script section.
+#define WW_SCRIPT_VERSION 1
+/// Limits checked by the loader.
+#define WW_SCRIPT_MAX_CONSTANTS 65536
+#define WW_SCRIPT_MAX_FUNCTIONS 65536
+#define WW_SCRIPT_MAX_HANDLERS 65536
+#define WW_SCRIPT_MAX_GLOBALS 65536
+#define WW_SCRIPT_MAX_EVENTS 65536
+#define WW_SCRIPT_MAX_CODE (1u << 22)
+/// A function's code is at most this many instructions (jump targets are 16 bits).
+#define WW_SCRIPT_MAX_FUNCTION_CODE 65535
+/// Locals (parameters included) of one function; slots are 8 bits.
+#define WW_SCRIPT_MAX_LOCALS 255
+/// Deepest operand stack of one function frame, computed by the loader.
+#define WW_SCRIPT_MAX_STACK 1024
+/// Deepest call chain of one thread (a runtime error past it).
+#define WW_SCRIPT_MAX_FRAMES 200
+/// Arguments of a handler or a raised event.
+#define WW_SCRIPT_MAX_ARGS 8
+/// Instructions one thread may run in one tick before it is stopped as a runaway.
+#define WW_SCRIPT_THREAD_BUDGET 100000
+/// Instructions all threads together may run in one tick; past it the rest wait a tick.
+#define WW_SCRIPT_TICK_BUDGET 2000000
+/// Bytes the script part of one world may hold (threads, stacks, strings, lists).
+#define WW_SCRIPT_MEMORY_CAP (16u << 20)
+/// Threads alive at once in one world.
+#define WW_SCRIPT_MAX_THREADS 65536
+
+/// Instruction word: bits 0-7 opcode, bits 8-31 operand A (24 bits), or for the
+/// two-operand forms bits 8-15 A8 and bits 16-31 B16.
+#define WW_OP(word) ((word) & 0xffu)
+#define WW_OP_A(word) ((word) >> 8)
+#define WW_OP_A8(word) (((word) >> 8) & 0xffu)
+#define WW_OP_B16(word) ((word) >> 16)
+
+/// Operand kinds (what the loader checks in A):
+///  NONE   A is 0
+///  CONST  A < constant count (a number)      CSTR  A < constant count (a string)
+///  INT    A is a signed 24-bit integer       LOCAL A < the function's locals
+///  GLOBAL A < global count                   JUMP  A < the function's code length
+///  FUNC   A < function count                 COUNT A <= WW_SCRIPT_MAX_STACK
+///  EVENT  A < event count                    SURF  A is 0 (floor) or 1 (ceiling)
+///  BUILTIN A8 = argument count (in the built-in's range), B16 < built-in count
+///  FORLOOP A8 = local slot (slot + 1 also a local), B16 = jump target
+///  CALLV  A = argument count <= WW_SCRIPT_MAX_ARGS
+///  RAISE  A8 = argument count <= WW_SCRIPT_MAX_ARGS, B16 = event
+/// pops/pushes: operand stack effect; -1 pops: computed from the operand (see loader).
+// X(name, operand, pops, pushes, what it does)
+#define WW_SCRIPT_OPS(X)                                                                                                         \
+	X(NOP, NONE, 0, 0, "nothing")                                                                                                \
+	X(PUSH_NONE, NONE, 0, 1, "push none")                                                                                        \
+	X(PUSH_TRUE, NONE, 0, 1, "push true")                                                                                        \
+	X(PUSH_FALSE, NONE, 0, 1, "push false")                                                                                      \
+	X(PUSH_INT, INT, 0, 1, "push the number A")                                                                                  \
+	X(PUSH_CONST, CONST, 0, 1, "push constant A (a number)")                                                                     \
+	X(PUSH_STRING, CSTR, 0, 1, "push constant A (a string)")                                                                     \
+	X(PUSH_SECTOR, COUNT24, 0, 1, "push a reference to sector A (checked against the level)")                                    \
+	X(PUSH_UNIT, COUNT24, 0, 1, "push a reference to the unit in world slot A (none when the slot is empty)")                    \
+	X(PUSH_PLAYER, NONE, 0, 1, "push the player reference")                                                                      \
+	X(PUSH_FUNC, FUNC, 0, 1, "push function A as a value")                                                                       \
+	X(POP, NONE, 1, 0, "drop the top value")                                                                                     \
+	X(DUP, NONE, 1, 2, "duplicate the top value")                                                                                \
+	X(LOAD_LOCAL, LOCAL, 0, 1, "push local A")                                                                                   \
+	X(STORE_LOCAL, LOCAL, 1, 0, "pop into local A")                                                                              \
+	X(LOAD_GLOBAL, GLOBAL, 0, 1, "push global A")                                                                                \
+	X(STORE_GLOBAL, GLOBAL, 1, 0, "pop into global A")                                                                           \
+	X(ADD, NONE, 2, 1, "a + b (numbers; a string on either side joins them as text)")                                            \
+	X(SUB, NONE, 2, 1, "a - b")                                                                                                  \
+	X(MUL, NONE, 2, 1, "a * b")                                                                                                  \
+	X(DIV, NONE, 2, 1, "a / b")                                                                                                  \
+	X(MOD, NONE, 2, 1, "a % b (floored, like Lua)")                                                                              \
+	X(NEG, NONE, 1, 1, "-a")                                                                                                     \
+	X(NOT, NONE, 1, 1, "not a (none and false are false, everything else true)")                                                 \
+	X(EQ, NONE, 2, 1, "a == b (numbers, booleans and strings by value, references by identity)")                                 \
+	X(NE, NONE, 2, 1, "a != b")                                                                                                  \
+	X(LT, NONE, 2, 1, "a < b (numbers or strings)")                                                                              \
+	X(LE, NONE, 2, 1, "a <= b")                                                                                                  \
+	X(GT, NONE, 2, 1, "a > b")                                                                                                   \
+	X(GE, NONE, 2, 1, "a >= b")                                                                                                  \
+	X(JUMP, JUMP, 0, 0, "go to A")                                                                                               \
+	X(JUMP_IF_FALSE, JUMP, 1, 0, "pop; go to A when it is false")                                                                \
+	X(JUMP_IF_TRUE, JUMP, 1, 0, "pop; go to A when it is true")                                                                  \
+	X(FOR_LOOP, FORLOOP, 0, 0, "local A8 += 1; go to B16 while local A8 < local A8+1")                                           \
+	X(FOR_PREP, FORLOOP, 0, 0, "go to B16 unless local A8 < local A8+1 (both numbers)")                                          \
+	X(MAKE_LIST, COUNT, -1, 1, "pop A values into a new list (first pushed first)")                                              \
+	X(INDEX, NONE, 2, 1, "list[i] (i from 0)")                                                                                   \
+	X(STORE_INDEX, NONE, 3, 0, "list[i] = v (stack: list, i, v)")                                                                \
+	X(CALL, FUNC, -1, 1, "call function A with its parameter count of arguments; push its result")                               \
+	X(CALL_VALUE, CALLV, -1, 1, "call the function value under A arguments; push its result")                                    \
+	X(CALL_BUILTIN, BUILTIN, -1, 1, "call built-in B16 with A8 arguments; push its result")                                      \
+	X(RETURN, NONE, 1, 0, "return the top value to the caller (ends the thread in its first frame)")                             \
+	X(SPAWN, FUNC, -1, 1, "start function A as a new thread with its parameter count of arguments; push none")                   \
+	X(RAISE, RAISE, -1, 1, "raise event B16 with A8 arguments: start its handlers, wake its waiters; push none")                 \
+	X(WAIT_TICKS, NONE, 1, 0, "pop n; sleep for n ticks (rounded up, at least 1)")                                               \
+	X(WAIT_SECONDS, NONE, 1, 0, "pop s; sleep for s seconds of world time (rounded up to ticks, at least 1)")                    \
+	X(WAIT_EVENT, EVENT, 0, 0, "sleep until event A is raised")                                                                  \
+	X(WAIT_MOVER, SURF, 1, 0, "pop a sector; sleep until its floor (A 0) or ceiling (A 1) stops moving")                         \
+	X(WAIT_ARRIVE, NONE, 1, 0, "pop a unit; sleep until it reaches its goal or gives up")                                        \
+	X(ITER_LEN, NONE, 1, 1, "replace a list by its length (for x in list)")
+
+/// Built-ins: X(name, id, min args, max args, doc). Ids are fixed (the bytecode names them).
+#define WW_SCRIPT_BUILTINS(X)                                                                                                    \
+	X(print, 0, 0, 8, "print(values...): writes them, space-separated, to the log")                                              \
+	X(random, 1, 0, 2, "random(): a number in [0, 1); random(n): an integer in [0, n); random(a, b): in [a, b]")                 \
+	X(move, 2, 3, 3, "move(unit, x, y): order the unit to go to (x, y)")                                                         \
+	X(stop, 3, 1, 1, "stop(unit): the unit decelerates and stays")                                                               \
+	X(hold, 4, 1, 1, "hold(unit): the unit stops and cannot be pushed")                                                          \
+	X(move_floor, 5, 3, 3, "move_floor(sector or list, height, speed): move floors (map units, units per second)")               \
+	X(move_ceiling, 6, 3, 3, "move_ceiling(sector or list, height, speed): move ceilings")                                       \
+	X(len, 7, 1, 1, "len(list or string): its length")                                                                           \
+	X(push, 8, 2, 2, "push(list, value): appends the value")                                                                     \
+	X(join, 9, 1, 2, "join(list, separator = \"\"): the values as one string")                                                   \
+	X(floor, 10, 1, 1, "floor(x): the largest integer <= x")                                                                     \
+	X(abs, 11, 1, 1, "abs(x)")                                                                                                   \
+	X(is_player, 12, 1, 1, "is_player(who): true for the player reference")                                                      \
+	X(tick, 13, 0, 0, "tick(): the world's tick number")                                                                         \
+	X(str, 14, 1, 1, "str(x): x as text")
+
+typedef enum wwScriptOp
+{
+#define WW_X(name, operand, pops, pushes, doc) WW_OP_##name,
+	WW_SCRIPT_OPS(WW_X)
+#undef WW_X
+	WW_OP_COUNT
+} wwScriptOp;
+
+typedef enum wwScriptBuiltin
+{
+#define WW_X(name, id, minArgs, maxArgs, doc) WW_BUILTIN_##name = id,
+	WW_SCRIPT_BUILTINS(WW_X)
+#undef WW_X
+	WW_BUILTIN_COUNT
+} wwScriptBuiltin;
+
+/// Handler kinds (the event a handler wakes on) in the section's handler table.
+typedef enum wwScriptHandlerKind
+{
+	WW_HANDLER_START = 0, ///< level start (the first tick); arg 0
+	WW_HANDLER_ENTER = 1, ///< something enters sector arg
+	WW_HANDLER_LEAVE = 2, ///< something leaves sector arg
+	WW_HANDLER_TIMER = 3, ///< every arg ticks (arg >= 1), first at tick arg
+	WW_HANDLER_EVENT = 4, ///< custom event arg was raised
+	WW_HANDLER_KIND_COUNT
+} wwScriptHandlerKind;
+
+/// Handler flags (who may trigger an enter/leave handler).
+#define WW_HANDLER_WHO_PLAYER 1u
+#define WW_HANDLER_WHO_UNIT 2u
+
+/// Value types (in snapshots, docs/scripting.md "Values").
+typedef enum wwScriptType
+{
+	WW_VALUE_NONE = 0,
+	WW_VALUE_BOOL = 1,
+	WW_VALUE_NUMBER = 2,
+	WW_VALUE_STRING = 3,
+	WW_VALUE_LIST = 4,
+	WW_VALUE_SECTOR = 5,
+	WW_VALUE_UNIT = 6,
+	WW_VALUE_PLAYER = 7,
+	WW_VALUE_FUNCTION = 8,
+} wwScriptType;
+
+/// One line of script output: a print, or a runtime error (isError).
+typedef struct wwScriptMessage
+{
+	uint32_t tick;
+	uint32_t isError;
+	uint32_t line; ///< 1-based source line, 0 unknown
+	uint32_t file; ///< constant index of the script's name
+	const char* text; ///< NUL-terminated UTF-8, valid until the next step
+} wwScriptMessage;

@@ -1,0 +1,122 @@
+// The compiled program and its bytes: the script section of the compiled level
+// blob (docs/compiled-level.md, "Scripts"). The core's loader
+// (core-wasm/src/script_load.c) checks every field written here.
+
+import { SCRIPT_LIMITS } from "./opcodes.generated";
+
+export interface ProgramFunction {
+  nameText: string;
+  fileText: string;
+  /** Constant indices of the name and the script's name. */
+  name: number;
+  file: number;
+  paramCount: number;
+  localCount: number;
+  code: number[];
+  /** Source line of each instruction (1-based). */
+  lines: number[];
+}
+
+export interface ProgramHandler {
+  kind: number;
+  arg: number;
+  function: number;
+  flags: number;
+  /** Constant index of the handler's header text, e.g. `on enter sector "hall"`. */
+  description: number;
+}
+
+export interface Program {
+  constants: (number | string)[];
+  functions: ProgramFunction[];
+  handlers: ProgramHandler[];
+  globalCount: number;
+  /** Constant index of each event's name. */
+  events: number[];
+  /** The function that sets the level globals, or -1. */
+  init: number;
+}
+
+export const SCRIPT_MAGIC = "WWSC";
+export const SCRIPT_HEADER_SIZE = 40;
+export const SCRIPT_FUNCTION_SIZE = 24;
+export const SCRIPT_HANDLER_SIZE = 20;
+
+const encoder = new TextEncoder();
+
+export function encodeProgram(p: Program): Uint8Array {
+  const strings = p.constants.map((c) => (typeof c === "string" ? encoder.encode(c) : null));
+  let constantBytes = 0;
+  for (const s of strings) constantBytes += s ? 8 + ((s.length + 3) & ~3) : 12;
+  const codeCount = p.functions.reduce((n, f) => n + f.code.length, 0);
+  const size =
+    SCRIPT_HEADER_SIZE +
+    constantBytes +
+    4 * p.events.length +
+    SCRIPT_FUNCTION_SIZE * p.functions.length +
+    SCRIPT_HANDLER_SIZE * p.handlers.length +
+    8 * codeCount;
+  const bytes = new Uint8Array(size);
+  const view = new DataView(bytes.buffer);
+  for (let i = 0; i < 4; i++) bytes[i] = SCRIPT_MAGIC.charCodeAt(i);
+  view.setUint32(4, SCRIPT_LIMITS.version, true);
+  view.setUint32(8, p.constants.length, true);
+  view.setUint32(12, p.events.length, true);
+  view.setUint32(16, p.functions.length, true);
+  view.setUint32(20, p.handlers.length, true);
+  view.setUint32(24, p.globalCount, true);
+  view.setUint32(28, codeCount, true);
+  view.setInt32(32, p.init, true);
+  view.setUint32(36, 0, true);
+  let o = SCRIPT_HEADER_SIZE;
+  p.constants.forEach((c, i) => {
+    const s = strings[i];
+    if (s) {
+      view.setUint32(o, 1, true);
+      view.setUint32(o + 4, s.length, true);
+      bytes.set(s, o + 8);
+      o += 8 + ((s.length + 3) & ~3);
+    } else {
+      view.setUint32(o, 0, true);
+      view.setFloat64(o + 4, c as number, true);
+      o += 12;
+    }
+  });
+  for (const e of p.events) {
+    view.setUint32(o, e, true);
+    o += 4;
+  }
+  let codeStart = 0;
+  for (const f of p.functions) {
+    view.setUint32(o, codeStart, true);
+    view.setUint32(o + 4, f.code.length, true);
+    view.setUint16(o + 8, f.paramCount, true);
+    view.setUint16(o + 10, f.localCount, true);
+    view.setUint32(o + 12, f.name, true);
+    view.setUint32(o + 16, f.file, true);
+    view.setUint32(o + 20, 0, true);
+    codeStart += f.code.length;
+    o += SCRIPT_FUNCTION_SIZE;
+  }
+  for (const h of p.handlers) {
+    view.setUint32(o, h.kind, true);
+    view.setInt32(o + 4, h.arg, true);
+    view.setUint32(o + 8, h.function, true);
+    view.setUint32(o + 12, h.flags, true);
+    view.setUint32(o + 16, h.description, true);
+    o += SCRIPT_HANDLER_SIZE;
+  }
+  for (const f of p.functions) {
+    for (const word of f.code) {
+      view.setUint32(o, word, true);
+      o += 4;
+    }
+  }
+  for (const f of p.functions) {
+    for (const line of f.lines) {
+      view.setUint32(o, line, true);
+      o += 4;
+    }
+  }
+  return bytes;
+}
