@@ -9,10 +9,10 @@
 #                    ../web/src/core/abi.generated.ts); make wasm makes them too
 CLANG := clang-19
 BUILD := build
-SRC := src/base.c src/level.c src/grid.c src/patch.c src/locate.c src/geometry.c src/world.c src/unit_move.c src/path.c src/group.c src/player.c
+SRC := src/base.c src/level.c src/grid.c src/patch.c src/locate.c src/geometry.c src/world.c src/unit_move.c src/path.c src/group.c src/player.c src/script_load.c src/script_vm.c src/script_state.c
 WASM_SRC := $(SRC) src/wasm_api.c
 TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_walk.c test/test_units.c test/test_path.c test/test_world.c test/test_player.c test/test_preview.c test/test_group.c test/test_patch.c test/scenes.c test/unit_scenes.c test/world_scenario.c
-HEADERS := $(wildcard include/ww/*.h) src/core.h src/world_core.h src/wasm_abi.def src/wasm_abi.h test/scenes.h test/test_macros.h test/unit_scenes.h test/unit_fixture.h test/world_scenario.h
+HEADERS := $(wildcard include/ww/*.h) src/core.h src/world_core.h src/script_core.h src/wasm_abi.def src/wasm_abi.h test/scenes.h test/test_macros.h test/unit_scenes.h test/unit_fixture.h test/world_scenario.h
 ABI_OUT := $(BUILD)/abi.json $(BUILD)/abi_replay.h ../web/src/core/abi.generated.ts
 STAMP := $(shell cat $(SRC) src/wasm_api.c src/wasm_abi.def include/ww/*.h | sha256sum | cut -c1-12)
 

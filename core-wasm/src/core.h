@@ -169,6 +169,9 @@ struct wwLevel
 	size_t heapBytes;
 	uint32_t patchRows; // grid rows rebuilt by the last patch
 	uint32_t patchFullRebuilds; // patches that rebuilt the whole grid
+	uint8_t* script; // the validated script section (docs/compiled-level.md "Scripts"), NULL: none
+	uint32_t scriptSize;
+	uint64_t scriptHash; // FNV-1a of the section (a world's scripts restart when it changes)
 };
 
 // level.c

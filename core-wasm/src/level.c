@@ -1,6 +1,7 @@
 // Compiled level loading: validation of every byte (docs/compiled-level.md), then
 // building the in-memory level and its grid; the level handle pool.
 #include "core.h"
+#include "script_core.h"
 
 #define WW_HEADER_SIZE 32u
 #define WW_VERTEX_SIZE 8u
@@ -61,6 +62,7 @@ typedef struct wwCounts
 {
 	uint32_t v, s, l, e;
 	uint32_t vertexOffset, sectorOffset, loopOffset, edgeOffset;
+	uint32_t scriptOffset, scriptSize; // version 2: the script section after the edges (0 bytes: none)
 } wwCounts;
 
 static wwLoadError ww_ValidateHeader(const uint8_t* b, size_t size, wwCounts* c, wwLoadResult* r)
@@ -75,9 +77,9 @@ static wwLoadError ww_ValidateHeader(const uint8_t* b, size_t size, wwCounts* c,
 		return ww_Fail(r, WW_LOAD_BAD_MAGIC, 0, "bad magic (expected WWLV)", NULL, 0, NULL, 0);
 	}
 	uint16_t version = ww_ReadU16(b + 4);
-	if (version != 1)
+	if (version != 1 && version != 2)
 	{
-		return ww_Fail(r, WW_LOAD_BAD_VERSION, 4, "unsupported version ", "", version, " (supported ", 1);
+		return ww_Fail(r, WW_LOAD_BAD_VERSION, 4, "unsupported version ", "", version, " (supported up to ", 2);
 	}
 	uint16_t headerSize = ww_ReadU16(b + 6);
 	if (headerSize != WW_HEADER_SIZE)
@@ -106,13 +108,18 @@ static wwLoadError ww_ValidateHeader(const uint8_t* b, size_t size, wwCounts* c,
 				r, WW_LOAD_COUNT_OVER_LIMIT, 12 + 4 * (uint32_t)i, names[i], "", counts[i], " over limit (max ", limits[i]);
 		}
 	}
-	uint32_t reserved = ww_ReadU32(b + 28);
-	if (reserved != 0)
+	// Version 1: reserved, 0. Version 2: the byte size of the script section.
+	uint32_t scriptSize = ww_ReadU32(b + 28);
+	if (version == 1 && scriptSize != 0)
 	{
-		return ww_Fail(r, WW_LOAD_RESERVED_NOT_ZERO, 28, "reserved header field is ", "", reserved, " (expected ", 0);
+		return ww_Fail(r, WW_LOAD_RESERVED_NOT_ZERO, 28, "reserved header field is ", "", scriptSize, " (expected ", 0);
+	}
+	if (scriptSize % 4 != 0)
+	{
+		return ww_Fail(r, WW_LOAD_SIZE_MISMATCH, 28, "script section size ", "", scriptSize, " not a multiple of 4 (", 4);
 	}
 	uint64_t expected = (uint64_t)WW_HEADER_SIZE + (uint64_t)WW_VERTEX_SIZE * counts[0] + (uint64_t)WW_SECTOR_SIZE * counts[1] +
-		(uint64_t)WW_LOOP_SIZE * counts[2] + (uint64_t)WW_EDGE_SIZE * counts[3];
+		(uint64_t)WW_LOOP_SIZE * counts[2] + (uint64_t)WW_EDGE_SIZE * counts[3] + scriptSize;
 	if (expected != totalSize)
 	{
 		return ww_Fail(
@@ -126,6 +133,8 @@ static wwLoadError ww_ValidateHeader(const uint8_t* b, size_t size, wwCounts* c,
 	c->sectorOffset = c->vertexOffset + WW_VERTEX_SIZE * c->v;
 	c->loopOffset = c->sectorOffset + WW_SECTOR_SIZE * c->s;
 	c->edgeOffset = c->loopOffset + WW_LOOP_SIZE * c->l;
+	c->scriptOffset = c->edgeOffset + WW_EDGE_SIZE * c->e;
+	c->scriptSize = scriptSize;
 	return WW_LOAD_OK;
 }
 
@@ -260,7 +269,7 @@ static wwLoadError ww_ValidateEdges(const uint8_t* b, const wwCounts* c, wwLoadR
 	return WW_LOAD_OK;
 }
 
-static wwLoadError ww_Validate(const uint8_t* b, size_t size, wwCounts* c, wwLoadResult* r)
+static wwLoadError ww_Validate(wwContext* context, const uint8_t* b, size_t size, wwCounts* c, wwLoadResult* r)
 {
 	if (r != NULL)
 	{
@@ -281,13 +290,22 @@ static wwLoadError ww_Validate(const uint8_t* b, size_t size, wwCounts* c, wwLoa
 		e = ww_ValidateLoops(b, c, r);
 	if (e == WW_LOAD_OK)
 		e = ww_ValidateEdges(b, c, r);
+	if (e == WW_LOAD_OK && c->scriptSize > 0)
+		e = ww_ScriptValidate(context, b + c->scriptOffset, c->scriptSize, c->s, c->scriptOffset, r);
 	return e;
 }
 
 wwLoadError wwValidateLevelBlob(const void* blob, size_t size, wwLoadResult* result)
 {
 	wwCounts c;
-	return ww_Validate(blob, size, &c, result);
+	// The script check needs scratch memory: a context of its own.
+	wwContextDef def = wwDefaultContextDef();
+	wwContext* context = wwCreateContext(&def);
+	if (context == NULL)
+		return ww_Fail(result, WW_LOAD_OUT_OF_MEMORY, 0, "out of memory", NULL, 0, NULL, 0);
+	wwLoadError e = ww_Validate(context, blob, size, &c, result);
+	wwDestroyContext(context);
+	return e;
 }
 
 // ---- building ----
@@ -310,6 +328,7 @@ static void ww_FreeLevel(wwContext* context, wwLevel* level)
 	ww_Free(context, level->edges);
 	ww_Free(context, level->vertexEndStart);
 	ww_Free(context, level->vertexEnds);
+	ww_Free(context, level->script);
 	ww_Free(context, level);
 }
 
@@ -540,7 +559,7 @@ wwLevelId wwCreateLevel(wwContext* context, const wwLevelDef* def, wwLoadResult*
 {
 	wwCounts c;
 	const uint8_t* b = def->blob;
-	if (ww_Validate(b, def->size, &c, result) != WW_LOAD_OK)
+	if (ww_Validate(context, b, def->size, &c, result) != WW_LOAD_OK)
 	{
 		return wwNullLevelId;
 	}
@@ -579,6 +598,21 @@ wwLevelId wwCreateLevel(wwContext* context, const wwLevelDef* def, wwLoadResult*
 	{
 		ww_FreeLevel(context, level);
 		return ww_OutOfMemory(result, "out of memory (or degenerate geometry) building the spatial index");
+	}
+	if (c.scriptSize > 0)
+	{
+		level->script = ww_LevelAlloc(context, level, c.scriptSize);
+		if (level->script == NULL)
+		{
+			ww_FreeLevel(context, level);
+			return ww_OutOfMemory(result, "out of memory copying the script section");
+		}
+		memcpy(level->script, b + c.scriptOffset, c.scriptSize);
+		level->scriptSize = c.scriptSize;
+		uint64_t h = 0xcbf29ce484222325ull;
+		for (uint32_t i = 0; i < c.scriptSize; ++i)
+			h = (h ^ level->script[i]) * 0x100000001b3ull;
+		level->scriptHash = h;
 	}
 	context->slots[slot].level = level;
 	wwLevelId id = { (uint16_t)(slot + 1), context->slots[slot].generation };

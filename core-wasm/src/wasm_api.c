@@ -8,6 +8,7 @@
 //
 // Imports (module "env"): ww_host_log(ptr u32, len u32), ww_host_abort(ptr u32, len u32).
 #include "ww/level.h"
+#include "ww/script.h"
 #include "ww/world.h"
 
 #include <stdlib.h>
@@ -628,4 +629,29 @@ int32_t ww_player_get_state(uint32_t world, uint32_t player, uint32_t outPtr)
 	out[WW_PLAYER_BLOCKED] = s.blocked ? 1.0 : 0.0;
 	memcpy(WW_PTR(outPtr), out, sizeof(out));
 	return 1;
+}
+
+// ---- level scripts ----
+
+uint32_t ww_world_script_log(uint32_t world, uint32_t bytesPtr, uint32_t capacity)
+{
+	uint32_t size = 0;
+	const uint8_t* log = wwWorld_GetScriptLog(g_context, ww_WorldOf(world), &size, NULL);
+	if (bytesPtr != 0 && size > 0 && capacity >= size)
+		memcpy(WW_PTR(bytesPtr), log, size);
+	return size;
+}
+
+void ww_world_script_log_clear(uint32_t world)
+{
+	wwWorld_ClearScriptLog(g_context, ww_WorldOf(world));
+}
+
+void ww_world_script_stats(uint32_t world, uint32_t statsPtr)
+{
+	if (statsPtr == 0)
+		return;
+	wwScriptStats s = wwWorld_GetScriptStats(g_context, ww_WorldOf(world));
+	uint32_t out[6] = { s.threads, s.waiting, s.bytes, s.handlers, s.functions, s.codeWords };
+	memcpy(WW_PTR(statsPtr), out, sizeof(out));
 }

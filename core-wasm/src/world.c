@@ -213,11 +213,13 @@ static bool ww_ReserveUnits(wwWorld* w, uint32_t needed)
 	return true;
 }
 
+extern const wwWorldPart ww_scriptsPart; // script_state.c
+
 // The parts, in tick order (world_part.h); NULL: not built yet.
 const wwWorldPart* const ww_worldParts[WW_PART_COUNT] = {
 	[WW_PART_MOVERS] = NULL,
 	[WW_PART_BODIES] = NULL,
-	[WW_PART_SCRIPTS] = NULL,
+	[WW_PART_SCRIPTS] = &ww_scriptsPart,
 };
 
 static void ww_FreeWorld(wwWorld* w)

@@ -40,7 +40,7 @@ static int errorCodes(void)
 {
 	wwLoadResult r;
 	ENSURE_EQ_INT(loadPatched(0, 0x564c5758, &r), WW_LOAD_BAD_MAGIC); // "XWLV"
-	ENSURE_EQ_INT(loadPatched(4, 0x00200002, &r), WW_LOAD_BAD_VERSION);
+	ENSURE_EQ_INT(loadPatched(4, 0x00200003, &r), WW_LOAD_BAD_VERSION); // version 3 (1 and 2 are read)
 	ENSURE_EQ_INT(r.byteOffset, 4);
 	ENSURE_EQ_INT(loadPatched(4, 0x00210001, &r), WW_LOAD_BAD_VERSION);
 	ENSURE_EQ_INT(r.byteOffset, 6);

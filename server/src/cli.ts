@@ -7,23 +7,28 @@ import { loadLevel, packLevel, type LevelDocument, type Problem } from "../../we
 import { loadCoreNode } from "../../web/src/core/node";
 import { CoreLoadError } from "../../web/src/core/core";
 import { Simulation, StateField, STATE_STRIDE, UnitState } from "../../web/src/sim/index";
+import { compileLevelScripts, explain, renderCompile } from "../../web/src/script/index";
 import { ScenarioRecorder } from "./scenario";
 
 const USAGE = `usage:
   wrightwood import FILE.wad [--map MAP01 | --all] [-o OUT.json|DIR]
       write level documents from a Doom WAD (vanilla, Hexen or UDMF maps)
   wrightwood check LEVEL.json
-      print validation problems; exit 1 if there are errors
+      print validation problems and the scripts' diagnostics; exit 1 if there are errors
+  wrightwood explain CODE
+      explain a script diagnostic code (e.g. S0201), with a wrong and a right example
   wrightwood locate LEVEL.json < points
       for each stdin line "x y", print the index of the sector containing it, or -1
-  wrightwood sim LEVEL.json [--ticks N] [--seed S] [--hash] [--stats] [--scenario OUT]
+  wrightwood sim LEVEL.json [--ticks N] [--seed S] [--hash] [--stats] [--log] [--scenario OUT]
       run the level's units headless in the wasm core for N ticks of 1/60 s
       (default 600) and print the state hash; --seed seeds the core's random
       source (0 to 4294967295, default 0: jammed units draw their escape from
       it, so seeds can change the run; the same seed always gives the same);
       --hash prints only "hash <hex>", --stats adds a line every 60 ticks;
+      --log prints each script print and runtime error as "TICK<TAB>text";
       --scenario writes the core calls made (core-wasm/bench/run_scenario
-      replays them natively to the same hash); exit 1 if the level has errors
+      replays them natively to the same hash); exit 1 if the level or its
+      scripts have errors
 `;
 
 /** A mistake in the command line: printed with the usage, exit 2. */
@@ -230,10 +235,17 @@ function commandCheck(args: string[]): number {
   const { positional } = parseOptions(args, {});
   if (positional.length !== 1) throw new UsageError("check needs exactly one level file");
   const path = positional[0];
-  const { problems } = loadLevelFile(path);
+  const { document, problems } = loadLevelFile(path);
   for (const p of problems) out(formatProblem(path, p));
-  const errors = problems.filter((p) => p.severity === "error").length;
-  const warnings = problems.length - errors;
+  let errors = problems.filter((p) => p.severity === "error").length;
+  let warnings = problems.length - errors;
+  if (document && document.scripts.length > 0) {
+    const compiled = compileLevelScripts(document);
+    if (compiled.diagnostics.length) out(renderCompile(compiled) + "\n\n");
+    const scriptErrors = compiled.diagnostics.filter((d) => d.severity === "error").length;
+    errors += scriptErrors;
+    warnings += compiled.diagnostics.length - scriptErrors;
+  }
   out(`${path}: ${errors} error${errors === 1 ? "" : "s"}, ${warnings} warning${warnings === 1 ? "" : "s"}\n`);
   return errors > 0 ? 1 : 0;
 }
@@ -318,8 +330,24 @@ function statsLine(simulation: Simulation, states: Float64Array): string {
   return `tick ${c.tick} moving ${moving} reached ${reached} holding ${holding} failed ${failed} collisions ${c.collisions} blocked ${c.blockedMoves}\n`;
 }
 
+function commandExplain(args: string[]): number {
+  const { positional } = parseOptions(args, {});
+  if (positional.length !== 1) throw new UsageError("explain needs exactly one code, e.g. S0201");
+  const text = explain(positional[0]);
+  if (text === null) throw new CliError(`no diagnostic code ${positional[0]}; codes look like S0201 (see docs/scripting.md)`);
+  out(text);
+  return 0;
+}
+
 async function commandSim(args: string[]): Promise<number> {
-  const { options, positional } = parseOptions(args, { "--ticks": "value", "--seed": "value", "--hash": "bool", "--stats": "bool", "--scenario": "value" });
+  const { options, positional } = parseOptions(args, {
+    "--ticks": "value",
+    "--seed": "value",
+    "--hash": "bool",
+    "--stats": "bool",
+    "--log": "bool",
+    "--scenario": "value",
+  });
   if (positional.length !== 1) throw new UsageError("sim needs exactly one level file");
   const ticks = options["--ticks"] === undefined ? DEFAULT_TICKS : parseWhole("--ticks", String(options["--ticks"]), MAX_TICKS);
   const seed = options["--seed"] === undefined ? 0 : parseWhole("--seed", String(options["--seed"]), 0xffffffff);
@@ -328,6 +356,14 @@ async function commandSim(args: string[]): Promise<number> {
   if (!document) {
     err(`${path}: the level has errors; fix them first (see "wrightwood check")\n`);
     return 1;
+  }
+  if (document.scripts.length > 0) {
+    const compiled = compileLevelScripts(document);
+    if (compiled.diagnostics.some((d) => d.severity === "error")) {
+      err(renderCompile(compiled) + "\n");
+      err(`${path}: the scripts have errors; fix them first (see "wrightwood check")\n`);
+      return 1;
+    }
   }
   const scenarioPath = options["--scenario"] === undefined ? undefined : String(options["--scenario"]);
   const scenarioFile = scenarioPath === undefined ? undefined : openOutput(scenarioPath);
@@ -350,11 +386,19 @@ async function commandSim(args: string[]): Promise<number> {
     );
   const states = new Float64Array(simulation.unitCount * STATE_STRIDE);
   let text = "";
+  const log = Boolean(options["--log"]);
   for (let done = 0; done < ticks;) {
-    const n = options["--stats"] ? Math.min(STATS_INTERVAL, ticks - done) : ticks - done;
+    // With --log, step in slices so the core's log (256 KiB between reads) never overflows.
+    const slice = log ? Math.min(STATS_INTERVAL, ticks - done) : ticks - done;
+    const n = options["--stats"] ? Math.min(STATS_INTERVAL, slice) : slice;
     simulation.step(n);
     done += n;
+    if (log) for (const entry of simulation.takeScriptLog()) text += `${entry.tick}\t${entry.text.replace(/\n/g, "\n\t")}\n`;
     if (options["--stats"]) text += statsLine(simulation, simulation.states(states));
+    if (text.length > 1 << 16) {
+      out(text);
+      text = "";
+    }
   }
   if (!options["--hash"] && !options["--stats"]) text += statsLine(simulation, simulation.states(states));
   out(`${text}hash ${simulation.hash()}\n`);
@@ -381,6 +425,8 @@ export async function main(argv: string[]): Promise<number> {
         return await commandLocate(rest);
       case "sim":
         return await commandSim(rest);
+      case "explain":
+        return commandExplain(rest);
       case undefined:
       case "help":
       case "--help":

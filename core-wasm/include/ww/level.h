@@ -41,7 +41,7 @@ typedef enum wwLoadError
 	WW_LOAD_OK = 0,
 	WW_LOAD_TRUNCATED = 1, ///< blob shorter than the header or than totalSize
 	WW_LOAD_BAD_MAGIC = 2, ///< first 4 bytes are not "WWLV"
-	WW_LOAD_BAD_VERSION = 3, ///< version != 1 or headerSize != 32
+	WW_LOAD_BAD_VERSION = 3, ///< version not 1 or 2, or headerSize != 32
 	WW_LOAD_SIZE_MISMATCH = 4, ///< totalSize disagrees with the length or the counts
 	WW_LOAD_COUNT_OVER_LIMIT = 5, ///< V, S, L or E over its limit
 	WW_LOAD_VALUE_OUT_OF_RANGE = 6, ///< coordinate, height or light out of range
@@ -54,6 +54,7 @@ typedef enum wwLoadError
 	WW_LOAD_OUT_OF_MEMORY = 13, ///< allocation failed (or level pool full)
 	WW_LOAD_INVALID_LEVEL = 14, ///< wwLevel_Patch: the level handle is null or stale
 	WW_LOAD_BAD_PATCH_INDEX = 15, ///< wwLevel_Patch: a record names a sector, edge or vertex that does not exist
+	WW_LOAD_BAD_SCRIPT = 16, ///< the script section (version 2 blobs) fails its checks (docs/compiled-level.md "Scripts")
 } wwLoadError;
 
 /// Handle of a loaded level. Zero is null; a stale handle (destroyed level) is

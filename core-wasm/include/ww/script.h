@@ -9,6 +9,7 @@
 #pragma once
 
 #include "ww/base.h"
+#include "ww/world.h"
 
 /// Section magic "WWSC" and version of the script section.
 #define WW_SCRIPT_VERSION 1
@@ -173,12 +174,20 @@ typedef enum wwScriptType
 	WW_VALUE_FUNCTION = 8,
 } wwScriptType;
 
-/// One line of script output: a print, or a runtime error (isError).
-typedef struct wwScriptMessage
+/// The script log of a world since it was last cleared: records of u32 tick, u32 kind
+/// (0 print, 1 runtime error), u32 line (0 unknown), u32 byte length, then the UTF-8
+/// text padded with zeros to a multiple of 4. *size gets the byte count (0: empty or no
+/// scripts). Valid until the world steps or the log is cleared. At most 256 KiB is kept
+/// between clears; *dropped gets the number of records that did not fit.
+const uint8_t* wwWorld_GetScriptLog(const wwContext* context, wwWorldId world, uint32_t* size, uint32_t* dropped);
+void wwWorld_ClearScriptLog(wwContext* context, wwWorldId world);
+
+/// Counters of a world's scripts (all 0 without scripts).
+typedef struct wwScriptStats
 {
-	uint32_t tick;
-	uint32_t isError;
-	uint32_t line; ///< 1-based source line, 0 unknown
-	uint32_t file; ///< constant index of the script's name
-	const char* text; ///< NUL-terminated UTF-8, valid until the next step
-} wwScriptMessage;
+	uint32_t threads; ///< live threads
+	uint32_t waiting; ///< of which waiting (ticks, event, mover, arrival)
+	uint32_t bytes; ///< script memory in use (logical bytes, the cap's measure)
+	uint32_t handlers, functions, codeWords;
+} wwScriptStats;
+wwScriptStats wwWorld_GetScriptStats(const wwContext* context, wwWorldId world);

@@ -116,6 +116,27 @@ function writeStruct<F extends string>(memory: WebAssembly.Memory, ptr: number, 
 }
 
 /** A world on a level in the core. Orders and edits answer false when the core refuses them. */
+/** One line of a world's script log (docs/scripting.md): a print or a runtime error. */
+export interface ScriptLogEntry {
+  tick: number;
+  kind: "print" | "error";
+  /** Source line, 0 when unknown. */
+  line: number;
+  text: string;
+}
+
+/** Counters of a world's scripts (all 0 when its level has none). */
+export interface ScriptStats {
+  threads: number;
+  waiting: number;
+  bytes: number;
+  handlers: number;
+  functions: number;
+  codeWords: number;
+}
+
+const utf8 = new TextDecoder();
+
 export class CoreWorld {
   private destroyed = false;
 
@@ -272,6 +293,36 @@ export class CoreWorld {
   }
 
   /** The 64-bit state hash (wwWorld_Hash) as 16 hex digits. */
+  /** The script log since the last call (prints and runtime errors, in order); the call empties it. */
+  takeScriptLog(): ScriptLogEntry[] {
+    const size = this.e.ww_world_script_log(this.handle, 0, 0);
+    if (size === 0) return [];
+    const ptr = this.core.scratch(size);
+    this.e.ww_world_script_log(this.handle, ptr, size);
+    const bytes = new Uint8Array(this.e.memory.buffer, ptr, size).slice();
+    this.e.ww_world_script_log_clear(this.handle);
+    const view = new DataView(bytes.buffer);
+    const entries: ScriptLogEntry[] = [];
+    for (let at = 0; at + 16 <= size;) {
+      const length = view.getUint32(at + 12, true);
+      entries.push({
+        tick: view.getUint32(at, true),
+        kind: view.getUint32(at + 4, true) === 1 ? "error" : "print",
+        line: view.getUint32(at + 8, true),
+        text: utf8.decode(bytes.subarray(at + 16, at + 16 + length)),
+      });
+      at += 16 + ((length + 3) & ~3);
+    }
+    return entries;
+  }
+
+  scriptStats(): ScriptStats {
+    const ptr = this.core.scratch(24);
+    this.e.ww_world_script_stats(this.handle, ptr);
+    const v = new Uint32Array(this.e.memory.buffer, ptr, 6);
+    return { threads: v[0], waiting: v[1], bytes: v[2], handlers: v[3], functions: v[4], codeWords: v[5] };
+  }
+
   hash(): string {
     const hex = (n: number) => (n >>> 0).toString(16).padStart(8, "0");
     return hex(this.e.ww_world_hash_hi(this.handle)) + hex(this.e.ww_world_hash_lo(this.handle));

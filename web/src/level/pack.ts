@@ -3,11 +3,14 @@
 // only writer. Pack only documents that validated without errors.
 
 import type { LevelDocument } from "./types";
+import { compileLevelScripts } from "../script/index";
 import { loopArea2 } from "./geometry";
 import { derivePortals, edgeRecordIndex, reversedLoops, sectorLoops, type LoopRef } from "./topology";
 
 export const PACKED_MAGIC = "WWLV";
 export const PACKED_VERSION = 1;
+/** The version of a blob with a script section (docs/compiled-level.md "Scripts"). */
+export const PACKED_VERSION_SCRIPTS = 2;
 export const PACKED_HEADER_SIZE = 32;
 export const PACKED_VERTEX_SIZE = 8;
 export const PACKED_SECTOR_SIZE = 24;
@@ -50,22 +53,36 @@ function sizeOf(counts: PackedCounts): number {
   );
 }
 
+/**
+ * The script section of a document: its scripts compiled against its sectors,
+ * tags and units (web/src/script/), or null when it has none or they have
+ * errors (the level then runs without scripts; `wrightwood check` and the
+ * editor show the errors).
+ */
+export function packedScripts(doc: LevelDocument): Uint8Array | null {
+  if (!Array.isArray(doc.scripts) || doc.scripts.length === 0) return null;
+  return compileLevelScripts(doc).bytes;
+}
+
 /** The compiled level blob (little-endian, see docs/compiled-level.md). */
 export function packLevel(doc: LevelDocument): Uint8Array {
   const counts = packedCounts(doc);
-  const size = sizeOf(counts);
+  const scripts = packedScripts(doc);
+  const geometrySize = sizeOf(counts);
+  const size = geometrySize + (scripts?.length ?? 0);
   const bytes = new Uint8Array(size);
   const view = new DataView(bytes.buffer);
 
   for (let i = 0; i < 4; i++) bytes[i] = PACKED_MAGIC.charCodeAt(i);
-  view.setUint16(4, PACKED_VERSION, true);
+  view.setUint16(4, scripts ? PACKED_VERSION_SCRIPTS : PACKED_VERSION, true);
   view.setUint16(6, PACKED_HEADER_SIZE, true);
   view.setUint32(8, size, true);
   view.setUint32(12, counts.vertices, true);
   view.setUint32(16, counts.sectors, true);
   view.setUint32(20, counts.loops, true);
   view.setUint32(24, counts.edges, true);
-  view.setUint32(28, 0, true);
+  view.setUint32(28, scripts?.length ?? 0, true);
+  if (scripts) bytes.set(scripts, geometrySize);
 
   let offset = PACKED_HEADER_SIZE;
   for (const vertex of doc.vertices) {
@@ -238,6 +255,13 @@ function packedState(doc: LevelDocument, bytes = packLevel(doc)): PackedState {
 function patchPacked(state: PackedState, doc: LevelDocument): LevelPatch | null {
   const before = state.doc;
   if (before.vertices.length !== doc.vertices.length || before.sectors.length !== doc.sectors.length) return null;
+  // Scripts compile against sector names, tags and the unit things: any change there repacks them.
+  if (before.scripts !== doc.scripts) return null;
+  if (doc.scripts.length > 0) {
+    if (before.things !== doc.things) return null;
+    for (let s = 0; s < doc.sectors.length; s++)
+      if (before.sectors[s].name !== doc.sectors[s].name || before.sectors[s].tag !== doc.sectors[s].tag) return null;
+  }
   const flagged: number[] = [];
   if (before.edges !== doc.edges) {
     if (before.edges.length !== doc.edges.length) return null;

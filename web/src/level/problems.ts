@@ -31,6 +31,7 @@ export const PROBLEM_SEVERITY: Readonly<Record<ProblemCode, Severity>> = {
   "unused-edge-record": "warning",
   "duplicate-edge-record": "error",
   "duplicate-group-id": "error",
+  "duplicate-script-name": "error",
   "unit-field-ignored": "warning",
   "too-complex": "error",
 };

@@ -198,6 +198,12 @@ export const MAX_GROUPS = 1024;
 /** Most units in one level (WW_MAX_UNITS). */
 export const MAX_UNITS = 65535;
 
+/** One script of a level: its name (in diagnostics, unique in the level) and its source text. */
+export interface LevelScript {
+  name: string;
+  source: string;
+}
+
 export interface LevelDocument {
   format: typeof LEVEL_FORMAT;
   version: typeof LEVEL_VERSION;
@@ -210,8 +216,8 @@ export interface LevelDocument {
   things: Thing[];
   /** Unit groups and formations; absent means none (documents before units had none). */
   groups?: UnitGroup[];
-  /** Filled by the scripting issue. */
-  scripts: unknown[];
+  /** Level scripts (docs/scripting.md), compiled together into the compiled level. */
+  scripts: LevelScript[];
   /** Filled by the move editor issue. */
   moves: unknown[];
 }
@@ -256,5 +262,6 @@ export type ProblemCode =
   | "unused-edge-record"
   | "duplicate-edge-record"
   | "duplicate-group-id"
+  | "duplicate-script-name"
   | "unit-field-ignored"
   | "too-complex";

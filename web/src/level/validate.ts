@@ -16,6 +16,7 @@ import {
   type Side,
   type Thing,
   type UnitGroup,
+  type LevelScript,
   type Vertex,
 } from "./types";
 import { ProblemReport, hasErrors } from "./problems";
@@ -139,7 +140,7 @@ function readDocument(input: unknown, report: ProblemReport): LevelDocument | un
   const groups = groupItems && readGroups(groupItems, groupIndex, report);
   const things = readThings(root.array("things", true) ?? [], groupIndex, report);
   if (groups) checkGroupMembers(groups, things, report);
-  const scripts = root.array("scripts", true) ?? [];
+  const scripts = readScripts(root.array("scripts", true) ?? [], report);
   const moves = root.array("moves", true) ?? [];
   checkCounts(vertexCount, sectors, report);
   const document: LevelDocument = {
@@ -204,6 +205,29 @@ function checkCounts(vertexCount: number, sectors: Sector[], report: ProblemRepo
 
 function isCoordinate(value: unknown): value is number {
   return typeof value === "number" && Number.isInteger(value) && value >= -MAX_COORDINATE && value <= MAX_COORDINATE;
+}
+
+function readScripts(items: unknown[], report: ProblemReport): LevelScript[] {
+  const names = new Set<string>();
+  return readEach(
+    items,
+    "$.scripts",
+    (i) => `Script ${i}`,
+    report,
+    (fields, i) => {
+      const name = fields.string("name", true) ?? "";
+      const source = fields.string("source", true) ?? "";
+      if (names.has(name)) {
+        report.add(
+          "duplicate-script-name",
+          `${fields.path}.name`,
+          `Script ${i}'s name ${JSON.stringify(name)} is already used by an earlier script; give every script its own name.`,
+        );
+      }
+      names.add(name);
+      return { name, source };
+    },
+  );
 }
 
 function readVertices(items: unknown[], report: ProblemReport): Vertex[] {

@@ -15,13 +15,25 @@ import {
   type GroupDef,
   type PlayerState,
   type UnitDef,
+  type ScriptLogEntry,
+  type ScriptStats,
   type UnitInfo,
   type WorldCounters,
 } from "../core/world";
 import { packLevel } from "../level/pack";
 import { UNIT_DEFAULTS, type GroupId, type LevelDocument, type OrderPoint, type Thing, type UnitGroup, type UnitOrder } from "../level/types";
 
-export { CollisionField, CollisionState, COLLISION_STRIDE, StateField, STATE_STRIDE, UnitState, type UnitInfo } from "../core/world";
+export {
+  CollisionField,
+  CollisionState,
+  COLLISION_STRIDE,
+  StateField,
+  STATE_STRIDE,
+  UnitState,
+  type UnitInfo,
+  type ScriptLogEntry,
+  type ScriptStats,
+} from "../core/world";
 
 const FORMATION_SHAPES = { none: FormationShape.None, line: FormationShape.Line, box: FormationShape.Box, wedge: FormationShape.Wedge } as const;
 const DEGREES = Math.PI / 180;
@@ -190,6 +202,17 @@ export class Simulation {
   hash(): string {
     this.check();
     return this.world.hash();
+  }
+
+  /** The scripts' prints and runtime errors since the last call (docs/scripting.md). */
+  takeScriptLog(): ScriptLogEntry[] {
+    this.check();
+    return this.world.takeScriptLog();
+  }
+
+  scriptStats(): ScriptStats {
+    this.check();
+    return this.world.scriptStats();
   }
 
   /**

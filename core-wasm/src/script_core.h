@@ -1,0 +1,191 @@
+// Private declarations of the script loader (script_load.c) and VM (script_vm.c,
+// script_state.c). The bytecode's table is the public include/ww/script.h.
+#pragma once
+
+#include "core.h"
+#include "ww/script.h"
+
+// ---- the loaded program (script_load.c) ----
+
+typedef struct wwScriptConstant
+{
+	uint32_t isString;
+	uint32_t length; // strings: bytes
+	double number;
+	const char* chars; // strings: into the program's copy of the section (not NUL-terminated)
+} wwScriptConstant;
+
+typedef struct wwScriptFunction
+{
+	uint32_t codeStart, codeCount;
+	uint32_t paramCount, localCount;
+	uint32_t maxStack; // computed by the loader
+	uint32_t name, file; // string constants
+} wwScriptFunction;
+
+typedef struct wwScriptHandler
+{
+	uint32_t kind; // wwScriptHandlerKind
+	int32_t arg;
+	uint32_t function;
+	uint32_t flags;
+	uint32_t description; // string constant
+} wwScriptHandler;
+
+typedef struct wwScriptProgram
+{
+	uint8_t* bytes; // a copy of the section
+	uint32_t size;
+	uint64_t hash; // FNV-1a of the bytes (a snapshot names the program it ran)
+	uint32_t constantCount, eventCount, functionCount, handlerCount, globalCount, codeCount;
+	int32_t init;
+	wwScriptConstant* constants;
+	uint32_t* events; // string constant of each event's name
+	wwScriptFunction* functions;
+	wwScriptHandler* handlers;
+	uint32_t* code;
+	uint32_t* lines;
+	int32_t* depths; // operand stack depth before each instruction (-1: unreachable), from the loader
+	size_t heapBytes;
+} wwScriptProgram;
+
+// Checks a script section (docs/compiled-level.md "Scripts"); sectorCount bounds
+// sector references, base is the section's offset in the blob (for messages).
+wwLoadError ww_ScriptValidate(
+	wwContext* context, const uint8_t* bytes, uint32_t size, uint32_t sectorCount, uint32_t base, wwLoadResult* result);
+// Builds the program from a validated section (NULL when out of memory).
+wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* bytes, uint32_t size, uint32_t sectorCount);
+void ww_ScriptFree(wwContext* context, wwScriptProgram* program);
+
+// ---- the VM (script_vm.c) ----
+
+typedef struct wwValue
+{
+	uint32_t type; // wwScriptType
+	uint32_t ref; // string: object slot + 1, or constant | WW_CONST_STRING; list/unit/sector/function: id
+	double number; // number and bool
+} wwValue;
+
+#define WW_CONST_STRING 0x80000000u
+
+typedef enum wwThreadState
+{
+	WW_THREAD_FREE = 0,
+	WW_THREAD_READY = 1,
+	WW_THREAD_WAIT_TICKS = 2,
+	WW_THREAD_WAIT_EVENT = 3,
+	WW_THREAD_WAIT_MOVER = 4,
+	WW_THREAD_WAIT_ARRIVE = 5,
+} wwThreadState;
+
+typedef struct wwScriptFrame
+{
+	uint32_t function;
+	uint32_t pc;
+	uint32_t base; // stack index of local 0
+} wwScriptFrame;
+
+typedef struct wwScriptThread
+{
+	uint32_t state; // wwThreadState
+	uint32_t id; // serial number, from 1
+	uint32_t handler; // the handler that started it, or UINT32_MAX (spawned)
+	uint32_t parent; // the id of the thread that spawned it, 0 none
+	uint32_t startTick;
+	uint32_t waitArg; // event, sector << 1 | surface, unit handle
+	uint32_t next; // link in the ready queue or a wait list (slot + 1, 0 end)
+	uint32_t budgetTick, budgetUsed;
+	uint32_t frameCount, frameCapacity;
+	uint32_t stackCount, stackCapacity;
+	wwScriptFrame* frames;
+	wwValue* stack;
+} wwScriptThread;
+
+typedef struct wwScriptObject
+{
+	uint32_t type; // 0 free, WW_VALUE_STRING, WW_VALUE_LIST
+	uint32_t length, capacity;
+	uint32_t mark; // 1 reached in the current collection
+	char* chars; // strings
+	wwValue* items; // lists
+	uint32_t nextFree; // free objects: slot + 1 of the next free one
+} wwScriptObject;
+
+typedef struct wwTimer
+{
+	uint32_t tick;
+	uint32_t seq; // ties: first scheduled first
+	uint32_t who; // thread slot, or WW_TIMER_HANDLER | handler
+} wwTimer;
+
+#define WW_TIMER_HANDLER 0x80000000u
+
+typedef struct wwWaitList
+{
+	uint32_t head, tail; // thread slot + 1, 0 empty
+} wwWaitList;
+
+typedef struct wwSeen
+{
+	uint32_t generation; // of the unit seen in this slot (0 never seen)
+	int32_t sector;
+} wwSeen;
+
+struct wwWorld;
+
+typedef struct wwScriptVM
+{
+	wwContext* context;
+	wwScriptProgram* program;
+	uint32_t started;
+	uint32_t tick;
+	uint32_t nextThreadId;
+	uint32_t timerSeq;
+	// Threads and the ready queue.
+	wwScriptThread* threads;
+	uint32_t threadCapacity, threadFree, threadCount;
+	wwWaitList ready;
+	wwWaitList* eventWaits; // per event
+	wwWaitList moverWaits, arriveWaits;
+	wwTimer* timers; // a binary min-heap on (tick, seq)
+	uint32_t timerCount, timerCapacity;
+	wwValue* globals;
+	wwScriptObject* objects;
+	uint32_t objectCapacity, objectFree;
+	// The units and the player as last seen (for enter and leave).
+	wwSeen* seen;
+	uint32_t seenCapacity;
+	wwSeen playerSeen;
+	// Handlers by sector (enter and leave) and by event: CSR arrays of handler indices.
+	uint32_t* sectorHandlerStart;
+	uint32_t* sectorHandlers;
+	uint32_t* eventHandlerStart;
+	uint32_t* eventHandlers;
+	uint32_t sectorCount;
+	uint32_t hasPlaceHandlers;
+	// Memory: logical bytes (the same natively and in wasm), the cap, the collector's trigger.
+	uint64_t bytes;
+	uint64_t gcThreshold;
+	// The log since the host last cleared it: records of u32 tick, kind, line, length, then
+	// the UTF-8 text padded to 4 bytes.
+	uint8_t* log;
+	uint32_t logSize, logCapacity, logDropped;
+	uint32_t tickBudgetLeft;
+} wwScriptVM;
+
+wwScriptVM* ww_ScriptCreate(wwContext* context, const uint8_t* section, uint32_t size, uint32_t sectorCount);
+void ww_ScriptDestroy(wwScriptVM* vm);
+// One tick, after the units and the player moved.
+void ww_ScriptStep(wwScriptVM* vm, struct wwWorld* world);
+uint64_t ww_ScriptHash(const wwScriptVM* vm, uint64_t h);
+
+// Allocation through the VM's cap (false: over the cap or out of memory).
+void* ww_ScriptAlloc(wwScriptVM* vm, size_t logicalBytes, size_t size);
+void ww_ScriptRelease(wwScriptVM* vm, void* p, size_t logicalBytes);
+bool ww_ScriptGrow(wwScriptVM* vm, void** array, uint32_t* capacity, uint32_t needed, size_t size);
+
+// script_state.c: snapshot and restore of a VM.
+size_t ww_ScriptSnapshotSize(const wwScriptVM* vm);
+void ww_ScriptSnapshotWrite(const wwScriptVM* vm, uint8_t* out);
+// Checks a snapshot section against the program; true and the VM replaced on success.
+bool ww_ScriptSnapshotRead(wwScriptVM* vm, const uint8_t* bytes, size_t size);

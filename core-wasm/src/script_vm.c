@@ -1,0 +1,1709 @@
+// The script VM (docs/scripting.md "The VM"): threads on VM-owned stacks, woken by
+// events through wait lists and a timer heap, run with a per-thread and a per-tick
+// instruction budget. The bytecode was validated at load (script_load.c): operands
+// are in range and stack depths known, so only value types are checked here.
+#include "script_core.h"
+#include "world_core.h"
+
+#define WW_NONE_VALUE ((wwValue){ WW_VALUE_NONE, 0, 0.0 })
+#define WW_NO_SLOT 0xffffffffu
+#define WW_VALUE_BYTES 16u
+#define WW_FRAME_BYTES 12u
+#define WW_THREAD_BYTES 64u
+#define WW_OBJECT_BYTES 32u
+#define WW_GC_MIN (1u << 20)
+#define WW_LOG_CAP (256u << 10)
+
+// ---- memory: logical bytes, the same natively and in wasm ----
+
+void* ww_ScriptAlloc(wwScriptVM* vm, size_t logicalBytes, size_t size)
+{
+	if (vm->bytes + logicalBytes > WW_SCRIPT_MEMORY_CAP)
+		return NULL;
+	void* p = ww_Alloc(vm->context, size == 0 ? 1 : size);
+	if (p != NULL)
+		vm->bytes += logicalBytes;
+	return p;
+}
+
+void ww_ScriptRelease(wwScriptVM* vm, void* p, size_t logicalBytes)
+{
+	if (p == NULL)
+		return;
+	ww_Free(vm->context, p);
+	vm->bytes -= logicalBytes;
+}
+
+// Grows an array of `size`-byte items to at least `needed` (doubling); false over the cap.
+bool ww_ScriptGrow(wwScriptVM* vm, void** array, uint32_t* capacity, uint32_t needed, size_t size)
+{
+	if (needed <= *capacity)
+		return true;
+	uint32_t n = *capacity < 8 ? 8 : *capacity;
+	while (n < needed)
+		n = n > 0x7fffffffu ? needed : n * 2;
+	uint64_t extra = (uint64_t)(n - *capacity) * size;
+	if (vm->bytes + extra > WW_SCRIPT_MEMORY_CAP)
+		return false;
+	void* p = ww_Alloc(vm->context, (size_t)n * size);
+	if (p == NULL)
+		return false;
+	if (*array != NULL)
+	{
+		memcpy(p, *array, (size_t)*capacity * size);
+		ww_Free(vm->context, *array);
+	}
+	memset((uint8_t*)p + (size_t)*capacity * size, 0, (size_t)(n - *capacity) * size);
+	*array = p;
+	vm->bytes += extra;
+	*capacity = n;
+	return true;
+}
+
+// ---- text ----
+
+typedef struct wwText
+{
+	char* chars;
+	uint32_t length, capacity;
+	bool failed;
+} wwText;
+
+static void ww_TextPut(wwScriptVM* vm, wwText* t, const char* s, uint32_t n)
+{
+	if (t->failed)
+		return;
+	if ((uint64_t)t->length + n + 1 > WW_SCRIPT_MEMORY_CAP)
+	{
+		t->failed = true;
+		return;
+	}
+	if (t->length + n + 1 > t->capacity)
+	{
+		uint32_t cap = t->capacity < 64 ? 64 : t->capacity;
+		while (cap < t->length + n + 1)
+			cap *= 2;
+		char* p = ww_Alloc(vm->context, cap);
+		if (p == NULL)
+		{
+			t->failed = true;
+			return;
+		}
+		if (t->chars != NULL)
+		{
+			memcpy(p, t->chars, t->length);
+			ww_Free(vm->context, t->chars);
+		}
+		t->chars = p;
+		t->capacity = cap;
+	}
+	memcpy(t->chars + t->length, s, n);
+	t->length += n;
+	t->chars[t->length] = 0;
+}
+
+static void ww_TextCStr(wwScriptVM* vm, wwText* t, const char* s)
+{
+	ww_TextPut(vm, t, s, (uint32_t)strlen(s));
+}
+
+static void ww_TextUInt(wwScriptVM* vm, wwText* t, uint64_t v)
+{
+	char digits[24];
+	int n = 0;
+	do
+	{
+		digits[n++] = (char)('0' + v % 10);
+		v /= 10;
+	} while (v != 0);
+	char out[24];
+	for (int i = 0; i < n; ++i)
+		out[i] = digits[n - 1 - i];
+	ww_TextPut(vm, t, out, (uint32_t)n);
+}
+
+// Numbers as text, the same on every platform: integers exactly (below 2^53), others
+// with up to 6 decimals, trailing zeros trimmed; huge values in powers of ten.
+static void ww_TextNumber(wwScriptVM* vm, wwText* t, double v)
+{
+	if (v != v)
+	{
+		ww_TextCStr(vm, t, "nan");
+		return;
+	}
+	if (v < 0)
+	{
+		ww_TextPut(vm, t, "-", 1);
+		v = -v;
+	}
+	if (v > 9007199254740992.0)
+	{
+		if (v == v * 2.0)
+		{
+			ww_TextCStr(vm, t, "inf");
+			return;
+		}
+		int exponent = 0;
+		while (v >= 10.0)
+		{
+			v /= 10.0;
+			exponent++;
+		}
+		ww_TextNumber(vm, t, v);
+		ww_TextCStr(vm, t, "e");
+		ww_TextUInt(vm, t, (uint64_t)exponent);
+		return;
+	}
+	double whole = (double)(uint64_t)v;
+	uint64_t frac = (uint64_t)((v - whole) * 1e6 + 0.5);
+	uint64_t integer = (uint64_t)whole;
+	if (frac >= 1000000u)
+	{
+		integer += 1;
+		frac -= 1000000u;
+	}
+	ww_TextUInt(vm, t, integer);
+	if (frac == 0)
+		return;
+	char digits[8];
+	int n = 6;
+	for (int i = 5; i >= 0; --i)
+	{
+		digits[i] = (char)('0' + frac % 10);
+		frac /= 10;
+	}
+	while (n > 0 && digits[n - 1] == '0')
+		n--;
+	ww_TextPut(vm, t, ".", 1);
+	ww_TextPut(vm, t, digits, (uint32_t)n);
+}
+
+// ---- values ----
+
+static const wwScriptObject* ww_Object(const wwScriptVM* vm, uint32_t ref)
+{
+	return vm->objects + (ref - 1);
+}
+
+// The bytes of a string value.
+static const char* ww_StringChars(const wwScriptVM* vm, wwValue v, uint32_t* length)
+{
+	if (v.ref & WW_CONST_STRING)
+	{
+		const wwScriptConstant* c = vm->program->constants + (v.ref & ~WW_CONST_STRING);
+		*length = c->length;
+		return c->chars;
+	}
+	const wwScriptObject* o = ww_Object(vm, v.ref);
+	*length = o->length;
+	return o->chars;
+}
+
+static bool ww_Truthy(wwValue v)
+{
+	if (v.type == WW_VALUE_NONE)
+		return false;
+	if (v.type == WW_VALUE_BOOL)
+		return v.number != 0.0;
+	return true;
+}
+
+static void ww_TextValue(wwScriptVM* vm, wwText* t, wwValue v, int depth)
+{
+	switch (v.type)
+	{
+		case WW_VALUE_NONE:
+			ww_TextCStr(vm, t, "none");
+			break;
+		case WW_VALUE_BOOL:
+			ww_TextCStr(vm, t, v.number != 0.0 ? "true" : "false");
+			break;
+		case WW_VALUE_NUMBER:
+			ww_TextNumber(vm, t, v.number);
+			break;
+		case WW_VALUE_STRING:
+		{
+			uint32_t n;
+			const char* s = ww_StringChars(vm, v, &n);
+			ww_TextPut(vm, t, s, n);
+			break;
+		}
+		case WW_VALUE_LIST:
+		{
+			const wwScriptObject* o = ww_Object(vm, v.ref);
+			ww_TextPut(vm, t, "[", 1);
+			for (uint32_t i = 0; i < o->length; ++i)
+			{
+				if (i > 0)
+					ww_TextPut(vm, t, ", ", 2);
+				if (depth >= 3)
+				{
+					ww_TextPut(vm, t, "...", 3);
+					break;
+				}
+				ww_TextValue(vm, t, ww_Object(vm, v.ref)->items[i], depth + 1);
+			}
+			ww_TextPut(vm, t, "]", 1);
+			break;
+		}
+		case WW_VALUE_SECTOR:
+			ww_TextCStr(vm, t, "sector ");
+			ww_TextUInt(vm, t, v.ref);
+			break;
+		case WW_VALUE_UNIT:
+			ww_TextCStr(vm, t, "unit ");
+			ww_TextUInt(vm, t, (v.ref & 0xffffu) - 1);
+			break;
+		case WW_VALUE_PLAYER:
+			ww_TextCStr(vm, t, "player");
+			break;
+		case WW_VALUE_FUNCTION:
+		{
+			const wwScriptConstant* c = vm->program->constants + vm->program->functions[v.ref].name;
+			ww_TextCStr(vm, t, "fn ");
+			ww_TextPut(vm, t, c->chars, c->length);
+			break;
+		}
+	}
+}
+
+static const char* ww_TypeName(uint32_t type)
+{
+	static const char* names[] = { "none", "a boolean", "a number", "a string", "a list", "a sector", "a unit", "the player",
+		"a function" };
+	return type < sizeof(names) / sizeof(names[0]) ? names[type] : "a value";
+}
+
+// ---- objects and the collector ----
+
+// Marking uses an explicit worklist (lists nest as deep as memory allows; recursion
+// could overflow the wasm stack). The worklist is scratch, not script memory.
+typedef struct wwMarker
+{
+	uint32_t* refs;
+	uint32_t count, capacity;
+	bool failed;
+} wwMarker;
+
+static void ww_MarkPush(wwScriptVM* vm, wwMarker* m, wwValue v)
+{
+	if (!((v.type == WW_VALUE_STRING && !(v.ref & WW_CONST_STRING)) || v.type == WW_VALUE_LIST))
+		return;
+	wwScriptObject* o = vm->objects + (v.ref - 1);
+	if (o->mark)
+		return;
+	o->mark = 1;
+	if (o->type != WW_VALUE_LIST)
+		return;
+	if (m->count == m->capacity)
+	{
+		uint32_t cap = m->capacity < 64 ? 64 : m->capacity * 2;
+		uint32_t* p = ww_Alloc(vm->context, sizeof(uint32_t) * cap);
+		if (p == NULL)
+		{
+			m->failed = true;
+			return;
+		}
+		if (m->refs != NULL)
+		{
+			memcpy(p, m->refs, sizeof(uint32_t) * m->count);
+			ww_Free(vm->context, m->refs);
+		}
+		m->refs = p;
+		m->capacity = cap;
+	}
+	m->refs[m->count++] = v.ref;
+}
+
+static void ww_MarkAll(wwScriptVM* vm, wwMarker* m)
+{
+	while (m->count > 0 && !m->failed)
+	{
+		const wwScriptObject* o = vm->objects + (m->refs[--m->count] - 1);
+		for (uint32_t i = 0; i < o->length; ++i)
+			ww_MarkPush(vm, m, o->items[i]);
+	}
+}
+
+static void ww_FreeObject(wwScriptVM* vm, uint32_t slot)
+{
+	wwScriptObject* o = vm->objects + slot;
+	if (o->type == WW_VALUE_STRING)
+		ww_ScriptRelease(vm, o->chars, (size_t)o->capacity);
+	else if (o->type == WW_VALUE_LIST)
+		ww_ScriptRelease(vm, o->items, (size_t)o->capacity * WW_VALUE_BYTES);
+	memset(o, 0, sizeof(*o));
+	o->nextFree = vm->objectFree;
+	vm->objectFree = slot + 1;
+}
+
+// Mark from the globals and every thread's stack, then free the rest (highest slot
+// first, so the free list hands out low slots first: the same order on every run).
+// Out of scratch memory for marking: nothing is freed this time.
+static void ww_Collect(wwScriptVM* vm)
+{
+	wwMarker m = { 0 };
+	for (uint32_t i = 0; i < vm->program->globalCount; ++i)
+		ww_MarkPush(vm, &m, vm->globals[i]);
+	ww_MarkAll(vm, &m);
+	for (uint32_t i = 0; i < vm->threadCapacity && !m.failed; ++i)
+	{
+		const wwScriptThread* t = vm->threads + i;
+		if (t->state == WW_THREAD_FREE)
+			continue;
+		for (uint32_t k = 0; k < t->stackCount; ++k)
+			ww_MarkPush(vm, &m, t->stack[k]);
+		ww_MarkAll(vm, &m);
+	}
+	ww_Free(vm->context, m.refs);
+	for (uint32_t i = vm->objectCapacity; i-- > 0;)
+	{
+		wwScriptObject* o = vm->objects + i;
+		if (o->type == 0)
+			continue;
+		if (o->mark || m.failed)
+			o->mark = 0;
+		else
+			ww_FreeObject(vm, i);
+	}
+	vm->gcThreshold = vm->bytes * 2 > WW_GC_MIN ? vm->bytes * 2 : WW_GC_MIN;
+}
+
+// A new object slot (0 when over the cap).
+static uint32_t ww_NewObject(wwScriptVM* vm, uint32_t type)
+{
+	if (vm->objectFree == 0)
+	{
+		// Object records hold pointers (their size differs natively and in wasm): they count
+		// as WW_OBJECT_BYTES each, so memory figures and collections agree on both.
+		uint32_t old = vm->objectCapacity;
+		uint64_t before = vm->bytes;
+		if (vm->bytes + (uint64_t)(old < 8 ? 8 : old) * WW_OBJECT_BYTES > WW_SCRIPT_MEMORY_CAP ||
+			!ww_ScriptGrow(vm, (void**)&vm->objects, &vm->objectCapacity, old + 1, sizeof(wwScriptObject)))
+			return 0;
+		vm->bytes = before + (uint64_t)(vm->objectCapacity - old) * WW_OBJECT_BYTES;
+		for (uint32_t i = vm->objectCapacity; i-- > old;)
+		{
+			vm->objects[i].nextFree = vm->objectFree;
+			vm->objectFree = i + 1;
+		}
+	}
+	uint32_t ref = vm->objectFree;
+	wwScriptObject* o = vm->objects + (ref - 1);
+	vm->objectFree = o->nextFree;
+	memset(o, 0, sizeof(*o));
+	o->type = type;
+	return ref;
+}
+
+static bool ww_NewString(wwScriptVM* vm, const char* chars, uint32_t length, wwValue* out)
+{
+	uint32_t ref = ww_NewObject(vm, WW_VALUE_STRING);
+	if (ref == 0)
+		return false;
+	char* p = ww_ScriptAlloc(vm, (size_t)length + 1, (size_t)length + 1);
+	if (p == NULL)
+	{
+		ww_FreeObject(vm, ref - 1);
+		return false;
+	}
+	memcpy(p, chars, length);
+	p[length] = 0;
+	wwScriptObject* o = vm->objects + (ref - 1);
+	o->chars = p;
+	o->length = length;
+	o->capacity = length + 1;
+	*out = (wwValue){ WW_VALUE_STRING, ref, 0.0 };
+	return true;
+}
+
+static bool ww_NewList(wwScriptVM* vm, const wwValue* items, uint32_t count, wwValue* out)
+{
+	uint32_t ref = ww_NewObject(vm, WW_VALUE_LIST);
+	if (ref == 0)
+		return false;
+	uint32_t capacity = count < 4 ? 4 : count;
+	wwValue* p = ww_ScriptAlloc(vm, (size_t)capacity * WW_VALUE_BYTES, sizeof(wwValue) * capacity);
+	if (p == NULL)
+	{
+		ww_FreeObject(vm, ref - 1);
+		return false;
+	}
+	if (count)
+		memcpy(p, items, sizeof(wwValue) * count);
+	wwScriptObject* o = vm->objects + (ref - 1);
+	o->items = p;
+	o->length = count;
+	o->capacity = capacity;
+	*out = (wwValue){ WW_VALUE_LIST, ref, 0.0 };
+	return true;
+}
+
+// ---- the log ----
+
+static void ww_LogRecord(wwScriptVM* vm, uint32_t kind, uint32_t line, const char* text, uint32_t length)
+{
+	uint32_t padded = (length + 3) & ~3u;
+	if (vm->logSize + 16 + padded > WW_LOG_CAP)
+	{
+		vm->logDropped++;
+		return;
+	}
+	if (vm->logSize + 16 + padded > vm->logCapacity)
+	{
+		uint32_t cap = vm->logCapacity < 1024 ? 1024 : vm->logCapacity;
+		while (cap < vm->logSize + 16 + padded)
+			cap *= 2;
+		uint8_t* p = ww_Alloc(vm->context, cap);
+		if (p == NULL)
+		{
+			vm->logDropped++;
+			return;
+		}
+		if (vm->log != NULL)
+		{
+			memcpy(p, vm->log, vm->logSize);
+			ww_Free(vm->context, vm->log);
+		}
+		vm->log = p;
+		vm->logCapacity = cap;
+	}
+	uint32_t header[4] = { vm->tick, kind, line, length };
+	memcpy(vm->log + vm->logSize, header, 16);
+	memcpy(vm->log + vm->logSize + 16, text, length);
+	memset(vm->log + vm->logSize + 16 + length, 0, padded - length);
+	vm->logSize += 16 + padded;
+}
+
+// ---- threads ----
+
+static void ww_ListPush(wwScriptVM* vm, wwWaitList* list, uint32_t slot)
+{
+	vm->threads[slot].next = 0;
+	if (list->tail)
+		vm->threads[list->tail - 1].next = slot + 1;
+	else
+		list->head = slot + 1;
+	list->tail = slot + 1;
+}
+
+static uint32_t ww_ListPop(wwScriptVM* vm, wwWaitList* list)
+{
+	uint32_t slot = list->head - 1;
+	list->head = vm->threads[slot].next;
+	if (list->head == 0)
+		list->tail = 0;
+	vm->threads[slot].next = 0;
+	return slot;
+}
+
+static void ww_MakeReady(wwScriptVM* vm, uint32_t slot)
+{
+	vm->threads[slot].state = WW_THREAD_READY;
+	ww_ListPush(vm, &vm->ready, slot);
+}
+
+static void ww_FreeThread(wwScriptVM* vm, uint32_t slot)
+{
+	wwScriptThread* t = vm->threads + slot;
+	ww_ScriptRelease(vm, t->frames, (size_t)t->frameCapacity * WW_FRAME_BYTES);
+	ww_ScriptRelease(vm, t->stack, (size_t)t->stackCapacity * WW_VALUE_BYTES);
+	uint32_t free = vm->threadFree;
+	memset(t, 0, sizeof(*t));
+	t->next = free;
+	vm->threadFree = slot + 1;
+	vm->threadCount--;
+	vm->bytes -= WW_THREAD_BYTES;
+}
+
+static bool ww_PushFrame(wwScriptVM* vm, wwScriptThread* t, uint32_t function, uint32_t base)
+{
+	const wwScriptFunction* f = vm->program->functions + function;
+	uint32_t frameCap = t->frameCapacity, stackCap = t->stackCapacity;
+	void* frames = t->frames;
+	void* stack = t->stack;
+	// ww_ScriptGrow counts sizeof bytes; the logical size of a frame and a value are fixed
+	// (12 and 16 bytes), equal to sizeof natively and in wasm, so the counts agree.
+	if (!ww_ScriptGrow(vm, &frames, &frameCap, t->frameCount + 1, sizeof(wwScriptFrame)))
+		return false;
+	t->frames = frames;
+	t->frameCapacity = frameCap;
+	if (!ww_ScriptGrow(vm, &stack, &stackCap, base + f->localCount + f->maxStack + 1, sizeof(wwValue)))
+		return false;
+	t->stack = stack;
+	t->stackCapacity = stackCap;
+	for (uint32_t i = base + f->paramCount; i < base + f->localCount; ++i)
+		t->stack[i] = WW_NONE_VALUE;
+	t->stackCount = base + f->localCount;
+	t->frames[t->frameCount++] = (wwScriptFrame){ function, 0, base };
+	return true;
+}
+
+// A new ready thread running `function` with `argc` arguments (missing ones none);
+// UINT32_MAX when the VM is out of threads or memory.
+static uint32_t ww_StartThread(
+	wwScriptVM* vm, uint32_t function, const wwValue* args, uint32_t argc, uint32_t handler, uint32_t parent)
+{
+	if (vm->threadCount >= WW_SCRIPT_MAX_THREADS || vm->bytes + WW_THREAD_BYTES > WW_SCRIPT_MEMORY_CAP)
+		return WW_NO_SLOT;
+	if (vm->threadFree == 0)
+	{
+		uint32_t old = vm->threadCapacity;
+		uint32_t cap = old;
+		void* threads = vm->threads;
+		// Thread records themselves are counted per live thread (WW_THREAD_BYTES), not here.
+		uint64_t before = vm->bytes;
+		if (!ww_ScriptGrow(vm, &threads, &cap, old + 1, sizeof(wwScriptThread)))
+			return WW_NO_SLOT;
+		vm->bytes = before;
+		vm->threads = threads;
+		vm->threadCapacity = cap;
+		for (uint32_t i = cap; i-- > old;)
+		{
+			vm->threads[i].next = vm->threadFree;
+			vm->threadFree = i + 1;
+		}
+	}
+	uint32_t slot = vm->threadFree - 1;
+	wwScriptThread* t = vm->threads + slot;
+	vm->threadFree = t->next;
+	memset(t, 0, sizeof(*t));
+	vm->threadCount++;
+	vm->bytes += WW_THREAD_BYTES;
+	t->id = ++vm->nextThreadId;
+	t->handler = handler;
+	t->parent = parent;
+	t->startTick = vm->tick;
+	t->state = WW_THREAD_READY;
+	const wwScriptFunction* f = vm->program->functions + function;
+	uint32_t cap = 0;
+	void* stack = NULL;
+	if (!ww_ScriptGrow(vm, &stack, &cap, f->localCount + f->maxStack + 1, sizeof(wwValue)))
+	{
+		ww_FreeThread(vm, slot);
+		return WW_NO_SLOT;
+	}
+	t->stack = stack;
+	t->stackCapacity = cap;
+	for (uint32_t i = 0; i < f->paramCount; ++i)
+		t->stack[i] = i < argc ? args[i] : WW_NONE_VALUE;
+	if (!ww_PushFrame(vm, t, function, 0))
+	{
+		ww_FreeThread(vm, slot);
+		return WW_NO_SLOT;
+	}
+	ww_ListPush(vm, &vm->ready, slot);
+	return slot;
+}
+
+static void ww_TimerPush(wwScriptVM* vm, uint32_t tick, uint32_t who)
+{
+	if (!ww_ScriptGrow(vm, (void**)&vm->timers, &vm->timerCapacity, vm->timerCount + 1, sizeof(wwTimer)))
+		return; // over the cap: the timer is lost (the thread was stopped by its caller's check)
+	wwTimer item = { tick, vm->timerSeq++, who };
+	uint32_t i = vm->timerCount++;
+	while (i > 0)
+	{
+		uint32_t parent = (i - 1) / 2;
+		const wwTimer* p = vm->timers + parent;
+		if (p->tick < item.tick || (p->tick == item.tick && p->seq < item.seq))
+			break;
+		vm->timers[i] = *p;
+		i = parent;
+	}
+	vm->timers[i] = item;
+}
+
+static wwTimer ww_TimerPop(wwScriptVM* vm)
+{
+	wwTimer top = vm->timers[0];
+	wwTimer last = vm->timers[--vm->timerCount];
+	uint32_t i = 0, n = vm->timerCount;
+	for (;;)
+	{
+		uint32_t child = 2 * i + 1;
+		if (child >= n)
+			break;
+		if (child + 1 < n &&
+			(vm->timers[child + 1].tick < vm->timers[child].tick ||
+				(vm->timers[child + 1].tick == vm->timers[child].tick && vm->timers[child + 1].seq < vm->timers[child].seq)))
+			child++;
+		const wwTimer* c = vm->timers + child;
+		if (last.tick < c->tick || (last.tick == c->tick && last.seq < c->seq))
+			break;
+		vm->timers[i] = *c;
+		i = child;
+	}
+	if (n > 0)
+		vm->timers[i] = last;
+	return top;
+}
+
+// ---- runtime errors ----
+
+static void ww_TextConst(wwScriptVM* vm, wwText* t, uint32_t constant)
+{
+	const wwScriptConstant* c = vm->program->constants + constant;
+	ww_TextPut(vm, t, c->chars, c->length);
+}
+
+// "thread 3 (on start, started at tick 1) doors:5: message": names the thread, what
+// started it, the script and line of the instruction it stopped at.
+static void ww_ThreadError(wwScriptVM* vm, uint32_t slot, const char* message, const char* detail, const char* help)
+{
+	wwScriptThread* t = vm->threads + slot;
+	wwText text = { 0 };
+	ww_TextCStr(vm, &text, "runtime error: thread ");
+	ww_TextUInt(vm, &text, t->id);
+	ww_TextCStr(vm, &text, " (");
+	if (t->handler != WW_NO_SLOT)
+		ww_TextConst(vm, &text, vm->program->handlers[t->handler].description);
+	else if (t->frameCount > 0)
+	{
+		ww_TextCStr(vm, &text, "spawn ");
+		ww_TextConst(vm, &text, vm->program->functions[t->frames[0].function].name);
+	}
+	ww_TextCStr(vm, &text, ", started at tick ");
+	ww_TextUInt(vm, &text, t->startTick);
+	ww_TextCStr(vm, &text, ") ");
+	uint32_t line = 0;
+	if (t->frameCount > 0)
+	{
+		const wwScriptFrame* fr = t->frames + t->frameCount - 1;
+		const wwScriptFunction* f = vm->program->functions + fr->function;
+		uint32_t pc = fr->pc > 0 ? fr->pc - 1 : 0;
+		line = vm->program->lines[f->codeStart + pc];
+		ww_TextConst(vm, &text, f->file);
+		ww_TextCStr(vm, &text, ":");
+		ww_TextUInt(vm, &text, line);
+		ww_TextCStr(vm, &text, ": ");
+	}
+	ww_TextCStr(vm, &text, message);
+	if (detail != NULL)
+		ww_TextCStr(vm, &text, detail);
+	if (help != NULL)
+	{
+		ww_TextCStr(vm, &text, "\n  help: ");
+		ww_TextCStr(vm, &text, help);
+	}
+	if (!text.failed && text.chars != NULL)
+		ww_LogRecord(vm, 1, line, text.chars, text.length);
+	ww_Free(vm->context, text.chars);
+}
+
+// ---- events ----
+
+static void ww_StartHandler(wwScriptVM* vm, uint32_t handler, const wwValue* args, uint32_t argc, uint32_t parent)
+{
+	const wwScriptHandler* h = vm->program->handlers + handler;
+	if (ww_StartThread(vm, h->function, args, argc, handler, parent) == WW_NO_SLOT)
+	{
+		wwText text = { 0 };
+		ww_TextCStr(vm, &text, "runtime error: could not start ");
+		ww_TextConst(vm, &text, h->description);
+		ww_TextCStr(vm, &text, ": out of script threads or memory");
+		if (!text.failed && text.chars != NULL)
+			ww_LogRecord(vm, 1, 0, text.chars, text.length);
+		ww_Free(vm->context, text.chars);
+	}
+}
+
+// Starts the event's handlers, then wakes every thread waiting for it (in the order
+// they began waiting).
+static void ww_Raise(wwScriptVM* vm, uint32_t event, const wwValue* args, uint32_t argc, uint32_t parent)
+{
+	for (uint32_t k = vm->eventHandlerStart[event]; k < vm->eventHandlerStart[event + 1]; ++k)
+		ww_StartHandler(vm, vm->eventHandlers[k], args, argc, parent);
+	wwWaitList* list = vm->eventWaits + event;
+	while (list->head)
+		ww_MakeReady(vm, ww_ListPop(vm, list));
+}
+
+static void ww_PlaceEvent(wwScriptVM* vm, uint32_t kind, int32_t sector, wwValue who)
+{
+	if (sector < 0 || (uint32_t)sector >= vm->sectorCount)
+		return;
+	uint32_t whoFlag = who.type == WW_VALUE_PLAYER ? WW_HANDLER_WHO_PLAYER : WW_HANDLER_WHO_UNIT;
+	for (uint32_t k = vm->sectorHandlerStart[sector]; k < vm->sectorHandlerStart[sector + 1]; ++k)
+	{
+		uint32_t handler = vm->sectorHandlers[k];
+		const wwScriptHandler* h = vm->program->handlers + handler;
+		if (h->kind == kind && (h->flags & whoFlag))
+			ww_StartHandler(vm, handler, &who, 1, 0);
+	}
+}
+
+static wwValue ww_UnitValue(const wwWorld* w, uint32_t slot)
+{
+	const wwUnit* u = w->units + slot;
+	return (wwValue){ WW_VALUE_UNIT, (uint32_t)u->generation << 16 | (slot + 1), 0.0 };
+}
+
+// The unit a value names, or NULL when it is gone.
+static wwUnit* ww_UnitOf(const wwWorld* w, wwValue v, uint32_t* slotOut)
+{
+	if (v.type != WW_VALUE_UNIT)
+		return NULL;
+	uint32_t slot = (v.ref & 0xffffu) - 1;
+	if (slot >= w->s.unitCount)
+		return NULL;
+	wwUnit* u = w->units + slot;
+	if (!u->alive || u->player || u->generation != (v.ref >> 16))
+		return NULL;
+	*slotOut = slot;
+	return u;
+}
+
+// Enter and leave: every live unit (slot order), then the player, against where the VM
+// last saw it. A unit or player seen for the first time is only recorded.
+static void ww_ObservePlaces(wwScriptVM* vm, wwWorld* w)
+{
+	if (!ww_ScriptGrow(vm, (void**)&vm->seen, &vm->seenCapacity, w->s.unitCount + 1, sizeof(wwSeen)))
+		return;
+	for (uint32_t slot = 0; slot < w->s.unitCount; ++slot)
+	{
+		const wwUnit* u = w->units + slot;
+		wwSeen* seen = vm->seen + slot;
+		if (!u->alive || u->player)
+		{
+			seen->generation = 0;
+			continue;
+		}
+		if (seen->generation != (uint32_t)u->generation + 1)
+		{
+			seen->generation = (uint32_t)u->generation + 1;
+			seen->sector = u->sector;
+			continue;
+		}
+		if (seen->sector == u->sector)
+			continue;
+		int32_t from = seen->sector;
+		seen->sector = u->sector;
+		if (vm->hasPlaceHandlers)
+		{
+			wwValue who = ww_UnitValue(w, slot);
+			ww_PlaceEvent(vm, WW_HANDLER_LEAVE, from, who);
+			ww_PlaceEvent(vm, WW_HANDLER_ENTER, u->sector, who);
+		}
+	}
+	if (!w->player.alive)
+	{
+		vm->playerSeen.generation = 0;
+		return;
+	}
+	if (vm->playerSeen.generation != (uint32_t)w->player.generation + 1)
+	{
+		vm->playerSeen.generation = (uint32_t)w->player.generation + 1;
+		vm->playerSeen.sector = w->player.sector;
+		return;
+	}
+	if (vm->playerSeen.sector != w->player.sector)
+	{
+		int32_t from = vm->playerSeen.sector;
+		vm->playerSeen.sector = w->player.sector;
+		wwValue who = { WW_VALUE_PLAYER, 0, 0.0 };
+		ww_PlaceEvent(vm, WW_HANDLER_LEAVE, from, who);
+		ww_PlaceEvent(vm, WW_HANDLER_ENTER, w->player.sector, who);
+	}
+}
+
+// ---- built-ins ----
+
+typedef enum wwCallResult
+{
+	WW_CALL_OK,
+	WW_CALL_ERROR,
+} wwCallResult;
+
+typedef struct wwCallError
+{
+	const char* message;
+	const char* detail;
+	const char* help;
+} wwCallError;
+
+static wwCallResult ww_Fail1(wwCallError* e, const char* message, const char* detail)
+{
+	e->message = message;
+	e->detail = detail;
+	return WW_CALL_ERROR;
+}
+
+static wwCallResult ww_Builtin(
+	wwScriptVM* vm, wwWorld* w, uint32_t id, wwValue* args, uint32_t argc, wwValue* result, wwCallError* e)
+{
+	*result = WW_NONE_VALUE;
+	switch (id)
+	{
+		case WW_BUILTIN_print:
+		case WW_BUILTIN_join:
+		case WW_BUILTIN_str:
+		{
+			wwText text = { 0 };
+			if (id == WW_BUILTIN_print)
+			{
+				for (uint32_t i = 0; i < argc; ++i)
+				{
+					if (i > 0)
+						ww_TextPut(vm, &text, " ", 1);
+					ww_TextValue(vm, &text, args[i], 0);
+				}
+			}
+			else if (id == WW_BUILTIN_str)
+				ww_TextValue(vm, &text, args[0], 0);
+			else
+			{
+				if (args[0].type != WW_VALUE_LIST)
+					return ww_Fail1(e, "join expects a list, not ", ww_TypeName(args[0].type));
+				if (argc > 1 && args[1].type != WW_VALUE_STRING)
+					return ww_Fail1(e, "join's separator must be a string, not ", ww_TypeName(args[1].type));
+				const wwScriptObject* o = ww_Object(vm, args[0].ref);
+				for (uint32_t i = 0; i < o->length; ++i)
+				{
+					if (i > 0 && argc > 1)
+					{
+						uint32_t n;
+						const char* s = ww_StringChars(vm, args[1], &n);
+						ww_TextPut(vm, &text, s, n);
+					}
+					ww_TextValue(vm, &text, ww_Object(vm, args[0].ref)->items[i], 0);
+				}
+			}
+			bool ok = !text.failed;
+			if (ok && id == WW_BUILTIN_print)
+				ww_LogRecord(vm, 0, 0, text.chars ? text.chars : "", text.length);
+			else if (ok)
+				ok = ww_NewString(vm, text.chars ? text.chars : "", text.length, result);
+			ww_Free(vm->context, text.chars);
+			return ok ? WW_CALL_OK : ww_Fail1(e, "out of script memory", NULL);
+		}
+		case WW_BUILTIN_random:
+		{
+			double u = ww_RandomUnit(w);
+			if (argc == 0)
+				*result = (wwValue){ WW_VALUE_NUMBER, 0, u };
+			else
+			{
+				for (uint32_t i = 0; i < argc; ++i)
+					if (args[i].type != WW_VALUE_NUMBER)
+						return ww_Fail1(e, "random expects numbers, not ", ww_TypeName(args[i].type));
+				double lo = argc == 2 ? args[0].number : 0.0;
+				double span = argc == 2 ? args[1].number - args[0].number + 1.0 : args[0].number;
+				if (!(span >= 1.0) || span > 4294967296.0)
+					return ww_Fail1(e, "random's range is empty or too large", NULL);
+				*result = (wwValue){ WW_VALUE_NUMBER, 0, lo + (double)(uint64_t)(u * (double)(uint64_t)span) };
+			}
+			return WW_CALL_OK;
+		}
+		case WW_BUILTIN_move:
+		case WW_BUILTIN_stop:
+		case WW_BUILTIN_hold:
+		{
+			uint32_t slot;
+			wwUnit* u = ww_UnitOf(w, args[0], &slot);
+			if (args[0].type != WW_VALUE_UNIT)
+				return ww_Fail1(e, "unit orders need a unit, not ", ww_TypeName(args[0].type));
+			if (u == NULL)
+				return WW_CALL_OK; // the unit is gone: nothing to order
+			wwUnitId id2 = ww_MakeUnitId(w, slot);
+			if (id == WW_BUILTIN_move)
+			{
+				if (args[1].type != WW_VALUE_NUMBER || args[2].type != WW_VALUE_NUMBER)
+					return ww_Fail1(e, "move(unit, x, y) needs numbers for x and y", NULL);
+				wwVec2 goal = { args[1].number, args[2].number };
+				*result = (wwValue){ WW_VALUE_BOOL, 0, wwUnit_MoveTo(vm->context, id2, goal) ? 1.0 : 0.0 };
+			}
+			else if (id == WW_BUILTIN_stop)
+				*result = (wwValue){ WW_VALUE_BOOL, 0, wwUnit_Stop(vm->context, id2) ? 1.0 : 0.0 };
+			else
+				*result = (wwValue){ WW_VALUE_BOOL, 0, wwUnit_Hold(vm->context, id2) ? 1.0 : 0.0 };
+			return WW_CALL_OK;
+		}
+		case WW_BUILTIN_move_floor:
+		case WW_BUILTIN_move_ceiling:
+			e->help = "sector movers come with the movers module of the core";
+			return ww_Fail1(e, "movers not available", NULL);
+		case WW_BUILTIN_len:
+			if (args[0].type == WW_VALUE_LIST)
+				*result = (wwValue){ WW_VALUE_NUMBER, 0, (double)ww_Object(vm, args[0].ref)->length };
+			else if (args[0].type == WW_VALUE_STRING)
+			{
+				uint32_t n;
+				ww_StringChars(vm, args[0], &n);
+				*result = (wwValue){ WW_VALUE_NUMBER, 0, (double)n };
+			}
+			else
+				return ww_Fail1(e, "len expects a list or a string, not ", ww_TypeName(args[0].type));
+			return WW_CALL_OK;
+		case WW_BUILTIN_push:
+		{
+			if (args[0].type != WW_VALUE_LIST)
+				return ww_Fail1(e, "push expects a list, not ", ww_TypeName(args[0].type));
+			wwScriptObject* o = vm->objects + (args[0].ref - 1);
+			if (o->length == o->capacity)
+			{
+				uint32_t cap = o->capacity;
+				void* items = o->items;
+				if (!ww_ScriptGrow(vm, &items, &cap, o->length + 1, sizeof(wwValue)))
+					return ww_Fail1(e, "out of script memory", NULL);
+				o = vm->objects + (args[0].ref - 1);
+				o->items = items;
+				o->capacity = cap;
+			}
+			o->items[o->length++] = args[1];
+			return WW_CALL_OK;
+		}
+		case WW_BUILTIN_floor:
+		case WW_BUILTIN_abs:
+		{
+			if (args[0].type != WW_VALUE_NUMBER)
+				return ww_Fail1(e, id == WW_BUILTIN_floor ? "floor expects a number, not " : "abs expects a number, not ",
+					ww_TypeName(args[0].type));
+			double x = args[0].number;
+			double r = x;
+			if (id == WW_BUILTIN_abs)
+				r = x < 0 ? -x : x;
+			else if (x > -4503599627370496.0 && x < 4503599627370496.0)
+			{
+				r = (double)(int64_t)x;
+				if (r > x)
+					r -= 1.0;
+			}
+			*result = (wwValue){ WW_VALUE_NUMBER, 0, r };
+			return WW_CALL_OK;
+		}
+		case WW_BUILTIN_is_player:
+			*result = (wwValue){ WW_VALUE_BOOL, 0, args[0].type == WW_VALUE_PLAYER ? 1.0 : 0.0 };
+			return WW_CALL_OK;
+		case WW_BUILTIN_tick:
+			*result = (wwValue){ WW_VALUE_NUMBER, 0, (double)vm->tick };
+			return WW_CALL_OK;
+	}
+	return ww_Fail1(e, "unknown built-in", NULL);
+}
+
+// ---- the interpreter ----
+
+static bool ww_Equal(const wwScriptVM* vm, wwValue a, wwValue b)
+{
+	if (a.type != b.type)
+		return false;
+	switch (a.type)
+	{
+		case WW_VALUE_NONE:
+		case WW_VALUE_PLAYER:
+			return true;
+		case WW_VALUE_BOOL:
+		case WW_VALUE_NUMBER:
+			return a.number == b.number;
+		case WW_VALUE_STRING:
+		{
+			uint32_t na, nb;
+			const char* sa = ww_StringChars(vm, a, &na);
+			const char* sb = ww_StringChars(vm, b, &nb);
+			return na == nb && memcmp(sa, sb, na) == 0;
+		}
+		default:
+			return a.ref == b.ref;
+	}
+}
+
+// -1, 0, 1; *ok false when the two cannot be ordered.
+static int ww_Compare(const wwScriptVM* vm, wwValue a, wwValue b, bool* ok)
+{
+	*ok = true;
+	if (a.type == WW_VALUE_NUMBER && b.type == WW_VALUE_NUMBER)
+		return a.number < b.number ? -1 : a.number > b.number ? 1 : 0;
+	if (a.type == WW_VALUE_STRING && b.type == WW_VALUE_STRING)
+	{
+		uint32_t na, nb;
+		const char* sa = ww_StringChars(vm, a, &na);
+		const char* sb = ww_StringChars(vm, b, &nb);
+		int c = memcmp(sa, sb, na < nb ? na : nb);
+		return c != 0 ? (c < 0 ? -1 : 1) : na < nb ? -1 : na > nb ? 1 : 0;
+	}
+	*ok = false;
+	return 0;
+}
+
+static double ww_FlooredMod(double a, double b)
+{
+	if (b == 0.0)
+		return a - a; // NaN for finite a (0/0), as Lua's float modulo
+	double q = a / b;
+	double f = q;
+	if (q > -4503599627370496.0 && q < 4503599627370496.0)
+	{
+		f = (double)(int64_t)q;
+		if (f > q)
+			f -= 1.0;
+	}
+	return a - f * b;
+}
+
+typedef enum wwRunResult
+{
+	WW_RUN_WAITING,
+	WW_RUN_DONE,
+	WW_RUN_ERROR,
+	WW_RUN_BUDGET,
+} wwRunResult;
+
+// Runs one thread until it waits, ends, fails or uses up a budget.
+static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
+{
+	const wwScriptProgram* prog = vm->program;
+	wwScriptThread* t = vm->threads + slot;
+	if (t->budgetTick != vm->tick)
+	{
+		t->budgetTick = vm->tick;
+		t->budgetUsed = 0;
+	}
+	uint32_t budget = WW_SCRIPT_THREAD_BUDGET - t->budgetUsed;
+	bool tickLimited = false;
+	if (budget > vm->tickBudgetLeft)
+	{
+		budget = vm->tickBudgetLeft;
+		tickLimited = true;
+	}
+	uint32_t left = budget;
+	const char* errorMessage = NULL;
+	const char* errorDetail = NULL;
+	const char* errorHelp = NULL;
+	wwRunResult outcome = WW_RUN_DONE;
+
+	wwScriptFrame* frame = t->frames + t->frameCount - 1;
+	const wwScriptFunction* fn = prog->functions + frame->function;
+	const uint32_t* code = prog->code + fn->codeStart;
+	uint32_t pc = frame->pc;
+	wwValue* stack = t->stack;
+	wwValue* locals = stack + frame->base;
+	uint32_t top = t->stackCount;
+
+#define WW_SYNC()                                                                                                                \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		frame->pc = pc;                                                                                                          \
+		t->stackCount = top;                                                                                                     \
+	} while (0)
+#define WW_RELOAD()                                                                                                              \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		frame = t->frames + t->frameCount - 1;                                                                                   \
+		fn = prog->functions + frame->function;                                                                                  \
+		code = prog->code + fn->codeStart;                                                                                       \
+		pc = frame->pc;                                                                                                          \
+		stack = t->stack;                                                                                                        \
+		locals = stack + frame->base;                                                                                            \
+		top = t->stackCount;                                                                                                     \
+	} while (0)
+#define WW_FAIL(message, detail)                                                                                                 \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		errorMessage = (message);                                                                                                \
+		errorDetail = (detail);                                                                                                  \
+		outcome = WW_RUN_ERROR;                                                                                                  \
+		goto stop;                                                                                                               \
+	} while (0)
+#define WW_GC_POINT()                                                                                                            \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		if (vm->bytes > vm->gcThreshold)                                                                                         \
+		{                                                                                                                        \
+			WW_SYNC();                                                                                                           \
+			ww_Collect(vm);                                                                                                      \
+		}                                                                                                                        \
+	} while (0)
+
+	for (;;)
+	{
+		if (left == 0)
+		{
+			outcome = WW_RUN_BUDGET;
+			goto stop;
+		}
+		left--;
+		uint32_t word = code[pc++];
+		switch (WW_OP(word))
+		{
+			case WW_OP_NOP:
+				break;
+			case WW_OP_PUSH_NONE:
+				stack[top++] = WW_NONE_VALUE;
+				break;
+			case WW_OP_PUSH_TRUE:
+				stack[top++] = (wwValue){ WW_VALUE_BOOL, 0, 1.0 };
+				break;
+			case WW_OP_PUSH_FALSE:
+				stack[top++] = (wwValue){ WW_VALUE_BOOL, 0, 0.0 };
+				break;
+			case WW_OP_PUSH_INT:
+			{
+				int32_t v = (int32_t)(word & 0xffffff00u) >> 8;
+				stack[top++] = (wwValue){ WW_VALUE_NUMBER, 0, (double)v };
+				break;
+			}
+			case WW_OP_PUSH_CONST:
+				stack[top++] = (wwValue){ WW_VALUE_NUMBER, 0, prog->constants[WW_OP_A(word)].number };
+				break;
+			case WW_OP_PUSH_STRING:
+				stack[top++] = (wwValue){ WW_VALUE_STRING, WW_OP_A(word) | WW_CONST_STRING, 0.0 };
+				break;
+			case WW_OP_PUSH_SECTOR:
+				stack[top++] = (wwValue){ WW_VALUE_SECTOR, WW_OP_A(word), 0.0 };
+				break;
+			case WW_OP_PUSH_UNIT:
+			{
+				uint32_t s = WW_OP_A(word);
+				bool live = s < w->s.unitCount && w->units[s].alive && !w->units[s].player;
+				stack[top++] = live ? ww_UnitValue(w, s) : WW_NONE_VALUE;
+				break;
+			}
+			case WW_OP_PUSH_PLAYER:
+				stack[top++] = (wwValue){ WW_VALUE_PLAYER, 0, 0.0 };
+				break;
+			case WW_OP_PUSH_FUNC:
+				stack[top++] = (wwValue){ WW_VALUE_FUNCTION, WW_OP_A(word), 0.0 };
+				break;
+			case WW_OP_POP:
+				top--;
+				break;
+			case WW_OP_DUP:
+				stack[top] = stack[top - 1];
+				top++;
+				break;
+			case WW_OP_LOAD_LOCAL:
+				stack[top++] = locals[WW_OP_A(word)];
+				break;
+			case WW_OP_STORE_LOCAL:
+				locals[WW_OP_A(word)] = stack[--top];
+				break;
+			case WW_OP_LOAD_GLOBAL:
+				stack[top++] = vm->globals[WW_OP_A(word)];
+				break;
+			case WW_OP_STORE_GLOBAL:
+				vm->globals[WW_OP_A(word)] = stack[--top];
+				break;
+			case WW_OP_ADD:
+			{
+				wwValue* a = stack + top - 2;
+				wwValue* b = a + 1;
+				if (a->type == WW_VALUE_NUMBER && b->type == WW_VALUE_NUMBER)
+				{
+					a->number += b->number;
+					top--;
+					break;
+				}
+				if (a->type != WW_VALUE_STRING && b->type != WW_VALUE_STRING)
+					WW_FAIL("cannot add these values: ", ww_TypeName(a->type == WW_VALUE_NUMBER ? b->type : a->type));
+				WW_GC_POINT();
+				wwText text = { 0 };
+				ww_TextValue(vm, &text, *a, 0);
+				ww_TextValue(vm, &text, *b, 0);
+				wwValue s;
+				bool ok = !text.failed && ww_NewString(vm, text.chars ? text.chars : "", text.length, &s);
+				ww_Free(vm->context, text.chars);
+				if (!ok)
+					WW_FAIL("out of script memory", NULL);
+				stack[top - 2] = s;
+				top--;
+				break;
+			}
+			case WW_OP_SUB:
+			case WW_OP_MUL:
+			case WW_OP_DIV:
+			case WW_OP_MOD:
+			{
+				wwValue* a = stack + top - 2;
+				wwValue* b = a + 1;
+				if (a->type != WW_VALUE_NUMBER || b->type != WW_VALUE_NUMBER)
+					WW_FAIL("arithmetic needs numbers, not ", ww_TypeName(a->type != WW_VALUE_NUMBER ? a->type : b->type));
+				uint32_t op = WW_OP(word);
+				a->number = op == WW_OP_SUB ? a->number - b->number
+					: op == WW_OP_MUL       ? a->number * b->number
+					: op == WW_OP_DIV       ? a->number / b->number
+											: ww_FlooredMod(a->number, b->number);
+				top--;
+				break;
+			}
+			case WW_OP_NEG:
+				if (stack[top - 1].type != WW_VALUE_NUMBER)
+					WW_FAIL("cannot negate ", ww_TypeName(stack[top - 1].type));
+				stack[top - 1].number = -stack[top - 1].number;
+				break;
+			case WW_OP_NOT:
+				stack[top - 1] = (wwValue){ WW_VALUE_BOOL, 0, ww_Truthy(stack[top - 1]) ? 0.0 : 1.0 };
+				break;
+			case WW_OP_EQ:
+			case WW_OP_NE:
+			{
+				bool eq = ww_Equal(vm, stack[top - 2], stack[top - 1]);
+				if (WW_OP(word) == WW_OP_NE)
+					eq = !eq;
+				top--;
+				stack[top - 1] = (wwValue){ WW_VALUE_BOOL, 0, eq ? 1.0 : 0.0 };
+				break;
+			}
+			case WW_OP_LT:
+			case WW_OP_LE:
+			case WW_OP_GT:
+			case WW_OP_GE:
+			{
+				wwValue* a = stack + top - 2;
+				bool r;
+				if (a[0].type == WW_VALUE_NUMBER && a[1].type == WW_VALUE_NUMBER)
+				{
+					double x = a[0].number, y = a[1].number;
+					uint32_t op = WW_OP(word);
+					r = op == WW_OP_LT ? x < y : op == WW_OP_LE ? x <= y : op == WW_OP_GT ? x > y : x >= y;
+				}
+				else
+				{
+					bool ok;
+					int c = ww_Compare(vm, a[0], a[1], &ok);
+					if (!ok)
+						WW_FAIL("cannot compare ", ww_TypeName(a[0].type == a[1].type ? a[0].type : a[1].type));
+					uint32_t op = WW_OP(word);
+					r = op == WW_OP_LT ? c < 0 : op == WW_OP_LE ? c <= 0 : op == WW_OP_GT ? c > 0 : c >= 0;
+				}
+				top--;
+				stack[top - 1] = (wwValue){ WW_VALUE_BOOL, 0, r ? 1.0 : 0.0 };
+				break;
+			}
+			case WW_OP_JUMP:
+				pc = WW_OP_A(word);
+				break;
+			case WW_OP_JUMP_IF_FALSE:
+				if (!ww_Truthy(stack[--top]))
+					pc = WW_OP_A(word);
+				break;
+			case WW_OP_JUMP_IF_TRUE:
+				if (ww_Truthy(stack[--top]))
+					pc = WW_OP_A(word);
+				break;
+			case WW_OP_FOR_PREP:
+			{
+				wwValue* i = locals + WW_OP_A8(word);
+				if (i[0].type != WW_VALUE_NUMBER || i[1].type != WW_VALUE_NUMBER)
+					WW_FAIL("a for loop's range needs numbers, not ",
+						ww_TypeName(i[0].type != WW_VALUE_NUMBER ? i[0].type : i[1].type));
+				if (!(i[0].number < i[1].number))
+					pc = WW_OP_B16(word);
+				break;
+			}
+			case WW_OP_FOR_LOOP:
+			{
+				wwValue* i = locals + WW_OP_A8(word);
+				if (i[0].type != WW_VALUE_NUMBER)
+					WW_FAIL("the loop variable was set to ", ww_TypeName(i[0].type));
+				i[0].number += 1.0;
+				if (i[0].number < i[1].number)
+					pc = WW_OP_B16(word);
+				break;
+			}
+			case WW_OP_MAKE_LIST:
+			{
+				uint32_t n = WW_OP_A(word);
+				WW_GC_POINT();
+				wwValue list;
+				if (!ww_NewList(vm, stack + top - n, n, &list))
+					WW_FAIL("out of script memory", NULL);
+				top -= n;
+				stack[top++] = list;
+				break;
+			}
+			case WW_OP_INDEX:
+			case WW_OP_ITER_LEN:
+			{
+				wwValue target = WW_OP(word) == WW_OP_INDEX ? stack[top - 2] : stack[top - 1];
+				if (target.type != WW_VALUE_LIST)
+					WW_FAIL(
+						WW_OP(word) == WW_OP_INDEX ? "cannot index " : "for ... in needs a list, not ", ww_TypeName(target.type));
+				const wwScriptObject* o = ww_Object(vm, target.ref);
+				if (WW_OP(word) == WW_OP_ITER_LEN)
+				{
+					stack[top - 1] = (wwValue){ WW_VALUE_NUMBER, 0, (double)o->length };
+					break;
+				}
+				wwValue index = stack[top - 1];
+				if (index.type != WW_VALUE_NUMBER || !(index.number >= 0.0) || index.number >= (double)o->length ||
+					index.number != (double)(uint32_t)index.number)
+					WW_FAIL("list index out of range", NULL);
+				top--;
+				stack[top - 1] = o->items[(uint32_t)index.number];
+				break;
+			}
+			case WW_OP_STORE_INDEX:
+			{
+				wwValue target = stack[top - 3], index = stack[top - 2];
+				if (target.type != WW_VALUE_LIST)
+					WW_FAIL("cannot index ", ww_TypeName(target.type));
+				wwScriptObject* o = vm->objects + (target.ref - 1);
+				if (index.type != WW_VALUE_NUMBER || !(index.number >= 0.0) || index.number >= (double)o->length ||
+					index.number != (double)(uint32_t)index.number)
+					WW_FAIL("list index out of range", NULL);
+				o->items[(uint32_t)index.number] = stack[top - 1];
+				top -= 3;
+				break;
+			}
+			case WW_OP_CALL:
+			case WW_OP_CALL_VALUE:
+			{
+				uint32_t function, argc;
+				if (WW_OP(word) == WW_OP_CALL)
+				{
+					function = WW_OP_A(word);
+					argc = prog->functions[function].paramCount;
+				}
+				else
+				{
+					argc = WW_OP_A(word);
+					wwValue callee = stack[top - argc - 1];
+					if (callee.type != WW_VALUE_FUNCTION)
+						WW_FAIL("cannot call ", ww_TypeName(callee.type));
+					function = callee.ref;
+					if (prog->functions[function].paramCount != argc)
+						WW_FAIL("wrong number of arguments for a function value", NULL);
+					memmove(stack + top - argc - 1, stack + top - argc, sizeof(wwValue) * argc);
+					top--;
+				}
+				if (t->frameCount >= WW_SCRIPT_MAX_FRAMES)
+					WW_FAIL("too many nested calls (stack overflow)", NULL);
+				WW_SYNC();
+				if (!ww_PushFrame(vm, t, function, top - argc))
+					WW_FAIL("out of script memory", NULL);
+				WW_RELOAD();
+				break;
+			}
+			case WW_OP_RETURN:
+			{
+				wwValue result = stack[top - 1];
+				t->frameCount--;
+				if (t->frameCount == 0)
+				{
+					outcome = WW_RUN_DONE;
+					goto stop;
+				}
+				t->stackCount = frame->base;
+				WW_RELOAD();
+				stack[top++] = result;
+				break;
+			}
+			case WW_OP_CALL_BUILTIN:
+			{
+				uint32_t argc = WW_OP_A8(word);
+				WW_GC_POINT();
+				WW_SYNC();
+				wwValue result;
+				wwCallError err = { 0 };
+				if (ww_Builtin(vm, w, WW_OP_B16(word), stack + top - argc, argc, &result, &err) != WW_CALL_OK)
+				{
+					errorHelp = err.help;
+					WW_FAIL(err.message, err.detail);
+				}
+				top -= argc;
+				stack[top++] = result;
+				break;
+			}
+			case WW_OP_SPAWN:
+			{
+				uint32_t function = WW_OP_A(word);
+				uint32_t argc = prog->functions[function].paramCount;
+				WW_SYNC();
+				wwValue args[WW_SCRIPT_MAX_LOCALS];
+				memcpy(args, stack + top - argc, sizeof(wwValue) * argc);
+				if (ww_StartThread(vm, function, args, argc, WW_NO_SLOT, t->id) == WW_NO_SLOT)
+					WW_FAIL("cannot spawn: out of script threads or memory", NULL);
+				t = vm->threads + slot; // the thread array may have moved
+				WW_RELOAD();
+				top -= argc;
+				stack[top++] = WW_NONE_VALUE;
+				break;
+			}
+			case WW_OP_RAISE:
+			{
+				uint32_t argc = WW_OP_A8(word);
+				WW_SYNC();
+				wwValue args[WW_SCRIPT_MAX_ARGS];
+				memcpy(args, stack + top - argc, sizeof(wwValue) * argc);
+				ww_Raise(vm, WW_OP_B16(word), args, argc, t->id);
+				t = vm->threads + slot;
+				WW_RELOAD();
+				top -= argc;
+				stack[top++] = WW_NONE_VALUE;
+				break;
+			}
+			case WW_OP_WAIT_TICKS:
+			case WW_OP_WAIT_SECONDS:
+			{
+				wwValue amount = stack[--top];
+				if (amount.type != WW_VALUE_NUMBER)
+					WW_FAIL("wait needs a number, not ", ww_TypeName(amount.type));
+				double ticks = WW_OP(word) == WW_OP_WAIT_TICKS ? amount.number : amount.number / w->dt - 1e-9;
+				uint32_t n = 1;
+				if (ticks > 1.0)
+					n = ticks >= 4294967295.0 - vm->tick ? 4294967295u - vm->tick
+														 : (uint32_t)ticks + ((double)(uint32_t)ticks < ticks ? 1 : 0);
+				WW_SYNC();
+				t->state = WW_THREAD_WAIT_TICKS;
+				t->waitArg = vm->tick + n;
+				ww_TimerPush(vm, vm->tick + n, slot);
+				outcome = WW_RUN_WAITING;
+				goto stop;
+			}
+			case WW_OP_WAIT_EVENT:
+				WW_SYNC();
+				t->state = WW_THREAD_WAIT_EVENT;
+				t->waitArg = WW_OP_A(word);
+				ww_ListPush(vm, vm->eventWaits + WW_OP_A(word), slot);
+				outcome = WW_RUN_WAITING;
+				goto stop;
+			case WW_OP_WAIT_MOVER:
+			{
+				wwValue sector = stack[--top];
+				if (sector.type != WW_VALUE_SECTOR && sector.type != WW_VALUE_NONE)
+					WW_FAIL("wait until ... stops needs a sector, not ", ww_TypeName(sector.type));
+				// No movers in this core: a surface that does not move has stopped.
+				break;
+			}
+			case WW_OP_WAIT_ARRIVE:
+			{
+				wwValue unit = stack[--top];
+				uint32_t s;
+				wwUnit* u = ww_UnitOf(w, unit, &s);
+				if (unit.type != WW_VALUE_UNIT && unit.type != WW_VALUE_NONE)
+					WW_FAIL("wait until ... arrives needs a unit, not ", ww_TypeName(unit.type));
+				if (u == NULL || !ww_UnitIsMoving(u))
+					break;
+				WW_SYNC();
+				t->state = WW_THREAD_WAIT_ARRIVE;
+				t->waitArg = unit.ref;
+				ww_ListPush(vm, &vm->arriveWaits, slot);
+				outcome = WW_RUN_WAITING;
+				goto stop;
+			}
+		}
+	}
+
+stop:
+	if (outcome != WW_RUN_WAITING && outcome != WW_RUN_DONE)
+		WW_SYNC();
+	vm->tickBudgetLeft -= budget - left;
+	t->budgetUsed += budget - left;
+	if (outcome == WW_RUN_BUDGET && tickLimited && t->budgetUsed < WW_SCRIPT_THREAD_BUDGET)
+	{
+		// The tick's budget ran out, not the thread's: it goes on next tick, first.
+		t->state = WW_THREAD_READY;
+		t->next = vm->ready.head;
+		vm->ready.head = slot + 1;
+		if (vm->ready.tail == 0)
+			vm->ready.tail = slot + 1;
+		return;
+	}
+	if (outcome == WW_RUN_BUDGET)
+	{
+		ww_ThreadError(vm, slot, "ran 100000 instructions in one tick without waiting (the thread budget)", NULL,
+			"add a wait inside this loop (`wait 1 tick`)");
+		ww_FreeThread(vm, slot);
+	}
+	else if (outcome == WW_RUN_ERROR)
+	{
+		ww_ThreadError(vm, slot, errorMessage, errorDetail, errorHelp);
+		ww_FreeThread(vm, slot);
+	}
+	else if (outcome == WW_RUN_DONE)
+		ww_FreeThread(vm, slot);
+#undef WW_SYNC
+#undef WW_RELOAD
+#undef WW_FAIL
+#undef WW_GC_POINT
+}
+
+// ---- the VM ----
+
+static bool ww_BuildIndex(wwScriptVM* vm, uint32_t buckets, bool bySector, uint32_t** startOut, uint32_t** itemsOut)
+{
+	const wwScriptProgram* p = vm->program;
+	uint32_t* start = ww_Alloc(vm->context, sizeof(uint32_t) * (buckets + 1));
+	uint32_t* items = ww_Alloc(vm->context, sizeof(uint32_t) * (p->handlerCount + 1));
+	if (start == NULL || items == NULL)
+	{
+		ww_Free(vm->context, start);
+		ww_Free(vm->context, items);
+		return false;
+	}
+	memset(start, 0, sizeof(uint32_t) * (buckets + 1));
+	for (uint32_t i = 0; i < p->handlerCount; ++i)
+	{
+		const wwScriptHandler* h = p->handlers + i;
+		bool place = h->kind == WW_HANDLER_ENTER || h->kind == WW_HANDLER_LEAVE;
+		if (bySector ? place : h->kind == WW_HANDLER_EVENT)
+			start[h->arg + 1]++;
+	}
+	for (uint32_t b = 0; b < buckets; ++b)
+		start[b + 1] += start[b];
+	uint32_t* fill = ww_Alloc(vm->context, sizeof(uint32_t) * (buckets + 1));
+	if (fill == NULL)
+	{
+		ww_Free(vm->context, start);
+		ww_Free(vm->context, items);
+		return false;
+	}
+	memcpy(fill, start, sizeof(uint32_t) * (buckets + 1));
+	for (uint32_t i = 0; i < p->handlerCount; ++i)
+	{
+		const wwScriptHandler* h = p->handlers + i;
+		bool place = h->kind == WW_HANDLER_ENTER || h->kind == WW_HANDLER_LEAVE;
+		if (bySector ? place : h->kind == WW_HANDLER_EVENT)
+			items[fill[h->arg]++] = i;
+	}
+	ww_Free(vm->context, fill);
+	*startOut = start;
+	*itemsOut = items;
+	return true;
+}
+
+wwScriptVM* ww_ScriptCreate(wwContext* context, const uint8_t* section, uint32_t size, uint32_t sectorCount)
+{
+	wwScriptProgram* program = ww_ScriptLoad(context, section, size, sectorCount);
+	if (program == NULL)
+		return NULL;
+	wwScriptVM* vm = ww_Alloc(context, sizeof(wwScriptVM));
+	if (vm == NULL)
+	{
+		ww_ScriptFree(context, program);
+		return NULL;
+	}
+	memset(vm, 0, sizeof(*vm));
+	vm->context = context;
+	vm->program = program;
+	vm->sectorCount = sectorCount;
+	vm->gcThreshold = WW_GC_MIN;
+	vm->eventWaits = ww_Alloc(context, sizeof(wwWaitList) * (program->eventCount + 1));
+	vm->globals = ww_Alloc(context, sizeof(wwValue) * (program->globalCount + 1));
+	bool ok = vm->eventWaits != NULL && vm->globals != NULL &&
+		ww_BuildIndex(vm, sectorCount, true, &vm->sectorHandlerStart, &vm->sectorHandlers) &&
+		ww_BuildIndex(vm, program->eventCount, false, &vm->eventHandlerStart, &vm->eventHandlers);
+	if (!ok)
+	{
+		ww_ScriptDestroy(vm);
+		return NULL;
+	}
+	memset(vm->eventWaits, 0, sizeof(wwWaitList) * (program->eventCount + 1));
+	for (uint32_t i = 0; i <= program->globalCount; ++i)
+		vm->globals[i] = WW_NONE_VALUE;
+	vm->hasPlaceHandlers = vm->sectorHandlerStart[sectorCount] > 0;
+	return vm;
+}
+
+void ww_ScriptDestroy(wwScriptVM* vm)
+{
+	if (vm == NULL)
+		return;
+	wwContext* context = vm->context;
+	for (uint32_t i = 0; i < vm->threadCapacity; ++i)
+	{
+		ww_Free(context, vm->threads[i].frames);
+		ww_Free(context, vm->threads[i].stack);
+	}
+	for (uint32_t i = 0; i < vm->objectCapacity; ++i)
+	{
+		ww_Free(context, vm->objects[i].chars);
+		ww_Free(context, vm->objects[i].items);
+	}
+	ww_Free(context, vm->threads);
+	ww_Free(context, vm->objects);
+	ww_Free(context, vm->timers);
+	ww_Free(context, vm->seen);
+	ww_Free(context, vm->eventWaits);
+	ww_Free(context, vm->globals);
+	ww_Free(context, vm->sectorHandlerStart);
+	ww_Free(context, vm->sectorHandlers);
+	ww_Free(context, vm->eventHandlerStart);
+	ww_Free(context, vm->eventHandlers);
+	ww_Free(context, vm->log);
+	ww_ScriptFree(context, vm->program);
+	ww_Free(context, vm);
+}
+
+// The first tick: the globals' initial values (a thread that may not wait), then the
+// start handlers, then the timer handlers' first periods.
+static void ww_Start(wwScriptVM* vm, wwWorld* w)
+{
+	const wwScriptProgram* p = vm->program;
+	vm->started = 1;
+	if (p->init >= 0)
+	{
+		uint32_t slot = ww_StartThread(vm, (uint32_t)p->init, NULL, 0, WW_NO_SLOT, 0);
+		if (slot != WW_NO_SLOT)
+		{
+			ww_ListPop(vm, &vm->ready);
+			// The compiler refuses waits here (S0302); one through a function value just
+			// finishes later, like any thread.
+			ww_RunThread(vm, w, slot);
+		}
+	}
+	for (uint32_t i = 0; i < p->handlerCount; ++i)
+	{
+		const wwScriptHandler* h = p->handlers + i;
+		if (h->kind == WW_HANDLER_START)
+			ww_StartHandler(vm, i, NULL, 0, 0);
+		else if (h->kind == WW_HANDLER_TIMER)
+			ww_TimerPush(vm, vm->tick + (uint32_t)h->arg, WW_TIMER_HANDLER | i);
+	}
+}
+
+// Threads waiting for a unit to arrive: woken when it stopped moving or is gone.
+static void ww_WakeArrivals(wwScriptVM* vm, wwWorld* w)
+{
+	uint32_t prev = 0, at = vm->arriveWaits.head;
+	while (at)
+	{
+		uint32_t slot = at - 1;
+		wwScriptThread* t = vm->threads + slot;
+		uint32_t next = t->next;
+		uint32_t unitSlot;
+		wwUnit* u = ww_UnitOf(w, (wwValue){ WW_VALUE_UNIT, t->waitArg, 0.0 }, &unitSlot);
+		if (u == NULL || !ww_UnitIsMoving(u))
+		{
+			if (prev)
+				vm->threads[prev - 1].next = next;
+			else
+				vm->arriveWaits.head = next;
+			if (vm->arriveWaits.tail == at)
+				vm->arriveWaits.tail = prev;
+			ww_MakeReady(vm, slot);
+		}
+		else
+			prev = at;
+		at = next;
+	}
+}
+
+void ww_ScriptStep(wwScriptVM* vm, wwWorld* w)
+{
+	vm->tick = (uint32_t)w->s.tick;
+	vm->tickBudgetLeft = WW_SCRIPT_TICK_BUDGET;
+	if (!vm->started)
+		ww_Start(vm, w);
+	ww_ObservePlaces(vm, w);
+	while (vm->timerCount > 0 && vm->timers[0].tick <= vm->tick)
+	{
+		wwTimer timer = ww_TimerPop(vm);
+		if (timer.who & WW_TIMER_HANDLER)
+		{
+			uint32_t handler = timer.who & ~WW_TIMER_HANDLER;
+			ww_StartHandler(vm, handler, NULL, 0, 0);
+			ww_TimerPush(vm, vm->tick + (uint32_t)vm->program->handlers[handler].arg, timer.who);
+		}
+		else if (vm->threads[timer.who].state == WW_THREAD_WAIT_TICKS && vm->threads[timer.who].waitArg == timer.tick)
+			ww_MakeReady(vm, timer.who);
+	}
+	if (vm->arriveWaits.head)
+		ww_WakeArrivals(vm, w);
+	while (vm->ready.head && vm->tickBudgetLeft > 0)
+	{
+		uint32_t slot = ww_ListPop(vm, &vm->ready);
+		ww_RunThread(vm, w, slot);
+	}
+}
