@@ -2,7 +2,7 @@
 #   make wasm        build/core.wasm (+ import/export check)
 #   make test        native unit tests, then the same under ASan/UBSan
 #   make bench       build/bench_locate
-#   make fuzz        build/fuzz_level (libFuzzer); make fuzz-smoke runs it ~20 s
+#   make fuzz        build/fuzz_level, build/fuzz_script (libFuzzer); make fuzz-smoke runs them ~20 s + 5 s
 #   make check-determinism   native vs wasm checksum on the synthetic level, and the unit world hash
 #   make bench       also build/bench_units (unit movement scenarios, JSON lines)
 #   make abi         the files generated from src/wasm_abi.def (build/abi.json, build/abi_replay.h,
@@ -11,7 +11,7 @@ CLANG := clang-19
 BUILD := build
 SRC := src/base.c src/level.c src/grid.c src/patch.c src/locate.c src/geometry.c src/world.c src/unit_move.c src/path.c src/group.c src/player.c src/script_load.c src/script_vm.c src/script_state.c
 WASM_SRC := $(SRC) src/wasm_api.c
-TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_walk.c test/test_units.c test/test_path.c test/test_world.c test/test_player.c test/test_preview.c test/test_group.c test/test_patch.c test/scenes.c test/unit_scenes.c test/world_scenario.c
+TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_walk.c test/test_units.c test/test_path.c test/test_world.c test/test_player.c test/test_preview.c test/test_group.c test/test_patch.c test/test_script.c test/scenes.c test/unit_scenes.c test/world_scenario.c
 HEADERS := $(wildcard include/ww/*.h) src/core.h src/world_core.h src/script_core.h src/wasm_abi.def src/wasm_abi.h test/scenes.h test/test_macros.h test/unit_scenes.h test/unit_fixture.h test/world_scenario.h
 ABI_OUT := $(BUILD)/abi.json $(BUILD)/abi_replay.h ../web/src/core/abi.generated.ts
 STAMP := $(shell cat $(SRC) src/wasm_api.c src/wasm_abi.def include/ww/*.h | sha256sum | cut -c1-12)
@@ -74,15 +74,19 @@ $(BUILD)/run_scenario: bench/run_scenario.c src/wasm_api.c $(BUILD)/abi_replay.h
 $(BUILD)/bench_locate: bench/bench_locate.c test/scenes.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O3 $(COMMON) $(WARN) -Itest bench/bench_locate.c test/scenes.c $(SRC) -lm -o $@
 
-fuzz: $(BUILD)/fuzz_level
+fuzz: $(BUILD)/fuzz_level $(BUILD)/fuzz_script
 
 $(BUILD)/fuzz_level: fuzz/fuzz_level.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(COMMON) $(WARN) fuzz/fuzz_level.c $(SRC) -lm -o $@
 
-fuzz-smoke: $(BUILD)/fuzz_level $(BUILD)/test_native
-	mkdir -p $(BUILD)/fuzz_corpus $(BUILD)/fuzz_work
-	WW_FUZZ_SEED_DIR=$(BUILD)/fuzz_corpus ./$(BUILD)/test_native > /dev/null
+$(BUILD)/fuzz_script: fuzz/fuzz_script.c $(SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(COMMON) $(WARN) fuzz/fuzz_script.c $(SRC) -lm -o $@
+
+fuzz-smoke: $(BUILD)/fuzz_level $(BUILD)/fuzz_script $(BUILD)/test_native
+	mkdir -p $(BUILD)/fuzz_corpus $(BUILD)/fuzz_work $(BUILD)/fuzz_script_corpus $(BUILD)/fuzz_script_work
+	WW_FUZZ_SEED_DIR=$(BUILD)/fuzz_corpus WW_FUZZ_SCRIPT_SEED_DIR=$(BUILD)/fuzz_script_corpus ./$(BUILD)/test_native > /dev/null
 	./$(BUILD)/fuzz_level -max_total_time=20 -max_len=8192 -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz- $(BUILD)/fuzz_work $(BUILD)/fuzz_corpus
+	./$(BUILD)/fuzz_script -max_total_time=5 -max_len=4096 -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz-script- $(BUILD)/fuzz_script_work $(BUILD)/fuzz_script_corpus
 
 clean:
 	rm -rf $(BUILD) ../web/src/core/abi.generated.ts

@@ -12,6 +12,7 @@ int test_player(void);
 int test_preview(void);
 int test_group(void);
 int test_patch(void);
+int test_script(void);
 
 int main(void)
 {
@@ -26,6 +27,7 @@ int main(void)
 	RUN_TEST(test_preview);
 	RUN_TEST(test_group);
 	RUN_TEST(test_patch);
+	RUN_TEST(test_script);
 	printf("all tests passed\n");
 	return 0;
 }

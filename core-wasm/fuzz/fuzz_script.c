@@ -1,0 +1,92 @@
+// libFuzzer target: the script section of a level blob (src/script_load.c) and the VM
+// on whatever the loader accepts. The input is a script section, placed after a
+// one-sector level; a section that loads is run for a few ticks, snapshotted and
+// restored into a second world (same hash), so a validated program that could make
+// the VM read out of bounds or hang shows up here. Seeds: test/test_script.c's
+// programs (WW_FUZZ_SCRIPT_SEED_DIR).
+#include "ww/level.h"
+#include "ww/script.h"
+#include "ww/world.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static void put32(uint8_t* p, uint32_t v)
+{
+	memcpy(p, &v, 4);
+}
+
+// A 100 x 100 square sector, then the section: a version 2 blob.
+static uint8_t* levelWith(const uint8_t* section, size_t size, size_t* total)
+{
+	size_t base = 32 + 4 * 8 + 24 + 8 + 4 * 12;
+	*total = base + size;
+	uint8_t* b = calloc(1, *total + 1);
+	memcpy(b, "WWLV", 4);
+	b[4] = 2;
+	b[6] = 32;
+	put32(b + 8, (uint32_t)*total);
+	put32(b + 12, 4);
+	put32(b + 16, 1);
+	put32(b + 20, 1);
+	put32(b + 24, 4);
+	put32(b + 28, (uint32_t)size);
+	const int32_t xy[8] = { 0, 0, 100, 0, 100, 100, 0, 100 };
+	memcpy(b + 32, xy, sizeof(xy));
+	uint8_t* sector = b + 64;
+	put32(sector + 4, 128);
+	put32(sector + 8, 160);
+	put32(sector + 16, 1);
+	uint8_t* loop = sector + 24;
+	put32(loop + 4, 4);
+	uint8_t* edges = loop + 8;
+	for (uint32_t k = 0; k < 4; ++k)
+	{
+		put32(edges + 12 * k, k);
+		put32(edges + 12 * k + 4, 0xffffffffu);
+	}
+	memcpy(b + base, section, size);
+	return b;
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
+{
+	if (size % 4 != 0)
+		size -= size % 4;
+	wwContextDef cdef = wwDefaultContextDef();
+	cdef.memoryLimit = 96u << 20;
+	wwContext* context = wwCreateContext(&cdef);
+	size_t total;
+	uint8_t* blob = levelWith(data, size, &total);
+	wwLevelDef def = wwDefaultLevelDef();
+	def.blob = blob;
+	def.size = total;
+	wwLoadResult r;
+	wwLevelId level = wwCreateLevel(context, &def, &r);
+	if ((level.index1 != 0) != (r.code == WW_LOAD_OK) || strlen(r.message) >= WW_MAX_ERROR_MESSAGE)
+		abort();
+	if (level.index1 != 0)
+	{
+		wwWorldDef wd = wwDefaultWorldDef();
+		wd.level = level;
+		wwWorldId a = wwCreateWorld(context, &wd);
+		wwWorldId b = wwCreateWorld(context, &wd);
+		for (int t = 0; t < 4; ++t)
+			wwWorld_Step(context, a);
+		size_t n = wwWorld_GetSnapshotSize(context, a);
+		uint8_t* snap = malloc(n ? n : 1);
+		if (wwWorld_Snapshot(context, a, snap, n) != n || wwWorld_Restore(context, b, snap, n) != WW_RESTORE_OK)
+			abort();
+		for (int t = 0; t < 4; ++t)
+		{
+			wwWorld_Step(context, a);
+			wwWorld_Step(context, b);
+		}
+		if (wwWorld_Hash(context, a) != wwWorld_Hash(context, b))
+			abort();
+		free(snap);
+	}
+	free(blob);
+	wwDestroyContext(context);
+	return 0;
+}

@@ -1,0 +1,376 @@
+// Script loader and VM (src/script_*.c): hand-assembled bytecode in the two-rooms
+// level. Crafted sections get WW_LOAD_BAD_SCRIPT with a message, never a crash (the
+// sanitizer build runs these too); threads wait, wake, fail alone and snapshot.
+#include "scenes.h"
+#include "test_macros.h"
+#include "ww/level.h"
+#include "ww/script.h"
+#include "ww/world.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define OP(op, a) ((uint32_t)WW_OP_##op | (uint32_t)(a) << 8)
+#define OP2(op, a8, b16) ((uint32_t)WW_OP_##op | (uint32_t)(a8) << 8 | (uint32_t)(b16) << 16)
+
+typedef struct Fn
+{
+	const uint32_t* code;
+	uint32_t count;
+	uint16_t params, locals;
+} Fn;
+
+typedef struct Handler
+{
+	uint32_t kind;
+	int32_t arg;
+	uint32_t function, flags;
+} Handler;
+
+static void put32(uint8_t* p, uint32_t* at, uint32_t v)
+{
+	memcpy(p + *at, &v, 4);
+	*at += 4;
+}
+
+// Constants: 0 "t" (names), 1 "hello", 2 the number 2.5, 3 "go" (event 0).
+static uint8_t* buildSection(
+	const Fn* fns, uint32_t fnCount, const Handler* hs, uint32_t hCount, uint32_t globals, uint32_t* size)
+{
+	uint32_t code = 0;
+	for (uint32_t i = 0; i < fnCount; ++i)
+		code += fns[i].count;
+	uint8_t* p = calloc(1, 4096 + 8 * code);
+	uint32_t at = 0;
+	memcpy(p, "WWSC", 4);
+	at = 4;
+	put32(p, &at, 1);
+	put32(p, &at, 4); // constants
+	put32(p, &at, 1); // events
+	put32(p, &at, fnCount);
+	put32(p, &at, hCount);
+	put32(p, &at, globals);
+	put32(p, &at, code);
+	put32(p, &at, 0xffffffffu); // no init
+	put32(p, &at, 0);
+	const char* strings[] = { "t", "hello" };
+	for (int i = 0; i < 2; ++i)
+	{
+		uint32_t n = (uint32_t)strlen(strings[i]);
+		put32(p, &at, 1);
+		put32(p, &at, n);
+		memcpy(p + at, strings[i], n);
+		at += (n + 3) & ~3u;
+	}
+	double num = 2.5;
+	put32(p, &at, 0);
+	memcpy(p + at, &num, 8);
+	at += 8;
+	put32(p, &at, 1);
+	put32(p, &at, 2);
+	memcpy(p + at, "go", 2);
+	at += 4;
+	put32(p, &at, 3); // event 0 is named by constant 3
+	uint32_t start = 0;
+	for (uint32_t i = 0; i < fnCount; ++i)
+	{
+		put32(p, &at, start);
+		put32(p, &at, fns[i].count);
+		uint32_t pl = (uint32_t)fns[i].params | (uint32_t)fns[i].locals << 16;
+		put32(p, &at, pl);
+		put32(p, &at, 0);
+		put32(p, &at, 0);
+		put32(p, &at, 0);
+		start += fns[i].count;
+	}
+	for (uint32_t i = 0; i < hCount; ++i)
+	{
+		put32(p, &at, hs[i].kind);
+		put32(p, &at, (uint32_t)hs[i].arg);
+		put32(p, &at, hs[i].function);
+		put32(p, &at, hs[i].flags);
+		put32(p, &at, 0);
+	}
+	for (uint32_t i = 0; i < fnCount; ++i)
+		for (uint32_t k = 0; k < fns[i].count; ++k)
+			put32(p, &at, fns[i].code[k]);
+	for (uint32_t i = 0; i < fnCount; ++i)
+		for (uint32_t k = 0; k < fns[i].count; ++k)
+			put32(p, &at, k + 1); // line = pc + 1
+	*size = at;
+	return p;
+}
+
+// The two-rooms level with a script section (version 2).
+static uint8_t* scriptedLevel(const uint8_t* section, uint32_t sectionSize, size_t* size)
+{
+	size_t base;
+	uint8_t* rooms = wwSceneTwoRooms(&base);
+	uint8_t* blob = malloc(base + sectionSize);
+	memcpy(blob, rooms, base);
+	memcpy(blob + base, section, sectionSize);
+	free(rooms);
+	uint16_t version = 2;
+	memcpy(blob + 4, &version, 2);
+	uint32_t total = (uint32_t)(base + sectionSize);
+	memcpy(blob + 8, &total, 4);
+	memcpy(blob + 28, &sectionSize, 4);
+	*size = total;
+	return blob;
+}
+
+static wwLoadError loadSection(const Fn* fns, uint32_t fnCount, const Handler* hs, uint32_t hCount, wwLoadResult* r)
+{
+	uint32_t sectionSize;
+	uint8_t* section = buildSection(fns, fnCount, hs, hCount, 1, &sectionSize);
+	size_t size;
+	uint8_t* blob = scriptedLevel(section, sectionSize, &size);
+	wwContextDef cd = wwDefaultContextDef();
+	wwContext* c = wwCreateContext(&cd);
+	wwLevelDef def = wwDefaultLevelDef();
+	def.blob = blob;
+	def.size = size;
+	wwLevelId level = wwCreateLevel(c, &def, r);
+	wwDestroyContext(c);
+	free(blob);
+	free(section);
+	(void)level;
+	return r->code;
+}
+
+static const uint32_t RETURN_NONE[] = { OP(PUSH_NONE, 0), OP(RETURN, 0) };
+
+// Each crafted function must be refused with the script error code.
+static int craftedBytecode(void)
+{
+	static const uint32_t badOp[] = { 250, OP(PUSH_NONE, 0), OP(RETURN, 0) };
+	static const uint32_t jumpOut[] = { OP(JUMP, 9), OP(PUSH_NONE, 0), OP(RETURN, 0) };
+	static const uint32_t underflow[] = { OP(POP, 0), OP(PUSH_NONE, 0), OP(RETURN, 0) };
+	static const uint32_t joinMismatch[] = { OP(PUSH_TRUE, 0), OP(JUMP_IF_FALSE, 3), OP(PUSH_NONE, 0), OP(PUSH_NONE, 0),
+		OP(RETURN, 0) };
+	static const uint32_t fallsOff[] = { OP(PUSH_NONE, 0) };
+	static const uint32_t badConst[] = { OP(PUSH_CONST, 1), OP(RETURN, 0) }; // constant 1 is a string
+	static const uint32_t badLocal[] = { OP(LOAD_LOCAL, 3), OP(RETURN, 0) };
+	static const uint32_t badGlobal[] = { OP(LOAD_GLOBAL, 1), OP(RETURN, 0) };
+	static const uint32_t badBuiltin[] = { OP2(CALL_BUILTIN, 0, 99), OP(RETURN, 0) };
+	static const uint32_t badArgs[] = { OP2(CALL_BUILTIN, 0, WW_BUILTIN_len), OP(RETURN, 0) };
+	static const uint32_t badSector[] = { OP(PUSH_SECTOR, 2), OP(RETURN, 0) };
+	static const uint32_t badCall[] = { OP(CALL, 7), OP(RETURN, 0) };
+	static const uint32_t badEvent[] = { OP(WAIT_EVENT, 1), OP(PUSH_NONE, 0), OP(RETURN, 0) };
+	static const uint32_t deep[] = { OP(PUSH_NONE, 0), OP(JUMP, 0) }; // grows forever: over the stack limit
+	const Fn cases[] = {
+		{ badOp, 3, 0, 0 },
+		{ jumpOut, 3, 0, 0 },
+		{ underflow, 3, 0, 0 },
+		{ joinMismatch, 5, 0, 0 },
+		{ fallsOff, 1, 0, 0 },
+		{ badConst, 2, 0, 0 },
+		{ badLocal, 2, 0, 2 },
+		{ badGlobal, 2, 0, 0 },
+		{ badBuiltin, 2, 0, 0 },
+		{ badArgs, 2, 0, 0 },
+		{ badSector, 2, 0, 0 },
+		{ badCall, 2, 0, 0 },
+		{ badEvent, 3, 0, 0 },
+		{ deep, 2, 0, 0 },
+	};
+	for (size_t i = 0; i < sizeof(cases) / sizeof(cases[0]); ++i)
+	{
+		wwLoadResult r;
+		ENSURE_EQ_INT(loadSection(cases + i, 1, NULL, 0, &r), WW_LOAD_BAD_SCRIPT);
+		ENSURE(strncmp(r.message, "script: ", 8) == 0);
+		ENSURE(strstr(r.message, " at byte ") != NULL);
+	}
+	wwLoadResult r;
+	ENSURE_EQ_INT(loadSection((const Fn[]){ { RETURN_NONE, 2, 0, 0 } }, 1, NULL, 0, &r), WW_LOAD_OK);
+	// A handler on a sector that does not exist, a start handler with a parameter.
+	Handler onSector = { WW_HANDLER_ENTER, 5, 0, 3 };
+	ENSURE_EQ_INT(loadSection((const Fn[]){ { RETURN_NONE, 2, 0, 0 } }, 1, &onSector, 1, &r), WW_LOAD_BAD_SCRIPT);
+	Handler start = { WW_HANDLER_START, 0, 0, 0 };
+	ENSURE_EQ_INT(loadSection((const Fn[]){ { RETURN_NONE, 2, 1, 1 } }, 1, &start, 1, &r), WW_LOAD_BAD_SCRIPT);
+	ENSURE(strstr(r.message, "handler function takes too many parameters") != NULL);
+	return 0;
+}
+
+typedef struct Run
+{
+	wwContext* c;
+	wwLevelId level;
+	wwWorldId world;
+} Run;
+
+// Each section a test runs is also a seed of fuzz/fuzz_script.c when WW_FUZZ_SCRIPT_SEED_DIR is set.
+static void writeSeed(const uint8_t* section, uint32_t size)
+{
+	static int n;
+	const char* dir = getenv("WW_FUZZ_SCRIPT_SEED_DIR");
+	if (dir == NULL)
+		return;
+	char path[512];
+	snprintf(path, sizeof(path), "%s/section%d.wwsc", dir, n++);
+	FILE* f = fopen(path, "wb");
+	if (f == NULL)
+		return;
+	fwrite(section, 1, size, f);
+	fclose(f);
+}
+
+static int startRun(Run* run, const Fn* fns, uint32_t fnCount, const Handler* hs, uint32_t hCount)
+{
+	uint32_t sectionSize;
+	uint8_t* section = buildSection(fns, fnCount, hs, hCount, 1, &sectionSize);
+	writeSeed(section, sectionSize);
+	size_t size;
+	uint8_t* blob = scriptedLevel(section, sectionSize, &size);
+	wwContextDef cd = wwDefaultContextDef();
+	run->c = wwCreateContext(&cd);
+	wwLevelDef def = wwDefaultLevelDef();
+	def.blob = blob;
+	def.size = size;
+	wwLoadResult r;
+	run->level = wwCreateLevel(run->c, &def, &r);
+	free(blob);
+	free(section);
+	ENSURE_EQ_INT(r.code, WW_LOAD_OK);
+	wwWorldDef wd = wwDefaultWorldDef();
+	wd.level = run->level;
+	run->world = wwCreateWorld(run->c, &wd);
+	ENSURE(wwWorld_IsValid(run->c, run->world));
+	return 0;
+}
+
+// The log's records as "tick:kind:text" lines.
+static void logText(Run* run, char* out, size_t capacity)
+{
+	uint32_t size, dropped;
+	const uint8_t* log = wwWorld_GetScriptLog(run->c, run->world, &size, &dropped);
+	size_t n = 0;
+	out[0] = 0;
+	for (uint32_t at = 0; at + 16 <= size;)
+	{
+		uint32_t h[4];
+		memcpy(h, log + at, 16);
+		n += (size_t)snprintf(out + n, capacity - n, "%u:%u:%.*s\n", h[0], h[1], (int)h[3], (const char*)log + at + 16);
+		at += 16 + ((h[3] + 3) & ~3u);
+	}
+	wwWorld_ClearScriptLog(run->c, run->world);
+}
+
+// on start: wait 5 ticks, print "hello"; every 4 ticks: print 2.5.
+static const uint32_t WAITER[] = { OP(PUSH_INT, 5), OP(WAIT_TICKS, 0), OP(PUSH_STRING, 1), OP2(CALL_BUILTIN, 1, WW_BUILTIN_print),
+	OP(POP, 0), OP(PUSH_NONE, 0), OP(RETURN, 0) };
+static const uint32_t TIMER[] = { OP(PUSH_CONST, 2), OP2(CALL_BUILTIN, 1, WW_BUILTIN_print), OP(POP, 0), OP(PUSH_NONE, 0),
+	OP(RETURN, 0) };
+static const uint32_t SPIN[] = { OP(JUMP, 0) };
+
+static int waitsAndTimers(void)
+{
+	Run run;
+	const Fn fns[] = { { WAITER, 7, 0, 0 }, { TIMER, 5, 0, 0 } };
+	const Handler hs[] = { { WW_HANDLER_START, 0, 0, 0 }, { WW_HANDLER_TIMER, 4, 1, 0 } };
+	ENSURE(startRun(&run, fns, 2, hs, 2) == 0);
+	for (int i = 0; i < 9; ++i)
+		wwWorld_Step(run.c, run.world);
+	char text[1024];
+	logText(&run, text, sizeof(text));
+	ENSURE(strcmp(text, "5:0:2.5\n6:0:hello\n9:0:2.5\n") == 0);
+	wwScriptStats st = wwWorld_GetScriptStats(run.c, run.world);
+	ENSURE_EQ_INT(st.threads, 0);
+	wwDestroyContext(run.c);
+	return 0;
+}
+
+// A runaway start handler is stopped with its message; the timer handler goes on.
+static int runawayIsStopped(void)
+{
+	Run run;
+	const Fn fns[] = { { SPIN, 1, 0, 0 }, { TIMER, 5, 0, 0 } };
+	const Handler hs[] = { { WW_HANDLER_START, 0, 0, 0 }, { WW_HANDLER_TIMER, 1, 1, 0 } };
+	ENSURE(startRun(&run, fns, 2, hs, 2) == 0);
+	for (int i = 0; i < 3; ++i)
+		wwWorld_Step(run.c, run.world);
+	char text[2048];
+	logText(&run, text, sizeof(text));
+	ENSURE(strstr(text, "1:1:runtime error: thread 1 (t, started at tick 1) t:1: ran 100000 instructions in one tick") == text);
+	ENSURE(strstr(text, "help: add a wait inside this loop") != NULL);
+	ENSURE(strstr(text, "2:0:2.5\n3:0:2.5\n") != NULL);
+	wwDestroyContext(run.c);
+	return 0;
+}
+
+// Waiting for an event: raised 3 ticks later by another thread.
+static const uint32_t WAIT_GO[] = { OP(WAIT_EVENT, 0), OP(PUSH_STRING, 1), OP2(CALL_BUILTIN, 1, WW_BUILTIN_print), OP(POP, 0),
+	OP(PUSH_NONE, 0), OP(RETURN, 0) };
+static const uint32_t RAISE_GO[] = { OP(PUSH_INT, 3), OP(WAIT_TICKS, 0), OP2(RAISE, 0, 0), OP(POP, 0), OP(PUSH_NONE, 0),
+	OP(RETURN, 0) };
+
+static int snapshotMidWait(void)
+{
+	const Fn fns[] = { { WAIT_GO, 6, 0, 0 }, { RAISE_GO, 6, 0, 0 }, { TIMER, 5, 0, 0 } };
+	const Handler hs[] = { { WW_HANDLER_START, 0, 0, 0 }, { WW_HANDLER_START, 0, 1, 0 }, { WW_HANDLER_TIMER, 2, 2, 0 } };
+	Run a, b;
+	ENSURE(startRun(&a, fns, 3, hs, 3) == 0);
+	ENSURE(startRun(&b, fns, 3, hs, 3) == 0);
+	wwWorld_Step(a.c, a.world);
+	wwWorld_Step(a.c, a.world);
+	size_t size = wwWorld_GetSnapshotSize(a.c, a.world);
+	uint8_t* snap = malloc(size);
+	ENSURE(wwWorld_Snapshot(a.c, a.world, snap, size) == size);
+	ENSURE_EQ_INT(wwWorld_Restore(b.c, b.world, snap, size), WW_RESTORE_OK);
+	ENSURE(wwWorld_Hash(a.c, a.world) == wwWorld_Hash(b.c, b.world));
+	char ta[1024], tb[1024];
+	logText(&a, ta, sizeof(ta));
+	for (int i = 0; i < 6; ++i)
+	{
+		wwWorld_Step(a.c, a.world);
+		wwWorld_Step(b.c, b.world);
+	}
+	ENSURE(wwWorld_Hash(a.c, a.world) == wwWorld_Hash(b.c, b.world));
+	logText(&a, ta, sizeof(ta));
+	logText(&b, tb, sizeof(tb));
+	ENSURE(strcmp(ta, tb) == 0);
+	ENSURE(strstr(ta, "4:0:hello\n") != NULL);
+	// A damaged snapshot is refused and changes nothing.
+	uint64_t before = wwWorld_Hash(b.c, b.world);
+	for (size_t i = size - 64; i < size; ++i)
+		snap[i] ^= 0x5a;
+	ENSURE(wwWorld_Restore(b.c, b.world, snap, size) != WW_RESTORE_OK);
+	ENSURE(wwWorld_Hash(b.c, b.world) == before);
+	free(snap);
+	wwDestroyContext(a.c);
+	wwDestroyContext(b.c);
+	return 0;
+}
+
+// A world on a level without scripts hashes as it did before scripts existed.
+static int noScriptsNoHash(void)
+{
+	wwContextDef cd = wwDefaultContextDef();
+	wwContext* c = wwCreateContext(&cd);
+	size_t size;
+	uint8_t* blob = wwSceneTwoRooms(&size);
+	wwLevelDef def = wwDefaultLevelDef();
+	def.blob = blob;
+	def.size = size;
+	wwLoadResult r;
+	wwWorldDef wd = wwDefaultWorldDef();
+	wd.level = wwCreateLevel(c, &def, &r);
+	wwWorldId w = wwCreateWorld(c, &wd);
+	uint64_t h0 = wwWorld_Hash(c, w);
+	wwWorld_Step(c, w);
+	ENSURE(wwWorld_GetScriptStats(c, w).handlers == 0);
+	ENSURE(wwWorld_Hash(c, w) != h0);
+	free(blob);
+	wwDestroyContext(c);
+	return 0;
+}
+
+int test_script(void)
+{
+	RUN_TEST(craftedBytecode);
+	RUN_TEST(waitsAndTimers);
+	RUN_TEST(runawayIsStopped);
+	RUN_TEST(snapshotMidWait);
+	RUN_TEST(noScriptsNoHash);
+	return 0;
+}
