@@ -4,6 +4,7 @@
 // `onCrash` lets the page load its document into the new engine (and the
 // preview resume from its last snapshot), so the user's work is untouched.
 
+import type { ScriptLogEntry } from "../core/world";
 import type { PreviewFrame, WalkFrame } from "./frames";
 import type { CrashReport, EngineMessage, EngineRequests, RequestMap, RequestType } from "./protocol";
 
@@ -24,6 +25,8 @@ export class EngineClient implements EngineRequests {
   onWalkFrame: (frame: WalkFrame) => void = () => {};
   /** The engine stopped the preview (the core refused to go on); the message says why. */
   onPreviewFailed: (message: string) => void = () => {};
+  /** The scripts' prints and runtime errors, as the engine steps them (the script panel's console). */
+  onScriptLog: (entries: ScriptLogEntry[]) => void = () => {};
   restarts = 0;
 
   constructor(private readonly createWorker: () => Worker) {
@@ -67,6 +70,7 @@ export class EngineClient implements EngineRequests {
       if (message.type === "frame") this.onFrame(message.frame);
       else if (message.type === "walkFrame") this.onWalkFrame(message.frame);
       else if (message.type === "previewFailed") this.onPreviewFailed(message.message);
+      else if (message.type === "scriptLog") this.onScriptLog(message.entries);
       else this.crashed(message.crash);
       return;
     }

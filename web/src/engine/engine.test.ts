@@ -171,3 +171,26 @@ describe("walk mode in the engine", () => {
     expect(session.playerState()).toEqual(walked);
   });
 });
+
+describe("level scripts in the engine", () => {
+  it("the player walking into a sector wakes its handler; the print comes out as a scriptLog message", async () => {
+    const { client, sync, pushed } = engineWithSync(await loadCoreNode());
+    const room = createRoomLevel();
+    const doc: LevelDocument = {
+      ...room,
+      sectors: room.sectors.map((s, i) => (i === 1 ? { ...s, name: "east" } : s)),
+      scripts: [{ name: "doors", source: 'on player enter sector "east" (who) {\n  print("entered east at", tick(), is_player(who))\n}\n' }],
+    };
+    await sync.load(doc, packLevel(doc).buffer as ArrayBuffer, () => true);
+    await client.request("walkStart", { x: 64, y: 128, yaw: 0 });
+    await client.request("walkInput", { vx: 320, vy: 0, yaw: 0 });
+    const logs = () => pushed.flatMap((m) => ("type" in m && m.type === "scriptLog" ? m.entries : []));
+    for (let waited = 0; waited < 10_000 && logs().length === 0; waited += 20) await new Promise((resolve) => setTimeout(resolve, 20));
+    await client.request("walkStop", {});
+    const entries = logs();
+    expect(entries).toHaveLength(1);
+    expect(entries[0].kind).toBe("print");
+    expect(entries[0].text).toMatch(/^entered east at \d+ true$/);
+    expect(entries[0].tick).toBeGreaterThan(10);
+  });
+});

@@ -325,6 +325,8 @@ export class Engine {
       this.session!.advance(ticks);
       this.publish(ticks, performance.now() - started);
     }
+    const log = (own ?? this.session!).takeScriptLog();
+    if (log.length > 0) this.post({ type: "scriptLog", entries: log }, []);
     if (ticks > 0 || force) this.publishWalk(ticks);
   }
 

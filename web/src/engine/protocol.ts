@@ -3,12 +3,13 @@
 // the core is answered with {id, error, crash} (or pushed as {type: "crash"}
 // when it happens on the clock) and the worker is then dead. The engine also
 // pushes {type: "frame"} after each batch of ticks (see frames.ts) and
-// {type: "previewFailed"} when the core refused to go on with the preview.
+// {type: "previewFailed"} when the core refused to go on with the preview, and
+// {type: "scriptLog"} with the scripts' output of the ticks it stepped.
 
 import type { LevelPatch } from "../level/pack";
 import type { LevelDocument, UnitOrder } from "../level/types";
 import type { LevelStats, NearestWall, WalkerDef, WalkerState } from "../core/core";
-import type { PlayerState } from "../core/world";
+import type { PlayerState, ScriptLogEntry } from "../core/world";
 import type { LiveEditReport, PlayerInput } from "../sim/preview";
 import type { PreviewFrame, WalkFrame } from "./frames";
 
@@ -96,4 +97,6 @@ export type EngineMessage =
   | { type: "frame"; frame: PreviewFrame }
   | { type: "walkFrame"; frame: WalkFrame }
   | { type: "previewFailed"; message: string }
+  /** The scripts' prints and runtime errors of the ticks just stepped (docs/scripting.md), in order. */
+  | { type: "scriptLog"; entries: ScriptLogEntry[] }
   | { type: "crash"; crash: CrashReport };

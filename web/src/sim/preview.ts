@@ -10,7 +10,7 @@ import type { Core, CoreLevel } from "../core/core";
 import { packLevel } from "../level/pack";
 import type { GroupId, LevelDocument, OrderPoint, Thing, UnitGroup, UnitOrder } from "../level/types";
 import type { PlayerState } from "../core/world";
-import { groupKey, Simulation, SimulationError, STATE_STRIDE, StateField, type UnitInfo } from "./simulation";
+import { groupKey, Simulation, SimulationError, STATE_STRIDE, StateField, type ScriptLogEntry, type UnitInfo } from "./simulation";
 
 /** Ticks between two snapshots of the history ring. */
 export const SNAPSHOT_INTERVAL = 15;
@@ -154,6 +154,14 @@ export class PreviewSession {
 
   hash(): string {
     return this.simulation.hash();
+  }
+
+  /**
+   * The scripts' prints and runtime errors since the last call. Scrubbing
+   * re-steps ticks already played, and their output comes again.
+   */
+  takeScriptLog(): ScriptLogEntry[] {
+    return this.simulation.takeScriptLog();
   }
 
   /** Back to the document's initial state at tick 0; preview orders and history are dropped. */
