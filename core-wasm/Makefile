@@ -61,7 +61,14 @@ test: $(BUILD)/test_native $(BUILD)/test_sanitize
 	WW_FUZZ_SEED_DIR=$(BUILD)/fuzz_corpus ./$(BUILD)/test_native
 	./$(BUILD)/test_sanitize
 
-bench: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/run_scenario
+bench: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/run_scenario $(BUILD)/bench_script $(BUILD)/core_bench.wasm
+
+# The script VM without instruction budgets, natively and in wasm (tests/bench/scripts.ts).
+$(BUILD)/bench_script: bench/bench_script.c $(SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) -O3 $(COMMON) $(WARN) -DWW_SCRIPT_BENCH bench/bench_script.c $(SRC) -lm -o $@
+
+$(BUILD)/core_bench.wasm: $(WASM_SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) $(WASM_FLAGS) -DWW_SCRIPT_BENCH $(WASM_SRC) -o $@
 
 $(BUILD)/bench_units: bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O3 $(COMMON) $(WARN) -Itest bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) -lm -o $@

@@ -16,6 +16,7 @@ const benches = [
   { name: "editor", file: "editor.ts", about: "editor frame and edit latency in Chromium" },
   { name: "hostile", file: "hostile.ts", about: "huge sectors in Chromium: longest main-thread task, time to 3D complete" },
   { name: "validator", file: "validator.ts", about: "validation worst case: hostile levels and fuzz up to the 8 MiB cap" },
+  { name: "scripts", file: "scripts.ts", about: "script VM vs Lua 5.4 and wasm vs native, waiting threads, compile time" },
 ];
 const wanted = process.argv.slice(2);
 let failed = 0;

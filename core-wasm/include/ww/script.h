@@ -31,9 +31,15 @@
 /// Arguments of a handler or a raised event.
 #define WW_SCRIPT_MAX_ARGS 8
 /// Instructions one thread may run in one tick before it is stopped as a runaway.
-#define WW_SCRIPT_THREAD_BUDGET 100000
 /// Instructions all threads together may run in one tick; past it the rest wait a tick.
+/// (The benchmark builds, WW_SCRIPT_BENCH, have none: a program runs to its end.)
+#ifdef WW_SCRIPT_BENCH
+#define WW_SCRIPT_THREAD_BUDGET 4000000000u
+#define WW_SCRIPT_TICK_BUDGET 4000000000u
+#else
+#define WW_SCRIPT_THREAD_BUDGET 100000
 #define WW_SCRIPT_TICK_BUDGET 2000000
+#endif
 /// Bytes the script part of one world may hold (threads, stacks, strings, lists).
 #define WW_SCRIPT_MEMORY_CAP (16u << 20)
 /// Threads alive at once in one world.
