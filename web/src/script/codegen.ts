@@ -4,7 +4,6 @@
 
 import type { Block, Expr, Stmt } from "./ast";
 import type { Program, ProgramFunction } from "./bytecode";
-import { lineColumn } from "./diagnostics";
 import { Op } from "./opcodes.generated";
 import type { Body, Resolution } from "./resolve";
 
@@ -24,11 +23,12 @@ export function generate(resolution: Resolution, sources: ReadonlyMap<string, st
     }
     return index;
   };
-  const functions = resolution.functions.map((body) => new FunctionEmitter(body, resolution, sources.get(body.file) ?? "", constant).emit());
+  const lines = new LineIndex();
+  const functions = resolution.functions.map((body) => new FunctionEmitter(body, resolution, sources.get(body.file) ?? "", constant, lines).emit());
   let init = -1;
   if (resolution.globals.some((g) => g.init)) {
     init = functions.length;
-    functions.push(new FunctionEmitter(null, resolution, "", constant, sources).emitInit());
+    functions.push(new FunctionEmitter(null, resolution, "", constant, lines, sources).emitInit());
   }
   const handlers = [];
   for (const h of resolution.handlers) {
@@ -63,9 +63,31 @@ export function generate(resolution: Resolution, sources: ReadonlyMap<string, st
   return { constants, functions, handlers, globalCount: resolution.globals.length, events, init };
 }
 
+/** The line of an offset, by binary search over each source's line starts (indexed once per source). */
+class LineIndex {
+  private readonly starts = new Map<string, number[]>();
+
+  lineOf(source: string, offset: number): number {
+    let starts = this.starts.get(source);
+    if (!starts) {
+      starts = [0];
+      for (let i = 0; i < source.length; i++) if (source.charCodeAt(i) === 10) starts.push(i + 1);
+      this.starts.set(source, starts);
+    }
+    let lo = 0,
+      hi = starts.length - 1;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (starts[mid] <= offset) lo = mid;
+      else hi = mid - 1;
+    }
+    return lo + 1;
+  }
+}
+
 class FunctionEmitter {
   private readonly code: number[] = [];
-  private readonly lines: number[] = [];
+  private readonly lineOfCode: number[] = [];
   private line = 0;
   private readonly loops: { breaks: number[]; continues: number[] }[] = [];
 
@@ -74,6 +96,7 @@ class FunctionEmitter {
     private readonly r: Resolution,
     private source: string,
     private readonly constant: (v: number | string) => number,
+    private readonly lines: LineIndex,
     private readonly sources?: ReadonlyMap<string, string>,
   ) {}
 
@@ -99,22 +122,22 @@ class FunctionEmitter {
   }
 
   private result(name: string, file: string, params: number, locals: number): ProgramFunction {
-    return { nameText: name, fileText: file, name: 0, file: 0, paramCount: params, localCount: locals, code: this.code, lines: this.lines };
+    return { nameText: name, fileText: file, name: 0, file: 0, paramCount: params, localCount: locals, code: this.code, lines: this.lineOfCode };
   }
 
   private at(offset: number): void {
-    this.line = lineColumn(this.source, offset).line;
+    this.line = this.lines.lineOf(this.source, offset);
   }
 
   private op(op: number, a = 0): number {
     this.code.push((op | (a << 8)) >>> 0);
-    this.lines.push(this.line);
+    this.lineOfCode.push(this.line);
     return this.code.length - 1;
   }
 
   private op2(op: number, a8: number, b16: number): number {
     this.code.push((op | (a8 << 8) | (b16 << 16)) >>> 0);
-    this.lines.push(this.line);
+    this.lineOfCode.push(this.line);
     return this.code.length - 1;
   }
 
