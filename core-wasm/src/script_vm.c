@@ -1270,6 +1270,87 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				stack[top - 1] = (wwValue){ WW_VALUE_BOOL, 0, r ? 1.0 : 0.0 };
 				break;
 			}
+			case WW_OP_ADD_INT:
+			case WW_OP_SUB_INT:
+			case WW_OP_MUL_INT:
+			case WW_OP_MOD_INT:
+			case WW_OP_LT_INT:
+			case WW_OP_LE_INT:
+			case WW_OP_GT_INT:
+			case WW_OP_GE_INT:
+			{
+				wwValue* a = stack + top - 1;
+				double k = (double)((int32_t)(word & 0xffffff00u) >> 8);
+				uint32_t op = WW_OP(word);
+				if (a->type != WW_VALUE_NUMBER)
+				{
+					if (op != WW_OP_ADD_INT || a->type != WW_VALUE_STRING)
+						WW_FAIL(op >= WW_OP_LT_INT ? "cannot compare " : "arithmetic needs numbers, not ", ww_TypeName(a->type));
+					// A string + a number literal joins them as text.
+					stack[top++] = (wwValue){ WW_VALUE_NUMBER, 0, k };
+					WW_GC_POINT();
+					wwText text = { 0 };
+					ww_TextValue(vm, &text, stack[top - 2], 0);
+					ww_TextValue(vm, &text, stack[top - 1], 0);
+					wwValue str;
+					bool ok = !text.failed && ww_NewString(vm, text.chars ? text.chars : "", text.length, &str);
+					ww_Free(vm->context, text.chars);
+					if (!ok)
+						WW_FAIL("out of script memory", NULL);
+					top--;
+					stack[top - 1] = str;
+					break;
+				}
+				double x = a->number;
+				switch (op)
+				{
+					case WW_OP_ADD_INT:
+						a->number = x + k;
+						break;
+					case WW_OP_SUB_INT:
+						a->number = x - k;
+						break;
+					case WW_OP_MUL_INT:
+						a->number = x * k;
+						break;
+					case WW_OP_MOD_INT:
+						a->number = ww_FlooredMod(x, k);
+						break;
+					default:
+					{
+						bool r = op == WW_OP_LT_INT ? x < k : op == WW_OP_LE_INT ? x <= k : op == WW_OP_GT_INT ? x > k : x >= k;
+						*a = (wwValue){ WW_VALUE_BOOL, 0, r ? 1.0 : 0.0 };
+					}
+				}
+				break;
+			}
+			case WW_OP_ADD_LOCAL:
+			case WW_OP_SUB_LOCAL:
+			{
+				wwValue* target = locals + WW_OP_A(word);
+				wwValue v = stack[top - 1];
+				if (target->type == WW_VALUE_NUMBER && v.type == WW_VALUE_NUMBER)
+				{
+					target->number = WW_OP(word) == WW_OP_ADD_LOCAL ? target->number + v.number : target->number - v.number;
+					top--;
+					break;
+				}
+				if (WW_OP(word) == WW_OP_SUB_LOCAL || (target->type != WW_VALUE_STRING && v.type != WW_VALUE_STRING))
+					WW_FAIL(
+						"arithmetic needs numbers, not ", ww_TypeName(target->type != WW_VALUE_NUMBER ? target->type : v.type));
+				WW_GC_POINT();
+				wwText text = { 0 };
+				ww_TextValue(vm, &text, *target, 0);
+				ww_TextValue(vm, &text, stack[top - 1], 0);
+				wwValue str;
+				bool ok = !text.failed && ww_NewString(vm, text.chars ? text.chars : "", text.length, &str);
+				ww_Free(vm->context, text.chars);
+				if (!ok)
+					WW_FAIL("out of script memory", NULL);
+				locals[WW_OP_A(word)] = str;
+				top--;
+				break;
+			}
 			case WW_OP_JUMP:
 				pc = WW_OP_A(word);
 				break;
@@ -1369,8 +1450,25 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				}
 				if (t->frameCount >= WW_SCRIPT_MAX_FRAMES)
 					WW_FAIL("too many nested calls (stack overflow)", NULL);
+				const wwScriptFunction* callee = prog->functions + function;
+				uint32_t base = top - argc;
+				if (t->frameCount < t->frameCapacity && base + callee->localCount + callee->maxStack + 1 <= t->stackCapacity)
+				{
+					// The common case: room for the frame and its stack, no allocation.
+					frame->pc = pc;
+					for (uint32_t i = base + callee->paramCount; i < base + callee->localCount; ++i)
+						stack[i] = WW_NONE_VALUE;
+					frame = t->frames + t->frameCount++;
+					*frame = (wwScriptFrame){ function, 0, base };
+					fn = callee;
+					code = prog->code + fn->codeStart;
+					pc = 0;
+					locals = stack + base;
+					top = base + fn->localCount;
+					break;
+				}
 				WW_SYNC();
-				if (!ww_PushFrame(vm, t, function, top - argc))
+				if (!ww_PushFrame(vm, t, function, base))
 					WW_FAIL("out of script memory", NULL);
 				WW_RELOAD();
 				break;
@@ -1384,8 +1482,12 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 					outcome = WW_RUN_DONE;
 					goto stop;
 				}
-				t->stackCount = frame->base;
-				WW_RELOAD();
+				top = frame->base;
+				frame = t->frames + t->frameCount - 1;
+				fn = prog->functions + frame->function;
+				code = prog->code + fn->codeStart;
+				pc = frame->pc;
+				locals = stack + frame->base;
 				stack[top++] = result;
 				break;
 			}

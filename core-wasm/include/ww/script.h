@@ -115,7 +115,17 @@
 	X(WAIT_EVENT, EVENT, 0, 0, "sleep until event A is raised")                                                                  \
 	X(WAIT_MOVER, SURF, 1, 0, "pop a sector; sleep until its floor (A 0) or ceiling (A 1) stops moving")                         \
 	X(WAIT_ARRIVE, NONE, 1, 0, "pop a unit; sleep until it reaches its goal or gives up")                                        \
-	X(ITER_LEN, NONE, 1, 1, "replace a list by its length (for x in list)")
+	X(ITER_LEN, NONE, 1, 1, "replace a list by its length (for x in list)")                                                      \
+	X(ADD_INT, INT, 1, 1, "a + A (A a signed 24-bit integer; a string a joins A as text)")                                       \
+	X(SUB_INT, INT, 1, 1, "a - A")                                                                                               \
+	X(MUL_INT, INT, 1, 1, "a * A")                                                                                               \
+	X(MOD_INT, INT, 1, 1, "a % A (floored)")                                                                                     \
+	X(LT_INT, INT, 1, 1, "a < A")                                                                                                \
+	X(LE_INT, INT, 1, 1, "a <= A")                                                                                               \
+	X(GT_INT, INT, 1, 1, "a > A")                                                                                                \
+	X(GE_INT, INT, 1, 1, "a >= A")                                                                                               \
+	X(ADD_LOCAL, LOCAL, 1, 0, "pop v; local A = local A + v (x += v)")                                                           \
+	X(SUB_LOCAL, LOCAL, 1, 0, "pop v; local A = local A - v (x -= v)")
 
 /// Built-ins: X(name, id, min args, max args, doc). Ids are fixed (the bytecode names them).
 #define WW_SCRIPT_BUILTINS(X)                                                                                                    \

@@ -301,6 +301,11 @@ class FunctionEmitter {
       return;
     }
     const binding = this.r.bindings.get(s.target);
+    if (compound >= 0 && binding?.kind === "local") {
+      this.expr(s.value);
+      this.op(s.op === "+=" ? Op.ADD_LOCAL : Op.SUB_LOCAL, binding.slot);
+      return;
+    }
     if (compound >= 0) {
       this.expr(s.target);
       this.expr(s.value);
@@ -390,6 +395,22 @@ class FunctionEmitter {
       return;
     }
     this.expr(e.left);
+    // An integer literal on the right: one instruction with an immediate operand.
+    const r = e.right;
+    const immediate = {
+      "+": Op.ADD_INT,
+      "-": Op.SUB_INT,
+      "*": Op.MUL_INT,
+      "%": Op.MOD_INT,
+      "<": Op.LT_INT,
+      "<=": Op.LE_INT,
+      ">": Op.GT_INT,
+      ">=": Op.GE_INT,
+    } as const;
+    if (r.kind === "number" && Number.isInteger(r.value) && r.value >= INT24_MIN && r.value <= INT24_MAX && !Object.is(r.value, -0) && e.op in immediate) {
+      this.op(immediate[e.op as keyof typeof immediate], r.value & 0xffffff);
+      return;
+    }
     this.expr(e.right);
     const ops = {
       "+": Op.ADD,
