@@ -301,9 +301,10 @@ int main(int argc, char** argv)
 		ww_WriteFile(path, blob, size);
 		free(blob);
 		free(rects);
-		printf("{\"ticks\":%d,\"hash\":\"%016llx\",\"seed\":%u,\"seedHash\":\"%016llx\"}\n", WW_DETERMINISM_TICKS,
-			(unsigned long long)wwWorld_RunDeterminism(WW_DETERMINISM_TICKS, 0), WW_DETERMINISM_SEED,
-			(unsigned long long)wwWorld_RunDeterminism(WW_DETERMINISM_TICKS, WW_DETERMINISM_SEED));
+		printf("{\"ticks\":%d,\"hash\":\"%016llx\",\"seed\":%u,\"seedHash\":\"%016llx\",\"moverHash\":\"%016llx\"}\n",
+			WW_DETERMINISM_TICKS, (unsigned long long)wwWorld_RunDeterminism(WW_DETERMINISM_TICKS, 0), WW_DETERMINISM_SEED,
+			(unsigned long long)wwWorld_RunDeterminism(WW_DETERMINISM_TICKS, WW_DETERMINISM_SEED),
+			(unsigned long long)wwWorld_RunMoverDeterminism(WW_DETERMINISM_TICKS));
 		return 0;
 	}
 	if (argc == 4 && strcmp(argv[1], "--trace") == 0)

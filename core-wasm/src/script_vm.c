@@ -4,6 +4,7 @@
 // are in range and stack depths known, so only value types are checked here.
 #include "script_core.h"
 #include "world_core.h"
+#include "ww/mover.h"
 
 #define WW_NONE_VALUE ((wwValue){ WW_VALUE_NONE, 0, 0.0 })
 #define WW_NO_SLOT 0xffffffffu
@@ -829,6 +830,40 @@ static wwCallResult ww_Fail1(wwCallError* e, const char* message, const char* de
 	return WW_CALL_ERROR;
 }
 
+static wwWorldId ww_IdOfWorld(const wwWorld* w)
+{
+	uint16_t slot1 = ww_WorldIndex1(w);
+	wwWorldId id = { slot1, w->context->worldGenerations[slot1 - 1] };
+	return id;
+}
+
+// move_floor / move_ceiling on a sector or a list of sectors (e.g. `tag 2`).
+static wwCallResult ww_MoveSurfaces(wwScriptVM* vm, wwWorld* w, uint32_t surface, wwValue* args, wwValue* result, wwCallError* e)
+{
+	if (args[1].type != WW_VALUE_NUMBER || args[2].type != WW_VALUE_NUMBER)
+		return ww_Fail1(e, "the height and the speed must be numbers, not ",
+			ww_TypeName(args[1].type != WW_VALUE_NUMBER ? args[1].type : args[2].type));
+	wwWorldId id = ww_IdOfWorld(w);
+	uint32_t moved = 0;
+	if (args[0].type == WW_VALUE_SECTOR)
+		moved +=
+			wwWorld_MoveSurface(vm->context, id, args[0].ref, surface, args[1].number, args[2].number, WW_MOVER_REVERSE) ? 1 : 0;
+	else if (args[0].type == WW_VALUE_LIST)
+	{
+		const wwScriptObject* o = ww_Object(vm, args[0].ref);
+		for (uint32_t i = 0; i < o->length; ++i)
+			if (o->items[i].type == WW_VALUE_SECTOR)
+				moved += wwWorld_MoveSurface(
+							 vm->context, id, o->items[i].ref, surface, args[1].number, args[2].number, WW_MOVER_REVERSE)
+					? 1
+					: 0;
+	}
+	else if (args[0].type != WW_VALUE_NONE)
+		return ww_Fail1(e, "movers need a sector or a list of sectors, not ", ww_TypeName(args[0].type));
+	*result = (wwValue){ WW_VALUE_NUMBER, 0, (double)moved };
+	return WW_CALL_OK;
+}
+
 static wwCallResult ww_Builtin(
 	wwScriptVM* vm, wwWorld* w, uint32_t id, wwValue* args, uint32_t argc, wwValue* result, wwCallError* e)
 {
@@ -921,8 +956,7 @@ static wwCallResult ww_Builtin(
 		}
 		case WW_BUILTIN_move_floor:
 		case WW_BUILTIN_move_ceiling:
-			e->help = "sector movers come with the movers module of the core";
-			return ww_Fail1(e, "movers not available", NULL);
+			return ww_MoveSurfaces(vm, w, id == WW_BUILTIN_move_floor ? 0 : 1, args, result, e);
 		case WW_BUILTIN_len:
 			if (args[0].type == WW_VALUE_LIST)
 				*result = (wwValue){ WW_VALUE_NUMBER, 0, (double)ww_Object(vm, args[0].ref)->length };
@@ -1565,8 +1599,15 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				wwValue sector = stack[--top];
 				if (sector.type != WW_VALUE_SECTOR && sector.type != WW_VALUE_NONE)
 					WW_FAIL("wait until ... stops needs a sector, not ", ww_TypeName(sector.type));
-				// No movers in this core: a surface that does not move has stopped.
-				break;
+				uint32_t surface = WW_OP_A(word);
+				if (sector.type == WW_VALUE_NONE || !wwWorld_SurfaceMoving(vm->context, ww_IdOfWorld(w), sector.ref, surface))
+					break; // a surface that does not move has stopped
+				WW_SYNC();
+				t->state = WW_THREAD_WAIT_MOVER;
+				t->waitArg = sector.ref << 1 | surface;
+				ww_ListPush(vm, &vm->moverWaits, slot);
+				outcome = WW_RUN_WAITING;
+				goto stop;
 			}
 			case WW_OP_WAIT_ARRIVE:
 			{
@@ -1782,6 +1823,33 @@ static void ww_WakeArrivals(wwScriptVM* vm, wwWorld* w)
 	}
 }
 
+// Threads waiting for a floor or ceiling: woken once it stopped (checked per tick for
+// these threads only).
+static void ww_WakeMovers(wwScriptVM* vm, wwWorld* w)
+{
+	wwWorldId id = ww_IdOfWorld(w);
+	uint32_t prev = 0, at = vm->moverWaits.head;
+	while (at)
+	{
+		uint32_t slot = at - 1;
+		wwScriptThread* t = vm->threads + slot;
+		uint32_t next = t->next;
+		if (!wwWorld_SurfaceMoving(vm->context, id, t->waitArg >> 1, t->waitArg & 1))
+		{
+			if (prev)
+				vm->threads[prev - 1].next = next;
+			else
+				vm->moverWaits.head = next;
+			if (vm->moverWaits.tail == at)
+				vm->moverWaits.tail = prev;
+			ww_MakeReady(vm, slot);
+		}
+		else
+			prev = at;
+		at = next;
+	}
+}
+
 void ww_ScriptStep(wwScriptVM* vm, wwWorld* w)
 {
 	vm->tick = (uint32_t)w->s.tick;
@@ -1803,6 +1871,8 @@ void ww_ScriptStep(wwScriptVM* vm, wwWorld* w)
 	}
 	if (vm->arriveWaits.head)
 		ww_WakeArrivals(vm, w);
+	if (vm->moverWaits.head)
+		ww_WakeMovers(vm, w);
 	while (vm->ready.head && vm->tickBudgetLeft > 0)
 	{
 		uint32_t slot = ww_ListPop(vm, &vm->ready);

@@ -8,6 +8,8 @@
 //
 // Imports (module "env"): ww_host_log(ptr u32, len u32), ww_host_abort(ptr u32, len u32).
 #include "ww/level.h"
+#include "ww/nodes.h"
+#include "ww/mover.h"
 #include "ww/script.h"
 #include "ww/world.h"
 
@@ -629,6 +631,170 @@ int32_t ww_player_get_state(uint32_t world, uint32_t player, uint32_t outPtr)
 	out[WW_PLAYER_BLOCKED] = s.blocked ? 1.0 : 0.0;
 	memcpy(WW_PTR(outPtr), out, sizeof(out));
 	return 1;
+}
+
+// ---- Doom node builder ----
+#ifdef __wasm__ // the answer is a host buffer, which a native replay has no memory for
+static uint32_t ww_ReadU32Bytes(const uint8_t* p)
+{
+	uint32_t value;
+	memcpy(&value, p, 4);
+	return value;
+}
+
+static uint8_t* ww_PutU32(uint8_t* p, uint32_t value)
+{
+	memcpy(p, &value, 4); // wasm is little-endian
+	return p + 4;
+}
+
+static uint32_t ww_NodesAnswer(uint32_t code, const char* message, const wwNodeBuild* build)
+{
+	uint32_t size = 8;
+	if (build != NULL)
+	{
+		size += 9 * 4;
+		for (int lump = 0; lump < 5; lump++)
+			size += wwNodeBuild_LumpSize(build, lump);
+	}
+	else
+		size += (uint32_t)strlen(message) + 1;
+	uint8_t* answer = malloc(size);
+	if (answer == NULL)
+		return 0;
+	uint8_t* p = ww_PutU32(ww_PutU32(answer, code), size);
+	if (build == NULL)
+	{
+		memcpy(p, message, strlen(message) + 1);
+		return (uint32_t)(uintptr_t)answer;
+	}
+	uint32_t fields[9] = {
+		build->vertexCount,
+		build->inputVertexCount,
+		build->segCount,
+		build->subsectorCount,
+		build->nodeCount,
+		build->blockmapWords,
+		build->rejectBytes,
+		build->splits,
+		build->work > 0xffffffffu ? 0xffffffffu : (uint32_t)build->work,
+	};
+	for (int i = 0; i < 9; i++)
+		p = ww_PutU32(p, fields[i]);
+	for (int lump = 0; lump < 5; lump++)
+	{
+		wwNodeBuild_WriteLump(build, lump, p);
+		p += wwNodeBuild_LumpSize(build, lump);
+	}
+	return (uint32_t)(uintptr_t)answer;
+}
+
+uint32_t ww_nodes_build(uint32_t inputPtr, uint32_t size)
+{
+	const uint8_t* input = WW_PTR(inputPtr);
+	if (input == NULL || size < 20)
+		return ww_NodesAnswer(WW_NODES_BAD_INPUT, "node builder input: shorter than its 20-byte header", NULL);
+	uint32_t vertexCount = ww_ReadU32Bytes(input), lineCount = ww_ReadU32Bytes(input + 4);
+	if (vertexCount > WW_NODES_MAX_INDEX || lineCount > WW_NODES_MAX_INDEX ||
+		(uint64_t)size != 20 + (uint64_t)vertexCount * 8 + (uint64_t)lineCount * 16)
+		return ww_NodesAnswer(WW_NODES_BAD_INPUT, "node builder input: its size does not match its vertex and line counts", NULL);
+	wwContext* context = ww_GetContext();
+	wwNodeVertex* vertices = malloc((size_t)vertexCount * sizeof *vertices + 1);
+	wwNodeLine* lines = malloc((size_t)lineCount * sizeof *lines + 1);
+	if (context == NULL || vertices == NULL || lines == NULL)
+	{
+		free(vertices);
+		free(lines);
+		return 0;
+	}
+	memcpy(vertices, input + 20, (size_t)vertexCount * 8);
+	memcpy(lines, input + 20 + (size_t)vertexCount * 8, (size_t)lineCount * 16);
+	wwNodesDef def = wwDefaultNodesDef();
+	def.vertices = vertices;
+	def.vertexCount = vertexCount;
+	def.lines = lines;
+	def.lineCount = lineCount;
+	def.sectorCount = ww_ReadU32Bytes(input + 8);
+	uint32_t candidates = ww_ReadU32Bytes(input + 12), splitCost = ww_ReadU32Bytes(input + 16);
+	if (candidates != 0)
+		def.candidates = candidates;
+	if (splitCost != 0)
+		def.splitCost = splitCost;
+	wwNodesResult result;
+	wwNodeBuild* build = wwBuildNodes(context, &def, &result);
+	free(vertices);
+	free(lines);
+	uint32_t answer = ww_NodesAnswer(build != NULL ? 0 : (uint32_t)result.code, result.message, build);
+	wwDestroyNodeBuild(context, build);
+	return answer;
+}
+#endif
+// ---- sector movers (include/ww/mover.h) ----
+
+int32_t ww_world_move_surface(uint32_t world, uint32_t sector, uint32_t surface, double target, double speed, int32_t mode)
+{
+	return wwWorld_MoveSurface(g_context, ww_WorldOf(world), sector, surface, target, speed, (wwMoverMode)mode);
+}
+
+int32_t ww_world_stop_surface(uint32_t world, uint32_t sector, uint32_t surface)
+{
+	return wwWorld_StopSurface(g_context, ww_WorldOf(world), sector, surface);
+}
+
+double ww_world_surface_height(uint32_t world, uint32_t sector, uint32_t surface)
+{
+	return wwWorld_SurfaceHeight(g_context, ww_WorldOf(world), sector, surface);
+}
+
+int32_t ww_world_surface_moving(uint32_t world, uint32_t sector, uint32_t surface)
+{
+	return wwWorld_SurfaceMoving(g_context, ww_WorldOf(world), sector, surface);
+}
+
+uint32_t ww_world_mover_events(uint32_t world, uint32_t outPtr, uint32_t capacity)
+{
+	wwWorldId id = ww_WorldOf(world);
+	uint32_t total = wwWorld_GetMoverEventCount(g_context, id);
+	uint32_t n = total < capacity ? total : capacity;
+	wwMoverEvent* events = outPtr != 0 && n > 0 ? malloc(sizeof(wwMoverEvent) * n) : NULL;
+	if (events == NULL)
+		return 0;
+	n = wwWorld_GetMoverEvents(g_context, id, events, n);
+	for (uint32_t i = 0; i < n; ++i)
+	{
+		const wwMoverEvent* e = events + i;
+		double out[WW_MOVER_FIELD_STRIDE];
+		out[WW_MOVER_FIELD_SECTOR] = (double)e->sector;
+		out[WW_MOVER_FIELD_SURFACE] = (double)e->surface;
+		out[WW_MOVER_FIELD_KIND] = (double)e->kind;
+		out[WW_MOVER_FIELD_HEIGHT] = e->height;
+		out[WW_MOVER_FIELD_UNIT] = e->unit.index1 ? (double)((uint32_t)e->unit.generation << 16 | e->unit.index1) : 0.0;
+		out[WW_MOVER_FIELD_PLAYER] = e->player ? 1.0 : 0.0;
+		memcpy((uint8_t*)WW_PTR(outPtr) + sizeof(out) * i, out, sizeof(out));
+	}
+	free(events);
+	return n;
+}
+
+uint32_t ww_world_moved_surfaces(uint32_t world, uint32_t outPtr, uint32_t capacity)
+{
+	if (capacity > 0x20000u)
+		capacity = 0x20000u; // two surfaces of WW_MAX_SECTORS-sized levels; a bigger ask is a host bug
+	wwMovedSurface* moved = outPtr != 0 && capacity > 0 ? malloc(sizeof(wwMovedSurface) * capacity) : NULL;
+	if (moved == NULL)
+		return 0;
+	uint32_t n = wwWorld_GetMovedSurfaces(g_context, ww_WorldOf(world), moved, capacity);
+	for (uint32_t i = 0; i < n; ++i)
+	{
+		double out[WW_MOVED_STRIDE];
+		out[WW_MOVED_SECTOR] = (double)moved[i].sector;
+		out[WW_MOVED_SURFACE] = (double)moved[i].surface;
+		out[WW_MOVED_HEIGHT] = moved[i].height;
+		out[WW_MOVED_MOVING] = moved[i].moving ? 1.0 : 0.0;
+		memcpy((uint8_t*)WW_PTR(outPtr) + sizeof(out) * i, out, sizeof(out));
+	}
+	free(moved);
+	return n;
 }
 
 // ---- level scripts ----

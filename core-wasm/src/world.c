@@ -213,12 +213,13 @@ static bool ww_ReserveUnits(wwWorld* w, uint32_t needed)
 	return true;
 }
 
+extern const wwWorldPart ww_bodiesPart; // phys_part.c
 extern const wwWorldPart ww_scriptsPart; // script_state.c
 
 // The parts, in tick order (world_part.h); NULL: not built yet.
 const wwWorldPart* const ww_worldParts[WW_PART_COUNT] = {
-	[WW_PART_MOVERS] = NULL,
-	[WW_PART_BODIES] = NULL,
+	[WW_PART_MOVERS] = &ww_moverPart,
+	[WW_PART_BODIES] = &ww_bodiesPart,
 	[WW_PART_SCRIPTS] = &ww_scriptsPart,
 };
 
@@ -349,6 +350,37 @@ static uint64_t ww_ChangedSectors(const wwLevel* a, const wwLevel* b)
 	return mask;
 }
 
+// Units with a path through a changed sector (or none found, or with `partial` a partial
+// one) plan again; so do groups in `groupMode` and failed ones.
+static void ww_Repath(wwWorld* w, uint64_t changed, bool partial, uint8_t groupMode)
+{
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		wwUnit* u = w->units + i;
+		if (!u->alive)
+			continue;
+		bool pathing = u->state == WW_UNIT_MOVING || u->state == WW_UNIT_PATH_FAILED;
+		if (u->order != WW_ORDER_NONE && u->order != WW_ORDER_FORMATION && pathing &&
+			((w->paths[i].sectorMask & changed) != 0 || u->state == WW_UNIT_PATH_FAILED || (partial && u->pathPartial)))
+		{
+			u->state = WW_UNIT_WAITING_FOR_PATH;
+			w->paths[i].cornerCount = 0;
+			w->s.repaths += 1;
+			ww_RequestPath(w, i);
+		}
+	}
+	for (uint32_t g = 0; g < w->s.groupCount; ++g)
+	{
+		wwGroup* gr = w->groups + g;
+		if (gr->alive && (gr->mode == groupMode || gr->mode == WW_GROUP_FAILED))
+		{
+			gr->mode = WW_GROUP_WAITING_FOR_PATH;
+			gr->pathPending = 1;
+			ww_RequestPath(w, g | 0x80000000u);
+		}
+	}
+}
+
 bool wwWorld_SetLevel(wwContext* context, wwWorldId id, wwLevelId levelId)
 {
 	wwWorld* w = ww_GetWorld(context, id);
@@ -363,33 +395,22 @@ bool wwWorld_SetLevel(wwContext* context, wwWorldId id, wwLevelId levelId)
 	w->level = levelId;
 	if (!ww_BuildNavGraph(w, next))
 		return false;
+	ww_MoversLevelChanged(w, next);
 	for (uint32_t i = 0; i < w->s.unitCount; ++i)
 	{
 		wwUnit* u = w->units + i;
-		if (!u->alive)
-			continue;
-		u->sector = ww_LocateIndexed(next, u->x, u->y);
-		bool pathing = u->state == WW_UNIT_MOVING || u->state == WW_UNIT_PATH_FAILED;
-		if (u->order != WW_ORDER_NONE && u->order != WW_ORDER_FORMATION && pathing &&
-			((w->paths[i].sectorMask & changed) != 0 || u->state == WW_UNIT_PATH_FAILED))
-		{
-			u->state = WW_UNIT_WAITING_FOR_PATH;
-			w->paths[i].cornerCount = 0;
-			w->s.repaths += 1;
-			ww_RequestPath(w, i);
-		}
+		if (u->alive)
+			u->sector = ww_LocateIndexed(next, u->x, u->y);
 	}
-	for (uint32_t g = 0; g < w->s.groupCount; ++g)
-	{
-		wwGroup* gr = w->groups + g;
-		if (gr->alive && (gr->mode == WW_GROUP_FORMED || gr->mode == WW_GROUP_FAILED))
-		{
-			gr->mode = WW_GROUP_WAITING_FOR_PATH;
-			gr->pathPending = 1;
-			ww_RequestPath(w, g | 0x80000000u);
-		}
-	}
+	ww_Repath(w, changed, false, WW_GROUP_FORMED);
 	return true;
+}
+
+void ww_RepathSectors(wwWorld* w, uint64_t changed)
+{
+	// A partial path may end before the sector that changed (its mask has only the sectors
+	// it crosses): it plans again too. Formed groups keep going; failed ones try again.
+	ww_Repath(w, changed, true, WW_GROUP_FAILED);
 }
 
 // ---- units ----
@@ -850,14 +871,23 @@ void wwWorld_Step(wwContext* context, wwWorldId id)
 
 // ---- hash and snapshot ----
 
-static uint64_t ww_Fnv(uint64_t h, const void* data, size_t size)
+// The snapshot's checksum: FNV-1a's step over little-endian 64-bit words (the bytes
+// that do not fill a last word one by one). It catches damaged bytes before the
+// field checks run; a word a step keeps it cheap for a crowd (10,000 units: a 12 MB
+// snapshot, 8 times fewer steps than byte by byte).
+static uint64_t ww_Checksum(uint64_t h, const void* data, size_t size)
 {
 	const uint8_t* p = data;
-	for (size_t i = 0; i < size; ++i)
+	size_t i = 0;
+	for (; i + 8 <= size; i += 8)
 	{
-		h ^= p[i];
-		h *= WW_FNV_PRIME;
+		uint64_t word = 0;
+		for (int k = 0; k < 8; ++k)
+			word |= (uint64_t)p[i + k] << (8 * k);
+		h = (h ^ word) * WW_FNV_PRIME;
 	}
+	for (; i < size; ++i)
+		h = (h ^ p[i]) * WW_FNV_PRIME;
 	return h;
 }
 
@@ -1197,7 +1227,7 @@ size_t wwWorld_Snapshot(const wwContext* context, wwWorldId id, void* bytes, siz
 	at += sizeof(wwPlayer);
 	memset(p + at, 0, ww_Align8(at) - at);
 	at = ww_WriteParts(w, p, ww_Align8(at));
-	uint64_t h = ww_Fnv(WW_FNV_OFFSET, p, at);
+	uint64_t h = ww_Checksum(WW_FNV_OFFSET, p, at);
 	memcpy(p + at, &h, 8);
 	return at + 8;
 }
@@ -1328,7 +1358,7 @@ wwRestoreError wwWorld_Restore(wwContext* context, wwWorldId id, const void* byt
 		return WW_RESTORE_TRUNCATED;
 	uint64_t stored;
 	memcpy(&stored, p + size - 8, 8);
-	if (stored != ww_Fnv(WW_FNV_OFFSET, p, size - 8))
+	if (stored != ww_Checksum(WW_FNV_OFFSET, p, size - 8))
 		return WW_RESTORE_BAD_VALUE;
 	// The parts' sections, between the core records and the hash.
 	const uint8_t* partAt[WW_PART_COUNT] = { 0 };

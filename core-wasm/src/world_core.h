@@ -315,6 +315,26 @@ void ww_DestroyUnitSlot(wwWorld* w, uint32_t slot);
 uint64_t ww_HashPlayer(uint64_t h, const wwPlayer* p, uint64_t (*word)(uint64_t, uint64_t));
 bool ww_PlayerValid(const wwPlayer* p, const wwUnit* units, uint32_t unitCount);
 
+// path.c: passability of the portals of one sector (both ways) for a body, as bits, so a
+// mover can tell when a surface's move opened or closed a way.
+uint64_t ww_SectorPassSignature(const wwWorld* w, const wwLevel* level, int32_t sector, double height, double step);
+
+// world.c: units (and failed groups) whose way may cross a sector in the mask plan again.
+void ww_RepathSectors(wwWorld* w, uint64_t changed);
+
+// mover.c: the movers part (WW_PART_MOVERS), and its heights for wwWorld_SetLevel's new level.
+extern const struct wwWorldPart ww_moverPart;
+void ww_MoversLevelChanged(wwWorld* w, const wwLevel* level);
+
+// The sector heights as this world has them, for every reader of a floor or ceiling
+// (ww_FloorOf / ww_CeilingOf): the movers part's state begins with them. NULL (the level's
+// heights) in a world where no mover ever ran, so such a world moves exactly as before.
+static inline const wwHeights* ww_WorldHeights(const wwWorld* w)
+{
+	const wwHeights* h = (const wwHeights*)w->parts[WW_PART_MOVERS];
+	return h != NULL && h->v != NULL ? h : NULL;
+}
+
 // group.c
 void ww_UpdateGroups(wwWorld* w, const wwLevel* level);
 void ww_GroupPathReady(wwWorld* w, uint32_t group, const wwLevel* level, uint32_t* expanded);

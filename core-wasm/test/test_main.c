@@ -12,6 +12,9 @@ int test_player(void);
 int test_preview(void);
 int test_group(void);
 int test_patch(void);
+int test_nodes(void);
+int test_mover(void);
+int test_physics(void);
 int test_script(void);
 
 int main(void)
@@ -27,6 +30,9 @@ int main(void)
 	RUN_TEST(test_preview);
 	RUN_TEST(test_group);
 	RUN_TEST(test_patch);
+	RUN_TEST(test_nodes);
+	RUN_TEST(test_mover);
+	RUN_TEST(test_physics);
 	RUN_TEST(test_script);
 	printf("all tests passed\n");
 	return 0;

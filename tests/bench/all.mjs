@@ -13,9 +13,13 @@ const benches = [
   { name: "foundation", file: "foundation.ts", about: "import, sector at point, core memory (freedoom2 MAP12)" },
   { name: "server", file: "server.ts", about: "sharing server under load (autocannon, SQLite)" },
   { name: "units", file: "units.ts", about: "unit movement vs dtCrowd and native" },
+  { name: "movers", file: "movers.ts", about: "a 1,000-unit tick with 64 sector movers against the same tick without, wasm" },
   { name: "editor", file: "editor.ts", about: "editor frame and edit latency in Chromium" },
+  { name: "engine", file: "engine.ts", about: "frame delivery with 10,000 units and walk-mode key latency in Chromium" },
   { name: "hostile", file: "hostile.ts", about: "huge sectors in Chromium: longest main-thread task, time to 3D complete" },
   { name: "validator", file: "validator.ts", about: "validation worst case: hostile levels and fuzz up to the 8 MiB cap" },
+  { name: "doom", file: "doom.ts", about: "Doom node builder: MAP12 in the core (wasm, native) vs zdbsp" },
+  { name: "physics", file: "physics.ts", about: "the swordsman's physics: character tick, crowd, re-simulation, in wasm and native" },
   { name: "scripts", file: "scripts.ts", about: "script VM vs Lua 5.4 and wasm vs native, waiting threads, compile time" },
 ];
 const wanted = process.argv.slice(2);

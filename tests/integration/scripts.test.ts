@@ -104,8 +104,9 @@ describe("wrightwood sim --log", () => {
     expect(lines).toContain("1\ttick 1 count 1");
     expect(lines).toContain("3\tspinning 3");
     const error = lines.find((l) => l.includes("runtime error"))!;
-    expect(error).toBe(
-      '3\truntime error: thread 4 (on event "spin" (n), started at tick 3) script1:20: ran 100000 instructions in one tick without waiting (the thread budget)',
+    // The line is one of the loop's (20: `while`, 21: `x += 1`), wherever the budget ran out.
+    expect(error).toMatch(
+      /^3\truntime error: thread 4 \(on event "spin" \(n\), started at tick 3\) script1:2[01]: ran 100000 instructions in one tick without waiting \(the thread budget\)$/,
     );
     expect(lines[lines.indexOf(error) + 1]).toBe("\t  help: add a wait inside this loop (`wait 1 tick`)");
     // The ticker thread goes on after the runaway was stopped.
@@ -178,6 +179,22 @@ on every 4 ticks {
     expect(a.hash()).toBe(b.hash());
     expect(c.hash()).not.toBe(a.hash());
     for (const s of [a, b, c]) s.destroy();
+  });
+
+  it("a door: move_floor starts the core's mover, the thread waits until the floor stops", async () => {
+    const core = await loadCoreNode();
+    const doc = scripted(
+      'on start {\n  print("moved", move_floor(sector "East room", 64, 120))\n  wait until sector "East room" floor stops\n  print("stopped at", tick())\n}\n',
+    );
+    const simulation = Simulation.create(core, doc);
+    simulation.step(60);
+    const log = simulation.takeScriptLog().map((e) => `${e.tick} ${e.text}`);
+    expect(log[0]).toBe("1 moved 1");
+    const stopped = Number(log[1].split(" ").pop());
+    // From the East room's floor to 64 at 120 units per second (2 a tick).
+    expect(stopped).toBeGreaterThan(10);
+    expect(stopped).toBeLessThan(40);
+    simulation.destroy();
   });
 
   it("the core refuses a blob whose bytecode was tampered with, with a message", async () => {

@@ -14,9 +14,11 @@ import type { LevelDocument } from "../level/types";
 import { Autosave } from "./autosave";
 import type { Point } from "../views/plan/camera";
 import { pickMap, showCrash } from "./dialogs";
-import { byId, el } from "./dom";
+import { afterNextPaint, byId, el } from "./dom";
 import { HoverQuery } from "./hoverQuery";
 import { ImportSession } from "../import/importSession";
+import { ExportError, type WadFormat } from "../doom/index";
+import { WadExporter } from "../doom/exportClient";
 import { LevelFacts } from "../level/facts";
 import { Banner, ProblemList, ProgressBar } from "./notices";
 import { PlanView } from "../views/plan/planView";
@@ -75,7 +77,10 @@ export class App {
   private readonly statusEditor = byId("status-editor");
   /** Whether a level has been opened (the store starts with an empty placeholder). */
   private hasLevel = false;
+  private readonly wadExporter = new WadExporter();
   private facts: LevelFacts | null = null;
+  /** The panels' render after an edit waits for the next paint (see changed). */
+  private afterEditPending = false;
   /** A pending idle render of the issue panel (see renderIssues). */
   private issuesIdle: number | undefined;
   private readonly core: CoreInfo = { buildId: "…" };
@@ -134,7 +139,13 @@ export class App {
       },
       byId<HTMLCanvasElement>("view3d-canvas"),
     );
-    this.client.onWalkFrame = (frame) => this.walk.received(frame);
+    this.client.onWalkFrame = (frame) =>
+      scriptClock.time(() => {
+        this.walk.received(frame);
+        // Doors and lifts of the walker's world move in the 3D view.
+        this.pane3d.walkSurfaces = frame.surfaces;
+        this.pane3d.showUnits(this.hasLevel ? this.store.doc : null, this.units.liveUnits());
+      });
     this.autosave.onError = (error) => this.banner.show(`Autosave failed: ${error.message}. Save the level to a file (Ctrl+S) to keep your work.`);
     this.store.subscribe((doc, change) => scriptClock.time(() => this.changed(doc, change)));
     this.store.subscribeSelection(() => {
@@ -244,6 +255,7 @@ export class App {
       message: () => this.editor.message,
       autosaveIdle: () => this.autosave.idle(),
       coreIdle: () => this.sync.idle,
+      planDrawn: () => this.hasLevel && this.view.drawnDocument === this.store.doc,
       coreLatencies: () => this.sync.latencies.splice(0),
       coreLoadTimes: () => this.sync.loadTimes.splice(0),
       coreReachTimes: () => this.sync.reachTimes.splice(0),
@@ -257,6 +269,9 @@ export class App {
       },
       crashCount: () => this.crashes,
       preview: () => this.units.snapshot(),
+      moveSurface: async (move) => {
+        await this.client.request("moveSurface", move);
+      },
     });
   }
 
@@ -536,8 +551,11 @@ export class App {
 
   /**
    * Every document change: the core first (so the worker loads while the page
-   * draws), then the views; panels, facts, issues and autosave only for
-   * changes that are not drag previews (they catch up when the drag ends).
+   * draws), then the views; the properties and the editor state for changes
+   * that are not drag previews (they catch up when the drag ends). The info
+   * and issue panels and autosave wait until the frame that draws the edit
+   * has been painted: the edit is seen a frame sooner, and the engine's answer
+   * is not queued behind them.
    */
   private changed(doc: LevelDocument, change: ChangeSummary): void {
     // A load fits the plan view itself and is already in the core; an edit keeps the camera.
@@ -548,11 +566,20 @@ export class App {
     this.pane3d.update(doc, change);
     if (change.reason.startsWith("Preview ")) return;
     this.facts = LevelFacts.of(doc, this.facts);
-    this.renderPanel();
     this.renderProperties();
+    this.showEditorState();
+    if (change.reason === "Load") this.renderAfterEdit();
+    else if (!this.afterEditPending) {
+      this.afterEditPending = true;
+      afterNextPaint(() => this.renderAfterEdit());
+    }
+  }
+
+  private renderAfterEdit(): void {
+    this.afterEditPending = false;
+    this.renderPanel();
     this.renderIssues();
     this.scheduleAutosave();
-    this.showEditorState();
     this.prepareForDrag();
   }
 
@@ -686,6 +713,32 @@ export class App {
     this.setStatus(`Saved ${link.download}.`);
   }
 
+  /** Builds the WAD in the export worker (nodes by the core) and downloads it. */
+  private async saveWad(format: WadFormat = "doom"): Promise<void> {
+    if (!this.hasLevel) return;
+    const doc = this.store.doc;
+    this.setStatus(`Building the ${format === "udmf" ? "UDMF" : "Doom-format"} WAD…`);
+    try {
+      const { bytes, report } = await this.wadExporter.export(doc, { format });
+      const name = `${(doc.name || "level").replace(/[^\w.-]+/g, "_")}.wad`;
+      const link = el("a", { href: URL.createObjectURL(new Blob([bytes as BlobPart], { type: "application/x-doom" })), download: name });
+      document.body.append(link);
+      link.click();
+      link.remove();
+      setTimeout(() => URL.revokeObjectURL(link.href), 10_000);
+      const nodes = report.nodes ? `, ${report.nodes.nodes} nodes` : "";
+      this.setStatus(`Saved ${name}: ${report.map} (${format}), ${report.counts.linedefs} linedefs${nodes}.`);
+      const notes = [...report.notExported.map((line) => `Not in the WAD: ${line}`), ...report.changed];
+      if (notes.length > 0) this.banner.show(`Saved ${name}. ${notes.join(" ")}`, "info");
+    } catch (error) {
+      const message = error instanceof Error ? error.message : String(error);
+      this.setStatus("The WAD was not saved.");
+      if (error instanceof ExportError && format === "doom") {
+        this.banner.show(`Cannot save as a Doom-format WAD: ${message}`, "error", { label: "Save as UDMF", run: () => void this.saveWad("udmf") });
+      } else this.banner.show(`Cannot save as WAD: ${message}`);
+    }
+  }
+
   private toggleSplit(): void {
     try {
       this.pane3d.setVisible(!this.pane3d.visible, this.hasLevel ? this.store.doc : null);
@@ -712,6 +765,7 @@ export class App {
 
   private stopWalk(reason: string): void {
     this.walk.stop();
+    this.pane3d.walkSurfaces = null;
     byId("workspace").classList.remove("walking");
     byId("walk-hint").hidden = true;
     this.showEditorState();
@@ -762,6 +816,7 @@ export class App {
     });
     byId("fit-button").addEventListener("click", () => this.view.fit());
     byId("save-file").addEventListener("click", () => this.save());
+    byId("save-wad").addEventListener("click", () => void this.saveWad());
     byId("split-button").addEventListener("click", () => this.toggleSplit());
     byId("snap-toggle").addEventListener("click", () => {
       this.editor.snap.snapToGeometry = !this.editor.snap.snapToGeometry;
