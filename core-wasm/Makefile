@@ -2,17 +2,17 @@
 #   make wasm        build/core.wasm (+ import/export check)
 #   make test        native unit tests, then the same under ASan/UBSan
 #   make bench       build/bench_locate
-#   make fuzz        build/fuzz_level (libFuzzer); make fuzz-smoke runs it ~20 s
+#   make fuzz        build/fuzz_level, build/fuzz_script (libFuzzer); make fuzz-smoke runs them ~20 s + 5 s
 #   make check-determinism   native vs wasm checksum on the synthetic level, and the unit world hash
 #   make bench       also build/bench_units (unit movement scenarios, JSON lines)
 #   make abi         the files generated from src/wasm_abi.def (build/abi.json, build/abi_replay.h,
 #                    ../web/src/core/abi.generated.ts); make wasm makes them too
 CLANG := clang-19
 BUILD := build
-SRC := src/base.c src/level.c src/grid.c src/patch.c src/locate.c src/geometry.c src/world.c src/unit_move.c src/path.c src/group.c src/player.c src/nodes.c src/mover.c src/phys_world.c src/phys_joint.c src/phys_contact.c src/phys_character.c src/phys_part.c
+SRC := src/base.c src/level.c src/grid.c src/patch.c src/locate.c src/geometry.c src/world.c src/unit_move.c src/path.c src/group.c src/player.c src/nodes.c src/mover.c src/phys_world.c src/phys_joint.c src/phys_contact.c src/phys_character.c src/phys_part.c src/script_load.c src/script_vm.c src/script_state.c
 WASM_SRC := $(SRC) src/wasm_api.c
-TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_walk.c test/test_units.c test/test_path.c test/test_world.c test/test_player.c test/test_preview.c test/test_group.c test/test_patch.c test/test_nodes.c test/test_mover.c test/scenes.c test/unit_scenes.c test/world_scenario.c test/test_physics.c test/phys_scenes.c
-HEADERS := $(wildcard include/ww/*.h) src/core.h src/world_core.h src/phys_core.h src/wasm_abi.def src/wasm_abi.h test/scenes.h test/test_macros.h test/unit_scenes.h test/unit_fixture.h test/world_scenario.h test/phys_scenes.h
+TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_walk.c test/test_units.c test/test_path.c test/test_world.c test/test_player.c test/test_preview.c test/test_group.c test/test_patch.c test/test_nodes.c test/test_mover.c test/test_script.c test/scenes.c test/unit_scenes.c test/world_scenario.c test/test_physics.c test/phys_scenes.c
+HEADERS := $(wildcard include/ww/*.h) src/core.h src/world_core.h src/phys_core.h src/script_core.h src/wasm_abi.def src/wasm_abi.h test/scenes.h test/test_macros.h test/unit_scenes.h test/unit_fixture.h test/world_scenario.h test/phys_scenes.h
 ABI_OUT := $(BUILD)/abi.json $(BUILD)/abi_replay.h ../web/src/core/abi.generated.ts
 STAMP := $(shell cat $(SRC) src/wasm_api.c src/wasm_abi.def include/ww/*.h | sha256sum | cut -c1-12)
 
@@ -61,7 +61,14 @@ test: $(BUILD)/test_native $(BUILD)/test_sanitize
 	WW_FUZZ_SEED_DIR=$(BUILD)/fuzz_corpus ./$(BUILD)/test_native
 	./$(BUILD)/test_sanitize
 
-bench: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/run_scenario $(BUILD)/bench_nodes $(BUILD)/bench_physics
+bench: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/run_scenario $(BUILD)/bench_nodes $(BUILD)/bench_physics $(BUILD)/bench_script $(BUILD)/core_bench.wasm
+
+# The script VM without instruction budgets, natively and in wasm (tests/bench/scripts.ts).
+$(BUILD)/bench_script: bench/bench_script.c $(SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) -O3 $(COMMON) $(WARN) -DWW_SCRIPT_BENCH bench/bench_script.c $(SRC) -lm -o $@
+
+$(BUILD)/core_bench.wasm: $(WASM_SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) $(WASM_FLAGS) -DWW_SCRIPT_BENCH $(WASM_SRC) -o $@
 
 $(BUILD)/bench_units: bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O3 $(COMMON) $(WARN) -Itest bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) -lm -o $@
@@ -77,15 +84,19 @@ $(BUILD)/bench_nodes: bench/bench_nodes.c $(SRC) $(HEADERS) | $(BUILD)
 $(BUILD)/bench_locate: bench/bench_locate.c test/scenes.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O3 $(COMMON) $(WARN) -Itest bench/bench_locate.c test/scenes.c $(SRC) -lm -o $@
 
-fuzz: $(BUILD)/fuzz_level
+fuzz: $(BUILD)/fuzz_level $(BUILD)/fuzz_script
 
 $(BUILD)/fuzz_level: fuzz/fuzz_level.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(COMMON) $(WARN) fuzz/fuzz_level.c $(SRC) -lm -o $@
 
-fuzz-smoke: $(BUILD)/fuzz_level $(BUILD)/test_native
-	mkdir -p $(BUILD)/fuzz_corpus $(BUILD)/fuzz_work
-	WW_FUZZ_SEED_DIR=$(BUILD)/fuzz_corpus ./$(BUILD)/test_native > /dev/null
+$(BUILD)/fuzz_script: fuzz/fuzz_script.c $(SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all $(COMMON) $(WARN) fuzz/fuzz_script.c $(SRC) -lm -o $@
+
+fuzz-smoke: $(BUILD)/fuzz_level $(BUILD)/fuzz_script $(BUILD)/test_native
+	mkdir -p $(BUILD)/fuzz_corpus $(BUILD)/fuzz_work $(BUILD)/fuzz_script_corpus $(BUILD)/fuzz_script_work
+	WW_FUZZ_SEED_DIR=$(BUILD)/fuzz_corpus WW_FUZZ_SCRIPT_SEED_DIR=$(BUILD)/fuzz_script_corpus ./$(BUILD)/test_native > /dev/null
 	./$(BUILD)/fuzz_level -max_total_time=20 -max_len=8192 -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz- $(BUILD)/fuzz_work $(BUILD)/fuzz_corpus
+	./$(BUILD)/fuzz_script -max_total_time=5 -max_len=4096 -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz-script- $(BUILD)/fuzz_script_work $(BUILD)/fuzz_script_corpus
 
 clean:
 	rm -rf $(BUILD) ../web/src/core/abi.generated.ts

@@ -214,12 +214,13 @@ static bool ww_ReserveUnits(wwWorld* w, uint32_t needed)
 }
 
 extern const wwWorldPart ww_bodiesPart; // phys_part.c
+extern const wwWorldPart ww_scriptsPart; // script_state.c
 
 // The parts, in tick order (world_part.h); NULL: not built yet.
 const wwWorldPart* const ww_worldParts[WW_PART_COUNT] = {
 	[WW_PART_MOVERS] = &ww_moverPart,
 	[WW_PART_BODIES] = &ww_bodiesPart,
-	[WW_PART_SCRIPTS] = NULL,
+	[WW_PART_SCRIPTS] = &ww_scriptsPart,
 };
 
 static void ww_FreeWorld(wwWorld* w)

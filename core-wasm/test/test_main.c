@@ -15,6 +15,7 @@ int test_patch(void);
 int test_nodes(void);
 int test_mover(void);
 int test_physics(void);
+int test_script(void);
 
 int main(void)
 {
@@ -32,6 +33,7 @@ int main(void)
 	RUN_TEST(test_nodes);
 	RUN_TEST(test_mover);
 	RUN_TEST(test_physics);
+	RUN_TEST(test_script);
 	printf("all tests passed\n");
 	return 0;
 }
