@@ -793,5 +793,4 @@ export class PlanView {
       }
     }
   }
-
 }
