@@ -206,6 +206,10 @@ async function walkLatency(page: Page, base: string): Promise<TableRow[]> {
   await until(page, 'window.wrightwood.mode() === "walk" && window.wrightwood.view3d().camera !== null');
   await page.waitForTimeout(500);
   const latencies: number[] = [];
+  await page.evaluate(
+    "window.benchFrames = 0; window.benchCounting = true; (function count() { if (!window.benchCounting) return; window.benchFrames++; requestAnimationFrame(count); })()",
+  );
+  const started = (await page.evaluate("[performance.now(), window.benchFrames]")) as number[];
   for (let i = 0; i < 24; i++) {
     const key = i % 2 ? "s" : "w"; // forth and back: the walker stays in the west room
     await armWalkWatch(page, key);
@@ -215,10 +219,29 @@ async function walkLatency(page: Page, base: string): Promise<TableRow[]> {
     await page.keyboard.up(key);
     await page.waitForTimeout(250);
   }
+  const ended = (await page.evaluate("[performance.now(), window.benchFrames]")) as number[];
+  await page.evaluate("window.benchCounting = false");
   await page.keyboard.press("Escape");
   if (process.env.BENCH_RAW) console.log("walk key → moved", latencies.map((f) => f.toFixed(1)).join(" "));
+  // The page's own frame while walking (the 3D view is drawn on the CPU here, by SwiftShader): "one frame" is that.
+  const frameMs = (ended[0] - started[0]) / Math.max(1, ended[1] - started[1]);
   const anchor = TICK_MS + FRAME_MS;
   return [
+    {
+      measure: "walk mode: the page's frame while walking (mean; context)",
+      value: frameMs,
+      unit: "ms",
+      anchor: FRAME_MS,
+      anchorLabel: "60 Hz",
+      judged: false,
+    },
+    {
+      measure: `walk mode: key press → the eye moving on screen (p95 of ${latencies.length}), against one tick + the frame measured`,
+      value: percentile(latencies, 95),
+      unit: "ms",
+      anchor: TICK_MS + frameMs,
+      anchorLabel: "one tick + one measured frame",
+    },
     {
       measure: `walk mode: key press → the eye moving on screen (p95 of ${latencies.length})`,
       value: percentile(latencies, 95),

@@ -238,6 +238,7 @@ export class App {
       // The plan view draws every animation frame while the preview plays: the 3D view's units follow.
       this.pane3d.showUnits(this.hasLevel ? this.store.doc : null, this.units.liveUnits());
     };
+    this.view.unitsLive = () => this.units.liveUnits() !== null;
     this.view.onPrimaryDown = (world, shift) => this.hasLevel && this.units.primaryDown(world, shift);
     this.view.onClaimedPointer = (kind, world) => this.units.claimedPointer(kind, world);
     this.view.onSecondaryClick = (world, shift) => this.hasLevel && this.units.secondaryClick(world, shift);

@@ -223,6 +223,8 @@ export class PlanView {
   decorations: () => PlanDecorations | null = () => null;
   /** Drawn last, over the decorations, in view pixels (the units layer: orders and the preview). */
   drawLayer: (ctx: CanvasRenderingContext2D) => void = () => {};
+  /** Whether the units preview draws the live units (the document's unit things are then not drawn under them). */
+  unitsLive: () => boolean = () => false;
   /**
    * A left-button press, before the editor sees it; true claims the press from
    * the editor (preview unit picks and box selection, route points): its moves
@@ -759,7 +761,9 @@ export class PlanView {
     // One path per kind (player starts, monsters, items, decorations, Wrightwood's own), each in its legend colour.
     const paths = new Map<ThingKind, Path2D>();
     const visible: { thing: Thing; x: number; y: number; kind: ThingKind }[] = [];
+    const skipUnits = this.unitsLive();
     for (const thing of doc.things) {
+      if (skipUnits && thing.type === "unit") continue;
       const p = camera.worldToView(thing.x, thing.y);
       if (p.x < -10 || p.y < -10 || p.x > camera.width + 10 || p.y > camera.height + 10) continue;
       visible.push({ thing, x: p.x, y: p.y, kind: thingKind(thing.type) });
