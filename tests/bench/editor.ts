@@ -119,10 +119,12 @@ async function watchEditVisible(page: Page, selector: string): Promise<void> {
   await page.evaluate(`(() => {
     const w = window.wrightwood;
     const field = document.querySelector(${JSON.stringify(selector)});
-    window.editVisible = new Promise((resolve) => {
+    const before = w.document();
+    window.editVisible = new Promise((resolve, reject) => {
       let pressed = -1;
-      let before = null;
-      field.addEventListener("keydown", (event) => { pressed = event.timeStamp; before = w.document(); }, { capture: true, once: true });
+      setTimeout(() => reject(new Error("the edit was not drawn within 10 s")), 10000);
+      // On the window, in the capture phase: before any handler of the page sees the key.
+      window.addEventListener("keydown", (event) => { if (pressed < 0 && event.key === "Enter" && event.target === field) pressed = event.timeStamp; }, { capture: true });
       const afterPaint = () => requestAnimationFrame(() => {
         const channel = new MessageChannel();
         channel.port1.onmessage = () => {
