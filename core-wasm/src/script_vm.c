@@ -1796,52 +1796,41 @@ static void ww_Start(wwScriptVM* vm, wwWorld* w)
 	}
 }
 
-// Threads waiting for a unit to arrive: woken when it stopped moving or is gone.
-static void ww_WakeArrivals(wwScriptVM* vm, wwWorld* w)
+// A wait in a list checked each tick: whether it is over.
+typedef bool wwWaitOver(const wwScriptVM* vm, wwWorld* w, const wwScriptThread* t);
+
+// A unit's arrival: it stopped moving or is gone.
+static bool ww_ArrivalOver(const wwScriptVM* vm, wwWorld* w, const wwScriptThread* t)
 {
-	uint32_t prev = 0, at = vm->arriveWaits.head;
-	while (at)
-	{
-		uint32_t slot = at - 1;
-		wwScriptThread* t = vm->threads + slot;
-		uint32_t next = t->next;
-		uint32_t unitSlot;
-		wwUnit* u = ww_UnitOf(w, (wwValue){ WW_VALUE_UNIT, t->waitArg, 0.0 }, &unitSlot);
-		if (u == NULL || !ww_UnitIsMoving(u))
-		{
-			if (prev)
-				vm->threads[prev - 1].next = next;
-			else
-				vm->arriveWaits.head = next;
-			if (vm->arriveWaits.tail == at)
-				vm->arriveWaits.tail = prev;
-			ww_MakeReady(vm, slot);
-		}
-		else
-			prev = at;
-		at = next;
-	}
+	(void)vm;
+	uint32_t unitSlot;
+	wwUnit* u = ww_UnitOf(w, (wwValue){ WW_VALUE_UNIT, t->waitArg, 0.0 }, &unitSlot);
+	return u == NULL || !ww_UnitIsMoving(u);
 }
 
-// Threads waiting for a floor or ceiling: woken once it stopped (checked per tick for
-// these threads only).
-static void ww_WakeMovers(wwScriptVM* vm, wwWorld* w)
+// A floor or ceiling: it stopped.
+static bool ww_MoverOver(const wwScriptVM* vm, wwWorld* w, const wwScriptThread* t)
 {
-	wwWorldId id = ww_IdOfWorld(w);
-	uint32_t prev = 0, at = vm->moverWaits.head;
+	return !wwWorld_SurfaceMoving(vm->context, ww_IdOfWorld(w), t->waitArg >> 1, t->waitArg & 1);
+}
+
+// Wakes the threads of `list` whose wait is over, in list order; the others stay, in
+// order (checked per tick for these threads only).
+static void ww_WakeOver(wwScriptVM* vm, wwWorld* w, wwWaitList* list, wwWaitOver* over)
+{
+	uint32_t prev = 0, at = list->head;
 	while (at)
 	{
 		uint32_t slot = at - 1;
-		wwScriptThread* t = vm->threads + slot;
-		uint32_t next = t->next;
-		if (!wwWorld_SurfaceMoving(vm->context, id, t->waitArg >> 1, t->waitArg & 1))
+		uint32_t next = vm->threads[slot].next;
+		if (over(vm, w, vm->threads + slot))
 		{
 			if (prev)
 				vm->threads[prev - 1].next = next;
 			else
-				vm->moverWaits.head = next;
-			if (vm->moverWaits.tail == at)
-				vm->moverWaits.tail = prev;
+				list->head = next;
+			if (list->tail == at)
+				list->tail = prev;
 			ww_MakeReady(vm, slot);
 		}
 		else
@@ -1870,9 +1859,9 @@ void ww_ScriptStep(wwScriptVM* vm, wwWorld* w)
 			ww_MakeReady(vm, timer.who);
 	}
 	if (vm->arriveWaits.head)
-		ww_WakeArrivals(vm, w);
+		ww_WakeOver(vm, w, &vm->arriveWaits, ww_ArrivalOver);
 	if (vm->moverWaits.head)
-		ww_WakeMovers(vm, w);
+		ww_WakeOver(vm, w, &vm->moverWaits, ww_MoverOver);
 	while (vm->ready.head && vm->tickBudgetLeft > 0)
 	{
 		uint32_t slot = ww_ListPop(vm, &vm->ready);
