@@ -249,7 +249,16 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
       reached.push(...(await api(page, (w) => w.coreReachTimes())));
     }
   }
-  if (process.env.BENCH_RAW) console.log(label, "edit latencies", latencies.map(Math.round).join(" "), "loads", loads.map(Math.round).join(" "));
+  if (process.env.BENCH_RAW)
+    console.log(
+      label,
+      "edit latencies",
+      latencies.map(Math.round).join(" "),
+      "loads",
+      loads.map(Math.round).join(" "),
+      "visible",
+      visible.map(Math.round).join(" "),
+    );
   rows.push({
     measure: `${label}: property edit applied in the worker (p95 of ${reached.length}, worker's clock)`,
     value: percentile(reached, 95),
