@@ -95,10 +95,12 @@ test("a core crash while the units preview plays: the engine restarts and the pr
   await expect.poll(async () => (await preview())?.tick ?? 0).toBeGreaterThan(0);
   const resumed = (await preview())!;
   expect(resumed.playing).toBe(false);
-  expect(resumed.tick).toBeLessThanOrEqual(before.tick);
+  // The preview plays on between reading `before` and the crash, and the engine sends a snapshot each
+  // second: one more (at most 60 ticks later, the unit 40 units further) may arrive in between.
+  expect(resumed.tick).toBeLessThanOrEqual(before.tick + 60);
   expect(resumed.units).toHaveLength(1);
   expect(resumed.units[0].x).toBeGreaterThan(64);
-  expect(resumed.units[0].x).toBeLessThanOrEqual(before.units[0].x + 1);
+  expect(resumed.units[0].x).toBeLessThanOrEqual(before.units[0].x + 41);
 
   // Playing on from there, the unit arrives.
   await page.locator("#preview-play").click();
