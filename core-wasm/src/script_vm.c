@@ -79,24 +79,10 @@ static void ww_TextPut(wwScriptVM* vm, wwText* t, const char* s, uint32_t n)
 		t->failed = true;
 		return;
 	}
-	if (t->length + n + 1 > t->capacity)
+	if (!ww_GrowArray(vm->context, (void**)&t->chars, &t->capacity, t->length + n + 1, 1))
 	{
-		uint32_t cap = t->capacity < 64 ? 64 : t->capacity;
-		while (cap < t->length + n + 1)
-			cap *= 2;
-		char* p = ww_Alloc(vm->context, cap);
-		if (p == NULL)
-		{
-			t->failed = true;
-			return;
-		}
-		if (t->chars != NULL)
-		{
-			memcpy(p, t->chars, t->length);
-			ww_Free(vm->context, t->chars);
-		}
-		t->chars = p;
-		t->capacity = cap;
+		t->failed = true;
+		return;
 	}
 	memcpy(t->chars + t->length, s, n);
 	t->length += n;
@@ -450,24 +436,10 @@ static void ww_LogRecord(wwScriptVM* vm, uint32_t kind, uint32_t line, const cha
 		vm->logDropped++;
 		return;
 	}
-	if (vm->logSize + 16 + padded > vm->logCapacity)
+	if (!ww_GrowArray(vm->context, (void**)&vm->log, &vm->logCapacity, vm->logSize + 16 + padded, 1))
 	{
-		uint32_t cap = vm->logCapacity < 1024 ? 1024 : vm->logCapacity;
-		while (cap < vm->logSize + 16 + padded)
-			cap *= 2;
-		uint8_t* p = ww_Alloc(vm->context, cap);
-		if (p == NULL)
-		{
-			vm->logDropped++;
-			return;
-		}
-		if (vm->log != NULL)
-		{
-			memcpy(p, vm->log, vm->logSize);
-			ww_Free(vm->context, vm->log);
-		}
-		vm->log = p;
-		vm->logCapacity = cap;
+		vm->logDropped++;
+		return;
 	}
 	uint32_t header[4] = { vm->tick, kind, line, length };
 	memcpy(vm->log + vm->logSize, header, 16);
