@@ -12,6 +12,7 @@ import { ROUTE_LABELS, UnitOrderTool, type Command, type EditMode, type RouteKin
 import { UNIT_DEFAULTS, type Formation, type FormationShape, type LevelDocument, type UnitOrder } from "../level/types";
 import type { EngineClient } from "../engine/client";
 import { PREVIEW_SPEEDS, STATE_STRIDE, StateField, TICK_RATE, type LiveEditReport, type PreviewFrame } from "../engine/frames";
+import { requestFrame } from "../views/frameLoop";
 import { scriptClock } from "../views/perf";
 import type { Camera, Point } from "../views/plan/camera";
 import { el } from "./dom";
@@ -378,7 +379,8 @@ export class UnitPreview {
   /** Redraw every animation frame while playing, so positions glide between ticks. */
   private animate(): void {
     this.animating = true;
-    requestAnimationFrame(() => {
+    // In the page's frame pass: the plan view asked for here draws in the same frame.
+    requestFrame(this, () => {
       this.animating = false;
       if (!this.active || !this.frame?.playing) return;
       this.host.invalidate();

@@ -11,6 +11,7 @@
 import type { PlayerState } from "../core/world";
 import type { WalkFrame } from "../engine/frames";
 import type { View3D } from "../views/3d/view3d";
+import { cancelFrame, requestFrame } from "../views/frameLoop";
 
 /** Map units per second. */
 const SPEED = 320;
@@ -51,7 +52,6 @@ export class WalkMode {
   yaw = 0;
   pitch = 0;
   private readonly held = new Set<string>();
-  private frame = 0;
   private last = 0;
   private mouseTurn = 0;
   /** The last two walk frames' states and when the newer one arrived (the eye is drawn between them). */
@@ -103,7 +103,7 @@ export class WalkMode {
     this.held.clear();
     this.sent = "";
     this.walkFrame = null;
-    cancelAnimationFrame(this.frame);
+    cancelFrame(this);
     let state: PlayerState;
     try {
       state = await this.host.start(at.x, at.y, yaw);
@@ -115,7 +115,7 @@ export class WalkMode {
     this.state = state;
     this.last = performance.now();
     this.show();
-    this.frame = requestAnimationFrame(() => this.tick());
+    requestFrame(this, this.frameTick);
   }
 
   /** A walk frame from the engine. */
@@ -132,8 +132,7 @@ export class WalkMode {
     this.state = null;
     this.walkFrame = null;
     this.held.clear();
-    cancelAnimationFrame(this.frame);
-    this.frame = 0;
+    cancelFrame(this);
     if (document.pointerLockElement === this.canvas) document.exitPointerLock();
     this.host.view()?.setMode("orbit");
   }
@@ -161,9 +160,14 @@ export class WalkMode {
     return (positive.some((k) => this.held.has(k)) ? 1 : 0) - (negative.some((k) => this.held.has(k)) ? 1 : 0);
   }
 
-  /** Each animation frame: turn, send the input when it changed, draw the eye. */
+  private readonly frameTick = () => this.tick();
+
+  /**
+   * Each animation frame: turn, send the input when it changed, move the eye
+   * (the 3D view, asked for in the same frame pass, draws it in this frame).
+   */
   private tick(): void {
-    this.frame = requestAnimationFrame(() => this.tick());
+    requestFrame(this, this.frameTick);
     if (!this.state) return;
     const now = performance.now();
     const dt = Math.min(MAX_STEP, (now - this.last) / 1000);
@@ -172,8 +176,6 @@ export class WalkMode {
     this.mouseTurn = 0;
     this.sendInput();
     this.show();
-    // In this frame, not the next: an invalidate from inside an animation frame draws a frame later.
-    this.host.view()?.renderNow();
   }
 
   /** Sends the held keys and the yaw as the player's input, when they changed since the last send. */

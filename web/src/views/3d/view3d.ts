@@ -11,6 +11,7 @@ import { FlyCamera } from "./flyCamera";
 import { LevelScene, type Pick } from "./levelScene";
 import { MeshWorkerClient } from "./meshClient";
 import { UnitInstances, type UnitWriter } from "./unitInstances";
+import { cancelFrame, requestFrame } from "../frameLoop";
 import { scriptClock } from "../perf";
 
 export type CameraMode = "orbit" | "fly" | "walk";
@@ -59,7 +60,6 @@ export class View3D {
   private readonly fly = new FlyCamera();
   private lastFrameTime = 0;
   private dirty = true;
-  private frame = 0;
   /** Called when the user clicks a surface (sector floor, ceiling or wall). */
   onPick: (pick: Pick | undefined) => void = () => {};
   /** Milliseconds the last full or partial rebuild took (for the status line and benchmarks). */
@@ -221,24 +221,13 @@ export class View3D {
     return this.level.pick(raycaster);
   }
 
-  /**
-   * Draws now what changed, instead of at the next animation frame: for a
-   * caller that runs in an animation frame itself (walk mode's eye), whose
-   * invalidate would otherwise land a frame later, every other frame.
-   */
-  renderNow(): void {
-    if (!this.dirty) return;
-    cancelAnimationFrame(this.frame);
-    scriptClock.time(() => this.render());
-  }
-
   invalidate(): void {
     this.dirty = true;
-    if (!this.frame) this.frame = requestAnimationFrame(() => scriptClock.time(() => this.render()));
+    requestFrame(this, this.renderFrame);
   }
 
   dispose(): void {
-    cancelAnimationFrame(this.frame);
+    cancelFrame(this);
     this.level.dispose();
     this.meshWorker.dispose();
     this.units.dispose();
@@ -264,8 +253,9 @@ export class View3D {
     this.camera.lookAt(this.target);
   }
 
+  private readonly renderFrame = () => scriptClock.time(() => this.render());
+
   private render(): void {
-    this.frame = 0;
     const now = performance.now();
     if (this.mode === "fly" && this.fly.moving) {
       this.fly.step(this.lastFrameTime ? (now - this.lastFrameTime) / 1000 : 1 / 60);

@@ -6,7 +6,7 @@
 // Paths are built per spatial tile of sectors and redrawn under the camera
 // transform; an edit that keeps the topology (a vertex drag, a property
 // change) rebuilds only the tiles of the sectors it touched. A frame is drawn
-// on requestAnimationFrame only when something changed.
+// in the page's frame pass (views/frameLoop.ts) only when something changed.
 
 import type { ChangeSummary, Selection, ToolOverlay } from "../../editor";
 import { sameLoops } from "../../level/compare";
@@ -14,6 +14,7 @@ import { vertexBounds, type Box } from "../../level/geometry";
 import type { LevelDocument, Thing } from "../../level/types";
 import { Camera, type Point } from "./camera";
 import { sectorSegments, type SectorSegments } from "../../level/facts";
+import { requestFrame } from "../frameLoop";
 import { scriptClock } from "../perf";
 import { controlTakesKey } from "./keyTarget";
 import { THING_KIND_COLORS, thingKind, type ThingKind } from "./thingKinds";
@@ -213,6 +214,10 @@ export class PlanView {
   onHover: (world: Point | null) => void = () => {};
   /** Called after every drawn frame. */
   onDrawn: () => void = () => {};
+  private readonly drawFrame = () => {
+    scriptClock.time(() => this.draw());
+    this.onDrawn();
+  };
   /** Whether a left-button drag starting at this world point should pan (only asked when editing is off). */
   isEmptyAt: (world: Point) => boolean = () => true;
   /** Whether left-button events go to the editor (false while read-only). */
@@ -244,7 +249,6 @@ export class PlanView {
   private paths: LevelPaths | null = null;
   private hovered = -1;
   private dpr = 1;
-  private frameRequested = false;
   private pointer: Point | null = null;
   private drag: { id: number; x: number; y: number; button: number; startX: number; startY: number } | null = null;
   private editorPointer: number | null = null;
@@ -362,13 +366,7 @@ export class PlanView {
   }
 
   invalidate(): void {
-    if (this.frameRequested) return;
-    this.frameRequested = true;
-    requestAnimationFrame(() => {
-      this.frameRequested = false;
-      scriptClock.time(() => this.draw());
-      this.onDrawn();
-    });
+    requestFrame(this, this.drawFrame);
   }
 
   private resize(): void {
