@@ -84,7 +84,7 @@ export async function startServer(port: number, dataDir: string): Promise<ChildP
   throw new Error("the server did not start (run node server/scripts/setup.mjs first)");
 }
 
-function percentile(values: number[], p: number): number {
+export function percentile(values: number[], p: number): number {
   if (!values.length) return NaN;
   const sorted = [...values].sort((a, b) => a - b);
   return sorted[Math.min(sorted.length - 1, Math.floor((p / 100) * sorted.length))];

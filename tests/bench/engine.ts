@@ -19,7 +19,7 @@ import { join } from "node:path";
 import { fileURLToPath } from "node:url";
 import { createEmptyLevel } from "../../web/src/level/create";
 import type { LevelDocument } from "../../web/src/level/types";
-import { ARGS, freePort, startServer } from "./editor";
+import { ARGS, freePort, percentile, startServer } from "./editor";
 import { allPassed, printTable, type BenchRow } from "./table";
 
 interface TableRow {
@@ -83,12 +83,6 @@ export function crowdLevel(count: number): LevelDocument {
     });
   }
   return level;
-}
-
-function percentile(values: number[], p: number): number {
-  if (!values.length) return NaN;
-  const sorted = [...values].sort((a, b) => a - b);
-  return sorted[Math.min(sorted.length - 1, Math.floor((p / 100) * sorted.length))];
 }
 
 /** Polls `expression` in the page (a string: the page's CSP forbids the eval that waitForFunction uses for one). */
