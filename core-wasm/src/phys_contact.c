@@ -56,15 +56,8 @@ static void ww_SolveFloor(wwPhysWorld* w, wwPhysBody* b, bool useBias, bool warm
 		}
 		// Non-penetration.
 		double s = b->p.z + r.z - b->floorHeight;
-		double bias = 0.0, massScale = 1.0, impulseScale = 0.0;
-		if (s > 0.0)
-			bias = s * w->invH;
-		else if (useBias)
-		{
-			bias = ww_ClampD(w->contactSoft.biasRate * s, -w->def.contactPushSpeed, 0.0);
-			massScale = w->contactSoft.massScale;
-			impulseScale = w->contactSoft.impulseScale;
-		}
+		wwSoft row = ww_OneSidedRow(&w->contactSoft, s, w->invH, useBias, w->def.contactPushSpeed);
+		double bias = row.biasRate, massScale = row.massScale, impulseScale = row.impulseScale;
 		wwVec3 rn = ww_Cross3(r, ww_V3(0, 0, 1));
 		double kn = b->invMass + ww_Dot3(rn, ww_Mat3MulV(&b->invIw, rn));
 		double vn = ww_PointVelocity(b, r).z;
@@ -347,15 +340,8 @@ void ww_SolveContacts(wwPhysWorld* w, bool useBias)
 		wwPhysBody* b = w->bodies + c->b;
 		wwContactArms arms = ww_Arms(w, c);
 		double s = arms.separation;
-		double bias = 0.0, massScale = 1.0, impulseScale = 0.0;
-		if (s > 0.0)
-			bias = s * w->invH;
-		else if (useBias)
-		{
-			bias = ww_ClampD(w->contactSoft.biasRate * s, -w->def.contactPushSpeed, 0.0);
-			massScale = w->contactSoft.massScale;
-			impulseScale = w->contactSoft.impulseScale;
-		}
+		wwSoft row = ww_OneSidedRow(&w->contactSoft, s, w->invH, useBias, w->def.contactPushSpeed);
+		double bias = row.biasRate, massScale = row.massScale, impulseScale = row.impulseScale;
 		wwVec3 dv = ww_Sub3(ww_PointVelocity(b, arms.rB), ww_PointVelocity(a, arms.rA));
 		double mn = ww_PointMass(a, b, arms.rA, arms.rB, c->normal);
 		double impulse = -mn * massScale * (ww_Dot3(dv, c->normal) + bias) - impulseScale * c->normalImpulse;

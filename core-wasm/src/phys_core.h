@@ -120,6 +120,19 @@ typedef struct wwSoft
 
 wwSoft ww_MakeSoft(double hertz, double dampingRatio, double h);
 
+// A one-sided row (a contact, a joint limit) at separation C: apart (C > 0) it is
+// speculative, a bias that lets it close the gap this substep and no more; touching,
+// with useBias, the soft step pushes it out, at most maxPush (INFINITY: no limit);
+// without, it is rigid. As Box2D v3's contact and limit solvers.
+static inline wwSoft ww_OneSidedRow(const wwSoft* soft, double C, double invH, bool useBias, double maxPush)
+{
+	if (C > 0.0)
+		return (wwSoft){ C * invH, 1.0, 0.0 };
+	if (!useBias)
+		return (wwSoft){ 0.0, 1.0, 0.0 };
+	return (wwSoft){ ww_ClampD(soft->biasRate * C, -maxPush, 0.0), soft->massScale, soft->impulseScale };
+}
+
 // ---- bodies ----
 
 #define WW_FLOOR_POINTS 12 // a box and two attached capsules

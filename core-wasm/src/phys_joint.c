@@ -248,15 +248,8 @@ static void ww_ApplyAngular(wwPhysBody* a, wwPhysBody* b, wwVec3 impulse)
 static void ww_SolveLimit(
 	const wwPhysWorld* w, wwPhysBody* a, wwPhysBody* b, wwVec3 axis, double mass, double C, double* accumulated, bool useBias)
 {
-	double bias = 0.0, massScale = 1.0, impulseScale = 0.0;
-	if (C > 0.0)
-		bias = C * w->invH; // speculative: may close the gap this substep, no more
-	else if (useBias)
-	{
-		bias = w->jointSoft.biasRate * C;
-		massScale = w->jointSoft.massScale;
-		impulseScale = w->jointSoft.impulseScale;
-	}
+	wwSoft row = ww_OneSidedRow(&w->jointSoft, C, w->invH, useBias, INFINITY);
+	double bias = row.biasRate, massScale = row.massScale, impulseScale = row.impulseScale;
 	double cdot = ww_Dot3(ww_Sub3(b->w, a->w), axis);
 	double impulse = -mass * massScale * (cdot + bias) - impulseScale * *accumulated;
 	double next = *accumulated + impulse;
