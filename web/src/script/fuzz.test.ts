@@ -9,20 +9,14 @@ import { createRoomLevel } from "../level/create";
 import { packLevel } from "../level/pack";
 import { compileScripts, ERROR_CODES, renderCompile } from "./index";
 import { EXAMPLE_LEVEL } from "./testing";
+import { KEYWORDS } from "./lexer";
+import { seededRandom } from "../level/validatorFuzz";
 
 const doc = readFileSync(fileURLToPath(new URL("../../../docs/scripting.md", import.meta.url)), "utf8");
 const seeds = [...[...doc.matchAll(/```script\n([\s\S]*?)```/g)].map((m) => m[1]), ...ERROR_CODES.flatMap((c) => [c.wrong, c.right])];
+// Every keyword, then punctuation, literals and characters the lexer must survive.
 const TOKENS = [
-  "on",
-  "fn",
-  "var",
-  "if",
-  "else",
-  "while",
-  "for",
-  "in",
-  "wait",
-  "until",
+  ...KEYWORDS,
   "event",
   "{",
   "}",
@@ -35,12 +29,9 @@ const TOKENS = [
   "\n",
   "2s",
   "ticks",
-  "sector",
   "tag 1",
   "unit 0",
   "raise(",
-  "spawn",
-  "return",
   "+",
   "==",
   "=",
@@ -50,17 +41,6 @@ const TOKENS = [
   "\u{1F600}",
   "\\",
 ];
-
-function random(seed: number): () => number {
-  let s = seed >>> 0;
-  return () => {
-    s = (s + 0x6d2b79f5) >>> 0;
-    let t = s;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 function mutate(source: string, next: () => number): string {
   let s = source;
@@ -93,12 +73,12 @@ function checkCompile(source: string) {
 
 describe("compiler fuzz", () => {
   it("mutated examples: no throw, spans inside the source", () => {
-    const next = random(12);
+    const next = seededRandom(12);
     for (let i = 0; i < 600; i++) checkCompile(mutate(seeds[i % seeds.length], next));
   });
 
   it("random token soup and random characters: no throw, no hang", () => {
-    const next = random(99);
+    const next = seededRandom(99);
     for (let i = 0; i < 200; i++) {
       let s = "";
       const n = Math.floor(next() * 60);
@@ -111,7 +91,7 @@ describe("compiler fuzz", () => {
     const core = await loadCoreNode();
     // The room level's one sector named "hall" with tag 1: the examples, then mutants.
     const room = createRoomLevel();
-    const next = random(7);
+    const next = seededRandom(7);
     let loaded = 0;
     for (let i = 0; i < 300; i++) {
       const source = i < seeds.length ? seeds[i] : mutate(seeds[i % seeds.length], next);
