@@ -341,6 +341,9 @@ static wwLoadError ww_CheckTables(
 		if (!ww_IsString(b, offsets, l->constantCount, ww_ReadU32(b + l->eventOffset + 4 * i)))
 			return ww_ScriptFail(r, base + l->eventOffset + 4 * i, "event name is not a string constant: event ", "", i);
 	}
+	// Functions tile the code in order: the loader keeps one stack depth per
+	// instruction, so two functions sharing an instruction would disagree about it.
+	uint32_t nextStart = 0;
 	for (uint32_t i = 0; i < l->functionCount; ++i)
 	{
 		uint32_t at = l->functionOffset + WW_SCRIPT_FUNCTION * i;
@@ -348,6 +351,9 @@ static wwLoadError ww_CheckTables(
 		uint32_t start = ww_ReadU32(f), count = ww_ReadU32(f + 4), params = ww_ReadU16(f + 8), locals = ww_ReadU16(f + 10);
 		if (count == 0 || count > WW_SCRIPT_MAX_FUNCTION_CODE || (uint64_t)start + count > l->codeCount)
 			return ww_ScriptFail(r, base + at, "function code range out of the code: function ", "", i);
+		if (start != nextStart)
+			return ww_ScriptFail(r, base + at, "function code does not start where the previous one ends: function ", "", i);
+		nextStart = start + count;
 		if (params > locals || locals > WW_SCRIPT_MAX_LOCALS)
 			return ww_ScriptFail(r, base + at + 8, "bad parameter or local count: function ", "", i);
 		if (!ww_IsString(b, offsets, l->constantCount, ww_ReadU32(f + 12)) ||
@@ -356,6 +362,8 @@ static wwLoadError ww_CheckTables(
 		if (ww_ReadU32(f + 20) != 0)
 			return ww_ScriptFail(r, base + at + 20, "reserved function field not 0: function ", "", i);
 	}
+	if (nextStart != l->codeCount)
+		return ww_ScriptFail(r, base + l->codeOffset + 4 * nextStart, "code belongs to no function: instruction ", "", nextStart);
 	for (uint32_t i = 0; i < l->handlerCount; ++i)
 	{
 		uint32_t at = l->handlerOffset + WW_SCRIPT_HANDLER * i;

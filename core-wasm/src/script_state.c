@@ -138,9 +138,9 @@ static void ww_WriteVM(const wwScriptVM* vm, wwWriter* o)
 {
 	ww_W64(o, vm->program->hash);
 	const uint32_t scalars[] = { vm->started, vm->tick, vm->nextThreadId, vm->timerSeq, vm->threadCapacity, vm->threadFree,
-		vm->threadCount, vm->ready.head, vm->ready.tail, vm->objectCapacity, vm->objectFree, vm->timerCount, vm->arriveWaits.head,
-		vm->arriveWaits.tail, vm->moverWaits.head, vm->moverWaits.tail, vm->seenCapacity, vm->playerSeen.generation,
-		(uint32_t)vm->playerSeen.sector };
+		vm->threadCount, vm->ready.head, vm->ready.tail, vm->objectCapacity, vm->objectFree, vm->timerCount, vm->timerCapacity,
+		vm->arriveWaits.head, vm->arriveWaits.tail, vm->moverWaits.head, vm->moverWaits.tail, vm->seenCapacity,
+		vm->playerSeen.generation, (uint32_t)vm->playerSeen.sector };
 	for (size_t i = 0; i < sizeof(scalars) / sizeof(scalars[0]); ++i)
 		ww_W32(o, scalars[i]);
 	ww_W64(o, vm->bytes);
@@ -374,7 +374,7 @@ static wwScriptVM* ww_ReadVM(const wwWorld* w, const uint8_t* bytes, size_t size
 	vm->objectCapacity = ww_R32(&r);
 	vm->objectFree = ww_R32(&r);
 	vm->timerCount = ww_R32(&r);
-	vm->timerCapacity = vm->timerCount;
+	vm->timerCapacity = ww_R32(&r);
 	vm->arriveWaits.head = ww_R32(&r);
 	vm->arriveWaits.tail = ww_R32(&r);
 	vm->moverWaits.head = ww_R32(&r);
@@ -385,12 +385,12 @@ static wwScriptVM* ww_ReadVM(const wwWorld* w, const uint8_t* bytes, size_t size
 	vm->bytes = ww_R64(&r);
 	vm->gcThreshold = ww_R64(&r);
 	bool ok = !r.bad && vm->threadCapacity <= WW_SCRIPT_MAX_THREADS && vm->threadCount <= vm->threadCapacity &&
-		vm->objectCapacity <= WW_SCRIPT_MEMORY_CAP / 32 && vm->timerCount <= WW_SCRIPT_MEMORY_CAP / 12 &&
-		vm->seenCapacity <= 65536 + 8 && vm->bytes <= WW_SCRIPT_MEMORY_CAP && vm->threadFree <= vm->threadCapacity &&
-		vm->objectFree <= vm->objectCapacity && (size - r.at) / 8 >= p->eventCount;
+		vm->objectCapacity <= WW_SCRIPT_MEMORY_CAP / 32 && vm->timerCount <= vm->timerCapacity &&
+		vm->timerCapacity <= WW_SCRIPT_MEMORY_CAP / 12 && vm->seenCapacity <= 65536 + 8 && vm->bytes <= WW_SCRIPT_MEMORY_CAP &&
+		vm->threadFree <= vm->threadCapacity && vm->objectFree <= vm->objectCapacity && (size - r.at) / 8 >= p->eventCount;
 	ok = ok && ww_Alloc2(vm, (void**)&vm->threads, vm->threadCapacity, sizeof(wwScriptThread)) &&
 		ww_Alloc2(vm, (void**)&vm->objects, vm->objectCapacity, sizeof(wwScriptObject)) &&
-		ww_Alloc2(vm, (void**)&vm->timers, vm->timerCount, sizeof(wwTimer)) &&
+		ww_Alloc2(vm, (void**)&vm->timers, vm->timerCapacity, sizeof(wwTimer)) &&
 		ww_Alloc2(vm, (void**)&vm->seen, vm->seenCapacity, sizeof(wwSeen));
 	for (uint32_t i = 0; ok && i < p->eventCount; ++i)
 	{

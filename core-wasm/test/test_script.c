@@ -119,10 +119,8 @@ static uint8_t* scriptedLevel(const uint8_t* section, uint32_t sectionSize, size
 	return blob;
 }
 
-static wwLoadError loadSection(const Fn* fns, uint32_t fnCount, const Handler* hs, uint32_t hCount, wwLoadResult* r)
+static wwLoadError loadBytes(const uint8_t* section, uint32_t sectionSize, wwLoadResult* r)
 {
-	uint32_t sectionSize;
-	uint8_t* section = buildSection(fns, fnCount, hs, hCount, 1, &sectionSize);
 	size_t size;
 	uint8_t* blob = scriptedLevel(section, sectionSize, &size);
 	wwContextDef cd = wwDefaultContextDef();
@@ -133,9 +131,17 @@ static wwLoadError loadSection(const Fn* fns, uint32_t fnCount, const Handler* h
 	wwLevelId level = wwCreateLevel(c, &def, r);
 	wwDestroyContext(c);
 	free(blob);
-	free(section);
 	(void)level;
 	return r->code;
+}
+
+static wwLoadError loadSection(const Fn* fns, uint32_t fnCount, const Handler* hs, uint32_t hCount, wwLoadResult* r)
+{
+	uint32_t sectionSize;
+	uint8_t* section = buildSection(fns, fnCount, hs, hCount, 1, &sectionSize);
+	wwLoadError e = loadBytes(section, sectionSize, r);
+	free(section);
+	return e;
 }
 
 static const uint32_t RETURN_NONE[] = { OP(PUSH_NONE, 0), OP(RETURN, 0) };
@@ -189,6 +195,18 @@ static int craftedBytecode(void)
 	Handler start = { WW_HANDLER_START, 0, 0, 0 };
 	ENSURE_EQ_INT(loadSection((const Fn[]){ { RETURN_NONE, 2, 1, 1 } }, 1, &start, 1, &r), WW_LOAD_BAD_SCRIPT);
 	ENSURE(strstr(r.message, "handler function takes too many parameters") != NULL);
+	// Two functions sharing instructions: the second is moved back onto the first's
+	// code (found by libFuzzer: one depth per instruction cannot serve both).
+	static const uint32_t unreachableTail[] = { OP(PUSH_NONE, 0), OP(RETURN, 0), OP(PUSH_NONE, 0), OP(RETURN, 0) };
+	uint32_t sectionSize;
+	uint8_t* section =
+		buildSection((const Fn[]){ { unreachableTail, 4, 0, 0 }, { RETURN_NONE, 2, 0, 0 } }, 2, NULL, 0, 1, &sectionSize);
+	ENSURE_EQ_INT(loadBytes(section, sectionSize, &r), WW_LOAD_OK);
+	uint32_t second = sectionSize - 2 * 4 * 6 - 24, overlap = 2;
+	memcpy(section + second, &overlap, 4);
+	ENSURE_EQ_INT(loadBytes(section, sectionSize, &r), WW_LOAD_BAD_SCRIPT);
+	ENSURE(strstr(r.message, "function code does not start where the previous one ends") != NULL);
+	free(section);
 	return 0;
 }
 
@@ -342,6 +360,34 @@ static int snapshotMidWait(void)
 	return 0;
 }
 
+// Timers that outgrow the heap after a restore: the heap's capacity is counted in the
+// VM's memory (and so in the hash), so the snapshot must carry it (found by libFuzzer).
+static int snapshotThenTimersGrow(void)
+{
+	static const uint32_t SPAWNER[] = { OP(PUSH_CONST, 2), OP(SPAWN, 1), OP(RETURN, 0) };
+	const Fn fns[] = { { WAIT_GO, 6, 0, 0 }, { RAISE_GO, 6, 0, 0 }, { SPAWNER, 3, 0, 0 } };
+	const Handler hs[] = { { WW_HANDLER_START, 0, 0, 0 }, { WW_HANDLER_TIMER, 2, 2, 0 } };
+	Run a, b;
+	ENSURE(startRun(&a, fns, 3, hs, 2) == 0);
+	ENSURE(startRun(&b, fns, 3, hs, 2) == 0);
+	for (int i = 0; i < 4; ++i)
+		wwWorld_Step(a.c, a.world);
+	size_t size = wwWorld_GetSnapshotSize(a.c, a.world);
+	uint8_t* snap = malloc(size);
+	ENSURE(wwWorld_Snapshot(a.c, a.world, snap, size) == size);
+	ENSURE_EQ_INT(wwWorld_Restore(b.c, b.world, snap, size), WW_RESTORE_OK);
+	for (int i = 0; i < 8; ++i)
+	{
+		wwWorld_Step(a.c, a.world);
+		wwWorld_Step(b.c, b.world);
+		ENSURE(wwWorld_Hash(a.c, a.world) == wwWorld_Hash(b.c, b.world));
+	}
+	free(snap);
+	wwDestroyContext(a.c);
+	wwDestroyContext(b.c);
+	return 0;
+}
+
 // A world on a level without scripts hashes as it did before scripts existed.
 static int noScriptsNoHash(void)
 {
@@ -371,6 +417,7 @@ int test_script(void)
 	RUN_TEST(waitsAndTimers);
 	RUN_TEST(runawayIsStopped);
 	RUN_TEST(snapshotMidWait);
+	RUN_TEST(snapshotThenTimersGrow);
 	RUN_TEST(noScriptsNoHash);
 	return 0;
 }
