@@ -13,6 +13,8 @@ test("imports freedoom2 MAP01 through the map picker", async ({ page }) => {
   await expect(picker).toBeVisible({ timeout: 20_000 });
   await expect(picker.locator(".map-item")).toHaveCount(32);
   const map01 = picker.locator('.map-item[data-map="MAP01"]');
+  // The title freedoom2.wad's DEHACKED lump gives MAP01, without the repeated "MAP01:".
+  await expect(map01.locator(".map-title")).toHaveText("Hydroelectric Plant");
   const listed = Number((await map01.locator(".map-detail").textContent())!.match(/(\d+) sectors/)![1]);
   await map01.click();
   await expect(picker).toBeHidden();

@@ -82,6 +82,14 @@ describe.skipIf(!available)("freedoom import", () => {
     expect(maps.filter((m) => m.endsWith(" doom"))).toHaveLength(68);
   });
 
+  it("gives every map the title its WAD's DEHACKED lump names it by, each title its own", () => {
+    for (const wad of wads) {
+      const titles = listMaps(wad.bytes).map((m) => m.title ?? "");
+      expect(titles.filter((t) => t === "")).toEqual([]);
+      expect(new Set(titles).size).toBe(titles.length);
+    }
+  });
+
   for (const wad of wads) {
     for (const map of listMaps(wad.bytes)) {
       it(`${wad.name} ${map.name}`, () => {

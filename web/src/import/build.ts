@@ -4,6 +4,7 @@
 
 import { LEVEL_FORMAT, LEVEL_VERSION, MAX_COORDINATE, type Edge, type LevelDocument, type Sector, type Side, type Thing } from "../level/types";
 import { buildSectorPolygons, type HalfEdges, type LoopEvent } from "./loops";
+import { mapTitles } from "./mapTitles";
 import { parseUdmfMap } from "./udmf";
 import {
   WadError,
@@ -33,9 +34,11 @@ export interface MapImport {
   error?: WadError;
 }
 
-/** The maps in a WAD, in directory order. Throws WadError if the header or directory is unreadable. */
+/** The maps in a WAD, in directory order, with their titles. Throws WadError if the header or directory is unreadable. */
 export function listMaps(bytes: Uint8Array): MapEntry[] {
-  return findMaps(readWad(bytes));
+  const wad = readWad(bytes);
+  const titles = mapTitles(bytes, wad);
+  return findMaps(wad).map((map) => (titles.has(map.name) ? { ...map, title: titles.get(map.name) } : map));
 }
 
 /** Imports one map by its marker name (case-insensitive). Throws WadError if the map cannot be read. */

@@ -4,6 +4,8 @@ import type { LevelDocument, Problem } from "../level/types";
 
 export interface MapSummary {
   name: string;
+  /** The map's title in the WAD (e.g. "MAP12: Railroads"), when it has one. */
+  title?: string;
   format?: string;
   /** Number of sectors, when it can be read cheaply from the directory. */
   sectors?: number;

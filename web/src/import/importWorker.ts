@@ -18,7 +18,12 @@ function post(response: ImportResponse, transfer: Transferable[] = []): void {
 function summarise(map: MapEntry): MapSummary {
   // Binary maps: the SECTORS lump size gives the count for free. UDMF would need parsing.
   const lump = map.format === "udmf" ? undefined : map.lumps.get("SECTORS");
-  return { name: map.name, format: map.format, sectors: lump ? Math.floor(lump.size / BINARY_SECTOR_SIZE) : undefined };
+  return {
+    name: map.name,
+    title: map.title,
+    format: map.format,
+    sectors: lump ? Math.floor(lump.size / BINARY_SECTOR_SIZE) : undefined,
+  };
 }
 
 function fail(error: unknown): void {

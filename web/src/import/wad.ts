@@ -83,6 +83,8 @@ export interface MapEntry {
   markerEntry: number;
   /** The map's lumps by name (THINGS, LINEDEFS, ..., or TEXTMAP). */
   lumps: Map<string, WadLump>;
+  /** The title the WAD gives the map (UMAPINFO, MAPINFO or DEHACKED), when it gives one. */
+  title?: string;
 }
 
 const HEADER_SIZE = 12;

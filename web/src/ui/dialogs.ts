@@ -46,6 +46,7 @@ export function pickMap(fileName: string, maps: readonly MapSummary[]): Promise<
         "button",
         { type: "button", class: "map-item", role: "option", "data-map": map.name },
         el("span", { class: "map-name", text: map.name }),
+        el("span", { class: "map-title", text: mapTitleText(map) }),
         el("span", { class: "map-detail", text: map.sectors !== undefined ? `${map.sectors} sectors` : (map.format ?? "") }),
       );
       button.addEventListener("click", () => {
@@ -60,6 +61,13 @@ export function pickMap(fileName: string, maps: readonly MapSummary[]): Promise<
     });
     (list.querySelector("button") ?? cancel).focus();
   });
+}
+
+/** A map's title without the marker name it repeats ("MAP12: Railroads" → "Railroads"); "" when it has none. */
+export function mapTitleText(map: MapSummary): string {
+  const title = map.title ?? "";
+  if (!title.toUpperCase().startsWith(map.name.toUpperCase())) return title;
+  return title.slice(map.name.length).replace(/^\s*[:\-–—]?\s*/, "") || title;
 }
 
 /** What a crash report holds, as the dialog tells the user before they send it. */
