@@ -6,7 +6,7 @@
 // lies near them, not to the level. The store still runs the full validator
 // on commit; this only decides whether a preview is flagged.
 
-import { cross, pointInPolygon, segmentContact, type LevelDocument, type Problem, type ProblemCode } from "../level";
+import { cross, pointInPolygon, sectorLabel, sectorsLabel, segmentContact, type LevelDocument, type Problem, type ProblemCode } from "../level";
 import { PROBLEM_SEVERITY } from "../level/problems";
 import { edgeIndexOf, loopBox, type EdgeIndex } from "./edgeIndex";
 
@@ -175,7 +175,7 @@ class MoveCheck {
       if (!bad) return;
       this.crossed.add(le);
       const at = contactPoint(p, q, r, s);
-      this.add("self-intersecting-loop", `${label(index, le)} would touch or cross itself near (${at.x}, ${at.y}).`, at);
+      this.add("self-intersecting-loop", `${label(this.doc, index, le)} would touch or cross itself near (${at.x}, ${at.y}).`, at);
       return;
     }
     if (segmentContact(p.x, p.y, q.x, q.y, r.x, r.y, s.x, s.y) !== "proper") return;
@@ -189,7 +189,7 @@ class MoveCheck {
     const code: ProblemCode =
       a.sector !== b.sector || a.polygon !== b.polygon ? "overlapping-sectors" : a.hole < 0 || b.hole < 0 ? "hole-outside-outer" : "self-intersecting-loop";
     const at = contactPoint(p, q, r, s);
-    this.add(code, `${label(index, le)} would cross ${label(index, lf).replace(/^S/, "s")} near (${at.x}, ${at.y}).`, at);
+    this.add(code, `${label(this.doc, index, le)} would cross ${label(this.doc, index, lf).replace(/^S/, "s")} near (${at.x}, ${at.y}).`, at);
   }
 
   private winding(): void {
@@ -204,7 +204,7 @@ class MoveCheck {
         area += p.x * q.y - q.x * p.y;
       }
       if (area === 0 || ref.hole < 0 === area > 0) continue;
-      this.add("wrong-winding", `${label(this.index, l)} would turn inside out.`, this.point(loop[0]));
+      this.add("wrong-winding", `${label(this.doc, this.index, l)} would turn inside out.`, this.point(loop[0]));
     }
   }
 
@@ -227,7 +227,7 @@ class MoveCheck {
             p.y > maxY ||
             pointInPolygon(p.x, p.y, this.doc.vertices, { outer: shape.outer, holes: [] }) === "outside";
           if (!outside) continue;
-          this.add("hole-outside-outer", `${label(index, l)} would have vertex ${v} outside its outer loop.`, p);
+          this.add("hole-outside-outer", `${label(this.doc, index, l)} would have vertex ${v} outside its outer loop.`, p);
           break;
         }
       }
@@ -257,7 +257,7 @@ class MoveCheck {
         if (!at) return;
         const sp = index.loops[index.polygonFirstLoop[p]].sector,
           sq = index.loops[index.polygonFirstLoop[q]].sector;
-        this.add("overlapping-sectors", `Sectors ${sp} and ${sq} would overlap at (${at.x}, ${at.y}).`, at);
+        this.add("overlapping-sectors", `${sectorsLabel(this.doc.sectors, [sp, sq], true, " and ")} would overlap at (${at.x}, ${at.y}).`, at);
       };
       // Untouched polygons are where the start index has them; touched ones are compared directly.
       index.queryPolygons({ minX: a[0], minY: a[1], maxX: a[2], maxY: a[3] }, (q) => {
@@ -343,7 +343,8 @@ export function contactPoint(p: XY, q: XY, r: XY, s: XY): XY {
   return onPq(r) ? { x: r.x, y: r.y } : onPq(s) ? { x: s.x, y: s.y } : { x: p.x, y: p.y };
 }
 
-function label(index: EdgeIndex, l: number): string {
+function label(doc: LevelDocument, index: EdgeIndex, l: number): string {
   const ref = index.loops[l];
-  return ref.hole < 0 ? `Sector ${ref.sector}'s outer loop` : `Sector ${ref.sector}'s hole ${ref.hole}`;
+  const sector = sectorLabel(doc.sectors, ref.sector);
+  return ref.hole < 0 ? `${sector}'s outer loop` : `${sector}'s hole ${ref.hole}`;
 }

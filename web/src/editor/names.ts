@@ -2,13 +2,12 @@
 // it when it has one (with its number, which the issue list and the WAD
 // import also use), and a selection as a short sentence.
 
-import type { LevelDocument } from "../level";
+import { sectorLabel as levelSectorLabel, type LevelDocument } from "../level";
 import type { Selection } from "./selection";
 
-/** "West room (sector 0)" when the sector has a name, else "sector 0". */
+/** "West room (sector 0)" when the sector has a name, else "sector 0" (the validator's wording, mid-sentence). */
 export function sectorLabel(doc: LevelDocument, sector: number): string {
-  const name = doc.sectors[sector]?.name?.trim();
-  return name ? `${name} (sector ${sector})` : `sector ${sector}`;
+  return levelSectorLabel(doc.sectors, sector, false);
 }
 
 const plural = (n: number, one: string, many: string) => `${n} ${n === 1 ? one : many}`;

@@ -98,6 +98,9 @@ describe("delete and merge", () => {
       ]),
     );
     expect(deleteVertices(tri, [0]).ok).toBe(false);
+    // The refusal names the sector by the name the user gave it.
+    tri.sectors[0].name = "Lookout";
+    expect(deleteVertices(tri, [0])).toMatchObject({ ok: false, message: expect.stringMatching(/leave Lookout \(sector 0\) with a loop/) });
   });
 
   it("deleting a collinear vertex joins its edges and keeps the record", () => {

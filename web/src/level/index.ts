@@ -3,7 +3,7 @@
 export * from "./types";
 export { sameLoops, sameVertices } from "./compare";
 export { revalidateProperties, validateLevel, validateGeometry, VALIDATION_WORK_BUDGET, type ValidationOptions, type ValidationResult } from "./validate";
-export { hasErrors, PROBLEM_SEVERITY, PROBLEMS_PER_CODE } from "./problems";
+export { hasErrors, PROBLEM_SEVERITY, PROBLEMS_PER_CODE, sectorLabel, sectorsLabel } from "./problems";
 export { derivePortals, sectorLoops, loopPath, loopEdges, edgeKey, edgeRecordIndex, PairIndex, type LoopRef, type LoopEdges } from "./topology";
 export { migrateLevel, MIGRATIONS, LevelMigrationError, type MigrationStep } from "./migrate";
 export { loadLevel, lineColumn } from "./load";

@@ -39,6 +39,36 @@ export const PROBLEM_SEVERITY: Readonly<Record<ProblemCode, Severity>> = {
 /** How many problems of one code are reported before a summary replaces the rest. */
 export const PROBLEMS_PER_CODE = 200;
 
+/** Longest sector name shown in a message; a longer one is cut with "…". */
+const MAX_NAME_IN_MESSAGE = 40;
+
+/**
+ * How messages name a sector: `West room (sector 0)` when the user named it,
+ * else `Sector 0` (`sector 0` when `start` is false, mid-sentence). The number
+ * stays beside the name: the issue list and the WAD import use it too.
+ */
+export function sectorLabel(sectors: readonly unknown[] | undefined, index: number, start = true): string {
+  const name = sectorName(sectors, index);
+  return name ? `${name} (sector ${index})` : `${start ? "Sector" : "sector"} ${index}`;
+}
+
+/**
+ * Several sectors, joined by ", " or " and ": `Sectors 0 and 1` when none is
+ * named, else `West room (sector 0) and sector 1`.
+ */
+export function sectorsLabel(sectors: readonly unknown[] | undefined, indices: readonly number[], start = true, joiner = ", "): string {
+  if (indices.every((i) => sectorName(sectors, i) === "")) return `${start ? "Sectors" : "sectors"} ${indices.join(joiner)}`;
+  return indices.map((i, k) => sectorLabel(sectors, i, start && k === 0)).join(joiner);
+}
+
+/** The name the user gave sector `index` (cut to a readable length), or "". */
+function sectorName(sectors: readonly unknown[] | undefined, index: number): string {
+  const sector = sectors?.[index];
+  const raw = typeof sector === "object" && sector !== null ? (sector as { name?: unknown }).name : undefined;
+  const name = typeof raw === "string" ? raw.trim() : "";
+  return name.length > MAX_NAME_IN_MESSAGE ? `${name.slice(0, MAX_NAME_IN_MESSAGE - 1)}…` : name;
+}
+
 export function hasErrors(problems: readonly Problem[]): boolean {
   return problems.some((problem) => problem.severity === "error");
 }

@@ -5,7 +5,7 @@
 
 import { MAX_COORDINATE, type LevelDocument } from "./types";
 import { loopArea2 } from "./geometry";
-import type { ProblemReport } from "./problems";
+import { type ProblemReport, sectorLabel, sectorsLabel } from "./problems";
 import { type WorkBudget, WorkBudgetExceeded } from "./sweep";
 import { checkPlanarity } from "./validate-planarity";
 import { type LoopEdges, type LoopRef, PairIndex, edgeRecordIndex, loopEdgeIndex, loopEdges, loopPath, reversedLoops, sectorLoops } from "./topology";
@@ -61,7 +61,8 @@ export function checkGeometry(doc: LevelDocument, report: ProblemReport, budget:
 function loopLabel(doc: LevelDocument, ref: LoopRef): string {
   const many = doc.sectors[ref.sector].polygons.length > 1;
   const polygon = many ? ` (polygon ${ref.polygon})` : "";
-  return ref.hole < 0 ? `Sector ${ref.sector}'s outer loop${polygon}` : `Sector ${ref.sector}'s hole ${ref.hole}${polygon}`;
+  const sector = sectorLabel(doc.sectors, ref.sector);
+  return ref.hole < 0 ? `${sector}'s outer loop${polygon}` : `${sector}'s hole ${ref.hole}${polygon}`;
 }
 
 function place(p: Point): string {
@@ -189,7 +190,7 @@ export function checkHeights(doc: LevelDocument, report: ProblemReport): void {
       "floor-above-ceiling",
       () => `$.sectors[${index}].floor`,
       () =>
-        `Sector ${index}'s floor (${sector.floor}) is above its ceiling (${sector.ceiling}); lower the floor or raise the ceiling (equal heights are fine: a closed door).`,
+        `${sectorLabel(doc.sectors, index)}'s floor (${sector.floor}) is above its ceiling (${sector.ceiling}); lower the floor or raise the ceiling (equal heights are fine: a closed door).`,
       at === undefined ? undefined : doc.vertices[at],
     );
   });
@@ -293,7 +294,7 @@ function checkEdgeUse(
       "edge-overused",
       () => `${loopPath(ref)}[${position(e)}]`,
       () =>
-        `The edge between vertices ${edges.from[e]} and ${edges.to[e]} is used by ${sectors.length} sector sides (sectors ${sectors.join(", ")}); an edge separates at most two sectors. Split the edge or remove it from the extra sectors.`,
+        `The edge between vertices ${edges.from[e]} and ${edges.to[e]} is used by ${sectors.length} sector sides (${sectorsLabel(doc.sectors, sectors, false)}); an edge separates at most two sectors. Split the edge or remove it from the extra sectors.`,
       doc.vertices[edges.from[e]],
     );
   }

@@ -20,7 +20,7 @@
 
 import type { LevelDocument } from "./types";
 import { cross, segmentContact } from "./geometry";
-import { PROBLEMS_PER_CODE, type ProblemReport } from "./problems";
+import { PROBLEMS_PER_CODE, type ProblemReport, sectorLabel, sectorsLabel } from "./problems";
 import { type LoopEdges, type LoopRef, loopPath } from "./topology";
 import { type SweepVisit, type WorkBudget, sweep } from "./sweep";
 import { MAX_COORDINATE } from "./types";
@@ -510,7 +510,8 @@ class PlaneCheck {
     this.report.add(
       "hole-outside-outer",
       () => loopPath(ref),
-      () => `Sector ${ref.sector}'s hole ${ref.hole} ${where}; a hole must lie inside its outer loop. Move the hole inside or make it a separate polygon.`,
+      () =>
+        `${this.sector(ref.sector)}'s hole ${ref.hole} ${where}; a hole must lie inside its outer loop. Move the hole inside or make it a separate polygon.`,
       p,
     );
   }
@@ -522,8 +523,8 @@ class PlaneCheck {
     if (!this.rememberSectorPair(a.sector, b.sector)) return;
     const message =
       a.sector === b.sector
-        ? `Sector ${a.sector}'s polygons ${a.polygon} and ${b.polygon} overlap: polygon ${a.polygon} reaches inside polygon ${b.polygon} at ${place(p)}. Merge them or move them apart.`
-        : `Sectors ${a.sector} and ${b.sector} overlap: sector ${a.sector} reaches inside sector ${b.sector} at ${place(p)}. If sector ${a.sector} should sit inside sector ${b.sector}, cut a hole for it there; otherwise move it.`;
+        ? `${this.sector(a.sector)}'s polygons ${a.polygon} and ${b.polygon} overlap: polygon ${a.polygon} reaches inside polygon ${b.polygon} at ${place(p)}. Merge them or move them apart.`
+        : `${sectorsLabel(this.doc.sectors, [a.sector, b.sector], true, " and ")} overlap: sector ${a.sector} reaches inside sector ${b.sector} at ${place(p)}. If sector ${a.sector} should sit inside sector ${b.sector}, cut a hole for it there; otherwise move it.`;
     this.report.add("overlapping-sectors", () => `$.sectors[${a.sector}].polygons[${a.polygon}]`, message, p);
   }
 
@@ -536,9 +537,14 @@ class PlaneCheck {
       "overlapping-sectors",
       () => `$.sectors[${ref.sector}].polygons[${ref.polygon}]`,
       () =>
-        `Sector ${ref.sector} overlaps other floor space at about ${place(p)}, where its boundary meets others without shared edges; move vertices so sectors meet only along shared edges.`,
+        `${this.sector(ref.sector)} overlaps other floor space at about ${place(p)}, where its boundary meets others without shared edges; move vertices so sectors meet only along shared edges.`,
       p,
     );
+  }
+
+  /** How messages name sector `index` (with its name when it has one). */
+  private sector(index: number, start = true): string {
+    return sectorLabel(this.doc.sectors, index, start);
   }
 
   /** Whether the sector pair is new (and then remembers it); false once enough pairs are reported. */
@@ -593,7 +599,7 @@ class PlaneCheck {
         "overlapping-sectors",
         path,
         () =>
-          `Sectors ${first.sector} and ${second.sector} overlap: their edges cross ${where}. Sectors must not share floor space; move vertices so the boundaries meet at shared vertices instead.`,
+          `${sectorsLabel(this.doc.sectors, [first.sector, second.sector], true, " and ")} overlap: their edges cross ${where}. Sectors must not share floor space; move vertices so the boundaries meet at shared vertices instead.`,
         at,
       );
       return;
@@ -613,7 +619,7 @@ class PlaneCheck {
         "overlapping-sectors",
         path,
         () =>
-          `Sector ${first.sector}'s polygons ${first.polygon} and ${second.polygon} overlap: their edges cross ${where}. Merge them into one polygon or move them apart.`,
+          `${this.sector(first.sector)}'s polygons ${first.polygon} and ${second.polygon} overlap: their edges cross ${where}. Merge them into one polygon or move them apart.`,
         at,
       );
     } else if (first.hole < 0 || second.hole < 0) {
@@ -622,14 +628,15 @@ class PlaneCheck {
         "hole-outside-outer",
         () => `${loopPath(hole)}`,
         () =>
-          `Sector ${first.sector}'s hole ${hole.hole} crosses its outer loop ${where}; a hole must lie inside its outer loop. Move the hole's vertices inside.`,
+          `${this.sector(first.sector)}'s hole ${hole.hole} crosses its outer loop ${where}; a hole must lie inside its outer loop. Move the hole's vertices inside.`,
         at,
       );
     } else {
       this.report.add(
         "self-intersecting-loop",
         path,
-        () => `Sector ${first.sector}'s holes ${first.hole} and ${second.hole} cross each other ${where}; holes must not overlap. Merge them into one hole.`,
+        () =>
+          `${this.sector(first.sector)}'s holes ${first.hole} and ${second.hole} cross each other ${where}; holes must not overlap. Merge them into one hole.`,
         at,
       );
     }

@@ -323,6 +323,30 @@ describe("geometric problems", () => {
     expect([JSON.stringify({ x: 256, y: 200 }), JSON.stringify({ x: 200, y: 256 })]).toContain(JSON.stringify(problems[0].at));
   });
 
+  it("names the sectors the user named in its messages, and numbers the rest", () => {
+    const doc = rooms();
+    doc.sectors[0].name = "west hall";
+    doc.sectors[1].name = "x".repeat(60);
+    doc.sectors[1].floor = 200;
+    const base = doc.vertices.length;
+    doc.vertices.push({ x: 200, y: 200 }, { x: 300, y: 200 }, { x: 300, y: 300 }, { x: 200, y: 300 });
+    doc.sectors.push({ ...doc.sectors[0], name: undefined, polygons: [{ outer: [base, base + 1, base + 2, base + 3], holes: [] }] });
+    const problems = problemsOf(doc);
+    const overlaps = only(problems, "overlapping-sectors").map((p) => p.message);
+    expect(overlaps.join(" ")).toMatch(/west hall \(sector 0\) and sector 2 overlap/);
+    // A long name is cut, so the message stays readable.
+    expect(single(doc, "floor-above-ceiling").message).toMatch(new RegExp(`^${"x".repeat(39)}… \\(sector 1\\)'s floor \\(200\\)`));
+    // Reading errors name the sector too, from the raw JSON.
+    const raw = JSON.parse(JSON.stringify(rooms()));
+    raw.sectors[0].name = "west hall";
+    raw.sectors[0].light = "bright";
+    expect(
+      validateLevel(raw)
+        .problems.map((p) => p.message)
+        .join(" "),
+    ).toMatch(/^west hall \(sector 0\)'s "light" is /);
+  });
+
   it("overlapping-sectors (one inside another, no crossing)", () => {
     const doc = rooms();
     const base = doc.vertices.length;

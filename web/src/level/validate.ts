@@ -19,7 +19,7 @@ import {
   type LevelScript,
   type Vertex,
 } from "./types";
-import { ProblemReport, hasErrors } from "./problems";
+import { ProblemReport, hasErrors, sectorLabel } from "./problems";
 import { FieldReader, INT32_MAX, INT32_MIN, UINT32_MAX, describe, isObject, readEach, type JsonObject } from "./fields";
 import { GroupIndex, readGroups, readUnitFields } from "./validate-units";
 import { sameLoops, sameVertices } from "./compare";
@@ -407,7 +407,7 @@ function readSectors(items: unknown[], vertexCount: number, report: ProblemRepor
   return readEach(
     items,
     "$.sectors",
-    (i) => `Sector ${i}`,
+    (i) => sectorLabel(items, i),
     report,
     (fields, sectorIndex) => {
       const polygonItems = fields.array("polygons", true) ?? [];
@@ -415,13 +415,13 @@ function readSectors(items: unknown[], vertexCount: number, report: ProblemRepor
         report.add(
           "empty-sector",
           `${fields.path}.polygons`,
-          `Sector ${sectorIndex} has no polygons, so it covers no area; draw an outer loop for it or delete it.`,
+          `${sectorLabel(items, sectorIndex)} has no polygons, so it covers no area; draw an outer loop for it or delete it.`,
         );
       }
       const polygons = readEach(
         polygonItems,
         `${fields.path}.polygons`,
-        (p) => `Sector ${sectorIndex}'s polygon ${p}`,
+        (p) => `${sectorLabel(items, sectorIndex)}'s polygon ${p}`,
         report,
         (polygonFields): Polygon => {
           const outer = readRequiredLoop(polygonFields, "outer", `${polygonFields.label}'s outer loop`, vertexCount);

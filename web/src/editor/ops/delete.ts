@@ -2,7 +2,7 @@
 // Everything that deletes geometry ends with `compact`: orphaned vertices and
 // edge records go, and vertex indices are renumbered everywhere.
 
-import { edgeKey, type Edge, type LevelDocument, type Loop } from "../../level";
+import { edgeKey, sectorLabel, type Edge, type LevelDocument, type Loop } from "../../level";
 import { compact, forEachLoop, mapSectorLoops, workingCopy } from "../doc";
 import { assemblePolygons, polygonHalfEdges, traceFaces, type HalfEdge } from "../faces";
 import { attempt, Refusal, success, type OpResult } from "../result";
@@ -42,7 +42,7 @@ export function deleteVertices(doc: LevelDocument, vertices: readonly number[]):
     forEachLoop(doc, (loop, sector) => {
       const kept = loop.filter((v) => !remove.has(v));
       if (kept.length !== loop.length && kept.length < 3)
-        problem ??= `Deleting those vertices would leave sector ${sector} with a loop of fewer than 3 vertices; delete the sector instead.`;
+        problem ??= `Deleting those vertices would leave ${sectorLabel(doc.sectors, sector, false)} with a loop of fewer than 3 vertices; delete the sector instead.`;
     });
     if (problem) throw new Refusal(problem);
     work.sectors = work.sectors.map((sector) =>

@@ -6,7 +6,7 @@
 // sector filling it when it floats free (a pillar, a platform), or a split
 // when it touches the sector's walls.
 
-import { edgeKey, loopArea2, loopBounds, pointInLoop, type LevelDocument, type Loop, type Polygon, type Sector } from "../../level";
+import { edgeKey, loopArea2, loopBounds, pointInLoop, sectorLabel, type LevelDocument, type Loop, type Polygon, type Sector } from "../../level";
 import { DEFAULT_SECTOR, loopEdgesByPair, sectorProperties, workingCopy, type LoopEdgeRef, type Point } from "../doc";
 import { assemblePolygons, polygonHalfEdges, sameCycle, traceFaces, type HalfEdge } from "../faces";
 import { attempt, Refusal, success, type OpResult } from "../result";
@@ -125,7 +125,7 @@ export function carveOrAdd(work: LevelDocument, loop: Loop, properties?: Partial
     const only = followed.size === 1 ? [...followed][0] : -1;
     throw new Refusal(
       only >= 0 && work.sectors[only].polygons.some((polygon) => sameCycle(polygon.outer, loop))
-        ? `Sector ${only} already has exactly this outline; select it and change its properties instead.`
+        ? `${sectorLabel(work.sectors, only)} already has exactly this outline; select it and change its properties instead.`
         : "The outline runs only along existing sectors' edges and encloses no new floor; select those sectors instead.",
     );
   }
@@ -140,7 +140,7 @@ export function carveOrAdd(work: LevelDocument, loop: Loop, properties?: Partial
     for (const piece of pieces) (pieceInsideLoop(work, piece, loop, loopPairs) ? inside : rest).push(piece);
     if (rest.length === 0)
       throw new Refusal(
-        `The outline covers all of sector ${group.sector}'s polygon ${group.polygon} yet cuts through it; draw it again without lines inside that sector.`,
+        `The outline covers all of ${sectorLabel(work.sectors, group.sector, false)}'s polygon ${group.polygon} yet cuts through it; draw it again without lines inside that sector.`,
       );
     replaced.set(`${group.sector}:${group.polygon}`, rest);
     carved.set(group.sector, [...(carved.get(group.sector) ?? []), ...inside]);

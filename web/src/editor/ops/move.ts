@@ -4,7 +4,7 @@
 // or sectors overlap; the op itself refuses what validation cannot see: a
 // vertex dropped onto the middle of an edge, or an edge run over a vertex.
 
-import { pointOnSegment, type LevelDocument } from "../../level";
+import { pointOnSegment, sectorLabel, type LevelDocument } from "../../level";
 import { allLoopEdges, place, sectorVertices, workingCopy } from "../doc";
 import { edgeIndexOf, onlyVerticesMoved } from "../edgeIndex";
 import type { EdgePair } from "../selection";
@@ -48,7 +48,7 @@ function refuseTouch(doc: LevelDocument, v: number, from: number, to: number, se
     a = doc.vertices[from],
     b = doc.vertices[to];
   throw new Refusal(
-    `Vertex ${v} would sit at ${place(p)} on the edge ${place(a)}–${place(b)} of sector ${sector} without being part of it; move it off the edge, or split the edge there first.`,
+    `Vertex ${v} would sit at ${place(p)} on the edge ${place(a)}–${place(b)} of ${sectorLabel(doc.sectors, sector, false)} without being part of it; move it off the edge, or split the edge there first.`,
   );
 }
 

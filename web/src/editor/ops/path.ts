@@ -4,7 +4,7 @@
 // with existing edges get vertices first (insertCrossings); joinPath refuses
 // a path that still crosses an edge away from a vertex.
 
-import { MAX_COORDINATE, cross, edgeKey, pointInPolygon, segmentContact, type LevelDocument } from "../../level";
+import { MAX_COORDINATE, cross, edgeKey, pointInPolygon, sectorLabel, segmentContact, type LevelDocument } from "../../level";
 import { allLoopEdges, dedupeClosed, place, samePoint, splitEdgeAt, usedVertices, vertexAt, vertexFor, verticesAlong, type Point } from "../doc";
 import { Refusal } from "../result";
 
@@ -75,7 +75,7 @@ export function joinPath(work: LevelDocument, points: readonly Point[], closed: 
         d = work.vertices[e.to];
       if (segmentContact(a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y) === "proper") {
         throw new Refusal(
-          `The line ${place(a)}–${place(b)} crosses the edge between vertices ${e.from} ${place(c)} and ${e.to} ${place(d)} of sector ${e.sector}; ` +
+          `The line ${place(a)}–${place(b)} crosses the edge between vertices ${e.from} ${place(c)} and ${e.to} ${place(d)} of ${sectorLabel(work.sectors, e.sector, false)}; ` +
             `end lines on vertices or edges instead of crossing them.`,
         );
       }

@@ -1,7 +1,7 @@
 // Splitting: an edge at a point (inserting a vertex), and sectors along a
 // drawn line that runs from boundary to boundary.
 
-import { edgeKey, loopArea2, pointOnSegment, type LevelDocument, type Polygon } from "../../level";
+import { edgeKey, loopArea2, pointOnSegment, sectorLabel, type LevelDocument, type Polygon } from "../../level";
 import { compact, loopEdgesByPair, place, sectorProperties, vertexAt, workingCopy, splitEdgeAt, type Point } from "../doc";
 import { assemblePolygons, polygonHalfEdges, traceFaces, type HalfEdge } from "../faces";
 import { attempt, Refusal, success, type OpResult } from "../result";
@@ -78,7 +78,7 @@ export function splitSectorByLine(doc: LevelDocument, points: readonly Point[]):
       const pieces = assemblePolygons(work.vertices, traceFaces(work.vertices, [...polygonHalfEdges(host.polygons[group.polygon]), ...group.halfEdges]));
       if (pieces.length < 2) {
         throw new Refusal(
-          `The line does not divide sector ${group.sector} into two parts (it must run from one wall to another; a line from a wall to a pillar alone does not split).`,
+          `The line does not divide ${sectorLabel(work.sectors, group.sector, false)} into two parts (it must run from one wall to another; a line from a wall to a pillar alone does not split).`,
         );
       }
       const area = (polygon: Polygon) => loopArea2(work.vertices, polygon.outer);
