@@ -4,26 +4,12 @@
 // against a room takes that room's heights, light and materials.
 
 import { expect, test, type Page } from "@playwright/test";
-import { getDocument, moveTo, openApp, pageOf, twoRooms, type Pt } from "./helpers";
+import { getDocument, moveTo, openApp, pageOf, planColoursNear, twoRooms, type Pt } from "./helpers";
 
 /** Whether the plan canvas shows the draw colour (#7cf0a8) within 3 px of a world point. */
 async function drawColourNear(page: Page, p: Pt): Promise<boolean> {
-  const at = await pageOf(page, p);
-  return page.evaluate(
-    ([x, y]) => {
-      const canvas = document.getElementById("plan-canvas") as HTMLCanvasElement;
-      const rect = canvas.getBoundingClientRect();
-      const scale = canvas.width / rect.width;
-      const ctx = canvas.getContext("2d")!;
-      const cx = Math.round((x - rect.left) * scale),
-        cy = Math.round((y - rect.top) * scale);
-      const r = Math.ceil(3 * scale);
-      const data = ctx.getImageData(cx - r, cy - r, 2 * r + 1, 2 * r + 1).data;
-      for (let i = 0; i < data.length; i += 4) if (data[i + 1] > 200 && data[i] < 170 && data[i + 2] > 130 && data[i + 2] < 200) return true;
-      return false;
-    },
-    [at.x, at.y] as const,
-  );
+  const { draw } = await planColoursNear(page, p, 3, { draw: { min: [0, 201, 131], max: [169, 255, 199] } });
+  return draw > 0;
 }
 
 test("a rectangle drawn against a room shows its outline while dragged and takes the room's heights, light and materials", async ({ page }) => {

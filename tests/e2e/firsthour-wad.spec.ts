@@ -3,7 +3,7 @@
 // import notes the status line counts are listed on the page.
 
 import { expect, test } from "@playwright/test";
-import { getDocument, openApp, pageOf, twoRooms, waitReady } from "./helpers";
+import { getDocument, openApp, planColoursNear, twoRooms, waitReady } from "./helpers";
 
 const FREEDOOM2 = "/usr/share/games/doom/freedoom2.wad";
 
@@ -56,28 +56,8 @@ test("things are drawn by kind, with a legend of what the level has", async ({ p
   await expect(legend.locator('li[data-kind="monster"]')).toHaveText("Monsters 1");
 
   // The imp is drawn red and the stimpack blue, as the legend says.
-  const colourNear = async (p: { x: number; y: number }) => {
-    const at = await pageOf(page, p);
-    return page.evaluate(
-      ([x, y]) => {
-        const canvas = document.getElementById("plan-canvas") as HTMLCanvasElement;
-        const rect = canvas.getBoundingClientRect();
-        const scale = canvas.width / rect.width;
-        const r = Math.ceil(8 * scale);
-        const data = canvas
-          .getContext("2d")!
-          .getImageData(Math.round((x - rect.left) * scale) - r, Math.round((y - rect.top) * scale) - r, 2 * r + 1, 2 * r + 1).data;
-        let red = 0,
-          blue = 0;
-        for (let i = 0; i < data.length; i += 4) {
-          if (data[i] > 230 && data[i + 1] < 130 && data[i + 2] < 130) red++;
-          if (data[i] < 120 && data[i + 1] > 170 && data[i + 2] > 230) blue++;
-        }
-        return { red, blue };
-      },
-      [at.x, at.y] as const,
-    );
-  };
+  const colourNear = (p: { x: number; y: number }) =>
+    planColoursNear(page, p, 8, { red: { min: [231, 0, 0], max: [255, 129, 129] }, blue: { min: [0, 171, 231], max: [119, 255, 255] } });
   await expect.poll(async () => (await colourNear(imp)).red).toBeGreaterThan(3);
   expect((await colourNear(imp)).blue).toBe(0);
   expect((await colourNear(stimpack)).blue).toBeGreaterThan(3);

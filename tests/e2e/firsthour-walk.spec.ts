@@ -3,27 +3,14 @@
 // centres the level in the narrower plan.
 
 import { expect, test, type Page } from "@playwright/test";
-import { getDocument, openApp, pageOf, type Pt } from "./helpers";
+import { getDocument, openApp, pageOf, planColoursNear, type Pt } from "./helpers";
 
 const walker = (page: Page) => page.evaluate(() => window.wrightwood.walker());
 
 /** Whether the plan canvas shows the walker's colour (#ffd84d) within 3 px of a world point. */
 async function walkerDrawnAt(page: Page, p: Pt): Promise<boolean> {
-  const at = await pageOf(page, p);
-  return page.evaluate(
-    ([x, y]) => {
-      const canvas = document.getElementById("plan-canvas") as HTMLCanvasElement;
-      const rect = canvas.getBoundingClientRect();
-      const scale = canvas.width / rect.width;
-      const r = Math.ceil(3 * scale);
-      const data = canvas
-        .getContext("2d")!
-        .getImageData(Math.round((x - rect.left) * scale) - r, Math.round((y - rect.top) * scale) - r, 2 * r + 1, 2 * r + 1).data;
-      for (let i = 0; i < data.length; i += 4) if (data[i] > 230 && data[i + 1] > 190 && data[i + 1] < 235 && data[i + 2] < 120) return true;
-      return false;
-    },
-    [at.x, at.y] as const,
-  );
+  const { walker } = await planColoursNear(page, p, 3, { walker: { min: [231, 191, 0], max: [255, 234, 119] } });
+  return walker > 0;
 }
 
 test("the walker is drawn in the plan and the status names each sector it walks into", async ({ page }) => {

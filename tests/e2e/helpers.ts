@@ -109,6 +109,38 @@ export async function pageOf(page: Page, p: Pt): Promise<Pt> {
   return { x: Math.round(screen.x), y: Math.round(screen.y) };
 }
 
+/** An RGB box: a pixel counts when every channel lies in [min, max]. */
+export type ColourRange = { min: [number, number, number]; max: [number, number, number] };
+
+/**
+ * How many plan-canvas pixels within `radius` CSS pixels of world point `p`
+ * fall in each named colour range (what the user sees drawn there).
+ */
+export async function planColoursNear<K extends string>(page: Page, p: Pt, radius: number, ranges: Record<K, ColourRange>): Promise<Record<K, number>> {
+  const at = await pageOf(page, p);
+  return page.evaluate(
+    ([x, y, r0, named]: readonly [number, number, number, Record<string, ColourRange>]) => {
+      const canvas = document.getElementById("plan-canvas") as HTMLCanvasElement;
+      const rect = canvas.getBoundingClientRect();
+      const scale = canvas.width / rect.width;
+      const r = Math.ceil(r0 * scale);
+      const data = canvas
+        .getContext("2d")!
+        .getImageData(Math.round((x - rect.left) * scale) - r, Math.round((y - rect.top) * scale) - r, 2 * r + 1, 2 * r + 1).data;
+      const counts: Record<string, number> = {};
+      for (const [name, { min, max }] of Object.entries(named)) {
+        let n = 0;
+        for (let i = 0; i < data.length; i += 4) {
+          if (data[i] >= min[0] && data[i] <= max[0] && data[i + 1] >= min[1] && data[i + 1] <= max[1] && data[i + 2] >= min[2] && data[i + 2] <= max[2]) n++;
+        }
+        counts[name] = n;
+      }
+      return counts as Record<K, number>;
+    },
+    [at.x, at.y, radius, ranges as Record<string, ColourRange>] as const,
+  );
+}
+
 export async function worldAt(page: Page, p: Pt): Promise<Pt> {
   return page.evaluate(([x, y]) => window.wrightwood.screenToWorld(x, y), [p.x, p.y] as const);
 }

@@ -5,7 +5,7 @@
 
 import { expect, test, type Page } from "@playwright/test";
 import type { LevelDocument } from "../../web/src/level/types";
-import { click, getDocument, moveTo, openApp, pageOf, twoRooms, type Pt } from "./helpers";
+import { click, getDocument, moveTo, openApp, pageOf, planColoursNear, twoRooms, type ColourRange, type Pt } from "./helpers";
 
 async function openLevel(page: Page, doc: unknown): Promise<void> {
   await openApp(page);
@@ -217,12 +217,16 @@ test("groups selected units into a box formation, gives the group a one-point ro
   // A one-point route for the whole group is the group's move order. (Away from the pillar: a formation
   // whose slots fall against a wall takes much longer to settle, see docs/units.md.)
   const goal = { x: 320, y: 64 };
+  const flag = { flag: { min: [230, 60, 180], max: [255, 130, 240] } as ColourRange };
+  expect((await planColoursNear(page, goal, 4, flag)).flag).toBe(0);
   await page.locator('[data-order="route"]').click();
   await click(page, goal);
   await page.keyboard.press("Enter");
   doc = await getDocument(page);
   expect(doc.groups![0].order).toEqual({ kind: "move", to: goal });
   expect(members.map((t) => doc.things[t].order)).toEqual([undefined, undefined, undefined, undefined]);
+  // The group's goal is drawn on the plan (its flag, #ff5fd2), which showed nothing there before the route.
+  await expect.poll(async () => (await planColoursNear(page, goal, 4, flag)).flag).toBeGreaterThan(3);
 
   await page.locator("#preview-start").click();
   await expect.poll(async () => (await preview(page))?.units.length).toBe(4);

@@ -53,6 +53,8 @@ const COLORS = {
   hard: "rgba(143, 211, 255, 0.9)",
   soft: "rgba(143, 211, 255, 0.35)",
   slot: "#d79bff",
+  /** A group's move order: the line from its members' centre and the goal's flag. */
+  groupGoal: "#ff5fd2",
   /** Outline of a sector whose floor or ceiling a mover is moving. */
   mover: "rgba(255, 176, 32, 0.9)",
   /** By wwCollisionState: unresolved, resolving, resolved. */
@@ -110,6 +112,7 @@ export function drawDocumentOrders(
     ctx.stroke();
   }
   ctx.setLineDash([]);
+  drawGroupGoals(ctx, camera, doc);
   if (!draft) return;
   const points = draft.cursor ? [...draft.points, draft.cursor] : draft.points;
   if (!points.length) return;
@@ -134,6 +137,48 @@ export function drawDocumentOrders(
   ctx.strokeStyle = COLORS.draft;
   ctx.lineWidth = 2;
   ctx.stroke();
+}
+
+/**
+ * Each group's move order: a dashed line from its members' centre (where they
+ * stand in the document) to the goal, and the goal as a filled diamond in a ring.
+ */
+function drawGroupGoals(ctx: CanvasRenderingContext2D, camera: Camera, doc: LevelDocument): void {
+  const goals = new Map<unknown, { to: Point; x: number; y: number; n: number }>();
+  for (const group of doc.groups ?? []) if (group.order) goals.set(group.id, { to: group.order.to, x: 0, y: 0, n: 0 });
+  if (goals.size === 0) return;
+  for (const thing of doc.things) {
+    const goal = thing.type === "unit" && thing.unit?.group !== undefined ? goals.get(thing.unit.group) : undefined;
+    if (!goal) continue;
+    goal.x += thing.x;
+    goal.y += thing.y;
+    goal.n++;
+  }
+  const lines = new Path2D(),
+    flags = new Path2D(),
+    rings = new Path2D();
+  for (const { to, x, y, n } of goals.values()) {
+    const g = camera.worldToView(to.x, to.y);
+    if (n > 0) {
+      const c = camera.worldToView(x / n, y / n);
+      lines.moveTo(c.x, c.y);
+      lines.lineTo(g.x, g.y);
+    }
+    flags.moveTo(g.x, g.y - 6);
+    flags.lineTo(g.x + 6, g.y);
+    flags.lineTo(g.x, g.y + 6);
+    flags.lineTo(g.x - 6, g.y);
+    flags.closePath();
+    rings.moveTo(g.x + 10, g.y);
+    rings.arc(g.x, g.y, 10, 0, Math.PI * 2);
+  }
+  ctx.strokeStyle = ctx.fillStyle = COLORS.groupGoal;
+  ctx.lineWidth = 1.5;
+  ctx.setLineDash([3, 4]);
+  ctx.stroke(lines);
+  ctx.setLineDash([]);
+  ctx.stroke(rings);
+  ctx.fill(flags);
 }
 
 /** Unit i's position between the previous tick and the current one. */
