@@ -171,6 +171,10 @@ typedef struct wwScriptVM
 	uint8_t* log;
 	uint32_t logSize, logCapacity, logDropped;
 	uint32_t tickBudgetLeft;
+	// Work done inside one instruction or event (bytes copied, threads started), in
+	// instructions, charged to the running thread and the tick (ww_ChargeWork); always 0
+	// between ticks, so neither snapshotted nor hashed.
+	uint64_t work;
 } wwScriptVM;
 
 wwScriptVM* ww_ScriptCreate(wwContext* context, const uint8_t* section, uint32_t size, uint32_t sectorCount);

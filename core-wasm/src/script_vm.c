@@ -87,6 +87,7 @@ static void ww_TextPut(wwScriptVM* vm, wwText* t, const char* s, uint32_t n)
 	memcpy(t->chars + t->length, s, n);
 	t->length += n;
 	t->chars[t->length] = 0;
+	vm->work += n / WW_SCRIPT_WORK_BYTES;
 }
 
 static void ww_TextCStr(wwScriptVM* vm, wwText* t, const char* s)
@@ -396,6 +397,7 @@ static bool ww_NewString(wwScriptVM* vm, const char* chars, uint32_t length, wwV
 	}
 	memcpy(p, chars, length);
 	p[length] = 0;
+	vm->work += length / WW_SCRIPT_WORK_BYTES;
 	wwScriptObject* o = vm->objects + (ref - 1);
 	o->chars = p;
 	o->length = length;
@@ -418,6 +420,7 @@ static bool ww_NewList(wwScriptVM* vm, const wwValue* items, uint32_t count, wwV
 	}
 	if (count)
 		memcpy(p, items, sizeof(wwValue) * count);
+	vm->work += count / 4;
 	wwScriptObject* o = vm->objects + (ref - 1);
 	o->items = p;
 	o->length = count;
@@ -446,6 +449,7 @@ static void ww_LogRecord(wwScriptVM* vm, uint32_t kind, uint32_t line, const cha
 	memcpy(vm->log + vm->logSize + 16, text, length);
 	memset(vm->log + vm->logSize + 16 + length, 0, padded - length);
 	vm->logSize += 16 + padded;
+	vm->work += length / WW_SCRIPT_WORK_BYTES;
 }
 
 // ---- threads ----
@@ -558,6 +562,7 @@ static uint32_t ww_StartThread(
 	}
 	t->stack = stack;
 	t->stackCapacity = cap;
+	vm->work += WW_SCRIPT_THREAD_COST + cap / 4;
 	for (uint32_t i = 0; i < f->paramCount; ++i)
 		t->stack[i] = i < argc ? args[i] : WW_NONE_VALUE;
 	if (!ww_PushFrame(vm, t, function, 0))
@@ -1120,6 +1125,16 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 			ww_Collect(vm);                                                                                                      \
 		}                                                                                                                        \
 	} while (0)
+// Work the last operation did beyond its one instruction (vm->work) comes off the budget.
+#define WW_CHARGE()                                                                                                              \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		if (vm->work)                                                                                                            \
+		{                                                                                                                        \
+			left = vm->work >= left ? 0 : left - (uint32_t)vm->work;                                                             \
+			vm->work = 0;                                                                                                        \
+		}                                                                                                                        \
+	} while (0)
 
 	for (;;)
 	{
@@ -1209,6 +1224,7 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				wwValue s;
 				bool ok = !text.failed && ww_NewString(vm, text.chars ? text.chars : "", text.length, &s);
 				ww_Free(vm->context, text.chars);
+				WW_CHARGE();
 				if (!ok)
 					WW_FAIL("out of script memory", NULL);
 				stack[top - 2] = s;
@@ -1301,6 +1317,7 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 					wwValue str;
 					bool ok = !text.failed && ww_NewString(vm, text.chars ? text.chars : "", text.length, &str);
 					ww_Free(vm->context, text.chars);
+					WW_CHARGE();
 					if (!ok)
 						WW_FAIL("out of script memory", NULL);
 					top--;
@@ -1351,6 +1368,7 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				wwValue str;
 				bool ok = !text.failed && ww_NewString(vm, text.chars ? text.chars : "", text.length, &str);
 				ww_Free(vm->context, text.chars);
+				WW_CHARGE();
 				if (!ok)
 					WW_FAIL("out of script memory", NULL);
 				locals[WW_OP_A(word)] = str;
@@ -1395,6 +1413,7 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				wwValue list;
 				if (!ww_NewList(vm, stack + top - n, n, &list))
 					WW_FAIL("out of script memory", NULL);
+				WW_CHARGE();
 				top -= n;
 				stack[top++] = list;
 				break;
@@ -1509,6 +1528,7 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 					errorHelp = err.help;
 					WW_FAIL(err.message, err.detail);
 				}
+				WW_CHARGE();
 				top -= argc;
 				stack[top++] = result;
 				break;
@@ -1522,6 +1542,7 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				memcpy(args, stack + top - argc, sizeof(wwValue) * argc);
 				if (ww_StartThread(vm, function, args, argc, WW_NO_SLOT, t->id) == WW_NO_SLOT)
 					WW_FAIL("cannot spawn: out of script threads or memory", NULL);
+				WW_CHARGE();
 				t = vm->threads + slot; // the thread array may have moved
 				WW_RELOAD();
 				top -= argc;
@@ -1535,6 +1556,7 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				wwValue args[WW_SCRIPT_MAX_ARGS];
 				memcpy(args, stack + top - argc, sizeof(wwValue) * argc);
 				ww_Raise(vm, WW_OP_B16(word), args, argc, t->id);
+				WW_CHARGE();
 				t = vm->threads + slot;
 				WW_RELOAD();
 				top -= argc;
@@ -1811,6 +1833,14 @@ static void ww_WakeOver(wwScriptVM* vm, wwWorld* w, wwWaitList* list, wwWaitOver
 	}
 }
 
+// Work done outside a thread's instructions (handlers started by timers and places, a
+// thread's error message) comes off the tick's budget.
+static void ww_ChargeTick(wwScriptVM* vm)
+{
+	vm->tickBudgetLeft = vm->work >= vm->tickBudgetLeft ? 0 : vm->tickBudgetLeft - (uint32_t)vm->work;
+	vm->work = 0;
+}
+
 void ww_ScriptStep(wwScriptVM* vm, wwWorld* w)
 {
 	vm->tick = (uint32_t)w->s.tick;
@@ -1834,9 +1864,11 @@ void ww_ScriptStep(wwScriptVM* vm, wwWorld* w)
 		ww_WakeOver(vm, w, &vm->arriveWaits, ww_ArrivalOver);
 	if (vm->moverWaits.head)
 		ww_WakeOver(vm, w, &vm->moverWaits, ww_MoverOver);
+	ww_ChargeTick(vm);
 	while (vm->ready.head && vm->tickBudgetLeft > 0)
 	{
 		uint32_t slot = ww_ListPop(vm, &vm->ready);
 		ww_RunThread(vm, w, slot);
+		ww_ChargeTick(vm);
 	}
 }

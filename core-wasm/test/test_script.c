@@ -388,6 +388,41 @@ static int snapshotThenTimersGrow(void)
 	return 0;
 }
 
+// A thread that spawns itself and prints: each start costs WW_SCRIPT_THREAD_COST of the
+// tick's budget, so a tick runs a few thousand of them, not millions, and the chain goes
+// on next tick where it stopped.
+static int spawnChainIsBounded(void)
+{
+	static const uint32_t CHAIN[] = { OP(PUSH_STRING, 1), OP2(CALL_BUILTIN, 1, WW_BUILTIN_print), OP(POP, 0), OP(SPAWN, 0),
+		OP(POP, 0), OP(PUSH_NONE, 0), OP(RETURN, 0) };
+	const Fn fns[] = { { CHAIN, 7, 0, 0 } };
+	const Handler hs[] = { { WW_HANDLER_START, 0, 0, 0 } };
+	Run run;
+	ENSURE(startRun(&run, fns, 1, hs, 1) == 0);
+	const uint32_t most = WW_SCRIPT_TICK_BUDGET / WW_SCRIPT_THREAD_COST;
+	for (uint32_t tick = 1; tick <= 3; ++tick)
+	{
+		wwWorld_Step(run.c, run.world);
+		uint32_t size, dropped;
+		const uint8_t* log = wwWorld_GetScriptLog(run.c, run.world, &size, &dropped);
+		ENSURE_EQ_INT(dropped, 0);
+		uint32_t prints = 0;
+		for (uint32_t at = 0; at + 16 <= size;)
+		{
+			uint32_t header[4];
+			memcpy(header, log + at, 16);
+			ENSURE_EQ_INT(header[0], tick);
+			prints++;
+			at += 16 + ((header[3] + 3) & ~3u);
+		}
+		// Bounded by the budget, and not stopped: at least half of what it allows.
+		ENSURE(prints <= most && prints >= most / 2);
+		wwWorld_ClearScriptLog(run.c, run.world);
+	}
+	wwDestroyContext(run.c);
+	return 0;
+}
+
 // A world on a level without scripts hashes as it did before scripts existed.
 static int noScriptsNoHash(void)
 {
@@ -418,6 +453,7 @@ int test_script(void)
 	RUN_TEST(runawayIsStopped);
 	RUN_TEST(snapshotMidWait);
 	RUN_TEST(snapshotThenTimersGrow);
+	RUN_TEST(spawnChainIsBounded);
 	RUN_TEST(noScriptsNoHash);
 	return 0;
 }

@@ -40,6 +40,12 @@
 #define WW_SCRIPT_THREAD_BUDGET 100000
 #define WW_SCRIPT_TICK_BUDGET 2000000
 #endif
+/// What work inside an instruction costs against both budgets, in instructions: every
+/// WW_SCRIPT_WORK_BYTES bytes copied or formatted, a new list's values / 4, and a started
+/// thread WW_SCRIPT_THREAD_COST plus its stack's values / 4. So a few instructions cannot
+/// make a tick slow (a spawn chain, a long string copied again and again).
+#define WW_SCRIPT_WORK_BYTES 16u
+#define WW_SCRIPT_THREAD_COST 512u
 /// Bytes the script part of one world may hold (threads, stacks, strings, lists).
 #define WW_SCRIPT_MEMORY_CAP (16u << 20)
 /// Threads alive at once in one world.
