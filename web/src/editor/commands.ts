@@ -22,6 +22,7 @@ import { splitEdge, splitSectorByLine } from "./ops/split";
 import { mergeVertices, moveAndMerge } from "./ops/merge";
 import { flipSelection, rotateSelection, scaleSelection } from "./ops/transform";
 import { replaceValues, type FindField } from "./ops/findReplace";
+import { addScript, deleteScript, renameScript, setScriptSource } from "./ops/scripts";
 import type { OpResult } from "./result";
 import type { EdgePair, Selection } from "./selection";
 import type { Command } from "./store";
@@ -68,6 +69,11 @@ export const commands = {
   paste: (text: string, at: Point) => command("Paste", (d) => paste(d, text, at)),
   replaceValues: (field: FindField, find: string, replace: string) =>
     command(`Replace ${field} "${find}" with "${replace}"`, (d) => replaceValues(d, field, find, replace)),
+  addScript: (name: string, source?: string) => command(`Add script ${name}`, (d) => addScript(d, name, source)),
+  renameScript: (index: number, name: string) => command(`Rename script to ${name}`, (d) => renameScript(d, index, name)),
+  deleteScript: (index: number, name: string) => command(`Delete script ${name}`, (d) => deleteScript(d, index)),
+  /** A script's text: the script panel commits typing as one of these after a pause. */
+  setScriptSource: (index: number, name: string, source: string) => command(`Edit script ${name}`, (d) => setScriptSource(d, index, source)),
   duplicate: (selection: Selection, dx: number, dy: number) => command("Duplicate", (d) => duplicateSelection(d, selection, dx, dy)),
   /** Cut: the text goes to the caller's clipboard when the command runs. */
   cut: (selection: Selection, onText: (text: string) => void) =>
