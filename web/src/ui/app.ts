@@ -44,6 +44,7 @@ import { SidePanel, type CoreInfo } from "./sidePanel";
 import { IssuePanel } from "./issuePanel";
 import { scriptClock } from "../views/perf";
 import { PropertiesPanel } from "./propertiesPanel";
+import { ScriptPanel } from "./scriptPanel";
 import { installTestApi } from "./testApi";
 import { UnitPreview } from "./unitPreview";
 import { transformSelectionDialog } from "./transformDialog";
@@ -93,6 +94,8 @@ export class App {
   private readonly autosave = new Autosave();
   private readonly properties: PropertiesPanel;
   private readonly issues: IssuePanel;
+  /** The Scripts panel: the level's scripts, their diagnostics as you type, the running world's log. */
+  private readonly scripts: ScriptPanel;
   private readonly pane3d: View3DPane;
   private readonly walk: WalkMode;
   /** The units panel: placing units, drawing their orders, and the live preview. */
@@ -144,6 +147,22 @@ export class App {
       fix: (fix) => this.run(fix.command),
       editable,
     });
+    this.scripts = new ScriptPanel(byId("script-pane"), {
+      document: () => (this.hasLevel ? this.store.doc : null),
+      run: (command) => this.run(command),
+      editable,
+      undo: () => this.undoRedo("undo"),
+      redo: () => this.undoRedo("redo"),
+      focusMap: () => this.focus.focusMap(),
+      setStatus: (message) => this.setStatus(message),
+      toggled: (open) => {
+        byId("scripts-button").setAttribute("aria-pressed", String(open));
+        this.view.recentreAfterResize();
+        this.view.invalidate();
+      },
+    });
+    this.store.subscribe((doc, change) => this.scripts.documentChanged(doc, change.reason));
+    this.client.onScriptLog = (entries) => this.scripts.appendLog(entries);
     this.pane3d = new View3DPane(byId("view3d"), byId<HTMLCanvasElement>("view3d-canvas"), byId("view3d-full"));
     this.pane3d.onPick = (pick) => {
       if (!pick || !this.editable()) return;
@@ -318,6 +337,8 @@ export class App {
       },
       crashCount: () => this.crashes,
       preview: () => this.units.snapshot(),
+      scriptPanel: () => JSON.parse(JSON.stringify(this.scripts.state())),
+      scriptLatencies: () => this.scripts.latencies.splice(0),
       moveSurface: async (move) => {
         await this.client.request("moveSurface", move);
       },
@@ -821,6 +842,17 @@ export class App {
     );
   }
 
+  /** Undo or redo asked for outside the map (the script editor's Ctrl+Z): the same as the map's. */
+  private undoRedo(which: "undo" | "redo"): void {
+    if (!this.editable()) return this.setStatus(READ_ONLY_HINT);
+    if (which === "undo") this.editor.undo();
+    else this.editor.redo();
+    this.setStatus(this.editor.message);
+    this.showEditorState();
+    this.renderProperties();
+    this.view.invalidate();
+  }
+
   /** Ctrl+R: rotate and scale the selection by typed amounts. */
   private async transformSelection(): Promise<void> {
     const status = await transformSelectionDialog(this.editor);
@@ -1046,6 +1078,7 @@ export class App {
     byId("save-file").addEventListener("click", () => this.save());
     byId("save-wad").addEventListener("click", () => void this.saveWad());
     byId("split-button").addEventListener("click", () => this.toggleSplit());
+    byId("scripts-button").addEventListener("click", () => this.scripts.toggle());
     byId("snap-toggle").addEventListener("click", () => {
       this.editor.snap.snapToGeometry = !this.editor.snap.snapToGeometry;
       this.showEditorState();

@@ -8,6 +8,7 @@ import type { Point } from "../views/plan/camera";
 import type { LiveEditReport } from "../engine/frames";
 import type { UnitPose } from "../views/3d/unitPlacement";
 import type { SurfaceMove } from "../sim/simulation";
+import type { ScriptPanelState } from "./scriptPanel";
 
 export interface PreviewSnapshot {
   tick: number;
@@ -112,6 +113,14 @@ export interface WrightwoodTestApi {
    * null when the preview is not running.
    */
   preview(): PreviewSnapshot | null;
+  /**
+   * The Scripts panel: open, the script shown, the editor's text (typing not
+   * yet committed included), the last compile's diagnostics (every script,
+   * line and column from 1) and the console's log.
+   */
+  scriptPanel(): ScriptPanelState;
+  /** Milliseconds from each keystroke in the script editor to its diagnostics shown, since the last call (for benchmarks). */
+  scriptLatencies(): number[];
 }
 
 declare global {

@@ -1,0 +1,134 @@
+// The Scripts panel as a level designer uses it: write a script with a typo,
+// read the diagnostic (text and gutter mark), fix it with one click, run the
+// level and read its print in the console; undo a pause of typing in one step;
+// complete a sector name; and keep the map's shortcuts out of the editor while
+// Escape gives the keyboard back to the map.
+
+import { expect, test, type Page } from "@playwright/test";
+import { getDocument, openApp, twoRooms } from "./helpers";
+
+/** Two rooms, the east one named "east". */
+async function openNamedRooms(page: Page): Promise<void> {
+  await openApp(page);
+  const doc = twoRooms();
+  (doc.sectors[1] as { name?: string }).name = "east";
+  await page.evaluate((d) => window.wrightwood.loadDocument(d), doc);
+  await expect.poll(() => page.evaluate(() => window.wrightwood.document()?.name)).toBe("Two rooms");
+}
+
+/** Opens the panel, adds a script and waits for its editor to have the keyboard. */
+async function addScript(page: Page): Promise<void> {
+  await page.locator("#scripts-button").click();
+  await expect(page.locator("#script-pane")).toBeVisible();
+  await expect(page.locator("#script-pane")).toContainText("This level has no scripts");
+  await page.locator("#script-add").click();
+  await expect(page.locator("#script-editor .cm-content")).toBeFocused();
+  await expect.poll(async () => (await getDocument(page)).scripts.map((s) => s.name)).toEqual(["main"]);
+}
+
+const panel = (page: Page) => page.evaluate(() => window.wrightwood.scriptPanel());
+const source = async (page: Page) => (await getDocument(page)).scripts[0]?.source;
+
+test("a typo in a built-in: the diagnostic, its one-click fix, and the running level's print", async ({ page }) => {
+  await openNamedRooms(page);
+  await addScript(page);
+  const content = page.locator("#script-editor .cm-content");
+  await page.keyboard.press("ControlOrMeta+a");
+  await page.keyboard.insertText('on start {\n  prnt("hello from", tick())\n}\n');
+
+  // The diagnostic: a gutter mark on line 2, the status line, the list, and the full text on hover.
+  const marker = page.locator("#script-editor .cm-lint-marker-error");
+  await expect(marker).toHaveCount(1);
+  await expect(page.locator("#script-editor .cm-gutter-lint .cm-lint-marker-error")).toBeVisible();
+  await expect(page.locator("#script-status")).toHaveText(/^1 error/);
+  await expect(page.locator("#script-problems")).toContainText("error[S0201] main:2:3 unknown name `prnt`");
+  await page.locator("#script-editor .cm-lintRange-error").hover();
+  const tooltip = page.locator(".cm-tooltip-lint");
+  await expect(tooltip).toContainText("error[S0201]: unknown name `prnt`");
+  await expect(tooltip).toContainText("--> main:2:3");
+  await expect(tooltip).toContainText("^^^^ not found in this scope");
+  await expect(tooltip).toContainText("did you mean `print` (built-in)?");
+
+  // One click applies the suggestion; the error goes, and the text reaches the document.
+  await tooltip.locator(".cm-diagnosticAction").click();
+  await expect(content).toContainText('print("hello from", tick())');
+  await expect(page.locator("#script-status")).toHaveText("No problems.");
+  await expect(marker).toHaveCount(0);
+  await expect.poll(() => source(page)).toBe('on start {\n  print("hello from", tick())\n}\n');
+
+  // The running world runs the fixed script: its print shows in the console.
+  await page.locator("#preview-start").click();
+  await page.locator("#preview-play").click();
+  const line = page.locator("#script-console .script-log.print").first();
+  await expect(line).toContainText(/hello from \d+/);
+  expect((await panel(page)).log[0]).toMatchObject({ kind: "print", text: expect.stringMatching(/^hello from \d+$/) });
+
+  // A runtime error in the edited script reaches the console too, and a click on it shows its line.
+  await content.click();
+  await page.keyboard.press("ControlOrMeta+End");
+  await page.keyboard.insertText("on every 10 ticks {\n  var n = 1\n  print(n + [1])\n}\n");
+  await expect.poll(() => source(page)).toContain("print(n + [1])");
+  const error = page.locator("#script-console .script-log.error").first();
+  await expect(error).toContainText("main:6: cannot add");
+  await page.locator("#preview-stop").click();
+  await error.click();
+  await expect(page.locator("#script-editor .cm-activeLine")).toHaveText("  print(n + [1])");
+});
+
+test("Ctrl+Z in the editor undoes a pause of typing through the app's history; Ctrl+Shift+Z redoes it", async ({ page }) => {
+  await openNamedRooms(page);
+  await addScript(page);
+  await page.keyboard.press("ControlOrMeta+a");
+  await page.keyboard.insertText("on start {\n}\n");
+  await expect.poll(() => source(page)).toBe("on start {\n}\n");
+  // Several keystrokes, one pause: one undo step.
+  await page.keyboard.press("ArrowUp");
+  await page.keyboard.press("ArrowUp");
+  await page.keyboard.press("End");
+  await page.keyboard.type('\nraise("alarm")', { delay: 20 });
+  await expect.poll(() => source(page)).toContain('raise("alarm")');
+  await page.keyboard.press("ControlOrMeta+z");
+  await expect.poll(() => source(page)).toBe("on start {\n}\n");
+  expect((await panel(page)).text).toBe("on start {\n}\n");
+  await expect(page.locator("#script-editor .cm-content")).toBeFocused();
+  await page.keyboard.press("ControlOrMeta+Shift+KeyZ");
+  await expect.poll(() => source(page)).toContain('raise("alarm")');
+  await expect.poll(async () => (await panel(page)).text).toContain('raise("alarm")');
+});
+
+test("completion of sector names and hover docs of built-ins", async ({ page }) => {
+  await openNamedRooms(page);
+  await addScript(page);
+  await page.keyboard.press("ControlOrMeta+a");
+  await page.keyboard.insertText("on enter sector ");
+  await page.keyboard.type('"ea');
+  const options = page.locator(".cm-tooltip-autocomplete li");
+  await options.filter({ hasText: "east" }).click();
+  // Past the closing quote the editor put in.
+  await page.keyboard.press("End");
+  await page.keyboard.insertText(' {\n  move_floor(sector "east", 64, 32)\n}\n');
+  await expect(page.locator("#script-editor .cm-content")).toContainText('on enter sector "east" {');
+  await expect(page.locator("#script-status")).toHaveText("No problems.");
+  await page.locator("#script-editor .cm-content").getByText("move_floor").hover();
+  await expect(page.locator(".cm-script-doc")).toContainText("move_floor(sector or list, height, speed)");
+});
+
+test("letters typed in the editor stay there; Escape gives the keyboard back to the map", async ({ page }) => {
+  await openNamedRooms(page);
+  await page.keyboard.press("s");
+  await expect.poll(() => page.evaluate(() => window.wrightwood.mode())).toBe("sectors");
+  await addScript(page);
+  await page.keyboard.press("ControlOrMeta+End");
+  await page.keyboard.type("// draw vertices things");
+  // None of d, v, t, s reached the map.
+  expect(await page.evaluate(() => window.wrightwood.mode())).toBe("sectors");
+  await expect(page.locator("#script-editor .cm-content")).toContainText("// draw vertices things");
+  await page.keyboard.press("Escape");
+  await expect(page.locator("#plan-canvas")).toBeFocused();
+  // Leaving the editor committed the typing at once.
+  expect(await source(page)).toContain("// draw vertices things");
+  await page.keyboard.press("v");
+  await expect.poll(() => page.evaluate(() => window.wrightwood.mode())).toBe("vertices");
+  await page.keyboard.press("d");
+  await expect.poll(() => page.evaluate(() => window.wrightwood.mode())).toBe("draw");
+});
