@@ -21,6 +21,7 @@ const benches = [
   { name: "doom", file: "doom.ts", about: "Doom node builder: MAP12 in the core (wasm, native) vs zdbsp" },
   { name: "physics", file: "physics.ts", about: "the swordsman's physics: character tick, crowd, re-simulation, in wasm and native" },
   { name: "scripts", file: "scripts.ts", about: "script VM vs Lua 5.4 and wasm vs native, waiting threads, compile time" },
+  { name: "script-editor", file: "scriptEditor.ts", about: "the Scripts panel in Chromium: keystroke to diagnostics on a 2,000-line script" },
 ];
 const wanted = process.argv.slice(2);
 let failed = 0;

@@ -5,7 +5,7 @@
 // Escape gives the keyboard back to the map.
 
 import { expect, test, type Page } from "@playwright/test";
-import { getDocument, openApp, twoRooms } from "./helpers";
+import { click, getDocument, openApp, twoRooms } from "./helpers";
 
 /** Two rooms, the east one named "east". */
 async function openNamedRooms(page: Page): Promise<void> {
@@ -131,4 +131,30 @@ test("letters typed in the editor stay there; Escape gives the keyboard back to 
   await expect.poll(() => page.evaluate(() => window.wrightwood.mode())).toBe("vertices");
   await page.keyboard.press("d");
   await expect.poll(() => page.evaluate(() => window.wrightwood.mode())).toBe("draw");
+});
+
+test("right-click a sector, Add handler: the skeleton is written into the script and the editor has the keyboard", async ({ page }) => {
+  await openNamedRooms(page);
+  // The west room has no name: the handler names it.
+  await click(page, { x: 64, y: 200 }, { button: "right" });
+  const menu = page.getByRole("menu");
+  await expect(menu).toContainText("Add a handler on sector 0 (names it sector0)");
+  await menu.getByRole("menuitem", { name: "on enter sector …" }).click();
+  await expect(page.locator("#script-pane")).toBeVisible();
+  await expect(page.locator("#script-editor .cm-content")).toBeFocused();
+  await expect.poll(async () => (await getDocument(page)).scripts).toEqual([{ name: "main", source: 'on enter sector "sector0" (who) {\n  \n}\n' }]);
+  expect((await getDocument(page)).sectors[0].name).toBe("sector0");
+  // The plan view marks the sector as one a handler wakes on.
+  expect((await panel(page)).markedSectors).toEqual([0]);
+  // The caret is in the body.
+  await page.keyboard.type('print("welcome")');
+  await expect.poll(() => source(page)).toBe('on enter sector "sector0" (who) {\n  print("welcome")\n}\n');
+  await expect(page.locator("#script-status")).toHaveText("No problems.");
+
+  // A named sector keeps its name; the handler goes after the first.
+  await page.keyboard.press("Escape");
+  await click(page, { x: 300, y: 40 }, { button: "right" });
+  await page.getByRole("menu").getByRole("menuitem", { name: "on leave sector …" }).click();
+  await expect.poll(() => source(page)).toContain('}\n\non leave sector "east" (who) {\n  \n}\n');
+  expect((await panel(page)).markedSectors).toEqual([0, 1]);
 });

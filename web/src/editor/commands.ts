@@ -22,7 +22,7 @@ import { splitEdge, splitSectorByLine } from "./ops/split";
 import { mergeVertices, moveAndMerge } from "./ops/merge";
 import { flipSelection, rotateSelection, scaleSelection } from "./ops/transform";
 import { replaceValues, type FindField } from "./ops/findReplace";
-import { addScript, deleteScript, renameScript, setScriptSource } from "./ops/scripts";
+import { addScript, addSectorHandler, deleteScript, renameScript, setScriptSource, type SectorHandlerEvent } from "./ops/scripts";
 import type { OpResult } from "./result";
 import type { EdgePair, Selection } from "./selection";
 import type { Command } from "./store";
@@ -74,6 +74,8 @@ export const commands = {
   deleteScript: (index: number, name: string) => command(`Delete script ${name}`, (d) => deleteScript(d, index)),
   /** A script's text: the script panel commits typing as one of these after a pause. */
   setScriptSource: (index: number, name: string, source: string) => command(`Edit script ${name}`, (d) => setScriptSource(d, index, source)),
+  addSectorHandler: (sector: number, event: SectorHandlerEvent, script: string) =>
+    command(`Add handler on ${event} sector ${sector}`, (d) => addSectorHandler(d, sector, event, script)),
   duplicate: (selection: Selection, dx: number, dy: number) => command("Duplicate", (d) => duplicateSelection(d, selection, dx, dy)),
   /** Cut: the text goes to the caller's clipboard when the command runs. */
   cut: (selection: Selection, onText: (text: string) => void) =>

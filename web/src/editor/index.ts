@@ -29,7 +29,17 @@ export {
   type EdgePatch,
   type ThingPatch,
 } from "./ops/properties";
-export { addScript, deleteScript, freshScriptName, renameScript, scriptNameProblem, setScriptSource } from "./ops/scripts";
+export {
+  addScript,
+  addSectorHandler,
+  deleteScript,
+  freshScriptName,
+  freshSectorName,
+  renameScript,
+  scriptNameProblem,
+  setScriptSource,
+  type SectorHandlerEvent,
+} from "./ops/scripts";
 export { CLIPBOARD_FORMAT, paste, readClipboard, cutSelection, duplicateSelection, type ClipboardData } from "./ops/clipboard";
 export { DrawTool, type DrawShape } from "./tools/draw";
 export { SelectTool } from "./tools/select";

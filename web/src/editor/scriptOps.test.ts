@@ -43,3 +43,26 @@ describe("script commands", () => {
     expect(store.history.undoLabels).toEqual(["Add script doors"]);
   });
 });
+
+describe("a handler added from the map", () => {
+  it("names an unnamed sector, writes the skeleton after the script's text, makes the script when there is none", () => {
+    const store = new EditorStore(rooms());
+    expect(store.run(commands.addSectorHandler(0, "enter", "main")).ok).toBe(true);
+    expect(store.doc.sectors[0].name).toBe("sector0");
+    expect(store.doc.scripts).toEqual([{ name: "main", source: 'on enter sector "sector0" (who) {\n  \n}\n' }]);
+    store.run(commands.addSectorHandler(0, "player enter", "main"));
+    expect(store.doc.scripts[0].source).toBe('on enter sector "sector0" (who) {\n  \n}\n\non player enter sector "sector0" (who) {\n  \n}\n');
+    // One undo step takes back the handler and the name it gave.
+    store.undo();
+    store.undo();
+    expect(store.doc.sectors[0].name).toBeUndefined();
+    expect(store.doc.scripts).toEqual([]);
+  });
+});
+
+function rooms() {
+  const doc = emptyDoc();
+  const store = new EditorStore(doc);
+  store.run(commands.drawRectangle({ x: 0, y: 0 }, { x: 128, y: 128 }));
+  return store.doc;
+}

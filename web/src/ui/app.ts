@@ -12,6 +12,7 @@ import { summariseProblems } from "../editor/quickFixes";
 import {
   describeSelection,
   Editor,
+  freshSectorName,
   History,
   pastTense,
   sectorLabel,
@@ -51,8 +52,10 @@ import { transformSelectionDialog } from "./transformDialog";
 import { View3DPane } from "../views/3d/view3dPane";
 import { WalkMode } from "./walkMode";
 import { drawWalker } from "../views/plan/walkerLayer";
+import { drawHandlerMarks } from "../views/plan/handlerLayer";
 import { renderThingLegend } from "./thingLegend";
 import { FocusReturn } from "./focus";
+import { showContextMenu } from "./contextMenu";
 import { controlTakesKey } from "../views/plan/keyTarget";
 
 interface SampleEntry {
@@ -251,6 +254,7 @@ export class App {
     this.store.subscribe((doc, change) => this.units.documentChanged(doc, change.reason));
     this.store.subscribeSelection(() => this.units.selectionChanged());
     this.view.drawLayer = (ctx) => {
+      if (this.hasLevel) drawHandlerMarks(ctx, this.view.camera, this.store.doc, this.scripts.markedSectors());
       this.units.draw(ctx);
       const walker = this.walk.state;
       if (walker) drawWalker(ctx, this.view.camera, { x: walker.x, y: walker.y, yaw: this.walk.yaw });
@@ -260,7 +264,7 @@ export class App {
     this.view.unitsLive = () => this.units.liveUnits() !== null;
     this.view.onPrimaryDown = (world, shift) => this.hasLevel && this.units.primaryDown(world, shift);
     this.view.onClaimedPointer = (kind, world) => this.units.claimedPointer(kind, world);
-    this.view.onSecondaryClick = (world, shift) => this.hasLevel && this.units.secondaryClick(world, shift);
+    this.view.onSecondaryClick = (world, shift) => this.hasLevel && (this.units.secondaryClick(world, shift) || this.sectorMenu(world));
     this.view.onDoubleClick = (world) => this.hasLevel && (this.units.doubleClick(world) || this.doubleClickEdge(world));
     this.hover = new HoverQuery((point) => this.client.request("sectorAt", point));
     this.hover.onChange = (sector) => {
@@ -338,7 +342,7 @@ export class App {
       crashCount: () => this.crashes,
       preview: () => this.units.snapshot(),
       scriptPanel: () => JSON.parse(JSON.stringify(this.scripts.state())),
-      scriptLatencies: () => this.scripts.latencies.splice(0),
+      scriptTimings: () => ({ diagnostics: this.scripts.timings.diagnostics.splice(0), compile: this.scripts.timings.compile.splice(0) }),
       moveSurface: async (move) => {
         await this.client.request("moveSurface", move);
       },
@@ -840,6 +844,24 @@ export class App {
     this.setStatus(
       `${cut ? "Cut" : "Copied"} ${data.sectors.length} sector${data.sectors.length === 1 ? "" : "s"} and ${data.things.length} thing${data.things.length === 1 ? "" : "s"}.`,
     );
+  }
+
+  /** A right-click on a sector (outside a preview's orders): the handlers a script can have on it. */
+  private sectorMenu(world: Point): boolean {
+    if (!this.editable()) return false;
+    const at = this.view.worldToPage(world.x, world.y);
+    void this.client.request("sectorAt", world).then((sector) => {
+      const target = this.store.doc.sectors[sector];
+      if (!target) return;
+      const label = target.name ? `sector "${target.name}"` : `sector ${sector} (names it ${freshSectorName(this.store.doc, sector)})`;
+      const events = ["enter", "leave", "player enter", "unit enter"] as const;
+      showContextMenu(
+        at,
+        `Add a handler on ${label}`,
+        events.map((event) => ({ label: `on ${event} sector …`, run: () => void this.scripts.addHandler(sector, event) })),
+      );
+    });
+    return true;
   }
 
   /** Undo or redo asked for outside the map (the script editor's Ctrl+Z): the same as the map's. */

@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import { levelNames } from "../script/index";
-import { completionsAt, hoverAt, lineTokens, scriptNames, type CompletionLevel } from "./scriptLanguage";
+import { completionsAt, handlerSectors, hoverAt, lineTokens, scriptNames, type CompletionLevel } from "./scriptLanguage";
 
 const styled = (line: string) => lineTokens(line).map((t) => `${line.slice(t.start, t.end)}:${t.style}`);
 
@@ -114,5 +114,17 @@ describe("hover docs", () => {
     expect(hoverAt(text, 1, level)?.doc).toMatch(/^on EVENT/);
     expect(hoverAt(text, text.indexOf('"gate"') + 2, level)).toMatchObject({ title: 'sector "gate"', doc: "sector 1" });
     expect(hoverAt(text, text.indexOf("64"), level)).toBeNull();
+  });
+});
+
+describe("sectors marked on the map", () => {
+  it("the sectors handlers wake on, by name and by tag; a name in a body or an unknown name marks nothing", () => {
+    const sources = [
+      'on enter sector "hall" {\n  move_floor(sector "gate", 0, 8)\n}\n',
+      'on unit leave tag 2 (who) {\n}\non player enter sector "nowhere" {\n}\n',
+    ];
+    expect(handlerSectors(sources, level.names)).toEqual([0, 1, 2]);
+    expect(handlerSectors([sources[0]], level.names)).toEqual([0]);
+    expect(handlerSectors(['on start {\n  print(sector "lift")\n}\n'], level.names)).toEqual([]);
   });
 });

@@ -277,3 +277,30 @@ export function hoverAt(text: string, pos: number, level: CompletionLevel): Hove
   }
   return null;
 }
+
+// ---- handlers on the map ----
+
+/**
+ * The sectors some handler wakes on (`on ... sector "name"`, `on ... tag N`),
+ * ascending, from the scripts' tokens (a script with errors still marks its
+ * handlers). A name belongs to its first sector, as the compiler resolves it.
+ */
+export function handlerSectors(sources: readonly string[], names: LevelNames): number[] {
+  const found = new Set<number>();
+  for (const source of sources) {
+    const tokens = lex(source, "", []);
+    for (let i = 0; i < tokens.length; i++) {
+      if (tokens[i].kind !== "keyword" || tokens[i].text !== "on") continue;
+      for (let j = i + 1; j < tokens.length - 1 && tokens[j].text !== "{" && tokens[j].text !== "(" && tokens[j].kind !== "eof"; j++) {
+        const next = tokens[j + 1];
+        if (tokens[j].text === "sector" && next.kind === "string") {
+          const index = names.sectors.get(next.text);
+          if (index !== undefined) found.add(index);
+        } else if (tokens[j].text === "tag" && next.kind === "number") {
+          for (const index of names.tags.get(next.value ?? -1) ?? []) found.add(index);
+        }
+      }
+    }
+  }
+  return [...found].sort((a, b) => a - b);
+}

@@ -11,14 +11,14 @@
 // does not: which script is shown, the typing not yet committed, the last
 // diagnostics and the log.
 
-import { commands, freshScriptName, scriptNameProblem, type Command } from "../editor";
+import { commands, freshScriptName, scriptNameProblem, type Command, type SectorHandlerEvent } from "../editor";
 import type { ScriptLogEntry } from "../core/world";
 import type { LevelDocument } from "../level/types";
 import { levelNames, lineColumn, type Diagnostic, type LevelNames, type ScriptSource } from "../script/index";
 import { el } from "./dom";
 import { ScriptCompiler } from "./scriptClient";
 import type { ScriptEditor } from "./scriptEditor";
-import { scriptNames, type CompletionLevel, type ScriptNames } from "./scriptLanguage";
+import { handlerSectors, scriptNames, type CompletionLevel, type ScriptNames } from "./scriptLanguage";
 
 export interface ScriptPanelHost {
   document(): LevelDocument | null;
@@ -51,6 +51,8 @@ export interface ScriptPanelState {
   /** The diagnostics of the last compile, of every script. */
   diagnostics: { file: string; code: string; severity: string; message: string; line: number; column: number }[];
   log: ScriptLogEntry[];
+  /** The sectors the plan view marks as woken by a handler. */
+  markedSectors: number[];
 }
 
 export class ScriptPanel {
@@ -69,14 +71,16 @@ export class ScriptPanel {
   private sources = new Map<string, string>();
   private readonly log: ScriptLogEntry[] = [];
   private names: LevelNames = levelNames({ sectors: [], things: [] });
-  private declared: ScriptNames = { functions: [], variables: [], events: [] };
+  /** What the scripts declare, worked out when completion first asks after a change (not on every keystroke). */
+  private declared: { scripts: ScriptSource[]; names: ScriptNames } | null = null;
   /** What the last compile was asked about (a new request only when one of them changes). */
   private compiled: { scripts: ScriptSource[]; sectors: unknown; things: unknown } | null = null;
   private headKey = "";
+  private marks: { scripts: unknown; sectors: unknown; list: number[] } | null = null;
   /** When the text last changed by typing, for the latency of its diagnostics. */
   private typedAt = -1;
-  /** Milliseconds from a keystroke to its diagnostics shown, since the last take (for benchmarks). */
-  readonly latencies: number[] = [];
+  /** Milliseconds from a keystroke to its diagnostics shown, and each compile's own time in the worker (for benchmarks; the caller empties them). */
+  readonly timings = { diagnostics: [] as number[], compile: [] as number[] };
   isOpen = false;
 
   constructor(
@@ -96,7 +100,10 @@ export class ScriptPanel {
       el("div", { class: "script-console-head" }, el("h3", { text: "Console" }), clear),
       this.console,
     );
-    this.compiler.onResult = (response) => this.compiledResult(response.diagnostics);
+    this.compiler.onResult = (response) => {
+      this.timings.compile.push(response.compileMs);
+      this.compiledResult(response.diagnostics);
+    };
     this.compiler.onError = (message) => (this.status.textContent = `Diagnostics are unavailable: ${message}.`);
   }
 
@@ -165,7 +172,7 @@ export class ScriptPanel {
         this.host.redo();
       },
       level: (): CompletionLevel => ({ names: this.names, describeSector: (index: number) => this.describeSector(index) }),
-      declared: () => this.declared,
+      declared: () => this.declaredNames(),
     };
   }
 
@@ -193,6 +200,22 @@ export class ScriptPanel {
     this.console.lastElementChild?.scrollIntoView({ block: "nearest" });
   }
 
+  /**
+   * Writes the skeleton of a handler on a sector into the shown script (a new
+   * "main" when the level has none), naming the sector first if it has no
+   * name, and puts the caret in its body.
+   */
+  async addHandler(sector: number, event: SectorHandlerEvent): Promise<void> {
+    this.flush();
+    const script = this.selected || "main";
+    if (!this.host.run(commands.addSectorHandler(sector, event, script))) return;
+    this.selected = script;
+    this.sync();
+    const editor = await this.focusScript(script);
+    const source = this.selectedSource();
+    editor?.select(source.lastIndexOf("\n}\n"));
+  }
+
   /** Commits the typing now (before an undo, a switch of script, leaving the editor). */
   flush(): void {
     clearTimeout(this.commitTimer);
@@ -216,7 +239,22 @@ export class ScriptPanel {
         return { file: d.file, code: d.code, severity: d.severity, message: d.message, line: at.line, column: at.column };
       }),
       log: this.log.slice(),
+      markedSectors: this.markedSectors(),
     };
+  }
+
+  /** The sectors some handler of the document's scripts wakes on (kept until the scripts or the sectors change). */
+  markedSectors(): number[] {
+    const doc = this.host.document();
+    if (!doc || doc.scripts.length === 0) return [];
+    const marks = this.marks;
+    if (marks && marks.scripts === doc.scripts && marks.sectors === doc.sectors) return marks.list;
+    const list = handlerSectors(
+      doc.scripts.map((s) => s.source),
+      levelNames(doc),
+    );
+    this.marks = { scripts: doc.scripts, sectors: doc.sectors, list };
+    return list;
   }
 
   private typed(text: string): void {
@@ -254,8 +292,13 @@ export class ScriptPanel {
     if (namesChanged) this.names = levelNames(doc);
     this.compiled = { scripts, sectors: doc.sectors, things: doc.things };
     this.sources = new Map(scripts.map((s) => [s.name, s.source]));
-    this.declared = scriptNames(scripts.map((s) => s.source));
     this.compiler.compile(scripts, this.names);
+  }
+
+  private declaredNames(): ScriptNames {
+    const scripts = this.compiled?.scripts ?? [];
+    if (this.declared?.scripts !== scripts) this.declared = { scripts, names: scriptNames(scripts.map((s) => s.source)) };
+    return this.declared.names;
   }
 
   private compiledResult(diagnostics: Diagnostic[]): void {
@@ -264,7 +307,7 @@ export class ScriptPanel {
     if (editor && this.sources.get(this.selected) === editor.text) {
       editor.showDiagnostics(diagnostics.filter((d) => d.file === this.selected));
       if (this.typedAt >= 0) {
-        this.latencies.push(performance.now() - this.typedAt);
+        this.timings.diagnostics.push(performance.now() - this.typedAt);
         this.typedAt = -1;
       }
     }

@@ -119,8 +119,12 @@ export interface WrightwoodTestApi {
    * line and column from 1) and the console's log.
    */
   scriptPanel(): ScriptPanelState;
-  /** Milliseconds from each keystroke in the script editor to its diagnostics shown, since the last call (for benchmarks). */
-  scriptLatencies(): number[];
+  /**
+   * Since the last call (for benchmarks): milliseconds from each keystroke in
+   * the script editor to its diagnostics shown, and each compile's own time in
+   * the script worker.
+   */
+  scriptTimings(): { diagnostics: number[]; compile: number[] };
 }
 
 declare global {

@@ -47,3 +47,38 @@ export function setScriptSource(doc: LevelDocument, index: number, source: strin
   if (script.source === source) return refuse(`The script "${script.name}" already has this text.`);
   return success({ ...doc, scripts: doc.scripts.map((s, i) => (i === index ? { ...s, source } : s)) });
 }
+
+/** The handlers the map offers for a sector (docs/scripting.md "Handlers"). */
+export type SectorHandlerEvent = "enter" | "leave" | "player enter" | "unit enter";
+
+/** A name for sector `index` that no other sector has ("sector3", "sector3b", ...). */
+export function freshSectorName(doc: LevelDocument, index: number): string {
+  const names = new Set(doc.sectors.map((s) => s.name));
+  let name = `sector${index}`;
+  for (let n = 2; names.has(name); n++) name = `sector${index}_${n}`;
+  return name;
+}
+
+/**
+ * Adds the skeleton of a handler on sector `sector` at the end of script
+ * `scriptName` (made when the level has no script of that name), naming the
+ * sector first when it has no name (handlers name sectors). The body is one
+ * indented empty line, the script's last but one.
+ */
+export function addSectorHandler(doc: LevelDocument, sector: number, event: SectorHandlerEvent, scriptName: string): OpResult {
+  const target = doc.sectors[sector];
+  if (!target) return refuse(`The level has no sector ${sector}.`);
+  const name = target.name || freshSectorName(doc, sector);
+  const sectors = target.name ? doc.sectors : doc.sectors.map((s, i) => (i === sector ? { ...s, name } : s));
+  const header = `on ${event} sector ${JSON.stringify(name)} (who) {\n`;
+  const index = doc.scripts.findIndex((s) => s.name === scriptName);
+  const old = index >= 0 ? doc.scripts[index].source : "";
+  const separator = old === "" ? "" : old.endsWith("\n\n") ? "" : old.endsWith("\n") ? "\n" : "\n\n";
+  const source = `${old}${separator}${header}  \n}\n`;
+  if (index < 0) {
+    const problem = scriptNameProblem(doc, scriptName);
+    if (problem) return refuse(problem);
+  }
+  const scripts = index < 0 ? [...doc.scripts, { name: scriptName, source }] : doc.scripts.map((s, i) => (i === index ? { ...s, source } : s));
+  return success({ ...doc, sectors, scripts });
+}
