@@ -111,6 +111,10 @@ test("completion of sector names and hover docs of built-ins", async ({ page }) 
   await expect(page.locator("#script-status")).toHaveText("No problems.");
   await page.locator("#script-editor .cm-content").getByText("move_floor").hover();
   await expect(page.locator(".cm-script-doc")).toContainText("move_floor(sector or list, height, speed)");
+  // A sector name's doc gives its facts and shows the sector on the map.
+  await page.locator("#script-editor .cm-line").nth(1).getByText('"east"').hover();
+  await expect(page.locator(".cm-script-doc")).toContainText("sector 1: floor 16, ceiling 128, light 160");
+  await expect.poll(async () => (await panel(page)).shownSector).toBe(1);
 });
 
 test("letters typed in the editor stay there; Escape gives the keyboard back to the map", async ({ page }) => {

@@ -158,6 +158,7 @@ export class App {
       redo: () => this.undoRedo("redo"),
       focusMap: () => this.focus.focusMap(),
       setStatus: (message) => this.setStatus(message),
+      showSector: (index) => this.view.setHovered(index >= 0 ? index : this.hover.sector),
       toggled: (open) => {
         byId("scripts-button").setAttribute("aria-pressed", String(open));
         this.view.recentreAfterResize();

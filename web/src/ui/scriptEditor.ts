@@ -30,6 +30,8 @@ export interface ScriptEditorHost {
   /** The level's names and what the scripts declare, for completion and hover. */
   level(): CompletionLevel;
   declared(): ScriptNames;
+  /** Show sector `index` on the map while its hover doc is up (-1: no longer). */
+  showSector(index: number): void;
 }
 
 /** Marks a change that came from the document, not from typing. */
@@ -115,7 +117,10 @@ export class ScriptEditor {
           const doc = document.createElement("div");
           doc.textContent = answer.doc;
           dom.append(title, doc);
-          return { dom };
+          const sector = answer.sector;
+          if (sector === undefined) return { dom };
+          host.showSector(sector);
+          return { dom, destroy: () => host.showSector(-1) };
         },
       };
     });

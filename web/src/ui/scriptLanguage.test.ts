@@ -112,7 +112,7 @@ describe("hover docs", () => {
       title: "move_floor(sector or list, height, speed)",
     });
     expect(hoverAt(text, 1, level)?.doc).toMatch(/^on EVENT/);
-    expect(hoverAt(text, text.indexOf('"gate"') + 2, level)).toMatchObject({ title: 'sector "gate"', doc: "sector 1" });
+    expect(hoverAt(text, text.indexOf('"gate"') + 2, level)).toMatchObject({ title: 'sector "gate"', doc: "sector 1", sector: 1 });
     expect(hoverAt(text, text.indexOf("64"), level)).toBeNull();
   });
 });

@@ -251,6 +251,8 @@ export interface HoverAnswer {
   to: number;
   title: string;
   doc: string;
+  /** The sector a `sector "name"` names (the map shows it while the doc is up). */
+  sector?: number;
 }
 
 /** The doc of what is under `pos`: a built-in, a keyword, or a sector name after `sector`. */
@@ -273,7 +275,7 @@ export function hoverAt(text: string, pos: number, level: CompletionLevel): Hove
   if (token.kind === "string" && tokens[index - 1]?.text === "sector") {
     const sector = level.names.sectors.get(token.text);
     if (sector === undefined) return null;
-    return { ...range, title: `sector "${token.text}"`, doc: level.describeSector ? level.describeSector(sector) : `sector ${sector}` };
+    return { ...range, title: `sector "${token.text}"`, doc: level.describeSector ? level.describeSector(sector) : `sector ${sector}`, sector };
   }
   return null;
 }

@@ -31,6 +31,8 @@ export interface ScriptPanelHost {
   setStatus(message: string): void;
   /** The panel was shown or hidden (the plan view's width changes). */
   toggled(open: boolean): void;
+  /** Highlights a sector in the plan view (-1: back to the one under the mouse). */
+  showSector(index: number): void;
 }
 
 /** Typing is committed to the document after this long without a keystroke. */
@@ -53,6 +55,8 @@ export interface ScriptPanelState {
   log: ScriptLogEntry[];
   /** The sectors the plan view marks as woken by a handler. */
   markedSectors: number[];
+  /** The sector the editor's hover doc shows on the map, -1 for none. */
+  shownSector: number;
 }
 
 export class ScriptPanel {
@@ -76,6 +80,8 @@ export class ScriptPanel {
   /** What the last compile was asked about (a new request only when one of them changes). */
   private compiled: { scripts: ScriptSource[]; sectors: unknown; things: unknown } | null = null;
   private headKey = "";
+  /** The sector a hover doc in the editor shows on the map, -1 for none. */
+  private shownSector = -1;
   private marks: { scripts: unknown; sectors: unknown; list: number[] } | null = null;
   /** When the text last changed by typing, for the latency of its diagnostics. */
   private typedAt = -1;
@@ -173,6 +179,10 @@ export class ScriptPanel {
       },
       level: (): CompletionLevel => ({ names: this.names, describeSector: (index: number) => this.describeSector(index) }),
       declared: () => this.declaredNames(),
+      showSector: (index: number) => {
+        this.shownSector = index;
+        this.host.showSector(index);
+      },
     };
   }
 
@@ -184,6 +194,9 @@ export class ScriptPanel {
     if (reason === "Load") {
       clearTimeout(this.commitTimer);
       this.pending = null;
+      // Another level: the old one's log is not this one's.
+      this.log.length = 0;
+      this.console.replaceChildren();
       this.selected = doc.scripts[0]?.name ?? "";
     }
     if (this.isOpen) this.sync();
@@ -240,6 +253,7 @@ export class ScriptPanel {
       }),
       log: this.log.slice(),
       markedSectors: this.markedSectors(),
+      shownSector: this.shownSector,
     };
   }
 
