@@ -451,6 +451,8 @@ export class ScriptPanel {
     if (!fix || source === undefined || !doc) return;
     const text = source.slice(0, fix.span.start) + fix.text + source.slice(fix.span.end);
     if (d.file === this.selected && this.editor) {
+      // Typed since that compile: the list is about to show the new diagnostics, with their own fixes.
+      if (this.editor.text !== source) return;
       // Through the editor, as typing: the caret stays and the commit follows.
       this.editor.view.dispatch({ changes: { from: fix.span.start, to: fix.span.end, insert: fix.text } });
       this.flush();
