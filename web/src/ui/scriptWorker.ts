@@ -1,7 +1,8 @@
-// The script worker: compiles the level's scripts as they are typed and
-// answers with the diagnostics (see scriptProtocol.ts).
+// The script worker: checks the level's scripts as they are typed (the
+// compiler's front end, scriptCheck.ts) and answers with the diagnostics (see
+// scriptProtocol.ts).
 
-import { compileScripts } from "../script/index";
+import { checkScripts } from "./scriptCheck";
 import type { ScriptCompileRequest, ScriptCompileResponse } from "./scriptProtocol";
 
 let latest: ScriptCompileRequest | null = null;
@@ -13,8 +14,8 @@ function compileLatest(): void {
   latest = null;
   if (!request) return;
   const started = performance.now();
-  const result = compileScripts(request.scripts, request.names);
-  const response: ScriptCompileResponse = { id: request.id, diagnostics: result.diagnostics, compileMs: performance.now() - started };
+  const diagnostics = checkScripts(request.scripts, request.names);
+  const response: ScriptCompileResponse = { id: request.id, diagnostics, compileMs: performance.now() - started };
   (self as unknown as Worker).postMessage(response);
 }
 
