@@ -238,7 +238,11 @@ export class ScriptPanel {
     if (!pending || !doc) return;
     const index = doc.scripts.findIndex((s) => s.name === pending.name);
     if (index < 0 || doc.scripts[index].source === pending.text) return;
-    this.host.run(commands.setScriptSource(index, pending.name, pending.text));
+    // Refused while a drag on the map runs: the typing waits for the next try rather than being lost.
+    if (!this.host.run(commands.setScriptSource(index, pending.name, pending.text)) && this.host.editable()) {
+      this.pending = pending;
+      this.commitTimer = setTimeout(() => this.flush(), COMMIT_DELAY_MS);
+    }
   }
 
   state(): ScriptPanelState {
