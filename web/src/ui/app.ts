@@ -12,6 +12,7 @@ import { summariseProblems } from "../editor/quickFixes";
 import {
   describeSelection,
   Editor,
+  freshSectorName,
   History,
   pastTense,
   sectorLabel,
@@ -44,14 +45,17 @@ import { SidePanel, type CoreInfo } from "./sidePanel";
 import { IssuePanel } from "./issuePanel";
 import { scriptClock } from "../views/perf";
 import { PropertiesPanel } from "./propertiesPanel";
+import { ScriptPanel } from "./scriptPanel";
 import { installTestApi } from "./testApi";
 import { UnitPreview } from "./unitPreview";
 import { transformSelectionDialog } from "./transformDialog";
 import { View3DPane } from "../views/3d/view3dPane";
 import { WalkMode } from "./walkMode";
 import { drawWalker } from "../views/plan/walkerLayer";
+import { drawHandlerMarks } from "../views/plan/handlerLayer";
 import { renderThingLegend } from "./thingLegend";
 import { FocusReturn } from "./focus";
+import { showContextMenu } from "./contextMenu";
 import { controlTakesKey } from "../views/plan/keyTarget";
 
 interface SampleEntry {
@@ -93,6 +97,8 @@ export class App {
   private readonly autosave = new Autosave();
   private readonly properties: PropertiesPanel;
   private readonly issues: IssuePanel;
+  /** The Scripts panel: the level's scripts, their diagnostics as you type, the running world's log. */
+  private readonly scripts: ScriptPanel;
   private readonly pane3d: View3DPane;
   private readonly walk: WalkMode;
   /** The units panel: placing units, drawing their orders, and the live preview. */
@@ -144,6 +150,23 @@ export class App {
       fix: (fix) => this.run(fix.command),
       editable,
     });
+    this.scripts = new ScriptPanel(byId("script-pane"), {
+      document: () => (this.hasLevel ? this.store.doc : null),
+      run: (command) => this.run(command),
+      editable,
+      undo: () => this.undoRedo("undo"),
+      redo: () => this.undoRedo("redo"),
+      focusMap: () => this.focus.focusMap(),
+      setStatus: (message) => this.setStatus(message),
+      showSector: (index) => this.view.setHovered(index >= 0 ? index : this.hover.sector),
+      toggled: (open) => {
+        byId("scripts-button").setAttribute("aria-pressed", String(open));
+        this.view.recentreAfterResize();
+        this.view.invalidate();
+      },
+    });
+    this.store.subscribe((doc, change) => this.scripts.documentChanged(doc, change.reason));
+    this.client.onScriptLog = (entries) => this.scripts.appendLog(entries);
     this.pane3d = new View3DPane(byId("view3d"), byId<HTMLCanvasElement>("view3d-canvas"), byId("view3d-full"));
     this.pane3d.onPick = (pick) => {
       if (!pick || !this.editable()) return;
@@ -232,6 +255,7 @@ export class App {
     this.store.subscribe((doc, change) => this.units.documentChanged(doc, change.reason));
     this.store.subscribeSelection(() => this.units.selectionChanged());
     this.view.drawLayer = (ctx) => {
+      if (this.hasLevel) drawHandlerMarks(ctx, this.view.camera, this.store.doc, this.scripts.markedSectors());
       this.units.draw(ctx);
       const walker = this.walk.state;
       if (walker) drawWalker(ctx, this.view.camera, { x: walker.x, y: walker.y, yaw: this.walk.yaw });
@@ -241,7 +265,7 @@ export class App {
     this.view.unitsLive = () => this.units.liveUnits() !== null;
     this.view.onPrimaryDown = (world, shift) => this.hasLevel && this.units.primaryDown(world, shift);
     this.view.onClaimedPointer = (kind, world) => this.units.claimedPointer(kind, world);
-    this.view.onSecondaryClick = (world, shift) => this.hasLevel && this.units.secondaryClick(world, shift);
+    this.view.onSecondaryClick = (world, shift) => this.hasLevel && (this.units.secondaryClick(world, shift) || this.sectorMenu(world));
     this.view.onDoubleClick = (world) => this.hasLevel && (this.units.doubleClick(world) || this.doubleClickEdge(world));
     this.hover = new HoverQuery((point) => this.client.request("sectorAt", point));
     this.hover.onChange = (sector) => {
@@ -318,6 +342,8 @@ export class App {
       },
       crashCount: () => this.crashes,
       preview: () => this.units.snapshot(),
+      scriptPanel: () => JSON.parse(JSON.stringify(this.scripts.state())),
+      scriptTimings: () => ({ diagnostics: this.scripts.timings.diagnostics.splice(0), compile: this.scripts.timings.compile.splice(0) }),
       moveSurface: async (move) => {
         await this.client.request("moveSurface", move);
       },
@@ -821,6 +847,35 @@ export class App {
     );
   }
 
+  /** A right-click on a sector (outside a preview's orders): the handlers a script can have on it. */
+  private sectorMenu(world: Point): boolean {
+    if (!this.editable()) return false;
+    const at = this.view.worldToPage(world.x, world.y);
+    void this.client.request("sectorAt", world).then((sector) => {
+      const target = this.store.doc.sectors[sector];
+      if (!target) return;
+      const label = target.name ? `sector "${target.name}"` : `sector ${sector} (names it ${freshSectorName(this.store.doc, sector)})`;
+      const events = ["enter", "leave", "player enter", "unit enter"] as const;
+      showContextMenu(
+        at,
+        `Add a handler on ${label}`,
+        events.map((event) => ({ label: `on ${event} sector …`, run: () => void this.scripts.addHandler(sector, event) })),
+      );
+    });
+    return true;
+  }
+
+  /** Undo or redo asked for outside the map (the script editor's Ctrl+Z): the same as the map's. */
+  private undoRedo(which: "undo" | "redo"): void {
+    if (!this.editable()) return this.setStatus(READ_ONLY_HINT);
+    if (which === "undo") this.editor.undo();
+    else this.editor.redo();
+    this.setStatus(this.editor.message);
+    this.showEditorState();
+    this.renderProperties();
+    this.view.invalidate();
+  }
+
   /** Ctrl+R: rotate and scale the selection by typed amounts. */
   private async transformSelection(): Promise<void> {
     const status = await transformSelectionDialog(this.editor);
@@ -1046,6 +1101,7 @@ export class App {
     byId("save-file").addEventListener("click", () => this.save());
     byId("save-wad").addEventListener("click", () => void this.saveWad());
     byId("split-button").addEventListener("click", () => this.toggleSplit());
+    byId("scripts-button").addEventListener("click", () => this.scripts.toggle());
     byId("snap-toggle").addEventListener("click", () => {
       this.editor.snap.snapToGeometry = !this.editor.snap.snapToGeometry;
       this.showEditorState();
