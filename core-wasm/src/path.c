@@ -20,18 +20,30 @@ static bool ww_LeftIsInside(const wwLevel* level, uint32_t s)
 	return sum >= 0;
 }
 
-void ww_DestroyNavGraph(wwWorld* w)
+// The portal arrays and the A* scratch (the mesh is kept: a rebuild reuses its triangles).
+static void ww_FreePortals(wwWorld* w)
 {
 	wwNavGraph* g = &w->nav;
 	ww_Free(w->context, g->portals);
 	ww_Free(w->context, g->sectorFirst);
 	ww_Free(w->context, g->sectorPortals);
+	ww_Free(w->context, g->edgePortal);
 	ww_Free(w->context, g->g);
 	ww_Free(w->context, g->parent);
 	ww_Free(w->context, g->heap);
 	ww_Free(w->context, g->heapPos);
 	ww_Free(w->context, g->visit);
+	wwNavMesh mesh = g->mesh;
 	memset(g, 0, sizeof(*g));
+	g->mesh = mesh;
+}
+
+#define WW_TWIN_MARK 0x80000000u
+
+void ww_DestroyNavGraph(wwWorld* w)
+{
+	ww_FreePortals(w);
+	ww_DestroyNavMesh(w->context, &w->nav.mesh);
 }
 
 // One node per portal edge seen from the lower-numbered sector; an edge whose twin is
@@ -39,7 +51,13 @@ void ww_DestroyNavGraph(wwWorld* w)
 bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level)
 {
 	wwNavGraph* g = &w->nav;
-	memset(g, 0, sizeof(*g));
+	ww_FreePortals(w);
+	wwNavMesh mesh;
+	bool meshed = ww_BuildNavMesh(w->context, &mesh, &g->mesh, level);
+	ww_DestroyNavMesh(w->context, &g->mesh);
+	if (!meshed)
+		return false;
+	g->mesh = mesh;
 	uint32_t S = level->sectorCount;
 	uint32_t count = 0;
 	for (uint32_t e = 0; e < level->edgeCount; ++e)
@@ -52,8 +70,10 @@ bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level)
 	g->portals = ww_Alloc(w->context, sizeof(wwNavPortal) * (count + 1));
 	g->sectorFirst = ww_Alloc(w->context, sizeof(uint32_t) * (S + 2));
 	g->sectorPortals = ww_Alloc(w->context, sizeof(uint32_t) * (2 * count + 1));
-	if (!g->portals || !g->sectorFirst || !g->sectorPortals)
+	g->edgePortal = ww_Alloc(w->context, sizeof(uint32_t) * (level->edgeCount + 1));
+	if (!g->portals || !g->sectorFirst || !g->sectorPortals || !g->edgePortal)
 		return false;
+	memset(g->edgePortal, 0xff, sizeof(uint32_t) * (level->edgeCount + 1));
 	// Keep the lower sector's copy of each shared edge; keep the higher's only if no twin exists.
 	uint32_t n = 0;
 	for (uint32_t e = 0; e < level->edgeCount; ++e)
@@ -69,10 +89,13 @@ bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level)
 			{
 				const wwEdge* t = level->edges + ns->firstEdge + k;
 				twin = t->neighbor == ed->sector && t->ax == ed->bx && t->ay == ed->by && t->bx == ed->ax && t->by == ed->ay;
+				if (twin)
+					g->edgePortal[e] = WW_TWIN_MARK | (ns->firstEdge + k); // resolved below, once the twin has its portal
 			}
 			if (twin)
 				continue;
 		}
+		g->edgePortal[e] = n;
 		wwNavPortal* p = g->portals + n++;
 		bool left = ww_LeftIsInside(level, (uint32_t)ed->sector);
 		p->ax = ed->ax;
@@ -87,6 +110,11 @@ bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level)
 		p->blocking = ed->isWall;
 	}
 	g->portalCount = n;
+	for (uint32_t e = 0; e < level->edgeCount; ++e)
+	{
+		if (g->edgePortal[e] != WW_NO_INDEX && (g->edgePortal[e] & WW_TWIN_MARK))
+			g->edgePortal[e] = g->edgePortal[g->edgePortal[e] & ~WW_TWIN_MARK];
+	}
 	memset(g->sectorFirst, 0, sizeof(uint32_t) * (S + 2));
 	for (uint32_t i = 0; i < n; ++i)
 	{
@@ -216,9 +244,10 @@ static double ww_Cross(double ax, double ay, double bx, double by, double cx, do
 
 // Funnel (string pulling) through `count` portals given as left/right points.
 static uint32_t ww_Funnel(const double* lx, const double* ly, const double* rx, const double* ry, uint32_t count, double sx,
-	double sy, double* outX, double* outY, uint32_t capacity)
+	double sy, double* outX, double* outY, uint32_t capacity, bool* cut)
 {
 	uint32_t n = 0;
+	*cut = false;
 	double ax = sx, ay = sy;
 	double flx = lx[0], fly = ly[0], frx = rx[0], fry = ry[0];
 	uint32_t li = 0, ri = 0;
@@ -239,6 +268,7 @@ static uint32_t ww_Funnel(const double* lx, const double* ly, const double* rx, 
 				outX[n] = flx;
 				outY[n] = fly;
 				n++;
+				*cut = n == capacity;
 				ax = flx;
 				ay = fly;
 				i = li;
@@ -261,6 +291,7 @@ static uint32_t ww_Funnel(const double* lx, const double* ly, const double* rx, 
 				outX[n] = frx;
 				outY[n] = fry;
 				n++;
+				*cut = n == capacity;
 				ax = frx;
 				ay = fry;
 				i = ri;
@@ -276,7 +307,68 @@ static uint32_t ww_Funnel(const double* lx, const double* ly, const double* rx, 
 
 #define WW_MAX_FUNNEL 1024
 
-bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, double radius, double height, double step,
+// Corners from the funnel through m left/right portal points (the first is the start, the
+// last the goal), the goal appended; a narrow portal's middle inserted as a corner (groups
+// break there), its index in *narrowCorner.
+static void ww_PullString(const double* lx, const double* ly, const double* rx, const double* ry, uint32_t m, wwVec2 start,
+	wwVec2 goal, uint32_t narrowAt, double* cornerX, double* cornerY, uint32_t* cornerCount, bool* partial,
+	uint32_t* narrowCorner)
+{
+	double tmpX[WW_MAX_PATH_POINTS], tmpY[WW_MAX_PATH_POINTS];
+	bool cut;
+	uint32_t n = ww_Funnel(lx, ly, rx, ry, m, start.x, start.y, tmpX, tmpY, WW_MAX_PATH_POINTS - 1, &cut);
+	if (narrowAt != WW_NO_INDEX && narrowCorner)
+	{
+		// Where the path crosses the narrow portal: mark it by inserting the portal midpoint.
+		double mx = 0.5 * (lx[narrowAt] + rx[narrowAt]), my = 0.5 * (ly[narrowAt] + ry[narrowAt]);
+		uint32_t at = 0;
+		double best2 = INFINITY;
+		double px = start.x, py = start.y;
+		for (uint32_t k = 0; k <= n; ++k)
+		{
+			double qx = k < n ? tmpX[k] : goal.x, qy = k < n ? tmpY[k] : goal.y;
+			wwVec2 c = wwNearestPointOnSegment(wwMakeVec2(px, py), wwMakeVec2(qx, qy), wwMakeVec2(mx, my));
+			double d2 = (c.x - mx) * (c.x - mx) + (c.y - my) * (c.y - my);
+			if (d2 < best2)
+			{
+				best2 = d2;
+				at = k;
+			}
+			px = qx;
+			py = qy;
+		}
+		if (n < WW_MAX_PATH_POINTS - 1)
+		{
+			for (uint32_t k = n; k > at; --k)
+			{
+				tmpX[k] = tmpX[k - 1];
+				tmpY[k] = tmpY[k - 1];
+			}
+			tmpX[at] = mx;
+			tmpY[at] = my;
+			n++;
+			*narrowCorner = at;
+		}
+	}
+	for (uint32_t k = 0; k < n; ++k)
+	{
+		cornerX[k] = tmpX[k];
+		cornerY[k] = tmpY[k];
+	}
+	if (n + 1 <= WW_MAX_PATH_POINTS && !cut)
+	{
+		cornerX[n] = goal.x;
+		cornerY[n] = goal.y;
+		n++;
+	}
+	else
+		*partial = true;
+	*cornerCount = n;
+}
+
+// The path over the portal graph: A* over portal midpoints, string-pulled through the
+// portals (straight inside each sector).
+static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, double radius, double height, double step,
 	double* cornerX, double* cornerY, uint32_t* cornerCount, bool* partial, uint64_t* sectorMask, uint32_t* expanded,
 	double minPortalWidth, uint32_t* narrowCorner)
 {
@@ -445,61 +537,358 @@ bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, do
 		lx[m] = rx[m] = goal.x;
 		ly[m] = ry[m] = goal.y;
 		m++;
-		double tmpX[WW_MAX_PATH_POINTS], tmpY[WW_MAX_PATH_POINTS];
-		uint32_t n = ww_Funnel(lx, ly, rx, ry, m, start.x, start.y, tmpX, tmpY, WW_MAX_PATH_POINTS - 1);
-		if (narrowAt != WW_NO_INDEX && narrowCorner)
-		{
-			// Where the path crosses the narrow portal: mark it by inserting the portal midpoint.
-			double mx = 0.5 * (lx[narrowAt] + rx[narrowAt]), my = 0.5 * (ly[narrowAt] + ry[narrowAt]);
-			uint32_t at = 0;
-			double best2 = INFINITY;
-			double px = start.x, py = start.y;
-			for (uint32_t k = 0; k <= n; ++k)
-			{
-				double qx = k < n ? tmpX[k] : goal.x, qy = k < n ? tmpY[k] : goal.y;
-				wwVec2 c = wwNearestPointOnSegment(wwMakeVec2(px, py), wwMakeVec2(qx, qy), wwMakeVec2(mx, my));
-				double d2 = (c.x - mx) * (c.x - mx) + (c.y - my) * (c.y - my);
-				if (d2 < best2)
-				{
-					best2 = d2;
-					at = k;
-				}
-				px = qx;
-				py = qy;
-			}
-			if (n < WW_MAX_PATH_POINTS - 1)
-			{
-				for (uint32_t k = n; k > at; --k)
-				{
-					tmpX[k] = tmpX[k - 1];
-					tmpY[k] = tmpY[k - 1];
-				}
-				tmpX[at] = mx;
-				tmpY[at] = my;
-				n++;
-				*narrowCorner = at;
-			}
-		}
-		for (uint32_t k = 0; k < n; ++k)
-		{
-			cornerX[k] = tmpX[k];
-			cornerY[k] = tmpY[k];
-		}
-		if (n + 1 <= WW_MAX_PATH_POINTS)
-		{
-			cornerX[n] = goal.x;
-			cornerY[n] = goal.y;
-			n++;
-		}
-		else
-			*partial = true;
-		*cornerCount = n;
+		ww_PullString(lx, ly, rx, ry, m, start, goal, narrowAt, cornerX, cornerY, cornerCount, partial, narrowCorner);
 		ww_Free(w->context, lx);
 	}
 	ww_Free(w->context, f);
 	ww_Free(w->context, closed);
 	ww_Free(w->context, into);
 	return found;
+}
+
+// ---- paths inside sectors: A* over the navmesh's triangles ----
+
+// Can a body cross triangle side k of t (into the triangle beyond)? Cuts inside a sector
+// always; level edges by the portal rules (a self-referencing edge unless blocking).
+static bool ww_SidePassable(
+	const wwWorld* w, const wwLevel* level, const wwNavTri* t, uint32_t k, double radius, double height, double step)
+{
+	uint32_t to = t->next[k];
+	if (to == WW_NAV_NONE)
+		return false;
+	if (t->edge[k] == WW_NAV_NONE)
+	{
+		// A cut between two wall corners closer than the diameter: the body does not fit between them.
+		uint32_t k1 = (k + 1) % 3;
+		if ((t->solid >> k & 1u) && (t->solid >> k1 & 1u))
+		{
+			double dx = (double)t->x[k1] - t->x[k], dy = (double)t->y[k1] - t->y[k];
+			return dx * dx + dy * dy >= 4.0 * radius * radius;
+		}
+		return true;
+	}
+	const wwEdge* e = level->edges + t->edge[k];
+	if (e->neighbor == e->sector)
+		return !e->isWall;
+	uint32_t p = w->nav.edgePortal[t->edge[k]];
+	if (p == WW_NO_INDEX)
+		return false;
+	return ww_Passable(
+		level, ww_WorldHeights(w), w->nav.portals + p, t->sector, w->nav.mesh.tris[to].sector, radius, height, step);
+}
+
+// Crossing triangle t from side `in` to side `out` passes between their common corner and
+// the third side. A wall corner closer to a wall side than the diameter leaves no room
+// (a pillar's corner by a wall: the cut may be long, the gap is not).
+static bool ww_TurnFits(const wwLevel* level, const wwNavTri* t, uint32_t in, uint32_t out, double radius)
+{
+	if (in == WW_NAV_NONE || in == out || radius <= 0.0)
+		return true;
+	uint32_t corner = (in + 1) % 3 == out ? out : in; // side k runs from corner k to k + 1
+	uint32_t third = 3 - in - out;
+	if (!(t->solid >> corner & 1u))
+		return true;
+	bool wall = t->next[third] == WW_NAV_NONE || (t->edge[third] != WW_NAV_NONE && level->edges[t->edge[third]].isWall);
+	if (!wall)
+		return true;
+	uint32_t k1 = (third + 1) % 3;
+	wwVec2 c = wwMakeVec2(t->x[corner], t->y[corner]);
+	wwVec2 q = wwNearestPointOnSegment(wwMakeVec2(t->x[third], t->y[third]), wwMakeVec2(t->x[k1], t->y[k1]), c);
+	return (q.x - c.x) * (q.x - c.x) + (q.y - c.y) * (q.y - c.y) >= 4.0 * radius * radius;
+}
+
+// The side of t that leads back to triangle `from` (WW_NAV_NONE: none, the search's start).
+static uint32_t ww_SideTo(const wwNavTri* t, uint32_t from)
+{
+	if (from == WW_NAV_NONE)
+		return WW_NAV_NONE;
+	for (uint32_t k = 0; k < 3; ++k)
+		if (t->next[k] == from)
+			return k;
+	return WW_NAV_NONE;
+}
+
+// Walks the mesh from triangle *tri (holding a) along a -> b: true when b is reached
+// without crossing a wall or a portal the body may not cross (*tri is then b's triangle).
+static bool ww_LegClear(const wwWorld* w, const wwLevel* level, uint32_t* tri, double ax, double ay, double bx, double by,
+	double radius, double height, double step)
+{
+	const wwNavMesh* m = &w->nav.mesh;
+	uint32_t t = *tri, from = WW_NAV_NONE;
+	for (uint32_t guard = 0; guard < 4 * m->triCount + 8; ++guard)
+	{
+		const wwNavTri* tr = m->tris + t;
+		uint32_t exit = WW_NAV_NONE;
+		for (uint32_t k = 0; k < 3 && exit == WW_NAV_NONE; ++k)
+		{
+			uint32_t k1 = (k + 1) % 3;
+			if (tr->next[k] == from && from != WW_NAV_NONE)
+				continue;
+			double x0 = tr->x[k], y0 = tr->y[k], x1 = tr->x[k1], y1 = tr->y[k1];
+			if (ww_Cross(x0, y0, x1, y1, bx, by) >= 0.0)
+				continue; // b is not beyond this side
+			double s0 = ww_Cross(ax, ay, bx, by, x0, y0), s1 = ww_Cross(ax, ay, bx, by, x1, y1);
+			if ((s0 <= 0.0 && s1 >= 0.0) || (s0 >= 0.0 && s1 <= 0.0))
+				exit = k;
+		}
+		if (exit == WW_NAV_NONE)
+		{
+			*tri = t; // b is in t (or on its sides)
+			return true;
+		}
+		if (!ww_SidePassable(w, level, tr, exit, radius, height, step) ||
+			!ww_TurnFits(level, tr, ww_SideTo(tr, from), exit, radius))
+			return false;
+		from = t;
+		t = tr->next[exit];
+	}
+	return false;
+}
+
+// Does the polyline start, corners[0..n) keep inside the mesh? True also when the start is
+// in no triangle (a sector without a mesh: nothing better is known).
+static bool ww_CornersClear(const wwWorld* w, const wwLevel* level, wwVec2 start, const double* cx, const double* cy, uint32_t n,
+	double radius, double height, double step)
+{
+	const wwNavMesh* m = &w->nav.mesh;
+	uint32_t t = ww_NavTriangleAt(m, ww_LocateIndexed(level, start.x, start.y), start.x, start.y);
+	if (t == WW_NAV_NONE)
+		return true;
+	double ax = start.x, ay = start.y;
+	for (uint32_t k = 0; k < n; ++k)
+	{
+		if (!ww_LegClear(w, level, &t, ax, ay, cx[k], cy[k], radius, height, step))
+			return false;
+		ax = cx[k];
+		ay = cy[k];
+	}
+	return true;
+}
+
+static bool ww_MeshHeapLess(const wwNavMesh* m, uint32_t a, uint32_t b)
+{
+	return m->f[a] < m->f[b] || (m->f[a] == m->f[b] && a < b);
+}
+
+static void ww_MeshHeapUp(wwNavMesh* m, uint32_t i)
+{
+	while (i > 0)
+	{
+		uint32_t parent = (i - 1) / 2;
+		if (!ww_MeshHeapLess(m, m->heap[i], m->heap[parent]))
+			break;
+		uint32_t t = m->heap[i];
+		m->heap[i] = m->heap[parent];
+		m->heap[parent] = t;
+		m->heapPos[m->heap[i]] = i;
+		m->heapPos[m->heap[parent]] = parent;
+		i = parent;
+	}
+}
+
+static void ww_MeshHeapDown(wwNavMesh* m, uint32_t size, uint32_t i)
+{
+	for (;;)
+	{
+		uint32_t l = 2 * i + 1, r = l + 1, best = i;
+		if (l < size && ww_MeshHeapLess(m, m->heap[l], m->heap[best]))
+			best = l;
+		if (r < size && ww_MeshHeapLess(m, m->heap[r], m->heap[best]))
+			best = r;
+		if (best == i)
+			break;
+		uint32_t t = m->heap[i];
+		m->heap[i] = m->heap[best];
+		m->heap[best] = t;
+		m->heapPos[m->heap[i]] = i;
+		m->heapPos[m->heap[best]] = best;
+		i = best;
+	}
+}
+
+// A* over triangles from st to gt, costs between the middles of the sides crossed; the
+// parents chain gt back to st. Returns false when gt cannot be reached.
+static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, uint32_t st, uint32_t gt, double radius,
+	double height, double step, uint32_t* expanded)
+{
+	wwNavMesh* m = &w->nav.mesh;
+	m->stamp += 1;
+	if (m->stamp == 0)
+	{
+		memset(m->visit, 0, sizeof(uint32_t) * (m->triCount + 1));
+		m->stamp = 1;
+	}
+	uint32_t size = 0;
+	m->visit[st] = m->stamp;
+	m->closed[st] = 0;
+	m->g[st] = 0.0;
+	m->f[st] = ww_Dist(start.x, start.y, goal.x, goal.y);
+	m->ex[st] = start.x;
+	m->ey[st] = start.y;
+	m->parent[st] = WW_NAV_NONE;
+	m->heap[size] = st;
+	m->heapPos[st] = size++;
+	uint32_t expansions = 0;
+	bool found = false;
+	while (size > 0)
+	{
+		uint32_t t = m->heap[0];
+		if (--size > 0)
+		{
+			m->heap[0] = m->heap[size];
+			m->heapPos[m->heap[0]] = 0;
+			ww_MeshHeapDown(m, size, 0);
+		}
+		m->closed[t] = 1;
+		expansions++;
+		if (t == gt)
+		{
+			found = true;
+			break;
+		}
+		const wwNavTri* tr = m->tris + t;
+		uint32_t in = ww_SideTo(tr, m->parent[t]);
+		for (uint32_t k = 0; k < 3; ++k)
+		{
+			uint32_t u = tr->next[k];
+			if (u == WW_NAV_NONE || !ww_SidePassable(w, level, tr, k, radius, height, step) ||
+				!ww_TurnFits(level, tr, in, k, radius))
+				continue;
+			uint32_t k1 = (k + 1) % 3;
+			double mx = 0.5 * ((double)tr->x[k] + tr->x[k1]), my = 0.5 * ((double)tr->y[k] + tr->y[k1]);
+			double cost = m->g[t] + ww_Dist(m->ex[t], m->ey[t], mx, my);
+			if (m->visit[u] == m->stamp)
+			{
+				if (m->closed[u] || cost >= m->g[u])
+					continue;
+			}
+			else
+			{
+				m->visit[u] = m->stamp;
+				m->closed[u] = 0;
+				m->heap[size] = u;
+				m->heapPos[u] = size++;
+				m->g[u] = INFINITY;
+			}
+			m->g[u] = cost;
+			m->f[u] = cost + ww_Dist(mx, my, goal.x, goal.y);
+			m->ex[u] = mx;
+			m->ey[u] = my;
+			m->parent[u] = t;
+			ww_MeshHeapUp(m, m->heapPos[u]);
+		}
+	}
+	*expanded += expansions;
+	return found;
+}
+
+// The path through the mesh, string-pulled through the sides crossed, each shrunk by the
+// radius at both ends (so corners keep the radius off the walls they round).
+static bool ww_MeshPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, double radius, double height, double step,
+	double* cornerX, double* cornerY, uint32_t* cornerCount, bool* partial, uint64_t* sectorMask, uint32_t* expanded,
+	double minPortalWidth, uint32_t* narrowCorner)
+{
+	wwNavMesh* m = &w->nav.mesh;
+	uint32_t st = ww_NavTriangleAt(m, ww_LocateIndexed(level, start.x, start.y), start.x, start.y);
+	uint32_t gt = ww_NavTriangleAt(m, ww_LocateIndexed(level, goal.x, goal.y), goal.x, goal.y);
+	if (st == WW_NAV_NONE || gt == WW_NAV_NONE || !ww_MeshSearch(w, level, start, goal, st, gt, radius, height, step, expanded))
+		return false;
+	uint32_t len = 0;
+	for (uint32_t t = gt; t != st; t = m->parent[t])
+		len++;
+	double* lx = ww_Alloc(w->context, sizeof(double) * 4 * (len + 2));
+	if (lx == NULL)
+		return false;
+	double *ly = lx + (len + 2), *rx = ly + (len + 2), *ry = rx + (len + 2);
+	// Walk the chain backwards into the arrays (travel order), start and goal closing the funnel.
+	uint32_t at = len + 1;
+	lx[at] = rx[at] = goal.x;
+	ly[at] = ry[at] = goal.y;
+	lx[0] = rx[0] = start.x;
+	ly[0] = ry[0] = start.y;
+	uint32_t narrowAt = WW_NO_INDEX;
+	*sectorMask = 0;
+	for (uint32_t t = gt; t != st; t = m->parent[t])
+	{
+		const wwNavTri* p = m->tris + m->parent[t];
+		*sectorMask |= 1ull << (m->tris[t].sector & 63);
+		uint32_t k = 0;
+		while (k < 2 && p->next[k] != t)
+			k++;
+		uint32_t k1 = (k + 1) % 3;
+		// Leaving p (counter-clockwise) through side k: corner k is on the right, k + 1 on the left.
+		double px0 = p->x[k1], py0 = p->y[k1], px1 = p->x[k], py1 = p->y[k];
+		double width = ww_Dist(px0, py0, px1, py1);
+		double inset = width > 2.0 * radius ? radius / width : 0.5;
+		at--;
+		lx[at] = px0 + (px1 - px0) * inset;
+		ly[at] = py0 + (py1 - py0) * inset;
+		rx[at] = px1 + (px0 - px1) * inset;
+		ry[at] = py1 + (py0 - py1) * inset;
+		if (p->edge[k] != WW_NAV_NONE && minPortalWidth > 0.0)
+		{
+			uint32_t portal = w->nav.edgePortal[p->edge[k]];
+			if (portal != WW_NO_INDEX && w->nav.portals[portal].width < minPortalWidth)
+				narrowAt = at; // the first one on the way is the last one seen here
+		}
+	}
+	*sectorMask |= 1ull << (m->tris[st].sector & 63);
+	*partial = false;
+	if (narrowCorner)
+		*narrowCorner = WW_NO_INDEX;
+	ww_PullString(lx, ly, rx, ry, len + 2, start, goal, narrowAt, cornerX, cornerY, cornerCount, partial, narrowCorner);
+	ww_Free(w->context, lx);
+	// The funnel may give a corner twice (the goal, where the last sides close on it): once is enough.
+	uint32_t kept = 0;
+	for (uint32_t k = 0; k < *cornerCount; ++k)
+	{
+		if (kept > 0 && cornerX[k] == cornerX[kept - 1] && cornerY[k] == cornerY[kept - 1])
+		{
+			if (narrowCorner && *narrowCorner != WW_NO_INDEX && *narrowCorner >= kept)
+				*narrowCorner -= 1;
+			continue;
+		}
+		cornerX[kept] = cornerX[k];
+		cornerY[kept] = cornerY[k];
+		kept++;
+	}
+	*cornerCount = kept;
+	return true;
+}
+
+// Portal graph first: where its legs stay inside the mesh (convex sectors, the common
+// case) that path stands. Where a leg would leave the walkable area (a concave sector, a
+// hole in the way) the path goes through the mesh instead; when the mesh knows the whole
+// level and finds no way, there is none.
+bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, double radius, double height, double step,
+	double* cornerX, double* cornerY, uint32_t* cornerCount, bool* partial, uint64_t* sectorMask, uint32_t* expanded,
+	double minPortalWidth, uint32_t* narrowCorner)
+{
+	bool found = ww_PortalPath(w, level, start, goal, radius, height, step, cornerX, cornerY, cornerCount, partial, sectorMask,
+		expanded, minPortalWidth, narrowCorner);
+	if (!found || w->nav.mesh.triCount == 0 ||
+		ww_CornersClear(w, level, start, cornerX, cornerY, *cornerCount, radius, height, step))
+		return found;
+	double cx[WW_MAX_PATH_POINTS], cy[WW_MAX_PATH_POINTS];
+	uint32_t count, narrow = WW_NO_INDEX;
+	bool cut;
+	uint64_t mask;
+	if (ww_MeshPath(w, level, start, goal, radius, height, step, cx, cy, &count, &cut, &mask, expanded, minPortalWidth,
+			narrowCorner ? &narrow : NULL))
+	{
+		memcpy(cornerX, cx, sizeof(double) * count);
+		memcpy(cornerY, cy, sizeof(double) * count);
+		*cornerCount = count;
+		*partial = cut;
+		*sectorMask = mask;
+		if (narrowCorner)
+			*narrowCorner = narrow;
+		return true;
+	}
+	if (!ww_NavMeshComplete(&w->nav.mesh))
+		return true; // the mesh does not know every sector or portal: keep the portal path
+	*cornerCount = 0;
+	return false;
 }
 
 // Serve queued requests in order until this tick's expansion budget is spent. A
@@ -542,4 +931,44 @@ void ww_ServicePaths(wwWorld* w, const wwLevel* level)
 		w->counters.nodesExpanded += expanded;
 		budget = expanded >= budget ? 0 : budget - expanded;
 	}
+}
+
+wwNavMeshInfo wwWorld_GetNavMeshInfo(const wwContext* context, wwWorldId world)
+{
+	wwNavMeshInfo info = { 0, 0, 0, 0 };
+	const wwWorld* w = ww_GetWorld(context, world);
+	if (w != NULL)
+	{
+		info.triangleCount = w->nav.mesh.triCount;
+		info.unmeshedSectors = w->nav.mesh.unmeshed;
+		info.unlinkedPortals = w->nav.mesh.unlinked;
+		info.rebuiltSectors = w->nav.mesh.rebuilt;
+	}
+	return info;
+}
+
+int64_t wwWorld_GetNavSectorDoubleArea(const wwContext* context, wwWorldId world, int32_t sector)
+{
+	const wwWorld* w = ww_GetWorld(context, world);
+	return w != NULL ? ww_NavSectorDoubleArea(&w->nav.mesh, sector) : -1;
+}
+
+uint32_t wwWorld_FindPath(wwContext* context, wwWorldId world, wwVec2 start, wwVec2 goal, double radius, double height,
+	double stepHeight, wwVec2* out, uint32_t capacity)
+{
+	wwWorld* w = ww_GetWorld(context, world);
+	const wwLevel* level = w != NULL ? ww_GetLevel(context, w->level) : NULL;
+	if (level == NULL || out == NULL || !(radius >= 0.0) || !(height >= 0.0) || !(stepHeight >= 0.0) || !isfinite(start.x) ||
+		!isfinite(start.y) || !isfinite(goal.x) || !isfinite(goal.y))
+		return 0;
+	double cx[WW_MAX_PATH_POINTS], cy[WW_MAX_PATH_POINTS];
+	uint32_t count = 0, expanded = 0;
+	bool partial;
+	uint64_t mask;
+	if (!ww_FindPath(w, level, start, goal, radius, height, stepHeight, cx, cy, &count, &partial, &mask, &expanded, 0.0, NULL))
+		return 0;
+	uint32_t n = count < capacity ? count : capacity;
+	for (uint32_t k = 0; k < n; ++k)
+		out[k] = wwMakeVec2(cx[k], cy[k]);
+	return n;
 }

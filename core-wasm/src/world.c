@@ -391,8 +391,7 @@ bool wwWorld_SetLevel(wwContext* context, wwWorldId id, wwLevelId levelId)
 	// The same level again means it was patched in place (wwLevel_Patch): nothing is
 	// left to compare with, so every moving unit repaths.
 	uint64_t changed = previous != NULL && previous != next ? ww_ChangedSectors(previous, next) : ~0ull;
-	ww_DestroyNavGraph(w);
-	w->level = levelId;
+	w->level = levelId; // the graph is rebuilt in place: the mesh keeps the triangles of unchanged sectors
 	if (!ww_BuildNavGraph(w, next))
 		return false;
 	ww_MoversLevelChanged(w, next);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "core.h"
+#include "navmesh.h"
 #include "ww/world.h"
 
 #include <math.h>
@@ -180,6 +181,8 @@ typedef struct wwNavGraph
 	wwNavPortal* portals;
 	uint32_t* sectorFirst; // portals of sector s: sectorPortals[sectorFirst[s] .. sectorFirst[s + 1])
 	uint32_t* sectorPortals;
+	uint32_t* edgePortal; // per level edge: its portal (the twin's, when the twin made it); WW_NO_INDEX none
+	wwNavMesh mesh; // the triangles inside sectors (navmesh.c): paths where a straight leg would hit a wall
 	// A* scratch
 	double* g;
 	uint32_t* parent;

@@ -7,6 +7,7 @@ int test_geometry(void);
 int test_walk(void);
 int test_units(void);
 int test_path(void);
+int test_navmesh(void);
 int test_world(void);
 int test_player(void);
 int test_preview(void);
@@ -25,6 +26,7 @@ int main(void)
 	RUN_TEST(test_walk);
 	RUN_TEST(test_units);
 	RUN_TEST(test_path);
+	RUN_TEST(test_navmesh);
 	RUN_TEST(test_world);
 	RUN_TEST(test_player);
 	RUN_TEST(test_preview);

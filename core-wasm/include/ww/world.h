@@ -376,6 +376,26 @@ uint32_t wwWorld_GetCollisions(const wwContext* context, wwWorldId world, wwColl
 uint32_t wwWorld_GetUnitCount(const wwContext* context, wwWorldId world);
 wwWorldCounters wwWorld_GetCounters(const wwContext* context, wwWorldId world);
 
+/// The world's navigation mesh: its sectors cut into triangles, joined across portals
+/// (docs/units.md, "Pathfinding"). Derived from the level (wwWorld_SetLevel builds it,
+/// cutting again only the sectors whose outline changed): in neither snapshot nor hash.
+typedef struct wwNavMeshInfo
+{
+	uint32_t triangleCount;
+	uint32_t unmeshedSectors; ///< sectors without triangles (over WW_NAV_MAX_SECTOR_EDGES edges, or loops that cross)
+	uint32_t unlinkedPortals; ///< portal sides with no twin side in the neighbour (such a mesh never says "no path")
+	uint32_t rebuiltSectors; ///< sectors cut by the last build (the others kept their triangles)
+} wwNavMeshInfo;
+wwNavMeshInfo wwWorld_GetNavMeshInfo(const wwContext* context, wwWorldId world);
+/// Twice the summed area of a sector's triangles, square map units (exact); -1 for a bad sector.
+int64_t wwWorld_GetNavSectorDoubleArea(const wwContext* context, wwWorldId world, int32_t sector);
+/// A path as a unit of that radius, height and step height would get it (the same search),
+/// without a unit: writes at most `capacity` corners, the goal last (unless the path is
+/// longer than WW_MAX_PATH_POINTS corners: then its first piece). Returns the count, 0 when
+/// there is no path. Reads the world only (its A* scratch aside).
+uint32_t wwWorld_FindPath(wwContext* context, wwWorldId world, wwVec2 start, wwVec2 goal, double radius, double height,
+	double stepHeight, wwVec2* out, uint32_t capacity);
+
 /// 64-bit FNV-1a over the simulation state, field by field in slot order, so a record layout
 /// change keeps it (the fields: docs/core.md); 0 for an invalid id.
 uint64_t wwWorld_Hash(const wwContext* context, wwWorldId world);

@@ -1,0 +1,711 @@
+// The navigation mesh: each sector cut into triangles by ear clipping, its holes first
+// bridged into their outer loop (Eberly, "Triangulation by Ear Clipping"), every test on
+// the level's integer coordinates in exact 64-bit arithmetic. Triangles are joined along
+// the cuts inside a sector and along portal edges to the triangle on the twin edge of the
+// neighbour sector. A rebuild keeps the triangles of every sector whose outline did not
+// change, so a patch that moves one vertex cuts only the sectors at that vertex again.
+#include "navmesh.h"
+
+#include <math.h>
+
+// Polygon vertex of the ear clipper: a circular doubly linked list. `info` says what the
+// polygon side leaving this vertex is: a level edge, one half of a hole bridge, or a cut
+// already made (a triangle's side, joined when the next triangle takes it).
+typedef struct wwEarVertex
+{
+	int64_t x, y;
+	uint32_t prev, next;
+	uint32_t info;
+	uint32_t solid; // a wall edge ends or starts here
+} wwEarVertex;
+
+#define WW_INFO_BRIDGE 0x40000000u
+#define WW_INFO_CUT 0x80000000u
+#define WW_INFO_MASK 0x3fffffffu
+
+typedef struct wwCutter
+{
+	wwContext* context;
+	wwNavTri* tris;
+	uint32_t count, capacity;
+	wwEarVertex* v;
+	uint32_t vCount, vCapacity;
+	uint32_t* bridgeSide; // per bridge: the first triangle side that took one half (tri * 3 + side)
+	uint32_t bridgeCount, bridgeCapacity;
+	uint32_t* depth; // per loop of the sector being cut: how many of its other loops hold it
+	uint32_t depthCapacity;
+	bool failed;
+} wwCutter;
+
+static int64_t ww_Cross3(int64_t ax, int64_t ay, int64_t bx, int64_t by, int64_t cx, int64_t cy)
+{
+	return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+}
+
+static int64_t ww_EarCross(const wwEarVertex* v, uint32_t a, uint32_t b, uint32_t c)
+{
+	return ww_Cross3(v[a].x, v[a].y, v[b].x, v[b].y, v[c].x, v[c].y);
+}
+
+static bool ww_Grow(wwCutter* c, void** array, uint32_t* capacity, uint32_t needed, size_t size)
+{
+	if (needed <= *capacity)
+		return true;
+	uint32_t next = *capacity ? *capacity : 64;
+	while (next < needed)
+		next *= 2;
+	void* grown = ww_Alloc(c->context, size * next);
+	if (grown == NULL)
+	{
+		c->failed = true;
+		return false;
+	}
+	if (*array != NULL)
+	{
+		memcpy(grown, *array, size * *capacity);
+		ww_Free(c->context, *array);
+	}
+	*array = grown;
+	*capacity = next;
+	return true;
+}
+
+static uint32_t ww_AddVertex(wwCutter* c, int64_t x, int64_t y, uint32_t info)
+{
+	if (!ww_Grow(c, (void**)&c->v, &c->vCapacity, c->vCount + 1, sizeof(wwEarVertex)))
+		return WW_NAV_NONE;
+	wwEarVertex* e = c->v + c->vCount;
+	e->x = x;
+	e->y = y;
+	e->info = info;
+	e->solid = 0;
+	e->prev = e->next = c->vCount;
+	return c->vCount++;
+}
+
+// A triangle side takes a polygon side: a level edge stays unjoined (portals are joined
+// later, across sectors); a cut or a bridge half is joined to the side that took its other half.
+static void ww_TakeSide(wwCutter* c, uint32_t tri, uint32_t side, uint32_t info)
+{
+	wwNavTri* t = c->tris + tri;
+	t->next[side] = WW_NAV_NONE;
+	t->edge[side] = WW_NAV_NONE;
+	uint32_t other = WW_NAV_NONE;
+	if (info & WW_INFO_CUT)
+		other = info & ~WW_INFO_CUT;
+	else if (info & WW_INFO_BRIDGE)
+	{
+		uint32_t k = info & WW_INFO_MASK;
+		if (c->bridgeSide[k] == WW_NAV_NONE)
+			c->bridgeSide[k] = tri * 3 + side;
+		else
+			other = c->bridgeSide[k];
+	}
+	else
+		t->edge[side] = info;
+	if (other != WW_NAV_NONE)
+	{
+		t->next[side] = other / 3;
+		c->tris[other / 3].next[other % 3] = tri;
+	}
+}
+
+// A polygon vertex on a wall: a side into it or out of it is a solid edge (or a blocking one).
+static bool ww_CornerSolid(const wwCutter* c, uint32_t i)
+{
+	return c->v[i].solid != 0;
+}
+
+// Emits triangle (a, b, d) of the polygon (b is the ear's tip) and removes b; `last`: the
+// polygon's last triangle, whose third side is the polygon's side d -> a, not a new cut.
+static void ww_ClipEar(wwCutter* c, int32_t sector, uint32_t a, uint32_t b, uint32_t d, bool last)
+{
+	if (!ww_Grow(c, (void**)&c->tris, &c->capacity, c->count + 1, sizeof(wwNavTri)))
+		return;
+	wwEarVertex* v = c->v;
+	uint32_t tri = c->count++;
+	wwNavTri* t = c->tris + tri;
+	t->x[0] = (int32_t)v[a].x;
+	t->y[0] = (int32_t)v[a].y;
+	t->x[1] = (int32_t)v[b].x;
+	t->y[1] = (int32_t)v[b].y;
+	t->x[2] = (int32_t)v[d].x;
+	t->y[2] = (int32_t)v[d].y;
+	t->sector = sector;
+	t->solid = (uint32_t)ww_CornerSolid(c, a) | (uint32_t)ww_CornerSolid(c, b) << 1 | (uint32_t)ww_CornerSolid(c, d) << 2;
+	ww_TakeSide(c, tri, 0, v[a].info);
+	ww_TakeSide(c, tri, 1, v[b].info);
+	if (last)
+	{
+		ww_TakeSide(c, tri, 2, v[d].info);
+		return;
+	}
+	t->next[2] = WW_NAV_NONE;
+	t->edge[2] = WW_NAV_NONE;
+	v[a].next = d;
+	v[d].prev = a;
+	v[a].info = WW_INFO_CUT | (tri * 3 + 2);
+}
+
+static bool ww_SamePoint(const wwEarVertex* p, const wwEarVertex* q)
+{
+	return p->x == q->x && p->y == q->y;
+}
+
+// Is b (between a and d) an ear? strict 0: no other non-convex vertex inside the triangle or
+// on its sides; 1: none strictly inside (touching loops); 2: any convex corner will do (the
+// data is not a simple polygon: the area check tells).
+static bool ww_IsEar(const wwEarVertex* v, uint32_t a, uint32_t b, uint32_t d, int mode)
+{
+	if (ww_EarCross(v, a, b, d) <= 0)
+		return false;
+	if (mode == 2)
+		return true;
+	for (uint32_t p = v[d].next; p != a; p = v[p].next)
+	{
+		if (ww_SamePoint(v + p, v + a) || ww_SamePoint(v + p, v + b) || ww_SamePoint(v + p, v + d))
+			continue;
+		if (ww_EarCross(v, v[p].prev, p, v[p].next) > 0)
+			continue; // a convex vertex inside implies a reflex one inside
+		int64_t d1 = ww_Cross3(v[a].x, v[a].y, v[b].x, v[b].y, v[p].x, v[p].y);
+		int64_t d2 = ww_Cross3(v[b].x, v[b].y, v[d].x, v[d].y, v[p].x, v[p].y);
+		int64_t d3 = ww_Cross3(v[d].x, v[d].y, v[a].x, v[a].y, v[p].x, v[p].y);
+		if (mode == 0 ? (d1 >= 0 && d2 >= 0 && d3 >= 0) : (d1 > 0 && d2 > 0 && d3 > 0))
+			return false;
+	}
+	return true;
+}
+
+// Cuts the polygon starting at `start` (n vertices, counter-clockwise) into triangles.
+static void ww_CutPolygon(wwCutter* c, int32_t sector, uint32_t start, uint32_t n)
+{
+	wwEarVertex* v = c->v;
+	uint32_t b = start, stall = 0;
+	int mode = 0;
+	while (n > 3 && !c->failed)
+	{
+		uint32_t a = v[b].prev, d = v[b].next;
+		bool ear = ww_IsEar(v, a, b, d, mode);
+		// Last resort: a corner going straight on (all left are collinear) leaves as a flat triangle.
+		if (!ear && mode == 3 && ww_EarCross(v, a, b, d) == 0)
+			ear = true;
+		if (ear)
+		{
+			ww_ClipEar(c, sector, a, b, d, false);
+			v = c->v;
+			n -= 1;
+			b = d;
+			stall = 0;
+			if (mode >= 2)
+				mode = 0; // a forced cut: look for proper ears again
+			continue;
+		}
+		b = d;
+		if (++stall > n)
+		{
+			if (mode == 3)
+				return; // nothing left to cut (the area check marks the sector)
+			mode += 1;
+			stall = 0;
+		}
+	}
+	if (n == 3 && !c->failed)
+	{
+		uint32_t a = v[b].prev, d = v[b].next;
+		if (ww_EarCross(v, a, b, d) >= 0)
+			ww_ClipEar(c, sector, a, b, d, true);
+	}
+}
+
+// ---- one sector ----
+
+// Even-odd crossing test of point (px, py) / 2 (doubled coordinates) against one loop.
+static bool ww_LoopContains2(const wwLevel* level, const wwLoop* loop, int64_t px, int64_t py)
+{
+	bool odd = false;
+	for (uint32_t k = 0; k < loop->edgeCount; ++k)
+	{
+		const wwEdge* e = level->edges + loop->firstEdge + k;
+		int64_t ax = 2 * (int64_t)e->ax, ay = 2 * (int64_t)e->ay, bx = 2 * (int64_t)e->bx, by = 2 * (int64_t)e->by;
+		if ((ay > py) != (by > py))
+		{
+			// x of the crossing > px  <=>  (px - ax) * (by - ay) < (py - ay) * (bx - ax), signs by the edge's direction
+			int64_t lhs = (px - ax) * (by - ay), rhs = (py - ay) * (bx - ax);
+			if (by > ay ? lhs < rhs : lhs > rhs)
+				odd = !odd;
+		}
+	}
+	return odd;
+}
+
+static int64_t ww_LoopDoubleArea(const wwLevel* level, const wwLoop* loop)
+{
+	int64_t sum = 0;
+	for (uint32_t k = 0; k < loop->edgeCount; ++k)
+	{
+		const wwEdge* e = level->edges + loop->firstEdge + k;
+		sum += (int64_t)e->ax * e->by - (int64_t)e->bx * e->ay;
+	}
+	return sum;
+}
+
+// Adds loop l's vertices as a ring, counter-clockwise for an outer loop (flip = the
+// level's loops wind the other way), returns the ring's first vertex and writes its
+// vertex of least x (ties: least y) to *leftmost.
+static uint32_t ww_AddRing(wwCutter* c, const wwLevel* level, const wwLoop* loop, bool flip, uint32_t* leftmost)
+{
+	uint32_t first = c->vCount, n = loop->edgeCount;
+	for (uint32_t k = 0; k < n; ++k)
+	{
+		// Reversed: vertex k is edge (n - 1 - k)'s b end, and its side is that edge.
+		const wwEdge* e = level->edges + loop->firstEdge + (flip ? n - 1 - k : k);
+		uint32_t info = loop->firstEdge + (flip ? n - 1 - k : k);
+		if (ww_AddVertex(c, flip ? e->bx : e->ax, flip ? e->by : e->ay, info) == WW_NAV_NONE)
+			return WW_NAV_NONE;
+	}
+	wwEarVertex* v = c->v;
+	uint32_t best = first;
+	for (uint32_t k = 0; k < n; ++k)
+	{
+		uint32_t i = first + k;
+		// The edge leaving this vertex and the one arriving (the ring's previous side).
+		const wwEdge* out = level->edges + v[i].info;
+		const wwEdge* in = level->edges + v[first + (k + n - 1) % n].info;
+		v[i].solid = out->isWall || in->isWall;
+		v[i].next = first + (k + 1) % n;
+		v[i].prev = first + (k + n - 1) % n;
+		if (v[i].x < v[best].x || (v[i].x == v[best].x && v[i].y < v[best].y))
+			best = i;
+	}
+	*leftmost = best;
+	return first;
+}
+
+// The bridge's sector test: can a cut leave vertex a toward b (b inside the corner at a)?
+static bool ww_LocallyInside(const wwEarVertex* v, uint32_t a, int64_t bx, int64_t by)
+{
+	uint32_t p = v[a].prev, n = v[a].next;
+	if (ww_EarCross(v, p, a, n) >= 0)
+		return ww_Cross3(v[a].x, v[a].y, bx, by, v[n].x, v[n].y) <= 0 && ww_Cross3(v[a].x, v[a].y, v[p].x, v[p].y, bx, by) <= 0;
+	return ww_Cross3(v[a].x, v[a].y, bx, by, v[p].x, v[p].y) > 0 || ww_Cross3(v[a].x, v[a].y, v[n].x, v[n].y, bx, by) > 0;
+}
+
+// The outer ring's vertex to bridge hole vertex h to: cast a ray from h to -x, take the
+// nearest crossed side going down (the ring's left boundary), then among the ring's
+// vertices inside the triangle h, crossing, side end the one nearest the ray in angle.
+static uint32_t ww_FindBridge(const wwEarVertex* v, uint32_t outer, uint32_t h)
+{
+	int64_t hx = v[h].x, hy = v[h].y;
+	double best = -INFINITY;
+	uint32_t m = WW_NAV_NONE, p = outer;
+	do
+	{
+		uint32_t q = v[p].next;
+		if (hy <= v[p].y && hy >= v[q].y && v[q].y != v[p].y)
+		{
+			double x = (double)v[p].x + (double)(hy - v[p].y) * (double)(v[q].x - v[p].x) / (double)(v[q].y - v[p].y);
+			if (x <= (double)hx && x > best)
+			{
+				best = x;
+				m = v[p].x < v[q].x ? p : q;
+			}
+		}
+		p = q;
+	} while (p != outer);
+	if (m == WW_NAV_NONE)
+		return WW_NAV_NONE;
+	// Vertices inside the triangle (h, crossing, m): the one with the least angle to the ray wins.
+	int64_t mx = v[m].x, my = v[m].y;
+	uint32_t stop = m;
+	int64_t bestDy = -1, bestDx = 1;
+	p = m;
+	do
+	{
+		int64_t px = v[p].x, py = v[p].y;
+		if (hx >= px && px >= mx && hx != px)
+		{
+			// Inside (or on) the triangle with corners h, (best, hy), m, either winding.
+			double ax = (double)hx, ay = (double)hy, bx = best, by = (double)hy, cx = (double)mx, cy = (double)my;
+			double d1 = (bx - ax) * ((double)py - ay) - (by - ay) * ((double)px - ax);
+			double d2 = (cx - bx) * ((double)py - by) - (cy - by) * ((double)px - bx);
+			double d3 = (ax - cx) * ((double)py - cy) - (ay - cy) * ((double)px - cx);
+			bool inside = (d1 >= 0 && d2 >= 0 && d3 >= 0) || (d1 <= 0 && d2 <= 0 && d3 <= 0);
+			if (inside && ww_LocallyInside(v, p, hx, hy))
+			{
+				int64_t dy = py > hy ? py - hy : hy - py, dx = hx - px; // tan = dy / dx
+				bool better = bestDy < 0 || dy * bestDx < bestDy * dx ||
+					(dy * bestDx == bestDy * dx && (px > v[m].x || (px == v[m].x && p != m)));
+				if (better)
+				{
+					m = p;
+					bestDy = dy;
+					bestDx = dx;
+				}
+			}
+		}
+		p = v[p].next;
+	} while (p != stop);
+	return m;
+}
+
+// Splices the hole's ring (through h) into the outer ring at m: m -> h -> ... -> h' -> m' -> m.next.
+static void ww_Bridge(wwCutter* c, uint32_t m, uint32_t h)
+{
+	if (!ww_Grow(c, (void**)&c->bridgeSide, &c->bridgeCapacity, c->bridgeCount + 1, sizeof(uint32_t)))
+		return;
+	uint32_t k = c->bridgeCount++;
+	c->bridgeSide[k] = WW_NAV_NONE;
+	uint32_t h2 = ww_AddVertex(c, c->v[h].x, c->v[h].y, WW_INFO_BRIDGE | k);
+	uint32_t m2 = ww_AddVertex(c, c->v[m].x, c->v[m].y, c->v[m].info);
+	if (h2 == WW_NAV_NONE || m2 == WW_NAV_NONE)
+		return;
+	wwEarVertex* v = c->v;
+	v[h2].solid = v[h].solid;
+	v[m2].solid = v[m].solid;
+	uint32_t mNext = v[m].next, hPrev = v[h].prev;
+	v[m].info = WW_INFO_BRIDGE | k;
+	v[m].next = h;
+	v[h].prev = m;
+	v[hPrev].next = h2;
+	v[h2].prev = hPrev;
+	v[h2].next = m2;
+	v[m2].prev = h2;
+	v[m2].next = mNext;
+	v[mNext].prev = m2;
+}
+
+#define WW_NAV_MAX_HOLES 256 // per outer loop; past it the sector is left out (its area check fails)
+
+typedef struct wwHole
+{
+	uint32_t loop, leftmost;
+} wwHole;
+
+// Triangles of sector s appended to c->tris (joined among themselves). Loops are taken by
+// their nesting, as the even-odd rule does (not by their winding): a loop inside an even
+// number of the sector's other loops is an outer boundary, inside an odd number a hole of
+// the loop just around it. Returns twice the even-odd area the triangles should cover.
+static int64_t ww_CutSector(wwCutter* c, const wwLevel* level, int32_t s, uint32_t* depth)
+{
+	const wwSector* sec = level->sectors + s;
+	int64_t expected = 0;
+	for (uint32_t l = 0; l < sec->loopCount; ++l)
+	{
+		const wwLoop* loop = level->loops + sec->firstLoop + l;
+		const wwEdge* e = level->edges + loop->firstEdge;
+		int64_t px = (int64_t)e->ax + e->bx, py = (int64_t)e->ay + e->by;
+		depth[l] = 0;
+		for (uint32_t o = 0; o < sec->loopCount; ++o)
+			depth[l] += o != l && ww_LoopContains2(level, level->loops + sec->firstLoop + o, px, py);
+		int64_t area = ww_LoopDoubleArea(level, loop);
+		area = area < 0 ? -area : area;
+		expected += depth[l] % 2 == 0 ? area : -area;
+	}
+	wwHole holes[WW_NAV_MAX_HOLES];
+	for (uint32_t l = 0; l < sec->loopCount && !c->failed; ++l)
+	{
+		const wwLoop* outer = level->loops + sec->firstLoop + l;
+		int64_t area = ww_LoopDoubleArea(level, outer);
+		if (depth[l] % 2 != 0 || area == 0)
+			continue; // a hole: taken with its outer loop
+		c->vCount = 0;
+		c->bridgeCount = 0;
+		uint32_t leftmost;
+		uint32_t ring = ww_AddRing(c, level, outer, area < 0, &leftmost);
+		if (ring == WW_NAV_NONE)
+			return expected;
+		uint32_t n = outer->edgeCount, holeCount = 0;
+		for (uint32_t h = 0; h < sec->loopCount && holeCount < WW_NAV_MAX_HOLES; ++h)
+		{
+			const wwLoop* hole = level->loops + sec->firstLoop + h;
+			int64_t holeArea = ww_LoopDoubleArea(level, hole);
+			if (depth[h] != depth[l] + 1 || holeArea == 0)
+				continue;
+			const wwEdge* e = level->edges + hole->firstEdge;
+			if (!ww_LoopContains2(level, outer, (int64_t)e->ax + e->bx, (int64_t)e->ay + e->by))
+				continue;
+			if (ww_AddRing(c, level, hole, holeArea > 0, &holes[holeCount].leftmost) == WW_NAV_NONE)
+				return expected;
+			holes[holeCount].loop = h;
+			n += hole->edgeCount;
+			holeCount++;
+		}
+		// Bridge the holes from the leftmost one (each bridge sees the holes bridged before).
+		for (uint32_t i = 1; i < holeCount; ++i)
+		{
+			wwHole x = holes[i];
+			uint32_t j = i;
+			const wwEarVertex* v = c->v;
+			while (j > 0 &&
+				(v[holes[j - 1].leftmost].x > v[x.leftmost].x ||
+					(v[holes[j - 1].leftmost].x == v[x.leftmost].x && v[holes[j - 1].leftmost].y > v[x.leftmost].y)))
+			{
+				holes[j] = holes[j - 1];
+				j--;
+			}
+			holes[j] = x;
+		}
+		for (uint32_t i = 0; i < holeCount && !c->failed; ++i)
+		{
+			uint32_t m = ww_FindBridge(c->v, ring, holes[i].leftmost);
+			if (m == WW_NAV_NONE)
+				continue; // not inside after all: left out (the area check tells)
+			ww_Bridge(c, m, holes[i].leftmost);
+			n += 2;
+		}
+		if (!c->failed)
+			ww_CutPolygon(c, s, ring, n);
+	}
+	return expected;
+}
+
+// ---- the whole mesh ----
+
+static uint64_t ww_SectorSignature(const wwLevel* level, const wwSector* sec)
+{
+	// The first edge's index too: the triangles name their edges by index.
+	uint64_t h = 0xcbf29ce484222325ull;
+	h = (h ^ sec->firstEdge) * 0x100000001b3ull;
+	h = (h ^ sec->loopCount) * 0x100000001b3ull;
+	for (uint32_t l = 0; l < sec->loopCount; ++l)
+		h = (h ^ level->loops[sec->firstLoop + l].edgeCount) * 0x100000001b3ull;
+	for (uint32_t k = 0; k < sec->edgeCount; ++k)
+	{
+		const wwEdge* e = level->edges + sec->firstEdge + k;
+		h = (h ^ (uint32_t)e->ax) * 0x100000001b3ull;
+		h = (h ^ (uint32_t)e->ay) * 0x100000001b3ull;
+	}
+	return h;
+}
+
+void ww_DestroyNavMesh(wwContext* context, wwNavMesh* m)
+{
+	ww_Free(context, m->tris);
+	ww_Free(context, m->sectorFirst);
+	ww_Free(context, m->signature);
+	ww_Free(context, m->meshed);
+	ww_Free(context, m->g);
+	ww_Free(context, m->f);
+	ww_Free(context, m->parent);
+	ww_Free(context, m->heap);
+	ww_Free(context, m->heapPos);
+	ww_Free(context, m->visit);
+	ww_Free(context, m->closed);
+	ww_Free(context, m->ex);
+	ww_Free(context, m->ey);
+	memset(m, 0, sizeof(*m));
+}
+
+int64_t ww_NavSectorDoubleArea(const wwNavMesh* m, int32_t s)
+{
+	if (s < 0 || (uint32_t)s >= m->sectorCount)
+		return -1;
+	int64_t sum = 0;
+	for (uint32_t t = m->sectorFirst[s]; t < m->sectorFirst[s + 1]; ++t)
+	{
+		const wwNavTri* tri = m->tris + t;
+		sum += ww_Cross3(tri->x[0], tri->y[0], tri->x[1], tri->y[1], tri->x[2], tri->y[2]);
+	}
+	return sum;
+}
+
+// Joins every portal side to the side on the twin edge (the same segment, reversed, in
+// the neighbour sector) through an open-addressing table of the sides' end points.
+static bool ww_LinkPortals(wwContext* context, wwNavMesh* m, const wwLevel* level)
+{
+	uint32_t sides = 0;
+	for (uint32_t t = 0; t < m->triCount; ++t)
+		for (int k = 0; k < 3; ++k)
+			if (m->tris[t].edge[k] != WW_NAV_NONE)
+			{
+				m->tris[t].next[k] = WW_NAV_NONE;
+				const wwEdge* e = level->edges + m->tris[t].edge[k];
+				sides += e->neighbor >= 0 && !e->isWall;
+			}
+	m->unlinked = 0;
+	if (sides == 0)
+		return true;
+	uint32_t size = 16;
+	while (size < 2 * sides)
+		size *= 2;
+	uint32_t* table = ww_Alloc(context, sizeof(uint32_t) * size);
+	if (table == NULL)
+		return false;
+	memset(table, 0xff, sizeof(uint32_t) * size);
+	for (uint32_t t = 0; t < m->triCount; ++t)
+		for (uint32_t k = 0; k < 3; ++k)
+		{
+			const wwNavTri* tri = m->tris + t;
+			if (tri->edge[k] == WW_NAV_NONE)
+				continue;
+			const wwEdge* e = level->edges + tri->edge[k];
+			if (e->neighbor < 0 || e->isWall)
+				continue;
+			uint32_t k1 = (k + 1) % 3;
+			int32_t ax = tri->x[k], ay = tri->y[k], bx = tri->x[k1], by = tri->y[k1];
+			// Look for the twin (b -> a in the neighbour), else file this side under a -> b.
+			uint64_t twinKey = ((uint64_t)(uint32_t)bx * 0x9e3779b1u) ^ ((uint64_t)(uint32_t)by * 0x85ebca77u) ^
+				((uint64_t)(uint32_t)ax * 0xc2b2ae3du) ^ ((uint64_t)(uint32_t)ay * 0x27d4eb2fu);
+			uint64_t ownKey = ((uint64_t)(uint32_t)ax * 0x9e3779b1u) ^ ((uint64_t)(uint32_t)ay * 0x85ebca77u) ^
+				((uint64_t)(uint32_t)bx * 0xc2b2ae3du) ^ ((uint64_t)(uint32_t)by * 0x27d4eb2fu);
+			bool joined = false;
+			for (uint32_t i = (uint32_t)(twinKey ^ (twinKey >> 29)) & (size - 1); table[i] != WW_NAV_NONE;
+				i = (i + 1) & (size - 1))
+			{
+				uint32_t u = table[i] / 3, j = table[i] % 3, j1 = (j + 1) % 3;
+				wwNavTri* o = m->tris + u;
+				if (o->next[j] == WW_NAV_NONE && o->x[j] == bx && o->y[j] == by && o->x[j1] == ax && o->y[j1] == ay &&
+					o->sector == e->neighbor && level->edges[o->edge[j]].neighbor == tri->sector)
+				{
+					o->next[j] = t;
+					m->tris[t].next[k] = u;
+					joined = true;
+					break;
+				}
+			}
+			if (joined)
+				continue;
+			uint32_t i = (uint32_t)(ownKey ^ (ownKey >> 29)) & (size - 1);
+			while (table[i] != WW_NAV_NONE)
+				i = (i + 1) & (size - 1);
+			table[i] = t * 3 + k;
+		}
+	ww_Free(context, table);
+	for (uint32_t t = 0; t < m->triCount; ++t)
+		for (int k = 0; k < 3; ++k)
+			if (m->tris[t].edge[k] != WW_NAV_NONE && m->tris[t].next[k] == WW_NAV_NONE)
+			{
+				const wwEdge* e = level->edges + m->tris[t].edge[k];
+				m->unlinked += e->neighbor >= 0 && !e->isWall;
+			}
+	return true;
+}
+
+bool ww_BuildNavMesh(wwContext* context, wwNavMesh* m, const wwNavMesh* previous, const wwLevel* level)
+{
+	memset(m, 0, sizeof(*m));
+	uint32_t S = level->sectorCount;
+	m->sectorCount = S;
+	m->sectorFirst = ww_Alloc(context, sizeof(uint32_t) * (S + 1));
+	m->signature = ww_Alloc(context, sizeof(uint64_t) * (S + 1));
+	m->meshed = ww_Alloc(context, S + 1);
+	wwCutter c = { .context = context };
+	if (m->sectorFirst == NULL || m->signature == NULL || m->meshed == NULL)
+		goto fail;
+	for (uint32_t s = 0; s < S && !c.failed; ++s)
+	{
+		const wwSector* sec = level->sectors + s;
+		m->sectorFirst[s] = c.count;
+		m->signature[s] = ww_SectorSignature(level, sec);
+		if (previous != NULL && s < previous->sectorCount && previous->signature[s] == m->signature[s])
+		{
+			// Unchanged outline: the same triangles, their cuts moved to the new numbering.
+			uint32_t from = previous->sectorFirst[s], n = previous->sectorFirst[s + 1] - from;
+			if (!ww_Grow(&c, (void**)&c.tris, &c.capacity, c.count + n, sizeof(wwNavTri)))
+				break;
+			for (uint32_t t = 0; t < n; ++t)
+			{
+				wwNavTri tri = previous->tris[from + t];
+				for (int k = 0; k < 3; ++k)
+					tri.next[k] =
+						tri.edge[k] == WW_NAV_NONE && tri.next[k] != WW_NAV_NONE ? tri.next[k] - from + c.count : WW_NAV_NONE;
+				c.tris[c.count + t] = tri;
+			}
+			c.count += n;
+			m->meshed[s] = previous->meshed[s];
+			continue;
+		}
+		m->rebuilt += 1;
+		int64_t expected = -1;
+		if (sec->edgeCount <= WW_NAV_MAX_SECTOR_EDGES &&
+			ww_Grow(&c, (void**)&c.depth, &c.depthCapacity, sec->loopCount, sizeof(uint32_t)))
+			expected = ww_CutSector(&c, level, (int32_t)s, c.depth);
+		uint32_t first = m->sectorFirst[s];
+		int64_t area = 0;
+		for (uint32_t t = first; t < c.count; ++t)
+			area += ww_Cross3(c.tris[t].x[0], c.tris[t].y[0], c.tris[t].x[1], c.tris[t].y[1], c.tris[t].x[2], c.tris[t].y[2]);
+		m->meshed[s] = c.count > first && area == expected;
+		if (!m->meshed[s])
+			c.count = first; // no triangles rather than wrong ones: paths there stay straight
+	}
+	if (c.failed)
+		goto fail;
+	m->sectorFirst[S] = c.count;
+	m->tris = c.tris;
+	m->triCount = c.count;
+	c.tris = NULL;
+	for (uint32_t s = 0; s < S; ++s)
+		m->unmeshed += !m->meshed[s];
+	uint32_t T = m->triCount + 1;
+	m->g = ww_Alloc(context, sizeof(double) * T);
+	m->f = ww_Alloc(context, sizeof(double) * T);
+	m->parent = ww_Alloc(context, sizeof(uint32_t) * T);
+	m->heap = ww_Alloc(context, sizeof(uint32_t) * T);
+	m->heapPos = ww_Alloc(context, sizeof(uint32_t) * T);
+	m->visit = ww_Alloc(context, sizeof(uint32_t) * T);
+	m->closed = ww_Alloc(context, T);
+	m->ex = ww_Alloc(context, sizeof(double) * T);
+	m->ey = ww_Alloc(context, sizeof(double) * T);
+	if (!m->ex || !m->ey || !m->g || !m->f || !m->parent || !m->heap || !m->heapPos || !m->visit || !m->closed ||
+		!ww_LinkPortals(context, m, level))
+		goto fail;
+	memset(m->visit, 0, sizeof(uint32_t) * T);
+	ww_Free(context, c.v);
+	ww_Free(context, c.bridgeSide);
+	ww_Free(context, c.depth);
+	return true;
+fail:
+	ww_Free(context, c.tris);
+	ww_Free(context, c.v);
+	ww_Free(context, c.bridgeSide);
+	ww_Free(context, c.depth);
+	ww_DestroyNavMesh(context, m);
+	return false;
+}
+
+// ---- queries ----
+
+static bool ww_TriContains(const wwNavTri* t, double x, double y)
+{
+	for (int k = 0; k < 3; ++k)
+	{
+		int k1 = (k + 1) % 3;
+		double c = ((double)t->x[k1] - t->x[k]) * (y - t->y[k]) - ((double)t->y[k1] - t->y[k]) * (x - t->x[k]);
+		if (c < 0.0)
+			return false;
+	}
+	return true;
+}
+
+static double ww_TriDistance2(const wwNavTri* t, double x, double y)
+{
+	double best = INFINITY;
+	for (int k = 0; k < 3; ++k)
+	{
+		int k1 = (k + 1) % 3;
+		wwVec2 c = wwNearestPointOnSegment(wwMakeVec2(t->x[k], t->y[k]), wwMakeVec2(t->x[k1], t->y[k1]), wwMakeVec2(x, y));
+		double d2 = (c.x - x) * (c.x - x) + (c.y - y) * (c.y - y);
+		best = d2 < best ? d2 : best;
+	}
+	return best;
+}
+
+uint32_t ww_NavTriangleAt(const wwNavMesh* m, int32_t sector, double x, double y)
+{
+	if (sector < 0 || (uint32_t)sector >= m->sectorCount)
+		return WW_NAV_NONE;
+	uint32_t best = WW_NAV_NONE;
+	double bestD2 = INFINITY;
+	for (uint32_t t = m->sectorFirst[sector]; t < m->sectorFirst[sector + 1]; ++t)
+	{
+		if (ww_TriContains(m->tris + t, x, y))
+			return t;
+		double d2 = ww_TriDistance2(m->tris + t, x, y);
+		if (d2 < bestD2)
+		{
+			bestD2 = d2;
+			best = t;
+		}
+	}
+	return best;
+}

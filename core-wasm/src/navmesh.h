@@ -1,0 +1,65 @@
+// The navigation mesh (navmesh.c): every sector of the level, holes included, cut into
+// triangles, the triangles joined inside their sector and across the level's portals.
+// It is derived from the level (built by wwWorld_SetLevel, rebuilt sector by sector when
+// a patch changes a sector's outline), so it is in neither the snapshot nor the hash.
+#pragma once
+
+#include "core.h"
+
+#define WW_NAV_NONE 0xffffffffu
+// A sector with more edges than this gets no triangles (ear clipping is quadratic): paths
+// through it stay straight, as before the mesh.
+#define WW_NAV_MAX_SECTOR_EDGES 4096
+
+// One triangle, corners counter-clockwise in map units (level coordinates are integers).
+// Side k runs from corner k to corner k + 1.
+typedef struct wwNavTri
+{
+	int32_t x[3], y[3];
+	uint32_t next[3]; // triangle across side k; WW_NAV_NONE: a wall (or a portal without a twin side)
+	uint32_t edge[3]; // level edge along side k; WW_NAV_NONE: a cut inside the sector
+	int32_t sector;
+	uint32_t solid; // bit k: corner k is on a wall (a cut between two such corners narrower than a unit is not crossed)
+} wwNavTri;
+
+typedef struct wwNavMesh
+{
+	uint32_t sectorCount, triCount;
+	wwNavTri* tris;
+	uint32_t* sectorFirst; // triangles of sector s: tris[sectorFirst[s] .. sectorFirst[s + 1])
+	uint64_t* signature; // per sector: the outline its triangles were cut from (reuse on rebuilds)
+	uint8_t* meshed; // per sector: 1 its triangles cover exactly its area; 0 none (too large, or degenerate data)
+	uint32_t unlinked; // portal sides (passable edges with a neighbour) that found no twin side
+	uint32_t unmeshed; // sectors with meshed == 0
+	uint32_t rebuilt; // sectors triangulated by the last build (the rest were kept)
+	// A* scratch, per triangle (path.c)
+	double* g; // cost to the entry point
+	double* f;
+	double* ex; // entry point: the middle of the side the search came in by
+	double* ey;
+	uint32_t* parent;
+	uint32_t* heap;
+	uint32_t* heapPos;
+	uint32_t* visit;
+	uint8_t* closed;
+	uint32_t stamp;
+} wwNavMesh;
+
+// Builds `mesh` for `level`, keeping the triangles of every sector whose outline matches
+// `previous` (may be NULL or empty: everything is cut). On failure (out of memory) returns
+// false and leaves `mesh` empty; `previous` is never changed (the caller frees it).
+bool ww_BuildNavMesh(wwContext* context, wwNavMesh* mesh, const wwNavMesh* previous, const wwLevel* level);
+void ww_DestroyNavMesh(wwContext* context, wwNavMesh* mesh);
+
+// Every sector meshed and every portal side joined: the mesh's connectivity is the level's.
+static inline bool ww_NavMeshComplete(const wwNavMesh* mesh)
+{
+	return mesh->triCount > 0 && mesh->unlinked == 0 && mesh->unmeshed == 0;
+}
+
+// The triangle of `sector` containing (x, y), else the one nearest to it; WW_NAV_NONE when
+// the sector has no triangles.
+uint32_t ww_NavTriangleAt(const wwNavMesh* mesh, int32_t sector, double x, double y);
+
+// Twice the summed area of a sector's triangles (exact: integer corners); -1 for a bad index.
+int64_t ww_NavSectorDoubleArea(const wwNavMesh* mesh, int32_t sector);
