@@ -152,9 +152,18 @@ static bool ww_SamePoint(const wwEarVertex* p, const wwEarVertex* q)
 	return p->x == q->x && p->y == q->y;
 }
 
-// Is b (between a and d) an ear? strict 0: no other non-convex vertex inside the triangle or
-// on its sides; 1: none strictly inside (touching loops); 2: any convex corner will do (the
-// data is not a simple polygon: the area check tells).
+// Is q strictly inside the corner of triangle (p0, p1, p2) at p1 (counter-clockwise)?
+static bool ww_InCorner(const wwEarVertex* p0, const wwEarVertex* p1, const wwEarVertex* p2, const wwEarVertex* q)
+{
+	return ww_Cross3(p0->x, p0->y, p1->x, p1->y, q->x, q->y) > 0 && ww_Cross3(p1->x, p1->y, p2->x, p2->y, q->x, q->y) > 0;
+}
+
+// Is b (between a and d) an ear? strict 0: no other vertex inside the triangle or on its
+// sides; 1: none strictly inside (touching loops); 2: any convex corner will do (the data
+// is not a simple polygon: the area check tells). Every vertex is tested, convex ones too:
+// where holes touch the outline (a weakly simple polygon) a convex vertex can be inside
+// with no reflex one. A vertex at one of the corners (a bridge's copy, a touching hole)
+// must not have a side leaving into the triangle's corner there.
 static bool ww_IsEar(const wwEarVertex* v, uint32_t a, uint32_t b, uint32_t d, int mode)
 {
 	if (ww_EarCross(v, a, b, d) <= 0)
@@ -163,17 +172,82 @@ static bool ww_IsEar(const wwEarVertex* v, uint32_t a, uint32_t b, uint32_t d, i
 		return true;
 	for (uint32_t p = v[d].next; p != a; p = v[p].next)
 	{
-		if (ww_SamePoint(v + p, v + a) || ww_SamePoint(v + p, v + b) || ww_SamePoint(v + p, v + d))
+		const wwEarVertex* q = v + p;
+		const wwEarVertex* corner[3][3] = { { v + d, v + a, v + b }, { v + a, v + b, v + d }, { v + b, v + d, v + a } };
+		bool at = false;
+		for (int k = 0; k < 3; ++k)
+		{
+			if (!ww_SamePoint(q, corner[k][1]))
+				continue;
+			at = true;
+			const wwEarVertex *qp = v + q->prev, *qn = v + q->next;
+			if (ww_InCorner(corner[k][0], corner[k][1], corner[k][2], qp) ||
+				ww_InCorner(corner[k][0], corner[k][1], corner[k][2], qn))
+				return false;
+			// Its sides run back along the triangle's two sides there: the polygon folds onto itself (no area).
+			if (ww_SamePoint(qp, corner[k][2]) && ww_SamePoint(qn, corner[k][0]))
+				return false;
+		}
+		if (at)
 			continue;
-		if (ww_EarCross(v, v[p].prev, p, v[p].next) > 0)
-			continue; // a convex vertex inside implies a reflex one inside
-		int64_t d1 = ww_Cross3(v[a].x, v[a].y, v[b].x, v[b].y, v[p].x, v[p].y);
-		int64_t d2 = ww_Cross3(v[b].x, v[b].y, v[d].x, v[d].y, v[p].x, v[p].y);
-		int64_t d3 = ww_Cross3(v[d].x, v[d].y, v[a].x, v[a].y, v[p].x, v[p].y);
+		int64_t d1 = ww_Cross3(v[a].x, v[a].y, v[b].x, v[b].y, q->x, q->y);
+		int64_t d2 = ww_Cross3(v[b].x, v[b].y, v[d].x, v[d].y, q->x, q->y);
+		int64_t d3 = ww_Cross3(v[d].x, v[d].y, v[a].x, v[a].y, q->x, q->y);
 		if (mode == 0 ? (d1 >= 0 && d2 >= 0 && d3 >= 0) : (d1 > 0 && d2 > 0 && d3 > 0))
 			return false;
 	}
 	return true;
+}
+
+// The side info's triangle side (tri * 3 + side), WW_NAV_NONE for a level edge or an
+// untaken bridge half.
+static uint32_t ww_InfoSide(const wwCutter* c, uint32_t info)
+{
+	if (info & WW_INFO_CUT)
+		return info & ~WW_INFO_CUT;
+	if (info & WW_INFO_BRIDGE)
+		return c->bridgeSide[info & WW_INFO_MASK];
+	return WW_NAV_NONE;
+}
+
+// What is left has no area: sides lying on each other in opposite directions. Each pair is
+// one segment: two cuts join their triangles; a cut on a level edge is that edge.
+static void ww_ZipRemainder(wwCutter* c, uint32_t start)
+{
+	wwEarVertex* v = c->v;
+	for (uint32_t p = start;; p = v[p].next)
+	{
+		for (uint32_t q = v[p].next; q != start; q = v[q].next)
+		{
+			if (!ww_SamePoint(v + q, v + v[p].next) || !ww_SamePoint(v + v[q].next, v + p))
+				continue;
+			uint32_t sp = ww_InfoSide(c, v[p].info), sq = ww_InfoSide(c, v[q].info);
+			if (sp != WW_NAV_NONE && sq != WW_NAV_NONE)
+			{
+				c->tris[sp / 3].next[sp % 3] = sq / 3;
+				c->tris[sq / 3].next[sq % 3] = sp / 3;
+			}
+			else if (sp != WW_NAV_NONE && !(v[q].info & (WW_INFO_CUT | WW_INFO_BRIDGE)))
+				c->tris[sp / 3].edge[sp % 3] = v[q].info;
+			else if (sq != WW_NAV_NONE && !(v[p].info & (WW_INFO_CUT | WW_INFO_BRIDGE)))
+				c->tris[sq / 3].edge[sq % 3] = v[p].info;
+			break;
+		}
+		if (v[p].next == start)
+			break;
+	}
+}
+
+static int64_t ww_RingDoubleArea(const wwEarVertex* v, uint32_t start)
+{
+	int64_t sum = 0;
+	uint32_t p = start;
+	do
+	{
+		sum += v[p].x * v[v[p].next].y - v[v[p].next].x * v[p].y;
+		p = v[p].next;
+	} while (p != start);
+	return sum;
 }
 
 // Cuts the polygon starting at `start` (n vertices, counter-clockwise) into triangles.
@@ -203,6 +277,11 @@ static void ww_CutPolygon(wwCutter* c, int32_t sector, uint32_t start, uint32_t 
 		b = d;
 		if (++stall > n)
 		{
+			if (ww_RingDoubleArea(v, b) == 0)
+			{
+				ww_ZipRemainder(c, b);
+				return;
+			}
 			if (mode == 3)
 				return; // nothing left to cut (the area check marks the sector)
 			mode += 1;
@@ -493,6 +572,8 @@ void ww_DestroyNavMesh(wwContext* context, wwNavMesh* m)
 	ww_Free(context, m->closed);
 	ww_Free(context, m->ex);
 	ww_Free(context, m->ey);
+	ww_Free(context, m->sectorMark);
+	ww_Free(context, m->corridorList);
 	memset(m, 0, sizeof(*m));
 }
 
@@ -646,8 +727,12 @@ bool ww_BuildNavMesh(wwContext* context, wwNavMesh* m, const wwNavMesh* previous
 	m->closed = ww_Alloc(context, T);
 	m->ex = ww_Alloc(context, sizeof(double) * T);
 	m->ey = ww_Alloc(context, sizeof(double) * T);
-	if (!m->ex || !m->ey || !m->g || !m->f || !m->parent || !m->heap || !m->heapPos || !m->visit || !m->closed ||
-		!ww_LinkPortals(context, m, level))
+	m->sectorMark = ww_Alloc(context, sizeof(uint32_t) * (S + 1));
+	m->corridorList = ww_Alloc(context, sizeof(uint32_t) * (S + 1));
+	if (m->sectorMark)
+		memset(m->sectorMark, 0, sizeof(uint32_t) * (S + 1));
+	if (!m->sectorMark || !m->corridorList || !m->ex || !m->ey || !m->g || !m->f || !m->parent || !m->heap || !m->heapPos ||
+		!m->visit || !m->closed || !ww_LinkPortals(context, m, level))
 		goto fail;
 	memset(m->visit, 0, sizeof(uint32_t) * T);
 	ww_Free(context, c.v);

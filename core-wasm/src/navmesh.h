@@ -43,6 +43,10 @@ typedef struct wwNavMesh
 	uint32_t* visit;
 	uint8_t* closed;
 	uint32_t stamp;
+	uint32_t* sectorMark; // per sector: == corridor when the last portal path crossed it (the first search keeps to those)
+	uint32_t corridor;
+	uint32_t* corridorList; // the sectors marked, corridorCount of them
+	uint32_t corridorCount;
 } wwNavMesh;
 
 // Builds `mesh` for `level`, keeping the triangles of every sector whose outline matches

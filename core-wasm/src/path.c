@@ -366,6 +366,31 @@ static void ww_PullString(const double* lx, const double* ly, const double* rx, 
 	*cornerCount = n;
 }
 
+// Adds a sector to the corridor the mesh search keeps to first.
+static void ww_MarkCorridor(wwNavMesh* mesh, int32_t sector)
+{
+	if (mesh->sectorMark[sector] != mesh->corridor)
+	{
+		mesh->sectorMark[sector] = mesh->corridor;
+		mesh->corridorList[mesh->corridorCount++] = (uint32_t)sector;
+	}
+}
+
+// Widens the corridor by the sectors next to it (through any portal).
+static void ww_WidenCorridor(const wwNavGraph* g, wwNavMesh* mesh)
+{
+	uint32_t n = mesh->corridorCount;
+	for (uint32_t i = 0; i < n; ++i)
+	{
+		uint32_t s = mesh->corridorList[i];
+		for (uint32_t k = g->sectorFirst[s]; k < g->sectorFirst[s + 1]; ++k)
+		{
+			const wwNavPortal* p = g->portals + g->sectorPortals[k];
+			ww_MarkCorridor(mesh, p->s0 == (int32_t)s ? p->s1 : p->s0);
+		}
+	}
+}
+
 // The path over the portal graph: A* over portal midpoints, string-pulled through the
 // portals (straight inside each sector).
 static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, double radius, double height, double step,
@@ -383,6 +408,18 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 	if (ss < 0 || gs < 0)
 		return false;
 	*sectorMask = (1ull << (ss & 63)) | (1ull << (gs & 63));
+	wwNavMesh* mesh = &g->mesh;
+	if (mesh->sectorMark != NULL)
+	{
+		if (++mesh->corridor == 0)
+		{
+			memset(mesh->sectorMark, 0, sizeof(uint32_t) * (mesh->sectorCount + 1));
+			mesh->corridor = 1;
+		}
+		mesh->corridorCount = 0;
+		ww_MarkCorridor(mesh, ss);
+		ww_MarkCorridor(mesh, gs);
+	}
 	if (ss == gs)
 	{
 		cornerX[0] = goal.x;
@@ -532,6 +569,8 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 				narrowAt = m;
 			m++;
 			from = np->s0 == from ? np->s1 : np->s0;
+			if (mesh->sectorMark != NULL)
+				ww_MarkCorridor(mesh, from);
 			*sectorMask |= 1ull << (from & 63);
 		}
 		lx[m] = rx[m] = goal.x;
@@ -709,7 +748,7 @@ static void ww_MeshHeapDown(wwNavMesh* m, uint32_t size, uint32_t i)
 // A* over triangles from st to gt, costs between the middles of the sides crossed; the
 // parents chain gt back to st. Returns false when gt cannot be reached.
 static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, uint32_t st, uint32_t gt, double radius,
-	double height, double step, uint32_t* expanded)
+	double height, double step, bool corridor, uint32_t* expanded)
 {
 	wwNavMesh* m = &w->nav.mesh;
 	m->stamp += 1;
@@ -751,8 +790,8 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 		for (uint32_t k = 0; k < 3; ++k)
 		{
 			uint32_t u = tr->next[k];
-			if (u == WW_NAV_NONE || !ww_SidePassable(w, level, tr, k, radius, height, step) ||
-				!ww_TurnFits(level, tr, in, k, radius))
+			if (u == WW_NAV_NONE || (corridor && m->sectorMark[m->tris[u].sector] != m->corridor) ||
+				!ww_SidePassable(w, level, tr, k, radius, height, step) || !ww_TurnFits(level, tr, in, k, radius))
 				continue;
 			uint32_t k1 = (k + 1) % 3;
 			double mx = 0.5 * ((double)tr->x[k] + tr->x[k1]), my = 0.5 * ((double)tr->y[k] + tr->y[k1]);
@@ -782,6 +821,36 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 	return found;
 }
 
+// Is the segment a -> b inside the mesh (no wall crossed)? Unknown (a outside it): no.
+static bool ww_PointLegClear(
+	const wwWorld* w, const wwLevel* level, double ax, double ay, double bx, double by, double height, double step)
+{
+	uint32_t t = ww_NavTriangleAt(&w->nav.mesh, ww_LocateIndexed(level, ax, ay), ax, ay);
+	return t != WW_NAV_NONE && ww_LegClear(w, level, &t, ax, ay, bx, by, 0.0, height, step);
+}
+
+static void ww_KeepFromWalls(
+	const wwWorld* w, const wwLevel* level, double* x, double* y, double radius, double height, double step)
+{
+	int32_t sector = ww_LocateIndexed(level, *x, *y);
+	if (sector < 0 || radius <= 0.0)
+		return;
+	wwBody body = { ww_FloorOf(level, ww_WorldHeights(w), sector), height, step, ww_WorldHeights(w) };
+	double reach = 1.01 * radius; // a hair beyond, so the unit's own push does not hold it short
+	for (int iter = 0; iter < 4; ++iter)
+	{
+		wwWallHit hit;
+		if (!ww_NearestWallWithin(level, wwMakeVec2(*x, *y), reach, &body, &hit) || hit.distance <= 0.0)
+			return;
+		double nx = hit.point.x + (*x - hit.point.x) / hit.distance * reach,
+			   ny = hit.point.y + (*y - hit.point.y) / hit.distance * reach;
+		if (ww_LocateIndexed(level, nx, ny) < 0)
+			return;
+		*x = nx;
+		*y = ny;
+	}
+}
+
 // The path through the mesh, string-pulled through the sides crossed, each shrunk by the
 // radius at both ends (so corners keep the radius off the walls they round).
 static bool ww_MeshPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, double radius, double height, double step,
@@ -791,7 +860,19 @@ static bool ww_MeshPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 g
 	wwNavMesh* m = &w->nav.mesh;
 	uint32_t st = ww_NavTriangleAt(m, ww_LocateIndexed(level, start.x, start.y), start.x, start.y);
 	uint32_t gt = ww_NavTriangleAt(m, ww_LocateIndexed(level, goal.x, goal.y), goal.x, goal.y);
-	if (st == WW_NAV_NONE || gt == WW_NAV_NONE || !ww_MeshSearch(w, level, start, goal, st, gt, radius, height, step, expanded))
+	// First within the sectors of the portal path (a few triangles), then those and their
+	// neighbours (round a narrow turn through the next room), then anywhere (the portal
+	// path may lead through a room too narrow inside for the body: a search of the whole
+	// mesh, a few milliseconds on MAP12, its expansions counted against the tick's budget).
+	if (st == WW_NAV_NONE || gt == WW_NAV_NONE)
+		return false;
+	bool found = ww_MeshSearch(w, level, start, goal, st, gt, radius, height, step, true, expanded);
+	if (!found)
+	{
+		ww_WidenCorridor(&w->nav, m);
+		found = ww_MeshSearch(w, level, start, goal, st, gt, radius, height, step, true, expanded);
+	}
+	if (!found && !ww_MeshSearch(w, level, start, goal, st, gt, radius, height, step, false, expanded))
 		return false;
 	uint32_t len = 0;
 	for (uint32_t t = gt; t != st; t = m->parent[t])
@@ -853,6 +934,25 @@ static bool ww_MeshPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 g
 		kept++;
 	}
 	*cornerCount = kept;
+	// A corner inset along a side can still be nearer than the radius to another wall (a
+	// sharp corner, a jamb across a sliver): the unit, kept at arm's length from walls,
+	// could never reach it. Push each corner but the goal out to the radius, as the unit is
+	// (the last one too when the path is a first piece).
+	// A push that would make a leg cross a wall is undone (the funnel's legs are clear).
+	double px = start.x, py = start.y;
+	for (uint32_t k = 0; k + 1 < *cornerCount || (k < *cornerCount && *partial); ++k)
+	{
+		double x = cornerX[k], y = cornerY[k];
+		ww_KeepFromWalls(w, level, &x, &y, radius, height, step);
+		double nx = k + 1 < *cornerCount ? cornerX[k + 1] : x, ny = k + 1 < *cornerCount ? cornerY[k + 1] : y;
+		if (ww_PointLegClear(w, level, px, py, x, y, height, step) && ww_PointLegClear(w, level, x, y, nx, ny, height, step))
+		{
+			cornerX[k] = x;
+			cornerY[k] = y;
+		}
+		px = cornerX[k];
+		py = cornerY[k];
+	}
 	return true;
 }
 
@@ -886,7 +986,7 @@ bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, do
 		return true;
 	}
 	if (!ww_NavMeshComplete(&w->nav.mesh))
-		return true; // the mesh does not know every sector or portal: keep the portal path
+		return true; // the mesh does not know every sector or portal : keep the portal path
 	*cornerCount = 0;
 	return false;
 }

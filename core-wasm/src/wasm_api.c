@@ -821,3 +821,30 @@ void ww_world_script_stats(uint32_t world, uint32_t statsPtr)
 	uint32_t out[6] = { s.threads, s.waiting, s.bytes, s.handlers, s.functions, s.codeWords };
 	memcpy(WW_PTR(statsPtr), out, sizeof(out));
 }
+
+// ---- the navigation mesh ----
+
+void ww_world_nav_info(uint32_t world, uint32_t infoPtr)
+{
+	if (infoPtr == 0)
+		return;
+	wwNavMeshInfo s = wwWorld_GetNavMeshInfo(g_context, ww_WorldOf(world));
+	uint32_t out[4] = { s.triangleCount, s.unmeshedSectors, s.unlinkedPortals, s.rebuiltSectors };
+	memcpy(WW_PTR(infoPtr), out, sizeof(out));
+}
+
+double ww_world_nav_sector_area(uint32_t world, uint32_t sector)
+{
+	return sector > 0x7fffffffu ? -1.0 : (double)wwWorld_GetNavSectorDoubleArea(g_context, ww_WorldOf(world), (int32_t)sector);
+}
+
+uint32_t ww_world_find_path(uint32_t world, double x0, double y0, double x1, double y1, double radius, double height, double step,
+	uint32_t cornersPtr, uint32_t capacity)
+{
+	wwVec2 p[WW_MAX_PATH_POINTS];
+	if (cornersPtr == 0)
+		return 0;
+	uint32_t n = wwWorld_FindPath(g_context, ww_WorldOf(world), wwMakeVec2(x0, y0), wwMakeVec2(x1, y1), radius, height, step, p,
+		capacity < WW_MAX_PATH_POINTS ? capacity : WW_MAX_PATH_POINTS);
+	return ww_WritePoints(cornersPtr, p, n);
+}

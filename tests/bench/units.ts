@@ -11,6 +11,7 @@
 // the same test for both engines), the share the core counts as arrived (its crowded-goal
 // rule, docs/units.md), the worst hard-radius overlap, and (storm) the time until both
 // door groups are through and the share of them through at the end.
+// Then the navigation mesh rows on freedoom2 MAP12 (./navmesh.ts).
 // Timing: native and wasm time whole runs (best of 3..40 runs, at least 1 s; one run when it takes over 3 s, after an
 // untimed quality pass that also lets V8 tier the wasm up); dtCrowd sums its update calls per
 // run (its ticks are long enough for the timer) by the same rule, its quality figures from
@@ -25,6 +26,7 @@ import { performance } from "node:perf_hooks";
 import { init, Crowd, type CrowdAgent } from "@recast-navigation/core";
 import { generateSoloNavMesh } from "@recast-navigation/generators";
 import { GroupDefLayout, UnitDefLayout, type StructLayout } from "../../web/src/core/abi.generated";
+import { navMeshBench } from "./navmesh";
 
 const root = fileURLToPath(new URL("../..", import.meta.url));
 const core = join(root, "core-wasm");
@@ -444,4 +446,5 @@ for (const c of checks) console.log(c);
 console.log("reached: within 1 map unit of the goal (storm: of the final formation slot, facing the straight start-goal line) after the run's ticks.");
 console.log("arrived: in the core's ReachedGoal state (counts units stopped near a goal taken by arrived units, docs/units.md).");
 rmSync(dir, { recursive: true, force: true });
+ok = (await navMeshBench()) && ok;
 process.exit(ok ? 0 : 1);

@@ -156,6 +156,17 @@ export interface ScriptStats {
   codeWords: number;
 }
 
+/** The world's navigation mesh (docs/units.md, "Pathfinding"): derived from the level. */
+export interface NavMeshInfo {
+  triangles: number;
+  /** Sectors without triangles (over 4,096 edges, or loops the cutter cannot cut): paths there stay straight. */
+  unmeshedSectors: number;
+  /** Portal sides with no twin side in the neighbour sector. */
+  unlinkedPortals: number;
+  /** Sectors cut by the last build (the others kept their triangles). */
+  rebuiltSectors: number;
+}
+
 const utf8 = new TextDecoder();
 
 export class CoreWorld {
@@ -444,6 +455,27 @@ export class CoreWorld {
   /** The unit's path corners not yet reached, x y pairs, the next one first. */
   unitPath(unit: number): Float64Array {
     return this.readPoints((ptr) => this.e.ww_unit_get_path(this.handle, unit, ptr, Limits.maxPathPoints), Limits.maxPathPoints);
+  }
+
+  /** The navigation mesh's counts. */
+  navMeshInfo(): NavMeshInfo {
+    const ptr = this.core.scratch(16);
+    this.e.ww_world_nav_info(this.handle, ptr);
+    const v = new Uint32Array(this.e.memory.buffer, ptr, 4);
+    return { triangles: v[0], unmeshedSectors: v[1], unlinkedPortals: v[2], rebuiltSectors: v[3] };
+  }
+
+  /** Twice the summed area of a sector's triangles (an exact integer); -1 for a bad sector. */
+  navSectorDoubleArea(sector: number): number {
+    return this.e.ww_world_nav_sector_area(this.handle, sector);
+  }
+
+  /** The path a unit of this size would get from (x0, y0) to (x1, y1), x y pairs, the goal last; empty: no path. */
+  findPath(x0: number, y0: number, x1: number, y1: number, radius: number, height: number, step: number): Float64Array {
+    return this.readPoints(
+      (ptr) => this.e.ww_world_find_path(this.handle, x0, y0, x1, y1, radius, height, step, ptr, Limits.maxPathPoints),
+      Limits.maxPathPoints,
+    );
   }
 
   /** The unit's predicted positions, x y pairs, oldest first. */

@@ -1,0 +1,109 @@
+// The navigation mesh's figures on freedoom2 MAP12, in wasm (the core the engine runs),
+// printed by the units bench (npm run bench -- units) after its scenarios; alone:
+//   node --import tsx tests/bench/navmesh.ts
+import { existsSync, readFileSync } from "node:fs";
+import { performance } from "node:perf_hooks";
+import { loadCoreNode } from "../../web/src/core/node";
+import { CoreWorld } from "../../web/src/core/world";
+import { importMap } from "../../web/src/import/index";
+import { packLevel } from "../../web/src/level/index";
+import { printTable, type BenchRow } from "./table";
+
+// ---- the navigation mesh on freedoom2 MAP12, in wasm (the core the engine runs) ----
+// Build: a world created on the level (its portal graph and navmesh), median of 9.
+// Patch: one vertex moved by a map unit and wwWorld_SetLevel told (the mesh re-cuts the
+// sectors at that vertex; the level's own patch is not counted), median of 41.
+// Query: wwWorld_FindPath for the default unit (radius 16) between 2,000 random points
+// that a path joins (the portal path, checked against the mesh, else A* over triangles),
+// one JS call each, mean of the best of 3 passes.
+export async function navMeshBench(): Promise<boolean> {
+  const wadFile = "/usr/share/games/doom/freedoom2.wad";
+  if (!existsSync(wadFile)) {
+    console.log(`\nnavmesh rows skipped: ${wadFile} is missing (Debian package freedoom)`);
+    return false;
+  }
+  const doc = importMap(new Uint8Array(readFileSync(wadFile)), "MAP12").document;
+  const meshCore = await loadCoreNode();
+  const level = meshCore.loadLevel(packLevel(doc));
+  const median = (v: number[]) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
+  const builds: number[] = [];
+  for (let i = 0; i < 9; i++) {
+    const t0 = performance.now();
+    const w = CoreWorld.create(meshCore, level)!;
+    builds.push(performance.now() - t0);
+    w.destroy();
+  }
+  const world = CoreWorld.create(meshCore, level)!;
+  const info = world.navMeshInfo();
+  // A vertex of the first sector's first polygon, moved to and fro.
+  const vertex = doc.sectors[0].polygons[0].outer[0];
+  const { x, y } = doc.vertices[vertex];
+  const patches: number[] = [];
+  let recut = 0;
+  for (let i = 0; i < 41; i++) {
+    level.patch({ sectors: new Int32Array(0), edges: new Uint32Array(0), vertices: Int32Array.of(vertex, i % 2 === 0 ? x + 1 : x, y) });
+    const t0 = performance.now();
+    world.setLevel(level);
+    patches.push(performance.now() - t0);
+    recut = Math.max(recut, world.navMeshInfo().rebuiltSectors);
+  }
+  let seed = 12;
+  const rand = () => (seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296;
+  const b = doc.vertices.reduce((a, v) => ({ x0: Math.min(a.x0, v.x), y0: Math.min(a.y0, v.y), x1: Math.max(a.x1, v.x), y1: Math.max(a.y1, v.y) }), {
+    x0: Infinity,
+    y0: Infinity,
+    x1: -Infinity,
+    y1: -Infinity,
+  });
+  const point = () => {
+    for (;;) {
+      const px = b.x0 + rand() * (b.x1 - b.x0),
+        py = b.y0 + rand() * (b.y1 - b.y0);
+      if (level.sectorAt(px, py) >= 0) return [px, py];
+    }
+  };
+  const pairs: number[][] = [];
+  let tried = 0;
+  while (pairs.length < 2000 && tried < 200000) {
+    tried++;
+    const [x0, y0] = point(),
+      [x1, y1] = point();
+    if (world.findPath(x0, y0, x1, y1, 16, 56, 24).length > 0) pairs.push([x0, y0, x1, y1]);
+  }
+  let queryMs = Infinity;
+  for (let pass = 0; pass < 3; pass++) {
+    const t0 = performance.now();
+    for (const [x0, y0, x1, y1] of pairs) world.findPath(x0, y0, x1, y1, 16, 56, 24);
+    queryMs = Math.min(queryMs, (performance.now() - t0) / pairs.length);
+  }
+  world.destroy();
+  const buildMs = median(builds),
+    patchMs = median(patches);
+  const rows: BenchRow[] = [
+    {
+      measure: `navmesh build, MAP12 (${doc.sectors.length} sectors, ${info.triangles} triangles; world creation, median of 9)`,
+      value: `${buildMs.toFixed(2)} ms`,
+      anchor: "goal < 50 ms",
+      ratio: `${(buildMs / 50).toFixed(2)}x of goal`,
+      pass: buildMs < 50,
+    },
+    {
+      measure: `one-vertex patch: wwWorld_SetLevel re-cuts ${recut} sector(s), median of 41`,
+      value: `${patchMs.toFixed(3)} ms`,
+      anchor: "goal < 2 ms",
+      ratio: `${(patchMs / 2).toFixed(2)}x of goal`,
+      pass: patchMs < 2,
+    },
+    {
+      measure: `path query, ${pairs.length} random reachable pairs (of ${tried} tried), radius 16, mean`,
+      value: `${(queryMs * 1000).toFixed(1)} µs`,
+      anchor: "goal < 100 µs",
+      ratio: `${(queryMs / 0.1).toFixed(2)}x of goal`,
+      pass: queryMs < 0.1,
+    },
+  ];
+  printTable("navigation mesh, freedoom2 MAP12, wasm in Node (shared machine: noisy)", rows);
+  return rows.every((r) => r.pass !== false);
+}
+
+if (process.argv[1]?.endsWith("navmesh.ts")) process.exit((await navMeshBench()) ? 0 : 1);
