@@ -308,8 +308,10 @@ int main(void)
 	ww_ScriptOps();
 	printf("],\"builtins\":[");
 	ww_ScriptBuiltins();
-	printf("],\"limits\":{\"maxLocals\":%d,\"maxFunctionCode\":%d,\"maxArgs\":%d,\"maxConstants\":%d,\"version\":%d}}",
-		   WW_SCRIPT_MAX_LOCALS, WW_SCRIPT_MAX_FUNCTION_CODE, WW_SCRIPT_MAX_ARGS, WW_SCRIPT_MAX_CONSTANTS, WW_SCRIPT_VERSION);
+	printf("],\"limits\":{\"maxLocals\":%d,\"maxFunctionCode\":%d,\"maxArgs\":%d,\"maxConstants\":%d,\"version\":%d,"
+		   "\"versionEdges\":%d,\"maxEdges\":%d}}",
+		   WW_SCRIPT_MAX_LOCALS, WW_SCRIPT_MAX_FUNCTION_CODE, WW_SCRIPT_MAX_ARGS, WW_SCRIPT_MAX_CONSTANTS, WW_SCRIPT_VERSION,
+		   WW_SCRIPT_VERSION_EDGES, WW_SCRIPT_MAX_EDGES);
 	printf(",\"structs\":{");
 	wwUnitDef unit = wwDefaultUnitDef();
 	wwGroupDef group = wwDefaultGroupDef();

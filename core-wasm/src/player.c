@@ -40,7 +40,7 @@ bool ww_PlayerValid(const wwPlayer* p, const wwUnit* units, uint32_t unitCount)
 	return ww_Finite(p->x) && ww_Finite(p->y) && ww_Finite(p->feet) && ww_Finite(p->verticalSpeed) && ww_Finite(p->yaw) &&
 		ww_Finite(p->vx) && ww_Finite(p->vy) && ww_Finite(p->maxSpeed) && p->maxSpeed >= 0.0 && ww_Finite(p->radius) &&
 		p->radius > 0.0 && ww_Finite(p->height) && p->height > 0.0 && ww_Finite(p->stepHeight) && p->stepHeight >= 0.0 &&
-		ww_Finite(p->gravity) && p->gravity >= 0.0 && p->onGround <= 1 && p->blocked <= 1 && p->alive == 1 &&
+		ww_Finite(p->gravity) && p->gravity >= 0.0 && p->onGround <= 1 && p->blocked <= 1 && p->use <= 1 && p->alive == 1 &&
 		p->generation <= 0x7fff && p->generation != 0 && p->sector >= -1 && proxies == 1 && p->unit < unitCount &&
 		units[p->unit].alive && units[p->unit].player;
 }
@@ -167,6 +167,15 @@ bool wwPlayer_SetInput(wwContext* context, wwPlayerId player, wwPlayerInput inpu
 	p->vx = input.velocity.x * scale;
 	p->vy = input.velocity.y * scale;
 	p->yaw = input.yaw;
+	return true;
+}
+
+bool wwPlayer_Use(wwContext* context, wwPlayerId player)
+{
+	wwWorld* w = ww_PlayerWorld(context, player);
+	if (w == NULL)
+		return false;
+	w->player.use = 1;
 	return true;
 }
 

@@ -32,17 +32,24 @@ typedef struct wwScriptHandler
 	uint32_t description; // string constant
 } wwScriptHandler;
 
+// An edge the handlers name: a segment of the document's edge (the linedef), map units.
+typedef struct wwScriptEdge
+{
+	int32_t ax, ay, bx, by;
+} wwScriptEdge;
+
 typedef struct wwScriptProgram
 {
 	uint8_t* bytes; // a copy of the section
 	uint32_t size;
 	uint64_t hash; // FNV-1a of the bytes (a snapshot names the program it ran)
-	uint32_t constantCount, eventCount, functionCount, handlerCount, globalCount, codeCount;
+	uint32_t constantCount, eventCount, functionCount, handlerCount, globalCount, codeCount, edgeCount;
 	int32_t init;
 	wwScriptConstant* constants;
 	uint32_t* events; // string constant of each event's name
 	wwScriptFunction* functions;
 	wwScriptHandler* handlers;
+	wwScriptEdge* edges; // the edge table (version 2 sections)
 	uint32_t* code;
 	uint32_t* lines;
 	int32_t* depths; // operand stack depth before each instruction (-1: unreachable), from the loader
@@ -129,6 +136,7 @@ typedef struct wwSeen
 {
 	uint32_t generation; // of the unit seen in this slot (0 never seen)
 	int32_t sector;
+	double x, y; // where it was seen (state only in a program with cross handlers)
 } wwSeen;
 
 struct wwWorld;
@@ -163,6 +171,11 @@ typedef struct wwScriptVM
 	uint32_t* eventHandlers;
 	uint32_t sectorCount;
 	uint32_t hasPlaceHandlers;
+	// Handlers by edge-table entry (use and cross), CSR; which entries have each kind.
+	uint32_t* edgeHandlerStart;
+	uint32_t* edgeHandlers;
+	uint8_t* edgeKinds; // per edge: bit 0 use, bit 1 cross
+	uint32_t hasCrossHandlers;
 	// Memory: logical bytes (the same natively and in wasm), the cap, the collector's trigger.
 	uint64_t bytes;
 	uint64_t gcThreshold;

@@ -7,6 +7,8 @@
 #define WW_SCRIPT_HEADER 40u
 #define WW_SCRIPT_FUNCTION 24u
 #define WW_SCRIPT_HANDLER 20u
+#define WW_SCRIPT_EDGE 16u
+#define WW_SCRIPT_MAX_COORD (1 << 20)
 
 typedef enum wwOperand
 {
@@ -71,9 +73,9 @@ static wwLoadError ww_ScriptFail(wwLoadResult* r, uint32_t offset, const char* t
 
 typedef struct wwLayout
 {
-	uint32_t constantCount, eventCount, functionCount, handlerCount, globalCount, codeCount;
+	uint32_t constantCount, eventCount, functionCount, handlerCount, globalCount, codeCount, edgeCount;
 	int32_t init;
-	uint32_t eventOffset, functionOffset, handlerOffset, codeOffset, lineOffset;
+	uint32_t eventOffset, functionOffset, handlerOffset, edgeOffset, codeOffset, lineOffset;
 } wwLayout;
 
 static wwLoadError ww_ReadLayout(const uint8_t* b, uint32_t size, uint32_t base, wwLayout* l, wwLoadResult* r)
@@ -82,8 +84,9 @@ static wwLoadError ww_ReadLayout(const uint8_t* b, uint32_t size, uint32_t base,
 		return ww_ScriptFail(r, base, "section shorter than its header: ", "", size);
 	if (b[0] != 'W' || b[1] != 'W' || b[2] != 'S' || b[3] != 'C')
 		return ww_ScriptFail(r, base, "bad magic (expected WWSC)", NULL, 0);
-	if (ww_ReadU32(b + 4) != WW_SCRIPT_VERSION)
-		return ww_ScriptFail(r, base + 4, "unsupported version ", "", ww_ReadU32(b + 4));
+	uint32_t version = ww_ReadU32(b + 4);
+	if (version != WW_SCRIPT_VERSION && version != WW_SCRIPT_VERSION_EDGES)
+		return ww_ScriptFail(r, base + 4, "unsupported version ", "", version);
 	static const uint32_t limits[6] = { WW_SCRIPT_MAX_CONSTANTS, WW_SCRIPT_MAX_EVENTS, WW_SCRIPT_MAX_FUNCTIONS,
 		WW_SCRIPT_MAX_HANDLERS, WW_SCRIPT_MAX_GLOBALS, WW_SCRIPT_MAX_CODE };
 	static const char* names[6] = { "constantCount ", "eventCount ", "functionCount ", "handlerCount ", "globalCount ",
@@ -102,8 +105,12 @@ static wwLoadError ww_ReadLayout(const uint8_t* b, uint32_t size, uint32_t base,
 	l->globalCount = counts[4];
 	l->codeCount = counts[5];
 	l->init = ww_ReadI32(b + 32);
-	if (ww_ReadU32(b + 36) != 0)
-		return ww_ScriptFail(r, base + 36, "reserved header field not 0: ", "", ww_ReadU32(b + 36));
+	// Version 1: a reserved 0; version 2: the edge table's length.
+	l->edgeCount = ww_ReadU32(b + 36);
+	if (version == WW_SCRIPT_VERSION && l->edgeCount != 0)
+		return ww_ScriptFail(r, base + 36, "reserved header field not 0: ", "", l->edgeCount);
+	if (l->edgeCount > WW_SCRIPT_MAX_EDGES)
+		return ww_ScriptFail(r, base + 36, "edgeCount ", "over its limit: ", l->edgeCount);
 	// Constants are variable-sized: walk them.
 	uint32_t at = WW_SCRIPT_HEADER;
 	for (uint32_t i = 0; i < l->constantCount; ++i)
@@ -129,13 +136,14 @@ static wwLoadError ww_ReadLayout(const uint8_t* b, uint32_t size, uint32_t base,
 			return ww_ScriptFail(r, base + at, "bad constant kind ", "", kind);
 	}
 	uint64_t rest = (uint64_t)4 * l->eventCount + (uint64_t)WW_SCRIPT_FUNCTION * l->functionCount +
-		(uint64_t)WW_SCRIPT_HANDLER * l->handlerCount + (uint64_t)8 * l->codeCount;
+		(uint64_t)WW_SCRIPT_HANDLER * l->handlerCount + (uint64_t)WW_SCRIPT_EDGE * l->edgeCount + (uint64_t)8 * l->codeCount;
 	if (rest != (uint64_t)(size - at))
 		return ww_ScriptFail(r, base + 8, "section size does not match its counts: bytes after the constants ", "", size - at);
 	l->eventOffset = at;
 	l->functionOffset = l->eventOffset + 4 * l->eventCount;
 	l->handlerOffset = l->functionOffset + WW_SCRIPT_FUNCTION * l->functionCount;
-	l->codeOffset = l->handlerOffset + WW_SCRIPT_HANDLER * l->handlerCount;
+	l->edgeOffset = l->handlerOffset + WW_SCRIPT_HANDLER * l->handlerCount;
+	l->codeOffset = l->edgeOffset + WW_SCRIPT_EDGE * l->edgeCount;
 	l->lineOffset = l->codeOffset + 4 * l->codeCount;
 	return WW_LOAD_OK;
 }
@@ -375,22 +383,40 @@ static wwLoadError ww_CheckTables(
 		if (function >= l->functionCount)
 			return ww_ScriptFail(r, base + at + 8, "handler function out of range: ", "", function);
 		uint32_t params = ww_ReadU16(b + l->functionOffset + WW_SCRIPT_FUNCTION * function + 8);
-		uint32_t maxParams = kind == WW_HANDLER_EVENT                ? WW_SCRIPT_MAX_ARGS
-			: (kind == WW_HANDLER_ENTER || kind == WW_HANDLER_LEAVE) ? 1
-																	 : 0;
+		bool place = kind == WW_HANDLER_ENTER || kind == WW_HANDLER_LEAVE;
+		bool edge = kind == WW_HANDLER_USE || kind == WW_HANDLER_CROSS;
+		uint32_t maxParams = kind == WW_HANDLER_EVENT ? WW_SCRIPT_MAX_ARGS : place || edge ? 1 : 0;
 		if (params > maxParams)
 			return ww_ScriptFail(r, base + at + 8, "handler function takes too many parameters: ", "", params);
-		bool place = kind == WW_HANDLER_ENTER || kind == WW_HANDLER_LEAVE;
 		bool argOk = kind == WW_HANDLER_START ? arg == 0
 			: place                           ? arg >= 0 && (uint32_t)arg < sectorCount
+			: edge                            ? arg >= 0 && (uint32_t)arg < l->edgeCount
 			: kind == WW_HANDLER_TIMER        ? arg >= 1
 											  : arg >= 0 && (uint32_t)arg < l->eventCount;
 		if (!argOk)
 			return ww_ScriptFail(r, base + at + 4, "bad handler argument ", "", arg);
-		if (place ? (flags == 0 || flags > 3) : flags != 0)
+		// Who may trigger it: enter, leave and cross 1 player, 2 units, 3 both; use only the player.
+		bool flagsOk = place || kind == WW_HANDLER_CROSS ? flags >= 1 && flags <= 3
+			: kind == WW_HANDLER_USE                     ? flags == WW_HANDLER_WHO_PLAYER
+														 : flags == 0;
+		if (!flagsOk)
 			return ww_ScriptFail(r, base + at + 12, "bad handler flags ", "", flags);
 		if (!ww_IsString(b, offsets, l->constantCount, ww_ReadU32(h + 16)))
 			return ww_ScriptFail(r, base + at + 16, "handler description not a string constant: handler ", "", i);
+	}
+	// Edges: segments in map units (the level's vertex range), not zero-length.
+	for (uint32_t i = 0; i < l->edgeCount; ++i)
+	{
+		uint32_t at = l->edgeOffset + WW_SCRIPT_EDGE * i;
+		int32_t c[4];
+		for (int k = 0; k < 4; ++k)
+		{
+			c[k] = ww_ReadI32(b + at + 4 * (uint32_t)k);
+			if (c[k] < -WW_SCRIPT_MAX_COORD || c[k] > WW_SCRIPT_MAX_COORD)
+				return ww_ScriptFail(r, base + at + 4 * (uint32_t)k, "edge coordinate out of range: ", "", c[k]);
+		}
+		if (c[0] == c[2] && c[1] == c[3])
+			return ww_ScriptFail(r, base + at, "zero-length edge ", "", i);
 	}
 	if (l->init < -1 || l->init >= (int32_t)l->functionCount ||
 		(l->init >= 0 && ww_ReadU16(b + l->functionOffset + WW_SCRIPT_FUNCTION * (uint32_t)l->init + 8) != 0))
@@ -459,6 +485,7 @@ void ww_ScriptFree(wwContext* context, wwScriptProgram* p)
 	ww_Free(context, p->events);
 	ww_Free(context, p->functions);
 	ww_Free(context, p->handlers);
+	ww_Free(context, p->edges);
 	ww_Free(context, p->code);
 	ww_Free(context, p->lines);
 	ww_Free(context, p->depths);
@@ -497,6 +524,7 @@ wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* b, uint32_t si
 	p->eventCount = l.eventCount;
 	p->functionCount = l.functionCount;
 	p->handlerCount = l.handlerCount;
+	p->edgeCount = l.edgeCount;
 	p->globalCount = l.globalCount;
 	p->codeCount = l.codeCount;
 	p->init = l.init;
@@ -505,9 +533,10 @@ wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* b, uint32_t si
 	p->events = ww_Alloc(context, sizeof(uint32_t) * (l.eventCount + 1));
 	p->functions = ww_Alloc(context, sizeof(wwScriptFunction) * (l.functionCount + 1));
 	p->handlers = ww_Alloc(context, sizeof(wwScriptHandler) * (l.handlerCount + 1));
+	p->edges = ww_Alloc(context, sizeof(wwScriptEdge) * (l.edgeCount + 1));
 	p->code = ww_Alloc(context, sizeof(uint32_t) * (l.codeCount + 1));
 	p->lines = ww_Alloc(context, sizeof(uint32_t) * (l.codeCount + 1));
-	if (!p->bytes || !p->constants || !p->events || !p->functions || !p->handlers || !p->code || !p->lines)
+	if (!p->bytes || !p->constants || !p->events || !p->functions || !p->handlers || !p->edges || !p->code || !p->lines)
 	{
 		ww_Free(context, offsets);
 		ww_Free(context, maxStacks);
@@ -561,6 +590,11 @@ wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* b, uint32_t si
 		hd->function = ww_ReadU32(h2 + 8);
 		hd->flags = ww_ReadU32(h2 + 12);
 		hd->description = ww_ReadU32(h2 + 16);
+	}
+	for (uint32_t i = 0; i < l.edgeCount; ++i)
+	{
+		const uint8_t* e = b + l.edgeOffset + WW_SCRIPT_EDGE * i;
+		p->edges[i] = (wwScriptEdge){ ww_ReadI32(e), ww_ReadI32(e + 4), ww_ReadI32(e + 8), ww_ReadI32(e + 12) };
 	}
 	for (uint32_t i = 0; i < l.codeCount; ++i)
 	{

@@ -30,6 +30,7 @@ static void ww_ScriptsAfterUnits(wwWorld* w, const wwLevel* level)
 	}
 	if (vm != NULL)
 		ww_ScriptStep(vm, w);
+	w->player.use = 0; // a use lasts one step, seen or not
 }
 
 static void ww_ScriptsFree(wwContext* context, void* state)
@@ -66,6 +67,13 @@ uint64_t ww_ScriptHash(const wwScriptVM* vm, uint64_t h)
 		h = ww_HashValue(h, vm->globals[i]);
 	for (uint32_t i = 0; i < vm->seenCapacity; ++i)
 		h = ww_HI(ww_H(h, vm->seen[i].generation), vm->seen[i].sector);
+	// Where the units and the player were seen: state only when a cross handler reads it.
+	if (vm->hasCrossHandlers)
+	{
+		h = ww_HF(ww_HF(h, vm->playerSeen.x), vm->playerSeen.y);
+		for (uint32_t i = 0; i < vm->seenCapacity; ++i)
+			h = ww_HF(ww_HF(h, vm->seen[i].x), vm->seen[i].y);
+	}
 	for (uint32_t i = 0; i < vm->threadCapacity; ++i)
 	{
 		const wwScriptThread* t = vm->threads + i;
@@ -125,6 +133,13 @@ static void ww_W64(wwWriter* o, uint64_t v)
 	ww_W32(o, (uint32_t)(v >> 32));
 }
 
+static void ww_WF(wwWriter* o, double v)
+{
+	uint64_t bits;
+	memcpy(&bits, &v, 8);
+	ww_W64(o, bits);
+}
+
 static void ww_WValue(wwWriter* o, wwValue v)
 {
 	uint64_t bits;
@@ -162,6 +177,16 @@ static void ww_WriteVM(const wwScriptVM* vm, wwWriter* o)
 	{
 		ww_W32(o, vm->seen[i].generation);
 		ww_W32(o, (uint32_t)vm->seen[i].sector);
+	}
+	if (vm->hasCrossHandlers)
+	{
+		ww_WF(o, vm->playerSeen.x);
+		ww_WF(o, vm->playerSeen.y);
+		for (uint32_t i = 0; i < vm->seenCapacity; ++i)
+		{
+			ww_WF(o, vm->seen[i].x);
+			ww_WF(o, vm->seen[i].y);
+		}
 	}
 	for (uint32_t i = 0; i < vm->threadCapacity; ++i)
 	{
@@ -254,6 +279,20 @@ static uint64_t ww_R64(wwReader* r)
 {
 	uint64_t lo = ww_R32(r);
 	return lo | (uint64_t)ww_R32(r) << 32;
+}
+
+static double ww_RF(wwReader* r)
+{
+	uint64_t bits = ww_R64(r);
+	double v;
+	memcpy(&v, &bits, 8);
+	return v;
+}
+
+// A seen position: finite and inside the level's coordinate range (with room to spare).
+static bool ww_PositionOk(double v)
+{
+	return v >= -4194304.0 && v <= 4194304.0;
 }
 
 static bool ww_ValueValid(const wwScriptVM* vm, wwValue v)
@@ -412,6 +451,18 @@ static wwScriptVM* ww_ReadVM(const wwWorld* w, const uint8_t* bytes, size_t size
 	{
 		vm->seen[i].generation = ww_R32(&r);
 		vm->seen[i].sector = (int32_t)ww_R32(&r);
+	}
+	if (ok && vm->hasCrossHandlers)
+	{
+		vm->playerSeen.x = ww_RF(&r);
+		vm->playerSeen.y = ww_RF(&r);
+		ok = ww_PositionOk(vm->playerSeen.x) && ww_PositionOk(vm->playerSeen.y);
+		for (uint32_t i = 0; ok && i < vm->seenCapacity; ++i)
+		{
+			vm->seen[i].x = ww_RF(&r);
+			vm->seen[i].y = ww_RF(&r);
+			ok = ww_PositionOk(vm->seen[i].x) && ww_PositionOk(vm->seen[i].y);
+		}
 	}
 	for (uint32_t i = 0; ok && !r.bad && i < vm->threadCapacity; ++i)
 	{

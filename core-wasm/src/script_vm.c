@@ -706,6 +706,58 @@ static void ww_PlaceEvent(wwScriptVM* vm, uint32_t kind, int32_t sector, wwValue
 	}
 }
 
+// Starts the handlers of one kind (use or cross) on edge-table entry `edge` that `who` may trigger.
+static void ww_EdgeEvent(wwScriptVM* vm, uint32_t kind, uint32_t edge, wwValue who)
+{
+	uint32_t whoFlag = who.type == WW_VALUE_PLAYER ? WW_HANDLER_WHO_PLAYER : WW_HANDLER_WHO_UNIT;
+	for (uint32_t k = vm->edgeHandlerStart[edge]; k < vm->edgeHandlerStart[edge + 1]; ++k)
+	{
+		uint32_t handler = vm->edgeHandlers[k];
+		const wwScriptHandler* h = vm->program->handlers + handler;
+		if (h->kind == kind && (h->flags & whoFlag))
+			ww_StartHandler(vm, handler, &who, 1, 0);
+	}
+}
+
+// Twice the signed area of (a, b, p): > 0 when p is left of a->b.
+static double ww_Orient(double ax, double ay, double bx, double by, double px, double py)
+{
+	return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
+}
+
+// Whether a move from p to q crosses edge e: p and q on different sides of its line (a
+// point on the line counts as left, so a body that stops on the line crosses once), and
+// the move's line separates the edge's ends (or touches one).
+static bool ww_Crosses(const wwScriptEdge* e, double px, double py, double qx, double qy)
+{
+	double ax = e->ax, ay = e->ay, bx = e->bx, by = e->by;
+	bool sp = ww_Orient(ax, ay, bx, by, px, py) >= 0.0, sq = ww_Orient(ax, ay, bx, by, qx, qy) >= 0.0;
+	if (sp == sq)
+		return false;
+	double oa = ww_Orient(px, py, qx, qy, ax, ay), ob = ww_Orient(px, py, qx, qy, bx, by);
+	return (oa <= 0.0 && ob >= 0.0) || (oa >= 0.0 && ob <= 0.0);
+}
+
+// The cross handlers a move from (px, py) to (qx, qy) triggers, in edge-table order.
+static void ww_ObserveCrossing(wwScriptVM* vm, wwValue who, double px, double py, double qx, double qy)
+{
+	if (px == qx && py == qy)
+		return;
+	double minX = px < qx ? px : qx, maxX = px < qx ? qx : px, minY = py < qy ? py : qy, maxY = py < qy ? qy : py;
+	const wwScriptProgram* p = vm->program;
+	for (uint32_t i = 0; i < p->edgeCount; ++i)
+	{
+		if (!(vm->edgeKinds[i] & 2u))
+			continue;
+		const wwScriptEdge* e = p->edges + i;
+		if ((e->ax < minX && e->bx < minX) || (e->ax > maxX && e->bx > maxX) || (e->ay < minY && e->by < minY) ||
+			(e->ay > maxY && e->by > maxY))
+			continue;
+		if (ww_Crosses(e, px, py, qx, qy))
+			ww_EdgeEvent(vm, WW_HANDLER_CROSS, i, who);
+	}
+}
+
 static wwValue ww_UnitValue(const wwWorld* w, uint32_t slot)
 {
 	const wwUnit* u = w->units + slot;
@@ -746,7 +798,16 @@ static void ww_ObservePlaces(wwScriptVM* vm, wwWorld* w)
 		{
 			seen->generation = (uint32_t)u->generation + 1;
 			seen->sector = u->sector;
+			seen->x = vm->hasCrossHandlers ? u->x : 0.0;
+			seen->y = vm->hasCrossHandlers ? u->y : 0.0;
 			continue;
+		}
+		if (vm->hasCrossHandlers)
+		{
+			ww_ObserveCrossing(vm, ww_UnitValue(w, slot), seen->x, seen->y, u->x, u->y);
+			seen = vm->seen + slot;
+			seen->x = u->x;
+			seen->y = u->y;
 		}
 		if (seen->sector == u->sector)
 			continue;
@@ -768,7 +829,16 @@ static void ww_ObservePlaces(wwScriptVM* vm, wwWorld* w)
 	{
 		vm->playerSeen.generation = (uint32_t)w->player.generation + 1;
 		vm->playerSeen.sector = w->player.sector;
+		vm->playerSeen.x = vm->hasCrossHandlers ? w->player.x : 0.0;
+		vm->playerSeen.y = vm->hasCrossHandlers ? w->player.y : 0.0;
 		return;
+	}
+	if (vm->hasCrossHandlers)
+	{
+		ww_ObserveCrossing(
+			vm, (wwValue){ WW_VALUE_PLAYER, 0, 0.0 }, vm->playerSeen.x, vm->playerSeen.y, w->player.x, w->player.y);
+		vm->playerSeen.x = w->player.x;
+		vm->playerSeen.y = w->player.y;
 	}
 	if (vm->playerSeen.sector != w->player.sector)
 	{
@@ -778,6 +848,63 @@ static void ww_ObservePlaces(wwScriptVM* vm, wwWorld* w)
 		ww_PlaceEvent(vm, WW_HANDLER_LEAVE, from, who);
 		ww_PlaceEvent(vm, WW_HANDLER_ENTER, w->player.sector, who);
 	}
+}
+
+// Where along p->q (0..1) the segment a-b meets it; -1 when they do not meet.
+static double ww_SegmentHit(double px, double py, double qx, double qy, double ax, double ay, double bx, double by)
+{
+	double rx = qx - px, ry = qy - py, sx = bx - ax, sy = by - ay;
+	double denominator = rx * sy - ry * sx;
+	if (denominator == 0.0)
+		return -1.0; // parallel: a use ray along an edge uses nothing
+	double t = ((ax - px) * sy - (ay - py) * sx) / denominator;
+	double u = ((ax - px) * ry - (ay - py) * rx) / denominator;
+	return t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0 ? t : -1.0;
+}
+
+// The player's use (docs/scripting.md "Edge events"): a ray from its centre along its yaw,
+// WW_SCRIPT_USE_RANGE long, finds the nearest edge with use handlers; a wall of the level
+// nearer than that edge stops it (no using a switch through a wall). Edges are the
+// program's table, walls the level's own.
+static void ww_UseEdges(wwScriptVM* vm, wwWorld* w)
+{
+	const wwScriptProgram* p = vm->program;
+	const wwPlayer* pl = &w->player;
+	double px = pl->x, py = pl->y;
+	double qx = px + WW_SCRIPT_USE_RANGE * wwCos(pl->yaw), qy = py + WW_SCRIPT_USE_RANGE * wwSin(pl->yaw);
+	uint32_t best = WW_NO_SLOT;
+	double bestT = 2.0;
+	for (uint32_t i = 0; i < p->edgeCount; ++i)
+	{
+		if (!(vm->edgeKinds[i] & 1u))
+			continue;
+		const wwScriptEdge* e = p->edges + i;
+		double t = ww_SegmentHit(px, py, qx, qy, e->ax, e->ay, e->bx, e->by);
+		if (t >= 0.0 && t < bestT)
+		{
+			bestT = t;
+			best = i;
+		}
+	}
+	if (best == WW_NO_SLOT)
+		return;
+	const wwLevel* level = ww_GetLevel(w->context, w->level);
+	const wwScriptEdge* used = p->edges + best;
+	for (uint32_t k = 0; level != NULL && k < level->edgeCount; ++k)
+	{
+		const wwEdge* e = level->edges + k;
+		if (!e->isWall)
+			continue;
+		// The used edge may itself be a wall (a switch): its own segment does not stop the ray.
+		bool same = (e->ax == used->ax && e->ay == used->ay && e->bx == used->bx && e->by == used->by) ||
+			(e->ax == used->bx && e->ay == used->by && e->bx == used->ax && e->by == used->ay);
+		if (same)
+			continue;
+		double t = ww_SegmentHit(px, py, qx, qy, e->ax, e->ay, e->bx, e->by);
+		if (t >= 0.0 && t < bestT - 1e-9)
+			return;
+	}
+	ww_EdgeEvent(vm, WW_HANDLER_USE, best, (wwValue){ WW_VALUE_PLAYER, 0, 0.0 });
 }
 
 // ---- built-ins ----
@@ -983,6 +1110,13 @@ static wwCallResult ww_Builtin(
 			return WW_CALL_OK;
 		case WW_BUILTIN_tick:
 			*result = (wwValue){ WW_VALUE_NUMBER, 0, (double)vm->tick };
+			return WW_CALL_OK;
+		case WW_BUILTIN_floor_height:
+		case WW_BUILTIN_ceiling_height:
+			if (args[0].type != WW_VALUE_SECTOR)
+				return ww_Fail1(e, "floor_height and ceiling_height need a sector, not ", ww_TypeName(args[0].type));
+			*result = (wwValue){ WW_VALUE_NUMBER, 0,
+				wwWorld_SurfaceHeight(vm->context, ww_IdOfWorld(w), args[0].ref, id == WW_BUILTIN_floor_height ? 0 : 1) };
 			return WW_CALL_OK;
 	}
 	return ww_Fail1(e, "unknown built-in", NULL);
@@ -1636,7 +1770,28 @@ stop:
 
 // ---- the VM ----
 
-static bool ww_BuildIndex(wwScriptVM* vm, uint32_t buckets, bool bySector, uint32_t** startOut, uint32_t** itemsOut)
+typedef enum wwHandlerIndex
+{
+	WW_INDEX_SECTOR, // enter and leave, by sector
+	WW_INDEX_EVENT, // custom events, by event
+	WW_INDEX_EDGE, // use and cross, by edge-table entry
+} wwHandlerIndex;
+
+static bool ww_InIndex(const wwScriptHandler* h, wwHandlerIndex which)
+{
+	switch (which)
+	{
+		case WW_INDEX_SECTOR:
+			return h->kind == WW_HANDLER_ENTER || h->kind == WW_HANDLER_LEAVE;
+		case WW_INDEX_EVENT:
+			return h->kind == WW_HANDLER_EVENT;
+		case WW_INDEX_EDGE:
+			return h->kind == WW_HANDLER_USE || h->kind == WW_HANDLER_CROSS;
+	}
+	return false;
+}
+
+static bool ww_BuildIndex(wwScriptVM* vm, uint32_t buckets, wwHandlerIndex which, uint32_t** startOut, uint32_t** itemsOut)
 {
 	const wwScriptProgram* p = vm->program;
 	uint32_t* start = ww_Alloc(vm->context, sizeof(uint32_t) * (buckets + 1));
@@ -1651,8 +1806,7 @@ static bool ww_BuildIndex(wwScriptVM* vm, uint32_t buckets, bool bySector, uint3
 	for (uint32_t i = 0; i < p->handlerCount; ++i)
 	{
 		const wwScriptHandler* h = p->handlers + i;
-		bool place = h->kind == WW_HANDLER_ENTER || h->kind == WW_HANDLER_LEAVE;
-		if (bySector ? place : h->kind == WW_HANDLER_EVENT)
+		if (ww_InIndex(h, which))
 			start[h->arg + 1]++;
 	}
 	for (uint32_t b = 0; b < buckets; ++b)
@@ -1668,8 +1822,7 @@ static bool ww_BuildIndex(wwScriptVM* vm, uint32_t buckets, bool bySector, uint3
 	for (uint32_t i = 0; i < p->handlerCount; ++i)
 	{
 		const wwScriptHandler* h = p->handlers + i;
-		bool place = h->kind == WW_HANDLER_ENTER || h->kind == WW_HANDLER_LEAVE;
-		if (bySector ? place : h->kind == WW_HANDLER_EVENT)
+		if (ww_InIndex(h, which))
 			items[fill[h->arg]++] = i;
 	}
 	ww_Free(vm->context, fill);
@@ -1696,9 +1849,11 @@ wwScriptVM* ww_ScriptCreate(wwContext* context, const uint8_t* section, uint32_t
 	vm->gcThreshold = WW_GC_MIN;
 	vm->eventWaits = ww_Alloc(context, sizeof(wwWaitList) * (program->eventCount + 1));
 	vm->globals = ww_Alloc(context, sizeof(wwValue) * (program->globalCount + 1));
-	bool ok = vm->eventWaits != NULL && vm->globals != NULL &&
-		ww_BuildIndex(vm, sectorCount, true, &vm->sectorHandlerStart, &vm->sectorHandlers) &&
-		ww_BuildIndex(vm, program->eventCount, false, &vm->eventHandlerStart, &vm->eventHandlers);
+	vm->edgeKinds = ww_Alloc(context, program->edgeCount + 1);
+	bool ok = vm->eventWaits != NULL && vm->globals != NULL && vm->edgeKinds != NULL &&
+		ww_BuildIndex(vm, sectorCount, WW_INDEX_SECTOR, &vm->sectorHandlerStart, &vm->sectorHandlers) &&
+		ww_BuildIndex(vm, program->eventCount, WW_INDEX_EVENT, &vm->eventHandlerStart, &vm->eventHandlers) &&
+		ww_BuildIndex(vm, program->edgeCount, WW_INDEX_EDGE, &vm->edgeHandlerStart, &vm->edgeHandlers);
 	if (!ok)
 	{
 		ww_ScriptDestroy(vm);
@@ -1708,6 +1863,14 @@ wwScriptVM* ww_ScriptCreate(wwContext* context, const uint8_t* section, uint32_t
 	for (uint32_t i = 0; i <= program->globalCount; ++i)
 		vm->globals[i] = WW_NONE_VALUE;
 	vm->hasPlaceHandlers = vm->sectorHandlerStart[sectorCount] > 0;
+	memset(vm->edgeKinds, 0, program->edgeCount + 1);
+	for (uint32_t i = 0; i < program->handlerCount; ++i)
+	{
+		const wwScriptHandler* h = program->handlers + i;
+		if (h->kind == WW_HANDLER_USE || h->kind == WW_HANDLER_CROSS)
+			vm->edgeKinds[h->arg] |= h->kind == WW_HANDLER_USE ? 1u : 2u;
+		vm->hasCrossHandlers |= h->kind == WW_HANDLER_CROSS;
+	}
 	return vm;
 }
 
@@ -1736,6 +1899,9 @@ void ww_ScriptDestroy(wwScriptVM* vm)
 	ww_Free(context, vm->sectorHandlers);
 	ww_Free(context, vm->eventHandlerStart);
 	ww_Free(context, vm->eventHandlers);
+	ww_Free(context, vm->edgeHandlerStart);
+	ww_Free(context, vm->edgeHandlers);
+	ww_Free(context, vm->edgeKinds);
 	ww_Free(context, vm->log);
 	ww_ScriptFree(context, vm->program);
 	ww_Free(context, vm);
@@ -1818,6 +1984,8 @@ void ww_ScriptStep(wwScriptVM* vm, wwWorld* w)
 	if (!vm->started)
 		ww_Start(vm, w);
 	ww_ObservePlaces(vm, w);
+	if (w->player.alive && w->player.use && vm->program->edgeCount > 0)
+		ww_UseEdges(vm, w);
 	while (vm->timerCount > 0 && vm->timers[0].tick <= vm->tick)
 	{
 		wwTimer timer = ww_TimerPop(vm);

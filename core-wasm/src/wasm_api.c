@@ -821,3 +821,10 @@ void ww_world_script_stats(uint32_t world, uint32_t statsPtr)
 	uint32_t out[6] = { s.threads, s.waiting, s.bytes, s.handlers, s.functions, s.codeWords };
 	memcpy(WW_PTR(statsPtr), out, sizeof(out));
 }
+
+// ---- edge events ----
+
+int32_t ww_player_use(uint32_t world, uint32_t player)
+{
+	return wwPlayer_Use(g_context, ww_PlayerOf(world, player));
+}

@@ -157,7 +157,8 @@ typedef struct wwPlayer
 	uint8_t alive;
 	uint8_t onGround;
 	uint8_t blocked; // a unit cut its last move short
-	uint8_t pad[3];
+	uint8_t use; // wwPlayer_Use since the last step: the scripts' use ray runs on this step, then it clears
+	uint8_t pad[2];
 } wwPlayer;
 
 typedef struct wwPathRequest

@@ -33,9 +33,10 @@ static void put32(uint8_t* p, uint32_t* at, uint32_t v)
 	*at += 4;
 }
 
-// Constants: 0 "t" (names), 1 "hello", 2 the number 2.5, 3 "go" (event 0).
-static uint8_t* buildSection(
-	const Fn* fns, uint32_t fnCount, const Handler* hs, uint32_t hCount, uint32_t globals, uint32_t* size)
+// Constants: 0 "t" (names), 1 "hello", 2 the number 2.5, 3 "go" (event 0). With edges
+// (4 i32 each: ax, ay, bx, by) the section is version 2 with that edge table.
+static uint8_t* buildSectionWithEdges(const Fn* fns, uint32_t fnCount, const Handler* hs, uint32_t hCount, uint32_t globals,
+	const int32_t* edges, uint32_t edgeCount, uint32_t* size)
 {
 	uint32_t code = 0;
 	for (uint32_t i = 0; i < fnCount; ++i)
@@ -44,7 +45,7 @@ static uint8_t* buildSection(
 	uint32_t at = 0;
 	memcpy(p, "WWSC", 4);
 	at = 4;
-	put32(p, &at, 1);
+	put32(p, &at, edgeCount > 0 ? WW_SCRIPT_VERSION_EDGES : WW_SCRIPT_VERSION);
 	put32(p, &at, 4); // constants
 	put32(p, &at, 1); // events
 	put32(p, &at, fnCount);
@@ -52,7 +53,7 @@ static uint8_t* buildSection(
 	put32(p, &at, globals);
 	put32(p, &at, code);
 	put32(p, &at, 0xffffffffu); // no init
-	put32(p, &at, 0);
+	put32(p, &at, edgeCount);
 	const char* strings[] = { "t", "hello" };
 	for (int i = 0; i < 2; ++i)
 	{
@@ -91,6 +92,8 @@ static uint8_t* buildSection(
 		put32(p, &at, hs[i].flags);
 		put32(p, &at, 0);
 	}
+	for (uint32_t i = 0; i < 4 * edgeCount; ++i)
+		put32(p, &at, (uint32_t)edges[i]);
 	for (uint32_t i = 0; i < fnCount; ++i)
 		for (uint32_t k = 0; k < fns[i].count; ++k)
 			put32(p, &at, fns[i].code[k]);
@@ -99,6 +102,12 @@ static uint8_t* buildSection(
 			put32(p, &at, k + 1); // line = pc + 1
 	*size = at;
 	return p;
+}
+
+static uint8_t* buildSection(
+	const Fn* fns, uint32_t fnCount, const Handler* hs, uint32_t hCount, uint32_t globals, uint32_t* size)
+{
+	return buildSectionWithEdges(fns, fnCount, hs, hCount, globals, NULL, 0, size);
 }
 
 // The two-rooms level with a script section (version 2).
@@ -233,10 +242,11 @@ static void writeSeed(const uint8_t* section, uint32_t size)
 	fclose(f);
 }
 
-static int startRun(Run* run, const Fn* fns, uint32_t fnCount, const Handler* hs, uint32_t hCount)
+static int startRunWithEdges(
+	Run* run, const Fn* fns, uint32_t fnCount, const Handler* hs, uint32_t hCount, const int32_t* edges, uint32_t edgeCount)
 {
 	uint32_t sectionSize;
-	uint8_t* section = buildSection(fns, fnCount, hs, hCount, 1, &sectionSize);
+	uint8_t* section = buildSectionWithEdges(fns, fnCount, hs, hCount, 1, edges, edgeCount, &sectionSize);
 	writeSeed(section, sectionSize);
 	size_t size;
 	uint8_t* blob = scriptedLevel(section, sectionSize, &size);
@@ -255,6 +265,11 @@ static int startRun(Run* run, const Fn* fns, uint32_t fnCount, const Handler* hs
 	run->world = wwCreateWorld(run->c, &wd);
 	ENSURE(wwWorld_IsValid(run->c, run->world));
 	return 0;
+}
+
+static int startRun(Run* run, const Fn* fns, uint32_t fnCount, const Handler* hs, uint32_t hCount)
+{
+	return startRunWithEdges(run, fns, fnCount, hs, hCount, NULL, 0);
 }
 
 // The log's records as "tick:kind:text" lines.
@@ -411,6 +426,152 @@ static int noScriptsNoHash(void)
 	return 0;
 }
 
+// ---- edge events ----
+
+// Prints "hello" (a use or cross handler; its one parameter is who).
+static const uint32_t HELLO[] = { OP(PUSH_STRING, 1), OP2(CALL_BUILTIN, 1, WW_BUILTIN_print), OP(POP, 0), OP(PUSH_NONE, 0),
+	OP(RETURN, 0) };
+// Prints 2.5.
+static const uint32_t TWO_AND_A_HALF[] = { OP(PUSH_CONST, 2), OP2(CALL_BUILTIN, 1, WW_BUILTIN_print), OP(POP, 0),
+	OP(PUSH_NONE, 0), OP(RETURN, 0) };
+
+// Edge tables and edge handlers are checked like the rest of the section.
+static int craftedEdges(void)
+{
+	const Fn fn = { HELLO, 5, 1, 1 };
+	const int32_t inside[4] = { 60, 20, 60, 80 };
+	const int32_t zero[4] = { 60, 20, 60, 20 };
+	const int32_t far[4] = { 60, 20, 60, (1 << 20) + 1 };
+	struct
+	{
+		Handler h;
+		const int32_t* edge;
+		const char* message;
+	} cases[] = {
+		{ { WW_HANDLER_USE, 0, 0, 1 }, zero, "zero-length edge" },
+		{ { WW_HANDLER_USE, 0, 0, 1 }, far, "edge coordinate out of range" },
+		{ { WW_HANDLER_USE, 1, 0, 1 }, inside, "bad handler argument" },
+		{ { WW_HANDLER_USE, 0, 0, 3 }, inside, "bad handler flags" }, // only the player uses
+		{ { WW_HANDLER_CROSS, 0, 0, 0 }, inside, "bad handler flags" },
+	};
+	for (size_t i = 0; i < sizeof(cases) / sizeof(cases[0]); ++i)
+	{
+		uint32_t size;
+		uint8_t* section = buildSectionWithEdges(&fn, 1, &cases[i].h, 1, 1, cases[i].edge, 1, &size);
+		wwLoadResult r;
+		ENSURE_EQ_INT(loadBytes(section, size, &r), WW_LOAD_BAD_SCRIPT);
+		ENSURE(strstr(r.message, cases[i].message) != NULL);
+		free(section);
+	}
+	// A version 1 section with a non-zero edge count is refused; the same as version 2 loads.
+	uint32_t size;
+	const Handler use = { WW_HANDLER_USE, 0, 0, 1 };
+	uint8_t* section = buildSectionWithEdges(&fn, 1, &use, 1, 1, inside, 1, &size);
+	wwLoadResult r;
+	ENSURE_EQ_INT(loadBytes(section, size, &r), WW_LOAD_OK);
+	uint32_t v1 = WW_SCRIPT_VERSION;
+	memcpy(section + 4, &v1, 4);
+	ENSURE_EQ_INT(loadBytes(section, size, &r), WW_LOAD_BAD_SCRIPT);
+	ENSURE(strstr(r.message, "reserved header field not 0") != NULL);
+	free(section);
+	return 0;
+}
+
+static wwPlayerId placePlayer(Run* run, double x, double y, double yaw)
+{
+	wwPlayerDef def = wwDefaultPlayerDef();
+	def.position = wwMakeVec2(x, y);
+	def.yaw = yaw;
+	return wwWorld_CreatePlayer(run->c, run->world, &def);
+}
+
+// Use: the edge the player faces within 64 units, not through a wall, once per press.
+static int useEdges(void)
+{
+	// Edge 0 runs across the left room at x = 60; edge 1 lies outside the room, beyond
+	// its top wall (y = 100). Using edge 0 prints "hello", edge 1 prints 2.5.
+	const int32_t edges[8] = { 60, 20, 60, 80, 20, 120, 80, 120 };
+	const Fn fns[] = { { HELLO, 5, 1, 1 }, { TWO_AND_A_HALF, 5, 1, 1 } };
+	const Handler hs[] = { { WW_HANDLER_USE, 0, 0, 1 }, { WW_HANDLER_USE, 1, 1, 1 } };
+	Run run;
+	ENSURE(startRunWithEdges(&run, fns, 2, hs, 2, edges, 2) == 0);
+	wwPlayerId player = placePlayer(&run, 20, 50, 0.0); // 40 units from edge 0, facing it
+	ENSURE(wwPlayer_IsValid(run.c, player));
+	wwWorld_Step(run.c, run.world); // the first tick: the VM starts
+	ENSURE(wwPlayer_Use(run.c, player));
+	wwWorld_Step(run.c, run.world);
+	wwWorld_Step(run.c, run.world); // a press lasts one step
+	char text[1024];
+	logText(&run, text, sizeof(text));
+	ENSURE(strcmp(text, "2:0:hello\n") == 0);
+	// Facing away (yaw pi): nothing within reach.
+	ENSURE(wwPlayer_SetInput(run.c, player, (wwPlayerInput){ { 0, 0 }, 3.14159265358979 }));
+	ENSURE(wwPlayer_Use(run.c, player));
+	wwWorld_Step(run.c, run.world);
+	logText(&run, text, sizeof(text));
+	ENSURE(strcmp(text, "") == 0);
+	// Facing up from y = 50: edge 1 is 70 away, out of reach; from y = 70 it is 50 away
+	// but the room's top wall is in between.
+	wwWorld_DestroyPlayer(run.c, player);
+	player = placePlayer(&run, 40, 70, 1.5707963267949);
+	ENSURE(wwPlayer_Use(run.c, player));
+	wwWorld_Step(run.c, run.world);
+	logText(&run, text, sizeof(text));
+	ENSURE(strcmp(text, "") == 0);
+	// Through the portal to the right room: 70 units away is out of reach, 60 is not.
+	wwWorld_DestroyPlayer(run.c, player);
+	player = placePlayer(&run, 130, 50, 3.14159265358979);
+	ENSURE(wwPlayer_Use(run.c, player));
+	wwWorld_Step(run.c, run.world);
+	logText(&run, text, sizeof(text));
+	ENSURE(strcmp(text, "") == 0);
+	wwWorld_DestroyPlayer(run.c, player);
+	player = placePlayer(&run, 120, 50, 3.14159265358979);
+	ENSURE(wwPlayer_Use(run.c, player));
+	wwWorld_Step(run.c, run.world);
+	logText(&run, text, sizeof(text));
+	ENSURE(strcmp(text, "7:0:hello\n") == 0);
+	wwDestroyContext(run.c);
+	return 0;
+}
+
+// Cross: the player walking over an edge starts its player handlers once, not its unit ones;
+// a snapshot taken before the crossing replays it.
+static int crossEdges(void)
+{
+	const int32_t edges[4] = { 60, 0, 60, 100 };
+	const Fn fns[] = { { HELLO, 5, 1, 1 }, { TWO_AND_A_HALF, 5, 1, 1 } };
+	const Handler hs[] = { { WW_HANDLER_CROSS, 0, 0, WW_HANDLER_WHO_PLAYER }, { WW_HANDLER_CROSS, 0, 1, WW_HANDLER_WHO_UNIT } };
+	Run a, b;
+	ENSURE(startRunWithEdges(&a, fns, 2, hs, 2, edges, 1) == 0);
+	ENSURE(startRunWithEdges(&b, fns, 2, hs, 2, edges, 1) == 0);
+	wwPlayerId player = placePlayer(&a, 40, 50, 0.0);
+	ENSURE(wwPlayer_SetInput(a.c, player, (wwPlayerInput){ { 120, 0 }, 0.0 })); // 2 units a tick
+	wwWorld_Step(a.c, a.world);
+	wwWorld_Step(a.c, a.world);
+	size_t size = wwWorld_GetSnapshotSize(a.c, a.world);
+	uint8_t* snap = malloc(size);
+	ENSURE(wwWorld_Snapshot(a.c, a.world, snap, size) == size);
+	ENSURE_EQ_INT(wwWorld_Restore(b.c, b.world, snap, size), WW_RESTORE_OK);
+	ENSURE(wwWorld_Hash(a.c, a.world) == wwWorld_Hash(b.c, b.world));
+	for (int i = 0; i < 20; ++i)
+	{
+		wwWorld_Step(a.c, a.world);
+		wwWorld_Step(b.c, b.world);
+	}
+	ENSURE(wwWorld_Hash(a.c, a.world) == wwWorld_Hash(b.c, b.world));
+	char ta[1024], tb[1024];
+	logText(&a, ta, sizeof(ta));
+	logText(&b, tb, sizeof(tb));
+	// From x = 40 at 2 units a tick (the first tick only records it): x = 60 on tick 11.
+	ENSURE(strcmp(ta, "11:0:hello\n") == 0);
+	ENSURE(strcmp(ta, tb) == 0);
+	free(snap);
+	wwDestroyContext(a.c);
+	wwDestroyContext(b.c);
+	return 0;
+}
+
 int test_script(void)
 {
 	RUN_TEST(craftedBytecode);
@@ -418,6 +579,9 @@ int test_script(void)
 	RUN_TEST(runawayIsStopped);
 	RUN_TEST(snapshotMidWait);
 	RUN_TEST(snapshotThenTimersGrow);
+	RUN_TEST(craftedEdges);
+	RUN_TEST(useEdges);
+	RUN_TEST(crossEdges);
 	RUN_TEST(noScriptsNoHash);
 	return 0;
 }

@@ -11,14 +11,19 @@
 #include "ww/base.h"
 #include "ww/world.h"
 
-/// Section magic "WWSC" and version of the script section.
+/// Section magic "WWSC" and version of the script section: 1, or 2 with an edge table
+/// (the header's last word is its edge count; edge handlers name its entries).
 #define WW_SCRIPT_VERSION 1
+#define WW_SCRIPT_VERSION_EDGES 2
 /// Limits checked by the loader.
 #define WW_SCRIPT_MAX_CONSTANTS 65536
 #define WW_SCRIPT_MAX_FUNCTIONS 65536
 #define WW_SCRIPT_MAX_HANDLERS 65536
 #define WW_SCRIPT_MAX_GLOBALS 65536
 #define WW_SCRIPT_MAX_EVENTS 65536
+#define WW_SCRIPT_MAX_EDGES 65536
+/// How far ahead the player reaches when it uses an edge, map units (Doom's USERANGE).
+#define WW_SCRIPT_USE_RANGE 64.0
 #define WW_SCRIPT_MAX_CODE (1u << 22)
 /// A function's code is at most this many instructions (jump targets are 16 bits).
 #define WW_SCRIPT_MAX_FUNCTION_CODE 65535
@@ -143,7 +148,9 @@
 	X(abs, 11, 1, 1, "abs(x)")                                                                                                   \
 	X(is_player, 12, 1, 1, "is_player(who): true for the player reference")                                                      \
 	X(tick, 13, 0, 0, "tick(): the world's tick number")                                                                         \
-	X(str, 14, 1, 1, "str(x): x as text")
+	X(str, 14, 1, 1, "str(x): x as text")                                                                                        \
+	X(floor_height, 15, 1, 1, "floor_height(sector): the height of its floor now (moved by a mover or the level's)")             \
+	X(ceiling_height, 16, 1, 1, "ceiling_height(sector): the height of its ceiling now")
 
 typedef enum wwScriptOp
 {
@@ -169,6 +176,8 @@ typedef enum wwScriptHandlerKind
 	WW_HANDLER_LEAVE = 2, ///< something leaves sector arg
 	WW_HANDLER_TIMER = 3, ///< every arg ticks (arg >= 1), first at tick arg
 	WW_HANDLER_EVENT = 4, ///< custom event arg was raised
+	WW_HANDLER_USE = 5, ///< the player uses edge arg (an entry of the edge table)
+	WW_HANDLER_CROSS = 6, ///< something crosses edge arg (an entry of the edge table)
 	WW_HANDLER_KIND_COUNT
 } wwScriptHandlerKind;
 

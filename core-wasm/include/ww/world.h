@@ -368,6 +368,10 @@ bool wwPlayer_IsValid(const wwContext* context, wwPlayerId player);
 /// The move for the next ticks (held until changed). False for a stale id or non-finite input.
 bool wwPlayer_SetInput(wwContext* context, wwPlayerId player, wwPlayerInput input);
 bool wwPlayer_GetState(const wwContext* context, wwPlayerId player, wwPlayerState* out);
+/// The player presses use (a Doom switch or door): on the next step the level's scripts
+/// look along its yaw for an edge with `on use` handlers within WW_SCRIPT_USE_RANGE map
+/// units (ww/script.h, docs/scripting.md "Edge events"). Held for that one step only.
+bool wwPlayer_Use(wwContext* context, wwPlayerId player);
 
 /// Unit states in creation (slot) order; returns the number written (<= capacity).
 uint32_t wwWorld_GetUnitStates(const wwContext* context, wwWorldId world, wwUnitStateRecord* out, uint32_t capacity);

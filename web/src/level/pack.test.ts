@@ -167,6 +167,25 @@ describe("LevelPacker", () => {
     expect(patched.full).toBeGreaterThan(5);
   });
 
+  it("on a scripted level, patches edge flags in place and repacks when a vertex of an edge script moves", () => {
+    const grid = createGridLevel(3, 2, 1, true);
+    const withEdges = { ...grid, scripts: [{ name: "doors", source: "on use edge 0 {\n  print(1)\n}\n" }] };
+    const withoutEdges = { ...grid, scripts: [{ name: "doors", source: "on start {\n  print(1)\n}\n" }] };
+    for (const doc of [withEdges, withoutEdges]) {
+      const packer = new LevelPacker();
+      packer.pack(doc);
+      // Edge flags sit before the script section: the cached blob stays a fresh pack's.
+      const flagged = { ...doc, edges: doc.edges.map((e, i) => (i === 1 ? { ...e, flags: e.flags ^ EdgeFlag.Blocking } : e)) };
+      expect(packer.pack(flagged).patch).not.toBeNull();
+      expect(packer.current()).toEqual(packLevel(flagged));
+      const moved = { ...flagged, vertices: flagged.vertices.map((v, i) => (i === flagged.edges[0].a ? { x: v.x + 4, y: v.y } : v)) };
+      const packed = packer.pack(moved);
+      // The edge table holds the edge's ends: only a full pack (a new compile) moves them.
+      expect(packed.patch === null).toBe(doc === withEdges);
+      expect(packer.current()).toEqual(packLevel(moved));
+    }
+  });
+
   it("starts from a blob already loaded, so the first edit after opening a level is a patch", () => {
     const doc = createGridLevel(4, 3, 1);
     const loaded = packLevel(doc);

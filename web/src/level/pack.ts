@@ -3,7 +3,7 @@
 // only writer. Pack only documents that validated without errors.
 
 import type { LevelDocument } from "./types";
-import { compileLevelScripts } from "../script/index";
+import { compileLevelScripts, SCRIPT_LIMITS } from "../script/index";
 import { loopArea2 } from "./geometry";
 import { derivePortals, edgeRecordIndex, reversedLoops, sectorLoops, type LoopRef } from "./topology";
 
@@ -284,6 +284,11 @@ function patchPacked(state: PackedState, doc: LevelDocument): LevelPatch | null 
   }
   const moved: number[] = [];
   for (let v = 0; v < doc.vertices.length; v++) if (doc.vertices[v] !== before.vertices[v]) moved.push(v);
+  // Scripts with edge handlers carry their edges' ends (docs/scripting.md "Edge events"): a moved vertex recompiles them.
+  const view = new DataView(state.bytes.buffer, state.bytes.byteOffset, state.bytes.byteLength);
+  const scriptSize = view.getUint32(28, true);
+  const scriptAt = state.bytes.byteLength - scriptSize;
+  if (moved.length > 0 && scriptSize > 0 && view.getUint32(scriptAt + 4, true) !== SCRIPT_LIMITS.version) return null;
   // A loop turned inside out changes portals: pack in full.
   const windings = new Map<number, number>();
   for (const v of moved) {
@@ -297,7 +302,6 @@ function patchPacked(state: PackedState, doc: LevelDocument): LevelPatch | null 
       windings.set(l, reversed);
     }
   }
-  const view = new DataView(state.bytes.buffer, state.bytes.byteOffset, state.bytes.byteLength);
   const vertices = new Int32Array(3 * moved.length);
   moved.forEach((v, k) => {
     const p = doc.vertices[v];
@@ -319,7 +323,7 @@ function patchPacked(state: PackedState, doc: LevelDocument): LevelPatch | null 
   if (flagged.length > 0 && !state.recordStart) indexRecordEdges(state);
   const edgeRecords: number[] = [];
   const edgeCount = view.getUint32(24, true);
-  const edgesAt = state.bytes.byteLength - PACKED_EDGE_SIZE * edgeCount;
+  const edgesAt = scriptAt - PACKED_EDGE_SIZE * edgeCount;
   for (const r of flagged) {
     for (let m = state.recordStart![r]; m < state.recordStart![r + 1]; m++) {
       const e = state.edgesOfRecord![m];

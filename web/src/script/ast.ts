@@ -16,6 +16,7 @@ export type Expr =
   | { kind: "name"; name: Name; span: Span }
   | { kind: "list"; items: Expr[]; span: Span }
   | { kind: "sector"; name: Name; span: Span }
+  | { kind: "sectorNumber"; index: number; span: Span; indexSpan: Span }
   | { kind: "tag"; tag: number; span: Span; tagSpan: Span }
   | { kind: "unit"; index: number; span: Span; indexSpan: Span }
   | { kind: "player"; span: Span }
@@ -24,6 +25,9 @@ export type Expr =
   | { kind: "call"; callee: Expr; args: Expr[]; span: Span }
   | { kind: "index"; target: Expr; index: Expr; span: Span }
   | { kind: "error"; span: Span };
+
+/** `edge N` (the level's edge record N) or `edge tag N` (every edge with the tag), in handler headers. */
+export type EdgeRef = { kind: "edgeNumber"; index: number; span: Span; indexSpan: Span } | { kind: "edgeTag"; tag: number; span: Span; tagSpan: Span };
 
 export type BinaryOp = "+" | "-" | "*" | "/" | "%" | "==" | "!=" | "<" | "<=" | ">" | ">=" | "and" | "or";
 
@@ -56,6 +60,7 @@ export interface Block {
 export type Trigger =
   | { kind: "start" }
   | { kind: "enter" | "leave"; who: "any" | "player" | "unit"; place: Expr }
+  | { kind: "use" | "cross"; who: "any" | "player" | "unit"; edge: EdgeRef }
   | { kind: "every"; amount: Expr; unit: "s" | "ticks" }
   | { kind: "event"; event: Name };
 

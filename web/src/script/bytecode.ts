@@ -35,12 +35,15 @@ export interface Program {
   events: number[];
   /** The function that sets the level globals, or -1. */
   init: number;
+  /** The edge table, 4 numbers per edge (ax, ay, bx, by, map units): the edges use and cross handlers name. */
+  edges: number[];
 }
 
 export const SCRIPT_MAGIC = "WWSC";
 export const SCRIPT_HEADER_SIZE = 40;
 export const SCRIPT_FUNCTION_SIZE = 24;
 export const SCRIPT_HANDLER_SIZE = 20;
+export const SCRIPT_EDGE_SIZE = 16;
 
 const encoder = new TextEncoder();
 
@@ -55,11 +58,14 @@ export function encodeProgram(p: Program): Uint8Array {
     4 * p.events.length +
     SCRIPT_FUNCTION_SIZE * p.functions.length +
     SCRIPT_HANDLER_SIZE * p.handlers.length +
+    4 * p.edges.length +
     8 * codeCount;
   const bytes = new Uint8Array(size);
   const view = new DataView(bytes.buffer);
   for (let i = 0; i < 4; i++) bytes[i] = SCRIPT_MAGIC.charCodeAt(i);
-  view.setUint32(4, SCRIPT_LIMITS.version, true);
+  // Version 1 has no edge table (its last header word is 0); version 2 has one.
+  const edgeCount = p.edges.length / 4;
+  view.setUint32(4, edgeCount ? SCRIPT_LIMITS.versionEdges : SCRIPT_LIMITS.version, true);
   view.setUint32(8, p.constants.length, true);
   view.setUint32(12, p.events.length, true);
   view.setUint32(16, p.functions.length, true);
@@ -67,7 +73,7 @@ export function encodeProgram(p: Program): Uint8Array {
   view.setUint32(24, p.globalCount, true);
   view.setUint32(28, codeCount, true);
   view.setInt32(32, p.init, true);
-  view.setUint32(36, 0, true);
+  view.setUint32(36, edgeCount, true);
   let o = SCRIPT_HEADER_SIZE;
   p.constants.forEach((c, i) => {
     const s = strings[i];
@@ -105,6 +111,10 @@ export function encodeProgram(p: Program): Uint8Array {
     view.setUint32(o + 12, h.flags, true);
     view.setUint32(o + 16, h.description, true);
     o += SCRIPT_HANDLER_SIZE;
+  }
+  for (const c of p.edges) {
+    view.setInt32(o, c, true);
+    o += 4;
   }
   for (const f of p.functions) {
     for (const word of f.code) {

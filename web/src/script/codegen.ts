@@ -31,6 +31,18 @@ export function generate(resolution: Resolution, sources: ReadonlyMap<string, st
     functions.push(new FunctionEmitter(null, resolution, "", constant, lines, sources).emitInit());
   }
   const handlers = [];
+  // The edge table: each edge record a handler names, once, in first-named order.
+  const edges: number[] = [];
+  const edgeEntry = new Map<number, number>();
+  const entryOf = (record: number): number => {
+    let entry = edgeEntry.get(record);
+    if (entry === undefined) {
+      entry = edgeEntry.size;
+      edgeEntry.set(record, entry);
+      edges.push(...(resolution.edgeSegments[record] ?? [0, 0, 0, 0]));
+    }
+    return entry;
+  };
   for (const h of resolution.handlers) {
     const t = h.handler.trigger;
     const base = { function: h.body, description: constant(h.description) };
@@ -42,6 +54,13 @@ export function generate(resolution: Resolution, sources: ReadonlyMap<string, st
       case "leave": {
         const flags = t.who === "player" ? 1 : t.who === "unit" ? 2 : 3;
         for (const sector of resolution.places.get(t.place) ?? []) handlers.push({ ...base, kind: t.kind === "enter" ? 1 : 2, arg: sector, flags });
+        break;
+      }
+      case "use":
+      case "cross": {
+        // Only the player uses; a cross handler says who may cross, as enter and leave do.
+        const flags = t.kind === "use" || t.who === "player" ? 1 : t.who === "unit" ? 2 : 3;
+        for (const record of resolution.edges.get(t.edge) ?? []) handlers.push({ ...base, kind: t.kind === "use" ? 5 : 6, arg: entryOf(record), flags });
         break;
       }
       case "every": {
@@ -60,7 +79,7 @@ export function generate(resolution: Resolution, sources: ReadonlyMap<string, st
     f.file = constant(f.fileText);
   }
   const events = resolution.events.map((e) => constant(e));
-  return { constants, functions, handlers, globalCount: resolution.globals.length, events, init };
+  return { constants, functions, handlers, globalCount: resolution.globals.length, events, init, edges };
 }
 
 /** The line of an offset, by binary search over each source's line starts (indexed once per source). */
@@ -342,7 +361,8 @@ class FunctionEmitter {
       case "unit":
         this.op(Op.PUSH_UNIT, e.index & 0xffffff);
         break;
-      case "sector": {
+      case "sector":
+      case "sectorNumber": {
         const sectors = this.r.places.get(e) ?? [];
         if (sectors.length) this.op(Op.PUSH_SECTOR, sectors[0]);
         else this.op(Op.PUSH_NONE);

@@ -2,7 +2,8 @@
 // right example for each. `wrightwood explain S0201` prints one; the tests
 // compile every wrong example (it must give its code) and every right one (it
 // must compile without any diagnostic). Examples are compiled against
-// EXAMPLE_LEVEL: sectors "hall" (tag 1) and "gate" (tag 2), and one unit.
+// EXAMPLE_LEVEL: sectors "hall" (tag 1), "gate" and "lift" (tag 2), edges 0 to 3
+// (edges 2 and 3 with tag 5), and one unit.
 
 export interface ErrorCode {
   code: string;
@@ -83,6 +84,22 @@ export const ERROR_CODES: readonly ErrorCode[] = [
       "`tag N` stands for every sector with that tag, and no sector of the level has it. Tags are set in a sector's properties (Doom levels keep their tags on import).",
     wrong: "on enter tag 7 {\n  print(1)\n}\n",
     right: "on enter tag 1 {\n  print(1)\n}\n",
+  },
+  {
+    code: "S0206",
+    title: "no such sector or edge number",
+    explanation:
+      "`sector N` and `edge N` name a sector or an edge by its number: sectors from 0 in the order of the level's sectors, edges from 0 in the order of its edge records (an imported Doom map keeps the WAD's numbers: edge N is linedef N). The level has no sector or edge with that number, or the edge's two vertices are missing or at one point. Numbers change when sectors or edges are deleted; a name (`sector \"hall\"`) or a tag (`edge tag 5`) does not.",
+    wrong: "on use edge 9 {\n  move_ceiling(sector 7, 96, 70)\n}\n",
+    right: "on use edge 2 {\n  move_ceiling(sector 1, 96, 70)\n}\n",
+  },
+  {
+    code: "S0207",
+    title: "no edge has this tag",
+    explanation:
+      "`edge tag N` stands for every edge with that tag, and no edge of the level has it. Tags are set in an edge's properties; imported Doom maps keep their linedef tags. Sector tags (`tag N`) and edge tags are separate: a Doom switch's linedef and the door sectors it opens share a tag number.",
+    wrong: "on cross edge tag 7 {\n  print(1)\n}\n",
+    right: "on cross edge tag 5 {\n  print(1)\n}\n",
   },
   {
     code: "S0301",

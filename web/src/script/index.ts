@@ -14,8 +14,9 @@ import { resolve } from "./resolve";
 export type { Diagnostic, Label, Span } from "./diagnostics";
 export { renderDiagnostic, renderDiagnostics, lineColumn } from "./diagnostics";
 export { explain, ERROR_CODES, type ErrorCode } from "./codes";
-export { levelNames, NO_LEVEL, type LevelNames } from "./levelNames";
+export { levelNames, NO_LEVEL, type LevelNames, type EdgeSegment } from "./levelNames";
 export type { Program } from "./bytecode";
+export { SCRIPT_LIMITS } from "./opcodes.generated";
 
 /** One script of a level document: `{ name, source }` in its `scripts`. */
 export interface ScriptSource {
@@ -56,8 +57,8 @@ export function compileScripts(scripts: readonly ScriptSource[], level: LevelNam
   return { diagnostics, program, bytes, sources };
 }
 
-/** The `scripts` of a level document, checked against its sectors, tags and units. */
-export function compileLevelScripts(doc: Pick<LevelDocument, "scripts" | "sectors" | "things">): CompileResult {
+/** The `scripts` of a level document, checked against its sectors, edges, tags and units. */
+export function compileLevelScripts(doc: Pick<LevelDocument, "scripts" | "sectors" | "things" | "edges" | "vertices">): CompileResult {
   return compileScripts(doc.scripts as ScriptSource[], levelNames(doc));
 }
 

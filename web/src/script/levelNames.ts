@@ -1,8 +1,12 @@
-// The names a script may use from its level: sector names, tags and units.
-// Scripts name sectors by their `name`, tags by number, units by their number
-// among the level's unit things (the order the engine creates them in).
+// The names a script may use from its level: sector names, tags and numbers, edge
+// numbers and tags, and units. Scripts name sectors by their `name` (or their number),
+// tags by number, edges by their number in the level's `edges` or their tag, units by
+// their number among the level's unit things (the order the engine creates them in).
 
 import type { LevelDocument } from "../level";
+
+/** An edge record's segment, map units: from vertex a to vertex b. */
+export type EdgeSegment = readonly [ax: number, ay: number, bx: number, by: number];
 
 export interface LevelNames {
   /** Sector name -> sector indices (names need not be unique; the first one wins). */
@@ -12,9 +16,13 @@ export interface LevelNames {
   /** How many unit things the level has. */
   unitCount: number;
   sectorCount: number;
+  /** Per edge record (the document's `edges`), its segment; null when a vertex is missing. */
+  edges: readonly (EdgeSegment | null)[];
+  /** Tag -> edge record indices, in index order. */
+  edgeTags: ReadonlyMap<number, readonly number[]>;
 }
 
-export function levelNames(doc: Pick<LevelDocument, "sectors" | "things">): LevelNames {
+export function levelNames(doc: Pick<LevelDocument, "sectors" | "things"> & Partial<Pick<LevelDocument, "edges" | "vertices">>): LevelNames {
   const sectors = new Map<string, number>();
   const tags = new Map<number, number[]>();
   doc.sectors.forEach((sector, index) => {
@@ -25,9 +33,21 @@ export function levelNames(doc: Pick<LevelDocument, "sectors" | "things">): Leve
       tags.set(sector.tag, list);
     }
   });
+  const vertices = doc.vertices ?? [];
+  const edgeTags = new Map<number, number[]>();
+  const edges = (doc.edges ?? []).map((edge, index): EdgeSegment | null => {
+    if (edge.tag) {
+      const list = edgeTags.get(edge.tag) ?? [];
+      list.push(index);
+      edgeTags.set(edge.tag, list);
+    }
+    const a = vertices[edge.a],
+      b = vertices[edge.b];
+    return a && b && (a.x !== b.x || a.y !== b.y) ? [a.x, a.y, b.x, b.y] : null;
+  });
   const unitCount = doc.things.filter((t) => t.type === "unit").length;
-  return { sectors, tags, unitCount, sectorCount: doc.sectors.length };
+  return { sectors, tags, unitCount, sectorCount: doc.sectors.length, edges, edgeTags };
 }
 
 /** No level: every sector name is unknown (for compiling a script on its own). */
-export const NO_LEVEL: LevelNames = { sectors: new Map(), tags: new Map(), unitCount: 0, sectorCount: 0 };
+export const NO_LEVEL: LevelNames = { sectors: new Map(), tags: new Map(), unitCount: 0, sectorCount: 0, edges: [], edgeTags: new Map() };

@@ -33,6 +33,7 @@ export const KEYWORDS = new Set([
   "wait",
   "until",
   "spawn",
+  "edge",
   "true",
   "false",
   "none",

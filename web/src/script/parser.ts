@@ -2,7 +2,7 @@
 // (S0104, S0105) and the parser skips to the start of the next statement or item,
 // so one compile reports every independent mistake. It never throws.
 
-import type { Block, Expr, FunctionDecl, GlobalDecl, Handler, Item, Name, Script, Stmt, Trigger, WaitTarget } from "./ast";
+import type { Block, EdgeRef, Expr, FunctionDecl, GlobalDecl, Handler, Item, Name, Script, Stmt, Trigger, WaitTarget } from "./ast";
 import type { Diagnostic, Span } from "./diagnostics";
 import { diagnostic } from "./diagnostics";
 import { lex, type Token } from "./lexer";
@@ -94,7 +94,30 @@ class Parser {
       const place = this.placeExpr();
       return { kind: verb.text.startsWith("enter") ? "enter" : "leave", who, place };
     }
-    throw this.expected("`start`, `enter`, `leave`, `every` or `event`", verb, 'for example `on enter sector "hall" { ... }`');
+    if (verb.kind === "ident" && (verb.text === "use" || verb.text === "uses" || verb.text === "cross" || verb.text === "crosses")) {
+      this.next();
+      const use = verb.text.startsWith("use");
+      if (use && who === "unit") throw this.fail(verb.span, "units do not use edges", "only the player uses", "write `on use edge ...` (the player's use key)");
+      return { kind: use ? "use" : "cross", who, edge: this.edgeRef() };
+    }
+    throw this.expected("`start`, `enter`, `leave`, `use`, `cross`, `every` or `event`", verb, 'for example `on enter sector "hall" { ... }`');
+  }
+
+  private edgeRef(): EdgeRef {
+    if (!this.isKeyword("edge")) throw this.expected("`edge N` or `edge tag N`", this.peek(), "edges are named by their number in the level or by their tag");
+    const edge = this.next();
+    const isTag = this.isKeyword("tag");
+    if (isTag) this.next();
+    const n = this.peek();
+    if (n.kind !== "number" || !Number.isInteger(n.value) || (n.value ?? 0) < 0)
+      throw this.expected(
+        isTag ? "a tag number" : "an edge number",
+        n,
+        isTag ? "write `edge tag 3`" : "edges are numbered from 0 in the level's order: `edge 12`",
+      );
+    this.next();
+    const span = { start: edge.span.start, end: n.span.end };
+    return isTag ? { kind: "edgeTag", tag: n.value ?? 0, span, tagSpan: n.span } : { kind: "edgeNumber", index: n.value ?? 0, span, indexSpan: n.span };
   }
 
   private placeExpr(): Expr {
@@ -434,6 +457,11 @@ class Parser {
             return { kind: "player", span: t.span };
           case "sector": {
             this.next();
+            const n = this.peek();
+            if (n.kind === "number" && Number.isInteger(n.value) && (n.value ?? 0) >= 0) {
+              this.next();
+              return { kind: "sectorNumber", index: n.value ?? 0, span: { start: t.span.start, end: n.span.end }, indexSpan: n.span };
+            }
             const name = this.stringName('the sector\'s name in quotes, as in `sector "hall"`');
             return { kind: "sector", name, span: { start: t.span.start, end: name.span.end } };
           }

@@ -3,7 +3,7 @@
 // against the level and the scripts, counts arguments, and warns about unused
 // variables and loops that never wait. Its result drives the code generator.
 
-import type { Block, Expr, FunctionDecl, Handler, Name, Script, Stmt } from "./ast";
+import type { Block, EdgeRef, Expr, FunctionDecl, Handler, Name, Script, Stmt } from "./ast";
 import type { Diagnostic, Span } from "./diagnostics";
 import { diagnostic } from "./diagnostics";
 import type { LevelNames } from "./levelNames";
@@ -38,8 +38,12 @@ export interface Resolution {
   handlers: { handler: Handler; file: string; body: number; description: string }[];
   globals: { name: Name; file: string; init: Expr | null }[];
   events: string[];
-  /** Sector indices of `sector "name"` and `tag N` (empty: unknown). */
+  /** Sector indices of `sector "name"`, `sector N` and `tag N` (empty: unknown). */
   places: Map<Expr, number[]>;
+  /** Edge record indices of `edge N` and `edge tag N` (empty: unknown). */
+  edges: Map<EdgeRef, number[]>;
+  /** The level's edge segments, by record (for the program's edge table). */
+  edgeSegments: LevelNames["edges"];
 }
 
 interface Scope {
@@ -64,6 +68,7 @@ class Resolver {
   private readonly bindings = new Map<Expr, Binding>();
   private readonly slots = new Map<Stmt | Name, number>();
   private readonly places = new Map<Expr, number[]>();
+  private readonly edges = new Map<EdgeRef, number[]>();
   private readonly functions: Body[] = [];
   private readonly functionIndex = new Map<string, { index: number; decl: FunctionDecl; file: string }>();
   private readonly globalIndex = new Map<string, { index: number; name: Name; file: string; used: boolean }>();
@@ -119,6 +124,8 @@ class Resolver {
       globals: this.globals,
       events: this.events,
       places: this.places,
+      edges: this.edges,
+      edgeSegments: this.level.edges,
     };
   }
 
@@ -238,7 +245,8 @@ class Resolver {
 
   private handler(h: Handler, file: string): void {
     const description = this.source.slice(h.headerSpan.start, h.headerSpan.end).replace(/\s+/g, " ");
-    const maxParams = h.trigger.kind === "event" ? SCRIPT_LIMITS.maxArgs : h.trigger.kind === "enter" || h.trigger.kind === "leave" ? 1 : 0;
+    const kind = h.trigger.kind;
+    const maxParams = kind === "event" ? SCRIPT_LIMITS.maxArgs : kind === "enter" || kind === "leave" || kind === "use" || kind === "cross" ? 1 : 0;
     if (h.params.length > maxParams) {
       const extra = h.params[maxParams];
       this.diagnostics.push(
@@ -252,14 +260,17 @@ class Resolver {
             note:
               h.trigger.kind === "enter" || h.trigger.kind === "leave"
                 ? "an enter or leave handler gets one value: who entered or left (a unit or the player)"
-                : h.trigger.kind === "event"
-                  ? `an event carries at most ${SCRIPT_LIMITS.maxArgs} arguments`
-                  : "start and timer handlers get no values",
+                : h.trigger.kind === "use" || h.trigger.kind === "cross"
+                  ? "a use or cross handler gets one value: who used or crossed the edge (a unit or the player)"
+                  : h.trigger.kind === "event"
+                    ? `an event carries at most ${SCRIPT_LIMITS.maxArgs} arguments`
+                    : "start and timer handlers get no values",
           },
         ),
       );
     }
     if (h.trigger.kind === "enter" || h.trigger.kind === "leave") this.place(h.trigger.place, file);
+    if (h.trigger.kind === "use" || h.trigger.kind === "cross") this.edge(h.trigger.edge, file);
     if (h.trigger.kind === "event") {
       this.listened.push({ name: h.trigger.event, file });
       this.eventId(h.trigger.event.text);
@@ -535,6 +546,7 @@ class Resolver {
         e.items.forEach((i) => this.expr(i));
         break;
       case "sector":
+      case "sectorNumber":
       case "tag":
         this.place(e, this.ctx!.file);
         break;
@@ -678,6 +690,17 @@ class Resolver {
         );
         this.places.set(e, []);
       } else this.places.set(e, [index]);
+    } else if (e.kind === "sectorNumber") {
+      const known = e.index < this.level.sectorCount;
+      if (!known) {
+        this.diagnostics.push(
+          diagnostic("S0206", file, e.indexSpan, `the level has no sector ${e.index}`, {
+            label: this.level.sectorCount ? `sectors are numbered 0 to ${this.level.sectorCount - 1}` : "the level has no sectors",
+            note: "sectors are numbered from 0 in the order of the level's sectors",
+          }),
+        );
+      }
+      this.places.set(e, known ? [e.index] : []);
     } else if (e.kind === "tag") {
       const sectors = this.level.tags.get(e.tag) ?? [];
       if (!sectors.length) {
@@ -695,6 +718,39 @@ class Resolver {
       }
       this.places.set(e, [...sectors]);
     }
+  }
+
+  private edge(e: EdgeRef, file: string): void {
+    if (e.kind === "edgeNumber") {
+      const known = this.level.edges[e.index] != null;
+      if (!known) {
+        const count = this.level.edges.length;
+        this.diagnostics.push(
+          diagnostic("S0206", file, e.indexSpan, `the level has no edge ${e.index}`, {
+            label:
+              e.index < count ? "this edge's vertices are missing or at one point" : count ? `edges are numbered 0 to ${count - 1}` : "the level has no edges",
+            note: "edges are numbered from 0 in the order of the level's edge records",
+          }),
+        );
+      }
+      this.edges.set(e, known ? [e.index] : []);
+      return;
+    }
+    const edges = (this.level.edgeTags.get(e.tag) ?? []).filter((i) => this.level.edges[i] != null);
+    if (!edges.length) {
+      this.diagnostics.push(
+        diagnostic("S0207", file, e.tagSpan, `no edge has tag ${e.tag}`, {
+          label: "unknown edge tag",
+          help: this.level.edgeTags.size
+            ? `edge tags in this level: ${[...this.level.edgeTags.keys()]
+                .sort((a, b) => a - b)
+                .slice(0, 10)
+                .join(", ")}`
+            : "give an edge this tag in its properties",
+        }),
+      );
+    }
+    this.edges.set(e, edges);
   }
 
   private unknownName(name: Name, assigning: boolean): void {

@@ -1,5 +1,6 @@
 // The level the error-code examples and the spec's examples compile against:
-// sectors "hall" (tag 1), "gate" (tag 2) and "lift" (tag 2), and one unit.
+// sectors "hall" (tag 1), "gate" (tag 2) and "lift" (tag 2), edges 0 to 3 (edges 2
+// and 3 with tag 5: the gate's two sides), and one unit.
 
 import type { LevelNames } from "./levelNames";
 
@@ -15,4 +16,11 @@ export const EXAMPLE_LEVEL: LevelNames = {
   ]),
   unitCount: 1,
   sectorCount: 3,
+  edges: [
+    [0, 0, 128, 0],
+    [128, 0, 128, 128],
+    [128, 32, 128, 96],
+    [160, 96, 160, 32],
+  ],
+  edgeTags: new Map([[5, [2, 3]]]),
 };
