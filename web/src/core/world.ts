@@ -291,6 +291,14 @@ export class CoreWorld {
     return this.e.ww_player_set_input(this.handle, player, vx, vy, yaw) !== 0;
   }
 
+  /**
+   * The player presses use: the next step looks along its yaw for an edge with `on use`
+   * handlers within 64 map units (docs/scripting.md "Edge events"); false for a stale handle.
+   */
+  usePlayer(player: number): boolean {
+    return this.e.ww_player_use(this.handle, player) !== 0;
+  }
+
   /** The player after the last step; undefined for a stale handle. */
   playerState(player: number): PlayerState | undefined {
     const ptr = this.core.scratch(Strides.player * 8);

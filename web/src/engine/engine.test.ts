@@ -193,6 +193,33 @@ describe("level scripts in the engine", () => {
     expect(entries[0].text).toMatch(/^entered east at \d+ true$/);
     expect(entries[0].tick).toBeGreaterThan(10);
   });
+  it("the use key reaches the core: the edge the player faces wakes its `on use` handler", async () => {
+    const { client, sync, pushed } = engineWithSync(await loadCoreNode());
+    const room = createRoomLevel();
+    const doc: LevelDocument = { ...room, scripts: [{ name: "switch", source: 'on use edge 0 (who) {\n  print("switch pressed", is_player(who))\n}\n' }] };
+    await sync.load(doc, packLevel(doc).buffer as ArrayBuffer, () => true);
+    // Stand 32 units in front of edge 0 (a wall: a switch on it), on the side inside the room, facing it.
+    const a = doc.vertices[doc.edges[0].a],
+      b = doc.vertices[doc.edges[0].b];
+    const length = Math.hypot(b.x - a.x, b.y - a.y);
+    let started = false;
+    for (const side of [32, -32]) {
+      const nx = ((b.y - a.y) / length) * side,
+        ny = (-(b.x - a.x) / length) * side;
+      const state = await client.request("walkStart", { x: (a.x + b.x) / 2 + nx, y: (a.y + b.y) / 2 + ny, yaw: Math.atan2(-ny, -nx) });
+      if (state.sector >= 0) {
+        started = true;
+        break;
+      }
+    }
+    expect(started).toBe(true);
+    await client.request("walkUse", {});
+    const logs = () => pushed.flatMap((m) => ("type" in m && m.type === "scriptLog" ? m.entries : []));
+    for (let waited = 0; waited < 10_000 && logs().length === 0; waited += 20) await new Promise((resolve) => setTimeout(resolve, 20));
+    await client.request("walkStop", {});
+    expect(logs().map((e) => e.text)).toEqual(["switch pressed true"]);
+    await expect(client.request("walkUse", {})).rejects.toThrow(/not walking/);
+  });
 });
 
 describe("sector movers in the engine", () => {

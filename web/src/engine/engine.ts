@@ -160,6 +160,11 @@ export class Engine {
       case "walkStop":
         this.stopWalk();
         return null;
+      case "walkUse":
+        if (!this.walk) throw new Error("not walking; start walk mode first");
+        if (this.walk.own) this.walk.own.usePlayer();
+        else this.requireSession().usePlayer();
+        return null;
 
       case "moveSurface": {
         const move = { sector: request.sector, surface: request.surface, height: request.height, speed: request.speed, mode: request.mode };

@@ -69,6 +69,8 @@ export interface RequestMap {
   /** The held keys as the player's move from the next tick on (map units per second, yaw in radians). */
   walkInput: { request: PlayerInput; result: null };
   walkStop: { request: Record<string, never>; result: null };
+  /** The player presses use (docs/scripting.md "Edge events"): seen on the next tick. */
+  walkUse: { request: Record<string, never>; result: null };
 
   /**
    * A debug command (before scripts drive movers): starts a sector mover in the world that

@@ -36,6 +36,7 @@ type LoggedOrder =
   | { tick: number; unit: number; order: UnitOrder }
   | { tick: number; group: GroupId; members: number[]; to: OrderPoint }
   | { tick: number; player: PlayerInput }
+  | { tick: number; use: true }
   | { tick: number; surface: SurfaceMove };
 
 /** The walk-mode player's input (held until the next): map units per second, yaw in radians. */
@@ -337,6 +338,14 @@ export class PreviewSession {
     if (this.ring.length === 0) this.setRing([{ tick: this.tick, bytes: this.simulation.snapshot(), orders: this.orders.slice() }]);
   }
 
+  /** The player presses use at this tick, logged so scrubbing replays it. */
+  usePlayer(): void {
+    this.truncateFuture(true);
+    this.simulation.usePlayer();
+    this.log.push({ tick: this.tick, use: true });
+    if (this.ring.length === 0) this.setRing([{ tick: this.tick, bytes: this.simulation.snapshot(), orders: this.orders.slice() }]);
+  }
+
   playerState(): PlayerState | undefined {
     return this.simulation.playerState();
   }
@@ -492,6 +501,8 @@ export class PreviewSession {
       if (entry.tick !== tick) continue;
       if ("player" in entry) {
         this.simulation.setPlayerInput(entry.player.vx, entry.player.vy, entry.player.yaw);
+      } else if ("use" in entry) {
+        this.simulation.usePlayer();
       } else if ("surface" in entry) {
         this.simulation.moveSurface(entry.surface);
       } else if ("group" in entry) {

@@ -199,6 +199,12 @@ export class Simulation {
     if (!this.player || !this.world.setPlayerInput(this.player, vx, vy, yaw)) throw new SimulationError("there is no player in the world to move");
   }
 
+  /** The player presses use (a Doom door or switch), seen on the next step. */
+  usePlayer(): void {
+    this.check();
+    if (!this.player || !this.world.usePlayer(this.player)) throw new SimulationError("there is no player in the world to use anything");
+  }
+
   /** The player after the last step; undefined when the world has none. */
   playerState(): PlayerState | undefined {
     this.check();

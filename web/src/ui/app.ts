@@ -167,6 +167,7 @@ export class App {
       {
         start: (x, y, yaw) => this.client.request("walkStart", { x, y, yaw }),
         input: (vx, vy, yaw) => this.client.request("walkInput", { vx, vy, yaw }),
+        use: () => this.client.request("walkUse", {}),
         stop: () => void this.client.request("walkStop", {}).catch(() => {}),
         view: () => this.pane3d.view,
         ended: (reason) => this.stopWalk(reason),

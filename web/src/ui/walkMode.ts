@@ -5,7 +5,8 @@
 // through them). The page sends the held keys as the player's input when they
 // change (velocity and yaw, held until the next: a key at once, a turn each
 // animation frame) and draws the eye between the last two walk frames the
-// engine published. Edits apply at once: the engine's
+// engine published. Space is use (`walkUse`): the core looks for the edge the
+// player faces, as Doom's use key opens a door. Edits apply at once: the engine's
 // level is patched, and the next tick runs in it.
 
 import type { PlayerState } from "../core/world";
@@ -30,6 +31,8 @@ export interface WalkHost {
   start(x: number, y: number, yaw: number): Promise<PlayerState>;
   /** The player's move from the next tick on: map units per second, yaw in radians. */
   input(vx: number, vy: number, yaw: number): Promise<unknown>;
+  /** The player presses use (a Doom door or switch), on the next tick. */
+  use(): Promise<unknown>;
   /** Takes the player out of the world. */
   stop(): void;
   view(): View3D | null;
@@ -44,6 +47,7 @@ const KEYS = {
   right: ["d"],
   turnLeft: ["arrowleft", "q"],
   turnRight: ["arrowright", "e"],
+  use: [" "],
 };
 
 export class WalkMode {
@@ -145,10 +149,23 @@ export class WalkMode {
   key(key: string, down: boolean): boolean {
     const name = key.toLowerCase();
     if (!Object.values(KEYS).some((list) => list.includes(name))) return false;
+    // Use once per press (a held key's repeats are not new presses).
+    if (down && KEYS.use.includes(name) && !this.held.has(name) && this.state) this.use();
     if (down) this.held.add(name);
     else this.held.delete(name);
     if (this.state) this.sendInput();
     return true;
+  }
+
+  private use(): void {
+    const generation = this.generation;
+    // The move keys' input goes first, so the use looks from where the player is heading now.
+    this.sendInput();
+    this.host.use().catch((error: Error) => {
+      if (generation !== this.generation) return;
+      this.stop();
+      this.host.ended(`Walking stopped: ${error.message}.`);
+    });
   }
 
   private turnBy(dx: number, dy: number): void {
