@@ -4,6 +4,7 @@
 import { existsSync, readFileSync } from "node:fs";
 import { afterAll, describe, expect, it } from "vitest";
 import { importMap, listMaps, type ImportWarning, type MapEntry } from "../../web/src/import/index";
+import { compileLevelScripts, renderCompile } from "../../web/src/script/index";
 import { validateLevel } from "../../web/src/level/validate";
 import type { LevelDocument, Problem } from "../../web/src/level/types";
 
@@ -55,6 +56,8 @@ function readRecords(bytes: Uint8Array, map: MapEntry): WadRecords {
 
 const warningTotals = new Map<string, number>();
 const problemTotals = new Map<string, number>();
+/** Per WAD: door and lift linedefs translated and in all, and linedefs per special translated / left. */
+const specialTotals = new Map<string, { translated: number; total: number; done: Map<number, number>; left: Map<number, number> }>();
 let mapCount = 0;
 
 function count(totals: Map<string, number>, key: string): void {
@@ -69,6 +72,14 @@ afterAll(() => {
       .map(([k, n]) => `  ${k}: ${n}`)
       .join("\n");
   console.log(`freedoom import over ${mapCount} maps\nimporter warnings:\n${show(warningTotals)}\nvalidation problems:\n${show(problemTotals)}`);
+  for (const [wad, t] of specialTotals) {
+    const list = (m: Map<number, number>) =>
+      [...m]
+        .sort((a, b) => b[1] - a[1] || a[0] - b[0])
+        .map(([s, n]) => `${s}:${n}`)
+        .join(" ");
+    console.log(`${wad} door and lift linedefs translated: ${t.translated} of ${t.total}\n  translated: ${list(t.done)}\n  left: ${list(t.left)}`);
+  }
 });
 
 const available = WADS.every((wad) => existsSync(`${WAD_DIR}/${wad}`));
@@ -86,8 +97,19 @@ describe.skipIf(!available)("freedoom import", () => {
     for (const map of listMaps(wad.bytes)) {
       it(`${wad.name} ${map.name}`, () => {
         mapCount++;
-        const { document, warnings } = importMap(wad.bytes, map.name);
+        const { document, warnings, specials } = importMap(wad.bytes, map.name);
         for (const w of warnings) count(warningTotals, w.code);
+
+        // Doors and lifts (web/src/import/specials.ts): the generated script compiles clean against the map.
+        const totals = specialTotals.get(wad.name) ?? { translated: 0, total: 0, done: new Map(), left: new Map() };
+        specialTotals.set(wad.name, totals);
+        totals.translated += specials.doorAndLiftLines.translated;
+        totals.total += specials.doorAndLiftLines.total;
+        for (const c of specials.translated) totals.done.set(c.special, (totals.done.get(c.special) ?? 0) + c.count);
+        for (const c of specials.left) totals.left.set(c.special, (totals.left.get(c.special) ?? 0) + c.count);
+        expect(document.scripts.map((s) => s.name)).toEqual(specials.translated.length ? ["doom-specials"] : []);
+        const compiled = compileLevelScripts(document);
+        expect(renderCompile(compiled)).toBe("");
         const records = readRecords(wad.bytes, map);
         checkAgainstWad(`${wad.name} ${map.name}`, document, warnings, records);
 

@@ -4,6 +4,7 @@
 
 import { LEVEL_FORMAT, LEVEL_VERSION, MAX_COORDINATE, type Edge, type LevelDocument, type Sector, type Side, type Thing } from "../level/types";
 import { buildSectorPolygons, type HalfEdges, type LoopEvent } from "./loops";
+import { translateSpecials, type SpecialsReport } from "./specials";
 import { parseUdmfMap } from "./udmf";
 import {
   WadError,
@@ -22,6 +23,8 @@ import {
 export interface ImportResult {
   document: LevelDocument;
   warnings: ImportWarning[];
+  /** The Doom door and lift specials translated into the "doom-specials" script, and those left (specials.ts). */
+  specials: SpecialsReport;
 }
 
 export interface MapImport {
@@ -148,6 +151,8 @@ export function buildDocument(raw: RawMap, onProgress?: (fraction: number) => vo
   let heCount = 0;
   const sectorHasSides = new Uint8Array(sectorCount);
   const edgeByPair = new Map<number, number>();
+  // The edge record each linedef became (-1: skipped, or a duplicate kept as an earlier one).
+  const edgeOfLine = new Int32Array(linedefs.length).fill(-1);
   const mergedVertices = new Set<number>();
   let usableLines = 0;
 
@@ -232,6 +237,7 @@ export function buildDocument(raw: RawMap, onProgress?: (fraction: number) => vo
     if (frontSector !== -2 && ld.front >= 0) edge.front = sideOf(sidedefs[ld.front]);
     if (backSector !== -2 && ld.back >= 0) edge.back = sideOf(sidedefs[ld.back]);
     if (ld.args) edge.args = ld.args;
+    edgeOfLine[i] = edges.length;
     edges.push(edge);
   }
   if (linedefs.length > 0 && usableLines === 0) {
@@ -395,6 +401,22 @@ export function buildDocument(raw: RawMap, onProgress?: (fraction: number) => vo
   const vertices = new Array(vertexCount);
   for (let i = 0; i < vertexCount; i++) vertices[i] = { x: vertexX[i], y: vertexY[i] };
 
+  const specials = translateSpecials(raw, edgeOfLine);
+  const { translated, left, doorAndLiftLines } = specials.report;
+  if (translated.length > 0 || left.length > 0) {
+    const list = (counts: typeof translated) => counts.map((c) => `${c.special} ×${c.count}`).join(", ");
+    warnings.push({
+      code: "doom-specials",
+      severity: "info",
+      lump: "LINEDEFS",
+      message:
+        `LINEDEFS (map ${mapName}): ${doorAndLiftLines.translated} of ${doorAndLiftLines.total} door and lift linedefs became the script "doom-specials"` +
+        (translated.length ? ` (specials ${list(translated)})` : "") +
+        (left.length ? `; specials left on their edges untranslated: ${list(left)}` : "") +
+        ".",
+    });
+  }
+
   const document: LevelDocument = {
     format: LEVEL_FORMAT,
     version: LEVEL_VERSION,
@@ -403,8 +425,8 @@ export function buildDocument(raw: RawMap, onProgress?: (fraction: number) => vo
     edges,
     sectors,
     things,
-    scripts: [],
+    scripts: specials.script ? [specials.script] : [],
     moves: [],
   };
-  return { document, warnings };
+  return { document, warnings, specials: specials.report };
 }

@@ -38,7 +38,8 @@ export type ImportWarningCode =
   | "non-integer-coordinate"
   | "coordinate-out-of-range"
   | "unknown-udmf-block"
-  | "bad-udmf-value";
+  | "bad-udmf-value"
+  | "doom-specials";
 
 /** Something odd in the map that the importer worked around. Import never throws for these. */
 export interface ImportWarning {
