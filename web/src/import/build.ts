@@ -402,20 +402,6 @@ export function buildDocument(raw: RawMap, onProgress?: (fraction: number) => vo
   for (let i = 0; i < vertexCount; i++) vertices[i] = { x: vertexX[i], y: vertexY[i] };
 
   const specials = translateSpecials(raw, edgeOfLine);
-  const { translated, left, doorAndLiftLines } = specials.report;
-  if (translated.length > 0 || left.length > 0) {
-    const list = (counts: typeof translated) => counts.map((c) => `${c.special} ×${c.count}`).join(", ");
-    warnings.push({
-      code: "doom-specials",
-      severity: "info",
-      lump: "LINEDEFS",
-      message:
-        `LINEDEFS (map ${mapName}): ${doorAndLiftLines.translated} of ${doorAndLiftLines.total} door and lift linedefs became the script "doom-specials"` +
-        (translated.length ? ` (specials ${list(translated)})` : "") +
-        (left.length ? `; specials left on their edges untranslated: ${list(left)}` : "") +
-        ".",
-    });
-  }
 
   const document: LevelDocument = {
     format: LEVEL_FORMAT,

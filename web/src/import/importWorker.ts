@@ -2,6 +2,7 @@
 // imports, validates and packs the chosen one, reporting progress.
 
 import { importMap, listMaps, type MapEntry } from "./index";
+import { specialsSummary } from "./specials";
 import type { ImportRequest, ImportResponse, MapSummary } from "./importProtocol";
 import { prepareLevel } from "../level/prepare";
 
@@ -49,6 +50,8 @@ function importChosen(map: string): void {
   post({ type: "progress", fraction: 0.85, stage: "validating" });
   const prepared = prepareLevel(document);
   const warnings = result.warnings.map((w) => ({ message: w.message, severity: w.severity }));
+  const specials = specialsSummary(result.document.name, result.specials);
+  if (specials) warnings.push({ message: specials, severity: "info" });
   post(
     {
       type: "document",

@@ -218,6 +218,19 @@ export function translateSpecials(raw: RawMap, edgeOfLine: Int32Array): Specials
   return { script: { name: "doom-specials", source: prelude(raw.name) + handlers.join("\n") }, report };
 }
 
+/** The report in one line, for the import notes: what became the script and what was left. */
+export function specialsSummary(mapName: string, report: SpecialsReport): string | null {
+  const { translated, left, doorAndLiftLines } = report;
+  if (translated.length === 0 && left.length === 0) return null;
+  const list = (counts: SpecialCount[]) => counts.map((c) => `${c.special} ×${c.count}`).join(", ");
+  return (
+    `${mapName}: ${doorAndLiftLines.translated} of ${doorAndLiftLines.total} door and lift linedefs became the script "doom-specials"` +
+    (translated.length ? ` (specials ${list(translated)})` : "") +
+    (left.length ? `; specials left on their edges untranslated: ${list(left)}` : "") +
+    "."
+  );
+}
+
 function handler(edge: number, line: number, special: number, kind: SpecialKind, targets: Target[]): string {
   const header = kind.trigger === "cross" ? `on player cross edge ${edge}` : `on use edge ${edge}`;
   const speed = kind.action === "lift" ? (kind.blazing ? "BLAZING_SPEED" : "LIFT_SPEED") : kind.blazing ? "BLAZING_SPEED" : "DOOR_SPEED";

@@ -38,8 +38,7 @@ export type ImportWarningCode =
   | "non-integer-coordinate"
   | "coordinate-out-of-range"
   | "unknown-udmf-block"
-  | "bad-udmf-value"
-  | "doom-specials";
+  | "bad-udmf-value";
 
 /** Something odd in the map that the importer worked around. Import never throws for these. */
 export interface ImportWarning {

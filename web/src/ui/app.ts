@@ -8,6 +8,7 @@
 import { EngineClient } from "../engine/client";
 import { LevelSync } from "../engine/levelSync";
 import type { CrashReport } from "../engine/protocol";
+import { MOVED_SURFACE_STRIDE, MovedSurfaceField } from "../engine/frames";
 import { summariseProblems } from "../editor/quickFixes";
 import {
   describeSelection,
@@ -287,6 +288,19 @@ export class App {
       walker: () => {
         const state = this.walk.state;
         return state ? { x: state.x, y: state.y, feet: state.feet, sector: state.sector } : null;
+      },
+      walkSurfaces: () => {
+        const s = this.pane3d.walkSurfaces ?? new Float64Array(0);
+        const F = MovedSurfaceField;
+        const out = [];
+        for (let i = 0; i + MOVED_SURFACE_STRIDE <= s.length; i += MOVED_SURFACE_STRIDE)
+          out.push({
+            sector: s[i + F.Sector],
+            surface: s[i + F.Surface] === 0 ? ("floor" as const) : ("ceiling" as const),
+            height: s[i + F.Height],
+            moving: s[i + F.Moving] !== 0,
+          });
+        return out;
       },
       view3d: () => ({
         visible: this.pane3d.visible,

@@ -57,6 +57,8 @@ export interface WrightwoodTestApi {
   moveSurface(move: SurfaceMove): Promise<void>;
   /** The walk-mode player, or null when not walking. */
   walker(): { x: number; y: number; feet: number; sector: number } | null;
+  /** The surfaces a mover moved in the walker's world, as the last walk frame had them (empty when not walking). */
+  walkSurfaces(): { sector: number; surface: "floor" | "ceiling"; height: number; moving: boolean }[];
   /**
    * The 3D pane: shown, filling the window, how long its last (full or partial)
    * rebuild took, its camera mode ("orbit" | "fly" | "walk"), the camera's
