@@ -1,7 +1,8 @@
 // libFuzzer target: the script section of a level blob (src/script_load.c) and the VM
 // on whatever the loader accepts. The input is a script section, placed after a
 // one-sector level; a section that loads is run for a few ticks, snapshotted and
-// restored into a second world (same hash), so a validated program that could make
+// restored into a second world (same hash), with a player walking and pressing use
+// (edge handlers run), so a validated program that could make
 // the VM read out of bounds or hang shows up here. Seeds: test/test_script.c's
 // programs (WW_FUZZ_SCRIPT_SEED_DIR).
 #include "ww/level.h"
@@ -71,14 +72,26 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 		wd.level = level;
 		wwWorldId a = wwCreateWorld(context, &wd);
 		wwWorldId b = wwCreateWorld(context, &wd);
+		// A walking player that presses use every tick: use and cross handlers run too.
+		wwPlayerDef pd = wwDefaultPlayerDef();
+		pd.position = wwMakeVec2(30, 40);
+		pd.yaw = 0.5;
+		wwPlayerId pa = wwWorld_CreatePlayer(context, a, &pd);
+		wwPlayer_SetInput(context, pa, (wwPlayerInput){ { 240, 120 }, 0.5 });
 		for (int t = 0; t < 4; ++t)
+		{
+			wwPlayer_Use(context, pa);
 			wwWorld_Step(context, a);
+		}
 		size_t n = wwWorld_GetSnapshotSize(context, a);
 		uint8_t* snap = malloc(n ? n : 1);
 		if (wwWorld_Snapshot(context, a, snap, n) != n || wwWorld_Restore(context, b, snap, n) != WW_RESTORE_OK)
 			abort();
+		wwPlayerId pb = { pa.index1, b.index1, pa.generation };
 		for (int t = 0; t < 4; ++t)
 		{
+			wwPlayer_Use(context, pa);
+			wwPlayer_Use(context, pb);
 			wwWorld_Step(context, a);
 			wwWorld_Step(context, b);
 		}
