@@ -291,7 +291,7 @@ static wwLoadError ww_Validate(wwContext* context, const uint8_t* b, size_t size
 	if (e == WW_LOAD_OK)
 		e = ww_ValidateEdges(b, c, r);
 	if (e == WW_LOAD_OK && c->scriptSize > 0)
-		e = ww_ScriptValidate(context, b + c->scriptOffset, c->scriptSize, c->s, c->scriptOffset, r);
+		e = ww_ScriptValidate(context, b + c->scriptOffset, c->scriptSize, c->s, c->v, c->scriptOffset, r);
 	return e;
 }
 

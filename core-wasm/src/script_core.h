@@ -32,10 +32,13 @@ typedef struct wwScriptHandler
 	uint32_t description; // string constant
 } wwScriptHandler;
 
-// An edge the handlers name: a segment of the document's edge (the linedef), map units.
+// An edge the handlers name (a document edge record, a Doom linedef): its two vertices,
+// read where the level has them now (a vertex patch moves them), and the compiled place
+// of an end no loop of the level uses (a Doom trigger line across a room; 0 otherwise).
 typedef struct wwScriptEdge
 {
-	int32_t ax, ay, bx, by;
+	uint32_t a, b; // level vertices
+	int32_t ax, ay, bx, by; // map units, as compiled
 } wwScriptEdge;
 
 typedef struct wwScriptProgram
@@ -58,10 +61,11 @@ typedef struct wwScriptProgram
 
 // Checks a script section (docs/compiled-level.md "Scripts"); sectorCount bounds
 // sector references, base is the section's offset in the blob (for messages).
-wwLoadError ww_ScriptValidate(
-	wwContext* context, const uint8_t* bytes, uint32_t size, uint32_t sectorCount, uint32_t base, wwLoadResult* result);
+wwLoadError ww_ScriptValidate(wwContext* context, const uint8_t* bytes, uint32_t size, uint32_t sectorCount, uint32_t vertexCount,
+	uint32_t base, wwLoadResult* result);
 // Builds the program from a validated section (NULL when out of memory).
-wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* bytes, uint32_t size, uint32_t sectorCount);
+wwScriptProgram* ww_ScriptLoad(
+	wwContext* context, const uint8_t* bytes, uint32_t size, uint32_t sectorCount, uint32_t vertexCount);
 void ww_ScriptFree(wwContext* context, wwScriptProgram* program);
 
 // ---- the VM (script_vm.c) ----
@@ -175,6 +179,7 @@ typedef struct wwScriptVM
 	uint32_t* edgeHandlerStart;
 	uint32_t* edgeHandlers;
 	uint8_t* edgeKinds; // per edge: bit 0 use, bit 1 cross
+	wwScriptEdge* edgeNow; // the edges where the level has their vertices this tick (scratch)
 	uint32_t hasCrossHandlers;
 	// Memory: logical bytes (the same natively and in wasm), the cap, the collector's trigger.
 	uint64_t bytes;
@@ -186,7 +191,8 @@ typedef struct wwScriptVM
 	uint32_t tickBudgetLeft;
 } wwScriptVM;
 
-wwScriptVM* ww_ScriptCreate(wwContext* context, const uint8_t* section, uint32_t size, uint32_t sectorCount);
+wwScriptVM* ww_ScriptCreate(
+	wwContext* context, const uint8_t* section, uint32_t size, uint32_t sectorCount, uint32_t vertexCount);
 void ww_ScriptDestroy(wwScriptVM* vm);
 // One tick, after the units and the player moved.
 void ww_ScriptStep(wwScriptVM* vm, struct wwWorld* world);

@@ -7,7 +7,7 @@
 #define WW_SCRIPT_HEADER 40u
 #define WW_SCRIPT_FUNCTION 24u
 #define WW_SCRIPT_HANDLER 20u
-#define WW_SCRIPT_EDGE 16u
+#define WW_SCRIPT_EDGE 24u
 #define WW_SCRIPT_MAX_COORD (1 << 20)
 
 typedef enum wwOperand
@@ -341,8 +341,8 @@ static wwLoadError ww_CheckFunction(wwContext* context, const uint8_t* b, const 
 	return result;
 }
 
-static wwLoadError ww_CheckTables(
-	const uint8_t* b, const wwLayout* l, const uint32_t* offsets, uint32_t sectorCount, uint32_t base, wwLoadResult* r)
+static wwLoadError ww_CheckTables(const uint8_t* b, const wwLayout* l, const uint32_t* offsets, uint32_t sectorCount,
+	uint32_t vertexCount, uint32_t base, wwLoadResult* r)
 {
 	for (uint32_t i = 0; i < l->eventCount; ++i)
 	{
@@ -404,19 +404,21 @@ static wwLoadError ww_CheckTables(
 		if (!ww_IsString(b, offsets, l->constantCount, ww_ReadU32(h + 16)))
 			return ww_ScriptFail(r, base + at + 16, "handler description not a string constant: handler ", "", i);
 	}
-	// Edges: segments in map units (the level's vertex range), not zero-length.
+	// Edges: two vertices of the level, and the compiled coordinates of the ends no loop
+	// uses (map units, the level's range).
 	for (uint32_t i = 0; i < l->edgeCount; ++i)
 	{
 		uint32_t at = l->edgeOffset + WW_SCRIPT_EDGE * i;
+		for (uint32_t k = 0; k < 2; ++k)
+			if (ww_ReadU32(b + at + 4 * k) >= vertexCount)
+				return ww_ScriptFail(r, base + at + 4 * k, "edge vertex out of range: ", "", ww_ReadU32(b + at + 4 * k));
 		int32_t c[4];
 		for (int k = 0; k < 4; ++k)
 		{
-			c[k] = ww_ReadI32(b + at + 4 * (uint32_t)k);
+			c[k] = ww_ReadI32(b + at + 8 + 4 * (uint32_t)k);
 			if (c[k] < -WW_SCRIPT_MAX_COORD || c[k] > WW_SCRIPT_MAX_COORD)
-				return ww_ScriptFail(r, base + at + 4 * (uint32_t)k, "edge coordinate out of range: ", "", c[k]);
+				return ww_ScriptFail(r, base + at + 8 + 4 * (uint32_t)k, "edge coordinate out of range: ", "", c[k]);
 		}
-		if (c[0] == c[2] && c[1] == c[3])
-			return ww_ScriptFail(r, base + at, "zero-length edge ", "", i);
 	}
 	if (l->init < -1 || l->init >= (int32_t)l->functionCount ||
 		(l->init >= 0 && ww_ReadU16(b + l->functionOffset + WW_SCRIPT_FUNCTION * (uint32_t)l->init + 8) != 0))
@@ -424,10 +426,10 @@ static wwLoadError ww_CheckTables(
 	return WW_LOAD_OK;
 }
 
-static wwLoadError ww_ValidateWith(wwContext* context, const uint8_t* b, uint32_t sectorCount, uint32_t base, wwLoadResult* r,
-	wwLayout* l, uint32_t* offsets, uint32_t* maxStacks, int32_t* depths)
+static wwLoadError ww_ValidateWith(wwContext* context, const uint8_t* b, uint32_t sectorCount, uint32_t vertexCount,
+	uint32_t base, wwLoadResult* r, wwLayout* l, uint32_t* offsets, uint32_t* maxStacks, int32_t* depths)
 {
-	wwLoadError e = ww_CheckTables(b, l, offsets, sectorCount, base, r);
+	wwLoadError e = ww_CheckTables(b, l, offsets, sectorCount, vertexCount, base, r);
 	for (uint32_t i = 0; e == WW_LOAD_OK && i < l->functionCount; ++i)
 	{
 		const uint8_t* f = b + l->functionOffset + WW_SCRIPT_FUNCTION * i;
@@ -438,8 +440,8 @@ static wwLoadError ww_ValidateWith(wwContext* context, const uint8_t* b, uint32_
 }
 
 // Layout, tables, then every function; offsets and max stacks are returned when asked for.
-static wwLoadError ww_ScriptCheck(wwContext* context, const uint8_t* b, uint32_t size, uint32_t sectorCount, uint32_t base,
-	wwLoadResult* r, uint32_t** offsetsOut, uint32_t** maxStacksOut, int32_t* depths, wwLayout* l)
+static wwLoadError ww_ScriptCheck(wwContext* context, const uint8_t* b, uint32_t size, uint32_t sectorCount, uint32_t vertexCount,
+	uint32_t base, wwLoadResult* r, uint32_t** offsetsOut, uint32_t** maxStacksOut, int32_t* depths, wwLayout* l)
 {
 	wwLoadResult local;
 	if (r == NULL)
@@ -457,7 +459,7 @@ static wwLoadError ww_ScriptCheck(wwContext* context, const uint8_t* b, uint32_t
 		return WW_LOAD_OUT_OF_MEMORY;
 	}
 	ww_ConstantOffsets(b, l, offsets);
-	e = ww_ValidateWith(context, b, sectorCount, base, r, l, offsets, maxStacks, depths);
+	e = ww_ValidateWith(context, b, sectorCount, vertexCount, base, r, l, offsets, maxStacks, depths);
 	if (e != WW_LOAD_OK || offsetsOut == NULL)
 	{
 		ww_Free(context, offsets);
@@ -469,11 +471,11 @@ static wwLoadError ww_ScriptCheck(wwContext* context, const uint8_t* b, uint32_t
 	return WW_LOAD_OK;
 }
 
-wwLoadError ww_ScriptValidate(
-	wwContext* context, const uint8_t* bytes, uint32_t size, uint32_t sectorCount, uint32_t base, wwLoadResult* result)
+wwLoadError ww_ScriptValidate(wwContext* context, const uint8_t* bytes, uint32_t size, uint32_t sectorCount, uint32_t vertexCount,
+	uint32_t base, wwLoadResult* result)
 {
 	wwLayout l;
-	return ww_ScriptCheck(context, bytes, size, sectorCount, base, result, NULL, NULL, NULL, &l);
+	return ww_ScriptCheck(context, bytes, size, sectorCount, vertexCount, base, result, NULL, NULL, NULL, &l);
 }
 
 void ww_ScriptFree(wwContext* context, wwScriptProgram* p)
@@ -492,7 +494,7 @@ void ww_ScriptFree(wwContext* context, wwScriptProgram* p)
 	ww_Free(context, p);
 }
 
-wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* b, uint32_t size, uint32_t sectorCount)
+wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* b, uint32_t size, uint32_t sectorCount, uint32_t vertexCount)
 {
 	wwLayout l;
 	uint32_t *offsets = NULL, *maxStacks = NULL;
@@ -504,7 +506,7 @@ wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* b, uint32_t si
 	int32_t* depths = ww_Alloc(context, sizeof(int32_t) * (codeCount + 1));
 	if (depths == NULL)
 		return NULL;
-	if (ww_ScriptCheck(context, b, size, sectorCount, 0, NULL, &offsets, &maxStacks, depths, &l) != WW_LOAD_OK)
+	if (ww_ScriptCheck(context, b, size, sectorCount, vertexCount, 0, NULL, &offsets, &maxStacks, depths, &l) != WW_LOAD_OK)
 	{
 		ww_Free(context, depths);
 		return NULL;
@@ -594,7 +596,8 @@ wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* b, uint32_t si
 	for (uint32_t i = 0; i < l.edgeCount; ++i)
 	{
 		const uint8_t* e = b + l.edgeOffset + WW_SCRIPT_EDGE * i;
-		p->edges[i] = (wwScriptEdge){ ww_ReadI32(e), ww_ReadI32(e + 4), ww_ReadI32(e + 8), ww_ReadI32(e + 12) };
+		p->edges[i] = (wwScriptEdge){ ww_ReadU32(e), ww_ReadU32(e + 4), ww_ReadI32(e + 8), ww_ReadI32(e + 12), ww_ReadI32(e + 16),
+			ww_ReadI32(e + 20) };
 	}
 	for (uint32_t i = 0; i < l.codeCount; ++i)
 	{

@@ -25,7 +25,7 @@ static void ww_ScriptsAfterUnits(wwWorld* w, const wwLevel* level)
 	}
 	if (vm == NULL && level->script != NULL)
 	{
-		vm = ww_ScriptCreate(w->context, level->script, level->scriptSize, level->sectorCount);
+		vm = ww_ScriptCreate(w->context, level->script, level->scriptSize, level->sectorCount, level->vertexCount);
 		w->parts[WW_PART_SCRIPTS] = vm;
 	}
 	if (vm != NULL)
@@ -397,7 +397,7 @@ static wwScriptVM* ww_ReadVM(const wwWorld* w, const uint8_t* bytes, size_t size
 	wwReader r = { bytes, size, 0, false };
 	if (ww_R64(&r) != level->scriptHash)
 		return NULL;
-	wwScriptVM* vm = ww_ScriptCreate(w->context, level->script, level->scriptSize, level->sectorCount);
+	wwScriptVM* vm = ww_ScriptCreate(w->context, level->script, level->scriptSize, level->sectorCount, level->vertexCount);
 	if (vm == NULL)
 		return NULL;
 	const wwScriptProgram* p = vm->program;

@@ -738,6 +738,31 @@ static bool ww_Crosses(const wwScriptEdge* e, double px, double py, double qx, d
 	return (oa <= 0.0 && ob >= 0.0) || (oa >= 0.0 && ob <= 0.0);
 }
 
+// The edge table's segments where the level has their vertices now (a vertex patch moves
+// them); a vertex no edge of the level uses keeps its compiled place. Not state: derived.
+static void ww_RefreshEdges(wwScriptVM* vm, const wwLevel* level)
+{
+	const wwScriptProgram* p = vm->program;
+	for (uint32_t i = 0; i < p->edgeCount; ++i)
+	{
+		const wwScriptEdge* e = p->edges + i;
+		wwScriptEdge* now = vm->edgeNow + i;
+		*now = *e;
+		const uint32_t vertices[2] = { e->a, e->b };
+		int32_t* xy[2][2] = { { &now->ax, &now->ay }, { &now->bx, &now->by } };
+		for (int k = 0; k < 2; ++k)
+		{
+			uint32_t v = vertices[k];
+			if (level == NULL || v >= level->vertexCount || level->vertexEndStart[v] == level->vertexEndStart[v + 1])
+				continue;
+			uint32_t end = level->vertexEnds[level->vertexEndStart[v]];
+			const wwEdge* at = level->edges + (end >> 1);
+			*xy[k][0] = end & 1 ? at->bx : at->ax;
+			*xy[k][1] = end & 1 ? at->by : at->ay;
+		}
+	}
+}
+
 // The cross handlers a move from (px, py) to (qx, qy) triggers, in edge-table order.
 static void ww_ObserveCrossing(wwScriptVM* vm, wwValue who, double px, double py, double qx, double qy)
 {
@@ -749,7 +774,7 @@ static void ww_ObserveCrossing(wwScriptVM* vm, wwValue who, double px, double py
 	{
 		if (!(vm->edgeKinds[i] & 2u))
 			continue;
-		const wwScriptEdge* e = p->edges + i;
+		const wwScriptEdge* e = vm->edgeNow + i;
 		if ((e->ax < minX && e->bx < minX) || (e->ax > maxX && e->bx > maxX) || (e->ay < minY && e->by < minY) ||
 			(e->ay > maxY && e->by > maxY))
 			continue;
@@ -878,7 +903,7 @@ static void ww_UseEdges(wwScriptVM* vm, wwWorld* w)
 	{
 		if (!(vm->edgeKinds[i] & 1u))
 			continue;
-		const wwScriptEdge* e = p->edges + i;
+		const wwScriptEdge* e = vm->edgeNow + i;
 		double t = ww_SegmentHit(px, py, qx, qy, e->ax, e->ay, e->bx, e->by);
 		if (t >= 0.0 && t < bestT)
 		{
@@ -889,7 +914,7 @@ static void ww_UseEdges(wwScriptVM* vm, wwWorld* w)
 	if (best == WW_NO_SLOT)
 		return;
 	const wwLevel* level = ww_GetLevel(w->context, w->level);
-	const wwScriptEdge* used = p->edges + best;
+	const wwScriptEdge* used = vm->edgeNow + best;
 	for (uint32_t k = 0; level != NULL && k < level->edgeCount; ++k)
 	{
 		const wwEdge* e = level->edges + k;
@@ -1831,9 +1856,9 @@ static bool ww_BuildIndex(wwScriptVM* vm, uint32_t buckets, wwHandlerIndex which
 	return true;
 }
 
-wwScriptVM* ww_ScriptCreate(wwContext* context, const uint8_t* section, uint32_t size, uint32_t sectorCount)
+wwScriptVM* ww_ScriptCreate(wwContext* context, const uint8_t* section, uint32_t size, uint32_t sectorCount, uint32_t vertexCount)
 {
-	wwScriptProgram* program = ww_ScriptLoad(context, section, size, sectorCount);
+	wwScriptProgram* program = ww_ScriptLoad(context, section, size, sectorCount, vertexCount);
 	if (program == NULL)
 		return NULL;
 	wwScriptVM* vm = ww_Alloc(context, sizeof(wwScriptVM));
@@ -1850,7 +1875,8 @@ wwScriptVM* ww_ScriptCreate(wwContext* context, const uint8_t* section, uint32_t
 	vm->eventWaits = ww_Alloc(context, sizeof(wwWaitList) * (program->eventCount + 1));
 	vm->globals = ww_Alloc(context, sizeof(wwValue) * (program->globalCount + 1));
 	vm->edgeKinds = ww_Alloc(context, program->edgeCount + 1);
-	bool ok = vm->eventWaits != NULL && vm->globals != NULL && vm->edgeKinds != NULL &&
+	vm->edgeNow = ww_Alloc(context, sizeof(wwScriptEdge) * (program->edgeCount + 1));
+	bool ok = vm->eventWaits != NULL && vm->globals != NULL && vm->edgeKinds != NULL && vm->edgeNow != NULL &&
 		ww_BuildIndex(vm, sectorCount, WW_INDEX_SECTOR, &vm->sectorHandlerStart, &vm->sectorHandlers) &&
 		ww_BuildIndex(vm, program->eventCount, WW_INDEX_EVENT, &vm->eventHandlerStart, &vm->eventHandlers) &&
 		ww_BuildIndex(vm, program->edgeCount, WW_INDEX_EDGE, &vm->edgeHandlerStart, &vm->edgeHandlers);
@@ -1902,6 +1928,7 @@ void ww_ScriptDestroy(wwScriptVM* vm)
 	ww_Free(context, vm->edgeHandlerStart);
 	ww_Free(context, vm->edgeHandlers);
 	ww_Free(context, vm->edgeKinds);
+	ww_Free(context, vm->edgeNow);
 	ww_Free(context, vm->log);
 	ww_ScriptFree(context, vm->program);
 	ww_Free(context, vm);
@@ -1983,6 +2010,8 @@ void ww_ScriptStep(wwScriptVM* vm, wwWorld* w)
 	vm->tickBudgetLeft = WW_SCRIPT_TICK_BUDGET;
 	if (!vm->started)
 		ww_Start(vm, w);
+	if (vm->program->edgeCount > 0)
+		ww_RefreshEdges(vm, ww_GetLevel(w->context, w->level));
 	ww_ObservePlaces(vm, w);
 	if (w->player.alive && w->player.use && vm->program->edgeCount > 0)
 		ww_UseEdges(vm, w);

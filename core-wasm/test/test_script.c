@@ -34,7 +34,7 @@ static void put32(uint8_t* p, uint32_t* at, uint32_t v)
 }
 
 // Constants: 0 "t" (names), 1 "hello", 2 the number 2.5, 3 "go" (event 0). With edges
-// (4 i32 each: ax, ay, bx, by) the section is version 2 with that edge table.
+// (6 i32 each: vertex a, vertex b, ax, ay, bx, by) the section is version 2 with that edge table.
 static uint8_t* buildSectionWithEdges(const Fn* fns, uint32_t fnCount, const Handler* hs, uint32_t hCount, uint32_t globals,
 	const int32_t* edges, uint32_t edgeCount, uint32_t* size)
 {
@@ -92,7 +92,7 @@ static uint8_t* buildSectionWithEdges(const Fn* fns, uint32_t fnCount, const Han
 		put32(p, &at, hs[i].flags);
 		put32(p, &at, 0);
 	}
-	for (uint32_t i = 0; i < 4 * edgeCount; ++i)
+	for (uint32_t i = 0; i < 6 * edgeCount; ++i)
 		put32(p, &at, (uint32_t)edges[i]);
 	for (uint32_t i = 0; i < fnCount; ++i)
 		for (uint32_t k = 0; k < fns[i].count; ++k)
@@ -110,11 +110,33 @@ static uint8_t* buildSection(
 	return buildSectionWithEdges(fns, fnCount, hs, hCount, globals, NULL, 0, size);
 }
 
-// The two-rooms level with a script section (version 2).
-static uint8_t* scriptedLevel(const uint8_t* section, uint32_t sectionSize, size_t* size)
+// The two rooms (vertices 0-7; the portal joins 1 (100, 0) and 2 (100, 100)) and a shelf
+// sector above the left room's top wall: vertices 8 (20, 120), 9 (80, 120), 10, 11.
+static uint8_t* roomsAndShelf(size_t* size)
+{
+	wwSceneBuilder b;
+	wwScene_Init(&b);
+	int32_t left[8] = { 0, 0, 100, 0, 100, 100, 0, 100 };
+	int32_t leftN[4] = { -1, 1, -1, -1 };
+	int32_t right[8] = { 100, 0, 200, 0, 200, 100, 100, 100 };
+	int32_t rightN[4] = { -1, -1, -1, 0 };
+	int32_t shelf[8] = { 20, 120, 80, 120, 80, 160, 20, 160 };
+	wwScene_BeginSector(&b, 0, 128, 160);
+	wwScene_AddLoop(&b, left, 4, leftN, NULL);
+	wwScene_BeginSector(&b, 16, 128, 200);
+	wwScene_AddLoop(&b, right, 4, rightN, NULL);
+	wwScene_BeginSector(&b, 0, 128, 160);
+	wwScene_AddLoop(&b, shelf, 4, NULL, NULL);
+	uint8_t* blob = wwScene_Finish(&b, size);
+	wwScene_Free(&b);
+	return blob;
+}
+
+// A level with a script section (version 2): the two rooms, or with the shelf.
+static uint8_t* scriptedLevelOn(const uint8_t* section, uint32_t sectionSize, size_t* size, bool shelf)
 {
 	size_t base;
-	uint8_t* rooms = wwSceneTwoRooms(&base);
+	uint8_t* rooms = shelf ? roomsAndShelf(&base) : wwSceneTwoRooms(&base);
 	uint8_t* blob = malloc(base + sectionSize);
 	memcpy(blob, rooms, base);
 	memcpy(blob + base, section, sectionSize);
@@ -126,6 +148,11 @@ static uint8_t* scriptedLevel(const uint8_t* section, uint32_t sectionSize, size
 	memcpy(blob + 28, &sectionSize, 4);
 	*size = total;
 	return blob;
+}
+
+static uint8_t* scriptedLevel(const uint8_t* section, uint32_t sectionSize, size_t* size)
+{
+	return scriptedLevelOn(section, sectionSize, size, false);
 }
 
 static wwLoadError loadBytes(const uint8_t* section, uint32_t sectionSize, wwLoadResult* r)
@@ -249,7 +276,7 @@ static int startRunWithEdges(
 	uint8_t* section = buildSectionWithEdges(fns, fnCount, hs, hCount, 1, edges, edgeCount, &sectionSize);
 	writeSeed(section, sectionSize);
 	size_t size;
-	uint8_t* blob = scriptedLevel(section, sectionSize, &size);
+	uint8_t* blob = scriptedLevelOn(section, sectionSize, &size, edgeCount > 0);
 	wwContextDef cd = wwDefaultContextDef();
 	run->c = wwCreateContext(&cd);
 	wwLevelDef def = wwDefaultLevelDef();
@@ -439,17 +466,17 @@ static const uint32_t TWO_AND_A_HALF[] = { OP(PUSH_CONST, 2), OP2(CALL_BUILTIN, 
 static int craftedEdges(void)
 {
 	const Fn fn = { HELLO, 5, 1, 1 };
-	const int32_t inside[4] = { 60, 20, 60, 80 };
-	const int32_t zero[4] = { 60, 20, 60, 20 };
-	const int32_t far[4] = { 60, 20, 60, (1 << 20) + 1 };
+	const int32_t inside[6] = { 1, 2, 100, 0, 100, 100 };
+	const int32_t far[6] = { 1, 2, 60, 20, 60, (1 << 20) + 1 };
+	const int32_t noVertex[6] = { 1, 99, 100, 0, 100, 100 };
 	struct
 	{
 		Handler h;
 		const int32_t* edge;
 		const char* message;
 	} cases[] = {
-		{ { WW_HANDLER_USE, 0, 0, 1 }, zero, "zero-length edge" },
 		{ { WW_HANDLER_USE, 0, 0, 1 }, far, "edge coordinate out of range" },
+		{ { WW_HANDLER_USE, 0, 0, 1 }, noVertex, "edge vertex out of range" },
 		{ { WW_HANDLER_USE, 1, 0, 1 }, inside, "bad handler argument" },
 		{ { WW_HANDLER_USE, 0, 0, 3 }, inside, "bad handler flags" }, // only the player uses
 		{ { WW_HANDLER_CROSS, 0, 0, 0 }, inside, "bad handler flags" },
@@ -488,14 +515,14 @@ static wwPlayerId placePlayer(Run* run, double x, double y, double yaw)
 // Use: the edge the player faces within 64 units, not through a wall, once per press.
 static int useEdges(void)
 {
-	// Edge 0 runs across the left room at x = 60; edge 1 lies outside the room, beyond
-	// its top wall (y = 100). Using edge 0 prints "hello", edge 1 prints 2.5.
-	const int32_t edges[8] = { 60, 20, 60, 80, 20, 120, 80, 120 };
+	// Edge 0 is the portal between the rooms (x = 100); edge 1 the shelf's bottom, beyond
+	// the left room's top wall (y = 100). Using edge 0 prints "hello", edge 1 prints 2.5.
+	const int32_t edges[12] = { 1, 2, 100, 0, 100, 100, 8, 9, 20, 120, 80, 120 };
 	const Fn fns[] = { { HELLO, 5, 1, 1 }, { TWO_AND_A_HALF, 5, 1, 1 } };
 	const Handler hs[] = { { WW_HANDLER_USE, 0, 0, 1 }, { WW_HANDLER_USE, 1, 1, 1 } };
 	Run run;
 	ENSURE(startRunWithEdges(&run, fns, 2, hs, 2, edges, 2) == 0);
-	wwPlayerId player = placePlayer(&run, 20, 50, 0.0); // 40 units from edge 0, facing it
+	wwPlayerId player = placePlayer(&run, 60, 50, 0.0); // 40 units from edge 0, facing it
 	ENSURE(wwPlayer_IsValid(run.c, player));
 	wwWorld_Step(run.c, run.world); // the first tick: the VM starts
 	ENSURE(wwPlayer_Use(run.c, player));
@@ -518,15 +545,15 @@ static int useEdges(void)
 	wwWorld_Step(run.c, run.world);
 	logText(&run, text, sizeof(text));
 	ENSURE(strcmp(text, "") == 0);
-	// Through the portal to the right room: 70 units away is out of reach, 60 is not.
+	// From the right room: 70 units away is out of reach, 60 is not.
 	wwWorld_DestroyPlayer(run.c, player);
-	player = placePlayer(&run, 130, 50, 3.14159265358979);
+	player = placePlayer(&run, 170, 50, 3.14159265358979);
 	ENSURE(wwPlayer_Use(run.c, player));
 	wwWorld_Step(run.c, run.world);
 	logText(&run, text, sizeof(text));
 	ENSURE(strcmp(text, "") == 0);
 	wwWorld_DestroyPlayer(run.c, player);
-	player = placePlayer(&run, 120, 50, 3.14159265358979);
+	player = placePlayer(&run, 160, 50, 3.14159265358979);
 	ENSURE(wwPlayer_Use(run.c, player));
 	wwWorld_Step(run.c, run.world);
 	logText(&run, text, sizeof(text));
@@ -539,7 +566,7 @@ static int useEdges(void)
 // a snapshot taken before the crossing replays it.
 static int crossEdges(void)
 {
-	const int32_t edges[4] = { 60, 0, 60, 100 };
+	const int32_t edges[6] = { 1, 2, 100, 0, 100, 100 }; // the portal
 	const Fn fns[] = { { HELLO, 5, 1, 1 }, { TWO_AND_A_HALF, 5, 1, 1 } };
 	const Handler hs[] = { { WW_HANDLER_CROSS, 0, 0, WW_HANDLER_WHO_PLAYER }, { WW_HANDLER_CROSS, 0, 1, WW_HANDLER_WHO_UNIT } };
 	Run a, b;
@@ -554,7 +581,7 @@ static int crossEdges(void)
 	ENSURE(wwWorld_Snapshot(a.c, a.world, snap, size) == size);
 	ENSURE_EQ_INT(wwWorld_Restore(b.c, b.world, snap, size), WW_RESTORE_OK);
 	ENSURE(wwWorld_Hash(a.c, a.world) == wwWorld_Hash(b.c, b.world));
-	for (int i = 0; i < 20; ++i)
+	for (int i = 0; i < 40; ++i)
 	{
 		wwWorld_Step(a.c, a.world);
 		wwWorld_Step(b.c, b.world);
@@ -563,8 +590,8 @@ static int crossEdges(void)
 	char ta[1024], tb[1024];
 	logText(&a, ta, sizeof(ta));
 	logText(&b, tb, sizeof(tb));
-	// From x = 40 at 2 units a tick (the first tick only records it): x = 60 on tick 11.
-	ENSURE(strcmp(ta, "11:0:hello\n") == 0);
+	// From x = 40 at 2 units a tick (the first tick only records it): x = 100 on tick 31.
+	ENSURE(strcmp(ta, "31:0:hello\n") == 0);
 	ENSURE(strcmp(ta, tb) == 0);
 	free(snap);
 	wwDestroyContext(a.c);

@@ -75,9 +75,7 @@ describe.skipIf(!existsSync(WAD))("level patches on freedoom2 MAP12", () => {
 
   it("drags, selection moves, sector and edge edits patch in place exactly as fresh loads", async () => {
     core = await loadCoreNode();
-    // Geometry patches only: the imported "doom-specials" script names edges, and a vertex
-    // move on a level whose scripts name edges is a full pack (pack.test.ts), not a patch.
-    doc = { ...importMap(new Uint8Array(readFileSync(WAD)), "MAP12").document, scripts: [] };
+    doc = importMap(new Uint8Array(readFileSync(WAD)), "MAP12").document;
     expect(doc.sectors.length).toBe(1692);
     const packer = new LevelPacker();
     let level = core.loadLevel(packer.pack(doc).blob!, { cellsPerEdge: CELLS_PER_EDGE });

@@ -167,7 +167,7 @@ describe("LevelPacker", () => {
     expect(patched.full).toBeGreaterThan(5);
   });
 
-  it("on a scripted level, patches edge flags in place and repacks when a vertex of an edge script moves", () => {
+  it("on a scripted level, patches edge flags and moved loop vertices in place, as fresh packs", () => {
     const grid = createGridLevel(3, 2, 1, true);
     const withEdges = { ...grid, scripts: [{ name: "doors", source: "on use edge 0 {\n  print(1)\n}\n" }] };
     const withoutEdges = { ...grid, scripts: [{ name: "doors", source: "on start {\n  print(1)\n}\n" }] };
@@ -180,8 +180,8 @@ describe("LevelPacker", () => {
       expect(packer.current()).toEqual(packLevel(flagged));
       const moved = { ...flagged, vertices: flagged.vertices.map((v, i) => (i === flagged.edges[0].a ? { x: v.x + 4, y: v.y } : v)) };
       const packed = packer.pack(moved);
-      // The edge table holds the edge's ends: only a full pack (a new compile) moves them.
-      expect(packed.patch === null).toBe(doc === withEdges);
+      // The edge table names the edge's vertices; the core reads a loop vertex from the level, so a drag is a patch.
+      expect(packed.patch).not.toBeNull();
       expect(packer.current()).toEqual(packLevel(moved));
     }
   });

@@ -284,11 +284,12 @@ function patchPacked(state: PackedState, doc: LevelDocument): LevelPatch | null 
   }
   const moved: number[] = [];
   for (let v = 0; v < doc.vertices.length; v++) if (doc.vertices[v] !== before.vertices[v]) moved.push(v);
-  // Scripts with edge handlers carry their edges' ends (docs/scripting.md "Edge events"): a moved vertex recompiles them.
+  // Scripts with edge handlers carry the ends no loop uses (docs/scripting.md "Edge events"): such a vertex moved recompiles them.
   const view = new DataView(state.bytes.buffer, state.bytes.byteOffset, state.bytes.byteLength);
   const scriptSize = view.getUint32(28, true);
   const scriptAt = state.bytes.byteLength - scriptSize;
-  if (moved.length > 0 && scriptSize > 0 && view.getUint32(scriptAt + 4, true) !== SCRIPT_LIMITS.version) return null;
+  if (scriptSize > 0 && view.getUint32(scriptAt + 4, true) !== SCRIPT_LIMITS.version && moved.some((v) => state.loopStart[v + 1] === state.loopStart[v]))
+    return null;
   // A loop turned inside out changes portals: pack in full.
   const windings = new Map<number, number>();
   for (const v of moved) {

@@ -35,7 +35,7 @@ export interface Program {
   events: number[];
   /** The function that sets the level globals, or -1. */
   init: number;
-  /** The edge table, 4 numbers per edge (ax, ay, bx, by, map units): the edges use and cross handlers name. */
+  /** The edge table, 6 numbers per edge (vertex a, vertex b; ax, ay, bx, by in map units): the edges use and cross handlers name. */
   edges: number[];
 }
 
@@ -43,7 +43,7 @@ export const SCRIPT_MAGIC = "WWSC";
 export const SCRIPT_HEADER_SIZE = 40;
 export const SCRIPT_FUNCTION_SIZE = 24;
 export const SCRIPT_HANDLER_SIZE = 20;
-export const SCRIPT_EDGE_SIZE = 16;
+export const SCRIPT_EDGE_SIZE = 24;
 
 const encoder = new TextEncoder();
 
@@ -58,13 +58,13 @@ export function encodeProgram(p: Program): Uint8Array {
     4 * p.events.length +
     SCRIPT_FUNCTION_SIZE * p.functions.length +
     SCRIPT_HANDLER_SIZE * p.handlers.length +
-    4 * p.edges.length +
+    (SCRIPT_EDGE_SIZE / 6) * p.edges.length +
     8 * codeCount;
   const bytes = new Uint8Array(size);
   const view = new DataView(bytes.buffer);
   for (let i = 0; i < 4; i++) bytes[i] = SCRIPT_MAGIC.charCodeAt(i);
   // Version 1 has no edge table (its last header word is 0); version 2 has one.
-  const edgeCount = p.edges.length / 4;
+  const edgeCount = p.edges.length / 6;
   view.setUint32(4, edgeCount ? SCRIPT_LIMITS.versionEdges : SCRIPT_LIMITS.version, true);
   view.setUint32(8, p.constants.length, true);
   view.setUint32(12, p.events.length, true);

@@ -39,7 +39,7 @@ export function generate(resolution: Resolution, sources: ReadonlyMap<string, st
     if (entry === undefined) {
       entry = edgeEntry.size;
       edgeEntry.set(record, entry);
-      edges.push(...(resolution.edgeSegments[record] ?? [0, 0, 0, 0]));
+      edges.push(...(resolution.edgeSegments[record] ?? [0, 0, 0, 0, 0, 0]));
     }
     return entry;
   };

@@ -5,8 +5,12 @@
 
 import type { LevelDocument } from "../level";
 
-/** An edge record's segment, map units: from vertex a to vertex b. */
-export type EdgeSegment = readonly [ax: number, ay: number, bx: number, by: number];
+/**
+ * An edge record's vertices, and where its ends are (map units) for the ends no sector's
+ * loop uses (0 for the others: the core reads those from the level, so a dragged
+ * vertex patches the level without recompiling the scripts).
+ */
+export type EdgeSegment = readonly [a: number, b: number, ax: number, ay: number, bx: number, by: number];
 
 export interface LevelNames {
   /** Sector name -> sector indices (names need not be unique; the first one wins). */
@@ -34,6 +38,9 @@ export function levelNames(doc: Pick<LevelDocument, "sectors" | "things"> & Part
     }
   });
   const vertices = doc.vertices ?? [];
+  const inLoop = new Set<number>();
+  for (const sector of doc.sectors)
+    for (const polygon of sector.polygons) for (const loop of [polygon.outer, ...polygon.holes]) for (const v of loop) inLoop.add(v);
   const edgeTags = new Map<number, number[]>();
   const edges = (doc.edges ?? []).map((edge, index): EdgeSegment | null => {
     if (edge.tag) {
@@ -43,7 +50,9 @@ export function levelNames(doc: Pick<LevelDocument, "sectors" | "things"> & Part
     }
     const a = vertices[edge.a],
       b = vertices[edge.b];
-    return a && b && (a.x !== b.x || a.y !== b.y) ? [a.x, a.y, b.x, b.y] : null;
+    if (!a || !b || (a.x === b.x && a.y === b.y)) return null;
+    const at = (v: number, p: { x: number; y: number }) => (inLoop.has(v) ? [0, 0] : [p.x, p.y]);
+    return [edge.a, edge.b, ...at(edge.a, a), ...at(edge.b, b)] as unknown as EdgeSegment;
   });
   const unitCount = doc.things.filter((t) => t.type === "unit").length;
   return { sectors, tags, unitCount, sectorCount: doc.sectors.length, edges, edgeTags };
