@@ -32,17 +32,27 @@ typedef struct wwScriptHandler
 	uint32_t description; // string constant
 } wwScriptHandler;
 
+// An edge the handlers name (a document edge record, a Doom linedef): its two vertices,
+// read where the level has them now (a vertex patch moves them), and the compiled place
+// of an end no loop of the level uses (a Doom trigger line across a room; 0 otherwise).
+typedef struct wwScriptEdge
+{
+	uint32_t a, b; // level vertices
+	int32_t ax, ay, bx, by; // map units, as compiled
+} wwScriptEdge;
+
 typedef struct wwScriptProgram
 {
 	uint8_t* bytes; // a copy of the section
 	uint32_t size;
 	uint64_t hash; // FNV-1a of the bytes (a snapshot names the program it ran)
-	uint32_t constantCount, eventCount, functionCount, handlerCount, globalCount, codeCount;
+	uint32_t constantCount, eventCount, functionCount, handlerCount, globalCount, codeCount, edgeCount;
 	int32_t init;
 	wwScriptConstant* constants;
 	uint32_t* events; // string constant of each event's name
 	wwScriptFunction* functions;
 	wwScriptHandler* handlers;
+	wwScriptEdge* edges; // the edge table (version 2 sections)
 	uint32_t* code;
 	uint32_t* lines;
 	int32_t* depths; // operand stack depth before each instruction (-1: unreachable), from the loader
@@ -51,10 +61,11 @@ typedef struct wwScriptProgram
 
 // Checks a script section (docs/compiled-level.md "Scripts"); sectorCount bounds
 // sector references, base is the section's offset in the blob (for messages).
-wwLoadError ww_ScriptValidate(
-	wwContext* context, const uint8_t* bytes, uint32_t size, uint32_t sectorCount, uint32_t base, wwLoadResult* result);
+wwLoadError ww_ScriptValidate(wwContext* context, const uint8_t* bytes, uint32_t size, uint32_t sectorCount, uint32_t vertexCount,
+	uint32_t base, wwLoadResult* result);
 // Builds the program from a validated section (NULL when out of memory).
-wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* bytes, uint32_t size, uint32_t sectorCount);
+wwScriptProgram* ww_ScriptLoad(
+	wwContext* context, const uint8_t* bytes, uint32_t size, uint32_t sectorCount, uint32_t vertexCount);
 void ww_ScriptFree(wwContext* context, wwScriptProgram* program);
 
 // ---- the VM (script_vm.c) ----
@@ -129,6 +140,7 @@ typedef struct wwSeen
 {
 	uint32_t generation; // of the unit seen in this slot (0 never seen)
 	int32_t sector;
+	double x, y; // where it was seen (state only in a program with cross handlers)
 } wwSeen;
 
 struct wwWorld;
@@ -163,6 +175,12 @@ typedef struct wwScriptVM
 	uint32_t* eventHandlers;
 	uint32_t sectorCount;
 	uint32_t hasPlaceHandlers;
+	// Handlers by edge-table entry (use and cross), CSR; which entries have each kind.
+	uint32_t* edgeHandlerStart;
+	uint32_t* edgeHandlers;
+	uint8_t* edgeKinds; // per edge: bit 0 use, bit 1 cross
+	wwScriptEdge* edgeNow; // the edges where the level has their vertices this tick (scratch)
+	uint32_t hasCrossHandlers;
 	// Memory: logical bytes (the same natively and in wasm), the cap, the collector's trigger.
 	uint64_t bytes;
 	uint64_t gcThreshold;
@@ -177,7 +195,8 @@ typedef struct wwScriptVM
 	uint64_t work;
 } wwScriptVM;
 
-wwScriptVM* ww_ScriptCreate(wwContext* context, const uint8_t* section, uint32_t size, uint32_t sectorCount);
+wwScriptVM* ww_ScriptCreate(
+	wwContext* context, const uint8_t* section, uint32_t size, uint32_t sectorCount, uint32_t vertexCount);
 void ww_ScriptDestroy(wwScriptVM* vm);
 // One tick, after the units and the player moved.
 void ww_ScriptStep(wwScriptVM* vm, struct wwWorld* world);

@@ -7,6 +7,8 @@
 #define WW_SCRIPT_HEADER 40u
 #define WW_SCRIPT_FUNCTION 24u
 #define WW_SCRIPT_HANDLER 20u
+#define WW_SCRIPT_EDGE 24u
+#define WW_SCRIPT_MAX_COORD (1 << 20)
 
 typedef enum wwOperand
 {
@@ -71,9 +73,9 @@ static wwLoadError ww_ScriptFail(wwLoadResult* r, uint32_t offset, const char* t
 
 typedef struct wwLayout
 {
-	uint32_t constantCount, eventCount, functionCount, handlerCount, globalCount, codeCount;
+	uint32_t constantCount, eventCount, functionCount, handlerCount, globalCount, codeCount, edgeCount;
 	int32_t init;
-	uint32_t eventOffset, functionOffset, handlerOffset, codeOffset, lineOffset;
+	uint32_t eventOffset, functionOffset, handlerOffset, edgeOffset, codeOffset, lineOffset;
 } wwLayout;
 
 static wwLoadError ww_ReadLayout(const uint8_t* b, uint32_t size, uint32_t base, wwLayout* l, wwLoadResult* r)
@@ -82,8 +84,9 @@ static wwLoadError ww_ReadLayout(const uint8_t* b, uint32_t size, uint32_t base,
 		return ww_ScriptFail(r, base, "section shorter than its header: ", "", size);
 	if (b[0] != 'W' || b[1] != 'W' || b[2] != 'S' || b[3] != 'C')
 		return ww_ScriptFail(r, base, "bad magic (expected WWSC)", NULL, 0);
-	if (ww_ReadU32(b + 4) != WW_SCRIPT_VERSION)
-		return ww_ScriptFail(r, base + 4, "unsupported version ", "", ww_ReadU32(b + 4));
+	uint32_t version = ww_ReadU32(b + 4);
+	if (version != WW_SCRIPT_VERSION && version != WW_SCRIPT_VERSION_EDGES)
+		return ww_ScriptFail(r, base + 4, "unsupported version ", "", version);
 	static const uint32_t limits[6] = { WW_SCRIPT_MAX_CONSTANTS, WW_SCRIPT_MAX_EVENTS, WW_SCRIPT_MAX_FUNCTIONS,
 		WW_SCRIPT_MAX_HANDLERS, WW_SCRIPT_MAX_GLOBALS, WW_SCRIPT_MAX_CODE };
 	static const char* names[6] = { "constantCount ", "eventCount ", "functionCount ", "handlerCount ", "globalCount ",
@@ -102,8 +105,12 @@ static wwLoadError ww_ReadLayout(const uint8_t* b, uint32_t size, uint32_t base,
 	l->globalCount = counts[4];
 	l->codeCount = counts[5];
 	l->init = ww_ReadI32(b + 32);
-	if (ww_ReadU32(b + 36) != 0)
-		return ww_ScriptFail(r, base + 36, "reserved header field not 0: ", "", ww_ReadU32(b + 36));
+	// Version 1: a reserved 0; version 2: the edge table's length.
+	l->edgeCount = ww_ReadU32(b + 36);
+	if (version == WW_SCRIPT_VERSION && l->edgeCount != 0)
+		return ww_ScriptFail(r, base + 36, "reserved header field not 0: ", "", l->edgeCount);
+	if (l->edgeCount > WW_SCRIPT_MAX_EDGES)
+		return ww_ScriptFail(r, base + 36, "edgeCount ", "over its limit: ", l->edgeCount);
 	// Constants are variable-sized: walk them.
 	uint32_t at = WW_SCRIPT_HEADER;
 	for (uint32_t i = 0; i < l->constantCount; ++i)
@@ -129,13 +136,14 @@ static wwLoadError ww_ReadLayout(const uint8_t* b, uint32_t size, uint32_t base,
 			return ww_ScriptFail(r, base + at, "bad constant kind ", "", kind);
 	}
 	uint64_t rest = (uint64_t)4 * l->eventCount + (uint64_t)WW_SCRIPT_FUNCTION * l->functionCount +
-		(uint64_t)WW_SCRIPT_HANDLER * l->handlerCount + (uint64_t)8 * l->codeCount;
+		(uint64_t)WW_SCRIPT_HANDLER * l->handlerCount + (uint64_t)WW_SCRIPT_EDGE * l->edgeCount + (uint64_t)8 * l->codeCount;
 	if (rest != (uint64_t)(size - at))
 		return ww_ScriptFail(r, base + 8, "section size does not match its counts: bytes after the constants ", "", size - at);
 	l->eventOffset = at;
 	l->functionOffset = l->eventOffset + 4 * l->eventCount;
 	l->handlerOffset = l->functionOffset + WW_SCRIPT_FUNCTION * l->functionCount;
-	l->codeOffset = l->handlerOffset + WW_SCRIPT_HANDLER * l->handlerCount;
+	l->edgeOffset = l->handlerOffset + WW_SCRIPT_HANDLER * l->handlerCount;
+	l->codeOffset = l->edgeOffset + WW_SCRIPT_EDGE * l->edgeCount;
 	l->lineOffset = l->codeOffset + 4 * l->codeCount;
 	return WW_LOAD_OK;
 }
@@ -333,8 +341,8 @@ static wwLoadError ww_CheckFunction(wwContext* context, const uint8_t* b, const 
 	return result;
 }
 
-static wwLoadError ww_CheckTables(
-	const uint8_t* b, const wwLayout* l, const uint32_t* offsets, uint32_t sectorCount, uint32_t base, wwLoadResult* r)
+static wwLoadError ww_CheckTables(const uint8_t* b, const wwLayout* l, const uint32_t* offsets, uint32_t sectorCount,
+	uint32_t vertexCount, uint32_t base, wwLoadResult* r)
 {
 	for (uint32_t i = 0; i < l->eventCount; ++i)
 	{
@@ -375,22 +383,42 @@ static wwLoadError ww_CheckTables(
 		if (function >= l->functionCount)
 			return ww_ScriptFail(r, base + at + 8, "handler function out of range: ", "", function);
 		uint32_t params = ww_ReadU16(b + l->functionOffset + WW_SCRIPT_FUNCTION * function + 8);
-		uint32_t maxParams = kind == WW_HANDLER_EVENT                ? WW_SCRIPT_MAX_ARGS
-			: (kind == WW_HANDLER_ENTER || kind == WW_HANDLER_LEAVE) ? 1
-																	 : 0;
+		bool place = kind == WW_HANDLER_ENTER || kind == WW_HANDLER_LEAVE;
+		bool edge = kind == WW_HANDLER_USE || kind == WW_HANDLER_CROSS;
+		uint32_t maxParams = kind == WW_HANDLER_EVENT ? WW_SCRIPT_MAX_ARGS : place || edge ? 1 : 0;
 		if (params > maxParams)
 			return ww_ScriptFail(r, base + at + 8, "handler function takes too many parameters: ", "", params);
-		bool place = kind == WW_HANDLER_ENTER || kind == WW_HANDLER_LEAVE;
 		bool argOk = kind == WW_HANDLER_START ? arg == 0
 			: place                           ? arg >= 0 && (uint32_t)arg < sectorCount
+			: edge                            ? arg >= 0 && (uint32_t)arg < l->edgeCount
 			: kind == WW_HANDLER_TIMER        ? arg >= 1
 											  : arg >= 0 && (uint32_t)arg < l->eventCount;
 		if (!argOk)
 			return ww_ScriptFail(r, base + at + 4, "bad handler argument ", "", arg);
-		if (place ? (flags == 0 || flags > 3) : flags != 0)
+		// Who may trigger it: enter, leave and cross 1 player, 2 units, 3 both; use only the player.
+		bool flagsOk = place || kind == WW_HANDLER_CROSS ? flags >= 1 && flags <= 3
+			: kind == WW_HANDLER_USE                     ? flags == WW_HANDLER_WHO_PLAYER
+														 : flags == 0;
+		if (!flagsOk)
 			return ww_ScriptFail(r, base + at + 12, "bad handler flags ", "", flags);
 		if (!ww_IsString(b, offsets, l->constantCount, ww_ReadU32(h + 16)))
 			return ww_ScriptFail(r, base + at + 16, "handler description not a string constant: handler ", "", i);
+	}
+	// Edges: two vertices of the level, and the compiled coordinates of the ends no loop
+	// uses (map units, the level's range).
+	for (uint32_t i = 0; i < l->edgeCount; ++i)
+	{
+		uint32_t at = l->edgeOffset + WW_SCRIPT_EDGE * i;
+		for (uint32_t k = 0; k < 2; ++k)
+			if (ww_ReadU32(b + at + 4 * k) >= vertexCount)
+				return ww_ScriptFail(r, base + at + 4 * k, "edge vertex out of range: ", "", ww_ReadU32(b + at + 4 * k));
+		int32_t c[4];
+		for (int k = 0; k < 4; ++k)
+		{
+			c[k] = ww_ReadI32(b + at + 8 + 4 * (uint32_t)k);
+			if (c[k] < -WW_SCRIPT_MAX_COORD || c[k] > WW_SCRIPT_MAX_COORD)
+				return ww_ScriptFail(r, base + at + 8 + 4 * (uint32_t)k, "edge coordinate out of range: ", "", c[k]);
+		}
 	}
 	if (l->init < -1 || l->init >= (int32_t)l->functionCount ||
 		(l->init >= 0 && ww_ReadU16(b + l->functionOffset + WW_SCRIPT_FUNCTION * (uint32_t)l->init + 8) != 0))
@@ -398,10 +426,10 @@ static wwLoadError ww_CheckTables(
 	return WW_LOAD_OK;
 }
 
-static wwLoadError ww_ValidateWith(wwContext* context, const uint8_t* b, uint32_t sectorCount, uint32_t base, wwLoadResult* r,
-	wwLayout* l, uint32_t* offsets, uint32_t* maxStacks, int32_t* depths)
+static wwLoadError ww_ValidateWith(wwContext* context, const uint8_t* b, uint32_t sectorCount, uint32_t vertexCount,
+	uint32_t base, wwLoadResult* r, wwLayout* l, uint32_t* offsets, uint32_t* maxStacks, int32_t* depths)
 {
-	wwLoadError e = ww_CheckTables(b, l, offsets, sectorCount, base, r);
+	wwLoadError e = ww_CheckTables(b, l, offsets, sectorCount, vertexCount, base, r);
 	for (uint32_t i = 0; e == WW_LOAD_OK && i < l->functionCount; ++i)
 	{
 		const uint8_t* f = b + l->functionOffset + WW_SCRIPT_FUNCTION * i;
@@ -412,8 +440,8 @@ static wwLoadError ww_ValidateWith(wwContext* context, const uint8_t* b, uint32_
 }
 
 // Layout, tables, then every function; offsets and max stacks are returned when asked for.
-static wwLoadError ww_ScriptCheck(wwContext* context, const uint8_t* b, uint32_t size, uint32_t sectorCount, uint32_t base,
-	wwLoadResult* r, uint32_t** offsetsOut, uint32_t** maxStacksOut, int32_t* depths, wwLayout* l)
+static wwLoadError ww_ScriptCheck(wwContext* context, const uint8_t* b, uint32_t size, uint32_t sectorCount, uint32_t vertexCount,
+	uint32_t base, wwLoadResult* r, uint32_t** offsetsOut, uint32_t** maxStacksOut, int32_t* depths, wwLayout* l)
 {
 	wwLoadResult local;
 	if (r == NULL)
@@ -431,7 +459,7 @@ static wwLoadError ww_ScriptCheck(wwContext* context, const uint8_t* b, uint32_t
 		return WW_LOAD_OUT_OF_MEMORY;
 	}
 	ww_ConstantOffsets(b, l, offsets);
-	e = ww_ValidateWith(context, b, sectorCount, base, r, l, offsets, maxStacks, depths);
+	e = ww_ValidateWith(context, b, sectorCount, vertexCount, base, r, l, offsets, maxStacks, depths);
 	if (e != WW_LOAD_OK || offsetsOut == NULL)
 	{
 		ww_Free(context, offsets);
@@ -443,11 +471,11 @@ static wwLoadError ww_ScriptCheck(wwContext* context, const uint8_t* b, uint32_t
 	return WW_LOAD_OK;
 }
 
-wwLoadError ww_ScriptValidate(
-	wwContext* context, const uint8_t* bytes, uint32_t size, uint32_t sectorCount, uint32_t base, wwLoadResult* result)
+wwLoadError ww_ScriptValidate(wwContext* context, const uint8_t* bytes, uint32_t size, uint32_t sectorCount, uint32_t vertexCount,
+	uint32_t base, wwLoadResult* result)
 {
 	wwLayout l;
-	return ww_ScriptCheck(context, bytes, size, sectorCount, base, result, NULL, NULL, NULL, &l);
+	return ww_ScriptCheck(context, bytes, size, sectorCount, vertexCount, base, result, NULL, NULL, NULL, &l);
 }
 
 void ww_ScriptFree(wwContext* context, wwScriptProgram* p)
@@ -459,13 +487,14 @@ void ww_ScriptFree(wwContext* context, wwScriptProgram* p)
 	ww_Free(context, p->events);
 	ww_Free(context, p->functions);
 	ww_Free(context, p->handlers);
+	ww_Free(context, p->edges);
 	ww_Free(context, p->code);
 	ww_Free(context, p->lines);
 	ww_Free(context, p->depths);
 	ww_Free(context, p);
 }
 
-wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* b, uint32_t size, uint32_t sectorCount)
+wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* b, uint32_t size, uint32_t sectorCount, uint32_t vertexCount)
 {
 	wwLayout l;
 	uint32_t *offsets = NULL, *maxStacks = NULL;
@@ -477,7 +506,7 @@ wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* b, uint32_t si
 	int32_t* depths = ww_Alloc(context, sizeof(int32_t) * (codeCount + 1));
 	if (depths == NULL)
 		return NULL;
-	if (ww_ScriptCheck(context, b, size, sectorCount, 0, NULL, &offsets, &maxStacks, depths, &l) != WW_LOAD_OK)
+	if (ww_ScriptCheck(context, b, size, sectorCount, vertexCount, 0, NULL, &offsets, &maxStacks, depths, &l) != WW_LOAD_OK)
 	{
 		ww_Free(context, depths);
 		return NULL;
@@ -497,6 +526,7 @@ wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* b, uint32_t si
 	p->eventCount = l.eventCount;
 	p->functionCount = l.functionCount;
 	p->handlerCount = l.handlerCount;
+	p->edgeCount = l.edgeCount;
 	p->globalCount = l.globalCount;
 	p->codeCount = l.codeCount;
 	p->init = l.init;
@@ -505,9 +535,10 @@ wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* b, uint32_t si
 	p->events = ww_Alloc(context, sizeof(uint32_t) * (l.eventCount + 1));
 	p->functions = ww_Alloc(context, sizeof(wwScriptFunction) * (l.functionCount + 1));
 	p->handlers = ww_Alloc(context, sizeof(wwScriptHandler) * (l.handlerCount + 1));
+	p->edges = ww_Alloc(context, sizeof(wwScriptEdge) * (l.edgeCount + 1));
 	p->code = ww_Alloc(context, sizeof(uint32_t) * (l.codeCount + 1));
 	p->lines = ww_Alloc(context, sizeof(uint32_t) * (l.codeCount + 1));
-	if (!p->bytes || !p->constants || !p->events || !p->functions || !p->handlers || !p->code || !p->lines)
+	if (!p->bytes || !p->constants || !p->events || !p->functions || !p->handlers || !p->edges || !p->code || !p->lines)
 	{
 		ww_Free(context, offsets);
 		ww_Free(context, maxStacks);
@@ -561,6 +592,12 @@ wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* b, uint32_t si
 		hd->function = ww_ReadU32(h2 + 8);
 		hd->flags = ww_ReadU32(h2 + 12);
 		hd->description = ww_ReadU32(h2 + 16);
+	}
+	for (uint32_t i = 0; i < l.edgeCount; ++i)
+	{
+		const uint8_t* e = b + l.edgeOffset + WW_SCRIPT_EDGE * i;
+		p->edges[i] = (wwScriptEdge){ ww_ReadU32(e), ww_ReadU32(e + 4), ww_ReadI32(e + 8), ww_ReadI32(e + 12), ww_ReadI32(e + 16),
+			ww_ReadI32(e + 20) };
 	}
 	for (uint32_t i = 0; i < l.codeCount; ++i)
 	{

@@ -848,3 +848,10 @@ uint32_t ww_world_find_path(uint32_t world, double x0, double y0, double x1, dou
 		capacity < WW_MAX_PATH_POINTS ? capacity : WW_MAX_PATH_POINTS);
 	return ww_WritePoints(cornersPtr, p, n);
 }
+
+// ---- edge events ----
+
+int32_t ww_player_use(uint32_t world, uint32_t player)
+{
+	return wwPlayer_Use(g_context, ww_PlayerOf(world, player));
+}
