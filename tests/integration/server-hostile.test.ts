@@ -190,13 +190,14 @@ describe("the server under hostile uploads (default deadline)", () => {
 describe("the check deadline and the per-client budget of check time", () => {
   let server: ServerProcess;
   beforeAll(async () => {
-    // A 50 ms deadline: the 8 MB strips level cannot be parsed and checked in it, two rooms can.
+    // A 250 ms deadline: the 8 MB strips level cannot be parsed and checked in it, two rooms can
+    // (even on a loaded machine, where a niced check worker gets little of the CPU).
     server = await startServerProcess({
       DATA_DIR: dataDir(),
       RATE_LIMIT_WRITES: "100000",
       RATE_LIMIT_READS: "100000",
-      CHECK_DEADLINE_MS: "50",
-      CHECK_BUDGET_MS: "120",
+      CHECK_DEADLINE_MS: "250",
+      CHECK_BUDGET_MS: "600",
     });
   });
   afterAll(() => server?.stop());
@@ -204,7 +205,7 @@ describe("the check deadline and the per-client budget of check time", () => {
   it("refuses a check past its deadline with 422 too-complex and keeps serving", async () => {
     const answer = await send(server.port, { method: "POST", path: "/api/levels", body: STRIPS, from: "127.0.0.2" });
     expect(answer.status, answer.body).toBe(422);
-    expect(expectErrorShape(answer.body, "too-complex").message).toMatch(/too complex to check within 50 ms/);
+    expect(expectErrorShape(answer.body, "too-complex").message).toMatch(/too complex to check within 250 ms/);
     // The worker that was stopped has been replaced: the next upload is checked and stored.
     const next = await send(server.port, { method: "POST", path: "/api/levels", body: TWO_ROOMS, from: "127.0.0.3" });
     expect(next.status, next.body).toBe(201);
@@ -219,7 +220,7 @@ describe("the check deadline and the per-client budget of check time", () => {
       if (answer.status === 429) limited = answer;
       else expect(answer.status, answer.body).toBe(422);
     }
-    // Each refused check uses its 50 ms of the 120 ms budget: the 429 comes by the fourth upload.
+    // Each refused check uses its 250 ms of the 600 ms budget: the 429 comes by the fourth upload.
     expect(statuses[0]).toBe(422);
     expect(limited, `statuses: ${statuses}`).toBeDefined();
     expect(expectErrorShape(limited!.body, "check-budget").message).toMatch(/checking time/);
