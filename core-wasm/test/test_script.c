@@ -547,6 +547,17 @@ static wwPlayerId placePlayer(Run* run, double x, double y, double yaw)
 	return wwWorld_CreatePlayer(run->c, run->world, &def);
 }
 
+// A player placed at (x, y) facing yaw presses use for one step; the log that step wrote.
+static bool useOnceFrom(Run* run, double x, double y, double yaw, char* text, size_t size)
+{
+	wwPlayerId player = placePlayer(run, x, y, yaw);
+	bool pressed = wwPlayer_Use(run->c, player);
+	wwWorld_Step(run->c, run->world);
+	logText(run, text, size);
+	wwWorld_DestroyPlayer(run->c, player);
+	return pressed;
+}
+
 // Use: the edge the player faces within 64 units, not through a wall, once per press.
 static int useEdges(void)
 {
@@ -575,23 +586,12 @@ static int useEdges(void)
 	// Facing up from y = 50: edge 1 is 70 away, out of reach; from y = 70 it is 50 away
 	// but the room's top wall is in between.
 	wwWorld_DestroyPlayer(run.c, player);
-	player = placePlayer(&run, 40, 70, 1.5707963267949);
-	ENSURE(wwPlayer_Use(run.c, player));
-	wwWorld_Step(run.c, run.world);
-	logText(&run, text, sizeof(text));
+	ENSURE(useOnceFrom(&run, 40, 70, 1.5707963267949, text, sizeof(text)));
 	ENSURE(strcmp(text, "") == 0);
 	// From the right room: 70 units away is out of reach, 60 is not.
-	wwWorld_DestroyPlayer(run.c, player);
-	player = placePlayer(&run, 170, 50, 3.14159265358979);
-	ENSURE(wwPlayer_Use(run.c, player));
-	wwWorld_Step(run.c, run.world);
-	logText(&run, text, sizeof(text));
+	ENSURE(useOnceFrom(&run, 170, 50, 3.14159265358979, text, sizeof(text)));
 	ENSURE(strcmp(text, "") == 0);
-	wwWorld_DestroyPlayer(run.c, player);
-	player = placePlayer(&run, 160, 50, 3.14159265358979);
-	ENSURE(wwPlayer_Use(run.c, player));
-	wwWorld_Step(run.c, run.world);
-	logText(&run, text, sizeof(text));
+	ENSURE(useOnceFrom(&run, 160, 50, 3.14159265358979, text, sizeof(text)));
 	ENSURE(strcmp(text, "7:0:hello\n") == 0);
 	wwDestroyContext(run.c);
 	return 0;
