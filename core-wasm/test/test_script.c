@@ -402,6 +402,19 @@ static int snapshotMidWait(void)
 	return 0;
 }
 
+// Snapshots world `from` and restores it into `to`; 0 when both went through and the
+// two worlds hash the same.
+static int copyWorld(Run* from, Run* to)
+{
+	size_t size = wwWorld_GetSnapshotSize(from->c, from->world);
+	uint8_t* snap = malloc(size);
+	ENSURE(wwWorld_Snapshot(from->c, from->world, snap, size) == size);
+	ENSURE_EQ_INT(wwWorld_Restore(to->c, to->world, snap, size), WW_RESTORE_OK);
+	free(snap);
+	ENSURE(wwWorld_Hash(from->c, from->world) == wwWorld_Hash(to->c, to->world));
+	return 0;
+}
+
 // Timers that outgrow the heap after a restore: the heap's capacity is counted in the
 // VM's memory (and so in the hash), so the snapshot must carry it (found by libFuzzer).
 static int snapshotThenTimersGrow(void)
@@ -414,17 +427,13 @@ static int snapshotThenTimersGrow(void)
 	ENSURE(startRun(&b, fns, 3, hs, 2) == 0);
 	for (int i = 0; i < 4; ++i)
 		wwWorld_Step(a.c, a.world);
-	size_t size = wwWorld_GetSnapshotSize(a.c, a.world);
-	uint8_t* snap = malloc(size);
-	ENSURE(wwWorld_Snapshot(a.c, a.world, snap, size) == size);
-	ENSURE_EQ_INT(wwWorld_Restore(b.c, b.world, snap, size), WW_RESTORE_OK);
+	ENSURE(copyWorld(&a, &b) == 0);
 	for (int i = 0; i < 8; ++i)
 	{
 		wwWorld_Step(a.c, a.world);
 		wwWorld_Step(b.c, b.world);
 		ENSURE(wwWorld_Hash(a.c, a.world) == wwWorld_Hash(b.c, b.world));
 	}
-	free(snap);
 	wwDestroyContext(a.c);
 	wwDestroyContext(b.c);
 	return 0;
@@ -611,11 +620,7 @@ static int crossEdges(void)
 	ENSURE(wwPlayer_SetInput(a.c, player, (wwPlayerInput){ { 120, 0 }, 0.0 })); // 2 units a tick
 	wwWorld_Step(a.c, a.world);
 	wwWorld_Step(a.c, a.world);
-	size_t size = wwWorld_GetSnapshotSize(a.c, a.world);
-	uint8_t* snap = malloc(size);
-	ENSURE(wwWorld_Snapshot(a.c, a.world, snap, size) == size);
-	ENSURE_EQ_INT(wwWorld_Restore(b.c, b.world, snap, size), WW_RESTORE_OK);
-	ENSURE(wwWorld_Hash(a.c, a.world) == wwWorld_Hash(b.c, b.world));
+	ENSURE(copyWorld(&a, &b) == 0);
 	for (int i = 0; i < 40; ++i)
 	{
 		wwWorld_Step(a.c, a.world);
@@ -628,7 +633,6 @@ static int crossEdges(void)
 	// From x = 40 at 2 units a tick (the first tick only records it): x = 100 on tick 31.
 	ENSURE(strcmp(ta, "31:0:hello\n") == 0);
 	ENSURE(strcmp(ta, tb) == 0);
-	free(snap);
 	wwDestroyContext(a.c);
 	wwDestroyContext(b.c);
 	return 0;
