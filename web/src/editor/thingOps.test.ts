@@ -57,6 +57,25 @@ describe("thing ops", () => {
     expect(turning.ok && turning.doc.things[1].unit).toEqual({ hardRadius: 20, softRadius: 30, turnRadius: 32 });
   });
 
+  it("refuses a field value the core would refuse the unit for, saying which rule and how to fix it", () => {
+    const doc = createRoomLevel();
+    doc.things.push({ x: 64, y: 64, angle: 0, type: "unit", unit: { hardRadius: 20, softRadius: 30 } }, { x: 96, y: 64, angle: 0, type: "unit" });
+    // Above the default soft radius (24): the soft radius must be raised first.
+    expect(setUnitField(doc, [2], "hardRadius", 70)).toEqual({
+      ok: false,
+      message: 'Not applied: Unit (thing 2)\'s unit has the default softRadius 24, smaller than its hardRadius 70; set "softRadius" to at least 70.',
+    });
+    expect(setUnitField(doc, [1], "softRadius", 10)).toMatchObject({
+      ok: false,
+      message: expect.stringContaining("its softRadius 10, smaller than its hardRadius 20"),
+    });
+    expect(setUnitField(doc, [1, 2], "maxSpeed", 0)).toMatchObject({ ok: false, message: expect.stringContaining("it must be a number above 0") });
+    expect(setUnitField(doc, [1], "priority", 1.5)).toMatchObject({ ok: false });
+    // In the right order both edits go through.
+    const soft = setUnitField(doc, [2], "softRadius", 80);
+    expect(soft.ok && setUnitField(soft.doc, [2], "hardRadius", 70).ok).toBe(true);
+  });
+
   it("groups units with a formation, regroups, orders the group and ungroups, each one valid undo step", () => {
     const doc = createRoomLevel();
     const first = doc.things.length;

@@ -12,6 +12,7 @@ import {
   type UnitGroup,
   type UnitOrder,
 } from "../level/types";
+import { unitThingErrors } from "../level/validate-units";
 import type { Point } from "./doc";
 import { refuse, success, type OpResult } from "./result";
 import type { Command } from "./store";
@@ -81,6 +82,9 @@ export function setUnitField(doc: LevelDocument, things: readonly number[], key:
     else unit[key] = value;
     const thing: Thing = { ...next[t], unit };
     if (Object.keys(unit).length === 0) delete thing.unit;
+    // The validator's own rules (a positive radius, the soft radius at least the hard one, …): the core would refuse the unit.
+    const [error] = unitThingErrors(thing, doc.groups ?? [], `Unit (thing ${t})`);
+    if (error) return refuse(`Not applied: ${error.message}`);
     next[t] = thing;
   }
   return success({ ...doc, things: next });

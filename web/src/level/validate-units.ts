@@ -13,12 +13,14 @@ import {
   type GroupId,
   type OrderPoint,
   type PatrolMode,
+  type Problem,
+  type Thing,
   type UnitFields,
   type UnitGroup,
   type UnitOrder,
 } from "./types";
 import { FieldReader, INT32_MAX, INT32_MIN, describe, isObject, readEach } from "./fields";
-import type { ProblemReport } from "./problems";
+import { ProblemReport } from "./problems";
 
 /** Group ids of the document, keyed so that 1 and "1" stay different ids. */
 export class GroupIndex {
@@ -296,4 +298,17 @@ export function readUnitFields(thing: FieldReader, type: string, groups: GroupIn
     );
   }
   return result;
+}
+
+/**
+ * The errors of one unit thing's fields as the validator would report them
+ * (`label` names it), for editor operations that change a unit: so an edit
+ * never makes a unit the core would refuse.
+ */
+export function unitThingErrors(thing: Thing, groups: readonly UnitGroup[], label: string): Problem[] {
+  const report = new ProblemReport();
+  const index = new GroupIndex();
+  for (const group of groups) index.add(group);
+  readUnitFields(new FieldReader(report, thing as unknown as Record<string, unknown>, "$", label), thing.type, index);
+  return report.finish().filter((p) => p.severity === "error");
 }
