@@ -780,6 +780,7 @@ bool wwGroup_GetState(const wwContext* context, wwGroupId id, wwGroupState* out)
 	out->facing = g->facing;
 	out->mode = (wwGroupMode)g->mode;
 	out->breakCount = g->breakCount;
+	out->width = g->width;
 	uint32_t n = 0;
 	for (uint32_t i = 0; i < w->s.unitCount; ++i)
 		n += w->units[i].alive && w->units[i].group == (uint32_t)(id.index1 - 1);

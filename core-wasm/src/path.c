@@ -147,8 +147,8 @@ bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level)
 // Can a body cross portal p into sector `to` from sector `from`?
 // The heights are the world's (a closed door closes its portals, a raised lift opens or
 // closes its steps).
-static bool ww_Passable(const wwLevel* level, const wwHeights* heights, const wwNavPortal* p, int32_t from, int32_t to,
-	double radius, double height, double step)
+bool ww_Passable(const wwLevel* level, const wwHeights* heights, const wwNavPortal* p, int32_t from, int32_t to, double radius,
+	double height, double step)
 {
 	if (p->blocking || p->width < 2.0 * radius)
 		return false;

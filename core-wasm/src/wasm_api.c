@@ -855,3 +855,23 @@ int32_t ww_player_use(uint32_t world, uint32_t player)
 {
 	return wwPlayer_Use(g_context, ww_PlayerOf(world, player));
 }
+
+// ---- route widths ----
+
+int32_t ww_world_route_narrowest(
+	uint32_t world, double x0, double y0, double x1, double y1, double height, double step, uint32_t infoPtr)
+{
+	wwRouteNarrowest r;
+	if (infoPtr == 0 ||
+		!wwWorld_GetRouteNarrowest(g_context, ww_WorldOf(world), wwMakeVec2(x0, y0), wwMakeVec2(x1, y1), height, step, &r))
+		return 0;
+	double out[5] = { r.width, (double)r.sectorA, (double)r.sectorB, r.at.x, r.at.y };
+	memcpy(WW_PTR(infoPtr), out, sizeof(out));
+	return 1;
+}
+
+double ww_group_width(uint32_t world, uint32_t group)
+{
+	wwGroupState s;
+	return wwGroup_GetState(g_context, ww_GroupOf(world, group), &s) ? s.width : __builtin_nan("");
+}

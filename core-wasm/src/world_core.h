@@ -312,6 +312,9 @@ bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, do
 	double* cornerX, double* cornerY, uint32_t* cornerCount, bool* partial, uint64_t* sectorMask, uint32_t* expanded,
 	double minPortalWidth, uint32_t* narrowCorner);
 void ww_ServicePaths(wwWorld* w, const wwLevel* level);
+// Can a body cross portal p from sector `from` into `to`? (blocking, width >= 2 radius, step, ceilings)
+bool ww_Passable(const wwLevel* level, const wwHeights* heights, const wwNavPortal* p, int32_t from, int32_t to, double radius,
+	double height, double step);
 
 // player.c
 void ww_StepPlayer(wwWorld* w, const wwLevel* level);

@@ -1,8 +1,12 @@
 // The units panel tells the truth about defaults: a blank arrive distance is
-// half the unit's hard radius (docs/units.md), shown as that distance.
+// half the unit's hard radius (docs/units.md), shown as that distance; and
+// units or formations too wide for their routes are warned about before the
+// preview runs.
 
+import { readFileSync } from "node:fs";
 import { expect, test } from "@playwright/test";
-import { click, openApp, twoRooms } from "./helpers";
+import type { LevelDocument } from "../../web/src/level/types";
+import { click, openApp, planColoursNear, twoRooms, type ColourRange } from "./helpers";
 
 test("a blank arrive distance shows its true default, half the hard radius", async ({ page }) => {
   await openApp(page);
@@ -17,4 +21,52 @@ test("a blank arrive distance shows its true default, half the hard radius", asy
   await page.keyboard.press("Enter");
   await expect(arrive).toHaveAttribute("placeholder", "default 10 (half the hard radius)");
   await expect(page.locator('[data-unit-field="maxSpeed"]')).toHaveAttribute("placeholder", "default 160");
+});
+
+/** The doorway sample as committed: a 128-wide door, a box of six (group 1) and a line of five (group 2) ordered through it. */
+function doorwaySample(): LevelDocument {
+  return JSON.parse(readFileSync(new URL("../../public/levels/doorway.json", import.meta.url), "utf8"));
+}
+
+test("warns, in the issue panel and at the door on the map, when a formation or a unit is too wide for its route", async ({ page }) => {
+  const amber = { sign: { min: [225, 145, 0], max: [255, 205, 80] } as ColourRange };
+  const signsAtDoor = async () =>
+    (await planColoursNear(page, { x: 512, y: 256 }, 14, amber)).sign + (await planColoursNear(page, { x: 544, y: 256 }, 14, amber)).sign;
+  const issue = (code: string) => page.locator(`#issues li[data-code="${code}"]`);
+  await openApp(page);
+
+  // Without orders there is no route to check: no warning, no sign at the door.
+  const still = doorwaySample();
+  for (const g of still.groups!) delete g.order;
+  await page.evaluate((d) => window.wrightwood.loadDocument(d), still);
+  await expect.poll(() => page.evaluate(() => window.wrightwood.ready())).toBe(true);
+  await page.waitForTimeout(600); // longer than the check's quiet time: a warning would be there by now
+  await expect(page.locator("#issues li.issue")).toHaveCount(0);
+  expect(await signsAtDoor()).toBe(0);
+
+  // The sample's orders: the line of five (224 wide) will break at the door; the box of six (128) just fits.
+  await page.evaluate((d) => window.wrightwood.loadDocument(d), doorwaySample());
+  await expect(issue("formation-too-wide")).toHaveCount(1);
+  await expect(issue("formation-too-wide")).toContainText("Group 2's line of 5 is 224 wide");
+  await expect(issue("formation-too-wide")).toContainText("doorway (sector 1)");
+  await expect.poll(signsAtDoor).toBeGreaterThan(20);
+
+  // A member of the box made 140 wide cannot pass at all: the panel says which unit and where.
+  await page.keyboard.press("t");
+  await click(page, { x: 224, y: 304 });
+  // A hard radius above the soft one is refused, saying which to raise first.
+  await page.locator('[data-unit-field="hardRadius"]').fill("70");
+  await page.keyboard.press("Enter");
+  await expect(page.locator("#status")).toContainText('the default softRadius 24, smaller than its hardRadius 70; set "softRadius" to at least 70');
+  await page.locator('[data-unit-field="softRadius"]').fill("80");
+  await page.keyboard.press("Enter");
+  await page.locator('[data-unit-field="hardRadius"]').fill("70");
+  await page.keyboard.press("Enter");
+  await expect(issue("unit-too-wide")).toHaveCount(1);
+  await expect(issue("unit-too-wide")).toContainText("Unit (thing 1) is 140 wide (hard radius 70)");
+  await expect(issue("unit-too-wide")).toContainText('It will stop with "path failed"');
+  // Undo: the unit fits again and its warning goes.
+  await page.keyboard.press("Control+z");
+  await expect(issue("unit-too-wide")).toHaveCount(0);
+  await expect(issue("formation-too-wide")).toHaveCount(1);
 });

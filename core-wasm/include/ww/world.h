@@ -347,6 +347,7 @@ typedef struct wwGroupState
 	wwGroupMode mode;
 	uint32_t memberCount;
 	uint32_t breakCount; ///< times the formation broke for a gap
+	double width; ///< across the facing: the slots' extent plus the largest hard radius each side (0 before an order)
 } wwGroupState;
 bool wwGroup_GetState(const wwContext* context, wwGroupId group, wwGroupState* out);
 /// Where member `index` (join order) should stand now: its formation slot; while the formation is
@@ -399,6 +400,20 @@ int64_t wwWorld_GetNavSectorDoubleArea(const wwContext* context, wwWorldId world
 /// there is no path. Reads the world only (its A* scratch aside).
 uint32_t wwWorld_FindPath(wwContext* context, wwWorldId world, wwVec2 start, wwVec2 goal, double radius, double height,
 	double stepHeight, wwVec2* out, uint32_t capacity);
+
+/// The narrowest portal on the widest route between two points, for a body of that height
+/// and step height (any width): the route every wider body is refused on. A unit of hard
+/// radius r passes when 2r <= width; a formation breaks where width < its wwGroupState.width.
+typedef struct wwRouteNarrowest
+{
+	double width; ///< map units; INFINITY when the route crosses no portal
+	int32_t sectorA, sectorB; ///< the sectors that portal joins, -1 when none
+	wwVec2 at; ///< the portal's midpoint (the goal when none)
+} wwRouteNarrowest;
+/// False when no route joins the points at any width (or outside the level, or a bad id).
+/// Reads the world's heights (a closed door closes its portal). Derived, not state.
+bool wwWorld_GetRouteNarrowest(const wwContext* context, wwWorldId world, wwVec2 start, wwVec2 goal, double height,
+	double stepHeight, wwRouteNarrowest* out);
 
 /// 64-bit FNV-1a over the simulation state, field by field in slot order, so a record layout
 /// change keeps it (the fields: docs/core.md); 0 for an invalid id.

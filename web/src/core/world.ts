@@ -167,6 +167,17 @@ export interface NavMeshInfo {
   rebuiltSectors: number;
 }
 
+/** The narrowest portal on the widest route between two points (CoreWorld.routeNarrowest). */
+export interface RouteNarrowest {
+  /** Map units; Infinity when the route crosses no portal. */
+  width: number;
+  /** The two sectors that portal joins, -1 when none. */
+  sectors: [number, number];
+  /** The portal's midpoint. */
+  x: number;
+  y: number;
+}
+
 const utf8 = new TextDecoder();
 
 export class CoreWorld {
@@ -484,6 +495,24 @@ export class CoreWorld {
       (ptr) => this.e.ww_world_find_path(this.handle, x0, y0, x1, y1, radius, height, step, ptr, Limits.maxPathPoints),
       Limits.maxPathPoints,
     );
+  }
+
+  /**
+   * The narrowest portal on the widest route from (x0, y0) to (x1, y1) for a
+   * body of this height and step height (wwWorld_GetRouteNarrowest): every
+   * body wider than `width` is refused on every route. Undefined: no route at
+   * any width. Within one sector: width Infinity, sectors -1.
+   */
+  routeNarrowest(x0: number, y0: number, x1: number, y1: number, height: number, step: number): RouteNarrowest | undefined {
+    const ptr = this.core.scratch(40);
+    if (!this.e.ww_world_route_narrowest(this.handle, x0, y0, x1, y1, height, step, ptr)) return undefined;
+    const v = new Float64Array(this.e.memory.buffer, ptr, 5);
+    return { width: v[0], sectors: [v[1], v[2]], x: v[3], y: v[4] };
+  }
+
+  /** A group's formation width across its facing (0 before its first order); NaN for a stale group. */
+  groupWidth(group: number): number {
+    return this.e.ww_group_width(this.handle, group);
   }
 
   /** The unit's predicted positions, x y pairs, oldest first. */

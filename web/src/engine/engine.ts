@@ -11,7 +11,8 @@ import type { Core, CoreLevel } from "../core/core";
 import type { PlayerState } from "../core/world";
 import type { LevelDocument } from "../level/types";
 import { PreviewSession, type PlayerInput } from "../sim/preview";
-import { Simulation } from "../sim/simulation";
+import { routeWidthProblems } from "../sim/routeWidths";
+import { Simulation, SimulationError } from "../sim/simulation";
 import { PREVIEW_SPEEDS, TICK_RATE, type PreviewFrame } from "./frames";
 import type { EngineMessage, EngineRequest, LevelUpdated, RequestMap } from "./protocol";
 
@@ -174,6 +175,8 @@ export class Engine {
         this.pump(true);
         return null;
       }
+      case "routeWidths":
+        return this.routeWidths(request.document);
     }
   }
 
@@ -273,6 +276,23 @@ export class Engine {
   }
 
   // ---- the preview ----
+
+  /** A world of its own on the loaded level, laid out from `document`'s units and groups, asked and thrown away. */
+  private routeWidths(document: LevelDocument): RequestMap["routeWidths"]["result"] {
+    if (!this.level) return [];
+    let sim: Simulation;
+    try {
+      sim = Simulation.create(this.core, document, { level: this.level });
+    } catch (error) {
+      if (error instanceof SimulationError) return []; // units the core refuses: the validator says why
+      throw error;
+    }
+    try {
+      return routeWidthProblems(sim, document);
+    } finally {
+      sim.destroy();
+    }
+  }
 
   private startPreview(document: LevelDocument, snapshot: Uint8Array | undefined): RequestMap["previewStart"]["result"] {
     const next = new PreviewSession(this.core, document, this.level);

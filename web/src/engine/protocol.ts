@@ -7,7 +7,7 @@
 // {type: "scriptLog"} with the scripts' output of the ticks it stepped.
 
 import type { LevelPatch } from "../level/pack";
-import type { LevelDocument, UnitOrder } from "../level/types";
+import type { LevelDocument, Problem, UnitOrder } from "../level/types";
 import type { LevelStats, NearestWall, WalkerDef, WalkerState } from "../core/core";
 import type { PlayerState, ScriptLogEntry } from "../core/world";
 import type { LiveEditReport, PlayerInput } from "../sim/preview";
@@ -78,6 +78,13 @@ export interface RequestMap {
    * Fails when no world runs or the core refuses the move.
    */
   moveSurface: { request: SurfaceMove; result: null };
+
+  /**
+   * Width warnings (sim/routeWidths.ts) for this document's units and groups
+   * on the engine's loaded level: units too wide for every route, formations
+   * that will break at a portal, goals with no route. Empty without a level.
+   */
+  routeWidths: { request: { document: LevelDocument }; result: Problem[] };
 }
 
 export type RequestType = keyof RequestMap;

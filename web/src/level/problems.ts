@@ -33,6 +33,9 @@ export const PROBLEM_SEVERITY: Readonly<Record<ProblemCode, Severity>> = {
   "duplicate-group-id": "error",
   "duplicate-script-name": "error",
   "unit-field-ignored": "warning",
+  "unit-too-wide": "warning",
+  "formation-too-wide": "warning",
+  "goal-unreachable": "warning",
   "too-complex": "error",
 };
 

@@ -264,4 +264,7 @@ export type ProblemCode =
   | "duplicate-group-id"
   | "duplicate-script-name"
   | "unit-field-ignored"
+  | "unit-too-wide"
+  | "formation-too-wide"
+  | "goal-unreachable"
   | "too-complex";

@@ -17,6 +17,7 @@ import {
   type GroupDef,
   type MoverEvent,
   type PlayerState,
+  type RouteNarrowest,
   type UnitDef,
   type ScriptLogEntry,
   type ScriptStats,
@@ -420,6 +421,24 @@ export class Simulation {
     const handle = this.groupHandles.get(groupKey(id));
     if (handle === undefined) throw new SimulationError(`the preview has no group ${JSON.stringify(id)}`);
     return handle;
+  }
+
+  /** The narrowest portal on the widest route between two points (CoreWorld.routeNarrowest); undefined: no route. */
+  routeNarrowest(from: OrderPoint, to: OrderPoint, height: number, step: number): RouteNarrowest | undefined {
+    this.check();
+    return this.world.routeNarrowest(from.x, from.y, to.x, to.y, height, step);
+  }
+
+  /** The sector of the level under (x, y), -1 outside every sector. */
+  sectorAt(x: number, y: number): number {
+    this.check();
+    return this.level.sectorAt(x, y);
+  }
+
+  /** A document group's formation width across its facing, as laid out by its last order (0 before one). */
+  groupWidth(id: GroupId): number {
+    this.check();
+    return this.world.groupWidth(this.groupHandle(id));
   }
 
   /** Unit i's path corners not yet reached, x y pairs, the next one first. */

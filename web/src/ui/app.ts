@@ -24,7 +24,7 @@ import {
   type HistoryJSON,
 } from "../editor";
 import { createEmptyLevel } from "../level";
-import type { LevelDocument } from "../level/types";
+import type { LevelDocument, Problem } from "../level/types";
 import { Autosave } from "./autosave";
 import type { Point } from "../views/plan/camera";
 import { confirmReplace, pickMap, showCrash } from "./dialogs";
@@ -44,6 +44,7 @@ import type { CheckSource } from "./checkProtocol";
 import { SharingUi } from "./sharing";
 import { SidePanel, type CoreInfo } from "./sidePanel";
 import { IssuePanel } from "./issuePanel";
+import { RouteWarnings } from "./routeWarnings";
 import { scriptClock } from "../views/perf";
 import { PropertiesPanel } from "./propertiesPanel";
 import { ScriptPanel } from "./scriptPanel";
@@ -98,6 +99,8 @@ export class App {
   private readonly autosave = new Autosave();
   private readonly properties: PropertiesPanel;
   private readonly issues: IssuePanel;
+  /** Units and formations too wide for their routes (the engine's check, after the validator's). */
+  private readonly routes: RouteWarnings;
   /** The Scripts panel: the level's scripts, their diagnostics as you type, the running world's log. */
   private readonly scripts: ScriptPanel;
   private readonly pane3d: View3DPane;
@@ -142,6 +145,13 @@ export class App {
     };
     this.sync.onRefused = (message) => this.banner.show(`The core refused the edited level: ${message}. Undo the last change (Ctrl+Z).`);
     this.view = new PlanView(byId<HTMLCanvasElement>("plan-canvas"));
+    this.routes = new RouteWarnings(
+      (doc) => this.client.request("routeWidths", { document: doc }),
+      () => {
+        this.renderIssues();
+        this.view.invalidate();
+      },
+    );
     this.panel = new SidePanel(byId("info-panel"));
     const editable = () => this.editable();
     this.properties = new PropertiesPanel(byId("properties-panel"), { run: (command) => this.run(command), editable });
@@ -258,6 +268,7 @@ export class App {
     this.store.subscribeSelection(() => this.units.selectionChanged());
     this.view.drawLayer = (ctx) => {
       if (this.hasLevel) drawHandlerMarks(ctx, this.view.camera, this.store.doc, this.scripts.markedSectors());
+      if (this.hasLevel) this.routes.draw(ctx, this.view.camera);
       this.units.draw(ctx);
       const walker = this.walk.state;
       if (walker) drawWalker(ctx, this.view.camera, { x: walker.x, y: walker.y, yaw: this.walk.yaw });
@@ -759,6 +770,7 @@ export class App {
     this.afterEditPending = false;
     this.renderPanel();
     this.renderIssues();
+    this.routes.documentChanged(this.hasLevel ? this.store.doc : null);
     this.scheduleAutosave();
     this.prepareForDrag();
   }
@@ -772,16 +784,21 @@ export class App {
     if (this.issuesIdle !== undefined) window.cancelIdleCallback?.(this.issuesIdle);
     this.issuesIdle = undefined;
     if (!this.hasLevel || this.store.problemsKnown) {
-      this.issues.render(this.hasLevel ? this.store.doc : null, this.hasLevel ? summariseProblems(this.store.doc, this.store.problems) : []);
+      this.issues.render(this.hasLevel ? this.store.doc : null, this.hasLevel ? this.issueList(this.store.doc) : []);
       return;
     }
     const doc = this.store.doc;
     const run = () => {
       this.issuesIdle = undefined;
-      if (this.store.doc === doc) this.issues.render(doc, summariseProblems(doc, this.store.problems));
+      if (this.store.doc === doc) this.issues.render(doc, this.issueList(doc));
     };
     if (window.requestIdleCallback) this.issuesIdle = window.requestIdleCallback(run, { timeout: 200 });
     else setTimeout(run, 30);
+  }
+
+  /** The validator's problems (summarised) and then the engine's width warnings. */
+  private issueList(doc: LevelDocument): Problem[] {
+    return summariseProblems(doc, this.store.problems).concat(this.routes.problems);
   }
 
   /** When the page is idle, index the document for the next drag's previews. */
@@ -947,7 +964,7 @@ export class App {
       fix: (fix: { command: Command }) => void this.run(fix.command),
       editable: () => this.editable(),
     };
-    const problems = this.store.problems;
+    const problems = this.store.problems.concat(this.routes.problems);
     showAnalysis(this.store.doc, problems, host, () => this.focus.focusMap());
     this.setStatus(problems.length ? `Map analysis: ${problems.length} problem${problems.length === 1 ? "" : "s"}.` : "Map analysis: no problems found.");
   }
