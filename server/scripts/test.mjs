@@ -5,15 +5,18 @@
 // import), Playwright end-to-end tests in Debian's Chromium.
 
 import { spawnSync } from "node:child_process";
+import { availableParallelism } from "node:os";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
 const bin = (name) => join(root, "node_modules", ".bin", name);
+// The C suites build several binaries of the whole core (native, ASan, fuzzers, wasm): one per core at once.
+const jobs = `-j${Math.max(2, availableParallelism())}`;
 
 const suites = [
   { name: "lint and format (ESLint, Prettier, clang-format)", command: "node", args: [join(root, "server", "scripts", "lint.mjs")] },
-  { name: "C core unit tests (native + ASan/UBSan), native = wasm answers", command: "make", args: ["-s", "-C", "core-wasm", "test", "check-determinism"] },
+  { name: "C core unit tests (native + ASan/UBSan), native = wasm answers", command: "make", args: ["-s", jobs, "-C", "core-wasm", "test", "check-determinism"] },
   { name: "TypeScript type check (strict)", command: bin("tsc"), args: ["-p", "tests"] },
   // The headless layers (engine/ and doom/: all but their workers and clients), with no DOM lib: a page global used there fails (web/tsconfig.headless.json).
   ...["level", "editor", "sim", "engine", "doom", "script"].map((layer) => ({
@@ -21,7 +24,7 @@ const suites = [
     command: bin("tsc"),
     args: ["-p", `web/src/${layer}`],
   })),
-  { name: "C core blob-loader fuzz (20 s)", command: "make", args: ["-s", "-C", "core-wasm", "fuzz-smoke"] },
+  { name: "C core blob-loader fuzz (20 s)", command: "make", args: ["-s", jobs, "-C", "core-wasm", "fuzz-smoke"] },
   { name: "TypeScript unit + integration tests (vitest)", command: bin("vitest"), args: ["run", "-c", "tests/vitest.config.ts"] },
   { name: "end-to-end tests (Playwright, Chromium)", command: bin("playwright"), args: ["test", "-c", "tests/playwright.config.ts"] },
 ];
