@@ -16,7 +16,11 @@ const jobs = `-j${Math.max(2, availableParallelism())}`;
 
 const suites = [
   { name: "lint and format (ESLint, Prettier, clang-format)", command: "node", args: [join(root, "server", "scripts", "lint.mjs")] },
-  { name: "C core unit tests (native + ASan/UBSan), native = wasm answers", command: "make", args: ["-s", jobs, "-C", "core-wasm", "test", "check-determinism"] },
+  {
+    name: "C core unit tests (native + ASan/UBSan), native = wasm answers",
+    command: "make",
+    args: ["-s", jobs, "-C", "core-wasm", "test", "check-determinism"],
+  },
   { name: "TypeScript type check (strict)", command: bin("tsc"), args: ["-p", "tests"] },
   // The headless layers (engine/ and doom/: all but their workers and clients), with no DOM lib: a page global used there fails (web/tsconfig.headless.json).
   ...["level", "editor", "sim", "engine", "doom", "script"].map((layer) => ({

@@ -111,8 +111,8 @@ export const REQUIRED_BINARY_LUMPS = ["THINGS", "LINEDEFS", "SIDEDEFS", "VERTEXE
 
 const MAP_MARKER_NAME = /^(E\dM\d+|MAP\d\d+)$/;
 
-/** Reads an 8-byte, NUL-padded ASCII name. */
-function readName(bytes: Uint8Array, offset: number): string {
+/** Reads an 8-byte, NUL-padded ASCII name (upper-cased). */
+export function readName(bytes: Uint8Array, offset: number): string {
   let name = "";
   for (let i = 0; i < 8; i++) {
     const c = bytes[offset + i];
