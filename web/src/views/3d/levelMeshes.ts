@@ -147,7 +147,15 @@ function outlineMesh(doc: LevelDocument, s: number): SectorMesh {
       }
     }
   }
-  return { sector: s, positions: new Float32Array(0), colors: new Float32Array(0), indices: new Uint32Array(0), surfaces: [], outline };
+  return {
+    sector: s,
+    positions: new Float32Array(0),
+    colors: new Float32Array(0),
+    uvs: new Float32Array(0),
+    indices: new Uint32Array(0),
+    surfaces: [],
+    outline,
+  };
 }
 
 interface Topology {

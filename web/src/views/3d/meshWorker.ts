@@ -12,8 +12,9 @@ self.onmessage = (event: MessageEvent<MeshRequest>) => {
     (self as unknown as Worker).postMessage({ id, mesh, surfaces } satisfies MeshResponse, [
       mesh.positions.buffer,
       mesh.colors.buffer,
+      mesh.uvs.buffer,
       mesh.indices.buffer,
-      surfaces.buffer,
+      surfaces.ranges.buffer,
     ]);
   } catch (error) {
     (self as unknown as Worker).postMessage({ id, error: (error as Error).message } satisfies MeshResponse);

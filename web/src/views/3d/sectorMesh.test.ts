@@ -1,9 +1,10 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import type { LevelDocument } from "../../level/types";
+import { derivePortals } from "../../level/topology";
+import { EdgeFlag, type LevelDocument } from "../../level/types";
 import { manyHolesLevel } from "../../../../tests/e2e/hostileLevels";
 import { LevelMeshes } from "./levelMeshes";
-import { materialColor, type SectorMesh, type SurfaceKind } from "./sectorMesh";
+import { buildSectorMesh, materialColor, sectorEdgeOffsets, wallTextureTop, type SectorMesh, type SurfaceKind } from "./sectorMesh";
 
 /** Room 0 (0..128 square, floor 0, ceiling 128) with a 32x32 pillar hole; room 1 east of it, raised floor 16, lower ceiling 96. */
 function rooms(): LevelDocument {
@@ -174,5 +175,58 @@ describe("sector meshes", () => {
     }
     // Earcut may fail on a handful of degenerate Doom sectors (touching holes); never on most.
     expect(mismatched).toBeLessThan(level.all.length * 0.01);
+  });
+});
+
+describe("texture alignment (Doom's pegging rules)", () => {
+  const front = { floor: 0, ceiling: 128 },
+    back = { floor: 24, ceiling: 96 };
+  const { UpperUnpegged, LowerUnpegged } = EdgeFlag;
+
+  it("places row 0 of each wall part where the game does", () => {
+    // A one-sided wall hangs from the ceiling; lower unpegged stands it on the floor (a 72-high door track: row 0 at 72).
+    expect(wallTextureTop("wall", 0, front, undefined, 72)).toBe(128);
+    expect(wallTextureTop("wall", LowerUnpegged, front, undefined, 72)).toBe(72);
+    // An upper part stands on the neighbour's ceiling (a door's texture moves with it); unpegged, it hangs from ours.
+    expect(wallTextureTop("upper", 0, front, back, 72)).toBe(96 + 72);
+    expect(wallTextureTop("upper", UpperUnpegged, front, back, 72)).toBe(128);
+    // A lower part starts at the neighbour's floor; unpegged, at our ceiling (lining up with the wall above it).
+    expect(wallTextureTop("lower", 0, front, back, 72)).toBe(24);
+    expect(wallTextureTop("lower", LowerUnpegged, front, back, 72)).toBe(128);
+  });
+
+  it("gives each wall's corners the texture rows and columns of those rules, with the side's offsets", () => {
+    // Room 0 (floor 0, ceiling 128) steps up into room 1 (floor 16, ceiling 96) across x = 128, from (128, 0) to (128, 128).
+    const doc = rooms();
+    doc.edges = [
+      { a: 1, b: 2, flags: EdgeFlag.TwoSided | LowerUnpegged, special: 0, tag: 0, back: { lower: "STEP1", upper: "BIGDOOR2", offsetX: 8, offsetY: 4 } },
+    ];
+    const heights = (name: string) => (name === "STEP1" ? 16 : 128);
+    const offsets = sectorEdgeOffsets(doc);
+    const mesh = buildSectorMesh(doc, 0, derivePortals(doc), offsets, heights);
+    const corners = (kind: SurfaceKind) => {
+      const range = mesh.surfaces.find((s) => s.kind === kind)!;
+      const seen = new Map<string, [number, number]>();
+      for (let t = range.firstTriangle; t < range.firstTriangle + range.triangleCount; t++) {
+        for (let k = 0; k < 3; k++) {
+          const i = mesh.indices[3 * t + k];
+          // Key: map y (= -z) and height.
+          seen.set(`${-mesh.positions[3 * i + 2]},${mesh.positions[3 * i + 1]}`, [mesh.uvs[2 * i], mesh.uvs[2 * i + 1]]);
+        }
+      }
+      return Object.fromEntries([...seen].sort());
+    };
+    // Seen from room 0 (west, looking east), the edge runs (128, 0) on the right to (128, 128) on the left:
+    // column 0 + offsetX 8 at y = 128, 128 + 8 at y = 0. The lower part (0..16) is lower unpegged: row 0 at
+    // room 0's ceiling (128), so the row at height h is 128 - h + offsetY 4.
+    expect(corners("lower")).toEqual({ "0,0": [136, 132], "0,16": [136, 116], "128,0": [8, 132], "128,16": [8, 116] });
+    expect(mesh.surfaces.find((s) => s.kind === "lower")!.material).toBe("STEP1");
+    // The upper part (96..128) stands on room 1's ceiling: row 0 at 96 + 128.
+    expect(corners("upper")).toEqual({ "0,128": [136, 100], "0,96": [136, 132], "128,128": [8, 100], "128,96": [8, 132] });
+    // Floors repeat on the world grid: u = x, v = -y.
+    const floor = mesh.surfaces.find((s) => s.kind === "floor")!;
+    const i = mesh.indices[3 * floor.firstTriangle];
+    expect([mesh.uvs[2 * i], mesh.uvs[2 * i + 1]]).toEqual([mesh.positions[3 * i], mesh.positions[3 * i + 2]]);
+    expect(floor.material).toBe("#808080");
   });
 });

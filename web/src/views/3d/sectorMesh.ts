@@ -9,7 +9,7 @@
 
 import earcut from "earcut";
 import { triangulatePolygon } from "../../level/triangulate";
-import type { LevelDocument, Material } from "../../level/types";
+import { EdgeFlag, type LevelDocument, type Material } from "../../level/types";
 
 export type SurfaceKind = "floor" | "ceiling" | "wall" | "lower" | "upper";
 
@@ -21,6 +21,8 @@ export interface SurfaceRange {
   triangleCount: number;
   /** For walls: the loop edge's vertex pair (a → b, the sector on the left). */
   edge?: { a: number; b: number };
+  /** The material drawn on it ("#rrggbb" or a texture or flat name). */
+  material: Material;
 }
 
 export interface SectorMesh {
@@ -29,6 +31,12 @@ export interface SectorMesh {
   positions: Float32Array;
   /** r, g, b per vertex, already lit by the sector's light level. */
   colors: Float32Array;
+  /**
+   * u, v per vertex in texels (one per map unit), by Doom's alignment rules
+   * (wallTextureTop): divide by the texture's size to sample it. Flats: map
+   * x and -y, so a 64-unit flat repeats on Doom's grid.
+   */
+  uvs: Float32Array;
   /** Three vertex indices per triangle, counter-clockwise seen from the front. */
   indices: Uint32Array;
   surfaces: SurfaceRange[];
@@ -78,6 +86,7 @@ function hslToRgb(h: number, s: number, l: number): [number, number, number] {
 class MeshBuilder {
   positions: number[] = [];
   colors: number[] = [];
+  uvs: number[] = [];
   indices: number[] = [];
   surfaces: SurfaceRange[] = [];
 
@@ -89,15 +98,16 @@ class MeshBuilder {
     return this.indices.length / 3;
   }
 
-  vertex(x: number, height: number, y: number, rgb: readonly number[]): number {
+  vertex(x: number, height: number, y: number, rgb: readonly number[], u: number, v: number): number {
     this.positions.push(x, height, -y);
     this.colors.push(rgb[0], rgb[1], rgb[2]);
+    this.uvs.push(u, v);
     return this.vertexCount - 1;
   }
 
-  surface(kind: SurfaceKind, firstTriangle: number, edge?: { a: number; b: number }): void {
+  surface(kind: SurfaceKind, firstTriangle: number, material: Material, edge?: { a: number; b: number }): void {
     const triangleCount = this.triangleCount - firstTriangle;
-    if (triangleCount > 0) this.surfaces.push({ kind, firstTriangle, triangleCount, edge });
+    if (triangleCount > 0) this.surfaces.push(edge ? { kind, firstTriangle, triangleCount, edge, material } : { kind, firstTriangle, triangleCount, material });
   }
 
   finish(sector: number): SectorMesh {
@@ -105,6 +115,7 @@ class MeshBuilder {
       sector,
       positions: new Float32Array(this.positions),
       colors: new Float32Array(this.colors),
+      uvs: new Float32Array(this.uvs),
       indices: new Uint32Array(this.indices),
       surfaces: this.surfaces,
     };
@@ -146,12 +157,13 @@ function triangulateSector(doc: LevelDocument, sectorIndex: number): FlatTriangl
  */
 function addFlat(out: MeshBuilder, doc: LevelDocument, sectorIndex: number, polygons: FlatTriangles, kind: "floor" | "ceiling"): void {
   const sector = doc.sectors[sectorIndex];
-  const color = kind === "floor" ? lit(materialColor(sector.floorMaterial), sector.light) : lit(materialColor(sector.ceilingMaterial), sector.light, 0.85);
+  const material = kind === "floor" ? sector.floorMaterial : sector.ceilingMaterial;
+  const color = lit(materialColor(material), sector.light, kind === "floor" ? 1 : 0.85);
   const height = kind === "floor" ? sector.floor : sector.ceiling;
   const firstTriangle = out.triangleCount;
   for (const { flat, triangles } of polygons) {
     const base = out.vertexCount;
-    for (let i = 0; i < flat.length; i += 2) out.vertex(flat[i], height, flat[i + 1], color);
+    for (let i = 0; i < flat.length; i += 2) out.vertex(flat[i], height, flat[i + 1], color, flat[i], -flat[i + 1]);
     for (let t = 0; t < triangles.length; t += 3) {
       const i = triangles[t];
       let [j, k] = [triangles[t + 1], triangles[t + 2]];
@@ -161,7 +173,7 @@ function addFlat(out: MeshBuilder, doc: LevelDocument, sectorIndex: number, poly
       out.indices.push(base + i, base + j, base + k);
     }
   }
-  out.surface(kind, firstTriangle);
+  out.surface(kind, firstTriangle, material);
 }
 
 /**
@@ -181,13 +193,54 @@ export function triangulateFlat(flat: Float64Array, holeStarts: number[]): Array
   return swept ?? earcut(flat as unknown as number[], holeStarts, 2);
 }
 
-/** A vertical quad along a → b between two heights, facing the left of a → b (into the sector). */
-function addQuad(out: MeshBuilder, ax: number, ay: number, bx: number, by: number, bottom: number, top: number, rgb: number[]): void {
+/** Heights of a sector's floor and ceiling. */
+export interface Span {
+  floor: number;
+  ceiling: number;
+}
+
+/** Texture height used for alignment when the texture's own is not known (Doom's most common). */
+export const DEFAULT_TEXTURE_HEIGHT = 128;
+
+/**
+ * The height of a wall texture's row 0 (before the side's y offset), by
+ * Doom's pegging rules (r_segs.c): a one-sided wall hangs from the ceiling,
+ * or with "lower unpegged" stands on the floor; an upper part stands on the
+ * neighbour's ceiling, or with "upper unpegged" hangs from this ceiling; a
+ * lower part starts at the neighbour's floor, or with "lower unpegged" at
+ * this sector's ceiling (so it lines up with the wall above). The row drawn
+ * at height z is then top - z + offsetY.
+ */
+export function wallTextureTop(kind: "wall" | "upper" | "lower", flags: number, front: Span, back: Span | undefined, textureHeight: number): number {
+  const lowerUnpegged = (flags & EdgeFlag.LowerUnpegged) !== 0;
+  if (kind === "wall" || !back) return lowerUnpegged ? front.floor + textureHeight : front.ceiling;
+  if (kind === "upper") return (flags & EdgeFlag.UpperUnpegged) !== 0 ? front.ceiling : back.ceiling + textureHeight;
+  return lowerUnpegged ? front.ceiling : back.floor;
+}
+
+/** How a quad's texture lies: row 0's height, and the x and y offsets (texels). */
+interface QuadTexture {
+  top: number;
+  offsetX: number;
+  offsetY: number;
+}
+
+/**
+ * A vertical quad along a → b between two heights, facing the left of a → b
+ * (into the sector). Seen from the sector, b is on the left: the texture's
+ * column 0 (plus the x offset) starts there, as each Doom side starts at the
+ * end on its viewer's left.
+ */
+function addQuad(out: MeshBuilder, ax: number, ay: number, bx: number, by: number, bottom: number, top: number, rgb: number[], tex: QuadTexture): void {
   if (top <= bottom) return;
-  const i0 = out.vertex(ax, bottom, ay, rgb);
-  const i1 = out.vertex(bx, bottom, by, rgb);
-  const i2 = out.vertex(bx, top, by, rgb);
-  const i3 = out.vertex(ax, top, ay, rgb);
+  const ua = Math.hypot(bx - ax, by - ay) + tex.offsetX,
+    ub = tex.offsetX;
+  const vBottom = tex.top - bottom + tex.offsetY,
+    vTop = tex.top - top + tex.offsetY;
+  const i0 = out.vertex(ax, bottom, ay, rgb, ua, vBottom);
+  const i1 = out.vertex(bx, bottom, by, rgb, ub, vBottom);
+  const i2 = out.vertex(bx, top, by, rgb, ub, vTop);
+  const i3 = out.vertex(ax, top, ay, rgb, ua, vTop);
   // Seen from inside (the left of a → b), a is on the viewer's right and b on the
   // left, so bottom-a → top-b → bottom-b runs counter-clockwise: the front face.
   out.indices.push(i0, i2, i1, i0, i3, i2);
@@ -197,7 +250,7 @@ function addQuad(out: MeshBuilder, ax: number, ay: number, bx: number, by: numbe
  * Walls of one sector. `neighbors[k]` is the sector across its k-th loop edge (in
  * the order of derivePortals: polygons, outer then holes), or -1 for a solid wall.
  */
-function addWalls(out: MeshBuilder, doc: LevelDocument, sectorIndex: number, neighbors: ArrayLike<number>, firstEdge: number): void {
+function addWalls(out: MeshBuilder, doc: LevelDocument, sectorIndex: number, neighbors: ArrayLike<number>, firstEdge: number, sizes: TextureHeights): void {
   const sector = doc.sectors[sectorIndex];
   let k = firstEdge;
   for (const polygon of sector.polygons) {
@@ -213,35 +266,18 @@ function addWalls(out: MeshBuilder, doc: LevelDocument, sectorIndex: number, nei
         // Walls shade by direction, so corners read in the flat colouring.
         const shade = 0.75 + 0.25 * Math.abs((vb.x - va.x) / (Math.hypot(vb.x - va.x, vb.y - va.y) || 1));
         const neighbor = neighbors[k];
-        const first = out.triangleCount;
-        if (neighbor < 0) {
-          addQuad(out, va.x, va.y, vb.x, vb.y, sector.floor, sector.ceiling, lit(materialColor(side?.middle ?? "#8a8f98"), sector.light, shade));
-          out.surface("wall", first, { a, b });
-        } else {
-          const other = doc.sectors[neighbor];
-          addQuad(
-            out,
-            va.x,
-            va.y,
-            vb.x,
-            vb.y,
-            sector.floor,
-            Math.min(other.floor, sector.ceiling),
-            lit(materialColor(side?.lower ?? "#7a7468"), sector.light, shade),
-          );
-          out.surface("lower", first, { a, b });
-          const upperFirst = out.triangleCount;
-          addQuad(
-            out,
-            va.x,
-            va.y,
-            vb.x,
-            vb.y,
-            Math.max(other.ceiling, sector.floor),
-            sector.ceiling,
-            lit(materialColor(side?.upper ?? "#6d7480"), sector.light, shade),
-          );
-          out.surface("upper", upperFirst, { a, b });
+        const other = neighbor < 0 ? undefined : doc.sectors[neighbor];
+        const flags = record?.flags ?? 0;
+        const part = (kind: "wall" | "lower" | "upper", material: Material, bottom: number, top: number) => {
+          const first = out.triangleCount;
+          const tex = { top: wallTextureTop(kind, flags, sector, other, sizes(material)), offsetX: side?.offsetX ?? 0, offsetY: side?.offsetY ?? 0 };
+          addQuad(out, va.x, va.y, vb.x, vb.y, bottom, top, lit(materialColor(material), sector.light, shade), tex);
+          out.surface(kind, first, material, { a, b });
+        };
+        if (!other) part("wall", side?.middle ?? "#8a8f98", sector.floor, sector.ceiling);
+        else {
+          part("lower", side?.lower ?? "#7a7468", sector.floor, Math.min(other.floor, sector.ceiling));
+          part("upper", side?.upper ?? "#6d7480", Math.max(other.ceiling, sector.floor), sector.ceiling);
         }
       }
     }
@@ -276,13 +312,24 @@ export function sectorEdgeOffsets(doc: LevelDocument): Uint32Array {
   return offsets;
 }
 
+/** A wall texture's height in texels, for its alignment (DEFAULT_TEXTURE_HEIGHT when not known, and for colours). */
+export type TextureHeights = (material: Material) => number;
+
+const defaultHeights: TextureHeights = () => DEFAULT_TEXTURE_HEIGHT;
+
 /** Builds the mesh of one sector. */
-export function buildSectorMesh(doc: LevelDocument, sector: number, neighbors: ArrayLike<number>, offsets: Uint32Array): SectorMesh {
+export function buildSectorMesh(
+  doc: LevelDocument,
+  sector: number,
+  neighbors: ArrayLike<number>,
+  offsets: Uint32Array,
+  heights: TextureHeights = defaultHeights,
+): SectorMesh {
   const out = new MeshBuilder();
   // Floor first and ceiling last, so a view can leave out either by drawing one index range (LevelScene.cullFlats).
   const polygons = triangulateSector(doc, sector);
   addFlat(out, doc, sector, polygons, "floor");
-  addWalls(out, doc, sector, neighbors, offsets[sector]);
+  addWalls(out, doc, sector, neighbors, offsets[sector], heights);
   addFlat(out, doc, sector, polygons, "ceiling");
   return out.finish(sector);
 }
