@@ -15,6 +15,7 @@ import { registerLevelApi } from "./api";
 import { CheckPool, type CheckPoolOptions } from "./check-pool";
 import { ApiError, errorBody, handleError } from "./errors";
 import { registerWebApp, checkRequestPath } from "./web";
+import { registerResources } from "./resources";
 import { openStore, type StoreOptions } from "./store/open";
 import type { LevelStore } from "./store/store";
 
@@ -33,6 +34,8 @@ export interface ServerOptions extends StoreOptions {
   trustProxy?: boolean;
   /** The upload checks' workers, deadline and per-client budget (check-pool.ts). */
   checks?: Omit<CheckPoolOptions, "log">;
+  /** Where the built-in Freedoom IWADs are read from (default: Debian's /usr/share/games/doom). */
+  iwadDir?: string;
 }
 
 /** The app's content-security policy: same-origin everything, WebAssembly allowed, no framing. */
@@ -158,6 +161,7 @@ export async function createServer(options: ServerOptions = {}): Promise<Fastify
 
   app.get("/api/health", async () => ({ ok: true, backend: store.backend }));
   registerLevelApi(app, { store, checks, publicUrl: options.publicUrl });
+  registerResources(app, options.iwadDir);
   await registerWebApp(app, webRoot);
   return app;
 }
