@@ -152,6 +152,7 @@ function outlineMesh(doc: LevelDocument, s: number): SectorMesh {
     positions: new Float32Array(0),
     colors: new Float32Array(0),
     uvs: new Float32Array(0),
+    lights: new Float32Array(0),
     indices: new Uint32Array(0),
     surfaces: [],
     outline,

@@ -13,6 +13,7 @@ self.onmessage = (event: MessageEvent<MeshRequest>) => {
       mesh.positions.buffer,
       mesh.colors.buffer,
       mesh.uvs.buffer,
+      mesh.lights.buffer,
       mesh.indices.buffer,
       surfaces.ranges.buffer,
     ]);

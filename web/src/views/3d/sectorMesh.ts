@@ -37,6 +37,12 @@ export interface SectorMesh {
    * x and -y, so a 64-unit flat repeats on Doom's grid.
    */
   uvs: Float32Array;
+  /**
+   * Doom light level per vertex (0–255): the sector's, with the game's fake
+   * contrast on walls (one step of 16 brighter along map y, darker along x).
+   * The textured view turns it and the distance into a COLORMAP row.
+   */
+  lights: Float32Array;
   /** Three vertex indices per triangle, counter-clockwise seen from the front. */
   indices: Uint32Array;
   surfaces: SurfaceRange[];
@@ -87,6 +93,9 @@ class MeshBuilder {
   positions: number[] = [];
   colors: number[] = [];
   uvs: number[] = [];
+  lights: number[] = [];
+  /** The light level of the vertices added next. */
+  light = 255;
   indices: number[] = [];
   surfaces: SurfaceRange[] = [];
 
@@ -102,6 +111,7 @@ class MeshBuilder {
     this.positions.push(x, height, -y);
     this.colors.push(rgb[0], rgb[1], rgb[2]);
     this.uvs.push(u, v);
+    this.lights.push(this.light);
     return this.vertexCount - 1;
   }
 
@@ -116,6 +126,7 @@ class MeshBuilder {
       positions: new Float32Array(this.positions),
       colors: new Float32Array(this.colors),
       uvs: new Float32Array(this.uvs),
+      lights: new Float32Array(this.lights),
       indices: new Uint32Array(this.indices),
       surfaces: this.surfaces,
     };
@@ -161,6 +172,7 @@ function addFlat(out: MeshBuilder, doc: LevelDocument, sectorIndex: number, poly
   const color = lit(materialColor(material), sector.light, kind === "floor" ? 1 : 0.85);
   const height = kind === "floor" ? sector.floor : sector.ceiling;
   const firstTriangle = out.triangleCount;
+  out.light = sector.light;
   for (const { flat, triangles } of polygons) {
     const base = out.vertexCount;
     for (let i = 0; i < flat.length; i += 2) out.vertex(flat[i], height, flat[i + 1], color, flat[i], -flat[i + 1]);
@@ -265,6 +277,8 @@ function addWalls(out: MeshBuilder, doc: LevelDocument, sectorIndex: number, nei
         const side = record ? (record.a === a ? record.back : record.front) : undefined;
         // Walls shade by direction, so corners read in the flat colouring.
         const shade = 0.75 + 0.25 * Math.abs((vb.x - va.x) / (Math.hypot(vb.x - va.x, vb.y - va.y) || 1));
+        // Doom's fake contrast (r_segs.c): walls along map x one light step darker, along y one brighter.
+        out.light = Math.max(0, Math.min(255, sector.light + (va.y === vb.y ? -16 : va.x === vb.x ? 16 : 0)));
         const neighbor = neighbors[k];
         const other = neighbor < 0 ? undefined : doc.sectors[neighbor];
         const flags = record?.flags ?? 0;
