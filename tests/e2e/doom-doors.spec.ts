@@ -4,45 +4,10 @@
 // The importer's "doom-specials" script does it through the core's sector movers.
 
 import { expect, test, type Page } from "@playwright/test";
-import { getDocument, openApp, pageOf, waitReady } from "./helpers";
-import type { LevelDocument } from "../../web/src/level/types";
+import { importMap01, inFront, walkFrom } from "./helpers";
 
-const FREEDOOM2 = "/usr/share/games/doom/freedoom2.wad";
-
-const walker = (page: Page) => page.evaluate(() => window.wrightwood.walker());
 const surface = (page: Page, sector: number, which: "floor" | "ceiling") =>
   page.evaluate(([s, w]) => window.wrightwood.walkSurfaces().find((m) => m.sector === s && m.surface === w)?.height ?? null, [sector, which] as const);
-
-async function importMap01(page: Page): Promise<LevelDocument> {
-  await openApp(page);
-  await page.locator("#file-input").setInputFiles(FREEDOOM2);
-  const picker = page.locator("#map-picker");
-  await expect(picker).toBeVisible({ timeout: 20_000 });
-  await picker.locator('.map-item[data-map="MAP01"]').click();
-  await expect(picker).toBeHidden();
-  await expect.poll(() => page.evaluate(() => window.wrightwood.document()?.source ?? ""), { timeout: 30_000 }).toContain("MAP01");
-  await waitReady(page);
-  return getDocument(page);
-}
-
-/** The point `distance` units in front of an edge (its front side), and the yaw facing the edge. */
-function inFront(doc: LevelDocument, edge: number, distance: number) {
-  const a = doc.vertices[doc.edges[edge].a],
-    b = doc.vertices[doc.edges[edge].b];
-  const length = Math.hypot(b.x - a.x, b.y - a.y);
-  const nx = (b.y - a.y) / length,
-    ny = -(b.x - a.x) / length;
-  return { x: (a.x + b.x) / 2 + nx * distance, y: (a.y + b.y) / 2 + ny * distance, yaw: Math.atan2(-ny, -nx) };
-}
-
-/** Drops the walker at a world point (P at the mouse); it faces +x. */
-async function walkFrom(page: Page, at: { x: number; y: number }): Promise<void> {
-  const screen = await pageOf(page, at);
-  await page.mouse.move(screen.x, screen.y);
-  await page.keyboard.press("p");
-  await expect.poll(() => page.evaluate(() => window.wrightwood.mode())).toBe("walk");
-  await expect.poll(async () => (await walker(page))?.sector ?? -1).toBeGreaterThanOrEqual(0);
-}
 
 test("freedoom2 MAP01: use opens a door that closes after its wait; a lift lowers and rises", async ({ page }) => {
   test.setTimeout(120_000);

@@ -224,3 +224,37 @@ export function twoRooms(things: unknown[] = []) {
     moves: [],
   };
 }
+
+export const FREEDOOM2 = "/usr/share/games/doom/freedoom2.wad";
+
+/** Imports freedoom2.wad MAP01 through the file input and the map picker, as a user does. */
+export async function importMap01(page: Page): Promise<LevelDocument> {
+  await openApp(page);
+  await page.locator("#file-input").setInputFiles(FREEDOOM2);
+  const picker = page.locator("#map-picker");
+  await expect(picker).toBeVisible({ timeout: 20_000 });
+  await picker.locator('.map-item[data-map="MAP01"]').click();
+  await expect(picker).toBeHidden();
+  await expect.poll(() => page.evaluate(() => window.wrightwood.document()?.source ?? ""), { timeout: 30_000 }).toContain("MAP01");
+  await waitReady(page);
+  return getDocument(page);
+}
+
+/** The point `distance` units in front of an edge (its front side), and the yaw facing the edge. */
+export function inFront(doc: LevelDocument, edge: number, distance: number) {
+  const a = doc.vertices[doc.edges[edge].a],
+    b = doc.vertices[doc.edges[edge].b];
+  const length = Math.hypot(b.x - a.x, b.y - a.y);
+  const nx = (b.y - a.y) / length,
+    ny = -(b.x - a.x) / length;
+  return { x: (a.x + b.x) / 2 + nx * distance, y: (a.y + b.y) / 2 + ny * distance, yaw: Math.atan2(-ny, -nx) };
+}
+
+/** Drops the walker at a world point (P at the mouse); it faces +x. */
+export async function walkFrom(page: Page, at: { x: number; y: number }): Promise<void> {
+  const screen = await pageOf(page, at);
+  await page.mouse.move(screen.x, screen.y);
+  await page.keyboard.press("p");
+  await expect.poll(() => page.evaluate(() => window.wrightwood.mode())).toBe("walk");
+  await expect.poll(async () => (await page.evaluate(() => window.wrightwood.walker()))?.sector ?? -1).toBeGreaterThanOrEqual(0);
+}

@@ -193,6 +193,7 @@ export class App {
         `Selected ${edge && pick.surface.kind !== "floor" && pick.surface.kind !== "ceiling" ? `the edge ${edge.a}–${edge.b}` : sectorLabel(this.store.doc, pick.sector)} in the 3D view.`,
       );
     };
+    this.pane3d.onTextureProblem = (message) => this.setStatus(message);
     this.pane3d.onToggle = () => {
       byId("split-button").setAttribute("aria-pressed", String(this.pane3d.visible));
       this.view.invalidate();
@@ -349,7 +350,9 @@ export class App {
         pending: this.pane3d.view?.level.pending ?? 0,
         triangles: this.pane3d.view?.level.triangleCount ?? 0,
         meshArrivedAt: this.pane3d.view?.meshArrivedAt ?? 0,
+        textures: this.pane3d.textures,
       }),
+      view3dPixels: (step) => this.pane3d.view?.samplePixels(step) ?? [],
       message: () => this.editor.message,
       toolOverlay: () => JSON.parse(JSON.stringify(this.editor.tool.overlay())) as ReturnType<typeof this.editor.tool.overlay>,
       autosaveIdle: () => this.autosave.idle(),

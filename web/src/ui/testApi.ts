@@ -7,6 +7,7 @@ import type { LevelDocument } from "../level/types";
 import type { Point } from "../views/plan/camera";
 import type { LiveEditReport } from "../engine/frames";
 import type { UnitPose } from "../views/3d/unitPlacement";
+import type { TextureState } from "../views/3d/view3dPane";
 import type { SurfaceMove } from "../sim/simulation";
 import type { ScriptPanelState } from "./scriptPanel";
 
@@ -85,7 +86,11 @@ export interface WrightwoodTestApi {
     triangles: number;
     /** performance.now() when the mesh worker's last sector arrived, 0 before. */
     meshArrivedAt: number;
+    /** The textured look: none (flat colours), loading, ready (atlas tiles, names the WAD lacks) or failed. */
+    textures: TextureState;
   };
+  /** The 3D view drawn now and read back: RGB of every `step`-th pixel each way (empty before the view exists). */
+  view3dPixels(step: number): number[];
   /** The editor's last message (a refusal or a hint), "" when none. */
   message(): string;
   /** What the current tool draws over the plan: points, the cursor, a dragged shape's outline, measurement labels. */

@@ -6,6 +6,8 @@ import * as THREE from "three";
 import type { LevelDocument } from "../../level/types";
 import { LevelMeshes, type RemoteBuild } from "./levelMeshes";
 import type { SectorMesh, SurfaceRange } from "./sectorMesh";
+import { DoomMaterials } from "./doomMaterial";
+import type { TextureAtlas } from "./textureAtlas";
 
 export interface Pick {
   sector: number;
@@ -22,6 +24,8 @@ export class LevelScene {
   /** The selected sectors' material: their colours tinted towards the plan's selection blue. */
   private readonly selectedMaterial = new THREE.MeshBasicMaterial({ vertexColors: true, side: THREE.FrontSide, color: 0x7fc8ff });
   private selected = new Set<number>();
+  /** The textured look, once the level's textures are loaded (else flat colours). */
+  private doom: DoomMaterials | undefined;
   /** Called when sectors built in the worker replace their outlines (the view draws again). */
   onChange: () => void = () => {};
 
@@ -67,12 +71,39 @@ export class LevelScene {
     return rebuilt;
   }
 
+  /** Draws with these textures from now on (undefined: flat colours again); every sector is placed again. */
+  setTextures(atlas: TextureAtlas | undefined): void {
+    this.doom?.dispose();
+    this.doom = atlas ? new DoomMaterials(atlas) : undefined;
+    for (let s = 0; s < this.objects.length; s++) if (this.objects[s]) this.place(s);
+  }
+
+  /** Textured surfaces darken with distance as in the game (walking, flying), or not (the orbit overview). */
+  setDistanceLight(on: boolean): void {
+    this.doom?.setDistanceLight(on);
+  }
+
+  /** The atlas drawn with, if any. */
+  get textures(): TextureAtlas | undefined {
+    return this.doom?.atlas;
+  }
+
+  private materialFor(s: number): THREE.Material {
+    const selected = this.selected.has(s);
+    if (this.doom) return selected ? this.doom.selected : this.doom.plain;
+    return selected ? this.selectedMaterial : this.material;
+  }
+
   private place(s: number): void {
     this.remove(s);
     const mesh = this.meshes.all[s];
-    const object = mesh.outline
-      ? new THREE.LineSegments(outlineGeometry(mesh.outline), this.outlineMaterial)
-      : new THREE.Mesh(toGeometry(mesh), this.selected.has(s) ? this.selectedMaterial : this.material);
+    let object: THREE.Mesh | THREE.LineSegments;
+    if (mesh.outline) object = new THREE.LineSegments(outlineGeometry(mesh.outline), this.outlineMaterial);
+    else {
+      const geometry = toGeometry(mesh);
+      this.doom?.addAttributes(geometry, mesh);
+      object = new THREE.Mesh(geometry, this.materialFor(s));
+    }
     object.userData.sector = s;
     if (!mesh.outline) object.userData.flats = flatsOf(mesh);
     object.matrixAutoUpdate = false;
@@ -102,7 +133,7 @@ export class LevelScene {
     const next = new Set(sectors);
     for (const s of new Set([...this.selected, ...next])) {
       const object = this.objects[s];
-      if (object instanceof THREE.Mesh) object.material = next.has(s) ? this.selectedMaterial : this.material;
+      if (object instanceof THREE.Mesh) object.material = next.has(s) ? (this.doom?.selected ?? this.selectedMaterial) : (this.doom?.plain ?? this.material);
     }
     this.selected = next;
   }
@@ -131,6 +162,7 @@ export class LevelScene {
     for (let s = 0; s < this.objects.length; s++) this.remove(s);
     this.material.dispose();
     this.selectedMaterial.dispose();
+    this.doom?.dispose();
     this.outlineMaterial.dispose();
   }
 

@@ -5,26 +5,20 @@ import { describe, expect, it } from "vitest";
 import { importMap } from "../../import/index";
 import { composeTexture, PatchCache, readWadGraphics } from "../../import/graphics";
 import { readWad } from "../../import/wad";
-import type { LevelDocument } from "../../level/types";
-import { ATLAS_WIDTH, buildAtlas, isTextureName } from "./textureAtlas";
+import { ATLAS_WIDTH, buildAtlas } from "./textureAtlas";
+import { materialNames, textureResource } from "./textureClient";
 
 const wad = new Uint8Array(readFileSync("/usr/share/games/doom/freedoom2.wad"));
-
-function materials(doc: LevelDocument): string[] {
-  const names = new Set<string>();
-  for (const s of doc.sectors) names.add(s.floorMaterial).add(s.ceilingMaterial);
-  for (const e of doc.edges) for (const side of [e.front, e.back]) for (const m of [side?.upper, side?.middle, side?.lower]) if (m) names.add(m);
-  return [...names];
-}
 
 describe("buildAtlas", () => {
   it("packs every texture and flat of freedoom2 MAP01 without overlap, each tile its texture's pixels", () => {
     const doc = importMap(wad, "MAP01").document;
-    const names = materials(doc);
+    const names = materialNames(doc);
+    expect(textureResource(doc)).toBe("/resources/freedoom2.wad");
     const atlas = buildAtlas(wad, [...names, "NOSUCHTX", "#ff0000", "-"]);
     expect(atlas.missing).toEqual(["NOSUCHTX"]);
     expect(atlas.problems).toEqual([]);
-    expect(atlas.tiles.size).toBe(names.filter(isTextureName).length);
+    expect(atlas.tiles.size).toBe(names.length);
     expect(atlas.width).toBe(ATLAS_WIDTH);
     const tiles = [...atlas.tiles.values()];
     for (const [i, a] of tiles.entries()) {

@@ -268,8 +268,27 @@ export class View3D {
     this.dirty = false;
     this.updateCamera();
     this.level.cullFlats(this.camera.position.y);
+    this.level.setDistanceLight(this.cameraMode !== "orbit");
     this.renderer.render(this.scene, this.camera);
     this.lastDrawCalls = this.renderer.info.render.calls;
+  }
+
+  /**
+   * Draws a frame now and reads it back: the RGB of every `step`-th pixel in
+   * each direction, rows from the bottom (what the user sees, for tests).
+   */
+  samplePixels(step: number): number[] {
+    this.dirty = true;
+    this.render();
+    const gl = this.renderer.getContext();
+    const width = gl.drawingBufferWidth,
+      height = gl.drawingBufferHeight;
+    const data = new Uint8Array(width * height * 4);
+    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, data);
+    const out: number[] = [];
+    for (let y = 0; y < height; y += step)
+      for (let x = 0; x < width; x += step) out.push(data[(y * width + x) * 4], data[(y * width + x) * 4 + 1], data[(y * width + x) * 4 + 2]);
+    return out;
   }
 
   private resize(): void {

@@ -11,6 +11,14 @@ import type { PreviewFrame } from "../../engine/frames";
 import type { Pick } from "./levelScene";
 import { documentUnitCount, placeDocumentUnits, placePreviewUnits } from "./unitPlacement";
 import { View3D } from "./view3d";
+import { materialNames, TextureClient, textureResource } from "./textureClient";
+
+/** Where the textured look stands: none (flat colours), loading, ready (tiles, names missing), failed. */
+export type TextureState =
+  | { state: "none" }
+  | { state: "loading"; url: string }
+  | { state: "ready"; url: string; tiles: number; missing: string[] }
+  | { state: "failed"; url: string; message: string };
 
 /** The preview's latest frame and how far between its two ticks to draw (0..1). */
 export interface LiveUnits {
@@ -32,6 +40,12 @@ export class View3DPane {
   /** The plan's selected sectors, tinted in 3D (kept while the view does not exist yet). */
   private selectedSectors: readonly number[] = [];
   onPick: (pick: Pick | undefined) => void = () => {};
+  /** Called when the textures cannot be loaded (the view keeps its flat colours). */
+  onTextureProblem: (message: string) => void = () => {};
+  textures: TextureState = { state: "none" };
+  private readonly textureLoader = new TextureClient();
+  /** The resource and material names the atlas shown (or coming) was asked for. */
+  private textureKey = "";
   onToggle: () => void = () => {};
 
   constructor(
@@ -120,11 +134,46 @@ export class View3DPane {
     else view.showUnits(documentUnitCount(doc), (m, c) => placeDocumentUnits(doc, m, c));
   }
 
+  /**
+   * Textures for a level imported from Freedoom's IWADs: the atlas of the
+   * materials it names, built in the texture worker, asked again when a
+   * material is added or the level changes; other levels keep flat colours.
+   */
+  private loadTextures(doc: LevelDocument): void {
+    const view = this.view!;
+    const url = textureResource(doc);
+    const names = url ? materialNames(doc) : [];
+    const key = url ? `${url}\n${names.join("\n")}` : "";
+    if (key === this.textureKey) return;
+    this.textureKey = key;
+    if (!url) {
+      if (view.level.textures) view.level.setTextures(undefined);
+      this.textures = { state: "none" };
+      view.invalidate();
+      return;
+    }
+    this.textures = { state: "loading", url };
+    this.textureLoader.load(url, names).then(
+      (atlas) => {
+        if (this.textureKey !== key) return;
+        view.level.setTextures(atlas);
+        this.textures = { state: "ready", url, tiles: atlas.tiles.size, missing: atlas.missing };
+        view.invalidate();
+      },
+      (error: Error) => {
+        if (this.textureKey !== key) return;
+        this.textures = { state: "failed", url, message: error.message };
+        this.onTextureProblem(`${error.message}; the 3D view shows flat colours.`);
+      },
+    );
+  }
+
   private flush(doc: LevelDocument): void {
     const view = this.view!;
     const stale = this.stale;
     this.stale = new Set();
     view.setDocument(doc, stale === "all" ? undefined : [...stale]);
+    this.loadTextures(doc);
     // Units stand on floors that may have moved: place them again.
     this.showUnits(doc, this.unitsShown.frame ? { frame: this.unitsShown.frame, alpha: this.unitsShown.alpha } : null);
     if (this.refit) {

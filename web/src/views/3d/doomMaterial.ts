@@ -1,0 +1,140 @@
+// The textured look of the 3D view (docs/doom-graphics.md): one shader over
+// the texture atlas. Each texel is a palette index; the light level of the
+// surface and its distance from the eye choose one of COLORMAP's 32 rows, as
+// Doom's renderer does (r_main.c: startmap = (15 - light / 16) * 4, minus
+// 1280 / (distance + 16), clamped to 0..31), so distant walls darken in the
+// game's bands (the orbit overview lights everything as if 256 units away).
+// Surfaces with no texture keep their flat colour.
+
+import * as THREE from "three";
+import type { SectorMesh } from "./sectorMesh";
+import { LIGHT_LEVELS, type TextureAtlas } from "./textureAtlas";
+
+const VERTEX = /* glsl */ `
+in vec3 position;
+in vec3 color;
+in vec2 uv;
+in float light;
+in vec4 tile;
+uniform mat4 modelViewMatrix;
+uniform mat4 projectionMatrix;
+out vec3 vColor;
+out vec2 vUv;
+out float vLight;
+out float vDepth;
+flat out vec4 vTile;
+void main() {
+  vec4 eye = modelViewMatrix * vec4(position, 1.0);
+  vColor = color;
+  vUv = uv;
+  vLight = light;
+  vDepth = -eye.z;
+  vTile = tile;
+  gl_Position = projectionMatrix * eye;
+}
+`;
+
+const FRAGMENT = /* glsl */ `
+precision highp float;
+uniform sampler2D atlas;
+uniform sampler2D lightTable;
+uniform vec2 atlasSize;
+uniform vec3 tint;
+uniform float fixedDepth;
+in vec3 vColor;
+in vec2 vUv;
+in float vLight;
+in float vDepth;
+flat in vec4 vTile;
+out vec4 outColor;
+vec3 toSrgb(vec3 c) {
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+void main() {
+  if (vTile.z <= 0.0) {
+    // No texture: the flat colour, lit and shown as the untextured view shows it.
+    outColor = vec4(toSrgb(vColor) * tint, 1.0);
+    return;
+  }
+  vec2 t = mod(vUv, vTile.zw);
+  vec4 texel = texture(atlas, (vTile.xy + floor(t) + 0.5) / atlasSize);
+  if (texel.a < 0.5) discard;
+  float startmap = (15.0 - floor(clamp(vLight, 0.0, 255.0) / 16.0)) * 4.0;
+  float depth = fixedDepth > 0.0 ? fixedDepth : max(vDepth, 0.0);
+  float level = clamp(floor(startmap - 1280.0 / (depth + 16.0)), 0.0, ${LIGHT_LEVELS - 1}.0);
+  vec3 c = texture(lightTable, vec2((floor(texel.r * 255.0 + 0.5) + 0.5) / 256.0, (level + 0.5) / ${LIGHT_LEVELS}.0)).rgb;
+  outColor = vec4(c * tint, 1.0);
+}
+`;
+
+/** The distance the orbit overview lights every surface at (map units). */
+const OVERVIEW_DEPTH = 256;
+
+function dataTexture(data: Uint8Array, width: number, height: number): THREE.DataTexture {
+  const texture = new THREE.DataTexture(data, width, height, THREE.RGBAFormat, THREE.UnsignedByteType);
+  texture.magFilter = THREE.NearestFilter;
+  texture.minFilter = THREE.NearestFilter;
+  texture.generateMipmaps = false;
+  texture.flipY = false;
+  texture.needsUpdate = true;
+  return texture;
+}
+
+/** The atlas on the GPU and the two materials drawn with it (plain, and tinted for the selection). */
+export class DoomMaterials {
+  readonly plain: THREE.RawShaderMaterial;
+  readonly selected: THREE.RawShaderMaterial;
+  private readonly textures: THREE.DataTexture[];
+
+  constructor(readonly atlas: TextureAtlas) {
+    const atlasTexture = dataTexture(atlas.texels, atlas.width, atlas.height);
+    const lightTable = dataTexture(atlas.lightTable, 256, LIGHT_LEVELS);
+    this.textures = [atlasTexture, lightTable];
+    const make = (tint: THREE.Color) =>
+      new THREE.RawShaderMaterial({
+        glslVersion: THREE.GLSL3,
+        vertexShader: VERTEX,
+        fragmentShader: FRAGMENT,
+        side: THREE.FrontSide,
+        uniforms: {
+          atlas: { value: atlasTexture },
+          lightTable: { value: lightTable },
+          atlasSize: { value: new THREE.Vector2(atlas.width, atlas.height) },
+          tint: { value: tint },
+          fixedDepth: { value: 0 },
+        },
+      });
+    this.plain = make(new THREE.Color(1, 1, 1));
+    this.selected = make(new THREE.Color(0x7fc8ff));
+  }
+
+  /**
+   * With distance light off, every texel is lit as if 256 units away: the
+   * orbit overview shows the sectors' own light levels, not a map gone dark
+   * because the camera is far above it.
+   */
+  setDistanceLight(on: boolean): void {
+    for (const m of [this.plain, this.selected]) m.uniforms.fixedDepth.value = on ? 0 : OVERVIEW_DEPTH;
+  }
+
+  /** Adds what the shader reads to a sector's geometry: texel coordinates, light levels and each vertex's atlas tile. */
+  addAttributes(geometry: THREE.BufferGeometry, mesh: SectorMesh): void {
+    const tile = new Float32Array((mesh.positions.length / 3) * 4);
+    for (const surface of mesh.surfaces) {
+      const t = this.atlas.tiles.get(surface.material);
+      if (!t) continue;
+      for (let k = 3 * surface.firstTriangle; k < 3 * (surface.firstTriangle + surface.triangleCount); k++) {
+        tile.set([t.x, t.y, t.width, t.height], mesh.indices[k] * 4);
+      }
+    }
+    geometry.setAttribute("uv", new THREE.BufferAttribute(mesh.uvs, 2));
+    geometry.setAttribute("light", new THREE.BufferAttribute(mesh.lights, 1));
+    geometry.setAttribute("tile", new THREE.BufferAttribute(tile, 4));
+  }
+
+  dispose(): void {
+    this.plain.dispose();
+    this.selected.dispose();
+    for (const t of this.textures) t.dispose();
+  }
+}
