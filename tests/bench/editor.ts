@@ -286,6 +286,21 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
   await waitFor(page, () => window.wrightwood.view3d().lastBuildMs >= 0);
   const build = await api(page, (w) => w.view3d().lastBuildMs);
   rows.push({ measure: `${label}: 3D view full build`, value: build, unit: "ms", anchor: 300 });
+  // A Freedoom map then gets its textures: the worker's atlas, then the page putting it on every sector.
+  if (await api(page, (w) => w.view3d().textures.state !== "none")) {
+    await waitFor(page, () => window.wrightwood.view3d().textures.state === "ready", 60_000);
+    const textures = await api(page, (w) => w.view3d().textures);
+    if (textures.state === "ready") {
+      rows.push({
+        measure: `${label}:   textures: atlas of ${textures.tiles} from the worker (fetch, decode, pack)`,
+        value: textures.loadMs,
+        unit: "ms",
+        anchor: 300,
+        judged: false,
+      });
+      rows.push({ measure: `${label}:   textures: applied to every sector (page thread)`, value: textures.applyMs, unit: "ms", anchor: 300 });
+    }
+  }
   const rebuilds: number[] = [];
   if (await input.count()) {
     for (let i = 0; i < 5; i++) {

@@ -124,7 +124,11 @@ export class DoomMaterials {
       const t = this.atlas.tiles.get(surface.material);
       if (!t) continue;
       for (let k = 3 * surface.firstTriangle; k < 3 * (surface.firstTriangle + surface.triangleCount); k++) {
-        tile.set([t.x, t.y, t.width, t.height], mesh.indices[k] * 4);
+        const o = mesh.indices[k] * 4;
+        tile[o] = t.x;
+        tile[o + 1] = t.y;
+        tile[o + 2] = t.width;
+        tile[o + 3] = t.height;
       }
     }
     geometry.setAttribute("uv", new THREE.BufferAttribute(mesh.uvs, 2));

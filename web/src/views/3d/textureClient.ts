@@ -3,6 +3,7 @@
 
 import type { LevelDocument } from "../../level/types";
 import { isTextureName, type AtlasTile, type TextureAtlas } from "./textureAtlas";
+import { WorkerCalls } from "./workerCalls";
 
 export interface TextureRequest {
   id: number;
@@ -38,46 +39,18 @@ export function materialNames(doc: LevelDocument): string[] {
 }
 
 export class TextureClient {
-  private worker: Worker | null = null;
-  private nextId = 1;
-  private readonly waiting = new Map<number, { resolve: (atlas: TextureAtlas) => void; reject: (error: Error) => void }>();
+  private readonly calls = new WorkerCalls<TextureRequest, TextureResponse, TextureAtlas>(
+    () => new Worker(new URL("./textureWorker.ts", import.meta.url), { type: "module" }),
+    "the texture worker",
+    (response) => ({ ...response.atlas, tiles: new Map(response.atlas.tiles) }),
+  );
 
+  /** The atlas of `names` from the resource WAD at `url` (fetched once by the worker). */
   load(url: string, names: string[]): Promise<TextureAtlas> {
-    const worker = this.ensureWorker();
-    const id = this.nextId++;
-    return new Promise((resolve, reject) => {
-      this.waiting.set(id, { resolve, reject });
-      worker.postMessage({ id, url, names } satisfies TextureRequest);
-    });
+    return this.calls.call({ url, names });
   }
 
   dispose(): void {
-    this.worker?.terminate();
-    this.worker = null;
-    for (const { reject } of this.waiting.values()) reject(new Error("the 3D view was closed"));
-    this.waiting.clear();
-  }
-
-  private ensureWorker(): Worker {
-    if (this.worker) return this.worker;
-    const worker = new Worker(new URL("./textureWorker.ts", import.meta.url), { type: "module" });
-    worker.onmessage = (event: MessageEvent<TextureResponse>) => {
-      const response = event.data;
-      const waiting = this.waiting.get(response.id);
-      this.waiting.delete(response.id);
-      if (!waiting) return;
-      if ("atlas" in response) waiting.resolve({ ...response.atlas, tiles: new Map(response.atlas.tiles) });
-      else waiting.reject(new Error(response.error));
-    };
-    worker.onerror = (event) => {
-      event.preventDefault();
-      const pending = [...this.waiting.values()];
-      this.waiting.clear();
-      this.worker?.terminate();
-      this.worker = null;
-      for (const { reject } of pending) reject(new Error(`the texture worker failed: ${event.message || "unknown error"}`));
-    };
-    this.worker = worker;
-    return worker;
+    this.calls.dispose("the 3D view was closed");
   }
 }

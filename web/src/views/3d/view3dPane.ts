@@ -17,7 +17,16 @@ import { materialNames, TextureClient, textureResource } from "./textureClient";
 export type TextureState =
   | { state: "none" }
   | { state: "loading"; url: string }
-  | { state: "ready"; url: string; tiles: number; missing: string[] }
+  | {
+      state: "ready";
+      url: string;
+      tiles: number;
+      missing: string[];
+      /** From asking the worker to the atlas arriving (fetch on first use, decode, pack), ms. */
+      loadMs: number;
+      /** Putting the atlas on the sectors, on the page's thread, ms. */
+      applyMs: number;
+    }
   | { state: "failed"; url: string; message: string };
 
 /** The preview's latest frame and how far between its two ticks to draw (0..1). */
@@ -153,11 +162,15 @@ export class View3DPane {
       return;
     }
     this.textures = { state: "loading", url };
+    const asked = performance.now();
     this.textureLoader.load(url, names).then(
       (atlas) => {
         if (this.textureKey !== key) return;
+        const arrived = performance.now();
         view.level.setTextures(atlas);
-        this.textures = { state: "ready", url, tiles: atlas.tiles.size, missing: atlas.missing };
+        const loadMs = arrived - asked,
+          applyMs = performance.now() - arrived;
+        this.textures = { state: "ready", url, tiles: atlas.tiles.size, missing: atlas.missing, loadMs, applyMs };
         view.invalidate();
       },
       (error: Error) => {
