@@ -4,10 +4,11 @@
 // Doom's renderer does (r_main.c: startmap = (15 - light / 16) * 4, minus
 // 1280 / (distance + 16), clamped to 0..31), so distant walls darken in the
 // game's bands (the orbit overview lights everything as if 256 units away).
-// Surfaces with no texture keep their flat colour.
+// The sky flat shows the map's sky texture by view direction, as the game
+// draws it. Surfaces with no texture keep their flat colour.
 
 import * as THREE from "three";
-import type { SectorMesh } from "./sectorMesh";
+import { SKY_FLAT, type SectorMesh } from "./sectorMesh";
 import { LIGHT_LEVELS, type TextureAtlas } from "./textureAtlas";
 
 const VERTEX = /* glsl */ `
@@ -16,8 +17,10 @@ in vec3 color;
 in vec2 uv;
 in float light;
 in vec4 tile;
+uniform mat4 modelMatrix;
 uniform mat4 modelViewMatrix;
 uniform mat4 projectionMatrix;
+out vec3 vWorld;
 out vec3 vColor;
 out vec2 vUv;
 out float vLight;
@@ -30,6 +33,7 @@ void main() {
   vLight = light;
   vDepth = -eye.z;
   vTile = tile;
+  vWorld = (modelMatrix * vec4(position, 1.0)).xyz;
   gl_Position = projectionMatrix * eye;
 }
 `;
@@ -41,6 +45,8 @@ uniform sampler2D lightTable;
 uniform vec2 atlasSize;
 uniform vec3 tint;
 uniform float fixedDepth;
+uniform vec3 cameraPosition;
+in vec3 vWorld;
 in vec3 vColor;
 in vec2 vUv;
 in float vLight;
@@ -54,6 +60,17 @@ void main() {
   if (vTile.z <= 0.0) {
     // No texture: the flat colour, lit and shown as the untextured view shows it.
     outColor = vec4(toSrgb(vColor) * tint, 1.0);
+    return;
+  }
+  if (vTile.w < 0.0) {
+    // The sky: by the direction looked in, not the surface: 1024 texels round the horizon
+    // (a 256-wide sky covers 90 degrees, as in the game), row 100 on the horizon, never lit.
+    vec3 d = vWorld - cameraPosition;
+    vec2 size = vec2(vTile.z, -vTile.w);
+    float u = atan(d.x, -d.z) / 6.2831853 * 1024.0;
+    float v = clamp(100.0 - d.y / max(length(d.xz), 0.001) * 160.0, 0.0, size.y - 1.0);
+    vec4 sky = texture(atlas, (vTile.xy + floor(vec2(mod(u, size.x), v)) + 0.5) / atlasSize);
+    outColor = vec4(texture(lightTable, vec2((floor(sky.r * 255.0 + 0.5) + 0.5) / 256.0, 0.5 / ${LIGHT_LEVELS}.0)).rgb * tint, 1.0);
     return;
   }
   vec2 t = mod(vUv, vTile.zw);
@@ -86,7 +103,11 @@ export class DoomMaterials {
   readonly selected: THREE.RawShaderMaterial;
   private readonly textures: THREE.DataTexture[];
 
-  constructor(readonly atlas: TextureAtlas) {
+  constructor(
+    readonly atlas: TextureAtlas,
+    /** The texture drawn where a surface is the sky flat (SKY_FLAT). */
+    private readonly sky: string,
+  ) {
     const atlasTexture = dataTexture(atlas.texels, atlas.width, atlas.height);
     const lightTable = dataTexture(atlas.lightTable, 256, LIGHT_LEVELS);
     this.textures = [atlasTexture, lightTable];
@@ -120,15 +141,19 @@ export class DoomMaterials {
   /** Adds what the shader reads to a sector's geometry: texel coordinates, light levels and each vertex's atlas tile. */
   addAttributes(geometry: THREE.BufferGeometry, mesh: SectorMesh): void {
     const tile = new Float32Array((mesh.positions.length / 3) * 4);
+    const sky = this.atlas.tiles.get(this.sky);
     for (const surface of mesh.surfaces) {
-      const t = this.atlas.tiles.get(surface.material);
+      const isSky = surface.material === SKY_FLAT && sky !== undefined;
+      const t = isSky ? sky : this.atlas.tiles.get(surface.material);
       if (!t) continue;
+      // A negative height marks the sky for the shader.
+      const h = isSky ? -t.height : t.height;
       for (let k = 3 * surface.firstTriangle; k < 3 * (surface.firstTriangle + surface.triangleCount); k++) {
         const o = mesh.indices[k] * 4;
         tile[o] = t.x;
         tile[o + 1] = t.y;
         tile[o + 2] = t.width;
-        tile[o + 3] = t.height;
+        tile[o + 3] = h;
       }
     }
     geometry.setAttribute("uv", new THREE.BufferAttribute(mesh.uvs, 2));

@@ -71,10 +71,10 @@ export class LevelScene {
     return rebuilt;
   }
 
-  /** Draws with these textures from now on (undefined: flat colours again); every sector is placed again. */
-  setTextures(atlas: TextureAtlas | undefined): void {
+  /** Draws with these textures (and `sky` where the sky flat is) from now on (undefined: flat colours again); every sector is placed again. */
+  setTextures(atlas: TextureAtlas | undefined, sky = "SKY1"): void {
     this.doom?.dispose();
-    this.doom = atlas ? new DoomMaterials(atlas) : undefined;
+    this.doom = atlas ? new DoomMaterials(atlas, sky) : undefined;
     for (let s = 0; s < this.objects.length; s++) if (this.objects[s]) this.place(s);
   }
 

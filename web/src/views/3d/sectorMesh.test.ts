@@ -4,7 +4,7 @@ import { derivePortals } from "../../level/topology";
 import { EdgeFlag, type LevelDocument } from "../../level/types";
 import { manyHolesLevel } from "../../../../tests/e2e/hostileLevels";
 import { LevelMeshes } from "./levelMeshes";
-import { buildSectorMesh, materialColor, sectorEdgeOffsets, wallTextureTop, type SectorMesh, type SurfaceKind } from "./sectorMesh";
+import { buildSectorMesh, materialColor, sectorEdgeOffsets, SKY_FLAT, wallTextureTop, type SectorMesh, type SurfaceKind } from "./sectorMesh";
 
 /** Room 0 (0..128 square, floor 0, ceiling 128) with a 32x32 pillar hole; room 1 east of it, raised floor 16, lower ceiling 96. */
 function rooms(): LevelDocument {
@@ -228,5 +228,15 @@ describe("texture alignment (Doom's pegging rules)", () => {
     const i = mesh.indices[3 * floor.firstTriangle];
     expect([mesh.uvs[2 * i], mesh.uvs[2 * i + 1]]).toEqual([mesh.positions[3 * i], mesh.positions[3 * i + 2]]);
     expect(floor.material).toBe("#808080");
+  });
+
+  it("draws sky, not an upper wall, between two sky ceilings (Doom's sky hack)", () => {
+    const doc = rooms();
+    doc.sectors = doc.sectors.map((s) => ({ ...s, ceilingMaterial: SKY_FLAT }));
+    doc.edges = [{ a: 1, b: 2, flags: EdgeFlag.TwoSided, special: 0, tag: 0, back: { upper: "BIGDOOR2" } }];
+    const upper = () => buildSectorMesh(doc, 0, derivePortals(doc), sectorEdgeOffsets(doc)).surfaces.find((s) => s.kind === "upper")!;
+    expect(upper().material).toBe(SKY_FLAT);
+    doc.sectors[1] = { ...doc.sectors[1], ceilingMaterial: "CEIL3_5" };
+    expect(upper().material).toBe("BIGDOOR2");
   });
 });

@@ -205,6 +205,9 @@ export function triangulateFlat(flat: Float64Array, holeStarts: number[]): Array
   return swept ?? earcut(flat as unknown as number[], holeStarts, 2);
 }
 
+/** The flat that Doom draws as the sky. */
+export const SKY_FLAT = "F_SKY1";
+
 /** Heights of a sector's floor and ceiling. */
 export interface Span {
   floor: number;
@@ -291,7 +294,9 @@ function addWalls(out: MeshBuilder, doc: LevelDocument, sectorIndex: number, nei
         if (!other) part("wall", side?.middle ?? "#8a8f98", sector.floor, sector.ceiling);
         else {
           part("lower", side?.lower ?? "#7a7468", sector.floor, Math.min(other.floor, sector.ceiling));
-          part("upper", side?.upper ?? "#6d7480", Math.max(other.ceiling, sector.floor), sector.ceiling);
+          // Between two sky ceilings Doom draws no upper wall but sky (the "sky hack"): an outdoor step in the skyline.
+          const skyline = sector.ceilingMaterial === SKY_FLAT && other.ceilingMaterial === SKY_FLAT;
+          part("upper", skyline ? SKY_FLAT : (side?.upper ?? "#6d7480"), Math.max(other.ceiling, sector.floor), sector.ceiling);
         }
       }
     }

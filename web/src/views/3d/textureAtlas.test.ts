@@ -5,8 +5,10 @@ import { describe, expect, it } from "vitest";
 import { importMap } from "../../import/index";
 import { composeTexture, PatchCache, readWadGraphics } from "../../import/graphics";
 import { readWad } from "../../import/wad";
+import { createRoomLevel } from "../../level/create";
 import { ATLAS_WIDTH, buildAtlas } from "./textureAtlas";
-import { materialNames, textureResource } from "./textureClient";
+import { SKY_FLAT } from "./sectorMesh";
+import { materialNames, skyTexture, textureResource } from "./textureClient";
 
 const wad = new Uint8Array(readFileSync("/usr/share/games/doom/freedoom2.wad"));
 
@@ -49,5 +51,26 @@ describe("buildAtlas", () => {
     const brightness = (level: number) => atlas.lightTable.subarray(level * 1024, (level + 1) * 1024).reduce((s, v, i) => (i % 4 === 3 ? s : s + v), 0);
     for (let level = 1; level < 32; level++) expect(brightness(level)).toBeLessThanOrEqual(brightness(level - 1));
     expect(brightness(31)).toBeLessThan(brightness(0) * 0.2);
+  });
+});
+
+describe("the sky", () => {
+  it("is the map's sky texture by the game's rule, and is in the atlas when a ceiling is sky", () => {
+    const doc = importMap(wad, "MAP01").document;
+    const sky = (source: string) => skyTexture({ ...doc, source });
+    expect([sky("freedoom2.wad MAP01"), sky("freedoom2.wad MAP11"), sky("freedoom2.wad MAP12"), sky("freedoom2.wad MAP21")]).toEqual([
+      "SKY1",
+      "SKY1",
+      "SKY2",
+      "SKY3",
+    ]);
+    expect([sky("freedoom1.wad E3M4"), sky("made here")]).toEqual(["SKY3", "SKY1"]);
+    expect(doc.sectors.some((s) => s.ceilingMaterial === SKY_FLAT)).toBe(true);
+    expect(materialNames(doc)).toContain("SKY1");
+    const rooms = createRoomLevel();
+    rooms.source = "freedoom2.wad MAP15";
+    expect(materialNames(rooms)).not.toContain("SKY2");
+    rooms.sectors[0].ceilingMaterial = SKY_FLAT;
+    expect(materialNames(rooms)).toContain("SKY2");
   });
 });

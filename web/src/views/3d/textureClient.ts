@@ -4,6 +4,7 @@
 import type { LevelDocument } from "../../level/types";
 import { isTextureName, type AtlasTile, type TextureAtlas } from "./textureAtlas";
 import { WorkerCalls } from "./workerCalls";
+import { SKY_FLAT } from "./sectorMesh";
 
 export interface TextureRequest {
   id: number;
@@ -23,10 +24,23 @@ export function textureResource(doc: LevelDocument): string | undefined {
   return match ? `/resources/${match[1].toLowerCase()}` : undefined;
 }
 
-/** Every texture and flat name the level uses, sorted. */
+/**
+ * The sky texture of a Doom map, by the game's rule: Doom II's MAP01–11
+ * SKY1, MAP12–20 SKY2, MAP21 on SKY3; Doom's EnMm SKYn. From the source's
+ * map name; SKY1 when it has none.
+ */
+export function skyTexture(doc: LevelDocument): string {
+  const map = /\b(?:MAP(\d\d)|E(\d)M\d)\b/i.exec(doc.source ?? "");
+  if (map?.[1]) return Number(map[1]) < 12 ? "SKY1" : Number(map[1]) < 21 ? "SKY2" : "SKY3";
+  if (map?.[2]) return `SKY${Math.min(4, Math.max(1, Number(map[2])))}`;
+  return "SKY1";
+}
+
+/** Every texture and flat name the level uses, sorted (with its sky texture when a ceiling is sky). */
 export function materialNames(doc: LevelDocument): string[] {
   const names = new Set<string>();
   for (const s of doc.sectors) names.add(s.floorMaterial).add(s.ceilingMaterial);
+  if (names.has(SKY_FLAT)) names.add(skyTexture(doc));
   for (const e of doc.edges) {
     for (const side of [e.front, e.back]) {
       if (!side) continue;

@@ -11,7 +11,7 @@ import type { PreviewFrame } from "../../engine/frames";
 import type { Pick } from "./levelScene";
 import { documentUnitCount, placeDocumentUnits, placePreviewUnits } from "./unitPlacement";
 import { View3D } from "./view3d";
-import { materialNames, TextureClient, textureResource } from "./textureClient";
+import { materialNames, skyTexture, TextureClient, textureResource } from "./textureClient";
 
 /** Where the textured look stands: none (flat colours), loading, ready (tiles, names missing), failed. */
 export type TextureState =
@@ -167,7 +167,7 @@ export class View3DPane {
       (atlas) => {
         if (this.textureKey !== key) return;
         const arrived = performance.now();
-        view.level.setTextures(atlas);
+        view.level.setTextures(atlas, skyTexture(doc));
         const loadMs = arrived - asked,
           applyMs = performance.now() - arrived;
         this.textures = { state: "ready", url, tiles: atlas.tiles.size, missing: atlas.missing, loadMs, applyMs };
