@@ -563,15 +563,8 @@ void ww_DestroyNavMesh(wwContext* context, wwNavMesh* m)
 	ww_Free(context, m->sectorFirst);
 	ww_Free(context, m->signature);
 	ww_Free(context, m->meshed);
-	ww_Free(context, m->g);
-	ww_Free(context, m->f);
-	ww_Free(context, m->parent);
+	ww_Free(context, m->node);
 	ww_Free(context, m->heap);
-	ww_Free(context, m->heapPos);
-	ww_Free(context, m->visit);
-	ww_Free(context, m->closed);
-	ww_Free(context, m->ex);
-	ww_Free(context, m->ey);
 	ww_Free(context, m->sectorMark);
 	ww_Free(context, m->corridorList);
 	memset(m, 0, sizeof(*m));
@@ -662,6 +655,36 @@ static bool ww_LinkPortals(wwContext* context, wwNavMesh* m, const wwLevel* leve
 	return true;
 }
 
+// The clearances a search checks per side and per turn (path.c: ww_SidePassable,
+// ww_TurnFits), worked out once the triangles are joined: a wall side is one with no
+// triangle beyond or a blocking level edge.
+static void ww_NavClearances(wwNavMesh* m, const wwLevel* level)
+{
+	for (uint32_t t = 0; t < m->triCount; ++t)
+	{
+		wwNavTri* tri = m->tris + t;
+		for (uint32_t k = 0; k < 3; ++k)
+		{
+			uint32_t k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+			tri->cutClear2[k] = INFINITY;
+			if (tri->edge[k] == WW_NAV_NONE && (tri->solid >> k & 1u) && (tri->solid >> k1 & 1u))
+			{
+				double dx = (double)tri->x[k1] - tri->x[k], dy = (double)tri->y[k1] - tri->y[k];
+				tri->cutClear2[k] = dx * dx + dy * dy;
+			}
+			// Corner k and the side opposite it, k + 1 (from corner k + 1 to k + 2).
+			tri->turnClear2[k] = INFINITY;
+			bool wall = tri->next[k1] == WW_NAV_NONE || (tri->edge[k1] != WW_NAV_NONE && level->edges[tri->edge[k1]].isWall);
+			if ((tri->solid >> k & 1u) && wall)
+			{
+				wwVec2 c = wwMakeVec2(tri->x[k], tri->y[k]);
+				wwVec2 q = wwNearestPointOnSegment(wwMakeVec2(tri->x[k1], tri->y[k1]), wwMakeVec2(tri->x[k2], tri->y[k2]), c);
+				tri->turnClear2[k] = (q.x - c.x) * (q.x - c.x) + (q.y - c.y) * (q.y - c.y);
+			}
+		}
+	}
+}
+
 bool ww_BuildNavMesh(wwContext* context, wwNavMesh* m, const wwNavMesh* previous, const wwLevel* level)
 {
 	memset(m, 0, sizeof(*m));
@@ -718,23 +741,16 @@ bool ww_BuildNavMesh(wwContext* context, wwNavMesh* m, const wwNavMesh* previous
 	for (uint32_t s = 0; s < S; ++s)
 		m->unmeshed += !m->meshed[s];
 	uint32_t T = m->triCount + 1;
-	m->g = ww_Alloc(context, sizeof(double) * T);
-	m->f = ww_Alloc(context, sizeof(double) * T);
-	m->parent = ww_Alloc(context, sizeof(uint32_t) * T);
-	m->heap = ww_Alloc(context, sizeof(uint32_t) * T);
-	m->heapPos = ww_Alloc(context, sizeof(uint32_t) * T);
-	m->visit = ww_Alloc(context, sizeof(uint32_t) * T);
-	m->closed = ww_Alloc(context, T);
-	m->ex = ww_Alloc(context, sizeof(double) * T);
-	m->ey = ww_Alloc(context, sizeof(double) * T);
+	m->node = ww_Alloc(context, sizeof(wwNavNode) * T);
+	m->heap = ww_Alloc(context, sizeof(wwNavOpen) * T);
 	m->sectorMark = ww_Alloc(context, sizeof(uint32_t) * (S + 1));
 	m->corridorList = ww_Alloc(context, sizeof(uint32_t) * (S + 1));
 	if (m->sectorMark)
 		memset(m->sectorMark, 0, sizeof(uint32_t) * (S + 1));
-	if (!m->sectorMark || !m->corridorList || !m->ex || !m->ey || !m->g || !m->f || !m->parent || !m->heap || !m->heapPos ||
-		!m->visit || !m->closed || !ww_LinkPortals(context, m, level))
+	if (!m->sectorMark || !m->corridorList || !m->node || !m->heap || !ww_LinkPortals(context, m, level))
 		goto fail;
-	memset(m->visit, 0, sizeof(uint32_t) * T);
+	ww_NavClearances(m, level);
+	memset(m->node, 0, sizeof(wwNavNode) * T);
 	ww_Free(context, c.v);
 	ww_Free(context, c.bridgeSide);
 	ww_Free(context, c.depth);
@@ -779,12 +795,14 @@ uint32_t ww_NavTriangleAt(const wwNavMesh* m, int32_t sector, double x, double y
 {
 	if (sector < 0 || (uint32_t)sector >= m->sectorCount)
 		return WW_NAV_NONE;
+	// Containment first (three cross products a triangle), distances only for a point outside them all.
+	for (uint32_t t = m->sectorFirst[sector]; t < m->sectorFirst[sector + 1]; ++t)
+		if (ww_TriContains(m->tris + t, x, y))
+			return t;
 	uint32_t best = WW_NAV_NONE;
 	double bestD2 = INFINITY;
 	for (uint32_t t = m->sectorFirst[sector]; t < m->sectorFirst[sector + 1]; ++t)
 	{
-		if (ww_TriContains(m->tris + t, x, y))
-			return t;
 		double d2 = ww_TriDistance2(m->tris + t, x, y);
 		if (d2 < bestD2)
 		{

@@ -20,7 +20,27 @@ typedef struct wwNavTri
 	uint32_t edge[3]; // level edge along side k; WW_NAV_NONE: a cut inside the sector
 	int32_t sector;
 	uint32_t solid; // bit k: corner k is on a wall (a cut between two such corners narrower than a unit is not crossed)
+	// Worked out once the triangles are joined, so a search compares them with the diameter squared:
+	double cutClear2[3]; // side k, a cut between two wall corners: its length squared; else INFINITY
+	double turnClear2[3]; // corner k on a wall, the side opposite it (k + 1) a wall: their distance squared; else INFINITY
 } wwNavTri;
+
+// A triangle's A* record, valid while visit == the search's stamp.
+typedef struct wwNavNode
+{
+	double g; // cost to the entry point
+	double ex, ey; // entry point: the middle of the side the search came in by
+	uint32_t parent;
+	uint32_t heapPos;
+	uint32_t visit;
+	uint32_t closed;
+} wwNavNode;
+
+typedef struct wwNavOpen
+{
+	double f; // g + the straight distance on to the goal
+	uint32_t tri;
+} wwNavOpen;
 
 typedef struct wwNavMesh
 {
@@ -32,16 +52,9 @@ typedef struct wwNavMesh
 	uint32_t unlinked; // portal sides (passable edges with a neighbour) that found no twin side
 	uint32_t unmeshed; // sectors with meshed == 0
 	uint32_t rebuilt; // sectors triangulated by the last build (the rest were kept)
-	// A* scratch, per triangle (path.c)
-	double* g; // cost to the entry point
-	double* f;
-	double* ex; // entry point: the middle of the side the search came in by
-	double* ey;
-	uint32_t* parent;
-	uint32_t* heap;
-	uint32_t* heapPos;
-	uint32_t* visit;
-	uint8_t* closed;
+	// A* scratch (path.c): one record per triangle, so a search step touches one cache line
+	wwNavNode* node;
+	wwNavOpen* heap; // the open triangles, a binary heap on (f, triangle)
 	uint32_t stamp;
 	uint32_t* sectorMark; // per sector: == corridor when the last portal path crossed it (the first search keeps to those)
 	uint32_t corridor;

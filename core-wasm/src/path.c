@@ -29,6 +29,9 @@ static void ww_FreePortals(wwWorld* w)
 	ww_Free(w->context, g->sectorPortals);
 	ww_Free(w->context, g->edgePortal);
 	ww_Free(w->context, g->g);
+	ww_Free(w->context, g->f);
+	ww_Free(w->context, g->closed);
+	ww_Free(w->context, g->into);
 	ww_Free(w->context, g->parent);
 	ww_Free(w->context, g->heap);
 	ww_Free(w->context, g->heapPos);
@@ -134,11 +137,14 @@ bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level)
 	}
 	ww_Free(w->context, cursor);
 	g->g = ww_Alloc(w->context, sizeof(double) * (n + 1));
+	g->f = ww_Alloc(w->context, sizeof(double) * (n + 1));
+	g->closed = ww_Alloc(w->context, n + 1);
+	g->into = ww_Alloc(w->context, sizeof(int32_t) * (n + 1));
 	g->parent = ww_Alloc(w->context, sizeof(uint32_t) * (n + 1));
 	g->heap = ww_Alloc(w->context, sizeof(uint32_t) * (n + 2));
 	g->heapPos = ww_Alloc(w->context, sizeof(uint32_t) * (n + 1));
 	g->visit = ww_Alloc(w->context, sizeof(uint32_t) * (n + 1));
-	if (!g->g || !g->parent || !g->heap || !g->heapPos || !g->visit)
+	if (!g->g || !g->f || !g->closed || !g->into || !g->parent || !g->heap || !g->heapPos || !g->visit)
 		return false;
 	memset(g->visit, 0, sizeof(uint32_t) * (n + 1));
 	return true;
@@ -434,16 +440,9 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 		memset(g->visit, 0, sizeof(uint32_t) * (g->portalCount + 1));
 		g->stamp = 1;
 	}
-	double* f = ww_Alloc(w->context, sizeof(double) * (g->portalCount + 1));
-	uint8_t* closed = ww_Alloc(w->context, g->portalCount + 1);
-	int32_t* into = ww_Alloc(w->context, sizeof(int32_t) * (g->portalCount + 1)); // sector entered through p
-	if (!f || !closed || !into)
-	{
-		ww_Free(w->context, f);
-		ww_Free(w->context, closed);
-		ww_Free(w->context, into);
-		return false;
-	}
+	double* f = g->f;
+	uint8_t* closed = g->closed;
+	int32_t* into = g->into; // sector entered through p
 	wwSearch s = { g, f, 0 };
 	for (uint32_t k = g->sectorFirst[ss]; k < g->sectorFirst[ss + 1]; ++k)
 	{
@@ -500,14 +499,18 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 			if (q == p)
 				continue;
 			const wwNavPortal* nq = g->portals + q;
+			bool seen = g->visit[q] == g->stamp;
+			if (seen && closed[q])
+				continue;
+			double cost = g->g[p] + ww_Dist(np->mx, np->my, nq->mx, nq->my);
+			if (seen && cost >= g->g[q])
+				continue;
+			// Passability last: most portals met are already settled or no better this way.
 			int32_t to = nq->s0 == t ? nq->s1 : nq->s0;
 			if (!ww_Passable(level, ww_WorldHeights(w), nq, t, to, radius, height, step))
 				continue;
-			double cost = g->g[p] + ww_Dist(np->mx, np->my, nq->mx, nq->my);
-			if (g->visit[q] == g->stamp)
+			if (seen)
 			{
-				if (closed[q] || cost >= g->g[q])
-					continue;
 				g->g[q] = cost;
 				f[q] = cost + ww_Dist(nq->mx, nq->my, goal.x, goal.y);
 				g->parent[q] = p;
@@ -539,12 +542,7 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 		// Portals as left/right in travel order, shrunk by the radius; start and goal close the funnel.
 		double* lx = ww_Alloc(w->context, sizeof(double) * 4 * (len + 2));
 		if (lx == NULL)
-		{
-			ww_Free(w->context, f);
-			ww_Free(w->context, closed);
-			ww_Free(w->context, into);
 			return false;
-		}
 		double* ly = lx + (len + 2);
 		double* rx = ly + (len + 2);
 		double* ry = rx + (len + 2);
@@ -579,9 +577,6 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 		ww_PullString(lx, ly, rx, ry, m, start, goal, narrowAt, cornerX, cornerY, cornerCount, partial, narrowCorner);
 		ww_Free(w->context, lx);
 	}
-	ww_Free(w->context, f);
-	ww_Free(w->context, closed);
-	ww_Free(w->context, into);
 	return found;
 }
 
@@ -596,16 +591,7 @@ static bool ww_SidePassable(
 	if (to == WW_NAV_NONE)
 		return false;
 	if (t->edge[k] == WW_NAV_NONE)
-	{
-		// A cut between two wall corners closer than the diameter: the body does not fit between them.
-		uint32_t k1 = (k + 1) % 3;
-		if ((t->solid >> k & 1u) && (t->solid >> k1 & 1u))
-		{
-			double dx = (double)t->x[k1] - t->x[k], dy = (double)t->y[k1] - t->y[k];
-			return dx * dx + dy * dy >= 4.0 * radius * radius;
-		}
-		return true;
-	}
+		return t->cutClear2[k] >= 4.0 * radius * radius; // a cut between two wall corners closer than the diameter: no room
 	const wwEdge* e = level->edges + t->edge[k];
 	if (e->neighbor == e->sector)
 		return !e->isWall;
@@ -619,21 +605,12 @@ static bool ww_SidePassable(
 // Crossing triangle t from side `in` to side `out` passes between their common corner and
 // the third side. A wall corner closer to a wall side than the diameter leaves no room
 // (a pillar's corner by a wall: the cut may be long, the gap is not).
-static bool ww_TurnFits(const wwLevel* level, const wwNavTri* t, uint32_t in, uint32_t out, double radius)
+static bool ww_TurnFits(const wwNavTri* t, uint32_t in, uint32_t out, double radius)
 {
 	if (in == WW_NAV_NONE || in == out || radius <= 0.0)
 		return true;
-	uint32_t corner = (in + 1) % 3 == out ? out : in; // side k runs from corner k to k + 1
-	uint32_t third = 3 - in - out;
-	if (!(t->solid >> corner & 1u))
-		return true;
-	bool wall = t->next[third] == WW_NAV_NONE || (t->edge[third] != WW_NAV_NONE && level->edges[t->edge[third]].isWall);
-	if (!wall)
-		return true;
-	uint32_t k1 = (third + 1) % 3;
-	wwVec2 c = wwMakeVec2(t->x[corner], t->y[corner]);
-	wwVec2 q = wwNearestPointOnSegment(wwMakeVec2(t->x[third], t->y[third]), wwMakeVec2(t->x[k1], t->y[k1]), c);
-	return (q.x - c.x) * (q.x - c.x) + (q.y - c.y) * (q.y - c.y) >= 4.0 * radius * radius;
+	uint32_t corner = (in + 1) % 3 == out ? out : in; // side k runs from corner k to k + 1; the third side is opposite
+	return t->turnClear2[corner] >= 4.0 * radius * radius;
 }
 
 // The side of t that leads back to triangle `from` (WW_NAV_NONE: none, the search's start).
@@ -675,8 +652,7 @@ static bool ww_LegClear(const wwWorld* w, const wwLevel* level, uint32_t* tri, d
 			*tri = t; // b is in t (or on its sides)
 			return true;
 		}
-		if (!ww_SidePassable(w, level, tr, exit, radius, height, step) ||
-			!ww_TurnFits(level, tr, ww_SideTo(tr, from), exit, radius))
+		if (!ww_SidePassable(w, level, tr, exit, radius, height, step) || !ww_TurnFits(tr, ww_SideTo(tr, from), exit, radius))
 			return false;
 		from = t;
 		t = tr->next[exit];
@@ -704,45 +680,45 @@ static bool ww_CornersClear(const wwWorld* w, const wwLevel* level, wwVec2 start
 	return true;
 }
 
-static bool ww_MeshHeapLess(const wwNavMesh* m, uint32_t a, uint32_t b)
+static bool ww_OpenLess(wwNavOpen a, wwNavOpen b)
 {
-	return m->f[a] < m->f[b] || (m->f[a] == m->f[b] && a < b);
+	return a.f < b.f || (a.f == b.f && a.tri < b.tri);
 }
 
 static void ww_MeshHeapUp(wwNavMesh* m, uint32_t i)
 {
+	wwNavOpen x = m->heap[i];
 	while (i > 0)
 	{
 		uint32_t parent = (i - 1) / 2;
-		if (!ww_MeshHeapLess(m, m->heap[i], m->heap[parent]))
+		if (!ww_OpenLess(x, m->heap[parent]))
 			break;
-		uint32_t t = m->heap[i];
 		m->heap[i] = m->heap[parent];
-		m->heap[parent] = t;
-		m->heapPos[m->heap[i]] = i;
-		m->heapPos[m->heap[parent]] = parent;
+		m->node[m->heap[i].tri].heapPos = i;
 		i = parent;
 	}
+	m->heap[i] = x;
+	m->node[x.tri].heapPos = i;
 }
 
 static void ww_MeshHeapDown(wwNavMesh* m, uint32_t size, uint32_t i)
 {
+	wwNavOpen x = m->heap[i];
 	for (;;)
 	{
-		uint32_t l = 2 * i + 1, r = l + 1, best = i;
-		if (l < size && ww_MeshHeapLess(m, m->heap[l], m->heap[best]))
-			best = l;
-		if (r < size && ww_MeshHeapLess(m, m->heap[r], m->heap[best]))
-			best = r;
-		if (best == i)
+		uint32_t l = 2 * i + 1, r = l + 1, best = l;
+		if (l >= size)
 			break;
-		uint32_t t = m->heap[i];
+		if (r < size && ww_OpenLess(m->heap[r], m->heap[l]))
+			best = r;
+		if (!ww_OpenLess(m->heap[best], x))
+			break;
 		m->heap[i] = m->heap[best];
-		m->heap[best] = t;
-		m->heapPos[m->heap[i]] = i;
-		m->heapPos[m->heap[best]] = best;
+		m->node[m->heap[i].tri].heapPos = i;
 		i = best;
 	}
+	m->heap[i] = x;
+	m->node[x.tri].heapPos = i;
 }
 
 // A* over triangles from st to gt, costs between the middles of the sides crossed; the
@@ -754,31 +730,31 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 	m->stamp += 1;
 	if (m->stamp == 0)
 	{
-		memset(m->visit, 0, sizeof(uint32_t) * (m->triCount + 1));
+		memset(m->node, 0, sizeof(wwNavNode) * (m->triCount + 1));
 		m->stamp = 1;
 	}
 	uint32_t size = 0;
-	m->visit[st] = m->stamp;
-	m->closed[st] = 0;
-	m->g[st] = 0.0;
-	m->f[st] = ww_Dist(start.x, start.y, goal.x, goal.y);
-	m->ex[st] = start.x;
-	m->ey[st] = start.y;
-	m->parent[st] = WW_NAV_NONE;
-	m->heap[size] = st;
-	m->heapPos[st] = size++;
+	wwNavNode* sn = m->node + st;
+	sn->visit = m->stamp;
+	sn->closed = 0;
+	sn->g = 0.0;
+	sn->ex = start.x;
+	sn->ey = start.y;
+	sn->parent = WW_NAV_NONE;
+	m->heap[size] = (wwNavOpen){ ww_Dist(start.x, start.y, goal.x, goal.y), st };
+	sn->heapPos = size++;
 	uint32_t expansions = 0;
 	bool found = false;
 	while (size > 0)
 	{
-		uint32_t t = m->heap[0];
+		uint32_t t = m->heap[0].tri;
 		if (--size > 0)
 		{
 			m->heap[0] = m->heap[size];
-			m->heapPos[m->heap[0]] = 0;
 			ww_MeshHeapDown(m, size, 0);
 		}
-		m->closed[t] = 1;
+		wwNavNode* tn = m->node + t;
+		tn->closed = 1;
 		expansions++;
 		if (t == gt)
 		{
@@ -786,35 +762,38 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 			break;
 		}
 		const wwNavTri* tr = m->tris + t;
-		uint32_t in = ww_SideTo(tr, m->parent[t]);
+		uint32_t in = ww_SideTo(tr, tn->parent);
 		for (uint32_t k = 0; k < 3; ++k)
 		{
 			uint32_t u = tr->next[k];
-			if (u == WW_NAV_NONE || (corridor && m->sectorMark[m->tris[u].sector] != m->corridor) ||
-				!ww_SidePassable(w, level, tr, k, radius, height, step) || !ww_TurnFits(level, tr, in, k, radius))
+			if (u == WW_NAV_NONE || (corridor && m->sectorMark[m->tris[u].sector] != m->corridor))
+				continue;
+			wwNavNode* un = m->node + u;
+			bool seen = un->visit == m->stamp;
+			if (seen && un->closed)
 				continue;
 			uint32_t k1 = (k + 1) % 3;
 			double mx = 0.5 * ((double)tr->x[k] + tr->x[k1]), my = 0.5 * ((double)tr->y[k] + tr->y[k1]);
-			double cost = m->g[t] + ww_Dist(m->ex[t], m->ey[t], mx, my);
-			if (m->visit[u] == m->stamp)
-			{
-				if (m->closed[u] || cost >= m->g[u])
-					continue;
-			}
+			double cost = tn->g + ww_Dist(tn->ex, tn->ey, mx, my);
+			// The side's and the turn's rules last: most triangles met are settled or no better this way.
+			if ((seen && cost >= un->g) || !ww_TurnFits(tr, in, k, radius) ||
+				!ww_SidePassable(w, level, tr, k, radius, height, step))
+				continue;
+			uint32_t at;
+			if (seen)
+				at = un->heapPos;
 			else
 			{
-				m->visit[u] = m->stamp;
-				m->closed[u] = 0;
-				m->heap[size] = u;
-				m->heapPos[u] = size++;
-				m->g[u] = INFINITY;
+				un->visit = m->stamp;
+				un->closed = 0;
+				at = size++;
 			}
-			m->g[u] = cost;
-			m->f[u] = cost + ww_Dist(mx, my, goal.x, goal.y);
-			m->ex[u] = mx;
-			m->ey[u] = my;
-			m->parent[u] = t;
-			ww_MeshHeapUp(m, m->heapPos[u]);
+			un->g = cost;
+			un->ex = mx;
+			un->ey = my;
+			un->parent = t;
+			m->heap[at] = (wwNavOpen){ cost + ww_Dist(mx, my, goal.x, goal.y), u };
+			ww_MeshHeapUp(m, at);
 		}
 	}
 	*expanded += expansions;
@@ -822,11 +801,13 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 }
 
 // Is the segment a -> b inside the mesh (no wall crossed)? Unknown (a outside it): no.
+// *tri: a's triangle, found here when WW_NAV_NONE; on success b's (the next leg starts there).
 static bool ww_PointLegClear(
-	const wwWorld* w, const wwLevel* level, double ax, double ay, double bx, double by, double height, double step)
+	const wwWorld* w, const wwLevel* level, uint32_t* tri, double ax, double ay, double bx, double by, double height, double step)
 {
-	uint32_t t = ww_NavTriangleAt(&w->nav.mesh, ww_LocateIndexed(level, ax, ay), ax, ay);
-	return t != WW_NAV_NONE && ww_LegClear(w, level, &t, ax, ay, bx, by, 0.0, height, step);
+	if (*tri == WW_NAV_NONE)
+		*tri = ww_NavTriangleAt(&w->nav.mesh, ww_LocateIndexed(level, ax, ay), ax, ay);
+	return *tri != WW_NAV_NONE && ww_LegClear(w, level, tri, ax, ay, bx, by, 0.0, height, step);
 }
 
 static void ww_KeepFromWalls(
@@ -875,7 +856,7 @@ static bool ww_MeshPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 g
 	if (!found && !ww_MeshSearch(w, level, start, goal, st, gt, radius, height, step, false, expanded))
 		return false;
 	uint32_t len = 0;
-	for (uint32_t t = gt; t != st; t = m->parent[t])
+	for (uint32_t t = gt; t != st; t = m->node[t].parent)
 		len++;
 	double* lx = ww_Alloc(w->context, sizeof(double) * 4 * (len + 2));
 	if (lx == NULL)
@@ -889,9 +870,9 @@ static bool ww_MeshPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 g
 	ly[0] = ry[0] = start.y;
 	uint32_t narrowAt = WW_NO_INDEX;
 	*sectorMask = 0;
-	for (uint32_t t = gt; t != st; t = m->parent[t])
+	for (uint32_t t = gt; t != st; t = m->node[t].parent)
 	{
-		const wwNavTri* p = m->tris + m->parent[t];
+		const wwNavTri* p = m->tris + m->node[t].parent;
 		*sectorMask |= 1ull << (m->tris[t].sector & 63);
 		uint32_t k = 0;
 		while (k < 2 && p->next[k] != t)
@@ -939,17 +920,31 @@ static bool ww_MeshPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 g
 	// could never reach it. Push each corner but the goal out to the radius, as the unit is
 	// (the last one too when the path is a first piece).
 	// A push that would make a leg cross a wall is undone (the funnel's legs are clear).
+	// The legs are walked on from triangle to triangle (pt: the previous corner's, reached by the last leg).
 	double px = start.x, py = start.y;
+	uint32_t pt = st;
 	for (uint32_t k = 0; k + 1 < *cornerCount || (k < *cornerCount && *partial); ++k)
 	{
 		double x = cornerX[k], y = cornerY[k];
 		ww_KeepFromWalls(w, level, &x, &y, radius, height, step);
 		double nx = k + 1 < *cornerCount ? cornerX[k + 1] : x, ny = k + 1 < *cornerCount ? cornerY[k + 1] : y;
-		if (ww_PointLegClear(w, level, px, py, x, y, height, step) && ww_PointLegClear(w, level, x, y, nx, ny, height, step))
+		uint32_t t = pt;
+		if (x == cornerX[k] && y == cornerY[k])
+			pt = WW_NAV_NONE; // not moved: nothing to check (the funnel's legs are clear)
+		else if (ww_PointLegClear(w, level, &t, px, py, x, y, height, step))
 		{
-			cornerX[k] = x;
-			cornerY[k] = y;
+			uint32_t reached = t;
+			if (ww_PointLegClear(w, level, &t, x, y, nx, ny, height, step))
+			{
+				cornerX[k] = x;
+				cornerY[k] = y;
+				pt = reached;
+			}
+			else
+				pt = WW_NAV_NONE;
 		}
+		else
+			pt = WW_NAV_NONE;
 		px = cornerX[k];
 		py = cornerY[k];
 	}

@@ -184,8 +184,11 @@ typedef struct wwNavGraph
 	uint32_t* sectorPortals;
 	uint32_t* edgePortal; // per level edge: its portal (the twin's, when the twin made it); WW_NO_INDEX none
 	wwNavMesh mesh; // the triangles inside sectors (navmesh.c): paths where a straight leg would hit a wall
-	// A* scratch
+	// A* scratch (allocated with the graph: a query allocates nothing)
 	double* g;
+	double* f;
+	uint8_t* closed;
+	int32_t* into; // sector entered through the portal
 	uint32_t* parent;
 	uint32_t* heap;
 	uint32_t* heapPos;
