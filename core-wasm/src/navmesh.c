@@ -557,8 +557,22 @@ static uint64_t ww_SectorSignature(const wwLevel* level, const wwSector* sec)
 	return h;
 }
 
+// What the joins across a sector's edges depend on: each edge's neighbour and whether it blocks.
+static uint64_t ww_SectorLinkSignature(const wwLevel* level, const wwSector* sec)
+{
+	uint64_t h = 0xcbf29ce484222325ull;
+	for (uint32_t k = 0; k < sec->edgeCount; ++k)
+	{
+		const wwEdge* e = level->edges + sec->firstEdge + k;
+		h = (h ^ (uint32_t)e->neighbor) * 0x100000001b3ull;
+		h = (h ^ e->isWall) * 0x100000001b3ull;
+	}
+	return h;
+}
+
 void ww_DestroyNavMesh(wwContext* context, wwNavMesh* m)
 {
+	ww_Free(context, m->linkSignature);
 	ww_Free(context, m->tris);
 	ww_Free(context, m->sectorFirst);
 	ww_Free(context, m->signature);
@@ -583,84 +597,107 @@ int64_t ww_NavSectorDoubleArea(const wwNavMesh* m, int32_t s)
 	return sum;
 }
 
-// Joins every portal side to the side on the twin edge (the same segment, reversed, in
-// the neighbour sector) through an open-addressing table of the sides' end points.
-static bool ww_LinkPortals(wwContext* context, wwNavMesh* m, const wwLevel* level)
+// Is side k of tri on a level edge that a neighbour sector shares and nothing blocks?
+static bool ww_PortalSide(const wwLevel* level, const wwNavTri* tri, uint32_t k)
 {
-	uint32_t sides = 0;
-	for (uint32_t t = 0; t < m->triCount; ++t)
-		for (int k = 0; k < 3; ++k)
-			if (m->tris[t].edge[k] != WW_NAV_NONE)
-			{
-				m->tris[t].next[k] = WW_NAV_NONE;
-				const wwEdge* e = level->edges + m->tris[t].edge[k];
-				sides += e->neighbor >= 0 && !e->isWall;
-			}
-	m->unlinked = 0;
-	if (sides == 0)
+	if (tri->edge[k] == WW_NAV_NONE)
+		return false;
+	const wwEdge* e = level->edges + tri->edge[k];
+	return e->neighbor >= 0 && !e->isWall;
+}
+
+// Joins each of the `count` portal sides listed (tri * 3 + side, in ascending order, their
+// links cleared) to the side on its twin edge among them (the same segment, reversed, in
+// the neighbour sector) through an open-addressing table of the sides' end points.
+static bool ww_JoinSides(wwContext* context, wwNavMesh* m, const wwLevel* level, const uint32_t* list, uint32_t count)
+{
+	if (count == 0)
 		return true;
 	uint32_t size = 16;
-	while (size < 2 * sides)
+	while (size < 2 * count)
 		size *= 2;
 	uint32_t* table = ww_Alloc(context, sizeof(uint32_t) * size);
 	if (table == NULL)
 		return false;
 	memset(table, 0xff, sizeof(uint32_t) * size);
+	for (uint32_t n = 0; n < count; ++n)
+	{
+		uint32_t t = list[n] / 3, k = list[n] % 3;
+		const wwNavTri* tri = m->tris + t;
+		const wwEdge* e = level->edges + tri->edge[k];
+		uint32_t k1 = (k + 1) % 3;
+		int32_t ax = tri->x[k], ay = tri->y[k], bx = tri->x[k1], by = tri->y[k1];
+		// Look for the twin (b -> a in the neighbour), else file this side under a -> b.
+		uint64_t twinKey = ((uint64_t)(uint32_t)bx * 0x9e3779b1u) ^ ((uint64_t)(uint32_t)by * 0x85ebca77u) ^
+			((uint64_t)(uint32_t)ax * 0xc2b2ae3du) ^ ((uint64_t)(uint32_t)ay * 0x27d4eb2fu);
+		uint64_t ownKey = ((uint64_t)(uint32_t)ax * 0x9e3779b1u) ^ ((uint64_t)(uint32_t)ay * 0x85ebca77u) ^
+			((uint64_t)(uint32_t)bx * 0xc2b2ae3du) ^ ((uint64_t)(uint32_t)by * 0x27d4eb2fu);
+		bool joined = false;
+		for (uint32_t i = (uint32_t)(twinKey ^ (twinKey >> 29)) & (size - 1); table[i] != WW_NAV_NONE; i = (i + 1) & (size - 1))
+		{
+			uint32_t u = table[i] / 3, j = table[i] % 3, j1 = (j + 1) % 3;
+			wwNavTri* o = m->tris + u;
+			if (o->next[j] == WW_NAV_NONE && o->x[j] == bx && o->y[j] == by && o->x[j1] == ax && o->y[j1] == ay &&
+				o->sector == e->neighbor && level->edges[o->edge[j]].neighbor == tri->sector)
+			{
+				o->next[j] = t;
+				m->tris[t].next[k] = u;
+				joined = true;
+				break;
+			}
+		}
+		if (joined)
+			continue;
+		uint32_t i = (uint32_t)(ownKey ^ (ownKey >> 29)) & (size - 1);
+		while (table[i] != WW_NAV_NONE)
+			i = (i + 1) & (size - 1);
+		table[i] = t * 3 + k;
+	}
+	ww_Free(context, table);
+	return true;
+}
+
+// Portal sides left without a twin.
+static uint32_t ww_CountUnlinked(const wwNavMesh* m, const wwLevel* level)
+{
+	uint32_t unlinked = 0;
 	for (uint32_t t = 0; t < m->triCount; ++t)
 		for (uint32_t k = 0; k < 3; ++k)
-		{
-			const wwNavTri* tri = m->tris + t;
-			if (tri->edge[k] == WW_NAV_NONE)
-				continue;
-			const wwEdge* e = level->edges + tri->edge[k];
-			if (e->neighbor < 0 || e->isWall)
-				continue;
-			uint32_t k1 = (k + 1) % 3;
-			int32_t ax = tri->x[k], ay = tri->y[k], bx = tri->x[k1], by = tri->y[k1];
-			// Look for the twin (b -> a in the neighbour), else file this side under a -> b.
-			uint64_t twinKey = ((uint64_t)(uint32_t)bx * 0x9e3779b1u) ^ ((uint64_t)(uint32_t)by * 0x85ebca77u) ^
-				((uint64_t)(uint32_t)ax * 0xc2b2ae3du) ^ ((uint64_t)(uint32_t)ay * 0x27d4eb2fu);
-			uint64_t ownKey = ((uint64_t)(uint32_t)ax * 0x9e3779b1u) ^ ((uint64_t)(uint32_t)ay * 0x85ebca77u) ^
-				((uint64_t)(uint32_t)bx * 0xc2b2ae3du) ^ ((uint64_t)(uint32_t)by * 0x27d4eb2fu);
-			bool joined = false;
-			for (uint32_t i = (uint32_t)(twinKey ^ (twinKey >> 29)) & (size - 1); table[i] != WW_NAV_NONE;
-				i = (i + 1) & (size - 1))
-			{
-				uint32_t u = table[i] / 3, j = table[i] % 3, j1 = (j + 1) % 3;
-				wwNavTri* o = m->tris + u;
-				if (o->next[j] == WW_NAV_NONE && o->x[j] == bx && o->y[j] == by && o->x[j1] == ax && o->y[j1] == ay &&
-					o->sector == e->neighbor && level->edges[o->edge[j]].neighbor == tri->sector)
-				{
-					o->next[j] = t;
-					m->tris[t].next[k] = u;
-					joined = true;
-					break;
-				}
-			}
-			if (joined)
-				continue;
-			uint32_t i = (uint32_t)(ownKey ^ (ownKey >> 29)) & (size - 1);
-			while (table[i] != WW_NAV_NONE)
-				i = (i + 1) & (size - 1);
-			table[i] = t * 3 + k;
-		}
-	ww_Free(context, table);
+			unlinked += m->tris[t].next[k] == WW_NAV_NONE && ww_PortalSide(level, m->tris + t, k);
+	return unlinked;
+}
+
+// Joins every portal side of the mesh.
+static bool ww_LinkPortals(wwContext* context, wwNavMesh* m, const wwLevel* level)
+{
+	uint32_t count = 0;
 	for (uint32_t t = 0; t < m->triCount; ++t)
-		for (int k = 0; k < 3; ++k)
-			if (m->tris[t].edge[k] != WW_NAV_NONE && m->tris[t].next[k] == WW_NAV_NONE)
+		for (uint32_t k = 0; k < 3; ++k)
+			if (m->tris[t].edge[k] != WW_NAV_NONE)
 			{
-				const wwEdge* e = level->edges + m->tris[t].edge[k];
-				m->unlinked += e->neighbor >= 0 && !e->isWall;
+				m->tris[t].next[k] = WW_NAV_NONE;
+				count += ww_PortalSide(level, m->tris + t, k);
 			}
-	return true;
+	uint32_t* list = ww_Alloc(context, sizeof(uint32_t) * (count + 1));
+	if (list == NULL)
+		return false;
+	uint32_t n = 0;
+	for (uint32_t t = 0; t < m->triCount; ++t)
+		for (uint32_t k = 0; k < 3; ++k)
+			if (ww_PortalSide(level, m->tris + t, k))
+				list[n++] = t * 3 + k;
+	bool ok = ww_JoinSides(context, m, level, list, n);
+	ww_Free(context, list);
+	m->unlinked = ww_CountUnlinked(m, level);
+	return ok;
 }
 
 // The clearances a search checks per side and per turn (path.c: ww_SidePassable,
 // ww_TurnFits), worked out once the triangles are joined: a wall side is one with no
 // triangle beyond or a blocking level edge.
-static void ww_NavClearances(wwNavMesh* m, const wwLevel* level)
+static void ww_NavClearances(wwNavMesh* m, const wwLevel* level, uint32_t first, uint32_t end)
 {
-	for (uint32_t t = 0; t < m->triCount; ++t)
+	for (uint32_t t = first; t < end; ++t)
 	{
 		wwNavTri* tri = m->tris + t;
 		for (uint32_t k = 0; k < 3; ++k)
@@ -692,15 +729,17 @@ bool ww_BuildNavMesh(wwContext* context, wwNavMesh* m, const wwNavMesh* previous
 	m->sectorCount = S;
 	m->sectorFirst = ww_Alloc(context, sizeof(uint32_t) * (S + 1));
 	m->signature = ww_Alloc(context, sizeof(uint64_t) * (S + 1));
+	m->linkSignature = ww_Alloc(context, sizeof(uint64_t) * (S + 1));
 	m->meshed = ww_Alloc(context, S + 1);
 	wwCutter c = { .context = context };
-	if (m->sectorFirst == NULL || m->signature == NULL || m->meshed == NULL)
+	if (m->sectorFirst == NULL || m->signature == NULL || m->linkSignature == NULL || m->meshed == NULL)
 		goto fail;
 	for (uint32_t s = 0; s < S && !c.failed; ++s)
 	{
 		const wwSector* sec = level->sectors + s;
 		m->sectorFirst[s] = c.count;
 		m->signature[s] = ww_SectorSignature(level, sec);
+		m->linkSignature[s] = ww_SectorLinkSignature(level, sec);
 		if (previous != NULL && s < previous->sectorCount && previous->signature[s] == m->signature[s])
 		{
 			// Unchanged outline: the same triangles, their cuts moved to the new numbering.
@@ -749,7 +788,7 @@ bool ww_BuildNavMesh(wwContext* context, wwNavMesh* m, const wwNavMesh* previous
 		memset(m->sectorMark, 0, sizeof(uint32_t) * (S + 1));
 	if (!m->sectorMark || !m->corridorList || !m->node || !m->heap || !ww_LinkPortals(context, m, level))
 		goto fail;
-	ww_NavClearances(m, level);
+	ww_NavClearances(m, level, 0, m->triCount);
 	memset(m->node, 0, sizeof(wwNavNode) * T);
 	ww_Free(context, c.v);
 	ww_Free(context, c.bridgeSide);
@@ -762,6 +801,169 @@ fail:
 	ww_Free(context, c.depth);
 	ww_DestroyNavMesh(context, m);
 	return false;
+}
+
+// ---- patching in place ----
+
+#define WW_NAV_PATCH_MAX_SECTORS 64 // more sectors changed than this: a whole build is as quick
+
+static void ww_FreeCutter(wwCutter* c)
+{
+	ww_Free(c->context, c->tris);
+	ww_Free(c->context, c->v);
+	ww_Free(c->context, c->bridgeSide);
+	ww_Free(c->context, c->depth);
+}
+
+// Triangles of the sectors whose outline changed, cut into c (sector i's from first[i]);
+// false unless each sector gets as many triangles as it had (then they fit in place).
+static bool ww_RecutInto(wwCutter* c, const wwNavMesh* m, const wwLevel* level, const uint32_t* list, const uint64_t* signature,
+	uint32_t n, uint32_t* first)
+{
+	for (uint32_t i = 0; i < n; ++i)
+	{
+		uint32_t s = list[i];
+		const wwSector* sec = level->sectors + s;
+		first[i] = c->count;
+		if (signature[i] == m->signature[s])
+			continue;
+		int64_t expected = -1;
+		if (sec->edgeCount <= WW_NAV_MAX_SECTOR_EDGES &&
+			ww_Grow(c, (void**)&c->depth, &c->depthCapacity, sec->loopCount, sizeof(uint32_t)))
+			expected = ww_CutSector(c, level, (int32_t)s, c->depth);
+		if (c->failed)
+			return false;
+		int64_t area = 0;
+		for (uint32_t t = first[i]; t < c->count; ++t)
+			area +=
+				ww_Cross3(c->tris[t].x[0], c->tris[t].y[0], c->tris[t].x[1], c->tris[t].y[1], c->tris[t].x[2], c->tris[t].y[2]);
+		if (!(c->count > first[i] && area == expected))
+			c->count = first[i];
+		if (c->count - first[i] != m->sectorFirst[s + 1] - m->sectorFirst[s])
+			return false;
+	}
+	first[n] = c->count;
+	return true;
+}
+
+// Sorts the few sectors listed (insertion sort: at most a few hundred).
+static void ww_SortSectors(uint32_t* list, uint32_t n)
+{
+	for (uint32_t i = 1; i < n; ++i)
+	{
+		uint32_t x = list[i], j = i;
+		while (j > 0 && list[j - 1] > x)
+		{
+			list[j] = list[j - 1];
+			j--;
+		}
+		list[j] = x;
+	}
+}
+
+bool ww_PatchNavMesh(wwContext* context, wwNavMesh* m, const wwLevel* level)
+{
+	uint32_t S = level->sectorCount;
+	if (m->tris == NULL || m->sectorCount != S)
+		return false;
+	uint32_t changed[WW_NAV_PATCH_MAX_SECTORS + 1], n = 0;
+	uint64_t signature[WW_NAV_PATCH_MAX_SECTORS], link[WW_NAV_PATCH_MAX_SECTORS];
+	for (uint32_t s = 0; s < S; ++s)
+	{
+		uint64_t sig = ww_SectorSignature(level, level->sectors + s), ls = ww_SectorLinkSignature(level, level->sectors + s);
+		if (sig == m->signature[s] && ls == m->linkSignature[s])
+			continue;
+		if (n == WW_NAV_PATCH_MAX_SECTORS)
+			return false;
+		changed[n] = s;
+		signature[n] = sig;
+		link[n++] = ls;
+	}
+	m->rebuilt = 0;
+	if (n == 0)
+		return true;
+	// Cut first and gather what is to be joined again: nothing in the mesh changes until all fits.
+	wwCutter c = { .context = context };
+	uint32_t first[WW_NAV_PATCH_MAX_SECTORS + 1];
+	uint8_t* mark = ww_Alloc(context, S + 1); // 1 changed, 2 a neighbour of one
+	uint32_t* around = ww_Alloc(context, sizeof(uint32_t) * (S + 1)); // changed sectors and their neighbours
+	bool ok = mark != NULL && around != NULL && ww_RecutInto(&c, m, level, changed, signature, n, first);
+	uint32_t count = 0, sideCount = 0;
+	if (ok)
+	{
+		memset(mark, 0, S + 1);
+		for (uint32_t i = 0; i < n; ++i)
+		{
+			mark[changed[i]] = 1;
+			around[count++] = changed[i];
+		}
+		for (uint32_t i = 0; i < n; ++i)
+		{
+			const wwSector* sec = level->sectors + changed[i];
+			for (uint32_t k = 0; k < sec->edgeCount; ++k)
+			{
+				int32_t nb = level->edges[sec->firstEdge + k].neighbor;
+				if (nb >= 0 && (uint32_t)nb < S && mark[nb] == 0)
+				{
+					mark[nb] = 2;
+					around[count++] = (uint32_t)nb;
+				}
+			}
+		}
+		ww_SortSectors(around, count);
+		for (uint32_t i = 0; i < count; ++i)
+			sideCount += 3 * (m->sectorFirst[around[i] + 1] - m->sectorFirst[around[i]]);
+	}
+	uint32_t* sides = ok ? ww_Alloc(context, sizeof(uint32_t) * (sideCount + 1)) : NULL;
+	if (sides == NULL)
+	{
+		ww_FreeCutter(&c);
+		ww_Free(context, mark);
+		ww_Free(context, around);
+		return false;
+	}
+	// Commit: the new triangles in place, their cuts moved to the mesh's numbering.
+	for (uint32_t i = 0; i < n; ++i)
+	{
+		uint32_t s = changed[i], to = m->sectorFirst[s];
+		if (signature[i] != m->signature[s])
+			m->rebuilt += 1;
+		for (uint32_t t = first[i]; t < first[i + 1]; ++t)
+		{
+			wwNavTri tri = c.tris[t];
+			for (int k = 0; k < 3; ++k)
+				if (tri.edge[k] == WW_NAV_NONE && tri.next[k] != WW_NAV_NONE)
+					tri.next[k] = tri.next[k] - first[i] + to;
+			m->tris[to + t - first[i]] = tri;
+		}
+		m->signature[s] = signature[i];
+		m->linkSignature[s] = link[i];
+	}
+	// Join again every side on an edge of a changed sector, from either side.
+	uint32_t listed = 0;
+	for (uint32_t i = 0; i < count; ++i)
+		for (uint32_t t = m->sectorFirst[around[i]]; t < m->sectorFirst[around[i] + 1]; ++t)
+			for (uint32_t k = 0; k < 3; ++k)
+			{
+				wwNavTri* tri = m->tris + t;
+				if (tri->edge[k] == WW_NAV_NONE)
+					continue;
+				int32_t nb = level->edges[tri->edge[k]].neighbor;
+				if (mark[tri->sector] != 1 && !(nb >= 0 && (uint32_t)nb < S && mark[nb] == 1))
+					continue;
+				tri->next[k] = WW_NAV_NONE;
+				if (ww_PortalSide(level, tri, k))
+					sides[listed++] = t * 3 + k;
+			}
+	ok = ww_JoinSides(context, m, level, sides, listed);
+	for (uint32_t i = 0; i < count; ++i)
+		ww_NavClearances(m, level, m->sectorFirst[around[i]], m->sectorFirst[around[i] + 1]);
+	m->unlinked = ww_CountUnlinked(m, level);
+	ww_FreeCutter(&c);
+	ww_Free(context, mark);
+	ww_Free(context, around);
+	ww_Free(context, sides);
+	return ok;
 }
 
 // ---- queries ----

@@ -48,6 +48,7 @@ typedef struct wwNavMesh
 	wwNavTri* tris;
 	uint32_t* sectorFirst; // triangles of sector s: tris[sectorFirst[s] .. sectorFirst[s + 1])
 	uint64_t* signature; // per sector: the outline its triangles were cut from (reuse on rebuilds)
+	uint64_t* linkSignature; // per sector: its edges' neighbours and blocking flags (the joins across them)
 	uint8_t* meshed; // per sector: 1 its triangles cover exactly its area; 0 none (too large, or degenerate data)
 	uint32_t unlinked; // portal sides (passable edges with a neighbour) that found no twin side
 	uint32_t unmeshed; // sectors with meshed == 0
@@ -67,6 +68,13 @@ typedef struct wwNavMesh
 // false and leaves `mesh` empty; `previous` is never changed (the caller frees it).
 bool ww_BuildNavMesh(wwContext* context, wwNavMesh* mesh, const wwNavMesh* previous, const wwLevel* level);
 void ww_DestroyNavMesh(wwContext* context, wwNavMesh* mesh);
+
+// Updates `mesh` in place for `level` when only a few sectors changed (their outline, or
+// their edges' neighbours or flags) and each keeps its triangle count, as a vertex move
+// does: those sectors are cut again and their sides joined again, nothing else is
+// touched. Returns false, the mesh unchanged, when a whole build is needed; false after a
+// change only when out of memory while joining (the caller then builds it whole).
+bool ww_PatchNavMesh(wwContext* context, wwNavMesh* mesh, const wwLevel* level);
 
 // Every sector meshed and every portal side joined: the mesh's connectivity is the level's.
 static inline bool ww_NavMeshComplete(const wwNavMesh* mesh)

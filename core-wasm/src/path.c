@@ -49,18 +49,77 @@ void ww_DestroyNavGraph(wwWorld* w)
 	ww_DestroyNavMesh(w->context, &w->nav.mesh);
 }
 
+static uint64_t ww_EdgeKey(int32_t ax, int32_t ay, int32_t bx, int32_t by)
+{
+	uint64_t k = ((uint64_t)(uint32_t)ax * 0x9e3779b1u) ^ ((uint64_t)(uint32_t)ay * 0x85ebca77u) ^
+		((uint64_t)(uint32_t)bx * 0xc2b2ae3du) ^ ((uint64_t)(uint32_t)by * 0x27d4eb2fu);
+	return k ^ (k >> 29);
+}
+
+// Per edge of a sector above its neighbour: the neighbour's twin edge (the same segment
+// reversed, pointing back), its first in the neighbour's edge order; WW_NO_INDEX none.
+// One hash table of the `count` portal edges by their end points: O(E), where scanning
+// the neighbour's edges was O(E x edges per sector). NULL when out of memory.
+static uint32_t* ww_FindTwinEdges(wwContext* context, const wwLevel* level, uint32_t count)
+{
+	uint32_t* twins = ww_Alloc(context, sizeof(uint32_t) * (level->edgeCount + 1));
+	uint32_t size = 16;
+	while (size < 2 * count)
+		size *= 2;
+	uint32_t* table = ww_Alloc(context, sizeof(uint32_t) * size);
+	if (twins == NULL || table == NULL)
+	{
+		ww_Free(context, twins);
+		ww_Free(context, table);
+		return NULL;
+	}
+	memset(twins, 0xff, sizeof(uint32_t) * (level->edgeCount + 1));
+	memset(table, 0xff, sizeof(uint32_t) * size);
+	for (uint32_t e = 0; e < level->edgeCount; ++e)
+	{
+		const wwEdge* ed = level->edges + e;
+		if (ed->neighbor < 0 || ed->neighbor == ed->sector || ed->sector > ed->neighbor)
+			continue;
+		uint32_t i = (uint32_t)ww_EdgeKey(ed->ax, ed->ay, ed->bx, ed->by) & (size - 1);
+		while (table[i] != WW_NO_INDEX)
+			i = (i + 1) & (size - 1);
+		table[i] = e;
+	}
+	for (uint32_t e = 0; e < level->edgeCount; ++e)
+	{
+		const wwEdge* ed = level->edges + e;
+		if (ed->neighbor < 0 || ed->neighbor == ed->sector || ed->sector < ed->neighbor)
+			continue;
+		uint32_t best = WW_NO_INDEX;
+		for (uint32_t i = (uint32_t)ww_EdgeKey(ed->bx, ed->by, ed->ax, ed->ay) & (size - 1); table[i] != WW_NO_INDEX;
+			i = (i + 1) & (size - 1))
+		{
+			const wwEdge* t = level->edges + table[i];
+			if (t->sector == ed->neighbor && t->neighbor == ed->sector && t->ax == ed->bx && t->ay == ed->by && t->bx == ed->ax &&
+				t->by == ed->ay && table[i] < best)
+				best = table[i];
+		}
+		twins[e] = best;
+	}
+	ww_Free(context, table);
+	return twins;
+}
+
 // One node per portal edge seen from the lower-numbered sector; an edge whose twin is
 // missing (one-sided neighbour data) still gets a node from the side that has it.
 bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level)
 {
 	wwNavGraph* g = &w->nav;
 	ww_FreePortals(w);
-	wwNavMesh mesh;
-	bool meshed = ww_BuildNavMesh(w->context, &mesh, &g->mesh, level);
-	ww_DestroyNavMesh(w->context, &g->mesh);
-	if (!meshed)
-		return false;
-	g->mesh = mesh;
+	if (!ww_PatchNavMesh(w->context, &g->mesh, level))
+	{
+		wwNavMesh mesh;
+		bool meshed = ww_BuildNavMesh(w->context, &mesh, &g->mesh, level);
+		ww_DestroyNavMesh(w->context, &g->mesh);
+		if (!meshed)
+			return false;
+		g->mesh = mesh;
+	}
 	uint32_t S = level->sectorCount;
 	uint32_t count = 0;
 	for (uint32_t e = 0; e < level->edgeCount; ++e)
@@ -77,6 +136,16 @@ bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level)
 	if (!g->portals || !g->sectorFirst || !g->sectorPortals || !g->edgePortal)
 		return false;
 	memset(g->edgePortal, 0xff, sizeof(uint32_t) * (level->edgeCount + 1));
+	uint32_t* twins = ww_FindTwinEdges(w->context, level, count);
+	uint8_t* left = ww_Alloc(w->context, S + 1); // per sector: its inside is left of its edges
+	if (twins == NULL || left == NULL)
+	{
+		ww_Free(w->context, twins);
+		ww_Free(w->context, left);
+		return false;
+	}
+	for (uint32_t s = 0; s < S; ++s)
+		left[s] = ww_LeftIsInside(level, s);
 	// Keep the lower sector's copy of each shared edge; keep the higher's only if no twin exists.
 	uint32_t n = 0;
 	for (uint32_t e = 0; e < level->edgeCount; ++e)
@@ -84,35 +153,28 @@ bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level)
 		const wwEdge* ed = level->edges + e;
 		if (ed->neighbor < 0 || ed->neighbor == ed->sector)
 			continue;
-		if (ed->sector > ed->neighbor)
+		if (ed->sector > ed->neighbor && twins[e] != WW_NO_INDEX)
 		{
-			bool twin = false;
-			const wwSector* ns = level->sectors + ed->neighbor;
-			for (uint32_t k = 0; k < ns->edgeCount && !twin; ++k)
-			{
-				const wwEdge* t = level->edges + ns->firstEdge + k;
-				twin = t->neighbor == ed->sector && t->ax == ed->bx && t->ay == ed->by && t->bx == ed->ax && t->by == ed->ay;
-				if (twin)
-					g->edgePortal[e] = WW_TWIN_MARK | (ns->firstEdge + k); // resolved below, once the twin has its portal
-			}
-			if (twin)
-				continue;
+			g->edgePortal[e] = WW_TWIN_MARK | twins[e]; // resolved below, once the twin has its portal
+			continue;
 		}
 		g->edgePortal[e] = n;
 		wwNavPortal* p = g->portals + n++;
-		bool left = ww_LeftIsInside(level, (uint32_t)ed->sector);
+		bool inLeft = left[ed->sector];
 		p->ax = ed->ax;
 		p->ay = ed->ay;
 		p->bx = ed->bx;
 		p->by = ed->by;
-		p->s0 = left ? ed->sector : ed->neighbor;
-		p->s1 = left ? ed->neighbor : ed->sector;
+		p->s0 = inLeft ? ed->sector : ed->neighbor;
+		p->s1 = inLeft ? ed->neighbor : ed->sector;
 		p->mx = 0.5 * (p->ax + p->bx);
 		p->my = 0.5 * (p->ay + p->by);
 		p->width = sqrt((p->bx - p->ax) * (p->bx - p->ax) + (p->by - p->ay) * (p->by - p->ay));
 		p->blocking = ed->isWall;
 	}
 	g->portalCount = n;
+	ww_Free(w->context, twins);
+	ww_Free(w->context, left);
 	for (uint32_t e = 0; e < level->edgeCount; ++e)
 	{
 		if (g->edgePortal[e] != WW_NO_INDEX && (g->edgePortal[e] & WW_TWIN_MARK))

@@ -292,6 +292,90 @@ static int testPatchRecutsTouchedSectors(void)
 	return 0;
 }
 
+// Paths between points on a lattice over the level, from two worlds on the same level:
+// the same corners (exactly) for every pair. Returns the pairs joined, -1 on a difference.
+static int32_t samePaths(UnitFixture* f, wwWorldId other)
+{
+	wwLevelStats st = wwLevel_GetStats(f->context, f->level);
+	wwVec2 points[64];
+	uint32_t n = 0;
+	for (int32_t j = 0; j < 8; ++j)
+		for (int32_t i = 0; i < 8; ++i)
+		{
+			wwVec2 p = wwMakeVec2(st.boundsMinX + (i + 0.5) * (st.boundsMaxX - st.boundsMinX) / 8.0,
+				st.boundsMinY + (j + 0.5) * (st.boundsMaxY - st.boundsMinY) / 8.0);
+			if (wwLevel_SectorAt(f->context, f->level, p) >= 0)
+				points[n++] = p;
+		}
+	int32_t joined = 0;
+	for (uint32_t a = 0; a < n; ++a)
+		for (uint32_t b = 0; b < n; b += 3)
+		{
+			wwVec2 x[WW_MAX_PATH_POINTS], y[WW_MAX_PATH_POINTS];
+			uint32_t nx = wwWorld_FindPath(f->context, f->world, points[a], points[b], 12, 56, 24, x, WW_MAX_PATH_POINTS);
+			uint32_t ny = wwWorld_FindPath(f->context, other, points[a], points[b], 12, 56, 24, y, WW_MAX_PATH_POINTS);
+			if (nx != ny || memcmp(x, y, sizeof(wwVec2) * nx) != 0)
+			{
+				fprintf(stderr, "path %u -> %u: %u corners patched, %u fresh\n", a, b, nx, ny);
+				return -1;
+			}
+			joined += nx > 0;
+		}
+	return joined;
+}
+
+// A mesh patched in place (one vertex moved, then a portal made blocking, then opened
+// again) answers exactly as one built fresh on the patched level: the same triangles
+// count, the same joins, the same path for every pair of points.
+static int testPatchMatchesFreshBuild(void)
+{
+	size_t size;
+	uint8_t* blob = wwSceneSynthetic(6, 6, &size);
+	UnitFixture f = openBlob(blob, size);
+	int32_t x, y;
+	memcpy(&x, blob + 32 + 8 * 100, 4);
+	memcpy(&y, blob + 32 + 8 * 100 + 4, 4);
+	wwVertexMove move = { 100, x + 5, y - 4 };
+	wwLevelPatch vertexPatch = { NULL, 0, NULL, 0, &move, 1 };
+	wwLoadResult r;
+	// Every edge of room 7 (inside the lattice: its sides are portals) blocking, then open.
+	uint32_t first = 0;
+	wwSectorInfo room;
+	for (int32_t sector = 0; sector < 7; ++sector)
+	{
+		ENSURE(wwLevel_GetSector(f.context, f.level, sector, &room));
+		first += room.edgeCount;
+	}
+	ENSURE(wwLevel_GetSector(f.context, f.level, 7, &room));
+	wwEdgePatch block[64], open[64];
+	ENSURE(room.edgeCount <= 64);
+	for (uint32_t k = 0; k < room.edgeCount; ++k)
+	{
+		block[k] = (wwEdgePatch){ first + k, WW_EDGE_FLAG_BLOCKING };
+		open[k] = (wwEdgePatch){ first + k, 0 };
+	}
+	wwLevelPatch blockPatch = { NULL, 0, block, room.edgeCount, NULL, 0 }, openPatch = { NULL, 0, open, room.edgeCount, NULL, 0 };
+	const wwLevelPatch* patches[] = { &vertexPatch, &blockPatch, &openPatch };
+	for (int k = 0; k < 3; ++k)
+	{
+		ENSURE_EQ_INT(wwLevel_Patch(f.context, f.level, patches[k], &r), WW_LOAD_OK);
+		ENSURE(wwWorld_SetLevel(f.context, f.world, f.level));
+		wwNavMeshInfo patched = wwWorld_GetNavMeshInfo(f.context, f.world);
+		ENSURE(patched.rebuiltSectors <= 4);
+		wwWorldDef wd = wwDefaultWorldDef();
+		wd.level = f.level;
+		wwWorldId fresh = wwCreateWorld(f.context, &wd);
+		wwNavMeshInfo built = wwWorld_GetNavMeshInfo(f.context, fresh);
+		ENSURE_EQ_INT(patched.triangleCount, built.triangleCount);
+		ENSURE_EQ_INT(patched.unlinkedPortals, built.unlinkedPortals);
+		ENSURE(samePaths(&f, fresh) > 10);
+		wwDestroyWorld(f.context, fresh);
+	}
+	ENSURE_EQ_INT(checkCovers(&f), 36);
+	closeFixture(&f);
+	return 0;
+}
+
 int test_navmesh(void)
 {
 	RUN_TEST(testCoversScenes);
@@ -300,5 +384,6 @@ int test_navmesh(void)
 	RUN_TEST(testSpiralCorridor);
 	RUN_TEST(testNoPath);
 	RUN_TEST(testPatchRecutsTouchedSectors);
+	RUN_TEST(testPatchMatchesFreshBuild);
 	return 0;
 }
