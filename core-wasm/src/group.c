@@ -392,6 +392,8 @@ typedef struct wwGroupTally
 
 // Break: members go on their own to their slots around (rx, ry) facing `facing`; when
 // all are there the formation re-forms (ww_Reform).
+static bool ww_PlaceSlots(wwWorld* w, const wwLevel* level, uint32_t gi, double cx, double cy, double facing, wwVec2* spots);
+
 static void ww_BreakTo(wwWorld* w, const wwLevel* level, uint32_t slot, double rx, double ry, double facing)
 {
 	wwGroup* g = w->groups + slot;
@@ -402,12 +404,16 @@ static void ww_BreakTo(wwWorld* w, const wwLevel* level, uint32_t slot, double r
 	g->breakCount += 1;
 	g->brokenTick = w->s.tick;
 	g->jamTicks = 0;
+	// Each member its own spot round the re-form point (two sent to one point would both
+	// stop short of it, one counting the other as holding its goal).
+	wwVec2* spots = w->s.unitCount > 0 ? ww_Alloc(w->context, sizeof(wwVec2) * w->s.unitCount) : NULL;
+	bool placed = spots != NULL && ww_PlaceSlots(w, level, slot, rx, ry, facing, spots);
 	for (uint32_t i = 0; i < w->s.unitCount; ++i)
 	{
 		wwUnit* u = w->units + i;
 		if (!u->alive || u->group != slot || u->order != WW_ORDER_FORMATION)
 			continue;
-		wwVec2 p = ww_SlotPosition(rx, ry, facing, u->offX, u->offY);
+		wwVec2 p = placed ? spots[i] : ww_SlotPosition(rx, ry, facing, u->offX, u->offY);
 		if (ww_LocateIndexed(level, p.x, p.y) < 0)
 			p = wwMakeVec2(rx, ry);
 		wwUnitPath* path = w->paths + i;
@@ -419,6 +425,7 @@ static void ww_BreakTo(wwWorld* w, const wwLevel* level, uint32_t slot, double r
 		u->orderSerial += 1;
 		ww_SetUnitPathToPoint(w, i);
 	}
+	ww_Free(w->context, spots);
 }
 
 // A jammed formation (members held far from their slots for WW_JAM_TICKS, e.g. two
@@ -568,15 +575,19 @@ static void ww_AdvanceAnchor(wwWorld* w, uint32_t slot, const wwGroupTally* t)
 // A final slot a member of `hard` radius can stand on: in a sector, at arm's length
 // from the walls, clear of the `placed` slots so far and of units standing there that
 // are not ours.
-static bool ww_SlotIsFree(const wwWorld* w, const wwLevel* level, uint32_t gi, double hard, const wwVec2* placed,
+static bool ww_SlotIsFree(const wwWorld* w, const wwLevel* level, uint32_t gi, double hard, double arrive, const wwVec2* placed,
 	uint32_t placedCount, double x, double y)
 {
+	double spacing = w->groups[gi].spacing;
 	wwWallHit hit;
 	if (ww_LocateIndexed(level, x, y) < 0 || ww_NearestWallWithin(level, wwMakeVec2(x, y), hard, NULL, &hit))
 		return false;
 	for (uint32_t i = 0; i < placedCount; ++i)
 	{
-		double dx = placed[i].x - x, dy = placed[i].y - y, m = 2.0 * hard;
+		// Room for two bodies and the arrive distance (neighbours that stop that far off
+		// their spots still leave a way onto this one), but no more than the formation's own
+		// spacing asks: a close formation keeps its shape.
+		double dx = placed[i].x - x, dy = placed[i].y - y, m = ww_Max(2.0 * hard, ww_Min(2.0 * hard + arrive, spacing));
 		if (dx * dx + dy * dy < m * m)
 			return false;
 	}
@@ -596,16 +607,27 @@ static bool ww_SlotIsFree(const wwWorld* w, const wwLevel* level, uint32_t gi, d
 	return true;
 }
 
-// On arrival the slots stop following the anchor and are placed once, member by
-// member: a slot against a wall or a pillar, inside one, or on a unit standing there
-// moves to the nearest free spot (rings of half a hard radius, up to two spacings
-// out), so every member has a spot it can stand on and no two spots overlap.
-static void ww_SettleSlots(wwWorld* w, const wwLevel* level, uint32_t gi)
+// Can member u walk from where it stands to (x, y)? (A path for its size joins them.)
+static bool ww_SlotReachable(wwWorld* w, const wwLevel* level, const wwUnit* u, double x, double y)
+{
+	double cx[WW_MAX_PATH_POINTS], cy[WW_MAX_PATH_POINTS];
+	uint32_t count = 0, expanded = 0;
+	bool partial = false;
+	uint64_t mask = 0;
+	return ww_FindPath(w, level, wwMakeVec2(u->x, u->y), wwMakeVec2(x, y), u->hard, u->height, u->stepHeight, cx, cy, &count,
+		&partial, &mask, &expanded, 0.0, NULL);
+}
+
+// Spots for the members round (cx, cy) at `facing`, placed member by member (creation
+// order): a member's formation spot if it is free and the member can walk there, else
+// the nearest such spot (rings of half a hard radius, up to two spacings out), so no
+// two spots overlap and none lies against a wall, inside a pillar or where a path
+// cannot reach. spots[i] for unit i (members only). False when out of memory.
+static bool ww_PlaceSlots(wwWorld* w, const wwLevel* level, uint32_t gi, double cx, double cy, double facing, wwVec2* spots)
 {
 	wwGroup* g = w->groups + gi;
-	g->settled = 1;
 	uint32_t n = 0;
-	double hard = 0.0;
+	double hard = 0.0, arrive = 0.0;
 	for (uint32_t i = 0; i < w->s.unitCount; ++i)
 	{
 		const wwUnit* u = w->units + i;
@@ -613,19 +635,21 @@ static void ww_SettleSlots(wwWorld* w, const wwLevel* level, uint32_t gi)
 		{
 			n++;
 			hard = ww_Max(hard, u->hard);
+			arrive = ww_Max(arrive, u->arrive);
 		}
 	}
 	wwVec2* placed = n > 0 ? ww_Alloc(w->context, sizeof(wwVec2) * n) : NULL;
 	if (placed == NULL)
-		return; // nobody to place, or out of memory: the slots stay where the formation puts them
+		return false;
 	n = 0;
 	for (uint32_t i = 0; i < w->s.unitCount; ++i)
 	{
 		wwUnit* u = w->units + i;
 		if (!u->alive || u->group != gi || u->order != WW_ORDER_FORMATION)
 			continue;
-		wwVec2 spot = ww_SlotPosition(g->anchorX, g->anchorY, g->facing, u->offX, u->offY);
-		if (!ww_SlotIsFree(w, level, gi, hard, placed, n, spot.x, spot.y))
+		wwVec2 spot = ww_SlotPosition(cx, cy, facing, u->offX, u->offY);
+		if (!ww_SlotIsFree(w, level, gi, hard, arrive, placed, n, spot.x, spot.y) ||
+			!ww_SlotReachable(w, level, u, spot.x, spot.y))
 		{
 			double step = 0.5 * hard;
 			uint32_t rings = (uint32_t)ceil(2.0 * g->spacing / step);
@@ -637,7 +661,7 @@ static void ww_SettleSlots(wwWorld* w, const wwLevel* level, uint32_t gi)
 				{
 					double a = 6.283185307179586 * (double)k / (double)around;
 					double x = spot.x + wwCos(a) * step * r, y = spot.y + wwSin(a) * step * r;
-					if (ww_SlotIsFree(w, level, gi, hard, placed, n, x, y))
+					if (ww_SlotIsFree(w, level, gi, hard, arrive, placed, n, x, y) && ww_SlotReachable(w, level, u, x, y))
 					{
 						spot = wwMakeVec2(x, y);
 						found = true;
@@ -646,10 +670,53 @@ static void ww_SettleSlots(wwWorld* w, const wwLevel* level, uint32_t gi)
 			}
 		}
 		placed[n++] = spot;
-		u->slotX = spot.x;
-		u->slotY = spot.y;
 	}
+	for (uint32_t i = 0, k = 0; i < w->s.unitCount; ++i)
+		if (w->units[i].alive && w->units[i].group == gi && w->units[i].order == WW_ORDER_FORMATION)
+			spots[i] = placed[k++];
 	ww_Free(w->context, placed);
+	return true;
+}
+
+// On arrival the slots stop following the anchor and are placed once (ww_PlaceSlots),
+// so every member has a spot it can stand on and reach.
+static void ww_SettleSlots(wwWorld* w, const wwLevel* level, uint32_t gi)
+{
+	wwGroup* g = w->groups + gi;
+	g->settled = 1;
+	wwVec2* spots = w->s.unitCount > 0 ? ww_Alloc(w->context, sizeof(wwVec2) * w->s.unitCount) : NULL;
+	if (spots == NULL || !ww_PlaceSlots(w, level, gi, g->anchorX, g->anchorY, g->facing, spots))
+	{
+		ww_Free(w->context, spots);
+		return; // nobody to place, or out of memory: the slots stay where the formation puts them
+	}
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		wwUnit* u = w->units + i;
+		if (u->alive && u->group == gi && u->order == WW_ORDER_FORMATION)
+		{
+			u->slotX = spots[i].x;
+			u->slotY = spots[i].y;
+		}
+	}
+	ww_Free(w->context, spots);
+}
+
+// While broken: a member that reached its re-form spot and was pushed or sent aside off
+// it (and is not going back on its own) is no longer there: it walks back.
+static void ww_ReturnToSpots(wwWorld* w, uint32_t gi)
+{
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		wwUnit* u = w->units + i;
+		const wwUnitPath* p = w->paths + i;
+		if (!u->alive || u->group != gi || u->order != WW_ORDER_MOVE || u->state != WW_UNIT_REACHED_GOAL || u->moveOut != 0 ||
+			p->orderCount == 0)
+			continue;
+		double x = p->orderX[p->orderCount - 1], y = p->orderY[p->orderCount - 1], dx = x - u->x, dy = y - u->y;
+		if (dx * dx + dy * dy > u->soft * u->soft && !ww_GoalTaken(w, i, x, y))
+			ww_SetUnitPathToPoint(w, i);
+	}
 }
 
 // Ticks after a group's arrival when a member still short of its slot may count as
@@ -724,6 +791,7 @@ void ww_UpdateGroups(wwWorld* w, const wwLevel* level)
 		}
 		else if (g->mode == WW_GROUP_BROKEN)
 		{
+			ww_ReturnToSpots(w, gi);
 			bool timeout = (double)(w->s.tick - g->brokenTick) * w->dt > 30.0;
 			if (tally[gi].done >= tally[gi].alive || timeout)
 				ww_Reform(w, gi);
@@ -753,13 +821,26 @@ void ww_UpdateGroups(wwWorld* w, const wwLevel* level)
 				u->slotY = g->anchorY + s * u->offX + c * u->offY;
 			}
 			u->slotSpeed = g->mode == WW_GROUP_FORMED ? g->speed : 0.0;
+			if (g->mode == WW_GROUP_ARRIVED && u->state == WW_UNIT_REACHED_GOAL && u->moveOut == 0)
+			{
+				// Pushed or sent aside off its slot after arriving (and not going back on its
+				// own): no longer there, it walks back.
+				double dx = u->slotX - u->x, dy = u->slotY - u->y;
+				if (dx * dx + dy * dy > u->soft * u->soft && !ww_GoalTaken(w, i, u->slotX, u->slotY))
+				{
+					u->state = WW_UNIT_MOVING;
+					u->predDirty = 1;
+				}
+			}
 			if (g->mode == WW_GROUP_ARRIVED && u->state == WW_UNIT_MOVING)
 			{
-				// At its slot; or held off it for a while close by (a unit that is not ours stands in
-				// the way); or, WW_LATE_ARRIVAL_TICKS after the group arrived, within two soft radii.
+				// At its slot; or held off it close by while a unit that has stopped stands on it
+				// (for a while, or WW_LATE_ARRIVAL_TICKS after the group arrived, within two soft
+				// radii). A member short of a free slot (jammed in a doorway, say) is not there.
 				double dx = u->slotX - u->x, dy = u->slotY - u->y, d2 = dx * dx + dy * dy;
-				if (d2 <= u->arrive * u->arrive || (u->blockedTicks > 60 && d2 < u->soft * u->soft) ||
-					(g->jamTicks > WW_LATE_ARRIVAL_TICKS && d2 < 4.0 * u->soft * u->soft))
+				bool near = (u->blockedTicks > 60 && d2 < u->soft * u->soft) ||
+					(g->jamTicks > WW_LATE_ARRIVAL_TICKS && d2 < 4.0 * u->soft * u->soft);
+				if (d2 <= u->arrive * u->arrive || (near && ww_GoalTaken(w, i, u->slotX, u->slotY)))
 				{
 					u->state = WW_UNIT_REACHED_GOAL;
 					u->predDirty = 1;

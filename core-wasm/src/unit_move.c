@@ -1059,8 +1059,11 @@ static void ww_PushFromWalls(
 
 #define WW_MAX_NEAR 96
 
-// True when a stopped unit (arrived, idle or holding) covers the point for `self`.
-static bool ww_GoalTaken(const wwWorld* w, uint32_t self, double x, double y)
+// True when a stopped unit (arrived, idle or holding) keeps `self` from getting within its
+// arrive distance of the point: it stands nearer to it than the two hard radii less that.
+// (Nearer than the two radii alone was too loose: a neighbour at its own slot next to
+// ours "took" it, and a member jammed in a doorway counted as arrived.)
+bool ww_GoalTaken(const wwWorld* w, uint32_t self, double x, double y)
 {
 	if (w->gridW == 0)
 		return false;
@@ -1070,8 +1073,8 @@ static bool ww_GoalTaken(const wwWorld* w, uint32_t self, double x, double y)
 	for (const wwCellEntry* e; (e = ww_NextEntry(&walk)) != NULL;)
 	{
 		const wwUnit* v = w->units + e->unit;
-		double dx = v->x - x, dy = v->y - y, m = u->hard + v->hard;
-		if (e->unit != self && dx * dx + dy * dy < m * m && !ww_UnitIsMoving(v))
+		double dx = v->x - x, dy = v->y - y, m = u->hard + v->hard - u->arrive;
+		if (e->unit != self && m > 0.0 && dx * dx + dy * dy < m * m && !ww_UnitIsMoving(v))
 			return true;
 	}
 	return false;

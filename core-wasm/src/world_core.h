@@ -315,6 +315,8 @@ bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, do
 	double* cornerX, double* cornerY, uint32_t* cornerCount, bool* partial, uint64_t* sectorMask, uint32_t* expanded,
 	double minPortalWidth, uint32_t* narrowCorner);
 void ww_ServicePaths(wwWorld* w, const wwLevel* level);
+// Does a unit other than `self` that has stopped stand on (x, y) (within the two hard radii)?
+bool ww_GoalTaken(const wwWorld* w, uint32_t self, double x, double y);
 
 // player.c
 void ww_StepPlayer(wwWorld* w, const wwLevel* level);

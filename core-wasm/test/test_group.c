@@ -1,6 +1,12 @@
 // Live group edits (the editor preview): wwGroup_SetDef, wwGroup_RemoveUnit,
 // wwGroup_AddUnit on a moving group, wwWorld_DestroyGroup, and stale ids.
+#include "scenes.h"
 #include "unit_fixture.h"
+
+#include <stdio.h>
+
+// Moves of the formation sweep that arrive within 30 s (of 174; see testFormationSweep).
+#define WW_SWEEP_ARRIVED_FLOOR 145
 
 // Four units in a line formation, ordered to (goalX, 60), stepped `ticks`.
 static wwGroupId lineOfFour(UnitFixture* f, wwUnitId* units, double goalX, int ticks)
@@ -277,6 +283,156 @@ static int testArrivalSettlesSlotsOffWalls(void)
 	return 0;
 }
 
+// The editor's sample "Two rooms" (web/src/level/create.ts): two 256 x 256 rooms joined
+// at x = 256, the east one 16 higher with a 64 x 64 pillar (a hole) at 352..416 x 96..160.
+static uint8_t* sampleTwoRooms(size_t* size)
+{
+	wwSceneBuilder b;
+	wwScene_Init(&b);
+	int32_t west[8] = { 0, 0, 256, 0, 256, 256, 0, 256 }, westN[4] = { -1, 1, -1, -1 };
+	int32_t east[8] = { 256, 0, 512, 0, 512, 256, 256, 256 }, eastN[4] = { -1, -1, -1, 0 };
+	wwScene_BeginSector(&b, 0, 128, 192);
+	wwScene_AddLoop(&b, west, 4, westN, NULL);
+	wwScene_BeginSector(&b, 16, 128, 160);
+	wwScene_AddLoop(&b, east, 4, eastN, NULL);
+	wwScene_AddRect(&b, 352, 96, 416, 160, 1);
+	uint8_t* blob = wwScene_Finish(&b, size);
+	wwScene_Free(&b);
+	return blob;
+}
+
+// Does every member that reports ReachedGoal stand within its soft radius of its slot (it
+// arrived within its arrive distance, half its hard radius, and may be nudged), or is
+// it stepping aside for a unit, or is that slot taken by another unit that has stopped so
+// near it that the member cannot get there? (What the states promise.)
+static bool arrivalsTruthful(UnitFixture* f, wwGroupId g, const wwUnitId* units, int n)
+{
+	wwGroupState gs;
+	if (!wwGroup_GetState(f->context, g, &gs))
+		return false;
+	for (int i = 0; i < n; ++i)
+	{
+		wwUnitStateRecord s = unitState(f, units[i]);
+		wwVec2 slot;
+		// While the group is broken, a member still on the formation's order has no slot of its own.
+		bool slotless = gs.mode == WW_GROUP_BROKEN && (s.flags & WW_UNIT_FLAG_IN_FORMATION);
+		if (s.state != WW_UNIT_REACHED_GOAL || slotless || !wwGroup_GetSlot(f->context, g, (uint32_t)i, &slot) ||
+			distanceTo(f, units[i], slot.x, slot.y) <= 24.0 || (s.flags & (WW_UNIT_FLAG_MOVING_OUT | WW_UNIT_FLAG_RETURNING)))
+			continue;
+		bool taken = false;
+		for (int j = 0; j < n && !taken; ++j)
+		{
+			wwUnitStateRecord o = unitState(f, units[j]);
+			taken = j != i && o.state != WW_UNIT_MOVING && distanceTo(f, units[j], slot.x, slot.y) < 16.0 + 16.0 - 8.0;
+		}
+		if (!taken)
+		{
+			fprintf(stderr, "member %d reports ReachedGoal %.1f from its free slot (group mode %d)\n", i,
+				distanceTo(f, units[i], slot.x, slot.y), (int)gs.mode);
+			return false;
+		}
+	}
+	return true;
+}
+
+// `count` default units (radius 16) at `start` as a group of `shape`, spacing `spacing`,
+// ordered to `goal`: the ticks until the group has arrived and every member reports
+// ReachedGoal (-1: not within `limit` ticks; -2: a member claimed arrival untruthfully).
+static int formationMove(
+	UnitFixture* f, wwFormationShape shape, double spacing, const double (*start)[2], int count, wwVec2 goal, int limit)
+{
+	wwGroupDef gd = wwDefaultGroupDef();
+	gd.shape = shape;
+	gd.spacing = spacing;
+	wwGroupId g = wwWorld_CreateGroup(f->context, f->world, &gd);
+	wwUnitId units[8];
+	for (int i = 0; i < count; ++i)
+	{
+		wwUnitDef d = wwDefaultUnitDef();
+		d.position = wwMakeVec2(start[i][0], start[i][1]);
+		d.group = g;
+		units[i] = wwWorld_CreateUnit(f->context, f->world, &d);
+	}
+	int t = 0, arrived = 0, untrue = 0;
+	bool truthful = wwGroup_MoveTo(f->context, g, goal);
+	while (t < limit && arrived < count && truthful)
+	{
+		stepN(f, 1);
+		t++;
+		// States are settled at the start of a tick: a member pushed off its slot in a step says
+		// so in the next one.
+		untrue = arrivalsTruthful(f, g, units, count) ? 0 : untrue + 1;
+		truthful = untrue < 2;
+		wwGroupState gs;
+		arrived = 0;
+		for (int i = 0; i < count && wwGroup_GetState(f->context, g, &gs) && gs.mode == WW_GROUP_ARRIVED; ++i)
+			arrived += unitState(f, units[i]).state == WW_UNIT_REACHED_GOAL;
+	}
+	for (int i = 0; i < count; ++i)
+		wwWorld_DestroyUnit(f->context, units[i]);
+	wwWorld_DestroyGroup(f->context, g);
+	return !truthful ? -2 : arrived == count ? t : -1;
+}
+
+// The sweep of docs/units.md: a box, a line and a wedge of five, spacing 40, from the
+// west room to every goal of a 40 x 52 lattice over both rooms of the sample (58 goals
+// outside the pillar, 174 moves), 30 s each. No member ever reports ReachedGoal off a
+// free slot; the moves that arrive are counted (the goal, all 174, is not met yet:
+// docs/units.md, known weak spots), and the count may not fall.
+static int testFormationSweep(void)
+{
+	size_t size;
+	uint8_t* blob = sampleTwoRooms(&size);
+	UnitFixture f = openBlob(blob, size);
+	static const double start[5][2] = { { 64, 64 }, { 64, 128 }, { 64, 192 }, { 128, 96 }, { 128, 160 } };
+	const wwFormationShape shapes[3] = { WW_FORMATION_BOX, WW_FORMATION_LINE, WW_FORMATION_WEDGE };
+	int moves = 0, arrived = 0;
+	for (int shape = 0; shape < 3; ++shape)
+		for (int j = 0; j < 5; ++j)
+			for (int i = 0; i < 12; ++i)
+			{
+				wwVec2 goal = wwMakeVec2(40 + 40 * i, 24 + 52 * j);
+				if (goal.x > 352 && goal.x < 416 && goal.y > 96 && goal.y < 160)
+					continue; // inside the pillar
+				moves++;
+				int ticks = formationMove(&f, shapes[shape], 40.0, start, 5, goal, 30 * 60);
+				if (ticks == -2)
+					fprintf(stderr, "shape %d to (%.0f, %.0f)\n", (int)shapes[shape], goal.x, goal.y);
+				ENSURE(ticks != -2);
+				arrived += ticks >= 0;
+			}
+	fprintf(stderr, "formation sweep: %d of %d moves arrive within 30 s\n", arrived, moves);
+	ENSURE_EQ_INT(moves, 174);
+	ENSURE(arrived >= WW_SWEEP_ARRIVED_FLOOR);
+	closeFixture(&f);
+	return 0;
+}
+
+// Issue 16: a 4-unit wedge routed through a 64-wide door (two bodies wide) between two
+// rooms, the door 16 or 64 deep, the goal just past it or across the room. The wedge
+// breaks at the door and its members pass one by one; none reports ReachedGoal off its
+// spot (in the doorway, say) while the spot is free, and the group arrives. (Before the
+// members' re-form spots were placed apart, the 64-deep door with the goal just past it
+// was still not cleared after 60 s.)
+static int testWedgeThroughDoorArrives(void)
+{
+	const int32_t depths[2] = { 16, 64 }, goals[2] = { 74, 224 }; // goals: x past the door's far side
+	for (int d = 0; d < 2; ++d)
+		for (int k = 0; k < 2; ++k)
+		{
+			int32_t far = 256 + depths[d];
+			wwRect rects[3] = { { 0, 0, 256, 256, 0, 128, 0 }, { 256, 96, far, 160, 0, 128, 0 },
+				{ far, 0, far + 256, 256, 0, 128, 0 } };
+			UnitFixture f = openFixture(rects, 3);
+			static const double start[4][2] = { { 64, 96 }, { 64, 160 }, { 120, 128 }, { 40, 128 } };
+			int ticks = formationMove(&f, WW_FORMATION_WEDGE, 48.0, start, 4, wwMakeVec2(far + goals[k], 128), 60 * 60);
+			ENSURE(ticks != -2);
+			ENSURE(ticks > 0);
+			closeFixture(&f);
+		}
+	return 0;
+}
+
 int test_group(void)
 {
 	RUN_TEST(testSetDefReshapesMovingFormation);
@@ -286,5 +442,7 @@ int test_group(void)
 	RUN_TEST(testDestroyGroupAndStaleIds);
 	RUN_TEST(testSnapshotAfterEdits);
 	RUN_TEST(testArrivalSettlesSlotsOffWalls);
+	RUN_TEST(testFormationSweep);
+	RUN_TEST(testWedgeThroughDoorArrives);
 	return 0;
 }
