@@ -20,7 +20,27 @@ typedef struct wwNavTri
 	uint32_t edge[3]; // level edge along side k; WW_NAV_NONE: a cut inside the sector
 	int32_t sector;
 	uint32_t solid; // bit k: corner k is on a wall (a cut between two such corners narrower than a unit is not crossed)
+	// Worked out once the triangles are joined, so a search compares them with the diameter squared:
+	double cutClear2[3]; // side k, a cut between two wall corners: its length squared; else INFINITY
+	double turnClear2[3]; // corner k on a wall, the side opposite it (k + 1) a wall: their distance squared; else INFINITY
 } wwNavTri;
+
+// A triangle's A* record, valid while visit == the search's stamp.
+typedef struct wwNavNode
+{
+	double g; // cost to the entry point
+	double ex, ey; // entry point: the middle of the side the search came in by
+	uint32_t parent;
+	uint32_t heapPos;
+	uint32_t visit;
+	uint32_t closed;
+} wwNavNode;
+
+typedef struct wwNavOpen
+{
+	double f; // g + the straight distance on to the goal
+	uint32_t tri;
+} wwNavOpen;
 
 typedef struct wwNavMesh
 {
@@ -28,20 +48,14 @@ typedef struct wwNavMesh
 	wwNavTri* tris;
 	uint32_t* sectorFirst; // triangles of sector s: tris[sectorFirst[s] .. sectorFirst[s + 1])
 	uint64_t* signature; // per sector: the outline its triangles were cut from (reuse on rebuilds)
+	uint64_t* linkSignature; // per sector: its edges' neighbours and blocking flags (the joins across them)
 	uint8_t* meshed; // per sector: 1 its triangles cover exactly its area; 0 none (too large, or degenerate data)
 	uint32_t unlinked; // portal sides (passable edges with a neighbour) that found no twin side
 	uint32_t unmeshed; // sectors with meshed == 0
 	uint32_t rebuilt; // sectors triangulated by the last build (the rest were kept)
-	// A* scratch, per triangle (path.c)
-	double* g; // cost to the entry point
-	double* f;
-	double* ex; // entry point: the middle of the side the search came in by
-	double* ey;
-	uint32_t* parent;
-	uint32_t* heap;
-	uint32_t* heapPos;
-	uint32_t* visit;
-	uint8_t* closed;
+	// A* scratch (path.c): one record per triangle, so a search step touches one cache line
+	wwNavNode* node;
+	wwNavOpen* heap; // the open triangles, a binary heap on (f, triangle)
 	uint32_t stamp;
 	uint32_t* sectorMark; // per sector: == corridor when the last portal path crossed it (the first search keeps to those)
 	uint32_t corridor;
@@ -54,6 +68,13 @@ typedef struct wwNavMesh
 // false and leaves `mesh` empty; `previous` is never changed (the caller frees it).
 bool ww_BuildNavMesh(wwContext* context, wwNavMesh* mesh, const wwNavMesh* previous, const wwLevel* level);
 void ww_DestroyNavMesh(wwContext* context, wwNavMesh* mesh);
+
+// Updates `mesh` in place for `level` when only a few sectors changed (their outline, or
+// their edges' neighbours or flags) and each keeps its triangle count, as a vertex move
+// does: those sectors are cut again and their sides joined again, nothing else is
+// touched. Returns false, the mesh unchanged, when a whole build is needed; false after a
+// change only when out of memory while joining (the caller then builds it whole).
+bool ww_PatchNavMesh(wwContext* context, wwNavMesh* mesh, const wwLevel* level);
 
 // Every sector meshed and every portal side joined: the mesh's connectivity is the level's.
 static inline bool ww_NavMeshComplete(const wwNavMesh* mesh)

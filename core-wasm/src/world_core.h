@@ -184,8 +184,11 @@ typedef struct wwNavGraph
 	uint32_t* sectorPortals;
 	uint32_t* edgePortal; // per level edge: its portal (the twin's, when the twin made it); WW_NO_INDEX none
 	wwNavMesh mesh; // the triangles inside sectors (navmesh.c): paths where a straight leg would hit a wall
-	// A* scratch
+	// A* scratch (allocated with the graph: a query allocates nothing)
 	double* g;
+	double* f;
+	uint8_t* closed;
+	int32_t* into; // sector entered through the portal
 	uint32_t* parent;
 	uint32_t* heap;
 	uint32_t* heapPos;
@@ -315,6 +318,8 @@ void ww_ServicePaths(wwWorld* w, const wwLevel* level);
 // Can a body cross portal p from sector `from` into `to`? (blocking, width >= 2 radius, step, ceilings)
 bool ww_Passable(const wwLevel* level, const wwHeights* heights, const wwNavPortal* p, int32_t from, int32_t to, double radius,
 	double height, double step);
+// Does a unit other than `self` that has stopped stand on (x, y) (within the two hard radii)?
+bool ww_GoalTaken(const wwWorld* w, uint32_t self, double x, double y);
 
 // player.c
 void ww_StepPlayer(wwWorld* w, const wwLevel* level);
