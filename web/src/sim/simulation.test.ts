@@ -224,3 +224,35 @@ describe("unit fields are checked before they reach the core", () => {
     });
   }
 });
+
+describe("a wedge through a narrow door (the first hour's report)", () => {
+  it("a 4-unit wedge passes a 64-wide door and arrives; no member claims arrival while in the doorway", async () => {
+    const level = sample("doorway.json");
+    // Narrow the 128-wide doorway (sector 1, y 192..320) to 64 (y 224..288).
+    for (const v of [4, 5]) level.vertices[v].y = 224;
+    for (const v of [6, 7]) level.vertices[v].y = 288;
+    level.things = level.things.filter((t) => t.type !== "unit");
+    for (const [x, y] of [
+      [224, 256],
+      [184, 216],
+      [184, 296],
+      [144, 176],
+    ])
+      level.things.push({ x, y, angle: 0, type: "unit", unit: { group: 1 } });
+    level.groups = [{ id: 1, formation: { shape: "wedge", spacing: 40 }, order: { kind: "move", to: { x: 864, y: 256 } } }];
+    const simulation = Simulation.create(await loadCoreNode(), valid(level));
+    const falseClaims: string[] = [];
+    for (let tick = 0; tick < 60 * 60; tick += 30) {
+      simulation.step(30);
+      for (let u = 0; u < 4; u++) {
+        const s = unitState(simulation, u);
+        if (s.state === UnitState.ReachedGoal && s.sector !== 2) falseClaims.push(`tick ${tick + 30}: unit ${u} in sector ${s.sector}`);
+      }
+    }
+    expect(falseClaims).toEqual([]);
+    const end = [0, 1, 2, 3].map((u) => unitState(simulation, u));
+    expect(end.map((s) => [s.state, s.sector])).toEqual(end.map(() => [UnitState.ReachedGoal, 2]));
+    for (const s of end) expect(Math.hypot(s.x - 864, s.y - 256)).toBeLessThan(120);
+    simulation.destroy();
+  });
+});
