@@ -193,6 +193,10 @@ typedef struct wwScriptVM
 	// instructions, charged to the running thread and the tick (ww_ChargeWork); always 0
 	// between ticks, so neither snapshotted nor hashed.
 	uint64_t work;
+	// The debugger's state while this VM runs a tick (script_debug.c): the world's, when it
+	// names this program; NULL otherwise. Not state: never hashed or snapshotted.
+	struct wwScriptDebug* debug;
+	uint32_t paused; // the debugger paused a thread mid-tick (not state: a restored VM is not)
 } wwScriptVM;
 
 wwScriptVM* ww_ScriptCreate(
@@ -206,6 +210,37 @@ uint64_t ww_ScriptHash(const wwScriptVM* vm, uint64_t h);
 void* ww_ScriptAlloc(wwScriptVM* vm, size_t logicalBytes, size_t size);
 void ww_ScriptRelease(wwScriptVM* vm, void* p, size_t logicalBytes);
 bool ww_ScriptGrow(wwScriptVM* vm, void** array, uint32_t* capacity, uint32_t needed, size_t size);
+
+// Runs the ready threads until none is left, the tick's budget is spent or the debugger
+// pauses one (the rest of a tick; ww_ScriptStep ends with it).
+void ww_ScriptRunReady(wwScriptVM* vm, struct wwWorld* world);
+// A value as the log would print it (malloc'd by the context, *length bytes, NUL after);
+// NULL out of memory. Costs no budget: the debugger calls it between instructions.
+char* ww_ScriptValueText(wwScriptVM* vm, wwValue v, uint32_t* length);
+
+// ---- the debugger (script_debug.c): breakpoints and steps, outside the world's state ----
+
+typedef struct wwScriptDebug
+{
+	uint64_t programHash; // the program the breakpoints are for (instruction indices)
+	uint32_t programSize;
+	uint32_t codeCount;
+	uint8_t* breaks; // per instruction: 1 a breakpoint (set on the first instruction of a line)
+	uint32_t breakCount;
+	uint32_t stepMode; // wwScriptResume of the last resume (0 continue: no step)
+	uint32_t stepThread, stepDepth; // the stepping thread's id and frame count when it began
+	uint32_t pausedThread; // thread id
+	uint32_t pausedAt; // instruction index
+	uint32_t reason; // wwScriptPauseReason
+	uint32_t resumeThread; // the paused thread: its next instruction is not checked again
+} wwScriptDebug;
+
+// Whether thread t, about to run instruction pc of its top frame, must pause; sets the
+// pause's reason. Called only while vm->debug is set.
+bool ww_ScriptDebugStop(wwScriptVM* vm, const wwScriptThread* t, uint32_t pc);
+// Before each tick: the VM sees the world's debugger state only when it names this
+// program and has breakpoints or a step.
+void ww_ScriptDebugAttach(struct wwWorld* w, wwScriptVM* vm);
 
 // script_state.c: snapshot and restore of a VM.
 size_t ww_ScriptSnapshotSize(const wwScriptVM* vm);

@@ -28,9 +28,21 @@ static void ww_ScriptsAfterUnits(wwWorld* w, const wwLevel* level)
 		vm = ww_ScriptCreate(w->context, level->script, level->scriptSize, level->sectorCount, level->vertexCount);
 		w->parts[WW_PART_SCRIPTS] = vm;
 	}
+	if (vm != NULL && vm->paused)
+	{
+		// Stepped while the debugger had it paused: the paused tick ends first, without
+		// breakpoints, so the run stays the run never paused.
+		vm->paused = 0;
+		vm->debug = NULL;
+		ww_ScriptRunReady(vm, w);
+	}
 	if (vm != NULL)
+	{
+		ww_ScriptDebugAttach(w, vm);
 		ww_ScriptStep(vm, w);
-	w->player.use = 0; // a use lasts one step, seen or not
+	}
+	if (vm == NULL || !vm->paused)
+		w->player.use = 0; // a use lasts one step, seen or not
 }
 
 static void ww_ScriptsFree(wwContext* context, void* state)

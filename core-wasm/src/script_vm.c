@@ -1217,6 +1217,7 @@ typedef enum wwRunResult
 	WW_RUN_DONE,
 	WW_RUN_ERROR,
 	WW_RUN_BUDGET,
+	WW_RUN_PAUSED, // the debugger stopped it before an instruction (script_debug.c)
 } wwRunResult;
 
 // Runs one thread until it waits, ends, fails or uses up a budget.
@@ -1249,6 +1250,12 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 	wwValue* stack = t->stack;
 	wwValue* locals = stack + frame->base;
 	uint32_t top = t->stackCount;
+	// The debugger checks each instruction only while it has breakpoints or a step; the
+	// thread it paused goes on past the instruction it paused at.
+	wwScriptDebug* debug = vm->debug;
+	bool skipOnce = debug != NULL && debug->resumeThread == t->id;
+	if (skipOnce)
+		debug->resumeThread = 0;
 
 #define WW_SYNC()                                                                                                                \
 	do                                                                                                                           \
@@ -1301,6 +1308,20 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 		{
 			outcome = WW_RUN_BUDGET;
 			goto stop;
+		}
+		if (debug != NULL)
+		{
+			if (skipOnce)
+				skipOnce = false;
+			else
+			{
+				WW_SYNC();
+				if (ww_ScriptDebugStop(vm, t, pc))
+				{
+					outcome = WW_RUN_PAUSED;
+					goto stop;
+				}
+			}
 		}
 		left--;
 		uint32_t word = code[pc++];
@@ -1786,9 +1807,10 @@ stop:
 		WW_SYNC();
 	vm->tickBudgetLeft -= budget - left;
 	t->budgetUsed += budget - left;
-	if (outcome == WW_RUN_BUDGET && tickLimited && t->budgetUsed < WW_SCRIPT_THREAD_BUDGET)
+	if (outcome == WW_RUN_PAUSED || (outcome == WW_RUN_BUDGET && tickLimited && t->budgetUsed < WW_SCRIPT_THREAD_BUDGET))
 	{
-		// The tick's budget ran out, not the thread's: it goes on next tick, first.
+		// Paused by the debugger, or the tick's budget ran out (not the thread's): it goes
+		// on first, on resume or next tick.
 		t->state = WW_THREAD_READY;
 		t->next = vm->ready.head;
 		vm->ready.head = slot + 1;
@@ -2062,10 +2084,33 @@ void ww_ScriptStep(wwScriptVM* vm, wwWorld* w)
 	if (vm->moverWaits.head)
 		ww_WakeOver(vm, w, &vm->moverWaits, ww_MoverOver);
 	ww_ChargeTick(vm);
+	ww_ScriptRunReady(vm, w);
+}
+
+void ww_ScriptRunReady(wwScriptVM* vm, wwWorld* w)
+{
 	while (vm->ready.head && vm->tickBudgetLeft > 0)
 	{
+		if (vm->paused)
+			return;
 		uint32_t slot = ww_ListPop(vm, &vm->ready);
 		ww_RunThread(vm, w, slot);
 		ww_ChargeTick(vm);
 	}
+}
+
+char* ww_ScriptValueText(wwScriptVM* vm, wwValue v, uint32_t* length)
+{
+	uint64_t work = vm->work;
+	wwText text = { 0 };
+	ww_TextValue(vm, &text, v, 0);
+	vm->work = work;
+	if (text.failed || text.chars == NULL)
+	{
+		ww_Free(vm->context, text.chars);
+		*length = 0;
+		return NULL;
+	}
+	*length = text.length;
+	return text.chars;
 }

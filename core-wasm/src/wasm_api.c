@@ -855,3 +855,82 @@ int32_t ww_player_use(uint32_t world, uint32_t player)
 {
 	return wwPlayer_Use(g_context, ww_PlayerOf(world, player));
 }
+
+// ---- the script debugger ----
+
+int32_t ww_world_script_breakpoints(uint32_t world, uint32_t instructionsPtr, uint32_t size)
+{
+	uint32_t count = size / 4;
+	uint32_t* copy = count > 0 ? malloc(sizeof(uint32_t) * count) : NULL;
+	if (count > 0 && (copy == NULL || instructionsPtr == 0))
+	{
+		free(copy);
+		return 0;
+	}
+	if (count > 0)
+		memcpy(copy, WW_PTR(instructionsPtr), sizeof(uint32_t) * count);
+	bool ok = wwWorld_SetScriptBreakpoints(g_context, ww_WorldOf(world), copy, count);
+	free(copy);
+	return ok ? 1 : 0;
+}
+
+void ww_world_script_pause(uint32_t world, uint32_t pausePtr)
+{
+	if (pausePtr == 0)
+		return;
+	wwScriptPause p = wwWorld_GetScriptPause(g_context, ww_WorldOf(world));
+	uint32_t out[4] = { p.reason, p.thread, p.instruction, p.line };
+	memcpy(WW_PTR(pausePtr), out, sizeof(out));
+}
+
+int32_t ww_world_script_resume(uint32_t world, int32_t how)
+{
+	if (how < 0 || how > WW_RESUME_STEP_OUT)
+		return 0;
+	return wwWorld_ResumeScripts(g_context, ww_WorldOf(world), (wwScriptResume)how) ? 1 : 0;
+}
+
+uint32_t ww_world_script_threads(uint32_t world, uint32_t recordsPtr, uint32_t capacity)
+{
+	uint32_t n = wwWorld_GetScriptThreads(g_context, ww_WorldOf(world), NULL, 0);
+	if (recordsPtr == 0 || capacity == 0 || n == 0)
+		return n;
+	uint32_t k = n < capacity ? n : capacity;
+	wwScriptThreadInfo* info = malloc(sizeof(wwScriptThreadInfo) * k);
+	if (info == NULL)
+		return 0;
+	wwWorld_GetScriptThreads(g_context, ww_WorldOf(world), info, k);
+	for (uint32_t i = 0; i < k; ++i)
+	{
+		const wwScriptThreadInfo* t = info + i;
+		uint32_t r[9] = { t->id, t->state, t->waitArg, t->handler, t->parent, t->startTick, t->frames, t->function, t->line };
+		memcpy(WW_PTR(recordsPtr + 36 * i), r, sizeof(r));
+	}
+	free(info);
+	return n;
+}
+
+uint32_t ww_world_script_frames(uint32_t world, uint32_t thread, uint32_t recordsPtr, uint32_t capacity)
+{
+	uint32_t n = wwWorld_GetScriptFrames(g_context, ww_WorldOf(world), thread, NULL, 0);
+	if (recordsPtr == 0 || capacity == 0 || n == 0)
+		return n;
+	uint32_t k = n < capacity ? n : capacity;
+	wwScriptFrameInfo* info = malloc(sizeof(wwScriptFrameInfo) * k);
+	if (info == NULL)
+		return 0;
+	wwWorld_GetScriptFrames(g_context, ww_WorldOf(world), thread, info, k);
+	for (uint32_t i = 0; i < k; ++i)
+	{
+		uint32_t r[4] = { info[i].function, info[i].instruction, info[i].line, info[i].localCount };
+		memcpy(WW_PTR(recordsPtr + 16 * i), r, sizeof(r));
+	}
+	free(info);
+	return n;
+}
+
+uint32_t ww_world_script_values(uint32_t world, uint32_t thread, uint32_t frame, uint32_t bytesPtr, uint32_t capacity)
+{
+	return wwWorld_GetScriptValues(
+		g_context, ww_WorldOf(world), thread, frame, bytesPtr != 0 ? WW_PTR(bytesPtr) : NULL, capacity);
+}

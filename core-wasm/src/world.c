@@ -231,6 +231,7 @@ static void ww_FreeWorld(wwWorld* w)
 		if (ww_worldParts[i] != NULL)
 			ww_worldParts[i]->free(c, w->parts[i]);
 	}
+	ww_ScriptDebugFree(c, w->scriptDebug);
 	ww_DestroyNavGraph(w);
 	ww_Free(c, w->units);
 	ww_Free(c, w->paths);

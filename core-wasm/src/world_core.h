@@ -269,9 +269,13 @@ typedef struct wwWorld
 	wwDisc* playerDiscs; // scratch: the units near the player this tick (not state)
 	uint32_t playerDiscCapacity;
 	void* parts[WW_PART_COUNT]; // each part's state (world_part.h); NULL: not in use
+	void* scriptDebug; // the script debugger's breakpoints and pause (script_debug.c): not state
 	// Last-step counters.
 	wwWorldCounters counters;
 } wwWorld;
+
+// script_debug.c: frees w->scriptDebug (NULL is ignored).
+void ww_ScriptDebugFree(wwContext* context, void* debug);
 
 // world.c
 wwWorld* ww_GetWorld(const wwContext* context, wwWorldId id);

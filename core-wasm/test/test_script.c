@@ -638,6 +638,106 @@ static int crossEdges(void)
 	return 0;
 }
 
+// The debugger (script_debug.c): a breakpoint pauses the thread before its instruction,
+// mid-tick; steps go by line (each instruction is its own line in these sections);
+// inspection reads frames, locals and threads; a paused and resumed run hashes as one
+// never paused, and a restore ends a pause.
+// F0 (on start): x = 7; helper(); wait 1 tick; print(x). F1 (helper): print("hello").
+static const uint32_t DEBUGGEE[] = { OP(PUSH_INT, 7), OP(STORE_LOCAL, 0), OP(CALL, 1), OP(POP, 0), OP(PUSH_INT, 1),
+	OP(WAIT_TICKS, 0), OP(LOAD_LOCAL, 0), OP2(CALL_BUILTIN, 1, WW_BUILTIN_print), OP(POP, 0), OP(PUSH_NONE, 0), OP(RETURN, 0) };
+static const uint32_t HELPER[] = { OP(PUSH_STRING, 1), OP2(CALL_BUILTIN, 1, WW_BUILTIN_print), OP(POP, 0), OP(PUSH_NONE, 0),
+	OP(RETURN, 0) };
+
+static int startDebuggee(Run* run)
+{
+	const Fn fns[] = { { DEBUGGEE, 11, 0, 1 }, { HELPER, 5, 0, 0 } };
+	const Handler hs[] = { { WW_HANDLER_START, 0, 0, 0 } };
+	return startRun(run, fns, 2, hs, 1);
+}
+
+static int debuggerPausesAndSteps(void)
+{
+	Run ref, run;
+	ENSURE(startDebuggee(&ref) == 0);
+	ENSURE(startDebuggee(&run) == 0);
+	uint64_t hashes[6];
+	for (int i = 0; i < 6; ++i)
+	{
+		wwWorld_Step(ref.c, ref.world);
+		hashes[i] = wwWorld_Hash(ref.c, ref.world);
+	}
+	// Out of the code: refused. Then a breakpoint on the call (instruction 2, line 3),
+	// set before the first tick (the VM does not exist yet).
+	ENSURE(!wwWorld_SetScriptBreakpoints(run.c, run.world, (const uint32_t[]){ 99 }, 1));
+	ENSURE(wwWorld_SetScriptBreakpoints(run.c, run.world, (const uint32_t[]){ 2, 6 }, 2));
+	wwWorld_Step(run.c, run.world);
+	wwScriptPause p = wwWorld_GetScriptPause(run.c, run.world);
+	ENSURE_EQ_INT(p.reason, WW_PAUSE_BREAKPOINT);
+	ENSURE_EQ_INT(p.instruction, 2);
+	ENSURE_EQ_INT(p.line, 3);
+	// Paused: x is 7 and nothing was printed yet.
+	uint8_t values[64];
+	uint32_t size = wwWorld_GetScriptValues(run.c, run.world, p.thread, 0, values, sizeof(values));
+	ENSURE_EQ_INT(size, 12);
+	uint32_t header[2];
+	memcpy(header, values, 8);
+	ENSURE_EQ_INT(header[0], WW_VALUE_NUMBER);
+	ENSURE(header[1] == 1 && values[8] == '7');
+	char log[256];
+	logText(&run, log, sizeof(log));
+	ENSURE(strcmp(log, "") == 0);
+	// Step in: the helper's first line, two frames deep, the caller on line 3.
+	ENSURE(wwWorld_ResumeScripts(run.c, run.world, WW_RESUME_STEP_IN));
+	p = wwWorld_GetScriptPause(run.c, run.world);
+	ENSURE(p.reason == WW_PAUSE_STEP && p.instruction == 11 && p.line == 1);
+	wwScriptFrameInfo frames[4];
+	ENSURE_EQ_INT(wwWorld_GetScriptFrames(run.c, run.world, p.thread, frames, 4), 2);
+	ENSURE(frames[0].function == 1 && frames[1].function == 0 && frames[1].line == 3);
+	wwScriptThreadInfo threads[2];
+	ENSURE_EQ_INT(wwWorld_GetScriptThreads(run.c, run.world, threads, 2), 1);
+	ENSURE(threads[0].id == p.thread && threads[0].state == 1 && threads[0].frames == 2 && threads[0].handler == 0);
+	// Step over: the helper's next line; step out: back in the caller after the call.
+	ENSURE(wwWorld_ResumeScripts(run.c, run.world, WW_RESUME_STEP_OVER));
+	ENSURE_EQ_INT(wwWorld_GetScriptPause(run.c, run.world).instruction, 12);
+	ENSURE(wwWorld_ResumeScripts(run.c, run.world, WW_RESUME_STEP_OUT));
+	p = wwWorld_GetScriptPause(run.c, run.world);
+	ENSURE(p.instruction == 3 && p.reason == WW_PAUSE_STEP);
+	logText(&run, log, sizeof(log));
+	ENSURE(strcmp(log, "1:0:hello\n") == 0);
+	// Continue: the tick ends (the thread waits); its hash is the unpaused run's.
+	ENSURE(!wwWorld_ResumeScripts(run.c, run.world, WW_RESUME_CONTINUE));
+	ENSURE_EQ_INT(wwWorld_GetScriptPause(run.c, run.world).reason, WW_PAUSE_NONE);
+	ENSURE(wwWorld_Hash(run.c, run.world) == hashes[0]);
+	ENSURE(wwWorld_GetScriptThreads(run.c, run.world, threads, 2) == 1 && threads[0].state == 2 && threads[0].waitArg == 2);
+	// Tick 2: the breakpoint after the wait; a snapshot there restores unpaused, and the
+	// world goes on as if never paused.
+	size_t snapSize = wwWorld_GetSnapshotSize(run.c, run.world);
+	uint8_t* before = malloc(snapSize);
+	ENSURE(wwWorld_Snapshot(run.c, run.world, before, snapSize) == snapSize);
+	wwWorld_Step(run.c, run.world);
+	ENSURE_EQ_INT(wwWorld_GetScriptPause(run.c, run.world).instruction, 6);
+	ENSURE_EQ_INT(wwWorld_Restore(run.c, run.world, before, snapSize), WW_RESTORE_OK);
+	ENSURE_EQ_INT(wwWorld_GetScriptPause(run.c, run.world).reason, WW_PAUSE_NONE);
+	ENSURE(wwWorld_Hash(run.c, run.world) == hashes[0]);
+	wwWorld_Step(run.c, run.world);
+	ENSURE_EQ_INT(wwWorld_GetScriptPause(run.c, run.world).instruction, 6);
+	// Stepping the world while paused finishes the paused tick first.
+	wwWorld_Step(run.c, run.world);
+	ENSURE(wwWorld_Hash(run.c, run.world) == hashes[2]);
+	logText(&run, log, sizeof(log));
+	ENSURE(strcmp(log, "2:0:7\n") == 0);
+	ENSURE(wwWorld_SetScriptBreakpoints(run.c, run.world, NULL, 0));
+	for (int i = 3; i < 6; ++i)
+	{
+		wwWorld_Step(run.c, run.world);
+		ENSURE(wwWorld_Hash(run.c, run.world) == hashes[i]);
+	}
+	free(before);
+	wwDestroyContext(ref.c);
+	wwDestroyContext(run.c);
+	return 0;
+}
+
 int test_script(void)
 {
 	RUN_TEST(craftedBytecode);
@@ -650,5 +750,6 @@ int test_script(void)
 	RUN_TEST(useEdges);
 	RUN_TEST(crossEdges);
 	RUN_TEST(noScriptsNoHash);
+	RUN_TEST(debuggerPausesAndSteps);
 	return 0;
 }

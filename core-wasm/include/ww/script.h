@@ -222,3 +222,78 @@ typedef struct wwScriptStats
 	uint32_t handlers, functions, codeWords;
 } wwScriptStats;
 wwScriptStats wwWorld_GetScriptStats(const wwContext* context, wwWorldId world);
+
+// ---- the debugger (docs/scripting.md "Debugging") ----
+// Breakpoints and steps are the host's, not the world's: they feed neither the state
+// hash nor snapshots, and a paused world resumed gives the same states as one never
+// paused. The rule: a thread reaching a breakpoint pauses before that instruction, in
+// the middle of the tick (scripts run last in a tick, so everything else in it is done);
+// the world is frozen until the host resumes, which runs the rest of that tick.
+
+/// How a paused world goes on. Steps are by source line, in the paused thread.
+typedef enum wwScriptResume
+{
+	WW_RESUME_CONTINUE = 0, ///< until the next breakpoint
+	WW_RESUME_STEP_IN = 1, ///< to the next line the thread starts, in this function or one it calls
+	WW_RESUME_STEP_OVER = 2, ///< to the next line the thread starts in this function or its callers
+	WW_RESUME_STEP_OUT = 3, ///< until the thread is back in the caller of this function
+} wwScriptResume;
+
+/// Why a world is paused.
+typedef enum wwScriptPauseReason
+{
+	WW_PAUSE_NONE = 0,
+	WW_PAUSE_BREAKPOINT = 1,
+	WW_PAUSE_STEP = 2,
+} wwScriptPauseReason;
+
+/// Sets the world's breakpoints (replacing the previous ones): instruction indices into
+/// the program of the world's level (the compiler's per-instruction line table says which
+/// instructions start a line; docs/compiled-level.md). false (nothing set) when the level
+/// has no scripts or an index is out of its code.
+bool wwWorld_SetScriptBreakpoints(wwContext* context, wwWorldId world, const uint32_t* instructions, uint32_t count);
+
+/// Where a world is paused (reason WW_PAUSE_NONE: it is not).
+typedef struct wwScriptPause
+{
+	uint32_t reason; ///< wwScriptPauseReason
+	uint32_t thread; ///< the paused thread's id
+	uint32_t instruction; ///< index of the instruction it runs next
+	uint32_t line; ///< its source line
+} wwScriptPause;
+wwScriptPause wwWorld_GetScriptPause(const wwContext* context, wwWorldId world);
+
+/// Goes on from a pause: the rest of the paused tick, until it ends or pauses again
+/// (returns true then). A step whose thread waits goes on when it wakes, on a later tick.
+bool wwWorld_ResumeScripts(wwContext* context, wwWorldId world, wwScriptResume how);
+
+/// One live thread (slot order) as the debugger shows it.
+typedef struct wwScriptThreadInfo
+{
+	uint32_t id;
+	uint32_t state; ///< 1 ready, 2 waiting for ticks, 3 for an event, 4 for a mover, 5 for a unit to arrive
+	uint32_t waitArg; ///< ticks: the tick it wakes at; event: its index; mover: sector << 1 | surface (1 ceiling); unit: handle
+	uint32_t handler; ///< the handler that started it, UINT32_MAX when spawned
+	uint32_t parent; ///< the id of the thread that spawned it, 0 none
+	uint32_t startTick;
+	uint32_t frames; ///< call depth
+	uint32_t function; ///< the function of its top frame
+	uint32_t line; ///< the line its top frame is at (of the next instruction)
+} wwScriptThreadInfo;
+uint32_t wwWorld_GetScriptThreads(const wwContext* context, wwWorldId world, wwScriptThreadInfo* out, uint32_t capacity);
+
+/// A thread's call stack, top frame first: per frame its function, the instruction
+/// (index into the program's code) it runs next, and that instruction's line.
+typedef struct wwScriptFrameInfo
+{
+	uint32_t function, instruction, line, localCount;
+} wwScriptFrameInfo;
+uint32_t wwWorld_GetScriptFrames(
+	const wwContext* context, wwWorldId world, uint32_t thread, wwScriptFrameInfo* out, uint32_t capacity);
+
+/// The values of a frame's locals (frame 0 the top of thread `thread`), or of the level
+/// globals (frame UINT32_MAX), as records: u32 type (wwScriptType), u32 byte length, the
+/// UTF-8 text as print writes it padded to 4 bytes. Returns the byte size, written to out
+/// only when capacity is enough; 0 for a bad thread or frame.
+uint32_t wwWorld_GetScriptValues(
+	wwContext* context, wwWorldId world, uint32_t thread, uint32_t frame, uint8_t* out, uint32_t capacity);
