@@ -13,8 +13,10 @@ export interface ProgramFunction {
   paramCount: number;
   localCount: number;
   code: number[];
-  /** Source line of each instruction (1-based). */
+  /** Source line of each instruction (1-based); written into the section (the core's line table). */
   lines: number[];
+  /** The debugger's name of each local slot, parameters first ("" for hidden slots); not in the section. */
+  localNames: string[];
 }
 
 export interface ProgramHandler {
@@ -31,6 +33,8 @@ export interface Program {
   functions: ProgramFunction[];
   handlers: ProgramHandler[];
   globalCount: number;
+  /** The debugger's name of each level global; not in the section. */
+  globalNames: string[];
   /** Constant index of each event's name. */
   events: number[];
   /** The function that sets the level globals, or -1. */

@@ -79,7 +79,16 @@ export function generate(resolution: Resolution, sources: ReadonlyMap<string, st
     f.file = constant(f.fileText);
   }
   const events = resolution.events.map((e) => constant(e));
-  return { constants, functions, handlers, globalCount: resolution.globals.length, events, init, edges };
+  return {
+    constants,
+    functions,
+    handlers,
+    globalCount: resolution.globals.length,
+    globalNames: resolution.globals.map((g) => g.name.text),
+    events,
+    init,
+    edges,
+  };
 }
 
 /** The line of an offset, by binary search over each source's line starts (indexed once per source). */
@@ -124,7 +133,7 @@ class FunctionEmitter {
     this.block(body.body);
     this.op(Op.PUSH_NONE);
     this.op(Op.RETURN);
-    return this.result(body.name, body.file, body.params.length, body.localCount);
+    return this.result(body.name, body.file, body.params.length, body.localCount, body.localNames);
   }
 
   emitInit(): ProgramFunction {
@@ -137,11 +146,11 @@ class FunctionEmitter {
     });
     this.op(Op.PUSH_NONE);
     this.op(Op.RETURN);
-    return this.result("<globals>", this.r.globals[0]?.file ?? "", 0, 0);
+    return this.result("<globals>", this.r.globals[0]?.file ?? "", 0, 0, []);
   }
 
-  private result(name: string, file: string, params: number, locals: number): ProgramFunction {
-    return { nameText: name, fileText: file, name: 0, file: 0, paramCount: params, localCount: locals, code: this.code, lines: this.lineOfCode };
+  private result(name: string, file: string, params: number, locals: number, localNames: string[]): ProgramFunction {
+    return { nameText: name, fileText: file, name: 0, file: 0, paramCount: params, localCount: locals, code: this.code, lines: this.lineOfCode, localNames };
   }
 
   private at(offset: number): void {

@@ -66,3 +66,17 @@ export function compileLevelScripts(doc: Pick<LevelDocument, "scripts" | "sector
 export function renderCompile(result: CompileResult): string {
   return renderDiagnostics(result.diagnostics, result.sources);
 }
+export {
+  breakpointInstructions,
+  breakableLines,
+  functionAt,
+  codeStarts,
+  debugValue,
+  showValue,
+  evaluate,
+  conditionHolds,
+  formatLogMessage,
+  DebugExpressionError,
+  type Breakpoint,
+  type DebugValue,
+} from "./debugInfo";

@@ -26,6 +26,8 @@ export interface Body {
   body: Block;
   /** Locals including parameters and the loops' hidden slots. */
   localCount: number;
+  /** The debugger's name of each local slot ("" for a loop's hidden slots). */
+  localNames: string[];
   isHandler: boolean;
 }
 
@@ -53,6 +55,8 @@ interface Scope {
 interface FunctionContext {
   scopes: Scope[];
   nextSlot: number;
+  /** Name of each slot given so far (the debug table). */
+  slotNames: string[];
   loopDepth: number;
   isHandler: boolean;
   file: string;
@@ -147,7 +151,7 @@ class Resolver {
       return;
     }
     const index = this.functions.length;
-    this.functions.push({ name: decl.name.text, file, params: decl.params, body: decl.body, localCount: 0, isHandler: false });
+    this.functions.push({ name: decl.name.text, file, params: decl.params, body: decl.body, localCount: 0, localNames: [], isHandler: false });
     this.functionIndex.set(decl.name.text, { index, decl, file });
   }
 
@@ -197,7 +201,7 @@ class Resolver {
   // ---- bodies ----
 
   private begin(file: string, isHandler: boolean, params: Name[]): void {
-    this.ctx = { scopes: [{ names: new Map() }], nextSlot: 0, loopDepth: 0, isHandler, file };
+    this.ctx = { scopes: [{ names: new Map() }], nextSlot: 0, slotNames: [], loopDepth: 0, isHandler, file };
     for (const p of params) {
       const scope = this.ctx.scopes[0];
       if (scope.names.has(p.text)) {
@@ -209,6 +213,7 @@ class Resolver {
           }),
         );
       }
+      this.ctx.slotNames[this.ctx.nextSlot] = p.text;
       scope.names.set(p.text, { slot: this.ctx.nextSlot++, name: p, used: true, warnUnused: false });
     }
   }
@@ -217,6 +222,7 @@ class Resolver {
     const ctx = this.ctx!;
     this.endScope(ctx.scopes[0]);
     body.localCount = ctx.nextSlot;
+    body.localNames = Array.from({ length: ctx.nextSlot }, (_, i) => ctx.slotNames[i] ?? "");
     if (ctx.nextSlot > SCRIPT_LIMITS.maxLocals) {
       this.diagnostics.push(
         diagnostic(
@@ -287,7 +293,7 @@ class Resolver {
         );
       }
     }
-    const body: Body = { name: description, file, params: h.params.slice(0, maxParams), body: h.body, localCount: 0, isHandler: true };
+    const body: Body = { name: description, file, params: h.params.slice(0, maxParams), body: h.body, localCount: 0, localNames: [], isHandler: true };
     const index = this.functions.length;
     this.functions.push(body);
     this.handlers.push({ handler: h, file, body: index, description });
@@ -298,7 +304,7 @@ class Resolver {
 
   private globalInit(init: Expr | null, file: string): void {
     if (!init) return;
-    this.ctx = { scopes: [{ names: new Map() }], nextSlot: 0, loopDepth: 0, isHandler: false, file };
+    this.ctx = { scopes: [{ names: new Map() }], nextSlot: 0, slotNames: [], loopDepth: 0, isHandler: false, file };
     this.expr(init);
     const waits = this.callsWaiting(init);
     if (waits) {
@@ -347,6 +353,7 @@ class Resolver {
       );
     }
     const slot = ctx.nextSlot;
+    ctx.slotNames[slot] = name.text;
     ctx.nextSlot += 1 + extraSlots;
     scope.names.set(name.text, { slot, name, used: false, warnUnused });
     this.slots.set(owner, slot);
