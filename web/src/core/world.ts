@@ -140,7 +140,8 @@ function writeStruct<F extends string>(memory: WebAssembly.Memory, ptr: number, 
 /** One line of a world's script log (docs/scripting.md): a print or a runtime error. */
 export interface ScriptLogEntry {
   tick: number;
-  kind: "print" | "error";
+  /** "log": a debugger log point's message (docs/scripting.md "Debugging"), not the world's. */
+  kind: "print" | "error" | "log";
   /** Source line, 0 when unknown. */
   line: number;
   text: string;
@@ -154,6 +155,50 @@ export interface ScriptStats {
   handlers: number;
   functions: number;
   codeWords: number;
+}
+
+/** Where the script debugger paused a world (docs/scripting.md "Debugging"); reason "none": it is not paused. */
+export interface ScriptPause {
+  reason: "none" | "breakpoint" | "step";
+  thread: number;
+  /** Index of the instruction the thread runs next (into the program's code). */
+  instruction: number;
+  line: number;
+}
+
+/** How a paused world goes on (wwScriptResume). */
+export type ScriptResume = "continue" | "stepIn" | "stepOver" | "stepOut";
+const RESUME_CODES: Record<ScriptResume, number> = { continue: 0, stepIn: 1, stepOver: 2, stepOut: 3 };
+
+/** A live script thread as the core reports it (wwScriptThreadInfo). */
+export interface ScriptThreadRecord {
+  id: number;
+  /** 1 ready, 2 waiting for ticks, 3 for an event, 4 for a mover, 5 for a unit to arrive. */
+  state: number;
+  /** Ticks: the tick it wakes at; event: its index; mover: sector << 1 | surface; unit: handle. */
+  waitArg: number;
+  /** The handler that started it, -1 when spawned. */
+  handler: number;
+  /** Id of the thread that spawned it, 0 none. */
+  parent: number;
+  startTick: number;
+  frames: number;
+  function: number;
+  line: number;
+}
+
+/** One call frame, top first (wwScriptFrameInfo). */
+export interface ScriptFrameRecord {
+  function: number;
+  instruction: number;
+  line: number;
+  localCount: number;
+}
+
+/** A script value as print writes it, with its type (wwScriptType). */
+export interface ScriptValueText {
+  type: number;
+  text: string;
 }
 
 /** The world's navigation mesh (docs/units.md, "Pathfinding"): derived from the level. */
@@ -413,6 +458,79 @@ export class CoreWorld {
       at += 16 + ((length + 3) & ~3);
     }
     return entries;
+  }
+
+  /** Replaces the script breakpoints (instruction indices of the level's program); false when the core refuses. */
+  setScriptBreakpoints(instructions: readonly number[]): boolean {
+    const ptr = this.core.scratch(Math.max(4, 4 * instructions.length));
+    new Uint32Array(this.e.memory.buffer, ptr, instructions.length).set(instructions);
+    return this.e.ww_world_script_breakpoints(this.handle, ptr, 4 * instructions.length) === 1;
+  }
+
+  scriptPause(): ScriptPause {
+    const ptr = this.core.scratch(16);
+    this.e.ww_world_script_pause(this.handle, ptr);
+    const v = new Uint32Array(this.e.memory.buffer, ptr, 4);
+    const reasons = ["none", "breakpoint", "step"] as const;
+    return { reason: reasons[v[0]] ?? "none", thread: v[1], instruction: v[2], line: v[3] };
+  }
+
+  /** Goes on from a pause (the rest of the paused tick); true when it paused again. */
+  resumeScripts(how: ScriptResume): boolean {
+    return this.e.ww_world_script_resume(this.handle, RESUME_CODES[how]) === 1;
+  }
+
+  scriptThreads(): ScriptThreadRecord[] {
+    const n = this.e.ww_world_script_threads(this.handle, 0, 0);
+    if (n === 0) return [];
+    const ptr = this.core.scratch(36 * n);
+    this.e.ww_world_script_threads(this.handle, ptr, n);
+    const v = new Uint32Array(this.e.memory.buffer, ptr, 9 * n).slice();
+    const threads: ScriptThreadRecord[] = [];
+    for (let i = 0; i < n; i++) {
+      const r = v.subarray(9 * i, 9 * i + 9);
+      threads.push({
+        id: r[0],
+        state: r[1],
+        waitArg: r[2],
+        handler: r[3] === 0xffffffff ? -1 : r[3],
+        parent: r[4],
+        startTick: r[5],
+        frames: r[6],
+        function: r[7],
+        line: r[8],
+      });
+    }
+    return threads;
+  }
+
+  scriptFrames(thread: number): ScriptFrameRecord[] {
+    const n = this.e.ww_world_script_frames(this.handle, thread, 0, 0);
+    if (n === 0) return [];
+    const ptr = this.core.scratch(16 * n);
+    this.e.ww_world_script_frames(this.handle, thread, ptr, n);
+    const v = new Uint32Array(this.e.memory.buffer, ptr, 4 * n).slice();
+    const frames: ScriptFrameRecord[] = [];
+    for (let i = 0; i < n; i++) frames.push({ function: v[4 * i], instruction: v[4 * i + 1], line: v[4 * i + 2], localCount: v[4 * i + 3] });
+    return frames;
+  }
+
+  /** The locals of a thread's frame (0 the top), or the level globals with `frame` "globals". */
+  scriptValues(thread: number, frame: number | "globals"): ScriptValueText[] {
+    const index = frame === "globals" ? 0xffffffff : frame;
+    const size = this.e.ww_world_script_values(this.handle, thread, index, 0, 0);
+    if (size === 0) return [];
+    const ptr = this.core.scratch(size);
+    this.e.ww_world_script_values(this.handle, thread, index, ptr, size);
+    const bytes = new Uint8Array(this.e.memory.buffer, ptr, size).slice();
+    const view = new DataView(bytes.buffer);
+    const values: ScriptValueText[] = [];
+    for (let at = 0; at + 8 <= size;) {
+      const length = view.getUint32(at + 4, true);
+      values.push({ type: view.getUint32(at, true), text: utf8.decode(bytes.subarray(at + 8, at + 8 + length)) });
+      at += 8 + ((length + 3) & ~3);
+    }
+    return values;
   }
 
   scriptStats(): ScriptStats {

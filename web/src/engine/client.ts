@@ -6,6 +6,7 @@
 
 import type { ScriptLogEntry } from "../core/world";
 import type { PreviewFrame, WalkFrame } from "./frames";
+import type { DebugInspection } from "./scriptDebugger";
 import type { CrashReport, EngineMessage, EngineRequests, RequestMap, RequestType } from "./protocol";
 
 type Pending = { resolve: (value: unknown) => void; reject: (error: Error) => void };
@@ -27,6 +28,8 @@ export class EngineClient implements EngineRequests {
   onPreviewFailed: (message: string) => void = () => {};
   /** The scripts' prints and runtime errors, as the engine steps them (the script panel's console). */
   onScriptLog: (entries: ScriptLogEntry[]) => void = () => {};
+  /** The script debugger paused the preview (null: it runs again). */
+  onScriptPaused: (inspection: DebugInspection | null) => void = () => {};
   restarts = 0;
 
   constructor(private readonly createWorker: () => Worker) {
@@ -71,6 +74,8 @@ export class EngineClient implements EngineRequests {
       else if (message.type === "walkFrame") this.onWalkFrame(message.frame);
       else if (message.type === "previewFailed") this.onPreviewFailed(message.message);
       else if (message.type === "scriptLog") this.onScriptLog(message.entries);
+      else if (message.type === "scriptPaused") this.onScriptPaused(message.inspection);
+      else if (message.type === "scriptResumed") this.onScriptPaused(null);
       else this.crashed(message.crash);
       return;
     }

@@ -14,6 +14,9 @@ import { PreviewSession, type PlayerInput } from "../sim/preview";
 import { Simulation } from "../sim/simulation";
 import { PREVIEW_SPEEDS, TICK_RATE, type PreviewFrame } from "./frames";
 import type { EngineMessage, EngineRequest, LevelUpdated, RequestMap } from "./protocol";
+import { ScriptDebugger, type DebugInspection } from "./scriptDebugger";
+import type { ScriptLogEntry } from "../core/world";
+import type { Breakpoint } from "../script/index";
 
 /** Longest catch-up in one batch (a tab in the background must not freeze the engine when it returns). */
 const MAX_TICKS_PER_BATCH = 30;
@@ -46,6 +49,13 @@ export class Engine {
    * world of its own (`own`, no units) on the engine's level.
    */
   private walk: { own: Simulation | undefined; input: PlayerInput; last: PlayerState } | undefined;
+  /** The script debugger: breakpoints, and the pause the preview's world is frozen in (null: none). */
+  private readonly scriptDebugger = new ScriptDebugger();
+  private paused: DebugInspection | null = null;
+  /** A step resumed whose thread waits: the world plays until the step pauses it. */
+  private stepping = false;
+  /** Log point lines not yet posted (they go out with the scripts' log). */
+  private debugLog: ScriptLogEntry[] = [];
   /** Called when stepping on the clock threw (the preview is paused). */
   onClockError: (error: unknown) => void = () => {};
 
@@ -114,12 +124,14 @@ export class Engine {
         const s = this.requireSession();
         if (request.ticks > 0) {
           const started = performance.now();
-          s.advance(request.ticks);
-          this.publish(request.ticks, performance.now() - started);
+          const stepped = this.advanceSession(request.ticks);
+          this.publish(stepped, performance.now() - started);
+          this.postLog(s.takeScriptLog());
         }
         return null;
       }
       case "previewReset":
+        this.paused = null;
         this.requireSession().reset();
         this.keepPlayerInPreview();
         this.setPlaying(false);
@@ -127,7 +139,7 @@ export class Engine {
         return null;
       case "previewScrub": {
         this.setPlaying(false);
-        const tick = this.requireSession().scrubTo(request.tick);
+        const tick = this.scrubQuietly(request.tick, false);
         this.pump(true);
         return { tick };
       }
@@ -136,12 +148,25 @@ export class Engine {
         this.pump(true);
         return { errors };
       }
+      case "debugBreakpoints":
+        this.setBreakpoints(request.breakpoints);
+        return null;
+      case "debugResume":
+        this.resume(request.how);
+        return null;
+      case "debugStepBack":
+        return { tick: this.stepBack() };
+      case "debugReverseContinue":
+        return { tick: this.reverseContinue() };
+      case "debugInspect":
+        return this.paused;
       case "previewOptions":
         this.overlays = request.overlays;
         this.inspect = request.inspect;
         this.pump(true);
         return null;
       case "previewStop": {
+        this.paused = null;
         const player = this.takePlayer();
         this.stopPreview();
         if (player) this.placePlayer(player.x, player.y, player.yaw);
@@ -275,6 +300,8 @@ export class Engine {
   // ---- the preview ----
 
   private startPreview(document: LevelDocument, snapshot: Uint8Array | undefined): RequestMap["previewStart"]["result"] {
+    this.paused = null;
+    this.stepping = false;
     const next = new PreviewSession(this.core, document, this.level);
     const player = this.takePlayer();
     this.stopPreview();
@@ -337,11 +364,10 @@ export class Engine {
       own.step(ticks);
     } else {
       const started = performance.now();
-      this.session!.advance(ticks);
-      this.publish(ticks, performance.now() - started);
+      const stepped = this.advanceSession(ticks);
+      this.publish(stepped, performance.now() - started);
     }
-    const log = (own ?? this.session!).takeScriptLog();
-    if (log.length > 0) this.post({ type: "scriptLog", entries: log }, []);
+    this.postLog((own ?? this.session!).takeScriptLog());
     if (ticks > 0 || force) this.publishWalk(ticks);
   }
 
@@ -358,7 +384,8 @@ export class Engine {
     const things = new Int32Array(s.unitCount);
     for (let i = 0; i < things.length; i++) things[i] = s.thingIndex(i);
     const now = performance.now();
-    const snapshot = s.tick !== this.snapshotTick && now - this.snapshotSentAt >= SNAPSHOT_EVERY_MS ? s.snapshot() : null;
+    // Never a snapshot of a world paused mid-tick (it would restore as a tick half done).
+    const snapshot = !this.paused && s.tick !== this.snapshotTick && now - this.snapshotSentAt >= SNAPSHOT_EVERY_MS ? s.snapshot() : null;
     if (snapshot) {
       this.snapshotSentAt = now;
       this.snapshotTick = s.tick;
@@ -386,6 +413,153 @@ export class Engine {
       transfer.push(...([o.pathPoints.buffer, o.pathStart.buffer, o.predictions.buffer, o.slots.buffer, o.collisions.buffer] as ArrayBuffer[]));
     }
     this.post({ type: "frame", frame }, transfer);
+  }
+
+  // ---- the script debugger ----
+
+  private postLog(entries: ScriptLogEntry[]): void {
+    const log = this.debugLog.length ? [...this.debugLog.splice(0), ...entries] : entries;
+    if (log.length > 0) this.post({ type: "scriptLog", entries: log }, []);
+  }
+
+  /** Steps the preview up to `ticks`, stopping where the debugger pauses it; frozen while paused. */
+  private advanceSession(ticks: number): number {
+    const s = this.session!;
+    if (this.paused) return 0;
+    if (!this.scriptDebugger.active && !this.stepping) return s.advance(ticks);
+    this.scriptDebugger.arm(s.scriptWorld, s.currentDocument);
+    const stepped = s.advance(ticks, () => this.checkPause());
+    if (this.paused) this.pausedNow();
+    return stepped;
+  }
+
+  /** After a tick or a resume: whether the world stays paused (the debugger's breakpoint rules). */
+  private checkPause(): boolean {
+    const s = this.session!;
+    if (!this.scriptDebugger.settle(s.scriptWorld, s.currentDocument, s.tick, this.debugLog, () => s.takeScriptLog())) return false;
+    this.paused = this.scriptDebugger.inspect(s.scriptWorld, s.currentDocument, s.tick);
+    return true;
+  }
+
+  private pausedNow(): void {
+    this.stepping = false;
+    this.setPlaying(false);
+    if (this.paused) this.post({ type: "scriptPaused", inspection: this.paused }, []);
+  }
+
+  private setBreakpoints(breakpoints: Breakpoint[]): void {
+    const before = new Set(this.scriptDebugger.breakpointKeys());
+    this.scriptDebugger.setBreakpoints(breakpoints);
+    const s = this.session;
+    if (!s) return;
+    // A new log point prints what it would have in the ticks already played.
+    const added = breakpoints.filter((b) => b.logMessage !== undefined && !before.has(ScriptDebugger.key(b)));
+    if (added.length > 0 && !this.paused) this.backfill(added);
+    this.scriptDebugger.arm(s.scriptWorld, s.currentDocument);
+  }
+
+  /**
+   * Re-runs the recorded history with only these log points armed and posts
+   * what they print, then is back where it was (the run is deterministic; the
+   * scripts' own output of those ticks is not repeated).
+   */
+  private backfill(logPoints: Breakpoint[]): void {
+    const s = this.session!;
+    const world = s.scriptWorld;
+    const now = s.tick;
+    if (now <= s.oldestTick) return;
+    const keys = new Set(logPoints.map((b) => ScriptDebugger.key(b)));
+    this.postLog(s.takeScriptLog());
+    this.scriptDebugger.arm(world, s.currentDocument, (b) => keys.has(ScriptDebugger.key(b)));
+    const lines: ScriptLogEntry[] = [];
+    s.rerun(now, () => {
+      this.scriptDebugger.settle(world, s.currentDocument, s.tick, lines, () => []);
+    });
+    s.takeScriptLog();
+    this.scriptDebugger.disarm(world);
+    if (lines.length > 0) this.post({ type: "scriptLog", entries: lines }, []);
+  }
+
+  /** A scrub with the breakpoints out (replayed ticks do not pause), the log of the replayed ticks dropped when `quiet`. */
+  private scrubQuietly(target: number, quiet: boolean, afterStep?: () => void): number {
+    const s = this.requireSession();
+    this.paused = null;
+    this.stepping = false;
+    this.scriptDebugger.disarm(s.scriptWorld);
+    const tick = s.scrubTo(target, afterStep);
+    if (quiet) s.takeScriptLog();
+    if (this.scriptDebugger.active) this.scriptDebugger.arm(s.scriptWorld, s.currentDocument);
+    return tick;
+  }
+
+  private resume(how: "continue" | "stepIn" | "stepOver" | "stepOut"): void {
+    const s = this.requireSession();
+    const world = s.scriptWorld;
+    const was = this.paused;
+    this.paused = null;
+    if (world.scriptPause().reason !== "none") {
+      this.scriptDebugger.arm(world, s.currentDocument);
+      if (world.resumeScripts(how)) this.checkPause();
+    } else if (was && how !== "continue") {
+      // Between ticks (after a step back) there is no line to step from: a step runs one tick.
+      this.stepping = false;
+      this.advanceSession(1);
+      if (!this.paused) this.paused = this.scriptDebugger.inspect(world, s.currentDocument, s.tick, true);
+    }
+    if (this.paused) {
+      this.pausedNow();
+      this.pump(true);
+      return;
+    }
+    this.stepping = how !== "continue";
+    this.post({ type: "scriptResumed" }, []);
+    this.setPlaying(true);
+    this.pump(true);
+  }
+
+  /** Back one tick: restore the nearest snapshot, re-run to the tick before, paused there between ticks. */
+  private stepBack(): number {
+    const s = this.requireSession();
+    const tick = this.scrubQuietly(Math.max(s.oldestTick, s.tick - 1), true);
+    this.paused = this.scriptDebugger.inspect(s.scriptWorld, s.currentDocument, tick, true);
+    this.pausedNow();
+    this.pump(true);
+    return tick;
+  }
+
+  /**
+   * Back to the latest earlier tick in which a breakpoint pauses: re-runs the
+   * history with the breakpoints (conditions checked, nothing logged or
+   * counted) to find it, then runs to that tick's pause.
+   */
+  private reverseContinue(): number | null {
+    const s = this.requireSession();
+    const world = s.scriptWorld;
+    // Paused mid-tick, that tick's earlier hits do not count: search the ticks before it.
+    const now = world.scriptPause().reason !== "none" ? s.tick - 1 : s.tick;
+    this.paused = null;
+    this.stepping = false;
+    let found = -1;
+    this.scriptDebugger.arm(world, s.currentDocument);
+    s.rerun(now, () => {
+      while (world.scriptPause().reason !== "none") {
+        if (this.scriptDebugger.wouldPause(world, s.currentDocument)) found = s.tick;
+        world.resumeScripts("continue");
+      }
+    });
+    s.takeScriptLog();
+    if (found < 0) {
+      this.paused = this.scriptDebugger.inspect(world, s.currentDocument, s.tick, true);
+      this.pausedNow();
+      this.pump(true);
+      return null;
+    }
+    this.scrubQuietly(found - 1, true);
+    this.advanceSession(1);
+    if (!this.paused) this.paused = this.scriptDebugger.inspect(world, s.currentDocument, s.tick, true);
+    this.pausedNow();
+    this.pump(true);
+    return found;
   }
 
   private setPlaying(next: boolean): void {

@@ -4,12 +4,15 @@
 // when it happens on the clock) and the worker is then dead. The engine also
 // pushes {type: "frame"} after each batch of ticks (see frames.ts) and
 // {type: "previewFailed"} when the core refused to go on with the preview, and
-// {type: "scriptLog"} with the scripts' output of the ticks it stepped.
+// {type: "scriptLog"} with the scripts' output of the ticks it stepped, and
+// {type: "scriptPaused"} / {type: "scriptResumed"} from the script debugger.
 
 import type { LevelPatch } from "../level/pack";
 import type { LevelDocument, UnitOrder } from "../level/types";
 import type { LevelStats, NearestWall, WalkerDef, WalkerState } from "../core/core";
-import type { PlayerState, ScriptLogEntry } from "../core/world";
+import type { PlayerState, ScriptLogEntry, ScriptResume } from "../core/world";
+import type { Breakpoint } from "../script/index";
+import type { DebugInspection } from "./scriptDebugger";
 import type { LiveEditReport, PlayerInput } from "../sim/preview";
 import type { SurfaceMove } from "../sim/simulation";
 import type { PreviewFrame, WalkFrame } from "./frames";
@@ -78,6 +81,21 @@ export interface RequestMap {
    * Fails when no world runs or the core refuses the move.
    */
   moveSurface: { request: SurfaceMove; result: null };
+
+  /**
+   * The script debugger (docs/scripting.md "Debugging"). Breakpoints replace the
+   * previous set; a new log point also prints what it would have printed in the
+   * ticks already played (re-run from the history, the world unchanged).
+   */
+  debugBreakpoints: { request: { breakpoints: Breakpoint[] }; result: null };
+  /** Goes on from a pause: continue, or a step by line in the paused thread. */
+  debugResume: { request: { how: ScriptResume }; result: null };
+  /** Back one tick (restore the nearest snapshot, re-run to the tick before), paused there. */
+  debugStepBack: { request: Record<string, never>; result: { tick: number } };
+  /** Back to the latest earlier tick in which a breakpoint pauses, paused at it; tick null when there is none. */
+  debugReverseContinue: { request: Record<string, never>; result: { tick: number | null } };
+  /** What a pause shows now; null when the world is not paused by the debugger. */
+  debugInspect: { request: Record<string, never>; result: DebugInspection | null };
 }
 
 export type RequestType = keyof RequestMap;
@@ -109,4 +127,7 @@ export type EngineMessage =
   | { type: "previewFailed"; message: string }
   /** The scripts' prints and runtime errors of the ticks just stepped (docs/scripting.md), in order. */
   | { type: "scriptLog"; entries: ScriptLogEntry[] }
+  /** The script debugger paused the preview's world (it stays frozen until debugResume), or it runs again. */
+  | { type: "scriptPaused"; inspection: DebugInspection }
+  | { type: "scriptResumed" }
   | { type: "crash"; crash: CrashReport };

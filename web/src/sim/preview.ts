@@ -9,7 +9,7 @@
 import type { Core, CoreLevel } from "../core/core";
 import { packLevel } from "../level/pack";
 import type { GroupId, LevelDocument, OrderPoint, Thing, UnitGroup, UnitOrder } from "../level/types";
-import type { PlayerState } from "../core/world";
+import type { CoreWorld, PlayerState } from "../core/world";
 import { groupKey, Simulation, SimulationError, STATE_STRIDE, StateField, type ScriptLogEntry, type SurfaceMove, type UnitInfo } from "./simulation";
 
 /** Ticks between two snapshots of the history ring. */
@@ -177,20 +177,36 @@ export class PreviewSession {
     this.headTick = 0;
   }
 
-  /** Steps `ticks` ticks forward from the current tick; a scrubbed-back past is replaced by this new future. */
-  advance(ticks: number): void {
-    if (ticks <= 0) return;
+  /**
+   * Steps `ticks` ticks forward from the current tick; a scrubbed-back past is
+   * replaced by this new future. `stop`, asked after each tick, ends it early
+   * (the script debugger paused the world). Returns the ticks stepped.
+   */
+  advance(ticks: number, stop?: () => boolean): number {
+    if (ticks <= 0) return 0;
     this.truncateFuture();
-    for (let i = 0; i < ticks; i++) this.stepOne();
+    let stepped = 0;
+    while (stepped < ticks) {
+      this.stepOne();
+      stepped++;
+      if (stop?.()) break;
+    }
     this.headTick = this.tick;
+    return stepped;
+  }
+
+  /** The core world, for the script debugger. */
+  get scriptWorld(): CoreWorld {
+    return this.simulation.scriptWorld;
   }
 
   /**
    * Moves to `target` (clamped to the recorded history): restores the nearest
    * snapshot at or before it and re-steps, replaying logged preview orders.
-   * Returns the tick reached.
+   * `afterStep` runs after each re-stepped tick's step, before its orders (the
+   * script debugger finishes a tick it paused). Returns the tick reached.
    */
-  scrubTo(target: number): number {
+  scrubTo(target: number, afterStep?: () => void): number {
     const tick = Math.round(Math.min(Math.max(target, this.oldestTick), this.headTick));
     if (tick === this.tick) return tick;
     let base: HistorySnapshot | undefined;
@@ -201,7 +217,22 @@ export class PreviewSession {
       this.simulation.restore(base.bytes);
       this.orders = base.orders.slice();
     }
-    while (this.tick < tick) this.replayStep();
+    while (this.tick < tick) this.replayStep(afterStep);
+    return tick;
+  }
+
+  /**
+   * Re-runs the recorded history from its oldest snapshot to `target` (clamped
+   * to it), `afterStep` as in scrubTo: the script debugger's log points added
+   * after the fact and reverse-continue. Returns the tick reached.
+   */
+  rerun(target: number, afterStep?: () => void): number {
+    const base = this.ring[0];
+    if (!base) throw new SimulationError("there is no recorded history to run again");
+    const tick = Math.round(Math.min(Math.max(target, base.tick), this.headTick));
+    this.simulation.restore(base.bytes);
+    this.orders = base.orders.slice();
+    while (this.tick < tick) this.replayStep(afterStep);
     return tick;
   }
 
@@ -494,8 +525,9 @@ export class PreviewSession {
   }
 
   /** One tick forward through recorded history: the logged orders of the new tick are given again. */
-  private replayStep(): void {
+  private replayStep(afterStep?: () => void): void {
     this.simulation.step(1);
+    afterStep?.();
     const tick = this.tick;
     for (const entry of this.log) {
       if (entry.tick !== tick) continue;

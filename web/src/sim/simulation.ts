@@ -249,6 +249,12 @@ export class Simulation {
     return this.counters().tick;
   }
 
+  /** The core world, for the script debugger (web/src/engine/scriptDebugger.ts): breakpoints, pause, inspection. */
+  get scriptWorld(): CoreWorld {
+    this.check();
+    return this.world;
+  }
+
   /** Advances `ticks` fixed ticks (1/60 s each). */
   step(ticks = 1): void {
     this.check();
