@@ -16,7 +16,7 @@ import { PREVIEW_SPEEDS, TICK_RATE, type PreviewFrame } from "./frames";
 import type { EngineMessage, EngineRequest, LevelUpdated, RequestMap } from "./protocol";
 import { ScriptDebugger, type DebugInspection } from "./scriptDebugger";
 import type { ScriptLogEntry } from "../core/world";
-import type { Breakpoint } from "../script/index";
+import type { Breakpoint, ScriptSource } from "../script/index";
 
 /** Longest catch-up in one batch (a tab in the background must not freeze the engine when it returns). */
 const MAX_TICKS_PER_BATCH = 30;
@@ -54,6 +54,9 @@ export class Engine {
   private paused: DebugInspection | null = null;
   /** A step resumed whose thread waits: the world plays until the step pauses it. */
   private stepping = false;
+  /** The page's scripts as last sent with the breakpoints (the preview's document may hold older ones). */
+  private debugScripts: ScriptSource[] | null = null;
+  private debugDocumentCache: { base: LevelDocument; scripts: ScriptSource[] | null; document: LevelDocument } | null = null;
   /** Log point lines not yet posted (they go out with the scripts' log). */
   private debugLog: ScriptLogEntry[] = [];
   /** Called when stepping on the clock threw (the preview is paused). */
@@ -116,6 +119,11 @@ export class Engine {
           }
           this.speed = request.speed;
         }
+        // Play while the debugger holds the world paused is Continue.
+        if (request.playing && this.paused) {
+          this.resume("continue");
+          return null;
+        }
         if (request.playing !== undefined) this.setPlaying(request.playing && !!this.session);
         this.pump(true);
         return null;
@@ -149,6 +157,7 @@ export class Engine {
         return { errors };
       }
       case "debugBreakpoints":
+        if (request.scripts) this.debugScripts = request.scripts;
         this.setBreakpoints(request.breakpoints);
         return null;
       case "debugResume":
@@ -417,6 +426,16 @@ export class Engine {
 
   // ---- the script debugger ----
 
+  /** The preview's document with the page's latest scripts (one object while neither changes: the debugger caches by it). */
+  private debugDocument(): LevelDocument {
+    const base = this.session!.currentDocument;
+    const c = this.debugDocumentCache;
+    if (c && c.base === base && c.scripts === this.debugScripts) return c.document;
+    const document = this.debugScripts ? { ...base, scripts: this.debugScripts } : base;
+    this.debugDocumentCache = { base, scripts: this.debugScripts, document };
+    return document;
+  }
+
   private postLog(entries: ScriptLogEntry[]): void {
     const log = this.debugLog.length ? [...this.debugLog.splice(0), ...entries] : entries;
     if (log.length > 0) this.post({ type: "scriptLog", entries: log }, []);
@@ -427,7 +446,7 @@ export class Engine {
     const s = this.session!;
     if (this.paused) return 0;
     if (!this.scriptDebugger.active && !this.stepping) return s.advance(ticks);
-    this.scriptDebugger.arm(s.scriptWorld, s.currentDocument);
+    this.scriptDebugger.arm(s.scriptWorld, this.debugDocument());
     const stepped = s.advance(ticks, () => this.checkPause());
     if (this.paused) this.pausedNow();
     return stepped;
@@ -436,8 +455,8 @@ export class Engine {
   /** After a tick or a resume: whether the world stays paused (the debugger's breakpoint rules). */
   private checkPause(): boolean {
     const s = this.session!;
-    if (!this.scriptDebugger.settle(s.scriptWorld, s.currentDocument, s.tick, this.debugLog, () => s.takeScriptLog())) return false;
-    this.paused = this.scriptDebugger.inspect(s.scriptWorld, s.currentDocument, s.tick);
+    if (!this.scriptDebugger.settle(s.scriptWorld, this.debugDocument(), s.tick, this.debugLog, () => s.takeScriptLog())) return false;
+    this.paused = this.scriptDebugger.inspect(s.scriptWorld, this.debugDocument(), s.tick);
     return true;
   }
 
@@ -455,7 +474,7 @@ export class Engine {
     // A new log point prints what it would have in the ticks already played.
     const added = breakpoints.filter((b) => b.logMessage !== undefined && !before.has(ScriptDebugger.key(b)));
     if (added.length > 0 && !this.paused) this.backfill(added);
-    this.scriptDebugger.arm(s.scriptWorld, s.currentDocument);
+    this.scriptDebugger.arm(s.scriptWorld, this.debugDocument());
   }
 
   /**
@@ -470,10 +489,10 @@ export class Engine {
     if (now <= s.oldestTick) return;
     const keys = new Set(logPoints.map((b) => ScriptDebugger.key(b)));
     this.postLog(s.takeScriptLog());
-    this.scriptDebugger.arm(world, s.currentDocument, (b) => keys.has(ScriptDebugger.key(b)));
+    this.scriptDebugger.arm(world, this.debugDocument(), (b) => keys.has(ScriptDebugger.key(b)));
     const lines: ScriptLogEntry[] = [];
     s.rerun(now, () => {
-      this.scriptDebugger.settle(world, s.currentDocument, s.tick, lines, () => []);
+      this.scriptDebugger.settle(world, this.debugDocument(), s.tick, lines, () => []);
     });
     s.takeScriptLog();
     this.scriptDebugger.disarm(world);
@@ -488,7 +507,7 @@ export class Engine {
     this.scriptDebugger.disarm(s.scriptWorld);
     const tick = s.scrubTo(target, afterStep);
     if (quiet) s.takeScriptLog();
-    if (this.scriptDebugger.active) this.scriptDebugger.arm(s.scriptWorld, s.currentDocument);
+    if (this.scriptDebugger.active) this.scriptDebugger.arm(s.scriptWorld, this.debugDocument());
     return tick;
   }
 
@@ -498,13 +517,13 @@ export class Engine {
     const was = this.paused;
     this.paused = null;
     if (world.scriptPause().reason !== "none") {
-      this.scriptDebugger.arm(world, s.currentDocument);
+      this.scriptDebugger.arm(world, this.debugDocument());
       if (world.resumeScripts(how)) this.checkPause();
     } else if (was && how !== "continue") {
       // Between ticks (after a step back) there is no line to step from: a step runs one tick.
       this.stepping = false;
       this.advanceSession(1);
-      if (!this.paused) this.paused = this.scriptDebugger.inspect(world, s.currentDocument, s.tick, true);
+      if (!this.paused) this.paused = this.scriptDebugger.inspect(world, this.debugDocument(), s.tick, true);
     }
     if (this.paused) {
       this.pausedNow();
@@ -521,7 +540,7 @@ export class Engine {
   private stepBack(): number {
     const s = this.requireSession();
     const tick = this.scrubQuietly(Math.max(s.oldestTick, s.tick - 1), true);
-    this.paused = this.scriptDebugger.inspect(s.scriptWorld, s.currentDocument, tick, true);
+    this.paused = this.scriptDebugger.inspect(s.scriptWorld, this.debugDocument(), tick, true);
     this.pausedNow();
     this.pump(true);
     return tick;
@@ -540,23 +559,23 @@ export class Engine {
     this.paused = null;
     this.stepping = false;
     let found = -1;
-    this.scriptDebugger.arm(world, s.currentDocument);
+    this.scriptDebugger.arm(world, this.debugDocument());
     s.rerun(now, () => {
       while (world.scriptPause().reason !== "none") {
-        if (this.scriptDebugger.wouldPause(world, s.currentDocument)) found = s.tick;
+        if (this.scriptDebugger.wouldPause(world, this.debugDocument())) found = s.tick;
         world.resumeScripts("continue");
       }
     });
     s.takeScriptLog();
     if (found < 0) {
-      this.paused = this.scriptDebugger.inspect(world, s.currentDocument, s.tick, true);
+      this.paused = this.scriptDebugger.inspect(world, this.debugDocument(), s.tick, true);
       this.pausedNow();
       this.pump(true);
       return null;
     }
     this.scrubQuietly(found - 1, true);
     this.advanceSession(1);
-    if (!this.paused) this.paused = this.scriptDebugger.inspect(world, s.currentDocument, s.tick, true);
+    if (!this.paused) this.paused = this.scriptDebugger.inspect(world, this.debugDocument(), s.tick, true);
     this.pausedNow();
     this.pump(true);
     return found;

@@ -11,7 +11,7 @@ import type { LevelPatch } from "../level/pack";
 import type { LevelDocument, UnitOrder } from "../level/types";
 import type { LevelStats, NearestWall, WalkerDef, WalkerState } from "../core/core";
 import type { PlayerState, ScriptLogEntry, ScriptResume } from "../core/world";
-import type { Breakpoint } from "../script/index";
+import type { Breakpoint, ScriptSource } from "../script/index";
 import type { DebugInspection } from "./scriptDebugger";
 import type { LiveEditReport, PlayerInput } from "../sim/preview";
 import type { SurfaceMove } from "../sim/simulation";
@@ -86,8 +86,10 @@ export interface RequestMap {
    * The script debugger (docs/scripting.md "Debugging"). Breakpoints replace the
    * previous set; a new log point also prints what it would have printed in the
    * ticks already played (re-run from the history, the world unchanged).
+   * `scripts`: the document's scripts now (the preview's document may be older),
+   * compiled again for the lines and names of the program the core runs.
    */
-  debugBreakpoints: { request: { breakpoints: Breakpoint[] }; result: null };
+  debugBreakpoints: { request: { breakpoints: Breakpoint[]; scripts?: ScriptSource[] }; result: null };
   /** Goes on from a pause: continue, or a step by line in the paused thread. */
   debugResume: { request: { how: ScriptResume }; result: null };
   /** Back one tick (restore the nearest snapshot, re-run to the tick before), paused there. */

@@ -160,6 +160,7 @@ export class App {
       focusMap: () => this.focus.focusMap(),
       setStatus: (message) => this.setStatus(message),
       showSector: (index) => this.view.setHovered(index >= 0 ? index : this.hover.sector),
+      request: (type, payload) => this.client.request(type, payload),
       toggled: (open) => {
         byId("scripts-button").setAttribute("aria-pressed", String(open));
         this.view.recentreAfterResize();
@@ -168,6 +169,7 @@ export class App {
     });
     this.store.subscribe((doc, change) => this.scripts.documentChanged(doc, change.reason));
     this.client.onScriptLog = (entries) => this.scripts.appendLog(entries);
+    this.client.onScriptPaused = (inspection) => this.scripts.debugPaused(inspection);
     this.pane3d = new View3DPane(byId("view3d"), byId<HTMLCanvasElement>("view3d-canvas"), byId("view3d-full"));
     this.pane3d.onPick = (pick) => {
       if (!pick || !this.editable()) return;

@@ -12,8 +12,20 @@ import { autocompletion, closeBrackets, closeBracketsKeymap, completionStatus, t
 import { defaultKeymap, indentWithTab } from "@codemirror/commands";
 import { bracketMatching, HighlightStyle, indentOnInput, StreamLanguage, syntaxHighlighting, type StringStream } from "@codemirror/language";
 import { lintGutter, setDiagnostics, type Diagnostic as LintDiagnostic } from "@codemirror/lint";
-import { Annotation, Compartment, EditorState, Prec } from "@codemirror/state";
-import { drawSelection, EditorView, highlightActiveLine, highlightActiveLineGutter, hoverTooltip, keymap, lineNumbers } from "@codemirror/view";
+import { Annotation, Compartment, EditorState, Prec, RangeSet, StateEffect, StateField } from "@codemirror/state";
+import {
+  Decoration,
+  drawSelection,
+  EditorView,
+  gutter,
+  GutterMarker,
+  highlightActiveLine,
+  highlightActiveLineGutter,
+  hoverTooltip,
+  keymap,
+  lineNumbers,
+  type DecorationSet,
+} from "@codemirror/view";
 import { tags } from "@lezer/highlight";
 import { renderDiagnostic, type Diagnostic } from "../script/index";
 import { completionsAt, hoverAt, lineTokens, type CompletionLevel, type LineToken, type ScriptNames } from "./scriptLanguage";
@@ -32,7 +44,65 @@ export interface ScriptEditorHost {
   declared(): ScriptNames;
   /** Show sector `index` on the map while its hover doc is up (-1: no longer). */
   showSector(index: number): void;
+  /** A click in the breakpoint gutter on `line` (1-based): set or clear its breakpoint. */
+  toggleBreakpoint(line: number): void;
+  /** A right-click there: edit its condition, hit count or log message. */
+  editBreakpoint(line: number): void;
 }
+
+/** How the breakpoint gutter marks a line: a plain breakpoint, one with a condition or hit count, a log point. */
+export type BreakpointMark = { line: number; kind: "plain" | "conditional" | "log" };
+
+const setBreakpointMarks = StateEffect.define<readonly BreakpointMark[]>();
+const setDebugLine = StateEffect.define<number>();
+
+class BreakpointMarker extends GutterMarker {
+  constructor(readonly kind: BreakpointMark["kind"] | "spacer") {
+    super();
+  }
+  override eq(other: BreakpointMarker): boolean {
+    return other.kind === this.kind;
+  }
+  override toDOM(): Node {
+    const dot = document.createElement("span");
+    dot.className = `cm-breakpoint ${this.kind}`;
+    dot.textContent = this.kind === "log" ? "◆" : "●";
+    return dot;
+  }
+}
+
+/** The breakpoints' gutter marks (moved with the text as it is edited, replaced when the panel sends them). */
+const breakpointField = StateField.define<RangeSet<GutterMarker>>({
+  create: () => RangeSet.empty,
+  update(set, tr) {
+    set = set.map(tr.changes);
+    for (const effect of tr.effects) {
+      if (!effect.is(setBreakpointMarks)) continue;
+      const doc = tr.state.doc;
+      const marks = effect.value.filter((m) => m.line >= 1 && m.line <= doc.lines).sort((a, b) => a.line - b.line);
+      set = RangeSet.of(marks.map((m) => new BreakpointMarker(m.kind).range(doc.line(m.line).from)));
+    }
+    return set;
+  },
+});
+
+/** The paused thread's line (0: none), highlighted. */
+const debugLineField = StateField.define<DecorationSet>({
+  create: () => Decoration.none,
+  update(set, tr) {
+    set = set.map(tr.changes);
+    for (const effect of tr.effects) {
+      if (!effect.is(setDebugLine)) continue;
+      const doc = tr.state.doc;
+      set =
+        effect.value >= 1 && effect.value <= doc.lines
+          ? Decoration.set([Decoration.line({ class: "cm-debug-line" }).range(doc.line(effect.value).from)])
+          : Decoration.none;
+    }
+    return set;
+  },
+  provide: (field) => EditorView.decorations.from(field),
+});
 
 /** Marks a change that came from the document, not from typing. */
 const fromDocument = Annotation.define<boolean>();
@@ -86,6 +156,12 @@ const theme = EditorView.theme(
     "&.cm-focused .cm-cursor": { borderLeftColor: "#e6e6e6" },
     ".cm-tooltip": { backgroundColor: "#1b1e26", border: "1px solid #333844", color: "#d6dae3" },
     ".cm-diagnosticText pre, .cm-script-doc pre": { margin: 0, whiteSpace: "pre", fontSize: "11px" },
+    ".cm-breakpoint-gutter .cm-gutterElement": { width: "14px", cursor: "pointer", textAlign: "center" },
+    ".cm-breakpoint": { color: "#e5484d", fontSize: "11px" },
+    ".cm-breakpoint.conditional": { color: "#f5a524" },
+    ".cm-breakpoint.log": { color: "#4cc38a" },
+    ".cm-breakpoint.spacer": { visibility: "hidden" },
+    ".cm-debug-line": { backgroundColor: "#4a3b12 !important", outline: "1px solid #f5a524" },
   },
   { dark: true },
 );
@@ -139,6 +215,25 @@ export class ScriptEditor {
               { key: "Escape", run: (view) => completionStatus(view.state) !== "active" && (host.escape(), true) },
             ]),
           ),
+          breakpointField,
+          debugLineField,
+          gutter({
+            class: "cm-breakpoint-gutter",
+            markers: (view) => view.state.field(breakpointField),
+            initialSpacer: () => new BreakpointMarker("spacer"),
+            domEventHandlers: {
+              mousedown: (view, block, event) => {
+                if ((event as MouseEvent).button !== 0) return false;
+                host.toggleBreakpoint(view.state.doc.lineAt(block.from).number);
+                return true;
+              },
+              contextmenu: (view, block, event) => {
+                event.preventDefault();
+                host.editBreakpoint(view.state.doc.lineAt(block.from).number);
+                return true;
+              },
+            },
+          }),
           lineNumbers(),
           highlightActiveLineGutter(),
           drawSelection(),
@@ -225,6 +320,27 @@ export class ScriptEditor {
 
   focus(): void {
     this.view.focus();
+  }
+
+  /** Marks the shown script's breakpoints in the gutter. */
+  showBreakpoints(marks: readonly BreakpointMark[]): void {
+    this.view.dispatch({ effects: setBreakpointMarks.of(marks) });
+  }
+
+  /** Highlights the paused thread's line (0: none) and scrolls to it. */
+  showDebugLine(line: number): void {
+    const doc = this.view.state.doc;
+    const effects: StateEffect<unknown>[] = [setDebugLine.of(line)];
+    if (line >= 1 && line <= doc.lines) effects.push(EditorView.scrollIntoView(doc.line(line).from, { y: "center" }));
+    this.view.dispatch({ effects });
+  }
+
+  /** The lines marked now (after edits moved them). */
+  breakpointLines(): number[] {
+    const lines: number[] = [];
+    const iter = this.view.state.field(breakpointField).iter();
+    for (; iter.value; iter.next()) lines.push(this.view.state.doc.lineAt(iter.from).number);
+    return lines;
   }
 
   /** Puts the caret at the start of `line` (1-based) and scrolls it into view. */

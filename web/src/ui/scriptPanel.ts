@@ -17,6 +17,9 @@ import type { LevelDocument } from "../level/types";
 import { levelNames, lineColumn, type Diagnostic, type LevelNames, type ScriptSource } from "../script/index";
 import { el } from "./dom";
 import { ScriptCompiler } from "./scriptClient";
+import type { EngineRequests } from "../engine/protocol";
+import type { DebugInspection } from "../engine/scriptDebugger";
+import { ScriptDebugView, type ScriptDebugState } from "./scriptDebug";
 import type { ScriptEditor } from "./scriptEditor";
 import { handlerSectors, scriptNames, type CompletionLevel, type ScriptNames } from "./scriptLanguage";
 
@@ -33,6 +36,8 @@ export interface ScriptPanelHost {
   toggled(open: boolean): void;
   /** Highlights a sector in the plan view (-1: back to the one under the mouse). */
   showSector(index: number): void;
+  /** The engine's requests (the debugger's). */
+  request: EngineRequests["request"];
 }
 
 /** Typing is committed to the document after this long without a keystroke. */
@@ -57,6 +62,8 @@ export interface ScriptPanelState {
   markedSectors: number[];
   /** The sector the editor's hover doc shows on the map, -1 for none. */
   shownSector: number;
+  /** The debugger's breakpoints and pause. */
+  debug: ScriptDebugState;
 }
 
 export class ScriptPanel {
@@ -66,6 +73,8 @@ export class ScriptPanel {
   private readonly problems = el("ol", { class: "script-problems", id: "script-problems" });
   private readonly console = el("ol", { class: "script-console", id: "script-console" });
   private readonly compiler = new ScriptCompiler();
+  private readonly debug: ScriptDebugView;
+  private debugScripts: unknown = null;
   private editor: ScriptEditor | null = null;
   private loading: Promise<ScriptEditor | null> | null = null;
   private selected = "";
@@ -98,11 +107,22 @@ export class ScriptPanel {
       this.log.length = 0;
       this.console.replaceChildren();
     });
+    this.debug = new ScriptDebugView({
+      request: host.request,
+      scripts: () => (this.host.document()?.scripts ?? []).map((x) => ({ name: x.name, source: x.source })),
+      selected: () => this.selected,
+      reveal: (file, line) => this.showLine(file, line),
+      marksChanged: () => this.showMarks(),
+      setStatus: (message) => this.host.setStatus(message),
+    });
+    // The debugger's keys work wherever the keyboard is while the world is paused (they are its only meaning then).
+    window.addEventListener("keydown", (event) => this.debug.key(event), true);
     root.append(
       this.head,
       this.editorHost,
       this.status,
       this.problems,
+      this.debug.root,
       el("div", { class: "script-console-head" }, el("h3", { text: "Console" }), clear),
       this.console,
     );
@@ -183,7 +203,31 @@ export class ScriptPanel {
         this.shownSector = index;
         this.host.showSector(index);
       },
+      toggleBreakpoint: (line: number) => this.selected && this.debug.toggle(this.selected, line),
+      editBreakpoint: (line: number) => this.selected && this.debug.edit(this.selected, line),
     };
+  }
+
+  /** The engine paused the preview's world at a breakpoint or step (null: it runs again). */
+  debugPaused(inspection: DebugInspection | null): void {
+    this.debug.setPaused(inspection);
+  }
+
+  /** The editor's breakpoint marks and paused line for the shown script. */
+  private showMarks(): void {
+    this.editor?.showBreakpoints(this.debug.marks(this.selected));
+    this.editor?.showDebugLine(this.debug.pausedLine(this.selected));
+  }
+
+  /** Shows a script's line (the paused one): opens the panel on it without taking the keyboard. */
+  private showLine(file: string, line: number): void {
+    if (file && file !== this.selected && this.host.document()?.scripts.some((x) => x.name === file)) this.select(file);
+    this.setOpen(true);
+    void this.ensureEditor().then((editor) => {
+      if (!editor) return;
+      this.showMarks();
+      if (line > 0) editor.showDebugLine(this.debug.pausedLine(this.selected));
+    });
   }
 
   // ---- the document ----
@@ -198,6 +242,10 @@ export class ScriptPanel {
       this.log.length = 0;
       this.console.replaceChildren();
       this.selected = doc.scripts[0]?.name ?? "";
+    }
+    if (doc.scripts !== this.debugScripts) {
+      this.debugScripts = doc.scripts;
+      this.debug.scriptsChanged();
     }
     if (this.isOpen) this.sync();
   }
@@ -258,6 +306,7 @@ export class ScriptPanel {
       log: this.log.slice(),
       markedSectors: this.markedSectors(),
       shownSector: this.shownSector,
+      debug: this.debug.state(),
     };
   }
 
@@ -295,6 +344,7 @@ export class ScriptPanel {
       if (!this.pending) editor.setText(this.selectedSource());
       editor.setReadOnly(!this.host.editable() || !this.selected);
       this.editorHost.classList.toggle("empty", !this.selected);
+      this.showMarks();
     }
     this.requestCompile();
   }

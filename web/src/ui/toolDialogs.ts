@@ -67,6 +67,7 @@ export const KEY_REFERENCE: [string, string][] = [
   ["3, Shift+3", "3D view beside the plan, full screen 3D"],
   ["P", "Walk from the mouse (W A S D, Esc stops)"],
   ["Ctrl+S, Ctrl+O", "Save the level as a file, open a file"],
+  ["F5, F10, F11, Shift+F11", "Scripts debugger, while paused: continue, step over, step in, step out (click the editor's gutter for a breakpoint)"],
   ["Enter, Escape in a field", "Commit, or put the value back; the map has the keyboard again"],
   ["?", "This list"],
 ];
