@@ -88,12 +88,36 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 		if (wwWorld_Snapshot(context, a, snap, n) != n || wwWorld_Restore(context, b, snap, n) != WW_RESTORE_OK)
 			abort();
 		wwPlayerId pb = { pa.index1, b.index1, pa.generation };
+		// World b runs under the debugger: breakpoints spread over the code, every pause
+		// inspected and resumed by each kind of step in turn. It must end as a does.
+		uint32_t codeCount = 0, marks[64], markCount = 0;
+		if (size >= 32) // an empty input is a level without a script section
+			memcpy(&codeCount, data + 28, 4);
+		for (uint32_t i = 0; i < codeCount && markCount < 64; i += 1 + codeCount / 64)
+			marks[markCount++] = i;
 		for (int t = 0; t < 4; ++t)
 		{
 			wwPlayer_Use(context, pa);
 			wwPlayer_Use(context, pb);
 			wwWorld_Step(context, a);
+			wwWorld_SetScriptBreakpoints(context, b, marks, markCount);
 			wwWorld_Step(context, b);
+			for (int k = 0; k < 256 && wwWorld_GetScriptPause(context, b).reason != WW_PAUSE_NONE; ++k)
+			{
+				wwScriptPause pause = wwWorld_GetScriptPause(context, b);
+				wwScriptThreadInfo threads[8];
+				wwScriptFrameInfo frames[8];
+				uint8_t values[1024];
+				wwWorld_GetScriptThreads(context, b, threads, 8);
+				uint32_t frameCount = wwWorld_GetScriptFrames(context, b, pause.thread, frames, 8);
+				for (uint32_t f = 0; f < frameCount && f < 8; ++f)
+					wwWorld_GetScriptValues(context, b, pause.thread, f, values, sizeof(values));
+				wwWorld_GetScriptValues(context, b, 0, UINT32_MAX, values, sizeof(values));
+				wwWorld_ResumeScripts(context, b, (wwScriptResume)(k % 4));
+			}
+			// Still paused after that many: the rest of the tick without breakpoints.
+			wwWorld_SetScriptBreakpoints(context, b, NULL, 0);
+			wwWorld_ResumeScripts(context, b, WW_RESUME_CONTINUE);
 		}
 		if (wwWorld_Hash(context, a) != wwWorld_Hash(context, b))
 			abort();

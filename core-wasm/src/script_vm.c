@@ -1318,6 +1318,8 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				WW_SYNC();
 				if (ww_ScriptDebugStop(vm, t, pc))
 				{
+					// Work still owed goes to this thread, as the next instruction would charge it.
+					WW_CHARGE();
 					outcome = WW_RUN_PAUSED;
 					goto stop;
 				}

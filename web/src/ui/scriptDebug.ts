@@ -133,6 +133,13 @@ export class ScriptDebugView {
     condition.input.focus();
   }
 
+  /** Typing moved the editor's marks: the script's breakpoints follow (sent with the next commit). */
+  moveLines(file: string, lines: readonly number[]): void {
+    const mine = this.breakpoints.filter((b) => b.file === file).sort((a, b) => a.line - b.line);
+    if (mine.length !== lines.length) return;
+    mine.forEach((b, i) => (b.line = lines[i]));
+  }
+
   /** The document's scripts changed: the engine compiles them again for lines and names. */
   scriptsChanged(): void {
     if (this.breakpoints.length > 0 || this.sentScripts) this.send();

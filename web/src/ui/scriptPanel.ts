@@ -326,6 +326,7 @@ export class ScriptPanel {
 
   private typed(text: string): void {
     if (!this.selected) return;
+    if (this.editor) this.debug.moveLines(this.selected, this.editor.breakpointLines());
     this.pending = { name: this.selected, text };
     this.typedAt = performance.now();
     clearTimeout(this.commitTimer);
