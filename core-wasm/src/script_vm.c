@@ -1250,12 +1250,21 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 	wwValue* stack = t->stack;
 	wwValue* locals = stack + frame->base;
 	uint32_t top = t->stackCount;
-	// The debugger checks each instruction only while it has breakpoints or a step; the
+	// While the debugger has breakpoints or a step, instructions run one at a time: `left`
+	// holds at most 1 and `held` the rest of the budget, so the budget check every
+	// instruction makes anyway is where the debugger looks (no cost without it). The
 	// thread it paused goes on past the instruction it paused at.
 	wwScriptDebug* debug = vm->debug;
-	bool skipOnce = debug != NULL && debug->resumeThread == t->id;
-	if (skipOnce)
-		debug->resumeThread = 0;
+	uint32_t held = 0;
+	bool skipOnce = false;
+	if (debug != NULL)
+	{
+		skipOnce = debug->resumeThread == t->id;
+		if (skipOnce)
+			debug->resumeThread = 0;
+		held = left;
+		left = 0;
+	}
 
 #define WW_SYNC()                                                                                                                \
 	do                                                                                                                           \
@@ -1297,8 +1306,16 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 	{                                                                                                                            \
 		if (vm->work)                                                                                                            \
 		{                                                                                                                        \
-			left = vm->work >= left ? 0 : left - (uint32_t)vm->work;                                                             \
+			uint64_t owed = vm->work;                                                                                            \
 			vm->work = 0;                                                                                                        \
+			if (owed > left)                                                                                                     \
+			{                                                                                                                    \
+				owed -= left;                                                                                                    \
+				left = 0;                                                                                                        \
+				held = owed >= held ? 0 : held - (uint32_t)owed;                                                                 \
+			}                                                                                                                    \
+			else                                                                                                                 \
+				left -= (uint32_t)owed;                                                                                          \
 		}                                                                                                                        \
 	} while (0)
 
@@ -1306,11 +1323,14 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 	{
 		if (left == 0)
 		{
-			outcome = WW_RUN_BUDGET;
-			goto stop;
-		}
-		if (debug != NULL)
-		{
+			if (held == 0)
+			{
+				outcome = WW_RUN_BUDGET;
+				goto stop;
+			}
+			// Debugging: one more instruction, unless the debugger stops the thread before it.
+			held--;
+			left = 1;
 			if (skipOnce)
 				skipOnce = false;
 			else
@@ -1318,6 +1338,8 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				WW_SYNC();
 				if (ww_ScriptDebugStop(vm, t, pc))
 				{
+					left = 0;
+					held++;
 					// Work still owed goes to this thread, as the next instruction would charge it.
 					WW_CHARGE();
 					outcome = WW_RUN_PAUSED;
@@ -1805,6 +1827,7 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 	}
 
 stop:
+	left += held;
 	if (outcome != WW_RUN_WAITING && outcome != WW_RUN_DONE)
 		WW_SYNC();
 	vm->tickBudgetLeft -= budget - left;

@@ -88,3 +88,36 @@ test("breakpoint, pause mid-tick, step, continue, step back one tick, continue",
   await expect(where).toHaveText("Click the gutter beside a line to set a breakpoint.");
   await expect.poll(() => tick(page)).toBeGreaterThan(10);
 });
+
+test("a log point added after the fact (right-click the gutter) prints for the ticks already played", async ({ page }) => {
+  await openApp(page);
+  await page.evaluate((d) => window.wrightwood.loadDocument(d), twoRooms());
+  await page.locator("#scripts-button").click();
+  await page.locator("#script-add").click();
+  await page.keyboard.press("ControlOrMeta+a");
+  await page.keyboard.insertText(FIXED);
+  await expect(page.locator("#script-status")).toHaveText("No problems.");
+  await expect.poll(async () => (await getDocument(page)).scripts[0]?.source).toBe(FIXED);
+  await page.locator("#preview-start").click();
+  await page.locator("#preview-play").click();
+  await expect.poll(() => tick(page)).toBeGreaterThan(6);
+  await page.locator("#preview-play").click();
+  const played = await tick(page);
+
+  // Right-click beside line 5: the form; a log message makes it a log point (a green diamond).
+  const gutter = await page.locator("#script-editor .cm-breakpoint-gutter").boundingBox();
+  const row = await page.locator("#script-editor .cm-line").nth(4).boundingBox();
+  await page.mouse.click(gutter!.x + gutter!.width / 2, row!.y + row!.height / 2, { button: "right" });
+  await expect(page.locator("#script-breakpoint-edit")).toBeVisible();
+  await page.locator("#breakpoint-log").fill("n is {n}, twice {n * 2}");
+  await page.locator("#breakpoint-save").click();
+  await expect(page.locator("#script-editor .cm-breakpoint.log")).toHaveCount(1);
+
+  // One line per pass already played (one pass a tick from tick 1), and the world did not move.
+  const lines = page.locator("#script-console .script-log.log .script-log-text");
+  await expect(lines).toHaveCount(played);
+  await expect(lines.first()).toHaveText("n is 1, twice 2");
+  await expect(lines.last()).toHaveText(`n is ${played}, twice ${2 * played}`);
+  expect(await tick(page)).toBe(played);
+  await expect(page.locator("#script-debug-where")).toHaveText("1 breakpoint; the world runs.");
+});
