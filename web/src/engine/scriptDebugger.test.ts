@@ -168,4 +168,59 @@ describe("the script debugger", () => {
     const inspection: DebugInspection | null = ask("debugInspect", {});
     expect(inspection).toBeNull();
   });
+
+  it("says why each thread waits, what started it and who spawned it", () => {
+    const document = createRoomLevel();
+    document.sectors[1].name = "gate";
+    document.scripts = [
+      {
+        name: "main",
+        source: [
+          "fn sleeper() {", // 1
+          "  wait 40 ticks", // 2
+          "}", // 3
+          "on start {", // 4
+          "  spawn sleeper()", // 5
+          '  move_floor(sector "gate", 64, 8)', // 6
+          '  wait until sector "gate" floor stops', // 7
+          "}", // 8
+          "on start {", // 9
+          '  wait until event "alarm"', // 10
+          "}", // 11
+          "on every 5 ticks {", // 12
+          "  var t = tick()", // 13
+          "}", // 14
+          "",
+        ].join("\n"),
+      },
+    ];
+    const pushed: EngineMessage[] = [];
+    const engine = new Engine(
+      core,
+      (message) => pushed.push(message),
+      () => false,
+    );
+    const ask = <K extends RequestType>(type: K, payload: RequestMap[K]["request"]) =>
+      engine.handle({ id: 0, type, ...payload } as EngineRequest) as RequestMap[K]["result"];
+    const blob = packLevel(document);
+    ask("loadLevel", { blob: blob.buffer.slice(blob.byteOffset, blob.byteOffset + blob.byteLength) as ArrayBuffer });
+    ask("previewStart", { document });
+    ask("debugBreakpoints", { breakpoints: [at(13)], scripts: document.scripts });
+    ask("previewStep", { ticks: 10 });
+    const paused = ask("debugInspect", {})!;
+    expect(paused).toMatchObject({ tick: 6, line: 13, reason: "breakpoint" });
+    const byStart = paused.threads.map((t) => [t.startedBy, t.state, t.parent === 0 ? "" : "spawned"]);
+    expect(byStart).toEqual(
+      expect.arrayContaining([
+        ["on start", 'waiting for the floor of "gate" to stop', ""],
+        ["spawn sleeper", "waiting 35 more ticks", "spawned"],
+        ["on start", 'waiting for event "alarm"', ""],
+        ["on every 5 ticks", "paused here", ""],
+      ]),
+    );
+    expect(paused.threads).toHaveLength(4);
+    const spawned = paused.threads.find((t) => t.startedBy === "spawn sleeper")!;
+    const parent = paused.threads.find((t) => t.state.includes("gate"))!;
+    expect(spawned.parent).toBe(parent.id);
+  });
 });
