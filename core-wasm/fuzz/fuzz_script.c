@@ -101,6 +101,8 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 			wwPlayer_Use(context, pb);
 			wwWorld_Step(context, a);
 			wwWorld_SetScriptBreakpoints(context, b, marks, markCount);
+			if (t == 1)
+				wwWorld_PauseScripts(context, b); // Pause: the next line any thread starts
 			wwWorld_Step(context, b);
 			for (int k = 0; k < 256 && wwWorld_GetScriptPause(context, b).reason != WW_PAUSE_NONE; ++k)
 			{

@@ -45,7 +45,7 @@ bool ww_ScriptDebugStop(wwScriptVM* vm, const wwScriptThread* t, uint32_t pc)
 	uint32_t reason = WW_PAUSE_NONE;
 	if (d->breaks != NULL && d->breaks[at])
 		reason = WW_PAUSE_BREAKPOINT;
-	else if (d->stepMode != WW_RESUME_CONTINUE && t->id == d->stepThread)
+	else if (d->stepMode != WW_RESUME_CONTINUE && (t->id == d->stepThread || d->stepThread == 0))
 	{
 		bool start = ww_LineStart(p, f, pc);
 		if (d->stepMode == WW_RESUME_STEP_IN && start)
@@ -140,6 +140,25 @@ bool wwWorld_SetScriptBreakpoints(wwContext* context, wwWorldId world, const uin
 	if (vm != NULL)
 		ww_ScriptDebugAttach(w, vm);
 	return ok;
+}
+
+bool wwWorld_PauseScripts(wwContext* context, wwWorldId world)
+{
+	wwWorld* w = ww_GetWorld(context, world);
+	const wwLevel* level = w != NULL ? ww_GetLevel(context, w->level) : NULL;
+	if (level == NULL || level->script == NULL || ww_Paused(w))
+		return false;
+	wwScriptDebug* d = ww_DebugFor(w, level->scriptHash, level->scriptSize, ww_ReadU32(level->script + 28));
+	if (d == NULL)
+		return false;
+	// A step in with no thread of its own: the next line any thread starts.
+	d->stepMode = WW_RESUME_STEP_IN;
+	d->stepThread = 0;
+	d->stepDepth = 0;
+	wwScriptVM* vm = ww_DebugVM(w);
+	if (vm != NULL)
+		ww_ScriptDebugAttach(w, vm);
+	return true;
 }
 
 wwScriptPause wwWorld_GetScriptPause(const wwContext* context, wwWorldId world)

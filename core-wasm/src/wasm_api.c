@@ -934,3 +934,8 @@ uint32_t ww_world_script_values(uint32_t world, uint32_t thread, uint32_t frame,
 	return wwWorld_GetScriptValues(
 		g_context, ww_WorldOf(world), thread, frame, bytesPtr != 0 ? WW_PTR(bytesPtr) : NULL, capacity);
 }
+
+int32_t ww_world_script_pause_next(uint32_t world)
+{
+	return wwWorld_PauseScripts(g_context, ww_WorldOf(world)) ? 1 : 0;
+}

@@ -733,6 +733,16 @@ static int debuggerPausesAndSteps(void)
 		ENSURE(wwWorld_Hash(run.c, run.world) == hashes[i]);
 	}
 	free(before);
+	wwDestroyContext(run.c);
+	// Pause: the next line any thread starts (here the start handler's first, tick 1).
+	ENSURE(startDebuggee(&run) == 0);
+	ENSURE(wwWorld_PauseScripts(run.c, run.world));
+	wwWorld_Step(run.c, run.world);
+	p = wwWorld_GetScriptPause(run.c, run.world);
+	ENSURE(p.reason == WW_PAUSE_STEP && p.instruction == 0);
+	ENSURE(!wwWorld_PauseScripts(run.c, run.world));
+	ENSURE(!wwWorld_ResumeScripts(run.c, run.world, WW_RESUME_CONTINUE));
+	ENSURE(wwWorld_Hash(run.c, run.world) == hashes[0]);
 	wwDestroyContext(ref.c);
 	wwDestroyContext(run.c);
 	return 0;

@@ -253,6 +253,10 @@ typedef enum wwScriptPauseReason
 /// has no scripts or an index is out of its code.
 bool wwWorld_SetScriptBreakpoints(wwContext* context, wwWorldId world, const uint32_t* instructions, uint32_t count);
 
+/// Pauses the world at the next source line any thread starts (the debugger's Pause),
+/// on this tick or a later one; false when the level has no scripts or it is paused.
+bool wwWorld_PauseScripts(wwContext* context, wwWorldId world);
+
 /// Where a world is paused (reason WW_PAUSE_NONE: it is not).
 typedef struct wwScriptPause
 {

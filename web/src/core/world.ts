@@ -475,6 +475,11 @@ export class CoreWorld {
     return { reason: reasons[v[0]] ?? "none", thread: v[1], instruction: v[2], line: v[3] };
   }
 
+  /** The next line any script thread starts pauses the world (the debugger's Pause); false when there are no scripts or it is paused. */
+  pauseScripts(): boolean {
+    return this.e.ww_world_script_pause_next(this.handle) === 1;
+  }
+
   /** Goes on from a pause (the rest of the paused tick); true when it paused again. */
   resumeScripts(how: ScriptResume): boolean {
     return this.e.ww_world_script_resume(this.handle, RESUME_CODES[how]) === 1;

@@ -163,6 +163,13 @@ export class Engine {
       case "debugResume":
         this.resume(request.how);
         return null;
+      case "debugPause": {
+        const s = this.requireSession();
+        if (this.paused) return null;
+        if (!s.scriptWorld.pauseScripts()) throw new Error("the level has no scripts to pause in (or they do not compile)");
+        this.stepping = true;
+        return null;
+      }
       case "debugStepBack":
         return { tick: this.stepBack() };
       case "debugReverseContinue":

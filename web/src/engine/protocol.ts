@@ -90,6 +90,8 @@ export interface RequestMap {
    * compiled again for the lines and names of the program the core runs.
    */
   debugBreakpoints: { request: { breakpoints: Breakpoint[]; scripts?: ScriptSource[] }; result: null };
+  /** Pause: the world pauses at the next line any thread starts (it plays on until one does). */
+  debugPause: { request: Record<string, never>; result: null };
   /** Goes on from a pause: continue, or a step by line in the paused thread. */
   debugResume: { request: { how: ScriptResume }; result: null };
   /** Back one tick (restore the nearest snapshot, re-run to the tick before), paused there. */

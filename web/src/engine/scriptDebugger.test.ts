@@ -116,6 +116,20 @@ describe("the script debugger", () => {
     expect(logs().map((l) => l.text)).toEqual(["count 2", "count 4", "count 6", "count 8", "count 10"]);
   });
 
+  it("Pause stops at the next line any thread runs, however many ticks away", () => {
+    const { engine, ask, pauses } = startEngine();
+    ask("previewStep", { ticks: 2 });
+    ask("debugPause", {});
+    ask("previewStep", { ticks: 10 });
+    // The only thread waits until tick 4; it wakes on the loop's line.
+    expect(engine.preview!.tick).toBe(4);
+    expect(pauses().at(-1)).toMatchObject({ reason: "step", tick: 4, line: 8 });
+    ask("debugResume", { how: "continue" });
+    ask("previewControl", { playing: false });
+    ask("previewStep", { ticks: 10 });
+    expect(pauses()).toHaveLength(1);
+  });
+
   it("steps back one tick and reverse-continues to the last earlier hit", () => {
     const { engine, ask, pauses } = startEngine();
     ask("previewStep", { ticks: 9 });

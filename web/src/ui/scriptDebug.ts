@@ -53,6 +53,7 @@ export class ScriptDebugView {
       return b;
     };
     this.bar.append(
+      control("pause", "Pause", "F6: at the next line a thread runs", () => this.pause()),
       control("continue", "Continue", "F5", () => this.resume("continue")),
       control("step-over", "Step over", "F10", () => this.resume("stepOver")),
       control("step-in", "Step in", "F11", () => this.resume("stepIn")),
@@ -154,8 +155,13 @@ export class ScriptDebugView {
     if (inspection?.file && inspection.line) this.host.reveal(inspection.file, inspection.line);
   }
 
-  /** F5, F10, F11, Shift+F11 while the world is paused; true when the key was the debugger's. */
+  /** F5, F10, F11, Shift+F11 while the world is paused, F6 (Pause) while it is not; true when the key was the debugger's. */
   key(event: KeyboardEvent): boolean {
+    if (event.key === "F6" && !this.paused && this.panelShown()) {
+      event.preventDefault();
+      this.pause();
+      return true;
+    }
     if (!this.paused) return false;
     const how: ScriptResume | null =
       event.key === "F5" ? "continue" : event.key === "F10" ? "stepOver" : event.key === "F11" ? (event.shiftKey ? "stepOut" : "stepIn") : null;
@@ -163,6 +169,11 @@ export class ScriptDebugView {
     event.preventDefault();
     this.resume(how);
     return true;
+  }
+
+  /** F6 is the debugger's only while the Scripts panel is open (else it is the browser's). */
+  private panelShown(): boolean {
+    return !this.root.closest("[hidden]");
   }
 
   private send(): void {
@@ -178,6 +189,10 @@ export class ScriptDebugView {
   private resume(how: ScriptResume): void {
     if (!this.paused) return;
     void this.host.request("debugResume", { how }).catch((error: Error) => this.host.setStatus(`The debugger could not go on: ${error.message}.`));
+  }
+
+  private pause(): void {
+    void this.host.request("debugPause", {}).catch((error: Error) => this.host.setStatus(`Pause failed: ${error.message}.`));
   }
 
   private stepBack(): void {
@@ -197,6 +212,7 @@ export class ScriptDebugView {
     const p = this.paused;
     this.root.classList.toggle("paused", !!p);
     for (const id of ["continue", "step-over", "step-in", "step-out"]) this.buttons[id].disabled = !p;
+    this.buttons["pause"].disabled = !!p;
     // Step back and reverse continue need a running preview, paused or not (the engine says when there is none).
     this.buttons["step-back"].disabled = !p;
     this.buttons["reverse"].disabled = !p && this.breakpoints.length === 0;

@@ -68,6 +68,7 @@ export const KEY_REFERENCE: [string, string][] = [
   ["P", "Walk from the mouse (W A S D, Esc stops)"],
   ["Ctrl+S, Ctrl+O", "Save the level as a file, open a file"],
   ["F5, F10, F11, Shift+F11", "Scripts debugger, while paused: continue, step over, step in, step out (click the editor's gutter for a breakpoint)"],
+  ["F6", "Scripts debugger (panel open): pause at the next line a script thread runs"],
   ["Enter, Escape in a field", "Commit, or put the value back; the map has the keyboard again"],
   ["?", "This list"],
 ];
