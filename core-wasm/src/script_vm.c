@@ -1217,6 +1217,7 @@ typedef enum wwRunResult
 	WW_RUN_DONE,
 	WW_RUN_ERROR,
 	WW_RUN_BUDGET,
+	WW_RUN_PAUSED, // the debugger stopped it before an instruction (script_debug.c)
 } wwRunResult;
 
 // Runs one thread until it waits, ends, fails or uses up a budget.
@@ -1249,6 +1250,21 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 	wwValue* stack = t->stack;
 	wwValue* locals = stack + frame->base;
 	uint32_t top = t->stackCount;
+	// While the debugger has breakpoints or a step, instructions run one at a time: `left`
+	// holds at most 1 and `held` the rest of the budget, so the budget check every
+	// instruction makes anyway is where the debugger looks (no cost without it). The
+	// thread it paused goes on past the instruction it paused at.
+	wwScriptDebug* debug = vm->debug;
+	uint32_t held = 0;
+	bool skipOnce = false;
+	if (debug != NULL)
+	{
+		skipOnce = debug->resumeThread == t->id;
+		if (skipOnce)
+			debug->resumeThread = 0;
+		held = left;
+		left = 0;
+	}
 
 #define WW_SYNC()                                                                                                                \
 	do                                                                                                                           \
@@ -1290,8 +1306,16 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 	{                                                                                                                            \
 		if (vm->work)                                                                                                            \
 		{                                                                                                                        \
-			left = vm->work >= left ? 0 : left - (uint32_t)vm->work;                                                             \
+			uint64_t owed = vm->work;                                                                                            \
 			vm->work = 0;                                                                                                        \
+			if (owed > left)                                                                                                     \
+			{                                                                                                                    \
+				owed -= left;                                                                                                    \
+				left = 0;                                                                                                        \
+				held = owed >= held ? 0 : held - (uint32_t)owed;                                                                 \
+			}                                                                                                                    \
+			else                                                                                                                 \
+				left -= (uint32_t)owed;                                                                                          \
 		}                                                                                                                        \
 	} while (0)
 
@@ -1299,8 +1323,29 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 	{
 		if (left == 0)
 		{
-			outcome = WW_RUN_BUDGET;
-			goto stop;
+			if (held == 0)
+			{
+				outcome = WW_RUN_BUDGET;
+				goto stop;
+			}
+			// Debugging: one more instruction, unless the debugger stops the thread before it.
+			held--;
+			left = 1;
+			if (skipOnce)
+				skipOnce = false;
+			else
+			{
+				WW_SYNC();
+				if (ww_ScriptDebugStop(vm, t, pc))
+				{
+					left = 0;
+					held++;
+					// Work still owed goes to this thread, as the next instruction would charge it.
+					WW_CHARGE();
+					outcome = WW_RUN_PAUSED;
+					goto stop;
+				}
+			}
 		}
 		left--;
 		uint32_t word = code[pc++];
@@ -1782,13 +1827,15 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 	}
 
 stop:
+	left += held;
 	if (outcome != WW_RUN_WAITING && outcome != WW_RUN_DONE)
 		WW_SYNC();
 	vm->tickBudgetLeft -= budget - left;
 	t->budgetUsed += budget - left;
-	if (outcome == WW_RUN_BUDGET && tickLimited && t->budgetUsed < WW_SCRIPT_THREAD_BUDGET)
+	if (outcome == WW_RUN_PAUSED || (outcome == WW_RUN_BUDGET && tickLimited && t->budgetUsed < WW_SCRIPT_THREAD_BUDGET))
 	{
-		// The tick's budget ran out, not the thread's: it goes on next tick, first.
+		// Paused by the debugger, or the tick's budget ran out (not the thread's): it goes
+		// on first, on resume or next tick.
 		t->state = WW_THREAD_READY;
 		t->next = vm->ready.head;
 		vm->ready.head = slot + 1;
@@ -2062,10 +2109,33 @@ void ww_ScriptStep(wwScriptVM* vm, wwWorld* w)
 	if (vm->moverWaits.head)
 		ww_WakeOver(vm, w, &vm->moverWaits, ww_MoverOver);
 	ww_ChargeTick(vm);
+	ww_ScriptRunReady(vm, w);
+}
+
+void ww_ScriptRunReady(wwScriptVM* vm, wwWorld* w)
+{
 	while (vm->ready.head && vm->tickBudgetLeft > 0)
 	{
+		if (vm->paused)
+			return;
 		uint32_t slot = ww_ListPop(vm, &vm->ready);
 		ww_RunThread(vm, w, slot);
 		ww_ChargeTick(vm);
 	}
+}
+
+char* ww_ScriptValueText(wwScriptVM* vm, wwValue v, uint32_t* length)
+{
+	uint64_t work = vm->work;
+	wwText text = { 0 };
+	ww_TextValue(vm, &text, v, 0);
+	vm->work = work;
+	if (text.failed || text.chars == NULL)
+	{
+		ww_Free(vm->context, text.chars);
+		*length = 0;
+		return NULL;
+	}
+	*length = text.length;
+	return text.chars;
 }
