@@ -5,6 +5,7 @@
 import { expect, type Page } from "@playwright/test";
 import type { LevelDocument } from "../../web/src/level/types";
 import type { WrightwoodTestApi } from "../../web/src/ui/testApi";
+import { inFrontOfEdge } from "../../web/src/level/geometry";
 
 declare global {
   interface Window {
@@ -241,14 +242,7 @@ export async function importMap01(page: Page): Promise<LevelDocument> {
 }
 
 /** The point `distance` units in front of an edge (its front side), and the yaw facing the edge. */
-export function inFront(doc: LevelDocument, edge: number, distance: number) {
-  const a = doc.vertices[doc.edges[edge].a],
-    b = doc.vertices[doc.edges[edge].b];
-  const length = Math.hypot(b.x - a.x, b.y - a.y);
-  const nx = (b.y - a.y) / length,
-    ny = -(b.x - a.x) / length;
-  return { x: (a.x + b.x) / 2 + nx * distance, y: (a.y + b.y) / 2 + ny * distance, yaw: Math.atan2(-ny, -nx) };
-}
+export const inFront = inFrontOfEdge;
 
 /** Drops the walker at a world point (P at the mouse); it faces +x. */
 export async function walkFrom(page: Page, at: { x: number; y: number }): Promise<void> {

@@ -42,7 +42,8 @@ beforeAll(async () => {
   core = await loadCoreNode();
 });
 
-function startEngine() {
+/** An engine on the real core with `document` loaded and its preview started at tick 0. */
+function startEngine(document: LevelDocument = scripted()) {
   const pushed: EngineMessage[] = [];
   const engine = new Engine(
     core,
@@ -51,7 +52,6 @@ function startEngine() {
   );
   const ask = <K extends RequestType>(type: K, payload: RequestMap[K]["request"]) =>
     engine.handle({ id: 0, type, ...payload } as EngineRequest) as RequestMap[K]["result"];
-  const document = scripted();
   const blob = packLevel(document);
   ask("loadLevel", { blob: blob.buffer.slice(blob.byteOffset, blob.byteOffset + blob.byteLength) as ArrayBuffer });
   ask("previewStart", { document });
@@ -208,17 +208,7 @@ describe("the script debugger", () => {
         ].join("\n"),
       },
     ];
-    const pushed: EngineMessage[] = [];
-    const engine = new Engine(
-      core,
-      (message) => pushed.push(message),
-      () => false,
-    );
-    const ask = <K extends RequestType>(type: K, payload: RequestMap[K]["request"]) =>
-      engine.handle({ id: 0, type, ...payload } as EngineRequest) as RequestMap[K]["result"];
-    const blob = packLevel(document);
-    ask("loadLevel", { blob: blob.buffer.slice(blob.byteOffset, blob.byteOffset + blob.byteLength) as ArrayBuffer });
-    ask("previewStart", { document });
+    const { ask } = startEngine(document);
     ask("debugBreakpoints", { breakpoints: [at(13)], scripts: document.scripts });
     ask("previewStep", { ticks: 10 });
     const paused = ask("debugInspect", {})!;

@@ -7,20 +7,11 @@ import type { Core } from "../core/core";
 import { loadCoreNode } from "../core/node";
 import type { LevelDocument } from "../level/types";
 import { Simulation } from "../sim/simulation";
+import { inFrontOfEdge } from "../level/geometry";
 import { importMap } from "./index";
 
 const WAD = "/usr/share/games/doom/freedoom2.wad";
 const TICKS = 60;
-
-/** Where to stand `distance` units in front of an edge (its front side, on the right of a→b), facing it. */
-function inFront(doc: LevelDocument, edge: number, distance: number): { x: number; y: number; yaw: number } {
-  const a = doc.vertices[doc.edges[edge].a],
-    b = doc.vertices[doc.edges[edge].b];
-  const length = Math.hypot(b.x - a.x, b.y - a.y);
-  const nx = (b.y - a.y) / length,
-    ny = -(b.x - a.x) / length;
-  return { x: (a.x + b.x) / 2 + nx * distance, y: (a.y + b.y) / 2 + ny * distance, yaw: Math.atan2(-ny, -nx) };
-}
 
 describe.skipIf(!existsSync(WAD))("Doom specials on freedoom2 MAP01", () => {
   let core: Core;
@@ -46,7 +37,7 @@ describe.skipIf(!existsSync(WAD))("Doom specials on freedoom2 MAP01", () => {
     expect(top).toBeGreaterThan(bottom);
     const sim = Simulation.create(core, doc);
     try {
-      const at = inFront(doc, edge, 32);
+      const at = inFrontOfEdge(doc, edge, 32);
       sim.createPlayer(at.x, at.y, at.yaw);
       sim.step(2);
       // Not facing it (turned away): nothing opens.
@@ -87,7 +78,7 @@ describe.skipIf(!existsSync(WAD))("Doom specials on freedoom2 MAP01", () => {
     try {
       // Start on one side of the line, walk over it (either side crosses).
       for (const side of [16, -16]) {
-        const at = inFront(doc, edge, side);
+        const at = inFrontOfEdge(doc, edge, side);
         sim.createPlayer(at.x, at.y, at.yaw);
         sim.step(2);
         sim.setPlayerInput(Math.cos(at.yaw) * 240, Math.sin(at.yaw) * 240, at.yaw);

@@ -3,7 +3,7 @@
 // a product of two differences in 42 bits: every cross product below is exact
 // in a double. Midpoints (half-integers) stay exact too.
 
-import type { Loop, Polygon, Vertex } from "./types";
+import type { LevelDocument, Loop, Polygon, Vertex } from "./types";
 
 /** Axis-aligned bounding box, inclusive, in map units. */
 export interface Box {
@@ -145,4 +145,18 @@ export function boxesTouch(a: Box, b: Box): boolean {
 /** Whether the interiors of two boxes overlap (sharing only a side does not count). */
 export function boxesOverlap(a: Box, b: Box): boolean {
   return a.minX < b.maxX && b.minX < a.maxX && a.minY < b.maxY && b.minY < a.maxY;
+}
+
+/**
+ * Where to stand `distance` units in front of an edge record (its front
+ * side, on the right of a → b), and the yaw (radians from +x) that faces it:
+ * where a player would press use on a Doom line.
+ */
+export function inFrontOfEdge(doc: LevelDocument, edge: number, distance: number): { x: number; y: number; yaw: number } {
+  const a = doc.vertices[doc.edges[edge].a],
+    b = doc.vertices[doc.edges[edge].b];
+  const length = Math.hypot(b.x - a.x, b.y - a.y);
+  const nx = (b.y - a.y) / length,
+    ny = -(b.x - a.x) / length;
+  return { x: (a.x + b.x) / 2 + nx * distance, y: (a.y + b.y) / 2 + ny * distance, yaw: Math.atan2(-ny, -nx) };
 }
