@@ -6,7 +6,7 @@
 
 import { derivePortals } from "../../level/validate";
 import type { LevelDocument } from "../../level/types";
-import { buildSectorMesh, sectorEdgeOffsets, type SectorMesh } from "./sectorMesh";
+import { buildSectorMesh, sectorEdgeOffsets, type SectorMesh, type TextureHeights } from "./sectorMesh";
 import { sectorJob, sectorSize, type SectorJob } from "./sectorJob";
 
 /** Builds one sector's mesh elsewhere (the mesh worker). */
@@ -32,7 +32,22 @@ export class LevelMeshes {
   /** Called when remotely built sectors' meshes arrive (their placeholders are replaced). */
   onBuilt: (sectors: number[]) => void = () => {};
 
+  /** The textures' heights, for alignment and two-sided middle textures (none known: flat colours). */
+  private heights: TextureHeights = () => undefined;
+
   constructor(private readonly remote?: RemoteBuild) {}
+
+  /**
+   * Builds every sector again with these texture heights (the textures
+   * arrived or went): alignment depends on them, and a two-sided edge's
+   * middle texture is drawn only when its texture is known. Returns the
+   * sectors rebuilt; huge sectors go to the worker, which aligns with the
+   * default height.
+   */
+  setTextureHeights(heights: TextureHeights): number[] {
+    this.heights = heights;
+    return this.shown ? this.update(this.shown.doc) : [];
+  }
 
   /** How many sectors show their outline while the worker builds them. */
   get pending(): number {
@@ -71,7 +86,7 @@ export class LevelMeshes {
         this.meshes[s] = this.buildRemotely(after, s);
       } else {
         this.waiting.delete(s);
-        this.meshes[s] = buildSectorMesh(doc, s, after.neighbors, after.offsets);
+        this.meshes[s] = buildSectorMesh(doc, s, after.neighbors, after.offsets, this.heights);
       }
     }
     this.shown = after;
@@ -102,7 +117,7 @@ export class LevelMeshes {
         this.meshes[s] = this.buildRemotely(topology, s);
       } else {
         this.waiting.delete(s);
-        this.meshes[s] = buildSectorMesh(doc, s, topology.neighbors, topology.offsets);
+        this.meshes[s] = buildSectorMesh(doc, s, topology.neighbors, topology.offsets, this.heights);
       }
     }
     this.shown = topology;

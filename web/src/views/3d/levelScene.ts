@@ -75,7 +75,7 @@ export class LevelScene {
   setTextures(atlas: TextureAtlas | undefined, sky = "SKY1"): void {
     this.doom?.dispose();
     this.doom = atlas ? new DoomMaterials(atlas, sky) : undefined;
-    for (let s = 0; s < this.objects.length; s++) if (this.objects[s]) this.place(s);
+    for (const s of this.meshes.setTextureHeights((material) => atlas?.tiles.get(material)?.height)) this.place(s);
   }
 
   /** Textured surfaces darken with distance as in the game (walking, flying), or not (the orbit overview). */

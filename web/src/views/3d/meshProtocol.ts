@@ -22,7 +22,7 @@ export interface PackedSurfaces {
   materials: string[];
 }
 
-export const SURFACE_KINDS: readonly SurfaceKind[] = ["floor", "ceiling", "wall", "lower", "upper"];
+export const SURFACE_KINDS: readonly SurfaceKind[] = ["floor", "ceiling", "wall", "lower", "upper", "middle"];
 
 const STRIDE = 6;
 

@@ -4,7 +4,16 @@ import { derivePortals } from "../../level/topology";
 import { EdgeFlag, type LevelDocument } from "../../level/types";
 import { manyHolesLevel } from "../../../../tests/e2e/hostileLevels";
 import { LevelMeshes } from "./levelMeshes";
-import { buildSectorMesh, materialColor, sectorEdgeOffsets, SKY_FLAT, wallTextureTop, type SectorMesh, type SurfaceKind } from "./sectorMesh";
+import {
+  buildSectorMesh,
+  materialColor,
+  middleTextureSpan,
+  sectorEdgeOffsets,
+  SKY_FLAT,
+  wallTextureTop,
+  type SectorMesh,
+  type SurfaceKind,
+} from "./sectorMesh";
 
 /** Room 0 (0..128 square, floor 0, ceiling 128) with a 32x32 pillar hole; room 1 east of it, raised floor 16, lower ceiling 96. */
 function rooms(): LevelDocument {
@@ -238,5 +247,24 @@ describe("texture alignment (Doom's pegging rules)", () => {
     expect(upper().material).toBe(SKY_FLAT);
     doc.sectors[1] = { ...doc.sectors[1], ceilingMaterial: "CEIL3_5" };
     expect(upper().material).toBe("BIGDOOR2");
+  });
+
+  it("draws a two-sided edge's middle texture once in the opening, only when the texture is known", () => {
+    // Room 0 (0..128) opens into room 1 (16..96): the opening is 16..96.
+    expect(middleTextureSpan(0, { floor: 0, ceiling: 128 }, { floor: 16, ceiling: 96 }, 64, 0)).toEqual({ bottom: 32, top: 96, rowZero: 96 });
+    expect(middleTextureSpan(EdgeFlag.LowerUnpegged, { floor: 0, ceiling: 128 }, { floor: 16, ceiling: 96 }, 64, 0)).toEqual({
+      bottom: 16,
+      top: 80,
+      rowZero: 80,
+    });
+    // A y offset moves it; the opening clips it.
+    expect(middleTextureSpan(0, { floor: 0, ceiling: 128 }, { floor: 16, ceiling: 96 }, 64, 24)).toEqual({ bottom: 56, top: 96, rowZero: 120 });
+    const doc = rooms();
+    doc.edges = [{ a: 1, b: 2, flags: EdgeFlag.TwoSided, special: 0, tag: 0, back: { middle: "MIDGRATE" } }];
+    const build = (heights?: (m: string) => number | undefined) => buildSectorMesh(doc, 0, derivePortals(doc), sectorEdgeOffsets(doc), heights);
+    expect(build().surfaces.some((s) => s.kind === "middle")).toBe(false);
+    const middle = triangles(build((m) => (m === "MIDGRATE" ? 64 : undefined))).filter((t) => t.kind === "middle");
+    expect(sum(middle.map((t) => t.area))).toBeCloseTo(128 * 64, 6);
+    for (const t of middle) expect(t.normal[0]).toBeCloseTo(-1, 9); // faces room 0
   });
 });

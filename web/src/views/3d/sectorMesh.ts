@@ -11,7 +11,7 @@ import earcut from "earcut";
 import { triangulatePolygon } from "../../level/triangulate";
 import { EdgeFlag, type LevelDocument, type Material } from "../../level/types";
 
-export type SurfaceKind = "floor" | "ceiling" | "wall" | "lower" | "upper";
+export type SurfaceKind = "floor" | "ceiling" | "wall" | "lower" | "upper" | "middle";
 
 /** A run of triangles in a sector mesh, for picking: which surface they belong to. */
 export interface SurfaceRange {
@@ -233,6 +233,25 @@ export function wallTextureTop(kind: "wall" | "upper" | "lower", flags: number, 
   return lowerUnpegged ? front.ceiling : back.floor;
 }
 
+/**
+ * Where a two-sided edge's middle texture shows: once, in the opening
+ * between the higher floor and the lower ceiling, hanging from the lower
+ * ceiling or, lower unpegged, standing on the higher floor; the side's y
+ * offset moves it (rowZero: the height of its row 0). Clipped to the opening.
+ */
+export function middleTextureSpan(
+  flags: number,
+  front: Span,
+  back: Span,
+  textureHeight: number,
+  offsetY: number,
+): { bottom: number; top: number; rowZero: number } {
+  const floor = Math.max(front.floor, back.floor),
+    ceiling = Math.min(front.ceiling, back.ceiling);
+  const rowZero = ((flags & EdgeFlag.LowerUnpegged) !== 0 ? floor + textureHeight : ceiling) + offsetY;
+  return { bottom: Math.max(floor, rowZero - textureHeight), top: Math.min(ceiling, rowZero), rowZero };
+}
+
 /** How a quad's texture lies: row 0's height, and the x and y offsets (texels). */
 interface QuadTexture {
   top: number;
@@ -285,9 +304,11 @@ function addWalls(out: MeshBuilder, doc: LevelDocument, sectorIndex: number, nei
         const neighbor = neighbors[k];
         const other = neighbor < 0 ? undefined : doc.sectors[neighbor];
         const flags = record?.flags ?? 0;
+        const offsetX = side?.offsetX ?? 0,
+          offsetY = side?.offsetY ?? 0;
         const part = (kind: "wall" | "lower" | "upper", material: Material, bottom: number, top: number) => {
           const first = out.triangleCount;
-          const tex = { top: wallTextureTop(kind, flags, sector, other, sizes(material)), offsetX: side?.offsetX ?? 0, offsetY: side?.offsetY ?? 0 };
+          const tex = { top: wallTextureTop(kind, flags, sector, other, sizes(material) ?? DEFAULT_TEXTURE_HEIGHT), offsetX, offsetY };
           addQuad(out, va.x, va.y, vb.x, vb.y, bottom, top, lit(materialColor(material), sector.light, shade), tex);
           out.surface(kind, first, material, { a, b });
         };
@@ -297,6 +318,19 @@ function addWalls(out: MeshBuilder, doc: LevelDocument, sectorIndex: number, nei
           // Between two sky ceilings Doom draws no upper wall but sky (the "sky hack"): an outdoor step in the skyline.
           const skyline = sector.ceilingMaterial === SKY_FLAT && other.ceilingMaterial === SKY_FLAT;
           part("upper", skyline ? SKY_FLAT : (side?.upper ?? "#6d7480"), Math.max(other.ceiling, sector.floor), sector.ceiling);
+          const middle = side?.middle;
+          const height = middle === undefined ? undefined : sizes(middle);
+          if (middle !== undefined && height !== undefined) {
+            // A masked middle texture (a grate, a fence) is drawn once, not tiled up the opening (r_segs.c).
+            const span = middleTextureSpan(flags, sector, other, height, offsetY);
+            const first = out.triangleCount;
+            addQuad(out, va.x, va.y, vb.x, vb.y, span.bottom, span.top, lit(materialColor(middle), sector.light, shade), {
+              top: span.rowZero,
+              offsetX,
+              offsetY: 0,
+            });
+            out.surface("middle", first, middle, { a, b });
+          }
         }
       }
     }
@@ -331,10 +365,15 @@ export function sectorEdgeOffsets(doc: LevelDocument): Uint32Array {
   return offsets;
 }
 
-/** A wall texture's height in texels, for its alignment (DEFAULT_TEXTURE_HEIGHT when not known, and for colours). */
-export type TextureHeights = (material: Material) => number;
+/**
+ * A wall texture's height in texels, for its alignment; undefined when the
+ * texture is not known (flat colours, or a name the WAD lacks): alignment
+ * then takes DEFAULT_TEXTURE_HEIGHT, and no middle texture of a two-sided
+ * edge is drawn (only a known, masked texture may stand in a portal).
+ */
+export type TextureHeights = (material: Material) => number | undefined;
 
-const defaultHeights: TextureHeights = () => DEFAULT_TEXTURE_HEIGHT;
+const noTextures: TextureHeights = () => undefined;
 
 /** Builds the mesh of one sector. */
 export function buildSectorMesh(
@@ -342,7 +381,7 @@ export function buildSectorMesh(
   sector: number,
   neighbors: ArrayLike<number>,
   offsets: Uint32Array,
-  heights: TextureHeights = defaultHeights,
+  heights: TextureHeights = noTextures,
 ): SectorMesh {
   const out = new MeshBuilder();
   // Floor first and ceiling last, so a view can leave out either by drawing one index range (LevelScene.cullFlats).
