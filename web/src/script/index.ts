@@ -14,7 +14,7 @@ import { resolve } from "./resolve";
 export type { Diagnostic, Label, Span } from "./diagnostics";
 export { renderDiagnostic, renderDiagnostics, lineColumn } from "./diagnostics";
 export { explain, ERROR_CODES, type ErrorCode } from "./codes";
-export { levelNames, NO_LEVEL, type LevelNames, type EdgeSegment } from "./levelNames";
+export { levelNames, sectorNames, NO_LEVEL, type LevelNames, type EdgeSegment } from "./levelNames";
 export type { Program } from "./bytecode";
 export { SCRIPT_LIMITS } from "./opcodes.generated";
 

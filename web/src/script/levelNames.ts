@@ -26,7 +26,8 @@ export interface LevelNames {
   edgeTags: ReadonlyMap<number, readonly number[]>;
 }
 
-export function levelNames(doc: Pick<LevelDocument, "sectors" | "things"> & Partial<Pick<LevelDocument, "edges" | "vertices">>): LevelNames {
+/** Sector names (the first sector of a name) and tags, the part of LevelNames that handlers on sectors read. */
+export function sectorNames(doc: Pick<LevelDocument, "sectors">): Pick<LevelNames, "sectors" | "tags"> {
   const sectors = new Map<string, number>();
   const tags = new Map<number, number[]>();
   doc.sectors.forEach((sector, index) => {
@@ -37,6 +38,11 @@ export function levelNames(doc: Pick<LevelDocument, "sectors" | "things"> & Part
       tags.set(sector.tag, list);
     }
   });
+  return { sectors, tags };
+}
+
+export function levelNames(doc: Pick<LevelDocument, "sectors" | "things"> & Partial<Pick<LevelDocument, "edges" | "vertices">>): LevelNames {
+  const { sectors, tags } = sectorNames(doc);
   const vertices = doc.vertices ?? [];
   const inLoop = new Set<number>();
   for (const sector of doc.sectors)

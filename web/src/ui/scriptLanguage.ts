@@ -287,7 +287,7 @@ export function hoverAt(text: string, pos: number, level: CompletionLevel): Hove
  * ascending, from the scripts' tokens (a script with errors still marks its
  * handlers). A name belongs to its first sector, as the compiler resolves it.
  */
-export function handlerSectors(sources: readonly string[], names: LevelNames): number[] {
+export function handlerSectors(sources: readonly string[], names: Pick<LevelNames, "sectors" | "tags">): number[] {
   const found = new Set<number>();
   for (const source of sources) {
     const tokens = lex(source, "", []);

@@ -14,7 +14,7 @@
 import { commands, freshScriptName, scriptNameProblem, type Command, type SectorHandlerEvent } from "../editor";
 import type { ScriptLogEntry } from "../core/world";
 import type { LevelDocument } from "../level/types";
-import { levelNames, lineColumn, type Diagnostic, type LevelNames, type ScriptSource } from "../script/index";
+import { levelNames, lineColumn, sectorNames, type Diagnostic, type LevelNames, type ScriptSource } from "../script/index";
 import { el } from "./dom";
 import { ScriptCompiler } from "./scriptClient";
 import type { EngineRequests } from "../engine/protocol";
@@ -316,9 +316,10 @@ export class ScriptPanel {
     if (!doc || doc.scripts.length === 0) return [];
     const marks = this.marks;
     if (marks && marks.scripts === doc.scripts && marks.sectors === doc.sectors) return marks.list;
+    // Only names and tags: the whole LevelNames walks every loop and edge (8 ms on MAP12), on every sector edit.
     const list = handlerSectors(
       doc.scripts.map((s) => s.source),
-      levelNames(doc),
+      sectorNames(doc),
     );
     this.marks = { scripts: doc.scripts, sectors: doc.sectors, list };
     return list;
