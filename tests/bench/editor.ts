@@ -13,6 +13,7 @@
 // Run: node --import tsx tests/bench/editor.ts (after node server/scripts/setup.mjs);
 // BENCH_RAW=1 also prints the raw frame times and latencies.
 
+import { runIfMain } from "./table";
 import { chromium, type Page } from "@playwright/test";
 import { spawn, type ChildProcess } from "node:child_process";
 import { mkdtempSync, rmSync } from "node:fs";
@@ -369,12 +370,4 @@ export async function main(): Promise<boolean> {
   return rows.every((r) => !r.judged || r.value < r.anchor);
 }
 
-if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
-  main().then(
-    (ok) => process.exit(ok ? 0 : 1),
-    (error) => {
-      console.error(error);
-      process.exit(2);
-    },
-  );
-}
+runIfMain(import.meta.url, main);

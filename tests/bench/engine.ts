@@ -16,11 +16,10 @@ import { chromium, type Page } from "@playwright/test";
 import { mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
-import { fileURLToPath } from "node:url";
 import { createEmptyLevel } from "../../web/src/level/create";
 import type { LevelDocument } from "../../web/src/level/types";
 import { ARGS, freePort, percentile, startServer } from "./editor";
-import { allPassed, printTable, type BenchRow } from "./table";
+import { allPassed, printTable, type BenchRow, runIfMain } from "./table";
 
 interface TableRow {
   measure: string;
@@ -278,12 +277,4 @@ export async function main(): Promise<boolean> {
   return allPassed(table);
 }
 
-if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
-  main().then(
-    (ok) => process.exit(ok ? 0 : 1),
-    (error) => {
-      console.error(error);
-      process.exit(2);
-    },
-  );
-}
+runIfMain(import.meta.url, main);

@@ -19,7 +19,6 @@ import earcut from "earcut";
 import { mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
-import { fileURLToPath } from "node:url";
 import { importMap } from "../../web/src/import/index";
 import { derivePortals } from "../../web/src/level/index";
 import { triangulatePolygon } from "../../web/src/level/triangulate";
@@ -28,7 +27,7 @@ import type { WrightwoodTestApi } from "../../web/src/ui/testApi";
 import { buildSectorMesh, sectorEdgeOffsets } from "../../web/src/views/3d/sectorMesh";
 import { manyHolesLevel, manyVerticesLevel } from "../e2e/hostileLevels";
 import { ARGS, freePort, startServer } from "./editor";
-import { allPassed, printTable, type BenchRow } from "./table";
+import { allPassed, printTable, type BenchRow, runIfMain } from "./table";
 
 declare global {
   interface Window {
@@ -232,12 +231,4 @@ export async function main(): Promise<boolean> {
   return allPassed(rows);
 }
 
-if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
-  main().then(
-    (ok) => process.exit(ok ? 0 : 1),
-    (error) => {
-      console.error(error);
-      process.exit(2);
-    },
-  );
-}
+runIfMain(import.meta.url, main);

@@ -7,6 +7,7 @@ import { loadCoreNode } from "../../web/src/core/node";
 import { CoreWorld } from "../../web/src/core/world";
 import { importMap } from "../../web/src/import/index";
 import { packLevel } from "../../web/src/level/index";
+import { pointsInLevel } from "../support/randomPoints";
 import { printTable, type BenchRow } from "./table";
 
 // ---- the navigation mesh on freedoom2 MAP12, in wasm (the core the engine runs) ----
@@ -47,27 +48,13 @@ export async function navMeshBench(): Promise<boolean> {
     patches.push(performance.now() - t0);
     recut = Math.max(recut, world.navMeshInfo().rebuiltSectors);
   }
-  let seed = 12;
-  const rand = () => (seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 4294967296;
-  const b = doc.vertices.reduce((a, v) => ({ x0: Math.min(a.x0, v.x), y0: Math.min(a.y0, v.y), x1: Math.max(a.x1, v.x), y1: Math.max(a.y1, v.y) }), {
-    x0: Infinity,
-    y0: Infinity,
-    x1: -Infinity,
-    y1: -Infinity,
-  });
-  const point = () => {
-    for (;;) {
-      const px = b.x0 + rand() * (b.x1 - b.x0),
-        py = b.y0 + rand() * (b.y1 - b.y0);
-      if (level.sectorAt(px, py) >= 0) return [px, py];
-    }
-  };
+  const point = pointsInLevel(doc, (x, y) => level.sectorAt(x, y), 12);
   const pairs: number[][] = [];
   let tried = 0;
   while (pairs.length < 2000 && tried < 200000) {
     tried++;
-    const [x0, y0] = point(),
-      [x1, y1] = point();
+    const { x: x0, y: y0 } = point(),
+      { x: x1, y: y1 } = point();
     if (world.findPath(x0, y0, x1, y1, 16, 56, 24).length > 0) pairs.push([x0, y0, x1, y1]);
   }
   let queryMs = Infinity;

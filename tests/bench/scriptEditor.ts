@@ -14,10 +14,9 @@ import { chromium } from "@playwright/test";
 import { mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
-import { fileURLToPath } from "node:url";
 import { createGridLevel } from "../../web/src/level/create";
 import { ARGS, freePort, percentile, startServer } from "./editor";
-import { allPassed, printTable, type BenchRow } from "./table";
+import { allPassed, printTable, type BenchRow, runIfMain } from "./table";
 
 /** A script of about `count` lines (whole blocks): functions with loops and branches, handlers that wait and raise. */
 function bigScript(count: number): string {
@@ -103,12 +102,4 @@ export async function main(): Promise<boolean> {
   return allPassed(rows);
 }
 
-if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
-  main().then(
-    (ok) => process.exit(ok ? 0 : 1),
-    (error) => {
-      console.error(error);
-      process.exit(2);
-    },
-  );
-}
+runIfMain(import.meta.url, main);

@@ -1,6 +1,7 @@
 // The table every benchmark prints: one row per measure, with the anchor it is
 // judged against and the ratio, measured in the same run.
 import { cpus } from "node:os";
+import { fileURLToPath } from "node:url";
 
 export interface BenchRow {
   measure: string;
@@ -24,4 +25,20 @@ export function printTable(title: string, rows: readonly BenchRow[]): void {
 /** True when no row failed its anchor. */
 export function allPassed(rows: readonly BenchRow[]): boolean {
   return rows.every((r) => r.pass !== false);
+}
+
+/**
+ * Runs a bench's `main` when its file is the one Node was started with
+ * (`node --import tsx tests/bench/X.ts`), not when all.mjs imports it: exit 0
+ * when every anchor held, 1 when one was missed, 2 when the bench failed.
+ */
+export function runIfMain(moduleUrl: string, main: () => Promise<boolean>): void {
+  if (!process.argv[1] || fileURLToPath(moduleUrl) !== process.argv[1]) return;
+  main().then(
+    (ok) => process.exit(ok ? 0 : 1),
+    (error) => {
+      console.error(error);
+      process.exit(2);
+    },
+  );
 }

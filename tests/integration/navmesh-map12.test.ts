@@ -11,6 +11,7 @@ import { loadCoreNode } from "../../web/src/core/node";
 import { CoreWorld, STATE_STRIDE, StateField } from "../../web/src/core/world";
 import { importMap } from "../../web/src/import/index";
 import { packLevel, type LevelDocument } from "../../web/src/level/index";
+import { pointsInLevel } from "../support/randomPoints";
 
 const WAD = "/usr/share/games/doom/freedoom2.wad";
 // The default unit: radius 16, height 56, step 24, 160 map units per second.
@@ -27,17 +28,6 @@ function loopDoubleArea(doc: LevelDocument, loop: number[]): number {
     sum += a.x * b.y - b.x * a.y;
   }
   return Math.abs(sum);
-}
-
-/** A small deterministic generator (mulberry32). */
-function random(seed: number): () => number {
-  let a = seed;
-  return () => {
-    a = (a + 0x6d2b79f5) | 0;
-    let t = Math.imul(a ^ (a >>> 15), 1 | a);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
 }
 
 describe.runIf(existsSync(WAD))("navmesh on freedoom2 MAP12", () => {
@@ -67,20 +57,7 @@ describe.runIf(existsSync(WAD))("navmesh on freedoom2 MAP12", () => {
   });
 
   it("finds paths between random reachable points that stay inside the level, and units arrive along them", () => {
-    const rand = random(12);
-    const bounds = doc.vertices.reduce((b, v) => ({ x0: Math.min(b.x0, v.x), y0: Math.min(b.y0, v.y), x1: Math.max(b.x1, v.x), y1: Math.max(b.y1, v.y) }), {
-      x0: Infinity,
-      y0: Infinity,
-      x1: -Infinity,
-      y1: -Infinity,
-    });
-    const point = () => {
-      for (;;) {
-        const x = bounds.x0 + rand() * (bounds.x1 - bounds.x0),
-          y = bounds.y0 + rand() * (bounds.y1 - bounds.y0);
-        if (level.sectorAt(x, y) >= 0) return { x, y };
-      }
-    };
+    const point = pointsInLevel(doc, (x, y) => level.sectorAt(x, y), 12);
     const routes: { from: { x: number; y: number }; to: { x: number; y: number }; length: number }[] = [];
     for (let i = 0; i < 300; i++) {
       const from = point(),
