@@ -4,6 +4,7 @@
 // core.wasm, so offsetof and sizeof give the layout the core reads; the defaults are
 // the core's own wwDefault...Def() values.
 #include "ww/level.h"
+#include "ww/move.h"
 #include "ww/mover.h"
 #include "ww/script.h"
 #include "ww/world.h"
@@ -157,6 +158,90 @@ static const Named g_named[] = {
 	{ "Strides", "moverEvent", WW_MOVER_FIELD_STRIDE },
 	{ "Strides", "movedSurface", WW_MOVED_STRIDE },
 	{ "Limits", "maxMoverSpeed", WW_MAX_MOVER_SPEED },
+	{ "Strides", "moveFrame", WW_MOVE_FRAME_STRIDE },
+	{ "Strides", "moveHit", WW_MOVE_HIT_STRIDE },
+	{ "Strides", "bodyShape", WW_BODY_SHAPE_STRIDE },
+	{ "MoveFrameField", "Bodies", WW_MOVE_FRAME_BODIES },
+	{ "MoveFrameField", "Opponent", WW_MOVE_FRAME_OPPONENT },
+	{ "MoveFrameField", "Tip", WW_MOVE_FRAME_TIP },
+	{ "MoveFrameField", "TipSpeed", WW_MOVE_FRAME_TIP_SPEED },
+	{ "MoveFrameField", "Grip", WW_MOVE_FRAME_GRIP },
+	{ "MoveFrameField", "Targets", WW_MOVE_FRAME_TARGETS },
+	{ "MoveFrameField", "Effort", WW_MOVE_FRAME_EFFORT },
+	{ "MoveFrameField", "Strength", WW_MOVE_FRAME_STRENGTH },
+	{ "MoveFrameField", "CenterOfMass", WW_MOVE_FRAME_COM },
+	{ "MoveTrack", "RightHand", WW_MOVE_TRACK_RIGHT_HAND },
+	{ "MoveTrack", "LeftHand", WW_MOVE_TRACK_LEFT_HAND },
+	{ "MoveTrack", "SwordTip", WW_MOVE_TRACK_SWORD_TIP },
+	{ "MoveTrack", "Strength", WW_MOVE_TRACK_STRENGTH },
+	{ "Ease", "Linear", WW_EASE_LINEAR },
+	{ "Ease", "In", WW_EASE_IN },
+	{ "Ease", "Out", WW_EASE_OUT },
+	{ "Ease", "InOut", WW_EASE_IN_OUT },
+	{ "Ease", "Hold", WW_EASE_HOLD },
+	{ "MoveError", "Ok", WW_MOVE_OK },
+	{ "MoveError", "Truncated", WW_MOVE_TRUNCATED },
+	{ "MoveError", "BadFormat", WW_MOVE_BAD_FORMAT },
+	{ "MoveError", "BadValue", WW_MOVE_BAD_VALUE },
+	{ "MoveError", "BadOrder", WW_MOVE_BAD_ORDER },
+	{ "MoveWord", "Format", WW_MOVE_WORD_FORMAT },
+	{ "MoveWord", "Duration", WW_MOVE_WORD_DURATION },
+	{ "MoveWord", "Height", WW_MOVE_WORD_HEIGHT },
+	{ "MoveWord", "Mass", WW_MOVE_WORD_MASS },
+	{ "MoveWord", "Strength", WW_MOVE_WORD_STRENGTH },
+	{ "MoveWord", "SwordMass", WW_MOVE_WORD_SWORD_MASS },
+	{ "MoveWord", "SwordLength", WW_MOVE_WORD_SWORD_LENGTH },
+	{ "MoveWord", "TwoHanded", WW_MOVE_WORD_TWO_HANDED },
+	{ "MoveWord", "KeyCount", WW_MOVE_WORD_KEY_COUNT },
+	{ "MoveWord", "HeaderWords", WW_MOVE_HEADER_WORDS },
+	{ "MoveKeyWord", "Track", WW_MOVE_KEY_TRACK },
+	{ "MoveKeyWord", "Time", WW_MOVE_KEY_TIME },
+	{ "MoveKeyWord", "X", WW_MOVE_KEY_X },
+	{ "MoveKeyWord", "Y", WW_MOVE_KEY_Y },
+	{ "MoveKeyWord", "Z", WW_MOVE_KEY_Z },
+	{ "MoveKeyWord", "Ease", WW_MOVE_KEY_EASE },
+	{ "MoveKeyWord", "Words", WW_MOVE_KEY_WORDS },
+	{ "MoveLimits", "format", WW_MOVE_FORMAT },
+	{ "MoveLimits", "maxKeys", WW_MOVE_MAX_KEYS },
+	{ "MoveLimits", "maxDuration", WW_MOVE_MAX_DURATION },
+	{ "MoveLimits", "maxReach", WW_MOVE_MAX_REACH },
+	{ "MoveLimits", "maxStrength", WW_MOVE_MAX_STRENGTH },
+	{ "CharacterPart", "Pelvis", WW_CHAR_PELVIS },
+	{ "CharacterPart", "Spine", WW_CHAR_SPINE },
+	{ "CharacterPart", "Chest", WW_CHAR_CHEST },
+	{ "CharacterPart", "Head", WW_CHAR_HEAD },
+	{ "CharacterPart", "UpperArmR", WW_CHAR_UPPER_ARM_R },
+	{ "CharacterPart", "ForearmR", WW_CHAR_FOREARM_R },
+	{ "CharacterPart", "HandR", WW_CHAR_HAND_R },
+	{ "CharacterPart", "UpperArmL", WW_CHAR_UPPER_ARM_L },
+	{ "CharacterPart", "ForearmL", WW_CHAR_FOREARM_L },
+	{ "CharacterPart", "HandL", WW_CHAR_HAND_L },
+	{ "CharacterPart", "ThighR", WW_CHAR_THIGH_R },
+	{ "CharacterPart", "ShinR", WW_CHAR_SHIN_R },
+	{ "CharacterPart", "FootR", WW_CHAR_FOOT_R },
+	{ "CharacterPart", "ThighL", WW_CHAR_THIGH_L },
+	{ "CharacterPart", "ShinL", WW_CHAR_SHIN_L },
+	{ "CharacterPart", "FootL", WW_CHAR_FOOT_L },
+	{ "CharacterPart", "Sword", WW_CHAR_SWORD },
+	{ "CharacterPart", "Count", WW_CHARACTER_BODY_COUNT },
+	{ "CharacterJoint", "Spine", WW_CHARJ_SPINE },
+	{ "CharacterJoint", "Chest", WW_CHARJ_CHEST },
+	{ "CharacterJoint", "Neck", WW_CHARJ_NECK },
+	{ "CharacterJoint", "ShoulderR", WW_CHARJ_SHOULDER_R },
+	{ "CharacterJoint", "ElbowR", WW_CHARJ_ELBOW_R },
+	{ "CharacterJoint", "WristR", WW_CHARJ_WRIST_R },
+	{ "CharacterJoint", "ShoulderL", WW_CHARJ_SHOULDER_L },
+	{ "CharacterJoint", "ElbowL", WW_CHARJ_ELBOW_L },
+	{ "CharacterJoint", "WristL", WW_CHARJ_WRIST_L },
+	{ "CharacterJoint", "HipR", WW_CHARJ_HIP_R },
+	{ "CharacterJoint", "KneeR", WW_CHARJ_KNEE_R },
+	{ "CharacterJoint", "AnkleR", WW_CHARJ_ANKLE_R },
+	{ "CharacterJoint", "HipL", WW_CHARJ_HIP_L },
+	{ "CharacterJoint", "KneeL", WW_CHARJ_KNEE_L },
+	{ "CharacterJoint", "AnkleL", WW_CHARJ_ANKLE_L },
+	{ "CharacterJoint", "Count", WW_CHARACTER_JOINT_COUNT },
+	{ "ShapeType", "Capsule", WW_SHAPE_CAPSULE },
+	{ "ShapeType", "Box", WW_SHAPE_BOX },
 };
 
 typedef struct Field
@@ -201,6 +286,12 @@ static const Field g_fields[] = {
 	FIELD(wwPlayerDef, "PlayerDef", "height", walker.height, "f64"),
 	FIELD(wwPlayerDef, "PlayerDef", "stepHeight", walker.stepHeight, "f64"),
 	FIELD(wwPlayerDef, "PlayerDef", "gravity", walker.gravity, "f64"),
+	// Not passed as a struct (a move's header carries these words); here for the defaults.
+	FIELD(wwCharacterDef, "CharacterDef", "height", height, "f64"),
+	FIELD(wwCharacterDef, "CharacterDef", "mass", mass, "f64"),
+	FIELD(wwCharacterDef, "CharacterDef", "strength", strength, "f64"),
+	FIELD(wwCharacterDef, "CharacterDef", "swordMass", swordMass, "f64"),
+	FIELD(wwCharacterDef, "CharacterDef", "swordLength", swordLength, "f64"),
 };
 
 static void ww_String(const char* s)
@@ -321,6 +412,9 @@ int main(void)
 	putchar(',');
 	wwPlayerDef player = wwDefaultPlayerDef();
 	ww_Struct("PlayerDef", sizeof(player), &player);
+	putchar(',');
+	wwCharacterDef character = wwDefaultCharacterDef();
+	ww_Struct("CharacterDef", sizeof(character), &character);
 	printf("}}\n");
 	return 0;
 }

@@ -859,3 +859,10 @@ wwPhysRestoreError wwPhysWorld_Restore(wwPhysWorld* w, const void* bytes, size_t
 	ww_UpdateAttached(w);
 	return WW_PHYS_RESTORE_OK;
 }
+
+wwShape wwPhysWorld_GetBodyShape(const wwPhysWorld* w, int32_t body)
+{
+	wwShape s;
+	memset(&s, 0, sizeof(s));
+	return ww_ValidBody(w, body) ? w->bodies[body].shape : s;
+}

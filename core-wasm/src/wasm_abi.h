@@ -117,3 +117,10 @@ extern uint8_t* wwAbiMemory;
 #define WW_PTR(p) ((void*)(wwAbiMemory + (p)))
 #define WW_ABI_EXPORT(name)
 #endif
+
+// f64 per record of ww_move_simulate's hits and ww_move_shapes (include/ww/move.h).
+enum wwAbiMoveStrides
+{
+	WW_MOVE_HIT_STRIDE = 9,
+	WW_BODY_SHAPE_STRIDE = 9
+};

@@ -9,6 +9,7 @@
 // Imports (module "env"): ww_host_log(ptr u32, len u32), ww_host_abort(ptr u32, len u32).
 #include "ww/level.h"
 #include "ww/nodes.h"
+#include "ww/move.h"
 #include "ww/mover.h"
 #include "ww/script.h"
 #include "ww/world.h"
@@ -958,4 +959,99 @@ uint32_t ww_world_script_values(uint32_t world, uint32_t thread, uint32_t frame,
 int32_t ww_world_script_pause_next(uint32_t world)
 {
 	return wwWorld_PauseScripts(g_context, ww_WorldOf(world)) ? 1 : 0;
+}
+
+// ---- moves ----
+
+// Reads a move from the host's f64 words (copied: the host's bytes need not be aligned).
+static wwMoveError ww_ReadMove(wwMove** move, uint32_t wordsPtr, uint32_t size, size_t* badWord)
+{
+	*move = NULL;
+	*badWord = 0;
+	size_t count = size / sizeof(double);
+	double* words = count > 0 ? malloc(sizeof(double) * count) : NULL;
+	wwMove* m = malloc(sizeof(wwMove));
+	if (m == NULL || (count > 0 && (words == NULL || wordsPtr == 0)))
+	{
+		free(words);
+		free(m);
+		return WW_MOVE_TRUNCATED;
+	}
+	if (count > 0)
+		memcpy(words, WW_PTR(wordsPtr), sizeof(double) * count);
+	wwMoveError e = size % sizeof(double) != 0 ? WW_MOVE_TRUNCATED : wwMove_Read(m, words, count, badWord);
+	free(words);
+	if (e != WW_MOVE_OK)
+		free(m);
+	else
+		*move = m;
+	return e;
+}
+
+int32_t ww_move_simulate(uint32_t wordsPtr, uint32_t size, uint32_t ticks, double opponentDistance, uint32_t framesPtr,
+	uint32_t hitsPtr, uint32_t hitCapacity, uint32_t resultPtr)
+{
+	wwMove* move;
+	size_t badWord;
+	wwMoveError e = ww_ReadMove(&move, wordsPtr, size, &badWord);
+	wwMoveSimResult r = { 0, 0, 0 };
+	wwMoveHit* hits = NULL;
+	if (e == WW_MOVE_OK && ticks <= (uint32_t)(WW_MOVE_MAX_DURATION * 60.0) * 2)
+	{
+		hits = hitsPtr != 0 && hitCapacity > 0 ? malloc(sizeof(wwMoveHit) * hitCapacity) : NULL;
+		wwMoveSimDef def = wwDefaultMoveSimDef();
+		def.ticks = (int32_t)ticks;
+		def.opponentDistance = opponentDistance;
+		def.frames = framesPtr != 0 ? WW_PTR(framesPtr) : NULL;
+		def.hits = hits;
+		def.hitCapacity = hits ? (int32_t)hitCapacity : 0;
+		r = wwMove_Simulate(ww_GetContext(), move, &def);
+		int32_t written = r.hitCount < def.hitCapacity ? r.hitCount : def.hitCapacity;
+		for (int32_t i = 0; i < written; ++i)
+		{
+			const wwMoveHit* h = hits + i;
+			double out[WW_MOVE_HIT_STRIDE] = { h->tick, h->attacker, h->victim, h->part, h->point.x, h->point.y, h->point.z,
+				h->relativeSpeed, h->impulse };
+			memcpy((uint8_t*)WW_PTR(hitsPtr) + sizeof(out) * (size_t)i, out, sizeof(out));
+		}
+	}
+	else if (e == WW_MOVE_OK)
+		e = WW_MOVE_BAD_VALUE; // more ticks than twice the longest move
+	if (resultPtr != 0)
+	{
+		double out[5] = { r.ticks, r.hitCount, (double)(uint32_t)r.hash, (double)(uint32_t)(r.hash >> 32), (double)badWord };
+		memcpy(WW_PTR(resultPtr), out, sizeof(out));
+	}
+	free(hits);
+	free(move);
+	return (int32_t)e;
+}
+
+int32_t ww_move_shapes(uint32_t wordsPtr, uint32_t size, uint32_t shapesPtr)
+{
+	wwMove* move;
+	size_t badWord;
+	wwMoveError e = ww_ReadMove(&move, wordsPtr, size, &badWord);
+	if (e != WW_MOVE_OK)
+		return (int32_t)e;
+	wwPhysWorldDef def = wwDefaultPhysWorldDef();
+	def.bodyCapacity = WW_CHARACTER_BODY_COUNT;
+	def.jointCapacity = WW_CHARACTER_JOINT_COUNT + 1;
+	wwPhysWorld* world = wwCreatePhysWorld(ww_GetContext(), &def);
+	if (world != NULL && wwCreateCharacter(world, &move->character) == 0 && shapesPtr != 0)
+	{
+		for (int32_t part = 0; part < WW_CHARACTER_BODY_COUNT; ++part)
+		{
+			wwShape s = wwPhysWorld_GetBodyShape(world, wwCharacter_GetBody(world, 0, (wwCharacterPart)part));
+			double out[WW_BODY_SHAPE_STRIDE] = { s.type, s.radius, s.halfLength, s.offset.x, s.offset.y, s.offset.z,
+				s.halfExtents.x, s.halfExtents.y, s.halfExtents.z };
+			memcpy((uint8_t*)WW_PTR(shapesPtr) + sizeof(out) * (size_t)part, out, sizeof(out));
+		}
+	}
+	else
+		e = WW_MOVE_BAD_VALUE;
+	if (world != NULL)
+		wwDestroyPhysWorld(world);
+	free(move);
+	return (int32_t)e;
 }

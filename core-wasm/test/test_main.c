@@ -13,6 +13,7 @@ int test_player(void);
 int test_preview(void);
 int test_group(void);
 int test_route(void);
+int test_move(void);
 int test_patch(void);
 int test_nodes(void);
 int test_mover(void);
@@ -33,6 +34,7 @@ int main(void)
 	RUN_TEST(test_preview);
 	RUN_TEST(test_group);
 	RUN_TEST(test_route);
+	RUN_TEST(test_move);
 	RUN_TEST(test_patch);
 	RUN_TEST(test_nodes);
 	RUN_TEST(test_mover);

@@ -255,3 +255,7 @@ wwQuat wwQuatFromAxisAngle(wwVec3 axis, double angle);
 wwVec3 wwQuatToRotationVector(wwQuat q);
 /// Rotation whose local x, y, z axes are the given orthonormal world vectors.
 wwQuat wwQuatFromBasis(wwVec3 x, wwVec3 y, wwVec3 z);
+
+/// A body's shape as created, in the body's frame (origin at its centre of mass); a zero
+/// capsule for an unknown body. Views draw bodies with it.
+wwShape wwPhysWorld_GetBodyShape(const wwPhysWorld* world, int32_t body);

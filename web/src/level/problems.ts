@@ -32,6 +32,8 @@ export const PROBLEM_SEVERITY: Readonly<Record<ProblemCode, Severity>> = {
   "duplicate-edge-record": "error",
   "duplicate-group-id": "error",
   "duplicate-script-name": "error",
+  "duplicate-move-name": "error",
+  "move-key-order": "error",
   "unit-field-ignored": "warning",
   "unit-too-wide": "warning",
   "formation-too-wide": "warning",

@@ -218,8 +218,76 @@ export interface LevelDocument {
   groups?: UnitGroup[];
   /** Level scripts (docs/scripting.md), compiled together into the compiled level. */
   scripts: LevelScript[];
-  /** Filled by the move editor issue. */
-  moves: unknown[];
+  /** The move library (docs/moves.md): motion targets over time, played by characters. */
+  moves: Move[];
+}
+
+/** The core's bounds on a move (include/ww/move.h; web/src/core/abi.test.ts checks them). */
+export const MOVE_LIMITS = { maxKeys: 2048, maxDuration: 60, maxReach: 5, maxStrength: 10 } as const;
+
+/** A move character's fields: the core's default and its range (the core refuses a value outside). */
+export const MOVE_CHARACTER_FIELDS = {
+  height: { default: 1.8, min: 0.5, max: 3, unit: "m" },
+  mass: { default: 75, min: 10, max: 500, unit: "kg" },
+  strength: { default: 1, min: 0.05, max: 10, unit: "× an ordinary adult's" },
+  swordMass: { default: 1.4, min: 0, max: 50, unit: "kg" },
+  swordLength: { default: 1, min: 0.2, max: 3, unit: "m" },
+} as const;
+
+export const MOVE_EASES = ["linear", "in", "out", "inOut", "hold"] as const;
+
+/** How a key's value goes to the next key's on its track. */
+export type MoveEase = (typeof MOVE_EASES)[number];
+
+/** A point key: where a hand or the sword tip should be at time `t` (s), in the pelvis frame (m: x forward, y left, z up). */
+export interface MovePointKey {
+  t: number;
+  at: [number, number, number];
+  /** The segment to the next key; absent means "inOut". */
+  ease?: MoveEase;
+}
+
+/** A strength key: a multiplier of the character's strength at time `t` (s). */
+export interface MoveStrengthKey {
+  t: number;
+  value: number;
+  ease?: MoveEase;
+}
+
+export interface MoveTracks {
+  rightHand: MovePointKey[];
+  leftHand: MovePointKey[];
+  swordTip: MovePointKey[];
+  strength: MoveStrengthKey[];
+}
+
+export type MoveTrackName = keyof MoveTracks;
+export type MovePointTrackName = Exclude<MoveTrackName, "strength">;
+
+/** The character a move is made for; absent fields take the core's defaults. */
+export interface MoveCharacter {
+  /** m */
+  height?: number;
+  /** kg, without the sword */
+  mass?: number;
+  /** multiplier of every joint's torque budget */
+  strength?: number;
+  /** kg */
+  swordMass?: number;
+  /** m, pommel to tip */
+  swordLength?: number;
+  twoHanded?: boolean;
+}
+
+/** One move of the library. */
+export interface Move {
+  /** Unique in the level; scripts and orders play a move by it. */
+  name: string;
+  tags: string[];
+  /** s */
+  duration: number;
+  character: MoveCharacter;
+  tracks: MoveTracks;
 }
 
 export type Severity = "error" | "warning";
@@ -263,6 +331,8 @@ export type ProblemCode =
   | "duplicate-edge-record"
   | "duplicate-group-id"
   | "duplicate-script-name"
+  | "duplicate-move-name"
+  | "move-key-order"
   | "unit-field-ignored"
   | "unit-too-wide"
   | "formation-too-wide"

@@ -22,6 +22,7 @@ import {
 import { ProblemReport, hasErrors, sectorLabel } from "./problems";
 import { FieldReader, INT32_MAX, INT32_MIN, UINT32_MAX, describe, isObject, readEach, type JsonObject } from "./fields";
 import { GroupIndex, readGroups, readUnitFields } from "./validate-units";
+import { readMoves } from "./validate-moves";
 import { sameLoops, sameVertices } from "./compare";
 import { checkGeometry, checkHeights } from "./validate-geometry";
 import { WorkBudget } from "./sweep";
@@ -141,7 +142,7 @@ function readDocument(input: unknown, report: ProblemReport): LevelDocument | un
   const things = readThings(root.array("things", true) ?? [], groupIndex, report);
   if (groups) checkGroupMembers(groups, things, report);
   const scripts = readScripts(root.array("scripts", true) ?? [], report);
-  const moves = root.array("moves", true) ?? [];
+  const moves = readMoves(root.array("moves", true) ?? [], report);
   checkCounts(vertexCount, sectors, report);
   const document: LevelDocument = {
     format: LEVEL_FORMAT,
