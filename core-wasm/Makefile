@@ -61,7 +61,7 @@ test: $(BUILD)/test_native $(BUILD)/test_sanitize
 	WW_FUZZ_SEED_DIR=$(BUILD)/fuzz_corpus ./$(BUILD)/test_native
 	./$(BUILD)/test_sanitize
 
-bench: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/run_scenario $(BUILD)/bench_nodes $(BUILD)/bench_physics $(BUILD)/bench_script $(BUILD)/core_bench.wasm
+bench: $(BUILD)/bench_locate $(BUILD)/bench_units $(BUILD)/run_scenario $(BUILD)/run_move $(BUILD)/bench_nodes $(BUILD)/bench_physics $(BUILD)/bench_script $(BUILD)/core_bench.wasm
 
 # The script VM without instruction budgets, natively and in wasm (tests/bench/scripts.ts).
 $(BUILD)/bench_script: bench/bench_script.c $(SRC) $(HEADERS) | $(BUILD)
@@ -72,6 +72,10 @@ $(BUILD)/core_bench.wasm: $(WASM_SRC) $(HEADERS) | $(BUILD)
 
 $(BUILD)/bench_units: bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) $(HEADERS) | $(BUILD)
 	$(CLANG) -O3 $(COMMON) $(WARN) -Itest bench/bench_units.c test/scenes.c test/unit_scenes.c test/world_scenario.c $(SRC) -lm -o $@
+
+# Re-simulates a move natively (tests/integration/moves-cli.test.ts compares it with wasm).
+$(BUILD)/run_move: bench/run_move.c $(SRC) $(HEADERS) | $(BUILD)
+	$(CLANG) -O2 $(COMMON) $(WARN) bench/run_move.c $(SRC) -lm -o $@
 
 # Replays a scenario (the core calls a Simulation made in wasm) natively through the same
 # glue (src/wasm_api.c) and prints the hash.

@@ -9,6 +9,8 @@ import { CoreLoadError } from "../../web/src/core/core";
 import { Simulation, StateField, STATE_STRIDE, UnitState } from "../../web/src/sim/index";
 import { compileLevelScripts, explain, renderCompile } from "../../web/src/script/index";
 import { ScenarioRecorder } from "./scenario";
+import { MOVE_FRAME_STRIDE, MoveFrameField, CharacterPart, simulateMove } from "../../web/src/core/moves";
+import { packMove } from "../../web/src/level/packMove";
 import { exportWad, ExportError, type WadFormat } from "../../web/src/doom/index";
 
 const USAGE = `usage:
@@ -35,6 +37,12 @@ const USAGE = `usage:
       --scenario writes the core calls made (core-wasm/bench/run_scenario
       replays them natively to the same hash); exit 1 if the level or its
       scripts have errors
+  wrightwood move LEVEL.json NAME [--ticks N] [--opponent M] [--hash] [--trace]
+      simulate the level's move NAME on its character headless in the core
+      (the move's own duration unless --ticks; --opponent stands a dummy M
+      metres in front) and print the physics state hash; --trace prints per
+      tick the sword tip position (m) and speed (m/s), and each hit; exit 1
+      if the level has errors or no move of that name
 `;
 
 /** A mistake in the command line: printed with the usage, exit 2. */
@@ -313,6 +321,8 @@ async function commandLocate(args: string[]): Promise<number> {
 const DEFAULT_TICKS = 600;
 const STATS_INTERVAL = 60;
 const MAX_TICKS = 10_000_000;
+/** Twice the longest move (the core refuses more). */
+const MAX_MOVE_TICKS = 7200;
 
 function parseWhole(option: string, text: string, max: number): number {
   if (!/^\d+$/.test(text) || Number(text) > max) throw new UsageError(`${option} needs a whole number from 0 to ${max}, got "${text}"`);
@@ -413,6 +423,47 @@ async function commandSim(args: string[]): Promise<number> {
   return 0;
 }
 
+const PART_NAMES = Object.fromEntries(Object.entries(CharacterPart).map(([name, value]) => [value, name]));
+
+async function commandMove(args: string[]): Promise<number> {
+  const { options, positional } = parseOptions(args, { "--ticks": "value", "--opponent": "value", "--hash": "bool", "--trace": "bool" });
+  if (positional.length !== 2) throw new UsageError("move needs a level file and a move name");
+  const [path, name] = positional;
+  const document = readLevel(path, false);
+  if (!document) {
+    err(`${path}: the level has errors; fix them first (see "wrightwood check")\n`);
+    return 1;
+  }
+  const move = document.moves.find((m) => m.name === name);
+  if (!move) {
+    const names = document.moves.map((m) => JSON.stringify(m.name)).join(", ");
+    err(`${path}: no move named ${JSON.stringify(name)}; the level's moves: ${names || "none"}\n`);
+    return 1;
+  }
+  const ticks = options["--ticks"] === undefined ? Math.round(move.duration * 60) : parseWhole("--ticks", String(options["--ticks"]), MAX_MOVE_TICKS);
+  const opponent = options["--opponent"] === undefined ? 0 : Number(options["--opponent"]);
+  if (!Number.isFinite(opponent) || opponent < 0 || opponent > 10)
+    throw new UsageError(`--opponent is a distance from 0 to 10 metres, not "${options["--opponent"]}"`);
+  const core = await loadCoreNode();
+  const sim = simulateMove(core, packMove(move), ticks, opponent);
+  let text = options["--hash"] ? "" : `${path}: move ${JSON.stringify(name)}, ${sim.ticks} ticks, ${sim.hits.length} hit${sim.hits.length === 1 ? "" : "s"}\n`;
+  if (options["--trace"]) {
+    const hits = new Map<number, typeof sim.hits>();
+    for (const hit of sim.hits) hits.set(hit.tick + 1, [...(hits.get(hit.tick + 1) ?? []), hit]);
+    for (let tick = 0; tick <= sim.ticks; tick++) {
+      const f = sim.frames.subarray(tick * MOVE_FRAME_STRIDE);
+      const tip = [0, 1, 2].map((i) => f[MoveFrameField.Tip + i].toFixed(3)).join(" ");
+      text += `${tick}\ttip ${tip}\tspeed ${f[MoveFrameField.TipSpeed].toFixed(2)}\n`;
+      for (const h of hits.get(tick) ?? []) {
+        const what = h.part === CharacterPart.Sword ? "blocked by" : "hit";
+        text += `${tick}\t${what} character ${h.victim}'s ${PART_NAMES[h.part]} at ${h.point.map((v) => v.toFixed(3)).join(" ")}, ${h.relativeSpeed.toFixed(2)} m/s, impulse ${h.impulse.toFixed(3)} N s\n`;
+      }
+    }
+  }
+  out(`${text}hash ${sim.hash}\n`);
+  return 0;
+}
+
 async function commandExport(args: string[]): Promise<number> {
   const { options, positional } = parseOptions(args, { "-o": "value", "--output": "value", "--format": "value", "--map": "value" });
   if (positional.length !== 1) throw new UsageError("export needs exactly one level file");
@@ -470,6 +521,8 @@ export async function main(argv: string[]): Promise<number> {
         return await commandSim(rest);
       case "explain":
         return commandExplain(rest);
+      case "move":
+        return await commandMove(rest);
       case undefined:
       case "help":
       case "--help":
