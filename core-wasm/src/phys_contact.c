@@ -13,12 +13,16 @@
 
 // ---- floor ----
 
+// Once per tick: which floor points are in contact (within the speculative margin),
+// listed in body order as this tick's floor rows; the others drop their impulses.
 void ww_RefreshFloorPoints(wwPhysWorld* w)
 {
 	double dt = w->def.timeStep;
+	w->floorRowCount = 0;
 	for (int32_t i = 0; i < w->bodyCount; ++i)
 	{
 		wwPhysBody* b = w->bodies + i;
+		w->floorRowStart[i] = w->floorRowCount;
 		if (!b->floorContact || b->invMass == 0.0)
 			continue;
 		for (int32_t k = 0; k < b->floorPointCount; ++k)
@@ -29,39 +33,50 @@ void ww_RefreshFloorPoints(wwPhysWorld* w)
 			double margin = WW_SPECULATIVE + (vz < 0.0 ? -vz * dt : 0.0);
 			b->floorActive[k] = s < margin;
 			if (!b->floorActive[k])
+			{
 				b->floorNormal[k] = b->floorTangentX[k] = b->floorTangentY[k] = 0.0;
+				continue;
+			}
+			wwFloorRow* row = w->floorRows + w->floorRowCount++;
+			row->body = i;
+			row->point = k;
 		}
+	}
+	w->floorRowStart[w->bodyCount] = w->floorRowCount;
+}
+
+// The rows' arms and effective masses for the bodies' current poses (the substep's
+// start, then again after the positions moved).
+void ww_PrepareFloor(wwPhysWorld* w, const wwIsland* island)
+{
+	for (int32_t i = island->floor0; i < island->floor1; ++i)
+	{
+		wwFloorRow* row = w->floorRows + i;
+		const wwPhysBody* b = w->bodies + row->body;
+		wwVec3 r = wwQuatRotate(b->q, b->floorLocal[row->point]);
+		r.z -= b->floorRadius[row->point];
+		row->r = r;
+		// The arm's cross products with z, x and y.
+		wwVec3 rn = { r.y, -r.x, 0.0 }, rx = { 0.0, r.z, -r.y }, ry = { -r.z, 0.0, r.x };
+		row->normalMass = 1.0 / (b->invMass + ww_Dot3(rn, ww_Mat3MulV(&b->invIw, rn)));
+		row->tangentXMass = 1.0 / (b->invMass + ww_Dot3(rx, ww_Mat3MulV(&b->invIw, rx)));
+		row->tangentYMass = 1.0 / (b->invMass + ww_Dot3(ry, ww_Mat3MulV(&b->invIw, ry)));
 	}
 }
 
-// The arm from the centre of mass to floor point k's contact point.
-static wwVec3 ww_FloorArm(const wwPhysBody* b, int32_t k)
+static void ww_SolveFloor(wwPhysWorld* w, const wwIsland* island, bool useBias)
 {
-	wwVec3 r = wwQuatRotate(b->q, b->floorLocal[k]);
-	r.z -= b->floorRadius[k];
-	return r;
-}
-
-static void ww_SolveFloor(wwPhysWorld* w, wwPhysBody* b, bool useBias, bool warmStartOnly)
-{
-	for (int32_t k = 0; k < b->floorPointCount; ++k)
+	for (int32_t i = island->floor0; i < island->floor1; ++i)
 	{
-		if (!b->floorActive[k])
-			continue;
-		wwVec3 r = ww_FloorArm(b, k);
-		if (warmStartOnly)
-		{
-			ww_ApplyImpulse(b, ww_V3(b->floorTangentX[k], b->floorTangentY[k], b->floorNormal[k]), r);
-			continue;
-		}
+		const wwFloorRow* row = w->floorRows + i;
+		wwPhysBody* b = w->bodies + row->body;
+		int32_t k = row->point;
+		wwVec3 r = row->r;
 		// Non-penetration.
 		double s = b->p.z + r.z - b->floorHeight;
-		wwSoft row = ww_OneSidedRow(&w->contactSoft, s, w->invH, useBias, w->def.contactPushSpeed);
-		double bias = row.biasRate, massScale = row.massScale, impulseScale = row.impulseScale;
-		wwVec3 rn = ww_Cross3(r, ww_V3(0, 0, 1));
-		double kn = b->invMass + ww_Dot3(rn, ww_Mat3MulV(&b->invIw, rn));
+		wwSoft soft = ww_OneSidedRow(&w->contactSoft, s, w->invH, useBias, w->def.contactPushSpeed);
 		double vn = ww_PointVelocity(b, r).z;
-		double impulse = -(massScale / kn) * (vn + bias) - impulseScale * b->floorNormal[k];
+		double impulse = -(soft.massScale * row->normalMass) * (vn + soft.biasRate) - soft.impulseScale * b->floorNormal[k];
 		double next = b->floorNormal[k] + impulse;
 		if (next < 0.0)
 			next = 0.0;
@@ -69,15 +84,13 @@ static void ww_SolveFloor(wwPhysWorld* w, wwPhysBody* b, bool useBias, bool warm
 		b->floorNormal[k] = next;
 		// Friction: both tangents, then the pair clamped to the Coulomb disc.
 		wwVec3 v = ww_PointVelocity(b, r);
-		wwVec3 rx = ww_Cross3(r, ww_V3(1, 0, 0)), ry = ww_Cross3(r, ww_V3(0, 1, 0));
-		double kx = b->invMass + ww_Dot3(rx, ww_Mat3MulV(&b->invIw, rx));
-		double ky = b->invMass + ww_Dot3(ry, ww_Mat3MulV(&b->invIw, ry));
-		double fx = b->floorTangentX[k] - v.x / kx, fy = b->floorTangentY[k] - v.y / ky;
-		double most = b->friction * next, len = sqrt(fx * fx + fy * fy);
-		if (len > most)
+		double fx = b->floorTangentX[k] - v.x * row->tangentXMass, fy = b->floorTangentY[k] - v.y * row->tangentYMass;
+		double most = b->friction * next, len2 = fx * fx + fy * fy;
+		if (len2 > most * most)
 		{
-			fx *= most / len;
-			fy *= most / len;
+			double scale = most / sqrt(len2);
+			fx *= scale;
+			fy *= scale;
 		}
 		ww_ApplyImpulse(b, ww_V3(fx - b->floorTangentX[k], fy - b->floorTangentY[k], 0.0), r);
 		b->floorTangentX[k] = fx;
@@ -222,12 +235,29 @@ static void ww_TryPair(wwPhysWorld* w, int32_t ia, int32_t ib)
 	c->relativeSpeed = ww_Length3(dv);
 }
 
-// Bounding sphere of a body's proxy.
-static double ww_ProxyBound(const wwPhysBody* b, wwVec3* centre)
+// Each body's bounding sphere for the tick: its proxy's, with the fastest speed of any of
+// its points (centre of mass speed plus spin times the farthest reach from it).
+static void ww_BodyBounds(wwPhysWorld* w)
 {
-	wwSegment s = ww_Proxy(b);
-	*centre = ww_Scale3(0.5, ww_Add3(s.a, s.b));
-	return 0.5 * ww_Length3(ww_Sub3(s.b, s.a)) + s.radius;
+	for (int32_t i = 0; i < w->bodyCount; ++i)
+	{
+		const wwPhysBody* b = w->bodies + i;
+		wwSegment s = ww_Proxy(b);
+		wwBodyBound* bound = w->bounds + i;
+		bound->centre = ww_Scale3(0.5, ww_Add3(s.a, s.b));
+		bound->radius = 0.5 * ww_Length3(ww_Sub3(s.b, s.a)) + s.radius;
+		bound->speed = ww_Length3(b->v) + ww_Length3(b->w) * (ww_Length3(ww_Sub3(bound->centre, b->p)) + bound->radius);
+	}
+}
+
+// Whether two bodies' spheres can come within the speculative margin this tick.
+static bool ww_BoundsMeet(const wwPhysWorld* w, int32_t a, int32_t b)
+{
+	const wwBodyBound* ba = w->bounds + a;
+	const wwBodyBound* bb = w->bounds + b;
+	wwVec3 d = ww_Sub3(bb->centre, ba->centre);
+	double reach = ba->radius + bb->radius + (ba->speed + bb->speed) * w->def.timeStep + 2.0 * WW_SPECULATIVE;
+	return ww_Dot3(d, d) <= reach * reach;
 }
 
 // Jointed bodies do not collide with each other (Box2D's collideConnected false).
@@ -243,13 +273,14 @@ static bool ww_Jointed(const wwPhysWorld* w, int32_t a, int32_t b)
 }
 
 // Characters are tested as whole clusters first (their bounding spheres, grown by how
-// far they can move in a tick), then body by body. Bodies of no character are tested
-// against every body.
+// far they can move in a tick), then body by body, each pair's spheres before their
+// shapes. Bodies of no character are tested against every body.
 void ww_FindContacts(wwPhysWorld* w)
 {
 	w->contactCount = 0;
 	double dt = w->def.timeStep;
 	int32_t nc = w->characterCount;
+	bool bounds = false;
 	for (int32_t ci = 0; ci < nc; ++ci)
 	{
 		const wwPhysCharacter* A = w->characters + ci;
@@ -262,27 +293,27 @@ void ww_FindContacts(wwPhysWorld* w)
 			double reach = A->boundRadius + B->boundRadius + (A->boundSpeed + B->boundSpeed) * dt + 2.0 * WW_SPECULATIVE;
 			if (ww_Dot3(d, d) > reach * reach)
 				continue;
+			if (!bounds)
+				ww_BodyBounds(w);
+			bounds = true;
 			for (int32_t i = 0; i < WW_CHARACTER_BODY_COUNT; ++i)
 				for (int32_t k = 0; k < WW_CHARACTER_BODY_COUNT; ++k)
-					ww_TryPair(w, A->firstBody + i, B->firstBody + k);
+					if (ww_BoundsMeet(w, A->firstBody + i, B->firstBody + k))
+						ww_TryPair(w, A->firstBody + i, B->firstBody + k);
 		}
 	}
 	for (int32_t i = 0; i < w->bodyCount; ++i)
 	{
 		if (w->bodies[i].character >= 0)
 			continue;
-		wwVec3 ci;
-		double ri = ww_ProxyBound(w->bodies + i, &ci);
+		if (!bounds)
+			ww_BodyBounds(w);
+		bounds = true;
 		for (int32_t k = 0; k < w->bodyCount; ++k)
 		{
 			if (k == i || (w->bodies[k].character < 0 && k < i))
 				continue;
-			wwVec3 ck;
-			double rk = ww_ProxyBound(w->bodies + k, &ck);
-			double speed = ww_Length3(w->bodies[i].v) + ww_Length3(w->bodies[k].v);
-			double reach = ri + rk + speed * dt + 2.0 * WW_SPECULATIVE;
-			wwVec3 d = ww_Sub3(ck, ci);
-			if (ww_Dot3(d, d) <= reach * reach && !ww_Jointed(w, i, k))
+			if (ww_BoundsMeet(w, i, k) && !ww_Jointed(w, i, k))
 				ww_TryPair(w, i < k ? i : k, i < k ? k : i);
 		}
 	}
@@ -313,11 +344,17 @@ static void ww_ApplyPair(wwPhysBody* a, wwPhysBody* b, wwVec3 impulse, const wwC
 	ww_ApplyImpulse(b, impulse, arms->rB);
 }
 
-void ww_WarmStartContacts(wwPhysWorld* w)
+void ww_WarmStartContacts(wwPhysWorld* w, const wwIsland* island)
 {
-	for (int32_t i = 0; i < w->bodyCount; ++i)
-		if (w->bodies[i].floorContact && w->bodies[i].invMass > 0.0)
-			ww_SolveFloor(w, w->bodies + i, false, true);
+	for (int32_t i = island->floor0; i < island->floor1; ++i)
+	{
+		const wwFloorRow* row = w->floorRows + i;
+		wwPhysBody* b = w->bodies + row->body;
+		int32_t k = row->point;
+		ww_ApplyImpulse(b, ww_V3(b->floorTangentX[k], b->floorTangentY[k], b->floorNormal[k]), row->r);
+	}
+	if (!island->contacts)
+		return;
 	for (int32_t i = 0; i < w->contactCount; ++i)
 	{
 		wwPhysContact* c = w->contacts + i;
@@ -328,11 +365,11 @@ void ww_WarmStartContacts(wwPhysWorld* w)
 	}
 }
 
-void ww_SolveContacts(wwPhysWorld* w, bool useBias)
+void ww_SolveContacts(wwPhysWorld* w, const wwIsland* island, bool useBias)
 {
-	for (int32_t i = 0; i < w->bodyCount; ++i)
-		if (w->bodies[i].floorContact && w->bodies[i].invMass > 0.0)
-			ww_SolveFloor(w, w->bodies + i, useBias, false);
+	ww_SolveFloor(w, island, useBias);
+	if (!island->contacts)
+		return;
 	for (int32_t i = 0; i < w->contactCount; ++i)
 	{
 		wwPhysContact* c = w->contacts + i;

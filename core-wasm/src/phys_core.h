@@ -186,6 +186,12 @@ typedef struct wwPhysJoint
 	wwVec3 lockImpulse; // weld: 3 axes; hinge: the two axes across the hinge (x unused)
 	double coneImpulse, lowerImpulse, upperImpulse;
 	wwVec3 driveImpulse;
+	// Drive coefficients, fixed at creation (the substep and the drive's spring): the
+	// absolute spring's gamma and beta (driveInertia > 0) or the local-mass softness.
+	double driveGamma, driveBeta;
+	wwSoft driveSoft;
+	// Half-angle cosines and sines of the limits, for the projection's cheap test.
+	double lowerCos, lowerSin, upperCos, upperSin, coneCos, coneSin;
 	// Per-tick outputs.
 	double effortSum; // sum over substeps of |drive impulse| / budget
 	double torqueMax;
@@ -201,9 +207,43 @@ typedef struct wwJointSolve
 	wwVec3 twistAxis, coneAxis, lockY, lockZ;
 	double twist, swing;
 	wwVec3 driveError; // drive (or weld) error as a rotation vector, world; hinge: angle in x
-	wwMat3 angularMass; // inverse of (IA^-1 + IB^-1)
-	double twistMass, coneMass, lockYMass, lockZMass;
+	wwMat3 angularMass; // inverse of (IA^-1 + IB^-1): weld and local-mass drive only
+	wwMat3 pointMass; // inverse of the point rows' 3x3 K at the current arms
+	wwMat3 driveMass; // inverse of (IA^-1 + IB^-1 + gamma I): a ball joint's absolute drive
+	double twistMass, coneMass, lockYMass, lockZMass, hingeDriveMass;
+	bool twistNear, coneNear; // within WW_LIMIT_MARGIN of a limit this substep: its rows are solved
 } wwJointSolve;
+
+// rad: a limit row is solved only while its joint is this near the limit, or turning
+// fast enough to cross it within the substep (a speculative row farther away does
+// nothing). The projection checks the limits of near joints only.
+#define WW_LIMIT_MARGIN 0.6
+
+// A floor point in contact this tick, with its arm and effective masses for the pose
+// the current pass sees (refreshed when the bodies move).
+typedef struct wwFloorRow
+{
+	int32_t body, point;
+	wwVec3 r; // centre of mass to the contact point, world
+	double normalMass, tangentXMass, tangentYMass;
+} wwFloorRow;
+
+// A body's bounding sphere for the tick's broad phase, and the fastest of its points.
+typedef struct wwBodyBound
+{
+	wwVec3 centre;
+	double radius, speed;
+} wwBodyBound;
+
+// A part of the world solved on its own through all the substeps: bodies, joints and
+// floor rows that share nothing with another island. A character with no contact to
+// another is one (its data stays in cache across the substeps); otherwise the whole
+// world is one island, with the body-body contacts.
+typedef struct wwIsland
+{
+	int32_t body0, body1, joint0, joint1, floor0, floor1;
+	bool contacts;
+} wwIsland;
 
 // ---- body-body contacts (rebuilt every tick) ----
 
@@ -266,28 +306,35 @@ struct wwPhysWorld
 	wwPhysCharacter* characters;
 	wwCharacterHit* hits;
 	int32_t hitCount;
+	wwFloorRow* floorRows; // this tick's floor points in contact, in body order
+	int32_t floorRowCount;
+	int32_t* floorRowStart; // per body, its first floor row (bodyCapacity + 1 entries)
+	wwIsland* islands; // this tick's (characterCapacity + 1)
+	wwBodyBound* bounds; // per body, this tick's (when a broad phase needed them)
 	// Substep constants.
 	double h, invH;
 	wwSoft jointSoft, contactSoft;
 };
 
-// phys_joint.c
-void ww_PrepareJoints(wwPhysWorld* w);
-void ww_RefreshJointAngles(wwPhysWorld* w);
-void ww_WarmStartJoints(wwPhysWorld* w);
-void ww_SolveJoints(wwPhysWorld* w, bool useBias);
-void ww_ProjectJoints(wwPhysWorld* w);
-void ww_FinishJointsSubstep(wwPhysWorld* w);
+// phys_joint.c: each pass over the island's joints.
+void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island);
+void ww_RefreshJoints(wwPhysWorld* w, const wwIsland* island);
+void ww_WarmStartJoints(wwPhysWorld* w, const wwIsland* island);
+void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias);
+void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island);
+void ww_FinishJointsSubstep(wwPhysWorld* w, const wwIsland* island);
 void ww_FinishJointsTick(wwPhysWorld* w);
+void ww_SetJointCoefficients(const wwPhysWorld* w, wwPhysJoint* j);
 wwQuat ww_JointRelative(const wwPhysWorld* w, const wwPhysJoint* j);
 
 // phys_world.c: attached bodies take their parent's pose and motion.
-void ww_UpdateAttached(wwPhysWorld* w);
+void ww_UpdateAttached(wwPhysWorld* w, int32_t body0, int32_t body1);
 
 // phys_contact.c
 void ww_FindContacts(wwPhysWorld* w);
-void ww_WarmStartContacts(wwPhysWorld* w);
-void ww_SolveContacts(wwPhysWorld* w, bool useBias);
+void ww_PrepareFloor(wwPhysWorld* w, const wwIsland* island);
+void ww_WarmStartContacts(wwPhysWorld* w, const wwIsland* island);
+void ww_SolveContacts(wwPhysWorld* w, const wwIsland* island, bool useBias);
 void ww_FinishContactsSubstep(wwPhysWorld* w);
 void ww_ReportContacts(wwPhysWorld* w);
 void ww_RefreshFloorPoints(wwPhysWorld* w);

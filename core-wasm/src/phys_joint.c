@@ -70,6 +70,7 @@ int32_t wwPhysWorld_CreateJoint(wwPhysWorld* w, const wwJointDef* def)
 	j->maxForce = def->maxForce;
 	j->driveInertia = def->driveInertia;
 	j->target = ww_JointRelative(w, j);
+	ww_SetJointCoefficients(w, j);
 	return w->jointCount++;
 }
 
@@ -93,30 +94,39 @@ void wwPhysWorld_SetJointMaxTorque(wwPhysWorld* w, int32_t joint, double maxTorq
 		w->joints[joint].maxTorque = maxTorque;
 }
 
-// K = (mA + mB) I - [rA]x IA^-1 [rA]x - [rB]x IB^-1 [rB]x, the point constraint's mass.
-static wwMat3 ww_PointK(const wwPhysBody* a, const wwPhysBody* b, wwVec3 rA, wwVec3 rB)
+// K = (mA + mB) I - [rA]x IA^-1 [rA]x - [rB]x IB^-1 [rB]x, the point constraint's mass,
+// written out for the symmetric inverse inertias: [r]x I [r]x^T entry by entry.
+static void ww_AddArmTerm(double* k, const double* I, wwVec3 r)
+{
+	// M = S I S^T with S = [r]x; S rows: (0, -z, y), (z, 0, -x), (-y, x, 0).
+	double x = r.x, y = r.y, z = r.z;
+	// T = S I (rows of S times I).
+	double t00 = -z * I[3] + y * I[6], t01 = -z * I[4] + y * I[7], t02 = -z * I[5] + y * I[8];
+	double t10 = z * I[0] - x * I[6], t11 = z * I[1] - x * I[7], t12 = z * I[2] - x * I[8];
+	double t20 = -y * I[0] + x * I[3], t21 = -y * I[1] + x * I[4];
+	// M = T S^T: M_ij = T_i . S_j.
+	double m00 = -z * t01 + y * t02, m01 = z * t00 - x * t02, m02 = -y * t00 + x * t01;
+	double m11 = z * t10 - x * t12, m12 = -y * t10 + x * t11, m22 = -y * t20 + x * t21;
+	k[0] += m00;
+	k[1] += m01;
+	k[2] += m02;
+	k[3] += m01;
+	k[4] += m11;
+	k[5] += m12;
+	k[6] += m02;
+	k[7] += m12;
+	k[8] += m22;
+}
+
+static wwMat3 ww_PointMassMatrix(const wwPhysBody* a, const wwPhysBody* b, wwVec3 rA, wwVec3 rB)
 {
 	wwMat3 k;
 	double m = a->invMass + b->invMass;
 	for (int i = 0; i < 9; ++i)
 		k.m[i] = (i % 4 == 0) ? m : 0.0;
-	const wwPhysBody* bodies[2] = { a, b };
-	wwVec3 arms[2] = { rA, rB };
-	for (int s = 0; s < 2; ++s)
-	{
-		wwVec3 r = arms[s];
-		const double* I = bodies[s]->invIw.m;
-		double S[9] = { 0, -r.z, r.y, r.z, 0, -r.x, -r.y, r.x, 0 };
-		// -S I S = S I S^T (S^T = -S)
-		double SI[9];
-		for (int i = 0; i < 3; ++i)
-			for (int c = 0; c < 3; ++c)
-				SI[3 * i + c] = S[3 * i] * I[c] + S[3 * i + 1] * I[3 + c] + S[3 * i + 2] * I[6 + c];
-		for (int i = 0; i < 3; ++i)
-			for (int c = 0; c < 3; ++c)
-				k.m[3 * i + c] -= SI[3 * i] * S[c] + SI[3 * i + 1] * S[3 + c] + SI[3 * i + 2] * S[6 + c];
-	}
-	return k;
+	ww_AddArmTerm(k.m, a->invIw.m, rA);
+	ww_AddArmTerm(k.m, b->invIw.m, rB);
+	return ww_Mat3InverseSym(&k);
 }
 
 static double ww_AxisMass(const wwMat3* sum, wwVec3 n)
@@ -125,9 +135,74 @@ static double ww_AxisMass(const wwMat3* sum, wwVec3 n)
 	return k > 0.0 ? 1.0 / k : 0.0;
 }
 
-void ww_PrepareJoints(wwPhysWorld* w)
+// The drive's spring: with driveInertia I the stiffness k = I w^2 and damping
+// c = 2 zeta I w are absolute, and the row is the soft constraint of Catto's "Soft
+// Constraints" (GDC 2011): impulse = -(K + gamma)^-1 (Cdot + beta C + gamma accumulated)
+// with gamma = 1 / (h (c + h k)), beta = k / (c + h k), K the two bodies' inverse
+// inertia. It stays stable however heavy the chain the drive carries is, which the
+// local-mass form (Box2D's b2Softness, used when driveInertia is 0) is not when the
+// mass it is given exceeds the bodies' own. Both depend only on the joint's definition
+// and the substep, so they are computed once.
+void ww_SetJointCoefficients(const wwPhysWorld* w, wwPhysJoint* j)
 {
-	for (int32_t i = 0; i < w->jointCount; ++i)
+	double omega = 2.0 * WW_PI * j->driveHertz;
+	double k = j->driveInertia * omega * omega, c = 2.0 * j->driveDampingRatio * j->driveInertia * omega;
+	double denom = c + w->h * k;
+	j->driveGamma = denom > 0.0 ? 1.0 / (w->h * denom) : 1e300;
+	j->driveBeta = denom > 0.0 ? k / denom : 0.0;
+	j->driveSoft = ww_MakeSoft(j->driveHertz, j->driveDampingRatio, w->h);
+	j->lowerCos = wwCos(0.5 * j->twistLower);
+	j->lowerSin = wwSin(0.5 * j->twistLower);
+	j->upperCos = wwCos(0.5 * j->twistUpper);
+	j->upperSin = wwSin(0.5 * j->twistUpper);
+	j->coneCos = wwCos(j->coneAngle);
+	j->coneSin = wwSin(j->coneAngle);
+}
+
+// The joint's world frames, angles and drive error where the bodies are now.
+static void ww_JointAngles(const wwPhysJoint* j, wwJointSolve* s, wwQuat qa, wwQuat qb)
+{
+	wwQuat fa = wwQuatMul(qa, j->frameA), fb = wwQuatMul(qb, j->frameB);
+	wwQuat rel = wwQuatNormalize(wwQuatMul(wwQuatConj(fa), fb));
+	s->axisA = wwQuatRotate(fa, ww_V3(1, 0, 0));
+	s->axisB = wwQuatRotate(fb, ww_V3(1, 0, 0));
+	if (j->type == WW_JOINT_WELD)
+	{
+		s->driveError = wwQuatToRotationVector(wwQuatMul(fb, wwQuatConj(fa))); // weld error, world
+		return;
+	}
+	if (j->enableLimits || (j->enableDrive && j->type == WW_JOINT_HINGE))
+		s->twist = ww_TwistAngle(rel);
+	if (j->type == WW_JOINT_BALL)
+	{
+		wwVec3 c = ww_Cross3(s->axisA, s->axisB), mid = ww_Add3(s->axisA, s->axisB);
+		double sc = ww_Length3(c);
+		s->twistAxis = ww_Length3(mid) > 1e-6 ? ww_Normalize3(mid) : s->axisB;
+		s->swing = 0.0;
+		s->coneAxis = ww_V3(0, 0, 0);
+		if (j->enableLimits && sc > 0.0)
+		{
+			s->swing = wwAtan2(sc, ww_Dot3(s->axisA, s->axisB));
+			s->coneAxis = ww_Scale3(1.0 / sc, c);
+		}
+		if (j->enableDrive)
+			s->driveError = wwQuatRotate(fa, wwQuatToRotationVector(wwQuatMul(rel, wwQuatConj(j->target))));
+	}
+	else
+	{
+		s->lockY = wwQuatRotate(fa, ww_V3(0, 1, 0));
+		s->lockZ = wwQuatRotate(fa, ww_V3(0, 0, 1));
+		s->twistAxis = s->axisA;
+		if (j->enableDrive)
+			s->driveError = ww_V3(ww_WrapAngle(s->twist - ww_TwistAngle(j->target)), 0.0, 0.0);
+	}
+}
+
+// At the substep's start: arms, angles, and every row's effective mass (kept for the
+// substep's passes; the point rows' mass is refreshed with the arms after the move).
+void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island)
+{
+	for (int32_t i = island->joint0; i < island->joint1; ++i)
 	{
 		const wwPhysJoint* j = w->joints + i;
 		wwJointSolve* s = w->solve + i;
@@ -135,86 +210,78 @@ void ww_PrepareJoints(wwPhysWorld* w)
 		const wwPhysBody* b = w->bodies + j->b;
 		s->rA = wwQuatRotate(a->q, j->localA);
 		s->rB = wwQuatRotate(b->q, j->localB);
-		wwQuat fa = wwQuatMul(a->q, j->frameA), fb = wwQuatMul(b->q, j->frameB);
-		wwQuat rel = wwQuatNormalize(wwQuatMul(wwQuatConj(fa), fb));
-		s->axisA = wwQuatRotate(fa, ww_V3(1, 0, 0));
-		s->axisB = wwQuatRotate(fb, ww_V3(1, 0, 0));
+		s->pointMass = ww_PointMassMatrix(a, b, s->rA, s->rB);
+		ww_JointAngles(j, s, a->q, b->q);
 		wwMat3 sum;
 		for (int k = 0; k < 9; ++k)
 			sum.m[k] = a->invIw.m[k] + b->invIw.m[k];
-		s->angularMass = ww_Mat3InverseSym(&sum);
-		s->twist = ww_TwistAngle(rel);
-		wwVec3 mid = ww_Add3(s->axisA, s->axisB);
-		s->twistAxis = ww_Length3(mid) > 1e-6 ? ww_Normalize3(mid) : s->axisB;
-		s->twistMass = ww_AxisMass(&sum, s->twistAxis);
+		bool drive = j->enableDrive && j->maxTorque > 0.0;
+		if (j->type == WW_JOINT_WELD || (drive && j->driveInertia == 0.0 && j->type == WW_JOINT_BALL))
+			s->angularMass = ww_Mat3InverseSym(&sum);
 		if (j->type == WW_JOINT_BALL)
 		{
-			wwVec3 c = ww_Cross3(s->axisA, s->axisB);
-			s->swing = wwAtan2(ww_Length3(c), ww_Dot3(s->axisA, s->axisB));
-			s->coneAxis = ww_Normalize3(c);
-			s->coneMass = ww_AxisMass(&sum, s->coneAxis);
+			if (j->enableLimits)
+			{
+				s->twistMass = ww_AxisMass(&sum, s->twistAxis);
+				s->coneMass = ww_AxisMass(&sum, s->coneAxis);
+			}
+			if (drive && j->driveInertia > 0.0)
+			{
+				wwMat3 k = sum;
+				k.m[0] += j->driveGamma;
+				k.m[4] += j->driveGamma;
+				k.m[8] += j->driveGamma;
+				s->driveMass = ww_Mat3InverseSym(&k);
+			}
 		}
 		else if (j->type == WW_JOINT_HINGE)
 		{
-			s->lockY = wwQuatRotate(fa, ww_V3(0, 1, 0));
-			s->lockZ = wwQuatRotate(fa, ww_V3(0, 0, 1));
 			s->lockYMass = ww_AxisMass(&sum, s->lockY);
 			s->lockZMass = ww_AxisMass(&sum, s->lockZ);
-			s->twistAxis = s->axisA;
 			s->twistMass = ww_AxisMass(&sum, s->twistAxis);
-		}
-		else
-			s->driveError = wwQuatToRotationVector(wwQuatMul(fb, wwQuatConj(fa))); // weld error, world
-		if (j->enableDrive && j->type != WW_JOINT_WELD)
-		{
-			if (j->type == WW_JOINT_HINGE)
-				s->driveError = ww_V3(ww_WrapAngle(s->twist - ww_TwistAngle(j->target)), 0.0, 0.0);
-			else
-				s->driveError = wwQuatRotate(fa, wwQuatToRotationVector(wwQuatMul(rel, wwQuatConj(j->target))));
+			double kinv = s->twistMass > 0.0 ? 1.0 / s->twistMass : 0.0;
+			s->hingeDriveMass = 1.0 / (kinv + j->driveGamma);
 		}
 	}
 }
 
-// Before the relax pass: the limits' angles and the drives' errors where the joints now are (a speculative
-// limit measured before the move would let the joint close the old gap a second time).
-// Axes and masses stay the substep's.
-void ww_RefreshJointAngles(wwPhysWorld* w)
+// After the positions moved, before the relax pass: the arms and the point rows' mass
+// where the bodies now are (stale arms leave a gap that grows with the spin), and the
+// limits' angles and drives' errors moved on by the substep's relative rotation, to
+// first order (a speculative limit measured before the move would let the joint close
+// the old gap a second time). The angular rows' axes and masses stay the substep's; the
+// projection that follows measures the limits exactly.
+void ww_RefreshJoints(wwPhysWorld* w, const wwIsland* island)
 {
-	for (int32_t i = 0; i < w->jointCount; ++i)
+	double h = w->h;
+	for (int32_t i = island->joint0; i < island->joint1; ++i)
 	{
 		const wwPhysJoint* j = w->joints + i;
-		if (j->type == WW_JOINT_WELD || (!j->enableLimits && !j->enableDrive))
-			continue;
 		wwJointSolve* s = w->solve + i;
 		const wwPhysBody* a = w->bodies + j->a;
 		const wwPhysBody* b = w->bodies + j->b;
-		wwQuat fa = wwQuatMul(a->q, j->frameA), fb = wwQuatMul(b->q, j->frameB);
-		wwQuat rel = wwQuatMul(wwQuatConj(fa), fb);
-		s->twist = ww_TwistAngle(rel);
-		if (j->enableDrive)
-		{
-			if (j->type == WW_JOINT_HINGE)
-				s->driveError = ww_V3(ww_WrapAngle(s->twist - ww_TwistAngle(j->target)), 0.0, 0.0);
-			else
-				s->driveError = wwQuatRotate(fa, wwQuatToRotationVector(wwQuatMul(wwQuatNormalize(rel), wwQuatConj(j->target))));
-		}
-		s->axisA = wwQuatRotate(fa, ww_V3(1, 0, 0));
-		s->axisB = wwQuatRotate(fb, ww_V3(1, 0, 0));
+		s->rA = wwQuatRotate(a->q, j->localA);
+		s->rB = wwQuatRotate(b->q, j->localB);
+		s->pointMass = ww_PointMassMatrix(a, b, s->rA, s->rB);
+		if (j->type == WW_JOINT_WELD)
+			continue;
+		wwVec3 turn = ww_Scale3(h, ww_Sub3(b->w, a->w));
+		double twist = ww_Dot3(turn, s->twistAxis);
+		s->twist += twist;
 		if (j->type == WW_JOINT_BALL)
 		{
-			wwVec3 c = ww_Cross3(s->axisA, s->axisB), mid = ww_Add3(s->axisA, s->axisB);
-			s->swing = wwAtan2(ww_Length3(c), ww_Dot3(s->axisA, s->axisB));
-			s->coneAxis = ww_Normalize3(c);
-			s->twistAxis = ww_Length3(mid) > 1e-6 ? ww_Normalize3(mid) : s->axisB;
+			if (s->swing > 0.0)
+				s->swing += ww_Dot3(turn, s->coneAxis);
+			s->driveError = ww_Add3(s->driveError, turn);
 		}
 		else
-			s->twistAxis = s->axisA;
+			s->driveError.x += twist;
 	}
 }
 
-void ww_WarmStartJoints(wwPhysWorld* w)
+void ww_WarmStartJoints(wwPhysWorld* w, const wwIsland* island)
 {
-	for (int32_t i = 0; i < w->jointCount; ++i)
+	for (int32_t i = island->joint0; i < island->joint1; ++i)
 	{
 		const wwPhysJoint* j = w->joints + i;
 		const wwJointSolve* s = w->solve + i;
@@ -244,20 +311,24 @@ static void ww_ApplyAngular(wwPhysBody* a, wwPhysBody* b, wwVec3 impulse)
 	b->w = ww_Add3(b->w, ww_Mat3MulV(&b->invIw, impulse));
 }
 
-// A one-sided limit row: keeps C >= 0 where C grows with dot(wB - wA, axis).
+// A one-sided limit row: keeps C >= 0 where C grows with dot(wB - wA, axis). A row far
+// from its limit (speculative, nothing accumulated, not closing the gap this substep)
+// changes nothing and costs one dot product.
 static void ww_SolveLimit(
 	const wwPhysWorld* w, wwPhysBody* a, wwPhysBody* b, wwVec3 axis, double mass, double C, double* accumulated, bool useBias)
 {
-	wwSoft row = ww_OneSidedRow(&w->jointSoft, C, w->invH, useBias, INFINITY);
-	double bias = row.biasRate, massScale = row.massScale, impulseScale = row.impulseScale;
 	double cdot = ww_Dot3(ww_Sub3(b->w, a->w), axis);
-	double impulse = -mass * massScale * (cdot + bias) - impulseScale * *accumulated;
+	if (*accumulated == 0.0 && C > 0.0 && cdot + C * w->invH >= 0.0)
+		return;
+	wwSoft row = ww_OneSidedRow(&w->jointSoft, C, w->invH, useBias, INFINITY);
+	double impulse = -mass * row.massScale * (cdot + row.biasRate) - row.impulseScale * *accumulated;
 	double next = *accumulated + impulse;
 	if (next < 0.0)
 		next = 0.0;
 	impulse = next - *accumulated;
 	*accumulated = next;
-	ww_ApplyAngular(a, b, ww_Scale3(impulse, axis));
+	if (impulse != 0.0)
+		ww_ApplyAngular(a, b, ww_Scale3(impulse, axis));
 }
 
 // An equality row along axis: C = 0.
@@ -277,22 +348,6 @@ static void ww_SolveLock(
 	ww_ApplyAngular(a, b, ww_Scale3(impulse, axis));
 }
 
-// The drive's spring: with driveInertia I the stiffness k = I w^2 and damping
-// c = 2 zeta I w are absolute, and the row is the soft constraint of Catto's "Soft
-// Constraints" (GDC 2011): impulse = -(K + gamma)^-1 (Cdot + beta C + gamma accumulated)
-// with gamma = 1 / (h (c + h k)), beta = k / (c + h k), K the two bodies' inverse
-// inertia. It stays stable however heavy the chain the drive carries is, which the
-// local-mass form (Box2D's b2Softness, used when driveInertia is 0) is not when the
-// mass it is given exceeds the bodies' own.
-static void ww_DriveCoefficients(const wwPhysWorld* w, const wwPhysJoint* j, double* gamma, double* beta)
-{
-	double omega = 2.0 * WW_PI * j->driveHertz;
-	double k = j->driveInertia * omega * omega, c = 2.0 * j->driveDampingRatio * j->driveInertia * omega;
-	double denom = c + w->h * k;
-	*gamma = denom > 0.0 ? 1.0 / (w->h * denom) : 1e300;
-	*beta = denom > 0.0 ? k / denom : 0.0;
-}
-
 static void ww_SolveDrive(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSolve* s, wwPhysBody* a, wwPhysBody* b)
 {
 	double budget = j->maxTorque * w->h;
@@ -300,17 +355,12 @@ static void ww_SolveDrive(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSol
 	{
 		double cdot = ww_Dot3(ww_Sub3(b->w, a->w), s->twistAxis), impulse;
 		if (j->driveInertia > 0.0)
-		{
-			double gamma, beta;
-			ww_DriveCoefficients(w, j, &gamma, &beta);
-			double kinv = s->twistMass > 0.0 ? 1.0 / s->twistMass : 0.0;
-			impulse = -(cdot + beta * s->driveError.x + gamma * j->driveImpulse.x) / (kinv + gamma);
-		}
+			impulse = -(cdot + j->driveBeta * s->driveError.x + j->driveGamma * j->driveImpulse.x) * s->hingeDriveMass;
 		else
 		{
-			wwSoft soft = ww_MakeSoft(j->driveHertz, j->driveDampingRatio, w->h);
-			impulse =
-				-soft.massScale * s->twistMass * (cdot + soft.biasRate * s->driveError.x) - soft.impulseScale * j->driveImpulse.x;
+			const wwSoft* soft = &j->driveSoft;
+			impulse = -soft->massScale * s->twistMass * (cdot + soft->biasRate * s->driveError.x) -
+				soft->impulseScale * j->driveImpulse.x;
 		}
 		double next = ww_ClampD(j->driveImpulse.x + impulse, -budget, budget);
 		impulse = next - j->driveImpulse.x;
@@ -321,39 +371,28 @@ static void ww_SolveDrive(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSol
 	wwVec3 cdot = ww_Sub3(b->w, a->w), impulse;
 	if (j->driveInertia > 0.0)
 	{
-		double gamma, beta;
-		ww_DriveCoefficients(w, j, &gamma, &beta);
-		wwMat3 k;
-		for (int i = 0; i < 9; ++i)
-			k.m[i] = a->invIw.m[i] + b->invIw.m[i] + (i % 4 == 0 ? gamma : 0.0);
-		wwMat3 m = ww_Mat3InverseSym(&k);
-		wwVec3 rhs = ww_Add3(cdot, ww_Add3(ww_Scale3(beta, s->driveError), ww_Scale3(gamma, j->driveImpulse)));
-		impulse = ww_Scale3(-1.0, ww_Mat3MulV(&m, rhs));
+		wwVec3 rhs = ww_Add3(cdot, ww_Add3(ww_Scale3(j->driveBeta, s->driveError), ww_Scale3(j->driveGamma, j->driveImpulse)));
+		impulse = ww_Scale3(-1.0, ww_Mat3MulV(&s->driveMass, rhs));
 	}
 	else
 	{
-		wwSoft soft = ww_MakeSoft(j->driveHertz, j->driveDampingRatio, w->h);
-		wwVec3 v = ww_Add3(cdot, ww_Scale3(soft.biasRate, s->driveError));
+		const wwSoft* soft = &j->driveSoft;
+		wwVec3 v = ww_Add3(cdot, ww_Scale3(soft->biasRate, s->driveError));
 		impulse =
-			ww_Sub3(ww_Scale3(-soft.massScale, ww_Mat3MulV(&s->angularMass, v)), ww_Scale3(soft.impulseScale, j->driveImpulse));
+			ww_Sub3(ww_Scale3(-soft->massScale, ww_Mat3MulV(&s->angularMass, v)), ww_Scale3(soft->impulseScale, j->driveImpulse));
 	}
 	wwVec3 next = ww_Add3(j->driveImpulse, impulse);
-	double len = ww_Length3(next);
-	if (len > budget)
-		next = ww_Scale3(len > 0.0 ? budget / len : 0.0, next);
+	double len2 = ww_Dot3(next, next);
+	if (len2 > budget * budget)
+		next = ww_Scale3(budget / sqrt(len2), next);
 	impulse = ww_Sub3(next, j->driveImpulse);
 	j->driveImpulse = next;
 	ww_ApplyAngular(a, b, impulse);
 }
 
-// The arms come from the bodies' current rotations: the relax pass runs after the
-// positions moved, and stale arms there leave a gap that grows with the spin.
-static void ww_SolvePoint(const wwPhysWorld* w, wwPhysJoint* j, wwPhysBody* a, wwPhysBody* b, bool useBias)
+// The three point rows as one block with the pass's arms and mass.
+static void ww_SolvePoint(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSolve* s, wwPhysBody* a, wwPhysBody* b, bool useBias)
 {
-	wwJointSolve arms;
-	wwJointSolve* s = &arms;
-	s->rA = wwQuatRotate(a->q, j->localA);
-	s->rB = wwQuatRotate(b->q, j->localB);
 	wwVec3 dv = ww_Sub3(ww_PointVelocity(b, s->rB), ww_PointVelocity(a, s->rA));
 	wwVec3 bias = { 0.0, 0.0, 0.0 };
 	double massScale = 1.0, impulseScale = 0.0;
@@ -364,9 +403,8 @@ static void ww_SolvePoint(const wwPhysWorld* w, wwPhysJoint* j, wwPhysBody* a, w
 		massScale = w->jointSoft.massScale;
 		impulseScale = w->jointSoft.impulseScale;
 	}
-	wwMat3 k = ww_PointK(a, b, s->rA, s->rB);
-	wwMat3 m = ww_Mat3InverseSym(&k);
-	wwVec3 impulse = ww_Sub3(ww_Scale3(-massScale, ww_Mat3MulV(&m, ww_Add3(dv, bias))), ww_Scale3(impulseScale, j->pointImpulse));
+	wwVec3 impulse =
+		ww_Sub3(ww_Scale3(-massScale, ww_Mat3MulV(&s->pointMass, ww_Add3(dv, bias))), ww_Scale3(impulseScale, j->pointImpulse));
 	if (j->maxForce > 0.0)
 	{
 		wwVec3 next = ww_Add3(j->pointImpulse, impulse);
@@ -382,9 +420,9 @@ static void ww_SolvePoint(const wwPhysWorld* w, wwPhysJoint* j, wwPhysBody* a, w
 	b->w = ww_Add3(b->w, ww_Mat3MulV(&b->invIw, ww_Cross3(s->rB, impulse)));
 }
 
-void ww_SolveJoints(wwPhysWorld* w, bool useBias)
+void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias)
 {
-	for (int32_t i = 0; i < w->jointCount; ++i)
+	for (int32_t i = island->joint0; i < island->joint1; ++i)
 	{
 		wwPhysJoint* j = w->joints + i;
 		const wwJointSolve* s = w->solve + i;
@@ -425,7 +463,7 @@ void ww_SolveJoints(wwPhysWorld* w, bool useBias)
 				ww_SolveLimit(
 					w, a, b, ww_Scale3(-1.0, s->coneAxis), s->coneMass, j->coneAngle - s->swing, &j->coneImpulse, useBias);
 		}
-		ww_SolvePoint(w, j, a, b, useBias);
+		ww_SolvePoint(w, j, s, a, b, useBias);
 	}
 }
 
@@ -437,15 +475,32 @@ static void ww_Turn(wwPhysBody* b, wwVec3 theta)
 	b->q = wwQuatNormalize((wwQuat){ b->q.x + 0.5 * d.x, b->q.y + 0.5 * d.y, b->q.z + 0.5 * d.z, b->q.w + 0.5 * d.w });
 }
 
+// Whether a joint is past one of its limits, without an arctangent: the twist's half
+// angle atan2(x, w) (w >= 0) against the limits' half angles, the swing's against the
+// cone by the sign of sin(swing - cone).
+static bool ww_PastLimit(const wwPhysJoint* j, wwQuat rel, wwVec3 ax, wwVec3 bx)
+{
+	if (rel.w < 0.0)
+		rel = (wwQuat){ -rel.x, -rel.y, -rel.z, -rel.w };
+	if (rel.x * j->upperCos - rel.w * j->upperSin > 0.0 || rel.x * j->lowerCos - rel.w * j->lowerSin < 0.0)
+		return true;
+	if (j->type != WW_JOINT_BALL)
+		return false;
+	double sc = ww_Length3(ww_Cross3(ax, bx)), cc = ww_Dot3(ax, bx);
+	return sc * j->coneCos - cc * j->coneSin > 0.0;
+}
+
 // After the relax pass: one Gauss-Seidel pass of position projection on the anchor
 // points and the limits (Box2D v2's position solver, non-linear Gauss-Seidel), which the
 // soft velocity rows leave behind in a whip: velocities are untouched, so it adds no
-// energy; a limit is projected only past its range.
-void ww_ProjectJoints(wwPhysWorld* w)
+// energy; a limit is projected only past its range. The point rows use the mass of the
+// relax pass (the same pose but for the projection's own small turns).
+void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island)
 {
-	for (int32_t i = 0; i < w->jointCount; ++i)
+	for (int32_t i = island->joint0; i < island->joint1; ++i)
 	{
 		wwPhysJoint* j = w->joints + i;
+		const wwJointSolve* s = w->solve + i;
 		wwPhysBody* a = w->bodies + j->a;
 		wwPhysBody* b = w->bodies + j->b;
 		if (j->enableLimits && j->type != WW_JOINT_WELD)
@@ -453,42 +508,43 @@ void ww_ProjectJoints(wwPhysWorld* w)
 			wwQuat fa = wwQuatMul(a->q, j->frameA), fb = wwQuatMul(b->q, j->frameB);
 			wwQuat rel = wwQuatNormalize(wwQuatMul(wwQuatConj(fa), fb));
 			wwVec3 ax = wwQuatRotate(fa, ww_V3(1, 0, 0)), bx = wwQuatRotate(fb, ww_V3(1, 0, 0));
-			wwMat3 sum;
-			for (int k = 0; k < 9; ++k)
-				sum.m[k] = a->invIw.m[k] + b->invIw.m[k];
-			double twist = ww_TwistAngle(rel), fix = 0.0;
-			if (twist < j->twistLower)
-				fix = j->twistLower - twist;
-			else if (twist > j->twistUpper)
-				fix = j->twistUpper - twist;
-			wwVec3 mid = ww_Add3(ax, bx);
-			wwVec3 axis = ww_Length3(mid) > 1e-6 ? ww_Normalize3(mid) : bx;
-			if (j->type == WW_JOINT_HINGE)
-				axis = ax;
-			wwVec3 turn = ww_Scale3(fix * ww_AxisMass(&sum, axis), axis);
-			if (j->type == WW_JOINT_BALL)
+			if (ww_PastLimit(j, rel, ax, bx))
 			{
-				wwVec3 c = ww_Cross3(ax, bx);
-				double swing = wwAtan2(ww_Length3(c), ww_Dot3(ax, bx));
-				if (swing > j->coneAngle && ww_Length3(c) > 1e-9)
+				wwMat3 sum;
+				for (int k = 0; k < 9; ++k)
+					sum.m[k] = a->invIw.m[k] + b->invIw.m[k];
+				double twist = ww_TwistAngle(rel), fix = 0.0;
+				if (twist < j->twistLower)
+					fix = j->twistLower - twist;
+				else if (twist > j->twistUpper)
+					fix = j->twistUpper - twist;
+				wwVec3 mid = ww_Add3(ax, bx);
+				wwVec3 axis = ww_Length3(mid) > 1e-6 ? ww_Normalize3(mid) : bx;
+				if (j->type == WW_JOINT_HINGE)
+					axis = ax;
+				wwVec3 turn = ww_Scale3(fix * ww_AxisMass(&sum, axis), axis);
+				if (j->type == WW_JOINT_BALL)
 				{
-					wwVec3 n = ww_Normalize3(c);
-					turn = ww_Add3(turn, ww_Scale3((j->coneAngle - swing) * ww_AxisMass(&sum, n), n));
+					wwVec3 c = ww_Cross3(ax, bx);
+					double swing = wwAtan2(ww_Length3(c), ww_Dot3(ax, bx));
+					if (swing > j->coneAngle && ww_Length3(c) > 1e-9)
+					{
+						wwVec3 n = ww_Normalize3(c);
+						turn = ww_Add3(turn, ww_Scale3((j->coneAngle - swing) * ww_AxisMass(&sum, n), n));
+					}
+				}
+				if (turn.x != 0.0 || turn.y != 0.0 || turn.z != 0.0)
+				{
+					ww_Turn(a, ww_Scale3(-1.0, ww_Mat3MulV(&a->invIw, turn)));
+					ww_Turn(b, ww_Mat3MulV(&b->invIw, turn));
 				}
 			}
-			if (fix != 0.0 || turn.x != 0.0 || turn.y != 0.0 || turn.z != 0.0)
-			{
-				ww_Turn(a, ww_Scale3(-1.0, ww_Mat3MulV(&a->invIw, turn)));
-				ww_Turn(b, ww_Mat3MulV(&b->invIw, turn));
-			}
 		}
-		wwVec3 rA = wwQuatRotate(a->q, j->localA), rB = wwQuatRotate(b->q, j->localB);
-		wwVec3 c = ww_Sub3(ww_Add3(b->p, rB), ww_Add3(a->p, rA));
 		if (j->maxForce > 0.0)
 			continue; // a grip may stretch
-		wwMat3 k = ww_PointK(a, b, rA, rB);
-		wwMat3 m = ww_Mat3InverseSym(&k);
-		wwVec3 p = ww_Scale3(-1.0, ww_Mat3MulV(&m, c));
+		wwVec3 rA = wwQuatRotate(a->q, j->localA), rB = wwQuatRotate(b->q, j->localB);
+		wwVec3 c = ww_Sub3(ww_Add3(b->p, rB), ww_Add3(a->p, rA));
+		wwVec3 p = ww_Scale3(-1.0, ww_Mat3MulV(&s->pointMass, c));
 		a->p = ww_MulAdd3(a->p, -a->invMass, p);
 		b->p = ww_MulAdd3(b->p, b->invMass, p);
 		ww_Turn(a, ww_Scale3(-1.0, ww_Mat3MulV(&a->invIw, ww_Cross3(rA, p))));
@@ -496,9 +552,9 @@ void ww_ProjectJoints(wwPhysWorld* w)
 	}
 }
 
-void ww_FinishJointsSubstep(wwPhysWorld* w)
+void ww_FinishJointsSubstep(wwPhysWorld* w, const wwIsland* island)
 {
-	for (int32_t i = 0; i < w->jointCount; ++i)
+	for (int32_t i = island->joint0; i < island->joint1; ++i)
 	{
 		wwPhysJoint* j = w->joints + i;
 		if (!j->enableDrive || j->type == WW_JOINT_WELD || j->maxTorque <= 0.0)

@@ -217,7 +217,12 @@ wwPhysWorld* wwCreatePhysWorld(wwContext* context, const wwPhysWorldDef* def)
 	w->reports = ww_Alloc(context, sizeof(wwBodyContact) * (size_t)(def->contactCapacity + 1));
 	w->characters = ww_Alloc(context, sizeof(wwPhysCharacter) * (size_t)(w->characterCapacity + 1));
 	w->hits = ww_Alloc(context, sizeof(wwCharacterHit) * (size_t)(def->hitCapacity + 1));
-	if (!w->bodies || !w->joints || !w->solve || !w->contacts || !w->reports || !w->characters || !w->hits)
+	w->floorRows = ww_Alloc(context, sizeof(wwFloorRow) * (size_t)def->bodyCapacity * WW_FLOOR_POINTS);
+	w->floorRowStart = ww_Alloc(context, sizeof(int32_t) * (size_t)(def->bodyCapacity + 1));
+	w->islands = ww_Alloc(context, sizeof(wwIsland) * (size_t)(w->characterCapacity + 1));
+	w->bounds = ww_Alloc(context, sizeof(wwBodyBound) * (size_t)def->bodyCapacity);
+	if (!w->bodies || !w->joints || !w->solve || !w->contacts || !w->reports || !w->characters || !w->hits || !w->floorRows ||
+		!w->floorRowStart || !w->islands || !w->bounds)
 	{
 		wwDestroyPhysWorld(w);
 		return NULL;
@@ -234,7 +239,8 @@ void wwDestroyPhysWorld(wwPhysWorld* w)
 	if (!w)
 		return;
 	wwContext* c = w->context;
-	void* blocks[] = { w->bodies, w->joints, w->solve, w->contacts, w->reports, w->characters, w->hits };
+	void* blocks[] = { w->bodies, w->joints, w->solve, w->contacts, w->reports, w->characters, w->hits, w->floorRows,
+		w->floorRowStart, w->islands, w->bounds };
 	for (size_t i = 0; i < sizeof(blocks) / sizeof(blocks[0]); ++i)
 		if (blocks[i])
 			ww_Free(c, blocks[i]);
@@ -392,13 +398,13 @@ bool wwPhysWorld_AttachBody(wwPhysWorld* w, int32_t child, int32_t parent)
 	c->invMass = 0.0;
 	c->invInertia = ww_V3(0, 0, 0);
 	memset(&c->invIw, 0, sizeof(c->invIw));
-	ww_UpdateAttached(w);
+	ww_UpdateAttached(w, 0, w->bodyCount);
 	return true;
 }
 
-void ww_UpdateAttached(wwPhysWorld* w)
+void ww_UpdateAttached(wwPhysWorld* w, int32_t body0, int32_t body1)
 {
-	for (int32_t i = 0; i < w->bodyCount; ++i)
+	for (int32_t i = body0; i < body1; ++i)
 	{
 		wwPhysBody* c = w->bodies + i;
 		if (c->parent < 0)
@@ -463,7 +469,7 @@ void wwPhysWorld_SetBody(wwPhysWorld* w, int32_t body, const wwBodyState* s)
 		b->w = s->angularVelocity;
 	}
 	b->invIw = ww_RotateDiag(b->q, b->invInertia);
-	ww_UpdateAttached(w);
+	ww_UpdateAttached(w, 0, w->bodyCount);
 }
 
 double wwPhysWorld_GetBodyMass(const wwPhysWorld* w, int32_t body)
@@ -531,11 +537,11 @@ static wwVec3 ww_SolveGyroscopic(const wwPhysBody* b, wwVec3 wWorld, double h)
 	return wwQuatRotate(b->q, ww_Sub3(w, dw));
 }
 
-static void ww_IntegrateVelocities(wwPhysWorld* w)
+static void ww_IntegrateVelocities(wwPhysWorld* w, const wwIsland* island)
 {
 	double h = w->h;
 	double linear = 1.0 / (1.0 + h * w->def.linearDamping), angular = 1.0 / (1.0 + h * w->def.angularDamping);
-	for (int32_t i = 0; i < w->bodyCount; ++i)
+	for (int32_t i = island->body0; i < island->body1; ++i)
 	{
 		wwPhysBody* b = w->bodies + i;
 		if (b->invMass == 0.0)
@@ -547,10 +553,10 @@ static void ww_IntegrateVelocities(wwPhysWorld* w)
 	}
 }
 
-static void ww_IntegratePositions(wwPhysWorld* w)
+static void ww_IntegratePositions(wwPhysWorld* w, const wwIsland* island)
 {
 	double h = w->h;
-	for (int32_t i = 0; i < w->bodyCount; ++i)
+	for (int32_t i = island->body0; i < island->body1; ++i)
 	{
 		wwPhysBody* b = w->bodies + i;
 		if (b->invMass == 0.0)
@@ -564,13 +570,72 @@ static void ww_IntegratePositions(wwPhysWorld* w)
 	}
 }
 
-static void ww_RefreshInertia(wwPhysWorld* w)
+static void ww_RefreshInertia(wwPhysWorld* w, int32_t body0, int32_t body1)
 {
-	for (int32_t i = 0; i < w->bodyCount; ++i)
+	for (int32_t i = body0; i < body1; ++i)
 	{
 		wwPhysBody* b = w->bodies + i;
 		if (b->invMass > 0.0)
 			b->invIw = ww_RotateDiag(b->q, b->invInertia);
+	}
+}
+
+// The islands of this tick: each character on its own when no body-body contact joins
+// characters and every body belongs to one; else the whole world as one island. Islands
+// share no body, so solving them one after the other gives the same numbers as solving
+// them together, while a character's data stays in cache through its substeps.
+static int32_t ww_BuildIslands(wwPhysWorld* w)
+{
+	bool split = w->contactCount == 0 && w->characterCount > 1;
+	int32_t bodies = 0, joints = 0;
+	for (int32_t i = 0; split && i < w->characterCount; ++i)
+	{
+		const wwPhysCharacter* c = w->characters + i;
+		split = c->firstBody == bodies && c->firstJoint == joints;
+		bodies += WW_CHARACTER_BODY_COUNT;
+		joints += c->jointCount;
+	}
+	if (!split || bodies != w->bodyCount || joints != w->jointCount)
+	{
+		w->islands[0] = (wwIsland){ 0, w->bodyCount, 0, w->jointCount, 0, w->floorRowCount, true };
+		return 1;
+	}
+	for (int32_t i = 0; i < w->characterCount; ++i)
+	{
+		const wwPhysCharacter* c = w->characters + i;
+		int32_t b0 = c->firstBody, b1 = b0 + WW_CHARACTER_BODY_COUNT;
+		w->islands[i] =
+			(wwIsland){ b0, b1, c->firstJoint, c->firstJoint + c->jointCount, w->floorRowStart[b0], w->floorRowStart[b1], false };
+	}
+	return w->characterCount;
+}
+
+// One island through all the substeps, in the order of Box2D v3's soft step.
+static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
+{
+	for (int32_t s = 0; s < w->def.substeps; ++s)
+	{
+		ww_PrepareJoints(w, island);
+		ww_PrepareFloor(w, island);
+		ww_IntegrateVelocities(w, island);
+		ww_WarmStartJoints(w, island);
+		ww_WarmStartContacts(w, island);
+		ww_SolveJoints(w, island, true);
+		ww_SolveContacts(w, island, true);
+		ww_IntegratePositions(w, island);
+		ww_UpdateAttached(w, island->body0, island->body1);
+		// Relax sees the joints and contacts where they now are (a speculative limit
+		// measured before the move would let the joint close the old gap a second time).
+		ww_RefreshInertia(w, island->body0, island->body1);
+		ww_RefreshJoints(w, island);
+		ww_PrepareFloor(w, island);
+		ww_SolveJoints(w, island, false);
+		ww_SolveContacts(w, island, false);
+		ww_ProjectJoints(w, island);
+		ww_UpdateAttached(w, island->body0, island->body1);
+		ww_FinishJointsSubstep(w, island);
+		if (island->contacts)
+			ww_FinishContactsSubstep(w);
 	}
 }
 
@@ -579,31 +644,13 @@ void wwPhysWorld_Step(wwPhysWorld* w)
 	if (!w)
 		return;
 	ww_CharactersBeforeStep(w);
-	ww_RefreshInertia(w);
+	ww_RefreshInertia(w, 0, w->bodyCount);
 	ww_RefreshFloorPoints(w);
 	ww_FindContacts(w);
-	for (int32_t s = 0; s < w->def.substeps; ++s)
-	{
-		ww_PrepareJoints(w);
-		ww_IntegrateVelocities(w);
-		ww_WarmStartJoints(w);
-		ww_WarmStartContacts(w);
-		ww_SolveJoints(w, true);
-		ww_SolveContacts(w, true);
-		ww_IntegratePositions(w);
-		ww_UpdateAttached(w);
-		// Relax sees the joints where they now are (a speculative limit measured before
-		// the move would let the joint close the old gap a second time).
-		ww_RefreshJointAngles(w);
-		ww_SolveJoints(w, false);
-		ww_SolveContacts(w, false);
-		ww_RefreshInertia(w);
-		ww_ProjectJoints(w);
-		ww_UpdateAttached(w);
-		ww_FinishJointsSubstep(w);
-		ww_FinishContactsSubstep(w);
-	}
-	ww_RefreshInertia(w);
+	int32_t islands = ww_BuildIslands(w);
+	for (int32_t i = 0; i < islands; ++i)
+		ww_SolveIsland(w, w->islands + i);
+	ww_RefreshInertia(w, 0, w->bodyCount);
 	ww_FinishJointsTick(w);
 	ww_ReportContacts(w);
 	w->tick++;
@@ -855,7 +902,7 @@ wwPhysRestoreError wwPhysWorld_Restore(wwPhysWorld* w, const void* bytes, size_t
 	wwVisit read = { .mode = WW_VISIT_READ, .in = p, .size = size, .at = 40 };
 	ww_VisitState(w, &read);
 	w->tick = header[4];
-	ww_RefreshInertia(w);
-	ww_UpdateAttached(w);
+	ww_RefreshInertia(w, 0, w->bodyCount);
+	ww_UpdateAttached(w, 0, w->bodyCount);
 	return WW_PHYS_RESTORE_OK;
 }
