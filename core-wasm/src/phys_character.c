@@ -89,14 +89,15 @@ static const wwJointPlan ww_joints[WW_CHARACTER_JOINT_COUNT] = {
 		-0.6, 0.6, 300 },
 	[WW_CHARJ_KNEE_R] = { WW_JOINT_HINGE, WW_CHAR_THIGH_R, WW_CHAR_SHIN_R, { 0, -0.09, 0.513 }, { 0, 1, 0 }, { 0 }, 0, 0.0, 2.5,
 		300 },
+	// The ankles: 60 N m, about what a 26 cm foot under half the body's weight holds before
+	// it tips onto heel or toe; stronger ankles only rock the feet, which then walk away.
 	[WW_CHARJ_ANKLE_R] = { WW_JOINT_BALL, WW_CHAR_SHIN_R, WW_CHAR_FOOT_R, { 0, -0.09, 0.07 }, WW_DOWN, { 0 }, 0.6, -0.3, 0.3,
-		200 },
+		60 },
 	[WW_CHARJ_HIP_L] = { WW_JOINT_BALL, WW_CHAR_PELVIS, WW_CHAR_THIGH_L, { 0, 0.09, 0.954 }, WW_DOWN, { 0.6, 0.1, -0.8 }, 1.4,
 		-0.6, 0.6, 300 },
 	[WW_CHARJ_KNEE_L] = { WW_JOINT_HINGE, WW_CHAR_THIGH_L, WW_CHAR_SHIN_L, { 0, 0.09, 0.513 }, { 0, 1, 0 }, { 0 }, 0, 0.0, 2.5,
 		300 },
-	[WW_CHARJ_ANKLE_L] = { WW_JOINT_BALL, WW_CHAR_SHIN_L, WW_CHAR_FOOT_L, { 0, 0.09, 0.07 }, WW_DOWN, { 0 }, 0.6, -0.3, 0.3,
-		200 },
+	[WW_CHARJ_ANKLE_L] = { WW_JOINT_BALL, WW_CHAR_SHIN_L, WW_CHAR_FOOT_L, { 0, 0.09, 0.07 }, WW_DOWN, { 0 }, 0.6, -0.3, 0.3, 60 },
 };
 
 #define WW_GRIP_FORCE 600.0 // N: the off hand's hold on the pommel (strength 1)
@@ -168,6 +169,54 @@ static double ww_DriveInertia(const wwPhysWorld* w, const wwPhysCharacter* c, in
 	if (joint >= WW_CHARJ_HIP_R && joint <= WW_CHARJ_ANKLE_L)
 		return sides[0];
 	return sides[0] * sides[1] / (sides[0] + sides[1]);
+}
+
+// The stance: each leg turned outward about its hip by this much (rad), the feet about
+// shoulder-width apart. Side by side under the hips (0.18 m) the swing's sideways and
+// turning pushes walked the feet off in a few swings; this wider base holds them.
+#define WW_STANCE_SPREAD 0.08
+
+// A leg's rotation from the bind pose into the stance, in the character frame (right
+// leg: outward is -y).
+static wwQuat ww_StanceTilt(int side)
+{
+	return wwQuatFromAxisAngle(ww_V3(1, 0, 0), side == 0 ? -WW_STANCE_SPREAD : WW_STANCE_SPREAD);
+}
+
+// Turns each leg from the bind pose into the stance about its hip (the feet stay flat),
+// then lowers the whole figure until the feet stand on the floor again.
+static void ww_TakeStance(wwPhysWorld* w, const wwPhysCharacter* c, wwVec3 origin, double k)
+{
+	double drop = 0.0;
+	for (int side = 0; side < 2; ++side)
+	{
+		int hip = side == 0 ? WW_CHARJ_HIP_R : WW_CHARJ_HIP_L;
+		wwVec3 hipAt = ww_Add3(origin, wwQuatRotate(c->facing, ww_Scale3(k, ww_joints[hip].anchor)));
+		wwVec3 ankleAt = ww_Add3(origin, wwQuatRotate(c->facing, ww_Scale3(k, ww_joints[hip + 2].anchor)));
+		wwQuat turn = wwQuatMul(wwQuatMul(c->facing, ww_StanceTilt(side)), wwQuatConj(c->facing));
+		wwVec3 ankleNow = ww_Add3(hipAt, wwQuatRotate(turn, ww_Sub3(ankleAt, hipAt)));
+		for (int part = 0; part < 3; ++part)
+		{
+			int32_t id = c->firstBody + ww_joints[hip + part].b;
+			wwBodyState st = wwPhysWorld_GetBody(w, id);
+			if (part < 2)
+			{
+				st.position = ww_Add3(hipAt, wwQuatRotate(turn, ww_Sub3(st.position, hipAt)));
+				st.rotation = wwQuatMul(turn, st.rotation);
+			}
+			else
+				st.position = ww_Add3(st.position, ww_Sub3(ankleNow, ankleAt));
+			wwPhysWorld_SetBody(w, id, &st);
+		}
+		double lift = ankleNow.z - ankleAt.z;
+		drop = lift > drop ? lift : drop;
+	}
+	for (int32_t i = 0; i < WW_CHARACTER_BODY_COUNT; ++i)
+	{
+		wwBodyState st = wwPhysWorld_GetBody(w, c->firstBody + i);
+		st.position.z -= drop;
+		wwPhysWorld_SetBody(w, c->firstBody + i, &st);
+	}
 }
 
 static double ww_TorqueScale(const wwCharacterDef* d)
@@ -273,6 +322,7 @@ int32_t wwCreateCharacter(wwPhysWorld* w, const wwCharacterDef* def)
 		int32_t id = wwPhysWorld_CreateJoint(w, &jd);
 		WW_ASSERT(w->context, id == c->firstJoint + i);
 	}
+	ww_TakeStance(w, c, origin, k);
 	if (def->twoHanded)
 	{
 		// The off hand grips the pommel with a finite force; the IK brings it there.
@@ -540,7 +590,7 @@ static void ww_Balance(wwPhysWorld* w, wwPhysCharacter* c)
 		joints[knee].target = ww_TargetFor(joints + knee, id, id);
 		const wwPhysBody* shin = bodies + (side == 0 ? WW_CHAR_SHIN_R : WW_CHAR_SHIN_L);
 		// The rest relation, turned by the lean (a world rotation seen from the shin).
-		wwQuat restShin = wwQuatMul(foot->q, wwQuatMul(wwQuatConj(c->facing), c->facing));
+		wwQuat restShin = wwQuatMul(foot->q, ww_StanceTilt(side));
 		joints[ankle].target = ww_TargetFor(joints + ankle, wwQuatMul(lean, restShin), foot->q);
 		(void)shin;
 	}

@@ -379,6 +379,34 @@ static int test_character_balance(void)
 	return 0;
 }
 
+// The bench slash (guard, wind up, slash down across, recover: the tip past 20 m/s)
+// played for 10 s at full and at half speed: a default figure stays on its feet, its
+// pelvis never below 0.7 of its standing height.
+static int test_character_swing_stays_up(void)
+{
+	wwContext* context = ww_TestContext();
+	const double speeds[2] = { 1.0, 0.5 };
+	for (int k = 0; k < 2; ++k)
+	{
+		wwPhysWorld* w = wwPhysScene_Crowd(context, 1, NULL);
+		ENSURE(w);
+		double standing = wwCharacter_GetPelvis(w, 0).position.z, lowest = standing;
+		for (int t = 0; t < 600; ++t)
+		{
+			wwPhysScene_SetSwing(w, 0, t / 60.0, speeds[k]);
+			wwPhysWorld_Step(w);
+			double z = wwCharacter_GetPelvis(w, 0).position.z;
+			lowest = z < lowest ? z : lowest;
+		}
+		printf("  slash at %.1fx for 10 s: lowest pelvis %.3f m of %.3f standing (%.2f)\n", speeds[k], lowest, standing,
+			lowest / standing);
+		ENSURE(lowest > 0.7 * standing);
+		wwDestroyPhysWorld(w);
+	}
+	wwDestroyContext(context);
+	return 0;
+}
+
 static wwVec3 ww_CharacterMomentum(const wwPhysWorld* w, int32_t character)
 {
 	wwVec3 p = { 0, 0, 0 };
@@ -603,6 +631,7 @@ int test_physics(void)
 	RUN_TEST(test_character_reach);
 	RUN_TEST(test_character_comes_to_rest);
 	RUN_TEST(test_character_balance);
+	RUN_TEST(test_character_swing_stays_up);
 	RUN_TEST(test_hit_impulse);
 	RUN_TEST(test_snapshot_replay);
 	RUN_TEST(test_bad_definitions);
