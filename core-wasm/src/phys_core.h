@@ -211,6 +211,7 @@ typedef struct wwJointSolve
 	wwMat3 pointMass; // inverse of the point rows' 3x3 K at the current arms
 	wwMat3 driveMass; // inverse of (IA^-1 + IB^-1 + gamma I): a ball joint's absolute drive
 	double twistMass, coneMass, lockYMass, lockZMass, hingeDriveMass;
+	bool pastLimit; // the projection's first sweep found a limit past
 	bool twistNear, coneNear; // within WW_LIMIT_MARGIN of a limit this substep: its rows are solved
 } wwJointSolve;
 

@@ -490,25 +490,31 @@ static bool ww_PastLimit(const wwPhysJoint* j, wwQuat rel, wwVec3 ax, wwVec3 bx)
 	return sc * j->coneCos - cc * j->coneSin > 0.0;
 }
 
-// After the relax pass: one Gauss-Seidel pass of position projection on the anchor
-// points and the limits (Box2D v2's position solver, non-linear Gauss-Seidel), which the
-// soft velocity rows leave behind in a whip: velocities are untouched, so it adds no
-// energy; a limit is projected only past its range. The point rows use the mass of the
-// relax pass (the same pose but for the projection's own small turns).
-void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island)
+// Anchor gaps the projection leaves alone (m): below this a second sweep skips the joint.
+#define WW_PROJECT_SLOP 1e-4
+
+// After the relax pass: Gauss-Seidel position projection of the anchor points and the
+// limits (Box2D v2's position solver, non-linear Gauss-Seidel), which the soft velocity
+// rows leave behind in a whip: velocities are untouched, so it adds no energy; a limit is
+// projected only past its range. The point rows use the mass of the relax pass (the same
+// pose but for the projection's own small turns). The first sweep visits every joint;
+// the second only the joints the first left open (the later joints of a chain reopen
+// the earlier ones) and the limits the first found past.
+static void ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool second)
 {
 	for (int32_t i = island->joint0; i < island->joint1; ++i)
 	{
 		wwPhysJoint* j = w->joints + i;
-		const wwJointSolve* s = w->solve + i;
+		wwJointSolve* s = w->solve + i;
 		wwPhysBody* a = w->bodies + j->a;
 		wwPhysBody* b = w->bodies + j->b;
-		if (j->enableLimits && j->type != WW_JOINT_WELD)
+		if (j->enableLimits && j->type != WW_JOINT_WELD && (!second || s->pastLimit))
 		{
 			wwQuat fa = wwQuatMul(a->q, j->frameA), fb = wwQuatMul(b->q, j->frameB);
 			wwQuat rel = wwQuatNormalize(wwQuatMul(wwQuatConj(fa), fb));
 			wwVec3 ax = wwQuatRotate(fa, ww_V3(1, 0, 0)), bx = wwQuatRotate(fb, ww_V3(1, 0, 0));
-			if (ww_PastLimit(j, rel, ax, bx))
+			s->pastLimit = ww_PastLimit(j, rel, ax, bx);
+			if (s->pastLimit)
 			{
 				wwMat3 sum;
 				for (int k = 0; k < 9; ++k)
@@ -540,16 +546,26 @@ void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island)
 				}
 			}
 		}
+		else if (!second)
+			s->pastLimit = false;
 		if (j->maxForce > 0.0)
 			continue; // a grip may stretch
 		wwVec3 rA = wwQuatRotate(a->q, j->localA), rB = wwQuatRotate(b->q, j->localB);
 		wwVec3 c = ww_Sub3(ww_Add3(b->p, rB), ww_Add3(a->p, rA));
+		if (second && ww_Dot3(c, c) < WW_PROJECT_SLOP * WW_PROJECT_SLOP)
+			continue;
 		wwVec3 p = ww_Scale3(-1.0, ww_Mat3MulV(&s->pointMass, c));
 		a->p = ww_MulAdd3(a->p, -a->invMass, p);
 		b->p = ww_MulAdd3(b->p, b->invMass, p);
 		ww_Turn(a, ww_Scale3(-1.0, ww_Mat3MulV(&a->invIw, ww_Cross3(rA, p))));
 		ww_Turn(b, ww_Mat3MulV(&b->invIw, ww_Cross3(rB, p)));
 	}
+}
+
+void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island)
+{
+	ww_ProjectSweep(w, island, false);
+	ww_ProjectSweep(w, island, true);
 }
 
 void ww_FinishJointsSubstep(wwPhysWorld* w, const wwIsland* island)
