@@ -23,6 +23,8 @@ import { mergeVertices, moveAndMerge } from "./ops/merge";
 import { flipSelection, rotateSelection, scaleSelection } from "./ops/transform";
 import { replaceValues, type FindField } from "./ops/findReplace";
 import { addScript, addSectorHandler, deleteScript, renameScript, setScriptSource, type SectorHandlerEvent } from "./ops/scripts";
+import { addKey, addMove, deleteKeys, deleteMove, renameMove, setKey, setMoveDuration, shiftKeys, type KeyPatch, type KeyRef } from "./ops/moves";
+import type { Move, MoveTrackName } from "../level/types";
 import type { OpResult } from "./result";
 import type { EdgePair, Selection } from "./selection";
 import type { Command } from "./store";
@@ -74,6 +76,15 @@ export const commands = {
   deleteScript: (index: number, name: string) => command(`Delete script ${name}`, (d) => deleteScript(d, index)),
   /** A script's text: the script panel commits typing as one of these after a pause. */
   setScriptSource: (index: number, name: string, source: string) => command(`Edit script ${name}`, (d) => setScriptSource(d, index, source)),
+  addMove: (name: string, move?: Move) => command(`Add move ${name}`, (d) => addMove(d, name, move)),
+  deleteMove: (index: number, name: string) => command(`Delete move ${name}`, (d) => deleteMove(d, index)),
+  renameMove: (index: number, name: string) => command(`Rename move to ${name}`, (d) => renameMove(d, index, name)),
+  setMoveDuration: (index: number, duration: number) => command(`Set move duration to ${duration} s`, (d) => setMoveDuration(d, index, duration)),
+  addKey: (move: number, track: MoveTrackName, key: KeyPatch & { t: number }) => command(`Add ${track} key`, (d) => addKey(d, move, track, key)),
+  setKey: (ref: KeyRef, patch: KeyPatch) => command(`Edit ${ref.track} key`, (d) => setKey(d, ref, patch)),
+  shiftKeys: (refs: readonly KeyRef[], dt: number, ripple = false) =>
+    command(`Move ${plural(refs.length, "key")}${ripple ? " and later keys" : ""}`, (d) => shiftKeys(d, refs, dt, ripple)),
+  deleteKeys: (refs: readonly KeyRef[]) => command(`Delete ${plural(refs.length, "key")}`, (d) => deleteKeys(d, refs)),
   addSectorHandler: (sector: number, event: SectorHandlerEvent, script: string) =>
     command(`Add handler on ${event} sector ${sector}`, (d) => addSectorHandler(d, sector, event, script)),
   duplicate: (selection: Selection, dx: number, dy: number) => command("Duplicate", (d) => duplicateSelection(d, selection, dx, dy)),

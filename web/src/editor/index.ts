@@ -45,3 +45,4 @@ export { DrawTool, type DrawShape } from "./tools/draw";
 export { SelectTool } from "./tools/select";
 export { UnitOrderTool, ROUTE_LABELS, type RouteDraft, type RouteKind, type UnitOrderContext } from "./tools/unitOrders";
 export type { Tool, ToolContext, ToolKeyEvent, ToolOverlay, ToolPointerEvent } from "./tools/tool";
+export { freshMoveName, moveNameProblem, KEY_TIME_EPSILON, type KeyRef, type KeyPatch } from "./ops/moves";

@@ -12,6 +12,8 @@ import type { PlayerState } from "../core/world";
 import type { LevelDocument } from "../level/types";
 import { PreviewSession, type PlayerInput } from "../sim/preview";
 import { routeWidthProblems } from "../sim/routeWidths";
+import { moveShapes, simulateMove } from "../core/moves";
+import { packMove } from "../level/packMove";
 import { Simulation, SimulationError } from "../sim/simulation";
 import { PREVIEW_SPEEDS, TICK_RATE, type PreviewFrame } from "./frames";
 import type { EngineMessage, EngineRequest, LevelUpdated, RequestMap } from "./protocol";
@@ -218,6 +220,11 @@ export class Engine {
       }
       case "routeWidths":
         return this.routeWidths(request.document);
+      case "simulateMove": {
+        const words = packMove(request.move);
+        const simulation = simulateMove(this.core, words, Math.round(request.move.duration * 60), request.opponent);
+        return request.shapes ? { simulation, shapes: moveShapes(this.core, words) } : { simulation };
+      }
     }
   }
 

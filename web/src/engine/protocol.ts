@@ -16,6 +16,8 @@ import type { DebugInspection } from "./scriptDebugger";
 import type { LiveEditReport, PlayerInput } from "../sim/preview";
 import type { SurfaceMove } from "../sim/simulation";
 import type { PreviewFrame, WalkFrame } from "./frames";
+import type { Move } from "../level/types";
+import type { BodyShape, MoveSimulation } from "../core/moves";
 
 /** The engine's level after a load or a patch; `workerMs` is the time the worker spent on it. */
 export interface LevelUpdated {
@@ -88,6 +90,13 @@ export interface RequestMap {
    * that will break at a portal, goals with no route. Empty without a level.
    */
   routeWidths: { request: { document: LevelDocument }; result: Problem[] };
+
+  /**
+   * The move editor: the move re-simulated from its start on its character in a
+   * physics world of its own (not the preview's), every tick recorded
+   * (core/moves.ts); with `shapes`, the character's body shapes too.
+   */
+  simulateMove: { request: { move: Move; opponent: number; shapes?: boolean }; result: { simulation: MoveSimulation; shapes?: BodyShape[] } };
 
   /**
    * The script debugger (docs/scripting.md "Debugging"). Breakpoints replace the

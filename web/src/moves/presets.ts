@@ -9,7 +9,7 @@ export const GUARD_TIP: [number, number, number] = [1.1, -0.15, 0.85];
 
 const key = (t: number, at: [number, number, number], ease?: MovePointKey["ease"]): MovePointKey => (ease ? { t, at, ease } : { t, at });
 
-/** A new move: the guard held for its duration. */
+/** A new move: the guard (grip and tip) held for its duration. */
 export function guardMove(name: string, duration = 1.5): Move {
   return { name, tags: [], duration, character: {}, tracks: { rightHand: [key(0, GUARD_GRIP)], leftHand: [], swordTip: [key(0, GUARD_TIP)], strength: [] } };
 }

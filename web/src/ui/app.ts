@@ -48,6 +48,7 @@ import { RouteWarnings } from "./routeWarnings";
 import { scriptClock } from "../views/perf";
 import { PropertiesPanel } from "./propertiesPanel";
 import { ScriptPanel } from "./scriptPanel";
+import { MovePanel } from "./movePanel";
 import { installTestApi } from "./testApi";
 import { UnitPreview } from "./unitPreview";
 import { transformSelectionDialog } from "./transformDialog";
@@ -103,6 +104,7 @@ export class App {
   private readonly routes: RouteWarnings;
   /** The Scripts panel: the level's scripts, their diagnostics as you type, the running world's log. */
   private readonly scripts: ScriptPanel;
+  private readonly moves: MovePanel;
   private readonly pane3d: View3DPane;
   private readonly walk: WalkMode;
   /** The units panel: placing units, drawing their orders, and the live preview. */
@@ -178,6 +180,29 @@ export class App {
       },
     });
     this.store.subscribe((doc, change) => this.scripts.documentChanged(doc, change.reason));
+    this.moves = new MovePanel(byId("move-pane"), {
+      document: () => (this.hasLevel ? this.store.doc : null),
+      run: (command) => this.run(command),
+      editable,
+      setStatus: (message) => this.setStatus(message),
+      request: (type, payload) => this.client.request(type, payload),
+      toggled: (open) => {
+        byId("moves-button").setAttribute("aria-pressed", String(open));
+        this.view.recentreAfterResize();
+        this.view.invalidate();
+      },
+      begin: (label) => this.store.begin(label),
+      preview: (command) => {
+        const start = this.store.transactionStart;
+        return start !== undefined && this.store.preview(command.apply(start)).ok;
+      },
+      commit: () => {
+        const result = this.store.commit();
+        this.setStatus(result.ok ? "Moved. Ctrl+Z undoes it." : result.message);
+        return result.ok;
+      },
+    });
+    this.store.subscribe(() => this.moves.documentChanged());
     this.client.onScriptLog = (entries) => this.scripts.appendLog(entries);
     this.client.onScriptPaused = (inspection) => this.scripts.debugPaused(inspection);
     this.pane3d = new View3DPane(byId("view3d"), byId<HTMLCanvasElement>("view3d-canvas"), byId("view3d-full"));
@@ -374,6 +399,8 @@ export class App {
       crashCount: () => this.crashes,
       preview: () => this.units.snapshot(),
       scriptPanel: () => JSON.parse(JSON.stringify(this.scripts.state())),
+      movePanel: () => JSON.parse(JSON.stringify(this.moves.state())),
+      moveLocate: () => this.moves.locate(),
       scriptTimings: () => ({ diagnostics: this.scripts.timings.diagnostics.splice(0), compile: this.scripts.timings.compile.splice(0) }),
       moveSurface: async (move) => {
         await this.client.request("moveSurface", move);
@@ -1139,6 +1166,7 @@ export class App {
     byId("save-wad").addEventListener("click", () => void this.saveWad());
     byId("split-button").addEventListener("click", () => this.toggleSplit());
     byId("scripts-button").addEventListener("click", () => this.scripts.toggle());
+    byId("moves-button").addEventListener("click", () => this.moves.toggle());
     byId("snap-toggle").addEventListener("click", () => {
       this.editor.snap.snapToGeometry = !this.editor.snap.snapToGeometry;
       this.showEditorState();

@@ -10,6 +10,7 @@ import type { UnitPose } from "../views/3d/unitPlacement";
 import type { TextureState } from "../views/3d/view3dPane";
 import type { SurfaceMove } from "../sim/simulation";
 import type { ScriptPanelState } from "./scriptPanel";
+import type { MovePanel, MovePanelState } from "./movePanel";
 
 export interface PreviewSnapshot {
   tick: number;
@@ -126,6 +127,10 @@ export interface WrightwoodTestApi {
    * line and column from 1) and the console's log.
    */
   scriptPanel(): ScriptPanelState;
+  /** The Moves panel: the move shown, the selected keys, the playhead, the last simulation and its flags. */
+  movePanel(): MovePanelState;
+  /** Where the Moves panel's keys, gizmo and points are on the page (client px). */
+  moveLocate(): ReturnType<MovePanel["locate"]>;
   /**
    * Since the last call (for benchmarks): milliseconds from each keystroke in
    * the script editor to its diagnostics shown, and each compile's own time in

@@ -1,0 +1,130 @@
+// The move editor as a designer uses it: a new move, two keys added on the
+// timeline, one target dragged with the gizmo, the swing played, the sword tip
+// seen passing its targets, undo, and the move saved with the level.
+import { expect, test, type Page } from "@playwright/test";
+import { getDocument, openApp } from "./helpers";
+
+async function panel(page: Page) {
+  return page.evaluate(() => window.wrightwood.movePanel());
+}
+
+/** The closest the simulated tip comes to a key's target within 0.2 s of the key, m. */
+async function tipMiss(page: Page, key: number): Promise<number> {
+  return page.evaluate((k) => {
+    const doc = window.wrightwood.document()!;
+    const move = doc.moves[0];
+    const locate = window.wrightwood.moveLocate();
+    const target = locate.targetOf("swordTip", k)!;
+    const t = move.tracks.swordTip[k].t;
+    let best = Infinity;
+    for (let time = Math.max(0, t - 0.2); time <= t + 0.2; time += 1 / 60) {
+      const tip = locate.tipAt(time)!;
+      best = Math.min(best, Math.hypot(tip[0] - target[0], tip[1] - target[1], tip[2] - target[2]));
+    }
+    return best;
+  }, key);
+}
+
+async function simulated(page: Page, since: string | undefined): Promise<string> {
+  await expect.poll(async () => (await panel(page)).simulation?.hash ?? "", { timeout: 15_000 }).not.toBe(since ?? "");
+  return (await panel(page)).simulation!.hash;
+}
+
+test("a swing made on the timeline and with the gizmo plays, passes its targets, undoes and saves", async ({ page }) => {
+  await openApp(page);
+  await page.locator("#moves-button").click();
+  await expect(page.locator("#move-pane")).toBeVisible();
+  await page.locator("#move-new").click();
+  let hash = await simulated(page, undefined);
+  await page.locator("#move-opponent").uncheck(); // the swing alone: a dummy in reach would stop the blade
+  hash = await simulated(page, hash);
+  expect((await getDocument(page)).moves.map((m) => m.name)).toEqual(["move"]);
+
+  // Keys at 0.4 s and 0.9 s on the sword tip and grip rows, each added by a double-click.
+  for (const track of ["swordTip", "rightHand"] as const) {
+    for (const t of [0.4, 0.9]) {
+      const at = await page.evaluate(([row, time]) => window.wrightwood.moveLocate().rowPoint(row, time), [track, t] as const);
+      await page.mouse.dblclick(at.x, at.y);
+      hash = await simulated(page, hash);
+    }
+  }
+  let doc = await getDocument(page);
+  expect(doc.moves[0].tracks.swordTip.map((k) => k.t)).toEqual([0, 0.4, 0.9]);
+  expect(doc.moves[0].tracks.rightHand.map((k) => k.t)).toEqual([0, 0.4, 0.9]);
+
+  // Out to the left, then across to the right, by the key fields.
+  const setKey = async (track: "swordTip" | "rightHand", key: number, at: number[]) => {
+    const p = await page.evaluate(([row, k]) => window.wrightwood.moveLocate().keyPoint(row, k)!, [track, key] as const);
+    await page.mouse.click(p.x, p.y);
+    await expect.poll(async () => (await panel(page)).selectedKeys).toEqual([{ move: 0, track, key }]);
+    for (const [i, axis] of ["x", "y", "z"].entries()) {
+      await page.locator(`#move-key-${axis}`).fill(String(at[i]));
+      await page.locator(`#move-key-${axis}`).press("Enter");
+    }
+    hash = await simulated(page, hash);
+  };
+  await setKey("rightHand", 1, [0.4, 0.05, 0.35]);
+  await setKey("rightHand", 2, [0.4, -0.35, 0.35]);
+  await setKey("swordTip", 1, [0.95, 0.75, 0.85]);
+  await setKey("swordTip", 2, [0.95, -1.05, 0.85]);
+
+  // The gizmo on the second key: dragging its centre moves the target in the view plane.
+  const before = (await getDocument(page)).moves[0].tracks.swordTip[2].at;
+  const gizmo = await page.evaluate(() => window.wrightwood.moveLocate().gizmo());
+  expect(gizmo).not.toBeNull();
+  await page.mouse.move(gizmo!.x, gizmo!.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 4; i++) await page.mouse.move(gizmo!.x, gizmo!.y - 4 * i);
+  await page.mouse.up();
+  hash = await simulated(page, hash);
+  doc = await getDocument(page);
+  const after = doc.moves[0].tracks.swordTip[2].at;
+  expect(after[2]).toBeGreaterThan(before[2] + 0.01); // dragged up the screen: the target rose
+  expect(doc.moves[0].tracks.swordTip[2].t).toBe(0.9);
+
+  // The simulated tip passes near both targets (a sword's finite strength: near, not on).
+  expect(await tipMiss(page, 1)).toBeLessThan(0.25);
+  expect(await tipMiss(page, 2)).toBeLessThan(0.25);
+  const state = await panel(page);
+  expect(state.simulation!.fastestTip).toBeGreaterThan(2);
+
+  // Undo takes back the gizmo drag as one step.
+  await page.locator("#plan-canvas").focus();
+  await page.keyboard.press("Control+z");
+  await expect.poll(async () => (await getDocument(page)).moves[0].tracks.swordTip[2].at).toEqual(before);
+  await page.keyboard.press("Control+Shift+z");
+  await expect.poll(async () => (await getDocument(page)).moves[0].tracks.swordTip[2].at).toEqual(after);
+
+  // Play runs the playhead over the move.
+  await page.locator("#move-play").click();
+  await expect.poll(async () => (await panel(page)).time, { timeout: 5_000 }).toBeGreaterThan(0.3);
+  await page.locator("#move-play").click();
+
+  // Saved with the level: the downloaded file holds the move and validates.
+  const download = page.waitForEvent("download");
+  await page.locator("#save-file").click();
+  const file = await (await download).path();
+  const saved = JSON.parse(await (await import("node:fs/promises")).readFile(file!, "utf8"));
+  expect(saved.moves[0].tracks.swordTip.length).toBe(3);
+  expect(saved.moves[0].tracks.rightHand.length).toBe(3);
+  expect(saved.moves[0].tracks.swordTip[2].at).toEqual(after);
+});
+
+test("the duel's slash hits the dummy opponent, and a missed key says why", async ({ page }) => {
+  await openApp(page);
+  await page.locator("#sample-select").selectOption({ label: "Duel (moves)" });
+  await expect.poll(async () => (await getDocument(page)).moves.length).toBe(3);
+  await page.locator("#moves-button").click();
+  await simulated(page, undefined);
+  const state = await panel(page);
+  expect(state.move).toBe("slash_lr");
+  expect(state.simulation!.hits).toBeGreaterThan(0);
+  await expect(page.locator("#move-info")).toContainText("on the opponent");
+
+  // A key pushed out of reach is flagged with a sentence.
+  const p = await page.evaluate(() => window.wrightwood.moveLocate().keyPoint("rightHand", 1)!);
+  await page.mouse.click(p.x, p.y);
+  await page.locator("#move-key-x").fill("1.6");
+  await page.locator("#move-key-x").press("Enter");
+  await expect(page.locator("#move-flags li").first()).toContainText("Right hand key at 0.40 s: missed by", { timeout: 15_000 });
+});
