@@ -16,6 +16,12 @@ import { execFileSync } from "node:child_process";
 import { join } from "node:path";
 import { fileURLToPath } from "node:url";
 import { allPassed, printTable, type BenchRow } from "./table";
+import { loadCoreNode } from "../../web/src/core/node";
+import { simulateMove } from "../../web/src/core/moves";
+import { packMove } from "../../web/src/level/packMove";
+import { flagKeys } from "../../web/src/moves/outcome";
+import { blockMove, slashMove, thrustMove } from "../../web/src/moves/presets";
+import type { Move, MovePointKey } from "../../web/src/level/types";
 
 const root = fileURLToPath(new URL("../..", import.meta.url));
 const core = join(root, "core-wasm");
@@ -137,5 +143,51 @@ const rows: BenchRow[] = [
     pass: wasm.determinismHash === native.determinismHash && wasm.resimHash === native.resimHash,
   },
 ];
+// The move editor's path: a move's words through ww_move_simulate, every tick's frame
+// recorded, from Node (what the engine worker runs after each edit).
+const editorCore = await loadCoreNode();
+const slash = slashMove();
+const repeat = (keys: MovePointKey[]) =>
+  Array.from({ length: 7 }, (_, r) => keys.map((k) => ({ ...k, t: k.t + 1.4 * r })))
+    .flat()
+    .filter((k) => k.t <= 10);
+const tenSeconds: Move = {
+  ...slash,
+  name: "ten",
+  duration: 10,
+  tracks: { ...slash.tracks, rightHand: repeat(slash.tracks.rightHand), swordTip: repeat(slash.tracks.swordTip) },
+};
+const tenWords = packMove(tenSeconds);
+const cpuMs = () => process.cpuUsage().user / 1000;
+let editorBest = Infinity;
+for (let round = 0; round < 5; round++) {
+  const t0 = cpuMs();
+  simulateMove(editorCore, tenWords, 600, 1.3);
+  editorBest = Math.min(editorBest, cpuMs() - t0);
+}
+// Quality beside it: how many of the duel's keys the simulated body misses (moves/outcome.ts).
+const duelKeys = [slashMove(), thrustMove(), blockMove()].map((m) => {
+  const sim = simulateMove(editorCore, packMove(m), Math.round(m.duration * 60));
+  const judged = ["rightHand", "leftHand", "swordTip"].reduce((n, t) => n + m.tracks[t as "rightHand"].filter((k) => k.t >= 0.25).length, 0);
+  return { flagged: flagKeys(m, sim).length, judged };
+});
+const flagged = duelKeys.reduce((n, d) => n + d.flagged, 0);
+const judged = duelKeys.reduce((n, d) => n + d.judged, 0);
+rows.push(
+  {
+    measure: "10-second move, editor path (ww_move_simulate + frames, opponent), wasm",
+    value: `${fmt(editorBest)} ms`,
+    anchor: `goal < 15 ms; the C re-simulation ${fmt(wasm.resim10sMs)} ms`,
+    ratio: `${fmt(editorBest / 15, 2)}x`,
+    pass: editorBest < 15,
+  },
+  {
+    measure: "duel sample's keys met (within 0.2 m near their time)",
+    value: `${judged - flagged} of ${judged}`,
+    anchor: "all",
+    ratio: `${fmt((judged - flagged) / Math.max(1, judged), 2)}`,
+    pass: flagged === 0,
+  },
+);
 printTable("Wrightwood physics bench (CPU time; the machine is shared, figures are noisy)", rows);
 process.exitCode = allPassed(rows) ? 0 : 1;
