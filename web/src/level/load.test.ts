@@ -94,11 +94,21 @@ describe("docs/level-format.md", () => {
   it("has an example that loads without problems and matches createRoomLevel()", async () => {
     const { readFileSync } = await import("node:fs");
     const markdown = readFileSync(new URL("../../../docs/level-format.md", import.meta.url), "utf8");
-    const example = /```json\n([\s\S]*?)```/.exec(markdown);
+    const example = /## A complete example[\s\S]*?```json\n([\s\S]*?)```/.exec(markdown);
     expect(example).not.toBeNull();
     const result = loadLevel(example![1]);
     expect(result.problems).toEqual([]);
     expect(result.document).toEqual(createRoomLevel());
+  });
+
+  it("has a move example that a level's library accepts", async () => {
+    const { readFileSync } = await import("node:fs");
+    const markdown = readFileSync(new URL("../../../docs/level-format.md", import.meta.url), "utf8");
+    const example = /## Moves[\s\S]*?```json\n([\s\S]*?)```/.exec(markdown);
+    expect(example).not.toBeNull();
+    const result = loadLevel(JSON.stringify({ ...createRoomLevel(), moves: [JSON.parse(example![1])] }));
+    expect(result.problems).toEqual([]);
+    expect(result.document!.moves[0].name).toBe("slash_lr");
   });
 });
 
