@@ -581,6 +581,7 @@ void ww_DestroyNavMesh(wwContext* context, wwNavMesh* m)
 	ww_Free(context, m->heap);
 	ww_Free(context, m->sectorMark);
 	ww_Free(context, m->corridorList);
+	ww_NavClearLandmarks(context, m);
 	memset(m, 0, sizeof(*m));
 }
 
@@ -882,6 +883,7 @@ bool ww_PatchNavMesh(wwContext* context, wwNavMesh* m, const wwLevel* level)
 	m->rebuilt = 0;
 	if (n == 0)
 		return true;
+	ww_NavClearLandmarks(context, m);
 	// Cut first and gather what is to be joined again: nothing in the mesh changes until all fits.
 	wwCutter c = { .context = context };
 	uint32_t first[WW_NAV_PATCH_MAX_SECTORS + 1];
@@ -1013,4 +1015,234 @@ uint32_t ww_NavTriangleAt(const wwNavMesh* m, int32_t sector, double x, double y
 		}
 	}
 	return best;
+}
+
+// ---- landmarks ----
+
+typedef struct wwLandmarkOpen
+{
+	double d;
+	uint32_t side;
+} wwLandmarkOpen;
+
+typedef struct wwLandmarkHeap
+{
+	wwLandmarkOpen* item;
+	uint32_t size;
+} wwLandmarkHeap;
+
+static bool ww_LandmarkLess(wwLandmarkOpen a, wwLandmarkOpen b)
+{
+	return a.d < b.d || (a.d == b.d && a.side < b.side);
+}
+
+static void ww_LandmarkPush(wwLandmarkHeap* h, double d, uint32_t side)
+{
+	wwLandmarkOpen x = { d, side };
+	uint32_t i = h->size++;
+	while (i > 0 && ww_LandmarkLess(x, h->item[(i - 1) / 2]))
+	{
+		h->item[i] = h->item[(i - 1) / 2];
+		i = (i - 1) / 2;
+	}
+	h->item[i] = x;
+}
+
+static wwLandmarkOpen ww_LandmarkPop(wwLandmarkHeap* h)
+{
+	wwLandmarkOpen top = h->item[0], x = h->item[--h->size];
+	uint32_t i = 0;
+	for (;;)
+	{
+		uint32_t l = 2 * i + 1, best = l;
+		if (l >= h->size)
+			break;
+		if (l + 1 < h->size && ww_LandmarkLess(h->item[l + 1], h->item[l]))
+			best = l + 1;
+		if (!ww_LandmarkLess(h->item[best], x))
+			break;
+		h->item[i] = h->item[best];
+		i = best;
+	}
+	if (h->size > 0)
+		h->item[i] = x;
+	return top;
+}
+
+static double ww_SideMidDistance(const wwNavTri* t, uint32_t a, uint32_t b)
+{
+	double ax = 0.5 * ((double)t->x[a] + t->x[(a + 1) % 3]), ay = 0.5 * ((double)t->y[a] + t->y[(a + 1) % 3]);
+	double bx = 0.5 * ((double)t->x[b] + t->x[(b + 1) % 3]), by = 0.5 * ((double)t->y[b] + t->y[(b + 1) % 3]);
+	return sqrt((ax - bx) * (ax - bx) + (ay - by) * (ay - by));
+}
+
+// The side of triangle `to` that is side k of `from` seen from the other side (the same
+// segment reversed), WW_NAV_NONE when there is none.
+static uint32_t ww_TwinSide(const wwNavMesh* m, uint32_t from, uint32_t k)
+{
+	const wwNavTri *t = m->tris + from, *u = m->tris + t->next[k];
+	uint32_t k1 = (k + 1) % 3;
+	for (uint32_t j = 0; j < 3; ++j)
+	{
+		uint32_t j1 = (j + 1) % 3;
+		if (u->next[j] == from && u->x[j] == t->x[k1] && u->y[j] == t->y[k1] && u->x[j1] == t->x[k] && u->y[j1] == t->y[k])
+			return t->next[k] * 3 + j;
+	}
+	return WW_NAV_NONE;
+}
+
+// Dijkstra from side `source` over the sides with a triangle beyond: to the twin side for
+// nothing, to the other sides of the same triangle by the distance between the middles.
+static void ww_LandmarkDistances(
+	const wwNavMesh* m, const uint8_t* open, const uint32_t* twin, uint32_t source, double* d, wwLandmarkHeap* h)
+{
+	uint32_t sides = 3 * m->triCount;
+	for (uint32_t i = 0; i < sides; ++i)
+		d[i] = INFINITY;
+	h->size = 0;
+	d[source] = 0.0;
+	ww_LandmarkPush(h, 0.0, source);
+	while (h->size > 0)
+	{
+		wwLandmarkOpen o = ww_LandmarkPop(h);
+		if (o.d > d[o.side])
+			continue;
+		uint32_t t = o.side / 3, k = o.side % 3;
+		const wwNavTri* tri = m->tris + t;
+		uint32_t tw = twin[o.side];
+		if (tw != WW_NAV_NONE && (open[t] >> k & 1u) && o.d < d[tw])
+		{
+			d[tw] = o.d;
+			ww_LandmarkPush(h, o.d, tw);
+		}
+		for (uint32_t j = 0; j < 3; ++j)
+		{
+			uint32_t corner = (k + 1) % 3 == j ? j : k; // as path.c's ww_TurnFits
+			if (j == k || tri->next[j] == WW_NAV_NONE || !(open[t] >> (3 + corner) & 1u))
+				continue;
+			double nd = o.d + ww_SideMidDistance(tri, k, j);
+			if (nd < d[t * 3 + j])
+			{
+				d[t * 3 + j] = nd;
+				ww_LandmarkPush(h, nd, t * 3 + j);
+			}
+		}
+	}
+}
+
+void ww_NavClearLandmarks(wwContext* context, wwNavMesh* m)
+{
+	for (uint32_t i = 0; i < WW_NAV_LANDMARK_BODIES; ++i)
+	{
+		ww_Free(context, m->landmarks[i].d);
+		m->landmarks[i].d = NULL;
+	}
+}
+
+// Labels the sides joined to side `from` through what `open` allows with `label`
+// (`stack`: room for every side); returns how many.
+static uint32_t ww_FloodSides(
+	const wwNavMesh* m, const uint8_t* open, const uint32_t* twin, uint32_t from, uint32_t label, uint32_t* mark, uint32_t* stack)
+{
+	uint32_t top = 0, count = 0;
+	mark[from] = label;
+	stack[top++] = from;
+	while (top > 0)
+	{
+		uint32_t i = stack[--top], t = i / 3, k = i % 3;
+		count++;
+		uint32_t near[3] = { twin[i] != WW_NAV_NONE && (open[t] >> k & 1u) ? twin[i] : WW_NAV_NONE, WW_NAV_NONE, WW_NAV_NONE };
+		for (uint32_t j = 0, n = 1; j < 3; ++j)
+		{
+			uint32_t corner = (k + 1) % 3 == j ? j : k;
+			if (j != k && m->tris[t].next[j] != WW_NAV_NONE && (open[t] >> (3 + corner) & 1u))
+				near[n++] = t * 3 + j;
+		}
+		for (uint32_t n = 0; n < 3; ++n)
+			if (near[n] != WW_NAV_NONE && mark[near[n]] != label)
+			{
+				mark[near[n]] = label;
+				stack[top++] = near[n];
+			}
+	}
+	return count;
+}
+
+// Landmarks spread by farthest points over the largest part of the level the body can
+// roam (doors shut at the level's own heights cut a level into rooms): the first is that
+// part's side whose middle is leftmost, each next the side of it farthest from those
+// chosen. Searches elsewhere use the straight distance alone.
+bool ww_NavLandmarks(wwContext* context, const wwNavMesh* m, const uint8_t* open, wwNavLandmarks* table)
+{
+	uint32_t sides = 3 * m->triCount;
+	ww_Free(context, table->d);
+	table->d = NULL;
+	uint16_t* out = ww_Alloc(context, sizeof(uint16_t) * WW_NAV_LANDMARKS * sides + 1);
+	uint32_t* twin = ww_Alloc(context, sizeof(uint32_t) * (sides + 1));
+	uint32_t* mark = ww_Alloc(context, sizeof(uint32_t) * (sides + 1));
+	uint32_t* stack = ww_Alloc(context, sizeof(uint32_t) * (3 * sides + 1));
+	double* d = ww_Alloc(context, sizeof(double) * (sides + 1));
+	double* nearest = ww_Alloc(context, sizeof(double) * (sides + 1)); // distance to the nearest landmark chosen
+	wwLandmarkHeap h = { ww_Alloc(context, sizeof(wwLandmarkOpen) * (4 * sides + 1)), 0 }; // each relaxation pushes once
+	bool ok = out && twin && mark && stack && d && nearest && h.item;
+	uint32_t source = WW_NAV_NONE;
+	if (ok)
+	{
+		for (uint32_t i = 0; i < sides; ++i)
+		{
+			twin[i] = m->tris[i / 3].next[i % 3] != WW_NAV_NONE ? ww_TwinSide(m, i / 3, i % 3) : WW_NAV_NONE;
+			mark[i] = WW_NAV_NONE;
+		}
+		uint32_t best = 0, bestLabel = WW_NAV_NONE;
+		for (uint32_t i = 0; i < sides; ++i)
+			if (m->tris[i / 3].next[i % 3] != WW_NAV_NONE && mark[i] == WW_NAV_NONE)
+			{
+				uint32_t n = ww_FloodSides(m, open, twin, i, i, mark, stack);
+				if (n > best)
+				{
+					best = n;
+					bestLabel = i;
+				}
+			}
+		double left = INFINITY, low = INFINITY;
+		for (uint32_t i = 0; i < sides && bestLabel != WW_NAV_NONE; ++i)
+		{
+			const wwNavTri* t = m->tris + i / 3;
+			uint32_t k = i % 3, k1 = (k + 1) % 3;
+			double x = (double)t->x[k] + t->x[k1], y = (double)t->y[k] + t->y[k1];
+			if (mark[i] == bestLabel && (x < left || (x == left && y < low)))
+			{
+				left = x;
+				low = y;
+				source = i;
+			}
+		}
+		ok = source != WW_NAV_NONE;
+	}
+	if (ok)
+	{
+		for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l)
+		{
+			uint32_t far = source;
+			for (uint32_t i = 0; l > 0 && i < sides; ++i)
+				if (isfinite(nearest[i]) && nearest[i] > nearest[far])
+					far = i;
+			ww_LandmarkDistances(m, open, twin, far, d, &h);
+			for (uint32_t i = 0; i < sides; ++i)
+			{
+				out[i * WW_NAV_LANDMARKS + l] = d[i] < (double)WW_NAV_FAR ? (uint16_t)d[i] : (uint16_t)WW_NAV_FAR;
+				nearest[i] = l == 0 || d[i] < nearest[i] ? d[i] : nearest[i];
+			}
+		}
+		table->d = out;
+	}
+	else
+		ww_Free(context, out);
+	ww_Free(context, twin);
+	ww_Free(context, mark);
+	ww_Free(context, stack);
+	ww_Free(context, d);
+	ww_Free(context, nearest);
+	ww_Free(context, h.item);
+	return ok;
 }

@@ -42,6 +42,24 @@ typedef struct wwNavOpen
 	uint32_t tri;
 } wwNavOpen;
 
+// Landmarks (A*, Landmarks and the Triangle inequality: Goldberg and Harrelson, 2005)
+// for one body size: per triangle side (tri * 3 + k) its distance to each of
+// WW_NAV_LANDMARKS sides, along the middles of the sides crossed as the search measures
+// it, through the sides and turns the body fits (on the level's own heights, each way
+// taken if either direction is open: movers may open more, so a table only guides a
+// search, it never rules a side out). WW_NAV_FAR: not joined to that landmark, or as far as
+// that or farther (two bytes a distance: the search's cache misses are most of its time).
+#define WW_NAV_LANDMARKS 4
+#define WW_NAV_LANDMARK_BODIES 4
+#define WW_NAV_FAR 0xffffu
+
+typedef struct wwNavLandmarks
+{
+	double radius, height, step; // the body it is for
+	uint16_t* d; // WW_NAV_LANDMARKS per side, whole map units rounded down; NULL: the slot is free
+	uint32_t used; // the mesh's landmarkClock when last used
+} wwNavLandmarks;
+
 typedef struct wwNavMesh
 {
 	uint32_t sectorCount, triCount;
@@ -61,7 +79,16 @@ typedef struct wwNavMesh
 	uint32_t corridor;
 	uint32_t* corridorList; // the sectors marked, corridorCount of them
 	uint32_t corridorCount;
+	// Landmark tables, one per body size lately searched for (path.c).
+	wwNavLandmarks landmarks[WW_NAV_LANDMARK_BODIES];
+	uint32_t landmarkClock; // stamps the tables' last use (the least recently used one is replaced)
 } wwNavMesh;
+
+// Works out `table`'s distances for the body whose crossings `open` lists: per triangle,
+// bit k (0..2) side k may be crossed (either way), bit 3 + k a turn round corner k fits.
+// False when out of memory (the table is then empty).
+bool ww_NavLandmarks(wwContext* context, const wwNavMesh* mesh, const uint8_t* open, wwNavLandmarks* table);
+void ww_NavClearLandmarks(wwContext* context, wwNavMesh* mesh);
 
 // Builds `mesh` for `level`, keeping the triangles of every sector whose outline matches
 // `previous` (may be NULL or empty: everything is cut). On failure (out of memory) returns

@@ -444,21 +444,6 @@ static void ww_MarkCorridor(wwNavMesh* mesh, int32_t sector)
 	}
 }
 
-// Widens the corridor by the sectors next to it (through any portal).
-static void ww_WidenCorridor(const wwNavGraph* g, wwNavMesh* mesh)
-{
-	uint32_t n = mesh->corridorCount;
-	for (uint32_t i = 0; i < n; ++i)
-	{
-		uint32_t s = mesh->corridorList[i];
-		for (uint32_t k = g->sectorFirst[s]; k < g->sectorFirst[s + 1]; ++k)
-		{
-			const wwNavPortal* p = g->portals + g->sectorPortals[k];
-			ww_MarkCorridor(mesh, p->s0 == (int32_t)s ? p->s1 : p->s0);
-		}
-	}
-}
-
 // The path over the portal graph: A* over portal midpoints, string-pulled through the
 // portals (straight inside each sector).
 static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, double radius, double height, double step,
@@ -646,8 +631,8 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 
 // Can a body cross triangle side k of t (into the triangle beyond)? Cuts inside a sector
 // always; level edges by the portal rules (a self-referencing edge unless blocking).
-static bool ww_SidePassable(
-	const wwWorld* w, const wwLevel* level, const wwNavTri* t, uint32_t k, double radius, double height, double step)
+static bool ww_SidePassable(const wwWorld* w, const wwLevel* level, const wwHeights* heights, const wwNavTri* t, uint32_t k,
+	double radius, double height, double step)
 {
 	uint32_t to = t->next[k];
 	if (to == WW_NAV_NONE)
@@ -660,8 +645,7 @@ static bool ww_SidePassable(
 	uint32_t p = w->nav.edgePortal[t->edge[k]];
 	if (p == WW_NO_INDEX)
 		return false;
-	return ww_Passable(
-		level, ww_WorldHeights(w), w->nav.portals + p, t->sector, w->nav.mesh.tris[to].sector, radius, height, step);
+	return ww_Passable(level, heights, w->nav.portals + p, t->sector, w->nav.mesh.tris[to].sector, radius, height, step);
 }
 
 // Crossing triangle t from side `in` to side `out` passes between their common corner and
@@ -714,7 +698,8 @@ static bool ww_LegClear(const wwWorld* w, const wwLevel* level, uint32_t* tri, d
 			*tri = t; // b is in t (or on its sides)
 			return true;
 		}
-		if (!ww_SidePassable(w, level, tr, exit, radius, height, step) || !ww_TurnFits(tr, ww_SideTo(tr, from), exit, radius))
+		if (!ww_SidePassable(w, level, ww_WorldHeights(w), tr, exit, radius, height, step) ||
+			!ww_TurnFits(tr, ww_SideTo(tr, from), exit, radius))
 			return false;
 		from = t;
 		t = tr->next[exit];
@@ -783,12 +768,115 @@ static void ww_MeshHeapDown(wwNavMesh* m, uint32_t size, uint32_t i)
 	m->node[x.tri].heapPos = i;
 }
 
-// A* over triangles from st to gt, costs between the middles of the sides crossed; the
-// parents chain gt back to st. Returns false when gt cannot be reached.
+// What the landmarks bound a search's remaining cost with, for one goal: per landmark the
+// least of (its distance to a side of the goal's triangle + that side's middle to the
+// goal) and the most of (its distance - the same); the remaining cost from a side at
+// distance d from landmark l is at least lo[l] - d and d - hi[l] (triangle inequality).
+typedef struct wwLandmarkGoal
+{
+	double lo[WW_NAV_LANDMARKS], hi[WW_NAV_LANDMARKS];
+	const uint16_t* d; // the table
+	uint32_t count;
+} wwLandmarkGoal;
+
+static void ww_LandmarkGoalOf(const wwNavMesh* m, const uint16_t* table, uint32_t gt, wwVec2 goal, wwLandmarkGoal* lg)
+{
+	lg->count = table != NULL ? WW_NAV_LANDMARKS : 0;
+	lg->d = table;
+	const wwNavTri* t = m->tris + gt;
+	for (uint32_t l = 0; l < lg->count; ++l)
+	{
+		lg->lo[l] = INFINITY;
+		lg->hi[l] = -INFINITY;
+		for (uint32_t k = 0; k < 3; ++k)
+		{
+			if (t->next[k] == WW_NAV_NONE)
+				continue;
+			uint32_t k1 = (k + 1) % 3;
+			double e = ww_Dist(0.5 * ((double)t->x[k] + t->x[k1]), 0.5 * ((double)t->y[k] + t->y[k1]), goal.x, goal.y);
+			uint16_t d = table[(gt * 3 + k) * WW_NAV_LANDMARKS + l];
+			if (d == WW_NAV_FAR)
+				continue;
+			// Stored rounded down: the side is between d and d + 1 from the landmark.
+			lg->lo[l] = d + e < lg->lo[l] ? d + e : lg->lo[l];
+			lg->hi[l] = d + 1.0 - e > lg->hi[l] ? d + 1.0 - e : lg->hi[l];
+		}
+	}
+}
+
+// A lower bound of the cost on from the middle of `side` (tri * 3 + k) at (mx, my): the
+// straight distance, raised by the landmarks that reach both the side and the goal.
+static double ww_RemainingBound(const wwLandmarkGoal* lg, uint32_t side, double mx, double my, wwVec2 goal)
+{
+	double h = ww_Dist(mx, my, goal.x, goal.y);
+	const uint16_t* d = lg->d + (size_t)side * WW_NAV_LANDMARKS;
+	for (uint32_t l = 0; l < lg->count; ++l)
+	{
+		if (d[l] == WW_NAV_FAR || isinf(lg->lo[l]))
+			continue;
+		// The side is between d and d + 1 from the landmark (rounded down when stored).
+		double b0 = lg->lo[l] - (d[l] + 1.0), b1 = d[l] - lg->hi[l];
+		h = b0 > h ? b0 : h;
+		h = b1 > h ? b1 : h;
+	}
+	return h;
+}
+
+// The landmark table for this body size, worked out when no slot holds it (in the least
+// recently used slot); NULL when out of memory.
+static const uint16_t* ww_LandmarksFor(wwWorld* w, const wwLevel* level, double radius, double height, double step)
+{
+	wwNavMesh* m = &w->nav.mesh;
+	wwNavLandmarks* slot = m->landmarks;
+	m->landmarkClock += 1;
+	for (uint32_t i = 0; i < WW_NAV_LANDMARK_BODIES; ++i)
+	{
+		wwNavLandmarks* t = m->landmarks + i;
+		if (t->d != NULL && t->radius == radius && t->height == height && t->step == step)
+		{
+			t->used = m->landmarkClock;
+			return t->d;
+		}
+		if (slot->d != NULL && (t->d == NULL || t->used < slot->used))
+			slot = t;
+	}
+	uint8_t* open = ww_Alloc(w->context, m->triCount + 1);
+	if (open == NULL)
+		return NULL;
+	for (uint32_t t = 0; t < m->triCount; ++t)
+	{
+		const wwNavTri* tr = m->tris + t;
+		uint8_t bits = 0;
+		for (uint32_t k = 0; k < 3; ++k)
+		{
+			uint32_t u = tr->next[k];
+			if (u != WW_NAV_NONE &&
+				(ww_SidePassable(w, level, NULL, tr, k, radius, height, step) ||
+					ww_SidePassable(w, level, NULL, m->tris + u, ww_SideTo(m->tris + u, t), radius, height, step)))
+				bits |= (uint8_t)(1u << k);
+			if (tr->turnClear2[k] >= 4.0 * radius * radius || radius <= 0.0)
+				bits |= (uint8_t)(1u << (3 + k));
+		}
+		open[t] = bits;
+	}
+	slot->radius = radius;
+	slot->height = height;
+	slot->step = step;
+	slot->used = m->landmarkClock;
+	ww_NavLandmarks(w->context, m, open, slot);
+	ww_Free(w->context, open);
+	return slot->d;
+}
+
+// A* over triangles from st to gt, costs between the middles of the sides crossed, the
+// straight distance raised by the landmarks as the heuristic; the parents chain gt back
+// to st. Returns false when gt cannot be reached.
 static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, uint32_t st, uint32_t gt, double radius,
 	double height, double step, bool corridor, uint32_t* expanded)
 {
 	wwNavMesh* m = &w->nav.mesh;
+	wwLandmarkGoal lg;
+	ww_LandmarkGoalOf(m, ww_LandmarksFor(w, level, radius, height, step), gt, goal, &lg);
 	m->stamp += 1;
 	if (m->stamp == 0)
 	{
@@ -839,8 +927,9 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 			double cost = tn->g + ww_Dist(tn->ex, tn->ey, mx, my);
 			// The side's and the turn's rules last: most triangles met are settled or no better this way.
 			if ((seen && cost >= un->g) || !ww_TurnFits(tr, in, k, radius) ||
-				!ww_SidePassable(w, level, tr, k, radius, height, step))
+				!ww_SidePassable(w, level, ww_WorldHeights(w), tr, k, radius, height, step))
 				continue;
+			double h = ww_RemainingBound(&lg, t * 3 + k, mx, my, goal);
 			uint32_t at;
 			if (seen)
 				at = un->heapPos;
@@ -854,8 +943,13 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 			un->ex = mx;
 			un->ey = my;
 			un->parent = t;
-			m->heap[at] = (wwNavOpen){ cost + ww_Dist(mx, my, goal.x, goal.y), u };
-			ww_MeshHeapUp(m, at);
+			// The bound is the entry side's: a cheaper way in by another side may still rank later.
+			bool later = seen && cost + h > m->heap[at].f;
+			m->heap[at] = (wwNavOpen){ cost + h, u };
+			if (later)
+				ww_MeshHeapDown(m, size, at);
+			else
+				ww_MeshHeapUp(m, at);
 		}
 	}
 	*expanded += expansions;
@@ -903,18 +997,14 @@ static bool ww_MeshPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 g
 	wwNavMesh* m = &w->nav.mesh;
 	uint32_t st = ww_NavTriangleAt(m, ww_LocateIndexed(level, start.x, start.y), start.x, start.y);
 	uint32_t gt = ww_NavTriangleAt(m, ww_LocateIndexed(level, goal.x, goal.y), goal.x, goal.y);
-	// First within the sectors of the portal path (a few triangles), then those and their
-	// neighbours (round a narrow turn through the next room), then anywhere (the portal
-	// path may lead through a room too narrow inside for the body: a search of the whole
-	// mesh, a few milliseconds on MAP12, its expansions counted against the tick's budget).
+	// First within the sectors of the portal path (a few triangles), then anywhere (the
+	// portal path may lead through a room too narrow inside for the body), the landmarks
+	// guiding it; its expansions are counted against the tick's budget. (A middle try, the
+	// corridor and the sectors next to it, found a way for 1 in 6 of the MAP12 queries
+	// that got that far and cost more than the whole-mesh search that follows now.)
 	if (st == WW_NAV_NONE || gt == WW_NAV_NONE)
 		return false;
 	bool found = ww_MeshSearch(w, level, start, goal, st, gt, radius, height, step, true, expanded);
-	if (!found)
-	{
-		ww_WidenCorridor(&w->nav, m);
-		found = ww_MeshSearch(w, level, start, goal, st, gt, radius, height, step, true, expanded);
-	}
 	if (!found && !ww_MeshSearch(w, level, start, goal, st, gt, radius, height, step, false, expanded))
 		return false;
 	uint32_t len = 0;

@@ -15,8 +15,11 @@ import { printTable, type BenchRow } from "./table";
 // Patch: one vertex moved by a map unit and wwWorld_SetLevel told (the mesh re-cuts the
 // sectors at that vertex; the level's own patch is not counted), median of 41.
 // Query: wwWorld_FindPath for the default unit (radius 16) between 2,000 random points
-// that a path joins (the portal path, checked against the mesh, else A* over triangles),
-// one JS call each, mean of the best of 3 passes.
+// that a path joins (the portal path, checked against the mesh, else A* over triangles
+// guided by landmarks), one JS call each, mean of the best of 3 passes. The first query
+// on a fresh world is timed alone: it works out the landmark table for the body size.
+// Path length: summed over the pairs, against the straight lines between them (a lower
+// bound no path beats: the ratio says how far round the walls the paths go).
 export async function navMeshBench(): Promise<boolean> {
   const wadFile = "/usr/share/games/doom/freedoom2.wad";
   if (!existsSync(wadFile)) {
@@ -49,6 +52,20 @@ export async function navMeshBench(): Promise<boolean> {
     recut = Math.max(recut, world.navMeshInfo().rebuiltSectors);
   }
   const point = pointsInLevel(doc, (x, y) => level.sectorAt(x, y), 12);
+  // Twice: the first time the code is cold (V8's baseline tier), the second time warm.
+  const firstMs: number[] = [];
+  for (let i = 0; i < 2; i++) {
+    const fresh = CoreWorld.create(meshCore, level)!,
+      freshPoint = pointsInLevel(doc, (x, y) => level.sectorAt(x, y), 13);
+    const t0 = performance.now();
+    for (let found = false; !found;) {
+      const { x: x0, y: y0 } = freshPoint(),
+        { x: x1, y: y1 } = freshPoint();
+      found = fresh.findPath(x0, y0, x1, y1, 16, 56, 24).length > 0;
+    }
+    firstMs.push(performance.now() - t0);
+    fresh.destroy();
+  }
   const pairs: number[][] = [];
   let tried = 0;
   while (pairs.length < 2000 && tried < 200000) {
@@ -62,6 +79,23 @@ export async function navMeshBench(): Promise<boolean> {
     const t0 = performance.now();
     for (const [x0, y0, x1, y1] of pairs) world.findPath(x0, y0, x1, y1, 16, 56, 24);
     queryMs = Math.min(queryMs, (performance.now() - t0) / pairs.length);
+  }
+  // Only the paths that end at the goal: a longer one comes back as its first piece.
+  let pathLength = 0,
+    straightLength = 0,
+    whole = 0;
+  for (const [x0, y0, x1, y1] of pairs) {
+    const p = world.findPath(x0, y0, x1, y1, 16, 56, 24);
+    if (p[p.length - 2] !== x1 || p[p.length - 1] !== y1) continue;
+    let x = x0,
+      y = y0;
+    for (let k = 0; k < p.length; k += 2) {
+      pathLength += Math.hypot(p[k] - x, p[k + 1] - y);
+      x = p[k];
+      y = p[k + 1];
+    }
+    straightLength += Math.hypot(x1 - x0, y1 - y0);
+    whole++;
   }
   world.destroy();
   const buildMs = median(builds),
@@ -87,6 +121,20 @@ export async function navMeshBench(): Promise<boolean> {
       anchor: "goal < 100 µs",
       ratio: `${(queryMs / 0.1).toFixed(2)}x of goal`,
       pass: queryMs < 0.1,
+    },
+    {
+      measure: "first path query on a fresh world (works out the landmark table), cold | warm",
+      value: `${firstMs[0].toFixed(1)} | ${firstMs[1].toFixed(1)} ms`,
+      anchor: "the navmesh build",
+      ratio: `${(firstMs[1] / buildMs).toFixed(2)}x warm`,
+      pass: undefined,
+    },
+    {
+      measure: `path length, the ${whole} pairs whose path ends at the goal (the rest: a first piece)`,
+      value: `${(pathLength / whole).toFixed(1)} mean`,
+      anchor: `straight lines: ${(straightLength / whole).toFixed(1)} mean`,
+      ratio: `${(pathLength / straightLength).toFixed(3)}x`,
+      pass: undefined,
     },
   ];
   printTable("navigation mesh, freedoom2 MAP12, wasm in Node (shared machine: noisy)", rows);
