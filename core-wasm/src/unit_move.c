@@ -1250,9 +1250,9 @@ static void ww_SiftDown(wwAvoidNeighbour* nb, uint32_t i)
 // for each neighbour the first time t with |p - r t| = contact distance, r being the
 // relative velocity; already inside the contact distance and closing: 0. Stops as
 // soon as the time falls to `enough` (the candidate has lost already).
-static double ww_EarliestContact(const wwAvoidNeighbour* nb, uint32_t n, double cx, double cy, double enough)
+static double ww_EarliestContact(const wwAvoidNeighbour* nb, uint32_t n, double cx, double cy, double enough, double horizon)
 {
-	double t = WW_AVOID_HORIZON;
+	double t = horizon;
 	for (uint32_t i = 0; i < n; ++i)
 	{
 		const wwAvoidNeighbour* o = nb + i;
@@ -1274,7 +1274,7 @@ static double ww_EarliestContact(const wwAvoidNeighbour* nb, uint32_t n, double 
 				return t;
 		}
 	}
-	return t;
+	return t < horizon ? t : WW_AVOID_HORIZON;
 }
 
 // Turns the steering target to candidate `pick` (1 + speed * WW_AVOID_CANDIDATES + heading).
@@ -1305,6 +1305,9 @@ static void ww_AvoidSteer(wwUnit* u, const wwAvoidNeighbour* nb, uint32_t n, wwS
 		pref = sqrt(2.0 * u->decel * dist);
 	if (pref <= 1e-9)
 		return;
+	// Arriving: a contact after the unit has stopped on its target is none (the straight
+	// way to a slot beside a standing unit must not turn it away and on past the slot).
+	double horizon = st->arrive && dist / pref < WW_AVOID_HORIZON ? dist / pref : WW_AVOID_HORIZON;
 	if (u->veerTicks > 0)
 	{
 		// Keeping right: the wanted way itself turns a little clockwise.
@@ -1320,7 +1323,7 @@ static void ww_AvoidSteer(wwUnit* u, const wwAvoidNeighbour* nb, uint32_t n, wwS
 		return;
 	}
 	u->avoidPick = 0;
-	if (n == 0 || ww_EarliestContact(nb, n, ex * pref, ey * pref, WW_AVOID_HORIZON) >= WW_AVOID_HORIZON)
+	if (n == 0 || ww_EarliestContact(nb, n, ex * pref, ey * pref, WW_AVOID_HORIZON, horizon) >= WW_AVOID_HORIZON)
 		return; // the straight way is clear
 	const double wantWeight = 2.0, keepWeight = 0.5, contactWeight = 2.5, leftWeight = u->veerTicks > 0 ? 0.6 : 0.15;
 	double inv = 1.0 / u->maxSpeed;
@@ -1340,7 +1343,7 @@ static void ww_AvoidSteer(wwUnit* u, const wwAvoidNeighbour* nb, uint32_t n, wwS
 			continue; // cannot win even without a contact
 		// It wins only if contactWeight / (0.1 + t / H) < best - cost: stop scanning below that t.
 		double enough = best == INFINITY ? -1.0 : WW_AVOID_HORIZON * (contactWeight / (best - cost) - 0.1);
-		double t = ww_EarliestContact(nb, n, cx, cy, enough);
+		double t = ww_EarliestContact(nb, n, cx, cy, enough, horizon);
 		cost += contactWeight / (0.1 + t / WW_AVOID_HORIZON);
 		if (cost < best)
 		{
