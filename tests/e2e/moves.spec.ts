@@ -121,6 +121,22 @@ test("the duel's slash hits the dummy opponent, and a missed key says why", asyn
   expect(state.simulation!.hits).toBeGreaterThan(0);
   await expect(page.locator("#move-info")).toContainText("on the opponent");
 
+  // Exported as binary glTF, it reads back in three.js's loader with a sample per tick.
+  const download = page.waitForEvent("download");
+  await page.locator("#move-export").click();
+  const gltfPath = await (await download).path();
+  const glb = await (await import("node:fs/promises")).readFile(gltfPath!);
+  expect(glb.subarray(0, 4).toString("latin1")).toBe("glTF");
+  const read = await page.evaluate((base64) => window.wrightwood.readGltf(base64), glb.toString("base64"));
+  expect(read.animations.map((a) => a.name)).toEqual(["slash_lr"]);
+  expect(read.animations[0].samples.length).toBe(2 * 17); // a translation and a rotation per body
+  expect(new Set(read.animations[0].samples)).toEqual(new Set([state.simulation!.ticks + 1]));
+  const bodies = read.nodes.filter((n) => /^slash_lr_[A-Za-z]+$/.test(n) && n !== "slash_lr_root");
+  expect(new Set(bodies).size).toBe(17);
+  const extras = read.extras as { wrightwood: { frames: number; hits: unknown[] } };
+  expect(extras.wrightwood.frames).toBe(state.simulation!.ticks + 1);
+  expect(extras.wrightwood.hits.length).toBe(state.simulation!.hits);
+
   // A key pushed out of reach is flagged with a sentence.
   const p = await page.evaluate(() => window.wrightwood.moveLocate().keyPoint("rightHand", 1)!);
   await page.mouse.click(p.x, p.y);

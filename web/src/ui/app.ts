@@ -30,7 +30,7 @@ import type { Point } from "../views/plan/camera";
 import { confirmReplace, pickMap, showCrash } from "./dialogs";
 import { RecentLevels, type RecentLevel } from "./recent";
 import { showAnalysis, showFindReplace, showKeyReference } from "./toolDialogs";
-import { afterNextPaint, byId, el } from "./dom";
+import { afterNextPaint, byId, download, el, fileName } from "./dom";
 import { HoverQuery } from "./hoverQuery";
 import { ImportSession } from "../import/importSession";
 import { ExportError, type WadFormat } from "../doom/index";
@@ -401,6 +401,7 @@ export class App {
       scriptPanel: () => JSON.parse(JSON.stringify(this.scripts.state())),
       movePanel: () => JSON.parse(JSON.stringify(this.moves.state())),
       moveLocate: () => this.moves.locate(),
+      readGltf: async (json) => (await import("./gltfRead")).readGltf(json),
       scriptTimings: () => ({ diagnostics: this.scripts.timings.diagnostics.splice(0), compile: this.scripts.timings.compile.splice(0) }),
       moveSurface: async (move) => {
         await this.client.request("moveSurface", move);
@@ -967,14 +968,10 @@ export class App {
   private save(): void {
     if (!this.hasLevel) return;
     const doc = this.store.doc;
-    const blob = new Blob([JSON.stringify(doc, null, 1)], { type: "application/json" });
-    const link = el("a", { href: URL.createObjectURL(blob), download: `${(doc.name || "level").replace(/[^\w.-]+/g, "_")}.json` });
-    document.body.append(link);
-    link.click();
-    link.remove();
-    setTimeout(() => URL.revokeObjectURL(link.href), 10_000);
+    const name = fileName(doc.name, "json");
+    download(new Blob([JSON.stringify(doc, null, 1)], { type: "application/json" }), name);
     this.savedDoc = doc;
-    this.setStatus(`Saved ${link.download}.`);
+    this.setStatus(`Saved ${name}.`);
   }
 
   /** A double-click on an edge in vertices or edges mode inserts a vertex there (as I does). */
@@ -1031,12 +1028,8 @@ export class App {
     this.setStatus(`Building the ${format === "udmf" ? "UDMF" : "Doom-format"} WAD…`);
     try {
       const { bytes, report } = await this.wadExporter.export(doc, { format });
-      const name = `${(doc.name || "level").replace(/[^\w.-]+/g, "_")}.wad`;
-      const link = el("a", { href: URL.createObjectURL(new Blob([bytes as BlobPart], { type: "application/x-doom" })), download: name });
-      document.body.append(link);
-      link.click();
-      link.remove();
-      setTimeout(() => URL.revokeObjectURL(link.href), 10_000);
+      const name = fileName(doc.name, "wad");
+      download(new Blob([bytes as BlobPart], { type: "application/x-doom" }), name);
       const nodes = report.nodes ? `, ${report.nodes.nodes} nodes` : "";
       this.setStatus(`Saved ${name}: ${report.map} (${format}), ${report.counts.linedefs} linedefs${nodes}.`);
       const notes = [...report.notExported.map((line) => `Not in the WAD: ${line}`), ...report.changed];

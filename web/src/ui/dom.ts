@@ -24,6 +24,20 @@ export function byId<T extends HTMLElement>(id: string): T {
   return element as T;
 }
 
+/** A file name made of `base` (a level's or a move's name) and `extension`: letters, digits, ".", "-" and "_" only. */
+export function fileName(base: string, extension: string): string {
+  return `${(base || "level").replace(/[^\w.-]+/g, "_")}.${extension}`;
+}
+
+/** Hands `blob` to the browser as a download named `name`. */
+export function download(blob: Blob, name: string): void {
+  const link = el("a", { href: URL.createObjectURL(blob), download: name });
+  document.body.append(link);
+  link.click();
+  link.remove();
+  setTimeout(() => URL.revokeObjectURL(link.href), 10_000);
+}
+
 const VALUE_ATTRIBUTE = / value="[^"]*"/g;
 
 /**

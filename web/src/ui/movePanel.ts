@@ -13,7 +13,7 @@ import { fastestTip, flagKeys, type KeyFlag } from "../moves/outcome";
 import { DEFAULT_EASE } from "../level/packMove";
 import { MoveScene } from "../views/move/moveScene";
 import { Timeline } from "../views/move/timeline";
-import { el } from "./dom";
+import { download, el, fileName } from "./dom";
 
 export interface MovePanelHost {
   document(): LevelDocument | null;
@@ -291,6 +291,14 @@ export class MovePanel {
       const index = this.currentIndex();
       if (index >= 0) this.runEdit(commands.deleteMove(index, this.selected));
     });
+    const exportButton = el("button", {
+      type: "button",
+      id: "move-export",
+      text: "Export glTF",
+      disabled: !move,
+      title: "Download the simulated move as binary glTF (.glb: 60 samples a second, hits in extras)",
+    });
+    exportButton.addEventListener("click", () => void this.exportGltf());
     const play = el("button", { type: "button", id: "move-play", text: this.playing ? "Pause" : "Play", disabled: !move, title: "Play or pause (Space)" });
     play.addEventListener("click", () => this.setPlaying(!this.playing));
     const speed = el("select", { id: "move-speed", "aria-label": "Speed" });
@@ -307,6 +315,7 @@ export class MovePanel {
       name,
       el("label", { class: "move-check" }, duration, "s"),
       remove,
+      exportButton,
       play,
       speed,
       check("move-loop", "Loop", this.loop, (v) => (this.loop = v)),
@@ -316,6 +325,20 @@ export class MovePanel {
       }),
       check("move-ripple", "Ripple", this.ripple, (v) => (this.ripple = v)),
     );
+  }
+
+  /** The move as simulated now, baked to glTF (views/move/gltf.ts, loaded when first used). */
+  private async exportGltf(): Promise<void> {
+    const move = this.currentMove();
+    if (!move || !this.sim || this.simulated !== move) {
+      this.host.setStatus("The move is still being simulated; export it in a moment.");
+      return;
+    }
+    const { moveToGlb } = await import("../views/move/gltf");
+    const glb = await moveToGlb(move, this.sim, this.lastShapes);
+    const name = fileName(move.name, "glb");
+    download(new Blob([glb], { type: "model/gltf-binary" }), name);
+    this.host.setStatus(`Exported ${name}: ${this.sim.ticks + 1} frames at 60 a second, ${this.sim.hits.length} hits in its extras.`);
   }
 
   private newMove(): void {

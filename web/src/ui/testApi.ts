@@ -131,6 +131,8 @@ export interface WrightwoodTestApi {
   movePanel(): MovePanelState;
   /** Where the Moves panel's keys, gizmo and points are on the page (client px). */
   moveLocate(): ReturnType<MovePanel["locate"]>;
+  /** Reads binary glTF (base64) with three.js's GLTFLoader: its animations' names and sample counts, node names and extras. */
+  readGltf(base64: string): Promise<{ animations: { name: string; samples: number[] }[]; nodes: string[]; extras: unknown }>;
   /**
    * Since the last call (for benchmarks): milliseconds from each keystroke in
    * the script editor to its diagnostics shown, and each compile's own time in
