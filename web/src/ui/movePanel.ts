@@ -75,6 +75,7 @@ export class MovePanel {
   private lastFrame = 0;
   private dragLabel = "";
   private lastShapes: BodyShape[] = [];
+  private shapesOpponent = false;
 
   constructor(
     private readonly root: HTMLElement,
@@ -211,8 +212,7 @@ export class MovePanel {
       this.sim = answer.simulation;
       this.simulated = move;
       this.simulatedOpponent = opponent;
-      if (answer.shapes) this.setShapes(answer.shapes, shapesKey);
-      else this.scene?.setShapes(this.lastShapes, opponent);
+      if (answer.shapes || opponent !== this.shapesOpponent) this.setShapes(answer.shapes ?? this.lastShapes, shapesKey, opponent);
       this.flags = flagKeys(move, answer.simulation);
       this.scene?.setSimulation(answer.simulation);
       if (this.editAt > 0) {
@@ -232,10 +232,12 @@ export class MovePanel {
     if (latest && (latest !== this.simulated || this.opponent !== this.simulatedOpponent)) void this.simulate();
   }
 
-  private setShapes(shapes: BodyShape[], key: string): void {
+  /** New figures: when the character's shapes or the opponent's presence change (not on every edit). */
+  private setShapes(shapes: BodyShape[], key: string, opponent: boolean): void {
     this.lastShapes = shapes;
     this.shapesFor = key;
-    this.scene?.setShapes(shapes, this.opponent);
+    this.shapesOpponent = opponent;
+    this.scene?.setShapes(shapes, opponent);
   }
 
   private drawViews(): void {
@@ -440,16 +442,16 @@ export class MovePanel {
       this.dragLabel = label;
     }
     this.editAt = performance.now();
-    this.host.preview(commands.shiftKeys(this.keys, dt, this.ripple));
+    this.host.preview(commands.shiftKeys(this.keys, dt, this.ripple)); // the store's change refreshes the views
     if (done) {
       this.dragLabel = "";
       if (this.host.commit()) {
-        // The keys are sorted by time; the moved ones keep their places on their tracks when the drag keeps the order.
+        // The playhead follows the dragged keys (they keep their places on their tracks when the drag keeps the order).
         const move = this.currentMove();
         if (move) this.time = Math.min(move.duration, Math.max(0, this.time + dt));
+        this.drawViews();
       }
     }
-    this.refresh();
   }
 
   private dragTarget(at: [number, number, number], done: boolean): void {
@@ -461,12 +463,11 @@ export class MovePanel {
       this.dragLabel = label;
     }
     this.editAt = performance.now();
-    this.host.preview(commands.setKey(key, { at }));
+    this.host.preview(commands.setKey(key, { at })); // the store's change refreshes the views
     if (done) {
       this.dragLabel = "";
       this.host.commit();
     }
-    this.refresh();
   }
 
   private renderInspector(): void {
