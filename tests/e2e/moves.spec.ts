@@ -100,6 +100,28 @@ test("a swing made on the timeline and with the gizmo plays, passes its targets,
   await expect.poll(async () => (await panel(page)).time, { timeout: 5_000 }).toBeGreaterThan(0.3);
   await page.locator("#move-play").click();
 
+  // Shift+drag on the ruler marks a range; Loop then plays only it.
+  const from = await page.evaluate(() => window.wrightwood.moveLocate().rowPoint("rightHand", 0.5));
+  const to = await page.evaluate(() => window.wrightwood.moveLocate().rowPoint("rightHand", 1.0));
+  const rulerY = from.y - 30; // the ruler above the first row
+  await page.keyboard.down("Shift");
+  await page.mouse.move(from.x, rulerY);
+  await page.mouse.down();
+  await page.mouse.move((from.x + to.x) / 2, rulerY);
+  await page.mouse.move(to.x, rulerY);
+  await page.mouse.up();
+  await page.keyboard.up("Shift");
+  expect((await panel(page)).loopRange).toEqual([0.5, 1]);
+  await page.locator("#move-play").click();
+  const seen: number[] = [];
+  for (let i = 0; i < 12; i++) {
+    await page.waitForTimeout(120);
+    seen.push((await panel(page)).time);
+  }
+  await page.locator("#move-play").click();
+  expect(Math.min(...seen)).toBeGreaterThanOrEqual(0.5 - 1e-9);
+  expect(Math.max(...seen)).toBeLessThanOrEqual(1.0 + 1e-9);
+
   // Saved with the level: the downloaded file holds the move and validates.
   const download = page.waitForEvent("download");
   await page.locator("#save-file").click();

@@ -39,6 +39,8 @@ export interface MovePanelState {
   time: number;
   playing: boolean;
   speed: number;
+  /** The range Loop plays, null for the whole move. */
+  loopRange: [number, number] | null;
   /** The simulation shown: ticks, hash, hits; null before the first. */
   simulation: { ticks: number; hash: string; hits: number; fastestTip: number; fastestAt: number } | null;
   flags: KeyFlag[];
@@ -64,6 +66,8 @@ export class MovePanel {
   private loop = true;
   private opponent = true;
   private ripple = false;
+  /** The range Loop plays (the whole move when null), s. */
+  private range: [number, number] | null = null;
   private sim: MoveSimulation | null = null;
   private simulated: Move | null = null;
   private simulatedOpponent = false;
@@ -88,6 +92,10 @@ export class MovePanel {
       select: (keys) => this.selectKeys(keys),
       drag: (dt, done) => this.dragKeys(dt, done),
       addKey: (track, time) => this.addKey(track, time),
+      loopRange: (range) => {
+        this.range = range;
+        this.drawViews();
+      },
     });
     root.addEventListener("keydown", (e) => this.keydown(e));
     root.tabIndex = -1;
@@ -136,6 +144,7 @@ export class MovePanel {
       time: this.time,
       playing: this.playing,
       speed: this.speed,
+      loopRange: this.range,
       simulation:
         this.sim && fastest
           ? { ticks: this.sim.ticks, hash: this.sim.hash, hits: this.sim.hits.length, fastestTip: fastest.speed, fastestAt: fastest.time }
@@ -244,7 +253,7 @@ export class MovePanel {
     const move = this.currentMove();
     const sim = move && this.simulated?.name === move.name ? this.sim : null;
     const tick = Math.round(this.time * 60);
-    this.timeline.set(move, this.currentIndex(), sim, sim ? this.flags : [], this.keys, this.time);
+    this.timeline.set(move, this.currentIndex(), sim, sim ? this.flags : [], this.keys, this.time, this.range);
     this.scene?.showTick(sim ? Math.min(tick, sim.ticks) : 0);
     const key = this.keys.length === 1 && this.keys[0].track !== "strength" ? this.keys[0] : null;
     const k = key && move ? move.tracks[key.track][key.key] : undefined;
@@ -266,6 +275,7 @@ export class MovePanel {
     select.addEventListener("change", () => {
       this.selected = select.value;
       this.keys = [];
+      this.range = null;
       this.time = 0;
       this.refresh();
     });
@@ -386,8 +396,9 @@ export class MovePanel {
     if (!move) return this.setPlaying(false);
     this.time += ((now - this.lastFrame) / 1000) * this.speed;
     this.lastFrame = now;
-    if (this.time >= move.duration) {
-      if (this.loop) this.time %= move.duration;
+    const [from, to] = this.loop && this.range ? this.range : [0, move.duration];
+    if (this.time >= to || this.time < from) {
+      if (this.loop) this.time = from + ((((this.time - from) % (to - from)) + (to - from)) % (to - from));
       else {
         this.time = move.duration;
         this.setPlaying(false);

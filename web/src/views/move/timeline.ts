@@ -1,6 +1,7 @@
 // The move timeline (docs/moves.md "Timeline"): a ruler with the playhead and
 // the hits, a row of keys per track, and the sword tip's speed under them.
-// Click the ruler to scrub; click a key to select it (Shift adds), drag keys to
+// Click the ruler to scrub, Shift+drag on it to mark the range Loop plays (a
+// plain click clears it); click a key to select it (Shift adds), drag keys to
 // retime them (snapped to 0.05 s unless Alt is held); double-click a row to add
 // a key there. The panel turns what the timeline reports into edits.
 
@@ -31,6 +32,8 @@ export interface TimelineEvents {
   /** A drag of the selected keys by dt seconds; `done` when released. */
   drag(dt: number, done: boolean): void;
   addKey(track: MoveTrackName, time: number): void;
+  /** The loop range was marked (null: cleared). */
+  loopRange(range: [number, number] | null): void;
 }
 
 export class Timeline {
@@ -42,6 +45,8 @@ export class Timeline {
   private time = 0;
   private drag: { x: number; moved: boolean; alt: boolean } | null = null;
   private scrubbing = false;
+  private rangeFrom: number | null = null;
+  private range: [number, number] | null = null;
 
   constructor(
     readonly canvas: HTMLCanvasElement,
@@ -55,7 +60,16 @@ export class Timeline {
     new ResizeObserver(() => this.draw()).observe(canvas);
   }
 
-  set(move: Move | null, moveIndex: number, sim: MoveSimulation | null, flags: KeyFlag[], selected: KeyRef[], time: number): void {
+  set(
+    move: Move | null,
+    moveIndex: number,
+    sim: MoveSimulation | null,
+    flags: KeyFlag[],
+    selected: KeyRef[],
+    time: number,
+    range: [number, number] | null,
+  ): void {
+    this.range = range;
     this.move = move;
     this.moveIndex = moveIndex;
     this.sim = sim;
@@ -133,8 +147,11 @@ export class Timeline {
       this.drag = { x: p.x, moved: false, alt: e.altKey };
       return;
     }
-    if (p.y < RULER || p.y >= RULER + ROW * TIMELINE_TRACKS.length) {
+    if (p.y < RULER && e.shiftKey) {
+      this.rangeFrom = this.snapped(this.timeOf(p.x));
+    } else if (p.y < RULER || p.y >= RULER + ROW * TIMELINE_TRACKS.length) {
       this.scrubbing = true;
+      if (p.y < RULER) this.events.loopRange(null);
       this.events.scrub(this.timeOf(p.x));
     } else if (!e.shiftKey) this.events.select([]);
   }
@@ -145,9 +162,20 @@ export class Timeline {
     return alt ? Math.round(raw * 60) / 60 : Math.round(raw / SNAP) * SNAP;
   }
 
+  private snapped(time: number): number {
+    return Math.round(time / SNAP) * SNAP;
+  }
+
+  private markedRange(x: number): [number, number] | null {
+    const a = this.rangeFrom!;
+    const b = this.snapped(this.timeOf(x));
+    return Math.abs(b - a) < SNAP / 2 ? null : [Math.min(a, b), Math.max(a, b)];
+  }
+
   private moveTo(e: PointerEvent): void {
     const p = this.local(e);
-    if (this.scrubbing) this.events.scrub(this.timeOf(p.x));
+    if (this.rangeFrom !== null) this.events.loopRange(this.markedRange(p.x));
+    else if (this.scrubbing) this.events.scrub(this.timeOf(p.x));
     else if (this.drag && Math.abs(p.x - this.drag.x) > 2) {
       this.drag.moved = true;
       this.events.drag(this.dragDelta(p.x, e.altKey || this.drag.alt), false);
@@ -157,6 +185,8 @@ export class Timeline {
   private up(e: PointerEvent): void {
     const p = this.local(e);
     if (this.drag?.moved) this.events.drag(this.dragDelta(p.x, e.altKey || this.drag.alt), true);
+    if (this.rangeFrom !== null) this.events.loopRange(this.markedRange(p.x));
+    this.rangeFrom = null;
     this.drag = null;
     this.scrubbing = false;
   }
@@ -199,6 +229,10 @@ export class Timeline {
       g.lineTo(x, RULER);
       g.stroke();
       if (major) g.fillText(`${t.toFixed(1)}`, x + 2, 6);
+    }
+    if (this.range) {
+      g.fillStyle = "rgba(255, 79, 139, 0.25)";
+      g.fillRect(this.xOf(this.range[0]), 0, this.xOf(this.range[1]) - this.xOf(this.range[0]), RULER);
     }
     for (const hit of this.sim?.hits ?? []) this.drawHit(g, hit);
     // Rows and keys.
