@@ -256,6 +256,16 @@ static void ww_PutFrame(
 	ww_Put3(out + WW_MOVE_FRAME_COM, wwCharacter_GetCenterOfMass(world, 0));
 }
 
+static bool ww_AddOpponent(wwPhysWorld* world, double distance)
+{
+	wwCharacterDef dummy = wwDefaultCharacterDef();
+	dummy.position.x = distance;
+	dummy.facing = 3.14159265358979323846;
+	return wwCreateCharacter(world, &dummy) == 1;
+}
+
+// The move's character alone, settled for WW_MOVE_SETTLE_TICKS in the move's first pose,
+// then the opponent (if any) placed in front of it.
 static wwPhysWorld* ww_MoveWorld(wwContext* context, const wwMove* move, double opponentDistance)
 {
 	wwPhysWorldDef def = wwDefaultPhysWorldDef();
@@ -270,16 +280,15 @@ static wwPhysWorld* ww_MoveWorld(wwContext* context, const wwMove* move, double 
 		wwDestroyPhysWorld(world);
 		return NULL;
 	}
-	if (opponentDistance > 0.0)
+	for (int32_t tick = 0; tick < WW_MOVE_SETTLE_TICKS; ++tick)
 	{
-		wwCharacterDef dummy = wwDefaultCharacterDef();
-		dummy.position.x = opponentDistance;
-		dummy.facing = 3.14159265358979323846;
-		if (wwCreateCharacter(world, &dummy) != 1)
-		{
-			wwDestroyPhysWorld(world);
-			return NULL;
-		}
+		wwMove_Apply(move, world, 0, move->character.strength, 0.0);
+		wwPhysWorld_Step(world);
+	}
+	if (opponentDistance > 0.0 && !ww_AddOpponent(world, opponentDistance))
+	{
+		wwDestroyPhysWorld(world);
+		return NULL;
 	}
 	return world;
 }

@@ -221,7 +221,7 @@ static int testSlashHitsTheOpponent(void)
 	wwMoveHit hits[64];
 	wwMoveSimDef def = wwDefaultMoveSimDef();
 	def.ticks = 90;
-	def.opponentDistance = 1.3;
+	def.opponentDistance = 1.0;
 	def.hits = hits;
 	def.hitCapacity = 64;
 	wwMoveSimResult r = wwMove_Simulate(context, &move, &def);
@@ -236,7 +236,7 @@ static int testSlashHitsTheOpponent(void)
 			onOpponent++;
 		}
 	}
-	printf("  slash at an opponent 1.3 m away: %d hits of %d\n", (int)onOpponent, (int)r.hitCount);
+	printf("  slash at an opponent 1.0 m away: %d hits of %d\n", (int)onOpponent, (int)r.hitCount);
 	ENSURE(onOpponent > 0);
 	// Without the opponent the same move hits nothing.
 	def.opponentDistance = 0;

@@ -162,13 +162,13 @@ const cpuMs = () => process.cpuUsage().user / 1000;
 let editorBest = Infinity;
 for (let round = 0; round < 5; round++) {
   const t0 = cpuMs();
-  simulateMove(editorCore, tenWords, 600, 1.3);
+  simulateMove(editorCore, tenWords, 600, 1.0);
   editorBest = Math.min(editorBest, cpuMs() - t0);
 }
 // Quality beside it: how many of the duel's keys the simulated body misses (moves/outcome.ts).
 const duelKeys = [slashMove(), thrustMove(), blockMove()].map((m) => {
   const sim = simulateMove(editorCore, packMove(m), Math.round(m.duration * 60));
-  const judged = ["rightHand", "leftHand", "swordTip"].reduce((n, t) => n + m.tracks[t as "rightHand"].filter((k) => k.t >= 0.25).length, 0);
+  const judged = ["rightHand", "leftHand", "swordTip"].reduce((n, t) => n + m.tracks[t as "rightHand"].length, 0);
   return { flagged: flagKeys(m, sim).length, judged };
 });
 const flagged = duelKeys.reduce((n, d) => n + d.flagged, 0);

@@ -142,7 +142,7 @@ typedef struct wwMoveHit
 
 typedef struct wwMoveSimDef
 {
-	int32_t ticks; ///< ticks to step; frames ticks + 1 (frame 0 the standing start)
+	int32_t ticks; ///< ticks to step; frames ticks + 1 (frame 0 the settled start)
 	/// An opponent standing this far in front (m), facing the character; 0 = none.
 	double opponentDistance;
 	float* frames; ///< (ticks + 1) * WW_MOVE_FRAME_STRIDE floats, or NULL
@@ -159,5 +159,11 @@ typedef struct wwMoveSimResult
 	uint64_t hash; ///< wwPhysWorld_Hash after the last tick
 } wwMoveSimResult;
 
-/// Simulates the move on its character (and the opponent, if any) from the bind pose.
+/// Ticks the character holds the move's first pose (its targets at time 0) before the move
+/// starts, alone: it starts from its bind pose (arms hanging), and a move shown from there
+/// would begin with the snap into its first pose. Not recorded; the opponent is placed after.
+#define WW_MOVE_SETTLE_TICKS 60
+
+/// Simulates the move on its character (and the opponent, if any), from its first pose
+/// (after WW_MOVE_SETTLE_TICKS of settling).
 wwMoveSimResult wwMove_Simulate(wwContext* context, const wwMove* move, const wwMoveSimDef* def);

@@ -18,11 +18,6 @@ export interface KeyFlag {
 export const MET_DISTANCE = 0.2;
 /** Around a key's time the closest approach is looked for, s. */
 const WINDOW = 0.15;
-/**
- * Keys earlier than this are not judged: the figure starts from its bind pose
- * (arms hanging), so a key at the very start says where to go, not where it is.
- */
-export const SETTLE_TIME = 0.25;
 /** A joint at this share of its budget or more is at full strength. */
 const SATURATED = 0.95;
 
@@ -68,7 +63,6 @@ export function flagKeys(move: Move, sim: MoveSimulation): KeyFlag[] {
   for (const track of ["rightHand", "leftHand", "swordTip"] as const) {
     if (track === "leftHand" && move.character.twoHanded) continue;
     move.tracks[track].forEach((key, index) => {
-      if (key.t < SETTLE_TIME) return;
       const from = Math.max(0, Math.round((key.t - WINDOW) * 60));
       const to = Math.min(last, Math.round((key.t + WINDOW) * 60));
       let miss = Infinity;

@@ -29,7 +29,7 @@ export interface MovePanelHost {
 }
 
 /** Where the dummy opponent stands, m in front of the swordsman. */
-const OPPONENT_DISTANCE = 1.3;
+const OPPONENT_DISTANCE = 1.0;
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
 
 export interface MovePanelState {
