@@ -162,7 +162,7 @@ const cpuMs = () => process.cpuUsage().user / 1000;
 let editorBest = Infinity;
 for (let round = 0; round < 5; round++) {
   const t0 = cpuMs();
-  simulateMove(editorCore, tenWords, 600, 1.0);
+  simulateMove(editorCore, tenWords, 600, 1.3);
   editorBest = Math.min(editorBest, cpuMs() - t0);
 }
 // Quality beside it: how many of the duel's keys the simulated body misses (moves/outcome.ts).

@@ -34,7 +34,7 @@ describe("wrightwood move", () => {
       const words = join(work, `${move.name}.bin`);
       writeFileSync(words, packMove(move));
       const ticks = String(Math.round(move.duration * 60));
-      for (const opponent of ["0", "1.0"]) {
+      for (const opponent of ["0", "1.3"]) {
         const wasm = cli(["move", duel, move.name, "--hash", "--opponent", opponent]);
         expect(wasm.code, wasm.stderr).toBe(0);
         expect(wasm.stdout).toMatch(/^hash [0-9a-f]{16}\n$/);
@@ -46,7 +46,7 @@ describe("wrightwood move", () => {
   }
 
   it("--trace prints the tip every tick and the slash's hits on the opponent", () => {
-    const r = cli(["move", duel, "slash_lr", "--trace", "--opponent", "1.0"]);
+    const r = cli(["move", duel, "slash_lr", "--trace", "--opponent", "1.3"]);
     expect(r.code, r.stderr).toBe(0);
     const lines = r.stdout.trim().split("\n");
     expect(lines[0]).toMatch(/move "slash_lr", 90 ticks, [1-9]\d* hits?/);

@@ -84,7 +84,7 @@ describe("moves in the core", () => {
 
   it("an opponent in reach is hit; the hit names the tick and the part", async () => {
     const core = await loadCoreNode();
-    const sim = simulateMove(core, packMove(slashMove()), 90, 1.0);
+    const sim = simulateMove(core, packMove(slashMove()), 90, 1.3);
     const onOpponent = sim.hits.filter((h) => h.attacker === 0 && h.victim === 1);
     expect(onOpponent.length).toBeGreaterThan(0);
     for (const h of onOpponent) {

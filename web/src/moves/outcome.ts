@@ -3,7 +3,7 @@
 // shows beside the key.
 
 import type { Move, MovePointTrackName } from "../level/types";
-import { CharacterJoint, CharacterPart, MOVE_FRAME_STRIDE, MoveFrameField, type MoveSimulation } from "../core/moves";
+import { CharacterJoint, CharacterPart, MOVE_FRAME_STRIDE, MoveFrameField, type MoveHit, type MoveSimulation } from "../core/moves";
 
 /** A key whose target the simulated body did not reach. */
 export interface KeyFlag {
@@ -84,6 +84,13 @@ function missReason(move: Move, sim: MoveSimulation, track: MovePointTrackName, 
   const key = move.tracks[track][index];
   const start = index > 0 ? move.tracks[track][index - 1].t : 0;
   const head = `${TRACK_LABEL[track]} key at ${key.t.toFixed(2)} s: missed by ${(miss * 100).toFixed(0)} cm`;
+  // The blade met the other character on the way: that, not the joints, stopped it.
+  const keyTick = Math.round(key.t * 60);
+  const stop = strikes(sim.hits).find((s) => s.attacker === 0 && s.from <= keyTick && s.to >= Math.round(start * 60));
+  if (stop) {
+    const what = stop.blocked ? "was blocked by the opponent's sword" : "hit the opponent";
+    return `${head}: the sword ${what} at ${(stop.from / 60).toFixed(2)} s and was stopped there.`;
+  }
   // The joint that spent the most of the segment before the key at full strength.
   let worst = { name: "", share: 0 };
   const from = Math.round(start * 60);
@@ -108,4 +115,37 @@ export function fastestTip(sim: MoveSimulation): { speed: number; time: number }
     if (speed > best.speed) best = { speed, time: tick / 60 };
   }
   return best;
+}
+
+/** One strike: the ticks in a row in which one character's sword touched another (the core reports every tick of contact). */
+export interface Strike {
+  attacker: number;
+  victim: number;
+  /** The first tick and the last, as frames show them (hit tick + 1). */
+  from: number;
+  to: number;
+  /** Whether the sword met the victim's sword first (a block). */
+  blocked: boolean;
+  /** The largest impulse of a tick in it, N s. */
+  impulse: number;
+}
+
+/** The hits grouped into strikes: a pair's contacts with no tick between them are one. */
+export function strikes(hits: readonly MoveHit[]): Strike[] {
+  const open = new Map<string, Strike>();
+  const all: Strike[] = [];
+  for (const hit of hits) {
+    const key = `${hit.attacker}:${hit.victim}`;
+    const tick = hit.tick + 1;
+    const current = open.get(key);
+    if (current && tick <= current.to + 1) {
+      current.to = tick;
+      current.impulse = Math.max(current.impulse, hit.impulse);
+      continue;
+    }
+    const strike = { attacker: hit.attacker, victim: hit.victim, from: tick, to: tick, blocked: hit.part === CharacterPart.Sword, impulse: hit.impulse };
+    open.set(key, strike);
+    all.push(strike);
+  }
+  return all;
 }

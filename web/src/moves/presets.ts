@@ -14,7 +14,11 @@ export function guardMove(name: string, duration = 1.5): Move {
   return { name, tags: [], duration, character: {}, tracks: { rightHand: [key(0, GUARD_GRIP)], leftHand: [], swordTip: [key(0, GUARD_TIP)], strength: [] } };
 }
 
-/** Left to right: from guard the tip out to the left, then across to the right, back to guard. */
+/**
+ * Left to right: from guard the tip out to the left, then through the front of the
+ * arc (a key in the middle: two keys alone would cut the chord, close to the body)
+ * to the right, back to guard.
+ */
 export function slashMove(name = "slash_lr"): Move {
   return {
     name,
@@ -22,9 +26,9 @@ export function slashMove(name = "slash_lr"): Move {
     duration: 1.5,
     character: {},
     tracks: {
-      rightHand: [key(0, GUARD_GRIP), key(0.4, [0.4, 0.05, 0.35]), key(0.9, [0.4, -0.35, 0.35]), key(1.3, GUARD_GRIP)],
+      rightHand: [key(0, GUARD_GRIP), key(0.4, [0.4, 0.05, 0.35]), key(0.65, [0.5, -0.15, 0.3], "linear"), key(0.9, [0.4, -0.35, 0.35]), key(1.3, GUARD_GRIP)],
       leftHand: [],
-      swordTip: [key(0, GUARD_TIP), key(0.4, [0.95, 0.75, 0.85]), key(0.9, [0.95, -1.05, 0.85]), key(1.3, GUARD_TIP)],
+      swordTip: [key(0, GUARD_TIP), key(0.4, [0.95, 0.75, 0.85]), key(0.65, [1.4, -0.15, 0.7], "linear"), key(0.9, [0.95, -1.05, 0.85]), key(1.3, GUARD_TIP)],
       strength: [],
     },
   };

@@ -9,7 +9,7 @@ import { commands, freshMoveName, moveNameProblem, type Command, type KeyRef } f
 import { MOVE_EASES, type LevelDocument, type Move, type MoveEase, type MovePointTrackName, type MoveTrackName } from "../level/types";
 import type { EngineRequests } from "../engine/protocol";
 import type { BodyShape, MoveSimulation } from "../core/moves";
-import { fastestTip, flagKeys, type KeyFlag } from "../moves/outcome";
+import { fastestTip, flagKeys, strikes, type KeyFlag } from "../moves/outcome";
 import { DEFAULT_EASE } from "../level/packMove";
 import { MoveScene } from "../views/move/moveScene";
 import { Timeline } from "../views/move/timeline";
@@ -29,7 +29,7 @@ export interface MovePanelHost {
 }
 
 /** Where the dummy opponent stands, m in front of the swordsman. */
-const OPPONENT_DISTANCE = 1.0;
+const OPPONENT_DISTANCE = 1.3;
 const SPEEDS = [0.25, 0.5, 1, 2, 4];
 
 export interface MovePanelState {
@@ -260,8 +260,8 @@ export class MovePanel {
     this.scene?.setKeyHandle(key && k ? { track: key.track as MovePointTrackName, tick: Math.round(k.t * 60) } : null);
     if (sim) {
       const fastest = fastestTip(sim);
-      const hits = sim.hits.filter((h) => h.attacker === 0 && h.victim === 1);
-      this.info.textContent = `t = ${this.time.toFixed(2)} s · fastest tip ${fastest.speed.toFixed(1)} m/s at ${fastest.time.toFixed(2)} s · ${hits.length} hit${hits.length === 1 ? "" : "s"} on the opponent${this.flags.length ? ` · ${this.flags.length} key${this.flags.length === 1 ? "" : "s"} missed` : ""}`;
+      const struck = strikes(sim.hits).filter((s) => s.attacker === 0 && s.victim === 1);
+      this.info.textContent = `t = ${this.time.toFixed(2)} s · fastest tip ${fastest.speed.toFixed(1)} m/s at ${fastest.time.toFixed(2)} s · ${struck.length} strike${struck.length === 1 ? "" : "s"} on the opponent${this.flags.length ? ` · ${this.flags.length} key${this.flags.length === 1 ? "" : "s"} missed` : ""}`;
     }
   }
 

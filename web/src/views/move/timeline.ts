@@ -7,8 +7,8 @@
 
 import type { Move, MoveTrackName } from "../../level/types";
 import type { KeyRef } from "../../editor";
-import { CharacterPart, MOVE_FRAME_STRIDE, MoveFrameField, type MoveHit, type MoveSimulation } from "../../core/moves";
-import type { KeyFlag } from "../../moves/outcome";
+import { MOVE_FRAME_STRIDE, MoveFrameField, type MoveSimulation } from "../../core/moves";
+import { strikes, type KeyFlag, type Strike } from "../../moves/outcome";
 import { TRACK_COLOURS } from "./moveScene";
 
 export const TIMELINE_TRACKS: { key: MoveTrackName; label: string; colour: string }[] = [
@@ -234,7 +234,7 @@ export class Timeline {
       g.fillStyle = "rgba(255, 79, 139, 0.25)";
       g.fillRect(this.xOf(this.range[0]), 0, this.xOf(this.range[1]) - this.xOf(this.range[0]), RULER);
     }
-    for (const hit of this.sim?.hits ?? []) this.drawHit(g, hit);
+    for (const strike of strikes(this.sim?.hits ?? [])) this.drawStrike(g, strike);
     // Rows and keys.
     TIMELINE_TRACKS.forEach(({ key: track, label, colour }, row) => {
       const top = RULER + ROW * row;
@@ -284,10 +284,11 @@ export class Timeline {
     g.stroke();
   }
 
-  private drawHit(g: CanvasRenderingContext2D, hit: MoveHit): void {
-    const x = this.xOf((hit.tick + 1) / 60);
-    g.fillStyle = hit.part === CharacterPart.Sword ? "#7fd4ff" : "#ff3b30"; // a block, a hit
-    g.fillRect(x - 1.5, 0, 3, RULER);
+  /** A strike on the ruler: from its first touch to its last, red for a hit, blue for a block. */
+  private drawStrike(g: CanvasRenderingContext2D, strike: Strike): void {
+    const x = this.xOf(strike.from / 60);
+    g.fillStyle = strike.blocked ? "#7fd4ff" : "#ff3b30";
+    g.fillRect(x - 1.5, 0, Math.max(3, this.xOf(strike.to / 60) - x + 1.5), RULER);
   }
 
   /** The tip's speed over the move, scaled to its fastest, with the fastest labelled. */
