@@ -96,9 +96,10 @@ test("a refused crossing is reported where the walls cross", async ({ page }) =>
 test("a read-only level says how to edit it, and its editing buttons look disabled", async ({ page }) => {
   await openApp(page);
   const url = await page.evaluate(() => window.wrightwood.shareLink("fragment"));
+  // Only the fragment changes: the page stays and opens the link on hashchange, so wait for it.
   await page.goto(url);
   await waitReady(page);
-  expect(await page.evaluate(() => window.wrightwood.readOnly())).toBe(true);
+  await expect.poll(() => page.evaluate(() => window.wrightwood.readOnly())).toBe(true);
   await page.locator("#plan-canvas").click({ position: { x: 20, y: 20 } });
   await page.keyboard.press("d");
   await expect(status(page)).toHaveText("This shared level is read-only: Fork or Edit to change this level.");
