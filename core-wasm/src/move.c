@@ -223,8 +223,9 @@ static void ww_PutBodies(float* out, const wwPhysWorld* world, int32_t character
 	}
 }
 
+// One frame at move time t; the tip's speed over the tick of dt seconds before, from lastTip.
 static void ww_PutFrame(
-	float* out, const wwMove* move, const wwPhysWorld* world, bool opponent, double t, wwVec3 lastTip, double strength)
+	float* out, const wwMove* move, const wwPhysWorld* world, bool opponent, double t, double dt, wwVec3 lastTip, double strength)
 {
 	ww_PutBodies(out + WW_MOVE_FRAME_BODIES, world, 0);
 	if (opponent)
@@ -233,7 +234,6 @@ static void ww_PutFrame(
 		memset(out + WW_MOVE_FRAME_OPPONENT, 0, sizeof(float) * 7 * WW_CHARACTER_BODY_COUNT);
 	wwVec3 tip = wwCharacter_GetSwordTip(world, 0);
 	ww_Put3(out + WW_MOVE_FRAME_TIP, tip);
-	double dt = wwDefaultPhysWorldDef().timeStep;
 	out[WW_MOVE_FRAME_TIP_SPEED] = t > 0.0
 		? (float)(sqrt((tip.x - lastTip.x) * (tip.x - lastTip.x) + (tip.y - lastTip.y) * (tip.y - lastTip.y) +
 					  (tip.z - lastTip.z) * (tip.z - lastTip.z)) /
@@ -327,7 +327,7 @@ wwMoveSimResult wwMove_Simulate(wwContext* context, const wwMove* move, const ww
 	wwMove_Apply(move, world, 0, base, 0.0);
 	wwVec3 tip = wwCharacter_GetSwordTip(world, 0);
 	if (def->frames)
-		ww_PutFrame(def->frames, move, world, opponent, 0.0, tip, base);
+		ww_PutFrame(def->frames, move, world, opponent, 0.0, dt, tip, base);
 	for (int32_t tick = 0; tick < def->ticks; ++tick)
 	{
 		double t = dt * (double)tick;
@@ -338,7 +338,8 @@ wwMoveSimResult wwMove_Simulate(wwContext* context, const wwMove* move, const ww
 		{
 			wwVec3 s;
 			double strength = base * (wwMove_Sample(move, WW_MOVE_TRACK_STRENGTH, t, &s) ? s.x : 1.0);
-			ww_PutFrame(def->frames + (size_t)(tick + 1) * WW_MOVE_FRAME_STRIDE, move, world, opponent, t + dt, tip, strength);
+			ww_PutFrame(
+				def->frames + (size_t)(tick + 1) * WW_MOVE_FRAME_STRIDE, move, world, opponent, t + dt, dt, tip, strength);
 		}
 		tip = wwCharacter_GetSwordTip(world, 0);
 		result.ticks = tick + 1;

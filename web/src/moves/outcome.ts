@@ -60,6 +60,7 @@ export function targetPoint(f: Float32Array, track: MovePointTrackName): [number
 export function flagKeys(move: Move, sim: MoveSimulation): KeyFlag[] {
   const flags: KeyFlag[] = [];
   const last = sim.ticks;
+  const struck = strikes(sim.hits);
   for (const track of ["rightHand", "leftHand", "swordTip"] as const) {
     if (track === "leftHand" && move.character.twoHanded) continue;
     move.tracks[track].forEach((key, index) => {
@@ -74,19 +75,19 @@ export function flagKeys(move: Move, sim: MoveSimulation): KeyFlag[] {
         miss = Math.min(miss, Math.hypot(actual[0] - target[0], actual[1] - target[1], actual[2] - target[2]));
       }
       if (!Number.isFinite(miss) || miss <= MET_DISTANCE) return;
-      flags.push({ track, key: index, miss, message: missReason(move, sim, track, index, miss) });
+      flags.push({ track, key: index, miss, message: missReason(move, sim, struck, track, index, miss) });
     });
   }
   return flags;
 }
 
-function missReason(move: Move, sim: MoveSimulation, track: MovePointTrackName, index: number, miss: number): string {
+function missReason(move: Move, sim: MoveSimulation, struck: readonly Strike[], track: MovePointTrackName, index: number, miss: number): string {
   const key = move.tracks[track][index];
   const start = index > 0 ? move.tracks[track][index - 1].t : 0;
   const head = `${TRACK_LABEL[track]} key at ${key.t.toFixed(2)} s: missed by ${(miss * 100).toFixed(0)} cm`;
   // The blade met the other character on the way: that, not the joints, stopped it.
   const keyTick = Math.round(key.t * 60);
-  const stop = strikes(sim.hits).find((s) => s.attacker === 0 && s.from <= keyTick && s.to >= Math.round(start * 60));
+  const stop = struck.find((s) => s.attacker === 0 && s.from <= keyTick && s.to >= Math.round(start * 60));
   if (stop) {
     const what = stop.blocked ? "was blocked by the opponent's sword" : "hit the opponent";
     return `${head}: the sword ${what} at ${(stop.from / 60).toFixed(2)} s and was stopped there.`;

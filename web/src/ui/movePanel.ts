@@ -9,7 +9,7 @@ import { commands, freshMoveName, moveNameProblem, type Command, type KeyRef } f
 import { MOVE_EASES, type LevelDocument, type Move, type MoveEase, type MovePointTrackName, type MoveTrackName } from "../level/types";
 import type { EngineRequests } from "../engine/protocol";
 import type { BodyShape, MoveSimulation } from "../core/moves";
-import { fastestTip, flagKeys, strikes, type KeyFlag } from "../moves/outcome";
+import { fastestTip, flagKeys, strikes, type KeyFlag, type Strike } from "../moves/outcome";
 import { DEFAULT_EASE } from "../level/packMove";
 import { MoveScene } from "../views/move/moveScene";
 import { Timeline } from "../views/move/timeline";
@@ -73,6 +73,8 @@ export class MovePanel {
   private simulatedOpponent = false;
   private shapesFor = "";
   private flags: KeyFlag[] = [];
+  /** The shown simulation's hits grouped into strikes (once per simulation, not per frame). */
+  private strikes: Strike[] = [];
   private inFlight = false;
   private editAt = 0;
   private readonly resimMs: number[] = [];
@@ -223,6 +225,7 @@ export class MovePanel {
       this.simulatedOpponent = opponent;
       if (answer.shapes || opponent !== this.shapesOpponent) this.setShapes(answer.shapes ?? this.lastShapes, shapesKey, opponent);
       this.flags = flagKeys(move, answer.simulation);
+      this.strikes = strikes(answer.simulation.hits);
       this.scene?.setSimulation(answer.simulation);
       if (this.editAt > 0) {
         this.resimMs.push(performance.now() - this.editAt);
@@ -253,14 +256,14 @@ export class MovePanel {
     const move = this.currentMove();
     const sim = move && this.simulated?.name === move.name ? this.sim : null;
     const tick = Math.round(this.time * 60);
-    this.timeline.set(move, this.currentIndex(), sim, sim ? this.flags : [], this.keys, this.time, this.range);
+    this.timeline.set(move, this.currentIndex(), sim, sim ? this.strikes : [], sim ? this.flags : [], this.keys, this.time, this.range);
     this.scene?.showTick(sim ? Math.min(tick, sim.ticks) : 0);
     const key = this.keys.length === 1 && this.keys[0].track !== "strength" ? this.keys[0] : null;
     const k = key && move ? move.tracks[key.track][key.key] : undefined;
     this.scene?.setKeyHandle(key && k ? { track: key.track as MovePointTrackName, tick: Math.round(k.t * 60) } : null);
     if (sim) {
       const fastest = fastestTip(sim);
-      const struck = strikes(sim.hits).filter((s) => s.attacker === 0 && s.victim === 1);
+      const struck = this.strikes.filter((s) => s.attacker === 0 && s.victim === 1);
       this.info.textContent = `t = ${this.time.toFixed(2)} s · fastest tip ${fastest.speed.toFixed(1)} m/s at ${fastest.time.toFixed(2)} s · ${struck.length} strike${struck.length === 1 ? "" : "s"} on the opponent${this.flags.length ? ` · ${this.flags.length} key${this.flags.length === 1 ? "" : "s"} missed` : ""}`;
     }
   }

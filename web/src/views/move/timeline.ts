@@ -8,7 +8,7 @@
 import type { Move, MoveTrackName } from "../../level/types";
 import type { KeyRef } from "../../editor";
 import { MOVE_FRAME_STRIDE, MoveFrameField, type MoveSimulation } from "../../core/moves";
-import { strikes, type KeyFlag, type Strike } from "../../moves/outcome";
+import type { KeyFlag, Strike } from "../../moves/outcome";
 import { TRACK_COLOURS } from "./moveScene";
 
 export const TIMELINE_TRACKS: { key: MoveTrackName; label: string; colour: string }[] = [
@@ -40,6 +40,7 @@ export class Timeline {
   private move: Move | null = null;
   private moveIndex = -1;
   private sim: MoveSimulation | null = null;
+  private strikes: readonly Strike[] = [];
   private flags: KeyFlag[] = [];
   private selected: KeyRef[] = [];
   private time = 0;
@@ -60,15 +61,18 @@ export class Timeline {
     new ResizeObserver(() => this.draw()).observe(canvas);
   }
 
+  /** What to draw; `strikes` are the simulation's hits grouped (moves/outcome.ts strikes), worked out once per simulation. */
   set(
     move: Move | null,
     moveIndex: number,
     sim: MoveSimulation | null,
+    strikes: readonly Strike[],
     flags: KeyFlag[],
     selected: KeyRef[],
     time: number,
     range: [number, number] | null,
   ): void {
+    this.strikes = strikes;
     this.range = range;
     this.move = move;
     this.moveIndex = moveIndex;
@@ -234,7 +238,7 @@ export class Timeline {
       g.fillStyle = "rgba(255, 79, 139, 0.25)";
       g.fillRect(this.xOf(this.range[0]), 0, this.xOf(this.range[1]) - this.xOf(this.range[0]), RULER);
     }
-    for (const strike of strikes(this.sim?.hits ?? [])) this.drawStrike(g, strike);
+    for (const strike of this.strikes) this.drawStrike(g, strike);
     // Rows and keys.
     TIMELINE_TRACKS.forEach(({ key: track, label, colour }, row) => {
       const top = RULER + ROW * row;
