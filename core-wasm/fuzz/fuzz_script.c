@@ -114,7 +114,10 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 				uint32_t frameCount = wwWorld_GetScriptFrames(context, b, pause.thread, frames, 8);
 				for (uint32_t f = 0; f < frameCount && f < 8; ++f)
 					wwWorld_GetScriptValues(context, b, pause.thread, f, values, sizeof(values));
-				wwWorld_GetScriptValues(context, b, 0, UINT32_MAX, values, sizeof(values));
+				// The globals (up to 65536 of them) at the first pauses only: they cost the same
+				// every time, and 256 times a tick made one input take 40 s.
+				if (k < 4)
+					wwWorld_GetScriptValues(context, b, 0, UINT32_MAX, values, sizeof(values));
 				wwWorld_ResumeScripts(context, b, (wwScriptResume)(k % 4));
 			}
 			// Still paused after that many: the rest of the tick without breakpoints.

@@ -434,6 +434,9 @@ static bool ww_NewList(wwScriptVM* vm, const wwValue* items, uint32_t count, wwV
 static void ww_LogRecord(wwScriptVM* vm, uint32_t kind, uint32_t line, const char* text, uint32_t length)
 {
 	uint32_t padded = (length + 3) & ~3u;
+	// Charged whether or not the record fits: how full the log is (the host empties it when
+	// it likes; a snapshot leaves it out) must not change what a thread can do in a tick.
+	vm->work += length / WW_SCRIPT_WORK_BYTES;
 	if (vm->logSize + 16 + padded > WW_LOG_CAP)
 	{
 		vm->logDropped++;
@@ -449,7 +452,6 @@ static void ww_LogRecord(wwScriptVM* vm, uint32_t kind, uint32_t line, const cha
 	memcpy(vm->log + vm->logSize + 16, text, length);
 	memset(vm->log + vm->logSize + 16 + length, 0, padded - length);
 	vm->logSize += 16 + padded;
-	vm->work += length / WW_SCRIPT_WORK_BYTES;
 }
 
 // ---- threads ----

@@ -474,6 +474,38 @@ static int spawnChainIsBounded(void)
 	return 0;
 }
 
+// Threads that spawn themselves and recurse until each fails with a long message: the
+// log fills and drops records, but what a record costs is the same, so a world whose log
+// the host emptied (or a restored one, whose log is empty) runs on as the other does
+// (found by libFuzzer).
+static int fullLogCostsTheSame(void)
+{
+	static const uint32_t CHAIN[] = { OP(PUSH_STRING, 1), OP2(CALL_BUILTIN, 1, WW_BUILTIN_print), OP(POP, 0), OP(SPAWN, 0),
+		OP(POP, 0), OP(CALL, 0), OP(RETURN, 0) };
+	const Fn fns[] = { { CHAIN, 7, 0, 0 } };
+	const Handler hs[] = { { WW_HANDLER_START, 0, 0, 0 } };
+	Run a, b;
+	ENSURE(startRun(&a, fns, 1, hs, 1) == 0);
+	ENSURE(startRun(&b, fns, 1, hs, 1) == 0);
+	uint32_t size, dropped = 0;
+	for (int i = 0; i < 64 && dropped == 0; ++i)
+	{
+		wwWorld_Step(a.c, a.world);
+		wwWorld_GetScriptLog(a.c, a.world, &size, &dropped);
+	}
+	ENSURE(dropped > 0);
+	ENSURE(copyWorld(&a, &b) == 0);
+	for (int i = 0; i < 4; ++i)
+	{
+		wwWorld_Step(a.c, a.world);
+		wwWorld_Step(b.c, b.world);
+		ENSURE(wwWorld_Hash(a.c, a.world) == wwWorld_Hash(b.c, b.world));
+	}
+	wwDestroyContext(a.c);
+	wwDestroyContext(b.c);
+	return 0;
+}
+
 // A world on a level without scripts hashes as it did before scripts existed.
 static int noScriptsNoHash(void)
 {
@@ -756,6 +788,7 @@ int test_script(void)
 	RUN_TEST(snapshotMidWait);
 	RUN_TEST(snapshotThenTimersGrow);
 	RUN_TEST(spawnChainIsBounded);
+	RUN_TEST(fullLogCostsTheSame);
 	RUN_TEST(craftedEdges);
 	RUN_TEST(useEdges);
 	RUN_TEST(crossEdges);

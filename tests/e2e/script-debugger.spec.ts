@@ -102,7 +102,19 @@ test("a log point added after the fact (right-click the gutter) prints for the t
   await page.locator("#preview-play").click();
   await expect.poll(() => tick(page)).toBeGreaterThan(6);
   await page.locator("#preview-play").click();
-  const played = await tick(page);
+  // Paused: a frame already on its way may still land, so the tick is read once it holds.
+  let played = -1;
+  await expect
+    .poll(
+      async () => {
+        const now = await tick(page);
+        const held = now === played;
+        played = now;
+        return held;
+      },
+      { intervals: [250] },
+    )
+    .toBe(true);
 
   // Right-click beside line 5: the form; a log message makes it a log point (a green diamond).
   const gutter = await page.locator("#script-editor .cm-breakpoint-gutter").boundingBox();
