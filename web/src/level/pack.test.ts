@@ -186,6 +186,26 @@ describe("LevelPacker", () => {
     }
   });
 
+  it("on a scripted level, an edit that copies the arrays it might touch is still a patch; a new unit repacks the scripts", () => {
+    const grid = createGridLevel(3, 2, 1, true);
+    const doc = { ...grid, scripts: [{ name: "main", source: "on start {\n  print(1)\n}\n" }] };
+    const packer = new LevelPacker();
+    packer.pack(doc);
+    // As the editor's operations do (workingCopy): every array copied, one sector replaced.
+    const sectors = doc.sectors.slice();
+    sectors[1] = { ...sectors[1], floor: sectors[1].floor + 8 };
+    const raised = { ...doc, sectors, things: doc.things.slice(), edges: doc.edges.slice(), scripts: doc.scripts.slice() };
+    const packed = packer.pack(raised);
+    expect(packed.patch).not.toBeNull();
+    expect(Array.from(packed.patch!.sectors)).toEqual([1, sectors[1].floor, sectors[1].ceiling, sectors[1].light]);
+    expect(packer.current()).toEqual(packLevel(raised));
+    // Scripts name units by their number: one more unit thing compiles them again.
+    const unit = { type: "unit", x: 16, y: 16, angle: 0 };
+    const withUnit = { ...raised, things: [...raised.things, unit] };
+    expect(packer.pack(withUnit).patch).toBeNull();
+    expect(packer.current()).toEqual(packLevel(withUnit));
+  });
+
   it("starts from a blob already loaded, so the first edit after opening a level is a patch", () => {
     const doc = createGridLevel(4, 3, 1);
     const loaded = packLevel(doc);
