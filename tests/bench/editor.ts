@@ -113,7 +113,10 @@ async function screenOf(page: Page, x: number, y: number) {
  * painted frame after which the plan view has drawn the edited document and
  * the page has the engine's answer (checked in a task queued from each
  * animation frame, which runs after that frame's rendering). One frame is the
- * resolution.
+ * resolution. `window.editDrawn` is the same up to the first painted frame
+ * that shows the edit, answer or not: the views draw the document, and
+ * Chromium runs the worker's answer (a message task) only after the frame the
+ * key press asked for, so the answer's own frame is the next one.
  */
 async function watchEditVisible(page: Page, selector: string): Promise<void> {
   // A string, not a function: the bench runs under tsx, whose helpers a serialised function would reference.
@@ -121,6 +124,8 @@ async function watchEditVisible(page: Page, selector: string): Promise<void> {
     const w = window.wrightwood;
     const field = document.querySelector(${JSON.stringify(selector)});
     const before = w.document();
+    let drawn;
+    window.editDrawn = new Promise((resolve) => (drawn = resolve));
     window.editVisible = new Promise((resolve, reject) => {
       let pressed = -1;
       setTimeout(() => reject(new Error("the edit was not drawn within 10 s")), 10000);
@@ -129,7 +134,9 @@ async function watchEditVisible(page: Page, selector: string): Promise<void> {
       const afterPaint = () => requestAnimationFrame(() => {
         const channel = new MessageChannel();
         channel.port1.onmessage = () => {
-          if (pressed >= 0 && w.document() !== before && w.planDrawn() && w.coreIdle()) resolve(performance.now() - pressed);
+          const shown = pressed >= 0 && w.document() !== before && w.planDrawn();
+          if (shown) drawn(performance.now() - pressed);
+          if (shown && w.coreIdle()) resolve(performance.now() - pressed);
           else afterPaint();
         };
         channel.port2.postMessage(null);
@@ -138,6 +145,9 @@ async function watchEditVisible(page: Page, selector: string): Promise<void> {
     });
   })()`);
 }
+
+/** Property edits timed per level: with 40 the p95 is not simply the slowest one (with 20 it was). */
+const EDITS = 40;
 
 /** Measures one level: pan/zoom, a vertex drag, edits → core, 3D build and rebuild. */
 async function measureLevel(page: Page, label: string, judged: boolean): Promise<Row[]> {
@@ -218,6 +228,8 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
   // Discrete edits: the floor of a selected sector through the properties panel.
   await page.keyboard.press("s");
   await page.mouse.click(at.x + 10, at.y + 10);
+  // The click's own work (the panels, the mode's level layer when the page is idle) is done before the edits are timed.
+  await settle(page);
   rows.push({
     measure: `${label}: drag preview applied in the worker (p95 of ${dragReach.length}, worker's clock)`,
     value: percentile(dragReach, 95),
@@ -237,13 +249,15 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
   const loads: number[] = [];
   const reached: number[] = [];
   const visible: number[] = [];
+  const drawnTimes: number[] = [];
   const input = page.locator('[data-prop="sector-floor"]');
   if (await input.count()) {
-    for (let i = 0; i < 20; i++) {
+    for (let i = 0; i < EDITS; i++) {
       await input.fill(String(i % 2 ? 8 : 0));
       await watchEditVisible(page, '[data-prop="sector-floor"]');
       await input.press("Enter");
       visible.push((await page.evaluate("window.editVisible")) as number);
+      drawnTimes.push((await page.evaluate("window.editDrawn")) as number);
       await settle(page);
       latencies.push(...(await api(page, (w) => w.coreLatencies())));
       loads.push(...(await api(page, (w) => w.coreLoadTimes())));
@@ -259,6 +273,8 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
       loads.map(Math.round).join(" "),
       "visible",
       visible.map(Math.round).join(" "),
+      "drawn",
+      drawnTimes.map(Math.round).join(" "),
     );
   rows.push({
     measure: `${label}: property edit applied in the worker (p95 of ${reached.length}, worker's clock)`,
@@ -279,6 +295,13 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
     value: percentile(visible, 95),
     unit: "ms",
     anchor: 16,
+  });
+  rows.push({
+    measure: `${label}:   Enter → first painted frame showing the edit, answer or not (p95)`,
+    value: percentile(drawnTimes, 95),
+    unit: "ms",
+    anchor: 16,
+    judged: false,
   });
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
 

@@ -137,7 +137,10 @@ describe("EditorStore", () => {
     const changes: ChangeSummary[] = [];
     store.subscribe((_, change) => changes.push(change));
     store.run(commands.setSectorProperties([1], { light: 10 }));
-    expect(changes.at(-1)).toMatchObject({ sectors: [1], all: false });
+    // The operation copies the things and edges arrays but changes none of them: neither counts as changed.
+    expect(changes.at(-1)).toMatchObject({ sectors: [1], all: false, things: false });
+    store.run(commands.addThing({ x: 32, y: 32, angle: 0, type: "player-start" }));
+    expect(changes.at(-1)).toMatchObject({ sectors: [], things: true });
     store.run(commands.moveVertices([0], -8, 0));
     expect(changes.at(-1)).toMatchObject({ sectors: [0], all: false });
     store.run(commands.moveVertices([1], 0, -8));

@@ -3,7 +3,7 @@
 // one door every edit goes through: `run(command)`, which validates the
 // result and refuses a command that would introduce geometry errors.
 
-import { revalidateProperties, validateGeometry, type LevelDocument, type Problem } from "../level";
+import { revalidateProperties, sameRecords, validateGeometry, type LevelDocument, type Problem } from "../level";
 import { edgeIndexOf, movedVertices, onlyVerticesMoved, type EdgeIndex } from "./edgeIndex";
 import { applyPatch, diffDocuments, History, type DocPatch } from "./history";
 import { checkMove, LOCAL_CHECK_MAX_POLYGONS, touchedPolygonCount } from "./moveCheck";
@@ -342,7 +342,7 @@ export class EditorStore {
 function summarizeMove(index: EdgeIndex, before: LevelDocument, after: LevelDocument, reason: string): ChangeSummary {
   const touched = new Set<number>();
   for (const v of movedVertices(before, after)) for (const e of index.incident(v)) touched.add(index.loops[index.loop[e]].sector);
-  return { reason, sectors: [...touched].sort((a, b) => a - b), all: false, things: before.things !== after.things };
+  return { reason, sectors: [...touched].sort((a, b) => a - b), all: false, things: !sameRecords(before.things, after.things) };
 }
 
 /** Which sectors changed between two documents. */
@@ -369,24 +369,27 @@ export function summarize(before: LevelDocument, after: LevelDocument, reason: s
         }
       }
     });
-    if (before.edges !== after.edges) {
+    if (!sameRecords(before.edges, after.edges)) {
       // Edge properties show on the sectors either side; rebuild those.
       const changed = new Set<number>();
-      const old = new Set(before.edges);
-      for (const edge of after.edges)
-        if (!old.has(edge)) {
+      const same = before.edges.length === after.edges.length;
+      const old = same ? null : new Set(before.edges);
+      after.edges.forEach((edge, i) => {
+        if (same ? edge !== before.edges[i] : !old!.has(edge)) {
           changed.add(edge.a);
           changed.add(edge.b);
         }
-      after.sectors.forEach((sector, s) => {
-        if (sector.polygons.some((p) => [p.outer, ...p.holes].some((l) => l.some((v) => changed.has(v))))) touched.add(s);
       });
+      if (changed.size > 0)
+        after.sectors.forEach((sector, s) => {
+          if (sector.polygons.some((p) => [p.outer, ...p.holes].some((l) => l.some((v) => changed.has(v))))) touched.add(s);
+        });
     }
   }
   return {
     reason,
     sectors: all ? after.sectors.map((_, i) => i) : [...touched].sort((a, b) => a - b),
     all,
-    things: before.things !== after.things,
+    things: !sameRecords(before.things, after.things),
   };
 }

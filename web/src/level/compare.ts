@@ -15,8 +15,13 @@ export function sameLoops(a: LevelDocument, b: LevelDocument): boolean {
 
 /** Whether every vertex of `a` is the same record in `b` (nothing moved, nothing added). */
 export function sameVertices(a: LevelDocument, b: LevelDocument): boolean {
-  if (a.vertices === b.vertices) return true;
-  if (a.vertices.length !== b.vertices.length) return false;
-  for (let v = 0; v < a.vertices.length; v++) if (a.vertices[v] !== b.vertices[v]) return false;
+  return sameRecords(a.vertices, b.vertices);
+}
+
+/** Whether two versions of one array hold the same records, in order (an edit copied the array but changed none of them). */
+export function sameRecords<T>(a: readonly T[], b: readonly T[]): boolean {
+  if (a === b) return true;
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
   return true;
 }

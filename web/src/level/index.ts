@@ -1,7 +1,7 @@
 // The level document module: types, validation, migration, loading, packing.
 
 export * from "./types";
-export { sameLoops, sameVertices } from "./compare";
+export { sameLoops, sameRecords, sameVertices } from "./compare";
 export { revalidateProperties, validateLevel, validateGeometry, VALIDATION_WORK_BUDGET, type ValidationOptions, type ValidationResult } from "./validate";
 export { hasErrors, PROBLEM_SEVERITY, PROBLEMS_PER_CODE, sectorLabel, sectorsLabel } from "./problems";
 export { derivePortals, sectorLoops, loopPath, loopEdges, edgeKey, edgeRecordIndex, PairIndex, type LoopRef, type LoopEdges } from "./topology";

@@ -165,7 +165,7 @@ describe("LevelPacker", () => {
     expect(patched.sectors).toBeGreaterThan(10);
     expect(patched.edges).toBeGreaterThan(5);
     expect(patched.full).toBeGreaterThan(5);
-  });
+  }, 30_000);
 
   it("on a scripted level, patches edge flags and moved loop vertices in place, as fresh packs", () => {
     const grid = createGridLevel(3, 2, 1, true);

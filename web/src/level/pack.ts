@@ -4,6 +4,7 @@
 
 import type { LevelDocument } from "./types";
 import { compileLevelScripts, SCRIPT_LIMITS } from "../script/index";
+import { sameRecords } from "./compare";
 import { loopArea2 } from "./geometry";
 import { derivePortals, edgeRecordIndex, reversedLoops, sectorLoops, type LoopRef } from "./topology";
 
@@ -256,10 +257,10 @@ function patchPacked(state: PackedState, doc: LevelDocument): LevelPatch | null 
   const before = state.doc;
   if (before.vertices.length !== doc.vertices.length || before.sectors.length !== doc.sectors.length) return null;
   // Scripts compile against sector names, tags and the unit things: any change there repacks them.
-  // Edits copy the arrays they might touch (workingCopy), so the items are compared, not the arrays.
-  if (!sameItems(before.scripts, doc.scripts)) return null;
+  // Edits copy the arrays they might touch (workingCopy), so the records are compared, not the arrays.
+  if (!sameRecords(before.scripts, doc.scripts)) return null;
   if (doc.scripts.length > 0) {
-    if (!sameItems(before.things, doc.things)) return null;
+    if (!sameRecords(before.things, doc.things)) return null;
     for (let s = 0; s < doc.sectors.length; s++)
       if (before.sectors[s].name !== doc.sectors[s].name || before.sectors[s].tag !== doc.sectors[s].tag) return null;
   }
@@ -334,12 +335,4 @@ function patchPacked(state: PackedState, doc: LevelDocument): LevelPatch | null 
     }
   }
   return { sectors, edges: Uint32Array.from(edgeRecords), vertices };
-}
-
-/** Whether two arrays hold the same items (by identity: documents share what an edit left alone). */
-function sameItems<T>(a: readonly T[], b: readonly T[]): boolean {
-  if (a === b) return true;
-  if (a.length !== b.length) return false;
-  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
-  return true;
 }

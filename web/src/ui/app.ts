@@ -143,7 +143,9 @@ export class App {
     this.sync.onUpdated = (result) => {
       this.core.stats = result.stats;
       this.core.memoryPeak = result.memoryPeak;
-      this.hover.reset();
+      // The hovered sector stays lit until the engine answers for the edited level, unless it is gone.
+      if (this.hasLevel && this.hover.sector < this.store.doc.sectors.length) this.hover.refresh();
+      else this.hover.reset();
     };
     this.sync.onRefused = (message) => this.banner.show(`The core refused the edited level: ${message}. Undo the last change (Ctrl+Z).`);
     this.view = new PlanView(byId<HTMLCanvasElement>("plan-canvas"));

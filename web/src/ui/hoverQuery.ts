@@ -29,9 +29,19 @@ export class HoverQuery {
 
   /** A new level was loaded: forget the answer and ask again for the current position. */
   reset(): void {
+    this.refresh();
+    this.set(-1);
+  }
+
+  /**
+   * The level was edited: ask again for the current position, keeping the
+   * answer until the new one comes (answers about the level before are
+   * dropped). Clearing it would redraw the highlight and the sector's panel
+   * twice for every edit.
+   */
+  refresh(): void {
     this.generation++;
     this.inFlight = false;
-    this.set(-1);
     this.pump();
   }
 

@@ -15,7 +15,7 @@ import { PREVIEW_SPEEDS, STATE_STRIDE, StateField, TICK_RATE, type LiveEditRepor
 import { requestFrame } from "../views/frameLoop";
 import { scriptClock } from "../views/perf";
 import type { Camera, Point } from "../views/plan/camera";
-import { el } from "./dom";
+import { afterNextPaint, el } from "./dom";
 import { controlTakesKey } from "../views/plan/keyTarget";
 import { describeOrder, inspectionRows, STATE_NAMES } from "./unitInspect";
 import {
@@ -131,7 +131,14 @@ export class UnitPreview {
   /** Every document change: a new level restarts the preview, an edit is applied live (one per frame). */
   documentChanged(doc: LevelDocument, reason: string): void {
     // Drag previews update the simulation but not the panel (it catches up when the drag ends).
-    if (!reason.startsWith("Preview ")) this.render();
+    // The panel is rebuilt after the frame that shows the edit: the edit is seen first.
+    if (!reason.startsWith("Preview ") && !this.renderPending) {
+      this.renderPending = true;
+      afterNextPaint(() => {
+        this.renderPending = false;
+        this.render();
+      });
+    }
     if (!this.active) return;
     if (reason === "Load") {
       void this.start();
@@ -517,6 +524,8 @@ export class UnitPreview {
   }
 
   // ---- panel ----
+
+  private renderPending = false;
 
   private render(): void {
     const active = document.activeElement;

@@ -7,6 +7,11 @@
 // transform; an edit that keeps the topology (a vertex drag, a property
 // change) rebuilds only the tiles of the sectors it touched. A frame is drawn
 // in the page's frame pass (views/frameLoop.ts) only when something changed.
+// The level itself (grid, sectors, things, vertex handles) is drawn into a
+// layer kept between frames: a frame that changes only what lies over it
+// (hover, selection, the tool, the units) copies the layer, and an edit
+// redraws only the part of it where sectors or things look different. On a
+// software canvas a full MAP12 costs tens of milliseconds to rasterise.
 
 import type { ChangeSummary, Selection, ToolOverlay } from "../../editor";
 import { sameLoops } from "../../level/compare";
@@ -243,6 +248,14 @@ export class PlanView {
   onDoubleClick: (world: Point) => boolean = () => false;
 
   private readonly ctx: CanvasRenderingContext2D;
+  /** The level as last drawn, for the camera, size, grid and mode of `levelKey`. */
+  private readonly level = document.createElement("canvas");
+  private readonly levelCtx: CanvasRenderingContext2D;
+  private levelKey = "";
+  private levelIdle: number | undefined;
+  private readonly rasterProbe: CanvasRenderingContext2D;
+  /** World boxes that look different since the layer was drawn ("all": draw it again). */
+  private levelDirty: Box[] | "all" = "all";
   private doc: LevelDocument | null = null;
   /** The document the last frame drew (benchmarks: has an edit been drawn yet). */
   drawnDocument: LevelDocument | null = null;
@@ -261,8 +274,14 @@ export class PlanView {
 
   constructor(private readonly canvas: HTMLCanvasElement) {
     const ctx = canvas.getContext("2d", { alpha: false });
-    if (!ctx) throw new Error("this browser cannot draw a 2D canvas");
+    const levelCtx = this.level.getContext("2d", { alpha: false });
+    const probe = document.createElement("canvas");
+    probe.width = probe.height = 1;
+    const rasterProbe = probe.getContext("2d");
+    if (!ctx || !levelCtx || !rasterProbe) throw new Error("this browser cannot draw a 2D canvas");
     this.ctx = ctx;
+    this.levelCtx = levelCtx;
+    this.rasterProbe = rasterProbe;
     new ResizeObserver(() => this.resize()).observe(canvas);
     this.resize();
     this.listen();
@@ -281,9 +300,13 @@ export class PlanView {
    * touched sectors' tiles.
    */
   setDocument(doc: LevelDocument | null, change?: ChangeSummary): void {
-    const kept = doc && this.paths && this.doc && change && !change.all && this.paths.update(doc, change.sectors);
+    const before = this.doc;
+    const kept = doc && this.paths && before && change && !change.all && this.paths.update(doc, change.sectors);
     this.doc = doc;
     if (!kept) this.paths = doc ? new LevelPaths(doc) : null;
+    // Vertex handles are on the layer too: added or removed vertices draw it all.
+    if (kept && this.levelDirty !== "all" && before.vertices.length === doc.vertices.length) this.levelDirty.push(...changedBoxes(before, doc, change));
+    else this.levelDirty = "all";
     this.invalidate();
   }
 
@@ -520,51 +543,140 @@ export class PlanView {
   private draw(): void {
     const { ctx, camera, dpr } = this;
     this.drawnDocument = this.doc;
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.fillStyle = COLORS.background;
-    ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
-    this.drawGrid();
+    const mode = this.decorations()?.mode;
+    if (this.levelLayerReady(mode)) {
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.drawImage(this.level, 0, 0);
+    } else this.drawLevel(ctx, null, mode);
     const paths = this.paths;
     if (!paths || !this.doc) return;
-
-    ctx.setTransform(...camera.worldTransform(dpr));
-    const pixel = 1 / camera.scale;
-    const topLeft = camera.viewToWorld(0, 0),
-      bottomRight = camera.viewToWorld(camera.width, camera.height);
-    const tiles = paths.tiles.filter((t) => t.box.maxX >= topLeft.x && t.box.minX <= bottomRight.x && t.box.maxY >= bottomRight.y && t.box.minY <= topLeft.y);
-    for (let bucket = 0; bucket < LIGHT_BUCKETS; bucket++) {
-      let styled = false;
-      for (const tile of tiles) {
-        const fill = tile.fills.get(bucket);
-        if (!fill) continue;
-        if (!styled) {
-          ctx.fillStyle = BUCKET_FILLS[bucket];
-          styled = true;
-        }
-        ctx.fill(fill, "evenodd");
-      }
-    }
     const hovered = this.hovered >= 0 ? paths.sectorPath(this.hovered) : undefined;
     if (hovered) {
+      ctx.setTransform(...camera.worldTransform(dpr));
       ctx.fillStyle = COLORS.hoverFill;
       ctx.fill(hovered, "evenodd");
-    }
-    ctx.strokeStyle = COLORS.portal;
-    ctx.lineWidth = pixel;
-    for (const tile of tiles) ctx.stroke(tile.portals);
-    ctx.strokeStyle = COLORS.wall;
-    ctx.lineWidth = 1.5 * pixel;
-    for (const tile of tiles) ctx.stroke(tile.walls);
-    if (hovered) {
       ctx.strokeStyle = COLORS.hoverOutline;
-      ctx.lineWidth = 2 * pixel;
+      ctx.lineWidth = 2 / camera.scale;
       ctx.stroke(hovered);
     }
-    this.drawThings();
     const decorations = this.decorations();
     if (decorations) this.drawDecorations(decorations);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     this.drawLayer(ctx);
+  }
+
+  /**
+   * Whether the level layer can be copied for this frame, brought up to date
+   * where edits changed it. After a change of camera, size, grid or mode the
+   * frame draws the level itself (the canvas rasterises it after the script,
+   * as it always did) and the layer is drawn again when the page is idle:
+   * while the view pans or zooms no frame pays for both.
+   */
+  private levelLayerReady(mode: string | undefined): boolean {
+    const { camera, level } = this;
+    const key = [this.canvas.width, this.canvas.height, ...camera.worldTransform(this.dpr), this.gridStep(), mode, this.unitsLive()].join(" ");
+    if (key !== this.levelKey) {
+      this.levelKey = key;
+      this.levelDirty = "all";
+    }
+    const dirty = this.levelDirty;
+    if (dirty === "all") {
+      this.scheduleLevelLayer();
+      return false;
+    }
+    this.levelDirty = [];
+    if (dirty.length === 0) return true;
+    // The boxes in device pixels, padded for stroke widths and thing marks (at most 11 CSS px from their point).
+    const pad = 12 * this.dpr;
+    let minX = Infinity,
+      minY = Infinity,
+      maxX = -Infinity,
+      maxY = -Infinity;
+    for (const box of dirty) {
+      if (!(box.minX <= box.maxX && box.minY <= box.maxY)) continue; // a sector without vertices
+      const a = camera.worldToView(box.minX, box.maxY),
+        b = camera.worldToView(box.maxX, box.minY);
+      minX = Math.min(minX, a.x * this.dpr);
+      minY = Math.min(minY, a.y * this.dpr);
+      maxX = Math.max(maxX, b.x * this.dpr);
+      maxY = Math.max(maxY, b.y * this.dpr);
+    }
+    const x0 = Math.max(0, Math.floor(minX - pad)),
+      y0 = Math.max(0, Math.floor(minY - pad));
+    const x1 = Math.min(level.width, Math.ceil(maxX + pad)),
+      y1 = Math.min(level.height, Math.ceil(maxY + pad));
+    if (x1 > x0 && y1 > y0) this.drawLevel(this.levelCtx, { x: x0, y: y0, width: x1 - x0, height: y1 - y0 }, mode);
+    return true;
+  }
+
+  /** Draws the whole level layer for the current key when the page is next idle, rasterised there (not in a frame). */
+  private scheduleLevelLayer(): void {
+    if (this.levelIdle !== undefined) return;
+    const run = () => {
+      this.levelIdle = undefined;
+      const mode = this.decorations()?.mode;
+      const key = [this.canvas.width, this.canvas.height, ...this.camera.worldTransform(this.dpr), this.gridStep(), mode, this.unitsLive()].join(" ");
+      if (key !== this.levelKey) return; // the view moved on; the next frame schedules it again
+      const { level } = this;
+      if (level.width !== this.canvas.width || level.height !== this.canvas.height) {
+        level.width = this.canvas.width;
+        level.height = this.canvas.height;
+      }
+      this.levelDirty = [];
+      this.drawLevel(this.levelCtx, null, mode);
+      // Reading one pixel of it into a 1 x 1 canvas makes the browser rasterise it now.
+      this.rasterProbe.drawImage(level, 0, 0, 1, 1);
+    };
+    this.levelIdle = window.requestIdleCallback ? window.requestIdleCallback(run, { timeout: 500 }) : window.setTimeout(run, 50);
+  }
+
+  /** Draws the level into its layer: all of it, or only inside `clip` (device pixels), exactly as a full draw would there. */
+  private drawLevel(ctx: CanvasRenderingContext2D, clip: { x: number; y: number; width: number; height: number } | null, mode: string | undefined): void {
+    const { camera, dpr } = this;
+    ctx.save();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    if (clip) {
+      ctx.beginPath();
+      ctx.rect(clip.x, clip.y, clip.width, clip.height);
+      ctx.clip();
+    }
+    ctx.fillStyle = COLORS.background;
+    if (clip) ctx.fillRect(clip.x, clip.y, clip.width, clip.height);
+    else ctx.fillRect(0, 0, ctx.canvas.width, ctx.canvas.height);
+    this.drawGrid(ctx);
+    const paths = this.paths;
+    if (paths && this.doc) {
+      // What the drawing covers, in world units: the view, or the clip.
+      const area = clip
+        ? { x0: clip.x / dpr, y0: clip.y / dpr, x1: (clip.x + clip.width) / dpr, y1: (clip.y + clip.height) / dpr }
+        : { x0: 0, y0: 0, x1: camera.width, y1: camera.height };
+      const topLeft = camera.viewToWorld(area.x0, area.y0),
+        bottomRight = camera.viewToWorld(area.x1, area.y1);
+      const tiles = paths.tiles.filter((t) => t.box.maxX >= topLeft.x && t.box.minX <= bottomRight.x && t.box.maxY >= bottomRight.y && t.box.minY <= topLeft.y);
+      ctx.setTransform(...camera.worldTransform(dpr));
+      const pixel = 1 / camera.scale;
+      for (let bucket = 0; bucket < LIGHT_BUCKETS; bucket++) {
+        let styled = false;
+        for (const tile of tiles) {
+          const fill = tile.fills.get(bucket);
+          if (!fill) continue;
+          if (!styled) {
+            ctx.fillStyle = BUCKET_FILLS[bucket];
+            styled = true;
+          }
+          ctx.fill(fill, "evenodd");
+        }
+      }
+      ctx.strokeStyle = COLORS.portal;
+      ctx.lineWidth = pixel;
+      for (const tile of tiles) ctx.stroke(tile.portals);
+      ctx.strokeStyle = COLORS.wall;
+      ctx.lineWidth = 1.5 * pixel;
+      for (const tile of tiles) ctx.stroke(tile.walls);
+      this.drawThings(ctx);
+      if (mode === "vertices") this.drawHandles(ctx);
+    }
+    ctx.restore();
   }
 
   /** Selection, vertex handles and the tool's preview, in view pixels. */
@@ -602,24 +714,6 @@ export class PlanView {
       ctx.strokeStyle = selectColor;
       ctx.lineWidth = 3;
       ctx.stroke();
-    }
-    if (mode === "vertices" && doc.vertices.length < 50000) {
-      ctx.beginPath();
-      // Cull in world units first: only the handles on screen are transformed.
-      const margin = 4 / camera.scale;
-      const topLeft = camera.viewToWorld(0, 0),
-        bottomRight = camera.viewToWorld(camera.width, camera.height);
-      const minX = Math.min(topLeft.x, bottomRight.x) - margin,
-        maxX = Math.max(topLeft.x, bottomRight.x) + margin;
-      const minY = Math.min(topLeft.y, bottomRight.y) - margin,
-        maxY = Math.max(topLeft.y, bottomRight.y) + margin;
-      for (const v of doc.vertices) {
-        if (v.x < minX || v.x > maxX || v.y < minY || v.y > maxY) continue;
-        const p = view(v);
-        ctx.rect(p.x - 2.5, p.y - 2.5, 5, 5);
-      }
-      ctx.fillStyle = COLORS.handle;
-      ctx.fill();
     }
     if (selection.vertices.length) {
       ctx.beginPath();
@@ -708,15 +802,44 @@ export class PlanView {
     }
   }
 
-  private drawGrid(): void {
-    const { ctx, camera, dpr } = this;
-    // Smallest power-of-two spacing at least 12 px apart on screen; every 8th line is major.
-    // The editor's snapping grid when it is at least 6 px wide, so what snaps is what shows.
+  /** The vertex handles of vertex mode (part of the level layer: they move only with the vertices). */
+  private drawHandles(ctx: CanvasRenderingContext2D): void {
+    const { camera, dpr } = this;
+    const doc = this.doc;
+    if (!doc || doc.vertices.length >= 50000) return;
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.beginPath();
+    // Cull in world units first: only the handles on screen are transformed.
+    const margin = 4 / camera.scale;
+    const topLeft = camera.viewToWorld(0, 0),
+      bottomRight = camera.viewToWorld(camera.width, camera.height);
+    const minX = Math.min(topLeft.x, bottomRight.x) - margin,
+      maxX = Math.max(topLeft.x, bottomRight.x) + margin;
+    const minY = Math.min(topLeft.y, bottomRight.y) - margin,
+      maxY = Math.max(topLeft.y, bottomRight.y) + margin;
+    for (const v of doc.vertices) {
+      if (v.x < minX || v.x > maxX || v.y < minY || v.y > maxY) continue;
+      const p = camera.worldToView(v.x, v.y);
+      ctx.rect(p.x - 2.5, p.y - 2.5, 5, 5);
+    }
+    ctx.fillStyle = COLORS.handle;
+    ctx.fill();
+  }
+
+  /** Grid spacing on screen: the smallest power of two at least 12 px apart, or the editor's snapping grid when it is at least 6 px wide (what snaps is what shows). */
+  private gridStep(): number {
+    const { camera } = this;
     let step = 1;
     while (step * camera.scale < 12) step *= 2;
     while (step > 1 && (step / 2) * camera.scale >= 12) step /= 2;
     const grid = this.decorations()?.grid;
-    if (grid && grid * camera.scale >= 6) step = grid;
+    return grid && grid * camera.scale >= 6 ? grid : step;
+  }
+
+  private drawGrid(ctx: CanvasRenderingContext2D): void {
+    const { camera, dpr } = this;
+    // Every 8th line is major.
+    const step = this.gridStep();
     const topLeft = camera.viewToWorld(0, 0);
     const bottomRight = camera.viewToWorld(camera.width, camera.height);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
@@ -750,10 +873,10 @@ export class PlanView {
     ctx.stroke();
   }
 
-  private drawThings(): void {
+  private drawThings(ctx: CanvasRenderingContext2D): void {
     const doc = this.doc;
     if (!doc || doc.things.length === 0) return;
-    const { ctx, camera, dpr } = this;
+    const { camera, dpr } = this;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const radius = Math.max(2, Math.min(6, 16 * camera.scale));
     // One path per kind (player starts, monsters, items, decorations, Wrightwood's own), each in its legend colour.
@@ -795,4 +918,53 @@ export class PlanView {
       }
     }
   }
+}
+
+/** The world boxes of what an edit changed on the level layer: sectors whose loops, vertices or light bucket changed, and things that moved, came or went. */
+function changedBoxes(before: LevelDocument, after: LevelDocument, change: ChangeSummary): Box[] {
+  const boxes: Box[] = [];
+  for (const s of change.sectors) {
+    const a = before.sectors[s],
+      b = after.sectors[s];
+    if (a === b) continue;
+    if (!a || !b) {
+      if (a) boxes.push(sectorBox(before, s));
+      if (b) boxes.push(sectorBox(after, s));
+      continue;
+    }
+    if (lightBucket(a.light) === lightBucket(b.light) && a.polygons === b.polygons && sameLoopVertices(before, after, s)) continue;
+    boxes.push(sectorBox(before, s), sectorBox(after, s));
+  }
+  if (before.things !== after.things) {
+    const n = Math.max(before.things.length, after.things.length);
+    for (let i = 0; i < n; i++) {
+      const a = before.things[i],
+        b = after.things[i];
+      if (a === b) continue;
+      for (const t of [a, b]) if (t) boxes.push({ minX: t.x, minY: t.y, maxX: t.x, maxY: t.y });
+    }
+  }
+  return boxes;
+}
+
+/** Whether every vertex of sector s's loops is the same object in both documents (the sector did not move). */
+function sameLoopVertices(before: LevelDocument, after: LevelDocument, s: number): boolean {
+  for (const polygon of after.sectors[s].polygons)
+    for (const loop of [polygon.outer, ...polygon.holes]) for (const v of loop) if (before.vertices[v] !== after.vertices[v]) return false;
+  return true;
+}
+
+function sectorBox(doc: LevelDocument, s: number): Box {
+  const box = { minX: Infinity, minY: Infinity, maxX: -Infinity, maxY: -Infinity };
+  for (const polygon of doc.sectors[s].polygons) {
+    for (const v of polygon.outer) {
+      const p = doc.vertices[v];
+      if (!p) continue;
+      box.minX = Math.min(box.minX, p.x);
+      box.minY = Math.min(box.minY, p.y);
+      box.maxX = Math.max(box.maxX, p.x);
+      box.maxY = Math.max(box.maxY, p.y);
+    }
+  }
+  return box;
 }
