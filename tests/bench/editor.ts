@@ -123,7 +123,7 @@ async function watchEditVisible(page: Page, selector: string): Promise<void> {
   await page.evaluate(`(() => {
     const w = window.wrightwood;
     const field = document.querySelector(${JSON.stringify(selector)});
-    const before = w.document();
+    const before = w.documentRevision();
     let drawn;
     window.editDrawn = new Promise((resolve) => (drawn = resolve));
     window.editVisible = new Promise((resolve, reject) => {
@@ -134,7 +134,7 @@ async function watchEditVisible(page: Page, selector: string): Promise<void> {
       const afterPaint = () => requestAnimationFrame(() => {
         const channel = new MessageChannel();
         channel.port1.onmessage = () => {
-          const shown = pressed >= 0 && w.document() !== before && w.planDrawn();
+          const shown = pressed >= 0 && w.documentRevision() !== before && w.planDrawn();
           if (shown) drawn(performance.now() - pressed);
           if (shown && w.coreIdle()) resolve(performance.now() - pressed);
           else afterPaint();
@@ -253,7 +253,8 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
   const input = page.locator('[data-prop="sector-floor"]');
   if (await input.count()) {
     for (let i = 0; i < EDITS; i++) {
-      await input.fill(String(i % 2 ? 8 : 0));
+      // Always a new value, so every Enter is an edit.
+      await input.fill((await input.inputValue()) === "8" ? "0" : "8");
       await watchEditVisible(page, '[data-prop="sector-floor"]');
       await input.press("Enter");
       visible.push((await page.evaluate("window.editVisible")) as number);

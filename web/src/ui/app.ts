@@ -115,6 +115,7 @@ export class App {
   private readonly wadExporter = new WadExporter();
   private facts: LevelFacts | null = null;
   /** The panels' render after an edit waits for the next paint (see changed). */
+  private documentRevision = 0;
   private afterEditPending = false;
   /** A pending idle render of the issue panel (see renderIssues). */
   private issuesIdle: number | undefined;
@@ -387,6 +388,7 @@ export class App {
       autosaveIdle: () => this.autosave.idle(),
       coreIdle: () => this.sync.idle,
       planDrawn: () => this.hasLevel && this.view.drawnDocument === this.store.doc,
+      documentRevision: () => this.documentRevision,
       coreLatencies: () => this.sync.latencies.splice(0),
       coreLoadTimes: () => this.sync.loadTimes.splice(0),
       coreReachTimes: () => this.sync.reachTimes.splice(0),
@@ -783,6 +785,7 @@ export class App {
    * is not queued behind them.
    */
   private changed(doc: LevelDocument, change: ChangeSummary): void {
+    this.documentRevision++;
     // A load fits the plan view itself and is already in the core; an edit keeps the camera.
     if (change.reason !== "Load") {
       this.sync.send(doc);

@@ -102,6 +102,8 @@ export interface WrightwoodTestApi {
   coreIdle(): boolean;
   /** Whether the plan view's last frame drew the current document. */
   planDrawn(): boolean;
+  /** How many times the document has changed since the page opened (cheap, unlike document(): benchmarks poll it every frame). */
+  documentRevision(): number;
   /** Milliseconds from each edit to the core having loaded it, since the last call (for benchmarks). */
   coreLatencies(): number[];
   /** Milliseconds the worker spent updating its level for each of those edits (patch or load: its part of the latency). */

@@ -253,6 +253,8 @@ export class PlanView {
   private readonly levelCtx: CanvasRenderingContext2D;
   private levelKey = "";
   private levelIdle: number | undefined;
+  /** The last change was a drag's preview: frames draw the level directly until the drag ends. */
+  private dragging = false;
   private readonly rasterProbe: CanvasRenderingContext2D;
   /** World boxes that look different since the layer was drawn ("all": draw it again). */
   private levelDirty: Box[] | "all" = "all";
@@ -307,6 +309,10 @@ export class PlanView {
     // Vertex handles are on the layer too: added or removed vertices draw it all.
     if (kept && this.levelDirty !== "all" && before.vertices.length === doc.vertices.length) this.levelDirty.push(...changedBoxes(before, doc, change));
     else this.levelDirty = "all";
+    // A drag's previews are drawn directly, as before the layer (a big sector dragged zoomed in would
+    // make each frame rasterise much of the screen twice); what they changed is redrawn on the layer once
+    // the drag ends.
+    this.dragging = change?.reason.startsWith("Preview ") ?? false;
     this.invalidate();
   }
 
@@ -544,7 +550,7 @@ export class PlanView {
     const { ctx, camera, dpr } = this;
     this.drawnDocument = this.doc;
     const mode = this.decorations()?.mode;
-    if (this.levelLayerReady(mode)) {
+    if (!this.dragging && this.levelLayerReady(mode)) {
       ctx.setTransform(1, 0, 0, 1, 0, 0);
       ctx.drawImage(this.level, 0, 0);
     } else this.drawLevel(ctx, null, mode);
