@@ -580,7 +580,7 @@ export class PlanView {
    */
   private levelLayerReady(mode: string | undefined): boolean {
     const { camera, level } = this;
-    const key = [this.canvas.width, this.canvas.height, ...camera.worldTransform(this.dpr), this.gridStep(), mode, this.unitsLive()].join(" ");
+    const key = this.layerKey(mode);
     if (key !== this.levelKey) {
       this.levelKey = key;
       this.levelDirty = "all";
@@ -615,14 +615,18 @@ export class PlanView {
     return true;
   }
 
+  /** What the level layer depends on besides the document: the canvas size, the camera, the grid, the mode and whether units are live. */
+  private layerKey(mode: string | undefined): string {
+    return [this.canvas.width, this.canvas.height, ...this.camera.worldTransform(this.dpr), this.gridStep(), mode, this.unitsLive()].join(" ");
+  }
+
   /** Draws the whole level layer for the current key when the page is next idle, rasterised there (not in a frame). */
   private scheduleLevelLayer(): void {
     if (this.levelIdle !== undefined) return;
     const run = () => {
       this.levelIdle = undefined;
       const mode = this.decorations()?.mode;
-      const key = [this.canvas.width, this.canvas.height, ...this.camera.worldTransform(this.dpr), this.gridStep(), mode, this.unitsLive()].join(" ");
-      if (key !== this.levelKey) return; // the view moved on; the next frame schedules it again
+      if (this.layerKey(mode) !== this.levelKey) return; // the view moved on; the next frame schedules it again
       const { level } = this;
       if (level.width !== this.canvas.width || level.height !== this.canvas.height) {
         level.width = this.canvas.width;
