@@ -415,6 +415,22 @@ static int copyWorld(Run* from, Run* to)
 	return 0;
 }
 
+// Restores world a into b, then steps both `ticks` times: 0 when they hash the same after
+// every tick. Destroys both.
+static int restoredRunsAlike(Run* a, Run* b, int ticks)
+{
+	ENSURE(copyWorld(a, b) == 0);
+	for (int i = 0; i < ticks; ++i)
+	{
+		wwWorld_Step(a->c, a->world);
+		wwWorld_Step(b->c, b->world);
+		ENSURE(wwWorld_Hash(a->c, a->world) == wwWorld_Hash(b->c, b->world));
+	}
+	wwDestroyContext(a->c);
+	wwDestroyContext(b->c);
+	return 0;
+}
+
 // Timers that outgrow the heap after a restore: the heap's capacity is counted in the
 // VM's memory (and so in the hash), so the snapshot must carry it (found by libFuzzer).
 static int snapshotThenTimersGrow(void)
@@ -427,16 +443,7 @@ static int snapshotThenTimersGrow(void)
 	ENSURE(startRun(&b, fns, 3, hs, 2) == 0);
 	for (int i = 0; i < 4; ++i)
 		wwWorld_Step(a.c, a.world);
-	ENSURE(copyWorld(&a, &b) == 0);
-	for (int i = 0; i < 8; ++i)
-	{
-		wwWorld_Step(a.c, a.world);
-		wwWorld_Step(b.c, b.world);
-		ENSURE(wwWorld_Hash(a.c, a.world) == wwWorld_Hash(b.c, b.world));
-	}
-	wwDestroyContext(a.c);
-	wwDestroyContext(b.c);
-	return 0;
+	return restoredRunsAlike(&a, &b, 8);
 }
 
 // A thread that spawns itself and prints: each start costs WW_SCRIPT_THREAD_COST of the
@@ -494,16 +501,7 @@ static int fullLogCostsTheSame(void)
 		wwWorld_GetScriptLog(a.c, a.world, &size, &dropped);
 	}
 	ENSURE(dropped > 0);
-	ENSURE(copyWorld(&a, &b) == 0);
-	for (int i = 0; i < 4; ++i)
-	{
-		wwWorld_Step(a.c, a.world);
-		wwWorld_Step(b.c, b.world);
-		ENSURE(wwWorld_Hash(a.c, a.world) == wwWorld_Hash(b.c, b.world));
-	}
-	wwDestroyContext(a.c);
-	wwDestroyContext(b.c);
-	return 0;
+	return restoredRunsAlike(&a, &b, 4);
 }
 
 // A world on a level without scripts hashes as it did before scripts existed.
