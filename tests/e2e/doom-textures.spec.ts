@@ -37,8 +37,8 @@ test("freedoom2 MAP01 shows its textures in 3D, and in walk mode the door's own 
   await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().textures.state), { timeout: 30_000 }).toBe("ready");
   expect(await page.evaluate(() => window.wrightwood.view3d().textures)).toMatchObject({ url: "/resources/freedoom2.wad", missing: [] });
   // The orbit overview: the level's pixels (not the background) are the game's colours.
-  const background = (await pixels(page, 4))[0];
-  const level = (await pixels(page, 4)).filter((c) => c !== background);
+  const background = (await pixels(page, 2))[0];
+  const level = (await pixels(page, 2)).filter((c) => c !== background);
   expect(level.length).toBeGreaterThan(1000);
   expect(share(level, everyColour)).toBeGreaterThan(0.95);
 
@@ -74,6 +74,6 @@ test("freedoom2 MAP01 shows its textures in 3D, and in walk mode the door's own 
   await page.evaluate((d) => window.wrightwood.loadDocument({ ...d, source: undefined, name: "No source" }), doc);
   await expect.poll(() => page.evaluate(() => window.wrightwood.document()?.name)).toBe("No source");
   await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().textures.state)).toBe("none");
-  const flat = (await pixels(page, 4)).filter((c) => c !== background);
+  const flat = (await pixels(page, 2)).filter((c) => c !== background);
   expect(share(flat, everyColour)).toBeLessThan(0.3);
 });

@@ -33,6 +33,15 @@ export interface WalkView {
  * 400,000-triangle sector about 4 times as long, and the page's thread waits
  * for the frame.
  */
+/**
+ * Drawing-buffer pixels per CSS pixel on a software renderer (no GPU: SwiftShader,
+ * llvmpipe). Such a renderer draws every pixel on the CPU, and the page then
+ * copies the frame back for the compositor: at full size a frame took 13-17 ms
+ * of that copy alone, so walking lagged by two frames. A quarter of the pixels
+ * keeps it to one.
+ */
+const SOFTWARE_PIXEL_RATIO = 0.5;
+
 function softwareRenderer(): boolean {
   const gl = document.createElement("canvas").getContext("webgl2");
   if (!gl) return false;
@@ -75,8 +84,9 @@ export class View3D {
   private moved: MovedHeights = new Map();
 
   constructor(private readonly canvas: HTMLCanvasElement) {
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !softwareRenderer(), powerPreference: "high-performance" });
-    this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
+    const software = softwareRenderer();
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !software, powerPreference: "high-performance" });
+    this.renderer.setPixelRatio(software ? SOFTWARE_PIXEL_RATIO : Math.min(2, window.devicePixelRatio || 1));
     this.scene.background = new THREE.Color(0x0f1115);
     this.scene.add(this.level.group);
     this.scene.add(this.units.group);
