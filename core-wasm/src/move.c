@@ -174,6 +174,13 @@ bool wwMove_Sample(const wwMove* move, wwMoveTrack track, double t, wwVec3* valu
 	return true;
 }
 
+// The strength track's scale at t (1 where it has no key).
+static double ww_StrengthScale(const wwMove* move, double t)
+{
+	wwVec3 s;
+	return wwMove_Sample(move, WW_MOVE_TRACK_STRENGTH, t, &s) ? s.x : 1.0;
+}
+
 void wwMove_Apply(const wwMove* move, wwPhysWorld* world, int32_t character, double baseStrength, double t)
 {
 	static const wwCharacterTarget targets[WW_MOVE_TRACK_STRENGTH] = {
@@ -187,9 +194,7 @@ void wwMove_Apply(const wwMove* move, wwPhysWorld* world, int32_t character, dou
 		bool on = wwMove_Sample(move, (wwMoveTrack)track, t, &p);
 		wwCharacter_SetTarget(world, character, targets[track], p, on);
 	}
-	wwVec3 s;
-	double scale = wwMove_Sample(move, WW_MOVE_TRACK_STRENGTH, t, &s) ? s.x : 1.0;
-	wwCharacter_SetStrength(world, character, baseStrength * scale);
+	wwCharacter_SetStrength(world, character, baseStrength * ww_StrengthScale(move, t));
 }
 
 // ---- re-simulation ----
@@ -335,12 +340,8 @@ wwMoveSimResult wwMove_Simulate(wwContext* context, const wwMove* move, const ww
 		wwPhysWorld_Step(world);
 		ww_CollectHits(world, tick, def, &result);
 		if (def->frames)
-		{
-			wwVec3 s;
-			double strength = base * (wwMove_Sample(move, WW_MOVE_TRACK_STRENGTH, t, &s) ? s.x : 1.0);
-			ww_PutFrame(
-				def->frames + (size_t)(tick + 1) * WW_MOVE_FRAME_STRIDE, move, world, opponent, t + dt, dt, tip, strength);
-		}
+			ww_PutFrame(def->frames + (size_t)(tick + 1) * WW_MOVE_FRAME_STRIDE, move, world, opponent, t + dt, dt, tip,
+				base * ww_StrengthScale(move, t));
 		tip = wwCharacter_GetSwordTip(world, 0);
 		result.ticks = tick + 1;
 	}

@@ -13,6 +13,7 @@ import { fastestTip, flagKeys, strikes, type KeyFlag, type Strike } from "../mov
 import { DEFAULT_EASE } from "../level/packMove";
 import { MoveScene } from "../views/move/moveScene";
 import { Timeline } from "../views/move/timeline";
+import { requestFrame } from "../views/frameLoop";
 import { download, el, fileName } from "./dom";
 
 export interface MovePanelHost {
@@ -390,8 +391,10 @@ export class MovePanel {
     if (playing && this.time >= (this.currentMove()?.duration ?? 0)) this.time = 0;
     this.lastFrame = performance.now();
     this.renderHead();
-    if (playing) requestAnimationFrame((now) => this.advance(now));
+    if (playing) requestFrame(this, this.advanceFrame);
   }
+
+  private readonly advanceFrame = () => this.advance(performance.now());
 
   private advance(now: number): void {
     if (!this.playing || !this.isOpen) return;
@@ -408,7 +411,7 @@ export class MovePanel {
       }
     }
     this.drawViews();
-    requestAnimationFrame((t) => this.advance(t));
+    requestFrame(this, this.advanceFrame);
   }
 
   private seek(time: number): void {

@@ -6,6 +6,7 @@
 
 import { changedSectors, movedHeights, withMovedHeights, type MovedHeights } from "./movedSurfaces";
 import * as THREE from "three";
+import { createRenderer } from "./renderer";
 import type { LevelDocument } from "../../level/types";
 import { FlyCamera } from "./flyCamera";
 import { LevelScene, type Pick } from "./levelScene";
@@ -25,30 +26,6 @@ export interface WalkView {
   yaw: number;
   /** Radians, up positive. */
   pitch: number;
-}
-
-/**
- * Whether WebGL is drawn on the CPU (SwiftShader, llvmpipe: a browser without a
- * GPU). There multisampling is not worth it: it made each frame of a
- * 400,000-triangle sector about 4 times as long, and the page's thread waits
- * for the frame.
- */
-/**
- * Drawing-buffer pixels per CSS pixel on a software renderer (no GPU: SwiftShader,
- * llvmpipe). Such a renderer draws every pixel on the CPU, and the page then
- * copies the frame back for the compositor: at full size a frame took 13-17 ms
- * of that copy alone, so walking lagged by two frames. A quarter of the pixels
- * keeps it to one.
- */
-const SOFTWARE_PIXEL_RATIO = 0.5;
-
-function softwareRenderer(): boolean {
-  const gl = document.createElement("canvas").getContext("webgl2");
-  if (!gl) return false;
-  const info = gl.getExtension("WEBGL_debug_renderer_info");
-  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
-  gl.getExtension("WEBGL_lose_context")?.loseContext();
-  return /swiftshader|llvmpipe|softpipe|software/i.test(name);
 }
 
 export class View3D {
@@ -84,9 +61,7 @@ export class View3D {
   private moved: MovedHeights = new Map();
 
   constructor(private readonly canvas: HTMLCanvasElement) {
-    const software = softwareRenderer();
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !software, powerPreference: "high-performance" });
-    this.renderer.setPixelRatio(software ? SOFTWARE_PIXEL_RATIO : Math.min(2, window.devicePixelRatio || 1));
+    this.renderer = createRenderer(canvas);
     this.scene.background = new THREE.Color(0x0f1115);
     this.scene.add(this.level.group);
     this.scene.add(this.units.group);

@@ -10,6 +10,8 @@ import { TransformControls } from "three/examples/jsm/controls/TransformControls
 import type { MovePointTrackName } from "../../level/types";
 import { CharacterJoint, CharacterPart, MOVE_FRAME_STRIDE, MoveFrameField, ShapeType, type BodyShape, type MoveSimulation } from "../../core/moves";
 import { actualPoint, targetPoint } from "../../moves/outcome";
+import { cancelFrame, requestFrame } from "../frameLoop";
+import { createRenderer } from "../3d/renderer";
 
 export const TRACK_COLOURS: Record<MovePointTrackName, number> = { rightHand: 0x4aa3ff, leftHand: 0x52d17c, swordTip: 0xffa53d };
 const POINT_TRACKS: MovePointTrackName[] = ["rightHand", "leftHand", "swordTip"];
@@ -109,14 +111,12 @@ export class MoveScene {
   private sim: MoveSimulation | null = null;
   private tick = 0;
   private keyHandle: KeyHandle | null = null;
-  private dirty = true;
   private dragging = false;
   /** A drag of the gizmo moved the key's target to `at` (pelvis frame, m); `done` at release. */
   onKeyDrag: (at: [number, number, number], done: boolean) => void = () => {};
 
   constructor(private readonly canvas: HTMLCanvasElement) {
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
-    this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
+    this.renderer = createRenderer(canvas);
     this.scene.background = new THREE.Color(0x14171c);
     this.camera.up.set(0, 0, 1);
     this.camera.position.set(2.2, -4.8, 2.0);
@@ -155,11 +155,6 @@ export class MoveScene {
     this.gizmo.addEventListener("change", () => this.invalidate());
     new ResizeObserver(() => this.resize()).observe(canvas);
     this.resize();
-    const loop = () => {
-      if (this.dirty) this.render();
-      requestAnimationFrame(loop);
-    };
-    requestAnimationFrame(loop);
   }
 
   /** The character's (and the opponent's) shapes: called when the character changes. */
@@ -243,13 +238,16 @@ export class MoveScene {
     return [round(local.x), round(local.y), round(local.z)];
   }
 
+  /** Draws in the page's next frame pass (views/frameLoop.ts). */
   invalidate(): void {
-    this.dirty = true;
+    requestFrame(this, this.renderNow);
   }
+
+  private readonly renderNow = () => this.render();
 
   /** Draws now (tests read pixels after). */
   render(): void {
-    this.dirty = false;
+    cancelFrame(this);
     this.renderer.render(this.scene, this.camera);
   }
 

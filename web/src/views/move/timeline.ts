@@ -207,9 +207,14 @@ export class Timeline {
     const dpr = Math.min(2, window.devicePixelRatio || 1);
     const width = canvas.clientWidth;
     const height = RULER + ROW * TIMELINE_TRACKS.length + GRAPH;
-    canvas.width = Math.round(width * dpr);
-    canvas.height = Math.round(height * dpr);
-    canvas.style.height = `${height}px`;
+    // Resized only when the size changed: a new backing store every frame of playback is wasted work.
+    const pixelWidth = Math.round(width * dpr),
+      pixelHeight = Math.round(height * dpr);
+    if (canvas.width !== pixelWidth || canvas.height !== pixelHeight) {
+      canvas.width = pixelWidth;
+      canvas.height = pixelHeight;
+      canvas.style.height = `${height}px`;
+    }
     const g = canvas.getContext("2d")!;
     g.setTransform(dpr, 0, 0, dpr, 0, 0);
     g.fillStyle = "#15181d";
