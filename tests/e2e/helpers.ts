@@ -125,9 +125,15 @@ export async function planColoursNear<K extends string>(page: Page, p: Pt, radiu
       const rect = canvas.getBoundingClientRect();
       const scale = canvas.width / rect.width;
       const r = Math.ceil(r0 * scale);
-      const data = canvas
-        .getContext("2d")!
-        .getImageData(Math.round((x - rect.left) * scale) - r, Math.round((y - rect.top) * scale) - r, 2 * r + 1, 2 * r + 1).data;
+      // What the user sees: the level canvas with the units layer over it.
+      const seen = document.createElement("canvas");
+      seen.width = seen.height = 2 * r + 1;
+      const sx = Math.round((x - rect.left) * scale) - r,
+        sy = Math.round((y - rect.top) * scale) - r;
+      const ctx = seen.getContext("2d")!;
+      for (const layer of [canvas, canvas.parentElement!.querySelector<HTMLCanvasElement>(".plan-overlay")!])
+        ctx.drawImage(layer, sx, sy, 2 * r + 1, 2 * r + 1, 0, 0, 2 * r + 1, 2 * r + 1);
+      const data = ctx.getImageData(0, 0, 2 * r + 1, 2 * r + 1).data;
       const counts: Record<string, number> = {};
       for (const [name, { min, max }] of Object.entries(named)) {
         let n = 0;

@@ -370,3 +370,48 @@ test("during the preview a box selects units in any mode and a click keeps the m
   await expect.poll(async () => (await selection()).vertices).toEqual([0]);
   expect(await mode()).toBe("vertices");
 });
+
+test("a crowd seen from afar is drawn where the engine has its units, and the document's units come back when the preview stops", async ({ page }) => {
+  // 900 units 128 apart in one room: fitted in the plan, each is a square of a few pixels.
+  const columns = 30,
+    spacing = 128,
+    size = columns * spacing + 512;
+  const doc = twoRooms() as LevelDocument;
+  doc.name = "Crowd";
+  doc.vertices = [
+    { x: 0, y: 0 },
+    { x: size, y: 0 },
+    { x: size, y: size },
+    { x: 0, y: size },
+  ];
+  doc.sectors = [{ ...doc.sectors[0], name: "Hall", polygons: [{ outer: [0, 1, 2, 3], holes: [] }] }];
+  doc.edges = [];
+  doc.things = Array.from({ length: columns * columns }, (_, i) => ({
+    x: 256 + (i % columns) * spacing,
+    y: 256 + Math.floor(i / columns) * spacing,
+    angle: 0,
+    type: "unit",
+  }));
+  await openApp(page);
+  await page.evaluate((d) => window.wrightwood.loadDocument(d), doc);
+  await expect.poll(() => page.evaluate(() => window.wrightwood.ready())).toBe(true);
+  const [a, b] = [await pageOf(page, { x: 0, y: 0 }), await pageOf(page, { x: 1000, y: 0 })];
+  expect(((b.x - a.x) / 1000) * 16).toBeLessThan(4); // a default unit's hard radius, 16, in CSS pixels: the crowd's size
+
+  await page.locator("#preview-start").click();
+  await expect.poll(async () => (await preview(page))?.units.length).toBe(columns * columns);
+  const live: ColourRange = { min: [100, 160, 190], max: [170, 235, 255] }; // #8fd3ff at 0.85 over the floor
+  const placed: ColourRange = { min: [200, 130, 40], max: [255, 190, 110] }; // a document unit, #f0a64a
+  const { units: shown } = (await preview(page))!;
+  for (const unit of [shown[0], shown[columns - 1], shown[450], shown[shown.length - 1]]) {
+    await expect.poll(async () => (await planColoursNear(page, unit, 1, { live })).live).toBeGreaterThan(0);
+    expect((await planColoursNear(page, unit, 1, { placed })).placed).toBe(0);
+    // Half way between two units there is floor.
+    expect((await planColoursNear(page, { x: unit.x + spacing / 2, y: unit.y + spacing / 2 }, 2, { live })).live).toBe(0);
+  }
+
+  await page.locator("#preview-stop").click();
+  await expect.poll(() => preview(page)).toBeNull();
+  await expect.poll(async () => (await planColoursNear(page, shown[450], 2, { placed })).placed).toBeGreaterThan(0);
+  expect((await planColoursNear(page, shown[450], 1, { live })).live).toBe(0);
+});

@@ -292,6 +292,7 @@ export class App {
       pointerWorld: () => this.view.pointerWorld(),
       camera: () => this.view.camera,
       invalidate: () => this.view.invalidate(),
+      invalidateLayer: () => this.view.invalidateLayer(),
       setStatus: (message) => this.setStatus(message),
       showError: (message) => this.banner.show(message),
     });
@@ -1080,7 +1081,7 @@ export class App {
     const state = this.walk.state;
     if (!state) return;
     this.view.follow(state);
-    this.view.invalidate();
+    this.view.invalidateLayer();
     if (state.sector !== this.walkSector) {
       this.walkSector = state.sector;
       this.setStatus(state.sector >= 0 ? `Walking in ${sectorLabel(this.store.doc, state.sector)}. Esc stops.` : "Walking outside every sector. Esc stops.");

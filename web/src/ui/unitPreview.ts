@@ -44,7 +44,10 @@ export interface UnitPreviewHost {
   snap(point: Point): Point;
   pointerWorld(): Point | null;
   camera(): Camera;
+  /** Draws the plan view again. */
   invalidate(): void;
+  /** Draws only the plan view's units layer again (the preview's units moved). */
+  invalidateLayer(): void;
   setStatus(message: string): void;
   showError(message: string): void;
 }
@@ -379,7 +382,9 @@ export class UnitPreview {
     this.frameAt = performance.now();
     if (wasPlaying !== frame.playing || units !== frame.things.length) this.render();
     this.updateLive();
-    this.host.invalidate();
+    // The first frame makes the units live: the level stops drawing the document's units under them.
+    if (units === undefined) this.host.invalidate();
+    else this.host.invalidateLayer();
     if (frame.playing && !this.animating) this.animate();
   }
 
@@ -390,7 +395,7 @@ export class UnitPreview {
     requestFrame(this, () => {
       this.animating = false;
       if (!this.active || !this.frame?.playing) return;
-      this.host.invalidate();
+      this.host.invalidateLayer();
       this.animate();
     });
   }

@@ -223,6 +223,7 @@ export class PlanView {
     scriptClock.time(() => this.draw());
     this.onDrawn();
   };
+  private readonly drawLayerFrame = () => scriptClock.time(() => this.drawOverlay());
   /** Whether a left-button drag starting at this world point should pan (only asked when editing is off). */
   isEmptyAt: (world: Point) => boolean = () => true;
   /** Whether left-button events go to the editor (false while read-only). */
@@ -231,7 +232,10 @@ export class PlanView {
   onEditorPointer: (kind: "down" | "move" | "up", event: PlanPointer) => void = () => {};
   /** The editor's decorations, read on every frame. */
   decorations: () => PlanDecorations | null = () => null;
-  /** Drawn last, over the decorations, in view pixels (the units layer: orders and the preview). */
+  /**
+   * The units layer (orders, the preview, the walker), in view pixels, on a
+   * canvas of its own over the level: a preview frame redraws it alone.
+   */
   drawLayer: (ctx: CanvasRenderingContext2D) => void = () => {};
   /** Whether the units preview draws the live units (the document's unit things are then not drawn under them). */
   unitsLive: () => boolean = () => false;
@@ -248,6 +252,12 @@ export class PlanView {
   onDoubleClick: (world: Point) => boolean = () => false;
 
   private readonly ctx: CanvasRenderingContext2D;
+  /**
+   * The canvas over the view that `drawLayer` draws on: a preview frame
+   * redraws the units without copying the level again.
+   */
+  private readonly overlay = document.createElement("canvas");
+  private readonly overlayCtx: CanvasRenderingContext2D;
   /** The level as last drawn, for the camera, size, grid and mode of `levelKey`. */
   private readonly level = document.createElement("canvas");
   private readonly levelCtx: CanvasRenderingContext2D;
@@ -280,8 +290,13 @@ export class PlanView {
     const probe = document.createElement("canvas");
     probe.width = probe.height = 1;
     const rasterProbe = probe.getContext("2d");
-    if (!ctx || !levelCtx || !rasterProbe) throw new Error("this browser cannot draw a 2D canvas");
+    this.overlay.className = "plan-overlay";
+    this.overlay.setAttribute("aria-hidden", "true");
+    canvas.after(this.overlay);
+    const overlayCtx = this.overlay.getContext("2d");
+    if (!ctx || !levelCtx || !rasterProbe || !overlayCtx) throw new Error("this browser cannot draw a 2D canvas");
     this.ctx = ctx;
+    this.overlayCtx = overlayCtx;
     this.levelCtx = levelCtx;
     this.rasterProbe = rasterProbe;
     new ResizeObserver(() => this.resize()).observe(canvas);
@@ -372,7 +387,7 @@ export class PlanView {
   setHovered(index: number): void {
     if (index === this.hovered) return;
     this.hovered = index;
-    this.invalidate();
+    requestFrame(this, this.drawFrame);
   }
 
   fit(): void {
@@ -394,15 +409,22 @@ export class PlanView {
     return this.camera.viewToWorld(x - rect.left - window.scrollX, y - rect.top - window.scrollY);
   }
 
+  /** Draws the view and its units layer in the next frame. */
   invalidate(): void {
     requestFrame(this, this.drawFrame);
+    this.invalidateLayer();
+  }
+
+  /** Draws only the units layer in the next frame (a preview frame, the walker moving). */
+  invalidateLayer(): void {
+    requestFrame(this.overlay, this.drawLayerFrame);
   }
 
   private resize(): void {
     const rect = this.canvas.getBoundingClientRect();
     this.dpr = window.devicePixelRatio || 1;
-    this.canvas.width = Math.max(1, Math.round(rect.width * this.dpr));
-    this.canvas.height = Math.max(1, Math.round(rect.height * this.dpr));
+    this.canvas.width = this.overlay.width = Math.max(1, Math.round(rect.width * this.dpr));
+    this.canvas.height = this.overlay.height = Math.max(1, Math.round(rect.height * this.dpr));
     this.camera.resize(rect.width, rect.height);
     if (this.fitted && this.doc) this.camera.fit(this.bounds());
     else if (this.recentreOnResize) this.recentre();
@@ -567,7 +589,14 @@ export class PlanView {
     }
     const decorations = this.decorations();
     if (decorations) this.drawDecorations(decorations);
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  }
+
+  private drawOverlay(): void {
+    const ctx = this.overlayCtx;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, this.overlay.width, this.overlay.height);
+    if (!this.paths || !this.doc) return;
+    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
     this.drawLayer(ctx);
   }
 

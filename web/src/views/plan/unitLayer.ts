@@ -16,6 +16,7 @@ import {
 } from "../../engine/frames";
 import { UNIT_DEFAULTS } from "../../level/types";
 import type { Camera, Point } from "./camera";
+import { packColor, PixelMarks } from "./pixelMarks";
 
 /** With more units carrying stored orders than this, only the selected units' routes are drawn. */
 const MAX_UNSELECTED_ROUTES = 1000;
@@ -193,6 +194,32 @@ export function interpolated(frame: PreviewFrame, i: number, alpha: number): Poi
   };
 }
 
+/** Where the units are drawn (world x, y pairs), reused from frame to frame: a crowd would allocate thousands of points a frame. */
+let scratchPositions = new Float64Array(0);
+
+/** Every unit's interpolated position, as x, y pairs. */
+function interpolatedAll(frame: PreviewFrame, alpha: number): Float64Array {
+  const n = frame.things.length;
+  if (scratchPositions.length < 2 * n) scratchPositions = new Float64Array(2 * n);
+  const out = scratchPositions,
+    s = frame.states,
+    p = frame.previous;
+  const blend = p.length >= s.length;
+  for (let i = 0, at = 0; i < n; i++, at += STATE_STRIDE) {
+    const x = s[at + StateField.X],
+      y = s[at + StateField.Y];
+    out[2 * i] = blend ? p[at + StateField.X] + (x - p[at + StateField.X]) * alpha : x;
+    out[2 * i + 1] = blend ? p[at + StateField.Y] + (y - p[at + StateField.Y]) * alpha : y;
+  }
+  return out;
+}
+
+const UNIT_ALPHA = 0.85;
+/** By state: moving or idle, path failed, reached its goal. */
+const UNIT_FILLS = [COLORS.unit, COLORS.unitFailed, COLORS.unitArrived];
+const UNIT_PIXELS = UNIT_FILLS.map(packColor);
+let pixelMarks: PixelMarks | null = null;
+
 /** The live preview over the level: units, then the overlays switched on. */
 export function drawPreview(
   ctx: CanvasRenderingContext2D,
@@ -203,43 +230,52 @@ export function drawPreview(
   selected: ReadonlySet<number>,
   toggles: OverlayToggles,
 ): void {
+  const marks = (pixelMarks ??= new PixelMarks());
   const n = frame.things.length;
   const overlays = frame.overlays;
-  const px = (p: Point) => camera.worldToView(p.x, p.y);
-  const positions: Point[] = [];
-  for (let i = 0; i < n; i++) positions.push(interpolated(frame, i, alpha));
+  const positions = interpolatedAll(frame, alpha);
   drawMovingSectors(ctx, camera, doc, frame.surfaces);
   if (overlays) drawOverlays(ctx, camera, doc, frame, overlays, positions, toggles);
 
-  // One path per fill colour, one for the heading ticks, one for selection rings: a few draw calls for any crowd.
+  // Small units go to the pixel buffer; the rest are one path per fill colour, one for the heading ticks,
+  // one for selection rings: a few draw calls for any crowd.
+  const dpr = ctx.getTransform().a;
+  const { scale, centerX, centerY, width, height } = camera;
+  const halfWidth = width / 2,
+    halfHeight = height / 2;
+  marks.begin(ctx.canvas.width, ctx.canvas.height);
   const fills = new Map<string, Path2D>();
   const ticks = new Path2D();
   const rings = new Path2D();
+  const states = frame.states;
   for (let i = 0; i < n; i++) {
     const hard = doc.things[frame.things[i]]?.unit?.hardRadius ?? UNIT_DEFAULTS.hardRadius;
-    const r = Math.max(3, hard * camera.scale);
-    const v = px(positions[i]);
-    if (v.x < -r || v.y < -r || v.x > camera.width + r || v.y > camera.height + r) continue;
-    const state = frame.states[i * STATE_STRIDE + StateField.State];
-    const heading = frame.states[i * STATE_STRIDE + StateField.Heading];
-    const color = state === UnitState.PathFailed ? COLORS.unitFailed : state === UnitState.ReachedGoal ? COLORS.unitArrived : COLORS.unit;
-    let fill = fills.get(color);
-    if (!fill) fills.set(color, (fill = new Path2D()));
+    const r = Math.max(3, hard * scale);
+    const vx = (positions[2 * i] - centerX) * scale + halfWidth,
+      vy = halfHeight - (positions[2 * i + 1] - centerY) * scale;
+    if (vx < -r || vy < -r || vx > width + r || vy > height + r) continue;
+    const state = states[i * STATE_STRIDE + StateField.State];
+    const kind = state === UnitState.PathFailed ? 1 : state === UnitState.ReachedGoal ? 2 : 0;
     if (r < SMALL_UNIT_PIXELS) {
-      // A crowd seen from afar: squares without heading ticks rasterise far faster than circles, and look the same at this size.
-      fill.rect(v.x - r, v.y - r, 2 * r, 2 * r);
+      // A crowd seen from afar: squares without heading ticks, which look the same at this size.
+      marks.square(vx * dpr, vy * dpr, r * dpr, UNIT_PIXELS[kind]);
     } else {
-      fill.moveTo(v.x + r, v.y);
-      fill.arc(v.x, v.y, r, 0, Math.PI * 2);
-      ticks.moveTo(v.x, v.y);
-      ticks.lineTo(v.x + Math.cos(heading) * r * 1.6, v.y - Math.sin(heading) * r * 1.6);
+      const color = UNIT_FILLS[kind];
+      let fill = fills.get(color);
+      if (!fill) fills.set(color, (fill = new Path2D()));
+      const heading = states[i * STATE_STRIDE + StateField.Heading];
+      fill.moveTo(vx + r, vy);
+      fill.arc(vx, vy, r, 0, Math.PI * 2);
+      ticks.moveTo(vx, vy);
+      ticks.lineTo(vx + Math.cos(heading) * r * 1.6, vy - Math.sin(heading) * r * 1.6);
     }
     if (selected.has(i)) {
-      rings.moveTo(v.x + r + 4, v.y);
-      rings.arc(v.x, v.y, r + 4, 0, Math.PI * 2);
+      rings.moveTo(vx + r + 4, vy);
+      rings.arc(vx, vy, r + 4, 0, Math.PI * 2);
     }
   }
-  ctx.globalAlpha = 0.85;
+  marks.flush(ctx, UNIT_ALPHA);
+  ctx.globalAlpha = UNIT_ALPHA;
   for (const [color, path] of fills) {
     ctx.fillStyle = color;
     ctx.fill(path);
@@ -258,17 +294,17 @@ function drawOverlays(
   doc: LevelDocument,
   frame: PreviewFrame,
   overlays: OverlayData,
-  positions: Point[],
+  positions: Float64Array,
   toggles: OverlayToggles,
 ): void {
-  const n = positions.length;
+  const n = frame.things.length;
   const px = (x: number, y: number) => camera.worldToView(x, y);
   if (toggles.radii) {
     const soft = new Path2D(),
       hard = new Path2D();
     for (let i = 0; i < n; i++) {
       const u = { ...UNIT_DEFAULTS, ...doc.things[frame.things[i]]?.unit };
-      const v = px(positions[i].x, positions[i].y);
+      const v = px(positions[2 * i], positions[2 * i + 1]);
       soft.moveTo(v.x + u.softRadius * camera.scale, v.y);
       soft.arc(v.x, v.y, u.softRadius * camera.scale, 0, Math.PI * 2);
       hard.moveTo(v.x + u.hardRadius * camera.scale, v.y);
@@ -288,7 +324,7 @@ function drawOverlays(
       const from = overlays.pathStart[i],
         to = overlays.pathStart[i + 1];
       if (from === to) continue;
-      const start = px(positions[i].x, positions[i].y);
+      const start = px(positions[2 * i], positions[2 * i + 1]);
       ctx.moveTo(start.x, start.y);
       for (let k = from; k < to; k++) {
         const v = px(overlays.pathPoints[2 * k], overlays.pathPoints[2 * k + 1]);
@@ -319,7 +355,7 @@ function drawOverlays(
         y = overlays.slots[2 * i + 1];
       if (Number.isNaN(x)) continue;
       const v = px(x, y),
-        u = px(positions[i].x, positions[i].y);
+        u = px(positions[2 * i], positions[2 * i + 1]);
       ctx.rect(v.x - 4, v.y - 4, 8, 8);
       ctx.moveTo(u.x, u.y);
       ctx.lineTo(v.x, v.y);
@@ -341,8 +377,8 @@ function drawOverlays(
       const key = state * 2 + immediate;
       let path = lines.get(key);
       if (!path) lines.set(key, (path = new Path2D()));
-      const va = px(positions[a].x, positions[a].y),
-        vb = px(positions[b].x, positions[b].y);
+      const va = px(positions[2 * a], positions[2 * a + 1]),
+        vb = px(positions[2 * b], positions[2 * b + 1]);
       path.moveTo(va.x, va.y);
       path.lineTo(vb.x, vb.y);
     }
