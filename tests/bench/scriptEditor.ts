@@ -6,8 +6,10 @@
 // marks dispatched) and each check's own time in the worker (the compiler's
 // lexer, parser and resolver: ui/scriptCheck.ts; code generation, which
 // reports nothing, is left to the level's pack).
+// Also the full compile the level's pack runs on the page when the scripts
+// change (the check plus code generation and the bytes), timed in the page.
 // Anchors (issue 12): diagnostics < 50 ms after a keystroke on a 2,000-line
-// script in the browser; the check is held to the compile's 20 ms.
+// script in the browser; the check and the full compile are held to 20 ms.
 // Run: node --import tsx tests/bench/scriptEditor.ts (after node server/scripts/setup.mjs).
 
 import { chromium } from "@playwright/test";
@@ -28,6 +30,9 @@ function bigScript(count: number): string {
   return lines.join("\n") + "\n";
 }
 
+/** Full compiles timed on the page. */
+const COMPILES = 15;
+
 /** Keystrokes typed after the script: a call with a typo, then corrected (each one compiled). */
 const TYPED = ["o", "n", " ", "s", "t", "a", "r", "t", " ", "{", "Enter", "p", "r", "n", "t", "(", "1", "Backspace", "Backspace", "Backspace", "i", "n", "t"];
 
@@ -40,6 +45,7 @@ export async function main(): Promise<boolean> {
   const lineCount = source.split("\n").length - 1;
   let diagnostics: number[] = [];
   let compile: number[] = [];
+  const fullCompiles: number[] = [];
   try {
     const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
     await page.goto(`http://localhost:${port}/`);
@@ -47,6 +53,11 @@ export async function main(): Promise<boolean> {
     const level = { ...createGridLevel(4, 4, 1), scripts: [{ name: "big", source }] };
     await page.evaluate((doc) => window.wrightwood.loadDocument(doc), level as unknown as object);
     await page.waitForFunction(() => window.wrightwood.ready(), undefined, { timeout: 60_000 });
+    // The full compile the level's pack runs on the page (code generation and bytes too), after a warm-up.
+    for (let i = 0; i < 3 + COMPILES; i++) {
+      const ms = (await page.evaluate("window.wrightwood.timeScriptCompile()")) as number;
+      if (i >= 3) fullCompiles.push(ms);
+    }
     await page.locator("#scripts-button").click();
     const content = page.locator("#script-editor .cm-content");
     await content.waitFor();
@@ -96,6 +107,13 @@ export async function main(): Promise<boolean> {
       anchor: "< 20 ms",
       ratio: `${(percentile(compile, 50) / 20).toFixed(2)}x`,
       pass: percentile(compile, 50) < 20,
+    },
+    {
+      measure: `full compile (with code and bytes) on the page, ${lineCount} lines (p50 of ${fullCompiles.length})`,
+      value: `${percentile(fullCompiles, 50).toFixed(1)} ms`,
+      anchor: "< 20 ms",
+      ratio: `${(percentile(fullCompiles, 50) / 20).toFixed(2)}x`,
+      pass: percentile(fullCompiles, 50) < 20,
     },
   ];
   printTable("Scripts panel in Chromium: diagnostics as you type (a shared machine, so noisy)", rows);

@@ -46,6 +46,7 @@ import { SidePanel, type CoreInfo } from "./sidePanel";
 import { IssuePanel } from "./issuePanel";
 import { RouteWarnings } from "./routeWarnings";
 import { scriptClock } from "../views/perf";
+import { compileLevelScripts } from "../script";
 import { PropertiesPanel } from "./propertiesPanel";
 import { ScriptPanel } from "./scriptPanel";
 import { MovePanel } from "./movePanel";
@@ -394,6 +395,12 @@ export class App {
       coreLoadTimes: () => this.sync.loadTimes.splice(0),
       coreReachTimes: () => this.sync.reachTimes.splice(0),
       frameTimes: () => scriptClock.take(),
+      timeScriptCompile: () => {
+        // The compile the level's pack runs when the scripts change: lex, parse, resolve, code, bytes.
+        const start = performance.now();
+        if (!compileLevelScripts(this.store.doc).bytes) throw new Error("the level's scripts do not compile");
+        return performance.now() - start;
+      },
       loadDocument: async (doc) => {
         const loaded = await this.load(await this.checkLevel({ kind: "value", value: doc }, "the document"), "the document");
         if (!loaded) throw new Error("the document was not loaded (see the problem list on the page)");

@@ -141,6 +141,8 @@ export interface WrightwoodTestApi {
    * the script worker.
    */
   scriptTimings(): { diagnostics: number[]; compile: number[] };
+  /** Compiles the level's scripts in the page, as the level's pack does when they change (code and bytes too); milliseconds. */
+  timeScriptCompile(): number;
 }
 
 declare global {
