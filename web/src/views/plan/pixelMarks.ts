@@ -18,6 +18,8 @@ export function packColor(hex: string): number {
 export class PixelMarks {
   private image: ImageData | null = null;
   private pixels = new Uint32Array(0);
+  private width = 0;
+  private height = 0;
   private readonly scratch = document.createElement("canvas");
   private readonly scratchCtx: CanvasRenderingContext2D;
   /** The box the squares written since the last flush cover, in device pixels (x1, y1 exclusive). */
@@ -37,6 +39,8 @@ export class PixelMarks {
     if (!this.image || this.image.width !== width || this.image.height !== height) {
       this.image = new ImageData(width, height);
       this.pixels = new Uint32Array(this.image.data.buffer);
+      this.width = width;
+      this.height = height;
       this.scratch.width = width;
       this.scratch.height = height;
     }
@@ -47,19 +51,16 @@ export class PixelMarks {
 
   /** A square of side 2·half centred on (x, y), device pixels, clipped to the canvas. */
   square(x: number, y: number, half: number, color: number): void {
-    const image = this.image;
-    if (!image) return;
-    const width = image.width;
-    const left = Math.max(0, Math.round(x - half)),
-      right = Math.min(width, Math.round(x + half));
-    const top = Math.max(0, Math.round(y - half)),
-      bottom = Math.min(image.height, Math.round(y + half));
+    const { width, height, pixels } = this;
+    // Rounded to whole pixels; (v + 0.5) | 0 is Math.round for the canvas' non-negative range, and faster.
+    const left = Math.max(0, (x - half + 0.5) | 0),
+      right = Math.min(width, (x + half + 0.5) | 0);
+    const top = Math.max(0, (y - half + 0.5) | 0),
+      bottom = Math.min(height, (y + half + 0.5) | 0);
     if (left >= right || top >= bottom) return;
-    const pixels = this.pixels;
     // A plain loop: TypedArray.fill costs more to call than a few pixels cost to write.
-    for (let row = top; row < bottom; row++) {
-      const end = row * width + right;
-      for (let at = row * width + left; at < end; at++) pixels[at] = color;
+    for (let row = top * width; row < bottom * width; row += width) {
+      for (let at = row + left; at < row + right; at++) pixels[at] = color;
     }
     if (left < this.x0) this.x0 = left;
     if (right > this.x1) this.x1 = right;
@@ -80,6 +81,6 @@ export class PixelMarks {
     ctx.globalAlpha = alpha;
     ctx.drawImage(this.scratch, x0, y0, w, h, x0, y0, w, h);
     ctx.restore();
-    for (let row = y0; row < y1; row++) this.pixels.fill(0, row * image.width + x0, row * image.width + x1);
+    for (let row = y0 * this.width; row < y1 * this.width; row += this.width) this.pixels.fill(0, row + x0, row + x1);
   }
 }
