@@ -2,8 +2,8 @@
 // on whatever the loader accepts. The input is a script section, placed after a
 // one-sector level; a section that loads is run for a few ticks, snapshotted and
 // restored into a second world (same hash), with a player walking and pressing use
-// (edge handlers run), so a validated program that could make
-// the VM read out of bounds or hang shows up here. Seeds: test/test_script.c's
+// (edge handlers run), then edited while it plays (a hot swap, restored again), so a
+// validated program that could make the VM read out of bounds or hang shows up here. Seeds: test/test_script.c's
 // programs (WW_FUZZ_SCRIPT_SEED_DIR).
 #include "ww/level.h"
 #include "ww/script.h"
@@ -127,6 +127,55 @@ int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 		if (wwWorld_Hash(context, a) != wwWorld_Hash(context, b))
 			abort();
 		free(snap);
+		// A script edit while it plays: the same program with another source line for its
+		// first instruction (other bytes, so the VM swaps; every function keeps its waits,
+		// so every waiting thread moves). The swapped world runs on, and a snapshot of it
+		// restores into a fresh world that runs alike.
+		uint32_t version = 0, globalCount = 0;
+		if (size >= 40)
+		{
+			memcpy(&version, data + 4, 4);
+			memcpy(&globalCount, data + 24, 4);
+		}
+		uint64_t tail = 4ull * codeCount + (version == WW_SCRIPT_VERSION_GLOBALS ? 4ull * globalCount : 0);
+		if (codeCount > 0 && tail <= size)
+		{
+			uint8_t* edited = malloc(size);
+			memcpy(edited, data, size);
+			edited[size - tail] ^= 1;
+			size_t editedTotal;
+			uint8_t* editedBlob = levelWith(edited, size, &editedTotal);
+			wwLevelDef editedDef = wwDefaultLevelDef();
+			editedDef.blob = editedBlob;
+			editedDef.size = editedTotal;
+			wwLevelId level2 = wwCreateLevel(context, &editedDef, &r);
+			if (level2.index1 == 0)
+				abort(); // a source line is any number: the edit loads as the original did
+			if (!wwWorld_SetLevel(context, a, level2))
+				abort();
+			for (int t = 0; t < 3; ++t)
+			{
+				wwPlayer_Use(context, pa);
+				wwWorld_Step(context, a);
+			}
+			wwWorldDef wd2 = wwDefaultWorldDef();
+			wd2.level = level2;
+			wwWorldId c = wwCreateWorld(context, &wd2);
+			size_t m = wwWorld_GetSnapshotSize(context, a);
+			uint8_t* snap2 = malloc(m ? m : 1);
+			if (wwWorld_Snapshot(context, a, snap2, m) != m || wwWorld_Restore(context, c, snap2, m) != WW_RESTORE_OK)
+				abort();
+			for (int t = 0; t < 2; ++t)
+			{
+				wwWorld_Step(context, a);
+				wwWorld_Step(context, c);
+			}
+			if (wwWorld_Hash(context, a) != wwWorld_Hash(context, c))
+				abort();
+			free(snap2);
+			free(editedBlob);
+			free(edited);
+		}
 	}
 	free(blob);
 	wwDestroyContext(context);

@@ -400,9 +400,9 @@ int main(void)
 	printf("],\"builtins\":[");
 	ww_ScriptBuiltins();
 	printf("],\"limits\":{\"maxLocals\":%d,\"maxFunctionCode\":%d,\"maxArgs\":%d,\"maxConstants\":%d,\"version\":%d,"
-		   "\"versionEdges\":%d,\"maxEdges\":%d}}",
+		   "\"versionEdges\":%d,\"versionGlobals\":%d,\"maxEdges\":%d}}",
 		   WW_SCRIPT_MAX_LOCALS, WW_SCRIPT_MAX_FUNCTION_CODE, WW_SCRIPT_MAX_ARGS, WW_SCRIPT_MAX_CONSTANTS, WW_SCRIPT_VERSION,
-		   WW_SCRIPT_VERSION_EDGES, WW_SCRIPT_MAX_EDGES);
+		   WW_SCRIPT_VERSION_EDGES, WW_SCRIPT_VERSION_GLOBALS, WW_SCRIPT_MAX_EDGES);
 	printf(",\"structs\":{");
 	wwUnitDef unit = wwDefaultUnitDef();
 	wwGroupDef group = wwDefaultGroupDef();

@@ -55,6 +55,7 @@ typedef struct wwScriptProgram
 	wwScriptEdge* edges; // the edge table (version 2 sections)
 	uint32_t* code;
 	uint32_t* lines;
+	uint32_t* globalNames; // string constant of each level global's name (version 3), else NULL
 	int32_t* depths; // operand stack depth before each instruction (-1: unreachable), from the loader
 	size_t heapBytes;
 } wwScriptProgram;
@@ -243,6 +244,13 @@ bool ww_ScriptDebugStop(wwScriptVM* vm, const wwScriptThread* t, uint32_t pc);
 void ww_ScriptDebugAttach(struct wwWorld* w, wwScriptVM* vm);
 
 // script_state.c: snapshot and restore of a VM.
+// Whether a thread's frames and stack fit the VM's program (the loader's stack depths).
+bool ww_ScriptFramesValid(const wwScriptVM* vm, const wwScriptThread* t);
+// A script edit while the level plays: a VM for the new section that carries `old`'s
+// world over (docs/scripting.md "Editing while it plays"); `old` is destroyed. NULL
+// when the new section does not load or memory runs out (`old` is then left as it was).
+wwScriptVM* ww_ScriptSwap(
+	wwScriptVM* old, struct wwWorld* world, const uint8_t* section, uint32_t size, uint32_t sectorCount, uint32_t vertexCount);
 size_t ww_ScriptSnapshotSize(const wwScriptVM* vm);
 void ww_ScriptSnapshotWrite(const wwScriptVM* vm, uint8_t* out);
 // Checks a snapshot section against the program; true and the VM replaced on success.

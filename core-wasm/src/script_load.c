@@ -76,6 +76,7 @@ typedef struct wwLayout
 	uint32_t constantCount, eventCount, functionCount, handlerCount, globalCount, codeCount, edgeCount;
 	int32_t init;
 	uint32_t eventOffset, functionOffset, handlerOffset, edgeOffset, codeOffset, lineOffset;
+	uint32_t globalNameOffset; // version 3: the globals' names after the lines; 0 before it
 } wwLayout;
 
 static wwLoadError ww_ReadLayout(const uint8_t* b, uint32_t size, uint32_t base, wwLayout* l, wwLoadResult* r)
@@ -85,7 +86,7 @@ static wwLoadError ww_ReadLayout(const uint8_t* b, uint32_t size, uint32_t base,
 	if (b[0] != 'W' || b[1] != 'W' || b[2] != 'S' || b[3] != 'C')
 		return ww_ScriptFail(r, base, "bad magic (expected WWSC)", NULL, 0);
 	uint32_t version = ww_ReadU32(b + 4);
-	if (version != WW_SCRIPT_VERSION && version != WW_SCRIPT_VERSION_EDGES)
+	if (version != WW_SCRIPT_VERSION && version != WW_SCRIPT_VERSION_EDGES && version != WW_SCRIPT_VERSION_GLOBALS)
 		return ww_ScriptFail(r, base + 4, "unsupported version ", "", version);
 	static const uint32_t limits[6] = { WW_SCRIPT_MAX_CONSTANTS, WW_SCRIPT_MAX_EVENTS, WW_SCRIPT_MAX_FUNCTIONS,
 		WW_SCRIPT_MAX_HANDLERS, WW_SCRIPT_MAX_GLOBALS, WW_SCRIPT_MAX_CODE };
@@ -136,7 +137,8 @@ static wwLoadError ww_ReadLayout(const uint8_t* b, uint32_t size, uint32_t base,
 			return ww_ScriptFail(r, base + at, "bad constant kind ", "", kind);
 	}
 	uint64_t rest = (uint64_t)4 * l->eventCount + (uint64_t)WW_SCRIPT_FUNCTION * l->functionCount +
-		(uint64_t)WW_SCRIPT_HANDLER * l->handlerCount + (uint64_t)WW_SCRIPT_EDGE * l->edgeCount + (uint64_t)8 * l->codeCount;
+		(uint64_t)WW_SCRIPT_HANDLER * l->handlerCount + (uint64_t)WW_SCRIPT_EDGE * l->edgeCount + (uint64_t)8 * l->codeCount +
+		(version == WW_SCRIPT_VERSION_GLOBALS ? (uint64_t)4 * l->globalCount : 0);
 	if (rest != (uint64_t)(size - at))
 		return ww_ScriptFail(r, base + 8, "section size does not match its counts: bytes after the constants ", "", size - at);
 	l->eventOffset = at;
@@ -145,6 +147,7 @@ static wwLoadError ww_ReadLayout(const uint8_t* b, uint32_t size, uint32_t base,
 	l->edgeOffset = l->handlerOffset + WW_SCRIPT_HANDLER * l->handlerCount;
 	l->codeOffset = l->edgeOffset + WW_SCRIPT_EDGE * l->edgeCount;
 	l->lineOffset = l->codeOffset + 4 * l->codeCount;
+	l->globalNameOffset = version == WW_SCRIPT_VERSION_GLOBALS ? l->lineOffset + 4 * l->codeCount : 0;
 	return WW_LOAD_OK;
 }
 
@@ -349,6 +352,11 @@ static wwLoadError ww_CheckTables(const uint8_t* b, const wwLayout* l, const uin
 		if (!ww_IsString(b, offsets, l->constantCount, ww_ReadU32(b + l->eventOffset + 4 * i)))
 			return ww_ScriptFail(r, base + l->eventOffset + 4 * i, "event name is not a string constant: event ", "", i);
 	}
+	for (uint32_t i = 0; l->globalNameOffset != 0 && i < l->globalCount; ++i)
+	{
+		if (!ww_IsString(b, offsets, l->constantCount, ww_ReadU32(b + l->globalNameOffset + 4 * i)))
+			return ww_ScriptFail(r, base + l->globalNameOffset + 4 * i, "global name is not a string constant: global ", "", i);
+	}
 	// Functions tile the code in order: the loader keeps one stack depth per
 	// instruction, so two functions sharing an instruction would disagree about it.
 	uint32_t nextStart = 0;
@@ -490,6 +498,7 @@ void ww_ScriptFree(wwContext* context, wwScriptProgram* p)
 	ww_Free(context, p->edges);
 	ww_Free(context, p->code);
 	ww_Free(context, p->lines);
+	ww_Free(context, p->globalNames);
 	ww_Free(context, p->depths);
 	ww_Free(context, p);
 }
@@ -603,6 +612,19 @@ wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* b, uint32_t si
 	{
 		p->code[i] = ww_ReadU32(b + l.codeOffset + 4 * i);
 		p->lines[i] = ww_ReadU32(b + l.lineOffset + 4 * i);
+	}
+	if (l.globalNameOffset != 0)
+	{
+		p->globalNames = ww_Alloc(context, sizeof(uint32_t) * (l.globalCount + 1));
+		if (p->globalNames == NULL)
+		{
+			ww_Free(context, offsets);
+			ww_Free(context, maxStacks);
+			ww_ScriptFree(context, p);
+			return NULL;
+		}
+		for (uint32_t i = 0; i < l.globalCount; ++i)
+			p->globalNames[i] = ww_ReadU32(b + l.globalNameOffset + 4 * i);
 	}
 	ww_Free(context, offsets);
 	ww_Free(context, maxStacks);

@@ -15,13 +15,26 @@ static wwScriptVM* ww_VM(const wwWorld* w)
 static void ww_ScriptsAfterUnits(wwWorld* w, const wwLevel* level)
 {
 	wwScriptVM* vm = ww_VM(w);
-	// A level with other scripts (an edit of the scripts): the VM starts over on the new
-	// program. Geometry edits keep the script section, so the VM goes on.
+	// A level with other scripts (an edit of the scripts while it plays): the new program
+	// takes over the running one's world (ww_ScriptSwap, docs/scripting.md "Editing while
+	// it plays"); with no scripts left, or none run yet, the VM starts over. Geometry edits
+	// keep the script section, so the VM goes on.
 	if (vm != NULL && (level->script == NULL || level->scriptHash != vm->program->hash || level->scriptSize != vm->program->size))
 	{
-		ww_ScriptDestroy(vm);
-		vm = NULL;
-		w->parts[WW_PART_SCRIPTS] = NULL;
+		if (vm->paused)
+		{
+			// The paused tick ends on the code it started with, as below.
+			vm->paused = 0;
+			vm->debug = NULL;
+			ww_ScriptRunReady(vm, w);
+		}
+		wwScriptVM* next = level->script != NULL && vm->started
+			? ww_ScriptSwap(vm, w, level->script, level->scriptSize, level->sectorCount, level->vertexCount)
+			: NULL;
+		if (next == NULL)
+			ww_ScriptDestroy(vm);
+		vm = next;
+		w->parts[WW_PART_SCRIPTS] = vm;
 	}
 	if (vm == NULL && level->script != NULL)
 	{
@@ -356,7 +369,7 @@ static bool ww_Alloc2(wwScriptVM* vm, void** p, uint32_t count, size_t size)
 // Frames against the loader's depths: each caller stopped right after a call, with its
 // operands below the callee's locals; the top frame's operands as deep as the loader
 // computed for its pc; the stack big enough for every frame's deepest point.
-static bool ww_FramesValid(const wwScriptVM* vm, const wwScriptThread* t)
+bool ww_ScriptFramesValid(const wwScriptVM* vm, const wwScriptThread* t)
 {
 	const wwScriptProgram* p = vm->program;
 	if (t->frameCount == 0 || t->frameCount > WW_SCRIPT_MAX_FRAMES || t->frameCount > t->frameCapacity ||
@@ -525,7 +538,7 @@ static wwScriptVM* ww_ReadVM(const wwWorld* w, const uint8_t* bytes, size_t size
 		}
 		for (uint32_t k = 0; ok && k < t->stackCount; ++k)
 			t->stack[k] = ww_RValue(&r);
-		ok = ok && !r.bad && ww_FramesValid(vm, t);
+		ok = ok && !r.bad && ww_ScriptFramesValid(vm, t);
 	}
 	for (uint32_t i = 0; ok && !r.bad && i < vm->objectCapacity; ++i)
 	{

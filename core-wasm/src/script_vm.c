@@ -576,22 +576,25 @@ static uint32_t ww_StartThread(
 	return slot;
 }
 
+// Sifts `timer` up into the heap vm->timers[0..at] (at: its free end), by (tick, seq).
+static void ww_TimerSiftUp(wwScriptVM* vm, uint32_t at, wwTimer timer)
+{
+	while (at > 0)
+	{
+		const wwTimer* p = vm->timers + (at - 1) / 2;
+		if (p->tick < timer.tick || (p->tick == timer.tick && p->seq < timer.seq))
+			break;
+		vm->timers[at] = *p;
+		at = (at - 1) / 2;
+	}
+	vm->timers[at] = timer;
+}
+
 static void ww_TimerPush(wwScriptVM* vm, uint32_t tick, uint32_t who)
 {
 	if (!ww_ScriptGrow(vm, (void**)&vm->timers, &vm->timerCapacity, vm->timerCount + 1, sizeof(wwTimer)))
 		return; // over the cap: the timer is lost (the thread was stopped by its caller's check)
-	wwTimer item = { tick, vm->timerSeq++, who };
-	uint32_t i = vm->timerCount++;
-	while (i > 0)
-	{
-		uint32_t parent = (i - 1) / 2;
-		const wwTimer* p = vm->timers + parent;
-		if (p->tick < item.tick || (p->tick == item.tick && p->seq < item.seq))
-			break;
-		vm->timers[i] = *p;
-		i = parent;
-	}
-	vm->timers[i] = item;
+	ww_TimerSiftUp(vm, vm->timerCount++, (wwTimer){ tick, vm->timerSeq++, who });
 }
 
 static wwTimer ww_TimerPop(wwScriptVM* vm)
@@ -621,43 +624,55 @@ static wwTimer ww_TimerPop(wwScriptVM* vm)
 
 // ---- runtime errors ----
 
-static void ww_TextConst(wwScriptVM* vm, wwText* t, uint32_t constant)
+static void ww_TextProgramConst(wwScriptVM* vm, wwText* t, const wwScriptProgram* p, uint32_t constant)
 {
-	const wwScriptConstant* c = vm->program->constants + constant;
+	const wwScriptConstant* c = p->constants + constant;
 	ww_TextPut(vm, t, c->chars, c->length);
 }
 
-// "thread 3 (on start, started at tick 1) doors:5: message": names the thread, what
-// started it, the script and line of the instruction it stopped at.
+static void ww_TextConst(wwScriptVM* vm, wwText* t, uint32_t constant)
+{
+	ww_TextProgramConst(vm, t, vm->program, constant);
+}
+
+// "thread 3 (on start, started at tick 1) doors:5: ": names the thread, what started it,
+// the script and line of the instruction it stopped at, in program `p` (the thread's
+// code); returns that line (0 unknown).
+static uint32_t ww_TextThread(wwScriptVM* vm, wwText* text, const wwScriptProgram* p, const wwScriptThread* t)
+{
+	ww_TextCStr(vm, text, "thread ");
+	ww_TextUInt(vm, text, t->id);
+	ww_TextCStr(vm, text, " (");
+	if (t->handler != WW_NO_SLOT)
+		ww_TextProgramConst(vm, text, p, p->handlers[t->handler].description);
+	else if (t->frameCount > 0)
+	{
+		ww_TextCStr(vm, text, "spawn ");
+		ww_TextProgramConst(vm, text, p, p->functions[t->frames[0].function].name);
+	}
+	ww_TextCStr(vm, text, ", started at tick ");
+	ww_TextUInt(vm, text, t->startTick);
+	ww_TextCStr(vm, text, ") ");
+	if (t->frameCount == 0)
+		return 0;
+	const wwScriptFrame* fr = t->frames + t->frameCount - 1;
+	const wwScriptFunction* f = p->functions + fr->function;
+	uint32_t pc = fr->pc > 0 ? fr->pc - 1 : 0;
+	uint32_t line = p->lines[f->codeStart + pc];
+	ww_TextProgramConst(vm, text, p, f->file);
+	ww_TextCStr(vm, text, ":");
+	ww_TextUInt(vm, text, line);
+	ww_TextCStr(vm, text, ": ");
+	return line;
+}
+
+// "runtime error: thread 3 (on start, started at tick 1) doors:5: message", with a help line.
 static void ww_ThreadError(wwScriptVM* vm, uint32_t slot, const char* message, const char* detail, const char* help)
 {
 	wwScriptThread* t = vm->threads + slot;
 	wwText text = { 0 };
-	ww_TextCStr(vm, &text, "runtime error: thread ");
-	ww_TextUInt(vm, &text, t->id);
-	ww_TextCStr(vm, &text, " (");
-	if (t->handler != WW_NO_SLOT)
-		ww_TextConst(vm, &text, vm->program->handlers[t->handler].description);
-	else if (t->frameCount > 0)
-	{
-		ww_TextCStr(vm, &text, "spawn ");
-		ww_TextConst(vm, &text, vm->program->functions[t->frames[0].function].name);
-	}
-	ww_TextCStr(vm, &text, ", started at tick ");
-	ww_TextUInt(vm, &text, t->startTick);
-	ww_TextCStr(vm, &text, ") ");
-	uint32_t line = 0;
-	if (t->frameCount > 0)
-	{
-		const wwScriptFrame* fr = t->frames + t->frameCount - 1;
-		const wwScriptFunction* f = vm->program->functions + fr->function;
-		uint32_t pc = fr->pc > 0 ? fr->pc - 1 : 0;
-		line = vm->program->lines[f->codeStart + pc];
-		ww_TextConst(vm, &text, f->file);
-		ww_TextCStr(vm, &text, ":");
-		ww_TextUInt(vm, &text, line);
-		ww_TextCStr(vm, &text, ": ");
-	}
+	ww_TextCStr(vm, &text, "runtime error: ");
+	uint32_t line = ww_TextThread(vm, &text, vm->program, t);
 	ww_TextCStr(vm, &text, message);
 	if (detail != NULL)
 		ww_TextCStr(vm, &text, detail);
@@ -2005,23 +2020,30 @@ void ww_ScriptDestroy(wwScriptVM* vm)
 	ww_Free(context, vm);
 }
 
-// The first tick: the globals' initial values (a thread that may not wait), then the
-// start handlers, then the timer handlers' first periods.
+// The level globals' initial values: a thread that may not wait, run at once (the
+// ready queue is empty).
+static void ww_RunInit(wwScriptVM* vm, wwWorld* w)
+{
+	const wwScriptProgram* p = vm->program;
+	if (p->init < 0)
+		return;
+	uint32_t slot = ww_StartThread(vm, (uint32_t)p->init, NULL, 0, WW_NO_SLOT, 0);
+	if (slot != WW_NO_SLOT)
+	{
+		ww_ListPop(vm, &vm->ready);
+		// The compiler refuses waits here (S0302); one through a function value just
+		// finishes later, like any thread.
+		ww_RunThread(vm, w, slot);
+	}
+}
+
+// The first tick: the globals' initial values, then the start handlers, then the timer
+// handlers' first periods.
 static void ww_Start(wwScriptVM* vm, wwWorld* w)
 {
 	const wwScriptProgram* p = vm->program;
 	vm->started = 1;
-	if (p->init >= 0)
-	{
-		uint32_t slot = ww_StartThread(vm, (uint32_t)p->init, NULL, 0, WW_NO_SLOT, 0);
-		if (slot != WW_NO_SLOT)
-		{
-			ww_ListPop(vm, &vm->ready);
-			// The compiler refuses waits here (S0302); one through a function value just
-			// finishes later, like any thread.
-			ww_RunThread(vm, w, slot);
-		}
-	}
+	ww_RunInit(vm, w);
 	for (uint32_t i = 0; i < p->handlerCount; ++i)
 	{
 		const wwScriptHandler* h = p->handlers + i;
@@ -2140,4 +2162,469 @@ char* ww_ScriptValueText(wwScriptVM* vm, wwValue v, uint32_t* length)
 	}
 	*length = text.length;
 	return text.chars;
+}
+
+// ---- hot swap: a script edit while the level plays (docs/scripting.md) ----
+//
+// The new program takes over the world's scripts at once. The globals keep their values
+// by name; a thread moves to the new code when every function on its call stack still
+// exists (same script, same name, same place among functions of that name), takes the
+// same parameters and locals, and waits and calls in the same order as before (each call
+// to the same function, each event wait for the same event, the operand stack as deep
+// after each): it resumes after the same wait. Any other thread is stopped with a message.
+// Values that name the old program (string constants, functions) are carried over: a
+// string constant becomes a string of the VM's own, a function the same function in the
+// new program (none when it is gone).
+
+// Names to match across versions: functions by (script, name), or string constants keys[i].
+typedef struct wwNames
+{
+	const wwScriptProgram* p;
+	const uint32_t* keys; // NULL: functions
+} wwNames;
+
+static int ww_CompareText(const wwScriptProgram* p, uint32_t a, const wwScriptProgram* q, uint32_t b)
+{
+	const wwScriptConstant *x = p->constants + a, *y = q->constants + b;
+	uint32_t n = x->length < y->length ? x->length : y->length;
+	int c = n ? memcmp(x->chars, y->chars, n) : 0;
+	return c != 0 ? c : (x->length > y->length) - (x->length < y->length);
+}
+
+static int ww_CompareNames(const wwNames* x, uint32_t i, const wwNames* y, uint32_t j)
+{
+	if (x->keys != NULL)
+		return ww_CompareText(x->p, x->keys[i], y->p, y->keys[j]);
+	const wwScriptFunction *f = x->p->functions + i, *g = y->p->functions + j;
+	int c = ww_CompareText(x->p, f->file, y->p, g->file);
+	return c != 0 ? c : ww_CompareText(x->p, f->name, y->p, g->name);
+}
+
+// Stable (merge sort): equal names keep their program order.
+static void ww_SortNames(const wwNames* names, uint32_t* a, uint32_t* scratch, uint32_t n)
+{
+	if (n < 2)
+		return;
+	uint32_t half = n / 2;
+	ww_SortNames(names, a, scratch, half);
+	ww_SortNames(names, a + half, scratch, n - half);
+	uint32_t i = 0, j = half, k = 0;
+	while (i < half && j < n)
+		scratch[k++] = ww_CompareNames(names, a[j], names, a[i]) < 0 ? a[j++] : a[i++];
+	while (i < half)
+		scratch[k++] = a[i++];
+	while (j < n)
+		scratch[k++] = a[j++];
+	memcpy(a, scratch, sizeof(uint32_t) * n);
+}
+
+// map[i] = the new item of old item i, or WW_NO_SLOT: equal names pair up in program
+// order (a script's second `on start` with its second). O((n + m) log(n + m)).
+static bool ww_MatchNames(wwContext* context, const wwNames* old, uint32_t n, const wwNames* now, uint32_t m, uint32_t* map)
+{
+	uint32_t* a = ww_Alloc(context, sizeof(uint32_t) * ((size_t)n + m + (n > m ? n : m) + 1));
+	if (a == NULL)
+		return false;
+	uint32_t *b = a + n, *scratch = b + m;
+	for (uint32_t i = 0; i < n; ++i)
+	{
+		a[i] = i;
+		map[i] = WW_NO_SLOT;
+	}
+	for (uint32_t j = 0; j < m; ++j)
+		b[j] = j;
+	ww_SortNames(old, a, scratch, n);
+	ww_SortNames(now, b, scratch, m);
+	uint32_t i = 0, j = 0;
+	while (i < n && j < m)
+	{
+		int c = ww_CompareNames(old, a[i], now, b[j]);
+		if (c != 0)
+		{
+			i += c < 0;
+			j += c > 0;
+			continue;
+		}
+		uint32_t i0 = i, j0 = j;
+		while (i < n && ww_CompareNames(old, a[i], old, a[i0]) == 0)
+			i++;
+		while (j < m && ww_CompareNames(now, b[j], now, b[j0]) == 0)
+			j++;
+		for (uint32_t k = 0; i0 + k < i && j0 + k < j; ++k)
+			map[a[i0 + k]] = b[j0 + k];
+	}
+	ww_Free(context, a);
+	return true;
+}
+
+typedef struct wwSwap
+{
+	const wwScriptProgram* old;
+	const wwScriptProgram* now;
+	uint32_t* functions; // old function -> new, or WW_NO_SLOT
+	uint32_t* events; // old event -> new
+	uint32_t* handlers; // old handler -> new
+	uint8_t* same; // per old function: 0 not checked yet, 1 its frames can move, 2 they cannot
+	bool failed; // out of script memory while carrying strings over
+} wwSwap;
+
+// Where a thread can be suspended: a wait, or a call (into a function that waits).
+static bool ww_Suspends(uint32_t op)
+{
+	return op == WW_OP_CALL || op == WW_OP_CALL_VALUE || op == WW_OP_WAIT_TICKS || op == WW_OP_WAIT_SECONDS ||
+		op == WW_OP_WAIT_EVENT || op == WW_OP_WAIT_MOVER || op == WW_OP_WAIT_ARRIVE;
+}
+
+// The next suspending instruction of f at or after pc (f->codeCount: none).
+static uint32_t ww_NextSuspend(const wwScriptProgram* p, const wwScriptFunction* f, uint32_t pc)
+{
+	while (pc < f->codeCount && !ww_Suspends(WW_OP(p->code[f->codeStart + pc])))
+		pc++;
+	return pc;
+}
+
+// Whether frames of old function f can go on in new function g (the rule above).
+static bool ww_SameWaits(wwSwap* s, uint32_t f, uint32_t g)
+{
+	if (s->same[f] != 0)
+		return s->same[f] == 1;
+	const wwScriptFunction *a = s->old->functions + f, *b = s->now->functions + g;
+	bool same = a->paramCount == b->paramCount && a->localCount == b->localCount;
+	for (uint32_t i = 0, j = 0; same; ++i, ++j)
+	{
+		i = ww_NextSuspend(s->old, a, i);
+		j = ww_NextSuspend(s->now, b, j);
+		if (i == a->codeCount || j == b->codeCount)
+		{
+			same = i == a->codeCount && j == b->codeCount;
+			break;
+		}
+		uint32_t x = s->old->code[a->codeStart + i], y = s->now->code[b->codeStart + j];
+		uint32_t op = WW_OP(x);
+		same = op == WW_OP(y) && i + 1 < a->codeCount && j + 1 < b->codeCount &&
+			s->old->depths[a->codeStart + i + 1] == s->now->depths[b->codeStart + j + 1] &&
+			(op == WW_OP_CALL                ? s->functions[WW_OP_A(x)] == WW_OP_A(y)
+					: op == WW_OP_WAIT_EVENT ? s->events[WW_OP_A(x)] == WW_OP_A(y)
+											 : WW_OP_A(x) == WW_OP_A(y));
+	}
+	s->same[f] = same ? 1 : 2;
+	return same;
+}
+
+// A value of the old program's, as the new one sees it.
+static wwValue ww_CarryValue(wwScriptVM* vm, wwSwap* s, wwValue v)
+{
+	if (v.type == WW_VALUE_STRING && (v.ref & WW_CONST_STRING))
+	{
+		const wwScriptConstant* c = s->old->constants + (v.ref & ~WW_CONST_STRING);
+		wwValue copy;
+		if (ww_NewString(vm, c->chars, c->length, &copy))
+			return copy;
+		s->failed = true;
+		return WW_NONE_VALUE;
+	}
+	if (v.type == WW_VALUE_FUNCTION)
+	{
+		uint32_t g = s->functions[v.ref];
+		return g == WW_NO_SLOT ? WW_NONE_VALUE : (wwValue){ WW_VALUE_FUNCTION, g, 0.0 };
+	}
+	return v;
+}
+
+// Moves a thread to the new code; else says why it cannot (the thread unchanged).
+static const char* ww_MoveThread(wwScriptVM* vm, wwSwap* s, uint32_t slot)
+{
+	wwScriptThread* t = vm->threads + slot;
+	uint32_t pcs[WW_SCRIPT_MAX_FRAMES];
+	uint32_t stackNeeded = t->stackCount;
+	if (t->frameCount > WW_SCRIPT_MAX_FRAMES)
+		return "its call stack is too deep";
+	for (uint32_t k = 0; k < t->frameCount; ++k)
+	{
+		const wwScriptFrame* fr = t->frames + k;
+		uint32_t g = s->functions[fr->function];
+		if (g == WW_NO_SLOT)
+			return "a function it is in was removed or renamed";
+		if (!ww_SameWaits(s, fr->function, g))
+			return "the code changed where it waits (a wait, a call or a local was added, removed or moved)";
+		const wwScriptFunction* f = s->old->functions + fr->function;
+		const wwScriptFunction* to = s->now->functions + g;
+		if (fr->pc == 0 && t->frameCount == 1)
+			pcs[k] = 0; // started, not run yet
+		else if (fr->pc > 0 && ww_Suspends(WW_OP(s->old->code[f->codeStart + fr->pc - 1])))
+		{
+			// After the same suspending instruction: the how-many-th it is, counted in both.
+			uint32_t at = ww_NextSuspend(s->now, to, 0);
+			for (uint32_t pc = ww_NextSuspend(s->old, f, 0); pc + 1 < fr->pc; pc = ww_NextSuspend(s->old, f, pc + 1))
+				at = ww_NextSuspend(s->now, to, at + 1);
+			pcs[k] = at + 1;
+		}
+		else
+			return "it was part-way through running (out of this tick's budget)";
+		uint32_t top = fr->base + to->localCount + to->maxStack + 1;
+		stackNeeded = top > stackNeeded ? top : stackNeeded;
+	}
+	if (t->state == WW_THREAD_WAIT_EVENT && s->events[t->waitArg] == WW_NO_SLOT)
+		return "the event it waits for is gone";
+	void* stack = t->stack;
+	if (!ww_ScriptGrow(vm, &stack, &t->stackCapacity, stackNeeded, sizeof(wwValue)))
+		return "out of script memory";
+	t->stack = stack;
+	for (uint32_t k = 0; k < t->frameCount; ++k)
+	{
+		t->frames[k].function = s->functions[t->frames[k].function];
+		t->frames[k].pc = pcs[k];
+	}
+	for (uint32_t i = 0; i < t->stackCount; ++i)
+		t->stack[i] = ww_CarryValue(vm, s, t->stack[i]);
+	if (t->handler != WW_NO_SLOT)
+		t->handler = s->handlers[t->handler];
+	if (t->state == WW_THREAD_WAIT_EVENT)
+		t->waitArg = s->events[t->waitArg];
+	return NULL;
+}
+
+// "script edit: thread 3 (on start, started at tick 1) doors:5: stopped: <why>", a runtime
+// error, named in program p (the one its frames are in); then the thread is freed.
+static void ww_SwapStop(wwScriptVM* vm, const wwScriptProgram* p, uint32_t slot, const char* why)
+{
+	wwText text = { 0 };
+	ww_TextCStr(vm, &text, "script edit: ");
+	uint32_t line = ww_TextThread(vm, &text, p, vm->threads + slot);
+	ww_TextCStr(vm, &text, "stopped: ");
+	ww_TextCStr(vm, &text, why);
+	ww_TextCStr(
+		vm, &text, "\n  help: new events run the new code; a waiting thread moves to it only while its waits stay as they were");
+	if (!text.failed && text.chars != NULL)
+		ww_LogRecord(vm, 1, line, text.chars, text.length);
+	ww_Free(vm->context, text.chars);
+	ww_FreeThread(vm, slot);
+}
+
+// The swap's maps and per-slot scratch (one allocation each, freed together).
+typedef struct wwSwapScratch
+{
+	uint32_t* order; // every listed thread's slot, list by list, in list order
+	uint32_t* listOf; // per slot: 0 ready, 1 mover, 2 arrival, 3 + e waiting for old event e
+	uint8_t* kept; // per slot: the thread moved
+	uint8_t* keptHandler; // per new handler: an old one maps to it
+	uint32_t* globals; // old global -> new
+} wwSwapScratch;
+
+static void ww_SwapFree(wwContext* context, wwSwap* s, wwSwapScratch* x)
+{
+	ww_Free(context, s->functions);
+	ww_Free(context, s->events);
+	ww_Free(context, s->handlers);
+	ww_Free(context, s->same);
+	ww_Free(context, x->order);
+	ww_Free(context, x->listOf);
+	ww_Free(context, x->kept);
+	ww_Free(context, x->keptHandler);
+	ww_Free(context, x->globals);
+}
+
+static bool ww_SwapMaps(wwContext* context, const wwScriptVM* old, wwSwap* s, wwSwapScratch* x)
+{
+	const wwScriptProgram *op = s->old, *np = s->now;
+	uint32_t slots = old->threadCapacity + 1;
+	s->functions = ww_Alloc(context, sizeof(uint32_t) * (op->functionCount + 1));
+	s->events = ww_Alloc(context, sizeof(uint32_t) * (op->eventCount + 1));
+	s->handlers = ww_Alloc(context, sizeof(uint32_t) * (op->handlerCount + 1));
+	s->same = ww_Alloc(context, op->functionCount + 1);
+	x->order = ww_Alloc(context, sizeof(uint32_t) * slots);
+	x->listOf = ww_Alloc(context, sizeof(uint32_t) * slots);
+	x->kept = ww_Alloc(context, slots);
+	x->keptHandler = ww_Alloc(context, np->handlerCount + 1);
+	x->globals = ww_Alloc(context, sizeof(uint32_t) * (op->globalCount + 1));
+	uint32_t* handlerOf = ww_Alloc(context, sizeof(uint32_t) * (np->functionCount + 1));
+	wwNames oldFns = { op, NULL }, newFns = { np, NULL };
+	wwNames oldEvents = { op, op->events }, newEvents = { np, np->events };
+	bool ok = s->functions && s->events && s->handlers && s->same && x->order && x->listOf && x->kept && x->keptHandler &&
+		x->globals && handlerOf && ww_MatchNames(context, &oldFns, op->functionCount, &newFns, np->functionCount, s->functions) &&
+		ww_MatchNames(context, &oldEvents, op->eventCount, &newEvents, np->eventCount, s->events);
+	for (uint32_t i = 0; ok && i <= op->globalCount; ++i)
+		x->globals[i] = WW_NO_SLOT;
+	if (ok && op->globalNames != NULL && np->globalNames != NULL)
+	{
+		wwNames oldGlobals = { op, op->globalNames }, newGlobals = { np, np->globalNames };
+		ok = ww_MatchNames(context, &oldGlobals, op->globalCount, &newGlobals, np->globalCount, x->globals);
+	}
+	if (ok)
+	{
+		memset(s->same, 0, op->functionCount + 1);
+		memset(x->kept, 0, slots);
+		memset(x->keptHandler, 0, np->handlerCount + 1);
+		// A handler's function is its own: the handler follows it.
+		for (uint32_t g = 0; g < np->functionCount; ++g)
+			handlerOf[g] = WW_NO_SLOT;
+		for (uint32_t h = 0; h < np->handlerCount; ++h)
+			handlerOf[np->handlers[h].function] = h;
+		for (uint32_t h = 0; h < op->handlerCount; ++h)
+		{
+			uint32_t g = s->functions[op->handlers[h].function];
+			s->handlers[h] = g == WW_NO_SLOT ? WW_NO_SLOT : handlerOf[g];
+			if (s->handlers[h] != WW_NO_SLOT)
+				x->keptHandler[s->handlers[h]] = 1;
+		}
+	}
+	ww_Free(context, handlerOf);
+	return ok;
+}
+
+wwScriptVM* ww_ScriptSwap(
+	wwScriptVM* old, wwWorld* w, const uint8_t* section, uint32_t size, uint32_t sectorCount, uint32_t vertexCount)
+{
+	wwContext* context = old->context;
+	wwScriptVM* vm = ww_ScriptCreate(context, section, size, sectorCount, vertexCount);
+	if (vm == NULL)
+		return NULL;
+	const wwScriptProgram *op = old->program, *np = vm->program;
+	wwSwap s = { op, np, NULL, NULL, NULL, NULL, false };
+	wwSwapScratch x = { 0 };
+	if (!ww_SwapMaps(context, old, &s, &x))
+	{
+		ww_SwapFree(context, &s, &x);
+		ww_ScriptDestroy(vm);
+		return NULL;
+	}
+	// The lists' order, read before any list is rebuilt (the links live in the threads).
+	uint32_t listed = 0;
+	for (uint32_t list = 0; list < 3 + op->eventCount; ++list)
+	{
+		wwWaitList l = list == 0 ? old->ready
+			: list == 1          ? old->moverWaits
+			: list == 2          ? old->arriveWaits
+								 : old->eventWaits[list - 3];
+		for (uint32_t at = l.head; at && listed < old->threadCapacity; at = old->threads[at - 1].next)
+		{
+			x.listOf[at - 1] = list;
+			x.order[listed++] = at - 1;
+		}
+	}
+
+	// What is the world's, not the program's, moves over.
+	vm->started = old->started;
+	vm->tick = (uint32_t)w->s.tick; // the tick the new code starts in (its messages carry it)
+	vm->nextThreadId = old->nextThreadId;
+	vm->timerSeq = old->timerSeq;
+	vm->threads = old->threads;
+	vm->threadCapacity = old->threadCapacity;
+	vm->threadFree = old->threadFree;
+	vm->threadCount = old->threadCount;
+	vm->objects = old->objects;
+	vm->objectCapacity = old->objectCapacity;
+	vm->objectFree = old->objectFree;
+	vm->timers = old->timers;
+	vm->timerCount = old->timerCount;
+	vm->timerCapacity = old->timerCapacity;
+	vm->seen = old->seen;
+	vm->seenCapacity = old->seenCapacity;
+	vm->playerSeen = old->playerSeen;
+	vm->log = old->log;
+	vm->logSize = old->logSize;
+	vm->logCapacity = old->logCapacity;
+	vm->logDropped = old->logDropped;
+	vm->bytes = old->bytes;
+	old->threads = NULL;
+	old->threadCapacity = 0;
+	old->objects = NULL;
+	old->objectCapacity = 0;
+	old->timers = NULL;
+	old->seen = NULL;
+	old->log = NULL;
+	// No collection while values are carried over: the old globals are nobody's roots yet.
+	vm->gcThreshold = UINT64_MAX;
+
+	for (uint32_t slot = 0; slot < vm->threadCapacity; ++slot)
+	{
+		if (vm->threads[slot].state == WW_THREAD_FREE)
+			continue;
+		const char* why = ww_MoveThread(vm, &s, slot);
+		if (why != NULL)
+			ww_SwapStop(vm, op, slot, why);
+		else if (!ww_ScriptFramesValid(vm, vm->threads + slot))
+			ww_SwapStop(vm, np, slot, "its frames do not fit the new code"); // a safeguard: the rule keeps them fitting
+		else
+			x.kept[slot] = 1;
+	}
+	for (uint32_t i = 0; i < vm->objectCapacity; ++i)
+	{
+		// By index: carrying a string over may grow the object array.
+		for (uint32_t k = 0; vm->objects[i].type == WW_VALUE_LIST && k < vm->objects[i].length; ++k)
+		{
+			wwValue v = ww_CarryValue(vm, &s, vm->objects[i].items[k]);
+			vm->objects[i].items[k] = v;
+		}
+	}
+	// The globals: the new program's initial values, then the old values of the names it kept.
+	if (vm->started)
+	{
+		vm->tickBudgetLeft = WW_SCRIPT_TICK_BUDGET;
+		ww_RunInit(vm, w);
+		vm->work = 0;
+	}
+	for (uint32_t i = 0; i < op->globalCount; ++i)
+	{
+		if (x.globals[i] != WW_NO_SLOT)
+			vm->globals[x.globals[i]] = ww_CarryValue(vm, &s, old->globals[i]);
+	}
+	if (s.failed)
+	{
+		static const char full[] = "script edit: out of script memory carrying strings over; some values became none";
+		ww_LogRecord(vm, 1, 0, full, sizeof(full) - 1);
+	}
+	// The wait lists again, in their old order, with the threads that moved.
+	for (uint32_t k = 0; k < listed; ++k)
+	{
+		uint32_t slot = x.order[k], list = x.listOf[slot];
+		if (!x.kept[slot])
+			continue;
+		wwWaitList* to = list == 0 ? &vm->ready
+			: list == 1            ? &vm->moverWaits
+			: list == 2            ? &vm->arriveWaits
+								   : vm->eventWaits + s.events[list - 3];
+		ww_ListPush(vm, to, slot);
+	}
+	// Timers, in place: the moved threads' sleeps and the kept handlers' next periods, with
+	// their sequence numbers (ties wake as before); a new timer handler's first period starts now.
+	uint32_t timers = vm->timerCount;
+	vm->timerCount = 0;
+	for (uint32_t i = 0; i < timers; ++i)
+	{
+		wwTimer timer = vm->timers[i];
+		if (timer.who & WW_TIMER_HANDLER)
+		{
+			uint32_t h = s.handlers[timer.who & ~WW_TIMER_HANDLER];
+			if (h == WW_NO_SLOT || np->handlers[h].kind != WW_HANDLER_TIMER)
+				continue;
+			timer.who = WW_TIMER_HANDLER | h;
+		}
+		else if (!x.kept[timer.who])
+			continue;
+		ww_TimerSiftUp(vm, vm->timerCount++, timer);
+	}
+	for (uint32_t h = 0; vm->started && h < np->handlerCount; ++h)
+	{
+		if (np->handlers[h].kind == WW_HANDLER_TIMER && !x.keptHandler[h])
+			ww_TimerPush(vm, vm->tick + (uint32_t)np->handlers[h].arg, WW_TIMER_HANDLER | h);
+	}
+	// Where the units were seen, for crossings: kept when both programs have cross handlers,
+	// else as a new VM holds it (positions only with cross handlers).
+	if (vm->hasCrossHandlers != old->hasCrossHandlers)
+	{
+		for (uint32_t i = 0; i < vm->seenCapacity; ++i)
+		{
+			bool live = vm->hasCrossHandlers && i < w->s.unitCount && vm->seen[i].generation != 0;
+			vm->seen[i].x = live ? w->units[i].x : 0.0;
+			vm->seen[i].y = live ? w->units[i].y : 0.0;
+		}
+		bool player = vm->hasCrossHandlers && vm->playerSeen.generation != 0;
+		vm->playerSeen.x = player ? w->player.x : 0.0;
+		vm->playerSeen.y = player ? w->player.y : 0.0;
+	}
+	vm->gcThreshold = old->gcThreshold;
+	ww_SwapFree(context, &s, &x);
+	ww_ScriptDestroy(old);
+	return vm;
 }

@@ -2,7 +2,7 @@
 // read the diagnostic (text and gutter mark), fix it with one click, run the
 // level and read its print in the console; undo a pause of typing in one step;
 // complete a sector name; and keep the map's shortcuts out of the editor while
-// Escape gives the keyboard back to the map.
+// Escape gives the keyboard back to the map; edit a script while the level plays.
 
 import { expect, test, type Page } from "@playwright/test";
 import { click, getDocument, openApp, twoRooms } from "./helpers";
@@ -73,6 +73,38 @@ test("a typo in a built-in: the diagnostic, its one-click fix, and the running l
   await page.locator("#preview-stop").click();
   await error.click();
   await expect(page.locator("#script-editor .cm-activeLine")).toHaveText("  print(n + [1])");
+});
+
+test("a script edited while the level plays takes over at once: the loop goes on in the new code, a changed one stops and says so", async ({ page }) => {
+  await openNamedRooms(page);
+  await addScript(page);
+  const loop = (word: string, waits: string) => `var count = 0\n\non start {\n  while true {\n    count += 1\n    print("${word}", count)\n${waits}  }\n}\n`;
+  await page.keyboard.press("ControlOrMeta+a");
+  await page.keyboard.insertText(loop("old", "    wait 20 ticks\n"));
+  await expect.poll(() => source(page)).toContain('print("old", count)');
+  await page.locator("#preview-start").click();
+  await page.locator("#preview-play").click();
+  const prints = async () => (await panel(page)).log.filter((l) => l.kind === "print").map((l) => l.text);
+  await expect.poll(prints).toContain("old 2");
+
+  // The same waits, another message: the thread moves to the new code and its count goes on.
+  const tick = (await page.evaluate(() => window.wrightwood.preview()!.tick)) as number;
+  await page.locator("#script-editor .cm-content").click();
+  await page.keyboard.press("ControlOrMeta+a");
+  await page.keyboard.insertText(loop("new", "    wait 20 ticks\n"));
+  await expect.poll(async () => (await prints()).find((t) => t.startsWith("new"))).toMatch(/^new \d+$/);
+  const firstNew = (await prints()).find((t) => t.startsWith("new"))!;
+  expect(Number(firstNew.split(" ")[1])).toBeGreaterThan(2); // not a restart: count kept its value
+  expect((await prints()).filter((t) => t === "old 1")).toHaveLength(1); // on start did not run again
+  expect((await page.evaluate(() => window.wrightwood.preview()!.tick)) as number).toBeGreaterThan(tick);
+
+  // Another wait in the loop: the thread cannot move; the console says which and why.
+  await page.locator("#script-editor .cm-content").click();
+  await page.keyboard.press("ControlOrMeta+a");
+  await page.keyboard.insertText(loop("twice", "    wait 10 ticks\n    wait 10 ticks\n"));
+  const stopped = page.locator("#script-console .script-log.error").filter({ hasText: "script edit: thread" });
+  await expect(stopped).toContainText(/thread \d+ \(on start, started at tick 1\) main:\d+: stopped: the code changed where it waits/);
+  expect(await prints()).not.toContainEqual(expect.stringMatching(/^twice/));
 });
 
 test("Ctrl+Z in the editor undoes a pause of typing through the app's history; Ctrl+Shift+Z redoes it", async ({ page }) => {

@@ -12,9 +12,12 @@
 #include "ww/world.h"
 
 /// Section magic "WWSC" and version of the script section: 1, or 2 with an edge table
-/// (the header's last word is its edge count; edge handlers name its entries).
+/// (the header's last word is its edge count; edge handlers name its entries), or 3:
+/// version 2 and, at the end, the name of each level global (a script edit while the
+/// level plays keeps the globals by name: docs/scripting.md "Editing while it plays").
 #define WW_SCRIPT_VERSION 1
 #define WW_SCRIPT_VERSION_EDGES 2
+#define WW_SCRIPT_VERSION_GLOBALS 3
 /// Limits checked by the loader.
 #define WW_SCRIPT_MAX_CONSTANTS 65536
 #define WW_SCRIPT_MAX_FUNCTIONS 65536

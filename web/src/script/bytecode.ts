@@ -33,8 +33,13 @@ export interface Program {
   functions: ProgramFunction[];
   handlers: ProgramHandler[];
   globalCount: number;
-  /** The debugger's name of each level global; not in the section. */
+  /** The debugger's name of each level global. */
   globalNames: string[];
+  /**
+   * The string constant of each global's name, written at the section's end (version 3):
+   * a script edit while the level plays keeps the globals by name. Empty without globals.
+   */
+  globalNameConstants: number[];
   /** Constant index of each event's name. */
   events: number[];
   /** The function that sets the level globals, or -1. */
@@ -63,13 +68,16 @@ export function encodeProgram(p: Program): Uint8Array {
     SCRIPT_FUNCTION_SIZE * p.functions.length +
     SCRIPT_HANDLER_SIZE * p.handlers.length +
     (SCRIPT_EDGE_SIZE / 6) * p.edges.length +
-    8 * codeCount;
+    8 * codeCount +
+    4 * p.globalNameConstants.length;
   const bytes = new Uint8Array(size);
   const view = new DataView(bytes.buffer);
   for (let i = 0; i < 4; i++) bytes[i] = SCRIPT_MAGIC.charCodeAt(i);
-  // Version 1 has no edge table (its last header word is 0); version 2 has one.
+  // Version 1 has no edge table (its last header word is 0); version 2 has one; version 3
+  // has one (maybe empty) and the level globals' names at the end.
   const edgeCount = p.edges.length / 6;
-  view.setUint32(4, edgeCount ? SCRIPT_LIMITS.versionEdges : SCRIPT_LIMITS.version, true);
+  const version = p.globalNameConstants.length ? SCRIPT_LIMITS.versionGlobals : edgeCount ? SCRIPT_LIMITS.versionEdges : SCRIPT_LIMITS.version;
+  view.setUint32(4, version, true);
   view.setUint32(8, p.constants.length, true);
   view.setUint32(12, p.events.length, true);
   view.setUint32(16, p.functions.length, true);
@@ -131,6 +139,10 @@ export function encodeProgram(p: Program): Uint8Array {
       view.setUint32(o, line, true);
       o += 4;
     }
+  }
+  for (const name of p.globalNameConstants) {
+    view.setUint32(o, name, true);
+    o += 4;
   }
   return bytes;
 }

@@ -79,12 +79,14 @@ export function generate(resolution: Resolution, sources: ReadonlyMap<string, st
     f.file = constant(f.fileText);
   }
   const events = resolution.events.map((e) => constant(e));
+  const globalNameConstants = resolution.globals.map((g) => constant(g.name.text));
   return {
     constants,
     functions,
     handlers,
     globalCount: resolution.globals.length,
     globalNames: resolution.globals.map((g) => g.name.text),
+    globalNameConstants,
     events,
     init,
     edges,
