@@ -147,6 +147,34 @@ describe("walk mode in the engine", () => {
     expect(last.x).toBeLessThanOrEqual(352 - 16 + 0.01);
   });
 
+  it("a key moves the player in a tick stepped when the input arrives, not at the clock's next beat; the rate stays 60", async () => {
+    const { client, sync, pushed } = engineWithSync(await loadCoreNode());
+    const doc = createRoomLevel();
+    await sync.load(doc, packLevel(doc).buffer as ArrayBuffer, () => true);
+    await client.request("walkStart", { x: 64, y: 128, yaw: 0 });
+    const walkFrames = () => pushed.flatMap((m) => ("type" in m && m.type === "walkFrame" ? [m.frame] : []));
+    await new Promise((resolve) => setTimeout(resolve, 300));
+    // Part of a tick is due at any moment; the input's answer comes after the tick it moved in.
+    const before = walkFrames().length;
+    await client.request("walkInput", { vx: 320, vy: 0, yaw: 0 });
+    const answered = walkFrames().slice(before);
+    expect(answered).toHaveLength(1);
+    expect(answered[0].stepped).toBe(1);
+    expect(answered[0].state.x).toBeCloseTo(64 + 320 / 60, 6);
+    // Stepping early only moves a tick forward: over a second the clock still steps about 60.
+    const ticksBefore = walkFrames().reduce((n, f) => n + f.stepped, 0);
+    const started = performance.now();
+    for (let i = 0; i < 20; i++) {
+      await new Promise((resolve) => setTimeout(resolve, 50));
+      await client.request("walkInput", { vx: 320, vy: i % 2 ? 10 : 0, yaw: 0 });
+    }
+    const seconds = (performance.now() - started) / 1000;
+    const ticks = walkFrames().reduce((n, f) => n + f.stepped, 0) - ticksBefore;
+    await client.request("walkStop", {});
+    expect(ticks).toBeLessThanOrEqual(Math.ceil(seconds * 60) + 2); // at most one tick ahead at either end
+    expect(ticks).toBeGreaterThanOrEqual(Math.floor(seconds * 60 * 0.8));
+  });
+
   it("puts the player in the preview's world: scrubbing back and forth replays the walk to the same hash", async () => {
     const { engine, client, sync } = engineWithSync(await loadCoreNode());
     const doc = withMover();

@@ -200,6 +200,7 @@ export class Engine {
         this.walk.input = { vx: request.vx, vy: request.vy, yaw: request.yaw };
         if (this.walk.own) this.walk.own.setPlayerInput(request.vx, request.vy, request.yaw);
         else this.requireSession().setPlayerInput(this.walk.input);
+        this.pump(false, true);
         return null;
       case "walkStop":
         this.stopWalk();
@@ -390,15 +391,22 @@ export class Engine {
     this.pump(true);
   }
 
-  /** Steps what the clock owes (when playing) and publishes a frame; `force` publishes even without ticks. */
-  private pump(force: boolean): void {
+  /**
+   * Steps what the clock owes (when playing) and publishes a frame; `force`
+   * publishes even without ticks. `early` (the player's input changed): a tick
+   * that is partly due is stepped now, so a key moves the player within a frame
+   * instead of at the clock's next beat. The clock then owes less: the world
+   * runs at most one tick ahead of wall time, and at its rate on average.
+   */
+  private pump(force: boolean, early = false): void {
     const own = this.walk?.own;
     if (!this.session && !own) return;
     const now = performance.now();
     let ticks = 0;
     if (this.playing || own) {
       this.owed += ((now - this.lastClock) / 1000) * TICK_RATE * (own ? 1 : this.speed);
-      ticks = Math.min(MAX_TICKS_PER_BATCH, Math.floor(this.owed));
+      ticks = Math.max(0, Math.min(MAX_TICKS_PER_BATCH, Math.floor(this.owed)));
+      if (early && ticks === 0 && this.owed > 0) ticks = 1;
       this.owed = Math.min(this.owed - ticks, 1);
     }
     this.lastClock = now;
