@@ -2265,6 +2265,13 @@ typedef struct wwSwap
 	uint32_t* events; // old event -> new
 	uint32_t* handlers; // old handler -> new
 	uint8_t* same; // per old function: 0 not checked yet, 1 its frames can move, 2 they cannot
+	// Where frames resume, in time linear in the code (a hostile level's thousands of deep
+	// threads must not make an edit quadratic): per old instruction, the suspending
+	// instructions before it in its function; per new function, the index in `after` of
+	// its first suspending instruction, and `after` the instruction after each of them.
+	uint32_t* suspendsBefore;
+	uint32_t* firstSuspend;
+	uint32_t* after;
 	bool failed; // out of script memory while carrying strings over
 } wwSwap;
 
@@ -2352,13 +2359,7 @@ static const char* ww_MoveThread(wwScriptVM* vm, wwSwap* s, uint32_t slot)
 		if (fr->pc == 0 && t->frameCount == 1)
 			pcs[k] = 0; // started, not run yet
 		else if (fr->pc > 0 && ww_Suspends(WW_OP(s->old->code[f->codeStart + fr->pc - 1])))
-		{
-			// After the same suspending instruction: the how-many-th it is, counted in both.
-			uint32_t at = ww_NextSuspend(s->now, to, 0);
-			for (uint32_t pc = ww_NextSuspend(s->old, f, 0); pc + 1 < fr->pc; pc = ww_NextSuspend(s->old, f, pc + 1))
-				at = ww_NextSuspend(s->now, to, at + 1);
-			pcs[k] = at + 1;
-		}
+			pcs[k] = s->after[s->firstSuspend[g] + s->suspendsBefore[f->codeStart + fr->pc - 1]]; // after the same one
 		else
 			return "it was part-way through running (out of this tick's budget)";
 		uint32_t top = fr->base + to->localCount + to->maxStack + 1;
@@ -2413,6 +2414,9 @@ typedef struct wwSwapScratch
 
 static void ww_SwapFree(wwContext* context, wwSwap* s, wwSwapScratch* x)
 {
+	ww_Free(context, s->suspendsBefore);
+	ww_Free(context, s->firstSuspend);
+	ww_Free(context, s->after);
 	ww_Free(context, s->functions);
 	ww_Free(context, s->events);
 	ww_Free(context, s->handlers);
@@ -2438,10 +2442,14 @@ static bool ww_SwapMaps(wwContext* context, const wwScriptVM* old, wwSwap* s, ww
 	x->keptHandler = ww_Alloc(context, np->handlerCount + 1);
 	x->globals = ww_Alloc(context, sizeof(uint32_t) * (op->globalCount + 1));
 	uint32_t* handlerOf = ww_Alloc(context, sizeof(uint32_t) * (np->functionCount + 1));
+	s->suspendsBefore = ww_Alloc(context, sizeof(uint32_t) * (op->codeCount + 1));
+	s->firstSuspend = ww_Alloc(context, sizeof(uint32_t) * (np->functionCount + 1));
+	s->after = ww_Alloc(context, sizeof(uint32_t) * (np->codeCount + 1));
 	wwNames oldFns = { op, NULL }, newFns = { np, NULL };
 	wwNames oldEvents = { op, op->events }, newEvents = { np, np->events };
 	bool ok = s->functions && s->events && s->handlers && s->same && x->order && x->listOf && x->kept && x->keptHandler &&
-		x->globals && handlerOf && ww_MatchNames(context, &oldFns, op->functionCount, &newFns, np->functionCount, s->functions) &&
+		x->globals && handlerOf && s->suspendsBefore && s->firstSuspend && s->after &&
+		ww_MatchNames(context, &oldFns, op->functionCount, &newFns, np->functionCount, s->functions) &&
 		ww_MatchNames(context, &oldEvents, op->eventCount, &newEvents, np->eventCount, s->events);
 	for (uint32_t i = 0; ok && i <= op->globalCount; ++i)
 		x->globals[i] = WW_NO_SLOT;
@@ -2452,6 +2460,25 @@ static bool ww_SwapMaps(wwContext* context, const wwScriptVM* old, wwSwap* s, ww
 	}
 	if (ok)
 	{
+		for (uint32_t f = 0; f < op->functionCount; ++f)
+		{
+			const wwScriptFunction* fn = op->functions + f;
+			for (uint32_t pc = 0, n = 0; pc < fn->codeCount; ++pc)
+			{
+				s->suspendsBefore[fn->codeStart + pc] = n;
+				n += ww_Suspends(WW_OP(op->code[fn->codeStart + pc]));
+			}
+		}
+		for (uint32_t g = 0, n = 0; g < np->functionCount; ++g)
+		{
+			const wwScriptFunction* fn = np->functions + g;
+			s->firstSuspend[g] = n;
+			for (uint32_t pc = 0; pc < fn->codeCount; ++pc)
+			{
+				if (ww_Suspends(WW_OP(np->code[fn->codeStart + pc])))
+					s->after[n++] = pc + 1;
+			}
+		}
 		memset(s->same, 0, op->functionCount + 1);
 		memset(x->kept, 0, slots);
 		memset(x->keptHandler, 0, np->handlerCount + 1);
@@ -2480,7 +2507,7 @@ wwScriptVM* ww_ScriptSwap(
 	if (vm == NULL)
 		return NULL;
 	const wwScriptProgram *op = old->program, *np = vm->program;
-	wwSwap s = { op, np, NULL, NULL, NULL, NULL, false };
+	wwSwap s = { op, np, NULL, NULL, NULL, NULL, NULL, NULL, NULL, false };
 	wwSwapScratch x = { 0 };
 	if (!ww_SwapMaps(context, old, &s, &x))
 	{
