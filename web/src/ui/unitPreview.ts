@@ -818,20 +818,36 @@ export class UnitPreview {
   }
 
   /** The per-frame parts of the panel: tick, timeline, play button, inspector. */
+  /**
+   * The panel's per-frame elements. Each is written only when it changed: a
+   * write the page would show the same still makes the browser restyle and lay
+   * the panel out again, every frame while the preview plays.
+   */
   private updateLive(): void {
     const live = this.live;
     const frame = this.frame;
     if (!live || !frame) return;
-    live.tick.textContent = `tick ${frame.tick} · ${(frame.tick / TICK_RATE).toFixed(2)} s`;
-    live.timeline.min = String(frame.oldest);
-    live.timeline.max = String(frame.latest);
-    live.timeline.value = String(frame.tick);
-    live.play.textContent = frame.playing ? "Pause" : "Play";
+    setText(live.tick, `tick ${frame.tick} · ${(frame.tick / TICK_RATE).toFixed(2)} s`);
+    for (const [key, value] of [
+      ["min", frame.oldest],
+      ["max", frame.latest],
+      ["value", frame.tick],
+    ] as const) {
+      if (live.timeline[key] !== String(value)) live.timeline[key] = String(value);
+    }
+    setText(live.play, frame.playing ? "Pause" : "Play");
     const rows = frame.inspection ? inspectionRows(frame.inspection) : null;
+    const shown = JSON.stringify(rows);
+    if (live.inspect.dataset.shown === shown) return;
+    live.inspect.dataset.shown = shown;
     live.inspect.replaceChildren(
       ...(rows
         ? Object.entries(rows).map(([name, value]) => el("div", { class: "row" }, el("dt", { text: name }), el("dd", { text: value, "data-inspect": name })))
         : [el("p", { class: "empty", text: "Click a unit to inspect it." })]),
     );
   }
+}
+
+function setText(element: HTMLElement, text: string): void {
+  if (element.textContent !== text) element.textContent = text;
 }
