@@ -89,6 +89,19 @@ function strokeOrder(ctx: CanvasRenderingContext2D, camera: Camera, from: Point,
   }
 }
 
+/** Units with a stored order, per things array (an edit makes a new array): counted once, not every frame. */
+const orderCounts = new WeakMap<readonly Thing[], number>();
+
+function unitsWithOrders(things: readonly Thing[]): number {
+  let n = orderCounts.get(things);
+  if (n === undefined) {
+    n = 0;
+    for (const thing of things) if (thing.type === "unit" && thing.order) n++;
+    orderCounts.set(things, n);
+  }
+  return n;
+}
+
 /** Orders stored in the document, and the route being drawn (in view pixels, after setTransform(dpr)). */
 export function drawDocumentOrders(
   ctx: CanvasRenderingContext2D,
@@ -99,15 +112,21 @@ export function drawDocumentOrders(
 ): void {
   ctx.lineWidth = 1.5;
   // A crowd's routes would cover the plan (and cost a dashed stroke each per frame): then only the selection's are drawn.
-  let withOrders = 0;
-  for (const thing of doc.things) if (thing.type === "unit" && thing.order) withOrders++;
+  const crowd = unitsWithOrders(doc.things) > MAX_UNSELECTED_ROUTES;
   for (const pass of [false, true]) {
-    if (!pass && withOrders > MAX_UNSELECTED_ROUTES) continue;
+    if (!pass && crowd) continue;
     ctx.beginPath();
-    doc.things.forEach((thing: Thing, index) => {
-      if (thing.type !== "unit" || !thing.order || selected.has(index) !== pass) return;
-      strokeOrder(ctx, camera, thing, thing.order);
-    });
+    if (pass && crowd) {
+      for (const index of selected) {
+        const thing = doc.things[index];
+        if (thing?.type === "unit" && thing.order) strokeOrder(ctx, camera, thing, thing.order);
+      }
+    } else {
+      doc.things.forEach((thing: Thing, index) => {
+        if (thing.type !== "unit" || !thing.order || selected.has(index) !== pass) return;
+        strokeOrder(ctx, camera, thing, thing.order);
+      });
+    }
     ctx.setLineDash(pass ? [] : [6, 4]);
     ctx.strokeStyle = pass ? COLORS.orderSelected : COLORS.order;
     ctx.stroke();
