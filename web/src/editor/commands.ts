@@ -13,6 +13,7 @@ import {
   setEdgeProperties,
   setLevelName,
   setSectorProperties,
+  setThingFlag,
   setThingProperties,
   type EdgePatch,
   type SectorPatch,
@@ -66,6 +67,8 @@ export const commands = {
   setEdgeFlag: (edges: readonly EdgePair[], flag: number, on: boolean) => command(`${on ? "Set" : "Clear"} edge flag`, (d) => setEdgeFlag(d, edges, flag, on)),
   setThingProperties: (things: readonly number[], patch: ThingPatch) =>
     command(`Edit ${plural(things.length, "thing")}`, (d) => setThingProperties(d, things, patch)),
+  setThingFlag: (things: readonly number[], flag: number, on: boolean) =>
+    command(`${on ? "Set" : "Clear"} thing flag`, (d) => setThingFlag(d, things, flag, on)),
   addThing: (thing: Thing) => command("Add thing", (d) => addThing(d, thing)),
   setLevelName: (name: string) => command("Rename level", (d) => setLevelName(d, name)),
   paste: (text: string, at: Point) => command("Paste", (d) => paste(d, text, at)),

@@ -22,6 +22,7 @@ export {
   setSectorProperties,
   setEdgeProperties,
   setEdgeFlag,
+  setThingFlag,
   setThingProperties,
   setLevelName,
   addThing,

@@ -5,7 +5,7 @@ import { copySelection, paste, readClipboard } from "./ops/clipboard";
 import { deleteSectors, deleteVertices, joinSectors, mergeSectors } from "./ops/delete";
 import { drawSector } from "./ops/draw";
 import { moveSectors, moveThings, moveVertices } from "./ops/move";
-import { setEdgeFlag, setEdgeProperties, setLevelName, setSectorProperties, setThingProperties } from "./ops/properties";
+import { setEdgeFlag, setEdgeProperties, setLevelName, setSectorProperties, setThingFlag, setThingProperties } from "./ops/properties";
 import { splitSectorByLine } from "./ops/split";
 import { flipSelection, rotateSelection } from "./ops/transform";
 import { emptySelection } from "./selection";
@@ -232,6 +232,24 @@ describe("properties", () => {
     doc = expectOk(setThingProperties(doc, [0, 1], { type: "unit", angle: 90 }));
     expect(doc.things.every((t) => t.type === "unit" && t.angle === 90)).toBe(true);
     expect(blockingProblems(doc)).toEqual([]);
+  });
+
+  it("sets a Doom thing flag on several things, a thing without flags counting as every skill; one undo step", () => {
+    const doc: LevelDocument = {
+      ...twoRooms(),
+      things: [
+        { x: 1, y: 1, angle: 0, type: "doom:3001" },
+        { x: 5, y: 5, angle: 0, type: "doom:3001", flags: 1 | 8 },
+      ],
+    };
+    const store = new EditorStore(doc);
+    expect(store.run(commands.setThingFlag([0, 1], 8, true)).ok).toBe(true);
+    expect(store.doc.things.map((t) => t.flags)).toEqual([7 | 8, 1 | 8]);
+    expect(store.run(commands.setThingFlag([0, 1], 1, false)).ok).toBe(true);
+    expect(store.doc.things.map((t) => t.flags)).toEqual([6 | 8, 8]);
+    store.undo();
+    expect(store.doc.things.map((t) => t.flags)).toEqual([7 | 8, 1 | 8]);
+    expect(setThingFlag(doc, [2], 1, true).ok).toBe(false);
   });
 
   it("renames the level as one undo step; refuses a blank name", () => {

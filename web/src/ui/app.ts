@@ -159,7 +159,7 @@ export class App {
     );
     this.panel = new SidePanel(byId("info-panel"));
     const editable = () => this.editable();
-    this.properties = new PropertiesPanel(byId("properties-panel"), { run: (command) => this.run(command), editable });
+    this.properties = new PropertiesPanel(byId("properties-panel"), { run: (command) => this.run(command), editable, focusMap: () => this.focus.focusMap() });
     this.issues = new IssuePanel(byId("issues-panel"), {
       document: () => (this.hasLevel ? this.store.doc : null),
       zoomTo: (point) => this.view.zoomTo(point),

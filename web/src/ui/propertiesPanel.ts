@@ -1,18 +1,39 @@
 // The properties panel: fields for what is selected. With several items
 // selected a field edits all of them at once (one command, so one undo step);
 // a field whose values differ shows blank ("mixed"). With nothing selected it
-// shows the level's own name. It renders from the document and the selection
-// and keeps nothing of its own.
+// shows the level's own name. Doom's numbers have named pickers (catalogPicker.ts):
+// a thing's type opens the thing browser, an edge's special and a sector's
+// effect their catalogues; the number or type stays editable beside it. It
+// renders from the document and the selection and keeps nothing of its own
+// (the last ones are kept only to draw again when the sprites arrive).
 
 import { commands, type Command, type EdgePair, type Selection } from "../editor";
 import { edgeKey, EdgeFlag, type Edge, type LevelDocument } from "../level";
+import {
+  DEFAULT_THING_FLAGS,
+  describeLineSpecial,
+  describeSectorEffect,
+  describeThingType,
+  documentThingType,
+  doomNumberOf,
+  EFFECT_ENTRIES,
+  SPECIAL_ENTRIES,
+  THING_FLAGS,
+  lineSpecialOf,
+  TRIGGER_LABELS,
+  type CatalogEntry,
+} from "../doom/catalog";
+import { CatalogPicker, type PickerOptions } from "./catalogPicker";
 import { el, showContent } from "./dom";
+import { thingBrowserOptions, thingThumbnail, ThingSprites } from "./thingBrowser";
 
 export interface PropertiesHost {
   /** Runs an edit through the store; false when it was refused (the host says why). */
   run(command: Command): boolean;
   /** Whether edits are allowed (not while a shared level is read-only). */
   editable(): boolean;
+  /** Gives the keyboard back to the map (after a pick). */
+  focusMap?(): void;
 }
 
 type FieldKind = "number" | "text";
@@ -26,6 +47,8 @@ interface FieldSpec {
   /** The command for a new value (already parsed); undefined clears an optional field. */
   apply: (value: number | string | undefined) => Command;
   optional?: boolean;
+  /** A named picker beside the field: the button's text and picture, and what it opens. */
+  picker?: { label: string; thumbnail?: HTMLElement; open: (anchor: HTMLElement) => void };
 }
 
 const FLAGS: [string, number][] = [
@@ -55,13 +78,35 @@ function edgeRecords(doc: LevelDocument, pairs: readonly EdgePair[]): Edge[] {
   return pairs.map(([a, b]) => byKey.get(edgeKey(a, b)) ?? { a, b, flags: 0, special: 0, tag: 0 });
 }
 
+/** A special's trigger for the picker: "S1 · switch, once"; "" for none. */
+function triggerText(number: number): string {
+  const special = lineSpecialOf(number);
+  if (!special) return "";
+  return special.trigger === "none" ? TRIGGER_LABELS.none : `${special.trigger} · ${TRIGGER_LABELS[special.trigger]}`;
+}
+
+/** What a field's picker button says for the selected values: the one value's name, or how many differ. */
+function pickerLabel(values: unknown[], describe: (value: never) => string): string {
+  const value = common(values);
+  if (value === undefined) return values.length > 1 ? `mixed (${new Set(values).size} values)` : "";
+  return describe(value as never);
+}
+
 export class PropertiesPanel {
+  private readonly picker = new CatalogPicker();
+  private readonly sprites = new ThingSprites(() => {
+    this.picker.refresh();
+    if (this.last) this.render(...this.last);
+  });
+  private last: [LevelDocument | null, Selection] | null = null;
+
   constructor(
     private readonly root: HTMLElement,
     private readonly host: PropertiesHost,
   ) {}
 
   render(doc: LevelDocument | null, selection: Selection): void {
+    this.last = [doc, selection];
     const focused =
       document.activeElement instanceof HTMLElement && this.root.contains(document.activeElement) ? document.activeElement.dataset.prop : undefined;
     const section = el("section", { class: "panel-section", id: "properties" }, el("h2", { text: "Properties" }));
@@ -96,6 +141,27 @@ export class PropertiesPanel {
           { key: "floorMaterial", label: "Floor material", kind: "text", values: list.map((s) => s.floorMaterial), apply: set("floorMaterial") },
           { key: "ceilingMaterial", label: "Ceiling material", kind: "text", values: list.map((s) => s.ceilingMaterial), apply: set("ceilingMaterial") },
           { key: "tag", label: "Tag", kind: "number", values: list.map((s) => s.tag ?? 0), apply: set("tag") },
+          {
+            key: "special",
+            label: "Effect",
+            kind: "number",
+            values: list.map((s) => s.special ?? 0),
+            // 0 is no effect: the field is left out of the document, as the importer leaves it.
+            apply: (value) => commands.setSectorProperties(sectors, { special: value === 0 ? undefined : Number(value) }),
+            picker: {
+              label: pickerLabel(
+                list.map((s) => s.special ?? 0),
+                describeSectorEffect,
+              ),
+              open: (anchor) =>
+                this.openPicker(anchor, {
+                  title: "Sector effect",
+                  entries: EFFECT_ENTRIES,
+                  current: common(list.map((s) => s.special ?? 0)) as number | undefined,
+                  pick: (entry) => this.host.run(commands.setSectorProperties(sectors, { special: entry.number === 0 ? undefined : entry.number })),
+                }),
+            },
+          },
         ]),
       );
     }
@@ -106,7 +172,27 @@ export class PropertiesPanel {
       out.push(
         el("h3", { text: edges.length === 1 ? `Edge ${edges[0][0]}–${edges[0][1]}` : `${edges.length} edges` }),
         this.form("edge", [
-          { key: "special", label: "Special", kind: "number", values: records.map((e) => e.special), apply: set("special") },
+          {
+            key: "special",
+            label: "Special",
+            kind: "number",
+            values: records.map((e) => e.special),
+            apply: set("special"),
+            picker: {
+              label: pickerLabel(
+                records.map((e) => e.special),
+                describeLineSpecial,
+              ),
+              open: (anchor) =>
+                this.openPicker(anchor, {
+                  title: "Linedef special",
+                  entries: [{ number: 0, name: "None", group: "No special", keywords: "none" }, ...SPECIAL_ENTRIES],
+                  current: common(records.map((e) => e.special)) as number | undefined,
+                  detail: (entry) => triggerText(entry.number),
+                  pick: (entry) => this.host.run(commands.setEdgeProperties(edges, { special: entry.number })),
+                }),
+            },
+          },
           { key: "tag", label: "Tag", kind: "number", values: records.map((e) => e.tag), apply: set("tag") },
           {
             key: "middle",
@@ -127,9 +213,35 @@ export class PropertiesPanel {
       out.push(
         el("h3", { text: things.length === 1 ? `Thing ${things[0]}` : `${things.length} things` }),
         this.form("thing", [
-          { key: "type", label: "Type", kind: "text", values: list.map((t) => t.type), apply: set("type") },
+          {
+            key: "type",
+            label: "Type",
+            kind: "text",
+            values: list.map((t) => t.type),
+            // A bare number is a Doom thing number.
+            apply: (value) => this.setThingType(things, /^\d+$/.test(String(value)) ? documentThingType(Number(value)) : String(value)),
+            picker: {
+              label: pickerLabel(
+                list.map((t) => t.type),
+                describeThingType,
+              ),
+              thumbnail: (() => {
+                const number = doomNumberOf(String(common(list.map((t) => t.type)) ?? ""));
+                return number === undefined ? undefined : thingThumbnail(this.sprites, doc, number);
+              })(),
+              open: (anchor) =>
+                this.openPicker(anchor, {
+                  ...thingBrowserOptions(this.sprites, doc, doomNumberOf(String(common(list.map((t) => t.type)) ?? ""))),
+                  pick: (entry) => this.host.run(this.setThingType(things, documentThingType(entry.number))),
+                }),
+            },
+          },
           { key: "angle", label: "Angle", kind: "number", values: list.map((t) => t.angle), apply: set("angle") },
         ]),
+        this.thingFlags(
+          things,
+          list.map((t) => t.flags ?? DEFAULT_THING_FLAGS),
+        ),
       );
     }
     return out;
@@ -166,9 +278,63 @@ export class PropertiesPanel {
         }
         this.host.run(spec.apply(parsed));
       });
-      return el("label", { class: "prop-row" }, el("span", { text: spec.label }), input);
+      if (!spec.picker) return el("label", { class: "prop-row" }, el("span", { text: spec.label }), input);
+      const { picker } = spec;
+      const button = el(
+        "button",
+        {
+          type: "button",
+          class: "picker-button",
+          "data-prop": `${prefix}-${spec.key}-pick`,
+          "aria-haspopup": "dialog",
+          "aria-label": `Choose ${spec.label.toLowerCase()}: ${picker.label}`,
+          title: `${picker.label} — click or press Enter to choose from the list`,
+          disabled: !editable,
+        },
+        picker.thumbnail ?? null,
+        el("span", { class: "picker-button-text", text: picker.label || "—" }),
+      );
+      button.addEventListener("click", () => picker.open(button));
+      input.classList.add("picker-value");
+      return el("div", { class: "prop-row" }, el("span", { text: spec.label }), el("div", { class: "picker-field" }, button, input));
     });
     return el("div", { class: "prop-form" }, ...rows);
+  }
+
+  /** Opens a picker; after a pick the map has the keyboard, after Escape the button has it again. */
+  private openPicker<T extends CatalogEntry>(anchor: HTMLElement, options: PickerOptions<T>): void {
+    const prop = anchor.dataset.prop;
+    this.picker.show(anchor, {
+      ...options,
+      pick: (entry) => {
+        options.pick(entry);
+        this.host.focusMap?.();
+      },
+      cancel: () => this.root.querySelector<HTMLElement>(`[data-prop="${prop}"]`)?.focus(),
+    });
+  }
+
+  /** A new type for things; a unit's movement fields and order go with it (one undo step brings them back). */
+  private setThingType(things: readonly number[], type: string): Command {
+    return commands.setThingProperties(things, type === "unit" ? { type } : { type, unit: undefined, order: undefined });
+  }
+
+  private thingFlags(things: readonly number[], flags: number[]): HTMLElement {
+    const editable = this.host.editable();
+    const boxes = THING_FLAGS.map(({ bit, label }) => {
+      const on = flags.filter((f) => (f & bit) !== 0).length;
+      const box = el("input", {
+        type: "checkbox",
+        "data-prop": `thing-flag-${bit}`,
+        disabled: !editable,
+        checked: on === flags.length,
+        "data-mixed": on > 0 && on < flags.length,
+      });
+      box.indeterminate = on > 0 && on < flags.length;
+      box.addEventListener("change", () => this.host.run(commands.setThingFlag(things, bit, box.checked)));
+      return el("label", { class: "prop-flag" }, box, label);
+    });
+    return el("fieldset", { class: "prop-flags" }, el("legend", { text: "Skills and flags" }), ...boxes);
   }
 
   private flags(edges: readonly EdgePair[], records: Edge[]): HTMLElement {

@@ -11,11 +11,11 @@ export interface SectorEffect {
 }
 
 export const EFFECT_GROUPS: readonly { id: EffectGroup; label: string }[] = [
+  { id: "other", label: "No effect" },
   { id: "lights", label: "Lights" },
   { id: "damage", label: "Damage" },
   { id: "secret", label: "Secret" },
   { id: "doors", label: "Timed doors" },
-  { id: "other", label: "Other" },
 ];
 
 /** Vanilla Doom's effects (6 and 15 do nothing in Doom and are left out). */

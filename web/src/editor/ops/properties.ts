@@ -72,6 +72,24 @@ export function setThingProperties(doc: LevelDocument, things: readonly number[]
   });
 }
 
+/**
+ * Sets (`on`) or clears one Doom flag bit on every given thing, leaving its
+ * other flags alone; a thing with no flags counts as on every skill (7), as
+ * the WAD export writes it.
+ */
+export function setThingFlag(doc: LevelDocument, things: readonly number[], flag: number, on: boolean): OpResult {
+  return attempt(() => {
+    const work = workingCopy(doc);
+    for (const t of new Set(things)) {
+      const thing = work.things[t];
+      if (!thing) throw new Refusal(`There is no thing ${t}.`);
+      const flags = thing.flags ?? 7;
+      work.things[t] = { ...thing, flags: on ? flags | flag : flags & ~flag };
+    }
+    return success(work);
+  });
+}
+
 /** Renames the level (the document's `name`, shown in titles and used for the saved file's name); surrounding spaces are dropped. */
 export function setLevelName(doc: LevelDocument, name: string): OpResult {
   const trimmed = name.trim();
