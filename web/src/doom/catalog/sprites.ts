@@ -20,7 +20,7 @@ export interface SpriteImage {
  * (the front view), e.g. "POSSA1", "BON1A0"; or a lump that starts with it
  * and also serves another frame mirrored ("BSPIA1D1").
  */
-export function frontSpriteLump(thing: ThingType, lumps: Iterable<string>): string | undefined {
+export function frontSpriteLump(thing: Pick<ThingType, "sprite" | "frame">, lumps: Iterable<string>): string | undefined {
   if (!thing.sprite) return undefined;
   const fronts = [`${thing.sprite}${thing.frame}0`, `${thing.sprite}${thing.frame}1`];
   let shared: string | undefined;
@@ -31,8 +31,23 @@ export function frontSpriteLump(thing: ThingType, lumps: Iterable<string>): stri
   return shared;
 }
 
+/**
+ * How the 3D view's texture atlas asks for a thing's front sprite among its
+ * material names: the sprite and frame and a "*" ("TROOA*"), which no texture
+ * or flat name can be; undefined for things the game never draws.
+ */
+export function spriteRequest(thing: ThingType): string | undefined {
+  return thing.sprite ? `${thing.sprite}${thing.frame}*` : undefined;
+}
+
+/** The thing type shape frontSpriteLump needs, from a spriteRequest name; undefined for other names. */
+export function parseSpriteRequest(name: string): Pick<ThingType, "sprite" | "frame"> | undefined {
+  const match = /^([A-Z0-9]{4})([A-Z])\*$/.exec(name);
+  return match ? { sprite: match[1], frame: match[2] } : undefined;
+}
+
 /** The sprite lumps between S_START and S_END (or SS_START/SS_END), the last of a name winning. */
-function spriteLumps(lumps: readonly WadLump[]): Map<string, WadLump> {
+export function spriteLumps(lumps: readonly WadLump[]): Map<string, WadLump> {
   const out = new Map<string, WadLump>();
   let inside = false;
   for (const lump of lumps) {

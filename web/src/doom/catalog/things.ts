@@ -37,9 +37,14 @@ export interface ThingType {
   frame?: string;
   /** Only in Doom II (the rest are in both games). */
   doom2?: true;
+  /** Hangs from the ceiling (Doom's MF_SPAWNCEILING): its top at the ceiling, not its feet on the floor. */
+  hangs?: true;
 }
 
 type Row = [number, string, number, number, string?, string?];
+
+/** The things that hang from the ceiling: the hanging victims and torsos, and Commander Keen. */
+const HANGING = new Set([49, 50, 51, 52, 53, 59, 60, 61, 62, 63, 72, 73, 74, 75, 76, 77, 78]);
 
 function rows(category: ThingCategory, list: Row[], doom2: number[] = []): ThingType[] {
   return list.map(([number, name, radius, height, sprite, frame]) => {
@@ -49,6 +54,7 @@ function rows(category: ThingCategory, list: Row[], doom2: number[] = []): Thing
       thing.frame = frame ?? "A";
     }
     if (doom2.includes(number)) thing.doom2 = true;
+    if (HANGING.has(number)) thing.hangs = true;
     return thing;
   });
 }

@@ -1,5 +1,6 @@
 // The three.js side of the 3D view: one mesh per sector from LevelMeshes, kept in
-// step with the document per sector, and picking of a surface under a ray.
+// step with the document per sector, the Doom things as sprites when the level
+// is textured (thingBillboards.ts), and picking of a surface under a ray.
 // Rendering, camera and input live in the view that owns a LevelScene.
 
 import * as THREE from "three";
@@ -8,6 +9,7 @@ import { LevelMeshes, type RemoteBuild } from "./levelMeshes";
 import type { SectorMesh, SurfaceRange } from "./sectorMesh";
 import { DoomMaterials } from "./doomMaterial";
 import type { TextureAtlas } from "./textureAtlas";
+import { ThingBillboards } from "./thingBillboards";
 
 export interface Pick {
   sector: number;
@@ -26,6 +28,9 @@ export class LevelScene {
   private selected = new Set<number>();
   /** The textured look, once the level's textures are loaded (else flat colours). */
   private doom: DoomMaterials | undefined;
+  /** Doom things as sprites facing the camera (only with the textured look: the sprites are in its atlas). */
+  readonly things = new ThingBillboards(this.group);
+  private doc: LevelDocument | undefined;
   /** Called when sectors built in the worker replace their outlines (the view draws again). */
   onChange: () => void = () => {};
 
@@ -61,6 +66,7 @@ export class LevelScene {
     for (let s = doc.sectors.length; s < this.objects.length; s++) this.remove(s);
     this.objects.length = Math.min(this.objects.length, doc.sectors.length);
     for (const s of rebuilt) this.place(s);
+    this.showThings(doc);
     return rebuilt;
   }
 
@@ -68,6 +74,7 @@ export class LevelScene {
   updateHeights(doc: LevelDocument, moved: readonly number[]): number[] {
     const rebuilt = this.meshes.updateHeights(doc, moved);
     for (const s of rebuilt) this.place(s);
+    this.showThings(doc);
     return rebuilt;
   }
 
@@ -76,11 +83,23 @@ export class LevelScene {
     this.doom?.dispose();
     this.doom = atlas ? new DoomMaterials(atlas, sky) : undefined;
     for (const s of this.meshes.setTextureHeights((material) => atlas?.tiles.get(material)?.height)) this.place(s);
+    if (this.doc) this.showThings(this.doc);
+  }
+
+  private showThings(doc: LevelDocument): void {
+    this.doc = doc;
+    const uniforms = this.doom?.plain.uniforms;
+    this.things.update(
+      doc,
+      this.doom?.atlas,
+      uniforms && { atlas: uniforms.atlas.value as THREE.Texture, lightTable: uniforms.lightTable.value as THREE.Texture },
+    );
   }
 
   /** Textured surfaces darken with distance as in the game (walking, flying), or not (the orbit overview). */
   setDistanceLight(on: boolean): void {
     this.doom?.setDistanceLight(on);
+    this.things.setDistanceLight(on);
   }
 
   /** The atlas drawn with, if any. */
@@ -163,6 +182,7 @@ export class LevelScene {
     this.material.dispose();
     this.selectedMaterial.dispose();
     this.doom?.dispose();
+    this.things.dispose();
     this.outlineMaterial.dispose();
   }
 

@@ -4,7 +4,8 @@
 // one of COLORMAP's 32 light levels to a colour, as the game's renderer does.
 // One atlas, one material: a sector stays one draw call. No DOM.
 
-import { composeTexture, FLAT_SIZE, PatchCache, readWadGraphics, type IndexedImage } from "../../import/graphics";
+import { frontSpriteLump, parseSpriteRequest, spriteLumps } from "../../doom/catalog/sprites";
+import { composeTexture, decodePicture, FLAT_SIZE, PatchCache, PictureError, readWadGraphics, type IndexedImage } from "../../import/graphics";
 import { readWad } from "../../import/wad";
 
 /** Where one texture lies in the atlas, in texels. */
@@ -13,6 +14,8 @@ export interface AtlasTile {
   y: number;
   width: number;
   height: number;
+  /** Sprites only: the picture's origin (Doom's left and top offsets), texels from its left and top edges. */
+  origin?: { left: number; top: number };
 }
 
 export interface TextureAtlas {
@@ -44,21 +47,37 @@ export function isTextureName(material: string): boolean {
 
 /**
  * Reads the WAD's graphics and packs the textures and flats named in `names`
- * (shelves, tallest first). Names the WAD lacks are listed in `missing`; an
- * atlas that would be taller than 4096 texels leaves the rest out the same way.
+ * (shelves, tallest first), and the thing sprites asked for as "TROOA*"
+ * (spriteRequest: the frame's front view, with its origin). Names the WAD
+ * lacks are listed in `missing`; an atlas that would be taller than 4096
+ * texels leaves the rest out the same way.
  */
 export function buildAtlas(wadBytes: Uint8Array, names: Iterable<string>): TextureAtlas {
   const wad = readWad(wadBytes);
   const graphics = readWadGraphics(wad, wadBytes);
   const patches = new PatchCache(wad, wadBytes, graphics.problems);
-  const images: { name: string; image: IndexedImage }[] = [];
+  const images: { name: string; image: IndexedImage; origin?: AtlasTile["origin"] }[] = [];
   const missing: string[] = [];
+  const sprites = spriteLumps(wad.lumps);
   for (const raw of new Set(names)) {
     if (!isTextureName(raw)) continue;
     const name = raw.toUpperCase();
     const def = graphics.textures.get(name);
     const flat = graphics.flats.get(name);
-    if (def) images.push({ name: raw, image: composeTexture(def, (i) => patches.get(graphics.patchNames[i])) });
+    const sprite = parseSpriteRequest(name);
+    if (sprite) {
+      const lump = sprites.get(frontSpriteLump(sprite, sprites.keys()) ?? "");
+      try {
+        const picture =
+          lump && lump.offset + lump.size <= wadBytes.length ? decodePicture(wadBytes.subarray(lump.offset, lump.offset + lump.size), lump.name) : undefined;
+        if (picture) images.push({ name: raw, image: picture, origin: { left: picture.left, top: picture.top } });
+        else missing.push(raw);
+      } catch (error) {
+        if (!(error instanceof PictureError)) throw error;
+        graphics.problems.push({ lump: error.lump, offset: error.offset, message: error.message });
+        missing.push(raw);
+      }
+    } else if (def) images.push({ name: raw, image: composeTexture(def, (i) => patches.get(graphics.patchNames[i])) });
     else if (flat) images.push({ name: raw, image: { width: FLAT_SIZE, height: FLAT_SIZE, pixels: flat, opaque: new Uint8Array(flat.length).fill(1) } });
     else missing.push(raw);
   }
@@ -68,7 +87,7 @@ export function buildAtlas(wadBytes: Uint8Array, names: Iterable<string>): Textu
     y = 0,
     shelf = 0;
   const placed: { tile: AtlasTile; image: IndexedImage }[] = [];
-  for (const { name, image } of images) {
+  for (const { name, image, origin } of images) {
     if (x + image.width > ATLAS_WIDTH) {
       x = 0;
       y += shelf + GAP;
@@ -78,7 +97,7 @@ export function buildAtlas(wadBytes: Uint8Array, names: Iterable<string>): Textu
       missing.push(name);
       continue;
     }
-    const tile = { x, y, width: image.width, height: image.height };
+    const tile: AtlasTile = origin ? { x, y, width: image.width, height: image.height, origin } : { x, y, width: image.width, height: image.height };
     tiles.set(name, tile);
     placed.push({ tile, image });
     x += image.width + GAP;

@@ -5,6 +5,8 @@ import type { LevelDocument } from "../../level/types";
 import { isTextureName, type AtlasTile, type TextureAtlas } from "./textureAtlas";
 import { WorkerCalls } from "./workerCalls";
 import { SKY_FLAT } from "./sectorMesh";
+import { thingTypeOf } from "../../doom/catalog";
+import { spriteRequest } from "../../doom/catalog/sprites";
 
 export interface TextureRequest {
   id: number;
@@ -36,9 +38,18 @@ export function skyTexture(doc: LevelDocument): string {
   return "SKY1";
 }
 
-/** Every texture and flat name the level uses, sorted (with its sky texture when a ceiling is sky). */
+/**
+ * Every texture and flat name the level uses, sorted (with its sky texture
+ * when a ceiling is sky), and the sprite of each Doom thing it has ("TROOA*",
+ * spriteRequest) for the things drawn as billboards.
+ */
 export function materialNames(doc: LevelDocument): string[] {
   const names = new Set<string>();
+  for (const thing of doc.things) {
+    const known = thingTypeOf(thing.type);
+    const sprite = known && spriteRequest(known);
+    if (sprite) names.add(sprite);
+  }
   for (const s of doc.sectors) names.add(s.floorMaterial).add(s.ceilingMaterial);
   if (names.has(SKY_FLAT)) names.add(skyTexture(doc));
   for (const e of doc.edges) {
