@@ -10,7 +10,8 @@ import { importMap } from "../../import/index";
 import { readWad } from "../../import/wad";
 import { createRoomLevel } from "../../level/create";
 import type { LevelDocument } from "../../level/types";
-import { billboardLayout, thingSectors } from "./thingBillboards";
+import * as THREE from "three";
+import { billboardLayout, ThingBillboards, thingSectors } from "./thingBillboards";
 import { buildAtlas } from "./textureAtlas";
 import { materialNames } from "./textureClient";
 import { SectorFinder } from "./unitPlacement";
@@ -73,5 +74,33 @@ describe.skipIf(!existsSync(WAD))("thing billboards", () => {
     const room = doc.sectors[new SectorFinder(doc).at(96, 96)];
     expect(layout.base[1]).toBe(room.ceiling - 68); // hanging victim, 68 high
     expect(layout.base[12 + 1]).toBe(room.floor); // the barrel stands
+  });
+
+  it("follows a floor edit in place, and rebuilds when the things change", () => {
+    const doc: LevelDocument = { ...createRoomLevel(), source: "freedoom2.wad MAP01", things: [{ x: 96, y: 96, angle: 0, type: "doom:2035" }] };
+    const atlas = buildAtlas(wad, materialNames(doc));
+    const group = new THREE.Group();
+    const billboards = new ThingBillboards(group);
+    const textures = { atlas: new THREE.Texture(), lightTable: new THREE.Texture() };
+    billboards.update(doc, atlas, textures);
+    expect(billboards.drawn).toEqual([0]);
+    const mesh = group.children[0] as THREE.Mesh;
+    const feet = () => (mesh.geometry.getAttribute("base").array as Float32Array)[1];
+    expect(feet()).toBe(0);
+    // Raise the room's floor and dim it: the same mesh, its feet and light moved.
+    const raised = { ...doc, sectors: doc.sectors.map((s, i) => (i === 0 ? { ...s, floor: 24, light: 96 } : s)) };
+    billboards.update(raised, atlas, textures);
+    expect(group.children).toEqual([mesh]);
+    expect(feet()).toBe(24);
+    expect((mesh.geometry.getAttribute("light").array as Float32Array)[0]).toBe(96);
+    // A thing moved to the other room: a new mesh on that room's floor (16).
+    billboards.update({ ...raised, things: [{ ...doc.things[0], x: 300 }] }, atlas, textures);
+    expect(group.children.length).toBe(1);
+    expect(group.children[0]).not.toBe(mesh);
+    expect(((group.children[0] as THREE.Mesh).geometry.getAttribute("base").array as Float32Array)[1]).toBe(16);
+    // No atlas (the flat-colour look): nothing drawn.
+    billboards.update(raised, undefined, undefined);
+    expect(group.children).toEqual([]);
+    billboards.dispose();
   });
 });

@@ -198,6 +198,14 @@ export class ThingBillboards {
     const key = { things: doc.things, sectors: doc.sectors, vertices: doc.vertices, atlas };
     const s = this.shown;
     if (s.things === key.things && s.sectors === key.sectors && s.vertices === key.vertices && s.atlas === key.atlas) return;
+    const placedBefore = this.placed?.sectors;
+    const sectorOf = this.thingSectors(doc);
+    // Same things, atlas and sectors under them (a height or light edit): only the feet and the light change, in place.
+    if (this.mesh && s.things === key.things && s.atlas === key.atlas && sectorOf === placedBefore) {
+      this.shown = key;
+      this.refreshHeights(doc, sectorOf);
+      return;
+    }
     this.shown = key;
     this.clearMesh();
     if (!atlas || !textures) {
@@ -206,7 +214,7 @@ export class ThingBillboards {
       this.drawn = [];
       return;
     }
-    const layout = billboardLayout(doc, atlas.tiles, this.thingSectors(doc));
+    const layout = billboardLayout(doc, atlas.tiles, sectorOf);
     this.drawn = layout.things;
     if (layout.things.length === 0) return;
     if (!this.material || this.material.uniforms.atlas.value !== textures.atlas) {
@@ -240,6 +248,37 @@ export class ThingBillboards {
     this.mesh.matrixAutoUpdate = false;
     this.mesh.frustumCulled = true;
     this.group.add(this.mesh);
+  }
+
+  /** Writes each drawn thing's foot height and light again (the layout's rule), marking the attributes changed only when one did. */
+  private refreshHeights(doc: LevelDocument, sectorOf: Int32Array): void {
+    const geometry = this.mesh!.geometry;
+    const base = geometry.getAttribute("base") as THREE.BufferAttribute;
+    const light = geometry.getAttribute("light") as THREE.BufferAttribute;
+    const feet = base.array as Float32Array,
+      lights = light.array as Float32Array;
+    let moved = false,
+      relit = false;
+    this.drawn.forEach((index, i) => {
+      const sector = doc.sectors[sectorOf[index]];
+      const type = thingTypeOf(doc.things[index].type)!;
+      const foot = type.hangs ? sector.ceiling - type.height : sector.floor;
+      if (feet[12 * i + 1] !== foot) {
+        for (let k = 0; k < 4; k++) feet[12 * i + 3 * k + 1] = foot;
+        moved = true;
+      }
+      if (lights[4 * i] !== sector.light) {
+        lights.fill(sector.light, 4 * i, 4 * i + 4);
+        relit = true;
+      }
+    });
+    if (moved) {
+      base.needsUpdate = true;
+      (geometry.getAttribute("position") as THREE.BufferAttribute).needsUpdate = true;
+      geometry.computeBoundingSphere();
+      if (geometry.boundingSphere) geometry.boundingSphere.radius += 256;
+    }
+    if (relit) light.needsUpdate = true;
   }
 
   private thingSectors(doc: LevelDocument): Int32Array {
