@@ -210,6 +210,9 @@ export class PropertiesPanel {
     if (things.length && selection.mode === "things") {
       const list = things.map((t) => doc.things[t]);
       const set = (key: string) => (value: number | string | undefined) => commands.setThingProperties(things, { [key]: value });
+      const types = list.map((t) => t.type);
+      // The Doom number of the selection's one type (undefined when mixed or not a Doom thing).
+      const typeNumber = doomNumberOf(String(common(types) ?? ""));
       out.push(
         el("h3", { text: things.length === 1 ? `Thing ${things[0]}` : `${things.length} things` }),
         this.form("thing", [
@@ -217,21 +220,15 @@ export class PropertiesPanel {
             key: "type",
             label: "Type",
             kind: "text",
-            values: list.map((t) => t.type),
+            values: types,
             // A bare number is a Doom thing number.
             apply: (value) => this.setThingType(things, /^\d+$/.test(String(value)) ? documentThingType(Number(value)) : String(value)),
             picker: {
-              label: pickerLabel(
-                list.map((t) => t.type),
-                describeThingType,
-              ),
-              thumbnail: (() => {
-                const number = doomNumberOf(String(common(list.map((t) => t.type)) ?? ""));
-                return number === undefined ? undefined : thingThumbnail(this.sprites, doc, number);
-              })(),
+              label: pickerLabel(types, describeThingType),
+              thumbnail: typeNumber === undefined ? undefined : thingThumbnail(this.sprites, doc, typeNumber),
               open: (anchor) =>
                 this.openPicker(anchor, {
-                  ...thingBrowserOptions(this.sprites, doc, doomNumberOf(String(common(list.map((t) => t.type)) ?? ""))),
+                  ...thingBrowserOptions(this.sprites, doc, typeNumber),
                   pick: (entry) => this.host.run(this.setThingType(things, documentThingType(entry.number))),
                 }),
             },
