@@ -121,6 +121,13 @@ test("freedoom2 MAP01: thing browser, thing flags, edge special and sector effec
   await number.press("Enter");
   await expect.poll(specialOf).toBe(1234);
   await expect(specialButton).toContainText("unknown special 1234");
+  // And from the picker: a typed number it lacks (and no number starts with) is offered alone, as it is.
+  await specialButton.click();
+  await page.keyboard.type("4321");
+  await expect(active).toHaveAttribute("data-number", "4321");
+  await expect(active).toContainText("unknown special 4321");
+  await page.keyboard.press("Enter");
+  await expect.poll(specialOf).toBe(4321);
 
   // A sector's effect: one with no effect, clicked well inside, becomes a secret.
   const sector = current.sectors.findIndex((s, i) => !s.special && expectedSector(current, interiorPoint(current, i).x, interiorPoint(current, i).y) === i);

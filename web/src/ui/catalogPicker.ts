@@ -2,7 +2,8 @@
 // specials, sector effects), opened from a properties panel field. Keyboard
 // first: it opens with the search box focused; typing filters (names, groups,
 // triggers, numbers: searchCatalog), the arrows move through the matches,
-// Enter picks, Escape closes. With nothing typed the entries are listed under
+// Enter picks, Escape closes; a number the catalogue lacks is offered as it is.
+// With nothing typed the entries are listed under
 // their group headings; with a query, best match first, each naming its group.
 // One picker is open at a time; it sits on the page's body (role dialog, so
 // the page's shortcuts leave its keys alone) and is closed by a pick, Escape,
@@ -21,6 +22,8 @@ export interface PickerOptions<T extends CatalogEntry> {
   detail?: (entry: T) => string;
   /** A picture for the entry (a thing's sprite), or null. */
   thumbnail?: (entry: T) => HTMLElement | null;
+  /** How a typed number the catalogue lacks is offered ("unknown special 1234"), so Enter can still pick it. */
+  unknown?: (number: number) => string;
   /** A line over the list (e.g. why there are no sprites), asked again on each refresh. */
   note?: () => string | undefined;
   pick: (entry: T) => void;
@@ -113,6 +116,11 @@ export class CatalogPicker {
   private filter(): void {
     const open = this.open!;
     open.matches = searchCatalog(open.options.entries, open.search.value);
+    const typed = open.search.value.trim();
+    const unknown = open.options.unknown;
+    if (unknown && /^\d{1,9}$/.test(typed) && !open.options.entries.some((e) => e.number === Number(typed)))
+      // After the entries whose numbers start so ("300" lists 3001 to 3006 first), alone when none do.
+      open.matches.push({ number: Number(typed), name: unknown(Number(typed)), group: "Typed number" });
     const current = open.search.value.trim() === "" ? open.matches.findIndex((e) => e.number === open.options.current) : -1;
     open.active = current >= 0 ? current : 0;
     this.render();

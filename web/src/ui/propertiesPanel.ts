@@ -157,6 +157,7 @@ export class PropertiesPanel {
                 this.openPicker(anchor, {
                   title: "Sector effect",
                   entries: EFFECT_ENTRIES,
+                  unknown: describeSectorEffect,
                   current: common(list.map((s) => s.special ?? 0)) as number | undefined,
                   pick: (entry) => this.host.run(commands.setSectorProperties(sectors, { special: entry.number === 0 ? undefined : entry.number })),
                 }),
@@ -186,6 +187,7 @@ export class PropertiesPanel {
               open: (anchor) =>
                 this.openPicker(anchor, {
                   title: "Linedef special",
+                  unknown: describeLineSpecial,
                   entries: [{ number: 0, name: "None", group: "No special", keywords: "none" }, ...SPECIAL_ENTRIES],
                   current: common(records.map((e) => e.special)) as number | undefined,
                   detail: (entry) => triggerText(entry.number),
@@ -229,6 +231,7 @@ export class PropertiesPanel {
               open: (anchor) =>
                 this.openPicker(anchor, {
                   ...thingBrowserOptions(this.sprites, doc, typeNumber),
+                  unknown: (number) => describeThingType(`doom:${number}`),
                   pick: (entry) => this.host.run(this.setThingType(things, documentThingType(entry.number))),
                 }),
             },
