@@ -1,7 +1,8 @@
 // Unit movement benchmark (native). Prints one JSON line per scenario:
 //   {"scenario", "units", "ticks", "runs", "usPerUnitTick", "tickMs", "reached" (strict: within 1 map unit of
 //    the own goal), "arrived" (ReachedGoal: the core's crowded-goal rule), "worstOverlap", "doorClearSeconds",
-//    "doorThrough" (storm: share of the door groups past the door at the end), "hash"}
+//    "doorThrough" (storm: share of the door groups past the door at the end), "legs" (patrol: patrol points
+//    reached in turn, within 1 map unit, per unit; -1 for the others), "hash"}
 // Usage: bench_units [--quick]           run every scenario (--quick: up to 1,024 units)
 //        bench_units --write DIR         write each scenario (level blob + JSON) for tests/bench/units.ts
 //        bench_units --determinism DIR   write the determinism level and print the native hashes (seed 0 and 7)
@@ -45,6 +46,7 @@ static const BenchCase g_cases[] = {
 	{ "pillars", WW_SCENARIO_PILLARS, 1000, 0 },
 	{ "storm", WW_SCENARIO_STORM, 1024, 0 },
 	{ "stress", WW_SCENARIO_CIRCLE, 10000, 120 },
+	{ "patrol", WW_SCENARIO_PATROL, 10000, 0 },
 };
 
 static int g_trace; // --trace: a state tally every second on stderr
@@ -132,9 +134,10 @@ static void ww_WriteScenario(const char* dir, const BenchCase* bc, const wwScena
 		exit(1);
 	fprintf(f,
 		"{\"scenario\":\"%s\",\"units\":%u,\"ticks\":%u,\"hardRadius\":%.17g,\"softRadius\":%.17g,\"maxSpeed\":%.17g,"
-		"\"acceleration\":%.17g,\"deceleration\":%.17g,\"height\":%.17g,\"spacing\":%.17g,\"rects\":[",
+		"\"acceleration\":%.17g,\"deceleration\":%.17g,\"height\":%.17g,\"turnRate\":%.17g,\"heading\":%.17g,"
+		"\"spacing\":%.17g,\"patrol\":%d,\"rects\":[",
 		bc->name, s->unitCount, bc->ticks ? bc->ticks : s->ticks, s->hardRadius, s->softRadius, s->maxSpeed, s->acceleration,
-		s->deceleration, s->height, s->spacing);
+		s->deceleration, s->height, s->turnRate, s->heading, s->spacing, s->patrol);
 	for (uint32_t i = 0; i < s->rectCount; ++i)
 		fprintf(f, "%s[%d,%d,%d,%d]", i ? "," : "", s->rects[i].x0, s->rects[i].y0, s->rects[i].x1, s->rects[i].y1);
 	fprintf(f, "],\"start\":[");
@@ -183,21 +186,28 @@ static wwContext* ww_BuildScenario(const wwScenario* s, const uint8_t* blob, siz
 	{
 		wwUnitDef d = wwDefaultUnitDef();
 		d.position = wwMakeVec2(s->start[2 * i], s->start[2 * i + 1]);
+		d.heading = s->heading;
 		d.hardRadius = s->hardRadius;
 		d.softRadius = s->softRadius;
 		d.height = s->height;
 		d.maxSpeed = s->maxSpeed;
 		d.acceleration = s->acceleration;
 		d.deceleration = s->deceleration;
-		d.turnRate = 12.0;
+		d.turnRate = s->turnRate;
 		if (s->group[i] >= 0)
 			d.group = groups[s->group[i]];
 		ids[i] = wwWorld_CreateUnit(c, w, &d);
 	}
 	for (uint32_t i = 0; i < s->unitCount; ++i)
 	{
-		if (s->group[i] < 0)
-			wwUnit_MoveTo(c, ids[i], wwMakeVec2(s->goal[2 * i], s->goal[2 * i + 1]));
+		wwVec2 goal = wwMakeVec2(s->goal[2 * i], s->goal[2 * i + 1]);
+		if (s->patrol)
+		{
+			wwVec2 points[2] = { wwMakeVec2(s->start[2 * i], s->start[2 * i + 1]), goal };
+			wwUnit_Patrol(c, ids[i], points, 2, WW_PATROL_PING_PONG);
+		}
+		else if (s->group[i] < 0)
+			wwUnit_MoveTo(c, ids[i], goal);
 	}
 	for (uint32_t g = 0; g < s->groupCount; ++g)
 		wwGroup_MoveTo(c, groups[g], wwMakeVec2(s->groupGoal[2 * g], s->groupGoal[2 * g + 1]));
@@ -246,9 +256,24 @@ static void ww_RunScenario(const BenchCase* bc, const wwScenario* s)
 	uint32_t ticks = bc->ticks ? bc->ticks : s->ticks;
 	wwUnitStateRecord* st = malloc(sizeof(wwUnitStateRecord) * s->unitCount);
 	double worst = 0.0, doorClear = -1.0;
+	// Patrol: legs[i] counts the patrol points unit i reached in turn (within its arrive
+	// distance, hardRadius / 2, plus 1 map unit of the next one: goal first, as it starts on
+	// its start point).
+	double legReach = 0.5 * s->hardRadius + 1.0;
+	uint32_t* legs = s->patrol ? calloc(s->unitCount, sizeof(uint32_t)) : NULL;
 	for (uint32_t t = 0; t < ticks; ++t)
 	{
 		wwWorld_Step(c, w);
+		if (legs != NULL)
+		{
+			wwWorld_GetUnitStates(c, w, st, s->unitCount);
+			for (uint32_t i = 0; i < s->unitCount; ++i)
+			{
+				const double* next = (legs[i] & 1u) ? s->start : s->goal;
+				double dx = st[i].position.x - next[2 * i], dy = st[i].position.y - next[2 * i + 1];
+				legs[i] += dx * dx + dy * dy <= legReach * legReach;
+			}
+		}
 		if (g_trace && t % 60 == 59)
 			ww_Trace(c, w, s, st, t + 1);
 		wwWorldCounters k = wwWorld_GetCounters(c, w);
@@ -274,15 +299,25 @@ static void ww_RunScenario(const BenchCase* bc, const wwScenario* s)
 		doorUnits += door;
 		doorThrough += door && st[i].position.x > 124.0;
 	}
+	double legsPerUnit = -1.0;
+	if (legs != NULL)
+	{
+		uint64_t total = 0;
+		for (uint32_t i = 0; i < s->unitCount; ++i)
+			total += legs[i];
+		legsPerUnit = (double)total / s->unitCount;
+		free(legs);
+	}
 	uint64_t hash = wwWorld_Hash(c, w);
 	wwDestroyContext(c);
 	uint32_t runs;
 	double elapsed = ww_TimedRuns(s, blob, size, ticks, &runs);
 	printf("{\"scenario\":\"%s\",\"units\":%u,\"ticks\":%u,\"runs\":%u,\"usPerUnitTick\":%.4f,\"tickMs\":%.4f,\"reached\":%.4f,"
-		   "\"arrived\":%.4f,\"worstOverlap\":%.6f,\"doorClearSeconds\":%.3f,\"doorThrough\":%.4f,\"hash\":\"%016llx\"}\n",
+		   "\"arrived\":%.4f,\"worstOverlap\":%.6f,\"doorClearSeconds\":%.3f,\"doorThrough\":%.4f,\"legs\":%.4f,"
+		   "\"hash\":\"%016llx\"}\n",
 		bc->name, s->unitCount, ticks, runs, elapsed * 1e6 / ticks / s->unitCount, elapsed * 1e3 / ticks,
 		(double)reached / s->unitCount, (double)arrived / s->unitCount, worst, doorClear,
-		doorUnits ? (double)doorThrough / doorUnits : -1.0, (unsigned long long)hash);
+		doorUnits ? (double)doorThrough / doorUnits : -1.0, legsPerUnit, (unsigned long long)hash);
 	fflush(stdout);
 	free(st);
 	free(blob);
@@ -309,9 +344,9 @@ int main(int argc, char** argv)
 	}
 	if (argc == 4 && strcmp(argv[1], "--trace") == 0)
 	{
-		// --trace KIND UNITS: one scenario with a tally every second (kind: circle crowd pillars storm)
-		static const char* kinds[] = { "circle", "crowd", "pillars", "storm" };
-		for (int k = 0; k < 4; ++k)
+		// --trace KIND UNITS: one scenario with a tally every second (kind: circle crowd pillars storm patrol)
+		static const char* kinds[] = { "circle", "crowd", "pillars", "storm", "patrol" };
+		for (int k = 0; k < 5; ++k)
 		{
 			if (strcmp(argv[2], kinds[k]) == 0)
 			{

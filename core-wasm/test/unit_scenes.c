@@ -302,6 +302,34 @@ static void ww_Storm(wwScenario* s)
 	}
 }
 
+// tests/bench/engine.ts crowdLevel: one square room of side columns * 64 + 512, units on a
+// 64-unit grid from (256, 256), each patrolling 48 north and back (ping-pong), facing north,
+// with the level document's unit defaults (radius 16, speed 160, ..).
+static void ww_Patrol(wwScenario* s, uint32_t units)
+{
+	ww_Alloc(s, units, 0);
+	uint32_t columns = (uint32_t)ceil(sqrt((double)units));
+	int32_t size = (int32_t)columns * 64 + 512;
+	s->rects = wwRectsOpen(size, size, &s->rectCount);
+	for (uint32_t i = 0; i < units; ++i)
+	{
+		double x = 256.0 + 64.0 * (i % columns), y = 256.0 + 64.0 * (i / columns);
+		s->start[2 * i] = x;
+		s->start[2 * i + 1] = y;
+		s->goal[2 * i] = x;
+		s->goal[2 * i + 1] = y + 48.0;
+	}
+	s->patrol = 1;
+	s->hardRadius = 16.0;
+	s->softRadius = 24.0;
+	s->maxSpeed = 160.0;
+	s->acceleration = 640.0;
+	s->deceleration = 960.0;
+	s->height = 56.0;
+	s->turnRate = 2.0 * WW_SCENE_PI;
+	s->heading = 90.0 * (WW_SCENE_PI / 180.0); // the engine's angle-in-degrees conversion, bit for bit
+}
+
 void wwScenario_Make(wwScenario* s, wwScenarioKind kind, uint32_t units)
 {
 	memset(s, 0, sizeof(*s));
@@ -312,6 +340,7 @@ void wwScenario_Make(wwScenario* s, wwScenarioKind kind, uint32_t units)
 	s->acceleration = 10.0;
 	s->deceleration = 12.0;
 	s->height = 2.0;
+	s->turnRate = 12.0;
 	s->spacing = 1.5;
 	switch (kind)
 	{
@@ -329,6 +358,10 @@ void wwScenario_Make(wwScenario* s, wwScenarioKind kind, uint32_t units)
 			// 80 s: a door group's last unit has ~105 map units to the door at 3 per second,
 			// then 64 units file through a door 4 units wide; 40 s could never clear it.
 			s->ticks = 4800;
+			break;
+		case WW_SCENARIO_PATROL:
+			ww_Patrol(s, units);
+			s->ticks = 300; // 5 s, as `wrightwood sim --ticks 300` on the engine bench's level
 			break;
 	}
 }

@@ -28,6 +28,7 @@ typedef enum wwScenarioKind
 	WW_SCENARIO_CROWD = 1, // two crowds cross an open 120 x 120 area
 	WW_SCENARIO_PILLARS = 2, // the same through 41 pillars
 	WW_SCENARIO_STORM = 3, // 16 formations of 64 ordered on one tick; two cross a 4-unit door
+	WW_SCENARIO_PATROL = 4, // the engine bench's crowd: a 64-unit grid of default units patrolling 48 north and back
 } wwScenarioKind;
 
 typedef struct wwScenario
@@ -43,7 +44,10 @@ typedef struct wwScenario
 	double* groupGoal; // x, y per group (anchor goal)
 	int32_t* doorGroup; // per group: 1 when it crosses the door
 	double hardRadius, softRadius, maxSpeed, acceleration, deceleration, height;
+	double turnRate; // radians per second
+	double heading; // start heading, radians
 	double spacing; // formation spacing
+	int32_t patrol; // 1: each unit patrols start -> goal -> start (ping-pong) instead of moving to goal
 	uint32_t ticks; // ticks the benchmark runs
 } wwScenario;
 

@@ -1,16 +1,19 @@
 // Unit movement benchmark (npm run bench runs it): the issue's scenarios (circle swap,
-// crowds on an open area and through 41 pillars, the RTS storm, 10,000 units) run
+// crowds on an open area and through 41 pillars, the RTS storm, 10,000 units, and the engine
+// bench's crowd: 10,000 default-sized units on a 64-unit grid patrolling 48 north and back) run
 //   1. in build/core.wasm through its exports,
 //   2. natively (core-wasm/build/bench_units, the same C),
 //   3. in @recast-navigation/core's Crowd (dtCrowd) on a navmesh of the same rectangles,
 //      with the same agent counts, radius, speed and acceleration,
 // printed as one table with ratios against the targets of the issue:
 //   ≤ 2 µs per unit per tick in wasm at 1,000 dense units (circle swap), ≥ 3x faster than
-//   dtCrowd there, a 10,000-unit tick under 8 ms in wasm, wasm/native ≤ 1.3.
+//   dtCrowd there, a 10,000-unit tick under 8 ms in wasm (the circle stress and the patrol
+//   crowd), wasm/native ≤ 1.3.
 // Quality beside speed: share of units within 1 map unit of their goal at the end (strict,
 // the same test for both engines), the share the core counts as arrived (its crowded-goal
 // rule, docs/units.md), the worst hard-radius overlap, and (storm) the time until both
-// door groups are through and the share of them through at the end.
+// door groups are through and the share of them through at the end; (patrol) the patrol
+// points reached in turn per unit (the crowd's throughput, dtCrowd has no patrol).
 // Then the navigation mesh rows on freedoom2 MAP12 (./navmesh.ts).
 // Timing: native and wasm time whole runs (best of 3..40 runs, at least 1 s; one run when it takes over 3 s, after an
 // untimed quality pass that also lets V8 tier the wasm up); dtCrowd sums its update calls per
@@ -43,7 +46,11 @@ interface Scenario {
   acceleration: number;
   deceleration: number;
   height: number;
+  turnRate: number;
+  heading: number;
   spacing: number;
+  /** 1: each unit patrols start -> goal and back (ping-pong) instead of moving to goal. */
+  patrol: number;
   rects: [number, number, number, number][];
   start: number[];
   goal: number[];
@@ -55,6 +62,7 @@ interface Result {
   runs?: number;
   arrived?: number;
   doorThrough?: number;
+  legs?: number;
   usPerUnitTick: number;
   tickMs: number;
   reached: number;
@@ -77,6 +85,7 @@ const order = [
   "pillars-1000",
   "storm-1024",
   "stress-10000",
+  "patrol-10000",
 ];
 const only = process.env.WW_BENCH_ONLY?.split(","); // e.g. WW_BENCH_ONLY=crowd-25,circle-1000 (iteration; the full run has none)
 const scenarios: Scenario[] = order
@@ -172,7 +181,7 @@ function buildWasm(s: Scenario): { world: number; level: number; groupCount: num
     writeDef(def, UnitDefLayout, {
       x: s.start[2 * i],
       y: s.start[2 * i + 1],
-      heading: 0,
+      heading: s.heading,
       hardRadius: s.hardRadius,
       softRadius: s.softRadius,
       height: s.height,
@@ -180,7 +189,7 @@ function buildWasm(s: Scenario): { world: number; level: number; groupCount: num
       maxSpeed: s.maxSpeed,
       acceleration: s.acceleration,
       deceleration: s.deceleration,
-      turnRate: 12,
+      turnRate: s.turnRate,
       turnRadius: 0,
       arriveDistance: 0,
       priority: 0,
@@ -191,7 +200,14 @@ function buildWasm(s: Scenario): { world: number; level: number; groupCount: num
     units.push(ww.ww_world_create_unit(world, def) >>> 0);
   }
   ww.ww_free(def);
-  for (let i = 0; i < s.units; i++) if (s.group[i] < 0) ww.ww_unit_move_to(world, units[i], s.goal[2 * i], s.goal[2 * i + 1]);
+  const points = s.patrol ? ww.ww_alloc(32) : 0;
+  for (let i = 0; i < s.units; i++) {
+    if (s.patrol) {
+      new Float64Array(memory.buffer, points, 4).set([s.start[2 * i], s.start[2 * i + 1], s.goal[2 * i], s.goal[2 * i + 1]]);
+      ww.ww_unit_patrol(world, units[i], points, 2, 1); // wwPatrolMode 1: ping-pong
+    } else if (s.group[i] < 0) ww.ww_unit_move_to(world, units[i], s.goal[2 * i], s.goal[2 * i + 1]);
+  }
+  if (points) ww.ww_free(points);
   for (let g = 0; g < groupCount; g++) ww.ww_group_move_to(world, groups[g], s.groupGoal[2 * g], s.groupGoal[2 * g + 1]);
   return { world, level, groupCount };
 }
@@ -207,7 +223,7 @@ const TIMED_SECONDS = 1.0,
   MIN_RUNS = 3,
   LONG_RUN_MS = 3000;
 
-function runWasm(s: Scenario): Result & { runs: number; arrived: number; doorThrough: number } {
+function runWasm(s: Scenario): Result & { runs: number; arrived: number; doorThrough: number; legs: number } {
   const { world, level } = buildWasm(s);
   const out = ww.ww_alloc(64 * s.units),
     counters = ww.ww_alloc(64);
@@ -217,10 +233,23 @@ function runWasm(s: Scenario): Result & { runs: number; arrived: number; doorThr
     ww.ww_world_get_states(world, out, s.units);
     return new Float64Array(memory.buffer, out, 8 * s.units);
   };
+  // Patrol: legs[i] counts the patrol points unit i reached in turn (within its arrive
+  // distance, hardRadius / 2, plus 1 map unit; goal first), as bench_units.c does.
+  const legs = s.patrol ? new Uint32Array(s.units) : undefined,
+    legReach = 0.5 * s.hardRadius + 1;
   for (let t = 0; t < s.ticks; t++) {
     ww.ww_world_step(world, 1);
     ww.ww_world_counters(world, counters);
     worst = Math.max(worst, new Float64Array(memory.buffer, counters, 8)[7]);
+    if (legs) {
+      const st = read();
+      for (let i = 0; i < s.units; i++) {
+        const next = legs[i] & 1 ? s.start : s.goal;
+        const dx = st[8 * i] - next[2 * i],
+          dy = st[8 * i + 1] - next[2 * i + 1];
+        if (dx * dx + dy * dy <= legReach * legReach) legs[i]++;
+      }
+    }
     if (s.scenario === "storm" && clear < 0 && t % 10 === 9) {
       const st = read();
       if (doorClear(s, (i) => st[8 * i])) clear = (t + 1) / 60;
@@ -252,6 +281,7 @@ function runWasm(s: Scenario): Result & { runs: number; arrived: number; doorThr
     runs,
     arrived: arrived / s.units,
     doorThrough: doorUnits ? doorThrough / doorUnits : -1,
+    legs: legs ? legs.reduce((a, b) => a + b, 0) / s.units : -1,
   };
 }
 
@@ -375,6 +405,7 @@ const rows: string[][] = [
     "worst overlap wasm|dtCrowd",
     "door clear s wasm|dtCrowd",
     "door through wasm|dtCrowd",
+    "patrol legs/unit wasm|native",
   ],
 ];
 let ok = true;
@@ -422,6 +453,7 @@ for (const { s, w, c } of firstRound) {
       ? `${w.doorClearSeconds < 0 ? "not in run" : f(w.doorClearSeconds, 1)}|${c ? (c.doorClearSeconds < 0 ? "not in run" : f(c.doorClearSeconds, 1)) : "-"}`
       : "",
     s.scenario === "storm" ? `${f(w.doorThrough ?? NaN)}|${c ? f(c.doorThrough ?? NaN) : "-"}` : "",
+    s.patrol ? `${f(w.legs, 3)}|${f(n.legs ?? NaN, 3)}` : "",
   ]);
   if (key === "circle-1000") {
     const a = w.usPerUnitTick <= 2,
@@ -431,9 +463,10 @@ for (const { s, w, c } of firstRound) {
     );
     ok &&= a && b;
   }
-  if (key === "stress-10000") {
+  if (key === "stress-10000" || key === "patrol-10000") {
     const a = w.tickMs < 8;
-    checks.push(`10,000 units: wasm tick ${f(w.tickMs, 3)} ms (target < 8) ${a ? "PASS" : "MISS"}`);
+    const what = key === "stress-10000" ? "10,000 units (circle swap)" : "10,000 units patrolling (the engine bench's crowd)";
+    checks.push(`${what}: wasm tick ${f(w.tickMs, 3)} ms (target < 8) ${a ? "PASS" : "MISS"}`);
     ok &&= a;
   }
 }
@@ -445,6 +478,7 @@ console.log("");
 for (const c of checks) console.log(c);
 console.log("reached: within 1 map unit of the goal (storm: of the final formation slot, facing the straight start-goal line) after the run's ticks.");
 console.log("arrived: in the core's ReachedGoal state (counts units stopped near a goal taken by arrived units, docs/units.md).");
+console.log("patrol legs: patrol points reached in turn per unit in the run (within hardRadius / 2 + 1), wasm|native: equal when the runs agree.");
 rmSync(dir, { recursive: true, force: true });
 ok = (await navMeshBench()) && ok;
 process.exit(ok ? 0 : 1);
