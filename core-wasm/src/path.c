@@ -29,13 +29,14 @@ static void ww_FreePortals(wwWorld* w)
 	ww_Free(w->context, g->sectorPortals);
 	ww_Free(w->context, g->edgePortal);
 	ww_Free(w->context, g->g);
-	ww_Free(w->context, g->f);
 	ww_Free(w->context, g->closed);
 	ww_Free(w->context, g->into);
 	ww_Free(w->context, g->parent);
 	ww_Free(w->context, g->heap);
 	ww_Free(w->context, g->heapPos);
 	ww_Free(w->context, g->visit);
+	ww_Free(w->context, g->refusedStamp);
+	ww_Free(w->context, g->refused);
 	wwNavMesh mesh = g->mesh;
 	memset(g, 0, sizeof(*g));
 	g->mesh = mesh;
@@ -199,16 +200,18 @@ bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level)
 	}
 	ww_Free(w->context, cursor);
 	g->g = ww_Alloc(w->context, sizeof(double) * (n + 1));
-	g->f = ww_Alloc(w->context, sizeof(double) * (n + 1));
 	g->closed = ww_Alloc(w->context, n + 1);
 	g->into = ww_Alloc(w->context, sizeof(int32_t) * (n + 1));
 	g->parent = ww_Alloc(w->context, sizeof(uint32_t) * (n + 1));
-	g->heap = ww_Alloc(w->context, sizeof(uint32_t) * (n + 2));
+	g->heap = ww_Alloc(w->context, sizeof(wwNavOpen) * (n + 2));
 	g->heapPos = ww_Alloc(w->context, sizeof(uint32_t) * (n + 1));
 	g->visit = ww_Alloc(w->context, sizeof(uint32_t) * (n + 1));
-	if (!g->g || !g->f || !g->closed || !g->into || !g->parent || !g->heap || !g->heapPos || !g->visit)
+	g->refusedStamp = ww_Alloc(w->context, sizeof(uint32_t) * (n + 1));
+	g->refused = ww_Alloc(w->context, n + 1);
+	if (!g->g || !g->closed || !g->into || !g->parent || !g->heap || !g->heapPos || !g->visit || !g->refusedStamp || !g->refused)
 		return false;
 	memset(g->visit, 0, sizeof(uint32_t) * (n + 1));
+	memset(g->refusedStamp, 0, sizeof(uint32_t) * (n + 1));
 	return true;
 }
 
@@ -249,55 +252,56 @@ uint64_t ww_SectorPassSignature(const wwWorld* w, const wwLevel* level, int32_t 
 
 // ---- A* over portals (binary heap keyed by f, ties by portal index) ----
 
-typedef struct wwSearch
+// The heap holds (f, portal) pairs, so a comparison reads the two entries it compares; a
+// sift moves the hole and writes the entry once where it lands. (The triangle search's
+// open list, below, orders its (f, triangle) pairs the same way.)
+static bool ww_OpenLess(wwNavOpen a, wwNavOpen b)
 {
-	wwNavGraph* g;
-	double* f;
-	uint32_t size;
-} wwSearch;
-
-static bool ww_HeapLess(const wwSearch* s, const double* f, uint32_t a, uint32_t b)
-{
-	(void)s;
-	return f[a] < f[b] || (f[a] == f[b] && a < b);
+	return a.f < b.f || (a.f == b.f && a.tri < b.tri);
 }
 
-static void ww_HeapUp(wwSearch* s, const double* f, uint32_t i)
+// The lesser child of i (size > 2 i + 1), picked without a branch: which child wins is a
+// coin toss the branch predictor loses half the time, while whether the entry sinks on is
+// mostly yes (it came from the bottom), so the loops below predict well.
+static uint32_t ww_LesserChild(const wwNavOpen* heap, uint32_t size, uint32_t i)
 {
-	uint32_t* h = s->g->heap;
+	uint32_t l = 2 * i + 1, r = l + 1;
+	uint32_t rc = r < size ? r : l; // no right child: compare the left with itself (not less)
+	wwNavOpen a = heap[rc], b = heap[l];
+	uint32_t rightLess = (uint32_t)(a.f < b.f) | ((uint32_t)(a.f == b.f) & (uint32_t)(a.tri < b.tri));
+	return l + rightLess;
+}
+
+static void ww_HeapUp(wwNavGraph* g, uint32_t i)
+{
+	wwNavOpen x = g->heap[i];
 	while (i > 0)
 	{
 		uint32_t parent = (i - 1) / 2;
-		if (!ww_HeapLess(s, f, h[i], h[parent]))
+		if (!ww_OpenLess(x, g->heap[parent]))
 			break;
-		uint32_t t = h[i];
-		h[i] = h[parent];
-		h[parent] = t;
-		s->g->heapPos[h[i]] = i;
-		s->g->heapPos[h[parent]] = parent;
+		g->heap[i] = g->heap[parent];
+		g->heapPos[g->heap[i].tri] = i;
 		i = parent;
 	}
+	g->heap[i] = x;
+	g->heapPos[x.tri] = i;
 }
 
-static void ww_HeapDown(wwSearch* s, const double* f, uint32_t i)
+static void ww_HeapDown(wwNavGraph* g, uint32_t size, uint32_t i)
 {
-	uint32_t* h = s->g->heap;
-	for (;;)
+	wwNavOpen x = g->heap[i];
+	while (2 * i + 1 < size)
 	{
-		uint32_t l = 2 * i + 1, r = l + 1, m = i;
-		if (l < s->size && ww_HeapLess(s, f, h[l], h[m]))
-			m = l;
-		if (r < s->size && ww_HeapLess(s, f, h[r], h[m]))
-			m = r;
-		if (m == i)
+		uint32_t best = ww_LesserChild(g->heap, size, i);
+		if (!ww_OpenLess(g->heap[best], x))
 			break;
-		uint32_t t = h[i];
-		h[i] = h[m];
-		h[m] = t;
-		s->g->heapPos[h[i]] = i;
-		s->g->heapPos[h[m]] = m;
-		i = m;
+		g->heap[i] = g->heap[best];
+		g->heapPos[g->heap[i].tri] = i;
+		i = best;
 	}
+	g->heap[i] = x;
+	g->heapPos[x.tri] = i;
 }
 
 static double ww_Dist(double ax, double ay, double bx, double by)
@@ -485,12 +489,12 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 	if (g->stamp == 0)
 	{
 		memset(g->visit, 0, sizeof(uint32_t) * (g->portalCount + 1));
+		memset(g->refusedStamp, 0, sizeof(uint32_t) * (g->portalCount + 1));
 		g->stamp = 1;
 	}
-	double* f = g->f;
 	uint8_t* closed = g->closed;
 	int32_t* into = g->into; // sector entered through p
-	wwSearch s = { g, f, 0 };
+	uint32_t size = 0;
 	for (uint32_t k = g->sectorFirst[ss]; k < g->sectorFirst[ss + 1]; ++k)
 	{
 		uint32_t p = g->sectorPortals[k];
@@ -503,28 +507,23 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 		g->visit[p] = g->stamp;
 		closed[p] = 0;
 		g->g[p] = ww_Dist(start.x, start.y, np->mx, np->my);
-		f[p] = g->g[p] + ww_Dist(np->mx, np->my, goal.x, goal.y);
 		g->parent[p] = WW_NO_INDEX;
 		into[p] = to;
-		g->heap[s.size] = p;
-		g->heapPos[p] = s.size;
-		s.size++;
-		ww_HeapUp(&s, f, s.size - 1);
+		g->heap[size] = (wwNavOpen){ g->g[p] + ww_Dist(np->mx, np->my, goal.x, goal.y), p };
+		ww_HeapUp(g, size++);
 	}
 	uint32_t best = WW_NO_INDEX;
 	double bestCost = INFINITY;
 	uint32_t expansions = 0;
-	while (s.size > 0)
+	while (size > 0)
 	{
-		uint32_t p = g->heap[0];
-		if (f[p] >= bestCost)
+		uint32_t p = g->heap[0].tri;
+		if (g->heap[0].f >= bestCost)
 			break;
-		s.size--;
-		if (s.size > 0)
+		if (--size > 0)
 		{
-			g->heap[0] = g->heap[s.size];
-			g->heapPos[g->heap[0]] = 0;
-			ww_HeapDown(&s, f, 0);
+			g->heap[0] = g->heap[size];
+			ww_HeapDown(g, size, 0);
 		}
 		closed[p] = 1;
 		expansions++;
@@ -549,32 +548,32 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 			bool seen = g->visit[q] == g->stamp;
 			if (seen && closed[q])
 				continue;
+			uint8_t way = nq->s0 == t ? 1 : 2;
+			bool asked = g->refusedStamp[q] == g->stamp;
+			if (asked && (g->refused[q] & way))
+				continue; // refused this way already in this search
 			double cost = g->g[p] + ww_Dist(np->mx, np->my, nq->mx, nq->my);
 			if (seen && cost >= g->g[q])
 				continue;
 			// Passability last: most portals met are already settled or no better this way.
 			int32_t to = nq->s0 == t ? nq->s1 : nq->s0;
 			if (!ww_Passable(level, ww_WorldHeights(w), nq, t, to, radius, height, step))
-				continue;
-			if (seen)
 			{
-				g->g[q] = cost;
-				f[q] = cost + ww_Dist(nq->mx, nq->my, goal.x, goal.y);
-				g->parent[q] = p;
-				into[q] = to;
-				ww_HeapUp(&s, f, g->heapPos[q]);
+				g->refused[q] = (uint8_t)((asked ? g->refused[q] : 0) | way);
+				g->refusedStamp[q] = g->stamp;
 				continue;
 			}
-			g->visit[q] = g->stamp;
-			closed[q] = 0;
+			uint32_t at = seen ? g->heapPos[q] : size++;
+			if (!seen)
+			{
+				g->visit[q] = g->stamp;
+				closed[q] = 0;
+			}
 			g->g[q] = cost;
-			f[q] = cost + ww_Dist(nq->mx, nq->my, goal.x, goal.y);
 			g->parent[q] = p;
 			into[q] = to;
-			g->heap[s.size] = q;
-			g->heapPos[q] = s.size;
-			s.size++;
-			ww_HeapUp(&s, f, s.size - 1);
+			g->heap[at] = (wwNavOpen){ cost + ww_Dist(nq->mx, nq->my, goal.x, goal.y), q };
+			ww_HeapUp(g, at); // a lower cost, the same bound: f only falls
 		}
 	}
 	*expanded = expansions > 0 ? expansions : 1;
@@ -727,11 +726,6 @@ static bool ww_CornersClear(const wwWorld* w, const wwLevel* level, wwVec2 start
 	return true;
 }
 
-static bool ww_OpenLess(wwNavOpen a, wwNavOpen b)
-{
-	return a.f < b.f || (a.f == b.f && a.tri < b.tri);
-}
-
 static void ww_MeshHeapUp(wwNavMesh* m, uint32_t i)
 {
 	wwNavOpen x = m->heap[i];
@@ -751,13 +745,9 @@ static void ww_MeshHeapUp(wwNavMesh* m, uint32_t i)
 static void ww_MeshHeapDown(wwNavMesh* m, uint32_t size, uint32_t i)
 {
 	wwNavOpen x = m->heap[i];
-	for (;;)
+	while (2 * i + 1 < size)
 	{
-		uint32_t l = 2 * i + 1, r = l + 1, best = l;
-		if (l >= size)
-			break;
-		if (r < size && ww_OpenLess(m->heap[r], m->heap[l]))
-			best = r;
+		uint32_t best = ww_LesserChild(m->heap, size, i);
 		if (!ww_OpenLess(m->heap[best], x))
 			break;
 		m->heap[i] = m->heap[best];
@@ -809,8 +799,10 @@ static void ww_LandmarkGoalOf(const wwNavMesh* m, const uint16_t* table, uint32_
 static double ww_RemainingBound(const wwLandmarkGoal* lg, uint32_t side, double mx, double my, wwVec2 goal)
 {
 	double h = ww_Dist(mx, my, goal.x, goal.y);
+	if (lg->count == 0)
+		return h;
 	const uint16_t* d = lg->d + (size_t)side * WW_NAV_LANDMARKS;
-	for (uint32_t l = 0; l < lg->count; ++l)
+	for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l) // a fixed count: unrolled
 	{
 		if (d[l] == WW_NAV_FAR || isinf(lg->lo[l]))
 			continue;
@@ -983,8 +975,11 @@ static void ww_KeepFromWalls(
 			   ny = hit.point.y + (*y - hit.point.y) / hit.distance * reach;
 		if (ww_LocateIndexed(level, nx, ny) < 0)
 			return;
+		bool still = nx == *x && ny == *y;
 		*x = nx;
 		*y = ny;
+		if (still)
+			return; // the next round would ask the same question and get the same answer
 	}
 }
 

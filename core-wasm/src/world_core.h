@@ -186,13 +186,16 @@ typedef struct wwNavGraph
 	wwNavMesh mesh; // the triangles inside sectors (navmesh.c): paths where a straight leg would hit a wall
 	// A* scratch (allocated with the graph: a query allocates nothing)
 	double* g;
-	double* f;
 	uint8_t* closed;
 	int32_t* into; // sector entered through the portal
 	uint32_t* parent;
-	uint32_t* heap;
+	wwNavOpen* heap; // the open portals: f and the portal (in .tri)
 	uint32_t* heapPos;
 	uint32_t* visit; // search stamp per portal
+	// Per portal, while refusedStamp == stamp: bit 0 the body may not cross it from s0 into s1,
+	// bit 1 from s1 into s0 (asked once per search, not again from every portal of the sector).
+	uint32_t* refusedStamp;
+	uint8_t* refused;
 	uint32_t stamp;
 } wwNavGraph;
 

@@ -324,6 +324,60 @@ static int32_t samePaths(UnitFixture* f, wwWorldId other)
 	return joined;
 }
 
+// The corners of many paths on the synthetic level (144 concave rooms, zig-zag portals,
+// pillar holes), hashed: the searches' heaps and caches are tuned for speed, and every
+// such change must keep every path bit for bit (unit runs and their pinned hashes follow
+// the paths). The pin was taken before those changes; a change that moves it on purpose
+// says why and takes a new one.
+#define WW_PATHS_PIN 0xa5c28a3e48558bbbull
+
+static uint64_t pathsHash(UnitFixture* f, uint32_t* joined)
+{
+	wwLevelStats st = wwLevel_GetStats(f->context, f->level);
+	wwVec2 points[256];
+	uint32_t n = 0;
+	for (int32_t j = 0; j < 16; ++j)
+		for (int32_t i = 0; i < 16; ++i)
+		{
+			wwVec2 p = wwMakeVec2(st.boundsMinX + (i + 0.37) * (st.boundsMaxX - st.boundsMinX) / 16.0,
+				st.boundsMinY + (j + 0.61) * (st.boundsMaxY - st.boundsMinY) / 16.0);
+			if (wwLevel_SectorAt(f->context, f->level, p) >= 0)
+				points[n++] = p;
+		}
+	uint64_t h = 0xcbf29ce484222325ull;
+	*joined = 0;
+	static const double radii[2] = { 12.0, 4.0 };
+	for (uint32_t a = 0; a < n; ++a)
+		for (uint32_t b = (a * 7) % 5; b < n; b += 5)
+		{
+			wwVec2 x[WW_MAX_PATH_POINTS];
+			uint32_t k =
+				wwWorld_FindPath(f->context, f->world, points[a], points[b], radii[(a + b) & 1], 56, 24, x, WW_MAX_PATH_POINTS);
+			*joined += k > 0;
+			const uint8_t* bytes = (const uint8_t*)x;
+			h = (h ^ k) * 0x100000001b3ull;
+			for (size_t q = 0; q < sizeof(wwVec2) * k; ++q)
+				h = (h ^ bytes[q]) * 0x100000001b3ull;
+		}
+	return h;
+}
+
+static int testPathsPinned(void)
+{
+	size_t size;
+	uint8_t* blob = wwSceneSynthetic(12, 12, &size);
+	UnitFixture f = openBlob(blob, size);
+	uint32_t joined;
+	uint64_t h = pathsHash(&f, &joined);
+	if (h != WW_PATHS_PIN)
+		fprintf(stderr, "paths hash %016llx, pinned %016llx (%u paths)\n", (unsigned long long)h,
+			(unsigned long long)WW_PATHS_PIN, joined);
+	ENSURE(joined > 1000);
+	ENSURE(h == WW_PATHS_PIN);
+	closeFixture(&f);
+	return 0;
+}
+
 // A mesh patched in place (one vertex moved, then a portal made blocking, then opened
 // again) answers exactly as one built fresh on the patched level: the same triangles
 // count, the same joins, the same path for every pair of points.
@@ -385,5 +439,6 @@ int test_navmesh(void)
 	RUN_TEST(testNoPath);
 	RUN_TEST(testPatchRecutsTouchedSectors);
 	RUN_TEST(testPatchMatchesFreshBuild);
+	RUN_TEST(testPathsPinned);
 	return 0;
 }

@@ -98,4 +98,26 @@ describe.runIf(existsSync(WAD))("navmesh on freedoom2 MAP12", () => {
     // Known weak spot (docs/units.md): some routes through MAP12's pillared halls still stall at a corner.
     expect(arrived / tried.length).toBeGreaterThanOrEqual(0.6);
   });
+
+  // The path searches are tuned for speed (heaps, caches); every such change must give the
+  // same corners bit for bit (unit runs, and their pinned hashes, follow the paths). The pin
+  // was taken before the tuning; a change that moves it on purpose says why and takes a new one.
+  it("gives the same corners, bit for bit, as before the searches were tuned", () => {
+    const point = pointsInLevel(doc, (x, y) => level.sectorAt(x, y), 12);
+    let hash = 0xcbf29ce484222325n,
+      joined = 0;
+    const mix = (byte: number) => {
+      hash = ((hash ^ BigInt(byte)) * 0x100000001b3n) & 0xffffffffffffffffn;
+    };
+    for (let i = 0; i < 3000; i++) {
+      const from = point(),
+        to = point();
+      const corners = world.findPath(from.x, from.y, to.x, to.y, RADIUS, HEIGHT, STEP);
+      joined += corners.length > 0 ? 1 : 0;
+      mix(corners.length);
+      for (const byte of new Uint8Array(Float64Array.from(corners).buffer)) mix(byte);
+    }
+    expect(joined).toBeGreaterThan(200);
+    expect(hash.toString(16)).toBe("453be432a700df8b");
+  });
 });
