@@ -1218,28 +1218,41 @@ static const double g_avoidSin[WW_AVOID_CANDIDATES] = { 0, -0.29552020666133955,
 	0.60518640573603955, -0.8414709848078965, 0.8414709848078965, -0.98544972998846014, 0.98544972998846014, -0.96127520297529989,
 	0.96127520297529989 };
 
-typedef struct wwAvoidNeighbour
+// The neighbours gap steering looks at, one array per field: the candidate scan, up to
+// 12 passes over them per unit, reads the fields it uses side by side, and the list is
+// gathered through a small heap of (d2, place) instead of moving whole records.
+typedef struct wwAvoidSet
 {
-	double px, py; // position relative to the unit
-	double bx, by; // relative velocity = scale * candidate - (bx, by)
-	double scale; // 2: a mover, the avoidance is shared (each takes half, 2c - v - vo); 1: avoided in full (c - vo)
-	double gap; // squared distance minus squared contact distance (< 0: inside it)
+	double px[WW_AVOID_MAX], py[WW_AVOID_MAX]; // position relative to the unit
+	double bx[WW_AVOID_MAX], by[WW_AVOID_MAX]; // relative velocity = scale * candidate - (bx, by)
+	double scale[WW_AVOID_MAX]; // 2: a mover, the avoidance is shared (each takes half, 2c - v - vo); 1: avoided in full (c - vo)
+	double gap[WW_AVOID_MAX]; // squared distance minus squared contact distance (< 0: inside it)
+	uint32_t n;
+} wwAvoidSet;
+
+// While gathering: the max-heap on d2 of the nearest WW_AVOID_MAX, each entry naming the
+// place in a wwAvoidSet its fields were written to (a full heap moves 16 bytes per swap).
+typedef struct wwAvoidHeap
+{
 	double d2; // squared distance (the nearest are kept)
-} wwAvoidNeighbour;
+	uint32_t at; // index in the gathering set
+} wwAvoidHeap;
+
+// Heap entries past WW_AVOID_MAX: children that never win (d2 -INFINITY), so a sift
+// compares without bounds tests and picks with selects, not branches.
+#define WW_AVOID_HEAP_SLOTS (2 * WW_AVOID_MAX + 2)
 
 // The max-heap on d2 of a full neighbour list: moves entry i down to its place.
-static void ww_SiftDown(wwAvoidNeighbour* nb, uint32_t i)
+static void ww_SiftDown(wwAvoidHeap* nb, uint32_t i)
 {
 	for (;;)
 	{
 		uint32_t l = 2 * i + 1, r = l + 1, top = i;
-		if (l < WW_AVOID_MAX && nb[l].d2 > nb[top].d2)
-			top = l;
-		if (r < WW_AVOID_MAX && nb[r].d2 > nb[top].d2)
-			top = r;
+		top = nb[l].d2 > nb[top].d2 ? l : top;
+		top = nb[r].d2 > nb[top].d2 ? r : top;
 		if (top == i)
 			return;
-		wwAvoidNeighbour t = nb[i];
+		wwAvoidHeap t = nb[i];
 		nb[i] = nb[top];
 		nb[top] = t;
 		i = top;
@@ -1250,20 +1263,19 @@ static void ww_SiftDown(wwAvoidNeighbour* nb, uint32_t i)
 // for each neighbour the first time t with |p - r t| = contact distance, r being the
 // relative velocity; already inside the contact distance and closing: 0. Stops as
 // soon as the time falls to `enough` (the candidate has lost already).
-static double ww_EarliestContact(const wwAvoidNeighbour* nb, uint32_t n, double cx, double cy, double enough, double horizon)
+static double ww_EarliestContact(const wwAvoidSet* nb, double cx, double cy, double enough, double horizon)
 {
 	double t = horizon;
-	for (uint32_t i = 0; i < n; ++i)
+	for (uint32_t i = 0; i < nb->n; ++i)
 	{
-		const wwAvoidNeighbour* o = nb + i;
-		double rx = o->scale * cx - o->bx, ry = o->scale * cy - o->by;
-		double b = o->px * rx + o->py * ry;
+		double rx = nb->scale[i] * cx - nb->bx[i], ry = nb->scale[i] * cy - nb->by[i];
+		double b = nb->px[i] * rx + nb->py[i] * ry;
 		if (b <= 0.0)
 			continue; // opening
-		if (o->gap <= 0.0)
+		if (nb->gap[i] <= 0.0)
 			return 0.0;
 		double a = rx * rx + ry * ry;
-		double disc = b * b - a * o->gap;
+		double disc = b * b - a * nb->gap[i];
 		if (disc <= 0.0)
 			continue; // passes clear
 		double tc = (b - sqrt(disc)) / a;
@@ -1292,7 +1304,7 @@ static void ww_ApplyPick(const wwUnit* u, wwSteer* st, double ex, double ey, dou
 
 // Rewrites the steering target when the straight way runs into a neighbour soon.
 // Samples on every other tick (staggered by slot); between, the last choice stands.
-static void ww_AvoidSteer(wwUnit* u, const wwAvoidNeighbour* nb, uint32_t n, wwSteer* st, bool sample)
+static void ww_AvoidSteer(wwUnit* u, const wwAvoidSet* nb, wwSteer* st, bool sample)
 {
 	double ex = st->tx - u->x, ey = st->ty - u->y;
 	double dist = sqrt(ex * ex + ey * ey);
@@ -1323,7 +1335,7 @@ static void ww_AvoidSteer(wwUnit* u, const wwAvoidNeighbour* nb, uint32_t n, wwS
 		return;
 	}
 	u->avoidPick = 0;
-	if (n == 0 || ww_EarliestContact(nb, n, ex * pref, ey * pref, WW_AVOID_HORIZON, horizon) >= WW_AVOID_HORIZON)
+	if (nb->n == 0 || ww_EarliestContact(nb, ex * pref, ey * pref, WW_AVOID_HORIZON, horizon) >= WW_AVOID_HORIZON)
 		return; // the straight way is clear
 	const double wantWeight = 2.0, keepWeight = 0.5, contactWeight = 2.5, leftWeight = u->veerTicks > 0 ? 0.6 : 0.15;
 	double inv = 1.0 / u->maxSpeed;
@@ -1343,7 +1355,7 @@ static void ww_AvoidSteer(wwUnit* u, const wwAvoidNeighbour* nb, uint32_t n, wwS
 			continue; // cannot win even without a contact
 		// It wins only if contactWeight / (0.1 + t / H) < best - cost: stop scanning below that t.
 		double enough = best == INFINITY ? -1.0 : WW_AVOID_HORIZON * (contactWeight / (best - cost) - 0.1);
-		double t = ww_EarliestContact(nb, n, cx, cy, enough, horizon);
+		double t = ww_EarliestContact(nb, cx, cy, enough, horizon);
 		cost += contactWeight / (0.1 + t / WW_AVOID_HORIZON);
 		if (cost < best)
 		{
@@ -1481,7 +1493,10 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 	// within the avoidance horizon (gap steering).
 	uint32_t near[WW_MAX_NEAR];
 	uint32_t nearCount = 0;
-	wwAvoidNeighbour avoid[WW_AVOID_MAX];
+	wwAvoidSet gathered; // written at each heap entry's `at`
+	wwAvoidHeap avoid[WW_AVOID_HEAP_SLOTS];
+	for (uint32_t i = WW_AVOID_MAX; i < WW_AVOID_HEAP_SLOTS; ++i)
+		avoid[i].d2 = -INFINITY;
 	uint32_t avoidCount = 0;
 	bool oncoming = false;
 	// >= this tick's move, plus a wall push (up to the hard radius), plus contact.
@@ -1509,29 +1524,32 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 			// Up to WW_AVOID_MAX: when full (a max-heap on d2 from then on), the new one
 			// replaces the farthest if nearer. The choice of velocity does not depend on
 			// the neighbours' order (ww_EarliestContact: a minimum, or an early loss).
-			uint32_t at = avoidCount;
-			if (at == WW_AVOID_MAX)
+			uint32_t h = avoidCount;
+			if (h == WW_AVOID_MAX)
 			{
 				if (d2 >= avoid[0].d2)
 					continue;
-				at = 0;
+				h = 0; // the farthest's place in `gathered` is reused
 			}
 			else
+			{
+				avoid[h].at = h;
 				avoidCount++;
-			wwAvoidNeighbour* n = avoid + at;
+			}
+			uint32_t at = avoid[h].at;
+			avoid[h].d2 = d2;
 			double contact = 1.1 * (u->hard + e->hard);
-			n->px = dx;
-			n->py = dy;
-			n->scale = e->shared ? 2.0 : 1.0;
-			n->bx = e->shared ? ux + e->vx : e->vx;
-			n->by = e->shared ? uy + e->vy : e->vy;
-			n->gap = d2 - contact * contact;
-			n->d2 = d2;
+			gathered.px[at] = dx;
+			gathered.py[at] = dy;
+			gathered.scale[at] = e->shared ? 2.0 : 1.0;
+			gathered.bx[at] = e->shared ? ux + e->vx : e->vx;
+			gathered.by[at] = e->shared ? uy + e->vy : e->vy;
+			gathered.gap[at] = d2 - contact * contact;
 			if (dx * u->dirX + dy * u->dirY > 0.0 && e->vx * u->dirX + e->vy * u->dirY < -0.3 * u->maxSpeed)
 				oncoming = true;
 			if (avoidCount == WW_AVOID_MAX)
 			{
-				if (at == WW_AVOID_MAX - 1) // just filled: make the heap
+				if (h == WW_AVOID_MAX - 1) // just filled: make the heap
 					for (uint32_t z = WW_AVOID_MAX / 2; z-- > 0;)
 						ww_SiftDown(avoid, z);
 				else
@@ -1550,7 +1568,21 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 			u->wallMemory -= 1;
 		if (u->wallTicks > 0 || u->speed < 0.3 * u->maxSpeed)
 			ww_FollowWall(level, u, &st);
-		ww_AvoidSteer(u, avoid, avoidCount, &st, sample);
+		// In heap order, as the list was kept before it named places (the scan's early stops
+		// make its result depend on the order only at rounding ties; keep it anyway).
+		wwAvoidSet nb;
+		nb.n = sample ? avoidCount : 0;
+		for (uint32_t i = 0; i < nb.n; ++i)
+		{
+			uint32_t at = avoid[i].at;
+			nb.px[i] = gathered.px[at];
+			nb.py[i] = gathered.py[at];
+			nb.bx[i] = gathered.bx[at];
+			nb.by[i] = gathered.by[at];
+			nb.scale[i] = gathered.scale[at];
+			nb.gap[i] = gathered.gap[at];
+		}
+		ww_AvoidSteer(u, &nb, &st, sample);
 	}
 	wwKin k = { u->x, u->y, u->dirX, u->dirY, u->speed };
 	ww_Integrate(u, &k, &st, w->dt);
