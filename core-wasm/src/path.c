@@ -661,12 +661,11 @@ static bool ww_TurnFits(const wwNavTri* t, uint32_t in, uint32_t out, double rad
 // The side of t that leads back to triangle `from` (WW_NAV_NONE: none, the search's start).
 static uint32_t ww_SideTo(const wwNavTri* t, uint32_t from)
 {
-	if (from == WW_NAV_NONE)
-		return WW_NAV_NONE;
-	for (uint32_t k = 0; k < 3; ++k)
-		if (t->next[k] == from)
-			return k;
-	return WW_NAV_NONE;
+	// Selects, not a loop of branches: which side it is, is a coin toss for the predictor.
+	uint32_t k = t->next[2] == from ? 2u : WW_NAV_NONE;
+	k = t->next[1] == from ? 1u : k;
+	k = t->next[0] == from ? 0u : k;
+	return from == WW_NAV_NONE ? WW_NAV_NONE : k;
 }
 
 // Walks the mesh from triangle *tri (holding a) along a -> b: true when b is reached
