@@ -73,7 +73,11 @@ function staticSecurityHeaders(): Record<string, string> {
     },
   };
   let failure: unknown;
-  helmet({ contentSecurityPolicy: { useDefaults: false, directives: CSP_DIRECTIVES } })(
+  // Cross-origin isolation (helmet's same-origin opener and resource policies, and
+  // require-corp here): the page and the engine's worker share memory (a
+  // SharedArrayBuffer: the walk mirror, web/src/engine/frames.ts). The app loads
+  // nothing from another origin.
+  helmet({ contentSecurityPolicy: { useDefaults: false, directives: CSP_DIRECTIVES }, crossOriginEmbedderPolicy: true })(
     {} as IncomingMessage,
     recorder as unknown as ServerResponse,
     (error?: unknown) => {

@@ -16,6 +16,8 @@ async function setFloor(page: Page, floor: number): Promise<void> {
 
 test("walk from the west room into the east room; edits apply while walking", async ({ page }) => {
   await openApp(page); // the first sample: two rooms joined by a portal at x = 512
+  // Cross-origin isolated (the server's headers): walk mode reads the engine's walk mirror each frame.
+  expect(await page.evaluate(() => window.crossOriginIsolated)).toBe(true);
   const doc = await getDocument(page);
   expect(doc.sectors.length).toBe(2);
 

@@ -286,6 +286,9 @@ describe.each(BACKENDS)("sharing API on %s", (backend) => {
       expect(page.headers["x-content-type-options"]).toBe("nosniff");
       expect(page.headers["x-frame-options"]).toBeDefined();
       expect(page.headers["referrer-policy"]).toBe("no-referrer");
+      // Cross-origin isolated: the page shares memory with the engine's worker (the walk mirror).
+      expect(page.headers["cross-origin-opener-policy"]).toBe("same-origin");
+      expect(page.headers["cross-origin-embedder-policy"]).toBe("require-corp");
     }
     expect((await rawGet(port, "/l/not-an-id")).status).toBe(400);
     expect((await rawGet(port, `/l/${id}/0`)).status).toBe(400);

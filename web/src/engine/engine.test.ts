@@ -8,7 +8,7 @@ import { loadCoreNode } from "../core/node";
 import { createRoomLevel, packLevel } from "../level";
 import type { LevelDocument, Thing } from "../level/types";
 import { Engine } from "./engine";
-import { MOVED_SURFACE_STRIDE, MovedSurfaceField, STATE_STRIDE, StateField, type PreviewFrame } from "./frames";
+import { MOVED_SURFACE_STRIDE, MovedSurfaceField, readWalkMirror, STATE_STRIDE, StateField, WALK_MIRROR_BYTES, type PreviewFrame } from "./frames";
 import { LevelSync } from "./levelSync";
 import type { EngineMessage, EngineRequest, EngineRequests, RequestType } from "./protocol";
 
@@ -173,6 +173,25 @@ describe("walk mode in the engine", () => {
     await client.request("walkStop", {});
     expect(ticks).toBeLessThanOrEqual(Math.ceil(seconds * 60) + 2); // at most one tick ahead at either end
     expect(ticks).toBeGreaterThanOrEqual(Math.floor(seconds * 60 * 0.8));
+  });
+
+  it("writes each walk frame into the page's walk mirror too, with the message's count", async () => {
+    const { client, sync, pushed } = engineWithSync(await loadCoreNode());
+    const doc = createRoomLevel();
+    await sync.load(doc, packLevel(doc).buffer as ArrayBuffer, () => true);
+    const mirror = new SharedArrayBuffer(WALK_MIRROR_BYTES);
+    expect(readWalkMirror(mirror, 0)).toBeNull(); // nothing written yet
+    await client.request("walkStart", { x: 64, y: 128, yaw: 0, mirror });
+    await new Promise((resolve) => setTimeout(resolve, 50));
+    await client.request("walkInput", { vx: 320, vy: 0, yaw: 0.5 });
+    const last = pushed.flatMap((m) => ("type" in m && m.type === "walkFrame" ? [m.frame] : [])).at(-1)!;
+    const mirrored = readWalkMirror(mirror, 0)!;
+    await client.request("walkStop", {});
+    expect(mirrored.seq).toBe(last.seq);
+    expect(mirrored).toEqual({ seq: last.seq, stepped: last.stepped, speed: last.speed, at: last.at, state: last.state, previous: last.previous });
+    expect(mirrored.state.x).toBeGreaterThan(64);
+    // A reader that has it already gets nothing new.
+    expect(readWalkMirror(mirror, last.seq)).toBeNull();
   });
 
   it("puts the player in the preview's world: scrubbing back and forth replays the walk to the same hash", async () => {

@@ -15,7 +15,7 @@ import { routeWidthProblems } from "../sim/routeWidths";
 import { moveShapes, simulateMove } from "../core/moves";
 import { packMove } from "../level/packMove";
 import { Simulation, SimulationError } from "../sim/simulation";
-import { PREVIEW_SPEEDS, TICK_RATE, type PreviewFrame } from "./frames";
+import { PREVIEW_SPEEDS, TICK_RATE, WALK_MIRROR_BYTES, writeWalkMirror, type PreviewFrame } from "./frames";
 import type { EngineMessage, EngineRequest, LevelUpdated, RequestMap } from "./protocol";
 import { ScriptDebugger, type DebugInspection } from "./scriptDebugger";
 import type { ScriptLogEntry } from "../core/world";
@@ -52,6 +52,9 @@ export class Engine {
    * world of its own (`own`, no units) on the engine's level.
    */
   private walk: { own: Simulation | undefined; input: PlayerInput; last: PlayerState } | undefined;
+  /** The page's walk mirror (frames.ts), from walkStart; and the walk frames published, counted over the engine's life. */
+  private walkMirror: SharedArrayBuffer | undefined;
+  private walkSeq = 0;
   /** The script debugger: breakpoints, and the pause the preview's world is frozen in (null: none). */
   private readonly scriptDebugger = new ScriptDebugger();
   private paused: DebugInspection | null = null;
@@ -194,6 +197,7 @@ export class Engine {
 
       case "walkStart":
         this.stopWalk();
+        this.walkMirror = request.mirror?.byteLength === WALK_MIRROR_BYTES ? request.mirror : undefined;
         return this.placePlayer(request.x, request.y, request.yaw);
       case "walkInput":
         if (!this.walk) throw new Error("not walking; start walk mode first");
@@ -299,7 +303,9 @@ export class Engine {
     const previous = stepped > 0 ? walk.last : state;
     walk.last = state;
     const surfaces = walk.own ? walk.own.movedSurfaces() : this.session!.movedSurfaces();
-    this.post({ type: "walkFrame", frame: { state, previous, stepped, speed: walk.own ? 1 : this.speed, surfaces } }, [surfaces.buffer as ArrayBuffer]);
+    const frame = { state, previous, stepped, speed: walk.own ? 1 : this.speed, seq: ++this.walkSeq, at: performance.timeOrigin + performance.now() };
+    if (this.walkMirror) writeWalkMirror(this.walkMirror, frame);
+    this.post({ type: "walkFrame", frame: { ...frame, surfaces } }, [surfaces.buffer as ArrayBuffer]);
   }
 
   private requireLevel(): CoreLevel {

@@ -67,4 +67,73 @@ export interface WalkFrame {
   speed: number;
   /** The moved sector surfaces of the player's world now (as PreviewFrame.surfaces). */
   surfaces: Float64Array;
+  /** Counts the walk frames of one walk (1 first); the walk mirror carries the same number. */
+  seq: number;
+  /** When the engine stepped it: epoch milliseconds (performance.timeOrigin + now), which the page's clock can compare. */
+  at: number;
+}
+
+/**
+ * The walk mirror: the newest walk frame's player (no surfaces) in memory the
+ * page and the engine's worker share (a SharedArrayBuffer, when the page is
+ * cross-origin isolated). The page reads it in its animation frame, so a
+ * key's move shows in the next frame even when the browser runs the worker's
+ * message only after that frame (Chromium does, after input). Written with a
+ * sequence lock: odd while the engine writes.
+ */
+export const WALK_MIRROR_BYTES = 8 * 21;
+const PLAYER_FIELDS = 8;
+
+function writePlayer(out: Float64Array, at: number, p: PlayerState): void {
+  out[at] = p.x;
+  out[at + 1] = p.y;
+  out[at + 2] = p.feet;
+  out[at + 3] = p.verticalSpeed;
+  out[at + 4] = p.yaw;
+  out[at + 5] = p.sector;
+  out[at + 6] = p.onGround ? 1 : 0;
+  out[at + 7] = p.blocked ? 1 : 0;
+}
+
+function readPlayer(from: Float64Array, at: number): PlayerState {
+  return {
+    x: from[at],
+    y: from[at + 1],
+    feet: from[at + 2],
+    verticalSpeed: from[at + 3],
+    yaw: from[at + 4],
+    sector: from[at + 5],
+    onGround: from[at + 6] === 1,
+    blocked: from[at + 7] === 1,
+  };
+}
+
+/** The engine's side: writes a walk frame (its player states, count and speed). */
+export function writeWalkMirror(buffer: SharedArrayBuffer, frame: Omit<WalkFrame, "surfaces">): void {
+  const lock = new Int32Array(buffer, 0, 2);
+  const values = new Float64Array(buffer, 8);
+  Atomics.store(lock, 0, 2 * frame.seq - 1);
+  values[0] = frame.stepped;
+  values[1] = frame.speed;
+  values[2] = frame.at;
+  writePlayer(values, 3, frame.state);
+  writePlayer(values, 3 + PLAYER_FIELDS, frame.previous);
+  Atomics.store(lock, 0, 2 * frame.seq);
+}
+
+/** The page's side: the newest walk frame if it is newer than `seq` (and not being written), else null. */
+export function readWalkMirror(buffer: SharedArrayBuffer, seq: number): Omit<WalkFrame, "surfaces"> | null {
+  const lock = new Int32Array(buffer, 0, 2);
+  const before = Atomics.load(lock, 0);
+  if (before % 2 === 1 || before / 2 <= seq) return null;
+  const values = new Float64Array(buffer, 8);
+  const frame = {
+    seq: before / 2,
+    stepped: values[0],
+    speed: values[1],
+    at: values[2],
+    state: readPlayer(values, 3),
+    previous: readPlayer(values, 3 + PLAYER_FIELDS),
+  };
+  return Atomics.load(lock, 0) === before ? frame : null;
 }

@@ -70,7 +70,8 @@ export interface RequestMap {
    * which then plays; else a world of its own on the engine's level) and steps
    * it on the engine's clock; walk frames follow.
    */
-  walkStart: { request: { x: number; y: number; yaw: number }; result: PlayerState };
+  /** `mirror`: a WALK_MIRROR_BYTES SharedArrayBuffer the engine writes each walk frame into as well (frames.ts). */
+  walkStart: { request: { x: number; y: number; yaw: number; mirror?: SharedArrayBuffer }; result: PlayerState };
   /** The held keys as the player's move from the next tick on (map units per second, yaw in radians). */
   walkInput: { request: PlayerInput; result: null };
   walkStop: { request: Record<string, never>; result: null };

@@ -231,7 +231,7 @@ export class App {
     };
     this.walk = new WalkMode(
       {
-        start: (x, y, yaw) => this.client.request("walkStart", { x, y, yaw }),
+        start: (x, y, yaw, mirror) => this.client.request("walkStart", { x, y, yaw, mirror }),
         input: (vx, vy, yaw) => this.client.request("walkInput", { vx, vy, yaw }),
         use: () => this.client.request("walkUse", {}),
         stop: () => void this.client.request("walkStop", {}).catch(() => {}),

@@ -10,7 +10,7 @@
 // level is patched, and the next tick runs in it.
 
 import type { PlayerState } from "../core/world";
-import type { WalkFrame } from "../engine/frames";
+import { readWalkMirror, WALK_MIRROR_BYTES, type WalkFrame } from "../engine/frames";
 import type { View3D } from "../views/3d/view3d";
 import { cancelFrame, requestFrame } from "../views/frameLoop";
 
@@ -27,8 +27,8 @@ const MAX_STEP = 0.1;
 const TICK_RATE = 60;
 
 export interface WalkHost {
-  /** Puts the player at (x, y) facing `yaw` in the engine's world; its first state. */
-  start(x: number, y: number, yaw: number): Promise<PlayerState>;
+  /** Puts the player at (x, y) facing `yaw` in the engine's world; its first state. `mirror`: see WalkMode.mirror. */
+  start(x: number, y: number, yaw: number, mirror: SharedArrayBuffer | undefined): Promise<PlayerState>;
   /** The player's move from the next tick on: map units per second, yaw in radians. */
   input(vx: number, vy: number, yaw: number): Promise<unknown>;
   /** The player presses use (a Doom door or switch), on the next tick. */
@@ -59,8 +59,17 @@ export class WalkMode {
   private last = 0;
   private mouseTurn = 0;
   /** The last two walk frames' states and when the newer one arrived (the eye is drawn between them). */
-  private walkFrame: WalkFrame | null = null;
+  private walkFrame: Omit<WalkFrame, "surfaces"> | null = null;
   private frameAt = 0;
+  /**
+   * The engine's walk mirror (engine/frames.ts), when the page is cross-origin
+   * isolated: read each animation frame, so a key's move is drawn in the next
+   * frame although the browser runs the worker's message after it. The message
+   * still comes (with the surfaces); a frame already read is not applied twice.
+   */
+  private readonly mirror = typeof SharedArrayBuffer !== "undefined" && globalThis.crossOriginIsolated ? new SharedArrayBuffer(WALK_MIRROR_BYTES) : undefined;
+  /** The newest walk frame applied (WalkFrame.seq). */
+  private seq = 0;
   /** The input last sent (sent again only when it changes). */
   private sent = "";
   /** Bumped by each start and stop: answers of an earlier walk are ignored. */
@@ -107,10 +116,11 @@ export class WalkMode {
     this.held.clear();
     this.sent = "";
     this.walkFrame = null;
+    this.seq = 0;
     cancelFrame(this);
     let state: PlayerState;
     try {
-      state = await this.host.start(at.x, at.y, yaw);
+      state = await this.host.start(at.x, at.y, yaw, this.mirror);
     } catch (error) {
       if (generation === this.generation) this.host.ended(`Walking stopped: ${(error as Error).message}.`);
       return;
@@ -122,11 +132,14 @@ export class WalkMode {
     requestFrame(this, this.frameTick);
   }
 
-  /** A walk frame from the engine. */
-  received(frame: WalkFrame): void {
-    if (!this.state) return;
+  /** A walk frame from the engine (by message, or read from the mirror first). */
+  received(frame: Omit<WalkFrame, "surfaces">): void {
+    if (!this.state || frame.seq <= this.seq) return;
+    this.seq = frame.seq;
     this.walkFrame = frame;
-    this.frameAt = performance.now();
+    // The eye glides from the previous state from when the engine stepped, not from when the page
+    // heard of it: a frame read at once is drawn part of the way already, not a frame late.
+    this.frameAt = Math.min(performance.now(), frame.at - performance.timeOrigin);
     this.state = frame.state;
   }
 
@@ -192,6 +205,8 @@ export class WalkMode {
     this.yaw += this.axis(KEYS.turnLeft, KEYS.turnRight) * TURN_SPEED * dt - this.mouseTurn * MOUSE_TURN;
     this.mouseTurn = 0;
     this.sendInput();
+    const mirrored = this.mirror ? readWalkMirror(this.mirror, this.seq) : null;
+    if (mirrored) this.received(mirrored);
     this.show();
   }
 
