@@ -6,7 +6,8 @@
 //   3. in @recast-navigation/core's Crowd (dtCrowd) on a navmesh of the same rectangles,
 //      with the same agent counts, radius, speed and acceleration,
 // printed as one table with ratios against the targets of the issue:
-//   ≤ 2 µs per unit per tick in wasm at 1,000 dense units (circle swap), ≥ 3x faster than
+//   ≤ 1.5 µs per unit per tick in wasm at 1,000 dense units (circle swap; issues 10 and 14,
+//   tighter than the units issue's 2), ≥ 3x faster than
 //   dtCrowd there, a 10,000-unit tick under 8 ms in wasm (the circle stress and the patrol
 //   crowd), wasm/native ≤ 1.3.
 // Quality beside speed: share of units within 1 map unit of their goal at the end (strict,
@@ -456,10 +457,10 @@ for (const { s, w, c } of firstRound) {
     s.patrol ? `${f(w.legs, 3)}|${f(n.legs ?? NaN, 3)}` : "",
   ]);
   if (key === "circle-1000") {
-    const a = w.usPerUnitTick <= 2,
+    const a = w.usPerUnitTick <= 1.5,
       b = c !== undefined && c.usPerUnitTick / w.usPerUnitTick >= 3;
     checks.push(
-      `1,000 dense units (circle swap): wasm ${f(w.usPerUnitTick, 3)} µs/unit/tick (target ≤ 2) ${a ? "PASS" : "MISS"}; dtCrowd/wasm ${c ? f(c.usPerUnitTick / w.usPerUnitTick) : "-"} (target ≥ 3) ${b ? "PASS" : "MISS"}`,
+      `1,000 dense units (circle swap): wasm ${f(w.usPerUnitTick, 3)} µs/unit/tick (target ≤ 1.5, issues 10 and 14) ${a ? "PASS" : "MISS"}; dtCrowd/wasm ${c ? f(c.usPerUnitTick / w.usPerUnitTick) : "-"} (target ≥ 3) ${b ? "PASS" : "MISS"}`,
     );
     ok &&= a && b;
   }
