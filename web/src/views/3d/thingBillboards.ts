@@ -10,55 +10,14 @@
 import * as THREE from "three";
 import { thingTypeOf } from "../../doom/catalog";
 import { spriteRequest } from "../../doom/catalog/sprites";
-import { BoxGrid, GridLayout } from "../../level/boxGrid";
-import { pointInPolygon } from "../../level/geometry";
-import type { LevelDocument, Polygon } from "../../level/types";
+import type { LevelDocument } from "../../level/types";
 import { LIGHT_LEVELS, type AtlasTile, type TextureAtlas } from "./textureAtlas";
+import { SectorFinder } from "./unitPlacement";
 
-/**
- * The sector each thing stands in (-1: none), through a grid of the
- * polygons' boxes. Where polygons overlap the first in document order wins,
- * as SectorFinder (unitPlacement.ts) answers.
- */
+/** The sector each thing stands in (-1: none), as SectorFinder answers. */
 export function thingSectors(doc: LevelDocument): Int32Array {
-  const polygons: Polygon[] = [];
-  const sectorOf: number[] = [];
-  doc.sectors.forEach((sector, s) => {
-    for (const polygon of sector.polygons) {
-      polygons.push(polygon);
-      sectorOf.push(s);
-    }
-  });
-  const n = polygons.length;
-  const minX = new Float64Array(n),
-    minY = new Float64Array(n),
-    maxX = new Float64Array(n),
-    maxY = new Float64Array(n);
-  polygons.forEach((polygon, k) => {
-    let x0 = Infinity,
-      y0 = Infinity,
-      x1 = -Infinity,
-      y1 = -Infinity;
-    for (const v of polygon.outer) {
-      const p = doc.vertices[v];
-      if (p.x < x0) x0 = p.x;
-      if (p.x > x1) x1 = p.x;
-      if (p.y < y0) y0 = p.y;
-      if (p.y > y1) y1 = p.y;
-    }
-    [minX[k], minY[k], maxX[k], maxY[k]] = [x0, y0, x1, y1];
-  });
-  const layout = GridLayout.forSegments(minX, minY, maxX, maxY, n, 2, 256);
-  const grid = BoxGrid.ofSegments(layout, minX, minY, maxX, maxY, n);
-  const out = new Int32Array(doc.things.length).fill(-1);
-  doc.things.forEach((thing, t) => {
-    let first = n;
-    grid.query({ minX: thing.x, minY: thing.y, maxX: thing.x, maxY: thing.y }, (k) => {
-      if (k < first && pointInPolygon(thing.x, thing.y, doc.vertices, polygons[k]) === "inside") first = k;
-    });
-    if (first < n) out[t] = sectorOf[first];
-  });
-  return out;
+  const finder = new SectorFinder(doc);
+  return Int32Array.from(doc.things, (thing) => finder.at(thing.x, thing.y));
 }
 
 /** Four corners per thing, two triangles each. */

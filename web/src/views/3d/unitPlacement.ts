@@ -9,7 +9,8 @@
 // rotation by a about +y.
 
 import { pointInPolygon } from "../../level/geometry";
-import { UNIT_DEFAULTS, type LevelDocument } from "../../level/types";
+import { BoxGrid, GridLayout } from "../../level/boxGrid";
+import { UNIT_DEFAULTS, type LevelDocument, type Polygon } from "../../level/types";
 import { STATE_STRIDE, StateField, UnitState, type PreviewFrame } from "../../engine/frames";
 
 export const MATRIX_STRIDE = 16;
@@ -81,48 +82,49 @@ function writeColor(out: Float32Array, i: number, color: readonly number[]): voi
 }
 
 /**
- * Finds the sector under a point: each polygon's bounding box is tested before
- * the polygon itself, so placing a crowd on a large level stays a quick pass
- * (the document's units are placed again only when things or geometry change).
+ * Finds the sector under a point through a grid of the polygons' bounding
+ * boxes, each box's polygon tested only when the point is in the box: placing
+ * a crowd, or MAP12's things, on a large level stays a quick pass. Where
+ * polygons overlap, the first in document order wins.
  */
 export class SectorFinder {
-  /** minX, minY, maxX, maxY per polygon, and its sector. */
-  private readonly bounds: Float64Array;
-  private readonly sectorOf: Int32Array;
-  private readonly polygons: LevelDocument["sectors"][number]["polygons"] = [];
+  private readonly polygons: Polygon[] = [];
+  private readonly sectorOf: number[] = [];
+  private readonly grid: BoxGrid;
 
   constructor(private readonly doc: LevelDocument) {
-    for (const sector of doc.sectors) this.polygons.push(...sector.polygons);
-    this.bounds = new Float64Array(this.polygons.length * 4);
-    this.sectorOf = new Int32Array(this.polygons.length);
-    let k = 0;
     doc.sectors.forEach((sector, s) => {
       for (const polygon of sector.polygons) {
-        let minX = Infinity,
-          minY = Infinity,
-          maxX = -Infinity,
-          maxY = -Infinity;
-        for (const v of polygon.outer) {
-          const p = doc.vertices[v];
-          if (p.x < minX) minX = p.x;
-          if (p.x > maxX) maxX = p.x;
-          if (p.y < minY) minY = p.y;
-          if (p.y > maxY) maxY = p.y;
-        }
-        this.bounds.set([minX, minY, maxX, maxY], k * 4);
-        this.sectorOf[k++] = s;
+        this.polygons.push(polygon);
+        this.sectorOf.push(s);
       }
     });
+    const n = this.polygons.length;
+    const minX = new Float64Array(n),
+      minY = new Float64Array(n),
+      maxX = new Float64Array(n),
+      maxY = new Float64Array(n);
+    this.polygons.forEach((polygon, k) => {
+      minX[k] = minY[k] = Infinity;
+      maxX[k] = maxY[k] = -Infinity;
+      for (const v of polygon.outer) {
+        const p = doc.vertices[v];
+        minX[k] = Math.min(minX[k], p.x);
+        maxX[k] = Math.max(maxX[k], p.x);
+        minY[k] = Math.min(minY[k], p.y);
+        maxY[k] = Math.max(maxY[k], p.y);
+      }
+    });
+    this.grid = BoxGrid.ofSegments(GridLayout.forSegments(minX, minY, maxX, maxY, n, 2, 256), minX, minY, maxX, maxY, n);
   }
 
   /** The sector whose floor is under (x, y), or -1. */
   at(x: number, y: number): number {
-    const b = this.bounds;
-    for (let k = 0; k < this.polygons.length; k++) {
-      if (x < b[4 * k] || y < b[4 * k + 1] || x > b[4 * k + 2] || y > b[4 * k + 3]) continue;
-      if (pointInPolygon(x, y, this.doc.vertices, this.polygons[k]) === "inside") return this.sectorOf[k];
-    }
-    return -1;
+    let first = this.polygons.length;
+    this.grid.query({ minX: x, minY: y, maxX: x, maxY: y }, (k) => {
+      if (k < first && pointInPolygon(x, y, this.doc.vertices, this.polygons[k]) === "inside") first = k;
+    });
+    return first < this.polygons.length ? this.sectorOf[first] : -1;
   }
 }
 
