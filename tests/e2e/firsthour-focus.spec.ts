@@ -77,7 +77,10 @@ test("Enter in every panel field commits it and gives the keyboard back to the m
   await page.keyboard.press("l");
   await click(page, { x: 0, y: 128 });
   await expect.poll(() => page.evaluate(() => window.wrightwood.selection().edges.length)).toBe(1);
-  expect(await typeInEveryField(page, "v", "l", "edges")).toBe(3);
+  // Special and tag, then each side's upper, middle and lower textures and its two offsets.
+  expect(await typeInEveryField(page, "v", "l", "edges")).toBe(12);
+  const edge = (await getDocument(page)).edges.find((e) => e.front?.middle === "X")!;
+  for (const side of [edge.front, edge.back]) expect(side).toEqual({ upper: "X", middle: "X", lower: "X", offsetX: 1, offsetY: 1 });
 
   await page.keyboard.press("t");
   await click(page, { x: 64, y: 64 });

@@ -1,7 +1,7 @@
 // Commands: each operation wrapped with a history label, ready for
 // `store.run(...)`. The ops themselves are pure functions of the document.
 
-import type { LevelDocument, Thing } from "../level";
+import type { LevelDocument, Side, Thing } from "../level";
 import type { Point } from "./doc";
 import { copySelection, cutSelection, duplicateSelection, paste } from "./ops/clipboard";
 import { deleteSectors, deleteThings, deleteVertices, joinSectors, mergeSectors } from "./ops/delete";
@@ -10,6 +10,7 @@ import { moveEdges, moveSectors, moveThings, moveVertices } from "./ops/move";
 import {
   addThing,
   setEdgeFlag,
+  setEdgeSideField,
   setEdgeProperties,
   setLevelName,
   setSectorProperties,
@@ -65,6 +66,8 @@ export const commands = {
   setEdgeProperties: (edges: readonly EdgePair[], patch: EdgePatch) =>
     command(`Edit ${plural(edges.length, "edge")}`, (d) => setEdgeProperties(d, edges, patch)),
   setEdgeFlag: (edges: readonly EdgePair[], flag: number, on: boolean) => command(`${on ? "Set" : "Clear"} edge flag`, (d) => setEdgeFlag(d, edges, flag, on)),
+  setEdgeSide: (edges: readonly EdgePair[], side: "front" | "back", field: keyof Side, value: string | number | undefined) =>
+    command(`Edit ${side} ${field} of ${plural(edges.length, "edge")}`, (d) => setEdgeSideField(d, edges, side, field, value)),
   setThingProperties: (things: readonly number[], patch: ThingPatch) =>
     command(`Edit ${plural(things.length, "thing")}`, (d) => setThingProperties(d, things, patch)),
   setThingFlag: (things: readonly number[], flag: number, on: boolean) =>

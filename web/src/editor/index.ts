@@ -22,6 +22,7 @@ export {
   setSectorProperties,
   setEdgeProperties,
   setEdgeFlag,
+  setEdgeSideField,
   setThingFlag,
   setThingProperties,
   setLevelName,

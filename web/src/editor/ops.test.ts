@@ -5,7 +5,7 @@ import { copySelection, paste, readClipboard } from "./ops/clipboard";
 import { deleteSectors, deleteVertices, joinSectors, mergeSectors } from "./ops/delete";
 import { drawSector } from "./ops/draw";
 import { moveSectors, moveThings, moveVertices } from "./ops/move";
-import { setEdgeFlag, setEdgeProperties, setLevelName, setSectorProperties, setThingFlag, setThingProperties } from "./ops/properties";
+import { setEdgeFlag, setEdgeProperties, setEdgeSideField, setLevelName, setSectorProperties, setThingFlag, setThingProperties } from "./ops/properties";
 import { splitSectorByLine } from "./ops/split";
 import { flipSelection, rotateSelection } from "./ops/transform";
 import { emptySelection } from "./selection";
@@ -14,6 +14,20 @@ import { blockingProblems, emptyDoc, expectOk, portalCount, portalPairs, rect } 
 
 const twoRooms = () => expectOk(drawSector(expectOk(drawSector(emptyDoc(), rect(0, 0, 256, 256))), rect(256, 0, 512, 256)));
 const at = (doc: LevelDocument, x: number, y: number) => doc.vertices.findIndex((v) => v.x === x && v.y === y);
+
+describe("edge sides", () => {
+  it("sets one texture or offset of a side and keeps the side's others; clearing the last drops the side", () => {
+    let doc = twoRooms();
+    doc = expectOk(setEdgeProperties(doc, [[0, 1]], { front: { upper: "STARTAN3", middle: "DOOR1", lower: "STEP1", offsetX: 8 } }));
+    doc = expectOk(setEdgeSideField(doc, [[0, 1]], "front", "middle", "BRICK7"));
+    expect(doc.edges[0].front).toEqual({ upper: "STARTAN3", middle: "BRICK7", lower: "STEP1", offsetX: 8 });
+    doc = expectOk(setEdgeSideField(doc, [[0, 1]], "back", "offsetY", 16));
+    expect(doc.edges[0].back).toEqual({ offsetY: 16 });
+    doc = expectOk(setEdgeSideField(doc, [[0, 1]], "back", "offsetY", undefined));
+    expect("back" in doc.edges[0]).toBe(false);
+    expect(doc.edges[0].front?.upper).toBe("STARTAN3");
+  });
+});
 
 describe("move", () => {
   it("moves a shared vertex; both sectors follow", () => {

@@ -196,15 +196,8 @@ export class PropertiesPanel {
             },
           },
           { key: "tag", label: "Tag", kind: "number", values: records.map((e) => e.tag), apply: set("tag") },
-          {
-            key: "middle",
-            label: "Front middle",
-            kind: "text",
-            values: records.map((e) => e.front?.middle ?? ""),
-            apply: (value) => commands.setEdgeProperties(edges, { front: value ? { middle: String(value) } : undefined }),
-            optional: true,
-          },
         ]),
+        ...(["front", "back"] as const).map((side) => this.sideForm(edges, records, side)),
         this.flags(edges, records),
       );
     }
@@ -335,6 +328,40 @@ export class PropertiesPanel {
       return el("label", { class: "prop-flag" }, box, label);
     });
     return el("fieldset", { class: "prop-flags" }, el("legend", { text: "Skills and flags" }), ...boxes);
+  }
+
+  /**
+   * A side's textures and offsets (Doom's sidedef): each field edits that one
+   * field of the side on every selected edge, keeping the side's others.
+   */
+  private sideForm(edges: readonly EdgePair[], records: Edge[], side: "front" | "back"): HTMLElement {
+    const texture = (field: "upper" | "middle" | "lower", label: string): FieldSpec => ({
+      key: `${side}-${field}`,
+      label,
+      kind: "text",
+      values: records.map((e) => e[side]?.[field] ?? ""),
+      apply: (value) => commands.setEdgeSide(edges, side, field, value === undefined ? undefined : String(value)),
+      optional: true,
+    });
+    const offset = (field: "offsetX" | "offsetY", label: string): FieldSpec => ({
+      key: `${side}-${field}`,
+      label,
+      kind: "number",
+      values: records.map((e) => e[side]?.[field] ?? 0),
+      apply: (value) => commands.setEdgeSide(edges, side, field, value === 0 ? undefined : Number(value)),
+    });
+    return el(
+      "fieldset",
+      { class: "prop-side" },
+      el("legend", { text: side === "front" ? "Front side" : "Back side" }),
+      this.form("edge", [
+        texture("upper", "Upper"),
+        texture("middle", "Middle"),
+        texture("lower", "Lower"),
+        offset("offsetX", "Offset X"),
+        offset("offsetY", "Offset Y"),
+      ]),
+    );
   }
 
   private flags(edges: readonly EdgePair[], records: Edge[]): HTMLElement {

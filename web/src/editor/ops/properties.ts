@@ -1,7 +1,7 @@
 // Properties of several selected sectors, edges or things at once: a partial
 // record is applied to each (only the keys it has). Geometry is untouched.
 
-import { edgeKey, type Edge, type LevelDocument, type Sector, type Thing } from "../../level";
+import { edgeKey, type Edge, type LevelDocument, type Sector, type Side, type Thing } from "../../level";
 import { loopEdgesByPair, workingCopy } from "../doc";
 import { attempt, Refusal, success, type OpResult } from "../result";
 import type { EdgePair } from "../selection";
@@ -35,6 +35,28 @@ export function setSectorProperties(doc: LevelDocument, sectors: readonly number
  */
 export function setEdgeProperties(doc: LevelDocument, edges: readonly EdgePair[], patch: EdgePatch): OpResult {
   return attempt(() => update(doc, edges, (edge) => patched(edge, patch)));
+}
+
+/**
+ * Sets one field of one side (a texture, or an offset) on every given edge,
+ * keeping the side's other fields: `undefined` clears the field, and a side
+ * left with no field goes.
+ */
+export function setEdgeSideField(
+  doc: LevelDocument,
+  edges: readonly EdgePair[],
+  side: "front" | "back",
+  field: keyof Side,
+  value: string | number | undefined,
+): OpResult {
+  return attempt(() =>
+    update(doc, edges, (edge) => {
+      const next: Record<string, unknown> = { ...edge[side] };
+      if (value === undefined) delete next[field];
+      else next[field] = value;
+      return patched(edge, { [side]: Object.keys(next).length ? (next as Side) : undefined });
+    }),
+  );
 }
 
 /** Sets (`on`) or clears one flag bit on every given edge, leaving their other flags alone. */
