@@ -187,7 +187,6 @@ describe("walk mode in the engine", () => {
     const last = pushed.flatMap((m) => ("type" in m && m.type === "walkFrame" ? [m.frame] : [])).at(-1)!;
     const mirrored = readWalkMirror(mirror, 0)!;
     await client.request("walkStop", {});
-    expect(mirrored.seq).toBe(last.seq);
     expect(mirrored).toEqual({ seq: last.seq, stepped: last.stepped, speed: last.speed, at: last.at, state: last.state, previous: last.previous });
     expect(mirrored.state.x).toBeGreaterThan(64);
     // A reader that has it already gets nothing new.

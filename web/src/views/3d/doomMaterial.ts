@@ -38,6 +38,21 @@ void main() {
 }
 `;
 
+/**
+ * GLSL: a palette index lit as Doom lights it, by its sector's light and its
+ * distance from the eye (fixedDepth > 0: at that distance); the walls' shader
+ * and the things' (thingBillboards.ts) share it. Needs the lightTable and
+ * fixedDepth uniforms.
+ */
+export const DOOM_LIT_GLSL = /* glsl */ `
+vec3 doomLit(float index, float light, float depth) {
+  float startmap = (15.0 - floor(clamp(light, 0.0, 255.0) / 16.0)) * 4.0;
+  float d = fixedDepth > 0.0 ? fixedDepth : max(depth, 0.0);
+  float level = clamp(floor(startmap - 1280.0 / (d + 16.0)), 0.0, ${LIGHT_LEVELS - 1}.0);
+  return texture(lightTable, vec2((floor(index * 255.0 + 0.5) + 0.5) / 256.0, (level + 0.5) / ${LIGHT_LEVELS}.0)).rgb;
+}
+`;
+
 const FRAGMENT = /* glsl */ `
 precision highp float;
 uniform sampler2D atlas;
@@ -53,6 +68,7 @@ in float vLight;
 in float vDepth;
 flat in vec4 vTile;
 out vec4 outColor;
+${DOOM_LIT_GLSL}
 vec3 toSrgb(vec3 c) {
   return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
 }
@@ -76,11 +92,7 @@ void main() {
   vec2 t = mod(vUv, vTile.zw);
   vec4 texel = texture(atlas, (vTile.xy + floor(t) + 0.5) / atlasSize);
   if (texel.a < 0.5) discard;
-  float startmap = (15.0 - floor(clamp(vLight, 0.0, 255.0) / 16.0)) * 4.0;
-  float depth = fixedDepth > 0.0 ? fixedDepth : max(vDepth, 0.0);
-  float level = clamp(floor(startmap - 1280.0 / (depth + 16.0)), 0.0, ${LIGHT_LEVELS - 1}.0);
-  vec3 c = texture(lightTable, vec2((floor(texel.r * 255.0 + 0.5) + 0.5) / 256.0, (level + 0.5) / ${LIGHT_LEVELS}.0)).rgb;
-  outColor = vec4(c * tint, 1.0);
+  outColor = vec4(doomLit(texel.r, vLight, vDepth) * tint, 1.0);
 }
 `;
 

@@ -11,7 +11,8 @@ import * as THREE from "three";
 import { thingTypeOf } from "../../doom/catalog";
 import { spriteRequest } from "../../doom/catalog/sprites";
 import type { LevelDocument } from "../../level/types";
-import { LIGHT_LEVELS, type AtlasTile, type TextureAtlas } from "./textureAtlas";
+import { DOOM_LIT_GLSL } from "./doomMaterial";
+import type { AtlasTile, TextureAtlas } from "./textureAtlas";
 import { SectorFinder } from "./unitPlacement";
 
 /** The sector each thing stands in (-1: none), as SectorFinder answers. */
@@ -125,14 +126,12 @@ in float vLight;
 in float vDepth;
 flat in vec4 vTile;
 out vec4 outColor;
+${DOOM_LIT_GLSL}
 void main() {
   vec2 t = clamp(floor(vUv), vec2(0.0), vTile.zw - 1.0);
   vec4 texel = texture(atlas, (vTile.xy + t + 0.5) / atlasSize);
   if (texel.a < 0.5) discard;
-  float startmap = (15.0 - floor(clamp(vLight, 0.0, 255.0) / 16.0)) * 4.0;
-  float depth = fixedDepth > 0.0 ? fixedDepth : max(vDepth, 0.0);
-  float level = clamp(floor(startmap - 1280.0 / (depth + 16.0)), 0.0, ${LIGHT_LEVELS - 1}.0);
-  outColor = vec4(texture(lightTable, vec2((floor(texel.r * 255.0 + 0.5) + 0.5) / 256.0, (level + 0.5) / ${LIGHT_LEVELS}.0)).rgb, 1.0);
+  outColor = vec4(doomLit(texel.r, vLight, vDepth), 1.0);
 }
 `;
 
