@@ -60,6 +60,10 @@ test("warns, in the issue panel and at the door on the map, when a formation or 
   await expect(page.locator("#status")).toContainText('the default softRadius 24, smaller than its hardRadius 70; set "softRadius" to at least 70');
   await page.locator('[data-unit-field="softRadius"]').fill("80");
   await page.keyboard.press("Enter");
+  // The units panel renders after the frame that shows the edit (afterNextPaint): let it land first,
+  // or the hard radius typed before it is put back (a race left open: see the closing note).
+  await expect(page.locator("#status")).toContainText("Edited unit softRadius");
+  for (let i = 0; i < 2; i++) await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0))));
   await page.locator('[data-unit-field="hardRadius"]').fill("70");
   await page.keyboard.press("Enter");
   await expect(issue("unit-too-wide")).toHaveCount(1);
