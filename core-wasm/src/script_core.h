@@ -54,6 +54,7 @@ typedef struct wwScriptProgram
 	wwScriptHandler* handlers;
 	wwScriptEdge* edges; // the edge table (version 2 sections)
 	uint32_t* code;
+	uint32_t* fast; // the code the VM runs: `code` with superinstructions (script_fuse.c)
 	uint32_t* lines;
 	uint32_t* globalNames; // string constant of each level global's name (version 3), else NULL
 	int32_t* depths; // operand stack depth before each instruction (-1: unreachable), from the loader
@@ -68,6 +69,65 @@ wwLoadError ww_ScriptValidate(wwContext* context, const uint8_t* bytes, uint32_t
 wwScriptProgram* ww_ScriptLoad(
 	wwContext* context, const uint8_t* bytes, uint32_t size, uint32_t sectorCount, uint32_t vertexCount);
 void ww_ScriptFree(wwContext* context, wwScriptProgram* program);
+
+// ---- superinstructions (script_fuse.c) ----
+
+// After validation the loader copies the code into `fast` and, where one of these
+// sequences of instructions starts, writes the superinstruction's number into that
+// instruction's opcode byte (its operand bits, and every other word, stay as they were).
+// The VM runs such a word as the whole sequence: one dispatch instead of two or three,
+// its operands read from the words that follow. A jump into the middle still finds the
+// plain instructions there. A superinstruction whose fast path does not apply (a value
+// of another type, less budget left than its length, the debugger stepping) runs its
+// first instruction as usual instead, so results, errors, budgets and pauses are the
+// plain instructions' exactly. Not part of the bytecode format: never in a level blob.
+// X(name, length, first, second, third)
+#define WW_SCRIPT_FUSED_OPS(X)                                                                                                   \
+	X(LOCAL_LT_INT_JUMP, 3, LOAD_LOCAL, LT_INT, JUMP_IF_FALSE)                                                                   \
+	X(LOCAL_LE_INT_JUMP, 3, LOAD_LOCAL, LE_INT, JUMP_IF_FALSE)                                                                   \
+	X(LOCAL_GT_INT_JUMP, 3, LOAD_LOCAL, GT_INT, JUMP_IF_FALSE)                                                                   \
+	X(LOCAL_GE_INT_JUMP, 3, LOAD_LOCAL, GE_INT, JUMP_IF_FALSE)                                                                   \
+	X(LOCAL2_ADD, 3, LOAD_LOCAL, LOAD_LOCAL, ADD)                                                                                \
+	X(LOCAL2_SUB, 3, LOAD_LOCAL, LOAD_LOCAL, SUB)                                                                                \
+	X(LOCAL2_MUL, 3, LOAD_LOCAL, LOAD_LOCAL, MUL)                                                                                \
+	X(LOCAL2_DIV, 3, LOAD_LOCAL, LOAD_LOCAL, DIV)                                                                                \
+	X(LOCAL2_INDEX, 3, LOAD_LOCAL, LOAD_LOCAL, INDEX)                                                                            \
+	X(LOCAL_ADD_INT, 2, LOAD_LOCAL, ADD_INT, NOP)                                                                                \
+	X(LOCAL_SUB_INT, 2, LOAD_LOCAL, SUB_INT, NOP)                                                                                \
+	X(LOCAL_MUL_INT, 2, LOAD_LOCAL, MUL_INT, NOP)                                                                                \
+	X(LOCAL_MOD_INT, 2, LOAD_LOCAL, MOD_INT, NOP)                                                                                \
+	X(LOCAL_JUMP, 2, LOAD_LOCAL, JUMP_IF_FALSE, NOP)                                                                             \
+	X(LOCAL_RETURN, 2, LOAD_LOCAL, RETURN, NOP)                                                                                  \
+	X(LOCAL_STORE, 2, LOAD_LOCAL, STORE_LOCAL, NOP)                                                                              \
+	X(LOCAL_ADD_LOCAL, 2, LOAD_LOCAL, ADD_LOCAL, NOP)                                                                            \
+	X(LOCAL2, 2, LOAD_LOCAL, LOAD_LOCAL, NOP)                                                                                    \
+	X(INT_STORE, 2, PUSH_INT, STORE_LOCAL, NOP)                                                                                  \
+	X(INT_ADD_LOCAL, 2, PUSH_INT, ADD_LOCAL, NOP)                                                                                \
+	X(INT_SUB_LOCAL, 2, PUSH_INT, SUB_LOCAL, NOP)                                                                                \
+	X(INT_DIV, 2, PUSH_INT, DIV, NOP)                                                                                            \
+	X(LT_INT_JUMP, 2, LT_INT, JUMP_IF_FALSE, NOP)                                                                                \
+	X(LE_INT_JUMP, 2, LE_INT, JUMP_IF_FALSE, NOP)                                                                                \
+	X(GT_INT_JUMP, 2, GT_INT, JUMP_IF_FALSE, NOP)                                                                                \
+	X(GE_INT_JUMP, 2, GE_INT, JUMP_IF_FALSE, NOP)                                                                                \
+	X(LT_JUMP, 2, LT, JUMP_IF_FALSE, NOP)                                                                                        \
+	X(LE_JUMP, 2, LE, JUMP_IF_FALSE, NOP)                                                                                        \
+	X(GT_JUMP, 2, GT, JUMP_IF_FALSE, NOP)                                                                                        \
+	X(GE_JUMP, 2, GE, JUMP_IF_FALSE, NOP)                                                                                        \
+	X(EQ_JUMP, 2, EQ, JUMP_IF_FALSE, NOP)                                                                                        \
+	X(NE_JUMP, 2, NE, JUMP_IF_FALSE, NOP)
+
+// Numbered after the bytecode's opcodes (the opcode byte has room: 256).
+typedef enum wwScriptFusedOp
+{
+	WW_FOP_BEFORE_FIRST = WW_OP_COUNT - 1,
+#define WW_X(name, length, first, second, third) WW_FOP_##name,
+	WW_SCRIPT_FUSED_OPS(WW_X)
+#undef WW_X
+	WW_FOP_END
+} wwScriptFusedOp;
+
+// Fills p->fast from p->code (false: out of memory).
+bool ww_ScriptFuse(wwContext* context, wwScriptProgram* p);
 
 // ---- the VM (script_vm.c) ----
 

@@ -497,6 +497,7 @@ void ww_ScriptFree(wwContext* context, wwScriptProgram* p)
 	ww_Free(context, p->handlers);
 	ww_Free(context, p->edges);
 	ww_Free(context, p->code);
+	ww_Free(context, p->fast);
 	ww_Free(context, p->lines);
 	ww_Free(context, p->globalNames);
 	ww_Free(context, p->depths);
@@ -629,5 +630,10 @@ wwScriptProgram* ww_ScriptLoad(wwContext* context, const uint8_t* b, uint32_t si
 	ww_Free(context, offsets);
 	ww_Free(context, maxStacks);
 	(void)sectorCount;
+	if (!ww_ScriptFuse(context, p))
+	{
+		ww_ScriptFree(context, p);
+		return NULL;
+	}
 	return p;
 }

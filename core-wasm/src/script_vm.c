@@ -1171,6 +1171,17 @@ static wwCallResult ww_Builtin(
 
 // ---- the interpreter ----
 
+// Copies a value as its two 8-byte halves. A whole-struct copy becomes one 16-byte move,
+// which the CPU cannot forward from the 8-byte store of a number the instruction before
+// made (x86 stalls ~12 cycles on each): the interpreter copies values this way only.
+static inline void ww_Copy(wwValue* to, const wwValue* from)
+{
+	uint64_t head;
+	memcpy(&head, from, sizeof head);
+	memcpy(to, &head, sizeof head);
+	to->number = from->number;
+}
+
 static bool ww_Equal(const wwScriptVM* vm, wwValue a, wwValue b)
 {
 	if (a.type != b.type)
@@ -1213,6 +1224,12 @@ static int ww_Compare(const wwScriptVM* vm, wwValue a, wwValue b, bool* ok)
 	return 0;
 }
 
+// The signed 24-bit operand A of an instruction word, as a number.
+static inline double ww_Int24(uint32_t word)
+{
+	return (double)((int32_t)(word & 0xffffff00u) >> 8);
+}
+
 static double ww_FlooredMod(double a, double b)
 {
 	if (b == 0.0)
@@ -1237,7 +1254,581 @@ typedef enum wwRunResult
 	WW_RUN_PAUSED, // the debugger stopped it before an instruction (script_debug.c)
 } wwRunResult;
 
-// Runs one thread until it waits, ends, fails or uses up a budget.
+// The running frame as the interpreter holds it: its code (the program's `fast`), the
+// next instruction, its locals and the operand stack's top, and the instructions the
+// budget still allows.
+typedef struct wwRegs
+{
+	wwScriptFrame* frame;
+	const uint32_t* code;
+	const uint32_t* ip;
+	wwValue* locals;
+	wwValue* sp;
+	uint32_t left;
+} wwRegs;
+
+// ww_RunFast's answer when the budget it was given is spent (no instruction word is).
+#define WW_FAST_SPENT 0xffffffffu
+
+// ww_Equal without a call: false when both are strings (their bytes are compared there).
+static inline bool ww_EqualFast(const wwValue* ab, bool* same)
+{
+	if (ab[0].type != ab[1].type)
+		*same = false;
+	else if (ab[0].type == WW_VALUE_STRING)
+		return false;
+	else if (ab[0].type == WW_VALUE_NONE || ab[0].type == WW_VALUE_PLAYER)
+		*same = true;
+	else if (ab[0].type == WW_VALUE_BOOL || ab[0].type == WW_VALUE_NUMBER)
+		*same = ab[0].number == ab[1].number;
+	else
+		*same = ab[0].ref == ab[1].ref;
+	return true;
+}
+
+// Whether index is a number naming an item of the list.
+static inline bool ww_InRange(const wwScriptVM* vm, const wwValue* list, const wwValue* index)
+{
+	double i = index->number;
+	return index->type == WW_VALUE_NUMBER && i >= 0.0 && i < (double)ww_Object(vm, list->ref)->length && i == (double)(uint32_t)i;
+}
+
+// The interpreter's fast half: runs instructions while they need no call (numbers,
+// locals, globals, jumps, loops, list reads, calls with room, returns, superinstructions)
+// and stops at the first that does, or at a value of a type its fast path does not take,
+// without changing anything for it: it returns that word (counted against the budget, ip
+// past it) and ww_RunThread runs it. Having no calls in it leaves the registers to ip,
+// sp, locals and the budget (so it stays out of ww_RunThread). Returns WW_FAST_SPENT
+// when r->left reaches 0.
+__attribute__((noinline)) static uint32_t ww_RunFast(wwScriptVM* vm, wwScriptThread* t, wwRegs* r)
+{
+	const wwScriptProgram* prog = vm->program;
+	wwScriptFrame* frame = r->frame;
+	const uint32_t* code = r->code;
+	const uint32_t* ip = r->ip;
+	wwValue* locals = r->locals;
+	wwValue* sp = r->sp;
+	uint32_t left = r->left;
+	uint32_t word;
+	wwValue result; // RETURN's, and LOCAL_RETURN's
+
+// A superinstruction whose fast path does not apply runs its first instruction (a jump
+// into that instruction's case: back to the switch would make a second loop in wasm).
+#define WW_PLAIN(first)                                                                                                          \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		word = (word & 0xffffff00u) | WW_OP_##first;                                                                             \
+		goto plain_##first;                                                                                                      \
+	} while (0)
+// Numbers in, a number out; else to ww_RunThread.
+#define WW_ARITH(expr)                                                                                                           \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		wwValue* a = sp - 2;                                                                                                     \
+		if (a[0].type != WW_VALUE_NUMBER || a[1].type != WW_VALUE_NUMBER)                                                        \
+			goto slow;                                                                                                           \
+		double x = a[0].number, y = a[1].number;                                                                                 \
+		a->number = (expr);                                                                                                      \
+		sp--;                                                                                                                    \
+		goto next;                                                                                                               \
+	} while (0)
+#define WW_COMPARE(first, cmp)                                                                                                   \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		plain_##first :;                                                                                                         \
+		wwValue* a = sp - 2;                                                                                                     \
+		if (a[0].type != WW_VALUE_NUMBER || a[1].type != WW_VALUE_NUMBER)                                                        \
+			goto slow;                                                                                                           \
+		bool yes = a[0].number cmp a[1].number;                                                                                  \
+		*a = (wwValue){ WW_VALUE_BOOL, 0, yes ? 1.0 : 0.0 };                                                                     \
+		sp--;                                                                                                                    \
+		goto next;                                                                                                               \
+	} while (0)
+// An instruction with a number in A (ADD_INT and the like) on the top value.
+#define WW_ARITH_INT(expr)                                                                                                       \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		wwValue* a = sp - 1;                                                                                                     \
+		if (a->type != WW_VALUE_NUMBER)                                                                                          \
+			goto slow;                                                                                                           \
+		double x = a->number, k = ww_Int24(word);                                                                                \
+		a->number = (expr);                                                                                                      \
+		goto next;                                                                                                               \
+	} while (0)
+#define WW_COMPARE_INT(first, cmp)                                                                                               \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		plain_##first :;                                                                                                         \
+		wwValue* a = sp - 1;                                                                                                     \
+		if (a->type != WW_VALUE_NUMBER)                                                                                          \
+			goto slow;                                                                                                           \
+		bool yes = a->number cmp ww_Int24(word);                                                                                 \
+		*a = (wwValue){ WW_VALUE_BOOL, 0, yes ? 1.0 : 0.0 };                                                                     \
+		goto next;                                                                                                               \
+	} while (0)
+// LOAD_LOCAL a; LT_INT k; JUMP_IF_FALSE t (and the other orders).
+#define WW_LOCAL_COMPARE_INT_JUMP(cmp)                                                                                           \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		const wwValue* v = locals + WW_OP_A(word);                                                                               \
+		if (left < 2 || v->type != WW_VALUE_NUMBER)                                                                              \
+			WW_PLAIN(LOAD_LOCAL);                                                                                                \
+		left -= 2;                                                                                                               \
+		ip = v->number cmp ww_Int24(ip[0]) ? ip + 2 : code + WW_OP_A(ip[1]);                                                     \
+		goto next;                                                                                                               \
+	} while (0)
+// LOAD_LOCAL a; LOAD_LOCAL b; ADD (SUB, MUL, DIV).
+#define WW_LOCAL2_ARITH(expr)                                                                                                    \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		const wwValue* a = locals + WW_OP_A(word);                                                                               \
+		const wwValue* b = locals + WW_OP_A(ip[0]);                                                                              \
+		if (left < 2 || a->type != WW_VALUE_NUMBER || b->type != WW_VALUE_NUMBER)                                                \
+			WW_PLAIN(LOAD_LOCAL);                                                                                                \
+		left -= 2;                                                                                                               \
+		ip += 2;                                                                                                                 \
+		double x = a->number, y = b->number;                                                                                     \
+		*sp++ = (wwValue){ WW_VALUE_NUMBER, 0, (expr) };                                                                         \
+		goto next;                                                                                                               \
+	} while (0)
+// LOAD_LOCAL a; ADD_INT k (SUB, MUL, MOD).
+#define WW_LOCAL_ARITH_INT(expr)                                                                                                 \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		const wwValue* a = locals + WW_OP_A(word);                                                                               \
+		if (left < 1 || a->type != WW_VALUE_NUMBER)                                                                              \
+			WW_PLAIN(LOAD_LOCAL);                                                                                                \
+		left--;                                                                                                                  \
+		double x = a->number, k = ww_Int24(*ip++);                                                                               \
+		*sp++ = (wwValue){ WW_VALUE_NUMBER, 0, (expr) };                                                                         \
+		goto next;                                                                                                               \
+	} while (0)
+// LT_INT k; JUMP_IF_FALSE t (and the other orders).
+#define WW_COMPARE_INT_JUMP(first, cmp)                                                                                          \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		const wwValue* a = sp - 1;                                                                                               \
+		if (left < 1 || a->type != WW_VALUE_NUMBER)                                                                              \
+			WW_PLAIN(first);                                                                                                     \
+		left--;                                                                                                                  \
+		sp--;                                                                                                                    \
+		ip = a->number cmp ww_Int24(word) ? ip + 1 : code + WW_OP_A(*ip);                                                        \
+		goto next;                                                                                                               \
+	} while (0)
+// LT; JUMP_IF_FALSE t (and the other orders).
+#define WW_COMPARE_JUMP(first, cmp)                                                                                              \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		const wwValue* a = sp - 2;                                                                                               \
+		if (left < 1 || a[0].type != WW_VALUE_NUMBER || a[1].type != WW_VALUE_NUMBER)                                            \
+			WW_PLAIN(first);                                                                                                     \
+		left--;                                                                                                                  \
+		sp -= 2;                                                                                                                 \
+		ip = a[0].number cmp a[1].number ? ip + 1 : code + WW_OP_A(*ip);                                                         \
+		goto next;                                                                                                               \
+	} while (0)
+// EQ; JUMP_IF_FALSE t (NE): any values but two strings.
+#define WW_EQUAL_JUMP(first, equal)                                                                                              \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		bool same;                                                                                                               \
+		if (left < 1 || !ww_EqualFast(sp - 2, &same))                                                                            \
+			WW_PLAIN(first);                                                                                                     \
+		left--;                                                                                                                  \
+		sp -= 2;                                                                                                                 \
+		ip = same == (equal) ? ip + 1 : code + WW_OP_A(*ip);                                                                     \
+		goto next;                                                                                                               \
+	} while (0)
+
+	for (;;)
+	{
+		if (left == 0)
+		{
+			word = WW_FAST_SPENT;
+			goto slow;
+		}
+		left--;
+		word = *ip++;
+		switch (WW_OP(word))
+		{
+			case WW_OP_NOP:
+				break;
+			case WW_OP_PUSH_NONE:
+				*sp++ = WW_NONE_VALUE;
+				break;
+			case WW_OP_PUSH_TRUE:
+				*sp++ = (wwValue){ WW_VALUE_BOOL, 0, 1.0 };
+				break;
+			case WW_OP_PUSH_FALSE:
+				*sp++ = (wwValue){ WW_VALUE_BOOL, 0, 0.0 };
+				break;
+			case WW_OP_PUSH_INT:
+			plain_PUSH_INT:
+				*sp++ = (wwValue){ WW_VALUE_NUMBER, 0, ww_Int24(word) };
+				break;
+			case WW_OP_PUSH_CONST:
+				*sp++ = (wwValue){ WW_VALUE_NUMBER, 0, prog->constants[WW_OP_A(word)].number };
+				break;
+			case WW_OP_PUSH_STRING:
+				*sp++ = (wwValue){ WW_VALUE_STRING, WW_OP_A(word) | WW_CONST_STRING, 0.0 };
+				break;
+			case WW_OP_PUSH_SECTOR:
+				*sp++ = (wwValue){ WW_VALUE_SECTOR, WW_OP_A(word), 0.0 };
+				break;
+			case WW_OP_PUSH_PLAYER:
+				*sp++ = (wwValue){ WW_VALUE_PLAYER, 0, 0.0 };
+				break;
+			case WW_OP_PUSH_FUNC:
+				*sp++ = (wwValue){ WW_VALUE_FUNCTION, WW_OP_A(word), 0.0 };
+				break;
+			case WW_OP_POP:
+				sp--;
+				break;
+			case WW_OP_DUP:
+				ww_Copy(sp, sp - 1);
+				sp++;
+				break;
+			case WW_OP_LOAD_LOCAL:
+			plain_LOAD_LOCAL:
+				ww_Copy(sp++, locals + WW_OP_A(word));
+				break;
+			case WW_OP_STORE_LOCAL:
+				ww_Copy(locals + WW_OP_A(word), --sp);
+				break;
+			case WW_OP_LOAD_GLOBAL:
+				ww_Copy(sp++, vm->globals + WW_OP_A(word));
+				break;
+			case WW_OP_STORE_GLOBAL:
+				ww_Copy(vm->globals + WW_OP_A(word), --sp);
+				break;
+			case WW_OP_ADD:
+				WW_ARITH(x + y);
+			case WW_OP_SUB:
+				WW_ARITH(x - y);
+			case WW_OP_MUL:
+				WW_ARITH(x * y);
+			case WW_OP_DIV:
+				WW_ARITH(x / y);
+			case WW_OP_MOD:
+				WW_ARITH(ww_FlooredMod(x, y));
+			case WW_OP_NEG:
+				if (sp[-1].type != WW_VALUE_NUMBER)
+					goto slow;
+				sp[-1].number = -sp[-1].number;
+				break;
+			case WW_OP_NOT:
+				sp[-1] = (wwValue){ WW_VALUE_BOOL, 0, ww_Truthy(sp[-1]) ? 0.0 : 1.0 };
+				break;
+			case WW_OP_EQ:
+			case WW_OP_NE:
+			plain_EQ:
+			plain_NE:
+			{
+				bool same;
+				if (!ww_EqualFast(sp - 2, &same))
+					goto slow;
+				sp--;
+				sp[-1] = (wwValue){ WW_VALUE_BOOL, 0, same == (WW_OP(word) == WW_OP_EQ) ? 1.0 : 0.0 };
+				break;
+			}
+			case WW_OP_LT:
+				WW_COMPARE(LT, <);
+			case WW_OP_LE:
+				WW_COMPARE(LE, <=);
+			case WW_OP_GT:
+				WW_COMPARE(GT, >);
+			case WW_OP_GE:
+				WW_COMPARE(GE, >=);
+			case WW_OP_ADD_INT:
+				WW_ARITH_INT(x + k);
+			case WW_OP_SUB_INT:
+				WW_ARITH_INT(x - k);
+			case WW_OP_MUL_INT:
+				WW_ARITH_INT(x * k);
+			case WW_OP_MOD_INT:
+				WW_ARITH_INT(ww_FlooredMod(x, k));
+			case WW_OP_LT_INT:
+				WW_COMPARE_INT(LT_INT, <);
+			case WW_OP_LE_INT:
+				WW_COMPARE_INT(LE_INT, <=);
+			case WW_OP_GT_INT:
+				WW_COMPARE_INT(GT_INT, >);
+			case WW_OP_GE_INT:
+				WW_COMPARE_INT(GE_INT, >=);
+			case WW_OP_ADD_LOCAL:
+			case WW_OP_SUB_LOCAL:
+			{
+				wwValue* target = locals + WW_OP_A(word);
+				const wwValue* v = sp - 1;
+				if (target->type != WW_VALUE_NUMBER || v->type != WW_VALUE_NUMBER)
+					goto slow;
+				target->number = WW_OP(word) == WW_OP_ADD_LOCAL ? target->number + v->number : target->number - v->number;
+				sp--;
+				break;
+			}
+			case WW_OP_JUMP:
+				ip = code + WW_OP_A(word);
+				break;
+			case WW_OP_JUMP_IF_FALSE:
+				if (!ww_Truthy(*--sp))
+					ip = code + WW_OP_A(word);
+				break;
+			case WW_OP_JUMP_IF_TRUE:
+				if (ww_Truthy(*--sp))
+					ip = code + WW_OP_A(word);
+				break;
+			case WW_OP_FOR_PREP:
+			{
+				const wwValue* i = locals + WW_OP_A8(word);
+				if (i[0].type != WW_VALUE_NUMBER || i[1].type != WW_VALUE_NUMBER)
+					goto slow;
+				if (!(i[0].number < i[1].number))
+					ip = code + WW_OP_B16(word);
+				break;
+			}
+			case WW_OP_FOR_LOOP:
+			{
+				wwValue* i = locals + WW_OP_A8(word);
+				if (i[0].type != WW_VALUE_NUMBER)
+					goto slow;
+				i[0].number += 1.0;
+				if (i[0].number < i[1].number)
+					ip = code + WW_OP_B16(word);
+				break;
+			}
+			case WW_OP_INDEX:
+			{
+				const wwValue* list = sp - 2;
+				if (list->type != WW_VALUE_LIST || !ww_InRange(vm, list, sp - 1))
+					goto slow;
+				ww_Copy(sp - 2, ww_Object(vm, list->ref)->items + (uint32_t)sp[-1].number);
+				sp--;
+				break;
+			}
+			case WW_OP_ITER_LEN:
+				if (sp[-1].type != WW_VALUE_LIST)
+					goto slow;
+				sp[-1] = (wwValue){ WW_VALUE_NUMBER, 0, (double)ww_Object(vm, sp[-1].ref)->length };
+				break;
+			case WW_OP_STORE_INDEX:
+			{
+				const wwValue* list = sp - 3;
+				if (list->type != WW_VALUE_LIST || !ww_InRange(vm, list, sp - 2))
+					goto slow;
+				ww_Copy(vm->objects[list->ref - 1].items + (uint32_t)sp[-2].number, sp - 1);
+				sp -= 3;
+				break;
+			}
+			case WW_OP_CALL:
+			case WW_OP_CALL_VALUE:
+			{
+				// With room for the frame and its stack; a function value of the right arity.
+				uint32_t function, argc;
+				if (WW_OP(word) == WW_OP_CALL)
+				{
+					function = WW_OP_A(word);
+					argc = prog->functions[function].paramCount;
+				}
+				else
+				{
+					argc = WW_OP_A(word);
+					const wwValue* callee = sp - argc - 1;
+					if (callee->type != WW_VALUE_FUNCTION || prog->functions[callee->ref].paramCount != argc)
+						goto slow;
+					function = callee->ref;
+				}
+				const wwScriptFunction* fn = prog->functions + function;
+				uint32_t base = (uint32_t)(sp - t->stack) - argc - (WW_OP(word) == WW_OP_CALL_VALUE);
+				if (t->frameCount >= WW_SCRIPT_MAX_FRAMES || t->frameCount >= t->frameCapacity ||
+					base + fn->localCount + fn->maxStack + 1 > t->stackCapacity)
+					goto slow;
+				if (WW_OP(word) == WW_OP_CALL_VALUE)
+				{
+					for (wwValue* v = sp - argc; v < sp; ++v)
+						ww_Copy(v - 1, v);
+					sp--;
+				}
+				frame->pc = (uint32_t)(ip - code);
+				locals = t->stack + base;
+				for (uint32_t i = fn->paramCount; i < fn->localCount; ++i)
+					locals[i] = WW_NONE_VALUE;
+				frame = t->frames + t->frameCount++;
+				*frame = (wwScriptFrame){ function, 0, base };
+				code = prog->fast + fn->codeStart;
+				ip = code;
+				sp = locals + fn->localCount;
+				break;
+			}
+			case WW_OP_RETURN:
+			{
+				if (t->frameCount == 1)
+					goto slow; // the thread ends
+				ww_Copy(&result, sp - 1);
+			give_result:
+				t->frameCount--;
+				sp = locals;
+				frame = t->frames + t->frameCount - 1;
+				code = prog->fast + prog->functions[frame->function].codeStart;
+				ip = code + frame->pc;
+				locals = t->stack + frame->base;
+				ww_Copy(sp++, &result);
+				break;
+			}
+			// ---- superinstructions (script_core.h) ----
+			case WW_FOP_LOCAL_LT_INT_JUMP:
+				WW_LOCAL_COMPARE_INT_JUMP(<);
+			case WW_FOP_LOCAL_LE_INT_JUMP:
+				WW_LOCAL_COMPARE_INT_JUMP(<=);
+			case WW_FOP_LOCAL_GT_INT_JUMP:
+				WW_LOCAL_COMPARE_INT_JUMP(>);
+			case WW_FOP_LOCAL_GE_INT_JUMP:
+				WW_LOCAL_COMPARE_INT_JUMP(>=);
+			case WW_FOP_LOCAL2_ADD:
+				WW_LOCAL2_ARITH(x + y);
+			case WW_FOP_LOCAL2_SUB:
+				WW_LOCAL2_ARITH(x - y);
+			case WW_FOP_LOCAL2_MUL:
+				WW_LOCAL2_ARITH(x * y);
+			case WW_FOP_LOCAL2_DIV:
+				WW_LOCAL2_ARITH(x / y);
+			case WW_FOP_LOCAL2_INDEX:
+			{
+				const wwValue* list = locals + WW_OP_A(word);
+				const wwValue* index = locals + WW_OP_A(ip[0]);
+				if (left < 2 || list->type != WW_VALUE_LIST || !ww_InRange(vm, list, index))
+					WW_PLAIN(LOAD_LOCAL);
+				left -= 2;
+				ip += 2;
+				ww_Copy(sp++, ww_Object(vm, list->ref)->items + (uint32_t)index->number);
+				break;
+			}
+			case WW_FOP_LOCAL_ADD_INT:
+				WW_LOCAL_ARITH_INT(x + k);
+			case WW_FOP_LOCAL_SUB_INT:
+				WW_LOCAL_ARITH_INT(x - k);
+			case WW_FOP_LOCAL_MUL_INT:
+				WW_LOCAL_ARITH_INT(x * k);
+			case WW_FOP_LOCAL_MOD_INT:
+				WW_LOCAL_ARITH_INT(ww_FlooredMod(x, k));
+			case WW_FOP_LOCAL_JUMP:
+				if (left < 1)
+					WW_PLAIN(LOAD_LOCAL);
+				left--;
+				ip = ww_Truthy(locals[WW_OP_A(word)]) ? ip + 1 : code + WW_OP_A(*ip);
+				break;
+			case WW_FOP_LOCAL_RETURN:
+			{
+				if (left < 1 || t->frameCount == 1)
+					WW_PLAIN(LOAD_LOCAL);
+				left--;
+				ww_Copy(&result, locals + WW_OP_A(word));
+				goto give_result;
+			}
+			case WW_FOP_LOCAL_STORE:
+			{
+				if (left < 1)
+					WW_PLAIN(LOAD_LOCAL);
+				left--;
+				wwValue v;
+				ww_Copy(&v, locals + WW_OP_A(word));
+				ww_Copy(locals + WW_OP_A(*ip++), &v);
+				break;
+			}
+			case WW_FOP_LOCAL_ADD_LOCAL:
+			{
+				const wwValue* v = locals + WW_OP_A(word);
+				wwValue* target = locals + WW_OP_A(*ip);
+				if (left < 1 || v->type != WW_VALUE_NUMBER || target->type != WW_VALUE_NUMBER)
+					WW_PLAIN(LOAD_LOCAL);
+				left--;
+				ip++;
+				target->number += v->number;
+				break;
+			}
+			case WW_FOP_LOCAL2:
+				if (left < 1)
+					WW_PLAIN(LOAD_LOCAL);
+				left--;
+				ww_Copy(sp, locals + WW_OP_A(word));
+				ww_Copy(sp + 1, locals + WW_OP_A(*ip++));
+				sp += 2;
+				break;
+			case WW_FOP_INT_STORE:
+				if (left < 1)
+					WW_PLAIN(PUSH_INT);
+				left--;
+				locals[WW_OP_A(*ip++)] = (wwValue){ WW_VALUE_NUMBER, 0, ww_Int24(word) };
+				break;
+			case WW_FOP_INT_ADD_LOCAL:
+			case WW_FOP_INT_SUB_LOCAL:
+			{
+				wwValue* target = locals + WW_OP_A(*ip);
+				if (left < 1 || target->type != WW_VALUE_NUMBER)
+					WW_PLAIN(PUSH_INT);
+				left--;
+				ip++;
+				double k = ww_Int24(word);
+				target->number = WW_OP(word) == WW_FOP_INT_ADD_LOCAL ? target->number + k : target->number - k;
+				break;
+			}
+			case WW_FOP_INT_DIV:
+			{
+				wwValue* a = sp - 1;
+				if (left < 1 || a->type != WW_VALUE_NUMBER)
+					WW_PLAIN(PUSH_INT);
+				left--;
+				ip++;
+				a->number = a->number / ww_Int24(word);
+				break;
+			}
+			case WW_FOP_LT_INT_JUMP:
+				WW_COMPARE_INT_JUMP(LT_INT, <);
+			case WW_FOP_LE_INT_JUMP:
+				WW_COMPARE_INT_JUMP(LE_INT, <=);
+			case WW_FOP_GT_INT_JUMP:
+				WW_COMPARE_INT_JUMP(GT_INT, >);
+			case WW_FOP_GE_INT_JUMP:
+				WW_COMPARE_INT_JUMP(GE_INT, >=);
+			case WW_FOP_LT_JUMP:
+				WW_COMPARE_JUMP(LT, <);
+			case WW_FOP_LE_JUMP:
+				WW_COMPARE_JUMP(LE, <=);
+			case WW_FOP_GT_JUMP:
+				WW_COMPARE_JUMP(GT, >);
+			case WW_FOP_GE_JUMP:
+				WW_COMPARE_JUMP(GE, >=);
+			case WW_FOP_EQ_JUMP:
+				WW_EQUAL_JUMP(EQ, true);
+			case WW_FOP_NE_JUMP:
+				WW_EQUAL_JUMP(NE, false);
+			default:
+				goto slow; // PUSH_UNIT, MAKE_LIST, built-ins, spawn, raise and waits
+		}
+	next:;
+	}
+slow:
+	r->frame = frame;
+	r->code = code;
+	r->ip = ip;
+	r->locals = locals;
+	r->sp = sp;
+	r->left = left;
+	return word;
+#undef WW_PLAIN
+#undef WW_ARITH
+#undef WW_COMPARE
+#undef WW_ARITH_INT
+#undef WW_COMPARE_INT
+#undef WW_LOCAL_COMPARE_INT_JUMP
+#undef WW_LOCAL2_ARITH
+#undef WW_LOCAL_ARITH_INT
+#undef WW_COMPARE_INT_JUMP
+#undef WW_COMPARE_JUMP
+#undef WW_EQUAL_JUMP
+}
+
+// Runs one thread until it waits, ends, fails or uses up a budget: ww_RunFast runs what
+// it can, this the instructions it hands back (built-ins, strings, waits, errors...).
 static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 {
 	const wwScriptProgram* prog = vm->program;
@@ -1254,51 +1845,27 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 		budget = vm->tickBudgetLeft;
 		tickLimited = true;
 	}
-	uint32_t left = budget;
 	const char* errorMessage = NULL;
 	const char* errorDetail = NULL;
 	const char* errorHelp = NULL;
 	wwRunResult outcome = WW_RUN_DONE;
-
-	wwScriptFrame* frame = t->frames + t->frameCount - 1;
-	const wwScriptFunction* fn = prog->functions + frame->function;
-	const uint32_t* code = prog->code + fn->codeStart;
-	uint32_t pc = frame->pc;
-	wwValue* stack = t->stack;
-	wwValue* locals = stack + frame->base;
-	uint32_t top = t->stackCount;
-	// While the debugger has breakpoints or a step, instructions run one at a time: `left`
-	// holds at most 1 and `held` the rest of the budget, so the budget check every
-	// instruction makes anyway is where the debugger looks (no cost without it). The
-	// thread it paused goes on past the instruction it paused at.
-	wwScriptDebug* debug = vm->debug;
-	uint32_t held = 0;
-	bool skipOnce = false;
-	if (debug != NULL)
-	{
-		skipOnce = debug->resumeThread == t->id;
-		if (skipOnce)
-			debug->resumeThread = 0;
-		held = left;
-		left = 0;
-	}
+	wwRegs r;
+	r.left = budget;
 
 #define WW_SYNC()                                                                                                                \
 	do                                                                                                                           \
 	{                                                                                                                            \
-		frame->pc = pc;                                                                                                          \
-		t->stackCount = top;                                                                                                     \
+		r.frame->pc = (uint32_t)(r.ip - r.code);                                                                                 \
+		t->stackCount = (uint32_t)(r.sp - t->stack);                                                                             \
 	} while (0)
 #define WW_RELOAD()                                                                                                              \
 	do                                                                                                                           \
 	{                                                                                                                            \
-		frame = t->frames + t->frameCount - 1;                                                                                   \
-		fn = prog->functions + frame->function;                                                                                  \
-		code = prog->code + fn->codeStart;                                                                                       \
-		pc = frame->pc;                                                                                                          \
-		stack = t->stack;                                                                                                        \
-		locals = stack + frame->base;                                                                                            \
-		top = t->stackCount;                                                                                                     \
+		r.frame = t->frames + t->frameCount - 1;                                                                                 \
+		r.code = prog->fast + prog->functions[r.frame->function].codeStart;                                                      \
+		r.ip = r.code + r.frame->pc;                                                                                             \
+		r.locals = t->stack + r.frame->base;                                                                                     \
+		r.sp = t->stack + t->stackCount;                                                                                         \
 	} while (0)
 #define WW_FAIL(message, detail)                                                                                                 \
 	do                                                                                                                           \
@@ -1325,20 +1892,54 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 		{                                                                                                                        \
 			uint64_t owed = vm->work;                                                                                            \
 			vm->work = 0;                                                                                                        \
-			if (owed > left)                                                                                                     \
+			if (owed > r.left)                                                                                                   \
 			{                                                                                                                    \
-				owed -= left;                                                                                                    \
-				left = 0;                                                                                                        \
+				owed -= r.left;                                                                                                  \
+				r.left = 0;                                                                                                      \
 				held = owed >= held ? 0 : held - (uint32_t)owed;                                                                 \
 			}                                                                                                                    \
 			else                                                                                                                 \
-				left -= (uint32_t)owed;                                                                                          \
+				r.left -= (uint32_t)owed;                                                                                        \
 		}                                                                                                                        \
 	} while (0)
+// Two values joined as text into a new string, which replaces `into` (string + value).
+#define WW_JOIN(a, b, into)                                                                                                      \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		WW_GC_POINT();                                                                                                           \
+		wwText text = { 0 };                                                                                                     \
+		ww_TextValue(vm, &text, (a), 0);                                                                                         \
+		ww_TextValue(vm, &text, (b), 0);                                                                                         \
+		wwValue joined;                                                                                                          \
+		bool ok = !text.failed && ww_NewString(vm, text.chars ? text.chars : "", text.length, &joined);                          \
+		ww_Free(vm->context, text.chars);                                                                                        \
+		WW_CHARGE();                                                                                                             \
+		if (!ok)                                                                                                                 \
+			WW_FAIL("out of script memory", NULL);                                                                               \
+		*(into) = joined;                                                                                                        \
+	} while (0)
+
+	WW_RELOAD();
+	// While the debugger has breakpoints or a step, instructions run one at a time: r.left
+	// holds at most 1 and `held` the rest of the budget, so the budget check every
+	// instruction makes anyway is where the debugger looks (no cost without it). The
+	// thread it paused goes on past the instruction it paused at.
+	wwScriptDebug* debug = vm->debug;
+	uint32_t held = 0;
+	bool skipOnce = false;
+	if (debug != NULL)
+	{
+		skipOnce = debug->resumeThread == t->id;
+		if (skipOnce)
+			debug->resumeThread = 0;
+		held = r.left;
+		r.left = 0;
+	}
 
 	for (;;)
 	{
-		if (left == 0)
+		uint32_t word = ww_RunFast(vm, t, &r);
+		if (word == WW_FAST_SPENT)
 		{
 			if (held == 0)
 			{
@@ -1347,15 +1948,15 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 			}
 			// Debugging: one more instruction, unless the debugger stops the thread before it.
 			held--;
-			left = 1;
+			r.left = 1;
 			if (skipOnce)
 				skipOnce = false;
 			else
 			{
 				WW_SYNC();
-				if (ww_ScriptDebugStop(vm, t, pc))
+				if (ww_ScriptDebugStop(vm, t, r.frame->pc))
 				{
-					left = 0;
+					r.left = 0;
 					held++;
 					// Work still owed goes to this thread, as the next instruction would charge it.
 					WW_CHARGE();
@@ -1363,128 +1964,75 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 					goto stop;
 				}
 			}
+			continue;
 		}
-		left--;
-		uint32_t word = code[pc++];
+		// An instruction ww_RunFast left: one that calls out, or a value its fast path does
+		// not take (strings, errors).
+		wwValue* sp = r.sp;
 		switch (WW_OP(word))
 		{
-			case WW_OP_NOP:
-				break;
-			case WW_OP_PUSH_NONE:
-				stack[top++] = WW_NONE_VALUE;
-				break;
-			case WW_OP_PUSH_TRUE:
-				stack[top++] = (wwValue){ WW_VALUE_BOOL, 0, 1.0 };
-				break;
-			case WW_OP_PUSH_FALSE:
-				stack[top++] = (wwValue){ WW_VALUE_BOOL, 0, 0.0 };
-				break;
-			case WW_OP_PUSH_INT:
-			{
-				int32_t v = (int32_t)(word & 0xffffff00u) >> 8;
-				stack[top++] = (wwValue){ WW_VALUE_NUMBER, 0, (double)v };
-				break;
-			}
-			case WW_OP_PUSH_CONST:
-				stack[top++] = (wwValue){ WW_VALUE_NUMBER, 0, prog->constants[WW_OP_A(word)].number };
-				break;
-			case WW_OP_PUSH_STRING:
-				stack[top++] = (wwValue){ WW_VALUE_STRING, WW_OP_A(word) | WW_CONST_STRING, 0.0 };
-				break;
-			case WW_OP_PUSH_SECTOR:
-				stack[top++] = (wwValue){ WW_VALUE_SECTOR, WW_OP_A(word), 0.0 };
-				break;
 			case WW_OP_PUSH_UNIT:
 			{
 				uint32_t s = WW_OP_A(word);
 				bool live = s < w->s.unitCount && w->units[s].alive && !w->units[s].player;
-				stack[top++] = live ? ww_UnitValue(w, s) : WW_NONE_VALUE;
+				*r.sp++ = live ? ww_UnitValue(w, s) : WW_NONE_VALUE;
 				break;
 			}
-			case WW_OP_PUSH_PLAYER:
-				stack[top++] = (wwValue){ WW_VALUE_PLAYER, 0, 0.0 };
-				break;
-			case WW_OP_PUSH_FUNC:
-				stack[top++] = (wwValue){ WW_VALUE_FUNCTION, WW_OP_A(word), 0.0 };
-				break;
-			case WW_OP_POP:
-				top--;
-				break;
-			case WW_OP_DUP:
-				stack[top] = stack[top - 1];
-				top++;
-				break;
-			case WW_OP_LOAD_LOCAL:
-				stack[top++] = locals[WW_OP_A(word)];
-				break;
-			case WW_OP_STORE_LOCAL:
-				locals[WW_OP_A(word)] = stack[--top];
-				break;
-			case WW_OP_LOAD_GLOBAL:
-				stack[top++] = vm->globals[WW_OP_A(word)];
-				break;
-			case WW_OP_STORE_GLOBAL:
-				vm->globals[WW_OP_A(word)] = stack[--top];
-				break;
 			case WW_OP_ADD:
-			{
-				wwValue* a = stack + top - 2;
-				wwValue* b = a + 1;
-				if (a->type == WW_VALUE_NUMBER && b->type == WW_VALUE_NUMBER)
-				{
-					a->number += b->number;
-					top--;
-					break;
-				}
-				if (a->type != WW_VALUE_STRING && b->type != WW_VALUE_STRING)
-					WW_FAIL("cannot add these values: ", ww_TypeName(a->type == WW_VALUE_NUMBER ? b->type : a->type));
-				WW_GC_POINT();
-				wwText text = { 0 };
-				ww_TextValue(vm, &text, *a, 0);
-				ww_TextValue(vm, &text, *b, 0);
-				wwValue s;
-				bool ok = !text.failed && ww_NewString(vm, text.chars ? text.chars : "", text.length, &s);
-				ww_Free(vm->context, text.chars);
-				WW_CHARGE();
-				if (!ok)
-					WW_FAIL("out of script memory", NULL);
-				stack[top - 2] = s;
-				top--;
+				if (sp[-2].type != WW_VALUE_STRING && sp[-1].type != WW_VALUE_STRING)
+					WW_FAIL("cannot add these values: ", ww_TypeName(sp[-2].type == WW_VALUE_NUMBER ? sp[-1].type : sp[-2].type));
+				WW_JOIN(sp[-2], sp[-1], sp - 2);
+				r.sp--;
 				break;
+			case WW_OP_ADD_INT:
+			{
+				if (sp[-1].type != WW_VALUE_STRING)
+					WW_FAIL("arithmetic needs numbers, not ", ww_TypeName(sp[-1].type));
+				// A string + a number literal joins them as text.
+				*r.sp++ = (wwValue){ WW_VALUE_NUMBER, 0, ww_Int24(word) };
+				WW_JOIN(sp[-1], sp[0], sp - 1);
+				r.sp--;
+				break;
+			}
+			case WW_OP_ADD_LOCAL:
+			{
+				wwValue* target = r.locals + WW_OP_A(word);
+				if (target->type != WW_VALUE_STRING && sp[-1].type != WW_VALUE_STRING)
+					WW_FAIL("arithmetic needs numbers, not ",
+						ww_TypeName(target->type != WW_VALUE_NUMBER ? target->type : sp[-1].type));
+				WW_JOIN(*target, sp[-1], target);
+				r.sp--;
+				break;
+			}
+			case WW_OP_SUB_LOCAL:
+			{
+				const wwValue* target = r.locals + WW_OP_A(word);
+				WW_FAIL(
+					"arithmetic needs numbers, not ", ww_TypeName(target->type != WW_VALUE_NUMBER ? target->type : sp[-1].type));
 			}
 			case WW_OP_SUB:
 			case WW_OP_MUL:
 			case WW_OP_DIV:
 			case WW_OP_MOD:
-			{
-				wwValue* a = stack + top - 2;
-				wwValue* b = a + 1;
-				if (a->type != WW_VALUE_NUMBER || b->type != WW_VALUE_NUMBER)
-					WW_FAIL("arithmetic needs numbers, not ", ww_TypeName(a->type != WW_VALUE_NUMBER ? a->type : b->type));
-				uint32_t op = WW_OP(word);
-				a->number = op == WW_OP_SUB ? a->number - b->number
-					: op == WW_OP_MUL       ? a->number * b->number
-					: op == WW_OP_DIV       ? a->number / b->number
-											: ww_FlooredMod(a->number, b->number);
-				top--;
-				break;
-			}
+				WW_FAIL(
+					"arithmetic needs numbers, not ", ww_TypeName(sp[-2].type != WW_VALUE_NUMBER ? sp[-2].type : sp[-1].type));
+			case WW_OP_SUB_INT:
+			case WW_OP_MUL_INT:
+			case WW_OP_MOD_INT:
+				WW_FAIL("arithmetic needs numbers, not ", ww_TypeName(sp[-1].type));
+			case WW_OP_LT_INT:
+			case WW_OP_LE_INT:
+			case WW_OP_GT_INT:
+			case WW_OP_GE_INT:
+				WW_FAIL("cannot compare ", ww_TypeName(sp[-1].type));
 			case WW_OP_NEG:
-				if (stack[top - 1].type != WW_VALUE_NUMBER)
-					WW_FAIL("cannot negate ", ww_TypeName(stack[top - 1].type));
-				stack[top - 1].number = -stack[top - 1].number;
-				break;
-			case WW_OP_NOT:
-				stack[top - 1] = (wwValue){ WW_VALUE_BOOL, 0, ww_Truthy(stack[top - 1]) ? 0.0 : 1.0 };
-				break;
+				WW_FAIL("cannot negate ", ww_TypeName(sp[-1].type));
 			case WW_OP_EQ:
 			case WW_OP_NE:
 			{
-				bool eq = ww_Equal(vm, stack[top - 2], stack[top - 1]);
-				if (WW_OP(word) == WW_OP_NE)
-					eq = !eq;
-				top--;
-				stack[top - 1] = (wwValue){ WW_VALUE_BOOL, 0, eq ? 1.0 : 0.0 };
+				bool eq = ww_Equal(vm, sp[-2], sp[-1]) == (WW_OP(word) == WW_OP_EQ);
+				sp[-2] = (wwValue){ WW_VALUE_BOOL, 0, eq ? 1.0 : 0.0 };
+				r.sp--;
 				break;
 			}
 			case WW_OP_LT:
@@ -1492,190 +2040,50 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 			case WW_OP_GT:
 			case WW_OP_GE:
 			{
-				wwValue* a = stack + top - 2;
-				bool r;
-				if (a[0].type == WW_VALUE_NUMBER && a[1].type == WW_VALUE_NUMBER)
-				{
-					double x = a[0].number, y = a[1].number;
-					uint32_t op = WW_OP(word);
-					r = op == WW_OP_LT ? x < y : op == WW_OP_LE ? x <= y : op == WW_OP_GT ? x > y : x >= y;
-				}
-				else
-				{
-					bool ok;
-					int c = ww_Compare(vm, a[0], a[1], &ok);
-					if (!ok)
-						WW_FAIL("cannot compare ", ww_TypeName(a[0].type == a[1].type ? a[0].type : a[1].type));
-					uint32_t op = WW_OP(word);
-					r = op == WW_OP_LT ? c < 0 : op == WW_OP_LE ? c <= 0 : op == WW_OP_GT ? c > 0 : c >= 0;
-				}
-				top--;
-				stack[top - 1] = (wwValue){ WW_VALUE_BOOL, 0, r ? 1.0 : 0.0 };
-				break;
-			}
-			case WW_OP_ADD_INT:
-			case WW_OP_SUB_INT:
-			case WW_OP_MUL_INT:
-			case WW_OP_MOD_INT:
-			case WW_OP_LT_INT:
-			case WW_OP_LE_INT:
-			case WW_OP_GT_INT:
-			case WW_OP_GE_INT:
-			{
-				wwValue* a = stack + top - 1;
-				double k = (double)((int32_t)(word & 0xffffff00u) >> 8);
-				uint32_t op = WW_OP(word);
-				if (a->type != WW_VALUE_NUMBER)
-				{
-					if (op != WW_OP_ADD_INT || a->type != WW_VALUE_STRING)
-						WW_FAIL(op >= WW_OP_LT_INT ? "cannot compare " : "arithmetic needs numbers, not ", ww_TypeName(a->type));
-					// A string + a number literal joins them as text.
-					stack[top++] = (wwValue){ WW_VALUE_NUMBER, 0, k };
-					WW_GC_POINT();
-					wwText text = { 0 };
-					ww_TextValue(vm, &text, stack[top - 2], 0);
-					ww_TextValue(vm, &text, stack[top - 1], 0);
-					wwValue str;
-					bool ok = !text.failed && ww_NewString(vm, text.chars ? text.chars : "", text.length, &str);
-					ww_Free(vm->context, text.chars);
-					WW_CHARGE();
-					if (!ok)
-						WW_FAIL("out of script memory", NULL);
-					top--;
-					stack[top - 1] = str;
-					break;
-				}
-				double x = a->number;
-				switch (op)
-				{
-					case WW_OP_ADD_INT:
-						a->number = x + k;
-						break;
-					case WW_OP_SUB_INT:
-						a->number = x - k;
-						break;
-					case WW_OP_MUL_INT:
-						a->number = x * k;
-						break;
-					case WW_OP_MOD_INT:
-						a->number = ww_FlooredMod(x, k);
-						break;
-					default:
-					{
-						bool r = op == WW_OP_LT_INT ? x < k : op == WW_OP_LE_INT ? x <= k : op == WW_OP_GT_INT ? x > k : x >= k;
-						*a = (wwValue){ WW_VALUE_BOOL, 0, r ? 1.0 : 0.0 };
-					}
-				}
-				break;
-			}
-			case WW_OP_ADD_LOCAL:
-			case WW_OP_SUB_LOCAL:
-			{
-				wwValue* target = locals + WW_OP_A(word);
-				wwValue v = stack[top - 1];
-				if (target->type == WW_VALUE_NUMBER && v.type == WW_VALUE_NUMBER)
-				{
-					target->number = WW_OP(word) == WW_OP_ADD_LOCAL ? target->number + v.number : target->number - v.number;
-					top--;
-					break;
-				}
-				if (WW_OP(word) == WW_OP_SUB_LOCAL || (target->type != WW_VALUE_STRING && v.type != WW_VALUE_STRING))
-					WW_FAIL(
-						"arithmetic needs numbers, not ", ww_TypeName(target->type != WW_VALUE_NUMBER ? target->type : v.type));
-				WW_GC_POINT();
-				wwText text = { 0 };
-				ww_TextValue(vm, &text, *target, 0);
-				ww_TextValue(vm, &text, stack[top - 1], 0);
-				wwValue str;
-				bool ok = !text.failed && ww_NewString(vm, text.chars ? text.chars : "", text.length, &str);
-				ww_Free(vm->context, text.chars);
-				WW_CHARGE();
+				bool ok;
+				int c = ww_Compare(vm, sp[-2], sp[-1], &ok);
 				if (!ok)
-					WW_FAIL("out of script memory", NULL);
-				locals[WW_OP_A(word)] = str;
-				top--;
+					WW_FAIL("cannot compare ", ww_TypeName(sp[-2].type == sp[-1].type ? sp[-2].type : sp[-1].type));
+				uint32_t op = WW_OP(word);
+				bool yes = op == WW_OP_LT ? c < 0 : op == WW_OP_LE ? c <= 0 : op == WW_OP_GT ? c > 0 : c >= 0;
+				sp[-2] = (wwValue){ WW_VALUE_BOOL, 0, yes ? 1.0 : 0.0 };
+				r.sp--;
 				break;
 			}
-			case WW_OP_JUMP:
-				pc = WW_OP_A(word);
-				break;
-			case WW_OP_JUMP_IF_FALSE:
-				if (!ww_Truthy(stack[--top]))
-					pc = WW_OP_A(word);
-				break;
-			case WW_OP_JUMP_IF_TRUE:
-				if (ww_Truthy(stack[--top]))
-					pc = WW_OP_A(word);
-				break;
 			case WW_OP_FOR_PREP:
 			{
-				wwValue* i = locals + WW_OP_A8(word);
-				if (i[0].type != WW_VALUE_NUMBER || i[1].type != WW_VALUE_NUMBER)
-					WW_FAIL("a for loop's range needs numbers, not ",
-						ww_TypeName(i[0].type != WW_VALUE_NUMBER ? i[0].type : i[1].type));
-				if (!(i[0].number < i[1].number))
-					pc = WW_OP_B16(word);
-				break;
+				const wwValue* i = r.locals + WW_OP_A8(word);
+				WW_FAIL(
+					"a for loop's range needs numbers, not ", ww_TypeName(i[0].type != WW_VALUE_NUMBER ? i[0].type : i[1].type));
 			}
 			case WW_OP_FOR_LOOP:
-			{
-				wwValue* i = locals + WW_OP_A8(word);
-				if (i[0].type != WW_VALUE_NUMBER)
-					WW_FAIL("the loop variable was set to ", ww_TypeName(i[0].type));
-				i[0].number += 1.0;
-				if (i[0].number < i[1].number)
-					pc = WW_OP_B16(word);
-				break;
-			}
+				WW_FAIL("the loop variable was set to ", ww_TypeName(r.locals[WW_OP_A8(word)].type));
 			case WW_OP_MAKE_LIST:
 			{
 				uint32_t n = WW_OP_A(word);
 				WW_GC_POINT();
 				wwValue list;
-				if (!ww_NewList(vm, stack + top - n, n, &list))
+				if (!ww_NewList(vm, sp - n, n, &list))
 					WW_FAIL("out of script memory", NULL);
 				WW_CHARGE();
-				top -= n;
-				stack[top++] = list;
+				r.sp -= n;
+				*r.sp++ = list;
 				break;
 			}
 			case WW_OP_INDEX:
-			case WW_OP_ITER_LEN:
-			{
-				wwValue target = WW_OP(word) == WW_OP_INDEX ? stack[top - 2] : stack[top - 1];
-				if (target.type != WW_VALUE_LIST)
-					WW_FAIL(
-						WW_OP(word) == WW_OP_INDEX ? "cannot index " : "for ... in needs a list, not ", ww_TypeName(target.type));
-				const wwScriptObject* o = ww_Object(vm, target.ref);
-				if (WW_OP(word) == WW_OP_ITER_LEN)
-				{
-					stack[top - 1] = (wwValue){ WW_VALUE_NUMBER, 0, (double)o->length };
-					break;
-				}
-				wwValue index = stack[top - 1];
-				if (index.type != WW_VALUE_NUMBER || !(index.number >= 0.0) || index.number >= (double)o->length ||
-					index.number != (double)(uint32_t)index.number)
-					WW_FAIL("list index out of range", NULL);
-				top--;
-				stack[top - 1] = o->items[(uint32_t)index.number];
-				break;
-			}
 			case WW_OP_STORE_INDEX:
 			{
-				wwValue target = stack[top - 3], index = stack[top - 2];
-				if (target.type != WW_VALUE_LIST)
-					WW_FAIL("cannot index ", ww_TypeName(target.type));
-				wwScriptObject* o = vm->objects + (target.ref - 1);
-				if (index.type != WW_VALUE_NUMBER || !(index.number >= 0.0) || index.number >= (double)o->length ||
-					index.number != (double)(uint32_t)index.number)
-					WW_FAIL("list index out of range", NULL);
-				o->items[(uint32_t)index.number] = stack[top - 1];
-				top -= 3;
-				break;
+				const wwValue* target = WW_OP(word) == WW_OP_INDEX ? sp - 2 : sp - 3;
+				if (target->type != WW_VALUE_LIST)
+					WW_FAIL("cannot index ", ww_TypeName(target->type));
+				WW_FAIL("list index out of range", NULL);
 			}
+			case WW_OP_ITER_LEN:
+				WW_FAIL("for ... in needs a list, not ", ww_TypeName(sp[-1].type));
 			case WW_OP_CALL:
 			case WW_OP_CALL_VALUE:
 			{
+				// An error, or a frame or stack to grow first.
 				uint32_t function, argc;
 				if (WW_OP(word) == WW_OP_CALL)
 				{
@@ -1685,58 +2093,28 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				else
 				{
 					argc = WW_OP_A(word);
-					wwValue callee = stack[top - argc - 1];
-					if (callee.type != WW_VALUE_FUNCTION)
-						WW_FAIL("cannot call ", ww_TypeName(callee.type));
-					function = callee.ref;
+					const wwValue* callee = sp - argc - 1;
+					if (callee->type != WW_VALUE_FUNCTION)
+						WW_FAIL("cannot call ", ww_TypeName(callee->type));
+					function = callee->ref;
 					if (prog->functions[function].paramCount != argc)
 						WW_FAIL("wrong number of arguments for a function value", NULL);
-					memmove(stack + top - argc - 1, stack + top - argc, sizeof(wwValue) * argc);
-					top--;
+					for (wwValue* v = sp - argc; v < sp; ++v)
+						ww_Copy(v - 1, v);
+					r.sp--;
 				}
 				if (t->frameCount >= WW_SCRIPT_MAX_FRAMES)
 					WW_FAIL("too many nested calls (stack overflow)", NULL);
-				const wwScriptFunction* callee = prog->functions + function;
-				uint32_t base = top - argc;
-				if (t->frameCount < t->frameCapacity && base + callee->localCount + callee->maxStack + 1 <= t->stackCapacity)
-				{
-					// The common case: room for the frame and its stack, no allocation.
-					frame->pc = pc;
-					for (uint32_t i = base + callee->paramCount; i < base + callee->localCount; ++i)
-						stack[i] = WW_NONE_VALUE;
-					frame = t->frames + t->frameCount++;
-					*frame = (wwScriptFrame){ function, 0, base };
-					fn = callee;
-					code = prog->code + fn->codeStart;
-					pc = 0;
-					locals = stack + base;
-					top = base + fn->localCount;
-					break;
-				}
 				WW_SYNC();
-				if (!ww_PushFrame(vm, t, function, base))
+				if (!ww_PushFrame(vm, t, function, t->stackCount - argc))
 					WW_FAIL("out of script memory", NULL);
 				WW_RELOAD();
 				break;
 			}
 			case WW_OP_RETURN:
-			{
-				wwValue result = stack[top - 1];
-				t->frameCount--;
-				if (t->frameCount == 0)
-				{
-					outcome = WW_RUN_DONE;
-					goto stop;
-				}
-				top = frame->base;
-				frame = t->frames + t->frameCount - 1;
-				fn = prog->functions + frame->function;
-				code = prog->code + fn->codeStart;
-				pc = frame->pc;
-				locals = stack + frame->base;
-				stack[top++] = result;
-				break;
-			}
+				t->frameCount--; // the thread's first frame: it ends
+				outcome = WW_RUN_DONE;
+				goto stop;
 			case WW_OP_CALL_BUILTIN:
 			{
 				uint32_t argc = WW_OP_A8(word);
@@ -1744,14 +2122,14 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				WW_SYNC();
 				wwValue result;
 				wwCallError err = { 0 };
-				if (ww_Builtin(vm, w, WW_OP_B16(word), stack + top - argc, argc, &result, &err) != WW_CALL_OK)
+				if (ww_Builtin(vm, w, WW_OP_B16(word), sp - argc, argc, &result, &err) != WW_CALL_OK)
 				{
 					errorHelp = err.help;
 					WW_FAIL(err.message, err.detail);
 				}
 				WW_CHARGE();
-				top -= argc;
-				stack[top++] = result;
+				r.sp -= argc;
+				*r.sp++ = result;
 				break;
 			}
 			case WW_OP_SPAWN:
@@ -1760,14 +2138,14 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				uint32_t argc = prog->functions[function].paramCount;
 				WW_SYNC();
 				wwValue args[WW_SCRIPT_MAX_LOCALS];
-				memcpy(args, stack + top - argc, sizeof(wwValue) * argc);
+				memcpy(args, sp - argc, sizeof(wwValue) * argc);
 				if (ww_StartThread(vm, function, args, argc, WW_NO_SLOT, t->id) == WW_NO_SLOT)
 					WW_FAIL("cannot spawn: out of script threads or memory", NULL);
 				WW_CHARGE();
 				t = vm->threads + slot; // the thread array may have moved
 				WW_RELOAD();
-				top -= argc;
-				stack[top++] = WW_NONE_VALUE;
+				r.sp -= argc;
+				*r.sp++ = WW_NONE_VALUE;
 				break;
 			}
 			case WW_OP_RAISE:
@@ -1775,19 +2153,19 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				uint32_t argc = WW_OP_A8(word);
 				WW_SYNC();
 				wwValue args[WW_SCRIPT_MAX_ARGS];
-				memcpy(args, stack + top - argc, sizeof(wwValue) * argc);
+				memcpy(args, sp - argc, sizeof(wwValue) * argc);
 				ww_Raise(vm, WW_OP_B16(word), args, argc, t->id);
 				WW_CHARGE();
 				t = vm->threads + slot;
 				WW_RELOAD();
-				top -= argc;
-				stack[top++] = WW_NONE_VALUE;
+				r.sp -= argc;
+				*r.sp++ = WW_NONE_VALUE;
 				break;
 			}
 			case WW_OP_WAIT_TICKS:
 			case WW_OP_WAIT_SECONDS:
 			{
-				wwValue amount = stack[--top];
+				wwValue amount = *--r.sp;
 				if (amount.type != WW_VALUE_NUMBER)
 					WW_FAIL("wait needs a number, not ", ww_TypeName(amount.type));
 				double ticks = WW_OP(word) == WW_OP_WAIT_TICKS ? amount.number : amount.number / w->dt - 1e-9;
@@ -1811,7 +2189,7 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				goto stop;
 			case WW_OP_WAIT_MOVER:
 			{
-				wwValue sector = stack[--top];
+				wwValue sector = *--r.sp;
 				if (sector.type != WW_VALUE_SECTOR && sector.type != WW_VALUE_NONE)
 					WW_FAIL("wait until ... stops needs a sector, not ", ww_TypeName(sector.type));
 				uint32_t surface = WW_OP_A(word);
@@ -1826,7 +2204,7 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 			}
 			case WW_OP_WAIT_ARRIVE:
 			{
-				wwValue unit = stack[--top];
+				wwValue unit = *--r.sp;
 				uint32_t s;
 				wwUnit* u = ww_UnitOf(w, unit, &s);
 				if (unit.type != WW_VALUE_UNIT && unit.type != WW_VALUE_NONE)
@@ -1840,15 +2218,17 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 				outcome = WW_RUN_WAITING;
 				goto stop;
 			}
+			default:
+				WW_FAIL("internal error: an instruction the VM does not run", NULL); // ww_RunFast ran every other
 		}
 	}
 
 stop:
-	left += held;
+	r.left += held;
 	if (outcome != WW_RUN_WAITING && outcome != WW_RUN_DONE)
 		WW_SYNC();
-	vm->tickBudgetLeft -= budget - left;
-	t->budgetUsed += budget - left;
+	vm->tickBudgetLeft -= budget - r.left;
+	t->budgetUsed += budget - r.left;
 	if (outcome == WW_RUN_PAUSED || (outcome == WW_RUN_BUDGET && tickLimited && t->budgetUsed < WW_SCRIPT_THREAD_BUDGET))
 	{
 		// Paused by the debugger, or the tick's budget ran out (not the thread's): it goes
@@ -1877,6 +2257,8 @@ stop:
 #undef WW_RELOAD
 #undef WW_FAIL
 #undef WW_GC_POINT
+#undef WW_CHARGE
+#undef WW_JOIN
 }
 
 // ---- the VM ----
