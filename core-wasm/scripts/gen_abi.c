@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "script_core.h"
 #include "wasm_abi.h"
 
 typedef struct Export
@@ -368,6 +369,17 @@ static void ww_ScriptOps(void)
 #undef WW_X
 }
 
+// The sequences the loader fuses (src/script_core.h): not bytecode; tests cover each.
+static void ww_ScriptFused(void)
+{
+	const char* sep = "";
+#define WW_X(name, length, first, second, third)                                                                          \
+	printf("%s{\"name\":\"%s\",\"ops\":[\"%s\",\"%s\",\"%s\"],\"length\":%d}", sep, #name, #first, #second, #third, length); \
+	sep = ",";
+	WW_SCRIPT_FUSED_OPS(WW_X)
+#undef WW_X
+}
+
 static void ww_ScriptBuiltins(void)
 {
 	const char* sep = "";
@@ -397,6 +409,8 @@ int main(void)
 		printf("%s{\"group\":\"%s\",\"name\":\"%s\",\"value\":%.17g}", i ? "," : "", g_named[i].group, g_named[i].name, g_named[i].value);
 	printf("],\"script\":{\"ops\":[");
 	ww_ScriptOps();
+	printf("],\"fused\":[");
+	ww_ScriptFused();
 	printf("],\"builtins\":[");
 	ww_ScriptBuiltins();
 	printf("],\"limits\":{\"maxLocals\":%d,\"maxFunctionCode\":%d,\"maxArgs\":%d,\"maxConstants\":%d,\"version\":%d,"

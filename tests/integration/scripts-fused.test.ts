@@ -1,0 +1,240 @@
+// The interpreter's superinstructions (docs/scripting.md "How the interpreter is fast")
+// against the plain instructions, in the real wasm core: a world with a breakpoint set
+// runs one instruction at a time (the debugger's way), so every superinstruction falls
+// back to its plain first instruction there. Both worlds must print, fail and hash alike
+// on every tick, through type fallbacks, runtime errors and budgets that run out in the
+// middle of a fused sequence.
+import { readFileSync } from "node:fs";
+import { join } from "node:path";
+import { fileURLToPath } from "node:url";
+import { describe, expect, it } from "vitest";
+import { loadCoreNode } from "../../web/src/core/node";
+import type { LevelDocument } from "../../web/src/level/index";
+import { loadLevel } from "../../web/src/level/load";
+import { compileLevelScripts } from "../../web/src/script/index";
+import { FUSED, OP_INFO } from "../../web/src/script/opcodes.generated";
+import { Simulation } from "../../web/src/sim/simulation";
+
+const root = fileURLToPath(new URL("../..", import.meta.url));
+
+const SOURCE = `var total = 0
+
+fn fib(n) {
+  if n < 2 {
+    return n
+  }
+  return fib(n - 1) + fib(n - 2)
+}
+
+fn mix(a, b) {
+  var s = 0
+  for i in 0..40 {
+    s += i * i % 7
+    s += a * b - a / b + a - b
+    var k = i
+    k += 3
+    k -= 1
+    s += k / 2
+    s += k % 3 + k * 2 - k
+    s += k
+    var e = k + 1
+    var f = k - 1
+    s += a + b
+    s += e * f
+    var d = a - b
+    var q = a / b
+    s += d + q
+    if k * 2 < 10 {
+      s += 1
+    }
+    if k * 2 <= 10 {
+      s += 1
+    }
+    if k * 2 > 10 {
+      s += 1
+    }
+    if k * 2 >= 10 {
+      s += 1
+    }
+    if i <= 20 {
+      s -= 1
+    }
+    if i > 30 {
+      s += 2
+    }
+    if i >= 35 {
+      s += 1
+    }
+    if a < b {
+      s += 1
+    }
+    if a <= b {
+      s += 1
+    }
+    if a > b {
+      s -= 1
+    }
+    if a >= b {
+      s -= 1
+    }
+    if a == b {
+      s += 5
+    }
+    if a != b {
+      s += 7
+    }
+    if k < 10 {
+      s += 1
+    }
+  }
+  print("pair", a, b)
+  return s
+}
+
+fn words(xs) {
+  var out = ""
+  for i in 0..len(xs) {
+    var w = xs[i]
+    if w == "b" {
+      out += "!"
+    }
+    out += w
+    out += i
+  }
+  for w in xs {
+    out += w
+  }
+  return out
+}
+
+fn bad_compare() {
+  var s = "text"
+  if s < 2 {
+    print("unreachable")
+  }
+}
+
+fn bad_index() {
+  var xs = [1, 2]
+  var i = 2
+  print(xs[i])
+}
+
+fn bad_arith() {
+  var a = "x"
+  var b = 2
+  print(a * b)
+}
+
+fn spin(id) {
+  for j in 0..id {
+  }
+  var n = 0
+  var m = 1
+  while true {
+    n = n + 1
+    m = n * m % 1000
+    total += 1
+    if n > id {
+      n -= id
+    }
+    if n < 1000000 {
+      m += 1
+    }
+    var x = m
+    if x {
+      x -= 1
+    }
+  }
+}
+
+on start {
+  print("fib", fib(15))
+  print("mix", mix(3, 4), mix(4, 4), mix(5, 4))
+  print("words", words(["a", "b", "c"]))
+  var label = "n"
+  label += 1
+  print(label, label == "n1", label != "n1")
+  var flag = none
+  if flag {
+    print("never")
+  }
+  spawn bad_compare()
+  spawn bad_index()
+  spawn bad_arith()
+  for id in 1..33 {
+    spawn spin(id)
+  }
+}
+
+on every 1 ticks {
+  print("total", total)
+}
+
+fn never() {
+  print("never")
+}
+`;
+
+function scripted(source: string): LevelDocument {
+  const { document } = loadLevel(readFileSync(join(root, "public", "levels", "two-rooms.json"), "utf8"));
+  return { ...document!, scripts: [{ name: "fused", source }] };
+}
+
+describe("superinstructions", () => {
+  it("print, fail, run out of budget and hash exactly as the plain instructions do", async () => {
+    const doc = scripted(SOURCE);
+    const program = compileLevelScripts(doc).program!;
+    const index = program.functions.findIndex((f) => f.nameText === "never");
+    const neverStart = program.functions.slice(0, index).reduce((n, f) => n + f.code.length, 0);
+    // Every superinstruction is in this program, where the loader's rule (the first
+    // sequence of the table that starts at an instruction) puts it.
+    const used = new Set<string>();
+    for (const f of program.functions) {
+      const ops = f.code.map((word) => OP_INFO[word & 0xff].name);
+      ops.forEach((_, i) => {
+        const fused = FUSED.find((s) => s.ops.every((op, k) => ops[i + k] === op));
+        if (fused) used.add(fused.name);
+      });
+    }
+    expect(FUSED.map((s) => s.name).filter((name) => !used.has(name))).toEqual([]);
+    const core = await loadCoreNode();
+    const fast = Simulation.create(core, doc);
+    const plain = Simulation.create(core, doc);
+    // A breakpoint no thread reaches: the plain world runs under the debugger throughout.
+    expect(plain.scriptWorld.setScriptBreakpoints([neverStart])).toBe(true);
+    const logs: string[] = [];
+    for (let tick = 1; tick <= 4; tick++) {
+      fast.step(1);
+      plain.step(1);
+      const a = fast.takeScriptLog().map((e) => `${e.tick} ${e.kind} ${e.line} ${e.text}`);
+      const b = plain.takeScriptLog().map((e) => `${e.tick} ${e.kind} ${e.line} ${e.text}`);
+      expect(a).toEqual(b);
+      expect(fast.hash()).toBe(plain.hash());
+      logs.push(...a);
+    }
+    expect(plain.scriptWorld.scriptPause().reason).toBe("none");
+    const text = logs.join("\n");
+    // The run went through what it is meant to: results, each fallback's error, the
+    // thread budget, and the tick's budget (32 spinning threads need more than one
+    // tick's: the last ones go on at tick 2). Each spins after a warm-up of its own
+    // length, so the budgets run out at every place of the loop.
+    expect(text).toContain("1 print 0 fib 610");
+    expect(text).toContain("1 print 0 words a0!b1c2abc");
+    expect(text).toContain("1 print 0 n1 true false");
+    const lineOf = (code: string) => SOURCE.split("\n").findIndex((l) => l.includes(code)) + 1;
+    expect(text).toContain(
+      `1 error ${lineOf("if s < 2")} runtime error: thread 3 (spawn bad_compare, started at tick 1) fused:${lineOf("if s < 2")}: cannot compare a string`,
+    );
+    expect(text).toContain(
+      `1 error ${lineOf("print(xs[i])")} runtime error: thread 4 (spawn bad_index, started at tick 1) fused:${lineOf("print(xs[i])")}: list index out of range`,
+    );
+    expect(text).toContain(
+      `1 error ${lineOf("print(a * b)")} runtime error: thread 5 (spawn bad_arith, started at tick 1) fused:${lineOf("print(a * b)")}: arithmetic needs numbers, not a string`,
+    );
+    const budget = logs.filter((l) => l.includes("(the thread budget)"));
+    expect(budget.length).toBe(32);
+    expect(budget.some((l) => l.startsWith("2 error"))).toBe(true);
+    expect(text).toMatch(/2 print 0 total [1-9]/);
+  });
+});
