@@ -23,6 +23,39 @@ test("a blank arrive distance shows its true default, half the hard radius", asy
   await expect(page.locator('[data-unit-field="maxSpeed"]')).toHaveAttribute("placeholder", "default 160");
 });
 
+test("a field typed into just after Enter on another keeps its text until it is committed", async ({ page }) => {
+  await openApp(page);
+  await page.evaluate((d) => window.wrightwood.loadDocument(d), twoRooms([{ x: 64, y: 64, angle: 0, type: "unit", unit: {} }]));
+  await expect.poll(() => page.evaluate(() => window.wrightwood.document()?.name)).toBe("Two rooms");
+  await page.keyboard.press("t");
+  await click(page, { x: 64, y: 64 });
+  const soft = page.locator('[data-unit-field="softRadius"]');
+  await expect(soft).toBeVisible();
+  // Commit one field and start typing in the next in the same task, so the panels'
+  // render after the edit (a frame later) certainly lands while the second is typed in.
+  await page.evaluate(() => {
+    const hard = document.querySelector<HTMLInputElement>('[data-unit-field="hardRadius"]')!;
+    hard.focus();
+    hard.value = "20";
+    hard.dispatchEvent(new Event("input", { bubbles: true }));
+    hard.dispatchEvent(new Event("change", { bubbles: true }));
+    const next = document.querySelector<HTMLInputElement>('[data-unit-field="softRadius"]')!;
+    next.focus();
+    next.value = "3";
+    next.dispatchEvent(new Event("input", { bubbles: true }));
+  });
+  await expect(page.locator("#status")).toContainText("Edited unit hardRadius");
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 50)))));
+  await expect(soft).toHaveValue("3");
+  await expect(soft).toBeFocused();
+  await page.keyboard.type("6");
+  await page.keyboard.press("Enter");
+  await expect(page.locator("#status")).toContainText("Edited unit softRadius");
+  const unit = await page.evaluate(() => window.wrightwood.document()!.things.find((t) => t.type === "unit")!.unit!);
+  expect(unit.hardRadius).toBe(20);
+  expect(unit.softRadius).toBe(36);
+});
+
 /** The doorway sample as committed: a 128-wide door, a box of six (group 1) and a line of five (group 2) ordered through it. */
 function doorwaySample(): LevelDocument {
   return JSON.parse(readFileSync(new URL("../../public/levels/doorway.json", import.meta.url), "utf8"));
@@ -60,10 +93,6 @@ test("warns, in the issue panel and at the door on the map, when a formation or 
   await expect(page.locator("#status")).toContainText('the default softRadius 24, smaller than its hardRadius 70; set "softRadius" to at least 70');
   await page.locator('[data-unit-field="softRadius"]').fill("80");
   await page.keyboard.press("Enter");
-  // The units panel renders after the frame that shows the edit (afterNextPaint): let it land first,
-  // or the hard radius typed before it is put back (a race left open: see the closing note).
-  await expect(page.locator("#status")).toContainText("Edited unit softRadius");
-  for (let i = 0; i < 2; i++) await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0))));
   await page.locator('[data-unit-field="hardRadius"]').fill("70");
   await page.keyboard.press("Enter");
   await expect(issue("unit-too-wide")).toHaveCount(1);

@@ -41,6 +41,27 @@ export function download(blob: Blob, name: string): void {
 const VALUE_ATTRIBUTE = / value="[^"]*"/g;
 
 /**
+ * Fields typed into since their last commit: an `input` event adds one, its
+ * `change` event (which commits it: Enter or leaving it) removes it. Listened to
+ * in the capture phase, so the flag is gone before a panel's change handler runs.
+ */
+const typedFields = new WeakSet<EventTarget>();
+let trackingTyping = false;
+
+function trackTyping(): void {
+  if (trackingTyping) return;
+  trackingTyping = true;
+  document.addEventListener("input", (e) => e.target && typedFields.add(e.target), true);
+  document.addEventListener("change", (e) => e.target && typedFields.delete(e.target), true);
+}
+
+/** The focused field, when the user is typing in it (text not committed yet). */
+function fieldBeingTyped(root: HTMLElement): HTMLInputElement | null {
+  const active = document.activeElement;
+  return active instanceof HTMLInputElement && typedFields.has(active) && root.contains(active) ? active : null;
+}
+
+/**
  * Shows `next` as the content of `root`, touching the live page as little as
  * possible, since replacing a panel costs a style and layout pass of the page
  * on the next read (an edit re-renders the panels on every change):
@@ -50,9 +71,14 @@ const VALUE_ATTRIBUTE = / value="[^"]*"/g;
  *  - the same markup but for input values: only those values are set, so the
  *    focus and the caret stay;
  *  - anything else: the content is replaced.
+ * A field the user is typing in keeps what they typed either way (a render
+ * that lands between two keystrokes, or just after Enter on another field,
+ * must not put the document's value back), until its change event commits it.
  * Returns whether the content was replaced.
  */
 export function showContent(root: HTMLElement, ...next: HTMLElement[]): boolean {
+  trackTyping();
+  const typing = fieldBeingTyped(root);
   const old = Array.from(root.children) as HTMLElement[];
   if (old.length === next.length) {
     let same = true;
@@ -69,6 +95,7 @@ export function showContent(root: HTMLElement, ...next: HTMLElement[]): boolean 
       const before = old.flatMap((node) => Array.from(node.querySelectorAll("input")));
       const after = next.flatMap((node) => Array.from(node.querySelectorAll("input")));
       before.forEach((input, i) => {
+        if (input === typing) return;
         const value = after[i].getAttribute("value");
         if (value === null) input.removeAttribute("value");
         else input.setAttribute("value", value);
@@ -77,8 +104,38 @@ export function showContent(root: HTMLElement, ...next: HTMLElement[]): boolean 
       return false;
     }
   }
-  root.replaceChildren(...next);
+  replaceKeepingTyping(root, typing, next);
   return true;
+}
+
+/** What names a field across renders: its id, name and data attributes. */
+function fieldKey(input: HTMLInputElement): string {
+  const parts = [input.id, input.name];
+  for (const [k, v] of Object.entries(input.dataset)) parts.push(`${k}=${v}`);
+  return parts.join(" ").trim();
+}
+
+/**
+ * Replaces root's content with `next`; the field being typed in (if any) hands
+ * its text, caret and focus to the same field in the new content (the same id,
+ * name and data attributes, or else the same place and markup).
+ */
+export function replaceKeepingTyping(root: HTMLElement, typing: HTMLInputElement | null, next: readonly HTMLElement[]): void {
+  trackTyping();
+  typing ??= fieldBeingTyped(root);
+  const inputs = typing ? Array.from(root.querySelectorAll("input")) : [];
+  root.replaceChildren(...next);
+  if (!typing) return;
+  const key = fieldKey(typing);
+  const fresh = Array.from(root.querySelectorAll("input"));
+  const twin = key
+    ? fresh.find((input) => fieldKey(input) === key)
+    : fresh.find((input, i) => i === inputs.indexOf(typing) && input.outerHTML.replace(VALUE_ATTRIBUTE, "") === typing.outerHTML.replace(VALUE_ATTRIBUTE, ""));
+  if (!twin) return;
+  twin.value = typing.value;
+  typedFields.add(twin);
+  twin.focus();
+  if (typing.selectionStart !== null) twin.setSelectionRange(typing.selectionStart, typing.selectionEnd);
 }
 
 /**

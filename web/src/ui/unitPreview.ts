@@ -15,7 +15,7 @@ import { PREVIEW_SPEEDS, STATE_STRIDE, StateField, TICK_RATE, type LiveEditRepor
 import { requestFrame } from "../views/frameLoop";
 import { scriptClock } from "../views/perf";
 import type { Camera, Point } from "../views/plan/camera";
-import { afterNextPaint, el } from "./dom";
+import { afterNextPaint, el, replaceKeepingTyping } from "./dom";
 import { controlTakesKey } from "../views/plan/keyTarget";
 import { describeOrder, inspectionRows, STATE_NAMES } from "./unitInspect";
 import {
@@ -553,7 +553,7 @@ export class UnitPreview {
     const fields = this.unitFields(doc);
     if (fields) section.append(fields);
     if (this.active) section.append(el("h3", { text: "Inspect" }), this.inspectBox());
-    this.root.replaceChildren(section);
+    replaceKeepingTyping(this.root, null, [section]);
     this.updateLive();
   }
 
