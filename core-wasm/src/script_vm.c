@@ -1293,6 +1293,23 @@ static inline bool ww_InRange(const wwScriptVM* vm, const wwValue* list, const w
 	return index->type == WW_VALUE_NUMBER && i >= 0.0 && i < (double)ww_Object(vm, list->ref)->length && i == (double)(uint32_t)i;
 }
 
+// The function a CALL or CALL_VALUE word calls and its argument count. For CALL_VALUE,
+// returns the value under the arguments (its `ref` is the function when it is one).
+static inline const wwValue* ww_CallOperands(
+	const wwScriptProgram* prog, uint32_t word, const wwValue* sp, uint32_t* function, uint32_t* argc)
+{
+	if (WW_OP(word) == WW_OP_CALL)
+	{
+		*function = WW_OP_A(word);
+		*argc = prog->functions[*function].paramCount;
+		return NULL;
+	}
+	*argc = WW_OP_A(word);
+	const wwValue* callee = sp - *argc - 1;
+	*function = callee->ref;
+	return callee;
+}
+
 // The interpreter's fast half: runs instructions while they need no call (numbers,
 // locals, globals, jumps, loops, list reads, calls with room, returns, superinstructions)
 // and stops at the first that does, or at a value of a type its fast path does not take,
@@ -1624,19 +1641,9 @@ __attribute__((noinline)) static uint32_t ww_RunFast(wwScriptVM* vm, wwScriptThr
 			{
 				// With room for the frame and its stack; a function value of the right arity.
 				uint32_t function, argc;
-				if (WW_OP(word) == WW_OP_CALL)
-				{
-					function = WW_OP_A(word);
-					argc = prog->functions[function].paramCount;
-				}
-				else
-				{
-					argc = WW_OP_A(word);
-					const wwValue* callee = sp - argc - 1;
-					if (callee->type != WW_VALUE_FUNCTION || prog->functions[callee->ref].paramCount != argc)
-						goto slow;
-					function = callee->ref;
-				}
+				const wwValue* callee = ww_CallOperands(prog, word, sp, &function, &argc);
+				if (callee && (callee->type != WW_VALUE_FUNCTION || prog->functions[function].paramCount != argc))
+					goto slow;
 				const wwScriptFunction* fn = prog->functions + function;
 				uint32_t base = (uint32_t)(sp - t->stack) - argc - (WW_OP(word) == WW_OP_CALL_VALUE);
 				if (t->frameCount >= WW_SCRIPT_MAX_FRAMES || t->frameCount >= t->frameCapacity ||
@@ -1801,8 +1808,21 @@ __attribute__((noinline)) static uint32_t ww_RunFast(wwScriptVM* vm, wwScriptThr
 				WW_EQUAL_JUMP(EQ, true);
 			case WW_FOP_NE_JUMP:
 				WW_EQUAL_JUMP(NE, false);
+			case WW_OP_PUSH_UNIT:
+			case WW_OP_MAKE_LIST:
+			case WW_OP_CALL_BUILTIN:
+			case WW_OP_SPAWN:
+			case WW_OP_RAISE:
+			case WW_OP_WAIT_TICKS:
+			case WW_OP_WAIT_SECONDS:
+			case WW_OP_WAIT_EVENT:
+			case WW_OP_WAIT_MOVER:
+			case WW_OP_WAIT_ARRIVE:
+				goto slow;
 			default:
-				goto slow; // PUSH_UNIT, MAKE_LIST, built-ins, spawn, raise and waits
+				// The code holds the loader's opcodes (validated) and these superinstructions
+				// only: no range check before the jump table.
+				__builtin_unreachable();
 		}
 	next:;
 	}
@@ -2085,18 +2105,11 @@ static void ww_RunThread(wwScriptVM* vm, wwWorld* w, uint32_t slot)
 			{
 				// An error, or a frame or stack to grow first.
 				uint32_t function, argc;
-				if (WW_OP(word) == WW_OP_CALL)
+				const wwValue* callee = ww_CallOperands(prog, word, sp, &function, &argc);
+				if (callee)
 				{
-					function = WW_OP_A(word);
-					argc = prog->functions[function].paramCount;
-				}
-				else
-				{
-					argc = WW_OP_A(word);
-					const wwValue* callee = sp - argc - 1;
 					if (callee->type != WW_VALUE_FUNCTION)
 						WW_FAIL("cannot call ", ww_TypeName(callee->type));
-					function = callee->ref;
 					if (prog->functions[function].paramCount != argc)
 						WW_FAIL("wrong number of arguments for a function value", NULL);
 					for (wwValue* v = sp - argc; v < sp; ++v)
