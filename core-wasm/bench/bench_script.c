@@ -1,6 +1,6 @@
 // Script VM benchmark runner (native): loads a compiled level blob with scripts (written
 // by tests/bench/scripts.ts), steps a world and prints one JSON line:
-//   {"tickMs": [ms of each tick], "hash": "<hex>", "last": "<the last line the scripts printed>"}
+//   {"tickMs": [CPU ms of each tick], "hash": "<hex>", "last": "<the last line the scripts printed>"}
 // Built with WW_SCRIPT_BENCH (no instruction budgets: a benchmark program runs to its end
 // in one tick), like build/core_bench.wasm, the wasm it is compared with.
 // Usage: bench_script LEVEL.wwlv TICKS
@@ -14,10 +14,12 @@
 #include <string.h>
 #include <time.h>
 
+// CPU time, as Lua's os.clock measures its side: on a shared machine, time this
+// process was not running does not count against it.
 static double ww_Now(void)
 {
 	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
 	return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
 }
 

@@ -4,6 +4,9 @@
 // the same C) against native; 10,000 waiting threads' idle tick and waking 1,000 on one
 // event (wasm, the page's core); compiling a 2,000-line script in Node. Each figure is
 // the best of a few runs (the machine is shared); all anchors are measured in this run.
+// The VM's programs are timed in CPU time on all three sides (Lua's os.clock, the native
+// runner's process clock, Node's process.cpuUsage), so another process on the machine
+// does not count against one side; the rest in wall time.
 import { execFileSync } from "node:child_process";
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
@@ -84,7 +87,8 @@ const { instance } = await WebAssembly.instantiate(readFileSync(join(build, "cor
 });
 const ww = instance.exports as Record<string, (...a: number[]) => number> & { memory: WebAssembly.Memory };
 
-function wasmRun(blob: Uint8Array, ticks: number): { tickMs: number[]; hash: string } {
+/** Each tick's wall time, and its CPU time (the process's: what Lua's os.clock and the native runner count). */
+function wasmRun(blob: Uint8Array, ticks: number): { tickMs: number[]; cpuMs: number[]; hash: string } {
   const ptr = ww.ww_alloc(blob.length);
   new Uint8Array(ww.memory.buffer, ptr, blob.length).set(blob);
   const level = ww.ww_level_load(ptr, blob.length, 0);
@@ -92,17 +96,21 @@ function wasmRun(blob: Uint8Array, ticks: number): { tickMs: number[]; hash: str
   if (!level) throw new Error("the wasm core refused the bench level");
   const world = ww.ww_world_create(level, 0, 0);
   const tickMs: number[] = [];
+  const cpuMs: number[] = [];
   for (let t = 0; t < ticks; t++) {
+    const c0 = process.cpuUsage();
     const t0 = performance.now();
     ww.ww_world_step(world, 1);
     tickMs.push(performance.now() - t0);
+    const c = process.cpuUsage(c0);
+    cpuMs.push((c.user + c.system) / 1000);
     ww.ww_world_script_log_clear(world);
   }
   const hex = (n: number) => (n >>> 0).toString(16).padStart(8, "0");
   const hash = hex(ww.ww_world_hash_hi(world)) + hex(ww.ww_world_hash_lo(world));
   ww.ww_world_destroy(world);
   ww.ww_level_destroy(level);
-  return { tickMs, hash };
+  return { tickMs, cpuMs, hash };
 }
 
 const rows: BenchRow[] = [];
@@ -114,10 +122,13 @@ for (const program of PROGRAMS) {
   writeFileSync(file, blob);
   const nativeRuns = Array.from({ length: RUNS }, () => native(file, 1));
   const luaRuns = Array.from({ length: RUNS }, () => lua(program));
+  // Two untimed runs first: V8 runs new wasm code in its baseline compiler until the
+  // optimized code is ready (a page playing a level for a while runs the latter).
+  for (let k = 0; k < 2; k++) wasmRun(blob, 1);
   const wasmRuns = Array.from({ length: RUNS }, () => wasmRun(blob, 1));
   const nativeMs = best(nativeRuns.map((r) => r.tickMs[0]));
   const luaMs = best(luaRuns.map((r) => r.ms));
-  const wasmMs = best(wasmRuns.map((r) => r.tickMs[0]));
+  const wasmMs = best(wasmRuns.map((r) => r.cpuMs[0]));
   if (Number(nativeRuns[0].last) !== Number(luaRuns[0].result))
     throw new Error(`${program.name}: the VM printed ${nativeRuns[0].last}, Lua ${luaRuns[0].result}`);
   if (wasmRuns[0].hash !== nativeRuns[0].hash) throw new Error(`${program.name}: wasm hash ${wasmRuns[0].hash} != native ${nativeRuns[0].hash}`);
@@ -239,5 +250,5 @@ rows.push({
 });
 
 rmSync(work, { recursive: true, force: true });
-printTable("Level scripts: the VM against Lua 5.4, wasm against native, waits, compile (best of a few runs; a shared machine, so noisy)", rows);
+printTable("Level scripts: the VM against Lua 5.4 (CPU time), wasm against native, waits, compile (best of a few runs; a shared machine, so noisy)", rows);
 process.exit(allPassed(rows) ? 0 : 1);
