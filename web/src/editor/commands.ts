@@ -21,6 +21,7 @@ import {
   type ThingPatch,
 } from "./ops/properties";
 import { splitEdge, splitSectorByLine } from "./ops/split";
+import { autoAlign, moveOffsets, pasteOnSectors, pasteOnSides, type SideRef, type TextureClipboard } from "./ops/textures";
 import { mergeVertices, moveAndMerge } from "./ops/merge";
 import { flipSelection, rotateSelection, scaleSelection } from "./ops/transform";
 import { replaceValues, type FindField } from "./ops/findReplace";
@@ -68,6 +69,13 @@ export const commands = {
   setEdgeFlag: (edges: readonly EdgePair[], flag: number, on: boolean) => command(`${on ? "Set" : "Clear"} edge flag`, (d) => setEdgeFlag(d, edges, flag, on)),
   setEdgeSide: (edges: readonly EdgePair[], side: "front" | "back", field: keyof Side, value: string | number | undefined) =>
     command(`Edit ${side} ${field} of ${plural(edges.length, "edge")}`, (d) => setEdgeSideField(d, edges, side, field, value)),
+  pasteTexturesOnSides: (sides: readonly SideRef[], clip: TextureClipboard) =>
+    command(`Paste texture properties on ${plural(sides.length, "side")}`, (d) => pasteOnSides(d, sides, clip)),
+  pasteFlatsOnSectors: (sectors: readonly number[], clip: TextureClipboard, surface?: "floor" | "ceiling") =>
+    command(`Paste ${surface ?? "flats"} on ${plural(sectors.length, "sector")}`, (d) => pasteOnSectors(d, sectors, clip, surface)),
+  /** A nudge (arrow keys in 3D); a drag previews moveOffsets in a transaction instead. */
+  moveOffsets: (side: SideRef, dx: number, dy: number) => command("Move texture offsets", (d) => moveOffsets(d, side, dx, dy)),
+  autoAlign: (from: number, to: number, texture: string, width: number) => command(`Auto-align ${texture}`, (d) => autoAlign(d, from, to, texture, width)),
   setThingProperties: (things: readonly number[], patch: ThingPatch) =>
     command(`Edit ${plural(things.length, "thing")}`, (d) => setThingProperties(d, things, patch)),
   setThingFlag: (things: readonly number[], flag: number, on: boolean) =>

@@ -43,6 +43,19 @@ export {
   type SectorHandlerEvent,
 } from "./ops/scripts";
 export { CLIPBOARD_FORMAT, paste, readClipboard, cutSelection, duplicateSelection, type ClipboardData } from "./ops/clipboard";
+export {
+  autoAlign,
+  changeSides,
+  copySide,
+  moveOffsets,
+  pasteOnSectors,
+  pasteOnSides,
+  sideAt,
+  sideFacing,
+  sidesOfEdges,
+  type SideRef,
+  type TextureClipboard,
+} from "./ops/textures";
 export { DrawTool, type DrawShape } from "./tools/draw";
 export { SelectTool } from "./tools/select";
 export { UnitOrderTool, ROUTE_LABELS, type RouteDraft, type RouteKind, type UnitOrderContext } from "./tools/unitOrders";

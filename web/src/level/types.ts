@@ -204,12 +204,27 @@ export interface LevelScript {
   source: string;
 }
 
+/**
+ * A WAD whose textures and flats the level uses (docs/level-format.md
+ * "resources"): named by its file name, size in bytes and SHA-256, so a
+ * viewer finds its own copy (the server's built-in IWADs, a WAD kept in the
+ * browser) and can say which one it lacks.
+ */
+export interface LevelResource {
+  name: string;
+  size: number;
+  /** SHA-256 of the file, 64 lowercase hex digits. */
+  sha256: string;
+}
+
 export interface LevelDocument {
   format: typeof LEVEL_FORMAT;
   version: typeof LEVEL_VERSION;
   name: string;
   /** Where the level came from (e.g. "freedoom2.wad MAP12"); informational. */
   source?: string;
+  /** The WADs its textures come from; absent when none is named (a level from Freedoom's IWADs names it by `source`). */
+  resources?: LevelResource[];
   vertices: Vertex[];
   edges: Edge[];
   sectors: Sector[];

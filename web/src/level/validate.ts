@@ -16,6 +16,7 @@ import {
   type Side,
   type Thing,
   type UnitGroup,
+  type LevelResource,
   type LevelScript,
   type Vertex,
 } from "./types";
@@ -130,6 +131,8 @@ function readDocument(input: unknown, report: ProblemReport): LevelDocument | un
   }
   const name = root.string("name", true) ?? "";
   const source = root.string("source", false);
+  const resourceItems = root.array("resources", false);
+  const resources = resourceItems && readResources(resourceItems, report);
   const vertexItems = root.array("vertices", true) ?? [];
   const vertices = readVertices(vertexItems, report);
   // Count the raw entries, so a malformed vertex does not shift later indices.
@@ -156,6 +159,7 @@ function readDocument(input: unknown, report: ProblemReport): LevelDocument | un
     moves,
   };
   if (source !== undefined) document.source = source;
+  if (resources) document.resources = resources;
   if (groups) document.groups = groups;
   return document;
 }
@@ -206,6 +210,28 @@ function checkCounts(vertexCount: number, sectors: Sector[], report: ProblemRepo
 
 function isCoordinate(value: unknown): value is number {
   return typeof value === "number" && Number.isInteger(value) && value >= -MAX_COORDINATE && value <= MAX_COORDINATE;
+}
+
+function readResources(items: unknown[], report: ProblemReport): LevelResource[] {
+  return readEach(
+    items,
+    "$.resources",
+    (i) => `Resource ${i}`,
+    report,
+    (fields) => {
+      const name = fields.string("name", true) ?? "";
+      const size = fields.integer("size", 0, Number.MAX_SAFE_INTEGER, true);
+      const sha256 = fields.string("sha256", true) ?? "";
+      if (!/^[0-9a-f]{64}$/.test(sha256)) {
+        report.add(
+          "wrong-type",
+          `${fields.path}.sha256`,
+          `${fields.label}'s "sha256" is ${describe(sha256)}; it must be the file's SHA-256 as 64 lowercase hex digits.`,
+        );
+      }
+      return { name, size, sha256 };
+    },
+  );
 }
 
 function readScripts(items: unknown[], report: ProblemReport): LevelScript[] {

@@ -24,7 +24,7 @@ import {
   type HistoryJSON,
 } from "../editor";
 import { createEmptyLevel } from "../level";
-import type { LevelDocument, Problem } from "../level/types";
+import type { LevelDocument, LevelResource, Problem } from "../level/types";
 import { Autosave } from "./autosave";
 import type { Point } from "../views/plan/camera";
 import { confirmReplace, pickMap, showCrash } from "./dialogs";
@@ -61,6 +61,10 @@ import { renderThingLegend } from "./thingLegend";
 import { FocusReturn } from "./focus";
 import { showContextMenu } from "./contextMenu";
 import { controlTakesKey } from "../views/plan/keyTarget";
+import { ResourceLibrary } from "../doom/resourceStore";
+import { describeMissing, textureSource } from "../doom/resources";
+import { TextureBrowser } from "./textureBrowser";
+import { TextureEditing } from "./textureEditing";
 
 interface SampleEntry {
   file: string;
@@ -100,6 +104,13 @@ export class App {
   private readonly editor = new Editor(createEmptyLevel("Untitled"));
   private readonly autosave = new Autosave();
   private readonly properties: PropertiesPanel;
+  /** WADs kept in this browser as resources (IndexedDB), by hash. */
+  private readonly resources = new ResourceLibrary();
+  private readonly textureBrowser = new TextureBrowser(
+    () => this.pane3d.textureLoader,
+    (doc) => textureSource(doc, this.resources.stored),
+  );
+  private readonly textureEditing: TextureEditing;
   private readonly issues: IssuePanel;
   /** Units and formations too wide for their routes (the engine's check, after the validator's). */
   private readonly routes: RouteWarnings;
@@ -160,7 +171,13 @@ export class App {
     );
     this.panel = new SidePanel(byId("info-panel"));
     const editable = () => this.editable();
-    this.properties = new PropertiesPanel(byId("properties-panel"), { run: (command) => this.run(command), editable, focusMap: () => this.focus.focusMap() });
+    this.properties = new PropertiesPanel(byId("properties-panel"), {
+      run: (command) => this.run(command),
+      editable,
+      focusMap: () => this.focus.focusMap(),
+      textureBrowser: this.textureBrowser,
+      keptResources: () => this.resources.stored,
+    });
     this.issues = new IssuePanel(byId("issues-panel"), {
       document: () => (this.hasLevel ? this.store.doc : null),
       zoomTo: (point) => this.view.zoomTo(point),
@@ -209,7 +226,25 @@ export class App {
     this.store.subscribe(() => this.moves.documentChanged());
     this.client.onScriptLog = (entries) => this.scripts.appendLog(entries);
     this.client.onScriptPaused = (inspection) => this.scripts.debugPaused(inspection);
-    this.pane3d = new View3DPane(byId("view3d"), byId<HTMLCanvasElement>("view3d-canvas"), byId("view3d-full"));
+    this.pane3d = new View3DPane(byId("view3d"), byId<HTMLCanvasElement>("view3d-canvas"), byId("view3d-full"), () => this.resources.stored);
+    this.textureEditing = new TextureEditing(
+      {
+        store: this.store,
+        run: (command) => this.run(command),
+        editable,
+        setStatus: (message) => this.setStatus(message),
+        view: () => this.pane3d.view,
+        canvas: byId<HTMLCanvasElement>("view3d-canvas"),
+      },
+      this.textureBrowser,
+    );
+    this.pane3d.surfaceHooks = this.textureEditing.hooks;
+    this.resources.onChange = () => {
+      this.pane3d.resourcesChanged(this.hasLevel ? this.store.doc : null);
+      this.renderProperties();
+    };
+    // A level restored before the kept WADs were listed gets their textures now.
+    void this.resources.ready.then(() => this.resources.onChange());
     this.pane3d.onPick = (pick) => {
       if (!pick || !this.editable()) return;
       const edge = pick.surface.edge;
@@ -385,6 +420,13 @@ export class App {
         textures: this.pane3d.textures,
       }),
       view3dPixels: (step) => this.pane3d.view?.samplePixels(step) ?? [],
+      view3dLookAt: (eye, target) => this.pane3d.view?.lookFrom(eye, target),
+      view3dPick: (x, y) => {
+        const pick = this.pane3d.view?.pickAt(x, y);
+        return pick ? { sector: pick.sector, kind: pick.surface.kind, edge: pick.surface.edge ?? null, material: pick.surface.material } : null;
+      },
+      textureClipboard: () => this.textureEditing.clipboard,
+      keptResources: async () => (await this.resources.ready, [...this.resources.stored]),
       message: () => this.editor.message,
       toolOverlay: () => JSON.parse(JSON.stringify(this.editor.tool.overlay())) as ReturnType<typeof this.editor.tool.overlay>,
       autosaveIdle: () => this.autosave.idle(),
@@ -545,7 +587,19 @@ export class App {
     }
   }
 
+  /** A WAD the open level names as a resource and this browser lacks: it is kept for the level's textures, not imported. */
+  private async provideResource(file: File): Promise<boolean> {
+    const needed = this.hasLevel ? textureSource(this.store.doc, this.resources.stored).missing : [];
+    if (!needed.some((r) => r.name.toLowerCase() === file.name.toLowerCase() && r.size === file.size)) return false;
+    const resource = await this.keepWad(await file.arrayBuffer(), file.name);
+    if (!resource || !needed.some((r) => r.sha256 === resource.sha256)) return false;
+    this.banner.hide();
+    this.setStatus(`Kept ${file.name} in this browser: this level's textures come from it now. To import one of its maps, open it again.`);
+    return true;
+  }
+
   private async openFile(file: File): Promise<void> {
+    if (await this.provideResource(file)) return;
     if (!(await this.mayReplace(file.name))) return this.setStatus(`Did not open ${file.name}; the current level is unchanged.`);
     this.banner.hide();
     let buffer: ArrayBuffer;
@@ -587,7 +641,20 @@ export class App {
     });
   }
 
+  /**
+   * Keeps a dropped WAD in the browser as a resource (doom/resourceStore.ts),
+   * from a copy (the import worker takes the buffer). Resolves with the
+   * resource, or undefined when it could not be kept (the status line says why).
+   */
+  private keepWad(buffer: ArrayBuffer, fileName: string): Promise<LevelResource | undefined> {
+    return this.resources.keep(fileName, buffer.slice(0)).catch((error: Error) => {
+      this.setStatus(`Could not keep ${fileName} in this browser (${error.message}); its textures show until the page is closed only if it is built in.`);
+      return undefined;
+    });
+  }
+
   private async openWad(buffer: ArrayBuffer, fileName: string): Promise<void> {
+    const kept = this.keepWad(buffer, fileName);
     const session = new ImportSession();
     try {
       this.progress.show(`Reading the directory of ${fileName}`, 0.3);
@@ -606,7 +673,10 @@ export class App {
       const result = await session.importMap(map, (fraction, stage) => this.progress.show(`${map}: ${stage}`, fraction));
       this.progress.show(`${map}: loading into the core`, 0.95);
       const label = `${fileName} ${map}`;
-      const loaded = await this.load({ document: result.document, problems: result.problems, geometry: result.geometry, blob: result.blob }, label);
+      const resource = await kept;
+      // The level names the WAD its textures are in (docs/level-format.md "resources").
+      const document = result.document && resource ? { ...result.document, resources: [resource] } : result.document;
+      const loaded = await this.load({ document, problems: result.problems, geometry: result.geometry, blob: result.blob }, label);
       if (loaded) {
         this.sharing.detach();
         const notes = result.warnings.length;
@@ -687,7 +757,15 @@ export class App {
     this.renderPanel();
     this.setStatus(`Opened ${document.name || label}: ${document.sectors.length} sectors.`);
     delete this.statusMessage.dataset.importSectors;
+    void this.resources.ready.then(() => this.sayMissingResources(token));
     return true;
+  }
+
+  /** A level naming WADs this browser lacks still opens; the banner says which files, and how to add them. */
+  private sayMissingResources(token: number): void {
+    if (token !== this.loadToken) return;
+    const source = textureSource(this.store.doc, this.resources.stored);
+    if (source.missing.length) this.banner.show(describeMissing(source.missing, source.name), "info");
   }
 
   // ---- Never losing a level -------------------------------------------------
@@ -1117,6 +1195,8 @@ export class App {
     }
     if (ctrl && key === "s") return (event.preventDefault(), this.save());
     if (ctrl && key === "o") return (event.preventDefault(), byId<HTMLInputElement>("file-input").click());
+    if (ctrl && event.shiftKey && key === "c" && this.hasLevel) return (event.preventDefault(), this.textureEditing.copyFromSelection());
+    if (ctrl && event.shiftKey && key === "v" && this.hasLevel) return (event.preventDefault(), this.textureEditing.pasteOnSelection());
     if (ctrl && key === "c") return (event.preventDefault(), this.copy(false));
     if (ctrl && key === "x") return (event.preventDefault(), this.copy(true));
     if (ctrl && key === "v") return (event.preventDefault(), void this.paste());

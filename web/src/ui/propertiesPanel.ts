@@ -3,7 +3,8 @@
 // a field whose values differ shows blank ("mixed"). With nothing selected it
 // shows the level's own name. Doom's numbers have named pickers (catalogPicker.ts):
 // a thing's type opens the thing browser, an edge's special and a sector's
-// effect their catalogues; the number or type stays editable beside it. It
+// effect their catalogues, a side's textures and a sector's flats the texture
+// browser (textureBrowser.ts); the number, type or name stays editable beside it. It
 // renders from the document and the selection and keeps nothing of its own
 // (the last ones are kept only to draw again when the sprites arrive).
 
@@ -26,6 +27,7 @@ import {
 import { CatalogPicker, type PickerOptions } from "./catalogPicker";
 import { el, showContent } from "./dom";
 import { thingBrowserOptions, thingThumbnail, ThingSprites } from "./thingBrowser";
+import type { TextureBrowser, TextureBrowserOptions } from "./textureBrowser";
 
 export interface PropertiesHost {
   /** Runs an edit through the store; false when it was refused (the host says why). */
@@ -34,6 +36,10 @@ export interface PropertiesHost {
   editable(): boolean;
   /** Gives the keyboard back to the map (after a pick). */
   focusMap?(): void;
+  /** The texture browser the texture and flat fields open (none: the names are typed only). */
+  textureBrowser?: TextureBrowser;
+  /** The hashes of the WADs kept in this browser, for the thing sprites' resource. */
+  keptResources?: () => ReadonlySet<string>;
 }
 
 type FieldKind = "number" | "text";
@@ -94,10 +100,13 @@ function pickerLabel(values: unknown[], describe: (value: never) => string): str
 
 export class PropertiesPanel {
   private readonly picker = new CatalogPicker();
-  private readonly sprites = new ThingSprites(() => {
-    this.picker.refresh();
-    if (this.last) this.render(...this.last);
-  });
+  private readonly sprites = new ThingSprites(
+    () => {
+      this.picker.refresh();
+      if (this.last) this.render(...this.last);
+    },
+    () => this.host.keptResources?.() ?? new Set(),
+  );
   private last: [LevelDocument | null, Selection] | null = null;
 
   constructor(
@@ -138,8 +147,20 @@ export class PropertiesPanel {
           { key: "floor", label: "Floor height", kind: "number", values: list.map((s) => s.floor), apply: set("floor") },
           { key: "ceiling", label: "Ceiling height", kind: "number", values: list.map((s) => s.ceiling), apply: set("ceiling") },
           { key: "light", label: "Light", kind: "number", values: list.map((s) => s.light), apply: set("light") },
-          { key: "floorMaterial", label: "Floor material", kind: "text", values: list.map((s) => s.floorMaterial), apply: set("floorMaterial") },
-          { key: "ceilingMaterial", label: "Ceiling material", kind: "text", values: list.map((s) => s.ceilingMaterial), apply: set("ceilingMaterial") },
+          this.flatField(
+            doc,
+            sectors,
+            "floorMaterial",
+            "Floor material",
+            list.map((s) => s.floorMaterial),
+          ),
+          this.flatField(
+            doc,
+            sectors,
+            "ceilingMaterial",
+            "Ceiling material",
+            list.map((s) => s.ceilingMaterial),
+          ),
           { key: "tag", label: "Tag", kind: "number", values: list.map((s) => s.tag ?? 0), apply: set("tag") },
           {
             key: "special",
@@ -197,7 +218,7 @@ export class PropertiesPanel {
           },
           { key: "tag", label: "Tag", kind: "number", values: records.map((e) => e.tag), apply: set("tag") },
         ]),
-        ...(["front", "back"] as const).map((side) => this.sideForm(edges, records, side)),
+        ...(["front", "back"] as const).map((side) => this.sideForm(doc, edges, records, side)),
         this.flags(edges, records),
       );
     }
@@ -307,6 +328,43 @@ export class PropertiesPanel {
     });
   }
 
+  /** A texture browser beside a field (when the host has one): after a pick the map has the keyboard, after Escape the button. */
+  private texturePicker(anchorProp: string, options: Omit<TextureBrowserOptions, "cancel">): FieldSpec["picker"] {
+    const browser = this.host.textureBrowser;
+    if (!browser) return undefined;
+    return {
+      label: options.current ?? "",
+      open: (anchor) =>
+        browser.show(anchor, {
+          ...options,
+          pick: (name) => {
+            options.pick(name);
+            this.host.focusMap?.();
+          },
+          cancel: () => this.root.querySelector<HTMLElement>(`[data-prop="${anchorProp}"]`)?.focus(),
+        }),
+    };
+  }
+
+  /** A sector's floor or ceiling material, typed or chosen in the texture browser's flats. */
+  private flatField(doc: LevelDocument, sectors: number[], key: "floorMaterial" | "ceilingMaterial", label: string, values: string[]): FieldSpec {
+    const current = common(values) as string | undefined;
+    return {
+      key,
+      label,
+      kind: "text",
+      values,
+      apply: (value) => commands.setSectorProperties(sectors, { [key]: value }),
+      picker: this.texturePicker(`sector-${key}-pick`, {
+        kind: "flat",
+        title: `${label} of ${sectors.length === 1 ? `sector ${sectors[0]}` : `${sectors.length} sectors`}`,
+        current,
+        doc,
+        pick: (name) => this.host.run(commands.setSectorProperties(sectors, { [key]: name })),
+      }),
+    };
+  }
+
   /** A new type for things; a unit's movement fields and order go with it (one undo step brings them back). */
   private setThingType(things: readonly number[], type: string): Command {
     return commands.setThingProperties(things, type === "unit" ? { type } : { type, unit: undefined, order: undefined });
@@ -334,15 +392,26 @@ export class PropertiesPanel {
    * A side's textures and offsets (Doom's sidedef): each field edits that one
    * field of the side on every selected edge, keeping the side's others.
    */
-  private sideForm(edges: readonly EdgePair[], records: Edge[], side: "front" | "back"): HTMLElement {
-    const texture = (field: "upper" | "middle" | "lower", label: string): FieldSpec => ({
-      key: `${side}-${field}`,
-      label,
-      kind: "text",
-      values: records.map((e) => e[side]?.[field] ?? ""),
-      apply: (value) => commands.setEdgeSide(edges, side, field, value === undefined ? undefined : String(value)),
-      optional: true,
-    });
+  private sideForm(doc: LevelDocument, edges: readonly EdgePair[], records: Edge[], side: "front" | "back"): HTMLElement {
+    const texture = (field: "upper" | "middle" | "lower", label: string): FieldSpec => {
+      const values = records.map((e) => e[side]?.[field] ?? "");
+      const current = common(values) as string | undefined;
+      return {
+        key: `${side}-${field}`,
+        label,
+        kind: "text",
+        values,
+        apply: (value) => commands.setEdgeSide(edges, side, field, value === undefined ? undefined : String(value)),
+        optional: true,
+        picker: this.texturePicker(`edge-${side}-${field}-pick`, {
+          kind: "wall",
+          title: `${side === "front" ? "Front" : "Back"} ${label.toLowerCase()} texture of ${edges.length === 1 ? `edge ${edges[0][0]}–${edges[0][1]}` : `${edges.length} edges`}`,
+          current: current || undefined,
+          doc,
+          pick: (name) => this.host.run(commands.setEdgeSide(edges, side, field, name)),
+        }),
+      };
+    };
     const offset = (field: "offsetX" | "offsetY", label: string): FieldSpec => ({
       key: `${side}-${field}`,
       label,

@@ -90,6 +90,14 @@ export interface WrightwoodTestApi {
     /** The textured look: none (flat colours), loading, ready (atlas tiles, names the WAD lacks) or failed. */
     textures: TextureState;
   };
+  /** Puts the 3D view's fly camera at `eye` looking at `target` (map coordinates, z the height). */
+  view3dLookAt(eye: { x: number; y: number; z: number }, target: { x: number; y: number; z: number }): void;
+  /** The surface under a page point in the 3D view: its sector, kind, loop edge (sector on its left) and material; null for none. */
+  view3dPick(x: number, y: number): { sector: number; kind: string; edge: { a: number; b: number } | null; material: string } | null;
+  /** The copied texture properties (Ctrl+Shift+C), null before a copy. */
+  textureClipboard(): unknown;
+  /** The hashes of the WADs kept in this browser (IndexedDB), once listed. */
+  keptResources(): Promise<string[]>;
   /** The 3D view drawn now and read back: RGB of every `step`-th pixel each way (empty before the view exists). */
   view3dPixels(step: number): number[];
   /** The editor's last message (a refusal or a hint), "" when none. */

@@ -1,13 +1,15 @@
 // The thing browser: the catalogue's thing types in a CatalogPicker, each with
 // its sprite as a thumbnail when the level uses one of the built-in Freedoom
-// IWADs (the resource its textures come from, textureResource), else with its
+// IWADs or a WAD kept in the browser (the resource its textures come from,
+// doom/resources.ts), else with its
 // plan colour and a note saying why there are no pictures. The IWAD is
 // fetched once per page and its sprites decoded once (readThingSprites).
 
 import { THING_ENTRIES, THING_TYPES, type ThingEntry } from "../doom/catalog";
 import { readThingSprites } from "../doom/catalog/sprites";
 import type { LevelDocument } from "../level/types";
-import { textureResource } from "../views/3d/textureClient";
+import { STORED_PREFIX, textureSource } from "../doom/resources";
+import { readStoredWad } from "../doom/resourceStore";
 import { THING_KIND_COLORS, thingKind } from "../views/plan/thingKinds";
 import type { PickerOptions } from "./catalogPicker";
 import { el } from "./dom";
@@ -21,7 +23,14 @@ export class ThingSprites {
   constructor(
     /** Told when a resource's sprites have arrived (or failed), so an open browser can show them. */
     private readonly changed: () => void,
+    /** The hashes of the WADs kept in this browser. */
+    private readonly kept: () => ReadonlySet<string> = () => new Set(),
   ) {}
+
+  /** The resource the sprites of `doc` come from, if it has one. */
+  resourceOf(doc: LevelDocument): string | undefined {
+    return textureSource(doc, this.kept()).url;
+  }
 
   /** The state for `url`, starting its load the first time. */
   get(url: string): SpriteState {
@@ -43,10 +52,15 @@ export class ThingSprites {
   }
 }
 
-async function load(url: string): Promise<Map<number, string>> {
+async function readResource(url: string): Promise<Uint8Array> {
+  if (url.startsWith(STORED_PREFIX)) return readStoredWad(url);
   const response = await fetch(url);
   if (!response.ok) throw new Error(`${url} answered ${response.status} ${response.statusText}`);
-  const sprites = readThingSprites(new Uint8Array(await response.arrayBuffer()), THING_TYPES);
+  return new Uint8Array(await response.arrayBuffer());
+}
+
+async function load(url: string): Promise<Map<number, string>> {
+  const sprites = readThingSprites(await readResource(url), THING_TYPES);
   const urls = new Map<number, string>();
   const canvas = document.createElement("canvas");
   const context = canvas.getContext("2d")!;
@@ -61,7 +75,7 @@ async function load(url: string): Promise<Map<number, string>> {
 
 /** The thumbnail of a Doom thing number: its sprite when known, else a dot in its plan colour. */
 export function thingThumbnail(sprites: ThingSprites, doc: LevelDocument, number: number): HTMLElement {
-  const url = textureResource(doc);
+  const url = sprites.resourceOf(doc);
   const state = url ? sprites.get(url) : undefined;
   const src = state?.state === "ready" ? state.urls.get(number) : undefined;
   if (src) return el("img", { class: "thing-sprite", src, alt: "", "data-sprite": number });
@@ -72,11 +86,12 @@ export function thingThumbnail(sprites: ThingSprites, doc: LevelDocument, number
 
 /** The picker options of the thing browser for `doc` (without `pick`, which the panel supplies). */
 export function thingBrowserOptions(sprites: ThingSprites, doc: LevelDocument, current: number | undefined): Omit<PickerOptions<ThingEntry>, "pick"> {
-  const url = textureResource(doc);
+  const url = sprites.resourceOf(doc);
   const note = () => {
     const state = url ? sprites.get(url) : undefined;
-    if (!url) return "No sprites: pictures show for levels from Freedoom's IWADs (this level names none).";
-    if (state?.state === "loading") return `Loading the sprites from ${url.replace(/^.*\//, "")}…`;
+    if (!url) return "No sprites: pictures show for levels whose WAD this browser has (Freedoom's IWADs, or a WAD dropped here).";
+    if (state?.state === "loading")
+      return `Loading the sprites from ${url.startsWith(STORED_PREFIX) ? "the WAD kept in this browser" : url.replace(/^.*\//, "")}…`;
     if (state?.state === "failed") return `No sprites: ${state.reason}.`;
     return undefined;
   };

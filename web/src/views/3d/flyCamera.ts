@@ -31,6 +31,11 @@ export class FlyCamera {
   }
 
   /** A key went down or up; returns whether it is one of the camera's. */
+  /** Whether the fly camera moves with `key` (W A S D Q E, any case). */
+  static movesWith(key: string): boolean {
+    return MOVE_KEYS.has(key.length === 1 ? key.toLowerCase() : key);
+  }
+
   key(key: string, down: boolean, shift: boolean): boolean {
     this.fast = shift;
     const k = key.length === 1 ? key.toLowerCase() : key;

@@ -8,7 +8,7 @@ import { readWad } from "../../import/wad";
 import { createRoomLevel } from "../../level/create";
 import { ATLAS_WIDTH, buildAtlas } from "./textureAtlas";
 import { SKY_FLAT } from "./sectorMesh";
-import { materialNames, skyTexture, textureResource } from "./textureClient";
+import { materialNames, skyTexture } from "./textureClient";
 
 const wad = new Uint8Array(readFileSync("/usr/share/games/doom/freedoom2.wad"));
 
@@ -16,11 +16,6 @@ describe("buildAtlas", () => {
   it("packs every texture and flat of freedoom2 MAP01 without overlap, each tile its texture's pixels", () => {
     const doc = importMap(wad, "MAP01").document;
     const names = materialNames(doc);
-    // The page names the source after the file it imported.
-    expect(textureResource({ ...doc, source: "freedoom2.wad MAP01" })).toBe("/resources/freedoom2.wad");
-    expect(textureResource({ ...doc, source: "FREEDOOM1.WAD E1M1" })).toBe("/resources/freedoom1.wad");
-    expect(textureResource({ ...doc, source: "mymap.wad MAP01" })).toBeUndefined();
-    expect(textureResource({ ...doc, source: undefined })).toBeUndefined();
     const atlas = buildAtlas(wad, [...names, "NOSUCHTX", "#ff0000", "-"]);
     expect(atlas.missing).toEqual(["NOSUCHTX"]);
     expect(atlas.problems).toEqual([]);

@@ -1,5 +1,6 @@
-// The page's side of the texture worker (textureWorker.ts), and which
-// resource a level's textures come from.
+// The page's side of the texture worker (textureWorker.ts): the 3D view's
+// atlas and the texture browser's catalogue and thumbnails. Which resource a
+// level's textures come from is doom/resources.ts's rule.
 
 import type { LevelDocument } from "../../level/types";
 import { isTextureName, type AtlasTile, type TextureAtlas } from "./textureAtlas";
@@ -7,24 +8,22 @@ import { WorkerCalls } from "./workerCalls";
 import { SKY_FLAT } from "./sectorMesh";
 import { thingTypeOf } from "../../doom/catalog";
 import { spriteRequest } from "../../doom/catalog/sprites";
+import type { TextureCatalogue, Thumbnail } from "./textureCatalogue";
 
-export interface TextureRequest {
-  id: number;
-  url: string;
-  names: string[];
-}
+/** Requests to the texture worker; `url` is the resource WAD (doom/resources.ts). */
+export type TextureRequest = { id: number; url: string } & (
+  { type: "atlas"; names: string[] } | { type: "catalogue" } | { type: "thumbnails"; kind: "wall" | "flat"; names: string[]; box: number }
+);
 
-export type TextureResponse = { id: number; atlas: Omit<TextureAtlas, "tiles"> & { tiles: [string, AtlasTile][] } } | { id: number; error: string };
+type WireAtlas = Omit<TextureAtlas, "tiles"> & { tiles: [string, AtlasTile][] };
 
-/**
- * The built-in resource a level's textures are in, from where it came from:
- * a map imported from Freedoom's IWADs ("freedoom2.wad MAP01"). Undefined
- * for levels of other WADs and levels made in Wrightwood.
- */
-export function textureResource(doc: LevelDocument): string | undefined {
-  const match = /^(freedoom[12]\.wad)\b/i.exec(doc.source ?? "");
-  return match ? `/resources/${match[1].toLowerCase()}` : undefined;
-}
+export type TextureResponse =
+  | { id: number; type: "atlas"; atlas: WireAtlas }
+  | { id: number; type: "catalogue"; catalogue: TextureCatalogue }
+  | { id: number; type: "thumbnails"; thumbnails: Thumbnail[] }
+  | { id: number; error: string };
+
+type TextureAnswer = Exclude<TextureResponse, { error: string }>;
 
 /**
  * The sky texture of a Doom map, by the game's rule: Doom II's MAP01–11
@@ -64,15 +63,31 @@ export function materialNames(doc: LevelDocument): string[] {
 }
 
 export class TextureClient {
-  private readonly calls = new WorkerCalls<TextureRequest, TextureResponse, TextureAtlas>(
+  private readonly calls = new WorkerCalls<TextureRequest, TextureResponse, TextureAnswer>(
     () => new Worker(new URL("./textureWorker.ts", import.meta.url), { type: "module" }),
     "the texture worker",
-    (response) => ({ ...response.atlas, tiles: new Map(response.atlas.tiles) }),
+    (response) => response,
   );
 
-  /** The atlas of `names` from the resource WAD at `url` (fetched once by the worker). */
-  load(url: string, names: string[]): Promise<TextureAtlas> {
-    return this.calls.call({ url, names });
+  /** The atlas of `names` from the resource WAD at `url` (read once by the worker). */
+  async load(url: string, names: string[]): Promise<TextureAtlas> {
+    const answer = await this.calls.call({ type: "atlas", url, names });
+    if (answer.type !== "atlas") throw new Error(`the texture worker answered "${answer.type}" to "atlas"`);
+    return { ...answer.atlas, tiles: new Map(answer.atlas.tiles) };
+  }
+
+  /** The names and sizes of the resource's wall textures and flats. */
+  async catalogue(url: string): Promise<TextureCatalogue> {
+    const answer = await this.calls.call({ type: "catalogue", url });
+    if (answer.type !== "catalogue") throw new Error(`the texture worker answered "${answer.type}" to "catalogue"`);
+    return answer.catalogue;
+  }
+
+  /** Thumbnails (at most `box` texels a side) of some of the resource's wall textures or flats. */
+  async thumbnails(url: string, kind: "wall" | "flat", names: string[], box: number): Promise<Thumbnail[]> {
+    const answer = await this.calls.call({ type: "thumbnails", url, kind, names, box });
+    if (answer.type !== "thumbnails") throw new Error(`the texture worker answered "${answer.type}" to "thumbnails"`);
+    return answer.thumbnails;
   }
 
   dispose(): void {

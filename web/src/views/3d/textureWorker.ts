@@ -1,12 +1,19 @@
-// The texture worker: fetches a resource WAD once, then builds the atlas of the
-// materials a level names (textureAtlas.ts), off the page's thread.
+// The texture worker: reads a resource WAD once (fetched from the server, or
+// kept in this browser's IndexedDB: resourceStore.ts), then builds the atlas
+// of the materials a level names (textureAtlas.ts), and answers the texture
+// browser (textureCatalogue.ts), off the page's thread.
 
+import { STORED_PREFIX } from "../../doom/resources";
+import { readStoredWad } from "../../doom/resourceStore";
 import { buildAtlas } from "./textureAtlas";
+import { CatalogueReader } from "./textureCatalogue";
 import type { TextureRequest, TextureResponse } from "./textureClient";
 
 const wads = new Map<string, Promise<Uint8Array>>();
+const readers = new Map<string, CatalogueReader>();
 
 async function fetchWad(url: string): Promise<Uint8Array> {
+  if (url.startsWith(STORED_PREFIX)) return readStoredWad(url);
   const response = await fetch(url);
   if (!response.ok) {
     const body = await response.text().catch(() => "");
@@ -21,19 +28,44 @@ async function fetchWad(url: string): Promise<Uint8Array> {
   return new Uint8Array(await response.arrayBuffer());
 }
 
+function wadAt(url: string): Promise<Uint8Array> {
+  let wad = wads.get(url);
+  if (!wad) {
+    wad = fetchWad(url);
+    wads.set(url, wad);
+  }
+  return wad;
+}
+
+async function readerAt(url: string): Promise<CatalogueReader> {
+  let reader = readers.get(url);
+  if (!reader) {
+    reader = new CatalogueReader(await wadAt(url));
+    readers.set(url, reader);
+  }
+  return reader;
+}
+
 self.onmessage = async (event: MessageEvent<TextureRequest>) => {
-  const { id, url, names } = event.data;
+  const request = event.data;
+  const { id, url } = request;
   const post = (message: TextureResponse, transfer: Transferable[] = []) => (self as unknown as Worker).postMessage(message, transfer);
   try {
-    let wad = wads.get(url);
-    if (!wad) {
-      wad = fetchWad(url);
-      wads.set(url, wad);
+    if (request.type === "catalogue") {
+      post({ id, type: "catalogue", catalogue: (await readerAt(url)).catalogue() });
+    } else if (request.type === "thumbnails") {
+      const thumbnails = (await readerAt(url)).thumbnails(request.kind, request.names, request.box);
+      post(
+        { id, type: "thumbnails", thumbnails },
+        thumbnails.map((t) => t.rgba.buffer),
+      );
+    } else {
+      const { tiles, ...atlas } = buildAtlas(await wadAt(url), request.names);
+      post({ id, type: "atlas", atlas: { ...atlas, tiles: [...tiles] } }, [atlas.texels.buffer, atlas.lightTable.buffer]);
     }
-    const { tiles, ...atlas } = buildAtlas(await wad, names);
-    post({ id, atlas: { ...atlas, tiles: [...tiles] } }, [atlas.texels.buffer, atlas.lightTable.buffer]);
   } catch (error) {
-    wads.delete(url); // the next level asks again
+    wads.delete(url); // the next request asks again
+    readers.delete(url);
     post({ id, error: error instanceof Error ? error.message : String(error) });
   }
 };

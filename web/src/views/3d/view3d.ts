@@ -1,7 +1,9 @@
 // The 3D view: a three.js renderer over LevelScene with an orbit camera (drag to
 // orbit, right/middle drag to pan, wheel to dolly), a free-fly camera (F toggles
 // it while the view has focus; see flyCamera.ts) and a first-person walk camera
-// driven by a walker state from the core. Clicking a surface reports it to `onPick`.
+// driven by a walker state from the core. Clicking a surface reports it to `onPick`;
+// the owner's `surfaceHooks` get the keys pressed over a surface, a right-click
+// on one, and a Ctrl+drag on a wall (texture alignment, ui/textureEditing.ts).
 // Units are one instanced mesh over the level (unitInstances.ts), placed by the owner.
 
 import { changedSectors, movedHeights, withMovedHeights, type MovedHeights } from "./movedSurfaces";
@@ -28,6 +30,19 @@ export interface WalkView {
   pitch: number;
 }
 
+/** What the owner does with surfaces under the pointer (texture editing); each returns whether it took the event. */
+export interface SurfaceHooks {
+  /** A key pressed while the view has focus (before the camera's keys in orbit mode). */
+  key(event: KeyboardEvent): boolean;
+  /** A right-click that did not pan, at page coordinates. */
+  menu(pick: Pick, at: { x: number; y: number }): void;
+  /** A Ctrl+left press on a surface: true starts a drag. */
+  dragStart(pick: Pick): boolean;
+  /** The drag so far, in texels at the surface (x right, y down on screen). */
+  dragMove(dx: number, dy: number): void;
+  dragEnd(commit: boolean): void;
+}
+
 export class View3D {
   readonly scene = new THREE.Scene();
   private readonly meshWorker = new MeshWorkerClient();
@@ -48,6 +63,10 @@ export class View3D {
   private dirty = true;
   /** Called when the user clicks a surface (sector floor, ceiling or wall). */
   onPick: (pick: Pick | undefined) => void = () => {};
+  /** Texture editing on the surface under the pointer; none until the owner sets them. */
+  surfaceHooks: SurfaceHooks | null = null;
+  /** The pointer over the canvas (client coordinates), null when it is elsewhere. */
+  private pointer: { x: number; y: number } | null = null;
   /** Milliseconds the last full or partial rebuild took (for the status line and benchmarks). */
   lastBuildMs = 0;
   /** performance.now() when the mesh worker's last sector arrived (for the benchmark), 0 before. */
@@ -206,6 +225,32 @@ export class View3D {
     return this.level.pick(raycaster);
   }
 
+  /** Puts the fly camera at `eye` looking at `target` (map coordinates, z the height). */
+  lookFrom(eye: { x: number; y: number; z: number }, target: { x: number; y: number; z: number }): void {
+    if (this.mode === "walk") return;
+    this.mode = "fly";
+    this.fly.lookFrom(eye, target);
+    this.invalidate();
+  }
+
+  /** The surface under the pointer, if it is over the view. */
+  pickUnderPointer(): Pick | undefined {
+    return this.pointer ? this.pickAt(this.pointer.x, this.pointer.y) : undefined;
+  }
+
+  /**
+   * Map units per screen pixel at a point of the scene (map coordinates), for
+   * a drag that moves a texture with the pointer: the view-space depth of the
+   * point times the projection's spread.
+   */
+  unitsPerPixel(point: { x: number; y: number; height: number }): number {
+    this.updateCamera();
+    const forward = new THREE.Vector3();
+    this.camera.getWorldDirection(forward);
+    const depth = new THREE.Vector3(point.x, point.height, -point.y).sub(this.camera.position).dot(forward);
+    return (2 * Math.max(1, depth) * Math.tan(THREE.MathUtils.degToRad(this.camera.fov / 2))) / Math.max(1, this.canvas.clientHeight);
+  }
+
   invalidate(): void {
     this.dirty = true;
     requestFrame(this, this.renderFrame);
@@ -287,10 +332,18 @@ export class View3D {
 
   private installInput(): void {
     let drag: { x: number; y: number; button: number; moved: boolean } | undefined;
+    /** A texture drag: where it started and texels per pixel there. */
+    let align: { x: number; y: number; scale: number } | undefined;
     this.canvas.addEventListener("contextmenu", (event) => event.preventDefault());
     // Keys reach the view when it has focus (a click gives it); the fly keys stop there, so the editor's letter keys do not fire.
     if (!this.canvas.hasAttribute("tabindex")) this.canvas.tabIndex = 0;
     const onKey = (event: KeyboardEvent, down: boolean) => {
+      const flying = this.mode === "fly" && FlyCamera.movesWith(event.key) && !event.ctrlKey;
+      if (down && !flying && this.mode !== "walk" && this.surfaceHooks?.key(event)) {
+        event.preventDefault();
+        event.stopPropagation();
+        return;
+      }
       if (event.ctrlKey || event.metaKey || event.altKey) return;
       if (down && (event.key === "f" || event.key === "F") && this.mode !== "walk") {
         this.setMode(this.mode === "fly" ? "orbit" : "fly");
@@ -305,11 +358,29 @@ export class View3D {
     this.canvas.addEventListener("keyup", (event) => onKey(event, false));
     this.canvas.addEventListener("blur", () => this.fly.release());
     this.canvas.addEventListener("pointerdown", (event) => {
-      drag = { x: event.clientX, y: event.clientY, button: event.button, moved: false };
       this.canvas.setPointerCapture(event.pointerId);
       this.canvas.focus({ preventScroll: true });
+      if (event.button === 0 && (event.ctrlKey || event.metaKey) && this.mode !== "walk" && this.surfaceHooks) {
+        const pick = this.pickAt(event.clientX, event.clientY);
+        if (pick && this.surfaceHooks.dragStart(pick)) {
+          align = { x: event.clientX, y: event.clientY, scale: this.unitsPerPixel(pick.point) };
+          return;
+        }
+      }
+      drag = { x: event.clientX, y: event.clientY, button: event.button, moved: false };
+    });
+    this.canvas.addEventListener("pointerleave", () => (this.pointer = null));
+    this.canvas.addEventListener("pointercancel", () => {
+      if (align) this.surfaceHooks?.dragEnd(false);
+      align = undefined;
+      drag = undefined;
     });
     this.canvas.addEventListener("pointermove", (event) => {
+      this.pointer = { x: event.clientX, y: event.clientY };
+      if (align) {
+        this.surfaceHooks?.dragMove((event.clientX - align.x) * align.scale, (event.clientY - align.y) * align.scale);
+        return;
+      }
       if (!drag || this.mode === "walk") return;
       const dx = event.clientX - drag.x,
         dy = event.clientY - drag.y;
@@ -331,7 +402,16 @@ export class View3D {
       this.invalidate();
     });
     this.canvas.addEventListener("pointerup", (event) => {
+      if (align) {
+        align = undefined;
+        this.surfaceHooks?.dragEnd(true);
+        return;
+      }
       if (drag && !drag.moved && drag.button === 0) this.onPick(this.pickAt(event.clientX, event.clientY));
+      if (drag && !drag.moved && drag.button === 2 && this.mode !== "walk") {
+        const pick = this.pickAt(event.clientX, event.clientY);
+        if (pick) this.surfaceHooks?.menu(pick, { x: event.clientX, y: event.clientY });
+      }
       drag = undefined;
     });
     this.canvas.addEventListener(

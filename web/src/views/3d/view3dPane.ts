@@ -10,8 +10,9 @@ import type { LevelDocument } from "../../level/types";
 import type { PreviewFrame } from "../../engine/frames";
 import type { Pick } from "./levelScene";
 import { documentUnitCount, placeDocumentUnits, placePreviewUnits } from "./unitPlacement";
-import { View3D } from "./view3d";
-import { materialNames, skyTexture, TextureClient, textureResource } from "./textureClient";
+import { View3D, type SurfaceHooks } from "./view3d";
+import { materialNames, skyTexture, TextureClient } from "./textureClient";
+import { textureSource } from "../../doom/resources";
 
 /** Where the textured look stands: none (flat colours), loading, ready (tiles, names missing), failed. */
 export type TextureState =
@@ -49,10 +50,13 @@ export class View3DPane {
   /** The plan's selected sectors, tinted in 3D (kept while the view does not exist yet). */
   private selectedSectors: readonly number[] = [];
   onPick: (pick: Pick | undefined) => void = () => {};
+  /** Texture editing on surfaces (given to the view when it is made). */
+  surfaceHooks: SurfaceHooks | null = null;
   /** Called when the textures cannot be loaded (the view keeps its flat colours). */
   onTextureProblem: (message: string) => void = () => {};
   textures: TextureState = { state: "none" };
-  private readonly textureLoader = new TextureClient();
+  /** The texture worker, shared with the texture browser (one copy of the resource WAD). */
+  readonly textureLoader = new TextureClient();
   /** The resource and material names the atlas shown (or coming) was asked for. */
   private textureKey = "";
   onToggle: () => void = () => {};
@@ -61,6 +65,8 @@ export class View3DPane {
     private readonly pane: HTMLElement,
     private readonly canvas: HTMLCanvasElement,
     fullButton: HTMLElement,
+    /** The hashes of the WADs kept in this browser (doom/resourceStore.ts). */
+    private readonly keptResources: () => ReadonlySet<string> = () => new Set(),
   ) {
     fullButton.addEventListener("click", () => this.toggleFull());
     document.addEventListener("fullscreenchange", () => {
@@ -84,6 +90,7 @@ export class View3DPane {
       if (!this.view) {
         this.view = new View3D(this.canvas);
         this.view.onPick = (pick) => this.onPick(pick);
+        this.view.surfaceHooks = this.surfaceHooks;
         this.view.highlight(this.selectedSectors);
       }
       if (doc) this.flush(doc);
@@ -143,14 +150,21 @@ export class View3DPane {
     else view.showUnits(documentUnitCount(doc), (m, c) => placeDocumentUnits(doc, m, c));
   }
 
+  /** A WAD was kept in the browser: the level's textures may come from it now. */
+  resourcesChanged(doc: LevelDocument | null): void {
+    this.textureKey = "\u0000";
+    if (doc && this.visible && this.view) this.loadTextures(doc);
+  }
+
   /**
-   * Textures for a level imported from Freedoom's IWADs: the atlas of the
+   * Textures for a level whose resource this viewer has (doom/resources.ts: a
+   * WAD kept in the browser, or a built-in Freedoom IWAD): the atlas of the
    * materials it names, built in the texture worker, asked again when a
    * material is added or the level changes; other levels keep flat colours.
    */
   private loadTextures(doc: LevelDocument): void {
     const view = this.view!;
-    const url = textureResource(doc);
+    const url = textureSource(doc, this.keptResources()).url;
     const names = url ? materialNames(doc) : [];
     const key = url ? `${url}\n${names.join("\n")}` : "";
     if (key === this.textureKey) return;

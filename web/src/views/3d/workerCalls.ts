@@ -2,6 +2,9 @@
 // result, or { id, error }. Answered in any order; a worker that fails rejects
 // every call in flight, and the next call starts a fresh worker.
 
+/** A request without its id (each member of a union of requests keeps its own fields). */
+type WithoutId<T> = T extends unknown ? Omit<T, "id"> : never;
+
 export class WorkerCalls<Request extends { id: number }, Response extends { id: number }, Answer> {
   private worker: Worker | null = null;
   private nextId = 1;
@@ -15,7 +18,7 @@ export class WorkerCalls<Request extends { id: number }, Response extends { id: 
     private readonly answer: (response: Exclude<Response, { error: string }>) => Answer,
   ) {}
 
-  call(request: Omit<Request, "id">, transfer: Transferable[] = []): Promise<Answer> {
+  call(request: WithoutId<Request>, transfer: Transferable[] = []): Promise<Answer> {
     const worker = this.ensureWorker();
     const id = this.nextId++;
     return new Promise((resolve, reject) => {

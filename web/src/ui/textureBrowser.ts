@@ -1,0 +1,389 @@
+// The texture browser: the level's resource textures as thumbnails, wall
+// textures and flats on two tabs (the kind the surface takes is the one that
+// can be picked), a search box, and the order of textureOrder.ts (recently
+// used, then the textures this map uses, then the rest). Opened from a
+// texture field of the properties panel or on a surface in 3D. Keyboard
+// first, like the catalogue picker: it opens with the search box focused;
+// the arrows move through the grid, Enter picks, Escape closes (the opener
+// gets the keyboard back). The names and sizes come from the texture worker
+// once per resource (the same decoded WAD the 3D view's atlas is built from);
+// thumbnails are asked for only as their items scroll into view
+// (IntersectionObserver), in batches, and kept for the page's life, so a
+// freedoom2 list of a thousand textures opens at once and scrolls smoothly.
+
+import type { LevelDocument } from "../level/types";
+import type { TextureSource } from "../doom/resources";
+import type { TextureClient } from "../views/3d/textureClient";
+import type { TextureCatalogue, Thumbnail } from "../views/3d/textureCatalogue";
+import { orderTextures, usedTextures, withRecent, type TextureKind } from "./textureOrder";
+import { el } from "./dom";
+
+/** Thumbnail size in texels (shown in a 64-pixel box). */
+const THUMB_BOX = 64;
+const RECENT_KEY = "wrightwood.recentTextures.";
+
+export interface TextureBrowserOptions {
+  /** The kind the surface takes: its tab is shown first and only its names can be picked. */
+  kind: TextureKind;
+  /** What is being chosen, for the title ("Front middle texture of edge 3–4"). */
+  title: string;
+  /** The name the surface has now (marked, and active when nothing is typed). */
+  current?: string;
+  doc: LevelDocument;
+  pick: (name: string) => void;
+  /** Closed without a pick (Escape, a press outside). */
+  cancel?: () => void;
+}
+
+interface Item {
+  name: string;
+  element: HTMLElement;
+}
+
+interface Open {
+  options: TextureBrowserOptions;
+  tab: TextureKind;
+  root: HTMLElement;
+  search: HTMLInputElement;
+  note: HTMLElement;
+  list: HTMLElement;
+  tabs: Record<TextureKind, HTMLButtonElement>;
+  items: Item[];
+  active: number;
+  observer: IntersectionObserver;
+  /** Names waiting for their thumbnails (batched per frame). */
+  wanted: Set<string>;
+  flushing: boolean;
+}
+
+function readRecent(kind: TextureKind): string[] {
+  try {
+    const parsed: unknown = JSON.parse(localStorage.getItem(RECENT_KEY + kind) ?? "[]");
+    return Array.isArray(parsed) ? parsed.filter((n): n is string => typeof n === "string") : [];
+  } catch {
+    return [];
+  }
+}
+
+function writeRecent(kind: TextureKind, names: string[]): void {
+  try {
+    localStorage.setItem(RECENT_KEY + kind, JSON.stringify(names));
+  } catch {
+    // Storage full or off: the list lives for this page only.
+  }
+}
+
+export class TextureBrowser {
+  private open: Open | null = null;
+  private readonly catalogues = new Map<string, Promise<TextureCatalogue>>();
+  private readonly loadedCatalogues = new Map<string, TextureCatalogue>();
+  private readonly thumbs = new Map<string, Thumbnail | null>();
+  private readonly outside = (event: PointerEvent) => {
+    if (this.open && !this.open.root.contains(event.target as Node)) this.close(true);
+  };
+
+  constructor(
+    private readonly client: () => TextureClient,
+    private readonly source: (doc: LevelDocument) => TextureSource,
+  ) {}
+
+  get isOpen(): boolean {
+    return this.open !== null;
+  }
+
+  /** Opens the browser by `anchor` (a field's button, or the 3D canvas), closing any other. */
+  show(anchor: HTMLElement, options: TextureBrowserOptions): void {
+    this.close(false);
+    const search = el("input", {
+      type: "search",
+      class: "picker-search",
+      "aria-label": "Search textures by name",
+      placeholder: "Type part of a name",
+      autocomplete: "off",
+      spellcheck: "false",
+    });
+    const tab = (kind: TextureKind, label: string) =>
+      el("button", {
+        type: "button",
+        class: "texture-tab",
+        role: "tab",
+        "data-kind": kind,
+        "aria-selected": kind === options.kind ? "true" : "false",
+        text: label,
+      });
+    const tabs = { wall: tab("wall", "Wall textures"), flat: tab("flat", "Flats") };
+    const note = el("p", { class: "picker-note" });
+    const list = el("ul", { class: "texture-grid", role: "listbox", "aria-label": options.title });
+    const root = el(
+      "div",
+      { class: "catalog-picker texture-browser", role: "dialog", "aria-label": options.title, id: "texture-browser" },
+      el("div", { class: "picker-title", text: options.title }),
+      el("div", { class: "texture-tabs", role: "tablist" }, tabs.wall, tabs.flat),
+      search,
+      note,
+      list,
+    );
+    const observer = new IntersectionObserver((entries) => this.visible(entries), { root: list, rootMargin: "128px" });
+    const open: Open = { options, tab: options.kind, root, search, note, list, tabs, items: [], active: 0, observer, wanted: new Set(), flushing: false };
+    this.open = open;
+    search.addEventListener("input", () => this.render());
+    search.addEventListener("keydown", (event) => this.keyDown(event));
+    for (const kind of ["wall", "flat"] as const) tabs[kind].addEventListener("click", () => this.switchTab(kind));
+    list.addEventListener("click", (event) => {
+      const item = (event.target as Element).closest<HTMLElement>("[data-index]");
+      if (item) this.pick(Number(item.dataset.index));
+    });
+    document.body.append(root);
+    this.place(anchor);
+    window.addEventListener("pointerdown", this.outside, { capture: true });
+    this.render();
+    search.focus();
+    const url = this.source(options.doc).url;
+    if (url && !this.loadedCatalogues.has(url)) {
+      let loading = this.catalogues.get(url);
+      if (!loading) {
+        loading = this.client().catalogue(url);
+        this.catalogues.set(url, loading);
+      }
+      loading.then(
+        (catalogue) => {
+          this.loadedCatalogues.set(url, catalogue);
+          if (this.open === open) this.render();
+        },
+        (error: Error) => {
+          this.catalogues.delete(url);
+          if (this.open === open) this.showNote(`No thumbnails: ${error.message}.`);
+        },
+      );
+    }
+  }
+
+  /** Closes it; `cancelled` tells the opener nothing was picked. */
+  close(cancelled = true): void {
+    const open = this.open;
+    if (!open) return;
+    this.open = null;
+    open.observer.disconnect();
+    window.removeEventListener("pointerdown", this.outside, { capture: true });
+    open.root.remove();
+    if (cancelled) open.options.cancel?.();
+  }
+
+  private place(anchor: HTMLElement): void {
+    const root = this.open!.root;
+    const box = anchor.getBoundingClientRect();
+    const width = Math.min(window.innerWidth - 16, 460);
+    root.style.width = `${width}px`;
+    root.style.left = `${Math.max(8, Math.min(box.left, window.innerWidth - width - 8))}px`;
+    const below = window.innerHeight - box.bottom;
+    if (anchor instanceof HTMLCanvasElement) {
+      // Over the 3D view, from its top: the surface stays in sight beside it.
+      root.style.top = `${Math.max(8, box.top + 8)}px`;
+      root.style.maxHeight = `${window.innerHeight - Math.max(8, box.top + 8) - 8}px`;
+    } else if (below >= 360 || below >= box.top) {
+      root.style.top = `${box.bottom + 4}px`;
+      root.style.maxHeight = `${below - 12}px`;
+    } else {
+      root.style.bottom = `${window.innerHeight - box.top + 4}px`;
+      root.style.maxHeight = `${box.top - 12}px`;
+    }
+  }
+
+  private switchTab(kind: TextureKind): void {
+    const open = this.open!;
+    open.tab = kind;
+    for (const k of ["wall", "flat"] as const) open.tabs[k].setAttribute("aria-selected", String(k === kind));
+    this.render();
+    open.search.focus();
+  }
+
+  private showNote(text: string | undefined): void {
+    const note = this.open!.note;
+    note.hidden = !text;
+    note.textContent = text ?? "";
+  }
+
+  /** The names of the open tab: the resource's when its catalogue is in, else those the map uses. */
+  private names(open: Open, url: string | undefined): { names: string[]; sizes: Map<string, string> } {
+    const catalogue = url ? this.loadedCatalogues.get(url) : undefined;
+    const sizes = new Map<string, string>();
+    if (!catalogue) return { names: [...usedTextures(open.options.doc, open.tab)], sizes };
+    if (open.tab === "flat") return { names: catalogue.flats, sizes };
+    for (const t of catalogue.textures) sizes.set(t.name, `${t.width}×${t.height}`);
+    return { names: catalogue.textures.map((t) => t.name), sizes };
+  }
+
+  private render(): void {
+    const open = this.open!;
+    const { options } = open;
+    const source = this.source(options.doc);
+    const { names, sizes } = this.names(open, source.url);
+    const query = open.search.value;
+    const groups = orderTextures(names, readRecent(open.tab), usedTextures(options.doc, open.tab), query);
+    const pickable = open.tab === options.kind;
+    const current = options.current?.toUpperCase();
+    if (!source.url) this.showNote("No thumbnails: this level names no WAD this browser has; the names listed are the ones the map uses.");
+    else if (!this.loadedCatalogues.has(source.url)) this.showNote(`Loading the textures of ${source.name}…`);
+    else if (!pickable)
+      this.showNote(
+        options.kind === "wall"
+          ? "Flats go on floors and ceilings; a wall takes a wall texture."
+          : "Wall textures go on walls; a floor or ceiling takes a flat.",
+      );
+    else this.showNote(undefined);
+    open.observer.disconnect();
+    open.items = [];
+    const elements: HTMLElement[] = [];
+    for (const group of groups) {
+      elements.push(el("li", { class: "picker-group texture-group", role: "presentation", text: group.title }));
+      for (const name of group.names) {
+        const index = open.items.length;
+        const element = el(
+          "li",
+          {
+            class: `texture-item${name === current ? " current" : ""}`,
+            role: "option",
+            id: `texture-option-${index}`,
+            "data-index": index,
+            "data-name": name,
+            "aria-selected": "false",
+            "aria-disabled": pickable ? undefined : "true",
+            title: sizes.get(name) ? `${name}, ${sizes.get(name)}` : name,
+          },
+          el("span", { class: "texture-thumb" }),
+          el("span", { class: "texture-name", text: name }),
+          sizes.get(name) ? el("small", { class: "texture-size", text: sizes.get(name) }) : null,
+        );
+        open.items.push({ name, element });
+        elements.push(element);
+      }
+    }
+    if (open.items.length === 0)
+      elements.push(el("li", { class: "picker-empty", role: "presentation", text: query.trim() ? `No texture matches "${query.trim()}".` : "No textures." }));
+    open.list.replaceChildren(...elements);
+    // The current name is active while nothing is typed; else the best match.
+    open.active = Math.max(0, query.trim() === "" && current ? open.items.findIndex((i) => i.name === current) : 0);
+    for (const item of open.items) {
+      const thumb = source.url ? this.thumbs.get(this.thumbKey(source.url, open.tab, item.name)) : undefined;
+      if (thumb) this.draw(item.element, thumb);
+      else if (source.url && thumb === undefined) open.observer.observe(item.element);
+    }
+    this.markActive();
+  }
+
+  private thumbKey(url: string, kind: TextureKind, name: string): string {
+    return `${url}\n${kind}\n${name}`;
+  }
+
+  private visible(entries: IntersectionObserverEntry[]): void {
+    const open = this.open;
+    if (!open) return;
+    for (const entry of entries) {
+      if (!entry.isIntersecting) continue;
+      open.observer.unobserve(entry.target);
+      open.wanted.add((entry.target as HTMLElement).dataset.name!);
+    }
+    if (open.wanted.size && !open.flushing) {
+      open.flushing = true;
+      requestAnimationFrame(() => void this.fetchThumbs(open));
+    }
+  }
+
+  /** Asks the worker for the wanted thumbnails (one batch), draws them, and asks again if more were wanted meanwhile. */
+  private async fetchThumbs(open: Open): Promise<void> {
+    const url = this.source(open.options.doc).url;
+    const kind = open.tab;
+    const names = [...open.wanted];
+    open.wanted.clear();
+    if (!url || names.length === 0) {
+      open.flushing = false;
+      return;
+    }
+    let thumbnails: Thumbnail[] = [];
+    try {
+      thumbnails = await this.client().thumbnails(url, kind, names, THUMB_BOX);
+    } catch (error) {
+      if (this.open === open) this.showNote(`No thumbnails: ${(error as Error).message}.`);
+    }
+    const got = new Map(thumbnails.map((t) => [t.name, t]));
+    for (const name of names) this.thumbs.set(this.thumbKey(url, kind, name), got.get(name) ?? null);
+    if (this.open === open && open.tab === kind) {
+      for (const item of open.items) {
+        const thumb = got.get(item.name);
+        if (thumb) this.draw(item.element, thumb);
+      }
+    }
+    if (this.open === open && open.wanted.size) void this.fetchThumbs(open);
+    else open.flushing = false;
+  }
+
+  private draw(element: HTMLElement, thumb: Thumbnail): void {
+    const box = element.querySelector(".texture-thumb");
+    if (!box || box.firstChild) return;
+    const canvas = el("canvas", { class: "texture-picture", width: thumb.width, height: thumb.height, "data-thumb": thumb.name });
+    canvas.getContext("2d")?.putImageData(new ImageData(new Uint8ClampedArray(thumb.rgba), thumb.width, thumb.height), 0, 0);
+    box.append(canvas);
+  }
+
+  private markActive(): void {
+    const open = this.open!;
+    open.items.forEach((item, i) => {
+      item.element.classList.toggle("active", i === open.active);
+      item.element.setAttribute("aria-selected", String(i === open.active));
+    });
+    const active = open.items[open.active];
+    open.search.setAttribute("aria-activedescendant", active ? active.element.id : "");
+    active?.element.scrollIntoView({ block: "nearest" });
+  }
+
+  /** How many items one row of the grid holds (from their positions). */
+  private columns(): number {
+    const items = this.open!.items;
+    if (items.length < 2) return 1;
+    const top = items[0].element.offsetTop;
+    let n = 1;
+    while (n < items.length && items[n].element.offsetTop === top) n++;
+    return n;
+  }
+
+  private keyDown(event: KeyboardEvent): void {
+    const open = this.open!;
+    const last = open.items.length - 1;
+    const search = open.search;
+    const caretAtEnd = search.selectionStart === search.value.length;
+    const columns = this.columns();
+    const step: Record<string, number> = { ArrowDown: columns, ArrowUp: -columns, PageDown: columns * 4, PageUp: -columns * 4 };
+    if (event.key === "ArrowRight" && caretAtEnd) step.ArrowRight = 1;
+    if (event.key === "ArrowLeft" && (search.value === "" || search.selectionEnd === 0)) step.ArrowLeft = -1;
+    if (event.key in step) {
+      open.active = Math.max(0, Math.min(last, open.active + step[event.key]));
+      this.markActive();
+    } else if (event.key === "Home" && event.ctrlKey) {
+      open.active = 0;
+      this.markActive();
+    } else if (event.key === "End" && event.ctrlKey) {
+      open.active = Math.max(0, last);
+      this.markActive();
+    } else if (event.key === "Enter") {
+      this.pick(open.active);
+    } else if (event.key === "Escape" || event.key === "Tab") {
+      this.close(true);
+    } else return;
+    event.preventDefault();
+    event.stopPropagation();
+  }
+
+  private pick(index: number): void {
+    const open = this.open!;
+    const item = open.items[index];
+    if (!item) return;
+    if (open.tab !== open.options.kind) {
+      open.active = index;
+      this.markActive();
+      return;
+    }
+    writeRecent(open.tab, withRecent(readRecent(open.tab), item.name));
+    this.close(false);
+    open.options.pick(item.name);
+  }
+}
