@@ -35,7 +35,9 @@ test("freedoom2 MAP01 shows its textures in 3D, and in walk mode the door's own 
   const doc = await importMap01(page);
   await page.keyboard.press("3");
   await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().textures.state), { timeout: 30_000 }).toBe("ready");
-  expect(await page.evaluate(() => window.wrightwood.view3d().textures)).toMatchObject({ url: "/resources/freedoom2.wad", missing: [] });
+  // The imported WAD is kept in the browser and named by the level; the textures come from that copy.
+  expect(doc.resources).toEqual([{ name: "freedoom2.wad", size: wad.length, sha256: expect.stringMatching(/^[0-9a-f]{64}$/) }]);
+  expect(await page.evaluate(() => window.wrightwood.view3d().textures)).toMatchObject({ url: `idb:${doc.resources![0].sha256}`, missing: [] });
   // The orbit overview: the level's pixels (not the background) are the game's colours.
   const background = (await pixels(page, 2))[0];
   const level = (await pixels(page, 2)).filter((c) => c !== background);
@@ -69,9 +71,9 @@ test("freedoom2 MAP01 shows its textures in 3D, and in walk mode the door's own 
   };
   expect(share(await middle(), doorColours)).toBeGreaterThan(0.9);
 
-  // The same level with no Freedoom source has no textures: flat colours, which are not the game's.
+  // The same level with no Freedoom source and no resources has no textures: flat colours, which are not the game's.
   await page.keyboard.press("Escape");
-  await page.evaluate((d) => window.wrightwood.loadDocument({ ...d, source: undefined, name: "No source" }), doc);
+  await page.evaluate((d) => window.wrightwood.loadDocument({ ...d, source: undefined, resources: undefined, name: "No source" }), doc);
   await expect.poll(() => page.evaluate(() => window.wrightwood.document()?.name)).toBe("No source");
   await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().textures.state)).toBe("none");
   const flat = (await pixels(page, 2)).filter((c) => c !== background);

@@ -59,6 +59,12 @@ export const KEY_REFERENCE: [string, string][] = [
   ["R / Shift+R, Ctrl+R", "Rotate the selection 90° / −90°; rotate or scale by typed amounts"],
   ["Ctrl+C  Ctrl+X  Ctrl+V  Ctrl+D", "Copy, cut, paste at the mouse, duplicate"],
   ["Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y", "Undo / redo"],
+  [
+    "Ctrl+Shift+C / Ctrl+Shift+V",
+    "Copy / paste texture properties (a side's textures and offsets, a sector's flats): the selection, or the surface under the mouse in 3D",
+  ],
+  ["Enter (3D, over a surface)", "Choose its texture or flat in the texture browser (also the right-click menu)"],
+  ["Ctrl+drag, arrows, Shift+A (3D, on a wall)", "Move its texture offsets with the mouse / by 1 (Shift: 8); auto-align the walls carrying its texture"],
   ["[  ]", "Grid smaller / larger"],
   ["G", "Snap to vertices and edges on or off"],
   ["F", "Fit the level in the view"],

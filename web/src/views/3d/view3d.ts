@@ -369,7 +369,12 @@ export class View3D {
       }
       drag = { x: event.clientX, y: event.clientY, button: event.button, moved: false };
     });
-    this.canvas.addEventListener("pointerleave", () => (this.pointer = null));
+    this.canvas.addEventListener("pointerleave", (event) => {
+      // Left for a dialog opened over the view (the texture browser, a menu): the pointer is still over the same surface.
+      const box = this.canvas.getBoundingClientRect();
+      const over = event.clientX >= box.left && event.clientX < box.right && event.clientY >= box.top && event.clientY < box.bottom;
+      if (!over) this.pointer = null;
+    });
     this.canvas.addEventListener("pointercancel", () => {
       if (align) this.surfaceHooks?.dragEnd(false);
       align = undefined;
