@@ -6,13 +6,17 @@
 // the keyboard back; save as WAD and import the download: the side has the new
 // texture. The dropped WAD was kept in the browser: after a reload the level's
 // textures come from that copy. A level naming a WAD the viewer lacks says
-// which one and still opens.
+// which one and still opens; dropping that WAD then keeps it and the level's
+// textures come from it.
 
+import { createHash } from "node:crypto";
 import { readFileSync } from "node:fs";
 import { expect, test, type Page } from "@playwright/test";
+import { writeWad } from "../../web/src/doom/wadFile";
 import { importMap } from "../../web/src/import/index";
+import { readWad } from "../../web/src/import/wad";
 import type { LevelDocument } from "../../web/src/level/types";
-import { getDocument, importMap01, pointInSector, waitReady } from "./helpers";
+import { FREEDOOM2, getDocument, importMap01, pointInSector, waitReady } from "./helpers";
 
 interface Wall {
   edge: number;
@@ -158,10 +162,45 @@ test("freedoom2 MAP01: a wall's texture from the browser, aligned by dragging in
     .poll(() => page.evaluate(() => window.wrightwood.view3d().textures), { timeout: 30_000 })
     .toMatchObject({ state: "ready", url: `idb:${sha256}`, missing: [] });
 
-  // A level naming a WAD this browser lacks opens, and the banner names the file.
-  const lacking = { ...(await getDocument(page)), name: "Needs mine.wad", resources: [{ name: "mine.wad", size: 123456, sha256: "ab".repeat(32) }] };
+  // A level naming a WAD this browser lacks opens, and the banner names the file; dropping that WAD keeps it for the level.
+  const mine = mineWad();
+  const resource = { name: "mine.wad", size: mine.length, sha256: createHash("sha256").update(mine).digest("hex") };
+  const restored = await getDocument(page);
+  const lacking = {
+    ...restored,
+    name: "Needs mine.wad",
+    resources: [resource],
+    sectors: restored.sectors.map((s, i) => (i === 0 ? { ...s, floorMaterial: "MYFLAT" } : s)),
+  };
   await page.evaluate((d) => window.wrightwood.loadDocument(d), lacking);
   await expect.poll(() => page.evaluate(() => window.wrightwood.document()?.name)).toBe("Needs mine.wad");
   await expect(page.locator("#banner")).toContainText("mine.wad");
   await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().textures.state)).toBe("none");
+  await page.locator("#file-input").setInputFiles({ name: "mine.wad", mimeType: "application/octet-stream", buffer: Buffer.from(mine) });
+  await expect(page.locator("#status-message")).toContainText("Kept mine.wad");
+  await expect(page.locator("#banner")).toBeHidden();
+  expect((await getDocument(page)).name).toBe("Needs mine.wad");
+  await expect
+    .poll(() => page.evaluate(() => window.wrightwood.view3d().textures), { timeout: 30_000 })
+    .toMatchObject({ state: "ready", url: `idb:${resource.sha256}` });
+  const textured = await page.evaluate(() => window.wrightwood.view3d().textures);
+  expect(textured.state === "ready" && textured.tiles > 0 && !textured.missing.includes("MYFLAT")).toBe(true);
 });
+
+/** A small PWAD of the user's own: freedoom2's palette and light tables and one flat, MYFLAT. */
+function mineWad(): Uint8Array {
+  const iwad = new Uint8Array(readFileSync(FREEDOOM2));
+  const directory = readWad(iwad);
+  const lump = (name: string) => {
+    const entry = directory.lumps.find((l) => l.name === name)!;
+    return iwad.slice(entry.offset, entry.offset + entry.size);
+  };
+  const flat = new Uint8Array(64 * 64).map((_, i) => (i * 7) % 256);
+  return writeWad([
+    { name: "PLAYPAL", data: lump("PLAYPAL") },
+    { name: "COLORMAP", data: lump("COLORMAP") },
+    { name: "F_START", data: new Uint8Array(0) },
+    { name: "MYFLAT", data: flat },
+    { name: "F_END", data: new Uint8Array(0) },
+  ]);
+}
