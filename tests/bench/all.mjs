@@ -22,6 +22,7 @@ const benches = [
   { name: "physics", file: "physics.ts", about: "the swordsman's physics: character tick, crowd, re-simulation, in wasm and native" },
   { name: "scripts", file: "scripts.ts", about: "script VM vs Lua 5.4 and wasm vs native, waiting threads, compile time" },
   { name: "script-editor", file: "scriptEditor.ts", about: "the Scripts panel in Chromium: keystroke to diagnostics on a 2,000-line script" },
+  { name: "textures", file: "textures.ts", about: "the texture browser in Chromium on freedoom2's 903 wall textures: open, filter, thumbnails" },
 ];
 const wanted = process.argv.slice(2);
 let failed = 0;

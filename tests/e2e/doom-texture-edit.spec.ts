@@ -94,7 +94,7 @@ test("freedoom2 MAP01: a wall's texture from the browser, aligned by dragging in
   // The map's own textures come before the rest, with thumbnails drawn as they scroll into view.
   await expect(browser.locator(".texture-group").first()).toHaveText(/In this map|Recently used/);
   await expect(browser.locator(`.texture-item[data-name="${before.middle!.toUpperCase()}"] canvas[data-thumb]`)).toHaveCount(1, { timeout: 15_000 });
-  expect(await browser.locator(".texture-item").count()).toBeGreaterThan(800);
+  await expect.poll(() => browser.locator(".texture-item").count()).toBeGreaterThan(800);
   await page.keyboard.type(chosen);
   await expect(browser.locator(".texture-item.active")).toHaveAttribute("data-name", chosen);
   await page.keyboard.press("Enter");

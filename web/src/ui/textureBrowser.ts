@@ -8,8 +8,12 @@
 // gets the keyboard back). The names and sizes come from the texture worker
 // once per resource (the same decoded WAD the 3D view's atlas is built from);
 // thumbnails are asked for only as their items scroll into view
-// (IntersectionObserver), in batches, and kept for the page's life, so a
-// freedoom2 list of a thousand textures opens at once and scrolls smoothly.
+// (IntersectionObserver), in batches. An item's element, with its drawn
+// thumbnail, is made once per resource and kept for the page's life, so an
+// open or a keystroke only orders the names and puts the kept elements in
+// place, a screenful at once and the rest over the next frames (laying out
+// a thousand grid items in one go took tens of milliseconds): freedoom2's
+// 903 textures open at once and filter as you type (tests/bench/textures.ts).
 
 import type { LevelDocument } from "../level/types";
 import type { TextureSource } from "../doom/resources";
@@ -18,6 +22,9 @@ import type { TextureCatalogue, Thumbnail } from "../views/3d/textureCatalogue";
 import { orderTextures, usedTextures, withRecent, type TextureKind } from "./textureOrder";
 import { el } from "./dom";
 
+/** Items put in the list at once (more than a screenful), and then per frame. */
+const FIRST_ITEMS = 120;
+const ITEMS_PER_FRAME = 200;
 /** Thumbnail size in texels (shown in a 64-pixel box). */
 const THUMB_BOX = 64;
 const RECENT_KEY = "wrightwood.recentTextures.";
@@ -40,6 +47,8 @@ interface Item {
   element: HTMLElement;
 }
 
+let nextItemId = 0;
+
 interface Open {
   options: TextureBrowserOptions;
   tab: TextureKind;
@@ -49,11 +58,16 @@ interface Open {
   list: HTMLElement;
   tabs: Record<TextureKind, HTMLButtonElement>;
   items: Item[];
+  /** Each shown name's place in `items`. */
+  indexOf: Map<string, number>;
   active: number;
-  observer: IntersectionObserver;
+  /** The elements marked active and current now (elements are shared between opens). */
+  marked: { active?: HTMLElement; current?: HTMLElement };
   /** Names waiting for their thumbnails (batched per frame). */
   wanted: Set<string>;
   flushing: boolean;
+  /** Counts renders, so a list still being appended stops when a newer one is shown. */
+  renderToken: number;
 }
 
 function readRecent(kind: TextureKind): string[] {
@@ -78,6 +92,10 @@ export class TextureBrowser {
   private readonly catalogues = new Map<string, Promise<TextureCatalogue>>();
   private readonly loadedCatalogues = new Map<string, TextureCatalogue>();
   private readonly thumbs = new Map<string, Thumbnail | null>();
+  /** Item elements by resource, tab and name (thumbKey), made once. */
+  private readonly elements = new Map<string, HTMLElement>();
+  /** Watches the items waiting for a thumbnail; clipped by the list's scrolling, so only those in view intersect. */
+  private observer: IntersectionObserver | null = null;
   private readonly outside = (event: PointerEvent) => {
     if (this.open && !this.open.root.contains(event.target as Node)) this.close(true);
   };
@@ -123,15 +141,31 @@ export class TextureBrowser {
       note,
       list,
     );
-    const observer = new IntersectionObserver((entries) => this.visible(entries), { root: list, rootMargin: "128px" });
-    const open: Open = { options, tab: options.kind, root, search, note, list, tabs, items: [], active: 0, observer, wanted: new Set(), flushing: false };
+    this.observer ??= new IntersectionObserver((entries) => this.visible(entries), { rootMargin: "128px" });
+    const open: Open = {
+      options,
+      tab: options.kind,
+      root,
+      search,
+      note,
+      list,
+      tabs,
+      items: [],
+      indexOf: new Map(),
+      active: 0,
+      marked: {},
+      wanted: new Set(),
+      flushing: false,
+      renderToken: 0,
+    };
     this.open = open;
     search.addEventListener("input", () => this.render());
     search.addEventListener("keydown", (event) => this.keyDown(event));
     for (const kind of ["wall", "flat"] as const) tabs[kind].addEventListener("click", () => this.switchTab(kind));
     list.addEventListener("click", (event) => {
-      const item = (event.target as Element).closest<HTMLElement>("[data-index]");
-      if (item) this.pick(Number(item.dataset.index));
+      const item = (event.target as Element).closest<HTMLElement>(".texture-item");
+      const index = item && open.indexOf.get(item.dataset.name!);
+      if (index !== undefined && index !== null) this.pick(index);
     });
     document.body.append(root);
     this.place(anchor);
@@ -163,7 +197,7 @@ export class TextureBrowser {
     const open = this.open;
     if (!open) return;
     this.open = null;
-    open.observer.disconnect();
+    this.unmark(open);
     window.removeEventListener("pointerdown", this.outside, { capture: true });
     open.root.remove();
     if (cancelled) open.options.cancel?.();
@@ -192,6 +226,7 @@ export class TextureBrowser {
   private switchTab(kind: TextureKind): void {
     const open = this.open!;
     open.tab = kind;
+    open.wanted.clear();
     for (const k of ["wall", "flat"] as const) open.tabs[k].setAttribute("aria-selected", String(k === kind));
     this.render();
     open.search.focus();
@@ -231,44 +266,76 @@ export class TextureBrowser {
           : "Wall textures go on walls; a floor or ceiling takes a flat.",
       );
     else this.showNote(undefined);
-    open.observer.disconnect();
+    this.unmark(open);
     open.items = [];
+    open.indexOf = new Map();
     const elements: HTMLElement[] = [];
     for (const group of groups) {
       elements.push(el("li", { class: "picker-group texture-group", role: "presentation", text: group.title }));
       for (const name of group.names) {
-        const index = open.items.length;
-        const element = el(
-          "li",
-          {
-            class: `texture-item${name === current ? " current" : ""}`,
-            role: "option",
-            id: `texture-option-${index}`,
-            "data-index": index,
-            "data-name": name,
-            "aria-selected": "false",
-            "aria-disabled": pickable ? undefined : "true",
-            title: sizes.get(name) ? `${name}, ${sizes.get(name)}` : name,
-          },
-          el("span", { class: "texture-thumb" }),
-          el("span", { class: "texture-name", text: name }),
-          sizes.get(name) ? el("small", { class: "texture-size", text: sizes.get(name) }) : null,
-        );
+        const element = this.itemElement(source.url, open.tab, name, sizes.get(name));
+        open.indexOf.set(name, open.items.length);
         open.items.push({ name, element });
         elements.push(element);
       }
     }
     if (open.items.length === 0)
       elements.push(el("li", { class: "picker-empty", role: "presentation", text: query.trim() ? `No texture matches "${query.trim()}".` : "No textures." }));
-    open.list.replaceChildren(...elements);
-    // The current name is active while nothing is typed; else the best match.
-    open.active = Math.max(0, query.trim() === "" && current ? open.items.findIndex((i) => i.name === current) : 0);
-    for (const item of open.items) {
-      const thumb = source.url ? this.thumbs.get(this.thumbKey(source.url, open.tab, item.name)) : undefined;
-      if (thumb) this.draw(item.element, thumb);
-      else if (source.url && thumb === undefined) open.observer.observe(item.element);
+    // A screenful (and the current name) now, the rest over the next frames: laying out a thousand items at once takes tens of ms.
+    const currentAt = current === undefined ? -1 : elements.findIndex((e) => e.dataset.name === current);
+    const now = Math.max(FIRST_ITEMS, currentAt + FIRST_ITEMS);
+    open.list.replaceChildren(...elements.slice(0, now));
+    const token = ++open.renderToken;
+    const append = (from: number) => {
+      if (this.open !== open || open.renderToken !== token || from >= elements.length) return;
+      open.list.append(...elements.slice(from, from + ITEMS_PER_FRAME));
+      requestAnimationFrame(() => append(from + ITEMS_PER_FRAME));
+    };
+    requestAnimationFrame(() => append(now));
+    if (pickable) open.list.removeAttribute("aria-disabled");
+    else open.list.setAttribute("aria-disabled", "true");
+    const currentIndex = current === undefined ? undefined : open.indexOf.get(current);
+    if (currentIndex !== undefined) {
+      open.marked.current = open.items[currentIndex].element;
+      open.marked.current.classList.add("current");
     }
+    // The current name is active while nothing is typed; else the best match.
+    open.active = query.trim() === "" && currentIndex !== undefined ? currentIndex : 0;
     this.markActive();
+  }
+
+  /** The kept element of a name (made the first time, watched until its thumbnail is drawn). */
+  private itemElement(url: string | undefined, tab: TextureKind, name: string, size: string | undefined): HTMLElement {
+    const key = this.thumbKey(url ?? "", tab, name);
+    let element = this.elements.get(key);
+    if (element) return element;
+    element = el(
+      "li",
+      {
+        class: "texture-item",
+        role: "option",
+        id: `texture-option-${nextItemId++}`,
+        "data-name": name,
+        "aria-selected": "false",
+        title: size ? `${name}, ${size}` : name,
+      },
+      el("span", { class: "texture-thumb" }),
+      el("span", { class: "texture-name", text: name }),
+      size ? el("small", { class: "texture-size", text: size }) : null,
+    );
+    this.elements.set(key, element);
+    const thumb = url ? this.thumbs.get(key) : null;
+    if (thumb) this.draw(element, thumb);
+    else if (thumb === undefined) this.observer?.observe(element);
+    return element;
+  }
+
+  /** Takes the active and current marks off the shared elements. */
+  private unmark(open: Open): void {
+    open.marked.active?.classList.remove("active");
+    open.marked.active?.setAttribute("aria-selected", "false");
+    open.marked.current?.classList.remove("current");
+    open.marked = {};
   }
 
   private thumbKey(url: string, kind: TextureKind, name: string): string {
@@ -279,8 +346,8 @@ export class TextureBrowser {
     const open = this.open;
     if (!open) return;
     for (const entry of entries) {
-      if (!entry.isIntersecting) continue;
-      open.observer.unobserve(entry.target);
+      // Watched until drawn (or known to have none): a name asked for by a tab left meanwhile is asked again when seen again.
+      if (!entry.isIntersecting || !open.list.contains(entry.target)) continue;
       open.wanted.add((entry.target as HTMLElement).dataset.name!);
     }
     if (open.wanted.size && !open.flushing) {
@@ -306,12 +373,13 @@ export class TextureBrowser {
       if (this.open === open) this.showNote(`No thumbnails: ${(error as Error).message}.`);
     }
     const got = new Map(thumbnails.map((t) => [t.name, t]));
-    for (const name of names) this.thumbs.set(this.thumbKey(url, kind, name), got.get(name) ?? null);
-    if (this.open === open && open.tab === kind) {
-      for (const item of open.items) {
-        const thumb = got.get(item.name);
-        if (thumb) this.draw(item.element, thumb);
-      }
+    for (const name of names) {
+      const key = this.thumbKey(url, kind, name);
+      const thumb = got.get(name) ?? null;
+      this.thumbs.set(key, thumb);
+      const element = this.elements.get(key);
+      if (element) this.observer?.unobserve(element);
+      if (thumb && element) this.draw(element, thumb);
     }
     if (this.open === open && open.wanted.size) void this.fetchThumbs(open);
     else open.flushing = false;
@@ -327,13 +395,14 @@ export class TextureBrowser {
 
   private markActive(): void {
     const open = this.open!;
-    open.items.forEach((item, i) => {
-      item.element.classList.toggle("active", i === open.active);
-      item.element.setAttribute("aria-selected", String(i === open.active));
-    });
-    const active = open.items[open.active];
-    open.search.setAttribute("aria-activedescendant", active ? active.element.id : "");
-    active?.element.scrollIntoView({ block: "nearest" });
+    open.marked.active?.classList.remove("active");
+    open.marked.active?.setAttribute("aria-selected", "false");
+    const active = open.items[open.active]?.element;
+    open.marked.active = active;
+    active?.classList.add("active");
+    active?.setAttribute("aria-selected", "true");
+    open.search.setAttribute("aria-activedescendant", active ? active.id : "");
+    active?.scrollIntoView({ block: "nearest" });
   }
 
   /** How many items one row of the grid holds (from their positions). */
