@@ -85,13 +85,8 @@ export class TextureEditing {
     if (!wanted) return false;
     const pick = this.host.view()?.pickUnderPointer();
     const target = pick && this.target(pick);
-    if (!target) {
-      if (key === "Enter" || (ctrl && event.shiftKey)) {
-        this.host.setStatus("Point at a wall, floor or ceiling in the 3D view first.");
-        return true;
-      }
-      return false;
-    }
+    // Nothing under the pointer: the page's keys have it (Ctrl+Shift+C/V then act on the plan's selection).
+    if (!target) return false;
     if (ctrl && key === "c") this.copy(target);
     else if (ctrl && key === "v") this.pasteOn(target);
     else if (!this.mayEdit()) return true;
