@@ -166,3 +166,25 @@ describe("autoAlign", () => {
     expect(store.doc.edges).toEqual(doc.edges);
   });
 });
+
+describe("sidesOfEdges", () => {
+  it("gives both sides of a portal without a record one record to share, so a paste reaches both", () => {
+    const doc = createEmptyLevel("two rooms");
+    doc.vertices = [
+      { x: 0, y: 0 },
+      { x: 64, y: 0 },
+      { x: 64, y: 64 },
+      { x: 0, y: 64 },
+      { x: 128, y: 0 },
+      { x: 128, y: 64 },
+    ];
+    const sector = (outer: number[]) => ({ polygons: [{ outer, holes: [] }], floor: 0, ceiling: 128, light: 160, floorMaterial: "F", ceilingMaterial: "C" });
+    doc.sectors = [sector([0, 1, 2, 3]), sector([1, 4, 5, 2])];
+    const sides = sidesOfEdges(doc, [[1, 2]]);
+    expect(sides.map((s) => s.side)).toEqual(["front", "back"]);
+    expect(new Set(sides.map((s) => s.pair.join("-"))).size).toBe(1);
+    const pasted = expectOk(pasteOnSides(doc, sides, copySide({ middle: "MIDGRATE" })));
+    expect(pasted.edges).toHaveLength(1);
+    expect([pasted.edges[0].front, pasted.edges[0].back]).toEqual([{ middle: "MIDGRATE" }, { middle: "MIDGRATE" }]);
+  });
+});

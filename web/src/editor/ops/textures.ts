@@ -48,26 +48,25 @@ export function sideAt(doc: LevelDocument, ref: SideRef, index = recordIndex(doc
   return at === undefined ? undefined : doc.edges[at][ref.side];
 }
 
-/** Every side facing a sector on the given edges: one for a wall, two for a portal (front first). */
+/** Every side facing a sector on the given edges: one for a wall, two for a portal (in the edges' order, front first). */
 export function sidesOfEdges(doc: LevelDocument, edges: readonly EdgePair[]): SideRef[] {
   const index = recordIndex(doc);
-  const wanted = new Set(edges.map(([a, b]) => edgeKey(a, b)));
+  const order = new Map(edges.map(([a, b], i) => [edgeKey(a, b), i]));
+  // The record each edge has, or the one the first side found will make: a portal's two sides then share it.
+  const pairs = new Map<number, EdgePair>();
   const out: SideRef[] = [];
   const seen = new Set<string>();
   for (const ref of allLoopEdges(doc)) {
-    if (!wanted.has(edgeKey(ref.from, ref.to))) continue;
-    const side = sideFacing(doc, ref.from, ref.to, index);
-    const key = `${edgeKey(side.pair[0], side.pair[1])}:${side.side}`;
-    if (!seen.has(key)) {
-      seen.add(key);
-      out.push(side);
-    }
+    const key = edgeKey(ref.from, ref.to);
+    if (!order.has(key)) continue;
+    const pair = pairs.get(key) ?? sideFacing(doc, ref.from, ref.to, index).pair;
+    pairs.set(key, pair);
+    const side: SideRef = { pair, side: pair[0] === ref.from ? "back" : "front" };
+    if (seen.has(`${key}:${side.side}`)) continue;
+    seen.add(`${key}:${side.side}`);
+    out.push(side);
   }
-  return out.sort(
-    (x, y) =>
-      edges.findIndex(([a, b]) => edgeKey(a, b) === edgeKey(...x.pair)) - edges.findIndex(([a, b]) => edgeKey(a, b) === edgeKey(...y.pair)) ||
-      (x.side === "front" ? -1 : 1),
-  );
+  return out.sort((x, y) => order.get(edgeKey(...x.pair))! - order.get(edgeKey(...y.pair))! || (x.side === "front" ? -1 : 1));
 }
 
 /** Changes the given sides in one working copy (records made where missing; a side left empty goes). */
