@@ -1,7 +1,9 @@
 // Texture editing on freedoom2 MAP01, as a Doom Builder mapper works: point at a
 // wall in 3D, Enter opens the texture browser (thumbnails drawn as they come
 // into view), pick another texture; Ctrl+drag the wall to move its offsets (one
-// undo step: Ctrl+Z puts them back and keeps the new texture); the properties
+// undo step: Ctrl+Z puts them back and keeps the new texture); Shift+Left nudges
+// them, Ctrl+Shift+C copies them, the right-click menu's auto-align gives the
+// wall on the right the offset that continues the texture; the properties
 // panel's texture button opens the same browser and Escape gives the button
 // the keyboard back; save as WAD and import the download: the side has the new
 // texture. The dropped WAD was kept in the browser: after a reload the level's
@@ -14,6 +16,7 @@ import { readFileSync } from "node:fs";
 import { expect, test, type Page } from "@playwright/test";
 import { writeWad } from "../../web/src/doom/wadFile";
 import { importMap } from "../../web/src/import/index";
+import { readWadGraphics } from "../../web/src/import/graphics";
 import { readWad } from "../../web/src/import/wad";
 import type { LevelDocument } from "../../web/src/level/types";
 import { FREEDOOM2, getDocument, importMap01, pointInSector, waitReady } from "./helpers";
@@ -24,8 +27,11 @@ interface Wall {
   from: number;
   to: number;
   sector: number;
+  length: number;
   eye: { x: number; y: number; z: number };
   target: { x: number; y: number; z: number };
+  /** The one-sided wall on its right seen from the room (its left end is this wall's right end), with another middle texture. */
+  right?: { edge: number; texture: string };
 }
 
 /** One-sided walls with a middle texture, at least 128 long, with a point 160 units in front inside their room. */
@@ -49,9 +55,12 @@ function candidateWalls(doc: LevelDocument): Wall[] {
     const mid = { x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 };
     const eye = { x: mid.x + nx * 160, y: mid.y + ny * 160, z: floor + 48 };
     if (!pointInSector(doc, sector, eye.x, eye.y)) return;
-    out.push({ edge: i, from, to, sector, eye, target: { x: mid.x, y: mid.y, z: floor + 48 } });
+    const r = doc.edges.findIndex((e) => e.a === from && e.front?.middle && !e.back && e.front.middle !== edge.front!.middle);
+    const right = r >= 0 ? { edge: r, texture: doc.edges[r].front!.middle! } : undefined;
+    out.push({ edge: i, from, to, sector, length, eye, target: { x: mid.x, y: mid.y, z: floor + 48 }, right });
   });
-  return out;
+  // Walls with a neighbour of another texture first: auto-align is tried on them.
+  return out.sort((x, y) => Number(!x.right) - Number(!y.right));
 }
 
 async function canvasCentre(page: Page): Promise<{ x: number; y: number }> {
@@ -60,6 +69,11 @@ async function canvasCentre(page: Page): Promise<{ x: number; y: number }> {
 }
 
 const frontOf = async (page: Page, edge: number) => (await getDocument(page)).edges[edge].front ?? {};
+
+const graphics = (() => {
+  const bytes = new Uint8Array(readFileSync(FREEDOOM2));
+  return readWadGraphics(readWad(bytes), bytes);
+})();
 
 test("freedoom2 MAP01: a wall's texture from the browser, aligned by dragging in 3D, undone, saved as WAD; the WAD kept", async ({ page }) => {
   test.setTimeout(90_000);
@@ -82,7 +96,8 @@ test("freedoom2 MAP01: a wall's texture from the browser, aligned by dragging in
   }
   expect(wall, "a one-sided wall seen from its room").toBeDefined();
   const before = doc.edges[wall!.edge].front!;
-  const chosen = before.middle === "STARTAN3" ? "BROWN1" : "STARTAN3";
+  // The right neighbour's texture, so that auto-align has a run to continue.
+  const chosen = wall!.right?.texture ?? (before.middle === "STARTAN3" ? "BROWN1" : "STARTAN3");
 
   // Enter over the wall opens the browser on the wall textures; typing finds the texture; Enter picks it.
   await page.mouse.move(centre.x, centre.y);
@@ -126,6 +141,17 @@ test("freedoom2 MAP01: a wall's texture from the browser, aligned by dragging in
   expect(await page.evaluate(() => window.wrightwood.textureClipboard())).toEqual({ kind: "side", side: { ...(await frontOf(page, wall!.edge)) } });
   await page.keyboard.press("Control+z");
   await expect.poll(async () => (await frontOf(page, wall!.edge)).offsetX ?? 0).toBe(x0);
+
+  // Auto-align from the right-click menu (Shift+A in the orbit camera; here the fly camera's A strafes): the wall on the
+  // right continues the texture where this one ends (its length on from x0, modulo the width).
+  expect(wall!.right, "the wall has a neighbour of another texture on its right").toBeDefined();
+  const width = graphics.textures.get(chosen.toUpperCase())!.width;
+  await page.mouse.click(centre.x, centre.y, { button: "right" });
+  await page.getByRole("menuitem", { name: /Auto-align/ }).click();
+  await expect(page.locator("#status-message")).toContainText(`of ${chosen} to this one`);
+  const expected = ((Math.round(x0 + wall!.length) % width) + width) % width || undefined;
+  expect((await getDocument(page)).edges[wall!.right!.edge].front?.offsetX).toBe(expected);
+  await page.keyboard.press("Control+z");
 
   // The click that gave the canvas focus selected the edge: its panel's texture button opens the browser; Escape gives the button back.
   await page.mouse.click(centre.x, centre.y);
