@@ -105,10 +105,6 @@ export class TextureBrowser {
     private readonly source: (doc: LevelDocument) => TextureSource,
   ) {}
 
-  get isOpen(): boolean {
-    return this.open !== null;
-  }
-
   /** Opens the browser by `anchor` (a field's button, or the 3D canvas), closing any other. */
   show(anchor: HTMLElement, options: TextureBrowserOptions): void {
     this.close(false);
