@@ -181,6 +181,7 @@ typedef struct wwPhysJoint
 	bool enableDrive;
 	double driveHertz, driveDampingRatio, maxTorque, maxForce, driveInertia;
 	wwQuat target;
+	double targetTwist; // a hinge's target angle, from target once per tick
 	// Accumulated impulses (warm started).
 	wwVec3 pointImpulse;
 	wwVec3 lockImpulse; // weld: 3 axes; hinge: the two axes across the hinge (x unused)
@@ -192,6 +193,10 @@ typedef struct wwPhysJoint
 	wwSoft driveSoft;
 	// Half-angle cosines and sines of the limits, for the projection's cheap test.
 	double lowerCos, lowerSin, upperCos, upperSin, coneCos, coneSin;
+	// The same for the limits moved in by WW_LIMIT_MARGIN (the half-angle test of a twist
+	// within the margin; the cosine of the cone less the margin, 2 when it is always near).
+	double nearLowerCos, nearLowerSin, nearUpperCos, nearUpperSin, nearConeCos;
+	bool nearTwistAlways; // the range is narrower than two margins
 	// Per-tick outputs.
 	double effortSum; // sum over substeps of |drive impulse| / budget
 	double torqueMax;
@@ -215,10 +220,11 @@ typedef struct wwJointSolve
 	bool twistNear, coneNear; // within WW_LIMIT_MARGIN of a limit this substep: its rows are solved
 } wwJointSolve;
 
-// rad: a limit row is solved only while its joint is this near the limit, or turning
-// fast enough to cross it within the substep (a speculative row farther away does
-// nothing). The projection checks the limits of near joints only.
-#define WW_LIMIT_MARGIN 0.6
+// rad: a limit's rows are measured and solved only while its joint is this near the
+// limit, or turns by more than WW_LIMIT_FAST within the substep (a speculative row
+// farther away does nothing); the projection checks the limits of near joints only.
+#define WW_LIMIT_MARGIN 0.25
+#define WW_LIMIT_FAST 0.1
 
 // A floor point in contact this tick, with its arm and effective masses for the pose
 // the current pass sees (refreshed when the bodies move).
@@ -318,7 +324,8 @@ struct wwPhysWorld
 };
 
 // phys_joint.c: each pass over the island's joints.
-void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island);
+void ww_PrepareJointsTick(wwPhysWorld* w);
+void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep);
 void ww_RefreshJoints(wwPhysWorld* w, const wwIsland* island);
 void ww_WarmStartJoints(wwPhysWorld* w, const wwIsland* island);
 void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias);

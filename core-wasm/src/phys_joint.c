@@ -157,33 +157,75 @@ void ww_SetJointCoefficients(const wwPhysWorld* w, wwPhysJoint* j)
 	j->upperSin = wwSin(0.5 * j->twistUpper);
 	j->coneCos = wwCos(j->coneAngle);
 	j->coneSin = wwSin(j->coneAngle);
+	double nearUpper = j->twistUpper - WW_LIMIT_MARGIN, nearLower = j->twistLower + WW_LIMIT_MARGIN;
+	j->nearTwistAlways = nearLower >= nearUpper;
+	j->nearUpperCos = wwCos(0.5 * nearUpper);
+	j->nearUpperSin = wwSin(0.5 * nearUpper);
+	j->nearLowerCos = wwCos(0.5 * nearLower);
+	j->nearLowerSin = wwSin(0.5 * nearLower);
+	j->nearConeCos = j->coneAngle > WW_LIMIT_MARGIN ? wwCos(j->coneAngle - WW_LIMIT_MARGIN) : 2.0;
 }
 
-// The joint's world frames, angles and drive error where the bodies are now.
-static void ww_JointAngles(const wwPhysJoint* j, wwJointSolve* s, wwQuat qa, wwQuat qb)
+// Whether a joint's limits need their rows this substep: within WW_LIMIT_MARGIN of a
+// limit (half-angle and cosine tests, no arctangent), turning fast enough to cover a
+// good part of it within the substep, or holding an impulse from the last one. A row
+// farther out is speculative with nothing to do, so it is neither measured nor solved.
+static void ww_NearLimits(const wwPhysWorld* w, const wwPhysJoint* j, wwJointSolve* s, wwQuat rel, double swingCos)
+{
+	s->twistNear = s->coneNear = false;
+	if (!j->enableLimits)
+		return;
+	const wwPhysBody* a = w->bodies + j->a;
+	const wwPhysBody* b = w->bodies + j->b;
+	wwVec3 dw = ww_Sub3(b->w, a->w);
+	bool fast = ww_Dot3(dw, dw) * w->h * w->h > WW_LIMIT_FAST * WW_LIMIT_FAST;
+	if (rel.w < 0.0)
+		rel = (wwQuat){ -rel.x, -rel.y, -rel.z, -rel.w };
+	s->twistNear = fast || j->nearTwistAlways || j->lowerImpulse != 0.0 || j->upperImpulse != 0.0 ||
+		rel.x * j->nearUpperCos - rel.w * j->nearUpperSin > 0.0 || rel.x * j->nearLowerCos - rel.w * j->nearLowerSin < 0.0;
+	s->coneNear = j->type == WW_JOINT_BALL && (fast || j->coneImpulse != 0.0 || swingCos < j->nearConeCos);
+}
+
+// The joint's world frames, angles and drive error where the bodies are now; a limit's
+// angle and axis only when it is near (ww_NearLimits), else its rows are off.
+static void ww_JointAngles(const wwPhysWorld* w, const wwPhysJoint* j, wwJointSolve* s, wwQuat qa, wwQuat qb)
 {
 	wwQuat fa = wwQuatMul(qa, j->frameA), fb = wwQuatMul(qb, j->frameB);
-	wwQuat rel = wwQuatNormalize(wwQuatMul(wwQuatConj(fa), fb));
+	// Not normalised: the twist (an arctangent of two of its parts) and the drive error
+	// (the arctangent of its vector part's length over w, along its direction) do not
+	// depend on its scale, which is one to rounding anyway.
+	wwQuat rel = wwQuatMul(wwQuatConj(fa), fb);
 	s->axisA = wwQuatRotate(fa, ww_V3(1, 0, 0));
 	s->axisB = wwQuatRotate(fb, ww_V3(1, 0, 0));
 	if (j->type == WW_JOINT_WELD)
 	{
+		s->twistNear = s->coneNear = false;
 		s->driveError = wwQuatToRotationVector(wwQuatMul(fb, wwQuatConj(fa))); // weld error, world
 		return;
 	}
-	if (j->enableLimits || (j->enableDrive && j->type == WW_JOINT_HINGE))
+	double swingCos = ww_Dot3(s->axisA, s->axisB);
+	ww_NearLimits(w, j, s, rel, swingCos);
+	if (s->twistNear || (j->enableDrive && j->type == WW_JOINT_HINGE))
 		s->twist = ww_TwistAngle(rel);
 	if (j->type == WW_JOINT_BALL)
 	{
-		wwVec3 c = ww_Cross3(s->axisA, s->axisB), mid = ww_Add3(s->axisA, s->axisB);
-		double sc = ww_Length3(c);
-		s->twistAxis = ww_Length3(mid) > 1e-6 ? ww_Normalize3(mid) : s->axisB;
+		s->twistAxis = ww_V3(0, 0, 0);
+		if (s->twistNear)
+		{
+			wwVec3 mid = ww_Add3(s->axisA, s->axisB);
+			s->twistAxis = ww_Length3(mid) > 1e-6 ? ww_Normalize3(mid) : s->axisB;
+		}
 		s->swing = 0.0;
 		s->coneAxis = ww_V3(0, 0, 0);
-		if (j->enableLimits && sc > 0.0)
+		if (s->coneNear)
 		{
-			s->swing = wwAtan2(sc, ww_Dot3(s->axisA, s->axisB));
-			s->coneAxis = ww_Scale3(1.0 / sc, c);
+			wwVec3 c = ww_Cross3(s->axisA, s->axisB);
+			double sc = ww_Length3(c);
+			if (sc > 0.0)
+			{
+				s->swing = wwAtan2(sc, swingCos);
+				s->coneAxis = ww_Scale3(1.0 / sc, c);
+			}
 		}
 		if (j->enableDrive)
 			s->driveError = wwQuatRotate(fa, wwQuatToRotationVector(wwQuatMul(rel, wwQuatConj(j->target))));
@@ -194,13 +236,26 @@ static void ww_JointAngles(const wwPhysJoint* j, wwJointSolve* s, wwQuat qa, wwQ
 		s->lockZ = wwQuatRotate(fa, ww_V3(0, 0, 1));
 		s->twistAxis = s->axisA;
 		if (j->enableDrive)
-			s->driveError = ww_V3(ww_WrapAngle(s->twist - ww_TwistAngle(j->target)), 0.0, 0.0);
+			s->driveError = ww_V3(ww_WrapAngle(s->twist - j->targetTwist), 0.0, 0.0);
+	}
+}
+
+// Once per tick, after the targets are set: what depends on the target alone.
+void ww_PrepareJointsTick(wwPhysWorld* w)
+{
+	for (int32_t i = 0; i < w->jointCount; ++i)
+	{
+		wwPhysJoint* j = w->joints + i;
+		if (j->type == WW_JOINT_HINGE && j->enableDrive)
+			j->targetTwist = ww_TwistAngle(j->target);
 	}
 }
 
 // At the substep's start: arms, angles, and every row's effective mass (kept for the
 // substep's passes; the point rows' mass is refreshed with the arms after the move).
-void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island)
+// After the first substep the point rows keep the mass of the last refresh: the pose
+// it was computed at differs from this one only by the projection's small corrections.
+void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep)
 {
 	for (int32_t i = island->joint0; i < island->joint1; ++i)
 	{
@@ -210,8 +265,9 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island)
 		const wwPhysBody* b = w->bodies + j->b;
 		s->rA = wwQuatRotate(a->q, j->localA);
 		s->rB = wwQuatRotate(b->q, j->localB);
-		s->pointMass = ww_PointMassMatrix(a, b, s->rA, s->rB);
-		ww_JointAngles(j, s, a->q, b->q);
+		if (firstSubstep)
+			s->pointMass = ww_PointMassMatrix(a, b, s->rA, s->rB);
+		ww_JointAngles(w, j, s, a->q, b->q);
 		wwMat3 sum;
 		for (int k = 0; k < 9; ++k)
 			sum.m[k] = a->invIw.m[k] + b->invIw.m[k];
@@ -220,11 +276,10 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island)
 			s->angularMass = ww_Mat3InverseSym(&sum);
 		if (j->type == WW_JOINT_BALL)
 		{
-			if (j->enableLimits)
-			{
+			if (s->twistNear)
 				s->twistMass = ww_AxisMass(&sum, s->twistAxis);
+			if (s->coneNear)
 				s->coneMass = ww_AxisMass(&sum, s->coneAxis);
-			}
 			if (drive && j->driveInertia > 0.0)
 			{
 				wwMat3 k = sum;
@@ -266,7 +321,7 @@ void ww_RefreshJoints(wwPhysWorld* w, const wwIsland* island)
 		if (j->type == WW_JOINT_WELD)
 			continue;
 		wwVec3 turn = ww_Scale3(h, ww_Sub3(b->w, a->w));
-		double twist = ww_Dot3(turn, s->twistAxis);
+		double twist = ww_Dot3(turn, s->twistAxis); // 0 for a ball joint far from its twist limits
 		s->twist += twist;
 		if (j->type == WW_JOINT_BALL)
 		{
@@ -453,26 +508,27 @@ void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias)
 			ww_SolveLock(w, a, b, s->lockY, s->lockYMass, ww_Dot3(c, s->lockY), &j->lockImpulse.y, useBias);
 			ww_SolveLock(w, a, b, s->lockZ, s->lockZMass, ww_Dot3(c, s->lockZ), &j->lockImpulse.z, useBias);
 		}
-		if (j->enableLimits && j->type != WW_JOINT_WELD)
+		if (s->twistNear)
 		{
 			ww_SolveLimit(w, a, b, s->twistAxis, s->twistMass, s->twist - j->twistLower, &j->lowerImpulse, useBias);
 			// The upper limit's C = upper - twist grows with -dot(wB - wA, axis).
 			ww_SolveLimit(
 				w, a, b, ww_Scale3(-1.0, s->twistAxis), s->twistMass, j->twistUpper - s->twist, &j->upperImpulse, useBias);
-			if (j->type == WW_JOINT_BALL && s->swing > 0.0)
-				ww_SolveLimit(
-					w, a, b, ww_Scale3(-1.0, s->coneAxis), s->coneMass, j->coneAngle - s->swing, &j->coneImpulse, useBias);
 		}
+		if (s->coneNear && s->swing > 0.0)
+			ww_SolveLimit(w, a, b, ww_Scale3(-1.0, s->coneAxis), s->coneMass, j->coneAngle - s->swing, &j->coneImpulse, useBias);
 		ww_SolvePoint(w, j, s, a, b, useBias);
 	}
 }
 
-// Turn a body by the small rotation vector theta (world).
+// Turn a body by the small rotation vector theta (world). Not normalised here: the
+// projection's turns are small (|q| moves by theta^2 / 8) and the bodies are normalised
+// once when it ends, not after every turn (the square roots were a third of its cost).
 static void ww_Turn(wwPhysBody* b, wwVec3 theta)
 {
 	wwQuat t = { theta.x, theta.y, theta.z, 0.0 };
 	wwQuat d = wwQuatMul(t, b->q);
-	b->q = wwQuatNormalize((wwQuat){ b->q.x + 0.5 * d.x, b->q.y + 0.5 * d.y, b->q.z + 0.5 * d.z, b->q.w + 0.5 * d.w });
+	b->q = (wwQuat){ b->q.x + 0.5 * d.x, b->q.y + 0.5 * d.y, b->q.z + 0.5 * d.z, b->q.w + 0.5 * d.w };
 }
 
 // Whether a joint is past one of its limits, without an arctangent: the twist's half
@@ -508,10 +564,10 @@ static void ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool second)
 		wwJointSolve* s = w->solve + i;
 		wwPhysBody* a = w->bodies + j->a;
 		wwPhysBody* b = w->bodies + j->b;
-		if (j->enableLimits && j->type != WW_JOINT_WELD && (!second || s->pastLimit))
+		if ((s->twistNear || s->coneNear) && (!second || s->pastLimit))
 		{
 			wwQuat fa = wwQuatMul(a->q, j->frameA), fb = wwQuatMul(b->q, j->frameB);
-			wwQuat rel = wwQuatNormalize(wwQuatMul(wwQuatConj(fa), fb));
+			wwQuat rel = wwQuatMul(wwQuatConj(fa), fb); // scale-free uses, as in ww_JointAngles
 			wwVec3 ax = wwQuatRotate(fa, ww_V3(1, 0, 0)), bx = wwQuatRotate(fb, ww_V3(1, 0, 0));
 			s->pastLimit = ww_PastLimit(j, rel, ax, bx);
 			if (s->pastLimit)
@@ -566,6 +622,9 @@ void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island)
 {
 	ww_ProjectSweep(w, island, false);
 	ww_ProjectSweep(w, island, true);
+	for (int32_t i = island->body0; i < island->body1; ++i)
+		if (w->bodies[i].invMass > 0.0)
+			w->bodies[i].q = wwQuatNormalize(w->bodies[i].q);
 }
 
 void ww_FinishJointsSubstep(wwPhysWorld* w, const wwIsland* island)

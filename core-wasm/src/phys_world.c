@@ -84,12 +84,14 @@ wwQuat wwQuatFromBasis(wwVec3 x, wwVec3 y, wwVec3 z)
 	return wwQuatNormalize(q);
 }
 
+// Reads the upper triangle only and writes a symmetric result (the callers' matrices are
+// symmetric; mirroring keeps them exactly so).
 wwMat3 ww_Mat3InverseSym(const wwMat3* a)
 {
 	const double* m = a->m;
-	double c00 = m[4] * m[8] - m[5] * m[7];
-	double c01 = m[5] * m[6] - m[3] * m[8];
-	double c02 = m[3] * m[7] - m[4] * m[6];
+	double c00 = m[4] * m[8] - m[5] * m[5];
+	double c01 = m[5] * m[2] - m[1] * m[8];
+	double c02 = m[1] * m[5] - m[4] * m[2];
 	double det = m[0] * c00 + m[1] * c01 + m[2] * c02;
 	wwMat3 r;
 	if (!(fabs(det) > 1e-300))
@@ -98,28 +100,25 @@ wwMat3 ww_Mat3InverseSym(const wwMat3* a)
 		return r;
 	}
 	double d = 1.0 / det;
-	r.m[0] = c00 * d;
-	r.m[1] = (m[2] * m[7] - m[1] * m[8]) * d;
-	r.m[2] = (m[1] * m[5] - m[2] * m[4]) * d;
-	r.m[3] = c01 * d;
-	r.m[4] = (m[0] * m[8] - m[2] * m[6]) * d;
-	r.m[5] = (m[2] * m[3] - m[0] * m[5]) * d;
-	r.m[6] = c02 * d;
-	r.m[7] = (m[1] * m[6] - m[0] * m[7]) * d;
-	r.m[8] = (m[0] * m[4] - m[1] * m[3]) * d;
+	double r00 = c00 * d, r01 = c01 * d, r02 = c02 * d;
+	double r11 = (m[0] * m[8] - m[2] * m[2]) * d;
+	double r12 = (m[2] * m[1] - m[0] * m[5]) * d;
+	double r22 = (m[0] * m[4] - m[1] * m[1]) * d;
+	r = (wwMat3){ { r00, r01, r02, r01, r11, r12, r02, r12, r22 } };
 	return r;
 }
 
 wwMat3 ww_RotateDiag(wwQuat q, wwVec3 d)
 {
-	// Columns of R are the rotated axes; (R D R^T)_ij = sum_k R_ik d_k R_jk.
+	// Columns of R are the rotated axes; (R D R^T)_ij = sum_k R_ik d_k R_jk, the upper
+	// triangle computed and mirrored (exactly symmetric).
 	wwVec3 c0 = wwQuatRotate(q, ww_V3(1, 0, 0)), c1 = wwQuatRotate(q, ww_V3(0, 1, 0)), c2 = wwQuatRotate(q, ww_V3(0, 0, 1));
-	double r[3][3] = { { c0.x, c1.x, c2.x }, { c0.y, c1.y, c2.y }, { c0.z, c1.z, c2.z } };
-	double dk[3] = { d.x, d.y, d.z };
-	wwMat3 m;
-	for (int i = 0; i < 3; ++i)
-		for (int j = 0; j < 3; ++j)
-			m.m[3 * i + j] = r[i][0] * dk[0] * r[j][0] + r[i][1] * dk[1] * r[j][1] + r[i][2] * dk[2] * r[j][2];
+	wwVec3 e0 = ww_V3(c0.x * d.x, c1.x * d.y, c2.x * d.z), e1 = ww_V3(c0.y * d.x, c1.y * d.y, c2.y * d.z);
+	wwVec3 e2 = ww_V3(c0.z * d.x, c1.z * d.y, c2.z * d.z);
+	wwVec3 r0 = ww_V3(c0.x, c1.x, c2.x), r1 = ww_V3(c0.y, c1.y, c2.y), r2 = ww_V3(c0.z, c1.z, c2.z);
+	double m00 = ww_Dot3(e0, r0), m01 = ww_Dot3(e0, r1), m02 = ww_Dot3(e0, r2);
+	double m11 = ww_Dot3(e1, r1), m12 = ww_Dot3(e1, r2), m22 = ww_Dot3(e2, r2);
+	wwMat3 m = { { m00, m01, m02, m01, m11, m12, m02, m12, m22 } };
 	return m;
 }
 
@@ -615,7 +614,7 @@ static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
 {
 	for (int32_t s = 0; s < w->def.substeps; ++s)
 	{
-		ww_PrepareJoints(w, island);
+		ww_PrepareJoints(w, island, s == 0);
 		ww_PrepareFloor(w, island);
 		ww_IntegrateVelocities(w, island);
 		ww_WarmStartJoints(w, island);
@@ -644,6 +643,7 @@ void wwPhysWorld_Step(wwPhysWorld* w)
 	if (!w)
 		return;
 	ww_CharactersBeforeStep(w);
+	ww_PrepareJointsTick(w);
 	ww_RefreshInertia(w, 0, w->bodyCount);
 	ww_RefreshFloorPoints(w);
 	ww_FindContacts(w);
