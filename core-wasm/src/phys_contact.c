@@ -58,9 +58,12 @@ void ww_PrepareFloor(wwPhysWorld* w, const wwIsland* island)
 		row->r = r;
 		// The arm's cross products with z, x and y.
 		wwVec3 rn = { r.y, -r.x, 0.0 }, rx = { 0.0, r.z, -r.y }, ry = { -r.z, 0.0, r.x };
-		row->normalMass = 1.0 / (b->invMass + ww_Dot3(rn, ww_Mat3MulV(&b->invIw, rn)));
-		row->tangentXMass = 1.0 / (b->invMass + ww_Dot3(rx, ww_Mat3MulV(&b->invIw, rx)));
-		row->tangentYMass = 1.0 / (b->invMass + ww_Dot3(ry, ww_Mat3MulV(&b->invIw, ry)));
+		row->spinN = ww_Mat3MulV(&b->invIw, rn);
+		row->spinX = ww_Mat3MulV(&b->invIw, rx);
+		row->spinY = ww_Mat3MulV(&b->invIw, ry);
+		row->normalMass = 1.0 / (b->invMass + ww_Dot3(rn, row->spinN));
+		row->tangentXMass = 1.0 / (b->invMass + ww_Dot3(rx, row->spinX));
+		row->tangentYMass = 1.0 / (b->invMass + ww_Dot3(ry, row->spinY));
 	}
 }
 
@@ -80,7 +83,9 @@ static void ww_SolveFloor(wwPhysWorld* w, const wwIsland* island, bool useBias)
 		double next = b->floorNormal[k] + impulse;
 		if (next < 0.0)
 			next = 0.0;
-		ww_ApplyImpulse(b, ww_V3(0, 0, next - b->floorNormal[k]), r);
+		double dn = next - b->floorNormal[k];
+		b->v.z += b->invMass * dn;
+		b->w = ww_MulAdd3(b->w, dn, row->spinN);
 		b->floorNormal[k] = next;
 		// Friction: both tangents, then the pair clamped to the Coulomb disc.
 		wwVec3 v = ww_PointVelocity(b, r);
@@ -92,7 +97,10 @@ static void ww_SolveFloor(wwPhysWorld* w, const wwIsland* island, bool useBias)
 			fx *= scale;
 			fy *= scale;
 		}
-		ww_ApplyImpulse(b, ww_V3(fx - b->floorTangentX[k], fy - b->floorTangentY[k], 0.0), r);
+		double dx = fx - b->floorTangentX[k], dy = fy - b->floorTangentY[k];
+		b->v.x += b->invMass * dx;
+		b->v.y += b->invMass * dy;
+		b->w = ww_MulAdd3(ww_MulAdd3(b->w, dx, row->spinX), dy, row->spinY);
 		b->floorTangentX[k] = fx;
 		b->floorTangentY[k] = fy;
 	}
@@ -351,7 +359,9 @@ void ww_WarmStartContacts(wwPhysWorld* w, const wwIsland* island)
 		const wwFloorRow* row = w->floorRows + i;
 		wwPhysBody* b = w->bodies + row->body;
 		int32_t k = row->point;
-		ww_ApplyImpulse(b, ww_V3(b->floorTangentX[k], b->floorTangentY[k], b->floorNormal[k]), row->r);
+		b->v = ww_MulAdd3(b->v, b->invMass, ww_V3(b->floorTangentX[k], b->floorTangentY[k], b->floorNormal[k]));
+		b->w = ww_MulAdd3(ww_MulAdd3(ww_MulAdd3(b->w, b->floorNormal[k], row->spinN), b->floorTangentX[k], row->spinX),
+			b->floorTangentY[k], row->spinY);
 	}
 	if (!island->contacts)
 		return;

@@ -233,6 +233,8 @@ typedef struct wwFloorRow
 	int32_t body, point;
 	wwVec3 r; // centre of mass to the contact point, world
 	double normalMass, tangentXMass, tangentYMass;
+	// The body's spin per unit impulse along world z, x and y at the point (I^-1 (r x n)).
+	wwVec3 spinN, spinX, spinY;
 } wwFloorRow;
 
 // A body's bounding sphere for the tick's broad phase, and the fastest of its points.

@@ -622,6 +622,7 @@ void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island)
 {
 	ww_ProjectSweep(w, island, false);
 	ww_ProjectSweep(w, island, true);
+	ww_ProjectSweep(w, island, true);
 	for (int32_t i = island->body0; i < island->body1; ++i)
 		if (w->bodies[i].invMass > 0.0)
 			w->bodies[i].q = wwQuatNormalize(w->bodies[i].q);

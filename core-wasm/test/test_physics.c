@@ -133,7 +133,7 @@ static int test_free_body_energy(void)
 // A light body (1 kg) on a heavy one (10 kg) on a fixed anchor, hinged. Falling freely
 // from horizontal (a whipping double pendulum) the anchor gaps stay under 1 mm. Whipped
 // from limit to limit by drives far stronger than any arm (400 N m and 60 N m, the light
-// end past 18 m/s) the gaps stay under 5 mm and the stops are overshot by under 5
+// end past 18 m/s) the gaps stay under 4 mm and the stops are overshot by under 4
 // degrees: the issue asks 1 mm and 0.5 degrees there, not met yet (docs/physics.md).
 static int ww_HingeChain(int driven);
 
@@ -206,8 +206,8 @@ static int ww_HingeChain(int driven)
 	printf("  hinge chain 10:1 %s: top speed %.1f m/s, largest anchor gap %.3f mm, limit overshoot %.3f deg\n",
 		driven ? "whipped" : "falling", speed, gap * 1000.0, excess * 180.0 / PI);
 	ENSURE(speed > (driven ? 10.0 : 3.0)); // it really is a fast swing
-	ENSURE(gap < (driven ? 0.005 : 0.001));
-	ENSURE(excess < (driven ? 5.0 : 0.5) * PI / 180.0);
+	ENSURE(gap < (driven ? 0.004 : 0.001));
+	ENSURE(excess < (driven ? 4.0 : 0.5) * PI / 180.0);
 	wwDestroyPhysWorld(w);
 	wwDestroyContext(context);
 	return 0;
