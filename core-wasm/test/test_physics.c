@@ -130,6 +130,69 @@ static int test_free_body_energy(void)
 	return 0;
 }
 
+// A limit is measured and solved only near it (WW_LIMIT_MARGIN) or when the joint turns
+// fast; a joint far from its cone but spun through all of it within one substep must
+// still stop at the cone. One substep a tick, so nothing later in the tick repairs a
+// limit the substep missed: a bar pivoting about its centre on a ball joint (cone 1
+// rad), spun from 0.1 rad off the cone's centre at 90 rad/s (1.5 rad in the substep),
+// ends the tick at the cone, and spun at 3 rad/s (0.05 rad, far from it) turns freely.
+static int test_limit_far_and_fast(void)
+{
+	for (int fast = 0; fast < 2; ++fast)
+	{
+		wwContext* context = ww_TestContext();
+		wwPhysWorldDef wd = wwDefaultPhysWorldDef();
+		wd.gravity = (wwVec3){ 0, 0, 0 };
+		wd.substeps = 1;
+		wd.angularDamping = 0.0;
+		wd.linearDamping = 0.0;
+		wwPhysWorld* w = wwCreatePhysWorld(context, &wd);
+		int32_t anchor = ww_StaticAnchor(w);
+		wwBodyDef def = wwDefaultBodyDef();
+		def.floorContact = false;
+		def.shape.radius = 0.03;
+		def.shape.halfLength = 0.3;
+		def.mass = 1.0;
+		// Along x turned 0.1 rad about z (at the cone's very centre a cone has no axis).
+		wwQuat start = wwQuatFromAxisAngle((wwVec3){ 0, 0, 1 }, 0.1);
+		def.rotation = wwQuatMul(start, wwQuatFromAxisAngle((wwVec3){ 0, 1, 0 }, 0.5 * PI));
+		def.position = (wwVec3){ 0, 0, 0 }; // centred on the joint: no point row to fight the limit's
+		int32_t bar = wwPhysWorld_CreateBody(w, &def);
+		wwJointDef j = wwDefaultJointDef();
+		j.type = WW_JOINT_BALL;
+		j.bodyA = anchor;
+		j.bodyB = bar;
+		j.anchor = (wwVec3){ 0, 0, 0 };
+		j.frameA = wwQuatIdentity(); // the cone about x
+		j.frameB = start; // the bar's direction: the joint starts 0.1 rad into its cone
+		j.enableLimits = true;
+		j.coneAngle = 1.0;
+		j.twistLower = -PI;
+		j.twistUpper = PI;
+		int32_t joint = wwPhysWorld_CreateJoint(w, &j);
+		ENSURE(joint >= 0);
+		// Spin about z through its centre.
+		double spin = fast ? 90.0 : 3.0;
+		wwBodyState st = wwPhysWorld_GetBody(w, bar);
+		st.angularVelocity = (wwVec3){ 0, 0, spin };
+		wwPhysWorld_SetBody(w, bar, &st);
+		wwPhysWorld_Step(w);
+		wwJointStats js = wwPhysWorld_GetJointStats(w, joint);
+		wwVec3 x = wwQuatRotate(wwPhysWorld_GetBody(w, bar).rotation, (wwVec3){ 0, 0, 1 }); // the bar's axis
+		double swing = acos(x.x < 1.0 ? x.x : 1.0);
+		printf("  ball joint spun at %.0f rad/s from 0.1 rad: swing %.4f rad after one substep (cone 1), "
+			   "overshoot %.3f deg\n",
+			spin, swing, js.limitExcess * 180.0 / PI);
+		if (fast)
+			ENSURE(js.limitExcess < 0.5 * PI / 180.0 && swing > 0.9);
+		else
+			ENSURE(fabs(swing - 0.1 - spin / 60.0) < 1e-3); // far from the cone: untouched
+		wwDestroyPhysWorld(w);
+		wwDestroyContext(context);
+	}
+	return 0;
+}
+
 // A light body (1 kg) on a heavy one (10 kg) on a fixed anchor, hinged. Falling freely
 // from horizontal (a whipping double pendulum) the anchor gaps stay under 1 mm. Whipped
 // from limit to limit by drives far stronger than any arm (400 N m and 60 N m, the light
@@ -626,6 +689,7 @@ int test_physics(void)
 {
 	RUN_TEST(test_pendulum_period);
 	RUN_TEST(test_free_body_energy);
+	RUN_TEST(test_limit_far_and_fast);
 	RUN_TEST(test_joint_drift_and_limits);
 	RUN_TEST(test_drive_budget);
 	RUN_TEST(test_character_reach);

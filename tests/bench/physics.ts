@@ -159,12 +159,18 @@ const tenSeconds: Move = {
 };
 const tenWords = packMove(tenSeconds);
 const cpuMs = () => process.cpuUsage().user / 1000;
-let editorBest = Infinity;
-for (let round = 0; round < 5; round++) {
-  const t0 = cpuMs();
-  simulateMove(editorCore, tenWords, 600, 1.3);
-  editorBest = Math.min(editorBest, cpuMs() - t0);
+/** Best of five CPU-time runs of the editor's re-simulation, with the dummy `opponent` m in front (0: none). */
+function editorPath(opponent: number): number {
+  let best = Infinity;
+  for (let round = 0; round < 5; round++) {
+    const t0 = cpuMs();
+    simulateMove(editorCore, tenWords, 600, opponent);
+    best = Math.min(best, cpuMs() - t0);
+  }
+  return best;
 }
+const editorBest = editorPath(1.3);
+const editorAlone = editorPath(0);
 // Quality beside it: how many of the duel's keys the simulated body misses (moves/outcome.ts).
 const duelKeys = [slashMove(), thrustMove(), blockMove()].map((m) => {
   const sim = simulateMove(editorCore, packMove(m), Math.round(m.duration * 60));
@@ -180,6 +186,14 @@ rows.push(
     anchor: `goal < 15 ms; the C re-simulation ${fmt(wasm.resim10sMs)} ms`,
     ratio: `${fmt(editorBest / 15, 2)}x`,
     pass: editorBest < 15,
+  },
+  {
+    // What the dummy costs: it is a second full figure, so the path above is about twice this.
+    measure: "the same editor path without the dummy opponent, wasm",
+    value: `${fmt(editorAlone)} ms`,
+    anchor: `with the dummy ${fmt(editorBest)} ms`,
+    ratio: `${fmt(editorBest / editorAlone, 2)}x`,
+    pass: undefined,
   },
   {
     measure: "duel sample's keys met (within 0.2 m near their time)",
