@@ -1245,6 +1245,22 @@ static double ww_FlooredMod(double a, double b)
 	return a - f * b;
 }
 
+// x % k for MOD_INT's number literal k: by a power of two, a whole x in int32's range
+// (but 0, whose sign ww_FlooredMod keeps) is its low bits, what ww_FlooredMod gives
+// there (its division is exact), without a division on the way to what uses it
+// (`list[i % 4]`, `tick() % 2`).
+static inline double ww_ModInt(double x, double k)
+{
+	int32_t bits = (int32_t)k; // k is a 24-bit integer
+	if (bits > 0 && (bits & (bits - 1)) == 0 && x > -2147483648.0 && x < 2147483648.0 && x != 0.0)
+	{
+		int32_t whole = (int32_t)x;
+		if ((double)whole == x)
+			return (double)(whole & (bits - 1));
+	}
+	return ww_FlooredMod(x, k);
+}
+
 typedef enum wwRunResult
 {
 	WW_RUN_WAITING,
@@ -1563,7 +1579,7 @@ __attribute__((noinline)) static uint32_t ww_RunFast(wwScriptVM* vm, wwScriptThr
 			case WW_OP_MUL_INT:
 				WW_ARITH_INT(x * k);
 			case WW_OP_MOD_INT:
-				WW_ARITH_INT(ww_FlooredMod(x, k));
+				WW_ARITH_INT(ww_ModInt(x, k));
 			case WW_OP_LT_INT:
 				WW_COMPARE_INT(LT_INT, <);
 			case WW_OP_LE_INT:
@@ -1716,7 +1732,7 @@ __attribute__((noinline)) static uint32_t ww_RunFast(wwScriptVM* vm, wwScriptThr
 			case WW_FOP_LOCAL_MUL_INT:
 				WW_LOCAL_ARITH_INT(x * k);
 			case WW_FOP_LOCAL_MOD_INT:
-				WW_LOCAL_ARITH_INT(ww_FlooredMod(x, k));
+				WW_LOCAL_ARITH_INT(ww_ModInt(x, k));
 			case WW_FOP_LOCAL_JUMP:
 				if (left < 1)
 					WW_PLAIN(LOAD_LOCAL);

@@ -107,6 +107,26 @@ fn words(xs) {
   return out
 }
 
+fn mods() {
+  var four = 4
+  var differ = 0
+  var xs = [0, -0, 1, -1, 3, -3, 4, -4, 5, -5, 7.5, -7.5, 0.25, 2147483647, -2147483647, 2147483648, -2147483648, 4294967296, 1000000000000001, -1000000000000003]
+  for x in xs {
+    if x % 4 != x % four or 1 / (x % 4) != 1 / (x % four) {
+      differ += 1
+    }
+    if x % 1 != x % (four - 3) or x % 8 != x % (four * 2) or x % 3 != x % (four - 1) {
+      differ += 1
+    }
+  }
+  for i in -20..20 {
+    if i % 4 != i % four or i % 16 != i % (four * 4) {
+      differ += 1
+    }
+  }
+  return differ
+}
+
 fn bad_compare() {
   var s = "text"
   if s < 2 {
@@ -152,6 +172,7 @@ on start {
   print("fib", fib(15))
   print("mix", mix(3, 4), mix(4, 4), mix(5, 4))
   print("words", words(["a", "b", "c"]))
+  print("mods differ", mods())
   var label = "n"
   label += 1
   print(label, label == "n1", label != "n1")
@@ -221,6 +242,9 @@ describe("superinstructions", () => {
     // length, so the budgets run out at every place of the loop.
     expect(text).toContain("1 print 0 fib 610");
     expect(text).toContain("1 print 0 words a0!b1c2abc");
+    // x % 4 (a literal: by a power of two, whole numbers take their low bits) against
+    // x % four (a variable: the division), on both sides of 0, -0 and 2^31, and fractions.
+    expect(text).toContain("1 print 0 mods differ 0");
     expect(text).toContain("1 print 0 n1 true false");
     const lineOf = (code: string) => SOURCE.split("\n").findIndex((l) => l.includes(code)) + 1;
     expect(text).toContain(
