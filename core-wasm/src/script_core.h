@@ -114,7 +114,9 @@ void ww_ScriptFree(wwContext* context, wwScriptProgram* program);
 	X(GT_JUMP, 2, GT, JUMP_IF_FALSE, NOP)                                                                                        \
 	X(GE_JUMP, 2, GE, JUMP_IF_FALSE, NOP)                                                                                        \
 	X(EQ_JUMP, 2, EQ, JUMP_IF_FALSE, NOP)                                                                                        \
-	X(NE_JUMP, 2, NE, JUMP_IF_FALSE, NOP)
+	X(NE_JUMP, 2, NE, JUMP_IF_FALSE, NOP)                                                                                        \
+	X(STORE_LOOP, 2, STORE_LOCAL, FOR_LOOP, NOP)                                                                                 \
+	X(ADD_LOCAL_LOOP, 2, ADD_LOCAL, FOR_LOOP, NOP)
 
 // Numbered after the bytecode's opcodes (the opcode byte has room: 256).
 typedef enum wwScriptFusedOp

@@ -1460,6 +1460,19 @@ __attribute__((noinline)) static uint32_t ww_RunFast(wwScriptVM* vm, wwScriptThr
 		ip = a[0].number cmp a[1].number ? ip + 1 : code + WW_OP_A(*ip);                                                         \
 		goto next;                                                                                                               \
 	} while (0)
+// The FOR_LOOP after a store into a local (STORE_LOOP, ADD_LOCAL_LOOP), the store done: a
+// loop variable the store made something else than a number leaves it to run plainly.
+#define WW_THEN_FOR_LOOP()                                                                                                       \
+	do                                                                                                                           \
+	{                                                                                                                            \
+		wwValue* i = locals + WW_OP_A8(*ip);                                                                                     \
+		if (i->type != WW_VALUE_NUMBER)                                                                                          \
+			goto next;                                                                                                           \
+		left--;                                                                                                                  \
+		i->number += 1.0;                                                                                                        \
+		ip = i->number < i[1].number ? code + WW_OP_B16(*ip) : ip + 1;                                                           \
+		goto next;                                                                                                               \
+	} while (0)
 // EQ; JUMP_IF_FALSE t (NE): any values but two strings.
 #define WW_EQUAL_JUMP(first, equal)                                                                                              \
 	do                                                                                                                           \
@@ -1526,6 +1539,7 @@ __attribute__((noinline)) static uint32_t ww_RunFast(wwScriptVM* vm, wwScriptThr
 				ww_Copy(sp++, locals + WW_OP_A(word));
 				break;
 			case WW_OP_STORE_LOCAL:
+			plain_STORE_LOCAL:
 				ww_Copy(locals + WW_OP_A(word), --sp);
 				break;
 			case WW_OP_LOAD_GLOBAL:
@@ -1590,6 +1604,7 @@ __attribute__((noinline)) static uint32_t ww_RunFast(wwScriptVM* vm, wwScriptThr
 				WW_COMPARE_INT(GE_INT, >=);
 			case WW_OP_ADD_LOCAL:
 			case WW_OP_SUB_LOCAL:
+			plain_ADD_LOCAL:
 			{
 				wwValue* target = locals + WW_OP_A(word);
 				const wwValue* v = sp - 1;
@@ -1824,6 +1839,19 @@ __attribute__((noinline)) static uint32_t ww_RunFast(wwScriptVM* vm, wwScriptThr
 				WW_EQUAL_JUMP(EQ, true);
 			case WW_FOP_NE_JUMP:
 				WW_EQUAL_JUMP(NE, false);
+			case WW_FOP_STORE_LOOP:
+				if (left < 1)
+					WW_PLAIN(STORE_LOCAL);
+				ww_Copy(locals + WW_OP_A(word), --sp);
+				WW_THEN_FOR_LOOP();
+			case WW_FOP_ADD_LOCAL_LOOP:
+			{
+				wwValue* target = locals + WW_OP_A(word);
+				if (left < 1 || target->type != WW_VALUE_NUMBER || sp[-1].type != WW_VALUE_NUMBER)
+					WW_PLAIN(ADD_LOCAL);
+				target->number += (--sp)->number;
+				WW_THEN_FOR_LOOP();
+			}
 			case WW_OP_PUSH_UNIT:
 			case WW_OP_MAKE_LIST:
 			case WW_OP_CALL_BUILTIN:
@@ -1861,6 +1889,7 @@ slow:
 #undef WW_COMPARE_INT_JUMP
 #undef WW_COMPARE_JUMP
 #undef WW_EQUAL_JUMP
+#undef WW_THEN_FOR_LOOP
 }
 
 // Runs one thread until it waits, ends, fails or uses up a budget: ww_RunFast runs what

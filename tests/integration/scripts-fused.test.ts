@@ -127,6 +127,24 @@ fn mods() {
   return differ
 }
 
+fn loops() {
+  var last = 0
+  for i in 0..10 {
+    last = i * 2
+  }
+  var acc = 0
+  for j in 0..10 {
+    acc += j * 2
+  }
+  return last + acc
+}
+
+fn bad_loop() {
+  for i in 0..3 {
+    i = "x"
+  }
+}
+
 fn bad_compare() {
   var s = "text"
   if s < 2 {
@@ -173,6 +191,8 @@ on start {
   print("mix", mix(3, 4), mix(4, 4), mix(5, 4))
   print("words", words(["a", "b", "c"]))
   print("mods differ", mods())
+  print("loops", loops())
+  spawn bad_loop()
   var label = "n"
   label += 1
   print(label, label == "n1", label != "n1")
@@ -208,15 +228,29 @@ describe("superinstructions", () => {
     const program = compileLevelScripts(doc).program!;
     const index = program.functions.findIndex((f) => f.nameText === "never");
     const neverStart = program.functions.slice(0, index).reduce((n, f) => n + f.code.length, 0);
-    // Every superinstruction is in this program, where the loader's rule (the first
-    // sequence of the table that starts at an instruction) puts it.
+    // Every superinstruction is dispatched in this program: where the loader's rule (the
+    // first sequence of the table that starts at an instruction) puts one, at a place the
+    // interpreter reaches (a function's start, a jump's target, or the instruction after
+    // what it ran last, a superinstruction covering its whole sequence).
     const used = new Set<string>();
     for (const f of program.functions) {
       const ops = f.code.map((word) => OP_INFO[word & 0xff].name);
-      ops.forEach((_, i) => {
-        const fused = FUSED.find((s) => s.ops.every((op, k) => ops[i + k] === op));
-        if (fused) used.add(fused.name);
+      const fusedAt = ops.map((_, i) => FUSED.find((s) => s.ops.every((op, k) => ops[i + k] === op)));
+      const starts = [0];
+      f.code.forEach((word, i) => {
+        if (["JUMP", "JUMP_IF_FALSE", "JUMP_IF_TRUE"].includes(ops[i])) starts.push(word >>> 8);
+        if (ops[i] === "FOR_LOOP" || ops[i] === "FOR_PREP") starts.push(word >>> 16);
       });
+      const seen = new Set<number>();
+      for (let i of starts) {
+        while (i < ops.length && !seen.has(i)) {
+          seen.add(i);
+          const fused = fusedAt[i];
+          if (fused) used.add(fused.name);
+          if (ops[i] === "JUMP" || ops[i] === "RETURN") break;
+          i += fused ? fused.ops.length : 1;
+        }
+      }
     }
     expect(FUSED.map((s) => s.name).filter((name) => !used.has(name))).toEqual([]);
     const core = await loadCoreNode();
@@ -245,16 +279,19 @@ describe("superinstructions", () => {
     // x % 4 (a literal: by a power of two, whole numbers take their low bits) against
     // x % four (a variable: the division), on both sides of 0, -0 and 2^31, and fractions.
     expect(text).toContain("1 print 0 mods differ 0");
+    expect(text).toContain("1 print 0 loops 108");
+    expect(text).toMatch(/thread \d+ \(spawn bad_loop, started at tick 1\) fused:\d+: the loop variable was set to a string/);
     expect(text).toContain("1 print 0 n1 true false");
     const lineOf = (code: string) => SOURCE.split("\n").findIndex((l) => l.includes(code)) + 1;
+    const threadOf = (fn: string) => text.match(new RegExp(`thread (\\d+) \\(spawn ${fn},`))?.[1];
     expect(text).toContain(
-      `1 error ${lineOf("if s < 2")} runtime error: thread 3 (spawn bad_compare, started at tick 1) fused:${lineOf("if s < 2")}: cannot compare a string`,
+      `1 error ${lineOf("if s < 2")} runtime error: thread ${threadOf("bad_compare")} (spawn bad_compare, started at tick 1) fused:${lineOf("if s < 2")}: cannot compare a string`,
     );
     expect(text).toContain(
-      `1 error ${lineOf("print(xs[i])")} runtime error: thread 4 (spawn bad_index, started at tick 1) fused:${lineOf("print(xs[i])")}: list index out of range`,
+      `1 error ${lineOf("print(xs[i])")} runtime error: thread ${threadOf("bad_index")} (spawn bad_index, started at tick 1) fused:${lineOf("print(xs[i])")}: list index out of range`,
     );
     expect(text).toContain(
-      `1 error ${lineOf("print(a * b)")} runtime error: thread 5 (spawn bad_arith, started at tick 1) fused:${lineOf("print(a * b)")}: arithmetic needs numbers, not a string`,
+      `1 error ${lineOf("print(a * b)")} runtime error: thread ${threadOf("bad_arith")} (spawn bad_arith, started at tick 1) fused:${lineOf("print(a * b)")}: arithmetic needs numbers, not a string`,
     );
     const budget = logs.filter((l) => l.includes("(the thread budget)"));
     expect(budget.length).toBe(32);
