@@ -21,6 +21,7 @@ const build = join(root, "core-wasm", "build");
 execFileSync("make", ["-s", "-C", join(root, "core-wasm"), "build/bench_script", "build/core_bench.wasm"], { stdio: "inherit" });
 const work = mkdtempSync(join(tmpdir(), "ww-bench-scripts-"));
 const RUNS = 3;
+const PROGRAM_ROUNDS = 5;
 
 interface Program {
   name: string;
@@ -120,12 +121,18 @@ for (const program of PROGRAMS) {
   const file = join(work, `${program.name.replace(/\W+/g, "_")}.wwlv`);
   const blob = levelBlob(program.script);
   writeFileSync(file, blob);
-  const nativeRuns = Array.from({ length: RUNS }, () => native(file, 1));
-  const luaRuns = Array.from({ length: RUNS }, () => lua(program));
   // Two untimed runs first: V8 runs new wasm code in its baseline compiler until the
   // optimized code is ready (a page playing a level for a while runs the latter).
   for (let k = 0; k < 2; k++) wasmRun(blob, 1);
-  const wasmRuns = Array.from({ length: RUNS }, () => wasmRun(blob, 1));
+  // Rounds of one run each, so a spell of load on the machine falls on all three sides.
+  const nativeRuns: ReturnType<typeof native>[] = [];
+  const luaRuns: ReturnType<typeof lua>[] = [];
+  const wasmRuns: ReturnType<typeof wasmRun>[] = [];
+  for (let round = 0; round < PROGRAM_ROUNDS; round++) {
+    nativeRuns.push(native(file, 1));
+    luaRuns.push(lua(program));
+    wasmRuns.push(wasmRun(blob, 1));
+  }
   const nativeMs = best(nativeRuns.map((r) => r.tickMs[0]));
   const luaMs = best(luaRuns.map((r) => r.ms));
   const wasmMs = best(wasmRuns.map((r) => r.cpuMs[0]));
