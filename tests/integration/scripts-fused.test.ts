@@ -283,16 +283,12 @@ describe("superinstructions", () => {
     expect(text).toMatch(/thread \d+ \(spawn bad_loop, started at tick 1\) fused:\d+: the loop variable was set to a string/);
     expect(text).toContain("1 print 0 n1 true false");
     const lineOf = (code: string) => SOURCE.split("\n").findIndex((l) => l.includes(code)) + 1;
-    const threadOf = (fn: string) => text.match(new RegExp(`thread (\\d+) \\(spawn ${fn},`))?.[1];
-    expect(text).toContain(
-      `1 error ${lineOf("if s < 2")} runtime error: thread ${threadOf("bad_compare")} (spawn bad_compare, started at tick 1) fused:${lineOf("if s < 2")}: cannot compare a string`,
-    );
-    expect(text).toContain(
-      `1 error ${lineOf("print(xs[i])")} runtime error: thread ${threadOf("bad_index")} (spawn bad_index, started at tick 1) fused:${lineOf("print(xs[i])")}: list index out of range`,
-    );
-    expect(text).toContain(
-      `1 error ${lineOf("print(a * b)")} runtime error: thread ${threadOf("bad_arith")} (spawn bad_arith, started at tick 1) fused:${lineOf("print(a * b)")}: arithmetic needs numbers, not a string`,
-    );
+    const failed = (fn: string, code: string, message: string) =>
+      `1 error ${lineOf(code)} runtime error: thread N (spawn ${fn}, started at tick 1) fused:${lineOf(code)}: ${message}`;
+    const errors = logs.filter((l) => l.includes(" error ")).map((l) => l.replace(/thread \d+ /, "thread N "));
+    expect(errors).toContain(failed("bad_compare", "if s < 2", "cannot compare a string"));
+    expect(errors).toContain(failed("bad_index", "print(xs[i])", "list index out of range"));
+    expect(errors).toContain(failed("bad_arith", "print(a * b)", "arithmetic needs numbers, not a string"));
     const budget = logs.filter((l) => l.includes("(the thread budget)"));
     expect(budget.length).toBe(32);
     expect(budget.some((l) => l.startsWith("2 error"))).toBe(true);

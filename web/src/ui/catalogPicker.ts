@@ -9,6 +9,7 @@
 // the page's shortcuts leave its keys alone) and is closed by a pick, Escape,
 // or a press outside it. It keeps no state beyond the open list.
 
+import { listKeyAction } from "./listKeys";
 import { searchCatalog, type CatalogEntry } from "../doom/catalog";
 import { el } from "./dom";
 
@@ -168,20 +169,15 @@ export class CatalogPicker {
     const open = this.open!;
     const last = open.matches.length - 1;
     const step: Record<string, number> = { ArrowDown: 1, ArrowUp: -1, PageDown: 8, PageUp: -8 };
-    if (event.key in step) {
-      open.active = Math.max(0, Math.min(last, open.active + step[event.key]));
-      this.render();
-    } else if (event.key === "Home" && event.ctrlKey) {
-      open.active = 0;
-      this.render();
-    } else if (event.key === "End" && event.ctrlKey) {
-      open.active = Math.max(0, last);
-      this.render();
-    } else if (event.key === "Enter") {
+    const action = listKeyAction(event, open.active, last, step);
+    if (action === null) return;
+    if (action === "pick") {
       if (open.matches.length) this.pick(open.active);
-    } else if (event.key === "Escape" || event.key === "Tab") {
-      this.close(true);
-    } else return;
+    } else if (action === "close") this.close(true);
+    else {
+      open.active = action.to;
+      this.render();
+    }
     event.preventDefault();
     event.stopPropagation();
   }

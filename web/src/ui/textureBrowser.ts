@@ -15,6 +15,7 @@
 // a thousand grid items in one go took tens of milliseconds): freedoom2's
 // 903 textures open at once and filter as you type (tests/bench/textures.ts).
 
+import { listKeyAction } from "./listKeys";
 import type { LevelDocument } from "../level/types";
 import type { TextureSource } from "../doom/resources";
 import type { TextureClient } from "../views/3d/textureClient";
@@ -420,20 +421,14 @@ export class TextureBrowser {
     const step: Record<string, number> = { ArrowDown: columns, ArrowUp: -columns, PageDown: columns * 4, PageUp: -columns * 4 };
     if (event.key === "ArrowRight" && caretAtEnd) step.ArrowRight = 1;
     if (event.key === "ArrowLeft" && (search.value === "" || search.selectionEnd === 0)) step.ArrowLeft = -1;
-    if (event.key in step) {
-      open.active = Math.max(0, Math.min(last, open.active + step[event.key]));
+    const action = listKeyAction(event, open.active, last, step);
+    if (action === null) return;
+    if (action === "pick") this.pick(open.active);
+    else if (action === "close") this.close(true);
+    else {
+      open.active = action.to;
       this.markActive();
-    } else if (event.key === "Home" && event.ctrlKey) {
-      open.active = 0;
-      this.markActive();
-    } else if (event.key === "End" && event.ctrlKey) {
-      open.active = Math.max(0, last);
-      this.markActive();
-    } else if (event.key === "Enter") {
-      this.pick(open.active);
-    } else if (event.key === "Escape" || event.key === "Tab") {
-      this.close(true);
-    } else return;
+    }
     event.preventDefault();
     event.stopPropagation();
   }
