@@ -177,5 +177,10 @@ const script = [
   "",
   `export const SCRIPT_LIMITS = ${JSON.stringify(abi.script.limits)} as const;`,
   "",
+  "/** Handler kinds of the section's handler table (wwScriptHandlerKind). */",
+  "export const HandlerKind = {",
+  ...groups.get("HandlerKind").map((n) => `  ${n.name}: ${n.value},`),
+  "} as const;",
+  "",
 ];
 writeFileSync(scriptFile, script.join("\n"));

@@ -4,6 +4,7 @@
 // core.wasm, so offsetof and sizeof give the layout the core reads; the defaults are
 // the core's own wwDefault...Def() values.
 #include "ww/level.h"
+#include "ww/light.h"
 #include "ww/move.h"
 #include "ww/mover.h"
 #include "ww/script.h"
@@ -158,6 +159,24 @@ static const Named g_named[] = {
 	{ "MovedSurfaceField", "Moving", WW_MOVED_MOVING },
 	{ "Strides", "moverEvent", WW_MOVER_FIELD_STRIDE },
 	{ "Strides", "movedSurface", WW_MOVED_STRIDE },
+	{ "LitSectorField", "Sector", WW_LIT_SECTOR },
+	{ "LitSectorField", "Light", WW_LIT_LIGHT },
+	{ "LitSectorField", "Fading", WW_LIT_FADING },
+	{ "Strides", "litSector", WW_LIT_STRIDE },
+	{ "Limits", "maxLight", WW_MAX_LIGHT },
+	{ "Limits", "maxLightFadeTicks", WW_MAX_LIGHT_FADE_TICKS },
+	{ "Limits", "scriptSpawnedTag", WW_SCRIPT_SPAWNED_TAG },
+	{ "Limits", "maxScriptSpawned", WW_SCRIPT_MAX_SPAWNED },
+	{ "HandlerKind", "Start", WW_HANDLER_START },
+	{ "HandlerKind", "Enter", WW_HANDLER_ENTER },
+	{ "HandlerKind", "Leave", WW_HANDLER_LEAVE },
+	{ "HandlerKind", "Timer", WW_HANDLER_TIMER },
+	{ "HandlerKind", "Event", WW_HANDLER_EVENT },
+	{ "HandlerKind", "Use", WW_HANDLER_USE },
+	{ "HandlerKind", "Cross", WW_HANDLER_CROSS },
+	{ "HandlerKind", "Arrive", WW_HANDLER_ARRIVE },
+	{ "HandlerKind", "Fail", WW_HANDLER_FAIL },
+	{ "HandlerKind", "Hit", WW_HANDLER_HIT },
 	{ "Limits", "maxMoverSpeed", WW_MAX_MOVER_SPEED },
 	{ "Strides", "moveFrame", WW_MOVE_FRAME_STRIDE },
 	{ "Strides", "moveHit", WW_MOVE_HIT_STRIDE },

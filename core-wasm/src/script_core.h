@@ -204,7 +204,14 @@ typedef struct wwSeen
 	uint32_t generation; // of the unit seen in this slot (0 never seen)
 	int32_t sector;
 	double x, y; // where it was seen (state only in a program with cross handlers)
+	uint32_t goal; // WW_SEEN_* of its order (state only in a program with arrive or fail handlers)
 } wwSeen;
+
+// What a unit's order had come to when last seen: an arrive or fail handler wakes when it
+// becomes REACHED or FAILED.
+#define WW_SEEN_BUSY 0u
+#define WW_SEEN_REACHED 1u
+#define WW_SEEN_FAILED 2u
 
 struct wwWorld;
 
@@ -244,6 +251,10 @@ typedef struct wwScriptVM
 	uint8_t* edgeKinds; // per edge: bit 0 use, bit 1 cross
 	wwScriptEdge* edgeNow; // the edges where the level has their vertices this tick (scratch)
 	uint32_t hasCrossHandlers;
+	// Arrive, fail and hit handlers (handler indices in program order).
+	uint32_t* unitHandlers;
+	uint32_t unitHandlerCount;
+	uint32_t hasGoalHandlers; // some are arrive or fail handlers: units' goals are watched
 	// Memory: logical bytes (the same natively and in wasm), the cap, the collector's trigger.
 	uint64_t bytes;
 	uint64_t gcThreshold;
@@ -273,6 +284,12 @@ uint64_t ww_ScriptHash(const wwScriptVM* vm, uint64_t h);
 void* ww_ScriptAlloc(wwScriptVM* vm, size_t logicalBytes, size_t size);
 void ww_ScriptRelease(wwScriptVM* vm, void* p, size_t logicalBytes);
 bool ww_ScriptGrow(wwScriptVM* vm, void** array, uint32_t* capacity, uint32_t needed, size_t size);
+
+// A move's strike landed (the move editor's characters, when units play moves): starts the
+// `on hit` handlers with (attacker, target), each a unit value or the player.
+void ww_ScriptHit(wwScriptVM* vm, wwValue attacker, wwValue target);
+// What a unit's state says of its order (WW_SEEN_*).
+uint32_t ww_SeenGoal(uint32_t unitState);
 
 // Runs the ready threads until none is left, the tick's budget is spent or the debugger
 // pauses one (the rest of a tick; ww_ScriptStep ends with it).

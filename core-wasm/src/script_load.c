@@ -393,14 +393,19 @@ static wwLoadError ww_CheckTables(const uint8_t* b, const wwLayout* l, const uin
 		uint32_t params = ww_ReadU16(b + l->functionOffset + WW_SCRIPT_FUNCTION * function + 8);
 		bool place = kind == WW_HANDLER_ENTER || kind == WW_HANDLER_LEAVE;
 		bool edge = kind == WW_HANDLER_USE || kind == WW_HANDLER_CROSS;
-		uint32_t maxParams = kind == WW_HANDLER_EVENT ? WW_SCRIPT_MAX_ARGS : place || edge ? 1 : 0;
+		bool goal = kind == WW_HANDLER_ARRIVE || kind == WW_HANDLER_FAIL;
+		uint32_t maxParams = kind == WW_HANDLER_EVENT ? WW_SCRIPT_MAX_ARGS
+			: kind == WW_HANDLER_HIT                  ? 2
+			: place || edge || goal                   ? 1
+													  : 0;
 		if (params > maxParams)
 			return ww_ScriptFail(r, base + at + 8, "handler function takes too many parameters: ", "", params);
-		bool argOk = kind == WW_HANDLER_START ? arg == 0
-			: place                           ? arg >= 0 && (uint32_t)arg < sectorCount
-			: edge                            ? arg >= 0 && (uint32_t)arg < l->edgeCount
-			: kind == WW_HANDLER_TIMER        ? arg >= 1
-											  : arg >= 0 && (uint32_t)arg < l->eventCount;
+		bool argOk = kind == WW_HANDLER_START || kind == WW_HANDLER_HIT ? arg == 0
+			: goal                                                      ? arg >= 0 && arg <= WW_MAX_UNITS
+			: place                                                     ? arg >= 0 && (uint32_t)arg < sectorCount
+			: edge                                                      ? arg >= 0 && (uint32_t)arg < l->edgeCount
+			: kind == WW_HANDLER_TIMER                                  ? arg >= 1
+																		: arg >= 0 && (uint32_t)arg < l->eventCount;
 		if (!argOk)
 			return ww_ScriptFail(r, base + at + 4, "bad handler argument ", "", arg);
 		// Who may trigger it: enter, leave and cross 1 player, 2 units, 3 both; use only the player.

@@ -99,6 +99,9 @@ uint64_t ww_ScriptHash(const wwScriptVM* vm, uint64_t h)
 		for (uint32_t i = 0; i < vm->seenCapacity; ++i)
 			h = ww_HF(ww_HF(h, vm->seen[i].x), vm->seen[i].y);
 	}
+	// What the units' orders had come to: state only when an arrive or fail handler reads it.
+	for (uint32_t i = 0; vm->hasGoalHandlers && i < vm->seenCapacity; ++i)
+		h = ww_H(h, vm->seen[i].goal);
 	for (uint32_t i = 0; i < vm->threadCapacity; ++i)
 	{
 		const wwScriptThread* t = vm->threads + i;
@@ -213,6 +216,8 @@ static void ww_WriteVM(const wwScriptVM* vm, wwWriter* o)
 			ww_WF(o, vm->seen[i].y);
 		}
 	}
+	for (uint32_t i = 0; vm->hasGoalHandlers && i < vm->seenCapacity; ++i)
+		ww_W32(o, vm->seen[i].goal);
 	for (uint32_t i = 0; i < vm->threadCapacity; ++i)
 	{
 		const wwScriptThread* t = vm->threads + i;
@@ -488,6 +493,11 @@ static wwScriptVM* ww_ReadVM(const wwWorld* w, const uint8_t* bytes, size_t size
 			vm->seen[i].y = ww_RF(&r);
 			ok = ww_PositionOk(vm->seen[i].x) && ww_PositionOk(vm->seen[i].y);
 		}
+	}
+	for (uint32_t i = 0; ok && vm->hasGoalHandlers && i < vm->seenCapacity; ++i)
+	{
+		vm->seen[i].goal = ww_R32(&r);
+		ok = vm->seen[i].goal <= WW_SEEN_FAILED;
 	}
 	for (uint32_t i = 0; ok && !r.bad && i < vm->threadCapacity; ++i)
 	{

@@ -4,6 +4,7 @@
 // are in range and stack depths known, so only value types are checked here.
 #include "script_core.h"
 #include "world_core.h"
+#include "ww/light.h"
 #include "ww/mover.h"
 
 #define WW_NONE_VALUE ((wwValue){ WW_VALUE_NONE, 0, 0.0 })
@@ -728,6 +729,35 @@ static void ww_PlaceEvent(wwScriptVM* vm, uint32_t kind, int32_t sector, wwValue
 	}
 }
 
+uint32_t ww_SeenGoal(uint32_t unitState)
+{
+	return unitState == WW_UNIT_REACHED_GOAL ? WW_SEEN_REACHED : unitState == WW_UNIT_PATH_FAILED ? WW_SEEN_FAILED : WW_SEEN_BUSY;
+}
+
+// Unit `slot` reached its goal (WW_HANDLER_ARRIVE) or gave up (WW_HANDLER_FAIL): the
+// handlers for any unit and for this one, in program order.
+static void ww_GoalEvent(wwScriptVM* vm, uint32_t kind, uint32_t slot, wwValue who)
+{
+	for (uint32_t k = 0; k < vm->unitHandlerCount; ++k)
+	{
+		uint32_t handler = vm->unitHandlers[k];
+		const wwScriptHandler* h = vm->program->handlers + handler;
+		if (h->kind == kind && (h->arg == 0 || (uint32_t)h->arg == slot + 1))
+			ww_StartHandler(vm, handler, &who, 1, 0);
+	}
+}
+
+void ww_ScriptHit(wwScriptVM* vm, wwValue attacker, wwValue target)
+{
+	wwValue args[2] = { attacker, target };
+	for (uint32_t k = 0; k < vm->unitHandlerCount; ++k)
+	{
+		uint32_t handler = vm->unitHandlers[k];
+		if (vm->program->handlers[handler].kind == WW_HANDLER_HIT)
+			ww_StartHandler(vm, handler, args, 2, 0);
+	}
+}
+
 // Starts the handlers of one kind (use or cross) on edge-table entry `edge` that `who` may trigger.
 static void ww_EdgeEvent(wwScriptVM* vm, uint32_t kind, uint32_t edge, wwValue who)
 {
@@ -847,7 +877,19 @@ static void ww_ObservePlaces(wwScriptVM* vm, wwWorld* w)
 			seen->sector = u->sector;
 			seen->x = vm->hasCrossHandlers ? u->x : 0.0;
 			seen->y = vm->hasCrossHandlers ? u->y : 0.0;
+			seen->goal = vm->hasGoalHandlers ? ww_SeenGoal(u->state) : WW_SEEN_BUSY;
 			continue;
+		}
+		if (vm->hasGoalHandlers)
+		{
+			uint32_t goal = ww_SeenGoal(u->state);
+			if (goal != seen->goal)
+			{
+				seen->goal = goal;
+				if (goal != WW_SEEN_BUSY)
+					ww_GoalEvent(vm, goal == WW_SEEN_REACHED ? WW_HANDLER_ARRIVE : WW_HANDLER_FAIL, slot, ww_UnitValue(w, slot));
+				seen = vm->seen + slot;
+			}
 		}
 		if (vm->hasCrossHandlers)
 		{
@@ -1010,6 +1052,118 @@ static wwCallResult ww_MoveSurfaces(wwScriptVM* vm, wwWorld* w, uint32_t surface
 	return WW_CALL_OK;
 }
 
+// patrol(unit, points, mode): points a list of [x, y] lists.
+static wwCallResult ww_PatrolUnit(wwScriptVM* vm, wwWorld* w, wwValue* args, uint32_t argc, wwValue* result, wwCallError* e)
+{
+	if (args[0].type != WW_VALUE_UNIT && args[0].type != WW_VALUE_NONE)
+		return ww_Fail1(e, "patrol needs a unit, not ", ww_TypeName(args[0].type));
+	if (args[1].type != WW_VALUE_LIST)
+		return ww_Fail1(e, "patrol's points must be a list of [x, y] points, not ", ww_TypeName(args[1].type));
+	wwPatrolMode mode = WW_PATROL_LOOP;
+	if (argc > 2)
+	{
+		uint32_t n = 0;
+		const char* text = args[2].type == WW_VALUE_STRING ? ww_StringChars(vm, args[2], &n) : NULL;
+		if (text != NULL && n == 4 && memcmp(text, "back", 4) == 0)
+			mode = WW_PATROL_PING_PONG;
+		else if (text == NULL || n != 4 || memcmp(text, "loop", 4) != 0)
+			return ww_Fail1(e, "patrol's mode is \"loop\" or \"back\"", NULL);
+	}
+	const wwScriptObject* o = ww_Object(vm, args[1].ref);
+	if (o->length == 0 || o->length > WW_MAX_ORDER_POINTS)
+		return ww_Fail1(e, "a patrol has from 1 to 16 points", NULL);
+	wwVec2 points[WW_MAX_ORDER_POINTS];
+	for (uint32_t i = 0; i < o->length; ++i)
+	{
+		const wwValue* p = o->items + i;
+		const wwScriptObject* xy = p->type == WW_VALUE_LIST ? ww_Object(vm, p->ref) : NULL;
+		if (xy == NULL || xy->length != 2 || xy->items[0].type != WW_VALUE_NUMBER || xy->items[1].type != WW_VALUE_NUMBER)
+			return ww_Fail1(e, "each patrol point is a list of two numbers, [x, y]", NULL);
+		points[i] = (wwVec2){ xy->items[0].number, xy->items[1].number };
+	}
+	uint32_t slot;
+	if (ww_UnitOf(w, args[0], &slot) == NULL)
+		return WW_CALL_OK; // the unit is gone: nothing to order
+	bool ok = wwUnit_Patrol(vm->context, ww_MakeUnitId(w, slot), points, o->length, mode);
+	*result = (wwValue){ WW_VALUE_BOOL, 0, ok ? 1.0 : 0.0 };
+	return WW_CALL_OK;
+}
+
+// spawn_unit(x, y, like): none when the spot is outside the level or a body is in the way
+// there, or the scripts already have WW_SCRIPT_MAX_SPAWNED units alive.
+static wwCallResult ww_SpawnUnit(wwScriptVM* vm, wwWorld* w, wwValue* args, uint32_t argc, wwValue* result, wwCallError* e)
+{
+	if (args[0].type != WW_VALUE_NUMBER || args[1].type != WW_VALUE_NUMBER)
+		return ww_Fail1(e, "spawn_unit(x, y) needs numbers for x and y", NULL);
+	wwUnitDef def = wwDefaultUnitDef();
+	if (argc > 2 && args[2].type != WW_VALUE_NONE)
+	{
+		uint32_t likeSlot;
+		const wwUnit* like = ww_UnitOf(w, args[2], &likeSlot);
+		if (args[2].type != WW_VALUE_UNIT)
+			return ww_Fail1(e, "spawn_unit's third argument is a unit to copy, not ", ww_TypeName(args[2].type));
+		if (like != NULL)
+			def = ww_UnitDefOf(like);
+	}
+	def.position = (wwVec2){ args[0].number, args[1].number };
+	def.userTag = WW_SCRIPT_SPAWNED_TAG;
+	const wwLevel* level = ww_GetLevel(w->context, w->level);
+	if (level == NULL || !isfinite(def.position.x) || !isfinite(def.position.y) || fabs(def.position.x) > 1e7 ||
+		fabs(def.position.y) > 1e7 || ww_LocateIndexed(level, def.position.x, def.position.y) < 0)
+		return WW_CALL_OK;
+	uint32_t spawned = 0;
+	for (uint32_t i = 0; i < w->s.unitCount; ++i)
+	{
+		const wwUnit* u = w->units + i;
+		if (!u->alive)
+			continue;
+		double dx = u->x - def.position.x, dy = u->y - def.position.y, r = u->hard + def.hardRadius;
+		if (dx * dx + dy * dy < r * r)
+			return WW_CALL_OK; // a unit or the player stands there
+		spawned += u->userTag == WW_SCRIPT_SPAWNED_TAG && !u->player;
+	}
+	vm->work += w->s.unitCount / 16u; // the scan above
+	if (spawned >= WW_SCRIPT_MAX_SPAWNED)
+		return WW_CALL_OK;
+	wwUnitId id = wwWorld_CreateUnit(vm->context, ww_IdOfWorld(w), &def);
+	if (id.index1 != 0)
+		*result = ww_UnitValue(w, id.index1 - 1u);
+	return WW_CALL_OK;
+}
+
+// set_light(place, level, seconds): returns how many sectors it set.
+static wwCallResult ww_SetLights(wwScriptVM* vm, wwWorld* w, wwValue* args, uint32_t argc, wwValue* result, wwCallError* e)
+{
+	if (args[1].type != WW_VALUE_NUMBER || !(args[1].number >= 0.0 && args[1].number <= WW_MAX_LIGHT))
+		return ww_Fail1(e, "a light level is a number from 0 to 255", NULL);
+	double seconds = 0.0;
+	if (argc > 2)
+	{
+		if (args[2].type != WW_VALUE_NUMBER || !(args[2].number >= 0.0 && args[2].number <= 3600.0))
+			return ww_Fail1(e, "a fade lasts from 0 to 3600 seconds", NULL);
+		seconds = args[2].number;
+	}
+	// Rounded up to whole ticks, as waits are.
+	uint32_t ticks = (uint32_t)ceil(seconds / w->dt - 1e-9);
+	ticks = ticks > WW_MAX_LIGHT_FADE_TICKS ? WW_MAX_LIGHT_FADE_TICKS : ticks;
+	wwWorldId id = ww_IdOfWorld(w);
+	uint32_t lit = 0;
+	if (args[0].type == WW_VALUE_SECTOR)
+		lit += wwWorld_SetSectorLight(vm->context, id, args[0].ref, args[1].number, ticks) ? 1 : 0;
+	else if (args[0].type == WW_VALUE_LIST)
+	{
+		const wwScriptObject* o = ww_Object(vm, args[0].ref);
+		for (uint32_t i = 0; i < o->length; ++i)
+			if (o->items[i].type == WW_VALUE_SECTOR)
+				lit += wwWorld_SetSectorLight(vm->context, id, o->items[i].ref, args[1].number, ticks) ? 1 : 0;
+		vm->work += o->length / 4u;
+	}
+	else if (args[0].type != WW_VALUE_NONE)
+		return ww_Fail1(e, "set_light needs a sector or a list of sectors, not ", ww_TypeName(args[0].type));
+	*result = (wwValue){ WW_VALUE_NUMBER, 0, (double)lit };
+	return WW_CALL_OK;
+}
+
 static wwCallResult ww_Builtin(
 	wwScriptVM* vm, wwWorld* w, uint32_t id, wwValue* args, uint32_t argc, wwValue* result, wwCallError* e)
 {
@@ -1157,6 +1311,28 @@ static wwCallResult ww_Builtin(
 			return WW_CALL_OK;
 		case WW_BUILTIN_tick:
 			*result = (wwValue){ WW_VALUE_NUMBER, 0, (double)vm->tick };
+			return WW_CALL_OK;
+		case WW_BUILTIN_patrol:
+			return ww_PatrolUnit(vm, w, args, argc, result, e);
+		case WW_BUILTIN_spawn_unit:
+			return ww_SpawnUnit(vm, w, args, argc, result, e);
+		case WW_BUILTIN_remove_unit:
+		{
+			uint32_t slot;
+			if (args[0].type != WW_VALUE_UNIT && args[0].type != WW_VALUE_NONE)
+				return ww_Fail1(e, "remove_unit needs a unit, not ", ww_TypeName(args[0].type));
+			bool there = ww_UnitOf(w, args[0], &slot) != NULL;
+			if (there)
+				wwWorld_DestroyUnit(vm->context, ww_MakeUnitId(w, slot));
+			*result = (wwValue){ WW_VALUE_BOOL, 0, there ? 1.0 : 0.0 };
+			return WW_CALL_OK;
+		}
+		case WW_BUILTIN_set_light:
+			return ww_SetLights(vm, w, args, argc, result, e);
+		case WW_BUILTIN_light:
+			if (args[0].type != WW_VALUE_SECTOR)
+				return ww_Fail1(e, "light needs a sector, not ", ww_TypeName(args[0].type));
+			*result = (wwValue){ WW_VALUE_NUMBER, 0, wwWorld_SectorLight(vm->context, ww_IdOfWorld(w), args[0].ref) };
 			return WW_CALL_OK;
 		case WW_BUILTIN_floor_height:
 		case WW_BUILTIN_ceiling_height:
@@ -2422,6 +2598,20 @@ wwScriptVM* ww_ScriptCreate(wwContext* context, const uint8_t* section, uint32_t
 		if (h->kind == WW_HANDLER_USE || h->kind == WW_HANDLER_CROSS)
 			vm->edgeKinds[h->arg] |= h->kind == WW_HANDLER_USE ? 1u : 2u;
 		vm->hasCrossHandlers |= h->kind == WW_HANDLER_CROSS;
+		vm->unitHandlerCount += h->kind == WW_HANDLER_ARRIVE || h->kind == WW_HANDLER_FAIL || h->kind == WW_HANDLER_HIT;
+		vm->hasGoalHandlers |= h->kind == WW_HANDLER_ARRIVE || h->kind == WW_HANDLER_FAIL;
+	}
+	vm->unitHandlers = ww_Alloc(context, sizeof(uint32_t) * (vm->unitHandlerCount + 1));
+	if (vm->unitHandlers == NULL)
+	{
+		ww_ScriptDestroy(vm);
+		return NULL;
+	}
+	for (uint32_t i = 0, n = 0; i < program->handlerCount; ++i)
+	{
+		uint32_t kind = program->handlers[i].kind;
+		if (kind == WW_HANDLER_ARRIVE || kind == WW_HANDLER_FAIL || kind == WW_HANDLER_HIT)
+			vm->unitHandlers[n++] = i;
 	}
 	return vm;
 }
@@ -2455,6 +2645,7 @@ void ww_ScriptDestroy(wwScriptVM* vm)
 	ww_Free(context, vm->edgeHandlers);
 	ww_Free(context, vm->edgeKinds);
 	ww_Free(context, vm->edgeNow);
+	ww_Free(context, vm->unitHandlers);
 	ww_Free(context, vm->log);
 	ww_ScriptFree(context, vm->program);
 	ww_Free(context, vm);
@@ -3089,6 +3280,16 @@ wwScriptVM* ww_ScriptSwap(
 		bool player = vm->hasCrossHandlers && vm->playerSeen.generation != 0;
 		vm->playerSeen.x = player ? w->player.x : 0.0;
 		vm->playerSeen.y = player ? w->player.y : 0.0;
+	}
+	// What the units' orders had come to: kept when both programs watch them; a program that
+	// begins to watch takes them as they are now (no arrival fires for an old one).
+	if (vm->hasGoalHandlers != old->hasGoalHandlers)
+	{
+		for (uint32_t i = 0; i < vm->seenCapacity; ++i)
+		{
+			bool live = vm->hasGoalHandlers && i < w->s.unitCount && vm->seen[i].generation != 0;
+			vm->seen[i].goal = live ? ww_SeenGoal(w->units[i].state) : WW_SEEN_BUSY;
+		}
 	}
 	vm->gcThreshold = old->gcThreshold;
 	ww_SwapFree(context, &s, &x);

@@ -109,6 +109,14 @@ enum wwAbiMovedSurfaceField // f64, ww_world_moved_surfaces
 	WW_MOVED_STRIDE
 };
 
+enum wwAbiLitSectorField // f64, ww_world_lit_sectors
+{
+	WW_LIT_SECTOR,
+	WW_LIT_LIGHT,
+	WW_LIT_FADING,
+	WW_LIT_STRIDE
+};
+
 #ifdef __wasm__
 #define WW_PTR(p) ((void*)(uintptr_t)(p))
 #define WW_ABI_EXPORT(name) __attribute__((export_name(#name)))

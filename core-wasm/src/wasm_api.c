@@ -8,6 +8,7 @@
 //
 // Imports (module "env"): ww_host_log(ptr u32, len u32), ww_host_abort(ptr u32, len u32).
 #include "ww/level.h"
+#include "ww/light.h"
 #include "ww/nodes.h"
 #include "ww/move.h"
 #include "ww/mover.h"
@@ -795,6 +796,38 @@ uint32_t ww_world_moved_surfaces(uint32_t world, uint32_t outPtr, uint32_t capac
 		memcpy((uint8_t*)WW_PTR(outPtr) + sizeof(out) * i, out, sizeof(out));
 	}
 	free(moved);
+	return n;
+}
+
+// ---- sector light changes ----
+
+int32_t ww_world_set_sector_light(uint32_t world, uint32_t sector, double light, uint32_t fadeTicks)
+{
+	return wwWorld_SetSectorLight(g_context, ww_WorldOf(world), sector, light, fadeTicks) ? 1 : 0;
+}
+
+double ww_world_sector_light(uint32_t world, uint32_t sector)
+{
+	return wwWorld_SectorLight(g_context, ww_WorldOf(world), sector);
+}
+
+uint32_t ww_world_lit_sectors(uint32_t world, uint32_t outPtr, uint32_t capacity)
+{
+	if (capacity > 0x10000u)
+		capacity = 0x10000u; // a sector each; a bigger ask is a host bug
+	wwLitSector* lit = outPtr != 0 && capacity > 0 ? malloc(sizeof(wwLitSector) * capacity) : NULL;
+	if (lit == NULL)
+		return 0;
+	uint32_t n = wwWorld_GetLitSectors(g_context, ww_WorldOf(world), lit, capacity);
+	for (uint32_t i = 0; i < n; ++i)
+	{
+		double out[WW_LIT_STRIDE];
+		out[WW_LIT_SECTOR] = (double)lit[i].sector;
+		out[WW_LIT_LIGHT] = lit[i].light;
+		out[WW_LIT_FADING] = lit[i].fading ? 1.0 : 0.0;
+		memcpy((uint8_t*)WW_PTR(outPtr) + sizeof(out) * i, out, sizeof(out));
+	}
+	free(lit);
 	return n;
 }
 

@@ -215,12 +215,14 @@ static bool ww_ReserveUnits(wwWorld* w, uint32_t needed)
 
 extern const wwWorldPart ww_bodiesPart; // phys_part.c
 extern const wwWorldPart ww_scriptsPart; // script_state.c
+extern const wwWorldPart ww_lightPart; // light.c
 
 // The parts, in tick order (world_part.h); NULL: not built yet.
 const wwWorldPart* const ww_worldParts[WW_PART_COUNT] = {
 	[WW_PART_MOVERS] = &ww_moverPart,
 	[WW_PART_BODIES] = &ww_bodiesPart,
 	[WW_PART_SCRIPTS] = &ww_scriptsPart,
+	[WW_PART_LIGHTS] = &ww_lightPart,
 };
 
 static void ww_FreeWorld(wwWorld* w)
@@ -442,6 +444,23 @@ static void ww_ApplyUnitDef(wwUnit* u, const wwUnitDef* def)
 	u->turnRate = def->turnRate;
 	u->turnRadius = def->turnRadius;
 	u->arrive = def->arriveDistance > 0.0 ? def->arriveDistance : 0.5 * def->hardRadius;
+}
+
+wwUnitDef ww_UnitDefOf(const wwUnit* u)
+{
+	wwUnitDef def = wwDefaultUnitDef();
+	def.hardRadius = u->hard;
+	def.softRadius = u->soft;
+	def.height = u->height;
+	def.stepHeight = u->stepHeight;
+	def.maxSpeed = u->maxSpeed;
+	def.acceleration = u->accel;
+	def.deceleration = u->decel;
+	def.turnRate = u->turnRate;
+	def.turnRadius = u->turnRadius;
+	def.arriveDistance = u->arrive;
+	def.priority = u->priority;
+	return def;
 }
 
 wwUnitId wwWorld_CreateUnit(wwContext* context, wwWorldId id, const wwUnitDef* def)

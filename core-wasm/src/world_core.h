@@ -236,6 +236,7 @@ typedef enum wwPartId
 	WW_PART_MOVERS,
 	WW_PART_BODIES,
 	WW_PART_SCRIPTS,
+	WW_PART_LIGHTS,
 	WW_PART_COUNT
 } wwPartId;
 
@@ -288,6 +289,8 @@ wwWorld* ww_GetWorld(const wwContext* context, wwWorldId id);
 wwUnit* ww_GetUnit(const wwContext* context, wwUnitId id, wwWorld** world);
 wwGroup* ww_GetGroup(const wwContext* context, wwGroupId id, wwWorld** world);
 wwUnitId ww_MakeUnitId(const wwWorld* w, uint32_t slot);
+// The movement fields of a unit as a definition (position, heading, group and tag defaults).
+wwUnitDef ww_UnitDefOf(const wwUnit* u);
 uint16_t ww_WorldIndex1(const wwWorld* w);
 bool ww_GrowArray(wwContext* context, void** array, uint32_t* capacity, uint32_t needed, size_t size);
 void ww_RequestPath(wwWorld* w, uint32_t who);

@@ -159,7 +159,14 @@
 	X(tick, 13, 0, 0, "tick(): the world's tick number")                                                                         \
 	X(str, 14, 1, 1, "str(x): x as text")                                                                                        \
 	X(floor_height, 15, 1, 1, "floor_height(sector): the height of its floor now (moved by a mover or the level's)")             \
-	X(ceiling_height, 16, 1, 1, "ceiling_height(sector): the height of its ceiling now")
+	X(ceiling_height, 16, 1, 1, "ceiling_height(sector): the height of its ceiling now")                                         \
+	X(patrol, 17, 2, 3,                                                                                                          \
+		"patrol(unit, [[x, y], ...], mode = \"loop\"): walk the points in turn, for ever (mode \"back\": there and back)")       \
+	X(spawn_unit, 18, 2, 3,                                                                                                      \
+		"spawn_unit(x, y, like = none): a new unit at (x, y), sized as unit `like`; none when the spot is taken")                \
+	X(remove_unit, 19, 1, 1, "remove_unit(unit): takes the unit out of the world; true when it was there")                       \
+	X(set_light, 20, 2, 3, "set_light(sector or list, level, seconds = 0): light 0..255, fading over the seconds")               \
+	X(light, 21, 1, 1, "light(sector): its light level now (set by a script, else the level's)")
 
 typedef enum wwScriptOp
 {
@@ -187,8 +194,16 @@ typedef enum wwScriptHandlerKind
 	WW_HANDLER_EVENT = 4, ///< custom event arg was raised
 	WW_HANDLER_USE = 5, ///< the player uses edge arg (an entry of the edge table)
 	WW_HANDLER_CROSS = 6, ///< something crosses edge arg (an entry of the edge table)
+	WW_HANDLER_ARRIVE = 7, ///< a unit reaches the goal of its order: unit slot arg - 1, any unit when arg is 0
+	WW_HANDLER_FAIL = 8, ///< a unit finds no path to its goal (gives up): as ARRIVE
+	WW_HANDLER_HIT = 9, ///< a move's strike lands (ww_ScriptHit); arg 0; (attacker, target)
 	WW_HANDLER_KIND_COUNT
 } wwScriptHandlerKind;
+
+/// Units a script may have spawned alive at once in one world (spawn_unit returns none past
+/// it), and the wwUnitDef.userTag they get (a host tells them from its own units by it).
+#define WW_SCRIPT_MAX_SPAWNED 4096
+#define WW_SCRIPT_SPAWNED_TAG 0xffffffffu
 
 /// Handler flags (who may trigger an enter/leave handler).
 #define WW_HANDLER_WHO_PLAYER 1u

@@ -23,7 +23,7 @@ import {
 } from "./abi.generated";
 import type { Core, CoreLevel } from "./core";
 
-export { CollisionField, MovedSurfaceField, StateField } from "./abi.generated";
+export { CollisionField, LitSectorField, MovedSurfaceField, StateField } from "./abi.generated";
 export {
   MoverEventKind,
   MoverMode,
@@ -49,6 +49,8 @@ export const COLLISION_STRIDE = Strides.collision;
 
 /** Numbers per moved surface in `movedSurfaces()` (ww_world_moved_surfaces): sector, surface, height, moving (MovedSurfaceField). */
 export const MOVED_SURFACE_STRIDE = Strides.movedSurface;
+/** Numbers per lit sector in `litSectors()` (ww_world_lit_sectors): sector, light, fading (LitSectorField). */
+export const LIT_SECTOR_STRIDE = Strides.litSector;
 
 /** What a sector mover did in the last step (wwMoverEvent, include/ww/mover.h). */
 export interface MoverEvent {
@@ -419,6 +421,22 @@ export class CoreWorld {
     const ptr = this.core.scratch(n * MOVED_SURFACE_STRIDE * 8);
     const written = this.e.ww_world_moved_surfaces(this.handle, ptr, n);
     return new Float64Array(this.e.memory.buffer, ptr, written * MOVED_SURFACE_STRIDE).slice();
+  }
+
+  /**
+   * Every sector whose light the world changed (first set first), Strides.litSector numbers
+   * each (LitSectorField: sector, light 0..255, fading 0/1); empty when none was set.
+   */
+  litSectors(capacity: number): Float64Array {
+    const n = Math.max(1, capacity);
+    const ptr = this.core.scratch(n * LIT_SECTOR_STRIDE * 8);
+    const written = this.e.ww_world_lit_sectors(this.handle, ptr, n);
+    return new Float64Array(this.e.memory.buffer, ptr, written * LIT_SECTOR_STRIDE).slice();
+  }
+
+  /** Sets a sector's light (0..255), at once or fading over `fadeTicks`; false when the core refuses it. */
+  setSectorLight(sector: number, light: number, fadeTicks = 0): boolean {
+    return this.e.ww_world_set_sector_light(this.handle, sector, light, fadeTicks) !== 0;
   }
 
   /** What the movers did in the last step (the core keeps one step's list), at most `capacity`. */

@@ -14,7 +14,7 @@ import { PreviewSession, type PlayerInput } from "../sim/preview";
 import { routeWidthProblems } from "../sim/routeWidths";
 import { moveShapes, simulateMove } from "../core/moves";
 import { packMove } from "../level/packMove";
-import { Simulation, SimulationError } from "../sim/simulation";
+import { Simulation, SimulationError, STATE_STRIDE } from "../sim/simulation";
 import { PREVIEW_SPEEDS, TICK_RATE, WALK_MIRROR_BYTES, writeWalkMirror, type PreviewFrame } from "./frames";
 import type { EngineMessage, EngineRequest, LevelUpdated, RequestMap } from "./protocol";
 import { ScriptDebugger, type DebugInspection } from "./scriptDebugger";
@@ -303,9 +303,10 @@ export class Engine {
     const previous = stepped > 0 ? walk.last : state;
     walk.last = state;
     const surfaces = walk.own ? walk.own.movedSurfaces() : this.session!.movedSurfaces();
+    const lights = walk.own ? walk.own.litSectors() : this.session!.litSectors();
     const frame = { state, previous, stepped, speed: walk.own ? 1 : this.speed, seq: ++this.walkSeq, at: performance.timeOrigin + performance.now() };
     if (this.walkMirror) writeWalkMirror(this.walkMirror, frame);
-    this.post({ type: "walkFrame", frame: { ...frame, surfaces } }, [surfaces.buffer as ArrayBuffer]);
+    this.post({ type: "walkFrame", frame: { ...frame, surfaces, lights } }, [surfaces.buffer as ArrayBuffer, lights.buffer as ArrayBuffer]);
   }
 
   private requireLevel(): CoreLevel {
@@ -438,8 +439,9 @@ export class Engine {
     const states = s.states();
     const previous = stepped > 0 && this.lastPublished && this.lastPublished.length === states.length ? this.lastPublished : states.slice();
     this.lastPublished = states.slice();
-    const things = new Int32Array(s.unitCount);
-    for (let i = 0; i < things.length; i++) things[i] = s.thingIndex(i);
+    // Units scripts spawned come after the document's: no thing (-1).
+    const things = new Int32Array(states.length / STATE_STRIDE).fill(-1);
+    for (let i = 0; i < s.unitCount; i++) things[i] = s.thingIndex(i);
     const now = performance.now();
     // Never a snapshot of a world paused mid-tick (it would restore as a tick half done).
     const snapshot = !this.paused && s.tick !== this.snapshotTick && now - this.snapshotSentAt >= SNAPSHOT_EVERY_MS ? s.snapshot() : null;
@@ -462,8 +464,9 @@ export class Engine {
       stepMs,
       snapshot,
       surfaces: s.movedSurfaces(),
+      lights: s.litSectors(),
     };
-    const transfer = [states.buffer, previous.buffer, things.buffer, frame.surfaces.buffer] as ArrayBuffer[];
+    const transfer = [states.buffer, previous.buffer, things.buffer, frame.surfaces.buffer, frame.lights.buffer] as ArrayBuffer[];
     if (snapshot) transfer.push(snapshot.buffer as ArrayBuffer);
     if (frame.overlays) {
       const o = frame.overlays;

@@ -7,7 +7,10 @@
 //                   are StateField (x, y, heading, speed, state, sector, flags,
 //                   handle). `previous` is the frame before (equal to `states`
 //                   when nothing stepped); views draw between the two.
-// things            Int32Array, for unit i the index of its thing in the document.
+// things            Int32Array, for unit i the index of its thing in the document;
+//                   -1 for the units scripts spawned, which come after the
+//                   document's. A document unit a script removed has state
+//                   UNIT_GONE and NaN coordinates: views skip it.
 // overlays          debug overlays (paths, predictions, slots, collisions with
 //                   COLLISION_OVERLAY_STRIDE numbers per record), when asked for.
 // surfaces          Float64Array, MOVED_SURFACE_STRIDE numbers per surface a
@@ -16,6 +19,10 @@
 //                   height in map units, moving 0/1). Empty until a mover runs;
 //                   the other surfaces are the document's. Views draw those
 //                   sectors at these heights (a handful of numbers per frame).
+// lights            Float64Array, LIT_SECTOR_STRIDE numbers per sector whose light
+//                   the world changed (scripts' set_light; fields LitSectorField:
+//                   sector, light 0..255, fading 0/1), first set first. Empty
+//                   until a light is set; views draw those sectors at that light.
 // walk frames       while walking, after each batch of ticks: the player's
 //                   state and the one before (a handful of numbers, cloned),
 //                   and the moved surfaces of the world it walks in.
@@ -27,7 +34,7 @@ import type { PlayerState } from "../core/world";
 import type { OverlayData, UnitInspection } from "../sim/preview";
 
 export { COLLISION_OVERLAY_STRIDE, type OverlayData, type UnitInspection, type LiveEditReport } from "../sim/preview";
-export { STATE_STRIDE, StateField, UnitState, MOVED_SURFACE_STRIDE, MovedSurfaceField } from "../sim/simulation";
+export { STATE_STRIDE, StateField, UnitState, UNIT_GONE, MOVED_SURFACE_STRIDE, MovedSurfaceField, LIT_SECTOR_STRIDE, LitSectorField } from "../sim/simulation";
 
 /** Simulation ticks per second (the core's fixed step). */
 export const TICK_RATE = 60;
@@ -55,6 +62,8 @@ export interface PreviewFrame {
   snapshot: Uint8Array | null;
   /** The moved sector surfaces now (see above). */
   surfaces: Float64Array;
+  /** The sectors whose light the world changed (see above). */
+  lights: Float64Array;
 }
 
 /** The walk-mode player after a batch of ticks, and before it (the page draws the eye between the two). */
@@ -67,6 +76,8 @@ export interface WalkFrame {
   speed: number;
   /** The moved sector surfaces of the player's world now (as PreviewFrame.surfaces). */
   surfaces: Float64Array;
+  /** The changed sector lights of the player's world now (as PreviewFrame.lights). */
+  lights: Float64Array;
   /** Counts the walk frames of one walk (1 first); the walk mirror carries the same number. */
   seq: number;
   /** When the engine stepped it: epoch milliseconds (performance.timeOrigin + now), which the page's clock can compare. */
@@ -109,7 +120,7 @@ function readPlayer(from: Float64Array, at: number): PlayerState {
 }
 
 /** The engine's side: writes a walk frame (its player states, count and speed). */
-export function writeWalkMirror(buffer: SharedArrayBuffer, frame: Omit<WalkFrame, "surfaces">): void {
+export function writeWalkMirror(buffer: SharedArrayBuffer, frame: Omit<WalkFrame, "surfaces" | "lights">): void {
   const lock = new Int32Array(buffer, 0, 2);
   const values = new Float64Array(buffer, 8);
   Atomics.store(lock, 0, 2 * frame.seq - 1);
@@ -122,7 +133,7 @@ export function writeWalkMirror(buffer: SharedArrayBuffer, frame: Omit<WalkFrame
 }
 
 /** The page's side: the newest walk frame if it is newer than `seq` (and not being written), else null. */
-export function readWalkMirror(buffer: SharedArrayBuffer, seq: number): Omit<WalkFrame, "surfaces"> | null {
+export function readWalkMirror(buffer: SharedArrayBuffer, seq: number): Omit<WalkFrame, "surfaces" | "lights"> | null {
   const lock = new Int32Array(buffer, 0, 2);
   const before = Atomics.load(lock, 0);
   if (before % 2 === 1 || before / 2 <= seq) return null;

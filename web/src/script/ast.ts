@@ -62,7 +62,10 @@ export type Trigger =
   | { kind: "enter" | "leave"; who: "any" | "player" | "unit"; place: Expr }
   | { kind: "use" | "cross"; who: "any" | "player" | "unit"; edge: EdgeRef }
   | { kind: "every"; amount: Expr; unit: "s" | "ticks" }
-  | { kind: "event"; event: Name };
+  | { kind: "event"; event: Name }
+  /** A unit reaches its order's goal (arrive) or finds no path to it (fail); `unit` null: any unit. */
+  | { kind: "arrive" | "fail"; unit: Extract<Expr, { kind: "unit" }> | null }
+  | { kind: "hit" };
 
 export interface Handler {
   kind: "handler";

@@ -4,7 +4,7 @@
 
 import type { Block, Expr, Stmt } from "./ast";
 import type { Program, ProgramFunction } from "./bytecode";
-import { Op } from "./opcodes.generated";
+import { HandlerKind, Op } from "./opcodes.generated";
 import type { Body, Resolution } from "./resolve";
 
 const INT24_MIN = -(1 << 23);
@@ -48,29 +48,39 @@ export function generate(resolution: Resolution, sources: ReadonlyMap<string, st
     const base = { function: h.body, description: constant(h.description) };
     switch (t.kind) {
       case "start":
-        handlers.push({ ...base, kind: 0, arg: 0, flags: 0 });
+        handlers.push({ ...base, kind: HandlerKind.Start, arg: 0, flags: 0 });
         break;
       case "enter":
       case "leave": {
         const flags = t.who === "player" ? 1 : t.who === "unit" ? 2 : 3;
-        for (const sector of resolution.places.get(t.place) ?? []) handlers.push({ ...base, kind: t.kind === "enter" ? 1 : 2, arg: sector, flags });
+        for (const sector of resolution.places.get(t.place) ?? [])
+          handlers.push({ ...base, kind: t.kind === "enter" ? HandlerKind.Enter : HandlerKind.Leave, arg: sector, flags });
         break;
       }
       case "use":
       case "cross": {
         // Only the player uses; a cross handler says who may cross, as enter and leave do.
         const flags = t.kind === "use" || t.who === "player" ? 1 : t.who === "unit" ? 2 : 3;
-        for (const record of resolution.edges.get(t.edge) ?? []) handlers.push({ ...base, kind: t.kind === "use" ? 5 : 6, arg: entryOf(record), flags });
+        for (const record of resolution.edges.get(t.edge) ?? [])
+          handlers.push({ ...base, kind: t.kind === "use" ? HandlerKind.Use : HandlerKind.Cross, arg: entryOf(record), flags });
         break;
       }
       case "every": {
         const amount = t.amount.kind === "number" ? t.amount.value : 1;
         const ticks = Math.max(1, t.unit === "s" ? Math.ceil(amount * ticksPerSecond - 1e-9) : Math.round(amount));
-        handlers.push({ ...base, kind: 3, arg: ticks, flags: 0 });
+        handlers.push({ ...base, kind: HandlerKind.Timer, arg: ticks, flags: 0 });
         break;
       }
       case "event":
-        handlers.push({ ...base, kind: 4, arg: resolution.events.indexOf(t.event.text), flags: 0 });
+        handlers.push({ ...base, kind: HandlerKind.Event, arg: resolution.events.indexOf(t.event.text), flags: 0 });
+        break;
+      case "arrive":
+      case "fail":
+        // arg: the unit's slot + 1, 0 for any unit.
+        handlers.push({ ...base, kind: t.kind === "arrive" ? HandlerKind.Arrive : HandlerKind.Fail, arg: t.unit ? t.unit.index + 1 : 0, flags: 0 });
+        break;
+      case "hit":
+        handlers.push({ ...base, kind: HandlerKind.Hit, arg: 0, flags: 0 });
         break;
     }
   }

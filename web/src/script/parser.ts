@@ -100,7 +100,22 @@ class Parser {
       if (use && who === "unit") throw this.fail(verb.span, "units do not use edges", "only the player uses", "write `on use edge ...` (the player's use key)");
       return { kind: use ? "use" : "cross", who, edge: this.edgeRef() };
     }
-    throw this.expected("`start`, `enter`, `leave`, `use`, `cross`, `every` or `event`", verb, 'for example `on enter sector "hall" { ... }`');
+    if (verb.kind === "ident" && ["arrive", "arrives", "fail", "fails"].includes(verb.text)) {
+      this.next();
+      if (who === "player")
+        throw this.fail(verb.span, "the player has no orders", "only units arrive or fail", "write `on unit arrives` or `on arrive unit 3`");
+      const unit = this.isKeyword("unit") ? this.primary() : null;
+      return { kind: verb.text.startsWith("arrive") ? "arrive" : "fail", unit: unit?.kind === "unit" ? unit : null };
+    }
+    if (verb.kind === "ident" && (verb.text === "hit" || verb.text === "hits") && who === "any") {
+      this.next();
+      return { kind: "hit" };
+    }
+    throw this.expected(
+      "`start`, `enter`, `leave`, `use`, `cross`, `arrive`, `fail`, `hit`, `every` or `event`",
+      verb,
+      'for example `on enter sector "hall" { ... }`',
+    );
   }
 
   private edgeRef(): EdgeRef {

@@ -252,7 +252,14 @@ class Resolver {
   private handler(h: Handler, file: string): void {
     const description = this.source.slice(h.headerSpan.start, h.headerSpan.end).replace(/\s+/g, " ");
     const kind = h.trigger.kind;
-    const maxParams = kind === "event" ? SCRIPT_LIMITS.maxArgs : kind === "enter" || kind === "leave" || kind === "use" || kind === "cross" ? 1 : 0;
+    const maxParams =
+      kind === "event"
+        ? SCRIPT_LIMITS.maxArgs
+        : kind === "hit"
+          ? 2
+          : kind === "enter" || kind === "leave" || kind === "use" || kind === "cross" || kind === "arrive" || kind === "fail"
+            ? 1
+            : 0;
     if (h.params.length > maxParams) {
       const extra = h.params[maxParams];
       this.diagnostics.push(
@@ -270,13 +277,22 @@ class Resolver {
                   ? "a use or cross handler gets one value: who used or crossed the edge (a unit or the player)"
                   : h.trigger.kind === "event"
                     ? `an event carries at most ${SCRIPT_LIMITS.maxArgs} arguments`
-                    : "start and timer handlers get no values",
+                    : h.trigger.kind === "arrive" || h.trigger.kind === "fail"
+                      ? "an arrive or fail handler gets one value: the unit"
+                      : h.trigger.kind === "hit"
+                        ? "a hit handler gets two values: who struck and who was hit"
+                        : "start and timer handlers get no values",
           },
         ),
       );
     }
     if (h.trigger.kind === "enter" || h.trigger.kind === "leave") this.place(h.trigger.place, file);
     if (h.trigger.kind === "use" || h.trigger.kind === "cross") this.edge(h.trigger.edge, file);
+    if ((h.trigger.kind === "arrive" || h.trigger.kind === "fail") && h.trigger.unit) {
+      this.ctx = { scopes: [{ names: new Map() }], nextSlot: 0, slotNames: [], loopDepth: 0, isHandler: false, file };
+      this.expr(h.trigger.unit);
+      this.ctx = null;
+    }
     if (h.trigger.kind === "event") {
       this.listened.push({ name: h.trigger.event, file });
       this.eventId(h.trigger.event.text);

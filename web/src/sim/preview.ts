@@ -10,7 +10,7 @@ import type { Core, CoreLevel } from "../core/core";
 import { packLevel } from "../level/pack";
 import type { GroupId, LevelDocument, OrderPoint, Thing, UnitGroup, UnitOrder } from "../level/types";
 import type { CoreWorld, PlayerState } from "../core/world";
-import { groupKey, Simulation, SimulationError, STATE_STRIDE, StateField, type ScriptLogEntry, type SurfaceMove, type UnitInfo } from "./simulation";
+import { groupKey, Simulation, SimulationError, STATE_STRIDE, StateField, UNIT_GONE, type ScriptLogEntry, type SurfaceMove, type UnitInfo } from "./simulation";
 
 /** Ticks between two snapshots of the history ring. */
 export const SNAPSHOT_INTERVAL = 15;
@@ -394,6 +394,11 @@ export class PreviewSession {
     return this.simulation.movedSurfaces();
   }
 
+  /** The sectors whose light the world changed (Simulation.litSectors). */
+  litSectors(): Float64Array {
+    return this.simulation.litSectors();
+  }
+
   /** The whole simulation state now (the world's snapshot bytes). */
   snapshot(): Uint8Array {
     return this.simulation.snapshot();
@@ -420,15 +425,27 @@ export class PreviewSession {
     this.clearHistory();
   }
 
-  /** Unit states in document order, STATE_STRIDE numbers each (see StateField). */
-  states(out?: Float64Array): Float64Array {
-    const raw = this.simulation.states();
+  /**
+   * Unit states in document order, STATE_STRIDE numbers each (see StateField); then the
+   * units scripts spawned, in the core's slot order. A document unit a script removed has
+   * state UNIT_GONE and NaN coordinates.
+   */
+  states(): Float64Array {
+    const raw = this.simulation.allStates();
     const n = this.unitCount;
-    const result = out && out.length >= n * STATE_STRIDE ? out : new Float64Array(n * STATE_STRIDE);
     const position = this.slotPositions();
-    for (let r = 0; r < n; r++) {
-      const unit = position.get(raw[r * STATE_STRIDE + StateField.Handle]);
-      if (unit !== undefined) result.set(raw.subarray(r * STATE_STRIDE, (r + 1) * STATE_STRIDE), unit * STATE_STRIDE);
+    let spawned = 0;
+    for (let r = 0; r < raw.length / STATE_STRIDE; r++) if (!position.has(raw[r * STATE_STRIDE + StateField.Handle])) spawned++;
+    const result = new Float64Array((n + spawned) * STATE_STRIDE);
+    for (let i = 0; i < n; i++) {
+      result[i * STATE_STRIDE + StateField.X] = NaN;
+      result[i * STATE_STRIDE + StateField.Y] = NaN;
+      result[i * STATE_STRIDE + StateField.State] = UNIT_GONE;
+    }
+    let extra = n;
+    for (let r = 0; r < raw.length / STATE_STRIDE; r++) {
+      const unit = position.get(raw[r * STATE_STRIDE + StateField.Handle]) ?? extra++;
+      result.set(raw.subarray(r * STATE_STRIDE, (r + 1) * STATE_STRIDE), unit * STATE_STRIDE);
     }
     return result;
   }

@@ -38,7 +38,10 @@ export {
   type ScriptLogEntry,
   type ScriptStats,
 } from "../core/world";
-export { MOVED_SURFACE_STRIDE, MovedSurfaceField } from "../core/world";
+export { MOVED_SURFACE_STRIDE, MovedSurfaceField, LIT_SECTOR_STRIDE, LitSectorField } from "../core/world";
+
+/** The state a frame gives a document unit a script removed (remove_unit): not a core state. */
+export const UNIT_GONE = -1;
 
 /**
  * A sector mover started by hand (the engine's moveSurface, before scripts drive them):
@@ -233,6 +236,12 @@ export class Simulation {
     return this.world.movedSurfaces(2 * this.level.sectorCount);
   }
 
+  /** Every sector whose light the world changed, LIT_SECTOR_STRIDE numbers each (sector, light, fading); empty when none was. */
+  litSectors(): Float64Array {
+    this.check();
+    return this.world.litSectors(this.level.sectorCount);
+  }
+
   /** What the movers did in the last step (REACHED, STOPPED, REVERSED, BLOCKED, CRUSHED: MoverEventKind). */
   moverEvents(): MoverEvent[] {
     this.check();
@@ -290,6 +299,19 @@ export class Simulation {
     this.check();
     const n = this.units.length;
     if (out.length < n * STATE_STRIDE) throw new RangeError(`states: the output holds ${out.length} numbers, ${n * STATE_STRIDE} needed`);
+    this.world.states(out, n);
+    return out;
+  }
+
+  /**
+   * Every live unit's state in the core's slot order, STATE_STRIDE numbers each: the
+   * document's units and those scripts spawned (docs/scripting.md, spawn_unit), without
+   * those scripts removed. Match records to document units by handle (see handles()).
+   */
+  allStates(): Float64Array {
+    this.check();
+    const n = this.counters().units;
+    const out = new Float64Array(n * STATE_STRIDE);
     this.world.states(out, n);
     return out;
   }

@@ -281,6 +281,7 @@ export class App {
         this.walkMoved();
         // Doors and lifts of the walker's world move in the 3D view.
         this.pane3d.walkSurfaces = frame.surfaces;
+        this.pane3d.walkLights = frame.lights;
         this.pane3d.showUnits(this.hasLevel ? this.store.doc : null, this.units.liveUnits());
       });
     this.autosave.onError = (error) => this.banner.show(`Autosave failed: ${error.message}. Save the level to a file (Ctrl+S) to keep your work.`);
@@ -1176,6 +1177,7 @@ export class App {
   private stopWalk(reason: string): void {
     this.walk.stop();
     this.pane3d.walkSurfaces = null;
+    this.pane3d.walkLights = null;
     byId("workspace").classList.remove("walking");
     byId("walk-hint").hidden = true;
     this.showEditorState();

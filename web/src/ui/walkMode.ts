@@ -59,7 +59,7 @@ export class WalkMode {
   private last = 0;
   private mouseTurn = 0;
   /** The last two walk frames' states and when the newer one arrived (the eye is drawn between them). */
-  private walkFrame: Omit<WalkFrame, "surfaces"> | null = null;
+  private walkFrame: Omit<WalkFrame, "surfaces" | "lights"> | null = null;
   private frameAt = 0;
   /**
    * The engine's walk mirror (engine/frames.ts), when the page is cross-origin
@@ -133,7 +133,7 @@ export class WalkMode {
   }
 
   /** A walk frame from the engine (by message, or read from the mirror first). */
-  received(frame: Omit<WalkFrame, "surfaces">): void {
+  received(frame: Omit<WalkFrame, "surfaces" | "lights">): void {
     if (!this.state || frame.seq <= this.seq) return;
     this.seq = frame.seq;
     this.walkFrame = frame;

@@ -55,4 +55,26 @@ describe("moved surfaces in the 3D view", () => {
     expect(drawn.sectors[0].ceiling).toBe(doc.sectors[0].ceiling);
     expect(surfaces([0, 0, 8, 0]).length).toBe(MOVED_SURFACE_STRIDE);
   });
+
+  it("draws a sector at the light a script set, rebuilding it only when the drawn level changes", () => {
+    const doc = createRoomLevel();
+    const scene = new LevelScene();
+    scene.update(doc);
+    const colorsBefore = [...scene.all[1].colors];
+    // Sector 1 fading: 100.4 draws as 100; a sector the document lacks is left out.
+    const lights = (level: number) => new Float64Array([1, level, 1, 9, 200, 0]);
+    const lit = movedHeights(surfaces(), doc.sectors.length, lights(100.4));
+    expect(lit.get(1)).toEqual({ light: 100 });
+    expect(lit.has(9)).toBe(false);
+    const drawn = withMovedHeights(doc, lit);
+    expect(drawn.sectors[1].light).toBe(100);
+    expect(drawn.sectors[0].light).toBe(doc.sectors[0].light);
+    scene.updateHeights(drawn, changedSectors(new Map(), lit));
+    // Darker than the document's light: the vertex colours of the lit sector changed.
+    expect(doc.sectors[1].light).toBeGreaterThan(100);
+    expect([...scene.all[1].colors]).not.toEqual(colorsBefore);
+    // 100.2 still draws as 100: nothing to rebuild; 101 does.
+    expect(changedSectors(lit, movedHeights(surfaces(), doc.sectors.length, lights(100.2)))).toEqual([]);
+    expect(changedSectors(lit, movedHeights(surfaces(), doc.sectors.length, lights(101)))).toEqual([1]);
+  });
 });

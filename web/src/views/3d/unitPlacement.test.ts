@@ -87,6 +87,7 @@ describe("preview units", () => {
       stepMs: 0,
       snapshot: null,
       surfaces: new Float64Array(0),
+      lights: new Float64Array(0),
     };
   }
 

@@ -11,7 +11,7 @@
 import { pointInPolygon } from "../../level/geometry";
 import { BoxGrid, GridLayout } from "../../level/boxGrid";
 import { UNIT_DEFAULTS, type LevelDocument, type Polygon } from "../../level/types";
-import { STATE_STRIDE, StateField, UnitState, type PreviewFrame } from "../../engine/frames";
+import { STATE_STRIDE, StateField, UNIT_GONE, UnitState, type PreviewFrame } from "../../engine/frames";
 
 export const MATRIX_STRIDE = 16;
 export const COLOR_STRIDE = 3;
@@ -182,11 +182,13 @@ export function placePreviewUnits(doc: LevelDocument, frame: PreviewFrame, alpha
       turn -= Math.round(turn / (2 * Math.PI)) * 2 * Math.PI;
       heading = p[at + StateField.Heading] + turn * alpha;
     }
-    const unit = doc.things[frame.things[i]]?.unit;
-    const radius = unit?.hardRadius ?? UNIT_DEFAULTS.hardRadius;
-    const height = unit?.height ?? UNIT_DEFAULTS.height;
-    writeUnitMatrix(matrices, i, x, y, floorOf(doc, s[at + StateField.Sector]), heading, radius, height);
     const state = s[at + StateField.State];
+    const unit = doc.things[frame.things[i]]?.unit;
+    // A unit a script removed: an empty matrix (NaN would spoil the mesh's bounds).
+    const gone = state === UNIT_GONE || !Number.isFinite(x) || !Number.isFinite(y);
+    const radius = gone ? 0 : (unit?.hardRadius ?? UNIT_DEFAULTS.hardRadius);
+    const height = gone ? 0 : (unit?.height ?? UNIT_DEFAULTS.height);
+    writeUnitMatrix(matrices, i, gone ? 0 : x, gone ? 0 : y, gone ? 0 : floorOf(doc, s[at + StateField.Sector]), heading, radius, height);
     writeColor(colors, i, state === UnitState.PathFailed ? UNIT_COLORS.failed : state === UnitState.ReachedGoal ? UNIT_COLORS.arrived : UNIT_COLORS.moving);
   }
   return n;

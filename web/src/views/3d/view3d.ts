@@ -77,6 +77,7 @@ export class View3D {
   private doc: LevelDocument | null = null;
   private drawn: LevelDocument | null = null;
   private surfaces = new Float64Array(0);
+  private lights = new Float64Array(0);
   private moved: MovedHeights = new Map();
 
   constructor(private readonly canvas: HTMLCanvasElement) {
@@ -98,7 +99,7 @@ export class View3D {
     const first = this.level.group.children.length === 0;
     const t0 = performance.now();
     this.doc = doc;
-    this.moved = movedHeights(this.surfaces, doc.sectors.length);
+    this.moved = movedHeights(this.surfaces, doc.sectors.length, this.lights);
     this.drawn = withMovedHeights(doc, this.moved);
     this.level.update(this.drawn, touched);
     this.lastBuildMs = performance.now() - t0;
@@ -113,17 +114,19 @@ export class View3D {
   }
 
   /**
-   * The surfaces a running world's sector movers have moved (a frame's `surfaces`):
-   * from now on those sectors are drawn at those heights; the sectors whose heights
-   * changed since the last call, and their neighbours (their portal walls), are rebuilt.
-   * Cheap when nothing moved (the frames of a world without movers are all empty).
+   * The surfaces a running world's sector movers have moved and the lights its scripts
+   * set (a frame's `surfaces` and `lights`): from now on those sectors are drawn at those
+   * heights and lights; the sectors that changed since the last call, and their
+   * neighbours (their portal walls), are rebuilt. Cheap when nothing changed (the frames
+   * of a world without movers or lights are all empty).
    */
-  setMovedSurfaces(surfaces: Float64Array): void {
-    if (sameNumbers(surfaces, this.surfaces)) return;
+  setMovedSurfaces(surfaces: Float64Array, lights: Float64Array = NO_NUMBERS): void {
+    if (sameNumbers(surfaces, this.surfaces) && sameNumbers(lights, this.lights)) return;
     this.surfaces = surfaces.slice();
+    this.lights = lights.slice();
     const doc = this.doc;
     if (!doc) return;
-    const next = movedHeights(this.surfaces, doc.sectors.length);
+    const next = movedHeights(this.surfaces, doc.sectors.length, this.lights);
     const changed = changedSectors(this.moved, next);
     this.moved = next;
     if (changed.length === 0) return;
@@ -432,6 +435,8 @@ export class View3D {
     );
   }
 }
+
+const NO_NUMBERS = new Float64Array(0);
 
 function sameNumbers(a: Float64Array, b: Float64Array): boolean {
   if (a.length !== b.length) return false;

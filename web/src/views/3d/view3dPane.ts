@@ -42,6 +42,8 @@ export class View3DPane {
   view: View3D | null = null;
   /** The moved surfaces of walk mode's own world (no preview running), null when not walking there. */
   walkSurfaces: Float64Array | null = null;
+  /** The walker's world's changed sector lights (a walk frame's `lights`), beside walkSurfaces. */
+  walkLights: Float64Array | null = null;
   /** Sectors changed while hidden; "all" for a full rebuild. */
   private stale: Set<number> | "all" = "all";
   private refit = true;
@@ -139,8 +141,8 @@ export class View3DPane {
     const frame = live?.frame ?? null,
       alpha = live?.alpha ?? 0;
     // The preview's moved floors and ceilings (doors, lifts) while it runs, else the walker's world's.
-    if (frame) view.setMovedSurfaces(frame.surfaces);
-    else if (this.walkSurfaces) view.setMovedSurfaces(this.walkSurfaces);
+    if (frame) view.setMovedSurfaces(frame.surfaces, frame.lights);
+    else if (this.walkSurfaces) view.setMovedSurfaces(this.walkSurfaces, this.walkLights ?? undefined);
     else view.setMovedSurfaces(NO_SURFACES);
     if (doc && view.drawnDocument && view.drawnDocument.sectors !== doc.sectors) doc = view.drawnDocument; // units stand on moved floors
     if (shown.frame === frame && shown.alpha === alpha && (shown.doc === doc || (!frame && sameUnitsAndFloors(shown.doc, doc)))) return;

@@ -272,8 +272,9 @@ export function drawPreview(
     const r = Math.max(3, hard * scale);
     const vx = (positions[2 * i] - centerX) * scale + halfWidth,
       vy = halfHeight - (positions[2 * i + 1] - centerY) * scale;
-    if (vx < -r || vy < -r || vx > width + r || vy > height + r) continue;
     const state = states[i * STATE_STRIDE + StateField.State];
+    // Off screen, or a unit a script removed (NaN coordinates fail every comparison).
+    if (!(vx >= -r && vy >= -r && vx <= width + r && vy <= height + r)) continue;
     const kind = state === UnitState.PathFailed ? 1 : state === UnitState.ReachedGoal ? 2 : 0;
     if (r < SMALL_UNIT_PIXELS) {
       // A crowd seen from afar: squares without heading ticks, which look the same at this size.
