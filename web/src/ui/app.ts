@@ -419,6 +419,7 @@ export class App {
         triangles: this.pane3d.view?.level.triangleCount ?? 0,
         meshArrivedAt: this.pane3d.view?.meshArrivedAt ?? 0,
         textures: this.pane3d.textures,
+        lights: this.pane3d.view?.drawnDocument?.sectors.map((s) => s.light) ?? [],
       }),
       view3dPixels: (step) => this.pane3d.view?.samplePixels(step) ?? [],
       view3dLookAt: (eye, target) => this.pane3d.view?.lookFrom(eye, target),

@@ -89,6 +89,8 @@ export interface WrightwoodTestApi {
     meshArrivedAt: number;
     /** The textured look: none (flat colours), loading, ready (atlas tiles, names the WAD lacks) or failed. */
     textures: TextureState;
+    /** Each sector's light as drawn: the document's, or what the running world's scripts set. */
+    lights: number[];
   };
   /** Puts the 3D view's fly camera at `eye` looking at `target` (map coordinates, z the height). */
   view3dLookAt(eye: { x: number; y: number; z: number }, target: { x: number; y: number; z: number }): void;

@@ -11,7 +11,7 @@ import { thingCommands, PLACEABLE_THINGS, wholeGroupOf, type PlaceableThing, typ
 import { ROUTE_LABELS, UnitOrderTool, type Command, type EditMode, type RouteKind, type Selection } from "../editor";
 import { UNIT_DEFAULTS, type Formation, type FormationShape, type LevelDocument, type UnitOrder } from "../level/types";
 import type { EngineClient } from "../engine/client";
-import { PREVIEW_SPEEDS, STATE_STRIDE, StateField, TICK_RATE, type LiveEditReport, type PreviewFrame } from "../engine/frames";
+import { PREVIEW_SPEEDS, STATE_STRIDE, StateField, TICK_RATE, UNIT_GONE, type LiveEditReport, type PreviewFrame } from "../engine/frames";
 import { requestFrame } from "../views/frameLoop";
 import { scriptClock } from "../views/perf";
 import type { Camera, Point } from "../views/plan/camera";
@@ -179,6 +179,10 @@ export class UnitPreview {
       return true;
     }
     const thing = this.frame.things[hit];
+    if (thing < 0) {
+      this.host.setStatus(`Unit ${hit} was spawned by a script: it is not in the level, so it cannot be selected or ordered.`);
+      return true;
+    }
     const current = this.host.mode() === "things" ? this.host.selection().things : [];
     const things = shift ? (current.includes(thing) ? current.filter((t) => t !== thing) : [...current, thing]) : [thing];
     this.inspected = hit;
@@ -213,7 +217,7 @@ export class UnitPreview {
     const inside: number[] = [];
     for (let i = 0; i < frame.things.length; i++) {
       const p = interpolated(frame, i, alpha);
-      if (p.x >= minX && p.x <= maxX && p.y >= minY && p.y <= maxY) inside.push(frame.things[i]);
+      if (frame.things[i] >= 0 && p.x >= minX && p.x <= maxX && p.y >= minY && p.y <= maxY) inside.push(frame.things[i]);
     }
     const things = box.shift ? [...new Set([...current, ...inside])] : inside;
     this.host.selectThings(things);
@@ -289,7 +293,7 @@ export class UnitPreview {
         y: s[StateField.Y],
         speed: s[StateField.Speed],
         heading: s[StateField.Heading],
-        state: STATE_NAMES[s[StateField.State]] ?? String(s[StateField.State]),
+        state: s[StateField.State] === UNIT_GONE ? "gone" : (STATE_NAMES[s[StateField.State]] ?? String(s[StateField.State])),
         sector: s[StateField.Sector],
         pathCorners: frame.overlays ? frame.overlays.pathStart[i + 1] - frame.overlays.pathStart[i] : null,
       });

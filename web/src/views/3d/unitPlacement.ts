@@ -162,15 +162,19 @@ export function placeDocumentUnits(doc: LevelDocument, matrices: Float32Array, c
 /**
  * The preview's units at `alpha` (0..1) between the frame's previous tick and
  * its current one (as the plan view draws them), on the floor of the sector the
- * core has them in; returns how many were written (frame.things.length).
+ * core has them in; returns how many were written (frame.things.length but for the
+ * units a script removed).
  */
 export function placePreviewUnits(doc: LevelDocument, frame: PreviewFrame, alpha: number, matrices: Float32Array, colors: Float32Array): number {
   const s = frame.states,
     p = frame.previous;
   const blend = p.length >= s.length;
   const n = frame.things.length;
+  let drawn = 0;
   for (let i = 0; i < n; i++) {
     const at = i * STATE_STRIDE;
+    const state = s[at + StateField.State];
+    if (state === UNIT_GONE) continue; // a script removed it
     let x = s[at + StateField.X],
       y = s[at + StateField.Y],
       heading = s[at + StateField.Heading];
@@ -182,14 +186,12 @@ export function placePreviewUnits(doc: LevelDocument, frame: PreviewFrame, alpha
       turn -= Math.round(turn / (2 * Math.PI)) * 2 * Math.PI;
       heading = p[at + StateField.Heading] + turn * alpha;
     }
-    const state = s[at + StateField.State];
     const unit = doc.things[frame.things[i]]?.unit;
-    // A unit a script removed: an empty matrix (NaN would spoil the mesh's bounds).
-    const gone = state === UNIT_GONE || !Number.isFinite(x) || !Number.isFinite(y);
-    const radius = gone ? 0 : (unit?.hardRadius ?? UNIT_DEFAULTS.hardRadius);
-    const height = gone ? 0 : (unit?.height ?? UNIT_DEFAULTS.height);
-    writeUnitMatrix(matrices, i, gone ? 0 : x, gone ? 0 : y, gone ? 0 : floorOf(doc, s[at + StateField.Sector]), heading, radius, height);
-    writeColor(colors, i, state === UnitState.PathFailed ? UNIT_COLORS.failed : state === UnitState.ReachedGoal ? UNIT_COLORS.arrived : UNIT_COLORS.moving);
+    const radius = unit?.hardRadius ?? UNIT_DEFAULTS.hardRadius;
+    const height = unit?.height ?? UNIT_DEFAULTS.height;
+    writeUnitMatrix(matrices, drawn, x, y, floorOf(doc, s[at + StateField.Sector]), heading, radius, height);
+    writeColor(colors, drawn, state === UnitState.PathFailed ? UNIT_COLORS.failed : state === UnitState.ReachedGoal ? UNIT_COLORS.arrived : UNIT_COLORS.moving);
+    drawn++;
   }
-  return n;
+  return drawn;
 }
