@@ -396,6 +396,32 @@ void wwCharacter_SetFloorHeight(wwPhysWorld* w, int32_t character, double height
 		w->bodies[c->firstBody + i].floorHeight = height;
 }
 
+void wwCharacter_Carry(wwPhysWorld* w, int32_t character, double dx, double dy, double turn)
+{
+	wwPhysCharacter* c = (wwPhysCharacter*)ww_Character(w, character);
+	if (!c || !isfinite(dx) || !isfinite(dy) || !isfinite(turn))
+		return;
+	wwQuat q = wwQuatFromAxisAngle(ww_V3(0, 0, 1), turn);
+	wwVec3 pivot = w->bodies[c->firstBody + WW_CHAR_PELVIS].p;
+	pivot.z = 0.0;
+	wwVec3 shift = ww_V3(dx, dy, 0.0);
+	for (int32_t i = 0; i < WW_CHARACTER_BODY_COUNT; ++i)
+	{
+		wwPhysBody* b = w->bodies + c->firstBody + i;
+		if (b->parent >= 0)
+			continue; // follows its parent (ww_UpdateAttached below)
+		b->p = ww_Add3(ww_Add3(pivot, wwQuatRotate(q, ww_Sub3(b->p, pivot))), shift);
+		b->q = wwQuatNormalize(wwQuatMul(q, b->q));
+		b->v = wwQuatRotate(q, b->v);
+		b->w = wwQuatRotate(q, b->w);
+		b->invIw = ww_RotateDiag(b->q, b->invInertia);
+	}
+	c->facing = wwQuatNormalize(wwQuatMul(q, c->facing));
+	c->def.facing += turn;
+	c->def.position = ww_Add3(c->def.position, shift);
+	ww_UpdateAttached(w, c->firstBody, c->firstBody + WW_CHARACTER_BODY_COUNT);
+}
+
 void wwCharacter_SetStrength(wwPhysWorld* w, int32_t character, double strength)
 {
 	wwPhysCharacter* c = (wwPhysCharacter*)ww_Character(w, character);

@@ -207,6 +207,9 @@ typedef struct wwSeen
 	uint32_t goal; // WW_SEEN_* of its order (state only in a program with arrive or fail handlers)
 } wwSeen;
 
+// Pairs of units whose characters touch, remembered from one tick to the next.
+#define WW_SCRIPT_HIT_PAIRS 64
+
 // What a unit's order had come to when last seen: an arrive or fail handler wakes when it
 // becomes REACHED or FAILED.
 #define WW_SEEN_BUSY 0u
@@ -255,6 +258,11 @@ typedef struct wwScriptVM
 	uint32_t* unitHandlers;
 	uint32_t unitHandlerCount;
 	uint32_t hasGoalHandlers; // some are arrive or fail handlers: units' goals are watched
+	uint32_t hasHitHandlers;
+	// The (attacker, victim) unit slots whose characters touched in the last tick: a hit
+	// handler wakes when a pair begins to touch (state only in a program with hit handlers).
+	uint32_t hitPairs[2 * WW_SCRIPT_HIT_PAIRS];
+	uint32_t hitPairCount;
 	// Memory: logical bytes (the same natively and in wasm), the cap, the collector's trigger.
 	uint64_t bytes;
 	uint64_t gcThreshold;

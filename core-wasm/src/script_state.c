@@ -102,6 +102,13 @@ uint64_t ww_ScriptHash(const wwScriptVM* vm, uint64_t h)
 	// What the units' orders had come to: state only when an arrive or fail handler reads it.
 	for (uint32_t i = 0; vm->hasGoalHandlers && i < vm->seenCapacity; ++i)
 		h = ww_H(h, vm->seen[i].goal);
+	// The pairs touching in the last tick: state only when a hit handler reads it.
+	if (vm->hasHitHandlers)
+	{
+		h = ww_H(h, vm->hitPairCount);
+		for (uint32_t i = 0; i < 2 * vm->hitPairCount; ++i)
+			h = ww_H(h, vm->hitPairs[i]);
+	}
 	for (uint32_t i = 0; i < vm->threadCapacity; ++i)
 	{
 		const wwScriptThread* t = vm->threads + i;
@@ -218,6 +225,12 @@ static void ww_WriteVM(const wwScriptVM* vm, wwWriter* o)
 	}
 	for (uint32_t i = 0; vm->hasGoalHandlers && i < vm->seenCapacity; ++i)
 		ww_W32(o, vm->seen[i].goal);
+	if (vm->hasHitHandlers)
+	{
+		ww_W32(o, vm->hitPairCount);
+		for (uint32_t i = 0; i < 2 * vm->hitPairCount; ++i)
+			ww_W32(o, vm->hitPairs[i]);
+	}
 	for (uint32_t i = 0; i < vm->threadCapacity; ++i)
 	{
 		const wwScriptThread* t = vm->threads + i;
@@ -498,6 +511,13 @@ static wwScriptVM* ww_ReadVM(const wwWorld* w, const uint8_t* bytes, size_t size
 	{
 		vm->seen[i].goal = ww_R32(&r);
 		ok = vm->seen[i].goal <= WW_SEEN_FAILED;
+	}
+	if (ok && vm->hasHitHandlers)
+	{
+		vm->hitPairCount = ww_R32(&r);
+		ok = vm->hitPairCount <= WW_SCRIPT_HIT_PAIRS;
+		for (uint32_t i = 0; ok && i < 2 * vm->hitPairCount; ++i)
+			vm->hitPairs[i] = ww_R32(&r);
 	}
 	for (uint32_t i = 0; ok && !r.bad && i < vm->threadCapacity; ++i)
 	{

@@ -4,6 +4,7 @@
 // are in range and stack depths known, so only value types are checked here.
 #include "script_core.h"
 #include "world_core.h"
+#include "ww/character.h"
 #include "ww/light.h"
 #include "ww/mover.h"
 
@@ -856,6 +857,29 @@ static wwUnit* ww_UnitOf(const wwWorld* w, wwValue v, uint32_t* slotOut)
 	return u;
 }
 
+// The hits units' characters landed in this tick (the bodies part stepped before the
+// scripts): a pair (attacker, victim) that did not touch in the last tick starts the hit
+// handlers, in the order the physics found the pairs. A blade resting on a body is one hit.
+static void ww_ObserveHits(wwScriptVM* vm, wwWorld* w)
+{
+	uint32_t attackers[WW_SCRIPT_HIT_PAIRS], victims[WW_SCRIPT_HIT_PAIRS];
+	uint32_t n = ww_UnitHits(w, attackers, victims, WW_SCRIPT_HIT_PAIRS);
+	for (uint32_t k = 0; k < n; ++k)
+	{
+		bool touching = false;
+		for (uint32_t j = 0; j < vm->hitPairCount && !touching; ++j)
+			touching = vm->hitPairs[2 * j] == attackers[k] && vm->hitPairs[2 * j + 1] == victims[k];
+		if (!touching)
+			ww_ScriptHit(vm, ww_UnitValue(w, attackers[k]), ww_UnitValue(w, victims[k]));
+	}
+	for (uint32_t k = 0; k < n; ++k)
+	{
+		vm->hitPairs[2 * k] = attackers[k];
+		vm->hitPairs[2 * k + 1] = victims[k];
+	}
+	vm->hitPairCount = n;
+}
+
 // Enter and leave: every live unit (slot order), then the player, against where the VM
 // last saw it. A unit or player seen for the first time is only recorded.
 static void ww_ObservePlaces(wwScriptVM* vm, wwWorld* w)
@@ -1325,6 +1349,21 @@ static wwCallResult ww_Builtin(
 			if (there)
 				wwWorld_DestroyUnit(vm->context, ww_MakeUnitId(w, slot));
 			*result = (wwValue){ WW_VALUE_BOOL, 0, there ? 1.0 : 0.0 };
+			return WW_CALL_OK;
+		}
+		case WW_BUILTIN_play:
+		{
+			uint32_t slot, n = 0;
+			if (args[0].type != WW_VALUE_UNIT && args[0].type != WW_VALUE_NONE)
+				return ww_Fail1(e, "play needs a unit, not ", ww_TypeName(args[0].type));
+			if (args[1].type != WW_VALUE_STRING)
+				return ww_Fail1(e, "play needs the move's name, not ", ww_TypeName(args[1].type));
+			const char* name = ww_StringChars(vm, args[1], &n);
+			int32_t move = ww_FindMove(w, name, n);
+			if (move < 0)
+				return ww_Fail1(e, "the level's move library has no move of that name", NULL);
+			if (ww_UnitOf(w, args[0], &slot) != NULL)
+				*result = (wwValue){ WW_VALUE_BOOL, 0, wwUnit_PlayMove(vm->context, ww_MakeUnitId(w, slot), move) ? 1.0 : 0.0 };
 			return WW_CALL_OK;
 		}
 		case WW_BUILTIN_set_light:
@@ -2600,6 +2639,7 @@ wwScriptVM* ww_ScriptCreate(wwContext* context, const uint8_t* section, uint32_t
 		vm->hasCrossHandlers |= h->kind == WW_HANDLER_CROSS;
 		vm->unitHandlerCount += h->kind == WW_HANDLER_ARRIVE || h->kind == WW_HANDLER_FAIL || h->kind == WW_HANDLER_HIT;
 		vm->hasGoalHandlers |= h->kind == WW_HANDLER_ARRIVE || h->kind == WW_HANDLER_FAIL;
+		vm->hasHitHandlers |= h->kind == WW_HANDLER_HIT;
 	}
 	vm->unitHandlers = ww_Alloc(context, sizeof(uint32_t) * (vm->unitHandlerCount + 1));
 	if (vm->unitHandlers == NULL)
@@ -2747,6 +2787,8 @@ void ww_ScriptStep(wwScriptVM* vm, wwWorld* w)
 	ww_ObservePlaces(vm, w);
 	if (w->player.alive && w->player.use && vm->program->edgeCount > 0)
 		ww_UseEdges(vm, w);
+	if (vm->hasHitHandlers)
+		ww_ObserveHits(vm, w);
 	while (vm->timerCount > 0 && vm->timers[0].tick <= vm->tick)
 	{
 		wwTimer timer = ww_TimerPop(vm);
@@ -3290,6 +3332,11 @@ wwScriptVM* ww_ScriptSwap(
 			bool live = vm->hasGoalHandlers && i < w->s.unitCount && vm->seen[i].generation != 0;
 			vm->seen[i].goal = live ? ww_SeenGoal(w->units[i].state) : WW_SEEN_BUSY;
 		}
+	}
+	if (vm->hasHitHandlers && old->hasHitHandlers)
+	{
+		memcpy(vm->hitPairs, old->hitPairs, sizeof(vm->hitPairs));
+		vm->hitPairCount = old->hitPairCount;
 	}
 	vm->gcThreshold = old->gcThreshold;
 	ww_SwapFree(context, &s, &x);

@@ -10,6 +10,8 @@
 
 #include <stdint.h>
 
+#include "ww/character.h"
+
 typedef uint32_t U32;
 typedef int32_t I32;
 typedef double F64;
@@ -107,6 +109,14 @@ enum wwAbiMovedSurfaceField // f64, ww_world_moved_surfaces
 	WW_MOVED_HEIGHT,
 	WW_MOVED_MOVING,
 	WW_MOVED_STRIDE
+};
+
+enum wwAbiUnitCharacterField // f64, ww_world_unit_characters
+{
+	WW_UCHAR_UNIT,
+	WW_UCHAR_MOVE,
+	WW_UCHAR_BODIES, // 7 per wwCharacterPart: x, y, z (map units), qx, qy, qz, qw
+	WW_UCHAR_STRIDE = WW_UCHAR_BODIES + 7 * WW_CHARACTER_BODY_COUNT
 };
 
 enum wwAbiLitSectorField // f64, ww_world_lit_sectors

@@ -799,6 +799,64 @@ uint32_t ww_world_moved_surfaces(uint32_t world, uint32_t outPtr, uint32_t capac
 	return n;
 }
 
+// ---- units playing moves ----
+
+int32_t ww_world_add_move(uint32_t world, uint32_t wordsPtr, uint32_t size, uint32_t namePtr, uint32_t nameSize)
+{
+	if (size % sizeof(double) != 0 || wordsPtr == 0 || namePtr == 0 || size > (1u << 24))
+		return -1;
+	double* words = malloc(size > 0 ? size : 1);
+	if (words == NULL)
+		return -1;
+	memcpy(words, WW_PTR(wordsPtr), size);
+	int32_t index = wwWorld_AddMove(g_context, ww_WorldOf(world), words, size / sizeof(double), WW_PTR(namePtr), nameSize);
+	free(words);
+	return index;
+}
+
+int32_t ww_unit_play_move(uint32_t world, uint32_t unit, int32_t move)
+{
+	return wwUnit_PlayMove(g_context, ww_UnitOf(world, unit), move) ? 1 : 0;
+}
+
+uint32_t ww_world_unit_characters(uint32_t world, uint32_t outPtr, uint32_t capacity)
+{
+	wwWorldId id = ww_WorldOf(world);
+	wwPhysWorld* phys = wwWorld_GetPhysics(g_context, id);
+	uint32_t count = wwWorld_GetUnitCount(g_context, id), n = 0;
+	if (phys == NULL || outPtr == 0 || count == 0)
+		return 0;
+	wwUnitStateRecord* states = malloc(sizeof(wwUnitStateRecord) * count);
+	if (states == NULL)
+		return 0;
+	count = wwWorld_GetUnitStates(g_context, id, states, count);
+	for (uint32_t i = 0; i < count && n < capacity; ++i)
+	{
+		int32_t c = wwUnit_GetCharacter(g_context, states[i].id);
+		if (c < 0)
+			continue;
+		double out[WW_UCHAR_STRIDE];
+		const wwUnitId u = states[i].id;
+		out[WW_UCHAR_UNIT] = (double)((uint32_t)u.generation << 16 | u.index1);
+		out[WW_UCHAR_MOVE] = (double)wwUnit_GetPlayingMove(g_context, u);
+		for (int32_t k = 0; k < WW_CHARACTER_BODY_COUNT; ++k)
+		{
+			wwBodyState b = wwPhysWorld_GetBody(phys, wwCharacter_GetBody(phys, c, (wwCharacterPart)k));
+			double* o = out + WW_UCHAR_BODIES + 7 * k;
+			o[0] = b.position.x * WW_MAP_UNITS_PER_METRE;
+			o[1] = b.position.y * WW_MAP_UNITS_PER_METRE;
+			o[2] = b.position.z * WW_MAP_UNITS_PER_METRE;
+			o[3] = b.rotation.x;
+			o[4] = b.rotation.y;
+			o[5] = b.rotation.z;
+			o[6] = b.rotation.w;
+		}
+		memcpy((uint8_t*)WW_PTR(outPtr) + sizeof(out) * n++, out, sizeof(out));
+	}
+	free(states);
+	return n;
+}
+
 // ---- sector light changes ----
 
 int32_t ww_world_set_sector_light(uint32_t world, uint32_t sector, double light, uint32_t fadeTicks)

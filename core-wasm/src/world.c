@@ -234,6 +234,7 @@ static void ww_FreeWorld(wwWorld* w)
 			ww_worldParts[i]->free(c, w->parts[i]);
 	}
 	ww_ScriptDebugFree(c, w->scriptDebug);
+	ww_MoveLibraryFree(c, w->moveLibrary);
 	ww_DestroyNavGraph(w);
 	ww_Free(c, w->units);
 	ww_Free(c, w->paths);

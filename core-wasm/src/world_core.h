@@ -277,9 +277,18 @@ typedef struct wwWorld
 	uint32_t playerDiscCapacity;
 	void* parts[WW_PART_COUNT]; // each part's state (world_part.h); NULL: not in use
 	void* scriptDebug; // the script debugger's breakpoints and pause (script_debug.c): not state
+	void* moveLibrary; // the moves units may play (phys_part.c): the host's, like the level; not state
 	// Last-step counters.
 	wwWorldCounters counters;
 } wwWorld;
+
+// phys_part.c: units playing moves. Frees w->moveLibrary (NULL is ignored).
+void ww_MoveLibraryFree(wwContext* context, void* library);
+// The move named so in the world's library, -1 when none.
+int32_t ww_FindMove(const wwWorld* w, const char* name, uint32_t length);
+// The last tick's hits between characters of units, as unit slot pairs (attacker, victim),
+// each pair once per tick; returns the count written (at most capacity).
+uint32_t ww_UnitHits(const wwWorld* w, uint32_t* attackers, uint32_t* victims, uint32_t capacity);
 
 // script_debug.c: frees w->scriptDebug (NULL is ignored).
 void ww_ScriptDebugFree(wwContext* context, void* debug);

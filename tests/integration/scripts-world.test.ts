@@ -8,7 +8,7 @@ import { loadCoreNode } from "../../web/src/core/node";
 import type { LevelDocument, Thing } from "../../web/src/level/index";
 import { loadLevel } from "../../web/src/level/load";
 import { compileLevelScripts } from "../../web/src/script/index";
-import { Simulation, STATE_STRIDE, StateField } from "../../web/src/sim/simulation";
+import { Simulation, STATE_STRIDE, StateField, UNIT_CHARACTER_STRIDE, UnitCharacterField } from "../../web/src/sim/simulation";
 
 const root = fileURLToPath(new URL("../..", import.meta.url));
 
@@ -146,6 +146,65 @@ describe("scripts that act on the world", () => {
     s.step(60);
     expect(s.hash()).toBe(hash);
     s.destroy();
+  });
+
+  it("play gives a unit the move's character; its sword's hit on another unit's character wakes on hit", async () => {
+    const core = await loadCoreNode();
+    const { document: duel } = loadLevel(readFileSync(join(root, "public", "levels", "duel.json"), "utf8"));
+    const doc: LevelDocument = {
+      ...duel!,
+      // 1.3 m apart (the move editor's opponent distance), facing each other.
+      things: [...duel!.things, { type: "unit", x: 200, y: 192, angle: 0 }, { type: "unit", x: 200 + 1.3 * 32, y: 192, angle: 180 }],
+      scripts: [
+        {
+          name: "duel",
+          source: [
+            "on start {",
+            '  print(play(unit 1, "block_high"), play(unit 0, "slash_lr"))',
+            "}",
+            "on hit (attacker, target) {",
+            '  print("hit", attacker == unit 0, target == unit 1)',
+            "}",
+            'on event "again" {',
+            '  play(unit 0, "no such move")',
+            "}",
+            "on every 2s {",
+            '  raise("again")',
+            "}",
+          ].join("\n"),
+        },
+      ],
+    };
+    const s = Simulation.create(core, doc);
+    s.step(170);
+    const log = s.takeScriptLog();
+    expect(log[0].text).toBe("true true");
+    const hits = log.filter((e) => e.text.startsWith("hit"));
+    expect(hits.length).toBeGreaterThan(0);
+    // Each strike once (a blade resting on a body is one hit): unit 0's slash on unit 1, and
+    // unit 1's blade meeting unit 0 (attacker unit 1, target unit 0).
+    expect(hits.every((e) => e.text === "hit true true" || e.text === "hit false false")).toBe(true);
+    expect(hits.some((e) => e.text === "hit true true")).toBe(true);
+    expect(hits.length).toBeLessThan(20);
+    // Two characters, each at its unit (map units), standing on the arena floor.
+    const characters = s.unitCharacters();
+    expect(characters.length).toBe(2 * UNIT_CHARACTER_STRIDE);
+    const pelvisX = characters[UnitCharacterField.Bodies];
+    expect(Math.abs(pelvisX - 200)).toBeLessThan(16);
+    // A move the level lacks is a runtime error saying so.
+    const errors = log.filter((e) => e.kind === "error");
+    expect(errors.length).toBe(1);
+    expect(errors[0].text).toContain("the level's move library has no move of that name");
+    // Deterministic: the same run hashes the same, and a snapshot mid-move restores to it.
+    const again = Simulation.create(core, doc);
+    again.step(60);
+    const snapshot = again.snapshot();
+    again.step(40);
+    again.restore(snapshot);
+    again.step(110);
+    expect(again.hash()).toBe(s.hash());
+    s.destroy();
+    again.destroy();
   });
 
   it("the compiler checks the new handlers: the player has no orders, a hit takes two values", () => {

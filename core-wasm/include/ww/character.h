@@ -107,6 +107,10 @@ int32_t wwCharacter_GetJoint(const wwPhysWorld* world, int32_t character, wwChar
 /// Set a target, a point in the pelvis frame (x forward, y left, z up, m from the pelvis
 /// body's centre), or clear it (`active` false: the limb returns to its rest pose).
 void wwCharacter_SetTarget(wwPhysWorld* world, int32_t character, wwCharacterTarget target, wwVec3 point, bool active);
+/// Moves the whole character by (dx, dy) m and turns it by `turn` rad about the vertical
+/// through its pelvis, rigidly (velocities turned with it, its facing too): a unit carrying
+/// its character.
+void wwCharacter_Carry(wwPhysWorld* world, int32_t character, double dx, double dy, double turn);
 /// The floor under the character (the level's sector floor at its feet), m.
 void wwCharacter_SetFloorHeight(wwPhysWorld* world, int32_t character, double height);
 /// Change strength (every drive's budget follows).
@@ -144,3 +148,31 @@ const wwCharacterHit* wwPhysWorld_GetHits(const wwPhysWorld* world, int32_t* cou
 int32_t wwWorld_CreateCharacter(wwContext* context, wwWorldId world, const wwCharacterDef* def);
 /// The physics world of a world's characters, for targets and outputs (NULL: none yet).
 wwPhysWorld* wwWorld_GetPhysics(wwContext* context, wwWorldId world);
+
+// ---- units playing moves (docs/moves.md, "Moves in levels") ----
+// A unit that plays a move gets a character (the move's), standing where the unit stands:
+// each tick before the physics step the character is carried by the unit's move and turn
+// (every body moved and turned together about the pelvis, velocities with them) and stands
+// on the unit's sector floor; the move's targets drive it from the tick it starts.
+
+/// Map units of a level per metre of a character (Doom's 56-unit player is 1.75 m).
+#define WW_MAP_UNITS_PER_METRE 32.0
+/// Moves a world's library holds; characters units may have (the world's characters).
+#define WW_WORLD_MOVES 64
+/// Longest move name, bytes.
+#define WW_MOVE_NAME_MAX 64
+
+/// Adds a move (its words, as wwMove_Read reads them) to the world's library under a name
+/// (UTF-8, 1..WW_MOVE_NAME_MAX bytes); returns its index, or -1 for bad words, a bad or
+/// taken name, a full library or out of memory. The library is the host's, like the level:
+/// neither snapshot nor hash (a restore keeps it); a unit's playing of a move is state.
+int32_t wwWorld_AddMove(
+	wwContext* context, wwWorldId world, const double* words, size_t count, const char* name, size_t nameLength);
+/// Plays library move `move` on the unit from the next tick (replacing one it plays); the
+/// first play gives the unit the move's character. False for a stale unit or move, or when
+/// the world has WW_WORLD_MOVES characters.
+bool wwUnit_PlayMove(wwContext* context, wwUnitId unit, int32_t move);
+/// The unit's character (an index for wwWorld_GetPhysics's world), -1 when it has none.
+int32_t wwUnit_GetCharacter(const wwContext* context, wwUnitId unit);
+/// The move the unit plays now, -1 when none (it ended or never began).
+int32_t wwUnit_GetPlayingMove(const wwContext* context, wwUnitId unit);

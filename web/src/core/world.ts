@@ -23,7 +23,7 @@ import {
 } from "./abi.generated";
 import type { Core, CoreLevel } from "./core";
 
-export { CollisionField, LitSectorField, MovedSurfaceField, StateField } from "./abi.generated";
+export { CollisionField, LitSectorField, MovedSurfaceField, StateField, UnitCharacterField } from "./abi.generated";
 export {
   MoverEventKind,
   MoverMode,
@@ -49,6 +49,8 @@ export const COLLISION_STRIDE = Strides.collision;
 
 /** Numbers per moved surface in `movedSurfaces()` (ww_world_moved_surfaces): sector, surface, height, moving (MovedSurfaceField). */
 export const MOVED_SURFACE_STRIDE = Strides.movedSurface;
+/** Numbers per unit character in `unitCharacters()` (ww_world_unit_characters; UnitCharacterField). */
+export const UNIT_CHARACTER_STRIDE = Strides.unitCharacter;
 /** Numbers per lit sector in `litSectors()` (ww_world_lit_sectors): sector, light, fading (LitSectorField). */
 export const LIT_SECTOR_STRIDE = Strides.litSector;
 
@@ -687,6 +689,32 @@ export class CoreWorld {
   }
 
   /** Replaces the state with a snapshot; returns the wwRestoreError (0 ok, the state unchanged otherwise). */
+  /** Adds a move (packMove's words) to the world's library under `name`; its index, -1 when the core refuses it. */
+  addMove(words: Float64Array, name: string): number {
+    const nameBytes = new TextEncoder().encode(name);
+    const wordBytes = words.byteLength;
+    const ptr = this.core.scratch(wordBytes + nameBytes.byteLength + 8);
+    new Float64Array(this.e.memory.buffer, ptr, words.length).set(words);
+    new Uint8Array(this.e.memory.buffer, ptr + wordBytes, nameBytes.byteLength).set(nameBytes);
+    return this.e.ww_world_add_move(this.handle, ptr, wordBytes, ptr + wordBytes, nameBytes.byteLength);
+  }
+
+  /** The unit plays library move `move` from the next tick (its character does; the first play gives it one). */
+  playMove(unit: number, move: number): boolean {
+    return this.e.ww_unit_play_move(this.handle, unit, move) !== 0;
+  }
+
+  /**
+   * The units' characters now, UNIT_CHARACTER_STRIDE numbers each (UnitCharacterField:
+   * unit handle, playing move or -1, then per body x, y, z in map units and a quaternion).
+   */
+  unitCharacters(capacity = 64): Float64Array {
+    const n = Math.max(1, capacity);
+    const ptr = this.core.scratch(n * UNIT_CHARACTER_STRIDE * 8);
+    const written = this.e.ww_world_unit_characters(this.handle, ptr, n);
+    return new Float64Array(this.e.memory.buffer, ptr, written * UNIT_CHARACTER_STRIDE).slice();
+  }
+
   restore(bytes: Uint8Array): number {
     const ptr = this.core.scratch(Math.max(1, bytes.byteLength));
     new Uint8Array(this.e.memory.buffer, ptr, bytes.byteLength).set(bytes);

@@ -25,6 +25,7 @@ import {
   type WorldCounters,
 } from "../core/world";
 import { packLevel } from "../level/pack";
+import { packMove } from "../level/packMove";
 import { UNIT_DEFAULTS, type GroupId, type LevelDocument, type OrderPoint, type Thing, type UnitGroup, type UnitOrder } from "../level/types";
 
 export {
@@ -38,7 +39,7 @@ export {
   type ScriptLogEntry,
   type ScriptStats,
 } from "../core/world";
-export { MOVED_SURFACE_STRIDE, MovedSurfaceField, LIT_SECTOR_STRIDE, LitSectorField } from "../core/world";
+export { MOVED_SURFACE_STRIDE, MovedSurfaceField, LIT_SECTOR_STRIDE, LitSectorField, UNIT_CHARACTER_STRIDE, UnitCharacterField } from "../core/world";
 
 /** The state a frame gives a document unit a script removed (remove_unit): not a core state. */
 export const UNIT_GONE = -1;
@@ -147,6 +148,7 @@ export class Simulation {
       });
       simulation = new Simulation(core, level, ownsLevel, world, units, unitThings, seed);
       simulation.groupHandles = groups;
+      simulation.addMoves(document);
       units.forEach((unit, i) => {
         const order = document.things[unitThings[i]].order;
         if (order) simulation!.order(unit, order, `$.things[${unitThings[i]}].order`);
@@ -170,11 +172,34 @@ export class Simulation {
     }
   }
 
-  /** A world with no units on a loaded level it does not own (walk mode without the preview). */
-  static empty(core: Core, level: CoreLevel): Simulation {
+  /** A world with no units on a loaded level it does not own (walk mode without the preview); `document` gives its move library. */
+  static empty(core: Core, level: CoreLevel, document?: LevelDocument): Simulation {
     const world = CoreWorld.create(core, level);
     if (!world) throw new SimulationError("the core could not create a world (more than 16 simulations alive at once?)");
-    return new Simulation(core, level, false, world, [], [], 0);
+    const simulation = new Simulation(core, level, false, world, [], [], 0);
+    if (document) simulation.addMoves(document);
+    return simulation;
+  }
+
+  /** The document's moves, in its order, as the world's library (units and scripts play them by name). */
+  private addMoves(document: LevelDocument): void {
+    for (const move of document.moves ?? []) {
+      if (this.world.addMove(packMove(move), move.name) < 0)
+        throw new SimulationError(`the core refused move ${JSON.stringify(move.name)} of the level's library`);
+    }
+  }
+
+  /** Unit i plays the move named so (its character does, from the next tick); throws when the level has no such move. */
+  playMove(unit: number, name: string, document: LevelDocument): void {
+    this.check();
+    const index = (document.moves ?? []).findIndex((m) => m.name === name);
+    if (index < 0 || !this.world.playMove(this.units[unit], index)) throw new SimulationError(`unit ${unit} cannot play move ${JSON.stringify(name)}`);
+  }
+
+  /** The units' characters now (UNIT_CHARACTER_STRIDE numbers each: unit handle, move, bodies in map units). */
+  unitCharacters(): Float64Array {
+    this.check();
+    return this.world.unitCharacters();
   }
 
   get unitCount(): number {
