@@ -166,6 +166,7 @@ static const Named g_named[] = {
 	{ "UnitCharacterField", "Unit", WW_UCHAR_UNIT },
 	{ "UnitCharacterField", "Move", WW_UCHAR_MOVE },
 	{ "UnitCharacterField", "Bodies", WW_UCHAR_BODIES },
+	{ "UnitCharacterField", "Shapes", WW_UCHAR_SHAPES },
 	{ "Strides", "unitCharacter", WW_UCHAR_STRIDE },
 	{ "Limits", "mapUnitsPerMetre", WW_MAP_UNITS_PER_METRE },
 	{ "Limits", "maxLight", WW_MAX_LIGHT },

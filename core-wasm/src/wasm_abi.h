@@ -116,7 +116,9 @@ enum wwAbiUnitCharacterField // f64, ww_world_unit_characters
 	WW_UCHAR_UNIT,
 	WW_UCHAR_MOVE,
 	WW_UCHAR_BODIES, // 7 per wwCharacterPart: x, y, z (map units), qx, qy, qz, qw
-	WW_UCHAR_STRIDE = WW_UCHAR_BODIES + 7 * WW_CHARACTER_BODY_COUNT
+	// Per wwCharacterPart its shape, in metres, as ww_move_shapes gives it (WW_BODY_SHAPE_STRIDE each).
+	WW_UCHAR_SHAPES = WW_UCHAR_BODIES + 7 * WW_CHARACTER_BODY_COUNT,
+	WW_UCHAR_STRIDE = WW_UCHAR_SHAPES + 9 * WW_CHARACTER_BODY_COUNT
 };
 
 enum wwAbiLitSectorField // f64, ww_world_lit_sectors

@@ -850,6 +850,10 @@ uint32_t ww_world_unit_characters(uint32_t world, uint32_t outPtr, uint32_t capa
 			o[4] = b.rotation.y;
 			o[5] = b.rotation.z;
 			o[6] = b.rotation.w;
+			wwShape shape = wwPhysWorld_GetBodyShape(phys, wwCharacter_GetBody(phys, c, (wwCharacterPart)k));
+			double sh[9] = { shape.type, shape.radius, shape.halfLength, shape.offset.x, shape.offset.y, shape.offset.z,
+				shape.halfExtents.x, shape.halfExtents.y, shape.halfExtents.z };
+			memcpy(out + WW_UCHAR_SHAPES + 9 * k, sh, sizeof(sh));
 		}
 		memcpy((uint8_t*)WW_PTR(outPtr) + sizeof(out) * n++, out, sizeof(out));
 	}

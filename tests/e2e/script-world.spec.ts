@@ -64,3 +64,30 @@ test("a script's spawned unit walks, a removed one disappears, a light it sets d
   expect(saved!.sectors[1].light).toBe(160);
   expect(saved!.things.filter((t) => t.type === "unit").length).toBe(1);
 });
+
+test("units a script makes play moves are drawn as swordsmen in 3D, where their units stand", async ({ page }) => {
+  await openApp(page);
+  const duel = await page.evaluate(() => fetch("/levels/duel.json").then((r) => r.json()));
+  const doc = {
+    ...duel,
+    things: [...duel.things, { type: "unit", x: 200, y: 192, angle: 0 }, { type: "unit", x: 242, y: 192, angle: 180 }],
+    scripts: [{ name: "duel", source: 'on start {\n  play(unit 1, "block_high")\n  play(unit 0, "slash_lr")\n}\n' }],
+  };
+  await page.evaluate((d) => window.wrightwood.loadDocument(d), doc);
+  await page.keyboard.press("3");
+  await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().visible)).toBe(true);
+  await page.evaluate(() => window.wrightwood.view3dLookAt({ x: 221, y: 60, z: 60 }, { x: 221, y: 192, z: 30 }));
+  const skin = async () =>
+    (await page.evaluate(() => window.wrightwood.view3dPixels(4))).reduce(
+      (n, _, i, p) => (i % 3 === 0 && Math.abs(p[i] - 0xc9) < 12 && Math.abs(p[i + 1] - 0xb7) < 12 && Math.abs(p[i + 2] - 0x9c) < 12 ? n + 1 : n),
+      0,
+    );
+  expect(await skin()).toBe(0); // no figure before the preview runs
+  await page.locator("#preview-start").click();
+  await page.locator("#preview-play").click();
+  await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().characters), { timeout: 10_000 }).toBe(2);
+  await page.evaluate(() => window.wrightwood.view3dLookAt({ x: 221, y: 60, z: 60 }, { x: 221, y: 192, z: 30 }));
+  await expect.poll(skin, { timeout: 5_000 }).toBeGreaterThan(20);
+  // The swordsmen stand in for their units' cylinders.
+  expect(await page.evaluate(() => window.wrightwood.view3d().units.length)).toBe(0);
+});

@@ -51,6 +51,8 @@ export const COLLISION_STRIDE = Strides.collision;
 export const MOVED_SURFACE_STRIDE = Strides.movedSurface;
 /** Numbers per unit character in `unitCharacters()` (ww_world_unit_characters; UnitCharacterField). */
 export const UNIT_CHARACTER_STRIDE = Strides.unitCharacter;
+/** Map units per metre of a character (WW_MAP_UNITS_PER_METRE). */
+export const MAP_UNITS_PER_METRE = Limits.mapUnitsPerMetre;
 /** Numbers per lit sector in `litSectors()` (ww_world_lit_sectors): sector, light, fading (LitSectorField). */
 export const LIT_SECTOR_STRIDE = Strides.litSector;
 

@@ -465,8 +465,9 @@ export class Engine {
       snapshot,
       surfaces: s.movedSurfaces(),
       lights: s.litSectors(),
+      characters: s.unitCharacters(),
     };
-    const transfer = [states.buffer, previous.buffer, things.buffer, frame.surfaces.buffer, frame.lights.buffer] as ArrayBuffer[];
+    const transfer = [states.buffer, previous.buffer, things.buffer, frame.surfaces.buffer, frame.lights.buffer, frame.characters.buffer] as ArrayBuffer[];
     if (snapshot) transfer.push(snapshot.buffer as ArrayBuffer);
     if (frame.overlays) {
       const o = frame.overlays;

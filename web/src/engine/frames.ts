@@ -19,6 +19,10 @@
 //                   height in map units, moving 0/1). Empty until a mover runs;
 //                   the other surfaces are the document's. Views draw those
 //                   sectors at these heights (a handful of numbers per frame).
+// characters        Float64Array, UNIT_CHARACTER_STRIDE numbers per unit with a
+//                   character (a unit that played a move; UnitCharacterField:
+//                   unit handle, playing move, each body's pose in map units,
+//                   each body's shape in metres). Empty without them.
 // lights            Float64Array, LIT_SECTOR_STRIDE numbers per sector whose light
 //                   the world changed (scripts' set_light; fields LitSectorField:
 //                   sector, light 0..255, fading 0/1), first set first. Empty
@@ -34,7 +38,19 @@ import type { PlayerState } from "../core/world";
 import type { OverlayData, UnitInspection } from "../sim/preview";
 
 export { COLLISION_OVERLAY_STRIDE, type OverlayData, type UnitInspection, type LiveEditReport } from "../sim/preview";
-export { STATE_STRIDE, StateField, UnitState, UNIT_GONE, MOVED_SURFACE_STRIDE, MovedSurfaceField, LIT_SECTOR_STRIDE, LitSectorField } from "../sim/simulation";
+export {
+  STATE_STRIDE,
+  StateField,
+  UnitState,
+  UNIT_GONE,
+  MOVED_SURFACE_STRIDE,
+  MovedSurfaceField,
+  LIT_SECTOR_STRIDE,
+  LitSectorField,
+  UNIT_CHARACTER_STRIDE,
+  UnitCharacterField,
+  MAP_UNITS_PER_METRE,
+} from "../sim/simulation";
 
 /** Simulation ticks per second (the core's fixed step). */
 export const TICK_RATE = 60;
@@ -64,6 +80,8 @@ export interface PreviewFrame {
   surfaces: Float64Array;
   /** The sectors whose light the world changed (see above). */
   lights: Float64Array;
+  /** The characters of units playing moves (see above). */
+  characters: Float64Array;
 }
 
 /** The walk-mode player after a batch of ticks, and before it (the page draws the eye between the two). */

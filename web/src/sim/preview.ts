@@ -394,6 +394,11 @@ export class PreviewSession {
     return this.simulation.movedSurfaces();
   }
 
+  /** The units' characters now (Simulation.unitCharacters). */
+  unitCharacters(): Float64Array {
+    return this.simulation.unitCharacters();
+  }
+
   /** The sectors whose light the world changed (Simulation.litSectors). */
   litSectors(): Float64Array {
     return this.simulation.litSectors();

@@ -39,7 +39,15 @@ export {
   type ScriptLogEntry,
   type ScriptStats,
 } from "../core/world";
-export { MOVED_SURFACE_STRIDE, MovedSurfaceField, LIT_SECTOR_STRIDE, LitSectorField, UNIT_CHARACTER_STRIDE, UnitCharacterField } from "../core/world";
+export {
+  MOVED_SURFACE_STRIDE,
+  MovedSurfaceField,
+  LIT_SECTOR_STRIDE,
+  LitSectorField,
+  UNIT_CHARACTER_STRIDE,
+  UnitCharacterField,
+  MAP_UNITS_PER_METRE,
+} from "../core/world";
 
 /** The state a frame gives a document unit a script removed (remove_unit): not a core state. */
 export const UNIT_GONE = -1;

@@ -420,6 +420,7 @@ export class App {
         meshArrivedAt: this.pane3d.view?.meshArrivedAt ?? 0,
         textures: this.pane3d.textures,
         lights: this.pane3d.view?.drawnDocument?.sectors.map((s) => s.light) ?? [],
+        characters: this.pane3d.view?.characters.count ?? 0,
       }),
       view3dPixels: (step) => this.pane3d.view?.samplePixels(step) ?? [],
       view3dLookAt: (eye, target) => this.pane3d.view?.lookFrom(eye, target),

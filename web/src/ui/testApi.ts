@@ -91,6 +91,8 @@ export interface WrightwoodTestApi {
     textures: TextureState;
     /** Each sector's light as drawn: the document's, or what the running world's scripts set. */
     lights: number[];
+    /** Characters of units playing moves drawn now. */
+    characters: number;
   };
   /** Puts the 3D view's fly camera at `eye` looking at `target` (map coordinates, z the height). */
   view3dLookAt(eye: { x: number; y: number; z: number }, target: { x: number; y: number; z: number }): void;

@@ -88,6 +88,7 @@ describe("preview units", () => {
       snapshot: null,
       surfaces: new Float64Array(0),
       lights: new Float64Array(0),
+      characters: new Float64Array(0),
     };
   }
 

@@ -11,7 +11,7 @@
 import { pointInPolygon } from "../../level/geometry";
 import { BoxGrid, GridLayout } from "../../level/boxGrid";
 import { UNIT_DEFAULTS, type LevelDocument, type Polygon } from "../../level/types";
-import { STATE_STRIDE, StateField, UNIT_GONE, UnitState, type PreviewFrame } from "../../engine/frames";
+import { STATE_STRIDE, StateField, UNIT_CHARACTER_STRIDE, UNIT_GONE, UnitCharacterField, UnitState, type PreviewFrame } from "../../engine/frames";
 
 export const MATRIX_STRIDE = 16;
 export const COLOR_STRIDE = 3;
@@ -163,18 +163,22 @@ export function placeDocumentUnits(doc: LevelDocument, matrices: Float32Array, c
  * The preview's units at `alpha` (0..1) between the frame's previous tick and
  * its current one (as the plan view draws them), on the floor of the sector the
  * core has them in; returns how many were written (frame.things.length but for the
- * units a script removed).
+ * units a script removed and those drawn as their characters).
  */
 export function placePreviewUnits(doc: LevelDocument, frame: PreviewFrame, alpha: number, matrices: Float32Array, colors: Float32Array): number {
   const s = frame.states,
     p = frame.previous;
   const blend = p.length >= s.length;
   const n = frame.things.length;
+  // A unit playing moves is drawn as its character (unitCharacters.ts), not as a cylinder.
+  const withCharacter = new Set<number>();
+  for (let at = 0; at + UNIT_CHARACTER_STRIDE <= frame.characters.length; at += UNIT_CHARACTER_STRIDE)
+    withCharacter.add(frame.characters[at + UnitCharacterField.Unit]);
   let drawn = 0;
   for (let i = 0; i < n; i++) {
     const at = i * STATE_STRIDE;
     const state = s[at + StateField.State];
-    if (state === UNIT_GONE) continue; // a script removed it
+    if (state === UNIT_GONE || withCharacter.has(s[at + StateField.Handle])) continue; // a script removed it, or it is a swordsman
     let x = s[at + StateField.X],
       y = s[at + StateField.Y],
       heading = s[at + StateField.Heading];

@@ -14,6 +14,7 @@ import { FlyCamera } from "./flyCamera";
 import { LevelScene, type Pick } from "./levelScene";
 import { MeshWorkerClient } from "./meshClient";
 import { UnitInstances, type UnitWriter } from "./unitInstances";
+import { UnitCharacters } from "./unitCharacters";
 import { cancelFrame, requestFrame } from "../frameLoop";
 import { scriptClock } from "../perf";
 
@@ -48,6 +49,7 @@ export class View3D {
   private readonly meshWorker = new MeshWorkerClient();
   readonly level = new LevelScene((job) => this.meshWorker.build(job));
   readonly units = new UnitInstances();
+  readonly characters = new UnitCharacters();
   private readonly renderer: THREE.WebGLRenderer;
   private readonly camera = new THREE.PerspectiveCamera(70, 1, 1, 65536);
   private readonly target = new THREE.Vector3();
@@ -85,6 +87,7 @@ export class View3D {
     this.scene.background = new THREE.Color(0x0f1115);
     this.scene.add(this.level.group);
     this.scene.add(this.units.group);
+    this.scene.add(this.characters.group);
     this.level.onChange = () => {
       this.meshArrivedAt = performance.now();
       this.invalidate();
@@ -138,6 +141,13 @@ export class View3D {
   /** The document as drawn: its sectors at the heights the running world has moved them to. */
   get drawnDocument(): LevelDocument | null {
     return this.drawn;
+  }
+
+  /** Draws the characters of units playing moves (a frame's `characters`) from the next frame on. */
+  showCharacters(records: Float64Array): void {
+    if (records.length === 0 && this.characters.count === 0) return;
+    this.characters.update(records);
+    this.invalidate();
   }
 
   /** Draws up to `count` units written by `write` (see unitPlacement.ts) from the next frame on. */

@@ -36,6 +36,7 @@ export interface LiveUnits {
   alpha: number;
 }
 
+const NO_CHARACTERS = new Float64Array(0);
 const NO_SURFACES = new Float64Array(0);
 
 export class View3DPane {
@@ -141,6 +142,7 @@ export class View3DPane {
     const frame = live?.frame ?? null,
       alpha = live?.alpha ?? 0;
     // The preview's moved floors and ceilings (doors, lifts) while it runs, else the walker's world's.
+    view.showCharacters(frame?.characters ?? NO_CHARACTERS);
     if (frame) view.setMovedSurfaces(frame.surfaces, frame.lights);
     else if (this.walkSurfaces) view.setMovedSurfaces(this.walkSurfaces, this.walkLights ?? undefined);
     else view.setMovedSurfaces(NO_SURFACES);

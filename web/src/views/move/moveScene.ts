@@ -8,10 +8,11 @@ import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { TransformControls } from "three/examples/jsm/controls/TransformControls.js";
 import type { MovePointTrackName } from "../../level/types";
-import { CharacterJoint, CharacterPart, MOVE_FRAME_STRIDE, MoveFrameField, ShapeType, type BodyShape, type MoveSimulation } from "../../core/moves";
+import { CharacterJoint, CharacterPart, MOVE_FRAME_STRIDE, MoveFrameField, type BodyShape, type MoveSimulation } from "../../core/moves";
 import { actualPoint, targetPoint } from "../../moves/outcome";
 import { cancelFrame, requestFrame } from "../frameLoop";
 import { createRenderer } from "../3d/renderer";
+import { partMesh } from "../3d/characterParts";
 
 export const TRACK_COLOURS: Record<MovePointTrackName, number> = { rightHand: 0x4aa3ff, leftHand: 0x52d17c, swordTip: 0xffa53d };
 const POINT_TRACKS: MovePointTrackName[] = ["rightHand", "leftHand", "swordTip"];
@@ -44,18 +45,6 @@ const BODY = new THREE.Color(0xc9b79c);
 const SWORD = new THREE.Color(0xdfe6ee);
 const STRAINED = new THREE.Color(0xff3b30);
 const OPPONENT = new THREE.Color(0x8a8f98);
-
-function partMesh(shape: BodyShape, colour: THREE.Color): THREE.Mesh {
-  let geometry: THREE.BufferGeometry;
-  if (shape.type === ShapeType.Capsule) {
-    geometry = new THREE.CapsuleGeometry(shape.radius, 2 * shape.halfLength, 4, 10);
-    geometry.rotateX(Math.PI / 2); // three's capsule runs along y, the core's along z
-  } else {
-    geometry = new THREE.BoxGeometry(2 * shape.halfExtents[0], 2 * shape.halfExtents[1], 2 * shape.halfExtents[2]);
-  }
-  geometry.translate(shape.offset[0], shape.offset[1], shape.offset[2]);
-  return new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({ color: colour.clone(), roughness: 0.7 }));
-}
 
 /** A figure: one mesh per part, placed from a frame's body records. */
 class Figure {
