@@ -1366,6 +1366,32 @@ static wwCallResult ww_Builtin(
 				*result = (wwValue){ WW_VALUE_BOOL, 0, wwUnit_PlayMove(vm->context, ww_MakeUnitId(w, slot), move) ? 1.0 : 0.0 };
 			return WW_CALL_OK;
 		}
+		case WW_BUILTIN_distance:
+		{
+			double at[2][2];
+			for (uint32_t k = 0; k < 2; ++k)
+			{
+				uint32_t slot;
+				const wwUnit* u = ww_UnitOf(w, args[k], &slot);
+				if (args[k].type == WW_VALUE_PLAYER && w->player.alive)
+				{
+					at[k][0] = w->player.x;
+					at[k][1] = w->player.y;
+				}
+				else if (u != NULL)
+				{
+					at[k][0] = u->x;
+					at[k][1] = u->y;
+				}
+				else if (args[k].type == WW_VALUE_UNIT || args[k].type == WW_VALUE_PLAYER || args[k].type == WW_VALUE_NONE)
+					return WW_CALL_OK; // gone (or no player now): none
+				else
+					return ww_Fail1(e, "distance needs units or the player, not ", ww_TypeName(args[k].type));
+			}
+			double dx = at[0][0] - at[1][0], dy = at[0][1] - at[1][1];
+			*result = (wwValue){ WW_VALUE_NUMBER, 0, sqrt(dx * dx + dy * dy) };
+			return WW_CALL_OK;
+		}
 		case WW_BUILTIN_set_light:
 			return ww_SetLights(vm, w, args, argc, result, e);
 		case WW_BUILTIN_light:

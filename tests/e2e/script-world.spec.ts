@@ -70,7 +70,11 @@ test("units a script makes play moves are drawn as swordsmen in 3D, where their 
   const duel = await page.evaluate(() => fetch("/levels/duel.json").then((r) => r.json()));
   const doc = {
     ...duel,
-    things: [...duel.things, { type: "unit", x: 200, y: 192, angle: 0 }, { type: "unit", x: 242, y: 192, angle: 180 }],
+    things: [
+      ...duel.things.filter((t: { type: string }) => t.type !== "unit"),
+      { type: "unit", x: 200, y: 192, angle: 0 },
+      { type: "unit", x: 242, y: 192, angle: 180 },
+    ],
     scripts: [{ name: "duel", source: 'on start {\n  play(unit 1, "block_high")\n  play(unit 0, "slash_lr")\n}\n' }],
   };
   await page.evaluate((d) => window.wrightwood.loadDocument(d), doc);

@@ -154,7 +154,11 @@ describe("scripts that act on the world", () => {
     const doc: LevelDocument = {
       ...duel!,
       // 1.3 m apart (the move editor's opponent distance), facing each other.
-      things: [...duel!.things, { type: "unit", x: 200, y: 192, angle: 0 }, { type: "unit", x: 200 + 1.3 * 32, y: 192, angle: 180 }],
+      things: [
+        ...duel!.things.filter((t) => t.type !== "unit"),
+        { type: "unit", x: 200, y: 192, angle: 0 },
+        { type: "unit", x: 200 + 1.3 * 32, y: 192, angle: 180 },
+      ],
       scripts: [
         {
           name: "duel",
@@ -205,6 +209,25 @@ describe("scripts that act on the world", () => {
     expect(again.hash()).toBe(s.hash());
     s.destroy();
     again.destroy();
+  });
+
+  it("the duel sample: the attacker's strikes land, the guard raises its blade when the player comes near", async () => {
+    const core = await loadCoreNode();
+    const { document: duel } = loadLevel(readFileSync(join(root, "public", "levels", "duel.json"), "utf8"));
+    expect(compileLevelScripts(duel!).diagnostics).toEqual([]);
+    const s = Simulation.create(core, duel!);
+    s.step(300);
+    let log = s.takeScriptLog();
+    expect(log.filter((e) => e.kind === "error")).toEqual([]);
+    expect(log.some((e) => e.text === "a strike lands on the guard")).toBe(true);
+    expect(log.some((e) => e.text === "the guard sees you")).toBe(false);
+    // The player walks up to the guard (as walk mode puts it in the preview's world).
+    s.createPlayer(274 + 100, 192, Math.PI);
+    s.step(20);
+    log = s.takeScriptLog();
+    expect(log.filter((e) => e.text === "the guard sees you").length).toBe(1);
+    expect(s.unitCharacters()[UNIT_CHARACTER_STRIDE + UnitCharacterField.Move]).toBe(duel!.moves.findIndex((m) => m.name === "block_high"));
+    s.destroy();
   });
 
   it("the compiler checks the new handlers: the player has no orders, a hit takes two values", () => {

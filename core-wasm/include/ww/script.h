@@ -167,7 +167,8 @@
 	X(remove_unit, 19, 1, 1, "remove_unit(unit): takes the unit out of the world; true when it was there")                       \
 	X(set_light, 20, 2, 3, "set_light(sector or list, level, seconds = 0): light 0..255, fading over the seconds")               \
 	X(light, 21, 1, 1, "light(sector): its light level now (set by a script, else the level's)")                                 \
-	X(play, 22, 2, 2, "play(unit, \"move\"): the unit plays a move of the level's library (its character does)")
+	X(play, 22, 2, 2, "play(unit, \"move\"): the unit plays a move of the level's library (its character does)")                 \
+	X(distance, 23, 2, 2, "distance(a, b): map units between two units or a unit and the player; none when one is gone")
 
 typedef enum wwScriptOp
 {
