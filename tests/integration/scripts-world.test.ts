@@ -170,7 +170,8 @@ describe("scripts that act on the world", () => {
             '  print("hit", attacker == unit 0, target == unit 1)',
             "}",
             'on event "again" {',
-            '  play(unit 0, "no such move")',
+            // A name made at run time is checked when it plays (a literal would be S0208).
+            '  play(unit 0, "no such " + "move")',
             "}",
             "on every 2s {",
             '  raise("again")',
@@ -236,6 +237,7 @@ describe("scripts that act on the world", () => {
     expect(errors("on player arrives {\n}\n")).toContain("S0104");
     expect(errors("on arrive unit 4 {\n}\n")).toContain("S0204");
     expect(errors("on hit (a, b, c) {\n}\n")).toContain("S0301");
+    expect(errors('on start {\n  play(unit 0, "slash")\n}\n')).toContain("S0208");
     expect(errors("on hit (attacker, target) {\n  print(attacker, target)\n}\non unit fails (who) {\n  print(who)\n}\n")).toEqual([]);
   });
 });

@@ -86,6 +86,14 @@ export const ERROR_CODES: readonly ErrorCode[] = [
     right: "on enter tag 1 {\n  print(1)\n}\n",
   },
   {
+    code: "S0208",
+    title: "no such move",
+    explanation:
+      '`play(unit, "name")` plays a move of the level\'s move library (the Moves panel), named as it is there. The level has no move of that name. A name given as a string literal is checked when the scripts compile; one computed at run time is checked when it plays (a runtime error).',
+    wrong: 'on start {\n  play(unit 0, "slash_rl")\n}\n',
+    right: 'on start {\n  play(unit 0, "slash_lr")\n}\n',
+  },
+  {
     code: "S0206",
     title: "no such sector or edge number",
     explanation:

@@ -58,7 +58,9 @@ export function compileScripts(scripts: readonly ScriptSource[], level: LevelNam
 }
 
 /** The `scripts` of a level document, checked against its sectors, edges, tags and units. */
-export function compileLevelScripts(doc: Pick<LevelDocument, "scripts" | "sectors" | "things" | "edges" | "vertices">): CompileResult {
+export function compileLevelScripts(
+  doc: Pick<LevelDocument, "scripts" | "sectors" | "things" | "edges" | "vertices"> & Partial<Pick<LevelDocument, "moves">>,
+): CompileResult {
   return compileScripts(doc.scripts as ScriptSource[], levelNames(doc));
 }
 

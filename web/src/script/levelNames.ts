@@ -24,6 +24,8 @@ export interface LevelNames {
   edges: readonly (EdgeSegment | null)[];
   /** Tag -> edge record indices, in index order. */
   edgeTags: ReadonlyMap<number, readonly number[]>;
+  /** The names of the level's moves (its move library), in order: what `play` may name. */
+  moves: readonly string[];
 }
 
 /** Sector names (the first sector of a name) and tags, the part of LevelNames that handlers on sectors read. */
@@ -41,7 +43,7 @@ export function sectorNames(doc: Pick<LevelDocument, "sectors">): Pick<LevelName
   return { sectors, tags };
 }
 
-export function levelNames(doc: Pick<LevelDocument, "sectors" | "things"> & Partial<Pick<LevelDocument, "edges" | "vertices">>): LevelNames {
+export function levelNames(doc: Pick<LevelDocument, "sectors" | "things"> & Partial<Pick<LevelDocument, "edges" | "vertices" | "moves">>): LevelNames {
   const { sectors, tags } = sectorNames(doc);
   const vertices = doc.vertices ?? [];
   const inLoop = new Set<number>();
@@ -61,8 +63,8 @@ export function levelNames(doc: Pick<LevelDocument, "sectors" | "things"> & Part
     return [edge.a, edge.b, ...at(edge.a, a), ...at(edge.b, b)] as unknown as EdgeSegment;
   });
   const unitCount = doc.things.filter((t) => t.type === "unit").length;
-  return { sectors, tags, unitCount, sectorCount: doc.sectors.length, edges, edgeTags };
+  return { sectors, tags, unitCount, sectorCount: doc.sectors.length, edges, edgeTags, moves: (doc.moves ?? []).map((m) => m.name) };
 }
 
 /** No level: every sector name is unknown (for compiling a script on its own). */
-export const NO_LEVEL: LevelNames = { sectors: new Map(), tags: new Map(), unitCount: 0, sectorCount: 0, edges: [], edgeTags: new Map() };
+export const NO_LEVEL: LevelNames = { sectors: new Map(), tags: new Map(), unitCount: 0, sectorCount: 0, edges: [], edgeTags: new Map(), moves: [] };

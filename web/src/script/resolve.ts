@@ -659,6 +659,7 @@ class Resolver {
       if (builtin) {
         this.bindings.set(e.callee, { kind: "builtin", id: builtin.id });
         if (e.args.length < builtin.minArgs || e.args.length > builtin.maxArgs) this.argumentCount(e, text, builtin.minArgs, builtin.maxArgs, builtin.doc);
+        if (text === "play") this.moveName(e.args[1]);
         e.args.forEach((a) => this.expr(a));
         return;
       }
@@ -797,6 +798,26 @@ class Resolver {
               ? `declare it first: \`var ${name.text} = ...\``
               : undefined,
         fix: near.length ? { span: name.span, text: near[0].name } : sector ? { span: name.span, text: `sector "${name.text}"` } : undefined,
+      }),
+    );
+  }
+
+  /** A move `play` names as a string literal must be in the level's library (S0208). */
+  private moveName(arg: Expr | undefined): void {
+    if (!arg || arg.kind !== "string" || this.level.moves.includes(arg.value)) return;
+    const near = suggest(
+      arg.value,
+      this.level.moves.map((name) => ({ name, what: "a move" })),
+    );
+    this.diagnostics.push(
+      diagnostic("S0208", this.ctx!.file, arg.span, `the level has no move \`${arg.value}\``, {
+        label: this.level.moves.length ? "not in the level's move library" : "the level has no moves",
+        help: near.length
+          ? `did you mean \`${near[0].name}\`?`
+          : this.level.moves.length
+            ? `the level's moves: ${this.level.moves.join(", ")}`
+            : "make one in the Moves panel",
+        fix: near.length ? { span: arg.span, text: JSON.stringify(near[0].name) } : undefined,
       }),
     );
   }

@@ -23,4 +23,5 @@ export const EXAMPLE_LEVEL: LevelNames = {
     [5, 6, 160, 96, 160, 32],
   ],
   edgeTags: new Map([[5, [2, 3]]]),
+  moves: ["slash_lr", "block_high"],
 };

@@ -87,7 +87,7 @@ export class ScriptPanel {
   /** What the scripts declare, worked out when completion first asks after a change (not on every keystroke). */
   private declared: { scripts: ScriptSource[]; names: ScriptNames } | null = null;
   /** What the last compile was asked about (a new request only when one of them changes). */
-  private compiled: { scripts: ScriptSource[]; sectors: unknown; things: unknown } | null = null;
+  private compiled: { scripts: ScriptSource[]; sectors: unknown; things: unknown; moves: unknown } | null = null;
   private headKey = "";
   /** The sector a hover doc in the editor shows on the map, -1 for none. */
   private shownSector = -1;
@@ -355,12 +355,12 @@ export class ScriptPanel {
     const doc = this.host.document();
     if (!doc || !this.editor) return;
     const last = this.compiled;
-    const namesChanged = !last || last.sectors !== doc.sectors || last.things !== doc.things;
+    const namesChanged = !last || last.sectors !== doc.sectors || last.things !== doc.things || last.moves !== doc.moves;
     const scripts: ScriptSource[] = doc.scripts.map((s) => (this.pending && s.name === this.pending.name ? { name: s.name, source: this.pending.text } : s));
     // Committing the typing changes the document, not the text: nothing to compile again.
     if (!namesChanged && last && sameScripts(last.scripts, scripts)) return;
     if (namesChanged) this.names = levelNames(doc);
-    this.compiled = { scripts, sectors: doc.sectors, things: doc.things };
+    this.compiled = { scripts, sectors: doc.sectors, things: doc.things, moves: doc.moves };
     this.sources = new Map(scripts.map((s) => [s.name, s.source]));
     this.compiler.compile(scripts, this.names);
   }
