@@ -23,6 +23,7 @@ import {
 import { splitEdge, splitSectorByLine } from "./ops/split";
 import { autoAlign, moveOffsets, pasteOnSectors, pasteOnSides, type SideRef, type TextureClipboard } from "./ops/textures";
 import { mergeVertices, moveAndMerge } from "./ops/merge";
+import { buildStairs, makeDoor, type DoorTextures, type StairOptions } from "./ops/builders";
 import { flipSelection, rotateSelection, scaleSelection } from "./ops/transform";
 import { replaceValues, type FindField } from "./ops/findReplace";
 import { addScript, addSectorHandler, deleteScript, renameScript, setScriptSource, type SectorHandlerEvent } from "./ops/scripts";
@@ -101,6 +102,10 @@ export const commands = {
   deleteKeys: (refs: readonly KeyRef[]) => command(`Delete ${plural(refs.length, "key")}`, (d) => deleteKeys(d, refs)),
   addSectorHandler: (sector: number, event: SectorHandlerEvent, script: string) =>
     command(`Add handler on ${event} sector ${sector}`, (d) => addSectorHandler(d, sector, event, script)),
+  makeDoor: (sectors: readonly number[], textures?: DoorTextures) =>
+    command(`Make ${sectors.length === 1 ? "a door" : `${sectors.length} doors`}`, (d) => makeDoor(d, sectors, textures)),
+  buildStairs: (sector: number, edge: EdgePair, options: StairOptions) =>
+    command(`Build ${options.steps} stairs`, (d) => buildStairs(d, sector, edge, options)),
   duplicate: (selection: Selection, dx: number, dy: number) => command("Duplicate", (d) => duplicateSelection(d, selection, dx, dy)),
   /** Cut: the text goes to the caller's clipboard when the command runs. */
   cut: (selection: Selection, onText: (text: string) => void) =>

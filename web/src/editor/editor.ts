@@ -42,6 +42,8 @@ export function pastTense(label: string): string {
     Rotate: "Rotated",
     Move: "Moved",
     Rename: "Renamed",
+    Make: "Made",
+    Build: "Built",
   };
   const past = done[verb] ?? (verb.endsWith("e") ? `${verb}d` : `${verb}ed`);
   return [past, ...rest].join(" ");

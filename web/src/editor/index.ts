@@ -56,6 +56,17 @@ export {
   type SideRef,
   type TextureClipboard,
 } from "./ops/textures";
+export {
+  buildStairs,
+  chooseDoorTextures,
+  DEFAULT_DOOR_TEXTURES,
+  DOOR_SPECIAL,
+  makeDoor,
+  MIN_STEP_DEPTH,
+  type DoorTextures,
+  type MadeDoor,
+  type StairOptions,
+} from "./ops/builders";
 export { DrawTool, type DrawShape } from "./tools/draw";
 export { SelectTool } from "./tools/select";
 export { UnitOrderTool, ROUTE_LABELS, type RouteDraft, type RouteKind, type UnitOrderContext } from "./tools/unitOrders";
