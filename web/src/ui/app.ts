@@ -11,6 +11,8 @@ import type { CrashReport } from "../engine/protocol";
 import { MOVED_SURFACE_STRIDE, MovedSurfaceField } from "../engine/frames";
 import { summariseProblems } from "../editor/quickFixes";
 import {
+  chooseDoorTextures,
+  commands,
   describeSelection,
   Editor,
   freshSectorName,
@@ -48,6 +50,7 @@ import { RouteWarnings } from "./routeWarnings";
 import { scriptClock } from "../views/perf";
 import { compileLevelScripts } from "../script";
 import { PropertiesPanel } from "./propertiesPanel";
+import { stairsDialog } from "./builderDialogs";
 import { ScriptPanel } from "./scriptPanel";
 import { MovePanel } from "./movePanel";
 import { installTestApi } from "./testApi";
@@ -177,6 +180,8 @@ export class App {
       focusMap: () => this.focus.focusMap(),
       textureBrowser: this.textureBrowser,
       keptResources: () => this.resources.stored,
+      makeDoor: (sectors) => void this.makeDoor(sectors),
+      buildStairs: (sector) => void this.buildStairs(sector, null),
     });
     this.issues = new IssuePanel(byId("issues-panel"), {
       document: () => (this.hasLevel ? this.store.doc : null),
@@ -1012,11 +1017,18 @@ export class App {
       if (!target) return;
       const label = target.name ? `sector "${target.name}"` : `sector ${sector} (names it ${freshSectorName(this.store.doc, sector)})`;
       const events = ["enter", "leave", "player enter", "unit enter"] as const;
-      showContextMenu(
-        at,
-        `Add a handler on ${label}`,
-        events.map((event) => ({ label: `on ${event} sector …`, run: () => void this.scripts.addHandler(sector, event) })),
-      );
+      const selected = this.store.selection.sectors;
+      const doors = selected.includes(sector) ? [...selected] : [sector];
+      showContextMenu(at, `Sector ${sector}${target.name ? ` "${target.name}"` : ""}`, [
+        // Doom Builder's builders are context commands on the selected sectors: the selection when it has the sector clicked.
+        { label: doors.length > 1 ? `Make doors (${doors.length} selected sectors)` : "Make door", run: () => void this.makeDoor(doors) },
+        { label: "Build stairs…", run: () => void this.buildStairs(sector, world) },
+        ...events.map((event, i) => ({
+          label: `on ${event} sector …`,
+          heading: i === 0 ? `Add a handler on ${label}` : undefined,
+          run: () => void this.scripts.addHandler(sector, event),
+        })),
+      ]);
     });
     return true;
   }
@@ -1027,6 +1039,43 @@ export class App {
     if (which === "undo") this.editor.undo();
     else this.editor.redo();
     this.setStatus(this.editor.message);
+    this.showEditorState();
+    this.renderProperties();
+    this.view.invalidate();
+  }
+
+  /**
+   * Make door on sectors (docs/editor.md, "Builders"): the door textures are
+   * the level's WAD's when this browser has it (its catalogue, as the texture
+   * browser reads it), else the names the map uses, else Doom's.
+   */
+  private async makeDoor(sectors: readonly number[]): Promise<void> {
+    if (!this.editable()) return this.setStatus(READ_ONLY_HINT);
+    const doc = this.store.doc;
+    const textures = chooseDoorTextures(doc, await this.textureBrowser.wallTextures(doc));
+    if (this.store.doc !== doc) return this.setStatus("The level changed while the door textures were read; make the door again.");
+    const result = this.store.run(commands.makeDoor(sectors, textures));
+    if (!result.ok) return this.setStatus(result.message);
+    const which = sectors.length === 1 ? `sector ${sectors[0]}` : `${sectors.length} sectors`;
+    this.setStatus(
+      `Made a door of ${which}: ${textures.door} on its face, ${textures.track} on its jambs, special 1 (DR) on its two-sided edges; walking, press Space in front of it. Ctrl+Z undoes it.`,
+    );
+    this.showEditorState();
+    this.renderProperties();
+  }
+
+  /** The stair builder on a sector: the dialog asks for the wall, the steps and their height. */
+  private async buildStairs(sector: number, near: Point | null): Promise<void> {
+    if (!this.editable()) return this.setStatus(READ_ONLY_HINT);
+    const doc = this.store.doc;
+    const answer = await stairsDialog(doc, sector, near);
+    this.focus.focusMap();
+    if (!answer) return this.setStatus("No stairs built.");
+    if (this.store.doc !== doc) return this.setStatus("The level changed while the stairs dialog was open; build them again.");
+    if (this.run(commands.buildStairs(sector, answer.edge, answer.options))) {
+      const { steps, stepHeight, direction } = answer.options;
+      this.setStatus(`Built ${steps} steps of ${stepHeight} ${direction} in sector ${sector}. Ctrl+Z undoes it.`);
+    }
     this.showEditorState();
     this.renderProperties();
     this.view.invalidate();

@@ -7,6 +7,8 @@ import { el } from "./dom";
 export interface MenuItem {
   label: string;
   run: () => void;
+  /** A heading shown above the item (it starts a group). */
+  heading?: string;
 }
 
 let open: (() => void) | null = null;
@@ -31,6 +33,7 @@ export function showContextMenu(at: { x: number; y: number }, title: string, ite
       close();
       item.run();
     });
+    if (item.heading) menu.append(el("div", { class: "context-menu-title", text: item.heading }));
     menu.append(button);
   }
   menu.addEventListener("keydown", (event) => {
@@ -44,7 +47,7 @@ export function showContextMenu(at: { x: number; y: number }, title: string, ite
     event.stopPropagation();
   });
   menu.style.left = `${Math.min(at.x, window.innerWidth - 260)}px`;
-  menu.style.top = `${Math.min(at.y, window.innerHeight - 40 - 30 * items.length)}px`;
+  menu.style.top = `${Math.max(8, Math.min(at.y, window.innerHeight - 40 - 30 * items.length - 24 * items.filter((i) => i.heading).length))}px`;
   document.body.append(menu);
   window.addEventListener("pointerdown", outside, true);
   open = close;

@@ -40,6 +40,9 @@ export interface PropertiesHost {
   textureBrowser?: TextureBrowser;
   /** The hashes of the WADs kept in this browser, for the thing sprites' resource. */
   keptResources?: () => ReadonlySet<string>;
+  /** The builders (docs/editor.md, "Builders"): make doors of sectors; the stairs dialog for one sector. */
+  makeDoor?(sectors: readonly number[]): void;
+  buildStairs?(sector: number): void;
 }
 
 type FieldKind = "number" | "text";
@@ -185,6 +188,7 @@ export class PropertiesPanel {
             },
           },
         ]),
+        this.builders(sectors),
       );
     }
     const edges = selection.edges.filter(([a, b]) => doc.vertices[a] && doc.vertices[b]);
@@ -259,6 +263,28 @@ export class PropertiesPanel {
       );
     }
     return out;
+  }
+
+  /** Doom Builder's builders on the selected sectors: Make door, and Stairs… for one sector. */
+  private builders(sectors: readonly number[]): HTMLElement {
+    const editable = this.host.editable();
+    const door = el("button", {
+      type: "button",
+      "data-prop": "sector-make-door",
+      disabled: !editable || !this.host.makeDoor,
+      title: "Ceiling to floor, door textures, special 1 (DR) on its two-sided edges; opens in walk mode",
+      text: sectors.length === 1 ? "Make door" : `Make ${sectors.length} doors`,
+    });
+    door.addEventListener("click", () => this.host.makeDoor?.(sectors));
+    const stairs = el("button", {
+      type: "button",
+      "data-prop": "sector-stairs",
+      disabled: !editable || !this.host.buildStairs || sectors.length !== 1,
+      title: sectors.length === 1 ? "Cut the sector into steps parallel to one of its walls" : "Select one sector to build stairs in",
+      text: "Stairs…",
+    });
+    stairs.addEventListener("click", () => this.host.buildStairs?.(sectors[0]));
+    return el("div", { class: "prop-builders" }, el("span", { text: "Builders" }), door, stairs);
   }
 
   private form(prefix: string, specs: FieldSpec[]): HTMLElement {

@@ -171,22 +171,49 @@ export class TextureBrowser {
     search.focus();
     const url = this.source(options.doc).url;
     if (url && !this.loadedCatalogues.has(url)) {
-      let loading = this.catalogues.get(url);
-      if (!loading) {
-        loading = this.client().catalogue(url);
-        this.catalogues.set(url, loading);
-      }
-      loading.then(
-        (catalogue) => {
-          this.loadedCatalogues.set(url, catalogue);
+      this.catalogue(url).then(
+        () => {
           if (this.open === open) this.render();
         },
         (error: Error) => {
-          this.catalogues.delete(url);
           if (this.open === open) this.showNote(`No thumbnails: ${error.message}.`);
         },
       );
     }
+  }
+
+  /** The wall texture names of the level's resource WAD (loaded once, as the browser's), or null when it has none this browser can read. */
+  async wallTextures(doc: LevelDocument): Promise<string[] | null> {
+    const url = this.source(doc).url;
+    if (!url) return null;
+    try {
+      return (await this.catalogue(url)).textures.map((t) => t.name);
+    } catch {
+      return null;
+    }
+  }
+
+  /** The catalogue of a resource, read once per page (a failed read is tried again next time). */
+  private catalogue(url: string): Promise<TextureCatalogue> {
+    const loaded = this.loadedCatalogues.get(url);
+    if (loaded) return Promise.resolve(loaded);
+    let loading = this.catalogues.get(url);
+    if (!loading) {
+      loading = this.client()
+        .catalogue(url)
+        .then(
+          (catalogue) => {
+            this.loadedCatalogues.set(url, catalogue);
+            return catalogue;
+          },
+          (error: Error) => {
+            this.catalogues.delete(url);
+            throw error;
+          },
+        );
+      this.catalogues.set(url, loading);
+    }
+    return loading;
   }
 
   /** Closes it; `cancelled` tells the opener nothing was picked. */
