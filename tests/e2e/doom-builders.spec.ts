@@ -1,11 +1,15 @@
 // The builders as a user meets them: draw a door sector between two rooms,
 // Make door from its properties, walk up to it and press use: it rises, as an
 // imported Freedoom door does; then build stairs from a room's right-click
-// menu and check their heights, and undo them in one step.
+// menu and check their heights, and undo them in one step. Walking, Shift+A
+// auto-aligns from the wall ahead.
 
 import { expect, test, type Page } from "@playwright/test";
 import type { LevelDocument } from "../../web/src/level/types";
-import { click, drawPolygon, getDocument, inFront, openApp, walkFrom } from "./helpers";
+import { readFileSync } from "node:fs";
+import { readWadGraphics } from "../../web/src/import/graphics";
+import { readWad } from "../../web/src/import/wad";
+import { click, drawPolygon, FREEDOOM2, getDocument, inFront, openApp, walkFrom } from "./helpers";
 
 const surface = (page: Page, sector: number, which: "floor" | "ceiling") =>
   page.evaluate(([s, w]) => window.wrightwood.walkSurfaces().find((m) => m.sector === s && m.surface === w)?.height ?? null, [sector, which] as const);
@@ -127,4 +131,56 @@ test("make door opens in walk mode; the stair builder cuts steps, one undo step"
   await page.keyboard.press("Control+z");
   await expect.poll(async () => (await getDocument(page)).sectors.length).toBe(3);
   expect(await getDocument(page)).toEqual(doc);
+});
+
+test("walking, Shift+A auto-aligns the walls from the one ahead, in x and y", async ({ page }) => {
+  test.setTimeout(120_000);
+  await openApp(page);
+  // One room textured from the built-in freedoom2.wad (a level from it names it in its source).
+  const wall = (a: number, b: number, offsetX?: number, offsetY?: number) => ({
+    a,
+    b,
+    flags: 0,
+    special: 0,
+    tag: 0,
+    front: { middle: "STARTAN3", offsetX, offsetY },
+  });
+  await page.evaluate((d) => window.wrightwood.loadDocument(d), {
+    format: "wrightwood-level",
+    version: 1,
+    name: "Textured room",
+    source: "freedoom2.wad (a test room)",
+    vertices: [
+      { x: 0, y: 0 },
+      { x: 256, y: 0 },
+      { x: 256, y: 256 },
+      { x: 0, y: 256 },
+    ],
+    // Records run against the loop, so each front faces the room; the south wall starts misaligned.
+    edges: [wall(1, 0, 7, 3), wall(2, 1), wall(3, 2), wall(0, 3)],
+    sectors: [{ polygons: [{ outer: [0, 1, 2, 3], holes: [] }], floor: 0, ceiling: 128, light: 192, floorMaterial: "FLOOR4_8", ceilingMaterial: "CEIL3_5" }],
+    things: [],
+    scripts: [],
+    moves: [],
+  });
+  await expect.poll(async () => (await getDocument(page)).name).toBe("Textured room");
+  const wad = new Uint8Array(readFileSync(FREEDOOM2));
+  const width = readWadGraphics(readWad(wad), wad).textures.get("STARTAN3")!.width;
+
+  // The walker faces +x: the east wall (1 → 2) is ahead; the south wall is on its right.
+  await walkFrom(page, { x: 128, y: 128 });
+  const status = page.locator("#status-message");
+  // The 3D view's textures arrive after the level: until then Shift+A says the WAD is not loaded.
+  await expect(async () => {
+    await page.keyboard.press("Shift+A");
+    await expect(status).toContainText("Aligned", { timeout: 1_000 });
+  }).toPass({ timeout: 30_000 });
+  await expect(status).toContainText("of STARTAN3 to this one");
+  expect(await page.evaluate(() => window.wrightwood.mode())).toBe("walk"); // Shift+A did not strafe or stop the walk
+  const doc = await getDocument(page);
+  // The south wall continues the east one: its x offset is the east wall's length on, modulo the width; same heights, same pegging: y 0.
+  expect(doc.edges[0].front).toEqual({ middle: "STARTAN3", ...(256 % width ? { offsetX: 256 % width } : {}) });
+  expect(doc.edges[1].front).toEqual({ middle: "STARTAN3" }); // the wall started from keeps its offsets
+  await page.keyboard.press("Control+z");
+  await expect.poll(async () => (await getDocument(page)).edges[0].front).toEqual({ middle: "STARTAN3", offsetX: 7, offsetY: 3 });
 });

@@ -21,7 +21,7 @@ import {
   type ThingPatch,
 } from "./ops/properties";
 import { splitEdge, splitSectorByLine } from "./ops/split";
-import { autoAlign, moveOffsets, pasteOnSectors, pasteOnSides, type SideRef, type TextureClipboard } from "./ops/textures";
+import { autoAlign, moveOffsets, pasteOnSectors, pasteOnSides, type SideRef, type TextureClipboard, type WallPart } from "./ops/textures";
 import { mergeVertices, moveAndMerge } from "./ops/merge";
 import { buildStairs, makeDoor, type DoorTextures, type StairOptions } from "./ops/builders";
 import { flipSelection, rotateSelection, scaleSelection } from "./ops/transform";
@@ -76,7 +76,8 @@ export const commands = {
     command(`Paste ${surface ?? "flats"} on ${plural(sectors.length, "sector")}`, (d) => pasteOnSectors(d, sectors, clip, surface)),
   /** A nudge (arrow keys in 3D); a drag previews moveOffsets in a transaction instead. */
   moveOffsets: (side: SideRef, dx: number, dy: number) => command("Move texture offsets", (d) => moveOffsets(d, side, dx, dy)),
-  autoAlign: (from: number, to: number, texture: string, width: number) => command(`Auto-align ${texture}`, (d) => autoAlign(d, from, to, texture, width)),
+  autoAlign: (from: number, to: number, texture: string, width: number, height?: number, part?: WallPart) =>
+    command(`Auto-align ${texture}`, (d) => autoAlign(d, from, to, texture, width, height, part)),
   setThingProperties: (things: readonly number[], patch: ThingPatch) =>
     command(`Edit ${plural(things.length, "thing")}`, (d) => setThingProperties(d, things, patch)),
   setThingFlag: (things: readonly number[], flag: number, on: boolean) =>

@@ -55,6 +55,7 @@ export {
   sidesOfEdges,
   type SideRef,
   type TextureClipboard,
+  type WallPart,
 } from "./ops/textures";
 export {
   buildStairs,

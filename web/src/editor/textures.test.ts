@@ -4,7 +4,7 @@
 // the texture column at every corner of the run is the same on both walls
 // (modulo the texture's width), so the texture continues round the room.
 import { describe, expect, it } from "vitest";
-import { createEmptyLevel, derivePortals, type LevelDocument } from "../level";
+import { createEmptyLevel, derivePortals, EdgeFlag, type LevelDocument } from "../level";
 import { buildSectorMesh, sectorEdgeOffsets } from "../views/3d/sectorMesh";
 import { EditorStore } from "./store";
 import { commands } from "./commands";
@@ -164,6 +164,72 @@ describe("autoAlign", () => {
     expect(store.run(commands.autoAlign(1, 2, "STARTAN3", WIDTH)).ok).toBe(true);
     store.undo();
     expect(store.doc.edges).toEqual(doc.edges);
+  });
+});
+
+/**
+ * Two rooms side by side: the west one has STARTAN3 on
+ * its three walls (the north one lower unpegged, the west one at offset y 5;
+ * floor 0, ceiling 144, so pegged and unpegged walls differ)
+ * and on the upper and lower of its portal to the east room (floor 24,
+ * ceiling 104): four pegging cases with different heights of row 0.
+ */
+function pegged(): LevelDocument {
+  const doc = createEmptyLevel("pegged");
+  doc.vertices = [
+    { x: 0, y: 0 },
+    { x: 256, y: 0 },
+    { x: 256, y: 256 },
+    { x: 0, y: 256 },
+    { x: 512, y: 0 },
+    { x: 512, y: 256 },
+  ];
+  const sector = (outer: number[], floor: number, ceiling: number) => ({
+    polygons: [{ outer, holes: [] }],
+    floor,
+    ceiling,
+    light: 160,
+    floorMaterial: "F",
+    ceilingMaterial: "C",
+  });
+  doc.sectors = [sector([0, 1, 2, 3], 0, 144), sector([1, 4, 5, 2], 24, 104)];
+  const wall = (a: number, b: number, flags: number, front: object) => ({ a, b, flags, special: 0, tag: 0, front });
+  doc.edges = [
+    wall(1, 0, 0, { middle: "STARTAN3" }),
+    { a: 2, b: 1, flags: EdgeFlag.TwoSided, special: 0, tag: 0, front: { upper: "STARTAN3", lower: "STARTAN3" } },
+    wall(3, 2, EdgeFlag.LowerUnpegged, { middle: "STARTAN3" }),
+    wall(0, 3, 0, { middle: "STARTAN3", offsetY: 5 }),
+  ];
+  return doc;
+}
+
+/** The height of texture row 0 the 3D view draws on a wall part seen from sector 0 (v + z at any of its vertices). */
+function drawnRowZero(doc: LevelDocument, from: number, to: number, kind: "wall" | "upper" | "lower"): number {
+  const mesh = buildSectorMesh(doc, 0, derivePortals(doc), sectorEdgeOffsets(doc), () => 128);
+  const surface = mesh.surfaces.find((s) => s.edge?.a === from && s.edge?.b === to && s.kind === kind)!;
+  const i = mesh.indices[3 * surface.firstTriangle];
+  return mesh.uvs[2 * i + 1] + mesh.positions[3 * i + 1];
+}
+
+describe("autoAlign in y", () => {
+  it("puts texture row 0 at the same height on every wall of the run, by each wall's pegging, as the 3D view draws it", () => {
+    const doc = pegged();
+    const parts = [
+      [0, 1, "wall"],
+      [1, 2, "upper"],
+      [2, 3, "wall"],
+    ] as const;
+    const mod = (v: number) => ((v % 128) + 128) % 128;
+    const start = drawnRowZero(doc, 3, 0, "wall");
+    // Before: the four cases put row 0 at different heights.
+    expect(parts.some(([a, b, kind]) => mod(drawnRowZero(doc, a, b, kind)) !== mod(start))).toBe(true);
+    const after = expectOk(autoAlign(doc, 3, 0, "STARTAN3", WIDTH, 128, "middle"));
+    expect(drawnRowZero(after, 3, 0, "wall")).toBe(start); // the wall started from keeps its offsets
+    for (const [a, b, kind] of parts) expect(mod(drawnRowZero(after, a, b, kind))).toBe(mod(start));
+    // Each is an offset within the texture's height.
+    for (const e of after.edges) for (const side of [e.front, e.back]) if (side?.offsetY !== undefined) expect(side.offsetY).toBeGreaterThanOrEqual(0);
+    // Without the texture's height, y offsets stay as they were.
+    expect(expectOk(autoAlign(doc, 3, 0, "STARTAN3", WIDTH)).edges.map((e) => e.front?.offsetY)).toEqual([undefined, undefined, undefined, 5]);
   });
 });
 

@@ -1240,6 +1240,8 @@ export class App {
         event.preventDefault();
         return this.stopWalk("Stopped walking.");
       }
+      // Shift+A: auto-align from the wall ahead (A alone strafes).
+      if (!ctrl && event.shiftKey && key === "a" && this.textureEditing.alignAhead()) return event.preventDefault();
       if (!ctrl && this.walk.key(event.key, true)) return event.preventDefault();
     }
     if (ctrl && key === "s") return (event.preventDefault(), this.save());

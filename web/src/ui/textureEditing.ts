@@ -2,7 +2,8 @@
 // mode): over a surface, Enter (or the right-click menu) opens the texture
 // browser for that wall part or flat; Ctrl+drag on a wall moves its offsets
 // with the pointer (one undo step per drag); the arrow keys nudge them by 1
-// (Shift: 8); Shift+A auto-aligns the run of walls carrying its texture;
+// (Shift: 8); Shift+A auto-aligns the run of walls carrying its texture (in
+// x and y; walking, from the wall ahead, at the view's centre);
 // Ctrl+Shift+C / Ctrl+Shift+V copy and paste texture properties (a side's
 // textures and offsets, a sector's flats) on the surface under the pointer,
 // or in the plan on the selection. The edits are editor operations
@@ -184,13 +185,33 @@ export class TextureEditing {
     else this.host.setStatus("Select edges (L) or sectors (S) to paste texture properties on.");
   }
 
+  /**
+   * Shift+A while walking: auto-align from the wall at the centre of the 3D
+   * view, the one the walker looks at (Doom Builder's visual mode aims with
+   * its crosshair; walking, the mouse turns the view). True when it was used.
+   */
+  alignAhead(): boolean {
+    const view = this.host.view();
+    if (!view) {
+      this.host.setStatus("Auto-align works in the 3D view: open it (3) to align the wall ahead.");
+      return true;
+    }
+    const box = this.host.canvas.getBoundingClientRect();
+    const pick = view.pickAt(box.left + box.width / 2, box.top + box.height / 2);
+    const target = pick && this.target(pick);
+    if (!target) this.host.setStatus("No wall ahead to auto-align: face one (it is picked at the centre of the 3D view).");
+    else if (this.mayEdit()) this.align(target);
+    return true;
+  }
+
   private align(target: Target): void {
     if (target.kind !== "side") return this.host.setStatus("Auto-align works on walls; point at one.");
     if (!isTextureName(target.material)) return this.host.setStatus(`This wall part has no texture (${target.material}); nothing to align.`);
-    const width = this.host.view()?.level.textures?.tiles.get(target.material)?.width ?? 0;
-    const probe = autoAlign(this.host.store.doc, target.from, target.to, target.material, width);
+    const tile = this.host.view()?.level.textures?.tiles.get(target.material);
+    const [width, height] = [tile?.width ?? 0, tile?.height];
+    const probe = autoAlign(this.host.store.doc, target.from, target.to, target.material, width, height, target.part);
     if (!probe.ok) return this.host.setStatus(probe.message);
-    if (this.host.run(commands.autoAlign(target.from, target.to, target.material, width)))
+    if (this.host.run(commands.autoAlign(target.from, target.to, target.material, width, height, target.part)))
       this.host.setStatus(`Aligned ${probe.aligned} wall${probe.aligned === 1 ? "" : "s"} of ${target.material} to this one. Ctrl+Z undoes it.`);
   }
 

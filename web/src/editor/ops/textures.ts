@@ -2,13 +2,15 @@
 // faces a sector, copying and pasting texture properties (a side's textures
 // and offsets, a sector's flats), moving a side's offsets (a drag or a nudge
 // in 3D), and auto-align: from one wall, the connected walls carrying the
-// same texture get x offsets that continue it. Each is one operation, so one
-// undo step. The offsets follow the renderer's rule (views/3d/sectorMesh.ts,
-// addQuad): a wall seen from its sector shows texture column offsetX at its
-// left end (the loop edge's `to`) and offsetX + length at its right end.
+// same texture get x and y offsets that continue it. Each is one operation, so
+// one undo step. The offsets follow the renderer's rules (views/3d/sectorMesh.ts):
+// a wall seen from its sector shows texture column offsetX at its left end
+// (the loop edge's `to`) and offsetX + length at its right end (addQuad), and
+// row top - z + offsetY at height z, where top is where Doom's pegging puts the
+// texture's row 0 (wallTextureTop, middleTextureSpan).
 
-import { edgeKey, type LevelDocument, type Side } from "../../level";
-import { allLoopEdges, workingCopy, type LoopEdgeRef } from "../doc";
+import { EdgeFlag, edgeKey, type LevelDocument, type Side } from "../../level";
+import { allLoopEdges, loopEdgesByPair, workingCopy, type LoopEdgeRef } from "../doc";
 import { attempt, Refusal, success, type OpResult } from "../result";
 import type { EdgePair } from "../selection";
 
@@ -148,15 +150,54 @@ function carries(side: Side | undefined, texture: string): boolean {
   return !!side && [side.upper, side.middle, side.lower].some((m) => m?.toUpperCase() === name);
 }
 
+/** A wall part that can carry a texture. */
+export type WallPart = "upper" | "middle" | "lower";
+
+/** Floor and ceiling heights of a sector, as the pegging rules read them. */
+interface Span {
+  floor: number;
+  ceiling: number;
+}
+
+/**
+ * The height of a wall part's texture row 0 before its y offset, by Doom's
+ * pegging (the renderer's wallTextureTop and middleTextureSpan): a one-sided
+ * wall hangs from the ceiling, or lower unpegged stands on the floor; an upper
+ * stands on the neighbour's ceiling, or upper unpegged hangs from this one; a
+ * lower starts at the neighbour's floor, or lower unpegged at this ceiling; a
+ * two-sided middle hangs from the opening's top, or lower unpegged stands on
+ * its bottom.
+ */
+function textureTop(part: WallPart, flags: number, front: Span, back: Span | undefined, height: number): number {
+  const lowerUnpegged = (flags & EdgeFlag.LowerUnpegged) !== 0;
+  if (!back) return lowerUnpegged ? front.floor + height : front.ceiling;
+  if (part === "upper") return (flags & EdgeFlag.UpperUnpegged) !== 0 ? front.ceiling : back.ceiling + height;
+  if (part === "lower") return lowerUnpegged ? front.ceiling : back.floor;
+  return lowerUnpegged ? Math.max(front.floor, back.floor) + height : Math.min(front.ceiling, back.ceiling);
+}
+
 /**
  * Doom Builder's auto-align (Shift+A) from the wall from → to: walking right
  * (the next wall starts where this one ends) and left through the walls
  * carrying `texture` on some part, each gets the x offset that continues the
- * texture, the running length modulo `width` (the texture's width in texels;
- * walls keep their y offsets). The wall started from keeps its offset.
- * `aligned` counts the walls changed.
+ * texture, the running length modulo `width` (the texture's width in texels),
+ * and, given the texture's `height`, the y offset that puts the same texture
+ * row at the same height as on the wall started from, modulo `height`, by
+ * each wall's pegging (so the texture lines up across walls of different
+ * floors and ceilings, upper and lower parts). `part` is the part of the
+ * first wall aligned to (default: the first carrying the texture, upper,
+ * middle, lower); on the others, the part carrying it (the same kind first).
+ * The wall started from keeps its offsets. `aligned` counts the walls changed.
  */
-export function autoAlign(doc: LevelDocument, from: number, to: number, texture: string, width: number): OpResult & { aligned?: number } {
+export function autoAlign(
+  doc: LevelDocument,
+  from: number,
+  to: number,
+  texture: string,
+  width: number,
+  height?: number,
+  part?: WallPart,
+): OpResult & { aligned?: number } {
   if (!(width > 0)) return { ok: false, message: `Auto-align needs the width of ${texture}: its WAD is not loaded.` };
   const index = recordIndex(doc);
   const walls = allLoopEdges(doc);
@@ -167,7 +208,7 @@ export function autoAlign(doc: LevelDocument, from: number, to: number, texture:
   const keyOf = (ref: SideRef) => `${edgeKey(ref.pair[0], ref.pair[1])}:${ref.side}`;
   const startRef = sideOf(start);
   const visited = new Set([keyOf(startRef)]);
-  const offsets = new Map<string, { ref: SideRef; x: number }>();
+  const offsets = new Map<string, { ref: SideRef; wall: LoopEdgeRef; x: number }>();
   const byLeftEnd = new Map<number, LoopEdgeRef[]>(),
     byRightEnd = new Map<number, LoopEdgeRef[]>();
   for (const w of walls) {
@@ -187,7 +228,7 @@ export function autoAlign(doc: LevelDocument, from: number, to: number, texture:
     x += length(wall);
     const ref = sideOf(following);
     visited.add(keyOf(ref));
-    offsets.set(keyOf(ref), { ref, x });
+    offsets.set(keyOf(ref), { ref, wall: following, x });
     wall = following;
   }
   // Left: a wall whose right end is this one's left end ends at this one's start column.
@@ -197,17 +238,52 @@ export function autoAlign(doc: LevelDocument, from: number, to: number, texture:
     x -= length(preceding);
     const ref = sideOf(preceding);
     visited.add(keyOf(ref));
-    offsets.set(keyOf(ref), { ref, x });
+    offsets.set(keyOf(ref), { ref, wall: preceding, x });
     wall = preceding;
   }
   if (offsets.size === 0) return { ok: false, message: `No wall next to this one carries ${texture}; nothing to align.` };
+  // y: the height of row 0 (top + offsetY) is the start's on every wall, modulo the texture's height.
+  const rowZero = height && height > 0 ? rowZeroOf(doc, index, texture, height) : undefined;
+  const startRow = rowZero?.(start, part);
   const result = changeSides(
     doc,
     [...offsets.values()].map((o) => o.ref),
     (side, ref) => {
-      const x = wrap(Math.round(offsets.get(keyOf(ref))!.x), width);
-      return { ...side, offsetX: x === 0 ? undefined : x };
+      const { wall, x } = offsets.get(keyOf(ref))!;
+      const next: Side = { ...side, offsetX: wrap(Math.round(x), width) || undefined };
+      if (rowZero && startRow !== undefined && height) {
+        const top = rowZero(wall, part, 0);
+        if (top !== undefined) next.offsetY = wrap(Math.round(startRow - top), height) || undefined;
+      }
+      return next;
     },
   );
   return result.ok ? { ...result, aligned: offsets.size } : result;
+}
+
+/**
+ * For a wall, the height of its texture's row 0 after its y offset (`offsetY`
+ * given: that one instead of its own), on the part carrying `texture` (`prefer`
+ * first); undefined when no part carries it.
+ */
+function rowZeroOf(
+  doc: LevelDocument,
+  index: Map<number, number>,
+  texture: string,
+  height: number,
+): (wall: LoopEdgeRef, prefer?: WallPart, offsetY?: number) => number | undefined {
+  const pairs = loopEdgesByPair(doc);
+  const name = texture.toUpperCase();
+  return (wall, prefer, offsetY) => {
+    const at = index.get(edgeKey(wall.from, wall.to));
+    const record = at === undefined ? undefined : doc.edges[at];
+    const side = sideAt(doc, sideFacing(doc, wall.from, wall.to, index), index);
+    const parts = (["upper", "middle", "lower"] as const).filter((p) => side?.[p]?.toUpperCase() === name);
+    const chosen = prefer && parts.includes(prefer) ? prefer : parts[0];
+    if (!chosen) return undefined;
+    const other = pairs.get(edgeKey(wall.from, wall.to))?.find((r) => r.sector !== wall.sector && r.from === wall.to && r.to === wall.from);
+    const front = doc.sectors[wall.sector];
+    const back = other ? doc.sectors[other.sector] : undefined;
+    return textureTop(chosen, record?.flags ?? 0, front, back, height) + (offsetY ?? side?.offsetY ?? 0);
+  };
 }
