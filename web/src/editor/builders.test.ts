@@ -8,6 +8,8 @@ import { EdgeFlag, edgeKey, inFrontOfEdge, loopArea2, type Edge, type LevelDocum
 import type { Core } from "../core/core";
 import { loadCoreNode } from "../core/node";
 import { Simulation } from "../sim/simulation";
+import { exportWad } from "../doom/export";
+import { importMap } from "../import/index";
 import { commands } from "./commands";
 import { EditorStore } from "./store";
 import { chooseDoorTextures, DEFAULT_DOOR_TEXTURES, makeDoor } from "./ops/builders";
@@ -134,6 +136,24 @@ describe("make door", () => {
     } finally {
       sim.destroy();
     }
+  });
+
+  it("exports as a Doom door: special 1 on two-sided linedefs whose back side is the door, which the importer opens again", () => {
+    const { store, door } = roomsWithDoorway();
+    expect(store.run(commands.makeDoor([door])).ok).toBe(true);
+    const { bytes } = exportWad(store.doc, core, { map: "MAP01" });
+    const back = importMap(bytes, "MAP01");
+    const lines = back.document.edges.filter((e) => e.special === 1);
+    expect(lines).toHaveLength(2);
+    // The importer's translation of the exported WAD: a DR handler on each, acting on the sector behind the line.
+    const source = back.document.scripts[0].source;
+    const doorSectors = [...source.matchAll(/spawn door_raise\(sector (\d+), (\d+), DOOR_SPEED\)/g)].map((m) => [Number(m[1]), Number(m[2])]);
+    expect(doorSectors).toHaveLength(2);
+    for (const [sector, top] of doorSectors) {
+      expect(back.document.sectors[sector].ceiling).toBe(back.document.sectors[sector].floor);
+      expect(top).toBe(124);
+    }
+    expect(back.specials.doorAndLiftLines).toEqual({ translated: 2, total: 2 });
   });
 
   it("adds its handlers to the script that has the door functions, once per edge", () => {

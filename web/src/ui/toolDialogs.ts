@@ -64,7 +64,11 @@ export const KEY_REFERENCE: [string, string][] = [
     "Copy / paste texture properties (a side's textures and offsets, a sector's flats): the selection, or the surface under the mouse in 3D",
   ],
   ["Enter (3D, over a surface)", "Choose its texture or flat in the texture browser (also the right-click menu)"],
-  ["Ctrl+drag, arrows, Shift+A (3D, on a wall)", "Move its texture offsets with the mouse / by 1 (Shift: 8); auto-align the walls carrying its texture"],
+  [
+    "Ctrl+drag, arrows, Shift+A (3D, on a wall)",
+    "Move its texture offsets with the mouse / by 1 (Shift: 8); auto-align the walls carrying its texture (walking: the wall ahead)",
+  ],
+  ["Right-click a sector", "Make door, build stairs (also the sector's properties), or add a script handler"],
   ["[  ]", "Grid smaller / larger"],
   ["G", "Snap to vertices and edges on or off"],
   ["F", "Fit the level in the view"],
