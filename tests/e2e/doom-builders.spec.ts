@@ -184,3 +184,30 @@ test("walking, Shift+A auto-aligns the walls from the one ahead, in x and y", as
   await page.keyboard.press("Control+z");
   await expect.poll(async () => (await getDocument(page)).edges[0].front).toEqual({ middle: "STARTAN3", offsetX: 7, offsetY: 3 });
 });
+
+test("stairs from a selected edge, with the dialog's defaults", async ({ page }) => {
+  await openApp(page);
+  await page.evaluate((d) => window.wrightwood.loadDocument(d), roomsApart());
+  await expect.poll(async () => (await getDocument(page)).name).toBe("Rooms apart");
+  await page.keyboard.press("l");
+  await click(page, { x: 400, y: 0 }); // the east room's south wall
+  expect((await page.evaluate(() => window.wrightwood.selection())).edges).toHaveLength(1);
+  await page.locator('[data-prop="edge-stairs-1"]').click();
+  const dialog = page.locator("#stairs-dialog");
+  await expect(dialog.locator("#stairs-edge option:checked")).toContainText("south wall, 256 long");
+  await dialog.locator("#stairs-apply").click();
+  await expect.poll(async () => (await getDocument(page)).sectors.length).toBe(5);
+  const doc = await getDocument(page);
+  // Doom's 16-unit steps, four of them, northward from the wall: strips 64 deep.
+  const strips = doc.sectors
+    .map((s) => ({ floor: s.floor, ys: s.polygons[0].outer.map((v) => doc.vertices[v].y), xs: s.polygons[0].outer.map((v) => doc.vertices[v].x) }))
+    .filter((s) => Math.min(...s.xs) >= 272)
+    .map((s) => ({ floor: s.floor, from: Math.min(...s.ys), to: Math.max(...s.ys) }))
+    .sort((p, q) => p.from - q.from);
+  expect(strips).toEqual([
+    { floor: 16, from: 0, to: 64 },
+    { floor: 32, from: 64, to: 128 },
+    { floor: 48, from: 128, to: 192 },
+    { floor: 64, from: 192, to: 256 },
+  ]);
+});

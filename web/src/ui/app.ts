@@ -50,7 +50,7 @@ import { RouteWarnings } from "./routeWarnings";
 import { scriptClock } from "../views/perf";
 import { compileLevelScripts } from "../script";
 import { PropertiesPanel } from "./propertiesPanel";
-import { stairsDialog } from "./builderDialogs";
+import { stairsDialog, type StairStart } from "./builderDialogs";
 import { ScriptPanel } from "./scriptPanel";
 import { MovePanel } from "./movePanel";
 import { installTestApi } from "./testApi";
@@ -181,7 +181,7 @@ export class App {
       textureBrowser: this.textureBrowser,
       keptResources: () => this.resources.stored,
       makeDoor: (sectors) => void this.makeDoor(sectors),
-      buildStairs: (sector) => void this.buildStairs(sector, null),
+      buildStairs: (sector, edge) => void this.buildStairs(sector, edge ?? null),
     });
     this.issues = new IssuePanel(byId("issues-panel"), {
       document: () => (this.hasLevel ? this.store.doc : null),
@@ -1065,10 +1065,10 @@ export class App {
   }
 
   /** The stair builder on a sector: the dialog asks for the wall, the steps and their height. */
-  private async buildStairs(sector: number, near: Point | null): Promise<void> {
+  private async buildStairs(sector: number, start: StairStart): Promise<void> {
     if (!this.editable()) return this.setStatus(READ_ONLY_HINT);
     const doc = this.store.doc;
-    const answer = await stairsDialog(doc, sector, near);
+    const answer = await stairsDialog(doc, sector, start);
     this.focus.focusMap();
     if (!answer) return this.setStatus("No stairs built.");
     if (this.store.doc !== doc) return this.setStatus("The level changed while the stairs dialog was open; build them again.");

@@ -33,8 +33,17 @@ export function stairWalls(doc: LevelDocument, sector: number): StairWall[] {
   });
 }
 
-/** The wall nearest `point` (where the menu was opened), else the longest. */
-function preferredWall(doc: LevelDocument, walls: readonly StairWall[], point: Point | null): number {
+/** Where the stairs start by default: a wall (a selected edge), a point (the menu's click: the wall nearest it), or neither (the longest wall). */
+export type StairStart = EdgePair | Point | null;
+
+/** The wall `start` names, the one nearest it, or the longest. */
+function preferredWall(doc: LevelDocument, walls: readonly StairWall[], start: StairStart): number {
+  if (Array.isArray(start)) {
+    const [a, b] = start as EdgePair;
+    const at = walls.findIndex((w) => (w.edge[0] === a && w.edge[1] === b) || (w.edge[0] === b && w.edge[1] === a));
+    if (at >= 0) return at;
+  }
+  const point = Array.isArray(start) ? null : (start as Point | null);
   const measure = (w: StairWall) => {
     const a = doc.vertices[w.edge[0]],
       b = doc.vertices[w.edge[1]];
@@ -52,12 +61,12 @@ function preferredWall(doc: LevelDocument, walls: readonly StairWall[], point: P
 }
 
 /** Asks for the stairs of `sector`; resolves with the wall and options, or null when cancelled. */
-export function stairsDialog(doc: LevelDocument, sector: number, near: Point | null): Promise<{ edge: EdgePair; options: StairOptions } | null> {
+export function stairsDialog(doc: LevelDocument, sector: number, start: StairStart): Promise<{ edge: EdgePair; options: StairOptions } | null> {
   const walls = stairWalls(doc, sector);
   return new Promise((resolve) => {
     const wall = el("select", { id: "stairs-edge", "aria-label": "The wall the stairs start from" });
     walls.forEach((w, i) => wall.append(el("option", { value: String(i), text: w.label })));
-    wall.value = String(preferredWall(doc, walls, near));
+    wall.value = String(preferredWall(doc, walls, start));
     const steps = el("input", {
       type: "number",
       id: "stairs-steps",

@@ -42,7 +42,8 @@ export interface PropertiesHost {
   keptResources?: () => ReadonlySet<string>;
   /** The builders (docs/editor.md, "Builders"): make doors of sectors; the stairs dialog for one sector. */
   makeDoor?(sectors: readonly number[]): void;
-  buildStairs?(sector: number): void;
+  /** The stairs dialog for a sector, starting from `edge` when given (a selected edge). */
+  buildStairs?(sector: number, edge?: EdgePair): void;
 }
 
 type FieldKind = "number" | "text";
@@ -224,6 +225,7 @@ export class PropertiesPanel {
         ]),
         ...(["front", "back"] as const).map((side) => this.sideForm(doc, edges, records, side)),
         this.flags(edges, records),
+        ...(edges.length === 1 ? [this.edgeStairs(doc, edges[0])] : []),
       );
     }
     const things = selection.things.filter((t) => doc.things[t]);
@@ -285,6 +287,26 @@ export class PropertiesPanel {
     });
     stairs.addEventListener("click", () => this.host.buildStairs?.(sectors[0]));
     return el("div", { class: "prop-builders" }, el("span", { text: "Builders" }), door, stairs);
+  }
+
+  /** With one edge selected: stairs from it, in each sector whose outline it is on (two for a portal). */
+  private edgeStairs(doc: LevelDocument, edge: EdgePair): HTMLElement {
+    const key = edgeKey(edge[0], edge[1]);
+    const sectors = doc.sectors.flatMap((s, i) =>
+      s.polygons.length === 1 && s.polygons[0].outer.some((v, k, loop) => edgeKey(v, loop[(k + 1) % loop.length]) === key) ? [i] : [],
+    );
+    const buttons = sectors.map((sector) => {
+      const button = el("button", {
+        type: "button",
+        "data-prop": `edge-stairs-${sector}`,
+        disabled: !this.host.editable() || !this.host.buildStairs,
+        title: `Cut sector ${sector} into steps parallel to this edge`,
+        text: `Stairs in sector ${sector}…`,
+      });
+      button.addEventListener("click", () => this.host.buildStairs?.(sector, edge));
+      return button;
+    });
+    return el("div", { class: "prop-builders" }, el("span", { text: "Builders" }), ...(buttons.length ? buttons : [el("span", { text: "—" })]));
   }
 
   private form(prefix: string, specs: FieldSpec[]): HTMLElement {
