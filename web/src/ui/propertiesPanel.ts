@@ -40,6 +40,10 @@ export interface PropertiesHost {
   textureBrowser?: TextureBrowser;
   /** The hashes of the WADs kept in this browser, for the thing sprites' resource. */
   keptResources?: () => ReadonlySet<string>;
+  /** The builders (docs/editor.md, "Builders"): make doors of sectors; the stairs dialog for one sector. */
+  makeDoor?(sectors: readonly number[]): void;
+  /** The stairs dialog for a sector, starting from `edge` when given (a selected edge). */
+  buildStairs?(sector: number, edge?: EdgePair): void;
 }
 
 type FieldKind = "number" | "text";
@@ -185,6 +189,7 @@ export class PropertiesPanel {
             },
           },
         ]),
+        this.builders(sectors),
       );
     }
     const edges = selection.edges.filter(([a, b]) => doc.vertices[a] && doc.vertices[b]);
@@ -220,6 +225,7 @@ export class PropertiesPanel {
         ]),
         ...(["front", "back"] as const).map((side) => this.sideForm(doc, edges, records, side)),
         this.flags(edges, records),
+        ...(edges.length === 1 ? [this.edgeStairs(doc, edges[0])] : []),
       );
     }
     const things = selection.things.filter((t) => doc.things[t]);
@@ -259,6 +265,48 @@ export class PropertiesPanel {
       );
     }
     return out;
+  }
+
+  /** Doom Builder's builders on the selected sectors: Make door, and Stairs… for one sector. */
+  private builders(sectors: readonly number[]): HTMLElement {
+    const editable = this.host.editable();
+    const door = el("button", {
+      type: "button",
+      "data-prop": "sector-make-door",
+      disabled: !editable || !this.host.makeDoor,
+      title: "Ceiling to floor, door textures, special 1 (DR) on its two-sided edges; opens in walk mode",
+      text: sectors.length === 1 ? "Make door" : `Make ${sectors.length} doors`,
+    });
+    door.addEventListener("click", () => this.host.makeDoor?.(sectors));
+    const stairs = el("button", {
+      type: "button",
+      "data-prop": "sector-stairs",
+      disabled: !editable || !this.host.buildStairs || sectors.length !== 1,
+      title: sectors.length === 1 ? "Cut the sector into steps parallel to one of its walls" : "Select one sector to build stairs in",
+      text: "Stairs…",
+    });
+    stairs.addEventListener("click", () => this.host.buildStairs?.(sectors[0]));
+    return el("div", { class: "prop-builders" }, el("span", { text: "Builders" }), door, stairs);
+  }
+
+  /** With one edge selected: stairs from it, in each sector whose outline it is on (two for a portal). */
+  private edgeStairs(doc: LevelDocument, edge: EdgePair): HTMLElement {
+    const key = edgeKey(edge[0], edge[1]);
+    const sectors = doc.sectors.flatMap((s, i) =>
+      s.polygons.length === 1 && s.polygons[0].outer.some((v, k, loop) => edgeKey(v, loop[(k + 1) % loop.length]) === key) ? [i] : [],
+    );
+    const buttons = sectors.map((sector) => {
+      const button = el("button", {
+        type: "button",
+        "data-prop": `edge-stairs-${sector}`,
+        disabled: !this.host.editable() || !this.host.buildStairs,
+        title: `Cut sector ${sector} into steps parallel to this edge`,
+        text: `Stairs in sector ${sector}…`,
+      });
+      button.addEventListener("click", () => this.host.buildStairs?.(sector, edge));
+      return button;
+    });
+    return el("div", { class: "prop-builders" }, el("span", { text: "Builders" }), ...(buttons.length ? buttons : [el("span", { text: "—" })]));
   }
 
   private form(prefix: string, specs: FieldSpec[]): HTMLElement {
