@@ -11,9 +11,9 @@
 #include <math.h>
 #include <string.h>
 
-// What a snapshot may hold: sector indices below 2^24 (records of sectors a level edit
+// What a snapshot may hold: sector indices below 2^20, the level's own limit (records of sectors a level edit
 // removed are kept, unseen, so the current level does not bound them), one record each.
-#define WW_LIGHT_MAX_SECTOR (1u << 24)
+#define WW_LIGHT_MAX_SECTOR (1u << 20)
 
 typedef struct wwLight
 {
@@ -28,6 +28,10 @@ typedef struct wwLights
 {
 	wwLight* lights;
 	uint32_t count, capacity;
+	// Derived: record index + 1 per sector (0: never set), so setting the lights of a long
+	// list of sectors stays linear; rebuilt by ww_IndexLights.
+	uint32_t* bySector;
+	uint32_t bySectorCount;
 } wwLights;
 
 static wwLights* ww_Lights(const wwWorld* w)
@@ -41,17 +45,34 @@ static void ww_FreeLights(wwContext* c, void* state)
 	if (l == NULL)
 		return;
 	ww_Free(c, l->lights);
+	ww_Free(c, l->bySector);
 	ww_Free(c, l);
 }
 
 static wwLight* ww_FindLight(const wwLights* l, uint32_t sector)
 {
-	for (uint32_t i = 0; l != NULL && i < l->count; ++i)
+	uint32_t at = l != NULL && sector < l->bySectorCount ? l->bySector[sector] : 0;
+	return at ? l->lights + (at - 1) : NULL;
+}
+
+// The sector index covering sectors below `sectors` (and every record); false out of memory.
+static bool ww_IndexLights(wwContext* context, wwLights* l, uint32_t sectors)
+{
+	for (uint32_t i = 0; i < l->count; ++i)
+		sectors = l->lights[i].sector + 1 > sectors ? l->lights[i].sector + 1 : sectors;
+	if (sectors > l->bySectorCount)
 	{
-		if (l->lights[i].sector == sector)
-			return l->lights + i;
+		uint32_t* index = ww_Alloc(context, sizeof(uint32_t) * sectors);
+		if (index == NULL)
+			return false;
+		ww_Free(context, l->bySector);
+		l->bySector = index;
+		l->bySectorCount = sectors;
 	}
-	return NULL;
+	memset(l->bySector, 0, sizeof(uint32_t) * l->bySectorCount);
+	for (uint32_t i = 0; i < l->count; ++i)
+		l->bySector[l->lights[i].sector] = i + 1;
+	return true;
 }
 
 bool wwWorld_SetSectorLight(wwContext* context, wwWorldId id, uint32_t sector, double light, uint32_t fadeTicks)
@@ -70,6 +91,8 @@ bool wwWorld_SetSectorLight(wwContext* context, wwWorldId id, uint32_t sector, d
 		memset(l, 0, sizeof(*l));
 		w->parts[WW_PART_LIGHTS] = l;
 	}
+	if (sector >= l->bySectorCount && !ww_IndexLights(context, l, level->sectorCount))
+		return false;
 	wwLight* v = ww_FindLight(l, sector);
 	if (v == NULL)
 	{
@@ -78,6 +101,7 @@ bool wwWorld_SetSectorLight(wwContext* context, wwWorldId id, uint32_t sector, d
 		v = l->lights + l->count++;
 		v->sector = sector;
 		v->light = (double)level->sectors[sector].light;
+		l->bySector[sector] = l->count;
 	}
 	v->target = light;
 	v->ticksLeft = fadeTicks;
@@ -170,34 +194,6 @@ static bool ww_LightValid(const wwLight* v)
 		v->ticksLeft <= WW_MAX_LIGHT_FADE_TICKS && v->sector < WW_LIGHT_MAX_SECTOR;
 }
 
-// Every record valid, one per sector (a bit per sector up to the highest named).
-static bool ww_LightsValid(wwContext* context, const wwLight* lights, uint32_t count, wwRestoreError* error)
-{
-	uint32_t highest = 0;
-	for (uint32_t i = 0; i < count; ++i)
-	{
-		if (!ww_LightValid(lights + i))
-			return false;
-		highest = lights[i].sector > highest ? lights[i].sector : highest;
-	}
-	uint8_t* seen = ww_Alloc(context, highest / 8 + 1);
-	if (seen == NULL)
-	{
-		*error = WW_RESTORE_OUT_OF_MEMORY;
-		return false;
-	}
-	memset(seen, 0, highest / 8 + 1);
-	bool once = true;
-	for (uint32_t i = 0; i < count && once; ++i)
-	{
-		uint32_t s = lights[i].sector;
-		once = !(seen[s / 8] & (1u << (s % 8)));
-		seen[s / 8] |= (uint8_t)(1u << (s % 8));
-	}
-	ww_Free(context, seen);
-	return once;
-}
-
 static void* ww_LightsSnapshotLoad(
 	const wwWorld* w, const wwWorldScalars* restored, const uint8_t* bytes, size_t size, wwRestoreError* error)
 {
@@ -221,10 +217,23 @@ static void* ww_LightsSnapshotLoad(
 		*error = WW_RESTORE_OUT_OF_MEMORY;
 		return NULL;
 	}
+	memset(l, 0, sizeof(*l));
 	memcpy(lights, bytes + 8, sizeof(wwLight) * head[0]);
 	l->lights = lights;
 	l->count = l->capacity = head[0];
-	if (!ww_LightsValid(w->context, lights, head[0], error))
+	bool valid = true;
+	for (uint32_t i = 0; i < l->count && valid; ++i)
+		valid = ww_LightValid(lights + i);
+	if (valid && !ww_IndexLights(w->context, l, 0))
+	{
+		ww_FreeLights(w->context, l);
+		*error = WW_RESTORE_OUT_OF_MEMORY;
+		return NULL;
+	}
+	// One record per sector: a second record of a sector would leave the first unindexed.
+	for (uint32_t i = 0; i < l->count && valid; ++i)
+		valid = l->bySector[lights[i].sector] == i + 1;
+	if (!valid)
 	{
 		ww_FreeLights(w->context, l);
 		return NULL;

@@ -254,9 +254,14 @@ typedef struct wwScriptVM
 	uint8_t* edgeKinds; // per edge: bit 0 use, bit 1 cross
 	wwScriptEdge* edgeNow; // the edges where the level has their vertices this tick (scratch)
 	uint32_t hasCrossHandlers;
-	// Arrive, fail and hit handlers (handler indices in program order).
+	// Hit handlers and the arrive and fail handlers for any unit (handler indices in program
+	// order); the arrive and fail handlers of one unit by its slot (CSR, slots below
+	// goalSlotCount), so an arrival costs its own handlers only.
 	uint32_t* unitHandlers;
 	uint32_t unitHandlerCount;
+	uint32_t* goalHandlerStart;
+	uint32_t* goalHandlers;
+	uint32_t goalSlotCount;
 	uint32_t hasGoalHandlers; // some are arrive or fail handlers: units' goals are watched
 	uint32_t hasHitHandlers;
 	// The (attacker, victim) unit slots whose characters touched in the last tick: a hit

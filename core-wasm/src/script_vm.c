@@ -736,14 +736,16 @@ uint32_t ww_SeenGoal(uint32_t unitState)
 }
 
 // Unit `slot` reached its goal (WW_HANDLER_ARRIVE) or gave up (WW_HANDLER_FAIL): the
-// handlers for any unit and for this one, in program order.
+// handlers for any unit and for this one, merged in program order.
 static void ww_GoalEvent(wwScriptVM* vm, uint32_t kind, uint32_t slot, wwValue who)
 {
-	for (uint32_t k = 0; k < vm->unitHandlerCount; ++k)
+	uint32_t a = 0, b = slot < vm->goalSlotCount ? vm->goalHandlerStart[slot] : 0;
+	uint32_t bEnd = slot < vm->goalSlotCount ? vm->goalHandlerStart[slot + 1] : 0;
+	while (a < vm->unitHandlerCount || b < bEnd)
 	{
-		uint32_t handler = vm->unitHandlers[k];
-		const wwScriptHandler* h = vm->program->handlers + handler;
-		if (h->kind == kind && (h->arg == 0 || (uint32_t)h->arg == slot + 1))
+		bool fromAny = b >= bEnd || (a < vm->unitHandlerCount && vm->unitHandlers[a] < vm->goalHandlers[b]);
+		uint32_t handler = fromAny ? vm->unitHandlers[a++] : vm->goalHandlers[b++];
+		if (vm->program->handlers[handler].kind == kind)
 			ww_StartHandler(vm, handler, &who, 1, 0);
 	}
 }
@@ -2567,6 +2569,7 @@ typedef enum wwHandlerIndex
 	WW_INDEX_SECTOR, // enter and leave, by sector
 	WW_INDEX_EVENT, // custom events, by event
 	WW_INDEX_EDGE, // use and cross, by edge-table entry
+	WW_INDEX_GOAL, // arrive and fail for one unit, by unit slot (arg - 1)
 } wwHandlerIndex;
 
 static bool ww_InIndex(const wwScriptHandler* h, wwHandlerIndex which)
@@ -2579,8 +2582,15 @@ static bool ww_InIndex(const wwScriptHandler* h, wwHandlerIndex which)
 			return h->kind == WW_HANDLER_EVENT;
 		case WW_INDEX_EDGE:
 			return h->kind == WW_HANDLER_USE || h->kind == WW_HANDLER_CROSS;
+		case WW_INDEX_GOAL:
+			return (h->kind == WW_HANDLER_ARRIVE || h->kind == WW_HANDLER_FAIL) && h->arg > 0;
 	}
 	return false;
+}
+
+static uint32_t ww_Bucket(const wwScriptHandler* h, wwHandlerIndex which)
+{
+	return which == WW_INDEX_GOAL ? (uint32_t)h->arg - 1u : (uint32_t)h->arg;
 }
 
 static bool ww_BuildIndex(wwScriptVM* vm, uint32_t buckets, wwHandlerIndex which, uint32_t** startOut, uint32_t** itemsOut)
@@ -2599,7 +2609,7 @@ static bool ww_BuildIndex(wwScriptVM* vm, uint32_t buckets, wwHandlerIndex which
 	{
 		const wwScriptHandler* h = p->handlers + i;
 		if (ww_InIndex(h, which))
-			start[h->arg + 1]++;
+			start[ww_Bucket(h, which) + 1]++;
 	}
 	for (uint32_t b = 0; b < buckets; ++b)
 		start[b + 1] += start[b];
@@ -2615,7 +2625,7 @@ static bool ww_BuildIndex(wwScriptVM* vm, uint32_t buckets, wwHandlerIndex which
 	{
 		const wwScriptHandler* h = p->handlers + i;
 		if (ww_InIndex(h, which))
-			items[fill[h->arg]++] = i;
+			items[fill[ww_Bucket(h, which)]++] = i;
 	}
 	ww_Free(vm->context, fill);
 	*startOut = start;
@@ -2663,20 +2673,24 @@ wwScriptVM* ww_ScriptCreate(wwContext* context, const uint8_t* section, uint32_t
 		if (h->kind == WW_HANDLER_USE || h->kind == WW_HANDLER_CROSS)
 			vm->edgeKinds[h->arg] |= h->kind == WW_HANDLER_USE ? 1u : 2u;
 		vm->hasCrossHandlers |= h->kind == WW_HANDLER_CROSS;
-		vm->unitHandlerCount += h->kind == WW_HANDLER_ARRIVE || h->kind == WW_HANDLER_FAIL || h->kind == WW_HANDLER_HIT;
-		vm->hasGoalHandlers |= h->kind == WW_HANDLER_ARRIVE || h->kind == WW_HANDLER_FAIL;
+		bool goal = h->kind == WW_HANDLER_ARRIVE || h->kind == WW_HANDLER_FAIL;
+		vm->unitHandlerCount += (goal && h->arg == 0) || h->kind == WW_HANDLER_HIT;
+		vm->hasGoalHandlers |= goal;
 		vm->hasHitHandlers |= h->kind == WW_HANDLER_HIT;
+		if (goal && (uint32_t)h->arg > vm->goalSlotCount)
+			vm->goalSlotCount = (uint32_t)h->arg; // arg: slot + 1
 	}
 	vm->unitHandlers = ww_Alloc(context, sizeof(uint32_t) * (vm->unitHandlerCount + 1));
-	if (vm->unitHandlers == NULL)
+	if (vm->unitHandlers == NULL ||
+		!ww_BuildIndex(vm, vm->goalSlotCount, WW_INDEX_GOAL, &vm->goalHandlerStart, &vm->goalHandlers))
 	{
 		ww_ScriptDestroy(vm);
 		return NULL;
 	}
 	for (uint32_t i = 0, n = 0; i < program->handlerCount; ++i)
 	{
-		uint32_t kind = program->handlers[i].kind;
-		if (kind == WW_HANDLER_ARRIVE || kind == WW_HANDLER_FAIL || kind == WW_HANDLER_HIT)
+		const wwScriptHandler* h = program->handlers + i;
+		if (((h->kind == WW_HANDLER_ARRIVE || h->kind == WW_HANDLER_FAIL) && h->arg == 0) || h->kind == WW_HANDLER_HIT)
 			vm->unitHandlers[n++] = i;
 	}
 	return vm;
@@ -2712,6 +2726,8 @@ void ww_ScriptDestroy(wwScriptVM* vm)
 	ww_Free(context, vm->edgeKinds);
 	ww_Free(context, vm->edgeNow);
 	ww_Free(context, vm->unitHandlers);
+	ww_Free(context, vm->goalHandlerStart);
+	ww_Free(context, vm->goalHandlers);
 	ww_Free(context, vm->log);
 	ww_ScriptFree(context, vm->program);
 	ww_Free(context, vm);

@@ -92,6 +92,9 @@ describe("scripts that act on the world", () => {
         // Outside every sector: no path.
         "  move(unit 1, 3000, 3000)",
         "}",
+        "on arrive unit 0 {",
+        '  print("unit 0 arrived")',
+        "}",
         "on unit arrives (who) {",
         '  print("arrived", who == unit 0)',
         "}",
@@ -106,7 +109,8 @@ describe("scripts that act on the world", () => {
     const s = Simulation.create(core, doc);
     s.step(240);
     const log = texts(s).map((l) => l.replace(/^\d+ /, ""));
-    expect(log).toEqual(["failed true", "arrived true"]);
+    // Handlers of one arrival start in the order they are written.
+    expect(log).toEqual(["failed true", "unit 0 arrived", "arrived true"]);
     // Once each: standing at the goal does not arrive again.
     s.step(120);
     expect(texts(s)).toEqual([]);
