@@ -651,8 +651,13 @@ static bool ww_PlaceSlots(wwWorld* w, const wwLevel* level, uint32_t gi, double 
 		if (!ww_SlotIsFree(w, level, gi, hard, arrive, placed, n, spot.x, spot.y) ||
 			!ww_SlotReachable(w, level, u, spot.x, spot.y))
 		{
+			// Two spacings out; eight where the formation's spot lies outside the level (the end
+			// of a line along a wall): the nearest free spot inside can be farther than two
+			// spacings once the members placed before took those round it, and a spot left
+			// outside is one its member never reaches.
 			double step = 0.5 * hard;
-			uint32_t rings = (uint32_t)ceil(2.0 * g->spacing / step);
+			bool outside = ww_LocateIndexed(level, spot.x, spot.y) < 0;
+			uint32_t rings = (uint32_t)ceil((outside ? 8.0 : 2.0) * g->spacing / step);
 			bool found = false;
 			for (uint32_t r = 1; r <= rings && !found; ++r)
 			{

@@ -766,6 +766,18 @@ static void ww_MoveOut(wwUnit* o, double x, double y)
 	o->predDirty = 1;
 }
 
+// A member of an arrived formation standing on its slot makes way for a member still
+// walking to its own, whatever their priorities: it has nowhere else to be and comes back
+// after (case 3.1), while the other's slot may lie beyond it, between it and a wall or among
+// the others (the formation sweep's last members, boxed in by the ones that arrived first).
+// (Members of a broken formation on their re-form spots were tried too: they then reported
+// ReachedGoal away from their spots.)
+static bool ww_MakesWayForMember(const wwWorld* w, const wwUnit* m, const wwUnit* s)
+{
+	return s->group != WW_NO_INDEX && s->group == m->group && s->order == WW_ORDER_FORMATION && m->order == WW_ORDER_FORMATION &&
+		s->state == WW_UNIT_REACHED_GOAL && m->state == WW_UNIT_MOVING && w->groups[s->group].mode == WW_GROUP_ARRIVED;
+}
+
 // Case 3 from the mover's frame: ask, avoid, push, else repath.
 static void ww_CaseMovingVsStopped(wwWorld* w, const wwLevel* level, wwCollision* c, uint32_t ms, uint32_t ss)
 {
@@ -774,7 +786,7 @@ static void ww_CaseMovingVsStopped(wwWorld* w, const wwLevel* level, wwCollision
 	wwMoverFrame f = ww_Frame(m, s);
 	c->actorIsB = (uint8_t)(ms == c->b);
 	ww_SetGetTo(c, m, s, &f);
-	bool higher = ww_UnitIsHigher(w, ms, ss);
+	bool higher = ww_UnitIsHigher(w, ms, ss) || ww_MakesWayForMember(w, m, s);
 	bool canYield = s->state != WW_UNIT_HOLDING && s->moveOut == 0;
 	double tx, ty;
 	if (higher && canYield && ww_GetOutOfWay(w, level, ss, m, &f, &tx, &ty))
