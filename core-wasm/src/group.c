@@ -847,7 +847,11 @@ void ww_UpdateGroups(wwWorld* w, const wwLevel* level)
 					(g->jamTicks > WW_LATE_ARRIVAL_TICKS && d2 < 4.0 * u->soft * u->soft);
 				if (d2 <= u->arrive * u->arrive || (near && ww_GoalTaken(w, i, u->slotX, u->slotY)))
 				{
+					// There: an escape or a detour under way would walk it off again (the escape
+					// steers before the slot does), reporting ReachedGoal away from its slot.
 					u->state = WW_UNIT_REACHED_GOAL;
+					u->escapeTicks = 0;
+					u->avoiding = 0;
 					u->predDirty = 1;
 				}
 			}

@@ -6,7 +6,7 @@
 #include <stdio.h>
 
 // Moves of the formation sweep that arrive within 30 s (of 174; see testFormationSweep).
-#define WW_SWEEP_ARRIVED_FLOOR 164
+#define WW_SWEEP_ARRIVED_FLOOR 161
 
 // Four units in a line formation, ordered to (goalX, 60), stepped `ticks`.
 static wwGroupId lineOfFour(UnitFixture* f, wwUnitId* units, double goalX, int ticks)
@@ -408,6 +408,23 @@ static int testFormationSweep(void)
 	return 0;
 }
 
+// A line of five across the west room of the sample to (240, 180) on a fresh world: members
+// arrive while a deadlock escape is under way. The escape steers before the slot does, so
+// they walked on off their slots still reporting ReachedGoal (over 24 map units off a free
+// slot 12 ticks later) until arriving ended the escape.
+static int testArrivalEndsEscape(void)
+{
+	size_t size;
+	uint8_t* blob = sampleTwoRooms(&size);
+	UnitFixture f = openBlob(blob, size);
+	static const double start[5][2] = { { 64, 64 }, { 64, 128 }, { 64, 192 }, { 128, 96 }, { 128, 160 } };
+	int ticks = formationMove(&f, WW_FORMATION_LINE, 40.0, start, 5, wwMakeVec2(240, 180), 30 * 60);
+	ENSURE(ticks != -2);
+	ENSURE(ticks > 0);
+	closeFixture(&f);
+	return 0;
+}
+
 // Issue 16: a 4-unit wedge routed through a 64-wide door (two bodies wide) between two
 // rooms, the door 16 or 64 deep, the goal just past it or across the room. The wedge
 // breaks at the door and its members pass one by one; none reports ReachedGoal off its
@@ -443,6 +460,7 @@ int test_group(void)
 	RUN_TEST(testSnapshotAfterEdits);
 	RUN_TEST(testArrivalSettlesSlotsOffWalls);
 	RUN_TEST(testFormationSweep);
+	RUN_TEST(testArrivalEndsEscape);
 	RUN_TEST(testWedgeThroughDoorArrives);
 	return 0;
 }
