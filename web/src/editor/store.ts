@@ -5,6 +5,7 @@
 
 import { revalidateProperties, sameRecords, validateGeometry, type LevelDocument, type Problem } from "../level";
 import { edgeIndexOf, movedVertices, onlyVerticesMoved, type EdgeIndex } from "./edgeIndex";
+import { keepScriptReferences } from "./scriptRefs";
 import { applyPatch, diffDocuments, History, type DocPatch } from "./history";
 import { checkMove, LOCAL_CHECK_MAX_POLYGONS, touchedPolygonCount } from "./moveCheck";
 import type { OpResult } from "./result";
@@ -191,11 +192,13 @@ export class EditorStore {
     if (this.transaction) return { ok: false, message: `Finish "${this.transaction.label}" before "${command.label}".` };
     const result = command.apply(this.current);
     if (!result.ok) return result;
-    const check = this.check(result.doc);
+    // Scripts keep naming the same edges and sectors when the command renumbered them.
+    const doc = keepScriptReferences(this.current, result.doc);
+    const check = this.check(doc);
     if (!check.ok) return check;
-    this.commitDocument(command.label, result.doc, check.problems);
+    this.commitDocument(command.label, doc, check.problems);
     if (result.select) this.setSelection(result.select);
-    return { ok: true, doc: result.doc };
+    return { ok: true, doc };
   }
 
   /** Shorthand: `run({label, apply: op})`. */

@@ -97,7 +97,7 @@ export const ERROR_CODES: readonly ErrorCode[] = [
     code: "S0206",
     title: "no such sector or edge number",
     explanation:
-      "`sector N` and `edge N` name a sector or an edge by its number: sectors from 0 in the order of the level's sectors, edges from 0 in the order of its edge records (an imported Doom map keeps the WAD's numbers: edge N is linedef N). The level has no sector or edge with that number, or the edge's two vertices are missing or at one point. Numbers change when sectors or edges are deleted; a name (`sector \"hall\"`) or a tag (`edge tag 5`) does not.",
+      "`sector N` and `edge N` name a sector or an edge by its number: sectors from 0 in the order of the level's sectors, edges from 0 in the order of its edge records (an imported Doom map keeps the WAD's numbers: edge N is linedef N). The level has no sector or edge with that number, or the edge's two vertices are missing or at one point. The editor rewrites the numbers in the scripts when an edit moves a sector or an edge record; one that was deleted keeps its old number and gets this error. A name (`sector \"hall\"`) or a tag (`edge tag 5`) needs no rewriting.",
     wrong: "on use edge 9 {\n  move_ceiling(sector 7, 96, 70)\n}\n",
     right: "on use edge 2 {\n  move_ceiling(sector 1, 96, 70)\n}\n",
   },
