@@ -169,6 +169,8 @@ static const Named g_named[] = {
 	{ "UnitCharacterField", "Shapes", WW_UCHAR_SHAPES },
 	{ "Strides", "unitCharacter", WW_UCHAR_STRIDE },
 	{ "Limits", "mapUnitsPerMetre", WW_MAP_UNITS_PER_METRE },
+	{ "Limits", "worldMoves", WW_WORLD_MOVES },
+	{ "Limits", "moveNameMax", WW_MOVE_NAME_MAX },
 	{ "Limits", "maxLight", WW_MAX_LIGHT },
 	{ "Limits", "maxLightFadeTicks", WW_MAX_LIGHT_FADE_TICKS },
 	{ "Limits", "scriptSpawnedTag", WW_SCRIPT_SPAWNED_TAG },

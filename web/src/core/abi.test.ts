@@ -7,6 +7,7 @@ import { fileURLToPath } from "node:url";
 import { describe, expect, it } from "vitest";
 import { packLevel } from "../level/pack";
 import { MAX_ORDER_POINTS, UNIT_DEFAULTS } from "../level/types";
+import { MAX_MOVES, MOVE_NAME_MAX_BYTES } from "../level/validate-moves";
 import { ABI, Limits, PlayerDefDefaults, UnitDefDefaults } from "./abi.generated";
 import { loadCoreNode } from "./node";
 import { CoreWorld } from "./world";
@@ -64,6 +65,8 @@ describe("the ABI boundary", () => {
       priority,
     });
     expect(MAX_ORDER_POINTS).toBe(Limits.maxOrderPoints);
+    expect(MAX_MOVES).toBe(Limits.worldMoves);
+    expect(MOVE_NAME_MAX_BYTES).toBe(Limits.moveNameMax);
   });
 });
 

@@ -51,4 +51,11 @@ describe("the move library", () => {
     const late = problemsOf([{ ...slash, tracks: { ...slash.tracks, rightHand: [{ t: 2, at: [0.3, 0, 0.3] }] } }]);
     expect(late.join("\n")).toMatch(/rightHand\[0\]\.t: Move "slash_lr"'s right hand key 0's "t" is 2, outside 0\.\.1\.5/);
   });
+
+  it("a level holds at most 64 moves, each named in at most 64 bytes (the core's library)", () => {
+    const many = Array.from({ length: 65 }, (_, i) => ({ ...slashMove(), name: `slash${i}` }));
+    expect(problemsOf(many).some((p) => p.startsWith("out-of-range $.moves: The level has 65 moves"))).toBe(true);
+    expect(problemsOf(many.slice(0, 64))).toEqual([]);
+    expect(problemsOf([{ ...slashMove(), name: "x".repeat(65) }]).some((p) => p.includes("longer than 64 bytes"))).toBe(true);
+  });
 });

@@ -143,6 +143,12 @@ function readMove(fields: FieldReader, names: Set<string>, index: number): Move 
       `Move ${index}'s name ${JSON.stringify(name)} is already used by an earlier move; give every move its own name.`,
     );
   names.add(name);
+  if (new TextEncoder().encode(name).length > MOVE_NAME_MAX_BYTES)
+    fields.report.add(
+      "out-of-range",
+      `${fields.path}.name`,
+      `Move ${index}'s name is longer than ${MOVE_NAME_MAX_BYTES} bytes; scripts play moves by name, so keep it short.`,
+    );
   const label = name ? `Move "${name}"` : `Move ${index}`;
   const own = new FieldReader(fields.report, fields.object, fields.path, label);
   const tags = (own.array("tags", false) ?? []).filter((tag, i) => {
@@ -189,8 +195,18 @@ function readMove(fields: FieldReader, names: Set<string>, index: number): Move 
   return { name, tags, duration, character, tracks };
 }
 
+/** Moves a level may have and the longest name, bytes: what the core's world library holds (WW_WORLD_MOVES, WW_MOVE_NAME_MAX). */
+export const MAX_MOVES = 64;
+export const MOVE_NAME_MAX_BYTES = 64;
+
 export function readMoves(items: unknown[], report: ProblemReport): Move[] {
   const names = new Set<string>();
+  if (items.length > MAX_MOVES)
+    report.add(
+      "out-of-range",
+      "$.moves",
+      `The level has ${items.length} moves; a level holds at most ${MAX_MOVES} (the world's move library). Delete some or move them to another level.`,
+    );
   return readEach(
     items,
     "$.moves",
