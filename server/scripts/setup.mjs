@@ -2,6 +2,7 @@
 // One-command set-up: installs what is missing, then builds.
 //   node scripts/setup.mjs              packages for building, npm packages, build
 //   node scripts/setup.mjs --for-tests  also the packages the tests need (chromium, freedoom, sanitizer runtimes, postgresql)
+//   node scripts/setup.mjs --for-bench  the tests' packages and the benches' anchors (lua5.4)
 // As root, missing Debian packages are installed with apt-get; otherwise this
 // stops and prints the exact command to run. Uses only Node built-ins, since it
 // runs before node_modules exists.
@@ -13,7 +14,8 @@ import { fileURLToPath } from "node:url";
 
 const root = join(dirname(fileURLToPath(import.meta.url)), "..", "..");
 const args = new Set(process.argv.slice(2));
-const forTests = args.has("--for-tests");
+const forBench = args.has("--for-bench");
+const forTests = args.has("--for-tests") || forBench;
 
 const BUILD_PACKAGES = ["clang-19", "lld-19", "wasi-libc", "libclang-rt-19-dev-wasm32", "make"];
 const TEST_PACKAGES = [
@@ -28,6 +30,8 @@ const TEST_PACKAGES = [
   "xvfb",
   "xauth",
 ];
+// The anchors `npm run bench` measures against that the tests do not need.
+const BENCH_PACKAGES = ["lua5.4"];
 
 function log(message) {
   process.stdout.write(`[setup] ${message}\n`);
@@ -122,7 +126,7 @@ function buildWeb() {
 }
 
 checkNode();
-ensureDebianPackages(forTests ? [...BUILD_PACKAGES, ...TEST_PACKAGES] : BUILD_PACKAGES);
+ensureDebianPackages(forBench ? [...BUILD_PACKAGES, ...TEST_PACKAGES, ...BENCH_PACKAGES] : forTests ? [...BUILD_PACKAGES, ...TEST_PACKAGES] : BUILD_PACKAGES);
 ensureNodeModules();
 buildCore();
 buildServerAndCli();
