@@ -6,7 +6,7 @@
 import { readFileSync } from "node:fs";
 import { expect, test } from "@playwright/test";
 import type { LevelDocument } from "../../web/src/level/types";
-import { click, openApp, planColoursNear, twoRooms, type ColourRange } from "./helpers";
+import { click, getDocument, openApp, planColoursNear, twoRooms, type ColourRange } from "./helpers";
 
 test("a blank arrive distance shows its true default, half the hard radius", async ({ page }) => {
   await openApp(page);
@@ -93,8 +93,11 @@ test("warns, in the issue panel and at the door on the map, when a formation or 
   await expect(page.locator("#status")).toContainText('the default softRadius 24, smaller than its hardRadius 70; set "softRadius" to at least 70');
   await page.locator('[data-unit-field="softRadius"]').fill("80");
   await page.keyboard.press("Enter");
+  // The soft radius is in the level (the panel redrawn) before the hard one is typed.
+  await expect.poll(async () => (await getDocument(page)).things[1].unit?.softRadius).toBe(80);
   await page.locator('[data-unit-field="hardRadius"]').fill("70");
   await page.keyboard.press("Enter");
+  await expect.poll(async () => (await getDocument(page)).things[1].unit?.hardRadius).toBe(70);
   await expect(issue("unit-too-wide")).toHaveCount(1);
   await expect(issue("unit-too-wide")).toContainText("Unit (thing 1) is 140 wide (hard radius 70)");
   await expect(issue("unit-too-wide")).toContainText('It will stop with "path failed"');
