@@ -425,20 +425,19 @@ bool wwUnit_PlayMove(wwContext* context, wwUnitId id, int32_t moveIndex)
 	return true;
 }
 
-int32_t wwUnit_GetCharacter(const wwContext* context, wwUnitId id)
+uint32_t wwWorld_GetUnitCharacters(const wwContext* context, wwWorldId world, wwUnitCharacter* out, uint32_t capacity)
 {
-	wwWorld* w;
-	wwUnit* u = ww_GetUnit(context, id, &w);
-	return u ? ww_CharacterOfSlot(w, id.index1 - 1u) : -1;
-}
-
-int32_t wwUnit_GetPlayingMove(const wwContext* context, wwUnitId id)
-{
-	wwWorld* w;
-	wwUnit* u = ww_GetUnit(context, id, &w);
-	int32_t character = u ? ww_CharacterOfSlot(w, id.index1 - 1u) : -1;
-	const wwBodiesPart* part = character >= 0 ? w->parts[WW_PART_BODIES] : NULL;
-	return part ? part->units[character].move : -1;
+	wwWorld* w = ww_GetWorld(context, world);
+	const wwBodiesPart* part = w ? w->parts[WW_PART_BODIES] : NULL;
+	uint32_t n = 0;
+	for (int32_t i = 0; part && i < part->count && n < capacity; ++i)
+	{
+		const wwCharacterUnit* b = part->units + i;
+		const wwUnit* u = b->unit && b->unit - 1 < w->s.unitCount ? w->units + (b->unit - 1) : NULL;
+		if (u && u->alive && u->generation == b->generation)
+			out[n++] = (wwUnitCharacter){ ww_MakeUnitId(w, b->unit - 1), i, b->move };
+	}
+	return n;
 }
 
 uint32_t ww_UnitHits(const wwWorld* w, uint32_t* attackers, uint32_t* victims, uint32_t capacity)

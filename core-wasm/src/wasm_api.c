@@ -823,25 +823,19 @@ uint32_t ww_world_unit_characters(uint32_t world, uint32_t outPtr, uint32_t capa
 {
 	wwWorldId id = ww_WorldOf(world);
 	wwPhysWorld* phys = wwWorld_GetPhysics(g_context, id);
-	uint32_t count = wwWorld_GetUnitCount(g_context, id), n = 0;
-	if (phys == NULL || outPtr == 0 || count == 0)
-		return 0;
-	wwUnitStateRecord* states = malloc(sizeof(wwUnitStateRecord) * count);
-	if (states == NULL)
-		return 0;
-	count = wwWorld_GetUnitStates(g_context, id, states, count);
-	for (uint32_t i = 0; i < count && n < capacity; ++i)
+	wwUnitCharacter units[WW_WORLD_MOVES];
+	uint32_t n = phys != NULL && outPtr != 0
+		? wwWorld_GetUnitCharacters(g_context, id, units, capacity < WW_WORLD_MOVES ? capacity : WW_WORLD_MOVES)
+		: 0;
+	for (uint32_t i = 0; i < n; ++i)
 	{
-		int32_t c = wwUnit_GetCharacter(g_context, states[i].id);
-		if (c < 0)
-			continue;
 		double out[WW_UCHAR_STRIDE];
-		const wwUnitId u = states[i].id;
-		out[WW_UCHAR_UNIT] = (double)((uint32_t)u.generation << 16 | u.index1);
-		out[WW_UCHAR_MOVE] = (double)wwUnit_GetPlayingMove(g_context, u);
+		out[WW_UCHAR_UNIT] = (double)((uint32_t)units[i].unit.generation << 16 | units[i].unit.index1);
+		out[WW_UCHAR_MOVE] = (double)units[i].move;
 		for (int32_t k = 0; k < WW_CHARACTER_BODY_COUNT; ++k)
 		{
-			wwBodyState b = wwPhysWorld_GetBody(phys, wwCharacter_GetBody(phys, c, (wwCharacterPart)k));
+			int32_t body = wwCharacter_GetBody(phys, units[i].character, (wwCharacterPart)k);
+			wwBodyState b = wwPhysWorld_GetBody(phys, body);
 			double* o = out + WW_UCHAR_BODIES + 7 * k;
 			o[0] = b.position.x * WW_MAP_UNITS_PER_METRE;
 			o[1] = b.position.y * WW_MAP_UNITS_PER_METRE;
@@ -850,14 +844,13 @@ uint32_t ww_world_unit_characters(uint32_t world, uint32_t outPtr, uint32_t capa
 			o[4] = b.rotation.y;
 			o[5] = b.rotation.z;
 			o[6] = b.rotation.w;
-			wwShape shape = wwPhysWorld_GetBodyShape(phys, wwCharacter_GetBody(phys, c, (wwCharacterPart)k));
+			wwShape shape = wwPhysWorld_GetBodyShape(phys, body);
 			double sh[9] = { shape.type, shape.radius, shape.halfLength, shape.offset.x, shape.offset.y, shape.offset.z,
 				shape.halfExtents.x, shape.halfExtents.y, shape.halfExtents.z };
 			memcpy(out + WW_UCHAR_SHAPES + 9 * k, sh, sizeof(sh));
 		}
-		memcpy((uint8_t*)WW_PTR(outPtr) + sizeof(out) * n++, out, sizeof(out));
+		memcpy((uint8_t*)WW_PTR(outPtr) + sizeof(out) * i, out, sizeof(out));
 	}
-	free(states);
 	return n;
 }
 

@@ -198,7 +198,12 @@ describe("scripts that act on the world", () => {
     // Two characters, each at its unit (map units), standing on the arena floor.
     const characters = s.unitCharacters();
     expect(characters.length).toBe(2 * UNIT_CHARACTER_STRIDE);
-    const pelvisX = characters[UnitCharacterField.Bodies];
+    // Records come in character order (unit 1 played first): find unit 0's by its handle.
+    const of = (unit: number) => {
+      for (let at = 0; at < characters.length; at += UNIT_CHARACTER_STRIDE) if (characters[at + UnitCharacterField.Unit] === s.handles()[unit]) return at;
+      return -1;
+    };
+    const pelvisX = characters[of(0) + UnitCharacterField.Bodies];
     expect(Math.abs(pelvisX - 200)).toBeLessThan(16);
     // A move the level lacks is a runtime error saying so.
     const errors = log.filter((e) => e.kind === "error");
@@ -231,7 +236,10 @@ describe("scripts that act on the world", () => {
     s.step(20);
     log = s.takeScriptLog();
     expect(log.filter((e) => e.text === "the guard sees you").length).toBe(1);
-    expect(s.unitCharacters()[UNIT_CHARACTER_STRIDE + UnitCharacterField.Move]).toBe(duel!.moves.findIndex((m) => m.name === "block_high"));
+    const characters = s.unitCharacters();
+    let guard = -1;
+    for (let at = 0; at < characters.length; at += UNIT_CHARACTER_STRIDE) if (characters[at + UnitCharacterField.Unit] === s.handles()[1]) guard = at;
+    expect(characters[guard + UnitCharacterField.Move]).toBe(duel!.moves.findIndex((m) => m.name === "block_high"));
     s.destroy();
   });
 

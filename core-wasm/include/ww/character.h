@@ -172,7 +172,13 @@ int32_t wwWorld_AddMove(
 /// first play gives the unit the move's character. False for a stale unit or move, or when
 /// the world has WW_WORLD_MOVES characters.
 bool wwUnit_PlayMove(wwContext* context, wwUnitId unit, int32_t move);
-/// The unit's character (an index for wwWorld_GetPhysics's world), -1 when it has none.
-int32_t wwUnit_GetCharacter(const wwContext* context, wwUnitId unit);
-/// The move the unit plays now, -1 when none (it ended or never began).
-int32_t wwUnit_GetPlayingMove(const wwContext* context, wwUnitId unit);
+
+/// A unit's character, for the views.
+typedef struct wwUnitCharacter
+{
+	wwUnitId unit;
+	int32_t character; ///< index in wwWorld_GetPhysics's world
+	int32_t move; ///< the move it plays, -1 none
+} wwUnitCharacter;
+/// The characters that belong to live units, in character order; returns the number written.
+uint32_t wwWorld_GetUnitCharacters(const wwContext* context, wwWorldId world, wwUnitCharacter* out, uint32_t capacity);

@@ -439,20 +439,24 @@ export class PreviewSession {
     const raw = this.simulation.allStates();
     const n = this.unitCount;
     const position = this.slotPositions();
-    let spawned = 0;
-    for (let r = 0; r < raw.length / STATE_STRIDE; r++) if (!position.has(raw[r * STATE_STRIDE + StateField.Handle])) spawned++;
-    const result = new Float64Array((n + spawned) * STATE_STRIDE);
+    const result = new Float64Array(n * STATE_STRIDE);
     for (let i = 0; i < n; i++) {
       result[i * STATE_STRIDE + StateField.X] = NaN;
       result[i * STATE_STRIDE + StateField.Y] = NaN;
       result[i * STATE_STRIDE + StateField.State] = UNIT_GONE;
     }
-    let extra = n;
+    // One pass: document units to their places, spawned ones (no place) kept aside.
+    const spawned: number[] = [];
     for (let r = 0; r < raw.length / STATE_STRIDE; r++) {
-      const unit = position.get(raw[r * STATE_STRIDE + StateField.Handle]) ?? extra++;
-      result.set(raw.subarray(r * STATE_STRIDE, (r + 1) * STATE_STRIDE), unit * STATE_STRIDE);
+      const unit = position.get(raw[r * STATE_STRIDE + StateField.Handle]);
+      if (unit === undefined) spawned.push(r);
+      else result.set(raw.subarray(r * STATE_STRIDE, (r + 1) * STATE_STRIDE), unit * STATE_STRIDE);
     }
-    return result;
+    if (spawned.length === 0) return result;
+    const all = new Float64Array((n + spawned.length) * STATE_STRIDE);
+    all.set(result);
+    spawned.forEach((r, k) => all.set(raw.subarray(r * STATE_STRIDE, (r + 1) * STATE_STRIDE), (n + k) * STATE_STRIDE));
+    return all;
   }
 
   overlays(): OverlayData {

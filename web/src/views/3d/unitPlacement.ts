@@ -178,7 +178,7 @@ export function placePreviewUnits(doc: LevelDocument, frame: PreviewFrame, alpha
   for (let i = 0; i < n; i++) {
     const at = i * STATE_STRIDE;
     const state = s[at + StateField.State];
-    if (state === UNIT_GONE || withCharacter.has(s[at + StateField.Handle])) continue; // a script removed it, or it is a swordsman
+    if (state === UNIT_GONE || (withCharacter.size > 0 && withCharacter.has(s[at + StateField.Handle]))) continue; // a script removed it, or it is a swordsman
     let x = s[at + StateField.X],
       y = s[at + StateField.Y],
       heading = s[at + StateField.Heading];
