@@ -5,6 +5,7 @@
 import type { Core } from "../core/core";
 import { buildNodes, NodeBuildError, type NodeLumps } from "../core/nodes";
 import type { LevelDocument, Material, Side } from "../level/types";
+import { SKY_FLAT } from "./catalog";
 import { mapLines, type MapLine } from "./mapLines";
 import { writeTextmap } from "./udmfWriter";
 import { writeName, writeWad, type Lump } from "./wadFile";
@@ -17,9 +18,12 @@ export interface ExportOptions {
   /** The map's marker name (MAPxx, or ExMy for Doom 1 maps); default mapNameFor(doc). */
   map?: string;
   /**
-   * Textures for sides that show a wall but name none. "auto" (the default): only
-   * when no side in the level names a texture (a level drawn in Wrightwood);
-   * "always"; "never".
+   * Textures for sides that show a wall but name none. "auto" (the default): in a
+   * level not imported from a WAD (it has no `source`), on the sides that name
+   * no texture on any part, so the walls a designer never textured get one even
+   * after a door was made, and never on an upper between two sky ceilings (Doom's
+   * sky hack); an imported map keeps its sides as they were. "always": every such
+   * part of every level; "never".
    */
   defaultTextures?: "auto" | "always" | "never";
   /** The defaults: wall, floor and ceiling (they exist in Doom II and Freedoom). */
@@ -192,8 +196,7 @@ function doomMap(doc: LevelDocument, options: ExportOptions, report: ExportRepor
   report.changed.push(...derived.dropped);
   if (derived.turned > 0) report.changed.push(`${derived.turned} edge(s) with a sector only behind them were turned round (Doom needs a front side).`);
 
-  const anyTexture = doc.edges.some((e) => [e.front, e.back].some((s) => s && (isTextureName(s.upper) || isTextureName(s.middle) || isTextureName(s.lower))));
-  const fill = options.defaultTextures === "always" || (options.defaultTextures !== "never" && !anyTexture);
+  const mode = options.defaultTextures ?? (doc.source ? "never" : "auto");
   const wall = (options.wallTexture ?? "STARTAN3").toUpperCase();
   const floorFlat = (options.floorFlat ?? "FLOOR4_8").toUpperCase();
   const ceilingFlat = (options.ceilingFlat ?? "CEIL3_5").toUpperCase();
@@ -219,12 +222,14 @@ function doomMap(doc: LevelDocument, options: ExportOptions, report: ExportRepor
       const other = which === 0 ? line.backSector : line.frontSector;
       const name = (m: Material | undefined) => (isTextureName(m) ? m.toUpperCase() : "-");
       const t = { upper: name(side?.upper), middle: name(side?.middle), lower: name(side?.lower) };
-      if (fill) {
+      const bare = t.upper === "-" && t.middle === "-" && t.lower === "-";
+      if (mode === "always" || (mode === "auto" && bare)) {
         const here = doc.sectors[sector],
           there = other >= 0 ? doc.sectors[other] : undefined;
+        const skyHack = there && mode === "auto" && here.ceilingMaterial === SKY_FLAT && there.ceilingMaterial === SKY_FLAT;
         const before = t.upper + t.middle + t.lower;
         if (!there && t.middle === "-") t.middle = wall;
-        if (there && there.ceiling < here.ceiling && t.upper === "-") t.upper = wall;
+        if (there && there.ceiling < here.ceiling && t.upper === "-" && !skyHack) t.upper = wall;
         if (there && there.floor > here.floor && t.lower === "-") t.lower = wall;
         if (t.upper + t.middle + t.lower !== before) filled++;
       }
@@ -233,7 +238,7 @@ function doomMap(doc: LevelDocument, options: ExportOptions, report: ExportRepor
       textures.push(t);
     }
   });
-  if (filled > 0) report.changed.push(`${filled} side(s) that show a wall but name no texture got ${wall} (the level names no wall textures).`);
+  if (filled > 0) report.changed.push(`${filled} side(s) that show a wall but name no texture got ${wall}.`);
 
   let colourFlats = 0;
   const flat = (m: Material, fallback: string) => {

@@ -154,6 +154,11 @@ describe("make door", () => {
       expect(top).toBe(124);
     }
     expect(back.specials.doorAndLiftLines).toEqual({ translated: 2, total: 2 });
+    // The rooms' walls were never textured: the door's textures do not stop them getting the default wall.
+    const roomWalls = back.document.edges.filter((e) => !e.back && e.front?.middle !== "DOORTRAK");
+    expect(roomWalls.length).toBeGreaterThanOrEqual(8);
+    for (const e of roomWalls) expect(e.front?.middle).toBe("STARTAN3");
+    expect(lines.every((e) => e.front?.upper === DEFAULT_DOOR_TEXTURES.door || e.back?.upper === DEFAULT_DOOR_TEXTURES.door)).toBe(true);
   });
 
   it("adds its handlers to the script that has the door functions, once per edge", () => {

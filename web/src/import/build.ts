@@ -73,6 +73,8 @@ function importEntry(bytes: Uint8Array, map: MapEntry, onProgress?: (fraction: n
   const raw = map.format === "udmf" ? parseUdmfMap(bytes, map) : parseBinaryMap(bytes, map);
   onProgress?.(0.3);
   const result = buildDocument(raw, onProgress);
+  // Where it came from; the importers that know the file name put it first ("freedoom2.wad MAP01").
+  result.document.source = map.name;
   onProgress?.(1);
   return result;
 }

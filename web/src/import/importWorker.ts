@@ -51,7 +51,7 @@ function importChosen(map: string): void {
   post({ type: "progress", fraction: 0, stage: `importing ${map}` });
   const result = importMap(wadBytes, map, onProgress);
   const document = result.document;
-  if (!document.source) document.source = `${wadName} ${map}`;
+  document.source = `${wadName} ${document.source}`;
   post({ type: "progress", fraction: 0.85, stage: "validating" });
   const prepared = prepareLevel(document);
   const warnings = result.warnings.map((w) => ({ message: w.message, severity: w.severity }));

@@ -11,6 +11,9 @@ export * from "./lineSpecials";
 export * from "./sectorEffects";
 export * from "./search";
 
+/** The flat that Doom draws as the sky. */
+export const SKY_FLAT = "F_SKY1";
+
 export interface ThingEntry extends CatalogEntry {
   thing: ThingType;
 }

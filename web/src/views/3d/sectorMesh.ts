@@ -10,6 +10,7 @@
 import earcut from "earcut";
 import { triangulatePolygon } from "../../level/triangulate";
 import { EdgeFlag, type LevelDocument, type Material } from "../../level/types";
+import { SKY_FLAT } from "../../doom/catalog";
 
 export type SurfaceKind = "floor" | "ceiling" | "wall" | "lower" | "upper" | "middle";
 
@@ -205,8 +206,7 @@ export function triangulateFlat(flat: Float64Array, holeStarts: number[]): Array
   return swept ?? earcut(flat as unknown as number[], holeStarts, 2);
 }
 
-/** The flat that Doom draws as the sky. */
-export const SKY_FLAT = "F_SKY1";
+export { SKY_FLAT };
 
 /** Heights of a sector's floor and ceiling. */
 export interface Span {
