@@ -1,9 +1,12 @@
 // The wrightwood command line: import WADs, check levels, locate points and run units with the wasm core.
+import { createHash } from "node:crypto";
 import { closeSync, fstatSync, mkdirSync, openSync, readFileSync, statSync, writeFileSync } from "node:fs";
 import { basename, dirname, extname, join, resolve } from "node:path";
 import { createInterface } from "node:readline";
 import { importMap, listMaps, WadError } from "../../web/src/import/index";
-import { loadLevel, packLevel, type LevelDocument, type Problem } from "../../web/src/level/index";
+import { loadLevel, packLevel, type LevelDocument, type LevelResource, type Problem } from "../../web/src/level/index";
+import { baseIwadFor } from "../../web/src/doom/resources";
+import { DEFAULT_IWAD_DIR } from "./resources";
 import { loadCoreNode } from "../../web/src/core/node";
 import { CoreLoadError } from "../../web/src/core/core";
 import { Simulation, StateField, STATE_STRIDE, UnitState } from "../../web/src/sim/index";
@@ -14,8 +17,10 @@ import { packMove } from "../../web/src/level/packMove";
 import { exportWad, ExportError, type WadFormat } from "../../web/src/doom/index";
 
 const USAGE = `usage:
-  wrightwood import FILE.wad [--map MAP01 | --all] [-o OUT.json|DIR]
-      write level documents from a Doom WAD (vanilla, Hexen or UDMF maps)
+  wrightwood import FILE.wad [--map MAP01 | --all] [--iwad IWAD.wad] [-o OUT.json|DIR]
+      write level documents from a Doom WAD (vanilla, Hexen or UDMF maps),
+      naming the WAD as the level's resource; a PWAD's levels name an IWAD
+      under it (--iwad, else Freedoom's for the map's name when installed)
   wrightwood export LEVEL.json -o OUT.wad [--format doom|udmf] [--map MAP01]
       write the level as a Doom map in a PWAD (the map named in its source,
       else MAP01): the binary Doom format (nodes,
@@ -198,11 +203,48 @@ function readLevel(path: string, printWarnings: boolean): LevelDocument | undefi
   return document;
 }
 
+/** A WAD file as a level document names it (docs/level-format.md "Resources"). */
+function resourceOf(path: string, bytes: Uint8Array): LevelResource {
+  return { name: basename(path), size: bytes.length, sha256: createHash("sha256").update(bytes).digest("hex") };
+}
+
+const wadKind = (bytes: Uint8Array) => String.fromCharCode(...bytes.subarray(0, 4));
+
+/**
+ * The resources a WAD's imported maps name: the WAD itself, over an IWAD when
+ * it is a PWAD (`iwad`, else the installed Freedoom IWAD its map's name is
+ * for; each IWAD read and hashed once). A PWAD with no IWAD found names
+ * itself alone, and the user is told.
+ */
+function importResources(file: string, bytes: Uint8Array, iwad: string | undefined): (map: string) => LevelResource[] {
+  const own = resourceOf(file, bytes);
+  const bases = new Map<string, LevelResource>();
+  const baseAt = (path: string) => {
+    let base = bases.get(path);
+    if (!base) {
+      const iwadBytes = new Uint8Array(readFileOrThrow(path));
+      if (wadKind(iwadBytes) !== "IWAD") throw new CliError(`${path} is not an IWAD (its header does not start with "IWAD")`);
+      base = resourceOf(path, iwadBytes);
+      bases.set(path, base);
+    }
+    return base;
+  };
+  return (map) => {
+    if (wadKind(bytes) === "IWAD") return [own];
+    const builtIn = baseIwadFor(map) && join(DEFAULT_IWAD_DIR, baseIwadFor(map)!);
+    const path = iwad ?? (builtIn && statSync(builtIn, { throwIfNoEntry: false })?.isFile() ? builtIn : undefined);
+    if (path) return [baseAt(path), own];
+    err(`${file} ${map}: note: a PWAD with no IWAD under it; its textures come from ${basename(file)} alone (name one with --iwad)\n`);
+    return [own];
+  };
+}
+
 function commandImport(args: string[]): number {
-  const { options, positional } = parseOptions(args, { "--map": "value", "--all": "bool", "-o": "value", "--output": "value" });
+  const { options, positional } = parseOptions(args, { "--map": "value", "--all": "bool", "--iwad": "value", "-o": "value", "--output": "value" });
   if (positional.length !== 1) throw new UsageError("import needs exactly one WAD file");
   const file = positional[0];
   const bytes = new Uint8Array(readFileOrThrow(file));
+  const resources = importResources(file, bytes, options["--iwad"] as string | undefined);
   const maps = listMaps(bytes);
   if (maps.length === 0) {
     err(`${file}: this WAD contains no maps\n`);
@@ -233,6 +275,8 @@ function commandImport(args: string[]): number {
   for (const name of selected) {
     const { document, warnings } = importMap(bytes, name);
     for (const w of warnings) err(`${file} ${name}: warning: ${w.message}\n`);
+    document.source = `${basename(file)} ${document.source}`;
+    document.resources = resources(name);
     const json = JSON.stringify(document) + "\n";
     const target = outDir ? join(outDir, `${basename(file, extname(file))}-${name}.json`) : output;
     if (target === undefined) {

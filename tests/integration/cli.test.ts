@@ -1,5 +1,6 @@
 // The wrightwood CLI as a user runs it: the built bin, real WADs, real wasm core.
 import { spawnSync } from "node:child_process";
+import { createHash } from "node:crypto";
 import { closeSync, existsSync, mkdirSync, mkdtempSync, openSync, readFileSync, readdirSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
@@ -92,6 +93,28 @@ describe("wrightwood import", () => {
     expect(doc.format).toBe("wrightwood-level");
     expect(doc.sectors.length).toBeGreaterThan(10);
     expect(cli(["check", out]).code).toBe(0);
+    // It names the WAD it came from, as a viewer finds its textures (docs/level-format.md "Resources").
+    const iwad = readFileSync(FREEDOOM1);
+    expect(doc.source).toBe("freedoom1.wad E1M1");
+    expect(doc.resources).toEqual([{ name: "freedoom1.wad", size: iwad.length, sha256: createHash("sha256").update(iwad).digest("hex") }]);
+  });
+
+  it("names a PWAD's IWAD under it: Freedoom's for the map's name, or the one given with --iwad", () => {
+    const pwad = join(work, "mine.wad");
+    expect(cli(["export", join(root, "public", "levels", "two-rooms.json"), "-o", pwad, "--map", "MAP03"]).code).toBe(0);
+    const sha = (path: string) => createHash("sha256").update(readFileSync(path)).digest("hex");
+    const imported = (extra: string[]) => {
+      const r = cli(["import", pwad, ...extra]);
+      expect(r.code, r.stderr).toBe(0);
+      return JSON.parse(r.stdout) as LevelDocument;
+    };
+    const mine = { name: "mine.wad", size: readFileSync(pwad).length, sha256: sha(pwad) };
+    const FREEDOOM2 = "/usr/share/games/doom/freedoom2.wad";
+    expect(imported([]).resources).toEqual([{ name: "freedoom2.wad", size: readFileSync(FREEDOOM2).length, sha256: sha(FREEDOOM2) }, mine]);
+    expect(imported(["--iwad", FREEDOOM1]).resources).toEqual([{ name: "freedoom1.wad", size: readFileSync(FREEDOOM1).length, sha256: sha(FREEDOOM1) }, mine]);
+    const notIwad = cli(["import", pwad, "--iwad", pwad]);
+    expect(notIwad.code).toBe(1);
+    expect(notIwad.stderr).toMatch(/mine\.wad is not an IWAD/);
   });
 
   it("imports every map with --all into a directory", () => {

@@ -36,6 +36,14 @@ describe("/resources", () => {
     expect(sha256(response.rawPayload)).toBe(sha256(readFileSync("/usr/share/games/doom/freedoom2.wad")));
   });
 
+  it("lists the installed IWADs with the size and SHA-256 a level names them by", async () => {
+    const list = (await app.inject("/resources")).json() as { resources: { name: string; size: number; sha256: string }[] };
+    const file = readFileSync("/usr/share/games/doom/freedoom2.wad");
+    expect(list.resources.find((r) => r.name === "freedoom2.wad")).toEqual({ name: "freedoom2.wad", size: file.length, sha256: sha256(file) });
+    expect(list.resources.map((r) => r.name).sort()).toEqual(["freedoom1.wad", "freedoom2.wad"]);
+    expect((await bare.inject("/resources")).json()).toEqual({ resources: [] });
+  });
+
   it("answers 404 with the reason for any other name, and for an IWAD that is not installed", async () => {
     const other = await app.inject("/resources/doom2.wad");
     expect(other.statusCode).toBe(404);

@@ -2,19 +2,25 @@
 // "wads", keyed by SHA-256): a WAD the user drops is kept as a resource for
 // the levels that name it (resources.ts), so reopening the page or a level
 // shows its textures without dropping it again. The page keeps the set of
-// kept hashes (ResourceLibrary); the texture worker reads the bytes
-// (readStoredWad). Its own database, so the autosave's schema never changes.
+// kept hashes, lists them and removes them (ResourceLibrary, the "Kept WADs"
+// dialog); the texture worker reads the bytes (readStoredWad). Its own
+// database, so the autosave's schema never changes.
 
 import type { LevelResource } from "../level/types";
-import { STORED_PREFIX } from "./resources";
+import { layerWads } from "./layer";
+import { sourceUrls, STORED_PREFIX } from "./resources";
 
 const DATABASE = "wrightwood-resources";
 const STORE = "wads";
 
-interface StoredWad extends LevelResource {
-  bytes: ArrayBuffer;
-  /** Milliseconds since the epoch. */
+/** A kept WAD as the page lists it. */
+export interface KeptWad extends LevelResource {
+  /** When it was kept, milliseconds since the epoch. */
   storedAt: number;
+}
+
+interface StoredWad extends KeptWad {
+  bytes: ArrayBuffer;
 }
 
 function openDatabase(): Promise<IDBDatabase> {
@@ -56,6 +62,32 @@ export async function readStoredWad(url: string): Promise<Uint8Array> {
   }
 }
 
+/** One resource WAD: kept in this browser ("idb:<sha256>") or fetched from the server; throws saying why it could not be read. */
+async function readResource(url: string): Promise<Uint8Array> {
+  if (url.startsWith(STORED_PREFIX)) return readStoredWad(url);
+  const response = await fetch(url);
+  if (!response.ok) {
+    const body = await response.text().catch(() => "");
+    let reason = `${response.status} ${response.statusText}`;
+    try {
+      reason = (JSON.parse(body) as { error: { message: string } }).error.message;
+    } catch {
+      // not the server's JSON error: keep the status
+    }
+    throw new Error(`the textures could not be loaded from ${url}: ${reason}`);
+  }
+  return new Uint8Array(await response.arrayBuffer());
+}
+
+/**
+ * The WAD a texture source names (resources.ts `TextureSource.url`): one
+ * resource as it is, a stack of them layered base first (layer.ts).
+ */
+export async function readTextureSource(url: string): Promise<Uint8Array> {
+  const urls = sourceUrls(url);
+  return layerWads(await Promise.all(urls.map(readResource)), urls);
+}
+
 /** The page's view of the kept WADs: which hashes are kept (loaded once), and keeping a new one. */
 export class ResourceLibrary {
   private readonly kept = new Set<string>();
@@ -80,6 +112,41 @@ export class ResourceLibrary {
   /** The hashes of the WADs kept in this browser. */
   get stored(): ReadonlySet<string> {
     return this.kept;
+  }
+
+  /** The kept WADs (name, size, hash, when kept), oldest first; their bytes stay in the database. */
+  async list(): Promise<KeptWad[]> {
+    const database = await openDatabase();
+    try {
+      const out: KeptWad[] = [];
+      await new Promise<void>((resolve, reject) => {
+        const transaction = database.transaction(STORE, "readonly");
+        const cursor = transaction.objectStore(STORE).openCursor();
+        cursor.onsuccess = () => {
+          const at = cursor.result;
+          if (!at) return;
+          const { name, size, sha256, storedAt } = at.value as StoredWad;
+          out.push({ name, size, sha256, storedAt });
+          at.continue();
+        };
+        transaction.oncomplete = () => resolve();
+        transaction.onerror = () => reject(transaction.error ?? new Error("IndexedDB refused the request"));
+      });
+      return out.sort((a, b) => a.storedAt - b.storedAt);
+    } finally {
+      database.close();
+    }
+  }
+
+  /** Forgets a kept WAD: levels naming it show flat colours (or their other resources) until it is dropped again. */
+  async remove(sha256: string): Promise<void> {
+    const database = await openDatabase();
+    try {
+      await requestOf(database, "readwrite", (store) => store.delete(sha256));
+    } finally {
+      database.close();
+    }
+    if (this.kept.delete(sha256)) this.onChange();
   }
 
   /** Keeps a dropped WAD (by its hash; again is harmless); resolves with the resource a document names it by. */

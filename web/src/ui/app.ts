@@ -65,7 +65,8 @@ import { FocusReturn } from "./focus";
 import { showContextMenu } from "./contextMenu";
 import { controlTakesKey } from "../views/plan/keyTarget";
 import { ResourceLibrary } from "../doom/resourceStore";
-import { describeMissing, textureSource } from "../doom/resources";
+import { showKeptWads } from "./keptWads";
+import { baseIwadFor, describeMissing, textureSource } from "../doom/resources";
 import { TextureBrowser } from "./textureBrowser";
 import { TextureEditing } from "./textureEditing";
 
@@ -661,7 +662,26 @@ export class App {
     });
   }
 
+  /**
+   * The built-in IWAD a PWAD's map is layered over (doom/resources.ts
+   * baseIwadFor), as the server lists it; none when the server lacks it or
+   * the map's name says nothing (the PWAD's own lumps are then all there is).
+   */
+  private async baseResource(map: string): Promise<LevelResource[]> {
+    const name = baseIwadFor(map);
+    if (!name) return [];
+    try {
+      const response = await fetch("/resources");
+      if (!response.ok) return [];
+      const list = (await response.json()) as { resources: LevelResource[] };
+      return list.resources.filter((r) => r.name === name);
+    } catch {
+      return [];
+    }
+  }
+
   private async openWad(buffer: ArrayBuffer, fileName: string): Promise<void> {
+    const isPwad = String.fromCharCode(...new Uint8Array(buffer, 0, Math.min(4, buffer.byteLength))) === "PWAD";
     const kept = this.keepWad(buffer, fileName);
     const session = new ImportSession();
     try {
@@ -682,8 +702,9 @@ export class App {
       this.progress.show(`${map}: loading into the core`, 0.95);
       const label = `${fileName} ${map}`;
       const resource = await kept;
-      // The level names the WAD its textures are in (docs/level-format.md "resources").
-      const document = result.document && resource ? { ...result.document, resources: [resource] } : result.document;
+      // The level names the WADs its textures are in (docs/level-format.md "resources"): a PWAD over the IWAD its map is for.
+      const resources = resource ? [...(isPwad ? await this.baseResource(map) : []), resource] : [];
+      const document = result.document && resources.length ? { ...result.document, resources } : result.document;
       const loaded = await this.load({ document, problems: result.problems, geometry: result.geometry, blob: result.blob }, label);
       if (loaded) {
         this.sharing.detach();
@@ -1305,6 +1326,13 @@ export class App {
     void this.renderRecent();
     byId("save-file").addEventListener("click", () => this.save());
     byId("save-wad").addEventListener("click", () => void this.saveWad());
+    byId("kept-wads").addEventListener("click", () => {
+      const used = this.hasLevel ? (this.store.doc.resources ?? []) : [];
+      void showKeptWads(this.resources, used, (wad) => {
+        this.setStatus(`Removed ${wad.name} from this browser; levels naming it show its textures again when it is dropped on the page.`);
+        this.sayMissingResources(this.loadToken);
+      });
+    });
     byId("split-button").addEventListener("click", () => this.toggleSplit());
     byId("scripts-button").addEventListener("click", () => this.scripts.toggle());
     byId("moves-button").addEventListener("click", () => this.moves.toggle());

@@ -382,6 +382,7 @@ export class PropertiesPanel {
     if (!browser) return undefined;
     return {
       label: options.current ?? "",
+      thumbnail: browser.thumbnail(options.doc, options.kind, options.current),
       open: (anchor) =>
         browser.show(anchor, {
           ...options,

@@ -93,6 +93,8 @@ export class TextureBrowser {
   private readonly catalogues = new Map<string, Promise<TextureCatalogue>>();
   private readonly loadedCatalogues = new Map<string, TextureCatalogue>();
   private readonly thumbs = new Map<string, Thumbnail | null>();
+  /** The field buttons' thumbnails asked for since the last request (thumbnail). */
+  private buttonBatch: { url: string; wanted: Map<string, { kind: TextureKind; name: string; boxes: HTMLElement[] }> } | null = null;
   /** Item elements by resource, tab and name (thumbKey), made once. */
   private readonly elements = new Map<string, HTMLElement>();
   /** Watches the items waiting for a thumbnail; clipped by the list's scrolling, so only those in view intersect. */
@@ -179,6 +181,57 @@ export class TextureBrowser {
           if (this.open === open) this.showNote(`No thumbnails: ${error.message}.`);
         },
       );
+    }
+  }
+
+  /**
+   * A small picture of one texture or flat for a field's button (the
+   * properties panel), when the level's resource has it: drawn at once when
+   * its thumbnail is known, else when it arrives (the fields of one panel are
+   * asked for in one batch). Undefined when the level has no resource here.
+   */
+  thumbnail(doc: LevelDocument, kind: TextureKind, name: string | undefined): HTMLElement | undefined {
+    const url = this.source(doc).url;
+    if (!url || !name) return undefined;
+    const upper = name.toUpperCase();
+    const box = el("span", { class: "texture-thumb picker-thumb", "data-thumb-for": upper });
+    const key = this.thumbKey(url, kind, upper);
+    const known = this.thumbs.get(key);
+    if (known) this.drawInto(box, known);
+    else if (known === undefined) {
+      const batch = this.buttonBatch ?? { url, wanted: new Map<string, { kind: TextureKind; name: string; boxes: HTMLElement[] }>() };
+      if (batch.url === url) {
+        const entry = batch.wanted.get(key) ?? { kind, name: upper, boxes: [] };
+        entry.boxes.push(box);
+        batch.wanted.set(key, entry);
+      }
+      if (!this.buttonBatch) {
+        this.buttonBatch = batch;
+        queueMicrotask(() => void this.fetchButtonThumbs());
+      }
+    }
+    return box;
+  }
+
+  /** Asks for the buttons' thumbnails gathered by `thumbnail`, one request per kind, and draws them. */
+  private async fetchButtonThumbs(): Promise<void> {
+    const batch = this.buttonBatch!;
+    this.buttonBatch = null;
+    for (const kind of ["wall", "flat"] as const) {
+      const entries = [...batch.wanted].filter(([, e]) => e.kind === kind);
+      if (!entries.length) continue;
+      let got: Thumbnail[];
+      try {
+        got = await this.client().thumbnails(batch.url, kind, [...new Set(entries.map(([, e]) => e.name))], THUMB_BOX);
+      } catch {
+        continue; // no picture on the button; the browser says why when opened
+      }
+      const byName = new Map(got.map((t) => [t.name, t]));
+      for (const [key, entry] of entries) {
+        const thumb = byName.get(entry.name) ?? null;
+        this.thumbs.set(key, thumb);
+        if (thumb) for (const box of entry.boxes) this.drawInto(box, thumb);
+      }
     }
   }
 
@@ -410,8 +463,12 @@ export class TextureBrowser {
   }
 
   private draw(element: HTMLElement, thumb: Thumbnail): void {
-    const box = element.querySelector(".texture-thumb");
-    if (!box || box.firstChild) return;
+    const box = element.querySelector<HTMLElement>(".texture-thumb");
+    if (box) this.drawInto(box, thumb);
+  }
+
+  private drawInto(box: HTMLElement, thumb: Thumbnail): void {
+    if (box.firstChild) return;
     const canvas = el("canvas", { class: "texture-picture", width: thumb.width, height: thumb.height, "data-thumb": thumb.name });
     canvas.getContext("2d")?.putImageData(new ImageData(new Uint8ClampedArray(thumb.rgba), thumb.width, thumb.height), 0, 0);
     box.append(canvas);

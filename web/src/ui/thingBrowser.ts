@@ -8,8 +8,8 @@
 import { THING_ENTRIES, THING_TYPES, type ThingEntry } from "../doom/catalog";
 import { readThingSprites } from "../doom/catalog/sprites";
 import type { LevelDocument } from "../level/types";
-import { STORED_PREFIX, textureSource } from "../doom/resources";
-import { readStoredWad } from "../doom/resourceStore";
+import { textureSource } from "../doom/resources";
+import { readTextureSource } from "../doom/resourceStore";
 import { THING_KIND_COLORS, thingKind } from "../views/plan/thingKinds";
 import type { PickerOptions } from "./catalogPicker";
 import { el } from "./dom";
@@ -27,9 +27,9 @@ export class ThingSprites {
     private readonly kept: () => ReadonlySet<string> = () => new Set(),
   ) {}
 
-  /** The resource the sprites of `doc` come from, if it has one. */
-  resourceOf(doc: LevelDocument): string | undefined {
-    return textureSource(doc, this.kept()).url;
+  /** The resources the sprites of `doc` come from (textureSource's url and name). */
+  resourceOf(doc: LevelDocument): { url: string | undefined; name: string | undefined } {
+    return textureSource(doc, this.kept());
   }
 
   /** The state for `url`, starting its load the first time. */
@@ -52,15 +52,8 @@ export class ThingSprites {
   }
 }
 
-async function readResource(url: string): Promise<Uint8Array> {
-  if (url.startsWith(STORED_PREFIX)) return readStoredWad(url);
-  const response = await fetch(url);
-  if (!response.ok) throw new Error(`${url} answered ${response.status} ${response.statusText}`);
-  return new Uint8Array(await response.arrayBuffer());
-}
-
 async function load(url: string): Promise<Map<number, string>> {
-  const sprites = readThingSprites(await readResource(url), THING_TYPES);
+  const sprites = readThingSprites(await readTextureSource(url), THING_TYPES);
   const urls = new Map<number, string>();
   const canvas = document.createElement("canvas");
   const context = canvas.getContext("2d")!;
@@ -75,7 +68,7 @@ async function load(url: string): Promise<Map<number, string>> {
 
 /** The thumbnail of a Doom thing number: its sprite when known, else a dot in its plan colour. */
 export function thingThumbnail(sprites: ThingSprites, doc: LevelDocument, number: number): HTMLElement {
-  const url = sprites.resourceOf(doc);
+  const { url } = sprites.resourceOf(doc);
   const state = url ? sprites.get(url) : undefined;
   const src = state?.state === "ready" ? state.urls.get(number) : undefined;
   if (src) return el("img", { class: "thing-sprite", src, alt: "", "data-sprite": number });
@@ -86,12 +79,11 @@ export function thingThumbnail(sprites: ThingSprites, doc: LevelDocument, number
 
 /** The picker options of the thing browser for `doc` (without `pick`, which the panel supplies). */
 export function thingBrowserOptions(sprites: ThingSprites, doc: LevelDocument, current: number | undefined): Omit<PickerOptions<ThingEntry>, "pick"> {
-  const url = sprites.resourceOf(doc);
+  const { url, name } = sprites.resourceOf(doc);
   const note = () => {
     const state = url ? sprites.get(url) : undefined;
     if (!url) return "No sprites: pictures show for levels whose WAD this browser has (Freedoom's IWADs, or a WAD dropped here).";
-    if (state?.state === "loading")
-      return `Loading the sprites from ${url.startsWith(STORED_PREFIX) ? "the WAD kept in this browser" : url.replace(/^.*\//, "")}…`;
+    if (state?.state === "loading") return `Loading the sprites from ${name}…`;
     if (state?.state === "failed") return `No sprites: ${state.reason}.`;
     return undefined;
   };

@@ -10,7 +10,7 @@ import { thingTypeOf } from "../../doom/catalog";
 import { spriteRequest } from "../../doom/catalog/sprites";
 import type { TextureCatalogue, Thumbnail } from "./textureCatalogue";
 
-/** Requests to the texture worker; `url` is the resource WAD (doom/resources.ts). */
+/** Requests to the texture worker; `url` names the resource WADs, base first (doom/resources.ts TextureSource). */
 export type TextureRequest = { id: number; url: string } & (
   { type: "atlas"; names: string[] } | { type: "catalogue" } | { type: "thumbnails"; kind: "wall" | "flat"; names: string[]; box: number }
 );

@@ -1,10 +1,10 @@
-// The texture worker: reads a resource WAD once (fetched from the server, or
-// kept in this browser's IndexedDB: resourceStore.ts), then builds the atlas
+// The texture worker: reads a level's resource WADs once (fetched from the
+// server, or kept in this browser's IndexedDB, layered base first:
+// resourceStore.ts), then builds the atlas
 // of the materials a level names (textureAtlas.ts), and answers the texture
 // browser (textureCatalogue.ts), off the page's thread.
 
-import { STORED_PREFIX } from "../../doom/resources";
-import { readStoredWad } from "../../doom/resourceStore";
+import { readTextureSource } from "../../doom/resourceStore";
 import { buildAtlas } from "./textureAtlas";
 import { CatalogueReader } from "./textureCatalogue";
 import type { TextureRequest, TextureResponse } from "./textureClient";
@@ -12,26 +12,10 @@ import type { TextureRequest, TextureResponse } from "./textureClient";
 const wads = new Map<string, Promise<Uint8Array>>();
 const readers = new Map<string, CatalogueReader>();
 
-async function fetchWad(url: string): Promise<Uint8Array> {
-  if (url.startsWith(STORED_PREFIX)) return readStoredWad(url);
-  const response = await fetch(url);
-  if (!response.ok) {
-    const body = await response.text().catch(() => "");
-    let reason = `${response.status} ${response.statusText}`;
-    try {
-      reason = (JSON.parse(body) as { error: { message: string } }).error.message;
-    } catch {
-      // not the server's JSON error: keep the status
-    }
-    throw new Error(`the textures could not be loaded from ${url}: ${reason}`);
-  }
-  return new Uint8Array(await response.arrayBuffer());
-}
-
 function wadAt(url: string): Promise<Uint8Array> {
   let wad = wads.get(url);
   if (!wad) {
-    wad = fetchWad(url);
+    wad = readTextureSource(url);
     wads.set(url, wad);
   }
   return wad;
