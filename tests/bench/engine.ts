@@ -5,15 +5,17 @@
 //    3D view open too), the frames the page drew and the ticks the engine
 //    stepped per second;
 //  - walk mode: from a key press (the event's time stamp) to the end of the
-//    first painted frame whose 3D eye has moved, on the two-room sample.
+//    first painted frame whose 3D eye has moved, on the two-room sample; and
+//    the script per frame walking through freedoom2 MAP01 with its textures.
 // Anchors (issue 10): < 4 ms script per frame (p95) with 10,000 units playing;
 // key press → moving on screen within one tick plus one frame (1000/60 +
-// 1000/60 ms; the frame rate of headless Chromium is 60 Hz).
+// 1000/60 ms; the frame rate of headless Chromium is 60 Hz); issue 15: < 8 ms
+// script per frame (p95) walking through a textured Doom map.
 // Run: node --import tsx tests/bench/engine.ts (after node server/scripts/setup.mjs);
 // BENCH_RAW=1 also prints the raw figures.
 
 import { chromium, type Page } from "@playwright/test";
-import { mkdtempSync, rmSync } from "node:fs";
+import { existsSync, mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { createEmptyLevel } from "../../web/src/level/create";
@@ -252,6 +254,51 @@ async function walkLatency(page: Page, base: string): Promise<TableRow[]> {
   ];
 }
 
+const FREEDOOM2 = "/usr/share/games/doom/freedoom2.wad";
+
+/**
+ * Walk mode on freedoom2 MAP01 with its textures (issue 15: the walk-mode
+ * frame's main-thread script under 8 ms p95): imported through the file input,
+ * the walker dropped on the player start, then walking forward, turning and
+ * walking back for 6 s.
+ */
+async function texturedWalk(page: Page, base: string): Promise<TableRow[]> {
+  if (!existsSync(FREEDOOM2)) return [];
+  await page.goto(base);
+  await until(page, "window.wrightwood?.ready() ?? false");
+  await page.locator("#file-input").setInputFiles(FREEDOOM2);
+  await page.locator('#map-picker .map-item[data-map="MAP01"]').click({ timeout: 30_000 });
+  await until(page, '(window.wrightwood.document()?.source ?? "").endsWith("MAP01") && window.wrightwood.ready()');
+  const start = (await page.evaluate('window.wrightwood.document().things.find((t) => t.type === "player-start")')) as { x: number; y: number };
+  const at = (await page.evaluate(`window.wrightwood.worldToScreen(${start.x}, ${start.y})`)) as { x: number; y: number };
+  await page.mouse.move(at.x, at.y);
+  await page.keyboard.press("p");
+  await until(page, 'window.wrightwood.mode() === "walk" && window.wrightwood.view3d().textures.state === "ready"');
+  await page.waitForTimeout(500);
+  await page.evaluate("window.wrightwood.frameTimes()");
+  for (const [key, ms] of [
+    ["w", 2000],
+    ["ArrowLeft", 1500],
+    ["s", 2500],
+  ] as const) {
+    await page.keyboard.down(key);
+    await page.waitForTimeout(ms);
+    await page.keyboard.up(key);
+  }
+  const frames = (await page.evaluate("window.wrightwood.frameTimes()")) as number[];
+  await page.keyboard.press("Escape");
+  if (process.env.BENCH_RAW) console.log("textured walk frames", frames.map((f) => f.toFixed(1)).join(" "));
+  return [
+    {
+      measure: `walk mode on textured freedoom2 MAP01: script per frame (p95 of ${frames.length})`,
+      value: percentile(frames, 95),
+      unit: "ms",
+      anchor: 8,
+      anchorLabel: "issue 15",
+    },
+  ];
+}
+
 export async function main(): Promise<boolean> {
   const port = await freePort();
   const dataDir = mkdtempSync(join(tmpdir(), "ww-bench-"));
@@ -267,6 +314,7 @@ export async function main(): Promise<boolean> {
     // A fresh context: its own IndexedDB, so the page opens the two-room sample, not the crowd autosaved above.
     const walker = await browser.newPage({ viewport: { width: 1400, height: 900 } });
     rows.push(...(await walkLatency(walker, base)));
+    rows.push(...(await texturedWalk(await browser.newPage({ viewport: { width: 1400, height: 900 } }), base)));
   } finally {
     await browser.close();
     server.kill();
