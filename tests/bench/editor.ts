@@ -9,7 +9,8 @@
 // the page has painted the edit with the engine's answer in hand; the 3D
 // view's full build and a one-sector rebuild.
 // Anchors (MAP12): < 8 ms script per frame, < 16 ms edit → applied in the
-// worker (p95), < 16 ms property edit → painted (p95), < 300 ms 3D build.
+// worker (p95), < 16 ms property edit → painted (p95), < 300 ms 3D build
+// (textured, issue 15), < 10 ms one-sector rebuild (issue 15).
 // Run: node --import tsx tests/bench/editor.ts (after node server/scripts/setup.mjs);
 // BENCH_RAW=1 also prints the raw frame times and latencies.
 
@@ -339,8 +340,7 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
     measure: `${label}: 3D one-sector rebuild (median of ${rebuilds.length})`,
     value: percentile(rebuilds, 50),
     unit: "ms",
-    anchor: 16,
-    judged: false,
+    anchor: 10,
   });
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
   await page.keyboard.press("3");
@@ -389,7 +389,7 @@ export async function main(): Promise<boolean> {
   console.log(widths.map((w) => "-".repeat(w)).join("-|-"));
   for (const t of table) console.log(line([t.measure, t.value, t.anchor, t.ratio, t.ok]));
   console.log(
-    'Rows marked "not anchored" are context: the grid has no anchor in the issue (its figures are stated), the round trips include the page\'s own work after sending, and the rebuild has no figure in the issue.',
+    'Rows marked "not anchored" are context: the grid has no anchor in the issue (its figures are stated), and the round trips include the page\'s own work after sending.',
   );
   return rows.every((r) => !r.judged || r.value < r.anchor);
 }

@@ -63,8 +63,12 @@ export class LevelMeshes {
    * edit, sector count unchanged), only those and their neighbours are rebuilt.
    */
   update(doc: LevelDocument, touched?: readonly number[]): number[] {
-    const after: Topology = { doc, neighbors: derivePortals(doc), offsets: sectorEdgeOffsets(doc) };
     const before = this.shown;
+    // An edit that moved no vertex and changed no sector's loops (heights, materials, sides) keeps the portals.
+    const after: Topology =
+      before && sameLoops(before.doc, doc)
+        ? { doc, neighbors: before.neighbors, offsets: before.offsets }
+        : { doc, neighbors: derivePortals(doc), offsets: sectorEdgeOffsets(doc) };
     let rebuild: number[];
     if (!touched || !before || before.doc.sectors.length !== doc.sectors.length) {
       rebuild = doc.sectors.map((_, i) => i);
@@ -183,4 +187,11 @@ interface Topology {
 function addNeighbors(t: Topology, sector: number, into: Set<number>): void {
   if (sector >= t.doc.sectors.length) return;
   for (let k = t.offsets[sector]; k < t.offsets[sector + 1]; k++) if (t.neighbors[k] >= 0) into.add(t.neighbors[k]);
+}
+
+/** Whether two documents have the same vertices and sector loops (the store shares what an edit leaves unchanged). */
+function sameLoops(a: LevelDocument, b: LevelDocument): boolean {
+  if (a.vertices !== b.vertices || a.sectors.length !== b.sectors.length) return false;
+  for (let s = 0; s < a.sectors.length; s++) if (a.sectors[s].polygons !== b.sectors[s].polygons) return false;
+  return true;
 }
