@@ -3,7 +3,8 @@
 // its map is for, so its walls show the IWAD's textures and its floor its own
 // flat; the panel's texture buttons show their pictures; and the Kept WADs
 // dialog removes it from the browser, after which the level still opens with
-// the IWAD's textures and the banner names the missing file.
+// the IWAD's textures, the floor whose flat is gone is a magenta checker, and
+// the banner and status line name what is missing.
 
 import { createHash } from "node:crypto";
 import { readFileSync } from "node:fs";
@@ -76,6 +77,10 @@ test("a PWAD is layered over its IWAD, its buttons show pictures, and the kept c
   await expect(page.locator('[data-prop="sector-floorMaterial-pick"] canvas[data-thumb="MYRED"]')).toBeVisible({ timeout: 20_000 });
   await expect(page.locator('[data-prop="sector-ceilingMaterial-pick"] canvas[data-thumb="CEIL3_5"]')).toBeVisible();
 
+  // A click beside the room clears the selection (a selected floor is drawn tinted).
+  await click(page, { x: 262, y: 128 });
+  await expect.poll(() => page.evaluate(() => window.wrightwood.selection().sectors.length)).toBe(0);
+
   // Kept WADs: the PWAD is listed as used by this level; Remove forgets it.
   await page.locator("#kept-wads").click();
   const dialog = page.locator("#kept-wads-dialog");
@@ -94,6 +99,16 @@ test("a PWAD is layered over its IWAD, its buttons show pictures, and the kept c
   await expect
     .poll(() => page.evaluate(() => window.wrightwood.view3d().textures), { timeout: 30_000 })
     .toMatchObject({ state: "ready", url: "/resources/freedoom2.wad", missing: ["MYRED"] });
+  // The floor whose flat is gone is marked, and the status line names the flat.
+  await expect(page.locator("#status-message")).toContainText("MYRED");
+  await expect(page.locator("#status-message")).toContainText("magenta checker");
+  const magenta = async () => {
+    const rgb = await page.evaluate(() => window.wrightwood.view3dPixels(2));
+    let n = 0;
+    for (let i = 0; i < rgb.length; i += 3) if (rgb[i] === 255 && rgb[i + 1] === 0 && rgb[i + 2] === 255) n++;
+    return n;
+  };
+  await expect.poll(magenta).toBeGreaterThan(200);
 
   // Reloaded, the copy is still gone.
   await page.reload();

@@ -5,11 +5,15 @@
 // 1280 / (distance + 16), clamped to 0..31), so distant walls darken in the
 // game's bands (the orbit overview lights everything as if 256 units away).
 // The sky flat shows the map's sky texture by view direction, as the game
-// draws it. Surfaces with no texture keep their flat colour.
+// draws it. Surfaces with no texture keep their flat colour; a surface naming
+// a texture the resources lack is a magenta checker, so it is seen.
 
 import * as THREE from "three";
 import { SKY_FLAT, type SectorMesh } from "./sectorMesh";
-import { LIGHT_LEVELS, type TextureAtlas } from "./textureAtlas";
+import { isTextureName, LIGHT_LEVELS, type TextureAtlas } from "./textureAtlas";
+
+/** The tile of a surface whose texture the resources lack: the shader draws a checker. */
+const MISSING_TILE = [0, 0, -1, 1] as const;
 
 const VERTEX = /* glsl */ `
 in vec3 position;
@@ -73,7 +77,14 @@ vec3 toSrgb(vec3 c) {
   return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
 }
 void main() {
-  if (vTile.z <= 0.0) {
+  if (vTile.z < 0.0) {
+    // A texture the resources lack: a magenta and black checker of 16-texel squares, as editors mark it.
+    vec2 square = floor(vUv / 16.0);
+    float odd = mod(square.x + square.y, 2.0);
+    outColor = vec4(mix(vec3(0.0), vec3(1.0, 0.0, 1.0), odd) * tint, 1.0);
+    return;
+  }
+  if (vTile.z == 0.0) {
     // No texture: the flat colour, lit and shown as the untextured view shows it.
     outColor = vec4(toSrgb(vColor) * tint, 1.0);
     return;
@@ -157,20 +168,28 @@ export class DoomMaterials {
     for (const surface of mesh.surfaces) {
       const isSky = surface.material === SKY_FLAT && sky !== undefined;
       const t = isSky ? sky : this.atlas.tiles.get(surface.material);
-      if (!t) continue;
-      // A negative height marks the sky for the shader.
-      const h = isSky ? -t.height : t.height;
-      for (let k = 3 * surface.firstTriangle; k < 3 * (surface.firstTriangle + surface.triangleCount); k++) {
-        const o = mesh.indices[k] * 4;
-        tile[o] = t.x;
-        tile[o + 1] = t.y;
-        tile[o + 2] = t.width;
-        tile[o + 3] = h;
+      if (!t) {
+        // A name the resources lack is marked (a negative width), a colour keeps its colour.
+        if (isTextureName(surface.material) && surface.material !== SKY_FLAT) this.fill(tile, mesh, surface, MISSING_TILE);
+        continue;
       }
+      // A negative height marks the sky for the shader.
+      this.fill(tile, mesh, surface, [t.x, t.y, t.width, isSky ? -t.height : t.height]);
     }
     geometry.setAttribute("uv", new THREE.BufferAttribute(mesh.uvs, 2));
     geometry.setAttribute("light", new THREE.BufferAttribute(mesh.lights, 1));
     geometry.setAttribute("tile", new THREE.BufferAttribute(tile, 4));
+  }
+
+  /** Sets the tile of every vertex of a surface's triangles. */
+  private fill(tile: Float32Array, mesh: SectorMesh, surface: SectorMesh["surfaces"][number], value: readonly number[]): void {
+    for (let k = 3 * surface.firstTriangle; k < 3 * (surface.firstTriangle + surface.triangleCount); k++) {
+      const o = mesh.indices[k] * 4;
+      tile[o] = value[0];
+      tile[o + 1] = value[1];
+      tile[o + 2] = value[2];
+      tile[o + 3] = value[3];
+    }
   }
 
   dispose(): void {

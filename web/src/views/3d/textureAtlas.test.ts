@@ -9,6 +9,7 @@ import { createRoomLevel } from "../../level/create";
 import { ATLAS_WIDTH, buildAtlas } from "./textureAtlas";
 import { SKY_FLAT } from "./sectorMesh";
 import { materialNames, skyTexture } from "./textureClient";
+import { describeAtlasGaps } from "./view3dPane";
 
 const wad = new Uint8Array(readFileSync("/usr/share/games/doom/freedoom2.wad"));
 
@@ -67,5 +68,16 @@ describe("the sky", () => {
     expect(materialNames(rooms)).not.toContain("SKY2");
     rooms.sectors[0].ceilingMaterial = SKY_FLAT;
     expect(materialNames(rooms)).toContain("SKY2");
+  });
+});
+
+describe("what the user is told about gaps in the resources", () => {
+  it("names the missing textures and sprites and the first damaged lump, and nothing when all is there", () => {
+    expect(describeAtlasGaps({ missing: [], problems: [] }, "freedoom2.wad")).toBeUndefined();
+    const told = describeAtlasGaps({ missing: ["MYRED", "TROOA*", "A", "B", "C", "D", "E", "F"], problems: ["PNAMES at byte 4: too short"] }, "mine.wad");
+    expect(told).toBe(
+      "7 textures this level names are not in mine.wad (drawn as a magenta checker): MYRED, A, B, C, D, E and 1 more; " +
+        "1 thing sprite is missing (those things are left out of the 3D view): TROO; mine.wad has 1 damaged graphics lump: PNAMES at byte 4: too short.",
+    );
   });
 });

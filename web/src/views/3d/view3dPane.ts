@@ -13,6 +13,7 @@ import { documentUnitCount, placeDocumentUnits, placePreviewUnits } from "./unit
 import { View3D, type SurfaceHooks } from "./view3d";
 import { materialNames, skyTexture, TextureClient } from "./textureClient";
 import { textureSource } from "../../doom/resources";
+import { parseSpriteRequest } from "../../doom/catalog/sprites";
 
 /** Where the textured look stands: none (flat colours), loading, ready (tiles, names missing), failed. */
 export type TextureState =
@@ -23,12 +24,35 @@ export type TextureState =
       url: string;
       tiles: number;
       missing: string[];
+      /** The resources' graphics problems, each naming its lump (textureAtlas.ts). */
+      problems: string[];
       /** From asking the worker to the atlas arriving (fetch on first use, decode, pack), ms. */
       loadMs: number;
       /** Putting the atlas on the sectors, on the page's thread, ms. */
       applyMs: number;
     }
   | { state: "failed"; url: string; message: string };
+
+/**
+ * What the user is told when a level's resources lack some of its textures
+ * or sprites, or have damaged graphics lumps: which names (the first few) and
+ * which lump; undefined when nothing is amiss.
+ */
+export function describeAtlasGaps(atlas: { missing: readonly string[]; problems: readonly string[] }, from: string): string | undefined {
+  const list = (names: readonly string[]) => names.slice(0, 6).join(", ") + (names.length > 6 ? ` and ${names.length - 6} more` : "");
+  const sprites = atlas.missing.filter((n) => parseSpriteRequest(n)).map((n) => n.slice(0, 4));
+  const textures = atlas.missing.filter((n) => !parseSpriteRequest(n));
+  const parts: string[] = [];
+  if (textures.length)
+    parts.push(
+      `${textures.length} texture${textures.length === 1 ? "" : "s"} this level names ${textures.length === 1 ? "is" : "are"} not in ${from} (drawn as a magenta checker): ${list(textures)}`,
+    );
+  if (sprites.length)
+    parts.push(`${sprites.length} thing sprite${sprites.length === 1 ? " is" : "s are"} missing (those things are left out of the 3D view): ${list(sprites)}`);
+  if (atlas.problems.length)
+    parts.push(`${from} has ${atlas.problems.length} damaged graphics lump${atlas.problems.length === 1 ? "" : "s"}: ${atlas.problems[0]}`);
+  return parts.length ? parts.join("; ") + "." : undefined;
+}
 
 /** The preview's latest frame and how far between its two ticks to draw (0..1). */
 export interface LiveUnits {
@@ -57,6 +81,8 @@ export class View3DPane {
   surfaceHooks: SurfaceHooks | null = null;
   /** Called when the textures cannot be loaded (the view keeps its flat colours). */
   onTextureProblem: (message: string) => void = () => {};
+  /** The last gaps told (describeAtlasGaps), so a new atlas for the same level does not say them again. */
+  private lastGaps: string | undefined;
   textures: TextureState = { state: "none" };
   /** The texture worker, shared with the texture browser (one copy of the resource WAD). */
   readonly textureLoader = new TextureClient();
@@ -188,8 +214,11 @@ export class View3DPane {
         view.level.setTextures(atlas, skyTexture(doc));
         const loadMs = arrived - asked,
           applyMs = performance.now() - arrived;
-        this.textures = { state: "ready", url, tiles: atlas.tiles.size, missing: atlas.missing, loadMs, applyMs };
+        this.textures = { state: "ready", url, tiles: atlas.tiles.size, missing: atlas.missing, problems: atlas.problems, loadMs, applyMs };
         view.invalidate();
+        const gaps = describeAtlasGaps(atlas, textureSource(doc, this.keptResources()).name ?? "the level's WAD");
+        if (gaps && gaps !== this.lastGaps) this.onTextureProblem(gaps);
+        this.lastGaps = gaps;
       },
       (error: Error) => {
         if (this.textureKey !== key) return;
