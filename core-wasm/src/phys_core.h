@@ -331,7 +331,7 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep)
 void ww_RefreshJoints(wwPhysWorld* w, const wwIsland* island);
 void ww_WarmStartJoints(wwPhysWorld* w, const wwIsland* island);
 void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias);
-void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island);
+void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island, bool lastSubstep);
 void ww_FinishJointsSubstep(wwPhysWorld* w, const wwIsland* island);
 void ww_FinishJointsTick(wwPhysWorld* w);
 void ww_SetJointCoefficients(const wwPhysWorld* w, wwPhysJoint* j);

@@ -548,22 +548,158 @@ static bool ww_PastLimit(const wwPhysJoint* j, wwQuat rel, wwVec3 ax, wwVec3 bx)
 
 // Anchor gaps the projection leaves alone (m): below this a second sweep skips the joint.
 #define WW_PROJECT_SLOP 1e-4
+// Selective sweeps after the first: in a tick's first substeps a fixed two (the next
+// substep starts from what they leave), in its last until no joint is open past the slop
+// or past a limit, at most WW_FINAL_SWEEPS (the tick's pose is the one the views, the
+// hash and the next tick see). Gauss-Seidel along a whipped chain converges in tens.
+#define WW_SUBSTEP_SWEEPS 2
+#define WW_FINAL_SWEEPS 32
+
+// Solves the small symmetric positive definite system K x = b in place (n <= 5, K row
+// major n x n) by Cholesky; false when K is not positive definite.
+static bool ww_SolveSpd(double* k, double* b, int n)
+{
+	for (int c = 0; c < n; ++c)
+	{
+		double d = k[c * n + c];
+		for (int m = 0; m < c; ++m)
+			d -= k[c * n + m] * k[c * n + m];
+		if (!(d > 1e-300))
+			return false;
+		d = sqrt(d);
+		k[c * n + c] = d;
+		for (int r = c + 1; r < n; ++r)
+		{
+			double v = k[r * n + c];
+			for (int m = 0; m < c; ++m)
+				v -= k[r * n + m] * k[c * n + m];
+			k[r * n + c] = v / d;
+		}
+	}
+	for (int r = 0; r < n; ++r)
+	{
+		double v = b[r];
+		for (int m = 0; m < r; ++m)
+			v -= k[r * n + m] * b[m];
+		b[r] = v / k[r * n + r];
+	}
+	for (int r = n - 1; r >= 0; --r)
+	{
+		double v = b[r];
+		for (int m = r + 1; m < n; ++m)
+			v -= k[m * n + r] * b[m];
+		b[r] = v / k[r * n + r];
+	}
+	return true;
+}
+
+// The rows of a limit past its range, for the projection: each an axis along which B's
+// turn relative to A opens the limit, and the turn it needs (rad). At most two (a twist
+// limit and the cone).
+static int ww_PastLimitRows(const wwPhysJoint* j, wwQuat rel, wwVec3 ax, wwVec3 bx, wwVec3* axis, double* fix)
+{
+	int n = 0;
+	double twist = ww_TwistAngle(rel);
+	double f = twist < j->twistLower ? j->twistLower - twist : (twist > j->twistUpper ? j->twistUpper - twist : 0.0);
+	if (f != 0.0)
+	{
+		wwVec3 mid = ww_Add3(ax, bx);
+		axis[n] = j->type == WW_JOINT_HINGE ? ax : (ww_Length3(mid) > 1e-6 ? ww_Normalize3(mid) : bx);
+		fix[n++] = f;
+	}
+	if (j->type == WW_JOINT_BALL)
+	{
+		wwVec3 c = ww_Cross3(ax, bx);
+		double sc = ww_Length3(c), swing = wwAtan2(sc, ww_Dot3(ax, bx));
+		if (swing > j->coneAngle && sc > 1e-9)
+		{
+			axis[n] = ww_Scale3(1.0 / sc, c);
+			fix[n++] = j->coneAngle - swing;
+		}
+	}
+	return n;
+}
+
+// Projects a joint past a limit as one block: its three point rows and its limit rows
+// together (K = J M^-1 J^T of the 3 + n rows), so closing the limit, which turns both
+// bodies about their centres of mass, does not reopen the anchor, nor the anchor's fix
+// the limit. Row by row the two fight and a whip into a stop converges slowly.
+static void ww_ProjectBlock(
+	wwPhysBody* a, wwPhysBody* b, wwVec3 rA, wwVec3 rB, wwVec3 c, const wwVec3* axis, const double* fix, int rows, bool point)
+{
+	int n = (point ? 3 : 0) + rows, p = point ? 3 : 0;
+	double k[25], x[5];
+	memset(k, 0, sizeof(k));
+	if (point)
+	{
+		double m = a->invMass + b->invMass;
+		double kp[9] = { m, 0, 0, 0, m, 0, 0, 0, m };
+		ww_AddArmTerm(kp, a->invIw.m, rA);
+		ww_AddArmTerm(kp, b->invIw.m, rB);
+		for (int r = 0; r < 3; ++r)
+			for (int q = 0; q < 3; ++q)
+				k[r * n + q] = kp[3 * r + q];
+		x[0] = -c.x;
+		x[1] = -c.y;
+		x[2] = -c.z;
+	}
+	wwVec3 ia[2], ib[2];
+	for (int r = 0; r < rows; ++r)
+	{
+		ia[r] = ww_Mat3MulV(&a->invIw, axis[r]);
+		ib[r] = ww_Mat3MulV(&b->invIw, axis[r]);
+		if (point)
+		{
+			// Point row against angular row: -(rA x IA^-1 n) - (rB x IB^-1 n).
+			wwVec3 kpn = ww_Scale3(-1.0, ww_Add3(ww_Cross3(rA, ia[r]), ww_Cross3(rB, ib[r])));
+			k[0 * n + p + r] = k[(p + r) * n + 0] = kpn.x;
+			k[1 * n + p + r] = k[(p + r) * n + 1] = kpn.y;
+			k[2 * n + p + r] = k[(p + r) * n + 2] = kpn.z;
+		}
+		for (int q = 0; q <= r; ++q)
+			k[(p + r) * n + p + q] = k[(p + q) * n + p + r] = ww_Dot3(axis[q], ww_Add3(ia[r], ib[r]));
+		x[p + r] = fix[r];
+	}
+	if (!ww_SolveSpd(k, x, n))
+		return;
+	wwVec3 lp = point ? ww_V3(x[0], x[1], x[2]) : ww_V3(0, 0, 0), ang = { 0, 0, 0 };
+	for (int r = 0; r < rows; ++r)
+		ang = ww_MulAdd3(ang, x[p + r], axis[r]);
+	if (point)
+	{
+		a->p = ww_MulAdd3(a->p, -a->invMass, lp);
+		b->p = ww_MulAdd3(b->p, b->invMass, lp);
+	}
+	// A limit's turn can be large (a whip into a stop): normalised at once, or the
+	// scaled rotation would move the anchors it has just closed.
+	ww_Turn(a, ww_Scale3(-1.0, ww_Mat3MulV(&a->invIw, ww_Add3(ww_Cross3(rA, lp), ang))));
+	ww_Turn(b, ww_Mat3MulV(&b->invIw, ww_Add3(ww_Cross3(rB, lp), ang)));
+	if (a->invMass > 0.0)
+		a->q = wwQuatNormalize(a->q);
+	if (b->invMass > 0.0)
+		b->q = wwQuatNormalize(b->q);
+}
 
 // After the relax pass: Gauss-Seidel position projection of the anchor points and the
 // limits (Box2D v2's position solver, non-linear Gauss-Seidel), which the soft velocity
 // rows leave behind in a whip: velocities are untouched, so it adds no energy; a limit is
-// projected only past its range. The point rows use the mass of the relax pass (the same
-// pose but for the projection's own small turns). The first sweep visits every joint;
-// the second only the joints the first left open (the later joints of a chain reopen
-// the earlier ones) and the limits the first found past.
-static void ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool second)
+// projected only past its range, as one block with its anchor (ww_ProjectBlock). The
+// point rows alone use the mass of the relax pass (the same pose but for the
+// projection's own small turns). The first sweep visits every joint; the later ones only
+// the joints the sweep before left open (the later joints of a chain reopen the earlier
+// ones) and the limits it found past. Returns how many joints it moved.
+static int32_t ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool second)
 {
+	int32_t moved = 0;
 	for (int32_t i = island->joint0; i < island->joint1; ++i)
 	{
 		wwPhysJoint* j = w->joints + i;
 		wwJointSolve* s = w->solve + i;
 		wwPhysBody* a = w->bodies + j->a;
 		wwPhysBody* b = w->bodies + j->b;
+		wwVec3 axis[2];
+		double fix[2];
+		int rows = 0;
 		if ((s->twistNear || s->coneNear) && (!second || s->pastLimit))
 		{
 			wwQuat fa = wwQuatMul(a->q, j->frameA), fb = wwQuatMul(b->q, j->frameB);
@@ -571,58 +707,40 @@ static void ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool second)
 			wwVec3 ax = wwQuatRotate(fa, ww_V3(1, 0, 0)), bx = wwQuatRotate(fb, ww_V3(1, 0, 0));
 			s->pastLimit = ww_PastLimit(j, rel, ax, bx);
 			if (s->pastLimit)
-			{
-				wwMat3 sum;
-				for (int k = 0; k < 9; ++k)
-					sum.m[k] = a->invIw.m[k] + b->invIw.m[k];
-				double twist = ww_TwistAngle(rel), fix = 0.0;
-				if (twist < j->twistLower)
-					fix = j->twistLower - twist;
-				else if (twist > j->twistUpper)
-					fix = j->twistUpper - twist;
-				wwVec3 mid = ww_Add3(ax, bx);
-				wwVec3 axis = ww_Length3(mid) > 1e-6 ? ww_Normalize3(mid) : bx;
-				if (j->type == WW_JOINT_HINGE)
-					axis = ax;
-				wwVec3 turn = ww_Scale3(fix * ww_AxisMass(&sum, axis), axis);
-				if (j->type == WW_JOINT_BALL)
-				{
-					wwVec3 c = ww_Cross3(ax, bx);
-					double swing = wwAtan2(ww_Length3(c), ww_Dot3(ax, bx));
-					if (swing > j->coneAngle && ww_Length3(c) > 1e-9)
-					{
-						wwVec3 n = ww_Normalize3(c);
-						turn = ww_Add3(turn, ww_Scale3((j->coneAngle - swing) * ww_AxisMass(&sum, n), n));
-					}
-				}
-				if (turn.x != 0.0 || turn.y != 0.0 || turn.z != 0.0)
-				{
-					ww_Turn(a, ww_Scale3(-1.0, ww_Mat3MulV(&a->invIw, turn)));
-					ww_Turn(b, ww_Mat3MulV(&b->invIw, turn));
-				}
-			}
+				rows = ww_PastLimitRows(j, rel, ax, bx, axis, fix);
 		}
 		else if (!second)
 			s->pastLimit = false;
-		if (j->maxForce > 0.0)
-			continue; // a grip may stretch
+		bool point = j->maxForce <= 0.0; // a grip may stretch
 		wwVec3 rA = wwQuatRotate(a->q, j->localA), rB = wwQuatRotate(b->q, j->localB);
 		wwVec3 c = ww_Sub3(ww_Add3(b->p, rB), ww_Add3(a->p, rA));
+		if (rows > 0)
+		{
+			moved++;
+			ww_ProjectBlock(a, b, rA, rB, c, axis, fix, rows, point);
+			continue;
+		}
+		if (!point)
+			continue;
 		if (second && ww_Dot3(c, c) < WW_PROJECT_SLOP * WW_PROJECT_SLOP)
 			continue;
 		wwVec3 p = ww_Scale3(-1.0, ww_Mat3MulV(&s->pointMass, c));
+		moved++;
 		a->p = ww_MulAdd3(a->p, -a->invMass, p);
 		b->p = ww_MulAdd3(b->p, b->invMass, p);
 		ww_Turn(a, ww_Scale3(-1.0, ww_Mat3MulV(&a->invIw, ww_Cross3(rA, p))));
 		ww_Turn(b, ww_Mat3MulV(&b->invIw, ww_Cross3(rB, p)));
 	}
+	return moved;
 }
 
-void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island)
+void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island, bool lastSubstep)
 {
 	ww_ProjectSweep(w, island, false);
-	ww_ProjectSweep(w, island, true);
-	ww_ProjectSweep(w, island, true);
+	int sweeps = lastSubstep ? WW_FINAL_SWEEPS : WW_SUBSTEP_SWEEPS;
+	for (int k = 0; k < sweeps; ++k)
+		if (ww_ProjectSweep(w, island, true) == 0)
+			break;
 	for (int32_t i = island->body0; i < island->body1; ++i)
 		if (w->bodies[i].invMass > 0.0)
 			w->bodies[i].q = wwQuatNormalize(w->bodies[i].q);

@@ -630,7 +630,7 @@ static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
 		ww_PrepareFloor(w, island);
 		ww_SolveJoints(w, island, false);
 		ww_SolveContacts(w, island, false);
-		ww_ProjectJoints(w, island);
+		ww_ProjectJoints(w, island, s == w->def.substeps - 1);
 		ww_UpdateAttached(w, island->body0, island->body1);
 		ww_FinishJointsSubstep(w, island);
 		if (island->contacts)

@@ -194,10 +194,9 @@ static int test_limit_far_and_fast(void)
 }
 
 // A light body (1 kg) on a heavy one (10 kg) on a fixed anchor, hinged. Falling freely
-// from horizontal (a whipping double pendulum) the anchor gaps stay under 1 mm. Whipped
-// from limit to limit by drives far stronger than any arm (400 N m and 60 N m, the light
-// end past 18 m/s) the gaps stay under 4 mm and the stops are overshot by under 4
-// degrees: the issue asks 1 mm and 0.5 degrees there, not met yet (docs/physics.md).
+// from horizontal (a whipping double pendulum), and whipped from limit to limit by drives
+// far stronger than any arm (400 N m and 60 N m, the light end past 18 m/s), the anchor
+// gaps stay under 1 mm and the stops are overshot by under 0.5 degrees at every tick.
 static int ww_HingeChain(int driven);
 
 static int test_joint_drift_and_limits(void)
@@ -269,8 +268,8 @@ static int ww_HingeChain(int driven)
 	printf("  hinge chain 10:1 %s: top speed %.1f m/s, largest anchor gap %.3f mm, limit overshoot %.3f deg\n",
 		driven ? "whipped" : "falling", speed, gap * 1000.0, excess * 180.0 / PI);
 	ENSURE(speed > (driven ? 10.0 : 3.0)); // it really is a fast swing
-	ENSURE(gap < (driven ? 0.004 : 0.001));
-	ENSURE(excess < (driven ? 4.0 : 0.5) * PI / 180.0);
+	ENSURE(gap < 0.001);
+	ENSURE(excess < 0.5 * PI / 180.0);
 	wwDestroyPhysWorld(w);
 	wwDestroyContext(context);
 	return 0;
