@@ -157,6 +157,7 @@ typedef struct wwPhysBody
 	wwQuat attachQ; // rotation relative to the parent
 	int32_t character; // owning character index, -1 none
 	int32_t part; // wwCharacterPart within it
+	uint64_t movedAt; // the projection's move count when it last moved the body
 	// Floor contact points (capsule: the two segment ends; box: the 8 corners; and those
 	// of attached bodies), with their impulses kept from substep to substep and tick to tick.
 	int32_t floorPointCount;
@@ -217,6 +218,7 @@ typedef struct wwJointSolve
 	wwMat3 driveMass; // inverse of (IA^-1 + IB^-1 + gamma I): a ball joint's absolute drive
 	double twistMass, coneMass, lockYMass, lockZMass, hingeDriveMass;
 	bool pastLimit; // the projection's first sweep found a limit past
+	uint64_t closedAt; // the projection's move count when it last found the joint closed
 	bool twistNear, coneNear; // within WW_LIMIT_MARGIN of a limit this substep: its rows are solved
 } wwJointSolve;
 
@@ -322,6 +324,8 @@ struct wwPhysWorld
 	wwBodyBound* bounds; // per body, this tick's (when a broad phase needed them)
 	// Substep constants.
 	double h, invH;
+	uint64_t
+		projectMoves; // counts the projection's moves (a joint whose bodies it has not moved since it was closed stays closed)
 	wwSoft jointSoft, contactSoft;
 };
 

@@ -272,7 +272,10 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep)
 		for (int k = 0; k < 9; ++k)
 			sum.m[k] = a->invIw.m[k] + b->invIw.m[k];
 		bool drive = j->enableDrive && j->maxTorque > 0.0;
-		if (j->type == WW_JOINT_WELD || (drive && j->driveInertia == 0.0 && j->type == WW_JOINT_BALL))
+		// The locks' and drives' masses are kept for the tick, as Box2D v3 keeps its joint
+		// masses for the step: they scale an impulse that the next pass corrects, while a
+		// near limit's, whose axis can swing far within the tick, is taken every substep.
+		if (firstSubstep && (j->type == WW_JOINT_WELD || (drive && j->driveInertia == 0.0 && j->type == WW_JOINT_BALL)))
 			s->angularMass = ww_Mat3InverseSym(&sum);
 		if (j->type == WW_JOINT_BALL)
 		{
@@ -280,7 +283,7 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep)
 				s->twistMass = ww_AxisMass(&sum, s->twistAxis);
 			if (s->coneNear)
 				s->coneMass = ww_AxisMass(&sum, s->coneAxis);
-			if (drive && j->driveInertia > 0.0)
+			if (firstSubstep && drive && j->driveInertia > 0.0)
 			{
 				wwMat3 k = sum;
 				k.m[0] += j->driveGamma;
@@ -291,11 +294,15 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep)
 		}
 		else if (j->type == WW_JOINT_HINGE)
 		{
-			s->lockYMass = ww_AxisMass(&sum, s->lockY);
-			s->lockZMass = ww_AxisMass(&sum, s->lockZ);
-			s->twistMass = ww_AxisMass(&sum, s->twistAxis);
-			double kinv = s->twistMass > 0.0 ? 1.0 / s->twistMass : 0.0;
-			s->hingeDriveMass = 1.0 / (kinv + j->driveGamma);
+			if (firstSubstep || s->twistNear)
+				s->twistMass = ww_AxisMass(&sum, s->twistAxis);
+			if (firstSubstep)
+			{
+				s->lockYMass = ww_AxisMass(&sum, s->lockY);
+				s->lockZMass = ww_AxisMass(&sum, s->lockZ);
+				double kinv = s->twistMass > 0.0 ? 1.0 / s->twistMass : 0.0;
+				s->hingeDriveMass = 1.0 / (kinv + j->driveGamma);
+			}
 		}
 	}
 }
@@ -548,11 +555,14 @@ static bool ww_PastLimit(const wwPhysJoint* j, wwQuat rel, wwVec3 ax, wwVec3 bx)
 
 // Anchor gaps the projection leaves alone (m): below this a second sweep skips the joint.
 #define WW_PROJECT_SLOP 1e-4
-// Selective sweeps after the first: in a tick's first substeps a fixed two (the next
-// substep starts from what they leave), in its last until no joint is open past the slop
-// or past a limit, at most WW_FINAL_SWEEPS (the tick's pose is the one the views, the
-// hash and the next tick see). Gauss-Seidel along a whipped chain converges in tens.
-#define WW_SUBSTEP_SWEEPS 2
+// rad: how far past a limit the projection leaves a joint (its linearised turn leaves a
+// residual of this order, which would otherwise keep every later sweep busy).
+#define WW_LIMIT_SLOP 1e-4
+// Selective sweeps after the first: none in a tick's first substeps (their soft rows and
+// the next substep's own sweep take up what one sweep leaves), in its last until no joint
+// is open past the slop or past a limit, at most WW_FINAL_SWEEPS: the tick's pose is the
+// one the views, the hash and the next tick see. Gauss-Seidel along a whipped chain takes
+// tens; most ticks need two to four.
 #define WW_FINAL_SWEEPS 32
 
 // Solves the small symmetric positive definite system K x = b in place (n <= 5, K row
@@ -601,7 +611,7 @@ static int ww_PastLimitRows(const wwPhysJoint* j, wwQuat rel, wwVec3 ax, wwVec3 
 	int n = 0;
 	double twist = ww_TwistAngle(rel);
 	double f = twist < j->twistLower ? j->twistLower - twist : (twist > j->twistUpper ? j->twistUpper - twist : 0.0);
-	if (f != 0.0)
+	if (fabs(f) > WW_LIMIT_SLOP)
 	{
 		wwVec3 mid = ww_Add3(ax, bx);
 		axis[n] = j->type == WW_JOINT_HINGE ? ax : (ww_Length3(mid) > 1e-6 ? ww_Normalize3(mid) : bx);
@@ -611,7 +621,7 @@ static int ww_PastLimitRows(const wwPhysJoint* j, wwQuat rel, wwVec3 ax, wwVec3 
 	{
 		wwVec3 c = ww_Cross3(ax, bx);
 		double sc = ww_Length3(c), swing = wwAtan2(sc, ww_Dot3(ax, bx));
-		if (swing > j->coneAngle && sc > 1e-9)
+		if (swing > j->coneAngle + WW_LIMIT_SLOP && sc > 1e-9)
 		{
 			axis[n] = ww_Scale3(1.0 / sc, c);
 			fix[n++] = j->coneAngle - swing;
@@ -697,6 +707,9 @@ static int32_t ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool seco
 		wwJointSolve* s = w->solve + i;
 		wwPhysBody* a = w->bodies + j->a;
 		wwPhysBody* b = w->bodies + j->b;
+		// Closed when last seen and neither body moved since: still closed, nothing to measure.
+		if (second && !s->pastLimit && s->closedAt >= a->movedAt && s->closedAt >= b->movedAt)
+			continue;
 		wwVec3 axis[2];
 		double fix[2];
 		int rows = 0;
@@ -717,15 +730,20 @@ static int32_t ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool seco
 		if (rows > 0)
 		{
 			moved++;
+			a->movedAt = b->movedAt = ++w->projectMoves;
 			ww_ProjectBlock(a, b, rA, rB, c, axis, fix, rows, point);
 			continue;
 		}
 		if (!point)
 			continue;
 		if (second && ww_Dot3(c, c) < WW_PROJECT_SLOP * WW_PROJECT_SLOP)
+		{
+			s->closedAt = w->projectMoves;
 			continue;
+		}
 		wwVec3 p = ww_Scale3(-1.0, ww_Mat3MulV(&s->pointMass, c));
 		moved++;
+		a->movedAt = b->movedAt = ++w->projectMoves;
 		a->p = ww_MulAdd3(a->p, -a->invMass, p);
 		b->p = ww_MulAdd3(b->p, b->invMass, p);
 		ww_Turn(a, ww_Scale3(-1.0, ww_Mat3MulV(&a->invIw, ww_Cross3(rA, p))));
@@ -736,9 +754,14 @@ static int32_t ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool seco
 
 void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island, bool lastSubstep)
 {
+	// A new count for this projection: every joint is open until a later sweep finds it closed.
+	for (int32_t i = island->joint0; i < island->joint1; ++i)
+		w->solve[i].closedAt = 0;
+	for (int32_t i = island->body0; i < island->body1; ++i)
+		w->bodies[i].movedAt = 1;
+	w->projectMoves = 1;
 	ww_ProjectSweep(w, island, false);
-	int sweeps = lastSubstep ? WW_FINAL_SWEEPS : WW_SUBSTEP_SWEEPS;
-	for (int k = 0; k < sweeps; ++k)
+	for (int k = 0; lastSubstep && k < WW_FINAL_SWEEPS; ++k)
 		if (ww_ProjectSweep(w, island, true) == 0)
 			break;
 	for (int32_t i = island->body0; i < island->body1; ++i)

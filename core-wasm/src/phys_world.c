@@ -644,7 +644,8 @@ void wwPhysWorld_Step(wwPhysWorld* w)
 		return;
 	ww_CharactersBeforeStep(w);
 	ww_PrepareJointsTick(w);
-	ww_RefreshInertia(w, 0, w->bodyCount);
+	// The world inverse inertias are those the last step, a body's creation, SetBody or a
+	// restore left: each refreshes them when it turns a body.
 	ww_RefreshFloorPoints(w);
 	ww_FindContacts(w);
 	int32_t islands = ww_BuildIslands(w);
