@@ -725,7 +725,12 @@ static int32_t ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool seco
 		else if (!second)
 			s->pastLimit = false;
 		bool point = j->maxForce <= 0.0; // a grip may stretch
-		wwVec3 rA = wwQuatRotate(a->q, j->localA), rB = wwQuatRotate(b->q, j->localB);
+		// The arms of the relax pass while no sweep has moved either body (the same numbers).
+		wwVec3 rA = s->rA, rB = s->rB;
+		if (a->movedAt > 1)
+			rA = wwQuatRotate(a->q, j->localA);
+		if (b->movedAt > 1)
+			rB = wwQuatRotate(b->q, j->localB);
 		wwVec3 c = ww_Sub3(ww_Add3(b->p, rB), ww_Add3(a->p, rA));
 		if (rows > 0)
 		{
