@@ -82,7 +82,7 @@ const rows: BenchRow[] = [
   {
     measure: "one character tick, native, 4 substeps vs 1 (same run)",
     value: `${fmt(native.characterTickUs)} µs`,
-    anchor: `1 substep ${fmt(native.characterTickOneSubstepUs)} µs`,
+    anchor: `1 substep ${fmt(native.characterTickOneSubstepUs)} µs (it projects a whole tick's drift)`,
     ratio: `${fmt(native.characterTickUs / native.characterTickOneSubstepUs, 2)}x`,
     pass: undefined,
   },
