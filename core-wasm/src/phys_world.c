@@ -630,7 +630,7 @@ static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
 		ww_PrepareFloor(w, island);
 		ww_SolveJoints(w, island, false);
 		ww_SolveContacts(w, island, false);
-		ww_ProjectJoints(w, island);
+		ww_ProjectJoints(w, island, s == w->def.substeps - 1);
 		ww_UpdateAttached(w, island->body0, island->body1);
 		ww_FinishJointsSubstep(w, island);
 		if (island->contacts)
@@ -644,7 +644,8 @@ void wwPhysWorld_Step(wwPhysWorld* w)
 		return;
 	ww_CharactersBeforeStep(w);
 	ww_PrepareJointsTick(w);
-	ww_RefreshInertia(w, 0, w->bodyCount);
+	// The world inverse inertias are those the last step, a body's creation, SetBody or a
+	// restore left: each refreshes them when it turns a body.
 	ww_RefreshFloorPoints(w);
 	ww_FindContacts(w);
 	int32_t islands = ww_BuildIslands(w);
