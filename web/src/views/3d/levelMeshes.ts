@@ -5,6 +5,7 @@
 // shown as its outline, so no level holds up the page's thread.
 
 import { derivePortals } from "../../level/validate";
+import { sameLoops, sameVertices } from "../../level/compare";
 import type { LevelDocument } from "../../level/types";
 import { buildSectorMesh, sectorEdgeOffsets, type SectorMesh, type TextureHeights } from "./sectorMesh";
 import { sectorJob, sectorSize, type SectorJob } from "./sectorJob";
@@ -66,7 +67,7 @@ export class LevelMeshes {
     const before = this.shown;
     // An edit that moved no vertex and changed no sector's loops (heights, materials, sides) keeps the portals.
     const after: Topology =
-      before && sameLoops(before.doc, doc)
+      before && sameLoops(before.doc, doc) && sameVertices(before.doc, doc)
         ? { doc, neighbors: before.neighbors, offsets: before.offsets }
         : { doc, neighbors: derivePortals(doc), offsets: sectorEdgeOffsets(doc) };
     let rebuild: number[];
@@ -187,11 +188,4 @@ interface Topology {
 function addNeighbors(t: Topology, sector: number, into: Set<number>): void {
   if (sector >= t.doc.sectors.length) return;
   for (let k = t.offsets[sector]; k < t.offsets[sector + 1]; k++) if (t.neighbors[k] >= 0) into.add(t.neighbors[k]);
-}
-
-/** Whether two documents have the same vertices and sector loops (the store shares what an edit leaves unchanged). */
-function sameLoops(a: LevelDocument, b: LevelDocument): boolean {
-  if (a.vertices !== b.vertices || a.sectors.length !== b.sectors.length) return false;
-  for (let s = 0; s < a.sectors.length; s++) if (a.sectors[s].polygons !== b.sectors[s].polygons) return false;
-  return true;
 }
