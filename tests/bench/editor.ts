@@ -324,7 +324,13 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
         anchor: 300,
         judged: false,
       });
-      rows.push({ measure: `${label}:   textures: applied to every sector (page thread)`, value: textures.applyMs, unit: "ms", anchor: 300 });
+      rows.push({ measure: `${label}:   textures: applied to every sector (page thread)`, value: textures.applyMs, unit: "ms", anchor: 300, judged: false });
+      rows.push({
+        measure: `${label}: textured 3D view: full build start → textures applied (build, atlas in the worker meanwhile, apply)`,
+        value: textures.sinceBuildMs,
+        unit: "ms",
+        anchor: 300,
+      });
     }
   }
   const rebuilds: number[] = [];

@@ -30,6 +30,8 @@ export type TextureState =
       loadMs: number;
       /** Putting the atlas on the sectors, on the page's thread, ms. */
       applyMs: number;
+      /** From the last full build's start (or the atlas asked for, if later) to the textures applied: the textured view's wait, ms. */
+      sinceBuildMs: number;
     }
   | { state: "failed"; url: string; message: string };
 
@@ -83,6 +85,8 @@ export class View3DPane {
   onTextureProblem: (message: string) => void = () => {};
   /** The last gaps told (describeAtlasGaps), so a new atlas for the same level does not say them again. */
   private lastGaps: string | undefined;
+  /** When the last full build of the meshes started (performance.now()). */
+  private fullBuildAt = 0;
   textures: TextureState = { state: "none" };
   /** The texture worker, shared with the texture browser (one copy of the resource WAD). */
   readonly textureLoader = new TextureClient();
@@ -214,7 +218,8 @@ export class View3DPane {
         view.level.setTextures(atlas, skyTexture(doc));
         const loadMs = arrived - asked,
           applyMs = performance.now() - arrived;
-        this.textures = { state: "ready", url, tiles: atlas.tiles.size, missing: atlas.missing, problems: atlas.problems, loadMs, applyMs };
+        const sinceBuildMs = performance.now() - Math.max(this.fullBuildAt, asked);
+        this.textures = { state: "ready", url, tiles: atlas.tiles.size, missing: atlas.missing, problems: atlas.problems, loadMs, applyMs, sinceBuildMs };
         view.invalidate();
         const gaps = describeAtlasGaps(atlas, textureSource(doc, this.keptResources()).name ?? "the level's WAD");
         if (gaps && gaps !== this.lastGaps) this.onTextureProblem(gaps);
@@ -232,8 +237,10 @@ export class View3DPane {
     const view = this.view!;
     const stale = this.stale;
     this.stale = new Set();
-    view.setDocument(doc, stale === "all" ? undefined : [...stale]);
+    // The atlas is asked for first: the texture worker builds it while this thread builds the meshes.
+    if (stale === "all") this.fullBuildAt = performance.now();
     this.loadTextures(doc);
+    view.setDocument(doc, stale === "all" ? undefined : [...stale]);
     // Units stand on floors that may have moved: place them again.
     this.showUnits(doc, this.unitsShown.frame ? { frame: this.unitsShown.frame, alpha: this.unitsShown.alpha } : null);
     if (this.refit) {
