@@ -38,7 +38,7 @@ export function setUnitOrders(doc: LevelDocument, things: readonly number[], ord
       `Only units take orders; thing${notUnits.length === 1 ? "" : "s"} ${notUnits.join(", ")} ${notUnits.length === 1 ? "is" : "are"} not a unit. Select units only.`,
     );
   }
-  const problem = order ? orderProblem(order) : null;
+  const problem = order ? orderProblem(order, doc) : null;
   if (problem) return refuse(problem);
   const next = doc.things.slice();
   for (const t of new Set(things)) {
@@ -60,7 +60,10 @@ export function routeOrder(points: readonly OrderPoint[], kind: "route" | "loop"
   return { kind: "patrol", points: copy, mode: kind === "loop" ? "loop" : "pingpong" };
 }
 
-function orderProblem(order: UnitOrder): string | null {
+function orderProblem(order: UnitOrder, doc: LevelDocument): string | null {
+  if (order.kind === "play" && !(doc.moves ?? []).some((m) => m.name === order.move)) {
+    return `The level has no move ${JSON.stringify(order.move)} to play; make it in the Moves panel first.`;
+  }
   const points = order.kind === "move" ? [order.to] : order.kind === "waypoints" || order.kind === "patrol" ? order.points : [];
   if (points.some((p) => !Number.isFinite(p.x) || !Number.isFinite(p.y))) return "An order point is not a finite number.";
   if (points.length > MAX_ORDER_POINTS) return `An order holds at most ${MAX_ORDER_POINTS} points.`;
@@ -210,6 +213,7 @@ const ORDER_LABELS: Record<UnitOrder["kind"], string> = {
   patrol: "Order patrol",
   stop: "Order stop",
   hold: "Order hold",
+  play: "Order play move",
 };
 
 export const thingCommands = {

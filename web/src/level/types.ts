@@ -165,7 +165,9 @@ export type UnitOrder =
   | { kind: "waypoints"; points: OrderPoint[] }
   | { kind: "patrol"; points: OrderPoint[]; mode: PatrolMode }
   | { kind: "stop" }
-  | { kind: "hold" };
+  | { kind: "hold" }
+  /** Its character plays the library move of that name once (docs/moves.md); the unit's movement goes on as it was. */
+  | { kind: "play"; move: string };
 
 export type PatrolMode = "loop" | "pingpong";
 

@@ -3,6 +3,7 @@ import { describe, expect, it } from "vitest";
 import { createRoomLevel } from "./create";
 import { loadLevel } from "./load";
 import { validateLevel } from "./validate";
+import { guardMove } from "../moves/presets";
 
 function withUnits(patch: Record<string, unknown>): Record<string, unknown> {
   return { ...JSON.parse(JSON.stringify(createRoomLevel())), ...patch };
@@ -99,6 +100,31 @@ describe("unit fields", () => {
       ["unit-field-ignored", "$.groups[1].order"],
     ]);
     expect(problems.every((p) => p.severity === "warning")).toBe(true);
+  });
+
+  it("read a play order and check its move is in the library", () => {
+    const { document, problems } = validateLevel(
+      withUnits({
+        moves: [guardMove("guard")],
+        things: [
+          { x: 64, y: 64, angle: 0, type: "unit", order: { kind: "play", move: "guard" } },
+          { x: 96, y: 64, angle: 0, type: "unit", order: { kind: "play", move: "lunge" } },
+          { x: 128, y: 64, angle: 0, type: "unit", order: { kind: "play" } },
+        ],
+      }),
+    );
+    expect(document).toBeUndefined();
+    expect(problems.map((p) => [p.code, p.path])).toEqual([
+      ["missing-field", "$.things[2].order.move"],
+      ["dangling-index", "$.things[1].order.move"],
+    ]);
+    expect(problems[1].message).toContain('"lunge"');
+    expect(problems[1].message).toContain('"guard"');
+    const ok = validateLevel(
+      withUnits({ moves: [guardMove("guard")], things: [{ x: 64, y: 64, angle: 0, type: "unit", order: { kind: "play", move: "guard" } }] }),
+    );
+    expect(ok.problems).toEqual([]);
+    expect(ok.document!.things[0].order).toEqual({ kind: "play", move: "guard" });
   });
 
   it("load through loadLevel (migration keeps version 1)", () => {

@@ -125,7 +125,7 @@ function readPoints(fields: FieldReader, key: string, min: number): OrderPoint[]
   return points.length === items.length ? points : undefined;
 }
 
-const ORDER_KINDS = ["move", "waypoints", "patrol", "stop", "hold"] as const;
+const ORDER_KINDS = ["move", "waypoints", "patrol", "stop", "hold", "play"] as const;
 const PATROL_MODES: readonly PatrolMode[] = ["loop", "pingpong"];
 const SHAPES: readonly FormationShape[] = ["line", "box", "wedge"];
 
@@ -164,6 +164,11 @@ function readOrder(fields: FieldReader, kinds: readonly UnitOrder["kind"][]): Un
     case "stop":
     case "hold":
       return { kind };
+    case "play": {
+      // That the library has the move is checked once the moves are read (checkPlayOrders).
+      const move = fields.string("move", true);
+      return move === undefined ? undefined : { kind, move };
+    }
     default:
       return undefined;
   }
@@ -311,4 +316,19 @@ export function unitThingErrors(thing: Thing, groups: readonly UnitGroup[], labe
   for (const group of groups) index.add(group);
   readUnitFields(new FieldReader(report, thing as unknown as Record<string, unknown>, "$", label), thing.type, index);
   return report.finish().filter((p) => p.severity === "error");
+}
+
+/** A unit's play order must name a move of the library. */
+export function checkPlayOrders(things: readonly Thing[], moves: readonly { name: string }[], report: ProblemReport): void {
+  const names = new Set(moves.map((move) => move.name));
+  things.forEach((thing, i) => {
+    const order = thing.order;
+    if (order?.kind !== "play" || names.has(order.move)) return;
+    const known = moves.length ? `the library's moves are ${moves.map((m) => JSON.stringify(m.name)).join(", ")}` : "the level has no moves";
+    report.add(
+      "dangling-index",
+      `$.things[${i}].order.move`,
+      `Thing ${i}'s order plays move ${JSON.stringify(order.move)}, but ${known}; add the move in the Moves panel or pick one of them.`,
+    );
+  });
 }

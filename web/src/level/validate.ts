@@ -22,7 +22,7 @@ import {
 } from "./types";
 import { ProblemReport, hasErrors, sectorLabel } from "./problems";
 import { FieldReader, INT32_MAX, INT32_MIN, UINT32_MAX, describe, isObject, readEach, type JsonObject } from "./fields";
-import { GroupIndex, readGroups, readUnitFields } from "./validate-units";
+import { checkPlayOrders, GroupIndex, readGroups, readUnitFields } from "./validate-units";
 import { readMoves } from "./validate-moves";
 import { sameLoops, sameVertices } from "./compare";
 import { checkGeometry, checkHeights } from "./validate-geometry";
@@ -146,6 +146,7 @@ function readDocument(input: unknown, report: ProblemReport): LevelDocument | un
   if (groups) checkGroupMembers(groups, things, report);
   const scripts = readScripts(root.array("scripts", true) ?? [], report);
   const moves = readMoves(root.array("moves", true) ?? [], report);
+  checkPlayOrders(things, moves, report);
   checkCounts(vertexCount, sectors, report);
   const document: LevelDocument = {
     format: LEVEL_FORMAT,

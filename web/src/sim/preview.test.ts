@@ -6,7 +6,8 @@ import { groupUnits, setGroupFormation, setGroupOrder, ungroupUnits } from "../e
 import { createRoomLevel } from "../level/create";
 import type { LevelDocument, Thing } from "../level/types";
 import { PreviewSession, SNAPSHOT_INTERVAL } from "./preview";
-import { STATE_STRIDE, StateField, UnitState } from "./simulation";
+import { STATE_STRIDE, StateField, UnitCharacterField, UNIT_CHARACTER_STRIDE, UnitState } from "./simulation";
+import { guardMove, slashMove } from "../moves/presets";
 
 /** The two-room level (west 0..256, east 256..512 with a pillar) with `units` added. */
 function roomsWith(...units: Thing[]): LevelDocument {
@@ -358,6 +359,67 @@ describe("PreviewSession live group edits", () => {
     expect(session.applyDocument(both.doc)).toMatchObject({ regrouped: 1, groups: 1, restarted: false, errors: [] });
     expect(session.tick).toBe(180);
     expect(session.inspect(1)!.info.group).toBe(0);
+    session.destroy();
+  });
+
+  it("a play order gives the unit the move's character; scrubbing replays it to the same hash", async () => {
+    const level = roomsWith(unit(64, 128), unit(160, 128, { order: { kind: "move", to: { x: 200, y: 60 } } }));
+    level.moves = [guardMove("guard"), slashMove()];
+    const session = new PreviewSession(await loadCoreNode(), level);
+    const hashes = new Map<number, string>();
+    for (let t = 0; t < 200; t++) {
+      if (t === 20) expect(session.order([0], { kind: "play", move: "slash_lr" })).toEqual([]);
+      session.advance(1);
+      hashes.set(session.tick, session.hash());
+    }
+    const characters = session.unitCharacters();
+    expect(characters.length).toBe(UNIT_CHARACTER_STRIDE);
+    expect(characters[UnitCharacterField.Move]).toBe(-1); // the 1.5 s move ended at tick 111
+    expect(session.inspect(0)!.order).toEqual({ kind: "play", move: "slash_lr" });
+    for (const target of [19, 21, 47, 150, 200]) {
+      session.scrubTo(target);
+      expect([target, session.hash()]).toEqual([target, hashes.get(target)]);
+    }
+    expect(session.order([0], { kind: "play", move: "lunge" })).toEqual(['the order at unit 0 plays move "lunge", which the level\'s library does not have']);
+    session.destroy();
+  });
+
+  // Known core gap (phys_world.c's snapshot, not this order): a character its unit carries
+  // while it walks restores with the facing it was created with (wwPhysCharacter.facing and
+  // def.position/facing are not in the physics snapshot), so a replay from a snapshot drifts.
+  // This flips to a failure, on purpose, once the snapshot carries them: make it a plain `it`.
+  it.fails("a walking unit that plays a move replays to the same hash", async () => {
+    const level = roomsWith(unit(160, 128, { order: { kind: "move", to: { x: 200, y: 60 } } }));
+    level.moves = [slashMove()];
+    const session = new PreviewSession(await loadCoreNode(), level);
+    const hashes = new Map<number, string>();
+    for (let t = 0; t < 120; t++) {
+      if (t === 20) expect(session.order([0], { kind: "play", move: "slash_lr" })).toEqual([]);
+      session.advance(1);
+      hashes.set(session.tick, session.hash());
+    }
+    // The movement order goes on while the character plays.
+    expect(Math.hypot(stateOf(session, 0).x - 200, stateOf(session, 0).y - 60)).toBeLessThan(24);
+    session.scrubTo(21);
+    session.scrubTo(47);
+    expect(session.hash()).toBe(hashes.get(47));
+    session.destroy();
+  });
+
+  it("a document play order plays when the level starts, and again when it is given in a live edit", async () => {
+    const level = roomsWith(unit(64, 128, { order: { kind: "play", move: "slash_lr" } }), unit(160, 128));
+    level.moves = [slashMove()];
+    const session = new PreviewSession(await loadCoreNode(), level);
+    session.advance(10);
+    let characters = session.unitCharacters();
+    expect(characters.length).toBe(UNIT_CHARACTER_STRIDE);
+    expect(characters[UnitCharacterField.Move]).toBe(0);
+    const next = structuredClone(level);
+    next.things[next.things.length - 1].order = { kind: "play", move: "slash_lr" };
+    expect(session.applyDocument(next)).toMatchObject({ reordered: 1, errors: [] });
+    session.advance(1);
+    characters = session.unitCharacters();
+    expect(characters.length).toBe(2 * UNIT_CHARACTER_STRIDE);
     session.destroy();
   });
 });

@@ -111,6 +111,9 @@ export class Simulation {
   /** The walk-mode player's handle, 0 when the world has none. */
   private player = 0;
 
+  /** The names of the world's move library, in library order (a play order names its move). */
+  private moveNames: string[] = [];
+
   /** Group handles by document group id (see groupKey), for units added by live edits. */
   private groupHandles = new Map<string, number>();
 
@@ -194,14 +197,8 @@ export class Simulation {
     for (const move of document.moves ?? []) {
       if (this.world.addMove(packMove(move), move.name) < 0)
         throw new SimulationError(`the core refused move ${JSON.stringify(move.name)} of the level's library`);
+      this.moveNames.push(move.name);
     }
-  }
-
-  /** Unit i plays the move named so (its character does, from the next tick); throws when the level has no such move. */
-  playMove(unit: number, name: string, document: LevelDocument): void {
-    this.check();
-    const index = (document.moves ?? []).findIndex((m) => m.name === name);
-    if (index < 0 || !this.world.playMove(this.units[unit], index)) throw new SimulationError(`unit ${unit} cannot play move ${JSON.stringify(name)}`);
   }
 
   /** The units' characters now (UNIT_CHARACTER_STRIDE numbers each: unit handle, move, bodies in map units). */
@@ -555,6 +552,13 @@ export class Simulation {
       case "hold":
         ok = w.hold(unit);
         break;
+      case "play": {
+        // The same core path as a script's play (wwUnit_PlayMove): the movement order stays.
+        const index = this.moveNames.indexOf(order.move);
+        if (index < 0) throw new SimulationError(`the order at ${path} plays move ${JSON.stringify(order.move)}, which the level's library does not have`);
+        ok = w.playMove(unit, index);
+        break;
+      }
     }
     if (!ok) throw new SimulationError(`the core refused the order at ${path}`);
   }

@@ -58,5 +58,7 @@ export function describeOrder(order: UnitOrder): string {
       return "stop";
     case "hold":
       return "hold";
+    case "play":
+      return `play move ${JSON.stringify(order.move)}`;
   }
 }

@@ -626,6 +626,17 @@ export class UnitPreview {
         this.button("Stop", "Leave the preview", () => this.stop(), { id: "preview-stop" }),
       ),
       el("div", { class: "units-row" }, timeline, tick),
+      el(
+        "div",
+        { class: "units-row" },
+        this.movePicker(
+          "preview-play-move",
+          "Preview order: the selected units play a move now (the level is not changed)",
+          this.host.document(),
+          false,
+          (move) => this.previewPlay(move),
+        ),
+      ),
       toggles,
       el("p", {
         class: "units-note",
@@ -634,6 +645,36 @@ export class UnitPreview {
     );
     this.live = { tick, timeline, play, inspect: el("div") };
     return box;
+  }
+
+  /** A "Play move" picker over the document's move library; picking one calls `pick` and resets the picker. */
+  private movePicker(id: string, title: string, doc: LevelDocument | null, disabled: boolean, pick: (move: string) => void): HTMLSelectElement {
+    const moves = doc?.moves ?? [];
+    const picker = el("select", { id, "aria-label": "Play move", title, disabled: disabled || moves.length === 0 });
+    picker.append(el("option", { value: "", text: moves.length ? "Play move…" : "Play move (no moves)", selected: true }));
+    for (const move of moves) picker.append(el("option", { value: move.name, text: move.name }));
+    picker.addEventListener("change", () => {
+      const move = picker.value;
+      picker.value = "";
+      picker.blur();
+      if (move) pick(move);
+    });
+    return picker;
+  }
+
+  /** Preview order: the selected units' characters play `move` from the next tick (logged like every preview order). */
+  private previewPlay(move: string): void {
+    const units = this.selectedUnits();
+    if (units.length === 0) {
+      this.host.setStatus("Select units first (click them in the preview), then pick the move they should play.");
+      return;
+    }
+    void this.client.request("previewOrder", { units, order: { kind: "play", move }, append: false }).then(({ errors }) => {
+      if (errors.length) this.host.showError(`The preview refused the order: ${errors.join("; ")}.`);
+    });
+    this.host.setStatus(
+      `Preview order: ${units.length} unit${units.length === 1 ? "" : "s"} play${units.length === 1 ? "s" : ""} ${JSON.stringify(move)}. Preview orders go to the simulation only; the level is not changed.`,
+    );
   }
 
   private placeControls(): HTMLElement {
@@ -680,6 +721,9 @@ export class UnitPreview {
       this.button("Stop", "Order: stop (may still step aside)", () => this.setOrder({ kind: "stop" }), { "data-order": "stop", disabled }),
       this.button("Hold", "Order: hold (never moves)", () => this.setOrder({ kind: "hold" }), { "data-order": "hold", disabled }),
       this.button("Clear", "Remove the order", () => this.setOrder(undefined), { "data-order": "clear", disabled }),
+      this.movePicker("order-play", "Order: play a move of the level's library when the level starts", doc, disabled, (move) =>
+        this.setOrder({ kind: "play", move }),
+      ),
     );
     box.append(row);
     if (this.orders.draft) box.append(el("p", { class: "units-note", id: "route-hint" }));
