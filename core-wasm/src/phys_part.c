@@ -383,6 +383,51 @@ int32_t wwWorld_AddMove(
 	return l->count++;
 }
 
+int32_t wwWorld_SetMove(
+	wwContext* context, wwWorldId world, int32_t index, const double* words, size_t count, const char* name, size_t nameLength)
+{
+	wwWorld* w = ww_GetWorld(context, world);
+	wwMoveLibrary* l = w ? w->moveLibrary : NULL;
+	if (!l || index < 0 || index >= l->count || !words || !name || nameLength == 0 || nameLength > WW_MOVE_NAME_MAX)
+		return -1;
+	int32_t named = ww_FindMove(w, name, (uint32_t)nameLength);
+	if (named >= 0 && named != index)
+		return -1;
+	// Read into a scratch move first: a refused move leaves the library as it was.
+	wwMove* move = ww_Alloc(context, sizeof(wwMove));
+	size_t bad;
+	if (!move || wwMove_Read(move, words, count, &bad) != WW_MOVE_OK)
+	{
+		ww_Free(context, move);
+		return -1;
+	}
+	ww_Free(context, l->moves[index]);
+	l->moves[index] = move;
+	memcpy(l->names[index], name, nameLength);
+	l->nameLengths[index] = (uint32_t)nameLength;
+	return index;
+}
+
+bool wwWorld_TruncateMoves(wwContext* context, wwWorldId world, int32_t count)
+{
+	wwWorld* w = ww_GetWorld(context, world);
+	wwMoveLibrary* l = w ? w->moveLibrary : NULL;
+	if (!w || count < 0 || count > (l ? l->count : 0))
+		return false;
+	for (int32_t i = count; l && i < l->count; ++i)
+		ww_Free(context, l->moves[i]);
+	if (l)
+		l->count = count;
+	// A unit playing a dropped move stops playing it (a snapshot names only moves the library has).
+	wwBodiesPart* part = w->parts[WW_PART_BODIES];
+	for (int32_t i = 0; part && i < part->count; ++i)
+	{
+		if (part->units[i].move >= count)
+			part->units[i].move = -1;
+	}
+	return true;
+}
+
 // The character of unit `slot` (generation-checked), -1 none.
 static int32_t ww_CharacterOfSlot(const wwWorld* w, uint32_t slot)
 {

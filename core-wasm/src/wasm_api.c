@@ -814,6 +814,25 @@ int32_t ww_world_add_move(uint32_t world, uint32_t wordsPtr, uint32_t size, uint
 	return index;
 }
 
+int32_t ww_world_set_move(uint32_t world, int32_t index, uint32_t wordsPtr, uint32_t size, uint32_t namePtr, uint32_t nameSize)
+{
+	if (size % sizeof(double) != 0 || wordsPtr == 0 || namePtr == 0 || size > (1u << 24))
+		return -1;
+	double* words = malloc(size > 0 ? size : 1);
+	if (words == NULL)
+		return -1;
+	memcpy(words, WW_PTR(wordsPtr), size);
+	int32_t result =
+		wwWorld_SetMove(g_context, ww_WorldOf(world), index, words, size / sizeof(double), WW_PTR(namePtr), nameSize);
+	free(words);
+	return result;
+}
+
+int32_t ww_world_truncate_moves(uint32_t world, int32_t count)
+{
+	return wwWorld_TruncateMoves(g_context, ww_WorldOf(world), count) ? 1 : 0;
+}
+
 int32_t ww_unit_play_move(uint32_t world, uint32_t unit, int32_t move)
 {
 	return wwUnit_PlayMove(g_context, ww_UnitOf(world, unit), move) ? 1 : 0;

@@ -1,6 +1,8 @@
 // Moves: reading the words (every bad word named), sampling keys, and re-simulating a
 // swing whose sword tip passes its targets.
 #include "test_macros.h"
+#include "unit_fixture.h"
+#include "ww/character.h"
 #include "ww/move.h"
 
 #include <stdlib.h>
@@ -245,6 +247,70 @@ static int testSlashHitsTheOpponent(void)
 	return 0;
 }
 
+// A room with one unit that plays library move 0 (after `edit`, when given) for `ticks`.
+static int ww_PlayInRoom(
+	const double* words, size_t count, const double* edit, size_t editCount, int ticks, bool truncate, uint64_t* hash)
+{
+	UnitFixture f = openRoom(512, 512);
+	wwUnitDef d = wwDefaultUnitDef();
+	d.position = wwMakeVec2(256, 256);
+	wwUnitId unit = wwWorld_CreateUnit(f.context, f.world, &d);
+	ENSURE_EQ_INT(wwWorld_AddMove(f.context, f.world, words, count, "swing", 5), 0);
+	if (edit)
+		ENSURE_EQ_INT(wwWorld_SetMove(f.context, f.world, 0, edit, editCount, "swing", 5), 0);
+	ENSURE(wwUnit_PlayMove(f.context, unit, 0));
+	for (int t = 0; t < ticks; ++t)
+		wwWorld_Step(f.context, f.world);
+	if (truncate)
+	{
+		ENSURE(wwWorld_TruncateMoves(f.context, f.world, 0));
+		wwUnitCharacter uc;
+		ENSURE_EQ_INT(wwWorld_GetUnitCharacters(f.context, f.world, &uc, 1), 1);
+		ENSURE_EQ_INT(uc.move, -1); // it stopped playing the dropped move
+		ENSURE(!wwUnit_PlayMove(f.context, unit, 0));
+		// A snapshot names only moves the library has: it restores.
+		size_t size = wwWorld_GetSnapshotSize(f.context, f.world);
+		uint8_t* bytes = malloc(size);
+		ENSURE(wwWorld_Snapshot(f.context, f.world, bytes, size) == size);
+		ENSURE_EQ_INT(wwWorld_Restore(f.context, f.world, bytes, size), WW_RESTORE_OK);
+		free(bytes);
+	}
+	*hash = wwWorld_Hash(f.context, f.world);
+	closeFixture(&f);
+	return 0;
+}
+
+static int testLibraryMovesAreReplaced(void)
+{
+	double swing[WW_MOVE_HEADER_WORDS + WW_MOVE_KEY_WORDS * WW_SWING_KEYS];
+	size_t n = ww_Words(swing, 1.0, ww_swing, WW_SWING_KEYS);
+	// The same swing with the tip's last key further right.
+	double wider[sizeof(swing) / sizeof(swing[0])];
+	memcpy(wider, swing, sizeof(swing));
+	wider[WW_MOVE_HEADER_WORDS + WW_MOVE_KEY_WORDS * (WW_SWING_KEYS - 1) + 3] = -1.4;
+	uint64_t played, edited, always, ignored;
+	ENSURE(ww_PlayInRoom(swing, n, NULL, 0, 40, false, &played) == 0);
+	ENSURE(ww_PlayInRoom(swing, n, wider, n, 40, false, &edited) == 0);
+	ENSURE(ww_PlayInRoom(wider, n, NULL, 0, 40, false, &always) == 0);
+	ENSURE(played != edited);
+	ENSURE(edited == always); // as if it had always been so
+	ENSURE(ww_PlayInRoom(swing, n, NULL, 0, 20, true, &ignored) == 0);
+
+	UnitFixture f = openRoom(256, 256);
+	ENSURE_EQ_INT(wwWorld_SetMove(f.context, f.world, 0, swing, n, "a", 1), -1); // no library yet
+	ENSURE_EQ_INT(wwWorld_AddMove(f.context, f.world, swing, n, "a", 1), 0);
+	ENSURE_EQ_INT(wwWorld_AddMove(f.context, f.world, swing, n, "b", 1), 1);
+	ENSURE_EQ_INT(wwWorld_SetMove(f.context, f.world, 1, swing, n, "a", 1), -1); // a's name
+	ENSURE_EQ_INT(wwWorld_SetMove(f.context, f.world, 2, swing, n, "c", 1), -1); // past the end
+	ENSURE_EQ_INT(wwWorld_SetMove(f.context, f.world, 1, swing, n - 1, "c", 1), -1); // truncated words
+	ENSURE_EQ_INT(wwWorld_SetMove(f.context, f.world, 1, swing, n, "c", 1), 1); // renamed
+	ENSURE(!wwWorld_TruncateMoves(f.context, f.world, 3));
+	ENSURE(wwWorld_TruncateMoves(f.context, f.world, 1));
+	ENSURE_EQ_INT(wwWorld_AddMove(f.context, f.world, swing, n, "c", 1), 1); // the dropped name is free
+	closeFixture(&f);
+	return 0;
+}
+
 int test_move(void)
 {
 	RUN_TEST(testReadNamesTheBadWord);
@@ -252,5 +318,6 @@ int test_move(void)
 	RUN_TEST(testSwingPassesItsTargets);
 	RUN_TEST(testOutOfReachIsNotMet);
 	RUN_TEST(testSlashHitsTheOpponent);
+	RUN_TEST(testLibraryMovesAreReplaced);
 	return 0;
 }

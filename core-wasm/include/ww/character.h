@@ -168,6 +168,15 @@ wwPhysWorld* wwWorld_GetPhysics(wwContext* context, wwWorldId world);
 /// neither snapshot nor hash (a restore keeps it); a unit's playing of a move is state.
 int32_t wwWorld_AddMove(
 	wwContext* context, wwWorldId world, const double* words, size_t count, const char* name, size_t nameLength);
+/// Replaces library move `index` (below the library's count) with these words and name (its
+/// own or one no other move has): the editor's live edit of a move. A unit playing it drives
+/// toward the new keys from the next tick. Returns `index`, or -1 refused (library unchanged).
+int32_t wwWorld_SetMove(
+	wwContext* context, wwWorldId world, int32_t index, const double* words, size_t count, const char* name, size_t nameLength);
+/// Keeps the library's first `count` moves and drops the rest (a move deleted or the library
+/// reordered); a unit playing a dropped move stops playing it, its last targets staying. False
+/// for a bad world or a count above the library's.
+bool wwWorld_TruncateMoves(wwContext* context, wwWorldId world, int32_t count);
 /// Plays library move `move` on the unit from the next tick (replacing one it plays); the
 /// first play gives the unit the move's character. False for a stale unit or move, or when
 /// the world has WW_WORLD_MOVES characters.

@@ -701,6 +701,21 @@ export class CoreWorld {
     return this.e.ww_world_add_move(this.handle, ptr, wordBytes, ptr + wordBytes, nameBytes.byteLength);
   }
 
+  /** Replaces library move `index` with these words and name (its own or a free one); `index`, -1 when the core refuses. */
+  setMove(index: number, words: Float64Array, name: string): number {
+    const nameBytes = new TextEncoder().encode(name);
+    const wordBytes = words.byteLength;
+    const ptr = this.core.scratch(wordBytes + nameBytes.byteLength + 8);
+    new Float64Array(this.e.memory.buffer, ptr, words.length).set(words);
+    new Uint8Array(this.e.memory.buffer, ptr + wordBytes, nameBytes.byteLength).set(nameBytes);
+    return this.e.ww_world_set_move(this.handle, index, ptr, wordBytes, ptr + wordBytes, nameBytes.byteLength);
+  }
+
+  /** Keeps the library's first `count` moves; units playing a dropped one stop playing it. */
+  truncateMoves(count: number): boolean {
+    return this.e.ww_world_truncate_moves(this.handle, count) !== 0;
+  }
+
   /** The unit plays library move `move` from the next tick (its character does; the first play gives it one). */
   playMove(unit: number, move: number): boolean {
     return this.e.ww_unit_play_move(this.handle, unit, move) !== 0;

@@ -112,7 +112,7 @@ export class Engine {
         return this.startPreview(request.document, request.snapshot);
       case "previewUnits": {
         const s = this.requireSession();
-        const report = s.applyDocument({ ...s.currentDocument, things: request.units.things, groups: request.units.groups });
+        const report = s.applyDocument({ ...s.currentDocument, things: request.units.things, groups: request.units.groups, moves: request.units.moves });
         if (report.restarted) this.inspect = -1;
         this.keepPlayerInPreview();
         this.pump(true);

@@ -30,8 +30,8 @@ export interface LevelUpdated {
   doneAt: number;
 }
 
-/** The parts of a document the units preview reads; the geometry comes from the engine's level. */
-export type PreviewUnits = Pick<LevelDocument, "things" | "groups">;
+/** The parts of a document the units preview reads (its move library too); the geometry comes from the engine's level. */
+export type PreviewUnits = Pick<LevelDocument, "things" | "groups" | "moves">;
 
 export interface RequestMap {
   init: { request: Record<string, never>; result: { buildId: string } };
@@ -53,7 +53,7 @@ export interface RequestMap {
    * on the engine's loaded level; with `snapshot` (after a crash) it resumes from it.
    */
   previewStart: { request: { document: LevelDocument; snapshot?: Uint8Array }; result: { units: number; buildId: string; restoredTick: number | null } };
-  /** The edited units and groups: applied to the running simulation. */
+  /** The edited units, groups and moves: applied to the running simulation. */
   previewUnits: { request: { units: PreviewUnits }; result: LiveEditReport };
   previewControl: { request: { playing?: boolean; speed?: number }; result: null };
   previewStep: { request: { ticks: number }; result: null };

@@ -422,4 +422,79 @@ describe("PreviewSession live group edits", () => {
     expect(characters.length).toBe(2 * UNIT_CHARACTER_STRIDE);
     session.destroy();
   });
+
+  it("move library edits reach the running world: a unit playing the move follows its new keys", async () => {
+    const level = roomsWith(unit(64, 128), unit(200, 128));
+    level.moves = [guardMove("guard"), slashMove()];
+    const core = await loadCoreNode();
+    const run = async (edit: ((doc: LevelDocument) => void) | null) => {
+      const session = new PreviewSession(core, level);
+      session.order([0], { kind: "play", move: "slash_lr" });
+      session.advance(30);
+      if (edit) {
+        const next = structuredClone(level);
+        edit(next);
+        expect(session.applyDocument(next)).toMatchObject({ moves: 1, restarted: false, errors: [] });
+      }
+      session.advance(20);
+      const tip = session.unitCharacters().slice(UnitCharacterField.Bodies, UnitCharacterField.Shapes);
+      const result = { tick: session.tick, hash: session.hash(), tip, session };
+      return result;
+    };
+    const plain = await run(null);
+    const keysMoved = await run((doc) => {
+      const tip = doc.moves[1].tracks.swordTip;
+      tip[2] = { ...tip[2], at: [1.4, -0.6, 1.2] };
+    });
+    expect(keysMoved.tick).toBe(plain.tick);
+    expect(keysMoved.hash).not.toBe(plain.hash);
+    expect(Array.from(keysMoved.tip)).not.toEqual(Array.from(plain.tip));
+    // Editing another move changes nothing for it.
+    const other = await run((doc) => {
+      doc.moves[0].duration = 2;
+    });
+    expect(other.hash).toBe(plain.hash);
+    // After the edit the history starts again and replays exactly.
+    const s = keysMoved.session;
+    const at = s.hash();
+    s.scrubTo(s.tick - 10);
+    s.scrubTo(s.tick + 10);
+    expect(s.hash()).toBe(at);
+    for (const r of [plain, keysMoved, other]) r.session.destroy();
+  });
+
+  it("renamed, added and deleted moves: play orders name the new library", async () => {
+    const level = roomsWith(unit(64, 128), unit(200, 128));
+    level.moves = [guardMove("guard"), slashMove()];
+    const session = new PreviewSession(await loadCoreNode(), level);
+    session.order([1], { kind: "play", move: "slash_lr" });
+    session.advance(10);
+    // Renamed in place: the unit playing it goes on playing it.
+    const renamed = structuredClone(level);
+    renamed.moves[1].name = "cut";
+    expect(session.applyDocument(renamed)).toMatchObject({ moves: 1, errors: [] });
+    expect(session.unitCharacters()[UnitCharacterField.Move]).toBe(1);
+    expect(session.order([0], { kind: "play", move: "slash_lr" })).toHaveLength(1);
+    expect(session.order([0], { kind: "play", move: "cut" })).toEqual([]);
+    // Added: playable at once.
+    const added = structuredClone(renamed);
+    added.moves.push(slashMove("slash_again"));
+    expect(session.applyDocument(added)).toMatchObject({ moves: 1, errors: [] });
+    expect(session.order([0], { kind: "play", move: "slash_again" })).toEqual([]);
+    // Deleted before the others: the library is cut there and built again; those playing stop.
+    const deleted = structuredClone(added);
+    deleted.moves.splice(0, 1);
+    expect(session.applyDocument(deleted)).toMatchObject({ moves: 5, errors: [] }); // 3 dropped, 2 added again
+    session.advance(1);
+    const characters = session.unitCharacters();
+    for (let at = 0; at < characters.length; at += UNIT_CHARACTER_STRIDE) expect(characters[at + UnitCharacterField.Move]).toBe(-1);
+    expect(session.order([0, 1], { kind: "play", move: "slash_again" })).toEqual([]);
+    // Two moves swapped: a replace refused (the name is still taken) cuts there.
+    const swapped = structuredClone(deleted);
+    swapped.moves.reverse();
+    expect(session.applyDocument(swapped)).toMatchObject({ moves: 4, errors: [] }); // 2 dropped, 2 added again
+    expect(session.order([0], { kind: "play", move: "cut" })).toEqual([]);
+    session.advance(30);
+    session.destroy();
+  });
 });

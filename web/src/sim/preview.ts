@@ -59,6 +59,8 @@ export interface LiveEditReport {
   reordered: number;
   /** Groups created, removed, given a new formation or a new group order, in place. */
   groups: number;
+  /** Entries of the world's move library replaced, added or dropped (docs/moves.md, "Moves in levels"). */
+  moves: number;
   /** Units that joined, left or changed group in place. */
   regrouped: number;
   /** The preview had to start again (the core refused a unit); the tick went back to 0. */
@@ -282,7 +284,18 @@ export class PreviewSession {
    * given. Only a change to the groups starts the preview again.
    */
   applyDocument(next: LevelDocument): LiveEditReport {
-    const report: LiveEditReport = { geometry: false, updated: 0, added: 0, removed: 0, reordered: 0, groups: 0, regrouped: 0, restarted: false, errors: [] };
+    const report: LiveEditReport = {
+      geometry: false,
+      updated: 0,
+      added: 0,
+      removed: 0,
+      reordered: 0,
+      groups: 0,
+      regrouped: 0,
+      moves: 0,
+      restarted: false,
+      errors: [],
+    };
     const previous = this.document;
     const bytes = this.sharedLevel ? this.levelBytes : packLevel(next);
     if (!sameBytes(bytes, this.levelBytes)) {
@@ -295,6 +308,8 @@ export class PreviewSession {
       }
     }
     try {
+      // The library first: a unit's edited play order may name a move just added.
+      if (previous.moves !== next.moves) report.moves = this.simulation.setMoves(next);
       // New groups first (units may join them), gone groups last (their members have left).
       const before = groupsById(previous);
       const after = groupsById(next);
@@ -321,7 +336,7 @@ export class PreviewSession {
       this.restartWith(next, previous, report);
       return report;
     }
-    const changed = report.geometry || report.updated + report.added + report.removed + report.reordered + report.groups + report.regrouped > 0;
+    const changed = report.geometry || report.updated + report.added + report.removed + report.reordered + report.groups + report.regrouped + report.moves > 0;
     if (changed) this.clearHistory();
     return report;
   }

@@ -113,6 +113,8 @@ export class Simulation {
 
   /** The names of the world's move library, in library order (a play order names its move). */
   private moveNames: string[] = [];
+  /** The packed words of each library move, to see which ones an edit changed. */
+  private moveWords: Float64Array[] = [];
 
   /** Group handles by document group id (see groupKey), for units added by live edits. */
   private groupHandles = new Map<string, number>();
@@ -194,11 +196,54 @@ export class Simulation {
 
   /** The document's moves, in its order, as the world's library (units and scripts play them by name). */
   private addMoves(document: LevelDocument): void {
-    for (const move of document.moves ?? []) {
-      if (this.world.addMove(packMove(move), move.name) < 0)
-        throw new SimulationError(`the core refused move ${JSON.stringify(move.name)} of the level's library`);
-      this.moveNames.push(move.name);
+    for (const move of document.moves ?? []) this.appendMove(move.name, packMove(move));
+  }
+
+  private appendMove(name: string, words: Float64Array): void {
+    if (this.world.addMove(words, name) < 0) throw new SimulationError(`the core refused move ${JSON.stringify(name)} of the level's library`);
+    this.moveNames.push(name);
+    this.moveWords.push(words);
+  }
+
+  /**
+   * Makes the world's library the document's moves (the editor's live edit of the
+   * library): a move edited or renamed in place is replaced where it is, and a unit
+   * playing it drives toward its new keys from the next tick; when moves were added,
+   * deleted or reordered, the library is cut where the names first differ and the rest
+   * added again (units playing a move past that point stop playing it). Returns how many
+   * library entries changed; throws SimulationError when the core refuses a move.
+   */
+  setMoves(document: LevelDocument): number {
+    this.check();
+    const next = (document.moves ?? []).map((move) => ({ name: move.name, words: packMove(move) }));
+    let changed = 0;
+    let keep = Math.min(next.length, this.moveNames.length);
+    if (next.length !== this.moveNames.length) {
+      keep = 0;
+      while (keep < next.length && keep < this.moveNames.length && next[keep].name === this.moveNames[keep]) keep++;
     }
+    for (let i = 0; i < keep; i++) {
+      if (next[i].name === this.moveNames[i] && sameWords(next[i].words, this.moveWords[i])) continue;
+      // Refused when another move still holds the name (two moves swapped): cut here.
+      if (this.world.setMove(i, next[i].words, next[i].name) !== i) {
+        keep = i;
+        break;
+      }
+      this.moveNames[i] = next[i].name;
+      this.moveWords[i] = next[i].words;
+      changed++;
+    }
+    if (keep < this.moveNames.length) {
+      if (!this.world.truncateMoves(keep)) throw new SimulationError("the core refused to cut the move library");
+      changed += this.moveNames.length - keep;
+      this.moveNames.length = keep;
+      this.moveWords.length = keep;
+    }
+    for (let i = keep; i < next.length; i++) {
+      this.appendMove(next[i].name, next[i].words);
+      changed++;
+    }
+    return changed;
   }
 
   /** The units' characters now (UNIT_CHARACTER_STRIDE numbers each: unit handle, move, bodies in map units). */
@@ -618,4 +663,10 @@ function unitDef(thing: Thing, index: number, group: number): UnitDef {
     group,
     userTag: index,
   };
+}
+
+function sameWords(a: Float64Array, b: Float64Array): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (!Object.is(a[i], b[i])) return false;
+  return true;
 }

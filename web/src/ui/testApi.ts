@@ -7,6 +7,7 @@ import type { LevelDocument } from "../level/types";
 import type { Point } from "../views/plan/camera";
 import type { LiveEditReport } from "../engine/frames";
 import type { UnitPose } from "../views/3d/unitPlacement";
+import type { CharacterPose } from "../views/plan/characterPose";
 import type { TextureState } from "../views/3d/view3dPane";
 import type { SurfaceMove } from "../sim/simulation";
 import type { ScriptPanelState } from "./scriptPanel";
@@ -20,6 +21,8 @@ export interface PreviewSnapshot {
   speed: number;
   /** pathCorners: corners left on the unit's path (the paths overlay), null while no overlay is on. */
   units: { thing: number; x: number; y: number; speed: number; heading: number; state: string; sector: number; pathCorners: number | null }[];
+  /** The units' characters (a unit that played a move): `unit` its index in `units`; points in map units, z up. */
+  characters: (Omit<CharacterPose, "unit"> & { unit: number })[];
   inspected: Record<string, string> | null;
   lastEdit: LiveEditReport | null;
   errors: string[];

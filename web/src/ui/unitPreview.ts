@@ -13,6 +13,7 @@ import { UNIT_DEFAULTS, type Formation, type FormationShape, type LevelDocument,
 import type { EngineClient } from "../engine/client";
 import { PREVIEW_SPEEDS, STATE_STRIDE, StateField, TICK_RATE, UNIT_GONE, type LiveEditReport, type PreviewFrame } from "../engine/frames";
 import { requestFrame } from "../views/frameLoop";
+import { characterPoses } from "../views/plan/characterPose";
 import { scriptClock } from "../views/perf";
 import type { Camera, Point } from "../views/plan/camera";
 import { afterNextPaint, el, replaceKeepingTyping } from "./dom";
@@ -78,7 +79,7 @@ export class UnitPreview {
   /** The last snapshot the engine sent (bytes and tick): after a crash the preview resumes from it. */
   private lastSnapshot: { bytes: Uint8Array; tick: number } | null = null;
   /** The things and groups last sent to the engine (the store replaces an array it changes). */
-  private sentUnits: Pick<LevelDocument, "things" | "groups"> | null = null;
+  private sentUnits: Pick<LevelDocument, "things" | "groups" | "moves"> | null = null;
   private frameAt = 0;
   private pendingDocument: LevelDocument | null = null;
   private sendScheduled = false;
@@ -298,6 +299,9 @@ export class UnitPreview {
         pathCorners: frame.overlays ? frame.overlays.pathStart[i + 1] - frame.overlays.pathStart[i] : null,
       });
     }
+    const unitOfHandle = new Map<number, number>();
+    for (let i = 0; i < frame.things.length; i++) unitOfHandle.set(frame.states[i * STATE_STRIDE + StateField.Handle], i);
+    const characters = characterPoses(frame.characters).map((pose) => ({ ...pose, unit: unitOfHandle.get(pose.unit) ?? -1 }));
     return {
       tick: frame.tick,
       oldest: frame.oldest,
@@ -305,6 +309,7 @@ export class UnitPreview {
       playing: frame.playing,
       speed: frame.speed,
       units,
+      characters,
       inspected: frame.inspection ? inspectionRows(frame.inspection) : null,
       lastEdit: this.lastEdit,
       errors: this.errors.slice(),
@@ -422,15 +427,20 @@ export class UnitPreview {
     const doc = this.pendingDocument;
     this.pendingDocument = null;
     if (!doc || !this.active) return;
-    // Geometry reaches the engine's level by the level sync; the preview needs the units and groups only.
-    if (this.sentUnits && doc.things === this.sentUnits.things && doc.groups === this.sentUnits.groups) return;
+    // Geometry reaches the engine's level by the level sync; the preview needs the units, groups and moves only.
+    const sent = this.sentUnits;
+    if (sent && doc.things === sent.things && doc.groups === sent.groups && doc.moves === sent.moves) return;
     this.sentUnits = doc;
-    this.client.request("previewUnits", { units: { things: doc.things, groups: doc.groups } }).then(
+    this.client.request("previewUnits", { units: { things: doc.things, groups: doc.groups, moves: doc.moves } }).then(
       (report) => {
         this.lastEdit = report;
         if (report.errors.length) {
           this.errors.push(...report.errors);
           this.host.showError(`Preview: ${report.errors.join("; ")}.`);
+        } else if (report.moves > 0) {
+          this.host.setStatus(
+            `Preview: the move library edit reached the running world at tick ${this.frame?.tick ?? 0}; units playing an edited move follow its new keys.`,
+          );
         } else if (report.groups + report.regrouped > 0) {
           this.host.setStatus(
             `Preview: the group edit applied at tick ${this.frame?.tick ?? 0} (${report.groups} group change${report.groups === 1 ? "" : "s"}, ${report.regrouped} unit${report.regrouped === 1 ? "" : "s"} regrouped).`,
