@@ -2,7 +2,7 @@
 // timeline, one target dragged with the gizmo, the swing played, the sword tip
 // seen passing its targets, undo, and the move saved with the level.
 import { expect, test, type Page } from "@playwright/test";
-import { getDocument, openApp } from "./helpers";
+import { click, getDocument, openApp, twoRooms } from "./helpers";
 
 async function panel(page: Page) {
   return page.evaluate(() => window.wrightwood.movePanel());
@@ -30,8 +30,13 @@ async function simulated(page: Page, since: string | undefined): Promise<string>
   return (await panel(page)).simulation!.hash;
 }
 
-test("a swing made on the timeline and with the gizmo plays, passes its targets, undoes and saves", async ({ page }) => {
-  await openApp(page);
+/**
+ * In the open level, as a designer: a new move, keys at 0.4 s and 0.9 s added on the
+ * timeline rows of the tip and the grip, set out to the left and across to the right, and
+ * the last tip target dragged up with the gizmo. Returns the simulation's hash and the
+ * dragged key's target before and after the drag.
+ */
+async function buildSwing(page: Page): Promise<{ hash: string; before: number[]; after: number[] }> {
   await page.locator("#moves-button").click();
   await expect(page.locator("#move-pane")).toBeVisible();
   await page.locator("#move-new").click();
@@ -81,6 +86,12 @@ test("a swing made on the timeline and with the gizmo plays, passes its targets,
   const after = doc.moves[0].tracks.swordTip[2].at;
   expect(after[2]).toBeGreaterThan(before[2] + 0.01); // dragged up the screen: the target rose
   expect(doc.moves[0].tracks.swordTip[2].t).toBe(0.9);
+  return { hash, before, after };
+}
+
+test("a swing made on the timeline and with the gizmo plays, passes its targets, undoes and saves", async ({ page }) => {
+  await openApp(page);
+  const { before, after } = await buildSwing(page);
 
   // The simulated tip passes near both targets (a sword's finite strength: near, not on).
   expect(await tipMiss(page, 1)).toBeLessThan(0.25);
@@ -165,4 +176,85 @@ test("the duel's slash hits the dummy opponent, and a missed key says why", asyn
   await page.locator("#move-key-x").fill("1.6");
   await page.locator("#move-key-x").press("Enter");
   await expect(page.locator("#move-flags li").first()).toContainText("Right hand key at 0.40 s: missed by", { timeout: 15_000 });
+});
+
+/**
+ * The preview's characters over `ms` of wall time, once a frame: for each sample the tick
+ * and, per unit with a character, its sword tip relative to its pelvis (map units).
+ */
+async function swordSamples(page: Page, ms: number) {
+  return page.evaluate(async (span) => {
+    const samples: { tick: number; unit: number; move: number; tip: number[] }[] = [];
+    const end = performance.now() + span;
+    while (performance.now() < end) {
+      const p = window.wrightwood.preview();
+      for (const c of p?.characters ?? []) samples.push({ tick: p!.tick, unit: c.unit, move: c.move, tip: c.tip.map((v, i) => v - c.pelvis[i]) });
+      await new Promise((r) => requestAnimationFrame(r));
+    }
+    return samples;
+  }, ms);
+}
+
+test("the swing made in the editor plays on a unit in a level, from an order and from a script", async ({ page }) => {
+  // The move is made in the level it will play in (two rooms), then saved.
+  await openApp(page);
+  await page.evaluate((d) => window.wrightwood.loadDocument(d), twoRooms());
+  await expect.poll(() => page.evaluate(() => window.wrightwood.document()!.name)).toBe("Two rooms");
+  const { after } = await buildSwing(page);
+  expect(await tipMiss(page, 1)).toBeLessThan(0.25);
+  expect(await tipMiss(page, 2)).toBeLessThan(0.25);
+  const download = page.waitForEvent("download");
+  await page.locator("#save-file").click();
+  const saved = JSON.parse(await (await import("node:fs/promises")).readFile((await (await download).path())!, "utf8"));
+  expect(saved.moves.map((m: { name: string }) => m.name)).toEqual(["move"]);
+
+  // The saved file, with two swordsmen and a script for the second, opened as a file.
+  const level = {
+    ...saved,
+    things: [...saved.things, { type: "unit", x: 64, y: 64, angle: 0 }, { type: "unit", x: 64, y: 192, angle: 0 }],
+    scripts: [{ name: "swing", source: 'on start {\n  play(unit 1, "move")\n}\n' }],
+  };
+  await page.locator("#file-input").setInputFiles({ name: "swing.json", mimeType: "application/json", buffer: Buffer.from(JSON.stringify(level)) });
+  await expect.poll(async () => (await getDocument(page)).things.filter((t) => t.type === "unit").length).toBe(2);
+  await expect.poll(() => page.evaluate(() => window.wrightwood.ready() && window.wrightwood.planDrawn())).toBe(true);
+  const unitThing = (await getDocument(page)).things.findIndex((t) => t.type === "unit");
+
+  // The first unit's order, from the Units panel's Play move picker: stored in the level.
+  await page.keyboard.press("t");
+  // The top bar is wider than a 1280 px window, so the page scrolls sideways when a
+  // control off to the right takes focus (the Moves panel's fields did): back to the left.
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await click(page, { x: 64, y: 64 });
+  await expect.poll(() => page.evaluate(() => window.wrightwood.selection().things)).toEqual([unitThing]);
+  await page.locator("#order-play").selectOption("move");
+  await expect.poll(async () => (await getDocument(page)).things[unitThing].order).toEqual({ kind: "play", move: "move" });
+
+  // Played in the preview: both swordsmen swing, the tip out to the left near the first
+  // target, then across to the right near the second (targets in the pelvis frame, the
+  // units facing +x: the map's axes), the order's and the script's alike.
+  await page.locator("#preview-start").click();
+  await expect.poll(async () => (await page.evaluate(() => window.wrightwood.preview()))?.units.length).toBe(2);
+  await page.locator("#preview-play").click();
+  const samples = await swordSamples(page, 2500);
+  const M = 32; // map units per metre
+  const targets = [
+    { t: 0.4, at: [0.95, 0.75, 0.85] },
+    { t: 0.9, at: after },
+  ];
+  for (const unit of [0, 1]) {
+    const mine = samples.filter((s) => s.unit === unit);
+    expect(mine.length).toBeGreaterThan(30);
+    expect(mine.some((s) => s.move === 0)).toBe(true);
+    for (const target of targets) {
+      const near = mine.filter((s) => Math.abs(s.tick / 60 - target.t) <= 0.25);
+      expect(near.length).toBeGreaterThan(0);
+      // The pelvis stands about where the move view's does: compare in the horizontal plane
+      // and the height above the pelvis, with the editor's tolerance and a little more.
+      const miss = Math.min(...near.map((s) => Math.hypot(s.tip[0] - target.at[0] * M, s.tip[1] - target.at[1] * M, s.tip[2] - target.at[2] * M)));
+      expect(miss, `unit ${unit}'s tip near the key at ${target.t} s`).toBeLessThan(0.35 * M);
+    }
+    // Left, then right: the sweep spans more than a metre across.
+    const lateral = mine.map((s) => s.tip[1]);
+    expect(Math.max(...lateral) - Math.min(...lateral)).toBeGreaterThan(M);
+  }
 });
