@@ -1,5 +1,6 @@
 // Moves: keys to targets, and the move editor's re-simulation (include/ww/move.h).
 #include "ww/move.h"
+#include "phys_core.h" // the joints' drive targets, for the intent pose (read only)
 
 #include <math.h>
 #include <string.h>
@@ -228,6 +229,49 @@ static void ww_PutBodies(float* out, const wwPhysWorld* world, int32_t character
 	}
 }
 
+// The pose the character's drives ask for: from the simulated pelvis out along the joints
+// (created parent first), each child turned so that its joint sits at its drive's target
+// (fb = fa * target, as ww_JointRelative measures it) and anchored where the joint is;
+// bodies attached to another (the sword in its hand) follow their parent.
+static void ww_PutIntent(float* out, const wwPhysWorld* world, int32_t character)
+{
+	const wwPhysCharacter* c = world->characters + character;
+	wwVec3 p[WW_CHARACTER_BODY_COUNT];
+	wwQuat q[WW_CHARACTER_BODY_COUNT];
+	for (int32_t i = 0; i < WW_CHARACTER_BODY_COUNT; ++i)
+	{
+		p[i] = world->bodies[c->firstBody + i].p;
+		q[i] = world->bodies[c->firstBody + i].q;
+	}
+	for (int32_t k = 0; k < WW_CHARACTER_JOINT_COUNT; ++k)
+	{
+		const wwPhysJoint* j = world->joints + c->firstJoint + k;
+		int32_t a = j->a - c->firstBody, b = j->b - c->firstBody;
+		if (a < 0 || b < 0 || a >= WW_CHARACTER_BODY_COUNT || b >= WW_CHARACTER_BODY_COUNT)
+			continue;
+		q[b] = wwQuatNormalize(wwQuatMul(wwQuatMul(q[a], j->frameA), wwQuatMul(j->target, wwQuatConj(j->frameB))));
+		wwVec3 anchor = wwQuatRotate(q[a], j->localA), arm = wwQuatRotate(q[b], j->localB);
+		p[b] = (wwVec3){ p[a].x + anchor.x - arm.x, p[a].y + anchor.y - arm.y, p[a].z + anchor.z - arm.z };
+	}
+	for (int32_t i = 0; i < WW_CHARACTER_BODY_COUNT; ++i)
+	{
+		const wwPhysBody* body = world->bodies + c->firstBody + i;
+		int32_t parent = body->parent - c->firstBody;
+		if (body->parent >= 0 && parent >= 0 && parent < WW_CHARACTER_BODY_COUNT)
+		{
+			wwVec3 r = wwQuatRotate(q[parent], body->attachP);
+			p[i] = (wwVec3){ p[parent].x + r.x, p[parent].y + r.y, p[parent].z + r.z };
+			q[i] = wwQuatNormalize(wwQuatMul(q[parent], body->attachQ));
+		}
+		float* o = out + 7 * i;
+		ww_Put3(o, p[i]);
+		o[3] = (float)q[i].x;
+		o[4] = (float)q[i].y;
+		o[5] = (float)q[i].z;
+		o[6] = (float)q[i].w;
+	}
+}
+
 // One frame at move time t; the tip's speed over the tick of dt seconds before, from lastTip.
 static void ww_PutFrame(
 	float* out, const wwMove* move, const wwPhysWorld* world, bool opponent, double t, double dt, wwVec3 lastTip, double strength)
@@ -259,6 +303,7 @@ static void ww_PutFrame(
 		out[WW_MOVE_FRAME_EFFORT + j] = (float)wwCharacter_GetJointEffort(world, 0, (wwCharacterJoint)j);
 	out[WW_MOVE_FRAME_STRENGTH] = (float)strength;
 	ww_Put3(out + WW_MOVE_FRAME_COM, wwCharacter_GetCenterOfMass(world, 0));
+	ww_PutIntent(out + WW_MOVE_FRAME_INTENT, world, 0);
 }
 
 static bool ww_AddOpponent(wwPhysWorld* world, double distance)
@@ -269,9 +314,10 @@ static bool ww_AddOpponent(wwPhysWorld* world, double distance)
 	return wwCreateCharacter(world, &dummy) == 1;
 }
 
-// The move's character alone, settled for WW_MOVE_SETTLE_TICKS in the move's first pose,
-// then the opponent (if any) placed in front of it.
-static wwPhysWorld* ww_MoveWorld(wwContext* context, const wwMove* move, double opponentDistance)
+// The move's character alone, settled for WW_MOVE_SETTLE_TICKS in the first pose of the
+// chain (the first lead move, else the move), the lead moves played through, then the
+// opponent (if any) placed in front of it.
+static wwPhysWorld* ww_MoveWorld(wwContext* context, const wwMove* move, const wwMoveSimDef* sim, double opponentDistance)
 {
 	wwPhysWorldDef def = wwDefaultPhysWorldDef();
 	def.bodyCapacity = 2 * WW_CHARACTER_BODY_COUNT;
@@ -285,10 +331,21 @@ static wwPhysWorld* ww_MoveWorld(wwContext* context, const wwMove* move, double 
 		wwDestroyPhysWorld(world);
 		return NULL;
 	}
+	const wwMove* first = sim->leadCount > 0 ? sim->lead : move;
 	for (int32_t tick = 0; tick < WW_MOVE_SETTLE_TICKS; ++tick)
 	{
-		wwMove_Apply(move, world, 0, move->character.strength, 0.0);
+		wwMove_Apply(first, world, 0, move->character.strength, 0.0);
 		wwPhysWorld_Step(world);
+	}
+	const double dt = wwDefaultPhysWorldDef().timeStep;
+	for (int32_t i = 0; i < sim->leadCount; ++i)
+	{
+		const int32_t ticks = (int32_t)floor(sim->lead[i].duration / dt + 0.5);
+		for (int32_t tick = 0; tick < ticks; ++tick)
+		{
+			wwMove_Apply(sim->lead + i, world, 0, move->character.strength, dt * (double)tick);
+			wwPhysWorld_Step(world);
+		}
 	}
 	if (opponentDistance > 0.0 && !ww_AddOpponent(world, opponentDistance))
 	{
@@ -324,7 +381,9 @@ wwMoveSimResult wwMove_Simulate(wwContext* context, const wwMove* move, const ww
 	bool opponent = def->opponentDistance > 0.0 && isfinite(def->opponentDistance);
 	if (def->ticks < 0)
 		return result;
-	wwPhysWorld* world = ww_MoveWorld(context, move, opponent ? def->opponentDistance : 0.0);
+	if (def->leadCount < 0 || (def->leadCount > 0 && def->lead == NULL))
+		return result;
+	wwPhysWorld* world = ww_MoveWorld(context, move, def, opponent ? def->opponentDistance : 0.0);
 	if (world == NULL)
 		return result;
 	double dt = wwDefaultPhysWorldDef().timeStep;

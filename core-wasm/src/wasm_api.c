@@ -15,6 +15,7 @@
 #include "ww/script.h"
 #include "ww/world.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -1095,12 +1096,44 @@ static wwMoveError ww_ReadMove(wwMove** move, uint32_t wordsPtr, uint32_t size, 
 	return e;
 }
 
-int32_t ww_move_simulate(uint32_t wordsPtr, uint32_t size, uint32_t ticks, double opponentDistance, uint32_t framesPtr,
-	uint32_t hitsPtr, uint32_t hitCapacity, uint32_t resultPtr)
+// The words of the move starting at word `at` of `count`: its header says how many keys it
+// has (a bad count leaves the rest of the words to it, for wwMove_Read to name).
+static size_t ww_MoveLength(const double* words, size_t at, size_t count)
 {
-	wwMove* move;
-	size_t badWord;
-	wwMoveError e = ww_ReadMove(&move, wordsPtr, size, &badWord);
+	if (count - at < WW_MOVE_HEADER_WORDS)
+		return count - at;
+	double keys = words[at + WW_MOVE_WORD_KEY_COUNT];
+	if (!(keys >= 0.0 && keys <= WW_MOVE_MAX_KEYS) || keys != floor(keys))
+		return count - at;
+	size_t length = WW_MOVE_HEADER_WORDS + (size_t)keys * WW_MOVE_KEY_WORDS;
+	return length < count - at ? length : count - at;
+}
+
+int32_t ww_move_simulate(uint32_t wordsPtr, uint32_t size, uint32_t lead, uint32_t ticks, double opponentDistance,
+	uint32_t framesPtr, uint32_t hitsPtr, uint32_t hitCapacity, uint32_t resultPtr)
+{
+	// The lead moves, then the move, back to back.
+	size_t count = size / sizeof(double), at = 0, badWord = 0;
+	const double* all = wordsPtr != 0 ? WW_PTR(wordsPtr) : NULL;
+	wwMove* moves = lead <= WW_MOVE_MAX_LEAD ? malloc(sizeof(wwMove) * (lead + 1)) : NULL;
+	wwMoveError e = moves == NULL || size % sizeof(double) != 0 || (count > 0 && all == NULL) ? WW_MOVE_TRUNCATED : WW_MOVE_OK;
+	for (uint32_t i = 0; e == WW_MOVE_OK && i <= lead; ++i)
+	{
+		size_t length = i < lead ? ww_MoveLength(all, at, count) : count - at;
+		double* words = malloc(sizeof(double) * (length > 0 ? length : 1));
+		if (words == NULL)
+			e = WW_MOVE_TRUNCATED;
+		else
+		{
+			if (length > 0)
+				memcpy(words, all + at, sizeof(double) * length);
+			e = wwMove_Read(moves + i, words, length, &badWord);
+			badWord += at;
+			free(words);
+		}
+		at += length;
+	}
+	wwMove* move = e == WW_MOVE_OK ? moves + lead : NULL;
 	wwMoveSimResult r = { 0, 0, 0 };
 	wwMoveHit* hits = NULL;
 	if (e == WW_MOVE_OK && ticks <= (uint32_t)(WW_MOVE_MAX_DURATION * 60.0) * 2)
@@ -1112,6 +1145,8 @@ int32_t ww_move_simulate(uint32_t wordsPtr, uint32_t size, uint32_t ticks, doubl
 		def.frames = framesPtr != 0 ? WW_PTR(framesPtr) : NULL;
 		def.hits = hits;
 		def.hitCapacity = hits ? (int32_t)hitCapacity : 0;
+		def.lead = lead > 0 ? moves : NULL;
+		def.leadCount = (int32_t)lead;
 		r = wwMove_Simulate(ww_GetContext(), move, &def);
 		int32_t written = r.hitCount < def.hitCapacity ? r.hitCount : def.hitCapacity;
 		for (int32_t i = 0; i < written; ++i)
@@ -1130,7 +1165,7 @@ int32_t ww_move_simulate(uint32_t wordsPtr, uint32_t size, uint32_t ticks, doubl
 		memcpy(WW_PTR(resultPtr), out, sizeof(out));
 	}
 	free(hits);
-	free(move);
+	free(moves);
 	return (int32_t)e;
 }
 

@@ -11,6 +11,7 @@ import { compileLevelScripts, explain, renderCompile } from "../../web/src/scrip
 import { ScenarioRecorder } from "./scenario";
 import { MOVE_FRAME_STRIDE, MoveFrameField, CharacterPart, simulateMove } from "../../web/src/core/moves";
 import { packMove } from "../../web/src/level/packMove";
+import { moveLead } from "../../web/src/level/validate-moves";
 import { exportWad, ExportError, type WadFormat } from "../../web/src/doom/index";
 
 const USAGE = `usage:
@@ -445,7 +446,9 @@ async function commandMove(args: string[]): Promise<number> {
   if (!Number.isFinite(opponent) || opponent < 0 || opponent > 10)
     throw new UsageError(`--opponent is a distance from 0 to 10 metres, not "${options["--opponent"]}"`);
   const core = await loadCoreNode();
-  const sim = simulateMove(core, packMove(move), ticks, opponent);
+  // From the end pose of the moves it starts after, as the move editor simulates it.
+  const lead = moveLead(document.moves, move).map((m) => packMove(m));
+  const sim = simulateMove(core, packMove(move), ticks, opponent, lead);
   let text = options["--hash"] ? "" : `${path}: move ${JSON.stringify(name)}, ${sim.ticks} ticks, ${sim.hits.length} hit${sim.hits.length === 1 ? "" : "s"}\n`;
   if (options["--trace"]) {
     const hits = new Map<number, typeof sim.hits>();

@@ -42,6 +42,7 @@ typedef enum wwEase
 #define WW_MOVE_MAX_DURATION 60.0 ///< s
 #define WW_MOVE_MAX_REACH 5.0 ///< largest |coordinate| of a point key, m
 #define WW_MOVE_MAX_STRENGTH 10.0
+#define WW_MOVE_MAX_LEAD 16 ///< most moves an `after` chain plays before a move (ww_move_simulate)
 
 /// Word indices of a move's header (f64 each); the keys follow, WW_MOVE_KEY_WORDS each.
 enum wwMoveWord
@@ -126,7 +127,10 @@ enum wwMoveFrameField
 	WW_MOVE_FRAME_EFFORT = WW_MOVE_FRAME_TARGETS + 4 * WW_MOVE_TRACK_STRENGTH, ///< per wwCharacterJoint, 0..1
 	WW_MOVE_FRAME_STRENGTH = WW_MOVE_FRAME_EFFORT + WW_CHARACTER_JOINT_COUNT, ///< strength applied
 	WW_MOVE_FRAME_COM = WW_MOVE_FRAME_STRENGTH + 1, ///< centre of mass x, y, z
-	WW_MOVE_FRAME_STRIDE = WW_MOVE_FRAME_COM + 3
+	/// The intent: per body the pose its joints' drives asked for in the tick (the IK's
+	/// pose), laid out as WW_MOVE_FRAME_BODIES, rooted at the simulated pelvis.
+	WW_MOVE_FRAME_INTENT = WW_MOVE_FRAME_COM + 3,
+	WW_MOVE_FRAME_STRIDE = WW_MOVE_FRAME_INTENT + 7 * WW_CHARACTER_BODY_COUNT
 };
 
 /// One hit of a re-simulation (the move's character is 0, the opponent 1).
@@ -148,6 +152,11 @@ typedef struct wwMoveSimDef
 	float* frames; ///< (ticks + 1) * WW_MOVE_FRAME_STRIDE floats, or NULL
 	wwMoveHit* hits; ///< up to hitCapacity records, or NULL
 	int32_t hitCapacity;
+	/// Moves played before this one, in order, unrecorded (a move's `after` chain, oldest
+	/// first): the character settles in the first one's first pose, plays each for its
+	/// duration, and this move starts from where they left it. NULL / 0: none.
+	const wwMove* lead;
+	int32_t leadCount;
 } wwMoveSimDef;
 
 wwMoveSimDef wwDefaultMoveSimDef(void);

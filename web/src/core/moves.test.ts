@@ -4,9 +4,9 @@ import { describe, expect, it } from "vitest";
 import { MOVE_CHARACTER_FIELDS, MOVE_EASES, MOVE_LIMITS, type Move } from "../level/types";
 import { MOVE_TRACKS } from "../level/validate-moves";
 import { MOVE_FORMAT, MOVE_HEADER_WORDS, MOVE_KEY_WORDS, packMove } from "../level/packMove";
-import { slashMove } from "../moves/presets";
+import { slashMove, thrustMove } from "../moves/presets";
 import { CharacterDefDefaults, Ease, MoveError, MoveKeyWord, MoveLimits, MoveTrack, MoveWord } from "./abi.generated";
-import { MOVE_FRAME_STRIDE, MoveFrameField, MoveWordsError, moveShapes, simulateMove } from "./moves";
+import { CharacterPart, MOVE_FRAME_STRIDE, MoveFrameField, MoveWordsError, moveShapes, simulateMove } from "./moves";
 import { loadCoreNode } from "./node";
 import { random } from "../../../tests/support/randomPoints";
 
@@ -20,6 +20,7 @@ describe("moves in the core", () => {
       maxDuration: MoveLimits.maxDuration,
       maxReach: MoveLimits.maxReach,
       maxStrength: MoveLimits.maxStrength,
+      maxLead: MoveLimits.maxLead,
     });
     expect(MOVE_TRACKS.map((t) => t.key)).toEqual(["rightHand", "leftHand", "swordTip", "strength"]);
     expect([MoveTrack.RightHand, MoveTrack.LeftHand, MoveTrack.SwordTip, MoveTrack.Strength]).toEqual([0, 1, 2, 3]);
@@ -121,5 +122,63 @@ describe("moves in the core", () => {
     }));
     const move: Move = { ...slashMove(), duration: 10, tracks: { rightHand: keys, leftHand: [], swordTip: [], strength: [] } };
     expect(simulateMove(core, packMove(move), 60).ticks).toBe(60);
+  });
+
+  it("the intent (the pose the drives ask for) leads the simulated body toward the targets", async () => {
+    const core = await loadCoreNode();
+    const words = packMove(slashMove());
+    const sim = simulateMove(core, words, 90, 0);
+    const sword = moveShapes(core, words)[CharacterPart.Sword];
+    // The sword capsule's far end (its local z) in a pose record at `at`.
+    const tipOf = (f: Float32Array, at: number) => {
+      const o = at + 7 * CharacterPart.Sword;
+      const [x, y, z, w] = [f[o + 3], f[o + 4], f[o + 5], f[o + 6]];
+      const v = [sword.offset[0], sword.offset[1], sword.offset[2] + sword.halfLength];
+      const c = [y * v[2] - z * v[1], z * v[0] - x * v[2], x * v[1] - y * v[0]];
+      return [
+        f[o] + v[0] + 2 * (w * c[0] + y * c[2] - z * c[1]),
+        f[o + 1] + v[1] + 2 * (w * c[1] + z * c[0] - x * c[2]),
+        f[o + 2] + v[2] + 2 * (w * c[2] + x * c[1] - y * c[0]),
+      ];
+    };
+    let intentMiss = 0,
+      simulatedMiss = 0,
+      worstIntent = 0;
+    for (let tick = 0; tick <= sim.ticks; tick++) {
+      const f = sim.frames.subarray(tick * MOVE_FRAME_STRIDE, (tick + 1) * MOVE_FRAME_STRIDE);
+      const target = f.subarray(MoveFrameField.Targets + 4 * MoveTrack.SwordTip);
+      const intent = distance(tipOf(f, MoveFrameField.Intent), target);
+      intentMiss += intent;
+      worstIntent = Math.max(worstIntent, intent);
+      simulatedMiss += distance(f.subarray(MoveFrameField.Tip), target);
+      if (tick === 0) {
+        // Settled in the first pose: the body is where its drives want it, to a few cm of sag.
+        for (let part = 0; part < CharacterPart.Count; part++)
+          expect(distance(f.subarray(MoveFrameField.Intent + 7 * part), f.subarray(MoveFrameField.Bodies + 7 * part))).toBeLessThan(0.05);
+      }
+    }
+    expect(worstIntent).toBeLessThan(0.2);
+    expect(intentMiss).toBeLessThan(0.6 * simulatedMiss);
+  });
+
+  it("a move after another starts from that move's end pose; without `after` it is unchanged", async () => {
+    const core = await loadCoreNode();
+    const slash = packMove(slashMove());
+    const thrust = packMove(thrustMove());
+    const first = simulateMove(core, slash, 90, 0);
+    const alone = simulateMove(core, thrust, 60, 0);
+    const chained = simulateMove(core, thrust, 60, 0, [slash]);
+    // Frame 0 of the chained move is the slash's last frame, body for body.
+    const end = first.frames.subarray(first.ticks * MOVE_FRAME_STRIDE + MoveFrameField.Bodies, first.ticks * MOVE_FRAME_STRIDE + MoveFrameField.Opponent);
+    expect(Array.from(chained.frames.subarray(MoveFrameField.Bodies, MoveFrameField.Opponent))).toEqual(Array.from(end));
+    expect(chained.hash).not.toBe(alone.hash);
+    expect(simulateMove(core, thrust, 60, 0, []).hash).toBe(alone.hash);
+    // A bad lead move is named by its word in the whole buffer.
+    const bad = slash.slice();
+    bad[MoveWord.Duration] = -1;
+    expect(() => simulateMove(core, thrust, 60, 0, [bad])).toThrow(new MoveWordsError(MoveError.BadValue, MoveWord.Duration));
+    const badSecond = thrust.slice();
+    badSecond[MoveWord.Duration] = -1;
+    expect(() => simulateMove(core, badSecond, 60, 0, [slash])).toThrow(new MoveWordsError(MoveError.BadValue, slash.length + MoveWord.Duration));
   });
 });

@@ -2,7 +2,7 @@
 // words in, every tick's pose, targets, tip speed and joint effort out, and the
 // hits. A fresh physics world per call, so the result depends on the move alone.
 
-import { CharacterJoint, CharacterPart, MoveError, MoveFrameField, ShapeType, Strides } from "./abi.generated";
+import { CharacterJoint, CharacterPart, MoveError, MoveFrameField, MoveLimits, ShapeType, Strides } from "./abi.generated";
 import { CoreAbortError, type Core } from "./core";
 
 export { CharacterJoint, CharacterPart, MoveFrameField, ShapeType };
@@ -71,18 +71,31 @@ function copyWords(core: Core, words: Float64Array): number {
   return ptr;
 }
 
-/** Simulates a packed move (level/packMove.ts) for `ticks` ticks; an opponent stands `opponentDistance` m in front (0: none). */
-export function simulateMove(core: Core, words: Float64Array, ticks: number, opponentDistance = 0): MoveSimulation {
+/** Most moves an `after` chain plays before the move (the core's bound in ww_move_simulate). */
+export const MAX_MOVE_LEAD = MoveLimits.maxLead;
+
+/**
+ * Simulates a packed move (level/packMove.ts) for `ticks` ticks; an opponent stands
+ * `opponentDistance` m in front (0: none). `lead`: packed moves played first, oldest
+ * first, unrecorded (the move's `after` chain): the move starts from where they end.
+ */
+export function simulateMove(core: Core, words: Float64Array, ticks: number, opponentDistance = 0, lead: readonly Float64Array[] = []): MoveSimulation {
   const e = core.raw();
   const frameBytes = (ticks + 1) * MOVE_FRAME_STRIDE * 4;
-  const wordsPtr = copyWords(core, words);
+  const all = new Float64Array(lead.reduce((n, w) => n + w.length, words.length));
+  let at = 0;
+  for (const w of [...lead, words]) {
+    all.set(w, at);
+    at += w.length;
+  }
+  const wordsPtr = copyWords(core, all);
   const framesPtr = e.ww_alloc(frameBytes);
   const hitsPtr = e.ww_alloc(HIT_CAPACITY * Strides.moveHit * 8);
   const resultPtr = e.ww_alloc(5 * 8);
   try {
     if (framesPtr === 0 || hitsPtr === 0 || resultPtr === 0)
       throw new CoreAbortError(`the core could not allocate ${frameBytes} bytes for ${ticks} ticks of a move`);
-    const code = e.ww_move_simulate(wordsPtr, words.byteLength, ticks, opponentDistance, framesPtr, hitsPtr, HIT_CAPACITY, resultPtr);
+    const code = e.ww_move_simulate(wordsPtr, all.byteLength, lead.length, ticks, opponentDistance, framesPtr, hitsPtr, HIT_CAPACITY, resultPtr);
     const result = new Float64Array(e.memory.buffer, resultPtr, 5);
     if (code !== MoveError.Ok) throw new MoveWordsError(code, result[4]);
     const stepped = result[0];

@@ -27,7 +27,7 @@ import { buildStairs, makeDoor, type DoorTextures, type StairOptions } from "./o
 import { flipSelection, rotateSelection, scaleSelection } from "./ops/transform";
 import { replaceValues, type FindField } from "./ops/findReplace";
 import { addScript, addSectorHandler, deleteScript, renameScript, setScriptSource, type SectorHandlerEvent } from "./ops/scripts";
-import { addKey, addMove, deleteKeys, deleteMove, renameMove, setKey, setMoveDuration, shiftKeys, type KeyPatch, type KeyRef } from "./ops/moves";
+import { addKey, addMove, deleteKeys, deleteMove, renameMove, setKey, setMoveAfter, setMoveDuration, shiftKeys, type KeyPatch, type KeyRef } from "./ops/moves";
 import type { Move, MoveTrackName } from "../level/types";
 import type { OpResult } from "./result";
 import type { EdgePair, Selection } from "./selection";
@@ -96,6 +96,8 @@ export const commands = {
   deleteMove: (index: number, name: string) => command(`Delete move ${name}`, (d) => deleteMove(d, index)),
   renameMove: (index: number, name: string) => command(`Rename move to ${name}`, (d) => renameMove(d, index, name)),
   setMoveDuration: (index: number, duration: number) => command(`Set move duration to ${duration} s`, (d) => setMoveDuration(d, index, duration)),
+  setMoveAfter: (index: number, after: string | undefined) =>
+    command(after === undefined ? "Start move from its first pose" : `Start move after ${after}`, (d) => setMoveAfter(d, index, after)),
   addKey: (move: number, track: MoveTrackName, key: KeyPatch & { t: number }) => command(`Add ${track} key`, (d) => addKey(d, move, track, key)),
   setKey: (ref: KeyRef, patch: KeyPatch) => command(`Edit ${ref.track} key`, (d) => setKey(d, ref, patch)),
   shiftKeys: (refs: readonly KeyRef[], dt: number, ripple = false) =>

@@ -227,7 +227,8 @@ export class Engine {
         return this.routeWidths(request.document);
       case "simulateMove": {
         const words = packMove(request.move);
-        const simulation = simulateMove(this.core, words, Math.round(request.move.duration * 60), request.opponent);
+        const lead = (request.lead ?? []).map((m) => packMove(m));
+        const simulation = simulateMove(this.core, words, Math.round(request.move.duration * 60), request.opponent, lead);
         return request.shapes ? { simulation, shapes: moveShapes(this.core, words) } : { simulation };
       }
     }

@@ -97,7 +97,11 @@ export interface RequestMap {
    * physics world of its own (not the preview's), every tick recorded
    * (core/moves.ts); with `shapes`, the character's body shapes too.
    */
-  simulateMove: { request: { move: Move; opponent: number; shapes?: boolean }; result: { simulation: MoveSimulation; shapes?: BodyShape[] } };
+  simulateMove: {
+    /** `lead`: the moves its `after` chain plays first, oldest first (validate-moves.ts moveLead). */
+    request: { move: Move; opponent: number; shapes?: boolean; lead?: Move[] };
+    result: { simulation: MoveSimulation; shapes?: BodyShape[] };
+  };
 
   /**
    * The script debugger (docs/scripting.md "Debugging"). Breakpoints replace the

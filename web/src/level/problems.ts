@@ -34,6 +34,7 @@ export const PROBLEM_SEVERITY: Readonly<Record<ProblemCode, Severity>> = {
   "duplicate-script-name": "error",
   "duplicate-move-name": "error",
   "move-key-order": "error",
+  "move-chain": "error",
   "unit-field-ignored": "warning",
   "unit-too-wide": "warning",
   "formation-too-wide": "warning",

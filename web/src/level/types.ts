@@ -240,7 +240,7 @@ export interface LevelDocument {
 }
 
 /** The core's bounds on a move (include/ww/move.h; web/src/core/abi.test.ts checks them). */
-export const MOVE_LIMITS = { maxKeys: 2048, maxDuration: 60, maxReach: 5, maxStrength: 10 } as const;
+export const MOVE_LIMITS = { maxKeys: 2048, maxDuration: 60, maxReach: 5, maxStrength: 10, maxLead: 16 } as const;
 
 /** A move character's fields: the core's default and its range (the core refuses a value outside). */
 export const MOVE_CHARACTER_FIELDS = {
@@ -305,6 +305,11 @@ export interface Move {
   duration: number;
   character: MoveCharacter;
   tracks: MoveTracks;
+  /**
+   * The move it follows (another move's name): the move editor simulates that move (and
+   * what it follows) first and starts this one from its end pose. Absent: from the first pose.
+   */
+  after?: string;
 }
 
 export type Severity = "error" | "warning";
@@ -350,6 +355,7 @@ export type ProblemCode =
   | "duplicate-script-name"
   | "duplicate-move-name"
   | "move-key-order"
+  | "move-chain"
   | "unit-field-ignored"
   | "unit-too-wide"
   | "formation-too-wide"

@@ -192,7 +192,55 @@ function readMove(fields: FieldReader, names: Set<string>, index: number): Move 
       `${label} has ${keyCount} keys, more than the ${MOVE_LIMITS.maxKeys} a move may hold; split it into several moves.`,
     );
   }
-  return { name, tags, duration, character, tracks };
+  const move: Move = { name, tags, duration, character, tracks };
+  const after = own.string("after", false);
+  if (after !== undefined) move.after = after;
+  return move;
+}
+
+/**
+ * A move's `after` names another move of the library, and following the names never
+ * comes back to a move nor runs past MOVE_LIMITS.maxLead moves (the core plays at most so
+ * many before a move).
+ */
+function checkChains(moves: readonly Move[], report: ProblemReport): void {
+  const byName = new Map(moves.map((move) => [move.name, move]));
+  moves.forEach((move, i) => {
+    if (move.after === undefined) return;
+    const path = `$.moves[${i}].after`;
+    if (!byName.has(move.after) || move.after === move.name) {
+      const why = move.after === move.name ? "itself" : `${JSON.stringify(move.after)}, which the library does not have`;
+      report.add("dangling-index", path, `Move "${move.name}" starts after ${why}; name another move of the library, or remove "after".`);
+      return;
+    }
+    const seen = new Set([move.name]);
+    let at: Move | undefined = byName.get(move.after);
+    let lead = 0;
+    while (at) {
+      if (seen.has(at.name)) {
+        report.add("move-chain", path, `Move "${move.name}"'s "after" chain comes back to "${at.name}"; a chain of moves must have a first move.`);
+        return;
+      }
+      seen.add(at.name);
+      lead++;
+      at = at.after === undefined ? undefined : byName.get(at.after);
+    }
+    if (lead > MOVE_LIMITS.maxLead) {
+      report.add("move-chain", path, `Move "${move.name}" starts after a chain of ${lead} moves; at most ${MOVE_LIMITS.maxLead} may come before a move.`);
+    }
+  });
+}
+
+/** The moves a move's `after` chain plays before it, oldest first (a validated library: no cycles). */
+export function moveLead(moves: readonly Move[], move: Move): Move[] {
+  const byName = new Map(moves.map((m) => [m.name, m]));
+  const lead: Move[] = [];
+  for (let at = move.after === undefined ? undefined : byName.get(move.after); at && lead.length < MOVE_LIMITS.maxLead;) {
+    if (at === move || lead.includes(at)) break;
+    lead.unshift(at);
+    at = at.after === undefined ? undefined : byName.get(at.after);
+  }
+  return lead;
 }
 
 /** Moves a level may have and the longest name, bytes: what the core's world library holds (WW_WORLD_MOVES, WW_MOVE_NAME_MAX). */
@@ -207,11 +255,13 @@ export function readMoves(items: unknown[], report: ProblemReport): Move[] {
       "$.moves",
       `The level has ${items.length} moves; a level holds at most ${MAX_MOVES} (the world's move library). Delete some or move them to another level.`,
     );
-  return readEach(
+  const moves = readEach(
     items,
     "$.moves",
     (i) => `Move ${i}`,
     report,
     (fields, i) => readMove(fields, names, i),
   );
+  checkChains(moves, report);
+  return moves;
 }

@@ -11,6 +11,7 @@ import type { EngineRequests } from "../engine/protocol";
 import type { BodyShape, MoveSimulation } from "../core/moves";
 import { fastestTip, flagKeys, strikes, type KeyFlag, type Strike } from "../moves/outcome";
 import { DEFAULT_EASE } from "../level/packMove";
+import { moveLead } from "../level/validate-moves";
 import { MoveScene } from "../views/move/moveScene";
 import { Timeline } from "../views/move/timeline";
 import { requestFrame } from "../views/frameLoop";
@@ -47,6 +48,8 @@ export interface MovePanelState {
   flags: KeyFlag[];
   /** Milliseconds from an edit to its simulation being shown, the last few. */
   resimMs: number[];
+  /** Whether the intent ghost is drawn. */
+  ghost: boolean;
 }
 
 export class MovePanel {
@@ -66,12 +69,16 @@ export class MovePanel {
   private speed = 1;
   private loop = true;
   private opponent = true;
+  /** Whether the move view draws the intent ghost (the IK's pose). */
+  private ghost = true;
   private ripple = false;
   /** The range Loop plays (the whole move when null), s. */
   private range: [number, number] | null = null;
   private sim: MoveSimulation | null = null;
   private simulated: Move | null = null;
   private simulatedOpponent = false;
+  /** The `after` chain the simulation shown played first. */
+  private simulatedLead: Move[] = [];
   private shapesFor = "";
   private flags: KeyFlag[] = [];
   /** The shown simulation's hits grouped into strikes (once per simulation, not per frame). */
@@ -154,6 +161,7 @@ export class MovePanel {
           : null,
       flags: this.flags,
       resimMs: [...this.resimMs],
+      ghost: this.scene?.ghostVisible ?? false,
     };
   }
 
@@ -164,6 +172,8 @@ export class MovePanel {
     gizmo(): { x: number; y: number } | null;
     project(point: number[]): { x: number; y: number };
     tipAt(time: number): number[] | null;
+    /** The ghost's sword tip at `time` (world, m): where the IK asks the tip to be. */
+    intentTipAt(time: number): number[] | null;
     targetOf(track: MovePointTrackName, key: number): number[] | null;
   } {
     const offset = (canvas: HTMLCanvasElement, p: { x: number; y: number } | null) => {
@@ -180,6 +190,7 @@ export class MovePanel {
       },
       project: (point) => offset(this.sceneCanvas, this.scene!.project(point))!,
       tipAt: (time) => this.scene?.actualAt(Math.round(time * 60), "swordTip") ?? null,
+      intentTipAt: (time) => this.scene?.intentTipAt(Math.round(time * 60)) ?? null,
       targetOf: (track, key) => {
         const k = this.currentMove()?.tracks[track][key];
         return k ? (this.scene?.targetAt(Math.round(k.t * 60), track) ?? null) : null;
@@ -200,6 +211,7 @@ export class MovePanel {
 
   private makeScene(): MoveScene {
     const scene = new MoveScene(this.sceneCanvas);
+    scene.setGhostShown(this.ghost);
     scene.onKeyDrag = (at, done) => this.dragTarget(at, done);
     return scene;
   }
@@ -207,9 +219,28 @@ export class MovePanel {
   private refresh(): void {
     this.renderHead();
     this.renderInspector();
-    const move = this.currentMove();
-    if (move && (move !== this.simulated || this.opponent !== this.simulatedOpponent)) void this.simulate();
+    if (this.stale()) void this.simulate();
     this.drawViews();
+  }
+
+  /** The moves the current one starts after (its `after` chain), oldest first. */
+  private currentLead(): Move[] {
+    const doc = this.host.document();
+    const move = this.currentMove();
+    return doc && move ? moveLead(doc.moves, move) : [];
+  }
+
+  /** Whether the simulation shown is not of the current move, chain and opponent. */
+  private stale(): boolean {
+    const move = this.currentMove();
+    if (!move) return false;
+    const lead = this.currentLead();
+    return (
+      move !== this.simulated ||
+      this.opponent !== this.simulatedOpponent ||
+      lead.length !== this.simulatedLead.length ||
+      lead.some((m, i) => m !== this.simulatedLead[i])
+    );
   }
 
   private async simulate(): Promise<void> {
@@ -219,10 +250,17 @@ export class MovePanel {
     this.inFlight = true;
     const shapesKey = JSON.stringify(move.character);
     const opponent = this.opponent;
+    const lead = this.currentLead();
     try {
-      const answer = await this.host.request("simulateMove", { move, opponent: opponent ? OPPONENT_DISTANCE : 0, shapes: shapesKey !== this.shapesFor });
+      const answer = await this.host.request("simulateMove", {
+        move,
+        opponent: opponent ? OPPONENT_DISTANCE : 0,
+        shapes: shapesKey !== this.shapesFor,
+        lead,
+      });
       this.sim = answer.simulation;
       this.simulated = move;
+      this.simulatedLead = lead;
       this.simulatedOpponent = opponent;
       if (answer.shapes || opponent !== this.shapesOpponent) this.setShapes(answer.shapes ?? this.lastShapes, shapesKey, opponent);
       this.flags = flagKeys(move, answer.simulation);
@@ -241,8 +279,7 @@ export class MovePanel {
     } finally {
       this.inFlight = false;
     }
-    const latest = this.currentMove();
-    if (latest && (latest !== this.simulated || this.opponent !== this.simulatedOpponent)) void this.simulate();
+    if (this.stale()) void this.simulate();
   }
 
   /** New figures: when the character's shapes or the opponent's presence change (not on every edit). */
@@ -302,6 +339,20 @@ export class MovePanel {
       const index = this.currentIndex();
       if (index >= 0) this.runEdit(commands.setMoveDuration(index, Number(duration.value)));
     });
+    // Chaining: the move starts from the end pose of the one it comes after.
+    const after = el("select", {
+      id: "move-after",
+      "aria-label": "Starts after",
+      title: "The move starts from the end pose of this move (the chain is simulated first)",
+      disabled: !move,
+    });
+    after.append(el("option", { value: "", text: "from its first pose", selected: move?.after === undefined }));
+    for (const m of moves) if (m !== move) after.append(el("option", { value: m.name, text: `after ${m.name}`, selected: m.name === move?.after }));
+    after.addEventListener("change", () => {
+      const index = this.currentIndex();
+      if (index >= 0) this.runEdit(commands.setMoveAfter(index, after.value === "" ? undefined : after.value));
+      after.blur();
+    });
     const remove = el("button", { type: "button", id: "move-delete", text: "Delete", disabled: !move });
     remove.addEventListener("click", () => {
       const index = this.currentIndex();
@@ -330,6 +381,7 @@ export class MovePanel {
       add,
       name,
       el("label", { class: "move-check" }, duration, "s"),
+      after,
       remove,
       exportButton,
       play,
@@ -340,6 +392,10 @@ export class MovePanel {
         this.refresh();
       }),
       check("move-ripple", "Ripple", this.ripple, (v) => (this.ripple = v)),
+      check("move-ghost", "Ghost", this.ghost, (v) => {
+        this.ghost = v;
+        this.scene?.setGhostShown(v);
+      }),
     );
   }
 

@@ -57,15 +57,48 @@ export function addMove(doc: LevelDocument, name: string, move?: Move): OpResult
   return success({ ...doc, moves: [...doc.moves, { ...(move ?? guardMove(name)), name }] });
 }
 
+/** Deletes a move; moves that started after it start from their own first pose again. */
 export function deleteMove(doc: LevelDocument, index: number): OpResult {
-  if (!doc.moves[index]) return refuse(`The level has no move ${index}.`);
-  return success({ ...doc, moves: doc.moves.filter((_, i) => i !== index) });
+  const gone = doc.moves[index];
+  if (!gone) return refuse(`The level has no move ${index}.`);
+  const moves = doc.moves.filter((_, i) => i !== index).map((m) => (m.after === gone.name ? withoutAfter(m) : m));
+  return success({ ...doc, moves });
 }
 
+/** Renames a move; moves that start after it follow the new name. */
 export function renameMove(doc: LevelDocument, index: number, name: string): OpResult {
   const problem = moveNameProblem(doc, name, index);
   if (problem) return refuse(problem);
-  return withMove(doc, index, (m) => (m.name === name ? `The move is already named "${name}".` : { ...m, name }));
+  const old = doc.moves[index]?.name;
+  const renamed = withMove(doc, index, (m) => (m.name === name ? `The move is already named "${name}".` : { ...m, name }));
+  if (!renamed.ok) return renamed;
+  return success({ ...renamed.doc, moves: renamed.doc.moves.map((m) => (m.after === old && m.name !== name ? { ...m, after: name } : m)) });
+}
+
+function withoutAfter(move: Move): Move {
+  const next = { ...move };
+  delete next.after;
+  return next;
+}
+
+/**
+ * Makes move `index` start after move `after` (its simulation starts from that move's end
+ * pose), or from its own first pose (undefined). Refused for an unknown move, itself, a
+ * chain that would come back to it, or one longer than MOVE_LIMITS.maxLead.
+ */
+export function setMoveAfter(doc: LevelDocument, index: number, after: string | undefined): OpResult {
+  return withMove(doc, index, (m) => {
+    if (after === undefined) return m.after === undefined ? "The move already starts from its own first pose." : withoutAfter(m);
+    if (after === m.name) return "A move cannot start after itself.";
+    const byName = new Map(doc.moves.map((move) => [move.name, move]));
+    if (!byName.has(after)) return `The level has no move "${after}" to start after.`;
+    let lead = 0;
+    for (let at = byName.get(after); at; at = at.after === undefined ? undefined : byName.get(at.after)) {
+      if (at.name === m.name) return `"${after}" already comes after "${m.name}" (directly or through others): a chain must have a first move.`;
+      if (++lead > MOVE_LIMITS.maxLead) return `At most ${MOVE_LIMITS.maxLead} moves may come before a move.`;
+    }
+    return { ...m, after };
+  });
 }
 
 /** A new duration; refused when it would leave keys past the end (delete or move them first). */

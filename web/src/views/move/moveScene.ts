@@ -1,7 +1,8 @@
 // The move view (docs/moves.md): the simulated swordsman and a dummy opponent on
 // a floor, drawn from one frame of a move's re-simulation; the targets of the
 // tracks, their paths, the sword tip's trail coloured by speed, and a heat map
-// of the joints' effort on the bodies. A gizmo (three.js TransformControls) on
+// of the joints' effort on the bodies, and the intent: the pose the IK asks for,
+// as a translucent ghost over the simulated body. A gizmo (three.js TransformControls) on
 // the selected key drags its target; the panel turns the drag into an edit.
 
 import * as THREE from "three";
@@ -45,6 +46,7 @@ const BODY = new THREE.Color(0xc9b79c);
 const SWORD = new THREE.Color(0xdfe6ee);
 const STRAINED = new THREE.Color(0xff3b30);
 const OPPONENT = new THREE.Color(0x8a8f98);
+const GHOST = new THREE.Color(0x9fd8ff);
 
 /** A figure: one mesh per part, placed from a frame's body records. */
 class Figure {
@@ -94,6 +96,10 @@ export class MoveScene {
   private readonly gizmo: TransformControls;
   private readonly handle = new THREE.Object3D();
   private hero: Figure | null = null;
+  /** The intent: the pose the drives ask for (the IK's), translucent beside the simulated body. */
+  private ghost: Figure | null = null;
+  private ghostShown = true;
+  private shapes: BodyShape[] | null = null;
   private opponent: Figure | null = null;
   private readonly targets = new Map<MovePointTrackName, THREE.Mesh>();
   private readonly paths = new THREE.Group();
@@ -148,7 +154,8 @@ export class MoveScene {
 
   /** The character's (and the opponent's) shapes: called when the character changes. */
   setShapes(shapes: BodyShape[], opponent: boolean): void {
-    for (const f of [this.hero, this.opponent]) {
+    this.shapes = shapes;
+    for (const f of [this.hero, this.ghost, this.opponent]) {
       if (f) {
         this.scene.remove(f.group);
         f.dispose();
@@ -156,6 +163,15 @@ export class MoveScene {
     }
     this.hero = new Figure(shapes, (part) => (part === CharacterPart.Sword ? SWORD : BODY));
     this.scene.add(this.hero.group);
+    this.ghost = new Figure(shapes, () => GHOST);
+    for (const mesh of this.ghost.meshes) {
+      const material = mesh.material as THREE.MeshStandardMaterial;
+      material.transparent = true;
+      material.opacity = 0.28;
+      material.depthWrite = false;
+    }
+    this.ghost.group.visible = this.ghostShown;
+    this.scene.add(this.ghost.group);
     this.opponent = opponent ? new Figure(shapes, (part) => (part === CharacterPart.Sword ? SWORD : OPPONENT)) : null;
     if (this.opponent) this.scene.add(this.opponent.group);
     this.showTick(this.tick);
@@ -175,6 +191,7 @@ export class MoveScene {
     if (!sim || !this.hero) return this.invalidate();
     const f = this.frame(tick);
     this.hero.place(f, MoveFrameField.Bodies, f.subarray(MoveFrameField.Effort));
+    this.ghost?.place(f, MoveFrameField.Intent, null);
     this.opponent?.place(f, MoveFrameField.Opponent, null);
     for (const track of POINT_TRACKS) {
       const sphere = this.targets.get(track)!;
@@ -184,6 +201,18 @@ export class MoveScene {
     }
     this.placeHandle();
     this.invalidate();
+  }
+
+  /** Shows or hides the intent ghost. */
+  setGhostShown(shown: boolean): void {
+    this.ghostShown = shown;
+    if (this.ghost) this.ghost.group.visible = shown;
+    this.invalidate();
+  }
+
+  /** Whether the ghost is drawn now (the test API). */
+  get ghostVisible(): boolean {
+    return this.ghost?.group.visible ?? false;
   }
 
   /** Puts the gizmo on a key (null: none). */
@@ -210,6 +239,18 @@ export class MoveScene {
   /** The actual point of a track at `tick` (world, m). */
   actualAt(tick: number, track: MovePointTrackName): [number, number, number] | null {
     return this.sim ? actualPoint(this.frame(Math.min(tick, this.sim.ticks)), track) : null;
+  }
+
+  /** The ghost's sword tip at `tick` (world, m): the end of the sword capsule (its local z) in the intent pose. */
+  intentTipAt(tick: number): [number, number, number] | null {
+    const shape = this.shapes?.[CharacterPart.Sword];
+    if (!this.sim || !shape) return null;
+    const f = this.frame(Math.min(tick, this.sim.ticks));
+    const o = MoveFrameField.Intent + 7 * CharacterPart.Sword;
+    const end = new THREE.Vector3(shape.offset[0], shape.offset[1], shape.offset[2] + shape.halfLength).applyQuaternion(
+      new THREE.Quaternion(f[o + 3], f[o + 4], f[o + 5], f[o + 6]),
+    );
+    return [f[o] + end.x, f[o + 1] + end.y, f[o + 2] + end.z];
   }
 
   /** A track's target at `tick` (world, m), null when off then. */
