@@ -2,7 +2,7 @@
 // timeline, one target dragged with the gizmo, the swing played, the sword tip
 // seen passing its targets, undo, and the move saved with the level.
 import { expect, test, type Page } from "@playwright/test";
-import { click, getDocument, openApp, twoRooms } from "./helpers";
+import { click, getDocument, openApp, planColoursNear, twoRooms } from "./helpers";
 
 async function panel(page: Page) {
   return page.evaluate(() => window.wrightwood.movePanel());
@@ -98,6 +98,21 @@ test("a swing made on the timeline and with the gizmo plays, passes its targets,
   expect(await tipMiss(page, 2)).toBeLessThan(0.25);
   const state = await panel(page);
   expect(state.simulation!.fastestTip).toBeGreaterThan(2);
+
+  // The intent ghost: where the IK asks the tip to be, nearer each target than the body gets.
+  expect(state.ghost).toBe(true);
+  const intentMiss = (key: number) =>
+    page.evaluate((k) => {
+      const locate = window.wrightwood.moveLocate();
+      const target = locate.targetOf("swordTip", k)!;
+      const tip = locate.intentTipAt(window.wrightwood.document()!.moves[0].tracks.swordTip[k].t)!;
+      return Math.hypot(tip[0] - target[0], tip[1] - target[1], tip[2] - target[2]);
+    }, key);
+  for (const key of [1, 2]) expect(await intentMiss(key)).toBeLessThan(0.2);
+  await page.locator("#move-ghost").uncheck();
+  expect((await panel(page)).ghost).toBe(false);
+  await page.locator("#move-ghost").check();
+  expect((await panel(page)).ghost).toBe(true);
 
   // Undo takes back the gizmo drag as one step.
   await page.locator("#plan-canvas").focus();
@@ -232,6 +247,10 @@ test("the swing made in the editor plays on a unit in a level, from an order and
   // Played in the preview: both swordsmen swing, the tip out to the left near the first
   // target, then across to the right near the second (targets in the pelvis frame, the
   // units facing +x: the map's axes), the order's and the script's alike.
+  // The plan view draws a swordsman's body from above (tan) once it has a character.
+  const TAN = { min: [0xb9, 0xa7, 0x8c], max: [0xd9, 0xc7, 0xac] } as { min: [number, number, number]; max: [number, number, number] };
+  const tanNear = async (p: { x: number; y: number }) => (await planColoursNear(page, p, 40, { tan: TAN })).tan;
+  expect(await tanNear({ x: 64, y: 192 })).toBe(0);
   await page.locator("#preview-start").click();
   await expect.poll(async () => (await page.evaluate(() => window.wrightwood.preview()))?.units.length).toBe(2);
   await page.locator("#preview-play").click();
@@ -257,4 +276,25 @@ test("the swing made in the editor plays on a unit in a level, from an order and
     const lateral = mine.map((s) => s.tip[1]);
     expect(Math.max(...lateral) - Math.min(...lateral)).toBeGreaterThan(M);
   }
+
+  await page.locator("#preview-play").click(); // pause
+  await expect.poll(() => tanNear({ x: 64, y: 192 })).toBeGreaterThan(5);
+
+  // A preview order: the second unit, selected where it stands, plays the move again now.
+  const before = (await page.evaluate(() => window.wrightwood.preview()))!;
+  expect(before.characters.find((c) => c.unit === 1)!.move).toBe(-1); // the 1.5 s swing ended
+  await click(page, { x: 64, y: 192 });
+  await expect.poll(() => page.evaluate(() => window.wrightwood.selection().things)).toEqual([unitThing + 1]);
+  await page.locator("#preview-play-move").selectOption("move");
+  await page.locator("#preview-step").click();
+  await expect.poll(async () => (await page.evaluate(() => window.wrightwood.preview()))!.characters.find((c) => c.unit === 1)!.move).toBe(0);
+  expect((await page.evaluate(() => window.wrightwood.preview()))!.inspected?.order).toContain('play move "move"');
+  // The level is unchanged: only the first unit's stored order.
+  expect((await getDocument(page)).things[unitThing + 1].order).toBeUndefined();
+
+  // An edit in the Moves panel (still open) while the preview runs reaches its world's library.
+  await page.locator("#move-duration").fill("2");
+  await page.locator("#move-duration").press("Enter");
+  await expect.poll(async () => (await page.evaluate(() => window.wrightwood.preview()))!.lastEdit?.moves).toBe(1);
+  expect((await page.evaluate(() => window.wrightwood.preview()))!.lastEdit!.errors).toEqual([]);
 });

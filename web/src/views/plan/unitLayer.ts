@@ -1,7 +1,8 @@
 // Drawing for units in the plan view: the orders stored in the document (as
 // lines from each unit through its points), a route being drawn, and the live
-// preview (units at positions interpolated between the last two ticks, and the
-// debug overlays). Pure drawing from the data it is given; it keeps nothing.
+// preview (units at positions interpolated between the last two ticks, their
+// characters' top-down poses, and the debug overlays). Pure drawing from the data
+// it is given; it keeps nothing.
 
 import type { LevelDocument, Thing, UnitOrder } from "../../level/types";
 import {
@@ -17,6 +18,7 @@ import {
 import { UNIT_DEFAULTS } from "../../level/types";
 import type { Camera, Point } from "./camera";
 import { packColor, PixelMarks } from "./pixelMarks";
+import { characterPoses } from "./characterPose";
 
 /** With more units carrying stored orders than this, only the selected units' routes are drawn. */
 const MAX_UNSELECTED_ROUTES = 1000;
@@ -306,6 +308,47 @@ export function drawPreview(
   ctx.stroke(ticks);
   ctx.strokeStyle = COLORS.unitSelected;
   ctx.stroke(rings);
+  drawCharacters(ctx, camera, frame.characters);
+}
+
+/** The sword's colour in the plan view (the 3D view's blade). */
+export const PLAN_SWORD = "#dfe6ee";
+const PLAN_BODY = "#c9b79c";
+
+/**
+ * Each unit character seen from above, over its unit's disc: the body as a line from
+ * pelvis to chest and the head as a dot, the sword as a line from hilt to tip, so a
+ * swing shows in the plan. Skipped when a unit is drawn too small to see it.
+ */
+function drawCharacters(ctx: CanvasRenderingContext2D, camera: Camera, records: Float64Array): void {
+  if (records.length === 0 || UNIT_DEFAULTS.hardRadius * camera.scale < SMALL_UNIT_PIXELS) return;
+  const body = new Path2D();
+  const heads = new Path2D();
+  const swords = new Path2D();
+  const headRadius = Math.max(1.5, 3 * camera.scale);
+  for (const pose of characterPoses(records)) {
+    const pelvis = camera.worldToView(pose.pelvis[0], pose.pelvis[1]);
+    const chest = camera.worldToView(pose.chest[0], pose.chest[1]);
+    const head = camera.worldToView(pose.head[0], pose.head[1]);
+    const hilt = camera.worldToView(pose.hilt[0], pose.hilt[1]);
+    const tip = camera.worldToView(pose.tip[0], pose.tip[1]);
+    body.moveTo(pelvis.x, pelvis.y);
+    body.lineTo(chest.x, chest.y);
+    heads.moveTo(head.x + headRadius, head.y);
+    heads.arc(head.x, head.y, headRadius, 0, Math.PI * 2);
+    swords.moveTo(hilt.x, hilt.y);
+    swords.lineTo(tip.x, tip.y);
+  }
+  ctx.lineCap = "round";
+  ctx.strokeStyle = PLAN_BODY;
+  ctx.lineWidth = Math.max(2, 6 * camera.scale);
+  ctx.stroke(body);
+  ctx.fillStyle = PLAN_BODY;
+  ctx.fill(heads);
+  ctx.strokeStyle = PLAN_SWORD;
+  ctx.lineWidth = Math.max(1.5, 1.5 * camera.scale);
+  ctx.stroke(swords);
+  ctx.lineCap = "butt";
 }
 
 function drawOverlays(
