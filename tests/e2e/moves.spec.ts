@@ -298,3 +298,31 @@ test("the swing made in the editor plays on a unit in a level, from an order and
   await expect.poll(async () => (await page.evaluate(() => window.wrightwood.preview()))!.lastEdit?.moves).toBe(1);
   expect((await page.evaluate(() => window.wrightwood.preview()))!.lastEdit!.errors).toEqual([]);
 });
+
+test("a move set to start after another re-simulates from that move's end pose; undo takes it back", async ({ page }) => {
+  await openApp(page);
+  await page.locator("#sample-select").selectOption({ label: "Duel (moves)" });
+  await expect.poll(async () => (await getDocument(page)).moves.length).toBe(3);
+  await page.locator("#moves-button").click();
+  const slash = await simulated(page, undefined);
+  // Where the slash leaves the tip (without the dummy: the chain plays alone).
+  await page.locator("#move-opponent").uncheck();
+  const slashAlone = await simulated(page, slash);
+  const slashEnd = await page.evaluate(() => window.wrightwood.moveLocate().tipAt(1.5)!);
+  await page.locator("#move-select").selectOption("thrust");
+  const alone = await simulated(page, slashAlone);
+  const startTip = async () => page.evaluate(() => window.wrightwood.moveLocate().tipAt(0)!);
+  const fromGuard = await startTip();
+  await page.locator("#move-after").selectOption("slash_lr");
+  await expect.poll(async () => (await getDocument(page)).moves.find((m) => m.name === "thrust")!.after).toBe("slash_lr");
+  const chained = await simulated(page, alone);
+  expect(chained).not.toBe(alone);
+  // It starts where the slash ends, not in the thrust's own settled first pose.
+  const fromSlash = await startTip();
+  expect(fromSlash).toEqual(slashEnd);
+  expect(Math.hypot(fromSlash[0] - fromGuard[0], fromSlash[1] - fromGuard[1], fromSlash[2] - fromGuard[2])).toBeGreaterThan(0.01);
+  await page.locator("#plan-canvas").focus();
+  await page.keyboard.press("Control+z");
+  await expect.poll(async () => (await getDocument(page)).moves.find((m) => m.name === "thrust")!.after).toBeUndefined();
+  expect(await simulated(page, chained)).toBe(alone);
+});
