@@ -112,7 +112,7 @@ export class Engine {
         return this.startPreview(request.document, request.snapshot);
       case "previewUnits": {
         const s = this.requireSession();
-        const report = s.applyDocument({ ...s.currentDocument, things: request.units.things, groups: request.units.groups });
+        const report = s.applyDocument({ ...s.currentDocument, things: request.units.things, groups: request.units.groups, moves: request.units.moves });
         if (report.restarted) this.inspect = -1;
         this.keepPlayerInPreview();
         this.pump(true);
@@ -227,7 +227,8 @@ export class Engine {
         return this.routeWidths(request.document);
       case "simulateMove": {
         const words = packMove(request.move);
-        const simulation = simulateMove(this.core, words, Math.round(request.move.duration * 60), request.opponent);
+        const lead = (request.lead ?? []).map((m) => packMove(m));
+        const simulation = simulateMove(this.core, words, Math.round(request.move.duration * 60), request.opponent, lead);
         return request.shapes ? { simulation, shapes: moveShapes(this.core, words) } : { simulation };
       }
     }

@@ -6,7 +6,8 @@ import { groupUnits, setGroupFormation, setGroupOrder, ungroupUnits } from "../e
 import { createRoomLevel } from "../level/create";
 import type { LevelDocument, Thing } from "../level/types";
 import { PreviewSession, SNAPSHOT_INTERVAL } from "./preview";
-import { STATE_STRIDE, StateField, UnitState } from "./simulation";
+import { STATE_STRIDE, StateField, UnitCharacterField, UNIT_CHARACTER_STRIDE, UnitState } from "./simulation";
+import { guardMove, slashMove } from "../moves/presets";
 
 /** The two-room level (west 0..256, east 256..512 with a pillar) with `units` added. */
 function roomsWith(...units: Thing[]): LevelDocument {
@@ -358,6 +359,142 @@ describe("PreviewSession live group edits", () => {
     expect(session.applyDocument(both.doc)).toMatchObject({ regrouped: 1, groups: 1, restarted: false, errors: [] });
     expect(session.tick).toBe(180);
     expect(session.inspect(1)!.info.group).toBe(0);
+    session.destroy();
+  });
+
+  it("a play order gives the unit the move's character; scrubbing replays it to the same hash", async () => {
+    const level = roomsWith(unit(64, 128), unit(160, 128, { order: { kind: "move", to: { x: 200, y: 60 } } }));
+    level.moves = [guardMove("guard"), slashMove()];
+    const session = new PreviewSession(await loadCoreNode(), level);
+    const hashes = new Map<number, string>();
+    for (let t = 0; t < 200; t++) {
+      if (t === 20) expect(session.order([0], { kind: "play", move: "slash_lr" })).toEqual([]);
+      session.advance(1);
+      hashes.set(session.tick, session.hash());
+    }
+    const characters = session.unitCharacters();
+    expect(characters.length).toBe(UNIT_CHARACTER_STRIDE);
+    expect(characters[UnitCharacterField.Move]).toBe(-1); // the 1.5 s move ended at tick 111
+    expect(session.inspect(0)!.order).toEqual({ kind: "play", move: "slash_lr" });
+    for (const target of [19, 21, 47, 150, 200]) {
+      session.scrubTo(target);
+      expect([target, session.hash()]).toEqual([target, hashes.get(target)]);
+    }
+    expect(session.order([0], { kind: "play", move: "lunge" })).toEqual(['the order at unit 0 plays move "lunge", which the level\'s library does not have']);
+    session.destroy();
+  });
+
+  // Known core gap (phys_world.c's snapshot, not this order): a character its unit carries
+  // while it walks restores with the facing it was created with (wwPhysCharacter.facing and
+  // def.position/facing are not in the physics snapshot), so a replay from a snapshot drifts.
+  // This flips to a failure, on purpose, once the snapshot carries them: make it a plain `it`.
+  it.fails("a walking unit that plays a move replays to the same hash", async () => {
+    const level = roomsWith(unit(160, 128, { order: { kind: "move", to: { x: 200, y: 60 } } }));
+    level.moves = [slashMove()];
+    const session = new PreviewSession(await loadCoreNode(), level);
+    const hashes = new Map<number, string>();
+    for (let t = 0; t < 120; t++) {
+      if (t === 20) expect(session.order([0], { kind: "play", move: "slash_lr" })).toEqual([]);
+      session.advance(1);
+      hashes.set(session.tick, session.hash());
+    }
+    // The movement order goes on while the character plays.
+    expect(Math.hypot(stateOf(session, 0).x - 200, stateOf(session, 0).y - 60)).toBeLessThan(24);
+    session.scrubTo(21);
+    session.scrubTo(47);
+    expect(session.hash()).toBe(hashes.get(47));
+    session.destroy();
+  });
+
+  it("a document play order plays when the level starts, and again when it is given in a live edit", async () => {
+    const level = roomsWith(unit(64, 128, { order: { kind: "play", move: "slash_lr" } }), unit(160, 128));
+    level.moves = [slashMove()];
+    const session = new PreviewSession(await loadCoreNode(), level);
+    session.advance(10);
+    let characters = session.unitCharacters();
+    expect(characters.length).toBe(UNIT_CHARACTER_STRIDE);
+    expect(characters[UnitCharacterField.Move]).toBe(0);
+    const next = structuredClone(level);
+    next.things[next.things.length - 1].order = { kind: "play", move: "slash_lr" };
+    expect(session.applyDocument(next)).toMatchObject({ reordered: 1, errors: [] });
+    session.advance(1);
+    characters = session.unitCharacters();
+    expect(characters.length).toBe(2 * UNIT_CHARACTER_STRIDE);
+    session.destroy();
+  });
+
+  it("move library edits reach the running world: a unit playing the move follows its new keys", async () => {
+    const level = roomsWith(unit(64, 128), unit(200, 128));
+    level.moves = [guardMove("guard"), slashMove()];
+    const core = await loadCoreNode();
+    const run = async (edit: ((doc: LevelDocument) => void) | null) => {
+      const session = new PreviewSession(core, level);
+      session.order([0], { kind: "play", move: "slash_lr" });
+      session.advance(30);
+      if (edit) {
+        const next = structuredClone(level);
+        edit(next);
+        expect(session.applyDocument(next)).toMatchObject({ moves: 1, restarted: false, errors: [] });
+      }
+      session.advance(20);
+      const tip = session.unitCharacters().slice(UnitCharacterField.Bodies, UnitCharacterField.Shapes);
+      const result = { tick: session.tick, hash: session.hash(), tip, session };
+      return result;
+    };
+    const plain = await run(null);
+    const keysMoved = await run((doc) => {
+      const tip = doc.moves[1].tracks.swordTip;
+      tip[2] = { ...tip[2], at: [1.4, -0.6, 1.2] };
+    });
+    expect(keysMoved.tick).toBe(plain.tick);
+    expect(keysMoved.hash).not.toBe(plain.hash);
+    expect(Array.from(keysMoved.tip)).not.toEqual(Array.from(plain.tip));
+    // Editing another move changes nothing for it.
+    const other = await run((doc) => {
+      doc.moves[0].duration = 2;
+    });
+    expect(other.hash).toBe(plain.hash);
+    // After the edit the history starts again and replays exactly.
+    const s = keysMoved.session;
+    const at = s.hash();
+    s.scrubTo(s.tick - 10);
+    s.scrubTo(s.tick + 10);
+    expect(s.hash()).toBe(at);
+    for (const r of [plain, keysMoved, other]) r.session.destroy();
+  });
+
+  it("renamed, added and deleted moves: play orders name the new library", async () => {
+    const level = roomsWith(unit(64, 128), unit(200, 128));
+    level.moves = [guardMove("guard"), slashMove()];
+    const session = new PreviewSession(await loadCoreNode(), level);
+    session.order([1], { kind: "play", move: "slash_lr" });
+    session.advance(10);
+    // Renamed in place: the unit playing it goes on playing it.
+    const renamed = structuredClone(level);
+    renamed.moves[1].name = "cut";
+    expect(session.applyDocument(renamed)).toMatchObject({ moves: 1, errors: [] });
+    expect(session.unitCharacters()[UnitCharacterField.Move]).toBe(1);
+    expect(session.order([0], { kind: "play", move: "slash_lr" })).toHaveLength(1);
+    expect(session.order([0], { kind: "play", move: "cut" })).toEqual([]);
+    // Added: playable at once.
+    const added = structuredClone(renamed);
+    added.moves.push(slashMove("slash_again"));
+    expect(session.applyDocument(added)).toMatchObject({ moves: 1, errors: [] });
+    expect(session.order([0], { kind: "play", move: "slash_again" })).toEqual([]);
+    // Deleted before the others: the library is cut there and built again; those playing stop.
+    const deleted = structuredClone(added);
+    deleted.moves.splice(0, 1);
+    expect(session.applyDocument(deleted)).toMatchObject({ moves: 5, errors: [] }); // 3 dropped, 2 added again
+    session.advance(1);
+    const characters = session.unitCharacters();
+    for (let at = 0; at < characters.length; at += UNIT_CHARACTER_STRIDE) expect(characters[at + UnitCharacterField.Move]).toBe(-1);
+    expect(session.order([0, 1], { kind: "play", move: "slash_again" })).toEqual([]);
+    // Two moves swapped: a replace refused (the name is still taken) cuts there.
+    const swapped = structuredClone(deleted);
+    swapped.moves.reverse();
+    expect(session.applyDocument(swapped)).toMatchObject({ moves: 4, errors: [] }); // 2 dropped, 2 added again
+    expect(session.order([0], { kind: "play", move: "cut" })).toEqual([]);
+    session.advance(30);
     session.destroy();
   });
 });

@@ -13,6 +13,7 @@ import { UNIT_DEFAULTS, type Formation, type FormationShape, type LevelDocument,
 import type { EngineClient } from "../engine/client";
 import { PREVIEW_SPEEDS, STATE_STRIDE, StateField, TICK_RATE, UNIT_GONE, type LiveEditReport, type PreviewFrame } from "../engine/frames";
 import { requestFrame } from "../views/frameLoop";
+import { characterPoses } from "../views/plan/characterPose";
 import { scriptClock } from "../views/perf";
 import type { Camera, Point } from "../views/plan/camera";
 import { afterNextPaint, el, replaceKeepingTyping } from "./dom";
@@ -78,7 +79,7 @@ export class UnitPreview {
   /** The last snapshot the engine sent (bytes and tick): after a crash the preview resumes from it. */
   private lastSnapshot: { bytes: Uint8Array; tick: number } | null = null;
   /** The things and groups last sent to the engine (the store replaces an array it changes). */
-  private sentUnits: Pick<LevelDocument, "things" | "groups"> | null = null;
+  private sentUnits: Pick<LevelDocument, "things" | "groups" | "moves"> | null = null;
   private frameAt = 0;
   private pendingDocument: LevelDocument | null = null;
   private sendScheduled = false;
@@ -298,6 +299,9 @@ export class UnitPreview {
         pathCorners: frame.overlays ? frame.overlays.pathStart[i + 1] - frame.overlays.pathStart[i] : null,
       });
     }
+    const unitOfHandle = new Map<number, number>();
+    for (let i = 0; i < frame.things.length; i++) unitOfHandle.set(frame.states[i * STATE_STRIDE + StateField.Handle], i);
+    const characters = characterPoses(frame.characters).map((pose) => ({ ...pose, unit: unitOfHandle.get(pose.unit) ?? -1 }));
     return {
       tick: frame.tick,
       oldest: frame.oldest,
@@ -305,6 +309,7 @@ export class UnitPreview {
       playing: frame.playing,
       speed: frame.speed,
       units,
+      characters,
       inspected: frame.inspection ? inspectionRows(frame.inspection) : null,
       lastEdit: this.lastEdit,
       errors: this.errors.slice(),
@@ -422,15 +427,20 @@ export class UnitPreview {
     const doc = this.pendingDocument;
     this.pendingDocument = null;
     if (!doc || !this.active) return;
-    // Geometry reaches the engine's level by the level sync; the preview needs the units and groups only.
-    if (this.sentUnits && doc.things === this.sentUnits.things && doc.groups === this.sentUnits.groups) return;
+    // Geometry reaches the engine's level by the level sync; the preview needs the units, groups and moves only.
+    const sent = this.sentUnits;
+    if (sent && doc.things === sent.things && doc.groups === sent.groups && doc.moves === sent.moves) return;
     this.sentUnits = doc;
-    this.client.request("previewUnits", { units: { things: doc.things, groups: doc.groups } }).then(
+    this.client.request("previewUnits", { units: { things: doc.things, groups: doc.groups, moves: doc.moves } }).then(
       (report) => {
         this.lastEdit = report;
         if (report.errors.length) {
           this.errors.push(...report.errors);
           this.host.showError(`Preview: ${report.errors.join("; ")}.`);
+        } else if (report.moves > 0) {
+          this.host.setStatus(
+            `Preview: the move library edit reached the running world at tick ${this.frame?.tick ?? 0}; units playing an edited move follow its new keys.`,
+          );
         } else if (report.groups + report.regrouped > 0) {
           this.host.setStatus(
             `Preview: the group edit applied at tick ${this.frame?.tick ?? 0} (${report.groups} group change${report.groups === 1 ? "" : "s"}, ${report.regrouped} unit${report.regrouped === 1 ? "" : "s"} regrouped).`,
@@ -626,6 +636,17 @@ export class UnitPreview {
         this.button("Stop", "Leave the preview", () => this.stop(), { id: "preview-stop" }),
       ),
       el("div", { class: "units-row" }, timeline, tick),
+      el(
+        "div",
+        { class: "units-row" },
+        this.movePicker(
+          "preview-play-move",
+          "Preview order: the selected units play a move now (the level is not changed)",
+          this.host.document(),
+          false,
+          (move) => this.previewPlay(move),
+        ),
+      ),
       toggles,
       el("p", {
         class: "units-note",
@@ -634,6 +655,36 @@ export class UnitPreview {
     );
     this.live = { tick, timeline, play, inspect: el("div") };
     return box;
+  }
+
+  /** A "Play move" picker over the document's move library; picking one calls `pick` and resets the picker. */
+  private movePicker(id: string, title: string, doc: LevelDocument | null, disabled: boolean, pick: (move: string) => void): HTMLSelectElement {
+    const moves = doc?.moves ?? [];
+    const picker = el("select", { id, "aria-label": "Play move", title, disabled: disabled || moves.length === 0 });
+    picker.append(el("option", { value: "", text: moves.length ? "Play move…" : "Play move (no moves)", selected: true }));
+    for (const move of moves) picker.append(el("option", { value: move.name, text: move.name }));
+    picker.addEventListener("change", () => {
+      const move = picker.value;
+      picker.value = "";
+      picker.blur();
+      if (move) pick(move);
+    });
+    return picker;
+  }
+
+  /** Preview order: the selected units' characters play `move` from the next tick (logged like every preview order). */
+  private previewPlay(move: string): void {
+    const units = this.selectedUnits();
+    if (units.length === 0) {
+      this.host.setStatus("Select units first (click them in the preview), then pick the move they should play.");
+      return;
+    }
+    void this.client.request("previewOrder", { units, order: { kind: "play", move }, append: false }).then(({ errors }) => {
+      if (errors.length) this.host.showError(`The preview refused the order: ${errors.join("; ")}.`);
+    });
+    this.host.setStatus(
+      `Preview order: ${units.length} unit${units.length === 1 ? "" : "s"} play${units.length === 1 ? "s" : ""} ${JSON.stringify(move)}. Preview orders go to the simulation only; the level is not changed.`,
+    );
   }
 
   private placeControls(): HTMLElement {
@@ -680,6 +731,9 @@ export class UnitPreview {
       this.button("Stop", "Order: stop (may still step aside)", () => this.setOrder({ kind: "stop" }), { "data-order": "stop", disabled }),
       this.button("Hold", "Order: hold (never moves)", () => this.setOrder({ kind: "hold" }), { "data-order": "hold", disabled }),
       this.button("Clear", "Remove the order", () => this.setOrder(undefined), { "data-order": "clear", disabled }),
+      this.movePicker("order-play", "Order: play a move of the level's library when the level starts", doc, disabled, (move) =>
+        this.setOrder({ kind: "play", move }),
+      ),
     );
     box.append(row);
     if (this.orders.draft) box.append(el("p", { class: "units-note", id: "route-hint" }));
