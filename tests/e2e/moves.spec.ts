@@ -99,7 +99,8 @@ test("a swing made on the timeline and with the gizmo plays, passes its targets,
   const state = await panel(page);
   expect(state.simulation!.fastestTip).toBeGreaterThan(2);
 
-  // The intent ghost: where the IK asks the tip to be, nearer each target than the body gets.
+  // The intent ghost: where the drives ask the tip to be, hung from the simulated pelvis: near each target, as the body
+  // is (the bind pose would miss by about a metre).
   expect(state.ghost).toBe(true);
   const intentMiss = (key: number) =>
     page.evaluate((k) => {
@@ -108,7 +109,7 @@ test("a swing made on the timeline and with the gizmo plays, passes its targets,
       const tip = locate.intentTipAt(window.wrightwood.document()!.moves[0].tracks.swordTip[k].t)!;
       return Math.hypot(tip[0] - target[0], tip[1] - target[1], tip[2] - target[2]);
     }, key);
-  for (const key of [1, 2]) expect(await intentMiss(key)).toBeLessThan(0.2);
+  for (const key of [1, 2]) expect(await intentMiss(key)).toBeLessThan(0.25);
   await page.locator("#move-ghost").uncheck();
   expect((await panel(page)).ghost).toBe(false);
   await page.locator("#move-ghost").check();
@@ -236,9 +237,8 @@ test("the swing made in the editor plays on a unit in a level, from an order and
 
   // The first unit's order, from the Units panel's Play move picker: stored in the level.
   await page.keyboard.press("t");
-  // The top bar is wider than a 1280 px window, so the page scrolls sideways when a
-  // control off to the right takes focus (the Moves panel's fields did): back to the left.
-  await page.evaluate(() => window.scrollTo(0, 0));
+  // The page never scrolls sideways (the top bar wraps in a narrow window), so plan clicks land.
+  expect(await page.evaluate(() => window.scrollX)).toBe(0);
   await click(page, { x: 64, y: 64 });
   await expect.poll(() => page.evaluate(() => window.wrightwood.selection().things)).toEqual([unitThing]);
   await page.locator("#order-play").selectOption("move");
