@@ -15,6 +15,9 @@
 // rule, docs/units.md), the worst hard-radius overlap, and (storm) the time until both
 // door groups are through and the share of them through at the end; (patrol) the patrol
 // points reached in turn per unit (the crowd's throughput, dtCrowd has no patrol).
+// map12-200: 200 default units crossing freedoom2 MAP12 between random reachable points
+// (./map12Crowd.ts: how the pairs and the run time are chosen, and the level as Recast's
+// input for dtCrowd); no native run (the level comes from the WAD importer, in TypeScript).
 // Then the navigation mesh rows on freedoom2 MAP12 (./navmesh.ts).
 // Timing: native and wasm time whole runs (best of 3..40 runs, at least 1 s; one run when it takes over 3 s, after an
 // untimed quality pass that also lets V8 tier the wasm up); dtCrowd sums its update calls per
@@ -30,6 +33,7 @@ import { performance } from "node:perf_hooks";
 import { init, Crowd, type CrowdAgent } from "@recast-navigation/core";
 import { generateSoloNavMesh } from "@recast-navigation/generators";
 import { GroupDefLayout, UnitDefLayout, type StructLayout } from "../../web/src/core/abi.generated";
+import { map12Crossing } from "./map12Crowd";
 import { navMeshBench } from "./navmesh";
 
 const root = fileURLToPath(new URL("../..", import.meta.url));
@@ -58,6 +62,11 @@ interface Scenario {
   group: number[];
   groupGoal: number[];
   doorGroup: number[];
+  /** map12: the packed level, the Recast input and the floor height (dtCrowd's y) under each start and goal. */
+  blob?: Uint8Array;
+  soup?: { positions: number[]; indices: number[] };
+  startFloor?: number[];
+  goalFloor?: number[];
 }
 interface Result {
   runs?: number;
@@ -87,11 +96,42 @@ const order = [
   "storm-1024",
   "stress-10000",
   "patrol-10000",
+  "map12-200",
 ];
 const only = process.env.WW_BENCH_ONLY?.split(","); // e.g. WW_BENCH_ONLY=crowd-25,circle-1000 (iteration; the full run has none)
 const scenarios: Scenario[] = order
   .filter((n) => names.includes(`${n}.json`) && (!only || only.includes(n)))
   .map((n) => JSON.parse(readFileSync(join(dir, `${n}.json`), "utf8")));
+const map12 = !only || only.includes("map12-200") ? await map12Crossing(200, 1412) : undefined;
+if (map12)
+  scenarios.push({
+    scenario: "map12",
+    units: map12.units,
+    ticks: map12.ticks,
+    hardRadius: 16,
+    softRadius: 24,
+    maxSpeed: 160,
+    acceleration: 640,
+    deceleration: 960,
+    height: 56,
+    turnRate: 2 * Math.PI,
+    heading: 0,
+    spacing: 0,
+    patrol: 0,
+    rects: [],
+    start: map12.start,
+    goal: map12.goal,
+    group: map12.start.filter((_, i) => i % 2 === 0).map(() => -1),
+    groupGoal: [],
+    doorGroup: [],
+    blob: map12.blob,
+    soup: { positions: map12.positions, indices: map12.indices },
+    startFloor: map12.startFloor,
+    goalFloor: map12.goalFloor,
+  });
+
+/** Within this of its goal a unit has reached it: 1 map unit (2 hard radii in the rectangle scenes), and never less than the core's arrive distance (half the hard radius: MAP12's units). */
+const reachOf = (s: Scenario) => Math.max(1, s.hardRadius / 2);
 
 // ---- native ----
 // Run twice, before and after the wasm and dtCrowd runs, the faster kept per scenario: this
@@ -161,7 +201,7 @@ function writeDef<F extends string>(ptr: number, layout: StructLayout<F>, values
 
 /** Builds the scenario's world in the wasm core (the calls bench_units.c makes natively). */
 function buildWasm(s: Scenario): { world: number; level: number; groupCount: number } {
-  const blob = readFileSync(join(dir, `${s.scenario}-${s.units}.wwlv`));
+  const blob = s.blob ?? readFileSync(join(dir, `${s.scenario}-${s.units}.wwlv`));
   const bp = ww.ww_alloc(blob.length);
   new Uint8Array(memory.buffer, bp, blob.length).set(blob);
   const level = ww.ww_level_load(bp, blob.length) >>> 0;
@@ -262,7 +302,7 @@ function runWasm(s: Scenario): Result & { runs: number; arrived: number; doorThr
     doorUnits = 0,
     doorThrough = 0;
   for (let i = 0; i < s.units; i++) {
-    reached += Math.hypot(st[8 * i] - s.goal[2 * i], st[8 * i + 1] - s.goal[2 * i + 1]) <= 1 ? 1 : 0;
+    reached += Math.hypot(st[8 * i] - s.goal[2 * i], st[8 * i + 1] - s.goal[2 * i + 1]) <= reachOf(s) ? 1 : 0;
     arrived += st[8 * i + 4] === 4 ? 1 : 0; // ReachedGoal: the core's rule (a crowded goal counts near it)
     const door = s.group[i] >= 0 && s.doorGroup[s.group[i]] === 1;
     doorUnits += door ? 1 : 0;
@@ -312,19 +352,23 @@ await init();
 // LONG_RUN_MS is enough), at most TIMED_RUNS, the fastest reported; the quality figures
 // come from the first run.
 function runCrowd(s: Scenario): (Result & { runs: number }) | undefined {
-  const positions: number[] = [],
-    indices: number[] = [];
+  const positions: number[] = s.soup?.positions ?? [],
+    indices: number[] = s.soup?.indices ?? [];
   for (const [x0, y0, x1, y1] of s.rects) {
     const b = positions.length / 3;
     positions.push(x0, 0, y0, x1, 0, y0, x1, 0, y1, x0, 0, y1);
     indices.push(b, b + 2, b + 1, b, b + 3, b + 2); // counter-clockwise seen from +y (up)
   }
+  // The rectangle scenes (radius 0.5) on 0.2 cells; MAP12 (radius 16, steps of 24) on 4 x 2 cells, a quarter radius wide.
+  const cs = s.soup ? s.hardRadius / 4 : 0.2,
+    ch = s.soup ? 2 : 0.2;
   const { success, navMesh } = generateSoloNavMesh(positions, indices, {
-    cs: 0.2,
-    ch: 0.2,
-    walkableRadius: Math.ceil(s.hardRadius / 0.2),
-    walkableHeight: Math.ceil(s.height / 0.2),
-    walkableClimb: 2,
+    cs,
+    ch,
+    walkableRadius: Math.ceil(s.hardRadius / cs),
+    walkableHeight: Math.ceil(s.height / ch),
+    walkableClimb: s.soup ? Math.floor(24 / ch) : 2,
+    maxEdgeLen: s.soup ? 48 : 12,
   });
   if (!success || !navMesh) return undefined;
   let quality: Omit<Result, "usPerUnitTick" | "tickMs"> | undefined;
@@ -334,13 +378,16 @@ function runCrowd(s: Scenario): (Result & { runs: number }) | undefined {
   while (runs === 0 || (runs < TIMED_RUNS && (spent < TIMED_SECONDS * 1000 || (runs < MIN_RUNS && best < LONG_RUN_MS)))) {
     const first = runs === 0;
     const crowd = new Crowd(navMesh, { maxAgents: s.units, maxAgentRadius: s.hardRadius + 0.1 });
+    // Targets snap to the mesh within two radii across and three up or down (the library's default is 1 map unit).
+    crowd.navMeshQuery.defaultQueryHalfExtents = { x: 2 * s.hardRadius, y: 3 * s.hardRadius, z: 2 * s.hardRadius };
     const agents: CrowdAgent[] = [];
     for (let i = 0; i < s.units; i++) {
+      // collisionQueryRange: the library's default 2.5 is 5 radii of the rectangle scenes' units; the same 5 radii on MAP12.
       const a = crowd.addAgent(
-        { x: s.start[2 * i], y: 0, z: s.start[2 * i + 1] },
-        { radius: s.hardRadius, height: s.height, maxSpeed: s.maxSpeed, maxAcceleration: s.acceleration },
+        { x: s.start[2 * i], y: s.startFloor?.[i] ?? 0, z: s.start[2 * i + 1] },
+        { radius: s.hardRadius, height: s.height, maxSpeed: s.maxSpeed, maxAcceleration: s.acceleration, collisionQueryRange: 5 * s.hardRadius },
       );
-      a.requestMoveTarget({ x: s.goal[2 * i], y: 0, z: s.goal[2 * i + 1] });
+      a.requestMoveTarget({ x: s.goal[2 * i], y: s.goalFloor?.[i] ?? 0, z: s.goal[2 * i + 1] });
       agents.push(a);
     }
     let elapsed = 0,
@@ -371,7 +418,7 @@ function runCrowd(s: Scenario): (Result & { runs: number }) | undefined {
         doorUnits = 0,
         doorThrough = 0;
       for (let i = 0; i < s.units; i++) {
-        reached += Math.hypot(xs[i] - s.goal[2 * i], ys[i] - s.goal[2 * i + 1]) <= 1 ? 1 : 0;
+        reached += Math.hypot(xs[i] - s.goal[2 * i], ys[i] - s.goal[2 * i + 1]) <= reachOf(s) ? 1 : 0;
         const door = s.group[i] >= 0 && s.doorGroup[s.group[i]] === 1;
         doorUnits += door ? 1 : 0;
         doorThrough += door && xs[i] > 124 ? 1 : 0;
@@ -431,18 +478,19 @@ for (const { s, w, c } of firstRound) {
 }
 for (const { s, w, c } of firstRound) {
   const key = `${s.scenario}-${s.units}`;
-  const n0 = native.get(key)!,
-    n1 = nativeAgain.get(key)!;
-  const n = { ...(n1.usPerUnitTick < n0.usPerUnitTick ? n1 : n0), runs: (n0.runs ?? 0) + (n1.runs ?? 0) };
-  const ratioNative = w.usPerUnitTick / n.usPerUnitTick;
-  worstRatio = Math.max(worstRatio, ratioNative);
+  // No native run for map12 (its level is imported in TypeScript): native columns "-".
+  const n0 = native.get(key),
+    n1 = nativeAgain.get(key);
+  const n = n0 && n1 ? { ...(n1.usPerUnitTick < n0.usPerUnitTick ? n1 : n0), runs: (n0.runs ?? 0) + (n1.runs ?? 0) } : undefined;
+  const ratioNative = n ? w.usPerUnitTick / n.usPerUnitTick : NaN;
+  if (n) worstRatio = Math.max(worstRatio, ratioNative);
   rows.push([
     s.scenario,
     String(s.units),
     String(s.ticks),
-    `${w.runs}|${n.runs}|${c?.runs ?? "-"}`,
+    `${w.runs}|${n?.runs ?? "-"}|${c?.runs ?? "-"}`,
     f(w.usPerUnitTick, 3),
-    f(n.usPerUnitTick, 3),
+    f(n?.usPerUnitTick ?? NaN, 3),
     c ? f(c.usPerUnitTick, 3) : "-",
     c ? f(c.usPerUnitTick / w.usPerUnitTick) : "-",
     f(ratioNative),
@@ -454,7 +502,7 @@ for (const { s, w, c } of firstRound) {
       ? `${w.doorClearSeconds < 0 ? "not in run" : f(w.doorClearSeconds, 1)}|${c ? (c.doorClearSeconds < 0 ? "not in run" : f(c.doorClearSeconds, 1)) : "-"}`
       : "",
     s.scenario === "storm" ? `${f(w.doorThrough ?? NaN)}|${c ? f(c.doorThrough ?? NaN) : "-"}` : "",
-    s.patrol ? `${f(w.legs, 3)}|${f(n.legs ?? NaN, 3)}` : "",
+    s.patrol ? `${f(w.legs, 3)}|${f(n?.legs ?? NaN, 3)}` : "",
   ]);
   if (key === "circle-1000") {
     const a = w.usPerUnitTick <= 1.5,
@@ -477,7 +525,13 @@ const widths = rows[0].map((_, i) => Math.max(...rows.map((r) => r[i].length)));
 for (const r of rows) console.log(r.map((c, i) => c.padEnd(widths[i])).join("  "));
 console.log("");
 for (const c of checks) console.log(c);
-console.log("reached: within 1 map unit of the goal (storm: of the final formation slot, facing the straight start-goal line) after the run's ticks.");
+console.log(
+  "reached: within 1 map unit of the goal (storm: of the final formation slot, facing the straight start-goal line) after the run's ticks; map12: within 8, the arrive distance of its units (radius 16).",
+);
+if (map12)
+  console.log(
+    `map12: ${map12.units} random reachable pairs on freedoom2 MAP12 (seed 1412), paths ${(map12.pathLength / map12.units).toFixed(0)} map units on average, ${map12.longestPath.toFixed(0)} the longest; run ${map12.ticks / 60} s = 1.3 × longest / 160 + 3 s, rounded up: every unit could arrive unhindered.`,
+  );
 console.log("arrived: in the core's ReachedGoal state (counts units stopped near a goal taken by arrived units, docs/units.md).");
 console.log("patrol legs: patrol points reached in turn per unit in the run (within hardRadius / 2 + 1), wasm|native: equal when the runs agree.");
 rmSync(dir, { recursive: true, force: true });
