@@ -100,7 +100,16 @@ static void ww_PathSteer(
 		if (!(last && u->finalPoint) && speed * dt > reach)
 			reach = speed * dt; // would jump over it this tick
 		if (ex * ex + ey * ey > reach * reach)
-			break;
+		{
+			// Carried past a corner (a crowd at a door pushes units through it beside the
+			// corner): within 4 hard radii of it and already beyond it along the next leg, it is
+			// passed, not walked back to against the crowd.
+			if (last || ex * ex + ey * ey > 16.0 * u->hard * u->hard)
+				break;
+			double nx = p->corners[*corner + 1].x - p->corners[*corner].x, ny = p->corners[*corner + 1].y - p->corners[*corner].y;
+			if (-ex * nx - ey * ny <= 0.0)
+				break;
+		}
 		if (last && u->finalPoint && speed > 2.0 * u->decel * dt)
 			break; // the goal: brake to a stop on it first
 		*corner += 1;

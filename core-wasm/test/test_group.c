@@ -6,7 +6,7 @@
 #include <stdio.h>
 
 // Moves of the formation sweep that arrive within 30 s (of 174; see testFormationSweep).
-#define WW_SWEEP_ARRIVED_FLOOR 161
+#define WW_SWEEP_ARRIVED_FLOOR 165
 
 // Four units in a line formation, ordered to (goalX, 60), stepped `ticks`.
 static wwGroupId lineOfFour(UnitFixture* f, wwUnitId* units, double goalX, int ticks)
