@@ -666,7 +666,7 @@ void wwPhysWorld_Step(wwPhysWorld* w)
 #define WW_FNV_OFFSET 0xcbf29ce484222325ull
 #define WW_FNV_PRIME 0x100000001b3ull
 #define WW_PHYS_MAGIC 0x48505757u // "WWPH"
-#define WW_PHYS_VERSION 1u
+#define WW_PHYS_VERSION 2u
 
 typedef enum wwVisitMode
 {
@@ -816,6 +816,10 @@ static void ww_VisitState(wwPhysWorld* w, wwVisit* v)
 		ww_VisitF(v, &c->def.floorHeight);
 		ww_VisitF(v, &c->leanX);
 		ww_VisitF(v, &c->leanY);
+		// Where the character faces and stands: its unit carries it (wwCharacter_Carry), the balance and IK read it.
+		ww_VisitQ(v, &c->facing);
+		ww_VisitV(v, &c->def.position);
+		ww_VisitF(v, &c->def.facing);
 		for (int t = 0; t < WW_TARGET_COUNT; ++t)
 		{
 			ww_VisitB(v, &c->targetActive[t]);

@@ -384,11 +384,9 @@ describe("PreviewSession live group edits", () => {
     session.destroy();
   });
 
-  // Known core gap (phys_world.c's snapshot, not this order): a character its unit carries
-  // while it walks restores with the facing it was created with (wwPhysCharacter.facing and
-  // def.position/facing are not in the physics snapshot), so a replay from a snapshot drifts.
-  // This flips to a failure, on purpose, once the snapshot carries them: make it a plain `it`.
-  it.fails("a walking unit that plays a move replays to the same hash", async () => {
+  // The character its unit carries while it walks turns with it: the physics snapshot keeps
+  // where it faces and stands, so scrubbing back over the walk replays the same hash.
+  it("a walking unit that plays a move replays to the same hash", async () => {
     const level = roomsWith(unit(160, 128, { order: { kind: "move", to: { x: 200, y: 60 } } }));
     level.moves = [slashMove()];
     const session = new PreviewSession(await loadCoreNode(), level);
