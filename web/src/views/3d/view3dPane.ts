@@ -12,6 +12,7 @@ import type { Pick } from "./levelScene";
 import { documentUnitCount, placeDocumentUnits, placePreviewUnits } from "./unitPlacement";
 import { View3D, type SurfaceHooks } from "./view3d";
 import { materialNames, skyTexture, TextureClient } from "./textureClient";
+import type { TextureAtlas } from "./textureAtlas";
 import { textureSource } from "../../doom/resources";
 import { parseSpriteRequest } from "../../doom/catalog/sprites";
 
@@ -62,6 +63,15 @@ export interface LiveUnits {
   alpha: number;
 }
 
+/** An atlas asked for ahead of the view (prefetchTextures); `atlas` once it arrived. */
+interface Prefetched {
+  key: string;
+  asked: number;
+  promise: Promise<TextureAtlas>;
+  atlas?: TextureAtlas;
+  loadMs?: number;
+}
+
 const NO_CHARACTERS = new Float64Array(0);
 const NO_SURFACES = new Float64Array(0);
 
@@ -92,6 +102,8 @@ export class View3DPane {
   readonly textureLoader = new TextureClient();
   /** The resource and material names the atlas shown (or coming) was asked for. */
   private textureKey = "";
+  /** The atlas asked for when the level was opened with the view hidden (prefetchTextures). */
+  private prefetched: Prefetched | undefined;
   onToggle: () => void = () => {};
 
   constructor(
@@ -155,6 +167,7 @@ export class View3DPane {
     if (change.reason === "Load") {
       this.stale = "all";
       this.refit = true;
+      if (!this.visible) this.prefetchTextures(doc);
     } else if (change.all) this.stale = "all";
     else if (this.stale !== "all") for (const s of change.sectors) this.stale.add(s);
     if (this.visible && this.view) this.flush(doc);
@@ -187,7 +200,35 @@ export class View3DPane {
   /** A WAD was kept in the browser: the level's textures may come from it now. */
   resourcesChanged(doc: LevelDocument | null): void {
     this.textureKey = "\u0000";
-    if (doc && this.visible && this.view) this.loadTextures(doc);
+    if (!doc) return;
+    if (this.visible && this.view) this.loadTextures(doc);
+    else this.prefetchTextures(doc);
+  }
+
+  /** The resource and material names of `doc`'s atlas (doom/resources.ts), and its key. */
+  private atlasRequest(doc: LevelDocument): { url: string | undefined; names: string[]; key: string } {
+    const url = textureSource(doc, this.keptResources()).url;
+    const names = url ? materialNames(doc) : [];
+    return { url, names, key: url ? `${url}\n${names.join("\n")}` : "" };
+  }
+
+  /**
+   * Asks the texture worker for a level's atlas before the 3D view is shown
+   * (a level was opened), so that opening the view builds every sector
+   * textured in one pass instead of building, then waiting, then building again.
+   */
+  private prefetchTextures(doc: LevelDocument): void {
+    const { url, names, key } = this.atlasRequest(doc);
+    if (!url || this.prefetched?.key === key) return;
+    const prefetched: Prefetched = { key, asked: performance.now(), promise: this.textureLoader.load(url, names) };
+    prefetched.promise.then(
+      (atlas) => {
+        prefetched.atlas = atlas;
+        prefetched.loadMs = performance.now() - prefetched.asked;
+      },
+      () => {}, // asked again, and told, when the view opens
+    );
+    this.prefetched = prefetched;
   }
 
   /**
@@ -195,52 +236,65 @@ export class View3DPane {
    * WAD kept in the browser, or a built-in Freedoom IWAD): the atlas of the
    * materials it names, built in the texture worker, asked again when a
    * material is added or the level changes; other levels keep flat colours.
+   * Called before the meshes are built: an atlas already here (prefetched) is
+   * put on the scene at once, so the build that follows is textured, and the
+   * returned function, called after the build, records the wait.
    */
-  private loadTextures(doc: LevelDocument): void {
+  private loadTextures(doc: LevelDocument): (() => void) | undefined {
     const view = this.view!;
-    const url = textureSource(doc, this.keptResources()).url;
-    const names = url ? materialNames(doc) : [];
-    const key = url ? `${url}\n${names.join("\n")}` : "";
-    if (key === this.textureKey) return;
+    const { url, names, key } = this.atlasRequest(doc);
+    if (key === this.textureKey) return undefined;
     this.textureKey = key;
     if (!url) {
       if (view.level.textures) view.level.setTextures(undefined);
       this.textures = { state: "none" };
       view.invalidate();
-      return;
+      return undefined;
+    }
+    const prefetched = this.prefetched?.key === key ? this.prefetched : undefined;
+    const asked = prefetched?.asked ?? performance.now();
+    const shown = (atlas: TextureAtlas, loadMs: number, applyMs: number) => {
+      const sinceBuildMs = performance.now() - Math.max(this.fullBuildAt, asked);
+      this.textures = { state: "ready", url, tiles: atlas.tiles.size, missing: atlas.missing, problems: atlas.problems, loadMs, applyMs, sinceBuildMs };
+      view.invalidate();
+      const gaps = describeAtlasGaps(atlas, textureSource(doc, this.keptResources()).name ?? "the level's WAD");
+      if (gaps && gaps !== this.lastGaps) this.onTextureProblem(gaps);
+      this.lastGaps = gaps;
+    };
+    const ready = prefetched?.atlas;
+    if (ready) {
+      const start = performance.now();
+      view.level.setTextures(ready, skyTexture(doc));
+      const applyMs = performance.now() - start;
+      return () => shown(ready, prefetched.loadMs ?? 0, applyMs);
     }
     this.textures = { state: "loading", url };
-    const asked = performance.now();
-    this.textureLoader.load(url, names).then(
+    (prefetched?.promise ?? this.textureLoader.load(url, names)).then(
       (atlas) => {
         if (this.textureKey !== key) return;
         const arrived = performance.now();
         view.level.setTextures(atlas, skyTexture(doc));
-        const loadMs = arrived - asked,
-          applyMs = performance.now() - arrived;
-        const sinceBuildMs = performance.now() - Math.max(this.fullBuildAt, asked);
-        this.textures = { state: "ready", url, tiles: atlas.tiles.size, missing: atlas.missing, problems: atlas.problems, loadMs, applyMs, sinceBuildMs };
-        view.invalidate();
-        const gaps = describeAtlasGaps(atlas, textureSource(doc, this.keptResources()).name ?? "the level's WAD");
-        if (gaps && gaps !== this.lastGaps) this.onTextureProblem(gaps);
-        this.lastGaps = gaps;
+        shown(atlas, arrived - asked, performance.now() - arrived);
       },
       (error: Error) => {
         if (this.textureKey !== key) return;
+        if (this.prefetched === prefetched) this.prefetched = undefined; // a failed read is tried again next time
         this.textures = { state: "failed", url, message: error.message };
         this.onTextureProblem(`${error.message}; the 3D view shows flat colours.`);
       },
     );
+    return undefined;
   }
 
   private flush(doc: LevelDocument): void {
     const view = this.view!;
     const stale = this.stale;
     this.stale = new Set();
-    // The atlas is asked for first: the texture worker builds it while this thread builds the meshes.
+    // The atlas first: when it is here already the build is textured, else the worker makes it meanwhile.
     if (stale === "all") this.fullBuildAt = performance.now();
-    this.loadTextures(doc);
+    const built = this.loadTextures(doc);
     view.setDocument(doc, stale === "all" ? undefined : [...stale]);
+    built?.();
     // Units stand on floors that may have moved: place them again.
     this.showUnits(doc, this.unitsShown.frame ? { frame: this.unitsShown.frame, alpha: this.unitsShown.alpha } : null);
     if (this.refit) {
