@@ -71,11 +71,11 @@ test("a PWAD is layered over its IWAD, its buttons show pictures, and the kept c
   await expect.poll(() => page.evaluate(() => window.wrightwood.selection().edges.length)).toBe(1);
   const button = page.locator('[data-prop="edge-front-middle-pick"]');
   await expect(button).toContainText("STARTAN3");
-  await expect(button.locator('canvas[data-thumb="STARTAN3"]')).toBeVisible({ timeout: 20_000 });
+  await expect(button.locator('[data-thumb="STARTAN3"]')).toBeVisible({ timeout: 20_000 });
   await page.keyboard.press("s");
   await click(page, { x: 128, y: 128 });
-  await expect(page.locator('[data-prop="sector-floorMaterial-pick"] canvas[data-thumb="MYRED"]')).toBeVisible({ timeout: 20_000 });
-  await expect(page.locator('[data-prop="sector-ceilingMaterial-pick"] canvas[data-thumb="CEIL3_5"]')).toBeVisible();
+  await expect(page.locator('[data-prop="sector-floorMaterial-pick"] [data-thumb="MYRED"]')).toBeVisible({ timeout: 20_000 });
+  await expect(page.locator('[data-prop="sector-ceilingMaterial-pick"] [data-thumb="CEIL3_5"]')).toBeVisible();
 
   // A click beside the room clears the selection (a selected floor is drawn tinted).
   await click(page, { x: 262, y: 128 });

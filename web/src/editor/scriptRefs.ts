@@ -9,7 +9,7 @@
 // A record or sector that is gone keeps its old number, which the compiler then checks
 // (S0206), and so does a sector an op replaced (split, merged: it is not the same room).
 
-import type { LevelDocument } from "../level";
+import { sameRecords, type LevelDocument } from "../level";
 import { lex } from "../script/lexer";
 
 type Doc = Pick<LevelDocument, "edges" | "vertices" | "scripts" | "sectors">;
@@ -23,12 +23,13 @@ const pointKey = (doc: Pick<Doc, "vertices">, v: number) => {
 export function edgeRenumbering(before: Pick<Doc, "edges" | "vertices">, after: Pick<Doc, "edges" | "vertices">): Map<number, number> {
   const remap = new Map<number, number>();
   if (before.edges === after.edges && before.vertices === after.vertices) return remap;
-  // The common case, kept cheap (an edge's properties edited): the same records, in order.
-  const sameRecords =
-    before.vertices === after.vertices &&
+  // The common case, kept cheap (a property edited: an op's working copy has new arrays of
+  // the same vertex records): the same records, in order.
+  const sameEnds =
+    sameRecords(before.vertices, after.vertices) &&
     before.edges.length === after.edges.length &&
     before.edges.every((e, i) => e.a === after.edges[i].a && e.b === after.edges[i].b);
-  if (sameRecords) return remap;
+  if (sameEnds) return remap;
   const whole = new Map<string, number>();
   const fromEnd = new Map<string, number[]>();
   after.edges.forEach((e, i) => {

@@ -288,21 +288,37 @@ export function hoverAt(text: string, pos: number, level: CompletionLevel): Hove
  * handlers). A name belongs to its first sector, as the compiler resolves it.
  */
 export function handlerSectors(sources: readonly string[], names: Pick<LevelNames, "sectors" | "tags">): number[] {
-  const found = new Set<number>();
+  return handlerTargets(sources).resolve(names);
+}
+
+/** The sector names and tags handlers wake on: lexed once per set of sources, resolved against each version of the level. */
+export interface HandlerTargets {
+  resolve(names: Pick<LevelNames, "sectors" | "tags">): number[];
+}
+
+export function handlerTargets(sources: readonly string[]): HandlerTargets {
+  const named = new Set<string>(),
+    tagged = new Set<number>();
   for (const source of sources) {
     const tokens = lex(source, "", []);
     for (let i = 0; i < tokens.length; i++) {
       if (tokens[i].kind !== "keyword" || tokens[i].text !== "on") continue;
       for (let j = i + 1; j < tokens.length - 1 && tokens[j].text !== "{" && tokens[j].text !== "(" && tokens[j].kind !== "eof"; j++) {
         const next = tokens[j + 1];
-        if (tokens[j].text === "sector" && next.kind === "string") {
-          const index = names.sectors.get(next.text);
-          if (index !== undefined) found.add(index);
-        } else if (tokens[j].text === "tag" && next.kind === "number") {
-          for (const index of names.tags.get(next.value ?? -1) ?? []) found.add(index);
-        }
+        if (tokens[j].text === "sector" && next.kind === "string") named.add(next.text);
+        else if (tokens[j].text === "tag" && next.kind === "number") tagged.add(next.value ?? -1);
       }
     }
   }
-  return [...found].sort((a, b) => a - b);
+  return {
+    resolve(names) {
+      const found = new Set<number>();
+      for (const name of named) {
+        const index = names.sectors.get(name);
+        if (index !== undefined) found.add(index);
+      }
+      for (const tag of tagged) for (const index of names.tags.get(tag) ?? []) found.add(index);
+      return [...found].sort((a, b) => a - b);
+    },
+  };
 }

@@ -21,7 +21,7 @@ import type { EngineRequests } from "../engine/protocol";
 import type { DebugInspection } from "../engine/scriptDebugger";
 import { ScriptDebugView, type ScriptDebugState } from "./scriptDebug";
 import type { ScriptEditor } from "./scriptEditor";
-import { handlerSectors, scriptNames, type CompletionLevel, type ScriptNames } from "./scriptLanguage";
+import { handlerTargets, scriptNames, type CompletionLevel, type HandlerTargets, type ScriptNames } from "./scriptLanguage";
 
 export interface ScriptPanelHost {
   document(): LevelDocument | null;
@@ -91,7 +91,7 @@ export class ScriptPanel {
   private headKey = "";
   /** The sector a hover doc in the editor shows on the map, -1 for none. */
   private shownSector = -1;
-  private marks: { scripts: unknown; sectors: unknown; list: number[] } | null = null;
+  private marks: { scripts: unknown; sectors: unknown; targets: HandlerTargets; list: number[] } | null = null;
   /** When the text last changed by typing, for the latency of its diagnostics. */
   private typedAt = -1;
   /** Milliseconds from a keystroke to its diagnostics shown, and each compile's own time in the worker (for benchmarks; the caller empties them). */
@@ -316,12 +316,11 @@ export class ScriptPanel {
     if (!doc || doc.scripts.length === 0) return [];
     const marks = this.marks;
     if (marks && marks.scripts === doc.scripts && marks.sectors === doc.sectors) return marks.list;
-    // Only names and tags: the whole LevelNames walks every loop and edge (8 ms on MAP12), on every sector edit.
-    const list = handlerSectors(
-      doc.scripts.map((s) => s.source),
-      sectorNames(doc),
-    );
-    this.marks = { scripts: doc.scripts, sectors: doc.sectors, list };
+    // The scripts are lexed again only when they change; a sector edit resolves the same names and tags
+    // (only names and tags: the whole LevelNames walks every loop and edge, 8 ms on MAP12).
+    const targets = marks?.scripts === doc.scripts ? marks.targets : handlerTargets(doc.scripts.map((s) => s.source));
+    const list = targets.resolve(sectorNames(doc));
+    this.marks = { scripts: doc.scripts, sectors: doc.sectors, targets, list };
     return list;
   }
 

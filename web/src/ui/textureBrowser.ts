@@ -93,6 +93,8 @@ export class TextureBrowser {
   private readonly catalogues = new Map<string, Promise<TextureCatalogue>>();
   private readonly loadedCatalogues = new Map<string, TextureCatalogue>();
   private readonly thumbs = new Map<string, Thumbnail | null>();
+  /** The field buttons' pictures (data URLs) by thumbKey, made once. */
+  private readonly buttonPictures = new Map<string, string>();
   /** The field buttons' thumbnails asked for since the last request (thumbnail). */
   private buttonBatch: { url: string; wanted: Map<string, { kind: TextureKind; name: string; boxes: HTMLElement[] }> } | null = null;
   /** Item elements by resource, tab and name (thumbKey), made once. */
@@ -197,7 +199,7 @@ export class TextureBrowser {
     const box = el("span", { class: "texture-thumb picker-thumb", "data-thumb-for": upper });
     const key = this.thumbKey(url, kind, upper);
     const known = this.thumbs.get(key);
-    if (known) this.drawInto(box, known);
+    if (known) this.drawButtonThumb(box, key, known);
     else if (known === undefined) {
       const batch = this.buttonBatch ?? { url, wanted: new Map<string, { kind: TextureKind; name: string; boxes: HTMLElement[] }>() };
       if (batch.url === url) {
@@ -230,7 +232,7 @@ export class TextureBrowser {
       for (const [key, entry] of entries) {
         const thumb = byName.get(entry.name) ?? null;
         this.thumbs.set(key, thumb);
-        if (thumb) for (const box of entry.boxes) this.drawInto(box, thumb);
+        if (thumb) for (const box of entry.boxes) this.drawButtonThumb(box, key, thumb);
       }
     }
   }
@@ -465,6 +467,25 @@ export class TextureBrowser {
   private draw(element: HTMLElement, thumb: Thumbnail): void {
     const box = element.querySelector<HTMLElement>(".texture-thumb");
     if (box) this.drawInto(box, thumb);
+  }
+
+  /**
+   * A field button's picture: an image of the thumbnail, made once per texture
+   * (the panel is drawn again after every edit; a canvas each time cost a
+   * 2D context and a pixel upload per button).
+   */
+  private drawButtonThumb(box: HTMLElement, key: string, thumb: Thumbnail): void {
+    if (box.firstChild) return;
+    let src = this.buttonPictures.get(key);
+    if (!src) {
+      const canvas = document.createElement("canvas");
+      canvas.width = thumb.width;
+      canvas.height = thumb.height;
+      canvas.getContext("2d")?.putImageData(new ImageData(new Uint8ClampedArray(thumb.rgba), thumb.width, thumb.height), 0, 0);
+      src = canvas.toDataURL();
+      this.buttonPictures.set(key, src);
+    }
+    box.append(el("img", { class: "texture-picture", src, alt: "", "data-thumb": thumb.name }));
   }
 
   private drawInto(box: HTMLElement, thumb: Thumbnail): void {
