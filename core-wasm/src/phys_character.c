@@ -219,6 +219,21 @@ static void ww_TakeStance(wwPhysWorld* w, const wwPhysCharacter* c, wwVec3 origi
 	}
 }
 
+// The feet turn as if this many times their inertia. A foot is about a fiftieth of the
+// body it carries: the ankle's drive and the floor's rows, solved against it one after
+// the other, pass the body's weight and the drive's torque on through its small inertia
+// so slowly that a standing figure sagged back on its ankles and rocked on its heels,
+// never coming to rest. Scaled, the foot still tips when the ankle's torque exceeds
+// what its length holds.
+#define WW_FOOT_INERTIA 20.0
+
+// The hips' targets: this share holds the pelvis upright at its facing whatever the
+// thighs do (a PD on the pelvis), the rest holds each thigh in its stance relative to the
+// pelvis (leaned with the shins). Holding the pelvis alone leaves the legs free to turn
+// and spread under it: a standing figure's feet walked apart and round at a few cm/s
+// until a hip reached its limit.
+#define WW_HIP_HOLD 0.5
+
 static double ww_TorqueScale(const wwCharacterDef* d)
 {
 	return d->strength * (d->mass / 75.0) * (d->height / 1.8);
@@ -287,6 +302,13 @@ int32_t wwCreateCharacter(wwPhysWorld* w, const wwCharacterDef* def)
 		int32_t id = wwPhysWorld_CreateBody(w, &bd);
 		WW_ASSERT(w->context, id == c->firstBody + i);
 		w->bodies[id].character = index;
+		if (i == WW_CHAR_FOOT_R || i == WW_CHAR_FOOT_L)
+		{
+			wwPhysBody* fb = w->bodies + id; // see WW_FOOT_INERTIA
+			fb->inertia = ww_Scale3(WW_FOOT_INERTIA, fb->inertia);
+			fb->invInertia = ww_Scale3(1.0 / WW_FOOT_INERTIA, fb->invInertia);
+			fb->invIw = ww_RotateDiag(fb->q, fb->invInertia);
+		}
 		w->bodies[id].part = i;
 		c->totalMass += bd.mass;
 	}
@@ -612,7 +634,13 @@ static void ww_Balance(wwPhysWorld* w, wwPhysCharacter* c)
 		int knee = hip + 1, ankle = hip + 2;
 		const wwPhysBody* thigh = bodies + (side == 0 ? WW_CHAR_THIGH_R : WW_CHAR_THIGH_L);
 		const wwPhysBody* foot = bodies + (side == 0 ? WW_CHAR_FOOT_R : WW_CHAR_FOOT_L);
-		joints[hip].target = ww_TargetFor(joints + hip, c->facing, thigh->q);
+		// Between the pelvis held at its facing and the thigh in its stance (WW_HIP_HOLD).
+		wwQuat held = ww_TargetFor(joints + hip, c->facing, thigh->q);
+		wwQuat stance = ww_TargetFor(joints + hip, c->facing, wwQuatMul(lean, wwQuatMul(c->facing, ww_StanceTilt(side))));
+		double sign = held.x * stance.x + held.y * stance.y + held.z * stance.z + held.w * stance.w < 0.0 ? -1.0 : 1.0;
+		double ka = WW_HIP_HOLD, kb = sign * (1.0 - WW_HIP_HOLD);
+		joints[hip].target = wwQuatNormalize((wwQuat){
+			ka * held.x + kb * stance.x, ka * held.y + kb * stance.y, ka * held.z + kb * stance.z, ka * held.w + kb * stance.w });
 		joints[knee].target = ww_TargetFor(joints + knee, id, id);
 		const wwPhysBody* shin = bodies + (side == 0 ? WW_CHAR_SHIN_R : WW_CHAR_SHIN_L);
 		// The rest relation, turned by the lean (a world rotation seen from the shin).

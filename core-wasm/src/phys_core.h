@@ -334,7 +334,7 @@ void ww_PrepareJointsTick(wwPhysWorld* w);
 void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep);
 void ww_RefreshJoints(wwPhysWorld* w, const wwIsland* island);
 void ww_WarmStartJoints(wwPhysWorld* w, const wwIsland* island);
-void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias);
+void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias, bool drives);
 void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island, bool lastSubstep);
 void ww_FinishJointsSubstep(wwPhysWorld* w, const wwIsland* island);
 void ww_FinishJointsTick(wwPhysWorld* w);

@@ -482,7 +482,7 @@ static void ww_SolvePoint(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSol
 	b->w = ww_Add3(b->w, ww_Mat3MulV(&b->invIw, ww_Cross3(s->rB, impulse)));
 }
 
-void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias)
+void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias, bool drives)
 {
 	for (int32_t i = island->joint0; i < island->joint1; ++i)
 	{
@@ -490,7 +490,7 @@ void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias)
 		const wwJointSolve* s = w->solve + i;
 		wwPhysBody* a = w->bodies + j->a;
 		wwPhysBody* b = w->bodies + j->b;
-		if (j->enableDrive && j->type != WW_JOINT_WELD && j->maxTorque > 0.0)
+		if (drives && j->enableDrive && j->type != WW_JOINT_WELD && j->maxTorque > 0.0)
 			ww_SolveDrive(w, j, s, a, b);
 		if (j->type == WW_JOINT_WELD)
 		{

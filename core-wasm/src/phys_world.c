@@ -609,6 +609,11 @@ static int32_t ww_BuildIslands(wwPhysWorld* w)
 	return w->characterCount;
 }
 
+// Relax passes per substep. One leaves the velocities of a figure standing under gravity
+// unconverged by 1-4 cm/s (the joints' projection then puts its positions back, so the
+// bodies do not move while their velocities say they do); three bring them under 1 cm/s.
+#define WW_RELAX_PASSES 3
+
 // One island through all the substeps, in the order of Box2D v3's soft step.
 static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
 {
@@ -619,7 +624,7 @@ static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
 		ww_IntegrateVelocities(w, island);
 		ww_WarmStartJoints(w, island);
 		ww_WarmStartContacts(w, island);
-		ww_SolveJoints(w, island, true);
+		ww_SolveJoints(w, island, true, true);
 		ww_SolveContacts(w, island, true);
 		ww_IntegratePositions(w, island);
 		ww_UpdateAttached(w, island->body0, island->body1);
@@ -628,8 +633,13 @@ static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
 		ww_RefreshInertia(w, island->body0, island->body1);
 		ww_RefreshJoints(w, island);
 		ww_PrepareFloor(w, island);
-		ww_SolveJoints(w, island, false);
+		ww_SolveJoints(w, island, false, true);
 		ww_SolveContacts(w, island, false);
+		for (int r = 1; r < WW_RELAX_PASSES; ++r)
+		{
+			ww_SolveJoints(w, island, false, false);
+			ww_SolveContacts(w, island, false);
+		}
 		ww_ProjectJoints(w, island, s == w->def.substeps - 1);
 		ww_UpdateAttached(w, island->body0, island->body1);
 		ww_FinishJointsSubstep(w, island);

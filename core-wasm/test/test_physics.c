@@ -407,6 +407,64 @@ static int test_character_comes_to_rest(void)
 	return 0;
 }
 
+// The fastest linear speed of any body, m/s.
+static double ww_FastestBody(const wwPhysWorld* w)
+{
+	double fastest = 0.0;
+	for (int32_t b = 0; b < wwPhysWorld_GetBodyCount(w); ++b)
+	{
+		wwBodyState s = wwPhysWorld_GetBody(w, b);
+		double v = sqrt(s.linearVelocity.x * s.linearVelocity.x + s.linearVelocity.y * s.linearVelocity.y +
+			s.linearVelocity.z * s.linearVelocity.z);
+		fastest = v > fastest ? v : fastest;
+	}
+	return fastest;
+}
+
+// Standing with no targets (balance on), the figure comes to rest: every body slower
+// than 1 cm/s from 2 s on through 10 s, its feet staying where they were at 2 s (within
+// 2 cm: it creeps at about 2 mm/s, where the feet used to walk at 2-3 cm/s) and its
+// pelvis facing as created (within 0.02 rad of yaw).
+static int test_character_stands_still(void)
+{
+	wwContext* context = ww_TestContext();
+	wwPhysWorld* w = wwPhysScene_Crowd(context, 1, NULL);
+	ENSURE(w);
+	int32_t feet[2] = { wwCharacter_GetBody(w, 0, WW_CHAR_FOOT_R), wwCharacter_GetBody(w, 0, WW_CHAR_FOOT_L) };
+	wwVec3 start[2];
+	double settled = 0.0, worst = 0.0;
+	for (int t = 0; t < 600; ++t)
+	{
+		wwPhysWorld_Step(w);
+		double v = ww_FastestBody(w);
+		if (t == 119)
+			for (int k = 0; k < 2; ++k)
+				start[k] = wwPhysWorld_GetBody(w, feet[k]).position;
+		if (t >= 120)
+			worst = v > worst ? v : worst;
+		if (v >= 0.01)
+			settled = (t + 1) / 60.0;
+	}
+	double slid = 0.0;
+	for (int k = 0; k < 2; ++k)
+	{
+		double d = ww_Dist(wwPhysWorld_GetBody(w, feet[k]).position, start[k]);
+		slid = d > slid ? d : slid;
+	}
+	wwQuat q = wwCharacter_GetPelvis(w, 0).rotation;
+	double yaw = atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+	printf(
+		"  standing, no targets: under 1 cm/s from %.2f s, fastest body %.4f m/s in 2-10 s, feet moved %.4f m since, yaw %.4f\n",
+		settled, worst, slid, yaw);
+	ENSURE(settled <= 2.0);
+	ENSURE(worst < 0.01);
+	ENSURE(slid < 0.02);
+	ENSURE(fabs(yaw) < 0.02);
+	wwDestroyPhysWorld(w);
+	wwDestroyContext(context);
+	return 0;
+}
+
 // Standing in guard the figure stays up for 5 s; a weak one holding a 25 kg sword in the
 // same guard topples (its pelvis falls below 0.6 m).
 static int test_character_balance(void)
@@ -693,6 +751,7 @@ int test_physics(void)
 	RUN_TEST(test_drive_budget);
 	RUN_TEST(test_character_reach);
 	RUN_TEST(test_character_comes_to_rest);
+	RUN_TEST(test_character_stands_still);
 	RUN_TEST(test_character_balance);
 	RUN_TEST(test_character_swing_stays_up);
 	RUN_TEST(test_hit_impulse);
