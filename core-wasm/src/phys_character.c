@@ -399,11 +399,26 @@ int32_t wwCharacter_GetJoint(const wwPhysWorld* w, int32_t character, wwCharacte
 	return c && joint >= 0 && (int32_t)joint < c->jointCount ? c->firstJoint + (int32_t)joint : -1;
 }
 
+void ww_WakeCharacter(wwPhysCharacter* c)
+{
+	c->asleep = false;
+	c->restTicks = 0;
+}
+
+bool wwCharacter_IsAsleep(const wwPhysWorld* w, int32_t character)
+{
+	const wwPhysCharacter* c = ww_Character(w, character);
+	return c && c->asleep;
+}
+
 void wwCharacter_SetTarget(wwPhysWorld* w, int32_t character, wwCharacterTarget target, wwVec3 point, bool active)
 {
 	wwPhysCharacter* c = (wwPhysCharacter*)ww_Character(w, character);
 	if (!c || target < 0 || target >= WW_TARGET_COUNT || !isfinite(point.x) || !isfinite(point.y) || !isfinite(point.z))
 		return;
+	wwVec3 was = c->target[target];
+	if (active != c->targetActive[target] || (active && (was.x != point.x || was.y != point.y || was.z != point.z)))
+		ww_WakeCharacter(c);
 	c->target[target] = point;
 	c->targetActive[target] = active;
 }
@@ -413,6 +428,8 @@ void wwCharacter_SetFloorHeight(wwPhysWorld* w, int32_t character, double height
 	wwPhysCharacter* c = (wwPhysCharacter*)ww_Character(w, character);
 	if (!c || !isfinite(height))
 		return;
+	if (height != c->def.floorHeight)
+		ww_WakeCharacter(c);
 	c->def.floorHeight = height;
 	for (int32_t i = 0; i < WW_CHARACTER_BODY_COUNT; ++i)
 		w->bodies[c->firstBody + i].floorHeight = height;
@@ -423,6 +440,8 @@ void wwCharacter_Carry(wwPhysWorld* w, int32_t character, double dx, double dy, 
 	wwPhysCharacter* c = (wwPhysCharacter*)ww_Character(w, character);
 	if (!c || !isfinite(dx) || !isfinite(dy) || !isfinite(turn))
 		return;
+	if (dx != 0.0 || dy != 0.0 || turn != 0.0)
+		ww_WakeCharacter(c);
 	wwQuat q = wwQuatFromAxisAngle(ww_V3(0, 0, 1), turn);
 	wwVec3 pivot = w->bodies[c->firstBody + WW_CHAR_PELVIS].p;
 	pivot.z = 0.0;
@@ -447,8 +466,11 @@ void wwCharacter_Carry(wwPhysWorld* w, int32_t character, double dx, double dy, 
 void wwCharacter_SetStrength(wwPhysWorld* w, int32_t character, double strength)
 {
 	wwPhysCharacter* c = (wwPhysCharacter*)ww_Character(w, character);
-	if (c && strength > 0.0 && isfinite(strength))
+	if (c && strength > 0.0 && isfinite(strength) && strength != c->def.strength)
+	{
+		ww_WakeCharacter(c);
 		c->def.strength = strength;
+	}
 }
 
 static wwVec3 ww_BodyPoint(const wwPhysWorld* w, int32_t body, wwVec3 local)
@@ -655,6 +677,8 @@ void ww_CharactersBeforeStep(wwPhysWorld* w)
 	for (int32_t ci = 0; ci < w->characterCount; ++ci)
 	{
 		wwPhysCharacter* c = w->characters + ci;
+		if (c->asleep)
+			continue; // its pose, targets and bound stay as they were when it fell asleep
 		wwPhysJoint* joints = w->joints + c->firstJoint;
 		double torque = ww_TorqueScale(&c->def);
 		for (int32_t i = 0; i < WW_CHARACTER_JOINT_COUNT; ++i)
@@ -712,7 +736,36 @@ void ww_CharactersBeforeStep(wwPhysWorld* w)
 	}
 }
 
+// Sleep: a character whose every body stays under these speeds for WW_SLEEP_TICKS
+// ticks, touching no other body, falls asleep (Box2D's island sleep, per character).
+#define WW_SLEEP_SPEED 0.01 // m/s
+#define WW_SLEEP_SPIN 0.1 // rad/s
+#define WW_SLEEP_TICKS 30
+
 void ww_CharactersAfterStep(wwPhysWorld* w)
 {
-	(void)w;
+	for (int32_t ci = 0; ci < w->characterCount; ++ci)
+	{
+		wwPhysCharacter* c = w->characters + ci;
+		if (c->asleep || !w->def.sleep)
+			continue;
+		bool rest = true;
+		for (int32_t i = 0; rest && i < WW_CHARACTER_BODY_COUNT; ++i)
+		{
+			const wwPhysBody* b = w->bodies + c->firstBody + i;
+			rest = ww_Dot3(b->v, b->v) < WW_SLEEP_SPEED * WW_SLEEP_SPEED && ww_Dot3(b->w, b->w) < WW_SLEEP_SPIN * WW_SLEEP_SPIN;
+		}
+		for (int32_t i = 0; rest && i < w->contactCount; ++i)
+			rest = w->bodies[w->contacts[i].a].character != ci && w->bodies[w->contacts[i].b].character != ci;
+		c->restTicks = rest ? c->restTicks + 1 : 0;
+		if (c->restTicks < WW_SLEEP_TICKS)
+			continue;
+		c->asleep = true;
+		c->boundSpeed = 0.0;
+		for (int32_t i = 0; i < WW_CHARACTER_BODY_COUNT; ++i)
+		{
+			wwPhysBody* b = w->bodies + c->firstBody + i;
+			b->v = b->w = ww_V3(0, 0, 0);
+		}
+	}
 }

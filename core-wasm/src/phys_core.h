@@ -295,6 +295,9 @@ typedef struct wwPhysCharacter
 	bool targetActive[WW_TARGET_COUNT];
 	// Balance controller state: the lean it asked for (rad, about world x and y).
 	double leanX, leanY;
+	// Sleep: asleep (not solved), and the ticks it has been at rest while awake.
+	bool asleep;
+	int32_t restTicks;
 	// Broad phase: a sphere around every body and the fastest point speed, per tick.
 	wwVec3 boundCentre;
 	double boundRadius, boundSpeed;
@@ -356,6 +359,7 @@ void ww_RefreshFloorPoints(wwPhysWorld* w);
 // phys_character.c
 void ww_CharactersBeforeStep(wwPhysWorld* w);
 void ww_CharactersAfterStep(wwPhysWorld* w);
+void ww_WakeCharacter(wwPhysCharacter* c);
 
 // Apply an impulse at world arm r to a body.
 static inline void ww_ApplyImpulse(wwPhysBody* body, wwVec3 impulse, wwVec3 r)

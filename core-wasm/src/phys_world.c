@@ -181,6 +181,7 @@ wwPhysWorldDef wwDefaultPhysWorldDef(void)
 	def.jointCapacity = 256;
 	def.contactCapacity = 1024;
 	def.hitCapacity = 64;
+	def.sleep = true;
 	return def;
 }
 
@@ -460,6 +461,8 @@ void wwPhysWorld_SetBody(wwPhysWorld* w, int32_t body, const wwBodyState* s)
 	wwPhysBody* b = w->bodies + body;
 	if (b->parent >= 0)
 		return; // it follows its parent
+	if (b->character >= 0)
+		ww_WakeCharacter(w->characters + b->character);
 	b->p = s->position;
 	b->q = wwQuatNormalize(s->rotation);
 	if (b->invMass > 0.0)
@@ -585,7 +588,7 @@ static void ww_RefreshInertia(wwPhysWorld* w, int32_t body0, int32_t body1)
 // them together, while a character's data stays in cache through its substeps.
 static int32_t ww_BuildIslands(wwPhysWorld* w)
 {
-	bool split = w->contactCount == 0 && w->characterCount > 1;
+	bool split = w->contactCount == 0 && w->characterCount > 0;
 	int32_t bodies = 0, joints = 0;
 	for (int32_t i = 0; split && i < w->characterCount; ++i)
 	{
@@ -596,17 +599,23 @@ static int32_t ww_BuildIslands(wwPhysWorld* w)
 	}
 	if (!split || bodies != w->bodyCount || joints != w->jointCount)
 	{
+		// One island: a sleeping character in it is solved, so it is woken.
+		for (int32_t i = 0; i < w->characterCount; ++i)
+			ww_WakeCharacter(w->characters + i);
 		w->islands[0] = (wwIsland){ 0, w->bodyCount, 0, w->jointCount, 0, w->floorRowCount, true };
 		return 1;
 	}
+	int32_t count = 0;
 	for (int32_t i = 0; i < w->characterCount; ++i)
 	{
 		const wwPhysCharacter* c = w->characters + i;
+		if (c->asleep)
+			continue;
 		int32_t b0 = c->firstBody, b1 = b0 + WW_CHARACTER_BODY_COUNT;
-		w->islands[i] =
+		w->islands[count++] =
 			(wwIsland){ b0, b1, c->firstJoint, c->firstJoint + c->jointCount, w->floorRowStart[b0], w->floorRowStart[b1], false };
 	}
-	return w->characterCount;
+	return count;
 }
 
 // Relax passes per substep. One leaves the velocities of a figure standing under gravity
@@ -658,6 +667,15 @@ void wwPhysWorld_Step(wwPhysWorld* w)
 	// restore left: each refreshes them when it turns a body.
 	ww_RefreshFloorPoints(w);
 	ww_FindContacts(w);
+	// A contact wakes a sleeping character it touches.
+	for (int32_t i = 0; i < w->contactCount; ++i)
+	{
+		int32_t ca = w->bodies[w->contacts[i].a].character, cb = w->bodies[w->contacts[i].b].character;
+		if (ca >= 0)
+			ww_WakeCharacter(w->characters + ca);
+		if (cb >= 0)
+			ww_WakeCharacter(w->characters + cb);
+	}
 	int32_t islands = ww_BuildIslands(w);
 	for (int32_t i = 0; i < islands; ++i)
 		ww_SolveIsland(w, w->islands + i);
@@ -676,7 +694,7 @@ void wwPhysWorld_Step(wwPhysWorld* w)
 #define WW_FNV_OFFSET 0xcbf29ce484222325ull
 #define WW_FNV_PRIME 0x100000001b3ull
 #define WW_PHYS_MAGIC 0x48505757u // "WWPH"
-#define WW_PHYS_VERSION 1u
+#define WW_PHYS_VERSION 2u
 
 typedef enum wwVisitMode
 {
@@ -826,6 +844,11 @@ static void ww_VisitState(wwPhysWorld* w, wwVisit* v)
 		ww_VisitF(v, &c->def.floorHeight);
 		ww_VisitF(v, &c->leanX);
 		ww_VisitF(v, &c->leanY);
+		ww_VisitB(v, &c->asleep);
+		uint64_t rest = (uint64_t)c->restTicks;
+		ww_VisitWord(v, &rest, false, false);
+		if (v->mode == WW_VISIT_READ)
+			c->restTicks = rest > 1000000u ? 1000000 : (int32_t)rest;
 		for (int t = 0; t < WW_TARGET_COUNT; ++t)
 		{
 			ww_VisitB(v, &c->targetActive[t]);

@@ -369,6 +369,22 @@ static int test_character_reach(void)
 	return 0;
 }
 
+// One default character on a floor at z = 0 in a world with sleep off: what it does
+// left to itself, not what sleeping hides.
+static wwPhysWorld* ww_AwakeFigure(wwContext* context, const wwCharacterDef* def)
+{
+	wwPhysWorldDef wd = wwDefaultPhysWorldDef();
+	wd.sleep = false;
+	wwPhysWorld* w = wwCreatePhysWorld(context, &wd);
+	wwCharacterDef cd = def ? *def : wwDefaultCharacterDef();
+	if (w && wwCreateCharacter(w, &cd) != 0)
+	{
+		wwDestroyPhysWorld(w);
+		return NULL;
+	}
+	return w;
+}
+
 // Laid flat on its back just above the floor, limp (no balance, drives holding the rest
 // pose), the figure settles: every body slower than 1 cm/s within 2 s.
 static int test_character_comes_to_rest(void)
@@ -376,7 +392,7 @@ static int test_character_comes_to_rest(void)
 	wwContext* context = ww_TestContext();
 	wwCharacterDef def = wwDefaultCharacterDef();
 	def.balance = false;
-	wwPhysWorld* w = wwPhysScene_Crowd(context, 1, &def);
+	wwPhysWorld* w = ww_AwakeFigure(context, &def);
 	ENSURE(w);
 	// Turn every body by -90 degrees about y about a point at pelvis height: lying on the back.
 	wwQuat turn = wwQuatFromAxisAngle((wwVec3){ 0, 1, 0 }, -0.5 * PI);
@@ -421,14 +437,14 @@ static double ww_FastestBody(const wwPhysWorld* w)
 	return fastest;
 }
 
-// Standing with no targets (balance on), the figure comes to rest: every body slower
+// Standing with no targets (balance on, sleep off), the figure comes to rest: every body slower
 // than 1 cm/s from 2 s on through 10 s, its feet staying where they were at 2 s (within
 // 2 cm: it creeps at about 2 mm/s, where the feet used to walk at 2-3 cm/s) and its
 // pelvis facing as created (within 0.02 rad of yaw).
 static int test_character_stands_still(void)
 {
 	wwContext* context = ww_TestContext();
-	wwPhysWorld* w = wwPhysScene_Crowd(context, 1, NULL);
+	wwPhysWorld* w = ww_AwakeFigure(context, NULL);
 	ENSURE(w);
 	int32_t feet[2] = { wwCharacter_GetBody(w, 0, WW_CHAR_FOOT_R), wwCharacter_GetBody(w, 0, WW_CHAR_FOOT_L) };
 	wwVec3 start[2];
@@ -461,6 +477,105 @@ static int test_character_stands_still(void)
 	ENSURE(slid < 0.02);
 	ENSURE(fabs(yaw) < 0.02);
 	wwDestroyPhysWorld(w);
+	wwDestroyContext(context);
+	return 0;
+}
+
+// A standing figure at rest falls asleep (within 3 s) and stays put with its velocities
+// zero while the ticks go on; a new target wakes it and it moves again. With sleep off
+// (wwPhysWorldDef.sleep) it stays awake.
+static int test_character_sleeps(void)
+{
+	wwContext* context = ww_TestContext();
+	for (int on = 0; on < 2; ++on)
+	{
+		wwPhysWorldDef def = wwDefaultPhysWorldDef();
+		def.sleep = on == 1;
+		wwPhysWorld* w = wwCreatePhysWorld(context, &def);
+		wwCharacterDef cd = wwDefaultCharacterDef();
+		ENSURE(wwCreateCharacter(w, &cd) == 0);
+		double asleepAt = -1.0;
+		for (int t = 0; t < 180 && asleepAt < 0.0; ++t)
+		{
+			wwPhysWorld_Step(w);
+			if (wwCharacter_IsAsleep(w, 0))
+				asleepAt = (t + 1) / 60.0;
+		}
+		if (!on)
+		{
+			ENSURE(asleepAt < 0.0);
+			wwDestroyPhysWorld(w);
+			continue;
+		}
+		ENSURE(asleepAt > 0.0);
+		wwVec3 head = wwPhysWorld_GetBody(w, wwCharacter_GetBody(w, 0, WW_CHAR_HEAD)).position;
+		for (int t = 0; t < 120; ++t)
+			wwPhysWorld_Step(w);
+		ENSURE(wwCharacter_IsAsleep(w, 0));
+		ENSURE(ww_FastestBody(w) == 0.0);
+		ENSURE(ww_Dist(wwPhysWorld_GetBody(w, wwCharacter_GetBody(w, 0, WW_CHAR_HEAD)).position, head) == 0.0);
+		wwCharacter_SetTarget(w, 0, WW_TARGET_RIGHT_HAND, (wwVec3){ 0.35, -0.3, 0.25 }, true);
+		ENSURE(!wwCharacter_IsAsleep(w, 0));
+		for (int t = 0; t < 10; ++t)
+			wwPhysWorld_Step(w);
+		double moving = ww_FastestBody(w);
+		printf(
+			"  standing figure asleep at %.2f s; a target wakes it (fastest body %.2f m/s after 10 ticks)\n", asleepAt, moving);
+		ENSURE(moving > 0.1);
+		wwDestroyPhysWorld(w);
+	}
+	wwDestroyContext(context);
+	return 0;
+}
+
+// Two figures 1.5 m apart stand for 3 s (with sleep on both fall asleep), then one slashes
+// at the other. The outcome with sleep on and off is alike, not the same to the bit: a
+// sleeping figure's velocities are zeroed and its last half second of sub-cm/s settling
+// is skipped. The struck figure's summed hit impulse agrees within 10% and its pelvis
+// ends within 5 cm of the never-slept one's.
+static int test_sleeping_dummy_struck(void)
+{
+	wwContext* context = ww_TestContext();
+	double impulse[2] = { 0, 0 };
+	wwVec3 pelvis[2];
+	bool slept = false;
+	for (int on = 0; on < 2; ++on)
+	{
+		wwPhysWorldDef def = wwDefaultPhysWorldDef();
+		def.sleep = on == 1;
+		def.bodyCapacity = 2 * WW_CHARACTER_BODY_COUNT;
+		def.jointCapacity = 2 * (WW_CHARACTER_JOINT_COUNT + 1);
+		wwPhysWorld* w = wwCreatePhysWorld(context, &def);
+		wwCharacterDef cd = wwDefaultCharacterDef();
+		ENSURE(wwCreateCharacter(w, &cd) == 0);
+		cd.position.x = 1.5;
+		cd.facing = PI;
+		ENSURE(wwCreateCharacter(w, &cd) == 1);
+		for (int t = 0; t < 180; ++t)
+			wwPhysWorld_Step(w);
+		if (on)
+			slept = wwCharacter_IsAsleep(w, 1);
+		for (int t = 0; t < 180; ++t)
+		{
+			wwPhysScene_SetSwing(w, 0, t / 60.0, 1.0);
+			wwPhysWorld_Step(w);
+			int32_t count;
+			const wwCharacterHit* hit = wwPhysWorld_GetHits(w, &count);
+			for (int32_t i = 0; i < count; ++i)
+				if (hit[i].victim == 1)
+					impulse[on] += sqrt(hit[i].impulse.x * hit[i].impulse.x + hit[i].impulse.y * hit[i].impulse.y +
+						hit[i].impulse.z * hit[i].impulse.z);
+		}
+		pelvis[on] = wwCharacter_GetPelvis(w, 1).position;
+		wwDestroyPhysWorld(w);
+	}
+	double apart = ww_Dist(pelvis[0], pelvis[1]);
+	printf("  struck figure: hit impulse %.3f N s never slept, %.3f N s slept (asleep when struck: %s); pelvis %.4f m apart\n",
+		impulse[0], impulse[1], slept ? "yes" : "no", apart);
+	ENSURE(slept);
+	ENSURE(impulse[0] > 0.1);
+	ENSURE(fabs(impulse[1] - impulse[0]) < 0.1 * impulse[0]);
+	ENSURE(apart < 0.05);
 	wwDestroyContext(context);
 	return 0;
 }
@@ -752,6 +867,8 @@ int test_physics(void)
 	RUN_TEST(test_character_reach);
 	RUN_TEST(test_character_comes_to_rest);
 	RUN_TEST(test_character_stands_still);
+	RUN_TEST(test_character_sleeps);
+	RUN_TEST(test_sleeping_dummy_struck);
 	RUN_TEST(test_character_balance);
 	RUN_TEST(test_character_swing_stays_up);
 	RUN_TEST(test_hit_impulse);

@@ -115,6 +115,8 @@ void wwCharacter_Carry(wwPhysWorld* world, int32_t character, double dx, double 
 void wwCharacter_SetFloorHeight(wwPhysWorld* world, int32_t character, double height);
 /// Change strength (every drive's budget follows).
 void wwCharacter_SetStrength(wwPhysWorld* world, int32_t character, double strength);
+/// Whether the character sleeps (at rest, not solved; see wwPhysWorldDef.sleep).
+bool wwCharacter_IsAsleep(const wwPhysWorld* world, int32_t character);
 
 /// World positions of points the move editor shows.
 wwVec3 wwCharacter_GetSwordTip(const wwPhysWorld* world, int32_t character);

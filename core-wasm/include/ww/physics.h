@@ -130,6 +130,10 @@ typedef struct wwPhysWorldDef
 	int32_t jointCapacity; ///< joints the world can hold
 	int32_t contactCapacity; ///< body-body contacts per tick (more are dropped)
 	int32_t hitCapacity; ///< hit records per tick (more are dropped)
+	/// A character at rest (every body under 1 cm/s and 0.1 rad/s for half a second,
+	/// touching no other character) sleeps: it is not solved, its velocities are zero,
+	/// until a body touches it or its targets, strength, floor or pose are changed (true).
+	bool sleep;
 } wwPhysWorldDef;
 
 wwPhysWorldDef wwDefaultPhysWorldDef(void);
