@@ -538,7 +538,7 @@ static int test_sleeping_dummy_struck(void)
 	wwContext* context = ww_TestContext();
 	double impulse[2] = { 0, 0 };
 	wwVec3 pelvis[2];
-	bool slept = false;
+	bool slept = false, woken = true; // every tick that strikes it leaves it awake
 	for (int on = 0; on < 2; ++on)
 	{
 		wwPhysWorldDef def = wwDefaultPhysWorldDef();
@@ -563,6 +563,9 @@ static int test_sleeping_dummy_struck(void)
 			const wwCharacterHit* hit = wwPhysWorld_GetHits(w, &count);
 			for (int32_t i = 0; i < count; ++i)
 				if (hit[i].victim == 1)
+					woken = woken && !wwCharacter_IsAsleep(w, 1);
+			for (int32_t i = 0; i < count; ++i)
+				if (hit[i].victim == 1)
 					impulse[on] += sqrt(hit[i].impulse.x * hit[i].impulse.x + hit[i].impulse.y * hit[i].impulse.y +
 						hit[i].impulse.z * hit[i].impulse.z);
 		}
@@ -573,6 +576,7 @@ static int test_sleeping_dummy_struck(void)
 	printf("  struck figure: hit impulse %.3f N s never slept, %.3f N s slept (asleep when struck: %s); pelvis %.4f m apart\n",
 		impulse[0], impulse[1], slept ? "yes" : "no", apart);
 	ENSURE(slept);
+	ENSURE(woken);
 	ENSURE(impulse[0] > 0.1);
 	ENSURE(fabs(impulse[1] - impulse[0]) < 0.1 * impulse[0]);
 	ENSURE(apart < 0.05);
