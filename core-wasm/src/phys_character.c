@@ -219,6 +219,21 @@ static void ww_TakeStance(wwPhysWorld* w, const wwPhysCharacter* c, wwVec3 origi
 	}
 }
 
+// The feet turn as if this many times their inertia. A foot is about a fiftieth of the
+// body it carries: the ankle's drive and the floor's rows, solved against it one after
+// the other, pass the body's weight and the drive's torque on through its small inertia
+// so slowly that a standing figure sagged back on its ankles and rocked on its heels,
+// never coming to rest. Scaled, the foot still tips when the ankle's torque exceeds
+// what its length holds.
+#define WW_FOOT_INERTIA 20.0
+
+// The hips' targets: this share holds the pelvis upright at its facing whatever the
+// thighs do (a PD on the pelvis), the rest holds each thigh in its stance relative to the
+// pelvis (leaned with the shins). Holding the pelvis alone leaves the legs free to turn
+// and spread under it: a standing figure's feet walked apart and round at a few cm/s
+// until a hip reached its limit.
+#define WW_HIP_HOLD 0.5
+
 static double ww_TorqueScale(const wwCharacterDef* d)
 {
 	return d->strength * (d->mass / 75.0) * (d->height / 1.8);
@@ -287,6 +302,13 @@ int32_t wwCreateCharacter(wwPhysWorld* w, const wwCharacterDef* def)
 		int32_t id = wwPhysWorld_CreateBody(w, &bd);
 		WW_ASSERT(w->context, id == c->firstBody + i);
 		w->bodies[id].character = index;
+		if (i == WW_CHAR_FOOT_R || i == WW_CHAR_FOOT_L)
+		{
+			wwPhysBody* fb = w->bodies + id; // see WW_FOOT_INERTIA
+			fb->inertia = ww_Scale3(WW_FOOT_INERTIA, fb->inertia);
+			fb->invInertia = ww_Scale3(1.0 / WW_FOOT_INERTIA, fb->invInertia);
+			fb->invIw = ww_RotateDiag(fb->q, fb->invInertia);
+		}
 		w->bodies[id].part = i;
 		c->totalMass += bd.mass;
 	}
@@ -377,11 +399,26 @@ int32_t wwCharacter_GetJoint(const wwPhysWorld* w, int32_t character, wwCharacte
 	return c && joint >= 0 && (int32_t)joint < c->jointCount ? c->firstJoint + (int32_t)joint : -1;
 }
 
+void ww_WakeCharacter(wwPhysCharacter* c)
+{
+	c->asleep = false;
+	c->restTicks = 0;
+}
+
+bool wwCharacter_IsAsleep(const wwPhysWorld* w, int32_t character)
+{
+	const wwPhysCharacter* c = ww_Character(w, character);
+	return c && c->asleep;
+}
+
 void wwCharacter_SetTarget(wwPhysWorld* w, int32_t character, wwCharacterTarget target, wwVec3 point, bool active)
 {
 	wwPhysCharacter* c = (wwPhysCharacter*)ww_Character(w, character);
 	if (!c || target < 0 || target >= WW_TARGET_COUNT || !isfinite(point.x) || !isfinite(point.y) || !isfinite(point.z))
 		return;
+	wwVec3 was = c->target[target];
+	if (active != c->targetActive[target] || (active && (was.x != point.x || was.y != point.y || was.z != point.z)))
+		ww_WakeCharacter(c);
 	c->target[target] = point;
 	c->targetActive[target] = active;
 }
@@ -391,6 +428,8 @@ void wwCharacter_SetFloorHeight(wwPhysWorld* w, int32_t character, double height
 	wwPhysCharacter* c = (wwPhysCharacter*)ww_Character(w, character);
 	if (!c || !isfinite(height))
 		return;
+	if (height != c->def.floorHeight)
+		ww_WakeCharacter(c);
 	c->def.floorHeight = height;
 	for (int32_t i = 0; i < WW_CHARACTER_BODY_COUNT; ++i)
 		w->bodies[c->firstBody + i].floorHeight = height;
@@ -401,6 +440,8 @@ void wwCharacter_Carry(wwPhysWorld* w, int32_t character, double dx, double dy, 
 	wwPhysCharacter* c = (wwPhysCharacter*)ww_Character(w, character);
 	if (!c || !isfinite(dx) || !isfinite(dy) || !isfinite(turn))
 		return;
+	if (dx != 0.0 || dy != 0.0 || turn != 0.0)
+		ww_WakeCharacter(c);
 	wwQuat q = wwQuatFromAxisAngle(ww_V3(0, 0, 1), turn);
 	wwVec3 pivot = w->bodies[c->firstBody + WW_CHAR_PELVIS].p;
 	pivot.z = 0.0;
@@ -425,8 +466,11 @@ void wwCharacter_Carry(wwPhysWorld* w, int32_t character, double dx, double dy, 
 void wwCharacter_SetStrength(wwPhysWorld* w, int32_t character, double strength)
 {
 	wwPhysCharacter* c = (wwPhysCharacter*)ww_Character(w, character);
-	if (c && strength > 0.0 && isfinite(strength))
+	if (c && strength > 0.0 && isfinite(strength) && strength != c->def.strength)
+	{
+		ww_WakeCharacter(c);
 		c->def.strength = strength;
+	}
 }
 
 static wwVec3 ww_BodyPoint(const wwPhysWorld* w, int32_t body, wwVec3 local)
@@ -612,7 +656,13 @@ static void ww_Balance(wwPhysWorld* w, wwPhysCharacter* c)
 		int knee = hip + 1, ankle = hip + 2;
 		const wwPhysBody* thigh = bodies + (side == 0 ? WW_CHAR_THIGH_R : WW_CHAR_THIGH_L);
 		const wwPhysBody* foot = bodies + (side == 0 ? WW_CHAR_FOOT_R : WW_CHAR_FOOT_L);
-		joints[hip].target = ww_TargetFor(joints + hip, c->facing, thigh->q);
+		// Between the pelvis held at its facing and the thigh in its stance (WW_HIP_HOLD).
+		wwQuat held = ww_TargetFor(joints + hip, c->facing, thigh->q);
+		wwQuat stance = ww_TargetFor(joints + hip, c->facing, wwQuatMul(lean, wwQuatMul(c->facing, ww_StanceTilt(side))));
+		double sign = held.x * stance.x + held.y * stance.y + held.z * stance.z + held.w * stance.w < 0.0 ? -1.0 : 1.0;
+		double ka = WW_HIP_HOLD, kb = sign * (1.0 - WW_HIP_HOLD);
+		joints[hip].target = wwQuatNormalize((wwQuat){
+			ka * held.x + kb * stance.x, ka * held.y + kb * stance.y, ka * held.z + kb * stance.z, ka * held.w + kb * stance.w });
 		joints[knee].target = ww_TargetFor(joints + knee, id, id);
 		const wwPhysBody* shin = bodies + (side == 0 ? WW_CHAR_SHIN_R : WW_CHAR_SHIN_L);
 		// The rest relation, turned by the lean (a world rotation seen from the shin).
@@ -627,6 +677,8 @@ void ww_CharactersBeforeStep(wwPhysWorld* w)
 	for (int32_t ci = 0; ci < w->characterCount; ++ci)
 	{
 		wwPhysCharacter* c = w->characters + ci;
+		if (c->asleep)
+			continue; // its pose, targets and bound stay as they were when it fell asleep
 		wwPhysJoint* joints = w->joints + c->firstJoint;
 		double torque = ww_TorqueScale(&c->def);
 		for (int32_t i = 0; i < WW_CHARACTER_JOINT_COUNT; ++i)
@@ -684,7 +736,36 @@ void ww_CharactersBeforeStep(wwPhysWorld* w)
 	}
 }
 
+// Sleep: a character whose every body stays under these speeds for WW_SLEEP_TICKS
+// ticks, touching no other body, falls asleep (Box2D's island sleep, per character).
+#define WW_SLEEP_SPEED 0.01 // m/s
+#define WW_SLEEP_SPIN 0.1 // rad/s
+#define WW_SLEEP_TICKS 30
+
 void ww_CharactersAfterStep(wwPhysWorld* w)
 {
-	(void)w;
+	for (int32_t ci = 0; ci < w->characterCount; ++ci)
+	{
+		wwPhysCharacter* c = w->characters + ci;
+		if (c->asleep || !w->def.sleep)
+			continue;
+		bool rest = true;
+		for (int32_t i = 0; rest && i < WW_CHARACTER_BODY_COUNT; ++i)
+		{
+			const wwPhysBody* b = w->bodies + c->firstBody + i;
+			rest = ww_Dot3(b->v, b->v) < WW_SLEEP_SPEED * WW_SLEEP_SPEED && ww_Dot3(b->w, b->w) < WW_SLEEP_SPIN * WW_SLEEP_SPIN;
+		}
+		for (int32_t i = 0; rest && i < w->contactCount; ++i)
+			rest = w->bodies[w->contacts[i].a].character != ci && w->bodies[w->contacts[i].b].character != ci;
+		c->restTicks = rest ? c->restTicks + 1 : 0;
+		if (c->restTicks < WW_SLEEP_TICKS)
+			continue;
+		c->asleep = true;
+		c->boundSpeed = 0.0;
+		for (int32_t i = 0; i < WW_CHARACTER_BODY_COUNT; ++i)
+		{
+			wwPhysBody* b = w->bodies + c->firstBody + i;
+			b->v = b->w = ww_V3(0, 0, 0);
+		}
+	}
 }
