@@ -352,6 +352,17 @@ wwPhysWorld* wwWorld_GetPhysics(wwContext* context, wwWorldId world)
 
 // ---- units playing moves ----
 
+// A move read from its words into a new allocation; NULL when the words are refused or there is no memory.
+static wwMove* ww_ReadMove(wwContext* context, const double* words, size_t count)
+{
+	wwMove* move = ww_Alloc(context, sizeof(wwMove));
+	size_t bad;
+	if (move && wwMove_Read(move, words, count, &bad) == WW_MOVE_OK)
+		return move;
+	ww_Free(context, move);
+	return NULL;
+}
+
 int32_t wwWorld_AddMove(
 	wwContext* context, wwWorldId world, const double* words, size_t count, const char* name, size_t nameLength)
 {
@@ -370,13 +381,9 @@ int32_t wwWorld_AddMove(
 	}
 	if (l->count >= WW_WORLD_MOVES)
 		return -1;
-	wwMove* move = ww_Alloc(context, sizeof(wwMove));
-	size_t bad;
-	if (!move || wwMove_Read(move, words, count, &bad) != WW_MOVE_OK)
-	{
-		ww_Free(context, move);
+	wwMove* move = ww_ReadMove(context, words, count);
+	if (!move)
 		return -1;
-	}
 	l->moves[l->count] = move;
 	memcpy(l->names[l->count], name, nameLength);
 	l->nameLengths[l->count] = (uint32_t)nameLength;
@@ -393,14 +400,10 @@ int32_t wwWorld_SetMove(
 	int32_t named = ww_FindMove(w, name, (uint32_t)nameLength);
 	if (named >= 0 && named != index)
 		return -1;
-	// Read into a scratch move first: a refused move leaves the library as it was.
-	wwMove* move = ww_Alloc(context, sizeof(wwMove));
-	size_t bad;
-	if (!move || wwMove_Read(move, words, count, &bad) != WW_MOVE_OK)
-	{
-		ww_Free(context, move);
+	// Read into a new move first: a refused move leaves the library as it was.
+	wwMove* move = ww_ReadMove(context, words, count);
+	if (!move)
 		return -1;
-	}
 	ww_Free(context, l->moves[index]);
 	l->moves[index] = move;
 	memcpy(l->names[index], name, nameLength);

@@ -802,14 +802,22 @@ uint32_t ww_world_moved_surfaces(uint32_t world, uint32_t outPtr, uint32_t capac
 
 // ---- units playing moves ----
 
-int32_t ww_world_add_move(uint32_t world, uint32_t wordsPtr, uint32_t size, uint32_t namePtr, uint32_t nameSize)
+// A move's words copied out of the caller's buffer (aligned for the reader); NULL for a bad size or no memory.
+static double* ww_MoveWords(uint32_t wordsPtr, uint32_t size, uint32_t namePtr)
 {
 	if (size % sizeof(double) != 0 || wordsPtr == 0 || namePtr == 0 || size > (1u << 24))
-		return -1;
+		return NULL;
 	double* words = malloc(size > 0 ? size : 1);
+	if (words != NULL)
+		memcpy(words, WW_PTR(wordsPtr), size);
+	return words;
+}
+
+int32_t ww_world_add_move(uint32_t world, uint32_t wordsPtr, uint32_t size, uint32_t namePtr, uint32_t nameSize)
+{
+	double* words = ww_MoveWords(wordsPtr, size, namePtr);
 	if (words == NULL)
 		return -1;
-	memcpy(words, WW_PTR(wordsPtr), size);
 	int32_t index = wwWorld_AddMove(g_context, ww_WorldOf(world), words, size / sizeof(double), WW_PTR(namePtr), nameSize);
 	free(words);
 	return index;
@@ -817,12 +825,9 @@ int32_t ww_world_add_move(uint32_t world, uint32_t wordsPtr, uint32_t size, uint
 
 int32_t ww_world_set_move(uint32_t world, int32_t index, uint32_t wordsPtr, uint32_t size, uint32_t namePtr, uint32_t nameSize)
 {
-	if (size % sizeof(double) != 0 || wordsPtr == 0 || namePtr == 0 || size > (1u << 24))
-		return -1;
-	double* words = malloc(size > 0 ? size : 1);
+	double* words = ww_MoveWords(wordsPtr, size, namePtr);
 	if (words == NULL)
 		return -1;
-	memcpy(words, WW_PTR(wordsPtr), size);
 	int32_t result =
 		wwWorld_SetMove(g_context, ww_WorldOf(world), index, words, size / sizeof(double), WW_PTR(namePtr), nameSize);
 	free(words);

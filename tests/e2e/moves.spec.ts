@@ -237,7 +237,7 @@ test("the swing made in the editor plays on a unit in a level, from an order and
 
   // The first unit's order, from the Units panel's Play move picker: stored in the level.
   await page.keyboard.press("t");
-  // The page never scrolls sideways (the top bar wraps in a narrow window), so plan clicks land.
+  // The page never scrolls sideways (a top bar wider than the window scrolls itself), so plan clicks land.
   expect(await page.evaluate(() => window.scrollX)).toBe(0);
   await click(page, { x: 64, y: 64 });
   await expect.poll(() => page.evaluate(() => window.wrightwood.selection().things)).toEqual([unitThing]);
