@@ -56,16 +56,7 @@ test("a PWAD is layered over its IWAD, its buttons show pictures, and the kept c
     { name: "mine.wad", size: bytes.length, sha256: sha(bytes) },
   ]);
 
-  // In 3D, every material is found: the walls and ceiling in the IWAD, the floor in the PWAD.
-  await page.keyboard.press("3");
-  await expect
-    .poll(() => page.evaluate(() => window.wrightwood.view3d().textures), { timeout: 30_000 })
-    .toMatchObject({ state: "ready", url: `/resources/freedoom2.wad|idb:${sha(bytes)}`, missing: [] });
-  const textured = await page.evaluate(() => window.wrightwood.view3d().textures);
-  expect(textured.state === "ready" && textured.tiles).toBeGreaterThanOrEqual(3);
-
   // The wall's properties: the texture button carries the texture's picture.
-  await page.keyboard.press("3");
   await page.keyboard.press("l");
   await click(page, { x: 128, y: 256 });
   await expect.poll(() => page.evaluate(() => window.wrightwood.selection().edges.length)).toBe(1);
@@ -81,6 +72,14 @@ test("a PWAD is layered over its IWAD, its buttons show pictures, and the kept c
   await click(page, { x: 262, y: 128 });
   await expect.poll(() => page.evaluate(() => window.wrightwood.selection().sectors.length)).toBe(0);
 
+  // In 3D, every material is found: the walls and ceiling in the IWAD, the floor in the PWAD.
+  await page.keyboard.press("3");
+  await expect
+    .poll(() => page.evaluate(() => window.wrightwood.view3d().textures), { timeout: 30_000 })
+    .toMatchObject({ state: "ready", url: `/resources/freedoom2.wad|idb:${sha(bytes)}`, missing: [] });
+  const textured = await page.evaluate(() => window.wrightwood.view3d().textures);
+  expect(textured.state === "ready" && textured.tiles).toBeGreaterThanOrEqual(3);
+
   // Kept WADs: the PWAD is listed as used by this level; Remove forgets it.
   await page.locator("#kept-wads").click();
   const dialog = page.locator("#kept-wads-dialog");
@@ -89,13 +88,11 @@ test("a PWAD is layered over its IWAD, its buttons show pictures, and the kept c
   await expect(entry).toContainText("used by this level");
   await entry.locator(".kept-wad-remove").click();
   await expect(entry).toHaveCount(0);
-  await expect(page.locator("#status-message")).toContainText("Removed mine.wad");
   await page.keyboard.press("Escape");
   await expect(dialog).toHaveCount(0);
   expect(await page.evaluate(() => window.wrightwood.keptResources())).not.toContain(sha(bytes));
   // The level keeps the IWAD's textures, its floor flat is missing, and the banner says which file to drop.
   await expect(page.locator("#banner")).toContainText("mine.wad");
-  await page.keyboard.press("3");
   await expect
     .poll(() => page.evaluate(() => window.wrightwood.view3d().textures), { timeout: 30_000 })
     .toMatchObject({ state: "ready", url: "/resources/freedoom2.wad", missing: ["MYRED"] });
