@@ -147,3 +147,13 @@ describe("definitions cross as the core's structs", () => {
     expect(w.playerState(player)).toBeUndefined();
   });
 });
+
+describe("the unit character record", () => {
+  it("holds a pose and a shape of the words the views read for every part", async () => {
+    const { UNIT_CHARACTER_BODY_WORDS, UNIT_CHARACTER_SHAPE_WORDS, UNIT_CHARACTER_STRIDE, UnitCharacterField } = await import("./world");
+    const { CharacterPart } = await import("./moves");
+    const parts = CharacterPart.Count;
+    expect(UnitCharacterField.Shapes - UnitCharacterField.Bodies).toBe(UNIT_CHARACTER_BODY_WORDS * parts);
+    expect(UNIT_CHARACTER_STRIDE - UnitCharacterField.Shapes).toBe(UNIT_CHARACTER_SHAPE_WORDS * parts);
+  });
+});

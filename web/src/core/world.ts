@@ -51,6 +51,10 @@ export const COLLISION_STRIDE = Strides.collision;
 export const MOVED_SURFACE_STRIDE = Strides.movedSurface;
 /** Numbers per unit character in `unitCharacters()` (ww_world_unit_characters; UnitCharacterField). */
 export const UNIT_CHARACTER_STRIDE = Strides.unitCharacter;
+/** Numbers per body pose in a unit character record, from UnitCharacterField.Bodies: x, y, z (map units), qx, qy, qz, qw. */
+export const UNIT_CHARACTER_BODY_WORDS = 7;
+/** Numbers per body shape, from UnitCharacterField.Shapes: type, radius, half length, offset xyz, half extents xyz (metres, as ww_move_shapes). */
+export const UNIT_CHARACTER_SHAPE_WORDS = 9;
 /** Map units per metre of a character (WW_MAP_UNITS_PER_METRE). */
 export const MAP_UNITS_PER_METRE = Limits.mapUnitsPerMetre;
 /** Numbers per lit sector in `litSectors()` (ww_world_lit_sectors): sector, light, fading (LitSectorField). */

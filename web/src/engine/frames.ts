@@ -48,6 +48,8 @@ export {
   LIT_SECTOR_STRIDE,
   LitSectorField,
   UNIT_CHARACTER_STRIDE,
+  UNIT_CHARACTER_BODY_WORDS,
+  UNIT_CHARACTER_SHAPE_WORDS,
   UnitCharacterField,
   MAP_UNITS_PER_METRE,
 } from "../sim/simulation";

@@ -4,7 +4,7 @@
 // is y-up with the map's y to -z, so the figures hang under one turned group.
 
 import * as THREE from "three";
-import { MAP_UNITS_PER_METRE, UNIT_CHARACTER_STRIDE, UnitCharacterField } from "../../engine/frames";
+import { MAP_UNITS_PER_METRE, UNIT_CHARACTER_BODY_WORDS, UNIT_CHARACTER_SHAPE_WORDS, UNIT_CHARACTER_STRIDE, UnitCharacterField } from "../../engine/frames";
 import { CharacterPart, type BodyShape } from "../../core/moves";
 import { partMesh } from "./characterParts";
 
@@ -14,7 +14,7 @@ const SWORD = new THREE.Color(0xdfe6ee);
 function shapesOf(records: Float64Array, at: number): BodyShape[] {
   const shapes: BodyShape[] = [];
   for (let k = 0; k < CharacterPart.Count; k++) {
-    const r = records.subarray(at + UnitCharacterField.Shapes + 9 * k);
+    const r = records.subarray(at + UnitCharacterField.Shapes + UNIT_CHARACTER_SHAPE_WORDS * k);
     shapes.push({ type: r[0], radius: r[1], halfLength: r[2], offset: [r[3], r[4], r[5]], halfExtents: [r[6], r[7], r[8]] });
   }
   return shapes;
@@ -46,7 +46,7 @@ export class UnitCharacters {
         this.figures.set(unit, meshes);
       }
       meshes.forEach((mesh, part) => {
-        const o = at + UnitCharacterField.Bodies + 7 * part;
+        const o = at + UnitCharacterField.Bodies + UNIT_CHARACTER_BODY_WORDS * part;
         mesh.position.set(records[o], records[o + 1], records[o + 2]);
         mesh.quaternion.set(records[o + 3], records[o + 4], records[o + 5], records[o + 6]);
       });

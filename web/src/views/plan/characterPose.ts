@@ -3,7 +3,13 @@
 // reports. The sword is a capsule along its body's local z (views/3d/characterParts.ts):
 // its ends are the hilt and the tip.
 
-import { MAP_UNITS_PER_METRE, UNIT_CHARACTER_STRIDE, UnitCharacterField } from "../../engine/frames";
+import {
+  MAP_UNITS_PER_METRE,
+  UNIT_CHARACTER_BODY_WORDS as BODY_WORDS,
+  UNIT_CHARACTER_SHAPE_WORDS as SHAPE_WORDS,
+  UNIT_CHARACTER_STRIDE,
+  UnitCharacterField,
+} from "../../engine/frames";
 import { CharacterPart } from "../../core/moves";
 
 export type Point3 = [number, number, number];
@@ -20,9 +26,6 @@ export interface CharacterPose {
   hilt: Point3;
   tip: Point3;
 }
-
-const BODY_WORDS = 7;
-const SHAPE_WORDS = 9;
 
 function bodyAt(records: Float64Array, at: number, part: number): Point3 {
   const o = at + UnitCharacterField.Bodies + BODY_WORDS * part;
