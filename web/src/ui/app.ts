@@ -416,6 +416,7 @@ export class App {
         visible: this.pane3d.visible,
         full: this.pane3d.full,
         lastBuildMs: this.pane3d.view?.lastBuildMs ?? -1,
+        rebuilt: [...(this.pane3d.view?.level.lastRebuilt ?? [])],
         cameraMode: this.pane3d.view?.cameraMode ?? "orbit",
         camera: this.pane3d.view?.cameraPosition() ?? null,
         units: this.pane3d.view?.units.poses() ?? [],

@@ -78,6 +78,8 @@ export interface WrightwoodTestApi {
     visible: boolean;
     full: boolean;
     lastBuildMs: number;
+    /** The sectors the last full or partial rebuild built again. */
+    rebuilt: number[];
     cameraMode: string;
     camera: { x: number; y: number; z: number } | null;
     units: UnitPose[];

@@ -53,6 +53,11 @@ export class LevelScene {
     return this.meshes.all;
   }
 
+  /** The sectors the last update built again. */
+  get lastRebuilt(): readonly number[] {
+    return this.meshes.lastRebuilt;
+  }
+
   /** Triangles in the sector meshes built so far (outlines have none). */
   get triangleCount(): number {
     let count = 0;

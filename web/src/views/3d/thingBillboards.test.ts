@@ -87,8 +87,14 @@ describe.skipIf(!existsSync(WAD))("thing billboards", () => {
     const mesh = group.children[0] as THREE.Mesh;
     const feet = () => (mesh.geometry.getAttribute("base").array as Float32Array)[1];
     expect(feet()).toBe(0);
-    // Raise the room's floor and dim it: the same mesh, its feet and light moved.
-    const raised = { ...doc, sectors: doc.sectors.map((s, i) => (i === 0 ? { ...s, floor: 24, light: 96 } : s)) };
+    // Raise the room's floor and dim it: the same mesh, its feet and light moved (the
+    // editor's commands hand over copied arrays of the records they left alone).
+    const raised = {
+      ...doc,
+      vertices: [...doc.vertices],
+      things: [...doc.things],
+      sectors: doc.sectors.map((s, i) => (i === 0 ? { ...s, floor: 24, light: 96 } : s)),
+    };
     billboards.update(raised, atlas, textures);
     expect(group.children).toEqual([mesh]);
     expect(feet()).toBe(24);
