@@ -16,6 +16,7 @@ import { moveShapes, simulateMove } from "../core/moves";
 import { packMove } from "../level/packMove";
 import { Simulation, SimulationError, STATE_STRIDE } from "../sim/simulation";
 import { PREVIEW_SPEEDS, TICK_RATE, WALK_MIRROR_BYTES, writeWalkMirror, type PreviewFrame } from "./frames";
+import { writeLevelMirror, type LevelAnswer } from "./levelMirror";
 import type { EngineMessage, EngineRequest, LevelUpdated, RequestMap } from "./protocol";
 import { ScriptDebugger, type DebugInspection } from "./scriptDebugger";
 import type { ScriptLogEntry } from "../core/world";
@@ -87,14 +88,14 @@ export class Engine {
         this.levelChangedUnderPreview(next);
         this.level?.destroy();
         this.level = next;
-        return this.updated(next, performance.now() - started);
+        return this.updated(next, performance.now() - started, request.answer);
       }
       case "patchLevel": {
         if (!this.level) throw new Error("no level is loaded to patch; send the whole level");
         const started = performance.now();
         this.level.patch({ sectors: request.sectors, edges: request.edges, vertices: request.vertices });
         this.levelChangedUnderPreview(this.level);
-        return this.updated(this.level, performance.now() - started);
+        return this.updated(this.level, performance.now() - started, request.answer);
       }
       case "sectorAt":
         return this.level ? this.level.sectorAt(request.x, request.y) : -1;
@@ -320,9 +321,10 @@ export class Engine {
     return this.session;
   }
 
-  private updated(next: CoreLevel, workerMs: number): LevelUpdated {
+  /** The answer to a level update, written to the page's level mirror too when it sent one. */
+  private updated(next: CoreLevel, workerMs: number, answer: LevelAnswer | undefined): LevelUpdated {
     const doneAt = performance.timeOrigin + performance.now();
-    return {
+    const result = {
       sectorCount: next.sectorCount,
       stats: next.stats(),
       memoryPeak: this.core.memoryPeak(),
@@ -330,6 +332,8 @@ export class Engine {
       workerMs,
       doneAt,
     };
+    if (answer) writeLevelMirror(answer, result);
+    return result;
   }
 
   // ---- the preview ----

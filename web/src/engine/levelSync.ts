@@ -2,11 +2,21 @@
 // edit goes to the engine as an in-place patch (LevelPacker's records of
 // wwLevel_Patch) when only fixed-offset fields changed, else as the whole
 // packed blob; one update in flight at a time, only the newest edit waits.
-// Hover, walking and the units preview all run on that one level.
+// Hover, walking and the units preview all run on that one level. When the
+// page can share memory with the worker, the answer is read from the level
+// mirror in the page's next animation frame (levelMirror.ts) rather than
+// waiting for the worker's message, which Chromium runs a frame later.
 
 import { LevelPacker, patchBuffers } from "../level";
 import type { LevelDocument } from "../level/types";
 import type { EngineRequests, LevelUpdated } from "./protocol";
+import { readLevelMirror } from "./levelMirror";
+
+/** Memory shared with the worker for its answers (a LEVEL_MIRROR_BYTES buffer), and the page's animation frames that read it. */
+export interface SharedAnswers {
+  mirror: SharedArrayBuffer;
+  nextFrame: (callback: () => void) => void;
+}
 
 /**
  * Grid density of the page's level in the core, from the first load on (so
@@ -22,7 +32,11 @@ const KEPT_TIMES = 1000;
 export class LevelSync {
   /** The newest edited document not sent yet, and when the oldest edit it holds was made. */
   private pending: { doc: LevelDocument; at: number } | null = null;
-  private busy = false;
+  /** The update in flight: its ticket and when the oldest edit it holds was made. */
+  private flight: { ticket: number; at: number } | null = null;
+  private tickets = 0;
+  /** Whether an animation frame will look in the mirror. */
+  private watching = false;
   /**
    * Packs edits and says what changed since the last pack, which the engine's level
    * then holds: a fresh packer (after a load, a crash or a refused update) makes the
@@ -40,11 +54,15 @@ export class LevelSync {
   /** The engine refused a whole edited level (a refused patch is retried as a whole blob first). */
   onRefused: (message: string) => void = () => {};
 
-  constructor(private readonly engine: EngineRequests) {}
+  /** With `shared`, answers are read from its mirror in the next animation frame too (a page that is not cross-origin isolated has none). */
+  constructor(
+    private readonly engine: EngineRequests,
+    private readonly shared?: SharedAnswers,
+  ) {}
 
   /** Nothing waits to be sent and nothing is in flight. */
   get idle(): boolean {
-    return !this.busy && !this.pending;
+    return !this.flight && !this.pending;
   }
 
   /**
@@ -78,34 +96,58 @@ export class LevelSync {
   }
 
   private pump(): void {
-    if (this.busy || !this.pending) return;
+    if (this.flight || !this.pending) return;
     const { doc, at } = this.pending;
     this.pending = null;
-    this.busy = true;
+    const ticket = ++this.tickets;
+    this.flight = { ticket, at };
+    const answer = this.shared && { mirror: this.shared.mirror, ticket };
     const packed = this.packer.pack(doc);
     const patch = packed.patch;
     const update = patch
-      ? this.engine.request("patchLevel", patch, patchBuffers(patch))
-      : this.engine.request("loadLevel", { blob: packed.blob.buffer as ArrayBuffer, cellsPerEdge: EDIT_CELLS_PER_EDGE }, [packed.blob.buffer as ArrayBuffer]);
-    update
-      .then(
-        (result) => {
-          keep(this.latencies, performance.now() - at);
-          keep(this.loadTimes, result.workerMs);
-          keep(this.reachTimes, result.doneAt - (performance.timeOrigin + at));
-          this.onUpdated(result);
-        },
-        (error: Error) => {
-          // The engine's level is no longer the last pack: start over from the whole document.
-          this.packer = new LevelPacker();
-          if (patch) this.pending ??= { doc, at };
-          else this.onRefused(error.message);
-        },
-      )
-      .finally(() => {
-        this.busy = false;
+      ? this.engine.request("patchLevel", { ...patch, answer }, patchBuffers(patch))
+      : this.engine.request("loadLevel", { blob: packed.blob.buffer as ArrayBuffer, cellsPerEdge: EDIT_CELLS_PER_EDGE, answer }, [
+          packed.blob.buffer as ArrayBuffer,
+        ]);
+    update.then(
+      (result) => this.answered(ticket, result),
+      (error: Error) => {
+        this.flight = null;
+        // The engine's level is no longer the last pack: start over from the whole document.
+        this.packer = new LevelPacker();
+        if (patch) this.pending ??= { doc, at };
+        else this.onRefused(error.message);
         this.pump();
-      });
+      },
+    );
+    this.watch();
+  }
+
+  /** The engine's answer to update `ticket`, from the mirror or its message, whichever comes first. */
+  private answered(ticket: number, result: LevelUpdated): void {
+    const flight = this.flight;
+    if (flight?.ticket !== ticket) return;
+    this.flight = null;
+    keep(this.latencies, performance.now() - flight.at);
+    keep(this.loadTimes, result.workerMs);
+    keep(this.reachTimes, result.doneAt - (performance.timeOrigin + flight.at));
+    this.onUpdated(result);
+    this.pump();
+  }
+
+  /** Looks in the mirror in each animation frame while an update is in flight. */
+  private watch(): void {
+    const shared = this.shared;
+    if (!shared || this.watching) return;
+    this.watching = true;
+    const look = () => {
+      const flight = this.flight;
+      const result = flight && readLevelMirror(shared.mirror, flight.ticket);
+      if (result) this.answered(flight.ticket, result);
+      this.watching = this.flight !== null;
+      if (this.watching) shared.nextFrame(look);
+    };
+    shared.nextFrame(look);
   }
 }
 

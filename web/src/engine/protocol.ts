@@ -18,6 +18,7 @@ import type { SurfaceMove } from "../sim/simulation";
 import type { PreviewFrame, WalkFrame } from "./frames";
 import type { Move } from "../level/types";
 import type { BodyShape, MoveSimulation } from "../core/moves";
+import type { LevelAnswer } from "./levelMirror";
 
 /** The engine's level after a load or a patch; `workerMs` is the time the worker spent on it. */
 export interface LevelUpdated {
@@ -35,13 +36,14 @@ export type PreviewUnits = Pick<LevelDocument, "things" | "groups" | "moves">;
 
 export interface RequestMap {
   init: { request: Record<string, never>; result: { buildId: string } };
-  loadLevel: { request: { blob: ArrayBuffer; cellsPerEdge?: number }; result: LevelUpdated };
+  /** `answer`: where the worker also writes its answer (levelMirror.ts), read by the page in its next animation frame. */
+  loadLevel: { request: { blob: ArrayBuffer; cellsPerEdge?: number; answer?: LevelAnswer }; result: LevelUpdated };
   /**
    * Patches the loaded level in place (LevelPacker's patch: the records of
    * wwLevel_Patch) instead of loading a new blob; fails, changing nothing, when no
    * level is loaded or a record is bad: the page then sends the whole blob.
    */
-  patchLevel: { request: LevelPatch; result: LevelUpdated };
+  patchLevel: { request: LevelPatch & { answer?: LevelAnswer }; result: LevelUpdated };
   sectorAt: { request: { x: number; y: number }; result: number };
   nearestWall: { request: { x: number; y: number; sector: number }; result: NearestWall | null };
   slide: { request: { x: number; y: number; dx: number; dy: number; radius: number }; result: { x: number; y: number; sector: number } };

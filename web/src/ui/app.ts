@@ -6,7 +6,9 @@
 // preview use the edited level.
 
 import { EngineClient } from "../engine/client";
-import { LevelSync } from "../engine/levelSync";
+import { LevelSync, type SharedAnswers } from "../engine/levelSync";
+import { LEVEL_MIRROR_BYTES } from "../engine/levelMirror";
+import { requestFrame } from "../views/frameLoop";
 import type { CrashReport } from "../engine/protocol";
 import { MOVED_SURFACE_STRIDE, MovedSurfaceField } from "../engine/frames";
 import { summariseProblems } from "../editor/quickFixes";
@@ -32,7 +34,7 @@ import type { Point } from "../views/plan/camera";
 import { confirmReplace, pickMap, showCrash } from "./dialogs";
 import { RecentLevels, type RecentLevel } from "./recent";
 import { showAnalysis, showFindReplace, showKeyReference } from "./toolDialogs";
-import { afterNextPaint, byId, download, el, fileName } from "./dom";
+import { afterNextPaint, byId, download, el, fileName, sharedMemory } from "./dom";
 import { HoverQuery } from "./hoverQuery";
 import { ImportSession } from "../import/importSession";
 import { ExportError, type WadFormat } from "../doom/index";
@@ -156,7 +158,9 @@ export class App {
   constructor() {
     this.client = new EngineClient(() => new Worker(new URL("../engine/worker.ts", import.meta.url), { type: "module" }));
     this.client.onCrash = (report) => this.crashed(report);
-    this.sync = new LevelSync(this.client);
+    const mirror = sharedMemory(LEVEL_MIRROR_BYTES);
+    const answers: SharedAnswers | undefined = mirror && { mirror, nextFrame: (look) => requestFrame(answers!, look) };
+    this.sync = new LevelSync(this.client, answers);
     this.sync.onUpdated = (result) => {
       this.core.stats = result.stats;
       this.core.memoryPeak = result.memoryPeak;

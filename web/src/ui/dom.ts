@@ -158,3 +158,8 @@ export function afterNextPaint(fn: () => void, fallbackMs = 100): void {
     channel.port2.postMessage(null);
   });
 }
+
+/** Memory the page can share with its workers, or undefined when it cannot (it is not cross-origin isolated). */
+export function sharedMemory(bytes: number): SharedArrayBuffer | undefined {
+  return typeof SharedArrayBuffer !== "undefined" && globalThis.crossOriginIsolated ? new SharedArrayBuffer(bytes) : undefined;
+}

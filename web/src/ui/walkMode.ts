@@ -13,6 +13,7 @@ import type { PlayerState } from "../core/world";
 import { readWalkMirror, WALK_MIRROR_BYTES, type WalkFrame } from "../engine/frames";
 import type { View3D } from "../views/3d/view3d";
 import { cancelFrame, requestFrame } from "../views/frameLoop";
+import { sharedMemory } from "./dom";
 
 /** Map units per second. */
 const SPEED = 320;
@@ -67,7 +68,7 @@ export class WalkMode {
    * frame although the browser runs the worker's message after it. The message
    * still comes (with the surfaces); a frame already read is not applied twice.
    */
-  private readonly mirror = typeof SharedArrayBuffer !== "undefined" && globalThis.crossOriginIsolated ? new SharedArrayBuffer(WALK_MIRROR_BYTES) : undefined;
+  private readonly mirror = sharedMemory(WALK_MIRROR_BYTES);
   /** The newest walk frame applied (WalkFrame.seq). */
   private seq = 0;
   /** The input last sent (sent again only when it changes). */
