@@ -115,9 +115,9 @@ async function screenOf(page: Page, x: number, y: number) {
  * the page has the engine's answer (checked in a task queued from each
  * animation frame, which runs after that frame's rendering). One frame is the
  * resolution. `window.editDrawn` is the same up to the first painted frame
- * that shows the edit, answer or not: the views draw the document, and
- * Chromium runs the worker's answer (a message task) only after the frame the
- * key press asked for, so the answer's own frame is the next one.
+ * that shows the edit, answer or not (Chromium runs the worker's answer, a
+ * message task, only after the frame the key press asked for: the page reads
+ * it from shared memory in that frame instead, levelMirror.ts).
  */
 async function watchEditVisible(page: Page, selector: string): Promise<void> {
   // A string, not a function: the bench runs under tsx, whose helpers a serialised function would reference.

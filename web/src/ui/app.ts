@@ -898,11 +898,11 @@ export class App {
 
   /**
    * Every document change: the core first (so the worker loads while the page
-   * draws), then the views; the properties and the editor state for changes
-   * that are not drag previews (they catch up when the drag ends). The info
-   * and issue panels and autosave wait until the frame that draws the edit
-   * has been painted: the edit is seen a frame sooner, and the engine's answer
-   * is not queued behind them.
+   * draws), then the views; the editor state for changes that are not drag
+   * previews (they catch up when the drag ends). The properties, info and
+   * issue panels and autosave wait until the frame that draws the edit has
+   * been painted: the edit is seen a frame sooner (a field typed in already
+   * shows its value), and the engine's answer is not queued behind them.
    */
   private changed(doc: LevelDocument, change: ChangeSummary): void {
     this.documentRevision++;
@@ -915,7 +915,6 @@ export class App {
     if (change.reason.startsWith("Preview ")) return;
     this.facts = LevelFacts.of(doc, this.facts);
     if (change.things || change.reason === "Load") renderThingLegend(byId("thing-legend"), doc);
-    this.renderProperties();
     this.showEditorState();
     if (change.reason === "Load") this.renderAfterEdit();
     else if (!this.afterEditPending) {
@@ -926,6 +925,7 @@ export class App {
 
   private renderAfterEdit(): void {
     this.afterEditPending = false;
+    this.renderProperties();
     this.renderPanel();
     this.renderIssues();
     this.routes.documentChanged(this.hasLevel ? this.store.doc : null);
