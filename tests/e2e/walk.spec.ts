@@ -73,7 +73,8 @@ async function openUnits(page: Page, things: unknown[]): Promise<void> {
 }
 
 async function dropWalker(page: Page, at: { x: number; y: number }): Promise<void> {
-  const point = await pageOf(page, at);
+  // Not rounded to whole pixels (pageOf): the walker lands where it is asked to, to a fraction of a unit.
+  const point = await page.evaluate(([x, y]) => window.wrightwood.worldToScreen(x, y), [at.x, at.y] as const);
   await page.mouse.move(point.x, point.y);
   await page.keyboard.press("p");
   await expect.poll(() => page.evaluate(() => window.wrightwood.mode())).toBe("walk");
@@ -114,25 +115,20 @@ test("a unit ordered through the doorway where the player stands goes round it; 
   expect(Math.hypot(end.walker!.x - standing.x, end.walker!.y - standing.y)).toBeLessThan(1);
 });
 
-test("the player walking into a holding unit does not pass through it, and the unit holds its ground", async ({ page }) => {
+test("the player walking into a holding unit is stopped by it, and the unit holds its ground", async ({ page }) => {
   const holder = { x: 200, y: 128 };
   await openUnits(page, [{ ...holder, angle: 0, type: "unit", order: { kind: "hold" } }]);
-  // Facing east, the unit straight ahead. The drop lands within a pixel of the unit's line,
-  // and bodies meet as circles: a walker a fraction of a unit off that line slides round
-  // the unit rather than stopping dead, so what is checked is that it never goes through.
-  await dropWalker(page, { x: 80, y: 128 });
+  await dropWalker(page, { x: 80, y: 128 }); // facing east, the unit straight ahead
+  // Bodies meet as circles: a walker even a fraction of a unit off the unit's line slides
+  // round it, so the drop must be on the line (the mouse at a fraction of a pixel).
+  expect(Math.abs((await walker(page))!.y - holder.y)).toBeLessThan(0.01);
   await page.keyboard.down("w");
   await expect.poll(async () => (await walker(page))!.x, { timeout: 10_000 }).toBeGreaterThan(140);
-  let nearest = Infinity;
-  for (let i = 0; i < 20; i++) {
-    // walking on into the unit for a second
-    const now = await both(page);
-    nearest = Math.min(nearest, Math.hypot(now.walker!.x - holder.x, now.walker!.y - holder.y));
-    expect(Math.hypot(now.unit!.x - holder.x, now.unit!.y - holder.y)).toBeLessThan(1);
-    expect(now.unit!.state).toBe("Holding");
-    await page.waitForTimeout(50);
-  }
+  await page.waitForTimeout(1000); // walking on into the unit for a second
+  const pushing = await both(page);
   await page.keyboard.up("w");
-  expect(nearest).toBeGreaterThanOrEqual(HARD_RADII - 1); // never inside the unit
-  expect(nearest).toBeLessThanOrEqual(HARD_RADII + 2); // but up against it
+  expect(pushing.walker!.x).toBeLessThanOrEqual(holder.x - HARD_RADII + 1);
+  expect(Math.hypot(pushing.walker!.x - holder.x, pushing.walker!.y - holder.y)).toBeGreaterThanOrEqual(HARD_RADII - 1);
+  expect(Math.hypot(pushing.unit!.x - holder.x, pushing.unit!.y - holder.y)).toBeLessThan(1);
+  expect(pushing.unit!.state).toBe("Holding");
 });
