@@ -35,9 +35,10 @@ export class FocusReturn {
     event.stopPropagation();
     // Escape abandons the typing: the field shows the document's value again, so leaving it commits nothing.
     if (event.key === "Escape") target.value = target.defaultValue;
-    // Leaving the field fires its change event (the commit), then the map has the keyboard.
-    target.blur();
+    // Leaving the field for the map fires its change event (the commit): one move of the focus,
+    // not a blur and then a focus, each of which has the page's style brought up to date.
     this.focusMap();
+    if (document.activeElement === target) target.blur();
   }
 
   private afterClick(event: MouseEvent): void {
