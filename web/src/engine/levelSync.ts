@@ -112,6 +112,7 @@ export class LevelSync {
     update.then(
       (result) => this.answered(ticket, result),
       (error: Error) => {
+        if (this.flight?.ticket !== ticket) return; // answered from the mirror before the worker failed
         this.flight = null;
         // The engine's level is no longer the last pack: start over from the whole document.
         this.packer = new LevelPacker();
