@@ -57,6 +57,12 @@ interface Row {
    * reaches the core in the worker").
    */
   judged: boolean;
+  /** A count of good outcomes: reaching the anchor passes. */
+  higherIsBetter?: boolean;
+}
+
+function passes(r: Row): boolean {
+  return r.higherIsBetter ? r.value >= r.anchor : r.value < r.anchor;
 }
 
 export function freePort(): Promise<number> {
@@ -127,12 +133,14 @@ async function watchEditVisible(page: Page, selector: string): Promise<void> {
     const before = w.documentRevision();
     let drawn;
     window.editDrawn = new Promise((resolve) => (drawn = resolve));
+    window.editFrames = 0;
     window.editVisible = new Promise((resolve, reject) => {
       let pressed = -1;
       setTimeout(() => reject(new Error("the edit was not drawn within 10 s")), 10000);
       // On the window, in the capture phase: before any handler of the page sees the key.
       window.addEventListener("keydown", (event) => { if (pressed < 0 && event.key === "Enter" && event.target === field) pressed = event.timeStamp; }, { capture: true });
       const afterPaint = () => requestAnimationFrame(() => {
+        if (pressed >= 0) window.editFrames++;
         const channel = new MessageChannel();
         channel.port1.onmessage = () => {
           const shown = pressed >= 0 && w.documentRevision() !== before && w.planDrawn();
@@ -251,6 +259,8 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
   const reached: number[] = [];
   const visible: number[] = [];
   const drawnTimes: number[] = [];
+  /** Per edit, the frames begun after Enter up to the one painted with the answer (1: the first). */
+  const frames: number[] = [];
   const input = page.locator('[data-prop="sector-floor"]');
   if (await input.count()) {
     for (let i = 0; i < EDITS; i++) {
@@ -260,6 +270,7 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
       await input.press("Enter");
       visible.push((await page.evaluate("window.editVisible")) as number);
       drawnTimes.push((await page.evaluate("window.editDrawn")) as number);
+      frames.push((await page.evaluate("window.editFrames")) as number);
       await settle(page);
       latencies.push(...(await api(page, (w) => w.coreLatencies())));
       loads.push(...(await api(page, (w) => w.coreLoadTimes())));
@@ -304,6 +315,16 @@ async function measureLevel(page: Page, label: string, judged: boolean): Promise
     unit: "ms",
     anchor: 16,
     judged: false,
+  });
+  // Frames come on the display's clock (60 Hz), so the time above includes the wait for the
+  // next one after the key (0 to 16.7 ms): this counts whether the edit made that frame.
+  rows.push({
+    measure: `${label}:   edits painted with the answer in the first frame after Enter (of ${frames.length})`,
+    value: frames.filter((f) => f === 1).length,
+    unit: "edits",
+    anchor: frames.length,
+    judged: false,
+    higherIsBetter: true,
   });
   await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
 
@@ -384,10 +405,10 @@ export async function main(): Promise<boolean> {
 
   const table = rows.map((r) => ({
     measure: r.measure,
-    value: `${r.value.toFixed(2)} ${r.unit}`,
-    anchor: `< ${r.anchor} ${r.unit}`,
+    value: `${r.value.toFixed(r.higherIsBetter ? 0 : 2)} ${r.unit}`,
+    anchor: `${r.higherIsBetter ? ">=" : "<"} ${r.anchor} ${r.unit}`,
     ratio: `${(r.value / r.anchor).toFixed(2)}x`,
-    ok: r.value < r.anchor ? "yes" : r.judged ? "NO" : "over (not anchored)",
+    ok: passes(r) ? "yes" : r.judged ? "NO" : r.higherIsBetter ? "under (not anchored)" : "over (not anchored)",
   }));
   const widths = ["measure", "value", "anchor", "ratio", "ok"].map((k) => Math.max(k.length, ...table.map((t) => t[k as keyof typeof t].length)));
   const line = (cells: string[]) => cells.map((c, i) => c.padEnd(widths[i])).join(" | ");
@@ -397,7 +418,7 @@ export async function main(): Promise<boolean> {
   console.log(
     'Rows marked "not anchored" are context: the grid has no anchor in the issue (its figures are stated), and the round trips include the page\'s own work after sending.',
   );
-  return rows.every((r) => !r.judged || r.value < r.anchor);
+  return rows.every((r) => !r.judged || passes(r));
 }
 
 runIfMain(import.meta.url, main);
