@@ -373,6 +373,7 @@ int32_t wwCreateCharacter(wwPhysWorld* w, const wwCharacterDef* def)
 	c->upperArm = k * (ww_joints[WW_CHARJ_SHOULDER_R].anchor.z - ww_joints[WW_CHARJ_ELBOW_R].anchor.z);
 	c->foreArm = k * (ww_joints[WW_CHARJ_ELBOW_R].anchor.z - ww_joints[WW_CHARJ_WRIST_R].anchor.z);
 #undef WW_TO_WORLD
+	ww_ScheduleJoints(w, c->firstJoint, c->firstJoint + joints);
 	w->characterCount++;
 	return index;
 }

@@ -13,34 +13,62 @@
 
 // ---- floor ----
 
-// Once per tick: which floor points are in contact (within the speculative margin),
-// listed in body order as this tick's floor rows; the others drop their impulses.
-void ww_RefreshFloorPoints(wwPhysWorld* w)
+// Once per tick: which floor points are in contact (within the speculative margin); the
+// others drop their impulses.
+static void ww_MarkFloorPoints(wwPhysWorld* w, wwPhysBody* b)
 {
 	double dt = w->def.timeStep;
-	w->floorRowCount = 0;
-	for (int32_t i = 0; i < w->bodyCount; ++i)
+	if (!b->floorContact || b->invMass == 0.0)
+		return;
+	for (int32_t k = 0; k < b->floorPointCount; ++k)
 	{
-		wwPhysBody* b = w->bodies + i;
-		w->floorRowStart[i] = w->floorRowCount;
-		if (!b->floorContact || b->invMass == 0.0)
-			continue;
-		for (int32_t k = 0; k < b->floorPointCount; ++k)
+		wwVec3 r = wwQuatRotate(b->q, b->floorLocal[k]);
+		double s = b->p.z + r.z - b->floorRadius[k] - b->floorHeight;
+		double vz = ww_PointVelocity(b, r).z;
+		double margin = WW_SPECULATIVE + (vz < 0.0 ? -vz * dt : 0.0);
+		b->floorActive[k] = s < margin;
+		if (!b->floorActive[k])
+			b->floorNormal[k] = b->floorTangentX[k] = b->floorTangentY[k] = 0.0;
+	}
+}
+
+// This tick's floor rows, a character's (or a lone body's) together: its bodies' first
+// points in contact, then their second ones, and so on. A row reads and writes only its
+// body, so the solve's numbers are those of body order, while rows in a row on different
+// bodies (the two feet) are chains of arithmetic the processor overlaps.
+void ww_RefreshFloorPoints(wwPhysWorld* w)
+{
+	w->floorRowCount = 0;
+	for (int32_t b0 = 0; b0 < w->bodyCount;)
+	{
+		const wwPhysBody* first = w->bodies + b0;
+		bool character = first->character >= 0 && w->characters[first->character].firstBody == b0;
+		int32_t b1 = character ? b0 + WW_CHARACTER_BODY_COUNT : b0 + 1;
+		int32_t next[WW_CHARACTER_BODY_COUNT]; // per body, the next point to list
+		for (int32_t i = b0; i < b1; ++i)
 		{
-			wwVec3 r = wwQuatRotate(b->q, b->floorLocal[k]);
-			double s = b->p.z + r.z - b->floorRadius[k] - b->floorHeight;
-			double vz = ww_PointVelocity(b, r).z;
-			double margin = WW_SPECULATIVE + (vz < 0.0 ? -vz * dt : 0.0);
-			b->floorActive[k] = s < margin;
-			if (!b->floorActive[k])
-			{
-				b->floorNormal[k] = b->floorTangentX[k] = b->floorTangentY[k] = 0.0;
-				continue;
-			}
-			wwFloorRow* row = w->floorRows + w->floorRowCount++;
-			row->body = i;
-			row->point = k;
+			ww_MarkFloorPoints(w, w->bodies + i);
+			w->floorRowStart[i] = w->floorRowCount;
+			next[i - b0] = 0;
 		}
+		for (bool listed = true; listed;)
+		{
+			listed = false;
+			for (int32_t i = b0; i < b1; ++i)
+			{
+				const wwPhysBody* b = w->bodies + i;
+				int32_t* k = next + (i - b0);
+				while (*k < b->floorPointCount && !b->floorActive[*k])
+					++*k;
+				if (*k == b->floorPointCount)
+					continue;
+				wwFloorRow* row = w->floorRows + w->floorRowCount++;
+				row->body = i;
+				row->point = (*k)++;
+				listed = true;
+			}
+		}
+		b0 = b1;
 	}
 	w->floorRowStart[w->bodyCount] = w->floorRowCount;
 }

@@ -315,14 +315,15 @@ struct wwPhysWorld
 	wwPhysBody* bodies;
 	wwPhysJoint* joints;
 	wwJointSolve* solve;
+	int32_t* jointOrder; // the order the passes that move bodies visit the joints in (ww_ScheduleJoints)
 	wwPhysContact* contacts;
 	wwBodyContact* reports;
 	wwPhysCharacter* characters;
 	wwCharacterHit* hits;
 	int32_t hitCount;
-	wwFloorRow* floorRows; // this tick's floor points in contact, in body order
+	wwFloorRow* floorRows; // this tick's floor points in contact, by character (ww_RefreshFloorPoints)
 	int32_t floorRowCount;
-	int32_t* floorRowStart; // per body, its first floor row (bodyCapacity + 1 entries)
+	int32_t* floorRowStart; // per body, the first floor row of its character or its own (bodyCapacity + 1 entries)
 	wwIsland* islands; // this tick's (characterCapacity + 1)
 	wwBodyBound* bounds; // per body, this tick's (when a broad phase needed them)
 	// Substep constants.
@@ -342,6 +343,7 @@ void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island, bool lastSubstep);
 void ww_FinishJointsSubstep(wwPhysWorld* w, const wwIsland* island);
 void ww_FinishJointsTick(wwPhysWorld* w);
 void ww_SetJointCoefficients(const wwPhysWorld* w, wwPhysJoint* j);
+void ww_ScheduleJoints(wwPhysWorld* w, int32_t joint0, int32_t joint1);
 wwQuat ww_JointRelative(const wwPhysWorld* w, const wwPhysJoint* j);
 
 // phys_world.c: attached bodies take their parent's pose and motion.

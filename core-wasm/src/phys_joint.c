@@ -71,7 +71,55 @@ int32_t wwPhysWorld_CreateJoint(wwPhysWorld* w, const wwJointDef* def)
 	j->driveInertia = def->driveInertia;
 	j->target = ww_JointRelative(w, j);
 	ww_SetJointCoefficients(w, j);
+	w->jointOrder[w->jointCount] = w->jointCount;
 	return w->jointCount++;
+}
+
+static bool ww_ShareBody(const wwPhysJoint* x, const wwPhysJoint* y)
+{
+	return x->a == y->a || x->a == y->b || x->b == y->a || x->b == y->b;
+}
+
+// The order the passes that move bodies (warm start, solve, projection) visit the joints
+// joint0 .. joint1 - 1 in: each next joint the earliest, in creation order, whose earlier
+// joints on the same bodies are placed, and where one is, one that shares no body with the
+// joint placed just before it. A pass is Gauss-Seidel: each joint reads and writes only its
+// two bodies, so an order that keeps the order of the joints on each body gives the same
+// numbers, bit for bit, as creation order; and two joints in a row on different bodies are
+// two chains of arithmetic the processor overlaps, where a skeleton's chain of joints in
+// creation order (pelvis-spine, spine-chest, chest-head, ...) waits on each one's result.
+void ww_ScheduleJoints(wwPhysWorld* w, int32_t joint0, int32_t joint1)
+{
+	enum
+	{
+		WW_SCHEDULE_MOST = 64
+	};
+	int32_t n = joint1 - joint0;
+	if (n < 2 || n > WW_SCHEDULE_MOST)
+		return;
+	const wwPhysJoint* j = w->joints + joint0;
+	bool placed[WW_SCHEDULE_MOST] = { false };
+	int32_t last = -1;
+	for (int32_t step = 0; step < n; ++step)
+	{
+		int32_t pick = -1, first = -1;
+		for (int32_t i = 0; i < n && pick < 0; ++i)
+		{
+			bool ready = !placed[i];
+			for (int32_t m = 0; ready && m < i; ++m)
+				ready = placed[m] || !ww_ShareBody(j + m, j + i);
+			if (!ready)
+				continue;
+			if (first < 0)
+				first = i;
+			if (last < 0 || !ww_ShareBody(j + i, j + last))
+				pick = i;
+		}
+		pick = pick >= 0 ? pick : first;
+		placed[pick] = true;
+		w->jointOrder[joint0 + step] = joint0 + pick;
+		last = pick;
+	}
 }
 
 wwQuat ww_JointRelative(const wwPhysWorld* w, const wwPhysJoint* j)
@@ -343,8 +391,9 @@ void ww_RefreshJoints(wwPhysWorld* w, const wwIsland* island)
 
 void ww_WarmStartJoints(wwPhysWorld* w, const wwIsland* island)
 {
-	for (int32_t i = island->joint0; i < island->joint1; ++i)
+	for (int32_t k = island->joint0; k < island->joint1; ++k)
 	{
+		int32_t i = w->jointOrder[k];
 		const wwPhysJoint* j = w->joints + i;
 		const wwJointSolve* s = w->solve + i;
 		wwPhysBody* a = w->bodies + j->a;
@@ -484,8 +533,9 @@ static void ww_SolvePoint(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSol
 
 void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias, bool drives)
 {
-	for (int32_t i = island->joint0; i < island->joint1; ++i)
+	for (int32_t k = island->joint0; k < island->joint1; ++k)
 	{
+		int32_t i = w->jointOrder[k];
 		wwPhysJoint* j = w->joints + i;
 		const wwJointSolve* s = w->solve + i;
 		wwPhysBody* a = w->bodies + j->a;
@@ -701,8 +751,9 @@ static void ww_ProjectBlock(
 static int32_t ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool second)
 {
 	int32_t moved = 0;
-	for (int32_t i = island->joint0; i < island->joint1; ++i)
+	for (int32_t k = island->joint0; k < island->joint1; ++k)
 	{
+		int32_t i = w->jointOrder[k];
 		wwPhysJoint* j = w->joints + i;
 		wwJointSolve* s = w->solve + i;
 		wwPhysBody* a = w->bodies + j->a;

@@ -213,6 +213,7 @@ wwPhysWorld* wwCreatePhysWorld(wwContext* context, const wwPhysWorldDef* def)
 	w->bodies = ww_Alloc(context, sizeof(wwPhysBody) * (size_t)def->bodyCapacity);
 	w->joints = ww_Alloc(context, sizeof(wwPhysJoint) * (size_t)(def->jointCapacity + 1));
 	w->solve = ww_Alloc(context, sizeof(wwJointSolve) * (size_t)(def->jointCapacity + 1));
+	w->jointOrder = ww_Alloc(context, sizeof(int32_t) * (size_t)(def->jointCapacity + 1));
 	w->contacts = ww_Alloc(context, sizeof(wwPhysContact) * (size_t)(def->contactCapacity + 1));
 	w->reports = ww_Alloc(context, sizeof(wwBodyContact) * (size_t)(def->contactCapacity + 1));
 	w->characters = ww_Alloc(context, sizeof(wwPhysCharacter) * (size_t)(w->characterCapacity + 1));
@@ -221,8 +222,8 @@ wwPhysWorld* wwCreatePhysWorld(wwContext* context, const wwPhysWorldDef* def)
 	w->floorRowStart = ww_Alloc(context, sizeof(int32_t) * (size_t)(def->bodyCapacity + 1));
 	w->islands = ww_Alloc(context, sizeof(wwIsland) * (size_t)(w->characterCapacity + 1));
 	w->bounds = ww_Alloc(context, sizeof(wwBodyBound) * (size_t)def->bodyCapacity);
-	if (!w->bodies || !w->joints || !w->solve || !w->contacts || !w->reports || !w->characters || !w->hits || !w->floorRows ||
-		!w->floorRowStart || !w->islands || !w->bounds)
+	if (!w->bodies || !w->joints || !w->solve || !w->jointOrder || !w->contacts || !w->reports || !w->characters || !w->hits ||
+		!w->floorRows || !w->floorRowStart || !w->islands || !w->bounds)
 	{
 		wwDestroyPhysWorld(w);
 		return NULL;
@@ -239,8 +240,8 @@ void wwDestroyPhysWorld(wwPhysWorld* w)
 	if (!w)
 		return;
 	wwContext* c = w->context;
-	void* blocks[] = { w->bodies, w->joints, w->solve, w->contacts, w->reports, w->characters, w->hits, w->floorRows,
-		w->floorRowStart, w->islands, w->bounds };
+	void* blocks[] = { w->bodies, w->joints, w->solve, w->jointOrder, w->contacts, w->reports, w->characters, w->hits,
+		w->floorRows, w->floorRowStart, w->islands, w->bounds };
 	for (size_t i = 0; i < sizeof(blocks) / sizeof(blocks[0]); ++i)
 		if (blocks[i])
 			ww_Free(c, blocks[i]);
