@@ -20,7 +20,20 @@ static void ww_MarkFloorPoints(wwPhysWorld* w, wwPhysBody* b)
 	double dt = w->def.timeStep;
 	if (!b->floorContact || b->invMass == 0.0)
 		return;
-	for (int32_t k = 0; k < b->floorPointCount; ++k)
+	// A body whose every point is higher above the floor than the margin its fastest
+	// downward speed can make (a bound: no point is farther than floorReach from the
+	// centre nor falls faster than -v.z + |w| floorReach) has none in contact: the same
+	// answer as measuring each point, without turning them (a hand, the chest, a raised
+	// sword). The 1e-9 m covers the rounding of the exact test.
+	double fall = -b->v.z + ww_Length3(b->w) * b->floorReach;
+	double most = WW_SPECULATIVE + (fall > 0.0 ? fall * dt : 0.0);
+	bool clear = b->p.z - b->floorHeight - b->floorReach > most + 1e-9;
+	for (int32_t k = 0; clear && k < b->floorPointCount; ++k)
+	{
+		b->floorActive[k] = false;
+		b->floorNormal[k] = b->floorTangentX[k] = b->floorTangentY[k] = 0.0;
+	}
+	for (int32_t k = 0; !clear && k < b->floorPointCount; ++k)
 	{
 		wwVec3 r = wwQuatRotate(b->q, b->floorLocal[k]);
 		double s = b->p.z + r.z - b->floorRadius[k] - b->floorHeight;
@@ -84,14 +97,16 @@ void ww_PrepareFloor(wwPhysWorld* w, const wwIsland* island)
 		wwVec3 r = wwQuatRotate(b->q, b->floorLocal[row->point]);
 		r.z -= b->floorRadius[row->point];
 		row->r = r;
-		// The arm's cross products with z, x and y.
-		wwVec3 rn = { r.y, -r.x, 0.0 }, rx = { 0.0, r.z, -r.y }, ry = { -r.z, 0.0, r.x };
-		row->spinN = ww_Mat3MulV(&b->invIw, rn);
-		row->spinX = ww_Mat3MulV(&b->invIw, rx);
-		row->spinY = ww_Mat3MulV(&b->invIw, ry);
-		row->normalMass = 1.0 / (b->invMass + ww_Dot3(rn, row->spinN));
-		row->tangentXMass = 1.0 / (b->invMass + ww_Dot3(rx, row->spinX));
-		row->tangentYMass = 1.0 / (b->invMass + ww_Dot3(ry, row->spinY));
+		// The arm's cross products with z, x and y: (r.y, -r.x, 0), (0, r.z, -r.y) and
+		// (-r.z, 0, r.x), each one's zero left out of its products (the same sums).
+		const double* m = b->invIw.m;
+		double nx = r.y, ny = -r.x, xy = r.z, xz = -r.y, yx = -r.z, yz = r.x;
+		row->spinN = ww_V3(m[0] * nx + m[1] * ny, m[3] * nx + m[4] * ny, m[6] * nx + m[7] * ny);
+		row->spinX = ww_V3(m[1] * xy + m[2] * xz, m[4] * xy + m[5] * xz, m[7] * xy + m[8] * xz);
+		row->spinY = ww_V3(m[0] * yx + m[2] * yz, m[3] * yx + m[5] * yz, m[6] * yx + m[8] * yz);
+		row->normalMass = 1.0 / (b->invMass + (nx * row->spinN.x + ny * row->spinN.y));
+		row->tangentXMass = 1.0 / (b->invMass + (xy * row->spinX.y + xz * row->spinX.z));
+		row->tangentYMass = 1.0 / (b->invMass + (yx * row->spinY.x + yz * row->spinY.z));
 	}
 }
 

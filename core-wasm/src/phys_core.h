@@ -89,6 +89,20 @@ static inline wwVec3 ww_QRotate(wwQuat q, wwVec3 v)
 	wwVec3 ut = ww_Cross3(u, t);
 	return ww_V3(v.x + q.w * t.x + ut.x, v.y + q.w * t.y + ut.y, v.z + q.w * t.z + ut.z);
 }
+// A rotation's axes (the columns of its matrix): the same numbers, bit for bit, as
+// ww_QRotate of the unit vectors (whose zero products it skips), for about half the work.
+static inline wwVec3 ww_QAxisX(wwQuat q)
+{
+	return ww_V3(1.0 - 2.0 * (q.y * q.y + q.z * q.z), 2.0 * (q.x * q.y + q.w * q.z), 2.0 * (q.x * q.z - q.w * q.y));
+}
+static inline wwVec3 ww_QAxisY(wwQuat q)
+{
+	return ww_V3(2.0 * (q.x * q.y - q.w * q.z), 1.0 - 2.0 * (q.x * q.x + q.z * q.z), 2.0 * (q.y * q.z + q.w * q.x));
+}
+static inline wwVec3 ww_QAxisZ(wwQuat q)
+{
+	return ww_V3(2.0 * (q.x * q.z + q.w * q.y), 2.0 * (q.y * q.z - q.w * q.x), 1.0 - 2.0 * (q.x * q.x + q.y * q.y));
+}
 static inline wwQuat ww_QNormalize(wwQuat q)
 {
 	double n = sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
@@ -167,6 +181,7 @@ typedef struct wwPhysBody
 	double floorTangentX[WW_FLOOR_POINTS];
 	double floorTangentY[WW_FLOOR_POINTS];
 	bool floorActive[WW_FLOOR_POINTS];
+	double floorReach; // m: how far the farthest floor point's sphere reaches from the centre of mass
 } wwPhysBody;
 
 // ---- joints ----

@@ -243,8 +243,8 @@ static void ww_JointAngles(const wwPhysWorld* w, const wwPhysJoint* j, wwJointSo
 	// (the arctangent of its vector part's length over w, along its direction) do not
 	// depend on its scale, which is one to rounding anyway.
 	wwQuat rel = wwQuatMul(wwQuatConj(fa), fb);
-	s->axisA = wwQuatRotate(fa, ww_V3(1, 0, 0));
-	s->axisB = wwQuatRotate(fb, ww_V3(1, 0, 0));
+	s->axisA = ww_QAxisX(fa);
+	s->axisB = ww_QAxisX(fb);
 	if (j->type == WW_JOINT_WELD)
 	{
 		s->twistNear = s->coneNear = false;
@@ -280,8 +280,8 @@ static void ww_JointAngles(const wwPhysWorld* w, const wwPhysJoint* j, wwJointSo
 	}
 	else
 	{
-		s->lockY = wwQuatRotate(fa, ww_V3(0, 1, 0));
-		s->lockZ = wwQuatRotate(fa, ww_V3(0, 0, 1));
+		s->lockY = ww_QAxisY(fa);
+		s->lockZ = ww_QAxisZ(fa);
 		s->twistAxis = s->axisA;
 		if (j->enableDrive)
 			s->driveError = ww_V3(ww_WrapAngle(s->twist - j->targetTwist), 0.0, 0.0);
@@ -768,7 +768,7 @@ static int32_t ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool seco
 		{
 			wwQuat fa = wwQuatMul(a->q, j->frameA), fb = wwQuatMul(b->q, j->frameB);
 			wwQuat rel = wwQuatMul(wwQuatConj(fa), fb); // scale-free uses, as in ww_JointAngles
-			wwVec3 ax = wwQuatRotate(fa, ww_V3(1, 0, 0)), bx = wwQuatRotate(fb, ww_V3(1, 0, 0));
+			wwVec3 ax = ww_QAxisX(fa), bx = ww_QAxisX(fb);
 			s->pastLimit = ww_PastLimit(j, rel, ax, bx);
 			if (s->pastLimit)
 				rows = ww_PastLimitRows(j, rel, ax, bx, axis, fix);

@@ -112,7 +112,7 @@ wwMat3 ww_RotateDiag(wwQuat q, wwVec3 d)
 {
 	// Columns of R are the rotated axes; (R D R^T)_ij = sum_k R_ik d_k R_jk, the upper
 	// triangle computed and mirrored (exactly symmetric).
-	wwVec3 c0 = wwQuatRotate(q, ww_V3(1, 0, 0)), c1 = wwQuatRotate(q, ww_V3(0, 1, 0)), c2 = wwQuatRotate(q, ww_V3(0, 0, 1));
+	wwVec3 c0 = ww_QAxisX(q), c1 = ww_QAxisY(q), c2 = ww_QAxisZ(q);
 	wwVec3 e0 = ww_V3(c0.x * d.x, c1.x * d.y, c2.x * d.z), e1 = ww_V3(c0.y * d.x, c1.y * d.y, c2.y * d.z);
 	wwVec3 e2 = ww_V3(c0.z * d.x, c1.z * d.y, c2.z * d.z);
 	wwVec3 r0 = ww_V3(c0.x, c1.x, c2.x), r1 = ww_V3(c0.y, c1.y, c2.y), r2 = ww_V3(c0.z, c1.z, c2.z);
@@ -261,6 +261,16 @@ static wwVec3 ww_CapsuleInertia(double mass, double r, double hl)
 	return ww_V3(ix, ix, iz);
 }
 
+static void ww_SetFloorReach(wwPhysBody* b)
+{
+	b->floorReach = 0.0;
+	for (int32_t k = 0; k < b->floorPointCount; ++k)
+	{
+		double reach = ww_Length3(b->floorLocal[k]) + b->floorRadius[k];
+		b->floorReach = reach > b->floorReach ? reach : b->floorReach;
+	}
+}
+
 static void ww_SetFloorPoints(wwPhysBody* b)
 {
 	wwVec3 o = b->shape.offset;
@@ -281,6 +291,7 @@ static void ww_SetFloorPoints(wwPhysBody* b)
 			b->floorRadius[i] = 0.0;
 		}
 	}
+	ww_SetFloorReach(b);
 }
 
 int32_t wwPhysWorld_CreateBody(wwPhysWorld* w, const wwBodyDef* def)
@@ -395,7 +406,9 @@ bool wwPhysWorld_AttachBody(wwPhysWorld* w, int32_t child, int32_t parent)
 			p->floorPointCount++;
 		}
 	}
+	ww_SetFloorReach(p);
 	c->floorPointCount = 0;
+	c->floorReach = 0.0;
 	c->invMass = 0.0;
 	c->invInertia = ww_V3(0, 0, 0);
 	memset(&c->invIw, 0, sizeof(c->invIw));
