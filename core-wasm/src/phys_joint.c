@@ -415,18 +415,32 @@ void ww_WarmStartJoints(wwPhysWorld* w, const wwIsland* island)
 	}
 }
 
-// An angular impulse on B (and its negative on A).
-static void ww_ApplyAngular(wwPhysBody* a, wwPhysBody* b, wwVec3 impulse)
+// A joint's two bodies while a pass solves its rows: their velocities in locals, written
+// back once the joint is done. Through the bodies' own fields each row's update went
+// out to memory and came back for the next row (the two pointers may alias, so the
+// compiler keeps every store and reload): the same arithmetic, a longer wait.
+typedef struct wwSolverBody
 {
-	a->w = ww_Sub3(a->w, ww_Mat3MulV(&a->invIw, impulse));
-	b->w = ww_Add3(b->w, ww_Mat3MulV(&b->invIw, impulse));
+	wwVec3 v, w;
+	const wwPhysBody* body;
+} wwSolverBody;
+
+// The row helpers a joint's solve calls are inlined into it, or the bodies' locals would
+// have to live in memory again for the call.
+#define WW_SOLVER_INLINE static inline __attribute__((always_inline))
+
+// An angular impulse on B (and its negative on A).
+WW_SOLVER_INLINE void ww_ApplyAngular(wwSolverBody* a, wwSolverBody* b, wwVec3 impulse)
+{
+	a->w = ww_Sub3(a->w, ww_Mat3MulV(&a->body->invIw, impulse));
+	b->w = ww_Add3(b->w, ww_Mat3MulV(&b->body->invIw, impulse));
 }
 
 // A one-sided limit row: keeps C >= 0 where C grows with dot(wB - wA, axis). A row far
 // from its limit (speculative, nothing accumulated, not closing the gap this substep)
 // changes nothing and costs one dot product.
-static void ww_SolveLimit(
-	const wwPhysWorld* w, wwPhysBody* a, wwPhysBody* b, wwVec3 axis, double mass, double C, double* accumulated, bool useBias)
+WW_SOLVER_INLINE void ww_SolveLimit(
+	const wwPhysWorld* w, wwSolverBody* a, wwSolverBody* b, wwVec3 axis, double mass, double C, double* accumulated, bool useBias)
 {
 	double cdot = ww_Dot3(ww_Sub3(b->w, a->w), axis);
 	if (*accumulated == 0.0 && C > 0.0 && cdot + C * w->invH >= 0.0)
@@ -443,8 +457,8 @@ static void ww_SolveLimit(
 }
 
 // An equality row along axis: C = 0.
-static void ww_SolveLock(
-	const wwPhysWorld* w, wwPhysBody* a, wwPhysBody* b, wwVec3 axis, double mass, double C, double* accumulated, bool useBias)
+WW_SOLVER_INLINE void ww_SolveLock(
+	const wwPhysWorld* w, wwSolverBody* a, wwSolverBody* b, wwVec3 axis, double mass, double C, double* accumulated, bool useBias)
 {
 	double bias = 0.0, massScale = 1.0, impulseScale = 0.0;
 	if (useBias)
@@ -459,7 +473,7 @@ static void ww_SolveLock(
 	ww_ApplyAngular(a, b, ww_Scale3(impulse, axis));
 }
 
-static void ww_SolveDrive(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSolve* s, wwPhysBody* a, wwPhysBody* b)
+WW_SOLVER_INLINE void ww_SolveDrive(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSolve* s, wwSolverBody* a, wwSolverBody* b)
 {
 	double budget = j->maxTorque * w->h;
 	if (j->type == WW_JOINT_HINGE)
@@ -502,14 +516,15 @@ static void ww_SolveDrive(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSol
 }
 
 // The three point rows as one block with the pass's arms and mass.
-static void ww_SolvePoint(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSolve* s, wwPhysBody* a, wwPhysBody* b, bool useBias)
+WW_SOLVER_INLINE void ww_SolvePoint(
+	const wwPhysWorld* w, wwPhysJoint* j, const wwJointSolve* s, wwSolverBody* a, wwSolverBody* b, bool useBias)
 {
-	wwVec3 dv = ww_Sub3(ww_PointVelocity(b, s->rB), ww_PointVelocity(a, s->rA));
+	wwVec3 dv = ww_Sub3(ww_Add3(b->v, ww_Cross3(b->w, s->rB)), ww_Add3(a->v, ww_Cross3(a->w, s->rA)));
 	wwVec3 bias = { 0.0, 0.0, 0.0 };
 	double massScale = 1.0, impulseScale = 0.0;
 	if (useBias)
 	{
-		wwVec3 c = ww_Sub3(ww_Add3(b->p, s->rB), ww_Add3(a->p, s->rA));
+		wwVec3 c = ww_Sub3(ww_Add3(b->body->p, s->rB), ww_Add3(a->body->p, s->rA));
 		bias = ww_Scale3(w->jointSoft.biasRate, c);
 		massScale = w->jointSoft.massScale;
 		impulseScale = w->jointSoft.impulseScale;
@@ -525,10 +540,10 @@ static void ww_SolvePoint(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSol
 		impulse = ww_Sub3(next, j->pointImpulse);
 	}
 	j->pointImpulse = ww_Add3(j->pointImpulse, impulse);
-	a->v = ww_MulAdd3(a->v, -a->invMass, impulse);
-	a->w = ww_Sub3(a->w, ww_Mat3MulV(&a->invIw, ww_Cross3(s->rA, impulse)));
-	b->v = ww_MulAdd3(b->v, b->invMass, impulse);
-	b->w = ww_Add3(b->w, ww_Mat3MulV(&b->invIw, ww_Cross3(s->rB, impulse)));
+	a->v = ww_MulAdd3(a->v, -a->body->invMass, impulse);
+	a->w = ww_Sub3(a->w, ww_Mat3MulV(&a->body->invIw, ww_Cross3(s->rA, impulse)));
+	b->v = ww_MulAdd3(b->v, b->body->invMass, impulse);
+	b->w = ww_Add3(b->w, ww_Mat3MulV(&b->body->invIw, ww_Cross3(s->rB, impulse)));
 }
 
 void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias, bool drives)
@@ -538,8 +553,10 @@ void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias, bool d
 		int32_t i = w->jointOrder[k];
 		wwPhysJoint* j = w->joints + i;
 		const wwJointSolve* s = w->solve + i;
-		wwPhysBody* a = w->bodies + j->a;
-		wwPhysBody* b = w->bodies + j->b;
+		wwPhysBody* bodyA = w->bodies + j->a;
+		wwPhysBody* bodyB = w->bodies + j->b;
+		wwSolverBody sa = { bodyA->v, bodyA->w, bodyA }, sb = { bodyB->v, bodyB->w, bodyB };
+		wwSolverBody *a = &sa, *b = &sb;
 		if (drives && j->enableDrive && j->type != WW_JOINT_WELD && j->maxTorque > 0.0)
 			ww_SolveDrive(w, j, s, a, b);
 		if (j->type == WW_JOINT_WELD)
@@ -575,6 +592,10 @@ void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias, bool d
 		if (s->coneNear && s->swing > 0.0)
 			ww_SolveLimit(w, a, b, ww_Scale3(-1.0, s->coneAxis), s->coneMass, j->coneAngle - s->swing, &j->coneImpulse, useBias);
 		ww_SolvePoint(w, j, s, a, b, useBias);
+		bodyA->v = sa.v;
+		bodyA->w = sa.w;
+		bodyB->v = sb.v;
+		bodyB->w = sb.w;
 	}
 }
 
