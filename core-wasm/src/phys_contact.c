@@ -110,6 +110,9 @@ void ww_PrepareFloor(wwPhysWorld* w, const wwIsland* island)
 	}
 }
 
+// A row's body velocities are kept in locals through its normal and friction updates
+// and written back once (as the joint solve does, phys_joint.c: the same arithmetic
+// without the round trips through memory), and so are its impulses.
 static void ww_SolveFloor(wwPhysWorld* w, const wwIsland* island, bool useBias)
 {
 	for (int32_t i = island->floor0; i < island->floor1; ++i)
@@ -117,22 +120,22 @@ static void ww_SolveFloor(wwPhysWorld* w, const wwIsland* island, bool useBias)
 		const wwFloorRow* row = w->floorRows + i;
 		wwPhysBody* b = w->bodies + row->body;
 		int32_t k = row->point;
-		wwVec3 r = row->r;
+		wwVec3 r = row->r, bv = b->v, bw = b->w;
+		double invMass = b->invMass, normal = b->floorNormal[k], tx = b->floorTangentX[k], ty = b->floorTangentY[k];
 		// Non-penetration.
 		double s = b->p.z + r.z - b->floorHeight;
 		wwSoft soft = ww_OneSidedRow(&w->contactSoft, s, w->invH, useBias, w->def.contactPushSpeed);
-		double vn = ww_PointVelocity(b, r).z;
-		double impulse = -(soft.massScale * row->normalMass) * (vn + soft.biasRate) - soft.impulseScale * b->floorNormal[k];
-		double next = b->floorNormal[k] + impulse;
+		double vn = ww_Add3(bv, ww_Cross3(bw, r)).z;
+		double impulse = -(soft.massScale * row->normalMass) * (vn + soft.biasRate) - soft.impulseScale * normal;
+		double next = normal + impulse;
 		if (next < 0.0)
 			next = 0.0;
-		double dn = next - b->floorNormal[k];
-		b->v.z += b->invMass * dn;
-		b->w = ww_MulAdd3(b->w, dn, row->spinN);
-		b->floorNormal[k] = next;
+		double dn = next - normal;
+		bv.z += invMass * dn;
+		bw = ww_MulAdd3(bw, dn, row->spinN);
 		// Friction: both tangents, then the pair clamped to the Coulomb disc.
-		wwVec3 v = ww_PointVelocity(b, r);
-		double fx = b->floorTangentX[k] - v.x * row->tangentXMass, fy = b->floorTangentY[k] - v.y * row->tangentYMass;
+		wwVec3 v = ww_Add3(bv, ww_Cross3(bw, r));
+		double fx = tx - v.x * row->tangentXMass, fy = ty - v.y * row->tangentYMass;
 		double most = b->friction * next, len2 = fx * fx + fy * fy;
 		if (len2 > most * most)
 		{
@@ -140,10 +143,12 @@ static void ww_SolveFloor(wwPhysWorld* w, const wwIsland* island, bool useBias)
 			fx *= scale;
 			fy *= scale;
 		}
-		double dx = fx - b->floorTangentX[k], dy = fy - b->floorTangentY[k];
-		b->v.x += b->invMass * dx;
-		b->v.y += b->invMass * dy;
-		b->w = ww_MulAdd3(ww_MulAdd3(b->w, dx, row->spinX), dy, row->spinY);
+		double dx = fx - tx, dy = fy - ty;
+		bv.x += invMass * dx;
+		bv.y += invMass * dy;
+		b->v = bv;
+		b->w = ww_MulAdd3(ww_MulAdd3(bw, dx, row->spinX), dy, row->spinY);
+		b->floorNormal[k] = next;
 		b->floorTangentX[k] = fx;
 		b->floorTangentY[k] = fy;
 	}
