@@ -13,34 +13,75 @@
 
 // ---- floor ----
 
-// Once per tick: which floor points are in contact (within the speculative margin),
-// listed in body order as this tick's floor rows; the others drop their impulses.
-void ww_RefreshFloorPoints(wwPhysWorld* w)
+// Once per tick: which floor points are in contact (within the speculative margin); the
+// others drop their impulses.
+static void ww_MarkFloorPoints(wwPhysWorld* w, wwPhysBody* b)
 {
 	double dt = w->def.timeStep;
-	w->floorRowCount = 0;
-	for (int32_t i = 0; i < w->bodyCount; ++i)
+	if (!b->floorContact || b->invMass == 0.0)
+		return;
+	// A body whose every point is higher above the floor than the margin its fastest
+	// downward speed can make (a bound: no point is farther than floorReach from the
+	// centre nor falls faster than -v.z + |w| floorReach) has none in contact: the same
+	// answer as measuring each point, without turning them (a hand, the chest, a raised
+	// sword). The 1e-9 m covers the rounding of the exact test.
+	double fall = -b->v.z + ww_Length3(b->w) * b->floorReach;
+	double most = WW_SPECULATIVE + (fall > 0.0 ? fall * dt : 0.0);
+	bool clear = b->p.z - b->floorHeight - b->floorReach > most + 1e-9;
+	for (int32_t k = 0; clear && k < b->floorPointCount; ++k)
 	{
-		wwPhysBody* b = w->bodies + i;
-		w->floorRowStart[i] = w->floorRowCount;
-		if (!b->floorContact || b->invMass == 0.0)
-			continue;
-		for (int32_t k = 0; k < b->floorPointCount; ++k)
+		b->floorActive[k] = false;
+		b->floorNormal[k] = b->floorTangentX[k] = b->floorTangentY[k] = 0.0;
+	}
+	for (int32_t k = 0; !clear && k < b->floorPointCount; ++k)
+	{
+		wwVec3 r = wwQuatRotate(b->q, b->floorLocal[k]);
+		double s = b->p.z + r.z - b->floorRadius[k] - b->floorHeight;
+		double vz = ww_PointVelocity(b, r).z;
+		double margin = WW_SPECULATIVE + (vz < 0.0 ? -vz * dt : 0.0);
+		b->floorActive[k] = s < margin;
+		if (!b->floorActive[k])
+			b->floorNormal[k] = b->floorTangentX[k] = b->floorTangentY[k] = 0.0;
+	}
+}
+
+// This tick's floor rows, a character's (or a lone body's) together: its bodies' first
+// points in contact, then their second ones, and so on. A row reads and writes only its
+// body, so the solve's numbers are those of body order, while rows in a row on different
+// bodies (the two feet) are chains of arithmetic the processor overlaps.
+void ww_RefreshFloorPoints(wwPhysWorld* w)
+{
+	w->floorRowCount = 0;
+	for (int32_t b0 = 0; b0 < w->bodyCount;)
+	{
+		const wwPhysBody* first = w->bodies + b0;
+		bool character = first->character >= 0 && w->characters[first->character].firstBody == b0;
+		int32_t b1 = character ? b0 + WW_CHARACTER_BODY_COUNT : b0 + 1;
+		int32_t next[WW_CHARACTER_BODY_COUNT]; // per body, the next point to list
+		for (int32_t i = b0; i < b1; ++i)
 		{
-			wwVec3 r = wwQuatRotate(b->q, b->floorLocal[k]);
-			double s = b->p.z + r.z - b->floorRadius[k] - b->floorHeight;
-			double vz = ww_PointVelocity(b, r).z;
-			double margin = WW_SPECULATIVE + (vz < 0.0 ? -vz * dt : 0.0);
-			b->floorActive[k] = s < margin;
-			if (!b->floorActive[k])
-			{
-				b->floorNormal[k] = b->floorTangentX[k] = b->floorTangentY[k] = 0.0;
-				continue;
-			}
-			wwFloorRow* row = w->floorRows + w->floorRowCount++;
-			row->body = i;
-			row->point = k;
+			ww_MarkFloorPoints(w, w->bodies + i);
+			w->floorRowStart[i] = w->floorRowCount;
+			next[i - b0] = 0;
 		}
+		for (bool listed = true; listed;)
+		{
+			listed = false;
+			for (int32_t i = b0; i < b1; ++i)
+			{
+				const wwPhysBody* b = w->bodies + i;
+				int32_t* k = next + (i - b0);
+				while (*k < b->floorPointCount && !b->floorActive[*k])
+					++*k;
+				if (*k == b->floorPointCount)
+					continue;
+				wwFloorRow* row = w->floorRows + w->floorRowCount++;
+				row->body = i;
+				row->point = (*k)++;
+				listed = true;
+			}
+		}
+		b0 = b1;
 	}
 	w->floorRowStart[w->bodyCount] = w->floorRowCount;
 }
@@ -56,17 +97,22 @@ void ww_PrepareFloor(wwPhysWorld* w, const wwIsland* island)
 		wwVec3 r = wwQuatRotate(b->q, b->floorLocal[row->point]);
 		r.z -= b->floorRadius[row->point];
 		row->r = r;
-		// The arm's cross products with z, x and y.
-		wwVec3 rn = { r.y, -r.x, 0.0 }, rx = { 0.0, r.z, -r.y }, ry = { -r.z, 0.0, r.x };
-		row->spinN = ww_Mat3MulV(&b->invIw, rn);
-		row->spinX = ww_Mat3MulV(&b->invIw, rx);
-		row->spinY = ww_Mat3MulV(&b->invIw, ry);
-		row->normalMass = 1.0 / (b->invMass + ww_Dot3(rn, row->spinN));
-		row->tangentXMass = 1.0 / (b->invMass + ww_Dot3(rx, row->spinX));
-		row->tangentYMass = 1.0 / (b->invMass + ww_Dot3(ry, row->spinY));
+		// The arm's cross products with z, x and y: (r.y, -r.x, 0), (0, r.z, -r.y) and
+		// (-r.z, 0, r.x), each one's zero left out of its products (the same sums).
+		const double* m = b->invIw.m;
+		double nx = r.y, ny = -r.x, xy = r.z, xz = -r.y, yx = -r.z, yz = r.x;
+		row->spinN = ww_V3(m[0] * nx + m[1] * ny, m[3] * nx + m[4] * ny, m[6] * nx + m[7] * ny);
+		row->spinX = ww_V3(m[1] * xy + m[2] * xz, m[4] * xy + m[5] * xz, m[7] * xy + m[8] * xz);
+		row->spinY = ww_V3(m[0] * yx + m[2] * yz, m[3] * yx + m[5] * yz, m[6] * yx + m[8] * yz);
+		row->normalMass = 1.0 / (b->invMass + (nx * row->spinN.x + ny * row->spinN.y));
+		row->tangentXMass = 1.0 / (b->invMass + (xy * row->spinX.y + xz * row->spinX.z));
+		row->tangentYMass = 1.0 / (b->invMass + (yx * row->spinY.x + yz * row->spinY.z));
 	}
 }
 
+// A row's body velocities are kept in locals through its normal and friction updates
+// and written back once (as the joint solve does, phys_joint.c: the same arithmetic
+// without the round trips through memory), and so are its impulses.
 static void ww_SolveFloor(wwPhysWorld* w, const wwIsland* island, bool useBias)
 {
 	for (int32_t i = island->floor0; i < island->floor1; ++i)
@@ -74,22 +120,22 @@ static void ww_SolveFloor(wwPhysWorld* w, const wwIsland* island, bool useBias)
 		const wwFloorRow* row = w->floorRows + i;
 		wwPhysBody* b = w->bodies + row->body;
 		int32_t k = row->point;
-		wwVec3 r = row->r;
+		wwVec3 r = row->r, bv = b->v, bw = b->w;
+		double invMass = b->invMass, normal = b->floorNormal[k], tx = b->floorTangentX[k], ty = b->floorTangentY[k];
 		// Non-penetration.
 		double s = b->p.z + r.z - b->floorHeight;
 		wwSoft soft = ww_OneSidedRow(&w->contactSoft, s, w->invH, useBias, w->def.contactPushSpeed);
-		double vn = ww_PointVelocity(b, r).z;
-		double impulse = -(soft.massScale * row->normalMass) * (vn + soft.biasRate) - soft.impulseScale * b->floorNormal[k];
-		double next = b->floorNormal[k] + impulse;
+		double vn = ww_Add3(bv, ww_Cross3(bw, r)).z;
+		double impulse = -(soft.massScale * row->normalMass) * (vn + soft.biasRate) - soft.impulseScale * normal;
+		double next = normal + impulse;
 		if (next < 0.0)
 			next = 0.0;
-		double dn = next - b->floorNormal[k];
-		b->v.z += b->invMass * dn;
-		b->w = ww_MulAdd3(b->w, dn, row->spinN);
-		b->floorNormal[k] = next;
+		double dn = next - normal;
+		bv.z += invMass * dn;
+		bw = ww_MulAdd3(bw, dn, row->spinN);
 		// Friction: both tangents, then the pair clamped to the Coulomb disc.
-		wwVec3 v = ww_PointVelocity(b, r);
-		double fx = b->floorTangentX[k] - v.x * row->tangentXMass, fy = b->floorTangentY[k] - v.y * row->tangentYMass;
+		wwVec3 v = ww_Add3(bv, ww_Cross3(bw, r));
+		double fx = tx - v.x * row->tangentXMass, fy = ty - v.y * row->tangentYMass;
 		double most = b->friction * next, len2 = fx * fx + fy * fy;
 		if (len2 > most * most)
 		{
@@ -97,10 +143,12 @@ static void ww_SolveFloor(wwPhysWorld* w, const wwIsland* island, bool useBias)
 			fx *= scale;
 			fy *= scale;
 		}
-		double dx = fx - b->floorTangentX[k], dy = fy - b->floorTangentY[k];
-		b->v.x += b->invMass * dx;
-		b->v.y += b->invMass * dy;
-		b->w = ww_MulAdd3(ww_MulAdd3(b->w, dx, row->spinX), dy, row->spinY);
+		double dx = fx - tx, dy = fy - ty;
+		bv.x += invMass * dx;
+		bv.y += invMass * dy;
+		b->v = bv;
+		b->w = ww_MulAdd3(ww_MulAdd3(bw, dx, row->spinX), dy, row->spinY);
+		b->floorNormal[k] = next;
 		b->floorTangentX[k] = fx;
 		b->floorTangentY[k] = fy;
 	}

@@ -71,7 +71,55 @@ int32_t wwPhysWorld_CreateJoint(wwPhysWorld* w, const wwJointDef* def)
 	j->driveInertia = def->driveInertia;
 	j->target = ww_JointRelative(w, j);
 	ww_SetJointCoefficients(w, j);
+	w->jointOrder[w->jointCount] = w->jointCount;
 	return w->jointCount++;
+}
+
+static bool ww_ShareBody(const wwPhysJoint* x, const wwPhysJoint* y)
+{
+	return x->a == y->a || x->a == y->b || x->b == y->a || x->b == y->b;
+}
+
+// The order the passes that move bodies (warm start, solve, projection) visit the joints
+// joint0 .. joint1 - 1 in: each next joint the earliest, in creation order, whose earlier
+// joints on the same bodies are placed, and where one is, one that shares no body with the
+// joint placed just before it. A pass is Gauss-Seidel: each joint reads and writes only its
+// two bodies, so an order that keeps the order of the joints on each body gives the same
+// numbers, bit for bit, as creation order; and two joints in a row on different bodies are
+// two chains of arithmetic the processor overlaps, where a skeleton's chain of joints in
+// creation order (pelvis-spine, spine-chest, chest-head, ...) waits on each one's result.
+void ww_ScheduleJoints(wwPhysWorld* w, int32_t joint0, int32_t joint1)
+{
+	enum
+	{
+		WW_SCHEDULE_MOST = 64
+	};
+	int32_t n = joint1 - joint0;
+	if (n < 2 || n > WW_SCHEDULE_MOST)
+		return;
+	const wwPhysJoint* j = w->joints + joint0;
+	bool placed[WW_SCHEDULE_MOST] = { false };
+	int32_t last = -1;
+	for (int32_t step = 0; step < n; ++step)
+	{
+		int32_t pick = -1, first = -1;
+		for (int32_t i = 0; i < n && pick < 0; ++i)
+		{
+			bool ready = !placed[i];
+			for (int32_t m = 0; ready && m < i; ++m)
+				ready = placed[m] || !ww_ShareBody(j + m, j + i);
+			if (!ready)
+				continue;
+			if (first < 0)
+				first = i;
+			if (last < 0 || !ww_ShareBody(j + i, j + last))
+				pick = i;
+		}
+		pick = pick >= 0 ? pick : first;
+		placed[pick] = true;
+		w->jointOrder[joint0 + step] = joint0 + pick;
+		last = pick;
+	}
 }
 
 wwQuat ww_JointRelative(const wwPhysWorld* w, const wwPhysJoint* j)
@@ -195,8 +243,8 @@ static void ww_JointAngles(const wwPhysWorld* w, const wwPhysJoint* j, wwJointSo
 	// (the arctangent of its vector part's length over w, along its direction) do not
 	// depend on its scale, which is one to rounding anyway.
 	wwQuat rel = wwQuatMul(wwQuatConj(fa), fb);
-	s->axisA = wwQuatRotate(fa, ww_V3(1, 0, 0));
-	s->axisB = wwQuatRotate(fb, ww_V3(1, 0, 0));
+	s->axisA = ww_QAxisX(fa);
+	s->axisB = ww_QAxisX(fb);
 	if (j->type == WW_JOINT_WELD)
 	{
 		s->twistNear = s->coneNear = false;
@@ -232,8 +280,8 @@ static void ww_JointAngles(const wwPhysWorld* w, const wwPhysJoint* j, wwJointSo
 	}
 	else
 	{
-		s->lockY = wwQuatRotate(fa, ww_V3(0, 1, 0));
-		s->lockZ = wwQuatRotate(fa, ww_V3(0, 0, 1));
+		s->lockY = ww_QAxisY(fa);
+		s->lockZ = ww_QAxisZ(fa);
 		s->twistAxis = s->axisA;
 		if (j->enableDrive)
 			s->driveError = ww_V3(ww_WrapAngle(s->twist - j->targetTwist), 0.0, 0.0);
@@ -343,8 +391,9 @@ void ww_RefreshJoints(wwPhysWorld* w, const wwIsland* island)
 
 void ww_WarmStartJoints(wwPhysWorld* w, const wwIsland* island)
 {
-	for (int32_t i = island->joint0; i < island->joint1; ++i)
+	for (int32_t k = island->joint0; k < island->joint1; ++k)
 	{
+		int32_t i = w->jointOrder[k];
 		const wwPhysJoint* j = w->joints + i;
 		const wwJointSolve* s = w->solve + i;
 		wwPhysBody* a = w->bodies + j->a;
@@ -366,18 +415,32 @@ void ww_WarmStartJoints(wwPhysWorld* w, const wwIsland* island)
 	}
 }
 
-// An angular impulse on B (and its negative on A).
-static void ww_ApplyAngular(wwPhysBody* a, wwPhysBody* b, wwVec3 impulse)
+// A joint's two bodies while a pass solves its rows: their velocities in locals, written
+// back once the joint is done. Through the bodies' own fields each row's update went
+// out to memory and came back for the next row (the two pointers may alias, so the
+// compiler keeps every store and reload): the same arithmetic, a longer wait.
+typedef struct wwSolverBody
 {
-	a->w = ww_Sub3(a->w, ww_Mat3MulV(&a->invIw, impulse));
-	b->w = ww_Add3(b->w, ww_Mat3MulV(&b->invIw, impulse));
+	wwVec3 v, w;
+	const wwPhysBody* body;
+} wwSolverBody;
+
+// The row helpers a joint's solve calls are inlined into it, or the bodies' locals would
+// have to live in memory again for the call.
+#define WW_SOLVER_INLINE static inline __attribute__((always_inline))
+
+// An angular impulse on B (and its negative on A).
+WW_SOLVER_INLINE void ww_ApplyAngular(wwSolverBody* a, wwSolverBody* b, wwVec3 impulse)
+{
+	a->w = ww_Sub3(a->w, ww_Mat3MulV(&a->body->invIw, impulse));
+	b->w = ww_Add3(b->w, ww_Mat3MulV(&b->body->invIw, impulse));
 }
 
 // A one-sided limit row: keeps C >= 0 where C grows with dot(wB - wA, axis). A row far
 // from its limit (speculative, nothing accumulated, not closing the gap this substep)
 // changes nothing and costs one dot product.
-static void ww_SolveLimit(
-	const wwPhysWorld* w, wwPhysBody* a, wwPhysBody* b, wwVec3 axis, double mass, double C, double* accumulated, bool useBias)
+WW_SOLVER_INLINE void ww_SolveLimit(
+	const wwPhysWorld* w, wwSolverBody* a, wwSolverBody* b, wwVec3 axis, double mass, double C, double* accumulated, bool useBias)
 {
 	double cdot = ww_Dot3(ww_Sub3(b->w, a->w), axis);
 	if (*accumulated == 0.0 && C > 0.0 && cdot + C * w->invH >= 0.0)
@@ -394,8 +457,8 @@ static void ww_SolveLimit(
 }
 
 // An equality row along axis: C = 0.
-static void ww_SolveLock(
-	const wwPhysWorld* w, wwPhysBody* a, wwPhysBody* b, wwVec3 axis, double mass, double C, double* accumulated, bool useBias)
+WW_SOLVER_INLINE void ww_SolveLock(
+	const wwPhysWorld* w, wwSolverBody* a, wwSolverBody* b, wwVec3 axis, double mass, double C, double* accumulated, bool useBias)
 {
 	double bias = 0.0, massScale = 1.0, impulseScale = 0.0;
 	if (useBias)
@@ -410,7 +473,7 @@ static void ww_SolveLock(
 	ww_ApplyAngular(a, b, ww_Scale3(impulse, axis));
 }
 
-static void ww_SolveDrive(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSolve* s, wwPhysBody* a, wwPhysBody* b)
+WW_SOLVER_INLINE void ww_SolveDrive(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSolve* s, wwSolverBody* a, wwSolverBody* b)
 {
 	double budget = j->maxTorque * w->h;
 	if (j->type == WW_JOINT_HINGE)
@@ -453,14 +516,15 @@ static void ww_SolveDrive(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSol
 }
 
 // The three point rows as one block with the pass's arms and mass.
-static void ww_SolvePoint(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSolve* s, wwPhysBody* a, wwPhysBody* b, bool useBias)
+WW_SOLVER_INLINE void ww_SolvePoint(
+	const wwPhysWorld* w, wwPhysJoint* j, const wwJointSolve* s, wwSolverBody* a, wwSolverBody* b, bool useBias)
 {
-	wwVec3 dv = ww_Sub3(ww_PointVelocity(b, s->rB), ww_PointVelocity(a, s->rA));
+	wwVec3 dv = ww_Sub3(ww_Add3(b->v, ww_Cross3(b->w, s->rB)), ww_Add3(a->v, ww_Cross3(a->w, s->rA)));
 	wwVec3 bias = { 0.0, 0.0, 0.0 };
 	double massScale = 1.0, impulseScale = 0.0;
 	if (useBias)
 	{
-		wwVec3 c = ww_Sub3(ww_Add3(b->p, s->rB), ww_Add3(a->p, s->rA));
+		wwVec3 c = ww_Sub3(ww_Add3(b->body->p, s->rB), ww_Add3(a->body->p, s->rA));
 		bias = ww_Scale3(w->jointSoft.biasRate, c);
 		massScale = w->jointSoft.massScale;
 		impulseScale = w->jointSoft.impulseScale;
@@ -476,20 +540,23 @@ static void ww_SolvePoint(const wwPhysWorld* w, wwPhysJoint* j, const wwJointSol
 		impulse = ww_Sub3(next, j->pointImpulse);
 	}
 	j->pointImpulse = ww_Add3(j->pointImpulse, impulse);
-	a->v = ww_MulAdd3(a->v, -a->invMass, impulse);
-	a->w = ww_Sub3(a->w, ww_Mat3MulV(&a->invIw, ww_Cross3(s->rA, impulse)));
-	b->v = ww_MulAdd3(b->v, b->invMass, impulse);
-	b->w = ww_Add3(b->w, ww_Mat3MulV(&b->invIw, ww_Cross3(s->rB, impulse)));
+	a->v = ww_MulAdd3(a->v, -a->body->invMass, impulse);
+	a->w = ww_Sub3(a->w, ww_Mat3MulV(&a->body->invIw, ww_Cross3(s->rA, impulse)));
+	b->v = ww_MulAdd3(b->v, b->body->invMass, impulse);
+	b->w = ww_Add3(b->w, ww_Mat3MulV(&b->body->invIw, ww_Cross3(s->rB, impulse)));
 }
 
 void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias, bool drives)
 {
-	for (int32_t i = island->joint0; i < island->joint1; ++i)
+	for (int32_t k = island->joint0; k < island->joint1; ++k)
 	{
+		int32_t i = w->jointOrder[k];
 		wwPhysJoint* j = w->joints + i;
 		const wwJointSolve* s = w->solve + i;
-		wwPhysBody* a = w->bodies + j->a;
-		wwPhysBody* b = w->bodies + j->b;
+		wwPhysBody* bodyA = w->bodies + j->a;
+		wwPhysBody* bodyB = w->bodies + j->b;
+		wwSolverBody sa = { bodyA->v, bodyA->w, bodyA }, sb = { bodyB->v, bodyB->w, bodyB };
+		wwSolverBody *a = &sa, *b = &sb;
 		if (drives && j->enableDrive && j->type != WW_JOINT_WELD && j->maxTorque > 0.0)
 			ww_SolveDrive(w, j, s, a, b);
 		if (j->type == WW_JOINT_WELD)
@@ -525,6 +592,10 @@ void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias, bool d
 		if (s->coneNear && s->swing > 0.0)
 			ww_SolveLimit(w, a, b, ww_Scale3(-1.0, s->coneAxis), s->coneMass, j->coneAngle - s->swing, &j->coneImpulse, useBias);
 		ww_SolvePoint(w, j, s, a, b, useBias);
+		bodyA->v = sa.v;
+		bodyA->w = sa.w;
+		bodyB->v = sb.v;
+		bodyB->w = sb.w;
 	}
 }
 
@@ -701,8 +772,9 @@ static void ww_ProjectBlock(
 static int32_t ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool second)
 {
 	int32_t moved = 0;
-	for (int32_t i = island->joint0; i < island->joint1; ++i)
+	for (int32_t k = island->joint0; k < island->joint1; ++k)
 	{
+		int32_t i = w->jointOrder[k];
 		wwPhysJoint* j = w->joints + i;
 		wwJointSolve* s = w->solve + i;
 		wwPhysBody* a = w->bodies + j->a;
@@ -717,7 +789,7 @@ static int32_t ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool seco
 		{
 			wwQuat fa = wwQuatMul(a->q, j->frameA), fb = wwQuatMul(b->q, j->frameB);
 			wwQuat rel = wwQuatMul(wwQuatConj(fa), fb); // scale-free uses, as in ww_JointAngles
-			wwVec3 ax = wwQuatRotate(fa, ww_V3(1, 0, 0)), bx = wwQuatRotate(fb, ww_V3(1, 0, 0));
+			wwVec3 ax = ww_QAxisX(fa), bx = ww_QAxisX(fb);
 			s->pastLimit = ww_PastLimit(j, rel, ax, bx);
 			if (s->pastLimit)
 				rows = ww_PastLimitRows(j, rel, ax, bx, axis, fix);

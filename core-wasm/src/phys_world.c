@@ -112,7 +112,7 @@ wwMat3 ww_RotateDiag(wwQuat q, wwVec3 d)
 {
 	// Columns of R are the rotated axes; (R D R^T)_ij = sum_k R_ik d_k R_jk, the upper
 	// triangle computed and mirrored (exactly symmetric).
-	wwVec3 c0 = wwQuatRotate(q, ww_V3(1, 0, 0)), c1 = wwQuatRotate(q, ww_V3(0, 1, 0)), c2 = wwQuatRotate(q, ww_V3(0, 0, 1));
+	wwVec3 c0 = ww_QAxisX(q), c1 = ww_QAxisY(q), c2 = ww_QAxisZ(q);
 	wwVec3 e0 = ww_V3(c0.x * d.x, c1.x * d.y, c2.x * d.z), e1 = ww_V3(c0.y * d.x, c1.y * d.y, c2.y * d.z);
 	wwVec3 e2 = ww_V3(c0.z * d.x, c1.z * d.y, c2.z * d.z);
 	wwVec3 r0 = ww_V3(c0.x, c1.x, c2.x), r1 = ww_V3(c0.y, c1.y, c2.y), r2 = ww_V3(c0.z, c1.z, c2.z);
@@ -213,6 +213,7 @@ wwPhysWorld* wwCreatePhysWorld(wwContext* context, const wwPhysWorldDef* def)
 	w->bodies = ww_Alloc(context, sizeof(wwPhysBody) * (size_t)def->bodyCapacity);
 	w->joints = ww_Alloc(context, sizeof(wwPhysJoint) * (size_t)(def->jointCapacity + 1));
 	w->solve = ww_Alloc(context, sizeof(wwJointSolve) * (size_t)(def->jointCapacity + 1));
+	w->jointOrder = ww_Alloc(context, sizeof(int32_t) * (size_t)(def->jointCapacity + 1));
 	w->contacts = ww_Alloc(context, sizeof(wwPhysContact) * (size_t)(def->contactCapacity + 1));
 	w->reports = ww_Alloc(context, sizeof(wwBodyContact) * (size_t)(def->contactCapacity + 1));
 	w->characters = ww_Alloc(context, sizeof(wwPhysCharacter) * (size_t)(w->characterCapacity + 1));
@@ -221,8 +222,8 @@ wwPhysWorld* wwCreatePhysWorld(wwContext* context, const wwPhysWorldDef* def)
 	w->floorRowStart = ww_Alloc(context, sizeof(int32_t) * (size_t)(def->bodyCapacity + 1));
 	w->islands = ww_Alloc(context, sizeof(wwIsland) * (size_t)(w->characterCapacity + 1));
 	w->bounds = ww_Alloc(context, sizeof(wwBodyBound) * (size_t)def->bodyCapacity);
-	if (!w->bodies || !w->joints || !w->solve || !w->contacts || !w->reports || !w->characters || !w->hits || !w->floorRows ||
-		!w->floorRowStart || !w->islands || !w->bounds)
+	if (!w->bodies || !w->joints || !w->solve || !w->jointOrder || !w->contacts || !w->reports || !w->characters || !w->hits ||
+		!w->floorRows || !w->floorRowStart || !w->islands || !w->bounds)
 	{
 		wwDestroyPhysWorld(w);
 		return NULL;
@@ -239,8 +240,8 @@ void wwDestroyPhysWorld(wwPhysWorld* w)
 	if (!w)
 		return;
 	wwContext* c = w->context;
-	void* blocks[] = { w->bodies, w->joints, w->solve, w->contacts, w->reports, w->characters, w->hits, w->floorRows,
-		w->floorRowStart, w->islands, w->bounds };
+	void* blocks[] = { w->bodies, w->joints, w->solve, w->jointOrder, w->contacts, w->reports, w->characters, w->hits,
+		w->floorRows, w->floorRowStart, w->islands, w->bounds };
 	for (size_t i = 0; i < sizeof(blocks) / sizeof(blocks[0]); ++i)
 		if (blocks[i])
 			ww_Free(c, blocks[i]);
@@ -258,6 +259,16 @@ static wwVec3 ww_CapsuleInertia(double mass, double r, double hl)
 	// Hemispheres: own inertia 2/5 m r^2 (about their joint centre), shifted by hl plus 3r/8.
 	double ix = mc * (3.0 * r * r + l * l) / 12.0 + ms * (0.4 * r * r + hl * hl + 0.75 * hl * r);
 	return ww_V3(ix, ix, iz);
+}
+
+static void ww_SetFloorReach(wwPhysBody* b)
+{
+	b->floorReach = 0.0;
+	for (int32_t k = 0; k < b->floorPointCount; ++k)
+	{
+		double reach = ww_Length3(b->floorLocal[k]) + b->floorRadius[k];
+		b->floorReach = reach > b->floorReach ? reach : b->floorReach;
+	}
 }
 
 static void ww_SetFloorPoints(wwPhysBody* b)
@@ -280,6 +291,7 @@ static void ww_SetFloorPoints(wwPhysBody* b)
 			b->floorRadius[i] = 0.0;
 		}
 	}
+	ww_SetFloorReach(b);
 }
 
 int32_t wwPhysWorld_CreateBody(wwPhysWorld* w, const wwBodyDef* def)
@@ -394,7 +406,9 @@ bool wwPhysWorld_AttachBody(wwPhysWorld* w, int32_t child, int32_t parent)
 			p->floorPointCount++;
 		}
 	}
+	ww_SetFloorReach(p);
 	c->floorPointCount = 0;
+	c->floorReach = 0.0;
 	c->invMass = 0.0;
 	c->invInertia = ww_V3(0, 0, 0);
 	memset(&c->invIw, 0, sizeof(c->invIw));
