@@ -27,16 +27,10 @@ static void ww_FreePortals(wwWorld* w)
 	ww_Free(w->context, g->portals);
 	ww_Free(w->context, g->sectorFirst);
 	ww_Free(w->context, g->sectorPortals);
+	ww_Free(w->context, g->links);
 	ww_Free(w->context, g->edgePortal);
-	ww_Free(w->context, g->g);
-	ww_Free(w->context, g->closed);
-	ww_Free(w->context, g->into);
-	ww_Free(w->context, g->parent);
+	ww_Free(w->context, g->node);
 	ww_Free(w->context, g->heap);
-	ww_Free(w->context, g->heapPos);
-	ww_Free(w->context, g->visit);
-	ww_Free(w->context, g->refusedStamp);
-	ww_Free(w->context, g->refused);
 	wwNavMesh mesh = g->mesh;
 	memset(g, 0, sizeof(*g));
 	g->mesh = mesh;
@@ -199,19 +193,19 @@ bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level)
 		g->sectorPortals[cursor[g->portals[i].s1]++] = i;
 	}
 	ww_Free(w->context, cursor);
-	g->g = ww_Alloc(w->context, sizeof(double) * (n + 1));
-	g->closed = ww_Alloc(w->context, n + 1);
-	g->into = ww_Alloc(w->context, sizeof(int32_t) * (n + 1));
-	g->parent = ww_Alloc(w->context, sizeof(uint32_t) * (n + 1));
+	g->links = ww_Alloc(w->context, sizeof(wwNavLink) * (2 * n + 1));
+	g->node = ww_Alloc(w->context, sizeof(wwNavPortalNode) * (n + 1));
 	g->heap = ww_Alloc(w->context, sizeof(wwNavOpen) * (n + 2));
-	g->heapPos = ww_Alloc(w->context, sizeof(uint32_t) * (n + 1));
-	g->visit = ww_Alloc(w->context, sizeof(uint32_t) * (n + 1));
-	g->refusedStamp = ww_Alloc(w->context, sizeof(uint32_t) * (n + 1));
-	g->refused = ww_Alloc(w->context, n + 1);
-	if (!g->g || !g->closed || !g->into || !g->parent || !g->heap || !g->heapPos || !g->visit || !g->refusedStamp || !g->refused)
+	if (!g->links || !g->node || !g->heap)
 		return false;
-	memset(g->visit, 0, sizeof(uint32_t) * (n + 1));
-	memset(g->refusedStamp, 0, sizeof(uint32_t) * (n + 1));
+	memset(g->node, 0, sizeof(wwNavPortalNode) * (n + 1));
+	for (uint32_t s = 0; s < S; ++s)
+		for (uint32_t k = g->sectorFirst[s]; k < g->sectorFirst[s + 1]; ++k)
+		{
+			const wwNavPortal* p = g->portals + g->sectorPortals[k];
+			bool leavesS0 = p->s0 == (int32_t)s;
+			g->links[k] = (wwNavLink){ p->mx, p->my, g->sectorPortals[k], leavesS0 ? p->s1 : p->s0, leavesS0 ? 1 : 2, { 0 } };
+		}
 	return true;
 }
 
@@ -281,11 +275,11 @@ static void ww_HeapUp(wwNavGraph* g, uint32_t i)
 		if (!ww_OpenLess(x, g->heap[parent]))
 			break;
 		g->heap[i] = g->heap[parent];
-		g->heapPos[g->heap[i].tri] = i;
+		g->node[g->heap[i].tri].heapPos = i;
 		i = parent;
 	}
 	g->heap[i] = x;
-	g->heapPos[x.tri] = i;
+	g->node[x.tri].heapPos = i;
 }
 
 static void ww_HeapDown(wwNavGraph* g, uint32_t size, uint32_t i)
@@ -297,11 +291,11 @@ static void ww_HeapDown(wwNavGraph* g, uint32_t size, uint32_t i)
 		if (!ww_OpenLess(g->heap[best], x))
 			break;
 		g->heap[i] = g->heap[best];
-		g->heapPos[g->heap[i].tri] = i;
+		g->node[g->heap[i].tri].heapPos = i;
 		i = best;
 	}
 	g->heap[i] = x;
-	g->heapPos[x.tri] = i;
+	g->node[x.tri].heapPos = i;
 }
 
 static double ww_Dist(double ax, double ay, double bx, double by)
@@ -484,32 +478,32 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 		*cornerCount = 1;
 		return true;
 	}
-	// Search: g[p] = cost to reach portal p's midpoint; parent[p] = previous portal (or none).
+	// Search: node[p].g = cost to reach portal p's midpoint; .parent = previous portal (or none).
 	g->stamp += 1;
 	if (g->stamp == 0)
 	{
-		memset(g->visit, 0, sizeof(uint32_t) * (g->portalCount + 1));
-		memset(g->refusedStamp, 0, sizeof(uint32_t) * (g->portalCount + 1));
+		memset(g->node, 0, sizeof(wwNavPortalNode) * (g->portalCount + 1));
 		g->stamp = 1;
 	}
-	uint8_t* closed = g->closed;
-	int32_t* into = g->into; // sector entered through p
+	const uint32_t stamp = g->stamp;
+	const wwHeights* heights = ww_WorldHeights(w);
+	wwNavPortalNode* node = g->node;
 	uint32_t size = 0;
 	for (uint32_t k = g->sectorFirst[ss]; k < g->sectorFirst[ss + 1]; ++k)
 	{
-		uint32_t p = g->sectorPortals[k];
-		const wwNavPortal* np = g->portals + p;
-		int32_t to = np->s0 == ss ? np->s1 : np->s0;
-		if (!ww_Passable(level, ww_WorldHeights(w), np, ss, to, radius, height, step))
+		const wwNavLink* link = g->links + k;
+		uint32_t p = link->portal;
+		wwNavPortalNode* pn = node + p;
+		if (!ww_Passable(level, heights, g->portals + p, ss, link->to, radius, height, step))
 			continue;
-		if (g->visit[p] == g->stamp)
+		if (pn->visit == stamp)
 			continue;
-		g->visit[p] = g->stamp;
-		closed[p] = 0;
-		g->g[p] = ww_Dist(start.x, start.y, np->mx, np->my);
-		g->parent[p] = WW_NO_INDEX;
-		into[p] = to;
-		g->heap[size] = (wwNavOpen){ g->g[p] + ww_Dist(np->mx, np->my, goal.x, goal.y), p };
+		pn->visit = stamp;
+		pn->closed = 0;
+		pn->g = ww_Dist(start.x, start.y, link->mx, link->my);
+		pn->parent = WW_NO_INDEX;
+		pn->into = link->to;
+		g->heap[size] = (wwNavOpen){ pn->g + ww_Dist(link->mx, link->my, goal.x, goal.y), p };
 		ww_HeapUp(g, size++);
 	}
 	uint32_t best = WW_NO_INDEX;
@@ -525,13 +519,15 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 			g->heap[0] = g->heap[size];
 			ww_HeapDown(g, size, 0);
 		}
-		closed[p] = 1;
+		wwNavPortalNode* pn = node + p;
+		pn->closed = 1;
 		expansions++;
 		const wwNavPortal* np = g->portals + p;
-		int32_t t = into[p];
+		int32_t t = pn->into;
+		double gp = pn->g, pmx = np->mx, pmy = np->my;
 		if (t == gs)
 		{
-			double cost = g->g[p] + ww_Dist(np->mx, np->my, goal.x, goal.y);
+			double cost = gp + ww_Dist(pmx, pmy, goal.x, goal.y);
 			if (cost < bestCost)
 			{
 				bestCost = cost;
@@ -539,40 +535,39 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 			}
 			continue;
 		}
-		for (uint32_t k = g->sectorFirst[t]; k < g->sectorFirst[t + 1]; ++k)
+		for (uint32_t k = g->sectorFirst[t], end = g->sectorFirst[t + 1]; k < end; ++k)
 		{
-			uint32_t q = g->sectorPortals[k];
+			const wwNavLink* link = g->links + k;
+			uint32_t q = link->portal;
 			if (q == p)
 				continue;
-			const wwNavPortal* nq = g->portals + q;
-			bool seen = g->visit[q] == g->stamp;
-			if (seen && closed[q])
+			wwNavPortalNode* qn = node + q;
+			bool seen = qn->visit == stamp;
+			if (seen && qn->closed)
 				continue;
-			uint8_t way = nq->s0 == t ? 1 : 2;
-			bool asked = g->refusedStamp[q] == g->stamp;
-			if (asked && (g->refused[q] & way))
+			bool asked = qn->refusedStamp == stamp;
+			if (asked && (qn->refused & link->way))
 				continue; // refused this way already in this search
-			double cost = g->g[p] + ww_Dist(np->mx, np->my, nq->mx, nq->my);
-			if (seen && cost >= g->g[q])
+			double cost = gp + ww_Dist(pmx, pmy, link->mx, link->my);
+			if (seen && cost >= qn->g)
 				continue;
 			// Passability last: most portals met are already settled or no better this way.
-			int32_t to = nq->s0 == t ? nq->s1 : nq->s0;
-			if (!ww_Passable(level, ww_WorldHeights(w), nq, t, to, radius, height, step))
+			if (!ww_Passable(level, heights, g->portals + q, t, link->to, radius, height, step))
 			{
-				g->refused[q] = (uint8_t)((asked ? g->refused[q] : 0) | way);
-				g->refusedStamp[q] = g->stamp;
+				qn->refused = (uint8_t)((asked ? qn->refused : 0) | link->way);
+				qn->refusedStamp = stamp;
 				continue;
 			}
-			uint32_t at = seen ? g->heapPos[q] : size++;
+			uint32_t at = seen ? qn->heapPos : size++;
 			if (!seen)
 			{
-				g->visit[q] = g->stamp;
-				closed[q] = 0;
+				qn->visit = stamp;
+				qn->closed = 0;
 			}
-			g->g[q] = cost;
-			g->parent[q] = p;
-			into[q] = to;
-			g->heap[at] = (wwNavOpen){ cost + ww_Dist(nq->mx, nq->my, goal.x, goal.y), q };
+			qn->g = cost;
+			qn->parent = p;
+			qn->into = link->to;
+			g->heap[at] = (wwNavOpen){ cost + ww_Dist(link->mx, link->my, goal.x, goal.y), q };
 			ww_HeapUp(g, at); // a lower cost, the same bound: f only falls
 		}
 	}
@@ -583,7 +578,7 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 		// Portal chain from start to goal.
 		uint32_t chain[WW_MAX_FUNNEL];
 		uint32_t len = 0;
-		for (uint32_t p = best; p != WW_NO_INDEX && len < WW_MAX_FUNNEL; p = g->parent[p])
+		for (uint32_t p = best; p != WW_NO_INDEX && len < WW_MAX_FUNNEL; p = node[p].parent)
 			chain[len++] = p;
 		// Portals as left/right in travel order, shrunk by the radius; start and goal close the funnel.
 		double* lx = ww_Alloc(w->context, sizeof(double) * 4 * (len + 2));
@@ -907,7 +902,9 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 		for (uint32_t k = 0; k < 3; ++k)
 		{
 			uint32_t u = tr->next[k];
-			if (u == WW_NAV_NONE || (corridor && m->sectorMark[m->tris[u].sector] != m->corridor))
+			// A cut joins two triangles of one sector: only a side on a level edge can leave the
+			// corridor (and only those read the triangle beyond, a cache miss, for its sector).
+			if (u == WW_NAV_NONE || (corridor && tr->edge[k] != WW_NAV_NONE && m->sectorMark[m->tris[u].sector] != m->corridor))
 				continue;
 			wwNavNode* un = m->node + u;
 			bool seen = un->visit == m->stamp;

@@ -176,26 +176,45 @@ typedef struct wwNavPortal
 	uint32_t blocking;
 } wwNavPortal;
 
+// One portal as the search leaving a sector meets it (the sector's portals in a row, so
+// the search reads them side by side instead of the portals' own records).
+typedef struct wwNavLink
+{
+	double mx, my; // the portal's midpoint
+	uint32_t portal;
+	int32_t to; // the sector beyond
+	uint8_t way; // 1: leaving s0 (into s1), 2: leaving s1
+	uint8_t pad[7];
+} wwNavLink;
+
+// A portal's A* record, valid while visit == the search's stamp (one record per portal, so a
+// neighbour's checks read one cache line, not five arrays).
+typedef struct wwNavPortalNode
+{
+	double g; // cost to the portal's midpoint
+	uint32_t visit; // search stamp
+	// While refusedStamp == stamp: bit 0 the body may not cross it from s0 into s1, bit 1 from
+	// s1 into s0 (asked once per search, not again from every portal of the sector).
+	uint32_t refusedStamp;
+	uint32_t parent; // previous portal (WW_NO_INDEX: none)
+	uint32_t heapPos;
+	int32_t into; // sector entered through the portal
+	uint8_t closed, refused;
+	uint8_t pad[2];
+} wwNavPortalNode;
+
 typedef struct wwNavGraph
 {
 	uint32_t sectorCount, portalCount;
 	wwNavPortal* portals;
 	uint32_t* sectorFirst; // portals of sector s: sectorPortals[sectorFirst[s] .. sectorFirst[s + 1])
 	uint32_t* sectorPortals;
+	wwNavLink* links; // beside sectorPortals: the same portals as seen from that sector
 	uint32_t* edgePortal; // per level edge: its portal (the twin's, when the twin made it); WW_NO_INDEX none
 	wwNavMesh mesh; // the triangles inside sectors (navmesh.c): paths where a straight leg would hit a wall
 	// A* scratch (allocated with the graph: a query allocates nothing)
-	double* g;
-	uint8_t* closed;
-	int32_t* into; // sector entered through the portal
-	uint32_t* parent;
+	wwNavPortalNode* node;
 	wwNavOpen* heap; // the open portals: f and the portal (in .tri)
-	uint32_t* heapPos;
-	uint32_t* visit; // search stamp per portal
-	// Per portal, while refusedStamp == stamp: bit 0 the body may not cross it from s0 into s1,
-	// bit 1 from s1 into s0 (asked once per search, not again from every portal of the sector).
-	uint32_t* refusedStamp;
-	uint8_t* refused;
 	uint32_t stamp;
 } wwNavGraph;
 
