@@ -9,7 +9,7 @@
 #                    ../web/src/core/abi.generated.ts); make wasm makes them too
 CLANG := clang-19
 BUILD := build
-SRC := src/base.c src/level.c src/grid.c src/patch.c src/locate.c src/geometry.c src/world.c src/unit_move.c src/path.c src/navmesh.c src/group.c src/player.c src/nodes.c src/mover.c src/light.c src/phys_world.c src/phys_joint.c src/phys_contact.c src/phys_character.c src/phys_part.c src/script_load.c src/script_vm.c src/script_state.c src/route.c src/script_debug.c src/script_fuse.c src/move.c
+SRC := src/base.c src/level.c src/grid.c src/patch.c src/locate.c src/geometry.c src/world.c src/unit_move.c src/path.c src/path_landmarks.c src/navmesh.c src/group.c src/player.c src/nodes.c src/mover.c src/light.c src/phys_world.c src/phys_joint.c src/phys_contact.c src/phys_character.c src/phys_part.c src/script_load.c src/script_vm.c src/script_state.c src/route.c src/script_debug.c src/script_fuse.c src/move.c
 WASM_SRC := $(SRC) src/wasm_api.c
 TEST_SRC := test/test_main.c test/test_level.c test/test_locate.c test/test_geometry.c test/test_walk.c test/test_units.c test/test_path.c test/test_navmesh.c test/test_world.c test/test_player.c test/test_preview.c test/test_group.c test/test_patch.c test/test_nodes.c test/test_mover.c test/test_script.c test/test_route.c test/scenes.c test/unit_scenes.c test/world_scenario.c test/test_physics.c test/phys_scenes.c test/test_move.c
 HEADERS := $(wildcard include/ww/*.h) src/core.h src/world_core.h src/navmesh.h src/phys_core.h src/script_core.h src/wasm_abi.def src/wasm_abi.h test/scenes.h test/test_macros.h test/unit_scenes.h test/unit_fixture.h test/world_scenario.h test/phys_scenes.h

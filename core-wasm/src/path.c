@@ -31,6 +31,7 @@ static void ww_FreePortals(wwWorld* w)
 	ww_Free(w->context, g->edgePortal);
 	ww_Free(w->context, g->node);
 	ww_Free(w->context, g->heap);
+	ww_FreePortalLandmarks(w->context, g);
 	wwNavMesh mesh = g->mesh;
 	memset(g, 0, sizeof(*g));
 	g->mesh = mesh;
@@ -442,6 +443,58 @@ static void ww_MarkCorridor(wwNavMesh* mesh, int32_t sector)
 	}
 }
 
+// What the portal landmarks bound the cost left with, for one goal: per landmark the least of
+// (its distance to a portal of the goal's sector + that portal's midpoint to the goal) and the
+// most of (its distance - the same); from a portal at distance d from landmark l the cost
+// left is at least lo[l] - d and d - hi[l] (triangle inequality).
+typedef struct wwPortalGoal
+{
+	double lo[WW_NAV_LANDMARKS], hi[WW_NAV_LANDMARKS];
+	const double* d; // the table; NULL: the straight distance alone
+} wwPortalGoal;
+
+static void ww_PortalGoalOf(const wwNavGraph* g, const double* table, int32_t gs, wwVec2 goal, wwPortalGoal* pg)
+{
+	pg->d = table;
+	for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l)
+	{
+		pg->lo[l] = INFINITY;
+		pg->hi[l] = -INFINITY;
+	}
+	for (uint32_t k = g->sectorFirst[gs]; table != NULL && k < g->sectorFirst[gs + 1]; ++k)
+	{
+		const wwNavLink* link = g->links + k;
+		double e = ww_Dist(link->mx, link->my, goal.x, goal.y);
+		const double* d = table + (size_t)link->portal * WW_NAV_LANDMARKS;
+		for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l)
+		{
+			if (isinf(d[l]))
+				continue;
+			pg->lo[l] = d[l] + e < pg->lo[l] ? d[l] + e : pg->lo[l];
+			pg->hi[l] = d[l] - e > pg->hi[l] ? d[l] - e : pg->hi[l];
+		}
+	}
+}
+
+// A lower bound of the cost on from portal q (midpoint (mx, my)) to the goal: the straight
+// distance, raised by the landmarks that reach both q and the goal's sector.
+static double ww_PortalBound(const wwPortalGoal* pg, uint32_t q, double mx, double my, wwVec2 goal)
+{
+	double h = ww_Dist(mx, my, goal.x, goal.y);
+	if (pg->d == NULL)
+		return h;
+	const double* d = pg->d + (size_t)q * WW_NAV_LANDMARKS;
+	for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l) // a fixed count: unrolled
+	{
+		if (isinf(d[l]) || isinf(pg->lo[l]))
+			continue;
+		double b0 = pg->lo[l] - d[l], b1 = d[l] - pg->hi[l];
+		h = b0 > h ? b0 : h;
+		h = b1 > h ? b1 : h;
+	}
+	return h;
+}
+
 // The path over the portal graph: A* over portal midpoints, string-pulled through the
 // portals (straight inside each sector).
 static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, double radius, double height, double step,
@@ -488,6 +541,8 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 	const uint32_t stamp = g->stamp;
 	const wwHeights* heights = ww_WorldHeights(w);
 	wwNavPortalNode* node = g->node;
+	wwPortalGoal bound;
+	ww_PortalGoalOf(g, ww_PortalLandmarksFor(w, level, radius, height, step), gs, goal, &bound);
 	uint32_t size = 0;
 	for (uint32_t k = g->sectorFirst[ss]; k < g->sectorFirst[ss + 1]; ++k)
 	{
@@ -503,7 +558,7 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 		pn->g = ww_Dist(start.x, start.y, link->mx, link->my);
 		pn->parent = WW_NO_INDEX;
 		pn->into = link->to;
-		g->heap[size] = (wwNavOpen){ pn->g + ww_Dist(link->mx, link->my, goal.x, goal.y), p };
+		g->heap[size] = (wwNavOpen){ pn->g + ww_PortalBound(&bound, p, link->mx, link->my, goal), p };
 		ww_HeapUp(g, size++);
 	}
 	uint32_t best = WW_NO_INDEX;
@@ -567,7 +622,7 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 			qn->g = cost;
 			qn->parent = p;
 			qn->into = link->to;
-			g->heap[at] = (wwNavOpen){ cost + ww_Dist(link->mx, link->my, goal.x, goal.y), q };
+			g->heap[at] = (wwNavOpen){ cost + ww_PortalBound(&bound, q, link->mx, link->my, goal), q };
 			ww_HeapUp(g, at); // a lower cost, the same bound: f only falls
 		}
 	}

@@ -203,6 +203,14 @@ typedef struct wwNavPortalNode
 	uint8_t pad[2];
 } wwNavPortalNode;
 
+// The portal search's landmark table for one body size (path_landmarks.c).
+typedef struct wwPortalLandmarks
+{
+	double radius, height, step; // the body it is for
+	double* d; // per portal, WW_NAV_LANDMARKS distances (INFINITY: not joined); NULL: the slot is free
+	uint32_t used; // the graph's landmarkClock when last used
+} wwPortalLandmarks;
+
 typedef struct wwNavGraph
 {
 	uint32_t sectorCount, portalCount;
@@ -216,6 +224,9 @@ typedef struct wwNavGraph
 	wwNavPortalNode* node;
 	wwNavOpen* heap; // the open portals: f and the portal (in .tri)
 	uint32_t stamp;
+	// Landmark tables, one per body size lately searched for (worked out on first use).
+	wwPortalLandmarks landmarks[WW_NAV_LANDMARK_BODIES];
+	uint32_t landmarkClock;
 } wwNavGraph;
 
 // The snapshot covers the arrays below plus `scalars`; the hash, their fields (world.c).
@@ -346,6 +357,10 @@ wwCollision* ww_FindCollision(wwWorld* w, uint32_t a, uint32_t b);
 // path.c
 bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level);
 void ww_DestroyNavGraph(wwWorld* w);
+// path_landmarks.c: the portal search's landmark table for a body size (NULL: out of memory,
+// or no portal open to it), kept until the graph is rebuilt; and freeing them all.
+const double* ww_PortalLandmarksFor(wwWorld* w, const wwLevel* level, double radius, double height, double step);
+void ww_FreePortalLandmarks(wwContext* context, wwNavGraph* g);
 // Find a smoothed path for a body of radius/height/step from start to goal. Writes at
 // most WW_MAX_PATH_POINTS corners (the last is the goal unless *partial). Returns
 // false when no path exists. *expanded receives the A* expansions spent.
