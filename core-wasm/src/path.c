@@ -474,6 +474,12 @@ static void ww_PortalGoalOf(const wwNavGraph* g, const double* table, int32_t gs
 			pg->hi[l] = d[l] - e > pg->hi[l] ? d[l] - e : pg->hi[l];
 		}
 	}
+	for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l)
+		if (isinf(pg->lo[l]))
+		{
+			pg->lo[l] = -INFINITY; // no portal of the goal's sector reached: both bounds below any h
+			pg->hi[l] = INFINITY;
+		}
 }
 
 // A lower bound of the cost on from portal q (midpoint (mx, my)) to the goal: the straight
@@ -484,13 +490,12 @@ static double ww_PortalBound(const wwPortalGoal* pg, uint32_t q, double mx, doub
 	if (pg->d == NULL)
 		return h;
 	const double* d = pg->d + (size_t)q * WW_NAV_LANDMARKS;
-	for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l) // a fixed count: unrolled
+	for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l) // a fixed count: unrolled, selects, no branches
 	{
-		if (isinf(d[l]) || isinf(pg->lo[l]))
-			continue;
 		double b0 = pg->lo[l] - d[l], b1 = d[l] - pg->hi[l];
-		h = b0 > h ? b0 : h;
-		h = b1 > h ? b1 : h;
+		double b = b0 > b1 ? b0 : b1;
+		b = isinf(d[l]) ? -INFINITY : b; // not joined to that landmark
+		h = b > h ? b : h;
 	}
 	return h;
 }
@@ -840,6 +845,11 @@ static void ww_LandmarkGoalOf(const wwNavMesh* m, const uint16_t* table, uint32_
 			lg->lo[l] = d + e < lg->lo[l] ? d + e : lg->lo[l];
 			lg->hi[l] = d + 1.0 - e > lg->hi[l] ? d + 1.0 - e : lg->hi[l];
 		}
+		if (isinf(lg->lo[l]))
+		{
+			lg->lo[l] = -INFINITY; // no side of the goal's triangle reached: both bounds below any h
+			lg->hi[l] = INFINITY;
+		}
 	}
 }
 
@@ -851,14 +861,13 @@ static double ww_RemainingBound(const wwLandmarkGoal* lg, uint32_t side, double 
 	if (lg->count == 0)
 		return h;
 	const uint16_t* d = lg->d + (size_t)side * WW_NAV_LANDMARKS;
-	for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l) // a fixed count: unrolled
+	for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l) // a fixed count: unrolled, selects, no branches
 	{
-		if (d[l] == WW_NAV_FAR || isinf(lg->lo[l]))
-			continue;
 		// The side is between d and d + 1 from the landmark (rounded down when stored).
 		double b0 = lg->lo[l] - (d[l] + 1.0), b1 = d[l] - lg->hi[l];
-		h = b0 > h ? b0 : h;
-		h = b1 > h ? b1 : h;
+		double b = b0 > b1 ? b0 : b1;
+		b = d[l] == WW_NAV_FAR ? -INFINITY : b; // not joined to that landmark
+		h = b > h ? b : h;
 	}
 	return h;
 }
