@@ -1135,7 +1135,9 @@ void ww_NavClearLandmarks(wwContext* context, wwNavMesh* m)
 	for (uint32_t i = 0; i < WW_NAV_LANDMARK_BODIES; ++i)
 	{
 		ww_Free(context, m->landmarks[i].d);
+		ww_Free(context, m->landmarks[i].fit);
 		m->landmarks[i].d = NULL;
+		m->landmarks[i].fit = NULL;
 	}
 }
 

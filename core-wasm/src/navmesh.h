@@ -56,7 +56,10 @@ typedef struct wwNavOpen
 typedef struct wwNavLandmarks
 {
 	double radius, height, step; // the body it is for
-	uint16_t* d; // WW_NAV_LANDMARKS per side, whole map units rounded down; NULL: the slot is free
+	uint16_t* d; // WW_NAV_LANDMARKS per side, whole map units rounded down; NULL: none worked out
+	// Per triangle, the room the body has (path.c, ww_BodyFit): bit k (0..2) side k, bit 3 + k
+	// a turn round corner k; NULL: the slot is free.
+	uint8_t* fit;
 	uint32_t used; // the mesh's landmarkClock when last used
 } wwNavLandmarks;
 

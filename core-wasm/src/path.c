@@ -683,16 +683,44 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 
 // ---- paths inside sectors: A* over the navmesh's triangles ----
 
-// Can a body cross triangle side k of t (into the triangle beyond)? Cuts inside a sector
-// always; level edges by the portal rules (a self-referencing edge unless blocking).
+// The room a body has in a triangle (a wwNavLandmarks fit byte): bit k (0..2) side k, when it
+// is a cut, does not join two corners closer than the diameter that block the body; bit 3 + k
+// a turn round corner k keeps the diameter from the side opposite it, when both block it.
+// A corner blocks a body when an edge of its sector ending there does (a wall, or a portal
+// into a sector it cannot stand in: a floor too high to step on, an opening too low), so
+// the gap between two raised floors narrower than the unit is no way through.
+#define WW_FIT_ALL 0x3fu
+
+// The fit of walls alone (the level's blocking edges), for any body of that radius: what is
+// used when no table could be made (out of memory).
+static uint8_t ww_WallFit(const wwNavTri* t, double radius)
+{
+	uint8_t bits = 0;
+	for (uint32_t k = 0; k < 3; ++k)
+	{
+		bits |= (uint8_t)(t->cutClear2[k] >= 4.0 * radius * radius ? 1u << k : 0u);
+		bits |= (uint8_t)(t->turnClear2[k] >= 4.0 * radius * radius ? 1u << (3 + k) : 0u);
+	}
+	return bits;
+}
+
+static uint8_t ww_FitOf(const wwNavLandmarks* table, const wwNavMesh* m, uint32_t t, double radius)
+{
+	if (radius <= 0.0)
+		return WW_FIT_ALL;
+	return table != NULL ? table->fit[t] : ww_WallFit(m->tris + t, radius);
+}
+
+// Can a body cross triangle side k of t (into the triangle beyond)? Cuts where the body has
+// room (`fit`, t's); level edges by the portal rules (a self-referencing edge unless blocking).
 static bool ww_SidePassable(const wwWorld* w, const wwLevel* level, const wwHeights* heights, const wwNavTri* t, uint32_t k,
-	double radius, double height, double step)
+	uint8_t fit, double radius, double height, double step)
 {
 	uint32_t to = t->next[k];
 	if (to == WW_NAV_NONE)
 		return false;
 	if (t->edge[k] == WW_NAV_NONE)
-		return t->cutClear2[k] >= 4.0 * radius * radius; // a cut between two wall corners closer than the diameter: no room
+		return (fit >> k & 1u) != 0; // a cut between two blocking corners closer than the diameter: no room
 	const wwEdge* e = level->edges + t->edge[k];
 	if (e->neighbor == e->sector)
 		return !e->isWall;
@@ -703,14 +731,14 @@ static bool ww_SidePassable(const wwWorld* w, const wwLevel* level, const wwHeig
 }
 
 // Crossing triangle t from side `in` to side `out` passes between their common corner and
-// the third side. A wall corner closer to a wall side than the diameter leaves no room
-// (a pillar's corner by a wall: the cut may be long, the gap is not).
-static bool ww_TurnFits(const wwNavTri* t, uint32_t in, uint32_t out, double radius)
+// the third side. A blocking corner closer to a blocking side than the diameter leaves no
+// room (a pillar's corner by a wall: the cut may be long, the gap is not).
+static bool ww_TurnFits(uint8_t fit, uint32_t in, uint32_t out)
 {
-	if (in == WW_NAV_NONE || in == out || radius <= 0.0)
+	if (in == WW_NAV_NONE || in == out)
 		return true;
 	uint32_t corner = (in + 1) % 3 == out ? out : in; // side k runs from corner k to k + 1; the third side is opposite
-	return t->turnClear2[corner] >= 4.0 * radius * radius;
+	return (fit >> (3 + corner) & 1u) != 0;
 }
 
 // The side of t that leads back to triangle `from` (WW_NAV_NONE: none, the search's start).
@@ -725,8 +753,8 @@ static uint32_t ww_SideTo(const wwNavTri* t, uint32_t from)
 
 // Walks the mesh from triangle *tri (holding a) along a -> b: true when b is reached
 // without crossing a wall or a portal the body may not cross (*tri is then b's triangle).
-static bool ww_LegClear(const wwWorld* w, const wwLevel* level, uint32_t* tri, double ax, double ay, double bx, double by,
-	double radius, double height, double step)
+static bool ww_LegClear(const wwWorld* w, const wwLevel* level, const wwNavLandmarks* table, uint32_t* tri, double ax, double ay,
+	double bx, double by, double radius, double height, double step)
 {
 	const wwNavMesh* m = &w->nav.mesh;
 	uint32_t t = *tri, from = WW_NAV_NONE;
@@ -751,8 +779,9 @@ static bool ww_LegClear(const wwWorld* w, const wwLevel* level, uint32_t* tri, d
 			*tri = t; // b is in t (or on its sides)
 			return true;
 		}
-		if (!ww_SidePassable(w, level, ww_WorldHeights(w), tr, exit, radius, height, step) ||
-			!ww_TurnFits(tr, ww_SideTo(tr, from), exit, radius))
+		uint8_t fit = ww_FitOf(table, m, t, radius);
+		if (!ww_SidePassable(w, level, ww_WorldHeights(w), tr, exit, fit, radius, height, step) ||
+			!ww_TurnFits(fit, ww_SideTo(tr, from), exit))
 			return false;
 		from = t;
 		t = tr->next[exit];
@@ -762,8 +791,8 @@ static bool ww_LegClear(const wwWorld* w, const wwLevel* level, uint32_t* tri, d
 
 // Does the polyline start, corners[0..n) keep inside the mesh? True also when the start is
 // in no triangle (a sector without a mesh: nothing better is known).
-static bool ww_CornersClear(const wwWorld* w, const wwLevel* level, wwVec2 start, const double* cx, const double* cy, uint32_t n,
-	double radius, double height, double step)
+static bool ww_CornersClear(const wwWorld* w, const wwLevel* level, const wwNavLandmarks* table, wwVec2 start, const double* cx,
+	const double* cy, uint32_t n, double radius, double height, double step)
 {
 	const wwNavMesh* m = &w->nav.mesh;
 	uint32_t t = ww_NavTriangleAt(m, ww_LocateIndexed(level, start.x, start.y), start.x, start.y);
@@ -772,7 +801,7 @@ static bool ww_CornersClear(const wwWorld* w, const wwLevel* level, wwVec2 start
 	double ax = start.x, ay = start.y;
 	for (uint32_t k = 0; k < n; ++k)
 	{
-		if (!ww_LegClear(w, level, &t, ax, ay, cx[k], cy[k], radius, height, step))
+		if (!ww_LegClear(w, level, table, &t, ax, ay, cx[k], cy[k], radius, height, step))
 			return false;
 		ax = cx[k];
 		ay = cy[k];
@@ -872,9 +901,131 @@ static double ww_RemainingBound(const wwLandmarkGoal* lg, uint32_t side, double 
 	return h;
 }
 
-// The landmark table for this body size, worked out when no slot holds it (in the least
-// recently used slot); NULL when out of memory.
-static const uint16_t* ww_LandmarksFor(wwWorld* w, const wwLevel* level, double radius, double height, double step)
+// Does level edge e block a body standing in its own sector (level heights)?
+static bool ww_EdgeBlocks(const wwLevel* level, uint32_t e, double height, double step)
+{
+	const wwEdge* ed = level->edges + e;
+	wwBody body = { (double)level->sectors[ed->sector].floor, height, step, NULL };
+	return ww_BlocksBody(level, ed, &body);
+}
+
+static uint32_t ww_CornerHash(int32_t sector, int32_t x, int32_t y, uint32_t mask)
+{
+	uint32_t h = (uint32_t)x * 73856093u ^ (uint32_t)y * 19349663u ^ (uint32_t)sector * 83492791u;
+	return (h ^ (h >> 15)) & mask;
+}
+
+// The blocking corners of a body: per (sector, x, y), up to WW_CORNER_EDGES of that sector's
+// edges ending there that block it.
+#define WW_CORNER_EDGES 4
+
+typedef struct wwBlockingCorner
+{
+	int32_t sector, x, y; // sector -1: a free entry
+	uint32_t count;
+	uint32_t edge[WW_CORNER_EDGES];
+} wwBlockingCorner;
+
+static wwBlockingCorner* ww_CornerAt(wwBlockingCorner* set, uint32_t cap, int32_t sector, int32_t x, int32_t y)
+{
+	uint32_t h = ww_CornerHash(sector, x, y, cap - 1);
+	while (set[h].sector >= 0 && !(set[h].sector == sector && set[h].x == x && set[h].y == y))
+		h = (h + 1) & (cap - 1);
+	return set + h;
+}
+
+// The least squared distance from p to the corner's blocking edges (INFINITY: none).
+static double ww_CornerEdgesDist2(const wwLevel* level, const wwBlockingCorner* c, int32_t px, int32_t py)
+{
+	double best = INFINITY;
+	wwVec2 p = wwMakeVec2(px, py);
+	for (uint32_t i = 0; c->sector >= 0 && i < c->count; ++i)
+	{
+		const wwEdge* e = level->edges + c->edge[i];
+		wwVec2 q = wwNearestPointOnSegment(wwMakeVec2(e->ax, e->ay), wwMakeVec2(e->bx, e->by), p);
+		double d2 = (q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y);
+		best = d2 < best ? d2 : best;
+	}
+	return best;
+}
+
+// The fit bytes (see WW_FIT_ALL) of every triangle for a body, on the level's own heights;
+// NULL when out of memory. A cut between two blocking corners has room when they are as far
+// apart as the diameter and neither comes nearer than that to the other's blocking edges (a
+// raised floor's corner facing the long side of another: the cut may be long, the gap is not).
+static uint8_t* ww_BodyFit(
+	wwContext* context, const wwNavMesh* m, const wwLevel* level, double radius, double height, double step)
+{
+	uint32_t blocking = 0;
+	for (uint32_t e = 0; e < level->edgeCount; ++e)
+		blocking += ww_EdgeBlocks(level, e, height, step);
+	uint32_t cap = 16;
+	while (cap < 4 * blocking + 16)
+		cap *= 2;
+	wwBlockingCorner* set = ww_Alloc(context, sizeof(wwBlockingCorner) * cap);
+	uint8_t* fit = ww_Alloc(context, m->triCount + 1);
+	if (set == NULL || fit == NULL)
+	{
+		ww_Free(context, set);
+		ww_Free(context, fit);
+		return NULL;
+	}
+	for (uint32_t i = 0; i < cap; ++i)
+		set[i].sector = -1;
+	for (uint32_t e = 0; e < level->edgeCount; ++e)
+	{
+		if (!ww_EdgeBlocks(level, e, height, step))
+			continue;
+		const wwEdge* ed = level->edges + e;
+		for (int end = 0; end < 2; ++end)
+		{
+			int32_t x = end ? ed->bx : ed->ax, y = end ? ed->by : ed->ay;
+			wwBlockingCorner* c = ww_CornerAt(set, cap, ed->sector, x, y);
+			if (c->sector < 0)
+				*c = (wwBlockingCorner){ ed->sector, x, y, 0, { 0 } };
+			if (c->count < WW_CORNER_EDGES)
+				c->edge[c->count++] = e;
+		}
+	}
+	double room2 = 4.0 * radius * radius;
+	for (uint32_t t = 0; t < m->triCount; ++t)
+	{
+		const wwNavTri* tr = m->tris + t;
+		const wwBlockingCorner* corner[3];
+		bool solid[3], wall[3];
+		for (uint32_t k = 0; k < 3; ++k)
+		{
+			corner[k] = ww_CornerAt(set, cap, tr->sector, tr->x[k], tr->y[k]);
+			solid[k] = corner[k]->sector >= 0 || (tr->solid >> k & 1u);
+			wall[k] =
+				tr->next[k] == WW_NAV_NONE || (tr->edge[k] != WW_NAV_NONE && ww_EdgeBlocks(level, tr->edge[k], height, step));
+		}
+		uint8_t bits = WW_FIT_ALL;
+		for (uint32_t k = 0; k < 3; ++k)
+		{
+			uint32_t k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+			double dx = (double)tr->x[k1] - tr->x[k], dy = (double)tr->y[k1] - tr->y[k];
+			if (tr->edge[k] == WW_NAV_NONE && solid[k] && solid[k1] &&
+				(dx * dx + dy * dy < room2 || ww_CornerEdgesDist2(level, corner[k1], tr->x[k], tr->y[k]) < room2 ||
+					ww_CornerEdgesDist2(level, corner[k], tr->x[k1], tr->y[k1]) < room2))
+				bits &= (uint8_t)~(1u << k);
+			if (solid[k] && wall[k1])
+			{
+				wwVec2 c = wwMakeVec2(tr->x[k], tr->y[k]);
+				wwVec2 q = wwNearestPointOnSegment(wwMakeVec2(tr->x[k1], tr->y[k1]), wwMakeVec2(tr->x[k2], tr->y[k2]), c);
+				if ((q.x - c.x) * (q.x - c.x) + (q.y - c.y) * (q.y - c.y) < room2)
+					bits &= (uint8_t)~(1u << (3 + k));
+			}
+		}
+		fit[t] = bits;
+	}
+	ww_Free(context, set);
+	return fit;
+}
+
+// The tables for this body size (its fit bytes and landmark distances), worked out when no
+// slot holds them (in the least recently used slot); NULL when out of memory.
+static const wwNavLandmarks* ww_LandmarksFor(wwWorld* w, const wwLevel* level, double radius, double height, double step)
 {
 	wwNavMesh* m = &w->nav.mesh;
 	wwNavLandmarks* slot = m->landmarks;
@@ -882,32 +1033,38 @@ static const uint16_t* ww_LandmarksFor(wwWorld* w, const wwLevel* level, double 
 	for (uint32_t i = 0; i < WW_NAV_LANDMARK_BODIES; ++i)
 	{
 		wwNavLandmarks* t = m->landmarks + i;
-		if (t->d != NULL && t->radius == radius && t->height == height && t->step == step)
+		if (t->fit != NULL && t->radius == radius && t->height == height && t->step == step)
 		{
 			t->used = m->landmarkClock;
-			return t->d;
+			return t;
 		}
-		if (slot->d != NULL && (t->d == NULL || t->used < slot->used))
+		if (slot->fit != NULL && (t->fit == NULL || t->used < slot->used))
 			slot = t;
 	}
+	ww_Free(w->context, slot->fit);
+	slot->fit = ww_BodyFit(w->context, m, level, radius, height, step);
 	uint8_t* open = ww_Alloc(w->context, m->triCount + 1);
-	if (open == NULL)
+	if (open == NULL || slot->fit == NULL)
+	{
+		ww_Free(w->context, open);
+		ww_Free(w->context, slot->fit);
+		slot->fit = NULL;
 		return NULL;
+	}
 	for (uint32_t t = 0; t < m->triCount; ++t)
 	{
 		const wwNavTri* tr = m->tris + t;
-		uint8_t bits = 0;
+		uint8_t fit = ww_FitOf(slot, m, t, radius), bits = 0;
 		for (uint32_t k = 0; k < 3; ++k)
 		{
 			uint32_t u = tr->next[k];
 			if (u != WW_NAV_NONE &&
-				(ww_SidePassable(w, level, NULL, tr, k, radius, height, step) ||
-					ww_SidePassable(w, level, NULL, m->tris + u, ww_SideTo(m->tris + u, t), radius, height, step)))
+				(ww_SidePassable(w, level, NULL, tr, k, fit, radius, height, step) ||
+					ww_SidePassable(w, level, NULL, m->tris + u, ww_SideTo(m->tris + u, t), ww_FitOf(slot, m, u, radius), radius,
+						height, step)))
 				bits |= (uint8_t)(1u << k);
-			if (tr->turnClear2[k] >= 4.0 * radius * radius || radius <= 0.0)
-				bits |= (uint8_t)(1u << (3 + k));
 		}
-		open[t] = bits;
+		open[t] = (uint8_t)(bits | (fit & 0x38u));
 	}
 	slot->radius = radius;
 	slot->height = height;
@@ -915,7 +1072,7 @@ static const uint16_t* ww_LandmarksFor(wwWorld* w, const wwLevel* level, double 
 	slot->used = m->landmarkClock;
 	ww_NavLandmarks(w->context, m, open, slot);
 	ww_Free(w->context, open);
-	return slot->d;
+	return slot;
 }
 
 // A* over triangles from st to gt, costs between the middles of the sides crossed, the
@@ -926,7 +1083,8 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 {
 	wwNavMesh* m = &w->nav.mesh;
 	wwLandmarkGoal lg;
-	ww_LandmarkGoalOf(m, ww_LandmarksFor(w, level, radius, height, step), gt, goal, &lg);
+	const wwNavLandmarks* table = ww_LandmarksFor(w, level, radius, height, step);
+	ww_LandmarkGoalOf(m, table != NULL ? table->d : NULL, gt, goal, &lg);
 	m->stamp += 1;
 	if (m->stamp == 0)
 	{
@@ -963,6 +1121,7 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 		}
 		const wwNavTri* tr = m->tris + t;
 		uint32_t in = ww_SideTo(tr, tn->parent);
+		uint8_t fit = ww_FitOf(table, m, t, radius);
 		for (uint32_t k = 0; k < 3; ++k)
 		{
 			uint32_t u = tr->next[k];
@@ -978,8 +1137,8 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 			double mx = 0.5 * ((double)tr->x[k] + tr->x[k1]), my = 0.5 * ((double)tr->y[k] + tr->y[k1]);
 			double cost = tn->g + ww_Dist(tn->ex, tn->ey, mx, my);
 			// The side's and the turn's rules last: most triangles met are settled or no better this way.
-			if ((seen && cost >= un->g) || !ww_TurnFits(tr, in, k, radius) ||
-				!ww_SidePassable(w, level, ww_WorldHeights(w), tr, k, radius, height, step))
+			if ((seen && cost >= un->g) || !ww_TurnFits(fit, in, k) ||
+				!ww_SidePassable(w, level, ww_WorldHeights(w), tr, k, fit, radius, height, step))
 				continue;
 			double h = ww_RemainingBound(&lg, t * 3 + k, mx, my, goal);
 			uint32_t at;
@@ -1015,7 +1174,7 @@ static bool ww_PointLegClear(
 {
 	if (*tri == WW_NAV_NONE)
 		*tri = ww_NavTriangleAt(&w->nav.mesh, ww_LocateIndexed(level, ax, ay), ax, ay);
-	return *tri != WW_NAV_NONE && ww_LegClear(w, level, tri, ax, ay, bx, by, 0.0, height, step);
+	return *tri != WW_NAV_NONE && ww_LegClear(w, level, NULL, tri, ax, ay, bx, by, 0.0, height, step);
 }
 
 static void ww_KeepFromWalls(
@@ -1169,7 +1328,8 @@ bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, do
 	bool found = ww_PortalPath(w, level, start, goal, radius, height, step, cornerX, cornerY, cornerCount, partial, sectorMask,
 		expanded, minPortalWidth, narrowCorner);
 	if (!found || w->nav.mesh.triCount == 0 ||
-		ww_CornersClear(w, level, start, cornerX, cornerY, *cornerCount, radius, height, step))
+		ww_CornersClear(w, level, radius > 0.0 ? ww_LandmarksFor(w, level, radius, height, step) : NULL, start, cornerX, cornerY,
+			*cornerCount, radius, height, step))
 		return found;
 	double cx[WW_MAX_PATH_POINTS], cy[WW_MAX_PATH_POINTS];
 	uint32_t count, narrow = WW_NO_INDEX;

@@ -171,6 +171,63 @@ static int testBehindPillarRow(void)
 	return 0;
 }
 
+// The same row, drawn as raised floors (sectors 64 above the room, higher than a unit
+// steps): the gaps between them are no way through for a unit, though no wall is there;
+// it goes round the row's ends. A body that steps 80 crosses the blocks straight on.
+// (Clearance once counted only walls: paths led through the gaps, and units stalled in
+// them, as in freedoom2 MAP12's halls.)
+static int testBetweenRaisedFloors(void)
+{
+	wwSceneBuilder b;
+	wwScene_Init(&b);
+	wwScene_BeginSector(&b, 0, 128, 160);
+	wwScene_AddRect(&b, 0, 0, 480, 400, 0);
+	for (int32_t i = 0; i < 7; ++i)
+	{
+		int32_t y0 = 64 + 40 * i, y1 = 96 + 40 * i;
+		const int32_t hole[8] = { 224, y0, 224, y1, 256, y1, 256, y0 };
+		const int32_t around[4] = { 1 + i, 1 + i, 1 + i, 1 + i };
+		wwScene_AddLoop(&b, hole, 4, around, NULL);
+	}
+	for (int32_t i = 0; i < 7; ++i)
+	{
+		int32_t y0 = 64 + 40 * i, y1 = 96 + 40 * i;
+		const int32_t block[8] = { 224, y0, 256, y0, 256, y1, 224, y1 };
+		const int32_t room[4] = { 0, 0, 0, 0 };
+		wwScene_BeginSector(&b, 64, 128, 160);
+		wwScene_AddLoop(&b, block, 4, room, NULL);
+	}
+	size_t size;
+	uint8_t* blob = wwScene_Finish(&b, &size);
+	wwScene_Free(&b);
+	UnitFixture f = openBlob(blob, size);
+	wwVec2 corners[WW_MAX_PATH_POINTS];
+	uint32_t n =
+		wwWorld_FindPath(f.context, f.world, wwMakeVec2(100, 200), wwMakeVec2(380, 200), 16, 56, 24, corners, WW_MAX_PATH_POINTS);
+	ENSURE(n >= 2);
+	bool round = false;
+	for (uint32_t k = 0; k < n; ++k)
+		round = round || corners[k].y < 64 || corners[k].y > 336;
+	ENSURE(round);
+	n = wwWorld_FindPath(f.context, f.world, wwMakeVec2(100, 180), wwMakeVec2(380, 180), 16, 56, 80, corners, WW_MAX_PATH_POINTS);
+	ENSURE(n >= 1);
+	for (uint32_t k = 0; k < n; ++k)
+		ENSURE(corners[k].y > 64 && corners[k].y < 336);
+	static const double goals[3][2] = { { 380, 200 }, { 100, 190 }, { 380, 120 } };
+	const double starts[3][2] = { { 100, 200 }, { 380, 190 }, { 60, 300 } };
+	wwUnitId units[3];
+	for (int i = 0; i < 3; ++i)
+	{
+		wwUnitDef d = wwDefaultUnitDef();
+		d.position = wwMakeVec2(starts[i][0], starts[i][1]);
+		units[i] = wwWorld_CreateUnit(f.context, f.world, &d);
+		ENSURE(wwUnit_MoveTo(f.context, units[i], wwMakeVec2(goals[i][0], goals[i][1])));
+	}
+	ENSURE(runUntilArrived(&f, units, goals, 3, 60 * 20) < 60 * 20);
+	closeFixture(&f);
+	return 0;
+}
+
 // A square spiral corridor 64 wide (one sector), walls 64 thick, about 3,400 map units
 // from its mouth to its heart (21 s at 160 per second).
 static int testSpiralCorridor(void)
@@ -434,6 +491,7 @@ int test_navmesh(void)
 {
 	RUN_TEST(testCoversScenes);
 	RUN_TEST(testUShapedRoom);
+	RUN_TEST(testBetweenRaisedFloors);
 	RUN_TEST(testBehindPillarRow);
 	RUN_TEST(testSpiralCorridor);
 	RUN_TEST(testNoPath);

@@ -77,7 +77,7 @@ describe.runIf(existsSync(WAD))("navmesh on freedoom2 MAP12", () => {
       }
       routes.push({ from, to, length });
     }
-    expect(routes.length).toBeGreaterThan(30); // MAP12 has separate areas (doors, lifts, high ledges): not every pair joins
+    expect(routes.length).toBeGreaterThanOrEqual(25); // MAP12 has separate areas (doors, lifts, high ledges, gaps narrower than a unit between raised floors): not every pair joins
     // One unit per route in its own world, three times the unhindered time (160 map units per second) and 10 s.
     const state = new Float64Array(STATE_STRIDE);
     let arrived = 0;
@@ -95,8 +95,8 @@ describe.runIf(existsSync(WAD))("navmesh on freedoom2 MAP12", () => {
       if (state[StateField.State] === UnitState.ReachedGoal && Math.hypot(state[0] - route.to.x, state[1] - route.to.y) < 9) arrived++;
       w.destroy();
     }
-    // Known weak spot (docs/units.md): some routes through MAP12's pillared halls still stall at a corner.
-    expect(arrived / tried.length).toBeGreaterThanOrEqual(0.6);
+    // Gaps narrower than the unit between raised floors are no way through for it (docs/units.md, clearance).
+    expect(arrived / tried.length).toBeGreaterThanOrEqual(0.95);
   });
 
   // The path searches are tuned for speed (heaps, caches); every such change must give the
@@ -118,6 +118,6 @@ describe.runIf(existsSync(WAD))("navmesh on freedoom2 MAP12", () => {
       for (const byte of new Uint8Array(Float64Array.from(corners).buffer)) mix(byte);
     }
     expect(joined).toBeGreaterThan(200);
-    expect(hash.toString(16)).toBe("453be432a700df8b");
+    expect(hash.toString(16)).toBe("ef506b8e434d4e7a"); // moved on purpose: clearance now counts raised floors and low ceilings
   });
 });
