@@ -1101,6 +1101,32 @@ bool ww_GoalTaken(const wwWorld* w, uint32_t self, double x, double y)
 	return false;
 }
 
+// A unit following a path takes a new one from where it stands to its order point, if there
+// is one (else it keeps the path it has).
+static void ww_RepathFromHere(wwWorld* w, uint32_t slot)
+{
+	wwUnit* u = w->units + slot;
+	wwUnitPath* p = w->paths + slot;
+	wwVec2 goal = wwMakeVec2(p->orderX[p->orderIndex], p->orderY[p->orderIndex]);
+	double cx[WW_MAX_PATH_POINTS], cy[WW_MAX_PATH_POINTS];
+	uint32_t count = 0, expanded = 0;
+	bool partial;
+	uint64_t mask;
+	if (!ww_FindPath(w, w->stuckLevel, wwMakeVec2(u->x, u->y), goal, u->hard, u->height, u->stepHeight, cx, cy, &count, &partial,
+			&mask, &expanded, 0.0, NULL) ||
+		count == 0)
+		return;
+	for (uint32_t k = 0; k < count; ++k)
+		p->corners[k] = wwMakeVec2(cx[k], cy[k]);
+	p->cornerCount = count;
+	p->cornerIndex = 0;
+	p->sectorMask = mask;
+	u->pathPartial = (uint8_t)partial;
+	w->s.repaths += 1;
+	w->counters.pathsSolved += 1;
+	w->counters.nodesExpanded += expanded;
+}
+
 // The state loop of Listing 1 (IncrementWaypoint, ReachedGoal, WaitingForPath) and
 // the steering target for this tick.
 static void ww_StateLoop(wwWorld* w, uint32_t slot, wwSteer* st)
@@ -1137,7 +1163,16 @@ static void ww_StateLoop(wwWorld* w, uint32_t slot, wwSteer* st)
 		if (ex * ex + ey * ey <= u->hard * u->hard)
 			u->escapeTicks = 0;
 		if (u->escapeTicks == 0)
+		{
 			u->predDirty = 1;
+			// The escape (or the crowd) may have carried it where its next corners are no
+			// longer in reach (behind a gap narrower than it, between raised floors): a path
+			// from where it stands, found at once (so it never stops for it), kept only when
+			// there is one. (Only the goal left: the straight way needs none.)
+			if ((u->order == WW_ORDER_MOVE || u->order == WW_ORDER_PATROL) && u->group == WW_NO_INDEX &&
+				u->state == WW_UNIT_MOVING && p->cornerIndex + 1 < p->cornerCount)
+				ww_RepathFromHere(w, slot);
+		}
 	}
 	if (u->moveOut == 2 && u->blockedTicks > 60)
 		u->moveOut = 0; // home is taken: stay here
