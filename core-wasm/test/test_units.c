@@ -390,6 +390,44 @@ static int testCrowdFlows(void)
 	return 0;
 }
 
+// 250 units cross the room of 41 pillars (the units bench's pillars-250, its units and its
+// 40 s): at least 240 reach their goals strictly, never a hard overlap, and units re-plan
+// after escapes. (Without the re-plan a deadlock escape could leave a unit beside a pillar
+// its next corner lies behind: 236 reached.)
+static int testPillarCrowdReplans(void)
+{
+	wwScenario sc;
+	wwScenario_Make(&sc, WW_SCENARIO_PILLARS, 250);
+	UnitFixture f = openFixture(sc.rects, sc.rectCount);
+	wwUnitId ids[250];
+	for (uint32_t i = 0; i < 250; ++i)
+	{
+		wwUnitDef d = wwDefaultUnitDef();
+		d.position = wwMakeVec2(sc.start[2 * i], sc.start[2 * i + 1]);
+		d.heading = sc.heading;
+		d.hardRadius = sc.hardRadius;
+		d.softRadius = sc.softRadius;
+		d.height = sc.height;
+		d.maxSpeed = sc.maxSpeed;
+		d.acceleration = sc.acceleration;
+		d.deceleration = sc.deceleration;
+		d.turnRate = sc.turnRate;
+		ids[i] = wwWorld_CreateUnit(f.context, f.world, &d);
+		wwUnit_MoveTo(f.context, ids[i], wwMakeVec2(sc.goal[2 * i], sc.goal[2 * i + 1]));
+	}
+	stepN(&f, (int)sc.ticks);
+	ENSURE(wwWorld_GetCounters(f.context, f.world).worstOverlap == 0.0);
+	ENSURE(wwWorld_GetCounters(f.context, f.world).repaths > 0);
+	int reached = 0;
+	for (uint32_t i = 0; i < 250; ++i)
+		reached += distanceTo(&f, ids[i], sc.goal[2 * i], sc.goal[2 * i + 1]) <= 1.0;
+	fprintf(stderr, "pillar crowd: %d of 250 reached\n", reached);
+	ENSURE(reached >= 240);
+	wwScenario_Free(&sc);
+	closeFixture(&f);
+	return 0;
+}
+
 // Head-on, both keep right: the +x mover passes on the -y side, the -x mover on the +y side.
 static int testHeadOnKeepsRight(void)
 {
@@ -490,6 +528,7 @@ int test_units(void)
 	RUN_TEST(testCircleSwapNoOverlap);
 	RUN_TEST(testContinuous);
 	RUN_TEST(testCrowdFlows);
+	RUN_TEST(testPillarCrowdReplans);
 	RUN_TEST(testHeadOnKeepsRight);
 	RUN_TEST(testRoundsPillarHole);
 	return 0;
