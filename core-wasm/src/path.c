@@ -27,16 +27,11 @@ static void ww_FreePortals(wwWorld* w)
 	ww_Free(w->context, g->portals);
 	ww_Free(w->context, g->sectorFirst);
 	ww_Free(w->context, g->sectorPortals);
+	ww_Free(w->context, g->links);
 	ww_Free(w->context, g->edgePortal);
-	ww_Free(w->context, g->g);
-	ww_Free(w->context, g->closed);
-	ww_Free(w->context, g->into);
-	ww_Free(w->context, g->parent);
+	ww_Free(w->context, g->node);
 	ww_Free(w->context, g->heap);
-	ww_Free(w->context, g->heapPos);
-	ww_Free(w->context, g->visit);
-	ww_Free(w->context, g->refusedStamp);
-	ww_Free(w->context, g->refused);
+	ww_FreePortalLandmarks(w->context, g);
 	wwNavMesh mesh = g->mesh;
 	memset(g, 0, sizeof(*g));
 	g->mesh = mesh;
@@ -199,19 +194,19 @@ bool ww_BuildNavGraph(wwWorld* w, const wwLevel* level)
 		g->sectorPortals[cursor[g->portals[i].s1]++] = i;
 	}
 	ww_Free(w->context, cursor);
-	g->g = ww_Alloc(w->context, sizeof(double) * (n + 1));
-	g->closed = ww_Alloc(w->context, n + 1);
-	g->into = ww_Alloc(w->context, sizeof(int32_t) * (n + 1));
-	g->parent = ww_Alloc(w->context, sizeof(uint32_t) * (n + 1));
+	g->links = ww_Alloc(w->context, sizeof(wwNavLink) * (2 * n + 1));
+	g->node = ww_Alloc(w->context, sizeof(wwNavPortalNode) * (n + 1));
 	g->heap = ww_Alloc(w->context, sizeof(wwNavOpen) * (n + 2));
-	g->heapPos = ww_Alloc(w->context, sizeof(uint32_t) * (n + 1));
-	g->visit = ww_Alloc(w->context, sizeof(uint32_t) * (n + 1));
-	g->refusedStamp = ww_Alloc(w->context, sizeof(uint32_t) * (n + 1));
-	g->refused = ww_Alloc(w->context, n + 1);
-	if (!g->g || !g->closed || !g->into || !g->parent || !g->heap || !g->heapPos || !g->visit || !g->refusedStamp || !g->refused)
+	if (!g->links || !g->node || !g->heap)
 		return false;
-	memset(g->visit, 0, sizeof(uint32_t) * (n + 1));
-	memset(g->refusedStamp, 0, sizeof(uint32_t) * (n + 1));
+	memset(g->node, 0, sizeof(wwNavPortalNode) * (n + 1));
+	for (uint32_t s = 0; s < S; ++s)
+		for (uint32_t k = g->sectorFirst[s]; k < g->sectorFirst[s + 1]; ++k)
+		{
+			const wwNavPortal* p = g->portals + g->sectorPortals[k];
+			bool leavesS0 = p->s0 == (int32_t)s;
+			g->links[k] = (wwNavLink){ p->mx, p->my, g->sectorPortals[k], leavesS0 ? p->s1 : p->s0, leavesS0 ? 1 : 2, { 0 } };
+		}
 	return true;
 }
 
@@ -281,11 +276,11 @@ static void ww_HeapUp(wwNavGraph* g, uint32_t i)
 		if (!ww_OpenLess(x, g->heap[parent]))
 			break;
 		g->heap[i] = g->heap[parent];
-		g->heapPos[g->heap[i].tri] = i;
+		g->node[g->heap[i].tri].heapPos = i;
 		i = parent;
 	}
 	g->heap[i] = x;
-	g->heapPos[x.tri] = i;
+	g->node[x.tri].heapPos = i;
 }
 
 static void ww_HeapDown(wwNavGraph* g, uint32_t size, uint32_t i)
@@ -297,11 +292,11 @@ static void ww_HeapDown(wwNavGraph* g, uint32_t size, uint32_t i)
 		if (!ww_OpenLess(g->heap[best], x))
 			break;
 		g->heap[i] = g->heap[best];
-		g->heapPos[g->heap[i].tri] = i;
+		g->node[g->heap[i].tri].heapPos = i;
 		i = best;
 	}
 	g->heap[i] = x;
-	g->heapPos[x.tri] = i;
+	g->node[x.tri].heapPos = i;
 }
 
 static double ww_Dist(double ax, double ay, double bx, double by)
@@ -448,6 +443,63 @@ static void ww_MarkCorridor(wwNavMesh* mesh, int32_t sector)
 	}
 }
 
+// What the portal landmarks bound the cost left with, for one goal: per landmark the least of
+// (its distance to a portal of the goal's sector + that portal's midpoint to the goal) and the
+// most of (its distance - the same); from a portal at distance d from landmark l the cost
+// left is at least lo[l] - d and d - hi[l] (triangle inequality).
+typedef struct wwPortalGoal
+{
+	double lo[WW_NAV_LANDMARKS], hi[WW_NAV_LANDMARKS];
+	const double* d; // the table; NULL: the straight distance alone
+} wwPortalGoal;
+
+static void ww_PortalGoalOf(const wwNavGraph* g, const double* table, int32_t gs, wwVec2 goal, wwPortalGoal* pg)
+{
+	pg->d = table;
+	for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l)
+	{
+		pg->lo[l] = INFINITY;
+		pg->hi[l] = -INFINITY;
+	}
+	for (uint32_t k = g->sectorFirst[gs]; table != NULL && k < g->sectorFirst[gs + 1]; ++k)
+	{
+		const wwNavLink* link = g->links + k;
+		double e = ww_Dist(link->mx, link->my, goal.x, goal.y);
+		const double* d = table + (size_t)link->portal * WW_NAV_LANDMARKS;
+		for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l)
+		{
+			if (isinf(d[l]))
+				continue;
+			pg->lo[l] = d[l] + e < pg->lo[l] ? d[l] + e : pg->lo[l];
+			pg->hi[l] = d[l] - e > pg->hi[l] ? d[l] - e : pg->hi[l];
+		}
+	}
+	for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l)
+		if (isinf(pg->lo[l]))
+		{
+			pg->lo[l] = -INFINITY; // no portal of the goal's sector reached: both bounds below any h
+			pg->hi[l] = INFINITY;
+		}
+}
+
+// A lower bound of the cost on from portal q (midpoint (mx, my)) to the goal: the straight
+// distance, raised by the landmarks that reach both q and the goal's sector.
+static double ww_PortalBound(const wwPortalGoal* pg, uint32_t q, double mx, double my, wwVec2 goal)
+{
+	double h = ww_Dist(mx, my, goal.x, goal.y);
+	if (pg->d == NULL)
+		return h;
+	const double* d = pg->d + (size_t)q * WW_NAV_LANDMARKS;
+	for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l) // a fixed count: unrolled, selects, no branches
+	{
+		double b0 = pg->lo[l] - d[l], b1 = d[l] - pg->hi[l];
+		double b = b0 > b1 ? b0 : b1;
+		b = isinf(d[l]) ? -INFINITY : b; // not joined to that landmark
+		h = b > h ? b : h;
+	}
+	return h;
+}
+
 // The path over the portal graph: A* over portal midpoints, string-pulled through the
 // portals (straight inside each sector).
 static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, double radius, double height, double step,
@@ -484,32 +536,34 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 		*cornerCount = 1;
 		return true;
 	}
-	// Search: g[p] = cost to reach portal p's midpoint; parent[p] = previous portal (or none).
+	// Search: node[p].g = cost to reach portal p's midpoint; .parent = previous portal (or none).
 	g->stamp += 1;
 	if (g->stamp == 0)
 	{
-		memset(g->visit, 0, sizeof(uint32_t) * (g->portalCount + 1));
-		memset(g->refusedStamp, 0, sizeof(uint32_t) * (g->portalCount + 1));
+		memset(g->node, 0, sizeof(wwNavPortalNode) * (g->portalCount + 1));
 		g->stamp = 1;
 	}
-	uint8_t* closed = g->closed;
-	int32_t* into = g->into; // sector entered through p
+	const uint32_t stamp = g->stamp;
+	const wwHeights* heights = ww_WorldHeights(w);
+	wwNavPortalNode* node = g->node;
+	wwPortalGoal bound;
+	ww_PortalGoalOf(g, ww_PortalLandmarksFor(w, level, radius, height, step), gs, goal, &bound);
 	uint32_t size = 0;
 	for (uint32_t k = g->sectorFirst[ss]; k < g->sectorFirst[ss + 1]; ++k)
 	{
-		uint32_t p = g->sectorPortals[k];
-		const wwNavPortal* np = g->portals + p;
-		int32_t to = np->s0 == ss ? np->s1 : np->s0;
-		if (!ww_Passable(level, ww_WorldHeights(w), np, ss, to, radius, height, step))
+		const wwNavLink* link = g->links + k;
+		uint32_t p = link->portal;
+		wwNavPortalNode* pn = node + p;
+		if (!ww_Passable(level, heights, g->portals + p, ss, link->to, radius, height, step))
 			continue;
-		if (g->visit[p] == g->stamp)
+		if (pn->visit == stamp)
 			continue;
-		g->visit[p] = g->stamp;
-		closed[p] = 0;
-		g->g[p] = ww_Dist(start.x, start.y, np->mx, np->my);
-		g->parent[p] = WW_NO_INDEX;
-		into[p] = to;
-		g->heap[size] = (wwNavOpen){ g->g[p] + ww_Dist(np->mx, np->my, goal.x, goal.y), p };
+		pn->visit = stamp;
+		pn->closed = 0;
+		pn->g = ww_Dist(start.x, start.y, link->mx, link->my);
+		pn->parent = WW_NO_INDEX;
+		pn->into = link->to;
+		g->heap[size] = (wwNavOpen){ pn->g + ww_PortalBound(&bound, p, link->mx, link->my, goal), p };
 		ww_HeapUp(g, size++);
 	}
 	uint32_t best = WW_NO_INDEX;
@@ -525,13 +579,15 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 			g->heap[0] = g->heap[size];
 			ww_HeapDown(g, size, 0);
 		}
-		closed[p] = 1;
+		wwNavPortalNode* pn = node + p;
+		pn->closed = 1;
 		expansions++;
 		const wwNavPortal* np = g->portals + p;
-		int32_t t = into[p];
+		int32_t t = pn->into;
+		double gp = pn->g, pmx = np->mx, pmy = np->my;
 		if (t == gs)
 		{
-			double cost = g->g[p] + ww_Dist(np->mx, np->my, goal.x, goal.y);
+			double cost = gp + ww_Dist(pmx, pmy, goal.x, goal.y);
 			if (cost < bestCost)
 			{
 				bestCost = cost;
@@ -539,40 +595,39 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 			}
 			continue;
 		}
-		for (uint32_t k = g->sectorFirst[t]; k < g->sectorFirst[t + 1]; ++k)
+		for (uint32_t k = g->sectorFirst[t], end = g->sectorFirst[t + 1]; k < end; ++k)
 		{
-			uint32_t q = g->sectorPortals[k];
+			const wwNavLink* link = g->links + k;
+			uint32_t q = link->portal;
 			if (q == p)
 				continue;
-			const wwNavPortal* nq = g->portals + q;
-			bool seen = g->visit[q] == g->stamp;
-			if (seen && closed[q])
+			wwNavPortalNode* qn = node + q;
+			bool seen = qn->visit == stamp;
+			if (seen && qn->closed)
 				continue;
-			uint8_t way = nq->s0 == t ? 1 : 2;
-			bool asked = g->refusedStamp[q] == g->stamp;
-			if (asked && (g->refused[q] & way))
+			bool asked = qn->refusedStamp == stamp;
+			if (asked && (qn->refused & link->way))
 				continue; // refused this way already in this search
-			double cost = g->g[p] + ww_Dist(np->mx, np->my, nq->mx, nq->my);
-			if (seen && cost >= g->g[q])
+			double cost = gp + ww_Dist(pmx, pmy, link->mx, link->my);
+			if (seen && cost >= qn->g)
 				continue;
 			// Passability last: most portals met are already settled or no better this way.
-			int32_t to = nq->s0 == t ? nq->s1 : nq->s0;
-			if (!ww_Passable(level, ww_WorldHeights(w), nq, t, to, radius, height, step))
+			if (!ww_Passable(level, heights, g->portals + q, t, link->to, radius, height, step))
 			{
-				g->refused[q] = (uint8_t)((asked ? g->refused[q] : 0) | way);
-				g->refusedStamp[q] = g->stamp;
+				qn->refused = (uint8_t)((asked ? qn->refused : 0) | link->way);
+				qn->refusedStamp = stamp;
 				continue;
 			}
-			uint32_t at = seen ? g->heapPos[q] : size++;
+			uint32_t at = seen ? qn->heapPos : size++;
 			if (!seen)
 			{
-				g->visit[q] = g->stamp;
-				closed[q] = 0;
+				qn->visit = stamp;
+				qn->closed = 0;
 			}
-			g->g[q] = cost;
-			g->parent[q] = p;
-			into[q] = to;
-			g->heap[at] = (wwNavOpen){ cost + ww_Dist(nq->mx, nq->my, goal.x, goal.y), q };
+			qn->g = cost;
+			qn->parent = p;
+			qn->into = link->to;
+			g->heap[at] = (wwNavOpen){ cost + ww_PortalBound(&bound, q, link->mx, link->my, goal), q };
 			ww_HeapUp(g, at); // a lower cost, the same bound: f only falls
 		}
 	}
@@ -583,7 +638,7 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 		// Portal chain from start to goal.
 		uint32_t chain[WW_MAX_FUNNEL];
 		uint32_t len = 0;
-		for (uint32_t p = best; p != WW_NO_INDEX && len < WW_MAX_FUNNEL; p = g->parent[p])
+		for (uint32_t p = best; p != WW_NO_INDEX && len < WW_MAX_FUNNEL; p = node[p].parent)
 			chain[len++] = p;
 		// Portals as left/right in travel order, shrunk by the radius; start and goal close the funnel.
 		double* lx = ww_Alloc(w->context, sizeof(double) * 4 * (len + 2));
@@ -628,16 +683,44 @@ static bool ww_PortalPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 
 // ---- paths inside sectors: A* over the navmesh's triangles ----
 
-// Can a body cross triangle side k of t (into the triangle beyond)? Cuts inside a sector
-// always; level edges by the portal rules (a self-referencing edge unless blocking).
+// The room a body has in a triangle (a wwNavLandmarks fit byte): bit k (0..2) side k, when it
+// is a cut, does not join two corners closer than the diameter that block the body; bit 3 + k
+// a turn round corner k keeps the diameter from the side opposite it, when both block it.
+// A corner blocks a body when an edge of its sector ending there does (a wall, or a portal
+// into a sector it cannot stand in: a floor too high to step on, an opening too low), so
+// the gap between two raised floors narrower than the unit is no way through.
+#define WW_FIT_ALL 0x3fu
+
+// The fit of walls alone (the level's blocking edges), for any body of that radius: what is
+// used when no table could be made (out of memory).
+static uint8_t ww_WallFit(const wwNavTri* t, double radius)
+{
+	uint8_t bits = 0;
+	for (uint32_t k = 0; k < 3; ++k)
+	{
+		bits |= (uint8_t)(t->cutClear2[k] >= 4.0 * radius * radius ? 1u << k : 0u);
+		bits |= (uint8_t)(t->turnClear2[k] >= 4.0 * radius * radius ? 1u << (3 + k) : 0u);
+	}
+	return bits;
+}
+
+static uint8_t ww_FitOf(const wwNavLandmarks* table, const wwNavMesh* m, uint32_t t, double radius)
+{
+	if (radius <= 0.0)
+		return WW_FIT_ALL;
+	return table != NULL ? table->fit[t] : ww_WallFit(m->tris + t, radius);
+}
+
+// Can a body cross triangle side k of t (into the triangle beyond)? Cuts where the body has
+// room (`fit`, t's); level edges by the portal rules (a self-referencing edge unless blocking).
 static bool ww_SidePassable(const wwWorld* w, const wwLevel* level, const wwHeights* heights, const wwNavTri* t, uint32_t k,
-	double radius, double height, double step)
+	uint8_t fit, double radius, double height, double step)
 {
 	uint32_t to = t->next[k];
 	if (to == WW_NAV_NONE)
 		return false;
 	if (t->edge[k] == WW_NAV_NONE)
-		return t->cutClear2[k] >= 4.0 * radius * radius; // a cut between two wall corners closer than the diameter: no room
+		return (fit >> k & 1u) != 0; // a cut between two blocking corners closer than the diameter: no room
 	const wwEdge* e = level->edges + t->edge[k];
 	if (e->neighbor == e->sector)
 		return !e->isWall;
@@ -648,14 +731,14 @@ static bool ww_SidePassable(const wwWorld* w, const wwLevel* level, const wwHeig
 }
 
 // Crossing triangle t from side `in` to side `out` passes between their common corner and
-// the third side. A wall corner closer to a wall side than the diameter leaves no room
-// (a pillar's corner by a wall: the cut may be long, the gap is not).
-static bool ww_TurnFits(const wwNavTri* t, uint32_t in, uint32_t out, double radius)
+// the third side. A blocking corner closer to a blocking side than the diameter leaves no
+// room (a pillar's corner by a wall: the cut may be long, the gap is not).
+static bool ww_TurnFits(uint8_t fit, uint32_t in, uint32_t out)
 {
-	if (in == WW_NAV_NONE || in == out || radius <= 0.0)
+	if (in == WW_NAV_NONE || in == out)
 		return true;
 	uint32_t corner = (in + 1) % 3 == out ? out : in; // side k runs from corner k to k + 1; the third side is opposite
-	return t->turnClear2[corner] >= 4.0 * radius * radius;
+	return (fit >> (3 + corner) & 1u) != 0;
 }
 
 // The side of t that leads back to triangle `from` (WW_NAV_NONE: none, the search's start).
@@ -670,8 +753,8 @@ static uint32_t ww_SideTo(const wwNavTri* t, uint32_t from)
 
 // Walks the mesh from triangle *tri (holding a) along a -> b: true when b is reached
 // without crossing a wall or a portal the body may not cross (*tri is then b's triangle).
-static bool ww_LegClear(const wwWorld* w, const wwLevel* level, uint32_t* tri, double ax, double ay, double bx, double by,
-	double radius, double height, double step)
+static bool ww_LegClear(const wwWorld* w, const wwLevel* level, const wwNavLandmarks* table, uint32_t* tri, double ax, double ay,
+	double bx, double by, double radius, double height, double step)
 {
 	const wwNavMesh* m = &w->nav.mesh;
 	uint32_t t = *tri, from = WW_NAV_NONE;
@@ -696,8 +779,9 @@ static bool ww_LegClear(const wwWorld* w, const wwLevel* level, uint32_t* tri, d
 			*tri = t; // b is in t (or on its sides)
 			return true;
 		}
-		if (!ww_SidePassable(w, level, ww_WorldHeights(w), tr, exit, radius, height, step) ||
-			!ww_TurnFits(tr, ww_SideTo(tr, from), exit, radius))
+		uint8_t fit = ww_FitOf(table, m, t, radius);
+		if (!ww_SidePassable(w, level, ww_WorldHeights(w), tr, exit, fit, radius, height, step) ||
+			!ww_TurnFits(fit, ww_SideTo(tr, from), exit))
 			return false;
 		from = t;
 		t = tr->next[exit];
@@ -707,8 +791,8 @@ static bool ww_LegClear(const wwWorld* w, const wwLevel* level, uint32_t* tri, d
 
 // Does the polyline start, corners[0..n) keep inside the mesh? True also when the start is
 // in no triangle (a sector without a mesh: nothing better is known).
-static bool ww_CornersClear(const wwWorld* w, const wwLevel* level, wwVec2 start, const double* cx, const double* cy, uint32_t n,
-	double radius, double height, double step)
+static bool ww_CornersClear(const wwWorld* w, const wwLevel* level, const wwNavLandmarks* table, wwVec2 start, const double* cx,
+	const double* cy, uint32_t n, double radius, double height, double step)
 {
 	const wwNavMesh* m = &w->nav.mesh;
 	uint32_t t = ww_NavTriangleAt(m, ww_LocateIndexed(level, start.x, start.y), start.x, start.y);
@@ -717,7 +801,7 @@ static bool ww_CornersClear(const wwWorld* w, const wwLevel* level, wwVec2 start
 	double ax = start.x, ay = start.y;
 	for (uint32_t k = 0; k < n; ++k)
 	{
-		if (!ww_LegClear(w, level, &t, ax, ay, cx[k], cy[k], radius, height, step))
+		if (!ww_LegClear(w, level, table, &t, ax, ay, cx[k], cy[k], radius, height, step))
 			return false;
 		ax = cx[k];
 		ay = cy[k];
@@ -790,6 +874,11 @@ static void ww_LandmarkGoalOf(const wwNavMesh* m, const uint16_t* table, uint32_
 			lg->lo[l] = d + e < lg->lo[l] ? d + e : lg->lo[l];
 			lg->hi[l] = d + 1.0 - e > lg->hi[l] ? d + 1.0 - e : lg->hi[l];
 		}
+		if (isinf(lg->lo[l]))
+		{
+			lg->lo[l] = -INFINITY; // no side of the goal's triangle reached: both bounds below any h
+			lg->hi[l] = INFINITY;
+		}
 	}
 }
 
@@ -801,21 +890,142 @@ static double ww_RemainingBound(const wwLandmarkGoal* lg, uint32_t side, double 
 	if (lg->count == 0)
 		return h;
 	const uint16_t* d = lg->d + (size_t)side * WW_NAV_LANDMARKS;
-	for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l) // a fixed count: unrolled
+	for (uint32_t l = 0; l < WW_NAV_LANDMARKS; ++l) // a fixed count: unrolled, selects, no branches
 	{
-		if (d[l] == WW_NAV_FAR || isinf(lg->lo[l]))
-			continue;
 		// The side is between d and d + 1 from the landmark (rounded down when stored).
 		double b0 = lg->lo[l] - (d[l] + 1.0), b1 = d[l] - lg->hi[l];
-		h = b0 > h ? b0 : h;
-		h = b1 > h ? b1 : h;
+		double b = b0 > b1 ? b0 : b1;
+		b = d[l] == WW_NAV_FAR ? -INFINITY : b; // not joined to that landmark
+		h = b > h ? b : h;
 	}
 	return h;
 }
 
-// The landmark table for this body size, worked out when no slot holds it (in the least
-// recently used slot); NULL when out of memory.
-static const uint16_t* ww_LandmarksFor(wwWorld* w, const wwLevel* level, double radius, double height, double step)
+// Does level edge e block a body standing in its own sector (level heights)?
+static bool ww_EdgeBlocks(const wwLevel* level, uint32_t e, double height, double step)
+{
+	const wwEdge* ed = level->edges + e;
+	wwBody body = { (double)level->sectors[ed->sector].floor, height, step, NULL };
+	return ww_BlocksBody(level, ed, &body);
+}
+
+static uint32_t ww_CornerHash(int32_t sector, int32_t x, int32_t y, uint32_t mask)
+{
+	uint32_t h = (uint32_t)x * 73856093u ^ (uint32_t)y * 19349663u ^ (uint32_t)sector * 83492791u;
+	return (h ^ (h >> 15)) & mask;
+}
+
+// The blocking corners of a body: per (sector, x, y), up to WW_CORNER_EDGES of that sector's
+// edges ending there that block it.
+#define WW_CORNER_EDGES 4
+
+typedef struct wwBlockingCorner
+{
+	int32_t sector, x, y; // sector -1: a free entry
+	uint32_t count;
+	uint32_t edge[WW_CORNER_EDGES];
+} wwBlockingCorner;
+
+static wwBlockingCorner* ww_CornerAt(wwBlockingCorner* set, uint32_t cap, int32_t sector, int32_t x, int32_t y)
+{
+	uint32_t h = ww_CornerHash(sector, x, y, cap - 1);
+	while (set[h].sector >= 0 && !(set[h].sector == sector && set[h].x == x && set[h].y == y))
+		h = (h + 1) & (cap - 1);
+	return set + h;
+}
+
+// The least squared distance from p to the corner's blocking edges (INFINITY: none).
+static double ww_CornerEdgesDist2(const wwLevel* level, const wwBlockingCorner* c, int32_t px, int32_t py)
+{
+	double best = INFINITY;
+	wwVec2 p = wwMakeVec2(px, py);
+	for (uint32_t i = 0; c->sector >= 0 && i < c->count; ++i)
+	{
+		const wwEdge* e = level->edges + c->edge[i];
+		wwVec2 q = wwNearestPointOnSegment(wwMakeVec2(e->ax, e->ay), wwMakeVec2(e->bx, e->by), p);
+		double d2 = (q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y);
+		best = d2 < best ? d2 : best;
+	}
+	return best;
+}
+
+// The fit bytes (see WW_FIT_ALL) of every triangle for a body, on the level's own heights;
+// NULL when out of memory. A cut between two blocking corners has room when they are as far
+// apart as the diameter and neither comes nearer than that to the other's blocking edges (a
+// raised floor's corner facing the long side of another: the cut may be long, the gap is not).
+static uint8_t* ww_BodyFit(
+	wwContext* context, const wwNavMesh* m, const wwLevel* level, double radius, double height, double step)
+{
+	uint32_t blocking = 0;
+	for (uint32_t e = 0; e < level->edgeCount; ++e)
+		blocking += ww_EdgeBlocks(level, e, height, step);
+	uint32_t cap = 16;
+	while (cap < 4 * blocking + 16)
+		cap *= 2;
+	wwBlockingCorner* set = ww_Alloc(context, sizeof(wwBlockingCorner) * cap);
+	uint8_t* fit = ww_Alloc(context, m->triCount + 1);
+	if (set == NULL || fit == NULL)
+	{
+		ww_Free(context, set);
+		ww_Free(context, fit);
+		return NULL;
+	}
+	for (uint32_t i = 0; i < cap; ++i)
+		set[i].sector = -1;
+	for (uint32_t e = 0; e < level->edgeCount; ++e)
+	{
+		if (!ww_EdgeBlocks(level, e, height, step))
+			continue;
+		const wwEdge* ed = level->edges + e;
+		for (int end = 0; end < 2; ++end)
+		{
+			int32_t x = end ? ed->bx : ed->ax, y = end ? ed->by : ed->ay;
+			wwBlockingCorner* c = ww_CornerAt(set, cap, ed->sector, x, y);
+			if (c->sector < 0)
+				*c = (wwBlockingCorner){ ed->sector, x, y, 0, { 0 } };
+			if (c->count < WW_CORNER_EDGES)
+				c->edge[c->count++] = e;
+		}
+	}
+	double room2 = 4.0 * radius * radius;
+	for (uint32_t t = 0; t < m->triCount; ++t)
+	{
+		const wwNavTri* tr = m->tris + t;
+		const wwBlockingCorner* corner[3];
+		bool solid[3], wall[3];
+		for (uint32_t k = 0; k < 3; ++k)
+		{
+			corner[k] = ww_CornerAt(set, cap, tr->sector, tr->x[k], tr->y[k]);
+			solid[k] = corner[k]->sector >= 0 || (tr->solid >> k & 1u);
+			wall[k] =
+				tr->next[k] == WW_NAV_NONE || (tr->edge[k] != WW_NAV_NONE && ww_EdgeBlocks(level, tr->edge[k], height, step));
+		}
+		uint8_t bits = WW_FIT_ALL;
+		for (uint32_t k = 0; k < 3; ++k)
+		{
+			uint32_t k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+			double dx = (double)tr->x[k1] - tr->x[k], dy = (double)tr->y[k1] - tr->y[k];
+			if (tr->edge[k] == WW_NAV_NONE && solid[k] && solid[k1] &&
+				(dx * dx + dy * dy < room2 || ww_CornerEdgesDist2(level, corner[k1], tr->x[k], tr->y[k]) < room2 ||
+					ww_CornerEdgesDist2(level, corner[k], tr->x[k1], tr->y[k1]) < room2))
+				bits &= (uint8_t)~(1u << k);
+			if (solid[k] && wall[k1])
+			{
+				wwVec2 c = wwMakeVec2(tr->x[k], tr->y[k]);
+				wwVec2 q = wwNearestPointOnSegment(wwMakeVec2(tr->x[k1], tr->y[k1]), wwMakeVec2(tr->x[k2], tr->y[k2]), c);
+				if ((q.x - c.x) * (q.x - c.x) + (q.y - c.y) * (q.y - c.y) < room2)
+					bits &= (uint8_t)~(1u << (3 + k));
+			}
+		}
+		fit[t] = bits;
+	}
+	ww_Free(context, set);
+	return fit;
+}
+
+// The tables for this body size (its fit bytes and landmark distances), worked out when no
+// slot holds them (in the least recently used slot); NULL when out of memory.
+static const wwNavLandmarks* ww_LandmarksFor(wwWorld* w, const wwLevel* level, double radius, double height, double step)
 {
 	wwNavMesh* m = &w->nav.mesh;
 	wwNavLandmarks* slot = m->landmarks;
@@ -823,32 +1033,38 @@ static const uint16_t* ww_LandmarksFor(wwWorld* w, const wwLevel* level, double 
 	for (uint32_t i = 0; i < WW_NAV_LANDMARK_BODIES; ++i)
 	{
 		wwNavLandmarks* t = m->landmarks + i;
-		if (t->d != NULL && t->radius == radius && t->height == height && t->step == step)
+		if (t->fit != NULL && t->radius == radius && t->height == height && t->step == step)
 		{
 			t->used = m->landmarkClock;
-			return t->d;
+			return t;
 		}
-		if (slot->d != NULL && (t->d == NULL || t->used < slot->used))
+		if (slot->fit != NULL && (t->fit == NULL || t->used < slot->used))
 			slot = t;
 	}
+	ww_Free(w->context, slot->fit);
+	slot->fit = ww_BodyFit(w->context, m, level, radius, height, step);
 	uint8_t* open = ww_Alloc(w->context, m->triCount + 1);
-	if (open == NULL)
+	if (open == NULL || slot->fit == NULL)
+	{
+		ww_Free(w->context, open);
+		ww_Free(w->context, slot->fit);
+		slot->fit = NULL;
 		return NULL;
+	}
 	for (uint32_t t = 0; t < m->triCount; ++t)
 	{
 		const wwNavTri* tr = m->tris + t;
-		uint8_t bits = 0;
+		uint8_t fit = ww_FitOf(slot, m, t, radius), bits = 0;
 		for (uint32_t k = 0; k < 3; ++k)
 		{
 			uint32_t u = tr->next[k];
 			if (u != WW_NAV_NONE &&
-				(ww_SidePassable(w, level, NULL, tr, k, radius, height, step) ||
-					ww_SidePassable(w, level, NULL, m->tris + u, ww_SideTo(m->tris + u, t), radius, height, step)))
+				(ww_SidePassable(w, level, NULL, tr, k, fit, radius, height, step) ||
+					ww_SidePassable(w, level, NULL, m->tris + u, ww_SideTo(m->tris + u, t), ww_FitOf(slot, m, u, radius), radius,
+						height, step)))
 				bits |= (uint8_t)(1u << k);
-			if (tr->turnClear2[k] >= 4.0 * radius * radius || radius <= 0.0)
-				bits |= (uint8_t)(1u << (3 + k));
 		}
-		open[t] = bits;
+		open[t] = (uint8_t)(bits | (fit & 0x38u));
 	}
 	slot->radius = radius;
 	slot->height = height;
@@ -856,7 +1072,7 @@ static const uint16_t* ww_LandmarksFor(wwWorld* w, const wwLevel* level, double 
 	slot->used = m->landmarkClock;
 	ww_NavLandmarks(w->context, m, open, slot);
 	ww_Free(w->context, open);
-	return slot->d;
+	return slot;
 }
 
 // A* over triangles from st to gt, costs between the middles of the sides crossed, the
@@ -867,7 +1083,8 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 {
 	wwNavMesh* m = &w->nav.mesh;
 	wwLandmarkGoal lg;
-	ww_LandmarkGoalOf(m, ww_LandmarksFor(w, level, radius, height, step), gt, goal, &lg);
+	const wwNavLandmarks* table = ww_LandmarksFor(w, level, radius, height, step);
+	ww_LandmarkGoalOf(m, table != NULL ? table->d : NULL, gt, goal, &lg);
 	m->stamp += 1;
 	if (m->stamp == 0)
 	{
@@ -904,10 +1121,13 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 		}
 		const wwNavTri* tr = m->tris + t;
 		uint32_t in = ww_SideTo(tr, tn->parent);
+		uint8_t fit = ww_FitOf(table, m, t, radius);
 		for (uint32_t k = 0; k < 3; ++k)
 		{
 			uint32_t u = tr->next[k];
-			if (u == WW_NAV_NONE || (corridor && m->sectorMark[m->tris[u].sector] != m->corridor))
+			// A cut joins two triangles of one sector: only a side on a level edge can leave the
+			// corridor (and only those read the triangle beyond, a cache miss, for its sector).
+			if (u == WW_NAV_NONE || (corridor && tr->edge[k] != WW_NAV_NONE && m->sectorMark[m->tris[u].sector] != m->corridor))
 				continue;
 			wwNavNode* un = m->node + u;
 			bool seen = un->visit == m->stamp;
@@ -917,8 +1137,8 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 			double mx = 0.5 * ((double)tr->x[k] + tr->x[k1]), my = 0.5 * ((double)tr->y[k] + tr->y[k1]);
 			double cost = tn->g + ww_Dist(tn->ex, tn->ey, mx, my);
 			// The side's and the turn's rules last: most triangles met are settled or no better this way.
-			if ((seen && cost >= un->g) || !ww_TurnFits(tr, in, k, radius) ||
-				!ww_SidePassable(w, level, ww_WorldHeights(w), tr, k, radius, height, step))
+			if ((seen && cost >= un->g) || !ww_TurnFits(fit, in, k) ||
+				!ww_SidePassable(w, level, ww_WorldHeights(w), tr, k, fit, radius, height, step))
 				continue;
 			double h = ww_RemainingBound(&lg, t * 3 + k, mx, my, goal);
 			uint32_t at;
@@ -954,7 +1174,7 @@ static bool ww_PointLegClear(
 {
 	if (*tri == WW_NAV_NONE)
 		*tri = ww_NavTriangleAt(&w->nav.mesh, ww_LocateIndexed(level, ax, ay), ax, ay);
-	return *tri != WW_NAV_NONE && ww_LegClear(w, level, tri, ax, ay, bx, by, 0.0, height, step);
+	return *tri != WW_NAV_NONE && ww_LegClear(w, level, NULL, tri, ax, ay, bx, by, 0.0, height, step);
 }
 
 static void ww_KeepFromWalls(
@@ -1108,7 +1328,8 @@ bool ww_FindPath(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2 goal, do
 	bool found = ww_PortalPath(w, level, start, goal, radius, height, step, cornerX, cornerY, cornerCount, partial, sectorMask,
 		expanded, minPortalWidth, narrowCorner);
 	if (!found || w->nav.mesh.triCount == 0 ||
-		ww_CornersClear(w, level, start, cornerX, cornerY, *cornerCount, radius, height, step))
+		ww_CornersClear(w, level, radius > 0.0 ? ww_LandmarksFor(w, level, radius, height, step) : NULL, start, cornerX, cornerY,
+			*cornerCount, radius, height, step))
 		return found;
 	double cx[WW_MAX_PATH_POINTS], cy[WW_MAX_PATH_POINTS];
 	uint32_t count, narrow = WW_NO_INDEX;
