@@ -2,9 +2,9 @@
 // constraint plus angular rows, with an optional drive of finite torque.
 //
 // Rows are soft constraints in Box2D v3's form: impulse = -massScale * m * (Cdot + bias)
-// - impulseScale * accumulated. Limits are speculative while inside their range
-// (bias = C / h lets the joint reach the limit within the substep, no further) and soft
-// once past it. A drive is a soft spring toward its target whose accumulated impulse is
+// - impulseScale * accumulated, but for the point rows, which are rigid (ww_SolvePoint).
+// Limits are speculative while inside their range (bias = C / h lets the joint reach the
+// limit within the substep, no further) and soft once past it. A drive is a soft spring toward its target whose accumulated impulse is
 // clamped every substep to maxTorque * h: that clamp is the joint's strength.
 #include "phys_core.h"
 
@@ -515,22 +515,23 @@ WW_SOLVER_INLINE void ww_SolveDrive(const wwPhysWorld* w, wwPhysJoint* j, const 
 	ww_ApplyAngular(a, b, impulse);
 }
 
-// The three point rows as one block with the pass's arms and mass.
+// The three point rows as one block with the pass's arms and mass. They are rigid in
+// every pass (the biased one steers toward the anchor at the soft bias rate, without the
+// soft rows' leak of the accumulated impulse): the projection closes the anchor gap after
+// each move, so a soft row never saw the gap that should have balanced its leak, and a
+// standing figure's joints lost about a tenth of the weight they carry every substep for
+// the relax passes to put back through the chain (with two passes 11 mm/s of velocity
+// left in a figure that does not move, 2.8 mm/s with rigid rows).
 WW_SOLVER_INLINE void ww_SolvePoint(
 	const wwPhysWorld* w, wwPhysJoint* j, const wwJointSolve* s, wwSolverBody* a, wwSolverBody* b, bool useBias)
 {
 	wwVec3 dv = ww_Sub3(ww_Add3(b->v, ww_Cross3(b->w, s->rB)), ww_Add3(a->v, ww_Cross3(a->w, s->rA)));
-	wwVec3 bias = { 0.0, 0.0, 0.0 };
-	double massScale = 1.0, impulseScale = 0.0;
 	if (useBias)
 	{
 		wwVec3 c = ww_Sub3(ww_Add3(b->body->p, s->rB), ww_Add3(a->body->p, s->rA));
-		bias = ww_Scale3(w->jointSoft.biasRate, c);
-		massScale = w->jointSoft.massScale;
-		impulseScale = w->jointSoft.impulseScale;
+		dv = ww_MulAdd3(dv, w->jointSoft.biasRate, c);
 	}
-	wwVec3 impulse =
-		ww_Sub3(ww_Scale3(-massScale, ww_Mat3MulV(&s->pointMass, ww_Add3(dv, bias))), ww_Scale3(impulseScale, j->pointImpulse));
+	wwVec3 impulse = ww_Scale3(-1.0, ww_Mat3MulV(&s->pointMass, dv));
 	if (j->maxForce > 0.0)
 	{
 		wwVec3 next = ww_Add3(j->pointImpulse, impulse);

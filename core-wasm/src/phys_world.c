@@ -632,10 +632,10 @@ static int32_t ww_BuildIslands(wwPhysWorld* w)
 	return count;
 }
 
-// Relax passes per substep. One leaves the velocities of a figure standing under gravity
-// unconverged by 1-4 cm/s (the joints' projection then puts its positions back, so the
-// bodies do not move while their velocities say they do); three bring them under 1 cm/s.
-#define WW_RELAX_PASSES 3
+// Relax passes per substep. With soft point rows a standing figure needed three (two
+// left 11 mm/s of velocity in bodies that did not move); with rigid ones (ww_SolvePoint)
+// two leave under 3 mm/s. One lets a standing figure's feet walk (0.4 m in 8 s).
+#define WW_RELAX_PASSES 2
 
 // One island through all the substeps, in the order of Box2D v3's soft step.
 static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
