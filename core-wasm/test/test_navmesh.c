@@ -129,6 +129,23 @@ static int testUShapedRoom(void)
 	return 0;
 }
 
+// Three default units crossing the row's room both ways and along it, each arriving within 20 s.
+static bool threeCrossTheRow(UnitFixture* f)
+{
+	static const double goals[3][2] = { { 380, 200 }, { 100, 190 }, { 380, 120 } };
+	static const double starts[3][2] = { { 100, 200 }, { 380, 190 }, { 60, 300 } };
+	wwUnitId units[3];
+	for (int i = 0; i < 3; ++i)
+	{
+		wwUnitDef d = wwDefaultUnitDef();
+		d.position = wwMakeVec2(starts[i][0], starts[i][1]);
+		units[i] = wwWorld_CreateUnit(f->context, f->world, &d);
+		if (!wwUnit_MoveTo(f->context, units[i], wwMakeVec2(goals[i][0], goals[i][1])))
+			return false;
+	}
+	return runUntilArrived(f, units, goals, 3, 60 * 20) < 60 * 20;
+}
+
 // A room with a row of pillars (holes in the one sector) across it, 8 map units apart
 // (narrower than a unit): units go round the row's ends to the spot right behind it.
 static int testBehindPillarRow(void)
@@ -156,17 +173,7 @@ static int testBehindPillarRow(void)
 	// A small unit (radius 3) fits through the 8-wide gaps: straight on.
 	n = wwWorld_FindPath(f.context, f.world, wwMakeVec2(100, 180), wwMakeVec2(380, 180), 3, 56, 24, corners, WW_MAX_PATH_POINTS);
 	ENSURE(n >= 1 && n <= 3);
-	static const double goals[3][2] = { { 380, 200 }, { 100, 190 }, { 380, 120 } };
-	const double starts[3][2] = { { 100, 200 }, { 380, 190 }, { 60, 300 } };
-	wwUnitId units[3];
-	for (int i = 0; i < 3; ++i)
-	{
-		wwUnitDef d = wwDefaultUnitDef();
-		d.position = wwMakeVec2(starts[i][0], starts[i][1]);
-		units[i] = wwWorld_CreateUnit(f.context, f.world, &d);
-		ENSURE(wwUnit_MoveTo(f.context, units[i], wwMakeVec2(goals[i][0], goals[i][1])));
-	}
-	ENSURE(runUntilArrived(&f, units, goals, 3, 60 * 20) < 60 * 20);
+	ENSURE(threeCrossTheRow(&f));
 	closeFixture(&f);
 	return 0;
 }
@@ -213,17 +220,7 @@ static int testBetweenRaisedFloors(void)
 	ENSURE(n >= 1);
 	for (uint32_t k = 0; k < n; ++k)
 		ENSURE(corners[k].y > 64 && corners[k].y < 336);
-	static const double goals[3][2] = { { 380, 200 }, { 100, 190 }, { 380, 120 } };
-	const double starts[3][2] = { { 100, 200 }, { 380, 190 }, { 60, 300 } };
-	wwUnitId units[3];
-	for (int i = 0; i < 3; ++i)
-	{
-		wwUnitDef d = wwDefaultUnitDef();
-		d.position = wwMakeVec2(starts[i][0], starts[i][1]);
-		units[i] = wwWorld_CreateUnit(f.context, f.world, &d);
-		ENSURE(wwUnit_MoveTo(f.context, units[i], wwMakeVec2(goals[i][0], goals[i][1])));
-	}
-	ENSURE(runUntilArrived(&f, units, goals, 3, 60 * 20) < 60 * 20);
+	ENSURE(threeCrossTheRow(&f));
 	closeFixture(&f);
 	return 0;
 }
