@@ -129,6 +129,18 @@ static int testUShapedRoom(void)
 	return 0;
 }
 
+// A default unit's path across the row's room leaves the row's span (y 64..336) to pass it.
+static bool pathRoundsTheRow(UnitFixture* f)
+{
+	wwVec2 corners[WW_MAX_PATH_POINTS];
+	uint32_t n = wwWorld_FindPath(
+		f->context, f->world, wwMakeVec2(100, 200), wwMakeVec2(380, 200), 16, 56, 24, corners, WW_MAX_PATH_POINTS);
+	bool round = false;
+	for (uint32_t k = 0; k < n; ++k)
+		round = round || corners[k].y < 64 || corners[k].y > 336;
+	return n >= 2 && round;
+}
+
 // Three default units crossing the row's room both ways and along it, each arriving within 20 s.
 static bool threeCrossTheRow(UnitFixture* f)
 {
@@ -161,15 +173,10 @@ static int testBehindPillarRow(void)
 	wwScene_Free(&b);
 	UnitFixture f = openBlob(blob, size);
 	ENSURE(checkCovers(&f) == 1);
-	// No way through a gap: the path leaves the row's span (y 64..336) to pass it.
+	// No way through a gap: the path goes round the row.
+	ENSURE(pathRoundsTheRow(&f));
 	wwVec2 corners[WW_MAX_PATH_POINTS];
-	uint32_t n =
-		wwWorld_FindPath(f.context, f.world, wwMakeVec2(100, 200), wwMakeVec2(380, 200), 16, 56, 24, corners, WW_MAX_PATH_POINTS);
-	ENSURE(n >= 2);
-	bool round = false;
-	for (uint32_t k = 0; k < n; ++k)
-		round = round || corners[k].y < 64 || corners[k].y > 336;
-	ENSURE(round);
+	uint32_t n;
 	// A small unit (radius 3) fits through the 8-wide gaps: straight on.
 	n = wwWorld_FindPath(f.context, f.world, wwMakeVec2(100, 180), wwMakeVec2(380, 180), 3, 56, 24, corners, WW_MAX_PATH_POINTS);
 	ENSURE(n >= 1 && n <= 3);
@@ -208,14 +215,9 @@ static int testBetweenRaisedFloors(void)
 	uint8_t* blob = wwScene_Finish(&b, &size);
 	wwScene_Free(&b);
 	UnitFixture f = openBlob(blob, size);
+	ENSURE(pathRoundsTheRow(&f));
 	wwVec2 corners[WW_MAX_PATH_POINTS];
-	uint32_t n =
-		wwWorld_FindPath(f.context, f.world, wwMakeVec2(100, 200), wwMakeVec2(380, 200), 16, 56, 24, corners, WW_MAX_PATH_POINTS);
-	ENSURE(n >= 2);
-	bool round = false;
-	for (uint32_t k = 0; k < n; ++k)
-		round = round || corners[k].y < 64 || corners[k].y > 336;
-	ENSURE(round);
+	uint32_t n;
 	n = wwWorld_FindPath(f.context, f.world, wwMakeVec2(100, 180), wwMakeVec2(380, 180), 16, 56, 80, corners, WW_MAX_PATH_POINTS);
 	ENSURE(n >= 1);
 	for (uint32_t k = 0; k < n; ++k)
