@@ -14,7 +14,7 @@ import type { LevelDocument } from "../../level/types";
 import { DOOM_LIT_GLSL } from "./doomMaterial";
 import type { AtlasTile, TextureAtlas } from "./textureAtlas";
 import { SectorFinder } from "./unitPlacement";
-import { sameRecords } from "../../level/compare";
+import { sameLoops, sameRecords, sameVertices } from "../../level/compare";
 
 /** The sector each thing stands in (-1: none), as SectorFinder answers. */
 export function thingSectors(doc: LevelDocument): Int32Array {
@@ -140,14 +140,9 @@ void main() {
 export class ThingBillboards {
   private mesh: THREE.Mesh | undefined;
   private material: THREE.RawShaderMaterial | undefined;
-  private shown: { things: readonly unknown[]; sectors: unknown; vertices: unknown; atlas: unknown } = {
-    things: [],
-    sectors: null,
-    vertices: null,
-    atlas: null,
-  };
+  private shown: { things: unknown; sectors: unknown; vertices: unknown; atlas: unknown } = { things: null, sectors: null, vertices: null, atlas: null };
   /** thingSectors of the last document, kept while its things, vertices and sector polygons are the same records (a height or light edit). */
-  private placed: { things: readonly unknown[]; vertices: readonly unknown[]; polygons: unknown[]; sectors: Int32Array } | undefined;
+  private placed: { doc: LevelDocument; sectors: Int32Array } | undefined;
   /** The things drawn (indices into the document), for tests and the test API. */
   drawn: number[] = [];
 
@@ -164,8 +159,9 @@ export class ThingBillboards {
     if (s.things === key.things && s.sectors === key.sectors && s.vertices === key.vertices && s.atlas === key.atlas) return;
     const placedBefore = this.placed?.sectors;
     const sectorOf = this.thingSectors(doc);
-    // Same things, atlas and sectors under them (a height or light edit): only the feet and the light change, in place.
-    if (this.mesh && s.atlas === key.atlas && sectorOf === placedBefore && sameRecords(s.things, key.things)) {
+    // Same things, atlas and sectors under them (a height or light edit; thingSectors kept its answer only
+    // when the things are the same records): only the feet and the light change, in place.
+    if (this.mesh && s.atlas === key.atlas && sectorOf === placedBefore) {
       this.shown = key;
       this.refreshHeights(doc, sectorOf);
       return;
@@ -247,17 +243,10 @@ export class ThingBillboards {
 
   private thingSectors(doc: LevelDocument): Int32Array {
     const p = this.placed;
-    // Records, not arrays: an edit copies the arrays it passes through even when it changes none of their records.
-    if (
-      p &&
-      sameRecords(p.things, doc.things) &&
-      sameRecords(p.vertices, doc.vertices) &&
-      p.polygons.length === doc.sectors.length &&
-      doc.sectors.every((s, i) => s.polygons === p.polygons[i])
-    )
-      return p.sectors;
+    // Records, not arrays (level/compare): an edit copies the arrays it passes through even when it changes none of their records.
+    if (p && sameRecords(p.doc.things, doc.things) && sameVertices(p.doc, doc) && sameLoops(p.doc, doc)) return p.sectors;
     const sectors = thingSectors(doc);
-    this.placed = { things: doc.things, vertices: doc.vertices, polygons: doc.sectors.map((s) => s.polygons), sectors };
+    this.placed = { doc, sectors };
     return sectors;
   }
 
