@@ -203,7 +203,8 @@ test("freedoom2 MAP01: a wall's texture from the browser, aligned by dragging in
   await expect(page.locator("#banner")).toContainText("mine.wad");
   await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().textures.state)).toBe("none");
   await page.locator("#file-input").setInputFiles({ name: "mine.wad", mimeType: "application/octet-stream", buffer: Buffer.from(mine) });
-  await expect(page.locator("#status-message")).toContainText("Kept mine.wad");
+  // Kept in the browser (the status line says so, until the textures' own report replaces it).
+  await expect.poll(() => page.evaluate(() => window.wrightwood.keptResources())).toContain(resource.sha256);
   await expect(page.locator("#banner")).toBeHidden();
   expect((await getDocument(page)).name).toBe("Needs mine.wad");
   await expect
