@@ -1,7 +1,8 @@
-// The level mirror: an edit the engine has applied is answered in the page's
-// next animation frame even while the worker's message waits (as Chromium
-// holds it behind the frame an input asked for), once, with what the message
-// says; a page with no shared memory waits for the message.
+// The level mirror: an edit the engine has applied is answered as soon as the
+// worker writes the mirror, or in the page's next animation frame, even while
+// the worker's message waits (as Chromium holds it behind the frame an input
+// asked for), once, with what the message says; a page with no shared memory
+// waits for the message.
 import { describe, expect, it } from "vitest";
 import { loadCoreNode } from "../core/node";
 import { createRoomLevel, packLevel } from "../level";
@@ -65,6 +66,28 @@ describe("the level mirror", () => {
     await new Promise((resolve) => setTimeout(resolve, 0));
     expect(updated).toHaveLength(2);
     expect(messages).toEqual(updated);
+  });
+
+  it("answers as soon as the worker writes the mirror, with no frame and before the worker's message", async () => {
+    const { client, release } = await heldEngine();
+    // As a worker: the engine applies the update in a later task, and its message waits for `release`.
+    const worker: EngineRequests = {
+      request: (type, payload, transfer) =>
+        new Promise((resolve) => setTimeout(() => resolve(client.request(type, payload, transfer)), 5)).then((answer) => answer) as never,
+    };
+    const frames: (() => void)[] = [];
+    const sync = new LevelSync(worker, { mirror: new SharedArrayBuffer(LEVEL_MIRROR_BYTES), nextFrame: (look) => frames.push(look) });
+    const doc = createRoomLevel();
+    await sync.load(doc, packLevel(doc).buffer as ArrayBuffer, () => true);
+    const updated: LevelUpdated[] = [];
+    sync.onUpdated = (result) => updated.push(result);
+    sync.send(raised(doc, 8));
+    expect(sync.idle).toBe(false);
+    await new Promise((resolve) => setTimeout(resolve, 50));
+    expect(sync.idle).toBe(true); // no frame ran, no message came: the mirror's wake answered
+    expect(updated).toHaveLength(1);
+    expect(updated[0].sectorCount).toBe(doc.sectors.length);
+    release();
   });
 
   it("waits for the worker's message when the page shares no memory with it", async () => {

@@ -1,8 +1,8 @@
 // The level answer mirror: the engine's answer to the page's newest level
 // update (patch or load) in memory the page and the worker share (a
 // SharedArrayBuffer, when the page is cross-origin isolated). The worker
-// writes it before it posts the answer; the page reads it in its animation
-// frames. Chromium runs the worker's message only after the frame an input
+// writes it before it posts the answer; the page reads it as soon as it is
+// written (Atomics.waitAsync) and in its animation frames. Chromium runs the worker's message only after the frame an input
 // asked for, so a property edit that the worker applied within a
 // millisecond or two would otherwise be answered a frame late, and the next
 // edit of a drag, which waits for the answer, sent a frame late too.
@@ -41,7 +41,35 @@ export function writeLevelMirror(answer: LevelAnswer, result: LevelUpdated): voi
   const values = new Float64Array(answer.mirror, 8);
   STATS.forEach((key, i) => (values[i] = result.stats[key]));
   LEVEL.forEach((key, i) => (values[STATS.length + i] = result[key]));
-  Atomics.store(new Int32Array(answer.mirror, 0, 1), 0, answer.ticket);
+  const word = new Int32Array(answer.mirror, 0, 1);
+  Atomics.store(word, 0, answer.ticket);
+  Atomics.notify(word, 0);
+}
+
+/** Atomics.waitAsync (ES2024), typed here: the project's TypeScript library is older. */
+type WaitAsync = (
+  array: Int32Array,
+  index: number,
+  value: number,
+) => { async: false; value: "not-equal" | "timed-out" } | { async: true; value: Promise<"ok" | "timed-out"> };
+
+/**
+ * The page's side: calls `wake` as soon as the worker has written the answer
+ * to update `ticket` (Atomics.waitAsync: a task of its own, which need not wait
+ * for the next animation frame). False where the browser has no waitAsync.
+ */
+export function wakeOnLevelMirror(mirror: SharedArrayBuffer, ticket: number, wake: () => void): boolean {
+  const waitAsync = (Atomics as unknown as { waitAsync?: WaitAsync }).waitAsync;
+  if (typeof waitAsync !== "function") return false;
+  const word = new Int32Array(mirror, 0, 1);
+  const seen = Atomics.load(word, 0);
+  if (seen === ticket) queueMicrotask(wake);
+  else {
+    const waiting = waitAsync.call(Atomics, word, 0, seen);
+    if (waiting.async) void waiting.value.then(wake);
+    else queueMicrotask(wake);
+  }
+  return true;
 }
 
 /** The page's side: the answer to update `ticket` once the worker has written it, else null. */

@@ -4,13 +4,14 @@
 // packed blob; one update in flight at a time, only the newest edit waits.
 // Hover, walking and the units preview all run on that one level. When the
 // page can share memory with the worker, the answer is read from the level
-// mirror in the page's next animation frame (levelMirror.ts) rather than
-// waiting for the worker's message, which Chromium runs a frame later.
+// mirror as soon as the worker writes it, or in the page's next animation frame
+// (levelMirror.ts), rather than waiting for the worker's message, which
+// Chromium runs a frame later.
 
 import { LevelPacker, patchBuffers } from "../level";
 import type { LevelDocument } from "../level/types";
 import type { EngineRequests, LevelUpdated } from "./protocol";
-import { readLevelMirror } from "./levelMirror";
+import { readLevelMirror, wakeOnLevelMirror } from "./levelMirror";
 
 /** Memory shared with the worker for its answers (a LEVEL_MIRROR_BYTES buffer), and the page's animation frames that read it. */
 export interface SharedAnswers {
@@ -136,10 +137,16 @@ export class LevelSync {
     this.pump();
   }
 
-  /** Looks in the mirror in each animation frame while an update is in flight. */
+  /** Looks in the mirror when the worker writes it, and in each animation frame while an update is in flight. */
   private watch(): void {
     const shared = this.shared;
-    if (!shared || this.watching) return;
+    if (!shared) return;
+    const ticket = this.flight!.ticket;
+    wakeOnLevelMirror(shared.mirror, ticket, () => {
+      const result = this.flight?.ticket === ticket && readLevelMirror(shared.mirror, ticket);
+      if (result) this.answered(ticket, result);
+    });
+    if (this.watching) return;
     this.watching = true;
     const look = () => {
       const flight = this.flight;
