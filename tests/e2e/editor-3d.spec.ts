@@ -77,12 +77,17 @@ test("units in 3D: the level's units stand on their floors; while the preview pl
   // Leaving the preview puts them back where the level starts them.
   await page.locator("#preview-stop").click();
   await expect.poll(async () => (await units3d())[0]).toMatchObject({ x: 64, y: 64, floor: 0 });
-  // One draw call per sector and one for all the units, however many.
-  await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().drawCalls)).toBe(3);
+  // One draw call per sector and one for all the units near enough to look solid, however many.
+  const draws = () => page.evaluate(() => ({ calls: window.wrightwood.view3d().drawCalls, ...window.wrightwood.view3d().unitDraws }));
+  await expect.poll(draws).toEqual({ calls: 3, solid: 2, points: 0 });
+  // A crowd of small units far from the eye: one more draw, of points, for all of those.
   const crowd = structuredClone(doc);
   for (let i = 0; i < 1200; i++)
     crowd.things.push({ x: 12 + (i % 40) * 6, y: 12 + Math.floor(i / 40) * 7, angle: 0, type: "unit", unit: { hardRadius: 2.5, softRadius: 3 } } as never);
   await page.evaluate((d) => window.wrightwood.loadDocument(d), crowd);
   await expect.poll(async () => (await units3d()).length).toBe(1202);
-  await expect.poll(() => page.evaluate(() => window.wrightwood.view3d().drawCalls)).toBe(3);
+  await expect.poll(draws).toMatchObject({ calls: 4 });
+  const { solid, points } = await draws();
+  expect(solid + points).toBeLessThanOrEqual(1202); // those out of view are not drawn
+  expect(points).toBeGreaterThan(1000);
 });

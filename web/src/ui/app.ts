@@ -424,6 +424,7 @@ export class App {
         cameraMode: this.pane3d.view?.cameraMode ?? "orbit",
         camera: this.pane3d.view?.cameraPosition() ?? null,
         units: this.pane3d.view?.units.poses() ?? [],
+        unitDraws: { solid: this.pane3d.view?.units.solid ?? 0, points: this.pane3d.view?.units.far ?? 0 },
         drawCalls: this.pane3d.view?.lastDrawCalls ?? 0,
         highlighted: this.pane3d.view?.level.highlighted ?? [],
         pending: this.pane3d.view?.level.pending ?? 0,

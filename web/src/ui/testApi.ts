@@ -83,6 +83,8 @@ export interface WrightwoodTestApi {
     cameraMode: string;
     camera: { x: number; y: number; z: number } | null;
     units: UnitPose[];
+    /** Units drawn in the last frame as solids (near) and as points (far). */
+    unitDraws: { solid: number; points: number };
     drawCalls: number;
     /** The sectors tinted as selected. */
     highlighted: number[];

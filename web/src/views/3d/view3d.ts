@@ -312,6 +312,7 @@ export class View3D {
     this.updateCamera();
     this.level.cullFlats(this.camera.position.y);
     this.level.setDistanceLight(this.cameraMode !== "orbit");
+    this.units.prepare(this.camera, this.renderer.getContext().drawingBufferHeight);
     this.renderer.render(this.scene, this.camera);
     this.lastDrawCalls = this.renderer.info.render.calls;
   }
