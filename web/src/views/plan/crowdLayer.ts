@@ -49,8 +49,8 @@ void main() {
   gl_FragColor = colour;
 }`;
 
-/** What an upload depends on: the frame's arrays and the document's things (their radii). */
-interface Uploaded {
+/** What the packed positions depend on: the frame's arrays and the document's things (their radii). */
+interface Packed {
   frame: PreviewFrame;
   things: readonly Thing[];
 }
@@ -83,8 +83,10 @@ export class CrowdLayer {
   private failed = false;
   private data = new Float32Array(0);
   private count = 0;
-  private uploaded: Uploaded | null = null;
-  /** The smallest and largest hard radius among the uploaded units (world units). */
+  /** What `data` holds, and what the GPU's buffer holds (null: nothing yet). */
+  private packed: Packed | null = null;
+  private sent: Packed | null = null;
+  /** The smallest and largest hard radius among the packed units (world units). */
   private minRadius = 0;
   private maxRadius = 0;
   /** Whether the canvas shows units now (it is hidden otherwise), and whether this animation frame drew them. */
@@ -122,11 +124,17 @@ export class CrowdLayer {
    * then draws every unit).
    */
   draw(frame: PreviewFrame, things: readonly Thing[], alpha: number, camera: Camera, dpr: number, smallPixels: number): number | null {
+    if (this.failed) return null;
+    this.pack(frame, things);
+    if (this.count === 0 || Math.max(3, this.minRadius * camera.scale) >= smallPixels) return null;
     const gpu = this.ready();
     if (!gpu) return null;
     const { gl, uniforms: u } = gpu;
-    this.upload(gpu, frame, things);
-    if (this.count === 0 || Math.max(3, this.minRadius * camera.scale) >= smallPixels) return null;
+    if (this.sent !== this.packed) {
+      gl.bindBuffer(gl.ARRAY_BUFFER, gpu.buffer);
+      gl.bufferData(gl.ARRAY_BUFFER, this.data.subarray(0, this.count * FLOATS), gl.DYNAMIC_DRAW);
+      this.sent = this.packed;
+    }
     gl.viewport(0, 0, this.canvas.width, this.canvas.height);
     gl.clearColor(0, 0, 0, 0);
     gl.clear(gl.COLOR_BUFFER_BIT);
@@ -166,7 +174,7 @@ export class CrowdLayer {
       this.gpu = null;
     }
     if (!this.gpu) this.failed = true;
-    this.uploaded = null;
+    this.sent = null;
     return this.gpu;
   }
 
@@ -192,9 +200,9 @@ export class CrowdLayer {
     return { gl, program, buffer: gl.createBuffer()!, uniforms };
   }
 
-  /** Sends the frame's positions, radii and colours to the GPU, once per engine frame (or document edit). */
-  private upload({ gl, buffer }: Gpu, frame: PreviewFrame, things: readonly Thing[]): void {
-    const last = this.uploaded;
+  /** The frame's positions, radii and colours as the GPU takes them, once per engine frame (or document edit). */
+  private pack(frame: PreviewFrame, things: readonly Thing[]): void {
+    const last = this.packed;
     if (last && last.frame === frame && last.things === things) return;
     const n = frame.things.length;
     if (this.data.length < n * FLOATS) this.data = new Float32Array(n * FLOATS);
@@ -222,11 +230,9 @@ export class CrowdLayer {
       if (radius > maxRadius) maxRadius = radius;
       if (radius < minRadius) minRadius = radius;
     }
-    gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-    gl.bufferData(gl.ARRAY_BUFFER, data.subarray(0, n * FLOATS), gl.DYNAMIC_DRAW);
     this.count = n;
     this.minRadius = minRadius;
     this.maxRadius = maxRadius;
-    this.uploaded = { frame, things };
+    this.packed = { frame, things };
   }
 }
