@@ -316,6 +316,10 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep)
 		if (firstSubstep)
 			s->pointMass = ww_PointMassMatrix(a, b, s->rA, s->rB);
 		ww_JointAngles(w, j, s, a->q, b->q);
+		// The angular masses below are taken at the tick's first substep and for a near
+		// limit; most joints in most substeps need none.
+		if (!firstSubstep && !s->twistNear && !s->coneNear)
+			continue;
 		wwMat3 sum;
 		for (int k = 0; k < 9; ++k)
 			sum.m[k] = a->invIw.m[k] + b->invIw.m[k];

@@ -523,14 +523,18 @@ static wwVec3 ww_SolveGyroscopic(const wwPhysBody* b, wwVec3 wWorld, double h)
 	wwVec3 I = b->inertia;
 	wwVec3 Iw = ww_V3(I.x * w.x, I.y * w.y, I.z * w.z);
 	wwVec3 f = ww_Scale3(h, ww_Cross3(w, Iw));
-	// J = I + h (skew(w) I - skew(I w))
-	wwMat3 J;
-	double sw[9] = { 0, -w.z, w.y, w.z, 0, -w.x, -w.y, w.x, 0 };
-	double sI[9] = { 0, -Iw.z, Iw.y, Iw.z, 0, -Iw.x, -Iw.y, Iw.x, 0 };
-	double d[3] = { I.x, I.y, I.z };
-	for (int r = 0; r < 3; ++r)
-		for (int c = 0; c < 3; ++c)
-			J.m[3 * r + c] = (r == c ? d[r] : 0.0) + h * (sw[3 * r + c] * d[c] - sI[3 * r + c]);
+	// J = I + h (skew(w) I - skew(I w)): its diagonal is I's (the skews' is zero).
+	wwMat3 J = { {
+		I.x,
+		h * (-w.z * I.y + Iw.z),
+		h * (w.y * I.z - Iw.y),
+		h * (w.z * I.x - Iw.z),
+		I.y,
+		h * (-w.x * I.z + Iw.x),
+		h * (-w.y * I.x + Iw.y),
+		h * (w.x * I.y - Iw.x),
+		I.z,
+	} };
 	// J is not symmetric: solve with the general inverse (cofactors, transposed).
 	const double* m = J.m;
 	double c00 = m[4] * m[8] - m[5] * m[7], c01 = m[5] * m[6] - m[3] * m[8], c02 = m[3] * m[7] - m[4] * m[6];
