@@ -350,7 +350,7 @@ struct wwPhysWorld
 
 // phys_joint.c: each pass over the island's joints.
 void ww_PrepareJointsTick(wwPhysWorld* w);
-void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep);
+void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep, bool armsKept);
 void ww_RefreshJoints(wwPhysWorld* w, const wwIsland* island);
 void ww_WarmStartJoints(wwPhysWorld* w, const wwIsland* island);
 void ww_SolveJoints(wwPhysWorld* w, const wwIsland* island, bool useBias, bool drives);

@@ -303,7 +303,9 @@ void ww_PrepareJointsTick(wwPhysWorld* w)
 // substep's passes; the point rows' mass is refreshed with the arms after the move).
 // After the first substep the point rows keep the mass of the last refresh: the pose
 // it was computed at differs from this one only by the projection's small corrections.
-void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep)
+// `armsKept`: no body has turned since ww_RefreshJoints took the arms (the substep before
+// was not projected), so they are still exact.
+void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep, bool armsKept)
 {
 	for (int32_t i = island->joint0; i < island->joint1; ++i)
 	{
@@ -311,8 +313,11 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep)
 		wwJointSolve* s = w->solve + i;
 		const wwPhysBody* a = w->bodies + j->a;
 		const wwPhysBody* b = w->bodies + j->b;
-		s->rA = wwQuatRotate(a->q, j->localA);
-		s->rB = wwQuatRotate(b->q, j->localB);
+		if (!armsKept)
+		{
+			s->rA = wwQuatRotate(a->q, j->localA);
+			s->rB = wwQuatRotate(b->q, j->localB);
+		}
 		if (firstSubstep)
 			s->pointMass = ww_PointMassMatrix(a, b, s->rA, s->rB);
 		ww_JointAngles(w, j, s, a->q, b->q);
@@ -630,7 +635,9 @@ static bool ww_PastLimit(const wwPhysJoint* j, wwQuat rel, wwVec3 ax, wwVec3 bx)
 }
 
 // Anchor gaps the projection leaves alone (m): below this a second sweep skips the joint.
-#define WW_PROJECT_SLOP 1e-4
+// A quarter of the millimetre a joint may open: at 0.1 mm the last substep's sweeps went
+// on longer, chasing gaps a tenth of the goal (the bench move's worst gap the same).
+#define WW_PROJECT_SLOP 2.5e-4
 // rad: how far past a limit the projection leaves a joint (its linearised turn leaves a
 // residual of this order, which would otherwise keep every later sweep busy).
 #define WW_LIMIT_SLOP 1e-4

@@ -641,13 +641,27 @@ static int32_t ww_BuildIslands(wwPhysWorld* w)
 // two leave under 3 mm/s. One lets a standing figure's feet walk (0.4 m in 8 s).
 #define WW_RELAX_PASSES 2
 
+// The joints are projected (ww_ProjectJoints) in every second substep and in the last.
+// In the tick's first three the single sweep only held the joints' drift within the tick
+// (the last substep's sweeps close them for the pose everyone sees); every second one
+// holds it as well: on the bench move the tick's worst anchor gap 0.66 mm and limit
+// overshoot 0.29 degrees (every substep: 0.57 mm, 0.25), for a sixth of the projection's
+// cost. Projecting only in the last substep let the wrist end ticks 0.51 degrees past its
+// cone.
+#define WW_PROJECT_EVERY 2
+
 // One island through all the substeps, in the order of Box2D v3's soft step.
 static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
 {
+	// Whether the bodies have turned since the joints' arms and the floor rows were last
+	// taken (after the move, for the relax passes): not when the substep before was not
+	// projected, and then they are reused, the same numbers.
+	bool turned = true;
 	for (int32_t s = 0; s < w->def.substeps; ++s)
 	{
-		ww_PrepareJoints(w, island, s == 0);
-		ww_PrepareFloor(w, island);
+		ww_PrepareJoints(w, island, s == 0, !turned);
+		if (turned)
+			ww_PrepareFloor(w, island);
 		ww_IntegrateVelocities(w, island);
 		ww_WarmStartJoints(w, island);
 		ww_WarmStartContacts(w, island);
@@ -667,8 +681,13 @@ static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
 			ww_SolveJoints(w, island, false, false);
 			ww_SolveContacts(w, island, false);
 		}
-		ww_ProjectJoints(w, island, s == w->def.substeps - 1);
-		ww_UpdateAttached(w, island->body0, island->body1);
+		bool last = s == w->def.substeps - 1;
+		turned = last || s % WW_PROJECT_EVERY == WW_PROJECT_EVERY - 1;
+		if (turned)
+		{
+			ww_ProjectJoints(w, island, last);
+			ww_UpdateAttached(w, island->body0, island->body1);
+		}
 		ww_FinishJointsSubstep(w, island);
 		if (island->contacts)
 			ww_FinishContactsSubstep(w);
