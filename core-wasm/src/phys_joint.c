@@ -364,15 +364,24 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep,
 	}
 }
 
+// rad: a joint whose two bodies each turn less than this in a substep keeps its point
+// block's mass through the move (it was taken at the tick's first substep or at a later
+// move). The mass only scales an impulse the next pass corrects, and turned by at most
+// four times this in a tick it is a few percent off; a faster body's is taken again
+// after every move (kept for the whole tick, the whipped 10:1 chain blew up).
+#define WW_MASS_TURN 0.01
+
 // After the positions moved, before the relax pass: the arms and the point rows' mass
-// where the bodies now are (stale arms leave a gap that grows with the spin), and the
-// limits' angles and drives' errors moved on by the substep's relative rotation, to
-// first order (a speculative limit measured before the move would let the joint close
-// the old gap a second time). The angular rows' axes and masses stay the substep's; the
-// projection that follows measures the limits exactly.
+// where the bodies now are (stale arms leave a gap that grows with the spin; the mass
+// only where a body turned by more than WW_MASS_TURN), and the limits' angles and
+// drives' errors moved on by the substep's relative rotation, to first order (a
+// speculative limit measured before the move would let the joint close the old gap a
+// second time). The angular rows' axes and masses stay the substep's; the projection
+// that follows measures the limits exactly.
 void ww_RefreshJoints(wwPhysWorld* w, const wwIsland* island)
 {
 	double h = w->h;
+	double turned = (WW_MASS_TURN / h) * (WW_MASS_TURN / h); // |w|^2 past which a body turns more
 	for (int32_t i = island->joint0; i < island->joint1; ++i)
 	{
 		const wwPhysJoint* j = w->joints + i;
@@ -381,7 +390,8 @@ void ww_RefreshJoints(wwPhysWorld* w, const wwIsland* island)
 		const wwPhysBody* b = w->bodies + j->b;
 		s->rA = wwQuatRotate(a->q, j->localA);
 		s->rB = wwQuatRotate(b->q, j->localB);
-		s->pointMass = ww_PointMassMatrix(a, b, s->rA, s->rB);
+		if (ww_Dot3(a->w, a->w) > turned || ww_Dot3(b->w, b->w) > turned)
+			s->pointMass = ww_PointMassMatrix(a, b, s->rA, s->rB);
 		if (j->type == WW_JOINT_WELD)
 			continue;
 		wwVec3 turn = ww_Scale3(h, ww_Sub3(b->w, a->w));
