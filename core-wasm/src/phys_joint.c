@@ -288,6 +288,21 @@ static void ww_JointAngles(const wwPhysWorld* w, const wwPhysJoint* j, wwJointSo
 	}
 }
 
+// rad: a joint whose two bodies each turn less than this in a substep keeps its point
+// block's mass through the move (it was taken at the tick's first substep or at a later
+// move), and its angles through a substep start that follows no projection. The mass
+// only scales an impulse the next pass corrects, and turned by at most four times this
+// in a tick it is a few percent off; a faster body's is taken again after every move
+// (kept for the whole tick, the whipped 10:1 chain blew up).
+#define WW_MASS_TURN 0.01
+
+// Whether either body of the joint turns by more than WW_MASS_TURN in a substep.
+static bool ww_TurnsFast(const wwPhysWorld* w, const wwPhysBody* a, const wwPhysBody* b)
+{
+	double most = (WW_MASS_TURN / w->h) * (WW_MASS_TURN / w->h); // |w|^2
+	return ww_Dot3(a->w, a->w) > most || ww_Dot3(b->w, b->w) > most;
+}
+
 // Once per tick, after the targets are set: what depends on the target alone.
 void ww_PrepareJointsTick(wwPhysWorld* w)
 {
@@ -304,7 +319,11 @@ void ww_PrepareJointsTick(wwPhysWorld* w)
 // After the first substep the point rows keep the mass of the last refresh: the pose
 // it was computed at differs from this one only by the projection's small corrections.
 // `armsKept`: no body has turned since ww_RefreshJoints took the arms (the substep before
-// was not projected), so they are still exact.
+// was not projected), so they are still exact; and a slowly turning joint's angles, which
+// it moved on by the substep's turn to first order (under WW_MASS_TURN: off by under a
+// ten-thousandth of a radian, the square of the turn), are kept too. They are measured
+// again at every substep that follows a projection, whose turns they have not seen, and
+// at the tick's first.
 void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep, bool armsKept)
 {
 	for (int32_t i = island->joint0; i < island->joint1; ++i)
@@ -320,7 +339,8 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep,
 		}
 		if (firstSubstep)
 			s->pointMass = ww_PointMassMatrix(a, b, s->rA, s->rB);
-		ww_JointAngles(w, j, s, a->q, b->q);
+		if (!armsKept || ww_TurnsFast(w, a, b))
+			ww_JointAngles(w, j, s, a->q, b->q);
 		// The angular masses below are taken at the tick's first substep and for a near
 		// limit; most joints in most substeps need none.
 		if (!firstSubstep && !s->twistNear && !s->coneNear)
@@ -364,13 +384,6 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep,
 	}
 }
 
-// rad: a joint whose two bodies each turn less than this in a substep keeps its point
-// block's mass through the move (it was taken at the tick's first substep or at a later
-// move). The mass only scales an impulse the next pass corrects, and turned by at most
-// four times this in a tick it is a few percent off; a faster body's is taken again
-// after every move (kept for the whole tick, the whipped 10:1 chain blew up).
-#define WW_MASS_TURN 0.01
-
 // After the positions moved, before the relax pass: the arms and the point rows' mass
 // where the bodies now are (stale arms leave a gap that grows with the spin; the mass
 // only where a body turned by more than WW_MASS_TURN), and the limits' angles and
@@ -381,7 +394,6 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep,
 void ww_RefreshJoints(wwPhysWorld* w, const wwIsland* island)
 {
 	double h = w->h;
-	double turned = (WW_MASS_TURN / h) * (WW_MASS_TURN / h); // |w|^2 past which a body turns more
 	for (int32_t i = island->joint0; i < island->joint1; ++i)
 	{
 		const wwPhysJoint* j = w->joints + i;
@@ -390,7 +402,7 @@ void ww_RefreshJoints(wwPhysWorld* w, const wwIsland* island)
 		const wwPhysBody* b = w->bodies + j->b;
 		s->rA = wwQuatRotate(a->q, j->localA);
 		s->rB = wwQuatRotate(b->q, j->localB);
-		if (ww_Dot3(a->w, a->w) > turned || ww_Dot3(b->w, b->w) > turned)
+		if (ww_TurnsFast(w, a, b))
 			s->pointMass = ww_PointMassMatrix(a, b, s->rA, s->rB);
 		if (j->type == WW_JOINT_WELD)
 			continue;
