@@ -288,6 +288,21 @@ static void ww_JointAngles(const wwPhysWorld* w, const wwPhysJoint* j, wwJointSo
 	}
 }
 
+// rad: a joint whose two bodies each turn less than this in a substep keeps its point
+// block's mass through the move (it was taken at the tick's first substep or at a later
+// move), and its angles through a substep start that follows no projection. The mass
+// only scales an impulse the next pass corrects, and turned by at most four times this
+// in a tick it is a few percent off; a faster body's is taken again after every move
+// (kept for the whole tick, the whipped 10:1 chain blew up).
+#define WW_MASS_TURN 0.01
+
+// Whether either body of the joint turns by more than WW_MASS_TURN in a substep.
+static bool ww_TurnsFast(const wwPhysWorld* w, const wwPhysBody* a, const wwPhysBody* b)
+{
+	double most = (WW_MASS_TURN / w->h) * (WW_MASS_TURN / w->h); // |w|^2
+	return ww_Dot3(a->w, a->w) > most || ww_Dot3(b->w, b->w) > most;
+}
+
 // Once per tick, after the targets are set: what depends on the target alone.
 void ww_PrepareJointsTick(wwPhysWorld* w)
 {
@@ -303,7 +318,13 @@ void ww_PrepareJointsTick(wwPhysWorld* w)
 // substep's passes; the point rows' mass is refreshed with the arms after the move).
 // After the first substep the point rows keep the mass of the last refresh: the pose
 // it was computed at differs from this one only by the projection's small corrections.
-void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep)
+// `armsKept`: no body has turned since ww_RefreshJoints took the arms (the substep before
+// was not projected), so they are still exact; and a slowly turning joint's angles, which
+// it moved on by the substep's turn to first order (under WW_MASS_TURN: off by under a
+// ten-thousandth of a radian, the square of the turn), are kept too. They are measured
+// again at every substep that follows a projection, whose turns they have not seen, and
+// at the tick's first.
+void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep, bool armsKept)
 {
 	for (int32_t i = island->joint0; i < island->joint1; ++i)
 	{
@@ -311,11 +332,19 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep)
 		wwJointSolve* s = w->solve + i;
 		const wwPhysBody* a = w->bodies + j->a;
 		const wwPhysBody* b = w->bodies + j->b;
-		s->rA = wwQuatRotate(a->q, j->localA);
-		s->rB = wwQuatRotate(b->q, j->localB);
+		if (!armsKept)
+		{
+			s->rA = wwQuatRotate(a->q, j->localA);
+			s->rB = wwQuatRotate(b->q, j->localB);
+		}
 		if (firstSubstep)
 			s->pointMass = ww_PointMassMatrix(a, b, s->rA, s->rB);
-		ww_JointAngles(w, j, s, a->q, b->q);
+		if (!armsKept || ww_TurnsFast(w, a, b))
+			ww_JointAngles(w, j, s, a->q, b->q);
+		// The angular masses below are taken at the tick's first substep and for a near
+		// limit; most joints in most substeps need none.
+		if (!firstSubstep && !s->twistNear && !s->coneNear)
+			continue;
 		wwMat3 sum;
 		for (int k = 0; k < 9; ++k)
 			sum.m[k] = a->invIw.m[k] + b->invIw.m[k];
@@ -356,11 +385,12 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep)
 }
 
 // After the positions moved, before the relax pass: the arms and the point rows' mass
-// where the bodies now are (stale arms leave a gap that grows with the spin), and the
-// limits' angles and drives' errors moved on by the substep's relative rotation, to
-// first order (a speculative limit measured before the move would let the joint close
-// the old gap a second time). The angular rows' axes and masses stay the substep's; the
-// projection that follows measures the limits exactly.
+// where the bodies now are (stale arms leave a gap that grows with the spin; the mass
+// only where a body turned by more than WW_MASS_TURN), and the limits' angles and
+// drives' errors moved on by the substep's relative rotation, to first order (a
+// speculative limit measured before the move would let the joint close the old gap a
+// second time). The angular rows' axes and masses stay the substep's; the projection
+// that follows measures the limits exactly.
 void ww_RefreshJoints(wwPhysWorld* w, const wwIsland* island)
 {
 	double h = w->h;
@@ -372,7 +402,8 @@ void ww_RefreshJoints(wwPhysWorld* w, const wwIsland* island)
 		const wwPhysBody* b = w->bodies + j->b;
 		s->rA = wwQuatRotate(a->q, j->localA);
 		s->rB = wwQuatRotate(b->q, j->localB);
-		s->pointMass = ww_PointMassMatrix(a, b, s->rA, s->rB);
+		if (ww_TurnsFast(w, a, b))
+			s->pointMass = ww_PointMassMatrix(a, b, s->rA, s->rB);
 		if (j->type == WW_JOINT_WELD)
 			continue;
 		wwVec3 turn = ww_Scale3(h, ww_Sub3(b->w, a->w));
@@ -626,7 +657,9 @@ static bool ww_PastLimit(const wwPhysJoint* j, wwQuat rel, wwVec3 ax, wwVec3 bx)
 }
 
 // Anchor gaps the projection leaves alone (m): below this a second sweep skips the joint.
-#define WW_PROJECT_SLOP 1e-4
+// A quarter of the millimetre a joint may open: at 0.1 mm the last substep's sweeps went
+// on longer, chasing gaps a tenth of the goal (the bench move's worst gap the same).
+#define WW_PROJECT_SLOP 2.5e-4
 // rad: how far past a limit the projection leaves a joint (its linearised turn leaves a
 // residual of this order, which would otherwise keep every later sweep busy).
 #define WW_LIMIT_SLOP 1e-4

@@ -523,14 +523,18 @@ static wwVec3 ww_SolveGyroscopic(const wwPhysBody* b, wwVec3 wWorld, double h)
 	wwVec3 I = b->inertia;
 	wwVec3 Iw = ww_V3(I.x * w.x, I.y * w.y, I.z * w.z);
 	wwVec3 f = ww_Scale3(h, ww_Cross3(w, Iw));
-	// J = I + h (skew(w) I - skew(I w))
-	wwMat3 J;
-	double sw[9] = { 0, -w.z, w.y, w.z, 0, -w.x, -w.y, w.x, 0 };
-	double sI[9] = { 0, -Iw.z, Iw.y, Iw.z, 0, -Iw.x, -Iw.y, Iw.x, 0 };
-	double d[3] = { I.x, I.y, I.z };
-	for (int r = 0; r < 3; ++r)
-		for (int c = 0; c < 3; ++c)
-			J.m[3 * r + c] = (r == c ? d[r] : 0.0) + h * (sw[3 * r + c] * d[c] - sI[3 * r + c]);
+	// J = I + h (skew(w) I - skew(I w)): its diagonal is I's (the skews' is zero).
+	wwMat3 J = { {
+		I.x,
+		h * (-w.z * I.y + Iw.z),
+		h * (w.y * I.z - Iw.y),
+		h * (w.z * I.x - Iw.z),
+		I.y,
+		h * (-w.x * I.z + Iw.x),
+		h * (-w.y * I.x + Iw.y),
+		h * (w.x * I.y - Iw.x),
+		I.z,
+	} };
 	// J is not symmetric: solve with the general inverse (cofactors, transposed).
 	const double* m = J.m;
 	double c00 = m[4] * m[8] - m[5] * m[7], c01 = m[5] * m[6] - m[3] * m[8], c02 = m[3] * m[7] - m[4] * m[6];
@@ -637,13 +641,27 @@ static int32_t ww_BuildIslands(wwPhysWorld* w)
 // two leave under 3 mm/s. One lets a standing figure's feet walk (0.4 m in 8 s).
 #define WW_RELAX_PASSES 2
 
+// The joints are projected (ww_ProjectJoints) in every second substep and in the last.
+// In the tick's first three the single sweep only held the joints' drift within the tick
+// (the last substep's sweeps close them for the pose everyone sees); every second one
+// holds it as well: on the bench move the tick's worst anchor gap 0.66 mm and limit
+// overshoot 0.29 degrees (every substep: 0.57 mm, 0.25), for a sixth of the projection's
+// cost. Projecting only in the last substep let the wrist end ticks 0.51 degrees past its
+// cone.
+#define WW_PROJECT_EVERY 2
+
 // One island through all the substeps, in the order of Box2D v3's soft step.
 static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
 {
+	// Whether the bodies have turned since the joints' arms and the floor rows were last
+	// taken (after the move, for the relax passes): not when the substep before was not
+	// projected, and then they are reused, the same numbers.
+	bool turned = true;
 	for (int32_t s = 0; s < w->def.substeps; ++s)
 	{
-		ww_PrepareJoints(w, island, s == 0);
-		ww_PrepareFloor(w, island);
+		ww_PrepareJoints(w, island, s == 0, !turned);
+		if (turned)
+			ww_PrepareFloor(w, island);
 		ww_IntegrateVelocities(w, island);
 		ww_WarmStartJoints(w, island);
 		ww_WarmStartContacts(w, island);
@@ -663,8 +681,13 @@ static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
 			ww_SolveJoints(w, island, false, false);
 			ww_SolveContacts(w, island, false);
 		}
-		ww_ProjectJoints(w, island, s == w->def.substeps - 1);
-		ww_UpdateAttached(w, island->body0, island->body1);
+		bool last = s == w->def.substeps - 1;
+		turned = last || s % WW_PROJECT_EVERY == WW_PROJECT_EVERY - 1;
+		if (turned)
+		{
+			ww_ProjectJoints(w, island, last);
+			ww_UpdateAttached(w, island->body0, island->body1);
+		}
 		ww_FinishJointsSubstep(w, island);
 		if (island->contacts)
 			ww_FinishContactsSubstep(w);
