@@ -35,7 +35,7 @@ typedef struct wwSteer
 
 // One tick of motion toward a target: turn limited by the turn rate (or the turn
 // radius at speed), slow for sharp turns, brake to arrive, accelerate/decelerate.
-static void ww_Integrate(const wwUnit* u, wwKin* k, const wwSteer* st, double dt)
+static void ww_Integrate(const wwUnit* u, wwKin* k, const wwSteer* st, double dt, wwTurnMemo* memo)
 {
 	double desired = 0.0;
 	if (st->active)
@@ -52,7 +52,12 @@ static void ww_Integrate(const wwUnit* u, wwKin* k, const wwSteer* st, double dt
 			double maxTurn = rate * dt;
 			double c = k->dx * ex + k->dy * ey;
 			double s = k->dx * ey - k->dy * ex;
-			double cm = wwCos(maxTurn);
+			if (memo->cosAngle != maxTurn)
+			{
+				memo->cosAngle = maxTurn;
+				memo->cos = wwCos(maxTurn);
+			}
+			double cm = memo->cos;
 			if (c >= cm)
 			{
 				k->dx = ex;
@@ -60,7 +65,12 @@ static void ww_Integrate(const wwUnit* u, wwKin* k, const wwSteer* st, double dt
 			}
 			else
 			{
-				double sm = s >= 0.0 ? wwSin(maxTurn) : -wwSin(maxTurn);
+				if (memo->sinAngle != maxTurn)
+				{
+					memo->sinAngle = maxTurn;
+					memo->sin = wwSin(maxTurn);
+				}
+				double sm = s >= 0.0 ? memo->sin : -memo->sin;
 				double nx = k->dx * cm - k->dy * sm, ny = k->dx * sm + k->dy * cm;
 				double len = sqrt(nx * nx + ny * ny);
 				k->dx = nx / len;
@@ -178,7 +188,7 @@ static bool ww_FixedSteer(const wwUnit* u, double x, double y, wwSteer* st)
 
 // ---- predicted positions: a rolling list computed by the same integrator ----
 
-static void ww_PredictTick(const wwWorld* w, uint32_t slot, wwKin* k, uint32_t* corner)
+static void ww_PredictTick(wwWorld* w, uint32_t slot, wwKin* k, uint32_t* corner)
 {
 	const wwUnit* u = w->units + slot;
 	wwSteer st;
@@ -191,7 +201,7 @@ static void ww_PredictTick(const wwWorld* w, uint32_t slot, wwKin* k, uint32_t* 
 	}
 	if (!st.active && k->speed == 0.0)
 		return;
-	ww_Integrate(u, k, &st, w->dt);
+	ww_Integrate(u, k, &st, w->dt, &w->turnMemo);
 }
 
 static void ww_PredictionBounds(wwUnit* u)
@@ -210,7 +220,7 @@ static void ww_PredictionBounds(wwUnit* u)
 	u->predMaxY = y1;
 }
 
-static void ww_AdvanceFrontier(const wwWorld* w, uint32_t slot, uint32_t ticks)
+static void ww_AdvanceFrontier(wwWorld* w, uint32_t slot, uint32_t ticks)
 {
 	wwUnit* u = w->units + slot;
 	wwKin k = { u->fx, u->fy, u->fdirX, u->fdirY, u->fspeed };
@@ -607,6 +617,28 @@ static void ww_ComparePredictions(wwWorld* w, uint32_t a, uint32_t b)
 	ww_NoteCollision(w, a, b, false, ahead, hardHit);
 }
 
+// One entry the walk listed for unit a (due this tick), checked as a pair.
+static void ww_CheckPair(wwWorld* w, uint32_t a, const wwUnit* u, bool moving, const wwCellEntry* e)
+{
+	uint32_t b = e->unit;
+	if (!moving && !e->moving)
+	{
+		// Case 1 needs a hard overlap now (spawned or pushed together).
+		double dx = u->x - e->x, dy = u->y - e->y, m = u->hard + e->hard - 1e-9;
+		if (b > a && dx * dx + dy * dy < m * m)
+			ww_NoteCollision(w, a, b, true, 0, true);
+		return;
+	}
+	if (ww_SameFormation(w, u, w->units + b))
+		return;
+	if (a < b)
+		ww_ComparePredictions(w, a, b);
+	else
+		ww_ComparePredictions(w, b, a);
+}
+
+#define WW_PAIR_BATCH 64 // entries listed by the walk before they are checked
+
 void ww_DetectCollisions(wwWorld* w, const wwLevel* level)
 {
 	(void)level;
@@ -641,33 +673,31 @@ void ww_DetectCollisions(wwWorld* w, const wwLevel* level)
 		bool moving = ww_UnitIsMoving(u) || u->speed > 0.0;
 		double reach = u->soft + maxSoft + maxTravel;
 		wwCellWalk walk = ww_WalkCells(w, u->predMinX - reach, u->predMinY - reach, u->predMaxX + reach, u->predMaxY + reach);
-		for (const wwCellEntry* e; (e = ww_NextEntry(&walk)) != NULL;)
+		// The walk lists the entries that may make a pair, without branches (which pass is
+		// what the predictor could not learn); ww_CheckPair takes them in walk order (the
+		// records are added in first-seen order).
+		const wwCellEntry* listed[WW_PAIR_BATCH];
+		for (bool more = true; more;)
 		{
-			uint32_t b = e->unit;
-			if (b == a)
-				continue;
-			if (!moving && !e->moving)
+			uint32_t count = 0;
+			const wwCellEntry* e = NULL;
+			while (count < WW_PAIR_BATCH && (e = ww_NextEntry(&walk)) != NULL)
 			{
-				// Case 1 needs a hard overlap now (spawned or pushed together).
-				double dx = u->x - e->x, dy = u->y - e->y, m = u->hard + e->hard - 1e-9;
-				if (b > a && dx * dx + dy * dy < m * m)
-					ww_NoteCollision(w, a, b, true, 0, true);
-				continue;
+				uint32_t b = e->unit;
+				// Two units at rest: the case-1 test (ww_CheckPair). Else each pair once: the lower
+				// slot checks, unless only the higher slot is due this tick; and the lists' bounds
+				// must come within the soft radii (the entry's copy: no read of the other record).
+				double soft = u->soft + e->soft;
+				bool apart = (u->predMinX - soft > e->predMaxX) | (e->predMinX - soft > u->predMaxX) |
+					(u->predMinY - soft > e->predMaxY) | (e->predMinY - soft > u->predMaxY);
+				bool theirs = (b < a) & ((b + w->s.tick) % WW_PREDICTION_INTERVAL == 0);
+				bool still = !moving & !e->moving;
+				listed[count] = e;
+				count += (uint32_t)((b != a) & (still | !(apart | theirs)));
 			}
-			// Each pair once: the lower slot checks, unless only the higher slot is due this tick.
-			if (b < a && (b + w->s.tick) % WW_PREDICTION_INTERVAL == 0)
-				continue;
-			// The lists' bounds must come within the soft radii (the entry's copy: no read of the other record).
-			double soft = u->soft + e->soft;
-			if (u->predMinX - soft > e->predMaxX || e->predMinX - soft > u->predMaxX || u->predMinY - soft > e->predMaxY ||
-				e->predMinY - soft > u->predMaxY)
-				continue;
-			if (ww_SameFormation(w, u, w->units + b))
-				continue;
-			if (a < b)
-				ww_ComparePredictions(w, a, b);
-			else
-				ww_ComparePredictions(w, b, a);
+			more = e != NULL;
+			for (uint32_t q = 0; q < count; ++q)
+				ww_CheckPair(w, a, u, moving, listed[q]);
 		}
 	}
 }
@@ -1275,23 +1305,64 @@ static const double g_avoidSin[WW_AVOID_CANDIDATES] = { 0, -0.29552020666133955,
 	0.96127520297529989 };
 
 // The neighbours gap steering looks at, one array per field: the candidate scan, up to
-// 12 passes over them per unit, reads the fields it uses side by side, and the list is
-// gathered through a small heap of (d2, place) instead of moving whole records.
+// 12 passes over them per unit, reads them two at a time (wwF64x2). It reads the ones
+// outside the contact distance (gap > 0) and those inside it apart (an inside one only
+// asks whether it closes). An odd count is padded with a neighbour that never counts (at
+// the unit's own place: b = 0, never closing).
 typedef struct wwAvoidSet
 {
-	double px[WW_AVOID_MAX], py[WW_AVOID_MAX]; // position relative to the unit
-	double bx[WW_AVOID_MAX], by[WW_AVOID_MAX]; // relative velocity = scale * candidate - (bx, by)
-	double scale[WW_AVOID_MAX]; // 2: a mover, the avoidance is shared (each takes half, 2c - v - vo); 1: avoided in full (c - vo)
-	double gap[WW_AVOID_MAX]; // squared distance minus squared contact distance (< 0: inside it)
+	_Alignas(16) double px[WW_AVOID_MAX]; // position relative to the unit
+	_Alignas(16) double py[WW_AVOID_MAX];
+	_Alignas(16) double bx[WW_AVOID_MAX]; // relative velocity = scale * candidate - (bx, by)
+	_Alignas(16) double by[WW_AVOID_MAX];
+	// 2: a mover, the avoidance is shared (each takes half, 2c - v - vo); 1: avoided in full (c - vo)
+	_Alignas(16) double scale[WW_AVOID_MAX];
+	_Alignas(16) double gap[WW_AVOID_MAX]; // squared distance minus squared contact distance (<= 0: inside it)
 	uint32_t n;
 } wwAvoidSet;
+_Static_assert(WW_AVOID_MAX % 2 == 0, "the scan reads the neighbours in pairs");
+
+// The kept neighbours as the scan reads them: outside the contact distance, and inside.
+typedef struct wwAvoidScan
+{
+	wwAvoidSet out, in;
+} wwAvoidScan;
+
+// Two doubles side by side (SSE2 natively, simd128 in wasm; scalar code where neither):
+// each lane gets the very IEEE operations the scalar code did (no fused multiply-add:
+// -ffp-contract=off), so the scan's results are bit for bit those of one lane at a time.
+typedef double wwF64x2 __attribute__((vector_size(16)));
+typedef int64_t wwI64x2 __attribute__((vector_size(16)));
+
+static inline wwF64x2 ww_Load2(const double* p)
+{
+	wwF64x2 v;
+	memcpy(&v, p, sizeof(v));
+	return v;
+}
+
+static inline wwF64x2 ww_Sqrt2(wwF64x2 v)
+{
+#if defined(__clang__)
+	return __builtin_elementwise_sqrt(v);
+#else
+	wwF64x2 r = { sqrt(v[0]), sqrt(v[1]) };
+	return r;
+#endif
+}
+
+// Lane by lane: m (all ones or zero) ? a : b.
+static inline wwF64x2 ww_Select2(wwI64x2 m, wwF64x2 a, wwF64x2 b)
+{
+	return (wwF64x2)(((wwI64x2)a & m) | ((wwI64x2)b & ~m));
+}
 
 // While gathering: the max-heap on d2 of the nearest WW_AVOID_MAX, each entry naming the
-// place in a wwAvoidSet its fields were written to (a full heap moves 16 bytes per swap).
+// cell entry it is (the scan's fields are worked out for the ones kept, at the end).
 typedef struct wwAvoidHeap
 {
 	double d2; // squared distance (the nearest are kept)
-	uint32_t at; // index in the gathering set
+	const wwCellEntry* e;
 } wwAvoidHeap;
 
 // Heap entries past WW_AVOID_MAX: children that never win (d2 -INFINITY), so a sift
@@ -1317,32 +1388,36 @@ static void ww_SiftDown(wwAvoidHeap* nb, uint32_t i)
 
 // Earliest contact (seconds, at most the horizon) for a candidate velocity (cx, cy):
 // for each neighbour the first time t with |p - r t| = contact distance, r being the
-// relative velocity; already inside the contact distance and closing: 0. Stops as
-// soon as the time falls to `enough` (the candidate has lost already).
-static double ww_EarliestContact(const wwAvoidSet* nb, double cx, double cy, double enough, double horizon)
+// relative velocity; already inside the contact distance and closing: 0. Two neighbours
+// at a time and without branches (which neighbour closes, which passes clear, which is
+// first: the predictor could not learn them): the minimum does not depend on the order.
+static double ww_EarliestContact(const wwAvoidScan* nb, double cx, double cy, double horizon)
 {
-	double t = horizon;
-	for (uint32_t i = 0; i < nb->n; ++i)
+	const wwF64x2 zero = { 0.0, 0.0 }, vcx = { cx, cx }, vcy = { cy, cy };
+	wwI64x2 closing = { 0, 0 };
+	for (uint32_t i = 0; i < nb->in.n; i += 2)
 	{
-		double rx = nb->scale[i] * cx - nb->bx[i], ry = nb->scale[i] * cy - nb->by[i];
-		double b = nb->px[i] * rx + nb->py[i] * ry;
-		if (b <= 0.0)
-			continue; // opening
-		if (nb->gap[i] <= 0.0)
-			return 0.0;
-		double a = rx * rx + ry * ry;
-		double disc = b * b - a * nb->gap[i];
-		if (disc <= 0.0)
-			continue; // passes clear
-		double tc = (b - sqrt(disc)) / a;
-		if (tc < t)
-		{
-			t = tc;
-			if (t <= enough)
-				return t;
-		}
+		wwF64x2 scale = ww_Load2(nb->in.scale + i);
+		wwF64x2 rx = scale * vcx - ww_Load2(nb->in.bx + i), ry = scale * vcy - ww_Load2(nb->in.by + i);
+		closing |= ww_Load2(nb->in.px + i) * rx + ww_Load2(nb->in.py + i) * ry > zero;
 	}
-	return t < horizon ? t : WW_AVOID_HORIZON;
+	if ((closing[0] | closing[1]) != 0)
+		return 0.0;
+	wwF64x2 t = { horizon, horizon };
+	for (uint32_t i = 0; i < nb->out.n; i += 2)
+	{
+		wwF64x2 scale = ww_Load2(nb->out.scale + i);
+		wwF64x2 rx = scale * vcx - ww_Load2(nb->out.bx + i), ry = scale * vcy - ww_Load2(nb->out.by + i);
+		wwF64x2 b = ww_Load2(nb->out.px + i) * rx + ww_Load2(nb->out.py + i) * ry;
+		wwF64x2 a = rx * rx + ry * ry;
+		wwF64x2 disc = b * b - a * ww_Load2(nb->out.gap + i);
+		// Closing (b > 0, else opening) and not passing clear (disc > 0).
+		wwF64x2 tc = (b - ww_Sqrt2(disc)) / a;
+		wwI64x2 first = (b > zero) & (disc > zero) & (tc < t);
+		t = ww_Select2(first, tc, t);
+	}
+	double m = t[1] < t[0] ? t[1] : t[0];
+	return m < horizon ? m : WW_AVOID_HORIZON;
 }
 
 // Turns the steering target to candidate `pick` (1 + speed * WW_AVOID_CANDIDATES + heading).
@@ -1360,7 +1435,7 @@ static void ww_ApplyPick(const wwUnit* u, wwSteer* st, double ex, double ey, dou
 
 // Rewrites the steering target when the straight way runs into a neighbour soon.
 // Samples on every other tick (staggered by slot); between, the last choice stands.
-static void ww_AvoidSteer(wwUnit* u, const wwAvoidSet* nb, wwSteer* st, bool sample)
+static void ww_AvoidSteer(wwUnit* u, const wwAvoidScan* nb, wwSteer* st, bool sample)
 {
 	double ex = st->tx - u->x, ey = st->ty - u->y;
 	double dist = sqrt(ex * ex + ey * ey);
@@ -1391,7 +1466,8 @@ static void ww_AvoidSteer(wwUnit* u, const wwAvoidSet* nb, wwSteer* st, bool sam
 		return;
 	}
 	u->avoidPick = 0;
-	if (nb->n == 0 || ww_EarliestContact(nb, ex * pref, ey * pref, WW_AVOID_HORIZON, horizon) >= WW_AVOID_HORIZON)
+	double straight = nb->in.n + nb->out.n == 0 ? WW_AVOID_HORIZON : ww_EarliestContact(nb, ex * pref, ey * pref, horizon);
+	if (straight >= WW_AVOID_HORIZON)
 		return; // the straight way is clear
 	const double wantWeight = 2.0, keepWeight = 0.5, contactWeight = 2.5, leftWeight = u->veerTicks > 0 ? 0.6 : 0.15;
 	double inv = 1.0 / u->maxSpeed;
@@ -1409,9 +1485,8 @@ static void ww_AvoidSteer(wwUnit* u, const wwAvoidSet* nb, wwSteer* st, bool sam
 		double cost = wantWeight * want + keepWeight * keep + (g_avoidSin[k] > 0.0 ? leftWeight * g_avoidSin[k] : 0.0);
 		if (cost + contactWeight / 1.1 >= best)
 			continue; // cannot win even without a contact
-		// It wins only if contactWeight / (0.1 + t / H) < best - cost: stop scanning below that t.
-		double enough = best == INFINITY ? -1.0 : WW_AVOID_HORIZON * (contactWeight / (best - cost) - 0.1);
-		double t = ww_EarliestContact(nb, cx, cy, enough, horizon);
+		// Candidate 1 is the straight way (cos 1, sin 0: the same velocity, checked above).
+		double t = pick == 1 ? straight : ww_EarliestContact(nb, cx, cy, horizon);
 		cost += contactWeight / (0.1 + t / WW_AVOID_HORIZON);
 		if (cost < best)
 		{
@@ -1528,6 +1603,89 @@ __attribute__((noinline)) static void ww_FollowWall(const wwLevel* level, wwUnit
 	st->arrive = false;
 }
 
+// An entry the walk found in sight, with its squared distance.
+typedef struct wwSighted
+{
+	double d2;
+	const wwCellEntry* e;
+} wwSighted;
+
+#define WW_SIGHTED_BATCH 64 // entries in sight listed before they are taken into the heap
+
+// The nearest WW_AVOID_MAX in sight, as the walk found them: a max-heap on d2 from when it
+// is full.
+typedef struct wwAvoidGather
+{
+	wwAvoidHeap heap[WW_AVOID_HEAP_SLOTS];
+	uint32_t avoidCount;
+	bool oncoming; // one of those taken comes at the unit
+} wwAvoidGather;
+
+// Takes the entries in sight into the heap, in walk order.
+static void ww_GatherAvoid(const wwWorld* w, uint32_t slot, wwAvoidGather* g, const wwSighted* sighted, uint32_t count)
+{
+	const wwUnit* u = w->units + slot;
+	bool formed = u->group != WW_NO_INDEX && u->order == WW_ORDER_FORMATION;
+	double oncomingSpeed = -0.3 * u->maxSpeed;
+	for (uint32_t i = 0; i < count; ++i)
+	{
+		const wwCellEntry* e = sighted[i].e;
+		double d2 = sighted[i].d2;
+		// Not avoided: members of our formed formation, and lower-priority units that are
+		// stopped or making way (cases 3.1 and 3.3: we ask or push them instead).
+		if ((formed && ww_SameFormation(w, u, w->units + e->unit)) || (e->yields && ww_UnitIsHigher(w, slot, e->unit)))
+			continue;
+		// Up to WW_AVOID_MAX: when full (a max-heap on d2 from then on), the new one
+		// replaces the farthest if nearer. The choice of velocity does not depend on
+		// the neighbours' order (ww_EarliestContact: a minimum).
+		uint32_t h = g->avoidCount;
+		if (h == WW_AVOID_MAX)
+		{
+			if (d2 >= g->heap[0].d2)
+				continue;
+			h = 0;
+		}
+		else
+			g->avoidCount++;
+		g->heap[h].d2 = d2;
+		g->heap[h].e = e;
+		double dx = e->x - u->x, dy = e->y - u->y;
+		g->oncoming |= (dx * u->dirX + dy * u->dirY > 0.0) & (e->vx * u->dirX + e->vy * u->dirY < oncomingSpeed);
+		if (g->avoidCount == WW_AVOID_MAX)
+		{
+			if (h == WW_AVOID_MAX - 1) // just filled: make the heap
+				for (uint32_t z = WW_AVOID_MAX / 2; z-- > 0;)
+					ww_SiftDown(g->heap, z);
+			else
+				ww_SiftDown(g->heap, 0); // the root was replaced
+		}
+	}
+}
+
+// The scan's fields of a kept neighbour, on its side of the contact distance (written to
+// both sets' next places, counted in one: which side is what the predictor could not learn).
+static void ww_AddAvoided(const wwUnit* u, wwAvoidScan* nb, const wwCellEntry* e, double d2)
+{
+	double contact = 1.1 * (u->hard + e->hard);
+	double gap = d2 - contact * contact;
+	double px = e->x - u->x, py = e->y - u->y, scale = e->shared ? 2.0 : 1.0;
+	double bx = e->shared ? u->dirX * u->speed + e->vx : e->vx, by = e->shared ? u->dirY * u->speed + e->vy : e->vy;
+	wwAvoidSet* sets[2] = { &nb->out, &nb->in };
+	for (int side = 0; side < 2; ++side)
+	{
+		wwAvoidSet* to = sets[side];
+		to->px[to->n] = px;
+		to->py[to->n] = py;
+		to->scale[to->n] = scale;
+		to->bx[to->n] = bx;
+		to->by[to->n] = by;
+		to->gap[to->n] = gap;
+	}
+	uint32_t out = (uint32_t)(gap > 0.0);
+	nb->out.n += out;
+	nb->in.n += 1u - out;
+}
+
 static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 {
 	wwUnit* u = w->units + slot;
@@ -1546,73 +1704,45 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 	if (u->veerTicks > 0)
 		u->veerTicks -= 1;
 	// Neighbours: those reachable this tick (`near`, for the sub-steps) and the nearest
-	// within the avoidance horizon (gap steering).
-	uint32_t near[WW_MAX_NEAR];
+	// within the avoidance horizon (gap steering). The walk tests distances only, without
+	// branches (which entry is near or in sight is what the predictor could not learn): it
+	// lists the entries in sight, in walk order, and ww_GatherAvoid takes them from there.
+	uint32_t near[WW_MAX_NEAR + 1]; // + 1: the branchless append writes one past a full list
 	uint32_t nearCount = 0;
-	wwAvoidSet gathered; // written at each heap entry's `at`
-	wwAvoidHeap avoid[WW_AVOID_HEAP_SLOTS];
+	wwAvoidGather g;
+	g.avoidCount = 0;
+	g.oncoming = false;
 	for (uint32_t i = WW_AVOID_MAX; i < WW_AVOID_HEAP_SLOTS; ++i)
-		avoid[i].d2 = -INFINITY;
-	uint32_t avoidCount = 0;
-	bool oncoming = false;
+		g.heap[i].d2 = -INFINITY;
+	wwSighted sighted[WW_SIGHTED_BATCH];
+	uint32_t sightedCount = 0;
 	// >= this tick's move, plus a wall push (up to the hard radius), plus contact.
 	double reach = (u->speed + u->accel * w->dt) * w->dt + 3.0 * u->hard;
 	bool sample = ((slot + (uint32_t)w->s.tick) & 1u) == 0;
 	double sight = st.active && sample ? 2.0 * u->hard + u->maxSpeed * WW_AVOID_SIGHT : 0.0;
 	double range = reach > sight ? reach : sight;
 	wwCellWalk walk = ww_WalkCells(w, u->x - range, u->y - range, u->x + range, u->y + range);
-	bool formed = u->group != WW_NO_INDEX && u->order == WW_ORDER_FORMATION;
-	double ux = u->dirX * u->speed, uy = u->dirY * u->speed;
+	double nearReach = reach + w->gridMaxMove; // the entry may have moved this tick already
 	for (const wwCellEntry* e; (e = ww_NextEntry(&walk)) != NULL;)
 	{
 		if (e->unit == slot)
 			continue;
 		double dx = e->x - u->x, dy = e->y - u->y, d2 = dx * dx + dy * dy;
-		double m = reach + w->gridMaxMove + e->hard; // the entry may have moved this tick already
-		if (d2 < m * m && nearCount < WW_MAX_NEAR)
-			near[nearCount++] = e->unit;
-		double ms = sight + e->hard;
-		// Not avoided: members of our formed formation, and lower-priority units that are
-		// stopped or making way (cases 3.1 and 3.3: we ask or push them instead).
-		if (d2 < ms * ms && !(formed && ww_SameFormation(w, u, w->units + e->unit)) &&
-			!(e->yields && ww_UnitIsHigher(w, slot, e->unit)))
+		double m = nearReach + e->hard, ms = sight + e->hard;
+		near[nearCount] = e->unit;
+		nearCount += (uint32_t)(d2 < m * m) & (uint32_t)(nearCount < WW_MAX_NEAR);
+		sighted[sightedCount].d2 = d2;
+		sighted[sightedCount].e = e;
+		sightedCount += (uint32_t)(d2 < ms * ms);
+		if (sightedCount == WW_SIGHTED_BATCH)
 		{
-			// Up to WW_AVOID_MAX: when full (a max-heap on d2 from then on), the new one
-			// replaces the farthest if nearer. The choice of velocity does not depend on
-			// the neighbours' order (ww_EarliestContact: a minimum, or an early loss).
-			uint32_t h = avoidCount;
-			if (h == WW_AVOID_MAX)
-			{
-				if (d2 >= avoid[0].d2)
-					continue;
-				h = 0; // the farthest's place in `gathered` is reused
-			}
-			else
-			{
-				avoid[h].at = h;
-				avoidCount++;
-			}
-			uint32_t at = avoid[h].at;
-			avoid[h].d2 = d2;
-			double contact = 1.1 * (u->hard + e->hard);
-			gathered.px[at] = dx;
-			gathered.py[at] = dy;
-			gathered.scale[at] = e->shared ? 2.0 : 1.0;
-			gathered.bx[at] = e->shared ? ux + e->vx : e->vx;
-			gathered.by[at] = e->shared ? uy + e->vy : e->vy;
-			gathered.gap[at] = d2 - contact * contact;
-			if (dx * u->dirX + dy * u->dirY > 0.0 && e->vx * u->dirX + e->vy * u->dirY < -0.3 * u->maxSpeed)
-				oncoming = true;
-			if (avoidCount == WW_AVOID_MAX)
-			{
-				if (h == WW_AVOID_MAX - 1) // just filled: make the heap
-					for (uint32_t z = WW_AVOID_MAX / 2; z-- > 0;)
-						ww_SiftDown(avoid, z);
-				else
-					ww_SiftDown(avoid, 0); // the root was replaced
-			}
+			ww_GatherAvoid(w, slot, &g, sighted, sightedCount);
+			sightedCount = 0;
 		}
 	}
+	ww_GatherAvoid(w, slot, &g, sighted, sightedCount);
+	uint32_t avoidCount = g.avoidCount;
+	bool oncoming = g.oncoming;
 	if (sample)
 		u->crowd = (uint8_t)avoidCount;
 	if (oncoming && u->veerTicks < 12)
@@ -1624,24 +1754,24 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 			u->wallMemory -= 1;
 		if (u->wallTicks > 0 || u->speed < 0.3 * u->maxSpeed)
 			ww_FollowWall(level, u, &st);
-		// In heap order, as the list was kept before it named places (the scan's early stops
-		// make its result depend on the order only at rounding ties; keep it anyway).
-		wwAvoidSet nb;
-		nb.n = sample ? avoidCount : 0;
-		for (uint32_t i = 0; i < nb.n; ++i)
+		// The kept ones in heap order (the scan's minimum does not depend on it).
+		wwAvoidScan nb;
+		nb.out.n = nb.in.n = 0;
+		for (uint32_t i = 0; sample && i < avoidCount; ++i)
+			ww_AddAvoided(u, &nb, g.heap[i].e, g.heap[i].d2);
+		for (wwAvoidSet* set = &nb.out; set != NULL; set = set == &nb.out ? &nb.in : NULL)
 		{
-			uint32_t at = avoid[i].at;
-			nb.px[i] = gathered.px[at];
-			nb.py[i] = gathered.py[at];
-			nb.bx[i] = gathered.bx[at];
-			nb.by[i] = gathered.by[at];
-			nb.scale[i] = gathered.scale[at];
-			nb.gap[i] = gathered.gap[at];
+			if (set->n % 2 != 0)
+			{
+				uint32_t pad = set->n++;
+				set->px[pad] = set->py[pad] = set->bx[pad] = set->by[pad] = set->scale[pad] = 0.0;
+				set->gap[pad] = 1.0;
+			}
 		}
 		ww_AvoidSteer(u, &nb, &st, sample);
 	}
 	wwKin k = { u->x, u->y, u->dirX, u->dirY, u->speed };
-	ww_Integrate(u, &k, &st, w->dt);
+	ww_Integrate(u, &k, &st, w->dt, &w->turnMemo);
 	double mx = k.x - u->x, my = k.y - u->y;
 	double length = sqrt(mx * mx + my * my);
 	u->dirX = k.dx;

@@ -276,6 +276,7 @@ wwWorldId wwCreateWorld(wwContext* context, const wwWorldDef* def)
 	w->pathBudget = def->pathBudget ? def->pathBudget : 1;
 	w->rememberTime = def->rememberTime;
 	w->gridCellFixed = def->gridCellSize;
+	w->turnMemo.cosAngle = w->turnMemo.sinAngle = NAN;
 	w->s.freeUnit = WW_NO_INDEX;
 	w->s.random = ww_SeedRandom(def->seed);
 	w->player.sector = -1;
@@ -878,8 +879,7 @@ void wwWorld_Step(wwContext* context, wwWorldId id)
 	ww_BuildBroadPhase(w);
 	ww_DetectCollisions(w, level);
 	ww_ResolveCollisions(w, level);
-	ww_MoveUnits(w, level);
-	ww_CompactCollisions(w);
+	ww_MoveUnits(w, level); // marks no collision record: ResolveCollisions' compaction stands
 	if (w->player.alive)
 		ww_StepPlayer(w, level);
 	for (int i = 0; i < WW_PART_COUNT; ++i)

@@ -270,6 +270,15 @@ typedef enum wwPartId
 	WW_PART_COUNT
 } wwPartId;
 
+// wwCos and wwSin of the last turn step the integrator asked for (units of one kind turn
+// by the same step every tick: the trig runs once). A cache of a pure function, not state;
+// NaN angles: empty.
+typedef struct wwTurnMemo
+{
+	double cosAngle, cos;
+	double sinAngle, sin;
+} wwTurnMemo;
+
 typedef struct wwWorld
 {
 	wwContext* context;
@@ -300,6 +309,7 @@ typedef struct wwWorld
 	uint32_t* cellStart;
 	wwCellEntry* cellUnits; // units by cell, slot order within a cell
 	double gridMaxMove; // the farthest any unit moves in one tick (stale-entry margin)
+	wwTurnMemo turnMemo; // the integrator's trig cache (not state)
 	uint32_t cellCapacity;
 	const wwLevel* stuckLevel; // the level during ww_MoveUnits (not state)
 	wwPlayer player; // alive = 0: no player (the world steps as before)
