@@ -125,18 +125,14 @@ export async function planColoursNear<K extends string>(page: Page, p: Pt, radiu
       const rect = canvas.getBoundingClientRect();
       const scale = canvas.width / rect.width;
       const r = Math.ceil(r0 * scale);
-      // What the user sees: the level canvas with the layers shown over it (the GPU crowd, the units layer),
-      // drawn in this task (the GPU layer keeps its pixels only in the task that drew them).
-      window.wrightwood.drawUnitsLayer();
+      // What the user sees: the level canvas with the units layer over it.
       const seen = document.createElement("canvas");
       seen.width = seen.height = 2 * r + 1;
       const sx = Math.round((x - rect.left) * scale) - r,
         sy = Math.round((y - rect.top) * scale) - r;
       const ctx = seen.getContext("2d")!;
-      const overlays = [...canvas.parentElement!.querySelectorAll<HTMLCanvasElement>(".plan-overlay")].filter(
-        (layer) => getComputedStyle(layer).display !== "none",
-      );
-      for (const layer of [canvas, ...overlays]) ctx.drawImage(layer, sx, sy, 2 * r + 1, 2 * r + 1, 0, 0, 2 * r + 1, 2 * r + 1);
+      for (const layer of [canvas, canvas.parentElement!.querySelector<HTMLCanvasElement>(".plan-overlay")!])
+        ctx.drawImage(layer, sx, sy, 2 * r + 1, 2 * r + 1, 0, 0, 2 * r + 1, 2 * r + 1);
       const data = ctx.getImageData(0, 0, 2 * r + 1, 2 * r + 1).data;
       const counts: Record<string, number> = {};
       for (const [name, { min, max }] of Object.entries(named)) {

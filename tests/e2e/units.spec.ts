@@ -403,8 +403,6 @@ test("a crowd seen from afar is drawn where the engine has its units, and the do
   const live: ColourRange = { min: [100, 160, 190], max: [170, 235, 255] }; // #8fd3ff at 0.85 over the floor
   const placed: ColourRange = { min: [200, 130, 40], max: [255, 190, 110] }; // a document unit, #f0a64a
   const { units: shown } = (await preview(page))!;
-  // Units this small are the GPU layer's (views/plan/crowdLayer.ts), shown only while it has some.
-  await expect(page.locator(".plan-crowd")).toBeVisible();
   for (const unit of [shown[0], shown[columns - 1], shown[450], shown[shown.length - 1]]) {
     await expect.poll(async () => (await planColoursNear(page, unit, 1, { live })).live).toBeGreaterThan(0);
     expect((await planColoursNear(page, unit, 1, { placed })).placed).toBe(0);
@@ -414,7 +412,6 @@ test("a crowd seen from afar is drawn where the engine has its units, and the do
 
   await page.locator("#preview-stop").click();
   await expect.poll(() => preview(page)).toBeNull();
-  await expect(page.locator(".plan-crowd")).toBeHidden();
   await expect.poll(async () => (await planColoursNear(page, shown[450], 2, { placed })).placed).toBeGreaterThan(0);
   expect((await planColoursNear(page, shown[450], 1, { live })).live).toBe(0);
 });

@@ -345,10 +345,10 @@ export class App {
     });
     this.store.subscribe((doc, change) => this.units.documentChanged(doc, change.reason));
     this.store.subscribeSelection(() => this.units.selectionChanged());
-    this.view.drawLayer = (ctx, crowd) => {
+    this.view.drawLayer = (ctx) => {
       if (this.hasLevel) drawHandlerMarks(ctx, this.view.camera, this.store.doc, this.scripts.markedSectors());
       if (this.hasLevel) this.routes.draw(ctx, this.view.camera);
-      this.units.draw(ctx, crowd);
+      this.units.draw(ctx);
       const walker = this.walk.state;
       if (walker) drawWalker(ctx, this.view.camera, { x: walker.x, y: walker.y, yaw: this.walk.yaw });
       // The plan view draws every animation frame while the preview plays: the 3D view's units follow.
@@ -447,7 +447,6 @@ export class App {
       autosaveIdle: () => this.autosave.idle(),
       coreIdle: () => this.sync.idle,
       planDrawn: () => this.hasLevel && this.view.drawnDocument === this.store.doc,
-      drawUnitsLayer: () => this.view.drawLayerNow(),
       documentRevision: () => this.documentRevision,
       coreLatencies: () => this.sync.latencies.splice(0),
       coreLoadTimes: () => this.sync.loadTimes.splice(0),

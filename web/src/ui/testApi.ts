@@ -129,11 +129,6 @@ export interface WrightwoodTestApi {
   coreLoadTimes(): number[];
   /** Milliseconds from each edit to the worker having applied it (before the page hears back), since the last call. */
   coreReachTimes(): number[];
-  /**
-   * Draws the plan's units layers now. The GPU crowd layer's pixels can be read
-   * only in the task that drew them (they are not kept after the page shows them).
-   */
-  drawUnitsLayer(): void;
   /** Measured main-thread script milliseconds per frame, since the last call (for benchmarks). */
   frameTimes(): number[];
   /** Makes the core trap, to prove crash capture. */

@@ -15,7 +15,6 @@ import { PREVIEW_SPEEDS, STATE_STRIDE, StateField, TICK_RATE, UNIT_GONE, type Li
 import { requestFrame } from "../views/frameLoop";
 import { characterPoses } from "../views/plan/characterPose";
 import { scriptClock } from "../views/perf";
-import type { CrowdLayer } from "../views/plan/crowdLayer";
 import type { Camera, Point } from "../views/plan/camera";
 import { afterNextPaint, el, replaceKeepingTyping } from "./dom";
 import { controlTakesKey } from "../views/plan/keyTarget";
@@ -259,8 +258,7 @@ export class UnitPreview {
   }
 
   /** Draws the units layer over the level (view pixels: the context is at setTransform(dpr)). */
-  /** The units layer; `crowd`: the GPU layer under it, for the preview's small units. */
-  draw(ctx: CanvasRenderingContext2D, crowd: CrowdLayer | null): void {
+  draw(ctx: CanvasRenderingContext2D): void {
     const doc = this.host.document();
     if (!doc) return;
     const camera = this.host.camera();
@@ -277,7 +275,7 @@ export class UnitPreview {
     drawDocumentOrders(ctx, camera, doc, selectedThings, draft);
     if (this.active && this.frame) {
       const selected = new Set(this.selectedUnits());
-      drawPreview(ctx, camera, doc, this.frame, this.alpha(), selected, this.overlays, crowd);
+      drawPreview(ctx, camera, doc, this.frame, this.alpha(), selected, this.overlays);
     }
     if (this.box) drawSelectionBox(ctx, camera, this.box.from, this.box.to);
     if (this.active && this.frame) drawPreviewBadge(ctx, this.frame);

@@ -22,8 +22,6 @@ import { sectorSegments, type SectorSegments } from "../../level/facts";
 import { requestFrame } from "../frameLoop";
 import { scriptClock } from "../perf";
 import { controlTakesKey } from "./keyTarget";
-import type { CrowdLayer } from "./crowdLayer";
-import { createCrowdLayer } from "./unitLayer";
 import { THING_KIND_COLORS, thingKind, type ThingKind } from "./thingKinds";
 
 /** What the editor wants drawn over the level. */
@@ -238,7 +236,7 @@ export class PlanView {
    * The units layer (orders, the preview, the walker), in view pixels, on a
    * canvas of its own over the level: a preview frame redraws it alone.
    */
-  drawLayer: (ctx: CanvasRenderingContext2D, crowd: CrowdLayer) => void = () => {};
+  drawLayer: (ctx: CanvasRenderingContext2D) => void = () => {};
   /** Whether the units preview draws the live units (the document's unit things are then not drawn under them). */
   unitsLive: () => boolean = () => false;
   /**
@@ -260,9 +258,6 @@ export class PlanView {
    */
   private readonly overlay = document.createElement("canvas");
   private readonly overlayCtx: CanvasRenderingContext2D;
-  /** Under the units layer: the preview's small units, drawn by the GPU (hidden while there are none). */
-  private readonly crowdCanvas = document.createElement("canvas");
-  private readonly crowd: CrowdLayer;
   /** The level as last drawn, for the camera, size, grid and mode of `levelKey`. */
   private readonly level = document.createElement("canvas");
   private readonly levelCtx: CanvasRenderingContext2D;
@@ -297,10 +292,7 @@ export class PlanView {
     const rasterProbe = probe.getContext("2d");
     this.overlay.className = "plan-overlay";
     this.overlay.setAttribute("aria-hidden", "true");
-    this.crowdCanvas.className = "plan-overlay plan-crowd";
-    this.crowdCanvas.setAttribute("aria-hidden", "true");
-    canvas.after(this.crowdCanvas, this.overlay);
-    this.crowd = createCrowdLayer(this.crowdCanvas);
+    canvas.after(this.overlay);
     const overlayCtx = this.overlay.getContext("2d");
     if (!ctx || !levelCtx || !rasterProbe || !overlayCtx) throw new Error("this browser cannot draw a 2D canvas");
     this.ctx = ctx;
@@ -431,8 +423,8 @@ export class PlanView {
   private resize(): void {
     const rect = this.canvas.getBoundingClientRect();
     this.dpr = window.devicePixelRatio || 1;
-    this.canvas.width = this.overlay.width = this.crowdCanvas.width = Math.max(1, Math.round(rect.width * this.dpr));
-    this.canvas.height = this.overlay.height = this.crowdCanvas.height = Math.max(1, Math.round(rect.height * this.dpr));
+    this.canvas.width = this.overlay.width = Math.max(1, Math.round(rect.width * this.dpr));
+    this.canvas.height = this.overlay.height = Math.max(1, Math.round(rect.height * this.dpr));
     this.camera.resize(rect.width, rect.height);
     if (this.fitted && this.doc) this.camera.fit(this.bounds());
     else if (this.recentreOnResize) this.recentre();
@@ -599,21 +591,13 @@ export class PlanView {
     if (decorations) this.drawDecorations(decorations);
   }
 
-  /** Draws the units layers now (a test reads the WebGL layer's pixels in the task that drew them). */
-  drawLayerNow(): void {
-    this.drawOverlay();
-  }
-
   private drawOverlay(): void {
     const ctx = this.overlayCtx;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, this.overlay.width, this.overlay.height);
-    this.crowd.frameStart();
-    if (this.paths && this.doc) {
-      ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
-      this.drawLayer(ctx, this.crowd);
-    }
-    this.crowd.frameEnd();
+    if (!this.paths || !this.doc) return;
+    ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    this.drawLayer(ctx);
   }
 
   /**

@@ -19,7 +19,6 @@ import { UNIT_DEFAULTS } from "../../level/types";
 import type { Camera, Point } from "./camera";
 import { packColor, PixelMarks } from "./pixelMarks";
 import { characterPoses } from "./characterPose";
-import { CrowdLayer } from "./crowdLayer";
 
 /** With more units carrying stored orders than this, only the selected units' routes are drawn. */
 const MAX_UNSELECTED_ROUTES = 1000;
@@ -242,7 +241,7 @@ const UNIT_FILLS = [COLORS.unit, COLORS.unitFailed, COLORS.unitArrived];
 const UNIT_PIXELS = UNIT_FILLS.map(packColor);
 let pixelMarks: PixelMarks | null = null;
 
-/** The live preview over the level: units, then the overlays switched on. `crowd`: the WebGL layer under this one, for units drawn small. */
+/** The live preview over the level: units, then the overlays switched on. */
 export function drawPreview(
   ctx: CanvasRenderingContext2D,
   camera: Camera,
@@ -251,66 +250,53 @@ export function drawPreview(
   alpha: number,
   selected: ReadonlySet<number>,
   toggles: OverlayToggles,
-  crowd: CrowdLayer | null,
 ): void {
+  const marks = (pixelMarks ??= new PixelMarks());
   const n = frame.things.length;
   const overlays = frame.overlays;
+  const positions = interpolatedAll(frame, alpha);
   drawMovingSectors(ctx, camera, doc, frame.surfaces);
-  const dpr = ctx.getTransform().a;
-  // The GPU draws the small units; the loop below then only has units drawn larger to do, if there are any.
-  const largest = crowd?.draw(frame, doc.things, alpha, camera, dpr, SMALL_UNIT_PIXELS) ?? null;
-  const everyUnit = largest === null || largest >= SMALL_UNIT_PIXELS;
-  const positions = overlays || everyUnit ? interpolatedAll(frame, alpha) : null;
-  if (overlays) drawOverlays(ctx, camera, doc, frame, overlays, positions!, toggles);
+  if (overlays) drawOverlays(ctx, camera, doc, frame, overlays, positions, toggles);
 
-  // Small units go to the pixel buffer (without the GPU layer); the rest are one path per fill colour, one for
-  // the heading ticks, one for selection rings: a few draw calls for any crowd.
+  // Small units go to the pixel buffer; the rest are one path per fill colour, one for the heading ticks,
+  // one for selection rings: a few draw calls for any crowd.
+  const dpr = ctx.getTransform().a;
   const { scale, centerX, centerY, width, height } = camera;
   const halfWidth = width / 2,
     halfHeight = height / 2;
-  const marks = largest === null ? (pixelMarks ??= new PixelMarks()) : null;
-  marks?.begin(ctx.canvas.width, ctx.canvas.height);
+  marks.begin(ctx.canvas.width, ctx.canvas.height);
   const fills = new Map<string, Path2D>();
   const ticks = new Path2D();
   const rings = new Path2D();
   const states = frame.states;
-  const unit = (i: number, ring: boolean, body: boolean) => {
+  for (let i = 0; i < n; i++) {
     const hard = doc.things[frame.things[i]]?.unit?.hardRadius ?? UNIT_DEFAULTS.hardRadius;
     const r = Math.max(3, hard * scale);
-    let x: number, y: number;
-    if (positions) {
-      x = positions[2 * i];
-      y = positions[2 * i + 1];
-    } else ({ x, y } = interpolated(frame, i, alpha));
-    const vx = (x - centerX) * scale + halfWidth,
-      vy = halfHeight - (y - centerY) * scale;
+    const vx = (positions[2 * i] - centerX) * scale + halfWidth,
+      vy = halfHeight - (positions[2 * i + 1] - centerY) * scale;
+    const state = states[i * STATE_STRIDE + StateField.State];
     // Off screen, or a unit a script removed (NaN coordinates fail every comparison).
-    if (!(vx >= -r && vy >= -r && vx <= width + r && vy <= height + r)) return;
-    if (body) {
-      const state = states[i * STATE_STRIDE + StateField.State];
-      const kind = state === UnitState.PathFailed ? 1 : state === UnitState.ReachedGoal ? 2 : 0;
-      if (r < SMALL_UNIT_PIXELS) {
-        // A crowd seen from afar: squares without heading ticks, which look the same at this size.
-        marks?.square(vx * dpr, vy * dpr, r * dpr, UNIT_PIXELS[kind]);
-      } else {
-        const color = UNIT_FILLS[kind];
-        let fill = fills.get(color);
-        if (!fill) fills.set(color, (fill = new Path2D()));
-        const heading = states[i * STATE_STRIDE + StateField.Heading];
-        fill.moveTo(vx + r, vy);
-        fill.arc(vx, vy, r, 0, Math.PI * 2);
-        ticks.moveTo(vx, vy);
-        ticks.lineTo(vx + Math.cos(heading) * r * 1.6, vy - Math.sin(heading) * r * 1.6);
-      }
+    if (!(vx >= -r && vy >= -r && vx <= width + r && vy <= height + r)) continue;
+    const kind = state === UnitState.PathFailed ? 1 : state === UnitState.ReachedGoal ? 2 : 0;
+    if (r < SMALL_UNIT_PIXELS) {
+      // A crowd seen from afar: squares without heading ticks, which look the same at this size.
+      marks.square(vx * dpr, vy * dpr, r * dpr, UNIT_PIXELS[kind]);
+    } else {
+      const color = UNIT_FILLS[kind];
+      let fill = fills.get(color);
+      if (!fill) fills.set(color, (fill = new Path2D()));
+      const heading = states[i * STATE_STRIDE + StateField.Heading];
+      fill.moveTo(vx + r, vy);
+      fill.arc(vx, vy, r, 0, Math.PI * 2);
+      ticks.moveTo(vx, vy);
+      ticks.lineTo(vx + Math.cos(heading) * r * 1.6, vy - Math.sin(heading) * r * 1.6);
     }
-    if (ring) {
+    if (selected.has(i)) {
       rings.moveTo(vx + r + 4, vy);
       rings.arc(vx, vy, r + 4, 0, Math.PI * 2);
     }
-  };
-  if (everyUnit) for (let i = 0; i < n; i++) unit(i, selected.has(i), true);
-  else for (const i of selected) if (i < n) unit(i, true, false);
-  marks?.flush(ctx, UNIT_ALPHA);
+  }
+  marks.flush(ctx, UNIT_ALPHA);
   ctx.globalAlpha = UNIT_ALPHA;
   for (const [color, path] of fills) {
     ctx.fillStyle = color;
@@ -518,9 +504,4 @@ export function drawPreviewBadge(ctx: CanvasRenderingContext2D, frame: PreviewFr
   ctx.fillRect(10, 10, width, 22);
   ctx.fillStyle = frame.playing ? COLORS.unitArrived : COLORS.unitSelected;
   ctx.fillText(text, 18, 25);
-}
-
-/** The GPU layer for the preview's small units on `canvas`, in the units' colours. */
-export function createCrowdLayer(canvas: HTMLCanvasElement): CrowdLayer {
-  return new CrowdLayer(canvas, UNIT_FILLS, UNIT_ALPHA);
 }
