@@ -500,8 +500,12 @@ static void ww_Reform(wwWorld* w, uint32_t slot)
 		wwUnit* u = w->units + i;
 		if (u->alive && u->group == slot && u->order == WW_ORDER_MOVE)
 		{
+			// A new order: making way ends with it (the serial forgets the record that would
+			// have sent it back, and a member left aside kept the formation from arriving).
 			u->order = WW_ORDER_FORMATION;
 			u->orderSerial += 1;
+			if (u->moveOut == 1)
+				u->moveOut = 2; // back to where it stood: its record is forgotten
 			u->state = WW_UNIT_WAITING_FOR_PATH;
 			u->predDirty = 1;
 		}

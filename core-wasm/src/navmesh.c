@@ -1138,6 +1138,10 @@ void ww_NavClearLandmarks(wwContext* context, wwNavMesh* m)
 		ww_Free(context, m->landmarks[i].fit);
 		m->landmarks[i].d = NULL;
 		m->landmarks[i].fit = NULL;
+		m->landmarks[i].lane = NULL;
+		ww_Free(context, m->landmarks[i].gates);
+		m->landmarks[i].gates = NULL;
+		m->landmarks[i].gateCount = 0;
 	}
 }
 

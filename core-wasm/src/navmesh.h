@@ -60,6 +60,13 @@ typedef struct wwNavLandmarks
 	// Per triangle, the room the body has (path.c, ww_BodyFit): bit k (0..2) side k, bit 3 + k
 	// a turn round corner k; NULL: the slot is free.
 	uint8_t* fit;
+	// Per triangle, bit k: side k is a cut between blocking corners with room for one body
+	// but not two abreast (a gap one unit wide); in fit's allocation, after it.
+	uint8_t* lane;
+	// The lane sides as gates, x0 y0 x1 y1 each (one per cut, seen from its lower triangle):
+	// where two ways meet head-on in one lane, units take turns (unit_move.c).
+	double* gates;
+	uint32_t gateCount;
 	uint32_t used; // the mesh's landmarkClock when last used
 } wwNavLandmarks;
 

@@ -751,8 +751,23 @@ static uint32_t ww_SideTo(const wwNavTri* t, uint32_t from)
 	return from == WW_NAV_NONE ? WW_NAV_NONE : k;
 }
 
+// The squared distance from (px, py) to the segment a -> b.
+static double ww_SegmentDist2(double ax, double ay, double bx, double by, double px, double py)
+{
+	double ex = bx - ax, ey = by - ay, len2 = ex * ex + ey * ey;
+	double t = len2 > 0.0 ? ((px - ax) * ex + (py - ay) * ey) / len2 : 0.0;
+	t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+	double dx = ax + ex * t - px, dy = ay + ey * t - py;
+	return dx * dx + dy * dy;
+}
+
 // Walks the mesh from triangle *tri (holding a) along a -> b: true when b is reached
 // without crossing a wall or a portal the body may not cross (*tri is then b's triangle).
+// With a radius, the leg also keeps (all but a hair of) it from both ends of every side it
+// crosses, as the mesh path's corners do (its sides are shrunk by the radius at both
+// ends): a portal path's leg grazing a pillar in a door (two 8-unit pillars 32 apart,
+// MAP12) crossed no side it may not, and a unit of radius 16 pressed against the pillar
+// for good.
 static bool ww_LegClear(const wwWorld* w, const wwLevel* level, const wwNavLandmarks* table, uint32_t* tri, double ax, double ay,
 	double bx, double by, double radius, double height, double step)
 {
@@ -782,6 +797,12 @@ static bool ww_LegClear(const wwWorld* w, const wwLevel* level, const wwNavLandm
 		uint8_t fit = ww_FitOf(table, m, t, radius);
 		if (!ww_SidePassable(w, level, ww_WorldHeights(w), tr, exit, fit, radius, height, step) ||
 			!ww_TurnFits(fit, ww_SideTo(tr, from), exit))
+			return false;
+		uint32_t e1 = (exit + 1) % 3;
+		double keep2 = 0.98 * radius * radius; // (0.99 r)^2
+		if (radius > 0.0 &&
+			(ww_SegmentDist2(ax, ay, bx, by, tr->x[exit], tr->y[exit]) < keep2 ||
+				ww_SegmentDist2(ax, ay, bx, by, tr->x[e1], tr->y[e1]) < keep2))
 			return false;
 		from = t;
 		t = tr->next[exit];
@@ -963,7 +984,7 @@ static uint8_t* ww_BodyFit(
 	while (cap < 4 * blocking + 16)
 		cap *= 2;
 	wwBlockingCorner* set = ww_Alloc(context, sizeof(wwBlockingCorner) * cap);
-	uint8_t* fit = ww_Alloc(context, m->triCount + 1);
+	uint8_t* fit = ww_Alloc(context, 2 * (m->triCount + 1)); // the fit bytes, then the lane bytes
 	if (set == NULL || fit == NULL)
 	{
 		ww_Free(context, set);
@@ -987,7 +1008,8 @@ static uint8_t* ww_BodyFit(
 				c->edge[c->count++] = e;
 		}
 	}
-	double room2 = 4.0 * radius * radius;
+	double room2 = 4.0 * radius * radius, abreast2 = 4.0 * room2;
+	uint8_t* lane = fit + m->triCount + 1;
 	for (uint32_t t = 0; t < m->triCount; ++t)
 	{
 		const wwNavTri* tr = m->tris + t;
@@ -1000,15 +1022,22 @@ static uint8_t* ww_BodyFit(
 			wall[k] =
 				tr->next[k] == WW_NAV_NONE || (tr->edge[k] != WW_NAV_NONE && ww_EdgeBlocks(level, tr->edge[k], height, step));
 		}
-		uint8_t bits = WW_FIT_ALL;
+		uint8_t bits = WW_FIT_ALL, narrow = 0;
 		for (uint32_t k = 0; k < 3; ++k)
 		{
 			uint32_t k1 = (k + 1) % 3, k2 = (k + 2) % 3;
 			double dx = (double)tr->x[k1] - tr->x[k], dy = (double)tr->y[k1] - tr->y[k];
-			if (tr->edge[k] == WW_NAV_NONE && solid[k] && solid[k1] &&
-				(dx * dx + dy * dy < room2 || ww_CornerEdgesDist2(level, corner[k1], tr->x[k], tr->y[k]) < room2 ||
-					ww_CornerEdgesDist2(level, corner[k], tr->x[k1], tr->y[k1]) < room2))
-				bits &= (uint8_t)~(1u << k);
+			if (tr->edge[k] == WW_NAV_NONE && solid[k] && solid[k1])
+			{
+				double gap2 = dx * dx + dy * dy, a = ww_CornerEdgesDist2(level, corner[k1], tr->x[k], tr->y[k]),
+					   b = ww_CornerEdgesDist2(level, corner[k], tr->x[k1], tr->y[k1]);
+				gap2 = a < gap2 ? a : gap2;
+				gap2 = b < gap2 ? b : gap2;
+				if (gap2 < room2)
+					bits &= (uint8_t)~(1u << k);
+				else if (gap2 < abreast2)
+					narrow |= (uint8_t)(1u << k);
+			}
 			if (solid[k] && wall[k1])
 			{
 				wwVec2 c = wwMakeVec2(tr->x[k], tr->y[k]);
@@ -1018,9 +1047,33 @@ static uint8_t* ww_BodyFit(
 			}
 		}
 		fit[t] = bits;
+		lane[t] = narrow;
 	}
 	ww_Free(context, set);
 	return fit;
+}
+
+// The table's lane sides as gates (each cut once, from the lower of its two triangles); none
+// when out of memory (the units then take no turns).
+static void ww_ListGates(wwContext* context, const wwNavMesh* m, wwNavLandmarks* table)
+{
+	uint32_t count = 0;
+	for (uint32_t t = 0; t < m->triCount; ++t)
+		for (uint32_t k = 0; k < 3; ++k)
+			count += (table->lane[t] >> k & 1u) != 0 && m->tris[t].next[k] > t;
+	if (count == 0 || (table->gates = ww_Alloc(context, sizeof(double) * 4 * count)) == NULL)
+		return;
+	for (uint32_t t = 0; t < m->triCount; ++t)
+		for (uint32_t k = 0; k < 3; ++k)
+			if ((table->lane[t] >> k & 1u) != 0 && m->tris[t].next[k] > t)
+			{
+				const wwNavTri* tr = m->tris + t;
+				double* g = table->gates + 4 * table->gateCount++;
+				g[0] = tr->x[k];
+				g[1] = tr->y[k];
+				g[2] = tr->x[(k + 1) % 3];
+				g[3] = tr->y[(k + 1) % 3];
+			}
 }
 
 // The tables for this body size (its fit bytes and landmark distances), worked out when no
@@ -1042,13 +1095,20 @@ static const wwNavLandmarks* ww_LandmarksFor(wwWorld* w, const wwLevel* level, d
 			slot = t;
 	}
 	ww_Free(w->context, slot->fit);
+	ww_Free(w->context, slot->gates);
+	slot->gates = NULL;
+	slot->gateCount = 0;
 	slot->fit = ww_BodyFit(w->context, m, level, radius, height, step);
+	slot->lane = slot->fit != NULL ? slot->fit + m->triCount + 1 : NULL;
+	if (slot->fit != NULL)
+		ww_ListGates(w->context, m, slot);
 	uint8_t* open = ww_Alloc(w->context, m->triCount + 1);
 	if (open == NULL || slot->fit == NULL)
 	{
 		ww_Free(w->context, open);
 		ww_Free(w->context, slot->fit);
 		slot->fit = NULL;
+		slot->lane = NULL;
 		return NULL;
 	}
 	for (uint32_t t = 0; t < m->triCount; ++t)
@@ -1074,6 +1134,20 @@ static const wwNavLandmarks* ww_LandmarksFor(wwWorld* w, const wwLevel* level, d
 	ww_Free(w->context, open);
 	return slot;
 }
+
+// The gates for a body of this size (see wwNavLandmarks), x0 y0 x1 y1 each; 0 when none.
+uint32_t ww_NavGates(wwWorld* w, const wwLevel* level, double radius, double height, double step, const double** gates)
+{
+	if (w->nav.mesh.triCount == 0 || radius <= 0.0)
+		return 0;
+	const wwNavLandmarks* table = ww_LandmarksFor(w, level, radius, height, step);
+	*gates = table != NULL ? table->gates : NULL;
+	return table != NULL ? table->gateCount : 0;
+}
+
+#ifndef WW_NARROW_DETOUR
+#define WW_NARROW_DETOUR 12.0
+#endif
 
 // A* over triangles from st to gt, costs between the middles of the sides crossed, the
 // straight distance raised by the landmarks as the heuristic; the parents chain gt back
@@ -1103,6 +1177,9 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 	sn->heapPos = size++;
 	uint32_t expansions = 0;
 	bool found = false;
+	// A gap one body wide costs as much as a detour of WW_NARROW_DETOUR radii: where there is
+	// a way round, the crowd takes it (two ways through one lane jam: MAP12's pillared hall).
+	double narrowCost = WW_NARROW_DETOUR * radius;
 	while (size > 0)
 	{
 		uint32_t t = m->heap[0].tri;
@@ -1121,7 +1198,7 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 		}
 		const wwNavTri* tr = m->tris + t;
 		uint32_t in = ww_SideTo(tr, tn->parent);
-		uint8_t fit = ww_FitOf(table, m, t, radius);
+		uint8_t fit = ww_FitOf(table, m, t, radius), lane = table != NULL ? table->lane[t] : 0;
 		for (uint32_t k = 0; k < 3; ++k)
 		{
 			uint32_t u = tr->next[k];
@@ -1135,7 +1212,7 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 				continue;
 			uint32_t k1 = (k + 1) % 3;
 			double mx = 0.5 * ((double)tr->x[k] + tr->x[k1]), my = 0.5 * ((double)tr->y[k] + tr->y[k1]);
-			double cost = tn->g + ww_Dist(tn->ex, tn->ey, mx, my);
+			double cost = tn->g + ww_Dist(tn->ex, tn->ey, mx, my) + (lane >> k & 1u ? narrowCost : 0.0);
 			// The side's and the turn's rules last: most triangles met are settled or no better this way.
 			if ((seen && cost >= un->g) || !ww_TurnFits(fit, in, k) ||
 				!ww_SidePassable(w, level, ww_WorldHeights(w), tr, k, fit, radius, height, step))

@@ -393,17 +393,51 @@ void ww_BuildBroadPhase(wwWorld* w)
 	w->cellStart[0] = 0;
 }
 
-// A spot is free for a unit of `radius` when it lies in a sector, at arm's length
-// from every wall and clear of every other unit's hard radius.
+// The unit's body where it stands: the portals it cannot cross from there are walls.
+static wwBody ww_UnitBody(const wwWorld* w, const wwLevel* level, const wwUnit* u)
+{
+	wwBody body = { ww_FloorOf(level, ww_WorldHeights(w), u->sector), u->height, u->stepHeight, ww_WorldHeights(w) };
+	return body;
+}
+
+// True when the unit can walk straight from where it stands to (x, y): samples every half
+// hard radius along the way keep half the hard radius from every wall for its body (a wall
+// or a step it cannot climb across the way comes within a quarter radius of a sample).
+// The unit's own spot may touch a wall (walls push it to arm's length, not beyond).
+static bool ww_WayIsClear(const wwWorld* w, const wwLevel* level, const wwUnit* u, double x, double y)
+{
+	if (u->sector < 0)
+		return true; // outside every sector (created there): nothing to judge by
+	wwBody body = ww_UnitBody(w, level, u);
+	double ex = x - u->x, ey = y - u->y, len = sqrt(ex * ex + ey * ey), gap = 0.5 * u->hard;
+	uint32_t steps = (uint32_t)ceil(len / gap);
+	if (steps > 256)
+		steps = 256;
+	for (uint32_t k = 1; k <= steps; ++k)
+	{
+		double t = (double)k / steps;
+		wwWallHit hit;
+		if (ww_NearestWallWithin(level, wwMakeVec2(u->x + ex * t, u->y + ey * t), gap, &body, &hit))
+			return false;
+	}
+	return true;
+}
+
+// A spot is free for unit `self` (of `radius`) when it lies in a sector, at arm's length
+// from every wall for its body, clear of every other unit's hard radius, and reachable in
+// a straight line from where it stands (a spot beyond a thin wall or on a raised floor
+// beside it was "free", and a unit sent there pressed against the wall for good).
 bool ww_SpotIsFree(const wwWorld* w, const wwLevel* level, uint32_t self, double x, double y, double radius)
 {
 	if (ww_LocateIndexed(level, x, y) < 0)
 		return false;
+	const wwUnit* me = self < w->s.unitCount && w->units[self].sector >= 0 ? w->units + self : NULL;
+	wwBody body = me != NULL ? ww_UnitBody(w, level, me) : (wwBody){ 0 };
 	wwWallHit hit;
-	if (ww_NearestWallWithin(level, wwMakeVec2(x, y), radius, NULL, &hit))
+	if (ww_NearestWallWithin(level, wwMakeVec2(x, y), radius, me != NULL ? &body : NULL, &hit))
 		return false;
 	if (w->gridW == 0)
-		return true;
+		return me == NULL || ww_WayIsClear(w, level, me, x, y);
 	double reach = radius + w->gridCell;
 	wwCellWalk walk = ww_WalkCells(w, x - reach, y - reach, x + reach, y + reach);
 	for (const wwCellEntry* e; (e = ww_NextEntry(&walk)) != NULL;)
@@ -415,7 +449,7 @@ bool ww_SpotIsFree(const wwWorld* w, const wwLevel* level, uint32_t self, double
 		if (dx * dx + dy * dy < m * m)
 			return false;
 	}
-	return true;
+	return me == NULL || ww_WayIsClear(w, level, me, x, y); // last: the dearest test
 }
 
 // ---- collision records: a dense array in first-seen order plus a pair index ----
@@ -779,12 +813,17 @@ static void ww_MoveOut(wwUnit* o, double x, double y)
 // walking to its own, whatever their priorities: it has nowhere else to be and comes back
 // after (case 3.1), while the other's slot may lie beyond it, between it and a wall or among
 // the others (the formation sweep's last members, boxed in by the ones that arrived first).
-// (Members of a broken formation on their re-form spots were tried too: they then reported
-// ReachedGoal away from their spots.)
+// So does a member of a broken formation on its re-form spot for one walking to its own
+// (both on their own move orders). (That once made members report ReachedGoal away from
+// their spots: a unit held off its way back home stayed there as arrived; it now walks back,
+// see ww_StateLoop.)
 static bool ww_MakesWayForMember(const wwWorld* w, const wwUnit* m, const wwUnit* s)
 {
-	return s->group != WW_NO_INDEX && s->group == m->group && s->order == WW_ORDER_FORMATION && m->order == WW_ORDER_FORMATION &&
-		s->state == WW_UNIT_REACHED_GOAL && m->state == WW_UNIT_MOVING && w->groups[s->group].mode == WW_GROUP_ARRIVED;
+	if (s->group == WW_NO_INDEX || s->group != m->group || s->state != WW_UNIT_REACHED_GOAL || m->state != WW_UNIT_MOVING)
+		return false;
+	uint8_t mode = w->groups[s->group].mode;
+	return (mode == WW_GROUP_ARRIVED && s->order == WW_ORDER_FORMATION && m->order == WW_ORDER_FORMATION) ||
+		(mode == WW_GROUP_BROKEN && s->order == WW_ORDER_MOVE && m->order == WW_ORDER_MOVE);
 }
 
 // Case 3 from the mover's frame: ask, avoid, push, else repath.
@@ -1175,7 +1214,16 @@ static void ww_StateLoop(wwWorld* w, uint32_t slot, wwSteer* st)
 		}
 	}
 	if (u->moveOut == 2 && u->blockedTicks > 60)
-		u->moveOut = 0; // home is taken: stay here
+	{
+		// Home is taken: stay here, but not as arrived (a unit that made way after arriving,
+		// held off its way back, reported ReachedGoal away from its goal or slot): it walks
+		// back to it as to any goal (a formation member to its slot).
+		u->moveOut = 0;
+		if (u->state == WW_UNIT_REACHED_GOAL && u->order == WW_ORDER_FORMATION)
+			u->state = WW_UNIT_MOVING;
+		else if (u->state == WW_UNIT_REACHED_GOAL && (u->order == WW_ORDER_MOVE || u->order == WW_ORDER_PATROL))
+			ww_SetUnitPathToPoint(w, slot);
+	}
 	if (!u->avoiding && !u->moveOut && u->blockedTicks > 15 && u->blockedBy != WW_NO_INDEX && ww_UnitIsMoving(u) &&
 		u->crowd < WW_CROWD)
 	{
@@ -1435,16 +1483,46 @@ static void ww_AvoidSteer(wwUnit* u, const wwAvoidSet* nb, wwSteer* st, bool sam
 // cooperation rules handle a blocked unit: ask, avoid, push, repath.)
 #define WW_STUCK_TICKS 30
 
+// A unit stuck with a wall for its body between it and where it steers (avoidance, an
+// escape or the crowd carried it off its path, beside a pillar, a thin wall or a raised
+// floor, where sliding and wall following get it nowhere: MAP12's halls) drops the
+// detour or escape that led it there, and a unit on its own order takes a new path from
+// where it stands. (Checked every WW_STUCK_TICKS stuck ticks, in or out of a crowd; not for
+// group members, whose slots and re-form spots may lie beyond a wall by design: past a door.)
+static void ww_LostWay(wwWorld* w, uint32_t slot)
+{
+	wwUnit* u = w->units + slot;
+	u->stuckTicks = 0;
+	u->avoiding = 0;
+	u->escapeTicks = 0;
+	u->predDirty = 1;
+	if ((u->order == WW_ORDER_MOVE || u->order == WW_ORDER_PATROL) && u->group == WW_NO_INDEX && u->state == WW_UNIT_MOVING)
+		ww_RepathFromHere(w, slot);
+}
+
 static void ww_NoteProgress(wwWorld* w, uint32_t slot, const wwSteer* wanted, double moved)
 {
 	wwUnit* u = w->units + slot;
 	bool told = u->speedScale < 0.5 || u->moveOut != 0 || u->state == WW_UNIT_HOLDING;
-	if (!wanted->active || told || moved >= 0.2 * u->maxSpeed * w->dt || u->crowd < WW_CROWD)
+	if (!wanted->active || told || moved >= 0.2 * u->maxSpeed * w->dt)
 	{
 		u->stuckTicks = 0;
 		return;
 	}
-	if (++u->stuckTicks < WW_STUCK_TICKS || u->escapeTicks > 0)
+	if (++u->stuckTicks < WW_STUCK_TICKS)
+		return;
+	if (u->stuckTicks % WW_STUCK_TICKS == 0 && u->group == WW_NO_INDEX &&
+		!ww_WayIsClear(w, w->stuckLevel, u, wanted->tx, wanted->ty))
+	{
+		ww_LostWay(w, slot);
+		return;
+	}
+	if (u->crowd < WW_CROWD)
+	{
+		u->stuckTicks = 0; // outside a crowd the cooperation rules free a unit blocked by others
+		return;
+	}
+	if (u->escapeTicks > 0)
 		return;
 	if (u->order == WW_ORDER_FORMATION && u->group != WW_NO_INDEX && w->groups[u->group].mode == WW_GROUP_FORMED)
 		return; // a formed member keeps its slot; the formation itself breaks or waits
@@ -1466,8 +1544,20 @@ static void ww_NoteProgress(wwWorld* w, uint32_t slot, const wwSteer* wanted, do
 		y = u->y + (-ex * s + ey * c) * dist;
 		if (!ww_SpotIsFree(w, w->stuckLevel, slot, x, y, u->hard))
 		{
-			u->stuckTicks = WW_STUCK_TICKS / 2; // no room beside the way (a door, a packed crowd): try again later
-			return;
+			// No room beside the way (a door, a gap one unit wide, a packed crowd). A unit on
+			// its own order met head-on there by a unit of higher priority backs off the way it
+			// came, so the other gets through (a queue behind it meets it head-on in turn and
+			// backs off too); else it tries again later. (Not formation members: the doorway
+			// storm's groups jammed worse, 0.54 of them on their slots at the end for 0.62.)
+			const wwUnit* b = u->blockedBy != WW_NO_INDEX ? w->units + u->blockedBy : NULL;
+			x = u->x - ex * dist;
+			y = u->y - ey * dist;
+			if (u->group != WW_NO_INDEX || b == NULL || b->dirX * u->dirX + b->dirY * u->dirY > -0.5 || !ww_UnitIsMoving(b) ||
+				!ww_UnitIsHigher(w, u->blockedBy, slot) || !ww_SpotIsFree(w, w->stuckLevel, slot, x, y, u->hard))
+			{
+				u->stuckTicks = WW_STUCK_TICKS / 2;
+				return;
+			}
 		}
 	}
 	u->escapeX = x;
@@ -1490,11 +1580,12 @@ static void ww_NoteProgress(wwWorld* w, uint32_t slot, const wwSteer* wanted, do
 
 // Called for a slow unit or one following a wall (a unit moving freely has nothing to
 // round); kept out of line, as it runs for few units and ww_MoveUnit is hot.
-__attribute__((noinline)) static void ww_FollowWall(const wwLevel* level, wwUnit* u, wwSteer* st)
+// The walls are those of the unit's body: the edge of a raised floor stops it as a wall does.
+__attribute__((noinline)) static void ww_FollowWall(const wwLevel* level, const wwBody* body, wwUnit* u, wwSteer* st)
 {
 	double ex = st->tx - u->x, ey = st->ty - u->y, dist = sqrt(ex * ex + ey * ey);
 	wwWallHit hit;
-	if (dist < u->hard || !ww_NearestWallWithin(level, wwMakeVec2(u->x, u->y), 1.25 * u->hard, NULL, &hit) || hit.distance <= 0.0)
+	if (dist < u->hard || !ww_NearestWallWithin(level, wwMakeVec2(u->x, u->y), 1.25 * u->hard, body, &hit) || hit.distance <= 0.0)
 	{
 		u->wallTicks = 0;
 		return;
@@ -1528,6 +1619,83 @@ __attribute__((noinline)) static void ww_FollowWall(const wwLevel* level, wwUnit
 	st->arrive = false;
 }
 
+// ---- taking turns at a gate one unit wide ----
+//
+// A gate is a cut of the navigation mesh between two blocking corners with room for one
+// body but not two abreast (a door between two pillars, the gap between two raised
+// floors). Two crowds meeting there head-on jam it: each unit in it faces one coming the
+// other way and neither can step aside (MAP12's halls, where most of the crossing's late
+// units stood). So a unit whose way crosses a gate within WW_GATE_LOOK hard radii, not yet
+// within WW_GATE_COMMIT of it, gives way to a unit coming through it the other way that is
+// nearer to it (or already through and coming on): it stops where it is, out of the gate's
+// mouth, and goes when none is. The nearer side goes first, so the two sides take turns,
+// a close-packed file going on as one. (Units that stopped are not waited for.)
+#define WW_GATE_LOOK 10.0
+#define WW_GATE_COMMIT 3.0
+
+static bool ww_GiveWayAtGate(wwWorld* w, const wwLevel* level, uint32_t slot, const wwSteer* st)
+{
+	wwUnit* u = w->units + slot;
+	const double* gates = NULL;
+	uint32_t n = ww_NavGates(w, level, u->hard, u->height, u->stepHeight, &gates);
+	double ex = st->tx - u->x, ey = st->ty - u->y, len = sqrt(ex * ex + ey * ey);
+	if (n == 0 || len < 1e-9)
+		return false;
+	ex /= len;
+	ey /= len;
+	double look = WW_GATE_LOOK * u->hard, reach = len < look ? len : look;
+	double best = INFINITY;
+	const double* gate = NULL;
+	for (uint32_t i = 0; i < n; ++i)
+	{
+		const double* g = gates + 4 * i;
+		double gx = g[2] - g[0], gy = g[3] - g[1];
+		double mx = 0.5 * (g[0] + g[2]) - u->x, my = 0.5 * (g[1] + g[3]) - u->y;
+		if (mx * mx + my * my > (reach + 0.5 * fabs(gx) + 0.5 * fabs(gy)) * (reach + 0.5 * fabs(gx) + 0.5 * fabs(gy)))
+			continue;
+		// The way u + e s (0 <= s <= reach) against the gate g0 + g q (0 <= q <= 1).
+		double den = ex * gy - ey * gx;
+		if (fabs(den) < 1e-9)
+			continue;
+		double ox = g[0] - u->x, oy = g[1] - u->y;
+		double sAt = (ox * gy - oy * gx) / den, q = (ox * ey - oy * ex) / den;
+		if (sAt >= 0.0 && sAt <= reach && q >= 0.0 && q <= 1.0 && sAt < best)
+		{
+			best = sAt;
+			gate = g;
+		}
+	}
+	if (gate == NULL || best < WW_GATE_COMMIT * u->hard)
+		return false;
+	double gx = gate[2] - gate[0], gy = gate[3] - gate[1], glen = sqrt(gx * gx + gy * gy);
+	double nx = gy / glen, ny = -gx / glen; // the gate's normal, turned to our way
+	if (nx * ex + ny * ey < 0.0)
+	{
+		nx = -nx;
+		ny = -ny;
+	}
+	double cx = 0.5 * (gate[0] + gate[2]), cy = 0.5 * (gate[1] + gate[3]);
+	double side = 0.5 * glen + 2.0 * u->hard;
+	wwCellWalk walk = ww_WalkCells(w, cx - look, cy - look, cx + look, cy + look);
+	for (const wwCellEntry* e; (e = ww_NextEntry(&walk)) != NULL;)
+	{
+		if (e->unit == slot)
+			continue;
+		const wwUnit* v = w->units + e->unit;
+		if (!ww_UnitIsMoving(v) || v->speed < 0.1 * v->maxSpeed || v->dirX * nx + v->dirY * ny > -0.3)
+			continue; // stopped, or not coming through the other way
+		double rx = v->x - cx, ry = v->y - cy;
+		double before = rx * nx + ry * ny; // > 0: still beyond the gate, coming to it
+		double across = rx * ny - ry * nx;
+		if (fabs(across) > side || before > look || before < -best)
+			continue; // beside the gate, far beyond it, or behind us
+		double claim = before > 0.0 ? before : 0.0;
+		if (claim < best || (claim == best && e->unit < slot))
+			return true;
+	}
+	return false;
+}
+
 static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 {
 	wwUnit* u = w->units + slot;
@@ -1545,6 +1713,12 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 	}
 	if (u->veerTicks > 0)
 		u->veerTicks -= 1;
+	if (st.active && u->moveOut == 0 && ww_GiveWayAtGate(w, level, slot, &st))
+	{
+		st.speed = 0.0; // wait out of the gate's mouth (told to: no deadlock escape)
+		u->speedScale = 0.0;
+		u->flags |= WW_UNIT_FLAG_WAITING;
+	}
 	// Neighbours: those reachable this tick (`near`, for the sub-steps) and the nearest
 	// within the avoidance horizon (gap steering).
 	uint32_t near[WW_MAX_NEAR];
@@ -1623,7 +1797,10 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 		if (u->wallMemory > 0)
 			u->wallMemory -= 1;
 		if (u->wallTicks > 0 || u->speed < 0.3 * u->maxSpeed)
-			ww_FollowWall(level, u, &st);
+		{
+			wwBody body = u->sector >= 0 ? ww_UnitBody(w, level, u) : (wwBody){ 0 };
+			ww_FollowWall(level, u->sector >= 0 ? &body : NULL, u, &st);
+		}
 		// In heap order, as the list was kept before it named places (the scan's early stops
 		// make its result depend on the order only at rounding ties; keep it anyway).
 		wwAvoidSet nb;

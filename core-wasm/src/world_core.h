@@ -372,6 +372,7 @@ void ww_ServicePaths(wwWorld* w, const wwLevel* level);
 bool ww_Passable(const wwLevel* level, const wwHeights* heights, const wwNavPortal* p, int32_t from, int32_t to, double radius,
 	double height, double step);
 // Does a unit other than `self` that has stopped stand on (x, y) (within the two hard radii)?
+uint32_t ww_NavGates(wwWorld* w, const wwLevel* level, double radius, double height, double step, const double** gates);
 bool ww_GoalTaken(const wwWorld* w, uint32_t self, double x, double y);
 
 // player.c

@@ -385,7 +385,7 @@ static int32_t samePaths(UnitFixture* f, wwWorldId other)
 // such change must keep every path bit for bit (unit runs and their pinned hashes follow
 // the paths). The pin was taken before those changes; a change that moves it on purpose
 // says why and takes a new one.
-#define WW_PATHS_PIN 0xa5c28a3e48558bbbull
+#define WW_PATHS_PIN 0xf90fb61a4d94a84eull
 
 static uint64_t pathsHash(UnitFixture* f, uint32_t* joined)
 {

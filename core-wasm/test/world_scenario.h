@@ -8,7 +8,7 @@
 #define WW_DETERMINISM_TICKS 1200
 // The state hash after WW_DETERMINISM_TICKS, field by field (wwWorld_Hash): a record layout
 // change keeps it; only a change in what the simulation does moves it.
-#define WW_DETERMINISM_HASH 0x346afba7c0591df6ull
+#define WW_DETERMINISM_HASH 0x212e38483aa27047ull
 
 // Adds the units to a world (level: wwRectsTwoRoomsDoor(4)); `variant` 0 = full scenario.
 void wwWorld_SetupDeterminism(wwContext* context, wwWorldId world, int variant);
@@ -29,4 +29,4 @@ uint64_t wwWorld_RunDeterminism(int ticks, uint32_t seed);
 void wwWorld_MoverSchedule(wwContext* context, wwWorldId world, int tick);
 uint64_t wwWorld_RunMoverDeterminism(int ticks);
 // Its hash after WW_DETERMINISM_TICKS.
-#define WW_MOVER_DETERMINISM_HASH 0x3fa6cbbd981618cdull
+#define WW_MOVER_DETERMINISM_HASH 0xd9cca5b8851af5a8ull

@@ -118,6 +118,8 @@ describe.runIf(existsSync(WAD))("navmesh on freedoom2 MAP12", () => {
       for (const byte of new Uint8Array(Float64Array.from(corners).buffer)) mix(byte);
     }
     expect(joined).toBeGreaterThan(200);
-    expect(hash.toString(16)).toBe("ef506b8e434d4e7a"); // moved on purpose: clearance now counts raised floors and low ceilings
+    // Moved on purpose: legs keep the radius from the corners of the sides they cross, and a gap one
+    // body wide costs a detour (docs/units.md, Pathfinding).
+    expect(hash.toString(16)).toBe("3b30249e2645a1f3");
   });
 });
