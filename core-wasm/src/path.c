@@ -1198,7 +1198,10 @@ static bool ww_MeshSearch(wwWorld* w, const wwLevel* level, wwVec2 start, wwVec2
 		}
 		const wwNavTri* tr = m->tris + t;
 		uint32_t in = ww_SideTo(tr, tn->parent);
-		uint8_t fit = ww_FitOf(table, m, t, radius), lane = table != NULL ? table->lane[t] : 0;
+		// The start's triangle by every side: the unit stands there, so it fits its way out (a
+		// crowd may push it into a pocket whose cuts are narrower than it, between a raised
+		// floor's corner and a wall; its paths all failed there, and it stopped for good).
+		uint8_t fit = t == st ? WW_FIT_ALL : ww_FitOf(table, m, t, radius), lane = table != NULL ? table->lane[t] : 0;
 		for (uint32_t k = 0; k < 3; ++k)
 		{
 			uint32_t u = tr->next[k];

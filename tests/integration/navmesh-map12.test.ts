@@ -118,8 +118,8 @@ describe.runIf(existsSync(WAD))("navmesh on freedoom2 MAP12", () => {
       for (const byte of new Uint8Array(Float64Array.from(corners).buffer)) mix(byte);
     }
     expect(joined).toBeGreaterThan(200);
-    // Moved on purpose: legs keep the radius from the corners of the sides they cross, and a gap one
-    // body wide costs a detour (docs/units.md, Pathfinding).
-    expect(hash.toString(16)).toBe("3b30249e2645a1f3");
+    // Moved on purpose: legs keep the radius from the corners of the sides they cross, a gap one
+    // body wide costs a detour, and the start's triangle is left by any side (docs/units.md, Pathfinding).
+    expect(hash.toString(16)).toBe("7175c3d0eaed16a4");
   });
 });
