@@ -199,6 +199,7 @@ static const Named g_named[] = {
 	{ "MoveFrameField", "Strength", WW_MOVE_FRAME_STRENGTH },
 	{ "MoveFrameField", "CenterOfMass", WW_MOVE_FRAME_COM },
 	{ "MoveFrameField", "Intent", WW_MOVE_FRAME_INTENT },
+	{ "MoveFrameField", "PastLimit", WW_MOVE_FRAME_PAST_LIMIT },
 	{ "MoveTrack", "RightHand", WW_MOVE_TRACK_RIGHT_HAND },
 	{ "MoveTrack", "LeftHand", WW_MOVE_TRACK_LEFT_HAND },
 	{ "MoveTrack", "SwordTip", WW_MOVE_TRACK_SWORD_TIP },

@@ -304,6 +304,8 @@ static void ww_PutFrame(
 	out[WW_MOVE_FRAME_STRENGTH] = (float)strength;
 	ww_Put3(out + WW_MOVE_FRAME_COM, wwCharacter_GetCenterOfMass(world, 0));
 	ww_PutIntent(out + WW_MOVE_FRAME_INTENT, world, 0);
+	for (int32_t j = 0; j < WW_CHARACTER_JOINT_COUNT; ++j)
+		out[WW_MOVE_FRAME_PAST_LIMIT + j] = (float)wwCharacter_GetJointTargetExcess(world, 0, (wwCharacterJoint)j);
 }
 
 static bool ww_AddOpponent(wwPhysWorld* world, double distance)

@@ -529,6 +529,12 @@ double wwCharacter_GetJointEffort(const wwPhysWorld* w, int32_t character, wwCha
 	return id >= 0 ? w->joints[id].effort : 0.0;
 }
 
+double wwCharacter_GetJointTargetExcess(const wwPhysWorld* w, int32_t character, wwCharacterJoint joint)
+{
+	int32_t id = wwCharacter_GetJoint(w, character, joint);
+	return id >= 0 ? ww_LimitExcess(w->joints + id, w->joints[id].target) : 0.0;
+}
+
 // ---- targets to an intended pose ----
 
 // Two-bone IK in the pelvis frame: from shoulder s toward target t with bone lengths l1,

@@ -360,6 +360,9 @@ void ww_FinishJointsTick(wwPhysWorld* w);
 void ww_SetJointCoefficients(const wwPhysWorld* w, wwPhysJoint* j);
 void ww_ScheduleJoints(wwPhysWorld* w, int32_t joint0, int32_t joint1);
 wwQuat ww_JointRelative(const wwPhysWorld* w, const wwPhysJoint* j);
+// How far a relative rotation (conj(frameA) * frameB) is outside the joint's limits, rad
+// (0 inside, or with its limits off): the larger of the twist's and the cone's excess.
+double ww_LimitExcess(const wwPhysJoint* j, wwQuat rel);
 
 // phys_world.c: attached bodies take their parent's pose and motion.
 void ww_UpdateAttached(wwPhysWorld* w, int32_t body0, int32_t body1);

@@ -923,19 +923,23 @@ wwJointStats wwPhysWorld_GetJointStats(const wwPhysWorld* w, int32_t joint)
 	st.driveTorqueMax = j->torqueMaxTick;
 	wwQuat rel = ww_JointRelative(w, j);
 	st.relative = rel;
-	if (j->enableLimits && j->type != WW_JOINT_WELD)
-	{
-		double twist = ww_TwistAngle(rel);
-		double excess = twist < j->twistLower ? j->twistLower - twist : (twist > j->twistUpper ? twist - j->twistUpper : 0.0);
-		if (j->type == WW_JOINT_BALL)
-		{
-			wwVec3 ax = wwQuatRotate(wwQuatMul(a->q, j->frameA), ww_V3(1, 0, 0));
-			wwVec3 bx = wwQuatRotate(wwQuatMul(b->q, j->frameB), ww_V3(1, 0, 0));
-			double swing = wwAtan2(ww_Length3(ww_Cross3(ax, bx)), ww_Dot3(ax, bx));
-			if (swing - j->coneAngle > excess)
-				excess = swing - j->coneAngle;
-		}
-		st.limitExcess = excess;
-	}
+	st.limitExcess = ww_LimitExcess(j, rel);
 	return st;
+}
+
+double ww_LimitExcess(const wwPhysJoint* j, wwQuat rel)
+{
+	if (!j->enableLimits || j->type == WW_JOINT_WELD)
+		return 0.0;
+	double twist = ww_TwistAngle(rel);
+	double excess = twist < j->twistLower ? j->twistLower - twist : (twist > j->twistUpper ? twist - j->twistUpper : 0.0);
+	if (j->type == WW_JOINT_BALL)
+	{
+		// The swing: the angle between frame A's x axis and frame B's, seen from A.
+		wwVec3 bx = wwQuatRotate(rel, ww_V3(1, 0, 0));
+		double swing = wwAtan2(ww_Length3(ww_Cross3(ww_V3(1, 0, 0), bx)), bx.x);
+		if (swing - j->coneAngle > excess)
+			excess = swing - j->coneAngle;
+	}
+	return excess;
 }

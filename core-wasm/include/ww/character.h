@@ -126,6 +126,10 @@ wwVec3 wwCharacter_GetCenterOfMass(const wwPhysWorld* world, int32_t character);
 wwBodyState wwCharacter_GetPelvis(const wwPhysWorld* world, int32_t character);
 /// Torque used / available of a joint's drive over the last tick (0..1).
 double wwCharacter_GetJointEffort(const wwPhysWorld* world, int32_t character, wwCharacterJoint joint);
+/// How far the joint's drive target (the pose the IK intends this tick) lies outside the
+/// joint's limits, rad (0 inside). A target past a limit cannot be met at any strength:
+/// the drive presses the joint into its stop.
+double wwCharacter_GetJointTargetExcess(const wwPhysWorld* world, int32_t character, wwCharacterJoint joint);
 
 /// A hit: a character's sword touched another character's body (or sword: a block).
 typedef struct wwCharacterHit

@@ -130,7 +130,11 @@ enum wwMoveFrameField
 	/// The intent: per body the pose its joints' drives asked for in the tick (the IK's
 	/// pose), laid out as WW_MOVE_FRAME_BODIES, rooted at the simulated pelvis.
 	WW_MOVE_FRAME_INTENT = WW_MOVE_FRAME_COM + 3,
-	WW_MOVE_FRAME_STRIDE = WW_MOVE_FRAME_INTENT + 7 * WW_CHARACTER_BODY_COUNT
+	/// Per wwCharacterJoint: how far the intended pose lies past the joint's limits, rad
+	/// (0 within them; wwCharacter_GetJointTargetExcess). A key missed with this above
+	/// zero was asked of a joint that cannot bend so far, whatever its strength.
+	WW_MOVE_FRAME_PAST_LIMIT = WW_MOVE_FRAME_INTENT + 7 * WW_CHARACTER_BODY_COUNT,
+	WW_MOVE_FRAME_STRIDE = WW_MOVE_FRAME_PAST_LIMIT + WW_CHARACTER_JOINT_COUNT
 };
 
 /// One hit of a re-simulation (the move's character is 0, the opponent 1).

@@ -20,6 +20,8 @@ export const MET_DISTANCE = 0.2;
 const WINDOW = 0.15;
 /** A joint at this share of its budget or more is at full strength. */
 const SATURATED = 0.95;
+/** An intended pose this far past a joint's limit or more (rad) is why a key is missed: no strength gets the joint there. */
+const PAST_LIMIT = 0.1;
 
 const TRACK_INDEX: Record<MovePointTrackName, number> = { rightHand: 0, leftHand: 1, swordTip: 2 };
 const TRACK_LABEL: Record<MovePointTrackName, string> = { rightHand: "Right hand", leftHand: "Left hand", swordTip: "Sword tip" };
@@ -92,6 +94,17 @@ function missReason(move: Move, sim: MoveSimulation, struck: readonly Strike[], 
     const what = stop.blocked ? "was blocked by the opponent's sword" : "hit the opponent";
     return `${head}: the sword ${what} at ${(stop.from / 60).toFixed(2)} s and was stopped there.`;
   }
+  // A joint asked to bend past its limit at the key: the drive presses it into its stop
+  // (at full strength, too), so the advice is the pose, not time or strength.
+  const past = pastLimit(sim, track, keyTick);
+  if (past.length > 0) {
+    const [worst, ...more] = past;
+    const also = more.map((p) => ` and the ${p.name}'s by ${degrees(p.excess)}`).join("");
+    return (
+      `${head}: past the ${worst.name}'s limit by ${degrees(worst.excess)}${also}, a pose no strength reaches. ` +
+      `Move the target, or change where the elbow goes (the hand's key) or the hand's orientation (the tip's key against the hand's) so the ${worst.name} bends less.`
+    );
+  }
   // The joint that spent the most of the segment before the key at full strength.
   let worst = { name: "", share: 0 };
   const from = Math.round(start * 60);
@@ -105,7 +118,24 @@ function missReason(move: Move, sim: MoveSimulation, struck: readonly Strike[], 
   if (worst.share >= 0.25) {
     return `${head}; the ${worst.name} was at full strength for ${Math.round(worst.share * 100)}% of the way there. Give the key more time (drag it later) or the move more strength.`;
   }
-  return `${head} with strength to spare: the target is out of the arm's reach or past a joint's limit. Bring it closer to the body.`;
+  return `${head} with strength to spare: the target is out of the arm's reach. Bring it closer to the body.`;
+}
+
+/** The track's joints whose intended pose at the key's tick (one either side) lies PAST_LIMIT or more past their limits, worst first. */
+function pastLimit(sim: MoveSimulation, track: MovePointTrackName, keyTick: number): { name: string; excess: number }[] {
+  const past: { name: string; excess: number }[] = [];
+  for (const { joint, name } of TRACK_JOINTS[track]) {
+    let excess = 0;
+    for (let tick = Math.max(0, keyTick - 1); tick <= Math.min(sim.ticks, keyTick + 1); tick++) {
+      excess = Math.max(excess, frame(sim, tick)[MoveFrameField.PastLimit + joint]);
+    }
+    if (excess >= PAST_LIMIT) past.push({ name, excess });
+  }
+  return past.sort((a, b) => b.excess - a.excess);
+}
+
+function degrees(radians: number): string {
+  return `${Math.round((radians * 180) / Math.PI)}°`;
 }
 
 /** The fastest the sword tip moved, m/s, and when (s). */
