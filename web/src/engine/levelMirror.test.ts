@@ -32,15 +32,21 @@ async function heldEngine() {
 
 const raised = (doc: LevelDocument, floor: number): LevelDocument => ({ ...doc, sectors: doc.sectors.map((s, i) => (i === 1 ? { ...s, floor } : s)) });
 
+/** A level sync with a mirror, its animation frames held in `frames` (run them one by one), the room level loaded. */
+async function mirroredSync(engine: EngineRequests) {
+  const frames: (() => void)[] = [];
+  const sync = new LevelSync(engine, { mirror: new SharedArrayBuffer(LEVEL_MIRROR_BYTES), nextFrame: (look) => frames.push(look) });
+  const doc = createRoomLevel();
+  await sync.load(doc, packLevel(doc).buffer as ArrayBuffer, () => true);
+  const updated: LevelUpdated[] = [];
+  sync.onUpdated = (result) => updated.push(result);
+  return { frames, sync, doc, updated };
+}
+
 describe("the level mirror", () => {
   it("answers an applied edit in the next animation frame, before the worker's message, and only once", async () => {
     const { client, release } = await heldEngine();
-    const frames: (() => void)[] = [];
-    const sync = new LevelSync(client, { mirror: new SharedArrayBuffer(LEVEL_MIRROR_BYTES), nextFrame: (look) => frames.push(look) });
-    const doc = createRoomLevel();
-    await sync.load(doc, packLevel(doc).buffer as ArrayBuffer, () => true);
-    const updated: LevelUpdated[] = [];
-    sync.onUpdated = (result) => updated.push(result);
+    const { frames, sync, doc, updated } = await mirroredSync(client);
 
     sync.send(raised(doc, 8));
     expect(sync.idle).toBe(false);
@@ -75,16 +81,12 @@ describe("the level mirror", () => {
       request: (type, payload, transfer) =>
         new Promise((resolve) => setTimeout(() => resolve(client.request(type, payload, transfer)), 5)).then((answer) => answer) as never,
     };
-    const frames: (() => void)[] = [];
-    const sync = new LevelSync(worker, { mirror: new SharedArrayBuffer(LEVEL_MIRROR_BYTES), nextFrame: (look) => frames.push(look) });
-    const doc = createRoomLevel();
-    await sync.load(doc, packLevel(doc).buffer as ArrayBuffer, () => true);
-    const updated: LevelUpdated[] = [];
-    sync.onUpdated = (result) => updated.push(result);
+    const { frames, sync, doc, updated } = await mirroredSync(worker);
     sync.send(raised(doc, 8));
     expect(sync.idle).toBe(false);
     await new Promise((resolve) => setTimeout(resolve, 50));
-    expect(sync.idle).toBe(true); // no frame ran, no message came: the mirror's wake answered
+    expect(sync.idle).toBe(true); // no message came and the frame asked for did not run: the mirror's wake answered
+    expect(frames).toHaveLength(1);
     expect(updated).toHaveLength(1);
     expect(updated[0].sectorCount).toBe(doc.sectors.length);
     release();
