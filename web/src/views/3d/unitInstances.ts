@@ -123,16 +123,19 @@ export class UnitInstances {
         dy = y - cy,
         dz = z - cz;
       const limit = r * reach;
+      // Copied element by element: a subarray per unit would allocate thousands of views a frame.
+      const from = i * COLOR_STRIDE;
       if (dx * dx + dy * dy + dz * dz <= limit * limit) {
-        solidMatrices.set(m.subarray(o, o + MATRIX_STRIDE), solid * MATRIX_STRIDE);
-        solidColors.set(c.subarray(i * COLOR_STRIDE, (i + 1) * COLOR_STRIDE), solid * COLOR_STRIDE);
+        const to = solid * MATRIX_STRIDE;
+        for (let k = 0; k < MATRIX_STRIDE; k++) solidMatrices[to + k] = m[o + k];
+        for (let k = 0; k < COLOR_STRIDE; k++) solidColors[solid * COLOR_STRIDE + k] = c[from + k];
         solid++;
       } else {
         at[3 * far] = x;
         at[3 * far + 1] = y;
         at[3 * far + 2] = z;
         radii[far] = r;
-        tints.set(c.subarray(i * COLOR_STRIDE, (i + 1) * COLOR_STRIDE), far * COLOR_STRIDE);
+        for (let k = 0; k < COLOR_STRIDE; k++) tints[far * COLOR_STRIDE + k] = c[from + k];
         far++;
       }
     }
