@@ -91,6 +91,8 @@ test("warns, in the issue panel and at the door on the map, when a formation or 
   await page.locator('[data-unit-field="hardRadius"]').fill("70");
   await page.keyboard.press("Enter");
   await expect(page.locator("#status")).toContainText('the default softRadius 24, smaller than its hardRadius 70; set "softRadius" to at least 70');
+  // The refused value is not left in the field: it shows the level's (the default, blank).
+  await expect(page.locator('[data-unit-field="hardRadius"]')).toHaveValue("");
   await page.locator('[data-unit-field="softRadius"]').fill("80");
   await page.keyboard.press("Enter");
   // The soft radius is in the level (the panel redrawn) before the hard one is typed.

@@ -862,7 +862,9 @@ export class UnitPreview {
         const text = input.value.trim();
         const value = text === "" ? undefined : Number(text);
         if (value !== undefined && !Number.isFinite(value)) return this.host.setStatus(`${label} must be a number.`);
-        this.host.run(thingCommands.setUnitField(units, key, value));
+        // Refused (the status says why): the field shows the level's value again, so it never
+        // shows a value the level does not have, and typing the same value later is a change.
+        if (!this.host.run(thingCommands.setUnitField(units, key, value))) input.value = input.getAttribute("value") ?? "";
       });
       form.append(el("label", { class: "prop-row" }, label, input));
     }
