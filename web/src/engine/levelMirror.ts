@@ -56,11 +56,12 @@ type WaitAsync = (
 /**
  * The page's side: calls `wake` as soon as the worker has written the answer
  * to update `ticket` (Atomics.waitAsync: a task of its own, which need not wait
- * for the next animation frame). False where the browser has no waitAsync.
+ * for the next animation frame). Nothing where the browser has no waitAsync
+ * (the page's frames still look).
  */
-export function wakeOnLevelMirror(mirror: SharedArrayBuffer, ticket: number, wake: () => void): boolean {
+export function wakeOnLevelMirror(mirror: SharedArrayBuffer, ticket: number, wake: () => void): void {
   const waitAsync = (Atomics as unknown as { waitAsync?: WaitAsync }).waitAsync;
-  if (typeof waitAsync !== "function") return false;
+  if (typeof waitAsync !== "function") return;
   const word = new Int32Array(mirror, 0, 1);
   const seen = Atomics.load(word, 0);
   if (seen === ticket) queueMicrotask(wake);
@@ -69,7 +70,6 @@ export function wakeOnLevelMirror(mirror: SharedArrayBuffer, ticket: number, wak
     if (waiting.async) void waiting.value.then(wake);
     else queueMicrotask(wake);
   }
-  return true;
 }
 
 /** The page's side: the answer to update `ticket` once the worker has written it, else null. */

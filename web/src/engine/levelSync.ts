@@ -141,21 +141,22 @@ export class LevelSync {
   private watch(): void {
     const shared = this.shared;
     if (!shared) return;
-    const ticket = this.flight!.ticket;
-    wakeOnLevelMirror(shared.mirror, ticket, () => {
-      const result = this.flight?.ticket === ticket && readLevelMirror(shared.mirror, ticket);
-      if (result) this.answered(ticket, result);
-    });
+    wakeOnLevelMirror(shared.mirror, this.flight!.ticket, () => this.lookInMirror(shared));
     if (this.watching) return;
     this.watching = true;
     const look = () => {
-      const flight = this.flight;
-      const result = flight && readLevelMirror(shared.mirror, flight.ticket);
-      if (result) this.answered(flight.ticket, result);
+      this.lookInMirror(shared);
       this.watching = this.flight !== null;
       if (this.watching) shared.nextFrame(look);
     };
     shared.nextFrame(look);
+  }
+
+  /** Answers the update in flight if the mirror holds its answer. */
+  private lookInMirror(shared: SharedAnswers): void {
+    const flight = this.flight;
+    const result = flight && readLevelMirror(shared.mirror, flight.ticket);
+    if (result) this.answered(flight.ticket, result);
   }
 }
 
