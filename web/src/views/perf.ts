@@ -1,13 +1,28 @@
 // Main-thread script time per animation frame, for the benchmark: handlers
 // and drawing wrap their work in `scriptClock.time`, and each frame's total
 // is kept (the last few hundred frames that had any work).
+//
+// A frame's work is what ran since the last frame was drawn: the messages and
+// input handled before its animation-frame pass, and the pass itself. So the
+// clock closes a frame in a task queued at the end of that pass, which runs
+// once the browser has drawn it. (Closing in a callback of the next frame's
+// pass instead ran after that pass's views had drawn, and summed two frames.)
+
+import { requestFrame } from "./frameLoop";
 
 const KEEP = 600;
 
 class ScriptClock {
   private pending = 0;
-  private scheduled = false;
   private frames: number[] = [];
+  private readonly close = () => {
+    if (this.pending === 0) return;
+    this.frames.push(this.pending);
+    if (this.frames.length > KEEP) this.frames.shift();
+    this.pending = 0;
+  };
+  /** Last in the frame pass that had work (see frameLoop.ts: an owner asked for during a pass runs in it). */
+  private readonly endOfPass = () => setTimeout(this.close, 0);
 
   time<T>(work: () => T): T {
     const start = performance.now();
@@ -15,7 +30,7 @@ class ScriptClock {
       return work();
     } finally {
       this.pending += performance.now() - start;
-      this.schedule();
+      requestFrame(this, this.endOfPass);
     }
   }
 
@@ -24,20 +39,6 @@ class ScriptClock {
     const frames = this.frames;
     this.frames = [];
     return frames;
-  }
-
-  private schedule(): void {
-    if (this.scheduled) return;
-    this.scheduled = true;
-    requestAnimationFrame(() => {
-      // Runs before this frame's other callbacks finish; the rest lands in the next frame.
-      setTimeout(() => {
-        this.scheduled = false;
-        this.frames.push(this.pending);
-        if (this.frames.length > KEEP) this.frames.shift();
-        this.pending = 0;
-      }, 0);
-    });
   }
 }
 
