@@ -241,6 +241,22 @@ const UNIT_FILLS = [COLORS.unit, COLORS.unitFailed, COLORS.unitArrived];
 const UNIT_PIXELS = UNIT_FILLS.map(packColor);
 let pixelMarks: PixelMarks | null = null;
 
+/** Each preview unit's hard radius, for the document's things and the frame's unit list (copied: each frame brings a new one). */
+let radii = { things: null as readonly Thing[] | null, units: new Int32Array(0), values: new Float64Array(0) };
+
+/** The hard radius of every unit of `frame`: read from the document when it or the unit list changes, not 10,000 lookups a frame. */
+function hardRadii(doc: LevelDocument, frame: PreviewFrame): Float64Array {
+  const units = frame.things;
+  let same = radii.things === doc.things && radii.units.length === units.length;
+  for (let i = 0; same && i < units.length; i++) same = radii.units[i] === units[i];
+  if (!same) {
+    const values = new Float64Array(units.length);
+    for (let i = 0; i < values.length; i++) values[i] = doc.things[units[i]]?.unit?.hardRadius ?? UNIT_DEFAULTS.hardRadius;
+    radii = { things: doc.things, units: units.slice(), values };
+  }
+  return radii.values;
+}
+
 /** The live preview over the level: units, then the overlays switched on. */
 export function drawPreview(
   ctx: CanvasRenderingContext2D,
@@ -265,13 +281,13 @@ export function drawPreview(
   const halfWidth = width / 2,
     halfHeight = height / 2;
   marks.begin(ctx.canvas.width, ctx.canvas.height);
+  const hardRadius = hardRadii(doc, frame);
   const fills = new Map<string, Path2D>();
   const ticks = new Path2D();
   const rings = new Path2D();
   const states = frame.states;
   for (let i = 0; i < n; i++) {
-    const hard = doc.things[frame.things[i]]?.unit?.hardRadius ?? UNIT_DEFAULTS.hardRadius;
-    const r = Math.max(3, hard * scale);
+    const r = Math.max(3, hardRadius[i] * scale);
     const vx = (positions[2 * i] - centerX) * scale + halfWidth,
       vy = halfHeight - (positions[2 * i + 1] - centerY) * scale;
     const state = states[i * STATE_STRIDE + StateField.State];
