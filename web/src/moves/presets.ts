@@ -42,9 +42,9 @@ export function thrustMove(name = "thrust"): Move {
     duration: 1.4,
     character: {},
     tracks: {
-      rightHand: [key(0, GUARD_GRIP), key(0.35, [0.05, -0.3, 0.3]), key(0.7, [0.6, -0.15, 0.4], "out"), key(1.2, GUARD_GRIP)],
+      rightHand: [key(0, GUARD_GRIP), key(0.35, [0.05, -0.3, 0.05]), key(0.7, [0.6, -0.15, 0.4], "out"), key(1.2, GUARD_GRIP)],
       leftHand: [],
-      swordTip: [key(0, GUARD_TIP), key(0.35, [1.0, -0.25, 0.45]), key(0.7, [1.6, -0.1, 0.5], "out"), key(1.2, GUARD_TIP)],
+      swordTip: [key(0, GUARD_TIP), key(0.35, [1.0, -0.25, 0.2]), key(0.7, [1.6, -0.1, 0.5], "out"), key(1.2, GUARD_TIP)],
       strength: [
         { t: 0.35, value: 1 },
         { t: 0.6, value: 1.5 },
