@@ -58,4 +58,13 @@ describe("the script clock", () => {
     expect(scriptClock.take()).toEqual([3, 0.5]);
     expect(scriptClock.take()).toEqual([]);
   });
+
+  it("counts work timed inside timed work once", () => {
+    scriptClock.time(() => {
+      spend(1)();
+      scriptClock.time(spend(2)); // a handler that draws a view which times itself
+    });
+    frame();
+    expect(scriptClock.take()).toEqual([3]);
+  });
 });

@@ -24,11 +24,17 @@ class ScriptClock {
   /** Last in the frame pass that had work (see frameLoop.ts: an owner asked for during a pass runs in it). */
   private readonly endOfPass = () => setTimeout(this.close, 0);
 
+  /** Work timed inside other timed work is counted once, in the outer. */
+  private depth = 0;
+
   time<T>(work: () => T): T {
+    if (this.depth > 0) return work();
     const start = performance.now();
+    this.depth++;
     try {
       return work();
     } finally {
+      this.depth--;
       this.pending += performance.now() - start;
       requestFrame(this, this.endOfPass);
     }
