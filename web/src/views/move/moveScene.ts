@@ -12,6 +12,7 @@ import type { MovePointTrackName } from "../../level/types";
 import { CharacterJoint, CharacterPart, MOVE_FRAME_STRIDE, MoveFrameField, type BodyShape, type MoveSimulation } from "../../core/moves";
 import { actualPoint, targetPoint } from "../../moves/outcome";
 import { cancelFrame, requestFrame } from "../frameLoop";
+import { scriptClock } from "../perf";
 import { createRenderer } from "../3d/renderer";
 import { partMesh } from "../3d/characterParts";
 
@@ -103,6 +104,15 @@ export class MoveScene {
   private opponent: Figure | null = null;
   private readonly targets = new Map<MovePointTrackName, THREE.Mesh>();
   private readonly paths = new THREE.Group();
+  /**
+   * The paths' materials, made once: each edit draws new paths, and a material
+   * made and disposed with them had its shader program compiled again every
+   * time (about 7 ms a simulation shown, with SwiftShader).
+   */
+  private readonly pathMaterials = new Map(
+    POINT_TRACKS.map((track) => [track, new THREE.LineDashedMaterial({ color: TRACK_COLOURS[track], dashSize: 0.04, gapSize: 0.03 })]),
+  );
+  private readonly trailMaterial = new THREE.LineBasicMaterial({ vertexColors: true });
   private sim: MoveSimulation | null = null;
   private tick = 0;
   private keyHandle: KeyHandle | null = null;
@@ -273,7 +283,7 @@ export class MoveScene {
     requestFrame(this, this.renderNow);
   }
 
-  private readonly renderNow = () => this.render();
+  private readonly renderNow = () => scriptClock.time(() => this.render());
 
   /** Draws now (tests read pixels after). */
   render(): void {
@@ -301,9 +311,7 @@ export class MoveScene {
   private rebuildPaths(): void {
     for (const child of [...this.paths.children]) {
       this.paths.remove(child);
-      const line = child as THREE.Line;
-      line.geometry.dispose();
-      (line.material as THREE.Material).dispose();
+      (child as THREE.Line).geometry.dispose();
     }
     const sim = this.sim!;
     for (const track of POINT_TRACKS) {
@@ -314,7 +322,7 @@ export class MoveScene {
       }
       if (points.length < 6) continue;
       const geometry = new THREE.BufferGeometry().setAttribute("position", new THREE.Float32BufferAttribute(points, 3));
-      const line = new THREE.Line(geometry, new THREE.LineDashedMaterial({ color: TRACK_COLOURS[track], dashSize: 0.04, gapSize: 0.03 }));
+      const line = new THREE.Line(geometry, this.pathMaterials.get(track));
       line.computeLineDistances();
       this.paths.add(line);
     }
@@ -335,7 +343,7 @@ export class MoveScene {
     const trail = new THREE.BufferGeometry()
       .setAttribute("position", new THREE.Float32BufferAttribute(positions, 3))
       .setAttribute("color", new THREE.Float32BufferAttribute(colours, 3));
-    this.paths.add(new THREE.Line(trail, new THREE.LineBasicMaterial({ vertexColors: true })));
+    this.paths.add(new THREE.Line(trail, this.trailMaterial));
   }
 
   private resize(): void {
