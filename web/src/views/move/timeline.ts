@@ -10,6 +10,7 @@ import type { KeyRef } from "../../editor";
 import { MOVE_FRAME_STRIDE, MoveFrameField, type MoveSimulation } from "../../core/moves";
 import type { KeyFlag, Strike } from "../../moves/outcome";
 import { TRACK_COLOURS } from "./moveScene";
+import { scriptClock } from "../perf";
 
 export const TIMELINE_TRACKS: { key: MoveTrackName; label: string; colour: string }[] = [
   { key: "rightHand", label: "Right hand", colour: `#${TRACK_COLOURS.rightHand.toString(16).padStart(6, "0")}` },
@@ -48,17 +49,26 @@ export class Timeline {
   private scrubbing = false;
   private rangeFrom: number | null = null;
   private range: [number, number] | null = null;
+  /**
+   * The canvas' width in CSS px, kept from the resize observer: reading the
+   * element's width on a redraw after the panel's fields were rebuilt made the
+   * page lay itself out at once (about 2 ms an edit).
+   */
+  private cssWidth = -1;
 
   constructor(
     readonly canvas: HTMLCanvasElement,
     private readonly events: TimelineEvents,
   ) {
     canvas.height = RULER + ROW * TIMELINE_TRACKS.length + GRAPH;
-    canvas.addEventListener("pointerdown", (e) => this.down(e));
-    canvas.addEventListener("pointermove", (e) => this.moveTo(e));
-    canvas.addEventListener("pointerup", (e) => this.up(e));
-    canvas.addEventListener("dblclick", (e) => this.doubleClick(e));
-    new ResizeObserver(() => this.draw()).observe(canvas);
+    canvas.addEventListener("pointerdown", (e) => scriptClock.time(() => this.down(e)));
+    canvas.addEventListener("pointermove", (e) => scriptClock.time(() => this.moveTo(e)));
+    canvas.addEventListener("pointerup", (e) => scriptClock.time(() => this.up(e)));
+    canvas.addEventListener("dblclick", (e) => scriptClock.time(() => this.doubleClick(e)));
+    new ResizeObserver(([entry]) => {
+      this.cssWidth = entry.contentRect.width;
+      this.draw();
+    }).observe(canvas);
   }
 
   /** What to draw; `strikes` are the simulation's hits grouped (moves/outcome.ts strikes), worked out once per simulation. */
@@ -95,14 +105,20 @@ export class Timeline {
     return { x: this.xOf(time), y: this.rowY(track) + ROW / 2 };
   }
 
+  /** The canvas' width in CSS px. */
+  private get widthPx(): number {
+    if (this.cssWidth < 0) this.cssWidth = this.canvas.clientWidth; // before the observer's first report
+    return this.cssWidth;
+  }
+
   timeOf(x: number): number {
-    const width = this.canvas.clientWidth - LABEL_WIDTH - RIGHT_PAD;
+    const width = this.widthPx - LABEL_WIDTH - RIGHT_PAD;
     const d = this.move?.duration ?? 1;
     return Math.max(0, Math.min(d, ((x - LABEL_WIDTH) / Math.max(1, width)) * d));
   }
 
   private xOf(t: number): number {
-    const width = this.canvas.clientWidth - LABEL_WIDTH - RIGHT_PAD;
+    const width = this.widthPx - LABEL_WIDTH - RIGHT_PAD;
     return LABEL_WIDTH + (t / (this.move?.duration ?? 1)) * width;
   }
 
@@ -162,7 +178,7 @@ export class Timeline {
 
   /** The drag so far in seconds: snapped to SNAP, or with Alt to a tick. */
   private dragDelta(x: number, alt: boolean): number {
-    const raw = ((x - this.drag!.x) / Math.max(1, this.canvas.clientWidth - LABEL_WIDTH - RIGHT_PAD)) * (this.move?.duration ?? 1);
+    const raw = ((x - this.drag!.x) / Math.max(1, this.widthPx - LABEL_WIDTH - RIGHT_PAD)) * (this.move?.duration ?? 1);
     return alt ? Math.round(raw * 60) / 60 : Math.round(raw / SNAP) * SNAP;
   }
 
@@ -205,7 +221,7 @@ export class Timeline {
   draw(): void {
     const canvas = this.canvas;
     const dpr = Math.min(2, window.devicePixelRatio || 1);
-    const width = canvas.clientWidth;
+    const width = this.widthPx;
     const height = RULER + ROW * TIMELINE_TRACKS.length + GRAPH;
     // Resized only when the size changed: a new backing store every frame of playback is wasted work.
     const pixelWidth = Math.round(width * dpr),
@@ -227,62 +243,66 @@ export class Timeline {
       g.fillText("No move: press New move to start one.", 10, height / 2);
       return;
     }
-    // Ruler: a tick every 0.1 s, a label every 0.5 s.
+    // Ruler: a tick every 0.1 s, a label every 0.5 s. Each kind of mark is one path, filled or
+    // stroked once: hundreds of keys drawn as a path each made every redraw cost milliseconds.
     g.strokeStyle = "#39404a";
     g.fillStyle = "#8a8f98";
-    for (let t = 0; t <= move.duration + 1e-9; t += 0.1) {
-      const x = this.xOf(t);
-      const major = Math.abs(t / 0.5 - Math.round(t / 0.5)) < 1e-6;
-      g.beginPath();
-      g.moveTo(x, RULER - (major ? 10 : 5));
-      g.lineTo(x, RULER);
-      g.stroke();
-      if (major) g.fillText(`${t.toFixed(1)}`, x + 2, 6);
+    const ticks = new Path2D();
+    for (let n = 0; n * 0.1 <= move.duration + 1e-9; n++) {
+      const x = this.xOf(n * 0.1);
+      const major = n % 5 === 0;
+      ticks.moveTo(x, RULER - (major ? 10 : 5));
+      ticks.lineTo(x, RULER);
+      if (major) g.fillText(`${(n * 0.1).toFixed(1)}`, x + 2, 6);
     }
+    g.stroke(ticks);
     if (this.range) {
       g.fillStyle = "rgba(255, 79, 139, 0.25)";
       g.fillRect(this.xOf(this.range[0]), 0, this.xOf(this.range[1]) - this.xOf(this.range[0]), RULER);
     }
     for (const strike of this.strikes) this.drawStrike(g, strike);
     // Rows and keys.
+    const selected = new Set(this.selected.map((s) => `${s.track} ${s.key}`));
+    const flagged = new Set(this.flags.map((f) => `${f.track} ${f.key}`));
+    const chosen = new Path2D(),
+      missed = new Path2D();
     TIMELINE_TRACKS.forEach(({ key: track, label, colour }, row) => {
       const top = RULER + ROW * row;
+      const y = top + ROW / 2;
       g.fillStyle = row % 2 ? "#1a1e24" : "#1d2128";
       g.fillRect(0, top, width, ROW);
       g.fillStyle = colour;
-      g.fillText(label, 6, top + ROW / 2);
+      g.fillText(label, 6, y);
       const keys = move.tracks[track] as { t: number; ease?: string }[];
       // Segments between keys: a line, dashed where the value holds.
-      g.strokeStyle = colour;
+      const moving = new Path2D(),
+        holding = new Path2D();
       for (let i = 0; i + 1 < keys.length; i++) {
-        g.setLineDash(keys[i].ease === "hold" ? [3, 3] : []);
-        g.beginPath();
-        g.moveTo(this.xOf(keys[i].t), top + ROW / 2);
-        g.lineTo(this.xOf(keys[i + 1].t), top + ROW / 2);
-        g.stroke();
+        const segment = keys[i].ease === "hold" ? holding : moving;
+        segment.moveTo(this.xOf(keys[i].t), y);
+        segment.lineTo(this.xOf(keys[i + 1].t), y);
       }
+      g.strokeStyle = colour;
+      g.stroke(moving);
+      g.setLineDash([3, 3]);
+      g.stroke(holding);
       g.setLineDash([]);
+      const diamonds = new Path2D();
       keys.forEach((k, i) => {
         const x = this.xOf(k.t);
-        const y = top + ROW / 2;
-        const selected = this.selected.some((s) => s.track === track && s.key === i);
-        const flagged = this.flags.some((f) => f.track === track && f.key === i);
-        g.beginPath();
-        g.moveTo(x, y - 6);
-        g.lineTo(x + 6, y);
-        g.lineTo(x, y + 6);
-        g.lineTo(x - 6, y);
-        g.closePath();
-        g.fillStyle = selected ? "#ffffff" : colour;
-        g.fill();
-        if (flagged) {
-          g.strokeStyle = "#ff3b30";
-          g.lineWidth = 2;
-          g.stroke();
-          g.lineWidth = 1;
-        }
+        const id = `${track} ${i}`;
+        diamond(selected.has(id) ? chosen : diamonds, x, y);
+        if (flagged.has(id)) diamond(missed, x, y);
       });
+      g.fillStyle = colour;
+      g.fill(diamonds);
     });
+    g.fillStyle = "#ffffff";
+    g.fill(chosen);
+    g.strokeStyle = "#ff3b30";
+    g.lineWidth = 2;
+    g.stroke(missed);
+    g.lineWidth = 1;
     this.drawSpeed(g, RULER + ROW * TIMELINE_TRACKS.length, width);
     // Playhead.
     const x = this.xOf(this.time);
@@ -324,4 +344,13 @@ export class Timeline {
     g.fillStyle = "#d9d9d9";
     g.fillText(`${fastest.toFixed(1)} m/s`, width - RIGHT_PAD - 56, top + 8);
   }
+}
+
+/** A key's mark: a diamond 12 px across centred on (x, y). */
+function diamond(path: Path2D, x: number, y: number): void {
+  path.moveTo(x, y - 6);
+  path.lineTo(x + 6, y);
+  path.lineTo(x, y + 6);
+  path.lineTo(x - 6, y);
+  path.closePath();
 }
