@@ -19,6 +19,7 @@ const benches = [
   { name: "hostile", file: "hostile.ts", about: "huge sectors in Chromium: longest main-thread task, time to 3D complete" },
   { name: "validator", file: "validator.ts", about: "validation worst case: hostile levels and fuzz up to the 8 MiB cap" },
   { name: "doom", file: "doom.ts", about: "Doom node builder: MAP12 in the core (wasm, native) vs zdbsp" },
+  { name: "moves", file: "moveEditor.ts", about: "the move editor in Chromium: an edit to its outcome shown, a 324-key timeline dragged, scrubbed, played" },
   { name: "physics", file: "physics.ts", about: "the swordsman's physics: character tick, crowd, re-simulation, in wasm and native" },
   { name: "scripts", file: "scripts.ts", about: "script VM vs Lua 5.4 and wasm vs native, waiting threads, compile time" },
   { name: "script-editor", file: "scriptEditor.ts", about: "the Scripts panel in Chromium: keystroke to diagnostics on a 2,000-line script" },

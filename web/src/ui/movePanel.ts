@@ -7,7 +7,7 @@
 
 import { commands, freshMoveName, moveNameProblem, type Command, type KeyRef } from "../editor";
 import { MOVE_EASES, type LevelDocument, type Move, type MoveEase, type MovePointTrackName, type MoveTrackName } from "../level/types";
-import type { EngineRequests } from "../engine/protocol";
+import type { EngineRequests, RequestMap } from "../engine/protocol";
 import type { BodyShape, MoveSimulation } from "../core/moves";
 import { fastestTip, flagKeys, strikes, type KeyFlag, type Strike } from "../moves/outcome";
 import { DEFAULT_EASE } from "../level/packMove";
@@ -15,6 +15,7 @@ import { moveLead } from "../level/validate-moves";
 import { MoveScene } from "../views/move/moveScene";
 import { Timeline } from "../views/move/timeline";
 import { requestFrame } from "../views/frameLoop";
+import { scriptClock } from "../views/perf";
 import { download, el, fileName } from "./dom";
 
 export interface MovePanelHost {
@@ -46,7 +47,7 @@ export interface MovePanelState {
   /** The simulation shown: ticks, hash, hits; null before the first. */
   simulation: { ticks: number; hash: string; hits: number; fastestTip: number; fastestAt: number } | null;
   flags: KeyFlag[];
-  /** Milliseconds from an edit to its simulation being shown, the last few. */
+  /** Milliseconds from an edit to the simulation that answers it being shown (edits made while one is simulated: from the first), the last few. */
   resimMs: number[];
   /** Whether the intent ghost is drawn. */
   ghost: boolean;
@@ -84,7 +85,8 @@ export class MovePanel {
   /** The shown simulation's hits grouped into strikes (once per simulation, not per frame). */
   private strikes: Strike[] = [];
   private inFlight = false;
-  private editAt = 0;
+  /** When the oldest edit not yet sent to be simulated was made (0: none): its outcome shown ends a resimMs figure. */
+  private unansweredSince = 0;
   private readonly resimMs: number[] = [];
   private lastFrame = 0;
   private dragLabel = "";
@@ -212,7 +214,7 @@ export class MovePanel {
   private makeScene(): MoveScene {
     const scene = new MoveScene(this.sceneCanvas);
     scene.setGhostShown(this.ghost);
-    scene.onKeyDrag = (at, done) => this.dragTarget(at, done);
+    scene.onKeyDrag = (at, done) => scriptClock.time(() => this.dragTarget(at, done));
     return scene;
   }
 
@@ -251,6 +253,8 @@ export class MovePanel {
     const shapesKey = JSON.stringify(move.character);
     const opponent = this.opponent;
     const lead = this.currentLead();
+    const since = this.unansweredSince;
+    this.unansweredSince = 0;
     try {
       const answer = await this.host.request("simulateMove", {
         move,
@@ -258,28 +262,32 @@ export class MovePanel {
         shapes: shapesKey !== this.shapesFor,
         lead,
       });
-      this.sim = answer.simulation;
-      this.simulated = move;
-      this.simulatedLead = lead;
-      this.simulatedOpponent = opponent;
-      if (answer.shapes || opponent !== this.shapesOpponent) this.setShapes(answer.shapes ?? this.lastShapes, shapesKey, opponent);
-      this.flags = flagKeys(move, answer.simulation);
-      this.strikes = strikes(answer.simulation.hits);
-      this.scene?.setSimulation(answer.simulation);
-      if (this.editAt > 0) {
-        this.resimMs.push(performance.now() - this.editAt);
-        if (this.resimMs.length > 50) this.resimMs.shift();
-        this.editAt = 0;
-      }
-      this.time = Math.min(this.time, move.duration);
-      this.drawViews();
-      this.renderFlags();
+      scriptClock.time(() => this.showSimulation(move, lead, opponent, shapesKey, answer, since));
     } catch (error) {
       this.info.textContent = `The move could not be simulated: ${(error as Error).message}`;
     } finally {
       this.inFlight = false;
     }
     if (this.stale()) void this.simulate();
+  }
+
+  /** A simulation's answer: the views, the flags and the strikes follow it. */
+  private showSimulation(move: Move, lead: Move[], opponent: boolean, shapesKey: string, answer: RequestMap["simulateMove"]["result"], since: number): void {
+    this.sim = answer.simulation;
+    this.simulated = move;
+    this.simulatedLead = lead;
+    this.simulatedOpponent = opponent;
+    if (answer.shapes || opponent !== this.shapesOpponent) this.setShapes(answer.shapes ?? this.lastShapes, shapesKey, opponent);
+    this.flags = flagKeys(move, answer.simulation);
+    this.strikes = strikes(answer.simulation.hits);
+    this.scene?.setSimulation(answer.simulation);
+    if (since > 0) {
+      this.resimMs.push(performance.now() - since);
+      if (this.resimMs.length > 50) this.resimMs.shift();
+    }
+    this.time = Math.min(this.time, move.duration);
+    this.drawViews();
+    this.renderFlags();
   }
 
   /** New figures: when the character's shapes or the opponent's presence change (not on every edit). */
@@ -450,7 +458,7 @@ export class MovePanel {
     if (playing) requestFrame(this, this.advanceFrame);
   }
 
-  private readonly advanceFrame = () => this.advance(performance.now());
+  private readonly advanceFrame = () => scriptClock.time(() => this.advance(performance.now()));
 
   private advance(now: number): void {
     if (!this.playing || !this.isOpen) return;
@@ -514,7 +522,7 @@ export class MovePanel {
       this.host.begin(label);
       this.dragLabel = label;
     }
-    this.editAt = performance.now();
+    this.edited();
     this.host.preview(commands.shiftKeys(this.keys, dt, this.ripple)); // the store's change refreshes the views
     if (done) {
       this.dragLabel = "";
@@ -535,7 +543,7 @@ export class MovePanel {
       this.host.begin(label);
       this.dragLabel = label;
     }
-    this.editAt = performance.now();
+    this.edited();
     this.host.preview(commands.setKey(key, { at })); // the store's change refreshes the views
     if (done) {
       this.dragLabel = "";
@@ -602,13 +610,23 @@ export class MovePanel {
   }
 
   private runEdit(command: Command): boolean {
+    return scriptClock.time(() => this.edit(command));
+  }
+
+  /** An edit is being made: its outcome is what the next simulation answers. */
+  private edited(): void {
+    if (this.unansweredSince === 0) this.unansweredSince = performance.now();
+  }
+
+  private edit(command: Command): boolean {
     if (!this.host.editable()) {
       this.host.setStatus("This level is read-only.");
       return false;
     }
-    this.editAt = performance.now();
+    const before = this.unansweredSince;
+    this.edited();
     const ok = this.host.run(command);
-    if (!ok) this.editAt = 0;
+    if (!ok) this.unansweredSince = before;
     return ok;
   }
 }
