@@ -116,6 +116,9 @@ export class MoveScene {
   private sim: MoveSimulation | null = null;
   private tick = 0;
   private keyHandle: KeyHandle | null = null;
+  /** The simulation and tick the figures were last placed for, and the simulation the key handle was placed on. */
+  private shown: { sim: MoveSimulation; tick: number } | null = null;
+  private handleFor: MoveSimulation | null = null;
   private dragging = false;
   /** A drag of the gizmo moved the key's target to `at` (pelvis frame, m); `done` at release. */
   onKeyDrag: (at: [number, number, number], done: boolean) => void = () => {};
@@ -184,6 +187,7 @@ export class MoveScene {
     this.scene.add(this.ghost.group);
     this.opponent = opponent ? new Figure(shapes, (part) => (part === CharacterPart.Sword ? SWORD : OPPONENT)) : null;
     if (this.opponent) this.scene.add(this.opponent.group);
+    this.shown = null; // new figures: placed and drawn whatever the tick
     this.showTick(this.tick);
   }
 
@@ -199,6 +203,10 @@ export class MoveScene {
     this.tick = tick;
     const sim = this.sim;
     if (!sim || !this.hero) return this.invalidate();
+    // Already shown: an edit redraws the panel's views before its outcome comes, and a frame of
+    // this view costs the page about 10 ms on a software renderer (it is copied back each time).
+    if (this.shown?.sim === sim && this.shown.tick === tick) return;
+    this.shown = { sim, tick };
     const f = this.frame(tick);
     this.hero.place(f, MoveFrameField.Bodies, f.subarray(MoveFrameField.Effort));
     this.ghost?.place(f, MoveFrameField.Intent, null);
@@ -227,6 +235,9 @@ export class MoveScene {
 
   /** Puts the gizmo on a key (null: none). */
   setKeyHandle(handle: KeyHandle | null): void {
+    const same = handle?.track === this.keyHandle?.track && handle?.tick === this.keyHandle?.tick && this.handleFor === this.sim;
+    if (same) return; // it stands where it stood (see showTick)
+    this.handleFor = this.sim;
     this.keyHandle = handle;
     this.gizmo.enabled = handle !== null;
     this.gizmo.getHelper().visible = handle !== null;
