@@ -87,6 +87,8 @@ export class MovePanel {
   private inFlight = false;
   /** When the oldest edit not yet sent to be simulated was made (0: none): its outcome shown ends a resimMs figure. */
   private unansweredSince = 0;
+  /** What the head's controls show (renderHead). */
+  private headShows = "";
   private readonly resimMs: number[] = [];
   private lastFrame = 0;
   private dragLabel = "";
@@ -319,6 +321,23 @@ export class MovePanel {
   private renderHead(): void {
     const doc = this.host.document();
     const moves = doc?.moves ?? [];
+    // Built again only when what it shows changed: most edits are a key's, and the head's dozen
+    // controls made again cost about a millisecond of each.
+    const move = this.currentMove();
+    const shows = JSON.stringify([
+      moves.map((m) => m.name),
+      this.selected,
+      move?.duration,
+      move?.after,
+      this.playing,
+      this.speed,
+      this.loop,
+      this.opponent,
+      this.ripple,
+      this.ghost,
+    ]);
+    if (shows === this.headShows) return;
+    this.headShows = shows;
     const select = el("select", { id: "move-select", "aria-label": "Move" });
     for (const m of moves) select.append(el("option", { value: m.name, text: m.name, selected: m.name === this.selected }));
     select.addEventListener("change", () => {
@@ -330,7 +349,6 @@ export class MovePanel {
     });
     const add = el("button", { type: "button", id: "move-new", text: "New move" });
     add.addEventListener("click", () => this.newMove());
-    const move = this.currentMove();
     const name = el("input", { id: "move-name", "aria-label": "Move name", value: move?.name ?? "", disabled: !move });
     name.addEventListener("change", () => this.rename(name.value));
     const duration = el("input", {
@@ -626,7 +644,12 @@ export class MovePanel {
     const before = this.unansweredSince;
     this.edited();
     const ok = this.host.run(command);
-    if (!ok) this.unansweredSince = before;
+    if (!ok) {
+      this.unansweredSince = before;
+      // A refused value (a duration out of range) must not stay typed in its field.
+      this.headShows = "";
+      this.renderHead();
+    }
     return ok;
   }
 }
