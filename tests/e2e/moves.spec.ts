@@ -192,6 +192,12 @@ test("the duel's slash hits the dummy opponent, and a missed key says why", asyn
   await page.locator("#move-key-x").fill("1.6");
   await page.locator("#move-key-x").press("Enter");
   await expect(page.locator("#move-flags li").first()).toContainText("Right hand key at 0.40 s: missed by", { timeout: 15_000 });
+
+  // A time past the move's end is refused, and its field shows the key's own time again.
+  await page.locator("#move-key-t").fill("9");
+  await page.locator("#move-key-t").press("Enter");
+  await expect(page.locator("#move-key-t")).toHaveValue("0.4");
+  expect((await getDocument(page)).moves[0].tracks.rightHand[1].t).toBe(0.4);
 });
 
 /**

@@ -646,9 +646,10 @@ export class MovePanel {
     const ok = this.host.run(command);
     if (!ok) {
       this.unansweredSince = before;
-      // A refused value (a duration out of range) must not stay typed in its field.
+      // A refused value (a duration out of range, a key's time past the end) must not stay typed in its field.
       this.headShows = "";
       this.renderHead();
+      this.renderInspector();
     }
     return ok;
   }
