@@ -87,13 +87,16 @@ void ww_RefreshFloorPoints(wwPhysWorld* w)
 }
 
 // The rows' arms and effective masses for the bodies' current poses (the substep's
-// start, then again after the positions moved).
-void ww_PrepareFloor(wwPhysWorld* w, const wwIsland* island)
+// start, then again after the positions moved); `movedOnly`: only the rows of bodies the
+// projection moved, the others are where the move left them.
+void ww_PrepareFloor(wwPhysWorld* w, const wwIsland* island, bool movedOnly)
 {
 	for (int32_t i = island->floor0; i < island->floor1; ++i)
 	{
 		wwFloorRow* row = w->floorRows + i;
 		const wwPhysBody* b = w->bodies + row->body;
+		if (movedOnly && b->movedAt <= 1)
+			continue;
 		wwVec3 r = wwQuatRotate(b->q, b->floorLocal[row->point]);
 		r.z -= b->floorRadius[row->point];
 		row->r = r;

@@ -369,7 +369,7 @@ void ww_UpdateAttached(wwPhysWorld* w, int32_t body0, int32_t body1);
 
 // phys_contact.c
 void ww_FindContacts(wwPhysWorld* w);
-void ww_PrepareFloor(wwPhysWorld* w, const wwIsland* island);
+void ww_PrepareFloor(wwPhysWorld* w, const wwIsland* island, bool movedOnly);
 void ww_WarmStartContacts(wwPhysWorld* w, const wwIsland* island);
 void ww_SolveContacts(wwPhysWorld* w, const wwIsland* island, bool useBias);
 void ww_FinishContactsSubstep(wwPhysWorld* w);

@@ -332,14 +332,17 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep,
 		wwJointSolve* s = w->solve + i;
 		const wwPhysBody* a = w->bodies + j->a;
 		const wwPhysBody* b = w->bodies + j->b;
-		if (!armsKept)
+		// Or the projection before this substep moved neither body (every joint of both was
+		// within WW_PROJECT_SLOP): the arms and angles of the move are still theirs.
+		bool kept = armsKept || (!firstSubstep && a->movedAt <= 1 && b->movedAt <= 1);
+		if (!kept)
 		{
 			s->rA = wwQuatRotate(a->q, j->localA);
 			s->rB = wwQuatRotate(b->q, j->localB);
 		}
 		if (firstSubstep)
 			s->pointMass = ww_PointMassMatrix(a, b, s->rA, s->rB);
-		if (!armsKept || ww_TurnsFast(w, a, b))
+		if (!kept || ww_TurnsFast(w, a, b))
 			ww_JointAngles(w, j, s, a->q, b->q);
 		// The angular masses below are taken at the tick's first substep and for a near
 		// limit; most joints in most substeps need none.
@@ -656,7 +659,9 @@ static bool ww_PastLimit(const wwPhysJoint* j, wwQuat rel, wwVec3 ax, wwVec3 bx)
 	return sc * j->coneCos - cc * j->coneSin > 0.0;
 }
 
-// Anchor gaps the projection leaves alone (m): below this a second sweep skips the joint.
+// Anchor gaps the projection leaves alone (m): below this a sweep, the first too, skips
+// the joint, and a body no joint moved keeps its arms and floor rows into the next
+// substep (half the first sweeps' joints are open by under 0.16 mm on the bench move).
 // A quarter of the millimetre a joint may open: at 0.1 mm the last substep's sweeps went
 // on longer, chasing gaps a tenth of the goal (the bench move's worst gap the same).
 #define WW_PROJECT_SLOP 2.5e-4
@@ -800,7 +805,7 @@ static void ww_ProjectBlock(
 // rows leave behind in a whip: velocities are untouched, so it adds no energy; a limit is
 // projected only past its range, as one block with its anchor (ww_ProjectBlock). The
 // point rows alone use the mass of the relax pass (the same pose but for the
-// projection's own small turns). The first sweep visits every joint; the later ones only
+// projection's own small turns). The first sweep visits every joint (and moves those open past the slop); the later ones only
 // the joints the sweep before left open (the later joints of a chain reopen the earlier
 // ones) and the limits it found past. Returns how many joints it moved.
 static int32_t ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool second)
@@ -847,7 +852,7 @@ static int32_t ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool seco
 		}
 		if (!point)
 			continue;
-		if (second && ww_Dot3(c, c) < WW_PROJECT_SLOP * WW_PROJECT_SLOP)
+		if (ww_Dot3(c, c) < WW_PROJECT_SLOP * WW_PROJECT_SLOP)
 		{
 			s->closedAt = w->projectMoves;
 			continue;
@@ -876,7 +881,7 @@ void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island, bool lastSubstep)
 		if (ww_ProjectSweep(w, island, true) == 0)
 			break;
 	for (int32_t i = island->body0; i < island->body1; ++i)
-		if (w->bodies[i].invMass > 0.0)
+		if (w->bodies[i].invMass > 0.0 && w->bodies[i].movedAt > 1)
 			w->bodies[i].q = wwQuatNormalize(w->bodies[i].q);
 }
 

@@ -655,13 +655,14 @@ static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
 {
 	// Whether the bodies have turned since the joints' arms and the floor rows were last
 	// taken (after the move, for the relax passes): not when the substep before was not
-	// projected, and then they are reused, the same numbers.
+	// projected, and then they are reused, the same numbers; after a projection, those of
+	// the bodies it did not move are (ww_PrepareJoints, ww_PrepareFloor).
 	bool turned = true;
 	for (int32_t s = 0; s < w->def.substeps; ++s)
 	{
 		ww_PrepareJoints(w, island, s == 0, !turned);
 		if (turned)
-			ww_PrepareFloor(w, island);
+			ww_PrepareFloor(w, island, s > 0);
 		ww_IntegrateVelocities(w, island);
 		ww_WarmStartJoints(w, island);
 		ww_WarmStartContacts(w, island);
@@ -673,7 +674,7 @@ static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
 		// measured before the move would let the joint close the old gap a second time).
 		ww_RefreshInertia(w, island->body0, island->body1);
 		ww_RefreshJoints(w, island);
-		ww_PrepareFloor(w, island);
+		ww_PrepareFloor(w, island, false);
 		ww_SolveJoints(w, island, false, true);
 		ww_SolveContacts(w, island, false);
 		for (int r = 1; r < WW_RELAX_PASSES; ++r)
