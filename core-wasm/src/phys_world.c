@@ -518,9 +518,22 @@ void wwPhysWorld_SetFloorHeight(wwPhysWorld* w, int32_t body, double height)
 // from gaining energy, which the explicit term does.
 static wwVec3 ww_SolveGyroscopic(const wwPhysBody* b, wwVec3 wWorld, double h)
 {
+	wwVec3 I = b->inertia;
+	if (I.x == I.y)
+	{
+		// A body symmetric about its z axis a (a capsule, most of a figure): with d = Iz - Ix
+		// and wz = a . w, f = h w x Iw = -h d wz (a x w) is across a, J's row along a is Iz
+		// alone (dw along a is 0), and across a J is Ix - c (a x .) with c = h d wz, whose
+		// inverse is (Ix + c (a x .)) / (Ix^2 + c^2): the same Newton step without the
+		// body frame or a 3x3 inverse.
+		wwVec3 a = ww_QAxisZ(b->q);
+		double c = h * (I.z - I.x) * ww_Dot3(a, wWorld);
+		wwVec3 f = ww_Scale3(-c, ww_Cross3(a, wWorld));
+		wwVec3 dw = ww_Scale3(1.0 / (I.x * I.x + c * c), ww_MulAdd3(ww_Scale3(I.x, f), c, ww_Cross3(a, f)));
+		return ww_Sub3(wWorld, dw);
+	}
 	wwQuat qc = wwQuatConj(b->q);
 	wwVec3 w = wwQuatRotate(qc, wWorld);
-	wwVec3 I = b->inertia;
 	wwVec3 Iw = ww_V3(I.x * w.x, I.y * w.y, I.z * w.z);
 	wwVec3 f = ww_Scale3(h, ww_Cross3(w, Iw));
 	// J = I + h (skew(w) I - skew(I w)): its diagonal is I's (the skews' is zero).

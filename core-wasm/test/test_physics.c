@@ -130,6 +130,80 @@ static int test_free_body_energy(void)
 	return 0;
 }
 
+// A torque-free symmetric top (a capsule, the symmetric case of the gyroscopic step,
+// ww_SolveGyroscopic) spun about an axis 0.6 rad off its own: its angular momentum keeps
+// its direction and its axis keeps its angle to it while precessing about it, and it
+// gains no energy. The implicit step damps the precession (L shrinks, about 10% in
+// 10 s here), so only the direction is held tightly. Without the gyroscopic term w
+// stays fixed instead and L turns by 70 degrees.
+static wwVec3 ww_TopMomentum(const wwPhysWorld* w, int32_t body, double ix, double iz)
+{
+	wwBodyState s = wwPhysWorld_GetBody(w, body);
+	wwVec3 axis = wwQuatRotate(s.rotation, (wwVec3){ 0, 0, 1 });
+	double along = s.angularVelocity.x * axis.x + s.angularVelocity.y * axis.y + s.angularVelocity.z * axis.z;
+	// I w = Ix w + (Iz - Ix) (a . w) a for a body symmetric about a.
+	return (wwVec3){ ix * s.angularVelocity.x + (iz - ix) * along * axis.x, ix * s.angularVelocity.y + (iz - ix) * along * axis.y,
+		ix * s.angularVelocity.z + (iz - ix) * along * axis.z };
+}
+
+static double ww_Angle(wwVec3 a, wwVec3 b)
+{
+	double c =
+		(a.x * b.x + a.y * b.y + a.z * b.z) / sqrt((a.x * a.x + a.y * a.y + a.z * a.z) * (b.x * b.x + b.y * b.y + b.z * b.z));
+	return acos(c > 1.0 ? 1.0 : (c < -1.0 ? -1.0 : c));
+}
+
+static int test_symmetric_top(void)
+{
+	wwContext* context = ww_TestContext();
+	wwPhysWorld* w = ww_World(context, false);
+	wwBodyDef def = wwDefaultBodyDef();
+	def.floorContact = false;
+	def.shape.radius = 0.1;
+	def.shape.halfLength = 0.15;
+	def.mass = 2.0;
+	int32_t top = wwPhysWorld_CreateBody(w, &def);
+	// The moments from the kinetic energy of unit spins about x and z.
+	wwBodyState s = wwPhysWorld_GetBody(w, top);
+	s.angularVelocity = (wwVec3){ 1, 0, 0 };
+	wwPhysWorld_SetBody(w, top, &s);
+	double ix = 2.0 * wwPhysWorld_GetBodyKineticEnergy(w, top);
+	s.angularVelocity = (wwVec3){ 0, 0, 1 };
+	wwPhysWorld_SetBody(w, top, &s);
+	double iz = 2.0 * wwPhysWorld_GetBodyKineticEnergy(w, top);
+	s.angularVelocity = (wwVec3){ 4.0 * sin(0.6), 0, 4.0 * cos(0.6) };
+	wwPhysWorld_SetBody(w, top, &s);
+	wwVec3 l0 = ww_TopMomentum(w, top, ix, iz);
+	double len0 = sqrt(l0.x * l0.x + l0.y * l0.y + l0.z * l0.z);
+	double e0 = wwPhysWorld_GetBodyKineticEnergy(w, top), most = 1.0, turnL = 0.0, cone0 = -1.0, coneDrift = 0.0, lenDrift = 0.0;
+	wwVec3 axis0 = wwQuatRotate(wwPhysWorld_GetBody(w, top).rotation, (wwVec3){ 0, 0, 1 });
+	double precessed = 0.0;
+	for (int t = 0; t < 600; ++t)
+	{
+		wwPhysWorld_Step(w);
+		wwVec3 l = ww_TopMomentum(w, top, ix, iz);
+		wwVec3 axis = wwQuatRotate(wwPhysWorld_GetBody(w, top).rotation, (wwVec3){ 0, 0, 1 });
+		double e = wwPhysWorld_GetBodyKineticEnergy(w, top) / e0, len = sqrt(l.x * l.x + l.y * l.y + l.z * l.z);
+		double cone = ww_Angle(axis, l);
+		cone0 = cone0 < 0.0 ? cone : cone0;
+		most = e > most ? e : most;
+		turnL = fmax(turnL, ww_Angle(l, l0));
+		coneDrift = fmax(coneDrift, fabs(cone - cone0));
+		lenDrift = fmax(lenDrift, fabs(len / len0 - 1.0));
+		precessed = fmax(precessed, ww_Angle(axis, axis0));
+	}
+	double end = wwPhysWorld_GetBodyKineticEnergy(w, top) / e0;
+	printf("  symmetric top: L turned at most %.4f deg, |L| within %.4f%%, axis to L within %.4f deg of its start, "
+		   "axis precessed up to %.2f rad; energy largest x%.5f, end x%.5f\n",
+		turnL * 180.0 / PI, 100.0 * lenDrift, coneDrift * 180.0 / PI, precessed, most, end);
+	ENSURE(turnL < 1.5 * PI / 180.0 && coneDrift < 3.0 * PI / 180.0);
+	ENSURE(precessed > 0.5); // it did precess
+	ENSURE(most <= 1.01 && end > 0.8);
+	wwDestroyPhysWorld(w);
+	wwDestroyContext(context);
+	return 0;
+}
+
 // A limit is measured and solved only near it (WW_LIMIT_MARGIN) or when the joint turns
 // fast; a joint far from its cone but spun through all of it within one substep must
 // still stop at the cone. One substep a tick, so nothing later in the tick repairs a
@@ -865,6 +939,7 @@ int test_physics(void)
 {
 	RUN_TEST(test_pendulum_period);
 	RUN_TEST(test_free_body_energy);
+	RUN_TEST(test_symmetric_top);
 	RUN_TEST(test_limit_far_and_fast);
 	RUN_TEST(test_joint_drift_and_limits);
 	RUN_TEST(test_drive_budget);
