@@ -677,7 +677,7 @@ static bool ww_PastLimit(const wwPhysJoint* j, wwQuat rel, wwVec3 ax, wwVec3 bx)
 
 // Solves the small symmetric positive definite system K x = b in place (n <= 5, K row
 // major n x n) by Cholesky; false when K is not positive definite.
-static bool ww_SolveSpd(double* k, double* b, int n)
+static inline __attribute__((always_inline)) bool ww_SolveSpd(double* k, double* b, int n)
 {
 	for (int c = 0; c < n; ++c)
 	{
@@ -749,7 +749,7 @@ static void ww_ProjectBlock(
 {
 	int n = (point ? 3 : 0) + rows, p = point ? 3 : 0;
 	double k[25], x[5];
-	memset(k, 0, sizeof(k));
+	memset(k, 0, sizeof(double) * (size_t)(n * n));
 	if (point)
 	{
 		double m = a->invMass + b->invMass;
@@ -780,7 +780,28 @@ static void ww_ProjectBlock(
 			k[(p + r) * n + p + q] = k[(p + q) * n + p + r] = ww_Dot3(axis[q], ww_Add3(ia[r], ib[r]));
 		x[p + r] = fix[r];
 	}
-	if (!ww_SolveSpd(k, x, n))
+	// The block's size as a constant for each case: the solve's loops unrolled (the same
+	// arithmetic in the same order).
+	bool solved = false;
+	switch (n)
+	{
+		case 1:
+			solved = ww_SolveSpd(k, x, 1);
+			break;
+		case 2:
+			solved = ww_SolveSpd(k, x, 2);
+			break;
+		case 4:
+			solved = ww_SolveSpd(k, x, 4);
+			break;
+		case 5:
+			solved = ww_SolveSpd(k, x, 5);
+			break;
+		default:
+			solved = ww_SolveSpd(k, x, n);
+			break;
+	}
+	if (!solved)
 		return;
 	wwVec3 lp = point ? ww_V3(x[0], x[1], x[2]) : ww_V3(0, 0, 0), ang = { 0, 0, 0 };
 	for (int r = 0; r < rows; ++r)
