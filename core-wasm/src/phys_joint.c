@@ -292,9 +292,11 @@ static void ww_JointAngles(const wwPhysWorld* w, const wwPhysJoint* j, wwJointSo
 // block's mass through the move (it was taken at the tick's first substep or at a later
 // move), and its angles through a substep start that follows no projection. The mass
 // only scales an impulse the next pass corrects, and turned by at most four times this
-// in a tick it is a few percent off; a faster body's is taken again after every move
-// (kept for the whole tick, the whipped 10:1 chain blew up).
-#define WW_MASS_TURN 0.01
+// in a tick it is under a tenth off; a faster body's is taken again after every move
+// (kept for the whole tick, the whipped 10:1 chain blew up). At 0.01 rad the bench move's
+// gap, overshoot and every test measured the same for 2% more instructions; at 0.03
+// another 0.5% fewer.
+#define WW_MASS_TURN 0.02
 
 // Whether either body of the joint turns by more than WW_MASS_TURN in a substep.
 static bool ww_TurnsFast(const wwPhysWorld* w, const wwPhysBody* a, const wwPhysBody* b)
@@ -320,8 +322,8 @@ void ww_PrepareJointsTick(wwPhysWorld* w)
 // it was computed at differs from this one only by the projection's small corrections.
 // `armsKept`: no body has turned since ww_RefreshJoints took the arms (the substep before
 // was not projected), so they are still exact; and a slowly turning joint's angles, which
-// it moved on by the substep's turn to first order (under WW_MASS_TURN: off by under a
-// ten-thousandth of a radian, the square of the turn), are kept too. They are measured
+// it moved on by the substep's turn to first order (under WW_MASS_TURN: off by under
+// 4e-4 rad, the square of the turn), are kept too. They are measured
 // again at every substep that follows a projection, whose turns they have not seen, and
 // at the tick's first.
 void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep, bool armsKept)
