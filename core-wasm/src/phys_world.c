@@ -730,7 +730,11 @@ void wwPhysWorld_Step(wwPhysWorld* w)
 	int32_t islands = ww_BuildIslands(w);
 	for (int32_t i = 0; i < islands; ++i)
 		ww_SolveIsland(w, w->islands + i);
-	ww_RefreshInertia(w, 0, w->bodyCount);
+	// The inertias of the bodies the last substep's projection turned: every other body's
+	// is the one its last move took (a body asleep has not turned), the same numbers.
+	for (int32_t i = 0; i < w->bodyCount; ++i)
+		if (w->bodies[i].movedAt > 1)
+			ww_RefreshInertia(w, i, i + 1);
 	ww_FinishJointsTick(w);
 	ww_ReportContacts(w);
 	w->tick++;
