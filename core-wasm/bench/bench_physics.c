@@ -154,6 +154,10 @@ int main(int argc, char** argv)
 		wwDestroyContext(context);
 		return 0;
 	}
+	// Untimed first: under Node the wasm engine compiles the step's optimised code on
+	// background threads after its first calls, and their CPU time counts in this
+	// process's clock; the first row took it (up to twice its steady figure) until this.
+	ww_TimeCrowd(1, 4, 300, 5);
 	double one = ww_TimeCrowd(1, 4, 300, 5);
 	double oneSubstep = ww_TimeCrowd(1, 1, 300, 5);
 	double crowd = ww_TimeCrowd(100, 4, 30, 2);
