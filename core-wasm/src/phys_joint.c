@@ -292,9 +292,11 @@ static void ww_JointAngles(const wwPhysWorld* w, const wwPhysJoint* j, wwJointSo
 // block's mass through the move (it was taken at the tick's first substep or at a later
 // move), and its angles through a substep start that follows no projection. The mass
 // only scales an impulse the next pass corrects, and turned by at most four times this
-// in a tick it is a few percent off; a faster body's is taken again after every move
-// (kept for the whole tick, the whipped 10:1 chain blew up).
-#define WW_MASS_TURN 0.01
+// in a tick it is under a tenth off; a faster body's is taken again after every move
+// (kept for the whole tick, the whipped 10:1 chain blew up). At 0.01 rad the bench move's
+// gap, overshoot and every test measured the same for 2% more instructions; at 0.03
+// another 0.5% fewer.
+#define WW_MASS_TURN 0.02
 
 // Whether either body of the joint turns by more than WW_MASS_TURN in a substep.
 static bool ww_TurnsFast(const wwPhysWorld* w, const wwPhysBody* a, const wwPhysBody* b)
@@ -320,8 +322,8 @@ void ww_PrepareJointsTick(wwPhysWorld* w)
 // it was computed at differs from this one only by the projection's small corrections.
 // `armsKept`: no body has turned since ww_RefreshJoints took the arms (the substep before
 // was not projected), so they are still exact; and a slowly turning joint's angles, which
-// it moved on by the substep's turn to first order (under WW_MASS_TURN: off by under a
-// ten-thousandth of a radian, the square of the turn), are kept too. They are measured
+// it moved on by the substep's turn to first order (under WW_MASS_TURN: off by under
+// 4e-4 rad, the square of the turn), are kept too. They are measured
 // again at every substep that follows a projection, whose turns they have not seen, and
 // at the tick's first.
 void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep, bool armsKept)
@@ -332,14 +334,17 @@ void ww_PrepareJoints(wwPhysWorld* w, const wwIsland* island, bool firstSubstep,
 		wwJointSolve* s = w->solve + i;
 		const wwPhysBody* a = w->bodies + j->a;
 		const wwPhysBody* b = w->bodies + j->b;
-		if (!armsKept)
+		// Or the projection before this substep moved neither body (every joint of both was
+		// within WW_PROJECT_SLOP): the arms and angles of the move are still theirs.
+		bool kept = armsKept || (!firstSubstep && a->movedAt <= 1 && b->movedAt <= 1);
+		if (!kept)
 		{
 			s->rA = wwQuatRotate(a->q, j->localA);
 			s->rB = wwQuatRotate(b->q, j->localB);
 		}
 		if (firstSubstep)
 			s->pointMass = ww_PointMassMatrix(a, b, s->rA, s->rB);
-		if (!armsKept || ww_TurnsFast(w, a, b))
+		if (!kept || ww_TurnsFast(w, a, b))
 			ww_JointAngles(w, j, s, a->q, b->q);
 		// The angular masses below are taken at the tick's first substep and for a near
 		// limit; most joints in most substeps need none.
@@ -656,7 +661,9 @@ static bool ww_PastLimit(const wwPhysJoint* j, wwQuat rel, wwVec3 ax, wwVec3 bx)
 	return sc * j->coneCos - cc * j->coneSin > 0.0;
 }
 
-// Anchor gaps the projection leaves alone (m): below this a second sweep skips the joint.
+// Anchor gaps the projection leaves alone (m): below this a sweep, the first too, skips
+// the joint, and a body no joint moved keeps its arms and floor rows into the next
+// substep (half the first sweeps' joints are open by under 0.16 mm on the bench move).
 // A quarter of the millimetre a joint may open: at 0.1 mm the last substep's sweeps went
 // on longer, chasing gaps a tenth of the goal (the bench move's worst gap the same).
 #define WW_PROJECT_SLOP 2.5e-4
@@ -672,7 +679,7 @@ static bool ww_PastLimit(const wwPhysJoint* j, wwQuat rel, wwVec3 ax, wwVec3 bx)
 
 // Solves the small symmetric positive definite system K x = b in place (n <= 5, K row
 // major n x n) by Cholesky; false when K is not positive definite.
-static bool ww_SolveSpd(double* k, double* b, int n)
+static inline __attribute__((always_inline)) bool ww_SolveSpd(double* k, double* b, int n)
 {
 	for (int c = 0; c < n; ++c)
 	{
@@ -744,7 +751,7 @@ static void ww_ProjectBlock(
 {
 	int n = (point ? 3 : 0) + rows, p = point ? 3 : 0;
 	double k[25], x[5];
-	memset(k, 0, sizeof(k));
+	memset(k, 0, sizeof(double) * (size_t)(n * n));
 	if (point)
 	{
 		double m = a->invMass + b->invMass;
@@ -775,7 +782,28 @@ static void ww_ProjectBlock(
 			k[(p + r) * n + p + q] = k[(p + q) * n + p + r] = ww_Dot3(axis[q], ww_Add3(ia[r], ib[r]));
 		x[p + r] = fix[r];
 	}
-	if (!ww_SolveSpd(k, x, n))
+	// The block's size as a constant for each case: the solve's loops unrolled (the same
+	// arithmetic in the same order).
+	bool solved = false;
+	switch (n)
+	{
+		case 1:
+			solved = ww_SolveSpd(k, x, 1);
+			break;
+		case 2:
+			solved = ww_SolveSpd(k, x, 2);
+			break;
+		case 4:
+			solved = ww_SolveSpd(k, x, 4);
+			break;
+		case 5:
+			solved = ww_SolveSpd(k, x, 5);
+			break;
+		default:
+			solved = ww_SolveSpd(k, x, n);
+			break;
+	}
+	if (!solved)
 		return;
 	wwVec3 lp = point ? ww_V3(x[0], x[1], x[2]) : ww_V3(0, 0, 0), ang = { 0, 0, 0 };
 	for (int r = 0; r < rows; ++r)
@@ -800,7 +828,7 @@ static void ww_ProjectBlock(
 // rows leave behind in a whip: velocities are untouched, so it adds no energy; a limit is
 // projected only past its range, as one block with its anchor (ww_ProjectBlock). The
 // point rows alone use the mass of the relax pass (the same pose but for the
-// projection's own small turns). The first sweep visits every joint; the later ones only
+// projection's own small turns). The first sweep visits every joint (and moves those open past the slop); the later ones only
 // the joints the sweep before left open (the later joints of a chain reopen the earlier
 // ones) and the limits it found past. Returns how many joints it moved.
 static int32_t ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool second)
@@ -847,7 +875,7 @@ static int32_t ww_ProjectSweep(wwPhysWorld* w, const wwIsland* island, bool seco
 		}
 		if (!point)
 			continue;
-		if (second && ww_Dot3(c, c) < WW_PROJECT_SLOP * WW_PROJECT_SLOP)
+		if (ww_Dot3(c, c) < WW_PROJECT_SLOP * WW_PROJECT_SLOP)
 		{
 			s->closedAt = w->projectMoves;
 			continue;
@@ -876,7 +904,7 @@ void ww_ProjectJoints(wwPhysWorld* w, const wwIsland* island, bool lastSubstep)
 		if (ww_ProjectSweep(w, island, true) == 0)
 			break;
 	for (int32_t i = island->body0; i < island->body1; ++i)
-		if (w->bodies[i].invMass > 0.0)
+		if (w->bodies[i].invMass > 0.0 && w->bodies[i].movedAt > 1)
 			w->bodies[i].q = wwQuatNormalize(w->bodies[i].q);
 }
 

@@ -518,9 +518,22 @@ void wwPhysWorld_SetFloorHeight(wwPhysWorld* w, int32_t body, double height)
 // from gaining energy, which the explicit term does.
 static wwVec3 ww_SolveGyroscopic(const wwPhysBody* b, wwVec3 wWorld, double h)
 {
+	wwVec3 I = b->inertia;
+	if (I.x == I.y)
+	{
+		// A body symmetric about its z axis a (a capsule, most of a figure): with d = Iz - Ix
+		// and wz = a . w, f = h w x Iw = -h d wz (a x w) is across a, J's row along a is Iz
+		// alone (dw along a is 0), and across a J is Ix - c (a x .) with c = h d wz, whose
+		// inverse is (Ix + c (a x .)) / (Ix^2 + c^2): the same Newton step without the
+		// body frame or a 3x3 inverse.
+		wwVec3 a = ww_QAxisZ(b->q);
+		double c = h * (I.z - I.x) * ww_Dot3(a, wWorld);
+		wwVec3 f = ww_Scale3(-c, ww_Cross3(a, wWorld));
+		wwVec3 dw = ww_Scale3(1.0 / (I.x * I.x + c * c), ww_MulAdd3(ww_Scale3(I.x, f), c, ww_Cross3(a, f)));
+		return ww_Sub3(wWorld, dw);
+	}
 	wwQuat qc = wwQuatConj(b->q);
 	wwVec3 w = wwQuatRotate(qc, wWorld);
-	wwVec3 I = b->inertia;
 	wwVec3 Iw = ww_V3(I.x * w.x, I.y * w.y, I.z * w.z);
 	wwVec3 f = ww_Scale3(h, ww_Cross3(w, Iw));
 	// J = I + h (skew(w) I - skew(I w)): its diagonal is I's (the skews' is zero).
@@ -655,13 +668,14 @@ static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
 {
 	// Whether the bodies have turned since the joints' arms and the floor rows were last
 	// taken (after the move, for the relax passes): not when the substep before was not
-	// projected, and then they are reused, the same numbers.
+	// projected, and then they are reused, the same numbers; after a projection, those of
+	// the bodies it did not move are (ww_PrepareJoints, ww_PrepareFloor).
 	bool turned = true;
 	for (int32_t s = 0; s < w->def.substeps; ++s)
 	{
 		ww_PrepareJoints(w, island, s == 0, !turned);
 		if (turned)
-			ww_PrepareFloor(w, island);
+			ww_PrepareFloor(w, island, s > 0);
 		ww_IntegrateVelocities(w, island);
 		ww_WarmStartJoints(w, island);
 		ww_WarmStartContacts(w, island);
@@ -673,7 +687,7 @@ static void ww_SolveIsland(wwPhysWorld* w, const wwIsland* island)
 		// measured before the move would let the joint close the old gap a second time).
 		ww_RefreshInertia(w, island->body0, island->body1);
 		ww_RefreshJoints(w, island);
-		ww_PrepareFloor(w, island);
+		ww_PrepareFloor(w, island, false);
 		ww_SolveJoints(w, island, false, true);
 		ww_SolveContacts(w, island, false);
 		for (int r = 1; r < WW_RELAX_PASSES; ++r)
@@ -716,7 +730,11 @@ void wwPhysWorld_Step(wwPhysWorld* w)
 	int32_t islands = ww_BuildIslands(w);
 	for (int32_t i = 0; i < islands; ++i)
 		ww_SolveIsland(w, w->islands + i);
-	ww_RefreshInertia(w, 0, w->bodyCount);
+	// The inertias of the bodies the last substep's projection turned: every other body's
+	// is the one its last move took (a body asleep has not turned), the same numbers.
+	for (int32_t i = 0; i < w->bodyCount; ++i)
+		if (w->bodies[i].movedAt > 1)
+			ww_RefreshInertia(w, i, i + 1);
 	ww_FinishJointsTick(w);
 	ww_ReportContacts(w);
 	w->tick++;
