@@ -15,6 +15,19 @@
 // swap and crossing crowds jam). Gap steering, which shares the avoidance between
 // movers, resolves those collisions instead; the records keep their case.
 #define WW_CROWD 2
+// A unit on the last leg to its goal that saw this many others at its last sampling is
+// arriving in a dense crowd: it steers round the units standing on their goals instead of
+// going straight at them and asking each to make way (case 3.1). Where many arrive at once
+// (two crowds of 500 crossing an open field into each other's places), the straight way
+// through the ones that arrived first asked one after another off its goal: about 30 stood
+// off their goals at any moment, and the askers lost time behind them. Not in a thinner
+// crowd (the 250-unit crowds arrived later with it: the detours cost more than the asking),
+// nor on the way (MAP12's crossing: units passing busy doors have to ask the arrived ones
+// standing in them).
+#define WW_DENSE_CROWD 5
+// How often (ticks, staggered by slot) a unit that arrived off its goal looks whether the
+// goal is free to walk back to.
+#define WW_BACK_TO_GOAL_TICKS 30
 
 // ---- the integrator ----
 
@@ -389,7 +402,8 @@ void ww_BuildBroadPhase(wwWorld* w)
 		e->soft = u->soft;
 		e->unit = i;
 		e->shared = ww_UnitIsMoving(u) && u->state != WW_UNIT_HOLDING;
-		e->yields = u->moveOut != 0 ? 2 : (u->state != WW_UNIT_HOLDING && !e->shared);
+		e->yields =
+			u->moveOut != 0 ? 2 : (u->state == WW_UNIT_HOLDING || e->shared ? 0 : (u->state == WW_UNIT_REACHED_GOAL ? 3 : 1));
 		e->moving = ww_UnitIsMoving(u) || u->speed > 0.0;
 		e->pad = 0;
 		e->predMinX = u->predMinX;
@@ -1254,6 +1268,15 @@ static void ww_StateLoop(wwWorld* w, uint32_t slot, wwSteer* st)
 		else if (u->state == WW_UNIT_REACHED_GOAL && (u->order == WW_ORDER_MOVE || u->order == WW_ORDER_PATROL))
 			ww_SetUnitPathToPoint(w, slot);
 	}
+	if (u->state == WW_UNIT_REACHED_GOAL && u->moveOut == 0 && u->order == WW_ORDER_MOVE && u->group == WW_NO_INDEX &&
+		p->orderCount > 0 && (slot + (uint32_t)w->s.tick) % WW_BACK_TO_GOAL_TICKS == 0)
+	{
+		// Off its goal after arriving (it made way, was pushed, or claimed a crowded goal) and
+		// the goal free again: it walks back, as a formation member does to its slot.
+		double x = p->orderX[p->orderCount - 1], y = p->orderY[p->orderCount - 1], dx = x - u->x, dy = y - u->y;
+		if (dx * dx + dy * dy > u->soft * u->soft && !ww_GoalTaken(w, slot, x, y))
+			ww_SetUnitPathToPoint(w, slot);
+	}
 	if (!u->avoiding && !u->moveOut && u->blockedTicks > 15 && u->blockedBy != WW_NO_INDEX && ww_UnitIsMoving(u) &&
 		u->crowd < WW_CROWD)
 	{
@@ -1717,14 +1740,18 @@ static void ww_GatherAvoid(const wwWorld* w, uint32_t slot, wwAvoidGather* g, co
 {
 	const wwUnit* u = w->units + slot;
 	bool formed = u->group != WW_NO_INDEX && u->order == WW_ORDER_FORMATION;
+	const wwUnitPath* path = w->paths + slot;
+	bool dense = u->crowd >= WW_DENSE_CROWD && u->finalPoint && path->cornerIndex + 1 >= path->cornerCount;
 	double oncomingSpeed = -0.3 * u->maxSpeed;
 	for (uint32_t i = 0; i < count; ++i)
 	{
 		const wwCellEntry* e = sighted[i].e;
 		double d2 = sighted[i].d2;
 		// Not avoided: members of our formed formation, and lower-priority units that are
-		// stopped or making way (cases 3.1 and 3.3: we ask or push them instead).
-		if ((formed && ww_SameFormation(w, u, w->units + e->unit)) || (e->yields && ww_UnitIsHigher(w, slot, e->unit)))
+		// stopped or making way (cases 3.1 and 3.3: we ask or push them instead), but for
+		// units standing on their goals when we arrive in a dense crowd (WW_DENSE_CROWD).
+		bool asked = e->yields && ww_UnitIsHigher(w, slot, e->unit) && !(dense && e->yields == 3);
+		if ((formed && ww_SameFormation(w, u, w->units + e->unit)) || asked)
 			continue;
 		// Up to WW_AVOID_MAX: when full (a max-heap on d2 from then on), the new one
 		// replaces the farthest if nearer. The choice of velocity does not depend on

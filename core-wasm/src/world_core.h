@@ -255,7 +255,7 @@ typedef struct wwCellEntry
 	double predMinX, predMinY, predMaxX, predMaxY; // bounds of the predicted positions
 	uint32_t unit;
 	uint8_t shared; // a mover that shares avoidance (not holding, has an order or moves out)
-	uint8_t yields; // 1 stopped and not holding (can be asked to make way), 2 making way now; 0 else
+	uint8_t yields; // 1 stopped and not holding (can be asked to make way), 2 making way now, 3 as 1 on its goal; 0 else
 	uint8_t moving; // has an order to carry out or is not at rest (ww_UnitIsMoving or speed > 0)
 	uint8_t pad;
 } wwCellEntry;

@@ -211,6 +211,41 @@ static int testCaseAskToMove(void)
 	return 0;
 }
 
+// A unit standing on its goal in a corridor two units wide cannot step aside for a
+// higher-priority unit coming through: it is pushed ahead (case 3.3), and when the push
+// ends it stands off its goal, still counted as arrived. With its goal free it walks back
+// onto it (before, it stayed where the push left it, out in the room beyond, reporting
+// ReachedGoal off a free goal: the 1,000-unit crowds lost dozens of goals so).
+static int testArrivedWalksBackToFreedGoal(void)
+{
+	wwRect rects[2] = { { 0, 0, 30, 2, 0, 128, 0 }, { 30, -10, 50, 12, 0, 128, 0 } };
+	UnitFixture f = openFixture(rects, 2);
+	wwUnitDef a = smallUnit(2, 1);
+	a.priority = 3;
+	wwUnitDef b = smallUnit(12, 1);
+	wwUnitId hi = wwWorld_CreateUnit(f.context, f.world, &a);
+	wwUnitId lo = wwWorld_CreateUnit(f.context, f.world, &b);
+	wwUnit_MoveTo(f.context, lo, wwMakeVec2(15, 1));
+	stepN(&f, 300);
+	ENSURE(unitState(&f, lo).state == WW_UNIT_REACHED_GOAL && distanceTo(&f, lo, 15, 1) < 0.3);
+	wwUnit_MoveTo(f.context, hi, wwMakeVec2(45, 8));
+	bool pushed = false;
+	double off = 0.0;
+	for (int t = 0; t < 1800; ++t)
+	{
+		stepN(&f, 1);
+		pushed = pushed || hasCooperation(&f, WW_COOP_PUSH);
+		off = fmax(off, distanceTo(&f, lo, 15, 1));
+	}
+	ENSURE(pushed && off > 2.0); // pushed well off its goal
+	ENSURE(wwWorld_GetCounters(f.context, f.world).worstOverlap == 0.0);
+	ENSURE(distanceTo(&f, hi, 45, 8) < 0.5);
+	ENSURE(unitState(&f, lo).state == WW_UNIT_REACHED_GOAL);
+	ENSURE(distanceTo(&f, lo, 15, 1) < 0.3); // back on its goal
+	closeFixture(&f);
+	return 0;
+}
+
 // Case 3.2: the mover has the lower priority, so it avoids the stopped unit.
 static int testCaseAvoid(void)
 {
@@ -521,6 +556,7 @@ int test_units(void)
 	RUN_TEST(testStopHold);
 	RUN_TEST(testCaseBothStopped);
 	RUN_TEST(testCaseAskToMove);
+	RUN_TEST(testArrivedWalksBackToFreedGoal);
 	RUN_TEST(testCaseAvoid);
 	RUN_TEST(testCasePushAndRepath);
 	RUN_TEST(testCaseBothMoving);
