@@ -23,7 +23,8 @@
 // off their goals at any moment, and the askers lost time behind them. Not in a thinner
 // crowd (the 250-unit crowds arrived later with it: the detours cost more than the asking),
 // nor on the way (MAP12's crossing: units passing busy doors have to ask the arrived ones
-// standing in them).
+// standing in them), nor for group members (arrived members make way for the ones still
+// walking to their slots by being asked: the storm's door groups got through less).
 #define WW_DENSE_CROWD 5
 // How often (ticks, staggered by slot) a unit that arrived off its goal looks whether the
 // goal is free to walk back to.
@@ -1741,7 +1742,8 @@ static void ww_GatherAvoid(const wwWorld* w, uint32_t slot, wwAvoidGather* g, co
 	const wwUnit* u = w->units + slot;
 	bool formed = u->group != WW_NO_INDEX && u->order == WW_ORDER_FORMATION;
 	const wwUnitPath* path = w->paths + slot;
-	bool dense = u->crowd >= WW_DENSE_CROWD && u->finalPoint && path->cornerIndex + 1 >= path->cornerCount;
+	bool dense =
+		u->crowd >= WW_DENSE_CROWD && u->group == WW_NO_INDEX && u->finalPoint && path->cornerIndex + 1 >= path->cornerCount;
 	double oncomingSpeed = -0.3 * u->maxSpeed;
 	for (uint32_t i = 0; i < count; ++i)
 	{
