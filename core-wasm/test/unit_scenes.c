@@ -330,6 +330,19 @@ static void ww_Patrol(wwScenario* s, uint32_t units)
 	s->heading = 90.0 * (WW_SCENE_PI / 180.0); // the engine's angle-in-degrees conversion, bit for bit
 }
 
+// Ticks for 1.3 times the longest straight start-goal way at top speed plus 3 s, rounded
+// up to whole seconds (tests/bench/map12Crowd.ts does the same with path lengths).
+static uint32_t ww_FairTicks(const wwScenario* s)
+{
+	double longest = 0.0;
+	for (uint32_t i = 0; i < s->unitCount; ++i)
+	{
+		double d = hypot(s->goal[2 * i] - s->start[2 * i], s->goal[2 * i + 1] - s->start[2 * i + 1]);
+		longest = d > longest ? d : longest;
+	}
+	return 60u * (uint32_t)ceil(1.3 * longest / s->maxSpeed + 3.0);
+}
+
 void wwScenario_Make(wwScenario* s, wwScenarioKind kind, uint32_t units)
 {
 	memset(s, 0, sizeof(*s));
@@ -351,7 +364,11 @@ void wwScenario_Make(wwScenario* s, wwScenarioKind kind, uint32_t units)
 		case WW_SCENARIO_CROWD:
 		case WW_SCENARIO_PILLARS:
 			ww_Crowd(s, units, kind == WW_SCENARIO_PILLARS);
-			s->ticks = units >= 1000 ? 1500 : 2400;
+			// 40 s covers the longest way (about 114 map units at 3 per second) of the smaller
+			// crowds; the 1,000-unit ones take the MAP12 crossing's rule, 1.3 times the longest
+			// way at top speed plus 3 s (53 s), so every unit could arrive unhindered (they ran
+			// 25 s, in which more than half of them could not).
+			s->ticks = units >= 1000 ? ww_FairTicks(s) : 2400;
 			break;
 		case WW_SCENARIO_STORM:
 			ww_Storm(s);

@@ -528,6 +528,9 @@ for (const c of checks) console.log(c);
 console.log(
   "reached: within 1 map unit of the goal (storm: of the final formation slot, facing the straight start-goal line) after the run's ticks; map12: within 8, the arrive distance of its units (radius 16).",
 );
+console.log(
+  "runs: crowd and pillars 40 s (25, 250 units) and 53 s (1,000: 1.3 × the longest way, 114, at 3 per second + 3 s), long enough for every unit unhindered; circle swap 20 s (250), 15 s (1,000), 5 s (4,000), too short for the outer rings; storm 80 s.",
+);
 if (map12)
   console.log(
     `map12: ${map12.units} random reachable pairs on freedoom2 MAP12 (seed 1412), paths ${(map12.pathLength / map12.units).toFixed(0)} map units on average, ${map12.longestPath.toFixed(0)} the longest; run ${map12.ticks / 60} s = 1.3 × longest / 160 + 3 s, rounded up: every unit could arrive unhindered.`,
