@@ -18,7 +18,7 @@ STAMP := $(shell cat $(SRC) src/wasm_api.c src/wasm_abi.def include/ww/*.h | sha
 
 COMMON := -std=c11 -Iinclude -ffp-contract=off -DWW_BUILD_STAMP='"$(STAMP)"'
 WARN := -Wall -Wextra -Werror
-WASM_FLAGS := --target=wasm32-wasi --sysroot=/usr -O3 -msimd128 -flto -nostartfiles -Wl,--no-entry -Wl,-z,stack-size=1048576 \
+WASM_FLAGS := --target=wasm32-wasi --sysroot=/usr -O3 -msimd128 -mnontrapping-fptoint -mbulk-memory -flto -nostartfiles -Wl,--no-entry -Wl,-z,stack-size=1048576 \
 	-Wl,--strip-debug $(COMMON) $(WARN)
 
 .PHONY: all wasm abi test bench fuzz fuzz-smoke clean check-wasm check-determinism check-physics-determinism

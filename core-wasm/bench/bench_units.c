@@ -8,6 +8,8 @@
 //        bench_units --determinism DIR   write the determinism level and print the native hashes (seed 0 and 7)
 //        bench_units --only NAME-UNITS   one case of the table, e.g. --only stress-10000 (for profiling)
 //        bench_units --trace KIND UNITS  one scenario with a state tally every second on stderr (WWMAP=1: a map)
+//        bench_units --hash [NAME-UNITS] one untimed run of each case (or of one) and its final world hash: a
+//                                        quick bit-for-bit check of a speed change, and one run to profile
 #define _POSIX_C_SOURCE 199309L
 #include "unit_scenes.h"
 #include "world_scenario.h"
@@ -246,6 +248,25 @@ static double ww_TimedRuns(const wwScenario* s, const uint8_t* blob, size_t size
 	return best;
 }
 
+// --hash: one run, no quality pass and no timing, then the world hash.
+static void ww_HashScenario(const BenchCase* bc, const wwScenario* s)
+{
+	size_t size;
+	uint8_t* blob = wwSceneFromRects(s->rects, s->rectCount, &size);
+	wwWorldId w;
+	wwContext* c = ww_BuildScenario(s, blob, size, &w);
+	uint32_t ticks = bc->ticks ? bc->ticks : s->ticks;
+	double t0 = ww_Now();
+	for (uint32_t t = 0; t < ticks; ++t)
+		wwWorld_Step(c, w);
+	double seconds = ww_Now() - t0;
+	printf("{\"scenario\":\"%s-%u\",\"hash\":\"%016llx\",\"seconds\":%.3f}\n", bc->name, s->unitCount,
+		(unsigned long long)wwWorld_Hash(c, w), seconds);
+	fflush(stdout);
+	wwDestroyContext(c);
+	free(blob);
+}
+
 // Quality pass (every tick: worst overlap, door, reached) then the timed runs.
 static void ww_RunScenario(const BenchCase* bc, const wwScenario* s)
 {
@@ -363,7 +384,8 @@ int main(int argc, char** argv)
 	}
 	bool write = argc == 3 && strcmp(argv[1], "--write") == 0;
 	bool quick = argc == 2 && strcmp(argv[1], "--quick") == 0;
-	const char* only = argc == 3 && strcmp(argv[1], "--only") == 0 ? argv[2] : NULL;
+	bool hash = argc >= 2 && strcmp(argv[1], "--hash") == 0;
+	const char* only = argc == 3 && (strcmp(argv[1], "--only") == 0 || hash) ? argv[2] : NULL;
 	for (size_t i = 0; i < sizeof(g_cases) / sizeof(g_cases[0]); ++i)
 	{
 		const BenchCase* bc = g_cases + i;
@@ -377,6 +399,8 @@ int main(int argc, char** argv)
 		wwScenario_Make(&s, bc->kind, bc->units);
 		if (write)
 			ww_WriteScenario(argv[2], bc, &s);
+		else if (hash)
+			ww_HashScenario(bc, &s);
 		else
 			ww_RunScenario(bc, &s);
 		wwScenario_Free(&s);

@@ -29,7 +29,7 @@ bool ww_BlocksBody(const wwLevel* level, const wwEdge* e, const wwBody* body)
 	if (body == NULL)
 		return false;
 	double floor = ww_FloorOf(level, body->heights, e->neighbor), ceiling = ww_CeilingOf(level, body->heights, e->neighbor);
-	double standOn = fmax(floor, body->feet);
+	double standOn = floor > body->feet ? floor : body->feet; // not fmax: a libc call in wasm, here per portal
 	return floor > body->feet + body->stepHeight || ceiling - standOn < body->height;
 }
 
