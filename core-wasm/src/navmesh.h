@@ -92,6 +92,7 @@ typedef struct wwNavMesh
 	// Landmark tables, one per body size lately searched for (path.c).
 	wwNavLandmarks landmarks[WW_NAV_LANDMARK_BODIES];
 	uint32_t landmarkClock; // stamps the tables' last use (the least recently used one is replaced)
+	uint32_t gateSlot; // the table ww_NavGates answered from last (tried first)
 } wwNavMesh;
 
 // Works out `table`'s distances for the body whose crossings `open` lists: per triangle,

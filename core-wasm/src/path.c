@@ -1136,13 +1136,23 @@ static const wwNavLandmarks* ww_LandmarksFor(wwWorld* w, const wwLevel* level, d
 }
 
 // The gates for a body of this size (see wwNavLandmarks), x0 y0 x1 y1 each; 0 when none.
+// Every moving unit asks every tick (ww_GiveWayAtGate), most of them for the body the last
+// one asked for: that slot is tried first (its own fields say whether it still holds it).
 uint32_t ww_NavGates(wwWorld* w, const wwLevel* level, double radius, double height, double step, const double** gates)
 {
-	if (w->nav.mesh.triCount == 0 || radius <= 0.0)
+	wwNavMesh* m = &w->nav.mesh;
+	if (m->triCount == 0 || radius <= 0.0)
 		return 0;
-	const wwNavLandmarks* table = ww_LandmarksFor(w, level, radius, height, step);
-	*gates = table != NULL ? table->gates : NULL;
-	return table != NULL ? table->gateCount : 0;
+	const wwNavLandmarks* table = m->landmarks + m->gateSlot;
+	if (table->fit == NULL || table->radius != radius || table->height != height || table->step != step)
+	{
+		table = ww_LandmarksFor(w, level, radius, height, step);
+		if (table == NULL)
+			return 0;
+		m->gateSlot = (uint32_t)(table - m->landmarks);
+	}
+	*gates = table->gates;
+	return table->gateCount;
 }
 
 #ifndef WW_NARROW_DETOUR

@@ -391,7 +391,7 @@ void ww_BuildBroadPhase(wwWorld* w)
 		e->shared = ww_UnitIsMoving(u) && u->state != WW_UNIT_HOLDING;
 		e->yields = u->moveOut != 0 ? 2 : (u->state != WW_UNIT_HOLDING && !e->shared);
 		e->moving = ww_UnitIsMoving(u) || u->speed > 0.0;
-		e->pad = 0;
+		e->due = (i + w->s.tick) % WW_PREDICTION_INTERVAL == 0;
 		e->predMinX = u->predMinX;
 		e->predMinY = u->predMinY;
 		e->predMaxX = u->predMaxX;
@@ -711,11 +711,10 @@ void ww_DetectCollisions(wwWorld* w, const wwLevel* level)
 		// what the predictor could not learn); ww_CheckPair takes them in walk order (the
 		// records are added in first-seen order).
 		const wwCellEntry* listed[WW_PAIR_BATCH];
-		for (bool more = true; more;)
+		uint32_t count = 0;
+		while (ww_NextRow(&walk))
 		{
-			uint32_t count = 0;
-			const wwCellEntry* e = NULL;
-			while (count < WW_PAIR_BATCH && (e = ww_NextEntry(&walk)) != NULL)
+			for (const wwCellEntry* e = walk.first; e < walk.last; ++e)
 			{
 				uint32_t b = e->unit;
 				// Two units at rest: the case-1 test (ww_CheckPair). Else each pair once: the lower
@@ -724,15 +723,20 @@ void ww_DetectCollisions(wwWorld* w, const wwLevel* level)
 				double soft = u->soft + e->soft;
 				bool apart = (u->predMinX - soft > e->predMaxX) | (e->predMinX - soft > u->predMaxX) |
 					(u->predMinY - soft > e->predMaxY) | (e->predMinY - soft > u->predMaxY);
-				bool theirs = (b < a) & ((b + w->s.tick) % WW_PREDICTION_INTERVAL == 0);
+				bool theirs = (b < a) & (e->due != 0);
 				bool still = !moving & !e->moving;
 				listed[count] = e;
 				count += (uint32_t)((b != a) & (still | !(apart | theirs)));
+				if (count == WW_PAIR_BATCH)
+				{
+					for (uint32_t q = 0; q < count; ++q)
+						ww_CheckPair(w, a, u, moving, listed[q]);
+					count = 0;
+				}
 			}
-			more = e != NULL;
-			for (uint32_t q = 0; q < count; ++q)
-				ww_CheckPair(w, a, u, moving, listed[q]);
 		}
+		for (uint32_t q = 0; q < count; ++q)
+			ww_CheckPair(w, a, u, moving, listed[q]);
 	}
 }
 
@@ -1344,13 +1348,14 @@ static void ww_StateLoop(wwWorld* w, uint32_t slot, wwSteer* st)
 #define WW_AVOID_SIGHT 0.75 // neighbours gathered within 2 hard radii + this many seconds at top speed
 #define WW_AVOID_CANDIDATES 11 // headings: straight, then right/left pairs, widening
 
-// cos/sin of 0, -0.3, 0.3, -0.65, 0.65, -1.0, 1.0, -1.4, 1.4, -1.85, 1.85 rad (right first).
-static const double g_avoidCos[WW_AVOID_CANDIDATES] = { 1, 0.95533648912560598, 0.95533648912560598, 0.79608379854905587,
+// cos/sin of 0, -0.3, 0.3, -0.65, 0.65, -1.0, 1.0, -1.4, 1.4, -1.85, 1.85 rad (right first),
+// and a 12th heading (straight again) so that the costs are worked out two at a time.
+static const double g_avoidCos[WW_AVOID_CANDIDATES + 1] = { 1, 0.95533648912560598, 0.95533648912560598, 0.79608379854905587,
 	0.79608379854905587, 0.54030230586813977, 0.54030230586813977, 0.16996714290024104, 0.16996714290024104, -0.27559024682451294,
-	-0.27559024682451294 };
-static const double g_avoidSin[WW_AVOID_CANDIDATES] = { 0, -0.29552020666133955, 0.29552020666133955, -0.60518640573603955,
+	-0.27559024682451294, 1 };
+static const double g_avoidSin[WW_AVOID_CANDIDATES + 1] = { 0, -0.29552020666133955, 0.29552020666133955, -0.60518640573603955,
 	0.60518640573603955, -0.8414709848078965, 0.8414709848078965, -0.98544972998846014, 0.98544972998846014, -0.96127520297529989,
-	0.96127520297529989 };
+	0.96127520297529989, 0 };
 
 // The neighbours gap steering looks at, one array per field: the candidate scan, up to
 // 12 passes over them per unit, reads them two at a time (wwF64x2). It reads the ones
@@ -1517,24 +1522,37 @@ static void ww_AvoidSteer(wwUnit* u, const wwAvoidScan* nb, wwSteer* st, bool sa
 	double straight = nb->in.n + nb->out.n == 0 ? WW_AVOID_HORIZON : ww_EarliestContact(nb, ex * pref, ey * pref, horizon);
 	if (straight >= WW_AVOID_HORIZON)
 		return; // the straight way is clear
-	const double wantWeight = 2.0, keepWeight = 0.5, contactWeight = 2.5, leftWeight = u->veerTicks > 0 ? 0.6 : 0.15;
-	double inv = 1.0 / u->maxSpeed;
-	double vx = u->dirX * u->speed, vy = u->dirY * u->speed;
+	const double contactWeight = 2.5;
+	// Each heading's velocity and its cost without the contact (far from the wanted velocity,
+	// far from the present one, turning left), two headings at a time: the headings do not
+	// depend on each other, only the contact scans below on the best so far.
+	const wwF64x2 wantWeight = { 2.0, 2.0 }, keepWeight = { 0.5, 0.5 }, zero = { 0.0, 0.0 };
+	const double leftWeight = u->veerTicks > 0 ? 0.6 : 0.15, inv = 1.0 / u->maxSpeed;
+	const double vx = u->dirX * u->speed, vy = u->dirY * u->speed;
+	const wwF64x2 vex = { ex, ex }, vey = { ey, ey }, vpref = { pref, pref }, vinv = { inv, inv };
+	const wwF64x2 vleft = { leftWeight, leftWeight }, vvx = { vx, vx }, vvy = { vy, vy };
+	const wwF64x2 wx = vex * vpref, wy = vey * vpref; // the wanted velocity
+	_Alignas(16) double candX[WW_AVOID_CANDIDATES + 1], candY[WW_AVOID_CANDIDATES + 1], candCost[WW_AVOID_CANDIDATES + 1];
+	for (uint32_t k = 0; k < WW_AVOID_CANDIDATES; k += 2)
+	{
+		wwF64x2 c = ww_Load2(g_avoidCos + k), sn = ww_Load2(g_avoidSin + k);
+		wwF64x2 cx = (vex * c - vey * sn) * vpref, cy = (vex * sn + vey * c) * vpref;
+		wwF64x2 want = ww_Sqrt2((cx - wx) * (cx - wx) + (cy - wy) * (cy - wy)) * vinv;
+		wwF64x2 keep = ww_Sqrt2((cx - vvx) * (cx - vvx) + (cy - vvy) * (cy - vvy)) * vinv;
+		wwF64x2 cost = wantWeight * want + keepWeight * keep + ww_Select2(sn > zero, vleft * sn, zero);
+		memcpy(candX + k, &cx, sizeof(cx));
+		memcpy(candY + k, &cy, sizeof(cy));
+		memcpy(candCost + k, &cost, sizeof(cost));
+	}
 	double best = INFINITY;
 	uint32_t bestPick = 0;
 	for (uint32_t pick = 1; pick <= WW_AVOID_CANDIDATES; ++pick)
 	{
-		uint32_t k = (pick - 1) % WW_AVOID_CANDIDATES;
-		double sp = pick > WW_AVOID_CANDIDATES ? 0.5 * pref : pref;
-		double dx = ex * g_avoidCos[k] - ey * g_avoidSin[k], dy = ex * g_avoidSin[k] + ey * g_avoidCos[k];
-		double cx = dx * sp, cy = dy * sp;
-		double want = sqrt((cx - ex * pref) * (cx - ex * pref) + (cy - ey * pref) * (cy - ey * pref)) * inv;
-		double keep = sqrt((cx - vx) * (cx - vx) + (cy - vy) * (cy - vy)) * inv;
-		double cost = wantWeight * want + keepWeight * keep + (g_avoidSin[k] > 0.0 ? leftWeight * g_avoidSin[k] : 0.0);
+		double cost = candCost[pick - 1];
 		if (cost + contactWeight / 1.1 >= best)
 			continue; // cannot win even without a contact
 		// Candidate 1 is the straight way (cos 1, sin 0: the same velocity, checked above).
-		double t = pick == 1 ? straight : ww_EarliestContact(nb, cx, cy, horizon);
+		double t = pick == 1 ? straight : ww_EarliestContact(nb, candX[pick - 1], candY[pick - 1], horizon);
 		cost += contactWeight / (0.1 + t / WW_AVOID_HORIZON);
 		if (cost < best)
 		{
@@ -1717,7 +1735,10 @@ static void ww_GatherAvoid(const wwWorld* w, uint32_t slot, wwAvoidGather* g, co
 {
 	const wwUnit* u = w->units + slot;
 	bool formed = u->group != WW_NO_INDEX && u->order == WW_ORDER_FORMATION;
-	double oncomingSpeed = -0.3 * u->maxSpeed;
+	// The unit's fields in locals: the stores into the heap could alias its record.
+	const double oncomingSpeed = -0.3 * u->maxSpeed, ux = u->x, uy = u->y, dirX = u->dirX, dirY = u->dirY;
+	uint32_t avoidCount = g->avoidCount;
+	bool oncoming = g->oncoming;
 	for (uint32_t i = 0; i < count; ++i)
 	{
 		const wwCellEntry* e = sighted[i].e;
@@ -1729,7 +1750,7 @@ static void ww_GatherAvoid(const wwWorld* w, uint32_t slot, wwAvoidGather* g, co
 		// Up to WW_AVOID_MAX: when full (a max-heap on d2 from then on), the new one
 		// replaces the farthest if nearer. The choice of velocity does not depend on
 		// the neighbours' order (ww_EarliestContact: a minimum).
-		uint32_t h = g->avoidCount;
+		uint32_t h = avoidCount;
 		if (h == WW_AVOID_MAX)
 		{
 			if (d2 >= g->heap[0].d2)
@@ -1737,12 +1758,12 @@ static void ww_GatherAvoid(const wwWorld* w, uint32_t slot, wwAvoidGather* g, co
 			h = 0;
 		}
 		else
-			g->avoidCount++;
+			avoidCount++;
 		g->heap[h].d2 = d2;
 		g->heap[h].e = e;
-		double dx = e->x - u->x, dy = e->y - u->y;
-		g->oncoming |= (dx * u->dirX + dy * u->dirY > 0.0) & (e->vx * u->dirX + e->vy * u->dirY < oncomingSpeed);
-		if (g->avoidCount == WW_AVOID_MAX)
+		double dx = e->x - ux, dy = e->y - uy;
+		oncoming |= (dx * dirX + dy * dirY > 0.0) & (e->vx * dirX + e->vy * dirY < oncomingSpeed);
+		if (avoidCount == WW_AVOID_MAX)
 		{
 			if (h == WW_AVOID_MAX - 1) // just filled: make the heap
 				for (uint32_t z = WW_AVOID_MAX / 2; z-- > 0;)
@@ -1751,16 +1772,19 @@ static void ww_GatherAvoid(const wwWorld* w, uint32_t slot, wwAvoidGather* g, co
 				ww_SiftDown(g->heap, 0); // the root was replaced
 		}
 	}
+	g->avoidCount = avoidCount;
+	g->oncoming = oncoming;
 }
 
 // The scan's fields of a kept neighbour, on its side of the contact distance (written to
 // both sets' next places, counted in one: which side is what the predictor could not learn).
-static void ww_AddAvoided(const wwUnit* u, wwAvoidScan* nb, const wwCellEntry* e, double d2)
+// (vx, vy): the unit's velocity.
+static void ww_AddAvoided(const wwUnit* u, double vx, double vy, wwAvoidScan* nb, const wwCellEntry* e, double d2)
 {
 	double contact = 1.1 * (u->hard + e->hard);
 	double gap = d2 - contact * contact;
 	double px = e->x - u->x, py = e->y - u->y, scale = e->shared ? 2.0 : 1.0;
-	double bx = e->shared ? u->dirX * u->speed + e->vx : e->vx, by = e->shared ? u->dirY * u->speed + e->vy : e->vy;
+	double bx = e->shared ? vx + e->vx : e->vx, by = e->shared ? vy + e->vy : e->vy;
 	wwAvoidSet* sets[2] = { &nb->out, &nb->in };
 	for (int side = 0; side < 2; ++side)
 	{
@@ -1897,21 +1921,24 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 	double range = reach > sight ? reach : sight;
 	wwCellWalk walk = ww_WalkCells(w, u->x - range, u->y - range, u->x + range, u->y + range);
 	double nearReach = reach + w->gridMaxMove; // the entry may have moved this tick already
-	for (const wwCellEntry* e; (e = ww_NextEntry(&walk)) != NULL;)
+	while (ww_NextRow(&walk))
 	{
-		if (e->unit == slot)
-			continue;
-		double dx = e->x - u->x, dy = e->y - u->y, d2 = dx * dx + dy * dy;
-		double m = nearReach + e->hard, ms = sight + e->hard;
-		near[nearCount] = e->unit;
-		nearCount += (uint32_t)(d2 < m * m) & (uint32_t)(nearCount < WW_MAX_NEAR);
-		sighted[sightedCount].d2 = d2;
-		sighted[sightedCount].e = e;
-		sightedCount += (uint32_t)(d2 < ms * ms);
-		if (sightedCount == WW_SIGHTED_BATCH)
+		for (const wwCellEntry* e = walk.first; e < walk.last; ++e)
 		{
-			ww_GatherAvoid(w, slot, &g, sighted, sightedCount);
-			sightedCount = 0;
+			if (e->unit == slot)
+				continue;
+			double dx = e->x - u->x, dy = e->y - u->y, d2 = dx * dx + dy * dy;
+			double m = nearReach + e->hard, ms = sight + e->hard;
+			near[nearCount] = e->unit;
+			nearCount += (uint32_t)(d2 < m * m) & (uint32_t)(nearCount < WW_MAX_NEAR);
+			sighted[sightedCount].d2 = d2;
+			sighted[sightedCount].e = e;
+			sightedCount += (uint32_t)(d2 < ms * ms);
+			if (sightedCount == WW_SIGHTED_BATCH)
+			{
+				ww_GatherAvoid(w, slot, &g, sighted, sightedCount);
+				sightedCount = 0;
+			}
 		}
 	}
 	ww_GatherAvoid(w, slot, &g, sighted, sightedCount);
@@ -1934,8 +1961,9 @@ static void ww_MoveUnit(wwWorld* w, const wwLevel* level, uint32_t slot)
 		// The kept ones in heap order (the scan's minimum does not depend on it).
 		wwAvoidScan nb;
 		nb.out.n = nb.in.n = 0;
+		double vx = u->dirX * u->speed, vy = u->dirY * u->speed;
 		for (uint32_t i = 0; sample && i < avoidCount; ++i)
-			ww_AddAvoided(u, &nb, g.heap[i].e, g.heap[i].d2);
+			ww_AddAvoided(u, vx, vy, &nb, g.heap[i].e, g.heap[i].d2);
 		for (wwAvoidSet* set = &nb.out; set != NULL; set = set == &nb.out ? &nb.in : NULL)
 		{
 			if (set->n % 2 != 0)

@@ -257,7 +257,7 @@ typedef struct wwCellEntry
 	uint8_t shared; // a mover that shares avoidance (not holding, has an order or moves out)
 	uint8_t yields; // 1 stopped and not holding (can be asked to make way), 2 making way now; 0 else
 	uint8_t moving; // has an order to carry out or is not at rest (ww_UnitIsMoving or speed > 0)
-	uint8_t pad;
+	uint8_t due; // checks its future collisions this tick (ww_DetectCollisions: every WW_PREDICTION_INTERVAL, staggered)
 } wwCellEntry;
 
 // The world's parts (src/world_part.h), in tick order.
@@ -449,19 +449,23 @@ static inline double ww_Max(double a, double b)
 }
 
 // The broad phase's entries in the cells a box touches, row by row and cell by cell,
-// in the order the grid stores them (so the results do not depend on the walk):
+// in the order the grid stores them (so the results do not depend on the walk). The grid
+// is filled row-major, so the cells of one row of the box hold one run of entries: the
+// walk reads two cell bounds per row, not per cell, and the hot scans loop over each run:
 //   wwCellWalk walk = ww_WalkCells(w, x0, y0, x1, y1);
+//   while (ww_NextRow(&walk))
+//       for (const wwCellEntry* e = walk.first; e < walk.last; ++e) ...
+// or, where a loop per row is not worth it, entry by entry:
 //   for (const wwCellEntry* e; (e = ww_NextEntry(&walk)) != NULL;) ...
-// The grid is filled row-major, so the cells of one row of the box hold one run of
-// entries: the walk reads two cell bounds per row, not per cell.
 typedef struct wwCellWalk
 {
 	const uint32_t* cellStart;
 	const wwCellEntry* entries;
+	const wwCellEntry* first; // the current row's run: [first, last)
+	const wwCellEntry* last;
 	uint32_t row; // cell index of the box's first column in the current row
 	uint32_t stride, span; // grid width; box width in cells
 	int32_t j, j1;
-	uint32_t k, end;
 } wwCellWalk;
 
 static inline wwCellWalk ww_WalkCells(const wwWorld* w, double x0, double y0, double x1, double y1)
@@ -473,8 +477,8 @@ static inline wwCellWalk ww_WalkCells(const wwWorld* w, double x0, double y0, do
 	c.j1 = (int32_t)ww_Min((double)(w->gridH - 1), floor((y1 - w->gridOriginY) * w->gridInv));
 	c.cellStart = w->cellStart;
 	c.entries = w->cellUnits;
+	c.first = c.last = w->cellUnits;
 	c.stride = (uint32_t)w->gridW;
-	c.k = c.end = 0;
 	if (i0 > i1 || j0 > c.j1)
 	{
 		// An empty box (or no grid): the first step leaves the last row.
@@ -489,17 +493,25 @@ static inline wwCellWalk ww_WalkCells(const wwWorld* w, double x0, double y0, do
 	return c;
 }
 
+// Moves to the box's next row (false after the last): its entries are [first, last).
+static inline bool ww_NextRow(wwCellWalk* c)
+{
+	if (++c->j > c->j1)
+		return false;
+	c->row += c->stride;
+	c->first = c->entries + c->cellStart[c->row];
+	c->last = c->entries + c->cellStart[c->row + c->span];
+	return true;
+}
+
 static inline const wwCellEntry* ww_NextEntry(wwCellWalk* c)
 {
-	while (c->k == c->end)
+	while (c->first == c->last)
 	{
-		if (++c->j > c->j1)
+		if (!ww_NextRow(c))
 			return NULL;
-		c->row += c->stride;
-		c->k = c->cellStart[c->row];
-		c->end = c->cellStart[c->row + c->span];
 	}
-	return c->entries + c->k++;
+	return c->first++;
 }
 
 // Fast deterministic helpers.
