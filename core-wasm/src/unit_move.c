@@ -1422,21 +1422,26 @@ typedef struct wwAvoidHeap
 // compares without bounds tests and picks with selects, not branches.
 #define WW_AVOID_HEAP_SLOTS (2 * WW_AVOID_MAX + 2)
 
-// The max-heap on d2 of a full neighbour list: moves entry i down to its place.
+// The max-heap on d2 of a full neighbour list: moves entry i down to its place. The entry
+// is held aside while the larger children move up into the hole (the same comparisons, so
+// the same heap, as swapping it down level by level).
 static void ww_SiftDown(wwAvoidHeap* nb, uint32_t i)
 {
+	const wwAvoidHeap x = nb[i];
 	for (;;)
 	{
 		uint32_t l = 2 * i + 1, r = l + 1, top = i;
-		top = nb[l].d2 > nb[top].d2 ? l : top;
-		top = nb[r].d2 > nb[top].d2 ? r : top;
+		double topD2 = x.d2, ld2 = nb[l].d2, rd2 = nb[r].d2;
+		bool left = ld2 > topD2;
+		top = left ? l : top;
+		topD2 = left ? ld2 : topD2;
+		top = rd2 > topD2 ? r : top;
 		if (top == i)
-			return;
-		wwAvoidHeap t = nb[i];
+			break;
 		nb[i] = nb[top];
-		nb[top] = t;
 		i = top;
 	}
+	nb[i] = x;
 }
 
 // Earliest contact (seconds, at most the horizon) for a candidate velocity (cx, cy):
