@@ -87,7 +87,7 @@ export function crowdLevel(count: number): LevelDocument {
 }
 
 /** Polls `expression` in the page (a string: the page's CSP forbids the eval that waitForFunction uses for one). */
-async function until(page: Page, expression: string, timeout = 60_000): Promise<void> {
+export async function until(page: Page, expression: string, timeout = 60_000): Promise<void> {
   const end = Date.now() + timeout;
   while (!(await page.evaluate(expression))) {
     if (Date.now() > end) throw new Error(`timed out waiting for ${expression}`);

@@ -19,6 +19,7 @@ import { fileURLToPath } from "node:url";
 import type { LevelDocument, Move, MovePointKey } from "../../web/src/level/types";
 import { slashMove } from "../../web/src/moves/presets";
 import { ARGS, freePort, percentile, startServer } from "./editor";
+import { until } from "./engine";
 import { allPassed, printTable, type BenchRow, runIfMain } from "./table";
 
 const FRAME_MS = 1000 / 60;
@@ -62,21 +63,13 @@ export function longMove(): Move {
   };
 }
 
-async function until(page: Page, expression: string, timeout = 60_000): Promise<void> {
-  const end = Date.now() + timeout;
-  while (!(await page.evaluate(expression))) {
-    if (Date.now() > end) throw new Error(`timed out waiting for ${expression}`);
-    await page.waitForTimeout(20);
-  }
-}
-
 const hash = (page: Page) => page.evaluate("window.wrightwood.movePanel().simulation?.hash ?? ''") as Promise<string>;
 
 /** Opens the Moves panel on `name` and waits for its first simulation. */
 async function openMove(page: Page, name: string): Promise<void> {
   if (!(await page.locator("#move-pane").isVisible())) await page.locator("#moves-button").click();
   await page.locator("#move-select").selectOption(name);
-  await until(page, `window.wrightwood.movePanel().move === ${JSON.stringify(name)} && window.wrightwood.movePanel().simulation !== null`);
+  await until(page, `window.wrightwood.movePanel().move === ${JSON.stringify(name)} && window.wrightwood.movePanel().settled`);
   await until(page, "!window.wrightwood.movePanel().playing");
 }
 

@@ -51,6 +51,8 @@ export interface MovePanelState {
   resimMs: number[];
   /** Whether the intent ghost is drawn. */
   ghost: boolean;
+  /** Whether the simulation shown is the current move's, with none in flight. */
+  settled: boolean;
 }
 
 export class MovePanel {
@@ -166,6 +168,7 @@ export class MovePanel {
       flags: this.flags,
       resimMs: [...this.resimMs],
       ghost: this.scene?.ghostVisible ?? false,
+      settled: !this.inFlight && !this.stale() && this.sim !== null,
     };
   }
 
